@@ -8423,122 +8423,122 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   wire \$1001 ;
   wire \$1002 ;
   wire \$1003 ;
-  wire [23:0] \$1004 ;
-  wire [23:0] \$1005 ;
+  wire \$1004 ;
+  wire \$1005 ;
   wire \$1006 ;
-  wire [23:0] \$1007 ;
-  wire [23:0] \$1008 ;
+  wire \$1007 ;
+  wire \$1008 ;
   wire \$1009 ;
   wire [24:0] \$101 ;
   wire \$1010 ;
-  wire [23:0] \$1011 ;
-  wire [23:0] \$1012 ;
+  wire \$1011 ;
+  wire \$1012 ;
   wire \$1013 ;
-  wire [23:0] \$1014 ;
-  wire [23:0] \$1015 ;
+  wire \$1014 ;
+  wire \$1015 ;
   wire \$1016 ;
-  wire [23:0] \$1017 ;
-  wire [23:0] \$1018 ;
-  wire [23:0] \$1019 ;
+  wire \$1017 ;
+  wire \$1018 ;
+  wire \$1019 ;
   wire [24:0] \$102 ;
-  wire [23:0] \$1020 ;
-  wire [23:0] \$1021 ;
-  wire [23:0] \$1022 ;
+  wire \$1020 ;
+  wire \$1021 ;
+  wire \$1022 ;
   wire \$1023 ;
-  wire [23:0] \$1024 ;
-  wire [23:0] \$1025 ;
+  wire \$1024 ;
+  wire \$1025 ;
   wire \$1026 ;
   wire \$1027 ;
-  wire [23:0] \$1028 ;
-  wire [23:0] \$1029 ;
+  wire \$1028 ;
+  wire \$1029 ;
   wire \$103 ;
   wire \$1030 ;
-  wire [23:0] \$1031 ;
-  wire [23:0] \$1032 ;
+  wire \$1031 ;
+  wire \$1032 ;
   wire \$1033 ;
   wire \$1034 ;
-  wire [23:0] \$1035 ;
+  wire \$1035 ;
   wire [23:0] \$1036 ;
-  wire \$1037 ;
-  wire [23:0] \$1038 ;
+  wire [23:0] \$1037 ;
+  wire \$1038 ;
   wire [23:0] \$1039 ;
   wire \$104 ;
-  wire \$1040 ;
+  wire [23:0] \$1040 ;
   wire \$1041 ;
-  wire [23:0] \$1042 ;
+  wire \$1042 ;
   wire [23:0] \$1043 ;
-  wire \$1044 ;
-  wire [23:0] \$1045 ;
+  wire [23:0] \$1044 ;
+  wire \$1045 ;
   wire [23:0] \$1046 ;
-  wire \$1047 ;
-  wire [23:0] \$1048 ;
+  wire [23:0] \$1047 ;
+  wire \$1048 ;
   wire [23:0] \$1049 ;
   wire [15:0] \$105 ;
   wire [23:0] \$1050 ;
   wire [23:0] \$1051 ;
   wire [23:0] \$1052 ;
   wire [23:0] \$1053 ;
-  wire \$1054 ;
-  wire [23:0] \$1055 ;
+  wire [23:0] \$1054 ;
+  wire \$1055 ;
   wire [23:0] \$1056 ;
-  wire \$1057 ;
+  wire [23:0] \$1057 ;
   wire \$1058 ;
-  wire [23:0] \$1059 ;
+  wire \$1059 ;
   wire [15:0] \$106 ;
   wire [23:0] \$1060 ;
-  wire \$1061 ;
-  wire [23:0] \$1062 ;
+  wire [23:0] \$1061 ;
+  wire \$1062 ;
   wire [23:0] \$1063 ;
-  wire \$1064 ;
+  wire [23:0] \$1064 ;
   wire \$1065 ;
-  wire [23:0] \$1066 ;
+  wire \$1066 ;
   wire [23:0] \$1067 ;
-  wire [24:0] \$1068 ;
-  wire [24:0] \$1069 ;
+  wire [23:0] \$1068 ;
+  wire \$1069 ;
   wire \$107 ;
-  wire [35:0] \$1070 ;
-  wire [35:0] \$1071 ;
-  wire [35:0] \$1072 ;
-  wire [35:0] \$1073 ;
-  wire [35:0] \$1074 ;
-  wire [35:0] \$1075 ;
-  wire [35:0] \$1076 ;
-  wire [21:0] \$1077 ;
-  wire [21:0] \$1078 ;
+  wire [23:0] \$1070 ;
+  wire [23:0] \$1071 ;
+  wire \$1072 ;
+  wire \$1073 ;
+  wire [23:0] \$1074 ;
+  wire [23:0] \$1075 ;
+  wire \$1076 ;
+  wire [23:0] \$1077 ;
+  wire [23:0] \$1078 ;
   wire \$1079 ;
   wire [1:0] \$108 ;
-  wire [21:0] \$1080 ;
-  wire [21:0] \$1081 ;
-  wire \$1082 ;
-  wire [21:0] \$1083 ;
-  wire [21:0] \$1084 ;
-  wire [21:0] \$1085 ;
-  wire [21:0] \$1086 ;
-  wire [21:0] \$1087 ;
-  wire [21:0] \$1088 ;
+  wire [23:0] \$1080 ;
+  wire [23:0] \$1081 ;
+  wire [23:0] \$1082 ;
+  wire [23:0] \$1083 ;
+  wire [23:0] \$1084 ;
+  wire [23:0] \$1085 ;
+  wire \$1086 ;
+  wire [23:0] \$1087 ;
+  wire [23:0] \$1088 ;
   wire \$1089 ;
   wire [16:0] \$109 ;
-  wire [21:0] \$1090 ;
-  wire [21:0] \$1091 ;
-  wire \$1092 ;
-  wire [21:0] \$1093 ;
-  wire [21:0] \$1094 ;
-  wire [21:0] \$1095 ;
-  wire [21:0] \$1096 ;
-  wire [21:0] \$1097 ;
+  wire \$1090 ;
+  wire [23:0] \$1091 ;
+  wire [23:0] \$1092 ;
+  wire \$1093 ;
+  wire [23:0] \$1094 ;
+  wire [23:0] \$1095 ;
+  wire \$1096 ;
+  wire \$1097 ;
   wire [23:0] \$1098 ;
   wire [23:0] \$1099 ;
   wire [5:0] \$11 ;
   wire [24:0] \$110 ;
-  wire \$1100 ;
-  wire [23:0] \$1101 ;
-  wire [23:0] \$1102 ;
-  wire \$1103 ;
-  wire [23:0] \$1104 ;
-  wire [23:0] \$1105 ;
-  wire [23:0] \$1106 ;
-  wire [23:0] \$1107 ;
-  wire [23:0] \$1108 ;
+  wire [24:0] \$1100 ;
+  wire [24:0] \$1101 ;
+  wire [35:0] \$1102 ;
+  wire [35:0] \$1103 ;
+  wire [35:0] \$1104 ;
+  wire [35:0] \$1105 ;
+  wire [35:0] \$1106 ;
+  wire [35:0] \$1107 ;
+  wire [35:0] \$1108 ;
   wire [21:0] \$1109 ;
   wire [24:0] \$111 ;
   wire [21:0] \$1110 ;
@@ -8546,91 +8546,91 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   wire [21:0] \$1112 ;
   wire [21:0] \$1113 ;
   wire \$1114 ;
-  wire \$1115 ;
+  wire [21:0] \$1115 ;
   wire [21:0] \$1116 ;
   wire [21:0] \$1117 ;
-  wire \$1118 ;
+  wire [21:0] \$1118 ;
   wire [21:0] \$1119 ;
   wire \$112 ;
   wire [21:0] \$1120 ;
   wire \$1121 ;
-  wire \$1122 ;
-  wire \$1123 ;
+  wire [21:0] \$1122 ;
+  wire [21:0] \$1123 ;
   wire \$1124 ;
-  wire \$1125 ;
-  wire [23:0] \$1126 ;
-  wire [23:0] \$1127 ;
-  wire \$1128 ;
-  wire [23:0] \$1129 ;
+  wire [21:0] \$1125 ;
+  wire [21:0] \$1126 ;
+  wire [21:0] \$1127 ;
+  wire [21:0] \$1128 ;
+  wire [21:0] \$1129 ;
   wire \$113 ;
   wire [23:0] \$1130 ;
-  wire \$1131 ;
+  wire [23:0] \$1131 ;
   wire \$1132 ;
-  wire \$1133 ;
-  reg \$1134 ;
-  reg [15:0] \$1135 ;
-  reg [15:0] \$1136 ;
-  reg [15:0] \$1137 ;
-  reg \$1138 ;
-  reg \$1139 ;
+  wire [23:0] \$1133 ;
+  wire [23:0] \$1134 ;
+  wire \$1135 ;
+  wire [23:0] \$1136 ;
+  wire [23:0] \$1137 ;
+  wire [23:0] \$1138 ;
+  wire [23:0] \$1139 ;
   wire \$114 ;
-  reg [17:0] \$1140 ;
-  reg [17:0] \$1141 ;
-  reg [22:0] \$1142 ;
-  reg \$1143 ;
-  reg \$1144 ;
-  reg \$1145 ;
-  reg \$1146 ;
-  reg [17:0] \$1147 ;
-  reg [17:0] \$1148 ;
-  reg [22:0] \$1149 ;
+  wire [23:0] \$1140 ;
+  wire [21:0] \$1141 ;
+  wire [21:0] \$1142 ;
+  wire \$1143 ;
+  wire [21:0] \$1144 ;
+  wire [21:0] \$1145 ;
+  wire \$1146 ;
+  wire \$1147 ;
+  wire [21:0] \$1148 ;
+  wire [21:0] \$1149 ;
   wire \$115 ;
-  reg \$1150 ;
-  reg [3:0] \$1151 ;
-  reg [5:0] \$1152 ;
-  reg [3:0] \$1153 ;
-  reg \$1154 ;
-  reg \$1155 ;
-  reg \$1156 ;
-  reg \$1157 ;
-  reg [17:0] \$1158 ;
-  reg [17:0] \$1159 ;
+  wire \$1150 ;
+  wire [21:0] \$1151 ;
+  wire [21:0] \$1152 ;
+  wire \$1153 ;
+  wire \$1154 ;
+  wire \$1155 ;
+  wire \$1156 ;
+  wire \$1157 ;
+  wire [23:0] \$1158 ;
+  wire [23:0] \$1159 ;
   wire [22:0] \$116 ;
-  reg [22:0] \$1160 ;
-  reg [4:0] \$1161 ;
-  reg \$1162 ;
-  reg \$1163 ;
-  reg \$1164 ;
-  reg \$1165 ;
-  reg [22:0] \$1166 ;
-  reg [22:0] \$1167 ;
-  reg [22:0] \$1168 ;
-  reg [4:0] \$1169 ;
+  wire \$1160 ;
+  wire [23:0] \$1161 ;
+  wire [23:0] \$1162 ;
+  wire \$1163 ;
+  wire \$1164 ;
+  wire \$1165 ;
+  reg \$1166 ;
+  reg [15:0] \$1167 ;
+  reg [15:0] \$1168 ;
+  reg [15:0] \$1169 ;
   wire [22:0] \$117 ;
   reg \$1170 ;
   reg \$1171 ;
-  reg \$1172 ;
-  reg \$1173 ;
+  reg [17:0] \$1172 ;
+  reg [17:0] \$1173 ;
   reg [22:0] \$1174 ;
-  reg [22:0] \$1175 ;
-  reg [22:0] \$1176 ;
-  reg [4:0] \$1177 ;
+  reg \$1175 ;
+  reg \$1176 ;
+  reg \$1177 ;
   reg \$1178 ;
-  reg \$1179 ;
+  reg [17:0] \$1179 ;
   wire \$118 ;
-  reg \$1180 ;
-  reg \$1181 ;
-  reg [22:0] \$1182 ;
-  reg [22:0] \$1183 ;
-  reg [22:0] \$1184 ;
-  reg [4:0] \$1185 ;
+  reg [17:0] \$1180 ;
+  reg [22:0] \$1181 ;
+  reg \$1182 ;
+  reg [3:0] \$1183 ;
+  reg [5:0] \$1184 ;
+  reg [3:0] \$1185 ;
   reg \$1186 ;
   reg \$1187 ;
   reg \$1188 ;
   reg \$1189 ;
   wire \$119 ;
-  reg [22:0] \$1190 ;
-  reg [22:0] \$1191 ;
+  reg [17:0] \$1190 ;
+  reg [17:0] \$1191 ;
   reg [22:0] \$1192 ;
   reg [4:0] \$1193 ;
   reg \$1194 ;
@@ -8771,30 +8771,62 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   reg \$1315 ;
   reg \$1316 ;
   reg \$1317 ;
-  reg [17:0] \$1318 ;
-  reg [17:0] \$1319 ;
+  reg [22:0] \$1318 ;
+  reg [22:0] \$1319 ;
   wire [1:0] \$132 ;
   reg [22:0] \$1320 ;
-  reg \$1321 ;
+  reg [4:0] \$1321 ;
   reg \$1322 ;
   reg \$1323 ;
   reg \$1324 ;
-  reg [35:0] \$1325 ;
-  reg [35:0] \$1326 ;
+  reg \$1325 ;
+  reg [22:0] \$1326 ;
   reg [22:0] \$1327 ;
-  reg \$1328 ;
-  reg \$1329 ;
+  reg [22:0] \$1328 ;
+  reg [4:0] \$1329 ;
   wire [22:0] \$133 ;
   reg \$1330 ;
   reg \$1331 ;
   reg \$1332 ;
   reg \$1333 ;
-  reg [15:0] \$1334 ;
-  reg [15:0] \$1335 ;
-  reg [15:0] \$1336 ;
+  reg [22:0] \$1334 ;
+  reg [22:0] \$1335 ;
+  reg [22:0] \$1336 ;
+  reg [4:0] \$1337 ;
+  reg \$1338 ;
+  reg \$1339 ;
   wire [24:0] \$134 ;
+  reg \$1340 ;
+  reg \$1341 ;
+  reg [22:0] \$1342 ;
+  reg [22:0] \$1343 ;
+  reg [22:0] \$1344 ;
+  reg [4:0] \$1345 ;
+  reg \$1346 ;
+  reg \$1347 ;
+  reg \$1348 ;
+  reg \$1349 ;
   wire [24:0] \$135 ;
+  reg [17:0] \$1350 ;
+  reg [17:0] \$1351 ;
+  reg [22:0] \$1352 ;
+  reg \$1353 ;
+  reg \$1354 ;
+  reg \$1355 ;
+  reg \$1356 ;
+  reg [35:0] \$1357 ;
+  reg [35:0] \$1358 ;
+  reg [22:0] \$1359 ;
   wire \$136 ;
+  reg \$1360 ;
+  reg \$1361 ;
+  reg \$1362 ;
+  reg \$1363 ;
+  reg \$1364 ;
+  reg \$1365 ;
+  reg [15:0] \$1366 ;
+  reg [15:0] \$1367 ;
+  reg [15:0] \$1368 ;
   wire \$137 ;
   wire [14:0] \$138 ;
   wire [14:0] \$139 ;
@@ -9457,256 +9489,256 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   wire [18:0] \$730 ;
   wire [18:0] \$731 ;
   wire [22:0] \$732 ;
-  wire [17:0] \$733 ;
-  wire [17:0] \$734 ;
-  wire [17:0] \$735 ;
-  wire [17:0] \$736 ;
-  wire [17:0] \$737 ;
+  wire \$733 ;
+  wire \$734 ;
+  wire [16:0] \$735 ;
+  wire \$736 ;
+  wire \$737 ;
   wire \$738 ;
   wire \$739 ;
   wire \$74 ;
   wire \$740 ;
-  wire \$741 ;
+  wire [15:0] \$741 ;
   wire \$742 ;
   wire \$743 ;
-  wire \$744 ;
-  wire \$745 ;
-  wire \$746 ;
-  wire \$747 ;
+  wire [1:0] \$744 ;
+  wire [15:0] \$745 ;
+  wire [18:0] \$746 ;
+  wire [18:0] \$747 ;
   wire \$748 ;
   wire \$749 ;
   wire [1:0] \$75 ;
   wire \$750 ;
   wire \$751 ;
   wire \$752 ;
-  wire [4:0] \$753 ;
-  wire \$754 ;
+  wire [16:0] \$753 ;
+  wire [16:0] \$754 ;
   wire \$755 ;
   wire \$756 ;
   wire \$757 ;
   wire \$758 ;
   wire \$759 ;
   wire [17:0] \$76 ;
-  wire \$760 ;
-  wire \$761 ;
-  wire \$762 ;
-  wire \$763 ;
-  wire \$764 ;
-  wire \$765 ;
-  wire \$766 ;
-  wire [1:0] \$767 ;
-  wire \$768 ;
-  wire \$769 ;
+  wire [1:0] \$760 ;
+  wire [15:0] \$761 ;
+  wire [18:0] \$762 ;
+  wire [18:0] \$763 ;
+  wire [22:0] \$764 ;
+  wire [17:0] \$765 ;
+  wire [17:0] \$766 ;
+  wire [17:0] \$767 ;
+  wire [17:0] \$768 ;
+  wire [17:0] \$769 ;
   wire [24:0] \$77 ;
-  wire [1:0] \$770 ;
-  wire [2:0] \$771 ;
+  wire \$770 ;
+  wire \$771 ;
   wire \$772 ;
   wire \$773 ;
   wire \$774 ;
-  wire [1:0] \$775 ;
+  wire \$775 ;
   wire \$776 ;
   wire \$777 ;
-  wire [1:0] \$778 ;
-  wire [2:0] \$779 ;
+  wire \$778 ;
+  wire \$779 ;
   wire [24:0] \$78 ;
-  wire [3:0] \$780 ;
+  wire \$780 ;
   wire \$781 ;
   wire \$782 ;
   wire \$783 ;
   wire \$784 ;
-  wire \$785 ;
+  wire [4:0] \$785 ;
   wire \$786 ;
-  wire [1:0] \$787 ;
+  wire \$787 ;
   wire \$788 ;
   wire \$789 ;
   wire \$79 ;
-  wire [1:0] \$790 ;
-  wire [2:0] \$791 ;
+  wire \$790 ;
+  wire \$791 ;
   wire \$792 ;
   wire \$793 ;
   wire \$794 ;
-  wire [1:0] \$795 ;
+  wire \$795 ;
   wire \$796 ;
   wire \$797 ;
-  wire [1:0] \$798 ;
-  wire [2:0] \$799 ;
+  wire \$798 ;
+  wire [1:0] \$799 ;
   wire [3:0] \$8 ;
   wire \$80 ;
-  wire [3:0] \$800 ;
+  wire \$800 ;
   wire \$801 ;
-  wire \$802 ;
-  wire \$803 ;
+  wire [1:0] \$802 ;
+  wire [2:0] \$803 ;
   wire \$804 ;
   wire \$805 ;
   wire \$806 ;
-  wire \$807 ;
+  wire [1:0] \$807 ;
   wire \$808 ;
   wire \$809 ;
   wire \$81 ;
-  wire \$810 ;
-  wire \$811 ;
-  wire \$812 ;
+  wire [1:0] \$810 ;
+  wire [2:0] \$811 ;
+  wire [3:0] \$812 ;
   wire \$813 ;
   wire \$814 ;
   wire \$815 ;
-  wire [4:0] \$816 ;
+  wire \$816 ;
   wire \$817 ;
   wire \$818 ;
-  wire \$819 ;
+  wire [1:0] \$819 ;
   wire \$82 ;
   wire \$820 ;
   wire \$821 ;
-  wire \$822 ;
-  wire \$823 ;
+  wire [1:0] \$822 ;
+  wire [2:0] \$823 ;
   wire \$824 ;
   wire \$825 ;
   wire \$826 ;
-  wire \$827 ;
+  wire [1:0] \$827 ;
   wire \$828 ;
   wire \$829 ;
   wire [22:0] \$83 ;
   wire [1:0] \$830 ;
-  wire \$831 ;
-  wire \$832 ;
-  wire [1:0] \$833 ;
-  wire [2:0] \$834 ;
+  wire [2:0] \$831 ;
+  wire [3:0] \$832 ;
+  wire \$833 ;
+  wire \$834 ;
   wire \$835 ;
   wire \$836 ;
   wire \$837 ;
-  wire [1:0] \$838 ;
+  wire \$838 ;
   wire \$839 ;
   wire [22:0] \$84 ;
   wire \$840 ;
-  wire [1:0] \$841 ;
-  wire [2:0] \$842 ;
-  wire [3:0] \$843 ;
+  wire \$841 ;
+  wire \$842 ;
+  wire \$843 ;
   wire \$844 ;
   wire \$845 ;
   wire \$846 ;
   wire \$847 ;
-  wire \$848 ;
+  wire [4:0] \$848 ;
   wire \$849 ;
   wire \$85 ;
-  wire [1:0] \$850 ;
+  wire \$850 ;
   wire \$851 ;
   wire \$852 ;
-  wire [1:0] \$853 ;
-  wire [2:0] \$854 ;
+  wire \$853 ;
+  wire \$854 ;
   wire \$855 ;
   wire \$856 ;
   wire \$857 ;
-  wire [1:0] \$858 ;
+  wire \$858 ;
   wire \$859 ;
   wire \$86 ;
   wire \$860 ;
-  wire [1:0] \$861 ;
-  wire [2:0] \$862 ;
-  wire [3:0] \$863 ;
+  wire \$861 ;
+  wire [1:0] \$862 ;
+  wire \$863 ;
   wire \$864 ;
-  wire \$865 ;
-  wire \$866 ;
+  wire [1:0] \$865 ;
+  wire [2:0] \$866 ;
   wire \$867 ;
   wire \$868 ;
   wire \$869 ;
   wire [1:0] \$87 ;
-  wire \$870 ;
+  wire [1:0] \$870 ;
   wire \$871 ;
   wire \$872 ;
-  wire \$873 ;
-  wire \$874 ;
-  wire \$875 ;
+  wire [1:0] \$873 ;
+  wire [2:0] \$874 ;
+  wire [3:0] \$875 ;
   wire \$876 ;
   wire \$877 ;
   wire \$878 ;
-  wire [4:0] \$879 ;
+  wire \$879 ;
   wire [22:0] \$88 ;
   wire \$880 ;
   wire \$881 ;
-  wire \$882 ;
+  wire [1:0] \$882 ;
   wire \$883 ;
   wire \$884 ;
-  wire \$885 ;
-  wire \$886 ;
+  wire [1:0] \$885 ;
+  wire [2:0] \$886 ;
   wire \$887 ;
   wire \$888 ;
   wire \$889 ;
   wire [24:0] \$89 ;
-  wire \$890 ;
+  wire [1:0] \$890 ;
   wire \$891 ;
   wire \$892 ;
   wire [1:0] \$893 ;
-  wire \$894 ;
-  wire \$895 ;
-  wire [1:0] \$896 ;
-  wire [2:0] \$897 ;
+  wire [2:0] \$894 ;
+  wire [3:0] \$895 ;
+  wire \$896 ;
+  wire \$897 ;
   wire \$898 ;
   wire \$899 ;
   wire [3:0] \$9 ;
   wire [24:0] \$90 ;
   wire \$900 ;
-  wire [1:0] \$901 ;
+  wire \$901 ;
   wire \$902 ;
   wire \$903 ;
-  wire [1:0] \$904 ;
-  wire [2:0] \$905 ;
-  wire [3:0] \$906 ;
+  wire \$904 ;
+  wire \$905 ;
+  wire \$906 ;
   wire \$907 ;
   wire \$908 ;
   wire \$909 ;
   wire \$91 ;
   wire \$910 ;
-  wire \$911 ;
+  wire [4:0] \$911 ;
   wire \$912 ;
-  wire [1:0] \$913 ;
+  wire \$913 ;
   wire \$914 ;
   wire \$915 ;
-  wire [1:0] \$916 ;
-  wire [2:0] \$917 ;
+  wire \$916 ;
+  wire \$917 ;
   wire \$918 ;
   wire \$919 ;
   wire \$92 ;
   wire \$920 ;
-  wire [1:0] \$921 ;
+  wire \$921 ;
   wire \$922 ;
   wire \$923 ;
-  wire [1:0] \$924 ;
-  wire [2:0] \$925 ;
-  wire [3:0] \$926 ;
+  wire \$924 ;
+  wire [1:0] \$925 ;
+  wire \$926 ;
   wire \$927 ;
-  wire \$928 ;
-  wire \$929 ;
+  wire [1:0] \$928 ;
+  wire [2:0] \$929 ;
   wire \$93 ;
   wire \$930 ;
   wire \$931 ;
   wire \$932 ;
-  wire \$933 ;
-  wire [4:0] \$934 ;
-  wire [6:0] \$935 ;
-  wire [6:0] \$936 ;
-  wire \$937 ;
-  wire \$938 ;
-  wire [4:0] \$939 ;
+  wire [1:0] \$933 ;
+  wire \$934 ;
+  wire \$935 ;
+  wire [1:0] \$936 ;
+  wire [2:0] \$937 ;
+  wire [3:0] \$938 ;
+  wire \$939 ;
   wire \$94 ;
-  wire [6:0] \$940 ;
-  wire [6:0] \$941 ;
+  wire \$940 ;
+  wire \$941 ;
   wire \$942 ;
   wire \$943 ;
-  wire [32:0] \$944 ;
-  wire [80:0] \$945 ;
+  wire \$944 ;
+  wire [1:0] \$945 ;
   wire \$946 ;
   wire \$947 ;
-  wire [24:0] \$948 ;
-  wire \$949 ;
+  wire [1:0] \$948 ;
+  wire [2:0] \$949 ;
   wire [22:0] \$95 ;
   wire \$950 ;
   wire \$951 ;
   wire \$952 ;
-  wire \$953 ;
+  wire [1:0] \$953 ;
   wire \$954 ;
   wire \$955 ;
-  wire \$956 ;
-  wire \$957 ;
-  wire \$958 ;
+  wire [1:0] \$956 ;
+  wire [2:0] \$957 ;
+  wire [3:0] \$958 ;
   wire \$959 ;
   wire [22:0] \$96 ;
   wire \$960 ;
@@ -9715,23 +9747,23 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   wire \$963 ;
   wire \$964 ;
   wire \$965 ;
-  wire \$966 ;
-  wire \$967 ;
-  wire \$968 ;
+  wire [4:0] \$966 ;
+  wire [6:0] \$967 ;
+  wire [6:0] \$968 ;
   wire \$969 ;
   wire \$97 ;
   wire \$970 ;
-  wire \$971 ;
-  wire \$972 ;
-  wire \$973 ;
+  wire [4:0] \$971 ;
+  wire [6:0] \$972 ;
+  wire [6:0] \$973 ;
   wire \$974 ;
   wire \$975 ;
-  wire \$976 ;
-  wire \$977 ;
+  wire [32:0] \$976 ;
+  wire [80:0] \$977 ;
   wire \$978 ;
   wire \$979 ;
   wire \$98 ;
-  wire \$980 ;
+  wire [24:0] \$980 ;
   wire \$981 ;
   wire \$982 ;
   wire \$983 ;
@@ -9752,6 +9784,10 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   wire \$997 ;
   wire \$998 ;
   wire \$999 ;
+  wire signed [17:0] \$signal ;
+  wire signed [23:0] \$signal$286 ;
+  wire signed [17:0] \$signal$287 ;
+  wire signed [23:0] \$signal$290 ;
   wire ce;
   reg in_mode = 1'h0;
   reg in_ori = 1'h0;
@@ -9830,7 +9866,6 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   reg signed [17:0] pre_y = 18'h00000;
   wire signed [17:0] pre_yr;
   reg signed [22:0] pre_z = 23'h000000;
-  reg signed [22:0] pre_zc;
   wire signed [23:0] pre_zr;
   wire s00_act;
   reg [4:0] s00_e = 5'h00;
@@ -10035,6 +10070,10 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   reg signed [17:0] scl_x = 18'h00000;
   reg signed [17:0] scl_y = 18'h00000;
   reg signed [22:0] scl_z = 23'h000000;
+  wire signed [17:0] yk;
+  wire signed [17:0] \yk$288 ;
+  reg signed [22:0] zck;
+  reg signed [22:0] \zck$289 ;
   assign \$1  = msr_hv & msr_u_smaller;
   assign \$2  = \$1  ? pre_y : pre_x;
   assign \$3  = pre_err ? 18'h00000 : \$2 ;
@@ -10050,14 +10089,14 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$13  = msr_cv ? msr_kc : 4'h0;
   assign \$14  = msr_hv ? \$12  : \$13 ;
   assign \$15  = msr_hv ? \$11  : { 2'h0, \$14  };
-  assign \$16  = msr_u_smaller ? \$936 [3:0] : \$941 [3:0];
+  assign \$16  = msr_u_smaller ? \$968 [3:0] : \$973 [3:0];
   assign \$17  = msr_hv ? \$16  : 4'h0;
-  assign \$19  = scl_hv ? \$945 [18:0] : 19'h00000;
-  assign \$22  = $signed({ \$944 [18:0], 1'h1 }) + $signed({ \$21 , \$18  });
-  assign \$24  = msr_neg ? \$945 [18:0] : \$944 [18:0];
+  assign \$19  = scl_hv ? \$977 [18:0] : 19'h00000;
+  assign \$22  = $signed({ \$976 [18:0], 1'h1 }) + $signed({ \$21 , \$18  });
+  assign \$24  = msr_neg ? \$977 [18:0] : \$976 [18:0];
   assign \$25  = scl_hv ? \$24  : 19'h00000;
   assign \$27  = scl_hv & msr_neg;
-  assign \$28  = \$27  ? \$944 [18:0] : \$945 [18:0];
+  assign \$28  = \$27  ? \$976 [18:0] : \$977 [18:0];
   assign \$29  = scl_hv ? 2'h3 : 2'h0;
   assign \$30  = \$28  ^ { \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29 [1], \$29  };
   assign \$31  = $signed({ \$25 , 1'h1 }) + $signed({ \$30 , \$26  });
@@ -10566,7 +10605,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$670  = { 1'h0, \$667  } ^ \$669 ;
   assign \$671  = $signed({ s17_z, 1'h1 }) + $signed({ \$670 , \$665  });
   assign \$673  = s18_x[22] ? 18'h20000 : 18'h1ffff;
-  assign \$674  = op_ovx ? { \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673  } : \$1069 [23:0];
+  assign \$674  = op_ovx ? { \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673 [17], \$673  } : \$1101 [23:0];
   assign \$675  = s18_err | op_ovx;
   assign \$676  = \$675  | op_ovy;
   assign \$677  = $signed(op_x) * $signed(mul_coef);
@@ -10595,8 +10634,6 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign pre_qb = in_ori ? in_y[15] : \$700 ;
   assign pre_nx = - $signed(in_x);
   assign \$701  = ~ in_mode;
-  assign \$702  = \$701  & pre_qa;
-  assign \$703  = \$702  ? pre_nx : { in_x[15], in_x };
   assign \$704  = ~ in_mode;
   assign \$705  = \$704  & pre_qb;
   assign \$707  = ~ in_ori;
@@ -10615,1124 +10652,831 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$721  = \$720  ? pre_nx : { in_x[15], in_x };
   assign \$722  = \$717  ? 17'h00000 : \$721 ;
   assign \$723  = ~ in_mode;
-  assign \$724  = in_mode ? in_ori : pre_qa;
+  assign \$724  = in_mode ? in_ori : 1'h0;
   assign \$726  = ~ in_mode;
-  assign \$727  = in_mode ? in_ori : pre_qa;
+  assign \$727  = in_mode ? in_ori : 1'h0;
   assign \$728  = \$727  ? 2'h3 : 2'h0;
   assign \$729  = in_y ^ { \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728 [1], \$728  };
   assign \$730  = $signed({ \$722 , 1'h1 }) + $signed({ \$729 , \$725  });
-  assign pre_zr = $signed(\$732 ) + $signed(pre_zc);
-  assign \$733  = ~ pre_x;
-  assign \$734  = pre_x[17] ? \$733  : pre_x;
-  assign \$735  = ~ pre_y;
-  assign \$736  = pre_y[17] ? \$735  : pre_y;
-  assign \$737  = \$734  | \$736 ;
-  assign \$738  = pre_x[0] | pre_x[1];
-  assign \$739  = pre_x[2] | pre_x[3];
-  assign \$740  = \$738  | \$739 ;
-  assign \$741  = pre_x[4] | pre_x[5];
-  assign \$742  = pre_x[6] | pre_x[7];
-  assign \$743  = \$741  | \$742 ;
-  assign \$744  = \$740  | \$743 ;
-  assign \$745  = pre_x[8] | pre_x[9];
-  assign \$746  = pre_x[10] | pre_x[11];
-  assign \$747  = \$745  | \$746 ;
-  assign \$748  = pre_x[12] | pre_x[13];
-  assign \$749  = pre_x[14] | pre_x[15];
-  assign \$750  = \$748  | \$749 ;
-  assign \$751  = \$747  | \$750 ;
-  assign \$752  = \$744  | \$751 ;
-  assign msr_msb_x_any = \$752  | pre_x[16];
-  assign \$754  = pre_x[8] | pre_x[9];
-  assign \$755  = pre_x[10] | pre_x[11];
-  assign \$756  = \$754  | \$755 ;
-  assign \$757  = pre_x[12] | pre_x[13];
-  assign \$758  = pre_x[14] | pre_x[15];
-  assign \$759  = \$757  | \$758 ;
-  assign \$760  = \$756  | \$759 ;
-  assign \$761  = pre_x[12] | pre_x[13];
-  assign \$762  = pre_x[14] | pre_x[15];
-  assign \$763  = \$761  | \$762 ;
-  assign \$764  = pre_x[14] | pre_x[15];
-  assign \$766  = pre_x[15] ? 1'h1 : 1'h0;
-  assign \$769  = pre_x[13] ? 1'h1 : 1'h0;
-  assign \$770  = \$764  ? \$767  : { 1'h0, \$769  };
-  assign \$772  = pre_x[10] | pre_x[11];
-  assign \$774  = pre_x[11] ? 1'h1 : 1'h0;
-  assign \$777  = pre_x[9] ? 1'h1 : 1'h0;
-  assign \$778  = \$772  ? \$775  : { 1'h0, \$777  };
-  assign \$779  = \$763  ? \$771  : { 1'h0, \$778  };
-  assign \$781  = pre_x[4] | pre_x[5];
-  assign \$782  = pre_x[6] | pre_x[7];
-  assign \$783  = \$781  | \$782 ;
-  assign \$784  = pre_x[6] | pre_x[7];
-  assign \$786  = pre_x[7] ? 1'h1 : 1'h0;
-  assign \$789  = pre_x[5] ? 1'h1 : 1'h0;
-  assign \$790  = \$784  ? \$787  : { 1'h0, \$789  };
-  assign \$792  = pre_x[2] | pre_x[3];
-  assign \$794  = pre_x[3] ? 1'h1 : 1'h0;
-  assign \$797  = pre_x[1] ? 1'h1 : 1'h0;
-  assign \$798  = \$792  ? \$795  : { 1'h0, \$797  };
-  assign \$799  = \$783  ? \$791  : { 1'h0, \$798  };
-  assign \$800  = \$760  ? \$780  : { 1'h0, \$799  };
-  assign msr_msb_x_pos = pre_x[16] ? 5'h10 : { 1'h0, \$800  };
-  assign \$801  = pre_y[0] | pre_y[1];
-  assign \$802  = pre_y[2] | pre_y[3];
-  assign \$803  = \$801  | \$802 ;
-  assign \$804  = pre_y[4] | pre_y[5];
-  assign \$805  = pre_y[6] | pre_y[7];
-  assign \$806  = \$804  | \$805 ;
-  assign \$807  = \$803  | \$806 ;
-  assign \$808  = pre_y[8] | pre_y[9];
-  assign \$809  = pre_y[10] | pre_y[11];
-  assign \$810  = \$808  | \$809 ;
-  assign \$811  = pre_y[12] | pre_y[13];
-  assign \$812  = pre_y[14] | pre_y[15];
-  assign \$813  = \$811  | \$812 ;
-  assign \$814  = \$810  | \$813 ;
-  assign \$815  = \$807  | \$814 ;
-  assign msr_msb_y_any = \$815  | pre_y[16];
-  assign \$817  = pre_y[8] | pre_y[9];
-  assign \$818  = pre_y[10] | pre_y[11];
-  assign \$819  = \$817  | \$818 ;
-  assign \$820  = pre_y[12] | pre_y[13];
-  assign \$821  = pre_y[14] | pre_y[15];
-  assign \$822  = \$820  | \$821 ;
-  assign \$823  = \$819  | \$822 ;
-  assign \$824  = pre_y[12] | pre_y[13];
-  assign \$825  = pre_y[14] | pre_y[15];
-  assign \$826  = \$824  | \$825 ;
-  assign \$827  = pre_y[14] | pre_y[15];
-  assign \$829  = pre_y[15] ? 1'h1 : 1'h0;
-  assign \$832  = pre_y[13] ? 1'h1 : 1'h0;
-  assign \$833  = \$827  ? \$830  : { 1'h0, \$832  };
-  assign \$835  = pre_y[10] | pre_y[11];
-  assign \$837  = pre_y[11] ? 1'h1 : 1'h0;
-  assign \$840  = pre_y[9] ? 1'h1 : 1'h0;
-  assign \$841  = \$835  ? \$838  : { 1'h0, \$840  };
-  assign \$842  = \$826  ? \$834  : { 1'h0, \$841  };
-  assign \$844  = pre_y[4] | pre_y[5];
-  assign \$845  = pre_y[6] | pre_y[7];
-  assign \$846  = \$844  | \$845 ;
-  assign \$847  = pre_y[6] | pre_y[7];
-  assign \$849  = pre_y[7] ? 1'h1 : 1'h0;
-  assign \$852  = pre_y[5] ? 1'h1 : 1'h0;
-  assign \$853  = \$847  ? \$850  : { 1'h0, \$852  };
-  assign \$855  = pre_y[2] | pre_y[3];
-  assign \$857  = pre_y[3] ? 1'h1 : 1'h0;
-  assign \$860  = pre_y[1] ? 1'h1 : 1'h0;
-  assign \$861  = \$855  ? \$858  : { 1'h0, \$860  };
-  assign \$862  = \$846  ? \$854  : { 1'h0, \$861  };
-  assign \$863  = \$823  ? \$843  : { 1'h0, \$862  };
-  assign msr_msb_y_pos = pre_y[16] ? 5'h10 : { 1'h0, \$863  };
-  assign \$864  = \$737 [0] | \$737 [1];
-  assign \$865  = \$737 [2] | \$737 [3];
-  assign \$866  = \$864  | \$865 ;
-  assign \$867  = \$737 [4] | \$737 [5];
-  assign \$868  = \$737 [6] | \$737 [7];
-  assign \$869  = \$867  | \$868 ;
-  assign \$870  = \$866  | \$869 ;
-  assign \$871  = \$737 [8] | \$737 [9];
-  assign \$872  = \$737 [10] | \$737 [11];
-  assign \$873  = \$871  | \$872 ;
-  assign \$874  = \$737 [12] | \$737 [13];
-  assign \$875  = \$737 [14] | \$737 [15];
-  assign \$876  = \$874  | \$875 ;
-  assign \$877  = \$873  | \$876 ;
-  assign \$878  = \$870  | \$877 ;
-  assign msr_msb_mag_any = \$878  | \$737 [16];
-  assign \$880  = \$737 [8] | \$737 [9];
-  assign \$881  = \$737 [10] | \$737 [11];
-  assign \$882  = \$880  | \$881 ;
-  assign \$883  = \$737 [12] | \$737 [13];
-  assign \$884  = \$737 [14] | \$737 [15];
-  assign \$885  = \$883  | \$884 ;
-  assign \$886  = \$882  | \$885 ;
-  assign \$887  = \$737 [12] | \$737 [13];
-  assign \$888  = \$737 [14] | \$737 [15];
-  assign \$889  = \$887  | \$888 ;
-  assign \$890  = \$737 [14] | \$737 [15];
-  assign \$892  = \$737 [15] ? 1'h1 : 1'h0;
-  assign \$895  = \$737 [13] ? 1'h1 : 1'h0;
-  assign \$896  = \$890  ? \$893  : { 1'h0, \$895  };
-  assign \$898  = \$737 [10] | \$737 [11];
-  assign \$900  = \$737 [11] ? 1'h1 : 1'h0;
-  assign \$903  = \$737 [9] ? 1'h1 : 1'h0;
-  assign \$904  = \$898  ? \$901  : { 1'h0, \$903  };
-  assign \$905  = \$889  ? \$897  : { 1'h0, \$904  };
-  assign \$907  = \$737 [4] | \$737 [5];
-  assign \$908  = \$737 [6] | \$737 [7];
-  assign \$909  = \$907  | \$908 ;
-  assign \$910  = \$737 [6] | \$737 [7];
-  assign \$912  = \$737 [7] ? 1'h1 : 1'h0;
-  assign \$915  = \$737 [5] ? 1'h1 : 1'h0;
-  assign \$916  = \$910  ? \$913  : { 1'h0, \$915  };
-  assign \$918  = \$737 [2] | \$737 [3];
-  assign \$920  = \$737 [3] ? 1'h1 : 1'h0;
-  assign \$923  = \$737 [1] ? 1'h1 : 1'h0;
-  assign \$924  = \$918  ? \$921  : { 1'h0, \$923  };
-  assign \$925  = \$909  ? \$917  : { 1'h0, \$924  };
-  assign \$926  = \$886  ? \$906  : { 1'h0, \$925  };
-  assign msr_msb_mag_pos = \$737 [16] ? 5'h10 : { 1'h0, \$926  };
+  assign \$signal$286  = $signed(\$732 ) + $signed(zck);
+  assign \$733  = ~ in_mode;
+  assign \$735  = in_mode ? { in_x[15], in_x } : pre_nx;
+  assign \$736  = ~ in_mode;
+  assign \$737  = \$736  & pre_qb;
+  assign \$739  = ~ in_ori;
+  assign \$740  = in_mode & \$739 ;
+  assign \$741  = \$740  ? 16'h0000 : in_y;
+  assign \$742  = ~ in_mode;
+  assign \$743  = \$742  & pre_qb;
+  assign \$744  = \$743  ? 2'h3 : 2'h0;
+  assign \$745  = \$741  ^ { \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744 [1], \$744  };
+  assign \$746  = $signed({ \$735 , 1'h1 }) + $signed({ \$745 , \$738  });
+  assign \$748  = ~ in_ori;
+  assign \$749  = in_mode & \$748 ;
+  assign \$750  = ~ in_mode;
+  assign \$751  = ~ pre_qb;
+  assign \$752  = \$750  & \$751 ;
+  assign \$753  = \$752  ? pre_nx : { in_x[15], in_x };
+  assign \$754  = \$749  ? 17'h00000 : \$753 ;
+  assign \$755  = ~ in_mode;
+  assign \$756  = in_mode ? in_ori : 1'h1;
+  assign \$758  = ~ in_mode;
+  assign \$759  = in_mode ? in_ori : 1'h1;
+  assign \$760  = \$759  ? 2'h3 : 2'h0;
+  assign \$761  = in_y ^ { \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760 [1], \$760  };
+  assign \$762  = $signed({ \$754 , 1'h1 }) + $signed({ \$761 , \$757  });
+  assign \$signal$290  = $signed(\$764 ) + $signed(\zck$289 );
+  assign pre_xr = pre_qa ? \$747 [17:0] : \$715 [17:0];
+  assign pre_yr = pre_qa ? \$763 [17:0] : \$731 [17:0];
+  assign pre_zr = pre_qa ? \$signal$290  : \$signal$286 ;
+  assign \$765  = ~ pre_x;
+  assign \$766  = pre_x[17] ? \$765  : pre_x;
+  assign \$767  = ~ pre_y;
+  assign \$768  = pre_y[17] ? \$767  : pre_y;
+  assign \$769  = \$766  | \$768 ;
+  assign \$770  = pre_x[0] | pre_x[1];
+  assign \$771  = pre_x[2] | pre_x[3];
+  assign \$772  = \$770  | \$771 ;
+  assign \$773  = pre_x[4] | pre_x[5];
+  assign \$774  = pre_x[6] | pre_x[7];
+  assign \$775  = \$773  | \$774 ;
+  assign \$776  = \$772  | \$775 ;
+  assign \$777  = pre_x[8] | pre_x[9];
+  assign \$778  = pre_x[10] | pre_x[11];
+  assign \$779  = \$777  | \$778 ;
+  assign \$780  = pre_x[12] | pre_x[13];
+  assign \$781  = pre_x[14] | pre_x[15];
+  assign \$782  = \$780  | \$781 ;
+  assign \$783  = \$779  | \$782 ;
+  assign \$784  = \$776  | \$783 ;
+  assign msr_msb_x_any = \$784  | pre_x[16];
+  assign \$786  = pre_x[8] | pre_x[9];
+  assign \$787  = pre_x[10] | pre_x[11];
+  assign \$788  = \$786  | \$787 ;
+  assign \$789  = pre_x[12] | pre_x[13];
+  assign \$790  = pre_x[14] | pre_x[15];
+  assign \$791  = \$789  | \$790 ;
+  assign \$792  = \$788  | \$791 ;
+  assign \$793  = pre_x[12] | pre_x[13];
+  assign \$794  = pre_x[14] | pre_x[15];
+  assign \$795  = \$793  | \$794 ;
+  assign \$796  = pre_x[14] | pre_x[15];
+  assign \$798  = pre_x[15] ? 1'h1 : 1'h0;
+  assign \$801  = pre_x[13] ? 1'h1 : 1'h0;
+  assign \$802  = \$796  ? \$799  : { 1'h0, \$801  };
+  assign \$804  = pre_x[10] | pre_x[11];
+  assign \$806  = pre_x[11] ? 1'h1 : 1'h0;
+  assign \$809  = pre_x[9] ? 1'h1 : 1'h0;
+  assign \$810  = \$804  ? \$807  : { 1'h0, \$809  };
+  assign \$811  = \$795  ? \$803  : { 1'h0, \$810  };
+  assign \$813  = pre_x[4] | pre_x[5];
+  assign \$814  = pre_x[6] | pre_x[7];
+  assign \$815  = \$813  | \$814 ;
+  assign \$816  = pre_x[6] | pre_x[7];
+  assign \$818  = pre_x[7] ? 1'h1 : 1'h0;
+  assign \$821  = pre_x[5] ? 1'h1 : 1'h0;
+  assign \$822  = \$816  ? \$819  : { 1'h0, \$821  };
+  assign \$824  = pre_x[2] | pre_x[3];
+  assign \$826  = pre_x[3] ? 1'h1 : 1'h0;
+  assign \$829  = pre_x[1] ? 1'h1 : 1'h0;
+  assign \$830  = \$824  ? \$827  : { 1'h0, \$829  };
+  assign \$831  = \$815  ? \$823  : { 1'h0, \$830  };
+  assign \$832  = \$792  ? \$812  : { 1'h0, \$831  };
+  assign msr_msb_x_pos = pre_x[16] ? 5'h10 : { 1'h0, \$832  };
+  assign \$833  = pre_y[0] | pre_y[1];
+  assign \$834  = pre_y[2] | pre_y[3];
+  assign \$835  = \$833  | \$834 ;
+  assign \$836  = pre_y[4] | pre_y[5];
+  assign \$837  = pre_y[6] | pre_y[7];
+  assign \$838  = \$836  | \$837 ;
+  assign \$839  = \$835  | \$838 ;
+  assign \$840  = pre_y[8] | pre_y[9];
+  assign \$841  = pre_y[10] | pre_y[11];
+  assign \$842  = \$840  | \$841 ;
+  assign \$843  = pre_y[12] | pre_y[13];
+  assign \$844  = pre_y[14] | pre_y[15];
+  assign \$845  = \$843  | \$844 ;
+  assign \$846  = \$842  | \$845 ;
+  assign \$847  = \$839  | \$846 ;
+  assign msr_msb_y_any = \$847  | pre_y[16];
+  assign \$849  = pre_y[8] | pre_y[9];
+  assign \$850  = pre_y[10] | pre_y[11];
+  assign \$851  = \$849  | \$850 ;
+  assign \$852  = pre_y[12] | pre_y[13];
+  assign \$853  = pre_y[14] | pre_y[15];
+  assign \$854  = \$852  | \$853 ;
+  assign \$855  = \$851  | \$854 ;
+  assign \$856  = pre_y[12] | pre_y[13];
+  assign \$857  = pre_y[14] | pre_y[15];
+  assign \$858  = \$856  | \$857 ;
+  assign \$859  = pre_y[14] | pre_y[15];
+  assign \$861  = pre_y[15] ? 1'h1 : 1'h0;
+  assign \$864  = pre_y[13] ? 1'h1 : 1'h0;
+  assign \$865  = \$859  ? \$862  : { 1'h0, \$864  };
+  assign \$867  = pre_y[10] | pre_y[11];
+  assign \$869  = pre_y[11] ? 1'h1 : 1'h0;
+  assign \$872  = pre_y[9] ? 1'h1 : 1'h0;
+  assign \$873  = \$867  ? \$870  : { 1'h0, \$872  };
+  assign \$874  = \$858  ? \$866  : { 1'h0, \$873  };
+  assign \$876  = pre_y[4] | pre_y[5];
+  assign \$877  = pre_y[6] | pre_y[7];
+  assign \$878  = \$876  | \$877 ;
+  assign \$879  = pre_y[6] | pre_y[7];
+  assign \$881  = pre_y[7] ? 1'h1 : 1'h0;
+  assign \$884  = pre_y[5] ? 1'h1 : 1'h0;
+  assign \$885  = \$879  ? \$882  : { 1'h0, \$884  };
+  assign \$887  = pre_y[2] | pre_y[3];
+  assign \$889  = pre_y[3] ? 1'h1 : 1'h0;
+  assign \$892  = pre_y[1] ? 1'h1 : 1'h0;
+  assign \$893  = \$887  ? \$890  : { 1'h0, \$892  };
+  assign \$894  = \$878  ? \$886  : { 1'h0, \$893  };
+  assign \$895  = \$855  ? \$875  : { 1'h0, \$894  };
+  assign msr_msb_y_pos = pre_y[16] ? 5'h10 : { 1'h0, \$895  };
+  assign \$896  = \$769 [0] | \$769 [1];
+  assign \$897  = \$769 [2] | \$769 [3];
+  assign \$898  = \$896  | \$897 ;
+  assign \$899  = \$769 [4] | \$769 [5];
+  assign \$900  = \$769 [6] | \$769 [7];
+  assign \$901  = \$899  | \$900 ;
+  assign \$902  = \$898  | \$901 ;
+  assign \$903  = \$769 [8] | \$769 [9];
+  assign \$904  = \$769 [10] | \$769 [11];
+  assign \$905  = \$903  | \$904 ;
+  assign \$906  = \$769 [12] | \$769 [13];
+  assign \$907  = \$769 [14] | \$769 [15];
+  assign \$908  = \$906  | \$907 ;
+  assign \$909  = \$905  | \$908 ;
+  assign \$910  = \$902  | \$909 ;
+  assign msr_msb_mag_any = \$910  | \$769 [16];
+  assign \$912  = \$769 [8] | \$769 [9];
+  assign \$913  = \$769 [10] | \$769 [11];
+  assign \$914  = \$912  | \$913 ;
+  assign \$915  = \$769 [12] | \$769 [13];
+  assign \$916  = \$769 [14] | \$769 [15];
+  assign \$917  = \$915  | \$916 ;
+  assign \$918  = \$914  | \$917 ;
+  assign \$919  = \$769 [12] | \$769 [13];
+  assign \$920  = \$769 [14] | \$769 [15];
+  assign \$921  = \$919  | \$920 ;
+  assign \$922  = \$769 [14] | \$769 [15];
+  assign \$924  = \$769 [15] ? 1'h1 : 1'h0;
+  assign \$927  = \$769 [13] ? 1'h1 : 1'h0;
+  assign \$928  = \$922  ? \$925  : { 1'h0, \$927  };
+  assign \$930  = \$769 [10] | \$769 [11];
+  assign \$932  = \$769 [11] ? 1'h1 : 1'h0;
+  assign \$935  = \$769 [9] ? 1'h1 : 1'h0;
+  assign \$936  = \$930  ? \$933  : { 1'h0, \$935  };
+  assign \$937  = \$921  ? \$929  : { 1'h0, \$936  };
+  assign \$939  = \$769 [4] | \$769 [5];
+  assign \$940  = \$769 [6] | \$769 [7];
+  assign \$941  = \$939  | \$940 ;
+  assign \$942  = \$769 [6] | \$769 [7];
+  assign \$944  = \$769 [7] ? 1'h1 : 1'h0;
+  assign \$947  = \$769 [5] ? 1'h1 : 1'h0;
+  assign \$948  = \$942  ? \$945  : { 1'h0, \$947  };
+  assign \$950  = \$769 [2] | \$769 [3];
+  assign \$952  = \$769 [3] ? 1'h1 : 1'h0;
+  assign \$955  = \$769 [1] ? 1'h1 : 1'h0;
+  assign \$956  = \$950  ? \$953  : { 1'h0, \$955  };
+  assign \$957  = \$941  ? \$949  : { 1'h0, \$956  };
+  assign \$958  = \$918  ? \$938  : { 1'h0, \$957  };
+  assign msr_msb_mag_pos = \$769 [16] ? 5'h10 : { 1'h0, \$958  };
   assign msr_u_smaller = $signed(pre_y) > $signed(pre_x);
-  assign \$927  = ~ pre_mode;
-  assign \$928  = pre_ori & \$927 ;
-  assign \$929  = ~ pre_err;
-  assign msr_cv = \$928  & \$929 ;
-  assign \$930  = pre_ori & pre_mode;
-  assign \$931  = ~ pre_err;
-  assign msr_hv = \$930  & \$931 ;
-  assign \$932  = msr_msb_x_pos[0] ^ msr_msb_y_pos[0];
-  assign \$933  = ~ \$932 ;
-  assign \$934  = ~ msr_msb_x_pos;
-  assign msr_d_xy = $signed({ 1'h0, msr_msb_y_pos }) + $signed({ 1'h1, \$934  });
-  assign \$936  = msr_d_xy[6] ? 7'h00 : \$935 ;
+  assign \$959  = ~ pre_mode;
+  assign \$960  = pre_ori & \$959 ;
+  assign \$961  = ~ pre_err;
+  assign msr_cv = \$960  & \$961 ;
+  assign \$962  = pre_ori & pre_mode;
+  assign \$963  = ~ pre_err;
+  assign msr_hv = \$962  & \$963 ;
+  assign \$964  = msr_msb_x_pos[0] ^ msr_msb_y_pos[0];
+  assign \$965  = ~ \$964 ;
+  assign \$966  = ~ msr_msb_x_pos;
+  assign msr_d_xy = $signed({ 1'h0, msr_msb_y_pos }) + $signed({ 1'h1, \$966  });
+  assign \$968  = msr_d_xy[6] ? 7'h00 : \$967 ;
   assign msr_m_xy = msr_d_xy[6] ? { 2'h0, msr_kh_xy } : msr_m1_xy;
-  assign \$937  = msr_msb_y_pos[0] ^ msr_msb_x_pos[0];
-  assign \$938  = ~ \$937 ;
-  assign \$939  = ~ msr_msb_y_pos;
-  assign msr_d_yx = $signed({ 1'h0, msr_msb_x_pos }) + $signed({ 1'h1, \$939  });
-  assign \$941  = msr_d_yx[6] ? 7'h00 : \$940 ;
+  assign \$969  = msr_msb_y_pos[0] ^ msr_msb_x_pos[0];
+  assign \$970  = ~ \$969 ;
+  assign \$971  = ~ msr_msb_y_pos;
+  assign msr_d_yx = $signed({ 1'h0, msr_msb_x_pos }) + $signed({ 1'h1, \$971  });
+  assign \$973  = msr_d_yx[6] ? 7'h00 : \$972 ;
   assign msr_m_yx = msr_d_yx[6] ? { 2'h0, msr_kh_yx } : msr_m1_yx;
-  assign \$942  = msr_ori & msr_mode;
-  assign \$943  = ~ msr_err;
-  assign scl_hv = \$942  & \$943 ;
-  assign \$944  = $signed(msr_x) << msr_k;
-  assign \$945  = $signed(msr_y) << msr_m;
-  assign \$947  = ~ scl_err;
-  assign \$949  = ~ scl_z[22];
-  assign s00_pos = scl_ori ? \$948 [24] : \$949 ;
-  assign \$951  = ~ s00_err;
-  assign \$952  = ~ s00_z[22];
-  assign s01_pos = s00_ori ? s00_y[22] : \$952 ;
-  assign \$954  = ~ s01_err;
-  assign \$955  = ~ s01_z[22];
-  assign s02_pos = s01_ori ? s01_y[22] : \$955 ;
-  assign \$957  = ~ s02_err;
-  assign \$958  = ~ s02_z[22];
-  assign s03_pos = s02_ori ? s02_y[22] : \$958 ;
-  assign \$959  = s03_mode ? 1'h1 : 1'h0;
-  assign \$960  = ~ s03_err;
-  assign s04_act = \$959  & \$960 ;
-  assign \$961  = ~ s03_z[22];
-  assign s04_pos = s03_ori ? s03_y[22] : \$961 ;
-  assign \$963  = ~ s04_err;
-  assign \$964  = ~ s04_z[22];
-  assign s05_pos = s04_ori ? s04_y[22] : \$964 ;
-  assign \$966  = ~ s05_err;
-  assign \$967  = ~ s05_z[22];
-  assign s06_pos = s05_ori ? s05_y[22] : \$967 ;
-  assign \$969  = ~ s06_err;
-  assign \$970  = ~ s06_z[22];
-  assign s07_pos = s06_ori ? s06_y[22] : \$970 ;
-  assign \$972  = ~ s07_err;
-  assign \$973  = ~ s07_z[22];
-  assign s08_pos = s07_ori ? s07_y[22] : \$973 ;
-  assign \$975  = ~ s08_err;
-  assign \$976  = ~ s08_z[22];
-  assign s09_pos = s08_ori ? s08_y[22] : \$976 ;
-  assign \$978  = ~ s09_err;
-  assign \$979  = ~ s09_z[22];
-  assign s10_pos = s09_ori ? s09_y[22] : \$979 ;
-  assign \$981  = ~ s10_err;
-  assign \$982  = ~ s10_z[22];
-  assign s11_pos = s10_ori ? s10_y[22] : \$982 ;
-  assign \$984  = ~ s11_err;
-  assign \$985  = ~ s11_z[22];
-  assign s12_pos = s11_ori ? s11_y[22] : \$985 ;
-  assign \$987  = ~ s12_err;
-  assign \$988  = ~ s12_z[22];
-  assign s13_pos = s12_ori ? s12_y[22] : \$988 ;
-  assign \$989  = s13_mode ? 1'h1 : 1'h0;
-  assign \$990  = ~ s13_err;
-  assign s14_act = \$989  & \$990 ;
-  assign \$991  = ~ s13_z[22];
-  assign s14_pos = s13_ori ? s13_y[22] : \$991 ;
-  assign \$993  = ~ s14_err;
-  assign \$994  = ~ s14_z[22];
-  assign s15_pos = s14_ori ? s14_y[22] : \$994 ;
-  assign \$996  = ~ s15_err;
-  assign \$997  = ~ s15_z[22];
-  assign s16_pos = s15_ori ? s15_y[22] : \$997 ;
-  assign \$999  = ~ s16_err;
-  assign \$1000  = ~ s16_z[22];
-  assign s17_pos = s16_ori ? s16_y[22] : \$1000 ;
-  assign \$1002  = ~ s17_err;
-  assign \$1003  = ~ s17_z[22];
-  assign s18_pos = s17_ori ? s17_y[22] : \$1003 ;
-  assign \$1004  = $signed(s18_x) + $signed(5'h08);
-  assign \$1006  = $signed(\$1005 ) > $signed(18'h1ffff);
-  assign \$1007  = $signed(s18_x) + $signed(5'h08);
-  assign \$1009  = $signed(\$1008 ) < $signed(18'h20000);
-  assign \$1010  = \$1006  | \$1009 ;
-  assign \$1011  = $signed(s18_y) + $signed(5'h08);
-  assign \$1013  = $signed(\$1012 ) > $signed(18'h1ffff);
-  assign \$1014  = $signed(s18_y) + $signed(5'h08);
-  assign \$1016  = $signed(\$1015 ) < $signed(18'h20000);
-  assign \$1017  = $signed(s18_y) + $signed(5'h08);
-  assign \$1019  = \$1016  ? 24'hfe0000 : \$1018 ;
-  assign \$1020  = \$1013  ? 24'h01ffff : \$1019 ;
-  assign \$1021  = $signed(s18_y) + $signed(5'h08);
-  assign \$1023  = $signed(\$1022 ) > $signed(18'h1ffff);
-  assign \$1024  = $signed(s18_y) + $signed(5'h08);
-  assign \$1026  = $signed(\$1025 ) < $signed(18'h20000);
-  assign \$1027  = \$1023  | \$1026 ;
-  assign \$1028  = $signed(s18_x) + $signed(6'h10);
-  assign \$1030  = $signed(\$1029 ) > $signed(18'h1ffff);
-  assign \$1031  = $signed(s18_x) + $signed(6'h10);
-  assign \$1033  = $signed(\$1032 ) < $signed(18'h20000);
-  assign \$1034  = \$1030  | \$1033 ;
-  assign \$1035  = $signed(s18_x) + $signed(4'h4);
-  assign \$1037  = $signed(\$1036 ) > $signed(18'h1ffff);
-  assign \$1038  = $signed(s18_x) + $signed(4'h4);
-  assign \$1040  = $signed(\$1039 ) < $signed(18'h20000);
-  assign \$1041  = \$1037  | \$1040 ;
-  assign \$1042  = $signed(s18_y) + $signed(4'h4);
-  assign \$1044  = $signed(\$1043 ) > $signed(18'h1ffff);
-  assign \$1045  = $signed(s18_y) + $signed(4'h4);
-  assign \$1047  = $signed(\$1046 ) < $signed(18'h20000);
-  assign \$1048  = $signed(s18_y) + $signed(4'h4);
-  assign \$1050  = \$1047  ? 24'hfe0000 : \$1049 ;
-  assign \$1051  = \$1044  ? 24'h01ffff : \$1050 ;
-  assign \$1052  = $signed(s18_y) + $signed(4'h4);
-  assign \$1054  = $signed(\$1053 ) > $signed(18'h1ffff);
-  assign \$1055  = $signed(s18_y) + $signed(4'h4);
-  assign \$1057  = $signed(\$1056 ) < $signed(18'h20000);
-  assign \$1058  = \$1054  | \$1057 ;
-  assign \$1059  = $signed(s18_x) + $signed(6'h10);
-  assign \$1061  = $signed(\$1060 ) > $signed(18'h1ffff);
-  assign \$1062  = $signed(s18_x) + $signed(6'h10);
-  assign \$1064  = $signed(\$1063 ) < $signed(18'h20000);
-  assign \$1065  = \$1061  | \$1064 ;
-  assign \$1067  = $signed(\$1066 ) >>> s18_e;
-  assign \$1068  = $signed(\$1067 ) + $signed(2'h1);
-  assign \$1077  = $signed(out_wx) + $signed(2'h1);
-  assign \$1079  = $signed(\$1078 ) > $signed(16'h7fff);
-  assign \$1080  = $signed(out_wx) + $signed(2'h1);
-  assign \$1082  = $signed(\$1081 ) < $signed(16'h8000);
-  assign \$1083  = $signed(out_wx) + $signed(2'h1);
-  assign \$1085  = \$1082  ? 22'h3f8000 : \$1084 ;
-  assign \$1086  = \$1079  ? 22'h007fff : \$1085 ;
-  assign \$1087  = $signed(\$1076 [20:0]) + $signed(2'h1);
-  assign \$1089  = $signed(\$1088 ) > $signed(16'h7fff);
-  assign \$1090  = $signed(\$1076 [20:0]) + $signed(2'h1);
-  assign \$1092  = $signed(\$1091 ) < $signed(16'h8000);
-  assign \$1093  = $signed(\$1076 [20:0]) + $signed(2'h1);
-  assign \$1095  = \$1092  ? 22'h3f8000 : \$1094 ;
-  assign \$1096  = \$1089  ? 22'h007fff : \$1095 ;
-  assign \$1097  = mul_ori ? 22'h000000 : \$1096 ;
-  assign \$1098  = $signed(mul_z) + $signed(6'h10);
-  assign \$1100  = $signed(\$1099 ) > $signed(16'h7fff);
-  assign \$1101  = $signed(mul_z) + $signed(6'h10);
-  assign \$1103  = $signed(\$1102 ) < $signed(16'h8000);
-  assign \$1104  = $signed(mul_z) + $signed(6'h10);
-  assign \$1106  = \$1103  ? 24'hff8000 : \$1105 ;
-  assign \$1107  = \$1100  ? 24'h007fff : \$1106 ;
-  assign \$1108  = mul_ori ? \$1107  : 24'h000000;
+  assign \$974  = msr_ori & msr_mode;
+  assign \$975  = ~ msr_err;
+  assign scl_hv = \$974  & \$975 ;
+  assign \$976  = $signed(msr_x) << msr_k;
+  assign \$977  = $signed(msr_y) << msr_m;
+  assign \$979  = ~ scl_err;
+  assign \$981  = ~ scl_z[22];
+  assign s00_pos = scl_ori ? \$980 [24] : \$981 ;
+  assign \$983  = ~ s00_err;
+  assign \$984  = ~ s00_z[22];
+  assign s01_pos = s00_ori ? s00_y[22] : \$984 ;
+  assign \$986  = ~ s01_err;
+  assign \$987  = ~ s01_z[22];
+  assign s02_pos = s01_ori ? s01_y[22] : \$987 ;
+  assign \$989  = ~ s02_err;
+  assign \$990  = ~ s02_z[22];
+  assign s03_pos = s02_ori ? s02_y[22] : \$990 ;
+  assign \$991  = s03_mode ? 1'h1 : 1'h0;
+  assign \$992  = ~ s03_err;
+  assign s04_act = \$991  & \$992 ;
+  assign \$993  = ~ s03_z[22];
+  assign s04_pos = s03_ori ? s03_y[22] : \$993 ;
+  assign \$995  = ~ s04_err;
+  assign \$996  = ~ s04_z[22];
+  assign s05_pos = s04_ori ? s04_y[22] : \$996 ;
+  assign \$998  = ~ s05_err;
+  assign \$999  = ~ s05_z[22];
+  assign s06_pos = s05_ori ? s05_y[22] : \$999 ;
+  assign \$1001  = ~ s06_err;
+  assign \$1002  = ~ s06_z[22];
+  assign s07_pos = s06_ori ? s06_y[22] : \$1002 ;
+  assign \$1004  = ~ s07_err;
+  assign \$1005  = ~ s07_z[22];
+  assign s08_pos = s07_ori ? s07_y[22] : \$1005 ;
+  assign \$1007  = ~ s08_err;
+  assign \$1008  = ~ s08_z[22];
+  assign s09_pos = s08_ori ? s08_y[22] : \$1008 ;
+  assign \$1010  = ~ s09_err;
+  assign \$1011  = ~ s09_z[22];
+  assign s10_pos = s09_ori ? s09_y[22] : \$1011 ;
+  assign \$1013  = ~ s10_err;
+  assign \$1014  = ~ s10_z[22];
+  assign s11_pos = s10_ori ? s10_y[22] : \$1014 ;
+  assign \$1016  = ~ s11_err;
+  assign \$1017  = ~ s11_z[22];
+  assign s12_pos = s11_ori ? s11_y[22] : \$1017 ;
+  assign \$1019  = ~ s12_err;
+  assign \$1020  = ~ s12_z[22];
+  assign s13_pos = s12_ori ? s12_y[22] : \$1020 ;
+  assign \$1021  = s13_mode ? 1'h1 : 1'h0;
+  assign \$1022  = ~ s13_err;
+  assign s14_act = \$1021  & \$1022 ;
+  assign \$1023  = ~ s13_z[22];
+  assign s14_pos = s13_ori ? s13_y[22] : \$1023 ;
+  assign \$1025  = ~ s14_err;
+  assign \$1026  = ~ s14_z[22];
+  assign s15_pos = s14_ori ? s14_y[22] : \$1026 ;
+  assign \$1028  = ~ s15_err;
+  assign \$1029  = ~ s15_z[22];
+  assign s16_pos = s15_ori ? s15_y[22] : \$1029 ;
+  assign \$1031  = ~ s16_err;
+  assign \$1032  = ~ s16_z[22];
+  assign s17_pos = s16_ori ? s16_y[22] : \$1032 ;
+  assign \$1034  = ~ s17_err;
+  assign \$1035  = ~ s17_z[22];
+  assign s18_pos = s17_ori ? s17_y[22] : \$1035 ;
+  assign \$1036  = $signed(s18_x) + $signed(5'h08);
+  assign \$1038  = $signed(\$1037 ) > $signed(18'h1ffff);
+  assign \$1039  = $signed(s18_x) + $signed(5'h08);
+  assign \$1041  = $signed(\$1040 ) < $signed(18'h20000);
+  assign \$1042  = \$1038  | \$1041 ;
+  assign \$1043  = $signed(s18_y) + $signed(5'h08);
+  assign \$1045  = $signed(\$1044 ) > $signed(18'h1ffff);
+  assign \$1046  = $signed(s18_y) + $signed(5'h08);
+  assign \$1048  = $signed(\$1047 ) < $signed(18'h20000);
+  assign \$1049  = $signed(s18_y) + $signed(5'h08);
+  assign \$1051  = \$1048  ? 24'hfe0000 : \$1050 ;
+  assign \$1052  = \$1045  ? 24'h01ffff : \$1051 ;
+  assign \$1053  = $signed(s18_y) + $signed(5'h08);
+  assign \$1055  = $signed(\$1054 ) > $signed(18'h1ffff);
+  assign \$1056  = $signed(s18_y) + $signed(5'h08);
+  assign \$1058  = $signed(\$1057 ) < $signed(18'h20000);
+  assign \$1059  = \$1055  | \$1058 ;
+  assign \$1060  = $signed(s18_x) + $signed(6'h10);
+  assign \$1062  = $signed(\$1061 ) > $signed(18'h1ffff);
+  assign \$1063  = $signed(s18_x) + $signed(6'h10);
+  assign \$1065  = $signed(\$1064 ) < $signed(18'h20000);
+  assign \$1066  = \$1062  | \$1065 ;
+  assign \$1067  = $signed(s18_x) + $signed(4'h4);
+  assign \$1069  = $signed(\$1068 ) > $signed(18'h1ffff);
+  assign \$1070  = $signed(s18_x) + $signed(4'h4);
+  assign \$1072  = $signed(\$1071 ) < $signed(18'h20000);
+  assign \$1073  = \$1069  | \$1072 ;
+  assign \$1074  = $signed(s18_y) + $signed(4'h4);
+  assign \$1076  = $signed(\$1075 ) > $signed(18'h1ffff);
+  assign \$1077  = $signed(s18_y) + $signed(4'h4);
+  assign \$1079  = $signed(\$1078 ) < $signed(18'h20000);
+  assign \$1080  = $signed(s18_y) + $signed(4'h4);
+  assign \$1082  = \$1079  ? 24'hfe0000 : \$1081 ;
+  assign \$1083  = \$1076  ? 24'h01ffff : \$1082 ;
+  assign \$1084  = $signed(s18_y) + $signed(4'h4);
+  assign \$1086  = $signed(\$1085 ) > $signed(18'h1ffff);
+  assign \$1087  = $signed(s18_y) + $signed(4'h4);
+  assign \$1089  = $signed(\$1088 ) < $signed(18'h20000);
+  assign \$1090  = \$1086  | \$1089 ;
+  assign \$1091  = $signed(s18_x) + $signed(6'h10);
+  assign \$1093  = $signed(\$1092 ) > $signed(18'h1ffff);
+  assign \$1094  = $signed(s18_x) + $signed(6'h10);
+  assign \$1096  = $signed(\$1095 ) < $signed(18'h20000);
+  assign \$1097  = \$1093  | \$1096 ;
+  assign \$1099  = $signed(\$1098 ) >>> s18_e;
+  assign \$1100  = $signed(\$1099 ) + $signed(2'h1);
   assign \$1109  = $signed(out_wx) + $signed(2'h1);
   assign \$1111  = $signed(\$1110 ) > $signed(16'h7fff);
   assign \$1112  = $signed(out_wx) + $signed(2'h1);
   assign \$1114  = $signed(\$1113 ) < $signed(16'h8000);
-  assign \$1115  = \$1111  | \$1114 ;
-  assign \$1116  = $signed(\$1076 [20:0]) + $signed(2'h1);
-  assign \$1118  = $signed(\$1117 ) > $signed(16'h7fff);
-  assign \$1119  = $signed(\$1076 [20:0]) + $signed(2'h1);
-  assign \$1121  = $signed(\$1120 ) < $signed(16'h8000);
-  assign \$1122  = \$1118  | \$1121 ;
-  assign \$1123  = ~ mul_ori;
-  assign \$1124  = \$1122  & \$1123 ;
-  assign \$1125  = \$1115  | \$1124 ;
-  assign \$1126  = $signed(mul_z) + $signed(6'h10);
-  assign \$1128  = $signed(\$1127 ) > $signed(16'h7fff);
-  assign \$1129  = $signed(mul_z) + $signed(6'h10);
-  assign \$1131  = $signed(\$1130 ) < $signed(16'h8000);
-  assign \$1132  = \$1128  | \$1131 ;
-  assign \$1133  = \$1132  & mul_ori;
-  assign norm_sat = \$1125  | \$1133 ;
+  assign \$1115  = $signed(out_wx) + $signed(2'h1);
+  assign \$1117  = \$1114  ? 22'h3f8000 : \$1116 ;
+  assign \$1118  = \$1111  ? 22'h007fff : \$1117 ;
+  assign \$1119  = $signed(\$1108 [20:0]) + $signed(2'h1);
+  assign \$1121  = $signed(\$1120 ) > $signed(16'h7fff);
+  assign \$1122  = $signed(\$1108 [20:0]) + $signed(2'h1);
+  assign \$1124  = $signed(\$1123 ) < $signed(16'h8000);
+  assign \$1125  = $signed(\$1108 [20:0]) + $signed(2'h1);
+  assign \$1127  = \$1124  ? 22'h3f8000 : \$1126 ;
+  assign \$1128  = \$1121  ? 22'h007fff : \$1127 ;
+  assign \$1129  = mul_ori ? 22'h000000 : \$1128 ;
+  assign \$1130  = $signed(mul_z) + $signed(6'h10);
+  assign \$1132  = $signed(\$1131 ) > $signed(16'h7fff);
+  assign \$1133  = $signed(mul_z) + $signed(6'h10);
+  assign \$1135  = $signed(\$1134 ) < $signed(16'h8000);
+  assign \$1136  = $signed(mul_z) + $signed(6'h10);
+  assign \$1138  = \$1135  ? 24'hff8000 : \$1137 ;
+  assign \$1139  = \$1132  ? 24'h007fff : \$1138 ;
+  assign \$1140  = mul_ori ? \$1139  : 24'h000000;
+  assign \$1141  = $signed(out_wx) + $signed(2'h1);
+  assign \$1143  = $signed(\$1142 ) > $signed(16'h7fff);
+  assign \$1144  = $signed(out_wx) + $signed(2'h1);
+  assign \$1146  = $signed(\$1145 ) < $signed(16'h8000);
+  assign \$1147  = \$1143  | \$1146 ;
+  assign \$1148  = $signed(\$1108 [20:0]) + $signed(2'h1);
+  assign \$1150  = $signed(\$1149 ) > $signed(16'h7fff);
+  assign \$1151  = $signed(\$1108 [20:0]) + $signed(2'h1);
+  assign \$1153  = $signed(\$1152 ) < $signed(16'h8000);
+  assign \$1154  = \$1150  | \$1153 ;
+  assign \$1155  = ~ mul_ori;
+  assign \$1156  = \$1154  & \$1155 ;
+  assign \$1157  = \$1147  | \$1156 ;
+  assign \$1158  = $signed(mul_z) + $signed(6'h10);
+  assign \$1160  = $signed(\$1159 ) > $signed(16'h7fff);
+  assign \$1161  = $signed(mul_z) + $signed(6'h10);
+  assign \$1163  = $signed(\$1162 ) < $signed(16'h8000);
+  assign \$1164  = \$1160  | \$1163 ;
+  assign \$1165  = \$1164  & mul_ori;
+  assign norm_sat = \$1157  | \$1165 ;
   always @(posedge clk)
-    in_vld <= \$1134 ;
+    in_vld <= \$1166 ;
   always @(posedge clk)
-    in_x <= \$1135 ;
+    in_x <= \$1167 ;
   always @(posedge clk)
-    in_y <= \$1136 ;
+    in_y <= \$1168 ;
   always @(posedge clk)
-    in_z <= \$1137 ;
+    in_z <= \$1169 ;
   always @(posedge clk)
-    in_mode <= \$1138 ;
+    in_mode <= \$1170 ;
   always @(posedge clk)
-    in_ori <= \$1139 ;
+    in_ori <= \$1171 ;
   always @(posedge clk)
-    pre_x <= \$1140 ;
+    pre_x <= \$1172 ;
   always @(posedge clk)
-    pre_y <= \$1141 ;
+    pre_y <= \$1173 ;
   always @(posedge clk)
-    pre_z <= \$1142 ;
+    pre_z <= \$1174 ;
   always @(posedge clk)
-    pre_err <= \$1143 ;
+    pre_err <= \$1175 ;
   always @(posedge clk)
-    pre_vld <= \$1144 ;
+    pre_vld <= \$1176 ;
   always @(posedge clk)
-    pre_mode <= \$1145 ;
+    pre_mode <= \$1177 ;
   always @(posedge clk)
-    pre_ori <= \$1146 ;
+    pre_ori <= \$1178 ;
   always @(posedge clk)
-    msr_x <= \$1147 ;
+    msr_x <= \$1179 ;
   always @(posedge clk)
-    msr_y <= \$1148 ;
+    msr_y <= \$1180 ;
   always @(posedge clk)
-    msr_z <= \$1149 ;
+    msr_z <= \$1181 ;
   always @(posedge clk)
-    msr_err <= \$1150 ;
+    msr_err <= \$1182 ;
   always @(posedge clk)
-    msr_k <= \$1151 ;
+    msr_k <= \$1183 ;
   always @(posedge clk)
-    msr_m <= \$1152 ;
+    msr_m <= \$1184 ;
   always @(posedge clk)
-    msr_j <= \$1153 ;
+    msr_j <= \$1185 ;
   always @(posedge clk)
-    msr_neg <= \$1154 ;
+    msr_neg <= \$1186 ;
   always @(posedge clk)
-    msr_vld <= \$1155 ;
+    msr_vld <= \$1187 ;
   always @(posedge clk)
-    msr_mode <= \$1156 ;
+    msr_mode <= \$1188 ;
   always @(posedge clk)
-    msr_ori <= \$1157 ;
+    msr_ori <= \$1189 ;
   always @(posedge clk)
-    scl_x <= \$1158 ;
+    scl_x <= \$1190 ;
   always @(posedge clk)
-    scl_y <= \$1159 ;
+    scl_y <= \$1191 ;
   always @(posedge clk)
-    scl_z <= \$1160 ;
+    scl_z <= \$1192 ;
   always @(posedge clk)
-    scl_e <= \$1161 ;
+    scl_e <= \$1193 ;
   always @(posedge clk)
-    scl_err <= \$1162 ;
+    scl_err <= \$1194 ;
   always @(posedge clk)
-    scl_vld <= \$1163 ;
+    scl_vld <= \$1195 ;
   always @(posedge clk)
-    scl_mode <= \$1164 ;
+    scl_mode <= \$1196 ;
   always @(posedge clk)
-    scl_ori <= \$1165 ;
+    scl_ori <= \$1197 ;
   always @(posedge clk)
-    s00_x <= \$1166 ;
+    s00_x <= \$1198 ;
   always @(posedge clk)
-    s00_y <= \$1167 ;
+    s00_y <= \$1199 ;
   always @(posedge clk)
-    s00_z <= \$1168 ;
+    s00_z <= \$1200 ;
   always @(posedge clk)
-    s00_e <= \$1169 ;
+    s00_e <= \$1201 ;
   always @(posedge clk)
-    s00_err <= \$1170 ;
+    s00_err <= \$1202 ;
   always @(posedge clk)
-    s00_vld <= \$1171 ;
+    s00_vld <= \$1203 ;
   always @(posedge clk)
-    s00_mode <= \$1172 ;
+    s00_mode <= \$1204 ;
   always @(posedge clk)
-    s00_ori <= \$1173 ;
+    s00_ori <= \$1205 ;
   always @(posedge clk)
-    s01_x <= \$1174 ;
+    s01_x <= \$1206 ;
   always @(posedge clk)
-    s01_y <= \$1175 ;
+    s01_y <= \$1207 ;
   always @(posedge clk)
-    s01_z <= \$1176 ;
+    s01_z <= \$1208 ;
   always @(posedge clk)
-    s01_e <= \$1177 ;
+    s01_e <= \$1209 ;
   always @(posedge clk)
-    s01_err <= \$1178 ;
+    s01_err <= \$1210 ;
   always @(posedge clk)
-    s01_vld <= \$1179 ;
+    s01_vld <= \$1211 ;
   always @(posedge clk)
-    s01_mode <= \$1180 ;
+    s01_mode <= \$1212 ;
   always @(posedge clk)
-    s01_ori <= \$1181 ;
+    s01_ori <= \$1213 ;
   always @(posedge clk)
-    s02_x <= \$1182 ;
+    s02_x <= \$1214 ;
   always @(posedge clk)
-    s02_y <= \$1183 ;
+    s02_y <= \$1215 ;
   always @(posedge clk)
-    s02_z <= \$1184 ;
+    s02_z <= \$1216 ;
   always @(posedge clk)
-    s02_e <= \$1185 ;
+    s02_e <= \$1217 ;
   always @(posedge clk)
-    s02_err <= \$1186 ;
+    s02_err <= \$1218 ;
   always @(posedge clk)
-    s02_vld <= \$1187 ;
+    s02_vld <= \$1219 ;
   always @(posedge clk)
-    s02_mode <= \$1188 ;
+    s02_mode <= \$1220 ;
   always @(posedge clk)
-    s02_ori <= \$1189 ;
+    s02_ori <= \$1221 ;
   always @(posedge clk)
-    s03_x <= \$1190 ;
+    s03_x <= \$1222 ;
   always @(posedge clk)
-    s03_y <= \$1191 ;
+    s03_y <= \$1223 ;
   always @(posedge clk)
-    s03_z <= \$1192 ;
+    s03_z <= \$1224 ;
   always @(posedge clk)
-    s03_e <= \$1193 ;
+    s03_e <= \$1225 ;
   always @(posedge clk)
-    s03_err <= \$1194 ;
+    s03_err <= \$1226 ;
   always @(posedge clk)
-    s03_vld <= \$1195 ;
+    s03_vld <= \$1227 ;
   always @(posedge clk)
-    s03_mode <= \$1196 ;
+    s03_mode <= \$1228 ;
   always @(posedge clk)
-    s03_ori <= \$1197 ;
+    s03_ori <= \$1229 ;
   always @(posedge clk)
-    s04_x <= \$1198 ;
+    s04_x <= \$1230 ;
   always @(posedge clk)
-    s04_y <= \$1199 ;
+    s04_y <= \$1231 ;
   always @(posedge clk)
-    s04_z <= \$1200 ;
+    s04_z <= \$1232 ;
   always @(posedge clk)
-    s04_e <= \$1201 ;
+    s04_e <= \$1233 ;
   always @(posedge clk)
-    s04_err <= \$1202 ;
+    s04_err <= \$1234 ;
   always @(posedge clk)
-    s04_vld <= \$1203 ;
+    s04_vld <= \$1235 ;
   always @(posedge clk)
-    s04_mode <= \$1204 ;
+    s04_mode <= \$1236 ;
   always @(posedge clk)
-    s04_ori <= \$1205 ;
+    s04_ori <= \$1237 ;
   always @(posedge clk)
-    s05_x <= \$1206 ;
+    s05_x <= \$1238 ;
   always @(posedge clk)
-    s05_y <= \$1207 ;
+    s05_y <= \$1239 ;
   always @(posedge clk)
-    s05_z <= \$1208 ;
+    s05_z <= \$1240 ;
   always @(posedge clk)
-    s05_e <= \$1209 ;
+    s05_e <= \$1241 ;
   always @(posedge clk)
-    s05_err <= \$1210 ;
+    s05_err <= \$1242 ;
   always @(posedge clk)
-    s05_vld <= \$1211 ;
+    s05_vld <= \$1243 ;
   always @(posedge clk)
-    s05_mode <= \$1212 ;
+    s05_mode <= \$1244 ;
   always @(posedge clk)
-    s05_ori <= \$1213 ;
+    s05_ori <= \$1245 ;
   always @(posedge clk)
-    s06_x <= \$1214 ;
+    s06_x <= \$1246 ;
   always @(posedge clk)
-    s06_y <= \$1215 ;
+    s06_y <= \$1247 ;
   always @(posedge clk)
-    s06_z <= \$1216 ;
+    s06_z <= \$1248 ;
   always @(posedge clk)
-    s06_e <= \$1217 ;
+    s06_e <= \$1249 ;
   always @(posedge clk)
-    s06_err <= \$1218 ;
+    s06_err <= \$1250 ;
   always @(posedge clk)
-    s06_vld <= \$1219 ;
+    s06_vld <= \$1251 ;
   always @(posedge clk)
-    s06_mode <= \$1220 ;
+    s06_mode <= \$1252 ;
   always @(posedge clk)
-    s06_ori <= \$1221 ;
+    s06_ori <= \$1253 ;
   always @(posedge clk)
-    s07_x <= \$1222 ;
+    s07_x <= \$1254 ;
   always @(posedge clk)
-    s07_y <= \$1223 ;
+    s07_y <= \$1255 ;
   always @(posedge clk)
-    s07_z <= \$1224 ;
+    s07_z <= \$1256 ;
   always @(posedge clk)
-    s07_e <= \$1225 ;
+    s07_e <= \$1257 ;
   always @(posedge clk)
-    s07_err <= \$1226 ;
+    s07_err <= \$1258 ;
   always @(posedge clk)
-    s07_vld <= \$1227 ;
+    s07_vld <= \$1259 ;
   always @(posedge clk)
-    s07_mode <= \$1228 ;
+    s07_mode <= \$1260 ;
   always @(posedge clk)
-    s07_ori <= \$1229 ;
+    s07_ori <= \$1261 ;
   always @(posedge clk)
-    s08_x <= \$1230 ;
+    s08_x <= \$1262 ;
   always @(posedge clk)
-    s08_y <= \$1231 ;
+    s08_y <= \$1263 ;
   always @(posedge clk)
-    s08_z <= \$1232 ;
+    s08_z <= \$1264 ;
   always @(posedge clk)
-    s08_e <= \$1233 ;
+    s08_e <= \$1265 ;
   always @(posedge clk)
-    s08_err <= \$1234 ;
+    s08_err <= \$1266 ;
   always @(posedge clk)
-    s08_vld <= \$1235 ;
+    s08_vld <= \$1267 ;
   always @(posedge clk)
-    s08_mode <= \$1236 ;
+    s08_mode <= \$1268 ;
   always @(posedge clk)
-    s08_ori <= \$1237 ;
+    s08_ori <= \$1269 ;
   always @(posedge clk)
-    s09_x <= \$1238 ;
+    s09_x <= \$1270 ;
   always @(posedge clk)
-    s09_y <= \$1239 ;
+    s09_y <= \$1271 ;
   always @(posedge clk)
-    s09_z <= \$1240 ;
+    s09_z <= \$1272 ;
   always @(posedge clk)
-    s09_e <= \$1241 ;
+    s09_e <= \$1273 ;
   always @(posedge clk)
-    s09_err <= \$1242 ;
+    s09_err <= \$1274 ;
   always @(posedge clk)
-    s09_vld <= \$1243 ;
+    s09_vld <= \$1275 ;
   always @(posedge clk)
-    s09_mode <= \$1244 ;
+    s09_mode <= \$1276 ;
   always @(posedge clk)
-    s09_ori <= \$1245 ;
+    s09_ori <= \$1277 ;
   always @(posedge clk)
-    s10_x <= \$1246 ;
+    s10_x <= \$1278 ;
   always @(posedge clk)
-    s10_y <= \$1247 ;
+    s10_y <= \$1279 ;
   always @(posedge clk)
-    s10_z <= \$1248 ;
+    s10_z <= \$1280 ;
   always @(posedge clk)
-    s10_e <= \$1249 ;
+    s10_e <= \$1281 ;
   always @(posedge clk)
-    s10_err <= \$1250 ;
+    s10_err <= \$1282 ;
   always @(posedge clk)
-    s10_vld <= \$1251 ;
+    s10_vld <= \$1283 ;
   always @(posedge clk)
-    s10_mode <= \$1252 ;
+    s10_mode <= \$1284 ;
   always @(posedge clk)
-    s10_ori <= \$1253 ;
+    s10_ori <= \$1285 ;
   always @(posedge clk)
-    s11_x <= \$1254 ;
+    s11_x <= \$1286 ;
   always @(posedge clk)
-    s11_y <= \$1255 ;
+    s11_y <= \$1287 ;
   always @(posedge clk)
-    s11_z <= \$1256 ;
+    s11_z <= \$1288 ;
   always @(posedge clk)
-    s11_e <= \$1257 ;
+    s11_e <= \$1289 ;
   always @(posedge clk)
-    s11_err <= \$1258 ;
+    s11_err <= \$1290 ;
   always @(posedge clk)
-    s11_vld <= \$1259 ;
+    s11_vld <= \$1291 ;
   always @(posedge clk)
-    s11_mode <= \$1260 ;
+    s11_mode <= \$1292 ;
   always @(posedge clk)
-    s11_ori <= \$1261 ;
+    s11_ori <= \$1293 ;
   always @(posedge clk)
-    s12_x <= \$1262 ;
+    s12_x <= \$1294 ;
   always @(posedge clk)
-    s12_y <= \$1263 ;
+    s12_y <= \$1295 ;
   always @(posedge clk)
-    s12_z <= \$1264 ;
+    s12_z <= \$1296 ;
   always @(posedge clk)
-    s12_e <= \$1265 ;
+    s12_e <= \$1297 ;
   always @(posedge clk)
-    s12_err <= \$1266 ;
+    s12_err <= \$1298 ;
   always @(posedge clk)
-    s12_vld <= \$1267 ;
+    s12_vld <= \$1299 ;
   always @(posedge clk)
-    s12_mode <= \$1268 ;
+    s12_mode <= \$1300 ;
   always @(posedge clk)
-    s12_ori <= \$1269 ;
+    s12_ori <= \$1301 ;
   always @(posedge clk)
-    s13_x <= \$1270 ;
+    s13_x <= \$1302 ;
   always @(posedge clk)
-    s13_y <= \$1271 ;
+    s13_y <= \$1303 ;
   always @(posedge clk)
-    s13_z <= \$1272 ;
+    s13_z <= \$1304 ;
   always @(posedge clk)
-    s13_e <= \$1273 ;
+    s13_e <= \$1305 ;
   always @(posedge clk)
-    s13_err <= \$1274 ;
+    s13_err <= \$1306 ;
   always @(posedge clk)
-    s13_vld <= \$1275 ;
+    s13_vld <= \$1307 ;
   always @(posedge clk)
-    s13_mode <= \$1276 ;
+    s13_mode <= \$1308 ;
   always @(posedge clk)
-    s13_ori <= \$1277 ;
+    s13_ori <= \$1309 ;
   always @(posedge clk)
-    s14_x <= \$1278 ;
+    s14_x <= \$1310 ;
   always @(posedge clk)
-    s14_y <= \$1279 ;
+    s14_y <= \$1311 ;
   always @(posedge clk)
-    s14_z <= \$1280 ;
+    s14_z <= \$1312 ;
   always @(posedge clk)
-    s14_e <= \$1281 ;
+    s14_e <= \$1313 ;
   always @(posedge clk)
-    s14_err <= \$1282 ;
+    s14_err <= \$1314 ;
   always @(posedge clk)
-    s14_vld <= \$1283 ;
+    s14_vld <= \$1315 ;
   always @(posedge clk)
-    s14_mode <= \$1284 ;
+    s14_mode <= \$1316 ;
   always @(posedge clk)
-    s14_ori <= \$1285 ;
+    s14_ori <= \$1317 ;
   always @(posedge clk)
-    s15_x <= \$1286 ;
+    s15_x <= \$1318 ;
   always @(posedge clk)
-    s15_y <= \$1287 ;
+    s15_y <= \$1319 ;
   always @(posedge clk)
-    s15_z <= \$1288 ;
+    s15_z <= \$1320 ;
   always @(posedge clk)
-    s15_e <= \$1289 ;
+    s15_e <= \$1321 ;
   always @(posedge clk)
-    s15_err <= \$1290 ;
+    s15_err <= \$1322 ;
   always @(posedge clk)
-    s15_vld <= \$1291 ;
+    s15_vld <= \$1323 ;
   always @(posedge clk)
-    s15_mode <= \$1292 ;
+    s15_mode <= \$1324 ;
   always @(posedge clk)
-    s15_ori <= \$1293 ;
+    s15_ori <= \$1325 ;
   always @(posedge clk)
-    s16_x <= \$1294 ;
+    s16_x <= \$1326 ;
   always @(posedge clk)
-    s16_y <= \$1295 ;
+    s16_y <= \$1327 ;
   always @(posedge clk)
-    s16_z <= \$1296 ;
+    s16_z <= \$1328 ;
   always @(posedge clk)
-    s16_e <= \$1297 ;
+    s16_e <= \$1329 ;
   always @(posedge clk)
-    s16_err <= \$1298 ;
+    s16_err <= \$1330 ;
   always @(posedge clk)
-    s16_vld <= \$1299 ;
+    s16_vld <= \$1331 ;
   always @(posedge clk)
-    s16_mode <= \$1300 ;
+    s16_mode <= \$1332 ;
   always @(posedge clk)
-    s16_ori <= \$1301 ;
+    s16_ori <= \$1333 ;
   always @(posedge clk)
-    s17_x <= \$1302 ;
+    s17_x <= \$1334 ;
   always @(posedge clk)
-    s17_y <= \$1303 ;
+    s17_y <= \$1335 ;
   always @(posedge clk)
-    s17_z <= \$1304 ;
+    s17_z <= \$1336 ;
   always @(posedge clk)
-    s17_e <= \$1305 ;
+    s17_e <= \$1337 ;
   always @(posedge clk)
-    s17_err <= \$1306 ;
+    s17_err <= \$1338 ;
   always @(posedge clk)
-    s17_vld <= \$1307 ;
+    s17_vld <= \$1339 ;
   always @(posedge clk)
-    s17_mode <= \$1308 ;
+    s17_mode <= \$1340 ;
   always @(posedge clk)
-    s17_ori <= \$1309 ;
+    s17_ori <= \$1341 ;
   always @(posedge clk)
-    s18_x <= \$1310 ;
+    s18_x <= \$1342 ;
   always @(posedge clk)
-    s18_y <= \$1311 ;
+    s18_y <= \$1343 ;
   always @(posedge clk)
-    s18_z <= \$1312 ;
+    s18_z <= \$1344 ;
   always @(posedge clk)
-    s18_e <= \$1313 ;
+    s18_e <= \$1345 ;
   always @(posedge clk)
-    s18_err <= \$1314 ;
+    s18_err <= \$1346 ;
   always @(posedge clk)
-    s18_vld <= \$1315 ;
+    s18_vld <= \$1347 ;
   always @(posedge clk)
-    s18_mode <= \$1316 ;
+    s18_mode <= \$1348 ;
   always @(posedge clk)
-    s18_ori <= \$1317 ;
+    s18_ori <= \$1349 ;
   always @(posedge clk)
-    op_x <= \$1318 ;
+    op_x <= \$1350 ;
   always @(posedge clk)
-    op_y <= \$1319 ;
+    op_y <= \$1351 ;
   always @(posedge clk)
-    op_z <= \$1320 ;
+    op_z <= \$1352 ;
   always @(posedge clk)
-    op_err <= \$1321 ;
+    op_err <= \$1353 ;
   always @(posedge clk)
-    op_vld <= \$1322 ;
+    op_vld <= \$1354 ;
   always @(posedge clk)
-    op_mode <= \$1323 ;
+    op_mode <= \$1355 ;
   always @(posedge clk)
-    op_ori <= \$1324 ;
+    op_ori <= \$1356 ;
   always @(posedge clk)
-    mul_x <= \$1325 ;
+    mul_x <= \$1357 ;
   always @(posedge clk)
-    mul_y <= \$1326 ;
+    mul_y <= \$1358 ;
   always @(posedge clk)
-    mul_z <= \$1327 ;
+    mul_z <= \$1359 ;
   always @(posedge clk)
-    mul_err <= \$1328 ;
+    mul_err <= \$1360 ;
   always @(posedge clk)
-    mul_vld <= \$1329 ;
+    mul_vld <= \$1361 ;
   always @(posedge clk)
-    mul_mode <= \$1330 ;
+    mul_mode <= \$1362 ;
   always @(posedge clk)
-    mul_ori <= \$1331 ;
+    mul_ori <= \$1363 ;
   always @(posedge clk)
-    rdy <= \$1332 ;
+    rdy <= \$1364 ;
   always @(posedge clk)
-    err <= \$1333 ;
+    err <= \$1365 ;
   always @(posedge clk)
-    x_out <= \$1334 ;
+    x_out <= \$1366 ;
   always @(posedge clk)
-    y_out <= \$1335 ;
+    y_out <= \$1367 ;
   always @(posedge clk)
-    z_out <= \$1336 ;
+    z_out <= \$1368 ;
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1134  = nd;
+    \$1166  = nd;
     if (sclr) begin
-      \$1134  = 1'h0;
+      \$1166  = 1'h0;
     end
     if (rst) begin
-      \$1134  = 1'h0;
+      \$1166  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1135  = in_x;
+    \$1167  = in_x;
     if (nd) begin
-      \$1135  = x_in;
+      \$1167  = x_in;
     end
     if (sclr) begin
-      \$1135  = 16'h0000;
+      \$1167  = 16'h0000;
     end
     if (rst) begin
-      \$1135  = 16'h0000;
+      \$1167  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1136  = in_y;
+    \$1168  = in_y;
     if (nd) begin
-      \$1136  = y_in;
+      \$1168  = y_in;
     end
     if (sclr) begin
-      \$1136  = 16'h0000;
+      \$1168  = 16'h0000;
     end
     if (rst) begin
-      \$1136  = 16'h0000;
+      \$1168  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1137  = in_z;
+    \$1169  = in_z;
     if (nd) begin
-      \$1137  = z_in;
+      \$1169  = z_in;
     end
     if (sclr) begin
-      \$1137  = 16'h0000;
+      \$1169  = 16'h0000;
     end
     if (rst) begin
-      \$1137  = 16'h0000;
+      \$1169  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1138  = in_mode;
+    \$1170  = in_mode;
     if (nd) begin
-      \$1138  = mode;
+      \$1170  = mode;
     end
-    if (sclr) begin
-      \$1138  = 1'h0;
-    end
-    if (rst) begin
-      \$1138  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1139  = in_ori;
-    if (nd) begin
-      \$1139  = ori;
-    end
-    if (sclr) begin
-      \$1139  = 1'h0;
-    end
-    if (rst) begin
-      \$1139  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1140  = \$715 [17:0];
-    if (sclr) begin
-      \$1140  = 18'h00000;
-    end
-    if (rst) begin
-      \$1140  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1141  = \$731 [17:0];
-    if (sclr) begin
-      \$1141  = 18'h00000;
-    end
-    if (rst) begin
-      \$1141  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1142  = pre_zr[22:0];
-    if (sclr) begin
-      \$1142  = 23'h000000;
-    end
-    if (rst) begin
-      \$1142  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1143  = pre_dom_err;
-    if (sclr) begin
-      \$1143  = 1'h0;
-    end
-    if (rst) begin
-      \$1143  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1144  = in_vld;
-    if (sclr) begin
-      \$1144  = 1'h0;
-    end
-    if (rst) begin
-      \$1144  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1145  = in_mode;
-    if (sclr) begin
-      \$1145  = 1'h0;
-    end
-    if (rst) begin
-      \$1145  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1146  = in_ori;
-    if (sclr) begin
-      \$1146  = 1'h0;
-    end
-    if (rst) begin
-      \$1146  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1147  = \$3 ;
-    if (sclr) begin
-      \$1147  = 18'h00000;
-    end
-    if (rst) begin
-      \$1147  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1148  = \$6 ;
-    if (sclr) begin
-      \$1148  = 18'h00000;
-    end
-    if (rst) begin
-      \$1148  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1149  = \$7 ;
-    if (sclr) begin
-      \$1149  = 23'h000000;
-    end
-    if (rst) begin
-      \$1149  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1150  = pre_err;
-    if (sclr) begin
-      \$1150  = 1'h0;
-    end
-    if (rst) begin
-      \$1150  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1151  = \$10 ;
-    if (sclr) begin
-      \$1151  = 4'h0;
-    end
-    if (rst) begin
-      \$1151  = 4'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1152  = \$15 ;
-    if (sclr) begin
-      \$1152  = 6'h00;
-    end
-    if (rst) begin
-      \$1152  = 6'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1153  = \$17 ;
-    if (sclr) begin
-      \$1153  = 4'h0;
-    end
-    if (rst) begin
-      \$1153  = 4'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1154  = msr_u_smaller;
-    if (sclr) begin
-      \$1154  = 1'h0;
-    end
-    if (rst) begin
-      \$1154  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1155  = pre_vld;
-    if (sclr) begin
-      \$1155  = 1'h0;
-    end
-    if (rst) begin
-      \$1155  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1156  = pre_mode;
-    if (sclr) begin
-      \$1156  = 1'h0;
-    end
-    if (rst) begin
-      \$1156  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1157  = pre_ori;
-    if (sclr) begin
-      \$1157  = 1'h0;
-    end
-    if (rst) begin
-      \$1157  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1158  = \$23 [17:0];
-    if (sclr) begin
-      \$1158  = 18'h00000;
-    end
-    if (rst) begin
-      \$1158  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1159  = \$32 [17:0];
-    if (sclr) begin
-      \$1159  = 18'h00000;
-    end
-    if (rst) begin
-      \$1159  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1160  = \$36 [22:0];
-    if (sclr) begin
-      \$1160  = 23'h000000;
-    end
-    if (rst) begin
-      \$1160  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1161  = \$39 [4:0];
-    if (sclr) begin
-      \$1161  = 5'h00;
-    end
-    if (rst) begin
-      \$1161  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1162  = msr_err;
-    if (sclr) begin
-      \$1162  = 1'h0;
-    end
-    if (rst) begin
-      \$1162  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1163  = msr_vld;
-    if (sclr) begin
-      \$1163  = 1'h0;
-    end
-    if (rst) begin
-      \$1163  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1164  = msr_mode;
-    if (sclr) begin
-      \$1164  = 1'h0;
-    end
-    if (rst) begin
-      \$1164  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1165  = msr_ori;
-    if (sclr) begin
-      \$1165  = 1'h0;
-    end
-    if (rst) begin
-      \$1165  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1166  = \$54 [22:0];
-    if (sclr) begin
-      \$1166  = 23'h000000;
-    end
-    if (rst) begin
-      \$1166  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1167  = \$69 [22:0];
-    if (sclr) begin
-      \$1167  = 23'h000000;
-    end
-    if (rst) begin
-      \$1167  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1168  = \$78 [22:0];
-    if (sclr) begin
-      \$1168  = 23'h000000;
-    end
-    if (rst) begin
-      \$1168  = 23'h000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1169  = scl_e;
-    if (sclr) begin
-      \$1169  = 5'h00;
-    end
-    if (rst) begin
-      \$1169  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1170  = scl_err;
     if (sclr) begin
       \$1170  = 1'h0;
     end
@@ -11742,7 +11486,10 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1171  = scl_vld;
+    \$1171  = in_ori;
+    if (nd) begin
+      \$1171  = ori;
+    end
     if (sclr) begin
       \$1171  = 1'h0;
     end
@@ -11752,27 +11499,27 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1172  = scl_mode;
+    \$1172  = pre_xr;
     if (sclr) begin
-      \$1172  = 1'h0;
+      \$1172  = 18'h00000;
     end
     if (rst) begin
-      \$1172  = 1'h0;
+      \$1172  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1173  = scl_ori;
+    \$1173  = pre_yr;
     if (sclr) begin
-      \$1173  = 1'h0;
+      \$1173  = 18'h00000;
     end
     if (rst) begin
-      \$1173  = 1'h0;
+      \$1173  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1174  = \$90 [22:0];
+    \$1174  = pre_zr[22:0];
     if (sclr) begin
       \$1174  = 23'h000000;
     end
@@ -11782,37 +11529,37 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1175  = \$102 [22:0];
+    \$1175  = pre_dom_err;
     if (sclr) begin
-      \$1175  = 23'h000000;
+      \$1175  = 1'h0;
     end
     if (rst) begin
-      \$1175  = 23'h000000;
+      \$1175  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1176  = \$111 [22:0];
+    \$1176  = in_vld;
     if (sclr) begin
-      \$1176  = 23'h000000;
+      \$1176  = 1'h0;
     end
     if (rst) begin
-      \$1176  = 23'h000000;
+      \$1176  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1177  = s00_e;
+    \$1177  = in_mode;
     if (sclr) begin
-      \$1177  = 5'h00;
+      \$1177  = 1'h0;
     end
     if (rst) begin
-      \$1177  = 5'h00;
+      \$1177  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1178  = s00_err;
+    \$1178  = in_ori;
     if (sclr) begin
       \$1178  = 1'h0;
     end
@@ -11822,77 +11569,77 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1179  = s00_vld;
+    \$1179  = \$3 ;
     if (sclr) begin
-      \$1179  = 1'h0;
+      \$1179  = 18'h00000;
     end
     if (rst) begin
-      \$1179  = 1'h0;
+      \$1179  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1180  = s00_mode;
+    \$1180  = \$6 ;
     if (sclr) begin
-      \$1180  = 1'h0;
+      \$1180  = 18'h00000;
     end
     if (rst) begin
-      \$1180  = 1'h0;
+      \$1180  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1181  = s00_ori;
+    \$1181  = \$7 ;
     if (sclr) begin
-      \$1181  = 1'h0;
+      \$1181  = 23'h000000;
     end
     if (rst) begin
-      \$1181  = 1'h0;
+      \$1181  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1182  = \$123 [22:0];
+    \$1182  = pre_err;
     if (sclr) begin
-      \$1182  = 23'h000000;
+      \$1182  = 1'h0;
     end
     if (rst) begin
-      \$1182  = 23'h000000;
+      \$1182  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1183  = \$135 [22:0];
+    \$1183  = \$10 ;
     if (sclr) begin
-      \$1183  = 23'h000000;
+      \$1183  = 4'h0;
     end
     if (rst) begin
-      \$1183  = 23'h000000;
+      \$1183  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1184  = \$144 [22:0];
+    \$1184  = \$15 ;
     if (sclr) begin
-      \$1184  = 23'h000000;
+      \$1184  = 6'h00;
     end
     if (rst) begin
-      \$1184  = 23'h000000;
+      \$1184  = 6'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1185  = s01_e;
+    \$1185  = \$17 ;
     if (sclr) begin
-      \$1185  = 5'h00;
+      \$1185  = 4'h0;
     end
     if (rst) begin
-      \$1185  = 5'h00;
+      \$1185  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1186  = s01_err;
+    \$1186  = msr_u_smaller;
     if (sclr) begin
       \$1186  = 1'h0;
     end
@@ -11902,7 +11649,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1187  = s01_vld;
+    \$1187  = pre_vld;
     if (sclr) begin
       \$1187  = 1'h0;
     end
@@ -11912,7 +11659,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1188  = s01_mode;
+    \$1188  = pre_mode;
     if (sclr) begin
       \$1188  = 1'h0;
     end
@@ -11922,7 +11669,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1189  = s01_ori;
+    \$1189  = pre_ori;
     if (sclr) begin
       \$1189  = 1'h0;
     end
@@ -11932,27 +11679,27 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1190  = \$156 [22:0];
+    \$1190  = \$23 [17:0];
     if (sclr) begin
-      \$1190  = 23'h000000;
+      \$1190  = 18'h00000;
     end
     if (rst) begin
-      \$1190  = 23'h000000;
+      \$1190  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1191  = \$168 [22:0];
+    \$1191  = \$32 [17:0];
     if (sclr) begin
-      \$1191  = 23'h000000;
+      \$1191  = 18'h00000;
     end
     if (rst) begin
-      \$1191  = 23'h000000;
+      \$1191  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1192  = \$177 [22:0];
+    \$1192  = \$36 [22:0];
     if (sclr) begin
       \$1192  = 23'h000000;
     end
@@ -11962,7 +11709,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1193  = s02_e;
+    \$1193  = \$39 [4:0];
     if (sclr) begin
       \$1193  = 5'h00;
     end
@@ -11972,7 +11719,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1194  = s02_err;
+    \$1194  = msr_err;
     if (sclr) begin
       \$1194  = 1'h0;
     end
@@ -11982,7 +11729,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1195  = s02_vld;
+    \$1195  = msr_vld;
     if (sclr) begin
       \$1195  = 1'h0;
     end
@@ -11992,7 +11739,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1196  = s02_mode;
+    \$1196  = msr_mode;
     if (sclr) begin
       \$1196  = 1'h0;
     end
@@ -12002,7 +11749,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1197  = s02_ori;
+    \$1197  = msr_ori;
     if (sclr) begin
       \$1197  = 1'h0;
     end
@@ -12012,7 +11759,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1198  = \$189 [22:0];
+    \$1198  = \$54 [22:0];
     if (sclr) begin
       \$1198  = 23'h000000;
     end
@@ -12022,7 +11769,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1199  = \$201 [22:0];
+    \$1199  = \$69 [22:0];
     if (sclr) begin
       \$1199  = 23'h000000;
     end
@@ -12032,7 +11779,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1200  = \$210 [22:0];
+    \$1200  = \$78 [22:0];
     if (sclr) begin
       \$1200  = 23'h000000;
     end
@@ -12042,7 +11789,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1201  = s03_e;
+    \$1201  = scl_e;
     if (sclr) begin
       \$1201  = 5'h00;
     end
@@ -12052,7 +11799,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1202  = s03_err;
+    \$1202  = scl_err;
     if (sclr) begin
       \$1202  = 1'h0;
     end
@@ -12062,7 +11809,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1203  = s03_vld;
+    \$1203  = scl_vld;
     if (sclr) begin
       \$1203  = 1'h0;
     end
@@ -12072,7 +11819,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1204  = s03_mode;
+    \$1204  = scl_mode;
     if (sclr) begin
       \$1204  = 1'h0;
     end
@@ -12082,7 +11829,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1205  = s03_ori;
+    \$1205  = scl_ori;
     if (sclr) begin
       \$1205  = 1'h0;
     end
@@ -12092,7 +11839,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1206  = \$222 [22:0];
+    \$1206  = \$90 [22:0];
     if (sclr) begin
       \$1206  = 23'h000000;
     end
@@ -12102,7 +11849,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1207  = \$234 [22:0];
+    \$1207  = \$102 [22:0];
     if (sclr) begin
       \$1207  = 23'h000000;
     end
@@ -12112,7 +11859,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1208  = \$243 [22:0];
+    \$1208  = \$111 [22:0];
     if (sclr) begin
       \$1208  = 23'h000000;
     end
@@ -12122,7 +11869,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1209  = s04_e;
+    \$1209  = s00_e;
     if (sclr) begin
       \$1209  = 5'h00;
     end
@@ -12132,7 +11879,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1210  = s04_err;
+    \$1210  = s00_err;
     if (sclr) begin
       \$1210  = 1'h0;
     end
@@ -12142,7 +11889,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1211  = s04_vld;
+    \$1211  = s00_vld;
     if (sclr) begin
       \$1211  = 1'h0;
     end
@@ -12152,7 +11899,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1212  = s04_mode;
+    \$1212  = s00_mode;
     if (sclr) begin
       \$1212  = 1'h0;
     end
@@ -12162,7 +11909,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1213  = s04_ori;
+    \$1213  = s00_ori;
     if (sclr) begin
       \$1213  = 1'h0;
     end
@@ -12172,7 +11919,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1214  = \$255 [22:0];
+    \$1214  = \$123 [22:0];
     if (sclr) begin
       \$1214  = 23'h000000;
     end
@@ -12182,7 +11929,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1215  = \$267 [22:0];
+    \$1215  = \$135 [22:0];
     if (sclr) begin
       \$1215  = 23'h000000;
     end
@@ -12192,7 +11939,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1216  = \$276 [22:0];
+    \$1216  = \$144 [22:0];
     if (sclr) begin
       \$1216  = 23'h000000;
     end
@@ -12202,7 +11949,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1217  = s05_e;
+    \$1217  = s01_e;
     if (sclr) begin
       \$1217  = 5'h00;
     end
@@ -12212,7 +11959,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1218  = s05_err;
+    \$1218  = s01_err;
     if (sclr) begin
       \$1218  = 1'h0;
     end
@@ -12222,7 +11969,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1219  = s05_vld;
+    \$1219  = s01_vld;
     if (sclr) begin
       \$1219  = 1'h0;
     end
@@ -12232,7 +11979,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1220  = s05_mode;
+    \$1220  = s01_mode;
     if (sclr) begin
       \$1220  = 1'h0;
     end
@@ -12242,7 +11989,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1221  = s05_ori;
+    \$1221  = s01_ori;
     if (sclr) begin
       \$1221  = 1'h0;
     end
@@ -12252,7 +11999,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1222  = \$288 [22:0];
+    \$1222  = \$156 [22:0];
     if (sclr) begin
       \$1222  = 23'h000000;
     end
@@ -12262,7 +12009,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1223  = \$300 [22:0];
+    \$1223  = \$168 [22:0];
     if (sclr) begin
       \$1223  = 23'h000000;
     end
@@ -12272,7 +12019,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1224  = \$309 [22:0];
+    \$1224  = \$177 [22:0];
     if (sclr) begin
       \$1224  = 23'h000000;
     end
@@ -12282,7 +12029,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1225  = s06_e;
+    \$1225  = s02_e;
     if (sclr) begin
       \$1225  = 5'h00;
     end
@@ -12292,7 +12039,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1226  = s06_err;
+    \$1226  = s02_err;
     if (sclr) begin
       \$1226  = 1'h0;
     end
@@ -12302,7 +12049,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1227  = s06_vld;
+    \$1227  = s02_vld;
     if (sclr) begin
       \$1227  = 1'h0;
     end
@@ -12312,7 +12059,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1228  = s06_mode;
+    \$1228  = s02_mode;
     if (sclr) begin
       \$1228  = 1'h0;
     end
@@ -12322,7 +12069,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1229  = s06_ori;
+    \$1229  = s02_ori;
     if (sclr) begin
       \$1229  = 1'h0;
     end
@@ -12332,7 +12079,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1230  = \$321 [22:0];
+    \$1230  = \$189 [22:0];
     if (sclr) begin
       \$1230  = 23'h000000;
     end
@@ -12342,7 +12089,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1231  = \$333 [22:0];
+    \$1231  = \$201 [22:0];
     if (sclr) begin
       \$1231  = 23'h000000;
     end
@@ -12352,7 +12099,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1232  = \$342 [22:0];
+    \$1232  = \$210 [22:0];
     if (sclr) begin
       \$1232  = 23'h000000;
     end
@@ -12362,7 +12109,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1233  = s07_e;
+    \$1233  = s03_e;
     if (sclr) begin
       \$1233  = 5'h00;
     end
@@ -12372,7 +12119,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1234  = s07_err;
+    \$1234  = s03_err;
     if (sclr) begin
       \$1234  = 1'h0;
     end
@@ -12382,7 +12129,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1235  = s07_vld;
+    \$1235  = s03_vld;
     if (sclr) begin
       \$1235  = 1'h0;
     end
@@ -12392,7 +12139,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1236  = s07_mode;
+    \$1236  = s03_mode;
     if (sclr) begin
       \$1236  = 1'h0;
     end
@@ -12402,7 +12149,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1237  = s07_ori;
+    \$1237  = s03_ori;
     if (sclr) begin
       \$1237  = 1'h0;
     end
@@ -12412,7 +12159,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1238  = \$354 [22:0];
+    \$1238  = \$222 [22:0];
     if (sclr) begin
       \$1238  = 23'h000000;
     end
@@ -12422,7 +12169,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1239  = \$366 [22:0];
+    \$1239  = \$234 [22:0];
     if (sclr) begin
       \$1239  = 23'h000000;
     end
@@ -12432,7 +12179,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1240  = \$375 [22:0];
+    \$1240  = \$243 [22:0];
     if (sclr) begin
       \$1240  = 23'h000000;
     end
@@ -12442,7 +12189,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1241  = s08_e;
+    \$1241  = s04_e;
     if (sclr) begin
       \$1241  = 5'h00;
     end
@@ -12452,7 +12199,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1242  = s08_err;
+    \$1242  = s04_err;
     if (sclr) begin
       \$1242  = 1'h0;
     end
@@ -12462,7 +12209,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1243  = s08_vld;
+    \$1243  = s04_vld;
     if (sclr) begin
       \$1243  = 1'h0;
     end
@@ -12472,7 +12219,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1244  = s08_mode;
+    \$1244  = s04_mode;
     if (sclr) begin
       \$1244  = 1'h0;
     end
@@ -12482,7 +12229,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1245  = s08_ori;
+    \$1245  = s04_ori;
     if (sclr) begin
       \$1245  = 1'h0;
     end
@@ -12492,7 +12239,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1246  = \$387 [22:0];
+    \$1246  = \$255 [22:0];
     if (sclr) begin
       \$1246  = 23'h000000;
     end
@@ -12502,7 +12249,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1247  = \$399 [22:0];
+    \$1247  = \$267 [22:0];
     if (sclr) begin
       \$1247  = 23'h000000;
     end
@@ -12512,7 +12259,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1248  = \$408 [22:0];
+    \$1248  = \$276 [22:0];
     if (sclr) begin
       \$1248  = 23'h000000;
     end
@@ -12522,7 +12269,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1249  = s09_e;
+    \$1249  = s05_e;
     if (sclr) begin
       \$1249  = 5'h00;
     end
@@ -12532,7 +12279,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1250  = s09_err;
+    \$1250  = s05_err;
     if (sclr) begin
       \$1250  = 1'h0;
     end
@@ -12542,7 +12289,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1251  = s09_vld;
+    \$1251  = s05_vld;
     if (sclr) begin
       \$1251  = 1'h0;
     end
@@ -12552,7 +12299,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1252  = s09_mode;
+    \$1252  = s05_mode;
     if (sclr) begin
       \$1252  = 1'h0;
     end
@@ -12562,7 +12309,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1253  = s09_ori;
+    \$1253  = s05_ori;
     if (sclr) begin
       \$1253  = 1'h0;
     end
@@ -12572,7 +12319,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1254  = \$420 [22:0];
+    \$1254  = \$288 [22:0];
     if (sclr) begin
       \$1254  = 23'h000000;
     end
@@ -12582,7 +12329,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1255  = \$432 [22:0];
+    \$1255  = \$300 [22:0];
     if (sclr) begin
       \$1255  = 23'h000000;
     end
@@ -12592,7 +12339,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1256  = \$441 [22:0];
+    \$1256  = \$309 [22:0];
     if (sclr) begin
       \$1256  = 23'h000000;
     end
@@ -12602,7 +12349,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1257  = s10_e;
+    \$1257  = s06_e;
     if (sclr) begin
       \$1257  = 5'h00;
     end
@@ -12612,7 +12359,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1258  = s10_err;
+    \$1258  = s06_err;
     if (sclr) begin
       \$1258  = 1'h0;
     end
@@ -12622,7 +12369,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1259  = s10_vld;
+    \$1259  = s06_vld;
     if (sclr) begin
       \$1259  = 1'h0;
     end
@@ -12632,7 +12379,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1260  = s10_mode;
+    \$1260  = s06_mode;
     if (sclr) begin
       \$1260  = 1'h0;
     end
@@ -12642,7 +12389,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1261  = s10_ori;
+    \$1261  = s06_ori;
     if (sclr) begin
       \$1261  = 1'h0;
     end
@@ -12652,7 +12399,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1262  = \$453 [22:0];
+    \$1262  = \$321 [22:0];
     if (sclr) begin
       \$1262  = 23'h000000;
     end
@@ -12662,7 +12409,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1263  = \$465 [22:0];
+    \$1263  = \$333 [22:0];
     if (sclr) begin
       \$1263  = 23'h000000;
     end
@@ -12672,7 +12419,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1264  = \$474 [22:0];
+    \$1264  = \$342 [22:0];
     if (sclr) begin
       \$1264  = 23'h000000;
     end
@@ -12682,7 +12429,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1265  = s11_e;
+    \$1265  = s07_e;
     if (sclr) begin
       \$1265  = 5'h00;
     end
@@ -12692,7 +12439,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1266  = s11_err;
+    \$1266  = s07_err;
     if (sclr) begin
       \$1266  = 1'h0;
     end
@@ -12702,7 +12449,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1267  = s11_vld;
+    \$1267  = s07_vld;
     if (sclr) begin
       \$1267  = 1'h0;
     end
@@ -12712,7 +12459,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1268  = s11_mode;
+    \$1268  = s07_mode;
     if (sclr) begin
       \$1268  = 1'h0;
     end
@@ -12722,7 +12469,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1269  = s11_ori;
+    \$1269  = s07_ori;
     if (sclr) begin
       \$1269  = 1'h0;
     end
@@ -12732,7 +12479,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1270  = \$486 [22:0];
+    \$1270  = \$354 [22:0];
     if (sclr) begin
       \$1270  = 23'h000000;
     end
@@ -12742,7 +12489,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1271  = \$498 [22:0];
+    \$1271  = \$366 [22:0];
     if (sclr) begin
       \$1271  = 23'h000000;
     end
@@ -12752,7 +12499,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1272  = \$507 [22:0];
+    \$1272  = \$375 [22:0];
     if (sclr) begin
       \$1272  = 23'h000000;
     end
@@ -12762,7 +12509,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1273  = s12_e;
+    \$1273  = s08_e;
     if (sclr) begin
       \$1273  = 5'h00;
     end
@@ -12772,7 +12519,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1274  = s12_err;
+    \$1274  = s08_err;
     if (sclr) begin
       \$1274  = 1'h0;
     end
@@ -12782,7 +12529,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1275  = s12_vld;
+    \$1275  = s08_vld;
     if (sclr) begin
       \$1275  = 1'h0;
     end
@@ -12792,7 +12539,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1276  = s12_mode;
+    \$1276  = s08_mode;
     if (sclr) begin
       \$1276  = 1'h0;
     end
@@ -12802,7 +12549,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1277  = s12_ori;
+    \$1277  = s08_ori;
     if (sclr) begin
       \$1277  = 1'h0;
     end
@@ -12812,7 +12559,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1278  = \$519 [22:0];
+    \$1278  = \$387 [22:0];
     if (sclr) begin
       \$1278  = 23'h000000;
     end
@@ -12822,7 +12569,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1279  = \$531 [22:0];
+    \$1279  = \$399 [22:0];
     if (sclr) begin
       \$1279  = 23'h000000;
     end
@@ -12832,7 +12579,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1280  = \$540 [22:0];
+    \$1280  = \$408 [22:0];
     if (sclr) begin
       \$1280  = 23'h000000;
     end
@@ -12842,7 +12589,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1281  = s13_e;
+    \$1281  = s09_e;
     if (sclr) begin
       \$1281  = 5'h00;
     end
@@ -12852,7 +12599,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1282  = s13_err;
+    \$1282  = s09_err;
     if (sclr) begin
       \$1282  = 1'h0;
     end
@@ -12862,7 +12609,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1283  = s13_vld;
+    \$1283  = s09_vld;
     if (sclr) begin
       \$1283  = 1'h0;
     end
@@ -12872,7 +12619,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1284  = s13_mode;
+    \$1284  = s09_mode;
     if (sclr) begin
       \$1284  = 1'h0;
     end
@@ -12882,7 +12629,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1285  = s13_ori;
+    \$1285  = s09_ori;
     if (sclr) begin
       \$1285  = 1'h0;
     end
@@ -12892,7 +12639,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1286  = \$552 [22:0];
+    \$1286  = \$420 [22:0];
     if (sclr) begin
       \$1286  = 23'h000000;
     end
@@ -12902,7 +12649,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1287  = \$564 [22:0];
+    \$1287  = \$432 [22:0];
     if (sclr) begin
       \$1287  = 23'h000000;
     end
@@ -12912,7 +12659,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1288  = \$573 [22:0];
+    \$1288  = \$441 [22:0];
     if (sclr) begin
       \$1288  = 23'h000000;
     end
@@ -12922,7 +12669,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1289  = s14_e;
+    \$1289  = s10_e;
     if (sclr) begin
       \$1289  = 5'h00;
     end
@@ -12932,7 +12679,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1290  = s14_err;
+    \$1290  = s10_err;
     if (sclr) begin
       \$1290  = 1'h0;
     end
@@ -12942,7 +12689,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1291  = s14_vld;
+    \$1291  = s10_vld;
     if (sclr) begin
       \$1291  = 1'h0;
     end
@@ -12952,7 +12699,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1292  = s14_mode;
+    \$1292  = s10_mode;
     if (sclr) begin
       \$1292  = 1'h0;
     end
@@ -12962,7 +12709,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1293  = s14_ori;
+    \$1293  = s10_ori;
     if (sclr) begin
       \$1293  = 1'h0;
     end
@@ -12972,7 +12719,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1294  = \$585 [22:0];
+    \$1294  = \$453 [22:0];
     if (sclr) begin
       \$1294  = 23'h000000;
     end
@@ -12982,7 +12729,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1295  = \$597 [22:0];
+    \$1295  = \$465 [22:0];
     if (sclr) begin
       \$1295  = 23'h000000;
     end
@@ -12992,7 +12739,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1296  = \$606 [22:0];
+    \$1296  = \$474 [22:0];
     if (sclr) begin
       \$1296  = 23'h000000;
     end
@@ -13002,7 +12749,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1297  = s15_e;
+    \$1297  = s11_e;
     if (sclr) begin
       \$1297  = 5'h00;
     end
@@ -13012,7 +12759,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1298  = s15_err;
+    \$1298  = s11_err;
     if (sclr) begin
       \$1298  = 1'h0;
     end
@@ -13022,7 +12769,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1299  = s15_vld;
+    \$1299  = s11_vld;
     if (sclr) begin
       \$1299  = 1'h0;
     end
@@ -13032,7 +12779,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1300  = s15_mode;
+    \$1300  = s11_mode;
     if (sclr) begin
       \$1300  = 1'h0;
     end
@@ -13042,7 +12789,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1301  = s15_ori;
+    \$1301  = s11_ori;
     if (sclr) begin
       \$1301  = 1'h0;
     end
@@ -13052,7 +12799,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1302  = \$618 [22:0];
+    \$1302  = \$486 [22:0];
     if (sclr) begin
       \$1302  = 23'h000000;
     end
@@ -13062,7 +12809,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1303  = \$630 [22:0];
+    \$1303  = \$498 [22:0];
     if (sclr) begin
       \$1303  = 23'h000000;
     end
@@ -13072,7 +12819,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1304  = \$639 [22:0];
+    \$1304  = \$507 [22:0];
     if (sclr) begin
       \$1304  = 23'h000000;
     end
@@ -13082,7 +12829,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1305  = s16_e;
+    \$1305  = s12_e;
     if (sclr) begin
       \$1305  = 5'h00;
     end
@@ -13092,7 +12839,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1306  = s16_err;
+    \$1306  = s12_err;
     if (sclr) begin
       \$1306  = 1'h0;
     end
@@ -13102,7 +12849,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1307  = s16_vld;
+    \$1307  = s12_vld;
     if (sclr) begin
       \$1307  = 1'h0;
     end
@@ -13112,7 +12859,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1308  = s16_mode;
+    \$1308  = s12_mode;
     if (sclr) begin
       \$1308  = 1'h0;
     end
@@ -13122,7 +12869,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1309  = s16_ori;
+    \$1309  = s12_ori;
     if (sclr) begin
       \$1309  = 1'h0;
     end
@@ -13132,7 +12879,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1310  = \$651 [22:0];
+    \$1310  = \$519 [22:0];
     if (sclr) begin
       \$1310  = 23'h000000;
     end
@@ -13142,7 +12889,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1311  = \$663 [22:0];
+    \$1311  = \$531 [22:0];
     if (sclr) begin
       \$1311  = 23'h000000;
     end
@@ -13152,7 +12899,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1312  = \$672 [22:0];
+    \$1312  = \$540 [22:0];
     if (sclr) begin
       \$1312  = 23'h000000;
     end
@@ -13162,7 +12909,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1313  = s17_e;
+    \$1313  = s13_e;
     if (sclr) begin
       \$1313  = 5'h00;
     end
@@ -13172,7 +12919,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1314  = s17_err;
+    \$1314  = s13_err;
     if (sclr) begin
       \$1314  = 1'h0;
     end
@@ -13182,7 +12929,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1315  = s17_vld;
+    \$1315  = s13_vld;
     if (sclr) begin
       \$1315  = 1'h0;
     end
@@ -13192,7 +12939,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1316  = s17_mode;
+    \$1316  = s13_mode;
     if (sclr) begin
       \$1316  = 1'h0;
     end
@@ -13202,7 +12949,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1317  = s17_ori;
+    \$1317  = s13_ori;
     if (sclr) begin
       \$1317  = 1'h0;
     end
@@ -13212,27 +12959,27 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1318  = \$674 [17:0];
+    \$1318  = \$552 [22:0];
     if (sclr) begin
-      \$1318  = 18'h00000;
+      \$1318  = 23'h000000;
     end
     if (rst) begin
-      \$1318  = 18'h00000;
+      \$1318  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1319  = op_vy;
+    \$1319  = \$564 [22:0];
     if (sclr) begin
-      \$1319  = 18'h00000;
+      \$1319  = 23'h000000;
     end
     if (rst) begin
-      \$1319  = 18'h00000;
+      \$1319  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1320  = s18_z;
+    \$1320  = \$573 [22:0];
     if (sclr) begin
       \$1320  = 23'h000000;
     end
@@ -13242,17 +12989,17 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1321  = \$676 ;
+    \$1321  = s14_e;
     if (sclr) begin
-      \$1321  = 1'h0;
+      \$1321  = 5'h00;
     end
     if (rst) begin
-      \$1321  = 1'h0;
+      \$1321  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1322  = s18_vld;
+    \$1322  = s14_err;
     if (sclr) begin
       \$1322  = 1'h0;
     end
@@ -13262,7 +13009,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1323  = s18_mode;
+    \$1323  = s14_vld;
     if (sclr) begin
       \$1323  = 1'h0;
     end
@@ -13272,7 +13019,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1324  = s18_ori;
+    \$1324  = s14_mode;
     if (sclr) begin
       \$1324  = 1'h0;
     end
@@ -13282,27 +13029,27 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1325  = \$677 ;
+    \$1325  = s14_ori;
     if (sclr) begin
-      \$1325  = 36'h000000000;
+      \$1325  = 1'h0;
     end
     if (rst) begin
-      \$1325  = 36'h000000000;
+      \$1325  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1326  = \$678 ;
+    \$1326  = \$585 [22:0];
     if (sclr) begin
-      \$1326  = 36'h000000000;
+      \$1326  = 23'h000000;
     end
     if (rst) begin
-      \$1326  = 36'h000000000;
+      \$1326  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1327  = op_z;
+    \$1327  = \$597 [22:0];
     if (sclr) begin
       \$1327  = 23'h000000;
     end
@@ -13312,27 +13059,27 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1328  = op_err;
+    \$1328  = \$606 [22:0];
     if (sclr) begin
-      \$1328  = 1'h0;
+      \$1328  = 23'h000000;
     end
     if (rst) begin
-      \$1328  = 1'h0;
+      \$1328  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1329  = op_vld;
+    \$1329  = s15_e;
     if (sclr) begin
-      \$1329  = 1'h0;
+      \$1329  = 5'h00;
     end
     if (rst) begin
-      \$1329  = 1'h0;
+      \$1329  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1330  = op_mode;
+    \$1330  = s15_err;
     if (sclr) begin
       \$1330  = 1'h0;
     end
@@ -13342,7 +13089,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1331  = op_ori;
+    \$1331  = s15_vld;
     if (sclr) begin
       \$1331  = 1'h0;
     end
@@ -13352,7 +13099,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1332  = mul_vld;
+    \$1332  = s15_mode;
     if (sclr) begin
       \$1332  = 1'h0;
     end
@@ -13362,7 +13109,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1333  = \$680 ;
+    \$1333  = s15_ori;
     if (sclr) begin
       \$1333  = 1'h0;
     end
@@ -13372,41 +13119,361 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1334  = x_out;
-    if (mul_vld) begin
-      \$1334  = \$1086 [15:0];
-    end
+    \$1334  = \$618 [22:0];
     if (sclr) begin
-      \$1334  = 16'h0000;
+      \$1334  = 23'h000000;
     end
     if (rst) begin
-      \$1334  = 16'h0000;
+      \$1334  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1335  = y_out;
-    if (mul_vld) begin
-      \$1335  = \$1097 [15:0];
-    end
+    \$1335  = \$630 [22:0];
     if (sclr) begin
-      \$1335  = 16'h0000;
+      \$1335  = 23'h000000;
     end
     if (rst) begin
-      \$1335  = 16'h0000;
+      \$1335  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$1336  = z_out;
-    if (mul_vld) begin
-      \$1336  = \$1108 [15:0];
-    end
+    \$1336  = \$639 [22:0];
     if (sclr) begin
-      \$1336  = 16'h0000;
+      \$1336  = 23'h000000;
     end
     if (rst) begin
-      \$1336  = 16'h0000;
+      \$1336  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1337  = s16_e;
+    if (sclr) begin
+      \$1337  = 5'h00;
+    end
+    if (rst) begin
+      \$1337  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1338  = s16_err;
+    if (sclr) begin
+      \$1338  = 1'h0;
+    end
+    if (rst) begin
+      \$1338  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1339  = s16_vld;
+    if (sclr) begin
+      \$1339  = 1'h0;
+    end
+    if (rst) begin
+      \$1339  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1340  = s16_mode;
+    if (sclr) begin
+      \$1340  = 1'h0;
+    end
+    if (rst) begin
+      \$1340  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1341  = s16_ori;
+    if (sclr) begin
+      \$1341  = 1'h0;
+    end
+    if (rst) begin
+      \$1341  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1342  = \$651 [22:0];
+    if (sclr) begin
+      \$1342  = 23'h000000;
+    end
+    if (rst) begin
+      \$1342  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1343  = \$663 [22:0];
+    if (sclr) begin
+      \$1343  = 23'h000000;
+    end
+    if (rst) begin
+      \$1343  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1344  = \$672 [22:0];
+    if (sclr) begin
+      \$1344  = 23'h000000;
+    end
+    if (rst) begin
+      \$1344  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1345  = s17_e;
+    if (sclr) begin
+      \$1345  = 5'h00;
+    end
+    if (rst) begin
+      \$1345  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1346  = s17_err;
+    if (sclr) begin
+      \$1346  = 1'h0;
+    end
+    if (rst) begin
+      \$1346  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1347  = s17_vld;
+    if (sclr) begin
+      \$1347  = 1'h0;
+    end
+    if (rst) begin
+      \$1347  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1348  = s17_mode;
+    if (sclr) begin
+      \$1348  = 1'h0;
+    end
+    if (rst) begin
+      \$1348  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1349  = s17_ori;
+    if (sclr) begin
+      \$1349  = 1'h0;
+    end
+    if (rst) begin
+      \$1349  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1350  = \$674 [17:0];
+    if (sclr) begin
+      \$1350  = 18'h00000;
+    end
+    if (rst) begin
+      \$1350  = 18'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1351  = op_vy;
+    if (sclr) begin
+      \$1351  = 18'h00000;
+    end
+    if (rst) begin
+      \$1351  = 18'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1352  = s18_z;
+    if (sclr) begin
+      \$1352  = 23'h000000;
+    end
+    if (rst) begin
+      \$1352  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1353  = \$676 ;
+    if (sclr) begin
+      \$1353  = 1'h0;
+    end
+    if (rst) begin
+      \$1353  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1354  = s18_vld;
+    if (sclr) begin
+      \$1354  = 1'h0;
+    end
+    if (rst) begin
+      \$1354  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1355  = s18_mode;
+    if (sclr) begin
+      \$1355  = 1'h0;
+    end
+    if (rst) begin
+      \$1355  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1356  = s18_ori;
+    if (sclr) begin
+      \$1356  = 1'h0;
+    end
+    if (rst) begin
+      \$1356  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1357  = \$677 ;
+    if (sclr) begin
+      \$1357  = 36'h000000000;
+    end
+    if (rst) begin
+      \$1357  = 36'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1358  = \$678 ;
+    if (sclr) begin
+      \$1358  = 36'h000000000;
+    end
+    if (rst) begin
+      \$1358  = 36'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1359  = op_z;
+    if (sclr) begin
+      \$1359  = 23'h000000;
+    end
+    if (rst) begin
+      \$1359  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1360  = op_err;
+    if (sclr) begin
+      \$1360  = 1'h0;
+    end
+    if (rst) begin
+      \$1360  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1361  = op_vld;
+    if (sclr) begin
+      \$1361  = 1'h0;
+    end
+    if (rst) begin
+      \$1361  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1362  = op_mode;
+    if (sclr) begin
+      \$1362  = 1'h0;
+    end
+    if (rst) begin
+      \$1362  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1363  = op_ori;
+    if (sclr) begin
+      \$1363  = 1'h0;
+    end
+    if (rst) begin
+      \$1363  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1364  = mul_vld;
+    if (sclr) begin
+      \$1364  = 1'h0;
+    end
+    if (rst) begin
+      \$1364  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1365  = \$680 ;
+    if (sclr) begin
+      \$1365  = 1'h0;
+    end
+    if (rst) begin
+      \$1365  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1366  = x_out;
+    if (mul_vld) begin
+      \$1366  = \$1118 [15:0];
+    end
+    if (sclr) begin
+      \$1366  = 16'h0000;
+    end
+    if (rst) begin
+      \$1366  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1367  = y_out;
+    if (mul_vld) begin
+      \$1367  = \$1129 [15:0];
+    end
+    if (sclr) begin
+      \$1367  = 16'h0000;
+    end
+    if (rst) begin
+      \$1367  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    \$1368  = z_out;
+    if (mul_vld) begin
+      \$1368  = \$1140 [15:0];
+    end
+    if (sclr) begin
+      \$1368  = 16'h0000;
+    end
+    if (rst) begin
+      \$1368  = 16'h0000;
     end
   end
   always @* begin
@@ -13426,23 +13493,29 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
-    casez ({ in_mode, pre_qa, pre_qb })
+    casez ({ in_mode, 1'h0, pre_qb })
       3'h0:
-          pre_zc = 23'h019220;
+          zck = 23'h019220;
       3'h1:
-          pre_zc = 23'h7e6de0;
-      3'h2:
-          pre_zc = 23'h04b65f;
-      3'h3:
-          pre_zc = 23'h7b49a1;
+          zck = 23'h7e6de0;
       3'h4:
-          pre_zc = 23'h000000;
+          zck = 23'h000000;
       3'h5:
-          pre_zc = 23'h000000;
+          zck = 23'h000000;
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
+    (* full_case = 1 *)
+    casez ({ in_mode, 1'h1, pre_qb })
+      3'h2:
+          \zck$289  = 23'h04b65f;
+      3'h3:
+          \zck$289  = 23'h7b49a1;
       3'h6:
-          pre_zc = 23'h000000;
+          \zck$289  = 23'h000000;
       3'h7:
-          pre_zc = 23'h000000;
+          \zck$289  = 23'h000000;
     endcase
   end
   always @* begin
@@ -13582,7 +13655,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
-    casez ({ msr_msb_x_pos, \$933  })
+    casez ({ msr_msb_x_pos, \$965  })
       6'h00:
           msr_m1_xy = 6'h0e;
       6'h01:
@@ -13850,7 +13923,7 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
-    casez ({ msr_msb_y_pos, \$938  })
+    casez ({ msr_msb_y_pos, \$970  })
       6'h00:
           msr_m1_yx = 6'h0e;
       6'h01:
@@ -14160,13 +14233,13 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
-          op_ovx = \$1010 ;
+          op_ovx = \$1042 ;
       2'h1:
-          op_ovx = \$1034 ;
+          op_ovx = \$1066 ;
       2'h2:
-          op_ovx = \$1041 ;
+          op_ovx = \$1073 ;
       2'h3:
-          op_ovx = \$1065 ;
+          op_ovx = \$1097 ;
     endcase
   end
   always @* begin
@@ -14174,11 +14247,11 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
     op_vy = 18'h00000;
     casez ({ s18_mode, s18_ori })
       2'h0:
-          op_vy = \$1020 [17:0];
+          op_vy = \$1052 [17:0];
       2'h1:
           /* empty */;
       2'h2:
-          op_vy = \$1051 [17:0];
+          op_vy = \$1083 [17:0];
     endcase
   end
   always @* begin
@@ -14186,11 +14259,11 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
     op_ovy = 1'h0;
     casez ({ s18_mode, s18_ori })
       2'h0:
-          op_ovy = \$1027 ;
+          op_ovy = \$1059 ;
       2'h1:
           /* empty */;
       2'h2:
-          op_ovy = \$1058 ;
+          op_ovy = \$1090 ;
     endcase
   end
   always @* begin
@@ -14212,77 +14285,79 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
     (* full_case = 1 *)
     casez ({ mul_mode, mul_ori })
       2'h0:
-          out_wx = \$1070 [20:0];
+          out_wx = \$1102 [20:0];
       2'h1:
-          out_wx = \$1071 [20:0];
+          out_wx = \$1103 [20:0];
       2'h2:
-          out_wx = \$1072 [20:0];
+          out_wx = \$1104 [20:0];
       2'h3:
-          out_wx = \$1073 [20:0];
+          out_wx = \$1105 [20:0];
     endcase
   end
   assign ce = 1'h1;
-  assign pre_xr = \$715 [17:0];
-  assign pre_yr = \$731 [17:0];
-  assign msr_j_yx = \$941 [3:0];
-  assign msr_j_xy = \$936 [3:0];
-  assign scl_p1 = \$944 [18:0];
-  assign scl_p2 = \$945 [18:0];
-  assign op_vx = \$1069 [23:0];
-  assign norm_xo = \$1086 [15:0];
-  assign norm_yo = \$1097 [15:0];
-  assign norm_zo = \$1108 [15:0];
+  assign msr_j_yx = \$973 [3:0];
+  assign msr_j_xy = \$968 [3:0];
+  assign scl_p1 = \$976 [18:0];
+  assign scl_p2 = \$977 [18:0];
+  assign op_vx = \$1101 [23:0];
+  assign norm_xo = \$1118 [15:0];
+  assign norm_yo = \$1129 [15:0];
+  assign norm_zo = \$1140 [15:0];
   assign pre_abs_y = \$682 [15:0];
-  assign msr_mag = \$737 [16:0];
-  assign out_wy = \$1076 [20:0];
-  assign \$816  = 5'h10;
+  assign \$signal  = \$715 [17:0];
+  assign yk = \$731 [17:0];
+  assign \$signal$287  = \$747 [17:0];
+  assign \yk$288  = \$763 [17:0];
+  assign msr_mag = \$769 [16:0];
+  assign out_wy = \$1108 [20:0];
+  assign \$848  = 5'h10;
+  assign \$860  = 1'h1;
+  assign \$862 [0] = \$861 ;
+  assign \$862 [1] = 1'h1;
+  assign \$863  = 1'h1;
+  assign \$866 [1:0] = \$865 ;
+  assign \$866 [2] = 1'h1;
+  assign \$868  = 1'h1;
+  assign \$870 [0] = \$869 ;
+  assign \$870 [1] = 1'h1;
+  assign \$871  = 1'h1;
+  assign \$875 [2:0] = \$874 ;
+  assign \$875 [3] = 1'h1;
+  assign \$880  = 1'h1;
+  assign \$882 [0] = \$881 ;
+  assign \$882 [1] = 1'h1;
+  assign \$883  = 1'h1;
+  assign \$886 [1:0] = \$885 ;
+  assign \$886 [2] = 1'h1;
+  assign \$888  = 1'h1;
+  assign \$890 [0] = \$889 ;
+  assign \$890 [1] = 1'h1;
+  assign \$891  = 1'h1;
+  assign \$785  = 5'h10;
+  assign \$797  = 1'h1;
+  assign \$799 [0] = \$798 ;
+  assign \$799 [1] = 1'h1;
+  assign \$800  = 1'h1;
+  assign \$803 [1:0] = \$802 ;
+  assign \$803 [2] = 1'h1;
+  assign \$805  = 1'h1;
+  assign \$807 [0] = \$806 ;
+  assign \$807 [1] = 1'h1;
+  assign \$808  = 1'h1;
+  assign \$812 [2:0] = \$811 ;
+  assign \$812 [3] = 1'h1;
+  assign \$817  = 1'h1;
+  assign \$819 [0] = \$818 ;
+  assign \$819 [1] = 1'h1;
+  assign \$820  = 1'h1;
+  assign \$823 [1:0] = \$822 ;
+  assign \$823 [2] = 1'h1;
+  assign \$825  = 1'h1;
+  assign \$827 [0] = \$826 ;
+  assign \$827 [1] = 1'h1;
   assign \$828  = 1'h1;
-  assign \$830 [0] = \$829 ;
-  assign \$830 [1] = 1'h1;
-  assign \$831  = 1'h1;
-  assign \$834 [1:0] = \$833 ;
-  assign \$834 [2] = 1'h1;
-  assign \$836  = 1'h1;
-  assign \$838 [0] = \$837 ;
-  assign \$838 [1] = 1'h1;
-  assign \$839  = 1'h1;
-  assign \$843 [2:0] = \$842 ;
-  assign \$843 [3] = 1'h1;
-  assign \$848  = 1'h1;
-  assign \$850 [0] = \$849 ;
-  assign \$850 [1] = 1'h1;
-  assign \$851  = 1'h1;
-  assign \$854 [1:0] = \$853 ;
-  assign \$854 [2] = 1'h1;
-  assign \$856  = 1'h1;
-  assign \$858 [0] = \$857 ;
-  assign \$858 [1] = 1'h1;
-  assign \$859  = 1'h1;
-  assign \$753  = 5'h10;
-  assign \$765  = 1'h1;
-  assign \$767 [0] = \$766 ;
-  assign \$767 [1] = 1'h1;
-  assign \$768  = 1'h1;
-  assign \$771 [1:0] = \$770 ;
-  assign \$771 [2] = 1'h1;
-  assign \$773  = 1'h1;
-  assign \$775 [0] = \$774 ;
-  assign \$775 [1] = 1'h1;
-  assign \$776  = 1'h1;
-  assign \$780 [2:0] = \$779 ;
-  assign \$780 [3] = 1'h1;
-  assign \$785  = 1'h1;
-  assign \$787 [0] = \$786 ;
-  assign \$787 [1] = 1'h1;
-  assign \$788  = 1'h1;
-  assign \$791 [1:0] = \$790 ;
-  assign \$791 [2] = 1'h1;
-  assign \$793  = 1'h1;
-  assign \$795 [0] = \$794 ;
-  assign \$795 [1] = 1'h1;
-  assign \$796  = 1'h1;
-  assign \$935  = { msr_d_xy[6], msr_d_xy[6:1] };
-  assign \$940  = { msr_d_yx[6], msr_d_yx[6:1] };
+  assign \$967  = { msr_d_xy[6], msr_d_xy[6:1] };
+  assign \$972  = { msr_d_yx[6], msr_d_yx[6:1] };
   assign \$18  = 1'h0;
   assign \$20  = 2'h0;
   assign \$21  = \$19 ;
@@ -14291,9 +14366,9 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$32  = { \$31 [20], \$31 [20:1] };
   assign \$40  = { scl_x[17], scl_x[17], scl_x, 5'h00 };
   assign \$41  = { scl_y[17], scl_y[17], scl_y, 5'h00 };
-  assign \$946  = 1'h1;
-  assign s00_act = \$947 ;
-  assign \$948  = { scl_y[17], scl_y[17], scl_y, 5'h00 };
+  assign \$978  = 1'h1;
+  assign s00_act = \$979 ;
+  assign \$980  = { scl_y[17], scl_y[17], scl_y, 5'h00 };
   assign \$46  = { scl_y[17], scl_y[17], scl_y, 5'h00 };
   assign \$47  = { \$46 [24], \$46 [24:1] };
   assign \$54  = { \$53 [26], \$53 [26:1] };
@@ -14304,24 +14379,24 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$69  = { \$68 [26], \$68 [26:1] };
   assign \$71  = \$70 ;
   assign \$78  = { \$77 [24], \$77 [24:1] };
-  assign \$950  = 1'h1;
-  assign s01_act = \$951 ;
+  assign \$982  = 1'h1;
+  assign s01_act = \$983 ;
   assign \$83  = { s00_y[22], s00_y[22], s00_y[22:2] };
   assign \$90  = { \$89 [24], \$89 [24:1] };
   assign \$95  = { s00_x[22], s00_x[22], s00_x[22:2] };
   assign \$102  = { \$101 [24], \$101 [24:1] };
   assign \$104  = \$103 ;
   assign \$111  = { \$110 [24], \$110 [24:1] };
-  assign \$953  = 1'h1;
-  assign s02_act = \$954 ;
+  assign \$985  = 1'h1;
+  assign s02_act = \$986 ;
   assign \$116  = { s01_y[22], s01_y[22], s01_y[22], s01_y[22:3] };
   assign \$123  = { \$122 [24], \$122 [24:1] };
   assign \$128  = { s01_x[22], s01_x[22], s01_x[22], s01_x[22:3] };
   assign \$135  = { \$134 [24], \$134 [24:1] };
   assign \$137  = \$136 ;
   assign \$144  = { \$143 [24], \$143 [24:1] };
-  assign \$956  = 1'h1;
-  assign s03_act = \$957 ;
+  assign \$988  = 1'h1;
+  assign s03_act = \$989 ;
   assign \$149  = { s02_y[22], s02_y[22], s02_y[22], s02_y[22], s02_y[22:4] };
   assign \$156  = { \$155 [24], \$155 [24:1] };
   assign \$161  = { s02_x[22], s02_x[22], s02_x[22], s02_x[22], s02_x[22:4] };
@@ -14334,16 +14409,16 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$201  = { \$200 [24], \$200 [24:1] };
   assign \$203  = \$202 ;
   assign \$210  = { \$209 [24], \$209 [24:1] };
-  assign \$962  = 1'h1;
-  assign s05_act = \$963 ;
+  assign \$994  = 1'h1;
+  assign s05_act = \$995 ;
   assign \$215  = { s04_y[22], s04_y[22], s04_y[22], s04_y[22], s04_y[22], s04_y[22:5] };
   assign \$222  = { \$221 [24], \$221 [24:1] };
   assign \$227  = { s04_x[22], s04_x[22], s04_x[22], s04_x[22], s04_x[22], s04_x[22:5] };
   assign \$234  = { \$233 [24], \$233 [24:1] };
   assign \$236  = \$235 ;
   assign \$243  = { \$242 [24], \$242 [24:1] };
-  assign \$965  = 1'h1;
-  assign s06_act = \$966 ;
+  assign \$997  = 1'h1;
+  assign s06_act = \$998 ;
   assign \$248  = { s05_y[22], s05_y[22], s05_y[22], s05_y[22], s05_y[22], s05_y[22], s05_y[22:6] };
   assign \$255  = { \$254 [24], \$254 [24:1] };
   assign \$260  = { s05_x[22], s05_x[22], s05_x[22], s05_x[22], s05_x[22], s05_x[22], s05_x[22:6] };
@@ -14351,8 +14426,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$269  = \$268 ;
   assign \$270  = 12'h800;
   assign \$276  = { \$275 [24], \$275 [24:1] };
-  assign \$968  = 1'h1;
-  assign s07_act = \$969 ;
+  assign \$1000  = 1'h1;
+  assign s07_act = \$1001 ;
   assign \$281  = { s06_y[22], s06_y[22], s06_y[22], s06_y[22], s06_y[22], s06_y[22], s06_y[22], s06_y[22:7] };
   assign \$288  = { \$287 [24], \$287 [24:1] };
   assign \$293  = { s06_x[22], s06_x[22], s06_x[22], s06_x[22], s06_x[22], s06_x[22], s06_x[22], s06_x[22:7] };
@@ -14360,8 +14435,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$302  = \$301 ;
   assign \$303  = 11'h400;
   assign \$309  = { \$308 [24], \$308 [24:1] };
-  assign \$971  = 1'h1;
-  assign s08_act = \$972 ;
+  assign \$1003  = 1'h1;
+  assign s08_act = \$1004 ;
   assign \$314  = { s07_y[22], s07_y[22], s07_y[22], s07_y[22], s07_y[22], s07_y[22], s07_y[22], s07_y[22], s07_y[22:8] };
   assign \$321  = { \$320 [24], \$320 [24:1] };
   assign \$326  = { s07_x[22], s07_x[22], s07_x[22], s07_x[22], s07_x[22], s07_x[22], s07_x[22], s07_x[22], s07_x[22:8] };
@@ -14369,8 +14444,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$335  = \$334 ;
   assign \$336  = 10'h200;
   assign \$342  = { \$341 [24], \$341 [24:1] };
-  assign \$974  = 1'h1;
-  assign s09_act = \$975 ;
+  assign \$1006  = 1'h1;
+  assign s09_act = \$1007 ;
   assign \$347  = { s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22], s08_y[22:9] };
   assign \$354  = { \$353 [24], \$353 [24:1] };
   assign \$359  = { s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22], s08_x[22:9] };
@@ -14378,8 +14453,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$368  = \$367 ;
   assign \$369  = 9'h100;
   assign \$375  = { \$374 [24], \$374 [24:1] };
-  assign \$977  = 1'h1;
-  assign s10_act = \$978 ;
+  assign \$1009  = 1'h1;
+  assign s10_act = \$1010 ;
   assign \$380  = { s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22], s09_y[22:10] };
   assign \$387  = { \$386 [24], \$386 [24:1] };
   assign \$392  = { s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22], s09_x[22:10] };
@@ -14387,8 +14462,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$401  = \$400 ;
   assign \$402  = 8'h80;
   assign \$408  = { \$407 [24], \$407 [24:1] };
-  assign \$980  = 1'h1;
-  assign s11_act = \$981 ;
+  assign \$1012  = 1'h1;
+  assign s11_act = \$1013 ;
   assign \$413  = { s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22], s10_y[22:11] };
   assign \$420  = { \$419 [24], \$419 [24:1] };
   assign \$425  = { s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22], s10_x[22:11] };
@@ -14396,8 +14471,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$434  = \$433 ;
   assign \$435  = 7'h40;
   assign \$441  = { \$440 [24], \$440 [24:1] };
-  assign \$983  = 1'h1;
-  assign s12_act = \$984 ;
+  assign \$1015  = 1'h1;
+  assign s12_act = \$1016 ;
   assign \$446  = { s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22], s11_y[22:12] };
   assign \$453  = { \$452 [24], \$452 [24:1] };
   assign \$458  = { s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22], s11_x[22:12] };
@@ -14405,8 +14480,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$467  = \$466 ;
   assign \$468  = 6'h20;
   assign \$474  = { \$473 [24], \$473 [24:1] };
-  assign \$986  = 1'h1;
-  assign s13_act = \$987 ;
+  assign \$1018  = 1'h1;
+  assign s13_act = \$1019 ;
   assign \$479  = { s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22], s12_y[22:13] };
   assign \$486  = { \$485 [24], \$485 [24:1] };
   assign \$491  = { s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22], s12_x[22:13] };
@@ -14420,8 +14495,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$531  = { \$530 [24], \$530 [24:1] };
   assign \$533  = \$532 ;
   assign \$540  = { \$539 [24], \$539 [24:1] };
-  assign \$992  = 1'h1;
-  assign s15_act = \$993 ;
+  assign \$1024  = 1'h1;
+  assign s15_act = \$1025 ;
   assign \$545  = { s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22], s14_y[22:14] };
   assign \$552  = { \$551 [24], \$551 [24:1] };
   assign \$557  = { s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22], s14_x[22:14] };
@@ -14429,8 +14504,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$566  = \$565 ;
   assign \$567  = 4'h8;
   assign \$573  = { \$572 [24], \$572 [24:1] };
-  assign \$995  = 1'h1;
-  assign s16_act = \$996 ;
+  assign \$1027  = 1'h1;
+  assign s16_act = \$1028 ;
   assign \$578  = { s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22], s15_y[22:15] };
   assign \$585  = { \$584 [24], \$584 [24:1] };
   assign \$590  = { s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22], s15_x[22:15] };
@@ -14438,8 +14513,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$599  = \$598 ;
   assign \$600  = 3'h4;
   assign \$606  = { \$605 [24], \$605 [24:1] };
-  assign \$998  = 1'h1;
-  assign s17_act = \$999 ;
+  assign \$1030  = 1'h1;
+  assign s17_act = \$1031 ;
   assign \$611  = { s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22], s16_y[22:16] };
   assign \$618  = { \$617 [24], \$617 [24:1] };
   assign \$623  = { s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22], s16_x[22:16] };
@@ -14447,8 +14522,8 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$632  = \$631 ;
   assign \$633  = 2'h2;
   assign \$639  = { \$638 [24], \$638 [24:1] };
-  assign \$1001  = 1'h1;
-  assign s18_act = \$1002 ;
+  assign \$1033  = 1'h1;
+  assign s18_act = \$1034 ;
   assign \$644  = { s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22], s17_y[22:17] };
   assign \$651  = { \$650 [24], \$650 [24:1] };
   assign \$656  = { s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22], s17_x[22:17] };
@@ -14456,80 +14531,88 @@ module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, r
   assign \$665  = \$664 ;
   assign \$666  = 1'h1;
   assign \$672  = { \$671 [24], \$671 [24:1] };
-  assign \$1066  = { s18_x, 1'h0 };
-  assign \$1069  = { \$1068 [24], \$1068 [24:1] };
-  assign \$1110  = { \$1109 [21], \$1109 [21:1] };
-  assign \$1113  = { \$1112 [21], \$1112 [21:1] };
-  assign \$1074  = { mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35:17] };
-  assign \$1075  = { mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35:17] };
-  assign \$1117  = { \$1116 [21], \$1116 [21:1] };
-  assign \$1120  = { \$1119 [21], \$1119 [21:1] };
-  assign \$1127  = { \$1126 [23], \$1126 [23], \$1126 [23], \$1126 [23], \$1126 [23], \$1126 [23:5] };
-  assign \$1130  = { \$1129 [23], \$1129 [23], \$1129 [23], \$1129 [23], \$1129 [23], \$1129 [23:5] };
+  assign \$1098  = { s18_x, 1'h0 };
+  assign \$1101  = { \$1100 [24], \$1100 [24:1] };
+  assign \$1142  = { \$1141 [21], \$1141 [21:1] };
+  assign \$1145  = { \$1144 [21], \$1144 [21:1] };
+  assign \$1106  = { mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35:17] };
+  assign \$1107  = { mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35], mul_y[35:17] };
+  assign \$1149  = { \$1148 [21], \$1148 [21:1] };
+  assign \$1152  = { \$1151 [21], \$1151 [21:1] };
+  assign \$1159  = { \$1158 [23], \$1158 [23], \$1158 [23], \$1158 [23], \$1158 [23], \$1158 [23:5] };
+  assign \$1162  = { \$1161 [23], \$1161 [23], \$1161 [23], \$1161 [23], \$1161 [23], \$1161 [23:5] };
   assign \$695  = { in_z[15], in_z[15], in_z, 5'h00 };
   assign \$697  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$702  = 1'h0;
+  assign \$703  = { in_x[15], in_x };
   assign \$706  = \$705 ;
   assign \$715  = { \$714 [18], \$714 [18:1] };
   assign \$725  = \$724 ;
   assign \$731  = { \$730 [18], \$730 [18:1] };
   assign \$732  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$879  = 5'h10;
-  assign \$891  = 1'h1;
-  assign \$893 [0] = \$892 ;
-  assign \$893 [1] = 1'h1;
-  assign \$894  = 1'h1;
-  assign \$897 [1:0] = \$896 ;
-  assign \$897 [2] = 1'h1;
-  assign \$899  = 1'h1;
-  assign \$901 [0] = \$900 ;
-  assign \$901 [1] = 1'h1;
-  assign \$902  = 1'h1;
-  assign \$906 [2:0] = \$905 ;
-  assign \$906 [3] = 1'h1;
-  assign \$911  = 1'h1;
-  assign \$913 [0] = \$912 ;
-  assign \$913 [1] = 1'h1;
-  assign \$914  = 1'h1;
-  assign \$917 [1:0] = \$916 ;
-  assign \$917 [2] = 1'h1;
-  assign \$919  = 1'h1;
-  assign \$921 [0] = \$920 ;
-  assign \$921 [1] = 1'h1;
-  assign \$922  = 1'h1;
-  assign \$1005  = { \$1004 [23], \$1004 [23], \$1004 [23], \$1004 [23], \$1004 [23:4] };
-  assign \$1008  = { \$1007 [23], \$1007 [23], \$1007 [23], \$1007 [23], \$1007 [23:4] };
-  assign \$1012  = { \$1011 [23], \$1011 [23], \$1011 [23], \$1011 [23], \$1011 [23:4] };
-  assign \$1015  = { \$1014 [23], \$1014 [23], \$1014 [23], \$1014 [23], \$1014 [23:4] };
-  assign \$1018  = { \$1017 [23], \$1017 [23], \$1017 [23], \$1017 [23], \$1017 [23:4] };
-  assign \$1022  = { \$1021 [23], \$1021 [23], \$1021 [23], \$1021 [23], \$1021 [23:4] };
-  assign \$1025  = { \$1024 [23], \$1024 [23], \$1024 [23], \$1024 [23], \$1024 [23:4] };
-  assign \$1029  = { \$1028 [23], \$1028 [23], \$1028 [23], \$1028 [23], \$1028 [23], \$1028 [23:5] };
-  assign \$1032  = { \$1031 [23], \$1031 [23], \$1031 [23], \$1031 [23], \$1031 [23], \$1031 [23:5] };
-  assign \$1036  = { \$1035 [23], \$1035 [23], \$1035 [23], \$1035 [23:3] };
-  assign \$1039  = { \$1038 [23], \$1038 [23], \$1038 [23], \$1038 [23:3] };
-  assign \$1043  = { \$1042 [23], \$1042 [23], \$1042 [23], \$1042 [23:3] };
-  assign \$1046  = { \$1045 [23], \$1045 [23], \$1045 [23], \$1045 [23:3] };
-  assign \$1049  = { \$1048 [23], \$1048 [23], \$1048 [23], \$1048 [23:3] };
-  assign \$1053  = { \$1052 [23], \$1052 [23], \$1052 [23], \$1052 [23:3] };
-  assign \$1056  = { \$1055 [23], \$1055 [23], \$1055 [23], \$1055 [23:3] };
-  assign \$1060  = { \$1059 [23], \$1059 [23], \$1059 [23], \$1059 [23], \$1059 [23], \$1059 [23:5] };
-  assign \$1063  = { \$1062 [23], \$1062 [23], \$1062 [23], \$1062 [23], \$1062 [23], \$1062 [23:5] };
-  assign \$1070  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:17] };
-  assign \$1071  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:16] };
-  assign \$1072  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:17] };
-  assign \$1073  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:16] };
-  assign \$1078  = { \$1077 [21], \$1077 [21:1] };
-  assign \$1081  = { \$1080 [21], \$1080 [21:1] };
-  assign \$1084  = { \$1083 [21], \$1083 [21:1] };
-  assign \$1088  = { \$1087 [21], \$1087 [21:1] };
-  assign \$1091  = { \$1090 [21], \$1090 [21:1] };
-  assign \$1094  = { \$1093 [21], \$1093 [21:1] };
-  assign \$1099  = { \$1098 [23], \$1098 [23], \$1098 [23], \$1098 [23], \$1098 [23], \$1098 [23:5] };
-  assign \$1102  = { \$1101 [23], \$1101 [23], \$1101 [23], \$1101 [23], \$1101 [23], \$1101 [23:5] };
-  assign \$1105  = { \$1104 [23], \$1104 [23], \$1104 [23], \$1104 [23], \$1104 [23], \$1104 [23:5] };
+  assign \$734  = \$733 ;
+  assign \$738  = \$737 ;
+  assign \$747  = { \$746 [18], \$746 [18:1] };
+  assign \$757  = \$756 ;
+  assign \$763  = { \$762 [18], \$762 [18:1] };
+  assign \$764  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$911  = 5'h10;
+  assign \$923  = 1'h1;
+  assign \$925 [0] = \$924 ;
+  assign \$925 [1] = 1'h1;
+  assign \$926  = 1'h1;
+  assign \$929 [1:0] = \$928 ;
+  assign \$929 [2] = 1'h1;
+  assign \$931  = 1'h1;
+  assign \$933 [0] = \$932 ;
+  assign \$933 [1] = 1'h1;
+  assign \$934  = 1'h1;
+  assign \$938 [2:0] = \$937 ;
+  assign \$938 [3] = 1'h1;
+  assign \$943  = 1'h1;
+  assign \$945 [0] = \$944 ;
+  assign \$945 [1] = 1'h1;
+  assign \$946  = 1'h1;
+  assign \$949 [1:0] = \$948 ;
+  assign \$949 [2] = 1'h1;
+  assign \$951  = 1'h1;
+  assign \$953 [0] = \$952 ;
+  assign \$953 [1] = 1'h1;
+  assign \$954  = 1'h1;
+  assign \$1037  = { \$1036 [23], \$1036 [23], \$1036 [23], \$1036 [23], \$1036 [23:4] };
+  assign \$1040  = { \$1039 [23], \$1039 [23], \$1039 [23], \$1039 [23], \$1039 [23:4] };
+  assign \$1044  = { \$1043 [23], \$1043 [23], \$1043 [23], \$1043 [23], \$1043 [23:4] };
+  assign \$1047  = { \$1046 [23], \$1046 [23], \$1046 [23], \$1046 [23], \$1046 [23:4] };
+  assign \$1050  = { \$1049 [23], \$1049 [23], \$1049 [23], \$1049 [23], \$1049 [23:4] };
+  assign \$1054  = { \$1053 [23], \$1053 [23], \$1053 [23], \$1053 [23], \$1053 [23:4] };
+  assign \$1057  = { \$1056 [23], \$1056 [23], \$1056 [23], \$1056 [23], \$1056 [23:4] };
+  assign \$1061  = { \$1060 [23], \$1060 [23], \$1060 [23], \$1060 [23], \$1060 [23], \$1060 [23:5] };
+  assign \$1064  = { \$1063 [23], \$1063 [23], \$1063 [23], \$1063 [23], \$1063 [23], \$1063 [23:5] };
+  assign \$1068  = { \$1067 [23], \$1067 [23], \$1067 [23], \$1067 [23:3] };
+  assign \$1071  = { \$1070 [23], \$1070 [23], \$1070 [23], \$1070 [23:3] };
+  assign \$1075  = { \$1074 [23], \$1074 [23], \$1074 [23], \$1074 [23:3] };
+  assign \$1078  = { \$1077 [23], \$1077 [23], \$1077 [23], \$1077 [23:3] };
+  assign \$1081  = { \$1080 [23], \$1080 [23], \$1080 [23], \$1080 [23:3] };
+  assign \$1085  = { \$1084 [23], \$1084 [23], \$1084 [23], \$1084 [23:3] };
+  assign \$1088  = { \$1087 [23], \$1087 [23], \$1087 [23], \$1087 [23:3] };
+  assign \$1092  = { \$1091 [23], \$1091 [23], \$1091 [23], \$1091 [23], \$1091 [23], \$1091 [23:5] };
+  assign \$1095  = { \$1094 [23], \$1094 [23], \$1094 [23], \$1094 [23], \$1094 [23], \$1094 [23:5] };
+  assign \$1102  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:17] };
+  assign \$1103  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:16] };
+  assign \$1104  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:17] };
+  assign \$1105  = { mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35], mul_x[35:16] };
+  assign \$1110  = { \$1109 [21], \$1109 [21:1] };
+  assign \$1113  = { \$1112 [21], \$1112 [21:1] };
+  assign \$1116  = { \$1115 [21], \$1115 [21:1] };
+  assign \$1120  = { \$1119 [21], \$1119 [21:1] };
+  assign \$1123  = { \$1122 [21], \$1122 [21:1] };
+  assign \$1126  = { \$1125 [21], \$1125 [21:1] };
+  assign \$1131  = { \$1130 [23], \$1130 [23], \$1130 [23], \$1130 [23], \$1130 [23], \$1130 [23:5] };
+  assign \$1134  = { \$1133 [23], \$1133 [23], \$1133 [23], \$1133 [23], \$1133 [23], \$1133 [23:5] };
+  assign \$1137  = { \$1136 [23], \$1136 [23], \$1136 [23], \$1136 [23], \$1136 [23], \$1136 [23:5] };
   assign \$42  = 1'h0;
   assign \$45  = \$44 ;
   assign \$57  = 1'h0;
   assign \$60  = \$59 ;
-  assign \$1076  = \$1075 ;
+  assign \$1108  = \$1107 ;
 endmodule

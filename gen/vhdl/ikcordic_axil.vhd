@@ -798,33 +798,25 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal pre_qb_not : std_logic;
   signal pre_vld : std_logic := '0';
   signal pre_x : unsigned(17 downto 0) := "000000000000000000";
-  signal pre_x_add : unsigned(18 downto 0);
-  signal pre_x_and : std_logic;
-  signal pre_x_mux : unsigned(16 downto 0);
-  signal pre_x_mux_2 : unsigned(15 downto 0);
-  signal pre_x_mux_3 : unsigned(1 downto 0);
-  signal pre_x_xor : unsigned(15 downto 0);
+  signal pre_xr : unsigned(17 downto 0);
+  signal pre_xr_add : unsigned(17 downto 0);
+  signal pre_xr_add_2 : unsigned(18 downto 0);
+  signal pre_xr_mux : unsigned(16 downto 0);
   signal pre_y : unsigned(17 downto 0) := "000000000000000000";
-  signal pre_y_add : unsigned(18 downto 0);
-  signal pre_y_and : std_logic;
-  signal pre_y_mux : unsigned(16 downto 0);
-  signal pre_y_mux_2 : unsigned(16 downto 0);
-  signal pre_y_mux_3 : unsigned(1 downto 0);
-  signal pre_y_not : std_logic;
-  signal pre_y_xor : unsigned(15 downto 0);
+  signal pre_yr : unsigned(17 downto 0);
+  signal pre_yr_add : unsigned(18 downto 0);
+  signal pre_yr_add_2 : unsigned(18 downto 0);
+  signal pre_yr_mux : unsigned(1 downto 0);
+  signal pre_yr_mux_2 : unsigned(1 downto 0);
+  signal pre_yr_xor : unsigned(15 downto 0);
+  signal pre_yr_xor_2 : unsigned(15 downto 0);
   signal pre_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal pre_zc : unsigned(22 downto 0);
-  signal pre_zc_eq : std_logic;
-  signal pre_zc_eq_2 : std_logic;
-  signal pre_zc_eq_3 : std_logic;
-  signal pre_zc_eq_4 : std_logic;
-  signal pre_zc_eq_5 : std_logic;
-  signal pre_zc_eq_6 : std_logic;
-  signal pre_zc_eq_7 : std_logic;
-  signal pre_zc_reduce_or : std_logic;
   signal pre_zr : unsigned(22 downto 0);
-  signal r69 : unsigned(3 downto 0) := "0000";
-  signal r70 : unsigned(1 downto 0) := "00";
+  signal pre_zr_add : unsigned(22 downto 0);
+  signal pre_zr_add_2 : unsigned(22 downto 0);
+  signal pre_zr_pmux : unsigned(22 downto 0);
+  signal r70 : unsigned(3 downto 0) := "0000";
+  signal r71 : unsigned(1 downto 0) := "00";
   signal rdy_reg : std_logic := '0';
   signal s00_act : std_logic;
   signal s00_e : unsigned(4 downto 0) := "00000";
@@ -1456,7 +1448,7 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t66 : std_logic;
   signal t67 : std_logic;
   signal t68 : std_logic;
-  signal t71 : std_logic;
+  signal t69 : std_logic;
   signal t72 : std_logic;
   signal t73 : std_logic;
   signal t74 : std_logic;
@@ -1527,25 +1519,25 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t139 : std_logic;
   signal t140 : std_logic;
   signal t141 : std_logic;
-  signal t142 : unsigned(18 downto 0);
+  signal t142 : std_logic;
   signal t143 : std_logic;
   signal t144 : std_logic;
-  signal t145 : std_logic;
+  signal t145 : unsigned(18 downto 0);
   signal t146 : std_logic;
-  signal t147 : unsigned(5 downto 0);
-  signal t148 : unsigned(3 downto 0);
-  signal t149 : unsigned(3 downto 0);
+  signal t147 : std_logic;
+  signal t148 : std_logic;
+  signal t149 : std_logic;
   signal t150 : std_logic;
   signal t151 : std_logic;
   signal t152 : std_logic;
-  signal t153 : std_logic;
-  signal t154 : std_logic;
-  signal t155 : std_logic;
+  signal t153 : unsigned(5 downto 0);
+  signal t154 : unsigned(3 downto 0);
+  signal t155 : unsigned(3 downto 0);
   signal t156 : std_logic;
-  signal t157 : std_logic;
-  signal t158 : std_logic;
-  signal t159 : std_logic;
-  signal t160 : std_logic;
+  signal t157 : unsigned(15 downto 0);
+  signal t158 : unsigned(1 downto 0);
+  signal t159 : unsigned(16 downto 0);
+  signal t160 : unsigned(16 downto 0);
   signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
@@ -1556,9 +1548,22 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t168 : std_logic;
   signal t169 : std_logic;
   signal t170 : std_logic;
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
+  signal t174 : std_logic;
+  signal t175 : std_logic;
+  signal t176 : std_logic;
+  signal t177 : std_logic;
+  signal t178 : std_logic;
+  signal t179 : std_logic;
+  signal t180 : std_logic;
+  signal t181 : unsigned(15 downto 0);
+  signal t182 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal z_out_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal zck : unsigned(22 downto 0);
 begin
   rdy <= rdy_reg;
   err <= err_reg;
@@ -1566,80 +1571,6 @@ begin
   y_out <= signed(y_out_reg);
   z_out <= signed(z_out_reg);
 
-
-  -- ==== pre ====
-  pre_abs_y_neg <= to_unsigned(0, 16) - in_y;
-  pre_abs_y <= pre_abs_y_neg when in_y(15) = '1' else unsigned'("0" & in_y(14 downto 0));
-  pre_dom_err_eq <= '1' when unsigned'(in_mode & in_ori) = unsigned'("11") else '0';
-  pre_dom_err_eq_2 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("10") else '0';
-  pre_dom_err_eq_3 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("01") else '0';
-  pre_dom_err_ge <= '1' when signed(unsigned'("0" &
-        pre_abs_y)) >= signed(unsigned(resize(signed(in_x), 17))) else '0';
-  pre_dom_err_gt <= '1' when signed(in_z) > signed(unsigned'("0011001001000110")) else '0';
-  pre_dom_err_gt_2 <= '1' when signed(in_z) > signed(unsigned'("0001000111100100")) else '0';
-  pre_dom_err_le <= '1' when signed(in_x) <= signed(unsigned'("0000000000000000")) else '0';
-  pre_dom_err_logic_not <= '1' when in_x = 0 else '0';
-  pre_dom_err_logic_not_2 <= '1' when in_y = 0 else '0';
-  pre_dom_err_and <= pre_dom_err_logic_not and pre_dom_err_logic_not_2;
-  pre_dom_err_lt <= '1' when signed(in_z) < signed(unsigned'("1100110110111010")) else '0';
-  pre_dom_err_lt_2 <= '1' when signed(in_z) < signed(unsigned'("1110111000011100")) else '0';
-  pre_dom_err_or <= pre_dom_err_gt or pre_dom_err_lt;
-  pre_dom_err_or_2 <= pre_dom_err_gt_2 or pre_dom_err_lt_2;
-  pre_dom_err_or_3 <= pre_dom_err_le or pre_dom_err_ge;
-  pre_dom_err <= pre_dom_err_or_3 when pre_dom_err_eq = '1' else
-      pre_dom_err_or_2 when pre_dom_err_eq_2 = '1' else
-      pre_dom_err_and when pre_dom_err_eq_3 = '1' else
-      pre_dom_err_or;
-  pre_nx <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
-  pre_qa_gt <= '1' when signed(unsigned'(in_z &
-        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  pre_qa_lt <= '1' when signed(unsigned'(in_z &
-        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
-  pre_qa_or <= pre_qa_gt or pre_qa_lt;
-  pre_qa <= in_x(15) when in_ori = '1' else pre_qa_or;
-  pre_qb_not <= not in_z(15);
-  pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
-  pre_y_not <= not pre_qb;
-  pre_zc_eq <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("111") else '0';
-  pre_zc_eq_2 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("110") else '0';
-  pre_zc_eq_3 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("101") else '0';
-  pre_zc_eq_4 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("100") else '0';
-  pre_zc_eq_5 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("011") else '0';
-  pre_zc_eq_6 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("010") else '0';
-  pre_zc_eq_7 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("001") else '0';
-  pre_zc_reduce_or <= '1' when unsigned'(pre_zc_eq_4 & pre_zc_eq_3 & pre_zc_eq_2 &
-        pre_zc_eq) /= 0 else '0';
-  pre_zc <= unsigned'("11111100110110111100000") when pre_zc_eq_7 = '1' else
-      unsigned'("00001001011011001011111") when pre_zc_eq_6 = '1' else
-      unsigned'("11110110100100110100001") when pre_zc_eq_5 = '1' else
-      unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
-      unsigned'("00000011001001000100000");
-  pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t105 <= not in_ori;
-  t68 <= in_mode and t105;
-  pre_x_mux_2 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
-  t106 <= not in_mode;
-  pre_x_and <= t106 and pre_qa;
-  pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t106 and pre_y_not;
-  pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_mux_2 <= unsigned'("00000000000000000") when t68 = '1' else pre_y_mux;
-  t67 <= t106 and pre_qb;
-  pre_x_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
-        pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
-        pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
-        pre_x_mux_3(1) & pre_x_mux_3);
-  pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t67)), 19));
-  t150 <= in_ori when in_mode = '1' else pre_qa;
-  pre_y_mux_3 <= unsigned'("11") when t150 = '1' else unsigned'("00");
-  pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
-        pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
-        pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
-        pre_y_mux_3);
-  pre_y_add <= unsigned(resize(signed(unsigned'(pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t150)), 19));
 
   -- ==== msr ====
   msr_cv_not <= not pre_mode;
@@ -1654,36 +1585,36 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t107 <= not pre_err;
-  msr_cv <= msr_cv_and and t107;
-  msr_hv <= msr_hv_and and t107;
+  t110 <= not pre_err;
+  msr_cv <= msr_cv_and and t110;
+  msr_hv <= msr_hv_and and t110;
   t9 <= msr_hv and msr_u_smaller;
   msr_x_next <= pre_y when t9 = '1' else pre_x;
   msr_y_next <= pre_x when t9 = '1' else pre_y;
-  t109 <= pre_x(8) or pre_x(9);
-  t112 <= pre_x(12) or pre_x(13);
-  t114 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t114 = '1' else unsigned'("0" & pre_x(13));
-  t113 <= t112 or t114;
-  t115 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t115 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t113 = '1' else unsigned'("0" &
+  t112 <= pre_x(8) or pre_x(9);
+  t115 <= pre_x(12) or pre_x(13);
+  t117 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t117 = '1' else unsigned'("0" & pre_x(13));
+  t116 <= t115 or t117;
+  t118 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t118 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t116 = '1' else unsigned'("0" &
         msr_msb_x_mux_2);
-  t110 <= t109 or t115;
-  t111 <= t110 or t113;
-  t116 <= pre_x(4) or pre_x(5);
-  t118 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t118 = '1' else unsigned'("0" & pre_x(5));
-  t117 <= t116 or t118;
-  t119 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t119;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t117;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t111;
+  t113 <= t112 or t118;
+  t114 <= t113 or t116;
+  t119 <= pre_x(4) or pre_x(5);
+  t121 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t121 = '1' else unsigned'("0" & pre_x(5));
+  t120 <= t119 or t121;
+  t122 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t122;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t120;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t114;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t119 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t117 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t122 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t120 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t111 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t114 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1768,30 +1699,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t120 <= pre_y(8) or pre_y(9);
-  t123 <= pre_y(12) or pre_y(13);
-  t125 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t125 = '1' else unsigned'("0" & pre_y(13));
-  t124 <= t123 or t125;
-  t126 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t126 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t124 = '1' else unsigned'("0" &
+  t123 <= pre_y(8) or pre_y(9);
+  t126 <= pre_y(12) or pre_y(13);
+  t128 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t128 = '1' else unsigned'("0" & pre_y(13));
+  t127 <= t126 or t128;
+  t129 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t129 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t127 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t121 <= t120 or t126;
-  t122 <= t121 or t124;
-  t127 <= pre_y(4) or pre_y(5);
-  t129 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t129 = '1' else unsigned'("0" & pre_y(5));
-  t128 <= t127 or t129;
-  t130 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t130;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t128;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t122;
+  t124 <= t123 or t129;
+  t125 <= t124 or t127;
+  t130 <= pre_y(4) or pre_y(5);
+  t132 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t132 = '1' else unsigned'("0" & pre_y(5));
+  t131 <= t130 or t132;
+  t133 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t133;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t131;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t125;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t130 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t128 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t133 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t131 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t122 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t125 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1884,31 +1815,31 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t131 <= msr_mag(8) or msr_mag(9);
-  t134 <= msr_mag(12) or msr_mag(13);
-  t136 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t136 = '1' else unsigned'("0" & msr_mag(13));
-  t135 <= t134 or t136;
-  t137 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t137 = '1' else unsigned'("0" &
+  t134 <= msr_mag(8) or msr_mag(9);
+  t137 <= msr_mag(12) or msr_mag(13);
+  t139 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t139 = '1' else unsigned'("0" & msr_mag(13));
+  t138 <= t137 or t139;
+  t140 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t140 = '1' else unsigned'("0" &
         msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t135 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t138 = '1' else unsigned'("0" &
         msr_msb_mag_mux_2);
-  t132 <= t131 or t137;
-  t133 <= t132 or t135;
-  t138 <= msr_mag(4) or msr_mag(5);
-  t140 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t140 = '1' else unsigned'("0" & msr_mag(5));
-  t139 <= t138 or t140;
-  t141 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t141;
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t139;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t133;
+  t135 <= t134 or t140;
+  t136 <= t135 or t138;
+  t141 <= msr_mag(4) or msr_mag(5);
+  t143 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t143 = '1' else unsigned'("0" & msr_mag(5));
+  t142 <= t141 or t143;
+  t144 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t144;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t142;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t136;
   msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t141 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t139 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t144 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t142 = '1' else unsigned'("0" &
         msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t133 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t136 = '1' else unsigned'("0" &
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
@@ -1992,73 +1923,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t148 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t148;
-  t170 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t108 <= not t170;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000001") else '0';
+  t154 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t154;
+  t182 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t111 <= not t182;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2095,69 +2026,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2197,17 +2128,11 @@ begin
   msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
   msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
 
-  -- ==== other logic ====
-  t72 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
-  t73 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
-  t75 <= not msr_hv;
-  t74 <= '1' when unsigned'(sclr & rst & t75) /= 0 else '0';
+  -- ==== r71 ====
+  t153 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
 
   -- ==== r70 ====
-  t147 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
-
-  -- ==== r69 ====
-  t149 <= t147(3 downto 0) when msr_hv = '1' else t148;
+  t155 <= t153(3 downto 0) when msr_hv = '1' else t154;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2244,7 +2169,7 @@ begin
   scl_e_add <= resize(scl_opsh, 5) + resize(msr_k, 5);
   scl_e_next <= scl_e_add + resize(scl_e_mux, 5);
   scl_p1 <= shift_left(msr_x, to_integer(msr_k));
-  scl_p2 <= shift_left(msr_y, to_integer(unsigned'(r70 & r69)));
+  scl_p2 <= shift_left(msr_y, to_integer(unsigned'(r71 & r70)));
   scl_x_mux <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
   scl_x_add <= unsigned'(scl_p1 & "1") + unsigned'(scl_x_mux & "0");
   scl_y_and <= scl_hv and msr_neg;
@@ -2279,8 +2204,8 @@ begin
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
   s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
-  t86 <= not s00_pos;
-  t11 <= t86 and s00_act;
+  t88 <= not s00_pos;
+  t11 <= t88 and s00_act;
   s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
@@ -2288,8 +2213,8 @@ begin
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
   s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
-  t151 <= s00_pos xor scl_mode;
-  t10 <= t151 and s00_act;
+  t162 <= s00_pos xor scl_mode;
+  t10 <= t162 and s00_act;
   s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
@@ -2317,8 +2242,8 @@ begin
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
   s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
-  t87 <= not s01_pos;
-  t14 <= t87 and s01_act;
+  t89 <= not s01_pos;
+  t14 <= t89 and s01_act;
   s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
   s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
@@ -2327,8 +2252,8 @@ begin
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t152 <= s01_pos xor s00_mode;
-  t13 <= t152 and s01_act;
+  t163 <= s01_pos xor s00_mode;
+  t13 <= t163 and s01_act;
   s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
   s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2357,8 +2282,8 @@ begin
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
   s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
-  t88 <= not s02_pos;
-  t17 <= t88 and s02_act;
+  t90 <= not s02_pos;
+  t17 <= t90 and s02_act;
   s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
   s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
@@ -2367,8 +2292,8 @@ begin
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t153 <= s02_pos xor s01_mode;
-  t16 <= t153 and s02_act;
+  t164 <= s02_pos xor s01_mode;
+  t16 <= t164 and s02_act;
   s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
   s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2397,8 +2322,8 @@ begin
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
   s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
-  t89 <= not s03_pos;
-  t20 <= t89 and s03_act;
+  t91 <= not s03_pos;
+  t20 <= t91 and s03_act;
   s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
   s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
@@ -2407,8 +2332,8 @@ begin
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t154 <= s03_pos xor s02_mode;
-  t19 <= t154 and s03_act;
+  t165 <= s03_pos xor s02_mode;
+  t19 <= t165 and s03_act;
   s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
   s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2438,8 +2363,8 @@ begin
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
   s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
-  t90 <= not s04_pos;
-  t23 <= t90 and s04_act;
+  t92 <= not s04_pos;
+  t23 <= t92 and s04_act;
   s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
   s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
@@ -2448,8 +2373,8 @@ begin
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t155 <= s04_pos xor s03_mode;
-  t22 <= t155 and s04_act;
+  t166 <= s04_pos xor s03_mode;
+  t22 <= t166 and s04_act;
   s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
   s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2478,8 +2403,8 @@ begin
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
   s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
-  t91 <= not s05_pos;
-  t26 <= t91 and s05_act;
+  t93 <= not s05_pos;
+  t26 <= t93 and s05_act;
   s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
   s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
@@ -2488,8 +2413,8 @@ begin
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t156 <= s05_pos xor s04_mode;
-  t25 <= t156 and s05_act;
+  t167 <= s05_pos xor s04_mode;
+  t25 <= t167 and s05_act;
   s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
   s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2516,8 +2441,8 @@ begin
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
   s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
-  t92 <= not s06_pos;
-  t29 <= t92 and s06_act;
+  t94 <= not s06_pos;
+  t29 <= t94 and s06_act;
   s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
   s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
@@ -2526,8 +2451,8 @@ begin
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t157 <= s06_pos xor s05_mode;
-  t28 <= t157 and s06_act;
+  t168 <= s06_pos xor s05_mode;
+  t28 <= t168 and s06_act;
   s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2554,8 +2479,8 @@ begin
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
   s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
-  t93 <= not s07_pos;
-  t32 <= t93 and s07_act;
+  t95 <= not s07_pos;
+  t32 <= t95 and s07_act;
   s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
   s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
@@ -2564,8 +2489,8 @@ begin
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t158 <= s07_pos xor s06_mode;
-  t31 <= t158 and s07_act;
+  t169 <= s07_pos xor s06_mode;
+  t31 <= t169 and s07_act;
   s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
   s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2594,8 +2519,8 @@ begin
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
   s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
-  t94 <= not s08_pos;
-  t35 <= t94 and s08_act;
+  t96 <= not s08_pos;
+  t35 <= t96 and s08_act;
   s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
   s08_y_xor <= s08_y_and xor t35;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
@@ -2604,8 +2529,8 @@ begin
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t159 <= s08_pos xor s07_mode;
-  t34 <= t159 and s08_act;
+  t170 <= s08_pos xor s07_mode;
+  t34 <= t170 and s08_act;
   s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
   s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2634,8 +2559,8 @@ begin
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
   s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
-  t95 <= not s09_pos;
-  t38 <= t95 and s09_act;
+  t97 <= not s09_pos;
+  t38 <= t97 and s09_act;
   s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
   s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
@@ -2644,8 +2569,8 @@ begin
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t160 <= s09_pos xor s08_mode;
-  t37 <= t160 and s09_act;
+  t171 <= s09_pos xor s08_mode;
+  t37 <= t171 and s09_act;
   s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
   s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2673,8 +2598,8 @@ begin
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
   s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
-  t96 <= not s10_pos;
-  t41 <= t96 and s10_act;
+  t98 <= not s10_pos;
+  t41 <= t98 and s10_act;
   s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
   s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
@@ -2683,8 +2608,8 @@ begin
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t161 <= s10_pos xor s09_mode;
-  t40 <= t161 and s10_act;
+  t172 <= s10_pos xor s09_mode;
+  t40 <= t172 and s10_act;
   s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
   s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2712,8 +2637,8 @@ begin
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
   s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
-  t97 <= not s11_pos;
-  t44 <= t97 and s11_act;
+  t99 <= not s11_pos;
+  t44 <= t99 and s11_act;
   s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
   s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
@@ -2722,8 +2647,8 @@ begin
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t162 <= s11_pos xor s10_mode;
-  t43 <= t162 and s11_act;
+  t173 <= s11_pos xor s10_mode;
+  t43 <= t173 and s11_act;
   s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2751,8 +2676,8 @@ begin
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
   s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
-  t98 <= not s12_pos;
-  t47 <= t98 and s12_act;
+  t100 <= not s12_pos;
+  t47 <= t100 and s12_act;
   s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
   s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
@@ -2761,8 +2686,8 @@ begin
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t163 <= s12_pos xor s11_mode;
-  t46 <= t163 and s12_act;
+  t174 <= s12_pos xor s11_mode;
+  t46 <= t174 and s12_act;
   s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
   s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2790,8 +2715,8 @@ begin
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
   s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
-  t99 <= not s13_pos;
-  t50 <= t99 and s13_act;
+  t101 <= not s13_pos;
+  t50 <= t101 and s13_act;
   s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
   s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
@@ -2800,8 +2725,8 @@ begin
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t164 <= s13_pos xor s12_mode;
-  t49 <= t164 and s13_act;
+  t175 <= s13_pos xor s12_mode;
+  t49 <= t175 and s13_act;
   s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
   s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2831,8 +2756,8 @@ begin
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
   s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
-  t100 <= not s14_pos;
-  t53 <= t100 and s14_act;
+  t102 <= not s14_pos;
+  t53 <= t102 and s14_act;
   s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
   s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
@@ -2841,8 +2766,8 @@ begin
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t165 <= s14_pos xor s13_mode;
-  t52 <= t165 and s14_act;
+  t176 <= s14_pos xor s13_mode;
+  t52 <= t176 and s14_act;
   s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
   s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2872,8 +2797,8 @@ begin
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
   s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
-  t101 <= not s15_pos;
-  t56 <= t101 and s15_act;
+  t103 <= not s15_pos;
+  t56 <= t103 and s15_act;
   s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
   s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
@@ -2882,8 +2807,8 @@ begin
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t166 <= s15_pos xor s14_mode;
-  t55 <= t166 and s15_act;
+  t177 <= s15_pos xor s14_mode;
+  t55 <= t177 and s15_act;
   s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
   s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2912,8 +2837,8 @@ begin
   s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
   s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
-  t102 <= not s16_pos;
-  t59 <= t102 and s16_act;
+  t104 <= not s16_pos;
+  t59 <= t104 and s16_act;
   s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
   s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
@@ -2922,8 +2847,8 @@ begin
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t167 <= s16_pos xor s15_mode;
-  t58 <= t167 and s16_act;
+  t178 <= s16_pos xor s15_mode;
+  t58 <= t178 and s16_act;
   s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
   s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2952,8 +2877,8 @@ begin
   s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
   s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
-  t103 <= not s17_pos;
-  t62 <= t103 and s17_act;
+  t105 <= not s17_pos;
+  t62 <= t105 and s17_act;
   s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
   s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
@@ -2962,8 +2887,8 @@ begin
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t168 <= s17_pos xor s16_mode;
-  t61 <= t168 and s17_act;
+  t179 <= s17_pos xor s16_mode;
+  t61 <= t179 and s17_act;
   s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
   s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2992,8 +2917,8 @@ begin
   s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
   s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
-  t104 <= not s18_pos;
-  t65 <= t104 and s18_act;
+  t106 <= not s18_pos;
+  t65 <= t106 and s18_act;
   s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
   s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
@@ -3002,8 +2927,8 @@ begin
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t169 <= s18_pos xor s17_mode;
-  t64 <= t169 and s18_act;
+  t180 <= s18_pos xor s17_mode;
+  t64 <= t180 and s18_act;
   s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
   s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3034,29 +2959,29 @@ begin
   op_ovx_gt_3 <= '1' when signed(t5(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
   op_ovx_lt_3 <= '1' when signed(t5(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   op_ovx_or_3 <= op_ovx_gt_3 or op_ovx_lt_3;
-  t76 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t77 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t81 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  op_ovy_or <= t76 or t81;
-  op_vy_mux <= unsigned'("100000000000000000") when t81 = '1' else t2(21 downto 4);
-  op_vy_mux_2 <= unsigned'("011111111111111111") when t76 = '1' else op_vy_mux;
-  t82 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  op_ovy_or_2 <= t77 or t82;
-  op_vy_mux_3 <= unsigned'("100000000000000000") when t82 = '1' else t4(20 downto 3);
-  op_vy_mux_4 <= unsigned'("011111111111111111") when t77 = '1' else op_vy_mux_3;
-  t145 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
-  op_ovx <= op_ovx_or_2 when t145 = '1' else
+  t78 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t79 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t83 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovy_or <= t78 or t83;
+  op_vy_mux <= unsigned'("100000000000000000") when t83 = '1' else t2(21 downto 4);
+  op_vy_mux_2 <= unsigned'("011111111111111111") when t78 = '1' else op_vy_mux;
+  t84 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovy_or_2 <= t79 or t84;
+  op_vy_mux_3 <= unsigned'("100000000000000000") when t84 = '1' else t4(20 downto 3);
+  op_vy_mux_4 <= unsigned'("011111111111111111") when t79 = '1' else op_vy_mux_3;
+  t148 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
+  op_ovx <= op_ovx_or_2 when t148 = '1' else
       op_ovx_or_3 when op_ovx_reduce_or = '1' else
       op_ovx_or;
   op_err_or <= s18_err or op_ovx;
   op_x_next <= op_x_mux when op_ovx = '1' else op_x_add(18 downto 1);
-  t146 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
-  op_ovy <= op_ovy_or_2 when t145 = '1' else
-      op_ovy_or when t146 = '1' else
+  t149 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
+  op_ovy <= op_ovy_or_2 when t148 = '1' else
+      op_ovy_or when t149 = '1' else
       '0';
   op_err_next <= op_err_or or op_ovy;
-  op_vy <= op_vy_mux_4 when t145 = '1' else
-      op_vy_mux_2 when t146 = '1' else
+  op_vy <= op_vy_mux_4 when t148 = '1' else
+      op_vy_mux_2 when t149 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== mul ====
@@ -3071,42 +2996,131 @@ begin
   norm_sat_not <= not mul_ori;
   t7 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
   t8 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t79 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t80 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t84 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_2 <= t79 or t84;
+  t81 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t82 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t86 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_2 <= t81 or t86;
   norm_sat_and <= norm_sat_or_2 and norm_sat_not;
-  norm_yo_mux <= unsigned'("1000000000000000") when t84 = '1' else t7(16 downto 1);
-  norm_yo_mux_2 <= unsigned'("0111111111111111") when t79 = '1' else norm_yo_mux;
+  norm_yo_mux <= unsigned'("1000000000000000") when t86 = '1' else t7(16 downto 1);
+  norm_yo_mux_2 <= unsigned'("0111111111111111") when t81 = '1' else norm_yo_mux;
   norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
-  t85 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_4 <= t80 or t85;
+  t87 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_4 <= t82 or t87;
   norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
-  norm_zo_mux <= unsigned'("1000000000000000") when t85 = '1' else t8(20 downto 5);
-  norm_zo_mux_2 <= unsigned'("0111111111111111") when t80 = '1' else norm_zo_mux;
+  norm_zo_mux <= unsigned'("1000000000000000") when t87 = '1' else t8(20 downto 5);
+  norm_zo_mux_2 <= unsigned'("0111111111111111") when t82 = '1' else norm_zo_mux;
   norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
-  t143 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
-  t144 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
-  t71 <= '1' when unsigned'(t144 & t143) /= 0 else '0';
-  t142 <= mul_x(34 downto 16) when t71 = '1' else mul_x(35 downto 17);
+  t146 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
+  t147 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
+  t73 <= '1' when unsigned'(t147 & t146) /= 0 else '0';
+  t145 <= mul_x(34 downto 16) when t73 = '1' else mul_x(35 downto 17);
   t6 <= unsigned(resize(signed(unsigned'(mul_x(35) &
-        t142)), 21)) + unsigned'("000000000000000000001");
-  t78 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t83 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  norm_sat_or <= t78 or t83;
+        t145)), 21)) + unsigned'("000000000000000000001");
+  t80 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t85 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  norm_sat_or <= t80 or t85;
   norm_sat_or_3 <= norm_sat_or or norm_sat_and;
   norm_sat <= norm_sat_or_3 or norm_sat_and_2;
-  norm_xo_mux <= unsigned'("1000000000000000") when t83 = '1' else t6(16 downto 1);
-  norm_xo <= unsigned'("0111111111111111") when t78 = '1' else norm_xo_mux;
+  norm_xo_mux <= unsigned'("1000000000000000") when t85 = '1' else t6(16 downto 1);
+  norm_xo <= unsigned'("0111111111111111") when t80 = '1' else norm_xo_mux;
 
   -- ==== err ====
   err_or <= mul_err or norm_sat;
   err_and <= mul_vld and err_or;
 
+  -- ==== pre ====
+  pre_abs_y_neg <= to_unsigned(0, 16) - in_y;
+  pre_abs_y <= pre_abs_y_neg when in_y(15) = '1' else unsigned'("0" & in_y(14 downto 0));
+  pre_dom_err_eq <= '1' when unsigned'(in_mode & in_ori) = unsigned'("11") else '0';
+  pre_dom_err_eq_2 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("10") else '0';
+  pre_dom_err_eq_3 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("01") else '0';
+  pre_dom_err_ge <= '1' when signed(unsigned'("0" &
+        pre_abs_y)) >= signed(unsigned(resize(signed(in_x), 17))) else '0';
+  pre_dom_err_gt <= '1' when signed(in_z) > signed(unsigned'("0011001001000110")) else '0';
+  pre_dom_err_gt_2 <= '1' when signed(in_z) > signed(unsigned'("0001000111100100")) else '0';
+  pre_dom_err_le <= '1' when signed(in_x) <= signed(unsigned'("0000000000000000")) else '0';
+  pre_dom_err_logic_not <= '1' when in_x = 0 else '0';
+  pre_dom_err_logic_not_2 <= '1' when in_y = 0 else '0';
+  pre_dom_err_and <= pre_dom_err_logic_not and pre_dom_err_logic_not_2;
+  pre_dom_err_lt <= '1' when signed(in_z) < signed(unsigned'("1100110110111010")) else '0';
+  pre_dom_err_lt_2 <= '1' when signed(in_z) < signed(unsigned'("1110111000011100")) else '0';
+  pre_dom_err_or <= pre_dom_err_gt or pre_dom_err_lt;
+  pre_dom_err_or_2 <= pre_dom_err_gt_2 or pre_dom_err_lt_2;
+  pre_dom_err_or_3 <= pre_dom_err_le or pre_dom_err_ge;
+  pre_dom_err <= pre_dom_err_or_3 when pre_dom_err_eq = '1' else
+      pre_dom_err_or_2 when pre_dom_err_eq_2 = '1' else
+      pre_dom_err_and when pre_dom_err_eq_3 = '1' else
+      pre_dom_err_or;
+  pre_nx <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
+  pre_qa_gt <= '1' when signed(unsigned'(in_z &
+        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
+  pre_qa_lt <= '1' when signed(unsigned'(in_z &
+        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
+  pre_qa_or <= pre_qa_gt or pre_qa_lt;
+  pre_qa <= in_x(15) when in_ori = '1' else pre_qa_or;
+  pre_qb_not <= not in_z(15);
+  pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
+  pre_xr_mux <= unsigned'(in_x(15) & in_x) when in_mode = '1' else pre_nx;
+  t107 <= not in_ori;
+  t68 <= in_mode and t107;
+  t108 <= not in_mode;
+  t67 <= t108 and pre_qb;
+  t109 <= not pre_qb;
+  t69 <= t108 and t109;
+  t150 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
+  t151 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
+  t72 <= '1' when unsigned'(t151 & t150) /= 0 else '0';
+  t152 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("01") else '0';
+  pre_zr_pmux <= unsigned'("11110110100100110100001") when t152 = '1' else
+      unsigned'("00000000000000000000000") when t72 = '1' else
+      unsigned'("00001001011011001011111");
+  pre_zr_add_2 <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zr_pmux;
+  t156 <= in_ori when in_mode = '1' else '0';
+  pre_yr_mux <= unsigned'("11") when t156 = '1' else unsigned'("00");
+  pre_yr_xor <= in_y xor unsigned'(pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
+        pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
+        pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux);
+  t157 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
+  t158 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  t159 <= pre_nx when t69 = '1' else unsigned'(in_x(15) & in_x);
+  t160 <= unsigned'("00000000000000000") when t68 = '1' else t159;
+  pre_yr_add <= unsigned(resize(signed(unsigned'(t160 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t156)), 19));
+  t161 <= in_ori when in_mode = '1' else '1';
+  pre_yr_mux_2 <= unsigned'("11") when t161 = '1' else unsigned'("00");
+  pre_yr_xor_2 <= in_y xor unsigned'(pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
+        pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
+        pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
+        pre_yr_mux_2(1) & pre_yr_mux_2);
+  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t160 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t161)), 19));
+  pre_yr <= pre_yr_add_2(18 downto 1) when pre_qa = '1' else pre_yr_add(18 downto 1);
+  t181 <= t157 xor unsigned'(t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) &
+        t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158);
+  pre_xr_add <= unsigned(resize(signed(unsigned'(in_x &
+        "1")), 18)) + unsigned(resize(signed(unsigned'(t181 & t67)), 18));
+  pre_xr_add_2 <= unsigned(resize(signed(unsigned'(pre_xr_mux &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(t181 & t67)), 19));
+  pre_xr <= pre_xr_add_2(18 downto 1) when pre_qa = '1' else unsigned'(pre_xr_add(17) &
+        pre_xr_add(17 downto 1));
+  pre_zr_add <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + zck;
+  pre_zr <= pre_zr_add_2 when pre_qa = '1' else pre_zr_add;
+
+  -- ==== other logic ====
+  t74 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
+  t75 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
+  t77 <= not msr_hv;
+  t76 <= '1' when unsigned'(sclr & rst & t77) /= 0 else '0';
+
+  -- ==== zck ====
+  zck <= unsigned'("11111100110110111100000") when t152 = '1' else
+      unsigned'("00000000000000000000000") when t72 = '1' else
+      unsigned'("00000011001001000100000");
+
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t72 = '1' then
+      if t74 = '1' then
         x_out_reg <= "0000000000000000";
         y_out_reg <= "0000000000000000";
         z_out_reg <= "0000000000000000";
@@ -3121,7 +3135,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t72 = '1' then
+      if t74 = '1' then
         in_mode <= '0';
         in_ori <= '0';
         in_x <= "0000000000000000";
@@ -3140,7 +3154,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t72 = '1' then
+      if t74 = '1' then
         err_reg <= '0';
         in_vld <= '0';
         msr_err <= '0';
@@ -3170,7 +3184,7 @@ begin
         pre_x <= "000000000000000000";
         pre_y <= "000000000000000000";
         pre_z <= "00000000000000000000000";
-        r69 <= "0000";
+        r70 <= "0000";
         rdy_reg <= '0';
         s00_e <= "00000";
         s00_err <= '0';
@@ -3359,10 +3373,10 @@ begin
         pre_mode <= in_mode;
         pre_ori <= in_ori;
         pre_vld <= in_vld;
-        pre_x <= pre_x_add(18 downto 1);
-        pre_y <= pre_y_add(18 downto 1);
+        pre_x <= pre_xr;
+        pre_y <= pre_yr;
         pre_z <= pre_zr;
-        r69 <= t149;
+        r70 <= t155;
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3531,7 +3545,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t73 = '1' then
+      if t75 = '1' then
         msr_x <= "000000000000000000";
         msr_y <= "000000000000000000";
         msr_z <= "00000000000000000000000";
@@ -3546,12 +3560,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t76 = '1' then
         msr_j <= "0000";
-        r70 <= "00";
+        r71 <= "00";
       else
         msr_j <= msr_j_next;
-        r70 <= t147(5 downto 4);
+        r71 <= t153(5 downto 4);
       end if;
     end if;
   end process;

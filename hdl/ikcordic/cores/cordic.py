@@ -521,17 +521,25 @@ class Cordic(wiring.Component):
         m.d.comb += nx.eq(-x)
         px, py, pz = (Signal(signed(W + 2), name="pre_xr"), Signal(signed(W + 2), name="pre_yr"),
                       Signal(signed(p.z_width + 1), name="pre_zr"))
-        m.d.comb += [
-            px.eq(_add_sub(Mux(circ & qa, nx, x), Mux(hyp & ~vec, 0, y), circ & qb)),
-            py.eq(_add_sub(Mux(hyp & ~vec, 0, Mux(circ & ~qb, nx, x)), y,
-                           Mux(circ, qa, vec))),
-        ]
-        zc = Signal(signed(p.z_width), name="pre_zc")
-        with m.Switch(Cat(qb, qa, hyp)):
-            for code, const in enumerate(p.pre_z_const):
-                with m.Case(code):
-                    m.d.comb += zc.eq(const)
-        m.d.comb += pz.eq(zi + zc)
+        # qa of rotation is z against +-pi/2, a compare chain: each output is computed for
+        # both values of qa, side by side, and qa selects last (no chain after the compare).
+        both = []
+        for qa_k in (C(0, 1), C(1, 1)):
+            xk, yk = Signal(signed(W + 2)), Signal(signed(W + 2))
+            zk, zck = Signal(signed(p.z_width + 1)), Signal(signed(p.z_width))
+            m.d.comb += [
+                xk.eq(_add_sub(Mux(circ & qa_k, nx, x), Mux(hyp & ~vec, 0, y), circ & qb)),
+                yk.eq(_add_sub(Mux(hyp & ~vec, 0, Mux(circ & ~qb, nx, x)), y,
+                               Mux(circ, qa_k, vec))),
+            ]
+            with m.Switch(Cat(qb, qa_k, hyp)):
+                for code, const in enumerate(p.pre_z_const):
+                    with m.Case(code):
+                        m.d.comb += zck.eq(const)
+            m.d.comb += zk.eq(zi + zck)
+            both.append((xk, yk, zk))
+        (x0, y0, z0), (x1, y1, z1) = both
+        m.d.comb += [px.eq(Mux(qa, x1, x0)), py.eq(Mux(qa, y1, y0)), pz.eq(Mux(qa, z1, z0))]
         with m.If(self.ce):
             # (a sample with a domain error is zeroed in "msr": the check is not on this
             # rank's data path)
