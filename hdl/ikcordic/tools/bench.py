@@ -56,6 +56,10 @@ SIMULATORS = ("icarus", "verilator", "ghdl")
 #: cycles (the design at its filing) as the latency baseline. Kept for the ratios: that
 #: design is gone.
 ONE_BRANCH = {"cycles": 199, "issue_cycles": 193, "ops": 95, "top_lut4": 5923, "top_ff": 3191}
+#: The eight-branch co-processor before the timing work of issue #13 (the register after the
+#: microcode ROM, ...), routed by ``make fpga`` (seed 1) at commit 2703372. Kept for the
+#: ratio: shorter microseconds must not come from more cycles than they save.
+BEFORE_TIMING = {"fmax_mhz": 66.03, "cycles": 210, "commit": "2703372"}
 
 FULL = dict(float_n=100_000, loop_n=2000, lm_n=200, fixed_n=10_000, circle_points=400,
             sim_poses={"icarus": 40, "verilator": 400, "ghdl": 20}, cordic_n=20_000, repeat=3,
@@ -431,6 +435,14 @@ def format_table(d: dict) -> str:
                      f"{routed['us_per_ik']:.2f} us at {routed['fmax_mhz']:.2f} MHz",
                      f"{rtl['cycles_start_to_end']} cycles; make fpga, seed {routed['seed']}",
                      f"paper: {PAPER['period_ms']} ms"))
+        old = BEFORE_TIMING
+        old_us = old["cycles"] / old["fmax_mhz"]
+        rows.append(("  vs before the timing work (#13)",
+                     f"{routed['us_per_ik']:.2f} us, {rtl['cycles_start_to_end']} cycles",
+                     f"{old_us:.2f} us at {old['fmax_mhz']:.2f} MHz, {old['cycles']} cycles "
+                     f"(commit {old['commit']})",
+                     f"{routed['us_per_ik'] / old_us:.3f} (cycles "
+                     f"{rtl['cycles_start_to_end'] / old['cycles']:.3f})"))
     else:
         rows.append(("us per IK at routed Fmax", "not measured",
                      routed.get("reason", "run make fpga (build/fpga/ikcordic_top)"), ""))
