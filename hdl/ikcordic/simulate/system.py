@@ -5,7 +5,7 @@ on its bus (``sim/system/``), built with Verilator and run from Python.
   GCC and picolibc) into RAM images;
 - :func:`build_model` makes the Verilator executable of ``sim/system/system_top.v`` with the
   committed ``gen/verilog/ikcordic_top.v`` and PicoRV32 from ``pythondata-cpu-picorv32``
-  (once per set of sources: a stamp holds their hash);
+  (once per set of sources, in a directory named by their hash);
 - :func:`run` loads a program and a job (:func:`write_job`), clocks the system to the
   firmware's exit and parses the testbench's log (``sim/system/harness.cpp``) into a
   :class:`Run`: per pose the status, the CPU's cycle count of the IK call, the joints, and
@@ -168,11 +168,15 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
               "IKC_BASE": mm["IKC_BASE"], "RESULT_BASE": mm["RESULT_BASE"],
               "IRQ_VECTOR": mm["IRQ_VECTOR"], "IKC_IRQ": mm["IKC_IRQ"],
               "WAIT_STATES": wait_states, "COPROC": int(coproc)}
-    exe = out / "obj" / "Vsystem_top"
     if not coproc:
         del files["coproc"]
     digest = hashlib.sha256(b"".join(p.read_bytes() for p in files.values()) + repr(
         (params, importlib.metadata.version("verilator"))).encode()).hexdigest()
+    # one directory per set of sources: two checkouts with different designs (or a test run
+    # beside make bench) each keep their own executable instead of rebuilding one under the
+    # other's feet
+    out = out / digest[:16]
+    exe = out / "obj" / "Vsystem_top"
     stamp = out / ".build-stamp"
     if exe.is_file() and stamp.is_file() and stamp.read_text() == digest:
         return exe
@@ -193,6 +197,9 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
         r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
     if r.returncode or not exe.is_file():
         raise SystemSimError(f"building the system with Verilator failed (log: {log})")
+    for f in (out / "obj").iterdir():        # the objects (about 140 MB): only the executable
+        if f != exe and f.is_file():         # is kept, a rebuild starts from nothing anyway
+            f.unlink()
     stamp.write_text(digest)
     return exe
 
