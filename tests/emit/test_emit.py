@@ -14,6 +14,7 @@ synchronous reset and a clock enable. The proofs:
 
 import json
 import random
+import re
 import shutil
 import subprocess
 
@@ -126,7 +127,9 @@ class Standin(wiring.Component):
 
 class Extras(wiring.Component):
     """The rarer cells: async reset, reductions, variable bit-select and left shift, unsigned
-    product, logical and/or, >=, a falling-edge-free second register bank."""
+    product, logical and/or, >=, a falling-edge-free second register bank; and registers the
+    writer's clean-up splits (``split``: two halves loaded on different conditions) or merges
+    (``same``: eight bits of one value), which keep their names."""
 
     a: In(unsigned(12))
     b: In(unsigned(12))
@@ -136,6 +139,7 @@ class Extras(wiring.Component):
     shl: Out(20)
     uprod: Out(24)
     cmp: Out(2)
+    mix: Out(8)
 
     def elaborate(self, platform):
         m = Module()
@@ -146,6 +150,15 @@ class Extras(wiring.Component):
             self.uprod.eq(self.a * self.b),
             self.cmp.eq(Cat(self.a >= self.b, (self.a != 0) & (self.b == 0) | (self.k > 9))),
         ]
+        split = Signal(6)
+        same = Signal(8)
+        with m.If(self.k[0]):
+            m.d.sync += split[0:4].eq(self.a[0:4])
+        with m.If(self.k[1]):
+            m.d.sync += split[4:6].eq(self.b[4:6])
+        with m.If(self.k[2] & self.k[3]):
+            m.d.sync += same.eq(0xFF)
+        m.d.sync += self.mix.eq((split + self.a[6:12]) ^ same)
         return m
 
 
@@ -383,6 +396,12 @@ def test_rarer_cells_match_too(tmp_path):
     v = verilog.convert(m, name="extras", ports=ports, emit_src=False)
     vhdl = verilog_to_vhdl(v, "extras")
     assert "process (clk, rst) is" in vhdl and "ikc_reduce_xor" in vhdl
+    # a split and a merged register: one signal of the Verilog's name each, written by slices
+    assert "signal extras_split : unsigned(5 downto 0)" in vhdl
+    assert all(t in vhdl for t in ("extras_split(3 downto 0) <= a(3 downto 0);",
+                                   "extras_split(5 downto 4) <= b(5 downto 4);",
+                                   "extras_same <= unsigned'(\"11111111\");"))
+    assert not re.search(r"signal r\d+ ", vhdl)          # no anonymous registers
     ports = parse_ports(v, "extras")
     vectors = _stimulus(ports, seed=9, cycles=300)
     ref = simulate_verilog(v, verilog_tb(ports, vectors, "extras"), tmp_path / "iv")

@@ -28,6 +28,7 @@ from ikcordic.emit.equiv import (
     _Mul,
     ghdl_synth,
     main,
+    narrowed,
     pair_multipliers,
     prove,
     repair_ghdl_verilog,
@@ -65,6 +66,17 @@ def test_a_changed_vhdl_is_not_proven(tmp_path):
     r = prove("arith", GEN / "verilog" / "arith.v", bad, tmp_path / "w")
     assert not r.ok and r.unproven > 0
     assert any("s2_sum" in n for n in r.unproven_signals), r.unproven_signals
+
+
+def test_a_name_of_two_widths_is_paired_on_its_common_bits():
+    # the writer declares a signal at the width its own clean-up left (here 2 bits of `w`'s 8,
+    # whose top bits are constant): equiv_make pairs names of one width only, so the prepared
+    # sides get `w`'s low bits under a shared name
+    gold = {"netnames": {"w": {"bits": list(range(8))}, "r": {"bits": [1, 2]},
+                         "arith.s0": {"bits": [3, 4, 5]}}}
+    gate = {"netnames": {"w": {"bits": [7, 8]}, "r": {"bits": [1, 2]},
+                         "arith_s0": {"bits": [3, 4]}, "$x": {"bits": [1]}}}
+    assert narrowed(gold, gate, [("arith.s0", "arith_s0")]) == [("arith_s0", 2), ("w", 2)]
 
 
 def _mul(cell, a, b, width=16):
@@ -187,6 +199,105 @@ def test_a_change_shows_in_its_own_part_only(hier, tmp_path, where, old, new):
     r = prove("hier", tmp / "hier.v", tmp_path / "hier.vhd", tmp_path / "w", keep=("core",))
     bad = {p["design"] for p in r.parts if p["unproven"]}
     assert not r.ok and bad == {where}, r
+
+
+class _Split(wiring.Component):
+    """Registers the VHDL writer's clean-up splits and merges, as in the top: ``r``'s halves
+    load on different conditions (two registers, as the top's CORDIC's ``msr_m``), ``flags``'
+    eight bits have one value (one register, as ``sol_valid``); ``y`` reads both."""
+    a: In(6)
+    c: In(1)
+    d: In(1)
+    s: In(2)
+    y: Out(8)
+
+    def elaborate(self, platform):
+        m = Module()
+        r = Signal(6)
+        flags = Signal(8)
+        with m.If(self.c):
+            m.d.sync += r[0:4].eq(self.a[0:4])
+        with m.If(self.d):
+            m.d.sync += r[4:6].eq(self.a[4:6])
+        with m.If(self.c & self.d):
+            m.d.sync += flags.eq(0xFF)
+        with m.Switch(self.s):
+            with m.Case(0):
+                m.d.sync += self.y.eq(r + 1)
+            with m.Case(1):
+                m.d.sync += self.y.eq(flags)
+            with m.Default():
+                m.d.sync += self.y.eq(r[2:6] ^ flags)
+        return m
+
+
+@pytest.fixture(scope="module")
+def split(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("split")
+    v = verilog.convert(_Split(), name="split", emit_src=False)
+    (tmp / "split.v").write_text(v)
+    vhdl = verilog_to_vhdl(v, "split")
+    # one signal each, of the Verilog's name (its state is what the induction pairs)
+    assert "r(3 downto 0) <= a(3 downto 0);" in vhdl and "r(5 downto 4) <= a(5 downto 4);" in vhdl
+    assert "flags <= unsigned'(\"11111111\");" in vhdl
+    return tmp, vhdl
+
+
+@pytest.mark.parametrize("old, new, where", [
+    (None, None, None),
+    ("r(5 downto 4) <= a(5 downto 4);", "r(5 downto 4) <= a(4) & a(5);", "r"),    # one half
+    ("flags <= unsigned'(\"11111111\");", "flags <= unsigned'(\"11110111\");", "flags"),
+])
+def test_split_and_merged_registers_are_paired_by_name(split, tmp_path, old, new, where):
+    tmp, vhdl = split
+    if old is not None:
+        assert vhdl.count(old) == 1, old
+        vhdl = vhdl.replace(old, new)
+    (tmp_path / "split.vhd").write_text(vhdl)
+    r = prove("split", tmp / "split.v", tmp_path / "split.vhd", tmp_path / "w")
+    if where is None:
+        assert r.ok, r
+    else:
+        assert not r.ok and any(n.startswith(f"\\{where}_gold ") for n in r.unproven_signals), r
+
+
+class _Unreachable(wiring.Component):
+    """As the top's chooser and ``sol_limits`` (without joint limits): in an if/elif/else in a
+    case, a 3-bit register loaded with a 1-bit value (``idx``, as ``choose0_i0``) and a register
+    only ever loaded with its reset value (``lim``). Amaranth marks the chain ``full_case``, so
+    the Verilog's next value is undefined where no branch is taken (no such case exists); the
+    VHDL has no register for ``lim`` and one bit for ``idx``. Left undefined, ``lim`` would be
+    state only the Verilog has, which the induction cannot pair."""
+    st: In(3)
+    x: In(2)
+    a: In(8)
+    y: Out(8)
+
+    def elaborate(self, platform):
+        m = Module()
+        lim = Signal(8)
+        idx = Signal(3)
+        with m.Switch(self.st):
+            with m.Case(4):
+                with m.If(self.x[0]):
+                    pass
+                with m.Elif(self.x[1]):
+                    m.d.sync += idx.eq(self.a[0])
+                with m.Else():
+                    m.d.sync += lim.eq(0)
+        m.d.sync += self.y.eq(lim + self.a + idx)
+        return m
+
+
+def test_a_register_of_constant_value_is_proven(tmp_path):
+    v = verilog.convert(_Unreachable(), name="unreach", emit_src=False)
+    assert "full_case" in v and "reg [7:0] lim" in v
+    vhdl = verilog_to_vhdl(v, "unreach")
+    assert "lim" not in vhdl.split("architecture", 1)[1]
+    (tmp_path / "unreach.v").write_text(v)
+    (tmp_path / "unreach.vhd").write_text(vhdl)
+    r = prove("unreach", tmp_path / "unreach.v", tmp_path / "unreach.vhd", tmp_path / "w")
+    assert r.ok and r.proven == 8, r
 
 
 def _gone(pid: int, seconds: float = 10) -> bool:

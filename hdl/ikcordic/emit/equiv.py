@@ -11,8 +11,12 @@ generated VHDL and writes what it understood as a Verilog netlist; Yosys reads t
    ``$mul`` of gate that has the same parameters and reads the same named signals, both
    products get one shared name, and ``equiv_struct`` merges the pair into one cell, which
    turns "the products are equal" into "the operands are equal", two more obligations;
-3. ``equiv_simple`` then ``equiv_induct`` (temporal induction: every obligation holds in a
-   cycle if all held in the cycles before) prove the obligations; ``equiv_status`` counts.
+3. ``equiv_induct`` (temporal induction: every obligation holds in a cycle if all held in the
+   cycles before) proves the obligations, all of them at once; ``equiv_status`` counts.
+   ``equiv_simple`` first would be weaker, not faster: an obligation a pass proves no longer
+   constrains the passes after it (Yosys marks it proven by tying the gate side to the gold
+   side), so the VHDL's register behind it is free state there, and a register two ranks
+   further on was left unprovable (the top's CORDIC: ``s02_x``, ``s02_y``, ``s03_pos``).
 
 The induction step is what is proven; its base (both designs agree in the first cycle) holds
 because both reset every register to the same value (the VHDL's reset and initial values are
@@ -39,7 +43,7 @@ from ikcordic.emit.generate import CORE_ENTITIES
 from ikcordic.emit.vhdl import entity_name, kept_modules
 
 __all__ = ["DESIGNS", "EquivResult", "format_results", "ghdl_synth", "main", "markdown_results",
-           "pair_multipliers", "prove", "repair_ghdl_verilog", "write_docs"]
+           "narrowed", "pair_multipliers", "prove", "repair_ghdl_verilog", "write_docs"]
 
 DESIGNS = ("arith", "cordic", "ikcordic_top")
 ROOT = Path(__file__).resolve().parents[3]       # the checkout: README.md, docs/
@@ -51,7 +55,11 @@ GHDL_STD = "--std=93c"
 # cell, matched structurally with its partner (pair_memories): bit-blasted, the top's four
 # 256x16 trace banks are some 16 000 flip-flops for SAT. `opt_dff` first makes a read data
 # register with an enable a $dffe, which `memory` merges into its read port (as vhdl.py does):
-# left outside, it is a register whose names differ on the two sides.
+# left outside, it is a register whose names differ on the two sides. `-mux_undef`, as in
+# vhdl.py: the undefined value `proc` gives the impossible default of a complete if/else chain
+# (Amaranth's `full_case`) becomes the other input, so that a register whose every reachable
+# next value is a constant is that constant on both sides (left undefined in the Verilog's, it is
+# state the VHDL's has no register for, and induction cannot pair it).
 _PREP = """\
 read_verilog {file}
 hierarchy -check -top {top}
@@ -60,7 +68,7 @@ flatten
 {evert}opt_clean
 opt_dff
 memory -nomap
-opt -fast
+opt -fast -mux_undef
 wreduce
 opt_clean
 """
@@ -349,10 +357,29 @@ def vhdl_renames(module: dict) -> list[tuple[str, str]]:
     return out
 
 
+def narrowed(gold: dict, gate: dict, renames: list[tuple[str, str]]) -> list[tuple[str, int]]:
+    """The names both prepared sides have at different widths, with the smaller width (gold's
+    names as the VHDL spells them). ``equiv_make`` pairs a name only at one width, and the two
+    sides' widths differ where one side's clean-up dropped top bits the other's did not: the
+    VHDL declares a signal at the width the writer's own clean-up left (``pre_zr``), or
+    ``wreduce`` knows top bits constant on one side only. Their common low bits are the same
+    bits of the same net, and are paired (an obligation more each, never one less)."""
+    spelled = dict(renames)
+    wg = {spelled.get(n, n): len(net["bits"]) for n, net in gold["netnames"].items()}
+    out = []
+    for n, net in sorted(gate["netnames"].items()):
+        w = len(net["bits"])
+        if n in wg and wg[n] != w and re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", n):
+            out.append((n, min(w, wg[n])))
+    return out
+
+
 def _side(tag: str, il: str, top: str, muls: list[tuple[str, int]],
-          renames: list[tuple[str, str]] = (), mems: list[tuple[_Mem, _Mem]] = ()) -> str:
+          renames: list[tuple[str, str]] = (), mems: list[tuple[_Mem, _Mem]] = (),
+          narrow: list[tuple[str, int]] = ()) -> str:
     """One side's script, from its prepared design ``il`` (:func:`_netlist`); ``mems``: (this
-    side's memory, the gate's) per pair."""
+    side's memory, the gate's) per pair; ``narrow``: names paired on their low bits only
+    (:func:`narrowed`)."""
     lines = [f"read_rtlil {il}"]
     for k, (product, width) in enumerate(muls):
         # A shared public name for the paired products: equiv_make puts $equiv on it.
@@ -367,6 +394,8 @@ def _side(tag: str, il: str, top: str, muls: list[tuple[str, int]],
                 if m.rd_reg and g.rd_reg]
     if renames:       # rename works inside the current module only
         lines += [f"cd {top}", *(f"rename {old} {new}" for old, new in renames), "cd .."]
+    for k, (name, width) in enumerate(narrow):
+        lines += [f"add -wire ikc_low{k} {width}", f"connect -set ikc_low{k} {name}[{width - 1}:0]"]
     lines += ["opt_clean", f"rename {top} {tag}", f"design -stash {tag}"]
     return "\n".join(lines)
 
@@ -382,11 +411,13 @@ def _prove_part(name: str, gold_top: str, gate_top: str, workdir: Path,
     gate = _netlist(gate_v, gate_top, workdir, cut[1])
     pairs = pair_multipliers(_muls(gold), _muls(gate))
     mems = pair_memories(_mems(gold), _mems(gate))
+    renames = vhdl_renames(gold)
+    narrow = narrowed(gold, gate, renames)
     script = "\n".join([
         _side("gold", "gold.il", gold_top, [(g.product, g.width) for g, _ in pairs],
-              vhdl_renames(gold), mems),
+              renames, mems, narrow),
         _side("gate", "gate.il", gate_top, [(h.product, h.width) for _, h in pairs], (),
-              [(h, h) for _, h in mems]),
+              [(h, h) for _, h in mems], narrow),
         "design -copy-from gold -as gold gold",
         "design -copy-from gate -as gate gate",
         "equiv_make gold gate equiv",
@@ -396,10 +427,11 @@ def _prove_part(name: str, gold_top: str, gate_top: str, workdir: Path,
         # A merged memory is read by both sides; without it (SAT has no model of one) its read
         # data is a free value both sides share, and its inputs stay obligations.
         "delete t:$mem_v2",
-        "equiv_simple -seq 2",
+        # Every obligation at once (see the module docstring for why not equiv_simple first);
+        # each design here is inductive in one step.
         "equiv_induct -seq 2",
-        # What two steps do not reach (52 obligations of the arith core inside the top, its
-        # rank-2 registers), four steps back; nothing to do if nothing is left.
+        # If not, what the individual tries of the first pass left, four steps back; nothing to
+        # do if nothing is left.
         "equiv_induct -seq 4",
         "equiv_status",
     ]) + "\n"
@@ -468,7 +500,7 @@ def prove(design: str, verilog: Path, vhdl: Path, workdir: Path, jobs: int = 1,
 
 def format_results(results: list[EquivResult], versions: dict[str, str]) -> str:
     lines = ["VHDL (GHDL synthesis) = Verilog (Amaranth), proven by Yosys (equiv_make, "
-             "equiv_struct on the multipliers, equiv_simple, equiv_induct)",
+             "equiv_struct on the multipliers and memories, equiv_induct)",
              f"tools: {', '.join(f'{k} {v}' for k, v in versions.items())}", "",
              f"{'design':<14} {'result':<10} {'proven':>7} {'unproven':>9} {'mults':>6} "
              f"{'mems':>5} {'seconds':>8}"]

@@ -131,6 +131,7 @@ class _Writer:
         self.mems = []         # (array name, type name, depth, width, init rows, process text)
         self.driver = {}       # bit id -> ("sig", name, index) | ("pvec", name, index, signed)
         self.counter = 0       #            | ("pbit", name)
+        self.net_bits = {}     # signal of a register net -> the net's bits
         self._ports()
 
     # -- names ---------------------------------------------------------------------------------
@@ -239,8 +240,9 @@ class _Writer:
                 continue
             kind, name, index = d[0], d[1], d[2]
             last = runs[-1] if runs else None
-            if last and last[0] == kind and last[1] == name and last[3] + 1 == index:
-                last[3] = index
+            if last and last[0] == kind and last[1] == name and self._follows(name, last[3], b,
+                                                                               index):
+                last[3] += 1
             else:
                 runs.append([kind, name, index, index, d[3] if kind == "pvec" else False])
         pieces = []
@@ -267,6 +269,12 @@ class _Writer:
                 return f"unsigned'({text})"
             return f"unsigned'(0 => {text})"
         return "unsigned'(" + " & ".join(t for _, t in pieces) + ")"
+
+    def _follows(self, name: str, at: int, bit, index: int) -> bool:
+        """Bit ``bit`` (driven as ``name(index)``) is ``name(at + 1)``: the next index, or in a
+        register net (:func:`_register_nets`) the next bit of the net, which may repeat one."""
+        net = self.net_bits.get(name)
+        return index == at + 1 or (net is not None and at + 1 < len(net) and net[at + 1] == bit)
 
     def _width_of(self, kind, name):
         if kind == "pvec":
@@ -297,12 +305,7 @@ class _Writer:
         port_bits = {tuple(p[4]): p[0] for p in self.ports}
         # A readable name for a cell output is a public net with exactly those bits.
         by_bits = {}
-        for name in sorted(netnames):
-            net = netnames[name]
-            if net.get("hide_name") or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_.]*", name):
-                continue
-            if name in self.mod["ports"]:
-                continue
+        for name, net in _public_nets(netnames, self.mod["ports"]):
             by_bits.setdefault(tuple(net["bits"]), name)
         init = {}
         for net in netnames.values():
@@ -328,20 +331,27 @@ class _Writer:
             outputs.append((cname, cell, out))
 
         # Name every cell output first (public names before generated ones), then write.
+        reg_nets = _register_nets(outputs, netnames, by_bits, self.mod["ports"])
         named = []
         for cname, cell, out in outputs:
             bits = tuple(cell["connections"][out])
-            public = by_bits.get(bits)
+            public = by_bits.get(bits) or reg_nets.get(cname, (None,))[0]
             named.append((public is None, public or "", cname, cell, out, bits))
         named.sort(key=lambda t: t[:3])
         # the logic that computes a named register's next value is named after it
-        d_of = {tuple(c["connections"]["D"]): c for _, c, _ in outputs if c["type"] in _FF_TYPES}
-        derived = self._derived_names(outputs, by_bits, port_bits)
+        d_of = {tuple(c["connections"]["D"]): c for cn, c, _ in outputs
+                if c["type"] in _FF_TYPES and cn not in reg_nets}
+        derived = self._derived_names(outputs, by_bits, port_bits,
+                                      {c: n for c, (n, _) in reg_nets.items()})
+        net_sig = {}     # register net -> its signal
         for anonymous, public, cname, cell, out, bits in named:
             is_ff = cell["type"] in _FF_TYPES
             if cell["type"] == _MEM and not public:
                 public = _param(cell, "MEMID").lstrip("\\") + "_rdata"
             ff = d_of.get(bits)
+            if cname in reg_nets:
+                self._register_slices(cell, *reg_nets[cname], net_sig, netnames, init)
+                continue
             if public:
                 sig = self._claim(public)
             elif bits in port_bits:
@@ -446,11 +456,41 @@ class _Writer:
         order = {p[0]: k for k, p in enumerate(ports)}
         actuals.sort(key=lambda a: order[a[0]])
 
+    def _register_slices(self, cell: dict, net: str, places: list, net_sig: dict,
+                         netnames: dict, init: dict):
+        """Register ``cell`` as part of the signal of register net ``net``
+        (:func:`_register_nets`), declared once, with its initial value if every bit has one;
+        ``places``: the net's bit index for each bit of the register, first occurrence."""
+        bits = netnames[net]["bits"]
+        if net not in net_sig:
+            net_sig[net] = sig = self._claim(net)
+            self.sig_width[sig] = len(bits)
+            value = ("".join(init[b] for b in reversed(bits))
+                     if all(b in init for b in bits) else None)
+            self.decls.append((sig, len(bits), value))
+            self.net_bits[sig] = bits
+        sig = net_sig[net]
+        cell["_sig"] = sig
+        for b, i in zip(cell["connections"]["Q"], places):
+            self.driver[b] = ("sig", sig, i)
+        # each bit of the net from the register bit that drives it: per run of the net's bits
+        # this register drives, (net lo, the register bit of each)
+        q = {b: j for j, b in enumerate(cell["connections"]["Q"])}
+        runs = []
+        for i, b in enumerate(bits):
+            if b in q:
+                if runs and runs[-1][0] + len(runs[-1][1]) == i:
+                    runs[-1][1].append(q[b])
+                else:
+                    runs.append((i, [q[b]]))
+        cell["_slices"] = runs
+
     @staticmethod
-    def _derived_names(outputs, by_bits, port_bits) -> dict:
+    def _derived_names(outputs, by_bits, port_bits, reg_names=None) -> dict:
         """Names for anonymous combinational nets, from the one cell that reads them: the
         ``$add`` feeding register ``s03_x`` becomes ``s03_x_add`` (repeated up the chain of
-        single readers). A net read by several cells keeps a generated name."""
+        single readers). A net read by several cells keeps a generated name. ``reg_names``:
+        registers that are part of a register net, by the net's name."""
         out_of = {cname: tuple(cell["connections"][o]) for cname, cell, o in outputs}
         readers = {}
         for cname, cell, o in outputs:
@@ -460,7 +500,7 @@ class _Writer:
                         if isinstance(b, int):
                             readers.setdefault(b, set()).add(cname)
         cells = {cname: cell for cname, cell, _ in outputs}
-        name = {}
+        name = dict(reg_names or {})
         for cname, bits in out_of.items():
             public = by_bits.get(bits) or port_bits.get(bits)
             if public:
@@ -711,10 +751,26 @@ class _Writer:
             reset = _const_text(str(cell["parameters"]["ARST_VALUE"]), width)
         group = tuple(sorted(key.items()))
         self._reads = set()
-        d = self.bit(conn["D"][0]) if width == 1 else self.vec(conn["D"])
-        self.ff_deps[cell["_sig"]] = self._reads
+        sig = cell["_sig"]
+        if "_slices" not in cell:
+            d = self.bit(conn["D"][0]) if width == 1 else self.vec(conn["D"])
+            assigns = [(sig, reset, d)]
+        else:           # part of a register net: a slice of its signal per run of bits
+            assigns = []
+            for lo, js in cell["_slices"]:
+                r = reset and "".join(reset[width - 1 - j] for j in reversed(js))
+                if len(js) == 1:
+                    target = f"{sig}({lo})"
+                elif len(js) == self.sig_width[sig]:
+                    target = sig
+                else:
+                    target = f"{sig}({lo + len(js) - 1} downto {lo})"
+                d = (self.bit(conn["D"][js[0]]) if len(js) == 1
+                     else self.vec([conn["D"][j] for j in js]))
+                assigns.append((target, r, d))
+        self.ff_deps.setdefault(sig, set()).update(self._reads)
         self._reads = None
-        self.ff_groups.setdefault(group, []).append((cell["_sig"], reset, d))
+        self.ff_groups.setdefault(group, []).extend(assigns)
 
     def _mem(self, cname: str, cell: dict):
         """A memory with one write port and one synchronous read port on the same clock,
@@ -966,6 +1022,46 @@ def _wrap_line(stmt: str, limit: int = 100) -> str:
 
 
 _ANON = re.compile(r"[tr]\d+")
+
+
+def _public_nets(netnames: dict, ports):
+    """(name, net) of the nets the source names, ports aside, in name order: the names the
+    writer gives signals (``equiv.vhdl_renames`` spells them the same way)."""
+    for name in sorted(netnames):
+        net = netnames[name]
+        if (not net.get("hide_name") and re.fullmatch(r"[A-Za-z][A-Za-z0-9_.]*", name)
+                and name not in ports):
+            yield name, net
+
+
+def _register_nets(outputs, netnames: dict, by_bits: dict, ports) -> dict:
+    """Public nets the clean-up has split across registers or merged into fewer, which would
+    otherwise lose their name: ``msr_m``, whose bits 3:0 and 5:4 get different next-state logic
+    once a core's ``ce`` is folded (two registers), or ``sol_valid``, eight bits with the same
+    next value (one register). Such a net is one signal of its own name, each bit written from
+    the register bit that drives it, so the VHDL has the Verilog's registers by name (what
+    ``make equiv`` pairs its state by). A net qualifies if it is not a port and not exactly one
+    cell's output, every bit comes from a register with no name of its own, and those registers
+    drive nothing outside it. Register -> (the net, the net's bit index of each register bit)."""
+    ff_of = {}        # bit -> the register driving it
+    ffs = {}
+    for cname, cell, out in outputs:
+        if cell["type"] in _FF_TYPES and tuple(cell["connections"][out]) not in by_bits:
+            ffs[cname] = cell["connections"][out]
+            for b in cell["connections"][out]:
+                ff_of[b] = cname
+    whole = {tuple(cell["connections"][o]) for _, cell, o in outputs}
+    out = {}
+    for name, net in _public_nets(netnames, ports):
+        bits = net["bits"]
+        if tuple(bits) in whole or not all(isinstance(b, int) and b in ff_of for b in bits):
+            continue
+        cells = {ff_of[b] for b in bits}
+        if any(c in out or not set(ffs[c]) <= set(bits) for c in cells):
+            continue
+        for c in cells:
+            out[c] = (name, [bits.index(b) for b in ffs[c]])
+    return out
 
 
 def _rank_of(name: str) -> str:
