@@ -26,6 +26,7 @@ from ikcordic.emit import EmitError, run_tool, verilog_to_vhdl
 from ikcordic.emit.equiv import (
     DESIGNS,
     _Mul,
+    _netlist,
     ghdl_synth,
     main,
     narrowed,
@@ -66,6 +67,17 @@ def test_a_changed_vhdl_is_not_proven(tmp_path):
     r = prove("arith", GEN / "verilog" / "arith.v", bad, tmp_path / "w")
     assert not r.ok and r.unproven > 0
     assert any("s2_sum" in n for n in r.unproven_signals), r.unproven_signals
+
+
+def test_the_clean_up_keeps_named_wires_whole(tmp_path):
+    # wreduce would drop the constant top bits of `w`: on one side only where only one side
+    # knows them constant (the top's err_code), and the other side's top bits would be unpaired
+    (tmp_path / "w.v").write_text(
+        "module w(input clk, input [2:0] a, output [7:0] y);\n"
+        "  reg [2:0] r = 3'h0;\n  wire [7:0] w = {5'h00, r} + 8'h01;\n"
+        "  always @(posedge clk) r <= {2'h0, a[0]};\n  assign y = w;\nendmodule\n")
+    net = _netlist("w.v", "w", tmp_path)
+    assert len(net["netnames"]["w"]["bits"]) == 8 and len(net["netnames"]["r"]["bits"]) == 3
 
 
 def test_a_name_of_two_widths_is_paired_on_its_common_bits():

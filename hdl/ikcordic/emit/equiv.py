@@ -13,7 +13,7 @@ generated VHDL and writes what it understood as a Verilog netlist; Yosys reads t
    turns "the products are equal" into "the operands are equal", two more obligations;
 3. ``equiv_induct`` (temporal induction: every obligation holds in a cycle if all held in the
    cycles before) proves the obligations, all of them at once; ``equiv_status`` counts.
-   ``equiv_simple`` first would be weaker, not faster: an obligation a pass proves no longer
+   ``equiv_simple`` first would be weaker, and slower: an obligation a pass proves no longer
    constrains the passes after it (Yosys marks it proven by tying the gate side to the gold
    side), so the VHDL's register behind it is free state there, and a register two ranks
    further on was left unprovable (the top's CORDIC: ``s02_x``, ``s02_y``, ``s03_pos``).
@@ -59,7 +59,11 @@ GHDL_STD = "--std=93c"
 # vhdl.py: the undefined value `proc` gives the impossible default of a complete if/else chain
 # (Amaranth's `full_case`) becomes the other input, so that a register whose every reachable
 # next value is a constant is that constant on both sides (left undefined in the Verilog's, it is
-# state the VHDL's has no register for, and induction cannot pair it).
+# state the VHDL's has no register for, and induction cannot pair it). The attribute keeps every
+# named wire at its width: `wreduce` drops a wire's constant top bits, on one side only where
+# only one side knows them constant (the top's `err_code`, 16 bits in the Verilog, whose top
+# 6 the VHDL's netlist has as constants), and the two could then be paired only on their low
+# bits (see `narrowed`), leaving the Verilog's top bits unpaired state.
 _PREP = """\
 read_verilog {file}
 hierarchy -check -top {top}
@@ -69,6 +73,7 @@ flatten
 opt_dff
 memory -nomap
 opt -fast -mux_undef
+setattr -set ikc_named 1 w:* w:$* %d
 wreduce
 opt_clean
 """
@@ -360,9 +365,8 @@ def vhdl_renames(module: dict) -> list[tuple[str, str]]:
 def narrowed(gold: dict, gate: dict, renames: list[tuple[str, str]]) -> list[tuple[str, int]]:
     """The names both prepared sides have at different widths, with the smaller width (gold's
     names as the VHDL spells them). ``equiv_make`` pairs a name only at one width, and the two
-    sides' widths differ where one side's clean-up dropped top bits the other's did not: the
-    VHDL declares a signal at the width the writer's own clean-up left (``pre_zr``), or
-    ``wreduce`` knows top bits constant on one side only. Their common low bits are the same
+    sides' widths differ where the VHDL declares a signal at the width the writer's own
+    clean-up left (``pre_zr``: 22 bits of the Verilog's 23). Their common low bits are the same
     bits of the same net, and are paired (an obligation more each, never one less)."""
     spelled = dict(renames)
     wg = {spelled.get(n, n): len(net["bits"]) for n, net in gold["netnames"].items()}
