@@ -398,8 +398,9 @@ def _side(tag: str, il: str, top: str, muls: list[tuple[str, int]],
                 if m.rd_reg and g.rd_reg]
     if renames:       # rename works inside the current module only
         lines += [f"cd {top}", *(f"rename {old} {new}" for old, new in renames), "cd .."]
-    for k, (name, width) in enumerate(narrow):
-        lines += [f"add -wire ikc_low{k} {width}", f"connect -set ikc_low{k} {name}[{width - 1}:0]"]
+    for name, width in narrow:       # (ikc_low_pre_zr: a name the sides do not have)
+        lines += [f"add -wire ikc_low_{name} {width}",
+                  f"connect -set ikc_low_{name} {name}[{width - 1}:0]"]
     lines += ["opt_clean", f"rename {top} {tag}", f"design -stash {tag}"]
     return "\n".join(lines)
 
