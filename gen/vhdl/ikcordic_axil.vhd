@@ -493,6 +493,7 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal msr_kh_yx_eq_30 : std_logic;
   signal msr_kh_yx_eq_31 : std_logic;
   signal msr_kh_yx_reduce_or : std_logic;
+  signal msr_m : unsigned(5 downto 0) := "000000";
   signal msr_m1_xy : unsigned(3 downto 0);
   signal msr_m1_xy_eq : std_logic;
   signal msr_m1_xy_eq_2 : std_logic;
@@ -649,6 +650,7 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal msr_m1_yx_reduce_or_12 : std_logic;
   signal msr_m1_yx_reduce_or_13 : std_logic;
   signal msr_m1_yx_reduce_or_14 : std_logic;
+  signal msr_m_mux : unsigned(3 downto 0);
   signal msr_m_xy : unsigned(5 downto 0);
   signal msr_m_yx : unsigned(5 downto 0);
   signal msr_mag : unsigned(16 downto 0);
@@ -815,8 +817,6 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal pre_zr_add : unsigned(22 downto 0);
   signal pre_zr_add_2 : unsigned(22 downto 0);
   signal pre_zr_pmux : unsigned(22 downto 0);
-  signal r70 : unsigned(3 downto 0) := "0000";
-  signal r71 : unsigned(1 downto 0) := "00";
   signal rdy_reg : std_logic := '0';
   signal s00_act : std_logic;
   signal s00_e : unsigned(4 downto 0) := "00000";
@@ -1449,6 +1449,8 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t67 : std_logic;
   signal t68 : std_logic;
   signal t69 : std_logic;
+  signal t70 : std_logic;
+  signal t71 : std_logic;
   signal t72 : std_logic;
   signal t73 : std_logic;
   signal t74 : std_logic;
@@ -1520,24 +1522,24 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t140 : std_logic;
   signal t141 : std_logic;
   signal t142 : std_logic;
-  signal t143 : std_logic;
+  signal t143 : unsigned(18 downto 0);
   signal t144 : std_logic;
-  signal t145 : unsigned(18 downto 0);
+  signal t145 : std_logic;
   signal t146 : std_logic;
   signal t147 : std_logic;
   signal t148 : std_logic;
   signal t149 : std_logic;
   signal t150 : std_logic;
-  signal t151 : std_logic;
-  signal t152 : std_logic;
-  signal t153 : unsigned(5 downto 0);
-  signal t154 : unsigned(3 downto 0);
-  signal t155 : unsigned(3 downto 0);
-  signal t156 : std_logic;
-  signal t157 : unsigned(15 downto 0);
-  signal t158 : unsigned(1 downto 0);
-  signal t159 : unsigned(16 downto 0);
-  signal t160 : unsigned(16 downto 0);
+  signal t151 : unsigned(5 downto 0);
+  signal t152 : unsigned(3 downto 0);
+  signal t153 : std_logic;
+  signal t154 : unsigned(15 downto 0);
+  signal t155 : unsigned(1 downto 0);
+  signal t156 : unsigned(16 downto 0);
+  signal t157 : unsigned(16 downto 0);
+  signal t158 : std_logic;
+  signal t159 : std_logic;
+  signal t160 : std_logic;
   signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
@@ -1555,11 +1557,8 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
-  signal t178 : std_logic;
+  signal t178 : unsigned(15 downto 0);
   signal t179 : std_logic;
-  signal t180 : std_logic;
-  signal t181 : unsigned(15 downto 0);
-  signal t182 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal z_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -1585,36 +1584,36 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t110 <= not pre_err;
-  msr_cv <= msr_cv_and and t110;
-  msr_hv <= msr_hv_and and t110;
+  t108 <= not pre_err;
+  msr_cv <= msr_cv_and and t108;
+  msr_hv <= msr_hv_and and t108;
   t9 <= msr_hv and msr_u_smaller;
   msr_x_next <= pre_y when t9 = '1' else pre_x;
   msr_y_next <= pre_x when t9 = '1' else pre_y;
-  t112 <= pre_x(8) or pre_x(9);
-  t115 <= pre_x(12) or pre_x(13);
-  t117 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t117 = '1' else unsigned'("0" & pre_x(13));
-  t116 <= t115 or t117;
-  t118 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t118 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t116 = '1' else unsigned'("0" &
+  t110 <= pre_x(8) or pre_x(9);
+  t113 <= pre_x(12) or pre_x(13);
+  t115 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t115 = '1' else unsigned'("0" & pre_x(13));
+  t114 <= t113 or t115;
+  t116 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t116 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t114 = '1' else unsigned'("0" &
         msr_msb_x_mux_2);
-  t113 <= t112 or t118;
-  t114 <= t113 or t116;
-  t119 <= pre_x(4) or pre_x(5);
-  t121 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t121 = '1' else unsigned'("0" & pre_x(5));
-  t120 <= t119 or t121;
-  t122 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t122;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t120;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t114;
+  t111 <= t110 or t116;
+  t112 <= t111 or t114;
+  t117 <= pre_x(4) or pre_x(5);
+  t119 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t119 = '1' else unsigned'("0" & pre_x(5));
+  t118 <= t117 or t119;
+  t120 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t120;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t118;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t112;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t122 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t120 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t120 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t118 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t114 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t112 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1699,30 +1698,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t123 <= pre_y(8) or pre_y(9);
-  t126 <= pre_y(12) or pre_y(13);
-  t128 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t128 = '1' else unsigned'("0" & pre_y(13));
-  t127 <= t126 or t128;
-  t129 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t129 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t127 = '1' else unsigned'("0" &
+  t121 <= pre_y(8) or pre_y(9);
+  t124 <= pre_y(12) or pre_y(13);
+  t126 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t126 = '1' else unsigned'("0" & pre_y(13));
+  t125 <= t124 or t126;
+  t127 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t127 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t125 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t124 <= t123 or t129;
-  t125 <= t124 or t127;
-  t130 <= pre_y(4) or pre_y(5);
-  t132 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t132 = '1' else unsigned'("0" & pre_y(5));
-  t131 <= t130 or t132;
-  t133 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t133;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t131;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t125;
+  t122 <= t121 or t127;
+  t123 <= t122 or t125;
+  t128 <= pre_y(4) or pre_y(5);
+  t130 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t130 = '1' else unsigned'("0" & pre_y(5));
+  t129 <= t128 or t130;
+  t131 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t131;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t129;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t123;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t133 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t131 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t131 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t129 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t125 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t123 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1815,31 +1814,31 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t134 <= msr_mag(8) or msr_mag(9);
-  t137 <= msr_mag(12) or msr_mag(13);
-  t139 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t139 = '1' else unsigned'("0" & msr_mag(13));
-  t138 <= t137 or t139;
-  t140 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t140 = '1' else unsigned'("0" &
+  t132 <= msr_mag(8) or msr_mag(9);
+  t135 <= msr_mag(12) or msr_mag(13);
+  t137 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t137 = '1' else unsigned'("0" & msr_mag(13));
+  t136 <= t135 or t137;
+  t138 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t138 = '1' else unsigned'("0" &
         msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t138 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t136 = '1' else unsigned'("0" &
         msr_msb_mag_mux_2);
-  t135 <= t134 or t140;
-  t136 <= t135 or t138;
-  t141 <= msr_mag(4) or msr_mag(5);
-  t143 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t143 = '1' else unsigned'("0" & msr_mag(5));
-  t142 <= t141 or t143;
-  t144 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t144;
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t142;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t136;
+  t133 <= t132 or t138;
+  t134 <= t133 or t136;
+  t139 <= msr_mag(4) or msr_mag(5);
+  t141 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t141 = '1' else unsigned'("0" & msr_mag(5));
+  t140 <= t139 or t141;
+  t142 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t142;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t140;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t134;
   msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t144 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t142 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t142 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t140 = '1' else unsigned'("0" &
         msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t136 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t134 = '1' else unsigned'("0" &
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
@@ -1923,73 +1922,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t154 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t154;
-  t182 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t111 <= not t182;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t111) = unsigned'("000001") else '0';
+  t152 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t152;
+  t179 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t109 <= not t179;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2026,69 +2025,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t111) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2127,12 +2126,8 @@ begin
       unsigned'("1110");
   msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
   msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
-
-  -- ==== r71 ====
-  t153 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
-
-  -- ==== r70 ====
-  t155 <= t153(3 downto 0) when msr_hv = '1' else t154;
+  t151 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  msr_m_mux <= t151(3 downto 0) when msr_hv = '1' else t152;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2169,7 +2164,7 @@ begin
   scl_e_add <= resize(scl_opsh, 5) + resize(msr_k, 5);
   scl_e_next <= scl_e_add + resize(scl_e_mux, 5);
   scl_p1 <= shift_left(msr_x, to_integer(msr_k));
-  scl_p2 <= shift_left(msr_y, to_integer(unsigned'(r71 & r70)));
+  scl_p2 <= shift_left(msr_y, to_integer(msr_m));
   scl_x_mux <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
   scl_x_add <= unsigned'(scl_p1 & "1") + unsigned'(scl_x_mux & "0");
   scl_y_and <= scl_hv and msr_neg;
@@ -2204,8 +2199,8 @@ begin
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
   s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
-  t88 <= not s00_pos;
-  t11 <= t88 and s00_act;
+  t86 <= not s00_pos;
+  t11 <= t86 and s00_act;
   s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
@@ -2213,8 +2208,8 @@ begin
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
   s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
-  t162 <= s00_pos xor scl_mode;
-  t10 <= t162 and s00_act;
+  t159 <= s00_pos xor scl_mode;
+  t10 <= t159 and s00_act;
   s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
@@ -2242,8 +2237,8 @@ begin
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
   s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
-  t89 <= not s01_pos;
-  t14 <= t89 and s01_act;
+  t87 <= not s01_pos;
+  t14 <= t87 and s01_act;
   s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
   s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
@@ -2252,8 +2247,8 @@ begin
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t163 <= s01_pos xor s00_mode;
-  t13 <= t163 and s01_act;
+  t160 <= s01_pos xor s00_mode;
+  t13 <= t160 and s01_act;
   s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
   s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2282,8 +2277,8 @@ begin
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
   s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
-  t90 <= not s02_pos;
-  t17 <= t90 and s02_act;
+  t88 <= not s02_pos;
+  t17 <= t88 and s02_act;
   s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
   s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
@@ -2292,8 +2287,8 @@ begin
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t164 <= s02_pos xor s01_mode;
-  t16 <= t164 and s02_act;
+  t161 <= s02_pos xor s01_mode;
+  t16 <= t161 and s02_act;
   s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
   s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2322,8 +2317,8 @@ begin
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
   s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
-  t91 <= not s03_pos;
-  t20 <= t91 and s03_act;
+  t89 <= not s03_pos;
+  t20 <= t89 and s03_act;
   s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
   s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
@@ -2332,8 +2327,8 @@ begin
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t165 <= s03_pos xor s02_mode;
-  t19 <= t165 and s03_act;
+  t162 <= s03_pos xor s02_mode;
+  t19 <= t162 and s03_act;
   s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
   s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2363,8 +2358,8 @@ begin
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
   s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
-  t92 <= not s04_pos;
-  t23 <= t92 and s04_act;
+  t90 <= not s04_pos;
+  t23 <= t90 and s04_act;
   s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
   s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
@@ -2373,8 +2368,8 @@ begin
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t166 <= s04_pos xor s03_mode;
-  t22 <= t166 and s04_act;
+  t163 <= s04_pos xor s03_mode;
+  t22 <= t163 and s04_act;
   s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
   s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2403,8 +2398,8 @@ begin
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
   s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
-  t93 <= not s05_pos;
-  t26 <= t93 and s05_act;
+  t91 <= not s05_pos;
+  t26 <= t91 and s05_act;
   s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
   s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
@@ -2413,8 +2408,8 @@ begin
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t167 <= s05_pos xor s04_mode;
-  t25 <= t167 and s05_act;
+  t164 <= s05_pos xor s04_mode;
+  t25 <= t164 and s05_act;
   s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
   s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2441,8 +2436,8 @@ begin
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
   s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
-  t94 <= not s06_pos;
-  t29 <= t94 and s06_act;
+  t92 <= not s06_pos;
+  t29 <= t92 and s06_act;
   s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
   s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
@@ -2451,8 +2446,8 @@ begin
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t168 <= s06_pos xor s05_mode;
-  t28 <= t168 and s06_act;
+  t165 <= s06_pos xor s05_mode;
+  t28 <= t165 and s06_act;
   s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2479,8 +2474,8 @@ begin
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
   s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
-  t95 <= not s07_pos;
-  t32 <= t95 and s07_act;
+  t93 <= not s07_pos;
+  t32 <= t93 and s07_act;
   s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
   s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
@@ -2489,8 +2484,8 @@ begin
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t169 <= s07_pos xor s06_mode;
-  t31 <= t169 and s07_act;
+  t166 <= s07_pos xor s06_mode;
+  t31 <= t166 and s07_act;
   s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
   s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2519,8 +2514,8 @@ begin
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
   s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
-  t96 <= not s08_pos;
-  t35 <= t96 and s08_act;
+  t94 <= not s08_pos;
+  t35 <= t94 and s08_act;
   s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
   s08_y_xor <= s08_y_and xor t35;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
@@ -2529,8 +2524,8 @@ begin
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t170 <= s08_pos xor s07_mode;
-  t34 <= t170 and s08_act;
+  t167 <= s08_pos xor s07_mode;
+  t34 <= t167 and s08_act;
   s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
   s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2559,8 +2554,8 @@ begin
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
   s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
-  t97 <= not s09_pos;
-  t38 <= t97 and s09_act;
+  t95 <= not s09_pos;
+  t38 <= t95 and s09_act;
   s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
   s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
@@ -2569,8 +2564,8 @@ begin
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t171 <= s09_pos xor s08_mode;
-  t37 <= t171 and s09_act;
+  t168 <= s09_pos xor s08_mode;
+  t37 <= t168 and s09_act;
   s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
   s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2598,8 +2593,8 @@ begin
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
   s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
-  t98 <= not s10_pos;
-  t41 <= t98 and s10_act;
+  t96 <= not s10_pos;
+  t41 <= t96 and s10_act;
   s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
   s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
@@ -2608,8 +2603,8 @@ begin
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t172 <= s10_pos xor s09_mode;
-  t40 <= t172 and s10_act;
+  t169 <= s10_pos xor s09_mode;
+  t40 <= t169 and s10_act;
   s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
   s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2637,8 +2632,8 @@ begin
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
   s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
-  t99 <= not s11_pos;
-  t44 <= t99 and s11_act;
+  t97 <= not s11_pos;
+  t44 <= t97 and s11_act;
   s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
   s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
@@ -2647,8 +2642,8 @@ begin
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t173 <= s11_pos xor s10_mode;
-  t43 <= t173 and s11_act;
+  t170 <= s11_pos xor s10_mode;
+  t43 <= t170 and s11_act;
   s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2676,8 +2671,8 @@ begin
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
   s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
-  t100 <= not s12_pos;
-  t47 <= t100 and s12_act;
+  t98 <= not s12_pos;
+  t47 <= t98 and s12_act;
   s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
   s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
@@ -2686,8 +2681,8 @@ begin
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t174 <= s12_pos xor s11_mode;
-  t46 <= t174 and s12_act;
+  t171 <= s12_pos xor s11_mode;
+  t46 <= t171 and s12_act;
   s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
   s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2715,8 +2710,8 @@ begin
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
   s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
-  t101 <= not s13_pos;
-  t50 <= t101 and s13_act;
+  t99 <= not s13_pos;
+  t50 <= t99 and s13_act;
   s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
   s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
@@ -2725,8 +2720,8 @@ begin
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t175 <= s13_pos xor s12_mode;
-  t49 <= t175 and s13_act;
+  t172 <= s13_pos xor s12_mode;
+  t49 <= t172 and s13_act;
   s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
   s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2756,8 +2751,8 @@ begin
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
   s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
-  t102 <= not s14_pos;
-  t53 <= t102 and s14_act;
+  t100 <= not s14_pos;
+  t53 <= t100 and s14_act;
   s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
   s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
@@ -2766,8 +2761,8 @@ begin
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t176 <= s14_pos xor s13_mode;
-  t52 <= t176 and s14_act;
+  t173 <= s14_pos xor s13_mode;
+  t52 <= t173 and s14_act;
   s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
   s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2797,8 +2792,8 @@ begin
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
   s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
-  t103 <= not s15_pos;
-  t56 <= t103 and s15_act;
+  t101 <= not s15_pos;
+  t56 <= t101 and s15_act;
   s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
   s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
@@ -2807,8 +2802,8 @@ begin
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t177 <= s15_pos xor s14_mode;
-  t55 <= t177 and s15_act;
+  t174 <= s15_pos xor s14_mode;
+  t55 <= t174 and s15_act;
   s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
   s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2837,8 +2832,8 @@ begin
   s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
   s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
-  t104 <= not s16_pos;
-  t59 <= t104 and s16_act;
+  t102 <= not s16_pos;
+  t59 <= t102 and s16_act;
   s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
   s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
@@ -2847,8 +2842,8 @@ begin
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t178 <= s16_pos xor s15_mode;
-  t58 <= t178 and s16_act;
+  t175 <= s16_pos xor s15_mode;
+  t58 <= t175 and s16_act;
   s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
   s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2877,8 +2872,8 @@ begin
   s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
   s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
-  t105 <= not s17_pos;
-  t62 <= t105 and s17_act;
+  t103 <= not s17_pos;
+  t62 <= t103 and s17_act;
   s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
   s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
@@ -2887,8 +2882,8 @@ begin
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t179 <= s17_pos xor s16_mode;
-  t61 <= t179 and s17_act;
+  t176 <= s17_pos xor s16_mode;
+  t61 <= t176 and s17_act;
   s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
   s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2917,8 +2912,8 @@ begin
   s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
   s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
-  t106 <= not s18_pos;
-  t65 <= t106 and s18_act;
+  t104 <= not s18_pos;
+  t65 <= t104 and s18_act;
   s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
   s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
@@ -2927,8 +2922,8 @@ begin
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t180 <= s18_pos xor s17_mode;
-  t64 <= t180 and s18_act;
+  t177 <= s18_pos xor s17_mode;
+  t64 <= t177 and s18_act;
   s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
   s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -2959,29 +2954,29 @@ begin
   op_ovx_gt_3 <= '1' when signed(t5(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
   op_ovx_lt_3 <= '1' when signed(t5(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   op_ovx_or_3 <= op_ovx_gt_3 or op_ovx_lt_3;
-  t78 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t79 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t83 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  op_ovy_or <= t78 or t83;
-  op_vy_mux <= unsigned'("100000000000000000") when t83 = '1' else t2(21 downto 4);
-  op_vy_mux_2 <= unsigned'("011111111111111111") when t78 = '1' else op_vy_mux;
-  t84 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  op_ovy_or_2 <= t79 or t84;
-  op_vy_mux_3 <= unsigned'("100000000000000000") when t84 = '1' else t4(20 downto 3);
-  op_vy_mux_4 <= unsigned'("011111111111111111") when t79 = '1' else op_vy_mux_3;
-  t148 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
-  op_ovx <= op_ovx_or_2 when t148 = '1' else
+  t76 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t77 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t81 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovy_or <= t76 or t81;
+  op_vy_mux <= unsigned'("100000000000000000") when t81 = '1' else t2(21 downto 4);
+  op_vy_mux_2 <= unsigned'("011111111111111111") when t76 = '1' else op_vy_mux;
+  t82 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovy_or_2 <= t77 or t82;
+  op_vy_mux_3 <= unsigned'("100000000000000000") when t82 = '1' else t4(20 downto 3);
+  op_vy_mux_4 <= unsigned'("011111111111111111") when t77 = '1' else op_vy_mux_3;
+  t146 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
+  op_ovx <= op_ovx_or_2 when t146 = '1' else
       op_ovx_or_3 when op_ovx_reduce_or = '1' else
       op_ovx_or;
   op_err_or <= s18_err or op_ovx;
   op_x_next <= op_x_mux when op_ovx = '1' else op_x_add(18 downto 1);
-  t149 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
-  op_ovy <= op_ovy_or_2 when t148 = '1' else
-      op_ovy_or when t149 = '1' else
+  t147 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
+  op_ovy <= op_ovy_or_2 when t146 = '1' else
+      op_ovy_or when t147 = '1' else
       '0';
   op_err_next <= op_err_or or op_ovy;
-  op_vy <= op_vy_mux_4 when t148 = '1' else
-      op_vy_mux_2 when t149 = '1' else
+  op_vy <= op_vy_mux_4 when t146 = '1' else
+      op_vy_mux_2 when t147 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== mul ====
@@ -2996,33 +2991,33 @@ begin
   norm_sat_not <= not mul_ori;
   t7 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
   t8 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t81 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t82 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t86 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_2 <= t81 or t86;
+  t79 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t80 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t84 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_2 <= t79 or t84;
   norm_sat_and <= norm_sat_or_2 and norm_sat_not;
-  norm_yo_mux <= unsigned'("1000000000000000") when t86 = '1' else t7(16 downto 1);
-  norm_yo_mux_2 <= unsigned'("0111111111111111") when t81 = '1' else norm_yo_mux;
+  norm_yo_mux <= unsigned'("1000000000000000") when t84 = '1' else t7(16 downto 1);
+  norm_yo_mux_2 <= unsigned'("0111111111111111") when t79 = '1' else norm_yo_mux;
   norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
-  t87 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_4 <= t82 or t87;
+  t85 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_4 <= t80 or t85;
   norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
-  norm_zo_mux <= unsigned'("1000000000000000") when t87 = '1' else t8(20 downto 5);
-  norm_zo_mux_2 <= unsigned'("0111111111111111") when t82 = '1' else norm_zo_mux;
+  norm_zo_mux <= unsigned'("1000000000000000") when t85 = '1' else t8(20 downto 5);
+  norm_zo_mux_2 <= unsigned'("0111111111111111") when t80 = '1' else norm_zo_mux;
   norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
-  t146 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
-  t147 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
-  t73 <= '1' when unsigned'(t147 & t146) /= 0 else '0';
-  t145 <= mul_x(34 downto 16) when t73 = '1' else mul_x(35 downto 17);
+  t144 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
+  t145 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
+  t71 <= '1' when unsigned'(t145 & t144) /= 0 else '0';
+  t143 <= mul_x(34 downto 16) when t71 = '1' else mul_x(35 downto 17);
   t6 <= unsigned(resize(signed(unsigned'(mul_x(35) &
-        t145)), 21)) + unsigned'("000000000000000000001");
-  t80 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t85 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  norm_sat_or <= t80 or t85;
+        t143)), 21)) + unsigned'("000000000000000000001");
+  t78 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t83 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  norm_sat_or <= t78 or t83;
   norm_sat_or_3 <= norm_sat_or or norm_sat_and;
   norm_sat <= norm_sat_or_3 or norm_sat_and_2;
-  norm_xo_mux <= unsigned'("1000000000000000") when t85 = '1' else t6(16 downto 1);
-  norm_xo <= unsigned'("0111111111111111") when t80 = '1' else norm_xo_mux;
+  norm_xo_mux <= unsigned'("1000000000000000") when t83 = '1' else t6(16 downto 1);
+  norm_xo <= unsigned'("0111111111111111") when t78 = '1' else norm_xo_mux;
 
   -- ==== err ====
   err_or <= mul_err or norm_sat;
@@ -3061,66 +3056,66 @@ begin
   pre_qb_not <= not in_z(15);
   pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
   pre_xr_mux <= unsigned'(in_x(15) & in_x) when in_mode = '1' else pre_nx;
-  t107 <= not in_ori;
-  t68 <= in_mode and t107;
-  t108 <= not in_mode;
-  t67 <= t108 and pre_qb;
-  t109 <= not pre_qb;
-  t69 <= t108 and t109;
-  t150 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
-  t151 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
-  t72 <= '1' when unsigned'(t151 & t150) /= 0 else '0';
-  t152 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("01") else '0';
-  pre_zr_pmux <= unsigned'("11110110100100110100001") when t152 = '1' else
-      unsigned'("00000000000000000000000") when t72 = '1' else
+  t105 <= not in_ori;
+  t68 <= in_mode and t105;
+  t106 <= not in_mode;
+  t67 <= t106 and pre_qb;
+  t107 <= not pre_qb;
+  t69 <= t106 and t107;
+  t148 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
+  t149 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
+  t70 <= '1' when unsigned'(t149 & t148) /= 0 else '0';
+  t150 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("01") else '0';
+  pre_zr_pmux <= unsigned'("11110110100100110100001") when t150 = '1' else
+      unsigned'("00000000000000000000000") when t70 = '1' else
       unsigned'("00001001011011001011111");
   pre_zr_add_2 <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zr_pmux;
-  t156 <= in_ori when in_mode = '1' else '0';
-  pre_yr_mux <= unsigned'("11") when t156 = '1' else unsigned'("00");
+  t153 <= in_ori when in_mode = '1' else '0';
+  pre_yr_mux <= unsigned'("11") when t153 = '1' else unsigned'("00");
   pre_yr_xor <= in_y xor unsigned'(pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux);
-  t157 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
-  t158 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  t159 <= pre_nx when t69 = '1' else unsigned'(in_x(15) & in_x);
-  t160 <= unsigned'("00000000000000000") when t68 = '1' else t159;
-  pre_yr_add <= unsigned(resize(signed(unsigned'(t160 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t156)), 19));
-  t161 <= in_ori when in_mode = '1' else '1';
-  pre_yr_mux_2 <= unsigned'("11") when t161 = '1' else unsigned'("00");
+  t154 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
+  t155 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  t156 <= pre_nx when t69 = '1' else unsigned'(in_x(15) & in_x);
+  t157 <= unsigned'("00000000000000000") when t68 = '1' else t156;
+  pre_yr_add <= unsigned(resize(signed(unsigned'(t157 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t153)), 19));
+  t158 <= in_ori when in_mode = '1' else '1';
+  pre_yr_mux_2 <= unsigned'("11") when t158 = '1' else unsigned'("00");
   pre_yr_xor_2 <= in_y xor unsigned'(pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2);
-  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t160 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t161)), 19));
+  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t157 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t158)), 19));
   pre_yr <= pre_yr_add_2(18 downto 1) when pre_qa = '1' else pre_yr_add(18 downto 1);
-  t181 <= t157 xor unsigned'(t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) &
-        t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158(1) & t158);
+  t178 <= t154 xor unsigned'(t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) &
+        t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155);
   pre_xr_add <= unsigned(resize(signed(unsigned'(in_x &
-        "1")), 18)) + unsigned(resize(signed(unsigned'(t181 & t67)), 18));
+        "1")), 18)) + unsigned(resize(signed(unsigned'(t178 & t67)), 18));
   pre_xr_add_2 <= unsigned(resize(signed(unsigned'(pre_xr_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(t181 & t67)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(t178 & t67)), 19));
   pre_xr <= pre_xr_add_2(18 downto 1) when pre_qa = '1' else unsigned'(pre_xr_add(17) &
         pre_xr_add(17 downto 1));
   pre_zr_add <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + zck;
   pre_zr <= pre_zr_add_2 when pre_qa = '1' else pre_zr_add;
 
   -- ==== other logic ====
-  t74 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
-  t75 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
-  t77 <= not msr_hv;
-  t76 <= '1' when unsigned'(sclr & rst & t77) /= 0 else '0';
+  t72 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
+  t73 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
+  t75 <= not msr_hv;
+  t74 <= '1' when unsigned'(sclr & rst & t75) /= 0 else '0';
 
   -- ==== zck ====
-  zck <= unsigned'("11111100110110111100000") when t152 = '1' else
-      unsigned'("00000000000000000000000") when t72 = '1' else
+  zck <= unsigned'("11111100110110111100000") when t150 = '1' else
+      unsigned'("00000000000000000000000") when t70 = '1' else
       unsigned'("00000011001001000100000");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         x_out_reg <= "0000000000000000";
         y_out_reg <= "0000000000000000";
         z_out_reg <= "0000000000000000";
@@ -3135,7 +3130,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         in_mode <= '0';
         in_ori <= '0';
         in_x <= "0000000000000000";
@@ -3154,11 +3149,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         err_reg <= '0';
         in_vld <= '0';
         msr_err <= '0';
         msr_k <= "0000";
+        msr_m(3 downto 0) <= "0000";
         msr_mode <= '0';
         msr_neg <= '0';
         msr_ori <= '0';
@@ -3184,7 +3180,6 @@ begin
         pre_x <= "000000000000000000";
         pre_y <= "000000000000000000";
         pre_z <= "00000000000000000000000";
-        r70 <= "0000";
         rdy_reg <= '0';
         s00_e <= "00000";
         s00_err <= '0';
@@ -3351,6 +3346,7 @@ begin
         in_vld <= nd;
         msr_err <= pre_err;
         msr_k <= msr_k_next;
+        msr_m(3 downto 0) <= msr_m_mux;
         msr_mode <= pre_mode;
         msr_neg <= msr_u_smaller;
         msr_ori <= pre_ori;
@@ -3376,7 +3372,6 @@ begin
         pre_x <= pre_xr;
         pre_y <= pre_yr;
         pre_z <= pre_zr;
-        r70 <= t155;
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3545,7 +3540,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t75 = '1' then
+      if t73 = '1' then
         msr_x <= "000000000000000000";
         msr_y <= "000000000000000000";
         msr_z <= "00000000000000000000000";
@@ -3560,12 +3555,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t76 = '1' then
+      if t74 = '1' then
         msr_j <= "0000";
-        r71 <= "00";
+        msr_m(5 downto 4) <= "00";
       else
         msr_j <= msr_j_next;
-        r71 <= t153(5 downto 4);
+        msr_m(5 downto 4) <= t151(5 downto 4);
       end if;
     end if;
   end process;
@@ -4397,6 +4392,8 @@ architecture rtl of ikcordic_axil is
   signal coproc_rp_addr_reduce_or_16 : std_logic;
   signal coproc_rp_en : std_logic;
   signal coproc_sol_chosen : unsigned(2 downto 0) := "000";
+  signal coproc_sol_singular : unsigned(7 downto 0) := "00000000";
+  signal coproc_sol_valid : unsigned(7 downto 0) := "00000000";
   signal coproc_start_req : std_logic;
   signal coproc_start_req_mux : std_logic;
   signal coproc_status : unsigned(15 downto 0);
@@ -4430,14 +4427,12 @@ architecture rtl of ikcordic_axil is
   signal coproc_v_px : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_word_mux : unsigned(27 downto 0);
   signal coproc_wp_en : std_logic;
   signal pick_read : std_logic;
   signal pick_read_not : std_logic;
   signal pick_read_or : std_logic;
-  signal r4 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal r5 : unsigned(6 downto 0) := "0000000";
-  signal r6 : std_logic := '0';
-  signal r7 : unsigned(6 downto 0) := "0000000";
   signal req_payload_data : unsigned(15 downto 0) := "0000000000000000";
   signal req_payload_sel : unsigned(1 downto 0) := "00";
   signal s_axil_arready_int : std_logic;
@@ -4450,6 +4445,10 @@ architecture rtl of ikcordic_axil is
   signal t1 : std_logic;
   signal t2 : std_logic;
   signal t3 : std_logic;
+  signal t4 : std_logic;
+  signal t5 : std_logic;
+  signal t6 : std_logic;
+  signal t7 : std_logic;
   signal t8 : std_logic;
   signal t9 : std_logic;
   signal t10 : std_logic;
@@ -4466,13 +4465,13 @@ architecture rtl of ikcordic_axil is
   signal t21 : std_logic;
   signal t22 : std_logic;
   signal t23 : std_logic;
-  signal t24 : std_logic;
-  signal t25 : std_logic;
-  signal t26 : std_logic;
+  signal t24 : unsigned(7 downto 0);
+  signal t25 : unsigned(2 downto 0);
+  signal t26 : unsigned(7 downto 0);
   signal t27 : std_logic;
-  signal t28 : unsigned(7 downto 0);
-  signal t29 : unsigned(2 downto 0);
-  signal t30 : unsigned(7 downto 0);
+  signal t28 : std_logic;
+  signal t29 : std_logic;
+  signal t30 : std_logic;
   signal t31 : std_logic;
   signal t32 : std_logic;
   signal t33 : std_logic;
@@ -4569,11 +4568,11 @@ architecture rtl of ikcordic_axil is
   signal t124 : std_logic;
   signal t125 : std_logic;
   signal t126 : std_logic;
-  signal t127 : std_logic;
-  signal t128 : std_logic;
-  signal t129 : std_logic;
-  signal t130 : std_logic;
-  signal t131 : unsigned(7 downto 0);
+  signal t127 : unsigned(7 downto 0);
+  signal t128 : unsigned(15 downto 0);
+  signal t129 : unsigned(15 downto 0);
+  signal t130 : unsigned(15 downto 0);
+  signal t131 : unsigned(15 downto 0);
   signal t132 : unsigned(15 downto 0);
   signal t133 : unsigned(15 downto 0);
   signal t134 : unsigned(15 downto 0);
@@ -4601,11 +4600,11 @@ architecture rtl of ikcordic_axil is
   signal t156 : unsigned(15 downto 0);
   signal t157 : unsigned(15 downto 0);
   signal t158 : unsigned(15 downto 0);
-  signal t159 : unsigned(15 downto 0);
-  signal t160 : unsigned(15 downto 0);
-  signal t161 : unsigned(15 downto 0);
-  signal t162 : unsigned(15 downto 0);
-  signal t163 : unsigned(27 downto 0);
+  signal t159 : std_logic;
+  signal t160 : std_logic;
+  signal t161 : std_logic;
+  signal t162 : std_logic;
+  signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
@@ -4898,25 +4897,20 @@ architecture rtl of ikcordic_axil is
   signal t453 : std_logic;
   signal t454 : std_logic;
   signal t455 : std_logic;
-  signal t456 : std_logic;
+  signal t456 : unsigned(15 downto 0);
   signal t457 : std_logic;
   signal t458 : std_logic;
   signal t459 : std_logic;
   signal t460 : std_logic;
-  signal t461 : unsigned(15 downto 0);
+  signal t461 : std_logic;
   signal t462 : std_logic;
   signal t463 : std_logic;
-  signal t464 : std_logic;
-  signal t465 : std_logic;
-  signal t466 : std_logic;
-  signal t467 : std_logic;
+  signal t464 : unsigned(7 downto 0);
+  signal t465 : unsigned(1 downto 0);
+  signal t466 : unsigned(15 downto 0);
+  signal t467 : unsigned(15 downto 0);
   signal t468 : std_logic;
-  signal t469 : unsigned(7 downto 0);
-  signal t470 : unsigned(1 downto 0);
-  signal t471 : unsigned(15 downto 0);
-  signal t472 : unsigned(15 downto 0);
-  signal t473 : std_logic;
-  signal t474 : std_logic;
+  signal t469 : std_logic;
   signal w_full : std_logic := '0';
   signal w_full_mux : std_logic;
   signal w_full_next : std_logic;
@@ -5027,134 +5021,130 @@ begin
   bridge_req_valid <= t1 or s_axil_arvalid;
   bridge_req_payload_addr <= s_axil_araddr(10 downto 2) when pick_read = '1' else aw_addr;
   bridge_req_payload_write <= not pick_read;
-  t127 <= not bridge_rd;
+  t123 <= not bridge_rd;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t27 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t27;
+  t23 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t23;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
   bridge_resp_valid_reduce_bool <= '1' when unsigned'(bridge_resp_valid_and &
         bridge_resp_valid_next) /= 0 else '0';
-  t50 <= bridge_hold and bridge_wr;
-  t46 <= t50 and t127;
-  t51 <= t46 and t125;
-  t164 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  t47 <= coproc_start_req and coproc_busy;
-  t184 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 &
-        t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 &
-        t184) /= 0 else '0';
-  t465 <= '0' when bridge_hold = '1' else bridge_fault;
-  t464 <= '1' when t45 = '1' else t465;
-  t462 <= t464 when t8 = '1' else '1';
-  t463 <= t462 when t49 = '1' else t464;
-  bridge_fault_mux <= t463 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t51 = '1' else t463;
-  bridge_fault_next <= '1' when t47 = '1' else bridge_fault_mux_2;
-
-  -- ==== pick ====
-  pick_read_not <= not t1;
-  pick_read_or <= pick_read_not or bridge_access_write;
-  pick_read <= s_axil_arvalid and pick_read_or;
+  t46 <= bridge_hold and bridge_wr;
+  t42 <= t46 and t123;
+  t47 <= t42 and t121;
+  t159 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t160 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t161 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t162 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t163 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t164 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t165 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t166 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t167 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t168 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t169 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  t43 <= coproc_start_req and coproc_busy;
+  t179 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 & t166 &
+        t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 &
+        t179) /= 0 else '0';
+  t460 <= '0' when bridge_hold = '1' else bridge_fault;
+  t459 <= '1' when t41 = '1' else t460;
+  t457 <= t459 when t4 = '1' else '1';
+  t458 <= t457 when t45 = '1' else t459;
+  bridge_fault_mux <= t458 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t47 = '1' else t458;
+  bridge_fault_next <= '1' when t43 = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
-  coproc_2_add <= coproc_trace_row + resize(r4(49 downto 49), 8);
-  coproc_a_in_mux <= unsigned'("0000000000000100") when r4(14) = '1' else unsigned'("1111110100011111");
-  coproc_a_in_mux_2 <= unsigned'("11001001000100") when r4(14) = '1' else unsigned'("00011100110011");
-  coproc_a_in_mux_3 <= coproc_a_in_mux when r5(1) = '1' else unsigned'("00" & coproc_a_in_mux_2);
-  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when r4(14) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when r4(14) = '1' else coproc_rf29;
-  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when r5(1) = '1' else coproc_a_in_mux_5;
-  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when r5(2) = '1' else coproc_a_in_mux_6;
-  coproc_a_in_mux_8 <= coproc_rf28 when r4(14) = '1' else coproc_rf27;
-  coproc_a_in_mux_9 <= coproc_rf26 when r4(14) = '1' else coproc_rf25;
-  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when r5(1) = '1' else coproc_a_in_mux_9;
-  coproc_a_in_mux_11 <= coproc_rf24 when r4(14) = '1' else coproc_rf23;
-  coproc_a_in_mux_12 <= coproc_rf22 when r4(14) = '1' else coproc_rf21;
-  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when r5(1) = '1' else coproc_a_in_mux_12;
-  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when r5(2) = '1' else coproc_a_in_mux_13;
-  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when r5(3) = '1' else coproc_a_in_mux_14;
-  coproc_a_in_mux_16 <= coproc_rf17 when r4(14) = '1' else coproc_rf16;
-  coproc_a_in_mux_17 <= coproc_rf15 when r4(14) = '1' else coproc_rf14;
-  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when r5(1) = '1' else coproc_a_in_mux_17;
-  coproc_a_in_mux_19 <= coproc_rf13 when r4(14) = '1' else coproc_rf12;
-  coproc_a_in_mux_20 <= coproc_rf11 when r4(14) = '1' else coproc_rf10;
-  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when r5(1) = '1' else coproc_a_in_mux_20;
-  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when r5(2) = '1' else coproc_a_in_mux_21;
-  coproc_a_in_mux_23 <= coproc_rf9 when r4(14) = '1' else coproc_rf7;
-  coproc_a_in_mux_24 <= coproc_rf6 when r4(14) = '1' else coproc_rf5;
-  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when r5(1) = '1' else coproc_a_in_mux_24;
-  coproc_a_in_mux_26 <= coproc_rf4 when r4(14) = '1' else coproc_rf3;
-  coproc_a_in_mux_27 <= coproc_rf2 when r4(14) = '1' else coproc_rf0;
-  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when r5(1) = '1' else coproc_a_in_mux_27;
-  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when r5(2) = '1' else coproc_a_in_mux_28;
-  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when r5(3) = '1' else coproc_a_in_mux_29;
-  coproc_a_in_next <= coproc_a_in_mux_15 when r5(4) = '1' else coproc_a_in_mux_30;
-  coproc_a_in_reduce_or <= '1' when unsigned'(r4(15) & rst) /= 0 else '0';
+  coproc_2_add <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
+  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(15) = '1' else unsigned'("1111110100011111");
+  coproc_a_in_mux_2 <= unsigned'("11001001000100") when coproc_word(15) = '1' else unsigned'("00011100110011");
+  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(16) = '1' else unsigned'("00" &
+        coproc_a_in_mux_2);
+  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when coproc_word(15) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when coproc_word(15) = '1' else coproc_rf29;
+  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_word(16) = '1' else coproc_a_in_mux_5;
+  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when coproc_word(17) = '1' else coproc_a_in_mux_6;
+  coproc_a_in_mux_8 <= coproc_rf28 when coproc_word(15) = '1' else coproc_rf27;
+  coproc_a_in_mux_9 <= coproc_rf26 when coproc_word(15) = '1' else coproc_rf25;
+  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_9;
+  coproc_a_in_mux_11 <= coproc_rf24 when coproc_word(15) = '1' else coproc_rf23;
+  coproc_a_in_mux_12 <= coproc_rf22 when coproc_word(15) = '1' else coproc_rf21;
+  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when coproc_word(16) = '1' else coproc_a_in_mux_12;
+  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when coproc_word(17) = '1' else coproc_a_in_mux_13;
+  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when coproc_word(18) = '1' else coproc_a_in_mux_14;
+  coproc_a_in_mux_16 <= coproc_rf17 when coproc_word(15) = '1' else coproc_rf16;
+  coproc_a_in_mux_17 <= coproc_rf15 when coproc_word(15) = '1' else coproc_rf14;
+  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(16) = '1' else coproc_a_in_mux_17;
+  coproc_a_in_mux_19 <= coproc_rf13 when coproc_word(15) = '1' else coproc_rf12;
+  coproc_a_in_mux_20 <= coproc_rf11 when coproc_word(15) = '1' else coproc_rf10;
+  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when coproc_word(16) = '1' else coproc_a_in_mux_20;
+  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when coproc_word(17) = '1' else coproc_a_in_mux_21;
+  coproc_a_in_mux_23 <= coproc_rf9 when coproc_word(15) = '1' else coproc_rf7;
+  coproc_a_in_mux_24 <= coproc_rf6 when coproc_word(15) = '1' else coproc_rf5;
+  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when coproc_word(16) = '1' else coproc_a_in_mux_24;
+  coproc_a_in_mux_26 <= coproc_rf4 when coproc_word(15) = '1' else coproc_rf3;
+  coproc_a_in_mux_27 <= coproc_rf2 when coproc_word(15) = '1' else coproc_rf0;
+  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when coproc_word(16) = '1' else coproc_a_in_mux_27;
+  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_word(17) = '1' else coproc_a_in_mux_28;
+  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_word(18) = '1' else coproc_a_in_mux_29;
+  coproc_a_in_next <= coproc_a_in_mux_15 when coproc_word(19) = '1' else coproc_a_in_mux_30;
+  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_word(20) & rst) /= 0 else '0';
   coproc_arith_a_in <= signed(coproc_a_in);
   coproc_arith_b_in_2 <= signed(coproc_arith_b_in);
-  coproc_arith_b_in_mux <= unsigned'("000") when r4(20) = '1' else unsigned'("100");
-  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when r5(6) = '1' else unsigned'("0000000000000" &
+  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(26) = '1' else unsigned'("100");
+  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(27) = '1' else unsigned'("0000000000000" &
         coproc_arith_b_in_mux);
-  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when r5(5) = '1' else unsigned'("0000100000000000");
-  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when r5(5) = '1' else unsigned(coproc_cordic_z_out);
-  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when r4(20) = '1' else coproc_arith_b_in_mux_4;
-  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when r5(5) = '1' else coproc_rf23;
-  coproc_arith_b_in_mux_7 <= coproc_rf22 when r5(5) = '1' else coproc_rf20;
-  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when r4(20) = '1' else coproc_arith_b_in_mux_7;
-  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when r5(6) = '1' else coproc_arith_b_in_mux_8;
-  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when r4(21) = '1' else coproc_arith_b_in_mux_9;
-  coproc_arith_b_in_mux_11 <= coproc_rf17 when r5(5) = '1' else coproc_rf16;
-  coproc_arith_b_in_mux_12 <= coproc_rf15 when r5(5) = '1' else coproc_rf12;
-  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when r4(20) = '1' else coproc_arith_b_in_mux_12;
-  coproc_arith_b_in_mux_14 <= coproc_rf11 when r5(5) = '1' else coproc_rf10;
-  coproc_arith_b_in_mux_15 <= coproc_rf9 when r5(5) = '1' else coproc_rf8;
-  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when r4(20) = '1' else coproc_arith_b_in_mux_15;
-  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when r5(6) = '1' else coproc_arith_b_in_mux_16;
-  coproc_arith_b_in_mux_18 <= coproc_rf7 when r5(5) = '1' else coproc_rf6;
-  coproc_arith_b_in_mux_19 <= coproc_rf5 when r5(5) = '1' else coproc_rf4;
-  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when r4(20) = '1' else coproc_arith_b_in_mux_19;
-  coproc_arith_b_in_mux_21 <= coproc_rf3 when r5(5) = '1' else coproc_rf2;
-  coproc_arith_b_in_mux_22 <= coproc_rf1 when r5(5) = '1' else coproc_rf0;
-  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when r4(20) = '1' else coproc_arith_b_in_mux_22;
-  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when r5(6) = '1' else coproc_arith_b_in_mux_23;
-  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when r4(21) = '1' else coproc_arith_b_in_mux_24;
-  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when r4(22) = '1' else coproc_arith_b_in_mux_25;
+  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when coproc_word(25) = '1' else unsigned'("0000100000000000");
+  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when coproc_word(25) = '1' else unsigned(coproc_cordic_z_out);
+  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_4;
+  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when coproc_word(25) = '1' else coproc_rf23;
+  coproc_arith_b_in_mux_7 <= coproc_rf22 when coproc_word(25) = '1' else coproc_rf20;
+  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when coproc_word(26) = '1' else coproc_arith_b_in_mux_7;
+  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when coproc_word(27) = '1' else coproc_arith_b_in_mux_8;
+  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when coproc_word(28) = '1' else coproc_arith_b_in_mux_9;
+  coproc_arith_b_in_mux_11 <= coproc_rf17 when coproc_word(25) = '1' else coproc_rf16;
+  coproc_arith_b_in_mux_12 <= coproc_rf15 when coproc_word(25) = '1' else coproc_rf12;
+  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when coproc_word(26) = '1' else coproc_arith_b_in_mux_12;
+  coproc_arith_b_in_mux_14 <= coproc_rf11 when coproc_word(25) = '1' else coproc_rf10;
+  coproc_arith_b_in_mux_15 <= coproc_rf9 when coproc_word(25) = '1' else coproc_rf8;
+  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when coproc_word(26) = '1' else coproc_arith_b_in_mux_15;
+  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when coproc_word(27) = '1' else coproc_arith_b_in_mux_16;
+  coproc_arith_b_in_mux_18 <= coproc_rf7 when coproc_word(25) = '1' else coproc_rf6;
+  coproc_arith_b_in_mux_19 <= coproc_rf5 when coproc_word(25) = '1' else coproc_rf4;
+  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_19;
+  coproc_arith_b_in_mux_21 <= coproc_rf3 when coproc_word(25) = '1' else coproc_rf2;
+  coproc_arith_b_in_mux_22 <= coproc_rf1 when coproc_word(25) = '1' else coproc_rf0;
+  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when coproc_word(26) = '1' else coproc_arith_b_in_mux_22;
+  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when coproc_word(27) = '1' else coproc_arith_b_in_mux_23;
+  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when coproc_word(28) = '1' else coproc_arith_b_in_mux_24;
+  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when coproc_word(29) = '1' else coproc_arith_b_in_mux_25;
   coproc_arith_c_in_2 <= signed(coproc_arith_c_in);
-  coproc_arith_c_in_mux <= unsigned'("1000000000000") when r4(23) = '1' else unsigned'("0001100001010");
-  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when r4(24) = '1' else unsigned'("111" &
+  coproc_arith_c_in_mux <= unsigned'("1000000000000") when coproc_word(30) = '1' else unsigned'("0001100001010");
+  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(31) = '1' else unsigned'("111" &
         coproc_arith_c_in_mux);
-  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when r4(23) = '1' else unsigned(coproc_arith_r_out);
-  coproc_arith_c_in_mux_4 <= coproc_rf21 when r4(23) = '1' else coproc_rf19;
-  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when r4(24) = '1' else coproc_arith_c_in_mux_4;
-  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when r4(25) = '1' else coproc_arith_c_in_mux_5;
-  coproc_arith_c_in_mux_7 <= coproc_rf18 when r4(23) = '1' else coproc_rf15;
-  coproc_arith_c_in_mux_8 <= coproc_rf8 when r4(23) = '1' else coproc_rf5;
-  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when r4(24) = '1' else coproc_arith_c_in_mux_8;
-  coproc_arith_c_in_mux_10 <= coproc_rf4 when r4(23) = '1' else coproc_rf2;
-  coproc_arith_c_in_mux_11 <= coproc_rf1 when r4(23) = '1' else coproc_rf0;
-  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when r4(24) = '1' else coproc_arith_c_in_mux_11;
-  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when r4(25) = '1' else coproc_arith_c_in_mux_12;
-  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when r4(26) = '1' else coproc_arith_c_in_mux_13;
-  coproc_arith_op <= r4(19 downto 16);
+  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when coproc_word(30) = '1' else unsigned(coproc_arith_r_out);
+  coproc_arith_c_in_mux_4 <= coproc_rf21 when coproc_word(30) = '1' else coproc_rf19;
+  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_word(31) = '1' else coproc_arith_c_in_mux_4;
+  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_word(32) = '1' else coproc_arith_c_in_mux_5;
+  coproc_arith_c_in_mux_7 <= coproc_rf18 when coproc_word(30) = '1' else coproc_rf15;
+  coproc_arith_c_in_mux_8 <= coproc_rf8 when coproc_word(30) = '1' else coproc_rf5;
+  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(31) = '1' else coproc_arith_c_in_mux_8;
+  coproc_arith_c_in_mux_10 <= coproc_rf4 when coproc_word(30) = '1' else coproc_rf2;
+  coproc_arith_c_in_mux_11 <= coproc_rf1 when coproc_word(30) = '1' else coproc_rf0;
+  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_word(31) = '1' else coproc_arith_c_in_mux_11;
+  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_word(32) = '1' else coproc_arith_c_in_mux_12;
+  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_word(33) = '1' else coproc_arith_c_in_mux_13;
+  coproc_arith_op <= coproc_word(24 downto 21);
   coproc_bmax0_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax0) else '0';
   coproc_bmax1_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax1) else '0';
   coproc_bmax2_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax2) else '0';
@@ -5182,59 +5172,59 @@ begin
   coproc_chosen_le_5 <= '1' when signed(coproc_choose0_d1) <= signed(coproc_choose0_d3) else '0';
   coproc_chosen_lt <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
   coproc_cm_run <= '1' when coproc_cm_state = unsigned'("001") else '0';
-  coproc_0_and <= coproc_cm_run and r4(70);
-  coproc_2_and <= coproc_cm_run and r4(56);
-  coproc_3_and <= coproc_cm_run and r4(63);
-  coproc_arith_nd <= coproc_cm_run and r4(13);
-  coproc_bmax0_and <= coproc_cm_run and r4(77);
+  coproc_0_and <= coproc_cm_run and coproc_word(77);
+  coproc_2_and <= coproc_cm_run and coproc_word(63);
+  coproc_3_and <= coproc_cm_run and coproc_word(70);
+  coproc_arith_nd <= coproc_cm_run and coproc_word(14);
+  coproc_bmax0_and <= coproc_cm_run and coproc_word(84);
   coproc_bmax0_and_2 <= coproc_bmax0_and and coproc_bmax0_gt;
-  coproc_bmax1_and <= coproc_cm_run and r4(78);
+  coproc_bmax1_and <= coproc_cm_run and coproc_word(85);
   coproc_bmax1_and_2 <= coproc_bmax1_and and coproc_bmax1_gt;
-  coproc_bmax2_and <= coproc_cm_run and r4(79);
+  coproc_bmax2_and <= coproc_cm_run and coproc_word(86);
   coproc_bmax2_and_2 <= coproc_bmax2_and and coproc_bmax2_gt;
-  coproc_bmax3_and <= coproc_cm_run and r4(80);
+  coproc_bmax3_and <= coproc_cm_run and coproc_word(87);
   coproc_bmax3_and_2 <= coproc_bmax3_and and coproc_bmax3_gt;
-  coproc_bmax4_and <= coproc_cm_run and r4(81);
+  coproc_bmax4_and <= coproc_cm_run and coproc_word(88);
   coproc_bmax4_and_2 <= coproc_bmax4_and and coproc_bmax4_gt;
-  coproc_bmax5_and <= coproc_cm_run and r4(82);
+  coproc_bmax5_and <= coproc_cm_run and coproc_word(89);
   coproc_bmax5_and_2 <= coproc_bmax5_and and coproc_bmax5_gt;
-  coproc_bmax6_and <= coproc_cm_run and r4(83);
+  coproc_bmax6_and <= coproc_cm_run and coproc_word(90);
   coproc_bmax6_and_2 <= coproc_bmax6_and and coproc_bmax6_gt;
-  coproc_bmax7_and <= coproc_cm_run and r4(84);
+  coproc_bmax7_and <= coproc_cm_run and coproc_word(91);
   coproc_bmax7_and_2 <= coproc_bmax7_and and coproc_bmax7_gt;
   coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
-  coproc_cordic_mode <= r4(1);
-  coproc_cordic_nd <= coproc_cm_run and r4(0);
-  coproc_cordic_ori <= r4(6);
+  coproc_cordic_mode <= coproc_word(1);
+  coproc_cordic_nd <= coproc_cm_run and coproc_word(0);
+  coproc_cordic_ori <= coproc_word(6);
   coproc_cordic_x_in_2 <= signed(coproc_cordic_x_in);
-  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when r4(2) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r4(3) = '1' else coproc_cordic_x_in_mux;
-  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r4(4) = '1' else coproc_cordic_x_in_mux_2;
-  coproc_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when r4(2) = '1' else coproc_rf23;
-  coproc_cordic_x_in_mux_5 <= coproc_rf19 when r4(2) = '1' else coproc_rf15;
-  coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when r4(3) = '1' else coproc_cordic_x_in_mux_5;
-  coproc_cordic_x_in_mux_7 <= coproc_rf11 when r4(2) = '1' else coproc_rf10;
-  coproc_cordic_x_in_mux_8 <= coproc_rf8 when r4(2) = '1' else coproc_rf2;
-  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when r4(3) = '1' else coproc_cordic_x_in_mux_8;
-  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when r4(4) = '1' else coproc_cordic_x_in_mux_9;
-  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when r4(5) = '1' else coproc_cordic_x_in_mux_10;
+  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when coproc_word(2) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(3) = '1' else coproc_cordic_x_in_mux;
+  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(4) = '1' else coproc_cordic_x_in_mux_2;
+  coproc_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(2) = '1' else coproc_rf23;
+  coproc_cordic_x_in_mux_5 <= coproc_rf19 when coproc_word(2) = '1' else coproc_rf15;
+  coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_5;
+  coproc_cordic_x_in_mux_7 <= coproc_rf11 when coproc_word(2) = '1' else coproc_rf10;
+  coproc_cordic_x_in_mux_8 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf2;
+  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_8;
+  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_9;
+  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_10;
   coproc_cordic_y_in_2 <= signed(coproc_cordic_y_in);
-  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when r4(7) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r4(8) = '1' else coproc_cordic_y_in_mux;
-  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r4(9) = '1' else coproc_cordic_y_in_mux_2;
-  coproc_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when r4(7) = '1' else coproc_rf19;
-  coproc_cordic_y_in_mux_5 <= coproc_rf18 when r4(7) = '1' else coproc_rf17;
-  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when r4(8) = '1' else coproc_cordic_y_in_mux_5;
-  coproc_cordic_y_in_mux_7 <= coproc_rf16 when r4(7) = '1' else coproc_rf15;
-  coproc_cordic_y_in_mux_8 <= coproc_rf2 when r4(7) = '1' else coproc_rf0;
-  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when r4(8) = '1' else coproc_cordic_y_in_mux_8;
-  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when r4(9) = '1' else coproc_cordic_y_in_mux_9;
-  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when r4(10) = '1' else coproc_cordic_y_in_mux_10;
+  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(7) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux;
+  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(9) = '1' else coproc_cordic_y_in_mux_2;
+  coproc_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(7) = '1' else coproc_rf19;
+  coproc_cordic_y_in_mux_5 <= coproc_rf18 when coproc_word(7) = '1' else coproc_rf17;
+  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_5;
+  coproc_cordic_y_in_mux_7 <= coproc_rf16 when coproc_word(7) = '1' else coproc_rf15;
+  coproc_cordic_y_in_mux_8 <= coproc_rf2 when coproc_word(7) = '1' else coproc_rf0;
+  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_8;
+  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_9;
+  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when coproc_word(10) = '1' else coproc_cordic_y_in_mux_10;
   coproc_cordic_z_in_2 <= signed(coproc_cordic_z_in);
-  coproc_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when r4(11) = '1' else coproc_rf19;
-  coproc_cordic_z_in_mux_2 <= coproc_rf5 when r4(11) = '1' else coproc_rf2;
-  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when r4(12) = '1' else coproc_cordic_z_in_mux_2;
-  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(r5(0) & rst) /= 0 else '0';
+  coproc_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when coproc_word(11) = '1' else coproc_rf19;
+  coproc_cordic_z_in_mux_2 <= coproc_rf5 when coproc_word(11) = '1' else coproc_rf2;
+  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when coproc_word(12) = '1' else coproc_cordic_z_in_mux_2;
+  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_word(13) & rst) /= 0 else '0';
   coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
   coproc_err_code_mux <= unsigned'("011") when coproc_rf1(15) = '1' else unsigned'("100");
   coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("100") else '0';
@@ -5273,19 +5263,19 @@ begin
   coproc_joint_q6_mux_5 <= coproc_rf23 when coproc_chosen(0) = '1' else coproc_rf14;
   coproc_joint_q6_mux_6 <= coproc_joint_q6_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q6_mux_5;
   coproc_joint_q6_next <= coproc_joint_q6_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q6_mux_6;
-  coproc_rf18_eq <= '1' when r4(62 downto 58) = unsigned'("10010") else '0';
-  coproc_rf19_eq <= '1' when r4(76 downto 72) = unsigned'("10011") else '0';
-  coproc_rf20_eq <= '1' when r4(76 downto 72) = unsigned'("10100") else '0';
-  coproc_rf21_eq <= '1' when r4(76 downto 72) = unsigned'("10101") else '0';
-  coproc_rf22_eq <= '1' when r4(69 downto 65) = unsigned'("10110") else '0';
-  coproc_rf23_eq <= '1' when r4(55 downto 51) = unsigned'("10111") else '0';
-  coproc_rf24_eq <= '1' when r4(76 downto 72) = unsigned'("11000") else '0';
-  coproc_rf25_eq <= '1' when r4(76 downto 72) = unsigned'("11001") else '0';
-  coproc_rf26_eq <= '1' when r4(69 downto 65) = unsigned'("11010") else '0';
-  coproc_rf27_eq <= '1' when r4(76 downto 72) = unsigned'("11011") else '0';
-  coproc_rf28_eq <= '1' when r4(76 downto 72) = unsigned'("11100") else '0';
-  coproc_rf29_eq <= '1' when r4(69 downto 65) = unsigned'("11101") else '0';
-  coproc_rf30_eq <= '1' when r4(76 downto 72) = unsigned'("11110") else '0';
+  coproc_rf18_eq <= '1' when coproc_word(69 downto 65) = unsigned'("10010") else '0';
+  coproc_rf19_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10011") else '0';
+  coproc_rf20_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10100") else '0';
+  coproc_rf21_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10101") else '0';
+  coproc_rf22_eq <= '1' when coproc_word(76 downto 72) = unsigned'("10110") else '0';
+  coproc_rf23_eq <= '1' when coproc_word(62 downto 58) = unsigned'("10111") else '0';
+  coproc_rf24_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11000") else '0';
+  coproc_rf25_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11001") else '0';
+  coproc_rf26_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11010") else '0';
+  coproc_rf27_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11011") else '0';
+  coproc_rf28_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11100") else '0';
+  coproc_rf29_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11101") else '0';
+  coproc_rf30_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11110") else '0';
   coproc_status_add <= resize(unsigned'(0 => coproc_busy), 3) + resize(unsigned'(coproc_done &
         "0"), 3);
   coproc_status_add_2 <= unsigned'("0000000000000" &
@@ -5301,18 +5291,19 @@ begin
         "000000"), 16);
   coproc_status <= coproc_status_add_7 + resize(unsigned'(coproc_flag_out_of_limits &
         "00000000"), 16);
-  coproc_trace_off_z_out <= resize(r4(49 downto 49), 2) + resize(r4(56 downto 56), 2);
+  coproc_trace_off_z_out <= resize(coproc_word(56 downto 56), 2) + resize(coproc_word(63 downto 63), 2);
   coproc_3_add <= coproc_trace_row + resize(coproc_trace_off_z_out, 8);
-  coproc_wp_en <= coproc_cm_run and r4(49);
-  t14 <= '1' when unsigned'(coproc_rf1(15) &
+  coproc_word_mux <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
+  coproc_wp_en <= coproc_cm_run and coproc_word(56);
+  t10 <= '1' when unsigned'(coproc_rf1(15) &
         coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  t29 <= unsigned'("0" & coproc_trace_off_z_out) + resize(r4(63 downto 63), 3);
-  coproc_0_add <= coproc_trace_row + resize(t29(1 downto 0), 8);
-  coproc_trace_off_next <= t29 + resize(r4(70 downto 70), 3);
-  t28 <= coproc_trace_row + resize(coproc_trace_off_next, 8);
-  t30 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_step_next <= t30 when coproc_cm_run = '1' else unsigned'("00000000");
-  coproc_rom_addr_add <= t30 + unsigned'("00000001");
+  t25 <= unsigned'("0" & coproc_trace_off_z_out) + resize(coproc_word(70 downto 70), 3);
+  coproc_0_add <= coproc_trace_row + resize(t25(1 downto 0), 8);
+  coproc_trace_off_next <= t25 + resize(coproc_word(77 downto 77), 3);
+  t24 <= coproc_trace_row + resize(coproc_trace_off_next, 8);
+  t26 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_step_next <= t26 when coproc_cm_run = '1' else unsigned'("00000000");
+  coproc_rom_addr_add <= t26 + unsigned'("00000001");
   coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000001");
   coproc_rom_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
   coproc_rom_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
@@ -5850,153 +5841,153 @@ begin
         coproc_rom_word_eq_119 & coproc_rom_word_eq_120 & coproc_rom_word_eq_121 &
         coproc_rom_word_eq_123 & coproc_rom_word_eq_124 & coproc_rom_word_eq_125 &
         coproc_rom_word_eq_128 & coproc_rom_word_eq_129) /= 0 else '0';
-  t42 <= r4(38) and coproc_arith_err;
-  t44 <= r4(27) and coproc_cordic_err;
-  t67 <= coproc_cm_run and r4(50);
-  coproc_rf23_and <= t67 and coproc_rf23_eq;
-  t74 <= coproc_cm_run and r4(64);
-  coproc_rf22_and <= t74 and coproc_rf22_eq;
-  coproc_rf26_and <= t74 and coproc_rf26_eq;
-  coproc_rf29_and <= t74 and coproc_rf29_eq;
-  t77 <= coproc_cm_run and r4(57);
-  coproc_rf18_and <= t77 and coproc_rf18_eq;
-  t79 <= coproc_cm_run and r4(71);
-  coproc_rf19_and <= t79 and coproc_rf19_eq;
-  coproc_rf20_and <= t79 and coproc_rf20_eq;
-  coproc_rf21_and <= t79 and coproc_rf21_eq;
-  coproc_rf24_and <= t79 and coproc_rf24_eq;
-  coproc_rf25_and <= t79 and coproc_rf25_eq;
-  coproc_rf27_and <= t79 and coproc_rf27_eq;
-  coproc_rf28_and <= t79 and coproc_rf28_eq;
-  coproc_rf30_and <= t79 and coproc_rf30_eq;
-  t80 <= '1' when r4(62 downto 58) = unsigned'("01111") else '0';
-  t32 <= t77 and t80;
-  t81 <= '1' when r4(76 downto 72) = unsigned'("01111") else '0';
-  t33 <= t79 and t81;
-  t82 <= '1' when r4(69 downto 65) = unsigned'("10000") else '0';
-  t34 <= t74 and t82;
-  t83 <= '1' when r4(76 downto 72) = unsigned'("10000") else '0';
-  t35 <= t79 and t83;
-  t84 <= '1' when r4(69 downto 65) = unsigned'("10001") else '0';
-  t36 <= t74 and t84;
-  t85 <= '1' when r4(76 downto 72) = unsigned'("10001") else '0';
-  t37 <= t79 and t85;
-  t86 <= '1' when r4(76 downto 72) = unsigned'("10010") else '0';
-  t38 <= t79 and t86;
-  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t38 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t38) /= 0 else '0';
-  t87 <= '1' when r4(62 downto 58) = unsigned'("10111") else '0';
-  t39 <= t77 and t87;
-  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t39 = '1' else unsigned(coproc_cordic_x_out);
-  t88 <= '1' when r4(76 downto 72) = unsigned'("10111") else '0';
-  t40 <= t79 and t88;
-  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t40 = '1' else coproc_rf23_mux;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t39 & t40) /= 0 else '0';
-  t90 <= '1' when r4(76 downto 72) = unsigned'("00001") else '0';
-  t53 <= t79 and t90;
-  t91 <= '1' when r4(55 downto 51) = unsigned'("00010") else '0';
-  t54 <= t67 and t91;
-  t92 <= '1' when r4(62 downto 58) = unsigned'("00010") else '0';
-  t55 <= t77 and t92;
-  t93 <= '1' when r4(76 downto 72) = unsigned'("00010") else '0';
-  t56 <= t79 and t93;
-  t94 <= '1' when r4(76 downto 72) = unsigned'("00011") else '0';
-  t57 <= t79 and t94;
-  t95 <= '1' when r4(69 downto 65) = unsigned'("00100") else '0';
-  t58 <= t74 and t95;
-  t96 <= '1' when r4(76 downto 72) = unsigned'("00100") else '0';
-  t59 <= t79 and t96;
-  t97 <= '1' when r4(76 downto 72) = unsigned'("00101") else '0';
-  t60 <= t79 and t97;
-  t98 <= '1' when r4(76 downto 72) = unsigned'("00110") else '0';
-  t61 <= t79 and t98;
-  t99 <= '1' when r4(55 downto 51) = unsigned'("00111") else '0';
-  t62 <= t67 and t99;
-  t100 <= '1' when r4(76 downto 72) = unsigned'("00111") else '0';
-  t63 <= t79 and t100;
-  t101 <= '1' when r4(76 downto 72) = unsigned'("01000") else '0';
-  t64 <= t79 and t101;
-  t102 <= '1' when r4(76 downto 72) = unsigned'("01001") else '0';
-  t65 <= t79 and t102;
-  t103 <= '1' when r4(76 downto 72) = unsigned'("01010") else '0';
-  t66 <= t79 and t103;
-  t104 <= '1' when r4(55 downto 51) = unsigned'("01011") else '0';
-  t68 <= t67 and t104;
-  t105 <= '1' when r4(62 downto 58) = unsigned'("01011") else '0';
-  t69 <= t77 and t105;
-  t106 <= '1' when r4(69 downto 65) = unsigned'("01011") else '0';
-  t70 <= t74 and t106;
-  t107 <= '1' when r4(76 downto 72) = unsigned'("01011") else '0';
-  t71 <= t79 and t107;
-  t108 <= '1' when r4(69 downto 65) = unsigned'("01100") else '0';
-  t72 <= t74 and t108;
-  t109 <= '1' when r4(62 downto 58) = unsigned'("01101") else '0';
-  t73 <= t77 and t109;
-  t110 <= '1' when r4(69 downto 65) = unsigned'("01101") else '0';
-  t75 <= t74 and t110;
-  t111 <= '1' when r4(76 downto 72) = unsigned'("01101") else '0';
-  t76 <= t79 and t111;
-  t112 <= '1' when r4(62 downto 58) = unsigned'("01110") else '0';
-  t78 <= t77 and t112;
-  t113 <= '1' when r4(76 downto 72) = unsigned'("01110") else '0';
-  t31 <= t79 and t113;
-  t114 <= '1' when signed(coproc_bmax2) <= signed(coproc_bmax3) else '0';
-  coproc_choose0_d1_mux <= coproc_bmax2 when t114 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i1_mux <= unsigned'("10") when t114 = '1' else unsigned'("00");
-  t115 <= '1' when signed(coproc_bmax4) <= signed(coproc_bmax5) else '0';
-  coproc_choose0_d2_mux <= coproc_bmax4 when t115 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i2_mux <= unsigned'("100") when t115 = '1' else unsigned'("000");
-  t116 <= '1' when signed(coproc_bmax6) <= signed(coproc_bmax7) else '0';
-  coproc_choose0_d3_mux <= coproc_bmax6 when t116 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i3_mux <= unsigned'("110") when t116 = '1' else unsigned'("000");
-  t117 <= '1' when r4(76 downto 72) = 0 else '0';
-  t52 <= t79 and t117;
-  t118 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
-  coproc_choose0_d1_mux_2 <= coproc_bmax3 when t118 = '1' else unsigned'("0000000000000000");
+  t38 <= coproc_word(45) and coproc_arith_err;
+  t40 <= coproc_word(34) and coproc_cordic_err;
+  t63 <= coproc_cm_run and coproc_word(57);
+  coproc_rf23_and <= t63 and coproc_rf23_eq;
+  t70 <= coproc_cm_run and coproc_word(71);
+  coproc_rf22_and <= t70 and coproc_rf22_eq;
+  coproc_rf26_and <= t70 and coproc_rf26_eq;
+  coproc_rf29_and <= t70 and coproc_rf29_eq;
+  t73 <= coproc_cm_run and coproc_word(64);
+  coproc_rf18_and <= t73 and coproc_rf18_eq;
+  t75 <= coproc_cm_run and coproc_word(78);
+  coproc_rf19_and <= t75 and coproc_rf19_eq;
+  coproc_rf20_and <= t75 and coproc_rf20_eq;
+  coproc_rf21_and <= t75 and coproc_rf21_eq;
+  coproc_rf24_and <= t75 and coproc_rf24_eq;
+  coproc_rf25_and <= t75 and coproc_rf25_eq;
+  coproc_rf27_and <= t75 and coproc_rf27_eq;
+  coproc_rf28_and <= t75 and coproc_rf28_eq;
+  coproc_rf30_and <= t75 and coproc_rf30_eq;
+  t76 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
+  t28 <= t73 and t76;
+  t77 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
+  t29 <= t75 and t77;
+  t78 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
+  t30 <= t70 and t78;
+  t79 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
+  t31 <= t75 and t79;
+  t80 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
+  t32 <= t70 and t80;
+  t81 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
+  t33 <= t75 and t81;
+  t82 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
+  t34 <= t75 and t82;
+  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t34 = '1' else unsigned(coproc_cordic_y_out);
+  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t34) /= 0 else '0';
+  t83 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
+  t35 <= t73 and t83;
+  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t35 = '1' else unsigned(coproc_cordic_x_out);
+  t84 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
+  t36 <= t75 and t84;
+  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t36 = '1' else coproc_rf23_mux;
+  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t35 & t36) /= 0 else '0';
+  t86 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
+  t49 <= t75 and t86;
+  t87 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
+  t50 <= t63 and t87;
+  t88 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
+  t51 <= t73 and t88;
+  t89 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
+  t52 <= t75 and t89;
+  t90 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
+  t53 <= t75 and t90;
+  t91 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
+  t54 <= t70 and t91;
+  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
+  t55 <= t75 and t92;
+  t93 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
+  t56 <= t75 and t93;
+  t94 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
+  t57 <= t75 and t94;
+  t95 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
+  t58 <= t63 and t95;
+  t96 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
+  t59 <= t75 and t96;
+  t97 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
+  t60 <= t75 and t97;
+  t98 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
+  t61 <= t75 and t98;
+  t99 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
+  t62 <= t75 and t99;
+  t100 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
+  t64 <= t63 and t100;
+  t101 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
+  t65 <= t73 and t101;
+  t102 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
+  t66 <= t70 and t102;
+  t103 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
+  t67 <= t75 and t103;
+  t104 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
+  t68 <= t70 and t104;
+  t105 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
+  t69 <= t73 and t105;
+  t106 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
+  t71 <= t70 and t106;
+  t107 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
+  t72 <= t75 and t107;
+  t108 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
+  t74 <= t73 and t108;
+  t109 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
+  t27 <= t75 and t109;
+  t110 <= '1' when signed(coproc_bmax2) <= signed(coproc_bmax3) else '0';
+  coproc_choose0_d1_mux <= coproc_bmax2 when t110 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i1_mux <= unsigned'("10") when t110 = '1' else unsigned'("00");
+  t111 <= '1' when signed(coproc_bmax4) <= signed(coproc_bmax5) else '0';
+  coproc_choose0_d2_mux <= coproc_bmax4 when t111 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i2_mux <= unsigned'("100") when t111 = '1' else unsigned'("000");
+  t112 <= '1' when signed(coproc_bmax6) <= signed(coproc_bmax7) else '0';
+  coproc_choose0_d3_mux <= coproc_bmax6 when t112 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i3_mux <= unsigned'("110") when t112 = '1' else unsigned'("000");
+  t113 <= '1' when coproc_word(83 downto 79) = 0 else '0';
+  t48 <= t75 and t113;
+  t114 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
+  coproc_choose0_d1_mux_2 <= coproc_bmax3 when t114 = '1' else unsigned'("0000000000000000");
   coproc_choose0_d1_next <= coproc_choose0_d1_mux or coproc_choose0_d1_mux_2;
-  coproc_choose0_i1_mux_2 <= unsigned'("11") when t118 = '1' else unsigned'("00");
+  coproc_choose0_i1_mux_2 <= unsigned'("11") when t114 = '1' else unsigned'("00");
   coproc_choose0_i1_next <= unsigned'("0" & coproc_choose0_i1_mux) or unsigned'("0" &
         coproc_choose0_i1_mux_2);
-  t119 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
-  coproc_choose0_d2_mux_2 <= coproc_bmax5 when t119 = '1' else unsigned'("0000000000000000");
+  t115 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
+  coproc_choose0_d2_mux_2 <= coproc_bmax5 when t115 = '1' else unsigned'("0000000000000000");
   coproc_choose0_d2_next <= coproc_choose0_d2_mux or coproc_choose0_d2_mux_2;
-  coproc_choose0_i2_mux_2 <= unsigned'("101") when t119 = '1' else unsigned'("000");
+  coproc_choose0_i2_mux_2 <= unsigned'("101") when t115 = '1' else unsigned'("000");
   coproc_choose0_i2_next <= coproc_choose0_i2_mux or coproc_choose0_i2_mux_2;
-  t120 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
-  coproc_choose0_d3_mux_2 <= coproc_bmax7 when t120 = '1' else unsigned'("0000000000000000");
+  t116 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
+  coproc_choose0_d3_mux_2 <= coproc_bmax7 when t116 = '1' else unsigned'("0000000000000000");
   coproc_choose0_d3_next <= coproc_choose0_d3_mux or coproc_choose0_d3_mux_2;
-  coproc_choose0_i3_mux_2 <= unsigned'("111") when t120 = '1' else unsigned'("000");
+  coproc_choose0_i3_mux_2 <= unsigned'("111") when t116 = '1' else unsigned'("000");
   coproc_choose0_i3_next <= coproc_choose0_i3_mux or coproc_choose0_i3_mux_2;
-  t121 <= '1' when r4(27 downto 27) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t122 <= '1' when r4(38 downto 38) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t123 <= '1' when r4(40 downto 39) /= unsigned'("10") else '0';
-  t43 <= t42 and t123;
-  t124 <= '1' when r4(29 downto 28) /= unsigned'("10") else '0';
-  t41 <= t44 and t124;
-  coproc_err_code_mux_3 <= r4(37 downto 30) when t41 = '1' else r4(48 downto 41);
+  t117 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t118 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t119 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
+  t39 <= t38 and t119;
+  t120 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
+  t37 <= t40 and t120;
+  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t37 = '1' else coproc_word(55 downto 48);
   coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
-  t125 <= not bridge_refuse;
-  t126 <= not coproc_choose0_f0;
-  coproc_choose_win2_or <= t126 or coproc_choose_win2_lt;
-  coproc_choose_win2_or_2 <= t126 or coproc_choose_win2_lt_2;
-  coproc_choose_win2_or_3 <= t126 or coproc_choose_win2_le;
+  t121 <= not bridge_refuse;
+  t122 <= not coproc_choose0_f0;
+  coproc_choose_win2_or <= t122 or coproc_choose_win2_lt;
+  coproc_choose_win2_or_2 <= t122 or coproc_choose_win2_lt_2;
+  coproc_choose_win2_or_3 <= t122 or coproc_choose_win2_le;
   coproc_choose_win2_reduce_and <= '1' when unsigned'(coproc_choose_win2_or &
         coproc_choose_win2_or_2 & coproc_choose_win2_or_3) = unsigned'("111") else '0';
   coproc_choose_win2 <= coproc_choose0_f0 and coproc_choose_win2_reduce_and;
-  coproc_choose_win3_or <= t126 or coproc_choose_win3_lt;
-  coproc_choose_win3_or_2 <= t126 or coproc_choose_win3_lt_2;
-  coproc_choose_win3_or_3 <= t126 or coproc_choose_win3_lt_3;
+  coproc_choose_win3_or <= t122 or coproc_choose_win3_lt;
+  coproc_choose_win3_or_2 <= t122 or coproc_choose_win3_lt_2;
+  coproc_choose_win3_or_3 <= t122 or coproc_choose_win3_lt_3;
   coproc_choose_win3_reduce_and <= '1' when unsigned'(coproc_choose_win3_or &
         coproc_choose_win3_or_2 & coproc_choose_win3_or_3) = unsigned'("111") else '0';
   coproc_choose_win3 <= coproc_choose0_f0 and coproc_choose_win3_reduce_and;
   coproc_chosen_mux_3 <= coproc_choose0_i2 when coproc_choose_win2 = '1' else unsigned'("000");
   coproc_chosen_mux_4 <= coproc_choose0_i3 when coproc_choose_win3 = '1' else unsigned'("000");
-  coproc_chosen_or_3 <= t126 or coproc_chosen_le;
-  coproc_chosen_or_4 <= t126 or coproc_chosen_le_2;
-  coproc_chosen_or_5 <= t126 or coproc_chosen_le_3;
-  coproc_chosen_or_6 <= t126 or coproc_chosen_lt;
-  coproc_chosen_or_7 <= t126 or coproc_chosen_le_4;
-  coproc_chosen_or_8 <= t126 or coproc_chosen_le_5;
+  coproc_chosen_or_3 <= t122 or coproc_chosen_le;
+  coproc_chosen_or_4 <= t122 or coproc_chosen_le_2;
+  coproc_chosen_or_5 <= t122 or coproc_chosen_le_3;
+  coproc_chosen_or_6 <= t122 or coproc_chosen_lt;
+  coproc_chosen_or_7 <= t122 or coproc_chosen_le_4;
+  coproc_chosen_or_8 <= t122 or coproc_chosen_le_5;
   coproc_chosen_reduce_and <= '1' when unsigned'(coproc_chosen_or_3 & coproc_chosen_or_4 &
         coproc_chosen_or_5) = unsigned'("111") else '0';
   coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_reduce_and;
@@ -6008,14 +5999,14 @@ begin
   coproc_chosen_or <= coproc_chosen_mux or coproc_chosen_mux_2;
   coproc_chosen_or_2 <= coproc_chosen_or or coproc_chosen_mux_3;
   coproc_chosen_next <= coproc_chosen_or_2 or coproc_chosen_mux_4;
-  t128 <= t121 or t122;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t128 &
+  t124 <= t117 or t118;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t124 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t129 <= t41 or t43;
-  coproc_cm_state_mux <= unsigned'("00") when t129 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("000") when t128 = '1' else unsigned'("0" &
+  t125 <= t37 or t39;
+  coproc_cm_state_mux <= unsigned'("00") when t125 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("000") when t124 = '1' else unsigned'("0" &
         coproc_cm_state_mux);
-  coproc_cm_state_ne <= '1' when unsigned'(t128 & t129 & coproc_cm_state_eq &
+  coproc_cm_state_ne <= '1' when unsigned'(t124 & t125 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
   with coproc_cm_state select coproc_cm_state_next <=
       unsigned'("000") when "100",
@@ -6023,441 +6014,441 @@ begin
       unsigned'("011") when "010",
       coproc_cm_state_mux_2 when "001",
       unsigned'("001") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t129 &
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t125 &
         coproc_cm_run) /= unsigned'("01") else '0';
-  coproc_flush_next <= '1' when t128 = '1' else t129;
-  t12 <= '1' when unsigned'(t128 & t129 & coproc_cm_run) /= unsigned'("001") else '0';
-  t130 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t130;
-  t45 <= bridge_hold and bridge_refuse;
-  t48 <= bridge_hold and bridge_rd;
-  t49 <= t48 and t125;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t49 & t45) /= 0 else '0';
-  t131 <= t28 when coproc_cm_run = '1' else coproc_trace_row;
-  t133 <= unsigned(coproc_cordic_z_out) when t36 = '1' else coproc_rf17;
-  t132 <= unsigned(coproc_arith_r_out) when t37 = '1' else t133;
-  t135 <= unsigned(coproc_cordic_z_out) when t34 = '1' else coproc_rf16;
-  t134 <= unsigned(coproc_arith_r_out) when t35 = '1' else t135;
-  t137 <= unsigned(coproc_cordic_y_out) when t32 = '1' else coproc_rf15;
-  t136 <= unsigned(coproc_arith_r_out) when t33 = '1' else t137;
-  t139 <= unsigned(coproc_cordic_y_out) when t78 = '1' else coproc_rf14;
-  t138 <= unsigned(coproc_arith_r_out) when t31 = '1' else t139;
-  t142 <= unsigned(coproc_cordic_y_out) when t73 = '1' else coproc_rf13;
-  t141 <= unsigned(coproc_cordic_z_out) when t75 = '1' else t142;
-  t140 <= unsigned(coproc_arith_r_out) when t76 = '1' else t141;
-  t143 <= unsigned(coproc_cordic_z_out) when t72 = '1' else coproc_rf12;
-  t147 <= unsigned(coproc_cordic_x_out) when t68 = '1' else coproc_rf11;
-  t146 <= unsigned(coproc_cordic_y_out) when t69 = '1' else t147;
-  t145 <= unsigned(coproc_cordic_z_out) when t70 = '1' else t146;
-  t144 <= unsigned(coproc_arith_r_out) when t71 = '1' else t145;
-  t148 <= unsigned(coproc_arith_r_out) when t66 = '1' else coproc_rf10;
-  t149 <= unsigned(coproc_arith_r_out) when t65 = '1' else coproc_rf9;
-  t150 <= unsigned(coproc_arith_r_out) when t64 = '1' else coproc_rf8;
-  t152 <= unsigned(coproc_cordic_x_out) when t62 = '1' else coproc_rf7;
-  t151 <= unsigned(coproc_arith_r_out) when t63 = '1' else t152;
-  t153 <= unsigned(coproc_arith_r_out) when t61 = '1' else coproc_rf6;
-  t154 <= unsigned(coproc_arith_r_out) when t60 = '1' else coproc_rf5;
-  t156 <= unsigned(coproc_cordic_z_out) when t58 = '1' else coproc_rf4;
-  t155 <= unsigned(coproc_arith_r_out) when t59 = '1' else t156;
-  t157 <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_rf3;
-  t160 <= unsigned(coproc_cordic_x_out) when t54 = '1' else coproc_rf2;
-  t159 <= unsigned(coproc_cordic_y_out) when t55 = '1' else t160;
-  t158 <= unsigned(coproc_arith_r_out) when t56 = '1' else t159;
-  t161 <= unsigned(coproc_arith_r_out) when t53 = '1' else coproc_rf1;
-  t162 <= unsigned(coproc_arith_r_out) when t52 = '1' else coproc_rf0;
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t51 & t164) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t51 & t165) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t51 & t166) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t51 & t167) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t51 & t168) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t51 & t169) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t51 & t170) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t51 & t171) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t51 & t172) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t51 & t173) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t51 & t174) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t51 & t175) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t51 & t176) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t51 & t177) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t51 & t178) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t51 & t179) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t51 & t180) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t51 & t181) = unsigned'("11") else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t51 & t182) = unsigned'("11") else '0';
-  coproc_start_req_mux <= bridge_access_data(0) when t183 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t51 = '1' else '0';
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t162;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t161;
-  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t158;
-  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t157;
-  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t155;
-  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t154;
-  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t153;
-  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t151;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t150;
-  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t149;
-  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t148;
-  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t144;
-  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t143;
-  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t140;
-  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t138;
-  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t136;
-  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t134;
-  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t132;
-  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t131;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 &
-        t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 &
-        t184) /= 0 else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t184 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t51 = '1' else unsigned'("00");
+  coproc_flush_next <= '1' when t124 = '1' else t125;
+  t8 <= '1' when unsigned'(t124 & t125 & coproc_cm_run) /= unsigned'("001") else '0';
+  t126 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t126;
+  t41 <= bridge_hold and bridge_refuse;
+  t44 <= bridge_hold and bridge_rd;
+  t45 <= t44 and t121;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t45 & t41) /= 0 else '0';
+  t127 <= t24 when coproc_cm_run = '1' else coproc_trace_row;
+  t129 <= unsigned(coproc_cordic_z_out) when t32 = '1' else coproc_rf17;
+  t128 <= unsigned(coproc_arith_r_out) when t33 = '1' else t129;
+  t131 <= unsigned(coproc_cordic_z_out) when t30 = '1' else coproc_rf16;
+  t130 <= unsigned(coproc_arith_r_out) when t31 = '1' else t131;
+  t133 <= unsigned(coproc_cordic_y_out) when t28 = '1' else coproc_rf15;
+  t132 <= unsigned(coproc_arith_r_out) when t29 = '1' else t133;
+  t135 <= unsigned(coproc_cordic_y_out) when t74 = '1' else coproc_rf14;
+  t134 <= unsigned(coproc_arith_r_out) when t27 = '1' else t135;
+  t138 <= unsigned(coproc_cordic_y_out) when t69 = '1' else coproc_rf13;
+  t137 <= unsigned(coproc_cordic_z_out) when t71 = '1' else t138;
+  t136 <= unsigned(coproc_arith_r_out) when t72 = '1' else t137;
+  t139 <= unsigned(coproc_cordic_z_out) when t68 = '1' else coproc_rf12;
+  t143 <= unsigned(coproc_cordic_x_out) when t64 = '1' else coproc_rf11;
+  t142 <= unsigned(coproc_cordic_y_out) when t65 = '1' else t143;
+  t141 <= unsigned(coproc_cordic_z_out) when t66 = '1' else t142;
+  t140 <= unsigned(coproc_arith_r_out) when t67 = '1' else t141;
+  t144 <= unsigned(coproc_arith_r_out) when t62 = '1' else coproc_rf10;
+  t145 <= unsigned(coproc_arith_r_out) when t61 = '1' else coproc_rf9;
+  t146 <= unsigned(coproc_arith_r_out) when t60 = '1' else coproc_rf8;
+  t148 <= unsigned(coproc_cordic_x_out) when t58 = '1' else coproc_rf7;
+  t147 <= unsigned(coproc_arith_r_out) when t59 = '1' else t148;
+  t149 <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_rf6;
+  t150 <= unsigned(coproc_arith_r_out) when t56 = '1' else coproc_rf5;
+  t152 <= unsigned(coproc_cordic_z_out) when t54 = '1' else coproc_rf4;
+  t151 <= unsigned(coproc_arith_r_out) when t55 = '1' else t152;
+  t153 <= unsigned(coproc_arith_r_out) when t53 = '1' else coproc_rf3;
+  t156 <= unsigned(coproc_cordic_x_out) when t50 = '1' else coproc_rf2;
+  t155 <= unsigned(coproc_cordic_y_out) when t51 = '1' else t156;
+  t154 <= unsigned(coproc_arith_r_out) when t52 = '1' else t155;
+  t157 <= unsigned(coproc_arith_r_out) when t49 = '1' else coproc_rf1;
+  t158 <= unsigned(coproc_arith_r_out) when t48 = '1' else coproc_rf0;
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t47 & t159) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t47 & t160) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t47 & t161) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t47 & t162) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t47 & t163) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t47 & t164) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t47 & t165) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t47 & t166) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t47 & t167) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t47 & t168) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t47 & t169) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t47 & t170) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t47 & t171) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t47 & t172) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t47 & t173) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t47 & t174) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t47 & t175) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t47 & t176) = unsigned'("11") else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t47 & t177) = unsigned'("11") else '0';
+  coproc_start_req_mux <= bridge_access_data(0) when t178 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t47 = '1' else '0';
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t158;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t157;
+  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t154;
+  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t153;
+  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t151;
+  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t150;
+  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t149;
+  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t147;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t146;
+  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t145;
+  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t144;
+  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t140;
+  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t139;
+  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t136;
+  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t134;
+  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t132;
+  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t130;
+  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t128;
+  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t127;
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 &
+        t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 &
+        t179) /= 0 else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t179 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t47 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  t186 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
-  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t190 & t196) /= 0 else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
-  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t202 & t208) /= 0 else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
-  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t191 & t197 & t203 & t209) /= 0 else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
-  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t199 & t211) /= 0 else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
-  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t206 & t212) /= 0 else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
-  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t205 & t217) /= 0 else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
-  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t200 & t218) /= 0 else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
-  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t189 & t195 & t213 & t219) /= 0 else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
-  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t214 & t220) /= 0 else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
-  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t187 & t223) /= 0 else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
-  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t194 & t224) /= 0 else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
-  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t193 & t229) /= 0 else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
-  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t188 & t230) /= 0 else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
-  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t201 & t207 & t225 & t231) /= 0 else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
-  coproc_rp_addr_reduce_or <= '1' when unsigned'(t226 & t232) /= 0 else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
-  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t215 & t221 & t227 & t233) /= 0 else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
-  t274 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
-  t276 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
-  t277 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
-  t278 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
-  t279 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
-  t280 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t281 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
-  t282 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
-  t283 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
-  t284 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
-  t285 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
-  t287 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
-  t288 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
-  t289 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
-  t290 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
-  t291 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t292 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
-  t293 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
-  t294 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
-  t295 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
-  t296 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
-  t297 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
-  t298 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
-  t299 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
-  t300 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
-  t301 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
-  t302 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t303 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
-  t304 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
-  t305 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
-  t306 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
-  t307 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
-  t308 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
-  t309 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
-  t310 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
-  t311 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
-  t312 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
-  t313 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t314 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
-  t315 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
-  t316 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
-  t317 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
-  t318 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
-  t319 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
-  t320 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t321 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t322 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t323 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t324 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t325 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t326 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t327 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t328 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t329 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t330 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t331 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t332 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t333 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t334 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t335 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t336 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t337 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t338 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t339 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t340 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t341 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t342 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t343 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t344 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t345 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t346 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t347 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t348 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t349 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t350 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t351 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t352 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t353 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t354 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t355 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t356 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t357 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t358 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t359 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t360 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t361 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t362 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t363 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t364 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t365 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t366 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t367 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t368 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t369 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t370 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t371 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t372 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t373 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t374 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t375 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t376 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t377 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t378 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t379 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t380 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t381 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t382 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t383 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t384 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t385 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t386 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t387 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t388 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t389 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t390 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t391 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t392 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t393 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t394 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t395 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t396 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t397 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t398 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t399 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t400 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t401 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t402 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t403 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t404 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t405 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t406 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t407 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t408 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t409 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t410 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t9 <= '1' when unsigned'(t186 & t187 & t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 &
-        t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 &
-        t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 &
-        t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 &
-        t235 & t236 & t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 & t319 & t318 & t317 &
-        t316 & t315 & t314 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 &
-        t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t290 & t289 & t288 &
-        t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 & t274 &
-        t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 &
-        t259 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t410 & t409 &
-        t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t399 & t398 & t397 & t396 & t395 &
-        t394 & t393 & t392 & t391 & t390 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 &
-        t380 & t379 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t366 &
-        t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t355 & t354 & t353 & t352 &
-        t351 & t350 & t349 & t348 & t347 & t346 & t344 & t343 & t342 & t341 & t340 & t339 & t338 &
-        t337 & t336 & t335 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 &
-        t322 & t321 & t320 & t313 & t302 & t291 & t280 & t269 & t258 & t247 & t400 & t389 & t378 &
-        t367 & t356 & t345 & t334 & t323 & t246 & t245) /= 0 else '0';
-  coproc_rp_en <= t9 when t49 = '1' else '0';
-  t411 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t412 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  t413 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t411 & t412 & t413) /= 0 else '0';
-  t414 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t415 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t416 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t417 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t418 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t419 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t420 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t421 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t422 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t423 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t424 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t425 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t426 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t427 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t428 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t429 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t430 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t431 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t432 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t433 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t434 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t435 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t436 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t437 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t438 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t439 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t440 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t441 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t442 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t443 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t444 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t445 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t446 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t447 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  t448 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
-  t449 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
-  t450 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
-  t451 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
-  t452 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t453 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t454 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t455 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t456 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t457 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t458 <= '1' when bridge_access_addr = 0 else '0';
-  t8 <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 &
-        t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t411 & t412 & t413 & t414 &
-        t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 & t423 & t424 & t425 & t426 & t427 &
-        t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 &
-        t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 & t450 & t451 & t452 & t453 &
-        t454 & t455 & t456 & t457 & t458 & t184 & t186 & t187 & t188 & t189 & t190 & t191 & t192 &
-        t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 &
-        t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 &
-        t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 &
-        t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 &
-        t319 & t318 & t317 & t316 & t315 & t314 & t312 & t311 & t310 & t309 & t308 & t307 & t306 &
-        t305 & t304 & t303 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 &
-        t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 &
-        t276 & t275 & t274 & t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 &
-        t262 & t261 & t260 & t259 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 &
-        t248 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t399 & t398 &
-        t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t388 & t387 & t386 & t385 & t384 &
-        t383 & t382 & t381 & t380 & t379 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
-        t369 & t368 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t355 &
-        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t344 & t343 & t342 & t341 &
-        t340 & t339 & t338 & t337 & t336 & t335 & t333 & t332 & t331 & t330 & t329 & t328 & t327 &
-        t326 & t325 & t324 & t322 & t321 & t320 & t313 & t302 & t291 & t280 & t269 & t258 & t247 &
-        t400 & t389 & t378 & t367 & t356 & t345 & t334 & t323 & t246 & t245) /= 0 else '0';
-  t460 <= '1' when t45 = '1' else coproc_bus_err;
-  t185 <= t460 when t8 = '1' else '1';
-  t459 <= t185 when t49 = '1' else t460;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t459;
+  t181 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t185 & t191) /= 0 else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t197 & t203) /= 0 else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t186 & t192 & t198 & t204) /= 0 else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t194 & t206) /= 0 else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t201 & t207) /= 0 else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t200 & t212) /= 0 else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t195 & t213) /= 0 else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t184 & t190 & t208 & t214) /= 0 else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t209 & t215) /= 0 else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t182 & t218) /= 0 else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t189 & t219) /= 0 else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t188 & t224) /= 0 else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t183 & t225) /= 0 else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t196 & t202 & t220 & t226) /= 0 else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_rp_addr_reduce_or <= '1' when unsigned'(t221 & t227) /= 0 else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t210 & t216 & t222 & t228) /= 0 else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t359 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t378 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t385 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t389 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t390 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t391 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t392 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t393 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t394 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t395 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t396 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t397 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t398 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t399 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t400 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t401 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t402 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t403 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t404 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t405 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t5 <= '1' when unsigned'(t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 & t189 & t190 &
+        t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 &
+        t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 &
+        t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 &
+        t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t314 & t313 & t312 &
+        t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 &
+        t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 & t284 & t283 &
+        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 & t270 & t269 &
+        t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 &
+        t254 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t405 & t404 &
+        t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 & t392 & t391 & t390 &
+        t389 & t388 & t387 & t386 & t385 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 &
+        t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 &
+        t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 &
+        t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 &
+        t332 & t331 & t330 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 &
+        t317 & t316 & t315 & t308 & t297 & t286 & t275 & t264 & t253 & t242 & t395 & t384 & t373 &
+        t362 & t351 & t340 & t329 & t318 & t241 & t240) /= 0 else '0';
+  coproc_rp_en <= t5 when t45 = '1' else '0';
+  t406 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t407 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t408 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t406 & t407 & t408) /= 0 else '0';
+  t409 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t410 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t411 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t412 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t413 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t414 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t415 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t416 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t417 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t418 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t419 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t420 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t421 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t422 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t423 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t424 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t425 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t426 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t427 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t428 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t429 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t430 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t431 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t432 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t433 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t434 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t435 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t436 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t437 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t438 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t439 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t440 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t441 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t442 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  t443 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t444 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t445 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t446 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  t447 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t448 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t449 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t450 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t451 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t452 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t453 <= '1' when bridge_access_addr = 0 else '0';
+  t4 <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 &
+        t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t406 & t407 & t408 & t409 &
+        t410 & t411 & t412 & t413 & t414 & t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 &
+        t423 & t424 & t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 &
+        t436 & t437 & t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 &
+        t449 & t450 & t451 & t452 & t453 & t179 & t181 & t182 & t183 & t184 & t185 & t186 & t187 &
+        t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 &
+        t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 &
+        t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 &
+        t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 &
+        t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 &
+        t300 & t299 & t298 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 &
+        t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 &
+        t271 & t270 & t269 & t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 &
+        t257 & t256 & t255 & t254 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 &
+        t243 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 &
+        t392 & t391 & t390 & t389 & t388 & t387 & t386 & t385 & t383 & t382 & t381 & t380 & t379 &
+        t378 & t377 & t376 & t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 &
+        t364 & t363 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 &
+        t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 &
+        t335 & t334 & t333 & t332 & t331 & t330 & t328 & t327 & t326 & t325 & t324 & t323 & t322 &
+        t321 & t320 & t319 & t317 & t316 & t315 & t308 & t297 & t286 & t275 & t264 & t253 & t242 &
+        t395 & t384 & t373 & t362 & t351 & t340 & t329 & t318 & t241 & t240) /= 0 else '0';
+  t455 <= '1' when t41 = '1' else coproc_bus_err;
+  t180 <= t455 when t4 = '1' else '1';
+  t454 <= t180 when t45 = '1' else t455;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t454;
   with bridge_access_addr select coproc_bus_err_pmux <=
-      t459 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
+      t454 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
       coproc_bus_err_mux when "000000100",
       '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t51 = '1' else t459;
-  coproc_bus_err_next <= '1' when t47 = '1' else coproc_bus_err_mux_2;
-  t461 <= unsigned'("0000000000000000") when t45 = '1' else coproc_gdb_reg;
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t47 = '1' else t454;
+  coproc_bus_err_next <= '1' when t43 = '1' else coproc_bus_err_mux_2;
+  t456 <= unsigned'("0000000000000000") when t41 = '1' else coproc_gdb_reg;
   with bridge_access_addr select coproc_gdb_reg_pmux <=
-      t461 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
+      t456 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
       unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
@@ -6510,8 +6501,8 @@ begin
       coproc_h_pz when "000010010",
       coproc_h_py when "000010001",
       coproc_h_px when "000010000",
-      unsigned'("00000000" & r7(6) & r7) when "000111000",
-      unsigned'("00000000" & r6 & r6 & r6 & r6 & r6 & r6 & r6 & r6) when "000110111",
+      unsigned'("00000000" & coproc_sol_singular) when "000111000",
+      unsigned'("00000000" & coproc_sol_valid) when "000110111",
       unsigned'("0000000000000" & coproc_sol_chosen) when "000110110",
       unsigned'("00000000000000" & coproc_irq_pending) when "000001001",
       unsigned'("00000000000000" & coproc_irq_enable) when "000001000",
@@ -6523,54 +6514,54 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t49 = '1' else t461;
-  t466 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cm_starting <= coproc_start_req when t466 = '1' else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t466 = '1' else coproc_cycles_add;
-  coproc_rf0_next <= coproc_rf0_mux when t466 = '1' else t162;
-  coproc_rf1_next <= coproc_rf1_mux when t466 = '1' else t161;
-  coproc_rf2_next <= coproc_rf2_mux when t466 = '1' else t158;
-  coproc_rf3_next <= coproc_rf3_mux when t466 = '1' else t157;
-  coproc_rf4_next <= coproc_rf4_mux when t466 = '1' else t155;
-  coproc_rf5_next <= coproc_rf5_mux when t466 = '1' else t154;
-  coproc_rf6_next <= coproc_rf6_mux when t466 = '1' else t153;
-  coproc_rf7_next <= coproc_rf7_mux when t466 = '1' else t151;
-  coproc_rf8_next <= coproc_rf8_mux when t466 = '1' else t150;
-  coproc_rf9_next <= coproc_rf9_mux when t466 = '1' else t149;
-  coproc_rf10_next <= coproc_rf10_mux when t466 = '1' else t148;
-  coproc_rf11_next <= coproc_rf11_mux when t466 = '1' else t144;
-  coproc_rf12_next <= coproc_rf12_mux when t466 = '1' else t143;
-  coproc_rf13_next <= coproc_rf13_mux when t466 = '1' else t140;
-  coproc_rf14_next <= coproc_rf14_mux when t466 = '1' else t138;
-  coproc_rf15_next <= coproc_rf15_mux when t466 = '1' else t136;
-  coproc_rf16_next <= coproc_rf16_mux when t466 = '1' else t134;
-  coproc_rf17_next <= coproc_rf17_mux when t466 = '1' else t132;
-  coproc_trace_row_next <= coproc_trace_row_mux when t466 = '1' else t131;
-  t10 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t466) /= 0 else '0';
-  t11 <= '1' when unsigned'(coproc_start_req & t466) /= unsigned'("01") else '0';
-  coproc_busy_reduce_and <= '1' when unsigned'(t10 & t11 & t12) = unsigned'("111") else '0';
-  t13 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t466) /= 0 else '0';
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t11 & t13 &
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t45 = '1' else t456;
+  t461 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cm_starting <= coproc_start_req when t461 = '1' else '0';
+  coproc_cycles_next <= unsigned'("0000000000000001") when t461 = '1' else coproc_cycles_add;
+  coproc_rf0_next <= coproc_rf0_mux when t461 = '1' else t158;
+  coproc_rf1_next <= coproc_rf1_mux when t461 = '1' else t157;
+  coproc_rf2_next <= coproc_rf2_mux when t461 = '1' else t154;
+  coproc_rf3_next <= coproc_rf3_mux when t461 = '1' else t153;
+  coproc_rf4_next <= coproc_rf4_mux when t461 = '1' else t151;
+  coproc_rf5_next <= coproc_rf5_mux when t461 = '1' else t150;
+  coproc_rf6_next <= coproc_rf6_mux when t461 = '1' else t149;
+  coproc_rf7_next <= coproc_rf7_mux when t461 = '1' else t147;
+  coproc_rf8_next <= coproc_rf8_mux when t461 = '1' else t146;
+  coproc_rf9_next <= coproc_rf9_mux when t461 = '1' else t145;
+  coproc_rf10_next <= coproc_rf10_mux when t461 = '1' else t144;
+  coproc_rf11_next <= coproc_rf11_mux when t461 = '1' else t140;
+  coproc_rf12_next <= coproc_rf12_mux when t461 = '1' else t139;
+  coproc_rf13_next <= coproc_rf13_mux when t461 = '1' else t136;
+  coproc_rf14_next <= coproc_rf14_mux when t461 = '1' else t134;
+  coproc_rf15_next <= coproc_rf15_mux when t461 = '1' else t132;
+  coproc_rf16_next <= coproc_rf16_mux when t461 = '1' else t130;
+  coproc_rf17_next <= coproc_rf17_mux when t461 = '1' else t128;
+  coproc_trace_row_next <= coproc_trace_row_mux when t461 = '1' else t127;
+  t6 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t461) /= 0 else '0';
+  t7 <= '1' when unsigned'(coproc_start_req & t461) /= unsigned'("01") else '0';
+  coproc_busy_reduce_and <= '1' when unsigned'(t6 & t7 & t8) = unsigned'("111") else '0';
+  t9 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t461) /= 0 else '0';
+  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t7 & t9 &
         coproc_flag_invalid_ne) = unsigned'("111") else '0';
-  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t11 & t13 & t14 &
+  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t7 & t9 & t10 &
         coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  t17 <= '1' when unsigned'(coproc_cm_run & t466) /= 0 else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t11 & t17) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t11 & t17 & coproc_flag_unreachable_ne &
+  t13 <= '1' when unsigned'(coproc_cm_run & t461) /= 0 else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t7 & t13) = unsigned'("11") else '0';
+  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t7 & t13 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t467 <= '1' when coproc_cm_state = unsigned'("011") else '0';
-  t468 <= '1' when coproc_cm_state = unsigned'("010") else '0';
-  coproc_choose_step <= '1' when unsigned'(t467 & t468) /= 0 else '0';
+  t462 <= '1' when coproc_cm_state = unsigned'("011") else '0';
+  t463 <= '1' when coproc_cm_state = unsigned'("010") else '0';
+  coproc_choose_step <= '1' when unsigned'(t462 & t463) /= 0 else '0';
   coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run &
-        t466 & t467 & t468) /= 0 else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(t11 & coproc_cm_state_reduce_bool &
+        t461 & t462 & t463) /= 0 else '0';
+  coproc_cm_state_reduce_and <= '1' when unsigned'(t7 & coproc_cm_state_reduce_bool &
         coproc_cm_state_ne) = unsigned'("111") else '0';
   coproc_cycles_reduce_or <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next &
-        t467 & t468) /= 0 else '0';
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t466 & coproc_cycles_reduce_or) /= 0 else '0';
-  coproc_cycles_reduce_and <= '1' when unsigned'(t11 &
+        t462 & t463) /= 0 else '0';
+  coproc_cycles_reduce_bool <= '1' when unsigned'(t461 & coproc_cycles_reduce_or) /= 0 else '0';
+  coproc_cycles_reduce_and <= '1' when unsigned'(t7 &
         coproc_cycles_reduce_bool) = unsigned'("11") else '0';
-  t469 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  t464 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
   with bridge_access_addr select coproc_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6607,40 +6598,42 @@ begin
       unsigned'("10100010") when "001010011" | "010001011",
       unsigned'("10110110") when "001011100" | "010001100",
       unsigned'("10101100") when "010001101",
-      t469 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t49 = '1' else t469;
-  t470 <= r4(29 downto 28) when t41 = '1' else r4(40 downto 39);
-  t89 <= '1' when t470 = unsigned'("01") else '0';
-  coproc_err_code_mux_4 <= unsigned'("0000000001") when t89 = '1' else coproc_err_code_add;
-  coproc_err_code_mux_2 <= unsigned'("0000000010") when t128 = '1' else coproc_err_code_mux_4;
+      t464 when others;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t45 = '1' else t464;
+  t465 <= coproc_word(36 downto 35) when t37 = '1' else coproc_word(47 downto 46);
+  t85 <= '1' when t465 = unsigned'("01") else '0';
+  coproc_err_code_mux_4 <= unsigned'("0000000001") when t85 = '1' else coproc_err_code_add;
+  coproc_err_code_mux_2 <= unsigned'("0000000010") when t124 = '1' else coproc_err_code_mux_4;
   with coproc_cm_state select coproc_err_code_next <=
       unsigned'("0000000000000" & coproc_err_code_mux) when "100",
       unsigned'("000000" & coproc_err_code_mux_2) when "001",
       unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t89 when coproc_cm_run = '1' else '0';
-  t471 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
-  t472 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
-  coproc_joint_q5_mux <= t471 when coproc_chosen(1) = '1' else t472;
-  coproc_joint_q5_mux_2 <= t472 when coproc_chosen(1) = '1' else t471;
+  coproc_flag_unreachable_next <= t85 when coproc_cm_run = '1' else '0';
+  t466 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
+  t467 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
+  coproc_joint_q5_mux <= t466 when coproc_chosen(1) = '1' else t467;
+  coproc_joint_q5_mux_2 <= t467 when coproc_chosen(1) = '1' else t466;
   coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
 
-  -- ==== other logic ====
-  t15 <= '1' when unsigned'(coproc_feasible_any &
-        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
-  t16 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
-        coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
-  t24 <= not coproc_cm_run;
-  t22 <= '1' when unsigned'(rst & t24) /= 0 else '0';
-  t25 <= not coproc_rf1(15);
-  t21 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
-        t25) = unsigned'("111") else '0';
-  t18 <= '1' when unsigned'(t11 & t13 & t14 & t15) = unsigned'("1111") else '0';
-  t19 <= '1' when unsigned'(t10 & t11 & t12 & t16) = unsigned'("1111") else '0';
-  t20 <= '1' when unsigned'(coproc_start_req & t466) = unsigned'("11") else '0';
-  t23 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+  -- ==== pick ====
+  pick_read_not <= not t1;
+  pick_read_or <= pick_read_not or bridge_access_write;
+  pick_read <= s_axil_arvalid and pick_read_or;
 
-  -- ==== r5 ====
-  t163 <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
+  -- ==== other logic ====
+  t11 <= '1' when unsigned'(coproc_feasible_any &
+        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
+  t12 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
+        coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
+  t20 <= not coproc_cm_run;
+  t18 <= '1' when unsigned'(rst & t20) /= 0 else '0';
+  t21 <= not coproc_rf1(15);
+  t17 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
+        t21) = unsigned'("111") else '0';
+  t14 <= '1' when unsigned'(t7 & t9 & t10 & t11) = unsigned'("1111") else '0';
+  t15 <= '1' when unsigned'(t6 & t7 & t8 & t12) = unsigned'("1111") else '0';
+  t16 <= '1' when unsigned'(coproc_start_req & t461) = unsigned'("11") else '0';
+  t19 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
 
   -- ==== s ====
   s_axil_awready_int <= not aw_full;
@@ -6653,16 +6646,16 @@ begin
 
   -- ==== aw ====
   t2 <= s_axil_awvalid and s_axil_awready_int;
-  t26 <= bridge_req_valid and bridge_req_ready;
-  t474 <= '1' when t2 = '1' else aw_full;
-  aw_full_mux <= t474 when pick_read = '1' else '0';
-  aw_full_next <= aw_full_mux when t26 = '1' else t474;
+  t22 <= bridge_req_valid and bridge_req_ready;
+  t469 <= '1' when t2 = '1' else aw_full;
+  aw_full_mux <= t469 when pick_read = '1' else '0';
+  aw_full_next <= aw_full_mux when t22 = '1' else t469;
 
   -- ==== w ====
   t3 <= s_axil_wvalid and s_axil_wready_int;
-  t473 <= '1' when t3 = '1' else w_full;
-  w_full_mux <= t473 when pick_read = '1' else '0';
-  w_full_next <= w_full_mux when t26 = '1' else t473;
+  t468 <= '1' when t3 = '1' else w_full;
+  w_full_mux <= t468 when pick_read = '1' else '0';
+  w_full_next <= w_full_mux when t22 = '1' else t468;
 
   -- coproc_arith: its own entity, ikcordic_axil_coproc_arith
   coproc_arith : entity work.ikcordic_axil_coproc_arith
@@ -6724,7 +6717,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax0 <= "0000000000000000";
       elsif coproc_bmax0_and_2 = '1' then
         coproc_bmax0 <= unsigned(coproc_arith_r_out);
@@ -6735,7 +6728,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax1 <= "0000000000000000";
       elsif coproc_bmax1_and_2 = '1' then
         coproc_bmax1 <= unsigned(coproc_arith_r_out);
@@ -6746,7 +6739,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax2 <= "0000000000000000";
       elsif coproc_bmax2_and_2 = '1' then
         coproc_bmax2 <= unsigned(coproc_arith_r_out);
@@ -6757,7 +6750,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax3 <= "0000000000000000";
       elsif coproc_bmax3_and_2 = '1' then
         coproc_bmax3 <= unsigned(coproc_arith_r_out);
@@ -6768,7 +6761,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax4 <= "0000000000000000";
       elsif coproc_bmax4_and_2 = '1' then
         coproc_bmax4 <= unsigned(coproc_arith_r_out);
@@ -6779,7 +6772,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax5 <= "0000000000000000";
       elsif coproc_bmax5_and_2 = '1' then
         coproc_bmax5 <= unsigned(coproc_arith_r_out);
@@ -6790,7 +6783,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax6 <= "0000000000000000";
       elsif coproc_bmax6_and_2 = '1' then
         coproc_bmax6 <= unsigned(coproc_arith_r_out);
@@ -6801,7 +6794,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t23 = '1' then
+      if t19 = '1' then
         coproc_bmax7 <= "0000000000000000";
       elsif coproc_bmax7_and_2 = '1' then
         coproc_bmax7 <= unsigned(coproc_arith_r_out);
@@ -7287,7 +7280,7 @@ begin
         coproc_done <= '0';
         coproc_flag_shoulder_singular <= '0';
         coproc_flag_wrist_singular <= '0';
-      elsif t18 = '1' then
+      elsif t14 = '1' then
         coproc_done <= coproc_flag_out_of_limits_next;
         coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
         coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
@@ -7301,20 +7294,9 @@ begin
       if rst = '1' then
         coproc_err <= '0';
         coproc_err_code <= "0000000000000000";
-      elsif t19 = '1' then
+      elsif t15 = '1' then
         coproc_err <= coproc_err_next;
         coproc_err_code <= coproc_err_code_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        aw_addr <= "000000000";
-      elsif t2 = '1' then
-        aw_addr <= s_axil_awaddr(10 downto 2);
       end if;
     end if;
   end process;
@@ -7341,7 +7323,7 @@ begin
         coproc_v_px <= "0000000000000000";
         coproc_v_py <= "0000000000000000";
         coproc_v_pz <= "0000000000000000";
-      elsif t20 = '1' then
+      elsif t16 = '1' then
         coproc_v_ax <= coproc_h_ax;
         coproc_v_ay <= coproc_h_ay;
         coproc_v_az <= coproc_h_az;
@@ -7375,9 +7357,9 @@ begin
         coproc_joint_q5 <= "0000000000000000";
         coproc_joint_q6 <= "0000000000000000";
         coproc_sol_chosen <= "000";
-        r6 <= '0';
-        r7 <= "0000000";
-      elsif t21 = '1' then
+        coproc_sol_singular <= "00000000";
+        coproc_sol_valid <= "00000000";
+      elsif t17 = '1' then
         coproc_joint_q1 <= coproc_joint_q1_next;
         coproc_joint_q2 <= coproc_joint_q2_next;
         coproc_joint_q3 <= coproc_joint_q3_next;
@@ -7385,8 +7367,19 @@ begin
         coproc_joint_q5 <= coproc_joint_q5_next;
         coproc_joint_q6 <= coproc_joint_q6_next;
         coproc_sol_chosen <= coproc_chosen;
-        r6 <= '1';
-        r7 <= unsigned'(coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) & coproc_rf18(15));
+        coproc_sol_singular <= unsigned'(coproc_rf18(15) & coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) & coproc_rf18(15));
+        coproc_sol_valid <= unsigned'("11111111");
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        aw_addr <= "000000000";
+      elsif t2 = '1' then
+        aw_addr <= s_axil_awaddr(10 downto 2);
       end if;
     end if;
   end process;
@@ -7396,7 +7389,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t26 = '1' then
+      elsif t22 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -7410,7 +7403,7 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t26 = '1' then
+      elsif t22 = '1' then
         bridge_access_addr <= bridge_req_payload_addr;
         bridge_access_data <= req_payload_data;
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
@@ -7489,7 +7482,10 @@ begin
         coproc_rf17 <= "0000000000000000";
         coproc_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         coproc_trace_row <= "00000000";
-        r5 <= "0000000";
+        coproc_word(13) <= '0';
+        coproc_word(19 downto 16) <= "0000";
+        coproc_word(25) <= '0';
+        coproc_word(27) <= '0';
         w_full <= '0';
       else
         aw_full <= aw_full_next;
@@ -7523,7 +7519,10 @@ begin
         coproc_rf17 <= coproc_rf17_next;
         coproc_rom_word <= coproc_rom_word_next;
         coproc_trace_row <= coproc_trace_row_next;
-        r5 <= unsigned'(t163(27) & t163(25) & t163(19 downto 16) & t163(13));
+        coproc_word(13) <= coproc_word_mux(13);
+        coproc_word(19 downto 16) <= coproc_word_mux(19 downto 16);
+        coproc_word(25) <= coproc_word_mux(25);
+        coproc_word(27) <= coproc_word_mux(27);
         w_full <= w_full_next;
       end if;
     end if;
@@ -7532,12 +7531,20 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t22 = '1' then
+      if t18 = '1' then
         coproc_flush <= '0';
-        r4 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        coproc_word(12 downto 0) <= "0000000000000";
+        coproc_word(15 downto 14) <= "00";
+        coproc_word(24 downto 20) <= "00000";
+        coproc_word(26) <= '0';
+        coproc_word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
       else
         coproc_flush <= coproc_flush_next;
-        r4 <= unsigned'(coproc_rom_word(91 downto 28) & coproc_rom_word(26) & coproc_rom_word(24 downto 20) & coproc_rom_word(15 downto 14) & coproc_rom_word(12 downto 0));
+        coproc_word(12 downto 0) <= coproc_rom_word(12 downto 0);
+        coproc_word(15 downto 14) <= coproc_rom_word(15 downto 14);
+        coproc_word(24 downto 20) <= coproc_rom_word(24 downto 20);
+        coproc_word(26) <= coproc_rom_word(26);
+        coproc_word(91 downto 28) <= coproc_rom_word(91 downto 28);
       end if;
     end if;
   end process;

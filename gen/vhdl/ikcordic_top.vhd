@@ -493,6 +493,7 @@ architecture rtl of ikcordic_top_cordic is
   signal msr_kh_yx_eq_30 : std_logic;
   signal msr_kh_yx_eq_31 : std_logic;
   signal msr_kh_yx_reduce_or : std_logic;
+  signal msr_m : unsigned(5 downto 0) := "000000";
   signal msr_m1_xy : unsigned(3 downto 0);
   signal msr_m1_xy_eq : std_logic;
   signal msr_m1_xy_eq_2 : std_logic;
@@ -649,6 +650,7 @@ architecture rtl of ikcordic_top_cordic is
   signal msr_m1_yx_reduce_or_12 : std_logic;
   signal msr_m1_yx_reduce_or_13 : std_logic;
   signal msr_m1_yx_reduce_or_14 : std_logic;
+  signal msr_m_mux : unsigned(3 downto 0);
   signal msr_m_xy : unsigned(5 downto 0);
   signal msr_m_yx : unsigned(5 downto 0);
   signal msr_mag : unsigned(16 downto 0);
@@ -815,8 +817,6 @@ architecture rtl of ikcordic_top_cordic is
   signal pre_zr_add : unsigned(22 downto 0);
   signal pre_zr_add_2 : unsigned(22 downto 0);
   signal pre_zr_pmux : unsigned(22 downto 0);
-  signal r70 : unsigned(3 downto 0) := "0000";
-  signal r71 : unsigned(1 downto 0) := "00";
   signal rdy_reg : std_logic := '0';
   signal s00_act : std_logic;
   signal s00_e : unsigned(4 downto 0) := "00000";
@@ -1449,6 +1449,8 @@ architecture rtl of ikcordic_top_cordic is
   signal t67 : std_logic;
   signal t68 : std_logic;
   signal t69 : std_logic;
+  signal t70 : std_logic;
+  signal t71 : std_logic;
   signal t72 : std_logic;
   signal t73 : std_logic;
   signal t74 : std_logic;
@@ -1520,32 +1522,32 @@ architecture rtl of ikcordic_top_cordic is
   signal t140 : std_logic;
   signal t141 : std_logic;
   signal t142 : std_logic;
-  signal t143 : std_logic;
+  signal t143 : unsigned(18 downto 0);
   signal t144 : std_logic;
-  signal t145 : unsigned(18 downto 0);
+  signal t145 : std_logic;
   signal t146 : std_logic;
   signal t147 : std_logic;
   signal t148 : std_logic;
   signal t149 : std_logic;
   signal t150 : std_logic;
   signal t151 : std_logic;
-  signal t152 : std_logic;
-  signal t153 : std_logic;
-  signal t154 : unsigned(15 downto 0);
-  signal t155 : unsigned(1 downto 0);
-  signal t156 : unsigned(16 downto 0);
-  signal t157 : unsigned(16 downto 0);
-  signal t158 : std_logic;
-  signal t159 : unsigned(5 downto 0);
-  signal t160 : unsigned(3 downto 0);
-  signal t161 : unsigned(3 downto 0);
+  signal t152 : unsigned(15 downto 0);
+  signal t153 : unsigned(1 downto 0);
+  signal t154 : unsigned(16 downto 0);
+  signal t155 : unsigned(16 downto 0);
+  signal t156 : std_logic;
+  signal t157 : unsigned(5 downto 0);
+  signal t158 : unsigned(3 downto 0);
+  signal t159 : std_logic;
+  signal t160 : std_logic;
+  signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
   signal t164 : std_logic;
-  signal t165 : std_logic;
+  signal t165 : unsigned(15 downto 0);
   signal t166 : std_logic;
   signal t167 : std_logic;
-  signal t168 : unsigned(15 downto 0);
+  signal t168 : std_logic;
   signal t169 : std_logic;
   signal t170 : std_logic;
   signal t171 : std_logic;
@@ -1557,9 +1559,6 @@ architecture rtl of ikcordic_top_cordic is
   signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
-  signal t180 : std_logic;
-  signal t181 : std_logic;
-  signal t182 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal z_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -1585,36 +1584,36 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t98 <= not pre_err;
-  msr_cv <= msr_cv_and and t98;
-  msr_hv <= msr_hv_and and t98;
+  t96 <= not pre_err;
+  msr_cv <= msr_cv_and and t96;
+  msr_hv <= msr_hv_and and t96;
   t32 <= msr_hv and msr_u_smaller;
   msr_x_next <= pre_y when t32 = '1' else pre_x;
   msr_y_next <= pre_x when t32 = '1' else pre_y;
-  t112 <= pre_x(8) or pre_x(9);
-  t115 <= pre_x(12) or pre_x(13);
-  t117 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t117 = '1' else unsigned'("0" & pre_x(13));
-  t116 <= t115 or t117;
-  t118 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t118 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t116 = '1' else unsigned'("0" &
+  t110 <= pre_x(8) or pre_x(9);
+  t113 <= pre_x(12) or pre_x(13);
+  t115 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t115 = '1' else unsigned'("0" & pre_x(13));
+  t114 <= t113 or t115;
+  t116 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t116 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t114 = '1' else unsigned'("0" &
         msr_msb_x_mux_2);
-  t113 <= t112 or t118;
-  t114 <= t113 or t116;
-  t119 <= pre_x(4) or pre_x(5);
-  t121 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t121 = '1' else unsigned'("0" & pre_x(5));
-  t120 <= t119 or t121;
-  t122 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t122;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t120;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t114;
+  t111 <= t110 or t116;
+  t112 <= t111 or t114;
+  t117 <= pre_x(4) or pre_x(5);
+  t119 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t119 = '1' else unsigned'("0" & pre_x(5));
+  t118 <= t117 or t119;
+  t120 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t120;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t118;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t112;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t122 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t120 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t120 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t118 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t114 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t112 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1699,30 +1698,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t123 <= pre_y(8) or pre_y(9);
-  t126 <= pre_y(12) or pre_y(13);
-  t128 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t128 = '1' else unsigned'("0" & pre_y(13));
-  t127 <= t126 or t128;
-  t129 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t129 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t127 = '1' else unsigned'("0" &
+  t121 <= pre_y(8) or pre_y(9);
+  t124 <= pre_y(12) or pre_y(13);
+  t126 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t126 = '1' else unsigned'("0" & pre_y(13));
+  t125 <= t124 or t126;
+  t127 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t127 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t125 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t124 <= t123 or t129;
-  t125 <= t124 or t127;
-  t130 <= pre_y(4) or pre_y(5);
-  t132 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t132 = '1' else unsigned'("0" & pre_y(5));
-  t131 <= t130 or t132;
-  t133 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t133;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t131;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t125;
+  t122 <= t121 or t127;
+  t123 <= t122 or t125;
+  t128 <= pre_y(4) or pre_y(5);
+  t130 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t130 = '1' else unsigned'("0" & pre_y(5));
+  t129 <= t128 or t130;
+  t131 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t131;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t129;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t123;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t133 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t131 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t131 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t129 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t125 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t123 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1815,31 +1814,31 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t134 <= msr_mag(8) or msr_mag(9);
-  t137 <= msr_mag(12) or msr_mag(13);
-  t139 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t139 = '1' else unsigned'("0" & msr_mag(13));
-  t138 <= t137 or t139;
-  t140 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t140 = '1' else unsigned'("0" &
+  t132 <= msr_mag(8) or msr_mag(9);
+  t135 <= msr_mag(12) or msr_mag(13);
+  t137 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t137 = '1' else unsigned'("0" & msr_mag(13));
+  t136 <= t135 or t137;
+  t138 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t138 = '1' else unsigned'("0" &
         msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t138 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t136 = '1' else unsigned'("0" &
         msr_msb_mag_mux_2);
-  t135 <= t134 or t140;
-  t136 <= t135 or t138;
-  t141 <= msr_mag(4) or msr_mag(5);
-  t143 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t143 = '1' else unsigned'("0" & msr_mag(5));
-  t142 <= t141 or t143;
-  t144 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t144;
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t142;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t136;
+  t133 <= t132 or t138;
+  t134 <= t133 or t136;
+  t139 <= msr_mag(4) or msr_mag(5);
+  t141 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t141 = '1' else unsigned'("0" & msr_mag(5));
+  t140 <= t139 or t141;
+  t142 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t142;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t140;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t134;
   msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t144 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t142 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t142 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t140 = '1' else unsigned'("0" &
         msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t136 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t134 = '1' else unsigned'("0" &
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
@@ -1923,73 +1922,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t160 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t160;
-  t169 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t99 <= not t169;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000001") else '0';
+  t158 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t158;
+  t166 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t97 <= not t166;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2026,69 +2025,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2127,12 +2126,8 @@ begin
       unsigned'("1110");
   msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
   msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
-
-  -- ==== r71 ====
-  t159 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
-
-  -- ==== r70 ====
-  t161 <= t159(3 downto 0) when msr_hv = '1' else t160;
+  t157 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  msr_m_mux <= t157(3 downto 0) when msr_hv = '1' else t158;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2169,7 +2164,7 @@ begin
   scl_e_add <= resize(scl_opsh, 5) + resize(msr_k, 5);
   scl_e_next <= scl_e_add + resize(scl_e_mux, 5);
   scl_p1 <= shift_left(msr_x, to_integer(msr_k));
-  scl_p2 <= shift_left(msr_y, to_integer(unsigned'(r71 & r70)));
+  scl_p2 <= shift_left(msr_y, to_integer(msr_m));
   scl_x_mux <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
   scl_x_add <= unsigned'(scl_p1 & "1") + unsigned'(scl_x_mux & "0");
   scl_y_and <= scl_hv and msr_neg;
@@ -2204,8 +2199,8 @@ begin
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
   s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t35)), 24));
-  t100 <= not s00_pos;
-  t34 <= t100 and s00_act;
+  t98 <= not s00_pos;
+  t34 <= t98 and s00_act;
   s00_y_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
@@ -2213,8 +2208,8 @@ begin
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
   s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t34);
-  t170 <= s00_pos xor scl_mode;
-  t33 <= t170 and s00_act;
+  t167 <= s00_pos xor scl_mode;
+  t33 <= t167 and s00_act;
   s00_x_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
@@ -2242,8 +2237,8 @@ begin
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
   s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t38)), 24));
-  t101 <= not s01_pos;
-  t37 <= t101 and s01_act;
+  t99 <= not s01_pos;
+  t37 <= t99 and s01_act;
   s01_y_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
   s01_y_xor <= s01_y_and xor t37;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
@@ -2252,8 +2247,8 @@ begin
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t171 <= s01_pos xor s00_mode;
-  t36 <= t171 and s01_act;
+  t168 <= s01_pos xor s00_mode;
+  t36 <= t168 and s01_act;
   s01_x_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
   s01_x_xor <= s01_x_and xor t36;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2282,8 +2277,8 @@ begin
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
   s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t41)), 24));
-  t102 <= not s02_pos;
-  t40 <= t102 and s02_act;
+  t100 <= not s02_pos;
+  t40 <= t100 and s02_act;
   s02_y_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
   s02_y_xor <= s02_y_and xor t40;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
@@ -2292,8 +2287,8 @@ begin
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t172 <= s02_pos xor s01_mode;
-  t39 <= t172 and s02_act;
+  t169 <= s02_pos xor s01_mode;
+  t39 <= t169 and s02_act;
   s02_x_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
   s02_x_xor <= s02_x_and xor t39;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2322,8 +2317,8 @@ begin
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
   s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t44)), 24));
-  t103 <= not s03_pos;
-  t43 <= t103 and s03_act;
+  t101 <= not s03_pos;
+  t43 <= t101 and s03_act;
   s03_y_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   s03_y_xor <= s03_y_and xor t43;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
@@ -2332,8 +2327,8 @@ begin
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t173 <= s03_pos xor s02_mode;
-  t42 <= t173 and s03_act;
+  t170 <= s03_pos xor s02_mode;
+  t42 <= t170 and s03_act;
   s03_x_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
   s03_x_xor <= s03_x_and xor t42;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2363,8 +2358,8 @@ begin
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
   s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t47)), 24));
-  t104 <= not s04_pos;
-  t46 <= t104 and s04_act;
+  t102 <= not s04_pos;
+  t46 <= t102 and s04_act;
   s04_y_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
   s04_y_xor <= s04_y_and xor t46;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
@@ -2373,8 +2368,8 @@ begin
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t174 <= s04_pos xor s03_mode;
-  t45 <= t174 and s04_act;
+  t171 <= s04_pos xor s03_mode;
+  t45 <= t171 and s04_act;
   s04_x_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
   s04_x_xor <= s04_x_and xor t45;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2403,8 +2398,8 @@ begin
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
   s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t50)), 24));
-  t105 <= not s05_pos;
-  t49 <= t105 and s05_act;
+  t103 <= not s05_pos;
+  t49 <= t103 and s05_act;
   s05_y_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
   s05_y_xor <= s05_y_and xor t49;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
@@ -2413,8 +2408,8 @@ begin
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t175 <= s05_pos xor s04_mode;
-  t48 <= t175 and s05_act;
+  t172 <= s05_pos xor s04_mode;
+  t48 <= t172 and s05_act;
   s05_x_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
   s05_x_xor <= s05_x_and xor t48;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2441,8 +2436,8 @@ begin
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
   s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t53)), 24));
-  t106 <= not s06_pos;
-  t52 <= t106 and s06_act;
+  t104 <= not s06_pos;
+  t52 <= t104 and s06_act;
   s06_y_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
   s06_y_xor <= s06_y_and xor t52;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
@@ -2451,8 +2446,8 @@ begin
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t176 <= s06_pos xor s05_mode;
-  t51 <= t176 and s06_act;
+  t173 <= s06_pos xor s05_mode;
+  t51 <= t173 and s06_act;
   s06_x_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
   s06_x_xor <= s06_x_and xor t51;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2479,8 +2474,8 @@ begin
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
   s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t56)), 24));
-  t107 <= not s07_pos;
-  t55 <= t107 and s07_act;
+  t105 <= not s07_pos;
+  t55 <= t105 and s07_act;
   s07_y_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
   s07_y_xor <= s07_y_and xor t55;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
@@ -2489,8 +2484,8 @@ begin
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t177 <= s07_pos xor s06_mode;
-  t54 <= t177 and s07_act;
+  t174 <= s07_pos xor s06_mode;
+  t54 <= t174 and s07_act;
   s07_x_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
   s07_x_xor <= s07_x_and xor t54;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2519,8 +2514,8 @@ begin
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
   s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t59)), 24));
-  t108 <= not s08_pos;
-  t58 <= t108 and s08_act;
+  t106 <= not s08_pos;
+  t58 <= t106 and s08_act;
   s08_y_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
   s08_y_xor <= s08_y_and xor t58;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
@@ -2529,8 +2524,8 @@ begin
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t178 <= s08_pos xor s07_mode;
-  t57 <= t178 and s08_act;
+  t175 <= s08_pos xor s07_mode;
+  t57 <= t175 and s08_act;
   s08_x_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
   s08_x_xor <= s08_x_and xor t57;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2559,8 +2554,8 @@ begin
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
   s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t62)), 24));
-  t109 <= not s09_pos;
-  t61 <= t109 and s09_act;
+  t107 <= not s09_pos;
+  t61 <= t107 and s09_act;
   s09_y_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
   s09_y_xor <= s09_y_and xor t61;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
@@ -2569,8 +2564,8 @@ begin
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t179 <= s09_pos xor s08_mode;
-  t60 <= t179 and s09_act;
+  t176 <= s09_pos xor s08_mode;
+  t60 <= t176 and s09_act;
   s09_x_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s09_x_xor <= s09_x_and xor t60;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2598,8 +2593,8 @@ begin
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
   s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t65)), 24));
-  t110 <= not s10_pos;
-  t64 <= t110 and s10_act;
+  t108 <= not s10_pos;
+  t64 <= t108 and s10_act;
   s10_y_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
   s10_y_xor <= s10_y_and xor t64;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
@@ -2608,8 +2603,8 @@ begin
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t180 <= s10_pos xor s09_mode;
-  t63 <= t180 and s10_act;
+  t177 <= s10_pos xor s09_mode;
+  t63 <= t177 and s10_act;
   s10_x_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s10_x_xor <= s10_x_and xor t63;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2637,8 +2632,8 @@ begin
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
   s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t68)), 24));
-  t111 <= not s11_pos;
-  t67 <= t111 and s11_act;
+  t109 <= not s11_pos;
+  t67 <= t109 and s11_act;
   s11_y_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
   s11_y_xor <= s11_y_and xor t67;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
@@ -2647,8 +2642,8 @@ begin
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t181 <= s11_pos xor s10_mode;
-  t66 <= t181 and s11_act;
+  t178 <= s11_pos xor s10_mode;
+  t66 <= t178 and s11_act;
   s11_x_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s11_x_xor <= s11_x_and xor t66;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2676,8 +2671,8 @@ begin
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
   s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t10)), 24));
-  t88 <= not s12_pos;
-  t9 <= t88 and s12_act;
+  t86 <= not s12_pos;
+  t9 <= t86 and s12_act;
   s12_y_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
   s12_y_xor <= s12_y_and xor t9;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
@@ -2686,8 +2681,8 @@ begin
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t182 <= s12_pos xor s11_mode;
-  t69 <= t182 and s12_act;
+  t179 <= s12_pos xor s11_mode;
+  t69 <= t179 and s12_act;
   s12_x_mux_2 <= unsigned'("11") when t69 = '1' else unsigned'("00");
   s12_x_xor <= s12_x_and xor t69;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2715,8 +2710,8 @@ begin
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
   s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t13)), 24));
-  t89 <= not s13_pos;
-  t12 <= t89 and s13_act;
+  t87 <= not s13_pos;
+  t12 <= t87 and s13_act;
   s13_y_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
   s13_y_xor <= s13_y_and xor t12;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
@@ -2725,8 +2720,8 @@ begin
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t162 <= s13_pos xor s12_mode;
-  t11 <= t162 and s13_act;
+  t159 <= s13_pos xor s12_mode;
+  t11 <= t159 and s13_act;
   s13_x_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s13_x_xor <= s13_x_and xor t11;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2756,8 +2751,8 @@ begin
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
   s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t16)), 24));
-  t90 <= not s14_pos;
-  t15 <= t90 and s14_act;
+  t88 <= not s14_pos;
+  t15 <= t88 and s14_act;
   s14_y_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
   s14_y_xor <= s14_y_and xor t15;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
@@ -2766,8 +2761,8 @@ begin
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t163 <= s14_pos xor s13_mode;
-  t14 <= t163 and s14_act;
+  t160 <= s14_pos xor s13_mode;
+  t14 <= t160 and s14_act;
   s14_x_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
   s14_x_xor <= s14_x_and xor t14;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2797,8 +2792,8 @@ begin
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
   s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t19)), 24));
-  t91 <= not s15_pos;
-  t18 <= t91 and s15_act;
+  t89 <= not s15_pos;
+  t18 <= t89 and s15_act;
   s15_y_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
   s15_y_xor <= s15_y_and xor t18;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
@@ -2807,8 +2802,8 @@ begin
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t164 <= s15_pos xor s14_mode;
-  t17 <= t164 and s15_act;
+  t161 <= s15_pos xor s14_mode;
+  t17 <= t161 and s15_act;
   s15_x_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
   s15_x_xor <= s15_x_and xor t17;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2837,8 +2832,8 @@ begin
   s16_z_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
   s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t22)), 24));
-  t92 <= not s16_pos;
-  t21 <= t92 and s16_act;
+  t90 <= not s16_pos;
+  t21 <= t90 and s16_act;
   s16_y_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
   s16_y_xor <= s16_y_and xor t21;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
@@ -2847,8 +2842,8 @@ begin
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t165 <= s16_pos xor s15_mode;
-  t20 <= t165 and s16_act;
+  t162 <= s16_pos xor s15_mode;
+  t20 <= t162 and s16_act;
   s16_x_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
   s16_x_xor <= s16_x_and xor t20;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2877,8 +2872,8 @@ begin
   s17_z_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
   s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t25)), 24));
-  t93 <= not s17_pos;
-  t24 <= t93 and s17_act;
+  t91 <= not s17_pos;
+  t24 <= t91 and s17_act;
   s17_y_mux_2 <= unsigned'("11") when t24 = '1' else unsigned'("00");
   s17_y_xor <= s17_y_and xor t24;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
@@ -2887,8 +2882,8 @@ begin
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t166 <= s17_pos xor s16_mode;
-  t23 <= t166 and s17_act;
+  t163 <= s17_pos xor s16_mode;
+  t23 <= t163 and s17_act;
   s17_x_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
   s17_x_xor <= s17_x_and xor t23;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2917,8 +2912,8 @@ begin
   s18_z_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
   s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t28)), 24));
-  t94 <= not s18_pos;
-  t27 <= t94 and s18_act;
+  t92 <= not s18_pos;
+  t27 <= t92 and s18_act;
   s18_y_mux_2 <= unsigned'("11") when t27 = '1' else unsigned'("00");
   s18_y_xor <= s18_y_and xor t27;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
@@ -2927,8 +2922,8 @@ begin
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t167 <= s18_pos xor s17_mode;
-  t26 <= t167 and s18_act;
+  t164 <= s18_pos xor s17_mode;
+  t26 <= t164 and s18_act;
   s18_x_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
   s18_x_xor <= s18_x_and xor t26;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -2959,29 +2954,29 @@ begin
   op_ovx_gt_3 <= '1' when signed(t5(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
   op_ovx_lt_3 <= '1' when signed(t5(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   op_ovx_or_3 <= op_ovx_gt_3 or op_ovx_lt_3;
-  t78 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t79 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t83 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  op_ovy_or <= t78 or t83;
-  op_vy_mux <= unsigned'("100000000000000000") when t83 = '1' else t2(21 downto 4);
-  op_vy_mux_2 <= unsigned'("011111111111111111") when t78 = '1' else op_vy_mux;
-  t84 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  op_ovy_or_2 <= t79 or t84;
-  op_vy_mux_3 <= unsigned'("100000000000000000") when t84 = '1' else t4(20 downto 3);
-  op_vy_mux_4 <= unsigned'("011111111111111111") when t79 = '1' else op_vy_mux_3;
-  t148 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
-  op_ovx <= op_ovx_or_2 when t148 = '1' else
+  t76 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t77 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t81 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovy_or <= t76 or t81;
+  op_vy_mux <= unsigned'("100000000000000000") when t81 = '1' else t2(21 downto 4);
+  op_vy_mux_2 <= unsigned'("011111111111111111") when t76 = '1' else op_vy_mux;
+  t82 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovy_or_2 <= t77 or t82;
+  op_vy_mux_3 <= unsigned'("100000000000000000") when t82 = '1' else t4(20 downto 3);
+  op_vy_mux_4 <= unsigned'("011111111111111111") when t77 = '1' else op_vy_mux_3;
+  t146 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
+  op_ovx <= op_ovx_or_2 when t146 = '1' else
       op_ovx_or_3 when op_ovx_reduce_or = '1' else
       op_ovx_or;
   op_err_or <= s18_err or op_ovx;
   op_x_next <= op_x_mux when op_ovx = '1' else op_x_add(18 downto 1);
-  t149 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
-  op_ovy <= op_ovy_or_2 when t148 = '1' else
-      op_ovy_or when t149 = '1' else
+  t147 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
+  op_ovy <= op_ovy_or_2 when t146 = '1' else
+      op_ovy_or when t147 = '1' else
       '0';
   op_err_next <= op_err_or or op_ovy;
-  op_vy <= op_vy_mux_4 when t148 = '1' else
-      op_vy_mux_2 when t149 = '1' else
+  op_vy <= op_vy_mux_4 when t146 = '1' else
+      op_vy_mux_2 when t147 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== mul ====
@@ -2996,33 +2991,33 @@ begin
   norm_sat_not <= not mul_ori;
   t7 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
   t8 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t81 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t82 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t86 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_2 <= t81 or t86;
+  t79 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t80 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t84 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_2 <= t79 or t84;
   norm_sat_and <= norm_sat_or_2 and norm_sat_not;
-  norm_yo_mux <= unsigned'("1000000000000000") when t86 = '1' else t7(16 downto 1);
-  norm_yo_mux_2 <= unsigned'("0111111111111111") when t81 = '1' else norm_yo_mux;
+  norm_yo_mux <= unsigned'("1000000000000000") when t84 = '1' else t7(16 downto 1);
+  norm_yo_mux_2 <= unsigned'("0111111111111111") when t79 = '1' else norm_yo_mux;
   norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
-  t87 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_4 <= t82 or t87;
+  t85 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_4 <= t80 or t85;
   norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
-  norm_zo_mux <= unsigned'("1000000000000000") when t87 = '1' else t8(20 downto 5);
-  norm_zo_mux_2 <= unsigned'("0111111111111111") when t82 = '1' else norm_zo_mux;
+  norm_zo_mux <= unsigned'("1000000000000000") when t85 = '1' else t8(20 downto 5);
+  norm_zo_mux_2 <= unsigned'("0111111111111111") when t80 = '1' else norm_zo_mux;
   norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
-  t146 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
-  t147 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
-  t73 <= '1' when unsigned'(t147 & t146) /= 0 else '0';
-  t145 <= mul_x(34 downto 16) when t73 = '1' else mul_x(35 downto 17);
+  t144 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
+  t145 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
+  t71 <= '1' when unsigned'(t145 & t144) /= 0 else '0';
+  t143 <= mul_x(34 downto 16) when t71 = '1' else mul_x(35 downto 17);
   t6 <= unsigned(resize(signed(unsigned'(mul_x(35) &
-        t145)), 21)) + unsigned'("000000000000000000001");
-  t80 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t85 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  norm_sat_or <= t80 or t85;
+        t143)), 21)) + unsigned'("000000000000000000001");
+  t78 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t83 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  norm_sat_or <= t78 or t83;
   norm_sat_or_3 <= norm_sat_or or norm_sat_and;
   norm_sat <= norm_sat_or_3 or norm_sat_and_2;
-  norm_xo_mux <= unsigned'("1000000000000000") when t85 = '1' else t6(16 downto 1);
-  norm_xo <= unsigned'("0111111111111111") when t80 = '1' else norm_xo_mux;
+  norm_xo_mux <= unsigned'("1000000000000000") when t83 = '1' else t6(16 downto 1);
+  norm_xo <= unsigned'("0111111111111111") when t78 = '1' else norm_xo_mux;
 
   -- ==== err ====
   err_or <= mul_err or norm_sat;
@@ -3061,66 +3056,66 @@ begin
   pre_qb_not <= not in_z(15);
   pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
   pre_xr_mux <= unsigned'(in_x(15) & in_x) when in_mode = '1' else pre_nx;
-  t95 <= not in_ori;
-  t30 <= in_mode and t95;
-  t96 <= not in_mode;
-  t29 <= t96 and pre_qb;
-  t97 <= not pre_qb;
-  t31 <= t96 and t97;
-  t150 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
-  t151 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
-  t72 <= '1' when unsigned'(t151 & t150) /= 0 else '0';
-  t152 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("01") else '0';
-  pre_zr_pmux <= unsigned'("11110110100100110100001") when t152 = '1' else
-      unsigned'("00000000000000000000000") when t72 = '1' else
+  t93 <= not in_ori;
+  t30 <= in_mode and t93;
+  t94 <= not in_mode;
+  t29 <= t94 and pre_qb;
+  t95 <= not pre_qb;
+  t31 <= t94 and t95;
+  t148 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
+  t149 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
+  t70 <= '1' when unsigned'(t149 & t148) /= 0 else '0';
+  t150 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("01") else '0';
+  pre_zr_pmux <= unsigned'("11110110100100110100001") when t150 = '1' else
+      unsigned'("00000000000000000000000") when t70 = '1' else
       unsigned'("00001001011011001011111");
   pre_zr_add_2 <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zr_pmux;
-  t153 <= in_ori when in_mode = '1' else '0';
-  pre_yr_mux <= unsigned'("11") when t153 = '1' else unsigned'("00");
+  t151 <= in_ori when in_mode = '1' else '0';
+  pre_yr_mux <= unsigned'("11") when t151 = '1' else unsigned'("00");
   pre_yr_xor <= in_y xor unsigned'(pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux);
-  t154 <= unsigned'("0000000000000000") when t30 = '1' else in_y;
-  t155 <= unsigned'("11") when t29 = '1' else unsigned'("00");
-  t156 <= pre_nx when t31 = '1' else unsigned'(in_x(15) & in_x);
-  t157 <= unsigned'("00000000000000000") when t30 = '1' else t156;
-  pre_yr_add <= unsigned(resize(signed(unsigned'(t157 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t153)), 19));
-  t158 <= in_ori when in_mode = '1' else '1';
-  pre_yr_mux_2 <= unsigned'("11") when t158 = '1' else unsigned'("00");
+  t152 <= unsigned'("0000000000000000") when t30 = '1' else in_y;
+  t153 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  t154 <= pre_nx when t31 = '1' else unsigned'(in_x(15) & in_x);
+  t155 <= unsigned'("00000000000000000") when t30 = '1' else t154;
+  pre_yr_add <= unsigned(resize(signed(unsigned'(t155 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t151)), 19));
+  t156 <= in_ori when in_mode = '1' else '1';
+  pre_yr_mux_2 <= unsigned'("11") when t156 = '1' else unsigned'("00");
   pre_yr_xor_2 <= in_y xor unsigned'(pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2);
-  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t157 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t158)), 19));
+  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t155 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t156)), 19));
   pre_yr <= pre_yr_add_2(18 downto 1) when pre_qa = '1' else pre_yr_add(18 downto 1);
-  t168 <= t154 xor unsigned'(t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) &
-        t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155);
+  t165 <= t152 xor unsigned'(t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) &
+        t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153);
   pre_xr_add <= unsigned(resize(signed(unsigned'(in_x &
-        "1")), 18)) + unsigned(resize(signed(unsigned'(t168 & t29)), 18));
+        "1")), 18)) + unsigned(resize(signed(unsigned'(t165 & t29)), 18));
   pre_xr_add_2 <= unsigned(resize(signed(unsigned'(pre_xr_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(t168 & t29)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(t165 & t29)), 19));
   pre_xr <= pre_xr_add_2(18 downto 1) when pre_qa = '1' else unsigned'(pre_xr_add(17) &
         pre_xr_add(17 downto 1));
   pre_zr_add <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + zck;
   pre_zr <= pre_zr_add_2 when pre_qa = '1' else pre_zr_add;
 
   -- ==== other logic ====
-  t74 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
-  t75 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
-  t77 <= not msr_hv;
-  t76 <= '1' when unsigned'(sclr & rst & t77) /= 0 else '0';
+  t72 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
+  t73 <= '1' when unsigned'(pre_err & sclr & rst) /= 0 else '0';
+  t75 <= not msr_hv;
+  t74 <= '1' when unsigned'(sclr & rst & t75) /= 0 else '0';
 
   -- ==== zck ====
-  zck <= unsigned'("11111100110110111100000") when t152 = '1' else
-      unsigned'("00000000000000000000000") when t72 = '1' else
+  zck <= unsigned'("11111100110110111100000") when t150 = '1' else
+      unsigned'("00000000000000000000000") when t70 = '1' else
       unsigned'("00000011001001000100000");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         x_out_reg <= "0000000000000000";
         y_out_reg <= "0000000000000000";
         z_out_reg <= "0000000000000000";
@@ -3135,7 +3130,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         in_mode <= '0';
         in_ori <= '0';
         in_x <= "0000000000000000";
@@ -3154,11 +3149,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t74 = '1' then
+      if t72 = '1' then
         err_reg <= '0';
         in_vld <= '0';
         msr_err <= '0';
         msr_k <= "0000";
+        msr_m(3 downto 0) <= "0000";
         msr_mode <= '0';
         msr_neg <= '0';
         msr_ori <= '0';
@@ -3184,7 +3180,6 @@ begin
         pre_x <= "000000000000000000";
         pre_y <= "000000000000000000";
         pre_z <= "00000000000000000000000";
-        r70 <= "0000";
         rdy_reg <= '0';
         s00_e <= "00000";
         s00_err <= '0';
@@ -3351,6 +3346,7 @@ begin
         in_vld <= nd;
         msr_err <= pre_err;
         msr_k <= msr_k_next;
+        msr_m(3 downto 0) <= msr_m_mux;
         msr_mode <= pre_mode;
         msr_neg <= msr_u_smaller;
         msr_ori <= pre_ori;
@@ -3376,7 +3372,6 @@ begin
         pre_x <= pre_xr;
         pre_y <= pre_yr;
         pre_z <= pre_zr;
-        r70 <= t161;
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3545,7 +3540,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t75 = '1' then
+      if t73 = '1' then
         msr_x <= "000000000000000000";
         msr_y <= "000000000000000000";
         msr_z <= "00000000000000000000000";
@@ -3560,12 +3555,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t76 = '1' then
+      if t74 = '1' then
         msr_j <= "0000";
-        r71 <= "00";
+        msr_m(5 downto 4) <= "00";
       else
         msr_j <= msr_j_next;
-        r71 <= t159(5 downto 4);
+        msr_m(5 downto 4) <= t157(5 downto 4);
       end if;
     end if;
   end process;
@@ -3974,10 +3969,6 @@ architecture rtl of ikcordic_top is
   signal joint_q6_mux_5 : unsigned(15 downto 0);
   signal joint_q6_mux_6 : unsigned(15 downto 0);
   signal joint_q6_next : unsigned(15 downto 0);
-  signal r49 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal r50 : unsigned(6 downto 0) := "0000000";
-  signal r51 : std_logic := '0';
-  signal r52 : unsigned(6 downto 0) := "0000000";
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -4308,6 +4299,8 @@ architecture rtl of ikcordic_top is
   signal rp_data : unsigned(15 downto 0);
   signal rp_en : std_logic;
   signal sol_chosen : unsigned(2 downto 0) := "000";
+  signal sol_singular : unsigned(7 downto 0) := "00000000";
+  signal sol_valid : unsigned(7 downto 0) := "00000000";
   signal start_prev : std_logic := '0';
   signal start_req : std_logic;
   signal start_req_and : std_logic;
@@ -4368,6 +4361,10 @@ architecture rtl of ikcordic_top is
   signal t46 : std_logic;
   signal t47 : std_logic;
   signal t48 : std_logic;
+  signal t49 : std_logic;
+  signal t50 : std_logic;
+  signal t51 : std_logic;
+  signal t52 : std_logic;
   signal t53 : std_logic;
   signal t54 : std_logic;
   signal t55 : std_logic;
@@ -4431,10 +4428,10 @@ architecture rtl of ikcordic_top is
   signal t113 : std_logic;
   signal t114 : std_logic;
   signal t115 : std_logic;
-  signal t116 : std_logic;
-  signal t117 : std_logic;
-  signal t118 : std_logic;
-  signal t119 : std_logic;
+  signal t116 : unsigned(15 downto 0);
+  signal t117 : unsigned(15 downto 0);
+  signal t118 : unsigned(15 downto 0);
+  signal t119 : unsigned(15 downto 0);
   signal t120 : unsigned(15 downto 0);
   signal t121 : unsigned(15 downto 0);
   signal t122 : unsigned(15 downto 0);
@@ -4462,11 +4459,11 @@ architecture rtl of ikcordic_top is
   signal t144 : unsigned(15 downto 0);
   signal t145 : unsigned(15 downto 0);
   signal t146 : unsigned(15 downto 0);
-  signal t147 : unsigned(15 downto 0);
-  signal t148 : unsigned(15 downto 0);
-  signal t149 : unsigned(15 downto 0);
-  signal t150 : unsigned(15 downto 0);
-  signal t151 : unsigned(27 downto 0);
+  signal t147 : std_logic;
+  signal t148 : std_logic;
+  signal t149 : std_logic;
+  signal t150 : std_logic;
+  signal t151 : std_logic;
   signal t152 : std_logic;
   signal t153 : std_logic;
   signal t154 : std_logic;
@@ -4761,16 +4758,11 @@ architecture rtl of ikcordic_top is
   signal t443 : std_logic;
   signal t444 : std_logic;
   signal t445 : std_logic;
-  signal t446 : std_logic;
-  signal t447 : std_logic;
-  signal t448 : std_logic;
-  signal t449 : std_logic;
-  signal t450 : std_logic;
-  signal t451 : unsigned(7 downto 0);
-  signal t452 : unsigned(7 downto 0);
-  signal t453 : unsigned(1 downto 0);
-  signal t454 : unsigned(15 downto 0);
-  signal t455 : unsigned(15 downto 0);
+  signal t446 : unsigned(7 downto 0);
+  signal t447 : unsigned(7 downto 0);
+  signal t448 : unsigned(1 downto 0);
+  signal t449 : unsigned(15 downto 0);
+  signal t450 : unsigned(15 downto 0);
   signal trace_off_next : unsigned(2 downto 0);
   signal trace_off_z_out : unsigned(1 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
@@ -4797,6 +4789,8 @@ architecture rtl of ikcordic_top is
   signal v_px : unsigned(15 downto 0) := "0000000000000000";
   signal v_py : unsigned(15 downto 0) := "0000000000000000";
   signal v_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal word_mux : unsigned(27 downto 0);
   signal wp_en : std_logic;
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
@@ -4832,247 +4826,247 @@ begin
 
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000100") when r49(14) = '1' else unsigned'("1111110100011111");
-  a_in_mux_2 <= unsigned'("11001001000100") when r49(14) = '1' else unsigned'("00011100110011");
-  a_in_mux_3 <= a_in_mux when r50(1) = '1' else unsigned'("00" & a_in_mux_2);
-  a_in_mux_4 <= unsigned(cordic_z_out) when r49(14) = '1' else unsigned(cordic_x_out);
-  a_in_mux_5 <= unsigned(arith_r_out) when r49(14) = '1' else rf29;
-  a_in_mux_6 <= a_in_mux_4 when r50(1) = '1' else a_in_mux_5;
-  a_in_mux_7 <= a_in_mux_3 when r50(2) = '1' else a_in_mux_6;
-  a_in_mux_8 <= rf28 when r49(14) = '1' else rf27;
-  a_in_mux_9 <= rf26 when r49(14) = '1' else rf25;
-  a_in_mux_10 <= a_in_mux_8 when r50(1) = '1' else a_in_mux_9;
-  a_in_mux_11 <= rf24 when r49(14) = '1' else rf23;
-  a_in_mux_12 <= rf22 when r49(14) = '1' else rf21;
-  a_in_mux_13 <= a_in_mux_11 when r50(1) = '1' else a_in_mux_12;
-  a_in_mux_14 <= a_in_mux_10 when r50(2) = '1' else a_in_mux_13;
-  a_in_mux_15 <= a_in_mux_7 when r50(3) = '1' else a_in_mux_14;
-  a_in_mux_16 <= rf17 when r49(14) = '1' else rf16;
-  a_in_mux_17 <= rf15 when r49(14) = '1' else rf14;
-  a_in_mux_18 <= a_in_mux_16 when r50(1) = '1' else a_in_mux_17;
-  a_in_mux_19 <= rf13 when r49(14) = '1' else rf12;
-  a_in_mux_20 <= rf11 when r49(14) = '1' else rf10;
-  a_in_mux_21 <= a_in_mux_19 when r50(1) = '1' else a_in_mux_20;
-  a_in_mux_22 <= a_in_mux_18 when r50(2) = '1' else a_in_mux_21;
-  a_in_mux_23 <= rf9 when r49(14) = '1' else rf7;
-  a_in_mux_24 <= rf6 when r49(14) = '1' else rf5;
-  a_in_mux_25 <= a_in_mux_23 when r50(1) = '1' else a_in_mux_24;
-  a_in_mux_26 <= rf4 when r49(14) = '1' else rf3;
-  a_in_mux_27 <= rf2 when r49(14) = '1' else rf0;
-  a_in_mux_28 <= a_in_mux_26 when r50(1) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_25 when r50(2) = '1' else a_in_mux_28;
-  a_in_mux_30 <= a_in_mux_22 when r50(3) = '1' else a_in_mux_29;
-  a_in_next <= a_in_mux_15 when r50(4) = '1' else a_in_mux_30;
-  a_in_reduce_or <= '1' when unsigned'(r49(15) & rst) /= 0 else '0';
+  a_in_mux <= unsigned'("0000000000000100") when word(15) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("11001001000100") when word(15) = '1' else unsigned'("00011100110011");
+  a_in_mux_3 <= a_in_mux when word(16) = '1' else unsigned'("00" & a_in_mux_2);
+  a_in_mux_4 <= unsigned(cordic_z_out) when word(15) = '1' else unsigned(cordic_x_out);
+  a_in_mux_5 <= unsigned(arith_r_out) when word(15) = '1' else rf29;
+  a_in_mux_6 <= a_in_mux_4 when word(16) = '1' else a_in_mux_5;
+  a_in_mux_7 <= a_in_mux_3 when word(17) = '1' else a_in_mux_6;
+  a_in_mux_8 <= rf28 when word(15) = '1' else rf27;
+  a_in_mux_9 <= rf26 when word(15) = '1' else rf25;
+  a_in_mux_10 <= a_in_mux_8 when word(16) = '1' else a_in_mux_9;
+  a_in_mux_11 <= rf24 when word(15) = '1' else rf23;
+  a_in_mux_12 <= rf22 when word(15) = '1' else rf21;
+  a_in_mux_13 <= a_in_mux_11 when word(16) = '1' else a_in_mux_12;
+  a_in_mux_14 <= a_in_mux_10 when word(17) = '1' else a_in_mux_13;
+  a_in_mux_15 <= a_in_mux_7 when word(18) = '1' else a_in_mux_14;
+  a_in_mux_16 <= rf17 when word(15) = '1' else rf16;
+  a_in_mux_17 <= rf15 when word(15) = '1' else rf14;
+  a_in_mux_18 <= a_in_mux_16 when word(16) = '1' else a_in_mux_17;
+  a_in_mux_19 <= rf13 when word(15) = '1' else rf12;
+  a_in_mux_20 <= rf11 when word(15) = '1' else rf10;
+  a_in_mux_21 <= a_in_mux_19 when word(16) = '1' else a_in_mux_20;
+  a_in_mux_22 <= a_in_mux_18 when word(17) = '1' else a_in_mux_21;
+  a_in_mux_23 <= rf9 when word(15) = '1' else rf7;
+  a_in_mux_24 <= rf6 when word(15) = '1' else rf5;
+  a_in_mux_25 <= a_in_mux_23 when word(16) = '1' else a_in_mux_24;
+  a_in_mux_26 <= rf4 when word(15) = '1' else rf3;
+  a_in_mux_27 <= rf2 when word(15) = '1' else rf0;
+  a_in_mux_28 <= a_in_mux_26 when word(16) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_25 when word(17) = '1' else a_in_mux_28;
+  a_in_mux_30 <= a_in_mux_22 when word(18) = '1' else a_in_mux_29;
+  a_in_next <= a_in_mux_15 when word(19) = '1' else a_in_mux_30;
+  a_in_reduce_or <= '1' when unsigned'(word(20) & rst) /= 0 else '0';
 
   -- ==== arith a ====
   arith_a_in <= signed(a_in);
 
   -- ==== arith b ====
   arith_b_in_2 <= signed(arith_b_in);
-  arith_b_in_mux <= unsigned'("000") when r49(20) = '1' else unsigned'("100");
-  arith_b_in_mux_2 <= unsigned'("000") when r50(6) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("1111100000000000") when r50(5) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_4 <= unsigned'("0011001001000100") when r50(5) = '1' else unsigned(cordic_z_out);
-  arith_b_in_mux_5 <= arith_b_in_mux_3 when r49(20) = '1' else arith_b_in_mux_4;
-  arith_b_in_mux_6 <= unsigned(arith_r_out) when r50(5) = '1' else rf23;
-  arith_b_in_mux_7 <= rf22 when r50(5) = '1' else rf20;
-  arith_b_in_mux_8 <= arith_b_in_mux_6 when r49(20) = '1' else arith_b_in_mux_7;
-  arith_b_in_mux_9 <= arith_b_in_mux_5 when r50(6) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux <= unsigned'("000") when word(26) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("000") when word(27) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("1111100000000000") when word(25) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_4 <= unsigned'("0011001001000100") when word(25) = '1' else unsigned(cordic_z_out);
+  arith_b_in_mux_5 <= arith_b_in_mux_3 when word(26) = '1' else arith_b_in_mux_4;
+  arith_b_in_mux_6 <= unsigned(arith_r_out) when word(25) = '1' else rf23;
+  arith_b_in_mux_7 <= rf22 when word(25) = '1' else rf20;
+  arith_b_in_mux_8 <= arith_b_in_mux_6 when word(26) = '1' else arith_b_in_mux_7;
+  arith_b_in_mux_9 <= arith_b_in_mux_5 when word(27) = '1' else arith_b_in_mux_8;
   arith_b_in_mux_10 <= unsigned'("0000000000000" &
-        arith_b_in_mux_2) when r49(21) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= rf17 when r50(5) = '1' else rf16;
-  arith_b_in_mux_12 <= rf15 when r50(5) = '1' else rf12;
-  arith_b_in_mux_13 <= arith_b_in_mux_11 when r49(20) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= rf11 when r50(5) = '1' else rf10;
-  arith_b_in_mux_15 <= rf9 when r50(5) = '1' else rf8;
-  arith_b_in_mux_16 <= arith_b_in_mux_14 when r49(20) = '1' else arith_b_in_mux_15;
-  arith_b_in_mux_17 <= arith_b_in_mux_13 when r50(6) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= rf7 when r50(5) = '1' else rf6;
-  arith_b_in_mux_19 <= rf5 when r50(5) = '1' else rf4;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when r49(20) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= rf3 when r50(5) = '1' else rf2;
-  arith_b_in_mux_22 <= rf1 when r50(5) = '1' else rf0;
-  arith_b_in_mux_23 <= arith_b_in_mux_21 when r49(20) = '1' else arith_b_in_mux_22;
-  arith_b_in_mux_24 <= arith_b_in_mux_20 when r50(6) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= arith_b_in_mux_17 when r49(21) = '1' else arith_b_in_mux_24;
-  arith_b_in_next <= arith_b_in_mux_10 when r49(22) = '1' else arith_b_in_mux_25;
+        arith_b_in_mux_2) when word(28) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= rf17 when word(25) = '1' else rf16;
+  arith_b_in_mux_12 <= rf15 when word(25) = '1' else rf12;
+  arith_b_in_mux_13 <= arith_b_in_mux_11 when word(26) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= rf11 when word(25) = '1' else rf10;
+  arith_b_in_mux_15 <= rf9 when word(25) = '1' else rf8;
+  arith_b_in_mux_16 <= arith_b_in_mux_14 when word(26) = '1' else arith_b_in_mux_15;
+  arith_b_in_mux_17 <= arith_b_in_mux_13 when word(27) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= rf7 when word(25) = '1' else rf6;
+  arith_b_in_mux_19 <= rf5 when word(25) = '1' else rf4;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= rf3 when word(25) = '1' else rf2;
+  arith_b_in_mux_22 <= rf1 when word(25) = '1' else rf0;
+  arith_b_in_mux_23 <= arith_b_in_mux_21 when word(26) = '1' else arith_b_in_mux_22;
+  arith_b_in_mux_24 <= arith_b_in_mux_20 when word(27) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_17 when word(28) = '1' else arith_b_in_mux_24;
+  arith_b_in_next <= arith_b_in_mux_10 when word(29) = '1' else arith_b_in_mux_25;
 
   -- ==== arith c ====
   arith_c_in_2 <= signed(arith_c_in);
-  arith_c_in_mux <= unsigned'("1000000000000") when r49(23) = '1' else unsigned'("0001100001010");
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when r49(24) = '1' else unsigned'("111" &
+  arith_c_in_mux <= unsigned'("1000000000000") when word(30) = '1' else unsigned'("0001100001010");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(31) = '1' else unsigned'("111" &
         arith_c_in_mux);
-  arith_c_in_mux_3 <= unsigned'("0001000000000000") when r49(23) = '1' else unsigned(arith_r_out);
-  arith_c_in_mux_4 <= rf21 when r49(23) = '1' else rf19;
-  arith_c_in_mux_5 <= arith_c_in_mux_3 when r49(24) = '1' else arith_c_in_mux_4;
-  arith_c_in_mux_6 <= arith_c_in_mux_2 when r49(25) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= rf18 when r49(23) = '1' else rf15;
-  arith_c_in_mux_8 <= rf8 when r49(23) = '1' else rf5;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when r49(24) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= rf4 when r49(23) = '1' else rf2;
-  arith_c_in_mux_11 <= rf1 when r49(23) = '1' else rf0;
-  arith_c_in_mux_12 <= arith_c_in_mux_10 when r49(24) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= arith_c_in_mux_9 when r49(25) = '1' else arith_c_in_mux_12;
-  arith_c_in_next <= arith_c_in_mux_6 when r49(26) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_3 <= unsigned'("0001000000000000") when word(30) = '1' else unsigned(arith_r_out);
+  arith_c_in_mux_4 <= rf21 when word(30) = '1' else rf19;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(31) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(32) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= rf18 when word(30) = '1' else rf15;
+  arith_c_in_mux_8 <= rf8 when word(30) = '1' else rf5;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= rf4 when word(30) = '1' else rf2;
+  arith_c_in_mux_11 <= rf1 when word(30) = '1' else rf0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(31) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(32) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when word(33) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
-  arith_op <= r49(19 downto 16);
-  arith_nd <= cm_run and r49(13);
+  arith_op <= word(24 downto 21);
+  arith_nd <= cm_run and word(14);
 
   -- ==== bmax0 ====
   bmax0_gt <= '1' when arith_r_out > signed(bmax0) else '0';
-  bmax0_and <= cm_run and r49(77);
+  bmax0_and <= cm_run and word(84);
   bmax0_and_2 <= bmax0_and and bmax0_gt;
 
   -- ==== bmax1 ====
   bmax1_gt <= '1' when arith_r_out > signed(bmax1) else '0';
-  bmax1_and <= cm_run and r49(78);
+  bmax1_and <= cm_run and word(85);
   bmax1_and_2 <= bmax1_and and bmax1_gt;
 
   -- ==== bmax2 ====
   bmax2_gt <= '1' when arith_r_out > signed(bmax2) else '0';
-  bmax2_and <= cm_run and r49(79);
+  bmax2_and <= cm_run and word(86);
   bmax2_and_2 <= bmax2_and and bmax2_gt;
 
   -- ==== bmax3 ====
   bmax3_gt <= '1' when arith_r_out > signed(bmax3) else '0';
-  bmax3_and <= cm_run and r49(80);
+  bmax3_and <= cm_run and word(87);
   bmax3_and_2 <= bmax3_and and bmax3_gt;
 
   -- ==== bmax4 ====
   bmax4_gt <= '1' when arith_r_out > signed(bmax4) else '0';
-  bmax4_and <= cm_run and r49(81);
+  bmax4_and <= cm_run and word(88);
   bmax4_and_2 <= bmax4_and and bmax4_gt;
 
   -- ==== bmax5 ====
   bmax5_gt <= '1' when arith_r_out > signed(bmax5) else '0';
-  bmax5_and <= cm_run and r49(82);
+  bmax5_and <= cm_run and word(89);
   bmax5_and_2 <= bmax5_and and bmax5_gt;
 
   -- ==== bmax6 ====
   bmax6_gt <= '1' when arith_r_out > signed(bmax6) else '0';
-  bmax6_and <= cm_run and r49(83);
+  bmax6_and <= cm_run and word(90);
   bmax6_and_2 <= bmax6_and and bmax6_gt;
 
   -- ==== bmax7 ====
   bmax7_gt <= '1' when arith_r_out > signed(bmax7) else '0';
-  bmax7_and <= cm_run and r49(84);
+  bmax7_and <= cm_run and word(91);
   bmax7_and_2 <= bmax7_and and bmax7_gt;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t116 <= not rd;
-  t119 <= rd or wr;
-  bus_acked_next <= cs and t119;
+  t112 <= not rd;
+  t115 <= rd or wr;
+  bus_acked_next <= cs and t115;
   bus_first <= bus_acked_next and bus_first_not;
   t19 <= bus_first and wr;
-  t20 <= t19 and t116;
-  t228 <= '1' when gab = unsigned'("100010010") else '0';
-  t387 <= '1' when gab = unsigned'("100011011") else '0';
-  t388 <= '1' when gab = unsigned'("100011010") else '0';
-  t389 <= '1' when gab = unsigned'("100011001") else '0';
-  t390 <= '1' when gab = unsigned'("100011000") else '0';
-  t391 <= '1' when gab = unsigned'("100010111") else '0';
-  t392 <= '1' when gab = unsigned'("100010110") else '0';
-  t393 <= '1' when gab = unsigned'("100010101") else '0';
-  t394 <= '1' when gab = unsigned'("100010100") else '0';
-  t395 <= '1' when gab = unsigned'("100010011") else '0';
-  t396 <= '1' when gab = unsigned'("100010001") else '0';
-  t397 <= '1' when gab = unsigned'("100010000") else '0';
-  t398 <= '1' when gab = unsigned'("100001111") else '0';
-  t399 <= '1' when gab = unsigned'("100001110") else '0';
-  t400 <= '1' when gab = unsigned'("100001101") else '0';
-  t401 <= '1' when gab = unsigned'("100001100") else '0';
-  t402 <= '1' when gab = unsigned'("100001011") else '0';
-  t403 <= '1' when gab = unsigned'("100001010") else '0';
-  t404 <= '1' when gab = unsigned'("100001001") else '0';
-  t405 <= '1' when gab = unsigned'("100001000") else '0';
-  t406 <= '1' when gab = unsigned'("100000111") else '0';
-  t407 <= '1' when gab = unsigned'("100000110") else '0';
-  t408 <= '1' when gab = unsigned'("100000101") else '0';
-  t409 <= '1' when gab = unsigned'("100000100") else '0';
-  t410 <= '1' when gab = unsigned'("100000011") else '0';
-  t411 <= '1' when gab = unsigned'("100000010") else '0';
-  t412 <= '1' when gab = unsigned'("100000001") else '0';
-  t413 <= '1' when gab = unsigned'("100000000") else '0';
-  t414 <= '1' when gab = unsigned'("000110101") else '0';
-  t415 <= '1' when gab = unsigned'("000110100") else '0';
-  t416 <= '1' when gab = unsigned'("000110011") else '0';
-  t417 <= '1' when gab = unsigned'("000110010") else '0';
-  t418 <= '1' when gab = unsigned'("000110001") else '0';
-  t419 <= '1' when gab = unsigned'("000110000") else '0';
-  t420 <= '1' when gab = unsigned'("000100001") else '0';
-  t421 <= '1' when gab = unsigned'("000100000") else '0';
-  t422 <= '1' when gab = unsigned'("000011111") else '0';
-  t423 <= '1' when gab = unsigned'("000011110") else '0';
-  t424 <= '1' when gab = unsigned'("000011101") else '0';
-  t425 <= '1' when gab = unsigned'("000011100") else '0';
-  t426 <= '1' when gab = unsigned'("000011011") else '0';
-  t427 <= '1' when gab = unsigned'("000011010") else '0';
-  t428 <= '1' when gab = unsigned'("000011001") else '0';
-  t429 <= '1' when gab = unsigned'("000011000") else '0';
-  t430 <= '1' when gab = unsigned'("000010111") else '0';
-  t431 <= '1' when gab = unsigned'("000010110") else '0';
-  t432 <= '1' when gab = unsigned'("000010101") else '0';
-  t433 <= '1' when gab = unsigned'("000010100") else '0';
-  t434 <= '1' when gab = unsigned'("000010011") else '0';
-  t435 <= '1' when gab = unsigned'("000010010") else '0';
-  t436 <= '1' when gab = unsigned'("000010001") else '0';
-  t437 <= '1' when gab = unsigned'("000010000") else '0';
-  t438 <= '1' when gab = unsigned'("000111001") else '0';
-  t439 <= '1' when gab = unsigned'("000111000") else '0';
-  t440 <= '1' when gab = unsigned'("000110111") else '0';
-  t441 <= '1' when gab = unsigned'("000110110") else '0';
-  t442 <= '1' when gab = unsigned'("000001001") else '0';
-  t443 <= '1' when gab = unsigned'("000001000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t442 & t443 & t437 & t436 & t435 & t434 & t433 & t432 &
-        t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 &
-        t420) /= 0 else '0';
-  t444 <= '1' when gab = unsigned'("000000111") else '0';
-  t445 <= '1' when gab = unsigned'("000000110") else '0';
-  t446 <= '1' when gab = unsigned'("000000101") else '0';
-  t447 <= '1' when gab = unsigned'("000000011") else '0';
-  t448 <= '1' when gab = unsigned'("000000010") else '0';
-  t449 <= '1' when gab = unsigned'("000000001") else '0';
-  t450 <= '1' when gab = 0 else '0';
-  t53 <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t154 & t292 &
-        t291 & t290 & t289 & t288 & t287 & t286 & t284 & t283 & t282 & t281 & t280 & t279 & t278 &
-        t277 & t276 & t275 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 & t264 &
-        t153 & t152 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 &
-        t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 &
-        t236 & t235 & t234 & t233 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 &
-        t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 & t360 &
-        t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 & t346 &
-        t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 &
-        t331 & t330 & t328 & t327 & t326 & t325 & t163 & t324 & t323 & t322 & t321 & t320 & t318 &
-        t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 & t305 & t304 &
-        t303 & t302 & t301 & t300 & t299 & t298 & t296 & t295 & t294 & t293 & t285 & t274 & t263 &
-        t254 & t243 & t232 & t373 & t362 & t351 & t340 & t329 & t319 & t308 & t297 & t231 & t230 &
-        t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 &
-        t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 &
-        t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 &
-        t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 &
-        t170 & t169 & t168 & t167 & t166 & t165 & t164 & t442 & t450 & t449 & t448 & t447 & t446 &
-        t445 & t444 & t441 & t440 & t439 & t438 & t419 & t418 & t417 & t416 & t415 & t414 & t413 &
-        t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 &
-        t399 & t398 & t397 & t396 & t228 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
-        t387 & t386 & t385 & t384 & t443 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 &
-        t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420) /= 0 else '0';
-  t227 <= bus_err when t53 = '1' else '1';
-  t229 <= t227 when t18 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t229;
+  t20 <= t19 and t112;
+  t223 <= '1' when gab = unsigned'("100010010") else '0';
+  t382 <= '1' when gab = unsigned'("100011011") else '0';
+  t383 <= '1' when gab = unsigned'("100011010") else '0';
+  t384 <= '1' when gab = unsigned'("100011001") else '0';
+  t385 <= '1' when gab = unsigned'("100011000") else '0';
+  t386 <= '1' when gab = unsigned'("100010111") else '0';
+  t387 <= '1' when gab = unsigned'("100010110") else '0';
+  t388 <= '1' when gab = unsigned'("100010101") else '0';
+  t389 <= '1' when gab = unsigned'("100010100") else '0';
+  t390 <= '1' when gab = unsigned'("100010011") else '0';
+  t391 <= '1' when gab = unsigned'("100010001") else '0';
+  t392 <= '1' when gab = unsigned'("100010000") else '0';
+  t393 <= '1' when gab = unsigned'("100001111") else '0';
+  t394 <= '1' when gab = unsigned'("100001110") else '0';
+  t395 <= '1' when gab = unsigned'("100001101") else '0';
+  t396 <= '1' when gab = unsigned'("100001100") else '0';
+  t397 <= '1' when gab = unsigned'("100001011") else '0';
+  t398 <= '1' when gab = unsigned'("100001010") else '0';
+  t399 <= '1' when gab = unsigned'("100001001") else '0';
+  t400 <= '1' when gab = unsigned'("100001000") else '0';
+  t401 <= '1' when gab = unsigned'("100000111") else '0';
+  t402 <= '1' when gab = unsigned'("100000110") else '0';
+  t403 <= '1' when gab = unsigned'("100000101") else '0';
+  t404 <= '1' when gab = unsigned'("100000100") else '0';
+  t405 <= '1' when gab = unsigned'("100000011") else '0';
+  t406 <= '1' when gab = unsigned'("100000010") else '0';
+  t407 <= '1' when gab = unsigned'("100000001") else '0';
+  t408 <= '1' when gab = unsigned'("100000000") else '0';
+  t409 <= '1' when gab = unsigned'("000110101") else '0';
+  t410 <= '1' when gab = unsigned'("000110100") else '0';
+  t411 <= '1' when gab = unsigned'("000110011") else '0';
+  t412 <= '1' when gab = unsigned'("000110010") else '0';
+  t413 <= '1' when gab = unsigned'("000110001") else '0';
+  t414 <= '1' when gab = unsigned'("000110000") else '0';
+  t415 <= '1' when gab = unsigned'("000100001") else '0';
+  t416 <= '1' when gab = unsigned'("000100000") else '0';
+  t417 <= '1' when gab = unsigned'("000011111") else '0';
+  t418 <= '1' when gab = unsigned'("000011110") else '0';
+  t419 <= '1' when gab = unsigned'("000011101") else '0';
+  t420 <= '1' when gab = unsigned'("000011100") else '0';
+  t421 <= '1' when gab = unsigned'("000011011") else '0';
+  t422 <= '1' when gab = unsigned'("000011010") else '0';
+  t423 <= '1' when gab = unsigned'("000011001") else '0';
+  t424 <= '1' when gab = unsigned'("000011000") else '0';
+  t425 <= '1' when gab = unsigned'("000010111") else '0';
+  t426 <= '1' when gab = unsigned'("000010110") else '0';
+  t427 <= '1' when gab = unsigned'("000010101") else '0';
+  t428 <= '1' when gab = unsigned'("000010100") else '0';
+  t429 <= '1' when gab = unsigned'("000010011") else '0';
+  t430 <= '1' when gab = unsigned'("000010010") else '0';
+  t431 <= '1' when gab = unsigned'("000010001") else '0';
+  t432 <= '1' when gab = unsigned'("000010000") else '0';
+  t433 <= '1' when gab = unsigned'("000111001") else '0';
+  t434 <= '1' when gab = unsigned'("000111000") else '0';
+  t435 <= '1' when gab = unsigned'("000110111") else '0';
+  t436 <= '1' when gab = unsigned'("000110110") else '0';
+  t437 <= '1' when gab = unsigned'("000001001") else '0';
+  t438 <= '1' when gab = unsigned'("000001000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t437 & t438 & t432 & t431 & t430 & t429 & t428 & t427 &
+        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 &
+        t415) /= 0 else '0';
+  t439 <= '1' when gab = unsigned'("000000111") else '0';
+  t440 <= '1' when gab = unsigned'("000000110") else '0';
+  t441 <= '1' when gab = unsigned'("000000101") else '0';
+  t442 <= '1' when gab = unsigned'("000000011") else '0';
+  t443 <= '1' when gab = unsigned'("000000010") else '0';
+  t444 <= '1' when gab = unsigned'("000000001") else '0';
+  t445 <= '1' when gab = 0 else '0';
+  t49 <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 & t149 & t287 &
+        t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 & t274 & t273 &
+        t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 &
+        t148 & t147 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 & t247 & t246 &
+        t245 & t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 & t233 & t232 &
+        t231 & t230 & t229 & t228 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
+        t369 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t356 & t355 &
+        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 &
+        t340 & t339 & t338 & t337 & t336 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 &
+        t326 & t325 & t323 & t322 & t321 & t320 & t158 & t319 & t318 & t317 & t316 & t315 & t313 &
+        t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 & t300 & t299 &
+        t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t280 & t269 & t258 &
+        t249 & t238 & t227 & t368 & t357 & t346 & t335 & t324 & t314 & t303 & t292 & t226 & t225 &
+        t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 &
+        t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 &
+        t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 &
+        t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 &
+        t165 & t164 & t163 & t162 & t161 & t160 & t159 & t437 & t445 & t444 & t443 & t442 & t441 &
+        t440 & t439 & t436 & t435 & t434 & t433 & t414 & t413 & t412 & t411 & t410 & t409 & t408 &
+        t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 &
+        t394 & t393 & t392 & t391 & t223 & t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 &
+        t382 & t381 & t380 & t379 & t438 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 &
+        t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 & t415) /= 0 else '0';
+  t222 <= bus_err when t49 = '1' else '1';
+  t224 <= t222 when t18 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t224;
   with gab select bus_err_pmux <=
-      t229 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
+      t224 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t20 = '1' else t229;
+  bus_err_mux_2 <= bus_err_pmux when t20 = '1' else t224;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== write ====
-  t226 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t226 = '1' else '0';
+  t221 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t221 = '1' else '0';
   write_start <= write_start_mux when t20 = '1' else '0';
 
   -- ==== start ====
@@ -5081,24 +5075,24 @@ begin
   start_req <= start_req_and or write_start;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t420 & t20) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t421 & t20) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t422 & t20) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t423 & t20) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t424 & t20) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t425 & t20) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t426 & t20) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t427 & t20) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t428 & t20) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t429 & t20) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t430 & t20) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t431 & t20) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t432 & t20) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t433 & t20) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t434 & t20) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t435 & t20) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t436 & t20) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t437 & t20) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t415 & t20) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t416 & t20) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t417 & t20) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t418 & t20) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t419 & t20) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t420 & t20) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t421 & t20) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t422 & t20) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t423 & t20) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t424 & t20) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t425 & t20) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t426 & t20) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t427 & t20) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t428 & t20) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t429 & t20) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t430 & t20) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t431 & t20) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t432 & t20) = unsigned'("11") else '0';
 
   -- ==== choose ====
   choose_win0 <= '1' when signed(bmax0) <= signed(bmax1) else '0';
@@ -5109,51 +5103,51 @@ begin
   choose_win3_lt <= '1' when signed(choose0_d3) < signed(choose0_d0) else '0';
   choose_win3_lt_2 <= '1' when signed(choose0_d3) < signed(choose0_d1) else '0';
   choose_win3_lt_3 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
-  t115 <= not choose0_f0;
-  choose_win2_or <= t115 or choose_win2_lt;
-  choose_win2_or_2 <= t115 or choose_win2_lt_2;
-  choose_win2_or_3 <= t115 or choose_win2_le;
+  t111 <= not choose0_f0;
+  choose_win2_or <= t111 or choose_win2_lt;
+  choose_win2_or_2 <= t111 or choose_win2_lt_2;
+  choose_win2_or_3 <= t111 or choose_win2_le;
   choose_win2_reduce_and <= '1' when unsigned'(choose_win2_or_3 & choose_win2_or_2 &
         choose_win2_or) = unsigned'("111") else '0';
   choose_win2 <= choose0_f0 and choose_win2_reduce_and;
-  choose_win3_or <= t115 or choose_win3_lt;
-  choose_win3_or_2 <= t115 or choose_win3_lt_2;
-  choose_win3_or_3 <= t115 or choose_win3_lt_3;
+  choose_win3_or <= t111 or choose_win3_lt;
+  choose_win3_or_2 <= t111 or choose_win3_lt_2;
+  choose_win3_or_3 <= t111 or choose_win3_lt_3;
   choose_win3_reduce_and <= '1' when unsigned'(choose_win3_or_3 & choose_win3_or_2 &
         choose_win3_or) = unsigned'("111") else '0';
   choose_win3 <= choose0_f0 and choose_win3_reduce_and;
-  t223 <= '1' when cm_state = unsigned'("011") else '0';
-  t224 <= '1' when cm_state = unsigned'("010") else '0';
-  choose_step <= '1' when unsigned'(t224 & t223) /= 0 else '0';
+  t218 <= '1' when cm_state = unsigned'("011") else '0';
+  t219 <= '1' when cm_state = unsigned'("010") else '0';
+  choose_step <= '1' when unsigned'(t219 & t218) /= 0 else '0';
 
   -- ==== choose0 ====
   choose0_d0_mux <= bmax0 when choose_win0 = '1' else unsigned'("0000000000000000");
   choose0_d0_mux_2 <= bmax1 when choose_win1 = '1' else unsigned'("0000000000000000");
   choose0_d0_next <= choose0_d0_mux or choose0_d0_mux_2;
   choose0_i0_mux <= '1' when choose_win1 = '1' else '0';
-  t104 <= '1' when signed(bmax2) <= signed(bmax3) else '0';
-  choose0_d1_mux <= bmax2 when t104 = '1' else unsigned'("0000000000000000");
-  choose0_i1_mux <= unsigned'("10") when t104 = '1' else unsigned'("00");
-  t105 <= '1' when signed(bmax4) <= signed(bmax5) else '0';
-  choose0_d2_mux <= bmax4 when t105 = '1' else unsigned'("0000000000000000");
-  choose0_i2_mux <= unsigned'("100") when t105 = '1' else unsigned'("000");
-  t106 <= '1' when signed(bmax6) <= signed(bmax7) else '0';
-  choose0_d3_mux <= bmax6 when t106 = '1' else unsigned'("0000000000000000");
-  choose0_i3_mux <= unsigned'("110") when t106 = '1' else unsigned'("000");
-  t108 <= '1' when signed(bmax3) < signed(bmax2) else '0';
-  choose0_d1_mux_2 <= bmax3 when t108 = '1' else unsigned'("0000000000000000");
+  t100 <= '1' when signed(bmax2) <= signed(bmax3) else '0';
+  choose0_d1_mux <= bmax2 when t100 = '1' else unsigned'("0000000000000000");
+  choose0_i1_mux <= unsigned'("10") when t100 = '1' else unsigned'("00");
+  t101 <= '1' when signed(bmax4) <= signed(bmax5) else '0';
+  choose0_d2_mux <= bmax4 when t101 = '1' else unsigned'("0000000000000000");
+  choose0_i2_mux <= unsigned'("100") when t101 = '1' else unsigned'("000");
+  t102 <= '1' when signed(bmax6) <= signed(bmax7) else '0';
+  choose0_d3_mux <= bmax6 when t102 = '1' else unsigned'("0000000000000000");
+  choose0_i3_mux <= unsigned'("110") when t102 = '1' else unsigned'("000");
+  t104 <= '1' when signed(bmax3) < signed(bmax2) else '0';
+  choose0_d1_mux_2 <= bmax3 when t104 = '1' else unsigned'("0000000000000000");
   choose0_d1_next <= choose0_d1_mux or choose0_d1_mux_2;
-  choose0_i1_mux_2 <= unsigned'("11") when t108 = '1' else unsigned'("00");
+  choose0_i1_mux_2 <= unsigned'("11") when t104 = '1' else unsigned'("00");
   choose0_i1_or <= choose0_i1_mux or choose0_i1_mux_2;
-  t109 <= '1' when signed(bmax5) < signed(bmax4) else '0';
-  choose0_d2_mux_2 <= bmax5 when t109 = '1' else unsigned'("0000000000000000");
+  t105 <= '1' when signed(bmax5) < signed(bmax4) else '0';
+  choose0_d2_mux_2 <= bmax5 when t105 = '1' else unsigned'("0000000000000000");
   choose0_d2_next <= choose0_d2_mux or choose0_d2_mux_2;
-  choose0_i2_mux_2 <= unsigned'("101") when t109 = '1' else unsigned'("000");
+  choose0_i2_mux_2 <= unsigned'("101") when t105 = '1' else unsigned'("000");
   choose0_i2_next <= choose0_i2_mux or choose0_i2_mux_2;
-  t110 <= '1' when signed(bmax7) < signed(bmax6) else '0';
-  choose0_d3_mux_2 <= bmax7 when t110 = '1' else unsigned'("0000000000000000");
+  t106 <= '1' when signed(bmax7) < signed(bmax6) else '0';
+  choose0_d3_mux_2 <= bmax7 when t106 = '1' else unsigned'("0000000000000000");
   choose0_d3_next <= choose0_d3_mux or choose0_d3_mux_2;
-  choose0_i3_mux_2 <= unsigned'("111") when t110 = '1' else unsigned'("000");
+  choose0_i3_mux_2 <= unsigned'("111") when t106 = '1' else unsigned'("000");
   choose0_i3_next <= choose0_i3_mux or choose0_i3_mux_2;
 
   -- ==== chosen ====
@@ -5165,12 +5159,12 @@ begin
   chosen_lt <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
   chosen_mux_3 <= choose0_i2 when choose_win2 = '1' else unsigned'("000");
   chosen_mux_4 <= choose0_i3 when choose_win3 = '1' else unsigned'("000");
-  chosen_or_3 <= t115 or chosen_le;
-  chosen_or_4 <= t115 or chosen_le_2;
-  chosen_or_5 <= t115 or chosen_le_3;
-  chosen_or_6 <= t115 or chosen_lt;
-  chosen_or_7 <= t115 or chosen_le_4;
-  chosen_or_8 <= t115 or chosen_le_5;
+  chosen_or_3 <= t111 or chosen_le;
+  chosen_or_4 <= t111 or chosen_le_2;
+  chosen_or_5 <= t111 or chosen_le_3;
+  chosen_or_6 <= t111 or chosen_lt;
+  chosen_or_7 <= t111 or chosen_le_4;
+  chosen_or_8 <= t111 or chosen_le_5;
   chosen_reduce_and <= '1' when unsigned'(chosen_or_5 & chosen_or_4 &
         chosen_or_3) = unsigned'("111") else '0';
   chosen_and <= choose0_f0 and chosen_reduce_and;
@@ -5188,103 +5182,31 @@ begin
   cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
   t3 <= cm_step + unsigned'("00000001");
   cm_step_next <= t3 when cm_run = '1' else unsigned'("00000000");
-  t14 <= r49(38) and arith_err;
-  t111 <= '1' when r49(27 downto 27) /= unsigned'(0 => cordic_rdy) else '0';
-  t112 <= '1' when r49(38 downto 38) /= unsigned'(0 => arith_rdy) else '0';
-  t113 <= '1' when r49(40 downto 39) /= unsigned'("10") else '0';
-  t15 <= t14 and t113;
-  t117 <= t111 or t112;
-  t118 <= t17 or t15;
-  cm_state_mux <= unsigned'("00") when t118 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t117 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t118 &
-        t117) /= unsigned'("1000") else '0';
+  t14 <= word(45) and arith_err;
+  t107 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t108 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t109 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
+  t15 <= t14 and t109;
+  t113 <= t107 or t108;
+  t114 <= t17 or t15;
+  cm_state_mux <= unsigned'("00") when t114 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t113 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t114 &
+        t113) /= unsigned'("1000") else '0';
   with cm_state select cm_state_next <=
       unsigned'("000") when "100",
       unsigned'("100") when "011",
       unsigned'("011") when "010",
       unsigned'("0" & cm_state_mux_2) when "001",
       unsigned'("001") when others;
-  t225 <= '1' when cm_state = 0 else '0';
-  cm_state_reduce_bool <= '1' when unsigned'(t225 & cm_run & t224 & t223 &
+  t220 <= '1' when cm_state = 0 else '0';
+  cm_state_reduce_bool <= '1' when unsigned'(t220 & cm_run & t219 & t218 &
         flag_out_of_limits_next) /= 0 else '0';
-  t57 <= '1' when unsigned'(t225 & cm_run) /= 0 else '0';
-  cm_starting <= start_req when t225 = '1' else '0';
-  cm_state_reduce_and <= '1' when unsigned'(t61 & cm_state_ne &
+  t53 <= '1' when unsigned'(t220 & cm_run) /= 0 else '0';
+  cm_starting <= start_req when t220 = '1' else '0';
+  cm_state_reduce_and <= '1' when unsigned'(t57 & cm_state_ne &
         cm_state_reduce_bool) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t61 & t57) = unsigned'("11") else '0';
-
-  -- ==== cordic ====
-  cordic_mode <= r49(1);
-  cordic_nd <= cm_run and r49(0);
-  cordic_ori <= r49(6);
-
-  -- ==== rf19 ====
-  rf19_eq <= '1' when r49(76 downto 72) = unsigned'("10011") else '0';
-  t48 <= cm_run and r49(71);
-  rf19_and <= t48 and rf19_eq;
-
-  -- ==== rf18 ====
-  rf18_eq <= '1' when r49(62 downto 58) = unsigned'("10010") else '0';
-  t46 <= cm_run and r49(57);
-  rf18_and <= t46 and rf18_eq;
-  t76 <= '1' when r49(76 downto 72) = unsigned'("10010") else '0';
-  t11 <= t48 and t76;
-  rf18_next <= unsigned(arith_r_out) when t11 = '1' else unsigned(cordic_y_out);
-  rf18_reduce_bool <= '1' when unsigned'(t11 & rf18_and) /= 0 else '0';
-
-  -- ==== rf20 ====
-  rf20_eq <= '1' when r49(76 downto 72) = unsigned'("10100") else '0';
-  rf20_and <= t48 and rf20_eq;
-
-  -- ==== rf21 ====
-  rf21_eq <= '1' when r49(76 downto 72) = unsigned'("10101") else '0';
-  rf21_and <= t48 and rf21_eq;
-
-  -- ==== rf22 ====
-  rf22_eq <= '1' when r49(69 downto 65) = unsigned'("10110") else '0';
-  t43 <= cm_run and r49(64);
-  rf22_and <= t43 and rf22_eq;
-
-  -- ==== rf23 ====
-  rf23_eq <= '1' when r49(55 downto 51) = unsigned'("10111") else '0';
-  t36 <= cm_run and r49(50);
-  rf23_and <= t36 and rf23_eq;
-  t77 <= '1' when r49(62 downto 58) = unsigned'("10111") else '0';
-  t12 <= t46 and t77;
-  rf23_mux <= unsigned(cordic_y_out) when t12 = '1' else unsigned(cordic_x_out);
-  t78 <= '1' when r49(76 downto 72) = unsigned'("10111") else '0';
-  t13 <= t48 and t78;
-  rf23_next <= unsigned(arith_r_out) when t13 = '1' else rf23_mux;
-  rf23_reduce_bool <= '1' when unsigned'(t13 & t12 & rf23_and) /= 0 else '0';
-
-  -- ==== rf24 ====
-  rf24_eq <= '1' when r49(76 downto 72) = unsigned'("11000") else '0';
-  rf24_and <= t48 and rf24_eq;
-
-  -- ==== rf25 ====
-  rf25_eq <= '1' when r49(76 downto 72) = unsigned'("11001") else '0';
-  rf25_and <= t48 and rf25_eq;
-
-  -- ==== rf26 ====
-  rf26_eq <= '1' when r49(69 downto 65) = unsigned'("11010") else '0';
-  rf26_and <= t43 and rf26_eq;
-
-  -- ==== rf27 ====
-  rf27_eq <= '1' when r49(76 downto 72) = unsigned'("11011") else '0';
-  rf27_and <= t48 and rf27_eq;
-
-  -- ==== rf28 ====
-  rf28_eq <= '1' when r49(76 downto 72) = unsigned'("11100") else '0';
-  rf28_and <= t48 and rf28_eq;
-
-  -- ==== rf29 ====
-  rf29_eq <= '1' when r49(69 downto 65) = unsigned'("11101") else '0';
-  rf29_and <= t43 and rf29_eq;
-
-  -- ==== rf30 ====
-  rf30_eq <= '1' when r49(76 downto 72) = unsigned'("11110") else '0';
-  rf30_and <= t48 and rf30_eq;
+  cm_step_reduce_and <= '1' when unsigned'(t57 & t53) = unsigned'("11") else '0';
 
   -- ==== rom ====
   rom_addr_add <= t3 + unsigned'("00000001");
@@ -5819,177 +5741,262 @@ begin
         rom_word_eq_56 & rom_word_eq_55 & rom_word_eq_54 & rom_word_eq_53 & rom_word_eq_52 &
         rom_word_eq_51 & rom_word_eq_50 & rom_word_eq_49 & rom_word_eq_48) /= 0 else '0';
 
+  -- ==== flush ====
+  flush_next <= '1' when t113 = '1' else t114;
+
+  -- ==== word ====
+  word_mux <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
+
+  -- ==== cordic ====
+  cordic_mode <= word(1);
+  cordic_nd <= cm_run and word(0);
+  cordic_ori <= word(6);
+
+  -- ==== rf19 ====
+  rf19_eq <= '1' when word(83 downto 79) = unsigned'("10011") else '0';
+  t48 <= cm_run and word(78);
+  rf19_and <= t48 and rf19_eq;
+
+  -- ==== rf18 ====
+  rf18_eq <= '1' when word(69 downto 65) = unsigned'("10010") else '0';
+  t46 <= cm_run and word(64);
+  rf18_and <= t46 and rf18_eq;
+  t72 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
+  t11 <= t48 and t72;
+  rf18_next <= unsigned(arith_r_out) when t11 = '1' else unsigned(cordic_y_out);
+  rf18_reduce_bool <= '1' when unsigned'(t11 & rf18_and) /= 0 else '0';
+
+  -- ==== rf20 ====
+  rf20_eq <= '1' when word(83 downto 79) = unsigned'("10100") else '0';
+  rf20_and <= t48 and rf20_eq;
+
+  -- ==== rf21 ====
+  rf21_eq <= '1' when word(83 downto 79) = unsigned'("10101") else '0';
+  rf21_and <= t48 and rf21_eq;
+
+  -- ==== rf22 ====
+  rf22_eq <= '1' when word(76 downto 72) = unsigned'("10110") else '0';
+  t43 <= cm_run and word(71);
+  rf22_and <= t43 and rf22_eq;
+
+  -- ==== rf23 ====
+  rf23_eq <= '1' when word(62 downto 58) = unsigned'("10111") else '0';
+  t36 <= cm_run and word(57);
+  rf23_and <= t36 and rf23_eq;
+  t73 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
+  t12 <= t46 and t73;
+  rf23_mux <= unsigned(cordic_y_out) when t12 = '1' else unsigned(cordic_x_out);
+  t74 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
+  t13 <= t48 and t74;
+  rf23_next <= unsigned(arith_r_out) when t13 = '1' else rf23_mux;
+  rf23_reduce_bool <= '1' when unsigned'(t13 & t12 & rf23_and) /= 0 else '0';
+
+  -- ==== rf24 ====
+  rf24_eq <= '1' when word(83 downto 79) = unsigned'("11000") else '0';
+  rf24_and <= t48 and rf24_eq;
+
+  -- ==== rf25 ====
+  rf25_eq <= '1' when word(83 downto 79) = unsigned'("11001") else '0';
+  rf25_and <= t48 and rf25_eq;
+
+  -- ==== rf26 ====
+  rf26_eq <= '1' when word(76 downto 72) = unsigned'("11010") else '0';
+  rf26_and <= t43 and rf26_eq;
+
+  -- ==== rf27 ====
+  rf27_eq <= '1' when word(83 downto 79) = unsigned'("11011") else '0';
+  rf27_and <= t48 and rf27_eq;
+
+  -- ==== rf28 ====
+  rf28_eq <= '1' when word(83 downto 79) = unsigned'("11100") else '0';
+  rf28_and <= t48 and rf28_eq;
+
+  -- ==== rf29 ====
+  rf29_eq <= '1' when word(76 downto 72) = unsigned'("11101") else '0';
+  rf29_and <= t43 and rf29_eq;
+
+  -- ==== rf30 ====
+  rf30_eq <= '1' when word(83 downto 79) = unsigned'("11110") else '0';
+  rf30_and <= t48 and rf30_eq;
+
   -- ==== rf15 ====
-  t70 <= '1' when r49(62 downto 58) = unsigned'("01111") else '0';
-  t5 <= t46 and t70;
-  t71 <= '1' when r49(76 downto 72) = unsigned'("01111") else '0';
-  t6 <= t48 and t71;
-  t125 <= unsigned(cordic_y_out) when t5 = '1' else rf15;
-  t124 <= unsigned(arith_r_out) when t6 = '1' else t125;
-  rf15_mux <= h_az when start_req = '1' else t124;
-  rf15_next <= rf15_mux when t225 = '1' else t124;
+  t66 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
+  t5 <= t46 and t66;
+  t67 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
+  t6 <= t48 and t67;
+  t121 <= unsigned(cordic_y_out) when t5 = '1' else rf15;
+  t120 <= unsigned(arith_r_out) when t6 = '1' else t121;
+  rf15_mux <= h_az when start_req = '1' else t120;
+  rf15_next <= rf15_mux when t220 = '1' else t120;
 
   -- ==== rf16 ====
-  t72 <= '1' when r49(69 downto 65) = unsigned'("10000") else '0';
-  t7 <= t43 and t72;
-  t73 <= '1' when r49(76 downto 72) = unsigned'("10000") else '0';
-  t8 <= t48 and t73;
-  t123 <= unsigned(cordic_z_out) when t7 = '1' else rf16;
-  t122 <= unsigned(arith_r_out) when t8 = '1' else t123;
-  rf16_mux <= h_nz when start_req = '1' else t122;
-  rf16_next <= rf16_mux when t225 = '1' else t122;
+  t68 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
+  t7 <= t43 and t68;
+  t69 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
+  t8 <= t48 and t69;
+  t119 <= unsigned(cordic_z_out) when t7 = '1' else rf16;
+  t118 <= unsigned(arith_r_out) when t8 = '1' else t119;
+  rf16_mux <= h_nz when start_req = '1' else t118;
+  rf16_next <= rf16_mux when t220 = '1' else t118;
 
   -- ==== rf17 ====
-  t74 <= '1' when r49(69 downto 65) = unsigned'("10001") else '0';
-  t9 <= t43 and t74;
-  t75 <= '1' when r49(76 downto 72) = unsigned'("10001") else '0';
-  t10 <= t48 and t75;
-  t121 <= unsigned(cordic_z_out) when t9 = '1' else rf17;
-  t120 <= unsigned(arith_r_out) when t10 = '1' else t121;
-  rf17_mux <= h_oz when start_req = '1' else t120;
-  rf17_next <= rf17_mux when t225 = '1' else t120;
+  t70 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
+  t9 <= t43 and t70;
+  t71 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
+  t10 <= t48 and t71;
+  t117 <= unsigned(cordic_z_out) when t9 = '1' else rf17;
+  t116 <= unsigned(arith_r_out) when t10 = '1' else t117;
+  rf17_mux <= h_oz when start_req = '1' else t116;
+  rf17_next <= rf17_mux when t220 = '1' else t116;
 
   -- ==== rf1 ====
-  t80 <= '1' when r49(76 downto 72) = unsigned'("00001") else '0';
-  t22 <= t48 and t80;
-  t149 <= unsigned(arith_r_out) when t22 = '1' else rf1;
-  rf1_mux <= h_px when start_req = '1' else t149;
-  rf1_next <= rf1_mux when t225 = '1' else t149;
+  t76 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
+  t22 <= t48 and t76;
+  t145 <= unsigned(arith_r_out) when t22 = '1' else rf1;
+  rf1_mux <= h_px when start_req = '1' else t145;
+  rf1_next <= rf1_mux when t220 = '1' else t145;
 
   -- ==== rf2 ====
-  t81 <= '1' when r49(55 downto 51) = unsigned'("00010") else '0';
-  t23 <= t36 and t81;
-  t82 <= '1' when r49(62 downto 58) = unsigned'("00010") else '0';
-  t24 <= t46 and t82;
-  t83 <= '1' when r49(76 downto 72) = unsigned'("00010") else '0';
-  t25 <= t48 and t83;
-  t148 <= unsigned(cordic_x_out) when t23 = '1' else rf2;
-  t147 <= unsigned(cordic_y_out) when t24 = '1' else t148;
-  t146 <= unsigned(arith_r_out) when t25 = '1' else t147;
-  rf2_mux <= h_pz when start_req = '1' else t146;
-  rf2_next <= rf2_mux when t225 = '1' else t146;
+  t77 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
+  t23 <= t36 and t77;
+  t78 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
+  t24 <= t46 and t78;
+  t79 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
+  t25 <= t48 and t79;
+  t144 <= unsigned(cordic_x_out) when t23 = '1' else rf2;
+  t143 <= unsigned(cordic_y_out) when t24 = '1' else t144;
+  t142 <= unsigned(arith_r_out) when t25 = '1' else t143;
+  rf2_mux <= h_pz when start_req = '1' else t142;
+  rf2_next <= rf2_mux when t220 = '1' else t142;
 
   -- ==== rf3 ====
-  t84 <= '1' when r49(76 downto 72) = unsigned'("00011") else '0';
-  t26 <= t48 and t84;
-  t145 <= unsigned(arith_r_out) when t26 = '1' else rf3;
-  rf3_mux <= h_cur1 when start_req = '1' else t145;
-  rf3_next <= rf3_mux when t225 = '1' else t145;
+  t80 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
+  t26 <= t48 and t80;
+  t141 <= unsigned(arith_r_out) when t26 = '1' else rf3;
+  rf3_mux <= h_cur1 when start_req = '1' else t141;
+  rf3_next <= rf3_mux when t220 = '1' else t141;
 
   -- ==== rf4 ====
-  t85 <= '1' when r49(69 downto 65) = unsigned'("00100") else '0';
-  t27 <= t43 and t85;
-  t86 <= '1' when r49(76 downto 72) = unsigned'("00100") else '0';
-  t28 <= t48 and t86;
-  t144 <= unsigned(cordic_z_out) when t27 = '1' else rf4;
-  t143 <= unsigned(arith_r_out) when t28 = '1' else t144;
-  rf4_mux <= h_cur4 when start_req = '1' else t143;
-  rf4_next <= rf4_mux when t225 = '1' else t143;
+  t81 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
+  t27 <= t43 and t81;
+  t82 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
+  t28 <= t48 and t82;
+  t140 <= unsigned(cordic_z_out) when t27 = '1' else rf4;
+  t139 <= unsigned(arith_r_out) when t28 = '1' else t140;
+  rf4_mux <= h_cur4 when start_req = '1' else t139;
+  rf4_next <= rf4_mux when t220 = '1' else t139;
 
   -- ==== rf5 ====
-  t87 <= '1' when r49(76 downto 72) = unsigned'("00101") else '0';
-  t29 <= t48 and t87;
-  t142 <= unsigned(arith_r_out) when t29 = '1' else rf5;
-  rf5_mux <= h_ay when start_req = '1' else t142;
-  rf5_next <= rf5_mux when t225 = '1' else t142;
+  t83 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
+  t29 <= t48 and t83;
+  t138 <= unsigned(arith_r_out) when t29 = '1' else rf5;
+  rf5_mux <= h_ay when start_req = '1' else t138;
+  rf5_next <= rf5_mux when t220 = '1' else t138;
+
+  -- ==== cordic z ====
+  cordic_z_in_2 <= signed(cordic_z_in);
+  cordic_z_in_mux <= unsigned(arith_r_out) when word(11) = '1' else rf19;
+  cordic_z_in_mux_2 <= rf5 when word(11) = '1' else rf2;
+  cordic_z_in_next <= cordic_z_in_mux when word(12) = '1' else cordic_z_in_mux_2;
+  cordic_z_in_reduce_or <= '1' when unsigned'(word(13) & rst) /= 0 else '0';
 
   -- ==== rf6 ====
-  t88 <= '1' when r49(76 downto 72) = unsigned'("00110") else '0';
-  t30 <= t48 and t88;
-  t141 <= unsigned(arith_r_out) when t30 = '1' else rf6;
-  rf6_mux <= h_ny when start_req = '1' else t141;
-  rf6_next <= rf6_mux when t225 = '1' else t141;
+  t84 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
+  t30 <= t48 and t84;
+  t137 <= unsigned(arith_r_out) when t30 = '1' else rf6;
+  rf6_mux <= h_ny when start_req = '1' else t137;
+  rf6_next <= rf6_mux when t220 = '1' else t137;
 
   -- ==== rf7 ====
-  t89 <= '1' when r49(55 downto 51) = unsigned'("00111") else '0';
-  t31 <= t36 and t89;
-  t90 <= '1' when r49(76 downto 72) = unsigned'("00111") else '0';
-  t32 <= t48 and t90;
-  t140 <= unsigned(cordic_x_out) when t31 = '1' else rf7;
-  t139 <= unsigned(arith_r_out) when t32 = '1' else t140;
-  rf7_mux <= h_oy when start_req = '1' else t139;
-  rf7_next <= rf7_mux when t225 = '1' else t139;
+  t85 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
+  t31 <= t36 and t85;
+  t86 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
+  t32 <= t48 and t86;
+  t136 <= unsigned(cordic_x_out) when t31 = '1' else rf7;
+  t135 <= unsigned(arith_r_out) when t32 = '1' else t136;
+  rf7_mux <= h_oy when start_req = '1' else t135;
+  rf7_next <= rf7_mux when t220 = '1' else t135;
 
   -- ==== rf8 ====
-  t91 <= '1' when r49(76 downto 72) = unsigned'("01000") else '0';
-  t33 <= t48 and t91;
-  t138 <= unsigned(arith_r_out) when t33 = '1' else rf8;
-  rf8_mux <= h_ax when start_req = '1' else t138;
-  rf8_next <= rf8_mux when t225 = '1' else t138;
+  t87 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
+  t33 <= t48 and t87;
+  t134 <= unsigned(arith_r_out) when t33 = '1' else rf8;
+  rf8_mux <= h_ax when start_req = '1' else t134;
+  rf8_next <= rf8_mux when t220 = '1' else t134;
 
   -- ==== rf9 ====
-  t92 <= '1' when r49(76 downto 72) = unsigned'("01001") else '0';
-  t34 <= t48 and t92;
-  t137 <= unsigned(arith_r_out) when t34 = '1' else rf9;
-  rf9_mux <= h_cur5 when start_req = '1' else t137;
-  rf9_next <= rf9_mux when t225 = '1' else t137;
+  t88 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
+  t34 <= t48 and t88;
+  t133 <= unsigned(arith_r_out) when t34 = '1' else rf9;
+  rf9_mux <= h_cur5 when start_req = '1' else t133;
+  rf9_next <= rf9_mux when t220 = '1' else t133;
 
   -- ==== rf10 ====
-  t93 <= '1' when r49(76 downto 72) = unsigned'("01010") else '0';
-  t35 <= t48 and t93;
-  t136 <= unsigned(arith_r_out) when t35 = '1' else rf10;
-  rf10_mux <= h_nx when start_req = '1' else t136;
-  rf10_next <= rf10_mux when t225 = '1' else t136;
+  t89 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
+  t35 <= t48 and t89;
+  t132 <= unsigned(arith_r_out) when t35 = '1' else rf10;
+  rf10_mux <= h_nx when start_req = '1' else t132;
+  rf10_next <= rf10_mux when t220 = '1' else t132;
 
   -- ==== rf11 ====
-  t94 <= '1' when r49(55 downto 51) = unsigned'("01011") else '0';
-  t37 <= t36 and t94;
-  t95 <= '1' when r49(62 downto 58) = unsigned'("01011") else '0';
-  t38 <= t46 and t95;
-  t96 <= '1' when r49(69 downto 65) = unsigned'("01011") else '0';
-  t39 <= t43 and t96;
-  t97 <= '1' when r49(76 downto 72) = unsigned'("01011") else '0';
-  t40 <= t48 and t97;
-  t135 <= unsigned(cordic_x_out) when t37 = '1' else rf11;
-  t134 <= unsigned(cordic_y_out) when t38 = '1' else t135;
-  t133 <= unsigned(cordic_z_out) when t39 = '1' else t134;
-  t132 <= unsigned(arith_r_out) when t40 = '1' else t133;
-  rf11_mux <= h_ox when start_req = '1' else t132;
-  rf11_next <= rf11_mux when t225 = '1' else t132;
+  t90 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
+  t37 <= t36 and t90;
+  t91 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
+  t38 <= t46 and t91;
+  t92 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
+  t39 <= t43 and t92;
+  t93 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
+  t40 <= t48 and t93;
+  t131 <= unsigned(cordic_x_out) when t37 = '1' else rf11;
+  t130 <= unsigned(cordic_y_out) when t38 = '1' else t131;
+  t129 <= unsigned(cordic_z_out) when t39 = '1' else t130;
+  t128 <= unsigned(arith_r_out) when t40 = '1' else t129;
+  rf11_mux <= h_ox when start_req = '1' else t128;
+  rf11_next <= rf11_mux when t220 = '1' else t128;
 
   -- ==== cordic x ====
   cordic_x_in_2 <= signed(cordic_x_in);
-  cordic_x_in_mux <= unsigned'("0001110011001101") when r49(2) = '1' else unsigned(cordic_x_out);
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r49(3) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r49(4) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= unsigned(arith_r_out) when r49(2) = '1' else rf23;
-  cordic_x_in_mux_5 <= rf19 when r49(2) = '1' else rf15;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when r49(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= rf11 when r49(2) = '1' else rf10;
-  cordic_x_in_mux_8 <= rf8 when r49(2) = '1' else rf2;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when r49(3) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when r49(4) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_next <= cordic_x_in_mux_3 when r49(5) = '1' else cordic_x_in_mux_10;
+  cordic_x_in_mux <= unsigned'("0001110011001101") when word(2) = '1' else unsigned(cordic_x_out);
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= unsigned(arith_r_out) when word(2) = '1' else rf23;
+  cordic_x_in_mux_5 <= rf19 when word(2) = '1' else rf15;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= rf11 when word(2) = '1' else rf10;
+  cordic_x_in_mux_8 <= rf8 when word(2) = '1' else rf2;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_next <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
 
   -- ==== rf12 ====
-  t98 <= '1' when r49(69 downto 65) = unsigned'("01100") else '0';
-  t41 <= t43 and t98;
-  t131 <= unsigned(cordic_z_out) when t41 = '1' else rf12;
-  rf12_mux <= h_cur2 when start_req = '1' else t131;
-  rf12_next <= rf12_mux when t225 = '1' else t131;
+  t94 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
+  t41 <= t43 and t94;
+  t127 <= unsigned(cordic_z_out) when t41 = '1' else rf12;
+  rf12_mux <= h_cur2 when start_req = '1' else t127;
+  rf12_next <= rf12_mux when t220 = '1' else t127;
 
   -- ==== rf13 ====
-  t99 <= '1' when r49(62 downto 58) = unsigned'("01101") else '0';
-  t42 <= t46 and t99;
-  t100 <= '1' when r49(69 downto 65) = unsigned'("01101") else '0';
-  t44 <= t43 and t100;
-  t101 <= '1' when r49(76 downto 72) = unsigned'("01101") else '0';
-  t45 <= t48 and t101;
-  t130 <= unsigned(cordic_y_out) when t42 = '1' else rf13;
-  t129 <= unsigned(cordic_z_out) when t44 = '1' else t130;
-  t128 <= unsigned(arith_r_out) when t45 = '1' else t129;
-  rf13_mux <= h_cur3 when start_req = '1' else t128;
-  rf13_next <= rf13_mux when t225 = '1' else t128;
+  t95 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
+  t42 <= t46 and t95;
+  t96 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
+  t44 <= t43 and t96;
+  t97 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
+  t45 <= t48 and t97;
+  t126 <= unsigned(cordic_y_out) when t42 = '1' else rf13;
+  t125 <= unsigned(cordic_z_out) when t44 = '1' else t126;
+  t124 <= unsigned(arith_r_out) when t45 = '1' else t125;
+  rf13_mux <= h_cur3 when start_req = '1' else t124;
+  rf13_next <= rf13_mux when t220 = '1' else t124;
 
   -- ==== rf14 ====
-  t102 <= '1' when r49(62 downto 58) = unsigned'("01110") else '0';
-  t47 <= t46 and t102;
-  t103 <= '1' when r49(76 downto 72) = unsigned'("01110") else '0';
-  t4 <= t48 and t103;
-  t127 <= unsigned(cordic_y_out) when t47 = '1' else rf14;
-  t126 <= unsigned(arith_r_out) when t4 = '1' else t127;
-  rf14_mux <= h_cur6 when start_req = '1' else t126;
-  rf14_next <= rf14_mux when t225 = '1' else t126;
+  t98 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
+  t47 <= t46 and t98;
+  t99 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
+  t4 <= t48 and t99;
+  t123 <= unsigned(cordic_y_out) when t47 = '1' else rf14;
+  t122 <= unsigned(arith_r_out) when t4 = '1' else t123;
+  rf14_mux <= h_cur6 when start_req = '1' else t122;
+  rf14_next <= rf14_mux when t220 = '1' else t122;
 
   -- ==== joint ====
   joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
@@ -6011,69 +6018,56 @@ begin
   joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
   joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
   joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
-  t454 <= rf7 when chosen(0) = '1' else rf29;
-  t455 <= rf30 when chosen(0) = '1' else rf26;
-  joint_q5_mux <= t455 when chosen(1) = '1' else t454;
-  joint_q5_mux_2 <= t454 when chosen(1) = '1' else t455;
+  t449 <= rf7 when chosen(0) = '1' else rf29;
+  t450 <= rf30 when chosen(0) = '1' else rf26;
+  joint_q5_mux <= t450 when chosen(1) = '1' else t449;
+  joint_q5_mux_2 <= t449 when chosen(1) = '1' else t450;
   joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
 
   -- ==== rf0 ====
-  t107 <= '1' when r49(76 downto 72) = 0 else '0';
-  t21 <= t48 and t107;
-  t150 <= unsigned(arith_r_out) when t21 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t150;
-  rf0_next <= rf0_mux when t225 = '1' else t150;
+  t103 <= '1' when word(83 downto 79) = 0 else '0';
+  t21 <= t48 and t103;
+  t146 <= unsigned(arith_r_out) when t21 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t146;
+  rf0_next <= rf0_mux when t220 = '1' else t146;
 
   -- ==== cordic y ====
   cordic_y_in_2 <= signed(cordic_y_in);
-  cordic_y_in_mux <= unsigned'("0000000000000000") when r49(7) = '1' else unsigned(cordic_x_out);
-  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r49(8) = '1' else cordic_y_in_mux;
-  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r49(9) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= unsigned(arith_r_out) when r49(7) = '1' else rf19;
-  cordic_y_in_mux_5 <= rf18 when r49(7) = '1' else rf17;
-  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when r49(8) = '1' else cordic_y_in_mux_5;
-  cordic_y_in_mux_7 <= rf16 when r49(7) = '1' else rf15;
-  cordic_y_in_mux_8 <= rf2 when r49(7) = '1' else rf0;
-  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when r49(8) = '1' else cordic_y_in_mux_8;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when r49(9) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_next <= cordic_y_in_mux_3 when r49(10) = '1' else cordic_y_in_mux_10;
-
-  -- ==== flush ====
-  flush_next <= '1' when t117 = '1' else t118;
-
-  -- ==== r50 ====
-  t151 <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
-
-  -- ==== cordic z ====
-  cordic_z_in_2 <= signed(cordic_z_in);
-  cordic_z_in_mux <= unsigned(arith_r_out) when r49(11) = '1' else rf19;
-  cordic_z_in_mux_2 <= rf5 when r49(11) = '1' else rf2;
-  cordic_z_in_next <= cordic_z_in_mux when r49(12) = '1' else cordic_z_in_mux_2;
-  cordic_z_in_reduce_or <= '1' when unsigned'(r50(0) & rst) /= 0 else '0';
+  cordic_y_in_mux <= unsigned'("0000000000000000") when word(7) = '1' else unsigned(cordic_x_out);
+  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux;
+  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= unsigned(arith_r_out) when word(7) = '1' else rf19;
+  cordic_y_in_mux_5 <= rf18 when word(7) = '1' else rf17;
+  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(8) = '1' else cordic_y_in_mux_5;
+  cordic_y_in_mux_7 <= rf16 when word(7) = '1' else rf15;
+  cordic_y_in_mux_8 <= rf2 when word(7) = '1' else rf0;
+  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_8;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(9) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_next <= cordic_y_in_mux_3 when word(10) = '1' else cordic_y_in_mux_10;
 
   -- ==== wp ====
-  wp_en <= cm_run and r49(49);
+  wp_en <= cm_run and word(56);
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  cycles_reduce_or <= '1' when unsigned'(t224 & t223 & flag_out_of_limits_next &
+  cycles_reduce_or <= '1' when unsigned'(t219 & t218 & flag_out_of_limits_next &
         cm_run) /= 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t225 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t225 & cycles_reduce_or) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t61 & cycles_reduce_bool) = unsigned'("11") else '0';
+  cycles_next <= unsigned'("0000000000000001") when t220 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t220 & cycles_reduce_or) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t57 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== err ====
   err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
   err_flag_next <= '1' when unsigned'(flag_out_of_limits_next & cm_run) /= 0 else '0';
-  t16 <= r49(27) and cordic_err;
-  t114 <= '1' when r49(29 downto 28) /= unsigned'("10") else '0';
-  t17 <= t16 and t114;
-  err_code_mux_3 <= r49(37 downto 30) when t17 = '1' else r49(48 downto 41);
+  t16 <= word(34) and cordic_err;
+  t110 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
+  t17 <= t16 and t110;
+  err_code_mux_3 <= word(44 downto 37) when t17 = '1' else word(55 downto 48);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
-  t453 <= r49(29 downto 28) when t17 = '1' else r49(40 downto 39);
-  t79 <= '1' when t453 = unsigned'("01") else '0';
-  err_code_mux_4 <= unsigned'("0000000001") when t79 = '1' else err_code_add;
-  err_code_mux_2 <= unsigned'("0000000010") when t117 = '1' else err_code_mux_4;
+  t448 <= word(36 downto 35) when t17 = '1' else word(47 downto 46);
+  t75 <= '1' when t448 = unsigned'("01") else '0';
+  err_code_mux_4 <= unsigned'("0000000001") when t75 = '1' else err_code_add;
+  err_code_mux_2 <= unsigned'("0000000010") when t113 = '1' else err_code_mux_4;
   with cm_state select err_code_pmux <=
       unsigned'("0000000" & err_code_mux) when "100",
       err_code_mux_2 when "001",
@@ -6084,12 +6078,12 @@ begin
   irq_int <= '1' when irq_and /= 0 else '0';
   irq_pending_not_2 <= not irq_lines_before;
   irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_clear_mux <= gdb_w(1 downto 0) when t442 = '1' else unsigned'("00");
+  irq_clear_mux <= gdb_w(1 downto 0) when t437 = '1' else unsigned'("00");
   irq_clear <= irq_clear_mux when t20 = '1' else unsigned'("00");
   irq_pending_not <= not irq_clear;
   irq_pending_and <= irq_pending and irq_pending_not;
   irq_pending_next <= irq_pending_and or irq_pending_and_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t443 & t20) = unsigned'("11") else '0';
+  irq_enable_reduce_and <= '1' when unsigned'(t438 & t20) = unsigned'("11") else '0';
 
   -- ==== flag ====
   flag_out_of_limits_next <= '1' when cm_state = unsigned'("100") else '0';
@@ -6101,24 +6095,24 @@ begin
   flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
         rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
   flag_wrist_singular_next <= flag_wrist_singular_shr when flag_out_of_limits_next = '1' else '0';
-  t59 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t117) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t118) /= unsigned'("10") else '0';
-  t60 <= '1' when unsigned'(t225 & flag_out_of_limits_next) /= 0 else '0';
-  flag_unreachable_next <= t79 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t61 & t60 &
+  t55 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t113) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t114) /= unsigned'("10") else '0';
+  t56 <= '1' when unsigned'(t220 & flag_out_of_limits_next) /= 0 else '0';
+  flag_unreachable_next <= t75 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t57 & t56 &
         flag_invalid_ne) = unsigned'("111") else '0';
-  flag_out_of_limits_reduce_and <= '1' when unsigned'(t61 & t59 & t60 &
+  flag_out_of_limits_reduce_and <= '1' when unsigned'(t57 & t55 & t56 &
         flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t61 & t57 & flag_unreachable_ne &
+  flag_unreachable_reduce_and <= '1' when unsigned'(t57 & t53 & flag_unreachable_ne &
         flag_unreachable_ne_2) = unsigned'("1111") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t54 <= '1' when unsigned'(cm_run & t118 & t117) /= unsigned'("100") else '0';
-  t55 <= '1' when unsigned'(t225 & cm_run & flag_out_of_limits_next) /= 0 else '0';
-  t61 <= '1' when unsigned'(t225 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t54 & t61 & t55) = unsigned'("111") else '0';
+  t50 <= '1' when unsigned'(cm_run & t114 & t113) /= unsigned'("100") else '0';
+  t51 <= '1' when unsigned'(t220 & cm_run & flag_out_of_limits_next) /= 0 else '0';
+  t57 <= '1' when unsigned'(t220 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t50 & t57 & t51) = unsigned'("111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -6131,24 +6125,24 @@ begin
   status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
 
   -- ==== other logic ====
-  t56 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
+  t52 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
         feasible_any) /= unsigned'("101") else '0';
-  t58 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
-  t68 <= not cm_run;
-  t67 <= '1' when unsigned'(rst & t68) /= 0 else '0';
-  t69 <= not rf1(15);
-  t65 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
-        t69) = unsigned'("111") else '0';
-  t62 <= '1' when unsigned'(t54 & t61 & t55 & t56) = unsigned'("1111") else '0';
-  t63 <= '1' when unsigned'(t61 & t58 & t59 & t60) = unsigned'("1111") else '0';
-  t64 <= '1' when unsigned'(t225 & start_req) = unsigned'("11") else '0';
-  t66 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
+  t54 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
+  t64 <= not cm_run;
+  t63 <= '1' when unsigned'(rst & t64) /= 0 else '0';
+  t65 <= not rf1(15);
+  t61 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
+        t65) = unsigned'("111") else '0';
+  t58 <= '1' when unsigned'(t50 & t57 & t51 & t52) = unsigned'("1111") else '0';
+  t59 <= '1' when unsigned'(t57 & t54 & t55 & t56) = unsigned'("1111") else '0';
+  t60 <= '1' when unsigned'(t220 & start_req) = unsigned'("11") else '0';
+  t62 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
 
   -- ==== gdb ====
-  gdb_r_mem_v2_add <= trace_row + resize(r49(49 downto 49), 8);
-  gdb_r_mem_v2_and <= cm_run and r49(56);
-  gdb_r_mem_v2_and_2 <= cm_run and r49(63);
-  gdb_r_mem_v2_and_3 <= cm_run and r49(70);
+  gdb_r_mem_v2_add <= trace_row + resize(word(56 downto 56), 8);
+  gdb_r_mem_v2_and <= cm_run and word(63);
+  gdb_r_mem_v2_and_2 <= cm_run and word(70);
+  gdb_r_mem_v2_and_3 <= cm_run and word(77);
   gdb_r_or <= rp_data or trace_y_out_rdata;
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
@@ -6206,8 +6200,8 @@ begin
       h_pz when "000010010",
       h_py when "000010001",
       h_px when "000010000",
-      unsigned'("00000000" & r52(6) & r52) when "000111000",
-      unsigned'("00000000" & r51 & r51 & r51 & r51 & r51 & r51 & r51 & r51) when "000110111",
+      unsigned'("00000000" & sol_singular) when "000111000",
+      unsigned'("00000000" & sol_valid) when "000110111",
       unsigned'("0000000000000" & sol_chosen) when "000110110",
       unsigned'("00000000000000" & irq_pending) when "000001001",
       unsigned'("00000000000000" & irq_enable) when "000001000",
@@ -6220,278 +6214,278 @@ begin
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
   t18 <= bus_first and rd;
-  t152 <= '1' when gab = unsigned'("110011111") else '0';
-  t153 <= '1' when gab = unsigned'("110100000") else '0';
-  t154 <= '1' when gab = unsigned'("110111100") else '0';
-  t155 <= '1' when gab = unsigned'("110111101") else '0';
-  t156 <= '1' when gab = unsigned'("110111110") else '0';
-  t157 <= '1' when gab = unsigned'("110111111") else '0';
-  t158 <= '1' when gab = unsigned'("111000000") else '0';
-  t159 <= '1' when gab = unsigned'("111000001") else '0';
-  t160 <= '1' when gab = unsigned'("111000010") else '0';
-  t161 <= '1' when gab = unsigned'("111000011") else '0';
-  t162 <= '1' when gab = unsigned'("111000100") else '0';
-  t163 <= '1' when gab = unsigned'("101001100") else '0';
-  t164 <= '1' when gab = unsigned'("010001101") else '0';
-  t165 <= '1' when gab = unsigned'("010001100") else '0';
-  t166 <= '1' when gab = unsigned'("010001011") else '0';
-  t167 <= '1' when gab = unsigned'("010001010") else '0';
-  t168 <= '1' when gab = unsigned'("010001001") else '0';
-  t169 <= '1' when gab = unsigned'("010001000") else '0';
-  t170 <= '1' when gab = unsigned'("010000101") else '0';
-  t171 <= '1' when gab = unsigned'("010000100") else '0';
-  t172 <= '1' when gab = unsigned'("010000011") else '0';
-  t173 <= '1' when gab = unsigned'("010000010") else '0';
-  t174 <= '1' when gab = unsigned'("010000001") else '0';
-  t175 <= '1' when gab = unsigned'("010000000") else '0';
-  t176 <= '1' when gab = unsigned'("001111101") else '0';
-  t177 <= '1' when gab = unsigned'("001111100") else '0';
-  t178 <= '1' when gab = unsigned'("001111011") else '0';
-  t179 <= '1' when gab = unsigned'("001111010") else '0';
-  t180 <= '1' when gab = unsigned'("001111001") else '0';
-  t181 <= '1' when gab = unsigned'("001111000") else '0';
-  t182 <= '1' when gab = unsigned'("001110101") else '0';
-  t183 <= '1' when gab = unsigned'("001110100") else '0';
-  t184 <= '1' when gab = unsigned'("001110011") else '0';
-  t185 <= '1' when gab = unsigned'("001110010") else '0';
-  t186 <= '1' when gab = unsigned'("001110001") else '0';
-  t187 <= '1' when gab = unsigned'("001110000") else '0';
-  t188 <= '1' when gab = unsigned'("001101101") else '0';
-  t189 <= '1' when gab = unsigned'("001101100") else '0';
-  t190 <= '1' when gab = unsigned'("001101011") else '0';
-  t191 <= '1' when gab = unsigned'("001101010") else '0';
-  t192 <= '1' when gab = unsigned'("001101001") else '0';
-  t193 <= '1' when gab = unsigned'("001101000") else '0';
-  t194 <= '1' when gab = unsigned'("001100101") else '0';
-  t195 <= '1' when gab = unsigned'("001100100") else '0';
-  t196 <= '1' when gab = unsigned'("001100011") else '0';
-  t197 <= '1' when gab = unsigned'("001100010") else '0';
-  t198 <= '1' when gab = unsigned'("001100001") else '0';
-  t199 <= '1' when gab = unsigned'("001100000") else '0';
-  t200 <= '1' when gab = unsigned'("001011101") else '0';
-  t201 <= '1' when gab = unsigned'("001011100") else '0';
-  t202 <= '1' when gab = unsigned'("001011011") else '0';
-  t203 <= '1' when gab = unsigned'("001011010") else '0';
-  t204 <= '1' when gab = unsigned'("001011001") else '0';
-  t205 <= '1' when gab = unsigned'("001011000") else '0';
-  t206 <= '1' when gab = unsigned'("001010101") else '0';
-  t207 <= '1' when gab = unsigned'("001010100") else '0';
-  t208 <= '1' when gab = unsigned'("001010011") else '0';
-  t209 <= '1' when gab = unsigned'("001010010") else '0';
-  t210 <= '1' when gab = unsigned'("001010001") else '0';
-  t211 <= '1' when gab = unsigned'("001010000") else '0';
-  t212 <= '1' when gab = unsigned'("001001010") else '0';
-  t213 <= '1' when gab = unsigned'("001001001") else '0';
-  t214 <= '1' when gab = unsigned'("001001000") else '0';
-  t215 <= '1' when gab = unsigned'("001000111") else '0';
-  t216 <= '1' when gab = unsigned'("001000110") else '0';
-  t217 <= '1' when gab = unsigned'("001000101") else '0';
-  t218 <= '1' when gab = unsigned'("001000100") else '0';
-  t219 <= '1' when gab = unsigned'("001000011") else '0';
-  t220 <= '1' when gab = unsigned'("001000010") else '0';
-  t221 <= '1' when gab = unsigned'("001000001") else '0';
-  t222 <= '1' when gab = unsigned'("001000000") else '0';
-  t230 <= '1' when gab = unsigned'("100011111") else '0';
-  t231 <= '1' when gab = unsigned'("100100000") else '0';
-  t232 <= '1' when gab = unsigned'("100101001") else '0';
-  t233 <= '1' when gab = unsigned'("110000011") else '0';
-  t234 <= '1' when gab = unsigned'("110000100") else '0';
-  t235 <= '1' when gab = unsigned'("110000101") else '0';
-  t236 <= '1' when gab = unsigned'("110000110") else '0';
-  t237 <= '1' when gab = unsigned'("110000111") else '0';
-  t238 <= '1' when gab = unsigned'("110001000") else '0';
-  t239 <= '1' when gab = unsigned'("110001001") else '0';
-  t240 <= '1' when gab = unsigned'("110001010") else '0';
-  t241 <= '1' when gab = unsigned'("110001011") else '0';
-  t242 <= '1' when gab = unsigned'("110001100") else '0';
-  t243 <= '1' when gab = unsigned'("100101010") else '0';
-  t244 <= '1' when gab = unsigned'("110001101") else '0';
-  t245 <= '1' when gab = unsigned'("110001110") else '0';
-  t246 <= '1' when gab = unsigned'("110001111") else '0';
-  t247 <= '1' when gab = unsigned'("110010000") else '0';
-  t248 <= '1' when gab = unsigned'("110010001") else '0';
-  t249 <= '1' when gab = unsigned'("110010010") else '0';
-  t250 <= '1' when gab = unsigned'("110010011") else '0';
-  t251 <= '1' when gab = unsigned'("110010100") else '0';
-  t252 <= '1' when gab = unsigned'("110010101") else '0';
-  t253 <= '1' when gab = unsigned'("110010110") else '0';
-  t254 <= '1' when gab = unsigned'("100101011") else '0';
-  t255 <= '1' when gab = unsigned'("110010111") else '0';
-  t256 <= '1' when gab = unsigned'("110011000") else '0';
-  t257 <= '1' when gab = unsigned'("110011001") else '0';
-  t258 <= '1' when gab = unsigned'("110011010") else '0';
-  t259 <= '1' when gab = unsigned'("110011011") else '0';
-  t260 <= '1' when gab = unsigned'("110011100") else '0';
-  t261 <= '1' when gab = unsigned'("110011101") else '0';
-  t262 <= '1' when gab = unsigned'("110011110") else '0';
-  t263 <= '1' when gab = unsigned'("100101100") else '0';
-  t264 <= '1' when gab = unsigned'("110100001") else '0';
-  t265 <= '1' when gab = unsigned'("110100010") else '0';
-  t266 <= '1' when gab = unsigned'("110100011") else '0';
-  t267 <= '1' when gab = unsigned'("110100100") else '0';
-  t268 <= '1' when gab = unsigned'("110100101") else '0';
-  t269 <= '1' when gab = unsigned'("110100110") else '0';
-  t270 <= '1' when gab = unsigned'("110100111") else '0';
-  t271 <= '1' when gab = unsigned'("110101000") else '0';
-  t272 <= '1' when gab = unsigned'("110101001") else '0';
-  t273 <= '1' when gab = unsigned'("110101010") else '0';
-  t274 <= '1' when gab = unsigned'("100101101") else '0';
-  t275 <= '1' when gab = unsigned'("110101011") else '0';
-  t276 <= '1' when gab = unsigned'("110101100") else '0';
-  t277 <= '1' when gab = unsigned'("110101101") else '0';
-  t278 <= '1' when gab = unsigned'("110101110") else '0';
-  t279 <= '1' when gab = unsigned'("110101111") else '0';
-  t280 <= '1' when gab = unsigned'("110110000") else '0';
-  t281 <= '1' when gab = unsigned'("110110001") else '0';
-  t282 <= '1' when gab = unsigned'("110110010") else '0';
-  t283 <= '1' when gab = unsigned'("110110011") else '0';
-  t284 <= '1' when gab = unsigned'("110110100") else '0';
-  t285 <= '1' when gab = unsigned'("100101110") else '0';
-  t286 <= '1' when gab = unsigned'("110110101") else '0';
-  t287 <= '1' when gab = unsigned'("110110110") else '0';
-  t288 <= '1' when gab = unsigned'("110110111") else '0';
-  t289 <= '1' when gab = unsigned'("110111000") else '0';
-  t290 <= '1' when gab = unsigned'("110111001") else '0';
-  t291 <= '1' when gab = unsigned'("110111010") else '0';
-  t292 <= '1' when gab = unsigned'("110111011") else '0';
-  t293 <= '1' when gab = unsigned'("100101111") else '0';
-  t294 <= '1' when gab = unsigned'("100110000") else '0';
-  t295 <= '1' when gab = unsigned'("100110001") else '0';
-  t296 <= '1' when gab = unsigned'("100110010") else '0';
-  t297 <= '1' when gab = unsigned'("100100001") else '0';
-  t298 <= '1' when gab = unsigned'("100110011") else '0';
-  t299 <= '1' when gab = unsigned'("100110100") else '0';
-  t300 <= '1' when gab = unsigned'("100110101") else '0';
-  t301 <= '1' when gab = unsigned'("100110110") else '0';
-  t302 <= '1' when gab = unsigned'("100110111") else '0';
-  t303 <= '1' when gab = unsigned'("100111000") else '0';
-  t304 <= '1' when gab = unsigned'("100111001") else '0';
-  t305 <= '1' when gab = unsigned'("100111010") else '0';
-  t306 <= '1' when gab = unsigned'("100111011") else '0';
-  t307 <= '1' when gab = unsigned'("100111100") else '0';
-  t308 <= '1' when gab = unsigned'("100100010") else '0';
-  t309 <= '1' when gab = unsigned'("100111101") else '0';
-  t310 <= '1' when gab = unsigned'("100111110") else '0';
-  t311 <= '1' when gab = unsigned'("100111111") else '0';
-  t312 <= '1' when gab = unsigned'("101000000") else '0';
-  t313 <= '1' when gab = unsigned'("101000001") else '0';
-  t314 <= '1' when gab = unsigned'("101000010") else '0';
-  t315 <= '1' when gab = unsigned'("101000011") else '0';
-  t316 <= '1' when gab = unsigned'("101000100") else '0';
-  t317 <= '1' when gab = unsigned'("101000101") else '0';
-  t318 <= '1' when gab = unsigned'("101000110") else '0';
-  t319 <= '1' when gab = unsigned'("100100011") else '0';
-  t320 <= '1' when gab = unsigned'("101000111") else '0';
-  t321 <= '1' when gab = unsigned'("101001000") else '0';
-  t322 <= '1' when gab = unsigned'("101001001") else '0';
-  t323 <= '1' when gab = unsigned'("101001010") else '0';
-  t324 <= '1' when gab = unsigned'("101001011") else '0';
-  t325 <= '1' when gab = unsigned'("101001101") else '0';
-  t326 <= '1' when gab = unsigned'("101001110") else '0';
-  t327 <= '1' when gab = unsigned'("101001111") else '0';
-  t328 <= '1' when gab = unsigned'("101010000") else '0';
-  t329 <= '1' when gab = unsigned'("100100100") else '0';
-  t330 <= '1' when gab = unsigned'("101010001") else '0';
-  t331 <= '1' when gab = unsigned'("101010010") else '0';
-  t332 <= '1' when gab = unsigned'("101010011") else '0';
-  t333 <= '1' when gab = unsigned'("101010100") else '0';
-  t334 <= '1' when gab = unsigned'("101010101") else '0';
-  t335 <= '1' when gab = unsigned'("101010110") else '0';
-  t336 <= '1' when gab = unsigned'("101010111") else '0';
-  t337 <= '1' when gab = unsigned'("101011000") else '0';
-  t338 <= '1' when gab = unsigned'("101011001") else '0';
-  t339 <= '1' when gab = unsigned'("101011010") else '0';
-  t340 <= '1' when gab = unsigned'("100100101") else '0';
-  t341 <= '1' when gab = unsigned'("101011011") else '0';
-  t342 <= '1' when gab = unsigned'("101011100") else '0';
-  t343 <= '1' when gab = unsigned'("101011101") else '0';
-  t344 <= '1' when gab = unsigned'("101011110") else '0';
-  t345 <= '1' when gab = unsigned'("101011111") else '0';
-  t346 <= '1' when gab = unsigned'("101100000") else '0';
-  t347 <= '1' when gab = unsigned'("101100001") else '0';
-  t348 <= '1' when gab = unsigned'("101100010") else '0';
-  t349 <= '1' when gab = unsigned'("101100011") else '0';
-  t350 <= '1' when gab = unsigned'("101100100") else '0';
-  t351 <= '1' when gab = unsigned'("100100110") else '0';
-  t352 <= '1' when gab = unsigned'("101100101") else '0';
-  t353 <= '1' when gab = unsigned'("101100110") else '0';
-  t354 <= '1' when gab = unsigned'("101100111") else '0';
-  t355 <= '1' when gab = unsigned'("101101000") else '0';
-  t356 <= '1' when gab = unsigned'("101101001") else '0';
-  t357 <= '1' when gab = unsigned'("101101010") else '0';
-  t358 <= '1' when gab = unsigned'("101101011") else '0';
-  t359 <= '1' when gab = unsigned'("101101100") else '0';
-  t360 <= '1' when gab = unsigned'("101101101") else '0';
-  t361 <= '1' when gab = unsigned'("101101110") else '0';
-  t362 <= '1' when gab = unsigned'("100100111") else '0';
-  t363 <= '1' when gab = unsigned'("101101111") else '0';
-  t364 <= '1' when gab = unsigned'("101110000") else '0';
-  t365 <= '1' when gab = unsigned'("101110001") else '0';
-  t366 <= '1' when gab = unsigned'("101110010") else '0';
-  t367 <= '1' when gab = unsigned'("101110011") else '0';
-  t368 <= '1' when gab = unsigned'("101110100") else '0';
-  t369 <= '1' when gab = unsigned'("101110101") else '0';
-  t370 <= '1' when gab = unsigned'("101110110") else '0';
-  t371 <= '1' when gab = unsigned'("101110111") else '0';
-  t372 <= '1' when gab = unsigned'("101111000") else '0';
-  t373 <= '1' when gab = unsigned'("100101000") else '0';
-  t374 <= '1' when gab = unsigned'("101111001") else '0';
-  t375 <= '1' when gab = unsigned'("101111010") else '0';
-  t376 <= '1' when gab = unsigned'("101111011") else '0';
-  t377 <= '1' when gab = unsigned'("101111100") else '0';
-  t378 <= '1' when gab = unsigned'("101111101") else '0';
-  t379 <= '1' when gab = unsigned'("101111110") else '0';
-  t380 <= '1' when gab = unsigned'("101111111") else '0';
-  t381 <= '1' when gab = unsigned'("110000000") else '0';
-  t382 <= '1' when gab = unsigned'("110000001") else '0';
-  t383 <= '1' when gab = unsigned'("110000010") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 &
-        t154 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t284 & t283 & t282 & t281 & t280 &
-        t279 & t278 & t277 & t276 & t275 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 &
-        t265 & t264 & t153 & t152 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t253 &
-        t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 &
-        t238 & t237 & t236 & t235 & t234 & t233 & t383 & t382 & t381 & t380 & t379 & t378 & t377 &
-        t376 & t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
-        t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 &
-        t347 & t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 &
-        t333 & t332 & t331 & t330 & t328 & t327 & t326 & t325 & t163 & t324 & t323 & t322 & t321 &
-        t320 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 &
-        t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t296 & t295 & t294 & t293 & t285 &
-        t274 & t263 & t254 & t243 & t232 & t373 & t362 & t351 & t340 & t329 & t319 & t308 & t297 &
-        t231 & t230 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 &
-        t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 &
-        t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 &
-        t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 &
-        t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164) /= 0 else '0';
+  t147 <= '1' when gab = unsigned'("110011111") else '0';
+  t148 <= '1' when gab = unsigned'("110100000") else '0';
+  t149 <= '1' when gab = unsigned'("110111100") else '0';
+  t150 <= '1' when gab = unsigned'("110111101") else '0';
+  t151 <= '1' when gab = unsigned'("110111110") else '0';
+  t152 <= '1' when gab = unsigned'("110111111") else '0';
+  t153 <= '1' when gab = unsigned'("111000000") else '0';
+  t154 <= '1' when gab = unsigned'("111000001") else '0';
+  t155 <= '1' when gab = unsigned'("111000010") else '0';
+  t156 <= '1' when gab = unsigned'("111000011") else '0';
+  t157 <= '1' when gab = unsigned'("111000100") else '0';
+  t158 <= '1' when gab = unsigned'("101001100") else '0';
+  t159 <= '1' when gab = unsigned'("010001101") else '0';
+  t160 <= '1' when gab = unsigned'("010001100") else '0';
+  t161 <= '1' when gab = unsigned'("010001011") else '0';
+  t162 <= '1' when gab = unsigned'("010001010") else '0';
+  t163 <= '1' when gab = unsigned'("010001001") else '0';
+  t164 <= '1' when gab = unsigned'("010001000") else '0';
+  t165 <= '1' when gab = unsigned'("010000101") else '0';
+  t166 <= '1' when gab = unsigned'("010000100") else '0';
+  t167 <= '1' when gab = unsigned'("010000011") else '0';
+  t168 <= '1' when gab = unsigned'("010000010") else '0';
+  t169 <= '1' when gab = unsigned'("010000001") else '0';
+  t170 <= '1' when gab = unsigned'("010000000") else '0';
+  t171 <= '1' when gab = unsigned'("001111101") else '0';
+  t172 <= '1' when gab = unsigned'("001111100") else '0';
+  t173 <= '1' when gab = unsigned'("001111011") else '0';
+  t174 <= '1' when gab = unsigned'("001111010") else '0';
+  t175 <= '1' when gab = unsigned'("001111001") else '0';
+  t176 <= '1' when gab = unsigned'("001111000") else '0';
+  t177 <= '1' when gab = unsigned'("001110101") else '0';
+  t178 <= '1' when gab = unsigned'("001110100") else '0';
+  t179 <= '1' when gab = unsigned'("001110011") else '0';
+  t180 <= '1' when gab = unsigned'("001110010") else '0';
+  t181 <= '1' when gab = unsigned'("001110001") else '0';
+  t182 <= '1' when gab = unsigned'("001110000") else '0';
+  t183 <= '1' when gab = unsigned'("001101101") else '0';
+  t184 <= '1' when gab = unsigned'("001101100") else '0';
+  t185 <= '1' when gab = unsigned'("001101011") else '0';
+  t186 <= '1' when gab = unsigned'("001101010") else '0';
+  t187 <= '1' when gab = unsigned'("001101001") else '0';
+  t188 <= '1' when gab = unsigned'("001101000") else '0';
+  t189 <= '1' when gab = unsigned'("001100101") else '0';
+  t190 <= '1' when gab = unsigned'("001100100") else '0';
+  t191 <= '1' when gab = unsigned'("001100011") else '0';
+  t192 <= '1' when gab = unsigned'("001100010") else '0';
+  t193 <= '1' when gab = unsigned'("001100001") else '0';
+  t194 <= '1' when gab = unsigned'("001100000") else '0';
+  t195 <= '1' when gab = unsigned'("001011101") else '0';
+  t196 <= '1' when gab = unsigned'("001011100") else '0';
+  t197 <= '1' when gab = unsigned'("001011011") else '0';
+  t198 <= '1' when gab = unsigned'("001011010") else '0';
+  t199 <= '1' when gab = unsigned'("001011001") else '0';
+  t200 <= '1' when gab = unsigned'("001011000") else '0';
+  t201 <= '1' when gab = unsigned'("001010101") else '0';
+  t202 <= '1' when gab = unsigned'("001010100") else '0';
+  t203 <= '1' when gab = unsigned'("001010011") else '0';
+  t204 <= '1' when gab = unsigned'("001010010") else '0';
+  t205 <= '1' when gab = unsigned'("001010001") else '0';
+  t206 <= '1' when gab = unsigned'("001010000") else '0';
+  t207 <= '1' when gab = unsigned'("001001010") else '0';
+  t208 <= '1' when gab = unsigned'("001001001") else '0';
+  t209 <= '1' when gab = unsigned'("001001000") else '0';
+  t210 <= '1' when gab = unsigned'("001000111") else '0';
+  t211 <= '1' when gab = unsigned'("001000110") else '0';
+  t212 <= '1' when gab = unsigned'("001000101") else '0';
+  t213 <= '1' when gab = unsigned'("001000100") else '0';
+  t214 <= '1' when gab = unsigned'("001000011") else '0';
+  t215 <= '1' when gab = unsigned'("001000010") else '0';
+  t216 <= '1' when gab = unsigned'("001000001") else '0';
+  t217 <= '1' when gab = unsigned'("001000000") else '0';
+  t225 <= '1' when gab = unsigned'("100011111") else '0';
+  t226 <= '1' when gab = unsigned'("100100000") else '0';
+  t227 <= '1' when gab = unsigned'("100101001") else '0';
+  t228 <= '1' when gab = unsigned'("110000011") else '0';
+  t229 <= '1' when gab = unsigned'("110000100") else '0';
+  t230 <= '1' when gab = unsigned'("110000101") else '0';
+  t231 <= '1' when gab = unsigned'("110000110") else '0';
+  t232 <= '1' when gab = unsigned'("110000111") else '0';
+  t233 <= '1' when gab = unsigned'("110001000") else '0';
+  t234 <= '1' when gab = unsigned'("110001001") else '0';
+  t235 <= '1' when gab = unsigned'("110001010") else '0';
+  t236 <= '1' when gab = unsigned'("110001011") else '0';
+  t237 <= '1' when gab = unsigned'("110001100") else '0';
+  t238 <= '1' when gab = unsigned'("100101010") else '0';
+  t239 <= '1' when gab = unsigned'("110001101") else '0';
+  t240 <= '1' when gab = unsigned'("110001110") else '0';
+  t241 <= '1' when gab = unsigned'("110001111") else '0';
+  t242 <= '1' when gab = unsigned'("110010000") else '0';
+  t243 <= '1' when gab = unsigned'("110010001") else '0';
+  t244 <= '1' when gab = unsigned'("110010010") else '0';
+  t245 <= '1' when gab = unsigned'("110010011") else '0';
+  t246 <= '1' when gab = unsigned'("110010100") else '0';
+  t247 <= '1' when gab = unsigned'("110010101") else '0';
+  t248 <= '1' when gab = unsigned'("110010110") else '0';
+  t249 <= '1' when gab = unsigned'("100101011") else '0';
+  t250 <= '1' when gab = unsigned'("110010111") else '0';
+  t251 <= '1' when gab = unsigned'("110011000") else '0';
+  t252 <= '1' when gab = unsigned'("110011001") else '0';
+  t253 <= '1' when gab = unsigned'("110011010") else '0';
+  t254 <= '1' when gab = unsigned'("110011011") else '0';
+  t255 <= '1' when gab = unsigned'("110011100") else '0';
+  t256 <= '1' when gab = unsigned'("110011101") else '0';
+  t257 <= '1' when gab = unsigned'("110011110") else '0';
+  t258 <= '1' when gab = unsigned'("100101100") else '0';
+  t259 <= '1' when gab = unsigned'("110100001") else '0';
+  t260 <= '1' when gab = unsigned'("110100010") else '0';
+  t261 <= '1' when gab = unsigned'("110100011") else '0';
+  t262 <= '1' when gab = unsigned'("110100100") else '0';
+  t263 <= '1' when gab = unsigned'("110100101") else '0';
+  t264 <= '1' when gab = unsigned'("110100110") else '0';
+  t265 <= '1' when gab = unsigned'("110100111") else '0';
+  t266 <= '1' when gab = unsigned'("110101000") else '0';
+  t267 <= '1' when gab = unsigned'("110101001") else '0';
+  t268 <= '1' when gab = unsigned'("110101010") else '0';
+  t269 <= '1' when gab = unsigned'("100101101") else '0';
+  t270 <= '1' when gab = unsigned'("110101011") else '0';
+  t271 <= '1' when gab = unsigned'("110101100") else '0';
+  t272 <= '1' when gab = unsigned'("110101101") else '0';
+  t273 <= '1' when gab = unsigned'("110101110") else '0';
+  t274 <= '1' when gab = unsigned'("110101111") else '0';
+  t275 <= '1' when gab = unsigned'("110110000") else '0';
+  t276 <= '1' when gab = unsigned'("110110001") else '0';
+  t277 <= '1' when gab = unsigned'("110110010") else '0';
+  t278 <= '1' when gab = unsigned'("110110011") else '0';
+  t279 <= '1' when gab = unsigned'("110110100") else '0';
+  t280 <= '1' when gab = unsigned'("100101110") else '0';
+  t281 <= '1' when gab = unsigned'("110110101") else '0';
+  t282 <= '1' when gab = unsigned'("110110110") else '0';
+  t283 <= '1' when gab = unsigned'("110110111") else '0';
+  t284 <= '1' when gab = unsigned'("110111000") else '0';
+  t285 <= '1' when gab = unsigned'("110111001") else '0';
+  t286 <= '1' when gab = unsigned'("110111010") else '0';
+  t287 <= '1' when gab = unsigned'("110111011") else '0';
+  t288 <= '1' when gab = unsigned'("100101111") else '0';
+  t289 <= '1' when gab = unsigned'("100110000") else '0';
+  t290 <= '1' when gab = unsigned'("100110001") else '0';
+  t291 <= '1' when gab = unsigned'("100110010") else '0';
+  t292 <= '1' when gab = unsigned'("100100001") else '0';
+  t293 <= '1' when gab = unsigned'("100110011") else '0';
+  t294 <= '1' when gab = unsigned'("100110100") else '0';
+  t295 <= '1' when gab = unsigned'("100110101") else '0';
+  t296 <= '1' when gab = unsigned'("100110110") else '0';
+  t297 <= '1' when gab = unsigned'("100110111") else '0';
+  t298 <= '1' when gab = unsigned'("100111000") else '0';
+  t299 <= '1' when gab = unsigned'("100111001") else '0';
+  t300 <= '1' when gab = unsigned'("100111010") else '0';
+  t301 <= '1' when gab = unsigned'("100111011") else '0';
+  t302 <= '1' when gab = unsigned'("100111100") else '0';
+  t303 <= '1' when gab = unsigned'("100100010") else '0';
+  t304 <= '1' when gab = unsigned'("100111101") else '0';
+  t305 <= '1' when gab = unsigned'("100111110") else '0';
+  t306 <= '1' when gab = unsigned'("100111111") else '0';
+  t307 <= '1' when gab = unsigned'("101000000") else '0';
+  t308 <= '1' when gab = unsigned'("101000001") else '0';
+  t309 <= '1' when gab = unsigned'("101000010") else '0';
+  t310 <= '1' when gab = unsigned'("101000011") else '0';
+  t311 <= '1' when gab = unsigned'("101000100") else '0';
+  t312 <= '1' when gab = unsigned'("101000101") else '0';
+  t313 <= '1' when gab = unsigned'("101000110") else '0';
+  t314 <= '1' when gab = unsigned'("100100011") else '0';
+  t315 <= '1' when gab = unsigned'("101000111") else '0';
+  t316 <= '1' when gab = unsigned'("101001000") else '0';
+  t317 <= '1' when gab = unsigned'("101001001") else '0';
+  t318 <= '1' when gab = unsigned'("101001010") else '0';
+  t319 <= '1' when gab = unsigned'("101001011") else '0';
+  t320 <= '1' when gab = unsigned'("101001101") else '0';
+  t321 <= '1' when gab = unsigned'("101001110") else '0';
+  t322 <= '1' when gab = unsigned'("101001111") else '0';
+  t323 <= '1' when gab = unsigned'("101010000") else '0';
+  t324 <= '1' when gab = unsigned'("100100100") else '0';
+  t325 <= '1' when gab = unsigned'("101010001") else '0';
+  t326 <= '1' when gab = unsigned'("101010010") else '0';
+  t327 <= '1' when gab = unsigned'("101010011") else '0';
+  t328 <= '1' when gab = unsigned'("101010100") else '0';
+  t329 <= '1' when gab = unsigned'("101010101") else '0';
+  t330 <= '1' when gab = unsigned'("101010110") else '0';
+  t331 <= '1' when gab = unsigned'("101010111") else '0';
+  t332 <= '1' when gab = unsigned'("101011000") else '0';
+  t333 <= '1' when gab = unsigned'("101011001") else '0';
+  t334 <= '1' when gab = unsigned'("101011010") else '0';
+  t335 <= '1' when gab = unsigned'("100100101") else '0';
+  t336 <= '1' when gab = unsigned'("101011011") else '0';
+  t337 <= '1' when gab = unsigned'("101011100") else '0';
+  t338 <= '1' when gab = unsigned'("101011101") else '0';
+  t339 <= '1' when gab = unsigned'("101011110") else '0';
+  t340 <= '1' when gab = unsigned'("101011111") else '0';
+  t341 <= '1' when gab = unsigned'("101100000") else '0';
+  t342 <= '1' when gab = unsigned'("101100001") else '0';
+  t343 <= '1' when gab = unsigned'("101100010") else '0';
+  t344 <= '1' when gab = unsigned'("101100011") else '0';
+  t345 <= '1' when gab = unsigned'("101100100") else '0';
+  t346 <= '1' when gab = unsigned'("100100110") else '0';
+  t347 <= '1' when gab = unsigned'("101100101") else '0';
+  t348 <= '1' when gab = unsigned'("101100110") else '0';
+  t349 <= '1' when gab = unsigned'("101100111") else '0';
+  t350 <= '1' when gab = unsigned'("101101000") else '0';
+  t351 <= '1' when gab = unsigned'("101101001") else '0';
+  t352 <= '1' when gab = unsigned'("101101010") else '0';
+  t353 <= '1' when gab = unsigned'("101101011") else '0';
+  t354 <= '1' when gab = unsigned'("101101100") else '0';
+  t355 <= '1' when gab = unsigned'("101101101") else '0';
+  t356 <= '1' when gab = unsigned'("101101110") else '0';
+  t357 <= '1' when gab = unsigned'("100100111") else '0';
+  t358 <= '1' when gab = unsigned'("101101111") else '0';
+  t359 <= '1' when gab = unsigned'("101110000") else '0';
+  t360 <= '1' when gab = unsigned'("101110001") else '0';
+  t361 <= '1' when gab = unsigned'("101110010") else '0';
+  t362 <= '1' when gab = unsigned'("101110011") else '0';
+  t363 <= '1' when gab = unsigned'("101110100") else '0';
+  t364 <= '1' when gab = unsigned'("101110101") else '0';
+  t365 <= '1' when gab = unsigned'("101110110") else '0';
+  t366 <= '1' when gab = unsigned'("101110111") else '0';
+  t367 <= '1' when gab = unsigned'("101111000") else '0';
+  t368 <= '1' when gab = unsigned'("100101000") else '0';
+  t369 <= '1' when gab = unsigned'("101111001") else '0';
+  t370 <= '1' when gab = unsigned'("101111010") else '0';
+  t371 <= '1' when gab = unsigned'("101111011") else '0';
+  t372 <= '1' when gab = unsigned'("101111100") else '0';
+  t373 <= '1' when gab = unsigned'("101111101") else '0';
+  t374 <= '1' when gab = unsigned'("101111110") else '0';
+  t375 <= '1' when gab = unsigned'("101111111") else '0';
+  t376 <= '1' when gab = unsigned'("110000000") else '0';
+  t377 <= '1' when gab = unsigned'("110000001") else '0';
+  t378 <= '1' when gab = unsigned'("110000010") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 &
+        t149 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 &
+        t274 & t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 &
+        t260 & t259 & t148 & t147 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 &
+        t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 &
+        t233 & t232 & t231 & t230 & t229 & t228 & t378 & t377 & t376 & t375 & t374 & t373 & t372 &
+        t371 & t370 & t369 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 &
+        t356 & t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 &
+        t342 & t341 & t340 & t339 & t338 & t337 & t336 & t334 & t333 & t332 & t331 & t330 & t329 &
+        t328 & t327 & t326 & t325 & t323 & t322 & t321 & t320 & t158 & t319 & t318 & t317 & t316 &
+        t315 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 &
+        t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t280 &
+        t269 & t258 & t249 & t238 & t227 & t368 & t357 & t346 & t335 & t324 & t314 & t303 & t292 &
+        t226 & t225 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 &
+        t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 &
+        t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 &
+        t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 &
+        t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
   gdb_reg_reduce_and <= '1' when unsigned'(t18 & gdb_reg_not) = unsigned'("11") else '0';
-  t384 <= '1' when gab = unsigned'("100011110") else '0';
-  t385 <= '1' when gab = unsigned'("100011101") else '0';
-  t386 <= '1' when gab = unsigned'("100011100") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t386 & t385 & t384) /= 0 else '0';
+  t379 <= '1' when gab = unsigned'("100011110") else '0';
+  t380 <= '1' when gab = unsigned'("100011101") else '0';
+  t381 <= '1' when gab = unsigned'("100011100") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t381 & t380 & t379) /= 0 else '0';
   gdb_r_mem_v2_add_2 <= trace_row + resize(trace_off_z_out, 8);
-  t2 <= resize(trace_off_z_out, 3) + resize(r49(63 downto 63), 3);
+  t2 <= resize(trace_off_z_out, 3) + resize(word(70 downto 70), 3);
   gdb_r_mem_v2_add_3 <= trace_row + resize(t2(1 downto 0), 8);
 
   -- ==== rp ====
-  rp_addr_reduce_or_13 <= '1' when unsigned'(t174 & t168) /= 0 else '0';
-  rp_addr_reduce_or_6 <= '1' when unsigned'(t186 & t180) /= 0 else '0';
-  rp_addr_reduce_or_12 <= '1' when unsigned'(t187 & t181 & t175 & t169) /= 0 else '0';
-  rp_addr_reduce_or_9 <= '1' when unsigned'(t189 & t177) /= 0 else '0';
-  rp_addr_reduce_or_4 <= '1' when unsigned'(t190 & t184) /= 0 else '0';
-  rp_addr_reduce_or_5 <= '1' when unsigned'(t195 & t183) /= 0 else '0';
-  rp_addr_reduce_or_8 <= '1' when unsigned'(t196 & t178) /= 0 else '0';
-  rp_addr_reduce_or_14 <= '1' when unsigned'(t197 & t191 & t173 & t167) /= 0 else '0';
-  rp_addr_reduce_or_3 <= '1' when unsigned'(t198 & t192) /= 0 else '0';
-  rp_addr_reduce_or_16 <= '1' when unsigned'(t201 & t165) /= 0 else '0';
-  rp_addr_reduce_or_10 <= '1' when unsigned'(t202 & t172) /= 0 else '0';
-  rp_addr_reduce_or_11 <= '1' when unsigned'(t207 & t171) /= 0 else '0';
-  rp_addr_reduce_or_15 <= '1' when unsigned'(t208 & t166) /= 0 else '0';
-  rp_addr_reduce_or_7 <= '1' when unsigned'(t209 & t203 & t185 & t179) /= 0 else '0';
-  rp_addr_reduce_or <= '1' when unsigned'(t210 & t204) /= 0 else '0';
-  rp_addr_reduce_or_2 <= '1' when unsigned'(t211 & t205 & t199 & t193) /= 0 else '0';
+  rp_addr_reduce_or_13 <= '1' when unsigned'(t169 & t163) /= 0 else '0';
+  rp_addr_reduce_or_6 <= '1' when unsigned'(t181 & t175) /= 0 else '0';
+  rp_addr_reduce_or_12 <= '1' when unsigned'(t182 & t176 & t170 & t164) /= 0 else '0';
+  rp_addr_reduce_or_9 <= '1' when unsigned'(t184 & t172) /= 0 else '0';
+  rp_addr_reduce_or_4 <= '1' when unsigned'(t185 & t179) /= 0 else '0';
+  rp_addr_reduce_or_5 <= '1' when unsigned'(t190 & t178) /= 0 else '0';
+  rp_addr_reduce_or_8 <= '1' when unsigned'(t191 & t173) /= 0 else '0';
+  rp_addr_reduce_or_14 <= '1' when unsigned'(t192 & t186 & t168 & t162) /= 0 else '0';
+  rp_addr_reduce_or_3 <= '1' when unsigned'(t193 & t187) /= 0 else '0';
+  rp_addr_reduce_or_16 <= '1' when unsigned'(t196 & t160) /= 0 else '0';
+  rp_addr_reduce_or_10 <= '1' when unsigned'(t197 & t167) /= 0 else '0';
+  rp_addr_reduce_or_11 <= '1' when unsigned'(t202 & t166) /= 0 else '0';
+  rp_addr_reduce_or_15 <= '1' when unsigned'(t203 & t161) /= 0 else '0';
+  rp_addr_reduce_or_7 <= '1' when unsigned'(t204 & t198 & t180 & t174) /= 0 else '0';
+  rp_addr_reduce_or <= '1' when unsigned'(t205 & t199) /= 0 else '0';
+  rp_addr_reduce_or_2 <= '1' when unsigned'(t206 & t200 & t194 & t188) /= 0 else '0';
   rp_en <= gdb_from_trace_next when t18 = '1' else '0';
-  t452 <= gab(7 downto 0) - unsigned'("00000000");
+  t447 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6528,16 +6522,16 @@ begin
       unsigned'("10100010") when "010001011" | "001010011",
       unsigned'("10110110") when "010001100" | "001011100",
       unsigned'("10101100") when "010001101",
-      t452 when others;
-  rp_addr <= rp_addr_pmux when t18 = '1' else t452;
+      t447 when others;
+  rp_addr <= rp_addr_pmux when t18 = '1' else t447;
 
   -- ==== trace ====
-  trace_off_z_out <= resize(r49(49 downto 49), 2) + resize(r49(56 downto 56), 2);
-  trace_off_next <= t2 + resize(r49(70 downto 70), 3);
+  trace_off_z_out <= resize(word(56 downto 56), 2) + resize(word(63 downto 63), 2);
+  trace_off_next <= t2 + resize(word(77 downto 77), 3);
   t1 <= trace_row + resize(trace_off_next, 8);
-  t451 <= t1 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t451;
-  trace_row_next <= trace_row_mux when t225 = '1' else t451;
+  t446 <= t1 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t446;
+  trace_row_next <= trace_row_mux when t220 = '1' else t446;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -6577,7 +6571,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax0 <= "0000000000000000";
       elsif bmax0_and_2 = '1' then
         bmax0 <= unsigned(arith_r_out);
@@ -6588,7 +6582,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax1 <= "0000000000000000";
       elsif bmax1_and_2 = '1' then
         bmax1 <= unsigned(arith_r_out);
@@ -6599,7 +6593,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax2 <= "0000000000000000";
       elsif bmax2_and_2 = '1' then
         bmax2 <= unsigned(arith_r_out);
@@ -6610,7 +6604,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax3 <= "0000000000000000";
       elsif bmax3_and_2 = '1' then
         bmax3 <= unsigned(arith_r_out);
@@ -6621,7 +6615,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax4 <= "0000000000000000";
       elsif bmax4_and_2 = '1' then
         bmax4 <= unsigned(arith_r_out);
@@ -6632,7 +6626,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax5 <= "0000000000000000";
       elsif bmax5_and_2 = '1' then
         bmax5 <= unsigned(arith_r_out);
@@ -6643,7 +6637,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax6 <= "0000000000000000";
       elsif bmax6_and_2 = '1' then
         bmax6 <= unsigned(arith_r_out);
@@ -6654,7 +6648,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t66 = '1' then
+      if t62 = '1' then
         bmax7 <= "0000000000000000";
       elsif bmax7_and_2 = '1' then
         bmax7 <= unsigned(arith_r_out);
@@ -7150,7 +7144,7 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t62 = '1' then
+      elsif t58 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
       end if;
@@ -7164,7 +7158,7 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t63 = '1' then
+      elsif t59 = '1' then
         done_flag <= flag_out_of_limits_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
@@ -7194,7 +7188,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t64 = '1' then
+      elsif t60 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -7227,19 +7221,19 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-        r51 <= '0';
-        r52 <= "0000000";
         sol_chosen <= "000";
-      elsif t65 = '1' then
+        sol_singular <= "00000000";
+        sol_valid <= "00000000";
+      elsif t61 = '1' then
         joint_q1 <= joint_q1_next;
         joint_q2 <= joint_q2_next;
         joint_q3 <= joint_q3_next;
         joint_q4 <= joint_q4_next;
         joint_q5 <= joint_q5_next;
         joint_q6 <= joint_q6_next;
-        r51 <= '1';
-        r52 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
         sol_chosen <= chosen;
+        sol_singular <= unsigned'(rf18(15) & rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
+        sol_valid <= unsigned'("11111111");
       end if;
     end if;
   end process;
@@ -7278,7 +7272,6 @@ begin
         cordic_y_in <= "0000000000000000";
         irq_lines_before <= "00";
         irq_pending <= "00";
-        r50 <= "0000000";
         rf0 <= "0000000000000000";
         rf1 <= "0000000000000000";
         rf2 <= "0000000000000000";
@@ -7300,6 +7293,10 @@ begin
         rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         start_prev <= '0';
         trace_row <= "00000000";
+        word(13) <= '0';
+        word(19 downto 16) <= "0000";
+        word(25) <= '0';
+        word(27) <= '0';
       else
         arith_b_in <= arith_b_in_next;
         arith_c_in <= arith_c_in_next;
@@ -7309,7 +7306,6 @@ begin
         cordic_y_in <= cordic_y_in_next;
         irq_lines_before <= unsigned'(err_flag & done_flag);
         irq_pending <= irq_pending_next;
-        r50 <= unsigned'(t151(27) & t151(25) & t151(19 downto 16) & t151(13));
         rf0 <= rf0_next;
         rf1 <= rf1_next;
         rf2 <= rf2_next;
@@ -7331,6 +7327,10 @@ begin
         rom_word <= rom_word_next;
         start_prev <= start;
         trace_row <= trace_row_next;
+        word(13) <= word_mux(13);
+        word(19 downto 16) <= word_mux(19 downto 16);
+        word(25) <= word_mux(25);
+        word(27) <= word_mux(27);
       end if;
     end if;
   end process;
@@ -7338,12 +7338,20 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t63 = '1' then
         flush <= '0';
-        r49 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        word(12 downto 0) <= "0000000000000";
+        word(15 downto 14) <= "00";
+        word(24 downto 20) <= "00000";
+        word(26) <= '0';
+        word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
       else
         flush <= flush_next;
-        r49 <= unsigned'(rom_word(91 downto 28) & rom_word(26) & rom_word(24 downto 20) & rom_word(15 downto 14) & rom_word(12 downto 0));
+        word(12 downto 0) <= rom_word(12 downto 0);
+        word(15 downto 14) <= rom_word(15 downto 14);
+        word(24 downto 20) <= rom_word(24 downto 20);
+        word(26) <= rom_word(26);
+        word(91 downto 28) <= rom_word(91 downto 28);
       end if;
     end if;
   end process;
