@@ -97,12 +97,13 @@ class Arith(wiring.Component):
     """Pipelined add / sub / negate / multiply / multiply-add on ``cfg.fmt`` codes."""
 
     def __init__(self, cfg: CoreConfig = CoreConfig()):
+        # Also the core's descriptor (latency, register names, model), legitimately used
+        # without being elaborated: no "created but never used" warning (as Cordic does;
+        # first, so a refused configuration does not warn either).
+        self._MustUse__silence = True
         if cfg.width > MAX_WIDTH:
             raise ValueError(f"Arith supports width <= {MAX_WIDTH}, got {cfg.width}")
         self.cfg = cfg
-        # Also the core's descriptor (latency, register names, model), legitimately used
-        # without being elaborated: no "created but never used" warning (as Cordic does).
-        self._MustUse__silence = True
         w = cfg.width
         super().__init__({
             "ce": In(1),
