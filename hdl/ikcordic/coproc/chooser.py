@@ -33,7 +33,7 @@ CHOOSE_CYCLES = len(GROUPS_PER_CYCLE)
 
 class Chooser:
     """The chooser's state: ``bmax`` (per branch), the branches inside their limits
-    (``feasible``), and what the tree registers in the last CHOOSE cycle: ``index`` (the
+    (``feasible``), and what the tournament registers in the last CHOOSE cycle: ``index`` (the
     nearest feasible branch) and ``any`` (some branch is feasible). ``step``: drive high in
     every CHOOSE cycle."""
 

@@ -1,17 +1,18 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
 
-An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE. Start latches the host's inputs into the register file
-(and into the input registers the host reads back as VALUE_*); RUN steps the microcode ROM
-(``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
-(a multiplexer per operand port over the registers, forwarded core outputs and constants that
-port reads), issues to the cores, checks the results due in that cycle and writes them into
-the register file where the allocation keeps them and into the trace RAM (one bank per core
-output; a value's row is its VALUE_* index, and rows a bank never writes stay 0, so the host
-reads the OR of the banks) and feeds the joint distances to the chooser
-(``coproc.chooser``); CHOOSE runs the chooser's compare tree; FINISH decides the pose check
-and the joint limits and writes the chosen branch's joints and the per-branch registers. The first core ``err`` that a node's policy does not cover ends the computation with
-Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules
-for the testbenches.
+An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE. Start latches
+the host's inputs into the register file (and into the input registers the host reads back
+as VALUE_*); RUN steps the microcode ROM (``coproc.microcode``) one word per cycle: it loads
+the operand registers for the next issue (a multiplexer per operand port over the registers,
+forwarded core outputs and constants that port reads), issues to the cores, checks the
+results due in that cycle and writes them into the register file where the allocation keeps
+them and into the trace RAM (one bank per core output; a value's row is its VALUE_* index,
+and rows a bank never writes stay 0, so the host reads the OR of the banks) and feeds the
+joint distances to the chooser (``coproc.chooser``); CHOOSE runs the chooser's tournament;
+FINISH decides the pose check and the joint limits and writes the chosen branch's joints and
+the per-branch registers. The first core ``err`` that a node's policy does not cover ends
+the computation with Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome``
+states the same rules for the testbenches.
 """
 
 from __future__ import annotations
@@ -76,7 +77,8 @@ def add_cm(m, top, io) -> Signal:
                         m.d.sync += io.file[regs[name]].eq(io.host[name])
                 m.next = "RUN"
         with m.State("RUN"):
-            m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + _ROM_AHEAD)]
+            # the next word's address, one further ahead for the register after the ROM
+            m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
             m.d.sync += [step.eq(step + 1), io.cycles.eq(io.cycles + 1)]
             with m.If(out_of_step):
                 m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
@@ -125,21 +127,17 @@ def add_cm(m, top, io) -> Signal:
     return start_req
 
 
-#: How many cycles the ROM is read ahead of the word's cycle: the block RAM's registered
-#: read, then a register of its own (a DP16KD's clock-to-output is 5.8 ns on ECP5-6, so the
-#: word's fan-out starts at a flip-flop instead).
-_ROM_AHEAD = 1
-
-
 def _rom(m, ucode, run):
     """The microcode: a registered case ROM (Yosys maps it to block RAM) and a register after
-    it, ``word``. Returns (word, the ROM address). Outside RUN the address is word 1's and
+    it, ``word`` (a DP16KD's clock-to-output is 5.8 ns on ECP5-6: the word's fan-out starts
+    at a flip-flop instead), so the ROM is read two words ahead of the word's cycle. Returns
+    (word, the ROM address). Outside RUN the address is word 1's and
     ``word`` loads word 0 as a constant, so whatever state RUN was left in, the first RUN
     cycle sees word 0 and the ROM holds word 1."""
     T = len(ucode)
     rom_word = Signal(ucode.layout, name="rom_word")
     word = Signal(ucode.layout, name="word")
-    addr = Signal(range(T + 1 + _ROM_AHEAD), name="rom_addr", init=_ROM_AHEAD)
+    addr = Signal(range(T + 2), name="rom_addr", init=1)
     with m.Switch(addr):
         for i, wd in enumerate(ucode.words):
             with m.Case(i):
