@@ -198,7 +198,7 @@ async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False, rng=None):
 async def top_random_poses(dut):
     """Random, boundary, singular, unreachable and circle poses; every register checked."""
     cfg = harness.config_from_env()
-    top = IKCoprocessor(ROBOT, cfg)
+    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
     rng = np.random.default_rng(harness.seed_from_env())
     n = harness.vectors_from_env(60)
     p, R, cur = poses(rng, n, cfg.fmt.lsb)
@@ -220,7 +220,7 @@ async def top_random_poses(dut):
 async def top_start_while_busy_and_back_to_back(dut):
     """Start while busy is ignored and flagged; back-to-back Starts give the same answer."""
     cfg = harness.config_from_env()
-    top = IKCoprocessor(ROBOT, cfg)
+    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
     bus = await setup(dut)
     sb = TopScoreboard(dut, top)
     p, R, q0 = circle_poses(ROBOT, points=8)
@@ -414,7 +414,7 @@ async def top_misuse(dut):
     mid-computation directly followed by a Start, Start with no new inputs; no X/U on any
     output throughout."""
     cfg = harness.config_from_env()
-    top = IKCoprocessor(ROBOT, cfg)
+    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
     bus = await setup(dut, wait_states=1)
     watch = OutputWatch(dut)
     m = _Misuse(dut, top, bus, TopScoreboard(dut, top))

@@ -4,7 +4,7 @@ import pytest
 
 from . import harness
 
-# Poses per run (each is a full bus transaction sequence plus ~190 compute cycles).
+# Poses per run (each is a full bus transaction sequence plus the computation).
 VECTORS = {"icarus": 40, "verilator": 200, "ghdl": 16}
 
 
@@ -12,6 +12,14 @@ VECTORS = {"icarus": 40, "verilator": 200, "ghdl": 16}
 def test_top(sim):
     harness.run_cocotb("ikcordic_top", sim, harness.CONFIGS["default"], "cocotb_top",
                        vectors=VECTORS.get(sim, 40))
+
+
+def test_top_with_two_arith_units_on_verilator():
+    """The co-processor with a second arithmetic core (``cores.units.units(arith=2)``, one more
+    entry in the execution-unit table): every register bit-exact with the model, CYCLES its
+    own schedule's."""
+    harness.run_cocotb("ikcordic_top", "verilator", harness.CONFIGS["default"], "cocotb_top",
+                       vectors=60, unit_counts={"arith": 2})
 
 
 def test_top_18_bit_on_icarus():

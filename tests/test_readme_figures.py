@@ -51,10 +51,10 @@ def test_schedule_table():
              r"\+ 1 per node\) \| (\d+) \|", "lower-bound row")
     assert int(m[1]) == READ_AHEAD, f"README: operand load {m[1]} in the bound row, the " \
         f"schedule's READ_AHEAD is {READ_AHEAD}"
-    assert int(m[2]) == t.cordic.latency, f"README: CORDIC latency {m[2]} in the bound row, " \
-        f"the design's is {t.cordic.latency}"
-    assert int(m[3]) == t.arith.latency, f"README: arith latency {m[3]} in the bound row, " \
-        f"the design's is {t.arith.latency}"
+    assert int(m[2]) == t.cores['cordic'].latency, f"README: CORDIC latency {m[2]} in the bound row, " \
+        f"the design's is {t.cores['cordic'].latency}"
+    assert int(m[3]) == t.cores['arith'].latency, f"README: arith latency {m[3]} in the bound row, " \
+        f"the design's is {t.cores['arith'].latency}"
     assert int(m[4]) == t.schedule.bound, f"README: lower bound {m[4]}, schedule.bound is " \
         f"{t.schedule.bound}"
     m = find(r"\| scheduled microcode \| \*\*(\d+)\*\* \(([\d.]+) × the bound\) \|",
@@ -100,11 +100,11 @@ def test_block_diagram_figures():
     assert int(m[1]) == len(t.ucode) == t.schedule.length, \
         f"README diagram: {m[1]} microcode words, the design has {len(t.ucode)}"
     m = find(r"\| CORDIC core \((\d+) ranks\)\s*\|", "diagram's CORDIC core")
-    assert int(m[1]) == t.cordic.latency, \
-        f"README diagram: CORDIC {m[1]} ranks, its latency is {t.cordic.latency}"
+    assert int(m[1]) == t.cores['cordic'].latency, \
+        f"README diagram: CORDIC {m[1]} ranks, its latency is {t.cores['cordic'].latency}"
     m = find(r"\| arithmetic core \((\d+)\)\s*\|", "diagram's arithmetic core")
-    assert int(m[1]) == t.arith.latency, \
-        f"README diagram: arithmetic core {m[1]} ranks, its latency is {t.arith.latency}"
+    assert int(m[1]) == t.cores['arith'].latency, \
+        f"README diagram: arithmetic core {m[1]} ranks, its latency is {t.cores['arith'].latency}"
 
 
 def test_cordic_latency_sentence():

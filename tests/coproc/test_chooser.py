@@ -5,11 +5,12 @@ Distances are drawn from a few values so that ties (the common case on the co-pr
 where branches share joints) and all-infeasible sets are frequent."""
 
 import numpy as np
+import pytest
 from amaranth.hdl import Module
 from amaranth.sim import Simulator
 
 from ikcordic.branches import N_BRANCHES, choose
-from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser, add_tournament
+from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser, add_running_max, add_tournament
 
 WIDTH = 16
 
@@ -55,3 +56,51 @@ def test_tournament_is_the_branch_rule():
             assert index == want, (dist, feasible, index, want)
             ties += int((masked == masked[want]).sum() > 1)
     assert ties > 100          # the tie rule was exercised
+
+
+@pytest.mark.parametrize("inputs", [1, 2, 3])
+def test_running_max_of_every_marked_result(inputs):
+    """The per-branch running maximum with one distance-writing unit (the default) or more
+    (``units(arith=n)``: several may mark the same branch in one cycle): against NumPy."""
+    from amaranth.hdl import Signal, signed
+
+    rng = np.random.default_rng(inputs)
+    ch = Chooser(WIDTH)
+    results = [Signal(signed(WIDTH), name=f"r{k}") for k in range(inputs)]
+    masks = [Signal(N_BRANCHES, name=f"bm{k}") for k in range(inputs)]
+    run, clear = Signal(), Signal()
+    m = Module()
+    add_running_max(m, ch, run, list(zip(results, masks)), clear)
+    steps = []
+    for _ in range(400):
+        steps.append((rng.integers(0, 6, inputs), rng.integers(0, 1 << N_BRANCHES, inputs),
+                      rng.random() < 0.8, rng.random() < 0.05))
+    sim = Simulator(m)
+    sim.add_clock(1e-6)
+    got = []
+
+    async def tb(ctx):
+        for vals, bms, r, c in steps:
+            for sig, v in zip(results, vals):
+                ctx.set(sig, int(v))
+            for sig, v in zip(masks, bms):
+                ctx.set(sig, int(v))
+            ctx.set(run, int(r))
+            ctx.set(clear, int(c))
+            await ctx.tick()
+            got.append([ctx.get(reg) for reg in ch.bmax])
+
+    sim.add_testbench(tb)
+    sim.run()
+    want = np.zeros(N_BRANCHES, dtype=int)
+    both = 0
+    for (vals, bms, r, c), g in zip(steps, got):
+        if c:
+            want[:] = 0
+        elif r:
+            for b in range(N_BRANCHES):
+                marked = [int(v) for v, bm in zip(vals, bms) if bm >> b & 1]
+                both += len(marked) > 1
+                want[b] = max([want[b]] + marked)
+        assert g == want.tolist()
+    assert inputs == 1 or both > 100        # several marked results in one cycle, often

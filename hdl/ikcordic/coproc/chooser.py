@@ -19,7 +19,7 @@ from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.branches import N_BRANCHES
 
-__all__ = ["Chooser", "add_chooser", "add_tournament"]
+__all__ = ["Chooser", "add_chooser", "add_running_max", "add_tournament"]
 
 
 #: The tournament's group sizes per CHOOSE cycle (a register after each cycle): a group's
@@ -45,20 +45,34 @@ class Chooser:
         self.step = Signal(name="choose_step")
 
 
-def add_chooser(m, top, io, word, run, r_out, clear) -> Chooser:
-    """``r_out``: the arithmetic core's result; ``clear``: Start."""
+def add_chooser(m, top, io, run, distances, clear) -> Chooser:
+    """``distances``: (result, branch mask) of each unit output that writes joint distances
+    (the mask is its microcode field); ``clear``: Start."""
     ch = Chooser(top.cfg.width)
-    for b, reg in enumerate(ch.bmax):
-        with m.If(clear):
-            m.d.sync += reg.eq(0)
-        with m.Elif(run & word.dist_bm[b] & (r_out > reg)):
-            m.d.sync += reg.eq(r_out)
+    add_running_max(m, ch, run, distances, clear)
     graph, regs, w = top.graph, top.schedule.registers, top.cfg.width
     out = graph.masks.get("out_of_limits")
     m.d.comb += ch.feasible.eq(Const((1 << N_BRANCHES) - 1, N_BRANCHES) if out is None
                                else ~Cat(*(io.file[regs[v]][w - 1] for v in out)))
     add_tournament(m, ch, w)
     return ch
+
+
+def add_running_max(m, ch: Chooser, run, distances, clear) -> None:
+    """Each ``ch.bmax[b]`` becomes the largest of itself and every result of ``distances``
+    whose mask marks branch b in a ``run`` cycle; 0 on ``clear``."""
+    for b, reg in enumerate(ch.bmax):
+        # Later statements win, so a result is taken if it beats the register and no earlier
+        # marked result beats it.
+        (r0, bm0), rest = distances[0], distances[1:]
+        with m.If(clear):
+            m.d.sync += reg.eq(0)
+        with m.Elif(run & bm0[b] & (r0 > reg)):
+            m.d.sync += reg.eq(r0)
+        for k, (rk, bmk) in enumerate(rest, 1):
+            beats = [~bmj[b] | (rk >= rj) for rj, bmj in distances[:k]]
+            with m.If(~clear & run & bmk[b] & (rk > reg) & Cat(*beats).all()):
+                m.d.sync += reg.eq(rk)
 
 
 def add_tournament(m, ch: Chooser, width: int) -> None:

@@ -1,4 +1,4 @@
-"""CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
+"""CM (paper Fig. 8): the control module that runs the scheduled IK on the execution units.
 
 An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE. Start latches
 the host's inputs into the register file (and into the input registers the host reads back
@@ -17,11 +17,14 @@ states the same rules for the testbenches.
 
 from __future__ import annotations
 
+import operator
+from functools import reduce
+
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES, add_chooser
 from ikcordic.coproc.io import mux_tree
-from ikcordic.coproc.microcode import OPERANDS, POLICY
+from ikcordic.coproc.microcode import POLICY
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.schedule import INPUT_LATCH
@@ -47,14 +50,18 @@ def add_cm(m, top, io) -> Signal:
                     m.d.sync += io.file[r].eq(outs[port])
     _write_trace(m, top, io, word, run, outs)
     starting = Signal(name="cm_starting")           # the Start edge, in IDLE
-    chooser = add_chooser(m, top, io, word, run, outs["r_out"], clear=starting)
+    distances = [(outs[u.result_ports[0]], word[u.dist_field]) for u in ucode.dist_units]
+    chooser = add_chooser(m, top, io, run, distances, clear=starting)
     chosen, feasible_any = chooser.index, chooser.any
 
-    # Error checks on the results due in this cycle.
+    # Error checks on the results due in this cycle; the first unit in the table reports
+    # first when several err in one cycle.
     covered = POLICY["covered"]
-    c_bad = word.c_due & outs["cordic_err"] & (word.c_pol != covered)
-    a_bad = word.a_due & outs["arith_err"] & (word.a_pol != covered)
-    out_of_step = (word.c_due != outs["cordic_rdy"]) | (word.a_due != outs["arith_rdy"])
+    units = ucode.units
+    bad = [word[u.field("due")] & outs[f"{u.name}_err"] & (word[u.field("pol")] != covered)
+           for u in units]
+    out_of_step = reduce(operator.or_, [word[u.field("due")] != outs[f"{u.name}_rdy"]
+                                        for u in units])
 
     start_prev, start_req = Signal(name="start_prev"), Signal(name="start_req")
     m.d.sync += start_prev.eq(top.start)
@@ -84,9 +91,10 @@ def add_cm(m, top, io) -> Signal:
                 m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
                              flush.eq(1)]
                 m.next = "IDLE"
-            with m.Elif(c_bad | a_bad):
-                unreachable = Mux(c_bad, word.c_pol, word.a_pol) == POLICY["unreachable"]
-                node = Mux(c_bad, word.c_node, word.a_node)
+            with m.Elif(reduce(operator.or_, bad)):
+                unreachable = _first(bad, [word[u.field("pol")] for u in units]) \
+                    == POLICY["unreachable"]
+                node = _first(bad, [word[u.field("node")] for u in units])
                 m.d.sync += [io.err.eq(1), io.busy.eq(0), flush.eq(1),
                              io.flags["UNREACHABLE"].eq(unreachable),
                              io.err_code.eq(Mux(unreachable, ErrCode.UNREACHABLE,
@@ -151,6 +159,14 @@ def _rom(m, ucode, run):
     return word, addr
 
 
+def _first(bad, values):
+    """The value of the first unit whose ``bad`` is high (the last unit's if none is)."""
+    acc = values[-1]
+    for b, v in reversed(list(zip(bad[:-1], values[:-1]))):
+        acc = Mux(b, v, acc)
+    return acc
+
+
 def _drive_cores(m, top, io, word, run, flush, outs) -> None:
     """Controls from the word; operands from the operand registers, loaded a cycle ahead from
     each port's multiplexer. Every port is driven from a signal named after it
@@ -160,23 +176,19 @@ def _drive_cores(m, top, io, word, run, flush, outs) -> None:
     for key, sources in top.ucode.sources.items():
         inputs = [io.file[what] if kind == "reg" else outs[what] if kind == "port"
                   else Const(top.const_codes[what], signed(w)) for kind, what in sources]
-        core, port = OPERANDS[key]
-        operand[key] = Signal(signed(w), name=f"{core}_{port}_in")
+        unit, port = top.ucode.operands[key]
+        operand[key] = Signal(signed(w), name=f"{unit.name}_{port}_in")
         m.d.sync += operand[key].eq(mux_tree(inputs, word[key], w))
-    drive = {
-        "cordic": (top.cordic, {"sclr": flush, "nd": run & word.c_nd, "mode": word.c_mode,
-                                "ori": word.c_ori, "x_in": operand["c_x"],
-                                "y_in": operand["c_y"], "z_in": operand["c_z"]}),
-        "arith": (top.arith, {"sclr": flush, "nd": run & word.a_nd, "op": word.a_op,
-                              "a_in": operand["a_a"], "b_in": operand["a_b"],
-                              "c_in": operand["a_c"]}),
-    }
-    for prefix, (core, ports) in drive.items():
+    for u in top.ucode.units:
+        core = top.cores[u.name]
+        ports = {"sclr": flush, "nd": run & word[u.field("nd")],
+                 **{c: word[u.field(c)] for c, _ in u.kind.controls},
+                 **{f"{p}_in": operand[u.field(p)] for p in u.kind.operands}}
         m.d.comb += core.ce.eq(1)      # the CM issues every cycle; nothing stalls the cores
         for port, value in ports.items():
             sig = getattr(core, port)
             if not isinstance(value, Signal):
-                named = Signal(sig.shape(), name=f"{prefix}_{port}")
+                named = Signal(sig.shape(), name=f"{u.name}_{port}")
                 m.d.comb += named.eq(value)
                 value = named
             m.d.comb += sig.eq(value)
@@ -202,15 +214,16 @@ def _write_trace(m, top, io, word, run, outs) -> None:
 
 
 def _core_outputs(m, top) -> dict:
-    """The cores' outputs under names of their own: x_out..z_out, r_out for the writes."""
+    """The units' outputs under names of their own (``cordic_x_out``, ``arith_rdy``, ...);
+    the results also under their write-port names (``x_out``, ``r_out``)."""
     outs = {}
-    for prefix, core, names in (("cordic", top.cordic, ("x_out", "y_out", "z_out", "rdy", "err")),
-                                ("arith", top.arith, ("r_out", "rdy", "err"))):
-        for port in names:
+    for u in top.ucode.units:
+        core = top.cores[u.name]
+        for port in u.kind.results + ("rdy", "err"):
             sig = getattr(core, port)
-            outs[f"{prefix}_{port}"] = Signal(sig.shape(), name=f"{prefix}_{port}")
-            m.d.comb += outs[f"{prefix}_{port}"].eq(sig)
-    for port in ("x_out", "y_out", "z_out"):
-        outs[port] = outs[f"cordic_{port}"]
-    outs["r_out"] = outs["arith_r_out"]
+            outs[f"{u.name}_{port}"] = Signal(sig.shape(), name=f"{u.name}_{port}")
+            m.d.comb += outs[f"{u.name}_{port}"].eq(sig)
+    for u in top.ucode.units:
+        for port, wp in zip(u.kind.results, u.result_ports):
+            outs[wp] = outs[f"{u.name}_{port}"]
     return outs

@@ -1,7 +1,8 @@
 """CM, the control module: the microcode that steps the cores through the scheduled IK.
 
 The microcode is derived from the schedule (`ikcordic.ik.schedule`), one word per cycle of the
-RUN state. A word says what to issue to each core in that cycle (mode/ori or op code), which
+RUN state; its fields from the execution units (`ikcordic.cores.units`). A word says what to
+issue to each unit in that cycle (its kind's controls: mode/ori, op code), which
 operands to load for the next issue (each operand port has its own multiplexer over exactly
 the registers, forwarded core outputs and constants it ever reads, and the word holds its
 select), which core result is due in that cycle (with the error policy and the node number
@@ -13,77 +14,82 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from amaranth.hdl import Shape
 from amaranth.lib import data
 
 from ikcordic.branches import N_BRANCHES
-from ikcordic.cores.arith import Op as ArithOp
-from ikcordic.cores.cordic import Function, Mode, Ori
+from ikcordic.cores.units import Unit
 from ikcordic.ik.dataflow import ON_ERR
-from ikcordic.ik.schedule import INPUT_LATCH, READ_AHEAD, WRITE_PORTS, Schedule
+from ikcordic.ik.schedule import INPUT_LATCH, READ_AHEAD, Schedule
 
-__all__ = ["POLICY", "OPERANDS", "micro_layout", "Microcode", "microcode"]
+__all__ = ["POLICY", "operand_fields", "micro_layout", "Microcode", "microcode"]
 
 #: Error policy codes in the microcode (see dataflow.ON_ERR).
 POLICY = {name: i for i, name in enumerate(ON_ERR)}
 
-#: The operand ports: word field -> (core, core input port of the graph's op.ports).
-OPERANDS = {"c_x": ("cordic", "x"), "c_y": ("cordic", "y"), "c_z": ("cordic", "z"),
-            "a_a": ("arith", "a"), "a_b": ("arith", "b"), "a_c": ("arith", "c")}
-_CORE_KEY = {"cordic": "c", "arith": "a"}
+
+def operand_fields(units) -> dict[str, tuple[Unit, str]]:
+    """The operand ports: word field (``c_x``, ``a_b``, ...) -> (unit, core input port)."""
+    return {u.field(p): (u, p) for u in units for p in u.kind.operands}
 
 
 def _bits(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
 
-def micro_layout(sel_bits: dict[str, int], reg_bits: int, node_bits: int,
-                 write_ports: list[str], branches: int = N_BRANCHES) -> data.StructLayout:
+def micro_layout(units, sel_bits: dict[str, int], reg_bits: int, node_bits: int,
+                 write_ports: list[str], dist_units, branches: int = N_BRANCHES
+                 ) -> data.StructLayout:
     """``sel_bits``: operand field -> width (its multiplexer's select); ``write_ports``: the
-    core outputs that write results (a trace enable each, and a register-file write enable and
-    destination where some value of that port is kept in the file)."""
-    op_bits = Shape.cast(ArithOp).width     # the core's whole op port (a narrower field would
-    #                                         leave a constant bit and an anonymous port)
-    # mode and ori apart, and op not next to them: adjacent bits driving adjacent core ports
-    # would merge into one anonymous port of the core's instance in the generated HDL
-    fields = {"c_nd": 1, "c_mode": 1, "c_x": sel_bits["c_x"], "c_ori": 1,
-              "c_y": sel_bits["c_y"], "c_z": sel_bits["c_z"],
-              "a_nd": 1, "a_a": sel_bits["a_a"], "a_op": op_bits,
-              "a_b": sel_bits["a_b"], "a_c": sel_bits["a_c"],
-              "c_due": 1, "c_pol": 2, "c_node": node_bits,
-              "a_due": 1, "a_pol": 2, "a_node": node_bits}
+    unit outputs that write results (a trace enable each, and a register-file write enable
+    and destination where some value of that port is kept in the file); ``dist_units``: the
+    units whose results include joint distances (a branch mask each)."""
+    fields = {}
+    for u in units:                    # the issue: nd, controls, operand selects
+        widths = {"nd": 1, **dict(u.kind.controls)}
+        for name in u.kind.layout:
+            fields[u.field(name)] = widths.get(name) or sel_bits[u.field(name)]
+    for u in units:                    # the result due
+        fields.update({u.field("due"): 1, u.field("pol"): 2, u.field("node"): node_bits})
     for p in write_ports:
         fields.update({f"{p}_tr": 1, f"{p}_we": 1, f"{p}_dst": reg_bits})
-    fields["dist_bm"] = branches       # the arith result is a joint distance of these branches
+    for u in dist_units:               # the result is a joint distance of these branches
+        fields[u.dist_field] = branches
     return data.StructLayout(fields)
 
 
 @dataclass
 class Microcode:
-    """Word t (RUN cycle t) issues to the cores in cycle t, selects the operands of the issue
+    """Word t (RUN cycle t) issues to the units in cycle t, selects the operands of the issue
     in cycle t + READ_AHEAD (loaded into the operand registers at the end of cycle t), checks
     the results due in cycle t and says where they are written: the trace (``<port>_tr``) and
     the register file (``<port>_we``, ``<port>_dst``), and, for a joint distance, the
-    branches whose largest distance the chooser updates with it (``dist_bm``)."""
+    branches whose largest distance the chooser updates with it (``<unit>dist_bm``)."""
     words: list[dict]
     layout: data.StructLayout
+    units: tuple[Unit, ...]
     #: operand field -> the multiplexer's inputs in select order: ("reg", index),
-    #: ("const", name) or ("port", core output)
+    #: ("const", name) or ("port", unit output)
     sources: dict[str, list[tuple]]
-    #: core outputs that write results
+    #: unit outputs that write results
     write_ports: list[str]
-    #: register-file index -> the core outputs (or INPUT_LATCH) that write it
+    #: register-file index -> the unit outputs (or INPUT_LATCH) that write it
     writers: list[list[str]]
     reg_bits: int
     node_bits: int
     node_names: list[str] = field(default_factory=list)
+    #: the units whose results include joint distances (each has a ``dist_field``)
+    dist_units: tuple[Unit, ...] = ()
 
     def __len__(self) -> int:
         return len(self.words)
 
+    @property
+    def operands(self) -> dict[str, tuple[Unit, str]]:
+        return operand_fields(self.units)
+
     def describe(self, packed: int) -> str:
         """A word (as the ROM holds it, packed by :attr:`layout`) in words: what it issues
-        to each core, the operands it loads for the next issue, the results due and where
+        to each unit, the operands it loads for the next issue, the results due and where
         they go (the generated VHDL's ROM comments)."""
         f = {name: (packed >> fld.offset) & ((1 << fld.width) - 1) for name, fld in self.layout}
 
@@ -92,38 +98,39 @@ class Microcode:
                 else ("const", "?")
             return f"r{what}" if kind == "reg" else str(what)
         parts = []
-        if f["c_nd"]:
-            parts.append(f"cordic {Function((Mode(f['c_mode']), Ori(f['c_ori']))).label}")
-        if f["a_nd"]:
-            parts.append(f"arith {ArithOp(f['a_op']).name.lower()}")
-        parts.append("next operands cordic (" + ", ".join(src(k) for k in ("c_x", "c_y", "c_z"))
-                     + "), arith (" + ", ".join(src(k) for k in ("a_a", "a_b", "a_c")) + ")")
-        for core, key in (("cordic", "c"), ("arith", "a")):
-            if f[f"{key}_due"]:
-                parts.append(f"{core} result due: {self.node_names[f[f'{key}_node']]} "
-                             f"({ON_ERR[f[f'{key}_pol']]})")
+        for u in self.units:
+            if f[u.field("nd")]:
+                controls = {c: f[u.field(c)] for c, _ in u.kind.controls}
+                parts.append(f"{u.name} {u.kind.label(controls)}")
+        parts.append("next operands " + ", ".join(
+            f"{u.name} (" + ", ".join(src(u.field(p)) for p in u.kind.operands) + ")"
+            for u in self.units))
+        for u in self.units:
+            if f[u.field("due")]:
+                parts.append(f"{u.name} result due: {self.node_names[f[u.field('node')]]} "
+                             f"({ON_ERR[f[u.field('pol')]]})")
+        dist = {p: u.dist_field for u in self.dist_units for p in u.result_ports}
         for p in self.write_ports:
             dest = (["trace"] if f[f"{p}_tr"] else []) + \
                 ([f"r{f[f'{p}_dst']}"] if f[f"{p}_we"] else [])
-            if p == "r_out" and f["dist_bm"]:
+            if p in dist and f[dist[p]]:
                 dest.append("distance of branches " + ",".join(
-                    str(b) for b in range(N_BRANCHES) if f["dist_bm"] >> b & 1))
+                    str(b) for b in range(N_BRANCHES) if f[dist[p]] >> b & 1))
             if dest:
                 parts.append(f"{p} -> {' + '.join(dest)}")
         return "; ".join(parts)
 
 
 def _operand_sources(sched: Schedule, zero: str) -> dict[str, list[tuple]]:
-    """Each operand port's multiplexer inputs: what it ever reads (unused arith ports read the
-    constant ``zero``), registers first, then core outputs, then constants."""
-    used = {key: set() for key in OPERANDS}
+    """Each operand port's multiplexer inputs: what it ever reads (ports an op does not read
+    take the constant ``zero``), registers first, then unit outputs, then constants."""
+    used = {key: set() for key in operand_fields(sched.units)}
     for node in sched.graph.nodes:
-        k = _CORE_KEY[node.op.core]
+        u = sched.unit_of(node)
         for i, p in enumerate(node.op.ports):
-            used[f"{k}_{p}"].add(sched.source(node, i))
-        if node.op.core == "arith":
-            for p in set("abc") - set(node.op.ports):
-                used[f"a_{p}"].add(("const", zero))
+            used[u.field(p)].add(sched.source(node, i))
+        for p in set(u.kind.operands) - set(node.op.ports):
+            used[u.field(p)].add(("const", zero))
     order = {"reg": 0, "port": 1, "const": 2}
     return {key: sorted(s, key=lambda v: (order[v[0]], str(v[1]).zfill(4)))
             for key, s in used.items()}
@@ -136,10 +143,19 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
     node_bits = _bits(len(graph.nodes))
     sources = _operand_sources(sched, zero)
     producer = graph.producer()
-    ports_used = {p for v in sched.trace for p in [_port_of(producer[v], v)]}
-    write_ports = [p for ps in WRITE_PORTS.values() for p in ps if p in ports_used]
-    layout = micro_layout({k: _bits(len(s)) for k, s in sources.items()}, reg_bits, node_bits,
-                          write_ports)
+    ports_used = {_port_of(sched, producer[v], v) for v in sched.trace}
+    write_ports = [p for p in sched.write_ports if p in ports_used]
+    dist_of = {}                     # distance value -> mask of the branches it belongs to
+    for b, ds in enumerate(graph.distances):
+        for v in ds:
+            dist_of[v] = dist_of.get(v, 0) | (1 << b)
+    for v in dist_of:
+        if len(sched.result_ports(producer[v])) != 1:
+            raise ValueError(f"joint distance {v} must come from a unit with one result")
+    dist_names = {sched.unit[producer[v].name] for v in dist_of}
+    dist_units = tuple(u for u in sched.units if u.name in dist_names)
+    layout = micro_layout(sched.units, {k: _bits(len(s)) for k, s in sources.items()},
+                          reg_bits, node_bits, write_ports, dist_units)
     empty = {k: 0 for k in layout.members}
     zero_sel = {k: s.index(("const", zero)) for k, s in sources.items() if ("const", zero) in s}
     words = [dict(empty, **zero_sel) for _ in range(sched.length)]
@@ -148,29 +164,20 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
         if v in regs:
             writers[regs[v]].add(INPUT_LATCH)
     index = {n.name: i for i, n in enumerate(graph.nodes)}
-    dist_of = {}                     # distance value -> mask of the branches it belongs to
-    for b, ds in enumerate(graph.distances):
-        for v in ds:
-            dist_of[v] = dist_of.get(v, 0) | (1 << b)
-    for v in dist_of:
-        if _port_of(producer[v], v) != "r_out":
-            raise ValueError(f"joint distance {v} must come from the arithmetic core")
     for node in graph.nodes:
         t = sched.issue[node.name]
-        k = _CORE_KEY[node.op.core]
+        u = sched.unit_of(node)
         w, sel = words[t], words[t - READ_AHEAD]
-        if node.op.core == "cordic":
-            mode, ori = node.op.value.value
-            w.update(c_nd=1, c_mode=mode, c_ori=ori)
-        else:
-            w.update(a_nd=1, a_op=node.op.value.value)
+        w[u.field("nd")] = 1
+        w.update({u.field(c): v for c, v in u.kind.control_values(node.op.value).items()})
         for i, p in enumerate(node.op.ports):
-            sel[f"{k}_{p}"] = sources[f"{k}_{p}"].index(sched.source(node, i))
+            sel[u.field(p)] = sources[u.field(p)].index(sched.source(node, i))
         d = words[sched.ready(node)]
-        d.update({f"{k}_due": 1, f"{k}_pol": POLICY[node.on_err], f"{k}_node": index[node.name]})
-        if node.outs[0] in dist_of and node.op.core == "arith":
-            d["dist_bm"] = dist_of[node.outs[0]]
-        for port, out in zip(WRITE_PORTS[node.op.core], node.outs):
+        d.update({u.field("due"): 1, u.field("pol"): POLICY[node.on_err],
+                  u.field("node"): index[node.name]})
+        if node.outs[0] in dist_of:
+            d[u.dist_field] = dist_of[node.outs[0]]
+        for port, out in zip(u.result_ports, node.outs):
             if out is None:
                 continue
             d[f"{port}_tr"] = 1
@@ -178,11 +185,12 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
                 d.update({f"{port}_we": 1, f"{port}_dst": regs[out]})
                 writers[regs[out]].add(port)
     order = write_ports + [INPUT_LATCH]
-    return Microcode(words=words, layout=layout, sources=sources, write_ports=write_ports,
+    return Microcode(words=words, layout=layout, units=sched.units, sources=sources,
+                     write_ports=write_ports,
                      writers=[sorted(s, key=order.index) for s in writers],
                      reg_bits=reg_bits, node_bits=node_bits,
-                     node_names=[n.name for n in graph.nodes])
+                     node_names=[n.name for n in graph.nodes], dist_units=dist_units)
 
 
-def _port_of(node, value) -> str:
-    return WRITE_PORTS[node.op.core][node.outs.index(value)]
+def _port_of(sched: Schedule, node, value) -> str:
+    return sched.result_ports(node)[node.outs.index(value)]

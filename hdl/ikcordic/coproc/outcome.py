@@ -1,10 +1,10 @@
 """What one computation of the co-processor ends with, as the host sees it: the CM's rules
 written once in Python, from the bit-exact model's evaluation of the graph.
 
-The rules (the RTL's CM in ``coproc.top`` implements them in hardware; the testbenches and the
+The rules (the RTL's CM in ``coproc.cm`` implements them in hardware; the testbenches and the
 bus model compare it with this): the first core ``err`` that a node's policy does not cover
-stops the CM in the cycle the result is due (a CORDIC result before an arith one in the same
-cycle): Err, ERR_CODE = unreachable or the node's code, no joints written, CYCLES up to that
+stops the CM in the cycle the result is due (the first unit of the table before the others
+in the same cycle): Err, ERR_CODE = unreachable or the node's code, no joints written, CYCLES up to that
 cycle. Without one, the pose check and the joint limits are decided at the end: a
 non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err and
 ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
@@ -36,10 +36,11 @@ class Outcome:
 def first_stop(top, errs: dict, row: int = 0) -> tuple[int, int] | None:
     """(cycle, node index) of the first uncovered core err of one evaluation, or None."""
     sched, graph = top.schedule, top.graph
+    order = {u.name: k for k, u in enumerate(sched.units)}
     stop = None
     for i, n in enumerate(graph.nodes):
         if n.on_err != "covered" and errs[n.name][row]:
-            key = (sched.ready(n), n.op.core != "cordic", i)
+            key = (sched.ready(n), order[sched.unit[n.name]], i)
             if stop is None or key < stop:
                 stop = key
     return None if stop is None else (stop[0], stop[2])

@@ -1,5 +1,8 @@
 """`ikcordic_top`: the co-processor of the paper's Fig. 8 (CM, IO, CORDIC core, arithmetic core).
 
+The cores are the execution units of ``cores.units`` (default: one of each kind, as in the
+paper); ``units=units(arith=2)`` builds a co-processor with two arithmetic cores.
+
 Everything specific to the IK comes from the data-flow graph through the schedule: the
 register file (registers shared by live range), the operand multiplexers, the microcode ROM,
 the trace RAM's layout and the register map. Nothing about the IK is written here.
@@ -32,17 +35,16 @@ from __future__ import annotations
 
 from amaranth.hdl import Module
 from amaranth.lib import wiring
-from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.cm import add_cm
+from ikcordic.coproc.hostbus import ADAPTER, LINES, HostBusSignature, bus_members
 from ikcordic.coproc.io import IO, add_host_bus
 from ikcordic.coproc.irq import add_irq
 from ikcordic.coproc.microcode import microcode
 from ikcordic.coproc.regmap import build_register_map
-from ikcordic.cores.arith import Arith
-from ikcordic.cores.cordic import Cordic
 from ikcordic.cores.fixed import CoreConfig
+from ikcordic.cores.units import DEFAULT_UNITS, Unit
 from ikcordic.ik.dataflow import const_codes
 from ikcordic.ik.ranges import check_ranges
 from ikcordic.ik.schedule import schedule
@@ -56,27 +58,25 @@ class IKCoprocessor(wiring.Component):
     """The IK co-processor for one robot and one core configuration."""
 
     def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig(), *,
-                 adapter_ports: bool = False):
+                 adapter_ports: bool = False, units: tuple[Unit, ...] = DEFAULT_UNITS):
         self.robot, self.cfg = robot, cfg
         # Also used as a descriptor (schedule, register map) without being elaborated.
         self._MustUse__silence = True
-        self.cordic = Cordic(cfg)
-        self.arith = Arith(cfg)
+        #: unit name -> its core (the submodule of that name)
+        self.cores = {u.name: u.kind.component(cfg) for u in units}
         self.graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
         self.ranges = check_ranges(self.graph, robot, cfg.fmt)
-        self.schedule = schedule(self.graph, {"cordic": self.cordic.latency,
-                                              "arith": self.arith.latency})
+        self.schedule = schedule(self.graph, {n: c.latency for n, c in self.cores.items()},
+                                 units)
         self.regmap = build_register_map(self.schedule, cfg, robot.constants_checksum())
         self.ucode = microcode(self.schedule)
         self.const_codes = const_codes(self.graph, cfg.fmt)
-        bw, ab = self.regmap.bus_width, self.regmap.addr_bits
         self.adapter_ports = adapter_ports
-        super().__init__({
-            "gab": In(ab), "gdb_w": In(bw), "gdb_r": Out(bw),
-            "cs": In(1), "rd": In(1), "wr": In(1), "hold": Out(1),
-            "start": In(1), "done": Out(1), "err": Out(1), "irq": Out(1),
-            **({"refuse": In(1), "fault": Out(1)} if adapter_ports else {}),
-        })
+        #: the host bus (``coproc.hostbus``), with a bus adapter's lines if ``adapter_ports``
+        self.bus_signature = HostBusSignature(self.regmap.addr_bits, self.regmap.bus_width,
+                                              adapter_ports)
+        super().__init__({**bus_members(self.regmap.addr_bits, self.regmap.bus_width),
+                          **LINES, **(ADAPTER if adapter_ports else {})})
 
     @property
     def cycles(self) -> int:
@@ -86,8 +86,8 @@ class IKCoprocessor(wiring.Component):
 
     def elaborate(self, platform):
         m = Module()
-        m.submodules.cordic = self.cordic
-        m.submodules.arith = self.arith
+        for name, core in self.cores.items():
+            m.submodules[name] = core
         io = IO.for_top(self)
         m.d.comb += [self.done.eq(io.done), self.err.eq(io.err)]
         start_req = add_cm(m, self, io)

@@ -30,6 +30,7 @@ import numpy as np
 
 from ikcordic.cores.arith import Op as ArithOp, arith_reference
 from ikcordic.cores.cordic import Function
+from ikcordic.cores.units import KINDS, UnitKind, kind_of
 
 __all__ = ["Op", "Node", "Graph", "GraphBuilder", "ON_ERR"]
 
@@ -52,23 +53,22 @@ class Op(enum.Enum):
     ADIST = ArithOp.ADIST
 
     @property
+    def kind(self) -> UnitKind:
+        """The kind of core that executes it (``cores.units``)."""
+        return kind_of(self.value)
+
+    @property
     def core(self) -> str:
-        return "cordic" if isinstance(self.value, Function) else "arith"
+        return self.kind.name
 
     @property
     def ports(self) -> str:
-        """The core input ports the arguments go to, in order (others get 0); the condition
-        of CNEG and SEL is always the arith core's port c."""
-        return "xyz" if self.core == "cordic" else _ARITH_PORTS[self.value]
+        """The core input ports the arguments go to, in order (others get 0)."""
+        return self.kind.op_ports(self.value)
 
     @property
     def arity(self) -> int:
         return len(self.ports)
-
-
-_ARITH_PORTS = {ArithOp.ADD: "ab", ArithOp.SUB: "ab", ArithOp.NEG: "a", ArithOp.MUL: "ab",
-                ArithOp.MAC: "abc", ArithOp.CNEG: "ac", ArithOp.SEL: "abc", ArithOp.ASUB: "ab",
-                ArithOp.ADIST: "ab"}
 
 
 #: What a CORDIC ``err`` (input outside the core's domain, or saturation) means at a node:
@@ -117,10 +117,10 @@ class Graph:
         return {o: n for n in self.nodes for o in n.outs if o is not None}
 
     def op_count(self) -> dict[str, int]:
-        c = {"cordic": 0, "arith": 0}
+        c = {k.name: 0 for k in KINDS}
         for n in self.nodes:
             c[n.op.core] += 1
-        c["total"] = c["cordic"] + c["arith"]
+        c["total"] = sum(c.values())
         return c
 
     def critical_path(self, latency: dict[str, int]) -> tuple[int, list[str]]:
@@ -272,12 +272,11 @@ def _arith_float(op: Op, a):
 
 # --- how graph ops map onto the cores (used by the bit-exact evaluation and the CM) -----------
 
-def arith_operands(node: Node, val: dict) -> dict[str, np.ndarray]:
-    """The values on the arith core's ports a, b, c for this node (0 where unused)."""
-    ports = node.op.ports
+def operands(node: Node, val: dict) -> dict[str, np.ndarray]:
+    """The values on the node's core input ports (0 on the ports its op does not read)."""
     some = val[node.args[0]]
-    out = {p: np.zeros_like(some) for p in "abc"}
-    for p, arg in zip(ports, node.args):
+    out = {p: np.zeros_like(some) for p in node.op.kind.operands}
+    for p, arg in zip(node.op.ports, node.args):
         out[p] = val[arg]
     return out
 
@@ -294,31 +293,26 @@ def const_codes(graph: Graph, fmt) -> dict[str, int]:
     return codes
 
 
-def eval_fixed(graph: Graph, cordic, arith, inputs: dict[str, np.ndarray],
+def eval_fixed(graph: Graph, cores: dict, inputs: dict[str, np.ndarray],
                stages: bool = False) -> tuple[dict, dict, dict]:
     """Bit-exact evaluation: every node through its core's ``model()``, vectorised over N.
+    ``cores``: kind name -> the core component whose model evaluates that kind's nodes.
 
     ``inputs`` are int64 codes. Returns (values, errs, node_stages): every value's code by
     name, per node the core's ``err``, and (with ``stages``) each node's pipeline registers.
     """
     n = len(next(iter(inputs.values())))
     val = {k: np.asarray(v, dtype=np.int64) for k, v in inputs.items()}
-    for k, c in const_codes(graph, cordic.cfg.fmt).items():
+    fmt = next(iter(cores.values())).cfg.fmt
+    for k, c in const_codes(graph, fmt).items():
         val[k] = np.full(n, c, dtype=np.int64)
     errs, node_stages = {}, {}
     for node in graph.nodes:
-        if node.op.core == "cordic":
-            mode, ori = node.op.value.value
-            x, y, z = (val[a] for a in node.args)
-            r = cordic.model(x, y, z, np.full(n, mode), np.full(n, ori))
-            res = (r.x, r.y, r.z)
-        else:
-            ops = arith_operands(node, val)
-            r = arith.model(np.full(n, node.op.value.value), ops["a"], ops["b"], ops["c"])
-            res = (r.r,)
-        errs[node.name] = np.asarray(r.err, dtype=bool)
+        kind = node.op.kind
+        res, err, regs = kind.evaluate(cores[kind.name], node.op.value, operands(node, val), n)
+        errs[node.name] = np.asarray(err, dtype=bool)
         if stages:
-            node_stages[node.name] = r.stages
+            node_stages[node.name] = regs
         for name, v in zip(node.outs, res):
             if name is not None:
                 val[name] = np.asarray(v, dtype=np.int64)

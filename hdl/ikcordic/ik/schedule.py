@@ -1,4 +1,4 @@
-"""List scheduling of a data-flow graph onto the two pipelined cores, and register allocation.
+"""List scheduling of a data-flow graph onto the pipelined cores, and register allocation.
 
 Timing model (what the CM hardware implements): a node issued in cycle t presents its
 operands on the core's inputs with ``nd`` during cycle t, from the CM's operand registers.
@@ -7,12 +7,12 @@ for a result due in cycle t - 1, straight from the core output that carries it (
 The core raises ``rdy`` in cycle t + L (L = the core's ``latency``) and the CM writes the
 result into the register file on that clock edge, so a dependent node can issue in cycle
 t + L + 1 (forwarded). Nothing issues in cycle 0: its operands would have to be loaded on the
-edge that latches the host's inputs. At most one CORDIC issue and one arithmetic issue per
-cycle; each core completes at most one operation per cycle, so the only constraint is the
-issue slot of each core.
+edge that latches the host's inputs. The cores are the execution units of ``cores.units``:
+at most one issue per unit per cycle; each completes at most one operation per cycle, so the
+only constraint is each unit's issue slot. A node may issue on any unit of its kind.
 
 The lower bound is the graph's critical path with L + 1 cycles per node (plus the first
-cycle); the list scheduler picks, each cycle and for each core, the ready node with the
+cycle); the list scheduler picks, each cycle and for each unit, the ready node with the
 longest path to the end.
 
 Register allocation: a value occupies a register of the file from the edge that writes it
@@ -31,14 +31,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ikcordic.cores.units import DEFAULT_UNITS, Unit
 from ikcordic.ik.dataflow import Graph, Node
 
-__all__ = ["Schedule", "schedule", "lower_bound", "READ_AHEAD", "WRITE_PORTS", "INPUT_LATCH"]
+__all__ = ["Schedule", "schedule", "lower_bound", "READ_AHEAD", "INPUT_LATCH"]
 
 #: Cycles between loading a node's operand registers and its issue.
 READ_AHEAD = 1
-#: The core outputs that write results, in the trace's order within a cycle.
-WRITE_PORTS = {"cordic": ("x_out", "y_out", "z_out"), "arith": ("r_out",)}
 #: The write source of the host's inputs (latched at Start).
 INPUT_LATCH = "latch"
 
@@ -46,8 +45,10 @@ INPUT_LATCH = "latch"
 @dataclass
 class Schedule:
     graph: Graph
-    latency: dict[str, int]        # core -> pipeline latency
+    units: tuple[Unit, ...]        # the execution units, in the table's order
+    latency: dict[str, int]        # unit name -> pipeline latency
     issue: dict[str, int]          # node name -> issue cycle
+    unit: dict[str, str]           # node name -> the unit it issues on
     length: int                    # cycles from the first cycle to the last write, inclusive
     #: value name -> register-file index, for the values read from the file
     registers: dict[str, int]
@@ -62,13 +63,29 @@ class Schedule:
 
     def ready(self, node: Node) -> int:
         """Cycle in which the node's results are written (rdy of its core)."""
-        return self.issue[node.name] + self.latency[node.op.core]
+        return self.issue[node.name] + self.latency[self.unit[node.name]]
+
+    def __post_init__(self):
+        self._by_name = {u.name: u for u in self.units}
+
+    def unit_of(self, node: Node) -> Unit:
+        return self._by_name[self.unit[node.name]]
+
+    def result_ports(self, node: Node) -> tuple[str, ...]:
+        """The unit outputs that carry the node's results (``node.outs`` order)."""
+        return self.unit_of(node).result_ports
+
+    @property
+    def write_ports(self) -> tuple[str, ...]:
+        """Every unit output that can write a result, in the trace's order within a cycle."""
+        return tuple(p for u in self.units for p in u.result_ports)
 
     def issues_at(self, cycle: int) -> dict[str, Node]:
-        return {n.op.core: n for n in self.graph.nodes if self.issue[n.name] == cycle}
+        """Unit name -> the node issued on it in ``cycle``."""
+        return {self.unit[n.name]: n for n in self.graph.nodes if self.issue[n.name] == cycle}
 
     def writes_at(self, cycle: int) -> dict[str, Node]:
-        return {n.op.core: n for n in self.graph.nodes if self.ready(n) == cycle}
+        return {self.unit[n.name]: n for n in self.graph.nodes if self.ready(n) == cycle}
 
     @property
     def ratio(self) -> float:
@@ -92,24 +109,33 @@ class Schedule:
             return ("const", arg)
         if (node.name, k) in self.forwarded:
             prod = self.graph.producer()[arg]
-            return ("port", WRITE_PORTS[prod.op.core][prod.outs.index(arg)])
+            return ("port", self.result_ports(prod)[prod.outs.index(arg)])
         return ("reg", self.registers[arg])
 
 
+def kind_latency(units, latency: dict[str, int]) -> dict[str, int]:
+    """Kind name -> the shortest latency of its units (what a node of the kind can take)."""
+    out: dict[str, int] = {}
+    for u in units:
+        out[u.kind.name] = min(out.get(u.kind.name, latency[u.name]), latency[u.name])
+    return out
+
+
 def lower_bound(graph: Graph, latency: dict[str, int]) -> tuple[int, list[str]]:
-    step = {core: lat + 1 for core, lat in latency.items()}
+    """``latency``: kind name -> latency."""
+    step = {kind: lat + 1 for kind, lat in latency.items()}
     bound, path = graph.critical_path(step)
     return READ_AHEAD + bound, path
 
 
 def _writes(graph: Graph, sched: Schedule):
-    """(cycle, core output, value) of every result, in trace order."""
+    """(cycle, unit output, value) of every result, in trace order."""
     out = []
     for n in graph.nodes:
-        for port, v in zip(WRITE_PORTS[n.op.core], n.outs):
+        for port, v in zip(sched.result_ports(n), n.outs):
             if v is not None:
                 out.append((sched.ready(n), port, v))
-    order = {p: i for i, p in enumerate(WRITE_PORTS["cordic"] + WRITE_PORTS["arith"])}
+    order = {p: i for i, p in enumerate(sched.write_ports)}
     return sorted(out, key=lambda w: (w[0], order[w[1]]))
 
 
@@ -143,7 +169,7 @@ def _allocate(graph: Graph, sched: Schedule) -> dict[str, int]:
     for n in graph.nodes:
         for k, (p, a) in enumerate(zip(n.op.ports, n.args)):
             if (n.name, k) not in sched.forwarded and a not in graph.consts:
-                readers.setdefault(a, set()).add((n.op.core, p))
+                readers.setdefault(a, set()).add((sched.unit[n.name], p))
     free_at: list[int] = []            # register -> cycle after which it is free
     writers: list[set] = []
     port_regs: dict[tuple, set] = {}
@@ -169,8 +195,15 @@ def _allocate(graph: Graph, sched: Schedule) -> dict[str, int]:
     return regs
 
 
-def schedule(graph: Graph, latency: dict[str, int]) -> Schedule:
-    step = {core: lat + 1 for core, lat in latency.items()}
+def schedule(graph: Graph, latency: dict[str, int],
+             units: tuple[Unit, ...] = DEFAULT_UNITS) -> Schedule:
+    """``latency``: unit name -> its pipeline latency. Each unit of ``units`` takes one issue
+    per cycle; a node goes to the first free unit of its kind."""
+    missing = {n.op.core for n in graph.nodes} - {u.kind.name for u in units}
+    if missing:
+        raise ValueError(f"no execution unit for the graph's {', '.join(sorted(missing))} ops")
+    by_kind = kind_latency(units, latency)
+    step = {kind: lat + 1 for kind, lat in by_kind.items()}
     producer = graph.producer()
     consumers: dict[str, list[Node]] = {n.name: [] for n in graph.nodes}
     for n in graph.nodes:
@@ -184,26 +217,28 @@ def schedule(graph: Graph, latency: dict[str, int]) -> Schedule:
                                              default=0)
     earliest = {n.name: READ_AHEAD for n in graph.nodes}
     issue: dict[str, int] = {}
+    on: dict[str, str] = {}
     pending = list(graph.nodes)
     cycle = READ_AHEAD
     while pending:
         taken = set()
         for n in sorted(pending, key=lambda n: (-tail[n.name], graph.nodes.index(n))):
-            core = n.op.core
-            if core in taken or earliest[n.name] > cycle:
+            free = [u for u in units if u.kind.name == n.op.core and u.name not in taken]
+            if not free or earliest[n.name] > cycle:
                 continue
             if any(a in producer and producer[a].name not in issue for a in n.args):
                 continue
-            issue[n.name] = cycle
-            taken.add(core)
+            unit = free[0]
+            issue[n.name], on[n.name] = cycle, unit.name
+            taken.add(unit.name)
             for c in consumers[n.name]:
-                earliest[c.name] = max(earliest[c.name], cycle + step[core])
+                earliest[c.name] = max(earliest[c.name], cycle + latency[unit.name] + 1)
         pending = [n for n in pending if n.name not in issue]
         cycle += 1
-    length = max(issue[n.name] + latency[n.op.core] for n in graph.nodes) + 1
-    bound, path = lower_bound(graph, latency)
-    sched = Schedule(graph=graph, latency=dict(latency), issue=issue, length=length,
-                     registers={}, bound=bound, critical_path=path)
+    length = max(issue[n.name] + latency[on[n.name]] for n in graph.nodes) + 1
+    bound, path = lower_bound(graph, by_kind)
+    sched = Schedule(graph=graph, units=tuple(units), latency=dict(latency), issue=issue,
+                     unit=on, length=length, registers={}, bound=bound, critical_path=path)
     sched.live, sched.forwarded = _live_ranges(graph, sched)
     sched.registers = _allocate(graph, sched)
     sched.trace = {v: i for i, (_, _, v) in enumerate(_writes(graph, sched))}

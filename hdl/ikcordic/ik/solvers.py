@@ -26,6 +26,7 @@ import numpy as np
 
 from ikcordic.branches import N_BRANCHES, choose
 from ikcordic.cores.fixed import CoreConfig
+from ikcordic.cores.units import KINDS
 from ikcordic.ik.dataflow import Graph, eval_fixed, eval_float
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS, build_ik_graph
 from ikcordic.model.fk import pose_to_vector
@@ -204,15 +205,12 @@ class FixedSolver:
     """Bit-exact IK for one robot and configuration (graph and core models built once)."""
 
     def __init__(self, robot: Robot, cfg: CoreConfig | None = None):
-        from ikcordic.cores.arith import Arith
-        from ikcordic.cores.cordic import Cordic
         self.robot, self.cfg = robot, cfg or CoreConfig()
         self.graph = fixed_graph(robot, self.cfg)
-        self.cordic, self.arith = Cordic(self.cfg), Arith(self.cfg)
+        self.cores = {k.name: k.component(self.cfg) for k in KINDS}
 
     def solve_codes(self, codes, valid, stages=False) -> GraphIKResult:
-        values, errs, node_stages = eval_fixed(self.graph, self.cordic, self.arith, codes,
-                                               stages)
+        values, errs, node_stages = eval_fixed(self.graph, self.cores, codes, stages)
         res = _result(self.graph, values, errs, valid, self.cfg.fmt.to_float)
         res.stages = node_stages
         return res

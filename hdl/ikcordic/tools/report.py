@@ -41,7 +41,7 @@ FIGURES = ("fig10_joints.png", "fig11_path.png", "ee_error.png", "cordic_error.p
 FULL = dict(circle_points=400, cordic_n=4000, guard_n=20000, system_points=400)
 QUICK = dict(circle_points=16, cordic_n=300, guard_n=300, system_points=2)
 
-CORE_COLOUR = {"cordic": "tab:blue", "arith": "tab:orange"}
+KIND_COLOUR = {"cordic": "tab:blue", "arith": "tab:orange"}     # by cores.units kind name
 
 
 def _pyplot():
@@ -213,13 +213,14 @@ def schedule_gantt(plt, robot: Robot, cfg: CoreConfig, path: Path) -> None:
     top = IKCoprocessor(robot, cfg)
     s = top.schedule
     crit = set(s.critical_path)
-    nodes = sorted(s.graph.nodes, key=lambda n: (s.issue[n.name], n.op.core))
+    row = {u.name: k for k, u in enumerate(s.units)}
+    nodes = sorted(s.graph.nodes, key=lambda n: (s.issue[n.name], row[s.unit[n.name]]))
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(13, 12), sharex=True,
                                  gridspec_kw={"height_ratios": [9, 1]})
     for i, n in enumerate(nodes):
         t0, t1 = s.issue[n.name], s.ready(n)
         on = n.name in crit
-        a1.barh(i, t1 - t0 + 1, left=t0, height=0.7, color=CORE_COLOUR[n.op.core],
+        a1.barh(i, t1 - t0 + 1, left=t0, height=0.7, color=KIND_COLOUR[n.op.core],
                 alpha=0.9 if on else 0.45, edgecolor="red" if on else "none",
                 linewidth=1.5 if on else 0)
         a1.plot([t0], [i], "k|", ms=6)
@@ -230,22 +231,22 @@ def schedule_gantt(plt, robot: Robot, cfg: CoreConfig, path: Path) -> None:
             lab.set_color("red")
     a1.invert_yaxis()
     a1.set_ylabel("operation (issue | ... result written)")
-    handles = [plt.Rectangle((0, 0), 1, 1, color=c, alpha=0.7) for c in CORE_COLOUR.values()]
+    kinds = list(dict.fromkeys(u.kind for u in s.units))
+    handles = [plt.Rectangle((0, 0), 1, 1, color=KIND_COLOUR[k.name], alpha=0.7) for k in kinds]
     handles.append(plt.Rectangle((0, 0), 1, 1, fc="white", ec="red", lw=1.5))
-    a1.legend(handles, [f"CORDIC core (latency {s.latency['cordic']})",
-                        f"arithmetic core (latency {s.latency['arith']})",
-                        f"critical path ({len(s.critical_path)} ops, bound {s.bound} cycles)"],
+    lat = {u.kind: s.latency[u.name] for u in reversed(s.units)}
+    a1.legend(handles, [f"{k.title} (latency {lat[k]})" for k in kinds] +
+              [f"critical path ({len(s.critical_path)} ops, bound {s.bound} cycles)"],
               loc="upper right", fontsize=8)
-    a1.set_title(f"CM microcode: {len(nodes)} operations on two pipelined cores, schedule "
-                 f"{s.length} cycles (lower bound {s.bound}); Start→End {top.cycles} cycles "
-                 "incl. latch and finish")
-    for row, core in enumerate(("cordic", "arith")):
-        for n in s.graph.nodes:
-            if n.op.core == core:
-                t = s.issue[n.name]
-                a2.barh(row, 1, left=t, height=0.8, color=CORE_COLOUR[core],
-                        edgecolor="red" if n.name in crit else "none", linewidth=1.2)
-    a2.set_yticks([0, 1]), a2.set_yticklabels(["CORDIC issue", "arith issue"])
+    a1.set_title(f"CM microcode: {len(nodes)} operations on {len(s.units)} pipelined cores, "
+                 f"schedule {s.length} cycles (lower bound {s.bound}); Start→End {top.cycles} "
+                 "cycles incl. latch and finish")
+    for n in s.graph.nodes:
+        a2.barh(row[s.unit[n.name]], 1, left=s.issue[n.name], height=0.8,
+                color=KIND_COLOUR[n.op.core],
+                edgecolor="red" if n.name in crit else "none", linewidth=1.2)
+    a2.set_yticks(range(len(s.units)))
+    a2.set_yticklabels([f"{u.name} issue" for u in s.units])
     a2.invert_yaxis()
     a2.set_xlabel("cycle after the Start latch")
     a2.set_xlim(-1, s.length + 1)
