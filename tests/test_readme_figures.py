@@ -42,6 +42,16 @@ def find(pattern: str, what: str, flags: int = 0) -> re.Match:
     return m
 
 
+def test_two_arith_variant_figures():
+    """The schedule section's second-arithmetic-core variant: its schedule and Start -> End."""
+    from ikcordic.cores.units import units
+    m = find(r"units=units\(arith=2\)\)`.*?schedules in \*\*(\d+)\*\* cycles, \*\*(\d+)\*\* "
+             r"Start → End", "two-arith variant's figures", re.S)
+    t = IKCoprocessor(Robot.load("paper"), CoreConfig(), units=units(arith=2))
+    assert (int(m[1]), int(m[2])) == (t.schedule.length, t.cycles), \
+        f"README: two-arith variant {m[1]}/{m[2]}, the design's {t.schedule.length}/{t.cycles}"
+
+
 def test_schedule_table():
     """### Schedule and timing (default Q3.12 configuration): bound, microcode, Start -> End."""
     find(r"### Schedule and timing \(default Q3\.12 configuration\)", "schedule section")

@@ -4,7 +4,8 @@
 // 16-bit register behind a 32-bit bus cannot sit at a 2-byte stride here, because PicoRV32
 // puts only word addresses on its bus (mem_addr[1:0] = 0 for every load), so the halfword a
 // load wants is not visible outside the CPU. Stores must cover the low halfword
-// (wstrb[1:0] = 2'b11: sh or sw at base + 4 a); any other store is not passed on and sets
+// (every byte lane of the register's DATA_BITS; wstrb[1:0] = 2'b11 for 16 bits: sh or sw at
+// base + 4 a); any other store is not passed on and sets
 // `misuse` (sticky), which the testbench reports.
 //
 // Timing, as the paper's AT91M40800 with programmable wait states drives the bus (and as
@@ -14,7 +15,8 @@
 // clock after the strobe drops, with gdb_r as it was at the strobe's last edge.
 module ikc_bridge #(
     parameter integer WAIT_STATES = 3,
-    parameter integer ADDR_BITS = 9
+    parameter integer ADDR_BITS = 9,
+    parameter integer DATA_BITS = 16      // below 32
 ) (
     input  wire                 clk,
     input  wire                 rst,
@@ -27,8 +29,8 @@ module ikc_bridge #(
     output reg  [31:0]          rdata,
     // co-processor side
     output reg  [ADDR_BITS-1:0] gab,
-    output reg  [15:0]          gdb_w,
-    input  wire [15:0]          gdb_r,
+    output reg  [DATA_BITS-1:0] gdb_w,
+    input  wire [DATA_BITS-1:0] gdb_r,
     output reg                  cs,
     output reg                  rd,
     output reg                  wr,
@@ -36,6 +38,7 @@ module ikc_bridge #(
     output reg                  misuse
 );
     localparam IDLE = 2'd0, STROBE = 2'd1, ACK = 2'd2;
+    localparam integer LANES = (DATA_BITS + 7) / 8;     // byte lanes a store must cover
     reg [1:0] state;
     reg [7:0] edges;     // edges the strobe has been high for, less one
 
@@ -45,7 +48,7 @@ module ikc_bridge #(
             ready <= 1'b0;
             rdata <= 32'd0;
             gab <= {ADDR_BITS{1'b0}};
-            gdb_w <= 16'd0;
+            gdb_w <= {DATA_BITS{1'b0}};
             {cs, rd, wr} <= 3'b000;
             edges <= 8'd0;
             misuse <= 1'b0;
@@ -54,13 +57,13 @@ module ikc_bridge #(
             case (state)
                 IDLE:
                     if (valid) begin
-                        if (wstrb != 4'b0000 && wstrb[1:0] != 2'b11) begin
-                            misuse <= 1'b1;       // not a store of the low halfword: dropped
+                        if (wstrb != 4'b0000 && wstrb[LANES-1:0] != {LANES{1'b1}}) begin
+                            misuse <= 1'b1;       // not a store of the register's lanes: dropped
                             ready <= 1'b1;
                             state <= ACK;
                         end else begin
                             gab <= addr[ADDR_BITS+1:2];
-                            gdb_w <= wdata[15:0];
+                            gdb_w <= wdata[DATA_BITS-1:0];
                             cs <= 1'b1;
                             rd <= wstrb == 4'b0000;
                             wr <= wstrb != 4'b0000;
@@ -71,7 +74,7 @@ module ikc_bridge #(
                 STROBE:
                     if (edges >= WAIT_STATES && !hold) begin
                         {cs, rd, wr} <= 3'b000;
-                        rdata <= {16'd0, gdb_r};
+                        rdata <= {{(32-DATA_BITS){1'b0}}, gdb_r};
                         ready <= 1'b1;
                         state <= ACK;
                     end else if (edges != 8'hFF) begin

@@ -22,6 +22,10 @@ module system_axil_top #(
     parameter [31:0] RESULT_BASE = 32'h2000_0000,
     parameter [31:0] IRQ_VECTOR = 32'h0000_0010,
     parameter integer IKC_IRQ = 3,
+    // the co-processor's host bus (gen/regmap.json's addr_bits and bus_width; passed by
+    // ikcordic.simulate.system)
+    parameter integer IKC_ADDR_BITS = 9,
+    parameter integer IKC_DATA_BITS = 16,
     parameter integer WAIT_STATES = 3,      // unused: the wrapper's timing is its own
     parameter integer COPROC = 1            // unused: always with the co-processor
 ) (
@@ -36,9 +40,9 @@ module system_axil_top #(
     output wire        ikc_rd,
     output wire        ikc_wr,
     output wire        ikc_hold,
-    output wire [8:0]  ikc_gab,
-    output wire [15:0] ikc_gdb_w,
-    output wire [15:0] ikc_gdb_r,
+    output wire [IKC_ADDR_BITS-1:0] ikc_gab,
+    output wire [IKC_DATA_BITS-1:0] ikc_gdb_w,
+    output wire [IKC_DATA_BITS-1:0] ikc_gdb_r,
     output wire        ikc_done,
     output wire        ikc_err,
     output wire        ikc_irq,
@@ -47,7 +51,7 @@ module system_axil_top #(
     output reg  [31:0] fault_addr,
     output wire        trap
 );
-    localparam [31:0] IKC_SPAN = 32'd4 << 9;    // 2^9 registers, one per word
+    localparam [31:0] IKC_SPAN = 32'd4 << IKC_ADDR_BITS;    // a register per word
     localparam [31:0] RESULT_SPAN = 32'd12;     // data, mark, exit
     localparam integer N = 3;                   // 0 RAM, 1 co-processor, 2 result port
 

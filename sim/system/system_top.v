@@ -22,6 +22,10 @@ module system_top #(
     parameter [31:0] RESULT_BASE = 32'h2000_0000,
     parameter [31:0] IRQ_VECTOR = 32'h0000_0010,
     parameter integer IKC_IRQ = 3,
+    // the co-processor's host bus (gen/regmap.json's addr_bits and bus_width; passed by
+    // ikcordic.simulate.system)
+    parameter integer IKC_ADDR_BITS = 9,
+    parameter integer IKC_DATA_BITS = 16,
     parameter integer WAIT_STATES = 3,
     parameter integer COPROC = 1
 ) (
@@ -38,9 +42,9 @@ module system_top #(
     output wire        ikc_rd,
     output wire        ikc_wr,
     output wire        ikc_hold,
-    output wire [8:0]  ikc_gab,
-    output wire [15:0] ikc_gdb_w,
-    output wire [15:0] ikc_gdb_r,
+    output wire [IKC_ADDR_BITS-1:0] ikc_gab,
+    output wire [IKC_DATA_BITS-1:0] ikc_gdb_w,
+    output wire [IKC_DATA_BITS-1:0] ikc_gdb_r,
     output wire        ikc_done,
     output wire        ikc_err,
     output wire        ikc_irq,
@@ -50,7 +54,7 @@ module system_top #(
     output wire        trap
 );
     localparam integer RAM_WORDS = RAM_BYTES / 4;
-    localparam [31:0] IKC_SPAN = 32'd4 << 9;      // 2^9 registers, one per word
+    localparam [31:0] IKC_SPAN = 32'd4 << IKC_ADDR_BITS;      // a register per word
     localparam [31:0] RESULT_SPAN = 32'd12;     // data, mark, exit
 
     wire        mem_valid, mem_instr;
@@ -96,7 +100,8 @@ module system_top #(
     // by CONTROL.START, as the README's host sequence does.
     wire        bridge_ready;
     wire [31:0] bridge_rdata;
-    ikc_bridge #(.WAIT_STATES(WAIT_STATES), .ADDR_BITS(9)) bridge (
+    ikc_bridge #(.WAIT_STATES(WAIT_STATES), .ADDR_BITS(IKC_ADDR_BITS),
+                 .DATA_BITS(IKC_DATA_BITS)) bridge (
         .clk(clk), .rst(rst),
         .valid(mem_valid && ikc_sel && !bridge_ready), .addr(mem_addr - IKC_BASE),
         .wdata(mem_wdata), .wstrb(mem_wstrb), .ready(bridge_ready), .rdata(bridge_rdata),
@@ -111,7 +116,7 @@ module system_top #(
                 .start(1'b0), .done(ikc_done), .err(ikc_err), .irq(ikc_irq)
             );
         end else begin : without_coproc
-            assign ikc_gdb_r = 16'd0;
+            assign ikc_gdb_r = {IKC_DATA_BITS{1'b0}};
             assign ikc_hold = 1'b0;
             assign ikc_done = 1'b0;
             assign ikc_err = 1'b0;

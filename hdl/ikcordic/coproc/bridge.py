@@ -23,6 +23,7 @@ from amaranth.hdl import Module, Mux, Signal
 from amaranth.lib import data, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from ikcordic.coproc.hostbus import HostBusSignature
 from ikcordic.coproc.regmap import RegisterMap
 
 __all__ = ["DATA_WIDTH", "LANES", "NativeBridge", "BridgedCoprocessor", "add_bridged_coprocessor",
@@ -50,7 +51,7 @@ def needed_lanes(regmap: RegisterMap) -> int:
 
 class NativeBridge(wiring.Component):
     """``req`` (address, write, data, byte lanes) in, ``resp`` (data, error, write) out; the
-    other ports go to an ``IKCoprocessor(..., adapter_ports=True)`` of the same names."""
+    other ports are the host bus with the adapter lines, flipped (``native_signature``)."""
 
     def __init__(self, regmap: RegisterMap, width: int):
         self.regmap, self.width = regmap, width
@@ -59,10 +60,10 @@ class NativeBridge(wiring.Component):
             raise ValueError(f"{bw}-bit registers do not fit a {DATA_WIDTH}-bit bus")
         req = data.StructLayout({"addr": ab, "write": 1, "data": DATA_WIDTH, "sel": LANES})
         resp = data.StructLayout({"data": DATA_WIDTH, "error": 1, "write": 1})
+        self.native_signature = HostBusSignature(ab, bw, adapter=True).flip()
         super().__init__({
             "req": In(stream.Signature(req)), "resp": Out(stream.Signature(resp)),
-            "gab": Out(ab), "gdb_w": Out(bw), "gdb_r": In(bw), "cs": Out(1), "rd": Out(1),
-            "wr": Out(1), "hold": In(1), "refuse": Out(1), "fault": In(1),
+            **self.native_signature.members,
         })
 
     def elaborate(self, platform):
@@ -131,9 +132,6 @@ class BridgedCoprocessor(wiring.Component):
         raise NotImplementedError
 
 
-NATIVE_PORTS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "refuse", "fault")
-
-
 def add_bridged_coprocessor(m, coproc) -> NativeBridge:
     """``coproc`` (an ``IKCoprocessor(..., adapter_ports=True)``) and a bridge to it as
     submodules of ``m``; its start pin tied low (a wrapper starts through CONTROL.START).
@@ -143,8 +141,10 @@ def add_bridged_coprocessor(m, coproc) -> NativeBridge:
     bridge = NativeBridge(coproc.regmap, coproc.cfg.width)
     m.submodules.coproc = coproc
     m.submodules.bridge = bridge
-    for name in NATIVE_PORTS:
+    # the signature's members in their order (``wiring.connect`` takes them sorted by name: the
+    # same logic, another numbering of the wires in the generated Verilog)
+    for name, member in bridge.native_signature.members.items():
         a, b = getattr(bridge, name), getattr(coproc, name)
-        m.d.comb += b.eq(a) if bridge.signature.members[name].flow == Out else a.eq(b)
+        m.d.comb += b.eq(a) if member.flow == Out else a.eq(b)
     m.d.comb += coproc.start.eq(0)
     return bridge

@@ -24,8 +24,8 @@ __all__ = ["Chooser", "add_chooser", "add_running_max", "add_tournament"]
 
 #: The tournament's group sizes per CHOOSE cycle (a register after each cycle): a group's
 #: winner is found from every pairwise comparison in it, all side by side, so a cycle holds
-#: one 16-bit compare whatever its group size (two compares in a row, a tree's two levels,
-#: were 13.4 ns on ECP5-6 in one route).
+#: one 16-bit compare whatever its group size (a compare tree would put two compares in a row
+#: into one cycle, longer than the rest of the design's paths).
 GROUPS_PER_CYCLE = (2, 4)
 #: The CM's CHOOSE cycles.
 CHOOSE_CYCLES = len(GROUPS_PER_CYCLE)
@@ -45,16 +45,15 @@ class Chooser:
         self.step = Signal(name="choose_step")
 
 
-def add_chooser(m, top, io, run, distances, clear) -> Chooser:
+def add_chooser(m, width: int, run, distances, out_of_limits, clear) -> Chooser:
     """``distances``: (result, branch mask) of each unit output that writes joint distances
-    (the mask is its microcode field); ``clear``: Start."""
-    ch = Chooser(top.cfg.width)
+    (the mask is its microcode field); ``out_of_limits``: per branch, a bit high where the
+    branch violates a joint limit (None: the robot has no limits); ``clear``: Start."""
+    ch = Chooser(width)
     add_running_max(m, ch, run, distances, clear)
-    graph, regs, w = top.graph, top.schedule.registers, top.cfg.width
-    out = graph.masks.get("out_of_limits")
-    m.d.comb += ch.feasible.eq(Const((1 << N_BRANCHES) - 1, N_BRANCHES) if out is None
-                               else ~Cat(*(io.file[regs[v]][w - 1] for v in out)))
-    add_tournament(m, ch, w)
+    m.d.comb += ch.feasible.eq(Const((1 << N_BRANCHES) - 1, N_BRANCHES) if out_of_limits is None
+                               else ~Cat(*out_of_limits))
+    add_tournament(m, ch, width)
     return ch
 
 

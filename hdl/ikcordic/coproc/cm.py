@@ -50,8 +50,12 @@ def add_cm(m, top, io) -> Signal:
                     m.d.sync += io.file[r].eq(outs[port])
     _write_trace(m, top, io, word, run, outs)
     starting = Signal(name="cm_starting")           # the Start edge, in IDLE
+    regs, graph, w = top.schedule.registers, top.graph, top.cfg.width
+    sign = lambda value: io.file[regs[value]][w - 1]       # noqa: E731  a flag value < 0
     distances = [(outs[u.result_ports[0]], word[u.dist_field]) for u in ucode.dist_units]
-    chooser = add_chooser(m, top, io, run, distances, clear=starting)
+    limits = graph.masks.get("out_of_limits")
+    chooser = add_chooser(m, w, run, distances, limits and [sign(v) for v in limits],
+                          clear=starting)
     chosen, feasible_any = chooser.index, chooser.any
 
     # Error checks on the results due in this cycle; the first unit in the table reports
@@ -67,8 +71,6 @@ def add_cm(m, top, io) -> Signal:
     m.d.sync += start_prev.eq(top.start)
     m.d.comb += start_req.eq((top.start & ~start_prev) | io.write_start)
 
-    regs, graph, w = top.schedule.registers, top.graph, top.cfg.width
-    sign = lambda value: io.file[regs[value]][w - 1]       # noqa: E731  a flag value < 0
     m.d.sync += flush.eq(0)
     with m.FSM(name="cm"):
         with m.State("IDLE"):

@@ -13,7 +13,7 @@ from __future__ import annotations
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-__all__ = ["HostBusSignature", "LINES", "ADAPTER", "bus_members", "BusView"]
+__all__ = ["HostBusSignature", "LINES", "ADAPTER", "bus_members"]
 
 
 def bus_members(addr_bits: int, data_bits: int) -> dict:
@@ -39,13 +39,3 @@ class HostBusSignature(wiring.Signature):
     def __init__(self, addr_bits: int, data_bits: int, adapter: bool = False):
         self.addr_bits, self.data_bits, self.adapter = addr_bits, data_bits, adapter
         super().__init__({**bus_members(addr_bits, data_bits), **(ADAPTER if adapter else {})})
-
-
-class BusView:
-    """``obj``'s ports of ``signature`` as an interface of their own, for ``wiring.connect``
-    (a component whose bus ports are members of its own flat signature)."""
-
-    def __init__(self, obj, signature: wiring.Signature):
-        self.signature = signature
-        for name in signature.members:
-            setattr(self, name, getattr(obj, name))

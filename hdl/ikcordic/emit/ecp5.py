@@ -48,6 +48,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+from ikcordic.coproc.hostbus import LINES, bus_members
 from ikcordic.emit import DESIGN_FILE, EmitError
 from ikcordic.emit.docsections import write_results
 from ikcordic.emit.handoff import Port, parse_ports
@@ -99,7 +100,8 @@ ULX3S_SITES = {
     **ULX3S_GPIO,
 }
 
-HOST_BUS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "start", "done", "err", "irq")
+#: the native top's host bus and lines, in the order they are laid on the header
+HOST_BUS = tuple(bus_members(1, 1)) + tuple(LINES)
 DESIGNS = ("ikcordic_top", "ikcordic_axil", "ikcordic_wb", "cordic", "arith")
 CLOCK_PORT, RESET_PORT = "clk", "rst"
 RESET_BUTTON = "btn[1]"

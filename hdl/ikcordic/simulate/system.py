@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import hashlib
 import importlib.metadata
+import json
 import re
 import shutil
 import struct
@@ -150,6 +151,13 @@ def build_firmware(root: Path, out: Path) -> dict[str, Path]:
     return images
 
 
+def _host_bus_params(root: Path) -> dict[str, int]:
+    """The co-processor's host-bus widths for the system tops, from the register map it was
+    generated with (gen/regmap.json)."""
+    doc = json.loads((root / "gen" / "regmap.json").read_text())
+    return {"IKC_ADDR_BITS": doc["addr_bits"], "IKC_DATA_BITS": doc["bus_width"]}
+
+
 def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True,
                 bus: str = "native") -> Path:
     """The Verilator executable of the system (reused while its inputs are unchanged). With
@@ -167,7 +175,8 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
     params = {"RAM_BASE": mm["RAM_BASE"], "RAM_BYTES": mm["RAM_BYTES"],
               "IKC_BASE": mm["IKC_BASE"], "RESULT_BASE": mm["RESULT_BASE"],
               "IRQ_VECTOR": mm["IRQ_VECTOR"], "IKC_IRQ": mm["IKC_IRQ"],
-              "WAIT_STATES": wait_states, "COPROC": int(coproc)}
+              "WAIT_STATES": wait_states, "COPROC": int(coproc),
+              **_host_bus_params(root)}
     if not coproc:
         del files["coproc"]
     digest = hashlib.sha256(b"".join(p.read_bytes() for p in files.values()) + repr(
