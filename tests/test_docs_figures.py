@@ -199,3 +199,93 @@ def test_a_wrong_figure_is_caught(monkeypatch):
     monkeypatch.setitem(DOCS, "cordic", bad)
     with pytest.raises(AssertionError, match="latency 27"):
         test_cordic_latency()
+
+
+# --- docs/fpga_ecp5.md ----------------------------------------------------------------------
+
+def test_ecp5_cycles_and_pins():
+    from ikcordic.emit.ecp5 import HOST_BUS, header_pins
+    m = find("fpga_ecp5", r"`IKCoprocessor\(Robot\.load\('paper'\)\)\.cycles`, (\d+) cycles\)",
+             "report's cycles")
+    assert int(m[1]) == top().cycles, f"docs/fpga_ecp5.md: {m[1]} cycles, the design's {top().cycles}"
+    p = ports("ikcordic_top")
+    m = find("fpga_ecp5", r"The header has (\d+)\s+pins \(`gp\[0\.\.(\d+)\]`, `gn\[0\.\.\d+\]`\); "
+             r"the bus has (\d+) \+ (\d+) \+ (\d+) \+ (\d+) = \*\*(\d+) bits \(with `irq`\)",
+             "header and bus bits", re.DOTALL)
+    pins = header_pins()
+    assert int(m[1]) == len(pins) and int(m[2]) == len(pins) // 2 - 1, m[0]
+    singles = sum(p[n] for n in HOST_BUS if p[n] == 1)
+    assert [int(g) for g in m.groups()[2:6]] == [p["gab"], p["gdb_w"], p["gdb_r"], singles], \
+        f"docs/fpga_ecp5.md: {m[0]!r}; the top's host bus: gab {p['gab']}, gdb_w {p['gdb_w']}, " \
+        f"gdb_r {p['gdb_r']}, {singles} single bits"
+    bits = sum(p[n] for n in HOST_BUS)
+    assert int(m[7]) == bits == sum(int(g) for g in m.groups()[2:6]), m[0]
+    m = find("fpga_ecp5", r"\(`gp\[0\]`\.\.`(gp\[\d+\])`; the last (\w+) pins stay free\)",
+             "the last pin used")
+    words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+             "eight": 8, "nine": 9}
+    assert m[1] == pins[bits - 1][0] and words[m[2]] == len(pins) - bits, \
+        f"docs/fpga_ecp5.md: {m[0]}; {bits} bits end on {pins[bits - 1][0]}, " \
+        f"{len(pins) - bits} pins free"
+    m = find("fpga_ecp5", r"\(`cordic`, `arith`\) have more port bits \((\d+) and (\d+)\)",
+             "the cores' port bits")
+    assert (int(m[1]), int(m[2])) == (sum(ports("cordic").values()), sum(ports("arith").values()))
+
+
+def test_ecp5_what_the_numbers_say():
+    from ikcordic.emit.ecp5 import BOARD_OSCILLATOR_MHZ
+    fmax = float(ecp5("ikcordic_top", "Fmax (MHz)"))
+    cycles = top().cycles
+    m = find("fpga_ecp5", r"\*\*The co-processor closes at ([\d.]+) MHz\*\* .*? oscillator has a "
+             r"([\d.]+)x margin\. One\s+IK \((\d+) cycles Start to `done`.*?takes\s+\*\*([\d.]+) us\*\* "
+             r"at the measured Fmax, ([\d.]+) us at (\d+) MHz", "top's Fmax bullet", re.DOTALL)
+    assert m[1] == ecp5("ikcordic_top", "Fmax (MHz)"), \
+        f"docs/fpga_ecp5.md: top {m[1]} MHz, the generated table: {fmax}"
+    assert float(m[6]) == BOARD_OSCILLATOR_MHZ and same(m[2], fmax / BOARD_OSCILLATOR_MHZ), m[0]
+    assert int(m[3]) == cycles, f"docs/fpga_ecp5.md: {m[3]} cycles, the design's {cycles}"
+    assert same(m[4], cycles / fmax) and same(m[5], cycles / BOARD_OSCILLATOR_MHZ), m[0]
+    assert ecp5("ikcordic_top", "us per IK") == f"{m[4]} ({cycles} cycles)"
+    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is the chooser's running maximum",
+             "critical path delay")
+    assert same(m[1], 1000 / fmax) and "`bmax0[" in ecp5("ikcordic_top", "critical path"), \
+        f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {ecp5('ikcordic_top', 'critical path')}"
+    m = find("fpga_ecp5", r"\(CORDIC alone ([\d.]+) MHz on (`\w+`) -> (`\w+`), arith alone "
+             r"([\d.]+) MHz\)", "the cores' Fmax")
+    assert (m[1], m[4]) == (ecp5("cordic", "Fmax (MHz)"), ecp5("arith", "Fmax (MHz)")), m[0]
+    assert f"{m[2][:-1]}[" in ecp5("cordic", "critical path") and \
+        f"{m[3][:-1]}[" in ecp5("cordic", "critical path"), m[0]
+    m = find("fpga_ecp5", r"\(AXI4-Lite ([\d.]+) MHz, Wishbone ([\d.]+) MHz\)", "wrappers' Fmax")
+    assert (m[1], m[2]) == (ecp5("ikcordic_axil", "Fmax (MHz)"), ecp5("ikcordic_wb", "Fmax (MHz)")), \
+        f"docs/fpga_ecp5.md: {m[0]}; the table: {ecp5('ikcordic_axil', 'Fmax (MHz)')}, " \
+        f"{ecp5('ikcordic_wb', 'Fmax (MHz)')}"
+    m = find("fpga_ecp5", r"At (\d+) MHz the paper's bus", "bus remark")
+    assert int(m[1]) == round(fmax), m[0]
+
+
+def test_ecp5_utilisation():
+    m = find("fpga_ecp5", r"The top uses ([\d ]+) LUT4 and ([\d ]+) CCU2C \(two LUT4 places each\), "
+             r"([\d ]+) of the 85F's LUT4\s+places .*?([\d ]+) flip-flops \(([\d.]+) %\), (\d+) of "
+             r"(\d+) block RAMs \((\d+) for the microcode, (\d+) for the trace RAM\)\s+and (\d+) of "
+             r"(\d+) multipliers", "top's utilisation", re.DOTALL)
+    lut, ccu = ecp5_count("ikcordic_top", "LUT4"), ecp5_count("ikcordic_top", "CCU2C")
+    assert (num(m[1]), num(m[2])) == (lut, ccu), f"docs/fpga_ecp5.md: {m[1]} LUT4, {m[2]} CCU2C; " \
+        f"the table: {lut}, {ccu}"
+    assert num(m[3]) == lut + 2 * ccu, m[0]
+    assert num(m[4]) == ecp5_count("ikcordic_top", "TRELLIS_FF") and \
+        f"({m[5]} %)" in ecp5("ikcordic_top", "TRELLIS_FF"), m[0]
+    assert int(m[6]) == int(m[8]) + int(m[9]) == ecp5_count("ikcordic_top", "DP16KD"), m[0]
+    assert int(m[9]) == len(re.findall(r"^\s*reg \[\d+:0\] trace_\w+ \[", (
+        GEN / "verilog" / "ikcordic_top.v").read_text(encoding="utf-8"), re.M)), \
+        "trace RAM banks"
+    assert int(m[10]) == ecp5_count("ikcordic_top", "MULT18X18D"), m[0]
+    m = find("fpga_ecp5", r"Percentages are of the LFE5U-85F: ([\d ]+) LUT4 places \(TRELLIS_COMB\), "
+             r"([\d ]+) CCU2C \(two LUT4\s+places each\), ([\d ]+) flip-flops, (\d+) DP16KD, (\d+) "
+             r"MULT18X18D", "the device's capacity")
+    caps = dict(zip(("LUT4", "CCU2C", "TRELLIS_FF", "DP16KD", "MULT18X18D"), map(num, m.groups())))
+    assert caps["LUT4"] == 2 * caps["CCU2C"]
+    wrong = [f"{d} {col} {ecp5(d, col)}" for d in ecp5_rows() for col, cap in caps.items()
+             if not ecp5(d, col).endswith(f"({100 * ecp5_count(d, col) / cap:.1f} %)")]
+    assert not wrong, f"docs/fpga_ecp5.md: capacities {caps} do not give the table's " \
+                      f"percentages: {wrong}"
+    m = find("fpga_ecp5", r"LFE5U-85F-6 CABGA381, constraint (\d+) MHz, seed (\d+),", "run setup")
+    assert {ecp5(d, "constraint") for d in ecp5_rows()} == {f"{m[1]} MHz met"}, m[0]
