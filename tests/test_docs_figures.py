@@ -289,3 +289,133 @@ def test_ecp5_utilisation():
                       f"percentages: {wrong}"
     m = find("fpga_ecp5", r"LFE5U-85F-6 CABGA381, constraint (\d+) MHz, seed (\d+),", "run setup")
     assert {ecp5(d, "constraint") for d in ecp5_rows()} == {f"{m[1]} MHz met"}, m[0]
+
+
+# --- docs/hdl_backend.md and docs/fpga_handoff.md -------------------------------------------
+
+def about(stated: float, actual: float, rel: float = 0.1) -> bool:
+    """An "about N" figure: within ``rel`` of the actual value."""
+    return abs(stated - actual) <= rel * actual
+
+
+@cache
+def vhdl_top() -> str:
+    return (GEN / "vhdl" / "ikcordic_top.vhd").read_text(encoding="utf-8")
+
+
+@cache
+def verilog_top() -> str:
+    return (GEN / "verilog" / "ikcordic_top.v").read_text(encoding="utf-8")
+
+
+def test_hdl_backend_designs_and_vhdl_size():
+    from ikcordic.emit.generate import CORES
+    m = find("hdl_backend", r"functions on the (\w+) designs ((?:`\w+`,? (?:and its bus wrappers\s+)?)+)",
+             "design list")
+    words = {"three": 3, "four": 4, "five": 5, "six": 6, "seven": 7}
+    named = re.findall(r"`(\w+)`", m[2])
+    assert words[m[1]] == len(CORES) and named == list(CORES), \
+        f"docs/hdl_backend.md: {m[0]!r}; make generate's designs: {list(CORES)}"
+    text = vhdl_top()
+    kb = len(text.encode("utf-8")) / 1000
+    signals = len(re.findall(r"^\s*signal ", text, re.M))
+    processes = len(re.findall(r"process \(clk\)", text))
+    entities = len(re.findall(r"^entity ", text, re.M))
+    m = find("hdl_backend", r"size: `ikcordic_top\.vhd` is about (\d+) kB, ([\d ]+) signals and "
+             r"(\d+) clocked processes in (\w+)\s+entities", "VHDL size")
+    assert about(int(m[1]), kb) and about(num(m[2]), signals) and int(m[3]) == processes \
+        and words[m[4]] == entities, \
+        f"docs/hdl_backend.md: {m[0]!r}; gen/vhdl/ikcordic_top.vhd: {kb:.0f} kB, {signals} " \
+        f"signals, {processes} clocked processes, {entities} entities"
+    m = find("hdl_backend", r"still `t<n>` \(in `ikcordic_top\.vhd` about (\d+) of\s+([\d ]+) "
+             r"signals\)", "anonymous nets")
+    anon = len(re.findall(r"^\s*signal t\d+ ", text, re.M))
+    assert about(int(m[1]), anon) and about(num(m[2]), signals), \
+        f"docs/hdl_backend.md: {m[0]!r}; the VHDL: {anon} t<n> of {signals} signals"
+    m = find("hdl_backend", r"\(`(-- rom_word \d+: [^`]*?), \.\.\.`\)", "ROM comment example")
+    assert m[1] in text, f"docs/hdl_backend.md: the ROM comment {m[1]!r} is not in the VHDL"
+
+
+def test_hdl_backend_cores_inside_the_top():
+    lines = {}
+    for text in (verilog_top(), (GEN / "verilog" / "cordic.v").read_text(encoding="utf-8")):
+        for m in re.finditer(r"^module (\S+?) ?\(.*?^endmodule", text, re.M | re.S):
+            lines[m[1]] = m[0].count("\n")
+    m = find("hdl_backend", r"a module without the `ce` port, (\d+)\s+lines shorter for the CORDIC",
+             "folded CORDIC")
+    diff = lines["cordic"] - lines["\\ikcordic_top.cordic"]
+    assert about(int(m[1]), diff), f"docs/hdl_backend.md: {m[1]} lines shorter, the Verilog: {diff}"
+
+
+def test_trace_ram_and_microcode_rom():
+    depth = {int(d) + 1 for d in re.findall(r"reg \[15:0\] trace_\w+ \[(\d+):0\];", verilog_top())}
+    rows = {int(d) + 1 for d in re.findall(r"type trace_\w+_t is array \(0 to (\d+)\)", vhdl_top())}
+    m = find("hdl_backend", r"declares every row the address reaches \((\d+) for the Verilog's "
+             r"(\d+)\)", "trace RAM rows")
+    assert (int(m[1]), int(m[2])) == (rows.pop(), depth.pop()) and not rows and not depth, \
+        f"docs/hdl_backend.md: {m[0]!r}; VHDL rows, Verilog depth differ"
+    word = int(re.search(r"reg \[(\d+):0\] rom_word\b", verilog_top())[1]) + 1
+    m = find("hdl_backend", r"block RAM \((\d+): the\s+word is (\d+) bits, a RAMB16 at most (\d+) "
+             r"wide\)", "microcode block RAMs")
+    assert int(m[2]) == word and int(m[1]) == -(-word // int(m[3])), \
+        f"docs/hdl_backend.md: {m[0]!r}; the microcode word is {word} bits"
+    banks = len(re.findall(r"reg \[15:0\] trace_\w+ \[", verilog_top()))
+    assert int(m[1]) + banks == spartan3("ikcordic_top")["ramb16"]["count"], \
+        "microcode + trace RAMB16 is not the top's RAMB16 count"
+    m = find("fpga_handoff", r"RAMB16 hold the\s+microcode ROM \((\d+)\) and the trace RAM the host "
+             r"reads VALUE_\*/TERM_\* from \((\d+)\)", "handoff's RAMB16")
+    assert int(m[1]) + int(m[2]) == spartan3("ikcordic_top")["ramb16"]["count"] \
+        and int(m[2]) == banks, m[0]
+    m = find("fpga_handoff", r"the (\w+) block RAMs that Yosys uses for the microcode ROM.*?the "
+             r"(\w+) of the trace RAM", "handoff's block RAMs", re.DOTALL)
+    words = {"two": 2, "three": 3, "four": 4, "five": 5}
+    assert (words[m[1]], words[m[2]]) == (spartan3("ikcordic_top")["ramb16"]["count"] - banks,
+                                          banks), m[0]
+    m = find("fpga_handoff", r"the MULT18X18 count should match: (\d+) for the top", "multipliers")
+    assert int(m[1]) == spartan3("ikcordic_top")["mult18x18"]["count"], m[0]
+
+
+def test_spartan3_device_capacities():
+    """The XC3S2000's capacities as the docs state them are those the reports count against."""
+    cap = {k: v["available"] for k, v in spartan3("ikcordic_top").items()}
+    m = find("fpga_handoff", r"Percentages of the XC3S2000 \(([\d ]+) LUT4, ([\d ]+) FF, (\d+) "
+             r"MULT18X18, (\d+) RAMB16,\s+([\d ]+) LUT RAM/SRL16 sites\)", "handoff's capacities")
+    assert [num(g) for g in m.groups()] == [cap["lut4"], cap["ff"], cap["mult18x18"],
+                                            cap["ramb16"], cap["lutram_srl"]], m[0]
+    rows = dict(re.findall(r"^\| (LUT4|flip-flops|MULT18X18|RAMB16|LUT RAM / SRL16) \| .*? \| "
+                           r"([\d ]+)(?: \(the SLICEM LUTs\))? \|$", DOCS["hdl_backend"], re.M))
+    assert {k: num(v) for k, v in rows.items()} == {
+        "LUT4": cap["lut4"], "flip-flops": cap["ff"], "MULT18X18": cap["mult18x18"],
+        "RAMB16": cap["ramb16"], "LUT RAM / SRL16": cap["lutram_srl"]}, rows
+
+
+def test_handoff_ports_and_clock():
+    m = find("fpga_handoff", r"## Top-level ports of `ikcordic_top`.*?\n(\| port .*?)\n\n", "port table",
+             re.DOTALL)
+    table = {}
+    for ln in m[1].splitlines()[2:]:
+        names, _, bits = (c.strip() for c in ln.strip("|").split("|")[:3])
+        for name in re.findall(r"`(\w+)`", names):
+            table[name] = int(bits.split()[0])
+    assert table == ports("ikcordic_top"), \
+        f"docs/fpga_handoff.md: port table {table}, gen/verilog/ikcordic_top.v {ports('ikcordic_top')}"
+    m = find("fpga_handoff", r"constrains `clk` to \*\*([\d.]+) ns \((\d+) MHz\)\*\*", "UCF clock")
+    ucf = (GEN / "ikcordic.ucf").read_text(encoding="utf-8")
+    period = float(re.search(r'PERIOD "clk" ([\d.]+) ns', ucf)[1])
+    assert float(m[2]) == UCF_CLOCK_MHZ and same(m[1], 1000 / UCF_CLOCK_MHZ) \
+        and same(m[1], period), f"docs/fpga_handoff.md: {m[0]}; the UCF: {period} ns"
+
+
+def test_hdl_backend_ucf_and_ghdl_vectors():
+    import inspect
+
+    from ikcordic.emit import ucf_template
+    m = find("hdl_backend", r"\(live, (\d+) MHz by\s+default; `make generate` asks for (\d+)\)", "UCF")
+    assert float(m[1]) == inspect.signature(ucf_template).parameters["clock_mhz"].default
+    assert float(m[2]) == UCF_CLOCK_MHZ
+    m = find("hdl_backend", r"Vector counts on GHDL: ([\d ]+) per op \(`arith`\), ([\d ]+) per "
+             r"function \(`cordic`\),\s+(\d+) poses \(`ikcordic_top`\)", "GHDL vector counts")
+    sim = REPO / "sim"
+    got = [int(re.search(r'"ghdl": (\d+)', (sim / f).read_text(encoding="utf-8"))[1])
+           for f in ("test_arith.py", "test_cordic.py", "test_top.py")]
+    assert [num(g) for g in m.groups()] == got, f"docs/hdl_backend.md: {m[0]!r}; sim/: {got}"
