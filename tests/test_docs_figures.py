@@ -59,9 +59,10 @@ def find_all(doc: str, pattern: str, what: str, flags: int = 0) -> list[re.Match
 
 
 def same(text: str, value: float) -> bool:
-    """``text`` is ``value`` written to the number of decimals ``text`` has."""
+    """``text`` is ``value`` rounded to the number of decimals ``text`` has (either way at an
+    exact half: the tools that wrote them round half up or half to even)."""
     decimals = len(text.split(".")[1]) if "." in text else 0
-    return text == f"{value:.{decimals}f}"
+    return abs(float(text) - value) <= 0.5 * 10 ** -decimals + 1e-9
 
 
 def num(text: str) -> int:
@@ -419,3 +420,257 @@ def test_hdl_backend_ucf_and_ghdl_vectors():
     got = [int(re.search(r'"ghdl": (\d+)', (sim / f).read_text(encoding="utf-8"))[1])
            for f in ("test_arith.py", "test_cordic.py", "test_top.py")]
     assert [num(g) for g in m.groups()] == got, f"docs/hdl_backend.md: {m[0]!r}; sim/: {got}"
+
+
+# --- docs/benchmarks.md and docs/system.md --------------------------------------------------
+
+@cache
+def bench_rows() -> dict[str, tuple[str, str, str]]:
+    """docs/benchmarks.md's `make bench` block: quantity -> (measured, baseline, ratio)."""
+    block = find("benchmarks", r"## `make bench`, as printed.*?```\n(.*?)```", "bench block",
+                 re.DOTALL)[1].splitlines()
+    widths = [len(c) for c in block[1].split("  ")]
+    rows = {}
+    for ln in block[2:]:
+        cells, pos = [], 0
+        for w in widths:
+            cells.append(ln[pos:pos + w].rstrip() if not cells else ln[pos:pos + w].strip())
+            pos += w + 2
+        if cells[0]:
+            rows.setdefault(cells[0], tuple(cells[1:]))
+    return rows
+
+
+def bench(quantity: str) -> tuple[str, str, str]:
+    rows = bench_rows()
+    assert quantity in rows, f"docs/benchmarks.md: no row {quantity!r} in the bench block"
+    return rows[quantity]
+
+
+@cache
+def system_lines() -> list[tuple[str, str]]:
+    """docs/system.md's results table, in order: (quantity, measured)."""
+    m = find("system", r"\| quantity \| measured \(mean; min\.\.max\) \| paper \(AT91M40800\) \|\n"
+             r"\|[-|]+\|\n((?:\|.*\|\n)+)", "results table")
+    return [(c[0], c[1]) for c in ([x.strip() for x in ln.strip("|").split("|")]
+                                   for ln in m[1].splitlines())]
+
+
+def system_rows() -> dict[str, str]:
+    return dict(system_lines())
+
+
+@cache
+def circle_fixed_mm() -> tuple[float, float]:
+    """Max and mean tool-point error (mm) of the fixed model along the 400-point circle."""
+    import numpy as np
+
+    from ikcordic.tools.bench import circle_errors_mm, circle_runs
+    robot = Robot.load("paper")
+    d = circle_runs(robot, CoreConfig(), 400, progress=False)
+    e = circle_errors_mm(robot, d["p"], d["fixed"][0])
+    return float(np.nanmax(e)), float(np.nanmean(e))
+
+
+def test_bench_design_rows():
+    t = top()
+    measured, baseline, ratio = bench("RTL cycles Start->End")
+    assert (int(measured), baseline) == (t.cycles, f"lower bound {t.schedule.bound} (schedule "
+                                                   f"{t.schedule.length})"), \
+        f"docs/benchmarks.md: RTL cycles {measured}, {baseline}; the design: {t.cycles}, bound " \
+        f"{t.schedule.bound}, schedule {t.schedule.length}"
+    assert same(ratio, t.cycles / t.schedule.bound), ratio
+    assert bench("  all eight branches vs one")[0] == f"{t.cycles} cycles"
+    ops = t.graph.op_count()
+    assert bench("ops (CORDIC + arith)")[0] == f"{ops['total']} ({ops['cordic']} + {ops['arith']})"
+    fmax = ecp5("ikcordic_top", "Fmax (MHz)")
+    row = bench("us per IK at routed Fmax (LFE5U-85F-6 CABGA381)")
+    assert row[0] == f"{t.cycles / float(fmax):.2f} us at {fmax} MHz" and \
+        row[1].startswith(f"{t.cycles} cycles"), f"docs/benchmarks.md: {row}; the ECP5 table: {fmax}"
+    m = re.fullmatch(r"([\d.]+) us \((\d+) cycles\)", bench("period incl. bus, 48 MHz, 3 ws")[0])
+    cyc = int(m[2])
+    assert same(m[1], cyc / UCF_CLOCK_MHZ), m[0]
+    assert bench("period over native, cycles")[0].startswith(f"{cyc} ")
+    assert bench("  (b): writes / computing / reads / driver")[1].endswith(f"Start->End {t.cycles}")
+
+
+def test_bench_spartan3_rows():
+    wrong = []
+    for design in ("arith", "cordic", "ikcordic_axil", "ikcordic_top", "ikcordic_wb"):
+        r = spartan3(design)
+        syn = json.loads((GEN / "synth" / f"{design}.json").read_text(encoding="utf-8"))
+        want = (f"{r['lut4']['count']} LUT4, {r['ff']['count']} FF, {r['mult18x18']['count']} "
+                f"MULT18X18, {r['ramb16']['count']} RAMB16",
+                f"xc3s2000 ({r['lut4']['percent']:.1f}% LUT)",
+                f"fits; {syn['logic_levels']} levels ({syn['lut_levels']} LUT + "
+                f"{syn['muxf_levels']} MUXF)")
+        if bench(f"Spartan-3 {design}") != want:
+            wrong.append(f"{design}: {bench(f'Spartan-3 {design}')} (gen/synth: {want})")
+    assert not wrong, "docs/benchmarks.md, Spartan-3 rows: " + "; ".join(wrong)
+    r = spartan3("ikcordic_top")
+    eight = [ln for ln in DOCS["benchmarks"].splitlines() if ln.startswith("  all eight branches")
+             and "LUT4" in ln]
+    assert eight and eight[0].split()[5:9] == [str(r["lut4"]["count"]), "LUT4,",
+                                               str(r["ff"]["count"]), "FF"], eight
+
+
+def test_bench_cordic_rows_match_the_accuracy_table():
+    """The bench's CORDIC rows are the default row of cordic.md's generated guard-bits table."""
+    body = read_section(DOCS["cordic"], "guard-bits")
+    row = next(ln for ln in body.splitlines() if "**(default)**" in ln)
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    for mode, cell in zip(("circ-rot", "circ-vec", "hyp-vec", "hyp-rot"), cells[5:9]):
+        assert bench(f"CORDIC {mode} max / mean (LSB)")[0] == cell, \
+            f"docs/benchmarks.md: CORDIC {mode} {bench(f'CORDIC {mode} max / mean (LSB)')[0]}, " \
+            f"cordic.md's table: {cell}"
+
+
+def test_bench_gantt_paragraph():
+    t = top()
+    m = find("benchmarks", r"\(CORDIC latency (\d+), arithmetic (\d+)\); red: the critical path\s+that "
+             r"sets the lower bound \((\d+) cycles: .*?The schedule is (\d+) cycles long, (\d+) above "
+             r"the bound:.*?Start→End is (\d+) \((\w+) latch cycle, (\w+)\s+CHOOSE cycles .*?, (\w+) "
+             r"finish cycle\)", "Gantt paragraph", re.DOTALL)
+    words = {"one": 1, "two": 2, "three": 3}
+    got = (int(m[1]), int(m[2]), int(m[3]), int(m[4]), int(m[5]), int(m[6]), words[m[7]],
+           words[m[8]], words[m[9]])
+    want = (t.cordic.latency, t.arith.latency, t.schedule.bound, t.schedule.length,
+            t.schedule.length - t.schedule.bound, t.cycles, 1, CHOOSE_CYCLES, 1)
+    assert got == want and t.cycles == 1 + t.schedule.length + CHOOSE_CYCLES + 1, \
+        f"docs/benchmarks.md, Gantt: {got}; the design: {want}"
+
+
+def test_bench_constants():
+    from ikcordic.model import float_ik
+    from ikcordic.tools import report
+    m = find("benchmarks", r"in cache-sized chunks \(([\d ]+)\)", "chunk size")
+    assert num(m[1]) == float_ik.CHUNK
+    m = find("benchmarks", r"cordic_error\.png`\. (\d+) samples per mode", "figure samples")
+    assert int(m[1]) == report.FULL["cordic_n"]
+    m = find("benchmarks", r"20 000 samples per mode and row", "guard-bit samples")
+    assert report.FULL["guard_n"] == 20000, m[0]
+
+
+def test_circle_error_figures():
+    mx, mean = circle_fixed_mm()
+    m = find("benchmarks", r"fixed\n\(= RTL\) max ([\d.]+) mm, mean ([\d.]+) mm", "ee_error sentence")
+    assert same(m[1], mx) and same(m[2], mean), \
+        f"docs/benchmarks.md: fixed max {m[1]}, mean {m[2]} mm; the model: {mx:.3f}, {mean:.3f}"
+    for q in ("circle error fixed max / mean (mm)", "circle error rtl max / mean (mm)"):
+        got = bench(q)[0].split()
+        assert same(got[0], mx) and same(got[2], mean), f"docs/benchmarks.md: {q} {bench(q)[0]}"
+    got = system_rows()["(a) / (b) tool-point error max / mean"].split("; ")[1].split()
+    assert same(got[0], mx) and same(got[2], mean), f"docs/system.md: (b) tool-point error {got}"
+
+
+VARIANTS = {"polling, native": ("(b) polling, native bus + bridge (3 ws)", "polling, native"),
+            "irq, native": ("(b) interrupt, native bus + bridge (3 ws)", "interrupt, native"),
+            "polling, axil": ("(b) polling, AXI4-Lite", "polling, AXI4-Lite"),
+            "irq, axil": ("(b) interrupt, AXI4-Lite", "interrupt, AXI4-Lite")}
+
+
+def _cycles(cell: str) -> int:
+    return num(cell.split(";")[0])
+
+
+def test_system_table_is_consistent():
+    """docs/system.md's results (one `make system` run): µs and speed-ups follow from the
+    cycles, Start -> End is the design's, and the bench block shows the same run."""
+    rows = system_rows()
+    mhz = UCF_CLOCK_MHZ
+    a = _cycles(rows["(a) software IK, cycles per IK"])
+    m = re.fullmatch(r"\*\*([\d.]+) ms\*\*", rows["(a) software IK at 48 MHz"])
+    assert m and same(m[1], a / mhz / 1000), rows["(a) software IK at 48 MHz"]
+    lines = system_lines()
+    for bench_key, (label, _) in VARIANTS.items():
+        i = next(k for k, (q, _) in enumerate(lines) if q.startswith(label))
+        b = _cycles(lines[i][1])
+        m = re.fullmatch(r"\*\*([\d.]+) µs; ([\d.]+)×\*\*", lines[i + 1][1])
+        assert m and same(m[1], b / mhz) and same(m[2], a / b), \
+            f"docs/system.md: {label}: {lines[i + 1][1]}, from {b} cycles: {b / mhz:.2f} µs, " \
+            f"{a / b:.2f}×"
+        row = bench(f"system (b) period incl. driver, {bench_key}")[0]
+        m = re.fullmatch(r"([\d,]+) cycles = ([\d.]+) us", row)
+        assert m and num(m[1]) == b and same(m[2], b / mhz), \
+            f"docs/benchmarks.md: {row}, system.md: {b}"
+    row = bench("system (a) software IK, PicoRV32 48 MHz")[0]
+    m = re.fullmatch(r"([\d,]+) cycles = ([\d.]+) ms", row)
+    assert m and num(m[1]) == a and same(m[2], a / mhz / 1000), row
+    native = _cycles(rows["(b) polling, native bus + bridge (3 ws): period incl. driver, cycles"])
+    assert bench("system speed-up (a) / (b)")[0] == f"{a / native:.1f}x"
+    assert rows["Start → End (bus trace), every variant"] == f"{top().cycles} cycles", \
+        f"docs/system.md: Start -> End {rows['Start → End (bus trace), every variant']}, the " \
+        f"design's {top().cycles}"
+    m = find("system", r"is the co-processor's (\d+) cycles;", "Start -> End check")
+    assert int(m[1]) == top().cycles, m[0]
+
+
+@cache
+def breakdown() -> dict[str, dict[str, int]]:
+    """docs/system.md's "Where (b)'s period goes": variant -> writes, computing, reads, driver."""
+    m = find("system", r"\| \(b\) \| writes .*?\n\|[-|]+\|\n((?:\|.*\|\n)+)", "breakdown table")
+    out = {}
+    for ln in m[1].splitlines():
+        c = [x.strip() for x in ln.strip("|").split("|")]
+        out[c[0]] = dict(zip(("writes", "computing", "reads", "driver"),
+                             (num(x.split("(")[0]) for x in c[1:5])))
+    return out
+
+
+def test_system_breakdown_and_prose():
+    rows, parts, mhz = system_rows(), breakdown(), UCF_CLOCK_MHZ
+    period = {}
+    for label, name in VARIANTS.values():
+        b = _cycles(next(v for q, v in rows.items() if q.startswith(label)))
+        p = parts[name]
+        assert sum(p.values()) == b, f"docs/system.md: {name}: {p} do not add up to {b}"
+        period[name] = b
+    native, axil = parts["polling, native"], parts["polling, AXI4-Lite"]
+    m = find("system", r"\| polling, native \| \d+ \((\d+) per access\) \|", "native access")
+    assert native["writes"] == 19 * int(m[1]) and native["reads"] == 6 * int(m[1])
+    m = find("system", r"\| polling, AXI4-Lite \| \d+ \((\d+) per write\) \| \d+ \| \d+ \((\d+) per read\)",
+             "AXI access")
+    assert axil["writes"] == 19 * int(m[1]) and axil["reads"] == 6 * int(m[2])
+    m = find("system", r"\(6 clocks per access on the native bus; 4 per read\s+and 5 per write on "
+             r"AXI4-Lite\)", "bus timing")
+    assert (native["writes"] // 19, axil["reads"] // 6, axil["writes"] // 19) == (6, 4, 5), m[0]
+    bus = native["writes"] + native["reads"]
+    m = find("system", r"Of those ([\d ]+) cycles the co-processor computes (\d+) and the bus "
+             r"transfers take (\d+):", "period split")
+    assert about(num(m[1]), period["polling, native"], 0.01) and int(m[2]) == top().cycles \
+        and int(m[3]) == bus, m[0]
+    direct = bus + native["computing"]
+    for m in find_all("system", r"(\d+) cycles \((\d+\.\d) µs", "bus + co-processor cycles"):
+        if int(m[1]) == direct:
+            assert same(m[2], direct / mhz), m[0]
+    assert len(find_all("system", rf"\b{direct} cycles \(", "bus + computing cycles")) == 2, \
+        f"docs/system.md: the bus + computing figure is {direct} cycles"
+    m = find("system", r"\*\*Interrupt against polling\*\*: (\d+) cycles \(([\d.]+) µs\) more per "
+             r"IK on the native bus, (\d+) on\s+AXI4-Lite", "interrupt cost")
+    d_native = period["interrupt, native"] - period["polling, native"]
+    d_axil = period["interrupt, AXI4-Lite"] - period["polling, AXI4-Lite"]
+    assert (int(m[1]), int(m[3])) == (d_native, d_axil) and same(m[2], d_native / mhz), \
+        f"docs/system.md: {m[0]!r}; the table: {d_native}, {d_axil}"
+    m = find("system", r"\*\*AXI4-Lite against the native bridge\*\*: (\d+) cycles less per IK "
+             r"polling .*?, (\d+) interrupt-driven", "AXI against native", re.DOTALL)
+    assert (int(m[1]), int(m[2])) == (period["polling, native"] - period["polling, AXI4-Lite"],
+                                      period["interrupt, native"] - period["interrupt, AXI4-Lite"]), m[0]
+    m = find("system", r"so the driver's ([\d ]+) cycles are identical", "driver cycles")
+    assert num(m[1]) == native["driver"] == axil["driver"], m[0]
+    cyc = int(re.fullmatch(r"[\d.]+ us \((\d+) cycles\)", bench("period incl. bus, 48 MHz, 3 ws")[0])[1])
+    m = find("system", r"`make bench`'s \"period incl\. bus\" \(([\d.]+) µs, (\d+) cycles\)", "bench period")
+    assert int(m[2]) == cyc and same(m[1], cyc / mhz), \
+        f"docs/system.md: {m[0]}; docs/benchmarks.md's row: {cyc} cycles"
+    m = find("system", r"\((466 363) for \(a\) either way\)", "(a) with interrupts enabled")
+    assert num(m[1]) == _cycles(rows["(a) software IK, cycles per IK"]), m[0]
+
+
+def test_system_memory_map():
+    memmap = {m[1]: int(m[2], 16) for m in re.finditer(
+        r"^#define (SYS_\w+)\s+(0x[0-9a-fA-F]+)", (REPO / "firmware" / "memmap.h").read_text(), re.M)}
+    m = find("system", r"interrupt line `SYS_IKC_IRQ` \((\d+);", "interrupt line")
+    assert int(m[1]) == memmap["SYS_IKC_IRQ"]
+    m = find("system", r"`SYS_IKC_STRIDE` \((\d+)\)", "stride")
+    assert int(m[1]) == memmap["SYS_IKC_STRIDE"]
+    m = find("system", r"(\d+) KiB RAM ", "RAM size")
+    assert int(m[1]) * 1024 == memmap["SYS_RAM_BYTES"]
