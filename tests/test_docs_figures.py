@@ -461,14 +461,20 @@ def system_rows() -> dict[str, str]:
 
 
 @cache
+def circle() -> dict:
+    """Float and fixed joints along the paper's 400-point circle, followed point to point."""
+    from ikcordic.tools.bench import circle_runs
+    return circle_runs(Robot.load("paper"), CoreConfig(), 400, progress=False)
+
+
+@cache
 def circle_fixed_mm() -> tuple[float, float]:
     """Max and mean tool-point error (mm) of the fixed model along the 400-point circle."""
     import numpy as np
 
-    from ikcordic.tools.bench import circle_errors_mm, circle_runs
-    robot = Robot.load("paper")
-    d = circle_runs(robot, CoreConfig(), 400, progress=False)
-    e = circle_errors_mm(robot, d["p"], d["fixed"][0])
+    from ikcordic.tools.bench import circle_errors_mm
+    d = circle()
+    e = circle_errors_mm(Robot.load("paper"), d["p"], d["fixed"][0])
     return float(np.nanmax(e)), float(np.nanmean(e))
 
 
@@ -674,3 +680,67 @@ def test_system_memory_map():
     assert int(m[1]) == memmap["SYS_IKC_STRIDE"]
     m = find("system", r"(\d+) KiB RAM ", "RAM size")
     assert int(m[1]) * 1024 == memmap["SYS_RAM_BYTES"]
+
+
+# --- docs/kinematics.md ---------------------------------------------------------------------
+
+def sci(x: float) -> str:
+    """1e-06 as the docs write it: 1e-6."""
+    return re.sub(r"e-0*(\d)", r"e-\1", f"{x:g}")
+
+
+def test_kinematics_tolerances():
+    from ikcordic.model import float_ik
+    rows = dict(re.findall(r"^\| `(\w+)` \| (.*?) \|", DOCS["kinematics"], re.M))
+    assert f"< {sci(float_ik.WRIST_SINGULAR_TOL)} on" in rows["wrist_singular"], rows["wrist_singular"]
+    assert f"within {sci(float_ik.SHOULDER_SINGULAR_TOL)} m" in rows["shoulder_singular"]
+    assert f"(1 + {sci(float_ik.REACH_TOL)})" in rows["unreachable"], rows["unreachable"]
+    assert f"> {sci(float_ik.ORTHO_TOL)}`" in rows["invalid"] or \
+        f"> {sci(float_ik.ORTHO_TOL)}," in rows["invalid"], rows["invalid"]
+    m = find("kinematics", r"\(`tests/model/test_kinematics\.py`: ([\d ]+) random poses, pose error\n"
+             r"≤ (1e-\d+), and FK checked against .*? to\n(1e-\d+)\)", "round-trip test")
+    test = (REPO / "tests" / "model" / "test_kinematics.py").read_text(encoding="utf-8")
+    assert f"random_regular_joints(rng, {num(m[1]):_})" in test and f"<= {m[2]}" in test \
+        and f"<= {m[3]}" in test, m[0]
+
+
+def test_kinematics_branch_agreement():
+    from ikcordic.tools.accuracy import branch_agreement
+    m = find("kinematics", r"\((\d+) of ([\d ]+) regular poses with the current joints anywhere:\s+"
+             r"`python -m ikcordic\.tools\.accuracy --branches (\d+)`, seed (\d+);", "branch ties")
+    assert num(m[2]) == int(m[3])
+    r = branch_agreement(Robot.load("paper"), CoreConfig(), int(m[3]), seed=int(m[4]))
+    assert int(m[1]) == r["differ"] == r["differ_ties"], \
+        f"docs/kinematics.md: {m[1]} of {m[2]} differ; the models: {r['differ']} " \
+        f"({r['differ_ties']} ties)"
+
+
+def test_circle_experiment():
+    import inspect
+
+    import numpy as np
+
+    from ikcordic.model.circle import PAPER_INITIAL_JOINTS_DEG, circle_poses
+    joints = "(" + ", ".join(f"{q:.2f}".rstrip("0").rstrip(".").replace("-", "−") + "°"
+                             for q in PAPER_INITIAL_JOINTS_DEG) + ")"
+    joints = joints.replace("−131.3°", "−131.30°")
+    for doc in ("kinematics", "benchmarks"):
+        m = find(doc, r"\((0°, [^)]*)\)", "initial joints")
+        assert f"({m[1]})" == joints, f"docs/{doc}.md: initial joints ({m[1]}), the circle's {joints}"
+    sig = inspect.signature(circle_poses).parameters
+    m = find("kinematics", r"horizontal circle of radius ([\d.]+) m whose centre lies ([\d.]+) m from "
+             r"the start towards the base axis,\s+(\d+) points", "circle")
+    assert (float(m[1]), float(m[2]), int(m[3])) == (sig["radius"].default, sig["radius"].default,
+                                                     sig["points"].default), m[0]
+    q3 = PAPER_INITIAL_JOINTS_DEG[2]
+    m = find("kinematics", r"θ3 = ([\d.]+)° is ([\d.]+)° from the elbow-stretched\s+singularity, so "
+             r"the two elbow branches are only ([\d.]+)° apart", "elbow margin")
+    assert float(m[1]) == q3 and same(m[2], 90 - q3) and same(m[3], 2 * (90 - q3)), m[0]
+    q = circle()["float"][0]
+    m = find("kinematics", r"On the way θ5 passes within (\d+)° of −180°, .*?\(up to ([\d.]+) rad "
+             r"per step at (\d+) points\)", "wrist passage", re.DOTALL)
+    closest = np.degrees(np.min(np.abs(np.abs(q[:, 4]) - np.pi)))
+    steps = np.abs(np.diff(np.unwrap(q[:, [3, 5]], axis=0), axis=0)).max()
+    assert int(m[1]) - 1 < closest <= int(m[1]) and same(m[2], steps) and int(m[3]) == len(q), \
+        f"docs/kinematics.md: {m[0]!r}; the float model: θ5 within {closest:.2f}° of 180°, " \
+        f"steps up to {steps:.3f} rad"
