@@ -540,7 +540,7 @@ def test_bench_gantt_paragraph():
     words = {"one": 1, "two": 2, "three": 3}
     got = (int(m[1]), int(m[2]), int(m[3]), int(m[4]), int(m[5]), int(m[6]), words[m[7]],
            words[m[8]], words[m[9]])
-    want = (t.cordic.latency, t.arith.latency, t.schedule.bound, t.schedule.length,
+    want = (Cordic(CoreConfig()).latency, Arith(CoreConfig()).latency, t.schedule.bound, t.schedule.length,
             t.schedule.length - t.schedule.bound, t.cycles, 1, CHOOSE_CYCLES, 1)
     assert got == want and t.cycles == 1 + t.schedule.length + CHOOSE_CYCLES + 1, \
         f"docs/benchmarks.md, Gantt: {got}; the design: {want}"
