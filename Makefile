@@ -12,6 +12,7 @@ PYTEST := $(BIN)/python -m pytest -n $(JOBS)
 
 help:
 	@echo "make generate   emit Verilog, VHDL, Spartan-3 figures, FuseSoC/UCF and register map into gen/"
+	@echo "                (installs only what generation needs; make test installs the rest)"
 	@echo "make check-gen  regenerate and fail if gen/ differs from what is committed (CI)"
 	@echo "make test       install everything needed, then run every test (tests/ and sim/)"
 	@echo "make sim        run only the cocotb simulations in sim/"
@@ -26,8 +27,11 @@ help:
 	@echo "                (SYSTEM_BUS=native|axil|native,axil: the co-processor's bus, default both)"
 	@echo "make clean      remove build outputs (keeps .venv); make distclean also removes .venv"
 
-# Debian's own python3 needs python3-venv for `-m venv` (installed when root).
-$(STAMP): pyproject.toml
+# Two install steps: what generation needs (Amaranth, its Yosys, the Yosys of the VHDL and the
+# figures, NumPy: `make generate` needs no more), then everything the tests, benchmarks and
+# flows use. Debian's own python3 needs python3-venv for `-m venv` (installed when root).
+GEN_STAMP := $(VENV)/.installed-generate
+$(GEN_STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV) 2>/dev/null || { \
 	  rm -rf $(VENV); \
 	  if [ "$$(id -u)" = 0 ]; then \
@@ -35,6 +39,10 @@ $(STAMP): pyproject.toml
 	  fi; \
 	  $(PYTHON) -m venv $(VENV); }
 	$(BIN)/python -m pip install -q -U pip setuptools wheel
+	$(BIN)/python -m pip install -q -e .
+	@touch $@
+
+$(STAMP): $(GEN_STAMP)
 	$(BIN)/python -m pip install -q -e '.[test]'
 	@touch $@
 
@@ -76,7 +84,7 @@ sim: $(STAMP) simulators
 
 # Writes gen/ (about a minute and a half: the Spartan-3 synthesis of the top dominates), then
 # the docs' tables made from it (ikcordic.emit.docsections).
-generate: $(STAMP)
+generate: $(GEN_STAMP)
 	$(call need_debian,ghdl)
 	$(BIN)/ikcordic generate -o gen
 	$(BIN)/python -m ikcordic.emit.docsections
