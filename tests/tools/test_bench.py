@@ -10,7 +10,7 @@ FIELDS = {
     "machine": ["cpu", "cores", "cores_usable", "platform"],
     "tools": ["python", "numpy", "amaranth", "cocotb", "iverilog", "ghdl", "verilator"],
     "paper": ["period_ms", "software_ms", "ops", "clock_mhz", "wait_states", "accuracy_mm"],
-    "float": ["poses", "poses_per_s", "goal_poses_per_s", "goal_met", "loop", "ik_lm"],
+    "float": ["poses", "poses_per_s", "goal_poses_per_s", "goal_met", "loop", "ik_lm", "ik_geo"],
     "fixed": ["poses_per_s", "follow_poses_per_s"],
     "rtl": ["cycles_start_to_end", "lower_bound", "cycles_over_bound", "schedule_length",
             "ops", "paper_ops", "ops_over_paper", "clock_mhz", "wait_states", "period", "sims"],
@@ -32,6 +32,9 @@ def test_bench_quick_writes_every_field(tmp_path, capsys):
     assert d["float"]["loop"]["poses_per_s"] > 0
     lm = d["float"]["ik_lm"]
     assert not lm["available"] or lm["poses_per_s"] > 0
+    geo = d["float"]["ik_geo"]          # a test dependency: must be there
+    assert geo["available"] and geo["poses_timed"] == d["float"]["poses"], geo
+    assert geo["poses_per_s"] > 0 and geo["solutions_per_pose"] > 7
     assert d["rtl"]["cycles_start_to_end"] >= d["rtl"]["lower_bound"] > 0
     assert d["rtl"]["ops"]["total"] == d["rtl"]["ops"]["cordic"] + d["rtl"]["ops"]["arith"]
     circle = d["accuracy"]["circle"]

@@ -132,11 +132,12 @@ def bench_float(robot: Robot, sz: dict) -> dict:
             ik(robot, p[i:i + 1], R[i:i + 1], cur[i:i + 1])
     loop_rate = m / _timed(loop)
     lm = bench_ik_lm(robot, p[:k], R[:k], cur[:k])
+    geo = bench_ik_geo(robot, p, R, vec)
     out = {"poses": n, "seconds": t_vec, "poses_per_s": vec, "goal_poses_per_s": 1e6,
            "goal_met": vec >= 1e6,
            "loop": {"poses_timed": m, "extrapolated_to": n, "poses_per_s": loop_rate,
                     "seconds_extrapolated": n / loop_rate, "speedup_vectorised": vec / loop_rate},
-           "ik_lm": lm}
+           "ik_lm": lm, "ik_geo": geo}
     if lm.get("poses_per_s"):
         lm["speedup_vectorised"] = vec / lm["poses_per_s"]
         lm["speedup_loop"] = loop_rate / lm["poses_per_s"]
@@ -165,6 +166,24 @@ def bench_ik_lm(robot: Robot, p, R, cur) -> dict:
             "poses_timed": len(p), "poses_per_s": len(p) / dt, "success_rate": float(ok.mean()),
             "max_error_mm_solved": float(err[ok].max()) if ok.any() else None,
             "seeded_from": "current joints (true joints + U(-0.05, 0.05) rad)"}
+
+
+def bench_ik_geo(robot: Robot, p, R, float_rate: float) -> dict:
+    """IK-Geo (all solutions, one call per pose) on the float model's poses of this run."""
+    try:
+        from ikcordic.model import ikgeo
+        g = ikgeo.solver(robot)
+    except ValueError as e:                       # ikgeo.IKGeoError: missing or unfit
+        return {"available": False, "reason": str(e)}
+    say(f"IK-Geo ({ikgeo.KINDS[0]}) over the same {len(p)} poses")
+    ikgeo.solve(g, robot, p[:100], R[:100])       # warm-up
+    t = time.perf_counter()
+    exact, _ = ikgeo.solve(g, robot, p, R)
+    dt = time.perf_counter() - t
+    return {"available": True, "version": importlib.metadata.version("ik-geo"),
+            "decomposition": ikgeo.KINDS[0], "poses_timed": len(p), "poses_per_s": len(p) / dt,
+            "solutions_per_pose": sum(len(s) for s in exact) / len(p),
+            "float_over_ik_geo": float_rate * dt / len(p)}
 
 
 def bench_fixed(robot: Robot, cfg: CoreConfig, sz: dict) -> dict:
@@ -416,6 +435,12 @@ def format_table(d: dict) -> str:
                      f"{lm['speedup_vectorised']:.0f}x"))
     else:
         rows.append(("  vs roboticstoolbox ik_LM", "not available", lm.get("reason", ""), ""))
+    geo = fl.get("ik_geo", {})
+    rows.append(("  vs IK-Geo (per-pose calls, all solutions)",
+                 f"{geo['poses_per_s']:,.0f} poses/s" if geo.get("available") else "not available",
+                 f"{geo['poses_timed']} same poses, {geo['solutions_per_pose']:.2f} solutions each"
+                 if geo.get("available") else geo.get("reason", ""),
+                 f"{geo['float_over_ik_geo']:.1f}x" if geo.get("available") else ""))
     rows.append(("fixed model (poses/s)", f"{fx['poses_per_s']:,.0f} vectorised",
                  f"{fx['follow_poses_per_s']:,.0f} point to point", ""))
     rows.append(("RTL cycles Start->End", str(rtl["cycles_start_to_end"]),
