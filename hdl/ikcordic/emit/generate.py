@@ -16,6 +16,7 @@ Output (relative to ``out_dir``)::
     ikcordic.ucf            UCF template naming every port of ``ikcordic_top``
     ikcordic_axil.ucf, ikcordic_wb.ucf   the same for the wrappers
     regmap.md, regmap.json, ikcordic_regs.h   the register map for the host
+    ikcordic.rdl            the register map as SystemRDL 2.0 (ikcordic.emit.systemrdl)
     ranges.json             interval analysis: every IK value's range and integer bits
     MANIFEST                one line per file: path, sha256, configuration, generator versions
 
@@ -274,6 +275,8 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     texts["regmap.md"] = top.regmap.to_markdown()
     texts["regmap.json"] = top.regmap.to_json()
     texts["ikcordic_regs.h"] = top.regmap.to_c_header()
+    from ikcordic.emit.systemrdl import RDL_FILE, rdl_text
+    texts[RDL_FILE] = rdl_text(top.regmap, robot.constants_checksum())
     texts["ranges.json"] = ranges_json(top.ranges, cfg.fmt)
     yosys_made = lambda rel: rel.startswith(("vhdl/", "synth/"))  # noqa: E731
     manifest = "".join(

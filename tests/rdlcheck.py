@@ -1,0 +1,98 @@
+"""A register map as a tool we did not write compiled it (systemrdl-compiler), compared with
+ikcordic.coproc.regmap register by register. Shared by tests/emit/test_systemrdl.py (the
+SystemRDL we emit), test_peakrdl_cheader.py and test_ipxact.py (our IP-XACT read back by
+peakrdl-ipxact's importer).
+
+The expectation is written here from regmap.py's public data (registers, bit dictionaries,
+the configuration), not from the emitter's code: what each register's fields must be.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.regmap import (CONTROL_BITS, IRQ_BITS, STATUS_BITS, ErrCode, Reg,
+                                    RegisterMap)
+
+_NAMED = {Reg.STATUS.name: STATUS_BITS, Reg.CONTROL.name: CONTROL_BITS,
+          Reg.IRQ_ENABLE.name: IRQ_BITS, Reg.IRQ_PENDING.name: IRQ_BITS}
+_MASKS = {Reg.SOL_VALID.name, Reg.SOL_SINGULAR.name, Reg.SOL_LIMITS.name}
+SEXT = "SEXT"
+
+
+class Messages:
+    """A systemrdl-compiler message printer that keeps every message."""
+
+    def __init__(self):
+        from systemrdl.messages import MessagePrinter
+
+        outer = self
+        self.msgs: list[tuple[str, str]] = []
+
+        class _P(MessagePrinter):
+            def print_message(self, severity, text, src_ref):
+                outer.msgs.append((severity.name, text))
+        self.printer = _P()
+
+
+def compile_rdl(path: Path, tops: tuple[str, ...]):
+    """Compile with every warning enabled; returns ({top: root node}, messages)."""
+    from systemrdl import RDLCompiler
+    from systemrdl import warnings as W
+    m = Messages()
+    rdlc = RDLCompiler(message_printer=m.printer, warning_flags=W.ALL)
+    rdlc.compile_file(str(path))
+    return {t: rdlc.elaborate(t).top for t in tops}, m.msgs
+
+
+def expected_fields(rm: RegisterMap, r, regwidth: int, bus32: bool) -> dict[str, tuple]:
+    """name -> (lsb, msb, access) of register ``r`` as regmap.py defines it."""
+    if r.name in _NAMED:
+        return {k: (b, b, r.access) for k, (b, _) in _NAMED[r.name].items()}
+    if r.name in _MASKS:
+        return {"BRANCH": (0, N_BRANCHES - 1, r.access)}
+    if r.signed:
+        out = {"VALUE": (0, rm.cfg.width - 1, r.access)}
+        if bus32:
+            out[SEXT] = (rm.cfg.width, regwidth - 1, "ro")
+        return out
+    return {"VALUE": (0, 15, r.access)}
+
+
+def field_access(f) -> str:
+    """regmap.py's access name of a compiled field."""
+    from systemrdl.rdltypes import OnWriteType
+    if f.is_sw_readable and f.is_sw_writable:
+        ow = f.get_property("onwrite")
+        return "rw1c" if ow == OnWriteType.woclr else "rw" if ow is None else f"rw/{ow.name}"
+    return "ro" if f.is_sw_readable else "wo"
+
+
+def mismatches(root, rm: RegisterMap, stride: int, regwidth: int, bus32: bool) -> list[str]:
+    """Every difference between a compiled address map and regmap.py (empty: they agree)."""
+    out: list[str] = []
+    regs = {reg.inst_name: reg for reg in root.registers()}
+    want = {r.name: r for r in rm.registers}
+    for name in sorted(set(regs) - set(want)):
+        out.append(f"{name}: not in regmap.py")
+    for name in sorted(set(want) - set(regs)):
+        out.append(f"{name}: missing")
+    for name in sorted(set(want) & set(regs)):
+        r, node = want[name], regs[name]
+        if node.address_offset != stride * r.addr:
+            out.append(f"{name}: byte address 0x{node.address_offset:X}, regmap.py "
+                       f"0x{stride * r.addr:X} (word 0x{r.addr:03X})")
+        if node.size * 8 != regwidth:
+            out.append(f"{name}: {node.size * 8} bits wide, expected {regwidth}")
+        got = {f.inst_name: (f.lsb, f.msb, field_access(f)) for f in node.fields()}
+        exp = expected_fields(rm, r, regwidth, bus32)
+        if got != exp:
+            out.append(f"{name}: fields {got}, regmap.py {exp}")
+        if name == Reg.ERR_CODE.name:
+            enum = node.get_child_by_name("VALUE").get_property("encode")
+            got_enum = {m.name: m.value for m in enum} if enum else {}
+            exp_enum = {c.name: int(c) for c in ErrCode}
+            if got_enum != exp_enum:
+                out.append(f"{name}: enum {got_enum}, regmap.py {exp_enum}")
+    return out
