@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 PYTEST := $(BIN)/python -m pytest -n $(JOBS)
 
-.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain
+.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain docs
 
 help:
 	@echo "make generate   emit Verilog, VHDL, Spartan-3 figures, FuseSoC/UCF and register map into gen/"
@@ -17,6 +17,7 @@ help:
 	@echo "make sim        run only the cocotb simulations in sim/"
 	@echo "make bench      speed/accuracy benchmarks -> build/bench.json"
 	@echo "make report     figures -> docs/figures/"
+	@echo "make docs       PeakRDL HTML and C headers of the register map (gen/ikcordic.rdl) -> build/docs/"
 	@echo "make accuracy   measure the accuracy contract, rewrite its tables in docs/cordic.md and README.md"
 	@echo "make sweep      the accuracy contract on configurations drawn across the accepted space"
 	@echo "make mutate     deliberate consistent RTL+model mistakes; each must be caught by a test"
@@ -100,6 +101,18 @@ check-gen: generate
 # BENCH_ARGS=--quick for tiny sizes.
 bench: $(STAMP) riscv-toolchain
 	$(BIN)/python -m ikcordic.tools.bench -o build/bench.json $(BENCH_ARGS)
+
+# The register map's SystemRDL (gen/ikcordic.rdl, both address maps) through PeakRDL: HTML
+# documentation (build/docs/html/<map>/index.html) and peakrdl-cheader's C headers
+# (build/docs/c/<map>.h). Not in gen/: peakrdl-html writes the build time into index.html.
+RDL_MAPS := ikcordic_native ikcordic_bus32
+docs: $(STAMP)
+	@mkdir -p build/docs/c
+	@for map in $(RDL_MAPS); do \
+	  $(BIN)/peakrdl html gen/ikcordic.rdl --top $$map -o build/docs/html/$$map || exit 1; \
+	  $(BIN)/peakrdl c-header gen/ikcordic.rdl --top $$map -o build/docs/c/$$map.h || exit 1; \
+	  echo "build/docs/html/$$map/index.html build/docs/c/$$map.h"; \
+	done
 
 # About 3 minutes (make system's experiment included); the same tools give the same bytes.
 # REPORT_ARGS=--rtl verilator overlays the RTL.
