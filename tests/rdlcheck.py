@@ -72,7 +72,8 @@ def field_access(f) -> str:
 def mismatches(root, rm: RegisterMap, stride: int, regwidth: int, bus32: bool) -> list[str]:
     """Every difference between a compiled address map and regmap.py (empty: they agree)."""
     out: list[str] = []
-    regs = {reg.inst_name: reg for reg in root.registers()}
+    from systemrdl.node import RegNode
+    regs = {n.inst_name: n for n in root.descendants(unroll=True) if isinstance(n, RegNode)}
     want = {r.name: r for r in rm.registers}
     for name in sorted(set(regs) - set(want)):
         out.append(f"{name}: not in regmap.py")
@@ -80,8 +81,9 @@ def mismatches(root, rm: RegisterMap, stride: int, regwidth: int, bus32: bool) -
         out.append(f"{name}: missing")
     for name in sorted(set(want) & set(regs)):
         r, node = want[name], regs[name]
-        if node.address_offset != stride * r.addr:
-            out.append(f"{name}: byte address 0x{node.address_offset:X}, regmap.py "
+        addr = node.absolute_address - root.absolute_address
+        if addr != stride * r.addr:
+            out.append(f"{name}: byte address 0x{addr:X}, regmap.py "
                        f"0x{stride * r.addr:X} (word 0x{r.addr:03X})")
         if node.size * 8 != regwidth:
             out.append(f"{name}: {node.size * 8} bits wide, expected {regwidth}")

@@ -39,7 +39,8 @@ STALE = "gen/ is stale: run make generate"
 # Everything generate() writes without synth/, besides the MANIFEST.
 FILES = [f"verilog/{core}.v" for core in gen.CORES] + [f"vhdl/{core}.vhd" for core in gen.CORES] \
     + ["regmap.md", "regmap.json", "ikcordic_regs.h", "ranges.json", "ikcordic.core",
-       "ikcordic.rdl", "ikcordic.ucf", "ikcordic_axil.ucf", "ikcordic_wb.ucf"]
+       "ikcordic.rdl", "ipxact/ikcordic_axil.xml", "ipxact/ikcordic_wb.xml", "ikcordic.ucf",
+       "ikcordic_axil.ucf", "ikcordic_wb.ucf"]
 
 
 def make_generate_options():

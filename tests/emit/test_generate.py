@@ -35,7 +35,8 @@ def ghdl():
 
 FAST_FILES = sorted(["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_axil.ucf",
                      "ikcordic_wb.ucf", "ikcordic_regs.h", "ranges.json", "regmap.json",
-                     "regmap.md", "ikcordic.rdl", *(f"verilog/{c}.v" for c in gen.CORES),
+                     "regmap.md", "ikcordic.rdl", "ipxact/ikcordic_axil.xml",
+                     "ipxact/ikcordic_wb.xml", *(f"verilog/{c}.v" for c in gen.CORES),
                      *(f"vhdl/{c}.vhd" for c in gen.CORES)])
 SYNTH_FILES = sorted([*(f"synth/{c}.{ext}" for c in gen.CORES for ext in ("json", "txt")),
                       "synth/cordic_breakdown.txt", "synth/summary.txt"])

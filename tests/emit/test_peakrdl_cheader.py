@@ -38,7 +38,7 @@ except ImportError as exc:
 
 REG_RE = re.compile(r"^#define IKC_(\w+) 0x([0-9A-Fa-f]+)u  /\* (\S+) (\S+) \*/$", re.M)
 BIT_RE = re.compile(r"^#define IKC_(STATUS|CONTROL|IRQ)_(\w+) \(1u << (\d+)\)$", re.M)
-ERR_RE = re.compile(r"^#define IKC_ERRCODE_(\w+) (\d+)u$", re.M)
+ERR_RE = re.compile(r"^#define IKC_ERRCODE_(\w+) (0x[0-9A-Fa-f]+|\d+)u\b", re.M)
 
 
 @pytest.fixture(scope="module")
@@ -128,7 +128,8 @@ def test_access_in_our_header_is_the_rdl_fields_access(theirs):
 
 def test_error_codes_are_the_rdl_enum(theirs):
     _, roots = theirs
-    ours = {int(m[2]) for m in ERR_RE.finditer(OURS.read_text())}
+    from ikcordic.coproc.regmap import NODE_ERR_BASE      # IKC_ERRCODE_NODE_BASE: not a code
+    ours = {int(m[2], 0) for m in ERR_RE.finditer(OURS.read_text())} - {NODE_ERR_BASE}
     enum = roots[BUS32].find_by_path("ERR_CODE.VALUE").get_property("encode")
     assert ours == {m.value for m in enum}
 

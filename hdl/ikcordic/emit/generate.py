@@ -17,6 +17,7 @@ Output (relative to ``out_dir``)::
     ikcordic_axil.ucf, ikcordic_wb.ucf   the same for the wrappers
     regmap.md, regmap.json, ikcordic_regs.h   the register map for the host
     ikcordic.rdl            the register map as SystemRDL 2.0 (ikcordic.emit.systemrdl)
+    ipxact/<wrapper>.xml    IP-XACT 1685-2014 components of the wrappers (ikcordic.emit.ipxact)
     ranges.json             interval analysis: every IK value's range and integer bits
     MANIFEST                one line per file: path, sha256, configuration, generator versions
 
@@ -277,6 +278,9 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     texts["ikcordic_regs.h"] = top.regmap.to_c_header()
     from ikcordic.emit.systemrdl import RDL_FILE, rdl_text
     texts[RDL_FILE] = rdl_text(top.regmap, robot.constants_checksum())
+    from ikcordic.emit.ipxact import component_xml, ipxact_path
+    texts.update({ipxact_path(w): component_xml(w, verilog[w], top.regmap, cfg, robot.name,
+                                                robot.constants_checksum()) for w in WRAPPERS})
     texts["ranges.json"] = ranges_json(top.ranges, cfg.fmt)
     yosys_made = lambda rel: rel.startswith(("vhdl/", "synth/"))  # noqa: E731
     manifest = "".join(

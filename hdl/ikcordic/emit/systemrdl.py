@@ -27,15 +27,18 @@ or latched inputs and constants (VALUE_*, TERM_*, SOL_B*), which a reset does no
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ikcordic import __version__
 from ikcordic.branches import N_BRANCHES
 from ikcordic.coproc.regmap import (CONTROL_BITS, ERR_CODES, ID_MAGIC, IRQ_BITS, NODE_ERR_BASE,
                                     STATUS_BITS, ErrCode, Reg, RegisterMap, version_word)
 
-__all__ = ["NATIVE", "BUS32", "native_stride", "rdl_text", "reset_values", "RDL_FILE"]
+__all__ = ["NATIVE", "BUS32", "Field", "fields", "ERR_ENUM", "native_stride", "rdl_text", "reset_values", "RDL_FILE"]
 
 NATIVE, BUS32 = "ikcordic_native", "ikcordic_bus32"
 RDL_FILE = "ikcordic.rdl"
+ERR_ENUM = "ikc_err_code_e"
 _BIT_FIELDS = {Reg.STATUS.name: STATUS_BITS, Reg.CONTROL.name: CONTROL_BITS,
                Reg.IRQ_ENABLE.name: IRQ_BITS, Reg.IRQ_PENDING.name: IRQ_BITS}
 _BRANCH_MASKS = (Reg.SOL_VALID.name, Reg.SOL_SINGULAR.name, Reg.SOL_LIMITS.name)
@@ -79,43 +82,60 @@ def _access(access: str, constant: bool) -> list[str]:
     raise ValueError(f"register access {access!r} has no SystemRDL mapping")
 
 
-def _field(name, lsb, width, access, desc, reset, constant=False, extra=()) -> list[str]:
-    body = _access(access, constant) + [f"desc = {_s(desc)};", *extra]
-    msb = lsb + width - 1
-    rst = f" = 0x{reset:X}" if reset is not None else ""
-    return ["field {", *("    " + b for b in body), f"}} {name}[{msb}:{lsb}]{rst};"]
+@dataclass(frozen=True)
+class Field:
+    """One field of a register as both SystemRDL and IP-XACT write it."""
+    name: str
+    lsb: int
+    width: int
+    access: str                  # regmap.py's: ro, rw, wo, rw1c
+    desc: str
+    reset: int | None
+    constant: bool = False       # hardware cannot change it (ID, VERSION, ...)
+    signed_frac: int | None = None   # a two's complement fixed-point code: its fraction bits
+    enum: bool = False           # takes ErrCode values
+
+
+def fields(rm: RegisterMap, r, reset, regwidth: int, bus32: bool) -> list[Field]:
+    """The fields of register ``r`` (the module docstring says which)."""
+    fmt = rm.cfg.fmt.name
+    if r.name in _BIT_FIELDS:
+        return [Field(k, bit, 1, r.access, doc, None if reset is None else (reset >> bit) & 1)
+                for k, (bit, doc) in _BIT_FIELDS[r.name].items()]
+    if r.name in _BRANCH_MASKS:
+        return [Field("BRANCH", 0, N_BRANCHES, r.access,
+                      "bit b: branch b (b = 4 shoulder + 2 elbow + wrist)", reset)]
+    if r.signed:
+        out = [Field("VALUE", 0, rm.cfg.width, r.access,
+                     f"{fmt} code: two's complement, {rm.cfg.frac} fraction bits", reset,
+                     signed_frac=rm.cfg.frac)]
+        if bus32:
+            out.append(Field("SEXT", rm.cfg.width, regwidth - rm.cfg.width, "ro",
+                             "the sign of VALUE, repeated (reads only; writes ignore it)",
+                             None if reset is None else 0))
+        return out
+    constant = r.name in (Reg.ID.name, Reg.VERSION.name, Reg.CONFIG.name, Reg.ROBOT_CRC.name)
+    return [Field("VALUE", 0, 16, r.access, r.doc, reset, constant,
+                  enum=r.name == Reg.ERR_CODE.name)]
+
+
+def _field(f: Field) -> list[str]:
+    body = _access(f.access, f.constant) + [f"desc = {_s(f.desc)};"]
+    if f.signed_frac is not None:
+        body += ["is_signed = true;", f"fracwidth = {f.signed_frac};"]
+    if f.enum:
+        body.append(f"encode = {ERR_ENUM};")
+    rst = f" = 0x{f.reset:X}" if f.reset is not None else ""
+    return ["field {", *("    " + b for b in body),
+            f"}} {f.name}[{f.lsb + f.width - 1}:{f.lsb}]{rst};"]
 
 
 def _fields(rm: RegisterMap, r, reset, regwidth: int, bus32: bool) -> list[str]:
-    fmt = rm.cfg.fmt.name
-    out: list[str] = []
-    if r.name in _BIT_FIELDS:
-        for k, (bit, doc) in _BIT_FIELDS[r.name].items():
-            out += _field(k, bit, 1, r.access, doc,
-                          None if reset is None else (reset >> bit) & 1)
-    elif r.name in _BRANCH_MASKS:
-        out += _field("BRANCH", 0, N_BRANCHES, r.access, "bit b: branch b (b = 4 shoulder + 2 elbow "
-                      "+ wrist)", reset)
-    elif r.signed:
-        out += _field("VALUE", 0, rm.cfg.width, r.access,
-                      f"{fmt} code: two's complement, {rm.cfg.frac} fraction bits", reset,
-                      extra=("is_signed = true;", f"fracwidth = {rm.cfg.frac};"))
-        if bus32:
-            out += _field("SEXT", rm.cfg.width, regwidth - rm.cfg.width, "ro",
-                          "the sign of VALUE, repeated (reads only; writes ignore it)",
-                          None if reset is None else 0)
-    else:
-        constant = r.name in (Reg.ID.name, Reg.VERSION.name, Reg.CONFIG.name,
-                              Reg.ROBOT_CRC.name)
-        extra = ()
-        if r.name == Reg.ERR_CODE.name:
-            extra = ("encode = ikc_err_code_e;",)
-        out += _field("VALUE", 0, 16, r.access, r.doc, reset, constant, extra)
-    return out
+    return [line for f in fields(rm, r, reset, regwidth, bus32) for line in _field(f)]
 
 
 def _enum() -> list[str]:
-    lines = ["enum ikc_err_code_e {"]
+    lines = [f"enum {ERR_ENUM} {{"]
     for c in ErrCode:
         lines.append(f"    {c.name} = {int(c)} {{ desc = {_s(ERR_CODES[int(c)])}; }};")
     return lines + ["};"]
