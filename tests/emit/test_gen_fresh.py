@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pytest
 
-import ikcordic.emit.vhdl as emit_vhdl
+import ikcordic.emit.vhdl.ghdl as emit_vhdl_ghdl
 from ikcordic.contract import config_from_args, default_config
 from ikcordic.emit import generate as gen
 from ikcordic.robot import Robot
@@ -56,7 +56,7 @@ def fresh(tmp_path_factory) -> Path:
     assert cfg == default_config(16)
     out = tmp_path_factory.mktemp("gen")
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(emit_vhdl, "_check_with_ghdl", lambda text, top: None)
+        mp.setattr(emit_vhdl_ghdl, "check_with_ghdl", lambda text, top: None)
         gen.generate(out, cfg, robot, synth=False, jobs=2)
     return out
 

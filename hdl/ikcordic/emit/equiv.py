@@ -54,9 +54,9 @@ GHDL_STD = "--std=93c"
 # ROMs (Amaranth's case ROMs, the microcode) become logic; a RAM (the trace) stays one $mem_v2
 # cell, matched structurally with its partner (pair_memories): bit-blasted, the top's four
 # 256x16 trace banks are some 16 000 flip-flops for SAT. `opt_dff` first makes a read data
-# register with an enable a $dffe, which `memory` merges into its read port (as vhdl.py does):
+# register with an enable a $dffe, which `memory` merges into its read port (as emit/vhdl does):
 # left outside, it is a register whose names differ on the two sides. `-mux_undef`, as in
-# vhdl.py: the undefined value `proc` gives the impossible default of a complete if/else chain
+# emit/vhdl: the undefined value `proc` gives the impossible default of a complete if/else chain
 # (Amaranth's `full_case`) becomes the other input, so that a register whose every reachable
 # next value is a constant is that constant on both sides (left undefined in the Verilog's, it is
 # state the VHDL's has no register for, and induction cannot pair it). The attribute keeps every
@@ -352,7 +352,7 @@ def vhdl_renames(module: dict) -> list[tuple[str, str]]:
     names = set(module["netnames"])
     taken, out = set(names), []
     for name in sorted(names):
-        # the writer names signals after public names of this form (vhdl.py, by_bits)
+        # the writer names signals after public names of this form (vhdl/writer.py, by_bits)
         if "." not in name or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_.]*", name):
             continue
         new = _vhdl_spelling(name)
