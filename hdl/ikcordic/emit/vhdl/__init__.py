@@ -4,7 +4,7 @@ Route (reasons in ``docs/hdl_backend.md``): Yosys reads the Verilog, flattens it
 a word-level netlist of RTLIL cells (``$add``, ``$mul``, ``$sdffe`` ...), written as JSON
 (:mod:`.netlist`); the writer (:mod:`.writer`) writes each cell as one VHDL statement with the
 cell's exact width and signedness rules; GHDL then analyses and elaborates the result with
-``--std=93c`` (:mod:`.ghdl`). Icarus's ``-tvhdl`` back end was rejected: it translates a signed
+``--std=93c`` (:mod:`.ghdl`). Icarus's ``-tvhdl`` back end is not used: it translates a signed
 ``>>>`` into ``srl`` (a logical shift in numeric_std), emits signed products that do not
 type-check, and needs ``buffer`` ports.
 
