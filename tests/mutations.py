@@ -28,32 +28,32 @@ JUDGES = ["tests/test_contract.py", "tests/ik/test_solvers.py"]
 MUTATIONS = {
     "truncate-x-out": (
         "x_out/y_out truncated instead of rounded (the audit's example)",
-        [("cores/cordic.py", "xv, fx = _hw_saturate((wx + 1) >> 1, W)",
-          "xv, fx = _hw_saturate(wx >> 1, W)"),
-         ("cores/cordic.py", "yv, fy = _hw_saturate((wy + 1) >> 1, W)",
-          "yv, fy = _hw_saturate(wy >> 1, W)"),
-         ("cores/cordic.py", "xo, fx = saturate(_shift_by(MX, t), fmt)",
+        [("cores/cordic.py", "xv, fx = hw_saturate((wx + 1) >> 1, W)",
+          "xv, fx = hw_saturate(wx >> 1, W)"),
+         ("cores/cordic.py", "yv, fy = hw_saturate((wy + 1) >> 1, W)",
+          "yv, fy = hw_saturate(wy >> 1, W)"),
+         ("cores/cordic_model.py", "xo, fx = saturate(_shift_by(MX, t), fmt)",
           "xo, fx = saturate(MX >> t, fmt)"),
-         ("cores/cordic.py", "yo, fy = saturate(_shift_by(MY, t), fmt)",
+         ("cores/cordic_model.py", "yo, fy = saturate(_shift_by(MY, t), fmt)",
           "yo, fy = saturate(MY >> t, fmt)")]),
     "atan-table-truncated": (
         "ArcTan/ArcTanh table entries truncated instead of rounded",
-        [("cores/cordic.py", "return int(math.floor(theta * (1 << frac) + 0.5))",
+        [("cores/cordic_tables.py", "return int(math.floor(theta * (1 << frac) + 0.5))",
           "return int(math.floor(theta * (1 << frac)))")]),
     "gain-constant-one-off": (
         "the post-normalisation constant 1/K one code too large",
-        [("cores/cordic.py", "            self.const.append(code)\n",
+        [("cores/cordic_plan.py", "            self.const.append(code)\n",
           "            self.const.append(code + 1)\n")]),
     "no-hyperbolic-repeats": (
         "hyperbolic iterations 4, 13, 40 not repeated",
-        [("cores/cordic.py", "    out, k = [], 4\n    while k <= last:",
+        [("cores/cordic_tables.py", "    out, k = [], 4\n    while k <= last:",
           "    out, k = [], 4\n    while False:")]),
     "18-bit-normalise-window": (
         "the original wide-word bug: an 18-bit post-normalise operand at every width",
-        [("cores/cordic.py", "self.mult_width = max(MULT_WIDTH, W + 2)", "self.mult_width = MULT_WIDTH")]),
+        [("cores/cordic_plan.py", "self.mult_width = max(MULT_WIDTH, W + 2)", "self.mult_width = MULT_WIDTH")]),
     "angle-bits-fixed": (
         "the angle path not widened with the integer bits (the other wide-word bug)",
-        [("cores/cordic.py", "return cfg.frac + cfg.guard_bits + max(0, cfg.fmt.int_bits - _ANGLE_INT_BITS)",
+        [("cores/cordic_tables.py", "return cfg.frac + cfg.guard_bits + max(0, cfg.fmt.int_bits - _ANGLE_INT_BITS)",
           "return cfg.frac + cfg.guard_bits")]),
     "arith-truncates": (
         "the arithmetic core truncates its results instead of rounding them",
