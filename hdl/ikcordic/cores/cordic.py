@@ -162,18 +162,7 @@ class Cordic(wiring.Component):
         p, W = self.plan, self.cfg.width
         x, y, z = r["in_x"], r["in_y"], r["in_z"]
         hyp, vec = r["in_mode"], r["in_ori"]
-        ay = Signal(unsigned(W), name="pre_abs_y")
-        m.d.comb += ay.eq(Mux(is_neg(y), -y, y))
-        dom_err = Signal(name="pre_dom_err")
-        with m.Switch(post_class(hyp, vec)):
-            with m.Case(Function.CIRC_ROT.post_class):     # |z| <= pi (+ 2 LSB)
-                m.d.comb += dom_err.eq((z > p.rot_zmax) | (z < -p.rot_zmax))
-            with m.Case(Function.CIRC_VEC.post_class):     # not (0, 0)
-                m.d.comb += dom_err.eq((x == 0) & (y == 0))
-            with m.Case(Function.HYP_ROT.post_class):      # |z| <= theta_hyp
-                m.d.comb += dom_err.eq((z > p.hyp_rot_zmax) | (z < -p.hyp_rot_zmax))
-            with m.Case(Function.HYP_VEC.post_class):      # |y| < x
-                m.d.comb += dom_err.eq((x <= 0) | (ay >= x))
+        dom_err = self._domain_error(m, x, y, z, hyp, vec)
         # Circular modes: the quadrant turn by -+pi/2 and circular iteration 0 (a turn by
         # -+pi/4 with gain sqrt 2) in one: the result is one of four sign patterns of x +- y
         # (see the model's rank_pre), chosen by (qa, qb): the sign of x and y in vectoring,
@@ -214,6 +203,23 @@ class Cordic(wiring.Component):
             m.d.sync += [r["pre_x"].eq(px), r["pre_y"].eq(py), r["pre_z"].eq(pz),
                          r["pre_err"].eq(dom_err)]
             self._advance(m, r, "in", "pre")
+
+    def _domain_error(self, m, x, y, z, hyp, vec):
+        """The "pre" rank's domain check of the sample's function."""
+        p, W = self.plan, self.cfg.width
+        ay = Signal(unsigned(W), name="pre_abs_y")
+        m.d.comb += ay.eq(Mux(is_neg(y), -y, y))
+        dom_err = Signal(name="pre_dom_err")
+        with m.Switch(post_class(hyp, vec)):
+            with m.Case(Function.CIRC_ROT.post_class):     # |z| <= pi (+ 2 LSB)
+                m.d.comb += dom_err.eq((z > p.rot_zmax) | (z < -p.rot_zmax))
+            with m.Case(Function.CIRC_VEC.post_class):     # not (0, 0)
+                m.d.comb += dom_err.eq((x == 0) & (y == 0))
+            with m.Case(Function.HYP_ROT.post_class):      # |z| <= theta_hyp
+                m.d.comb += dom_err.eq((z > p.hyp_rot_zmax) | (z < -p.hyp_rot_zmax))
+            with m.Case(Function.HYP_VEC.post_class):      # |y| < x
+                m.d.comb += dom_err.eq((x <= 0) | (ay >= x))
+        return dom_err
 
     def _ranks_scaling(self, m, r):
         """Pipe-Control, ranks "msr" and "scl": argument scaling of the vectoring modes.
