@@ -38,6 +38,7 @@ from ikcordic.coproc.regmap import (
     IrqBit,
     Reg,
     StatusBit,
+    config_word,
     version_word,
 )
 from ikcordic.coproc.top import IKCoprocessor
@@ -104,7 +105,7 @@ class BusModel:
                             for o in n.outs if o is not None}
         cfg = self.top.cfg
         self.consts = {Reg.ID: ID_MAGIC, Reg.VERSION: version_word(),
-                       Reg.CONFIG: (cfg.width << 8) | cfg.frac,
+                       Reg.CONFIG: config_word(cfg),
                        Reg.ROBOT_CRC: self.top.robot.constants_checksum()}
 
     def reset(self):

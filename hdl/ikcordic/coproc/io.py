@@ -24,6 +24,7 @@ from ikcordic.coproc.regmap import (
     IrqBit,
     Reg,
     StatusBit,
+    config_word,
     version_word,
 )
 from ikcordic.branches import N_BRANCHES
@@ -93,7 +94,7 @@ def _sources(top, io) -> dict:
     cfg, graph = top.cfg, top.graph
     status = Signal(16, name="status")
     src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),
-           Reg.CONFIG.name: Const((cfg.width << 8) | cfg.frac, 16),
+           Reg.CONFIG.name: Const(config_word(cfg), 16),
            Reg.ROBOT_CRC.name: Const(top.robot.constants_checksum(), 16),
            Reg.STATUS.name: status, Reg.ERR_CODE.name: io.err_code,
            Reg.CYCLES.name: io.cycles, Reg.IRQ_ENABLE.name: io.irq_enable,

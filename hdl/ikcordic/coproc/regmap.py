@@ -22,7 +22,7 @@ from ikcordic.branches import N_BRANCHES, branch_label
 from ikcordic.model.float_ik import FAILED, Status
 
 __all__ = ["SOL_BASE", "SOL_STRIDE", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
-           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
 
@@ -33,6 +33,11 @@ def version_word() -> int:
     """The VERSION register: major << 8 | minor of the generator."""
     major, minor = (int(x) for x in __version__.split(".")[:2])
     return (major << 8) | minor
+
+
+def config_word(cfg: CoreConfig) -> int:
+    """The CONFIG register: width << 8 | frac of the fixed-point format."""
+    return (cfg.width << 8) | cfg.frac
 
 
 class Reg(enum.IntEnum):
