@@ -53,11 +53,11 @@ for _p in (str(SIM_DIR), str(REPO / "hdl")):
 
 from ikcordic.contract import SPACE, accepted, default_config  # noqa: E402
 from ikcordic.cores.fixed import CoreConfig, Fixed  # noqa: E402
-from ikcordic.simulate.run import SIM_OPTIONS, run_module  # noqa: E402
+from ikcordic.simulate.run import SIMULATORS as _ALL_SIMULATORS, run_module  # noqa: E402
 
 # What the pytest entry points run: two Verilog simulators and GHDL on the VHDL.
 SIMULATORS = tuple(
-    os.environ.get("IKCORDIC_SIM_SIMULATORS", "icarus,verilator,ghdl").split(","))
+    os.environ.get("IKCORDIC_SIM_SIMULATORS", ",".join(_ALL_SIMULATORS)).split(","))
 
 
 def _vhdl_source(core: str, cfg: CoreConfig, build_dir: Path) -> Path:
@@ -189,8 +189,8 @@ def run_cocotb(core: str, sim: str, cfg: CoreConfig, test_module: str, *,
     directory) is :mod:`ikcordic.simulate.run`, shared with ``ikcordic ik --model rtl``.
     Returns the results.xml path.
     """
-    if sim not in SIM_OPTIONS:
-        raise ValueError(f"unknown simulator {sim!r}; known: {', '.join(SIM_OPTIONS)}")
+    if sim not in _ALL_SIMULATORS:
+        raise ValueError(f"unknown simulator {sim!r}; known: {', '.join(_ALL_SIMULATORS)}")
     build_dir = BUILD_ROOT / core / sim / config_id(cfg)
     build_dir.mkdir(parents=True, exist_ok=True)
     source = hdl_source(core, sim, cfg, build_dir)

@@ -23,9 +23,15 @@ import stat
 import subprocess
 from pathlib import Path
 
-__all__ = ["SIM_OPTIONS", "TIMESCALE", "SimulationError", "setup_verilator", "tool_version",
+__all__ = ["SIMULATORS", "SIM_TOOLS", "SIM_OPTIONS", "TIMESCALE", "SimulationError", "setup_verilator", "tool_version",
            "build_environment", "build", "run_module"]
 
+#: The simulators, defined once (the tests, the CLI's --sim, the benches and the report list
+#: these, in this order): two Verilog simulators and GHDL on the VHDL.
+SIMULATORS = ("icarus", "verilator", "ghdl")
+#: Each simulator's executable and the flag that makes it print its version.
+SIM_TOOLS = {"icarus": ("iverilog", "-V"), "verilator": ("verilator", "--version"),
+             "ghdl": ("ghdl", "--version")}
 SIM_OPTIONS = {
     "icarus": dict(build_args=["-g2005"], test_args=[], plusargs=[]),
     # Amaranth's Verilog trips width lint warnings that are harmless; do not make them fatal.
@@ -34,8 +40,8 @@ SIM_OPTIONS = {
     "ghdl": dict(build_args=["--std=93c"], test_args=["--std=93c"],
                  plusargs=["--ieee-asserts=disable-at-0"]),
 }
+assert tuple(SIM_OPTIONS) == tuple(SIM_TOOLS) == SIMULATORS
 TIMESCALE = ("1ns", "1ps")
-_EXE = {"icarus": "iverilog", "verilator": "verilator", "ghdl": "ghdl"}
 
 
 class SimulationError(RuntimeError):
@@ -68,8 +74,7 @@ def tool_version(sim: str) -> str:
     """Versions that invalidate a build: cocotb's and the simulator's."""
     import cocotb
 
-    exe = _EXE[sim]
-    flag = {"icarus": "-V", "verilator": "--version", "ghdl": "--version"}[sim]
+    exe, flag = SIM_TOOLS[sim]
     path = shutil.which(exe)
     try:
         out = subprocess.run([path, flag], capture_output=True, text=True, timeout=30).stdout
@@ -107,13 +112,13 @@ def build_environment(sim: str):
 
 
 def check_simulator(sim: str) -> None:
-    if sim not in SIM_OPTIONS:
-        raise SimulationError(sim, f"unknown simulator; known: {', '.join(SIM_OPTIONS)}")
+    if sim not in SIMULATORS:
+        raise SimulationError(sim, f"unknown simulator; known: {', '.join(SIMULATORS)}")
     if sim == "verilator":
         setup_verilator()
-    if shutil.which(_EXE[sim]) is None:
-        raise SimulationError(sim, f"'{_EXE[sim]}' is not on PATH (Debian: apt-get install "
-                              f"{'iverilog' if sim == 'icarus' else _EXE[sim]})")
+    exe = SIM_TOOLS[sim][0]
+    if shutil.which(exe) is None:
+        raise SimulationError(sim, f"'{exe}' is not on PATH (Debian: apt-get install {exe})")
 
 
 def build(sim: str, source: Path, toplevel: str, build_dir: Path):

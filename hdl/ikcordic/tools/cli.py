@@ -25,7 +25,7 @@ from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
 from ikcordic.model.float_ik import branch_status, ik_branches, only_solutions, status_names
 from ikcordic.model.float_ik import ik as float_ik
 from ikcordic.robot import Robot, RobotError
-from ikcordic.simulate.run import SimulationError
+from ikcordic.simulate.run import SIMULATORS, SimulationError
 from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
 from ikcordic.tools.follow import follow_seeded
 
@@ -293,8 +293,8 @@ def build_parser() -> argparse.ArgumentParser:
                          "chosen (1: the branch returned without --all)")
     sp.add_argument("--follow", action="store_true",
                     help="each row's solution becomes the next row's current joints")
-    sp.add_argument("--sim", choices=("icarus", "verilator", "ghdl"), default="icarus",
-                    help="simulator for --model rtl (default: icarus; ghdl runs the VHDL)")
+    sp.add_argument("--sim", choices=SIMULATORS, default=SIMULATORS[0],
+                    help=f"simulator for --model rtl (default: {SIMULATORS[0]}; ghdl runs the VHDL)")
     sp.add_argument("--wait-states", type=int, default=3, choices=range(8), metavar="0..7",
                     help="host-bus wait states for --model rtl (default: 3, as the paper)")
     sp.add_argument("--bus", choices=("native", "axil", "wb"), default="native",

@@ -31,6 +31,7 @@ import numpy as np
 
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.robot import Robot
+from ikcordic.simulate.run import SIMULATORS
 from ikcordic.tools.bench import PAPER, circle_errors_mm, say
 
 __all__ = ["FIGURES", "make_figures", "main"]
@@ -350,7 +351,7 @@ def main(argv=None) -> int:
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("-o", "--output", default="docs/figures", help="directory for the PNGs")
     ap.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
-    ap.add_argument("--rtl", metavar="SIM", choices=("icarus", "verilator", "ghdl"),
+    ap.add_argument("--rtl", metavar="SIM", choices=SIMULATORS,
                     help="also run the circle on the RTL in this simulator and overlay it")
     a = ap.parse_args(argv)
     t = time.perf_counter()
