@@ -50,6 +50,7 @@ from pathlib import Path
 
 from ikcordic.emit import DESIGN_FILE, EmitError
 from ikcordic.emit.docsections import write_results
+from ikcordic.emit.generate import CORE_ENTITIES, TOP, WRAPPERS
 from ikcordic.emit.handoff import Port, parse_ports
 
 __all__ = [
@@ -100,7 +101,7 @@ ULX3S_SITES = {
 }
 
 HOST_BUS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "start", "done", "err", "irq")
-DESIGNS = ("ikcordic_top", "ikcordic_axil", "ikcordic_wb", "cordic", "arith")
+DESIGNS = (TOP, *WRAPPERS, *CORE_ENTITIES)    # every design of ikcordic.emit.generate
 CLOCK_PORT, RESET_PORT = "clk", "rst"
 RESET_BUTTON = "btn[1]"
 BOARD_OSCILLATOR_MHZ = 25.0
@@ -135,7 +136,7 @@ def pin_plan(ports: list[Port], design: str) -> tuple[list[Pin], list[str]]:
     if CLOCK_PORT not in by_name:
         raise EmitError("pins", f"{design} has no '{CLOCK_PORT}' port")
     pins = [Pin(CLOCK_PORT, ULX3S_SITES["clk_25mhz"], "clk_25mhz")]
-    if design != "ikcordic_top":
+    if design != TOP:
         unpinned = [b for p in ports if p.name != CLOCK_PORT for b in bit_names(p)]
         return pins, unpinned
     if RESET_PORT in by_name:
@@ -156,7 +157,7 @@ def lpf_text(pins: list[Pin], freq_mhz: float, design: str, unpinned: list[str])
               f"{BOARD_OSCILLATOR_MHZ:g} MHz.")]
     if unpinned:
         lines.append(f"# {len(unpinned)} port bits unconstrained (placed by nextpnr): "
-                     "not a board bitstream" if design != "ikcordic_top" else
+                     "not a board bitstream" if design != TOP else
                      f"# {len(unpinned)} port bits unconstrained (header full)")
     for p in pins:
         lines.append(f'LOCATE COMP "{p.port}" SITE "{p.site}"; # {p.board}')
@@ -389,7 +390,7 @@ def _summarise_dir(d: Path, design: str, freq_mhz: float, seed: int) -> dict:
     return summarise(json.loads((d / "nextpnr-report.json").read_text()),
                      json.loads((d / "stat.json").read_text()), module,
                      design=design, freq_mhz=freq_mhz, seed=seed,
-                     ik_cycles=_ik_cycles() if design == "ikcordic_top" else None)
+                     ik_cycles=_ik_cycles() if design == TOP else None)
 
 
 def report_only(design: str, out: Path) -> dict:
@@ -474,7 +475,7 @@ def run(design: str, verilog_dir: Path, out: Path, freq_mhz: float = 48.0, seed:
             "note": ("host bus on the ULX3S GPIO header, clk on clk_25mhz (G2), rst on "
                      f"{RESET_BUTTON}" + ("" if not unpinned else
                                           "; the header is full: the rest is unconstrained"))
-            if design == "ikcordic_top" else
+            if design == TOP else
             "only clk pinned (G2): the other ports are placed by nextpnr, so this bitstream "
             "measures timing and area and is not meant for a board"}
         report["tools"] = _versions()
@@ -537,7 +538,7 @@ def _repo_gen() -> Path:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m ikcordic.emit.ecp5", description=__doc__.split(
         "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--design", choices=DESIGNS, default="ikcordic_top")
+    ap.add_argument("--design", choices=DESIGNS, default=TOP)
     ap.add_argument("--freq", type=float, default=48.0, help="clock constraint, MHz (48)")
     ap.add_argument("--seed", type=int, default=1, help="nextpnr placer seed (1)")
     ap.add_argument("-o", "--out", type=Path, default=Path("build/fpga"))

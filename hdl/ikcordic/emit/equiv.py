@@ -39,13 +39,14 @@ from pathlib import Path
 
 from ikcordic.emit import EmitError, kill_children, run_tool
 from ikcordic.emit.docsections import write_results
-from ikcordic.emit.generate import CORE_ENTITIES
+from ikcordic.emit.generate import CORE_ENTITIES, TOP
 from ikcordic.emit.vhdl import entity_name, kept_modules
 
 __all__ = ["DESIGNS", "EquivResult", "format_results", "ghdl_synth", "main", "markdown_results",
            "narrowed", "pair_multipliers", "prove", "repair_ghdl_verilog", "write_docs"]
 
-DESIGNS = ("arith", "cordic", "ikcordic_top")
+#: What is proven: the cores the top's VHDL keeps as entities (by name), then the top around them.
+DESIGNS = (*sorted(CORE_ENTITIES), TOP)
 ROOT = Path(__file__).resolve().parents[3]       # the checkout: README.md, docs/
 TIMEOUT_S = 3600      # per Yosys run: the top's induction takes minutes on an idle machine
 GHDL_STD = "--std=93c"
@@ -568,7 +569,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m ikcordic.emit.equiv",
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("--design", action="append", choices=DESIGNS,
-                    help="a design to prove (repeatable; default: all three)")
+                    help=f"a design to prove (repeatable; default: all {len(DESIGNS)})")
     ap.add_argument("--gen", type=Path, default=Path("gen"), help="generated HDL (gen)")
     ap.add_argument("-o", "--out", type=Path, default=Path("build/equiv"))
     ap.add_argument("--write-docs", action="store_true",

@@ -59,8 +59,9 @@ from ikcordic.robot import Robot
 __all__ = ["CORES", "TOP", "generate", "verilog_text", "vhdl_text", "synth_texts",
            "summary_text", "handoff_texts", "add_arguments", "run"]
 
-# Core name (= Verilog module name = file stem) -> (module, class). Imported lazily, so that
-# one core's import error names that core.
+# The designs, defined once (make fpga's and make equiv's lists come from here): core name
+# (= Verilog module name = file stem) -> (module, class). Imported lazily, so that one core's
+# import error names that core.
 CORES: dict[str, tuple[str, str]] = {
     "cordic": ("ikcordic.cores.cordic", "Cordic"),
     "arith": ("ikcordic.cores.arith", "Arith"),
@@ -68,12 +69,13 @@ CORES: dict[str, tuple[str, str]] = {
     "ikcordic_axil": ("ikcordic.coproc.axil", "IKAxiLite"),      # the top behind AXI4-Lite
     "ikcordic_wb": ("ikcordic.coproc.wb", "IKWishbone"),          # ... and behind Wishbone
 }
-ROBOT_CORES = {"ikcordic_top", "ikcordic_axil", "ikcordic_wb"}
+TOP = "ikcordic_top"   # what the handoff (FuseSoC core, UCF) describes first
+WRAPPERS = ("ikcordic_axil", "ikcordic_wb")   # also in the handoff, each with its own UCF
+ROBOT_CORES = {TOP, *WRAPPERS}    # the designs that take the robot (the co-processor)
 # The cores a design's VHDL keeps as entities of their own where it contains them (written
 # before it in its file; make equiv proves each on its own and the design around them).
 CORE_ENTITIES = tuple(c for c in CORES if c not in ROBOT_CORES)
-TOP = "ikcordic_top"   # what the handoff (FuseSoC core, UCF) describes first
-WRAPPERS = ("ikcordic_axil", "ikcordic_wb")   # also in the handoff, each with its own UCF
+assert set(CORES) == ROBOT_CORES | set(CORE_ENTITIES)
 
 # The UCF's clock constraint: the paper's 48 MHz (20.8 ns), which the bench's calculation
 # period assumes. Not a timing result (gen/synth has Yosys's logic depth; ISE's timing report
