@@ -54,6 +54,7 @@ from ikcordic import __version__
 from ikcordic.contract import accepted, add_config_arguments, config_from_args
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.ranges import ranges_json
+from ikcordic.paper import CLOCK_MHZ
 from ikcordic.robot import Robot
 
 __all__ = ["CORES", "TOP", "generate", "verilog_text", "vhdl_text", "synth_texts",
@@ -77,10 +78,10 @@ ROBOT_CORES = {TOP, *WRAPPERS}    # the designs that take the robot (the co-proc
 CORE_ENTITIES = tuple(c for c in CORES if c not in ROBOT_CORES)
 assert set(CORES) == ROBOT_CORES | set(CORE_ENTITIES)
 
-# The UCF's clock constraint: the paper's 48 MHz (20.8 ns), which the bench's calculation
+# The UCF's clock constraint: the paper's clock (48 MHz, 20.8 ns), which the bench's calculation
 # period assumes. Not a timing result (gen/synth has Yosys's logic depth; ISE's timing report
 # decides).
-UCF_CLOCK_MHZ = 48.0
+UCF_CLOCK_MHZ = CLOCK_MHZ
 
 
 def core_class(core: str):

@@ -42,6 +42,7 @@ from ikcordic.cores.fixed import CoreConfig
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik
+from ikcordic.paper import CLOCK_MHZ
 from ikcordic.robot import Robot
 from ikcordic.simulate.run import SIM_TOOLS, SIMULATORS
 from ikcordic.tools.follow import follow_seeded
@@ -49,7 +50,7 @@ from ikcordic.tools.follow import follow_seeded
 __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_table", "main"]
 
 #: The paper's published figures (not measured here).
-PAPER = {"period_ms": 7.5, "software_ms": 17.6, "ops": 43, "clock_mhz": 48.0,
+PAPER = {"period_ms": 7.5, "software_ms": 17.6, "ops": 43, "clock_mhz": CLOCK_MHZ,
          "wait_states": 3, "accuracy_mm": 3.0}
 #: The co-processor before it computed all eight branches (one branch chosen by sign tests),
 #: measured by this benchmark and ``make generate`` at commit fbead2a; issue #17 names 193

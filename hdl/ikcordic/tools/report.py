@@ -274,7 +274,7 @@ def system_figure(plt, sy: dict, path: Path) -> None:
     y = np.arange(2)
     ours = [a["ms"]["mean"], b["us"]["mean"] / 1e3]
     paper = [pap["software_ms"], pap["period_ms"]]
-    a1.barh(y + 0.2, paper, 0.38, color="tab:orange", label="paper: AT91M40800, 48 MHz")
+    a1.barh(y + 0.2, paper, 0.38, color="tab:orange", label=f"paper: AT91M40800, {pap['clock_mhz']:g} MHz")
     a1.barh(y - 0.2, ours, 0.38, color="tab:purple", label=f"here: PicoRV32, {mhz:g} MHz "
             f"(simulated)")
     for yy, v in zip(y, paper):
@@ -304,7 +304,7 @@ def system_figure(plt, sy: dict, path: Path) -> None:
     a3.semilogy(k, b["per_pose_cycles"], "-", color="tab:green", lw=1,
                 label="(b) co-processor incl. driver")
     a3.axhline(pap["software_ms"] * mhz * 1e3, color="tab:orange", ls="--", lw=1,
-               label="paper software (cycles at 48 MHz)")
+               label=f"paper software (cycles at {pap['clock_mhz']:g} MHz)")
     a3.axhline(pap["period_ms"] * mhz * 1e3, color="tab:orange", ls=":", lw=1,
                label="paper period")
     a3.set_xlabel("planning point"), a3.set_ylabel("CPU cycles per IK")

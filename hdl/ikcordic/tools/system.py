@@ -45,6 +45,7 @@ from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, St
     status_of_word
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
+from ikcordic.paper import CLOCK_MHZ
 from ikcordic.robot import Robot
 from ikcordic.simulate import system as sysim
 from ikcordic.simulate.run import locked
@@ -55,7 +56,7 @@ __all__ = ["PAPER_SYSTEM", "FLOAT_TOL_RAD", "CROSS_CHECK_POSES", "SystemCheckErr
            "model_dir", "breakdown", "run_experiment", "run_programs", "format_table", "main"]
 
 #: The paper's figures (AT91M40800 at 48 MHz, three wait states): not measured here.
-PAPER_SYSTEM = {"clock_mhz": 48.0, "wait_states": 3, "software_ms": 17.6, "period_ms": 7.5,
+PAPER_SYSTEM = {"clock_mhz": CLOCK_MHZ, "wait_states": 3, "software_ms": 17.6, "period_ms": 7.5,
                 "speedup": 17.6 / 7.5}
 FLOAT_TOL_RAD = 1e-9
 #: Poses of (a) also run on the whole system to show that the host-only model is the same.
