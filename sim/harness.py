@@ -88,12 +88,11 @@ ENV_SEED = "IKCORDIC_SIM_SEED"
 
 # Named configurations of the pytest parametrisation (every simulator in SIMULATORS).
 CONFIGS = {
-    "default": CoreConfig(),          # = default_config(16): the paper's Q3.12, 18 it., 5 guard
+    "default": default_config(),      # the paper's Q3.12, 18 iterations, 5 guard bits
     # the documented 18-bit configuration (MULT18X18 operand width): Q3.14, 20 iterations,
     # 5 guard bits (docs/cordic.md, README's accuracy table)
     "w18": default_config(18),
 }
-assert CONFIGS["default"] == default_config(16)
 
 
 # The edges of the accepted space (ikcordic.contract), run on one fast simulator with few

@@ -149,3 +149,14 @@ def test_the_edges_themselves_are_accepted():
                     cfg = accepted(w, f, n, g)
                     assert (cfg.width, cfg.frac, cfg.iterations, cfg.guard_bits) == (w, f, n, g)
     assert default_config(18) == accepted(18, 14) and default_config(18).iterations == 20
+
+
+def test_one_default_rule_for_every_accepted_width():
+    """default_config is the one rule: every accepted width's default is accepted as it is (the
+    CLI's defaults are the same), and CoreConfig()'s field defaults are the paper's width's."""
+    from ikcordic.cores.fixed import CoreConfig
+    for w in range(SPACE.min_width, SPACE.max_width + 1):
+        d = default_config(w)
+        assert accepted(w) == d == accepted(w, d.frac, d.iterations, d.guard_bits)
+    assert CoreConfig() == default_config() == accepted()
+    assert (default_config().width, default_config().frac) == (16, 12)

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from ikcordic.cores.fixed import CoreConfig, Fixed
 
 __all__ = ["Space", "SPACE", "ConfigError", "CordicBound", "CORDIC_BOUND", "IKBound",
-           "IK_BOUND", "Regular", "REGULAR", "accepted", "default_config", "default_frac",
+           "IK_BOUND", "Regular", "REGULAR", "accepted", "DEFAULT_WIDTH", "default_config", "default_frac",
            "max_iterations", "add_config_arguments", "config_from_args"]
 
 
@@ -64,10 +64,21 @@ def max_iterations(width: int, frac: int, guard_bits: int) -> int:
     return z_frac(CoreConfig(Fixed(width, frac), 1, guard_bits)) + 2
 
 
-def default_config(width: int = 16, frac: int | None = None) -> CoreConfig:
-    """The documented configuration of a width: Q3.(width-4) (the paper's three integer
-    bits), width + 2 iterations, 5 guard bits. Width 16 is the paper's Q3.12 with 18."""
-    frac = width - 4 if frac is None else frac
+#: The paper's word width: the default of every command and of :func:`default_config`.
+DEFAULT_WIDTH = 16
+
+
+def default_frac(width: int) -> int:
+    """--frac when not given: three integer bits (Q3.(width-4)), but never below the minimum."""
+    return max(SPACE.min_frac, width - 4)
+
+
+def default_config(width: int = DEFAULT_WIDTH, frac: int | None = None) -> CoreConfig:
+    """The documented configuration of a width, the one rule for every default: Q3.(width-4)
+    (the paper's three integer bits; :func:`default_frac`), width + 2 iterations, 5 guard bits.
+    Width 16 is the paper's Q3.12 with 18 (``CoreConfig()``'s defaults, checked by
+    tests/test_contract.py)."""
+    frac = default_frac(width) if frac is None else frac
     return CoreConfig(Fixed(width, frac), width + 2, 5)
 
 
@@ -77,13 +88,15 @@ def _int(name: str, v) -> int:
     return v
 
 
-def accepted(width: int = 16, frac: int = 12, iterations: int | None = None,
+def accepted(width: int = DEFAULT_WIDTH, frac: int | None = None, iterations: int | None = None,
              guard_bits: int | None = None) -> CoreConfig:
     """The :class:`CoreConfig` of these numbers, or :class:`ConfigError` naming the limit.
 
-    ``iterations`` and ``guard_bits`` default to the width's documented values."""
+    ``frac``, ``iterations`` and ``guard_bits`` default to the width's documented values
+    (:func:`default_config`)."""
     s = SPACE
     width = _int("width", width)
+    frac = default_frac(width) if frac is None else frac
     if not s.min_width <= width <= s.max_width:
         raise ConfigError(f"--width {width} is outside {s.min_width}..{s.max_width}: use a "
                           f"width in that range (16 is the paper's)")
@@ -190,12 +203,6 @@ def add_config_arguments(parser, what: str = "") -> None:
                              f" (default: {d.guard_bits})")
 
 
-def default_frac(width: int) -> int:
-    """--frac when not given: three integer bits (Q3.(width-4)), but never below the minimum."""
-    return max(SPACE.min_frac, width - 4)
-
-
 def config_from_args(args) -> CoreConfig:
     """The accepted configuration of parsed :func:`add_config_arguments` options."""
-    frac = default_frac(args.width) if args.frac is None else args.frac
-    return accepted(args.width, frac, args.iterations, args.guard_bits)
+    return accepted(args.width, args.frac, args.iterations, args.guard_bits)
