@@ -45,6 +45,7 @@ from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver
 from ikcordic.simulate.bus import raw_bits
+from ikcordic.robot import N_JOINTS
 
 #: The per-branch registers written at End (with the joints).
 SOL_REGS = (Reg.SOL_CHOSEN, Reg.SOL_VALID, Reg.SOL_SINGULAR, Reg.SOL_LIMITS)
@@ -69,7 +70,7 @@ class BusModel:
     top: IKCoprocessor
     solver: FixedSolver
     host: dict = field(default_factory=dict)
-    joints: list = field(default_factory=lambda: [0] * 6)
+    joints: list = field(default_factory=lambda: [0] * N_JOINTS)
     bus_err: int = 0
     run: _Run | None = None
     last: Outcome | None = None    # the finished computation whose results are visible
@@ -110,7 +111,7 @@ class BusModel:
 
     def reset(self):
         self.host = {k: 0 for k in INPUTS}
-        self.joints = [0] * 6
+        self.joints = [0] * N_JOINTS
         self.sol = {r: 0 for r in SOL_REGS}
         self.bus_err = 0
         if self.run is not None:        # cut short (or ended unseen): rows not predicted
@@ -207,7 +208,7 @@ class BusModel:
             return self.host[POSE_INPUTS[addr - POSE_BASE]] & self.mask
         if CURRENT_BASE <= addr < CURRENT_BASE + len(CURRENT_INPUTS):
             return self.host[CURRENT_INPUTS[addr - CURRENT_BASE]] & self.mask
-        if RESULT_BASE <= addr < RESULT_BASE + 6:
+        if RESULT_BASE <= addr < RESULT_BASE + N_JOINTS:
             return self.joints[addr - RESULT_BASE] & self.mask
         if addr in self.sol:
             return self.sol[addr]

@@ -28,7 +28,7 @@ from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, ControlBit, Reg, Sta
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate.bus import HostBus, raw_bits
 
 import harness
@@ -55,7 +55,7 @@ class RandomTraffic:
         self.errors, self.counts, self.t = [], {}, 0
         self.debug_checked = 0      # VALUE_*/TERM_* reads the model predicted
         # A few valid poses (codes), written whole now and then so that computations succeed.
-        q = rng.uniform(-np.pi, np.pi, (32, 6))
+        q = rng.uniform(-np.pi, np.pi, (32, N_JOINTS))
         p, R = fk(ROBOT, q)
         codes, _ = fixed_inputs(p, R, q + rng.uniform(-0.05, 0.05, q.shape), cfg.fmt)
         self.good = [[int(codes[k][i]) for k in INPUTS] for i in range(len(p))]

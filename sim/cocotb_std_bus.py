@@ -28,6 +28,7 @@ from ikcordic.coproc.regmap import (
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.model.circle import circle_poses
 from ikcordic.simulate.std_bus import host_for
+from ikcordic.robot import N_JOINTS
 
 import harness
 from bus_model import OutputWatch
@@ -120,7 +121,7 @@ async def std_concurrent_during_computation(dut):
         writes = [(POSE_BASE + i, True, c) for i, c in enumerate(pose)]
         writes += [(CURRENT_BASE + i, True, c) for i, c in enumerate(current)]
         rng.shuffle(writes)
-        reads = [(RESULT_BASE + i, False, 0) for i in range(6)]
+        reads = [(RESULT_BASE + i, False, 0) for i in range(N_JOINTS)]
         ops = [(Reg.STATUS, False, 0), (Reg.CYCLES, False, 0)]
         for i in range(len(writes)):                          # reads early, between writes
             ops += [writes[i]] + ([reads[i]] if i < len(reads) else [])
@@ -129,7 +130,7 @@ async def std_concurrent_during_computation(dut):
         read = {o[0]: host.unpack(o[0], w) for o, (w, _) in zip(ops, got) if not o[1]}
         assert read[Reg.STATUS] & StatusBit.BUSY.mask, hex(read[Reg.STATUS])
         assert 0 < read[Reg.CYCLES] < top.cycles, read[Reg.CYCLES]
-        assert [read[RESULT_BASE + i] for i in range(6)] == previous, (read, previous)
+        assert [read[RESULT_BASE + i] for i in range(N_JOINTS)] == previous, (read, previous)
         await host.wait_end()
         got = await host.results()
         got.update(await read_debug(host, top))

@@ -33,7 +33,7 @@ from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate.bus import HostBus
 
 import harness
@@ -60,7 +60,7 @@ def poses(rng, n, lsb):
     """Reachable random poses (current joints near the truth), branch boundaries, both
     singularities, unreachable poses and the start of the paper's circle. ``lsb``: the
     format's LSB (the non-rotations are off by a number of LSB)."""
-    q = rng.uniform(-np.pi, np.pi, (n, 6))
+    q = rng.uniform(-np.pi, np.pi, (n, N_JOINTS))
     k = n // 8
     q[:k, 4] = rng.choice([0.0, np.pi], k)                       # wrist singular
     q[k:2 * k, 2] = np.pi / 2 + rng.uniform(-0.01, 0.01, k)     # elbow stretched
@@ -68,7 +68,7 @@ def poses(rng, n, lsb):
     q[2 * k:3 * k, 2] = q[2 * k:3 * k, 1] - np.arcsin(s)         # wrist centre near the axis
     p, R = fk(ROBOT, q)
     current = q + rng.uniform(-0.05, 0.05, q.shape)
-    current[3 * k:4 * k] = rng.uniform(-np.pi, np.pi, (k, 6))   # far from any branch
+    current[3 * k:4 * k] = rng.uniform(-np.pi, np.pi, (k, N_JOINTS))     # far from any branch
     p[4 * k:5 * k] *= rng.uniform(1.6, 2.5, (k, 1))              # mostly out of reach
     # Not rotations: one entry off by 2..40 LSB, scaled by 1 + 12.5 LSB (n.n - 1 = 25 LSB,
     # 1.003 at Q3.12), a reflection (det -1).
@@ -99,7 +99,7 @@ class TopScoreboard:
         # a trace row the CM never wrote reads 0 (block RAM initialised to 0); so does an
         # input register after reset
         self.mirror = {name: top.const_codes.get(name, 0) for name in self.values}
-        self.joints = [0] * 6
+        self.joints = [0] * N_JOINTS
         self.sol = {name: 0 for name in SOL_NAMES}    # SOL_CHOSEN and the masks
         self.errors = []
         self.checked_values = 0
@@ -181,7 +181,7 @@ async def read_debug(bus, top, rng=None):
             "values": [await bus.read(VALUE_BASE + i) for i in range(len(top.regmap.values))],
             "sol": {name: await bus.read(Reg[name]) for name in SOL_NAMES},
             "sol_branch": b,
-            "sol_joints": [await bus.read(SOL_BASE + SOL_STRIDE * b + i) for i in range(6)]}
+            "sol_joints": [await bus.read(SOL_BASE + SOL_STRIDE * b + i) for i in range(N_JOINTS)]}
 
 
 async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False, rng=None):
@@ -239,7 +239,7 @@ async def top_start_while_busy_and_back_to_back(dut):
     await FallingEdge(dut.clk)
     status = await bus.read(Reg.STATUS)
     assert status & bit("BUS_ERR") and status & bit("DONE"), hex(status)
-    joints = [await bus.read(RESULT_BASE + i) for i in range(6)]
+    joints = [await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)]
     assert joints == [j & ((1 << cfg.width) - 1) for j in first], (joints, first)
     await bus.write(Reg.CONTROL, CLEAR)
     assert not (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
@@ -316,7 +316,7 @@ class _Misuse:
         first = [j & mask for j in sb.joints]
         await write_inputs(bus, *pose_codes(top, p[3], R[3], q0))
         await bus.write(Reg.CONTROL, START)
-        during = [await bus.read(RESULT_BASE + i) for i in range(6)]
+        during = [await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)]
         st = await bus.read(Reg.STATUS)
         assert during == first, (during, first)
         assert st & ~bit("BUS_ERR") == bit("BUSY"), hex(st)
@@ -342,7 +342,8 @@ class _Misuse:
             assert await wait_end(dut, top.cycles + 50) is None, f"spurious End/Err after reset at {cut}"
             await FallingEdge(dut.clk)
             assert await bus.read(Reg.STATUS) == 0
-            assert [await bus.read(RESULT_BASE + i) for i in range(6)] == [0] * 6   # reset value
+            assert ([await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)]
+                    == [0] * N_JOINTS)      # reset value
             sb = TopScoreboard(dut, top)   # the register file is back at its reset values
             await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
         self.sb = sb
@@ -380,7 +381,7 @@ class _Misuse:
             await FallingEdge(dut.clk)
             got = {"status": await bus.read(Reg.STATUS), "err_code": await bus.read(Reg.ERR_CODE),
                    "cycles": await bus.read(Reg.CYCLES),
-                   "joints": [await bus.read(RESULT_BASE + i) for i in range(6)],
+                   "joints": [await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)],
                    **(await read_debug(bus, top))}
             sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
             assert not sb.errors, "\n".join(sb.errors)
@@ -394,7 +395,7 @@ class _Misuse:
         await start_pin(bus)
         assert await wait_end(dut) is not None
         await FallingEdge(dut.clk)
-        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
+        assert [await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)] == got["joints"]
         assert await bus.read(Reg.CYCLES) == got["cycles"]
 
         # 5. A rotation that is not a rotation (scaled by 1 + 12.5 LSB: n.n - 1 is 25 LSB): Err,
@@ -402,7 +403,7 @@ class _Misuse:
         out = await bus.solve(*pose_codes(top, p[6], R[6] * not_rotation_scale(cfg.fmt.lsb), q0))
         assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
         assert out["err_code"] == ErrCode.INVALID and out["cycles"] == top.cycles, out
-        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
+        assert [await bus.read(RESULT_BASE + i) for i in range(N_JOINTS)] == got["joints"]
         # ... and the next good pose clears it.
         out = await bus.solve(*pose_codes(top, p[6], R[6], q0))
         assert out["status"] & ~bit("BUS_ERR") == bit("DONE") and out["err_code"] == 0, out

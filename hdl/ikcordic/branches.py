@@ -20,6 +20,8 @@ import math
 
 import numpy as np
 
+from ikcordic.robot import N_JOINTS
+
 
 __all__ = ["N_BRANCHES", "branch_index", "branch_bits", "branch_label", "bounded",
            "joint_distance", "choose", "hw_limits", "HwLimitError"]
@@ -69,7 +71,7 @@ def hw_limits(robot) -> list[tuple[float, float] | None]:
     (-pi, pi], so a limit outside [-pi, pi] (or only one side) would need a representative
     q + 2 pi k it does not compute: refused with the joint named."""
     out: list[tuple[float, float] | None] = []
-    for j in range(6):
+    for j in range(N_JOINTS):
         if not bounded(robot.limits, j):
             out.append(None)
             continue

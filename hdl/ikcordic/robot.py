@@ -24,11 +24,14 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Robot", "RobotError", "BUILTIN_ROBOTS"]
+__all__ = ["Robot", "RobotError", "BUILTIN_ROBOTS", "N_JOINTS"]
 
+#: The arm's joints (a six-joint arm with a spherical wrist): every joint vector, the joint
+#: registers and the joint columns have this many.
+N_JOINTS = 6
 BUILTIN_ROBOTS = ("paper",)
 _LINKS = ("l1", "l2", "l3", "l4")
-_JOINTS = tuple(f"q{i}" for i in range(1, 7))
+_JOINTS = tuple(f"q{i}" for i in range(1, N_JOINTS + 1))
 
 
 class RobotError(ValueError):
@@ -131,7 +134,7 @@ def _parse_limits(tab, source) -> np.ndarray:
     extra = sorted(set(tab) - set(_JOINTS))
     if extra:
         raise RobotError(f"{source}: [limits] has unknown joint(s) {extra}; use q1..q6")
-    lim = np.tile([-np.inf, np.inf], (6, 1))
+    lim = np.tile([-np.inf, np.inf], (N_JOINTS, 1))
     for i, q in enumerate(_JOINTS):
         if q not in tab:
             continue

@@ -29,6 +29,7 @@ from ikcordic.coproc.regmap import (
 )
 from ikcordic.branches import N_BRANCHES
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.robot import N_JOINTS
 
 __all__ = ["IO", "add_host_bus", "mux_tree"]
 
@@ -68,7 +69,7 @@ class IO:
         w = top.cfg.width
         io = cls(w)
         io.host = {n: Signal(signed(w), name=f"h_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
-        io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(6)]
+        io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(N_JOINTS)]
         io.flags = {k: Signal(name=f"flag_{k.lower()}") for k in _FLAGS}
         io.sol = {k: Signal(range(N_BRANCHES) if k == "SOL_CHOSEN" else N_BRANCHES,
                             name=k.lower()) for k in _SOL}

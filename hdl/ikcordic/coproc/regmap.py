@@ -20,6 +20,7 @@ from ikcordic.ik.schedule import Schedule
 from ikcordic.ik.solvers import ORTHO_TOL_LSB
 from ikcordic.branches import N_BRANCHES, branch_label
 from ikcordic.model.float_ik import FAILED, Status
+from ikcordic.robot import N_JOINTS
 
 __all__ = ["SOL_BASE", "SOL_STRIDE", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
            "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
@@ -392,11 +393,11 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
         regs.append(Register(f"CURRENT_Q{i + 1}", CURRENT_BASE + i, "rw", fmt,
                              f"current joint {i + 1} (rad, modulo 2 pi), latched at Start; "
                              "the branch nearest it is chosen"))
-    for i in range(6):
+    for i in range(N_JOINTS):
         regs.append(Register(f"JOINT_Q{i + 1}", RESULT_BASE + i, "ro", fmt,
                              f"solution joint {i + 1} (rad); updated only at End"))
     for b in range(N_BRANCHES):
-        for i in range(6):
+        for i in range(N_JOINTS):
             regs.append(Register(
                 f"SOL_B{b}_Q{i + 1}", SOL_BASE + SOL_STRIDE * b + i, "ro", fmt,
                 f"branch {b} ({branch_label(b)}) joint {i + 1} (rad; = VALUE_"

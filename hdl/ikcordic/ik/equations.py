@@ -40,12 +40,12 @@ import math
 from ikcordic.branches import N_BRANCHES, branch_bits, branch_index, hw_limits
 from ikcordic.ik.dataflow import Graph, GraphBuilder, Op
 from ikcordic.model.float_ik import ORTHO_TOL, SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["build_ik_graph", "POSE_INPUTS", "CURRENT_INPUTS", "POSE_CHECK_TOL"]
 
 POSE_INPUTS = ("px", "py", "pz", "nx", "ny", "nz", "ox", "oy", "oz", "ax", "ay", "az")
-CURRENT_INPUTS = ("cur1", "cur2", "cur3", "cur4", "cur5", "cur6")
+CURRENT_INPUTS = tuple(f"cur{i + 1}" for i in range(N_JOINTS))
 
 #: Float tolerance of the graph's pose check. The float models refuse non-rotations before
 #: the graph (``float_ik.pose_valid``, max |R^T R - I| <= ORTHO_TOL); a rotation that passes

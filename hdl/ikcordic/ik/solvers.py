@@ -37,7 +37,7 @@ from ikcordic.model.float_ik import (
     pose_valid,
     wrap_angle,
 )
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["GraphIKResult", "choose_branch", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
            "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB",
@@ -82,7 +82,7 @@ def choose_branch(graph: Graph, values) -> tuple[np.ndarray, np.ndarray, dict]:
 
 def graph_inputs(p, R, current) -> dict[str, np.ndarray]:
     v = pose_to_vector(p, R)
-    current = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(v), 6))
+    current = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(v), N_JOINTS))
     d = {k: v[:, i] for i, k in enumerate(POSE_INPUTS)}
     d.update({k: wrap_angle(current[:, i]) for i, k in enumerate(CURRENT_INPUTS)})
     return d
@@ -151,8 +151,8 @@ def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
 def _prepare(p, R, current):
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
-    current = np.zeros((len(p), 6)) if current is None else current
-    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), 6))
+    current = np.zeros((len(p), N_JOINTS)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), N_JOINTS))
     valid = pose_valid(p, R, cur)
     p = np.where(valid[:, None], p, 0.0)
     R = np.where(valid[:, None, None], R, np.eye(3))
@@ -184,8 +184,8 @@ def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]
     rotation is the graph's (the co-processor's) check, not the host's."""
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
-    current = np.zeros((len(p), 6)) if current is None else current
-    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), 6))
+    current = np.zeros((len(p), N_JOINTS)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), N_JOINTS))
     valid = np.isfinite(p).all(1) & np.isfinite(R).all((1, 2)) & np.isfinite(cur).all(1)
     p = np.where(valid[:, None], p, 0.0)
     R = np.where(valid[:, None, None], R, 0.0)

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["fk", "fk_matrix", "link_transforms", "pose_to_vector", "vector_to_pose",
            "POSE_COLUMNS", "JOINT_COLUMNS"]
 
 #: CSV/column order of a pose: position, then the n, o, a columns of the rotation matrix.
 POSE_COLUMNS = ("px", "py", "pz", "nx", "ny", "nz", "ox", "oy", "oz", "ax", "ay", "az")
-JOINT_COLUMNS = ("q1", "q2", "q3", "q4", "q5", "q6")
+JOINT_COLUMNS = tuple(f"q{i + 1}" for i in range(N_JOINTS))
 
 
 def _mdh(a: float, alpha: float, d: float, theta: np.ndarray) -> np.ndarray:
@@ -34,8 +34,8 @@ def _mdh(a: float, alpha: float, d: float, theta: np.ndarray) -> np.ndarray:
 def link_transforms(robot: Robot, q) -> list[np.ndarray]:
     """The six (N, 4, 4) link transforms T_{i-1,i}."""
     q = np.atleast_2d(np.asarray(q, dtype=np.float64))
-    if q.shape[-1] != 6:
-        raise ValueError(f"joint vectors need 6 angles, got shape {q.shape}")
+    if q.shape[-1] != N_JOINTS:
+        raise ValueError(f"joint vectors need {N_JOINTS} angles, got shape {q.shape}")
     return [_mdh(a, al, d, q[:, i]) for i, (a, al, d) in enumerate(robot.dh)]
 
 

@@ -38,7 +38,7 @@ import numpy as np
 
 from ikcordic.angles import wrap_angle
 from ikcordic.branches import choose, joint_distance
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["Status", "FAILED", "branch_status", "branch_distances", "only_solutions", "status_names", "status_from_names", "IKResult", "Branches",
            "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
@@ -127,8 +127,8 @@ def _as_batch(robot, p, R, current):
     if p.shape != (n, 3) or R.shape[0] != n:
         raise ValueError(f"need p (N, 3) and R (N, 3, 3), got {p.shape} and {R.shape}")
     if current is None:
-        current = np.zeros((n, 6))
-    current = np.broadcast_to(np.asarray(current, dtype=np.float64), (n, 6))
+        current = np.zeros((n, N_JOINTS))
+    current = np.broadcast_to(np.asarray(current, dtype=np.float64), (n, N_JOINTS))
     return p, R, current
 
 

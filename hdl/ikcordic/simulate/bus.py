@@ -22,6 +22,7 @@ from ikcordic.coproc.regmap import (
     Reg,
     StatusBit,
 )
+from ikcordic.robot import N_JOINTS
 
 
 def raw_bits(handle) -> str:
@@ -72,13 +73,13 @@ class RegisterHost:
         out = {"status": status, "err_code": await self.read(Reg.ERR_CODE),
                "cycles": await self.read(Reg.CYCLES), "joints": None, "branch": None}
         if status & StatusBit.DONE.mask:
-            out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(6)]
+            out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(N_JOINTS)]
             out["branch"] = await self.read(Reg.SOL_CHOSEN)
         return out
 
     async def solutions(self) -> list[list[int]]:
         """Every branch's six joints (SOL_B<b>_Q<n>), as codes."""
-        return [[await self.read_signed(SOL_BASE + SOL_STRIDE * b + i) for i in range(6)]
+        return [[await self.read_signed(SOL_BASE + SOL_STRIDE * b + i) for i in range(N_JOINTS)]
                 for b in range(N_BRANCHES)]
 
 

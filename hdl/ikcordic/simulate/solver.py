@@ -31,7 +31,7 @@ from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import fixed_inputs
 from ikcordic.branches import N_BRANCHES
 from ikcordic.model.float_ik import Status, branch_status, only_solutions
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate.run import SimulationError, run_module
 
 __all__ = ["RtlSolver", "SimulationError", "default_cache", "DESIGNS"]
@@ -87,7 +87,7 @@ class RtlSolver:
         SOL_CHOSEN, SOL_B<b>_Q<n>, SOL_VALID and SOL_SINGULAR (the CLI's ``ik --all``)."""
         q, status, rows = self._run(p, R, current, follow, every=True)
         n, fmt = len(rows), self.cfg.fmt
-        sols = np.full((n, N_BRANCHES, 6), np.nan)
+        sols = np.full((n, N_BRANCHES, N_JOINTS), np.nan)
         branch = np.full(n, -1)
         feasible = np.zeros((n, N_BRANCHES), bool)
         singular = np.zeros((n, N_BRANCHES), bool)
@@ -148,7 +148,7 @@ class RtlSolver:
                                   f"{n} poses", log)
         self.last_rows = rows
         status = np.array([_status_of(r) for r in rows], dtype=np.int64)
-        q = np.full((n, 6), np.nan)
+        q = np.full((n, N_JOINTS), np.nan)
         for i, r in enumerate(rows):
             if r["sent"] and r["joints"] is not None:
                 q[i] = fmt.to_float(np.array(r["joints"]))

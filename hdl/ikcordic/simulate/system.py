@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ikcordic.simulate.run import build_environment, setup_verilator
+from ikcordic.robot import N_JOINTS
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
            "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
@@ -42,7 +43,7 @@ BUSES = ("native", "axil")
 CROSS_GCC = "riscv64-unknown-elf-gcc"
 PICOLIBC_SPECS = Path("/usr/lib/picolibc/riscv64-unknown-elf/picolibc.specs")
 #: struct job of firmware/system.h up to the poses: magic, poses, links[4], q0[6]
-JOB_HEADER = struct.Struct("<II4d6d")
+JOB_HEADER = struct.Struct(f"<II4d{N_JOINTS}d")
 
 
 class SystemSimError(RuntimeError):
@@ -262,7 +263,7 @@ class Run:
 
     @property
     def q(self) -> np.ndarray:
-        return np.array([p.q for p in self.poses]).reshape(-1, 6)
+        return np.array([p.q for p in self.poses]).reshape(-1, N_JOINTS)
 
     @property
     def status(self) -> np.ndarray:
@@ -307,7 +308,7 @@ def _parse(program: str, text: str, fw: dict) -> Run:
         body = words[2:]
         for k in range(len(body) // size):
             w = body[k * size:(k + 1) * size]
-            q = np.array(struct.unpack("<6d", struct.pack("<12I", *w[3:])))
+            q = np.array(struct.unpack(f"<{N_JOINTS}d", struct.pack(f"<{2 * N_JOINTS}I", *w[3:])))
             poses.append(Pose(index=w[0], status=w[1], cycles=w[2], q=q))
         # Group the bus events by the marks around each call.
         begins = [e for e, m in marks if m == fw["MARK_BEGIN"]]

@@ -40,7 +40,7 @@ from ikcordic.emit.docsections import write_sections
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik as float_ik
 from ikcordic.model.float_ik import branch_distances, ik_branches, wrap_angle
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["MODES", "domain_samples", "measure", "measure_ik", "regular_joints", "near_one",
            "table", "contract_rows", "contract_table", "violations", "main"]
@@ -143,7 +143,7 @@ def regular_joints(robot: Robot, fmt: Fixed, rng: np.random.Generator, n: int) -
     reg, out = REGULAR, []
     min_c3 = reg.min_abs_c3_for(robot, fmt)
     while sum(len(o) for o in out) < n:
-        q = rng.uniform(-np.pi, np.pi, (2 * n, 6))
+        q = rng.uniform(-np.pi, np.pi, (2 * n, N_JOINTS))
         br = ik_branches(robot, *fk(robot, q), q)
         radius = np.hypot(br.terms["pwx"][:, 0], br.terms["pwy"][:, 0])
         keep = ((np.abs(np.sin(q[:, 4])) >= reg.min_abs_s5)
@@ -173,7 +173,7 @@ def measure_ik(robot: Robot, cfg: CoreConfig, n: int = 2000, seed: int = 1) -> d
     stat = lambda e: (float(e.max()), float(e.mean())) if e.size else (math.inf, math.inf)  # noqa: E731
     return {"poses": int(n), "solved": int(ok.sum()),
             "position": stat(e_pos), "rotation": stat(e_rot),
-            "joints": [stat(e_q[:, i]) for i in range(6)]}
+            "joints": [stat(e_q[:, i]) for i in range(N_JOINTS)]}
 
 
 def scaled_robot(robot: Robot, s: float) -> Robot:
@@ -332,7 +332,7 @@ def sweep_summary(rows: list[dict]) -> str:
         pos = max(r["ik"]["position"][0] / r["ik_scale"] for r in rs)
         rot = max(r["ik"]["rotation"][0] / r["ik_scale"] for r in rs)
         jm = " ".join(f"{max(r['ik']['joints'][i][0] / r['ik_scale'] for r in rs):.1f}"
-                      for i in range(6))
+                      for i in range(N_JOINTS))
         broken = sum(bool(r["violations"]) for r in rs)
         lines.append(f"| {band} | {ib} | {len(rs)} | {cmax:.2f} / {cmean:.2f} | {pos:.2f} | "
                      f"{rot:.2f} | {jm} | {broken} |")

@@ -43,7 +43,7 @@ from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik
 from ikcordic.paper import CLOCK_MHZ
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate.run import SIM_TOOLS, SIMULATORS
 from ikcordic.tools.follow import follow_seeded
 
@@ -112,7 +112,7 @@ def _timed(fn, repeat: int = 1) -> float:
 def random_poses(robot: Robot, n: int, seed: int = 2024):
     """Reachable poses (FK of uniform random joints) and current joints 0.05 rad away."""
     rng = np.random.default_rng(seed)
-    q = rng.uniform(-np.pi, np.pi, (n, 6))
+    q = rng.uniform(-np.pi, np.pi, (n, N_JOINTS))
     p, R = fk(robot, q)
     return p, R, q + rng.uniform(-0.05, 0.05, q.shape), q
 

@@ -24,7 +24,7 @@ from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, v
 from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
 from ikcordic.model.float_ik import branch_status, ik_branches, only_solutions, status_names
 from ikcordic.model.float_ik import ik as float_ik
-from ikcordic.robot import Robot, RobotError
+from ikcordic.robot import N_JOINTS, Robot, RobotError
 from ikcordic.simulate.run import SIMULATORS, SimulationError
 from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
 from ikcordic.tools.follow import follow_seeded
@@ -205,7 +205,7 @@ def cmd_ik(args) -> int:
     pose, _ = table.numbers(POSE_COLUMNS)
     p, R = vector_to_pose(pose)
     n = len(table.rows)
-    current = np.zeros((n, 6))
+    current = np.zeros((n, N_JOINTS))
     if table.column_index("q1") is not None:
         cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
         current[present] = cur[present]
@@ -252,7 +252,7 @@ def cmd_circle(args) -> int:
     v = pose_to_vector(p, R)
     rows = []
     for i, r in enumerate(v):
-        joints = [format_number(x) for x in q0] if i == 0 else [""] * 6
+        joints = [format_number(x) for x in q0] if i == 0 else [""] * N_JOINTS
         rows.append([format_number(x) for x in r] + joints)
     write_table(args.output, list(POSE_COLUMNS + JOINT_COLUMNS), rows)
     return 0

@@ -25,7 +25,7 @@ from typing import Callable
 import numpy as np
 
 from ikcordic.model.float_ik import ik_branches
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["follow", "follow_seeded", "WINDOW", "RUN"]
 
@@ -43,9 +43,9 @@ def follow(one: Solve, p, R, q0, seeds=None, progress: Callable[[int, int], None
     Returns (q, status) as the row-by-row loop would."""
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
-    current = np.asarray(q0, dtype=np.float64).reshape(6)
+    current = np.asarray(q0, dtype=np.float64).reshape(N_JOINTS)
     n = len(p)
-    q = np.full((n, 6), np.nan)
+    q = np.full((n, N_JOINTS), np.nan)
     status = np.zeros(n, dtype=np.int64)
     for start in range(0, n, WINDOW):
         if progress:
@@ -59,7 +59,7 @@ def follow(one: Solve, p, R, q0, seeds=None, progress: Callable[[int, int], None
 def follow_seeded(robot: Robot, one: Solve, p, R, q0,
                   progress: Callable[[int, int], None] | None = None):
     """:func:`follow` with the golden model's eight branches of every row as the seeds."""
-    q0 = np.asarray(q0, dtype=np.float64).reshape(1, 6)
+    q0 = np.asarray(q0, dtype=np.float64).reshape(1, N_JOINTS)
     return follow(one, p, R, q0, ik_branches(robot, p, R, q0).q, progress)
 
 
@@ -70,10 +70,11 @@ def _window(one: Solve, p, R, current, seeds, q, status):
     if seeds is not None and m > 1:
         k = seeds.shape[1]
         seeds = np.nan_to_num(np.asarray(seeds, dtype=np.float64))
-        C, _ = one(np.repeat(p, k, 0), np.repeat(R, k, 0), seeds.reshape(-1, 6))
-        C = C.reshape(m, k, 6)
-        T, Ts = one(np.repeat(p[1:], k, 0), np.repeat(R[1:], k, 0), C[:-1].reshape(-1, 6))
-        table = C, T.reshape(m - 1, k, 6), Ts.reshape(m - 1, k)
+        C, _ = one(np.repeat(p, k, 0), np.repeat(R, k, 0), seeds.reshape(-1, N_JOINTS))
+        C = C.reshape(m, k, N_JOINTS)
+        T, Ts = one(np.repeat(p[1:], k, 0), np.repeat(R[1:], k, 0),
+                    C[:-1].reshape(-1, N_JOINTS))
+        table = C, T.reshape(m - 1, k, N_JOINTS), Ts.reshape(m - 1, k)
     i = 0
     while i < m:
         if table is not None and i > 0:

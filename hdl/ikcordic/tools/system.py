@@ -46,7 +46,7 @@ from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, St
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
 from ikcordic.paper import CLOCK_MHZ
-from ikcordic.robot import Robot
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate import system as sysim
 from ikcordic.simulate.run import locked
 from ikcordic.simulate.solver import default_cache
@@ -61,8 +61,9 @@ PAPER_SYSTEM = {"clock_mhz": CLOCK_MHZ, "wait_states": 3, "software_ms": 17.6, "
 FLOAT_TOL_RAD = 1e-9
 #: Poses of (a) also run on the whole system to show that the host-only model is the same.
 CROSS_CHECK_POSES = 3
-WRITES = set(range(POSE_BASE, POSE_BASE + 12)) | set(range(CURRENT_BASE, CURRENT_BASE + 6))
-JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + 6))
+WRITES = (set(range(POSE_BASE, POSE_BASE + 12))
+          | set(range(CURRENT_BASE, CURRENT_BASE + N_JOINTS)))
+JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + N_JOINTS))
 PARTS = ("writes", "computing", "reads", "driver")
 #: Program (b)'s two drivers: README.md's polling ikc_solve() and its interrupt-driven variant
 DRIVERS = {"polling": "ik_coproc", "irq": "ik_coproc_irq"}
@@ -196,7 +197,7 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     _cli("ik", "--follow", "--quiet", str(poses_csv), "-o", str(float_csv))
     table = read_table(str(poses_csv), required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     poses, _ = table.numbers(POSE_COLUMNS)
-    q0 = np.zeros(6)                        # --follow starts from the first row's joints
+    q0 = np.zeros(N_JOINTS)                 # --follow starts from the first row's joints
     if table.column_index("q1") is not None:
         cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
         q0 = cur[0] if present[0] else q0
