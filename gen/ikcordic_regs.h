@@ -336,9 +336,9 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_IRQ_DONE (1u << 0)
 #define IKC_IRQ_ERR (1u << 1)
 #define IKC_ERRCODE_NONE 0u
-#define IKC_ERRCODE_UNREACHABLE_POSE 1u
+#define IKC_ERRCODE_UNREACHABLE 1u
 #define IKC_ERRCODE_INTERNAL 2u
-#define IKC_ERRCODE_INVALID_POSE 3u
+#define IKC_ERRCODE_INVALID 3u
 #define IKC_ERRCODE_OUT_OF_LIMITS 4u
 #define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
 #define IKC_BRANCHES 8u  /* b = 4 shoulder + 2 elbow + wrist */

@@ -126,17 +126,18 @@ _STATUS_DOCS = {
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
 STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
-#: CONTROL bits for the documents.
-CONTROL_BITS = {
-    "START": (ControlBit.START.value, "start a computation on the pose and current joints "
-                                      "written so far"),
-    "CLEAR": (ControlBit.CLEAR.value, "clear STATUS.BUS_ERR"),
+_CONTROL_DOCS = {
+    ControlBit.START: "start a computation on the pose and current joints written so far",
+    ControlBit.CLEAR: "clear STATUS.BUS_ERR",
 }
+_IRQ_DOCS = {
+    IrqBit.DONE: "a computation ended normally (End rose)",
+    IrqBit.ERR: "a computation ended with an error (Err rose)",
+}
+#: CONTROL bits for the documents: name (the enum member's, as everywhere) -> (bit, meaning).
+CONTROL_BITS = {b.name: (b.value, _CONTROL_DOCS[b]) for b in ControlBit}
 #: IRQ bits for the documents.
-IRQ_BITS = {
-    "DONE": (IrqBit.DONE.value, "a computation ended normally (End rose)"),
-    "ERR": (IrqBit.ERR.value, "a computation ended with an error (Err rose)"),
-}
+IRQ_BITS = {b.name: (b.value, _IRQ_DOCS[b]) for b in IrqBit}
 _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose",
              ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits"}
@@ -346,8 +347,8 @@ class RegisterMap:
             out.append(f"#define IKC_CONTROL_{k} (1u << {b})")
         for k, (b, _) in IRQ_BITS.items():
             out.append(f"#define IKC_IRQ_{k} (1u << {b})")
-        for k, v in ERR_CODES.items():
-            out.append(f"#define IKC_ERRCODE_{v.split(':')[0].upper().replace(' ', '_')} {k}u")
+        for c in ErrCode:       # C names from the enum's, never from the descriptions
+            out.append(f"#define IKC_ERRCODE_{c.name} {int(c)}u")
         out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
                    "/* + node index: see regmap.md */")
         out.append(f"#define IKC_BRANCHES {N_BRANCHES}u  /* b = 4 shoulder + 2 elbow + wrist */")
