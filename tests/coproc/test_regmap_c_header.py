@@ -90,3 +90,15 @@ def test_header_sol_macro_matches_the_sol_registers(tmp_path):
             f"int main(void) {{ return ({checks}) && IKC_BRANCHES == 8u ? 0 : 1; }}\n")
     exe = _compile(tmp_path, body)
     assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_c_names_are_the_enum_member_names():
+    """Every C macro of a bit or an error code is IKC_<GROUP>_<enum member name>: editing a
+    description in coproc/regmap.py never renames the C API."""
+    from ikcordic.coproc.regmap import ControlBit, ErrCode, IrqBit, StatusBit
+    header = (REPO / "gen" / "ikcordic_regs.h").read_text()
+    defined = set(re.findall(r"^#define (IKC_(?:STATUS|CONTROL|IRQ|ERRCODE)_\w+) "
+                             r"(?:\(1u << \d+\)|\d+u)$", header, re.M))   # bits, codes
+    want = {f"IKC_{group}_{m.name}" for group, enum in (("STATUS", StatusBit),
+            ("CONTROL", ControlBit), ("IRQ", IrqBit), ("ERRCODE", ErrCode)) for m in enum}
+    assert defined == want
