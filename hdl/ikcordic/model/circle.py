@@ -23,7 +23,7 @@ from ikcordic.model.fk import fk
 from ikcordic.robot import Robot
 
 __all__ = ["PAPER_INITIAL_JOINTS_DEG", "MAX_POINTS", "paper_initial_joints", "circle_poses",
-           "max_radius", "check_circle"]
+           "max_radius", "check_circle", "circle_errors_mm"]
 
 PAPER_INITIAL_JOINTS_DEG = (0.0, -131.30, 86.33, 180.0, -134.97, 0.0)
 MAX_POINTS = 100_000
@@ -124,3 +124,13 @@ def circle_poses(robot: Robot, points: int = 400, radius: float = 0.4, q0=None):
     p = centre + radius * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v)
     R = np.broadcast_to(R0, (points, 3, 3)).copy()
     return p, R, q0
+
+
+def circle_errors_mm(robot: Robot, p, q) -> np.ndarray:
+    """Tool-point error |FK(q) - p| in mm per row (NaN where there is no solution)."""
+    ok = np.all(np.isfinite(q), axis=1)
+    err = np.full(len(p), np.nan)
+    if ok.any():
+        pa, _ = fk(robot, q[ok])
+        err[ok] = 1e3 * np.linalg.norm(pa - p[ok], axis=1)
+    return err

@@ -39,19 +39,16 @@ from pathlib import Path
 import numpy as np
 
 from ikcordic.cores.fixed import CoreConfig
-from ikcordic.model.circle import circle_poses
+from ikcordic.model.circle import circle_errors_mm, circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik
-from ikcordic.paper import CLOCK_MHZ
+from ikcordic.paper import PAPER
 from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate.run import SIM_TOOLS, SIMULATORS
 from ikcordic.tools.follow import follow_seeded
 
 __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_table", "main"]
 
-#: The paper's published figures (not measured here).
-PAPER = {"period_ms": 7.5, "software_ms": 17.6, "ops": 43, "clock_mhz": CLOCK_MHZ,
-         "wait_states": 3, "accuracy_mm": 3.0}
 #: The co-processor before it computed all eight branches (one branch chosen by sign tests),
 #: measured by this benchmark and ``make generate`` at commit fbead2a; issue #17 names 193
 #: cycles (the design at its filing) as the latency baseline. Kept for the ratios: that
@@ -79,16 +76,6 @@ def follow(robot: Robot, one, p, R, q0, label: str = "", progress: bool = True):
     with the golden model's eight branches)."""
     tell = (lambda i, n: say(f"{label}: {i}/{n} poses")) if progress and label else None
     return follow_seeded(robot, one, p, R, q0, tell)
-
-
-def circle_errors_mm(robot: Robot, p, q) -> np.ndarray:
-    """Tool-point error |FK(q) - p| in mm per row (NaN where there is no solution)."""
-    ok = np.all(np.isfinite(q), axis=1)
-    err = np.full(len(p), np.nan)
-    if ok.any():
-        pa, _ = fk(robot, q[ok])
-        err[ok] = 1e3 * np.linalg.norm(pa - p[ok], axis=1)
-    return err
 
 
 def _stats_mm(err: np.ndarray) -> dict:

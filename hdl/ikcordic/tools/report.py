@@ -32,7 +32,9 @@ import numpy as np
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.robot import Robot
 from ikcordic.simulate.run import SIMULATORS
-from ikcordic.tools.bench import PAPER, circle_errors_mm, say
+from ikcordic.model.circle import circle_errors_mm
+from ikcordic.paper import PAPER
+from ikcordic.tools.bench import say
 
 __all__ = ["FIGURES", "make_figures", "main"]
 

@@ -45,7 +45,7 @@ from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, St
     status_of_word
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
-from ikcordic.paper import CLOCK_MHZ
+from ikcordic.paper import PAPER
 from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate import system as sysim
 from ikcordic.simulate.run import locked
@@ -55,9 +55,10 @@ from ikcordic.tools.csvio import read_table, write_table
 __all__ = ["PAPER_SYSTEM", "FLOAT_TOL_RAD", "CROSS_CHECK_POSES", "SystemCheckError",
            "model_dir", "breakdown", "run_experiment", "run_programs", "format_table", "main"]
 
-#: The paper's figures (AT91M40800 at 48 MHz, three wait states): not measured here.
-PAPER_SYSTEM = {"clock_mhz": CLOCK_MHZ, "wait_states": 3, "software_ms": 17.6, "period_ms": 7.5,
-                "speedup": 17.6 / 7.5}
+#: The paper's figures for this experiment (AT91M40800 at 48 MHz, three wait states; from
+#: ikcordic.paper.PAPER): not measured here.
+PAPER_SYSTEM = {**{k: PAPER[k] for k in ("clock_mhz", "wait_states", "software_ms", "period_ms")},
+                "speedup": PAPER["software_ms"] / PAPER["period_ms"]}
 FLOAT_TOL_RAD = 1e-9
 #: Poses of (a) also run on the whole system to show that the host-only model is the same.
 CROSS_CHECK_POSES = 3
@@ -146,7 +147,6 @@ def _stats(x) -> dict:
 
 
 def _ee_errors_mm(robot, p, q):
-    from ikcordic.tools.bench import circle_errors_mm
     e = circle_errors_mm(robot, p, q)
     ok = np.isfinite(e)
     return {"max_mm": float(e[ok].max()) if ok.any() else None,
