@@ -68,7 +68,7 @@ def write_results(root: Path, name: str, reports: list, markdown, tool: str) -> 
     """Rewrite section ``name`` (measured results, e.g. of ``make fpga``) wherever it stands
     with ``markdown(reports)``; EmitError from ``tool`` if there is nothing to write or no
     document carries the section's markers."""
-    from ikcordic.emit import EmitError
+    from ikcordic.emit.tool import EmitError
     if not reports:
         raise EmitError(tool, "no reports found: run it first")
     if not any((root / rel).exists() and _BEGIN.format(name) in (root / rel).read_text("utf-8")

@@ -48,7 +48,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from ikcordic.emit import DESIGN_FILE, EmitError
+from ikcordic.emit.tool import DESIGN_FILE, EmitError
 from ikcordic.emit.docsections import write_results
 from ikcordic.emit.generate import CORE_ENTITIES, TOP, WRAPPERS
 from ikcordic.emit.handoff import Port, parse_ports

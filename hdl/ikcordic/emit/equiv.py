@@ -37,7 +37,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from ikcordic.emit import EmitError, kill_children, run_tool
+from ikcordic.emit.tool import EmitError, kill_children, run_tool
 from ikcordic.emit.docsections import write_results
 from ikcordic.emit.generate import CORE_ENTITIES, TOP
 from ikcordic.emit.vhdl import entity_name, kept_modules

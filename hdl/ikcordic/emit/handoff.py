@@ -15,7 +15,7 @@ a -5 part. Change ``PART`` (or edit the generated ``.core``) for another board.
 import re
 from dataclasses import dataclass
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 
 __all__ = ["Port", "PART", "parse_ports", "fusesoc_core", "ucf_template"]
 

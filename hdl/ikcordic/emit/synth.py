@@ -18,7 +18,7 @@ several ranks (clock enables, clears) are listed apart.
 import json
 import re
 
-from ikcordic.emit import DESIGN_FILE, EmitError, run_yosys
+from ikcordic.emit.tool import DESIGN_FILE, EmitError, run_yosys
 
 __all__ = ["XC3S2000", "spartan3_report", "format_report", "rank_label", "format_breakdown"]
 
