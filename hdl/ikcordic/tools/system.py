@@ -43,6 +43,7 @@ import numpy as np
 
 from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, StatusBit, \
     status_of_word
+from ikcordic.model.circle import circle_errors_mm
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
 from ikcordic.paper import PAPER
