@@ -53,11 +53,11 @@ for _p in (str(SIM_DIR), str(REPO / "hdl")):
 
 from ikcordic.contract import SPACE, accepted, default_config  # noqa: E402
 from ikcordic.cores.fixed import CoreConfig, Fixed  # noqa: E402
-from ikcordic.simulate.run import SIM_OPTIONS, run_module  # noqa: E402
+from ikcordic.simulate.run import SIMULATORS as _ALL_SIMULATORS, run_module  # noqa: E402
 
 # What the pytest entry points run: two Verilog simulators and GHDL on the VHDL.
 SIMULATORS = tuple(
-    os.environ.get("IKCORDIC_SIM_SIMULATORS", "icarus,verilator,ghdl").split(","))
+    os.environ.get("IKCORDIC_SIM_SIMULATORS", ",".join(_ALL_SIMULATORS)).split(","))
 
 
 def _vhdl_source(core: str, cfg: CoreConfig, build_dir: Path) -> Path:
@@ -90,12 +90,11 @@ ENV_UNITS = "IKCORDIC_SIM_UNITS"
 
 # Named configurations of the pytest parametrisation (every simulator in SIMULATORS).
 CONFIGS = {
-    "default": CoreConfig(),          # = default_config(16): the paper's Q3.12, 18 it., 5 guard
+    "default": default_config(),      # the paper's Q3.12, 18 iterations, 5 guard bits
     # the documented 18-bit configuration (MULT18X18 operand width): Q3.14, 20 iterations,
     # 5 guard bits (docs/cordic.md, README's accuracy table)
     "w18": default_config(18),
 }
-assert CONFIGS["default"] == default_config(16)
 
 
 # The edges of the accepted space (ikcordic.contract), run on one fast simulator with few
@@ -204,8 +203,8 @@ def run_cocotb(core: str, sim: str, cfg: CoreConfig, test_module: str, *,
     directory) is :mod:`ikcordic.simulate.run`, shared with ``ikcordic ik --model rtl``.
     Returns the results.xml path.
     """
-    if sim not in SIM_OPTIONS:
-        raise ValueError(f"unknown simulator {sim!r}; known: {', '.join(SIM_OPTIONS)}")
+    if sim not in _ALL_SIMULATORS:
+        raise ValueError(f"unknown simulator {sim!r}; known: {', '.join(_ALL_SIMULATORS)}")
     variant = "".join(f"-{k}{n}" for k, n in sorted((unit_counts or {}).items()))
     build_dir = BUILD_ROOT / core / sim / (config_id(cfg) + variant)
     build_dir.mkdir(parents=True, exist_ok=True)

@@ -24,10 +24,12 @@ from ikcordic.coproc.regmap import (
     IrqBit,
     Reg,
     StatusBit,
+    config_word,
     version_word,
 )
 from ikcordic.branches import N_BRANCHES
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.robot import N_JOINTS
 
 __all__ = ["IO", "add_host_bus", "mux_tree"]
 
@@ -67,7 +69,7 @@ class IO:
         w = top.cfg.width
         io = cls(w)
         io.host = {n: Signal(signed(w), name=f"h_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
-        io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(6)]
+        io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(N_JOINTS)]
         io.flags = {k: Signal(name=f"flag_{k.lower()}") for k in _FLAGS}
         io.sol = {k: Signal(range(N_BRANCHES) if k == "SOL_CHOSEN" else N_BRANCHES,
                             name=k.lower()) for k in _SOL}
@@ -93,7 +95,7 @@ def _sources(top, io) -> dict:
     cfg, graph = top.cfg, top.graph
     status = Signal(16, name="status")
     src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),
-           Reg.CONFIG.name: Const((cfg.width << 8) | cfg.frac, 16),
+           Reg.CONFIG.name: Const(config_word(cfg), 16),
            Reg.ROBOT_CRC.name: Const(top.robot.constants_checksum(), 16),
            Reg.STATUS.name: status, Reg.ERR_CODE.name: io.err_code,
            Reg.CYCLES.name: io.cycles, Reg.IRQ_ENABLE.name: io.irq_enable,

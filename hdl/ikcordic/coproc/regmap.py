@@ -20,9 +20,10 @@ from ikcordic.ik.schedule import Schedule
 from ikcordic.ik.solvers import ORTHO_TOL_LSB
 from ikcordic.branches import N_BRANCHES, branch_label
 from ikcordic.model.float_ik import FAILED, Status
+from ikcordic.robot import N_JOINTS
 
 __all__ = ["SOL_BASE", "SOL_STRIDE", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
-           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
 
@@ -33,6 +34,11 @@ def version_word() -> int:
     """The VERSION register: major << 8 | minor of the generator."""
     major, minor = (int(x) for x in __version__.split(".")[:2])
     return (major << 8) | minor
+
+
+def config_word(cfg: CoreConfig) -> int:
+    """The CONFIG register: width << 8 | frac of the fixed-point format."""
+    return (cfg.width << 8) | cfg.frac
 
 
 class Reg(enum.IntEnum):
@@ -120,17 +126,18 @@ _STATUS_DOCS = {
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
 STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
-#: CONTROL bits for the documents.
-CONTROL_BITS = {
-    "START": (ControlBit.START.value, "start a computation on the pose and current joints "
-                                      "written so far"),
-    "CLEAR": (ControlBit.CLEAR.value, "clear STATUS.BUS_ERR"),
+_CONTROL_DOCS = {
+    ControlBit.START: "start a computation on the pose and current joints written so far",
+    ControlBit.CLEAR: "clear STATUS.BUS_ERR",
 }
+_IRQ_DOCS = {
+    IrqBit.DONE: "a computation ended normally (End rose)",
+    IrqBit.ERR: "a computation ended with an error (Err rose)",
+}
+#: CONTROL bits for the documents: name (the enum member's, as everywhere) -> (bit, meaning).
+CONTROL_BITS = {b.name: (b.value, _CONTROL_DOCS[b]) for b in ControlBit}
 #: IRQ bits for the documents.
-IRQ_BITS = {
-    "DONE": (IrqBit.DONE.value, "a computation ended normally (End rose)"),
-    "ERR": (IrqBit.ERR.value, "a computation ended with an error (Err rose)"),
-}
+IRQ_BITS = {b.name: (b.value, _IRQ_DOCS[b]) for b in IrqBit}
 _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose",
              ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits"}
@@ -340,8 +347,8 @@ class RegisterMap:
             out.append(f"#define IKC_CONTROL_{k} (1u << {b})")
         for k, (b, _) in IRQ_BITS.items():
             out.append(f"#define IKC_IRQ_{k} (1u << {b})")
-        for k, v in ERR_CODES.items():
-            out.append(f"#define IKC_ERRCODE_{v.split(':')[0].upper().replace(' ', '_')} {k}u")
+        for c in ErrCode:       # C names from the enum's, never from the descriptions
+            out.append(f"#define IKC_ERRCODE_{c.name} {int(c)}u")
         out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
                    "/* + node index: see regmap.md */")
         out.append(f"#define IKC_BRANCHES {N_BRANCHES}u  /* b = 4 shoulder + 2 elbow + wrist */")
@@ -387,11 +394,11 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
         regs.append(Register(f"CURRENT_Q{i + 1}", CURRENT_BASE + i, "rw", fmt,
                              f"current joint {i + 1} (rad, modulo 2 pi), latched at Start; "
                              "the branch nearest it is chosen"))
-    for i in range(6):
+    for i in range(N_JOINTS):
         regs.append(Register(f"JOINT_Q{i + 1}", RESULT_BASE + i, "ro", fmt,
                              f"solution joint {i + 1} (rad); updated only at End"))
     for b in range(N_BRANCHES):
-        for i in range(6):
+        for i in range(N_JOINTS):
             regs.append(Register(
                 f"SOL_B{b}_Q{i + 1}", SOL_BASE + SOL_STRIDE * b + i, "ro", fmt,
                 f"branch {b} ({branch_label(b)}) joint {i + 1} (rad; = VALUE_"

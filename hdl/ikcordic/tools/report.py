@@ -31,7 +31,10 @@ import numpy as np
 
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.robot import Robot
-from ikcordic.tools.bench import PAPER, circle_errors_mm, say
+from ikcordic.simulate.run import SIMULATORS
+from ikcordic.model.circle import circle_errors_mm
+from ikcordic.paper import PAPER
+from ikcordic.tools.bench import say
 
 __all__ = ["FIGURES", "make_figures", "main"]
 
@@ -274,7 +277,7 @@ def system_figure(plt, sy: dict, path: Path) -> None:
     y = np.arange(2)
     ours = [a["ms"]["mean"], b["us"]["mean"] / 1e3]
     paper = [pap["software_ms"], pap["period_ms"]]
-    a1.barh(y + 0.2, paper, 0.38, color="tab:orange", label="paper: AT91M40800, 48 MHz")
+    a1.barh(y + 0.2, paper, 0.38, color="tab:orange", label=f"paper: AT91M40800, {pap['clock_mhz']:g} MHz")
     a1.barh(y - 0.2, ours, 0.38, color="tab:purple", label=f"here: PicoRV32, {mhz:g} MHz "
             f"(simulated)")
     for yy, v in zip(y, paper):
@@ -304,7 +307,7 @@ def system_figure(plt, sy: dict, path: Path) -> None:
     a3.semilogy(k, b["per_pose_cycles"], "-", color="tab:green", lw=1,
                 label="(b) co-processor incl. driver")
     a3.axhline(pap["software_ms"] * mhz * 1e3, color="tab:orange", ls="--", lw=1,
-               label="paper software (cycles at 48 MHz)")
+               label=f"paper software (cycles at {pap['clock_mhz']:g} MHz)")
     a3.axhline(pap["period_ms"] * mhz * 1e3, color="tab:orange", ls=":", lw=1,
                label="paper period")
     a3.set_xlabel("planning point"), a3.set_ylabel("CPU cycles per IK")
@@ -351,7 +354,7 @@ def main(argv=None) -> int:
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("-o", "--output", default="docs/figures", help="directory for the PNGs")
     ap.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
-    ap.add_argument("--rtl", metavar="SIM", choices=("icarus", "verilator", "ghdl"),
+    ap.add_argument("--rtl", metavar="SIM", choices=SIMULATORS,
                     help="also run the circle on the RTL in this simulator and overlay it")
     a = ap.parse_args(argv)
     t = time.perf_counter()

@@ -43,9 +43,11 @@ import numpy as np
 
 from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, StatusBit, \
     status_of_word
+from ikcordic.model.circle import circle_errors_mm
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
-from ikcordic.robot import Robot
+from ikcordic.paper import PAPER
+from ikcordic.robot import N_JOINTS, Robot
 from ikcordic.simulate import system as sysim
 from ikcordic.simulate.run import locked
 from ikcordic.simulate.solver import default_cache
@@ -54,14 +56,16 @@ from ikcordic.tools.csvio import read_table, write_table
 __all__ = ["PAPER_SYSTEM", "FLOAT_TOL_RAD", "CROSS_CHECK_POSES", "SystemCheckError",
            "model_dir", "breakdown", "run_experiment", "run_programs", "format_table", "main"]
 
-#: The paper's figures (AT91M40800 at 48 MHz, three wait states): not measured here.
-PAPER_SYSTEM = {"clock_mhz": 48.0, "wait_states": 3, "software_ms": 17.6, "period_ms": 7.5,
-                "speedup": 17.6 / 7.5}
+#: The paper's figures for this experiment (AT91M40800 at 48 MHz, three wait states; from
+#: ikcordic.paper.PAPER): not measured here.
+PAPER_SYSTEM = {**{k: PAPER[k] for k in ("clock_mhz", "wait_states", "software_ms", "period_ms")},
+                "speedup": PAPER["software_ms"] / PAPER["period_ms"]}
 FLOAT_TOL_RAD = 1e-9
 #: Poses of (a) also run on the whole system to show that the host-only model is the same.
 CROSS_CHECK_POSES = 3
-WRITES = set(range(POSE_BASE, POSE_BASE + 12)) | set(range(CURRENT_BASE, CURRENT_BASE + 6))
-JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + 6))
+WRITES = (set(range(POSE_BASE, POSE_BASE + 12))
+          | set(range(CURRENT_BASE, CURRENT_BASE + N_JOINTS)))
+JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + N_JOINTS))
 PARTS = ("writes", "computing", "reads", "driver")
 #: Program (b)'s two drivers: README.md's polling ikc_solve() and its interrupt-driven variant
 DRIVERS = {"polling": "ik_coproc", "irq": "ik_coproc_irq"}
@@ -144,7 +148,6 @@ def _stats(x) -> dict:
 
 
 def _ee_errors_mm(robot, p, q):
-    from ikcordic.tools.bench import circle_errors_mm
     e = circle_errors_mm(robot, p, q)
     ok = np.isfinite(e)
     return {"max_mm": float(e[ok].max()) if ok.any() else None,
@@ -195,7 +198,7 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     _cli("ik", "--follow", "--quiet", str(poses_csv), "-o", str(float_csv))
     table = read_table(str(poses_csv), required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     poses, _ = table.numbers(POSE_COLUMNS)
-    q0 = np.zeros(6)                        # --follow starts from the first row's joints
+    q0 = np.zeros(N_JOINTS)                 # --follow starts from the first row's joints
     if table.column_index("q1") is not None:
         cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
         q0 = cur[0] if present[0] else q0
