@@ -122,9 +122,9 @@ def add_cm(m, top, io) -> Signal:
                              io.flags["OUT_OF_LIMITS"].eq(1)]
             with m.Else():
                 m.d.sync += io.done.eq(1)
-                for i in range(6):
+                for i, joint in enumerate(io.joints):
                     branch_values = [io.file[regs[q[i]]] for q in graph.solutions]
-                    m.d.sync += io.joints[i].eq(mux_tree(branch_values, chosen, w))
+                    m.d.sync += joint.eq(mux_tree(branch_values, chosen, w))
                 wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
                 shoulder = sign(graph.flags["shoulder_singular"])
                 m.d.sync += [io.flags["SHOULDER_SINGULAR"].eq(shoulder),

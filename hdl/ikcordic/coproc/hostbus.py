@@ -13,7 +13,7 @@ from __future__ import annotations
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-__all__ = ["HostBusSignature", "LINES", "ADAPTER", "bus_members"]
+__all__ = ["HostBusSignature", "LINES", "ADAPTER", "bus_members", "BusPins"]
 
 
 def bus_members(addr_bits: int, data_bits: int) -> dict:
@@ -39,3 +39,13 @@ class HostBusSignature(wiring.Signature):
     def __init__(self, addr_bits: int, data_bits: int, adapter: bool = False):
         self.addr_bits, self.data_bits, self.adapter = addr_bits, data_bits, adapter
         super().__init__({**bus_members(addr_bits, data_bits), **(ADAPTER if adapter else {})})
+
+
+class BusPins:
+    """The members of ``signature`` of a component whose own signature is flat (the top's
+    ``gab``, ``cs``, ...): only those, for a block that drives the bus."""
+
+    def __init__(self, component, signature: wiring.Signature):
+        self.signature = signature
+        for name in signature.members:
+            setattr(self, name, getattr(component, name))

@@ -31,7 +31,7 @@ from ikcordic.branches import N_BRANCHES
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.robot import N_JOINTS
 
-__all__ = ["IO", "add_host_bus", "mux_tree"]
+__all__ = ["IO", "register_sources", "trace_reads", "add_host_bus", "mux_tree"]
 
 _FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID", "OUT_OF_LIMITS")
 #: The per-branch registers written at End (SOL_CHOSEN and the masks).
@@ -65,22 +65,25 @@ class IO:
     sol: dict = field(init=False)          # SOL_CHOSEN and the SOL_* masks, written at End
 
     @classmethod
-    def for_top(cls, top) -> "IO":
-        w = top.cfg.width
+    def build(cls, width: int, file_size: int, trace_rows: dict[str, int],
+              write_ports) -> "IO":
+        """The state for a register file of ``file_size`` registers and a trace RAM holding
+        ``trace_rows`` (value -> row), a bank per unit output of ``write_ports``."""
+        w = width
         io = cls(w)
         io.host = {n: Signal(signed(w), name=f"h_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
         io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(N_JOINTS)]
         io.flags = {k: Signal(name=f"flag_{k.lower()}") for k in _FLAGS}
         io.sol = {k: Signal(range(N_BRANCHES) if k == "SOL_CHOSEN" else N_BRANCHES,
                             name=k.lower()) for k in _SOL}
-        io.file = [Signal(signed(w), name=f"rf{i}") for i in range(top.schedule.file_size)]
+        io.file = [Signal(signed(w), name=f"rf{i}") for i in range(file_size)]
         io.inputs = {n: Signal(signed(w), name=f"v_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
-        rows = top.regmap.trace_rows
+        rows = trace_rows
         io.trace_base = min(rows.values())
         depth = io.trace_base + len(rows)
         io.trace_row = Signal(range(depth + 1), name="trace_row")
         io.trace = {p: Memory(shape=unsigned(w), depth=depth, init=[])
-                    for p in top.ucode.write_ports}
+                    for p in write_ports}
         return io
 
     def status(self):
@@ -90,13 +93,13 @@ class IO:
         return sum(v << b for b, v in src.items())
 
 
-def _sources(top, io) -> dict:
-    """Register name (as in the register map) -> the signal or constant behind it."""
-    cfg, graph = top.cfg, top.graph
+def register_sources(io: IO, cfg, graph, const_codes: dict[str, int], robot_crc: int):
+    """Register name (as in the register map) -> the signal or constant behind it, and the
+    STATUS word's signal (driven by the host bus)."""
     status = Signal(16, name="status")
     src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),
            Reg.CONFIG.name: Const(config_word(cfg), 16),
-           Reg.ROBOT_CRC.name: Const(top.robot.constants_checksum(), 16),
+           Reg.ROBOT_CRC.name: Const(robot_crc, 16),
            Reg.STATUS.name: status, Reg.ERR_CODE.name: io.err_code,
            Reg.CYCLES.name: io.cycles, Reg.IRQ_ENABLE.name: io.irq_enable,
            Reg.IRQ_PENDING.name: io.irq_pending}
@@ -105,44 +108,46 @@ def _sources(top, io) -> dict:
     src.update({f"JOINT_Q{i + 1}": j for i, j in enumerate(io.joints)})
     src.update(io.sol)
     src.update({f"VALUE_{n.upper()}": r for n, r in io.inputs.items()})
-    src.update({f"VALUE_{c.upper()}": Const(top.const_codes[c], signed(cfg.width))
+    src.update({f"VALUE_{c.upper()}": Const(const_codes[c], signed(cfg.width))
                 for c in graph.consts})
     src.update({f"TERM_{t.upper()}": src[f"VALUE_{v.upper()}"] for t, v in graph.terms.items()
                 if f"VALUE_{v.upper()}" in src})
     return src, status
 
 
-def _trace_reads(top) -> dict[int, int]:
+def trace_reads(regmap, graph) -> dict[int, int]:
     """Host address -> trace row, for the registers read from the trace RAM."""
-    rows = top.regmap.trace_rows
+    rows = regmap.trace_rows
     reads = {}
-    for r in top.regmap.registers:
+    for r in regmap.registers:
         if r.name.startswith("VALUE_") and r.addr - VALUE_BASE in rows.values():
             reads[r.addr] = r.addr - VALUE_BASE
-    for t, v in top.graph.terms.items():
+    for t, v in graph.terms.items():
         if v in rows:
-            reads[top.regmap[f"TERM_{t.upper()}"].addr] = rows[v]
-    for b, q in enumerate(top.graph.solutions):
+            reads[regmap[f"TERM_{t.upper()}"].addr] = rows[v]
+    for b, q in enumerate(graph.solutions):
         for i, v in enumerate(q):
-            reads[top.regmap[f"SOL_B{b}_Q{i + 1}"].addr] = rows[v]
+            reads[regmap[f"SOL_B{b}_Q{i + 1}"].addr] = rows[v]
     return reads
 
 
-def add_host_bus(m, top, io, start_req, refuse=None) -> None:
-    """The host bus (GAB/GDB, cs/rd/wr, hold) decoding the register map. ``refuse`` (a bus
-    adapter's input, sampled with the access): refuse this access as the map refuses misuse
-    (no effect, a read returns 0, BUS_ERR). ``io.fault`` tells, once ``hold`` is low, whether
-    the access was refused."""
+def add_host_bus(m, bus, io: IO, regmap, sources, reads: dict[int, int], start_req,
+                 refuse=None) -> None:
+    """The host bus (``bus``: the pins of ``coproc.hostbus.bus_members``: GAB/GDB, cs/rd/wr,
+    hold) decoding ``regmap``; ``sources``: :func:`register_sources`; ``reads``:
+    :func:`trace_reads`. ``refuse`` (a bus adapter's input, sampled with the access): refuse
+    this access as the map refuses misuse (no effect, a read returns 0, BUS_ERR).
+    ``io.fault`` tells, once ``hold`` is low, whether the access was refused."""
     refuse = Const(0) if refuse is None else refuse
-    strobe = top.cs & (top.rd | top.wr)
+    strobe = bus.cs & (bus.rd | bus.wr)
     acked, first = Signal(name="bus_acked"), Signal(name="bus_first")
     m.d.sync += acked.eq(strobe)
-    m.d.comb += [first.eq(strobe & ~acked), top.hold.eq(first)]
+    m.d.comb += [first.eq(strobe & ~acked), bus.hold.eq(first)]
 
-    src, status = _sources(top, io)
+    src, status = sources
     m.d.comb += status.eq(io.status())
-    registers = top.regmap.registers
-    trace_reads = _trace_reads(top)
+    registers = regmap.registers
+    trace_reads = reads
     readable = {r.addr: src[r.name] for r in registers
                 if r.readable and r.addr not in trace_reads}
     writable = {r.addr: src[r.name] for r in registers if r.access == "rw"}
@@ -150,27 +155,27 @@ def add_host_bus(m, top, io, start_req, refuse=None) -> None:
               for r in registers if r.access == "rw1c"}
 
     # The trace banks, read at one row (the OR: a bank's rows of other banks stay 0).
-    bw = top.regmap.bus_width
+    bw = regmap.bus_width
     gdb_reg = Signal(bw, name="gdb_reg")           # the read data of the other registers
     from_trace = Signal(name="gdb_from_trace")     # the access being answered reads the trace
-    ram_addr = Signal(range(io.trace_base + len(top.regmap.trace_rows)), name="trace_raddr")
+    ram_addr = Signal(range(io.trace_base + len(regmap.trace_rows)), name="trace_raddr")
     ram_en = Signal(name="trace_ren")
-    m.d.comb += ram_addr.eq(top.gab - VALUE_BASE)
+    m.d.comb += ram_addr.eq(bus.gab - VALUE_BASE)
     trace_data = Const(0, bw)
     for port, mem in io.trace.items():
         m.submodules[f"trace_{port}"] = mem
         rp = mem.read_port(transparent_for=())
         m.d.comb += [rp.addr.eq(ram_addr), rp.en.eq(ram_en)]
         trace_data = trace_data | rp.data
-    m.d.comb += top.gdb_r.eq(Mux(from_trace, trace_data, gdb_reg))
+    m.d.comb += bus.gdb_r.eq(Mux(from_trace, trace_data, gdb_reg))
 
     with m.If(first):
         m.d.sync += io.fault.eq(0)
     with m.If(first & refuse):
         m.d.sync += [gdb_reg.eq(0), from_trace.eq(0), io.bus_err.eq(1), io.fault.eq(1)]
-    with m.If(first & top.rd & ~refuse):
+    with m.If(first & bus.rd & ~refuse):
         m.d.sync += from_trace.eq(0)
-        with m.Switch(top.gab):
+        with m.Switch(bus.gab):
             for addr, v in readable.items():
                 with m.Case(addr):
                     m.d.sync += gdb_reg.eq(v.as_unsigned() if v.shape().signed else v)
@@ -185,17 +190,17 @@ def add_host_bus(m, top, io, start_req, refuse=None) -> None:
                         m.d.sync += from_trace.eq(1)
             with m.Default():
                 m.d.sync += [gdb_reg.eq(0), io.bus_err.eq(1), io.fault.eq(1)]
-    with m.If(first & top.wr & ~top.rd & ~refuse):
-        with m.Switch(top.gab):
+    with m.If(first & bus.wr & ~bus.rd & ~refuse):
+        with m.Switch(bus.gab):
             for addr, reg in writable.items():
                 with m.Case(addr):
-                    m.d.sync += reg.eq(top.gdb_w[:io.width])
+                    m.d.sync += reg.eq(bus.gdb_w[:io.width])
             for addr, clear in clears.items():
                 with m.Case(addr):
-                    m.d.comb += clear.eq(top.gdb_w[:len(clear)])
+                    m.d.comb += clear.eq(bus.gdb_w[:len(clear)])
             with m.Case(Reg.CONTROL):
-                m.d.comb += io.write_start.eq(top.gdb_w[ControlBit.START])
-                with m.If(top.gdb_w[ControlBit.CLEAR]):
+                m.d.comb += io.write_start.eq(bus.gdb_w[ControlBit.START])
+                with m.If(bus.gdb_w[ControlBit.CLEAR]):
                     m.d.sync += io.bus_err.eq(0)
             with m.Default():
                 m.d.sync += [io.bus_err.eq(1), io.fault.eq(1)]

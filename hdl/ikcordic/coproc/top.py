@@ -38,8 +38,8 @@ from amaranth.lib import wiring
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.cm import add_cm
-from ikcordic.coproc.hostbus import ADAPTER, LINES, HostBusSignature, bus_members
-from ikcordic.coproc.io import IO, add_host_bus
+from ikcordic.coproc.hostbus import ADAPTER, LINES, BusPins, HostBusSignature, bus_members
+from ikcordic.coproc.io import IO, add_host_bus, register_sources, trace_reads
 from ikcordic.coproc.irq import add_irq
 from ikcordic.coproc.microcode import microcode
 from ikcordic.coproc.regmap import build_register_map
@@ -88,10 +88,15 @@ class IKCoprocessor(wiring.Component):
         m = Module()
         for name, core in self.cores.items():
             m.submodules[name] = core
-        io = IO.for_top(self)
+        io = IO.build(self.cfg.width, self.schedule.file_size, self.regmap.trace_rows,
+                      self.ucode.write_ports)
         m.d.comb += [self.done.eq(io.done), self.err.eq(io.err)]
         start_req = add_cm(m, self, io)
-        add_host_bus(m, self, io, start_req, self.refuse if self.adapter_ports else None)
+        sources = register_sources(io, self.cfg, self.graph, self.const_codes,
+                                   self.robot.constants_checksum())
+        add_host_bus(m, BusPins(self, self.bus_signature), io, self.regmap, sources,
+                     trace_reads(self.regmap, self.graph), start_req,
+                     self.refuse if self.adapter_ports else None)
         m.d.comb += self.irq.eq(add_irq(m, io))
         if self.adapter_ports:
             m.d.comb += self.fault.eq(io.fault)

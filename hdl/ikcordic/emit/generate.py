@@ -55,6 +55,7 @@ from amaranth.back import verilog
 from ikcordic import __version__
 from ikcordic.contract import accepted, add_config_arguments, config_from_args
 from ikcordic.cores.fixed import CoreConfig
+from ikcordic.cores.units import KINDS
 from ikcordic.ik.ranges import ranges_json
 from ikcordic.paper import CLOCK_MHZ
 from ikcordic.robot import Robot
@@ -63,11 +64,10 @@ __all__ = ["CORES", "TOP", "generate", "verilog_text", "component_verilog", "vhd
            "summary_text", "handoff_texts", "add_arguments", "run"]
 
 # The designs, defined once (make fpga's and make equiv's lists come from here): core name
-# (= Verilog module name = file stem) -> (module, class). Imported lazily, so that one core's
-# import error names that core.
+# (= Verilog module name = file stem) -> (module, class): each kind of execution unit alone,
+# then the co-processors (imported when built).
 CORES: dict[str, tuple[str, str]] = {
-    "cordic": ("ikcordic.cores.cordic", "Cordic"),
-    "arith": ("ikcordic.cores.arith", "Arith"),
+    **{k.name: (k.component.__module__, k.component.__name__) for k in KINDS},   # cores.units
     "ikcordic_top": ("ikcordic.coproc.top", "IKCoprocessor"),   # takes the robot too
     "ikcordic_axil": ("ikcordic.coproc.axil", "IKAxiLite"),      # the top behind AXI4-Lite
     "ikcordic_wb": ("ikcordic.coproc.wb", "IKWishbone"),          # ... and behind Wishbone

@@ -21,7 +21,7 @@ templates), :mod:`.memories` (block-RAM template), :mod:`.instances` (kept submo
 
 import re
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl import ghdl
 from ikcordic.emit.vhdl.naming import VHDL_RESERVED, entity_name, is_vhdl_identifier
 from ikcordic.emit.vhdl.netlist import kept_modules, read_netlist

@@ -3,7 +3,7 @@ rules (registers: :mod:`registers`, memories: :mod:`memories`, case decodes: :mo
 
 import re
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.exprs import ext
 from ikcordic.emit.vhdl.netlist import param
 

@@ -3,7 +3,7 @@
 import re
 from contextlib import contextmanager
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.netlist import const_text
 
 _DOUBLE_CAST = re.compile(r"(?<![A-Za-z0-9_])signed\(unsigned\(([A-Za-z][A-Za-z0-9_]*"

@@ -3,7 +3,7 @@
 import tempfile
 from pathlib import Path
 
-from ikcordic.emit import run_tool
+from ikcordic.emit.tool import run_tool
 
 
 def check_with_ghdl(vhdl_text: str, top: str):

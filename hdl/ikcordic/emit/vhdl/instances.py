@@ -1,7 +1,7 @@
 """Instances of kept submodules (the cores inside the top): an entity instantiation each, its
 ports mapped to signals of the ports' own types."""
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.exprs import simplify
 from ikcordic.emit.vhdl.layout import wrap_line
 

@@ -3,14 +3,17 @@ order within a pipeline rank or block, the blocks in pipeline order, one comment
 
 import heapq
 
+from ikcordic.cores.units import KINDS
 from ikcordic.emit.vhdl.naming import is_anonymous, natural
+
+_CORES = {k.name for k in KINDS}     # the cores' instance names inside a design
 
 
 def rank_of(name: str) -> str:
     """The rank or block a signal's name says it belongs to: ``s03`` of ``s03_xs``,
     ``cordic s03`` of ``cordic_s03_x`` (a core inside the top)."""
     parts = name.split("_")
-    if len(parts) > 2 and parts[0] in ("cordic", "arith"):
+    if len(parts) > 2 and parts[0] in _CORES:
         return f"{parts[0]} {parts[1]}"
     return parts[0]
 

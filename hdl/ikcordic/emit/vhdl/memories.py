@@ -1,6 +1,6 @@
 """``$mem_v2`` cells as XST's inferred block-RAM template; any other memory is refused."""
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.netlist import param
 
 

@@ -3,7 +3,7 @@
 import json
 import re
 
-from ikcordic.emit import DESIGN_FILE, EmitError, run_yosys
+from ikcordic.emit.tool import DESIGN_FILE, EmitError, run_yosys
 
 # Yosys clean-up: one flat module of word-level cells, registers with their reset and enable as
 # cell ports (so they come out as the XST flip-flop templates), memories as $mem_v2 cells

@@ -1,7 +1,7 @@
 """Flip-flop cells as XST's flip-flop templates: one clocked process per set of controls
 (clock, reset, enable), synchronous reset over enable as Amaranth means it."""
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.netlist import const_text, param
 
 _WITH_EN = ("$dffe", "$sdffe", "$sdffce", "$adffe")

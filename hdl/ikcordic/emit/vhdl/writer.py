@@ -1,6 +1,6 @@
 """The writer of one entity: the netlist module's ports and cells, named, then written."""
 
-from ikcordic.emit import EmitError
+from ikcordic.emit.tool import EmitError
 from ikcordic.emit.vhdl.cases import Cases
 from ikcordic.emit.vhdl.cells import CellTemplates
 from ikcordic.emit.vhdl.exprs import Expressions, simplify
