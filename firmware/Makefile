@@ -2,7 +2,7 @@
 # and (b) ik_coproc, the IK through the co-processor (polling; ik_coproc_irq: the same
 # source interrupt-driven), for PicoRV32 (RV32IM, no FPU), built
 # with Debian's gcc-riscv64-unknown-elf and picolibc-riscv64-unknown-elf. The top Makefile's
-# `make system` calls this (through ikcordic.simulate.system) with O= the build directory.
+# `make system` calls this (through ikcordic.rtlsim.host_system) with O= the build directory.
 # Outputs: $(O)/PROGRAM.elf and .bin (RAM images from address 0) for each program.
 
 CROSS   ?= riscv64-unknown-elf-

@@ -1,5 +1,5 @@
 /* The system's memory map, the one definition: the firmware and its linker script include
-   it, and ikcordic.simulate.system reads it to set sim/system/system_top.v's parameters and
+   it, and ikcordic.rtlsim.host_system reads it to set sim/system/system_top.v's parameters and
    to place the job. Plain "#define NAME 0xHEX" lines only. */
 #ifndef MEMMAP_H
 #define MEMMAP_H

@@ -1,13 +1,13 @@
 /* What both programs share: the job the testbench loads, the result port, the cycle counter.
 
-   Job (at SYS_JOB_BASE, written by ikcordic.simulate.system.write_job): the robot's links,
+   Job (at SYS_JOB_BASE, written by ikcordic.rtlsim.host_system.write_job): the robot's links,
    the joints before the first pose, and the poses, each as the CSV's pose columns
    px py pz nx ny nz ox oy oz ax ay az (the co-processor's POSE_PX..POSE_AZ order).
 
    Results (to the result port's data register): per pose, one record of RECORD_WORDS words,
    index, status, cycles of the IK call (CPU cycle counter), then q1..q6 as the bit patterns
    of doubles, low word first (NaN where there is no solution). A mark before and after each
-   IK call tells the testbench which bus accesses belong to it. ikcordic.simulate.system reads
+   IK call tells the testbench which bus accesses belong to it. ikcordic.rtlsim.host_system reads
    the numbers defined here. */
 #ifndef SYSTEM_H
 #define SYSTEM_H

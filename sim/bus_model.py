@@ -44,7 +44,7 @@ from ikcordic.coproc.regmap import (
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver
-from ikcordic.simulate.bus import raw_bits
+from ikcordic.rtlsim.bus import raw_bits
 from ikcordic.robot import N_JOINTS
 
 #: The per-branch registers written at End (with the joints).

@@ -29,7 +29,7 @@ from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
 from ikcordic.robot import N_JOINTS, Robot
-from ikcordic.simulate.bus import HostBus, raw_bits
+from ikcordic.rtlsim.bus import HostBus, raw_bits
 
 import harness
 from bus_model import INPUTS, BusModel, OutputWatch

@@ -1,7 +1,7 @@
 # amaranth: UnusedElaboratable=no
 """Seeded fuzz of the AXI4-Lite and Wishbone wrappers (run through sim/test_fuzz.py): the
 native bus's fuzz (``cocotb_fuzz.RandomTraffic``, ``bus_model.BusModel``) with the
-third-party masters of ``ikcordic.simulate.std_bus`` as the host.
+third-party masters of ``ikcordic.rtlsim.std_bus`` as the host.
 
 Each step issues a batch of 1..6 random accesses at once (AXI: reads and writes in flight
 together on their channels; Wishbone: one pipelined cycle): random addresses (defined,
@@ -26,8 +26,8 @@ from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
 from ikcordic.coproc.regmap import ControlBit, IrqBit, Reg
-from ikcordic.simulate.bus import raw_bits
-from ikcordic.simulate.std_bus import host_for
+from ikcordic.rtlsim.bus import raw_bits
+from ikcordic.rtlsim.std_bus import host_for
 
 import harness
 from bus_model import OutputWatch

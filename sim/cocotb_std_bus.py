@@ -1,7 +1,7 @@
 # amaranth: UnusedElaboratable=no
 """cocotb tests of the AXI4-Lite and Wishbone wrappers (`ikcordic_axil`, `ikcordic_wb`; run
 through sim/test_std_bus.py), driven by third-party bus models (cocotbext-axi's
-AxiLiteMaster, cocotbext-wishbone's WishboneMaster; `ikcordic.simulate.std_bus`).
+AxiLiteMaster, cocotbext-wishbone's WishboneMaster; `ikcordic.rtlsim.std_bus`).
 
 The same end-to-end checks as the native bus (sim/cocotb_top.py's scoreboard: status, error
 code, cycles, joints, H1..H8 and every VALUE_* register, read over the wrapper, bit for bit
@@ -27,7 +27,7 @@ from ikcordic.coproc.regmap import (
 )
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.model.circle import circle_poses
-from ikcordic.simulate.std_bus import host_for
+from ikcordic.rtlsim.std_bus import host_for
 from ikcordic.robot import N_JOINTS
 
 import harness

@@ -1,7 +1,7 @@
 # amaranth: UnusedElaboratable=no
 """cocotb tests of the whole co-processor `ikcordic_top` (run through sim/test_top.py).
 
-The host-bus driver (`ikcordic.simulate.bus.HostBus`) writes pose and current joints, starts, waits
+The host-bus driver (`ikcordic.rtlsim.bus.HostBus`) writes pose and current joints, starts, waits
 for End/Err and reads back status, error code, cycle count, joints, the TERM_* registers and
 every VALUE_* register (the latched inputs, the constants and, from the trace RAM, every
 intermediate the CM produced). The scoreboard compares all of it bit for bit with the fixed
@@ -34,7 +34,7 @@ from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.robot import N_JOINTS, Robot
-from ikcordic.simulate.bus import HostBus
+from ikcordic.rtlsim.bus import HostBus
 
 import harness
 from bus_model import OutputWatch

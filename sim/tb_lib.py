@@ -35,7 +35,7 @@ import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge
 
-from ikcordic.simulate.bus import read_bits
+from ikcordic.rtlsim.bus import read_bits
 
 CLOCK_NS = 10
 

@@ -15,7 +15,7 @@ from ikcordic.model import float_ik
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector
 from ikcordic.robot import Robot
-from ikcordic.simulate import system as sysim
+from ikcordic.rtlsim import host_system as sysim
 from ikcordic.tools import system as experiment
 from ikcordic.tools.csvio import format_number, write_table
 
@@ -188,7 +188,7 @@ def test_firmware_build_refuses_a_readme_without_the_host_code(tmp_path):
 @pytest.fixture(scope="module")
 def whole_system(doc):
     """{bus: the Verilator model} (built by the doc fixture's run, reused here)."""
-    from ikcordic.simulate.run import locked
+    from ikcordic.rtlsim.run import locked
     models = {}
     for bus in BUSES:
         d = experiment.model_dir(True, WAIT_STATES, bus)

@@ -205,7 +205,7 @@ def test_a_wrong_figure_is_caught(monkeypatch):
 # --- docs/fpga_ecp5.md ----------------------------------------------------------------------
 
 def test_ecp5_cycles_and_pins():
-    from ikcordic.emit.ecp5 import HOST_BUS, header_pins
+    from ikcordic.flows.ecp5 import HOST_BUS, header_pins
     m = find("fpga_ecp5", r"`IKCoprocessor\(Robot\.load\('paper'\)\)\.cycles`, (\d+) cycles\)",
              "report's cycles")
     assert int(m[1]) == top().cycles, f"docs/fpga_ecp5.md: {m[1]} cycles, the design's {top().cycles}"
@@ -234,7 +234,7 @@ def test_ecp5_cycles_and_pins():
 
 
 def test_ecp5_what_the_numbers_say():
-    from ikcordic.emit.ecp5 import BOARD_OSCILLATOR_MHZ
+    from ikcordic.flows.ecp5 import BOARD_OSCILLATOR_MHZ
     fmax = float(ecp5("ikcordic_top", "Fmax (MHz)"))
     cycles = top().cycles
     m = find("fpga_ecp5", r"\*\*The co-processor closes at ([\d.]+) MHz\*\* .*? oscillator has a "
@@ -752,7 +752,7 @@ def test_clocks_and_tool_versions():
     import inspect
 
     from ikcordic.cores.cordic import ROT_Z_SLACK
-    from ikcordic.emit import ecp5 as ecp5_flow
+    from ikcordic.flows import ecp5 as ecp5_flow
     m = find("hdl_backend", r"clock `clk` at (\d+) MHz \(([\d.]+) ns, the paper's;", "UCF row")
     assert float(m[1]) == UCF_CLOCK_MHZ and same(m[2], 1000 / UCF_CLOCK_MHZ), m[0]
     m = find("fpga_ecp5", r"is the `--freq` target \((\d+) MHz by default\)", "--freq default")

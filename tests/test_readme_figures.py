@@ -164,3 +164,18 @@ def test_a_wrong_figure_is_caught(monkeypatch):
     monkeypatch.setattr(sys.modules[__name__], "README", bad)
     with pytest.raises(AssertionError, match="Start -> End"):
         test_schedule_table()
+
+
+def test_layout_names_every_module():
+    """## Layout lists every module of the package (a folder's sub-package by its folder)."""
+    layout = find(r"## Layout\n(.*?)\nOutside the package:", "Layout section", re.S)[1]
+    pkg = REPO / "hdl" / "ikcordic"
+    missing = []
+    for path in sorted(pkg.rglob("*.py")):
+        rel = path.relative_to(pkg)
+        if rel.name in ("__init__.py", "__main__.py"):
+            continue
+        name = f"`{rel.parts[1]}/`" if len(rel.parts) > 2 else f"`{rel.name}`"
+        if name not in layout:
+            missing.append(str(rel))
+    assert not missing, f"README ## Layout does not name: {', '.join(missing)}"

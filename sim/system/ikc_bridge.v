@@ -9,7 +9,7 @@
 // `misuse` (sticky), which the testbench reports.
 //
 // Timing, as the paper's AT91M40800 with programmable wait states drives the bus (and as
-// ikcordic.simulate.bus.HostBus does): the strobe is high for 1 + WAIT_STATES clock edges
+// ikcordic.rtlsim.bus.HostBus does): the strobe is high for 1 + WAIT_STATES clock edges
 // and until `hold` is seen low at an edge, then low for at least one edge before the next
 // access; gab and gdb_w are stable while the strobe is high. The CPU sees mem_ready one
 // clock after the strobe drops, with gdb_r as it was at the strobe's last edge.

@@ -23,7 +23,7 @@ module system_axil_top #(
     parameter [31:0] IRQ_VECTOR = 32'h0000_0010,
     parameter integer IKC_IRQ = 3,
     // the co-processor's host bus (gen/regmap.json's addr_bits and bus_width; passed by
-    // ikcordic.simulate.system)
+    // ikcordic.rtlsim.host_system)
     parameter integer IKC_ADDR_BITS = 9,
     parameter integer IKC_DATA_BITS = 16,
     parameter integer WAIT_STATES = 3,      // unused: the wrapper's timing is its own

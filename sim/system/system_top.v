@@ -4,7 +4,7 @@
 // co-processor's irq pin is the CPU's interrupt line IKC_IRQ (PicoRV32's ENABLE_IRQ, its
 // entry at IRQ_VECTOR); every line is masked from reset until the firmware unmasks it.
 //
-// Memory map: parameters from firmware/memmap.h (ikcordic.simulate.system passes them).
+// Memory map: parameters from firmware/memmap.h (ikcordic.rtlsim.host_system passes them).
 //   RAM_BASE..+RAM_BYTES   code, data, stack and the job; loaded by $readmemh from the
 //                          +firmware=FILE and +job=FILE plusargs (hex files of 32-bit words)
 //   IKC_BASE + 4 a         co-processor register a (ikc_bridge)
@@ -23,7 +23,7 @@ module system_top #(
     parameter [31:0] IRQ_VECTOR = 32'h0000_0010,
     parameter integer IKC_IRQ = 3,
     // the co-processor's host bus (gen/regmap.json's addr_bits and bus_width; passed by
-    // ikcordic.simulate.system)
+    // ikcordic.rtlsim.host_system)
     parameter integer IKC_ADDR_BITS = 9,
     parameter integer IKC_DATA_BITS = 16,
     parameter integer WAIT_STATES = 3,

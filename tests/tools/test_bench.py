@@ -1,5 +1,5 @@
 """Smoke test of `make bench` and `make report` at tiny sizes (no RTL simulation: those
-paths are exercised by `make bench` itself and by the tests of ikcordic.simulate)."""
+paths are exercised by `make bench` itself and by the tests of ikcordic.rtlsim)."""
 
 import json
 

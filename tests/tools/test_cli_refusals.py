@@ -17,8 +17,8 @@ from ikcordic.contract import SPACE, accepted, default_config, max_iterations
 from ikcordic.emit import generate as gen
 from ikcordic.model import circle
 from ikcordic.robot import Robot
-from ikcordic.simulate import run as rtl_run
-from ikcordic.simulate import solver as rtl_solver
+from ikcordic.rtlsim import run as rtl_run
+from ikcordic.rtlsim import solver as rtl_solver
 from ikcordic.tools import cli
 from ikcordic.tools.cli import main
 

@@ -23,7 +23,7 @@ from functools import reduce
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES, add_chooser
-from ikcordic.coproc.io import mux_tree
+from ikcordic.coproc.regfile import mux_tree
 from ikcordic.coproc.microcode import POLICY
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS

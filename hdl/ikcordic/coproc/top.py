@@ -39,7 +39,7 @@ from amaranth.lib import wiring
 from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.cm import add_cm
 from ikcordic.coproc.hostbus import ADAPTER, LINES, BusPins, HostBusSignature, bus_members
-from ikcordic.coproc.io import IO, add_host_bus, register_sources, trace_reads
+from ikcordic.coproc.regfile import IO, add_host_bus, register_sources, trace_reads
 from ikcordic.coproc.irq import add_irq
 from ikcordic.coproc.microcode import microcode
 from ikcordic.coproc.regmap import build_register_map

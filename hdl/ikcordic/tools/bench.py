@@ -44,7 +44,7 @@ from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik
 from ikcordic.paper import PAPER
 from ikcordic.robot import N_JOINTS, Robot
-from ikcordic.simulate.run import SIM_TOOLS, SIMULATORS
+from ikcordic.rtlsim.run import SIM_TOOLS, SIMULATORS
 from ikcordic.tools.follow import follow_seeded
 
 __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_table", "main"]
@@ -263,7 +263,7 @@ def bench_rtl(robot: Robot, cfg: CoreConfig, circle: dict, sims, sz: dict,
            "compute_us": top.cycles / PAPER["clock_mhz"], "sims": {}, "period": None,
            "circle": None, "routed": _routed(top.cycles)}
     p, R, q0 = circle["p"], circle["R"], circle["q0"]
-    from ikcordic.simulate.solver import RtlSolver
+    from ikcordic.rtlsim.solver import RtlSolver
     runs: dict[str, list] = {}
     for sim in sims:
         n = len(p) if sim == circle_sim else min(sz["sim_poses"][sim], len(p))
@@ -317,7 +317,7 @@ def bench_rtl(robot: Robot, cfg: CoreConfig, circle: dict, sims, sz: dict,
 def bus_period(robot, cfg, p, R, q0, sim, bus, n) -> dict | None:
     """Cycles from a pose's first register write to its last joint read over a wrapper
     (cocotbext-axi / cocotbext-wishbone hosts, polling STATUS), along the circle."""
-    from ikcordic.simulate.solver import RtlSolver
+    from ikcordic.rtlsim.solver import RtlSolver
     try:
         solver = RtlSolver(robot, cfg, sim=sim, bus=bus, progress=False)
         solver.solve(p[:n], R[:n], q0, follow=True)
@@ -339,7 +339,7 @@ def bench_cordic(cfg: CoreConfig, n: int) -> dict:
 def bench_system(points: int, out: Path) -> dict:
     """``make system``'s experiment (both programs on the simulated PicoRV32) into ``out``;
     a missing toolchain or a failed run is a result, not a crash."""
-    from ikcordic.simulate.system import SystemSimError
+    from ikcordic.rtlsim.host_system import SystemSimError
     from ikcordic.tools.system import SystemCheckError, run_experiment
     say(f"system: PicoRV32 + firmware over {points} circle points (make system)")
     try:

@@ -25,7 +25,7 @@ from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
 from ikcordic.model.float_ik import branch_status, ik_branches, only_solutions, status_names
 from ikcordic.model.float_ik import ik as float_ik
 from ikcordic.robot import N_JOINTS, Robot, RobotError
-from ikcordic.simulate.run import SIMULATORS, SimulationError
+from ikcordic.rtlsim.run import SIMULATORS, SimulationError
 from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
 from ikcordic.tools.follow import follow_seeded
 
@@ -125,8 +125,8 @@ def _fixed_solver(robot, args):
 
 def _rtl_solver(robot, args):
     from ikcordic.ik.solvers import fixed_graph
-    from ikcordic.simulate import run as rtl_run
-    from ikcordic.simulate.solver import RtlSolver
+    from ikcordic.rtlsim import run as rtl_run
+    from ikcordic.rtlsim.solver import RtlSolver
     cfg = _core_config(args)
     # Refuse what the bit-exact model refuses (the robot does not fit the format) and a
     # missing simulator before any HDL is generated or simulated.

@@ -31,7 +31,7 @@ import numpy as np
 
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.robot import Robot
-from ikcordic.simulate.run import SIMULATORS
+from ikcordic.rtlsim.run import SIMULATORS
 from ikcordic.model.circle import circle_errors_mm
 from ikcordic.paper import PAPER
 from ikcordic.tools.bench import say
@@ -328,7 +328,7 @@ def make_figures(out: Path, quick: bool = False, rtl: str | None = None) -> list
     say(f"the circle: {sz['circle_points']} points, float and fixed, point to point")
     d = circle_runs(robot, cfg, sz["circle_points"])
     if rtl:
-        from ikcordic.simulate.solver import RtlSolver
+        from ikcordic.rtlsim.solver import RtlSolver
         say(f"the circle on the RTL ({rtl})")
         q, st = RtlSolver(robot, cfg, sim=rtl).solve(d["p"], d["R"], d["q0"], follow=True)
         d["rtl"] = (q, st, rtl)
@@ -358,7 +358,7 @@ def main(argv=None) -> int:
                     help="also run the circle on the RTL in this simulator and overlay it")
     a = ap.parse_args(argv)
     t = time.perf_counter()
-    from ikcordic.simulate.system import SystemSimError
+    from ikcordic.rtlsim.host_system import SystemSimError
     from ikcordic.tools.system import SystemCheckError
     try:
         paths = make_figures(Path(a.output), a.quick, a.rtl)

@@ -48,9 +48,9 @@ from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
 from ikcordic.paper import PAPER
 from ikcordic.robot import N_JOINTS, Robot
-from ikcordic.simulate import system as sysim
-from ikcordic.simulate.run import locked
-from ikcordic.simulate.solver import default_cache
+from ikcordic.rtlsim import host_system as sysim
+from ikcordic.rtlsim.run import locked
+from ikcordic.rtlsim.solver import default_cache
 from ikcordic.tools.csvio import read_table, write_table
 
 __all__ = ["PAPER_SYSTEM", "FLOAT_TOL_RAD", "CROSS_CHECK_POSES", "SystemCheckError",

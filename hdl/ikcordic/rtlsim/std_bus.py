@@ -25,7 +25,7 @@ from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
 from ikcordic.coproc.regmap import ControlBit, IrqBit, Reg, RegisterMap, StatusBit
-from ikcordic.simulate.bus import RegisterHost
+from ikcordic.rtlsim.bus import RegisterHost
 
 __all__ = ["BusError", "StdBusHost", "AxiLiteHost", "WishboneHost", "HOSTS", "host_for",
            "random_pauses"]

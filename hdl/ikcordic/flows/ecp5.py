@@ -1,6 +1,6 @@
 """ECP5 place and route: the committed Verilog to a bitstream for an LFE5U-85F-6 (ULX3S board).
 
-``python -m ikcordic.emit.ecp5 --design ikcordic_top|ikcordic_axil|ikcordic_wb|cordic|arith
+``python -m ikcordic.flows.ecp5 --design ikcordic_top|ikcordic_axil|ikcordic_wb|cordic|arith
 [--freq MHZ] [--seed 1]
 [-o build/fpga]`` reads ``gen/verilog/<design>.v`` and runs, all from PyPI (WebAssembly):
 
@@ -155,7 +155,7 @@ def pin_plan(ports: list[Port], design: str) -> tuple[list[Pin], list[str]]:
 
 def lpf_text(pins: list[Pin], freq_mhz: float, design: str, unpinned: list[str]) -> str:
     lines = [(f"# {design} on {DEVICE['device']}-{DEVICE['speed']} {DEVICE['package']} "
-              f"({DEVICE['board']}); written by ikcordic.emit.ecp5"),
+              f"({DEVICE['board']}); written by ikcordic.flows.ecp5"),
              (f"# FREQUENCY is the place-and-route target; the board oscillator is "
               f"{BOARD_OSCILLATOR_MHZ:g} MHz.")]
     if unpinned:
@@ -539,7 +539,7 @@ def _repo_gen() -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m ikcordic.emit.ecp5", description=__doc__.split(
+    ap = argparse.ArgumentParser(prog="python -m ikcordic.flows.ecp5", description=__doc__.split(
         "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--design", choices=DESIGNS, default=TOP)
     ap.add_argument("--freq", type=float, default=CLOCK_MHZ,
@@ -571,7 +571,7 @@ def main(argv: list[str] | None = None) -> int:
         print("written: " + (", ".join(str(p.relative_to(ROOT)) for p in changed) or "nothing "
                              "changed"))
         return 0
-    command = (f"python -m ikcordic.emit.ecp5 --design {args.design} --freq {args.freq:g} "
+    command = (f"python -m ikcordic.flows.ecp5 --design {args.design} --freq {args.freq:g} "
                f"--seed {args.seed} -o {args.out}")
     print(f"ecp5: {args.design} -> {args.out / args.design} (yosys, nextpnr, ecppack; the "
           f"top takes about 7 minutes)", flush=True)

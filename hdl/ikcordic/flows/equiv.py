@@ -566,7 +566,7 @@ def _on_sigterm(signum, frame):
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m ikcordic.emit.equiv",
+    ap = argparse.ArgumentParser(prog="python -m ikcordic.flows.equiv",
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("--design", action="append", choices=DESIGNS,
                     help=f"a design to prove (repeatable; default: all {len(DESIGNS)})")

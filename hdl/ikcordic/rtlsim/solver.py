@@ -1,8 +1,8 @@
 """`ikcordic ik --model rtl`: the generated co-processor in an HDL simulator, driven over its
 host bus by a cocotb host, one pose after the other.
 
-``bus``: ``native`` (the top, ``ikcordic.simulate.bus.HostBus`` with wait states) or a
-wrapper, ``axil`` / ``wb`` (``ikcordic.simulate.std_bus``: third-party bus models).
+``bus``: ``native`` (the top, ``ikcordic.rtlsim.bus.HostBus`` with wait states) or a
+wrapper, ``axil`` / ``wb`` (``ikcordic.rtlsim.std_bus``: third-party bus models).
 
 The host side does what a real host does before writing a pose: it refuses poses that are
 not finite or do not fit the register format (status ``invalid``, never sent); everything
@@ -32,7 +32,7 @@ from ikcordic.ik.solvers import fixed_inputs
 from ikcordic.branches import N_BRANCHES
 from ikcordic.model.float_ik import Status, branch_status, only_solutions
 from ikcordic.robot import N_JOINTS, Robot
-from ikcordic.simulate.run import SimulationError, run_module
+from ikcordic.rtlsim.run import SimulationError, run_module
 
 __all__ = ["RtlSolver", "SimulationError", "default_cache", "DESIGNS"]
 
@@ -121,7 +121,7 @@ class RtlSolver:
             def work():
                 try:
                     result["r"] = run_module(self.sim, src, self.design,
-                                             "ikcordic.simulate.cocotb_batch", build_dir,
+                                             "ikcordic.rtlsim.cocotb_batch", build_dir,
                                              env={"IKCORDIC_RTL_JOB": str(job)},
                                              log_name="rtl_batch")
                 except BaseException as e:   # handed to the caller's thread

@@ -17,8 +17,8 @@ from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge
 
 from ikcordic.coproc.regmap import Reg
-from ikcordic.simulate.bus import HostBus
-from ikcordic.simulate.std_bus import HOSTS
+from ikcordic.rtlsim.bus import HostBus
+from ikcordic.rtlsim.std_bus import HOSTS
 
 PERIOD_NS = 10
 

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ikcordic.simulate.run import build_environment, setup_verilator
+from ikcordic.rtlsim.run import build_environment, setup_verilator
 from ikcordic.robot import N_JOINTS
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",

@@ -23,7 +23,7 @@ from amaranth.lib.memory import Memory
 from amaranth.lib.wiring import In, Out
 
 from ikcordic.emit import EmitError, run_tool, verilog_to_vhdl
-from ikcordic.emit.equiv import (
+from ikcordic.flows.equiv import (
     DESIGNS,
     _Mul,
     _netlist,
@@ -347,7 +347,7 @@ def _yosys_children(pid: int) -> list[int]:
 
 
 def test_sigterm_to_make_equiv_ends_its_yosys(tmp_path):
-    proc = subprocess.Popen([sys.executable, "-m", "ikcordic.emit.equiv", "--design", "cordic",
+    proc = subprocess.Popen([sys.executable, "-m", "ikcordic.flows.equiv", "--design", "cordic",
                              "--gen", str(GEN), "-o", str(tmp_path / "o")],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
