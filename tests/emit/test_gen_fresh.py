@@ -56,10 +56,24 @@ def fresh(tmp_path_factory) -> Path:
     cfg, robot = make_generate_options()
     assert cfg == default_config(16)
     out = tmp_path_factory.mktemp("gen")
+    told = []
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(emit_vhdl_ghdl, "check_with_ghdl", lambda text, top: None)
-        gen.generate(out, cfg, robot, synth=False, jobs=2)
+        gen.generate(out, cfg, robot, synth=False, jobs=2, progress=told.append)
+    PROGRESS[:] = told
     return out
+
+
+PROGRESS: list[str] = []     # what the fixture's generate() said while it ran
+
+
+def test_generate_tells_each_long_step(fresh):
+    """make generate's progress lines: the Verilog, then every Yosys run as it ends."""
+    assert PROGRESS[0] == f"Verilog of {len(gen.CORES)} designs done"
+    runs = PROGRESS[1:]
+    assert sorted(r.split(" done")[0] for r in runs) == sorted(f"VHDL of {c}" for c in gen.CORES)
+    assert [r.rsplit(", ", 1)[1] for r in runs] == \
+        [f"{k} of {len(gen.CORES)} Yosys runs" for k in range(1, len(gen.CORES) + 1)]
 
 
 def _manifest(path: Path) -> dict[str, str]:

@@ -47,6 +47,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import amaranth
@@ -235,9 +236,11 @@ def handoff_texts(verilog: dict[str, str]) -> dict[str, str]:
 
 
 def _backend(verilog: dict[str, str], cfg: CoreConfig, robot: Robot, synth: bool,
-             jobs: int, annotate: dict | None = None) -> tuple[dict[str, str], dict[str, dict]]:
+             jobs: int, annotate: dict | None = None,
+             progress=None) -> tuple[dict[str, str], dict[str, dict]]:
     """VHDL of every design and (with ``synth``) the Spartan-3 reports, ``jobs`` Yosys runs at a
-    time. Longest first: the top's synthesis takes most of the time."""
+    time. Longest first: the top's synthesis takes most of the time. ``progress(text)`` is
+    told as each run ends."""
     from ikcordic.emit import spartan3_report
     note = lambda core: f" robot={robot.name}" if core in ROBOT_CORES else ""  # noqa: E731
     work = []
@@ -252,6 +255,13 @@ def _backend(verilog: dict[str, str], cfg: CoreConfig, robot: Robot, synth: bool
                 verilog[core], core)
             for kind, core in work}
         try:
+            if progress:
+                names = {f: key for key, f in futures.items()}
+                for done, f in enumerate(concurrent.futures.as_completed(futures.values()), 1):
+                    kind, core = names[f]
+                    f.result()
+                    progress(f"{'Spartan-3 synthesis' if kind == 'synth' else 'VHDL'} of {core} "
+                             f"done, {done} of {len(futures)} Yosys runs")
             results = {key: f.result() for key, f in futures.items()}
         except BaseException:
             for f in futures.values():
@@ -263,8 +273,9 @@ def _backend(verilog: dict[str, str], cfg: CoreConfig, robot: Robot, synth: bool
 
 
 def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None, *,
-             synth: bool = True, jobs: int = 2, top=None) -> list[Path]:
-    """Write everything listed in the module docstring into ``out_dir``.
+             synth: bool = True, jobs: int = 2, top=None, progress=None) -> list[Path]:
+    """Write everything listed in the module docstring into ``out_dir``; ``progress(text)``
+    (e.g. a line on stderr) is told as each long step ends.
 
     ``top``: the co-processor of ``cfg`` and ``robot`` already built (:func:`run` builds it
     while checking the parameters); its description (graph, schedule, register map, microcode)
@@ -285,7 +296,9 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     verilog = {core: component_verilog(top, core, cfg, robot) if core == TOP
                else verilog_text(core, cfg, robot) for core in CORES}
     texts = {f"verilog/{core}.v": verilog[core] for core in CORES}
-    vhdl, reports = _backend(verilog, cfg, robot, synth, jobs, rom_annotations(top))
+    if progress:
+        progress(f"Verilog of {len(verilog)} designs done")
+    vhdl, reports = _backend(verilog, cfg, robot, synth, jobs, rom_annotations(top), progress)
     texts.update(vhdl)
     for core, report in reports.items():
         texts.update(synth_texts(core, report, cfg))
@@ -370,7 +383,13 @@ def run(args: argparse.Namespace) -> int:
                              f"so the output directory cannot be created there")
         if not os.access(ancestor, os.W_OK | os.X_OK):
             raise ValueError(f"--out-dir {args.out_dir}: {str(ancestor)!r} is not writable")
-        paths = generate(out_dir, cfg, robot, synth=args.synth, jobs=args.jobs, top=top)
+        t0 = time.monotonic()
+
+        def progress(text):
+            print(f"ikcordic generate: {text} ({time.monotonic() - t0:.0f} s)", file=sys.stderr,
+                  flush=True)
+        paths = generate(out_dir, cfg, robot, synth=args.synth, jobs=args.jobs, top=top,
+                         progress=progress)
     except ValueError as exc:
         print(f"ikcordic generate: error: {exc}", file=sys.stderr)
         return 2
