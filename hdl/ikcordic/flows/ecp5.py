@@ -49,7 +49,7 @@ from importlib import metadata
 from pathlib import Path
 
 from ikcordic.coproc.hostbus import LINES, bus_members
-from ikcordic.emit.tool import DESIGN_FILE, EmitError
+from ikcordic.emit.tool import DESIGN_FILE, EmitError, warm_tool
 from ikcordic.emit.docsections import write_results
 from ikcordic.emit.generate import CORE_ENTITIES, TOP, WRAPPERS
 from ikcordic.emit.handoff import Port, parse_ports
@@ -358,6 +358,7 @@ def _run(tool: str, argv: list[str], cwd: Path, log: str, final_dir: Path) -> fl
     """Run ``tool`` with its output in ``cwd/log``; the seconds it took. EmitError on failure,
     naming the log where it will be kept (``final_dir``)."""
     exe = _tool(tool)
+    warm_tool(exe)
     t = time.monotonic()
     with open(cwd / log, "w") as f:
         proc = subprocess.run([exe, *argv], cwd=cwd, stdout=f, stderr=subprocess.STDOUT,
