@@ -36,3 +36,17 @@ def test_yosys_is_asked_with_its_own_flag_and_other_tools_not_at_all(tmp_path, m
     ghdl = _fake(tmp_path, "ghdl")
     tool.warm_tool(ghdl)
     assert not os.path.exists(tmp_path / "ghdl.calls")
+
+
+def test_a_failed_first_run_stops_the_tool_and_is_not_remembered(tmp_path, monkeypatch):
+    """A version query that fails (killed by kill_children, or a broken install) raises, so
+    no real run follows it, and the next call tries again."""
+    import pytest
+    monkeypatch.setattr(tool, "_WARM", set())
+    exe = tmp_path / "yowasp-broken"
+    exe.write_text("#!/bin/sh\necho broken >&2\nexit 3\n")
+    exe.chmod(exe.stat().st_mode | stat.S_IEXEC)
+    for _ in range(2):
+        with pytest.raises(tool.EmitError, match="exit 3"):
+            tool.warm_tool(str(exe))
+    assert str(exe) not in tool._WARM

@@ -345,7 +345,7 @@ def test_generate_accepts_the_jobs_edges(tmp_path, capsys, monkeypatch, jobs):
     """Accepted options reach generate() (stubbed here: no synthesis in this file)."""
     seen = {}
 
-    def fake(out_dir, cfg, robot, *, synth, jobs, top=None):   # top: run()'s, built once
+    def fake(out_dir, cfg, robot, *, synth, jobs, top=None, progress=None):   # top: run()'s
         seen.update(out_dir=out_dir, cfg=cfg, jobs=jobs, synth=synth)
         return []
     monkeypatch.setattr(gen, "generate", fake)
