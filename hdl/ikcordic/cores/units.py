@@ -25,7 +25,7 @@ from ikcordic.cores.arith import Arith, Op as ArithOp
 from ikcordic.cores.cordic import Cordic, Function, Mode, Ori
 
 __all__ = ["UnitKind", "Unit", "KINDS", "CORDIC", "ARITH", "DEFAULT_UNITS", "units",
-           "kind_of", "kind_named"]
+           "kind_of"]
 
 
 @dataclass(frozen=True)
@@ -98,13 +98,6 @@ def kind_of(op_value: enum.Enum) -> UnitKind:
         if isinstance(op_value, k.ops):
             return k
     raise TypeError(f"{op_value!r} is no core's operation")
-
-
-def kind_named(name: str) -> UnitKind:
-    for k in KINDS:
-        if k.name == name:
-            return k
-    raise KeyError(f"unknown unit kind {name!r}; known: {', '.join(k.name for k in KINDS)}")
 
 
 @dataclass(frozen=True)
