@@ -23,8 +23,8 @@ from functools import reduce
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES, add_chooser
-from ikcordic.coproc.regfile import mux_tree
 from ikcordic.coproc.microcode import POLICY
+from ikcordic.coproc.regfile import mux_tree
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.schedule import INPUT_LATCH

@@ -39,9 +39,9 @@ from amaranth.lib import wiring
 from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.cm import add_cm
 from ikcordic.coproc.hostbus import ADAPTER, LINES, BusPins, HostBusSignature, bus_members
-from ikcordic.coproc.regfile import IO, add_host_bus, register_sources, trace_reads
 from ikcordic.coproc.irq import add_irq
 from ikcordic.coproc.microcode import microcode
+from ikcordic.coproc.regfile import IO, add_host_bus, register_sources, trace_reads
 from ikcordic.coproc.regmap import build_register_map
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.cores.units import DEFAULT_UNITS, Unit
