@@ -174,11 +174,11 @@ def _drive_cores(m, top, io, word, run, flush, outs) -> None:
     each port's multiplexer. Every port is driven from a signal named after it
     (cordic_x_in, arith_nd, ...), so the instances in the generated HDL read as the design."""
     w = top.cfg.width
-    operand = {}
+    operand, fields = {}, top.ucode.operands
     for key, sources in top.ucode.sources.items():
         inputs = [io.file[what] if kind == "reg" else outs[what] if kind == "port"
                   else Const(top.const_codes[what], signed(w)) for kind, what in sources]
-        unit, port = top.ucode.operands[key]
+        unit, port = fields[key]
         operand[key] = Signal(signed(w), name=f"{unit.name}_{port}_in")
         m.d.sync += operand[key].eq(mux_tree(inputs, word[key], w))
     for u in top.ucode.units:

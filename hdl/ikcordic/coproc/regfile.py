@@ -78,9 +78,8 @@ class IO:
                             name=k.lower()) for k in _SOL}
         io.file = [Signal(signed(w), name=f"rf{i}") for i in range(file_size)]
         io.inputs = {n: Signal(signed(w), name=f"v_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
-        rows = trace_rows
-        io.trace_base = min(rows.values())
-        depth = io.trace_base + len(rows)
+        io.trace_base = min(trace_rows.values())
+        depth = io.trace_base + len(trace_rows)
         io.trace_row = Signal(range(depth + 1), name="trace_row")
         io.trace = {p: Memory(shape=unsigned(w), depth=depth, init=[])
                     for p in write_ports}
