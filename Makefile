@@ -17,6 +17,7 @@ help:
 	@echo "make test       install everything needed, then run every test (tests/ and sim/)"
 	@echo "make sim        run only the cocotb simulations in sim/"
 	@echo "make bench      speed/accuracy benchmarks -> build/bench.json"
+	@echo "                (BENCH_ARGS=--write-docs: also the table in docs/benchmarks.md)"
 	@echo "make report     figures -> docs/figures/"
 	@echo "make docs       PeakRDL HTML and C headers of the register map (gen/ikcordic.rdl) -> build/docs/"
 	@echo "make accuracy   measure the accuracy contract, rewrite its tables in docs/cordic.md and README.md"

@@ -332,7 +332,7 @@ def test_hdl_backend_designs_and_vhdl_size():
     anon = len(re.findall(r"^\s*signal t\d+ ", text, re.M))
     assert about(int(m[1]), anon) and about(num(m[2]), signals), \
         f"docs/hdl_backend.md: {m[0]!r}; the VHDL: {anon} t<n> of {signals} signals"
-    m = find("hdl_backend", r"\(`(-- rom_word \d+: [^`]*?), \.\.\.`\)", "ROM comment example")
+    m = find("hdl_backend", r"\(`(-- cm_rom_word \d+: [^`]*?), \.\.\.`\)", "ROM comment example")
     assert m[1] in text, f"docs/hdl_backend.md: the ROM comment {m[1]!r} is not in the VHDL"
 
 
@@ -349,7 +349,7 @@ def test_hdl_backend_cores_inside_the_top():
 
 def test_trace_ram_and_microcode_rom():
     depth = {int(d) + 1 for d in re.findall(r"reg \[15:0\] trace_\w+ \[(\d+):0\];", verilog_top())}
-    rows = {int(d) + 1 for d in re.findall(r"type trace_\w+_t is array \(0 to (\d+)\)", vhdl_top())}
+    rows = {int(d) + 1 for d in re.findall(r"type io_trace_\w+_t is array \(0 to (\d+)\)", vhdl_top())}
     m = find("hdl_backend", r"declares every row the address reaches \((\d+) for the Verilog's "
              r"(\d+)\)", "trace RAM rows")
     assert (int(m[1]), int(m[2])) == (rows.pop(), depth.pop()) and not rows and not depth, \

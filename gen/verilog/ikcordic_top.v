@@ -3,7 +3,6 @@
 (* top = 1 *)
 (* generator = "Amaranth" *)
 module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, irq, gab);
-  reg \$auto$verilog_backend.cc:2542:dump_module$13  = 0;
   input [15:0] gdb_w;
   wire [15:0] gdb_w;
   input cs;
@@ -23,687 +22,20 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   output hold;
   wire hold;
   output done;
-  reg done = 1'h0;
+  wire done;
   output err;
-  reg err = 1'h0;
+  wire err;
   output irq;
   wire irq;
   input [8:0] gab;
   wire [8:0] gab;
-  wire [8:0] \$1 ;
-  wire [8:0] \$10 ;
-  wire [15:0] \$100 ;
-  wire [19:0] \$101 ;
-  wire [15:0] \$102 ;
-  wire [20:0] \$103 ;
-  wire [15:0] \$104 ;
-  wire [21:0] \$105 ;
-  wire [15:0] \$106 ;
-  wire [22:0] \$107 ;
-  wire [15:0] \$108 ;
-  wire [23:0] \$109 ;
-  wire [1:0] \$11 ;
-  wire [15:0] \$110 ;
-  wire [24:0] \$111 ;
-  wire [9:0] \$112 ;
-  wire [15:0] \$113 ;
-  wire [15:0] \$114 ;
-  wire [15:0] \$115 ;
-  wire [15:0] \$116 ;
-  wire \$117 ;
-  wire \$118 ;
-  wire \$119 ;
-  wire [2:0] \$12 ;
-  wire \$120 ;
-  wire \$121 ;
-  wire \$122 ;
-  wire \$123 ;
-  wire \$124 ;
-  wire [1:0] \$125 ;
-  wire \$126 ;
-  wire \$127 ;
-  wire \$128 ;
-  wire \$129 ;
-  wire [3:0] \$13 ;
-  wire \$130 ;
-  wire [15:0] \$131 ;
-  wire [15:0] \$132 ;
-  wire [15:0] \$133 ;
-  wire [15:0] \$134 ;
-  wire [15:0] \$135 ;
-  wire [15:0] \$136 ;
-  wire [15:0] \$137 ;
-  wire [15:0] \$138 ;
-  wire [15:0] \$139 ;
-  wire [4:0] \$14 ;
-  wire [15:0] \$140 ;
-  wire [15:0] \$141 ;
-  wire [15:0] \$142 ;
-  wire [15:0] \$143 ;
-  wire [15:0] \$144 ;
-  wire [15:0] \$145 ;
-  wire [15:0] \$146 ;
-  wire [15:0] \$147 ;
-  wire [15:0] \$148 ;
-  wire [15:0] \$149 ;
-  wire \$15 ;
-  wire [15:0] \$150 ;
-  wire [15:0] \$151 ;
-  wire [15:0] \$152 ;
-  wire [15:0] \$153 ;
-  wire [15:0] \$154 ;
-  wire [15:0] \$155 ;
-  wire [15:0] \$156 ;
-  wire [15:0] \$157 ;
-  wire [15:0] \$158 ;
-  wire [15:0] \$159 ;
-  wire \$16 ;
-  wire [15:0] \$160 ;
-  wire [15:0] \$161 ;
-  wire [15:0] \$162 ;
-  wire [15:0] \$163 ;
-  wire [15:0] \$164 ;
-  wire [15:0] \$165 ;
-  wire [15:0] \$166 ;
-  wire [15:0] \$167 ;
-  wire [15:0] \$168 ;
-  wire [15:0] \$169 ;
-  wire \$17 ;
-  wire [15:0] \$170 ;
-  wire [15:0] \$171 ;
-  wire [15:0] \$172 ;
-  wire [15:0] \$173 ;
-  wire [15:0] \$174 ;
-  wire [15:0] \$175 ;
-  wire [15:0] \$176 ;
-  wire [15:0] \$177 ;
-  wire [15:0] \$178 ;
-  wire [15:0] \$179 ;
-  wire \$18 ;
-  wire [15:0] \$180 ;
-  wire [15:0] \$181 ;
-  wire [15:0] \$182 ;
-  wire [15:0] \$183 ;
-  wire [15:0] \$184 ;
-  wire [15:0] \$185 ;
-  wire [15:0] \$186 ;
-  wire [15:0] \$187 ;
-  wire [15:0] \$188 ;
-  wire [15:0] \$189 ;
-  wire \$19 ;
-  wire [15:0] \$190 ;
-  wire [15:0] \$191 ;
-  wire [15:0] \$192 ;
-  wire [15:0] \$193 ;
-  wire [15:0] \$194 ;
-  wire [15:0] \$195 ;
-  wire [15:0] \$196 ;
-  wire [15:0] \$197 ;
-  wire [15:0] \$198 ;
-  wire [15:0] \$199 ;
-  wire [1:0] \$2 ;
-  wire \$20 ;
-  wire [15:0] \$200 ;
-  wire [15:0] \$201 ;
-  wire [15:0] \$202 ;
-  wire [15:0] \$203 ;
-  wire [15:0] \$204 ;
-  wire [15:0] \$205 ;
-  wire [15:0] \$206 ;
-  wire [15:0] \$207 ;
-  wire [15:0] \$208 ;
-  wire [15:0] \$209 ;
-  wire \$21 ;
-  wire [15:0] \$210 ;
-  wire [15:0] \$211 ;
-  wire [15:0] \$212 ;
-  wire [15:0] \$213 ;
-  wire [15:0] \$214 ;
-  wire [15:0] \$215 ;
-  wire [15:0] \$216 ;
-  wire [15:0] \$217 ;
-  wire [15:0] \$218 ;
-  wire [15:0] \$219 ;
-  wire \$22 ;
-  wire [15:0] \$220 ;
-  wire [15:0] \$221 ;
-  wire [15:0] \$222 ;
-  wire [15:0] \$223 ;
-  wire [15:0] \$224 ;
-  wire [15:0] \$225 ;
-  wire [15:0] \$226 ;
-  wire [15:0] \$227 ;
-  wire [15:0] \$228 ;
-  wire [15:0] \$229 ;
-  wire \$23 ;
-  wire [15:0] \$230 ;
-  wire [15:0] \$231 ;
-  wire [15:0] \$232 ;
-  wire [15:0] \$233 ;
-  wire [15:0] \$234 ;
-  wire [15:0] \$235 ;
-  wire [15:0] \$236 ;
-  wire [15:0] \$237 ;
-  wire [15:0] \$238 ;
-  wire \$239 ;
-  wire \$24 ;
-  wire \$240 ;
-  wire \$241 ;
-  wire \$242 ;
-  wire \$243 ;
-  wire \$244 ;
-  wire \$245 ;
-  wire \$246 ;
-  wire \$247 ;
-  wire \$248 ;
-  wire \$249 ;
-  wire \$25 ;
-  wire \$250 ;
-  wire \$251 ;
-  wire \$252 ;
-  wire \$253 ;
-  wire \$254 ;
-  wire \$255 ;
-  wire \$256 ;
-  wire \$257 ;
-  wire \$258 ;
-  wire \$259 ;
-  wire \$26 ;
-  wire \$260 ;
-  wire \$261 ;
-  wire \$262 ;
-  wire \$263 ;
-  wire \$264 ;
-  wire \$265 ;
-  wire \$266 ;
-  wire \$267 ;
-  wire \$268 ;
-  wire \$269 ;
-  wire \$27 ;
-  wire \$270 ;
-  wire \$271 ;
-  wire \$272 ;
-  wire \$273 ;
-  wire \$274 ;
-  wire \$275 ;
-  wire \$276 ;
-  wire \$277 ;
-  wire \$278 ;
-  wire \$279 ;
-  wire \$28 ;
-  wire \$280 ;
-  wire \$281 ;
-  wire \$282 ;
-  wire \$283 ;
-  wire \$284 ;
-  wire \$285 ;
-  wire \$286 ;
-  wire \$287 ;
-  wire \$288 ;
-  wire \$289 ;
-  wire \$29 ;
-  wire \$290 ;
-  wire \$291 ;
-  wire \$292 ;
-  wire \$293 ;
-  wire \$294 ;
-  wire \$295 ;
-  wire \$296 ;
-  wire \$297 ;
-  wire \$298 ;
-  wire \$299 ;
-  wire [8:0] \$3 ;
-  wire \$30 ;
-  wire \$300 ;
-  wire \$301 ;
-  wire \$302 ;
-  wire \$303 ;
-  wire \$304 ;
-  wire \$305 ;
-  wire \$306 ;
-  wire \$307 ;
-  wire \$308 ;
-  wire \$309 ;
-  wire \$31 ;
-  wire \$310 ;
-  wire \$311 ;
-  wire \$312 ;
-  wire \$313 ;
-  wire \$314 ;
-  wire \$315 ;
-  wire \$316 ;
-  wire \$317 ;
-  wire \$318 ;
-  wire \$319 ;
-  wire \$32 ;
-  wire \$320 ;
-  wire \$321 ;
-  wire \$322 ;
-  wire \$323 ;
-  wire \$324 ;
-  wire \$325 ;
-  wire \$326 ;
-  wire \$327 ;
-  wire \$328 ;
-  wire \$329 ;
-  wire \$33 ;
-  wire \$330 ;
-  wire \$331 ;
-  wire \$332 ;
-  wire \$333 ;
-  wire \$334 ;
-  wire \$335 ;
-  wire \$336 ;
-  wire \$337 ;
-  wire \$338 ;
-  wire \$339 ;
-  wire \$34 ;
-  wire \$340 ;
-  wire \$341 ;
-  wire \$342 ;
-  wire \$343 ;
-  wire \$344 ;
-  wire \$345 ;
-  wire \$346 ;
-  wire \$347 ;
-  wire \$348 ;
-  wire \$349 ;
-  wire \$35 ;
-  wire \$350 ;
-  wire \$351 ;
-  wire \$352 ;
-  wire \$353 ;
-  wire \$354 ;
-  wire \$355 ;
-  wire \$356 ;
-  wire \$357 ;
-  wire \$358 ;
-  wire \$359 ;
-  wire \$36 ;
-  wire \$360 ;
-  wire \$361 ;
-  wire \$362 ;
-  wire \$363 ;
-  wire \$364 ;
-  wire \$365 ;
-  wire \$366 ;
-  wire \$367 ;
-  wire \$368 ;
-  wire \$369 ;
-  wire \$37 ;
-  wire \$370 ;
-  wire \$371 ;
-  wire \$372 ;
-  wire \$373 ;
-  wire \$374 ;
-  wire \$375 ;
-  wire \$376 ;
-  wire \$377 ;
-  wire \$378 ;
-  wire \$379 ;
-  wire \$38 ;
-  wire [8:0] \$380 ;
-  wire \$381 ;
-  wire \$382 ;
-  wire \$383 ;
-  wire \$384 ;
-  wire \$385 ;
-  wire \$386 ;
-  wire \$387 ;
-  wire \$388 ;
-  wire \$389 ;
-  wire \$39 ;
-  wire \$390 ;
-  wire \$391 ;
-  wire \$392 ;
-  wire \$393 ;
-  wire \$394 ;
-  wire \$395 ;
-  wire \$396 ;
-  wire \$397 ;
-  wire \$398 ;
-  wire \$399 ;
-  wire [1:0] \$4 ;
-  wire \$40 ;
-  wire \$400 ;
-  wire \$401 ;
-  wire \$402 ;
-  wire \$403 ;
-  wire \$404 ;
-  wire [15:0] \$405 ;
-  wire [15:0] \$406 ;
-  wire [15:0] \$407 ;
-  wire [2:0] \$408 ;
-  wire [2:0] \$409 ;
-  wire \$41 ;
-  wire [2:0] \$410 ;
-  wire \$411 ;
-  wire [15:0] \$412 ;
-  wire [15:0] \$413 ;
-  wire [15:0] \$414 ;
-  wire [2:0] \$415 ;
-  wire [2:0] \$416 ;
-  wire [2:0] \$417 ;
-  wire \$418 ;
-  wire [15:0] \$419 ;
-  wire \$42 ;
-  wire [15:0] \$420 ;
-  wire [15:0] \$421 ;
-  wire [2:0] \$422 ;
-  wire [2:0] \$423 ;
-  wire [2:0] \$424 ;
-  wire \$425 ;
-  wire [15:0] \$426 ;
-  wire [15:0] \$427 ;
-  wire [15:0] \$428 ;
-  wire [2:0] \$429 ;
-  wire \$43 ;
-  wire [2:0] \$430 ;
-  wire [2:0] \$431 ;
-  wire \$432 ;
-  wire [2:0] \$433 ;
-  wire [2:0] \$434 ;
-  wire [2:0] \$435 ;
-  wire [2:0] \$436 ;
-  wire [2:0] \$437 ;
-  wire [2:0] \$438 ;
-  wire [2:0] \$439 ;
-  wire \$44 ;
-  wire \$440 ;
-  wire [8:0] \$441 ;
-  wire [16:0] \$442 ;
-  wire \$443 ;
-  wire \$444 ;
-  wire \$445 ;
-  wire \$446 ;
-  wire \$447 ;
-  wire \$448 ;
-  wire \$449 ;
-  wire \$45 ;
-  wire \$450 ;
-  wire \$451 ;
-  wire \$452 ;
-  wire \$453 ;
-  wire \$454 ;
-  wire \$455 ;
-  wire \$456 ;
-  wire [1:0] \$457 ;
-  wire \$458 ;
-  wire \$459 ;
-  wire \$46 ;
-  wire \$460 ;
-  wire \$461 ;
-  wire [1:0] \$462 ;
-  wire \$463 ;
-  wire \$464 ;
-  wire \$465 ;
-  wire \$466 ;
-  wire [7:0] \$467 ;
-  wire [9:0] \$468 ;
-  wire [9:0] \$469 ;
-  wire \$47 ;
-  wire [16:0] \$470 ;
-  wire [16:0] \$471 ;
-  wire [16:0] \$472 ;
-  wire \$473 ;
-  wire [15:0] \$474 ;
-  wire [15:0] \$475 ;
-  wire [15:0] \$476 ;
-  wire [15:0] \$477 ;
-  wire [15:0] \$478 ;
-  wire [15:0] \$479 ;
-  wire \$48 ;
-  wire [15:0] \$480 ;
-  wire [15:0] \$481 ;
-  wire [15:0] \$482 ;
-  wire [15:0] \$483 ;
-  wire [15:0] \$484 ;
-  wire [15:0] \$485 ;
-  wire [15:0] \$486 ;
-  wire [15:0] \$487 ;
-  wire [15:0] \$488 ;
-  wire [15:0] \$489 ;
-  wire \$49 ;
-  wire [15:0] \$490 ;
-  wire [15:0] \$491 ;
-  wire [15:0] \$492 ;
-  wire [15:0] \$493 ;
-  wire [15:0] \$494 ;
-  wire [15:0] \$495 ;
-  wire [15:0] \$496 ;
-  wire [15:0] \$497 ;
-  wire [15:0] \$498 ;
-  wire [15:0] \$499 ;
-  wire [2:0] \$5 ;
-  wire \$50 ;
-  wire [15:0] \$500 ;
-  wire [15:0] \$501 ;
-  wire [15:0] \$502 ;
-  wire [15:0] \$503 ;
-  wire [15:0] \$504 ;
-  wire [15:0] \$505 ;
-  wire [15:0] \$506 ;
-  wire [15:0] \$507 ;
-  wire [15:0] \$508 ;
-  wire [15:0] \$509 ;
-  wire \$51 ;
-  wire [15:0] \$510 ;
-  wire [15:0] \$511 ;
-  wire [15:0] \$512 ;
-  wire [15:0] \$513 ;
-  wire [15:0] \$514 ;
-  wire [15:0] \$515 ;
-  wire \$516 ;
-  wire [7:0] \$517 ;
-  wire \$518 ;
-  wire \$519 ;
-  wire \$52 ;
-  wire \$520 ;
-  wire \$521 ;
-  wire \$522 ;
-  wire \$523 ;
-  wire \$524 ;
-  wire \$525 ;
-  wire \$526 ;
-  wire \$527 ;
-  wire \$528 ;
-  wire \$529 ;
-  wire \$53 ;
-  wire \$530 ;
-  wire [1:0] \$531 ;
-  wire [1:0] \$532 ;
-  wire [1:0] \$533 ;
-  wire [1:0] \$534 ;
-  wire [1:0] \$535 ;
-  reg [91:0] \$536 ;
-  reg [91:0] \$537 ;
-  reg [15:0] \$538 ;
-  reg [15:0] \$539 ;
-  wire \$54 ;
-  reg [15:0] \$540 ;
-  reg [15:0] \$541 ;
-  reg [15:0] \$542 ;
-  reg [15:0] \$543 ;
-  reg [15:0] \$544 ;
-  reg [15:0] \$545 ;
-  reg [15:0] \$546 ;
-  reg [15:0] \$547 ;
-  reg [15:0] \$548 ;
-  reg [15:0] \$549 ;
-  wire \$55 ;
-  reg [15:0] \$550 ;
-  reg [15:0] \$551 ;
-  reg [15:0] \$552 ;
-  reg [15:0] \$553 ;
-  reg [15:0] \$554 ;
-  reg [15:0] \$555 ;
-  reg [15:0] \$556 ;
-  reg [15:0] \$557 ;
-  reg [15:0] \$558 ;
-  reg [15:0] \$559 ;
-  wire \$56 ;
-  reg [15:0] \$560 ;
-  reg [15:0] \$561 ;
-  reg [15:0] \$562 ;
-  reg [15:0] \$563 ;
-  reg [15:0] \$564 ;
-  reg [15:0] \$565 ;
-  reg [15:0] \$566 ;
-  reg [15:0] \$567 ;
-  reg [15:0] \$568 ;
-  reg [15:0] \$569 ;
-  wire \$57 ;
-  reg [15:0] \$570 ;
-  reg [15:0] \$571 ;
-  reg [15:0] \$572 ;
-  reg [15:0] \$573 ;
-  reg [15:0] \$574 ;
-  reg [7:0] \$575 ;
-  reg [15:0] \$576 ;
-  reg [15:0] \$577 ;
-  reg [15:0] \$578 ;
-  reg [15:0] \$579 ;
-  wire \$58 ;
-  reg [15:0] \$580 ;
-  reg [15:0] \$581 ;
-  reg [15:0] \$582 ;
-  reg [15:0] \$583 ;
-  reg [15:0] \$584 ;
-  reg [2:0] \$585 ;
-  reg \$586 ;
-  reg [15:0] \$587 ;
-  reg [2:0] \$588 ;
-  reg \$589 ;
-  wire \$59 ;
-  reg [15:0] \$590 ;
-  reg [2:0] \$591 ;
-  reg \$592 ;
-  reg [15:0] \$593 ;
-  reg [2:0] \$594 ;
-  reg \$595 ;
-  reg [2:0] \$596 ;
-  reg \$597 ;
-  reg \$598 ;
-  reg \$599 ;
-  wire [8:0] \$6 ;
-  wire \$60 ;
-  reg \$600 ;
-  reg \$601 ;
-  reg \$602 ;
-  reg [15:0] \$603 ;
-  reg [15:0] \$604 ;
-  reg [7:0] \$605 ;
-  reg \$606 ;
-  reg \$607 ;
-  reg \$608 ;
-  reg \$609 ;
-  wire \$61 ;
-  reg \$610 ;
-  reg [15:0] \$611 ;
-  reg [15:0] \$612 ;
-  reg [15:0] \$613 ;
-  reg [15:0] \$614 ;
-  reg [15:0] \$615 ;
-  reg [15:0] \$616 ;
-  reg [15:0] \$617 ;
-  reg [15:0] \$618 ;
-  reg [15:0] \$619 ;
-  wire \$62 ;
-  reg [15:0] \$620 ;
-  reg [15:0] \$621 ;
-  reg [15:0] \$622 ;
-  reg [15:0] \$623 ;
-  reg [15:0] \$624 ;
-  reg [15:0] \$625 ;
-  reg [15:0] \$626 ;
-  reg [15:0] \$627 ;
-  reg [15:0] \$628 ;
-  reg [2:0] \$629 ;
-  wire \$63 ;
-  reg [15:0] \$630 ;
-  reg [15:0] \$631 ;
-  reg [15:0] \$632 ;
-  reg [15:0] \$633 ;
-  reg [15:0] \$634 ;
-  reg [15:0] \$635 ;
-  reg [2:0] \$636 ;
-  reg [7:0] \$637 ;
-  reg [7:0] \$638 ;
-  reg [7:0] \$639 ;
-  wire \$64 ;
-  reg \$640 ;
-  reg \$641 ;
-  reg [15:0] \$642 ;
-  reg \$643 ;
-  reg \$644 ;
-  reg [1:0] \$645 ;
-  reg [15:0] \$646 ;
-  reg [15:0] \$647 ;
-  reg [15:0] \$648 ;
-  reg [15:0] \$649 ;
-  wire \$65 ;
-  reg [15:0] \$650 ;
-  reg [15:0] \$651 ;
-  reg [15:0] \$652 ;
-  reg [15:0] \$653 ;
-  reg [15:0] \$654 ;
-  reg [15:0] \$655 ;
-  reg [15:0] \$656 ;
-  reg [15:0] \$657 ;
-  reg [15:0] \$658 ;
-  reg [15:0] \$659 ;
-  wire \$66 ;
-  reg [15:0] \$660 ;
-  reg [15:0] \$661 ;
-  reg [15:0] \$662 ;
-  reg [15:0] \$663 ;
-  reg [1:0] \$664 ;
-  reg [1:0] \$665 ;
-  wire \$67 ;
-  wire \$68 ;
-  wire \$69 ;
-  wire [1:0] \$7 ;
-  wire \$70 ;
-  wire \$71 ;
-  wire \$72 ;
-  wire \$73 ;
-  wire \$74 ;
-  wire \$75 ;
-  wire \$76 ;
-  wire \$77 ;
-  wire \$78 ;
-  wire \$79 ;
-  wire [2:0] \$8 ;
-  wire \$80 ;
-  wire \$81 ;
-  wire \$82 ;
-  wire \$83 ;
-  wire \$84 ;
-  wire \$85 ;
-  wire \$86 ;
-  wire \$87 ;
-  wire \$88 ;
-  wire [8:0] \$89 ;
-  wire [3:0] \$9 ;
-  wire [9:0] \$90 ;
-  wire \$91 ;
-  wire \$92 ;
-  wire \$93 ;
-  wire [15:0] \$94 ;
-  wire [16:0] \$95 ;
-  wire [15:0] \$96 ;
-  wire [17:0] \$97 ;
-  wire [15:0] \$98 ;
-  wire [18:0] \$99 ;
-  reg signed [15:0] a_in = 16'h0000;
-  (* init = 16'h0000 *)
-  wire signed [15:0] arith_a_in;
-  (* init = 16'h0000 *)
-  wire signed [15:0] arith_b_in;
-  (* init = 16'h0000 *)
-  wire signed [15:0] arith_c_in;
-  wire arith_err;
-  wire arith_nd;
+  wire signed [15:0] a_in;
+  wire signed [15:0] arith__a_in;
+  wire signed [15:0] arith__b_in;
+  wire signed [15:0] arith__c_in;
+  wire arith__ce;
+  wire arith__err;
+  wire arith__nd;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -714,120 +46,191 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
   (* enum_value_1000 = "ADIST" *)
-  wire [3:0] arith_op;
-  wire signed [15:0] arith_r_out;
-  wire arith_rdy;
-  reg signed [15:0] b_in = 16'h0000;
-  reg signed [15:0] bmax0 = 16'h0000;
-  reg signed [15:0] bmax1 = 16'h0000;
-  reg signed [15:0] bmax2 = 16'h0000;
-  reg signed [15:0] bmax3 = 16'h0000;
-  reg signed [15:0] bmax4 = 16'h0000;
-  reg signed [15:0] bmax5 = 16'h0000;
-  reg signed [15:0] bmax6 = 16'h0000;
-  reg signed [15:0] bmax7 = 16'h0000;
-  reg bus_acked = 1'h0;
-  reg bus_err = 1'h0;
-  reg bus_fault = 1'h0;
-  wire bus_first;
-  reg busy = 1'h0;
-  reg signed [15:0] c_in = 16'h0000;
+  wire [3:0] arith__op;
+  wire signed [15:0] arith__r_out;
+  wire arith__rdy;
+  wire arith__sclr;
+  wire signed [15:0] b_in;
+  wire bus__cs;
+  wire [8:0] bus__gab;
+  wire [15:0] bus__gdb_r;
+  wire [15:0] bus__gdb_w;
+  wire bus__hold;
+  wire bus__rd;
+  wire bus__wr;
+  wire signed [15:0] c_in;
   wire ce;
-  wire \ce$48 ;
-  reg signed [15:0] choose0_d0 = 16'h0000;
-  reg signed [15:0] choose0_d1 = 16'h0000;
-  reg signed [15:0] choose0_d2 = 16'h0000;
-  reg signed [15:0] choose0_d3 = 16'h0000;
-  reg choose0_f0 = 1'h0;
-  reg choose0_f1 = 1'h0;
-  reg choose0_f2 = 1'h0;
-  reg choose0_f3 = 1'h0;
-  reg [2:0] choose0_i0 = 3'h0;
-  reg [2:0] choose0_i1 = 3'h0;
-  reg [2:0] choose0_i2 = 3'h0;
-  reg [2:0] choose0_i3 = 3'h0;
-  reg choose_step;
-  wire choose_win0;
-  wire \choose_win0$83 ;
-  wire \choose_win0$87 ;
-  wire \choose_win0$91 ;
-  wire \choose_win0$95 ;
-  wire choose_win1;
-  wire \choose_win1$104 ;
-  wire \choose_win1$86 ;
-  wire \choose_win1$90 ;
-  wire \choose_win1$94 ;
-  wire choose_win2;
-  wire choose_win3;
-  reg [2:0] chosen = 3'h0;
-  reg cm_run;
-  reg cm_starting;
-  reg [2:0] cm_state = 3'h0;
-  reg [7:0] cm_step = 8'h00;
-  wire cordic_err;
-  wire cordic_mode;
-  wire cordic_nd;
-  wire cordic_ori;
-  wire cordic_rdy;
-  (* init = 16'h0000 *)
-  wire signed [15:0] cordic_x_in;
-  wire signed [15:0] cordic_x_out;
-  (* init = 16'h0000 *)
-  wire signed [15:0] cordic_y_in;
-  wire signed [15:0] cordic_y_out;
-  (* init = 16'h0000 *)
-  wire signed [15:0] cordic_z_in;
-  wire signed [15:0] cordic_z_out;
-  reg [15:0] cycles = 16'h0000;
-  (* init = 1'h0 *)
-  wire done_flag;
-  wire \err$24 ;
-  wire \err$30 ;
-  reg [15:0] err_code = 16'h0000;
-  (* init = 1'h0 *)
-  wire err_flag;
-  wire [7:0] feasible;
-  reg feasible_any = 1'h0;
-  reg flag_invalid = 1'h0;
-  reg flag_out_of_limits = 1'h0;
-  reg flag_shoulder_singular = 1'h0;
-  reg flag_unreachable = 1'h0;
-  reg flag_wrist_singular = 1'h0;
-  (* init = 1'h0 *)
-  wire flush;
-  reg gdb_from_trace = 1'h0;
-  reg [15:0] gdb_reg = 16'h0000;
-  reg signed [15:0] h_ax = 16'h0000;
-  reg signed [15:0] h_ay = 16'h0000;
-  reg signed [15:0] h_az = 16'h0000;
-  reg signed [15:0] h_cur1 = 16'h0000;
-  reg signed [15:0] h_cur2 = 16'h0000;
-  reg signed [15:0] h_cur3 = 16'h0000;
-  reg signed [15:0] h_cur4 = 16'h0000;
-  reg signed [15:0] h_cur5 = 16'h0000;
-  reg signed [15:0] h_cur6 = 16'h0000;
-  reg signed [15:0] h_nx = 16'h0000;
-  reg signed [15:0] h_ny = 16'h0000;
-  reg signed [15:0] h_nz = 16'h0000;
-  reg signed [15:0] h_ox = 16'h0000;
-  reg signed [15:0] h_oy = 16'h0000;
-  reg signed [15:0] h_oz = 16'h0000;
-  reg signed [15:0] h_px = 16'h0000;
-  reg signed [15:0] h_py = 16'h0000;
-  reg signed [15:0] h_pz = 16'h0000;
-  reg [1:0] irq_clear;
-  reg [1:0] irq_enable = 2'h0;
-  reg [1:0] irq_lines_before = 2'h0;
-  reg [1:0] irq_pending = 2'h0;
-  reg signed [15:0] joint_q1 = 16'h0000;
-  reg signed [15:0] joint_q2 = 16'h0000;
-  reg signed [15:0] joint_q3 = 16'h0000;
-  reg signed [15:0] joint_q4 = 16'h0000;
-  reg signed [15:0] joint_q5 = 16'h0000;
-  reg signed [15:0] joint_q6 = 16'h0000;
+  wire \ce$45 ;
+  wire cordic__ce;
+  wire cordic__err;
+  wire cordic__mode;
+  wire cordic__nd;
+  wire cordic__ori;
+  wire cordic__rdy;
+  wire cordic__sclr;
+  wire signed [15:0] cordic__x_in;
+  wire signed [15:0] cordic__x_out;
+  wire signed [15:0] cordic__y_in;
+  wire signed [15:0] cordic__y_out;
+  wire signed [15:0] cordic__z_in;
+  wire signed [15:0] cordic__z_out;
+  wire \done$219 ;
+  wire \err$16 ;
+  wire \err$220 ;
+  wire \err$48 ;
+  wire \irq$221 ;
+  wire [1:0] irq__clear;
+  wire [1:0] irq__enable;
+  wire [1:0] irq__pending;
+  wire signed [15:0] local__file__0;
+  wire signed [15:0] \local__file__0$60 ;
+  wire signed [15:0] local__file__1;
+  wire signed [15:0] \local__file__1$62 ;
+  wire signed [15:0] local__file__10;
+  wire signed [15:0] \local__file__10$80 ;
+  wire signed [15:0] local__file__11;
+  wire signed [15:0] \local__file__11$82 ;
+  wire signed [15:0] local__file__12;
+  wire signed [15:0] \local__file__12$84 ;
+  wire signed [15:0] local__file__13;
+  wire signed [15:0] \local__file__13$86 ;
+  wire signed [15:0] local__file__14;
+  wire signed [15:0] \local__file__14$88 ;
+  wire signed [15:0] local__file__15;
+  wire signed [15:0] \local__file__15$90 ;
+  wire signed [15:0] local__file__16;
+  wire signed [15:0] \local__file__16$92 ;
+  wire signed [15:0] local__file__17;
+  wire signed [15:0] \local__file__17$94 ;
+  wire signed [15:0] local__file__18;
+  wire signed [15:0] \local__file__18$96 ;
+  wire signed [15:0] local__file__19;
+  wire signed [15:0] \local__file__19$98 ;
+  wire signed [15:0] local__file__2;
+  wire signed [15:0] \local__file__2$64 ;
+  wire signed [15:0] local__file__20;
+  wire signed [15:0] \local__file__20$100 ;
+  wire signed [15:0] local__file__21;
+  wire signed [15:0] \local__file__21$102 ;
+  wire signed [15:0] local__file__22;
+  wire signed [15:0] \local__file__22$104 ;
+  wire signed [15:0] local__file__23;
+  wire signed [15:0] \local__file__23$106 ;
+  wire signed [15:0] local__file__24;
+  wire signed [15:0] \local__file__24$108 ;
+  wire signed [15:0] local__file__25;
+  wire signed [15:0] \local__file__25$110 ;
+  wire signed [15:0] local__file__26;
+  wire signed [15:0] \local__file__26$112 ;
+  wire signed [15:0] local__file__27;
+  wire signed [15:0] \local__file__27$114 ;
+  wire signed [15:0] local__file__28;
+  wire signed [15:0] \local__file__28$116 ;
+  wire signed [15:0] local__file__29;
+  wire signed [15:0] \local__file__29$118 ;
+  wire signed [15:0] local__file__3;
+  wire signed [15:0] \local__file__3$66 ;
+  wire signed [15:0] local__file__30;
+  wire signed [15:0] \local__file__30$120 ;
+  wire signed [15:0] local__file__4;
+  wire signed [15:0] \local__file__4$68 ;
+  wire signed [15:0] local__file__5;
+  wire signed [15:0] \local__file__5$70 ;
+  wire signed [15:0] local__file__6;
+  wire signed [15:0] \local__file__6$72 ;
+  wire signed [15:0] local__file__7;
+  wire signed [15:0] \local__file__7$74 ;
+  wire signed [15:0] local__file__8;
+  wire signed [15:0] \local__file__8$76 ;
+  wire signed [15:0] local__file__9;
+  wire signed [15:0] \local__file__9$78 ;
+  wire local__latch;
+  wire \local__latch$122 ;
+  wire signed [15:0] local__results__r_out__data;
+  wire signed [15:0] \local__results__r_out__data$124 ;
+  wire [4:0] local__results__r_out__file_addr;
+  wire [4:0] \local__results__r_out__file_addr$126 ;
+  wire local__results__r_out__file_en;
+  wire \local__results__r_out__file_en$128 ;
+  wire [7:0] local__results__r_out__trace_addr;
+  wire [7:0] \local__results__r_out__trace_addr$130 ;
+  wire local__results__r_out__trace_en;
+  wire \local__results__r_out__trace_en$132 ;
+  wire signed [15:0] local__results__x_out__data;
+  wire signed [15:0] \local__results__x_out__data$134 ;
+  wire [4:0] local__results__x_out__file_addr;
+  wire [4:0] \local__results__x_out__file_addr$136 ;
+  wire local__results__x_out__file_en;
+  wire \local__results__x_out__file_en$138 ;
+  wire [7:0] local__results__x_out__trace_addr;
+  wire [7:0] \local__results__x_out__trace_addr$140 ;
+  wire local__results__x_out__trace_en;
+  wire \local__results__x_out__trace_en$142 ;
+  wire signed [15:0] local__results__y_out__data;
+  wire signed [15:0] \local__results__y_out__data$144 ;
+  wire [4:0] local__results__y_out__file_addr;
+  wire [4:0] \local__results__y_out__file_addr$146 ;
+  wire local__results__y_out__file_en;
+  wire \local__results__y_out__file_en$148 ;
+  wire [7:0] local__results__y_out__trace_addr;
+  wire [7:0] \local__results__y_out__trace_addr$150 ;
+  wire local__results__y_out__trace_en;
+  wire \local__results__y_out__trace_en$152 ;
+  wire signed [15:0] local__results__z_out__data;
+  wire signed [15:0] \local__results__z_out__data$154 ;
+  wire [4:0] local__results__z_out__file_addr;
+  wire [4:0] \local__results__z_out__file_addr$156 ;
+  wire local__results__z_out__file_en;
+  wire \local__results__z_out__file_en$158 ;
+  wire [7:0] local__results__z_out__trace_addr;
+  wire [7:0] \local__results__z_out__trace_addr$160 ;
+  wire local__results__z_out__trace_en;
+  wire \local__results__z_out__trace_en$162 ;
+  wire local__start;
+  wire \local__start$164 ;
+  wire local__status__busy;
+  wire \local__status__busy$166 ;
+  wire [15:0] local__status__cycles;
+  wire [15:0] \local__status__cycles$168 ;
+  wire local__status__done;
+  wire \local__status__done$170 ;
+  wire local__status__err;
+  wire \local__status__err$172 ;
+  wire [15:0] local__status__err_code;
+  wire [15:0] \local__status__err_code$174 ;
+  wire local__status__invalid;
+  wire \local__status__invalid$176 ;
+  wire signed [15:0] local__status__joints__0;
+  wire signed [15:0] \local__status__joints__0$178 ;
+  wire signed [15:0] local__status__joints__1;
+  wire signed [15:0] \local__status__joints__1$180 ;
+  wire signed [15:0] local__status__joints__2;
+  wire signed [15:0] \local__status__joints__2$182 ;
+  wire signed [15:0] local__status__joints__3;
+  wire signed [15:0] \local__status__joints__3$184 ;
+  wire signed [15:0] local__status__joints__4;
+  wire signed [15:0] \local__status__joints__4$186 ;
+  wire signed [15:0] local__status__joints__5;
+  wire signed [15:0] \local__status__joints__5$188 ;
+  wire local__status__out_of_limits;
+  wire \local__status__out_of_limits$190 ;
+  wire local__status__shoulder_singular;
+  wire \local__status__shoulder_singular$192 ;
+  wire [2:0] local__status__sol_chosen;
+  wire [2:0] \local__status__sol_chosen$194 ;
+  wire [7:0] local__status__sol_limits;
+  wire [7:0] \local__status__sol_limits$196 ;
+  wire [7:0] local__status__sol_singular;
+  wire [7:0] \local__status__sol_singular$198 ;
+  wire [7:0] local__status__sol_valid;
+  wire [7:0] \local__status__sol_valid$200 ;
+  wire local__status__unreachable;
+  wire \local__status__unreachable$202 ;
+  wire local__status__wrist_singular;
+  wire \local__status__wrist_singular$204 ;
   wire mode;
   wire nd;
-  wire \nd$51 ;
+  wire \nd$49 ;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -842,6439 +245,373 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire ori;
   wire signed [15:0] r_out;
   wire rdy;
-  wire \rdy$28 ;
-  reg signed [15:0] rf0 = 16'h0000;
-  reg signed [15:0] rf1 = 16'h0000;
-  reg signed [15:0] rf10 = 16'h0000;
-  reg signed [15:0] rf11 = 16'h0000;
-  reg signed [15:0] rf12 = 16'h0000;
-  reg signed [15:0] rf13 = 16'h0000;
-  reg signed [15:0] rf14 = 16'h0000;
-  reg signed [15:0] rf15 = 16'h0000;
-  reg signed [15:0] rf16 = 16'h0000;
-  reg signed [15:0] rf17 = 16'h0000;
-  reg signed [15:0] rf18 = 16'h0000;
-  reg signed [15:0] rf19 = 16'h0000;
-  reg signed [15:0] rf2 = 16'h0000;
-  reg signed [15:0] rf20 = 16'h0000;
-  reg signed [15:0] rf21 = 16'h0000;
-  reg signed [15:0] rf22 = 16'h0000;
-  reg signed [15:0] rf23 = 16'h0000;
-  reg signed [15:0] rf24 = 16'h0000;
-  reg signed [15:0] rf25 = 16'h0000;
-  reg signed [15:0] rf26 = 16'h0000;
-  reg signed [15:0] rf27 = 16'h0000;
-  reg signed [15:0] rf28 = 16'h0000;
-  reg signed [15:0] rf29 = 16'h0000;
-  reg signed [15:0] rf3 = 16'h0000;
-  reg signed [15:0] rf30 = 16'h0000;
-  reg signed [15:0] rf4 = 16'h0000;
-  reg signed [15:0] rf5 = 16'h0000;
-  reg signed [15:0] rf6 = 16'h0000;
-  reg signed [15:0] rf7 = 16'h0000;
-  reg signed [15:0] rf8 = 16'h0000;
-  reg signed [15:0] rf9 = 16'h0000;
-  reg [7:0] rom_addr;
-  reg [91:0] rom_word = 92'h00000000000000000000000;
-  wire [5:0] \rom_word.a_a ;
-  wire [4:0] \rom_word.a_b ;
-  wire [3:0] \rom_word.a_c ;
-  wire \rom_word.a_due ;
-  wire \rom_word.a_nd ;
-  wire [7:0] \rom_word.a_node ;
-  wire [3:0] \rom_word.a_op ;
-  wire [1:0] \rom_word.a_pol ;
-  wire \rom_word.c_due ;
-  wire \rom_word.c_mode ;
-  wire \rom_word.c_nd ;
-  wire [7:0] \rom_word.c_node ;
-  wire \rom_word.c_ori ;
-  wire [1:0] \rom_word.c_pol ;
-  wire [3:0] \rom_word.c_x ;
-  wire [3:0] \rom_word.c_y ;
-  wire [2:0] \rom_word.c_z ;
-  wire [7:0] \rom_word.dist_bm ;
-  wire [4:0] \rom_word.r_out_dst ;
-  wire \rom_word.r_out_tr ;
-  wire \rom_word.r_out_we ;
-  wire [4:0] \rom_word.x_out_dst ;
-  wire \rom_word.x_out_tr ;
-  wire \rom_word.x_out_we ;
-  wire [4:0] \rom_word.y_out_dst ;
-  wire \rom_word.y_out_tr ;
-  wire \rom_word.y_out_we ;
-  wire [4:0] \rom_word.z_out_dst ;
-  wire \rom_word.z_out_tr ;
-  wire \rom_word.z_out_we ;
-  wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$129 ;
-  wire [7:0] \rp__addr$131 ;
-  wire [7:0] \rp__addr$133 ;
-  wire [15:0] rp__data;
-  wire [15:0] \rp__data$138 ;
-  wire [15:0] \rp__data$139 ;
-  wire [15:0] \rp__data$140 ;
-  reg rp__en;
-  wire \rp__en$130 ;
-  wire \rp__en$132 ;
-  wire \rp__en$134 ;
-  reg sclr = 1'h0;
-  (* init = 1'h0 *)
-  wire \sclr$49 ;
-  reg [2:0] sol_chosen = 3'h0;
-  reg [7:0] sol_limits = 8'h00;
-  reg [7:0] sol_singular = 8'h00;
-  reg [7:0] sol_valid = 8'h00;
-  reg start_prev = 1'h0;
-  wire start_req;
-  wire [15:0] status;
-  wire [2:0] trace_off_next;
-  wire [1:0] trace_off_r_out;
-  wire [-1:0] trace_off_x_out;
-  wire trace_off_y_out;
-  wire [1:0] trace_off_z_out;
-  reg [7:0] trace_raddr;
-  wire trace_ren;
-  reg [7:0] trace_row = 8'h00;
-  reg signed [15:0] v_ax = 16'h0000;
-  reg signed [15:0] v_ay = 16'h0000;
-  reg signed [15:0] v_az = 16'h0000;
-  reg signed [15:0] v_cur1 = 16'h0000;
-  reg signed [15:0] v_cur2 = 16'h0000;
-  reg signed [15:0] v_cur3 = 16'h0000;
-  reg signed [15:0] v_cur4 = 16'h0000;
-  reg signed [15:0] v_cur5 = 16'h0000;
-  reg signed [15:0] v_cur6 = 16'h0000;
-  reg signed [15:0] v_nx = 16'h0000;
-  reg signed [15:0] v_ny = 16'h0000;
-  reg signed [15:0] v_nz = 16'h0000;
-  reg signed [15:0] v_ox = 16'h0000;
-  reg signed [15:0] v_oy = 16'h0000;
-  reg signed [15:0] v_oz = 16'h0000;
-  reg signed [15:0] v_px = 16'h0000;
-  reg signed [15:0] v_py = 16'h0000;
-  reg signed [15:0] v_pz = 16'h0000;
-  reg [91:0] word = 92'h00000000000000000000000;
-  wire [5:0] \word.a_a ;
-  wire [4:0] \word.a_b ;
-  wire [3:0] \word.a_c ;
-  wire \word.a_due ;
-  wire \word.a_nd ;
-  wire [7:0] \word.a_node ;
-  wire [3:0] \word.a_op ;
-  wire [1:0] \word.a_pol ;
-  wire \word.c_due ;
-  wire \word.c_mode ;
-  wire \word.c_nd ;
-  wire [7:0] \word.c_node ;
-  wire \word.c_ori ;
-  wire [1:0] \word.c_pol ;
-  wire [3:0] \word.c_x ;
-  wire [3:0] \word.c_y ;
-  wire [2:0] \word.c_z ;
-  wire [7:0] \word.dist_bm ;
-  wire [4:0] \word.r_out_dst ;
-  wire \word.r_out_tr ;
-  wire \word.r_out_we ;
-  wire [4:0] \word.x_out_dst ;
-  wire \word.x_out_tr ;
-  wire \word.x_out_we ;
-  wire [4:0] \word.y_out_dst ;
-  wire \word.y_out_tr ;
-  wire \word.y_out_we ;
-  wire [4:0] \word.z_out_dst ;
-  wire \word.z_out_tr ;
-  wire \word.z_out_we ;
-  wire [7:0] wp__addr;
-  wire [7:0] \wp__addr$66 ;
-  wire [7:0] \wp__addr$70 ;
-  wire [7:0] \wp__addr$74 ;
-  wire [15:0] wp__data;
-  wire [15:0] \wp__data$68 ;
-  wire [15:0] \wp__data$72 ;
-  wire [15:0] \wp__data$76 ;
-  wire wp__en;
-  wire \wp__en$67 ;
-  wire \wp__en$71 ;
-  wire \wp__en$75 ;
-  reg write_start;
-  reg signed [15:0] x_in = 16'h0000;
+  wire \rdy$56 ;
+  wire [1:0] regs__clear;
+  wire [1:0] regs__enable;
+  wire [1:0] regs__pending;
+  wire sclr;
+  wire \sclr$57 ;
+  wire \start$218 ;
+  wire signed [15:0] x_in;
   wire signed [15:0] x_out;
-  reg signed [15:0] y_in = 16'h0000;
+  wire signed [15:0] y_in;
   wire signed [15:0] y_out;
-  reg signed [15:0] z_in = 16'h0000;
+  wire signed [15:0] z_in;
   wire signed [15:0] z_out;
-  reg [15:0] trace_r_out [196:0];
-  initial begin
-    trace_r_out[0] = 16'h0000;
-    trace_r_out[1] = 16'h0000;
-    trace_r_out[2] = 16'h0000;
-    trace_r_out[3] = 16'h0000;
-    trace_r_out[4] = 16'h0000;
-    trace_r_out[5] = 16'h0000;
-    trace_r_out[6] = 16'h0000;
-    trace_r_out[7] = 16'h0000;
-    trace_r_out[8] = 16'h0000;
-    trace_r_out[9] = 16'h0000;
-    trace_r_out[10] = 16'h0000;
-    trace_r_out[11] = 16'h0000;
-    trace_r_out[12] = 16'h0000;
-    trace_r_out[13] = 16'h0000;
-    trace_r_out[14] = 16'h0000;
-    trace_r_out[15] = 16'h0000;
-    trace_r_out[16] = 16'h0000;
-    trace_r_out[17] = 16'h0000;
-    trace_r_out[18] = 16'h0000;
-    trace_r_out[19] = 16'h0000;
-    trace_r_out[20] = 16'h0000;
-    trace_r_out[21] = 16'h0000;
-    trace_r_out[22] = 16'h0000;
-    trace_r_out[23] = 16'h0000;
-    trace_r_out[24] = 16'h0000;
-    trace_r_out[25] = 16'h0000;
-    trace_r_out[26] = 16'h0000;
-    trace_r_out[27] = 16'h0000;
-    trace_r_out[28] = 16'h0000;
-    trace_r_out[29] = 16'h0000;
-    trace_r_out[30] = 16'h0000;
-    trace_r_out[31] = 16'h0000;
-    trace_r_out[32] = 16'h0000;
-    trace_r_out[33] = 16'h0000;
-    trace_r_out[34] = 16'h0000;
-    trace_r_out[35] = 16'h0000;
-    trace_r_out[36] = 16'h0000;
-    trace_r_out[37] = 16'h0000;
-    trace_r_out[38] = 16'h0000;
-    trace_r_out[39] = 16'h0000;
-    trace_r_out[40] = 16'h0000;
-    trace_r_out[41] = 16'h0000;
-    trace_r_out[42] = 16'h0000;
-    trace_r_out[43] = 16'h0000;
-    trace_r_out[44] = 16'h0000;
-    trace_r_out[45] = 16'h0000;
-    trace_r_out[46] = 16'h0000;
-    trace_r_out[47] = 16'h0000;
-    trace_r_out[48] = 16'h0000;
-    trace_r_out[49] = 16'h0000;
-    trace_r_out[50] = 16'h0000;
-    trace_r_out[51] = 16'h0000;
-    trace_r_out[52] = 16'h0000;
-    trace_r_out[53] = 16'h0000;
-    trace_r_out[54] = 16'h0000;
-    trace_r_out[55] = 16'h0000;
-    trace_r_out[56] = 16'h0000;
-    trace_r_out[57] = 16'h0000;
-    trace_r_out[58] = 16'h0000;
-    trace_r_out[59] = 16'h0000;
-    trace_r_out[60] = 16'h0000;
-    trace_r_out[61] = 16'h0000;
-    trace_r_out[62] = 16'h0000;
-    trace_r_out[63] = 16'h0000;
-    trace_r_out[64] = 16'h0000;
-    trace_r_out[65] = 16'h0000;
-    trace_r_out[66] = 16'h0000;
-    trace_r_out[67] = 16'h0000;
-    trace_r_out[68] = 16'h0000;
-    trace_r_out[69] = 16'h0000;
-    trace_r_out[70] = 16'h0000;
-    trace_r_out[71] = 16'h0000;
-    trace_r_out[72] = 16'h0000;
-    trace_r_out[73] = 16'h0000;
-    trace_r_out[74] = 16'h0000;
-    trace_r_out[75] = 16'h0000;
-    trace_r_out[76] = 16'h0000;
-    trace_r_out[77] = 16'h0000;
-    trace_r_out[78] = 16'h0000;
-    trace_r_out[79] = 16'h0000;
-    trace_r_out[80] = 16'h0000;
-    trace_r_out[81] = 16'h0000;
-    trace_r_out[82] = 16'h0000;
-    trace_r_out[83] = 16'h0000;
-    trace_r_out[84] = 16'h0000;
-    trace_r_out[85] = 16'h0000;
-    trace_r_out[86] = 16'h0000;
-    trace_r_out[87] = 16'h0000;
-    trace_r_out[88] = 16'h0000;
-    trace_r_out[89] = 16'h0000;
-    trace_r_out[90] = 16'h0000;
-    trace_r_out[91] = 16'h0000;
-    trace_r_out[92] = 16'h0000;
-    trace_r_out[93] = 16'h0000;
-    trace_r_out[94] = 16'h0000;
-    trace_r_out[95] = 16'h0000;
-    trace_r_out[96] = 16'h0000;
-    trace_r_out[97] = 16'h0000;
-    trace_r_out[98] = 16'h0000;
-    trace_r_out[99] = 16'h0000;
-    trace_r_out[100] = 16'h0000;
-    trace_r_out[101] = 16'h0000;
-    trace_r_out[102] = 16'h0000;
-    trace_r_out[103] = 16'h0000;
-    trace_r_out[104] = 16'h0000;
-    trace_r_out[105] = 16'h0000;
-    trace_r_out[106] = 16'h0000;
-    trace_r_out[107] = 16'h0000;
-    trace_r_out[108] = 16'h0000;
-    trace_r_out[109] = 16'h0000;
-    trace_r_out[110] = 16'h0000;
-    trace_r_out[111] = 16'h0000;
-    trace_r_out[112] = 16'h0000;
-    trace_r_out[113] = 16'h0000;
-    trace_r_out[114] = 16'h0000;
-    trace_r_out[115] = 16'h0000;
-    trace_r_out[116] = 16'h0000;
-    trace_r_out[117] = 16'h0000;
-    trace_r_out[118] = 16'h0000;
-    trace_r_out[119] = 16'h0000;
-    trace_r_out[120] = 16'h0000;
-    trace_r_out[121] = 16'h0000;
-    trace_r_out[122] = 16'h0000;
-    trace_r_out[123] = 16'h0000;
-    trace_r_out[124] = 16'h0000;
-    trace_r_out[125] = 16'h0000;
-    trace_r_out[126] = 16'h0000;
-    trace_r_out[127] = 16'h0000;
-    trace_r_out[128] = 16'h0000;
-    trace_r_out[129] = 16'h0000;
-    trace_r_out[130] = 16'h0000;
-    trace_r_out[131] = 16'h0000;
-    trace_r_out[132] = 16'h0000;
-    trace_r_out[133] = 16'h0000;
-    trace_r_out[134] = 16'h0000;
-    trace_r_out[135] = 16'h0000;
-    trace_r_out[136] = 16'h0000;
-    trace_r_out[137] = 16'h0000;
-    trace_r_out[138] = 16'h0000;
-    trace_r_out[139] = 16'h0000;
-    trace_r_out[140] = 16'h0000;
-    trace_r_out[141] = 16'h0000;
-    trace_r_out[142] = 16'h0000;
-    trace_r_out[143] = 16'h0000;
-    trace_r_out[144] = 16'h0000;
-    trace_r_out[145] = 16'h0000;
-    trace_r_out[146] = 16'h0000;
-    trace_r_out[147] = 16'h0000;
-    trace_r_out[148] = 16'h0000;
-    trace_r_out[149] = 16'h0000;
-    trace_r_out[150] = 16'h0000;
-    trace_r_out[151] = 16'h0000;
-    trace_r_out[152] = 16'h0000;
-    trace_r_out[153] = 16'h0000;
-    trace_r_out[154] = 16'h0000;
-    trace_r_out[155] = 16'h0000;
-    trace_r_out[156] = 16'h0000;
-    trace_r_out[157] = 16'h0000;
-    trace_r_out[158] = 16'h0000;
-    trace_r_out[159] = 16'h0000;
-    trace_r_out[160] = 16'h0000;
-    trace_r_out[161] = 16'h0000;
-    trace_r_out[162] = 16'h0000;
-    trace_r_out[163] = 16'h0000;
-    trace_r_out[164] = 16'h0000;
-    trace_r_out[165] = 16'h0000;
-    trace_r_out[166] = 16'h0000;
-    trace_r_out[167] = 16'h0000;
-    trace_r_out[168] = 16'h0000;
-    trace_r_out[169] = 16'h0000;
-    trace_r_out[170] = 16'h0000;
-    trace_r_out[171] = 16'h0000;
-    trace_r_out[172] = 16'h0000;
-    trace_r_out[173] = 16'h0000;
-    trace_r_out[174] = 16'h0000;
-    trace_r_out[175] = 16'h0000;
-    trace_r_out[176] = 16'h0000;
-    trace_r_out[177] = 16'h0000;
-    trace_r_out[178] = 16'h0000;
-    trace_r_out[179] = 16'h0000;
-    trace_r_out[180] = 16'h0000;
-    trace_r_out[181] = 16'h0000;
-    trace_r_out[182] = 16'h0000;
-    trace_r_out[183] = 16'h0000;
-    trace_r_out[184] = 16'h0000;
-    trace_r_out[185] = 16'h0000;
-    trace_r_out[186] = 16'h0000;
-    trace_r_out[187] = 16'h0000;
-    trace_r_out[188] = 16'h0000;
-    trace_r_out[189] = 16'h0000;
-    trace_r_out[190] = 16'h0000;
-    trace_r_out[191] = 16'h0000;
-    trace_r_out[192] = 16'h0000;
-    trace_r_out[193] = 16'h0000;
-    trace_r_out[194] = 16'h0000;
-    trace_r_out[195] = 16'h0000;
-    trace_r_out[196] = 16'h0000;
-  end
-  always @(posedge clk) begin
-    if (\wp__en$75 )
-      trace_r_out[\$10 [7:0]] <= arith_r_out;
-  end
-  reg [15:0] _0_;
-  always @(posedge clk) begin
-    if (rp__en) begin
-      _0_ <= trace_r_out[trace_raddr];
-    end
-  end
-  assign \rp__data$140  = _0_;
-  reg [15:0] trace_x_out [196:0];
-  initial begin
-    trace_x_out[0] = 16'h0000;
-    trace_x_out[1] = 16'h0000;
-    trace_x_out[2] = 16'h0000;
-    trace_x_out[3] = 16'h0000;
-    trace_x_out[4] = 16'h0000;
-    trace_x_out[5] = 16'h0000;
-    trace_x_out[6] = 16'h0000;
-    trace_x_out[7] = 16'h0000;
-    trace_x_out[8] = 16'h0000;
-    trace_x_out[9] = 16'h0000;
-    trace_x_out[10] = 16'h0000;
-    trace_x_out[11] = 16'h0000;
-    trace_x_out[12] = 16'h0000;
-    trace_x_out[13] = 16'h0000;
-    trace_x_out[14] = 16'h0000;
-    trace_x_out[15] = 16'h0000;
-    trace_x_out[16] = 16'h0000;
-    trace_x_out[17] = 16'h0000;
-    trace_x_out[18] = 16'h0000;
-    trace_x_out[19] = 16'h0000;
-    trace_x_out[20] = 16'h0000;
-    trace_x_out[21] = 16'h0000;
-    trace_x_out[22] = 16'h0000;
-    trace_x_out[23] = 16'h0000;
-    trace_x_out[24] = 16'h0000;
-    trace_x_out[25] = 16'h0000;
-    trace_x_out[26] = 16'h0000;
-    trace_x_out[27] = 16'h0000;
-    trace_x_out[28] = 16'h0000;
-    trace_x_out[29] = 16'h0000;
-    trace_x_out[30] = 16'h0000;
-    trace_x_out[31] = 16'h0000;
-    trace_x_out[32] = 16'h0000;
-    trace_x_out[33] = 16'h0000;
-    trace_x_out[34] = 16'h0000;
-    trace_x_out[35] = 16'h0000;
-    trace_x_out[36] = 16'h0000;
-    trace_x_out[37] = 16'h0000;
-    trace_x_out[38] = 16'h0000;
-    trace_x_out[39] = 16'h0000;
-    trace_x_out[40] = 16'h0000;
-    trace_x_out[41] = 16'h0000;
-    trace_x_out[42] = 16'h0000;
-    trace_x_out[43] = 16'h0000;
-    trace_x_out[44] = 16'h0000;
-    trace_x_out[45] = 16'h0000;
-    trace_x_out[46] = 16'h0000;
-    trace_x_out[47] = 16'h0000;
-    trace_x_out[48] = 16'h0000;
-    trace_x_out[49] = 16'h0000;
-    trace_x_out[50] = 16'h0000;
-    trace_x_out[51] = 16'h0000;
-    trace_x_out[52] = 16'h0000;
-    trace_x_out[53] = 16'h0000;
-    trace_x_out[54] = 16'h0000;
-    trace_x_out[55] = 16'h0000;
-    trace_x_out[56] = 16'h0000;
-    trace_x_out[57] = 16'h0000;
-    trace_x_out[58] = 16'h0000;
-    trace_x_out[59] = 16'h0000;
-    trace_x_out[60] = 16'h0000;
-    trace_x_out[61] = 16'h0000;
-    trace_x_out[62] = 16'h0000;
-    trace_x_out[63] = 16'h0000;
-    trace_x_out[64] = 16'h0000;
-    trace_x_out[65] = 16'h0000;
-    trace_x_out[66] = 16'h0000;
-    trace_x_out[67] = 16'h0000;
-    trace_x_out[68] = 16'h0000;
-    trace_x_out[69] = 16'h0000;
-    trace_x_out[70] = 16'h0000;
-    trace_x_out[71] = 16'h0000;
-    trace_x_out[72] = 16'h0000;
-    trace_x_out[73] = 16'h0000;
-    trace_x_out[74] = 16'h0000;
-    trace_x_out[75] = 16'h0000;
-    trace_x_out[76] = 16'h0000;
-    trace_x_out[77] = 16'h0000;
-    trace_x_out[78] = 16'h0000;
-    trace_x_out[79] = 16'h0000;
-    trace_x_out[80] = 16'h0000;
-    trace_x_out[81] = 16'h0000;
-    trace_x_out[82] = 16'h0000;
-    trace_x_out[83] = 16'h0000;
-    trace_x_out[84] = 16'h0000;
-    trace_x_out[85] = 16'h0000;
-    trace_x_out[86] = 16'h0000;
-    trace_x_out[87] = 16'h0000;
-    trace_x_out[88] = 16'h0000;
-    trace_x_out[89] = 16'h0000;
-    trace_x_out[90] = 16'h0000;
-    trace_x_out[91] = 16'h0000;
-    trace_x_out[92] = 16'h0000;
-    trace_x_out[93] = 16'h0000;
-    trace_x_out[94] = 16'h0000;
-    trace_x_out[95] = 16'h0000;
-    trace_x_out[96] = 16'h0000;
-    trace_x_out[97] = 16'h0000;
-    trace_x_out[98] = 16'h0000;
-    trace_x_out[99] = 16'h0000;
-    trace_x_out[100] = 16'h0000;
-    trace_x_out[101] = 16'h0000;
-    trace_x_out[102] = 16'h0000;
-    trace_x_out[103] = 16'h0000;
-    trace_x_out[104] = 16'h0000;
-    trace_x_out[105] = 16'h0000;
-    trace_x_out[106] = 16'h0000;
-    trace_x_out[107] = 16'h0000;
-    trace_x_out[108] = 16'h0000;
-    trace_x_out[109] = 16'h0000;
-    trace_x_out[110] = 16'h0000;
-    trace_x_out[111] = 16'h0000;
-    trace_x_out[112] = 16'h0000;
-    trace_x_out[113] = 16'h0000;
-    trace_x_out[114] = 16'h0000;
-    trace_x_out[115] = 16'h0000;
-    trace_x_out[116] = 16'h0000;
-    trace_x_out[117] = 16'h0000;
-    trace_x_out[118] = 16'h0000;
-    trace_x_out[119] = 16'h0000;
-    trace_x_out[120] = 16'h0000;
-    trace_x_out[121] = 16'h0000;
-    trace_x_out[122] = 16'h0000;
-    trace_x_out[123] = 16'h0000;
-    trace_x_out[124] = 16'h0000;
-    trace_x_out[125] = 16'h0000;
-    trace_x_out[126] = 16'h0000;
-    trace_x_out[127] = 16'h0000;
-    trace_x_out[128] = 16'h0000;
-    trace_x_out[129] = 16'h0000;
-    trace_x_out[130] = 16'h0000;
-    trace_x_out[131] = 16'h0000;
-    trace_x_out[132] = 16'h0000;
-    trace_x_out[133] = 16'h0000;
-    trace_x_out[134] = 16'h0000;
-    trace_x_out[135] = 16'h0000;
-    trace_x_out[136] = 16'h0000;
-    trace_x_out[137] = 16'h0000;
-    trace_x_out[138] = 16'h0000;
-    trace_x_out[139] = 16'h0000;
-    trace_x_out[140] = 16'h0000;
-    trace_x_out[141] = 16'h0000;
-    trace_x_out[142] = 16'h0000;
-    trace_x_out[143] = 16'h0000;
-    trace_x_out[144] = 16'h0000;
-    trace_x_out[145] = 16'h0000;
-    trace_x_out[146] = 16'h0000;
-    trace_x_out[147] = 16'h0000;
-    trace_x_out[148] = 16'h0000;
-    trace_x_out[149] = 16'h0000;
-    trace_x_out[150] = 16'h0000;
-    trace_x_out[151] = 16'h0000;
-    trace_x_out[152] = 16'h0000;
-    trace_x_out[153] = 16'h0000;
-    trace_x_out[154] = 16'h0000;
-    trace_x_out[155] = 16'h0000;
-    trace_x_out[156] = 16'h0000;
-    trace_x_out[157] = 16'h0000;
-    trace_x_out[158] = 16'h0000;
-    trace_x_out[159] = 16'h0000;
-    trace_x_out[160] = 16'h0000;
-    trace_x_out[161] = 16'h0000;
-    trace_x_out[162] = 16'h0000;
-    trace_x_out[163] = 16'h0000;
-    trace_x_out[164] = 16'h0000;
-    trace_x_out[165] = 16'h0000;
-    trace_x_out[166] = 16'h0000;
-    trace_x_out[167] = 16'h0000;
-    trace_x_out[168] = 16'h0000;
-    trace_x_out[169] = 16'h0000;
-    trace_x_out[170] = 16'h0000;
-    trace_x_out[171] = 16'h0000;
-    trace_x_out[172] = 16'h0000;
-    trace_x_out[173] = 16'h0000;
-    trace_x_out[174] = 16'h0000;
-    trace_x_out[175] = 16'h0000;
-    trace_x_out[176] = 16'h0000;
-    trace_x_out[177] = 16'h0000;
-    trace_x_out[178] = 16'h0000;
-    trace_x_out[179] = 16'h0000;
-    trace_x_out[180] = 16'h0000;
-    trace_x_out[181] = 16'h0000;
-    trace_x_out[182] = 16'h0000;
-    trace_x_out[183] = 16'h0000;
-    trace_x_out[184] = 16'h0000;
-    trace_x_out[185] = 16'h0000;
-    trace_x_out[186] = 16'h0000;
-    trace_x_out[187] = 16'h0000;
-    trace_x_out[188] = 16'h0000;
-    trace_x_out[189] = 16'h0000;
-    trace_x_out[190] = 16'h0000;
-    trace_x_out[191] = 16'h0000;
-    trace_x_out[192] = 16'h0000;
-    trace_x_out[193] = 16'h0000;
-    trace_x_out[194] = 16'h0000;
-    trace_x_out[195] = 16'h0000;
-    trace_x_out[196] = 16'h0000;
-  end
-  always @(posedge clk) begin
-    if (wp__en)
-      trace_x_out[\$1 [7:0]] <= cordic_x_out;
-  end
-  reg [15:0] _1_;
-  always @(posedge clk) begin
-    if (rp__en) begin
-      _1_ <= trace_x_out[trace_raddr];
-    end
-  end
-  assign rp__data = _1_;
-  reg [15:0] trace_y_out [196:0];
-  initial begin
-    trace_y_out[0] = 16'h0000;
-    trace_y_out[1] = 16'h0000;
-    trace_y_out[2] = 16'h0000;
-    trace_y_out[3] = 16'h0000;
-    trace_y_out[4] = 16'h0000;
-    trace_y_out[5] = 16'h0000;
-    trace_y_out[6] = 16'h0000;
-    trace_y_out[7] = 16'h0000;
-    trace_y_out[8] = 16'h0000;
-    trace_y_out[9] = 16'h0000;
-    trace_y_out[10] = 16'h0000;
-    trace_y_out[11] = 16'h0000;
-    trace_y_out[12] = 16'h0000;
-    trace_y_out[13] = 16'h0000;
-    trace_y_out[14] = 16'h0000;
-    trace_y_out[15] = 16'h0000;
-    trace_y_out[16] = 16'h0000;
-    trace_y_out[17] = 16'h0000;
-    trace_y_out[18] = 16'h0000;
-    trace_y_out[19] = 16'h0000;
-    trace_y_out[20] = 16'h0000;
-    trace_y_out[21] = 16'h0000;
-    trace_y_out[22] = 16'h0000;
-    trace_y_out[23] = 16'h0000;
-    trace_y_out[24] = 16'h0000;
-    trace_y_out[25] = 16'h0000;
-    trace_y_out[26] = 16'h0000;
-    trace_y_out[27] = 16'h0000;
-    trace_y_out[28] = 16'h0000;
-    trace_y_out[29] = 16'h0000;
-    trace_y_out[30] = 16'h0000;
-    trace_y_out[31] = 16'h0000;
-    trace_y_out[32] = 16'h0000;
-    trace_y_out[33] = 16'h0000;
-    trace_y_out[34] = 16'h0000;
-    trace_y_out[35] = 16'h0000;
-    trace_y_out[36] = 16'h0000;
-    trace_y_out[37] = 16'h0000;
-    trace_y_out[38] = 16'h0000;
-    trace_y_out[39] = 16'h0000;
-    trace_y_out[40] = 16'h0000;
-    trace_y_out[41] = 16'h0000;
-    trace_y_out[42] = 16'h0000;
-    trace_y_out[43] = 16'h0000;
-    trace_y_out[44] = 16'h0000;
-    trace_y_out[45] = 16'h0000;
-    trace_y_out[46] = 16'h0000;
-    trace_y_out[47] = 16'h0000;
-    trace_y_out[48] = 16'h0000;
-    trace_y_out[49] = 16'h0000;
-    trace_y_out[50] = 16'h0000;
-    trace_y_out[51] = 16'h0000;
-    trace_y_out[52] = 16'h0000;
-    trace_y_out[53] = 16'h0000;
-    trace_y_out[54] = 16'h0000;
-    trace_y_out[55] = 16'h0000;
-    trace_y_out[56] = 16'h0000;
-    trace_y_out[57] = 16'h0000;
-    trace_y_out[58] = 16'h0000;
-    trace_y_out[59] = 16'h0000;
-    trace_y_out[60] = 16'h0000;
-    trace_y_out[61] = 16'h0000;
-    trace_y_out[62] = 16'h0000;
-    trace_y_out[63] = 16'h0000;
-    trace_y_out[64] = 16'h0000;
-    trace_y_out[65] = 16'h0000;
-    trace_y_out[66] = 16'h0000;
-    trace_y_out[67] = 16'h0000;
-    trace_y_out[68] = 16'h0000;
-    trace_y_out[69] = 16'h0000;
-    trace_y_out[70] = 16'h0000;
-    trace_y_out[71] = 16'h0000;
-    trace_y_out[72] = 16'h0000;
-    trace_y_out[73] = 16'h0000;
-    trace_y_out[74] = 16'h0000;
-    trace_y_out[75] = 16'h0000;
-    trace_y_out[76] = 16'h0000;
-    trace_y_out[77] = 16'h0000;
-    trace_y_out[78] = 16'h0000;
-    trace_y_out[79] = 16'h0000;
-    trace_y_out[80] = 16'h0000;
-    trace_y_out[81] = 16'h0000;
-    trace_y_out[82] = 16'h0000;
-    trace_y_out[83] = 16'h0000;
-    trace_y_out[84] = 16'h0000;
-    trace_y_out[85] = 16'h0000;
-    trace_y_out[86] = 16'h0000;
-    trace_y_out[87] = 16'h0000;
-    trace_y_out[88] = 16'h0000;
-    trace_y_out[89] = 16'h0000;
-    trace_y_out[90] = 16'h0000;
-    trace_y_out[91] = 16'h0000;
-    trace_y_out[92] = 16'h0000;
-    trace_y_out[93] = 16'h0000;
-    trace_y_out[94] = 16'h0000;
-    trace_y_out[95] = 16'h0000;
-    trace_y_out[96] = 16'h0000;
-    trace_y_out[97] = 16'h0000;
-    trace_y_out[98] = 16'h0000;
-    trace_y_out[99] = 16'h0000;
-    trace_y_out[100] = 16'h0000;
-    trace_y_out[101] = 16'h0000;
-    trace_y_out[102] = 16'h0000;
-    trace_y_out[103] = 16'h0000;
-    trace_y_out[104] = 16'h0000;
-    trace_y_out[105] = 16'h0000;
-    trace_y_out[106] = 16'h0000;
-    trace_y_out[107] = 16'h0000;
-    trace_y_out[108] = 16'h0000;
-    trace_y_out[109] = 16'h0000;
-    trace_y_out[110] = 16'h0000;
-    trace_y_out[111] = 16'h0000;
-    trace_y_out[112] = 16'h0000;
-    trace_y_out[113] = 16'h0000;
-    trace_y_out[114] = 16'h0000;
-    trace_y_out[115] = 16'h0000;
-    trace_y_out[116] = 16'h0000;
-    trace_y_out[117] = 16'h0000;
-    trace_y_out[118] = 16'h0000;
-    trace_y_out[119] = 16'h0000;
-    trace_y_out[120] = 16'h0000;
-    trace_y_out[121] = 16'h0000;
-    trace_y_out[122] = 16'h0000;
-    trace_y_out[123] = 16'h0000;
-    trace_y_out[124] = 16'h0000;
-    trace_y_out[125] = 16'h0000;
-    trace_y_out[126] = 16'h0000;
-    trace_y_out[127] = 16'h0000;
-    trace_y_out[128] = 16'h0000;
-    trace_y_out[129] = 16'h0000;
-    trace_y_out[130] = 16'h0000;
-    trace_y_out[131] = 16'h0000;
-    trace_y_out[132] = 16'h0000;
-    trace_y_out[133] = 16'h0000;
-    trace_y_out[134] = 16'h0000;
-    trace_y_out[135] = 16'h0000;
-    trace_y_out[136] = 16'h0000;
-    trace_y_out[137] = 16'h0000;
-    trace_y_out[138] = 16'h0000;
-    trace_y_out[139] = 16'h0000;
-    trace_y_out[140] = 16'h0000;
-    trace_y_out[141] = 16'h0000;
-    trace_y_out[142] = 16'h0000;
-    trace_y_out[143] = 16'h0000;
-    trace_y_out[144] = 16'h0000;
-    trace_y_out[145] = 16'h0000;
-    trace_y_out[146] = 16'h0000;
-    trace_y_out[147] = 16'h0000;
-    trace_y_out[148] = 16'h0000;
-    trace_y_out[149] = 16'h0000;
-    trace_y_out[150] = 16'h0000;
-    trace_y_out[151] = 16'h0000;
-    trace_y_out[152] = 16'h0000;
-    trace_y_out[153] = 16'h0000;
-    trace_y_out[154] = 16'h0000;
-    trace_y_out[155] = 16'h0000;
-    trace_y_out[156] = 16'h0000;
-    trace_y_out[157] = 16'h0000;
-    trace_y_out[158] = 16'h0000;
-    trace_y_out[159] = 16'h0000;
-    trace_y_out[160] = 16'h0000;
-    trace_y_out[161] = 16'h0000;
-    trace_y_out[162] = 16'h0000;
-    trace_y_out[163] = 16'h0000;
-    trace_y_out[164] = 16'h0000;
-    trace_y_out[165] = 16'h0000;
-    trace_y_out[166] = 16'h0000;
-    trace_y_out[167] = 16'h0000;
-    trace_y_out[168] = 16'h0000;
-    trace_y_out[169] = 16'h0000;
-    trace_y_out[170] = 16'h0000;
-    trace_y_out[171] = 16'h0000;
-    trace_y_out[172] = 16'h0000;
-    trace_y_out[173] = 16'h0000;
-    trace_y_out[174] = 16'h0000;
-    trace_y_out[175] = 16'h0000;
-    trace_y_out[176] = 16'h0000;
-    trace_y_out[177] = 16'h0000;
-    trace_y_out[178] = 16'h0000;
-    trace_y_out[179] = 16'h0000;
-    trace_y_out[180] = 16'h0000;
-    trace_y_out[181] = 16'h0000;
-    trace_y_out[182] = 16'h0000;
-    trace_y_out[183] = 16'h0000;
-    trace_y_out[184] = 16'h0000;
-    trace_y_out[185] = 16'h0000;
-    trace_y_out[186] = 16'h0000;
-    trace_y_out[187] = 16'h0000;
-    trace_y_out[188] = 16'h0000;
-    trace_y_out[189] = 16'h0000;
-    trace_y_out[190] = 16'h0000;
-    trace_y_out[191] = 16'h0000;
-    trace_y_out[192] = 16'h0000;
-    trace_y_out[193] = 16'h0000;
-    trace_y_out[194] = 16'h0000;
-    trace_y_out[195] = 16'h0000;
-    trace_y_out[196] = 16'h0000;
-  end
-  always @(posedge clk) begin
-    if (\wp__en$67 )
-      trace_y_out[\$3 [7:0]] <= cordic_y_out;
-  end
-  reg [15:0] _2_;
-  always @(posedge clk) begin
-    if (rp__en) begin
-      _2_ <= trace_y_out[trace_raddr];
-    end
-  end
-  assign \rp__data$138  = _2_;
-  reg [15:0] trace_z_out [196:0];
-  initial begin
-    trace_z_out[0] = 16'h0000;
-    trace_z_out[1] = 16'h0000;
-    trace_z_out[2] = 16'h0000;
-    trace_z_out[3] = 16'h0000;
-    trace_z_out[4] = 16'h0000;
-    trace_z_out[5] = 16'h0000;
-    trace_z_out[6] = 16'h0000;
-    trace_z_out[7] = 16'h0000;
-    trace_z_out[8] = 16'h0000;
-    trace_z_out[9] = 16'h0000;
-    trace_z_out[10] = 16'h0000;
-    trace_z_out[11] = 16'h0000;
-    trace_z_out[12] = 16'h0000;
-    trace_z_out[13] = 16'h0000;
-    trace_z_out[14] = 16'h0000;
-    trace_z_out[15] = 16'h0000;
-    trace_z_out[16] = 16'h0000;
-    trace_z_out[17] = 16'h0000;
-    trace_z_out[18] = 16'h0000;
-    trace_z_out[19] = 16'h0000;
-    trace_z_out[20] = 16'h0000;
-    trace_z_out[21] = 16'h0000;
-    trace_z_out[22] = 16'h0000;
-    trace_z_out[23] = 16'h0000;
-    trace_z_out[24] = 16'h0000;
-    trace_z_out[25] = 16'h0000;
-    trace_z_out[26] = 16'h0000;
-    trace_z_out[27] = 16'h0000;
-    trace_z_out[28] = 16'h0000;
-    trace_z_out[29] = 16'h0000;
-    trace_z_out[30] = 16'h0000;
-    trace_z_out[31] = 16'h0000;
-    trace_z_out[32] = 16'h0000;
-    trace_z_out[33] = 16'h0000;
-    trace_z_out[34] = 16'h0000;
-    trace_z_out[35] = 16'h0000;
-    trace_z_out[36] = 16'h0000;
-    trace_z_out[37] = 16'h0000;
-    trace_z_out[38] = 16'h0000;
-    trace_z_out[39] = 16'h0000;
-    trace_z_out[40] = 16'h0000;
-    trace_z_out[41] = 16'h0000;
-    trace_z_out[42] = 16'h0000;
-    trace_z_out[43] = 16'h0000;
-    trace_z_out[44] = 16'h0000;
-    trace_z_out[45] = 16'h0000;
-    trace_z_out[46] = 16'h0000;
-    trace_z_out[47] = 16'h0000;
-    trace_z_out[48] = 16'h0000;
-    trace_z_out[49] = 16'h0000;
-    trace_z_out[50] = 16'h0000;
-    trace_z_out[51] = 16'h0000;
-    trace_z_out[52] = 16'h0000;
-    trace_z_out[53] = 16'h0000;
-    trace_z_out[54] = 16'h0000;
-    trace_z_out[55] = 16'h0000;
-    trace_z_out[56] = 16'h0000;
-    trace_z_out[57] = 16'h0000;
-    trace_z_out[58] = 16'h0000;
-    trace_z_out[59] = 16'h0000;
-    trace_z_out[60] = 16'h0000;
-    trace_z_out[61] = 16'h0000;
-    trace_z_out[62] = 16'h0000;
-    trace_z_out[63] = 16'h0000;
-    trace_z_out[64] = 16'h0000;
-    trace_z_out[65] = 16'h0000;
-    trace_z_out[66] = 16'h0000;
-    trace_z_out[67] = 16'h0000;
-    trace_z_out[68] = 16'h0000;
-    trace_z_out[69] = 16'h0000;
-    trace_z_out[70] = 16'h0000;
-    trace_z_out[71] = 16'h0000;
-    trace_z_out[72] = 16'h0000;
-    trace_z_out[73] = 16'h0000;
-    trace_z_out[74] = 16'h0000;
-    trace_z_out[75] = 16'h0000;
-    trace_z_out[76] = 16'h0000;
-    trace_z_out[77] = 16'h0000;
-    trace_z_out[78] = 16'h0000;
-    trace_z_out[79] = 16'h0000;
-    trace_z_out[80] = 16'h0000;
-    trace_z_out[81] = 16'h0000;
-    trace_z_out[82] = 16'h0000;
-    trace_z_out[83] = 16'h0000;
-    trace_z_out[84] = 16'h0000;
-    trace_z_out[85] = 16'h0000;
-    trace_z_out[86] = 16'h0000;
-    trace_z_out[87] = 16'h0000;
-    trace_z_out[88] = 16'h0000;
-    trace_z_out[89] = 16'h0000;
-    trace_z_out[90] = 16'h0000;
-    trace_z_out[91] = 16'h0000;
-    trace_z_out[92] = 16'h0000;
-    trace_z_out[93] = 16'h0000;
-    trace_z_out[94] = 16'h0000;
-    trace_z_out[95] = 16'h0000;
-    trace_z_out[96] = 16'h0000;
-    trace_z_out[97] = 16'h0000;
-    trace_z_out[98] = 16'h0000;
-    trace_z_out[99] = 16'h0000;
-    trace_z_out[100] = 16'h0000;
-    trace_z_out[101] = 16'h0000;
-    trace_z_out[102] = 16'h0000;
-    trace_z_out[103] = 16'h0000;
-    trace_z_out[104] = 16'h0000;
-    trace_z_out[105] = 16'h0000;
-    trace_z_out[106] = 16'h0000;
-    trace_z_out[107] = 16'h0000;
-    trace_z_out[108] = 16'h0000;
-    trace_z_out[109] = 16'h0000;
-    trace_z_out[110] = 16'h0000;
-    trace_z_out[111] = 16'h0000;
-    trace_z_out[112] = 16'h0000;
-    trace_z_out[113] = 16'h0000;
-    trace_z_out[114] = 16'h0000;
-    trace_z_out[115] = 16'h0000;
-    trace_z_out[116] = 16'h0000;
-    trace_z_out[117] = 16'h0000;
-    trace_z_out[118] = 16'h0000;
-    trace_z_out[119] = 16'h0000;
-    trace_z_out[120] = 16'h0000;
-    trace_z_out[121] = 16'h0000;
-    trace_z_out[122] = 16'h0000;
-    trace_z_out[123] = 16'h0000;
-    trace_z_out[124] = 16'h0000;
-    trace_z_out[125] = 16'h0000;
-    trace_z_out[126] = 16'h0000;
-    trace_z_out[127] = 16'h0000;
-    trace_z_out[128] = 16'h0000;
-    trace_z_out[129] = 16'h0000;
-    trace_z_out[130] = 16'h0000;
-    trace_z_out[131] = 16'h0000;
-    trace_z_out[132] = 16'h0000;
-    trace_z_out[133] = 16'h0000;
-    trace_z_out[134] = 16'h0000;
-    trace_z_out[135] = 16'h0000;
-    trace_z_out[136] = 16'h0000;
-    trace_z_out[137] = 16'h0000;
-    trace_z_out[138] = 16'h0000;
-    trace_z_out[139] = 16'h0000;
-    trace_z_out[140] = 16'h0000;
-    trace_z_out[141] = 16'h0000;
-    trace_z_out[142] = 16'h0000;
-    trace_z_out[143] = 16'h0000;
-    trace_z_out[144] = 16'h0000;
-    trace_z_out[145] = 16'h0000;
-    trace_z_out[146] = 16'h0000;
-    trace_z_out[147] = 16'h0000;
-    trace_z_out[148] = 16'h0000;
-    trace_z_out[149] = 16'h0000;
-    trace_z_out[150] = 16'h0000;
-    trace_z_out[151] = 16'h0000;
-    trace_z_out[152] = 16'h0000;
-    trace_z_out[153] = 16'h0000;
-    trace_z_out[154] = 16'h0000;
-    trace_z_out[155] = 16'h0000;
-    trace_z_out[156] = 16'h0000;
-    trace_z_out[157] = 16'h0000;
-    trace_z_out[158] = 16'h0000;
-    trace_z_out[159] = 16'h0000;
-    trace_z_out[160] = 16'h0000;
-    trace_z_out[161] = 16'h0000;
-    trace_z_out[162] = 16'h0000;
-    trace_z_out[163] = 16'h0000;
-    trace_z_out[164] = 16'h0000;
-    trace_z_out[165] = 16'h0000;
-    trace_z_out[166] = 16'h0000;
-    trace_z_out[167] = 16'h0000;
-    trace_z_out[168] = 16'h0000;
-    trace_z_out[169] = 16'h0000;
-    trace_z_out[170] = 16'h0000;
-    trace_z_out[171] = 16'h0000;
-    trace_z_out[172] = 16'h0000;
-    trace_z_out[173] = 16'h0000;
-    trace_z_out[174] = 16'h0000;
-    trace_z_out[175] = 16'h0000;
-    trace_z_out[176] = 16'h0000;
-    trace_z_out[177] = 16'h0000;
-    trace_z_out[178] = 16'h0000;
-    trace_z_out[179] = 16'h0000;
-    trace_z_out[180] = 16'h0000;
-    trace_z_out[181] = 16'h0000;
-    trace_z_out[182] = 16'h0000;
-    trace_z_out[183] = 16'h0000;
-    trace_z_out[184] = 16'h0000;
-    trace_z_out[185] = 16'h0000;
-    trace_z_out[186] = 16'h0000;
-    trace_z_out[187] = 16'h0000;
-    trace_z_out[188] = 16'h0000;
-    trace_z_out[189] = 16'h0000;
-    trace_z_out[190] = 16'h0000;
-    trace_z_out[191] = 16'h0000;
-    trace_z_out[192] = 16'h0000;
-    trace_z_out[193] = 16'h0000;
-    trace_z_out[194] = 16'h0000;
-    trace_z_out[195] = 16'h0000;
-    trace_z_out[196] = 16'h0000;
-  end
-  always @(posedge clk) begin
-    if (\wp__en$71 )
-      trace_z_out[\$6 [7:0]] <= cordic_z_out;
-  end
-  reg [15:0] _3_;
-  always @(posedge clk) begin
-    if (rp__en) begin
-      _3_ <= trace_z_out[trace_raddr];
-    end
-  end
-  assign \rp__data$139  = _3_;
-  assign \$313  = \$311  & \$312 ;
-  assign \$314  = cm_run & word[64];
-  assign \$315  = word[69:65] == 4'hf;
-  assign \$316  = \$314  & \$315 ;
-  assign \$317  = cm_run & word[78];
-  assign \$318  = word[83:79] == 4'hf;
-  assign \$319  = \$317  & \$318 ;
-  assign \$320  = cm_run & word[71];
-  assign \$321  = word[76:72] == 5'h10;
-  assign \$322  = \$320  & \$321 ;
-  assign \$323  = cm_run & word[78];
-  assign \$324  = word[83:79] == 5'h10;
-  assign \$325  = \$323  & \$324 ;
-  assign \$326  = cm_run & word[71];
-  assign \$327  = word[76:72] == 5'h11;
-  assign \$328  = \$326  & \$327 ;
-  assign \$329  = cm_run & word[78];
-  assign \$330  = word[83:79] == 5'h11;
-  assign \$331  = \$329  & \$330 ;
-  assign \$332  = cm_run & word[64];
-  assign \$333  = word[69:65] == 5'h12;
-  assign \$334  = \$332  & \$333 ;
-  assign \$335  = cm_run & word[78];
-  assign \$336  = word[83:79] == 5'h12;
-  assign \$337  = \$335  & \$336 ;
-  assign \$338  = cm_run & word[78];
-  assign \$339  = word[83:79] == 5'h13;
-  assign \$340  = \$338  & \$339 ;
-  assign \$341  = cm_run & word[78];
-  assign \$342  = word[83:79] == 5'h14;
-  assign \$343  = \$341  & \$342 ;
-  assign \$344  = cm_run & word[78];
-  assign \$345  = word[83:79] == 5'h15;
-  assign \$346  = \$344  & \$345 ;
-  assign \$347  = cm_run & word[71];
-  assign \$348  = word[76:72] == 5'h16;
-  assign \$349  = \$347  & \$348 ;
-  assign \$350  = cm_run & word[57];
-  assign \$351  = word[62:58] == 5'h17;
-  assign \$352  = \$350  & \$351 ;
-  assign \$353  = cm_run & word[64];
-  assign \$354  = word[69:65] == 5'h17;
-  assign \$355  = \$353  & \$354 ;
-  assign \$356  = cm_run & word[78];
-  assign \$357  = word[83:79] == 5'h17;
-  assign \$358  = \$356  & \$357 ;
-  assign \$359  = cm_run & word[78];
-  assign \$360  = word[83:79] == 5'h18;
-  assign \$361  = \$359  & \$360 ;
-  assign \$362  = cm_run & word[78];
-  assign \$363  = word[83:79] == 5'h19;
-  assign \$364  = \$362  & \$363 ;
-  assign \$365  = cm_run & word[71];
-  assign \$366  = word[76:72] == 5'h1a;
-  assign \$367  = \$365  & \$366 ;
-  assign \$368  = cm_run & word[78];
-  assign \$369  = word[83:79] == 5'h1b;
-  assign \$370  = \$368  & \$369 ;
-  assign \$371  = cm_run & word[78];
-  assign \$372  = word[83:79] == 5'h1c;
-  assign \$373  = \$371  & \$372 ;
-  assign \$374  = cm_run & word[71];
-  assign \$375  = word[76:72] == 5'h1d;
-  assign \$376  = \$374  & \$375 ;
-  assign \$377  = cm_run & word[78];
-  assign \$378  = word[83:79] == 5'h1e;
-  assign \$379  = \$377  & \$378 ;
-  assign \$380  = trace_row + \$14 [2:0];
-  assign \$381  = cm_run & word[84];
-  assign \$382  = $signed(arith_r_out) > $signed(bmax0);
-  assign \$383  = \$381  & \$382 ;
-  assign \$384  = cm_run & word[85];
-  assign \$385  = $signed(arith_r_out) > $signed(bmax1);
-  assign \$386  = \$384  & \$385 ;
-  assign \$387  = cm_run & word[86];
-  assign \$388  = $signed(arith_r_out) > $signed(bmax2);
-  assign \$389  = \$387  & \$388 ;
-  assign \$390  = cm_run & word[87];
-  assign \$391  = $signed(arith_r_out) > $signed(bmax3);
-  assign \$392  = \$390  & \$391 ;
-  assign \$393  = cm_run & word[88];
-  assign \$394  = $signed(arith_r_out) > $signed(bmax4);
-  assign \$395  = \$393  & \$394 ;
-  assign \$396  = cm_run & word[89];
-  assign \$397  = $signed(arith_r_out) > $signed(bmax5);
-  assign \$398  = \$396  & \$397 ;
-  assign \$399  = cm_run & word[90];
-  assign \$400  = $signed(arith_r_out) > $signed(bmax6);
-  assign \$401  = \$399  & \$400 ;
-  assign \$402  = cm_run & word[91];
-  assign \$403  = $signed(arith_r_out) > $signed(bmax7);
-  assign \$404  = \$402  & \$403 ;
-  assign \$405  = choose_win0 ? bmax0 : 16'h0000;
-  assign \$406  = choose_win1 ? bmax1 : 16'h0000;
-  assign \$407  = \$405  | \$406 ;
-  assign \$409  = choose_win1 ? 3'h1 : 3'h0;
-  assign \$412  = \choose_win0$83  ? bmax2 : 16'h0000;
-  assign \$413  = \choose_win1$86  ? bmax3 : 16'h0000;
-  assign \$414  = \$412  | \$413 ;
-  assign \$415  = \choose_win0$83  ? 3'h2 : 3'h0;
-  assign \$416  = \choose_win1$86  ? 3'h3 : 3'h0;
-  assign \$417  = \$415  | \$416 ;
-  assign \$419  = \choose_win0$87  ? bmax4 : 16'h0000;
-  assign \$420  = \choose_win1$90  ? bmax5 : 16'h0000;
-  assign \$421  = \$419  | \$420 ;
-  assign \$422  = \choose_win0$87  ? 3'h4 : 3'h0;
-  assign \$423  = \choose_win1$90  ? 3'h5 : 3'h0;
-  assign \$424  = \$422  | \$423 ;
-  assign \$426  = \choose_win0$91  ? bmax6 : 16'h0000;
-  assign \$427  = \choose_win1$94  ? bmax7 : 16'h0000;
-  assign \$428  = \$426  | \$427 ;
-  assign \$429  = \choose_win0$91  ? 3'h6 : 3'h0;
-  assign \$430  = \choose_win1$94  ? 3'h7 : 3'h0;
-  assign \$431  = \$429  | \$430 ;
-  assign \$433  = \choose_win0$95  ? choose0_i0 : 3'h0;
-  assign \$434  = \choose_win1$104  ? choose0_i1 : 3'h0;
-  assign \$435  = \$433  | \$434 ;
-  assign \$436  = choose_win2 ? choose0_i2 : 3'h0;
-  assign \$437  = \$435  | \$436 ;
-  assign \$438  = choose_win3 ? choose0_i3 : 3'h0;
-  assign \$439  = \$437  | \$438 ;
-  assign \$440  = | { choose0_f3, choose0_f2, choose0_f1, choose0_f0 };
-  assign \$441  = cm_step + 1'h1;
-  assign \$442  = cycles + 1'h1;
-  assign \$443  = word[34] != cordic_rdy;
-  assign \$444  = word[45] != arith_rdy;
-  assign \$445  = \$443  | \$444 ;
-  assign \$446  = word[34] & cordic_err;
-  assign \$447  = word[36:35] != 2'h2;
-  assign \$448  = \$446  & \$447 ;
-  assign \$449  = word[45] & arith_err;
-  assign \$450  = word[47:46] != 2'h2;
-  assign \$451  = \$449  & \$450 ;
-  assign \$452  = \$448  | \$451 ;
-  assign \$453  = cm_step == 8'hcd;
-  assign \$454  = word[34] & cordic_err;
-  assign \$455  = word[36:35] != 2'h2;
-  assign \$456  = \$454  & \$455 ;
-  assign \$457  = \$456  ? word[36:35] : word[47:46];
-  assign \$458  = \$457  == 1'h1;
-  assign \$459  = word[34] & cordic_err;
-  assign \$460  = word[36:35] != 2'h2;
-  assign \$461  = \$459  & \$460 ;
-  assign \$462  = \$461  ? word[36:35] : word[47:46];
-  assign \$463  = \$462  == 1'h1;
-  assign \$464  = word[34] & cordic_err;
-  assign \$465  = word[36:35] != 2'h2;
-  assign \$466  = \$464  & \$465 ;
-  assign \$467  = \$466  ? word[44:37] : word[55:48];
-  assign \$468  = 9'h100 + \$467 ;
-  assign \$469  = \$463  ? 10'h001 : \$468 ;
-  assign \$470  = cycles + 1'h1;
-  assign \$471  = cycles + 1'h1;
-  assign \$472  = cycles + 1'h1;
-  assign \$473  = ~ feasible_any;
-  assign \$480  = chosen[2] ? \$476  : \$479 ;
-  assign \$483  = chosen[1] ? \$481  : \$482 ;
-  assign \$486  = chosen[1] ? \$484  : \$485 ;
-  assign \$487  = chosen[2] ? \$483  : \$486 ;
-  assign \$490  = chosen[1] ? \$488  : \$489 ;
-  assign \$493  = chosen[1] ? \$491  : \$492 ;
-  assign \$494  = chosen[2] ? \$490  : \$493 ;
-  assign \$495  = chosen[0] ? rf13 : rf15;
-  assign \$496  = chosen[0] ? rf2 : rf17;
-  assign \$497  = chosen[1] ? \$495  : \$496 ;
-  assign \$498  = chosen[0] ? rf17 : rf2;
-  assign \$499  = chosen[0] ? rf15 : rf13;
-  assign \$500  = chosen[1] ? \$498  : \$499 ;
-  assign \$501  = chosen[2] ? \$497  : \$500 ;
-  assign \$502  = chosen[0] ? rf30 : rf26;
-  assign \$503  = chosen[0] ? rf7 : rf29;
-  assign \$504  = chosen[1] ? \$502  : \$503 ;
-  assign \$505  = chosen[0] ? rf7 : rf29;
-  assign \$506  = chosen[0] ? rf30 : rf26;
-  assign \$507  = chosen[1] ? \$505  : \$506 ;
-  assign \$508  = chosen[2] ? \$504  : \$507 ;
-  assign \$509  = chosen[0] ? rf16 : rf11;
-  assign \$510  = chosen[0] ? rf28 : rf27;
-  assign \$511  = chosen[1] ? \$509  : \$510 ;
-  assign \$512  = chosen[0] ? rf25 : rf24;
-  assign \$513  = chosen[0] ? rf23 : rf14;
-  assign \$514  = chosen[1] ? \$512  : \$513 ;
-  assign \$515  = chosen[2] ? \$511  : \$514 ;
-  assign \$516  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
-  assign \$518  = rd | wr;
-  assign \$519  = cs & \$518 ;
-  assign \$521  = hold & rd;
-  assign \$524  = hold & wr;
-  assign \$525  = ~ rd;
-  assign \$526  = \$524  & \$525 ;
-  assign \$529  = start_req & busy;
-  assign \$530  = write_start & busy;
-  assign \$531  = ~ irq_clear;
-  assign \$532  = irq_pending & \$531 ;
-  assign \$533  = ~ irq_lines_before;
-  assign \$534  = { err, done } & \$533 ;
-  assign \$535  = \$532  | \$534 ;
-  always @(posedge clk)
-    rom_word <= \$536 ;
-  always @(posedge clk)
-    word <= \$537 ;
-  always @(posedge clk)
-    x_in <= \$538 ;
-  always @(posedge clk)
-    y_in <= \$539 ;
-  always @(posedge clk)
-    z_in <= \$540 ;
-  always @(posedge clk)
-    a_in <= \$541 ;
-  always @(posedge clk)
-    b_in <= \$542 ;
-  always @(posedge clk)
-    c_in <= \$543 ;
-  always @(posedge clk)
-    rf0 <= \$544 ;
-  always @(posedge clk)
-    rf1 <= \$545 ;
-  always @(posedge clk)
-    rf2 <= \$546 ;
-  always @(posedge clk)
-    rf3 <= \$547 ;
-  always @(posedge clk)
-    rf4 <= \$548 ;
-  always @(posedge clk)
-    rf5 <= \$549 ;
-  always @(posedge clk)
-    rf6 <= \$550 ;
-  always @(posedge clk)
-    rf7 <= \$551 ;
-  always @(posedge clk)
-    rf8 <= \$552 ;
-  always @(posedge clk)
-    rf9 <= \$553 ;
-  always @(posedge clk)
-    rf10 <= \$554 ;
-  always @(posedge clk)
-    rf11 <= \$555 ;
-  always @(posedge clk)
-    rf12 <= \$556 ;
-  always @(posedge clk)
-    rf13 <= \$557 ;
-  always @(posedge clk)
-    rf14 <= \$558 ;
-  always @(posedge clk)
-    rf15 <= \$559 ;
-  always @(posedge clk)
-    rf16 <= \$560 ;
-  always @(posedge clk)
-    rf17 <= \$561 ;
-  always @(posedge clk)
-    rf18 <= \$562 ;
-  always @(posedge clk)
-    rf19 <= \$563 ;
-  always @(posedge clk)
-    rf20 <= \$564 ;
-  always @(posedge clk)
-    rf21 <= \$565 ;
-  always @(posedge clk)
-    rf22 <= \$566 ;
-  always @(posedge clk)
-    rf23 <= \$567 ;
-  always @(posedge clk)
-    rf24 <= \$568 ;
-  always @(posedge clk)
-    rf25 <= \$569 ;
-  always @(posedge clk)
-    rf26 <= \$570 ;
-  always @(posedge clk)
-    rf27 <= \$571 ;
-  always @(posedge clk)
-    rf28 <= \$572 ;
-  always @(posedge clk)
-    rf29 <= \$573 ;
-  always @(posedge clk)
-    rf30 <= \$574 ;
-  always @(posedge clk)
-    trace_row <= \$575 ;
-  always @(posedge clk)
-    bmax0 <= \$576 ;
-  always @(posedge clk)
-    bmax1 <= \$577 ;
-  always @(posedge clk)
-    bmax2 <= \$578 ;
-  always @(posedge clk)
-    bmax3 <= \$579 ;
-  always @(posedge clk)
-    bmax4 <= \$580 ;
-  always @(posedge clk)
-    bmax5 <= \$581 ;
-  always @(posedge clk)
-    bmax6 <= \$582 ;
-  always @(posedge clk)
-    bmax7 <= \$583 ;
-  always @(posedge clk)
-    choose0_d0 <= \$584 ;
-  always @(posedge clk)
-    choose0_i0 <= \$585 ;
-  always @(posedge clk)
-    choose0_f0 <= \$586 ;
-  always @(posedge clk)
-    choose0_d1 <= \$587 ;
-  always @(posedge clk)
-    choose0_i1 <= \$588 ;
-  always @(posedge clk)
-    choose0_f1 <= \$589 ;
-  always @(posedge clk)
-    choose0_d2 <= \$590 ;
-  always @(posedge clk)
-    choose0_i2 <= \$591 ;
-  always @(posedge clk)
-    choose0_f2 <= \$592 ;
-  always @(posedge clk)
-    choose0_d3 <= \$593 ;
-  always @(posedge clk)
-    choose0_i3 <= \$594 ;
-  always @(posedge clk)
-    choose0_f3 <= \$595 ;
-  always @(posedge clk)
-    chosen <= \$596 ;
-  always @(posedge clk)
-    feasible_any <= \$597 ;
-  always @(posedge clk)
-    start_prev <= \$598 ;
-  always @(posedge clk)
-    sclr <= \$599 ;
-  always @(posedge clk)
-    busy <= \$600 ;
-  always @(posedge clk)
-    done <= \$601 ;
-  always @(posedge clk)
-    err <= \$602 ;
-  always @(posedge clk)
-    err_code <= \$603 ;
-  always @(posedge clk)
-    cycles <= \$604 ;
-  always @(posedge clk)
-    cm_step <= \$605 ;
-  always @(posedge clk)
-    flag_shoulder_singular <= \$606 ;
-  always @(posedge clk)
-    flag_wrist_singular <= \$607 ;
-  always @(posedge clk)
-    flag_unreachable <= \$608 ;
-  always @(posedge clk)
-    flag_invalid <= \$609 ;
-  always @(posedge clk)
-    flag_out_of_limits <= \$610 ;
-  always @(posedge clk)
-    v_px <= \$611 ;
-  always @(posedge clk)
-    v_py <= \$612 ;
-  always @(posedge clk)
-    v_pz <= \$613 ;
-  always @(posedge clk)
-    v_nx <= \$614 ;
-  always @(posedge clk)
-    v_ny <= \$615 ;
-  always @(posedge clk)
-    v_nz <= \$616 ;
-  always @(posedge clk)
-    v_ox <= \$617 ;
-  always @(posedge clk)
-    v_oy <= \$618 ;
-  always @(posedge clk)
-    v_oz <= \$619 ;
-  always @(posedge clk)
-    v_ax <= \$620 ;
-  always @(posedge clk)
-    v_ay <= \$621 ;
-  always @(posedge clk)
-    v_az <= \$622 ;
-  always @(posedge clk)
-    v_cur1 <= \$623 ;
-  always @(posedge clk)
-    v_cur2 <= \$624 ;
-  always @(posedge clk)
-    v_cur3 <= \$625 ;
-  always @(posedge clk)
-    v_cur4 <= \$626 ;
-  always @(posedge clk)
-    v_cur5 <= \$627 ;
-  always @(posedge clk)
-    v_cur6 <= \$628 ;
-  always @(posedge clk)
-    cm_state <= \$629 ;
-  always @(posedge clk)
-    joint_q1 <= \$630 ;
-  always @(posedge clk)
-    joint_q2 <= \$631 ;
-  always @(posedge clk)
-    joint_q3 <= \$632 ;
-  always @(posedge clk)
-    joint_q4 <= \$633 ;
-  always @(posedge clk)
-    joint_q5 <= \$634 ;
-  always @(posedge clk)
-    joint_q6 <= \$635 ;
-  always @(posedge clk)
-    sol_chosen <= \$636 ;
-  always @(posedge clk)
-    sol_valid <= \$637 ;
-  always @(posedge clk)
-    sol_singular <= \$638 ;
-  always @(posedge clk)
-    sol_limits <= \$639 ;
-  always @(posedge clk)
-    bus_acked <= \$640 ;
-  always @(posedge clk)
-    bus_fault <= \$641 ;
-  always @(posedge clk)
-    gdb_reg <= \$642 ;
-  always @(posedge clk)
-    gdb_from_trace <= \$643 ;
-  always @(posedge clk)
-    bus_err <= \$644 ;
-  always @(posedge clk)
-    irq_enable <= \$645 ;
-  always @(posedge clk)
-    h_px <= \$646 ;
-  always @(posedge clk)
-    h_py <= \$647 ;
-  always @(posedge clk)
-    h_pz <= \$648 ;
-  always @(posedge clk)
-    h_nx <= \$649 ;
-  always @(posedge clk)
-    h_ny <= \$650 ;
-  always @(posedge clk)
-    h_nz <= \$651 ;
-  always @(posedge clk)
-    h_ox <= \$652 ;
-  always @(posedge clk)
-    h_oy <= \$653 ;
-  always @(posedge clk)
-    h_oz <= \$654 ;
-  always @(posedge clk)
-    h_ax <= \$655 ;
-  always @(posedge clk)
-    h_ay <= \$656 ;
-  always @(posedge clk)
-    h_az <= \$657 ;
-  always @(posedge clk)
-    h_cur1 <= \$658 ;
-  always @(posedge clk)
-    h_cur2 <= \$659 ;
-  always @(posedge clk)
-    h_cur3 <= \$660 ;
-  always @(posedge clk)
-    h_cur4 <= \$661 ;
-  always @(posedge clk)
-    h_cur5 <= \$662 ;
-  always @(posedge clk)
-    h_cur6 <= \$663 ;
-  always @(posedge clk)
-    irq_lines_before <= \$664 ;
-  always @(posedge clk)
-    irq_pending <= \$665 ;
-  assign cordic_nd = cm_run & word[0];
-  assign arith_nd = cm_run & word[14];
-  assign \$1  = trace_row + 1'h0;
-  assign wp__en = cm_run & word[56];
-  assign \$2  = 1'h0 + word[56];
-  assign \$3  = trace_row + \$2 [0];
-  assign \wp__en$67  = cm_run & word[63];
-  assign \$4  = 1'h0 + word[56];
-  assign \$5  = \$4  + word[63];
-  assign \$6  = trace_row + \$5 [1:0];
-  assign \wp__en$71  = cm_run & word[70];
-  assign \$7  = 1'h0 + word[56];
-  assign \$8  = \$7  + word[63];
-  assign \$9  = \$8  + word[70];
-  assign \$10  = trace_row + \$9 [1:0];
-  assign \wp__en$75  = cm_run & word[77];
-  assign \$11  = 1'h0 + word[56];
-  assign \$12  = \$11  + word[63];
-  assign \$13  = \$12  + word[70];
-  assign \$14  = \$13  + word[77];
-  assign \$16  = $signed(bmax0) <= $signed(bmax1);
-  assign \$20  = $signed(bmax1) < $signed(bmax0);
-  assign \$24  = $signed(bmax2) <= $signed(bmax3);
-  assign \$28  = $signed(bmax3) < $signed(bmax2);
-  assign \$32  = $signed(bmax4) <= $signed(bmax5);
-  assign \$36  = $signed(bmax5) < $signed(bmax4);
-  assign \$40  = $signed(bmax6) <= $signed(bmax7);
-  assign \$44  = $signed(bmax7) < $signed(bmax6);
-  assign \$47  = ~ choose0_f1;
-  assign \$48  = $signed(choose0_d0) <= $signed(choose0_d1);
-  assign \$49  = \$47  | \$48 ;
-  assign \$50  = ~ choose0_f2;
-  assign \$51  = $signed(choose0_d0) <= $signed(choose0_d2);
-  assign \$52  = \$50  | \$51 ;
-  assign \$53  = ~ choose0_f3;
-  assign \$54  = $signed(choose0_d0) <= $signed(choose0_d3);
-  assign \$55  = \$53  | \$54 ;
-  assign \$56  = & { \$55 , \$52 , \$49  };
-  assign \choose_win0$95  = choose0_f0 & \$56 ;
-  assign \$57  = ~ choose0_f0;
-  assign \$58  = $signed(choose0_d1) < $signed(choose0_d0);
-  assign \$59  = \$57  | \$58 ;
-  assign \$60  = ~ choose0_f2;
-  assign \$61  = $signed(choose0_d1) <= $signed(choose0_d2);
-  assign \$62  = \$60  | \$61 ;
-  assign \$63  = ~ choose0_f3;
-  assign \$64  = $signed(choose0_d1) <= $signed(choose0_d3);
-  assign \$65  = \$63  | \$64 ;
-  assign \$66  = & { \$65 , \$62 , \$59  };
-  assign \choose_win1$104  = choose0_f1 & \$66 ;
-  assign \$67  = ~ choose0_f0;
-  assign \$68  = $signed(choose0_d2) < $signed(choose0_d0);
-  assign \$69  = \$67  | \$68 ;
-  assign \$70  = ~ choose0_f1;
-  assign \$71  = $signed(choose0_d2) < $signed(choose0_d1);
-  assign \$72  = \$70  | \$71 ;
-  assign \$73  = ~ choose0_f3;
-  assign \$74  = $signed(choose0_d2) <= $signed(choose0_d3);
-  assign \$75  = \$73  | \$74 ;
-  assign \$76  = & { \$75 , \$72 , \$69  };
-  assign choose_win2 = choose0_f2 & \$76 ;
-  assign \$77  = ~ choose0_f0;
-  assign \$78  = $signed(choose0_d3) < $signed(choose0_d0);
-  assign \$79  = \$77  | \$78 ;
-  assign \$80  = ~ choose0_f1;
-  assign \$81  = $signed(choose0_d3) < $signed(choose0_d1);
-  assign \$82  = \$80  | \$81 ;
-  assign \$83  = ~ choose0_f2;
-  assign \$84  = $signed(choose0_d3) < $signed(choose0_d2);
-  assign \$85  = \$83  | \$84 ;
-  assign \$86  = & { \$85 , \$82 , \$79  };
-  assign choose_win3 = choose0_f3 & \$86 ;
-  assign \$87  = ~ start_prev;
-  assign \$88  = start & \$87 ;
-  assign start_req = \$88  | write_start;
-  assign \$89  = cm_step + 1'h1;
-  assign \$90  = \$89  + 1'h1;
-  assign \$91  = rd | wr;
-  assign \$92  = cs & \$91 ;
-  assign \$93  = ~ bus_acked;
-  assign hold = \$92  & \$93 ;
-  assign \$95  = 1'h0 + \$94 ;
-  assign \$97  = \$95  + \$96 ;
-  assign \$99  = \$97  + \$98 ;
-  assign \$101  = \$99  + \$100 ;
-  assign \$103  = \$101  + \$102 ;
-  assign \$105  = \$103  + \$104 ;
-  assign \$107  = \$105  + \$106 ;
-  assign \$109  = \$107  + \$108 ;
-  assign \$111  = \$109  + \$110 ;
-  assign \$112  = gab - 9'h100;
-  assign \$114  = \$113  | \rp__data$138 ;
-  assign \$115  = \$114  | \rp__data$139 ;
-  assign \$116  = \$115  | \rp__data$140 ;
-  assign gdb_r = gdb_from_trace ? \$116  : gdb_reg;
-  assign \$117  = hold & rd;
-  assign \$120  = hold & wr;
-  assign \$121  = ~ rd;
-  assign \$122  = \$120  & \$121 ;
-  assign \$125  = irq_pending & irq_enable;
-  assign irq = | \$125 ;
-  assign \$126  = ! cm_state;
-  assign \$127  = cm_state == 1'h1;
-  assign \$128  = cm_state == 2'h2;
-  assign \$129  = cm_state == 2'h3;
-  assign \$130  = cm_state == 3'h4;
-  assign \$131  = word[2] ? 16'h1ccd : cordic_x_out;
-  assign \$132  = word[3] ? 16'h0000 : \$131 ;
-  assign \$133  = word[4] ? 16'h0000 : \$132 ;
-  assign \$134  = word[2] ? arith_r_out : rf23;
-  assign \$135  = word[2] ? rf19 : rf15;
-  assign \$136  = word[3] ? \$134  : \$135 ;
-  assign \$137  = word[2] ? rf11 : rf10;
-  assign \$138  = word[2] ? rf8 : rf2;
-  assign \$139  = word[3] ? \$137  : \$138 ;
-  assign \$140  = word[4] ? \$136  : \$139 ;
-  assign \$141  = word[5] ? \$133  : \$140 ;
-  assign \$142  = word[7] ? 16'h0000 : cordic_x_out;
-  assign \$143  = word[8] ? 16'h0000 : \$142 ;
-  assign \$144  = word[9] ? 16'h0000 : \$143 ;
-  assign \$145  = word[7] ? arith_r_out : rf19;
-  assign \$146  = word[7] ? rf18 : rf17;
-  assign \$147  = word[8] ? \$145  : \$146 ;
-  assign \$148  = word[7] ? rf16 : rf15;
-  assign \$149  = word[7] ? rf2 : rf0;
-  assign \$150  = word[8] ? \$148  : \$149 ;
-  assign \$151  = word[9] ? \$147  : \$150 ;
-  assign \$152  = word[10] ? \$144  : \$151 ;
-  assign \$155  = word[11] ? arith_r_out : rf19;
-  assign \$156  = word[11] ? rf5 : rf2;
-  assign \$157  = word[12] ? \$155  : \$156 ;
-  assign \$158  = word[13] ? 16'h0000 : \$157 ;
-  assign \$164  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$165  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$166  = word[16] ? \$164  : \$165 ;
-  assign \$167  = word[15] ? cordic_z_out : cordic_x_out;
-  assign \$168  = word[15] ? arith_r_out : rf29;
-  assign \$169  = word[16] ? \$167  : \$168 ;
-  assign \$170  = word[17] ? \$166  : \$169 ;
-  assign \$171  = word[15] ? rf28 : rf27;
-  assign \$172  = word[15] ? rf26 : rf25;
-  assign \$173  = word[16] ? \$171  : \$172 ;
-  assign \$174  = word[15] ? rf24 : rf23;
-  assign \$175  = word[15] ? rf22 : rf21;
-  assign \$176  = word[16] ? \$174  : \$175 ;
-  assign \$177  = word[17] ? \$173  : \$176 ;
-  assign \$178  = word[18] ? \$170  : \$177 ;
-  assign \$179  = word[15] ? rf17 : rf16;
-  assign \$180  = word[15] ? rf15 : rf14;
-  assign \$181  = word[16] ? \$179  : \$180 ;
-  assign \$182  = word[15] ? rf13 : rf12;
-  assign \$183  = word[15] ? rf11 : rf10;
-  assign \$184  = word[16] ? \$182  : \$183 ;
-  assign \$185  = word[17] ? \$181  : \$184 ;
-  assign \$186  = word[15] ? rf9 : rf7;
-  assign \$187  = word[15] ? rf6 : rf5;
-  assign \$188  = word[16] ? \$186  : \$187 ;
-  assign \$189  = word[15] ? rf4 : rf3;
-  assign \$190  = word[15] ? rf2 : rf0;
-  assign \$191  = word[16] ? \$189  : \$190 ;
-  assign \$192  = word[17] ? \$188  : \$191 ;
-  assign \$193  = word[18] ? \$185  : \$192 ;
-  assign \$194  = word[19] ? \$178  : \$193 ;
-  assign \$195  = word[20] ? 16'h0000 : \$194 ;
-  assign \$198  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$199  = word[27] ? 16'h0000 : \$198 ;
-  assign \$200  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$201  = word[25] ? 16'h3244 : cordic_z_out;
-  assign \$202  = word[26] ? \$200  : \$201 ;
-  assign \$203  = word[25] ? arith_r_out : rf23;
-  assign \$204  = word[25] ? rf22 : rf20;
-  assign \$205  = word[26] ? \$203  : \$204 ;
-  assign \$206  = word[27] ? \$202  : \$205 ;
-  assign \$207  = word[28] ? \$199  : \$206 ;
-  assign \$208  = word[25] ? rf17 : rf16;
-  assign \$209  = word[25] ? rf15 : rf12;
-  assign \$210  = word[26] ? \$208  : \$209 ;
-  assign \$211  = word[25] ? rf11 : rf10;
-  assign \$212  = word[25] ? rf9 : rf8;
-  assign \$213  = word[26] ? \$211  : \$212 ;
-  assign \$214  = word[27] ? \$210  : \$213 ;
-  assign \$215  = word[25] ? rf7 : rf6;
-  assign \$216  = word[25] ? rf5 : rf4;
-  assign \$217  = word[26] ? \$215  : \$216 ;
-  assign \$218  = word[25] ? rf3 : rf2;
-  assign \$219  = word[25] ? rf1 : rf0;
-  assign \$220  = word[26] ? \$218  : \$219 ;
-  assign \$221  = word[27] ? \$217  : \$220 ;
-  assign \$222  = word[28] ? \$214  : \$221 ;
-  assign \$223  = word[29] ? \$207  : \$222 ;
-  assign \$225  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$226  = word[31] ? 16'h0000 : \$225 ;
-  assign \$227  = word[30] ? 16'h1000 : arith_r_out;
-  assign \$228  = word[30] ? rf21 : rf19;
-  assign \$229  = word[31] ? \$227  : \$228 ;
-  assign \$230  = word[32] ? \$226  : \$229 ;
-  assign \$231  = word[30] ? rf18 : rf15;
-  assign \$232  = word[30] ? rf8 : rf5;
-  assign \$233  = word[31] ? \$231  : \$232 ;
-  assign \$234  = word[30] ? rf4 : rf2;
-  assign \$235  = word[30] ? rf1 : rf0;
-  assign \$236  = word[31] ? \$234  : \$235 ;
-  assign \$237  = word[32] ? \$233  : \$236 ;
-  assign \$238  = word[33] ? \$230  : \$237 ;
-  assign \$239  = cm_run & word[78];
-  assign \$240  = ! word[83:79];
-  assign \$241  = \$239  & \$240 ;
-  assign \$242  = cm_run & word[78];
-  assign \$243  = word[83:79] == 1'h1;
-  assign \$244  = \$242  & \$243 ;
-  assign \$245  = cm_run & word[57];
-  assign \$246  = word[62:58] == 2'h2;
-  assign \$247  = \$245  & \$246 ;
-  assign \$248  = cm_run & word[64];
-  assign \$249  = word[69:65] == 2'h2;
-  assign \$250  = \$248  & \$249 ;
-  assign \$251  = cm_run & word[78];
-  assign \$252  = word[83:79] == 2'h2;
-  assign \$253  = \$251  & \$252 ;
-  assign \$254  = cm_run & word[78];
-  assign \$255  = word[83:79] == 2'h3;
-  assign \$256  = \$254  & \$255 ;
-  assign \$257  = cm_run & word[71];
-  assign \$258  = word[76:72] == 3'h4;
-  assign \$259  = \$257  & \$258 ;
-  assign \$260  = cm_run & word[78];
-  assign \$261  = word[83:79] == 3'h4;
-  assign \$262  = \$260  & \$261 ;
-  assign \$263  = cm_run & word[78];
-  assign \$264  = word[83:79] == 3'h5;
-  assign \$265  = \$263  & \$264 ;
-  assign \$266  = cm_run & word[78];
-  assign \$267  = word[83:79] == 3'h6;
-  assign \$268  = \$266  & \$267 ;
-  assign \$269  = cm_run & word[57];
-  assign \$270  = word[62:58] == 3'h7;
-  assign \$271  = \$269  & \$270 ;
-  assign \$272  = cm_run & word[78];
-  assign \$273  = word[83:79] == 3'h7;
-  assign \$274  = \$272  & \$273 ;
-  assign \$275  = cm_run & word[78];
-  assign \$276  = word[83:79] == 4'h8;
-  assign \$277  = \$275  & \$276 ;
-  assign \$278  = cm_run & word[78];
-  assign \$279  = word[83:79] == 4'h9;
-  assign \$280  = \$278  & \$279 ;
-  assign \$281  = cm_run & word[78];
-  assign \$282  = word[83:79] == 4'ha;
-  assign \$283  = \$281  & \$282 ;
-  assign \$284  = cm_run & word[57];
-  assign \$285  = word[62:58] == 4'hb;
-  assign \$286  = \$284  & \$285 ;
-  assign \$287  = cm_run & word[64];
-  assign \$288  = word[69:65] == 4'hb;
-  assign \$289  = \$287  & \$288 ;
-  assign \$290  = cm_run & word[71];
-  assign \$291  = word[76:72] == 4'hb;
-  assign \$292  = \$290  & \$291 ;
-  assign \$293  = cm_run & word[78];
-  assign \$294  = word[83:79] == 4'hb;
-  assign \$295  = \$293  & \$294 ;
-  assign \$296  = cm_run & word[71];
-  assign \$297  = word[76:72] == 4'hc;
-  assign \$298  = \$296  & \$297 ;
-  assign \$299  = cm_run & word[64];
-  assign \$300  = word[69:65] == 4'hd;
-  assign \$301  = \$299  & \$300 ;
-  assign \$302  = cm_run & word[71];
-  assign \$303  = word[76:72] == 4'hd;
-  assign \$304  = \$302  & \$303 ;
-  assign \$305  = cm_run & word[78];
-  assign \$306  = word[83:79] == 4'hd;
-  assign \$307  = \$305  & \$306 ;
-  assign \$308  = cm_run & word[64];
-  assign \$309  = word[69:65] == 4'he;
-  assign \$310  = \$308  & \$309 ;
-  assign \$311  = cm_run & word[78];
-  assign \$312  = word[83:79] == 4'he;
   \ikcordic_top.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
     .c_in(c_in),
     .clk(clk),
-    .err(arith_err),
-    .nd(arith_nd),
-    .op(word[24:21]),
-    .r_out(arith_r_out),
-    .rdy(arith_rdy),
+    .err(arith__err),
+    .nd(\nd$49 ),
+    .op(op),
+    .r_out(arith__r_out),
+    .rdy(arith__rdy),
     .rst(rst),
     .sclr(sclr)
   );
+  \ikcordic_top.cm  cm (
+    .arith__a_in(a_in),
+    .arith__b_in(b_in),
+    .arith__c_in(c_in),
+    .arith__err(arith__err),
+    .arith__nd(\nd$49 ),
+    .arith__op(op),
+    .arith__r_out(arith__r_out),
+    .arith__rdy(arith__rdy),
+    .clk(clk),
+    .cordic__err(cordic__err),
+    .cordic__mode(mode),
+    .cordic__nd(nd),
+    .cordic__ori(ori),
+    .cordic__rdy(cordic__rdy),
+    .cordic__x_in(x_in),
+    .cordic__x_out(cordic__x_out),
+    .cordic__y_in(y_in),
+    .cordic__z_in(z_in),
+    .cordic__z_out(cordic__z_out),
+    .flush(sclr),
+    .local__file__0(local__file__0),
+    .local__file__1(local__file__1),
+    .local__file__10(local__file__10),
+    .local__file__11(local__file__11),
+    .local__file__12(local__file__12),
+    .local__file__13(local__file__13),
+    .local__file__14(local__file__14),
+    .local__file__15(local__file__15),
+    .local__file__16(local__file__16),
+    .local__file__17(local__file__17),
+    .local__file__18(local__file__18),
+    .local__file__19(local__file__19),
+    .local__file__2(local__file__2),
+    .local__file__20(local__file__20),
+    .local__file__21(local__file__21),
+    .local__file__22(local__file__22),
+    .local__file__23(local__file__23),
+    .local__file__24(local__file__24),
+    .local__file__25(local__file__25),
+    .local__file__26(local__file__26),
+    .local__file__27(local__file__27),
+    .local__file__28(local__file__28),
+    .local__file__29(local__file__29),
+    .local__file__3(local__file__3),
+    .local__file__30(local__file__30),
+    .local__file__4(local__file__4),
+    .local__file__5(local__file__5),
+    .local__file__6(local__file__6),
+    .local__file__7(local__file__7),
+    .local__file__8(local__file__8),
+    .local__file__9(local__file__9),
+    .local__latch(local__latch),
+    .local__results__r_out__file_addr(local__results__r_out__file_addr),
+    .local__results__r_out__file_en(local__results__r_out__file_en),
+    .local__results__r_out__trace_addr(local__results__r_out__trace_addr),
+    .local__results__r_out__trace_en(local__results__r_out__trace_en),
+    .local__results__x_out__file_addr(local__results__x_out__file_addr),
+    .local__results__x_out__file_en(local__results__x_out__file_en),
+    .local__results__x_out__trace_addr(local__results__x_out__trace_addr),
+    .local__results__x_out__trace_en(local__results__x_out__trace_en),
+    .local__results__y_out__data(cordic__y_out),
+    .local__results__y_out__file_addr(local__results__y_out__file_addr),
+    .local__results__y_out__file_en(local__results__y_out__file_en),
+    .local__results__y_out__trace_addr(local__results__y_out__trace_addr),
+    .local__results__y_out__trace_en(local__results__y_out__trace_en),
+    .local__results__z_out__file_addr(local__results__z_out__file_addr),
+    .local__results__z_out__file_en(local__results__z_out__file_en),
+    .local__results__z_out__trace_addr(local__results__z_out__trace_addr),
+    .local__results__z_out__trace_en(local__results__z_out__trace_en),
+    .local__start(local__start),
+    .local__status__busy(local__status__busy),
+    .local__status__cycles(local__status__cycles),
+    .local__status__done(done),
+    .local__status__err(err),
+    .local__status__err_code(local__status__err_code),
+    .local__status__invalid(local__status__invalid),
+    .local__status__joints__0(local__status__joints__0),
+    .local__status__joints__1(local__status__joints__1),
+    .local__status__joints__2(local__status__joints__2),
+    .local__status__joints__3(local__status__joints__3),
+    .local__status__joints__4(local__status__joints__4),
+    .local__status__joints__5(local__status__joints__5),
+    .local__status__out_of_limits(local__status__out_of_limits),
+    .local__status__shoulder_singular(local__status__shoulder_singular),
+    .local__status__sol_chosen(local__status__sol_chosen),
+    .local__status__sol_limits(local__status__sol_limits),
+    .local__status__sol_singular(local__status__sol_singular),
+    .local__status__sol_valid(local__status__sol_valid),
+    .local__status__unreachable(local__status__unreachable),
+    .local__status__wrist_singular(local__status__wrist_singular),
+    .rst(rst)
+  );
   \ikcordic_top.cordic  cordic (
     .clk(clk),
-    .err(cordic_err),
-    .mode(word[1]),
-    .nd(cordic_nd),
-    .ori(word[6]),
-    .rdy(cordic_rdy),
+    .err(cordic__err),
+    .mode(mode),
+    .nd(nd),
+    .ori(ori),
+    .rdy(cordic__rdy),
     .rst(rst),
     .sclr(sclr),
     .x_in(x_in),
-    .x_out(cordic_x_out),
+    .x_out(cordic__x_out),
     .y_in(y_in),
-    .y_out(cordic_y_out),
+    .y_out(cordic__y_out),
     .z_in(z_in),
-    .z_out(cordic_z_out)
+    .z_out(cordic__z_out)
   );
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    cm_starting = 1'h0;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            cm_starting = 1'h1;
-          end
-    endcase
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    cm_run = 1'h0;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          cm_run = 1'h1;
-    endcase
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    rom_addr = 8'h01;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          rom_addr = \$90 [7:0];
-    endcase
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    choose_step = 1'h0;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          choose_step = 1'h1;
-      3'h3:
-          choose_step = 1'h1;
-    endcase
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    trace_raddr = \$112 [7:0];
-    if (\$119 ) begin
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            trace_raddr = 8'h20;
-        9'h041:
-            trace_raddr = 8'h1f;
-        9'h042:
-            trace_raddr = 8'h21;
-        9'h043:
-            trace_raddr = 8'h2e;
-        9'h044:
-            trace_raddr = 8'h33;
-        9'h045:
-            trace_raddr = 8'h51;
-        9'h046:
-            trace_raddr = 8'h3b;
-        9'h047:
-            trace_raddr = 8'h5c;
-        9'h048:
-            trace_raddr = 8'h5b;
-        9'h049:
-            trace_raddr = 8'h66;
-        9'h04a:
-            trace_raddr = 8'h7f;
-        9'h050:
-            trace_raddr = 8'h47;
-        9'h051:
-            trace_raddr = 8'h73;
-        9'h052:
-            trace_raddr = 8'h6d;
-        9'h053:
-            trace_raddr = 8'ha2;
-        9'h054:
-            trace_raddr = 8'haf;
-        9'h055:
-            trace_raddr = 8'ha7;
-        9'h058:
-            trace_raddr = 8'h47;
-        9'h059:
-            trace_raddr = 8'h73;
-        9'h05a:
-            trace_raddr = 8'h6d;
-        9'h05b:
-            trace_raddr = 8'ha4;
-        9'h05c:
-            trace_raddr = 8'hb6;
-        9'h05d:
-            trace_raddr = 8'ha9;
-        9'h060:
-            trace_raddr = 8'h47;
-        9'h061:
-            trace_raddr = 8'h74;
-        9'h062:
-            trace_raddr = 8'h70;
-        9'h063:
-            trace_raddr = 8'ha5;
-        9'h064:
-            trace_raddr = 8'hb2;
-        9'h065:
-            trace_raddr = 8'had;
-        9'h068:
-            trace_raddr = 8'h47;
-        9'h069:
-            trace_raddr = 8'h74;
-        9'h06a:
-            trace_raddr = 8'h70;
-        9'h06b:
-            trace_raddr = 8'haa;
-        9'h06c:
-            trace_raddr = 8'hb8;
-        9'h06d:
-            trace_raddr = 8'hae;
-        9'h070:
-            trace_raddr = 8'h5a;
-        9'h071:
-            trace_raddr = 8'h78;
-        9'h072:
-            trace_raddr = 8'h6d;
-        9'h073:
-            trace_raddr = 8'haa;
-        9'h074:
-            trace_raddr = 8'hb2;
-        9'h075:
-            trace_raddr = 8'hb0;
-        9'h078:
-            trace_raddr = 8'h5a;
-        9'h079:
-            trace_raddr = 8'h78;
-        9'h07a:
-            trace_raddr = 8'h6d;
-        9'h07b:
-            trace_raddr = 8'ha5;
-        9'h07c:
-            trace_raddr = 8'hb8;
-        9'h07d:
-            trace_raddr = 8'hb1;
-        9'h080:
-            trace_raddr = 8'h5a;
-        9'h081:
-            trace_raddr = 8'h76;
-        9'h082:
-            trace_raddr = 8'h70;
-        9'h083:
-            trace_raddr = 8'ha4;
-        9'h084:
-            trace_raddr = 8'haf;
-        9'h085:
-            trace_raddr = 8'hab;
-        9'h088:
-            trace_raddr = 8'h5a;
-        9'h089:
-            trace_raddr = 8'h76;
-        9'h08a:
-            trace_raddr = 8'h70;
-        9'h08b:
-            trace_raddr = 8'ha2;
-        9'h08c:
-            trace_raddr = 8'hb6;
-        9'h08d:
-            trace_raddr = 8'hac;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    rp__en = 1'h0;
-    if (\$119 ) begin
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            rp__en = 1'h1;
-        9'h040:
-            rp__en = 1'h1;
-        9'h041:
-            rp__en = 1'h1;
-        9'h042:
-            rp__en = 1'h1;
-        9'h043:
-            rp__en = 1'h1;
-        9'h044:
-            rp__en = 1'h1;
-        9'h045:
-            rp__en = 1'h1;
-        9'h046:
-            rp__en = 1'h1;
-        9'h047:
-            rp__en = 1'h1;
-        9'h048:
-            rp__en = 1'h1;
-        9'h049:
-            rp__en = 1'h1;
-        9'h04a:
-            rp__en = 1'h1;
-        9'h050:
-            rp__en = 1'h1;
-        9'h051:
-            rp__en = 1'h1;
-        9'h052:
-            rp__en = 1'h1;
-        9'h053:
-            rp__en = 1'h1;
-        9'h054:
-            rp__en = 1'h1;
-        9'h055:
-            rp__en = 1'h1;
-        9'h058:
-            rp__en = 1'h1;
-        9'h059:
-            rp__en = 1'h1;
-        9'h05a:
-            rp__en = 1'h1;
-        9'h05b:
-            rp__en = 1'h1;
-        9'h05c:
-            rp__en = 1'h1;
-        9'h05d:
-            rp__en = 1'h1;
-        9'h060:
-            rp__en = 1'h1;
-        9'h061:
-            rp__en = 1'h1;
-        9'h062:
-            rp__en = 1'h1;
-        9'h063:
-            rp__en = 1'h1;
-        9'h064:
-            rp__en = 1'h1;
-        9'h065:
-            rp__en = 1'h1;
-        9'h068:
-            rp__en = 1'h1;
-        9'h069:
-            rp__en = 1'h1;
-        9'h06a:
-            rp__en = 1'h1;
-        9'h06b:
-            rp__en = 1'h1;
-        9'h06c:
-            rp__en = 1'h1;
-        9'h06d:
-            rp__en = 1'h1;
-        9'h070:
-            rp__en = 1'h1;
-        9'h071:
-            rp__en = 1'h1;
-        9'h072:
-            rp__en = 1'h1;
-        9'h073:
-            rp__en = 1'h1;
-        9'h074:
-            rp__en = 1'h1;
-        9'h075:
-            rp__en = 1'h1;
-        9'h078:
-            rp__en = 1'h1;
-        9'h079:
-            rp__en = 1'h1;
-        9'h07a:
-            rp__en = 1'h1;
-        9'h07b:
-            rp__en = 1'h1;
-        9'h07c:
-            rp__en = 1'h1;
-        9'h07d:
-            rp__en = 1'h1;
-        9'h080:
-            rp__en = 1'h1;
-        9'h081:
-            rp__en = 1'h1;
-        9'h082:
-            rp__en = 1'h1;
-        9'h083:
-            rp__en = 1'h1;
-        9'h084:
-            rp__en = 1'h1;
-        9'h085:
-            rp__en = 1'h1;
-        9'h088:
-            rp__en = 1'h1;
-        9'h089:
-            rp__en = 1'h1;
-        9'h08a:
-            rp__en = 1'h1;
-        9'h08b:
-            rp__en = 1'h1;
-        9'h08c:
-            rp__en = 1'h1;
-        9'h08d:
-            rp__en = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    irq_clear = 2'h0;
-    if (\$124 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h009:
-            irq_clear = gdb_w[1:0];
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    write_start = 1'h0;
-    if (\$124 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h004:
-            write_start = gdb_w[0];
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    (* full_case = 1 *)
-    casez (rom_addr)
-      8'h00:
-          \$536  = 92'h0000000000000000a0f2000;
-      8'h01:
-          \$536  = 92'h000000000000000508f6000;
-      8'h02:
-          \$536  = 92'h0000000000000009a8f6000;
-      8'h03:
-          \$536  = 92'h000000000000003b4816000;
-      8'h04:
-          \$536  = 92'h000000000000003b4e26000;
-      8'h05:
-          \$536  = 92'h0006000000a6003264ce000;
-      8'h06:
-          \$536  = 92'h000600000096003b482e01c;
-      8'h07:
-          \$536  = 92'h0002000000b6003a64e6041;
-      8'h08:
-          \$536  = 92'h000e00000002003b4236000;
-      8'h09:
-          \$536  = 92'h0016000000820035c476000;
-      8'h0a:
-          \$536  = 92'h00020000010600280806000;
-      8'h0b:
-          \$536  = 92'h0006000000620035e87e000;
-      8'h0c:
-          \$536  = 92'h001e000000c60039e876000;
-      8'h0d:
-          \$536  = 92'h0096000000720014e676000;
-      8'h0e:
-          \$536  = 92'h00020000061a0028c82e000;
-      8'h0f:
-          \$536  = 92'h00020000011600286816000;
-      8'h10:
-          \$536  = 92'h00020000064a0028e836000;
-      8'h11:
-          \$536  = 92'h00020000067a0028e82e000;
-      8'h12:
-          \$536  = 92'h0026000006aa003b481e000;
-      8'h13:
-          \$536  = 92'h00020000062a00294e46000;
-      8'h14:
-          \$536  = 92'h009e00000126002ec8ce3a4;
-      8'h15:
-          \$536  = 92'h00020000065a0029684e043;
-      8'h16:
-          \$536  = 92'h00020000068a00296846000;
-      8'h17:
-          \$536  = 92'h00a600000032003b4876000;
-      8'h18:
-          \$536  = 92'h00020000063a002b44ce000;
-      8'h19:
-          \$536  = 92'h002600000162000dea06000;
-      8'h1a:
-          \$536  = 92'h00020000066a002b48ce000;
-      8'h1b:
-          \$536  = 92'h002e0000069a0011ea46000;
-      8'h1c:
-          \$536  = 92'h002e0000060200134826000;
-      8'h1d:
-          \$536  = 92'h00020000070a003a6afe000;
-      8'h1e:
-          \$536  = 92'h00ae000006ba003b4246000;
-      8'h1f:
-          \$536  = 92'h00020000072a003a64fe000;
-      8'h20:
-          \$536  = 92'h0002000006ca00296226000;
-      8'h21:
-          \$536  = 92'h002f6c05f75a1b7b08d6000;
-      8'h22:
-          \$536  = 92'h00360000071a0019622e000;
-      8'h23:
-          \$536  = 92'h002e000005f20038a8fe000;
-      8'h24:
-          \$536  = 92'h00020000073a002a622e000;
-      8'h25:
-          \$536  = 92'h00ae000006da00274c86000;
-      8'h26:
-          \$536  = 92'h0036000000e200282a8e000;
-      8'h27:
-          \$536  = 92'h0002000006ea0028ec26000;
-      8'h28:
-          \$536  = 92'h002e0000076a00274886000;
-      8'h29:
-          \$536  = 92'h00020000074a0010aace000;
-      8'h2a:
-          \$536  = 92'h00020000078a003a6cfe000;
-      8'h2b:
-          \$536  = 92'h002e000000f2003b423d884;
-      8'h2c:
-          \$536  = 92'h0002000006fa002b4ecc809;
-      8'h2d:
-          \$536  = 92'h0002000007ba003a6afca8d;
-      8'h2e:
-          \$536  = 92'h00060000077a003b4256001;
-      8'h2f:
-          \$536  = 92'h00160001f79a26faced6320;
-      8'h30:
-          \$536  = 92'h003e00000042003ae636041;
-      8'h31:
-          \$536  = 92'h0006000007ea00084606000;
-      8'h32:
-          \$536  = 92'h0016000007ca003b4c5e000;
-      8'h33:
-          \$536  = 92'h004600000012003b4e66000;
-      8'h34:
-          \$536  = 92'h00ae0000017200386ece000;
-      8'h35:
-          \$536  = 92'h004e00000182003a46ce000;
-      8'h36:
-          \$536  = 92'h00ae000007aa003a4686000;
-      8'h37:
-          \$536  = 92'h004e000000220038663e000;
-      8'h38:
-          \$536  = 92'h005600000052003aa626000;
-      8'h39:
-          \$536  = 92'h0002000001e2002a4e1e000;
-      8'h3a:
-          \$536  = 92'h0002000001c20028681e000;
-      8'h3b:
-          \$536  = 92'h0002000003c20028681e000;
-      8'h3c:
-          \$536  = 92'h0002000003e2002a481e000;
-      8'h3d:
-          \$536  = 92'h001e000005c200084886000;
-      8'h3e:
-          \$536  = 92'h0002000001f2003b4cce000;
-      8'h3f:
-          \$536  = 92'h0002000001d2003b44ce000;
-      8'h40:
-          \$536  = 92'h0002000003d2003b44ce000;
-      8'h41:
-          \$536  = 92'h0002000003f2003b44ce000;
-      8'h42:
-          \$536  = 92'h0006000007da003804fe000;
-      8'h43:
-          \$536  = 92'h001600000202003b4236000;
-      8'h44:
-          \$536  = 92'h00020000021200382426380;
-      8'h45:
-          \$536  = 92'h00160000041200383016041;
-      8'h46:
-          \$536  = 92'h00020258b402367b510609c;
-      8'h47:
-          \$536  = 92'h0002000af7fa326a6002041;
-      8'h48:
-          \$536  = 92'h0006000df882347b4d06000;
-      8'h49:
-          \$536  = 92'h0f0200000812003b4102000;
-      8'h4a:
-          \$536  = 92'hf0036c000932287a80ea000;
-      8'h4b:
-          \$536  = 92'h00000000000000392e8e000;
-      8'h4c:
-          \$536  = 92'h000e0000080a003b5106000;
-      8'h4d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h4e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h4f:
-          \$536  = 92'h004e00000152003920ca000;
-      8'h50:
-          \$536  = 92'h330200000832003b5106000;
-      8'h51:
-          \$536  = 92'h000000000000003b4102000;
-      8'h52:
-          \$536  = 92'h000000000000003b4102000;
-      8'h53:
-          \$536  = 92'h000000000000003b4102000;
-      8'h54:
-          \$536  = 92'hcc02000008c2003b4102000;
-      8'h55:
-          \$536  = 92'h000000000000003b4102000;
-      8'h56:
-          \$536  = 92'h000000000000003b4102000;
-      8'h57:
-          \$536  = 92'h000000000000003b4102000;
-      8'h58:
-          \$536  = 92'h000000000000003b4102000;
-      8'h59:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5a:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5b:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5c:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h5f:
-          \$536  = 92'h00004c000000447a20da000;
-      8'h60:
-          \$536  = 92'h00000000000000388eee000;
-      8'h61:
-          \$536  = 92'h0000cc00000084792ede000;
-      8'h62:
-          \$536  = 92'h00000000000000398eee000;
-      8'h63:
-          \$536  = 92'h00000000000000390e1e000;
-      8'h64:
-          \$536  = 92'h009e0000023200391055900;
-      8'h65:
-          \$536  = 92'h00ae000005d2003910cd18d;
-      8'h66:
-          \$536  = 92'h001600000432003b5105901;
-      8'h67:
-          \$536  = 92'h0046000005e2003900c9219;
-      8'h68:
-          \$536  = 92'h030200000822003b510418d;
-      8'h69:
-          \$536  = 92'h0c02000008b2003b4100219;
-      8'h6a:
-          \$536  = 92'hc00200000972003b4102001;
-      8'h6b:
-          \$536  = 92'h000000000000003b4102000;
-      8'h6c:
-          \$536  = 92'h300200000942003b4102000;
-      8'h6d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h6e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h6f:
-          \$536  = 92'h000000000000003b4102000;
-      8'h70:
-          \$536  = 92'h000000000000003b4102000;
-      8'h71:
-          \$536  = 92'h000000000000003b4102000;
-      8'h72:
-          \$536  = 92'h000000000000003b4102000;
-      8'h73:
-          \$536  = 92'h000000000000003b4102000;
-      8'h74:
-          \$536  = 92'h000000000000003b4102000;
-      8'h75:
-          \$536  = 92'h000000000000003b4102000;
-      8'h76:
-          \$536  = 92'h000000000000003b4102000;
-      8'h77:
-          \$536  = 92'h000000000000003b4102000;
-      8'h78:
-          \$536  = 92'h000000000000003b4102000;
-      8'h79:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7a:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7b:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7c:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h7f:
-          \$536  = 92'h0000005810004c7b40d2000;
-      8'h80:
-          \$536  = 92'h000001781000484b44d6000;
-      8'h81:
-          \$536  = 92'h000001f810008c7b4ad6000;
-      8'h82:
-          \$536  = 92'h000001b810004a7b44d6000;
-      8'h83:
-          \$536  = 92'h000002f81000885b44d6000;
-      8'h84:
-          \$536  = 92'h000201d812728a7b4ad629c;
-      8'h85:
-          \$536  = 92'h009e000002d2003b445e041;
-      8'h86:
-          \$536  = 92'h000200000472003b446629c;
-      8'h87:
-          \$536  = 92'h0002000002e2003b45063d5;
-      8'h88:
-          \$536  = 92'h009e000004d2003b4102041;
-      8'h89:
-          \$536  = 92'h0002000004e2003b4102394;
-      8'h8a:
-          \$536  = 92'h0002000002a2003b41023cd;
-      8'h8b:
-          \$536  = 92'h0002000004a2003b41023d9;
-      8'h8c:
-          \$536  = 92'h000000000000003b4102041;
-      8'h8d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h8e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h8f:
-          \$536  = 92'h000000000000003b4102000;
-      8'h90:
-          \$536  = 92'h000000000000003b4102000;
-      8'h91:
-          \$536  = 92'h000000000000003b4102000;
-      8'h92:
-          \$536  = 92'h000000000000003b4102000;
-      8'h93:
-          \$536  = 92'h000000000000003b4102000;
-      8'h94:
-          \$536  = 92'h000000000000003b4102000;
-      8'h95:
-          \$536  = 92'h000000000000003b4102000;
-      8'h96:
-          \$536  = 92'h000000000000003b4102000;
-      8'h97:
-          \$536  = 92'h000000000000003b4102000;
-      8'h98:
-          \$536  = 92'h000000000000003b4102000;
-      8'h99:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9a:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9b:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9c:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9d:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9e:
-          \$536  = 92'h000000000000003b4102000;
-      8'h9f:
-          \$536  = 92'h0000bc001000517b20d2400;
-      8'ha0:
-          \$536  = 92'h000000000000003aa24e041;
-      8'ha1:
-          \$536  = 92'h0000dc001000917b2ed6410;
-      8'ha2:
-          \$536  = 92'h0000040000005e7a02de041;
-      8'ha3:
-          \$536  = 92'h000000000000003aae5e000;
-      8'ha4:
-          \$536  = 92'h0096040002c29e7a0ede000;
-      8'ha5:
-          \$536  = 92'h00770c000322577aaede000;
-      8'ha6:
-          \$536  = 92'h009f1c0004c2977aaede000;
-      8'ha7:
-          \$536  = 92'h000200000302000b4ece000;
-      8'ha8:
-          \$536  = 92'h001600000522001e0a4e000;
-      8'ha9:
-          \$536  = 92'h000200000502001b4cce000;
-      8'haa:
-          \$536  = 92'h007600000332001e0a66000;
-      8'hab:
-          \$536  = 92'h005e0000053200220c5e000;
-      8'hac:
-          \$536  = 92'h007e00000312003aacce000;
-      8'had:
-          \$536  = 92'h006e00000352001dae76000;
-      8'hae:
-          \$536  = 92'h00be00000512003aacce000;
-      8'haf:
-          \$536  = 92'h007e00000362001dae66000;
-      8'hb0:
-          \$536  = 92'h00160000055200220c0e000;
-      8'hb1:
-          \$536  = 92'h008600000342001e6c76000;
-      8'hb2:
-          \$536  = 92'h007600000382001dcc66000;
-      8'hb3:
-          \$536  = 92'h00860000054200224c7e000;
-      8'hb4:
-          \$536  = 92'h00be0000039200224c4e000;
-      8'hb5:
-          \$536  = 92'h008e000005620021cc7e000;
-      8'hb6:
-          \$536  = 92'h005e000003a20021cc4e000;
-      8'hb7:
-          \$536  = 92'h0086000003b2003a0c5e000;
-      8'hb8:
-          \$536  = 92'h00c60000058200395066000;
-      8'hb9:
-          \$536  = 92'h00ce00000592003a106e000;
-      8'hba:
-          \$536  = 92'h00dfac0005a2527a9106000;
-      8'hbb:
-          \$536  = 92'h00e6000005b20038eeae000;
-      8'hbc:
-          \$536  = 92'h8103dc000842927a9106000;
-      8'hbd:
-          \$536  = 92'h01020000086200380eae000;
-      8'hbe:
-          \$536  = 92'h42020000087200395096000;
-      8'hbf:
-          \$536  = 92'h00f600000372003a100e000;
-      8'hc0:
-          \$536  = 92'h4102000008520038f0c6000;
-      8'hc1:
-          \$536  = 92'h003e000005720039509e000;
-      8'hc2:
-          \$536  = 92'h820200000892003a107e000;
-      8'hc3:
-          \$536  = 92'h0202000008a2003810c6000;
-      8'hc4:
-          \$536  = 92'h2402000008d2003950a6000;
-      8'hc5:
-          \$536  = 92'h1402000008e2003950b6000;
-      8'hc6:
-          \$536  = 92'h0402000008f2003950be000;
-      8'hc7:
-          \$536  = 92'h1802000009020039504e000;
-      8'hc8:
-          \$536  = 92'h28020000091200395076000;
-      8'hc9:
-          \$536  = 92'h080200000922003b5106000;
-      8'hca:
-          \$536  = 92'h100200000952003b4102000;
-      8'hcb:
-          \$536  = 92'h200200000962003b4102000;
-      8'hcc:
-          \$536  = 92'h400200000982003b4102000;
-      8'hcd:
-          \$536  = 92'h800200000992003b4102000;
-      default:
-          \$536  = 92'h00000000000000000000000;
-    endcase
-    if (rst) begin
-      \$536  = 92'h00000000000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    (* full_case = 1 *)
-    if (cm_run) begin
-      \$537  = rom_word;
-    end else begin
-      \$537  = 92'h0000000000000000a0f2000;
-    end
-    if (rst) begin
-      \$537  = 92'h00000000000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$538  = \$141 ;
-    if (rst) begin
-      \$538  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$539  = \$152 ;
-    if (rst) begin
-      \$539  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$540  = \$158 ;
-    if (rst) begin
-      \$540  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$541  = \$195 ;
-    if (rst) begin
-      \$541  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$542  = \$223 ;
-    if (rst) begin
-      \$542  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$543  = \$238 ;
-    if (rst) begin
-      \$543  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$544  = rf0;
-    if (\$241 ) begin
-      \$544  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$544  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$544  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$545  = rf1;
-    if (\$244 ) begin
-      \$545  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$545  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$545  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$546  = rf2;
-    if (\$247 ) begin
-      \$546  = cordic_x_out;
-    end
-    if (\$250 ) begin
-      \$546  = cordic_y_out;
-    end
-    if (\$253 ) begin
-      \$546  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$546  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$546  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$547  = rf3;
-    if (\$256 ) begin
-      \$547  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$547  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$547  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$548  = rf4;
-    if (\$259 ) begin
-      \$548  = cordic_z_out;
-    end
-    if (\$262 ) begin
-      \$548  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$548  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$548  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$549  = rf5;
-    if (\$265 ) begin
-      \$549  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$549  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$549  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$550  = rf6;
-    if (\$268 ) begin
-      \$550  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$550  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$550  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$551  = rf7;
-    if (\$271 ) begin
-      \$551  = cordic_x_out;
-    end
-    if (\$274 ) begin
-      \$551  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$551  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$551  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$552  = rf8;
-    if (\$277 ) begin
-      \$552  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$552  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$552  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$553  = rf9;
-    if (\$280 ) begin
-      \$553  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$553  = h_cur5;
-          end
-    endcase
-    if (rst) begin
-      \$553  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$554  = rf10;
-    if (\$283 ) begin
-      \$554  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$554  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$554  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$555  = rf11;
-    if (\$286 ) begin
-      \$555  = cordic_x_out;
-    end
-    if (\$289 ) begin
-      \$555  = cordic_y_out;
-    end
-    if (\$292 ) begin
-      \$555  = cordic_z_out;
-    end
-    if (\$295 ) begin
-      \$555  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$555  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$555  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$556  = rf12;
-    if (\$298 ) begin
-      \$556  = cordic_z_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$556  = h_cur2;
-          end
-    endcase
-    if (rst) begin
-      \$556  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$557  = rf13;
-    if (\$301 ) begin
-      \$557  = cordic_y_out;
-    end
-    if (\$304 ) begin
-      \$557  = cordic_z_out;
-    end
-    if (\$307 ) begin
-      \$557  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$557  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$557  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$558  = rf14;
-    if (\$310 ) begin
-      \$558  = cordic_y_out;
-    end
-    if (\$313 ) begin
-      \$558  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$558  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$558  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$559  = rf15;
-    if (\$316 ) begin
-      \$559  = cordic_y_out;
-    end
-    if (\$319 ) begin
-      \$559  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$559  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$559  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$560  = rf16;
-    if (\$322 ) begin
-      \$560  = cordic_z_out;
-    end
-    if (\$325 ) begin
-      \$560  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$560  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$560  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$561  = rf17;
-    if (\$328 ) begin
-      \$561  = cordic_z_out;
-    end
-    if (\$331 ) begin
-      \$561  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$561  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$561  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$562  = rf18;
-    if (\$334 ) begin
-      \$562  = cordic_y_out;
-    end
-    if (\$337 ) begin
-      \$562  = arith_r_out;
-    end
-    if (rst) begin
-      \$562  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$563  = rf19;
-    if (\$340 ) begin
-      \$563  = arith_r_out;
-    end
-    if (rst) begin
-      \$563  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$564  = rf20;
-    if (\$343 ) begin
-      \$564  = arith_r_out;
-    end
-    if (rst) begin
-      \$564  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$565  = rf21;
-    if (\$346 ) begin
-      \$565  = arith_r_out;
-    end
-    if (rst) begin
-      \$565  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$566  = rf22;
-    if (\$349 ) begin
-      \$566  = cordic_z_out;
-    end
-    if (rst) begin
-      \$566  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$567  = rf23;
-    if (\$352 ) begin
-      \$567  = cordic_x_out;
-    end
-    if (\$355 ) begin
-      \$567  = cordic_y_out;
-    end
-    if (\$358 ) begin
-      \$567  = arith_r_out;
-    end
-    if (rst) begin
-      \$567  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$568  = rf24;
-    if (\$361 ) begin
-      \$568  = arith_r_out;
-    end
-    if (rst) begin
-      \$568  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$569  = rf25;
-    if (\$364 ) begin
-      \$569  = arith_r_out;
-    end
-    if (rst) begin
-      \$569  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$570  = rf26;
-    if (\$367 ) begin
-      \$570  = cordic_z_out;
-    end
-    if (rst) begin
-      \$570  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$571  = rf27;
-    if (\$370 ) begin
-      \$571  = arith_r_out;
-    end
-    if (rst) begin
-      \$571  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$572  = rf28;
-    if (\$373 ) begin
-      \$572  = arith_r_out;
-    end
-    if (rst) begin
-      \$572  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$573  = rf29;
-    if (\$376 ) begin
-      \$573  = cordic_z_out;
-    end
-    if (rst) begin
-      \$573  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$574  = rf30;
-    if (\$379 ) begin
-      \$574  = arith_r_out;
-    end
-    if (rst) begin
-      \$574  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$575  = trace_row;
-    if (cm_run) begin
-      \$575  = \$380 [7:0];
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$575  = 8'h1f;
-          end
-    endcase
-    if (rst) begin
-      \$575  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$576  = bmax0;
-    if (cm_starting) begin
-      \$576  = 16'h0000;
-    end else if (\$383 ) begin
-      \$576  = arith_r_out;
-    end
-    if (rst) begin
-      \$576  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$577  = bmax1;
-    if (cm_starting) begin
-      \$577  = 16'h0000;
-    end else if (\$386 ) begin
-      \$577  = arith_r_out;
-    end
-    if (rst) begin
-      \$577  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$578  = bmax2;
-    if (cm_starting) begin
-      \$578  = 16'h0000;
-    end else if (\$389 ) begin
-      \$578  = arith_r_out;
-    end
-    if (rst) begin
-      \$578  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$579  = bmax3;
-    if (cm_starting) begin
-      \$579  = 16'h0000;
-    end else if (\$392 ) begin
-      \$579  = arith_r_out;
-    end
-    if (rst) begin
-      \$579  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$580  = bmax4;
-    if (cm_starting) begin
-      \$580  = 16'h0000;
-    end else if (\$395 ) begin
-      \$580  = arith_r_out;
-    end
-    if (rst) begin
-      \$580  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$581  = bmax5;
-    if (cm_starting) begin
-      \$581  = 16'h0000;
-    end else if (\$398 ) begin
-      \$581  = arith_r_out;
-    end
-    if (rst) begin
-      \$581  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$582  = bmax6;
-    if (cm_starting) begin
-      \$582  = 16'h0000;
-    end else if (\$401 ) begin
-      \$582  = arith_r_out;
-    end
-    if (rst) begin
-      \$582  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$583  = bmax7;
-    if (cm_starting) begin
-      \$583  = 16'h0000;
-    end else if (\$404 ) begin
-      \$583  = arith_r_out;
-    end
-    if (rst) begin
-      \$583  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$584  = choose0_d0;
-    if (choose_step) begin
-      \$584  = \$407 ;
-    end
-    if (rst) begin
-      \$584  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$585  = choose0_i0;
-    if (choose_step) begin
-      \$585  = \$410 ;
-    end
-    if (rst) begin
-      \$585  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$586  = choose0_f0;
-    if (choose_step) begin
-      \$586  = \$411 ;
-    end
-    if (rst) begin
-      \$586  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$587  = choose0_d1;
-    if (choose_step) begin
-      \$587  = \$414 ;
-    end
-    if (rst) begin
-      \$587  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$588  = choose0_i1;
-    if (choose_step) begin
-      \$588  = \$417 ;
-    end
-    if (rst) begin
-      \$588  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$589  = choose0_f1;
-    if (choose_step) begin
-      \$589  = \$418 ;
-    end
-    if (rst) begin
-      \$589  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$590  = choose0_d2;
-    if (choose_step) begin
-      \$590  = \$421 ;
-    end
-    if (rst) begin
-      \$590  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$591  = choose0_i2;
-    if (choose_step) begin
-      \$591  = \$424 ;
-    end
-    if (rst) begin
-      \$591  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$592  = choose0_f2;
-    if (choose_step) begin
-      \$592  = \$425 ;
-    end
-    if (rst) begin
-      \$592  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$593  = choose0_d3;
-    if (choose_step) begin
-      \$593  = \$428 ;
-    end
-    if (rst) begin
-      \$593  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$594  = choose0_i3;
-    if (choose_step) begin
-      \$594  = \$431 ;
-    end
-    if (rst) begin
-      \$594  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$595  = choose0_f3;
-    if (choose_step) begin
-      \$595  = \$432 ;
-    end
-    if (rst) begin
-      \$595  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$596  = chosen;
-    if (choose_step) begin
-      \$596  = \$439 ;
-    end
-    if (rst) begin
-      \$596  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$597  = feasible_any;
-    if (choose_step) begin
-      \$597  = \$440 ;
-    end
-    if (rst) begin
-      \$597  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$598  = start;
-    if (rst) begin
-      \$598  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$599  = 1'h0;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          if (\$445 ) begin
-            \$599  = 1'h1;
-          end else if (\$452 ) begin
-            \$599  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$599  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$600  = busy;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$600  = 1'h1;
-          end
-      3'h1:
-          if (\$445 ) begin
-            \$600  = 1'h0;
-          end else if (\$452 ) begin
-            \$600  = 1'h0;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          \$600  = 1'h0;
-    endcase
-    if (rst) begin
-      \$600  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$601  = done;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$601  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$601  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$601  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$602  = err;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$602  = 1'h0;
-          end
-      3'h1:
-          if (\$445 ) begin
-            \$602  = 1'h1;
-          end else if (\$452 ) begin
-            \$602  = 1'h1;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$602  = 1'h1;
-          end else if (\$473 ) begin
-            \$602  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$602  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$603  = err_code;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$603  = 16'h0000;
-          end
-      3'h1:
-          if (\$445 ) begin
-            \$603  = 16'h0002;
-          end else if (\$452 ) begin
-            \$603  = { 6'h00, \$469  };
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$603  = 16'h0003;
-          end else if (\$473 ) begin
-            \$603  = 16'h0004;
-          end
-    endcase
-    if (rst) begin
-      \$603  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$604  = cycles;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$604  = 16'h0001;
-          end
-      3'h1:
-          \$604  = \$442 [15:0];
-      3'h2:
-          \$604  = \$470 [15:0];
-      3'h3:
-          \$604  = \$471 [15:0];
-      3'h4:
-          \$604  = \$472 [15:0];
-    endcase
-    if (rst) begin
-      \$604  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$605  = cm_step;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$605  = 8'h00;
-          end
-      3'h1:
-          \$605  = \$441 [7:0];
-    endcase
-    if (rst) begin
-      \$605  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$606  = flag_shoulder_singular;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$606  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$606  = rf6[15];
-          end
-    endcase
-    if (rst) begin
-      \$606  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$607  = flag_wrist_singular;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$607  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$607  = \$516 ;
-          end
-    endcase
-    if (rst) begin
-      \$607  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$608  = flag_unreachable;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$608  = 1'h0;
-          end
-      3'h1:
-          if (\$445 ) begin
-          end else if (\$452 ) begin
-            \$608  = \$458 ;
-          end
-    endcase
-    if (rst) begin
-      \$608  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$609  = flag_invalid;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$609  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$609  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$609  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$610  = flag_out_of_limits;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$610  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-            \$610  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$610  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$611  = v_px;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$611  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$611  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$612  = v_py;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$612  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$612  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$613  = v_pz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$613  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$613  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$614  = v_nx;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$614  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$614  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$615  = v_ny;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$615  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$615  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$616  = v_nz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$616  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$616  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$617  = v_ox;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$617  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$617  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$618  = v_oy;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$618  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$618  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$619  = v_oz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$619  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$619  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$620  = v_ax;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$620  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$620  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$621  = v_ay;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$621  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$621  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$622  = v_az;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$622  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$622  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$623  = v_cur1;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$623  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$623  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$624  = v_cur2;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$624  = h_cur2;
-          end
-    endcase
-    if (rst) begin
-      \$624  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$625  = v_cur3;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$625  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$625  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$626  = v_cur4;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$626  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$626  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$627  = v_cur5;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$627  = h_cur5;
-          end
-    endcase
-    if (rst) begin
-      \$627  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$628  = v_cur6;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$628  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$628  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$629  = cm_state;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$629  = 3'h1;
-          end
-      3'h1:
-          if (\$445 ) begin
-            \$629  = 3'h0;
-          end else if (\$452 ) begin
-            \$629  = 3'h0;
-          end else if (\$453 ) begin
-            \$629  = 3'h2;
-          end
-      3'h2:
-          \$629  = 3'h3;
-      3'h3:
-          \$629  = 3'h4;
-      3'h4:
-          \$629  = 3'h0;
-    endcase
-    if (rst) begin
-      \$629  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$630  = joint_q1;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$630  = \$480 ;
-          end
-    endcase
-    if (rst) begin
-      \$630  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$631  = joint_q2;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$631  = \$487 ;
-          end
-    endcase
-    if (rst) begin
-      \$631  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$632  = joint_q3;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$632  = \$494 ;
-          end
-    endcase
-    if (rst) begin
-      \$632  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$633  = joint_q4;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$633  = \$501 ;
-          end
-    endcase
-    if (rst) begin
-      \$633  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$634  = joint_q5;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$634  = \$508 ;
-          end
-    endcase
-    if (rst) begin
-      \$634  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$635  = joint_q6;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$635  = \$515 ;
-          end
-    endcase
-    if (rst) begin
-      \$635  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$636  = sol_chosen;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$636  = chosen;
-          end
-    endcase
-    if (rst) begin
-      \$636  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$637  = sol_valid;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$637  = 8'hff;
-          end
-    endcase
-    if (rst) begin
-      \$637  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$638  = sol_singular;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$638  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
-          end
-    endcase
-    if (rst) begin
-      \$638  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$639  = sol_limits;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$473 ) begin
-          end else begin
-            \$639  = \$517 ;
-          end
-    endcase
-    if (rst) begin
-      \$639  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$640  = \$519 ;
-    if (rst) begin
-      \$640  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$641  = bus_fault;
-    if (hold) begin
-      \$641  = 1'h0;
-    end
-    if (\$520 ) begin
-      \$641  = 1'h1;
-    end
-    if (\$523 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        9'h050:
-            /* empty */;
-        9'h051:
-            /* empty */;
-        9'h052:
-            /* empty */;
-        9'h053:
-            /* empty */;
-        9'h054:
-            /* empty */;
-        9'h055:
-            /* empty */;
-        9'h058:
-            /* empty */;
-        9'h059:
-            /* empty */;
-        9'h05a:
-            /* empty */;
-        9'h05b:
-            /* empty */;
-        9'h05c:
-            /* empty */;
-        9'h05d:
-            /* empty */;
-        9'h060:
-            /* empty */;
-        9'h061:
-            /* empty */;
-        9'h062:
-            /* empty */;
-        9'h063:
-            /* empty */;
-        9'h064:
-            /* empty */;
-        9'h065:
-            /* empty */;
-        9'h068:
-            /* empty */;
-        9'h069:
-            /* empty */;
-        9'h06a:
-            /* empty */;
-        9'h06b:
-            /* empty */;
-        9'h06c:
-            /* empty */;
-        9'h06d:
-            /* empty */;
-        9'h070:
-            /* empty */;
-        9'h071:
-            /* empty */;
-        9'h072:
-            /* empty */;
-        9'h073:
-            /* empty */;
-        9'h074:
-            /* empty */;
-        9'h075:
-            /* empty */;
-        9'h078:
-            /* empty */;
-        9'h079:
-            /* empty */;
-        9'h07a:
-            /* empty */;
-        9'h07b:
-            /* empty */;
-        9'h07c:
-            /* empty */;
-        9'h07d:
-            /* empty */;
-        9'h080:
-            /* empty */;
-        9'h081:
-            /* empty */;
-        9'h082:
-            /* empty */;
-        9'h083:
-            /* empty */;
-        9'h084:
-            /* empty */;
-        9'h085:
-            /* empty */;
-        9'h088:
-            /* empty */;
-        9'h089:
-            /* empty */;
-        9'h08a:
-            /* empty */;
-        9'h08b:
-            /* empty */;
-        9'h08c:
-            /* empty */;
-        9'h08d:
-            /* empty */;
-        default:
-            \$641  = 1'h1;
-      endcase
-    end
-    if (\$528 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h004:
-            /* empty */;
-        default:
-            \$641  = 1'h1;
-      endcase
-    end
-    if (\$530 ) begin
-      \$641  = 1'h1;
-    end
-    if (rst) begin
-      \$641  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$642  = gdb_reg;
-    if (\$520 ) begin
-      \$642  = 16'h0000;
-    end
-    if (\$523 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            \$642  = 16'h1c0d;
-        9'h001:
-            \$642  = 16'h0001;
-        9'h002:
-            \$642  = 16'h100c;
-        9'h003:
-            \$642  = 16'hf3ad;
-        9'h005:
-            \$642  = \$111 [15:0];
-        9'h006:
-            \$642  = err_code;
-        9'h007:
-            \$642  = cycles;
-        9'h008:
-            \$642  = { 14'h0000, irq_enable };
-        9'h009:
-            \$642  = { 14'h0000, irq_pending };
-        9'h036:
-            \$642  = { 13'h0000, sol_chosen };
-        9'h037:
-            \$642  = { 8'h00, sol_valid };
-        9'h038:
-            \$642  = { 8'h00, sol_singular };
-        9'h039:
-            \$642  = { 8'h00, sol_limits };
-        9'h010:
-            \$642  = h_px;
-        9'h011:
-            \$642  = h_py;
-        9'h012:
-            \$642  = h_pz;
-        9'h013:
-            \$642  = h_nx;
-        9'h014:
-            \$642  = h_ny;
-        9'h015:
-            \$642  = h_nz;
-        9'h016:
-            \$642  = h_ox;
-        9'h017:
-            \$642  = h_oy;
-        9'h018:
-            \$642  = h_oz;
-        9'h019:
-            \$642  = h_ax;
-        9'h01a:
-            \$642  = h_ay;
-        9'h01b:
-            \$642  = h_az;
-        9'h01c:
-            \$642  = h_cur1;
-        9'h01d:
-            \$642  = h_cur2;
-        9'h01e:
-            \$642  = h_cur3;
-        9'h01f:
-            \$642  = h_cur4;
-        9'h020:
-            \$642  = h_cur5;
-        9'h021:
-            \$642  = h_cur6;
-        9'h030:
-            \$642  = joint_q1;
-        9'h031:
-            \$642  = joint_q2;
-        9'h032:
-            \$642  = joint_q3;
-        9'h033:
-            \$642  = joint_q4;
-        9'h034:
-            \$642  = joint_q5;
-        9'h035:
-            \$642  = joint_q6;
-        9'h100:
-            \$642  = v_px;
-        9'h101:
-            \$642  = v_py;
-        9'h102:
-            \$642  = v_pz;
-        9'h103:
-            \$642  = v_nx;
-        9'h104:
-            \$642  = v_ny;
-        9'h105:
-            \$642  = v_nz;
-        9'h106:
-            \$642  = v_ox;
-        9'h107:
-            \$642  = v_oy;
-        9'h108:
-            \$642  = v_oz;
-        9'h109:
-            \$642  = v_ax;
-        9'h10a:
-            \$642  = v_ay;
-        9'h10b:
-            \$642  = v_az;
-        9'h10c:
-            \$642  = v_cur1;
-        9'h10d:
-            \$642  = v_cur2;
-        9'h10e:
-            \$642  = v_cur3;
-        9'h10f:
-            \$642  = v_cur4;
-        9'h110:
-            \$642  = v_cur5;
-        9'h111:
-            \$642  = v_cur6;
-        9'h112:
-            \$642  = 16'h0000;
-        9'h113:
-            \$642  = 16'hf000;
-        9'h114:
-            \$642  = 16'h0733;
-        9'h115:
-            \$642  = 16'hfd1f;
-        9'h116:
-            \$642  = 16'he30a;
-        9'h117:
-            \$642  = 16'h1ccd;
-        9'h118:
-            \$642  = 16'h1000;
-        9'h119:
-            \$642  = 16'h0800;
-        9'h11a:
-            \$642  = 16'hf800;
-        9'h11b:
-            \$642  = 16'h3244;
-        9'h11c:
-            \$642  = 16'h0004;
-        9'h11d:
-            \$642  = 16'h0004;
-        9'h11e:
-            \$642  = 16'h0004;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        9'h050:
-            /* empty */;
-        9'h051:
-            /* empty */;
-        9'h052:
-            /* empty */;
-        9'h053:
-            /* empty */;
-        9'h054:
-            /* empty */;
-        9'h055:
-            /* empty */;
-        9'h058:
-            /* empty */;
-        9'h059:
-            /* empty */;
-        9'h05a:
-            /* empty */;
-        9'h05b:
-            /* empty */;
-        9'h05c:
-            /* empty */;
-        9'h05d:
-            /* empty */;
-        9'h060:
-            /* empty */;
-        9'h061:
-            /* empty */;
-        9'h062:
-            /* empty */;
-        9'h063:
-            /* empty */;
-        9'h064:
-            /* empty */;
-        9'h065:
-            /* empty */;
-        9'h068:
-            /* empty */;
-        9'h069:
-            /* empty */;
-        9'h06a:
-            /* empty */;
-        9'h06b:
-            /* empty */;
-        9'h06c:
-            /* empty */;
-        9'h06d:
-            /* empty */;
-        9'h070:
-            /* empty */;
-        9'h071:
-            /* empty */;
-        9'h072:
-            /* empty */;
-        9'h073:
-            /* empty */;
-        9'h074:
-            /* empty */;
-        9'h075:
-            /* empty */;
-        9'h078:
-            /* empty */;
-        9'h079:
-            /* empty */;
-        9'h07a:
-            /* empty */;
-        9'h07b:
-            /* empty */;
-        9'h07c:
-            /* empty */;
-        9'h07d:
-            /* empty */;
-        9'h080:
-            /* empty */;
-        9'h081:
-            /* empty */;
-        9'h082:
-            /* empty */;
-        9'h083:
-            /* empty */;
-        9'h084:
-            /* empty */;
-        9'h085:
-            /* empty */;
-        9'h088:
-            /* empty */;
-        9'h089:
-            /* empty */;
-        9'h08a:
-            /* empty */;
-        9'h08b:
-            /* empty */;
-        9'h08c:
-            /* empty */;
-        9'h08d:
-            /* empty */;
-        default:
-            \$642  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$642  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$643  = gdb_from_trace;
-    if (\$520 ) begin
-      \$643  = 1'h0;
-    end
-    if (\$523 ) begin
-      \$643  = 1'h0;
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            \$643  = 1'h1;
-        9'h040:
-            \$643  = 1'h1;
-        9'h041:
-            \$643  = 1'h1;
-        9'h042:
-            \$643  = 1'h1;
-        9'h043:
-            \$643  = 1'h1;
-        9'h044:
-            \$643  = 1'h1;
-        9'h045:
-            \$643  = 1'h1;
-        9'h046:
-            \$643  = 1'h1;
-        9'h047:
-            \$643  = 1'h1;
-        9'h048:
-            \$643  = 1'h1;
-        9'h049:
-            \$643  = 1'h1;
-        9'h04a:
-            \$643  = 1'h1;
-        9'h050:
-            \$643  = 1'h1;
-        9'h051:
-            \$643  = 1'h1;
-        9'h052:
-            \$643  = 1'h1;
-        9'h053:
-            \$643  = 1'h1;
-        9'h054:
-            \$643  = 1'h1;
-        9'h055:
-            \$643  = 1'h1;
-        9'h058:
-            \$643  = 1'h1;
-        9'h059:
-            \$643  = 1'h1;
-        9'h05a:
-            \$643  = 1'h1;
-        9'h05b:
-            \$643  = 1'h1;
-        9'h05c:
-            \$643  = 1'h1;
-        9'h05d:
-            \$643  = 1'h1;
-        9'h060:
-            \$643  = 1'h1;
-        9'h061:
-            \$643  = 1'h1;
-        9'h062:
-            \$643  = 1'h1;
-        9'h063:
-            \$643  = 1'h1;
-        9'h064:
-            \$643  = 1'h1;
-        9'h065:
-            \$643  = 1'h1;
-        9'h068:
-            \$643  = 1'h1;
-        9'h069:
-            \$643  = 1'h1;
-        9'h06a:
-            \$643  = 1'h1;
-        9'h06b:
-            \$643  = 1'h1;
-        9'h06c:
-            \$643  = 1'h1;
-        9'h06d:
-            \$643  = 1'h1;
-        9'h070:
-            \$643  = 1'h1;
-        9'h071:
-            \$643  = 1'h1;
-        9'h072:
-            \$643  = 1'h1;
-        9'h073:
-            \$643  = 1'h1;
-        9'h074:
-            \$643  = 1'h1;
-        9'h075:
-            \$643  = 1'h1;
-        9'h078:
-            \$643  = 1'h1;
-        9'h079:
-            \$643  = 1'h1;
-        9'h07a:
-            \$643  = 1'h1;
-        9'h07b:
-            \$643  = 1'h1;
-        9'h07c:
-            \$643  = 1'h1;
-        9'h07d:
-            \$643  = 1'h1;
-        9'h080:
-            \$643  = 1'h1;
-        9'h081:
-            \$643  = 1'h1;
-        9'h082:
-            \$643  = 1'h1;
-        9'h083:
-            \$643  = 1'h1;
-        9'h084:
-            \$643  = 1'h1;
-        9'h085:
-            \$643  = 1'h1;
-        9'h088:
-            \$643  = 1'h1;
-        9'h089:
-            \$643  = 1'h1;
-        9'h08a:
-            \$643  = 1'h1;
-        9'h08b:
-            \$643  = 1'h1;
-        9'h08c:
-            \$643  = 1'h1;
-        9'h08d:
-            \$643  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$643  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$644  = bus_err;
-    if (\$520 ) begin
-      \$644  = 1'h1;
-    end
-    if (\$523 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        9'h050:
-            /* empty */;
-        9'h051:
-            /* empty */;
-        9'h052:
-            /* empty */;
-        9'h053:
-            /* empty */;
-        9'h054:
-            /* empty */;
-        9'h055:
-            /* empty */;
-        9'h058:
-            /* empty */;
-        9'h059:
-            /* empty */;
-        9'h05a:
-            /* empty */;
-        9'h05b:
-            /* empty */;
-        9'h05c:
-            /* empty */;
-        9'h05d:
-            /* empty */;
-        9'h060:
-            /* empty */;
-        9'h061:
-            /* empty */;
-        9'h062:
-            /* empty */;
-        9'h063:
-            /* empty */;
-        9'h064:
-            /* empty */;
-        9'h065:
-            /* empty */;
-        9'h068:
-            /* empty */;
-        9'h069:
-            /* empty */;
-        9'h06a:
-            /* empty */;
-        9'h06b:
-            /* empty */;
-        9'h06c:
-            /* empty */;
-        9'h06d:
-            /* empty */;
-        9'h070:
-            /* empty */;
-        9'h071:
-            /* empty */;
-        9'h072:
-            /* empty */;
-        9'h073:
-            /* empty */;
-        9'h074:
-            /* empty */;
-        9'h075:
-            /* empty */;
-        9'h078:
-            /* empty */;
-        9'h079:
-            /* empty */;
-        9'h07a:
-            /* empty */;
-        9'h07b:
-            /* empty */;
-        9'h07c:
-            /* empty */;
-        9'h07d:
-            /* empty */;
-        9'h080:
-            /* empty */;
-        9'h081:
-            /* empty */;
-        9'h082:
-            /* empty */;
-        9'h083:
-            /* empty */;
-        9'h084:
-            /* empty */;
-        9'h085:
-            /* empty */;
-        9'h088:
-            /* empty */;
-        9'h089:
-            /* empty */;
-        9'h08a:
-            /* empty */;
-        9'h08b:
-            /* empty */;
-        9'h08c:
-            /* empty */;
-        9'h08d:
-            /* empty */;
-        default:
-            \$644  = 1'h1;
-      endcase
-    end
-    if (\$528 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h004:
-            if (gdb_w[1]) begin
-              \$644  = 1'h0;
-            end
-        default:
-            \$644  = 1'h1;
-      endcase
-    end
-    if (\$529 ) begin
-      \$644  = 1'h1;
-    end
-    if (rst) begin
-      \$644  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$645  = irq_enable;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            \$645  = gdb_w[1:0];
-      endcase
-    end
-    if (rst) begin
-      \$645  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$646  = h_px;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            \$646  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$646  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$647  = h_py;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            \$647  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$647  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$648  = h_pz;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            \$648  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$648  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$649  = h_nx;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            \$649  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$649  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$650  = h_ny;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            \$650  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$650  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$651  = h_nz;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            \$651  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$651  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$652  = h_ox;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            \$652  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$652  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$653  = h_oy;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            \$653  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$653  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$654  = h_oz;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            \$654  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$654  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$655  = h_ax;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            \$655  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$655  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$656  = h_ay;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            \$656  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$656  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$657  = h_az;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            \$657  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$657  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$658  = h_cur1;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            \$658  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$658  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$659  = h_cur2;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            \$659  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$659  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$660  = h_cur3;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            \$660  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$660  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$661  = h_cur4;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            \$661  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$661  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$662  = h_cur5;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            \$662  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$662  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$663  = h_cur6;
-    if (\$528 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            \$663  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$663  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$664  = { err, done };
-    if (rst) begin
-      \$664  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$665  = \$535 ;
-    if (rst) begin
-      \$665  = 2'h0;
-    end
-  end
-  assign done_flag = done;
-  assign err_flag = err;
-  assign x_out = cordic_x_out;
-  assign y_out = cordic_y_out;
-  assign z_out = cordic_z_out;
-  assign rdy = cordic_rdy;
-  assign \err$24  = cordic_err;
-  assign r_out = arith_r_out;
-  assign \rdy$28  = arith_rdy;
-  assign \err$30  = arith_err;
+  \ikcordic_top.interrupt  interrupt (
+    .clk(clk),
+    .done(done),
+    .err(err),
+    .irq(irq),
+    .regs__clear(regs__clear),
+    .regs__enable(regs__enable),
+    .regs__pending(irq__pending),
+    .rst(rst)
+  );
+  \ikcordic_top.io  io (
+    .bus__cs(cs),
+    .bus__gab(gab),
+    .bus__gdb_r(gdb_r),
+    .bus__gdb_w(gdb_w),
+    .bus__rd(rd),
+    .bus__wr(wr),
+    .bus_first(hold),
+    .clk(clk),
+    .irq__clear(regs__clear),
+    .irq__enable(regs__enable),
+    .irq__pending(irq__pending),
+    .local__file__0(local__file__0),
+    .local__file__1(local__file__1),
+    .local__file__10(local__file__10),
+    .local__file__11(local__file__11),
+    .local__file__12(local__file__12),
+    .local__file__13(local__file__13),
+    .local__file__14(local__file__14),
+    .local__file__15(local__file__15),
+    .local__file__16(local__file__16),
+    .local__file__17(local__file__17),
+    .local__file__18(local__file__18),
+    .local__file__19(local__file__19),
+    .local__file__2(local__file__2),
+    .local__file__20(local__file__20),
+    .local__file__21(local__file__21),
+    .local__file__22(local__file__22),
+    .local__file__23(local__file__23),
+    .local__file__24(local__file__24),
+    .local__file__25(local__file__25),
+    .local__file__26(local__file__26),
+    .local__file__27(local__file__27),
+    .local__file__28(local__file__28),
+    .local__file__29(local__file__29),
+    .local__file__3(local__file__3),
+    .local__file__30(local__file__30),
+    .local__file__4(local__file__4),
+    .local__file__5(local__file__5),
+    .local__file__6(local__file__6),
+    .local__file__7(local__file__7),
+    .local__file__8(local__file__8),
+    .local__file__9(local__file__9),
+    .local__latch(local__latch),
+    .local__results__r_out__data(arith__r_out),
+    .local__results__r_out__file_addr(local__results__r_out__file_addr),
+    .local__results__r_out__file_en(local__results__r_out__file_en),
+    .local__results__x_out__data(cordic__x_out),
+    .local__results__x_out__file_addr(local__results__x_out__file_addr),
+    .local__results__x_out__file_en(local__results__x_out__file_en),
+    .local__results__y_out__data(cordic__y_out),
+    .local__results__y_out__file_addr(local__results__y_out__file_addr),
+    .local__results__y_out__file_en(local__results__y_out__file_en),
+    .local__results__z_out__data(cordic__z_out),
+    .local__results__z_out__file_addr(local__results__z_out__file_addr),
+    .local__results__z_out__file_en(local__results__z_out__file_en),
+    .local__start(local__start),
+    .local__status__busy(local__status__busy),
+    .local__status__cycles(local__status__cycles),
+    .local__status__done(done),
+    .local__status__err(err),
+    .local__status__err_code(local__status__err_code),
+    .local__status__invalid(local__status__invalid),
+    .local__status__joints__0(local__status__joints__0),
+    .local__status__joints__1(local__status__joints__1),
+    .local__status__joints__2(local__status__joints__2),
+    .local__status__joints__3(local__status__joints__3),
+    .local__status__joints__4(local__status__joints__4),
+    .local__status__joints__5(local__status__joints__5),
+    .local__status__out_of_limits(local__status__out_of_limits),
+    .local__status__shoulder_singular(local__status__shoulder_singular),
+    .local__status__sol_chosen(local__status__sol_chosen),
+    .local__status__sol_limits(local__status__sol_limits),
+    .local__status__sol_singular(local__status__sol_singular),
+    .local__status__sol_valid(local__status__sol_valid),
+    .local__status__unreachable(local__status__unreachable),
+    .local__status__wrist_singular(local__status__wrist_singular),
+    .rst(rst),
+    .start(start),
+    .wp__addr(local__results__x_out__trace_addr),
+    .\wp__addr$118 (local__results__y_out__trace_addr),
+    .\wp__addr$123 (local__results__z_out__trace_addr),
+    .\wp__addr$128 (local__results__r_out__trace_addr),
+    .wp__en(local__results__x_out__trace_en),
+    .\wp__en$120 (local__results__y_out__trace_en),
+    .\wp__en$125 (local__results__z_out__trace_en),
+    .\wp__en$130 (local__results__r_out__trace_en)
+  );
   assign ce = 1'h1;
-  assign flush = sclr;
-  assign nd = cordic_nd;
-  assign cordic_mode = word[1];
-  assign mode = word[1];
-  assign cordic_ori = word[6];
-  assign ori = word[6];
-  assign cordic_x_in = x_in;
-  assign cordic_y_in = y_in;
-  assign cordic_z_in = z_in;
-  assign \ce$48  = 1'h1;
-  assign \sclr$49  = sclr;
-  assign \nd$51  = arith_nd;
-  assign arith_op = word[24:21];
-  assign op = word[24:21];
-  assign arith_a_in = a_in;
-  assign arith_b_in = b_in;
-  assign arith_c_in = c_in;
-  assign wp__addr = \$1 [7:0];
-  assign wp__data = cordic_x_out;
-  assign trace_off_y_out = \$2 [0];
-  assign \wp__addr$66  = \$3 [7:0];
-  assign \wp__data$68  = cordic_y_out;
-  assign trace_off_z_out = \$5 [1:0];
-  assign \wp__addr$70  = \$6 [7:0];
-  assign \wp__data$72  = cordic_z_out;
-  assign trace_off_r_out = \$9 [1:0];
-  assign \wp__addr$74  = \$10 [7:0];
-  assign \wp__data$76  = arith_r_out;
-  assign trace_off_next = \$14 [2:0];
-  assign feasible = 8'hff;
-  assign bus_first = hold;
-  assign status = \$111 [15:0];
-  assign rp__addr = trace_raddr;
-  assign trace_ren = rp__en;
-  assign \rp__addr$129  = trace_raddr;
-  assign \rp__en$130  = rp__en;
-  assign \rp__addr$131  = trace_raddr;
-  assign \rp__en$132  = rp__en;
-  assign \rp__addr$133  = trace_raddr;
-  assign \rp__en$134  = rp__en;
-  assign \word.c_nd  = word[0];
-  assign \word.c_mode  = word[1];
-  assign \word.c_x  = word[5:2];
-  assign \word.c_ori  = word[6];
-  assign \word.c_y  = word[10:7];
-  assign \word.c_z  = word[13:11];
-  assign \word.a_nd  = word[14];
-  assign \word.a_a  = word[20:15];
-  assign \word.a_op  = word[24:21];
-  assign \word.a_b  = word[29:25];
-  assign \word.a_c  = word[33:30];
-  assign \word.c_due  = word[34];
-  assign \word.c_pol  = word[36:35];
-  assign \word.c_node  = word[44:37];
-  assign \word.a_due  = word[45];
-  assign \word.a_pol  = word[47:46];
-  assign \word.a_node  = word[55:48];
-  assign \word.x_out_tr  = word[56];
-  assign \word.x_out_we  = word[57];
-  assign \word.x_out_dst  = word[62:58];
-  assign \word.y_out_tr  = word[63];
-  assign \word.y_out_we  = word[64];
-  assign \word.y_out_dst  = word[69:65];
-  assign \word.z_out_tr  = word[70];
-  assign \word.z_out_we  = word[71];
-  assign \word.z_out_dst  = word[76:72];
-  assign \word.r_out_tr  = word[77];
-  assign \word.r_out_we  = word[78];
-  assign \word.r_out_dst  = word[83:79];
-  assign \word.dist_bm  = word[91:84];
-  assign \rom_word.c_nd  = rom_word[0];
-  assign \rom_word.c_mode  = rom_word[1];
-  assign \rom_word.c_x  = rom_word[5:2];
-  assign \rom_word.c_ori  = rom_word[6];
-  assign \rom_word.c_y  = rom_word[10:7];
-  assign \rom_word.c_z  = rom_word[13:11];
-  assign \rom_word.a_nd  = rom_word[14];
-  assign \rom_word.a_a  = rom_word[20:15];
-  assign \rom_word.a_op  = rom_word[24:21];
-  assign \rom_word.a_b  = rom_word[29:25];
-  assign \rom_word.a_c  = rom_word[33:30];
-  assign \rom_word.c_due  = rom_word[34];
-  assign \rom_word.c_pol  = rom_word[36:35];
-  assign \rom_word.c_node  = rom_word[44:37];
-  assign \rom_word.a_due  = rom_word[45];
-  assign \rom_word.a_pol  = rom_word[47:46];
-  assign \rom_word.a_node  = rom_word[55:48];
-  assign \rom_word.x_out_tr  = rom_word[56];
-  assign \rom_word.x_out_we  = rom_word[57];
-  assign \rom_word.x_out_dst  = rom_word[62:58];
-  assign \rom_word.y_out_tr  = rom_word[63];
-  assign \rom_word.y_out_we  = rom_word[64];
-  assign \rom_word.y_out_dst  = rom_word[69:65];
-  assign \rom_word.z_out_tr  = rom_word[70];
-  assign \rom_word.z_out_we  = rom_word[71];
-  assign \rom_word.z_out_dst  = rom_word[76:72];
-  assign \rom_word.r_out_tr  = rom_word[77];
-  assign \rom_word.r_out_we  = rom_word[78];
-  assign \rom_word.r_out_dst  = rom_word[83:79];
-  assign \rom_word.dist_bm  = rom_word[91:84];
-  assign \$15  = 1'h0;
-  assign \$17  = \$16 ;
-  assign \$18  = \$16 ;
-  assign choose_win0 = \$16 ;
-  assign \$19  = 1'h0;
-  assign \$21  = \$20 ;
-  assign \$22  = \$20 ;
-  assign choose_win1 = \$20 ;
-  assign \$23  = 1'h0;
-  assign \$25  = \$24 ;
-  assign \$26  = \$24 ;
-  assign \choose_win0$83  = \$24 ;
-  assign \$27  = 1'h0;
-  assign \$29  = \$28 ;
-  assign \$30  = \$28 ;
-  assign \choose_win1$86  = \$28 ;
-  assign \$31  = 1'h0;
-  assign \$33  = \$32 ;
-  assign \$34  = \$32 ;
-  assign \choose_win0$87  = \$32 ;
-  assign \$35  = 1'h0;
-  assign \$37  = \$36 ;
-  assign \$38  = \$36 ;
-  assign \choose_win1$90  = \$36 ;
-  assign \$39  = 1'h0;
-  assign \$41  = \$40 ;
-  assign \$42  = \$40 ;
-  assign \choose_win0$91  = \$40 ;
-  assign \$43  = 1'h0;
-  assign \$45  = \$44 ;
-  assign \$46  = \$44 ;
-  assign \choose_win1$94  = \$44 ;
-  assign \$94  = { 15'h0000, busy };
-  assign \$96  = { 14'h0000, done, 1'h0 };
-  assign \$98  = { 13'h0000, err, 2'h0 };
-  assign \$100  = { 8'h00, bus_err, 7'h00 };
-  assign \$102  = { 12'h000, flag_shoulder_singular, 3'h0 };
-  assign \$104  = { 11'h000, flag_wrist_singular, 4'h0 };
-  assign \$106  = { 10'h000, flag_unreachable, 5'h00 };
-  assign \$108  = { 9'h000, flag_invalid, 6'h00 };
-  assign \$110  = { 7'h00, flag_out_of_limits, 8'h00 };
-  assign \$113  = rp__data;
-  assign \$118  = 1'h1;
-  assign \$119  = \$117 ;
-  assign \$123  = 1'h1;
-  assign \$124  = \$122 ;
-  assign \$153  = 16'h0000;
-  assign \$154  = \$153 ;
-  assign \$159  = 16'h0000;
-  assign \$160  = \$159 ;
-  assign \$161  = \$160 ;
-  assign \$162  = \$161 ;
-  assign \$163  = \$162 ;
-  assign \$196  = 16'h0000;
-  assign \$197  = 16'h0004;
-  assign \$224  = 16'h0000;
-  assign \$408  = 3'h0;
-  assign \$410  = \$409 ;
-  assign \$411  = 1'h1;
-  assign \$418  = 1'h1;
-  assign \$425  = 1'h1;
-  assign \$432  = 1'h1;
-  assign \$474  = rf3;
-  assign \$475  = rf3;
-  assign \$476  = \$475 ;
-  assign \$477  = rf5;
-  assign \$478  = rf5;
-  assign \$479  = \$478 ;
-  assign \$481  = rf21;
-  assign \$482  = rf8;
-  assign \$484  = rf12;
-  assign \$485  = rf4;
-  assign \$488  = rf9;
-  assign \$489  = rf22;
-  assign \$491  = rf9;
-  assign \$492  = rf22;
-  assign \$517  = 8'h00;
-  assign \$520  = 1'h0;
-  assign \$522  = 1'h1;
-  assign \$523  = \$521 ;
-  assign \$527  = 1'h1;
-  assign \$528  = \$526 ;
+  assign cordic__ce = 1'h1;
+  assign \err$16  = cordic__err;
+  assign cordic__mode = mode;
+  assign cordic__nd = nd;
+  assign cordic__ori = ori;
+  assign rdy = cordic__rdy;
+  assign cordic__sclr = sclr;
+  assign cordic__x_in = x_in;
+  assign x_out = cordic__x_out;
+  assign cordic__y_in = y_in;
+  assign y_out = cordic__y_out;
+  assign cordic__z_in = z_in;
+  assign z_out = cordic__z_out;
+  assign arith__a_in = a_in;
+  assign arith__b_in = b_in;
+  assign arith__c_in = c_in;
+  assign \ce$45  = 1'h1;
+  assign arith__ce = 1'h1;
+  assign \err$48  = arith__err;
+  assign arith__nd = \nd$49 ;
+  assign arith__op = op;
+  assign r_out = arith__r_out;
+  assign \rdy$56  = arith__rdy;
+  assign \sclr$57  = sclr;
+  assign arith__sclr = sclr;
+  assign \local__file__0$60  = local__file__0;
+  assign \local__file__1$62  = local__file__1;
+  assign \local__file__2$64  = local__file__2;
+  assign \local__file__3$66  = local__file__3;
+  assign \local__file__4$68  = local__file__4;
+  assign \local__file__5$70  = local__file__5;
+  assign \local__file__6$72  = local__file__6;
+  assign \local__file__7$74  = local__file__7;
+  assign \local__file__8$76  = local__file__8;
+  assign \local__file__9$78  = local__file__9;
+  assign \local__file__10$80  = local__file__10;
+  assign \local__file__11$82  = local__file__11;
+  assign \local__file__12$84  = local__file__12;
+  assign \local__file__13$86  = local__file__13;
+  assign \local__file__14$88  = local__file__14;
+  assign \local__file__15$90  = local__file__15;
+  assign \local__file__16$92  = local__file__16;
+  assign \local__file__17$94  = local__file__17;
+  assign \local__file__18$96  = local__file__18;
+  assign \local__file__19$98  = local__file__19;
+  assign \local__file__20$100  = local__file__20;
+  assign \local__file__21$102  = local__file__21;
+  assign \local__file__22$104  = local__file__22;
+  assign \local__file__23$106  = local__file__23;
+  assign \local__file__24$108  = local__file__24;
+  assign \local__file__25$110  = local__file__25;
+  assign \local__file__26$112  = local__file__26;
+  assign \local__file__27$114  = local__file__27;
+  assign \local__file__28$116  = local__file__28;
+  assign \local__file__29$118  = local__file__29;
+  assign \local__file__30$120  = local__file__30;
+  assign \local__latch$122  = local__latch;
+  assign local__results__r_out__data = arith__r_out;
+  assign \local__results__r_out__data$124  = arith__r_out;
+  assign \local__results__r_out__file_addr$126  = local__results__r_out__file_addr;
+  assign \local__results__r_out__file_en$128  = local__results__r_out__file_en;
+  assign \local__results__r_out__trace_addr$130  = local__results__r_out__trace_addr;
+  assign \local__results__r_out__trace_en$132  = local__results__r_out__trace_en;
+  assign local__results__x_out__data = cordic__x_out;
+  assign \local__results__x_out__data$134  = cordic__x_out;
+  assign \local__results__x_out__file_addr$136  = local__results__x_out__file_addr;
+  assign \local__results__x_out__file_en$138  = local__results__x_out__file_en;
+  assign \local__results__x_out__trace_addr$140  = local__results__x_out__trace_addr;
+  assign \local__results__x_out__trace_en$142  = local__results__x_out__trace_en;
+  assign local__results__y_out__data = cordic__y_out;
+  assign \local__results__y_out__data$144  = cordic__y_out;
+  assign \local__results__y_out__file_addr$146  = local__results__y_out__file_addr;
+  assign \local__results__y_out__file_en$148  = local__results__y_out__file_en;
+  assign \local__results__y_out__trace_addr$150  = local__results__y_out__trace_addr;
+  assign \local__results__y_out__trace_en$152  = local__results__y_out__trace_en;
+  assign local__results__z_out__data = cordic__z_out;
+  assign \local__results__z_out__data$154  = cordic__z_out;
+  assign \local__results__z_out__file_addr$156  = local__results__z_out__file_addr;
+  assign \local__results__z_out__file_en$158  = local__results__z_out__file_en;
+  assign \local__results__z_out__trace_addr$160  = local__results__z_out__trace_addr;
+  assign \local__results__z_out__trace_en$162  = local__results__z_out__trace_en;
+  assign \local__start$164  = local__start;
+  assign \local__status__busy$166  = local__status__busy;
+  assign \local__status__cycles$168  = local__status__cycles;
+  assign local__status__done = done;
+  assign \local__status__done$170  = done;
+  assign local__status__err = err;
+  assign \local__status__err$172  = err;
+  assign \local__status__err_code$174  = local__status__err_code;
+  assign \local__status__invalid$176  = local__status__invalid;
+  assign \local__status__joints__0$178  = local__status__joints__0;
+  assign \local__status__joints__1$180  = local__status__joints__1;
+  assign \local__status__joints__2$182  = local__status__joints__2;
+  assign \local__status__joints__3$184  = local__status__joints__3;
+  assign \local__status__joints__4$186  = local__status__joints__4;
+  assign \local__status__joints__5$188  = local__status__joints__5;
+  assign \local__status__out_of_limits$190  = local__status__out_of_limits;
+  assign \local__status__shoulder_singular$192  = local__status__shoulder_singular;
+  assign \local__status__sol_chosen$194  = local__status__sol_chosen;
+  assign \local__status__sol_limits$196  = local__status__sol_limits;
+  assign \local__status__sol_singular$198  = local__status__sol_singular;
+  assign \local__status__sol_valid$200  = local__status__sol_valid;
+  assign \local__status__unreachable$202  = local__status__unreachable;
+  assign \local__status__wrist_singular$204  = local__status__wrist_singular;
+  assign irq__clear = regs__clear;
+  assign irq__enable = regs__enable;
+  assign regs__pending = irq__pending;
+  assign bus__cs = cs;
+  assign bus__gab = gab;
+  assign bus__gdb_r = gdb_r;
+  assign bus__gdb_w = gdb_w;
+  assign bus__hold = hold;
+  assign bus__rd = rd;
+  assign bus__wr = wr;
+  assign \start$218  = start;
+  assign \done$219  = done;
+  assign \err$220  = err;
+  assign \irq$221  = irq;
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy, clk);
-  reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
+module \ikcordic_top.arith (rst, nd, r_out, err, rdy, op, a_in, b_in, c_in, sclr, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$13  = 0;
   input rst;
   wire rst;
   input nd;
   wire nd;
+  output signed [15:0] r_out;
+  reg signed [15:0] r_out = 16'h0000;
+  output err;
+  reg err = 1'h0;
+  output rdy;
+  reg rdy = 1'h0;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -7295,12 +632,6 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
   wire signed [15:0] c_in;
   input sclr;
   wire sclr;
-  output signed [15:0] r_out;
-  reg signed [15:0] r_out = 16'h0000;
-  output err;
-  reg err = 1'h0;
-  output rdy;
-  reg rdy = 1'h0;
   input clk;
   wire clk;
   wire [15:0] \$1 ;
@@ -7577,7 +908,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
   assign \$auto$rtlil.cc:3197:Not$8  = ~ { \$32 [14:13], \$32 [10], \$32 [7], \$32 [3], \$32 [0] };
   assign \$auto$rtlil.cc:3197:Not$10  = ~ { \$42 [18:16], \$42 [14:13], \$42 [11], \$42 [8], \$42 [5:4], \$42 [2] };
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     q_other = 17'h00000;
     casez (s0_op)
       4'h0:
@@ -7597,7 +928,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     known = 1'h0;
     casez (s0_op)
       4'h0:
@@ -7619,7 +950,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (\$77 ) begin
       r_next = 16'h7fff;
@@ -7630,7 +961,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     over = 1'h0;
     if (\$77 ) begin
       over = 1'h1;
@@ -7639,7 +970,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$99  = s0_op;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7654,7 +985,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$100  = s0_a;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7669,7 +1000,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$101  = s0_b;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7684,7 +1015,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$102  = s0_c;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7699,7 +1030,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$103  = s1_p;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7714,7 +1045,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$104  = s1_q;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7729,7 +1060,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$105  = s1_use_p;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7744,7 +1075,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$106  = s1_neg;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7759,7 +1090,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$107  = s1_bad;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7774,7 +1105,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$108  = s2_sum;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7789,7 +1120,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$109  = s2_bad;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7804,7 +1135,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (sclr) begin
       \$110  = 1'h0;
@@ -7816,7 +1147,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (sclr) begin
       \$111  = 1'h0;
@@ -7828,7 +1159,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (sclr) begin
       \$112  = 1'h0;
@@ -7840,7 +1171,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     \$113  = r_out;
     (* full_case = 1 *)
     if (sclr) begin
@@ -7855,7 +1186,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (sclr) begin
       \$114  = 1'h0;
@@ -7867,7 +1198,7 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (sclr) begin
       \$115  = 1'h0;
@@ -7949,12 +1280,2658 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, err, x_out, y_out, z_out, clk);
+module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data, cordic__z_out
+, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__busy, local__status__done, local__status__err, local__status__err_code
+, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3
+, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24
+, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
+  input rst;
+  wire rst;
+  output cordic__nd;
+  wire cordic__nd;
+  output arith__nd;
+  wire arith__nd;
+  output local__results__x_out__file_en;
+  wire local__results__x_out__file_en;
+  output local__results__y_out__file_en;
+  wire local__results__y_out__file_en;
+  output local__results__z_out__file_en;
+  wire local__results__z_out__file_en;
+  output local__results__r_out__file_en;
+  wire local__results__r_out__file_en;
+  output [7:0] local__results__x_out__trace_addr;
+  wire [7:0] local__results__x_out__trace_addr;
+  output local__results__x_out__trace_en;
+  wire local__results__x_out__trace_en;
+  output [7:0] local__results__y_out__trace_addr;
+  wire [7:0] local__results__y_out__trace_addr;
+  output local__results__y_out__trace_en;
+  wire local__results__y_out__trace_en;
+  output [7:0] local__results__z_out__trace_addr;
+  wire [7:0] local__results__z_out__trace_addr;
+  output local__results__z_out__trace_en;
+  wire local__results__z_out__trace_en;
+  output [7:0] local__results__r_out__trace_addr;
+  wire [7:0] local__results__r_out__trace_addr;
+  output local__results__r_out__trace_en;
+  wire local__results__r_out__trace_en;
+  input local__start;
+  wire local__start;
+  input cordic__rdy;
+  wire cordic__rdy;
+  input cordic__err;
+  wire cordic__err;
+  input signed [15:0] cordic__x_out;
+  wire signed [15:0] cordic__x_out;
+  input signed [15:0] local__results__y_out__data;
+  wire signed [15:0] local__results__y_out__data;
+  input signed [15:0] cordic__z_out;
+  wire signed [15:0] cordic__z_out;
+  input signed [15:0] arith__r_out;
+  wire signed [15:0] arith__r_out;
+  input arith__err;
+  wire arith__err;
+  input arith__rdy;
+  wire arith__rdy;
+  output cordic__mode;
+  wire cordic__mode;
+  output cordic__ori;
+  wire cordic__ori;
+  (* enum_base_type = "Op" *)
+  (* enum_value_0000 = "ADD" *)
+  (* enum_value_0001 = "SUB" *)
+  (* enum_value_0010 = "NEG" *)
+  (* enum_value_0011 = "MUL" *)
+  (* enum_value_0100 = "MAC" *)
+  (* enum_value_0101 = "CNEG" *)
+  (* enum_value_0110 = "SEL" *)
+  (* enum_value_0111 = "ASUB" *)
+  (* enum_value_1000 = "ADIST" *)
+  output [3:0] arith__op;
+  wire [3:0] arith__op;
+  output [4:0] local__results__x_out__file_addr;
+  wire [4:0] local__results__x_out__file_addr;
+  output [4:0] local__results__y_out__file_addr;
+  wire [4:0] local__results__y_out__file_addr;
+  output [4:0] local__results__z_out__file_addr;
+  wire [4:0] local__results__z_out__file_addr;
+  output [4:0] local__results__r_out__file_addr;
+  wire [4:0] local__results__r_out__file_addr;
+  output signed [15:0] cordic__x_in;
+  reg signed [15:0] cordic__x_in = 16'h0000;
+  output signed [15:0] cordic__y_in;
+  reg signed [15:0] cordic__y_in = 16'h0000;
+  output signed [15:0] cordic__z_in;
+  reg signed [15:0] cordic__z_in = 16'h0000;
+  output signed [15:0] arith__a_in;
+  reg signed [15:0] arith__a_in = 16'h0000;
+  output signed [15:0] arith__b_in;
+  reg signed [15:0] arith__b_in = 16'h0000;
+  output signed [15:0] arith__c_in;
+  reg signed [15:0] arith__c_in = 16'h0000;
+  output flush;
+  reg flush = 1'h0;
+  output local__status__busy;
+  reg local__status__busy = 1'h0;
+  output local__status__done;
+  reg local__status__done = 1'h0;
+  output local__status__err;
+  reg local__status__err = 1'h0;
+  output [15:0] local__status__err_code;
+  reg [15:0] local__status__err_code = 16'h0000;
+  output [15:0] local__status__cycles;
+  reg [15:0] local__status__cycles = 16'h0000;
+  output local__status__shoulder_singular;
+  reg local__status__shoulder_singular = 1'h0;
+  output local__status__wrist_singular;
+  reg local__status__wrist_singular = 1'h0;
+  output local__status__unreachable;
+  reg local__status__unreachable = 1'h0;
+  output local__status__invalid;
+  reg local__status__invalid = 1'h0;
+  output local__status__out_of_limits;
+  reg local__status__out_of_limits = 1'h0;
+  output signed [15:0] local__status__joints__0;
+  reg signed [15:0] local__status__joints__0 = 16'h0000;
+  output signed [15:0] local__status__joints__1;
+  reg signed [15:0] local__status__joints__1 = 16'h0000;
+  output signed [15:0] local__status__joints__2;
+  reg signed [15:0] local__status__joints__2 = 16'h0000;
+  output signed [15:0] local__status__joints__3;
+  reg signed [15:0] local__status__joints__3 = 16'h0000;
+  output signed [15:0] local__status__joints__4;
+  reg signed [15:0] local__status__joints__4 = 16'h0000;
+  output signed [15:0] local__status__joints__5;
+  reg signed [15:0] local__status__joints__5 = 16'h0000;
+  output [2:0] local__status__sol_chosen;
+  reg [2:0] local__status__sol_chosen = 3'h0;
+  output [7:0] local__status__sol_valid;
+  reg [7:0] local__status__sol_valid = 8'h00;
+  output [7:0] local__status__sol_singular;
+  reg [7:0] local__status__sol_singular = 8'h00;
+  output [7:0] local__status__sol_limits;
+  reg [7:0] local__status__sol_limits = 8'h00;
+  output local__latch;
+  reg local__latch;
+  input signed [15:0] local__file__0;
+  wire signed [15:0] local__file__0;
+  input signed [15:0] local__file__1;
+  wire signed [15:0] local__file__1;
+  input signed [15:0] local__file__2;
+  wire signed [15:0] local__file__2;
+  input signed [15:0] local__file__3;
+  wire signed [15:0] local__file__3;
+  input signed [15:0] local__file__4;
+  wire signed [15:0] local__file__4;
+  input signed [15:0] local__file__5;
+  wire signed [15:0] local__file__5;
+  input signed [15:0] local__file__6;
+  wire signed [15:0] local__file__6;
+  input signed [15:0] local__file__7;
+  wire signed [15:0] local__file__7;
+  input signed [15:0] local__file__8;
+  wire signed [15:0] local__file__8;
+  input signed [15:0] local__file__9;
+  wire signed [15:0] local__file__9;
+  input signed [15:0] local__file__10;
+  wire signed [15:0] local__file__10;
+  input signed [15:0] local__file__11;
+  wire signed [15:0] local__file__11;
+  input signed [15:0] local__file__12;
+  wire signed [15:0] local__file__12;
+  input signed [15:0] local__file__13;
+  wire signed [15:0] local__file__13;
+  input signed [15:0] local__file__14;
+  wire signed [15:0] local__file__14;
+  input signed [15:0] local__file__15;
+  wire signed [15:0] local__file__15;
+  input signed [15:0] local__file__16;
+  wire signed [15:0] local__file__16;
+  input signed [15:0] local__file__17;
+  wire signed [15:0] local__file__17;
+  input signed [15:0] local__file__18;
+  wire signed [15:0] local__file__18;
+  input signed [15:0] local__file__19;
+  wire signed [15:0] local__file__19;
+  input signed [15:0] local__file__20;
+  wire signed [15:0] local__file__20;
+  input signed [15:0] local__file__21;
+  wire signed [15:0] local__file__21;
+  input signed [15:0] local__file__22;
+  wire signed [15:0] local__file__22;
+  input signed [15:0] local__file__23;
+  wire signed [15:0] local__file__23;
+  input signed [15:0] local__file__24;
+  wire signed [15:0] local__file__24;
+  input signed [15:0] local__file__25;
+  wire signed [15:0] local__file__25;
+  input signed [15:0] local__file__26;
+  wire signed [15:0] local__file__26;
+  input signed [15:0] local__file__27;
+  wire signed [15:0] local__file__27;
+  input signed [15:0] local__file__28;
+  wire signed [15:0] local__file__28;
+  input signed [15:0] local__file__29;
+  wire signed [15:0] local__file__29;
+  input signed [15:0] local__file__30;
+  wire signed [15:0] local__file__30;
+  input clk;
+  wire clk;
+  wire [15:0] \$1 ;
+  wire [15:0] \$10 ;
+  wire [15:0] \$100 ;
+  wire [15:0] \$101 ;
+  wire [15:0] \$102 ;
+  wire [15:0] \$103 ;
+  wire [15:0] \$104 ;
+  wire [15:0] \$105 ;
+  wire [15:0] \$106 ;
+  wire [15:0] \$107 ;
+  wire [15:0] \$108 ;
+  wire [8:0] \$109 ;
+  wire [15:0] \$11 ;
+  wire [8:0] \$110 ;
+  wire [16:0] \$111 ;
+  wire \$112 ;
+  wire \$113 ;
+  wire \$114 ;
+  wire \$115 ;
+  wire \$116 ;
+  wire \$117 ;
+  wire \$118 ;
+  wire \$119 ;
+  wire [15:0] \$12 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire \$123 ;
+  wire \$124 ;
+  wire \$125 ;
+  wire [1:0] \$126 ;
+  wire \$127 ;
+  wire \$128 ;
+  wire \$129 ;
+  wire [15:0] \$13 ;
+  wire \$130 ;
+  wire [1:0] \$131 ;
+  wire \$132 ;
+  wire \$133 ;
+  wire \$134 ;
+  wire \$135 ;
+  wire [7:0] \$136 ;
+  wire [9:0] \$137 ;
+  wire [9:0] \$138 ;
+  wire [16:0] \$139 ;
+  wire [15:0] \$14 ;
+  wire [16:0] \$140 ;
+  wire [16:0] \$141 ;
+  wire \$142 ;
+  wire [15:0] \$143 ;
+  wire [15:0] \$144 ;
+  wire [15:0] \$145 ;
+  wire [15:0] \$146 ;
+  wire [15:0] \$147 ;
+  wire [15:0] \$148 ;
+  wire [15:0] \$149 ;
+  wire [15:0] \$15 ;
+  wire [15:0] \$150 ;
+  wire [15:0] \$151 ;
+  wire [15:0] \$152 ;
+  wire [15:0] \$153 ;
+  wire [15:0] \$154 ;
+  wire [15:0] \$155 ;
+  wire [15:0] \$156 ;
+  wire [15:0] \$157 ;
+  wire [15:0] \$158 ;
+  wire [15:0] \$159 ;
+  wire [15:0] \$16 ;
+  wire [15:0] \$160 ;
+  wire [15:0] \$161 ;
+  wire [15:0] \$162 ;
+  wire [15:0] \$163 ;
+  wire [15:0] \$164 ;
+  wire [15:0] \$165 ;
+  wire [15:0] \$166 ;
+  wire [15:0] \$167 ;
+  wire [15:0] \$168 ;
+  wire [15:0] \$169 ;
+  wire [15:0] \$17 ;
+  wire [15:0] \$170 ;
+  wire [15:0] \$171 ;
+  wire [15:0] \$172 ;
+  wire [15:0] \$173 ;
+  wire [15:0] \$174 ;
+  wire [15:0] \$175 ;
+  wire [15:0] \$176 ;
+  wire [15:0] \$177 ;
+  wire [15:0] \$178 ;
+  wire [15:0] \$179 ;
+  wire [15:0] \$18 ;
+  wire [15:0] \$180 ;
+  wire [15:0] \$181 ;
+  wire [15:0] \$182 ;
+  wire [15:0] \$183 ;
+  wire [15:0] \$184 ;
+  wire \$185 ;
+  wire [7:0] \$186 ;
+  wire [8:0] \$187 ;
+  wire [1:0] \$188 ;
+  wire [8:0] \$189 ;
+  wire [15:0] \$19 ;
+  wire [1:0] \$190 ;
+  wire [2:0] \$191 ;
+  wire [8:0] \$192 ;
+  wire [1:0] \$193 ;
+  wire [2:0] \$194 ;
+  wire [3:0] \$195 ;
+  wire [8:0] \$196 ;
+  wire [1:0] \$197 ;
+  wire [2:0] \$198 ;
+  wire [3:0] \$199 ;
+  wire [15:0] \$2 ;
+  wire [15:0] \$20 ;
+  wire [4:0] \$200 ;
+  wire [8:0] \$201 ;
+  wire [9:0] \$202 ;
+  wire \$203 ;
+  wire \$204 ;
+  wire \$205 ;
+  wire \$206 ;
+  wire \$207 ;
+  reg [91:0] \$208 ;
+  reg [91:0] \$209 ;
+  wire [15:0] \$21 ;
+  reg [15:0] \$210 ;
+  reg [15:0] \$211 ;
+  reg [15:0] \$212 ;
+  reg [15:0] \$213 ;
+  reg [15:0] \$214 ;
+  reg [15:0] \$215 ;
+  reg [7:0] \$216 ;
+  reg \$217 ;
+  reg \$218 ;
+  reg \$219 ;
+  wire [15:0] \$22 ;
+  reg \$220 ;
+  reg [15:0] \$221 ;
+  reg [15:0] \$222 ;
+  reg [7:0] \$223 ;
+  reg \$224 ;
+  reg \$225 ;
+  reg \$226 ;
+  reg \$227 ;
+  reg \$228 ;
+  reg [2:0] \$229 ;
+  wire [15:0] \$23 ;
+  reg [15:0] \$230 ;
+  reg [15:0] \$231 ;
+  reg [15:0] \$232 ;
+  reg [15:0] \$233 ;
+  reg [15:0] \$234 ;
+  reg [15:0] \$235 ;
+  reg [2:0] \$236 ;
+  reg [7:0] \$237 ;
+  reg [7:0] \$238 ;
+  reg [7:0] \$239 ;
+  wire [15:0] \$24 ;
+  wire [15:0] \$25 ;
+  wire [15:0] \$26 ;
+  wire [15:0] \$27 ;
+  wire [15:0] \$28 ;
+  wire [15:0] \$29 ;
+  wire [15:0] \$3 ;
+  wire [15:0] \$30 ;
+  wire [15:0] \$31 ;
+  wire [15:0] \$32 ;
+  wire [15:0] \$33 ;
+  wire [15:0] \$34 ;
+  wire [15:0] \$35 ;
+  wire [15:0] \$36 ;
+  wire [15:0] \$37 ;
+  wire [15:0] \$38 ;
+  wire [15:0] \$39 ;
+  wire [15:0] \$4 ;
+  wire [15:0] \$40 ;
+  wire [15:0] \$41 ;
+  wire [15:0] \$42 ;
+  wire [15:0] \$43 ;
+  wire [15:0] \$44 ;
+  wire [15:0] \$45 ;
+  wire [15:0] \$46 ;
+  wire [15:0] \$47 ;
+  wire [15:0] \$48 ;
+  wire [15:0] \$49 ;
+  wire [15:0] \$5 ;
+  wire [15:0] \$50 ;
+  wire [15:0] \$51 ;
+  wire [15:0] \$52 ;
+  wire [15:0] \$53 ;
+  wire [15:0] \$54 ;
+  wire [15:0] \$55 ;
+  wire [15:0] \$56 ;
+  wire [15:0] \$57 ;
+  wire [15:0] \$58 ;
+  wire [15:0] \$59 ;
+  wire [15:0] \$6 ;
+  wire [15:0] \$60 ;
+  wire [15:0] \$61 ;
+  wire [15:0] \$62 ;
+  wire [15:0] \$63 ;
+  wire [15:0] \$64 ;
+  wire [15:0] \$65 ;
+  wire [15:0] \$66 ;
+  wire [15:0] \$67 ;
+  wire [15:0] \$68 ;
+  wire [15:0] \$69 ;
+  wire [15:0] \$7 ;
+  wire [15:0] \$70 ;
+  wire [15:0] \$71 ;
+  wire [15:0] \$72 ;
+  wire [15:0] \$73 ;
+  wire [15:0] \$74 ;
+  wire [15:0] \$75 ;
+  wire [15:0] \$76 ;
+  wire [15:0] \$77 ;
+  wire [15:0] \$78 ;
+  wire [15:0] \$79 ;
+  wire [15:0] \$8 ;
+  wire [15:0] \$80 ;
+  wire [15:0] \$81 ;
+  wire [15:0] \$82 ;
+  wire [15:0] \$83 ;
+  wire [15:0] \$84 ;
+  wire [15:0] \$85 ;
+  wire [15:0] \$86 ;
+  wire [15:0] \$87 ;
+  wire [15:0] \$88 ;
+  wire [15:0] \$89 ;
+  wire [15:0] \$9 ;
+  wire [15:0] \$90 ;
+  wire [15:0] \$91 ;
+  wire [15:0] \$92 ;
+  wire [15:0] \$93 ;
+  wire [15:0] \$94 ;
+  wire [15:0] \$95 ;
+  wire [15:0] \$96 ;
+  wire [15:0] \$97 ;
+  wire [15:0] \$98 ;
+  wire [15:0] \$99 ;
+  wire any;
+  wire arith__ce;
+  (* init = 1'h0 *)
+  wire arith__sclr;
+  reg clear;
+  wire cordic__ce;
+  (* init = 1'h0 *)
+  wire cordic__sclr;
+  wire signed [15:0] cordic__y_out;
+  wire signed [15:0] dist__0;
+  wire [7:0] feasible;
+  reg [2:0] fsm_state = 3'h0;
+  wire [2:0] index;
+  wire signed [15:0] local__results__r_out__data;
+  wire signed [15:0] local__results__x_out__data;
+  wire signed [15:0] local__results__z_out__data;
+  wire [7:0] mask__0;
+  reg [7:0] rom_addr;
+  reg [91:0] rom_word = 92'h00000000000000000000000;
+  wire [5:0] \rom_word.a_a ;
+  wire [4:0] \rom_word.a_b ;
+  wire [3:0] \rom_word.a_c ;
+  wire \rom_word.a_due ;
+  wire \rom_word.a_nd ;
+  wire [7:0] \rom_word.a_node ;
+  wire [3:0] \rom_word.a_op ;
+  wire [1:0] \rom_word.a_pol ;
+  wire \rom_word.c_due ;
+  wire \rom_word.c_mode ;
+  wire \rom_word.c_nd ;
+  wire [7:0] \rom_word.c_node ;
+  wire \rom_word.c_ori ;
+  wire [1:0] \rom_word.c_pol ;
+  wire [3:0] \rom_word.c_x ;
+  wire [3:0] \rom_word.c_y ;
+  wire [2:0] \rom_word.c_z ;
+  wire [7:0] \rom_word.dist_bm ;
+  wire [4:0] \rom_word.r_out_dst ;
+  wire \rom_word.r_out_tr ;
+  wire \rom_word.r_out_we ;
+  wire [4:0] \rom_word.x_out_dst ;
+  wire \rom_word.x_out_tr ;
+  wire \rom_word.x_out_we ;
+  wire [4:0] \rom_word.y_out_dst ;
+  wire \rom_word.y_out_tr ;
+  wire \rom_word.y_out_we ;
+  wire [4:0] \rom_word.z_out_dst ;
+  wire \rom_word.z_out_tr ;
+  wire \rom_word.z_out_we ;
+  reg run;
+  wire \run$116 ;
+  wire starting;
+  reg [7:0] step = 8'h00;
+  reg \step$119 ;
+  wire [2:0] trace_off_next;
+  wire [1:0] trace_off_r_out;
+  wire [-1:0] trace_off_x_out;
+  wire trace_off_y_out;
+  wire [1:0] trace_off_z_out;
+  reg [7:0] trace_row = 8'h00;
+  reg [91:0] word = 92'h00000000000000000000000;
+  wire [5:0] \word.a_a ;
+  wire [4:0] \word.a_b ;
+  wire [3:0] \word.a_c ;
+  wire \word.a_due ;
+  wire \word.a_nd ;
+  wire [7:0] \word.a_node ;
+  wire [3:0] \word.a_op ;
+  wire [1:0] \word.a_pol ;
+  wire \word.c_due ;
+  wire \word.c_mode ;
+  wire \word.c_nd ;
+  wire [7:0] \word.c_node ;
+  wire \word.c_ori ;
+  wire [1:0] \word.c_pol ;
+  wire [3:0] \word.c_x ;
+  wire [3:0] \word.c_y ;
+  wire [2:0] \word.c_z ;
+  wire [7:0] \word.dist_bm ;
+  wire [4:0] \word.r_out_dst ;
+  wire \word.r_out_tr ;
+  wire \word.r_out_we ;
+  wire [4:0] \word.x_out_dst ;
+  wire \word.x_out_tr ;
+  wire \word.x_out_we ;
+  wire [4:0] \word.y_out_dst ;
+  wire \word.y_out_tr ;
+  wire \word.y_out_we ;
+  wire [4:0] \word.z_out_dst ;
+  wire \word.z_out_tr ;
+  wire \word.z_out_we ;
+  assign \$1  = word[2] ? 16'h1ccd : cordic__x_out;
+  assign \$2  = word[3] ? 16'h0000 : \$1 ;
+  assign \$3  = word[4] ? 16'h0000 : \$2 ;
+  assign \$4  = word[2] ? arith__r_out : local__file__23;
+  assign \$5  = word[2] ? local__file__19 : local__file__15;
+  assign \$6  = word[3] ? \$4  : \$5 ;
+  assign \$7  = word[2] ? local__file__11 : local__file__10;
+  assign \$8  = word[2] ? local__file__8 : local__file__2;
+  assign \$9  = word[3] ? \$7  : \$8 ;
+  assign \$10  = word[4] ? \$6  : \$9 ;
+  assign \$11  = word[5] ? \$3  : \$10 ;
+  assign \$12  = word[7] ? 16'h0000 : cordic__x_out;
+  assign \$13  = word[8] ? 16'h0000 : \$12 ;
+  assign \$14  = word[9] ? 16'h0000 : \$13 ;
+  assign \$15  = word[7] ? arith__r_out : local__file__19;
+  assign \$16  = word[7] ? local__file__18 : local__file__17;
+  assign \$17  = word[8] ? \$15  : \$16 ;
+  assign \$18  = word[7] ? local__file__16 : local__file__15;
+  assign \$19  = word[7] ? local__file__2 : local__file__0;
+  assign \$20  = word[8] ? \$18  : \$19 ;
+  assign \$21  = word[9] ? \$17  : \$20 ;
+  assign \$22  = word[10] ? \$14  : \$21 ;
+  assign \$25  = word[11] ? arith__r_out : local__file__19;
+  assign \$26  = word[11] ? local__file__5 : local__file__2;
+  assign \$27  = word[12] ? \$25  : \$26 ;
+  assign \$28  = word[13] ? 16'h0000 : \$27 ;
+  assign \$34  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$35  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$36  = word[16] ? \$34  : \$35 ;
+  assign \$37  = word[15] ? cordic__z_out : cordic__x_out;
+  assign \$38  = word[15] ? arith__r_out : local__file__29;
+  assign \$39  = word[16] ? \$37  : \$38 ;
+  assign \$40  = word[17] ? \$36  : \$39 ;
+  assign \$41  = word[15] ? local__file__28 : local__file__27;
+  assign \$42  = word[15] ? local__file__26 : local__file__25;
+  assign \$43  = word[16] ? \$41  : \$42 ;
+  assign \$44  = word[15] ? local__file__24 : local__file__23;
+  assign \$45  = word[15] ? local__file__22 : local__file__21;
+  assign \$46  = word[16] ? \$44  : \$45 ;
+  assign \$47  = word[17] ? \$43  : \$46 ;
+  assign \$48  = word[18] ? \$40  : \$47 ;
+  assign \$49  = word[15] ? local__file__17 : local__file__16;
+  assign \$50  = word[15] ? local__file__15 : local__file__14;
+  assign \$51  = word[16] ? \$49  : \$50 ;
+  assign \$52  = word[15] ? local__file__13 : local__file__12;
+  assign \$53  = word[15] ? local__file__11 : local__file__10;
+  assign \$54  = word[16] ? \$52  : \$53 ;
+  assign \$55  = word[17] ? \$51  : \$54 ;
+  assign \$56  = word[15] ? local__file__9 : local__file__7;
+  assign \$57  = word[15] ? local__file__6 : local__file__5;
+  assign \$58  = word[16] ? \$56  : \$57 ;
+  assign \$59  = word[15] ? local__file__4 : local__file__3;
+  assign \$60  = word[15] ? local__file__2 : local__file__0;
+  assign \$61  = word[16] ? \$59  : \$60 ;
+  assign \$62  = word[17] ? \$58  : \$61 ;
+  assign \$63  = word[18] ? \$55  : \$62 ;
+  assign \$64  = word[19] ? \$48  : \$63 ;
+  assign \$65  = word[20] ? 16'h0000 : \$64 ;
+  assign \$68  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$69  = word[27] ? 16'h0000 : \$68 ;
+  assign \$70  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$71  = word[25] ? 16'h3244 : cordic__z_out;
+  assign \$72  = word[26] ? \$70  : \$71 ;
+  assign \$73  = word[25] ? arith__r_out : local__file__23;
+  assign \$74  = word[25] ? local__file__22 : local__file__20;
+  assign \$75  = word[26] ? \$73  : \$74 ;
+  assign \$76  = word[27] ? \$72  : \$75 ;
+  assign \$77  = word[28] ? \$69  : \$76 ;
+  assign \$78  = word[25] ? local__file__17 : local__file__16;
+  assign \$79  = word[25] ? local__file__15 : local__file__12;
+  assign \$80  = word[26] ? \$78  : \$79 ;
+  assign \$81  = word[25] ? local__file__11 : local__file__10;
+  assign \$82  = word[25] ? local__file__9 : local__file__8;
+  assign \$83  = word[26] ? \$81  : \$82 ;
+  assign \$84  = word[27] ? \$80  : \$83 ;
+  assign \$85  = word[25] ? local__file__7 : local__file__6;
+  assign \$86  = word[25] ? local__file__5 : local__file__4;
+  assign \$87  = word[26] ? \$85  : \$86 ;
+  assign \$88  = word[25] ? local__file__3 : local__file__2;
+  assign \$89  = word[25] ? local__file__1 : local__file__0;
+  assign \$90  = word[26] ? \$88  : \$89 ;
+  assign \$91  = word[27] ? \$87  : \$90 ;
+  assign \$92  = word[28] ? \$84  : \$91 ;
+  assign \$93  = word[29] ? \$77  : \$92 ;
+  assign \$95  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$96  = word[31] ? 16'h0000 : \$95 ;
+  assign \$97  = word[30] ? 16'h1000 : arith__r_out;
+  assign \$98  = word[30] ? local__file__21 : local__file__19;
+  assign \$99  = word[31] ? \$97  : \$98 ;
+  assign \$100  = word[32] ? \$96  : \$99 ;
+  assign \$101  = word[30] ? local__file__18 : local__file__15;
+  assign \$102  = word[30] ? local__file__8 : local__file__5;
+  assign \$103  = word[31] ? \$101  : \$102 ;
+  assign \$104  = word[30] ? local__file__4 : local__file__2;
+  assign \$105  = word[30] ? local__file__1 : local__file__0;
+  assign \$106  = word[31] ? \$104  : \$105 ;
+  assign \$107  = word[32] ? \$103  : \$106 ;
+  assign \$108  = word[33] ? \$100  : \$107 ;
+  assign \$109  = trace_row + \$200 [2:0];
+  assign \$110  = step + 1'h1;
+  assign \$111  = local__status__cycles + 1'h1;
+  assign \$112  = word[34] != cordic__rdy;
+  assign \$113  = word[45] != arith__rdy;
+  assign \$114  = \$112  | \$113 ;
+  assign \$115  = word[34] & cordic__err;
+  assign \$116  = word[36:35] != 2'h2;
+  assign \$117  = \$115  & \$116 ;
+  assign \$118  = word[45] & arith__err;
+  assign \$119  = word[47:46] != 2'h2;
+  assign \$120  = \$118  & \$119 ;
+  assign \$121  = \$117  | \$120 ;
+  assign \$122  = step == 8'hcd;
+  assign \$123  = word[34] & cordic__err;
+  assign \$124  = word[36:35] != 2'h2;
+  assign \$125  = \$123  & \$124 ;
+  assign \$126  = \$125  ? word[36:35] : word[47:46];
+  assign \$127  = \$126  == 1'h1;
+  assign \$128  = word[34] & cordic__err;
+  assign \$129  = word[36:35] != 2'h2;
+  assign \$130  = \$128  & \$129 ;
+  assign \$131  = \$130  ? word[36:35] : word[47:46];
+  assign \$132  = \$131  == 1'h1;
+  assign \$133  = word[34] & cordic__err;
+  assign \$134  = word[36:35] != 2'h2;
+  assign \$135  = \$133  & \$134 ;
+  assign \$136  = \$135  ? word[44:37] : word[55:48];
+  assign \$137  = 9'h100 + \$136 ;
+  assign \$138  = \$132  ? 10'h001 : \$137 ;
+  assign \$139  = local__status__cycles + 1'h1;
+  assign \$140  = local__status__cycles + 1'h1;
+  assign \$141  = local__status__cycles + 1'h1;
+  assign \$142  = ~ any;
+  assign \$149  = index[2] ? \$145  : \$148 ;
+  assign \$152  = index[1] ? \$150  : \$151 ;
+  assign \$155  = index[1] ? \$153  : \$154 ;
+  assign \$156  = index[2] ? \$152  : \$155 ;
+  assign \$159  = index[1] ? \$157  : \$158 ;
+  assign \$162  = index[1] ? \$160  : \$161 ;
+  assign \$163  = index[2] ? \$159  : \$162 ;
+  assign \$164  = index[0] ? local__file__13 : local__file__15;
+  assign \$165  = index[0] ? local__file__2 : local__file__17;
+  assign \$166  = index[1] ? \$164  : \$165 ;
+  assign \$167  = index[0] ? local__file__17 : local__file__2;
+  assign \$168  = index[0] ? local__file__15 : local__file__13;
+  assign \$169  = index[1] ? \$167  : \$168 ;
+  assign \$170  = index[2] ? \$166  : \$169 ;
+  assign \$171  = index[0] ? local__file__30 : local__file__26;
+  assign \$172  = index[0] ? local__file__7 : local__file__29;
+  assign \$173  = index[1] ? \$171  : \$172 ;
+  assign \$174  = index[0] ? local__file__7 : local__file__29;
+  assign \$175  = index[0] ? local__file__30 : local__file__26;
+  assign \$176  = index[1] ? \$174  : \$175 ;
+  assign \$177  = index[2] ? \$173  : \$176 ;
+  assign \$178  = index[0] ? local__file__16 : local__file__11;
+  assign \$179  = index[0] ? local__file__28 : local__file__27;
+  assign \$180  = index[1] ? \$178  : \$179 ;
+  assign \$181  = index[0] ? local__file__25 : local__file__24;
+  assign \$182  = index[0] ? local__file__23 : local__file__14;
+  assign \$183  = index[1] ? \$181  : \$182 ;
+  assign \$184  = index[2] ? \$180  : \$183 ;
+  assign \$185  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign cordic__nd = run & word[0];
+  assign arith__nd = run & word[14];
+  assign local__results__x_out__file_en = run & word[57];
+  assign local__results__y_out__file_en = run & word[64];
+  assign local__results__z_out__file_en = run & word[71];
+  assign local__results__r_out__file_en = run & word[78];
+  assign \$187  = trace_row + 1'h0;
+  assign local__results__x_out__trace_en = run & word[56];
+  assign \$188  = 1'h0 + word[56];
+  assign \$189  = trace_row + \$188 [0];
+  assign local__results__y_out__trace_en = run & word[63];
+  assign \$190  = 1'h0 + word[56];
+  assign \$191  = \$190  + word[63];
+  assign \$192  = trace_row + \$191 [1:0];
+  assign local__results__z_out__trace_en = run & word[70];
+  assign \$193  = 1'h0 + word[56];
+  assign \$194  = \$193  + word[63];
+  assign \$195  = \$194  + word[70];
+  assign \$196  = trace_row + \$195 [1:0];
+  assign local__results__r_out__trace_en = run & word[77];
+  assign \$197  = 1'h0 + word[56];
+  assign \$198  = \$197  + word[63];
+  assign \$199  = \$198  + word[70];
+  assign \$200  = \$199  + word[77];
+  assign \$201  = step + 1'h1;
+  assign \$202  = \$201  + 1'h1;
+  assign \$203  = ! fsm_state;
+  assign \$204  = fsm_state == 1'h1;
+  assign \$205  = fsm_state == 2'h2;
+  assign \$206  = fsm_state == 2'h3;
+  assign \$207  = fsm_state == 3'h4;
+  always @(posedge clk)
+    rom_word <= \$208 ;
+  always @(posedge clk)
+    word <= \$209 ;
+  always @(posedge clk)
+    cordic__x_in <= \$210 ;
+  always @(posedge clk)
+    cordic__y_in <= \$211 ;
+  always @(posedge clk)
+    cordic__z_in <= \$212 ;
+  always @(posedge clk)
+    arith__a_in <= \$213 ;
+  always @(posedge clk)
+    arith__b_in <= \$214 ;
+  always @(posedge clk)
+    arith__c_in <= \$215 ;
+  always @(posedge clk)
+    trace_row <= \$216 ;
+  always @(posedge clk)
+    flush <= \$217 ;
+  always @(posedge clk)
+    local__status__busy <= \$218 ;
+  always @(posedge clk)
+    local__status__done <= \$219 ;
+  always @(posedge clk)
+    local__status__err <= \$220 ;
+  always @(posedge clk)
+    local__status__err_code <= \$221 ;
+  always @(posedge clk)
+    local__status__cycles <= \$222 ;
+  always @(posedge clk)
+    step <= \$223 ;
+  always @(posedge clk)
+    local__status__shoulder_singular <= \$224 ;
+  always @(posedge clk)
+    local__status__wrist_singular <= \$225 ;
+  always @(posedge clk)
+    local__status__unreachable <= \$226 ;
+  always @(posedge clk)
+    local__status__invalid <= \$227 ;
+  always @(posedge clk)
+    local__status__out_of_limits <= \$228 ;
+  always @(posedge clk)
+    fsm_state <= \$229 ;
+  always @(posedge clk)
+    local__status__joints__0 <= \$230 ;
+  always @(posedge clk)
+    local__status__joints__1 <= \$231 ;
+  always @(posedge clk)
+    local__status__joints__2 <= \$232 ;
+  always @(posedge clk)
+    local__status__joints__3 <= \$233 ;
+  always @(posedge clk)
+    local__status__joints__4 <= \$234 ;
+  always @(posedge clk)
+    local__status__joints__5 <= \$235 ;
+  always @(posedge clk)
+    local__status__sol_chosen <= \$236 ;
+  always @(posedge clk)
+    local__status__sol_valid <= \$237 ;
+  always @(posedge clk)
+    local__status__sol_singular <= \$238 ;
+  always @(posedge clk)
+    local__status__sol_limits <= \$239 ;
+  \ikcordic_top.cm.chooser  chooser (
+    .any(any),
+    .clear(clear),
+    .clk(clk),
+    .dist__0(arith__r_out),
+    .index(index),
+    .mask__0(word[91:84]),
+    .rst(rst),
+    .run(run),
+    .step(\step$119 )
+  );
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    casez (rom_addr)
+      8'h00:
+          \$208  = 92'h0000000000000000a0f2000;
+      8'h01:
+          \$208  = 92'h000000000000000508f6000;
+      8'h02:
+          \$208  = 92'h0000000000000009a8f6000;
+      8'h03:
+          \$208  = 92'h000000000000003b4816000;
+      8'h04:
+          \$208  = 92'h000000000000003b4e26000;
+      8'h05:
+          \$208  = 92'h0006000000a6003264ce000;
+      8'h06:
+          \$208  = 92'h000600000096003b482e01c;
+      8'h07:
+          \$208  = 92'h0002000000b6003a64e6041;
+      8'h08:
+          \$208  = 92'h000e00000002003b4236000;
+      8'h09:
+          \$208  = 92'h0016000000820035c476000;
+      8'h0a:
+          \$208  = 92'h00020000010600280806000;
+      8'h0b:
+          \$208  = 92'h0006000000620035e87e000;
+      8'h0c:
+          \$208  = 92'h001e000000c60039e876000;
+      8'h0d:
+          \$208  = 92'h0096000000720014e676000;
+      8'h0e:
+          \$208  = 92'h00020000061a0028c82e000;
+      8'h0f:
+          \$208  = 92'h00020000011600286816000;
+      8'h10:
+          \$208  = 92'h00020000064a0028e836000;
+      8'h11:
+          \$208  = 92'h00020000067a0028e82e000;
+      8'h12:
+          \$208  = 92'h0026000006aa003b481e000;
+      8'h13:
+          \$208  = 92'h00020000062a00294e46000;
+      8'h14:
+          \$208  = 92'h009e00000126002ec8ce3a4;
+      8'h15:
+          \$208  = 92'h00020000065a0029684e043;
+      8'h16:
+          \$208  = 92'h00020000068a00296846000;
+      8'h17:
+          \$208  = 92'h00a600000032003b4876000;
+      8'h18:
+          \$208  = 92'h00020000063a002b44ce000;
+      8'h19:
+          \$208  = 92'h002600000162000dea06000;
+      8'h1a:
+          \$208  = 92'h00020000066a002b48ce000;
+      8'h1b:
+          \$208  = 92'h002e0000069a0011ea46000;
+      8'h1c:
+          \$208  = 92'h002e0000060200134826000;
+      8'h1d:
+          \$208  = 92'h00020000070a003a6afe000;
+      8'h1e:
+          \$208  = 92'h00ae000006ba003b4246000;
+      8'h1f:
+          \$208  = 92'h00020000072a003a64fe000;
+      8'h20:
+          \$208  = 92'h0002000006ca00296226000;
+      8'h21:
+          \$208  = 92'h002f6c05f75a1b7b08d6000;
+      8'h22:
+          \$208  = 92'h00360000071a0019622e000;
+      8'h23:
+          \$208  = 92'h002e000005f20038a8fe000;
+      8'h24:
+          \$208  = 92'h00020000073a002a622e000;
+      8'h25:
+          \$208  = 92'h00ae000006da00274c86000;
+      8'h26:
+          \$208  = 92'h0036000000e200282a8e000;
+      8'h27:
+          \$208  = 92'h0002000006ea0028ec26000;
+      8'h28:
+          \$208  = 92'h002e0000076a00274886000;
+      8'h29:
+          \$208  = 92'h00020000074a0010aace000;
+      8'h2a:
+          \$208  = 92'h00020000078a003a6cfe000;
+      8'h2b:
+          \$208  = 92'h002e000000f2003b423d884;
+      8'h2c:
+          \$208  = 92'h0002000006fa002b4ecc809;
+      8'h2d:
+          \$208  = 92'h0002000007ba003a6afca8d;
+      8'h2e:
+          \$208  = 92'h00060000077a003b4256001;
+      8'h2f:
+          \$208  = 92'h00160001f79a26faced6320;
+      8'h30:
+          \$208  = 92'h003e00000042003ae636041;
+      8'h31:
+          \$208  = 92'h0006000007ea00084606000;
+      8'h32:
+          \$208  = 92'h0016000007ca003b4c5e000;
+      8'h33:
+          \$208  = 92'h004600000012003b4e66000;
+      8'h34:
+          \$208  = 92'h00ae0000017200386ece000;
+      8'h35:
+          \$208  = 92'h004e00000182003a46ce000;
+      8'h36:
+          \$208  = 92'h00ae000007aa003a4686000;
+      8'h37:
+          \$208  = 92'h004e000000220038663e000;
+      8'h38:
+          \$208  = 92'h005600000052003aa626000;
+      8'h39:
+          \$208  = 92'h0002000001e2002a4e1e000;
+      8'h3a:
+          \$208  = 92'h0002000001c20028681e000;
+      8'h3b:
+          \$208  = 92'h0002000003c20028681e000;
+      8'h3c:
+          \$208  = 92'h0002000003e2002a481e000;
+      8'h3d:
+          \$208  = 92'h001e000005c200084886000;
+      8'h3e:
+          \$208  = 92'h0002000001f2003b4cce000;
+      8'h3f:
+          \$208  = 92'h0002000001d2003b44ce000;
+      8'h40:
+          \$208  = 92'h0002000003d2003b44ce000;
+      8'h41:
+          \$208  = 92'h0002000003f2003b44ce000;
+      8'h42:
+          \$208  = 92'h0006000007da003804fe000;
+      8'h43:
+          \$208  = 92'h001600000202003b4236000;
+      8'h44:
+          \$208  = 92'h00020000021200382426380;
+      8'h45:
+          \$208  = 92'h00160000041200383016041;
+      8'h46:
+          \$208  = 92'h00020258b402367b510609c;
+      8'h47:
+          \$208  = 92'h0002000af7fa326a6002041;
+      8'h48:
+          \$208  = 92'h0006000df882347b4d06000;
+      8'h49:
+          \$208  = 92'h0f0200000812003b4102000;
+      8'h4a:
+          \$208  = 92'hf0036c000932287a80ea000;
+      8'h4b:
+          \$208  = 92'h00000000000000392e8e000;
+      8'h4c:
+          \$208  = 92'h000e0000080a003b5106000;
+      8'h4d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h4e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h4f:
+          \$208  = 92'h004e00000152003920ca000;
+      8'h50:
+          \$208  = 92'h330200000832003b5106000;
+      8'h51:
+          \$208  = 92'h000000000000003b4102000;
+      8'h52:
+          \$208  = 92'h000000000000003b4102000;
+      8'h53:
+          \$208  = 92'h000000000000003b4102000;
+      8'h54:
+          \$208  = 92'hcc02000008c2003b4102000;
+      8'h55:
+          \$208  = 92'h000000000000003b4102000;
+      8'h56:
+          \$208  = 92'h000000000000003b4102000;
+      8'h57:
+          \$208  = 92'h000000000000003b4102000;
+      8'h58:
+          \$208  = 92'h000000000000003b4102000;
+      8'h59:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5a:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5b:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5c:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h5f:
+          \$208  = 92'h00004c000000447a20da000;
+      8'h60:
+          \$208  = 92'h00000000000000388eee000;
+      8'h61:
+          \$208  = 92'h0000cc00000084792ede000;
+      8'h62:
+          \$208  = 92'h00000000000000398eee000;
+      8'h63:
+          \$208  = 92'h00000000000000390e1e000;
+      8'h64:
+          \$208  = 92'h009e0000023200391055900;
+      8'h65:
+          \$208  = 92'h00ae000005d2003910cd18d;
+      8'h66:
+          \$208  = 92'h001600000432003b5105901;
+      8'h67:
+          \$208  = 92'h0046000005e2003900c9219;
+      8'h68:
+          \$208  = 92'h030200000822003b510418d;
+      8'h69:
+          \$208  = 92'h0c02000008b2003b4100219;
+      8'h6a:
+          \$208  = 92'hc00200000972003b4102001;
+      8'h6b:
+          \$208  = 92'h000000000000003b4102000;
+      8'h6c:
+          \$208  = 92'h300200000942003b4102000;
+      8'h6d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h6e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h6f:
+          \$208  = 92'h000000000000003b4102000;
+      8'h70:
+          \$208  = 92'h000000000000003b4102000;
+      8'h71:
+          \$208  = 92'h000000000000003b4102000;
+      8'h72:
+          \$208  = 92'h000000000000003b4102000;
+      8'h73:
+          \$208  = 92'h000000000000003b4102000;
+      8'h74:
+          \$208  = 92'h000000000000003b4102000;
+      8'h75:
+          \$208  = 92'h000000000000003b4102000;
+      8'h76:
+          \$208  = 92'h000000000000003b4102000;
+      8'h77:
+          \$208  = 92'h000000000000003b4102000;
+      8'h78:
+          \$208  = 92'h000000000000003b4102000;
+      8'h79:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7a:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7b:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7c:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h7f:
+          \$208  = 92'h0000005810004c7b40d2000;
+      8'h80:
+          \$208  = 92'h000001781000484b44d6000;
+      8'h81:
+          \$208  = 92'h000001f810008c7b4ad6000;
+      8'h82:
+          \$208  = 92'h000001b810004a7b44d6000;
+      8'h83:
+          \$208  = 92'h000002f81000885b44d6000;
+      8'h84:
+          \$208  = 92'h000201d812728a7b4ad629c;
+      8'h85:
+          \$208  = 92'h009e000002d2003b445e041;
+      8'h86:
+          \$208  = 92'h000200000472003b446629c;
+      8'h87:
+          \$208  = 92'h0002000002e2003b45063d5;
+      8'h88:
+          \$208  = 92'h009e000004d2003b4102041;
+      8'h89:
+          \$208  = 92'h0002000004e2003b4102394;
+      8'h8a:
+          \$208  = 92'h0002000002a2003b41023cd;
+      8'h8b:
+          \$208  = 92'h0002000004a2003b41023d9;
+      8'h8c:
+          \$208  = 92'h000000000000003b4102041;
+      8'h8d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h8e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h8f:
+          \$208  = 92'h000000000000003b4102000;
+      8'h90:
+          \$208  = 92'h000000000000003b4102000;
+      8'h91:
+          \$208  = 92'h000000000000003b4102000;
+      8'h92:
+          \$208  = 92'h000000000000003b4102000;
+      8'h93:
+          \$208  = 92'h000000000000003b4102000;
+      8'h94:
+          \$208  = 92'h000000000000003b4102000;
+      8'h95:
+          \$208  = 92'h000000000000003b4102000;
+      8'h96:
+          \$208  = 92'h000000000000003b4102000;
+      8'h97:
+          \$208  = 92'h000000000000003b4102000;
+      8'h98:
+          \$208  = 92'h000000000000003b4102000;
+      8'h99:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9a:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9b:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9c:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9d:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9e:
+          \$208  = 92'h000000000000003b4102000;
+      8'h9f:
+          \$208  = 92'h0000bc001000517b20d2400;
+      8'ha0:
+          \$208  = 92'h000000000000003aa24e041;
+      8'ha1:
+          \$208  = 92'h0000dc001000917b2ed6410;
+      8'ha2:
+          \$208  = 92'h0000040000005e7a02de041;
+      8'ha3:
+          \$208  = 92'h000000000000003aae5e000;
+      8'ha4:
+          \$208  = 92'h0096040002c29e7a0ede000;
+      8'ha5:
+          \$208  = 92'h00770c000322577aaede000;
+      8'ha6:
+          \$208  = 92'h009f1c0004c2977aaede000;
+      8'ha7:
+          \$208  = 92'h000200000302000b4ece000;
+      8'ha8:
+          \$208  = 92'h001600000522001e0a4e000;
+      8'ha9:
+          \$208  = 92'h000200000502001b4cce000;
+      8'haa:
+          \$208  = 92'h007600000332001e0a66000;
+      8'hab:
+          \$208  = 92'h005e0000053200220c5e000;
+      8'hac:
+          \$208  = 92'h007e00000312003aacce000;
+      8'had:
+          \$208  = 92'h006e00000352001dae76000;
+      8'hae:
+          \$208  = 92'h00be00000512003aacce000;
+      8'haf:
+          \$208  = 92'h007e00000362001dae66000;
+      8'hb0:
+          \$208  = 92'h00160000055200220c0e000;
+      8'hb1:
+          \$208  = 92'h008600000342001e6c76000;
+      8'hb2:
+          \$208  = 92'h007600000382001dcc66000;
+      8'hb3:
+          \$208  = 92'h00860000054200224c7e000;
+      8'hb4:
+          \$208  = 92'h00be0000039200224c4e000;
+      8'hb5:
+          \$208  = 92'h008e000005620021cc7e000;
+      8'hb6:
+          \$208  = 92'h005e000003a20021cc4e000;
+      8'hb7:
+          \$208  = 92'h0086000003b2003a0c5e000;
+      8'hb8:
+          \$208  = 92'h00c60000058200395066000;
+      8'hb9:
+          \$208  = 92'h00ce00000592003a106e000;
+      8'hba:
+          \$208  = 92'h00dfac0005a2527a9106000;
+      8'hbb:
+          \$208  = 92'h00e6000005b20038eeae000;
+      8'hbc:
+          \$208  = 92'h8103dc000842927a9106000;
+      8'hbd:
+          \$208  = 92'h01020000086200380eae000;
+      8'hbe:
+          \$208  = 92'h42020000087200395096000;
+      8'hbf:
+          \$208  = 92'h00f600000372003a100e000;
+      8'hc0:
+          \$208  = 92'h4102000008520038f0c6000;
+      8'hc1:
+          \$208  = 92'h003e000005720039509e000;
+      8'hc2:
+          \$208  = 92'h820200000892003a107e000;
+      8'hc3:
+          \$208  = 92'h0202000008a2003810c6000;
+      8'hc4:
+          \$208  = 92'h2402000008d2003950a6000;
+      8'hc5:
+          \$208  = 92'h1402000008e2003950b6000;
+      8'hc6:
+          \$208  = 92'h0402000008f2003950be000;
+      8'hc7:
+          \$208  = 92'h1802000009020039504e000;
+      8'hc8:
+          \$208  = 92'h28020000091200395076000;
+      8'hc9:
+          \$208  = 92'h080200000922003b5106000;
+      8'hca:
+          \$208  = 92'h100200000952003b4102000;
+      8'hcb:
+          \$208  = 92'h200200000962003b4102000;
+      8'hcc:
+          \$208  = 92'h400200000982003b4102000;
+      8'hcd:
+          \$208  = 92'h800200000992003b4102000;
+      default:
+          \$208  = 92'h00000000000000000000000;
+    endcase
+    if (rst) begin
+      \$208  = 92'h00000000000000000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (run) begin
+      \$209  = rom_word;
+    end else begin
+      \$209  = 92'h0000000000000000a0f2000;
+    end
+    if (rst) begin
+      \$209  = 92'h00000000000000000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$210  = \$11 ;
+    if (rst) begin
+      \$210  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$211  = \$22 ;
+    if (rst) begin
+      \$211  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$212  = \$28 ;
+    if (rst) begin
+      \$212  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$213  = \$65 ;
+    if (rst) begin
+      \$213  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$214  = \$93 ;
+    if (rst) begin
+      \$214  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$215  = \$108 ;
+    if (rst) begin
+      \$215  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$216  = trace_row;
+    if (local__latch) begin
+      \$216  = 8'h1f;
+    end
+    if (run) begin
+      \$216  = \$109 [7:0];
+    end
+    if (rst) begin
+      \$216  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$217  = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          if (\$114 ) begin
+            \$217  = 1'h1;
+          end else if (\$121 ) begin
+            \$217  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$217  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$218  = local__status__busy;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$218  = 1'h1;
+          end
+      3'h1:
+          if (\$114 ) begin
+            \$218  = 1'h0;
+          end else if (\$121 ) begin
+            \$218  = 1'h0;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          \$218  = 1'h0;
+    endcase
+    if (rst) begin
+      \$218  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$219  = local__status__done;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$219  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$219  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$219  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$220  = local__status__err;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$220  = 1'h0;
+          end
+      3'h1:
+          if (\$114 ) begin
+            \$220  = 1'h1;
+          end else if (\$121 ) begin
+            \$220  = 1'h1;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (local__file__1[15]) begin
+            \$220  = 1'h1;
+          end else if (\$142 ) begin
+            \$220  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$220  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$221  = local__status__err_code;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$221  = 16'h0000;
+          end
+      3'h1:
+          if (\$114 ) begin
+            \$221  = 16'h0002;
+          end else if (\$121 ) begin
+            \$221  = { 6'h00, \$138  };
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (local__file__1[15]) begin
+            \$221  = 16'h0003;
+          end else if (\$142 ) begin
+            \$221  = 16'h0004;
+          end
+    endcase
+    if (rst) begin
+      \$221  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$222  = local__status__cycles;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$222  = 16'h0001;
+          end
+      3'h1:
+          \$222  = \$111 [15:0];
+      3'h2:
+          \$222  = \$139 [15:0];
+      3'h3:
+          \$222  = \$140 [15:0];
+      3'h4:
+          \$222  = \$141 [15:0];
+    endcase
+    if (rst) begin
+      \$222  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$223  = step;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$223  = 8'h00;
+          end
+      3'h1:
+          \$223  = \$110 [7:0];
+    endcase
+    if (rst) begin
+      \$223  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$224  = local__status__shoulder_singular;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$224  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$224  = local__file__6[15];
+          end
+    endcase
+    if (rst) begin
+      \$224  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$225  = local__status__wrist_singular;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$225  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$225  = \$185 ;
+          end
+    endcase
+    if (rst) begin
+      \$225  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$226  = local__status__unreachable;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$226  = 1'h0;
+          end
+      3'h1:
+          if (\$114 ) begin
+          end else if (\$121 ) begin
+            \$226  = \$127 ;
+          end
+    endcase
+    if (rst) begin
+      \$226  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$227  = local__status__invalid;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$227  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (local__file__1[15]) begin
+            \$227  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$227  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$228  = local__status__out_of_limits;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$228  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+            \$228  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$228  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$229  = fsm_state;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$229  = 3'h1;
+          end
+      3'h1:
+          if (\$114 ) begin
+            \$229  = 3'h0;
+          end else if (\$121 ) begin
+            \$229  = 3'h0;
+          end else if (\$122 ) begin
+            \$229  = 3'h2;
+          end
+      3'h2:
+          \$229  = 3'h3;
+      3'h3:
+          \$229  = 3'h4;
+      3'h4:
+          \$229  = 3'h0;
+    endcase
+    if (rst) begin
+      \$229  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$230  = local__status__joints__0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$230  = \$149 ;
+          end
+    endcase
+    if (rst) begin
+      \$230  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$231  = local__status__joints__1;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$231  = \$156 ;
+          end
+    endcase
+    if (rst) begin
+      \$231  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$232  = local__status__joints__2;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$232  = \$163 ;
+          end
+    endcase
+    if (rst) begin
+      \$232  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$233  = local__status__joints__3;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$233  = \$170 ;
+          end
+    endcase
+    if (rst) begin
+      \$233  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$234  = local__status__joints__4;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$234  = \$177 ;
+          end
+    endcase
+    if (rst) begin
+      \$234  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$235  = local__status__joints__5;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$235  = \$184 ;
+          end
+    endcase
+    if (rst) begin
+      \$235  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$236  = local__status__sol_chosen;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$236  = index;
+          end
+    endcase
+    if (rst) begin
+      \$236  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$237  = local__status__sol_valid;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$237  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$237  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$238  = local__status__sol_singular;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$238  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+          end
+    endcase
+    if (rst) begin
+      \$238  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$239  = local__status__sol_limits;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$142 ) begin
+          end else begin
+            \$239  = \$186 ;
+          end
+    endcase
+    if (rst) begin
+      \$239  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    clear = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            clear = 1'h1;
+          end
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    local__latch = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            local__latch = 1'h1;
+          end
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    run = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          run = 1'h1;
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    rom_addr = 8'h01;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          rom_addr = \$202 [7:0];
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \step$119  = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          \step$119  = 1'h1;
+      3'h3:
+          \step$119  = 1'h1;
+    endcase
+  end
+  assign trace_off_next = \$200 [2:0];
+  assign feasible = 8'hff;
+  assign cordic__ce = 1'h1;
+  assign cordic__sclr = flush;
+  assign arith__ce = 1'h1;
+  assign arith__sclr = flush;
+  assign local__results__x_out__data = cordic__x_out;
+  assign cordic__y_out = local__results__y_out__data;
+  assign local__results__z_out__data = cordic__z_out;
+  assign local__results__r_out__data = arith__r_out;
+  assign trace_off_y_out = \$188 [0];
+  assign trace_off_z_out = \$191 [1:0];
+  assign trace_off_r_out = \$195 [1:0];
+  assign dist__0 = arith__r_out;
+  assign mask__0 = word[91:84];
+  assign \run$116  = run;
+  assign starting = clear;
+  assign local__results__x_out__trace_addr = \$187 [7:0];
+  assign local__results__y_out__trace_addr = \$189 [7:0];
+  assign local__results__z_out__trace_addr = \$192 [7:0];
+  assign local__results__r_out__trace_addr = \$196 [7:0];
+  assign cordic__mode = word[1];
+  assign cordic__ori = word[6];
+  assign arith__op = word[24:21];
+  assign local__results__x_out__file_addr = word[62:58];
+  assign local__results__y_out__file_addr = word[69:65];
+  assign local__results__z_out__file_addr = word[76:72];
+  assign local__results__r_out__file_addr = word[83:79];
+  assign \rom_word.c_nd  = rom_word[0];
+  assign \rom_word.c_mode  = rom_word[1];
+  assign \rom_word.c_x  = rom_word[5:2];
+  assign \rom_word.c_ori  = rom_word[6];
+  assign \rom_word.c_y  = rom_word[10:7];
+  assign \rom_word.c_z  = rom_word[13:11];
+  assign \rom_word.a_nd  = rom_word[14];
+  assign \rom_word.a_a  = rom_word[20:15];
+  assign \rom_word.a_op  = rom_word[24:21];
+  assign \rom_word.a_b  = rom_word[29:25];
+  assign \rom_word.a_c  = rom_word[33:30];
+  assign \rom_word.c_due  = rom_word[34];
+  assign \rom_word.c_pol  = rom_word[36:35];
+  assign \rom_word.c_node  = rom_word[44:37];
+  assign \rom_word.a_due  = rom_word[45];
+  assign \rom_word.a_pol  = rom_word[47:46];
+  assign \rom_word.a_node  = rom_word[55:48];
+  assign \rom_word.x_out_tr  = rom_word[56];
+  assign \rom_word.x_out_we  = rom_word[57];
+  assign \rom_word.x_out_dst  = rom_word[62:58];
+  assign \rom_word.y_out_tr  = rom_word[63];
+  assign \rom_word.y_out_we  = rom_word[64];
+  assign \rom_word.y_out_dst  = rom_word[69:65];
+  assign \rom_word.z_out_tr  = rom_word[70];
+  assign \rom_word.z_out_we  = rom_word[71];
+  assign \rom_word.z_out_dst  = rom_word[76:72];
+  assign \rom_word.r_out_tr  = rom_word[77];
+  assign \rom_word.r_out_we  = rom_word[78];
+  assign \rom_word.r_out_dst  = rom_word[83:79];
+  assign \rom_word.dist_bm  = rom_word[91:84];
+  assign \word.c_nd  = word[0];
+  assign \word.c_mode  = word[1];
+  assign \word.c_x  = word[5:2];
+  assign \word.c_ori  = word[6];
+  assign \word.c_y  = word[10:7];
+  assign \word.c_z  = word[13:11];
+  assign \word.a_nd  = word[14];
+  assign \word.a_a  = word[20:15];
+  assign \word.a_op  = word[24:21];
+  assign \word.a_b  = word[29:25];
+  assign \word.a_c  = word[33:30];
+  assign \word.c_due  = word[34];
+  assign \word.c_pol  = word[36:35];
+  assign \word.c_node  = word[44:37];
+  assign \word.a_due  = word[45];
+  assign \word.a_pol  = word[47:46];
+  assign \word.a_node  = word[55:48];
+  assign \word.x_out_tr  = word[56];
+  assign \word.x_out_we  = word[57];
+  assign \word.x_out_dst  = word[62:58];
+  assign \word.y_out_tr  = word[63];
+  assign \word.y_out_we  = word[64];
+  assign \word.y_out_dst  = word[69:65];
+  assign \word.z_out_tr  = word[70];
+  assign \word.z_out_we  = word[71];
+  assign \word.z_out_dst  = word[76:72];
+  assign \word.r_out_tr  = word[77];
+  assign \word.r_out_we  = word[78];
+  assign \word.r_out_dst  = word[83:79];
+  assign \word.dist_bm  = word[91:84];
+  assign \$23  = 16'h0000;
+  assign \$24  = \$23 ;
+  assign \$29  = 16'h0000;
+  assign \$30  = \$29 ;
+  assign \$31  = \$30 ;
+  assign \$32  = \$31 ;
+  assign \$33  = \$32 ;
+  assign \$66  = 16'h0000;
+  assign \$67  = 16'h0004;
+  assign \$94  = 16'h0000;
+  assign \$143  = local__file__3;
+  assign \$144  = local__file__3;
+  assign \$145  = \$144 ;
+  assign \$146  = local__file__5;
+  assign \$147  = local__file__5;
+  assign \$148  = \$147 ;
+  assign \$150  = local__file__21;
+  assign \$151  = local__file__8;
+  assign \$153  = local__file__12;
+  assign \$154  = local__file__4;
+  assign \$157  = local__file__9;
+  assign \$158  = local__file__22;
+  assign \$160  = local__file__9;
+  assign \$161  = local__file__22;
+  assign \$186  = 8'h00;
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_top.cm.chooser (rst, dist__0, mask__0, clear, run, step, index, any, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$15  = 0;
+  input rst;
+  wire rst;
+  input signed [15:0] dist__0;
+  wire signed [15:0] dist__0;
+  input [7:0] mask__0;
+  wire [7:0] mask__0;
+  input clear;
+  wire clear;
+  input run;
+  wire run;
+  input step;
+  wire step;
+  output [2:0] index;
+  reg [2:0] index = 3'h0;
+  output any;
+  reg any = 1'h0;
+  input clk;
+  wire clk;
+  wire \$1 ;
+  wire \$10 ;
+  wire \$100 ;
+  wire \$101 ;
+  wire \$102 ;
+  wire \$103 ;
+  wire \$104 ;
+  wire \$105 ;
+  wire \$106 ;
+  wire \$107 ;
+  wire \$108 ;
+  wire \$109 ;
+  wire \$11 ;
+  wire \$110 ;
+  wire \$111 ;
+  wire \$112 ;
+  wire \$113 ;
+  wire \$114 ;
+  wire \$115 ;
+  wire \$116 ;
+  wire \$117 ;
+  wire \$118 ;
+  wire \$119 ;
+  wire \$12 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire \$123 ;
+  wire \$124 ;
+  wire \$125 ;
+  wire \$126 ;
+  wire \$127 ;
+  wire \$128 ;
+  wire \$129 ;
+  wire \$13 ;
+  wire \$130 ;
+  wire \$131 ;
+  wire \$132 ;
+  reg [15:0] \$133 ;
+  reg [15:0] \$134 ;
+  reg [15:0] \$135 ;
+  reg [15:0] \$136 ;
+  reg [15:0] \$137 ;
+  reg [15:0] \$138 ;
+  reg [15:0] \$139 ;
+  wire \$14 ;
+  reg [15:0] \$140 ;
+  reg [15:0] \$141 ;
+  reg [2:0] \$142 ;
+  reg \$143 ;
+  reg [15:0] \$144 ;
+  reg [2:0] \$145 ;
+  reg \$146 ;
+  reg [15:0] \$147 ;
+  reg [2:0] \$148 ;
+  reg \$149 ;
+  wire \$15 ;
+  reg [15:0] \$150 ;
+  reg [2:0] \$151 ;
+  reg \$152 ;
+  reg [2:0] \$153 ;
+  reg \$154 ;
+  wire \$16 ;
+  wire \$17 ;
+  wire \$18 ;
+  wire \$19 ;
+  wire \$2 ;
+  wire \$20 ;
+  wire \$21 ;
+  wire \$22 ;
+  wire \$23 ;
+  wire \$24 ;
+  wire [15:0] \$25 ;
+  wire [15:0] \$26 ;
+  wire [15:0] \$27 ;
+  wire [2:0] \$28 ;
+  wire [2:0] \$29 ;
+  wire \$3 ;
+  wire [2:0] \$30 ;
+  wire \$31 ;
+  wire [15:0] \$32 ;
+  wire [15:0] \$33 ;
+  wire [15:0] \$34 ;
+  wire [2:0] \$35 ;
+  wire [2:0] \$36 ;
+  wire [2:0] \$37 ;
+  wire \$38 ;
+  wire [15:0] \$39 ;
+  wire \$4 ;
+  wire [15:0] \$40 ;
+  wire [15:0] \$41 ;
+  wire [2:0] \$42 ;
+  wire [2:0] \$43 ;
+  wire [2:0] \$44 ;
+  wire \$45 ;
+  wire [15:0] \$46 ;
+  wire [15:0] \$47 ;
+  wire [15:0] \$48 ;
+  wire [2:0] \$49 ;
+  wire \$5 ;
+  wire [2:0] \$50 ;
+  wire [2:0] \$51 ;
+  wire \$52 ;
+  wire [2:0] \$53 ;
+  wire [2:0] \$54 ;
+  wire [2:0] \$55 ;
+  wire [2:0] \$56 ;
+  wire [2:0] \$57 ;
+  wire [2:0] \$58 ;
+  wire [2:0] \$59 ;
+  wire \$6 ;
+  wire \$60 ;
+  wire \$61 ;
+  wire \$62 ;
+  wire \$63 ;
+  wire \$64 ;
+  wire \$65 ;
+  wire \$66 ;
+  wire \$67 ;
+  wire \$68 ;
+  wire \$69 ;
+  wire \$7 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire \$75 ;
+  wire \$76 ;
+  wire \$77 ;
+  wire \$78 ;
+  wire \$79 ;
+  wire \$8 ;
+  wire \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire \$9 ;
+  wire \$90 ;
+  wire \$91 ;
+  wire \$92 ;
+  wire \$93 ;
+  wire \$94 ;
+  wire \$95 ;
+  wire \$96 ;
+  wire \$97 ;
+  wire \$98 ;
+  wire \$99 ;
+  reg signed [15:0] bmax0 = 16'h0000;
+  reg signed [15:0] bmax1 = 16'h0000;
+  reg signed [15:0] bmax2 = 16'h0000;
+  reg signed [15:0] bmax3 = 16'h0000;
+  reg signed [15:0] bmax4 = 16'h0000;
+  reg signed [15:0] bmax5 = 16'h0000;
+  reg signed [15:0] bmax6 = 16'h0000;
+  reg signed [15:0] bmax7 = 16'h0000;
+  reg signed [15:0] choose0_d0 = 16'h0000;
+  reg signed [15:0] choose0_d1 = 16'h0000;
+  reg signed [15:0] choose0_d2 = 16'h0000;
+  reg signed [15:0] choose0_d3 = 16'h0000;
+  reg choose0_f0 = 1'h0;
+  reg choose0_f1 = 1'h0;
+  reg choose0_f2 = 1'h0;
+  reg choose0_f3 = 1'h0;
+  reg [2:0] choose0_i0 = 3'h0;
+  reg [2:0] choose0_i1 = 3'h0;
+  reg [2:0] choose0_i2 = 3'h0;
+  reg [2:0] choose0_i3 = 3'h0;
+  wire choose_win0;
+  wire \choose_win0$22 ;
+  wire \choose_win0$27 ;
+  wire \choose_win0$32 ;
+  wire \choose_win0$37 ;
+  wire choose_win1;
+  wire \choose_win1$23 ;
+  wire \choose_win1$28 ;
+  wire \choose_win1$33 ;
+  wire \choose_win1$38 ;
+  wire choose_win2;
+  wire choose_win3;
+  wire [7:0] feasible;
+  assign \$1  = run & mask__0[0];
+  assign \$2  = $signed(dist__0) > $signed(bmax0);
+  assign \$3  = \$1  & \$2 ;
+  assign \$4  = run & mask__0[1];
+  assign \$5  = $signed(dist__0) > $signed(bmax1);
+  assign \$6  = \$4  & \$5 ;
+  assign \$7  = run & mask__0[2];
+  assign \$8  = $signed(dist__0) > $signed(bmax2);
+  assign \$9  = \$7  & \$8 ;
+  assign \$10  = run & mask__0[3];
+  assign \$11  = $signed(dist__0) > $signed(bmax3);
+  assign \$12  = \$10  & \$11 ;
+  assign \$13  = run & mask__0[4];
+  assign \$14  = $signed(dist__0) > $signed(bmax4);
+  assign \$15  = \$13  & \$14 ;
+  assign \$16  = run & mask__0[5];
+  assign \$17  = $signed(dist__0) > $signed(bmax5);
+  assign \$18  = \$16  & \$17 ;
+  assign \$19  = run & mask__0[6];
+  assign \$20  = $signed(dist__0) > $signed(bmax6);
+  assign \$21  = \$19  & \$20 ;
+  assign \$22  = run & mask__0[7];
+  assign \$23  = $signed(dist__0) > $signed(bmax7);
+  assign \$24  = \$22  & \$23 ;
+  assign \$25  = choose_win0 ? bmax0 : 16'h0000;
+  assign \$26  = choose_win1 ? bmax1 : 16'h0000;
+  assign \$27  = \$25  | \$26 ;
+  assign \$29  = choose_win1 ? 3'h1 : 3'h0;
+  assign \$32  = \choose_win0$22  ? bmax2 : 16'h0000;
+  assign \$33  = \choose_win1$23  ? bmax3 : 16'h0000;
+  assign \$34  = \$32  | \$33 ;
+  assign \$35  = \choose_win0$22  ? 3'h2 : 3'h0;
+  assign \$36  = \choose_win1$23  ? 3'h3 : 3'h0;
+  assign \$37  = \$35  | \$36 ;
+  assign \$39  = \choose_win0$27  ? bmax4 : 16'h0000;
+  assign \$40  = \choose_win1$28  ? bmax5 : 16'h0000;
+  assign \$41  = \$39  | \$40 ;
+  assign \$42  = \choose_win0$27  ? 3'h4 : 3'h0;
+  assign \$43  = \choose_win1$28  ? 3'h5 : 3'h0;
+  assign \$44  = \$42  | \$43 ;
+  assign \$46  = \choose_win0$32  ? bmax6 : 16'h0000;
+  assign \$47  = \choose_win1$33  ? bmax7 : 16'h0000;
+  assign \$48  = \$46  | \$47 ;
+  assign \$49  = \choose_win0$32  ? 3'h6 : 3'h0;
+  assign \$50  = \choose_win1$33  ? 3'h7 : 3'h0;
+  assign \$51  = \$49  | \$50 ;
+  assign \$53  = \choose_win0$37  ? choose0_i0 : 3'h0;
+  assign \$54  = \choose_win1$38  ? choose0_i1 : 3'h0;
+  assign \$55  = \$53  | \$54 ;
+  assign \$56  = choose_win2 ? choose0_i2 : 3'h0;
+  assign \$57  = \$55  | \$56 ;
+  assign \$58  = choose_win3 ? choose0_i3 : 3'h0;
+  assign \$59  = \$57  | \$58 ;
+  assign \$60  = | { choose0_f3, choose0_f2, choose0_f1, choose0_f0 };
+  assign \$62  = $signed(bmax0) <= $signed(bmax1);
+  assign \$66  = $signed(bmax1) < $signed(bmax0);
+  assign \$70  = $signed(bmax2) <= $signed(bmax3);
+  assign \$74  = $signed(bmax3) < $signed(bmax2);
+  assign \$78  = $signed(bmax4) <= $signed(bmax5);
+  assign \$82  = $signed(bmax5) < $signed(bmax4);
+  assign \$86  = $signed(bmax6) <= $signed(bmax7);
+  assign \$90  = $signed(bmax7) < $signed(bmax6);
+  assign \$93  = ~ choose0_f1;
+  assign \$94  = $signed(choose0_d0) <= $signed(choose0_d1);
+  assign \$95  = \$93  | \$94 ;
+  assign \$96  = ~ choose0_f2;
+  assign \$97  = $signed(choose0_d0) <= $signed(choose0_d2);
+  assign \$98  = \$96  | \$97 ;
+  assign \$99  = ~ choose0_f3;
+  assign \$100  = $signed(choose0_d0) <= $signed(choose0_d3);
+  assign \$101  = \$99  | \$100 ;
+  assign \$102  = & { \$101 , \$98 , \$95  };
+  assign \choose_win0$37  = choose0_f0 & \$102 ;
+  assign \$103  = ~ choose0_f0;
+  assign \$104  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$105  = \$103  | \$104 ;
+  assign \$106  = ~ choose0_f2;
+  assign \$107  = $signed(choose0_d1) <= $signed(choose0_d2);
+  assign \$108  = \$106  | \$107 ;
+  assign \$109  = ~ choose0_f3;
+  assign \$110  = $signed(choose0_d1) <= $signed(choose0_d3);
+  assign \$111  = \$109  | \$110 ;
+  assign \$112  = & { \$111 , \$108 , \$105  };
+  assign \choose_win1$38  = choose0_f1 & \$112 ;
+  assign \$113  = ~ choose0_f0;
+  assign \$114  = $signed(choose0_d2) < $signed(choose0_d0);
+  assign \$115  = \$113  | \$114 ;
+  assign \$116  = ~ choose0_f1;
+  assign \$117  = $signed(choose0_d2) < $signed(choose0_d1);
+  assign \$118  = \$116  | \$117 ;
+  assign \$119  = ~ choose0_f3;
+  assign \$120  = $signed(choose0_d2) <= $signed(choose0_d3);
+  assign \$121  = \$119  | \$120 ;
+  assign \$122  = & { \$121 , \$118 , \$115  };
+  assign choose_win2 = choose0_f2 & \$122 ;
+  assign \$123  = ~ choose0_f0;
+  assign \$124  = $signed(choose0_d3) < $signed(choose0_d0);
+  assign \$125  = \$123  | \$124 ;
+  assign \$126  = ~ choose0_f1;
+  assign \$127  = $signed(choose0_d3) < $signed(choose0_d1);
+  assign \$128  = \$126  | \$127 ;
+  assign \$129  = ~ choose0_f2;
+  assign \$130  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$131  = \$129  | \$130 ;
+  assign \$132  = & { \$131 , \$128 , \$125  };
+  assign choose_win3 = choose0_f3 & \$132 ;
+  always @(posedge clk)
+    bmax0 <= \$133 ;
+  always @(posedge clk)
+    bmax1 <= \$134 ;
+  always @(posedge clk)
+    bmax2 <= \$135 ;
+  always @(posedge clk)
+    bmax3 <= \$136 ;
+  always @(posedge clk)
+    bmax4 <= \$137 ;
+  always @(posedge clk)
+    bmax5 <= \$138 ;
+  always @(posedge clk)
+    bmax6 <= \$139 ;
+  always @(posedge clk)
+    bmax7 <= \$140 ;
+  always @(posedge clk)
+    choose0_d0 <= \$141 ;
+  always @(posedge clk)
+    choose0_i0 <= \$142 ;
+  always @(posedge clk)
+    choose0_f0 <= \$143 ;
+  always @(posedge clk)
+    choose0_d1 <= \$144 ;
+  always @(posedge clk)
+    choose0_i1 <= \$145 ;
+  always @(posedge clk)
+    choose0_f1 <= \$146 ;
+  always @(posedge clk)
+    choose0_d2 <= \$147 ;
+  always @(posedge clk)
+    choose0_i2 <= \$148 ;
+  always @(posedge clk)
+    choose0_f2 <= \$149 ;
+  always @(posedge clk)
+    choose0_d3 <= \$150 ;
+  always @(posedge clk)
+    choose0_i3 <= \$151 ;
+  always @(posedge clk)
+    choose0_f3 <= \$152 ;
+  always @(posedge clk)
+    index <= \$153 ;
+  always @(posedge clk)
+    any <= \$154 ;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$133  = bmax0;
+    if (clear) begin
+      \$133  = 16'h0000;
+    end else if (\$3 ) begin
+      \$133  = dist__0;
+    end
+    if (rst) begin
+      \$133  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$134  = bmax1;
+    if (clear) begin
+      \$134  = 16'h0000;
+    end else if (\$6 ) begin
+      \$134  = dist__0;
+    end
+    if (rst) begin
+      \$134  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$135  = bmax2;
+    if (clear) begin
+      \$135  = 16'h0000;
+    end else if (\$9 ) begin
+      \$135  = dist__0;
+    end
+    if (rst) begin
+      \$135  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$136  = bmax3;
+    if (clear) begin
+      \$136  = 16'h0000;
+    end else if (\$12 ) begin
+      \$136  = dist__0;
+    end
+    if (rst) begin
+      \$136  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$137  = bmax4;
+    if (clear) begin
+      \$137  = 16'h0000;
+    end else if (\$15 ) begin
+      \$137  = dist__0;
+    end
+    if (rst) begin
+      \$137  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$138  = bmax5;
+    if (clear) begin
+      \$138  = 16'h0000;
+    end else if (\$18 ) begin
+      \$138  = dist__0;
+    end
+    if (rst) begin
+      \$138  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$139  = bmax6;
+    if (clear) begin
+      \$139  = 16'h0000;
+    end else if (\$21 ) begin
+      \$139  = dist__0;
+    end
+    if (rst) begin
+      \$139  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$140  = bmax7;
+    if (clear) begin
+      \$140  = 16'h0000;
+    end else if (\$24 ) begin
+      \$140  = dist__0;
+    end
+    if (rst) begin
+      \$140  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$141  = choose0_d0;
+    if (step) begin
+      \$141  = \$27 ;
+    end
+    if (rst) begin
+      \$141  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$142  = choose0_i0;
+    if (step) begin
+      \$142  = \$30 ;
+    end
+    if (rst) begin
+      \$142  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$143  = choose0_f0;
+    if (step) begin
+      \$143  = \$31 ;
+    end
+    if (rst) begin
+      \$143  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$144  = choose0_d1;
+    if (step) begin
+      \$144  = \$34 ;
+    end
+    if (rst) begin
+      \$144  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$145  = choose0_i1;
+    if (step) begin
+      \$145  = \$37 ;
+    end
+    if (rst) begin
+      \$145  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$146  = choose0_f1;
+    if (step) begin
+      \$146  = \$38 ;
+    end
+    if (rst) begin
+      \$146  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$147  = choose0_d2;
+    if (step) begin
+      \$147  = \$41 ;
+    end
+    if (rst) begin
+      \$147  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$148  = choose0_i2;
+    if (step) begin
+      \$148  = \$44 ;
+    end
+    if (rst) begin
+      \$148  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$149  = choose0_f2;
+    if (step) begin
+      \$149  = \$45 ;
+    end
+    if (rst) begin
+      \$149  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$150  = choose0_d3;
+    if (step) begin
+      \$150  = \$48 ;
+    end
+    if (rst) begin
+      \$150  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$151  = choose0_i3;
+    if (step) begin
+      \$151  = \$51 ;
+    end
+    if (rst) begin
+      \$151  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$152  = choose0_f3;
+    if (step) begin
+      \$152  = \$52 ;
+    end
+    if (rst) begin
+      \$152  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$153  = index;
+    if (step) begin
+      \$153  = \$59 ;
+    end
+    if (rst) begin
+      \$153  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$154  = any;
+    if (step) begin
+      \$154  = \$60 ;
+    end
+    if (rst) begin
+      \$154  = 1'h0;
+    end
+  end
+  assign feasible = 8'hff;
+  assign \$61  = 1'h0;
+  assign \$63  = \$62 ;
+  assign \$64  = \$62 ;
+  assign choose_win0 = \$62 ;
+  assign \$65  = 1'h0;
+  assign \$67  = \$66 ;
+  assign \$68  = \$66 ;
+  assign choose_win1 = \$66 ;
+  assign \$28  = 3'h0;
+  assign \$30  = \$29 ;
+  assign \$31  = 1'h1;
+  assign \$69  = 1'h0;
+  assign \$71  = \$70 ;
+  assign \$72  = \$70 ;
+  assign \choose_win0$22  = \$70 ;
+  assign \$73  = 1'h0;
+  assign \$75  = \$74 ;
+  assign \$76  = \$74 ;
+  assign \choose_win1$23  = \$74 ;
+  assign \$38  = 1'h1;
+  assign \$77  = 1'h0;
+  assign \$79  = \$78 ;
+  assign \$80  = \$78 ;
+  assign \choose_win0$27  = \$78 ;
+  assign \$81  = 1'h0;
+  assign \$83  = \$82 ;
+  assign \$84  = \$82 ;
+  assign \choose_win1$28  = \$82 ;
+  assign \$45  = 1'h1;
+  assign \$85  = 1'h0;
+  assign \$87  = \$86 ;
+  assign \$88  = \$86 ;
+  assign \choose_win0$32  = \$86 ;
+  assign \$89  = 1'h0;
+  assign \$91  = \$90 ;
+  assign \$92  = \$90 ;
+  assign \choose_win1$33  = \$90 ;
+  assign \$52  = 1'h1;
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_top.cordic (rst, nd, rdy, err, x_out, y_out, z_out, mode, ori, x_in, y_in, z_in, sclr, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$16  = 0;
   input rst;
   wire rst;
   input nd;
   wire nd;
+  output rdy;
+  reg rdy = 1'h0;
+  output err;
+  reg err = 1'h0;
+  output signed [15:0] x_out;
+  reg signed [15:0] x_out = 16'h0000;
+  output signed [15:0] y_out;
+  reg signed [15:0] y_out = 16'h0000;
+  output signed [15:0] z_out;
+  reg signed [15:0] z_out = 16'h0000;
   input mode;
   wire mode;
   input ori;
@@ -7967,16 +3944,6 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
   wire signed [15:0] z_in;
   input sclr;
   wire sclr;
-  output rdy;
-  reg rdy = 1'h0;
-  output err;
-  reg err = 1'h0;
-  output signed [15:0] x_out;
-  reg signed [15:0] x_out = 16'h0000;
-  output signed [15:0] y_out;
-  reg signed [15:0] y_out = 16'h0000;
-  output signed [15:0] z_out;
-  reg signed [15:0] z_out = 16'h0000;
   input clk;
   wire clk;
   wire \$1 ;
@@ -10986,7 +6953,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
   always @(posedge clk)
     z_out <= \$1368 ;
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1166  = nd;
     if (sclr) begin
       \$1166  = 1'h0;
@@ -10996,7 +6963,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1167  = in_x;
     if (nd) begin
       \$1167  = x_in;
@@ -11009,7 +6976,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1168  = in_y;
     if (nd) begin
       \$1168  = y_in;
@@ -11022,7 +6989,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1169  = in_z;
     if (nd) begin
       \$1169  = z_in;
@@ -11035,7 +7002,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1170  = in_mode;
     if (nd) begin
       \$1170  = mode;
@@ -11048,7 +7015,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1171  = in_ori;
     if (nd) begin
       \$1171  = ori;
@@ -11061,7 +7028,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1172  = pre_xr;
     if (sclr) begin
       \$1172  = 18'h00000;
@@ -11071,7 +7038,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1173  = pre_yr;
     if (sclr) begin
       \$1173  = 18'h00000;
@@ -11081,7 +7048,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1174  = pre_zr[22:0];
     if (sclr) begin
       \$1174  = 23'h000000;
@@ -11091,7 +7058,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1175  = pre_dom_err;
     if (sclr) begin
       \$1175  = 1'h0;
@@ -11101,7 +7068,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1176  = in_vld;
     if (sclr) begin
       \$1176  = 1'h0;
@@ -11111,7 +7078,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1177  = in_mode;
     if (sclr) begin
       \$1177  = 1'h0;
@@ -11121,7 +7088,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1178  = in_ori;
     if (sclr) begin
       \$1178  = 1'h0;
@@ -11131,7 +7098,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1179  = \$3 ;
     if (sclr) begin
       \$1179  = 18'h00000;
@@ -11141,7 +7108,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1180  = \$6 ;
     if (sclr) begin
       \$1180  = 18'h00000;
@@ -11151,7 +7118,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1181  = \$7 ;
     if (sclr) begin
       \$1181  = 23'h000000;
@@ -11161,7 +7128,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1182  = pre_err;
     if (sclr) begin
       \$1182  = 1'h0;
@@ -11171,7 +7138,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1183  = \$10 ;
     if (sclr) begin
       \$1183  = 4'h0;
@@ -11181,7 +7148,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1184  = \$15 ;
     if (sclr) begin
       \$1184  = 6'h00;
@@ -11191,7 +7158,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1185  = \$17 ;
     if (sclr) begin
       \$1185  = 4'h0;
@@ -11201,7 +7168,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1186  = msr_u_smaller;
     if (sclr) begin
       \$1186  = 1'h0;
@@ -11211,7 +7178,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1187  = pre_vld;
     if (sclr) begin
       \$1187  = 1'h0;
@@ -11221,7 +7188,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1188  = pre_mode;
     if (sclr) begin
       \$1188  = 1'h0;
@@ -11231,7 +7198,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1189  = pre_ori;
     if (sclr) begin
       \$1189  = 1'h0;
@@ -11241,7 +7208,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1190  = \$23 [17:0];
     if (sclr) begin
       \$1190  = 18'h00000;
@@ -11251,7 +7218,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1191  = \$32 [17:0];
     if (sclr) begin
       \$1191  = 18'h00000;
@@ -11261,7 +7228,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1192  = \$36 [22:0];
     if (sclr) begin
       \$1192  = 23'h000000;
@@ -11271,7 +7238,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1193  = \$39 [4:0];
     if (sclr) begin
       \$1193  = 5'h00;
@@ -11281,7 +7248,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1194  = msr_err;
     if (sclr) begin
       \$1194  = 1'h0;
@@ -11291,7 +7258,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1195  = msr_vld;
     if (sclr) begin
       \$1195  = 1'h0;
@@ -11301,7 +7268,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1196  = msr_mode;
     if (sclr) begin
       \$1196  = 1'h0;
@@ -11311,7 +7278,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1197  = msr_ori;
     if (sclr) begin
       \$1197  = 1'h0;
@@ -11321,7 +7288,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1198  = \$54 [22:0];
     if (sclr) begin
       \$1198  = 23'h000000;
@@ -11331,7 +7298,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1199  = \$69 [22:0];
     if (sclr) begin
       \$1199  = 23'h000000;
@@ -11341,7 +7308,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1200  = \$78 [22:0];
     if (sclr) begin
       \$1200  = 23'h000000;
@@ -11351,7 +7318,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1201  = scl_e;
     if (sclr) begin
       \$1201  = 5'h00;
@@ -11361,7 +7328,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1202  = scl_err;
     if (sclr) begin
       \$1202  = 1'h0;
@@ -11371,7 +7338,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1203  = scl_vld;
     if (sclr) begin
       \$1203  = 1'h0;
@@ -11381,7 +7348,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1204  = scl_mode;
     if (sclr) begin
       \$1204  = 1'h0;
@@ -11391,7 +7358,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1205  = scl_ori;
     if (sclr) begin
       \$1205  = 1'h0;
@@ -11401,7 +7368,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1206  = \$90 [22:0];
     if (sclr) begin
       \$1206  = 23'h000000;
@@ -11411,7 +7378,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1207  = \$102 [22:0];
     if (sclr) begin
       \$1207  = 23'h000000;
@@ -11421,7 +7388,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1208  = \$111 [22:0];
     if (sclr) begin
       \$1208  = 23'h000000;
@@ -11431,7 +7398,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1209  = s00_e;
     if (sclr) begin
       \$1209  = 5'h00;
@@ -11441,7 +7408,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1210  = s00_err;
     if (sclr) begin
       \$1210  = 1'h0;
@@ -11451,7 +7418,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1211  = s00_vld;
     if (sclr) begin
       \$1211  = 1'h0;
@@ -11461,7 +7428,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1212  = s00_mode;
     if (sclr) begin
       \$1212  = 1'h0;
@@ -11471,7 +7438,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1213  = s00_ori;
     if (sclr) begin
       \$1213  = 1'h0;
@@ -11481,7 +7448,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1214  = \$123 [22:0];
     if (sclr) begin
       \$1214  = 23'h000000;
@@ -11491,7 +7458,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1215  = \$135 [22:0];
     if (sclr) begin
       \$1215  = 23'h000000;
@@ -11501,7 +7468,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1216  = \$144 [22:0];
     if (sclr) begin
       \$1216  = 23'h000000;
@@ -11511,7 +7478,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1217  = s01_e;
     if (sclr) begin
       \$1217  = 5'h00;
@@ -11521,7 +7488,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1218  = s01_err;
     if (sclr) begin
       \$1218  = 1'h0;
@@ -11531,7 +7498,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1219  = s01_vld;
     if (sclr) begin
       \$1219  = 1'h0;
@@ -11541,7 +7508,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1220  = s01_mode;
     if (sclr) begin
       \$1220  = 1'h0;
@@ -11551,7 +7518,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1221  = s01_ori;
     if (sclr) begin
       \$1221  = 1'h0;
@@ -11561,7 +7528,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1222  = \$156 [22:0];
     if (sclr) begin
       \$1222  = 23'h000000;
@@ -11571,7 +7538,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1223  = \$168 [22:0];
     if (sclr) begin
       \$1223  = 23'h000000;
@@ -11581,7 +7548,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1224  = \$177 [22:0];
     if (sclr) begin
       \$1224  = 23'h000000;
@@ -11591,7 +7558,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1225  = s02_e;
     if (sclr) begin
       \$1225  = 5'h00;
@@ -11601,7 +7568,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1226  = s02_err;
     if (sclr) begin
       \$1226  = 1'h0;
@@ -11611,7 +7578,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1227  = s02_vld;
     if (sclr) begin
       \$1227  = 1'h0;
@@ -11621,7 +7588,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1228  = s02_mode;
     if (sclr) begin
       \$1228  = 1'h0;
@@ -11631,7 +7598,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1229  = s02_ori;
     if (sclr) begin
       \$1229  = 1'h0;
@@ -11641,7 +7608,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1230  = \$189 [22:0];
     if (sclr) begin
       \$1230  = 23'h000000;
@@ -11651,7 +7618,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1231  = \$201 [22:0];
     if (sclr) begin
       \$1231  = 23'h000000;
@@ -11661,7 +7628,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1232  = \$210 [22:0];
     if (sclr) begin
       \$1232  = 23'h000000;
@@ -11671,7 +7638,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1233  = s03_e;
     if (sclr) begin
       \$1233  = 5'h00;
@@ -11681,7 +7648,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1234  = s03_err;
     if (sclr) begin
       \$1234  = 1'h0;
@@ -11691,7 +7658,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1235  = s03_vld;
     if (sclr) begin
       \$1235  = 1'h0;
@@ -11701,7 +7668,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1236  = s03_mode;
     if (sclr) begin
       \$1236  = 1'h0;
@@ -11711,7 +7678,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1237  = s03_ori;
     if (sclr) begin
       \$1237  = 1'h0;
@@ -11721,7 +7688,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1238  = \$222 [22:0];
     if (sclr) begin
       \$1238  = 23'h000000;
@@ -11731,7 +7698,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1239  = \$234 [22:0];
     if (sclr) begin
       \$1239  = 23'h000000;
@@ -11741,7 +7708,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1240  = \$243 [22:0];
     if (sclr) begin
       \$1240  = 23'h000000;
@@ -11751,7 +7718,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1241  = s04_e;
     if (sclr) begin
       \$1241  = 5'h00;
@@ -11761,7 +7728,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1242  = s04_err;
     if (sclr) begin
       \$1242  = 1'h0;
@@ -11771,7 +7738,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1243  = s04_vld;
     if (sclr) begin
       \$1243  = 1'h0;
@@ -11781,7 +7748,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1244  = s04_mode;
     if (sclr) begin
       \$1244  = 1'h0;
@@ -11791,7 +7758,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1245  = s04_ori;
     if (sclr) begin
       \$1245  = 1'h0;
@@ -11801,7 +7768,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1246  = \$255 [22:0];
     if (sclr) begin
       \$1246  = 23'h000000;
@@ -11811,7 +7778,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1247  = \$267 [22:0];
     if (sclr) begin
       \$1247  = 23'h000000;
@@ -11821,7 +7788,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1248  = \$276 [22:0];
     if (sclr) begin
       \$1248  = 23'h000000;
@@ -11831,7 +7798,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1249  = s05_e;
     if (sclr) begin
       \$1249  = 5'h00;
@@ -11841,7 +7808,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1250  = s05_err;
     if (sclr) begin
       \$1250  = 1'h0;
@@ -11851,7 +7818,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1251  = s05_vld;
     if (sclr) begin
       \$1251  = 1'h0;
@@ -11861,7 +7828,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1252  = s05_mode;
     if (sclr) begin
       \$1252  = 1'h0;
@@ -11871,7 +7838,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1253  = s05_ori;
     if (sclr) begin
       \$1253  = 1'h0;
@@ -11881,7 +7848,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1254  = \$288 [22:0];
     if (sclr) begin
       \$1254  = 23'h000000;
@@ -11891,7 +7858,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1255  = \$300 [22:0];
     if (sclr) begin
       \$1255  = 23'h000000;
@@ -11901,7 +7868,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1256  = \$309 [22:0];
     if (sclr) begin
       \$1256  = 23'h000000;
@@ -11911,7 +7878,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1257  = s06_e;
     if (sclr) begin
       \$1257  = 5'h00;
@@ -11921,7 +7888,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1258  = s06_err;
     if (sclr) begin
       \$1258  = 1'h0;
@@ -11931,7 +7898,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1259  = s06_vld;
     if (sclr) begin
       \$1259  = 1'h0;
@@ -11941,7 +7908,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1260  = s06_mode;
     if (sclr) begin
       \$1260  = 1'h0;
@@ -11951,7 +7918,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1261  = s06_ori;
     if (sclr) begin
       \$1261  = 1'h0;
@@ -11961,7 +7928,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1262  = \$321 [22:0];
     if (sclr) begin
       \$1262  = 23'h000000;
@@ -11971,7 +7938,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1263  = \$333 [22:0];
     if (sclr) begin
       \$1263  = 23'h000000;
@@ -11981,7 +7948,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1264  = \$342 [22:0];
     if (sclr) begin
       \$1264  = 23'h000000;
@@ -11991,7 +7958,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1265  = s07_e;
     if (sclr) begin
       \$1265  = 5'h00;
@@ -12001,7 +7968,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1266  = s07_err;
     if (sclr) begin
       \$1266  = 1'h0;
@@ -12011,7 +7978,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1267  = s07_vld;
     if (sclr) begin
       \$1267  = 1'h0;
@@ -12021,7 +7988,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1268  = s07_mode;
     if (sclr) begin
       \$1268  = 1'h0;
@@ -12031,7 +7998,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1269  = s07_ori;
     if (sclr) begin
       \$1269  = 1'h0;
@@ -12041,7 +8008,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1270  = \$354 [22:0];
     if (sclr) begin
       \$1270  = 23'h000000;
@@ -12051,7 +8018,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1271  = \$366 [22:0];
     if (sclr) begin
       \$1271  = 23'h000000;
@@ -12061,7 +8028,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1272  = \$375 [22:0];
     if (sclr) begin
       \$1272  = 23'h000000;
@@ -12071,7 +8038,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1273  = s08_e;
     if (sclr) begin
       \$1273  = 5'h00;
@@ -12081,7 +8048,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1274  = s08_err;
     if (sclr) begin
       \$1274  = 1'h0;
@@ -12091,7 +8058,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1275  = s08_vld;
     if (sclr) begin
       \$1275  = 1'h0;
@@ -12101,7 +8068,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1276  = s08_mode;
     if (sclr) begin
       \$1276  = 1'h0;
@@ -12111,7 +8078,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1277  = s08_ori;
     if (sclr) begin
       \$1277  = 1'h0;
@@ -12121,7 +8088,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1278  = \$387 [22:0];
     if (sclr) begin
       \$1278  = 23'h000000;
@@ -12131,7 +8098,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1279  = \$399 [22:0];
     if (sclr) begin
       \$1279  = 23'h000000;
@@ -12141,7 +8108,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1280  = \$408 [22:0];
     if (sclr) begin
       \$1280  = 23'h000000;
@@ -12151,7 +8118,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1281  = s09_e;
     if (sclr) begin
       \$1281  = 5'h00;
@@ -12161,7 +8128,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1282  = s09_err;
     if (sclr) begin
       \$1282  = 1'h0;
@@ -12171,7 +8138,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1283  = s09_vld;
     if (sclr) begin
       \$1283  = 1'h0;
@@ -12181,7 +8148,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1284  = s09_mode;
     if (sclr) begin
       \$1284  = 1'h0;
@@ -12191,7 +8158,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1285  = s09_ori;
     if (sclr) begin
       \$1285  = 1'h0;
@@ -12201,7 +8168,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1286  = \$420 [22:0];
     if (sclr) begin
       \$1286  = 23'h000000;
@@ -12211,7 +8178,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1287  = \$432 [22:0];
     if (sclr) begin
       \$1287  = 23'h000000;
@@ -12221,7 +8188,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1288  = \$441 [22:0];
     if (sclr) begin
       \$1288  = 23'h000000;
@@ -12231,7 +8198,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1289  = s10_e;
     if (sclr) begin
       \$1289  = 5'h00;
@@ -12241,7 +8208,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1290  = s10_err;
     if (sclr) begin
       \$1290  = 1'h0;
@@ -12251,7 +8218,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1291  = s10_vld;
     if (sclr) begin
       \$1291  = 1'h0;
@@ -12261,7 +8228,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1292  = s10_mode;
     if (sclr) begin
       \$1292  = 1'h0;
@@ -12271,7 +8238,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1293  = s10_ori;
     if (sclr) begin
       \$1293  = 1'h0;
@@ -12281,7 +8248,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1294  = \$453 [22:0];
     if (sclr) begin
       \$1294  = 23'h000000;
@@ -12291,7 +8258,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1295  = \$465 [22:0];
     if (sclr) begin
       \$1295  = 23'h000000;
@@ -12301,7 +8268,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1296  = \$474 [22:0];
     if (sclr) begin
       \$1296  = 23'h000000;
@@ -12311,7 +8278,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1297  = s11_e;
     if (sclr) begin
       \$1297  = 5'h00;
@@ -12321,7 +8288,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1298  = s11_err;
     if (sclr) begin
       \$1298  = 1'h0;
@@ -12331,7 +8298,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1299  = s11_vld;
     if (sclr) begin
       \$1299  = 1'h0;
@@ -12341,7 +8308,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1300  = s11_mode;
     if (sclr) begin
       \$1300  = 1'h0;
@@ -12351,7 +8318,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1301  = s11_ori;
     if (sclr) begin
       \$1301  = 1'h0;
@@ -12361,7 +8328,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1302  = \$486 [22:0];
     if (sclr) begin
       \$1302  = 23'h000000;
@@ -12371,7 +8338,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1303  = \$498 [22:0];
     if (sclr) begin
       \$1303  = 23'h000000;
@@ -12381,7 +8348,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1304  = \$507 [22:0];
     if (sclr) begin
       \$1304  = 23'h000000;
@@ -12391,7 +8358,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1305  = s12_e;
     if (sclr) begin
       \$1305  = 5'h00;
@@ -12401,7 +8368,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1306  = s12_err;
     if (sclr) begin
       \$1306  = 1'h0;
@@ -12411,7 +8378,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1307  = s12_vld;
     if (sclr) begin
       \$1307  = 1'h0;
@@ -12421,7 +8388,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1308  = s12_mode;
     if (sclr) begin
       \$1308  = 1'h0;
@@ -12431,7 +8398,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1309  = s12_ori;
     if (sclr) begin
       \$1309  = 1'h0;
@@ -12441,7 +8408,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1310  = \$519 [22:0];
     if (sclr) begin
       \$1310  = 23'h000000;
@@ -12451,7 +8418,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1311  = \$531 [22:0];
     if (sclr) begin
       \$1311  = 23'h000000;
@@ -12461,7 +8428,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1312  = \$540 [22:0];
     if (sclr) begin
       \$1312  = 23'h000000;
@@ -12471,7 +8438,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1313  = s13_e;
     if (sclr) begin
       \$1313  = 5'h00;
@@ -12481,7 +8448,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1314  = s13_err;
     if (sclr) begin
       \$1314  = 1'h0;
@@ -12491,7 +8458,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1315  = s13_vld;
     if (sclr) begin
       \$1315  = 1'h0;
@@ -12501,7 +8468,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1316  = s13_mode;
     if (sclr) begin
       \$1316  = 1'h0;
@@ -12511,7 +8478,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1317  = s13_ori;
     if (sclr) begin
       \$1317  = 1'h0;
@@ -12521,7 +8488,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1318  = \$552 [22:0];
     if (sclr) begin
       \$1318  = 23'h000000;
@@ -12531,7 +8498,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1319  = \$564 [22:0];
     if (sclr) begin
       \$1319  = 23'h000000;
@@ -12541,7 +8508,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1320  = \$573 [22:0];
     if (sclr) begin
       \$1320  = 23'h000000;
@@ -12551,7 +8518,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1321  = s14_e;
     if (sclr) begin
       \$1321  = 5'h00;
@@ -12561,7 +8528,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1322  = s14_err;
     if (sclr) begin
       \$1322  = 1'h0;
@@ -12571,7 +8538,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1323  = s14_vld;
     if (sclr) begin
       \$1323  = 1'h0;
@@ -12581,7 +8548,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1324  = s14_mode;
     if (sclr) begin
       \$1324  = 1'h0;
@@ -12591,7 +8558,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1325  = s14_ori;
     if (sclr) begin
       \$1325  = 1'h0;
@@ -12601,7 +8568,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1326  = \$585 [22:0];
     if (sclr) begin
       \$1326  = 23'h000000;
@@ -12611,7 +8578,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1327  = \$597 [22:0];
     if (sclr) begin
       \$1327  = 23'h000000;
@@ -12621,7 +8588,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1328  = \$606 [22:0];
     if (sclr) begin
       \$1328  = 23'h000000;
@@ -12631,7 +8598,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1329  = s15_e;
     if (sclr) begin
       \$1329  = 5'h00;
@@ -12641,7 +8608,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1330  = s15_err;
     if (sclr) begin
       \$1330  = 1'h0;
@@ -12651,7 +8618,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1331  = s15_vld;
     if (sclr) begin
       \$1331  = 1'h0;
@@ -12661,7 +8628,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1332  = s15_mode;
     if (sclr) begin
       \$1332  = 1'h0;
@@ -12671,7 +8638,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1333  = s15_ori;
     if (sclr) begin
       \$1333  = 1'h0;
@@ -12681,7 +8648,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1334  = \$618 [22:0];
     if (sclr) begin
       \$1334  = 23'h000000;
@@ -12691,7 +8658,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1335  = \$630 [22:0];
     if (sclr) begin
       \$1335  = 23'h000000;
@@ -12701,7 +8668,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1336  = \$639 [22:0];
     if (sclr) begin
       \$1336  = 23'h000000;
@@ -12711,7 +8678,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1337  = s16_e;
     if (sclr) begin
       \$1337  = 5'h00;
@@ -12721,7 +8688,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1338  = s16_err;
     if (sclr) begin
       \$1338  = 1'h0;
@@ -12731,7 +8698,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1339  = s16_vld;
     if (sclr) begin
       \$1339  = 1'h0;
@@ -12741,7 +8708,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1340  = s16_mode;
     if (sclr) begin
       \$1340  = 1'h0;
@@ -12751,7 +8718,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1341  = s16_ori;
     if (sclr) begin
       \$1341  = 1'h0;
@@ -12761,7 +8728,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1342  = \$651 [22:0];
     if (sclr) begin
       \$1342  = 23'h000000;
@@ -12771,7 +8738,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1343  = \$663 [22:0];
     if (sclr) begin
       \$1343  = 23'h000000;
@@ -12781,7 +8748,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1344  = \$672 [22:0];
     if (sclr) begin
       \$1344  = 23'h000000;
@@ -12791,7 +8758,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1345  = s17_e;
     if (sclr) begin
       \$1345  = 5'h00;
@@ -12801,7 +8768,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1346  = s17_err;
     if (sclr) begin
       \$1346  = 1'h0;
@@ -12811,7 +8778,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1347  = s17_vld;
     if (sclr) begin
       \$1347  = 1'h0;
@@ -12821,7 +8788,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1348  = s17_mode;
     if (sclr) begin
       \$1348  = 1'h0;
@@ -12831,7 +8798,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1349  = s17_ori;
     if (sclr) begin
       \$1349  = 1'h0;
@@ -12841,7 +8808,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1350  = \$674 [17:0];
     if (sclr) begin
       \$1350  = 18'h00000;
@@ -12851,7 +8818,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1351  = op_vy;
     if (sclr) begin
       \$1351  = 18'h00000;
@@ -12861,7 +8828,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1352  = s18_z;
     if (sclr) begin
       \$1352  = 23'h000000;
@@ -12871,7 +8838,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1353  = \$676 ;
     if (sclr) begin
       \$1353  = 1'h0;
@@ -12881,7 +8848,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1354  = s18_vld;
     if (sclr) begin
       \$1354  = 1'h0;
@@ -12891,7 +8858,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1355  = s18_mode;
     if (sclr) begin
       \$1355  = 1'h0;
@@ -12901,7 +8868,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1356  = s18_ori;
     if (sclr) begin
       \$1356  = 1'h0;
@@ -12911,7 +8878,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1357  = \$677 ;
     if (sclr) begin
       \$1357  = 36'h000000000;
@@ -12921,7 +8888,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1358  = \$678 ;
     if (sclr) begin
       \$1358  = 36'h000000000;
@@ -12931,7 +8898,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1359  = op_z;
     if (sclr) begin
       \$1359  = 23'h000000;
@@ -12941,7 +8908,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1360  = op_err;
     if (sclr) begin
       \$1360  = 1'h0;
@@ -12951,7 +8918,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1361  = op_vld;
     if (sclr) begin
       \$1361  = 1'h0;
@@ -12961,7 +8928,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1362  = op_mode;
     if (sclr) begin
       \$1362  = 1'h0;
@@ -12971,7 +8938,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1363  = op_ori;
     if (sclr) begin
       \$1363  = 1'h0;
@@ -12981,7 +8948,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1364  = mul_vld;
     if (sclr) begin
       \$1364  = 1'h0;
@@ -12991,7 +8958,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1365  = \$680 ;
     if (sclr) begin
       \$1365  = 1'h0;
@@ -13001,7 +8968,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1366  = x_out;
     if (mul_vld) begin
       \$1366  = \$1118 [15:0];
@@ -13014,7 +8981,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1367  = y_out;
     if (mul_vld) begin
       \$1367  = \$1129 [15:0];
@@ -13027,7 +8994,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     \$1368  = z_out;
     if (mul_vld) begin
       \$1368  = \$1140 [15:0];
@@ -13040,7 +9007,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ in_mode, in_ori })
       2'h0:
@@ -13054,7 +9021,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ in_mode, 1'h0, pre_qb })
       3'h0:
@@ -13068,7 +9035,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ in_mode, 1'h1, pre_qb })
       3'h2:
@@ -13082,7 +9049,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_y_pos, msr_msb_y_any })
       6'h00:
@@ -13216,7 +9183,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_x_pos, \$965  })
       6'h00:
@@ -13350,7 +9317,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_x_pos, msr_msb_x_any })
       6'h00:
@@ -13484,7 +9451,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_y_pos, \$970  })
       6'h00:
@@ -13618,7 +9585,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_mag_pos, msr_msb_mag_any })
       6'h00:
@@ -13752,7 +9719,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     scl_lnj = 23'h000000;
     casez (msr_j)
       4'h0:
@@ -13778,7 +9745,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ msr_mode, msr_ori })
       2'h0:
@@ -13792,7 +9759,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13806,7 +9773,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     op_vy = 18'h00000;
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13818,7 +9785,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     op_ovy = 1'h0;
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13830,7 +9797,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ op_mode, op_ori })
       2'h0:
@@ -13844,7 +9811,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     casez ({ mul_mode, mul_ori })
       2'h0:
@@ -14178,4 +10145,4672 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
   assign \$57  = 1'h0;
   assign \$60  = \$59 ;
   assign \$1108  = \$1107 ;
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_top.interrupt (rst, irq, done, err, regs__enable, regs__clear, regs__pending, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$17  = 0;
+  input rst;
+  wire rst;
+  output irq;
+  wire irq;
+  input done;
+  wire done;
+  input err;
+  wire err;
+  input [1:0] regs__enable;
+  wire [1:0] regs__enable;
+  input [1:0] regs__clear;
+  wire [1:0] regs__clear;
+  output [1:0] regs__pending;
+  reg [1:0] regs__pending = 2'h0;
+  input clk;
+  wire clk;
+  wire [1:0] \$1 ;
+  wire [1:0] \$2 ;
+  wire [1:0] \$3 ;
+  wire [1:0] \$4 ;
+  wire [1:0] \$5 ;
+  wire [1:0] \$6 ;
+  reg [1:0] \$7 ;
+  reg [1:0] \$8 ;
+  reg [1:0] lines_before = 2'h0;
+  assign \$2  = regs__pending & \$1 ;
+  assign \$3  = ~ lines_before;
+  assign \$4  = { err, done } & \$3 ;
+  assign \$5  = \$2  | \$4 ;
+  assign \$6  = regs__pending & regs__enable;
+  assign irq = | \$6 ;
+  always @(posedge clk)
+    lines_before <= \$7 ;
+  always @(posedge clk)
+    regs__pending <= \$8 ;
+  assign \$1  = ~ regs__clear;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$17 ) begin end
+    \$7  = { err, done };
+    if (rst) begin
+      \$7  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$17 ) begin end
+    \$8  = \$5 ;
+    if (rst) begin
+      \$8  = 2'h0;
+    end
+  end
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$118 , \wp__en$120 , \wp__addr$123 , \wp__en$125 , \wp__addr$128 , \wp__en$130 , local__start, bus_first
+, bus__gdb_r, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__joints__0, local__status__joints__1
+, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11
+, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, irq__enable, irq__clear
+, irq__pending, bus__gab);
+  reg \$auto$verilog_backend.cc:2542:dump_module$18  = 0;
+  input [15:0] bus__gdb_w;
+  wire [15:0] bus__gdb_w;
+  input bus__cs;
+  wire bus__cs;
+  input bus__rd;
+  wire bus__rd;
+  input bus__wr;
+  wire bus__wr;
+  input start;
+  wire start;
+  input clk;
+  wire clk;
+  input rst;
+  wire rst;
+  input local__results__x_out__file_en;
+  wire local__results__x_out__file_en;
+  input local__results__y_out__file_en;
+  wire local__results__y_out__file_en;
+  input local__results__z_out__file_en;
+  wire local__results__z_out__file_en;
+  input local__results__r_out__file_en;
+  wire local__results__r_out__file_en;
+  input [7:0] wp__addr;
+  wire [7:0] wp__addr;
+  input wp__en;
+  wire wp__en;
+  input [7:0] \wp__addr$118 ;
+  wire [7:0] \wp__addr$118 ;
+  input \wp__en$120 ;
+  wire \wp__en$120 ;
+  input [7:0] \wp__addr$123 ;
+  wire [7:0] \wp__addr$123 ;
+  input \wp__en$125 ;
+  wire \wp__en$125 ;
+  input [7:0] \wp__addr$128 ;
+  wire [7:0] \wp__addr$128 ;
+  input \wp__en$130 ;
+  wire \wp__en$130 ;
+  output local__start;
+  wire local__start;
+  output bus_first;
+  wire bus_first;
+  output [15:0] bus__gdb_r;
+  wire [15:0] bus__gdb_r;
+  input signed [15:0] local__results__x_out__data;
+  wire signed [15:0] local__results__x_out__data;
+  input signed [15:0] local__results__y_out__data;
+  wire signed [15:0] local__results__y_out__data;
+  input signed [15:0] local__results__z_out__data;
+  wire signed [15:0] local__results__z_out__data;
+  input signed [15:0] local__results__r_out__data;
+  wire signed [15:0] local__results__r_out__data;
+  input [4:0] local__results__x_out__file_addr;
+  wire [4:0] local__results__x_out__file_addr;
+  input [4:0] local__results__y_out__file_addr;
+  wire [4:0] local__results__y_out__file_addr;
+  input [4:0] local__results__z_out__file_addr;
+  wire [4:0] local__results__z_out__file_addr;
+  input [4:0] local__results__r_out__file_addr;
+  wire [4:0] local__results__r_out__file_addr;
+  input local__status__busy;
+  wire local__status__busy;
+  input local__status__done;
+  wire local__status__done;
+  input local__status__err;
+  wire local__status__err;
+  input [15:0] local__status__err_code;
+  wire [15:0] local__status__err_code;
+  input [15:0] local__status__cycles;
+  wire [15:0] local__status__cycles;
+  input local__status__shoulder_singular;
+  wire local__status__shoulder_singular;
+  input local__status__wrist_singular;
+  wire local__status__wrist_singular;
+  input local__status__unreachable;
+  wire local__status__unreachable;
+  input local__status__invalid;
+  wire local__status__invalid;
+  input local__status__out_of_limits;
+  wire local__status__out_of_limits;
+  input signed [15:0] local__status__joints__0;
+  wire signed [15:0] local__status__joints__0;
+  input signed [15:0] local__status__joints__1;
+  wire signed [15:0] local__status__joints__1;
+  input signed [15:0] local__status__joints__2;
+  wire signed [15:0] local__status__joints__2;
+  input signed [15:0] local__status__joints__3;
+  wire signed [15:0] local__status__joints__3;
+  input signed [15:0] local__status__joints__4;
+  wire signed [15:0] local__status__joints__4;
+  input signed [15:0] local__status__joints__5;
+  wire signed [15:0] local__status__joints__5;
+  input [2:0] local__status__sol_chosen;
+  wire [2:0] local__status__sol_chosen;
+  input [7:0] local__status__sol_valid;
+  wire [7:0] local__status__sol_valid;
+  input [7:0] local__status__sol_singular;
+  wire [7:0] local__status__sol_singular;
+  input [7:0] local__status__sol_limits;
+  wire [7:0] local__status__sol_limits;
+  input local__latch;
+  wire local__latch;
+  output signed [15:0] local__file__0;
+  reg signed [15:0] local__file__0 = 16'h0000;
+  output signed [15:0] local__file__1;
+  reg signed [15:0] local__file__1 = 16'h0000;
+  output signed [15:0] local__file__2;
+  reg signed [15:0] local__file__2 = 16'h0000;
+  output signed [15:0] local__file__3;
+  reg signed [15:0] local__file__3 = 16'h0000;
+  output signed [15:0] local__file__4;
+  reg signed [15:0] local__file__4 = 16'h0000;
+  output signed [15:0] local__file__5;
+  reg signed [15:0] local__file__5 = 16'h0000;
+  output signed [15:0] local__file__6;
+  reg signed [15:0] local__file__6 = 16'h0000;
+  output signed [15:0] local__file__7;
+  reg signed [15:0] local__file__7 = 16'h0000;
+  output signed [15:0] local__file__8;
+  reg signed [15:0] local__file__8 = 16'h0000;
+  output signed [15:0] local__file__9;
+  reg signed [15:0] local__file__9 = 16'h0000;
+  output signed [15:0] local__file__10;
+  reg signed [15:0] local__file__10 = 16'h0000;
+  output signed [15:0] local__file__11;
+  reg signed [15:0] local__file__11 = 16'h0000;
+  output signed [15:0] local__file__12;
+  reg signed [15:0] local__file__12 = 16'h0000;
+  output signed [15:0] local__file__13;
+  reg signed [15:0] local__file__13 = 16'h0000;
+  output signed [15:0] local__file__14;
+  reg signed [15:0] local__file__14 = 16'h0000;
+  output signed [15:0] local__file__15;
+  reg signed [15:0] local__file__15 = 16'h0000;
+  output signed [15:0] local__file__16;
+  reg signed [15:0] local__file__16 = 16'h0000;
+  output signed [15:0] local__file__17;
+  reg signed [15:0] local__file__17 = 16'h0000;
+  output signed [15:0] local__file__18;
+  reg signed [15:0] local__file__18 = 16'h0000;
+  output signed [15:0] local__file__19;
+  reg signed [15:0] local__file__19 = 16'h0000;
+  output signed [15:0] local__file__20;
+  reg signed [15:0] local__file__20 = 16'h0000;
+  output signed [15:0] local__file__21;
+  reg signed [15:0] local__file__21 = 16'h0000;
+  output signed [15:0] local__file__22;
+  reg signed [15:0] local__file__22 = 16'h0000;
+  output signed [15:0] local__file__23;
+  reg signed [15:0] local__file__23 = 16'h0000;
+  output signed [15:0] local__file__24;
+  reg signed [15:0] local__file__24 = 16'h0000;
+  output signed [15:0] local__file__25;
+  reg signed [15:0] local__file__25 = 16'h0000;
+  output signed [15:0] local__file__26;
+  reg signed [15:0] local__file__26 = 16'h0000;
+  output signed [15:0] local__file__27;
+  reg signed [15:0] local__file__27 = 16'h0000;
+  output signed [15:0] local__file__28;
+  reg signed [15:0] local__file__28 = 16'h0000;
+  output signed [15:0] local__file__29;
+  reg signed [15:0] local__file__29 = 16'h0000;
+  output signed [15:0] local__file__30;
+  reg signed [15:0] local__file__30 = 16'h0000;
+  output [1:0] irq__enable;
+  reg [1:0] irq__enable = 2'h0;
+  output [1:0] irq__clear;
+  reg [1:0] irq__clear;
+  input [1:0] irq__pending;
+  wire [1:0] irq__pending;
+  input [8:0] bus__gab;
+  wire [8:0] bus__gab;
+  wire \$1 ;
+  wire \$10 ;
+  wire \$100 ;
+  wire \$101 ;
+  wire \$102 ;
+  wire \$103 ;
+  wire \$104 ;
+  wire \$105 ;
+  wire \$106 ;
+  wire \$107 ;
+  wire \$108 ;
+  wire \$109 ;
+  wire \$11 ;
+  wire \$110 ;
+  wire \$111 ;
+  wire \$112 ;
+  wire [9:0] \$113 ;
+  wire [15:0] \$114 ;
+  wire [15:0] \$115 ;
+  wire [15:0] \$116 ;
+  wire [15:0] \$117 ;
+  wire \$118 ;
+  wire \$119 ;
+  wire \$12 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire \$123 ;
+  wire \$124 ;
+  wire \$125 ;
+  reg [15:0] \$126 ;
+  reg [15:0] \$127 ;
+  reg [15:0] \$128 ;
+  reg [15:0] \$129 ;
+  wire \$13 ;
+  reg [15:0] \$130 ;
+  reg [15:0] \$131 ;
+  reg [15:0] \$132 ;
+  reg [15:0] \$133 ;
+  reg [15:0] \$134 ;
+  reg [15:0] \$135 ;
+  reg [15:0] \$136 ;
+  reg [15:0] \$137 ;
+  reg [15:0] \$138 ;
+  reg [15:0] \$139 ;
+  wire \$14 ;
+  reg [15:0] \$140 ;
+  reg [15:0] \$141 ;
+  reg [15:0] \$142 ;
+  reg [15:0] \$143 ;
+  reg [15:0] \$144 ;
+  reg [15:0] \$145 ;
+  reg [15:0] \$146 ;
+  reg [15:0] \$147 ;
+  reg [15:0] \$148 ;
+  reg [15:0] \$149 ;
+  wire \$15 ;
+  reg [15:0] \$150 ;
+  reg [15:0] \$151 ;
+  reg [15:0] \$152 ;
+  reg [15:0] \$153 ;
+  reg [15:0] \$154 ;
+  reg [15:0] \$155 ;
+  reg [15:0] \$156 ;
+  reg [15:0] \$157 ;
+  reg [15:0] \$158 ;
+  reg [15:0] \$159 ;
+  wire \$16 ;
+  reg [15:0] \$160 ;
+  reg [15:0] \$161 ;
+  reg [15:0] \$162 ;
+  reg [15:0] \$163 ;
+  reg [15:0] \$164 ;
+  reg [15:0] \$165 ;
+  reg [15:0] \$166 ;
+  reg [15:0] \$167 ;
+  reg [15:0] \$168 ;
+  reg [15:0] \$169 ;
+  wire \$17 ;
+  reg [15:0] \$170 ;
+  reg [15:0] \$171 ;
+  reg [15:0] \$172 ;
+  reg [15:0] \$173 ;
+  reg [15:0] \$174 ;
+  reg \$175 ;
+  reg \$176 ;
+  reg \$177 ;
+  reg [15:0] \$178 ;
+  reg \$179 ;
+  wire \$18 ;
+  reg \$180 ;
+  reg [1:0] \$181 ;
+  reg [15:0] \$182 ;
+  reg [15:0] \$183 ;
+  reg [15:0] \$184 ;
+  reg [15:0] \$185 ;
+  reg [15:0] \$186 ;
+  reg [15:0] \$187 ;
+  reg [15:0] \$188 ;
+  reg [15:0] \$189 ;
+  wire \$19 ;
+  reg [15:0] \$190 ;
+  reg [15:0] \$191 ;
+  reg [15:0] \$192 ;
+  reg [15:0] \$193 ;
+  reg [15:0] \$194 ;
+  reg [15:0] \$195 ;
+  reg [15:0] \$196 ;
+  reg [15:0] \$197 ;
+  reg [15:0] \$198 ;
+  reg [15:0] \$199 ;
+  wire \$2 ;
+  wire \$20 ;
+  wire \$21 ;
+  wire \$22 ;
+  wire \$23 ;
+  wire \$24 ;
+  wire \$25 ;
+  wire \$26 ;
+  wire \$27 ;
+  wire \$28 ;
+  wire \$29 ;
+  wire \$3 ;
+  wire \$30 ;
+  wire \$31 ;
+  wire \$32 ;
+  wire \$33 ;
+  wire \$34 ;
+  wire \$35 ;
+  wire \$36 ;
+  wire \$37 ;
+  wire \$38 ;
+  wire \$39 ;
+  wire \$4 ;
+  wire \$40 ;
+  wire \$41 ;
+  wire \$42 ;
+  wire \$43 ;
+  wire \$44 ;
+  wire \$45 ;
+  wire \$46 ;
+  wire \$47 ;
+  wire \$48 ;
+  wire \$49 ;
+  wire \$5 ;
+  wire \$50 ;
+  wire \$51 ;
+  wire \$52 ;
+  wire \$53 ;
+  wire \$54 ;
+  wire \$55 ;
+  wire \$56 ;
+  wire \$57 ;
+  wire \$58 ;
+  wire \$59 ;
+  wire \$6 ;
+  wire \$60 ;
+  wire \$61 ;
+  wire \$62 ;
+  wire \$63 ;
+  wire \$64 ;
+  wire \$65 ;
+  wire \$66 ;
+  wire \$67 ;
+  wire \$68 ;
+  wire \$69 ;
+  wire \$7 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire \$75 ;
+  wire \$76 ;
+  wire \$77 ;
+  wire \$78 ;
+  wire \$79 ;
+  wire \$8 ;
+  wire \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire \$9 ;
+  wire \$90 ;
+  wire \$91 ;
+  wire \$92 ;
+  wire \$93 ;
+  wire \$94 ;
+  wire \$95 ;
+  wire \$96 ;
+  wire \$97 ;
+  wire \$98 ;
+  wire \$99 ;
+  wire bus__hold;
+  reg bus_acked = 1'h0;
+  reg bus_err = 1'h0;
+  reg bus_fault = 1'h0;
+  reg gdb_from_trace = 1'h0;
+  reg [15:0] gdb_reg = 16'h0000;
+  reg signed [15:0] h_ax = 16'h0000;
+  reg signed [15:0] h_ay = 16'h0000;
+  reg signed [15:0] h_az = 16'h0000;
+  reg signed [15:0] h_cur1 = 16'h0000;
+  reg signed [15:0] h_cur2 = 16'h0000;
+  reg signed [15:0] h_cur3 = 16'h0000;
+  reg signed [15:0] h_cur4 = 16'h0000;
+  reg signed [15:0] h_cur5 = 16'h0000;
+  reg signed [15:0] h_cur6 = 16'h0000;
+  reg signed [15:0] h_nx = 16'h0000;
+  reg signed [15:0] h_ny = 16'h0000;
+  reg signed [15:0] h_nz = 16'h0000;
+  reg signed [15:0] h_ox = 16'h0000;
+  reg signed [15:0] h_oy = 16'h0000;
+  reg signed [15:0] h_oz = 16'h0000;
+  reg signed [15:0] h_px = 16'h0000;
+  reg signed [15:0] h_py = 16'h0000;
+  reg signed [15:0] h_pz = 16'h0000;
+  wire [7:0] local__results__r_out__trace_addr;
+  wire local__results__r_out__trace_en;
+  wire [7:0] local__results__x_out__trace_addr;
+  wire local__results__x_out__trace_en;
+  wire [7:0] local__results__y_out__trace_addr;
+  wire local__results__y_out__trace_en;
+  wire [7:0] local__results__z_out__trace_addr;
+  wire local__results__z_out__trace_en;
+  wire [7:0] rp__addr;
+  wire [7:0] \rp__addr$145 ;
+  wire [7:0] \rp__addr$147 ;
+  wire [7:0] \rp__addr$149 ;
+  wire [15:0] rp__data;
+  wire [15:0] \rp__data$153 ;
+  wire [15:0] \rp__data$154 ;
+  wire [15:0] \rp__data$155 ;
+  reg rp__en;
+  wire \rp__en$146 ;
+  wire \rp__en$148 ;
+  wire \rp__en$150 ;
+  reg start_prev = 1'h0;
+  wire [15:0] status;
+  reg [7:0] trace_raddr;
+  wire trace_ren;
+  reg signed [15:0] v_ax = 16'h0000;
+  reg signed [15:0] v_ay = 16'h0000;
+  reg signed [15:0] v_az = 16'h0000;
+  reg signed [15:0] v_cur1 = 16'h0000;
+  reg signed [15:0] v_cur2 = 16'h0000;
+  reg signed [15:0] v_cur3 = 16'h0000;
+  reg signed [15:0] v_cur4 = 16'h0000;
+  reg signed [15:0] v_cur5 = 16'h0000;
+  reg signed [15:0] v_cur6 = 16'h0000;
+  reg signed [15:0] v_nx = 16'h0000;
+  reg signed [15:0] v_ny = 16'h0000;
+  reg signed [15:0] v_nz = 16'h0000;
+  reg signed [15:0] v_ox = 16'h0000;
+  reg signed [15:0] v_oy = 16'h0000;
+  reg signed [15:0] v_oz = 16'h0000;
+  reg signed [15:0] v_px = 16'h0000;
+  reg signed [15:0] v_py = 16'h0000;
+  reg signed [15:0] v_pz = 16'h0000;
+  wire [15:0] wp__data;
+  wire [15:0] \wp__data$122 ;
+  wire [15:0] \wp__data$127 ;
+  wire [15:0] \wp__data$132 ;
+  reg write_start;
+  reg [15:0] trace_r_out [196:0];
+  initial begin
+    trace_r_out[0] = 16'h0000;
+    trace_r_out[1] = 16'h0000;
+    trace_r_out[2] = 16'h0000;
+    trace_r_out[3] = 16'h0000;
+    trace_r_out[4] = 16'h0000;
+    trace_r_out[5] = 16'h0000;
+    trace_r_out[6] = 16'h0000;
+    trace_r_out[7] = 16'h0000;
+    trace_r_out[8] = 16'h0000;
+    trace_r_out[9] = 16'h0000;
+    trace_r_out[10] = 16'h0000;
+    trace_r_out[11] = 16'h0000;
+    trace_r_out[12] = 16'h0000;
+    trace_r_out[13] = 16'h0000;
+    trace_r_out[14] = 16'h0000;
+    trace_r_out[15] = 16'h0000;
+    trace_r_out[16] = 16'h0000;
+    trace_r_out[17] = 16'h0000;
+    trace_r_out[18] = 16'h0000;
+    trace_r_out[19] = 16'h0000;
+    trace_r_out[20] = 16'h0000;
+    trace_r_out[21] = 16'h0000;
+    trace_r_out[22] = 16'h0000;
+    trace_r_out[23] = 16'h0000;
+    trace_r_out[24] = 16'h0000;
+    trace_r_out[25] = 16'h0000;
+    trace_r_out[26] = 16'h0000;
+    trace_r_out[27] = 16'h0000;
+    trace_r_out[28] = 16'h0000;
+    trace_r_out[29] = 16'h0000;
+    trace_r_out[30] = 16'h0000;
+    trace_r_out[31] = 16'h0000;
+    trace_r_out[32] = 16'h0000;
+    trace_r_out[33] = 16'h0000;
+    trace_r_out[34] = 16'h0000;
+    trace_r_out[35] = 16'h0000;
+    trace_r_out[36] = 16'h0000;
+    trace_r_out[37] = 16'h0000;
+    trace_r_out[38] = 16'h0000;
+    trace_r_out[39] = 16'h0000;
+    trace_r_out[40] = 16'h0000;
+    trace_r_out[41] = 16'h0000;
+    trace_r_out[42] = 16'h0000;
+    trace_r_out[43] = 16'h0000;
+    trace_r_out[44] = 16'h0000;
+    trace_r_out[45] = 16'h0000;
+    trace_r_out[46] = 16'h0000;
+    trace_r_out[47] = 16'h0000;
+    trace_r_out[48] = 16'h0000;
+    trace_r_out[49] = 16'h0000;
+    trace_r_out[50] = 16'h0000;
+    trace_r_out[51] = 16'h0000;
+    trace_r_out[52] = 16'h0000;
+    trace_r_out[53] = 16'h0000;
+    trace_r_out[54] = 16'h0000;
+    trace_r_out[55] = 16'h0000;
+    trace_r_out[56] = 16'h0000;
+    trace_r_out[57] = 16'h0000;
+    trace_r_out[58] = 16'h0000;
+    trace_r_out[59] = 16'h0000;
+    trace_r_out[60] = 16'h0000;
+    trace_r_out[61] = 16'h0000;
+    trace_r_out[62] = 16'h0000;
+    trace_r_out[63] = 16'h0000;
+    trace_r_out[64] = 16'h0000;
+    trace_r_out[65] = 16'h0000;
+    trace_r_out[66] = 16'h0000;
+    trace_r_out[67] = 16'h0000;
+    trace_r_out[68] = 16'h0000;
+    trace_r_out[69] = 16'h0000;
+    trace_r_out[70] = 16'h0000;
+    trace_r_out[71] = 16'h0000;
+    trace_r_out[72] = 16'h0000;
+    trace_r_out[73] = 16'h0000;
+    trace_r_out[74] = 16'h0000;
+    trace_r_out[75] = 16'h0000;
+    trace_r_out[76] = 16'h0000;
+    trace_r_out[77] = 16'h0000;
+    trace_r_out[78] = 16'h0000;
+    trace_r_out[79] = 16'h0000;
+    trace_r_out[80] = 16'h0000;
+    trace_r_out[81] = 16'h0000;
+    trace_r_out[82] = 16'h0000;
+    trace_r_out[83] = 16'h0000;
+    trace_r_out[84] = 16'h0000;
+    trace_r_out[85] = 16'h0000;
+    trace_r_out[86] = 16'h0000;
+    trace_r_out[87] = 16'h0000;
+    trace_r_out[88] = 16'h0000;
+    trace_r_out[89] = 16'h0000;
+    trace_r_out[90] = 16'h0000;
+    trace_r_out[91] = 16'h0000;
+    trace_r_out[92] = 16'h0000;
+    trace_r_out[93] = 16'h0000;
+    trace_r_out[94] = 16'h0000;
+    trace_r_out[95] = 16'h0000;
+    trace_r_out[96] = 16'h0000;
+    trace_r_out[97] = 16'h0000;
+    trace_r_out[98] = 16'h0000;
+    trace_r_out[99] = 16'h0000;
+    trace_r_out[100] = 16'h0000;
+    trace_r_out[101] = 16'h0000;
+    trace_r_out[102] = 16'h0000;
+    trace_r_out[103] = 16'h0000;
+    trace_r_out[104] = 16'h0000;
+    trace_r_out[105] = 16'h0000;
+    trace_r_out[106] = 16'h0000;
+    trace_r_out[107] = 16'h0000;
+    trace_r_out[108] = 16'h0000;
+    trace_r_out[109] = 16'h0000;
+    trace_r_out[110] = 16'h0000;
+    trace_r_out[111] = 16'h0000;
+    trace_r_out[112] = 16'h0000;
+    trace_r_out[113] = 16'h0000;
+    trace_r_out[114] = 16'h0000;
+    trace_r_out[115] = 16'h0000;
+    trace_r_out[116] = 16'h0000;
+    trace_r_out[117] = 16'h0000;
+    trace_r_out[118] = 16'h0000;
+    trace_r_out[119] = 16'h0000;
+    trace_r_out[120] = 16'h0000;
+    trace_r_out[121] = 16'h0000;
+    trace_r_out[122] = 16'h0000;
+    trace_r_out[123] = 16'h0000;
+    trace_r_out[124] = 16'h0000;
+    trace_r_out[125] = 16'h0000;
+    trace_r_out[126] = 16'h0000;
+    trace_r_out[127] = 16'h0000;
+    trace_r_out[128] = 16'h0000;
+    trace_r_out[129] = 16'h0000;
+    trace_r_out[130] = 16'h0000;
+    trace_r_out[131] = 16'h0000;
+    trace_r_out[132] = 16'h0000;
+    trace_r_out[133] = 16'h0000;
+    trace_r_out[134] = 16'h0000;
+    trace_r_out[135] = 16'h0000;
+    trace_r_out[136] = 16'h0000;
+    trace_r_out[137] = 16'h0000;
+    trace_r_out[138] = 16'h0000;
+    trace_r_out[139] = 16'h0000;
+    trace_r_out[140] = 16'h0000;
+    trace_r_out[141] = 16'h0000;
+    trace_r_out[142] = 16'h0000;
+    trace_r_out[143] = 16'h0000;
+    trace_r_out[144] = 16'h0000;
+    trace_r_out[145] = 16'h0000;
+    trace_r_out[146] = 16'h0000;
+    trace_r_out[147] = 16'h0000;
+    trace_r_out[148] = 16'h0000;
+    trace_r_out[149] = 16'h0000;
+    trace_r_out[150] = 16'h0000;
+    trace_r_out[151] = 16'h0000;
+    trace_r_out[152] = 16'h0000;
+    trace_r_out[153] = 16'h0000;
+    trace_r_out[154] = 16'h0000;
+    trace_r_out[155] = 16'h0000;
+    trace_r_out[156] = 16'h0000;
+    trace_r_out[157] = 16'h0000;
+    trace_r_out[158] = 16'h0000;
+    trace_r_out[159] = 16'h0000;
+    trace_r_out[160] = 16'h0000;
+    trace_r_out[161] = 16'h0000;
+    trace_r_out[162] = 16'h0000;
+    trace_r_out[163] = 16'h0000;
+    trace_r_out[164] = 16'h0000;
+    trace_r_out[165] = 16'h0000;
+    trace_r_out[166] = 16'h0000;
+    trace_r_out[167] = 16'h0000;
+    trace_r_out[168] = 16'h0000;
+    trace_r_out[169] = 16'h0000;
+    trace_r_out[170] = 16'h0000;
+    trace_r_out[171] = 16'h0000;
+    trace_r_out[172] = 16'h0000;
+    trace_r_out[173] = 16'h0000;
+    trace_r_out[174] = 16'h0000;
+    trace_r_out[175] = 16'h0000;
+    trace_r_out[176] = 16'h0000;
+    trace_r_out[177] = 16'h0000;
+    trace_r_out[178] = 16'h0000;
+    trace_r_out[179] = 16'h0000;
+    trace_r_out[180] = 16'h0000;
+    trace_r_out[181] = 16'h0000;
+    trace_r_out[182] = 16'h0000;
+    trace_r_out[183] = 16'h0000;
+    trace_r_out[184] = 16'h0000;
+    trace_r_out[185] = 16'h0000;
+    trace_r_out[186] = 16'h0000;
+    trace_r_out[187] = 16'h0000;
+    trace_r_out[188] = 16'h0000;
+    trace_r_out[189] = 16'h0000;
+    trace_r_out[190] = 16'h0000;
+    trace_r_out[191] = 16'h0000;
+    trace_r_out[192] = 16'h0000;
+    trace_r_out[193] = 16'h0000;
+    trace_r_out[194] = 16'h0000;
+    trace_r_out[195] = 16'h0000;
+    trace_r_out[196] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$130 )
+      trace_r_out[\wp__addr$128 ] <= local__results__r_out__data;
+  end
+  reg [15:0] _0_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _0_ <= trace_r_out[trace_raddr];
+    end
+  end
+  assign \rp__data$155  = _0_;
+  reg [15:0] trace_x_out [196:0];
+  initial begin
+    trace_x_out[0] = 16'h0000;
+    trace_x_out[1] = 16'h0000;
+    trace_x_out[2] = 16'h0000;
+    trace_x_out[3] = 16'h0000;
+    trace_x_out[4] = 16'h0000;
+    trace_x_out[5] = 16'h0000;
+    trace_x_out[6] = 16'h0000;
+    trace_x_out[7] = 16'h0000;
+    trace_x_out[8] = 16'h0000;
+    trace_x_out[9] = 16'h0000;
+    trace_x_out[10] = 16'h0000;
+    trace_x_out[11] = 16'h0000;
+    trace_x_out[12] = 16'h0000;
+    trace_x_out[13] = 16'h0000;
+    trace_x_out[14] = 16'h0000;
+    trace_x_out[15] = 16'h0000;
+    trace_x_out[16] = 16'h0000;
+    trace_x_out[17] = 16'h0000;
+    trace_x_out[18] = 16'h0000;
+    trace_x_out[19] = 16'h0000;
+    trace_x_out[20] = 16'h0000;
+    trace_x_out[21] = 16'h0000;
+    trace_x_out[22] = 16'h0000;
+    trace_x_out[23] = 16'h0000;
+    trace_x_out[24] = 16'h0000;
+    trace_x_out[25] = 16'h0000;
+    trace_x_out[26] = 16'h0000;
+    trace_x_out[27] = 16'h0000;
+    trace_x_out[28] = 16'h0000;
+    trace_x_out[29] = 16'h0000;
+    trace_x_out[30] = 16'h0000;
+    trace_x_out[31] = 16'h0000;
+    trace_x_out[32] = 16'h0000;
+    trace_x_out[33] = 16'h0000;
+    trace_x_out[34] = 16'h0000;
+    trace_x_out[35] = 16'h0000;
+    trace_x_out[36] = 16'h0000;
+    trace_x_out[37] = 16'h0000;
+    trace_x_out[38] = 16'h0000;
+    trace_x_out[39] = 16'h0000;
+    trace_x_out[40] = 16'h0000;
+    trace_x_out[41] = 16'h0000;
+    trace_x_out[42] = 16'h0000;
+    trace_x_out[43] = 16'h0000;
+    trace_x_out[44] = 16'h0000;
+    trace_x_out[45] = 16'h0000;
+    trace_x_out[46] = 16'h0000;
+    trace_x_out[47] = 16'h0000;
+    trace_x_out[48] = 16'h0000;
+    trace_x_out[49] = 16'h0000;
+    trace_x_out[50] = 16'h0000;
+    trace_x_out[51] = 16'h0000;
+    trace_x_out[52] = 16'h0000;
+    trace_x_out[53] = 16'h0000;
+    trace_x_out[54] = 16'h0000;
+    trace_x_out[55] = 16'h0000;
+    trace_x_out[56] = 16'h0000;
+    trace_x_out[57] = 16'h0000;
+    trace_x_out[58] = 16'h0000;
+    trace_x_out[59] = 16'h0000;
+    trace_x_out[60] = 16'h0000;
+    trace_x_out[61] = 16'h0000;
+    trace_x_out[62] = 16'h0000;
+    trace_x_out[63] = 16'h0000;
+    trace_x_out[64] = 16'h0000;
+    trace_x_out[65] = 16'h0000;
+    trace_x_out[66] = 16'h0000;
+    trace_x_out[67] = 16'h0000;
+    trace_x_out[68] = 16'h0000;
+    trace_x_out[69] = 16'h0000;
+    trace_x_out[70] = 16'h0000;
+    trace_x_out[71] = 16'h0000;
+    trace_x_out[72] = 16'h0000;
+    trace_x_out[73] = 16'h0000;
+    trace_x_out[74] = 16'h0000;
+    trace_x_out[75] = 16'h0000;
+    trace_x_out[76] = 16'h0000;
+    trace_x_out[77] = 16'h0000;
+    trace_x_out[78] = 16'h0000;
+    trace_x_out[79] = 16'h0000;
+    trace_x_out[80] = 16'h0000;
+    trace_x_out[81] = 16'h0000;
+    trace_x_out[82] = 16'h0000;
+    trace_x_out[83] = 16'h0000;
+    trace_x_out[84] = 16'h0000;
+    trace_x_out[85] = 16'h0000;
+    trace_x_out[86] = 16'h0000;
+    trace_x_out[87] = 16'h0000;
+    trace_x_out[88] = 16'h0000;
+    trace_x_out[89] = 16'h0000;
+    trace_x_out[90] = 16'h0000;
+    trace_x_out[91] = 16'h0000;
+    trace_x_out[92] = 16'h0000;
+    trace_x_out[93] = 16'h0000;
+    trace_x_out[94] = 16'h0000;
+    trace_x_out[95] = 16'h0000;
+    trace_x_out[96] = 16'h0000;
+    trace_x_out[97] = 16'h0000;
+    trace_x_out[98] = 16'h0000;
+    trace_x_out[99] = 16'h0000;
+    trace_x_out[100] = 16'h0000;
+    trace_x_out[101] = 16'h0000;
+    trace_x_out[102] = 16'h0000;
+    trace_x_out[103] = 16'h0000;
+    trace_x_out[104] = 16'h0000;
+    trace_x_out[105] = 16'h0000;
+    trace_x_out[106] = 16'h0000;
+    trace_x_out[107] = 16'h0000;
+    trace_x_out[108] = 16'h0000;
+    trace_x_out[109] = 16'h0000;
+    trace_x_out[110] = 16'h0000;
+    trace_x_out[111] = 16'h0000;
+    trace_x_out[112] = 16'h0000;
+    trace_x_out[113] = 16'h0000;
+    trace_x_out[114] = 16'h0000;
+    trace_x_out[115] = 16'h0000;
+    trace_x_out[116] = 16'h0000;
+    trace_x_out[117] = 16'h0000;
+    trace_x_out[118] = 16'h0000;
+    trace_x_out[119] = 16'h0000;
+    trace_x_out[120] = 16'h0000;
+    trace_x_out[121] = 16'h0000;
+    trace_x_out[122] = 16'h0000;
+    trace_x_out[123] = 16'h0000;
+    trace_x_out[124] = 16'h0000;
+    trace_x_out[125] = 16'h0000;
+    trace_x_out[126] = 16'h0000;
+    trace_x_out[127] = 16'h0000;
+    trace_x_out[128] = 16'h0000;
+    trace_x_out[129] = 16'h0000;
+    trace_x_out[130] = 16'h0000;
+    trace_x_out[131] = 16'h0000;
+    trace_x_out[132] = 16'h0000;
+    trace_x_out[133] = 16'h0000;
+    trace_x_out[134] = 16'h0000;
+    trace_x_out[135] = 16'h0000;
+    trace_x_out[136] = 16'h0000;
+    trace_x_out[137] = 16'h0000;
+    trace_x_out[138] = 16'h0000;
+    trace_x_out[139] = 16'h0000;
+    trace_x_out[140] = 16'h0000;
+    trace_x_out[141] = 16'h0000;
+    trace_x_out[142] = 16'h0000;
+    trace_x_out[143] = 16'h0000;
+    trace_x_out[144] = 16'h0000;
+    trace_x_out[145] = 16'h0000;
+    trace_x_out[146] = 16'h0000;
+    trace_x_out[147] = 16'h0000;
+    trace_x_out[148] = 16'h0000;
+    trace_x_out[149] = 16'h0000;
+    trace_x_out[150] = 16'h0000;
+    trace_x_out[151] = 16'h0000;
+    trace_x_out[152] = 16'h0000;
+    trace_x_out[153] = 16'h0000;
+    trace_x_out[154] = 16'h0000;
+    trace_x_out[155] = 16'h0000;
+    trace_x_out[156] = 16'h0000;
+    trace_x_out[157] = 16'h0000;
+    trace_x_out[158] = 16'h0000;
+    trace_x_out[159] = 16'h0000;
+    trace_x_out[160] = 16'h0000;
+    trace_x_out[161] = 16'h0000;
+    trace_x_out[162] = 16'h0000;
+    trace_x_out[163] = 16'h0000;
+    trace_x_out[164] = 16'h0000;
+    trace_x_out[165] = 16'h0000;
+    trace_x_out[166] = 16'h0000;
+    trace_x_out[167] = 16'h0000;
+    trace_x_out[168] = 16'h0000;
+    trace_x_out[169] = 16'h0000;
+    trace_x_out[170] = 16'h0000;
+    trace_x_out[171] = 16'h0000;
+    trace_x_out[172] = 16'h0000;
+    trace_x_out[173] = 16'h0000;
+    trace_x_out[174] = 16'h0000;
+    trace_x_out[175] = 16'h0000;
+    trace_x_out[176] = 16'h0000;
+    trace_x_out[177] = 16'h0000;
+    trace_x_out[178] = 16'h0000;
+    trace_x_out[179] = 16'h0000;
+    trace_x_out[180] = 16'h0000;
+    trace_x_out[181] = 16'h0000;
+    trace_x_out[182] = 16'h0000;
+    trace_x_out[183] = 16'h0000;
+    trace_x_out[184] = 16'h0000;
+    trace_x_out[185] = 16'h0000;
+    trace_x_out[186] = 16'h0000;
+    trace_x_out[187] = 16'h0000;
+    trace_x_out[188] = 16'h0000;
+    trace_x_out[189] = 16'h0000;
+    trace_x_out[190] = 16'h0000;
+    trace_x_out[191] = 16'h0000;
+    trace_x_out[192] = 16'h0000;
+    trace_x_out[193] = 16'h0000;
+    trace_x_out[194] = 16'h0000;
+    trace_x_out[195] = 16'h0000;
+    trace_x_out[196] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (wp__en)
+      trace_x_out[wp__addr] <= local__results__x_out__data;
+  end
+  reg [15:0] _1_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _1_ <= trace_x_out[trace_raddr];
+    end
+  end
+  assign rp__data = _1_;
+  reg [15:0] trace_y_out [196:0];
+  initial begin
+    trace_y_out[0] = 16'h0000;
+    trace_y_out[1] = 16'h0000;
+    trace_y_out[2] = 16'h0000;
+    trace_y_out[3] = 16'h0000;
+    trace_y_out[4] = 16'h0000;
+    trace_y_out[5] = 16'h0000;
+    trace_y_out[6] = 16'h0000;
+    trace_y_out[7] = 16'h0000;
+    trace_y_out[8] = 16'h0000;
+    trace_y_out[9] = 16'h0000;
+    trace_y_out[10] = 16'h0000;
+    trace_y_out[11] = 16'h0000;
+    trace_y_out[12] = 16'h0000;
+    trace_y_out[13] = 16'h0000;
+    trace_y_out[14] = 16'h0000;
+    trace_y_out[15] = 16'h0000;
+    trace_y_out[16] = 16'h0000;
+    trace_y_out[17] = 16'h0000;
+    trace_y_out[18] = 16'h0000;
+    trace_y_out[19] = 16'h0000;
+    trace_y_out[20] = 16'h0000;
+    trace_y_out[21] = 16'h0000;
+    trace_y_out[22] = 16'h0000;
+    trace_y_out[23] = 16'h0000;
+    trace_y_out[24] = 16'h0000;
+    trace_y_out[25] = 16'h0000;
+    trace_y_out[26] = 16'h0000;
+    trace_y_out[27] = 16'h0000;
+    trace_y_out[28] = 16'h0000;
+    trace_y_out[29] = 16'h0000;
+    trace_y_out[30] = 16'h0000;
+    trace_y_out[31] = 16'h0000;
+    trace_y_out[32] = 16'h0000;
+    trace_y_out[33] = 16'h0000;
+    trace_y_out[34] = 16'h0000;
+    trace_y_out[35] = 16'h0000;
+    trace_y_out[36] = 16'h0000;
+    trace_y_out[37] = 16'h0000;
+    trace_y_out[38] = 16'h0000;
+    trace_y_out[39] = 16'h0000;
+    trace_y_out[40] = 16'h0000;
+    trace_y_out[41] = 16'h0000;
+    trace_y_out[42] = 16'h0000;
+    trace_y_out[43] = 16'h0000;
+    trace_y_out[44] = 16'h0000;
+    trace_y_out[45] = 16'h0000;
+    trace_y_out[46] = 16'h0000;
+    trace_y_out[47] = 16'h0000;
+    trace_y_out[48] = 16'h0000;
+    trace_y_out[49] = 16'h0000;
+    trace_y_out[50] = 16'h0000;
+    trace_y_out[51] = 16'h0000;
+    trace_y_out[52] = 16'h0000;
+    trace_y_out[53] = 16'h0000;
+    trace_y_out[54] = 16'h0000;
+    trace_y_out[55] = 16'h0000;
+    trace_y_out[56] = 16'h0000;
+    trace_y_out[57] = 16'h0000;
+    trace_y_out[58] = 16'h0000;
+    trace_y_out[59] = 16'h0000;
+    trace_y_out[60] = 16'h0000;
+    trace_y_out[61] = 16'h0000;
+    trace_y_out[62] = 16'h0000;
+    trace_y_out[63] = 16'h0000;
+    trace_y_out[64] = 16'h0000;
+    trace_y_out[65] = 16'h0000;
+    trace_y_out[66] = 16'h0000;
+    trace_y_out[67] = 16'h0000;
+    trace_y_out[68] = 16'h0000;
+    trace_y_out[69] = 16'h0000;
+    trace_y_out[70] = 16'h0000;
+    trace_y_out[71] = 16'h0000;
+    trace_y_out[72] = 16'h0000;
+    trace_y_out[73] = 16'h0000;
+    trace_y_out[74] = 16'h0000;
+    trace_y_out[75] = 16'h0000;
+    trace_y_out[76] = 16'h0000;
+    trace_y_out[77] = 16'h0000;
+    trace_y_out[78] = 16'h0000;
+    trace_y_out[79] = 16'h0000;
+    trace_y_out[80] = 16'h0000;
+    trace_y_out[81] = 16'h0000;
+    trace_y_out[82] = 16'h0000;
+    trace_y_out[83] = 16'h0000;
+    trace_y_out[84] = 16'h0000;
+    trace_y_out[85] = 16'h0000;
+    trace_y_out[86] = 16'h0000;
+    trace_y_out[87] = 16'h0000;
+    trace_y_out[88] = 16'h0000;
+    trace_y_out[89] = 16'h0000;
+    trace_y_out[90] = 16'h0000;
+    trace_y_out[91] = 16'h0000;
+    trace_y_out[92] = 16'h0000;
+    trace_y_out[93] = 16'h0000;
+    trace_y_out[94] = 16'h0000;
+    trace_y_out[95] = 16'h0000;
+    trace_y_out[96] = 16'h0000;
+    trace_y_out[97] = 16'h0000;
+    trace_y_out[98] = 16'h0000;
+    trace_y_out[99] = 16'h0000;
+    trace_y_out[100] = 16'h0000;
+    trace_y_out[101] = 16'h0000;
+    trace_y_out[102] = 16'h0000;
+    trace_y_out[103] = 16'h0000;
+    trace_y_out[104] = 16'h0000;
+    trace_y_out[105] = 16'h0000;
+    trace_y_out[106] = 16'h0000;
+    trace_y_out[107] = 16'h0000;
+    trace_y_out[108] = 16'h0000;
+    trace_y_out[109] = 16'h0000;
+    trace_y_out[110] = 16'h0000;
+    trace_y_out[111] = 16'h0000;
+    trace_y_out[112] = 16'h0000;
+    trace_y_out[113] = 16'h0000;
+    trace_y_out[114] = 16'h0000;
+    trace_y_out[115] = 16'h0000;
+    trace_y_out[116] = 16'h0000;
+    trace_y_out[117] = 16'h0000;
+    trace_y_out[118] = 16'h0000;
+    trace_y_out[119] = 16'h0000;
+    trace_y_out[120] = 16'h0000;
+    trace_y_out[121] = 16'h0000;
+    trace_y_out[122] = 16'h0000;
+    trace_y_out[123] = 16'h0000;
+    trace_y_out[124] = 16'h0000;
+    trace_y_out[125] = 16'h0000;
+    trace_y_out[126] = 16'h0000;
+    trace_y_out[127] = 16'h0000;
+    trace_y_out[128] = 16'h0000;
+    trace_y_out[129] = 16'h0000;
+    trace_y_out[130] = 16'h0000;
+    trace_y_out[131] = 16'h0000;
+    trace_y_out[132] = 16'h0000;
+    trace_y_out[133] = 16'h0000;
+    trace_y_out[134] = 16'h0000;
+    trace_y_out[135] = 16'h0000;
+    trace_y_out[136] = 16'h0000;
+    trace_y_out[137] = 16'h0000;
+    trace_y_out[138] = 16'h0000;
+    trace_y_out[139] = 16'h0000;
+    trace_y_out[140] = 16'h0000;
+    trace_y_out[141] = 16'h0000;
+    trace_y_out[142] = 16'h0000;
+    trace_y_out[143] = 16'h0000;
+    trace_y_out[144] = 16'h0000;
+    trace_y_out[145] = 16'h0000;
+    trace_y_out[146] = 16'h0000;
+    trace_y_out[147] = 16'h0000;
+    trace_y_out[148] = 16'h0000;
+    trace_y_out[149] = 16'h0000;
+    trace_y_out[150] = 16'h0000;
+    trace_y_out[151] = 16'h0000;
+    trace_y_out[152] = 16'h0000;
+    trace_y_out[153] = 16'h0000;
+    trace_y_out[154] = 16'h0000;
+    trace_y_out[155] = 16'h0000;
+    trace_y_out[156] = 16'h0000;
+    trace_y_out[157] = 16'h0000;
+    trace_y_out[158] = 16'h0000;
+    trace_y_out[159] = 16'h0000;
+    trace_y_out[160] = 16'h0000;
+    trace_y_out[161] = 16'h0000;
+    trace_y_out[162] = 16'h0000;
+    trace_y_out[163] = 16'h0000;
+    trace_y_out[164] = 16'h0000;
+    trace_y_out[165] = 16'h0000;
+    trace_y_out[166] = 16'h0000;
+    trace_y_out[167] = 16'h0000;
+    trace_y_out[168] = 16'h0000;
+    trace_y_out[169] = 16'h0000;
+    trace_y_out[170] = 16'h0000;
+    trace_y_out[171] = 16'h0000;
+    trace_y_out[172] = 16'h0000;
+    trace_y_out[173] = 16'h0000;
+    trace_y_out[174] = 16'h0000;
+    trace_y_out[175] = 16'h0000;
+    trace_y_out[176] = 16'h0000;
+    trace_y_out[177] = 16'h0000;
+    trace_y_out[178] = 16'h0000;
+    trace_y_out[179] = 16'h0000;
+    trace_y_out[180] = 16'h0000;
+    trace_y_out[181] = 16'h0000;
+    trace_y_out[182] = 16'h0000;
+    trace_y_out[183] = 16'h0000;
+    trace_y_out[184] = 16'h0000;
+    trace_y_out[185] = 16'h0000;
+    trace_y_out[186] = 16'h0000;
+    trace_y_out[187] = 16'h0000;
+    trace_y_out[188] = 16'h0000;
+    trace_y_out[189] = 16'h0000;
+    trace_y_out[190] = 16'h0000;
+    trace_y_out[191] = 16'h0000;
+    trace_y_out[192] = 16'h0000;
+    trace_y_out[193] = 16'h0000;
+    trace_y_out[194] = 16'h0000;
+    trace_y_out[195] = 16'h0000;
+    trace_y_out[196] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$120 )
+      trace_y_out[\wp__addr$118 ] <= local__results__y_out__data;
+  end
+  reg [15:0] _2_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _2_ <= trace_y_out[trace_raddr];
+    end
+  end
+  assign \rp__data$153  = _2_;
+  reg [15:0] trace_z_out [196:0];
+  initial begin
+    trace_z_out[0] = 16'h0000;
+    trace_z_out[1] = 16'h0000;
+    trace_z_out[2] = 16'h0000;
+    trace_z_out[3] = 16'h0000;
+    trace_z_out[4] = 16'h0000;
+    trace_z_out[5] = 16'h0000;
+    trace_z_out[6] = 16'h0000;
+    trace_z_out[7] = 16'h0000;
+    trace_z_out[8] = 16'h0000;
+    trace_z_out[9] = 16'h0000;
+    trace_z_out[10] = 16'h0000;
+    trace_z_out[11] = 16'h0000;
+    trace_z_out[12] = 16'h0000;
+    trace_z_out[13] = 16'h0000;
+    trace_z_out[14] = 16'h0000;
+    trace_z_out[15] = 16'h0000;
+    trace_z_out[16] = 16'h0000;
+    trace_z_out[17] = 16'h0000;
+    trace_z_out[18] = 16'h0000;
+    trace_z_out[19] = 16'h0000;
+    trace_z_out[20] = 16'h0000;
+    trace_z_out[21] = 16'h0000;
+    trace_z_out[22] = 16'h0000;
+    trace_z_out[23] = 16'h0000;
+    trace_z_out[24] = 16'h0000;
+    trace_z_out[25] = 16'h0000;
+    trace_z_out[26] = 16'h0000;
+    trace_z_out[27] = 16'h0000;
+    trace_z_out[28] = 16'h0000;
+    trace_z_out[29] = 16'h0000;
+    trace_z_out[30] = 16'h0000;
+    trace_z_out[31] = 16'h0000;
+    trace_z_out[32] = 16'h0000;
+    trace_z_out[33] = 16'h0000;
+    trace_z_out[34] = 16'h0000;
+    trace_z_out[35] = 16'h0000;
+    trace_z_out[36] = 16'h0000;
+    trace_z_out[37] = 16'h0000;
+    trace_z_out[38] = 16'h0000;
+    trace_z_out[39] = 16'h0000;
+    trace_z_out[40] = 16'h0000;
+    trace_z_out[41] = 16'h0000;
+    trace_z_out[42] = 16'h0000;
+    trace_z_out[43] = 16'h0000;
+    trace_z_out[44] = 16'h0000;
+    trace_z_out[45] = 16'h0000;
+    trace_z_out[46] = 16'h0000;
+    trace_z_out[47] = 16'h0000;
+    trace_z_out[48] = 16'h0000;
+    trace_z_out[49] = 16'h0000;
+    trace_z_out[50] = 16'h0000;
+    trace_z_out[51] = 16'h0000;
+    trace_z_out[52] = 16'h0000;
+    trace_z_out[53] = 16'h0000;
+    trace_z_out[54] = 16'h0000;
+    trace_z_out[55] = 16'h0000;
+    trace_z_out[56] = 16'h0000;
+    trace_z_out[57] = 16'h0000;
+    trace_z_out[58] = 16'h0000;
+    trace_z_out[59] = 16'h0000;
+    trace_z_out[60] = 16'h0000;
+    trace_z_out[61] = 16'h0000;
+    trace_z_out[62] = 16'h0000;
+    trace_z_out[63] = 16'h0000;
+    trace_z_out[64] = 16'h0000;
+    trace_z_out[65] = 16'h0000;
+    trace_z_out[66] = 16'h0000;
+    trace_z_out[67] = 16'h0000;
+    trace_z_out[68] = 16'h0000;
+    trace_z_out[69] = 16'h0000;
+    trace_z_out[70] = 16'h0000;
+    trace_z_out[71] = 16'h0000;
+    trace_z_out[72] = 16'h0000;
+    trace_z_out[73] = 16'h0000;
+    trace_z_out[74] = 16'h0000;
+    trace_z_out[75] = 16'h0000;
+    trace_z_out[76] = 16'h0000;
+    trace_z_out[77] = 16'h0000;
+    trace_z_out[78] = 16'h0000;
+    trace_z_out[79] = 16'h0000;
+    trace_z_out[80] = 16'h0000;
+    trace_z_out[81] = 16'h0000;
+    trace_z_out[82] = 16'h0000;
+    trace_z_out[83] = 16'h0000;
+    trace_z_out[84] = 16'h0000;
+    trace_z_out[85] = 16'h0000;
+    trace_z_out[86] = 16'h0000;
+    trace_z_out[87] = 16'h0000;
+    trace_z_out[88] = 16'h0000;
+    trace_z_out[89] = 16'h0000;
+    trace_z_out[90] = 16'h0000;
+    trace_z_out[91] = 16'h0000;
+    trace_z_out[92] = 16'h0000;
+    trace_z_out[93] = 16'h0000;
+    trace_z_out[94] = 16'h0000;
+    trace_z_out[95] = 16'h0000;
+    trace_z_out[96] = 16'h0000;
+    trace_z_out[97] = 16'h0000;
+    trace_z_out[98] = 16'h0000;
+    trace_z_out[99] = 16'h0000;
+    trace_z_out[100] = 16'h0000;
+    trace_z_out[101] = 16'h0000;
+    trace_z_out[102] = 16'h0000;
+    trace_z_out[103] = 16'h0000;
+    trace_z_out[104] = 16'h0000;
+    trace_z_out[105] = 16'h0000;
+    trace_z_out[106] = 16'h0000;
+    trace_z_out[107] = 16'h0000;
+    trace_z_out[108] = 16'h0000;
+    trace_z_out[109] = 16'h0000;
+    trace_z_out[110] = 16'h0000;
+    trace_z_out[111] = 16'h0000;
+    trace_z_out[112] = 16'h0000;
+    trace_z_out[113] = 16'h0000;
+    trace_z_out[114] = 16'h0000;
+    trace_z_out[115] = 16'h0000;
+    trace_z_out[116] = 16'h0000;
+    trace_z_out[117] = 16'h0000;
+    trace_z_out[118] = 16'h0000;
+    trace_z_out[119] = 16'h0000;
+    trace_z_out[120] = 16'h0000;
+    trace_z_out[121] = 16'h0000;
+    trace_z_out[122] = 16'h0000;
+    trace_z_out[123] = 16'h0000;
+    trace_z_out[124] = 16'h0000;
+    trace_z_out[125] = 16'h0000;
+    trace_z_out[126] = 16'h0000;
+    trace_z_out[127] = 16'h0000;
+    trace_z_out[128] = 16'h0000;
+    trace_z_out[129] = 16'h0000;
+    trace_z_out[130] = 16'h0000;
+    trace_z_out[131] = 16'h0000;
+    trace_z_out[132] = 16'h0000;
+    trace_z_out[133] = 16'h0000;
+    trace_z_out[134] = 16'h0000;
+    trace_z_out[135] = 16'h0000;
+    trace_z_out[136] = 16'h0000;
+    trace_z_out[137] = 16'h0000;
+    trace_z_out[138] = 16'h0000;
+    trace_z_out[139] = 16'h0000;
+    trace_z_out[140] = 16'h0000;
+    trace_z_out[141] = 16'h0000;
+    trace_z_out[142] = 16'h0000;
+    trace_z_out[143] = 16'h0000;
+    trace_z_out[144] = 16'h0000;
+    trace_z_out[145] = 16'h0000;
+    trace_z_out[146] = 16'h0000;
+    trace_z_out[147] = 16'h0000;
+    trace_z_out[148] = 16'h0000;
+    trace_z_out[149] = 16'h0000;
+    trace_z_out[150] = 16'h0000;
+    trace_z_out[151] = 16'h0000;
+    trace_z_out[152] = 16'h0000;
+    trace_z_out[153] = 16'h0000;
+    trace_z_out[154] = 16'h0000;
+    trace_z_out[155] = 16'h0000;
+    trace_z_out[156] = 16'h0000;
+    trace_z_out[157] = 16'h0000;
+    trace_z_out[158] = 16'h0000;
+    trace_z_out[159] = 16'h0000;
+    trace_z_out[160] = 16'h0000;
+    trace_z_out[161] = 16'h0000;
+    trace_z_out[162] = 16'h0000;
+    trace_z_out[163] = 16'h0000;
+    trace_z_out[164] = 16'h0000;
+    trace_z_out[165] = 16'h0000;
+    trace_z_out[166] = 16'h0000;
+    trace_z_out[167] = 16'h0000;
+    trace_z_out[168] = 16'h0000;
+    trace_z_out[169] = 16'h0000;
+    trace_z_out[170] = 16'h0000;
+    trace_z_out[171] = 16'h0000;
+    trace_z_out[172] = 16'h0000;
+    trace_z_out[173] = 16'h0000;
+    trace_z_out[174] = 16'h0000;
+    trace_z_out[175] = 16'h0000;
+    trace_z_out[176] = 16'h0000;
+    trace_z_out[177] = 16'h0000;
+    trace_z_out[178] = 16'h0000;
+    trace_z_out[179] = 16'h0000;
+    trace_z_out[180] = 16'h0000;
+    trace_z_out[181] = 16'h0000;
+    trace_z_out[182] = 16'h0000;
+    trace_z_out[183] = 16'h0000;
+    trace_z_out[184] = 16'h0000;
+    trace_z_out[185] = 16'h0000;
+    trace_z_out[186] = 16'h0000;
+    trace_z_out[187] = 16'h0000;
+    trace_z_out[188] = 16'h0000;
+    trace_z_out[189] = 16'h0000;
+    trace_z_out[190] = 16'h0000;
+    trace_z_out[191] = 16'h0000;
+    trace_z_out[192] = 16'h0000;
+    trace_z_out[193] = 16'h0000;
+    trace_z_out[194] = 16'h0000;
+    trace_z_out[195] = 16'h0000;
+    trace_z_out[196] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$125 )
+      trace_z_out[\wp__addr$123 ] <= local__results__z_out__data;
+  end
+  reg [15:0] _3_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _3_ <= trace_z_out[trace_raddr];
+    end
+  end
+  assign \rp__data$154  = _3_;
+  assign \$1  = ! local__results__r_out__file_addr;
+  assign \$2  = local__results__r_out__file_en & \$1 ;
+  assign \$3  = local__results__r_out__file_addr == 1'h1;
+  assign \$4  = local__results__r_out__file_en & \$3 ;
+  assign \$5  = local__results__x_out__file_addr == 2'h2;
+  assign \$6  = local__results__x_out__file_en & \$5 ;
+  assign \$7  = local__results__y_out__file_addr == 2'h2;
+  assign \$8  = local__results__y_out__file_en & \$7 ;
+  assign \$9  = local__results__r_out__file_addr == 2'h2;
+  assign \$10  = local__results__r_out__file_en & \$9 ;
+  assign \$11  = local__results__r_out__file_addr == 2'h3;
+  assign \$12  = local__results__r_out__file_en & \$11 ;
+  assign \$13  = local__results__z_out__file_addr == 3'h4;
+  assign \$14  = local__results__z_out__file_en & \$13 ;
+  assign \$15  = local__results__r_out__file_addr == 3'h4;
+  assign \$16  = local__results__r_out__file_en & \$15 ;
+  assign \$17  = local__results__r_out__file_addr == 3'h5;
+  assign \$18  = local__results__r_out__file_en & \$17 ;
+  assign \$19  = local__results__r_out__file_addr == 3'h6;
+  assign \$20  = local__results__r_out__file_en & \$19 ;
+  assign \$21  = local__results__x_out__file_addr == 3'h7;
+  assign \$22  = local__results__x_out__file_en & \$21 ;
+  assign \$23  = local__results__r_out__file_addr == 3'h7;
+  assign \$24  = local__results__r_out__file_en & \$23 ;
+  assign \$25  = local__results__r_out__file_addr == 4'h8;
+  assign \$26  = local__results__r_out__file_en & \$25 ;
+  assign \$27  = local__results__r_out__file_addr == 4'h9;
+  assign \$28  = local__results__r_out__file_en & \$27 ;
+  assign \$29  = local__results__r_out__file_addr == 4'ha;
+  assign \$30  = local__results__r_out__file_en & \$29 ;
+  assign \$31  = local__results__x_out__file_addr == 4'hb;
+  assign \$32  = local__results__x_out__file_en & \$31 ;
+  assign \$33  = local__results__y_out__file_addr == 4'hb;
+  assign \$34  = local__results__y_out__file_en & \$33 ;
+  assign \$35  = local__results__z_out__file_addr == 4'hb;
+  assign \$36  = local__results__z_out__file_en & \$35 ;
+  assign \$37  = local__results__r_out__file_addr == 4'hb;
+  assign \$38  = local__results__r_out__file_en & \$37 ;
+  assign \$39  = local__results__z_out__file_addr == 4'hc;
+  assign \$40  = local__results__z_out__file_en & \$39 ;
+  assign \$41  = local__results__y_out__file_addr == 4'hd;
+  assign \$42  = local__results__y_out__file_en & \$41 ;
+  assign \$43  = local__results__z_out__file_addr == 4'hd;
+  assign \$44  = local__results__z_out__file_en & \$43 ;
+  assign \$45  = local__results__r_out__file_addr == 4'hd;
+  assign \$46  = local__results__r_out__file_en & \$45 ;
+  assign \$47  = local__results__y_out__file_addr == 4'he;
+  assign \$48  = local__results__y_out__file_en & \$47 ;
+  assign \$49  = local__results__r_out__file_addr == 4'he;
+  assign \$50  = local__results__r_out__file_en & \$49 ;
+  assign \$51  = local__results__y_out__file_addr == 4'hf;
+  assign \$52  = local__results__y_out__file_en & \$51 ;
+  assign \$53  = local__results__r_out__file_addr == 4'hf;
+  assign \$54  = local__results__r_out__file_en & \$53 ;
+  assign \$55  = local__results__z_out__file_addr == 5'h10;
+  assign \$56  = local__results__z_out__file_en & \$55 ;
+  assign \$57  = local__results__r_out__file_addr == 5'h10;
+  assign \$58  = local__results__r_out__file_en & \$57 ;
+  assign \$59  = local__results__z_out__file_addr == 5'h11;
+  assign \$60  = local__results__z_out__file_en & \$59 ;
+  assign \$61  = local__results__r_out__file_addr == 5'h11;
+  assign \$62  = local__results__r_out__file_en & \$61 ;
+  assign \$63  = local__results__y_out__file_addr == 5'h12;
+  assign \$64  = local__results__y_out__file_en & \$63 ;
+  assign \$65  = local__results__r_out__file_addr == 5'h12;
+  assign \$66  = local__results__r_out__file_en & \$65 ;
+  assign \$67  = local__results__r_out__file_addr == 5'h13;
+  assign \$68  = local__results__r_out__file_en & \$67 ;
+  assign \$69  = local__results__r_out__file_addr == 5'h14;
+  assign \$70  = local__results__r_out__file_en & \$69 ;
+  assign \$71  = local__results__r_out__file_addr == 5'h15;
+  assign \$72  = local__results__r_out__file_en & \$71 ;
+  assign \$73  = local__results__z_out__file_addr == 5'h16;
+  assign \$74  = local__results__z_out__file_en & \$73 ;
+  assign \$75  = local__results__x_out__file_addr == 5'h17;
+  assign \$76  = local__results__x_out__file_en & \$75 ;
+  assign \$77  = local__results__y_out__file_addr == 5'h17;
+  assign \$78  = local__results__y_out__file_en & \$77 ;
+  assign \$79  = local__results__r_out__file_addr == 5'h17;
+  assign \$80  = local__results__r_out__file_en & \$79 ;
+  assign \$81  = local__results__r_out__file_addr == 5'h18;
+  assign \$82  = local__results__r_out__file_en & \$81 ;
+  assign \$83  = local__results__r_out__file_addr == 5'h19;
+  assign \$84  = local__results__r_out__file_en & \$83 ;
+  assign \$85  = local__results__z_out__file_addr == 5'h1a;
+  assign \$86  = local__results__z_out__file_en & \$85 ;
+  assign \$87  = local__results__r_out__file_addr == 5'h1b;
+  assign \$88  = local__results__r_out__file_en & \$87 ;
+  assign \$89  = local__results__r_out__file_addr == 5'h1c;
+  assign \$90  = local__results__r_out__file_en & \$89 ;
+  assign \$91  = local__results__z_out__file_addr == 5'h1d;
+  assign \$92  = local__results__z_out__file_en & \$91 ;
+  assign \$93  = local__results__r_out__file_addr == 5'h1e;
+  assign \$94  = local__results__r_out__file_en & \$93 ;
+  assign \$95  = bus__rd | bus__wr;
+  assign \$96  = bus__cs & \$95 ;
+  assign \$98  = bus_first & bus__rd;
+  assign \$101  = bus_first & bus__wr;
+  assign \$102  = ~ bus__rd;
+  assign \$103  = \$101  & \$102 ;
+  assign \$106  = local__start & local__status__busy;
+  assign \$107  = write_start & local__status__busy;
+  assign \$108  = ~ start_prev;
+  assign \$109  = start & \$108 ;
+  assign local__start = \$109  | write_start;
+  assign \$110  = bus__rd | bus__wr;
+  assign \$111  = bus__cs & \$110 ;
+  assign \$112  = ~ bus_acked;
+  assign bus_first = \$111  & \$112 ;
+  assign \$113  = bus__gab - 9'h100;
+  assign \$115  = \$114  | \rp__data$153 ;
+  assign \$116  = \$115  | \rp__data$154 ;
+  assign \$117  = \$116  | \rp__data$155 ;
+  assign bus__gdb_r = gdb_from_trace ? \$117  : gdb_reg;
+  assign \$118  = bus_first & bus__rd;
+  assign \$121  = bus_first & bus__wr;
+  assign \$122  = ~ bus__rd;
+  assign \$123  = \$121  & \$122 ;
+  always @(posedge clk)
+    v_px <= \$126 ;
+  always @(posedge clk)
+    v_py <= \$127 ;
+  always @(posedge clk)
+    v_pz <= \$128 ;
+  always @(posedge clk)
+    v_nx <= \$129 ;
+  always @(posedge clk)
+    v_ny <= \$130 ;
+  always @(posedge clk)
+    v_nz <= \$131 ;
+  always @(posedge clk)
+    v_ox <= \$132 ;
+  always @(posedge clk)
+    v_oy <= \$133 ;
+  always @(posedge clk)
+    v_oz <= \$134 ;
+  always @(posedge clk)
+    v_ax <= \$135 ;
+  always @(posedge clk)
+    v_ay <= \$136 ;
+  always @(posedge clk)
+    v_az <= \$137 ;
+  always @(posedge clk)
+    v_cur1 <= \$138 ;
+  always @(posedge clk)
+    v_cur2 <= \$139 ;
+  always @(posedge clk)
+    v_cur3 <= \$140 ;
+  always @(posedge clk)
+    v_cur4 <= \$141 ;
+  always @(posedge clk)
+    v_cur5 <= \$142 ;
+  always @(posedge clk)
+    v_cur6 <= \$143 ;
+  always @(posedge clk)
+    local__file__0 <= \$144 ;
+  always @(posedge clk)
+    local__file__1 <= \$145 ;
+  always @(posedge clk)
+    local__file__2 <= \$146 ;
+  always @(posedge clk)
+    local__file__3 <= \$147 ;
+  always @(posedge clk)
+    local__file__4 <= \$148 ;
+  always @(posedge clk)
+    local__file__5 <= \$149 ;
+  always @(posedge clk)
+    local__file__6 <= \$150 ;
+  always @(posedge clk)
+    local__file__7 <= \$151 ;
+  always @(posedge clk)
+    local__file__8 <= \$152 ;
+  always @(posedge clk)
+    local__file__9 <= \$153 ;
+  always @(posedge clk)
+    local__file__10 <= \$154 ;
+  always @(posedge clk)
+    local__file__11 <= \$155 ;
+  always @(posedge clk)
+    local__file__12 <= \$156 ;
+  always @(posedge clk)
+    local__file__13 <= \$157 ;
+  always @(posedge clk)
+    local__file__14 <= \$158 ;
+  always @(posedge clk)
+    local__file__15 <= \$159 ;
+  always @(posedge clk)
+    local__file__16 <= \$160 ;
+  always @(posedge clk)
+    local__file__17 <= \$161 ;
+  always @(posedge clk)
+    local__file__18 <= \$162 ;
+  always @(posedge clk)
+    local__file__19 <= \$163 ;
+  always @(posedge clk)
+    local__file__20 <= \$164 ;
+  always @(posedge clk)
+    local__file__21 <= \$165 ;
+  always @(posedge clk)
+    local__file__22 <= \$166 ;
+  always @(posedge clk)
+    local__file__23 <= \$167 ;
+  always @(posedge clk)
+    local__file__24 <= \$168 ;
+  always @(posedge clk)
+    local__file__25 <= \$169 ;
+  always @(posedge clk)
+    local__file__26 <= \$170 ;
+  always @(posedge clk)
+    local__file__27 <= \$171 ;
+  always @(posedge clk)
+    local__file__28 <= \$172 ;
+  always @(posedge clk)
+    local__file__29 <= \$173 ;
+  always @(posedge clk)
+    local__file__30 <= \$174 ;
+  always @(posedge clk)
+    start_prev <= \$175 ;
+  always @(posedge clk)
+    bus_acked <= \$176 ;
+  always @(posedge clk)
+    bus_fault <= \$177 ;
+  always @(posedge clk)
+    gdb_reg <= \$178 ;
+  always @(posedge clk)
+    gdb_from_trace <= \$179 ;
+  always @(posedge clk)
+    bus_err <= \$180 ;
+  always @(posedge clk)
+    irq__enable <= \$181 ;
+  always @(posedge clk)
+    h_px <= \$182 ;
+  always @(posedge clk)
+    h_py <= \$183 ;
+  always @(posedge clk)
+    h_pz <= \$184 ;
+  always @(posedge clk)
+    h_nx <= \$185 ;
+  always @(posedge clk)
+    h_ny <= \$186 ;
+  always @(posedge clk)
+    h_nz <= \$187 ;
+  always @(posedge clk)
+    h_ox <= \$188 ;
+  always @(posedge clk)
+    h_oy <= \$189 ;
+  always @(posedge clk)
+    h_oz <= \$190 ;
+  always @(posedge clk)
+    h_ax <= \$191 ;
+  always @(posedge clk)
+    h_ay <= \$192 ;
+  always @(posedge clk)
+    h_az <= \$193 ;
+  always @(posedge clk)
+    h_cur1 <= \$194 ;
+  always @(posedge clk)
+    h_cur2 <= \$195 ;
+  always @(posedge clk)
+    h_cur3 <= \$196 ;
+  always @(posedge clk)
+    h_cur4 <= \$197 ;
+  always @(posedge clk)
+    h_cur5 <= \$198 ;
+  always @(posedge clk)
+    h_cur6 <= \$199 ;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$126  = v_px;
+    if (local__latch) begin
+      \$126  = h_px;
+    end
+    if (rst) begin
+      \$126  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$127  = v_py;
+    if (local__latch) begin
+      \$127  = h_py;
+    end
+    if (rst) begin
+      \$127  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$128  = v_pz;
+    if (local__latch) begin
+      \$128  = h_pz;
+    end
+    if (rst) begin
+      \$128  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$129  = v_nx;
+    if (local__latch) begin
+      \$129  = h_nx;
+    end
+    if (rst) begin
+      \$129  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$130  = v_ny;
+    if (local__latch) begin
+      \$130  = h_ny;
+    end
+    if (rst) begin
+      \$130  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$131  = v_nz;
+    if (local__latch) begin
+      \$131  = h_nz;
+    end
+    if (rst) begin
+      \$131  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$132  = v_ox;
+    if (local__latch) begin
+      \$132  = h_ox;
+    end
+    if (rst) begin
+      \$132  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$133  = v_oy;
+    if (local__latch) begin
+      \$133  = h_oy;
+    end
+    if (rst) begin
+      \$133  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$134  = v_oz;
+    if (local__latch) begin
+      \$134  = h_oz;
+    end
+    if (rst) begin
+      \$134  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$135  = v_ax;
+    if (local__latch) begin
+      \$135  = h_ax;
+    end
+    if (rst) begin
+      \$135  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$136  = v_ay;
+    if (local__latch) begin
+      \$136  = h_ay;
+    end
+    if (rst) begin
+      \$136  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$137  = v_az;
+    if (local__latch) begin
+      \$137  = h_az;
+    end
+    if (rst) begin
+      \$137  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$138  = v_cur1;
+    if (local__latch) begin
+      \$138  = h_cur1;
+    end
+    if (rst) begin
+      \$138  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$139  = v_cur2;
+    if (local__latch) begin
+      \$139  = h_cur2;
+    end
+    if (rst) begin
+      \$139  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$140  = v_cur3;
+    if (local__latch) begin
+      \$140  = h_cur3;
+    end
+    if (rst) begin
+      \$140  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$141  = v_cur4;
+    if (local__latch) begin
+      \$141  = h_cur4;
+    end
+    if (rst) begin
+      \$141  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$142  = v_cur5;
+    if (local__latch) begin
+      \$142  = h_cur5;
+    end
+    if (rst) begin
+      \$142  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$143  = v_cur6;
+    if (local__latch) begin
+      \$143  = h_cur6;
+    end
+    if (rst) begin
+      \$143  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$144  = local__file__0;
+    if (\$2 ) begin
+      \$144  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$144  = h_py;
+    end
+    if (rst) begin
+      \$144  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$145  = local__file__1;
+    if (\$4 ) begin
+      \$145  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$145  = h_px;
+    end
+    if (rst) begin
+      \$145  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$146  = local__file__2;
+    if (\$6 ) begin
+      \$146  = local__results__x_out__data;
+    end
+    if (\$8 ) begin
+      \$146  = local__results__y_out__data;
+    end
+    if (\$10 ) begin
+      \$146  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$146  = h_pz;
+    end
+    if (rst) begin
+      \$146  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$147  = local__file__3;
+    if (\$12 ) begin
+      \$147  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$147  = h_cur1;
+    end
+    if (rst) begin
+      \$147  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$148  = local__file__4;
+    if (\$14 ) begin
+      \$148  = local__results__z_out__data;
+    end
+    if (\$16 ) begin
+      \$148  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$148  = h_cur4;
+    end
+    if (rst) begin
+      \$148  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$149  = local__file__5;
+    if (\$18 ) begin
+      \$149  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$149  = h_ay;
+    end
+    if (rst) begin
+      \$149  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$150  = local__file__6;
+    if (\$20 ) begin
+      \$150  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$150  = h_ny;
+    end
+    if (rst) begin
+      \$150  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$151  = local__file__7;
+    if (\$22 ) begin
+      \$151  = local__results__x_out__data;
+    end
+    if (\$24 ) begin
+      \$151  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$151  = h_oy;
+    end
+    if (rst) begin
+      \$151  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$152  = local__file__8;
+    if (\$26 ) begin
+      \$152  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$152  = h_ax;
+    end
+    if (rst) begin
+      \$152  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$153  = local__file__9;
+    if (\$28 ) begin
+      \$153  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$153  = h_cur5;
+    end
+    if (rst) begin
+      \$153  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$154  = local__file__10;
+    if (\$30 ) begin
+      \$154  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$154  = h_nx;
+    end
+    if (rst) begin
+      \$154  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$155  = local__file__11;
+    if (\$32 ) begin
+      \$155  = local__results__x_out__data;
+    end
+    if (\$34 ) begin
+      \$155  = local__results__y_out__data;
+    end
+    if (\$36 ) begin
+      \$155  = local__results__z_out__data;
+    end
+    if (\$38 ) begin
+      \$155  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$155  = h_ox;
+    end
+    if (rst) begin
+      \$155  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$156  = local__file__12;
+    if (\$40 ) begin
+      \$156  = local__results__z_out__data;
+    end
+    if (local__latch) begin
+      \$156  = h_cur2;
+    end
+    if (rst) begin
+      \$156  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$157  = local__file__13;
+    if (\$42 ) begin
+      \$157  = local__results__y_out__data;
+    end
+    if (\$44 ) begin
+      \$157  = local__results__z_out__data;
+    end
+    if (\$46 ) begin
+      \$157  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$157  = h_cur3;
+    end
+    if (rst) begin
+      \$157  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$158  = local__file__14;
+    if (\$48 ) begin
+      \$158  = local__results__y_out__data;
+    end
+    if (\$50 ) begin
+      \$158  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$158  = h_cur6;
+    end
+    if (rst) begin
+      \$158  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$159  = local__file__15;
+    if (\$52 ) begin
+      \$159  = local__results__y_out__data;
+    end
+    if (\$54 ) begin
+      \$159  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$159  = h_az;
+    end
+    if (rst) begin
+      \$159  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$160  = local__file__16;
+    if (\$56 ) begin
+      \$160  = local__results__z_out__data;
+    end
+    if (\$58 ) begin
+      \$160  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$160  = h_nz;
+    end
+    if (rst) begin
+      \$160  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$161  = local__file__17;
+    if (\$60 ) begin
+      \$161  = local__results__z_out__data;
+    end
+    if (\$62 ) begin
+      \$161  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$161  = h_oz;
+    end
+    if (rst) begin
+      \$161  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$162  = local__file__18;
+    if (\$64 ) begin
+      \$162  = local__results__y_out__data;
+    end
+    if (\$66 ) begin
+      \$162  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$162  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$163  = local__file__19;
+    if (\$68 ) begin
+      \$163  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$163  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$164  = local__file__20;
+    if (\$70 ) begin
+      \$164  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$164  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$165  = local__file__21;
+    if (\$72 ) begin
+      \$165  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$165  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$166  = local__file__22;
+    if (\$74 ) begin
+      \$166  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$166  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$167  = local__file__23;
+    if (\$76 ) begin
+      \$167  = local__results__x_out__data;
+    end
+    if (\$78 ) begin
+      \$167  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
+      \$167  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$167  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$168  = local__file__24;
+    if (\$82 ) begin
+      \$168  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$168  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$169  = local__file__25;
+    if (\$84 ) begin
+      \$169  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$169  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$170  = local__file__26;
+    if (\$86 ) begin
+      \$170  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$170  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$171  = local__file__27;
+    if (\$88 ) begin
+      \$171  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$171  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$172  = local__file__28;
+    if (\$90 ) begin
+      \$172  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$172  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$173  = local__file__29;
+    if (\$92 ) begin
+      \$173  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$173  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$174  = local__file__30;
+    if (\$94 ) begin
+      \$174  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$174  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$175  = start;
+    if (rst) begin
+      \$175  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$176  = \$96 ;
+    if (rst) begin
+      \$176  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$177  = bus_fault;
+    if (bus_first) begin
+      \$177  = 1'h0;
+    end
+    if (\$97 ) begin
+      \$177  = 1'h1;
+    end
+    if (\$100 ) begin
+      (* full_case = 1 *)
+      casez (bus__gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
+        default:
+            \$177  = 1'h1;
+      endcase
+    end
+    if (\$105 ) begin
+      (* full_case = 1 *)
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h004:
+            /* empty */;
+        default:
+            \$177  = 1'h1;
+      endcase
+    end
+    if (\$107 ) begin
+      \$177  = 1'h1;
+    end
+    if (rst) begin
+      \$177  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$178  = gdb_reg;
+    if (\$97 ) begin
+      \$178  = 16'h0000;
+    end
+    if (\$100 ) begin
+      (* full_case = 1 *)
+      casez (bus__gab)
+        9'h000:
+            \$178  = 16'h1c0d;
+        9'h001:
+            \$178  = 16'h0001;
+        9'h002:
+            \$178  = 16'h100c;
+        9'h003:
+            \$178  = 16'hf3ad;
+        9'h005:
+            \$178  = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        9'h006:
+            \$178  = local__status__err_code;
+        9'h007:
+            \$178  = local__status__cycles;
+        9'h008:
+            \$178  = { 14'h0000, irq__enable };
+        9'h009:
+            \$178  = { 14'h0000, irq__pending };
+        9'h036:
+            \$178  = { 13'h0000, local__status__sol_chosen };
+        9'h037:
+            \$178  = { 8'h00, local__status__sol_valid };
+        9'h038:
+            \$178  = { 8'h00, local__status__sol_singular };
+        9'h039:
+            \$178  = { 8'h00, local__status__sol_limits };
+        9'h010:
+            \$178  = h_px;
+        9'h011:
+            \$178  = h_py;
+        9'h012:
+            \$178  = h_pz;
+        9'h013:
+            \$178  = h_nx;
+        9'h014:
+            \$178  = h_ny;
+        9'h015:
+            \$178  = h_nz;
+        9'h016:
+            \$178  = h_ox;
+        9'h017:
+            \$178  = h_oy;
+        9'h018:
+            \$178  = h_oz;
+        9'h019:
+            \$178  = h_ax;
+        9'h01a:
+            \$178  = h_ay;
+        9'h01b:
+            \$178  = h_az;
+        9'h01c:
+            \$178  = h_cur1;
+        9'h01d:
+            \$178  = h_cur2;
+        9'h01e:
+            \$178  = h_cur3;
+        9'h01f:
+            \$178  = h_cur4;
+        9'h020:
+            \$178  = h_cur5;
+        9'h021:
+            \$178  = h_cur6;
+        9'h030:
+            \$178  = local__status__joints__0;
+        9'h031:
+            \$178  = local__status__joints__1;
+        9'h032:
+            \$178  = local__status__joints__2;
+        9'h033:
+            \$178  = local__status__joints__3;
+        9'h034:
+            \$178  = local__status__joints__4;
+        9'h035:
+            \$178  = local__status__joints__5;
+        9'h100:
+            \$178  = v_px;
+        9'h101:
+            \$178  = v_py;
+        9'h102:
+            \$178  = v_pz;
+        9'h103:
+            \$178  = v_nx;
+        9'h104:
+            \$178  = v_ny;
+        9'h105:
+            \$178  = v_nz;
+        9'h106:
+            \$178  = v_ox;
+        9'h107:
+            \$178  = v_oy;
+        9'h108:
+            \$178  = v_oz;
+        9'h109:
+            \$178  = v_ax;
+        9'h10a:
+            \$178  = v_ay;
+        9'h10b:
+            \$178  = v_az;
+        9'h10c:
+            \$178  = v_cur1;
+        9'h10d:
+            \$178  = v_cur2;
+        9'h10e:
+            \$178  = v_cur3;
+        9'h10f:
+            \$178  = v_cur4;
+        9'h110:
+            \$178  = v_cur5;
+        9'h111:
+            \$178  = v_cur6;
+        9'h112:
+            \$178  = 16'h0000;
+        9'h113:
+            \$178  = 16'hf000;
+        9'h114:
+            \$178  = 16'h0733;
+        9'h115:
+            \$178  = 16'hfd1f;
+        9'h116:
+            \$178  = 16'he30a;
+        9'h117:
+            \$178  = 16'h1ccd;
+        9'h118:
+            \$178  = 16'h1000;
+        9'h119:
+            \$178  = 16'h0800;
+        9'h11a:
+            \$178  = 16'hf800;
+        9'h11b:
+            \$178  = 16'h3244;
+        9'h11c:
+            \$178  = 16'h0004;
+        9'h11d:
+            \$178  = 16'h0004;
+        9'h11e:
+            \$178  = 16'h0004;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
+        default:
+            \$178  = 16'h0000;
+      endcase
+    end
+    if (rst) begin
+      \$178  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$179  = gdb_from_trace;
+    if (\$97 ) begin
+      \$179  = 1'h0;
+    end
+    if (\$100 ) begin
+      \$179  = 1'h0;
+      casez (bus__gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            \$179  = 1'h1;
+        9'h040:
+            \$179  = 1'h1;
+        9'h041:
+            \$179  = 1'h1;
+        9'h042:
+            \$179  = 1'h1;
+        9'h043:
+            \$179  = 1'h1;
+        9'h044:
+            \$179  = 1'h1;
+        9'h045:
+            \$179  = 1'h1;
+        9'h046:
+            \$179  = 1'h1;
+        9'h047:
+            \$179  = 1'h1;
+        9'h048:
+            \$179  = 1'h1;
+        9'h049:
+            \$179  = 1'h1;
+        9'h04a:
+            \$179  = 1'h1;
+        9'h050:
+            \$179  = 1'h1;
+        9'h051:
+            \$179  = 1'h1;
+        9'h052:
+            \$179  = 1'h1;
+        9'h053:
+            \$179  = 1'h1;
+        9'h054:
+            \$179  = 1'h1;
+        9'h055:
+            \$179  = 1'h1;
+        9'h058:
+            \$179  = 1'h1;
+        9'h059:
+            \$179  = 1'h1;
+        9'h05a:
+            \$179  = 1'h1;
+        9'h05b:
+            \$179  = 1'h1;
+        9'h05c:
+            \$179  = 1'h1;
+        9'h05d:
+            \$179  = 1'h1;
+        9'h060:
+            \$179  = 1'h1;
+        9'h061:
+            \$179  = 1'h1;
+        9'h062:
+            \$179  = 1'h1;
+        9'h063:
+            \$179  = 1'h1;
+        9'h064:
+            \$179  = 1'h1;
+        9'h065:
+            \$179  = 1'h1;
+        9'h068:
+            \$179  = 1'h1;
+        9'h069:
+            \$179  = 1'h1;
+        9'h06a:
+            \$179  = 1'h1;
+        9'h06b:
+            \$179  = 1'h1;
+        9'h06c:
+            \$179  = 1'h1;
+        9'h06d:
+            \$179  = 1'h1;
+        9'h070:
+            \$179  = 1'h1;
+        9'h071:
+            \$179  = 1'h1;
+        9'h072:
+            \$179  = 1'h1;
+        9'h073:
+            \$179  = 1'h1;
+        9'h074:
+            \$179  = 1'h1;
+        9'h075:
+            \$179  = 1'h1;
+        9'h078:
+            \$179  = 1'h1;
+        9'h079:
+            \$179  = 1'h1;
+        9'h07a:
+            \$179  = 1'h1;
+        9'h07b:
+            \$179  = 1'h1;
+        9'h07c:
+            \$179  = 1'h1;
+        9'h07d:
+            \$179  = 1'h1;
+        9'h080:
+            \$179  = 1'h1;
+        9'h081:
+            \$179  = 1'h1;
+        9'h082:
+            \$179  = 1'h1;
+        9'h083:
+            \$179  = 1'h1;
+        9'h084:
+            \$179  = 1'h1;
+        9'h085:
+            \$179  = 1'h1;
+        9'h088:
+            \$179  = 1'h1;
+        9'h089:
+            \$179  = 1'h1;
+        9'h08a:
+            \$179  = 1'h1;
+        9'h08b:
+            \$179  = 1'h1;
+        9'h08c:
+            \$179  = 1'h1;
+        9'h08d:
+            \$179  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$179  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$180  = bus_err;
+    if (\$97 ) begin
+      \$180  = 1'h1;
+    end
+    if (\$100 ) begin
+      (* full_case = 1 *)
+      casez (bus__gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
+        default:
+            \$180  = 1'h1;
+      endcase
+    end
+    if (\$105 ) begin
+      (* full_case = 1 *)
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h004:
+            if (bus__gdb_w[1]) begin
+              \$180  = 1'h0;
+            end
+        default:
+            \$180  = 1'h1;
+      endcase
+    end
+    if (\$106 ) begin
+      \$180  = 1'h1;
+    end
+    if (rst) begin
+      \$180  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$181  = irq__enable;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            \$181  = bus__gdb_w[1:0];
+      endcase
+    end
+    if (rst) begin
+      \$181  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$182  = h_px;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            \$182  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$182  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$183  = h_py;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            \$183  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$183  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$184  = h_pz;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            \$184  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$184  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$185  = h_nx;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            \$185  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$185  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$186  = h_ny;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            \$186  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$186  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$187  = h_nz;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            \$187  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$187  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$188  = h_ox;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            \$188  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$188  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$189  = h_oy;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            \$189  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$189  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$190  = h_oz;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            \$190  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$190  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$191  = h_ax;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            \$191  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$191  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$192  = h_ay;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            \$192  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$192  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$193  = h_az;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            \$193  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$193  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$194  = h_cur1;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            \$194  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$194  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$195  = h_cur2;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            \$195  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$195  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$196  = h_cur3;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            \$196  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$196  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$197  = h_cur4;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            \$197  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$197  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$198  = h_cur5;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            \$198  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$198  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$199  = h_cur6;
+    if (\$105 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            \$199  = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$199  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    trace_raddr = \$113 [7:0];
+    if (\$120 ) begin
+      casez (bus__gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            /* empty */;
+        9'h040:
+            trace_raddr = 8'h20;
+        9'h041:
+            trace_raddr = 8'h1f;
+        9'h042:
+            trace_raddr = 8'h21;
+        9'h043:
+            trace_raddr = 8'h2e;
+        9'h044:
+            trace_raddr = 8'h33;
+        9'h045:
+            trace_raddr = 8'h51;
+        9'h046:
+            trace_raddr = 8'h3b;
+        9'h047:
+            trace_raddr = 8'h5c;
+        9'h048:
+            trace_raddr = 8'h5b;
+        9'h049:
+            trace_raddr = 8'h66;
+        9'h04a:
+            trace_raddr = 8'h7f;
+        9'h050:
+            trace_raddr = 8'h47;
+        9'h051:
+            trace_raddr = 8'h73;
+        9'h052:
+            trace_raddr = 8'h6d;
+        9'h053:
+            trace_raddr = 8'ha2;
+        9'h054:
+            trace_raddr = 8'haf;
+        9'h055:
+            trace_raddr = 8'ha7;
+        9'h058:
+            trace_raddr = 8'h47;
+        9'h059:
+            trace_raddr = 8'h73;
+        9'h05a:
+            trace_raddr = 8'h6d;
+        9'h05b:
+            trace_raddr = 8'ha4;
+        9'h05c:
+            trace_raddr = 8'hb6;
+        9'h05d:
+            trace_raddr = 8'ha9;
+        9'h060:
+            trace_raddr = 8'h47;
+        9'h061:
+            trace_raddr = 8'h74;
+        9'h062:
+            trace_raddr = 8'h70;
+        9'h063:
+            trace_raddr = 8'ha5;
+        9'h064:
+            trace_raddr = 8'hb2;
+        9'h065:
+            trace_raddr = 8'had;
+        9'h068:
+            trace_raddr = 8'h47;
+        9'h069:
+            trace_raddr = 8'h74;
+        9'h06a:
+            trace_raddr = 8'h70;
+        9'h06b:
+            trace_raddr = 8'haa;
+        9'h06c:
+            trace_raddr = 8'hb8;
+        9'h06d:
+            trace_raddr = 8'hae;
+        9'h070:
+            trace_raddr = 8'h5a;
+        9'h071:
+            trace_raddr = 8'h78;
+        9'h072:
+            trace_raddr = 8'h6d;
+        9'h073:
+            trace_raddr = 8'haa;
+        9'h074:
+            trace_raddr = 8'hb2;
+        9'h075:
+            trace_raddr = 8'hb0;
+        9'h078:
+            trace_raddr = 8'h5a;
+        9'h079:
+            trace_raddr = 8'h78;
+        9'h07a:
+            trace_raddr = 8'h6d;
+        9'h07b:
+            trace_raddr = 8'ha5;
+        9'h07c:
+            trace_raddr = 8'hb8;
+        9'h07d:
+            trace_raddr = 8'hb1;
+        9'h080:
+            trace_raddr = 8'h5a;
+        9'h081:
+            trace_raddr = 8'h76;
+        9'h082:
+            trace_raddr = 8'h70;
+        9'h083:
+            trace_raddr = 8'ha4;
+        9'h084:
+            trace_raddr = 8'haf;
+        9'h085:
+            trace_raddr = 8'hab;
+        9'h088:
+            trace_raddr = 8'h5a;
+        9'h089:
+            trace_raddr = 8'h76;
+        9'h08a:
+            trace_raddr = 8'h70;
+        9'h08b:
+            trace_raddr = 8'ha2;
+        9'h08c:
+            trace_raddr = 8'hb6;
+        9'h08d:
+            trace_raddr = 8'hac;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    rp__en = 1'h0;
+    if (\$120 ) begin
+      casez (bus__gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            rp__en = 1'h1;
+        9'h040:
+            rp__en = 1'h1;
+        9'h041:
+            rp__en = 1'h1;
+        9'h042:
+            rp__en = 1'h1;
+        9'h043:
+            rp__en = 1'h1;
+        9'h044:
+            rp__en = 1'h1;
+        9'h045:
+            rp__en = 1'h1;
+        9'h046:
+            rp__en = 1'h1;
+        9'h047:
+            rp__en = 1'h1;
+        9'h048:
+            rp__en = 1'h1;
+        9'h049:
+            rp__en = 1'h1;
+        9'h04a:
+            rp__en = 1'h1;
+        9'h050:
+            rp__en = 1'h1;
+        9'h051:
+            rp__en = 1'h1;
+        9'h052:
+            rp__en = 1'h1;
+        9'h053:
+            rp__en = 1'h1;
+        9'h054:
+            rp__en = 1'h1;
+        9'h055:
+            rp__en = 1'h1;
+        9'h058:
+            rp__en = 1'h1;
+        9'h059:
+            rp__en = 1'h1;
+        9'h05a:
+            rp__en = 1'h1;
+        9'h05b:
+            rp__en = 1'h1;
+        9'h05c:
+            rp__en = 1'h1;
+        9'h05d:
+            rp__en = 1'h1;
+        9'h060:
+            rp__en = 1'h1;
+        9'h061:
+            rp__en = 1'h1;
+        9'h062:
+            rp__en = 1'h1;
+        9'h063:
+            rp__en = 1'h1;
+        9'h064:
+            rp__en = 1'h1;
+        9'h065:
+            rp__en = 1'h1;
+        9'h068:
+            rp__en = 1'h1;
+        9'h069:
+            rp__en = 1'h1;
+        9'h06a:
+            rp__en = 1'h1;
+        9'h06b:
+            rp__en = 1'h1;
+        9'h06c:
+            rp__en = 1'h1;
+        9'h06d:
+            rp__en = 1'h1;
+        9'h070:
+            rp__en = 1'h1;
+        9'h071:
+            rp__en = 1'h1;
+        9'h072:
+            rp__en = 1'h1;
+        9'h073:
+            rp__en = 1'h1;
+        9'h074:
+            rp__en = 1'h1;
+        9'h075:
+            rp__en = 1'h1;
+        9'h078:
+            rp__en = 1'h1;
+        9'h079:
+            rp__en = 1'h1;
+        9'h07a:
+            rp__en = 1'h1;
+        9'h07b:
+            rp__en = 1'h1;
+        9'h07c:
+            rp__en = 1'h1;
+        9'h07d:
+            rp__en = 1'h1;
+        9'h080:
+            rp__en = 1'h1;
+        9'h081:
+            rp__en = 1'h1;
+        9'h082:
+            rp__en = 1'h1;
+        9'h083:
+            rp__en = 1'h1;
+        9'h084:
+            rp__en = 1'h1;
+        9'h085:
+            rp__en = 1'h1;
+        9'h088:
+            rp__en = 1'h1;
+        9'h089:
+            rp__en = 1'h1;
+        9'h08a:
+            rp__en = 1'h1;
+        9'h08b:
+            rp__en = 1'h1;
+        9'h08c:
+            rp__en = 1'h1;
+        9'h08d:
+            rp__en = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    irq__clear = 2'h0;
+    if (\$125 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            irq__clear = bus__gdb_w[1:0];
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    write_start = 1'h0;
+    if (\$125 ) begin
+      casez (bus__gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h004:
+            write_start = bus__gdb_w[0];
+      endcase
+    end
+  end
+  assign status = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+  assign local__results__x_out__trace_addr = wp__addr;
+  assign local__results__x_out__trace_en = wp__en;
+  assign wp__data = local__results__x_out__data;
+  assign local__results__y_out__trace_addr = \wp__addr$118 ;
+  assign local__results__y_out__trace_en = \wp__en$120 ;
+  assign \wp__data$122  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$123 ;
+  assign local__results__z_out__trace_en = \wp__en$125 ;
+  assign \wp__data$127  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$128 ;
+  assign local__results__r_out__trace_en = \wp__en$130 ;
+  assign \wp__data$132  = local__results__r_out__data;
+  assign bus__hold = bus_first;
+  assign rp__addr = trace_raddr;
+  assign trace_ren = rp__en;
+  assign \rp__addr$145  = trace_raddr;
+  assign \rp__en$146  = rp__en;
+  assign \rp__addr$147  = trace_raddr;
+  assign \rp__en$148  = rp__en;
+  assign \rp__addr$149  = trace_raddr;
+  assign \rp__en$150  = rp__en;
+  assign \$97  = 1'h0;
+  assign \$99  = 1'h1;
+  assign \$100  = \$98 ;
+  assign \$104  = 1'h1;
+  assign \$105  = \$103 ;
+  assign \$114  = rp__data;
+  assign \$119  = 1'h1;
+  assign \$120  = \$118 ;
+  assign \$124  = 1'h1;
+  assign \$125  = \$123 ;
 endmodule

@@ -10,14 +10,14 @@ entity ikcordic_axil_coproc_arith is
   port (
     rst : in std_logic;
     nd : in std_logic;
+    r_out : out signed(15 downto 0);
+    err : out std_logic;
+    rdy : out std_logic;
     op : in unsigned(3 downto 0);
     a_in : in signed(15 downto 0);
     b_in : in signed(15 downto 0);
     c_in : in signed(15 downto 0);
     sclr : in std_logic;
-    r_out : out signed(15 downto 0);
-    err : out std_logic;
-    rdy : out std_logic;
     clk : in std_logic
   );
 end entity ikcordic_axil_coproc_arith;
@@ -352,17 +352,17 @@ entity ikcordic_axil_coproc_cordic is
   port (
     rst : in std_logic;
     nd : in std_logic;
+    rdy : out std_logic;
+    err : out std_logic;
+    x_out : out signed(15 downto 0);
+    y_out : out signed(15 downto 0);
+    z_out : out signed(15 downto 0);
     mode : in std_logic;
     ori : in std_logic;
     x_in : in signed(15 downto 0);
     y_in : in signed(15 downto 0);
     z_in : in signed(15 downto 0);
     sclr : in std_logic;
-    rdy : out std_logic;
-    err : out std_logic;
-    x_out : out signed(15 downto 0);
-    y_out : out signed(15 downto 0);
-    z_out : out signed(15 downto 0);
     clk : in std_logic
   );
 end entity ikcordic_axil_coproc_cordic;
@@ -3601,14 +3601,14 @@ entity ikcordic_axil is
 end entity ikcordic_axil;
 
 architecture rtl of ikcordic_axil is
-  type coproc_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal coproc_trace_r_out : coproc_trace_r_out_t := (others => (others => '0'));
-  type coproc_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal coproc_trace_x_out : coproc_trace_x_out_t := (others => (others => '0'));
-  type coproc_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal coproc_trace_y_out : coproc_trace_y_out_t := (others => (others => '0'));
-  type coproc_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal coproc_trace_z_out : coproc_trace_z_out_t := (others => (others => '0'));
+  type coproc_io_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_io_trace_r_out : coproc_io_trace_r_out_t := (others => (others => '0'));
+  type coproc_io_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_io_trace_x_out : coproc_io_trace_x_out_t := (others => (others => '0'));
+  type coproc_io_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_io_trace_y_out : coproc_io_trace_y_out_t := (others => (others => '0'));
+  type coproc_io_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_io_trace_z_out : coproc_io_trace_z_out_t := (others => (others => '0'));
   signal aw_addr : unsigned(8 downto 0) := "000000000";
   signal aw_full : std_logic := '0';
   signal aw_full_mux : std_logic;
@@ -3698,16 +3698,6 @@ architecture rtl of ikcordic_axil is
   signal bridge_resp_valid_next : std_logic;
   signal bridge_resp_valid_reduce_bool : std_logic;
   signal bridge_wr : std_logic;
-  signal coproc_0 : unsigned(15 downto 0);
-  signal coproc_0_add : unsigned(7 downto 0);
-  signal coproc_0_and : std_logic;
-  signal coproc_1 : unsigned(15 downto 0);
-  signal coproc_2 : unsigned(15 downto 0);
-  signal coproc_2_add : unsigned(7 downto 0);
-  signal coproc_2_and : std_logic;
-  signal coproc_3 : unsigned(15 downto 0);
-  signal coproc_3_add : unsigned(7 downto 0);
-  signal coproc_3_and : std_logic;
   signal coproc_a_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_a_in_mux : unsigned(15 downto 0);
   signal coproc_a_in_mux_2 : unsigned(13 downto 0);
@@ -3743,7 +3733,7 @@ architecture rtl of ikcordic_axil is
   signal coproc_a_in_reduce_or : std_logic;
   signal coproc_arith_b_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_arith_b_in_mux : unsigned(2 downto 0);
-  signal coproc_arith_b_in_mux_2 : unsigned(15 downto 0);
+  signal coproc_arith_b_in_mux_2 : unsigned(2 downto 0);
   signal coproc_arith_b_in_mux_3 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_4 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_5 : unsigned(15 downto 0);
@@ -3784,652 +3774,708 @@ architecture rtl of ikcordic_axil is
   signal coproc_arith_c_in_mux_13 : unsigned(15 downto 0);
   signal coproc_arith_c_in_next : unsigned(15 downto 0);
   signal coproc_arith_nd : std_logic;
-  signal coproc_bmax0 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax0_and : std_logic;
-  signal coproc_bmax0_and_2 : std_logic;
-  signal coproc_bmax0_gt : std_logic;
-  signal coproc_bmax1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax1_and : std_logic;
-  signal coproc_bmax1_and_2 : std_logic;
-  signal coproc_bmax1_gt : std_logic;
-  signal coproc_bmax2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax2_and : std_logic;
-  signal coproc_bmax2_and_2 : std_logic;
-  signal coproc_bmax2_gt : std_logic;
-  signal coproc_bmax3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax3_and : std_logic;
-  signal coproc_bmax3_and_2 : std_logic;
-  signal coproc_bmax3_gt : std_logic;
-  signal coproc_bmax4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax4_and : std_logic;
-  signal coproc_bmax4_and_2 : std_logic;
-  signal coproc_bmax4_gt : std_logic;
-  signal coproc_bmax5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax5_and : std_logic;
-  signal coproc_bmax5_and_2 : std_logic;
-  signal coproc_bmax5_gt : std_logic;
-  signal coproc_bmax6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax6_and : std_logic;
-  signal coproc_bmax6_and_2 : std_logic;
-  signal coproc_bmax6_gt : std_logic;
-  signal coproc_bmax7 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_bmax7_and : std_logic;
-  signal coproc_bmax7_and_2 : std_logic;
-  signal coproc_bmax7_gt : std_logic;
-  signal coproc_bus_acked : std_logic := '0';
-  signal coproc_bus_acked_next : std_logic;
-  signal coproc_bus_err : std_logic := '0';
-  signal coproc_bus_err_mux : std_logic;
-  signal coproc_bus_err_mux_2 : std_logic;
-  signal coproc_bus_err_next : std_logic;
-  signal coproc_bus_err_pmux : std_logic;
-  signal coproc_bus_err_reduce_or : std_logic;
-  signal coproc_busy : std_logic := '0';
-  signal coproc_busy_next : std_logic;
-  signal coproc_busy_reduce_and : std_logic;
-  signal coproc_choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_choose0_d0_mux : unsigned(15 downto 0);
-  signal coproc_choose0_d0_mux_2 : unsigned(15 downto 0);
-  signal coproc_choose0_d0_next : unsigned(15 downto 0);
-  signal coproc_choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_choose0_d1_mux : unsigned(15 downto 0);
-  signal coproc_choose0_d1_mux_2 : unsigned(15 downto 0);
-  signal coproc_choose0_d1_next : unsigned(15 downto 0);
-  signal coproc_choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_choose0_d2_mux : unsigned(15 downto 0);
-  signal coproc_choose0_d2_mux_2 : unsigned(15 downto 0);
-  signal coproc_choose0_d2_next : unsigned(15 downto 0);
-  signal coproc_choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_choose0_d3_mux : unsigned(15 downto 0);
-  signal coproc_choose0_d3_mux_2 : unsigned(15 downto 0);
-  signal coproc_choose0_d3_next : unsigned(15 downto 0);
-  signal coproc_choose0_f0 : std_logic := '0';
-  signal coproc_choose0_i0 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i0_mux : std_logic;
-  signal coproc_choose0_i1 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i1_mux : unsigned(1 downto 0);
-  signal coproc_choose0_i1_mux_2 : unsigned(1 downto 0);
-  signal coproc_choose0_i1_next : unsigned(2 downto 0);
-  signal coproc_choose0_i2 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i2_mux : unsigned(2 downto 0);
-  signal coproc_choose0_i2_mux_2 : unsigned(2 downto 0);
-  signal coproc_choose0_i2_next : unsigned(2 downto 0);
-  signal coproc_choose0_i3 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i3_mux : unsigned(2 downto 0);
-  signal coproc_choose0_i3_mux_2 : unsigned(2 downto 0);
-  signal coproc_choose0_i3_next : unsigned(2 downto 0);
-  signal coproc_choose_step : std_logic;
-  signal coproc_choose_win0 : std_logic;
-  signal coproc_choose_win1 : std_logic;
-  signal coproc_choose_win2 : std_logic;
-  signal coproc_choose_win2_le : std_logic;
-  signal coproc_choose_win2_lt : std_logic;
-  signal coproc_choose_win2_lt_2 : std_logic;
-  signal coproc_choose_win2_or : std_logic;
-  signal coproc_choose_win2_or_2 : std_logic;
-  signal coproc_choose_win2_or_3 : std_logic;
-  signal coproc_choose_win2_reduce_and : std_logic;
-  signal coproc_choose_win3 : std_logic;
-  signal coproc_choose_win3_lt : std_logic;
-  signal coproc_choose_win3_lt_2 : std_logic;
-  signal coproc_choose_win3_lt_3 : std_logic;
-  signal coproc_choose_win3_or : std_logic;
-  signal coproc_choose_win3_or_2 : std_logic;
-  signal coproc_choose_win3_or_3 : std_logic;
-  signal coproc_choose_win3_reduce_and : std_logic;
-  signal coproc_chosen : unsigned(2 downto 0) := "000";
-  signal coproc_chosen_and : std_logic;
-  signal coproc_chosen_and_2 : std_logic;
-  signal coproc_chosen_le : std_logic;
-  signal coproc_chosen_le_2 : std_logic;
-  signal coproc_chosen_le_3 : std_logic;
-  signal coproc_chosen_le_4 : std_logic;
-  signal coproc_chosen_le_5 : std_logic;
-  signal coproc_chosen_lt : std_logic;
-  signal coproc_chosen_mux : unsigned(2 downto 0);
-  signal coproc_chosen_mux_2 : unsigned(2 downto 0);
-  signal coproc_chosen_mux_3 : unsigned(2 downto 0);
-  signal coproc_chosen_mux_4 : unsigned(2 downto 0);
-  signal coproc_chosen_next : unsigned(2 downto 0);
-  signal coproc_chosen_or : unsigned(2 downto 0);
-  signal coproc_chosen_or_2 : unsigned(2 downto 0);
-  signal coproc_chosen_or_3 : std_logic;
-  signal coproc_chosen_or_4 : std_logic;
-  signal coproc_chosen_or_5 : std_logic;
-  signal coproc_chosen_or_6 : std_logic;
-  signal coproc_chosen_or_7 : std_logic;
-  signal coproc_chosen_or_8 : std_logic;
-  signal coproc_chosen_reduce_and : std_logic;
-  signal coproc_chosen_reduce_and_2 : std_logic;
-  signal coproc_cm_run : std_logic;
-  signal coproc_cm_starting : std_logic;
-  signal coproc_cm_state : unsigned(2 downto 0) := "000";
-  signal coproc_cm_state_eq : std_logic;
-  signal coproc_cm_state_mux : unsigned(1 downto 0);
-  signal coproc_cm_state_mux_2 : unsigned(2 downto 0);
-  signal coproc_cm_state_ne : std_logic;
-  signal coproc_cm_state_next : unsigned(2 downto 0);
-  signal coproc_cm_state_reduce_and : std_logic;
-  signal coproc_cm_state_reduce_bool : std_logic;
+  signal coproc_arith_sclr : std_logic := '0';
+  signal coproc_arith_sclr_next : std_logic;
+  signal coproc_cm_any : std_logic := '0';
+  signal coproc_cm_chooser_bmax0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax0_and : std_logic;
+  signal coproc_cm_chooser_bmax0_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax0_gt : std_logic;
+  signal coproc_cm_chooser_bmax1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax1_and : std_logic;
+  signal coproc_cm_chooser_bmax1_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax1_gt : std_logic;
+  signal coproc_cm_chooser_bmax2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax2_and : std_logic;
+  signal coproc_cm_chooser_bmax2_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax2_gt : std_logic;
+  signal coproc_cm_chooser_bmax3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax3_and : std_logic;
+  signal coproc_cm_chooser_bmax3_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax3_gt : std_logic;
+  signal coproc_cm_chooser_bmax4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax4_and : std_logic;
+  signal coproc_cm_chooser_bmax4_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax4_gt : std_logic;
+  signal coproc_cm_chooser_bmax5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax5_and : std_logic;
+  signal coproc_cm_chooser_bmax5_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax5_gt : std_logic;
+  signal coproc_cm_chooser_bmax6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax6_and : std_logic;
+  signal coproc_cm_chooser_bmax6_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax6_gt : std_logic;
+  signal coproc_cm_chooser_bmax7 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_bmax7_and : std_logic;
+  signal coproc_cm_chooser_bmax7_and_2 : std_logic;
+  signal coproc_cm_chooser_bmax7_gt : std_logic;
+  signal coproc_cm_chooser_choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_choose0_d0_mux : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d0_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d0_next : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_choose0_d1_mux : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d1_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d1_next : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_choose0_d2_mux : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d2_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d2_next : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_chooser_choose0_d3_mux : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d3_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_d3_next : unsigned(15 downto 0);
+  signal coproc_cm_chooser_choose0_f0 : std_logic := '0';
+  signal coproc_cm_chooser_choose0_i0 : unsigned(2 downto 0) := "000";
+  signal coproc_cm_chooser_choose0_i0_mux : std_logic;
+  signal coproc_cm_chooser_choose0_i1 : unsigned(2 downto 0) := "000";
+  signal coproc_cm_chooser_choose0_i1_mux : unsigned(1 downto 0);
+  signal coproc_cm_chooser_choose0_i1_mux_2 : unsigned(1 downto 0);
+  signal coproc_cm_chooser_choose0_i1_next : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i2 : unsigned(2 downto 0) := "000";
+  signal coproc_cm_chooser_choose0_i2_mux : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i2_mux_2 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i2_next : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i3 : unsigned(2 downto 0) := "000";
+  signal coproc_cm_chooser_choose0_i3_mux : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i3_mux_2 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose0_i3_next : unsigned(2 downto 0);
+  signal coproc_cm_chooser_choose_win0 : std_logic;
+  signal coproc_cm_chooser_choose_win1 : std_logic;
+  signal coproc_cm_chooser_choose_win2 : std_logic;
+  signal coproc_cm_chooser_choose_win2_le : std_logic;
+  signal coproc_cm_chooser_choose_win2_lt : std_logic;
+  signal coproc_cm_chooser_choose_win2_lt_2 : std_logic;
+  signal coproc_cm_chooser_choose_win2_or : std_logic;
+  signal coproc_cm_chooser_choose_win2_or_2 : std_logic;
+  signal coproc_cm_chooser_choose_win2_or_3 : std_logic;
+  signal coproc_cm_chooser_choose_win2_reduce_and : std_logic;
+  signal coproc_cm_chooser_choose_win3 : std_logic;
+  signal coproc_cm_chooser_choose_win3_lt : std_logic;
+  signal coproc_cm_chooser_choose_win3_lt_2 : std_logic;
+  signal coproc_cm_chooser_choose_win3_lt_3 : std_logic;
+  signal coproc_cm_chooser_choose_win3_or : std_logic;
+  signal coproc_cm_chooser_choose_win3_or_2 : std_logic;
+  signal coproc_cm_chooser_choose_win3_or_3 : std_logic;
+  signal coproc_cm_chooser_choose_win3_reduce_and : std_logic;
+  signal coproc_cm_chooser_clear : std_logic;
+  signal coproc_cm_chooser_index : unsigned(2 downto 0) := "000";
+  signal coproc_cm_chooser_index_and : std_logic;
+  signal coproc_cm_chooser_index_and_2 : std_logic;
+  signal coproc_cm_chooser_index_le : std_logic;
+  signal coproc_cm_chooser_index_le_2 : std_logic;
+  signal coproc_cm_chooser_index_le_3 : std_logic;
+  signal coproc_cm_chooser_index_le_4 : std_logic;
+  signal coproc_cm_chooser_index_le_5 : std_logic;
+  signal coproc_cm_chooser_index_lt : std_logic;
+  signal coproc_cm_chooser_index_mux : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_mux_2 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_mux_3 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_mux_4 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_next : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_or : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_or_2 : unsigned(2 downto 0);
+  signal coproc_cm_chooser_index_or_3 : std_logic;
+  signal coproc_cm_chooser_index_or_4 : std_logic;
+  signal coproc_cm_chooser_index_or_5 : std_logic;
+  signal coproc_cm_chooser_index_or_6 : std_logic;
+  signal coproc_cm_chooser_index_or_7 : std_logic;
+  signal coproc_cm_chooser_index_or_8 : std_logic;
+  signal coproc_cm_chooser_index_reduce_and : std_logic;
+  signal coproc_cm_chooser_index_reduce_and_2 : std_logic;
+  signal coproc_cm_chooser_run : std_logic;
+  signal coproc_cm_chooser_step : std_logic;
+  signal coproc_cm_cordic_nd : std_logic;
+  signal coproc_cm_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_cordic_x_in_mux : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_6 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_7 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_8 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_9 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_mux_10 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_x_in_next : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_cordic_y_in_mux : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_6 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_7 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_8 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_9 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_mux_10 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_y_in_next : unsigned(15 downto 0);
+  signal coproc_cm_cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_cordic_z_in_mux : unsigned(15 downto 0);
+  signal coproc_cm_cordic_z_in_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_cordic_z_in_next : unsigned(15 downto 0);
+  signal coproc_cm_cordic_z_in_reduce_or : std_logic;
+  signal coproc_cm_fsm_state : unsigned(2 downto 0) := "000";
+  signal coproc_cm_fsm_state_eq : std_logic;
+  signal coproc_cm_fsm_state_mux : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_2 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_ne : std_logic;
+  signal coproc_cm_fsm_state_next : unsigned(2 downto 0);
+  signal coproc_cm_fsm_state_reduce_and : std_logic;
+  signal coproc_cm_fsm_state_reduce_bool : std_logic;
+  signal coproc_cm_local_file_0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_0_and : std_logic;
+  signal coproc_cm_local_file_0_logic_not : std_logic;
+  signal coproc_cm_local_file_0_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_0_reduce_bool : std_logic;
+  signal coproc_cm_local_file_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_1_and : std_logic;
+  signal coproc_cm_local_file_1_eq : std_logic;
+  signal coproc_cm_local_file_1_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_1_reduce_bool : std_logic;
+  signal coproc_cm_local_file_2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_2_and : std_logic;
+  signal coproc_cm_local_file_2_eq : std_logic;
+  signal coproc_cm_local_file_2_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_2_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_file_2_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_2_reduce_bool : std_logic;
+  signal coproc_cm_local_file_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_3_and : std_logic;
+  signal coproc_cm_local_file_3_eq : std_logic;
+  signal coproc_cm_local_file_3_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_3_reduce_bool : std_logic;
+  signal coproc_cm_local_file_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_4_and : std_logic;
+  signal coproc_cm_local_file_4_eq : std_logic;
+  signal coproc_cm_local_file_4_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_4_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_4_reduce_bool : std_logic;
+  signal coproc_cm_local_file_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_5_and : std_logic;
+  signal coproc_cm_local_file_5_eq : std_logic;
+  signal coproc_cm_local_file_5_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_5_reduce_bool : std_logic;
+  signal coproc_cm_local_file_6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_6_and : std_logic;
+  signal coproc_cm_local_file_6_eq : std_logic;
+  signal coproc_cm_local_file_6_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_6_reduce_bool : std_logic;
+  signal coproc_cm_local_file_7 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_7_and : std_logic;
+  signal coproc_cm_local_file_7_eq : std_logic;
+  signal coproc_cm_local_file_7_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_7_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_7_reduce_bool : std_logic;
+  signal coproc_cm_local_file_8 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_8_and : std_logic;
+  signal coproc_cm_local_file_8_eq : std_logic;
+  signal coproc_cm_local_file_8_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_8_reduce_bool : std_logic;
+  signal coproc_cm_local_file_9 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_9_and : std_logic;
+  signal coproc_cm_local_file_9_eq : std_logic;
+  signal coproc_cm_local_file_9_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_9_reduce_bool : std_logic;
+  signal coproc_cm_local_file_10 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_10_and : std_logic;
+  signal coproc_cm_local_file_10_eq : std_logic;
+  signal coproc_cm_local_file_10_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_10_reduce_bool : std_logic;
+  signal coproc_cm_local_file_11 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_11_and : std_logic;
+  signal coproc_cm_local_file_11_eq : std_logic;
+  signal coproc_cm_local_file_11_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_11_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_file_11_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_file_11_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_11_reduce_bool : std_logic;
+  signal coproc_cm_local_file_12 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_12_and : std_logic;
+  signal coproc_cm_local_file_12_eq : std_logic;
+  signal coproc_cm_local_file_12_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_12_reduce_bool : std_logic;
+  signal coproc_cm_local_file_13 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_13_and : std_logic;
+  signal coproc_cm_local_file_13_eq : std_logic;
+  signal coproc_cm_local_file_13_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_13_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_file_13_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_13_reduce_bool : std_logic;
+  signal coproc_cm_local_file_14 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_14_and : std_logic;
+  signal coproc_cm_local_file_14_eq : std_logic;
+  signal coproc_cm_local_file_14_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_14_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_14_reduce_bool : std_logic;
+  signal coproc_cm_local_file_15 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_15_and : std_logic;
+  signal coproc_cm_local_file_15_eq : std_logic;
+  signal coproc_cm_local_file_15_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_15_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_15_reduce_bool : std_logic;
+  signal coproc_cm_local_file_16 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_16_and : std_logic;
+  signal coproc_cm_local_file_16_eq : std_logic;
+  signal coproc_cm_local_file_16_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_16_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_16_reduce_bool : std_logic;
+  signal coproc_cm_local_file_17 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_17_and : std_logic;
+  signal coproc_cm_local_file_17_eq : std_logic;
+  signal coproc_cm_local_file_17_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_17_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_17_reduce_bool : std_logic;
+  signal coproc_cm_local_file_18 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_18_and : std_logic;
+  signal coproc_cm_local_file_18_eq : std_logic;
+  signal coproc_cm_local_file_18_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_18_reduce_bool : std_logic;
+  signal coproc_cm_local_file_19 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_19_and : std_logic;
+  signal coproc_cm_local_file_19_eq : std_logic;
+  signal coproc_cm_local_file_20 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_20_and : std_logic;
+  signal coproc_cm_local_file_20_eq : std_logic;
+  signal coproc_cm_local_file_21 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_21_and : std_logic;
+  signal coproc_cm_local_file_21_eq : std_logic;
+  signal coproc_cm_local_file_22 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_22_and : std_logic;
+  signal coproc_cm_local_file_22_eq : std_logic;
+  signal coproc_cm_local_file_23 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_23_and : std_logic;
+  signal coproc_cm_local_file_23_eq : std_logic;
+  signal coproc_cm_local_file_23_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_file_23_next : unsigned(15 downto 0);
+  signal coproc_cm_local_file_23_reduce_bool : std_logic;
+  signal coproc_cm_local_file_24 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_24_and : std_logic;
+  signal coproc_cm_local_file_24_eq : std_logic;
+  signal coproc_cm_local_file_25 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_25_and : std_logic;
+  signal coproc_cm_local_file_25_eq : std_logic;
+  signal coproc_cm_local_file_26 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_26_and : std_logic;
+  signal coproc_cm_local_file_26_eq : std_logic;
+  signal coproc_cm_local_file_27 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_27_and : std_logic;
+  signal coproc_cm_local_file_27_eq : std_logic;
+  signal coproc_cm_local_file_28 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_28_and : std_logic;
+  signal coproc_cm_local_file_28_eq : std_logic;
+  signal coproc_cm_local_file_29 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_29_and : std_logic;
+  signal coproc_cm_local_file_29_eq : std_logic;
+  signal coproc_cm_local_file_30 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_file_30_and : std_logic;
+  signal coproc_cm_local_file_30_eq : std_logic;
+  signal coproc_cm_local_results_r_out_file_en : std_logic;
+  signal coproc_cm_local_results_r_out_trace_addr : unsigned(7 downto 0);
+  signal coproc_cm_local_results_r_out_trace_en : std_logic;
+  signal coproc_cm_local_results_x_out_file_en : std_logic;
+  signal coproc_cm_local_results_x_out_trace_addr : unsigned(7 downto 0) := "00000000";
+  signal coproc_cm_local_results_x_out_trace_addr_add : unsigned(7 downto 0);
+  signal coproc_cm_local_results_x_out_trace_addr_next : unsigned(7 downto 0);
+  signal coproc_cm_local_results_x_out_trace_addr_reduce_bool : std_logic;
+  signal coproc_cm_local_results_x_out_trace_en : std_logic;
+  signal coproc_cm_local_results_y_out_file_en : std_logic;
+  signal coproc_cm_local_results_y_out_trace_addr : unsigned(7 downto 0);
+  signal coproc_cm_local_results_y_out_trace_en : std_logic;
+  signal coproc_cm_local_results_z_out_file_en : std_logic;
+  signal coproc_cm_local_results_z_out_trace_addr : unsigned(7 downto 0);
+  signal coproc_cm_local_results_z_out_trace_en : std_logic;
+  signal coproc_cm_local_start : std_logic;
+  signal coproc_cm_local_start_mux : std_logic;
+  signal coproc_cm_local_status_busy : std_logic := '0';
+  signal coproc_cm_local_status_busy_next : std_logic;
+  signal coproc_cm_local_status_busy_reduce_and : std_logic;
+  signal coproc_cm_local_status_cycles : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_cycles_add : unsigned(15 downto 0);
+  signal coproc_cm_local_status_cycles_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_cycles_reduce_and : std_logic;
+  signal coproc_cm_local_status_cycles_reduce_bool : std_logic;
+  signal coproc_cm_local_status_cycles_reduce_or : std_logic;
+  signal coproc_cm_local_status_done : std_logic := '0';
+  signal coproc_cm_local_status_err : std_logic := '0';
+  signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
+  signal coproc_cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux_3 : unsigned(7 downto 0);
+  signal coproc_cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_pmux : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_next : std_logic;
+  signal coproc_cm_local_status_invalid : std_logic := '0';
+  signal coproc_cm_local_status_invalid_ne : std_logic;
+  signal coproc_cm_local_status_invalid_reduce_and : std_logic;
+  signal coproc_cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_0_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_1_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_1_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_1_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_2_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_3_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_6 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_4_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_4_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_4_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_5_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_6 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_out_of_limits : std_logic := '0';
+  signal coproc_cm_local_status_out_of_limits_ne : std_logic;
+  signal coproc_cm_local_status_out_of_limits_next : std_logic;
+  signal coproc_cm_local_status_out_of_limits_reduce_and : std_logic;
+  signal coproc_cm_local_status_shoulder_singular : std_logic := '0';
+  signal coproc_cm_local_status_shoulder_singular_next : std_logic;
+  signal coproc_cm_local_status_sol_chosen : unsigned(2 downto 0) := "000";
+  signal coproc_cm_local_status_sol_singular : unsigned(7 downto 0) := "00000000";
+  signal coproc_cm_local_status_sol_valid : unsigned(7 downto 0) := "00000000";
+  signal coproc_cm_local_status_unreachable : std_logic := '0';
+  signal coproc_cm_local_status_unreachable_ne : std_logic;
+  signal coproc_cm_local_status_unreachable_ne_2 : std_logic;
+  signal coproc_cm_local_status_unreachable_next : std_logic;
+  signal coproc_cm_local_status_unreachable_reduce_and : std_logic;
+  signal coproc_cm_local_status_wrist_singular : std_logic := '0';
+  signal coproc_cm_local_status_wrist_singular_next : std_logic;
+  signal coproc_cm_local_status_wrist_singular_shr : std_logic;
+  signal coproc_cm_rom_addr : unsigned(7 downto 0);
+  signal coproc_cm_rom_addr_add : unsigned(7 downto 0);
+  signal coproc_cm_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_cm_rom_word_eq : std_logic;
+  signal coproc_cm_rom_word_eq_2 : std_logic;
+  signal coproc_cm_rom_word_eq_3 : std_logic;
+  signal coproc_cm_rom_word_eq_4 : std_logic;
+  signal coproc_cm_rom_word_eq_5 : std_logic;
+  signal coproc_cm_rom_word_eq_6 : std_logic;
+  signal coproc_cm_rom_word_eq_7 : std_logic;
+  signal coproc_cm_rom_word_eq_8 : std_logic;
+  signal coproc_cm_rom_word_eq_9 : std_logic;
+  signal coproc_cm_rom_word_eq_10 : std_logic;
+  signal coproc_cm_rom_word_eq_11 : std_logic;
+  signal coproc_cm_rom_word_eq_12 : std_logic;
+  signal coproc_cm_rom_word_eq_13 : std_logic;
+  signal coproc_cm_rom_word_eq_14 : std_logic;
+  signal coproc_cm_rom_word_eq_15 : std_logic;
+  signal coproc_cm_rom_word_eq_16 : std_logic;
+  signal coproc_cm_rom_word_eq_17 : std_logic;
+  signal coproc_cm_rom_word_eq_18 : std_logic;
+  signal coproc_cm_rom_word_eq_19 : std_logic;
+  signal coproc_cm_rom_word_eq_20 : std_logic;
+  signal coproc_cm_rom_word_eq_21 : std_logic;
+  signal coproc_cm_rom_word_eq_22 : std_logic;
+  signal coproc_cm_rom_word_eq_23 : std_logic;
+  signal coproc_cm_rom_word_eq_24 : std_logic;
+  signal coproc_cm_rom_word_eq_25 : std_logic;
+  signal coproc_cm_rom_word_eq_26 : std_logic;
+  signal coproc_cm_rom_word_eq_27 : std_logic;
+  signal coproc_cm_rom_word_eq_28 : std_logic;
+  signal coproc_cm_rom_word_eq_29 : std_logic;
+  signal coproc_cm_rom_word_eq_30 : std_logic;
+  signal coproc_cm_rom_word_eq_31 : std_logic;
+  signal coproc_cm_rom_word_eq_32 : std_logic;
+  signal coproc_cm_rom_word_eq_33 : std_logic;
+  signal coproc_cm_rom_word_eq_34 : std_logic;
+  signal coproc_cm_rom_word_eq_35 : std_logic;
+  signal coproc_cm_rom_word_eq_36 : std_logic;
+  signal coproc_cm_rom_word_eq_37 : std_logic;
+  signal coproc_cm_rom_word_eq_38 : std_logic;
+  signal coproc_cm_rom_word_eq_39 : std_logic;
+  signal coproc_cm_rom_word_eq_40 : std_logic;
+  signal coproc_cm_rom_word_eq_41 : std_logic;
+  signal coproc_cm_rom_word_eq_42 : std_logic;
+  signal coproc_cm_rom_word_eq_43 : std_logic;
+  signal coproc_cm_rom_word_eq_44 : std_logic;
+  signal coproc_cm_rom_word_eq_45 : std_logic;
+  signal coproc_cm_rom_word_eq_46 : std_logic;
+  signal coproc_cm_rom_word_eq_47 : std_logic;
+  signal coproc_cm_rom_word_eq_48 : std_logic;
+  signal coproc_cm_rom_word_eq_49 : std_logic;
+  signal coproc_cm_rom_word_eq_50 : std_logic;
+  signal coproc_cm_rom_word_eq_51 : std_logic;
+  signal coproc_cm_rom_word_eq_52 : std_logic;
+  signal coproc_cm_rom_word_eq_53 : std_logic;
+  signal coproc_cm_rom_word_eq_54 : std_logic;
+  signal coproc_cm_rom_word_eq_55 : std_logic;
+  signal coproc_cm_rom_word_eq_56 : std_logic;
+  signal coproc_cm_rom_word_eq_57 : std_logic;
+  signal coproc_cm_rom_word_eq_58 : std_logic;
+  signal coproc_cm_rom_word_eq_59 : std_logic;
+  signal coproc_cm_rom_word_eq_60 : std_logic;
+  signal coproc_cm_rom_word_eq_61 : std_logic;
+  signal coproc_cm_rom_word_eq_62 : std_logic;
+  signal coproc_cm_rom_word_eq_63 : std_logic;
+  signal coproc_cm_rom_word_eq_64 : std_logic;
+  signal coproc_cm_rom_word_eq_65 : std_logic;
+  signal coproc_cm_rom_word_eq_66 : std_logic;
+  signal coproc_cm_rom_word_eq_67 : std_logic;
+  signal coproc_cm_rom_word_eq_68 : std_logic;
+  signal coproc_cm_rom_word_eq_69 : std_logic;
+  signal coproc_cm_rom_word_eq_70 : std_logic;
+  signal coproc_cm_rom_word_eq_71 : std_logic;
+  signal coproc_cm_rom_word_eq_72 : std_logic;
+  signal coproc_cm_rom_word_eq_73 : std_logic;
+  signal coproc_cm_rom_word_eq_74 : std_logic;
+  signal coproc_cm_rom_word_eq_75 : std_logic;
+  signal coproc_cm_rom_word_eq_76 : std_logic;
+  signal coproc_cm_rom_word_eq_77 : std_logic;
+  signal coproc_cm_rom_word_eq_78 : std_logic;
+  signal coproc_cm_rom_word_eq_79 : std_logic;
+  signal coproc_cm_rom_word_eq_80 : std_logic;
+  signal coproc_cm_rom_word_eq_81 : std_logic;
+  signal coproc_cm_rom_word_eq_82 : std_logic;
+  signal coproc_cm_rom_word_eq_83 : std_logic;
+  signal coproc_cm_rom_word_eq_84 : std_logic;
+  signal coproc_cm_rom_word_eq_85 : std_logic;
+  signal coproc_cm_rom_word_eq_86 : std_logic;
+  signal coproc_cm_rom_word_eq_87 : std_logic;
+  signal coproc_cm_rom_word_eq_88 : std_logic;
+  signal coproc_cm_rom_word_eq_89 : std_logic;
+  signal coproc_cm_rom_word_eq_90 : std_logic;
+  signal coproc_cm_rom_word_eq_91 : std_logic;
+  signal coproc_cm_rom_word_eq_92 : std_logic;
+  signal coproc_cm_rom_word_eq_93 : std_logic;
+  signal coproc_cm_rom_word_eq_94 : std_logic;
+  signal coproc_cm_rom_word_eq_95 : std_logic;
+  signal coproc_cm_rom_word_eq_96 : std_logic;
+  signal coproc_cm_rom_word_eq_97 : std_logic;
+  signal coproc_cm_rom_word_eq_98 : std_logic;
+  signal coproc_cm_rom_word_eq_99 : std_logic;
+  signal coproc_cm_rom_word_eq_100 : std_logic;
+  signal coproc_cm_rom_word_eq_101 : std_logic;
+  signal coproc_cm_rom_word_eq_102 : std_logic;
+  signal coproc_cm_rom_word_eq_103 : std_logic;
+  signal coproc_cm_rom_word_eq_104 : std_logic;
+  signal coproc_cm_rom_word_eq_105 : std_logic;
+  signal coproc_cm_rom_word_eq_106 : std_logic;
+  signal coproc_cm_rom_word_eq_107 : std_logic;
+  signal coproc_cm_rom_word_eq_108 : std_logic;
+  signal coproc_cm_rom_word_eq_109 : std_logic;
+  signal coproc_cm_rom_word_eq_110 : std_logic;
+  signal coproc_cm_rom_word_eq_111 : std_logic;
+  signal coproc_cm_rom_word_eq_112 : std_logic;
+  signal coproc_cm_rom_word_eq_113 : std_logic;
+  signal coproc_cm_rom_word_eq_114 : std_logic;
+  signal coproc_cm_rom_word_eq_115 : std_logic;
+  signal coproc_cm_rom_word_eq_116 : std_logic;
+  signal coproc_cm_rom_word_eq_117 : std_logic;
+  signal coproc_cm_rom_word_eq_118 : std_logic;
+  signal coproc_cm_rom_word_eq_119 : std_logic;
+  signal coproc_cm_rom_word_eq_120 : std_logic;
+  signal coproc_cm_rom_word_eq_121 : std_logic;
+  signal coproc_cm_rom_word_eq_122 : std_logic;
+  signal coproc_cm_rom_word_eq_123 : std_logic;
+  signal coproc_cm_rom_word_eq_124 : std_logic;
+  signal coproc_cm_rom_word_eq_125 : std_logic;
+  signal coproc_cm_rom_word_eq_126 : std_logic;
+  signal coproc_cm_rom_word_eq_127 : std_logic;
+  signal coproc_cm_rom_word_eq_128 : std_logic;
+  signal coproc_cm_rom_word_eq_129 : std_logic;
+  signal coproc_cm_rom_word_eq_130 : std_logic;
+  signal coproc_cm_rom_word_eq_131 : std_logic;
+  signal coproc_cm_rom_word_eq_132 : std_logic;
+  signal coproc_cm_rom_word_eq_133 : std_logic;
+  signal coproc_cm_rom_word_eq_134 : std_logic;
+  signal coproc_cm_rom_word_eq_135 : std_logic;
+  signal coproc_cm_rom_word_eq_136 : std_logic;
+  signal coproc_cm_rom_word_eq_137 : std_logic;
+  signal coproc_cm_rom_word_eq_138 : std_logic;
+  signal coproc_cm_rom_word_eq_139 : std_logic;
+  signal coproc_cm_rom_word_eq_140 : std_logic;
+  signal coproc_cm_rom_word_eq_141 : std_logic;
+  signal coproc_cm_rom_word_eq_142 : std_logic;
+  signal coproc_cm_rom_word_eq_143 : std_logic;
+  signal coproc_cm_rom_word_eq_144 : std_logic;
+  signal coproc_cm_rom_word_eq_145 : std_logic;
+  signal coproc_cm_rom_word_eq_146 : std_logic;
+  signal coproc_cm_rom_word_eq_147 : std_logic;
+  signal coproc_cm_rom_word_eq_148 : std_logic;
+  signal coproc_cm_rom_word_eq_149 : std_logic;
+  signal coproc_cm_rom_word_eq_150 : std_logic;
+  signal coproc_cm_rom_word_eq_151 : std_logic;
+  signal coproc_cm_rom_word_eq_152 : std_logic;
+  signal coproc_cm_rom_word_eq_153 : std_logic;
+  signal coproc_cm_rom_word_eq_154 : std_logic;
+  signal coproc_cm_rom_word_eq_155 : std_logic;
+  signal coproc_cm_rom_word_eq_156 : std_logic;
+  signal coproc_cm_rom_word_eq_157 : std_logic;
+  signal coproc_cm_rom_word_eq_158 : std_logic;
+  signal coproc_cm_rom_word_eq_159 : std_logic;
+  signal coproc_cm_rom_word_eq_160 : std_logic;
+  signal coproc_cm_rom_word_eq_161 : std_logic;
+  signal coproc_cm_rom_word_eq_162 : std_logic;
+  signal coproc_cm_rom_word_eq_163 : std_logic;
+  signal coproc_cm_rom_word_eq_164 : std_logic;
+  signal coproc_cm_rom_word_eq_165 : std_logic;
+  signal coproc_cm_rom_word_eq_166 : std_logic;
+  signal coproc_cm_rom_word_eq_167 : std_logic;
+  signal coproc_cm_rom_word_eq_168 : std_logic;
+  signal coproc_cm_rom_word_eq_169 : std_logic;
+  signal coproc_cm_rom_word_eq_170 : std_logic;
+  signal coproc_cm_rom_word_eq_171 : std_logic;
+  signal coproc_cm_rom_word_eq_172 : std_logic;
+  signal coproc_cm_rom_word_eq_173 : std_logic;
+  signal coproc_cm_rom_word_eq_174 : std_logic;
+  signal coproc_cm_rom_word_eq_175 : std_logic;
+  signal coproc_cm_rom_word_eq_176 : std_logic;
+  signal coproc_cm_rom_word_eq_177 : std_logic;
+  signal coproc_cm_rom_word_eq_178 : std_logic;
+  signal coproc_cm_rom_word_eq_179 : std_logic;
+  signal coproc_cm_rom_word_eq_180 : std_logic;
+  signal coproc_cm_rom_word_eq_181 : std_logic;
+  signal coproc_cm_rom_word_eq_182 : std_logic;
+  signal coproc_cm_rom_word_eq_183 : std_logic;
+  signal coproc_cm_rom_word_eq_184 : std_logic;
+  signal coproc_cm_rom_word_eq_185 : std_logic;
+  signal coproc_cm_rom_word_eq_186 : std_logic;
+  signal coproc_cm_rom_word_eq_187 : std_logic;
+  signal coproc_cm_rom_word_eq_188 : std_logic;
+  signal coproc_cm_rom_word_eq_189 : std_logic;
+  signal coproc_cm_rom_word_eq_190 : std_logic;
+  signal coproc_cm_rom_word_eq_191 : std_logic;
+  signal coproc_cm_rom_word_eq_192 : std_logic;
+  signal coproc_cm_rom_word_eq_193 : std_logic;
+  signal coproc_cm_rom_word_eq_194 : std_logic;
+  signal coproc_cm_rom_word_eq_195 : std_logic;
+  signal coproc_cm_rom_word_eq_196 : std_logic;
+  signal coproc_cm_rom_word_eq_197 : std_logic;
+  signal coproc_cm_rom_word_eq_198 : std_logic;
+  signal coproc_cm_rom_word_eq_199 : std_logic;
+  signal coproc_cm_rom_word_eq_200 : std_logic;
+  signal coproc_cm_rom_word_eq_201 : std_logic;
+  signal coproc_cm_rom_word_eq_202 : std_logic;
+  signal coproc_cm_rom_word_eq_203 : std_logic;
+  signal coproc_cm_rom_word_eq_204 : std_logic;
+  signal coproc_cm_rom_word_eq_205 : std_logic;
+  signal coproc_cm_rom_word_logic_not : std_logic;
+  signal coproc_cm_rom_word_next : unsigned(91 downto 0);
+  signal coproc_cm_rom_word_reduce_or : std_logic;
   signal coproc_cm_step : unsigned(7 downto 0) := "00000000";
   signal coproc_cm_step_next : unsigned(7 downto 0);
   signal coproc_cm_step_reduce_and : std_logic;
-  signal coproc_cordic_nd : std_logic;
-  signal coproc_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_x_in_mux : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_2 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_3 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_4 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_5 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_6 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_7 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_8 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_9 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_10 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_next : unsigned(15 downto 0);
-  signal coproc_cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_y_in_mux : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_2 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_3 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_4 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_5 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_6 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_7 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_8 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_9 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_10 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_next : unsigned(15 downto 0);
-  signal coproc_cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_z_in_mux : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_2 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_next : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_reduce_or : std_logic;
-  signal coproc_cycles : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cycles_add : unsigned(15 downto 0);
-  signal coproc_cycles_next : unsigned(15 downto 0);
-  signal coproc_cycles_reduce_and : std_logic;
-  signal coproc_cycles_reduce_bool : std_logic;
-  signal coproc_cycles_reduce_or : std_logic;
-  signal coproc_done : std_logic := '0';
-  signal coproc_err : std_logic := '0';
-  signal coproc_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_err_code_add : unsigned(9 downto 0);
-  signal coproc_err_code_mux : unsigned(2 downto 0);
-  signal coproc_err_code_mux_2 : unsigned(9 downto 0);
-  signal coproc_err_code_mux_3 : unsigned(7 downto 0);
-  signal coproc_err_code_mux_4 : unsigned(9 downto 0);
-  signal coproc_err_code_next : unsigned(15 downto 0);
-  signal coproc_err_next : std_logic;
-  signal coproc_feasible_any : std_logic := '0';
-  signal coproc_flag_invalid : std_logic := '0';
-  signal coproc_flag_invalid_ne : std_logic;
-  signal coproc_flag_invalid_reduce_and : std_logic;
-  signal coproc_flag_out_of_limits : std_logic := '0';
-  signal coproc_flag_out_of_limits_ne : std_logic;
-  signal coproc_flag_out_of_limits_next : std_logic;
-  signal coproc_flag_out_of_limits_reduce_and : std_logic;
-  signal coproc_flag_shoulder_singular : std_logic := '0';
-  signal coproc_flag_shoulder_singular_next : std_logic;
-  signal coproc_flag_unreachable : std_logic := '0';
-  signal coproc_flag_unreachable_ne : std_logic;
-  signal coproc_flag_unreachable_ne_2 : std_logic;
-  signal coproc_flag_unreachable_next : std_logic;
-  signal coproc_flag_unreachable_reduce_and : std_logic;
-  signal coproc_flag_wrist_singular : std_logic := '0';
-  signal coproc_flag_wrist_singular_next : std_logic;
-  signal coproc_flag_wrist_singular_shr : std_logic;
-  signal coproc_flush : std_logic := '0';
-  signal coproc_flush_next : std_logic;
-  signal coproc_gdb_from_trace : std_logic := '0';
-  signal coproc_gdb_from_trace_reduce_bool : std_logic;
-  signal coproc_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_gdb_reg_next : unsigned(15 downto 0);
-  signal coproc_gdb_reg_pmux : unsigned(15 downto 0);
-  signal coproc_gdb_reg_reduce_or : std_logic;
-  signal coproc_h_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_ax_reduce_and : std_logic;
-  signal coproc_h_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_ay_reduce_and : std_logic;
-  signal coproc_h_az : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_az_reduce_and : std_logic;
-  signal coproc_h_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur1_reduce_and : std_logic;
-  signal coproc_h_cur2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur2_reduce_and : std_logic;
-  signal coproc_h_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur3_reduce_and : std_logic;
-  signal coproc_h_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur4_reduce_and : std_logic;
-  signal coproc_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur5_reduce_and : std_logic;
-  signal coproc_h_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_cur6_reduce_and : std_logic;
-  signal coproc_h_nx : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_nx_reduce_and : std_logic;
-  signal coproc_h_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_ny_reduce_and : std_logic;
-  signal coproc_h_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_nz_reduce_and : std_logic;
-  signal coproc_h_ox : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_ox_reduce_and : std_logic;
-  signal coproc_h_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_oy_reduce_and : std_logic;
-  signal coproc_h_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_oz_reduce_and : std_logic;
-  signal coproc_h_px : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_px_reduce_and : std_logic;
-  signal coproc_h_py : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_py_reduce_and : std_logic;
-  signal coproc_h_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_h_pz_reduce_and : std_logic;
-  signal coproc_irq : std_logic;
-  signal coproc_irq_and : unsigned(1 downto 0);
-  signal coproc_irq_clear : unsigned(1 downto 0);
-  signal coproc_irq_clear_mux : unsigned(1 downto 0);
-  signal coproc_irq_enable : unsigned(1 downto 0) := "00";
-  signal coproc_irq_enable_reduce_and : std_logic;
-  signal coproc_irq_lines_before : unsigned(1 downto 0) := "00";
-  signal coproc_irq_pending : unsigned(1 downto 0) := "00";
-  signal coproc_irq_pending_and : unsigned(1 downto 0);
-  signal coproc_irq_pending_and_2 : unsigned(1 downto 0);
-  signal coproc_irq_pending_next : unsigned(1 downto 0);
-  signal coproc_irq_pending_not : unsigned(1 downto 0);
-  signal coproc_irq_pending_not_2 : unsigned(1 downto 0);
-  signal coproc_joint_q1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q1_next : unsigned(15 downto 0);
-  signal coproc_joint_q2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q2_mux : unsigned(15 downto 0);
-  signal coproc_joint_q2_mux_2 : unsigned(15 downto 0);
-  signal coproc_joint_q2_next : unsigned(15 downto 0);
-  signal coproc_joint_q3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q3_next : unsigned(15 downto 0);
-  signal coproc_joint_q4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q4_mux : unsigned(15 downto 0);
-  signal coproc_joint_q4_mux_2 : unsigned(15 downto 0);
-  signal coproc_joint_q4_mux_3 : unsigned(15 downto 0);
-  signal coproc_joint_q4_mux_4 : unsigned(15 downto 0);
-  signal coproc_joint_q4_mux_5 : unsigned(15 downto 0);
-  signal coproc_joint_q4_mux_6 : unsigned(15 downto 0);
-  signal coproc_joint_q4_next : unsigned(15 downto 0);
-  signal coproc_joint_q5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q5_mux : unsigned(15 downto 0);
-  signal coproc_joint_q5_mux_2 : unsigned(15 downto 0);
-  signal coproc_joint_q5_next : unsigned(15 downto 0);
-  signal coproc_joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_joint_q6_mux : unsigned(15 downto 0);
-  signal coproc_joint_q6_mux_2 : unsigned(15 downto 0);
-  signal coproc_joint_q6_mux_3 : unsigned(15 downto 0);
-  signal coproc_joint_q6_mux_4 : unsigned(15 downto 0);
-  signal coproc_joint_q6_mux_5 : unsigned(15 downto 0);
-  signal coproc_joint_q6_mux_6 : unsigned(15 downto 0);
-  signal coproc_joint_q6_next : unsigned(15 downto 0);
-  signal coproc_rf0 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf0_mux : unsigned(15 downto 0);
-  signal coproc_rf0_next : unsigned(15 downto 0);
-  signal coproc_rf1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf1_mux : unsigned(15 downto 0);
-  signal coproc_rf1_next : unsigned(15 downto 0);
-  signal coproc_rf2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf2_mux : unsigned(15 downto 0);
-  signal coproc_rf2_next : unsigned(15 downto 0);
-  signal coproc_rf3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf3_mux : unsigned(15 downto 0);
-  signal coproc_rf3_next : unsigned(15 downto 0);
-  signal coproc_rf4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf4_mux : unsigned(15 downto 0);
-  signal coproc_rf4_next : unsigned(15 downto 0);
-  signal coproc_rf5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf5_mux : unsigned(15 downto 0);
-  signal coproc_rf5_next : unsigned(15 downto 0);
-  signal coproc_rf6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf6_mux : unsigned(15 downto 0);
-  signal coproc_rf6_next : unsigned(15 downto 0);
-  signal coproc_rf7 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf7_mux : unsigned(15 downto 0);
-  signal coproc_rf7_next : unsigned(15 downto 0);
-  signal coproc_rf8 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf8_mux : unsigned(15 downto 0);
-  signal coproc_rf8_next : unsigned(15 downto 0);
-  signal coproc_rf9 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf9_mux : unsigned(15 downto 0);
-  signal coproc_rf9_next : unsigned(15 downto 0);
-  signal coproc_rf10 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf10_mux : unsigned(15 downto 0);
-  signal coproc_rf10_next : unsigned(15 downto 0);
-  signal coproc_rf11 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf11_mux : unsigned(15 downto 0);
-  signal coproc_rf11_next : unsigned(15 downto 0);
-  signal coproc_rf12 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf12_mux : unsigned(15 downto 0);
-  signal coproc_rf12_next : unsigned(15 downto 0);
-  signal coproc_rf13 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf13_mux : unsigned(15 downto 0);
-  signal coproc_rf13_next : unsigned(15 downto 0);
-  signal coproc_rf14 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf14_mux : unsigned(15 downto 0);
-  signal coproc_rf14_next : unsigned(15 downto 0);
-  signal coproc_rf15 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf15_mux : unsigned(15 downto 0);
-  signal coproc_rf15_next : unsigned(15 downto 0);
-  signal coproc_rf16 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf16_mux : unsigned(15 downto 0);
-  signal coproc_rf16_next : unsigned(15 downto 0);
-  signal coproc_rf17 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf17_mux : unsigned(15 downto 0);
-  signal coproc_rf17_next : unsigned(15 downto 0);
-  signal coproc_rf18 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf18_and : std_logic;
-  signal coproc_rf18_eq : std_logic;
-  signal coproc_rf18_next : unsigned(15 downto 0);
-  signal coproc_rf18_reduce_bool : std_logic;
-  signal coproc_rf19 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf19_and : std_logic;
-  signal coproc_rf19_eq : std_logic;
-  signal coproc_rf20 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf20_and : std_logic;
-  signal coproc_rf20_eq : std_logic;
-  signal coproc_rf21 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf21_and : std_logic;
-  signal coproc_rf21_eq : std_logic;
-  signal coproc_rf22 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf22_and : std_logic;
-  signal coproc_rf22_eq : std_logic;
-  signal coproc_rf23 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf23_and : std_logic;
-  signal coproc_rf23_eq : std_logic;
-  signal coproc_rf23_mux : unsigned(15 downto 0);
-  signal coproc_rf23_next : unsigned(15 downto 0);
-  signal coproc_rf23_reduce_bool : std_logic;
-  signal coproc_rf24 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf24_and : std_logic;
-  signal coproc_rf24_eq : std_logic;
-  signal coproc_rf25 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf25_and : std_logic;
-  signal coproc_rf25_eq : std_logic;
-  signal coproc_rf26 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf26_and : std_logic;
-  signal coproc_rf26_eq : std_logic;
-  signal coproc_rf27 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf27_and : std_logic;
-  signal coproc_rf27_eq : std_logic;
-  signal coproc_rf28 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf28_and : std_logic;
-  signal coproc_rf28_eq : std_logic;
-  signal coproc_rf29 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf29_and : std_logic;
-  signal coproc_rf29_eq : std_logic;
-  signal coproc_rf30 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf30_and : std_logic;
-  signal coproc_rf30_eq : std_logic;
-  signal coproc_rom_addr : unsigned(7 downto 0);
-  signal coproc_rom_addr_add : unsigned(7 downto 0);
-  signal coproc_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal coproc_rom_word_eq : std_logic;
-  signal coproc_rom_word_eq_2 : std_logic;
-  signal coproc_rom_word_eq_3 : std_logic;
-  signal coproc_rom_word_eq_4 : std_logic;
-  signal coproc_rom_word_eq_5 : std_logic;
-  signal coproc_rom_word_eq_6 : std_logic;
-  signal coproc_rom_word_eq_7 : std_logic;
-  signal coproc_rom_word_eq_8 : std_logic;
-  signal coproc_rom_word_eq_9 : std_logic;
-  signal coproc_rom_word_eq_10 : std_logic;
-  signal coproc_rom_word_eq_11 : std_logic;
-  signal coproc_rom_word_eq_12 : std_logic;
-  signal coproc_rom_word_eq_13 : std_logic;
-  signal coproc_rom_word_eq_14 : std_logic;
-  signal coproc_rom_word_eq_15 : std_logic;
-  signal coproc_rom_word_eq_16 : std_logic;
-  signal coproc_rom_word_eq_17 : std_logic;
-  signal coproc_rom_word_eq_18 : std_logic;
-  signal coproc_rom_word_eq_19 : std_logic;
-  signal coproc_rom_word_eq_20 : std_logic;
-  signal coproc_rom_word_eq_21 : std_logic;
-  signal coproc_rom_word_eq_22 : std_logic;
-  signal coproc_rom_word_eq_23 : std_logic;
-  signal coproc_rom_word_eq_24 : std_logic;
-  signal coproc_rom_word_eq_25 : std_logic;
-  signal coproc_rom_word_eq_26 : std_logic;
-  signal coproc_rom_word_eq_27 : std_logic;
-  signal coproc_rom_word_eq_28 : std_logic;
-  signal coproc_rom_word_eq_29 : std_logic;
-  signal coproc_rom_word_eq_30 : std_logic;
-  signal coproc_rom_word_eq_31 : std_logic;
-  signal coproc_rom_word_eq_32 : std_logic;
-  signal coproc_rom_word_eq_33 : std_logic;
-  signal coproc_rom_word_eq_34 : std_logic;
-  signal coproc_rom_word_eq_35 : std_logic;
-  signal coproc_rom_word_eq_36 : std_logic;
-  signal coproc_rom_word_eq_37 : std_logic;
-  signal coproc_rom_word_eq_38 : std_logic;
-  signal coproc_rom_word_eq_39 : std_logic;
-  signal coproc_rom_word_eq_40 : std_logic;
-  signal coproc_rom_word_eq_41 : std_logic;
-  signal coproc_rom_word_eq_42 : std_logic;
-  signal coproc_rom_word_eq_43 : std_logic;
-  signal coproc_rom_word_eq_44 : std_logic;
-  signal coproc_rom_word_eq_45 : std_logic;
-  signal coproc_rom_word_eq_46 : std_logic;
-  signal coproc_rom_word_eq_47 : std_logic;
-  signal coproc_rom_word_eq_48 : std_logic;
-  signal coproc_rom_word_eq_49 : std_logic;
-  signal coproc_rom_word_eq_50 : std_logic;
-  signal coproc_rom_word_eq_51 : std_logic;
-  signal coproc_rom_word_eq_52 : std_logic;
-  signal coproc_rom_word_eq_53 : std_logic;
-  signal coproc_rom_word_eq_54 : std_logic;
-  signal coproc_rom_word_eq_55 : std_logic;
-  signal coproc_rom_word_eq_56 : std_logic;
-  signal coproc_rom_word_eq_57 : std_logic;
-  signal coproc_rom_word_eq_58 : std_logic;
-  signal coproc_rom_word_eq_59 : std_logic;
-  signal coproc_rom_word_eq_60 : std_logic;
-  signal coproc_rom_word_eq_61 : std_logic;
-  signal coproc_rom_word_eq_62 : std_logic;
-  signal coproc_rom_word_eq_63 : std_logic;
-  signal coproc_rom_word_eq_64 : std_logic;
-  signal coproc_rom_word_eq_65 : std_logic;
-  signal coproc_rom_word_eq_66 : std_logic;
-  signal coproc_rom_word_eq_67 : std_logic;
-  signal coproc_rom_word_eq_68 : std_logic;
-  signal coproc_rom_word_eq_69 : std_logic;
-  signal coproc_rom_word_eq_70 : std_logic;
-  signal coproc_rom_word_eq_71 : std_logic;
-  signal coproc_rom_word_eq_72 : std_logic;
-  signal coproc_rom_word_eq_73 : std_logic;
-  signal coproc_rom_word_eq_74 : std_logic;
-  signal coproc_rom_word_eq_75 : std_logic;
-  signal coproc_rom_word_eq_76 : std_logic;
-  signal coproc_rom_word_eq_77 : std_logic;
-  signal coproc_rom_word_eq_78 : std_logic;
-  signal coproc_rom_word_eq_79 : std_logic;
-  signal coproc_rom_word_eq_80 : std_logic;
-  signal coproc_rom_word_eq_81 : std_logic;
-  signal coproc_rom_word_eq_82 : std_logic;
-  signal coproc_rom_word_eq_83 : std_logic;
-  signal coproc_rom_word_eq_84 : std_logic;
-  signal coproc_rom_word_eq_85 : std_logic;
-  signal coproc_rom_word_eq_86 : std_logic;
-  signal coproc_rom_word_eq_87 : std_logic;
-  signal coproc_rom_word_eq_88 : std_logic;
-  signal coproc_rom_word_eq_89 : std_logic;
-  signal coproc_rom_word_eq_90 : std_logic;
-  signal coproc_rom_word_eq_91 : std_logic;
-  signal coproc_rom_word_eq_92 : std_logic;
-  signal coproc_rom_word_eq_93 : std_logic;
-  signal coproc_rom_word_eq_94 : std_logic;
-  signal coproc_rom_word_eq_95 : std_logic;
-  signal coproc_rom_word_eq_96 : std_logic;
-  signal coproc_rom_word_eq_97 : std_logic;
-  signal coproc_rom_word_eq_98 : std_logic;
-  signal coproc_rom_word_eq_99 : std_logic;
-  signal coproc_rom_word_eq_100 : std_logic;
-  signal coproc_rom_word_eq_101 : std_logic;
-  signal coproc_rom_word_eq_102 : std_logic;
-  signal coproc_rom_word_eq_103 : std_logic;
-  signal coproc_rom_word_eq_104 : std_logic;
-  signal coproc_rom_word_eq_105 : std_logic;
-  signal coproc_rom_word_eq_106 : std_logic;
-  signal coproc_rom_word_eq_107 : std_logic;
-  signal coproc_rom_word_eq_108 : std_logic;
-  signal coproc_rom_word_eq_109 : std_logic;
-  signal coproc_rom_word_eq_110 : std_logic;
-  signal coproc_rom_word_eq_111 : std_logic;
-  signal coproc_rom_word_eq_112 : std_logic;
-  signal coproc_rom_word_eq_113 : std_logic;
-  signal coproc_rom_word_eq_114 : std_logic;
-  signal coproc_rom_word_eq_115 : std_logic;
-  signal coproc_rom_word_eq_116 : std_logic;
-  signal coproc_rom_word_eq_117 : std_logic;
-  signal coproc_rom_word_eq_118 : std_logic;
-  signal coproc_rom_word_eq_119 : std_logic;
-  signal coproc_rom_word_eq_120 : std_logic;
-  signal coproc_rom_word_eq_121 : std_logic;
-  signal coproc_rom_word_eq_122 : std_logic;
-  signal coproc_rom_word_eq_123 : std_logic;
-  signal coproc_rom_word_eq_124 : std_logic;
-  signal coproc_rom_word_eq_125 : std_logic;
-  signal coproc_rom_word_eq_126 : std_logic;
-  signal coproc_rom_word_eq_127 : std_logic;
-  signal coproc_rom_word_eq_128 : std_logic;
-  signal coproc_rom_word_eq_129 : std_logic;
-  signal coproc_rom_word_eq_130 : std_logic;
-  signal coproc_rom_word_eq_131 : std_logic;
-  signal coproc_rom_word_eq_132 : std_logic;
-  signal coproc_rom_word_eq_133 : std_logic;
-  signal coproc_rom_word_eq_134 : std_logic;
-  signal coproc_rom_word_eq_135 : std_logic;
-  signal coproc_rom_word_eq_136 : std_logic;
-  signal coproc_rom_word_eq_137 : std_logic;
-  signal coproc_rom_word_eq_138 : std_logic;
-  signal coproc_rom_word_eq_139 : std_logic;
-  signal coproc_rom_word_eq_140 : std_logic;
-  signal coproc_rom_word_eq_141 : std_logic;
-  signal coproc_rom_word_eq_142 : std_logic;
-  signal coproc_rom_word_eq_143 : std_logic;
-  signal coproc_rom_word_eq_144 : std_logic;
-  signal coproc_rom_word_eq_145 : std_logic;
-  signal coproc_rom_word_eq_146 : std_logic;
-  signal coproc_rom_word_eq_147 : std_logic;
-  signal coproc_rom_word_eq_148 : std_logic;
-  signal coproc_rom_word_eq_149 : std_logic;
-  signal coproc_rom_word_eq_150 : std_logic;
-  signal coproc_rom_word_eq_151 : std_logic;
-  signal coproc_rom_word_eq_152 : std_logic;
-  signal coproc_rom_word_eq_153 : std_logic;
-  signal coproc_rom_word_eq_154 : std_logic;
-  signal coproc_rom_word_eq_155 : std_logic;
-  signal coproc_rom_word_eq_156 : std_logic;
-  signal coproc_rom_word_eq_157 : std_logic;
-  signal coproc_rom_word_eq_158 : std_logic;
-  signal coproc_rom_word_eq_159 : std_logic;
-  signal coproc_rom_word_eq_160 : std_logic;
-  signal coproc_rom_word_eq_161 : std_logic;
-  signal coproc_rom_word_eq_162 : std_logic;
-  signal coproc_rom_word_eq_163 : std_logic;
-  signal coproc_rom_word_eq_164 : std_logic;
-  signal coproc_rom_word_eq_165 : std_logic;
-  signal coproc_rom_word_eq_166 : std_logic;
-  signal coproc_rom_word_eq_167 : std_logic;
-  signal coproc_rom_word_eq_168 : std_logic;
-  signal coproc_rom_word_eq_169 : std_logic;
-  signal coproc_rom_word_eq_170 : std_logic;
-  signal coproc_rom_word_eq_171 : std_logic;
-  signal coproc_rom_word_eq_172 : std_logic;
-  signal coproc_rom_word_eq_173 : std_logic;
-  signal coproc_rom_word_eq_174 : std_logic;
-  signal coproc_rom_word_eq_175 : std_logic;
-  signal coproc_rom_word_eq_176 : std_logic;
-  signal coproc_rom_word_eq_177 : std_logic;
-  signal coproc_rom_word_eq_178 : std_logic;
-  signal coproc_rom_word_eq_179 : std_logic;
-  signal coproc_rom_word_eq_180 : std_logic;
-  signal coproc_rom_word_eq_181 : std_logic;
-  signal coproc_rom_word_eq_182 : std_logic;
-  signal coproc_rom_word_eq_183 : std_logic;
-  signal coproc_rom_word_eq_184 : std_logic;
-  signal coproc_rom_word_eq_185 : std_logic;
-  signal coproc_rom_word_eq_186 : std_logic;
-  signal coproc_rom_word_eq_187 : std_logic;
-  signal coproc_rom_word_eq_188 : std_logic;
-  signal coproc_rom_word_eq_189 : std_logic;
-  signal coproc_rom_word_eq_190 : std_logic;
-  signal coproc_rom_word_eq_191 : std_logic;
-  signal coproc_rom_word_eq_192 : std_logic;
-  signal coproc_rom_word_eq_193 : std_logic;
-  signal coproc_rom_word_eq_194 : std_logic;
-  signal coproc_rom_word_eq_195 : std_logic;
-  signal coproc_rom_word_eq_196 : std_logic;
-  signal coproc_rom_word_eq_197 : std_logic;
-  signal coproc_rom_word_eq_198 : std_logic;
-  signal coproc_rom_word_eq_199 : std_logic;
-  signal coproc_rom_word_eq_200 : std_logic;
-  signal coproc_rom_word_eq_201 : std_logic;
-  signal coproc_rom_word_eq_202 : std_logic;
-  signal coproc_rom_word_eq_203 : std_logic;
-  signal coproc_rom_word_eq_204 : std_logic;
-  signal coproc_rom_word_eq_205 : std_logic;
-  signal coproc_rom_word_logic_not : std_logic;
-  signal coproc_rom_word_next : unsigned(91 downto 0);
-  signal coproc_rom_word_reduce_or : std_logic;
-  signal coproc_rp_addr : unsigned(7 downto 0);
-  signal coproc_rp_addr_pmux : unsigned(7 downto 0);
-  signal coproc_rp_addr_reduce_or : std_logic;
-  signal coproc_rp_addr_reduce_or_2 : std_logic;
-  signal coproc_rp_addr_reduce_or_3 : std_logic;
-  signal coproc_rp_addr_reduce_or_4 : std_logic;
-  signal coproc_rp_addr_reduce_or_5 : std_logic;
-  signal coproc_rp_addr_reduce_or_6 : std_logic;
-  signal coproc_rp_addr_reduce_or_7 : std_logic;
-  signal coproc_rp_addr_reduce_or_8 : std_logic;
-  signal coproc_rp_addr_reduce_or_9 : std_logic;
-  signal coproc_rp_addr_reduce_or_10 : std_logic;
-  signal coproc_rp_addr_reduce_or_11 : std_logic;
-  signal coproc_rp_addr_reduce_or_12 : std_logic;
-  signal coproc_rp_addr_reduce_or_13 : std_logic;
-  signal coproc_rp_addr_reduce_or_14 : std_logic;
-  signal coproc_rp_addr_reduce_or_15 : std_logic;
-  signal coproc_rp_addr_reduce_or_16 : std_logic;
-  signal coproc_rp_en : std_logic;
-  signal coproc_sol_chosen : unsigned(2 downto 0) := "000";
-  signal coproc_sol_singular : unsigned(7 downto 0) := "00000000";
-  signal coproc_sol_valid : unsigned(7 downto 0) := "00000000";
-  signal coproc_start_req : std_logic;
-  signal coproc_start_req_mux : std_logic;
-  signal coproc_status : unsigned(15 downto 0);
-  signal coproc_status_add : unsigned(2 downto 0);
-  signal coproc_status_add_2 : unsigned(15 downto 0);
-  signal coproc_status_add_3 : unsigned(15 downto 0);
-  signal coproc_status_add_4 : unsigned(15 downto 0);
-  signal coproc_status_add_5 : unsigned(15 downto 0);
-  signal coproc_status_add_6 : unsigned(15 downto 0);
-  signal coproc_status_add_7 : unsigned(15 downto 0);
-  signal coproc_trace_off_next : unsigned(2 downto 0);
-  signal coproc_trace_off_z_out : unsigned(1 downto 0);
-  signal coproc_trace_row : unsigned(7 downto 0) := "00000000";
-  signal coproc_trace_row_mux : unsigned(7 downto 0);
-  signal coproc_trace_row_next : unsigned(7 downto 0);
-  signal coproc_v_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_az : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_nx : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ox : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_px : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_py : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal coproc_word_mux : unsigned(27 downto 0);
-  signal coproc_wp_en : std_logic;
+  signal coproc_cm_trace_off_next : unsigned(2 downto 0);
+  signal coproc_cm_trace_off_z_out : unsigned(1 downto 0);
+  signal coproc_cm_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_cm_word_mux : unsigned(27 downto 0);
+  signal coproc_interrupt_irq : std_logic;
+  signal coproc_interrupt_irq_and : unsigned(1 downto 0);
+  signal coproc_interrupt_lines_before : unsigned(1 downto 0) := "00";
+  signal coproc_interrupt_regs_clear : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_clear_mux : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_enable : unsigned(1 downto 0) := "00";
+  signal coproc_interrupt_regs_enable_reduce_and : std_logic;
+  signal coproc_interrupt_regs_pending : unsigned(1 downto 0) := "00";
+  signal coproc_interrupt_regs_pending_and : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_pending_and_2 : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_pending_next : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_pending_not : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_pending_not_2 : unsigned(1 downto 0);
+  signal coproc_io_0 : unsigned(15 downto 0);
+  signal coproc_io_1 : unsigned(15 downto 0);
+  signal coproc_io_2 : unsigned(15 downto 0);
+  signal coproc_io_3 : unsigned(15 downto 0);
+  signal coproc_io_bus_acked : std_logic := '0';
+  signal coproc_io_bus_acked_next : std_logic;
+  signal coproc_io_bus_err : std_logic := '0';
+  signal coproc_io_bus_err_mux : std_logic;
+  signal coproc_io_bus_err_mux_2 : std_logic;
+  signal coproc_io_bus_err_next : std_logic;
+  signal coproc_io_bus_err_pmux : std_logic;
+  signal coproc_io_bus_err_reduce_or : std_logic;
+  signal coproc_io_gdb_from_trace : std_logic := '0';
+  signal coproc_io_gdb_from_trace_reduce_bool : std_logic;
+  signal coproc_io_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_gdb_reg_next : unsigned(15 downto 0);
+  signal coproc_io_gdb_reg_pmux : unsigned(15 downto 0);
+  signal coproc_io_gdb_reg_reduce_or : std_logic;
+  signal coproc_io_h_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_ax_reduce_and : std_logic;
+  signal coproc_io_h_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_ay_reduce_and : std_logic;
+  signal coproc_io_h_az : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_az_reduce_and : std_logic;
+  signal coproc_io_h_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur1_reduce_and : std_logic;
+  signal coproc_io_h_cur2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur2_reduce_and : std_logic;
+  signal coproc_io_h_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur3_reduce_and : std_logic;
+  signal coproc_io_h_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur4_reduce_and : std_logic;
+  signal coproc_io_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur5_reduce_and : std_logic;
+  signal coproc_io_h_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur6_reduce_and : std_logic;
+  signal coproc_io_h_nx : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_nx_reduce_and : std_logic;
+  signal coproc_io_h_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_ny_reduce_and : std_logic;
+  signal coproc_io_h_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_nz_reduce_and : std_logic;
+  signal coproc_io_h_ox : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_ox_reduce_and : std_logic;
+  signal coproc_io_h_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_oy_reduce_and : std_logic;
+  signal coproc_io_h_oz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_oz_reduce_and : std_logic;
+  signal coproc_io_h_px : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_px_reduce_and : std_logic;
+  signal coproc_io_h_py : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_py_reduce_and : std_logic;
+  signal coproc_io_h_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_pz_reduce_and : std_logic;
+  signal coproc_io_rp_addr : unsigned(7 downto 0);
+  signal coproc_io_rp_addr_pmux : unsigned(7 downto 0);
+  signal coproc_io_rp_addr_reduce_or : std_logic;
+  signal coproc_io_rp_addr_reduce_or_2 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_3 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_4 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_5 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_6 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_7 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_8 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_9 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_10 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_11 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_12 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_13 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_14 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_15 : std_logic;
+  signal coproc_io_rp_addr_reduce_or_16 : std_logic;
+  signal coproc_io_rp_en : std_logic;
+  signal coproc_io_v_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_az : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_nx : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_ox : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_oz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_px : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_py : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_v_pz : unsigned(15 downto 0) := "0000000000000000";
   signal pick_read : std_logic;
   signal pick_read_not : std_logic;
   signal pick_read_or : std_logic;
@@ -4464,10 +4510,10 @@ architecture rtl of ikcordic_axil is
   signal t20 : std_logic;
   signal t21 : std_logic;
   signal t22 : std_logic;
-  signal t23 : std_logic;
+  signal t23 : unsigned(2 downto 0);
   signal t24 : unsigned(7 downto 0);
-  signal t25 : unsigned(2 downto 0);
-  signal t26 : unsigned(7 downto 0);
+  signal t25 : std_logic;
+  signal t26 : std_logic;
   signal t27 : std_logic;
   signal t28 : std_logic;
   signal t29 : std_logic;
@@ -4480,9 +4526,9 @@ architecture rtl of ikcordic_axil is
   signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
-  signal t39 : std_logic;
-  signal t40 : std_logic;
-  signal t41 : std_logic;
+  signal t39 : unsigned(1 downto 0);
+  signal t40 : unsigned(15 downto 0);
+  signal t41 : unsigned(15 downto 0);
   signal t42 : std_logic;
   signal t43 : std_logic;
   signal t44 : std_logic;
@@ -4535,7 +4581,7 @@ architecture rtl of ikcordic_axil is
   signal t91 : std_logic;
   signal t92 : std_logic;
   signal t93 : std_logic;
-  signal t94 : std_logic;
+  signal t94 : unsigned(15 downto 0);
   signal t95 : std_logic;
   signal t96 : std_logic;
   signal t97 : std_logic;
@@ -4568,38 +4614,38 @@ architecture rtl of ikcordic_axil is
   signal t124 : std_logic;
   signal t125 : std_logic;
   signal t126 : std_logic;
-  signal t127 : unsigned(7 downto 0);
-  signal t128 : unsigned(15 downto 0);
-  signal t129 : unsigned(15 downto 0);
-  signal t130 : unsigned(15 downto 0);
-  signal t131 : unsigned(15 downto 0);
-  signal t132 : unsigned(15 downto 0);
-  signal t133 : unsigned(15 downto 0);
-  signal t134 : unsigned(15 downto 0);
-  signal t135 : unsigned(15 downto 0);
-  signal t136 : unsigned(15 downto 0);
-  signal t137 : unsigned(15 downto 0);
-  signal t138 : unsigned(15 downto 0);
-  signal t139 : unsigned(15 downto 0);
-  signal t140 : unsigned(15 downto 0);
-  signal t141 : unsigned(15 downto 0);
-  signal t142 : unsigned(15 downto 0);
-  signal t143 : unsigned(15 downto 0);
-  signal t144 : unsigned(15 downto 0);
-  signal t145 : unsigned(15 downto 0);
-  signal t146 : unsigned(15 downto 0);
-  signal t147 : unsigned(15 downto 0);
-  signal t148 : unsigned(15 downto 0);
-  signal t149 : unsigned(15 downto 0);
-  signal t150 : unsigned(15 downto 0);
-  signal t151 : unsigned(15 downto 0);
-  signal t152 : unsigned(15 downto 0);
-  signal t153 : unsigned(15 downto 0);
-  signal t154 : unsigned(15 downto 0);
-  signal t155 : unsigned(15 downto 0);
-  signal t156 : unsigned(15 downto 0);
-  signal t157 : unsigned(15 downto 0);
-  signal t158 : unsigned(15 downto 0);
+  signal t127 : std_logic;
+  signal t128 : std_logic;
+  signal t129 : std_logic;
+  signal t130 : std_logic;
+  signal t131 : std_logic;
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : std_logic;
+  signal t138 : std_logic;
+  signal t139 : std_logic;
+  signal t140 : std_logic;
+  signal t141 : std_logic;
+  signal t142 : std_logic;
+  signal t143 : std_logic;
+  signal t144 : std_logic;
+  signal t145 : std_logic;
+  signal t146 : std_logic;
+  signal t147 : std_logic;
+  signal t148 : std_logic;
+  signal t149 : std_logic;
+  signal t150 : std_logic;
+  signal t151 : std_logic;
+  signal t152 : std_logic;
+  signal t153 : std_logic;
+  signal t154 : std_logic;
+  signal t155 : std_logic;
+  signal t156 : std_logic;
+  signal t157 : std_logic;
+  signal t158 : std_logic;
   signal t159 : std_logic;
   signal t160 : std_logic;
   signal t161 : std_logic;
@@ -4834,83 +4880,9 @@ architecture rtl of ikcordic_axil is
   signal t390 : std_logic;
   signal t391 : std_logic;
   signal t392 : std_logic;
-  signal t393 : std_logic;
+  signal t393 : unsigned(7 downto 0);
   signal t394 : std_logic;
   signal t395 : std_logic;
-  signal t396 : std_logic;
-  signal t397 : std_logic;
-  signal t398 : std_logic;
-  signal t399 : std_logic;
-  signal t400 : std_logic;
-  signal t401 : std_logic;
-  signal t402 : std_logic;
-  signal t403 : std_logic;
-  signal t404 : std_logic;
-  signal t405 : std_logic;
-  signal t406 : std_logic;
-  signal t407 : std_logic;
-  signal t408 : std_logic;
-  signal t409 : std_logic;
-  signal t410 : std_logic;
-  signal t411 : std_logic;
-  signal t412 : std_logic;
-  signal t413 : std_logic;
-  signal t414 : std_logic;
-  signal t415 : std_logic;
-  signal t416 : std_logic;
-  signal t417 : std_logic;
-  signal t418 : std_logic;
-  signal t419 : std_logic;
-  signal t420 : std_logic;
-  signal t421 : std_logic;
-  signal t422 : std_logic;
-  signal t423 : std_logic;
-  signal t424 : std_logic;
-  signal t425 : std_logic;
-  signal t426 : std_logic;
-  signal t427 : std_logic;
-  signal t428 : std_logic;
-  signal t429 : std_logic;
-  signal t430 : std_logic;
-  signal t431 : std_logic;
-  signal t432 : std_logic;
-  signal t433 : std_logic;
-  signal t434 : std_logic;
-  signal t435 : std_logic;
-  signal t436 : std_logic;
-  signal t437 : std_logic;
-  signal t438 : std_logic;
-  signal t439 : std_logic;
-  signal t440 : std_logic;
-  signal t441 : std_logic;
-  signal t442 : std_logic;
-  signal t443 : std_logic;
-  signal t444 : std_logic;
-  signal t445 : std_logic;
-  signal t446 : std_logic;
-  signal t447 : std_logic;
-  signal t448 : std_logic;
-  signal t449 : std_logic;
-  signal t450 : std_logic;
-  signal t451 : std_logic;
-  signal t452 : std_logic;
-  signal t453 : std_logic;
-  signal t454 : std_logic;
-  signal t455 : std_logic;
-  signal t456 : unsigned(15 downto 0);
-  signal t457 : std_logic;
-  signal t458 : std_logic;
-  signal t459 : std_logic;
-  signal t460 : std_logic;
-  signal t461 : std_logic;
-  signal t462 : std_logic;
-  signal t463 : std_logic;
-  signal t464 : unsigned(7 downto 0);
-  signal t465 : unsigned(1 downto 0);
-  signal t466 : unsigned(15 downto 0);
-  signal t467 : unsigned(15 downto 0);
-  signal t468 : std_logic;
-  signal t469 : std_logic;
   signal w_full : std_logic := '0';
   signal w_full_mux : std_logic;
   signal w_full_next : std_logic;
@@ -4925,11 +4897,11 @@ architecture rtl of ikcordic_axil is
   signal coproc_cordic_mode : std_logic;
   signal coproc_cordic_ori : std_logic;
   signal coproc_cordic_rdy : std_logic;
-  signal coproc_cordic_x_in_2 : signed(15 downto 0);
+  signal coproc_cordic_x_in : signed(15 downto 0);
   signal coproc_cordic_x_out : signed(15 downto 0);
-  signal coproc_cordic_y_in_2 : signed(15 downto 0);
+  signal coproc_cordic_y_in : signed(15 downto 0);
   signal coproc_cordic_y_out : signed(15 downto 0);
-  signal coproc_cordic_z_in_2 : signed(15 downto 0);
+  signal coproc_cordic_z_in : signed(15 downto 0);
   signal coproc_cordic_z_out : signed(15 downto 0);
 
   -- the one bit of a 1-bit unsigned expression (for std_logic targets)
@@ -4946,7 +4918,7 @@ begin
   s_axil_rdata <= bridge_resp_payload(31 downto 0);
   s_axil_rresp <= s_axil_rresp_int;
   s_axil_rvalid <= s_axil_rvalid_int;
-  irq <= coproc_irq;
+  irq <= coproc_interrupt_irq;
 
 
   -- ==== bridge ====
@@ -4998,11 +4970,11 @@ begin
   bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_11 = '1' else bridge_access_signed_mux_3;
   bridge_access_signed_mux <= '1' when bridge_access_signed_and_12 = '1' else bridge_access_signed_mux_2;
   bridge_access_signed <= '1' when bridge_access_signed_and = '1' else bridge_access_signed_mux;
-  bridge_gdb_r_or <= coproc_1 or coproc_2;
-  bridge_gdb_r_or_2 <= bridge_gdb_r_or or coproc_3;
-  bridge_gdb_r_or_3 <= bridge_gdb_r_or_2 or coproc_0;
-  bridge_gdb_r <= bridge_gdb_r_or_3 when coproc_gdb_from_trace = '1' else coproc_gdb_reg;
-  bridge_hold_not <= not coproc_bus_acked;
+  bridge_gdb_r_or <= coproc_io_1 or coproc_io_2;
+  bridge_gdb_r_or_2 <= bridge_gdb_r_or or coproc_io_3;
+  bridge_gdb_r_or_3 <= bridge_gdb_r_or_2 or coproc_io_0;
+  bridge_gdb_r <= bridge_gdb_r_or_3 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
+  bridge_hold_not <= not coproc_io_bus_acked;
   bridge_rd_not <= not bridge_access_write;
   bridge_rd <= bridge_access and bridge_rd_not;
   bridge_refuse_not <= not bridge_access_lanes_ok;
@@ -5021,1435 +4993,1048 @@ begin
   bridge_req_valid <= t1 or s_axil_arvalid;
   bridge_req_payload_addr <= s_axil_araddr(10 downto 2) when pick_read = '1' else aw_addr;
   bridge_req_payload_write <= not pick_read;
-  t123 <= not bridge_rd;
-  bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t23 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t23;
+  t88 <= not bridge_rd;
+  bridge_hold <= coproc_io_bus_acked_next and bridge_hold_not;
+  t22 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t22;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
   bridge_resp_valid_reduce_bool <= '1' when unsigned'(bridge_resp_valid_and &
         bridge_resp_valid_next) /= 0 else '0';
-  t46 <= bridge_hold and bridge_wr;
-  t42 <= t46 and t123;
-  t47 <= t42 and t121;
-  t159 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t160 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t161 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t162 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t163 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t164 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  t43 <= coproc_start_req and coproc_busy;
-  t179 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 & t166 &
-        t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 &
-        t179) /= 0 else '0';
-  t460 <= '0' when bridge_hold = '1' else bridge_fault;
-  t459 <= '1' when t41 = '1' else t460;
-  t457 <= t459 when t4 = '1' else '1';
-  t458 <= t457 when t45 = '1' else t459;
-  bridge_fault_mux <= t458 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t47 = '1' else t458;
-  bridge_fault_next <= '1' when t43 = '1' else bridge_fault_mux_2;
+  t69 <= bridge_hold and bridge_wr;
+  t70 <= t69 and t88;
+  t71 <= t70 and t89;
+  t95 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  t66 <= coproc_cm_local_start and coproc_cm_local_status_busy;
+  t359 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t382 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
+        t369 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t381 &
+        t95) /= 0 else '0';
+  t392 <= '0' when bridge_hold = '1' else bridge_fault;
+  t391 <= '1' when t65 = '1' else t392;
+  t96 <= t391 when t5 = '1' else '1';
+  t390 <= t96 when t68 = '1' else t391;
+  bridge_fault_mux <= t390 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t71 = '1' else t390;
+  bridge_fault_next <= '1' when t66 = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
-  coproc_2_add <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
-  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(15) = '1' else unsigned'("1111110100011111");
-  coproc_a_in_mux_2 <= unsigned'("11001001000100") when coproc_word(15) = '1' else unsigned'("00011100110011");
-  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(16) = '1' else unsigned'("00" &
+  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_cm_word(15) = '1' else unsigned'("1111110100011111");
+  coproc_a_in_mux_2 <= unsigned'("11001001000100") when coproc_cm_word(15) = '1' else unsigned'("00011100110011");
+  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_cm_word(16) = '1' else unsigned'("00" &
         coproc_a_in_mux_2);
-  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when coproc_word(15) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when coproc_word(15) = '1' else coproc_rf29;
-  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_word(16) = '1' else coproc_a_in_mux_5;
-  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when coproc_word(17) = '1' else coproc_a_in_mux_6;
-  coproc_a_in_mux_8 <= coproc_rf28 when coproc_word(15) = '1' else coproc_rf27;
-  coproc_a_in_mux_9 <= coproc_rf26 when coproc_word(15) = '1' else coproc_rf25;
-  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_9;
-  coproc_a_in_mux_11 <= coproc_rf24 when coproc_word(15) = '1' else coproc_rf23;
-  coproc_a_in_mux_12 <= coproc_rf22 when coproc_word(15) = '1' else coproc_rf21;
-  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when coproc_word(16) = '1' else coproc_a_in_mux_12;
-  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when coproc_word(17) = '1' else coproc_a_in_mux_13;
-  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when coproc_word(18) = '1' else coproc_a_in_mux_14;
-  coproc_a_in_mux_16 <= coproc_rf17 when coproc_word(15) = '1' else coproc_rf16;
-  coproc_a_in_mux_17 <= coproc_rf15 when coproc_word(15) = '1' else coproc_rf14;
-  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(16) = '1' else coproc_a_in_mux_17;
-  coproc_a_in_mux_19 <= coproc_rf13 when coproc_word(15) = '1' else coproc_rf12;
-  coproc_a_in_mux_20 <= coproc_rf11 when coproc_word(15) = '1' else coproc_rf10;
-  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when coproc_word(16) = '1' else coproc_a_in_mux_20;
-  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when coproc_word(17) = '1' else coproc_a_in_mux_21;
-  coproc_a_in_mux_23 <= coproc_rf9 when coproc_word(15) = '1' else coproc_rf7;
-  coproc_a_in_mux_24 <= coproc_rf6 when coproc_word(15) = '1' else coproc_rf5;
-  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when coproc_word(16) = '1' else coproc_a_in_mux_24;
-  coproc_a_in_mux_26 <= coproc_rf4 when coproc_word(15) = '1' else coproc_rf3;
-  coproc_a_in_mux_27 <= coproc_rf2 when coproc_word(15) = '1' else coproc_rf0;
-  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when coproc_word(16) = '1' else coproc_a_in_mux_27;
-  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_word(17) = '1' else coproc_a_in_mux_28;
-  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_word(18) = '1' else coproc_a_in_mux_29;
-  coproc_a_in_next <= coproc_a_in_mux_15 when coproc_word(19) = '1' else coproc_a_in_mux_30;
-  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_word(20) & rst) /= 0 else '0';
+  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when coproc_cm_word(15) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when coproc_cm_word(15) = '1' else coproc_cm_local_file_29;
+  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_cm_word(16) = '1' else coproc_a_in_mux_5;
+  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when coproc_cm_word(17) = '1' else coproc_a_in_mux_6;
+  coproc_a_in_mux_8 <= coproc_cm_local_file_28 when coproc_cm_word(15) = '1' else coproc_cm_local_file_27;
+  coproc_a_in_mux_9 <= coproc_cm_local_file_26 when coproc_cm_word(15) = '1' else coproc_cm_local_file_25;
+  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when coproc_cm_word(16) = '1' else coproc_a_in_mux_9;
+  coproc_a_in_mux_11 <= coproc_cm_local_file_24 when coproc_cm_word(15) = '1' else coproc_cm_local_file_23;
+  coproc_a_in_mux_12 <= coproc_cm_local_file_22 when coproc_cm_word(15) = '1' else coproc_cm_local_file_21;
+  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when coproc_cm_word(16) = '1' else coproc_a_in_mux_12;
+  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when coproc_cm_word(17) = '1' else coproc_a_in_mux_13;
+  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when coproc_cm_word(18) = '1' else coproc_a_in_mux_14;
+  coproc_a_in_mux_16 <= coproc_cm_local_file_17 when coproc_cm_word(15) = '1' else coproc_cm_local_file_16;
+  coproc_a_in_mux_17 <= coproc_cm_local_file_15 when coproc_cm_word(15) = '1' else coproc_cm_local_file_14;
+  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_cm_word(16) = '1' else coproc_a_in_mux_17;
+  coproc_a_in_mux_19 <= coproc_cm_local_file_13 when coproc_cm_word(15) = '1' else coproc_cm_local_file_12;
+  coproc_a_in_mux_20 <= coproc_cm_local_file_11 when coproc_cm_word(15) = '1' else coproc_cm_local_file_10;
+  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when coproc_cm_word(16) = '1' else coproc_a_in_mux_20;
+  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when coproc_cm_word(17) = '1' else coproc_a_in_mux_21;
+  coproc_a_in_mux_23 <= coproc_cm_local_file_9 when coproc_cm_word(15) = '1' else coproc_cm_local_file_7;
+  coproc_a_in_mux_24 <= coproc_cm_local_file_6 when coproc_cm_word(15) = '1' else coproc_cm_local_file_5;
+  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when coproc_cm_word(16) = '1' else coproc_a_in_mux_24;
+  coproc_a_in_mux_26 <= coproc_cm_local_file_4 when coproc_cm_word(15) = '1' else coproc_cm_local_file_3;
+  coproc_a_in_mux_27 <= coproc_cm_local_file_2 when coproc_cm_word(15) = '1' else coproc_cm_local_file_0;
+  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when coproc_cm_word(16) = '1' else coproc_a_in_mux_27;
+  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_cm_word(17) = '1' else coproc_a_in_mux_28;
+  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_cm_word(18) = '1' else coproc_a_in_mux_29;
+  coproc_a_in_next <= coproc_a_in_mux_15 when coproc_cm_word(19) = '1' else coproc_a_in_mux_30;
+  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_cm_word(20) & rst) /= 0 else '0';
   coproc_arith_a_in <= signed(coproc_a_in);
   coproc_arith_b_in_2 <= signed(coproc_arith_b_in);
-  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(26) = '1' else unsigned'("100");
-  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(27) = '1' else unsigned'("0000000000000" &
-        coproc_arith_b_in_mux);
-  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when coproc_word(25) = '1' else unsigned'("0000100000000000");
-  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when coproc_word(25) = '1' else unsigned(coproc_cordic_z_out);
-  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_4;
-  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when coproc_word(25) = '1' else coproc_rf23;
-  coproc_arith_b_in_mux_7 <= coproc_rf22 when coproc_word(25) = '1' else coproc_rf20;
-  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when coproc_word(26) = '1' else coproc_arith_b_in_mux_7;
-  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when coproc_word(27) = '1' else coproc_arith_b_in_mux_8;
-  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when coproc_word(28) = '1' else coproc_arith_b_in_mux_9;
-  coproc_arith_b_in_mux_11 <= coproc_rf17 when coproc_word(25) = '1' else coproc_rf16;
-  coproc_arith_b_in_mux_12 <= coproc_rf15 when coproc_word(25) = '1' else coproc_rf12;
-  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when coproc_word(26) = '1' else coproc_arith_b_in_mux_12;
-  coproc_arith_b_in_mux_14 <= coproc_rf11 when coproc_word(25) = '1' else coproc_rf10;
-  coproc_arith_b_in_mux_15 <= coproc_rf9 when coproc_word(25) = '1' else coproc_rf8;
-  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when coproc_word(26) = '1' else coproc_arith_b_in_mux_15;
-  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when coproc_word(27) = '1' else coproc_arith_b_in_mux_16;
-  coproc_arith_b_in_mux_18 <= coproc_rf7 when coproc_word(25) = '1' else coproc_rf6;
-  coproc_arith_b_in_mux_19 <= coproc_rf5 when coproc_word(25) = '1' else coproc_rf4;
-  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_19;
-  coproc_arith_b_in_mux_21 <= coproc_rf3 when coproc_word(25) = '1' else coproc_rf2;
-  coproc_arith_b_in_mux_22 <= coproc_rf1 when coproc_word(25) = '1' else coproc_rf0;
-  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when coproc_word(26) = '1' else coproc_arith_b_in_mux_22;
-  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when coproc_word(27) = '1' else coproc_arith_b_in_mux_23;
-  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when coproc_word(28) = '1' else coproc_arith_b_in_mux_24;
-  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when coproc_word(29) = '1' else coproc_arith_b_in_mux_25;
+  coproc_arith_b_in_mux <= unsigned'("000") when coproc_cm_word(26) = '1' else unsigned'("100");
+  coproc_arith_b_in_mux_2 <= unsigned'("000") when coproc_cm_word(27) = '1' else coproc_arith_b_in_mux;
+  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when coproc_cm_word(25) = '1' else unsigned'("0000100000000000");
+  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when coproc_cm_word(25) = '1' else unsigned(coproc_cordic_z_out);
+  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_4;
+  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when coproc_cm_word(25) = '1' else coproc_cm_local_file_23;
+  coproc_arith_b_in_mux_7 <= coproc_cm_local_file_22 when coproc_cm_word(25) = '1' else coproc_cm_local_file_20;
+  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_7;
+  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when coproc_cm_word(27) = '1' else coproc_arith_b_in_mux_8;
+  coproc_arith_b_in_mux_10 <= unsigned'("0000000000000" &
+        coproc_arith_b_in_mux_2) when coproc_cm_word(28) = '1' else coproc_arith_b_in_mux_9;
+  coproc_arith_b_in_mux_11 <= coproc_cm_local_file_17 when coproc_cm_word(25) = '1' else coproc_cm_local_file_16;
+  coproc_arith_b_in_mux_12 <= coproc_cm_local_file_15 when coproc_cm_word(25) = '1' else coproc_cm_local_file_12;
+  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_12;
+  coproc_arith_b_in_mux_14 <= coproc_cm_local_file_11 when coproc_cm_word(25) = '1' else coproc_cm_local_file_10;
+  coproc_arith_b_in_mux_15 <= coproc_cm_local_file_9 when coproc_cm_word(25) = '1' else coproc_cm_local_file_8;
+  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_15;
+  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when coproc_cm_word(27) = '1' else coproc_arith_b_in_mux_16;
+  coproc_arith_b_in_mux_18 <= coproc_cm_local_file_7 when coproc_cm_word(25) = '1' else coproc_cm_local_file_6;
+  coproc_arith_b_in_mux_19 <= coproc_cm_local_file_5 when coproc_cm_word(25) = '1' else coproc_cm_local_file_4;
+  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_19;
+  coproc_arith_b_in_mux_21 <= coproc_cm_local_file_3 when coproc_cm_word(25) = '1' else coproc_cm_local_file_2;
+  coproc_arith_b_in_mux_22 <= coproc_cm_local_file_1 when coproc_cm_word(25) = '1' else coproc_cm_local_file_0;
+  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when coproc_cm_word(26) = '1' else coproc_arith_b_in_mux_22;
+  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when coproc_cm_word(27) = '1' else coproc_arith_b_in_mux_23;
+  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when coproc_cm_word(28) = '1' else coproc_arith_b_in_mux_24;
+  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when coproc_cm_word(29) = '1' else coproc_arith_b_in_mux_25;
   coproc_arith_c_in_2 <= signed(coproc_arith_c_in);
-  coproc_arith_c_in_mux <= unsigned'("1000000000000") when coproc_word(30) = '1' else unsigned'("0001100001010");
-  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(31) = '1' else unsigned'("111" &
+  coproc_arith_c_in_mux <= unsigned'("1000000000000") when coproc_cm_word(30) = '1' else unsigned'("0001100001010");
+  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_cm_word(31) = '1' else unsigned'("111" &
         coproc_arith_c_in_mux);
-  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when coproc_word(30) = '1' else unsigned(coproc_arith_r_out);
-  coproc_arith_c_in_mux_4 <= coproc_rf21 when coproc_word(30) = '1' else coproc_rf19;
-  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_word(31) = '1' else coproc_arith_c_in_mux_4;
-  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_word(32) = '1' else coproc_arith_c_in_mux_5;
-  coproc_arith_c_in_mux_7 <= coproc_rf18 when coproc_word(30) = '1' else coproc_rf15;
-  coproc_arith_c_in_mux_8 <= coproc_rf8 when coproc_word(30) = '1' else coproc_rf5;
-  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(31) = '1' else coproc_arith_c_in_mux_8;
-  coproc_arith_c_in_mux_10 <= coproc_rf4 when coproc_word(30) = '1' else coproc_rf2;
-  coproc_arith_c_in_mux_11 <= coproc_rf1 when coproc_word(30) = '1' else coproc_rf0;
-  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_word(31) = '1' else coproc_arith_c_in_mux_11;
-  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_word(32) = '1' else coproc_arith_c_in_mux_12;
-  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_word(33) = '1' else coproc_arith_c_in_mux_13;
-  coproc_arith_op <= coproc_word(24 downto 21);
-  coproc_bmax0_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax0) else '0';
-  coproc_bmax1_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax1) else '0';
-  coproc_bmax2_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax2) else '0';
-  coproc_bmax3_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax3) else '0';
-  coproc_bmax4_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax4) else '0';
-  coproc_bmax5_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax5) else '0';
-  coproc_bmax6_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax6) else '0';
-  coproc_bmax7_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax7) else '0';
-  coproc_choose_win0 <= '1' when signed(coproc_bmax0) <= signed(coproc_bmax1) else '0';
-  coproc_choose0_d0_mux <= coproc_bmax0 when coproc_choose_win0 = '1' else unsigned'("0000000000000000");
-  coproc_choose_win1 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
-  coproc_choose0_d0_mux_2 <= coproc_bmax1 when coproc_choose_win1 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_d0_next <= coproc_choose0_d0_mux or coproc_choose0_d0_mux_2;
-  coproc_choose0_i0_mux <= '1' when coproc_choose_win1 = '1' else '0';
-  coproc_choose_win2_le <= '1' when signed(coproc_choose0_d2) <= signed(coproc_choose0_d3) else '0';
-  coproc_choose_win2_lt <= '1' when signed(coproc_choose0_d2) < signed(coproc_choose0_d0) else '0';
-  coproc_choose_win2_lt_2 <= '1' when signed(coproc_choose0_d2) < signed(coproc_choose0_d1) else '0';
-  coproc_choose_win3_lt <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d0) else '0';
-  coproc_choose_win3_lt_2 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d1) else '0';
-  coproc_choose_win3_lt_3 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
-  coproc_chosen_le <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d1) else '0';
-  coproc_chosen_le_2 <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d2) else '0';
-  coproc_chosen_le_3 <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d3) else '0';
-  coproc_chosen_le_4 <= '1' when signed(coproc_choose0_d1) <= signed(coproc_choose0_d2) else '0';
-  coproc_chosen_le_5 <= '1' when signed(coproc_choose0_d1) <= signed(coproc_choose0_d3) else '0';
-  coproc_chosen_lt <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
-  coproc_cm_run <= '1' when coproc_cm_state = unsigned'("001") else '0';
-  coproc_0_and <= coproc_cm_run and coproc_word(77);
-  coproc_2_and <= coproc_cm_run and coproc_word(63);
-  coproc_3_and <= coproc_cm_run and coproc_word(70);
-  coproc_arith_nd <= coproc_cm_run and coproc_word(14);
-  coproc_bmax0_and <= coproc_cm_run and coproc_word(84);
-  coproc_bmax0_and_2 <= coproc_bmax0_and and coproc_bmax0_gt;
-  coproc_bmax1_and <= coproc_cm_run and coproc_word(85);
-  coproc_bmax1_and_2 <= coproc_bmax1_and and coproc_bmax1_gt;
-  coproc_bmax2_and <= coproc_cm_run and coproc_word(86);
-  coproc_bmax2_and_2 <= coproc_bmax2_and and coproc_bmax2_gt;
-  coproc_bmax3_and <= coproc_cm_run and coproc_word(87);
-  coproc_bmax3_and_2 <= coproc_bmax3_and and coproc_bmax3_gt;
-  coproc_bmax4_and <= coproc_cm_run and coproc_word(88);
-  coproc_bmax4_and_2 <= coproc_bmax4_and and coproc_bmax4_gt;
-  coproc_bmax5_and <= coproc_cm_run and coproc_word(89);
-  coproc_bmax5_and_2 <= coproc_bmax5_and and coproc_bmax5_gt;
-  coproc_bmax6_and <= coproc_cm_run and coproc_word(90);
-  coproc_bmax6_and_2 <= coproc_bmax6_and and coproc_bmax6_gt;
-  coproc_bmax7_and <= coproc_cm_run and coproc_word(91);
-  coproc_bmax7_and_2 <= coproc_bmax7_and and coproc_bmax7_gt;
-  coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
-  coproc_cordic_mode <= coproc_word(1);
-  coproc_cordic_nd <= coproc_cm_run and coproc_word(0);
-  coproc_cordic_ori <= coproc_word(6);
-  coproc_cordic_x_in_2 <= signed(coproc_cordic_x_in);
-  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when coproc_word(2) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(3) = '1' else coproc_cordic_x_in_mux;
-  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(4) = '1' else coproc_cordic_x_in_mux_2;
-  coproc_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(2) = '1' else coproc_rf23;
-  coproc_cordic_x_in_mux_5 <= coproc_rf19 when coproc_word(2) = '1' else coproc_rf15;
-  coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_5;
-  coproc_cordic_x_in_mux_7 <= coproc_rf11 when coproc_word(2) = '1' else coproc_rf10;
-  coproc_cordic_x_in_mux_8 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf2;
-  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_8;
-  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_9;
-  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_10;
-  coproc_cordic_y_in_2 <= signed(coproc_cordic_y_in);
-  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(7) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux;
-  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(9) = '1' else coproc_cordic_y_in_mux_2;
-  coproc_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(7) = '1' else coproc_rf19;
-  coproc_cordic_y_in_mux_5 <= coproc_rf18 when coproc_word(7) = '1' else coproc_rf17;
-  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_5;
-  coproc_cordic_y_in_mux_7 <= coproc_rf16 when coproc_word(7) = '1' else coproc_rf15;
-  coproc_cordic_y_in_mux_8 <= coproc_rf2 when coproc_word(7) = '1' else coproc_rf0;
-  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_8;
-  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_9;
-  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when coproc_word(10) = '1' else coproc_cordic_y_in_mux_10;
-  coproc_cordic_z_in_2 <= signed(coproc_cordic_z_in);
-  coproc_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when coproc_word(11) = '1' else coproc_rf19;
-  coproc_cordic_z_in_mux_2 <= coproc_rf5 when coproc_word(11) = '1' else coproc_rf2;
-  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when coproc_word(12) = '1' else coproc_cordic_z_in_mux_2;
-  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_word(13) & rst) /= 0 else '0';
-  coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
-  coproc_err_code_mux <= unsigned'("011") when coproc_rf1(15) = '1' else unsigned'("100");
-  coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("100") else '0';
-  coproc_err_next <= '1' when unsigned'(coproc_cm_run &
-        coproc_flag_out_of_limits_next) /= 0 else '0';
-  coproc_busy_next <= '0' when coproc_err_next = '1' else '1';
-  coproc_flag_invalid_ne <= '1' when unsigned'(coproc_rf1(15) &
-        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
-  coproc_flag_out_of_limits_ne <= '1' when unsigned'(coproc_feasible_any &
-        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  coproc_flag_shoulder_singular_next <= coproc_rf6(15) when coproc_flag_out_of_limits_next = '1' else '0';
-  coproc_flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(coproc_rf18(15) &
-        coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) &
-        coproc_rf18(15) & coproc_rf18(15)), to_integer(coproc_chosen)), 1));
-  coproc_flag_wrist_singular_next <= coproc_flag_wrist_singular_shr when coproc_flag_out_of_limits_next = '1' else '0';
-  coproc_irq_and <= coproc_irq_pending and coproc_irq_enable;
-  coproc_irq <= '1' when coproc_irq_and /= 0 else '0';
-  coproc_irq_pending_not_2 <= not coproc_irq_lines_before;
-  coproc_irq_pending_and_2 <= unsigned'(coproc_err & coproc_done) and coproc_irq_pending_not_2;
-  coproc_joint_q1_next <= coproc_rf3 when coproc_chosen(2) = '1' else coproc_rf5;
-  coproc_joint_q2_mux <= coproc_rf21 when coproc_chosen(1) = '1' else coproc_rf8;
-  coproc_joint_q2_mux_2 <= coproc_rf12 when coproc_chosen(1) = '1' else coproc_rf4;
-  coproc_joint_q2_next <= coproc_joint_q2_mux when coproc_chosen(2) = '1' else coproc_joint_q2_mux_2;
-  coproc_joint_q3_next <= coproc_rf9 when coproc_chosen(1) = '1' else coproc_rf22;
-  coproc_joint_q4_mux <= coproc_rf13 when coproc_chosen(0) = '1' else coproc_rf15;
-  coproc_joint_q4_mux_2 <= coproc_rf2 when coproc_chosen(0) = '1' else coproc_rf17;
-  coproc_joint_q4_mux_3 <= coproc_joint_q4_mux when coproc_chosen(1) = '1' else coproc_joint_q4_mux_2;
-  coproc_joint_q4_mux_4 <= coproc_rf17 when coproc_chosen(0) = '1' else coproc_rf2;
-  coproc_joint_q4_mux_5 <= coproc_rf15 when coproc_chosen(0) = '1' else coproc_rf13;
-  coproc_joint_q4_mux_6 <= coproc_joint_q4_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q4_mux_5;
-  coproc_joint_q4_next <= coproc_joint_q4_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q4_mux_6;
-  coproc_joint_q6_mux <= coproc_rf16 when coproc_chosen(0) = '1' else coproc_rf11;
-  coproc_joint_q6_mux_2 <= coproc_rf28 when coproc_chosen(0) = '1' else coproc_rf27;
-  coproc_joint_q6_mux_3 <= coproc_joint_q6_mux when coproc_chosen(1) = '1' else coproc_joint_q6_mux_2;
-  coproc_joint_q6_mux_4 <= coproc_rf25 when coproc_chosen(0) = '1' else coproc_rf24;
-  coproc_joint_q6_mux_5 <= coproc_rf23 when coproc_chosen(0) = '1' else coproc_rf14;
-  coproc_joint_q6_mux_6 <= coproc_joint_q6_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q6_mux_5;
-  coproc_joint_q6_next <= coproc_joint_q6_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q6_mux_6;
-  coproc_rf18_eq <= '1' when coproc_word(69 downto 65) = unsigned'("10010") else '0';
-  coproc_rf19_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10011") else '0';
-  coproc_rf20_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10100") else '0';
-  coproc_rf21_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10101") else '0';
-  coproc_rf22_eq <= '1' when coproc_word(76 downto 72) = unsigned'("10110") else '0';
-  coproc_rf23_eq <= '1' when coproc_word(62 downto 58) = unsigned'("10111") else '0';
-  coproc_rf24_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11000") else '0';
-  coproc_rf25_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11001") else '0';
-  coproc_rf26_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11010") else '0';
-  coproc_rf27_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11011") else '0';
-  coproc_rf28_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11100") else '0';
-  coproc_rf29_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11101") else '0';
-  coproc_rf30_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11110") else '0';
-  coproc_status_add <= resize(unsigned'(0 => coproc_busy), 3) + resize(unsigned'(coproc_done &
-        "0"), 3);
-  coproc_status_add_2 <= unsigned'("0000000000000" &
-        coproc_status_add) + resize(unsigned'(coproc_err & "00"), 16);
-  coproc_status_add_3 <= coproc_status_add_2 + resize(unsigned'(coproc_bus_err & "0000000"), 16);
-  coproc_status_add_4 <= coproc_status_add_3 + resize(unsigned'(coproc_flag_shoulder_singular &
-        "000"), 16);
-  coproc_status_add_5 <= coproc_status_add_4 + resize(unsigned'(coproc_flag_wrist_singular &
-        "0000"), 16);
-  coproc_status_add_6 <= coproc_status_add_5 + resize(unsigned'(coproc_flag_unreachable &
-        "00000"), 16);
-  coproc_status_add_7 <= coproc_status_add_6 + resize(unsigned'(coproc_flag_invalid &
-        "000000"), 16);
-  coproc_status <= coproc_status_add_7 + resize(unsigned'(coproc_flag_out_of_limits &
-        "00000000"), 16);
-  coproc_trace_off_z_out <= resize(coproc_word(56 downto 56), 2) + resize(coproc_word(63 downto 63), 2);
-  coproc_3_add <= coproc_trace_row + resize(coproc_trace_off_z_out, 8);
-  coproc_word_mux <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
-  coproc_wp_en <= coproc_cm_run and coproc_word(56);
-  t10 <= '1' when unsigned'(coproc_rf1(15) &
-        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  t25 <= unsigned'("0" & coproc_trace_off_z_out) + resize(coproc_word(70 downto 70), 3);
-  coproc_0_add <= coproc_trace_row + resize(t25(1 downto 0), 8);
-  coproc_trace_off_next <= t25 + resize(coproc_word(77 downto 77), 3);
-  t24 <= coproc_trace_row + resize(coproc_trace_off_next, 8);
-  t26 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_step_next <= t26 when coproc_cm_run = '1' else unsigned'("00000000");
-  coproc_rom_addr_add <= t26 + unsigned'("00000001");
-  coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000001");
-  coproc_rom_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
-  coproc_rom_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
-  coproc_rom_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("11001011") else '0';
-  coproc_rom_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("11001010") else '0';
-  coproc_rom_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("11001001") else '0';
-  coproc_rom_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("11001000") else '0';
-  coproc_rom_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("11000111") else '0';
-  coproc_rom_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("11000110") else '0';
-  coproc_rom_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("11000101") else '0';
-  coproc_rom_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("11000100") else '0';
-  coproc_rom_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("11000011") else '0';
-  coproc_rom_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("11000010") else '0';
-  coproc_rom_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("11000001") else '0';
-  coproc_rom_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("11000000") else '0';
-  coproc_rom_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
-  coproc_rom_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
-  coproc_rom_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
-  coproc_rom_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
-  coproc_rom_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
-  coproc_rom_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
-  coproc_rom_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
-  coproc_rom_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
-  coproc_rom_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
-  coproc_rom_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
-  coproc_rom_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
-  coproc_rom_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
-  coproc_rom_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
-  coproc_rom_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
-  coproc_rom_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
-  coproc_rom_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
-  coproc_rom_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
-  coproc_rom_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
-  coproc_rom_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
-  coproc_rom_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
-  coproc_rom_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
-  coproc_rom_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
-  coproc_rom_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
-  coproc_rom_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
-  coproc_rom_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
-  coproc_rom_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
-  coproc_rom_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
-  coproc_rom_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
-  coproc_rom_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
-  coproc_rom_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
-  coproc_rom_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
-  coproc_rom_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
-  coproc_rom_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
-  coproc_rom_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
-  coproc_rom_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
-  coproc_rom_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
-  coproc_rom_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
-  coproc_rom_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
-  coproc_rom_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
-  coproc_rom_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
-  coproc_rom_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
-  coproc_rom_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
-  coproc_rom_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
-  coproc_rom_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
-  coproc_rom_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
-  coproc_rom_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
-  coproc_rom_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
-  coproc_rom_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
-  coproc_rom_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
-  coproc_rom_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
-  coproc_rom_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
-  coproc_rom_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
-  coproc_rom_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
-  coproc_rom_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
-  coproc_rom_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
-  coproc_rom_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
-  coproc_rom_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
-  coproc_rom_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
-  coproc_rom_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
-  coproc_rom_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
-  coproc_rom_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
-  coproc_rom_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
-  coproc_rom_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
-  coproc_rom_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
-  coproc_rom_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
-  coproc_rom_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
-  coproc_rom_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
-  coproc_rom_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
-  coproc_rom_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
-  coproc_rom_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
-  coproc_rom_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
-  coproc_rom_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
-  coproc_rom_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
-  coproc_rom_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
-  coproc_rom_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
-  coproc_rom_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
-  coproc_rom_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
-  coproc_rom_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
-  coproc_rom_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
-  coproc_rom_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
-  coproc_rom_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
-  coproc_rom_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
-  coproc_rom_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
-  coproc_rom_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
-  coproc_rom_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
-  coproc_rom_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
-  coproc_rom_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
-  coproc_rom_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
-  coproc_rom_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
-  coproc_rom_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
-  coproc_rom_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
-  coproc_rom_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
-  coproc_rom_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
-  coproc_rom_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
-  coproc_rom_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
-  coproc_rom_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
-  coproc_rom_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
-  coproc_rom_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
-  coproc_rom_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
-  coproc_rom_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
-  coproc_rom_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
-  coproc_rom_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
-  coproc_rom_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
-  coproc_rom_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
-  coproc_rom_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
-  coproc_rom_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
-  coproc_rom_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
-  coproc_rom_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
-  coproc_rom_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
-  coproc_rom_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
-  coproc_rom_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
-  coproc_rom_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
-  coproc_rom_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
-  coproc_rom_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
-  coproc_rom_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
-  coproc_rom_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
-  coproc_rom_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
-  coproc_rom_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
-  coproc_rom_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
-  coproc_rom_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
-  coproc_rom_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
-  coproc_rom_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
-  coproc_rom_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
-  coproc_rom_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
-  coproc_rom_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
-  coproc_rom_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
-  coproc_rom_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
-  coproc_rom_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
-  coproc_rom_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
-  coproc_rom_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
-  coproc_rom_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
-  coproc_rom_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
-  coproc_rom_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
-  coproc_rom_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
-  coproc_rom_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
-  coproc_rom_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
-  coproc_rom_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
-  coproc_rom_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
-  coproc_rom_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
-  coproc_rom_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
-  coproc_rom_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
-  coproc_rom_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
-  coproc_rom_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
-  coproc_rom_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
-  coproc_rom_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
-  coproc_rom_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
-  coproc_rom_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
-  coproc_rom_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
-  coproc_rom_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
-  coproc_rom_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
-  coproc_rom_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
-  coproc_rom_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
-  coproc_rom_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
-  coproc_rom_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
-  coproc_rom_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
-  coproc_rom_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
-  coproc_rom_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
-  coproc_rom_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
-  coproc_rom_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
-  coproc_rom_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
-  coproc_rom_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
-  coproc_rom_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
-  coproc_rom_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
-  coproc_rom_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
-  coproc_rom_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
-  coproc_rom_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
-  coproc_rom_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
-  coproc_rom_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
-  coproc_rom_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
-  coproc_rom_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
-  coproc_rom_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
-  coproc_rom_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
-  coproc_rom_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
-  coproc_rom_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
-  coproc_rom_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
-  coproc_rom_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
-  coproc_rom_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
-  coproc_rom_word_eq_192 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
-  coproc_rom_word_eq_193 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
-  coproc_rom_word_eq_194 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
-  coproc_rom_word_eq_195 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
-  coproc_rom_word_eq_196 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
-  coproc_rom_word_eq_197 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
-  coproc_rom_word_eq_198 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
-  coproc_rom_word_eq_199 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
-  coproc_rom_word_eq_200 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
-  coproc_rom_word_eq_201 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
-  coproc_rom_word_eq_202 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
-  coproc_rom_word_eq_203 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
-  coproc_rom_word_eq_204 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
-  coproc_rom_word_eq_205 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
-  coproc_rom_word_logic_not <= '1' when coproc_rom_addr = 0 else '0';
-  with coproc_rom_addr select coproc_rom_word_next <=
-      -- coproc_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when coproc_cm_word(30) = '1' else unsigned(coproc_arith_r_out);
+  coproc_arith_c_in_mux_4 <= coproc_cm_local_file_21 when coproc_cm_word(30) = '1' else coproc_cm_local_file_19;
+  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_cm_word(31) = '1' else coproc_arith_c_in_mux_4;
+  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_cm_word(32) = '1' else coproc_arith_c_in_mux_5;
+  coproc_arith_c_in_mux_7 <= coproc_cm_local_file_18 when coproc_cm_word(30) = '1' else coproc_cm_local_file_15;
+  coproc_arith_c_in_mux_8 <= coproc_cm_local_file_8 when coproc_cm_word(30) = '1' else coproc_cm_local_file_5;
+  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_cm_word(31) = '1' else coproc_arith_c_in_mux_8;
+  coproc_arith_c_in_mux_10 <= coproc_cm_local_file_4 when coproc_cm_word(30) = '1' else coproc_cm_local_file_2;
+  coproc_arith_c_in_mux_11 <= coproc_cm_local_file_1 when coproc_cm_word(30) = '1' else coproc_cm_local_file_0;
+  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_cm_word(31) = '1' else coproc_arith_c_in_mux_11;
+  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_cm_word(32) = '1' else coproc_arith_c_in_mux_12;
+  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_cm_word(33) = '1' else coproc_arith_c_in_mux_13;
+  coproc_arith_op <= coproc_cm_word(24 downto 21);
+  coproc_cm_chooser_bmax0_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax0) else '0';
+  coproc_cm_chooser_bmax1_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax1) else '0';
+  coproc_cm_chooser_bmax2_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax2) else '0';
+  coproc_cm_chooser_bmax3_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax3) else '0';
+  coproc_cm_chooser_bmax4_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax4) else '0';
+  coproc_cm_chooser_bmax5_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax5) else '0';
+  coproc_cm_chooser_bmax6_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax6) else '0';
+  coproc_cm_chooser_bmax7_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax7) else '0';
+  coproc_cm_chooser_choose_win0 <= '1' when signed(coproc_cm_chooser_bmax0) <= signed(coproc_cm_chooser_bmax1) else '0';
+  coproc_cm_chooser_choose0_d0_mux <= coproc_cm_chooser_bmax0 when coproc_cm_chooser_choose_win0 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose_win1 <= '1' when signed(coproc_cm_chooser_bmax1) < signed(coproc_cm_chooser_bmax0) else '0';
+  coproc_cm_chooser_choose0_d0_mux_2 <= coproc_cm_chooser_bmax1 when coproc_cm_chooser_choose_win1 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_d0_next <= coproc_cm_chooser_choose0_d0_mux or coproc_cm_chooser_choose0_d0_mux_2;
+  coproc_cm_chooser_choose0_i0_mux <= '1' when coproc_cm_chooser_choose_win1 = '1' else '0';
+  coproc_cm_chooser_choose_win2_le <= '1' when signed(coproc_cm_chooser_choose0_d2) <= signed(coproc_cm_chooser_choose0_d3) else '0';
+  coproc_cm_chooser_choose_win2_lt <= '1' when signed(coproc_cm_chooser_choose0_d2) < signed(coproc_cm_chooser_choose0_d0) else '0';
+  coproc_cm_chooser_choose_win2_lt_2 <= '1' when signed(coproc_cm_chooser_choose0_d2) < signed(coproc_cm_chooser_choose0_d1) else '0';
+  coproc_cm_chooser_choose_win3_lt <= '1' when signed(coproc_cm_chooser_choose0_d3) < signed(coproc_cm_chooser_choose0_d0) else '0';
+  coproc_cm_chooser_choose_win3_lt_2 <= '1' when signed(coproc_cm_chooser_choose0_d3) < signed(coproc_cm_chooser_choose0_d1) else '0';
+  coproc_cm_chooser_choose_win3_lt_3 <= '1' when signed(coproc_cm_chooser_choose0_d3) < signed(coproc_cm_chooser_choose0_d2) else '0';
+  coproc_cm_chooser_index_le <= '1' when signed(coproc_cm_chooser_choose0_d0) <= signed(coproc_cm_chooser_choose0_d1) else '0';
+  coproc_cm_chooser_index_le_2 <= '1' when signed(coproc_cm_chooser_choose0_d0) <= signed(coproc_cm_chooser_choose0_d2) else '0';
+  coproc_cm_chooser_index_le_3 <= '1' when signed(coproc_cm_chooser_choose0_d0) <= signed(coproc_cm_chooser_choose0_d3) else '0';
+  coproc_cm_chooser_index_le_4 <= '1' when signed(coproc_cm_chooser_choose0_d1) <= signed(coproc_cm_chooser_choose0_d2) else '0';
+  coproc_cm_chooser_index_le_5 <= '1' when signed(coproc_cm_chooser_choose0_d1) <= signed(coproc_cm_chooser_choose0_d3) else '0';
+  coproc_cm_chooser_index_lt <= '1' when signed(coproc_cm_chooser_choose0_d1) < signed(coproc_cm_chooser_choose0_d0) else '0';
+  coproc_cm_chooser_run <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
+  coproc_arith_nd <= coproc_cm_chooser_run and coproc_cm_word(14);
+  coproc_cm_chooser_bmax0_and <= coproc_cm_chooser_run and coproc_cm_word(84);
+  coproc_cm_chooser_bmax0_and_2 <= coproc_cm_chooser_bmax0_and and coproc_cm_chooser_bmax0_gt;
+  coproc_cm_chooser_bmax1_and <= coproc_cm_chooser_run and coproc_cm_word(85);
+  coproc_cm_chooser_bmax1_and_2 <= coproc_cm_chooser_bmax1_and and coproc_cm_chooser_bmax1_gt;
+  coproc_cm_chooser_bmax2_and <= coproc_cm_chooser_run and coproc_cm_word(86);
+  coproc_cm_chooser_bmax2_and_2 <= coproc_cm_chooser_bmax2_and and coproc_cm_chooser_bmax2_gt;
+  coproc_cm_chooser_bmax3_and <= coproc_cm_chooser_run and coproc_cm_word(87);
+  coproc_cm_chooser_bmax3_and_2 <= coproc_cm_chooser_bmax3_and and coproc_cm_chooser_bmax3_gt;
+  coproc_cm_chooser_bmax4_and <= coproc_cm_chooser_run and coproc_cm_word(88);
+  coproc_cm_chooser_bmax4_and_2 <= coproc_cm_chooser_bmax4_and and coproc_cm_chooser_bmax4_gt;
+  coproc_cm_chooser_bmax5_and <= coproc_cm_chooser_run and coproc_cm_word(89);
+  coproc_cm_chooser_bmax5_and_2 <= coproc_cm_chooser_bmax5_and and coproc_cm_chooser_bmax5_gt;
+  coproc_cm_chooser_bmax6_and <= coproc_cm_chooser_run and coproc_cm_word(90);
+  coproc_cm_chooser_bmax6_and_2 <= coproc_cm_chooser_bmax6_and and coproc_cm_chooser_bmax6_gt;
+  coproc_cm_chooser_bmax7_and <= coproc_cm_chooser_run and coproc_cm_word(91);
+  coproc_cm_chooser_bmax7_and_2 <= coproc_cm_chooser_bmax7_and and coproc_cm_chooser_bmax7_gt;
+  coproc_cm_cordic_nd <= coproc_cm_chooser_run and coproc_cm_word(0);
+  coproc_cm_cordic_x_in_mux <= unsigned'("0001110011001101") when coproc_cm_word(2) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cm_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_cm_word(3) = '1' else coproc_cm_cordic_x_in_mux;
+  coproc_cm_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_cm_word(4) = '1' else coproc_cm_cordic_x_in_mux_2;
+  coproc_cm_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_cm_word(2) = '1' else coproc_cm_local_file_23;
+  coproc_cm_cordic_x_in_mux_5 <= coproc_cm_local_file_19 when coproc_cm_word(2) = '1' else coproc_cm_local_file_15;
+  coproc_cm_cordic_x_in_mux_6 <= coproc_cm_cordic_x_in_mux_4 when coproc_cm_word(3) = '1' else coproc_cm_cordic_x_in_mux_5;
+  coproc_cm_cordic_x_in_mux_7 <= coproc_cm_local_file_11 when coproc_cm_word(2) = '1' else coproc_cm_local_file_10;
+  coproc_cm_cordic_x_in_mux_8 <= coproc_cm_local_file_8 when coproc_cm_word(2) = '1' else coproc_cm_local_file_2;
+  coproc_cm_cordic_x_in_mux_9 <= coproc_cm_cordic_x_in_mux_7 when coproc_cm_word(3) = '1' else coproc_cm_cordic_x_in_mux_8;
+  coproc_cm_cordic_x_in_mux_10 <= coproc_cm_cordic_x_in_mux_6 when coproc_cm_word(4) = '1' else coproc_cm_cordic_x_in_mux_9;
+  coproc_cm_cordic_x_in_next <= coproc_cm_cordic_x_in_mux_3 when coproc_cm_word(5) = '1' else coproc_cm_cordic_x_in_mux_10;
+  coproc_cm_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_cm_word(7) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cm_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_cm_word(8) = '1' else coproc_cm_cordic_y_in_mux;
+  coproc_cm_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_cm_word(9) = '1' else coproc_cm_cordic_y_in_mux_2;
+  coproc_cm_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_cm_word(7) = '1' else coproc_cm_local_file_19;
+  coproc_cm_cordic_y_in_mux_5 <= coproc_cm_local_file_18 when coproc_cm_word(7) = '1' else coproc_cm_local_file_17;
+  coproc_cm_cordic_y_in_mux_6 <= coproc_cm_cordic_y_in_mux_4 when coproc_cm_word(8) = '1' else coproc_cm_cordic_y_in_mux_5;
+  coproc_cm_cordic_y_in_mux_7 <= coproc_cm_local_file_16 when coproc_cm_word(7) = '1' else coproc_cm_local_file_15;
+  coproc_cm_cordic_y_in_mux_8 <= coproc_cm_local_file_2 when coproc_cm_word(7) = '1' else coproc_cm_local_file_0;
+  coproc_cm_cordic_y_in_mux_9 <= coproc_cm_cordic_y_in_mux_7 when coproc_cm_word(8) = '1' else coproc_cm_cordic_y_in_mux_8;
+  coproc_cm_cordic_y_in_mux_10 <= coproc_cm_cordic_y_in_mux_6 when coproc_cm_word(9) = '1' else coproc_cm_cordic_y_in_mux_9;
+  coproc_cm_cordic_y_in_next <= coproc_cm_cordic_y_in_mux_3 when coproc_cm_word(10) = '1' else coproc_cm_cordic_y_in_mux_10;
+  coproc_cm_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when coproc_cm_word(11) = '1' else coproc_cm_local_file_19;
+  coproc_cm_cordic_z_in_mux_2 <= coproc_cm_local_file_5 when coproc_cm_word(11) = '1' else coproc_cm_local_file_2;
+  coproc_cm_cordic_z_in_next <= coproc_cm_cordic_z_in_mux when coproc_cm_word(12) = '1' else coproc_cm_cordic_z_in_mux_2;
+  coproc_cm_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
+  coproc_cm_fsm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
+  coproc_cm_local_file_0_logic_not <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
+  coproc_cm_local_file_1_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
+  coproc_cm_local_file_2_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
+  coproc_cm_local_file_3_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00011") else '0';
+  coproc_cm_local_file_4_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("00100") else '0';
+  coproc_cm_local_file_5_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00101") else '0';
+  coproc_cm_local_file_6_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00110") else '0';
+  coproc_cm_local_file_7_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00111") else '0';
+  coproc_cm_local_file_8_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01000") else '0';
+  coproc_cm_local_file_9_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01001") else '0';
+  coproc_cm_local_file_10_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01010") else '0';
+  coproc_cm_local_file_11_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("01011") else '0';
+  coproc_cm_local_file_12_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01100") else '0';
+  coproc_cm_local_file_13_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01101") else '0';
+  coproc_cm_local_file_14_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01110") else '0';
+  coproc_cm_local_file_15_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01111") else '0';
+  coproc_cm_local_file_16_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10000") else '0';
+  coproc_cm_local_file_17_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10001") else '0';
+  coproc_cm_local_file_18_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
+  coproc_cm_local_file_19_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
+  coproc_cm_local_file_20_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
+  coproc_cm_local_file_21_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10101") else '0';
+  coproc_cm_local_file_22_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10110") else '0';
+  coproc_cm_local_file_23_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
+  coproc_cm_local_file_24_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
+  coproc_cm_local_file_25_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
+  coproc_cm_local_file_26_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11010") else '0';
+  coproc_cm_local_file_27_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11011") else '0';
+  coproc_cm_local_file_28_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11100") else '0';
+  coproc_cm_local_file_29_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11101") else '0';
+  coproc_cm_local_file_30_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
+  coproc_cm_local_results_r_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(78);
+  coproc_cm_local_file_0_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_0_logic_not;
+  coproc_cm_local_file_1_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_1_eq;
+  coproc_cm_local_file_3_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_3_eq;
+  coproc_cm_local_file_5_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_5_eq;
+  coproc_cm_local_file_6_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_6_eq;
+  coproc_cm_local_file_8_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_8_eq;
+  coproc_cm_local_file_9_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_9_eq;
+  coproc_cm_local_file_10_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_10_eq;
+  coproc_cm_local_file_19_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_19_eq;
+  coproc_cm_local_file_20_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_20_eq;
+  coproc_cm_local_file_21_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_21_eq;
+  coproc_cm_local_file_24_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_24_eq;
+  coproc_cm_local_file_25_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_25_eq;
+  coproc_cm_local_file_27_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_27_eq;
+  coproc_cm_local_file_28_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_28_eq;
+  coproc_cm_local_file_30_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_30_eq;
+  coproc_cm_local_results_r_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(77);
+  coproc_cm_local_results_x_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(57);
+  coproc_cm_local_file_2_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_2_eq;
+  coproc_cm_local_file_7_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_7_eq;
+  coproc_cm_local_file_11_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_11_eq;
+  coproc_cm_local_file_23_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_23_eq;
+  coproc_cm_local_results_x_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(56);
+  coproc_cm_local_results_y_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(64);
+  coproc_cm_local_file_13_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_13_eq;
+  coproc_cm_local_file_14_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_14_eq;
+  coproc_cm_local_file_15_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_15_eq;
+  coproc_cm_local_file_18_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_18_eq;
+  coproc_cm_local_results_y_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_word(56 downto 56), 8);
+  coproc_cm_local_results_y_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(63);
+  coproc_cm_local_results_z_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(71);
+  coproc_cm_local_file_4_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_4_eq;
+  coproc_cm_local_file_12_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_12_eq;
+  coproc_cm_local_file_16_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_16_eq;
+  coproc_cm_local_file_17_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_17_eq;
+  coproc_cm_local_file_22_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_22_eq;
+  coproc_cm_local_file_26_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_26_eq;
+  coproc_cm_local_file_29_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_29_eq;
+  coproc_cm_local_results_z_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(70);
+  coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
+  coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
+  coproc_cm_local_status_joints_0_next <= coproc_cm_local_file_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_5;
+  coproc_cm_local_status_joints_1_mux <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
+  coproc_cm_local_status_joints_1_mux_2 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
+  coproc_cm_local_status_joints_1_next <= coproc_cm_local_status_joints_1_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_1_mux_2;
+  coproc_cm_local_status_joints_2_next <= coproc_cm_local_file_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_22;
+  coproc_cm_local_status_joints_3_mux <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
+  coproc_cm_local_status_joints_3_mux_2 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  coproc_cm_local_status_joints_3_mux_3 <= coproc_cm_local_status_joints_3_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_2;
+  coproc_cm_local_status_joints_3_mux_4 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
+  coproc_cm_local_status_joints_3_mux_5 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  coproc_cm_local_status_joints_3_mux_6 <= coproc_cm_local_status_joints_3_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_5;
+  coproc_cm_local_status_joints_3_next <= coproc_cm_local_status_joints_3_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_3_mux_6;
+  coproc_cm_local_status_joints_5_mux <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
+  coproc_cm_local_status_joints_5_mux_2 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
+  coproc_cm_local_status_joints_5_mux_3 <= coproc_cm_local_status_joints_5_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_2;
+  coproc_cm_local_status_joints_5_mux_4 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
+  coproc_cm_local_status_joints_5_mux_5 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
+  coproc_cm_local_status_joints_5_mux_6 <= coproc_cm_local_status_joints_5_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_5;
+  coproc_cm_local_status_joints_5_next <= coproc_cm_local_status_joints_5_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_5_mux_6;
+  coproc_cm_local_status_out_of_limits_next <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  coproc_cm_local_status_err_next <= '1' when unsigned'(coproc_cm_chooser_run &
+        coproc_cm_local_status_out_of_limits_next) /= 0 else '0';
+  coproc_cm_local_status_busy_next <= '0' when coproc_cm_local_status_err_next = '1' else '1';
+  coproc_cm_local_status_invalid_ne <= '1' when unsigned'(coproc_cm_local_status_out_of_limits_next &
+        coproc_cm_local_file_1(15)) /= unsigned'("10") else '0';
+  coproc_cm_local_status_out_of_limits_ne <= '1' when unsigned'(coproc_cm_any &
+        coproc_cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
+  coproc_cm_local_status_shoulder_singular_next <= coproc_cm_local_file_6(15) when coproc_cm_local_status_out_of_limits_next = '1' else '0';
+  coproc_cm_local_status_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(coproc_cm_local_file_18(15) &
+        coproc_cm_local_file_18(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) &
+        coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_18(15) &
+        coproc_cm_local_file_18(15)), to_integer(coproc_cm_chooser_index)), 1));
+  coproc_cm_local_status_wrist_singular_next <= coproc_cm_local_status_wrist_singular_shr when coproc_cm_local_status_out_of_limits_next = '1' else '0';
+  coproc_cm_trace_off_z_out <= resize(coproc_cm_word(56 downto 56), 2) + resize(coproc_cm_word(63 downto 63), 2);
+  coproc_cm_local_results_z_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_z_out, 8);
+  coproc_cm_word_mux <= coproc_cm_rom_word(27 downto 0) when coproc_cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
+  coproc_cordic_mode <= coproc_cm_word(1);
+  coproc_cordic_ori <= coproc_cm_word(6);
+  coproc_cordic_x_in <= signed(coproc_cm_cordic_x_in);
+  coproc_cordic_y_in <= signed(coproc_cm_cordic_y_in);
+  coproc_cordic_z_in <= signed(coproc_cm_cordic_z_in);
+  coproc_interrupt_irq_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_enable;
+  coproc_interrupt_irq <= '1' when coproc_interrupt_irq_and /= 0 else '0';
+  coproc_interrupt_regs_pending_not <= not coproc_interrupt_lines_before;
+  coproc_interrupt_regs_pending_and_2 <= unsigned'(coproc_cm_local_status_err &
+        coproc_cm_local_status_done) and coproc_interrupt_regs_pending_not;
+  t6 <= '1' when unsigned'(coproc_cm_local_status_out_of_limits_next &
+        coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
+  t23 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t23(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t23 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
+  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t24 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_rom_addr_add <= t24 + unsigned'("00000001");
+  coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
+  coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
+  coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
+  coproc_cm_rom_word_eq_3 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
+  coproc_cm_rom_word_eq_4 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
+  coproc_cm_rom_word_eq_5 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
+  coproc_cm_rom_word_eq_6 <= '1' when coproc_cm_rom_addr = unsigned'("11001000") else '0';
+  coproc_cm_rom_word_eq_7 <= '1' when coproc_cm_rom_addr = unsigned'("11000111") else '0';
+  coproc_cm_rom_word_eq_8 <= '1' when coproc_cm_rom_addr = unsigned'("11000110") else '0';
+  coproc_cm_rom_word_eq_9 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
+  coproc_cm_rom_word_eq_10 <= '1' when coproc_cm_rom_addr = unsigned'("11000100") else '0';
+  coproc_cm_rom_word_eq_11 <= '1' when coproc_cm_rom_addr = unsigned'("11000011") else '0';
+  coproc_cm_rom_word_eq_12 <= '1' when coproc_cm_rom_addr = unsigned'("11000010") else '0';
+  coproc_cm_rom_word_eq_13 <= '1' when coproc_cm_rom_addr = unsigned'("11000001") else '0';
+  coproc_cm_rom_word_eq_14 <= '1' when coproc_cm_rom_addr = unsigned'("11000000") else '0';
+  coproc_cm_rom_word_eq_15 <= '1' when coproc_cm_rom_addr = unsigned'("10111111") else '0';
+  coproc_cm_rom_word_eq_16 <= '1' when coproc_cm_rom_addr = unsigned'("10111110") else '0';
+  coproc_cm_rom_word_eq_17 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
+  coproc_cm_rom_word_eq_18 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
+  coproc_cm_rom_word_eq_19 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
+  coproc_cm_rom_word_eq_20 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
+  coproc_cm_rom_word_eq_21 <= '1' when coproc_cm_rom_addr = unsigned'("10111001") else '0';
+  coproc_cm_rom_word_eq_22 <= '1' when coproc_cm_rom_addr = unsigned'("10111000") else '0';
+  coproc_cm_rom_word_eq_23 <= '1' when coproc_cm_rom_addr = unsigned'("10110111") else '0';
+  coproc_cm_rom_word_eq_24 <= '1' when coproc_cm_rom_addr = unsigned'("10110110") else '0';
+  coproc_cm_rom_word_eq_25 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
+  coproc_cm_rom_word_eq_26 <= '1' when coproc_cm_rom_addr = unsigned'("10110100") else '0';
+  coproc_cm_rom_word_eq_27 <= '1' when coproc_cm_rom_addr = unsigned'("10110011") else '0';
+  coproc_cm_rom_word_eq_28 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
+  coproc_cm_rom_word_eq_29 <= '1' when coproc_cm_rom_addr = unsigned'("10110001") else '0';
+  coproc_cm_rom_word_eq_30 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
+  coproc_cm_rom_word_eq_31 <= '1' when coproc_cm_rom_addr = unsigned'("10101111") else '0';
+  coproc_cm_rom_word_eq_32 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
+  coproc_cm_rom_word_eq_33 <= '1' when coproc_cm_rom_addr = unsigned'("10101101") else '0';
+  coproc_cm_rom_word_eq_34 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
+  coproc_cm_rom_word_eq_35 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
+  coproc_cm_rom_word_eq_36 <= '1' when coproc_cm_rom_addr = unsigned'("10101010") else '0';
+  coproc_cm_rom_word_eq_37 <= '1' when coproc_cm_rom_addr = unsigned'("10101001") else '0';
+  coproc_cm_rom_word_eq_38 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
+  coproc_cm_rom_word_eq_39 <= '1' when coproc_cm_rom_addr = unsigned'("10100111") else '0';
+  coproc_cm_rom_word_eq_40 <= '1' when coproc_cm_rom_addr = unsigned'("10100110") else '0';
+  coproc_cm_rom_word_eq_41 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
+  coproc_cm_rom_word_eq_42 <= '1' when coproc_cm_rom_addr = unsigned'("10100100") else '0';
+  coproc_cm_rom_word_eq_43 <= '1' when coproc_cm_rom_addr = unsigned'("10100011") else '0';
+  coproc_cm_rom_word_eq_44 <= '1' when coproc_cm_rom_addr = unsigned'("10100010") else '0';
+  coproc_cm_rom_word_eq_45 <= '1' when coproc_cm_rom_addr = unsigned'("10100001") else '0';
+  coproc_cm_rom_word_eq_46 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
+  coproc_cm_rom_word_eq_47 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
+  coproc_cm_rom_word_eq_48 <= '1' when coproc_cm_rom_addr = unsigned'("10011110") else '0';
+  coproc_cm_rom_word_eq_49 <= '1' when coproc_cm_rom_addr = unsigned'("10011101") else '0';
+  coproc_cm_rom_word_eq_50 <= '1' when coproc_cm_rom_addr = unsigned'("10011100") else '0';
+  coproc_cm_rom_word_eq_51 <= '1' when coproc_cm_rom_addr = unsigned'("10011011") else '0';
+  coproc_cm_rom_word_eq_52 <= '1' when coproc_cm_rom_addr = unsigned'("10011010") else '0';
+  coproc_cm_rom_word_eq_53 <= '1' when coproc_cm_rom_addr = unsigned'("10011001") else '0';
+  coproc_cm_rom_word_eq_54 <= '1' when coproc_cm_rom_addr = unsigned'("10011000") else '0';
+  coproc_cm_rom_word_eq_55 <= '1' when coproc_cm_rom_addr = unsigned'("10010111") else '0';
+  coproc_cm_rom_word_eq_56 <= '1' when coproc_cm_rom_addr = unsigned'("10010110") else '0';
+  coproc_cm_rom_word_eq_57 <= '1' when coproc_cm_rom_addr = unsigned'("10010101") else '0';
+  coproc_cm_rom_word_eq_58 <= '1' when coproc_cm_rom_addr = unsigned'("10010100") else '0';
+  coproc_cm_rom_word_eq_59 <= '1' when coproc_cm_rom_addr = unsigned'("10010011") else '0';
+  coproc_cm_rom_word_eq_60 <= '1' when coproc_cm_rom_addr = unsigned'("10010010") else '0';
+  coproc_cm_rom_word_eq_61 <= '1' when coproc_cm_rom_addr = unsigned'("10010001") else '0';
+  coproc_cm_rom_word_eq_62 <= '1' when coproc_cm_rom_addr = unsigned'("10010000") else '0';
+  coproc_cm_rom_word_eq_63 <= '1' when coproc_cm_rom_addr = unsigned'("10001111") else '0';
+  coproc_cm_rom_word_eq_64 <= '1' when coproc_cm_rom_addr = unsigned'("10001110") else '0';
+  coproc_cm_rom_word_eq_65 <= '1' when coproc_cm_rom_addr = unsigned'("10001101") else '0';
+  coproc_cm_rom_word_eq_66 <= '1' when coproc_cm_rom_addr = unsigned'("10001100") else '0';
+  coproc_cm_rom_word_eq_67 <= '1' when coproc_cm_rom_addr = unsigned'("10001011") else '0';
+  coproc_cm_rom_word_eq_68 <= '1' when coproc_cm_rom_addr = unsigned'("10001010") else '0';
+  coproc_cm_rom_word_eq_69 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
+  coproc_cm_rom_word_eq_70 <= '1' when coproc_cm_rom_addr = unsigned'("10001000") else '0';
+  coproc_cm_rom_word_eq_71 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
+  coproc_cm_rom_word_eq_72 <= '1' when coproc_cm_rom_addr = unsigned'("10000110") else '0';
+  coproc_cm_rom_word_eq_73 <= '1' when coproc_cm_rom_addr = unsigned'("10000101") else '0';
+  coproc_cm_rom_word_eq_74 <= '1' when coproc_cm_rom_addr = unsigned'("10000100") else '0';
+  coproc_cm_rom_word_eq_75 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
+  coproc_cm_rom_word_eq_76 <= '1' when coproc_cm_rom_addr = unsigned'("10000010") else '0';
+  coproc_cm_rom_word_eq_77 <= '1' when coproc_cm_rom_addr = unsigned'("10000001") else '0';
+  coproc_cm_rom_word_eq_78 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
+  coproc_cm_rom_word_eq_79 <= '1' when coproc_cm_rom_addr = unsigned'("01111111") else '0';
+  coproc_cm_rom_word_eq_80 <= '1' when coproc_cm_rom_addr = unsigned'("01111110") else '0';
+  coproc_cm_rom_word_eq_81 <= '1' when coproc_cm_rom_addr = unsigned'("01111101") else '0';
+  coproc_cm_rom_word_eq_82 <= '1' when coproc_cm_rom_addr = unsigned'("01111100") else '0';
+  coproc_cm_rom_word_eq_83 <= '1' when coproc_cm_rom_addr = unsigned'("01111011") else '0';
+  coproc_cm_rom_word_eq_84 <= '1' when coproc_cm_rom_addr = unsigned'("01111010") else '0';
+  coproc_cm_rom_word_eq_85 <= '1' when coproc_cm_rom_addr = unsigned'("01111001") else '0';
+  coproc_cm_rom_word_eq_86 <= '1' when coproc_cm_rom_addr = unsigned'("01111000") else '0';
+  coproc_cm_rom_word_eq_87 <= '1' when coproc_cm_rom_addr = unsigned'("01110111") else '0';
+  coproc_cm_rom_word_eq_88 <= '1' when coproc_cm_rom_addr = unsigned'("01110110") else '0';
+  coproc_cm_rom_word_eq_89 <= '1' when coproc_cm_rom_addr = unsigned'("01110101") else '0';
+  coproc_cm_rom_word_eq_90 <= '1' when coproc_cm_rom_addr = unsigned'("01110100") else '0';
+  coproc_cm_rom_word_eq_91 <= '1' when coproc_cm_rom_addr = unsigned'("01110011") else '0';
+  coproc_cm_rom_word_eq_92 <= '1' when coproc_cm_rom_addr = unsigned'("01110010") else '0';
+  coproc_cm_rom_word_eq_93 <= '1' when coproc_cm_rom_addr = unsigned'("01110001") else '0';
+  coproc_cm_rom_word_eq_94 <= '1' when coproc_cm_rom_addr = unsigned'("01110000") else '0';
+  coproc_cm_rom_word_eq_95 <= '1' when coproc_cm_rom_addr = unsigned'("01101111") else '0';
+  coproc_cm_rom_word_eq_96 <= '1' when coproc_cm_rom_addr = unsigned'("01101110") else '0';
+  coproc_cm_rom_word_eq_97 <= '1' when coproc_cm_rom_addr = unsigned'("01101101") else '0';
+  coproc_cm_rom_word_eq_98 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
+  coproc_cm_rom_word_eq_99 <= '1' when coproc_cm_rom_addr = unsigned'("01101011") else '0';
+  coproc_cm_rom_word_eq_100 <= '1' when coproc_cm_rom_addr = unsigned'("01101010") else '0';
+  coproc_cm_rom_word_eq_101 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
+  coproc_cm_rom_word_eq_102 <= '1' when coproc_cm_rom_addr = unsigned'("01101000") else '0';
+  coproc_cm_rom_word_eq_103 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
+  coproc_cm_rom_word_eq_104 <= '1' when coproc_cm_rom_addr = unsigned'("01100110") else '0';
+  coproc_cm_rom_word_eq_105 <= '1' when coproc_cm_rom_addr = unsigned'("01100101") else '0';
+  coproc_cm_rom_word_eq_106 <= '1' when coproc_cm_rom_addr = unsigned'("01100100") else '0';
+  coproc_cm_rom_word_eq_107 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
+  coproc_cm_rom_word_eq_108 <= '1' when coproc_cm_rom_addr = unsigned'("01100010") else '0';
+  coproc_cm_rom_word_eq_109 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
+  coproc_cm_rom_word_eq_110 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
+  coproc_cm_rom_word_eq_111 <= '1' when coproc_cm_rom_addr = unsigned'("01011111") else '0';
+  coproc_cm_rom_word_eq_112 <= '1' when coproc_cm_rom_addr = unsigned'("01011110") else '0';
+  coproc_cm_rom_word_eq_113 <= '1' when coproc_cm_rom_addr = unsigned'("01011101") else '0';
+  coproc_cm_rom_word_eq_114 <= '1' when coproc_cm_rom_addr = unsigned'("01011100") else '0';
+  coproc_cm_rom_word_eq_115 <= '1' when coproc_cm_rom_addr = unsigned'("01011011") else '0';
+  coproc_cm_rom_word_eq_116 <= '1' when coproc_cm_rom_addr = unsigned'("01011010") else '0';
+  coproc_cm_rom_word_eq_117 <= '1' when coproc_cm_rom_addr = unsigned'("01011001") else '0';
+  coproc_cm_rom_word_eq_118 <= '1' when coproc_cm_rom_addr = unsigned'("01011000") else '0';
+  coproc_cm_rom_word_eq_119 <= '1' when coproc_cm_rom_addr = unsigned'("01010111") else '0';
+  coproc_cm_rom_word_eq_120 <= '1' when coproc_cm_rom_addr = unsigned'("01010110") else '0';
+  coproc_cm_rom_word_eq_121 <= '1' when coproc_cm_rom_addr = unsigned'("01010101") else '0';
+  coproc_cm_rom_word_eq_122 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  coproc_cm_rom_word_eq_123 <= '1' when coproc_cm_rom_addr = unsigned'("01010011") else '0';
+  coproc_cm_rom_word_eq_124 <= '1' when coproc_cm_rom_addr = unsigned'("01010010") else '0';
+  coproc_cm_rom_word_eq_125 <= '1' when coproc_cm_rom_addr = unsigned'("01010001") else '0';
+  coproc_cm_rom_word_eq_126 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  coproc_cm_rom_word_eq_127 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  coproc_cm_rom_word_eq_128 <= '1' when coproc_cm_rom_addr = unsigned'("01001110") else '0';
+  coproc_cm_rom_word_eq_129 <= '1' when coproc_cm_rom_addr = unsigned'("01001101") else '0';
+  coproc_cm_rom_word_eq_130 <= '1' when coproc_cm_rom_addr = unsigned'("01001100") else '0';
+  coproc_cm_rom_word_eq_131 <= '1' when coproc_cm_rom_addr = unsigned'("01001011") else '0';
+  coproc_cm_rom_word_eq_132 <= '1' when coproc_cm_rom_addr = unsigned'("01001010") else '0';
+  coproc_cm_rom_word_eq_133 <= '1' when coproc_cm_rom_addr = unsigned'("01001001") else '0';
+  coproc_cm_rom_word_eq_134 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  coproc_cm_rom_word_eq_135 <= '1' when coproc_cm_rom_addr = unsigned'("01000111") else '0';
+  coproc_cm_rom_word_eq_136 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  coproc_cm_rom_word_eq_137 <= '1' when coproc_cm_rom_addr = unsigned'("01000101") else '0';
+  coproc_cm_rom_word_eq_138 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  coproc_cm_rom_word_eq_139 <= '1' when coproc_cm_rom_addr = unsigned'("01000011") else '0';
+  coproc_cm_rom_word_eq_140 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  coproc_cm_rom_word_eq_141 <= '1' when coproc_cm_rom_addr = unsigned'("01000001") else '0';
+  coproc_cm_rom_word_eq_142 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  coproc_cm_rom_word_eq_143 <= '1' when coproc_cm_rom_addr = unsigned'("00111111") else '0';
+  coproc_cm_rom_word_eq_144 <= '1' when coproc_cm_rom_addr = unsigned'("00111110") else '0';
+  coproc_cm_rom_word_eq_145 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  coproc_cm_rom_word_eq_146 <= '1' when coproc_cm_rom_addr = unsigned'("00111100") else '0';
+  coproc_cm_rom_word_eq_147 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  coproc_cm_rom_word_eq_148 <= '1' when coproc_cm_rom_addr = unsigned'("00111010") else '0';
+  coproc_cm_rom_word_eq_149 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  coproc_cm_rom_word_eq_150 <= '1' when coproc_cm_rom_addr = unsigned'("00111000") else '0';
+  coproc_cm_rom_word_eq_151 <= '1' when coproc_cm_rom_addr = unsigned'("00110111") else '0';
+  coproc_cm_rom_word_eq_152 <= '1' when coproc_cm_rom_addr = unsigned'("00110110") else '0';
+  coproc_cm_rom_word_eq_153 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  coproc_cm_rom_word_eq_154 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  coproc_cm_rom_word_eq_155 <= '1' when coproc_cm_rom_addr = unsigned'("00110011") else '0';
+  coproc_cm_rom_word_eq_156 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  coproc_cm_rom_word_eq_157 <= '1' when coproc_cm_rom_addr = unsigned'("00110001") else '0';
+  coproc_cm_rom_word_eq_158 <= '1' when coproc_cm_rom_addr = unsigned'("00110000") else '0';
+  coproc_cm_rom_word_eq_159 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  coproc_cm_rom_word_eq_160 <= '1' when coproc_cm_rom_addr = unsigned'("00101110") else '0';
+  coproc_cm_rom_word_eq_161 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  coproc_cm_rom_word_eq_162 <= '1' when coproc_cm_rom_addr = unsigned'("00101100") else '0';
+  coproc_cm_rom_word_eq_163 <= '1' when coproc_cm_rom_addr = unsigned'("00101011") else '0';
+  coproc_cm_rom_word_eq_164 <= '1' when coproc_cm_rom_addr = unsigned'("00101010") else '0';
+  coproc_cm_rom_word_eq_165 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  coproc_cm_rom_word_eq_166 <= '1' when coproc_cm_rom_addr = unsigned'("00101000") else '0';
+  coproc_cm_rom_word_eq_167 <= '1' when coproc_cm_rom_addr = unsigned'("00100111") else '0';
+  coproc_cm_rom_word_eq_168 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  coproc_cm_rom_word_eq_169 <= '1' when coproc_cm_rom_addr = unsigned'("00100101") else '0';
+  coproc_cm_rom_word_eq_170 <= '1' when coproc_cm_rom_addr = unsigned'("00100100") else '0';
+  coproc_cm_rom_word_eq_171 <= '1' when coproc_cm_rom_addr = unsigned'("00100011") else '0';
+  coproc_cm_rom_word_eq_172 <= '1' when coproc_cm_rom_addr = unsigned'("00100010") else '0';
+  coproc_cm_rom_word_eq_173 <= '1' when coproc_cm_rom_addr = unsigned'("00100001") else '0';
+  coproc_cm_rom_word_eq_174 <= '1' when coproc_cm_rom_addr = unsigned'("00100000") else '0';
+  coproc_cm_rom_word_eq_175 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  coproc_cm_rom_word_eq_176 <= '1' when coproc_cm_rom_addr = unsigned'("00011110") else '0';
+  coproc_cm_rom_word_eq_177 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  coproc_cm_rom_word_eq_178 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  coproc_cm_rom_word_eq_179 <= '1' when coproc_cm_rom_addr = unsigned'("00011011") else '0';
+  coproc_cm_rom_word_eq_180 <= '1' when coproc_cm_rom_addr = unsigned'("00011010") else '0';
+  coproc_cm_rom_word_eq_181 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
+  coproc_cm_rom_word_eq_182 <= '1' when coproc_cm_rom_addr = unsigned'("00011000") else '0';
+  coproc_cm_rom_word_eq_183 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  coproc_cm_rom_word_eq_184 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  coproc_cm_rom_word_eq_185 <= '1' when coproc_cm_rom_addr = unsigned'("00010101") else '0';
+  coproc_cm_rom_word_eq_186 <= '1' when coproc_cm_rom_addr = unsigned'("00010100") else '0';
+  coproc_cm_rom_word_eq_187 <= '1' when coproc_cm_rom_addr = unsigned'("00010011") else '0';
+  coproc_cm_rom_word_eq_188 <= '1' when coproc_cm_rom_addr = unsigned'("00010010") else '0';
+  coproc_cm_rom_word_eq_189 <= '1' when coproc_cm_rom_addr = unsigned'("00010001") else '0';
+  coproc_cm_rom_word_eq_190 <= '1' when coproc_cm_rom_addr = unsigned'("00010000") else '0';
+  coproc_cm_rom_word_eq_191 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
+  coproc_cm_rom_word_eq_192 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
+  coproc_cm_rom_word_eq_193 <= '1' when coproc_cm_rom_addr = unsigned'("00001101") else '0';
+  coproc_cm_rom_word_eq_194 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
+  coproc_cm_rom_word_eq_195 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
+  coproc_cm_rom_word_eq_196 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
+  coproc_cm_rom_word_eq_197 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
+  coproc_cm_rom_word_eq_198 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
+  coproc_cm_rom_word_eq_199 <= '1' when coproc_cm_rom_addr = unsigned'("00000111") else '0';
+  coproc_cm_rom_word_eq_200 <= '1' when coproc_cm_rom_addr = unsigned'("00000110") else '0';
+  coproc_cm_rom_word_eq_201 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
+  coproc_cm_rom_word_eq_202 <= '1' when coproc_cm_rom_addr = unsigned'("00000100") else '0';
+  coproc_cm_rom_word_eq_203 <= '1' when coproc_cm_rom_addr = unsigned'("00000011") else '0';
+  coproc_cm_rom_word_eq_204 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
+  coproc_cm_rom_word_eq_205 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
+  coproc_cm_rom_word_logic_not <= '1' when coproc_cm_rom_addr = 0 else '0';
+  with coproc_cm_rom_addr select coproc_cm_rom_word_next <=
+      -- coproc_cm_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
       unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
-      -- coproc_rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      -- coproc_cm_rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
       unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
-      -- coproc_rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      -- coproc_cm_rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
       unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
-      -- coproc_rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      -- coproc_cm_rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
-      -- coproc_rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      -- coproc_cm_rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
-      -- coproc_rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      -- coproc_cm_rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
-      -- coproc_rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      -- coproc_cm_rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
-      -- coproc_rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      -- coproc_cm_rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
-      -- coproc_rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      -- coproc_cm_rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
       unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
-      -- coproc_rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
-      -- coproc_rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      -- coproc_cm_rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
-      -- coproc_rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      -- coproc_cm_rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
-      -- coproc_rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      -- coproc_cm_rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
       unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
-      -- coproc_rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      -- coproc_cm_rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
       unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
-      -- coproc_rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      -- coproc_cm_rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
-      -- coproc_rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      -- coproc_cm_rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
-      -- coproc_rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      -- coproc_cm_rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
-      -- coproc_rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      -- coproc_cm_rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
-      -- coproc_rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      -- coproc_cm_rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
       unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
-      -- coproc_rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      -- coproc_cm_rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
-      -- coproc_rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      -- coproc_cm_rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
-      -- coproc_rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      -- coproc_cm_rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
-      -- coproc_rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      -- coproc_cm_rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
-      -- coproc_rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      -- coproc_cm_rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
       unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
-      -- coproc_rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      -- coproc_cm_rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
-      -- coproc_rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      -- coproc_cm_rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
       unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
-      -- coproc_rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      -- coproc_cm_rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
-      -- coproc_rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      -- coproc_cm_rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
-      -- coproc_rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      -- coproc_cm_rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
-      -- coproc_rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      -- coproc_cm_rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
-      -- coproc_rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      -- coproc_cm_rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
-      -- coproc_rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      -- coproc_cm_rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
-      -- coproc_rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      -- coproc_cm_rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
-      -- coproc_rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      -- coproc_cm_rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
       unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
-      -- coproc_rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      -- coproc_cm_rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
       unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
-      -- coproc_rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      -- coproc_cm_rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
-      -- coproc_rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      -- coproc_cm_rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
-      -- coproc_rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      -- coproc_cm_rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
-      -- coproc_rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      -- coproc_cm_rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
       unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
-      -- coproc_rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      -- coproc_cm_rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
-      -- coproc_rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      -- coproc_cm_rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
-      -- coproc_rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      -- coproc_cm_rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
-      -- coproc_rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      -- coproc_cm_rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
-      -- coproc_rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      -- coproc_cm_rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
-      -- coproc_rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      -- coproc_cm_rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
-      -- coproc_rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      -- coproc_cm_rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
-      -- coproc_rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      -- coproc_cm_rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
-      -- coproc_rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      -- coproc_cm_rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
       unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
-      -- coproc_rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      -- coproc_cm_rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
       unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
-      -- coproc_rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      -- coproc_cm_rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
-      -- coproc_rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      -- coproc_cm_rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
-      -- coproc_rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      -- coproc_cm_rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
       unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
-      -- coproc_rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      -- coproc_cm_rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
-      -- coproc_rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      -- coproc_cm_rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
-      -- coproc_rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      -- coproc_cm_rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
-      -- coproc_rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      -- coproc_cm_rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
-      -- coproc_rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      -- coproc_cm_rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
       unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
-      -- coproc_rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      -- coproc_cm_rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
-      -- coproc_rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      -- coproc_cm_rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
-      -- coproc_rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
-      -- coproc_rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
-      -- coproc_rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      -- coproc_cm_rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
       unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
-      -- coproc_rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      -- coproc_cm_rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
-      -- coproc_rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      -- coproc_cm_rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
-      -- coproc_rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
-      -- coproc_rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
-      -- coproc_rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      -- coproc_cm_rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
-      -- coproc_rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
-      -- coproc_rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      -- coproc_cm_rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
-      -- coproc_rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
-      -- coproc_rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      -- coproc_cm_rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
       unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
-      -- coproc_rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      -- coproc_cm_rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
       unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
-      -- coproc_rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      -- coproc_cm_rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
       unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
-      -- coproc_rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      -- coproc_cm_rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
       unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
-      -- coproc_rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      -- coproc_cm_rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
       unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
-      -- coproc_rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      -- coproc_cm_rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
-      -- coproc_rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      -- coproc_cm_rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
       unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
-      -- coproc_rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      -- coproc_cm_rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
-      -- coproc_rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      -- coproc_cm_rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
       unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
-      -- coproc_rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      -- coproc_cm_rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
       unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
-      -- coproc_rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      -- coproc_cm_rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
       unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
-      -- coproc_rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      -- coproc_cm_rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
-      -- coproc_rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      -- coproc_cm_rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
       unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
-      -- coproc_rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      -- coproc_cm_rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
-      -- coproc_rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      -- coproc_cm_rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
-      -- coproc_rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      -- coproc_cm_rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
-      -- coproc_rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      -- coproc_cm_rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
-      -- coproc_rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
-      -- coproc_rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      -- coproc_cm_rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
       unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
-      -- coproc_rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      -- coproc_cm_rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
       unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
-      -- coproc_rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      -- coproc_cm_rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
       unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
-      -- coproc_rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      -- coproc_cm_rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
       unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
-      -- coproc_rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      -- coproc_cm_rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
       unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
-      -- coproc_rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      -- coproc_cm_rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
       unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
-      -- coproc_rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      -- coproc_cm_rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
       unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
-      -- coproc_rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      -- coproc_cm_rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
       unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
-      -- coproc_rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      -- coproc_cm_rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
       unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
-      -- coproc_rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      -- coproc_cm_rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
       unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
-      -- coproc_rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      -- coproc_cm_rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
       unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
-      -- coproc_rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      -- coproc_cm_rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
-      -- coproc_rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
-      -- coproc_rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      -- coproc_cm_rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
-      -- coproc_rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      -- coproc_cm_rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
-      -- coproc_rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
-      -- coproc_rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      -- coproc_cm_rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
-      -- coproc_rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
-      -- coproc_rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      -- coproc_cm_rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
-      -- coproc_rom_word 77: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "01001101" | "01001110" | "01010001" | "01010010" | "01010011" | "01010101" | "01010110" | "01010111" | "01011000" | "01011001" | "01011010" | "01011011" | "01011100" | "01011101" | "01011110" | "01101011" | "01101101" | "01101110" | "01101111" | "01110000" | "01110001" | "01110010" | "01110011" | "01110100" | "01110101" | "01110110" | "01110111" | "01111000" | "01111001" | "01111010" | "01111011" | "01111100" | "01111101" | "01111110" | "10001101" | "10001110" | "10001111" | "10010000" | "10010001" | "10010010" | "10010011" | "10010100" | "10010101" | "10010110" | "10010111" | "10011000" | "10011001" | "10011010" | "10011011" | "10011100" | "10011101" | "10011110",
-      -- coproc_rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      -- coproc_cm_rom_word 158: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010011" | "10010010" | "10010001" | "10010000" | "10001111" | "10001110" | "10001101" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101011" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010011" | "01010010" | "01010001" | "01001110" | "01001101",
+      -- coproc_cm_rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
       unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
-      -- coproc_rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      -- coproc_cm_rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
-      -- coproc_rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      -- coproc_cm_rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
       unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
-      -- coproc_rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      -- coproc_cm_rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
       unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
-      -- coproc_rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      -- coproc_cm_rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
-      -- coproc_rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      -- coproc_cm_rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
       unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
-      -- coproc_rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      -- coproc_cm_rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
       unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
-      -- coproc_rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      -- coproc_cm_rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
       unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
-      -- coproc_rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      -- coproc_cm_rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
-      -- coproc_rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
-      -- coproc_rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      -- coproc_cm_rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
-      -- coproc_rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      -- coproc_cm_rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
       unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
-      -- coproc_rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      -- coproc_cm_rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
       unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
-      -- coproc_rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      -- coproc_cm_rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
       unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
-      -- coproc_rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      -- coproc_cm_rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
       unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
-      -- coproc_rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      -- coproc_cm_rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
       unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
-      -- coproc_rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      -- coproc_cm_rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
       unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
-      -- coproc_rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      -- coproc_cm_rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
-      -- coproc_rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      -- coproc_cm_rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
-      -- coproc_rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      -- coproc_cm_rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
       unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
-      -- coproc_rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      -- coproc_cm_rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
-      -- coproc_rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      -- coproc_cm_rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
       unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
-      -- coproc_rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      -- coproc_cm_rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
       unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
-      -- coproc_rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      -- coproc_cm_rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
       unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
-      -- coproc_rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      -- coproc_cm_rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
-      -- coproc_rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      -- coproc_cm_rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
       unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
-      -- coproc_rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      -- coproc_cm_rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
       unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
-      -- coproc_rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      -- coproc_cm_rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
       unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
-      -- coproc_rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      -- coproc_cm_rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
       unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
-      -- coproc_rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      -- coproc_cm_rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
       unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
-      -- coproc_rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      -- coproc_cm_rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
       unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
-      -- coproc_rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      -- coproc_cm_rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
       unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
-      -- coproc_rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      -- coproc_cm_rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
       unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
-      -- coproc_rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      -- coproc_cm_rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
       unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
-      -- coproc_rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      -- coproc_cm_rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
       unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
-      -- coproc_rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      -- coproc_cm_rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
       unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
-      -- coproc_rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      -- coproc_cm_rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
       unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
-      -- coproc_rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      -- coproc_cm_rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
       unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
-      -- coproc_rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      -- coproc_cm_rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
       unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
-      -- coproc_rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      -- coproc_cm_rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
       unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
-      -- coproc_rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      -- coproc_cm_rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
       unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
-      -- coproc_rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      -- coproc_cm_rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
       unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
-      -- coproc_rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      -- coproc_cm_rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
       unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
-      -- coproc_rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      -- coproc_cm_rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
       unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
-      -- coproc_rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      -- coproc_cm_rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
       unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
-      -- coproc_rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      -- coproc_cm_rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
       unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
-      -- coproc_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      -- coproc_cm_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
       unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
       unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  coproc_rom_word_reduce_or <= '1' when unsigned'(coproc_rom_word_eq_48 & coproc_rom_word_eq_49 &
-        coproc_rom_word_eq_50 & coproc_rom_word_eq_51 & coproc_rom_word_eq_52 &
-        coproc_rom_word_eq_53 & coproc_rom_word_eq_54 & coproc_rom_word_eq_55 &
-        coproc_rom_word_eq_56 & coproc_rom_word_eq_57 & coproc_rom_word_eq_58 &
-        coproc_rom_word_eq_59 & coproc_rom_word_eq_60 & coproc_rom_word_eq_61 &
-        coproc_rom_word_eq_62 & coproc_rom_word_eq_63 & coproc_rom_word_eq_64 &
-        coproc_rom_word_eq_65 & coproc_rom_word_eq_80 & coproc_rom_word_eq_81 &
-        coproc_rom_word_eq_82 & coproc_rom_word_eq_83 & coproc_rom_word_eq_84 &
-        coproc_rom_word_eq_85 & coproc_rom_word_eq_86 & coproc_rom_word_eq_87 &
-        coproc_rom_word_eq_88 & coproc_rom_word_eq_89 & coproc_rom_word_eq_90 &
-        coproc_rom_word_eq_91 & coproc_rom_word_eq_92 & coproc_rom_word_eq_93 &
-        coproc_rom_word_eq_94 & coproc_rom_word_eq_95 & coproc_rom_word_eq_96 &
-        coproc_rom_word_eq_97 & coproc_rom_word_eq_99 & coproc_rom_word_eq_112 &
-        coproc_rom_word_eq_113 & coproc_rom_word_eq_114 & coproc_rom_word_eq_115 &
-        coproc_rom_word_eq_116 & coproc_rom_word_eq_117 & coproc_rom_word_eq_118 &
-        coproc_rom_word_eq_119 & coproc_rom_word_eq_120 & coproc_rom_word_eq_121 &
-        coproc_rom_word_eq_123 & coproc_rom_word_eq_124 & coproc_rom_word_eq_125 &
-        coproc_rom_word_eq_128 & coproc_rom_word_eq_129) /= 0 else '0';
-  t38 <= coproc_word(45) and coproc_arith_err;
-  t40 <= coproc_word(34) and coproc_cordic_err;
-  t63 <= coproc_cm_run and coproc_word(57);
-  coproc_rf23_and <= t63 and coproc_rf23_eq;
-  t70 <= coproc_cm_run and coproc_word(71);
-  coproc_rf22_and <= t70 and coproc_rf22_eq;
-  coproc_rf26_and <= t70 and coproc_rf26_eq;
-  coproc_rf29_and <= t70 and coproc_rf29_eq;
-  t73 <= coproc_cm_run and coproc_word(64);
-  coproc_rf18_and <= t73 and coproc_rf18_eq;
-  t75 <= coproc_cm_run and coproc_word(78);
-  coproc_rf19_and <= t75 and coproc_rf19_eq;
-  coproc_rf20_and <= t75 and coproc_rf20_eq;
-  coproc_rf21_and <= t75 and coproc_rf21_eq;
-  coproc_rf24_and <= t75 and coproc_rf24_eq;
-  coproc_rf25_and <= t75 and coproc_rf25_eq;
-  coproc_rf27_and <= t75 and coproc_rf27_eq;
-  coproc_rf28_and <= t75 and coproc_rf28_eq;
-  coproc_rf30_and <= t75 and coproc_rf30_eq;
-  t76 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
-  t28 <= t73 and t76;
-  t77 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
-  t29 <= t75 and t77;
-  t78 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
-  t30 <= t70 and t78;
-  t79 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
-  t31 <= t75 and t79;
-  t80 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
-  t32 <= t70 and t80;
-  t81 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
-  t33 <= t75 and t81;
-  t82 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
-  t34 <= t75 and t82;
-  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t34 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t34) /= 0 else '0';
-  t83 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
-  t35 <= t73 and t83;
-  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t35 = '1' else unsigned(coproc_cordic_x_out);
-  t84 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
-  t36 <= t75 and t84;
-  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t36 = '1' else coproc_rf23_mux;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t35 & t36) /= 0 else '0';
-  t86 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
-  t49 <= t75 and t86;
-  t87 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
-  t50 <= t63 and t87;
-  t88 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
-  t51 <= t73 and t88;
-  t89 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
-  t52 <= t75 and t89;
-  t90 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
-  t53 <= t75 and t90;
-  t91 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
-  t54 <= t70 and t91;
-  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
-  t55 <= t75 and t92;
-  t93 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
-  t56 <= t75 and t93;
-  t94 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
-  t57 <= t75 and t94;
-  t95 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
-  t58 <= t63 and t95;
-  t96 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
-  t59 <= t75 and t96;
-  t97 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
-  t60 <= t75 and t97;
-  t98 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
-  t61 <= t75 and t98;
-  t99 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
-  t62 <= t75 and t99;
-  t100 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
-  t64 <= t63 and t100;
-  t101 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
-  t65 <= t73 and t101;
-  t102 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
-  t66 <= t70 and t102;
-  t103 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
-  t67 <= t75 and t103;
-  t104 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
-  t68 <= t70 and t104;
-  t105 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
-  t69 <= t73 and t105;
-  t106 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
-  t71 <= t70 and t106;
-  t107 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
-  t72 <= t75 and t107;
-  t108 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
-  t74 <= t73 and t108;
-  t109 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
-  t27 <= t75 and t109;
-  t110 <= '1' when signed(coproc_bmax2) <= signed(coproc_bmax3) else '0';
-  coproc_choose0_d1_mux <= coproc_bmax2 when t110 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i1_mux <= unsigned'("10") when t110 = '1' else unsigned'("00");
-  t111 <= '1' when signed(coproc_bmax4) <= signed(coproc_bmax5) else '0';
-  coproc_choose0_d2_mux <= coproc_bmax4 when t111 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i2_mux <= unsigned'("100") when t111 = '1' else unsigned'("000");
-  t112 <= '1' when signed(coproc_bmax6) <= signed(coproc_bmax7) else '0';
-  coproc_choose0_d3_mux <= coproc_bmax6 when t112 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_i3_mux <= unsigned'("110") when t112 = '1' else unsigned'("000");
-  t113 <= '1' when coproc_word(83 downto 79) = 0 else '0';
-  t48 <= t75 and t113;
-  t114 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
-  coproc_choose0_d1_mux_2 <= coproc_bmax3 when t114 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_d1_next <= coproc_choose0_d1_mux or coproc_choose0_d1_mux_2;
-  coproc_choose0_i1_mux_2 <= unsigned'("11") when t114 = '1' else unsigned'("00");
-  coproc_choose0_i1_next <= unsigned'("0" & coproc_choose0_i1_mux) or unsigned'("0" &
-        coproc_choose0_i1_mux_2);
-  t115 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
-  coproc_choose0_d2_mux_2 <= coproc_bmax5 when t115 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_d2_next <= coproc_choose0_d2_mux or coproc_choose0_d2_mux_2;
-  coproc_choose0_i2_mux_2 <= unsigned'("101") when t115 = '1' else unsigned'("000");
-  coproc_choose0_i2_next <= coproc_choose0_i2_mux or coproc_choose0_i2_mux_2;
-  t116 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
-  coproc_choose0_d3_mux_2 <= coproc_bmax7 when t116 = '1' else unsigned'("0000000000000000");
-  coproc_choose0_d3_next <= coproc_choose0_d3_mux or coproc_choose0_d3_mux_2;
-  coproc_choose0_i3_mux_2 <= unsigned'("111") when t116 = '1' else unsigned'("000");
-  coproc_choose0_i3_next <= coproc_choose0_i3_mux or coproc_choose0_i3_mux_2;
-  t117 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t118 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t119 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
-  t39 <= t38 and t119;
-  t120 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
-  t37 <= t40 and t120;
-  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t37 = '1' else coproc_word(55 downto 48);
-  coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
-  t121 <= not bridge_refuse;
-  t122 <= not coproc_choose0_f0;
-  coproc_choose_win2_or <= t122 or coproc_choose_win2_lt;
-  coproc_choose_win2_or_2 <= t122 or coproc_choose_win2_lt_2;
-  coproc_choose_win2_or_3 <= t122 or coproc_choose_win2_le;
-  coproc_choose_win2_reduce_and <= '1' when unsigned'(coproc_choose_win2_or &
-        coproc_choose_win2_or_2 & coproc_choose_win2_or_3) = unsigned'("111") else '0';
-  coproc_choose_win2 <= coproc_choose0_f0 and coproc_choose_win2_reduce_and;
-  coproc_choose_win3_or <= t122 or coproc_choose_win3_lt;
-  coproc_choose_win3_or_2 <= t122 or coproc_choose_win3_lt_2;
-  coproc_choose_win3_or_3 <= t122 or coproc_choose_win3_lt_3;
-  coproc_choose_win3_reduce_and <= '1' when unsigned'(coproc_choose_win3_or &
-        coproc_choose_win3_or_2 & coproc_choose_win3_or_3) = unsigned'("111") else '0';
-  coproc_choose_win3 <= coproc_choose0_f0 and coproc_choose_win3_reduce_and;
-  coproc_chosen_mux_3 <= coproc_choose0_i2 when coproc_choose_win2 = '1' else unsigned'("000");
-  coproc_chosen_mux_4 <= coproc_choose0_i3 when coproc_choose_win3 = '1' else unsigned'("000");
-  coproc_chosen_or_3 <= t122 or coproc_chosen_le;
-  coproc_chosen_or_4 <= t122 or coproc_chosen_le_2;
-  coproc_chosen_or_5 <= t122 or coproc_chosen_le_3;
-  coproc_chosen_or_6 <= t122 or coproc_chosen_lt;
-  coproc_chosen_or_7 <= t122 or coproc_chosen_le_4;
-  coproc_chosen_or_8 <= t122 or coproc_chosen_le_5;
-  coproc_chosen_reduce_and <= '1' when unsigned'(coproc_chosen_or_3 & coproc_chosen_or_4 &
-        coproc_chosen_or_5) = unsigned'("111") else '0';
-  coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_reduce_and;
-  coproc_chosen_mux <= coproc_choose0_i0 when coproc_chosen_and = '1' else unsigned'("000");
-  coproc_chosen_reduce_and_2 <= '1' when unsigned'(coproc_chosen_or_6 & coproc_chosen_or_7 &
-        coproc_chosen_or_8) = unsigned'("111") else '0';
-  coproc_chosen_and_2 <= coproc_choose0_f0 and coproc_chosen_reduce_and_2;
-  coproc_chosen_mux_2 <= coproc_choose0_i1 when coproc_chosen_and_2 = '1' else unsigned'("000");
-  coproc_chosen_or <= coproc_chosen_mux or coproc_chosen_mux_2;
-  coproc_chosen_or_2 <= coproc_chosen_or or coproc_chosen_mux_3;
-  coproc_chosen_next <= coproc_chosen_or_2 or coproc_chosen_mux_4;
-  t124 <= t117 or t118;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t124 &
-        coproc_cm_run) /= unsigned'("11") else '0';
-  t125 <= t37 or t39;
-  coproc_cm_state_mux <= unsigned'("00") when t125 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("000") when t124 = '1' else unsigned'("0" &
-        coproc_cm_state_mux);
-  coproc_cm_state_ne <= '1' when unsigned'(t124 & t125 & coproc_cm_state_eq &
-        coproc_cm_run) /= unsigned'("0001") else '0';
-  with coproc_cm_state select coproc_cm_state_next <=
+  coproc_cm_rom_word_reduce_or <= '1' when unsigned'(coproc_cm_rom_word_eq_129 &
+        coproc_cm_rom_word_eq_128 & coproc_cm_rom_word_eq_125 & coproc_cm_rom_word_eq_124 &
+        coproc_cm_rom_word_eq_123 & coproc_cm_rom_word_eq_121 & coproc_cm_rom_word_eq_120 &
+        coproc_cm_rom_word_eq_119 & coproc_cm_rom_word_eq_118 & coproc_cm_rom_word_eq_117 &
+        coproc_cm_rom_word_eq_116 & coproc_cm_rom_word_eq_115 & coproc_cm_rom_word_eq_114 &
+        coproc_cm_rom_word_eq_113 & coproc_cm_rom_word_eq_112 & coproc_cm_rom_word_eq_99 &
+        coproc_cm_rom_word_eq_97 & coproc_cm_rom_word_eq_96 & coproc_cm_rom_word_eq_95 &
+        coproc_cm_rom_word_eq_94 & coproc_cm_rom_word_eq_93 & coproc_cm_rom_word_eq_92 &
+        coproc_cm_rom_word_eq_91 & coproc_cm_rom_word_eq_90 & coproc_cm_rom_word_eq_89 &
+        coproc_cm_rom_word_eq_88 & coproc_cm_rom_word_eq_87 & coproc_cm_rom_word_eq_86 &
+        coproc_cm_rom_word_eq_85 & coproc_cm_rom_word_eq_84 & coproc_cm_rom_word_eq_83 &
+        coproc_cm_rom_word_eq_82 & coproc_cm_rom_word_eq_81 & coproc_cm_rom_word_eq_80 &
+        coproc_cm_rom_word_eq_65 & coproc_cm_rom_word_eq_64 & coproc_cm_rom_word_eq_63 &
+        coproc_cm_rom_word_eq_62 & coproc_cm_rom_word_eq_61 & coproc_cm_rom_word_eq_60 &
+        coproc_cm_rom_word_eq_59 & coproc_cm_rom_word_eq_58 & coproc_cm_rom_word_eq_57 &
+        coproc_cm_rom_word_eq_56 & coproc_cm_rom_word_eq_55 & coproc_cm_rom_word_eq_54 &
+        coproc_cm_rom_word_eq_53 & coproc_cm_rom_word_eq_52 & coproc_cm_rom_word_eq_51 &
+        coproc_cm_rom_word_eq_50 & coproc_cm_rom_word_eq_49 &
+        coproc_cm_rom_word_eq_48) /= 0 else '0';
+  coproc_cm_step_next <= t24 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
+  t25 <= coproc_cm_word(34) and coproc_cordic_err;
+  t27 <= coproc_cm_word(45) and coproc_arith_err;
+  t30 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t31 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t32 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t26 <= t25 and t32;
+  coproc_cm_local_status_err_code_mux_3 <= coproc_cm_word(44 downto 37) when t26 = '1' else coproc_cm_word(55 downto 48);
+  coproc_cm_local_status_err_code_add <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_3, 10);
+  t33 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t28 <= t27 and t33;
+  t34 <= t30 or t31;
+  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
+        t34) /= unsigned'("11") else '0';
+  t35 <= t26 or t28;
+  coproc_arith_sclr_next <= '1' when t34 = '1' else t35;
+  coproc_cm_fsm_state_mux <= unsigned'("00") when t35 = '1' else unsigned'("10");
+  coproc_cm_fsm_state_mux_2 <= unsigned'("00") when t34 = '1' else coproc_cm_fsm_state_mux;
+  coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_fsm_state_eq & t35 &
+        t34) /= unsigned'("1000") else '0';
+  with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
       unsigned'("000") when "100",
       unsigned'("100") when "011",
       unsigned'("011") when "010",
-      coproc_cm_state_mux_2 when "001",
+      unsigned'("0" & coproc_cm_fsm_state_mux_2) when "001",
       unsigned'("001") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t125 &
-        coproc_cm_run) /= unsigned'("01") else '0';
-  coproc_flush_next <= '1' when t124 = '1' else t125;
-  t8 <= '1' when unsigned'(t124 & t125 & coproc_cm_run) /= unsigned'("001") else '0';
-  t126 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t126;
-  t41 <= bridge_hold and bridge_refuse;
-  t44 <= bridge_hold and bridge_rd;
-  t45 <= t44 and t121;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t45 & t41) /= 0 else '0';
-  t127 <= t24 when coproc_cm_run = '1' else coproc_trace_row;
-  t129 <= unsigned(coproc_cordic_z_out) when t32 = '1' else coproc_rf17;
-  t128 <= unsigned(coproc_arith_r_out) when t33 = '1' else t129;
-  t131 <= unsigned(coproc_cordic_z_out) when t30 = '1' else coproc_rf16;
-  t130 <= unsigned(coproc_arith_r_out) when t31 = '1' else t131;
-  t133 <= unsigned(coproc_cordic_y_out) when t28 = '1' else coproc_rf15;
-  t132 <= unsigned(coproc_arith_r_out) when t29 = '1' else t133;
-  t135 <= unsigned(coproc_cordic_y_out) when t74 = '1' else coproc_rf14;
-  t134 <= unsigned(coproc_arith_r_out) when t27 = '1' else t135;
-  t138 <= unsigned(coproc_cordic_y_out) when t69 = '1' else coproc_rf13;
-  t137 <= unsigned(coproc_cordic_z_out) when t71 = '1' else t138;
-  t136 <= unsigned(coproc_arith_r_out) when t72 = '1' else t137;
-  t139 <= unsigned(coproc_cordic_z_out) when t68 = '1' else coproc_rf12;
-  t143 <= unsigned(coproc_cordic_x_out) when t64 = '1' else coproc_rf11;
-  t142 <= unsigned(coproc_cordic_y_out) when t65 = '1' else t143;
-  t141 <= unsigned(coproc_cordic_z_out) when t66 = '1' else t142;
-  t140 <= unsigned(coproc_arith_r_out) when t67 = '1' else t141;
-  t144 <= unsigned(coproc_arith_r_out) when t62 = '1' else coproc_rf10;
-  t145 <= unsigned(coproc_arith_r_out) when t61 = '1' else coproc_rf9;
-  t146 <= unsigned(coproc_arith_r_out) when t60 = '1' else coproc_rf8;
-  t148 <= unsigned(coproc_cordic_x_out) when t58 = '1' else coproc_rf7;
-  t147 <= unsigned(coproc_arith_r_out) when t59 = '1' else t148;
-  t149 <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_rf6;
-  t150 <= unsigned(coproc_arith_r_out) when t56 = '1' else coproc_rf5;
-  t152 <= unsigned(coproc_cordic_z_out) when t54 = '1' else coproc_rf4;
-  t151 <= unsigned(coproc_arith_r_out) when t55 = '1' else t152;
-  t153 <= unsigned(coproc_arith_r_out) when t53 = '1' else coproc_rf3;
-  t156 <= unsigned(coproc_cordic_x_out) when t50 = '1' else coproc_rf2;
-  t155 <= unsigned(coproc_cordic_y_out) when t51 = '1' else t156;
-  t154 <= unsigned(coproc_arith_r_out) when t52 = '1' else t155;
-  t157 <= unsigned(coproc_arith_r_out) when t49 = '1' else coproc_rf1;
-  t158 <= unsigned(coproc_arith_r_out) when t48 = '1' else coproc_rf0;
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t47 & t159) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t47 & t160) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t47 & t161) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t47 & t162) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t47 & t163) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t47 & t164) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t47 & t165) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t47 & t166) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t47 & t167) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t47 & t168) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t47 & t169) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t47 & t170) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t47 & t171) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t47 & t172) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t47 & t173) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t47 & t174) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t47 & t175) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t47 & t176) = unsigned'("11") else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t47 & t177) = unsigned'("11") else '0';
-  coproc_start_req_mux <= bridge_access_data(0) when t178 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t47 = '1' else '0';
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t158;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t157;
-  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t154;
-  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t153;
-  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t151;
-  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t150;
-  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t149;
-  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t147;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t146;
-  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t145;
-  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t144;
-  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t140;
-  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t139;
-  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t136;
-  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t134;
-  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t132;
-  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t130;
-  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t128;
-  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t127;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 &
-        t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 &
-        t179) /= 0 else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t179 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t47 = '1' else unsigned'("00");
-  coproc_irq_pending_not <= not coproc_irq_clear;
-  coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
-  coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  t181 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
-  t184 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
-  t185 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
-  t186 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
-  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t185 & t191) /= 0 else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
-  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t197 & t203) /= 0 else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
-  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t186 & t192 & t198 & t204) /= 0 else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
-  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t194 & t206) /= 0 else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
-  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t201 & t207) /= 0 else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
-  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t200 & t212) /= 0 else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
-  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t195 & t213) /= 0 else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
-  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t184 & t190 & t208 & t214) /= 0 else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
-  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t209 & t215) /= 0 else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
-  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t182 & t218) /= 0 else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
-  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t189 & t219) /= 0 else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
-  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t188 & t224) /= 0 else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
-  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t183 & t225) /= 0 else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
-  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t196 & t202 & t220 & t226) /= 0 else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
-  coproc_rp_addr_reduce_or <= '1' when unsigned'(t221 & t227) /= 0 else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
-  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t210 & t216 & t222 & t228) /= 0 else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
-  t274 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t276 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
-  t277 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
-  t278 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
-  t279 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
-  t280 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
-  t281 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
-  t282 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
-  t283 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
-  t284 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
-  t285 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t287 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
-  t288 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
-  t289 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
-  t290 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
-  t291 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
-  t292 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
-  t293 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
-  t294 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
-  t295 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
-  t296 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
-  t297 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t298 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
-  t299 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
-  t300 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
-  t301 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
-  t302 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
-  t303 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
-  t304 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
-  t305 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
-  t306 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
-  t307 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
-  t308 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t309 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
-  t310 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
-  t311 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
-  t312 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
-  t313 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
-  t314 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
-  t315 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t316 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t317 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t318 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t319 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t320 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t321 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t322 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t323 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t324 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t325 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t326 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t327 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t328 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t329 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t330 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t331 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t332 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t333 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t334 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t335 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t336 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t337 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t338 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t339 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t340 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t341 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t342 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t343 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t344 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t345 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t346 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t347 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t348 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t349 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t350 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t351 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t352 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t353 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t354 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t355 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t356 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t357 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t358 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t359 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t360 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t361 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t362 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t363 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t364 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t365 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t366 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t367 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t368 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t369 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t370 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t371 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t372 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t373 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t374 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t375 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t376 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t377 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t378 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t379 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t380 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t381 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t382 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t383 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t384 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t385 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t386 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t387 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t388 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t389 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t390 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t391 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t392 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t393 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t394 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t395 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t396 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t397 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t398 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t399 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t400 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t401 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t402 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t403 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t404 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t405 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t5 <= '1' when unsigned'(t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 & t189 & t190 &
-        t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 &
-        t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 &
-        t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 &
-        t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t314 & t313 & t312 &
-        t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 &
-        t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 & t284 & t283 &
-        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 & t270 & t269 &
-        t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 &
-        t254 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t405 & t404 &
-        t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 & t392 & t391 & t390 &
-        t389 & t388 & t387 & t386 & t385 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 &
-        t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 &
-        t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 &
-        t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 &
-        t332 & t331 & t330 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 &
-        t317 & t316 & t315 & t308 & t297 & t286 & t275 & t264 & t253 & t242 & t395 & t384 & t373 &
-        t362 & t351 & t340 & t329 & t318 & t241 & t240) /= 0 else '0';
-  coproc_rp_en <= t5 when t45 = '1' else '0';
-  t406 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t407 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  t408 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t406 & t407 & t408) /= 0 else '0';
-  t409 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t410 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t411 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t412 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t413 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t414 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t415 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t416 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t417 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t418 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t419 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t420 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t421 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t422 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t423 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t424 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t425 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t426 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t427 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t428 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t429 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t430 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t431 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t432 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t433 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t434 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t435 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t436 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t437 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t438 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t439 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t440 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t441 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t442 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  t443 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
-  t444 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
-  t445 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
-  t446 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
-  t447 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t448 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t449 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t450 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t451 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t452 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t453 <= '1' when bridge_access_addr = 0 else '0';
-  t4 <= '1' when unsigned'(t159 & t160 & t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 &
-        t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t406 & t407 & t408 & t409 &
-        t410 & t411 & t412 & t413 & t414 & t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 &
-        t423 & t424 & t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 &
-        t436 & t437 & t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 &
-        t449 & t450 & t451 & t452 & t453 & t179 & t181 & t182 & t183 & t184 & t185 & t186 & t187 &
-        t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 &
-        t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 &
-        t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 &
-        t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 &
-        t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 &
-        t300 & t299 & t298 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 &
-        t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 &
-        t271 & t270 & t269 & t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 &
-        t257 & t256 & t255 & t254 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 &
-        t243 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 &
-        t392 & t391 & t390 & t389 & t388 & t387 & t386 & t385 & t383 & t382 & t381 & t380 & t379 &
-        t378 & t377 & t376 & t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 &
-        t364 & t363 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 &
-        t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 &
-        t335 & t334 & t333 & t332 & t331 & t330 & t328 & t327 & t326 & t325 & t324 & t323 & t322 &
-        t321 & t320 & t319 & t317 & t316 & t315 & t308 & t297 & t286 & t275 & t264 & t253 & t242 &
-        t395 & t384 & t373 & t362 & t351 & t340 & t329 & t318 & t241 & t240) /= 0 else '0';
-  t455 <= '1' when t41 = '1' else coproc_bus_err;
-  t180 <= t455 when t4 = '1' else '1';
-  t454 <= t180 when t45 = '1' else t455;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t454;
-  with bridge_access_addr select coproc_bus_err_pmux <=
-      t454 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
-      coproc_bus_err_mux when "000000100",
-      '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t47 = '1' else t454;
-  coproc_bus_err_next <= '1' when t43 = '1' else coproc_bus_err_mux_2;
-  t456 <= unsigned'("0000000000000000") when t41 = '1' else coproc_gdb_reg;
-  with bridge_access_addr select coproc_gdb_reg_pmux <=
-      t456 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
-      unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
+  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
+        t35) /= unsigned'("10") else '0';
+  t8 <= '1' when unsigned'(coproc_cm_chooser_run & t35 & t34) /= unsigned'("100") else '0';
+  t36 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  t37 <= '1' when coproc_cm_fsm_state = unsigned'("010") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t37 & t36) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t37 & t36 &
+        coproc_cm_local_status_out_of_limits_next) /= 0 else '0';
+  t38 <= '1' when coproc_cm_fsm_state = 0 else '0';
+  coproc_cm_fsm_state_reduce_bool <= '1' when unsigned'(t37 & t36 & coproc_cm_chooser_run & t38 &
+        coproc_cm_local_status_out_of_limits_next) /= 0 else '0';
+  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t38 = '1' else coproc_cm_local_status_cycles_add;
+  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t38 &
+        coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
+  t9 <= '1' when unsigned'(coproc_cm_chooser_run & t38 &
+        coproc_cm_local_status_out_of_limits_next) /= 0 else '0';
+  t11 <= '1' when unsigned'(t38 & coproc_cm_local_status_out_of_limits_next) /= 0 else '0';
+  t12 <= '1' when unsigned'(coproc_cm_chooser_run & t38) /= 0 else '0';
+  t39 <= coproc_cm_word(36 downto 35) when t26 = '1' else coproc_cm_word(47 downto 46);
+  t29 <= '1' when t39 = unsigned'("01") else '0';
+  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t29 = '1' else coproc_cm_local_status_err_code_add;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t34 = '1' else coproc_cm_local_status_err_code_mux_4;
+  with coproc_cm_fsm_state select coproc_cm_local_status_err_code_pmux <=
+      unsigned'("0000000" & coproc_cm_local_status_err_code_mux) when "100",
+      coproc_cm_local_status_err_code_mux_2 when "001",
+      unsigned'("0000000000") when others;
+  coproc_cm_local_status_unreachable_next <= t29 when coproc_cm_chooser_run = '1' else '0';
+  t40 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  t41 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  coproc_cm_local_status_joints_4_mux <= t40 when coproc_cm_chooser_index(1) = '1' else t41;
+  coproc_cm_local_status_joints_4_mux_2 <= t41 when coproc_cm_chooser_index(1) = '1' else t40;
+  coproc_cm_local_status_joints_4_next <= coproc_cm_local_status_joints_4_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_4_mux_2;
+  t42 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
+  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t42 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t42 = '1' else unsigned'("00");
+  t43 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
+  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t43 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t43 = '1' else unsigned'("000");
+  t44 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
+  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t44 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t44 = '1' else unsigned'("000");
+  t45 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
+  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t45 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_d1_next <= coproc_cm_chooser_choose0_d1_mux or coproc_cm_chooser_choose0_d1_mux_2;
+  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  coproc_cm_chooser_choose0_i1_next <= unsigned'("0" &
+        coproc_cm_chooser_choose0_i1_mux) or unsigned'("0" & coproc_cm_chooser_choose0_i1_mux_2);
+  t46 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
+  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t46 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_d2_next <= coproc_cm_chooser_choose0_d2_mux or coproc_cm_chooser_choose0_d2_mux_2;
+  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t46 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i2_next <= coproc_cm_chooser_choose0_i2_mux or coproc_cm_chooser_choose0_i2_mux_2;
+  t47 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
+  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t47 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_d3_next <= coproc_cm_chooser_choose0_d3_mux or coproc_cm_chooser_choose0_d3_mux_2;
+  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t47 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i3_next <= coproc_cm_chooser_choose0_i3_mux or coproc_cm_chooser_choose0_i3_mux_2;
+  t48 <= not coproc_cm_chooser_choose0_f0;
+  coproc_cm_chooser_choose_win2_or <= t48 or coproc_cm_chooser_choose_win2_lt;
+  coproc_cm_chooser_choose_win2_or_2 <= t48 or coproc_cm_chooser_choose_win2_lt_2;
+  coproc_cm_chooser_choose_win2_or_3 <= t48 or coproc_cm_chooser_choose_win2_le;
+  coproc_cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win2_or &
+        coproc_cm_chooser_choose_win2_or_2 &
+        coproc_cm_chooser_choose_win2_or_3) = unsigned'("111") else '0';
+  coproc_cm_chooser_choose_win2 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win2_reduce_and;
+  coproc_cm_chooser_choose_win3_or <= t48 or coproc_cm_chooser_choose_win3_lt;
+  coproc_cm_chooser_choose_win3_or_2 <= t48 or coproc_cm_chooser_choose_win3_lt_2;
+  coproc_cm_chooser_choose_win3_or_3 <= t48 or coproc_cm_chooser_choose_win3_lt_3;
+  coproc_cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win3_or &
+        coproc_cm_chooser_choose_win3_or_2 &
+        coproc_cm_chooser_choose_win3_or_3) = unsigned'("111") else '0';
+  coproc_cm_chooser_choose_win3 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win3_reduce_and;
+  coproc_cm_chooser_index_mux_3 <= coproc_cm_chooser_choose0_i2 when coproc_cm_chooser_choose_win2 = '1' else unsigned'("000");
+  coproc_cm_chooser_index_mux_4 <= coproc_cm_chooser_choose0_i3 when coproc_cm_chooser_choose_win3 = '1' else unsigned'("000");
+  coproc_cm_chooser_index_or_3 <= t48 or coproc_cm_chooser_index_le;
+  coproc_cm_chooser_index_or_4 <= t48 or coproc_cm_chooser_index_le_2;
+  coproc_cm_chooser_index_or_5 <= t48 or coproc_cm_chooser_index_le_3;
+  coproc_cm_chooser_index_or_6 <= t48 or coproc_cm_chooser_index_lt;
+  coproc_cm_chooser_index_or_7 <= t48 or coproc_cm_chooser_index_le_4;
+  coproc_cm_chooser_index_or_8 <= t48 or coproc_cm_chooser_index_le_5;
+  coproc_cm_chooser_index_reduce_and <= '1' when unsigned'(coproc_cm_chooser_index_or_5 &
+        coproc_cm_chooser_index_or_3 & coproc_cm_chooser_index_or_4) = unsigned'("111") else '0';
+  coproc_cm_chooser_index_and <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_index_reduce_and;
+  coproc_cm_chooser_index_mux <= coproc_cm_chooser_choose0_i0 when coproc_cm_chooser_index_and = '1' else unsigned'("000");
+  coproc_cm_chooser_index_reduce_and_2 <= '1' when unsigned'(coproc_cm_chooser_index_or_6 &
+        coproc_cm_chooser_index_or_7 & coproc_cm_chooser_index_or_8) = unsigned'("111") else '0';
+  coproc_cm_chooser_index_and_2 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_index_reduce_and_2;
+  coproc_cm_chooser_index_mux_2 <= coproc_cm_chooser_choose0_i1 when coproc_cm_chooser_index_and_2 = '1' else unsigned'("000");
+  coproc_cm_chooser_index_or <= coproc_cm_chooser_index_mux or coproc_cm_chooser_index_mux_2;
+  coproc_cm_chooser_index_or_2 <= coproc_cm_chooser_index_or or coproc_cm_chooser_index_mux_3;
+  coproc_cm_chooser_index_next <= coproc_cm_chooser_index_or_2 or coproc_cm_chooser_index_mux_4;
+  t72 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t49 <= coproc_cm_local_results_y_out_file_en and t72;
+  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t49 = '1' else unsigned(coproc_cordic_x_out);
+  t73 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t50 <= coproc_cm_local_results_r_out_file_en and t73;
+  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t50 = '1' else coproc_cm_local_file_2_mux_2;
+  t74 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t51 <= coproc_cm_local_results_r_out_file_en and t74;
+  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t51 = '1' else unsigned(coproc_cordic_z_out);
+  t75 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t52 <= coproc_cm_local_results_r_out_file_en and t75;
+  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t52 = '1' else unsigned(coproc_cordic_x_out);
+  t76 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t53 <= coproc_cm_local_results_y_out_file_en and t76;
+  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t53 = '1' else unsigned(coproc_cordic_x_out);
+  t77 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t54 <= coproc_cm_local_results_z_out_file_en and t77;
+  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t54 = '1' else coproc_cm_local_file_11_mux_3;
+  t78 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t55 <= coproc_cm_local_results_r_out_file_en and t78;
+  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t55 = '1' else coproc_cm_local_file_11_mux_2;
+  t79 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t56 <= coproc_cm_local_results_z_out_file_en and t79;
+  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t56 = '1' else unsigned(coproc_cordic_y_out);
+  t80 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t57 <= coproc_cm_local_results_r_out_file_en and t80;
+  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_cm_local_file_13_mux_2;
+  t81 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t58 <= coproc_cm_local_results_r_out_file_en and t81;
+  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t58 = '1' else unsigned(coproc_cordic_y_out);
+  t82 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t59 <= coproc_cm_local_results_r_out_file_en and t82;
+  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t59 = '1' else unsigned(coproc_cordic_y_out);
+  t83 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t60 <= coproc_cm_local_results_r_out_file_en and t83;
+  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t60 = '1' else unsigned(coproc_cordic_z_out);
+  t84 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t61 <= coproc_cm_local_results_r_out_file_en and t84;
+  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t61 = '1' else unsigned(coproc_cordic_z_out);
+  t85 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t62 <= coproc_cm_local_results_r_out_file_en and t85;
+  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t62 = '1' else unsigned(coproc_cordic_y_out);
+  coproc_cm_local_file_18_reduce_bool <= '1' when unsigned'(t62 &
+        coproc_cm_local_file_18_and) /= 0 else '0';
+  t86 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t63 <= coproc_cm_local_results_y_out_file_en and t86;
+  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t63 = '1' else unsigned(coproc_cordic_x_out);
+  t87 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t64 <= coproc_cm_local_results_r_out_file_en and t87;
+  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t64 = '1' else coproc_cm_local_file_23_mux;
+  coproc_cm_local_file_23_reduce_bool <= '1' when unsigned'(t64 & t63 &
+        coproc_cm_local_file_23_and) /= 0 else '0';
+  t89 <= not bridge_refuse;
+  t90 <= bridge_rd or bridge_wr;
+  coproc_io_bus_acked_next <= bridge_access and t90;
+  t65 <= bridge_hold and bridge_refuse;
+  t67 <= bridge_hold and bridge_rd;
+  t68 <= t67 and t89;
+  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(t65 & t68) /= 0 else '0';
+  t93 <= '1' when t65 = '1' else coproc_io_bus_err;
+  t94 <= unsigned'("0000000000000000") when t65 = '1' else coproc_io_gdb_reg;
+  with bridge_access_addr select coproc_io_gdb_reg_pmux <=
+      t94 when "010001101" | "010001100" | "010001011" | "010001010" | "010001001" | "010001000" | "010000101" | "010000100" | "010000011" | "010000010" | "010000001" | "010000000" | "001111101" | "001111100" | "001111011" | "001111010" | "001111001" | "001111000" | "001110101" | "001110100" | "001110011" | "001110010" | "001110001" | "001110000" | "001101101" | "001101100" | "001101011" | "001101010" | "001101001" | "001101000" | "001100101" | "001100100" | "001100011" | "001100010" | "001100001" | "001100000" | "001011101" | "001011100" | "001011011" | "001011010" | "001011001" | "001011000" | "001010101" | "001010100" | "001010011" | "001010010" | "001010001" | "001010000" | "001001010" | "001001001" | "001001000" | "001000111" | "001000110" | "001000101" | "001000100" | "001000011" | "001000010" | "001000001" | "001000000" | "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100",
+      unsigned'("0000000000000100") when "100011110" | "100011101" | "100011100",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
       unsigned'("0000100000000000") when "100011001",
@@ -6459,110 +6044,511 @@ begin
       unsigned'("1111110100011111") when "100010101",
       unsigned'("0000011100110011") when "100010100",
       unsigned'("1111000000000000") when "100010011",
-      coproc_v_cur6 when "100010001",
-      coproc_v_cur5 when "100010000",
-      coproc_v_cur4 when "100001111",
-      coproc_v_cur3 when "100001110",
-      coproc_v_cur2 when "100001101",
-      coproc_v_cur1 when "100001100",
-      coproc_v_az when "100001011",
-      coproc_v_ay when "100001010",
-      coproc_v_ax when "100001001",
-      coproc_v_oz when "100001000",
-      coproc_v_oy when "100000111",
-      coproc_v_ox when "100000110",
-      coproc_v_nz when "100000101",
-      coproc_v_ny when "100000100",
-      coproc_v_nx when "100000011",
-      coproc_v_pz when "100000010",
-      coproc_v_py when "100000001",
-      coproc_v_px when "100000000",
-      coproc_joint_q6 when "000110101",
-      coproc_joint_q5 when "000110100",
-      coproc_joint_q4 when "000110011",
-      coproc_joint_q3 when "000110010",
-      coproc_joint_q2 when "000110001",
-      coproc_joint_q1 when "000110000",
-      coproc_h_cur6 when "000100001",
-      coproc_h_cur5 when "000100000",
-      coproc_h_cur4 when "000011111",
-      coproc_h_cur3 when "000011110",
-      coproc_h_cur2 when "000011101",
-      coproc_h_cur1 when "000011100",
-      coproc_h_az when "000011011",
-      coproc_h_ay when "000011010",
-      coproc_h_ax when "000011001",
-      coproc_h_oz when "000011000",
-      coproc_h_oy when "000010111",
-      coproc_h_ox when "000010110",
-      coproc_h_nz when "000010101",
-      coproc_h_ny when "000010100",
-      coproc_h_nx when "000010011",
-      coproc_h_pz when "000010010",
-      coproc_h_py when "000010001",
-      coproc_h_px when "000010000",
-      unsigned'("00000000" & coproc_sol_singular) when "000111000",
-      unsigned'("00000000" & coproc_sol_valid) when "000110111",
-      unsigned'("0000000000000" & coproc_sol_chosen) when "000110110",
-      unsigned'("00000000000000" & coproc_irq_pending) when "000001001",
-      unsigned'("00000000000000" & coproc_irq_enable) when "000001000",
-      coproc_cycles when "000000111",
-      coproc_err_code when "000000110",
-      coproc_status when "000000101",
+      coproc_io_v_cur6 when "100010001",
+      coproc_io_v_cur5 when "100010000",
+      coproc_io_v_cur4 when "100001111",
+      coproc_io_v_cur3 when "100001110",
+      coproc_io_v_cur2 when "100001101",
+      coproc_io_v_cur1 when "100001100",
+      coproc_io_v_az when "100001011",
+      coproc_io_v_ay when "100001010",
+      coproc_io_v_ax when "100001001",
+      coproc_io_v_oz when "100001000",
+      coproc_io_v_oy when "100000111",
+      coproc_io_v_ox when "100000110",
+      coproc_io_v_nz when "100000101",
+      coproc_io_v_ny when "100000100",
+      coproc_io_v_nx when "100000011",
+      coproc_io_v_pz when "100000010",
+      coproc_io_v_py when "100000001",
+      coproc_io_v_px when "100000000",
+      coproc_cm_local_status_joints_5 when "000110101",
+      coproc_cm_local_status_joints_4 when "000110100",
+      coproc_cm_local_status_joints_3 when "000110011",
+      coproc_cm_local_status_joints_2 when "000110010",
+      coproc_cm_local_status_joints_1 when "000110001",
+      coproc_cm_local_status_joints_0 when "000110000",
+      coproc_io_h_cur6 when "000100001",
+      coproc_io_h_cur5 when "000100000",
+      coproc_io_h_cur4 when "000011111",
+      coproc_io_h_cur3 when "000011110",
+      coproc_io_h_cur2 when "000011101",
+      coproc_io_h_cur1 when "000011100",
+      coproc_io_h_az when "000011011",
+      coproc_io_h_ay when "000011010",
+      coproc_io_h_ax when "000011001",
+      coproc_io_h_oz when "000011000",
+      coproc_io_h_oy when "000010111",
+      coproc_io_h_ox when "000010110",
+      coproc_io_h_nz when "000010101",
+      coproc_io_h_ny when "000010100",
+      coproc_io_h_nx when "000010011",
+      coproc_io_h_pz when "000010010",
+      coproc_io_h_py when "000010001",
+      coproc_io_h_px when "000010000",
+      unsigned'("00000000" & coproc_cm_local_status_sol_singular) when "000111000",
+      unsigned'("00000000" & coproc_cm_local_status_sol_valid) when "000110111",
+      unsigned'("0000000000000" & coproc_cm_local_status_sol_chosen) when "000110110",
+      unsigned'("00000000000000" & coproc_interrupt_regs_pending) when "000001001",
+      unsigned'("00000000000000" & coproc_interrupt_regs_enable) when "000001000",
+      coproc_cm_local_status_cycles when "000000111",
+      coproc_cm_local_status_err_code when "000000110",
+      unsigned'("0000000" & coproc_cm_local_status_out_of_limits & coproc_io_bus_err &
+        coproc_cm_local_status_invalid & coproc_cm_local_status_unreachable &
+        coproc_cm_local_status_wrist_singular & coproc_cm_local_status_shoulder_singular &
+        coproc_cm_local_status_err & coproc_cm_local_status_done &
+        coproc_cm_local_status_busy) when "000000101",
       unsigned'("1111001110101101") when "000000011",
       unsigned'("0001000000001100") when "000000010",
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t45 = '1' else t456;
-  t461 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cm_starting <= coproc_start_req when t461 = '1' else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t461 = '1' else coproc_cycles_add;
-  coproc_rf0_next <= coproc_rf0_mux when t461 = '1' else t158;
-  coproc_rf1_next <= coproc_rf1_mux when t461 = '1' else t157;
-  coproc_rf2_next <= coproc_rf2_mux when t461 = '1' else t154;
-  coproc_rf3_next <= coproc_rf3_mux when t461 = '1' else t153;
-  coproc_rf4_next <= coproc_rf4_mux when t461 = '1' else t151;
-  coproc_rf5_next <= coproc_rf5_mux when t461 = '1' else t150;
-  coproc_rf6_next <= coproc_rf6_mux when t461 = '1' else t149;
-  coproc_rf7_next <= coproc_rf7_mux when t461 = '1' else t147;
-  coproc_rf8_next <= coproc_rf8_mux when t461 = '1' else t146;
-  coproc_rf9_next <= coproc_rf9_mux when t461 = '1' else t145;
-  coproc_rf10_next <= coproc_rf10_mux when t461 = '1' else t144;
-  coproc_rf11_next <= coproc_rf11_mux when t461 = '1' else t140;
-  coproc_rf12_next <= coproc_rf12_mux when t461 = '1' else t139;
-  coproc_rf13_next <= coproc_rf13_mux when t461 = '1' else t136;
-  coproc_rf14_next <= coproc_rf14_mux when t461 = '1' else t134;
-  coproc_rf15_next <= coproc_rf15_mux when t461 = '1' else t132;
-  coproc_rf16_next <= coproc_rf16_mux when t461 = '1' else t130;
-  coproc_rf17_next <= coproc_rf17_mux when t461 = '1' else t128;
-  coproc_trace_row_next <= coproc_trace_row_mux when t461 = '1' else t127;
-  t6 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t461) /= 0 else '0';
-  t7 <= '1' when unsigned'(coproc_start_req & t461) /= unsigned'("01") else '0';
-  coproc_busy_reduce_and <= '1' when unsigned'(t6 & t7 & t8) = unsigned'("111") else '0';
-  t9 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t461) /= 0 else '0';
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t7 & t9 &
-        coproc_flag_invalid_ne) = unsigned'("111") else '0';
-  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t7 & t9 & t10 &
-        coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  t13 <= '1' when unsigned'(coproc_cm_run & t461) /= 0 else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t7 & t13) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t7 & t13 & coproc_flag_unreachable_ne &
-        coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t462 <= '1' when coproc_cm_state = unsigned'("011") else '0';
-  t463 <= '1' when coproc_cm_state = unsigned'("010") else '0';
-  coproc_choose_step <= '1' when unsigned'(t462 & t463) /= 0 else '0';
-  coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run &
-        t461 & t462 & t463) /= 0 else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(t7 & coproc_cm_state_reduce_bool &
-        coproc_cm_state_ne) = unsigned'("111") else '0';
-  coproc_cycles_reduce_or <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next &
-        t462 & t463) /= 0 else '0';
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t461 & coproc_cycles_reduce_or) /= 0 else '0';
-  coproc_cycles_reduce_and <= '1' when unsigned'(t7 &
-        coproc_cycles_reduce_bool) = unsigned'("11") else '0';
-  t464 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
-  with bridge_access_addr select coproc_rp_addr_pmux <=
+  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when t68 = '1' else t94;
+  coproc_cm_local_start_mux <= bridge_access_data(0) when t95 = '1' else '0';
+  coproc_cm_local_start <= coproc_cm_local_start_mux when t71 = '1' else '0';
+  coproc_cm_chooser_clear <= coproc_cm_local_start when t38 = '1' else '0';
+  coproc_cm_local_file_0_next <= coproc_io_h_py when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_0_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_0_and) /= 0 else '0';
+  coproc_cm_local_file_1_next <= coproc_io_h_px when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_1_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_1_and) /= 0 else '0';
+  coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
+  coproc_cm_local_file_2_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t49 &
+        coproc_cm_local_file_2_and & t50) /= 0 else '0';
+  coproc_cm_local_file_3_next <= coproc_io_h_cur1 when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_3_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_3_and) /= 0 else '0';
+  coproc_cm_local_file_4_next <= coproc_io_h_cur4 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_4_mux;
+  coproc_cm_local_file_4_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t51 &
+        coproc_cm_local_file_4_and) /= 0 else '0';
+  coproc_cm_local_file_5_next <= coproc_io_h_ay when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_5_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_5_and) /= 0 else '0';
+  coproc_cm_local_file_6_next <= coproc_io_h_ny when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_6_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_6_and) /= 0 else '0';
+  coproc_cm_local_file_7_next <= coproc_io_h_oy when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_7_mux;
+  coproc_cm_local_file_7_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t52 &
+        coproc_cm_local_file_7_and) /= 0 else '0';
+  coproc_cm_local_file_8_next <= coproc_io_h_ax when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_8_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_8_and) /= 0 else '0';
+  coproc_cm_local_file_9_next <= coproc_io_h_cur5 when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_9_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_9_and) /= 0 else '0';
+  coproc_cm_local_file_10_next <= coproc_io_h_nx when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
+  coproc_cm_local_file_10_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_10_and) /= 0 else '0';
+  coproc_cm_local_file_11_next <= coproc_io_h_ox when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_11_mux;
+  coproc_cm_local_file_11_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t55 & t54 &
+        t53 & coproc_cm_local_file_11_and) /= 0 else '0';
+  coproc_cm_local_file_12_next <= coproc_io_h_cur2 when coproc_cm_chooser_clear = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_12_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_local_file_12_and) /= 0 else '0';
+  coproc_cm_local_file_13_next <= coproc_io_h_cur3 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_13_mux;
+  coproc_cm_local_file_13_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t57 & t56 &
+        coproc_cm_local_file_13_and) /= 0 else '0';
+  coproc_cm_local_file_14_next <= coproc_io_h_cur6 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_14_mux;
+  coproc_cm_local_file_14_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t58 &
+        coproc_cm_local_file_14_and) /= 0 else '0';
+  coproc_cm_local_file_15_next <= coproc_io_h_az when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_15_mux;
+  coproc_cm_local_file_15_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t59 &
+        coproc_cm_local_file_15_and) /= 0 else '0';
+  coproc_cm_local_file_16_next <= coproc_io_h_nz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_16_mux;
+  coproc_cm_local_file_16_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t60 &
+        coproc_cm_local_file_16_and) /= 0 else '0';
+  coproc_cm_local_file_17_next <= coproc_io_h_oz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_17_mux;
+  coproc_cm_local_file_17_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t61 &
+        coproc_cm_local_file_17_and) /= 0 else '0';
+  coproc_cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_run &
+        coproc_cm_chooser_clear) /= 0 else '0';
+  t13 <= '1' when unsigned'(t38 & coproc_cm_local_start) /= unsigned'("10") else '0';
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t13 & coproc_cm_fsm_state_ne &
+        coproc_cm_fsm_state_reduce_bool) = unsigned'("111") else '0';
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t13 & t8 &
+        t9) = unsigned'("111") else '0';
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t13 &
+        coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t13 & t11 &
+        coproc_cm_local_status_invalid_ne) = unsigned'("111") else '0';
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t13 & t6 & t11 &
+        coproc_cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t13 & t12 &
+        coproc_cm_local_status_unreachable_ne &
+        coproc_cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t13 & t12) = unsigned'("11") else '0';
+  t97 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t98 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t99 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  t100 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t101 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t102 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t103 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t104 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  t105 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t106 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t107 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_io_rp_addr_reduce_or_13 <= '1' when unsigned'(t107 & t101) /= 0 else '0';
+  t108 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t109 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t110 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t111 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t112 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t113 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t114 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t115 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t116 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t117 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t118 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  t119 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_io_rp_addr_reduce_or_6 <= '1' when unsigned'(t119 & t113) /= 0 else '0';
+  t120 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_io_rp_addr_reduce_or_12 <= '1' when unsigned'(t120 & t114 & t108 & t102) /= 0 else '0';
+  t121 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t122 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_io_rp_addr_reduce_or_9 <= '1' when unsigned'(t122 & t110) /= 0 else '0';
+  t123 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_io_rp_addr_reduce_or_4 <= '1' when unsigned'(t123 & t117) /= 0 else '0';
+  t124 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t125 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t126 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t127 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t128 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_io_rp_addr_reduce_or_5 <= '1' when unsigned'(t128 & t116) /= 0 else '0';
+  t129 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_io_rp_addr_reduce_or_8 <= '1' when unsigned'(t129 & t111) /= 0 else '0';
+  t130 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_io_rp_addr_reduce_or_14 <= '1' when unsigned'(t130 & t124 & t106 & t100) /= 0 else '0';
+  t131 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_io_rp_addr_reduce_or_3 <= '1' when unsigned'(t131 & t125) /= 0 else '0';
+  t132 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  t133 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t134 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_io_rp_addr_reduce_or_16 <= '1' when unsigned'(t134 & t98) /= 0 else '0';
+  t135 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_io_rp_addr_reduce_or_10 <= '1' when unsigned'(t135 & t105) /= 0 else '0';
+  t136 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t137 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t138 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  t139 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t140 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  coproc_io_rp_addr_reduce_or_11 <= '1' when unsigned'(t140 & t104) /= 0 else '0';
+  t141 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  coproc_io_rp_addr_reduce_or_15 <= '1' when unsigned'(t141 & t99) /= 0 else '0';
+  t142 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  coproc_io_rp_addr_reduce_or_7 <= '1' when unsigned'(t142 & t136 & t118 & t112) /= 0 else '0';
+  t143 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_io_rp_addr_reduce_or <= '1' when unsigned'(t143 & t137) /= 0 else '0';
+  t144 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  coproc_io_rp_addr_reduce_or_2 <= '1' when unsigned'(t144 & t138 & t132 & t126) /= 0 else '0';
+  t145 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t146 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t147 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t148 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t149 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t150 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t151 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t152 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t153 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t154 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t155 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t156 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t157 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t158 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t159 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t160 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t161 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t162 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t163 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t164 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t165 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t166 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t167 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t168 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t169 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t181 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t4 <= '1' when unsigned'(t230 & t229 & t228 & t227 & t226 & t225 & t223 & t222 & t221 & t220 &
+        t219 & t218 & t217 & t216 & t215 & t214 & t212 & t211 & t210 & t209 & t208 & t207 & t206 &
+        t205 & t204 & t203 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 &
+        t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t179 & t178 & t177 &
+        t176 & t175 & t174 & t173 & t172 & t171 & t170 & t168 & t167 & t166 & t165 & t164 & t163 &
+        t162 & t161 & t160 & t159 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 &
+        t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t299 & t298 &
+        t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 & t286 & t285 & t284 &
+        t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 &
+        t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t255 &
+        t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t244 & t243 & t242 & t241 &
+        t240 & t239 & t238 & t237 & t236 & t235 & t233 & t232 & t231 & t224 & t213 & t202 & t191 &
+        t180 & t169 & t158 & t311 & t300 & t289 & t278 & t267 & t256 & t245 & t234 & t157 & t156 &
+        t155 & t154 & t153 & t152 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t144 & t143 &
+        t142 & t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 & t133 & t132 & t131 & t130 &
+        t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 & t117 &
+        t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 & t105 & t104 &
+        t103 & t102 & t101 & t100 & t99 & t98 & t97) /= 0 else '0';
+  coproc_io_rp_en <= t4 when t68 = '1' else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t324 & t323 & t322) /= 0 else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t359 & t71) = unsigned'("11") else '0';
+  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t360 & t71) = unsigned'("11") else '0';
+  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t361 & t71) = unsigned'("11") else '0';
+  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t362 & t71) = unsigned'("11") else '0';
+  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t363 & t71) = unsigned'("11") else '0';
+  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t364 & t71) = unsigned'("11") else '0';
+  coproc_io_h_az_reduce_and <= '1' when unsigned'(t365 & t71) = unsigned'("11") else '0';
+  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t366 & t71) = unsigned'("11") else '0';
+  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t367 & t71) = unsigned'("11") else '0';
+  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t368 & t71) = unsigned'("11") else '0';
+  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t369 & t71) = unsigned'("11") else '0';
+  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t370 & t71) = unsigned'("11") else '0';
+  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t371 & t71) = unsigned'("11") else '0';
+  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t372 & t71) = unsigned'("11") else '0';
+  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t373 & t71) = unsigned'("11") else '0';
+  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t374 & t71) = unsigned'("11") else '0';
+  coproc_io_h_py_reduce_and <= '1' when unsigned'(t375 & t71) = unsigned'("11") else '0';
+  coproc_io_h_px_reduce_and <= '1' when unsigned'(t376 & t71) = unsigned'("11") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t378 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  coproc_interrupt_regs_clear_mux <= bridge_access_data(1 downto 0) when t381 = '1' else unsigned'("00");
+  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t71 = '1' else unsigned'("00");
+  coproc_interrupt_regs_pending_not_2 <= not coproc_interrupt_regs_clear;
+  coproc_interrupt_regs_pending_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_pending_not_2;
+  coproc_interrupt_regs_pending_next <= coproc_interrupt_regs_pending_and or coproc_interrupt_regs_pending_and_2;
+  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t382 &
+        t71) = unsigned'("11") else '0';
+  coproc_io_bus_err_reduce_or <= '1' when unsigned'(t382 & t376 & t375 & t374 & t373 & t372 & t371 &
+        t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 &
+        t381) /= 0 else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t385 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t389 <= '1' when bridge_access_addr = 0 else '0';
+  t5 <= '1' when unsigned'(t389 & t388 & t387 & t386 & t385 & t384 & t383 & t380 & t379 & t378 &
+        t377 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 &
+        t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 &
+        t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t382 &
+        t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 &
+        t363 & t362 & t361 & t360 & t359 & t230 & t229 & t228 & t227 & t226 & t225 & t223 & t222 &
+        t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t212 & t211 & t210 & t209 & t208 &
+        t207 & t206 & t205 & t204 & t203 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 &
+        t193 & t192 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t179 &
+        t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t168 & t167 & t166 & t165 &
+        t164 & t163 & t162 & t161 & t160 & t159 & t321 & t320 & t319 & t318 & t317 & t316 & t315 &
+        t314 & t313 & t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 &
+        t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 & t286 &
+        t285 & t284 & t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 & t272 &
+        t271 & t270 & t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 &
+        t257 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t244 & t243 &
+        t242 & t241 & t240 & t239 & t238 & t237 & t236 & t235 & t233 & t232 & t231 & t224 & t213 &
+        t202 & t191 & t180 & t169 & t158 & t311 & t300 & t289 & t278 & t267 & t256 & t245 & t234 &
+        t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 & t149 & t148 & t147 & t146 & t145 &
+        t144 & t143 & t142 & t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 & t133 & t132 &
+        t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 &
+        t118 & t117 & t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 &
+        t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t381) /= 0 else '0';
+  t91 <= t93 when t5 = '1' else '1';
+  t92 <= t91 when t68 = '1' else t93;
+  coproc_io_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t92;
+  with bridge_access_addr select coproc_io_bus_err_pmux <=
+      t92 when "000001001" | "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000",
+      coproc_io_bus_err_mux when "000000100",
+      '1' when others;
+  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_pmux when t71 = '1' else t92;
+  coproc_io_bus_err_next <= '1' when t66 = '1' else coproc_io_bus_err_mux_2;
+  t393 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  with bridge_access_addr select coproc_io_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
       unsigned'("00100001") when "001000010",
@@ -6575,45 +6561,31 @@ begin
       unsigned'("01100110") when "001001001",
       unsigned'("01111111") when "001001010",
       unsigned'("10100111") when "001010101",
-      unsigned'("01110011") when "001010001" | "001011001",
+      unsigned'("01110011") when "001011001" | "001010001",
       unsigned'("10101001") when "001011101",
       unsigned'("10101101") when "001100101",
-      unsigned'("01000111") when "001010000" | "001011000" | "001100000" | "001101000",
-      unsigned'("01110100") when "001100001" | "001101001",
+      unsigned'("01000111") when "001101000" | "001100000" | "001011000" | "001010000",
+      unsigned'("01110100") when "001101001" | "001100001",
       unsigned'("10101110") when "001101101",
-      unsigned'("10101010") when "001101011" | "001110011",
-      unsigned'("10110010") when "001100100" | "001110100",
+      unsigned'("10101010") when "001110011" | "001101011",
+      unsigned'("10110010") when "001110100" | "001100100",
       unsigned'("10110000") when "001110101",
-      unsigned'("01111000") when "001110001" | "001111001",
-      unsigned'("01101101") when "001010010" | "001011010" | "001110010" | "001111010",
-      unsigned'("10100101") when "001100011" | "001111011",
-      unsigned'("10111000") when "001101100" | "001111100",
+      unsigned'("01111000") when "001111001" | "001110001",
+      unsigned'("01101101") when "001111010" | "001110010" | "001011010" | "001010010",
+      unsigned'("10100101") when "001111011" | "001100011",
+      unsigned'("10111000") when "001111100" | "001101100",
       unsigned'("10110001") when "001111101",
-      unsigned'("10100100") when "001011011" | "010000011",
-      unsigned'("10101111") when "001010100" | "010000100",
+      unsigned'("10100100") when "010000011" | "001011011",
+      unsigned'("10101111") when "010000100" | "001010100",
       unsigned'("10101011") when "010000101",
-      unsigned'("01011010") when "001110000" | "001111000" | "010000000" | "010001000",
-      unsigned'("01110110") when "010000001" | "010001001",
-      unsigned'("01110000") when "001100010" | "001101010" | "010000010" | "010001010",
-      unsigned'("10100010") when "001010011" | "010001011",
-      unsigned'("10110110") when "001011100" | "010001100",
+      unsigned'("01011010") when "010001000" | "010000000" | "001111000" | "001110000",
+      unsigned'("01110110") when "010001001" | "010000001",
+      unsigned'("01110000") when "010001010" | "010000010" | "001101010" | "001100010",
+      unsigned'("10100010") when "010001011" | "001010011",
+      unsigned'("10110110") when "010001100" | "001011100",
       unsigned'("10101100") when "010001101",
-      t464 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t45 = '1' else t464;
-  t465 <= coproc_word(36 downto 35) when t37 = '1' else coproc_word(47 downto 46);
-  t85 <= '1' when t465 = unsigned'("01") else '0';
-  coproc_err_code_mux_4 <= unsigned'("0000000001") when t85 = '1' else coproc_err_code_add;
-  coproc_err_code_mux_2 <= unsigned'("0000000010") when t124 = '1' else coproc_err_code_mux_4;
-  with coproc_cm_state select coproc_err_code_next <=
-      unsigned'("0000000000000" & coproc_err_code_mux) when "100",
-      unsigned'("000000" & coproc_err_code_mux_2) when "001",
-      unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t85 when coproc_cm_run = '1' else '0';
-  t466 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
-  t467 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
-  coproc_joint_q5_mux <= t466 when coproc_chosen(1) = '1' else t467;
-  coproc_joint_q5_mux_2 <= t467 when coproc_chosen(1) = '1' else t466;
-  coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
+      t393 when others;
+  coproc_io_rp_addr <= coproc_io_rp_addr_pmux when t68 = '1' else t393;
 
   -- ==== pick ====
   pick_read_not <= not t1;
@@ -6621,19 +6593,18 @@ begin
   pick_read <= s_axil_arvalid and pick_read_or;
 
   -- ==== other logic ====
-  t11 <= '1' when unsigned'(coproc_feasible_any &
-        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
-  t12 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
-        coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
-  t20 <= not coproc_cm_run;
-  t18 <= '1' when unsigned'(rst & t20) /= 0 else '0';
-  t21 <= not coproc_rf1(15);
-  t17 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
-        t21) = unsigned'("111") else '0';
-  t14 <= '1' when unsigned'(t7 & t9 & t10 & t11) = unsigned'("1111") else '0';
-  t15 <= '1' when unsigned'(t6 & t7 & t8 & t12) = unsigned'("1111") else '0';
-  t16 <= '1' when unsigned'(coproc_start_req & t461) = unsigned'("11") else '0';
-  t19 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+  t7 <= '1' when unsigned'(coproc_cm_any &
+        coproc_cm_local_status_out_of_limits_next) /= unsigned'("01") else '0';
+  t10 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_out_of_limits_next &
+        coproc_cm_local_file_1(15)) /= unsigned'("110") else '0';
+  t19 <= not coproc_cm_chooser_run;
+  t18 <= '1' when unsigned'(rst & t19) /= 0 else '0';
+  t20 <= not coproc_cm_local_file_1(15);
+  t16 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_out_of_limits_next &
+        t20) = unsigned'("111") else '0';
+  t14 <= '1' when unsigned'(t13 & t6 & t11 & t7) = unsigned'("1111") else '0';
+  t15 <= '1' when unsigned'(t13 & t8 & t9 & t10) = unsigned'("1111") else '0';
+  t17 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
 
   -- ==== s ====
   s_axil_awready_int <= not aw_full;
@@ -6646,30 +6617,30 @@ begin
 
   -- ==== aw ====
   t2 <= s_axil_awvalid and s_axil_awready_int;
-  t22 <= bridge_req_valid and bridge_req_ready;
-  t469 <= '1' when t2 = '1' else aw_full;
-  aw_full_mux <= t469 when pick_read = '1' else '0';
-  aw_full_next <= aw_full_mux when t22 = '1' else t469;
+  t21 <= bridge_req_valid and bridge_req_ready;
+  t395 <= '1' when t2 = '1' else aw_full;
+  aw_full_mux <= t395 when pick_read = '1' else '0';
+  aw_full_next <= aw_full_mux when t21 = '1' else t395;
 
   -- ==== w ====
   t3 <= s_axil_wvalid and s_axil_wready_int;
-  t468 <= '1' when t3 = '1' else w_full;
-  w_full_mux <= t468 when pick_read = '1' else '0';
-  w_full_next <= w_full_mux when t22 = '1' else t468;
+  t394 <= '1' when t3 = '1' else w_full;
+  w_full_mux <= t394 when pick_read = '1' else '0';
+  w_full_next <= w_full_mux when t21 = '1' else t394;
 
   -- coproc_arith: its own entity, ikcordic_axil_coproc_arith
   coproc_arith : entity work.ikcordic_axil_coproc_arith
     port map (
       rst => rst,
       nd => coproc_arith_nd,
+      r_out => coproc_arith_r_out,
+      err => coproc_arith_err,
+      rdy => coproc_arith_rdy,
       op => coproc_arith_op,
       a_in => coproc_arith_a_in,
       b_in => coproc_arith_b_in_2,
       c_in => coproc_arith_c_in_2,
-      sclr => coproc_flush,
-      r_out => coproc_arith_r_out,
-      err => coproc_arith_err,
-      rdy => coproc_arith_rdy,
+      sclr => coproc_arith_sclr,
       clk => clk
     );
 
@@ -6677,18 +6648,18 @@ begin
   coproc_cordic : entity work.ikcordic_axil_coproc_cordic
     port map (
       rst => rst,
-      nd => coproc_cordic_nd,
-      mode => coproc_cordic_mode,
-      ori => coproc_cordic_ori,
-      x_in => coproc_cordic_x_in_2,
-      y_in => coproc_cordic_y_in_2,
-      z_in => coproc_cordic_z_in_2,
-      sclr => coproc_flush,
+      nd => coproc_cm_cordic_nd,
       rdy => coproc_cordic_rdy,
       err => coproc_cordic_err,
       x_out => coproc_cordic_x_out,
       y_out => coproc_cordic_y_out,
       z_out => coproc_cordic_z_out,
+      mode => coproc_cordic_mode,
+      ori => coproc_cordic_ori,
+      x_in => coproc_cordic_x_in,
+      y_in => coproc_cordic_y_in,
+      z_in => coproc_cordic_z_in,
+      sclr => coproc_arith_sclr,
       clk => clk
     );
 
@@ -6717,10 +6688,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax0 <= "0000000000000000";
-      elsif coproc_bmax0_and_2 = '1' then
-        coproc_bmax0 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax0 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax0_and_2 = '1' then
+        coproc_cm_chooser_bmax0 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6728,10 +6699,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax1 <= "0000000000000000";
-      elsif coproc_bmax1_and_2 = '1' then
-        coproc_bmax1 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax1 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax1_and_2 = '1' then
+        coproc_cm_chooser_bmax1 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6739,10 +6710,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax2 <= "0000000000000000";
-      elsif coproc_bmax2_and_2 = '1' then
-        coproc_bmax2 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax2 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax2_and_2 = '1' then
+        coproc_cm_chooser_bmax2 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6750,10 +6721,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax3 <= "0000000000000000";
-      elsif coproc_bmax3_and_2 = '1' then
-        coproc_bmax3 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax3 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax3_and_2 = '1' then
+        coproc_cm_chooser_bmax3 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6761,10 +6732,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax4 <= "0000000000000000";
-      elsif coproc_bmax4_and_2 = '1' then
-        coproc_bmax4 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax4 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax4_and_2 = '1' then
+        coproc_cm_chooser_bmax4 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6772,10 +6743,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax5 <= "0000000000000000";
-      elsif coproc_bmax5_and_2 = '1' then
-        coproc_bmax5 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax5 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax5_and_2 = '1' then
+        coproc_cm_chooser_bmax5 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6783,10 +6754,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax6 <= "0000000000000000";
-      elsif coproc_bmax6_and_2 = '1' then
-        coproc_bmax6 <= unsigned(coproc_arith_r_out);
+      if t17 = '1' then
+        coproc_cm_chooser_bmax6 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax6_and_2 = '1' then
+        coproc_cm_chooser_bmax6 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6794,21 +6765,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_bmax7 <= "0000000000000000";
-      elsif coproc_bmax7_and_2 = '1' then
-        coproc_bmax7 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_busy <= '0';
-      elsif coproc_busy_reduce_and = '1' then
-        coproc_busy <= coproc_busy_next;
+      if t17 = '1' then
+        coproc_cm_chooser_bmax7 <= "0000000000000000";
+      elsif coproc_cm_chooser_bmax7_and_2 = '1' then
+        coproc_cm_chooser_bmax7 <= unsigned(coproc_arith_r_out);
       end if;
     end if;
   end process;
@@ -6817,29 +6777,43 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_choose0_d0 <= "0000000000000000";
-        coproc_choose0_d1 <= "0000000000000000";
-        coproc_choose0_d2 <= "0000000000000000";
-        coproc_choose0_d3 <= "0000000000000000";
-        coproc_choose0_f0 <= '0';
-        coproc_choose0_i0 <= "000";
-        coproc_choose0_i1 <= "000";
-        coproc_choose0_i2 <= "000";
-        coproc_choose0_i3 <= "000";
-        coproc_chosen <= "000";
-        coproc_feasible_any <= '0';
-      elsif coproc_choose_step = '1' then
-        coproc_choose0_d0 <= coproc_choose0_d0_next;
-        coproc_choose0_d1 <= coproc_choose0_d1_next;
-        coproc_choose0_d2 <= coproc_choose0_d2_next;
-        coproc_choose0_d3 <= coproc_choose0_d3_next;
-        coproc_choose0_f0 <= '1';
-        coproc_choose0_i0 <= unsigned'("00" & coproc_choose0_i0_mux);
-        coproc_choose0_i1 <= coproc_choose0_i1_next;
-        coproc_choose0_i2 <= coproc_choose0_i2_next;
-        coproc_choose0_i3 <= coproc_choose0_i3_next;
-        coproc_chosen <= coproc_chosen_next;
-        coproc_feasible_any <= coproc_choose0_f0;
+        coproc_io_v_ax <= "0000000000000000";
+        coproc_io_v_ay <= "0000000000000000";
+        coproc_io_v_az <= "0000000000000000";
+        coproc_io_v_cur1 <= "0000000000000000";
+        coproc_io_v_cur2 <= "0000000000000000";
+        coproc_io_v_cur3 <= "0000000000000000";
+        coproc_io_v_cur4 <= "0000000000000000";
+        coproc_io_v_cur5 <= "0000000000000000";
+        coproc_io_v_cur6 <= "0000000000000000";
+        coproc_io_v_nx <= "0000000000000000";
+        coproc_io_v_ny <= "0000000000000000";
+        coproc_io_v_nz <= "0000000000000000";
+        coproc_io_v_ox <= "0000000000000000";
+        coproc_io_v_oy <= "0000000000000000";
+        coproc_io_v_oz <= "0000000000000000";
+        coproc_io_v_px <= "0000000000000000";
+        coproc_io_v_py <= "0000000000000000";
+        coproc_io_v_pz <= "0000000000000000";
+      elsif coproc_cm_chooser_clear = '1' then
+        coproc_io_v_ax <= coproc_io_h_ax;
+        coproc_io_v_ay <= coproc_io_h_ay;
+        coproc_io_v_az <= coproc_io_h_az;
+        coproc_io_v_cur1 <= coproc_io_h_cur1;
+        coproc_io_v_cur2 <= coproc_io_h_cur2;
+        coproc_io_v_cur3 <= coproc_io_h_cur3;
+        coproc_io_v_cur4 <= coproc_io_h_cur4;
+        coproc_io_v_cur5 <= coproc_io_h_cur5;
+        coproc_io_v_cur6 <= coproc_io_h_cur6;
+        coproc_io_v_nx <= coproc_io_h_nx;
+        coproc_io_v_ny <= coproc_io_h_ny;
+        coproc_io_v_nz <= coproc_io_h_nz;
+        coproc_io_v_ox <= coproc_io_h_ox;
+        coproc_io_v_oy <= coproc_io_h_oy;
+        coproc_io_v_oz <= coproc_io_h_oz;
+        coproc_io_v_px <= coproc_io_h_px;
+        coproc_io_v_py <= coproc_io_h_py;
+        coproc_io_v_pz <= coproc_io_h_pz;
       end if;
     end if;
   end process;
@@ -6848,9 +6822,447 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_state <= "000";
-      elsif coproc_cm_state_reduce_and = '1' then
-        coproc_cm_state <= coproc_cm_state_next;
+        coproc_cm_any <= '0';
+        coproc_cm_chooser_choose0_d0 <= "0000000000000000";
+        coproc_cm_chooser_choose0_d1 <= "0000000000000000";
+        coproc_cm_chooser_choose0_d2 <= "0000000000000000";
+        coproc_cm_chooser_choose0_d3 <= "0000000000000000";
+        coproc_cm_chooser_choose0_f0 <= '0';
+        coproc_cm_chooser_choose0_i0 <= "000";
+        coproc_cm_chooser_choose0_i1 <= "000";
+        coproc_cm_chooser_choose0_i2 <= "000";
+        coproc_cm_chooser_choose0_i3 <= "000";
+        coproc_cm_chooser_index <= "000";
+      elsif coproc_cm_chooser_step = '1' then
+        coproc_cm_any <= coproc_cm_chooser_choose0_f0;
+        coproc_cm_chooser_choose0_d0 <= coproc_cm_chooser_choose0_d0_next;
+        coproc_cm_chooser_choose0_d1 <= coproc_cm_chooser_choose0_d1_next;
+        coproc_cm_chooser_choose0_d2 <= coproc_cm_chooser_choose0_d2_next;
+        coproc_cm_chooser_choose0_d3 <= coproc_cm_chooser_choose0_d3_next;
+        coproc_cm_chooser_choose0_f0 <= '1';
+        coproc_cm_chooser_choose0_i0 <= unsigned'("00" & coproc_cm_chooser_choose0_i0_mux);
+        coproc_cm_chooser_choose0_i1 <= coproc_cm_chooser_choose0_i1_next;
+        coproc_cm_chooser_choose0_i2 <= coproc_cm_chooser_choose0_i2_next;
+        coproc_cm_chooser_choose0_i3 <= coproc_cm_chooser_choose0_i3_next;
+        coproc_cm_chooser_index <= coproc_cm_chooser_index_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_fsm_state <= "000";
+      elsif coproc_cm_fsm_state_reduce_and = '1' then
+        coproc_cm_fsm_state <= coproc_cm_fsm_state_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_0 <= "0000000000000000";
+      elsif coproc_cm_local_file_0_reduce_bool = '1' then
+        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_10 <= "0000000000000000";
+      elsif coproc_cm_local_file_10_reduce_bool = '1' then
+        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_11 <= "0000000000000000";
+      elsif coproc_cm_local_file_11_reduce_bool = '1' then
+        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_12 <= "0000000000000000";
+      elsif coproc_cm_local_file_12_reduce_bool = '1' then
+        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_13 <= "0000000000000000";
+      elsif coproc_cm_local_file_13_reduce_bool = '1' then
+        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_14 <= "0000000000000000";
+      elsif coproc_cm_local_file_14_reduce_bool = '1' then
+        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_15 <= "0000000000000000";
+      elsif coproc_cm_local_file_15_reduce_bool = '1' then
+        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_16 <= "0000000000000000";
+      elsif coproc_cm_local_file_16_reduce_bool = '1' then
+        coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_17 <= "0000000000000000";
+      elsif coproc_cm_local_file_17_reduce_bool = '1' then
+        coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_18 <= "0000000000000000";
+      elsif coproc_cm_local_file_18_reduce_bool = '1' then
+        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_19 <= "0000000000000000";
+      elsif coproc_cm_local_file_19_and = '1' then
+        coproc_cm_local_file_19 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_1 <= "0000000000000000";
+      elsif coproc_cm_local_file_1_reduce_bool = '1' then
+        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_20 <= "0000000000000000";
+      elsif coproc_cm_local_file_20_and = '1' then
+        coproc_cm_local_file_20 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_21 <= "0000000000000000";
+      elsif coproc_cm_local_file_21_and = '1' then
+        coproc_cm_local_file_21 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_22 <= "0000000000000000";
+      elsif coproc_cm_local_file_22_and = '1' then
+        coproc_cm_local_file_22 <= unsigned(coproc_cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_23 <= "0000000000000000";
+      elsif coproc_cm_local_file_23_reduce_bool = '1' then
+        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_24 <= "0000000000000000";
+      elsif coproc_cm_local_file_24_and = '1' then
+        coproc_cm_local_file_24 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_25 <= "0000000000000000";
+      elsif coproc_cm_local_file_25_and = '1' then
+        coproc_cm_local_file_25 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_26 <= "0000000000000000";
+      elsif coproc_cm_local_file_26_and = '1' then
+        coproc_cm_local_file_26 <= unsigned(coproc_cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_27 <= "0000000000000000";
+      elsif coproc_cm_local_file_27_and = '1' then
+        coproc_cm_local_file_27 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_28 <= "0000000000000000";
+      elsif coproc_cm_local_file_28_and = '1' then
+        coproc_cm_local_file_28 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_29 <= "0000000000000000";
+      elsif coproc_cm_local_file_29_and = '1' then
+        coproc_cm_local_file_29 <= unsigned(coproc_cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_2 <= "0000000000000000";
+      elsif coproc_cm_local_file_2_reduce_bool = '1' then
+        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_30 <= "0000000000000000";
+      elsif coproc_cm_local_file_30_and = '1' then
+        coproc_cm_local_file_30 <= unsigned(coproc_arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_3 <= "0000000000000000";
+      elsif coproc_cm_local_file_3_reduce_bool = '1' then
+        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_4 <= "0000000000000000";
+      elsif coproc_cm_local_file_4_reduce_bool = '1' then
+        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_5 <= "0000000000000000";
+      elsif coproc_cm_local_file_5_reduce_bool = '1' then
+        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_6 <= "0000000000000000";
+      elsif coproc_cm_local_file_6_reduce_bool = '1' then
+        coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_7 <= "0000000000000000";
+      elsif coproc_cm_local_file_7_reduce_bool = '1' then
+        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_8 <= "0000000000000000";
+      elsif coproc_cm_local_file_8_reduce_bool = '1' then
+        coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_9 <= "0000000000000000";
+      elsif coproc_cm_local_file_9_reduce_bool = '1' then
+        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_results_x_out_trace_addr <= "00000000";
+      elsif coproc_cm_local_results_x_out_trace_addr_reduce_bool = '1' then
+        coproc_cm_local_results_x_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_busy <= '0';
+      elsif coproc_cm_local_status_busy_reduce_and = '1' then
+        coproc_cm_local_status_busy <= coproc_cm_local_status_busy_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_cycles <= "0000000000000000";
+      elsif coproc_cm_local_status_cycles_reduce_and = '1' then
+        coproc_cm_local_status_cycles <= coproc_cm_local_status_cycles_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_invalid <= '0';
+      elsif coproc_cm_local_status_invalid_reduce_and = '1' then
+        coproc_cm_local_status_invalid <= coproc_cm_local_status_out_of_limits_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_out_of_limits <= '0';
+      elsif coproc_cm_local_status_out_of_limits_reduce_and = '1' then
+        coproc_cm_local_status_out_of_limits <= coproc_cm_local_status_out_of_limits_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_unreachable <= '0';
+      elsif coproc_cm_local_status_unreachable_reduce_and = '1' then
+        coproc_cm_local_status_unreachable <= coproc_cm_local_status_unreachable_next;
       end if;
     end if;
   end process;
@@ -6870,9 +7282,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cycles <= "0000000000000000";
-      elsif coproc_cycles_reduce_and = '1' then
-        coproc_cycles <= coproc_cycles_next;
+        coproc_interrupt_regs_enable <= "00";
+      elsif coproc_interrupt_regs_enable_reduce_and = '1' then
+        coproc_interrupt_regs_enable <= bridge_access_data(1 downto 0);
       end if;
     end if;
   end process;
@@ -6881,9 +7293,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_flag_invalid <= '0';
-      elsif coproc_flag_invalid_reduce_and = '1' then
-        coproc_flag_invalid <= coproc_flag_out_of_limits_next;
+        coproc_io_gdb_from_trace <= '0';
+      elsif coproc_io_gdb_from_trace_reduce_bool = '1' then
+        coproc_io_gdb_from_trace <= coproc_io_rp_en;
       end if;
     end if;
   end process;
@@ -6892,9 +7304,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_flag_out_of_limits <= '0';
-      elsif coproc_flag_out_of_limits_reduce_and = '1' then
-        coproc_flag_out_of_limits <= coproc_flag_out_of_limits_next;
+        coproc_io_h_ax <= "0000000000000000";
+      elsif coproc_io_h_ax_reduce_and = '1' then
+        coproc_io_h_ax <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6903,9 +7315,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_flag_unreachable <= '0';
-      elsif coproc_flag_unreachable_reduce_and = '1' then
-        coproc_flag_unreachable <= coproc_flag_unreachable_next;
+        coproc_io_h_ay <= "0000000000000000";
+      elsif coproc_io_h_ay_reduce_and = '1' then
+        coproc_io_h_ay <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6914,9 +7326,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_gdb_from_trace <= '0';
-      elsif coproc_gdb_from_trace_reduce_bool = '1' then
-        coproc_gdb_from_trace <= coproc_rp_en;
+        coproc_io_h_az <= "0000000000000000";
+      elsif coproc_io_h_az_reduce_and = '1' then
+        coproc_io_h_az <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6925,9 +7337,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_ax <= "0000000000000000";
-      elsif coproc_h_ax_reduce_and = '1' then
-        coproc_h_ax <= bridge_access_data;
+        coproc_io_h_cur1 <= "0000000000000000";
+      elsif coproc_io_h_cur1_reduce_and = '1' then
+        coproc_io_h_cur1 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6936,9 +7348,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_ay <= "0000000000000000";
-      elsif coproc_h_ay_reduce_and = '1' then
-        coproc_h_ay <= bridge_access_data;
+        coproc_io_h_cur2 <= "0000000000000000";
+      elsif coproc_io_h_cur2_reduce_and = '1' then
+        coproc_io_h_cur2 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6947,9 +7359,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_az <= "0000000000000000";
-      elsif coproc_h_az_reduce_and = '1' then
-        coproc_h_az <= bridge_access_data;
+        coproc_io_h_cur3 <= "0000000000000000";
+      elsif coproc_io_h_cur3_reduce_and = '1' then
+        coproc_io_h_cur3 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6958,9 +7370,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur1 <= "0000000000000000";
-      elsif coproc_h_cur1_reduce_and = '1' then
-        coproc_h_cur1 <= bridge_access_data;
+        coproc_io_h_cur4 <= "0000000000000000";
+      elsif coproc_io_h_cur4_reduce_and = '1' then
+        coproc_io_h_cur4 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6969,9 +7381,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur2 <= "0000000000000000";
-      elsif coproc_h_cur2_reduce_and = '1' then
-        coproc_h_cur2 <= bridge_access_data;
+        coproc_io_h_cur5 <= "0000000000000000";
+      elsif coproc_io_h_cur5_reduce_and = '1' then
+        coproc_io_h_cur5 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6980,9 +7392,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur3 <= "0000000000000000";
-      elsif coproc_h_cur3_reduce_and = '1' then
-        coproc_h_cur3 <= bridge_access_data;
+        coproc_io_h_cur6 <= "0000000000000000";
+      elsif coproc_io_h_cur6_reduce_and = '1' then
+        coproc_io_h_cur6 <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -6991,9 +7403,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur4 <= "0000000000000000";
-      elsif coproc_h_cur4_reduce_and = '1' then
-        coproc_h_cur4 <= bridge_access_data;
+        coproc_io_h_nx <= "0000000000000000";
+      elsif coproc_io_h_nx_reduce_and = '1' then
+        coproc_io_h_nx <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7002,9 +7414,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur5 <= "0000000000000000";
-      elsif coproc_h_cur5_reduce_and = '1' then
-        coproc_h_cur5 <= bridge_access_data;
+        coproc_io_h_ny <= "0000000000000000";
+      elsif coproc_io_h_ny_reduce_and = '1' then
+        coproc_io_h_ny <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7013,9 +7425,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_cur6 <= "0000000000000000";
-      elsif coproc_h_cur6_reduce_and = '1' then
-        coproc_h_cur6 <= bridge_access_data;
+        coproc_io_h_nz <= "0000000000000000";
+      elsif coproc_io_h_nz_reduce_and = '1' then
+        coproc_io_h_nz <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7024,9 +7436,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_nx <= "0000000000000000";
-      elsif coproc_h_nx_reduce_and = '1' then
-        coproc_h_nx <= bridge_access_data;
+        coproc_io_h_ox <= "0000000000000000";
+      elsif coproc_io_h_ox_reduce_and = '1' then
+        coproc_io_h_ox <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7035,9 +7447,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_ny <= "0000000000000000";
-      elsif coproc_h_ny_reduce_and = '1' then
-        coproc_h_ny <= bridge_access_data;
+        coproc_io_h_oy <= "0000000000000000";
+      elsif coproc_io_h_oy_reduce_and = '1' then
+        coproc_io_h_oy <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7046,9 +7458,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_nz <= "0000000000000000";
-      elsif coproc_h_nz_reduce_and = '1' then
-        coproc_h_nz <= bridge_access_data;
+        coproc_io_h_oz <= "0000000000000000";
+      elsif coproc_io_h_oz_reduce_and = '1' then
+        coproc_io_h_oz <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7057,9 +7469,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_ox <= "0000000000000000";
-      elsif coproc_h_ox_reduce_and = '1' then
-        coproc_h_ox <= bridge_access_data;
+        coproc_io_h_px <= "0000000000000000";
+      elsif coproc_io_h_px_reduce_and = '1' then
+        coproc_io_h_px <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7068,9 +7480,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_oy <= "0000000000000000";
-      elsif coproc_h_oy_reduce_and = '1' then
-        coproc_h_oy <= bridge_access_data;
+        coproc_io_h_py <= "0000000000000000";
+      elsif coproc_io_h_py_reduce_and = '1' then
+        coproc_io_h_py <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7079,9 +7491,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_oz <= "0000000000000000";
-      elsif coproc_h_oz_reduce_and = '1' then
-        coproc_h_oz <= bridge_access_data;
+        coproc_io_h_pz <= "0000000000000000";
+      elsif coproc_io_h_pz_reduce_and = '1' then
+        coproc_io_h_pz <= bridge_access_data;
       end if;
     end if;
   end process;
@@ -7090,200 +7502,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_h_px <= "0000000000000000";
-      elsif coproc_h_px_reduce_and = '1' then
-        coproc_h_px <= bridge_access_data;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_h_py <= "0000000000000000";
-      elsif coproc_h_py_reduce_and = '1' then
-        coproc_h_py <= bridge_access_data;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_h_pz <= "0000000000000000";
-      elsif coproc_h_pz_reduce_and = '1' then
-        coproc_h_pz <= bridge_access_data;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_irq_enable <= "00";
-      elsif coproc_irq_enable_reduce_and = '1' then
-        coproc_irq_enable <= bridge_access_data(1 downto 0);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf18 <= "0000000000000000";
-      elsif coproc_rf18_reduce_bool = '1' then
-        coproc_rf18 <= coproc_rf18_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf19 <= "0000000000000000";
-      elsif coproc_rf19_and = '1' then
-        coproc_rf19 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf20 <= "0000000000000000";
-      elsif coproc_rf20_and = '1' then
-        coproc_rf20 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf21 <= "0000000000000000";
-      elsif coproc_rf21_and = '1' then
-        coproc_rf21 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf22 <= "0000000000000000";
-      elsif coproc_rf22_and = '1' then
-        coproc_rf22 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf23 <= "0000000000000000";
-      elsif coproc_rf23_reduce_bool = '1' then
-        coproc_rf23 <= coproc_rf23_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf24 <= "0000000000000000";
-      elsif coproc_rf24_and = '1' then
-        coproc_rf24 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf25 <= "0000000000000000";
-      elsif coproc_rf25_and = '1' then
-        coproc_rf25 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf26 <= "0000000000000000";
-      elsif coproc_rf26_and = '1' then
-        coproc_rf26 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf27 <= "0000000000000000";
-      elsif coproc_rf27_and = '1' then
-        coproc_rf27 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf28 <= "0000000000000000";
-      elsif coproc_rf28_and = '1' then
-        coproc_rf28 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf29 <= "0000000000000000";
-      elsif coproc_rf29_and = '1' then
-        coproc_rf29 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf30 <= "0000000000000000";
-      elsif coproc_rf30_and = '1' then
-        coproc_rf30 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_done <= '0';
-        coproc_flag_shoulder_singular <= '0';
-        coproc_flag_wrist_singular <= '0';
+        coproc_cm_local_status_done <= '0';
+        coproc_cm_local_status_shoulder_singular <= '0';
+        coproc_cm_local_status_wrist_singular <= '0';
       elsif t14 = '1' then
-        coproc_done <= coproc_flag_out_of_limits_next;
-        coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
-        coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
+        coproc_cm_local_status_done <= coproc_cm_local_status_out_of_limits_next;
+        coproc_cm_local_status_shoulder_singular <= coproc_cm_local_status_shoulder_singular_next;
+        coproc_cm_local_status_wrist_singular <= coproc_cm_local_status_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -7292,11 +7517,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_err <= '0';
-        coproc_err_code <= "0000000000000000";
+        coproc_cm_local_status_err <= '0';
+        coproc_cm_local_status_err_code <= "0000000000000000";
       elsif t15 = '1' then
-        coproc_err <= coproc_err_next;
-        coproc_err_code <= coproc_err_code_next;
+        coproc_cm_local_status_err <= coproc_cm_local_status_err_next;
+        coproc_cm_local_status_err_code <= unsigned'("000000" & coproc_cm_local_status_err_code_pmux);
       end if;
     end if;
   end process;
@@ -7305,70 +7530,25 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_ax <= "0000000000000000";
-        coproc_v_ay <= "0000000000000000";
-        coproc_v_az <= "0000000000000000";
-        coproc_v_cur1 <= "0000000000000000";
-        coproc_v_cur2 <= "0000000000000000";
-        coproc_v_cur3 <= "0000000000000000";
-        coproc_v_cur4 <= "0000000000000000";
-        coproc_v_cur5 <= "0000000000000000";
-        coproc_v_cur6 <= "0000000000000000";
-        coproc_v_nx <= "0000000000000000";
-        coproc_v_ny <= "0000000000000000";
-        coproc_v_nz <= "0000000000000000";
-        coproc_v_ox <= "0000000000000000";
-        coproc_v_oy <= "0000000000000000";
-        coproc_v_oz <= "0000000000000000";
-        coproc_v_px <= "0000000000000000";
-        coproc_v_py <= "0000000000000000";
-        coproc_v_pz <= "0000000000000000";
+        coproc_cm_local_status_joints_0 <= "0000000000000000";
+        coproc_cm_local_status_joints_1 <= "0000000000000000";
+        coproc_cm_local_status_joints_2 <= "0000000000000000";
+        coproc_cm_local_status_joints_3 <= "0000000000000000";
+        coproc_cm_local_status_joints_4 <= "0000000000000000";
+        coproc_cm_local_status_joints_5 <= "0000000000000000";
+        coproc_cm_local_status_sol_chosen <= "000";
+        coproc_cm_local_status_sol_singular <= "00000000";
+        coproc_cm_local_status_sol_valid <= "00000000";
       elsif t16 = '1' then
-        coproc_v_ax <= coproc_h_ax;
-        coproc_v_ay <= coproc_h_ay;
-        coproc_v_az <= coproc_h_az;
-        coproc_v_cur1 <= coproc_h_cur1;
-        coproc_v_cur2 <= coproc_h_cur2;
-        coproc_v_cur3 <= coproc_h_cur3;
-        coproc_v_cur4 <= coproc_h_cur4;
-        coproc_v_cur5 <= coproc_h_cur5;
-        coproc_v_cur6 <= coproc_h_cur6;
-        coproc_v_nx <= coproc_h_nx;
-        coproc_v_ny <= coproc_h_ny;
-        coproc_v_nz <= coproc_h_nz;
-        coproc_v_ox <= coproc_h_ox;
-        coproc_v_oy <= coproc_h_oy;
-        coproc_v_oz <= coproc_h_oz;
-        coproc_v_px <= coproc_h_px;
-        coproc_v_py <= coproc_h_py;
-        coproc_v_pz <= coproc_h_pz;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_joint_q1 <= "0000000000000000";
-        coproc_joint_q2 <= "0000000000000000";
-        coproc_joint_q3 <= "0000000000000000";
-        coproc_joint_q4 <= "0000000000000000";
-        coproc_joint_q5 <= "0000000000000000";
-        coproc_joint_q6 <= "0000000000000000";
-        coproc_sol_chosen <= "000";
-        coproc_sol_singular <= "00000000";
-        coproc_sol_valid <= "00000000";
-      elsif t17 = '1' then
-        coproc_joint_q1 <= coproc_joint_q1_next;
-        coproc_joint_q2 <= coproc_joint_q2_next;
-        coproc_joint_q3 <= coproc_joint_q3_next;
-        coproc_joint_q4 <= coproc_joint_q4_next;
-        coproc_joint_q5 <= coproc_joint_q5_next;
-        coproc_joint_q6 <= coproc_joint_q6_next;
-        coproc_sol_chosen <= coproc_chosen;
-        coproc_sol_singular <= unsigned'(coproc_rf18(15) & coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) & coproc_rf18(15));
-        coproc_sol_valid <= unsigned'("11111111");
+        coproc_cm_local_status_joints_0 <= coproc_cm_local_status_joints_0_next;
+        coproc_cm_local_status_joints_1 <= coproc_cm_local_status_joints_1_next;
+        coproc_cm_local_status_joints_2 <= coproc_cm_local_status_joints_2_next;
+        coproc_cm_local_status_joints_3 <= coproc_cm_local_status_joints_3_next;
+        coproc_cm_local_status_joints_4 <= coproc_cm_local_status_joints_4_next;
+        coproc_cm_local_status_joints_5 <= coproc_cm_local_status_joints_5_next;
+        coproc_cm_local_status_sol_chosen <= coproc_cm_chooser_index;
+        coproc_cm_local_status_sol_singular <= unsigned'(coproc_cm_local_file_18(15) & coproc_cm_local_file_18(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_18(15) & coproc_cm_local_file_18(15));
+        coproc_cm_local_status_sol_valid <= unsigned'("11111111");
       end if;
     end if;
   end process;
@@ -7389,7 +7569,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t22 = '1' then
+      elsif t21 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -7403,7 +7583,7 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t22 = '1' then
+      elsif t21 = '1' then
         bridge_access_addr <= bridge_req_payload_addr;
         bridge_access_data <= req_payload_data;
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
@@ -7439,10 +7619,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_cordic_z_in_reduce_or = '1' then
-        coproc_cordic_z_in <= "0000000000000000";
+      if coproc_cm_cordic_z_in_reduce_or = '1' then
+        coproc_cm_cordic_z_in <= "0000000000000000";
       else
-        coproc_cordic_z_in <= coproc_cordic_z_in_next;
+        coproc_cm_cordic_z_in <= coproc_cm_cordic_z_in_next;
       end if;
     end if;
   end process;
@@ -7455,74 +7635,36 @@ begin
         bridge_fault <= '0';
         coproc_arith_b_in <= "0000000000000000";
         coproc_arith_c_in <= "0000000000000000";
-        coproc_bus_acked <= '0';
-        coproc_bus_err <= '0';
-        coproc_cordic_x_in <= "0000000000000000";
-        coproc_cordic_y_in <= "0000000000000000";
-        coproc_gdb_reg <= "0000000000000000";
-        coproc_irq_lines_before <= "00";
-        coproc_irq_pending <= "00";
-        coproc_rf0 <= "0000000000000000";
-        coproc_rf1 <= "0000000000000000";
-        coproc_rf2 <= "0000000000000000";
-        coproc_rf3 <= "0000000000000000";
-        coproc_rf4 <= "0000000000000000";
-        coproc_rf5 <= "0000000000000000";
-        coproc_rf6 <= "0000000000000000";
-        coproc_rf7 <= "0000000000000000";
-        coproc_rf8 <= "0000000000000000";
-        coproc_rf9 <= "0000000000000000";
-        coproc_rf10 <= "0000000000000000";
-        coproc_rf11 <= "0000000000000000";
-        coproc_rf12 <= "0000000000000000";
-        coproc_rf13 <= "0000000000000000";
-        coproc_rf14 <= "0000000000000000";
-        coproc_rf15 <= "0000000000000000";
-        coproc_rf16 <= "0000000000000000";
-        coproc_rf17 <= "0000000000000000";
-        coproc_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-        coproc_trace_row <= "00000000";
-        coproc_word(13) <= '0';
-        coproc_word(19 downto 16) <= "0000";
-        coproc_word(25) <= '0';
-        coproc_word(27) <= '0';
+        coproc_cm_cordic_x_in <= "0000000000000000";
+        coproc_cm_cordic_y_in <= "0000000000000000";
+        coproc_cm_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        coproc_cm_word(13) <= '0';
+        coproc_cm_word(19 downto 16) <= "0000";
+        coproc_cm_word(25) <= '0';
+        coproc_cm_word(27) <= '0';
+        coproc_interrupt_lines_before <= "00";
+        coproc_interrupt_regs_pending <= "00";
+        coproc_io_bus_acked <= '0';
+        coproc_io_bus_err <= '0';
+        coproc_io_gdb_reg <= "0000000000000000";
         w_full <= '0';
       else
         aw_full <= aw_full_next;
         bridge_fault <= bridge_fault_next;
         coproc_arith_b_in <= coproc_arith_b_in_next;
         coproc_arith_c_in <= coproc_arith_c_in_next;
-        coproc_bus_acked <= coproc_bus_acked_next;
-        coproc_bus_err <= coproc_bus_err_next;
-        coproc_cordic_x_in <= coproc_cordic_x_in_next;
-        coproc_cordic_y_in <= coproc_cordic_y_in_next;
-        coproc_gdb_reg <= coproc_gdb_reg_next;
-        coproc_irq_lines_before <= unsigned'(coproc_err & coproc_done);
-        coproc_irq_pending <= coproc_irq_pending_next;
-        coproc_rf0 <= coproc_rf0_next;
-        coproc_rf1 <= coproc_rf1_next;
-        coproc_rf2 <= coproc_rf2_next;
-        coproc_rf3 <= coproc_rf3_next;
-        coproc_rf4 <= coproc_rf4_next;
-        coproc_rf5 <= coproc_rf5_next;
-        coproc_rf6 <= coproc_rf6_next;
-        coproc_rf7 <= coproc_rf7_next;
-        coproc_rf8 <= coproc_rf8_next;
-        coproc_rf9 <= coproc_rf9_next;
-        coproc_rf10 <= coproc_rf10_next;
-        coproc_rf11 <= coproc_rf11_next;
-        coproc_rf12 <= coproc_rf12_next;
-        coproc_rf13 <= coproc_rf13_next;
-        coproc_rf14 <= coproc_rf14_next;
-        coproc_rf15 <= coproc_rf15_next;
-        coproc_rf16 <= coproc_rf16_next;
-        coproc_rf17 <= coproc_rf17_next;
-        coproc_rom_word <= coproc_rom_word_next;
-        coproc_trace_row <= coproc_trace_row_next;
-        coproc_word(13) <= coproc_word_mux(13);
-        coproc_word(19 downto 16) <= coproc_word_mux(19 downto 16);
-        coproc_word(25) <= coproc_word_mux(25);
-        coproc_word(27) <= coproc_word_mux(27);
+        coproc_cm_cordic_x_in <= coproc_cm_cordic_x_in_next;
+        coproc_cm_cordic_y_in <= coproc_cm_cordic_y_in_next;
+        coproc_cm_rom_word <= coproc_cm_rom_word_next;
+        coproc_cm_word(13) <= coproc_cm_word_mux(13);
+        coproc_cm_word(19 downto 16) <= coproc_cm_word_mux(19 downto 16);
+        coproc_cm_word(25) <= coproc_cm_word_mux(25);
+        coproc_cm_word(27) <= coproc_cm_word_mux(27);
+        coproc_interrupt_lines_before <= unsigned'(coproc_cm_local_status_err & coproc_cm_local_status_done);
+        coproc_interrupt_regs_pending <= coproc_interrupt_regs_pending_next;
+        coproc_io_bus_acked <= coproc_io_bus_acked_next;
+        coproc_io_bus_err <= coproc_io_bus_err_next;
+        coproc_io_gdb_reg <= coproc_io_gdb_reg_next;
         w_full <= w_full_next;
       end if;
     end if;
@@ -7532,71 +7674,71 @@ begin
   begin
     if rising_edge(clk) then
       if t18 = '1' then
-        coproc_flush <= '0';
-        coproc_word(12 downto 0) <= "0000000000000";
-        coproc_word(15 downto 14) <= "00";
-        coproc_word(24 downto 20) <= "00000";
-        coproc_word(26) <= '0';
-        coproc_word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
+        coproc_arith_sclr <= '0';
+        coproc_cm_word(12 downto 0) <= "0000000000000";
+        coproc_cm_word(15 downto 14) <= "00";
+        coproc_cm_word(24 downto 20) <= "00000";
+        coproc_cm_word(26) <= '0';
+        coproc_cm_word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
       else
-        coproc_flush <= coproc_flush_next;
-        coproc_word(12 downto 0) <= coproc_rom_word(12 downto 0);
-        coproc_word(15 downto 14) <= coproc_rom_word(15 downto 14);
-        coproc_word(24 downto 20) <= coproc_rom_word(24 downto 20);
-        coproc_word(26) <= coproc_rom_word(26);
-        coproc_word(91 downto 28) <= coproc_rom_word(91 downto 28);
+        coproc_arith_sclr <= coproc_arith_sclr_next;
+        coproc_cm_word(12 downto 0) <= coproc_cm_rom_word(12 downto 0);
+        coproc_cm_word(15 downto 14) <= coproc_cm_rom_word(15 downto 14);
+        coproc_cm_word(24 downto 20) <= coproc_cm_rom_word(24 downto 20);
+        coproc_cm_word(26) <= coproc_cm_rom_word(26);
+        coproc_cm_word(91 downto 28) <= coproc_cm_rom_word(91 downto 28);
       end if;
     end if;
   end process;
 
-  -- block RAM coproc_trace_r_out: one write port, one registered read port
+  -- block RAM coproc_io_trace_r_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_0_and = '1' then
-        coproc_trace_r_out(to_integer(coproc_0_add)) <= unsigned(coproc_arith_r_out);
+      if coproc_cm_local_results_r_out_trace_en = '1' then
+        coproc_io_trace_r_out(to_integer(coproc_cm_local_results_r_out_trace_addr)) <= unsigned(coproc_arith_r_out);
       end if;
-      if coproc_rp_en = '1' then
-        coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
+      if coproc_io_rp_en = '1' then
+        coproc_io_0 <= coproc_io_trace_r_out(to_integer(coproc_io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM coproc_trace_x_out: one write port, one registered read port
+  -- block RAM coproc_io_trace_x_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_wp_en = '1' then
-        coproc_trace_x_out(to_integer(coproc_trace_row)) <= unsigned(coproc_cordic_x_out);
+      if coproc_cm_local_results_x_out_trace_en = '1' then
+        coproc_io_trace_x_out(to_integer(coproc_cm_local_results_x_out_trace_addr)) <= unsigned(coproc_cordic_x_out);
       end if;
-      if coproc_rp_en = '1' then
-        coproc_1 <= coproc_trace_x_out(to_integer(coproc_rp_addr));
+      if coproc_io_rp_en = '1' then
+        coproc_io_1 <= coproc_io_trace_x_out(to_integer(coproc_io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM coproc_trace_y_out: one write port, one registered read port
+  -- block RAM coproc_io_trace_y_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_2_and = '1' then
-        coproc_trace_y_out(to_integer(coproc_2_add)) <= unsigned(coproc_cordic_y_out);
+      if coproc_cm_local_results_y_out_trace_en = '1' then
+        coproc_io_trace_y_out(to_integer(coproc_cm_local_results_y_out_trace_addr)) <= unsigned(coproc_cordic_y_out);
       end if;
-      if coproc_rp_en = '1' then
-        coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
+      if coproc_io_rp_en = '1' then
+        coproc_io_2 <= coproc_io_trace_y_out(to_integer(coproc_io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM coproc_trace_z_out: one write port, one registered read port
+  -- block RAM coproc_io_trace_z_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_3_and = '1' then
-        coproc_trace_z_out(to_integer(coproc_3_add)) <= unsigned(coproc_cordic_z_out);
+      if coproc_cm_local_results_z_out_trace_en = '1' then
+        coproc_io_trace_z_out(to_integer(coproc_cm_local_results_z_out_trace_addr)) <= unsigned(coproc_cordic_z_out);
       end if;
-      if coproc_rp_en = '1' then
-        coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));
+      if coproc_io_rp_en = '1' then
+        coproc_io_3 <= coproc_io_trace_z_out(to_integer(coproc_io_rp_addr));
       end if;
     end if;
   end process;

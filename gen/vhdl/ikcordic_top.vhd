@@ -10,14 +10,14 @@ entity ikcordic_top_arith is
   port (
     rst : in std_logic;
     nd : in std_logic;
+    r_out : out signed(15 downto 0);
+    err : out std_logic;
+    rdy : out std_logic;
     op : in unsigned(3 downto 0);
     a_in : in signed(15 downto 0);
     b_in : in signed(15 downto 0);
     c_in : in signed(15 downto 0);
     sclr : in std_logic;
-    r_out : out signed(15 downto 0);
-    err : out std_logic;
-    rdy : out std_logic;
     clk : in std_logic
   );
 end entity ikcordic_top_arith;
@@ -352,17 +352,17 @@ entity ikcordic_top_cordic is
   port (
     rst : in std_logic;
     nd : in std_logic;
+    rdy : out std_logic;
+    err : out std_logic;
+    x_out : out signed(15 downto 0);
+    y_out : out signed(15 downto 0);
+    z_out : out signed(15 downto 0);
     mode : in std_logic;
     ori : in std_logic;
     x_in : in signed(15 downto 0);
     y_in : in signed(15 downto 0);
     z_in : in signed(15 downto 0);
     sclr : in std_logic;
-    rdy : out std_logic;
-    err : out std_logic;
-    x_out : out signed(15 downto 0);
-    y_out : out signed(15 downto 0);
-    z_out : out signed(15 downto 0);
     clk : in std_logic
   );
 end entity ikcordic_top_cordic;
@@ -1530,21 +1530,21 @@ architecture rtl of ikcordic_top_cordic is
   signal t148 : std_logic;
   signal t149 : std_logic;
   signal t150 : std_logic;
-  signal t151 : std_logic;
-  signal t152 : unsigned(15 downto 0);
-  signal t153 : unsigned(1 downto 0);
-  signal t154 : unsigned(16 downto 0);
-  signal t155 : unsigned(16 downto 0);
-  signal t156 : std_logic;
-  signal t157 : unsigned(5 downto 0);
-  signal t158 : unsigned(3 downto 0);
+  signal t151 : unsigned(5 downto 0);
+  signal t152 : unsigned(3 downto 0);
+  signal t153 : std_logic;
+  signal t154 : unsigned(15 downto 0);
+  signal t155 : unsigned(1 downto 0);
+  signal t156 : unsigned(16 downto 0);
+  signal t157 : unsigned(16 downto 0);
+  signal t158 : std_logic;
   signal t159 : std_logic;
   signal t160 : std_logic;
   signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
   signal t164 : std_logic;
-  signal t165 : unsigned(15 downto 0);
+  signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
   signal t168 : std_logic;
@@ -1557,7 +1557,7 @@ architecture rtl of ikcordic_top_cordic is
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
-  signal t178 : std_logic;
+  signal t178 : unsigned(15 downto 0);
   signal t179 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -1584,12 +1584,12 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t96 <= not pre_err;
-  msr_cv <= msr_cv_and and t96;
-  msr_hv <= msr_hv_and and t96;
-  t32 <= msr_hv and msr_u_smaller;
-  msr_x_next <= pre_y when t32 = '1' else pre_x;
-  msr_y_next <= pre_x when t32 = '1' else pre_y;
+  t108 <= not pre_err;
+  msr_cv <= msr_cv_and and t108;
+  msr_hv <= msr_hv_and and t108;
+  t9 <= msr_hv and msr_u_smaller;
+  msr_x_next <= pre_y when t9 = '1' else pre_x;
+  msr_y_next <= pre_x when t9 = '1' else pre_y;
   t110 <= pre_x(8) or pre_x(9);
   t113 <= pre_x(12) or pre_x(13);
   t115 <= pre_x(14) or pre_x(15);
@@ -1922,73 +1922,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t158 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t158;
-  t166 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t97 <= not t166;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t97) = unsigned'("000001") else '0';
+  t152 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t152;
+  t179 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t109 <= not t179;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t109) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2025,69 +2025,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t97) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t109) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2126,8 +2126,8 @@ begin
       unsigned'("1110");
   msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
   msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
-  t157 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
-  msr_m_mux <= t157(3 downto 0) when msr_hv = '1' else t158;
+  t151 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  msr_m_mux <= t151(3 downto 0) when msr_hv = '1' else t152;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2192,31 +2192,31 @@ begin
         scl_x & "0000");
   s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
   s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
-  t35 <= s00_pos and s00_act;
-  s00_z_mux_3 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  t12 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t12 = '1' else unsigned'("00");
   s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
-  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t35)), 24));
-  t98 <= not s00_pos;
-  t34 <= t98 and s00_act;
-  s00_y_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
+  t86 <= not s00_pos;
+  t11 <= t86 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
-  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t34);
-  t167 <= s00_pos xor scl_mode;
-  t33 <= t167 and s00_act;
-  s00_x_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
+  t159 <= s00_pos xor scl_mode;
+  t10 <= t159 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
-  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t33);
+  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t10);
 
   -- ==== s01 ====
   s01_act <= not s00_err;
@@ -2230,27 +2230,27 @@ begin
         s00_x(22) & s00_x(22 downto 2));
   s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
   s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
-  t38 <= s01_pos and s01_act;
-  s01_z_mux_3 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  t15 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
   s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
-  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t38)), 24));
-  t99 <= not s01_pos;
-  t37 <= t99 and s01_act;
-  s01_y_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
-  s01_y_xor <= s01_y_and xor t37;
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
+  t87 <= not s01_pos;
+  t14 <= t87 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t168 <= s01_pos xor s00_mode;
-  t36 <= t168 and s01_act;
-  s01_x_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
-  s01_x_xor <= s01_x_and xor t36;
+  t160 <= s01_pos xor s00_mode;
+  t13 <= t160 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2270,27 +2270,27 @@ begin
         s01_x(22) & s01_x(22) & s01_x(22 downto 3));
   s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
   s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
-  t41 <= s02_pos and s02_act;
-  s02_z_mux_3 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  t18 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
   s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
-  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t41)), 24));
-  t100 <= not s02_pos;
-  t40 <= t100 and s02_act;
-  s02_y_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
-  s02_y_xor <= s02_y_and xor t40;
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
+  t88 <= not s02_pos;
+  t17 <= t88 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t169 <= s02_pos xor s01_mode;
-  t39 <= t169 and s02_act;
-  s02_x_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
-  s02_x_xor <= s02_x_and xor t39;
+  t161 <= s02_pos xor s01_mode;
+  t16 <= t161 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2310,27 +2310,27 @@ begin
         s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
   s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
   s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
-  t44 <= s03_pos and s03_act;
-  s03_z_mux_3 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  t21 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
   s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
-  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t44)), 24));
-  t101 <= not s03_pos;
-  t43 <= t101 and s03_act;
-  s03_y_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
-  s03_y_xor <= s03_y_and xor t43;
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
+  t89 <= not s03_pos;
+  t20 <= t89 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t170 <= s03_pos xor s02_mode;
-  t42 <= t170 and s03_act;
-  s03_x_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
-  s03_x_xor <= s03_x_and xor t42;
+  t162 <= s03_pos xor s02_mode;
+  t19 <= t162 and s03_act;
+  s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2351,27 +2351,27 @@ begin
         s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
   s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
   s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
-  t47 <= s04_pos and s04_act;
-  s04_z_mux_3 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  t24 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
   s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
-  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t47)), 24));
-  t102 <= not s04_pos;
-  t46 <= t102 and s04_act;
-  s04_y_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
-  s04_y_xor <= s04_y_and xor t46;
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
+  t90 <= not s04_pos;
+  t23 <= t90 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t171 <= s04_pos xor s03_mode;
-  t45 <= t171 and s04_act;
-  s04_x_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
-  s04_x_xor <= s04_x_and xor t45;
+  t163 <= s04_pos xor s03_mode;
+  t22 <= t163 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2391,27 +2391,27 @@ begin
         s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
   s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
   s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
-  t50 <= s05_pos and s05_act;
-  s05_z_mux_3 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  t27 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
   s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
-  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t50)), 24));
-  t103 <= not s05_pos;
-  t49 <= t103 and s05_act;
-  s05_y_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
-  s05_y_xor <= s05_y_and xor t49;
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
+  t91 <= not s05_pos;
+  t26 <= t91 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t172 <= s05_pos xor s04_mode;
-  t48 <= t172 and s05_act;
-  s05_x_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
-  s05_x_xor <= s05_x_and xor t48;
+  t164 <= s05_pos xor s04_mode;
+  t25 <= t164 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2430,26 +2430,26 @@ begin
   s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
         s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
   s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
-  t53 <= s06_pos and s06_act;
-  s06_z_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  t30 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
   s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
-  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t53)), 24));
-  t104 <= not s06_pos;
-  t52 <= t104 and s06_act;
-  s06_y_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
-  s06_y_xor <= s06_y_and xor t52;
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
+  t92 <= not s06_pos;
+  t29 <= t92 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t173 <= s06_pos xor s05_mode;
-  t51 <= t173 and s06_act;
-  s06_x_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
-  s06_x_xor <= s06_x_and xor t51;
+  t165 <= s06_pos xor s05_mode;
+  t28 <= t165 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2468,26 +2468,26 @@ begin
   s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
         s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
   s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
-  t56 <= s07_pos and s07_act;
-  s07_z_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  t33 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
   s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
-  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t56)), 24));
-  t105 <= not s07_pos;
-  t55 <= t105 and s07_act;
-  s07_y_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
-  s07_y_xor <= s07_y_and xor t55;
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
+  t93 <= not s07_pos;
+  t32 <= t93 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t174 <= s07_pos xor s06_mode;
-  t54 <= t174 and s07_act;
-  s07_x_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
-  s07_x_xor <= s07_x_and xor t54;
+  t166 <= s07_pos xor s06_mode;
+  t31 <= t166 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2508,26 +2508,26 @@ begin
         s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
         s07_x(22 downto 8));
   s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
-  t59 <= s08_pos and s08_act;
-  s08_z_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  t36 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
   s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
-  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t59)), 24));
-  t106 <= not s08_pos;
-  t58 <= t106 and s08_act;
-  s08_y_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
-  s08_y_xor <= s08_y_and xor t58;
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
+  t94 <= not s08_pos;
+  t35 <= t94 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t35;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t175 <= s08_pos xor s07_mode;
-  t57 <= t175 and s08_act;
-  s08_x_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
-  s08_x_xor <= s08_x_and xor t57;
+  t167 <= s08_pos xor s07_mode;
+  t34 <= t167 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2548,26 +2548,26 @@ begin
         s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
         s08_x(22) & s08_x(22 downto 9));
   s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
-  t62 <= s09_pos and s09_act;
-  s09_z_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  t39 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
   s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
-  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t62)), 24));
-  t107 <= not s09_pos;
-  t61 <= t107 and s09_act;
-  s09_y_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
-  s09_y_xor <= s09_y_and xor t61;
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
+  t95 <= not s09_pos;
+  t38 <= t95 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t176 <= s09_pos xor s08_mode;
-  t60 <= t176 and s09_act;
-  s09_x_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
-  s09_x_xor <= s09_x_and xor t60;
+  t168 <= s09_pos xor s08_mode;
+  t37 <= t168 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2588,25 +2588,25 @@ begin
         s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
         s09_x(22) & s09_x(22) & s09_x(22 downto 10));
   s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
-  t65 <= s10_pos and s10_act;
-  s10_z_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  t42 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
-  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t65)), 24));
-  t108 <= not s10_pos;
-  t64 <= t108 and s10_act;
-  s10_y_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
-  s10_y_xor <= s10_y_and xor t64;
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
+  t96 <= not s10_pos;
+  t41 <= t96 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t177 <= s10_pos xor s09_mode;
-  t63 <= t177 and s10_act;
-  s10_x_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
-  s10_x_xor <= s10_x_and xor t63;
+  t169 <= s10_pos xor s09_mode;
+  t40 <= t169 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2627,25 +2627,25 @@ begin
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
   s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
-  t68 <= s11_pos and s11_act;
-  s11_z_mux_2 <= unsigned'("11") when t68 = '1' else unsigned'("00");
+  t45 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
-  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t68)), 24));
-  t109 <= not s11_pos;
-  t67 <= t109 and s11_act;
-  s11_y_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  s11_y_xor <= s11_y_and xor t67;
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
+  t97 <= not s11_pos;
+  t44 <= t97 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t178 <= s11_pos xor s10_mode;
-  t66 <= t178 and s11_act;
-  s11_x_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
-  s11_x_xor <= s11_x_and xor t66;
+  t170 <= s11_pos xor s10_mode;
+  t43 <= t170 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2666,25 +2666,25 @@ begin
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
   s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
-  t10 <= s12_pos and s12_act;
-  s12_z_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
+  t48 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
-  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t10)), 24));
-  t86 <= not s12_pos;
-  t9 <= t86 and s12_act;
-  s12_y_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
-  s12_y_xor <= s12_y_and xor t9;
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
+  t98 <= not s12_pos;
+  t47 <= t98 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t179 <= s12_pos xor s11_mode;
-  t69 <= t179 and s12_act;
-  s12_x_mux_2 <= unsigned'("11") when t69 = '1' else unsigned'("00");
-  s12_x_xor <= s12_x_and xor t69;
+  t171 <= s12_pos xor s11_mode;
+  t46 <= t171 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2705,25 +2705,25 @@ begin
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
   s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
-  t13 <= s13_pos and s13_act;
-  s13_z_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  t51 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
-  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t13)), 24));
-  t87 <= not s13_pos;
-  t12 <= t87 and s13_act;
-  s13_y_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
-  s13_y_xor <= s13_y_and xor t12;
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
+  t99 <= not s13_pos;
+  t50 <= t99 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t159 <= s13_pos xor s12_mode;
-  t11 <= t159 and s13_act;
-  s13_x_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
-  s13_x_xor <= s13_x_and xor t11;
+  t172 <= s13_pos xor s12_mode;
+  t49 <= t172 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2746,25 +2746,25 @@ begin
         s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
   s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
   s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
-  t16 <= s14_pos and s14_act;
-  s14_z_mux_3 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  t54 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t54 = '1' else unsigned'("00");
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
-  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t16)), 24));
-  t88 <= not s14_pos;
-  t15 <= t88 and s14_act;
-  s14_y_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
-  s14_y_xor <= s14_y_and xor t15;
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
+  t100 <= not s14_pos;
+  t53 <= t100 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t160 <= s14_pos xor s13_mode;
-  t14 <= t160 and s14_act;
-  s14_x_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
-  s14_x_xor <= s14_x_and xor t14;
+  t173 <= s14_pos xor s13_mode;
+  t52 <= t173 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2787,25 +2787,25 @@ begin
         s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
         s14_x(22 downto 14));
   s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
-  t19 <= s15_pos and s15_act;
-  s15_z_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  t57 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
-  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t19)), 24));
-  t89 <= not s15_pos;
-  t18 <= t89 and s15_act;
-  s15_y_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
-  s15_y_xor <= s15_y_and xor t18;
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
+  t101 <= not s15_pos;
+  t56 <= t101 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t161 <= s15_pos xor s14_mode;
-  t17 <= t161 and s15_act;
-  s15_x_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
-  s15_x_xor <= s15_x_and xor t17;
+  t174 <= s15_pos xor s14_mode;
+  t55 <= t174 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2828,24 +2828,24 @@ begin
         s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
         s15_x(22 downto 15));
   s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
-  t22 <= s16_pos and s16_act;
-  s16_z_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  t60 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
-  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t22)), 24));
-  t90 <= not s16_pos;
-  t21 <= t90 and s16_act;
-  s16_y_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
-  s16_y_xor <= s16_y_and xor t21;
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
+  t102 <= not s16_pos;
+  t59 <= t102 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t162 <= s16_pos xor s15_mode;
-  t20 <= t162 and s16_act;
-  s16_x_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
-  s16_x_xor <= s16_x_and xor t20;
+  t175 <= s16_pos xor s15_mode;
+  t58 <= t175 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2868,24 +2868,24 @@ begin
         s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
         s16_x(22) & s16_x(22 downto 16));
   s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
-  t25 <= s17_pos and s17_act;
-  s17_z_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
+  t63 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
-  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t25)), 24));
-  t91 <= not s17_pos;
-  t24 <= t91 and s17_act;
-  s17_y_mux_2 <= unsigned'("11") when t24 = '1' else unsigned'("00");
-  s17_y_xor <= s17_y_and xor t24;
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
+  t103 <= not s17_pos;
+  t62 <= t103 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t163 <= s17_pos xor s16_mode;
-  t23 <= t163 and s17_act;
-  s17_x_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
-  s17_x_xor <= s17_x_and xor t23;
+  t176 <= s17_pos xor s16_mode;
+  t61 <= t176 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2908,24 +2908,24 @@ begin
         s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
         s17_x(22) & s17_x(22) & s17_x(22 downto 17));
   s18_z_mux <= '0' when s17_err = '1' else '1';
-  t28 <= s18_pos and s18_act;
-  s18_z_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
+  t66 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
-  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t28)), 24));
-  t92 <= not s18_pos;
-  t27 <= t92 and s18_act;
-  s18_y_mux_2 <= unsigned'("11") when t27 = '1' else unsigned'("00");
-  s18_y_xor <= s18_y_and xor t27;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
+  t104 <= not s18_pos;
+  t65 <= t104 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t164 <= s18_pos xor s17_mode;
-  t26 <= t164 and s18_act;
-  s18_x_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
-  s18_x_xor <= s18_x_and xor t26;
+  t177 <= s18_pos xor s17_mode;
+  t64 <= t177 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3056,12 +3056,12 @@ begin
   pre_qb_not <= not in_z(15);
   pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
   pre_xr_mux <= unsigned'(in_x(15) & in_x) when in_mode = '1' else pre_nx;
-  t93 <= not in_ori;
-  t30 <= in_mode and t93;
-  t94 <= not in_mode;
-  t29 <= t94 and pre_qb;
-  t95 <= not pre_qb;
-  t31 <= t94 and t95;
+  t105 <= not in_ori;
+  t68 <= in_mode and t105;
+  t106 <= not in_mode;
+  t67 <= t106 and pre_qb;
+  t107 <= not pre_qb;
+  t69 <= t106 and t107;
   t148 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("11") else '0';
   t149 <= '1' when unsigned'(in_mode & pre_qb) = unsigned'("10") else '0';
   t70 <= '1' when unsigned'(t149 & t148) /= 0 else '0';
@@ -3070,32 +3070,32 @@ begin
       unsigned'("00000000000000000000000") when t70 = '1' else
       unsigned'("00001001011011001011111");
   pre_zr_add_2 <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zr_pmux;
-  t151 <= in_ori when in_mode = '1' else '0';
-  pre_yr_mux <= unsigned'("11") when t151 = '1' else unsigned'("00");
+  t153 <= in_ori when in_mode = '1' else '0';
+  pre_yr_mux <= unsigned'("11") when t153 = '1' else unsigned'("00");
   pre_yr_xor <= in_y xor unsigned'(pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) &
         pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux(1) & pre_yr_mux);
-  t152 <= unsigned'("0000000000000000") when t30 = '1' else in_y;
-  t153 <= unsigned'("11") when t29 = '1' else unsigned'("00");
-  t154 <= pre_nx when t31 = '1' else unsigned'(in_x(15) & in_x);
-  t155 <= unsigned'("00000000000000000") when t30 = '1' else t154;
-  pre_yr_add <= unsigned(resize(signed(unsigned'(t155 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t151)), 19));
-  t156 <= in_ori when in_mode = '1' else '1';
-  pre_yr_mux_2 <= unsigned'("11") when t156 = '1' else unsigned'("00");
+  t154 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
+  t155 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  t156 <= pre_nx when t69 = '1' else unsigned'(in_x(15) & in_x);
+  t157 <= unsigned'("00000000000000000") when t68 = '1' else t156;
+  pre_yr_add <= unsigned(resize(signed(unsigned'(t157 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor & t153)), 19));
+  t158 <= in_ori when in_mode = '1' else '1';
+  pre_yr_mux_2 <= unsigned'("11") when t158 = '1' else unsigned'("00");
   pre_yr_xor_2 <= in_y xor unsigned'(pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) & pre_yr_mux_2(1) &
         pre_yr_mux_2(1) & pre_yr_mux_2);
-  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t155 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t156)), 19));
+  pre_yr_add_2 <= unsigned(resize(signed(unsigned'(t157 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_yr_xor_2 & t158)), 19));
   pre_yr <= pre_yr_add_2(18 downto 1) when pre_qa = '1' else pre_yr_add(18 downto 1);
-  t165 <= t152 xor unsigned'(t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) &
-        t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153(1) & t153);
+  t178 <= t154 xor unsigned'(t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) &
+        t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155(1) & t155);
   pre_xr_add <= unsigned(resize(signed(unsigned'(in_x &
-        "1")), 18)) + unsigned(resize(signed(unsigned'(t165 & t29)), 18));
+        "1")), 18)) + unsigned(resize(signed(unsigned'(t178 & t67)), 18));
   pre_xr_add_2 <= unsigned(resize(signed(unsigned'(pre_xr_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(t165 & t29)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(t178 & t67)), 19));
   pre_xr <= pre_xr_add_2(18 downto 1) when pre_qa = '1' else unsigned'(pre_xr_add(17) &
         pre_xr_add(17 downto 1));
   pre_zr_add <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + zck;
@@ -3560,7 +3560,7 @@ begin
         msr_m(5 downto 4) <= "00";
       else
         msr_j <= msr_j_next;
-        msr_m(5 downto 4) <= t157(5 downto 4);
+        msr_m(5 downto 4) <= t151(5 downto 4);
       end if;
     end if;
   end process;
@@ -3592,14 +3592,14 @@ entity ikcordic_top is
 end entity ikcordic_top;
 
 architecture rtl of ikcordic_top is
-  type trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal trace_r_out : trace_r_out_t := (others => (others => '0'));
-  type trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal trace_x_out : trace_x_out_t := (others => (others => '0'));
-  type trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal trace_y_out : trace_y_out_t := (others => (others => '0'));
-  type trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
-  signal trace_z_out : trace_z_out_t := (others => (others => '0'));
+  type io_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal io_trace_r_out : io_trace_r_out_t := (others => (others => '0'));
+  type io_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal io_trace_x_out : io_trace_x_out_t := (others => (others => '0'));
+  type io_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal io_trace_y_out : io_trace_y_out_t := (others => (others => '0'));
+  type io_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal io_trace_z_out : io_trace_z_out_t := (others => (others => '0'));
   signal a_in : unsigned(15 downto 0) := "0000000000000000";
   signal a_in_mux : unsigned(15 downto 0);
   signal a_in_mux_2 : unsigned(13 downto 0);
@@ -3635,7 +3635,7 @@ architecture rtl of ikcordic_top is
   signal a_in_reduce_or : std_logic;
   signal arith_b_in : unsigned(15 downto 0) := "0000000000000000";
   signal arith_b_in_mux : unsigned(2 downto 0);
-  signal arith_b_in_mux_2 : unsigned(2 downto 0);
+  signal arith_b_in_mux_2 : unsigned(15 downto 0);
   signal arith_b_in_mux_3 : unsigned(15 downto 0);
   signal arith_b_in_mux_4 : unsigned(15 downto 0);
   signal arith_b_in_mux_5 : unsigned(15 downto 0);
@@ -3676,646 +3676,723 @@ architecture rtl of ikcordic_top is
   signal arith_c_in_mux_13 : unsigned(15 downto 0);
   signal arith_c_in_next : unsigned(15 downto 0);
   signal arith_nd : std_logic;
-  signal bmax0 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax0_and : std_logic;
-  signal bmax0_and_2 : std_logic;
-  signal bmax0_gt : std_logic;
-  signal bmax1 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax1_and : std_logic;
-  signal bmax1_and_2 : std_logic;
-  signal bmax1_gt : std_logic;
-  signal bmax2 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax2_and : std_logic;
-  signal bmax2_and_2 : std_logic;
-  signal bmax2_gt : std_logic;
-  signal bmax3 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax3_and : std_logic;
-  signal bmax3_and_2 : std_logic;
-  signal bmax3_gt : std_logic;
-  signal bmax4 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax4_and : std_logic;
-  signal bmax4_and_2 : std_logic;
-  signal bmax4_gt : std_logic;
-  signal bmax5 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax5_and : std_logic;
-  signal bmax5_and_2 : std_logic;
-  signal bmax5_gt : std_logic;
-  signal bmax6 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax6_and : std_logic;
-  signal bmax6_and_2 : std_logic;
-  signal bmax6_gt : std_logic;
-  signal bmax7 : unsigned(15 downto 0) := "0000000000000000";
-  signal bmax7_and : std_logic;
-  signal bmax7_and_2 : std_logic;
-  signal bmax7_gt : std_logic;
-  signal bus_acked : std_logic := '0';
-  signal bus_acked_next : std_logic;
-  signal bus_err : std_logic := '0';
-  signal bus_err_and : std_logic;
-  signal bus_err_mux : std_logic;
-  signal bus_err_mux_2 : std_logic;
-  signal bus_err_next : std_logic;
-  signal bus_err_pmux : std_logic;
-  signal bus_err_reduce_or : std_logic;
-  signal bus_first : std_logic;
-  signal bus_first_not : std_logic;
-  signal busy : std_logic := '0';
-  signal busy_next : std_logic;
-  signal busy_reduce_and : std_logic;
-  signal choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
-  signal choose0_d0_mux : unsigned(15 downto 0);
-  signal choose0_d0_mux_2 : unsigned(15 downto 0);
-  signal choose0_d0_next : unsigned(15 downto 0);
-  signal choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
-  signal choose0_d1_mux : unsigned(15 downto 0);
-  signal choose0_d1_mux_2 : unsigned(15 downto 0);
-  signal choose0_d1_next : unsigned(15 downto 0);
-  signal choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
-  signal choose0_d2_mux : unsigned(15 downto 0);
-  signal choose0_d2_mux_2 : unsigned(15 downto 0);
-  signal choose0_d2_next : unsigned(15 downto 0);
-  signal choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
-  signal choose0_d3_mux : unsigned(15 downto 0);
-  signal choose0_d3_mux_2 : unsigned(15 downto 0);
-  signal choose0_d3_next : unsigned(15 downto 0);
-  signal choose0_f0 : std_logic := '0';
-  signal choose0_i0 : unsigned(2 downto 0) := "000";
-  signal choose0_i0_mux : std_logic;
-  signal choose0_i1 : unsigned(2 downto 0) := "000";
-  signal choose0_i1_mux : unsigned(1 downto 0);
-  signal choose0_i1_mux_2 : unsigned(1 downto 0);
-  signal choose0_i1_or : unsigned(1 downto 0);
-  signal choose0_i2 : unsigned(2 downto 0) := "000";
-  signal choose0_i2_mux : unsigned(2 downto 0);
-  signal choose0_i2_mux_2 : unsigned(2 downto 0);
-  signal choose0_i2_next : unsigned(2 downto 0);
-  signal choose0_i3 : unsigned(2 downto 0) := "000";
-  signal choose0_i3_mux : unsigned(2 downto 0);
-  signal choose0_i3_mux_2 : unsigned(2 downto 0);
-  signal choose0_i3_next : unsigned(2 downto 0);
-  signal choose_step : std_logic;
-  signal choose_win0 : std_logic;
-  signal choose_win1 : std_logic;
-  signal choose_win2 : std_logic;
-  signal choose_win2_le : std_logic;
-  signal choose_win2_lt : std_logic;
-  signal choose_win2_lt_2 : std_logic;
-  signal choose_win2_or : std_logic;
-  signal choose_win2_or_2 : std_logic;
-  signal choose_win2_or_3 : std_logic;
-  signal choose_win2_reduce_and : std_logic;
-  signal choose_win3 : std_logic;
-  signal choose_win3_lt : std_logic;
-  signal choose_win3_lt_2 : std_logic;
-  signal choose_win3_lt_3 : std_logic;
-  signal choose_win3_or : std_logic;
-  signal choose_win3_or_2 : std_logic;
-  signal choose_win3_or_3 : std_logic;
-  signal choose_win3_reduce_and : std_logic;
-  signal chosen : unsigned(2 downto 0) := "000";
-  signal chosen_and : std_logic;
-  signal chosen_and_2 : std_logic;
-  signal chosen_le : std_logic;
-  signal chosen_le_2 : std_logic;
-  signal chosen_le_3 : std_logic;
-  signal chosen_le_4 : std_logic;
-  signal chosen_le_5 : std_logic;
-  signal chosen_lt : std_logic;
-  signal chosen_mux : unsigned(2 downto 0);
-  signal chosen_mux_2 : unsigned(2 downto 0);
-  signal chosen_mux_3 : unsigned(2 downto 0);
-  signal chosen_mux_4 : unsigned(2 downto 0);
-  signal chosen_next : unsigned(2 downto 0);
-  signal chosen_or : unsigned(2 downto 0);
-  signal chosen_or_2 : unsigned(2 downto 0);
-  signal chosen_or_3 : std_logic;
-  signal chosen_or_4 : std_logic;
-  signal chosen_or_5 : std_logic;
-  signal chosen_or_6 : std_logic;
-  signal chosen_or_7 : std_logic;
-  signal chosen_or_8 : std_logic;
-  signal chosen_reduce_and : std_logic;
-  signal chosen_reduce_and_2 : std_logic;
-  signal cm_run : std_logic;
-  signal cm_starting : std_logic;
-  signal cm_state : unsigned(2 downto 0) := "000";
-  signal cm_state_eq : std_logic;
-  signal cm_state_mux : unsigned(1 downto 0);
-  signal cm_state_mux_2 : unsigned(1 downto 0);
-  signal cm_state_ne : std_logic;
-  signal cm_state_next : unsigned(2 downto 0);
-  signal cm_state_reduce_and : std_logic;
-  signal cm_state_reduce_bool : std_logic;
+  signal arith_sclr : std_logic := '0';
+  signal arith_sclr_next : std_logic;
+  signal bus_gdb_r : unsigned(15 downto 0);
+  signal bus_gdb_r_or : unsigned(15 downto 0);
+  signal bus_gdb_r_or_2 : unsigned(15 downto 0);
+  signal bus_gdb_r_or_3 : unsigned(15 downto 0);
+  signal bus_hold : std_logic;
+  signal bus_hold_not : std_logic;
+  signal cm_any : std_logic := '0';
+  signal cm_chooser_bmax0 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax0_and : std_logic;
+  signal cm_chooser_bmax0_and_2 : std_logic;
+  signal cm_chooser_bmax0_gt : std_logic;
+  signal cm_chooser_bmax1 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax1_and : std_logic;
+  signal cm_chooser_bmax1_and_2 : std_logic;
+  signal cm_chooser_bmax1_gt : std_logic;
+  signal cm_chooser_bmax2 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax2_and : std_logic;
+  signal cm_chooser_bmax2_and_2 : std_logic;
+  signal cm_chooser_bmax2_gt : std_logic;
+  signal cm_chooser_bmax3 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax3_and : std_logic;
+  signal cm_chooser_bmax3_and_2 : std_logic;
+  signal cm_chooser_bmax3_gt : std_logic;
+  signal cm_chooser_bmax4 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax4_and : std_logic;
+  signal cm_chooser_bmax4_and_2 : std_logic;
+  signal cm_chooser_bmax4_gt : std_logic;
+  signal cm_chooser_bmax5 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax5_and : std_logic;
+  signal cm_chooser_bmax5_and_2 : std_logic;
+  signal cm_chooser_bmax5_gt : std_logic;
+  signal cm_chooser_bmax6 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax6_and : std_logic;
+  signal cm_chooser_bmax6_and_2 : std_logic;
+  signal cm_chooser_bmax6_gt : std_logic;
+  signal cm_chooser_bmax7 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_bmax7_and : std_logic;
+  signal cm_chooser_bmax7_and_2 : std_logic;
+  signal cm_chooser_bmax7_gt : std_logic;
+  signal cm_chooser_choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_choose0_d0_mux : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d0_mux_2 : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d0_next : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_choose0_d1_mux : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d1_mux_2 : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d1_next : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_choose0_d2_mux : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d2_mux_2 : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d2_next : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_chooser_choose0_d3_mux : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d3_mux_2 : unsigned(15 downto 0);
+  signal cm_chooser_choose0_d3_next : unsigned(15 downto 0);
+  signal cm_chooser_choose0_f0 : std_logic := '0';
+  signal cm_chooser_choose0_i0 : unsigned(2 downto 0) := "000";
+  signal cm_chooser_choose0_i0_mux : std_logic;
+  signal cm_chooser_choose0_i1 : unsigned(2 downto 0) := "000";
+  signal cm_chooser_choose0_i1_mux : unsigned(1 downto 0);
+  signal cm_chooser_choose0_i1_mux_2 : unsigned(1 downto 0);
+  signal cm_chooser_choose0_i1_or : unsigned(1 downto 0);
+  signal cm_chooser_choose0_i2 : unsigned(2 downto 0) := "000";
+  signal cm_chooser_choose0_i2_mux : unsigned(2 downto 0);
+  signal cm_chooser_choose0_i2_mux_2 : unsigned(2 downto 0);
+  signal cm_chooser_choose0_i2_next : unsigned(2 downto 0);
+  signal cm_chooser_choose0_i3 : unsigned(2 downto 0) := "000";
+  signal cm_chooser_choose0_i3_mux : unsigned(2 downto 0);
+  signal cm_chooser_choose0_i3_mux_2 : unsigned(2 downto 0);
+  signal cm_chooser_choose0_i3_next : unsigned(2 downto 0);
+  signal cm_chooser_choose_win0 : std_logic;
+  signal cm_chooser_choose_win1 : std_logic;
+  signal cm_chooser_choose_win2 : std_logic;
+  signal cm_chooser_choose_win2_le : std_logic;
+  signal cm_chooser_choose_win2_lt : std_logic;
+  signal cm_chooser_choose_win2_lt_2 : std_logic;
+  signal cm_chooser_choose_win2_or : std_logic;
+  signal cm_chooser_choose_win2_or_2 : std_logic;
+  signal cm_chooser_choose_win2_or_3 : std_logic;
+  signal cm_chooser_choose_win2_reduce_and : std_logic;
+  signal cm_chooser_choose_win3 : std_logic;
+  signal cm_chooser_choose_win3_lt : std_logic;
+  signal cm_chooser_choose_win3_lt_2 : std_logic;
+  signal cm_chooser_choose_win3_lt_3 : std_logic;
+  signal cm_chooser_choose_win3_or : std_logic;
+  signal cm_chooser_choose_win3_or_2 : std_logic;
+  signal cm_chooser_choose_win3_or_3 : std_logic;
+  signal cm_chooser_choose_win3_reduce_and : std_logic;
+  signal cm_chooser_clear : std_logic;
+  signal cm_chooser_index : unsigned(2 downto 0) := "000";
+  signal cm_chooser_index_and : std_logic;
+  signal cm_chooser_index_and_2 : std_logic;
+  signal cm_chooser_index_le : std_logic;
+  signal cm_chooser_index_le_2 : std_logic;
+  signal cm_chooser_index_le_3 : std_logic;
+  signal cm_chooser_index_le_4 : std_logic;
+  signal cm_chooser_index_le_5 : std_logic;
+  signal cm_chooser_index_lt : std_logic;
+  signal cm_chooser_index_mux : unsigned(2 downto 0);
+  signal cm_chooser_index_mux_2 : unsigned(2 downto 0);
+  signal cm_chooser_index_mux_3 : unsigned(2 downto 0);
+  signal cm_chooser_index_mux_4 : unsigned(2 downto 0);
+  signal cm_chooser_index_next : unsigned(2 downto 0);
+  signal cm_chooser_index_or : unsigned(2 downto 0);
+  signal cm_chooser_index_or_2 : unsigned(2 downto 0);
+  signal cm_chooser_index_or_3 : std_logic;
+  signal cm_chooser_index_or_4 : std_logic;
+  signal cm_chooser_index_or_5 : std_logic;
+  signal cm_chooser_index_or_6 : std_logic;
+  signal cm_chooser_index_or_7 : std_logic;
+  signal cm_chooser_index_or_8 : std_logic;
+  signal cm_chooser_index_reduce_and : std_logic;
+  signal cm_chooser_index_reduce_and_2 : std_logic;
+  signal cm_chooser_run : std_logic;
+  signal cm_chooser_step : std_logic;
+  signal cm_cordic_nd : std_logic;
+  signal cm_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_cordic_x_in_mux : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_2 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_3 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_4 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_5 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_6 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_7 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_8 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_9 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_mux_10 : unsigned(15 downto 0);
+  signal cm_cordic_x_in_next : unsigned(15 downto 0);
+  signal cm_cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_cordic_y_in_mux : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_2 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_3 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_4 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_5 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_6 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_7 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_8 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_9 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_mux_10 : unsigned(15 downto 0);
+  signal cm_cordic_y_in_next : unsigned(15 downto 0);
+  signal cm_cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_cordic_z_in_mux : unsigned(15 downto 0);
+  signal cm_cordic_z_in_mux_2 : unsigned(15 downto 0);
+  signal cm_cordic_z_in_next : unsigned(15 downto 0);
+  signal cm_cordic_z_in_reduce_or : std_logic;
+  signal cm_fsm_state : unsigned(2 downto 0) := "000";
+  signal cm_fsm_state_eq : std_logic;
+  signal cm_fsm_state_mux : unsigned(1 downto 0);
+  signal cm_fsm_state_mux_2 : unsigned(2 downto 0);
+  signal cm_fsm_state_ne : std_logic;
+  signal cm_fsm_state_next : unsigned(2 downto 0);
+  signal cm_fsm_state_reduce_and : std_logic;
+  signal cm_fsm_state_reduce_bool : std_logic;
+  signal cm_local_file_0 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_0_and : std_logic;
+  signal cm_local_file_0_logic_not : std_logic;
+  signal cm_local_file_0_next : unsigned(15 downto 0);
+  signal cm_local_file_0_reduce_bool : std_logic;
+  signal cm_local_file_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_1_and : std_logic;
+  signal cm_local_file_1_eq : std_logic;
+  signal cm_local_file_1_next : unsigned(15 downto 0);
+  signal cm_local_file_1_reduce_bool : std_logic;
+  signal cm_local_file_2 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_2_and : std_logic;
+  signal cm_local_file_2_eq : std_logic;
+  signal cm_local_file_2_mux : unsigned(15 downto 0);
+  signal cm_local_file_2_mux_2 : unsigned(15 downto 0);
+  signal cm_local_file_2_next : unsigned(15 downto 0);
+  signal cm_local_file_2_reduce_bool : std_logic;
+  signal cm_local_file_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_3_and : std_logic;
+  signal cm_local_file_3_eq : std_logic;
+  signal cm_local_file_3_next : unsigned(15 downto 0);
+  signal cm_local_file_3_reduce_bool : std_logic;
+  signal cm_local_file_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_4_and : std_logic;
+  signal cm_local_file_4_eq : std_logic;
+  signal cm_local_file_4_mux : unsigned(15 downto 0);
+  signal cm_local_file_4_next : unsigned(15 downto 0);
+  signal cm_local_file_4_reduce_bool : std_logic;
+  signal cm_local_file_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_5_and : std_logic;
+  signal cm_local_file_5_eq : std_logic;
+  signal cm_local_file_5_next : unsigned(15 downto 0);
+  signal cm_local_file_5_reduce_bool : std_logic;
+  signal cm_local_file_6 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_6_and : std_logic;
+  signal cm_local_file_6_eq : std_logic;
+  signal cm_local_file_6_next : unsigned(15 downto 0);
+  signal cm_local_file_6_reduce_bool : std_logic;
+  signal cm_local_file_7 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_7_and : std_logic;
+  signal cm_local_file_7_eq : std_logic;
+  signal cm_local_file_7_mux : unsigned(15 downto 0);
+  signal cm_local_file_7_next : unsigned(15 downto 0);
+  signal cm_local_file_7_reduce_bool : std_logic;
+  signal cm_local_file_8 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_8_and : std_logic;
+  signal cm_local_file_8_eq : std_logic;
+  signal cm_local_file_8_next : unsigned(15 downto 0);
+  signal cm_local_file_8_reduce_bool : std_logic;
+  signal cm_local_file_9 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_9_and : std_logic;
+  signal cm_local_file_9_eq : std_logic;
+  signal cm_local_file_9_next : unsigned(15 downto 0);
+  signal cm_local_file_9_reduce_bool : std_logic;
+  signal cm_local_file_10 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_10_and : std_logic;
+  signal cm_local_file_10_eq : std_logic;
+  signal cm_local_file_10_next : unsigned(15 downto 0);
+  signal cm_local_file_10_reduce_bool : std_logic;
+  signal cm_local_file_11 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_11_and : std_logic;
+  signal cm_local_file_11_eq : std_logic;
+  signal cm_local_file_11_mux : unsigned(15 downto 0);
+  signal cm_local_file_11_mux_2 : unsigned(15 downto 0);
+  signal cm_local_file_11_mux_3 : unsigned(15 downto 0);
+  signal cm_local_file_11_next : unsigned(15 downto 0);
+  signal cm_local_file_11_reduce_bool : std_logic;
+  signal cm_local_file_12 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_12_and : std_logic;
+  signal cm_local_file_12_eq : std_logic;
+  signal cm_local_file_12_next : unsigned(15 downto 0);
+  signal cm_local_file_12_reduce_bool : std_logic;
+  signal cm_local_file_13 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_13_and : std_logic;
+  signal cm_local_file_13_eq : std_logic;
+  signal cm_local_file_13_mux : unsigned(15 downto 0);
+  signal cm_local_file_13_mux_2 : unsigned(15 downto 0);
+  signal cm_local_file_13_next : unsigned(15 downto 0);
+  signal cm_local_file_13_reduce_bool : std_logic;
+  signal cm_local_file_14 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_14_and : std_logic;
+  signal cm_local_file_14_eq : std_logic;
+  signal cm_local_file_14_mux : unsigned(15 downto 0);
+  signal cm_local_file_14_next : unsigned(15 downto 0);
+  signal cm_local_file_14_reduce_bool : std_logic;
+  signal cm_local_file_15 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_15_and : std_logic;
+  signal cm_local_file_15_eq : std_logic;
+  signal cm_local_file_15_mux : unsigned(15 downto 0);
+  signal cm_local_file_15_next : unsigned(15 downto 0);
+  signal cm_local_file_15_reduce_bool : std_logic;
+  signal cm_local_file_16 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_16_and : std_logic;
+  signal cm_local_file_16_eq : std_logic;
+  signal cm_local_file_16_mux : unsigned(15 downto 0);
+  signal cm_local_file_16_next : unsigned(15 downto 0);
+  signal cm_local_file_16_reduce_bool : std_logic;
+  signal cm_local_file_17 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_17_and : std_logic;
+  signal cm_local_file_17_eq : std_logic;
+  signal cm_local_file_17_mux : unsigned(15 downto 0);
+  signal cm_local_file_17_next : unsigned(15 downto 0);
+  signal cm_local_file_17_reduce_bool : std_logic;
+  signal cm_local_file_18 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_18_and : std_logic;
+  signal cm_local_file_18_eq : std_logic;
+  signal cm_local_file_18_next : unsigned(15 downto 0);
+  signal cm_local_file_18_reduce_bool : std_logic;
+  signal cm_local_file_19 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_19_and : std_logic;
+  signal cm_local_file_19_eq : std_logic;
+  signal cm_local_file_20 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_20_and : std_logic;
+  signal cm_local_file_20_eq : std_logic;
+  signal cm_local_file_21 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_21_and : std_logic;
+  signal cm_local_file_21_eq : std_logic;
+  signal cm_local_file_22 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_22_and : std_logic;
+  signal cm_local_file_22_eq : std_logic;
+  signal cm_local_file_23 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_23_and : std_logic;
+  signal cm_local_file_23_eq : std_logic;
+  signal cm_local_file_23_mux : unsigned(15 downto 0);
+  signal cm_local_file_23_next : unsigned(15 downto 0);
+  signal cm_local_file_23_reduce_bool : std_logic;
+  signal cm_local_file_24 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_24_and : std_logic;
+  signal cm_local_file_24_eq : std_logic;
+  signal cm_local_file_25 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_25_and : std_logic;
+  signal cm_local_file_25_eq : std_logic;
+  signal cm_local_file_26 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_26_and : std_logic;
+  signal cm_local_file_26_eq : std_logic;
+  signal cm_local_file_27 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_27_and : std_logic;
+  signal cm_local_file_27_eq : std_logic;
+  signal cm_local_file_28 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_28_and : std_logic;
+  signal cm_local_file_28_eq : std_logic;
+  signal cm_local_file_29 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_29_and : std_logic;
+  signal cm_local_file_29_eq : std_logic;
+  signal cm_local_file_30 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_file_30_and : std_logic;
+  signal cm_local_file_30_eq : std_logic;
+  signal cm_local_results_r_out_file_en : std_logic;
+  signal cm_local_results_r_out_trace_addr : unsigned(7 downto 0);
+  signal cm_local_results_r_out_trace_en : std_logic;
+  signal cm_local_results_x_out_file_en : std_logic;
+  signal cm_local_results_x_out_trace_addr : unsigned(7 downto 0) := "00000000";
+  signal cm_local_results_x_out_trace_addr_add : unsigned(7 downto 0);
+  signal cm_local_results_x_out_trace_addr_next : unsigned(7 downto 0);
+  signal cm_local_results_x_out_trace_addr_reduce_bool : std_logic;
+  signal cm_local_results_x_out_trace_en : std_logic;
+  signal cm_local_results_y_out_file_en : std_logic;
+  signal cm_local_results_y_out_trace_addr : unsigned(7 downto 0);
+  signal cm_local_results_y_out_trace_en : std_logic;
+  signal cm_local_results_z_out_file_en : std_logic;
+  signal cm_local_results_z_out_trace_addr : unsigned(7 downto 0);
+  signal cm_local_results_z_out_trace_en : std_logic;
+  signal cm_local_start : std_logic;
+  signal cm_local_start_and : std_logic;
+  signal cm_local_start_not : std_logic;
+  signal cm_local_status_busy : std_logic := '0';
+  signal cm_local_status_busy_next : std_logic;
+  signal cm_local_status_busy_reduce_and : std_logic;
+  signal cm_local_status_cycles : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_cycles_add : unsigned(15 downto 0);
+  signal cm_local_status_cycles_next : unsigned(15 downto 0);
+  signal cm_local_status_cycles_reduce_and : std_logic;
+  signal cm_local_status_cycles_reduce_bool : std_logic;
+  signal cm_local_status_cycles_reduce_or : std_logic;
+  signal cm_local_status_done : std_logic := '0';
+  signal cm_local_status_err : std_logic := '0';
+  signal cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal cm_local_status_err_code_mux : unsigned(2 downto 0);
+  signal cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
+  signal cm_local_status_err_code_mux_3 : unsigned(7 downto 0);
+  signal cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
+  signal cm_local_status_err_code_next : unsigned(15 downto 0);
+  signal cm_local_status_err_next : std_logic;
+  signal cm_local_status_invalid : std_logic := '0';
+  signal cm_local_status_invalid_ne : std_logic;
+  signal cm_local_status_invalid_reduce_and : std_logic;
+  signal cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_0_next : unsigned(15 downto 0);
+  signal cm_local_status_joints_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_1_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_1_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_1_next : unsigned(15 downto 0);
+  signal cm_local_status_joints_2 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_2_next : unsigned(15 downto 0);
+  signal cm_local_status_joints_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_3_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_3 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_4 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_5 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_6 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_next : unsigned(15 downto 0);
+  signal cm_local_status_joints_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_4_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_4_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_4_next : unsigned(15 downto 0);
+  signal cm_local_status_joints_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_5_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_3 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_4 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_5 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_6 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_next : unsigned(15 downto 0);
+  signal cm_local_status_out_of_limits : std_logic := '0';
+  signal cm_local_status_out_of_limits_ne : std_logic;
+  signal cm_local_status_out_of_limits_next : std_logic;
+  signal cm_local_status_out_of_limits_reduce_and : std_logic;
+  signal cm_local_status_shoulder_singular : std_logic := '0';
+  signal cm_local_status_shoulder_singular_next : std_logic;
+  signal cm_local_status_sol_chosen : unsigned(2 downto 0) := "000";
+  signal cm_local_status_sol_singular : unsigned(7 downto 0) := "00000000";
+  signal cm_local_status_sol_valid : unsigned(7 downto 0) := "00000000";
+  signal cm_local_status_unreachable : std_logic := '0';
+  signal cm_local_status_unreachable_ne : std_logic;
+  signal cm_local_status_unreachable_ne_2 : std_logic;
+  signal cm_local_status_unreachable_next : std_logic;
+  signal cm_local_status_unreachable_reduce_and : std_logic;
+  signal cm_local_status_wrist_singular : std_logic := '0';
+  signal cm_local_status_wrist_singular_next : std_logic;
+  signal cm_local_status_wrist_singular_shr : std_logic;
+  signal cm_rom_addr : unsigned(7 downto 0);
+  signal cm_rom_addr_add : unsigned(7 downto 0);
+  signal cm_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal cm_rom_word_eq : std_logic;
+  signal cm_rom_word_eq_2 : std_logic;
+  signal cm_rom_word_eq_3 : std_logic;
+  signal cm_rom_word_eq_4 : std_logic;
+  signal cm_rom_word_eq_5 : std_logic;
+  signal cm_rom_word_eq_6 : std_logic;
+  signal cm_rom_word_eq_7 : std_logic;
+  signal cm_rom_word_eq_8 : std_logic;
+  signal cm_rom_word_eq_9 : std_logic;
+  signal cm_rom_word_eq_10 : std_logic;
+  signal cm_rom_word_eq_11 : std_logic;
+  signal cm_rom_word_eq_12 : std_logic;
+  signal cm_rom_word_eq_13 : std_logic;
+  signal cm_rom_word_eq_14 : std_logic;
+  signal cm_rom_word_eq_15 : std_logic;
+  signal cm_rom_word_eq_16 : std_logic;
+  signal cm_rom_word_eq_17 : std_logic;
+  signal cm_rom_word_eq_18 : std_logic;
+  signal cm_rom_word_eq_19 : std_logic;
+  signal cm_rom_word_eq_20 : std_logic;
+  signal cm_rom_word_eq_21 : std_logic;
+  signal cm_rom_word_eq_22 : std_logic;
+  signal cm_rom_word_eq_23 : std_logic;
+  signal cm_rom_word_eq_24 : std_logic;
+  signal cm_rom_word_eq_25 : std_logic;
+  signal cm_rom_word_eq_26 : std_logic;
+  signal cm_rom_word_eq_27 : std_logic;
+  signal cm_rom_word_eq_28 : std_logic;
+  signal cm_rom_word_eq_29 : std_logic;
+  signal cm_rom_word_eq_30 : std_logic;
+  signal cm_rom_word_eq_31 : std_logic;
+  signal cm_rom_word_eq_32 : std_logic;
+  signal cm_rom_word_eq_33 : std_logic;
+  signal cm_rom_word_eq_34 : std_logic;
+  signal cm_rom_word_eq_35 : std_logic;
+  signal cm_rom_word_eq_36 : std_logic;
+  signal cm_rom_word_eq_37 : std_logic;
+  signal cm_rom_word_eq_38 : std_logic;
+  signal cm_rom_word_eq_39 : std_logic;
+  signal cm_rom_word_eq_40 : std_logic;
+  signal cm_rom_word_eq_41 : std_logic;
+  signal cm_rom_word_eq_42 : std_logic;
+  signal cm_rom_word_eq_43 : std_logic;
+  signal cm_rom_word_eq_44 : std_logic;
+  signal cm_rom_word_eq_45 : std_logic;
+  signal cm_rom_word_eq_46 : std_logic;
+  signal cm_rom_word_eq_47 : std_logic;
+  signal cm_rom_word_eq_48 : std_logic;
+  signal cm_rom_word_eq_49 : std_logic;
+  signal cm_rom_word_eq_50 : std_logic;
+  signal cm_rom_word_eq_51 : std_logic;
+  signal cm_rom_word_eq_52 : std_logic;
+  signal cm_rom_word_eq_53 : std_logic;
+  signal cm_rom_word_eq_54 : std_logic;
+  signal cm_rom_word_eq_55 : std_logic;
+  signal cm_rom_word_eq_56 : std_logic;
+  signal cm_rom_word_eq_57 : std_logic;
+  signal cm_rom_word_eq_58 : std_logic;
+  signal cm_rom_word_eq_59 : std_logic;
+  signal cm_rom_word_eq_60 : std_logic;
+  signal cm_rom_word_eq_61 : std_logic;
+  signal cm_rom_word_eq_62 : std_logic;
+  signal cm_rom_word_eq_63 : std_logic;
+  signal cm_rom_word_eq_64 : std_logic;
+  signal cm_rom_word_eq_65 : std_logic;
+  signal cm_rom_word_eq_66 : std_logic;
+  signal cm_rom_word_eq_67 : std_logic;
+  signal cm_rom_word_eq_68 : std_logic;
+  signal cm_rom_word_eq_69 : std_logic;
+  signal cm_rom_word_eq_70 : std_logic;
+  signal cm_rom_word_eq_71 : std_logic;
+  signal cm_rom_word_eq_72 : std_logic;
+  signal cm_rom_word_eq_73 : std_logic;
+  signal cm_rom_word_eq_74 : std_logic;
+  signal cm_rom_word_eq_75 : std_logic;
+  signal cm_rom_word_eq_76 : std_logic;
+  signal cm_rom_word_eq_77 : std_logic;
+  signal cm_rom_word_eq_78 : std_logic;
+  signal cm_rom_word_eq_79 : std_logic;
+  signal cm_rom_word_eq_80 : std_logic;
+  signal cm_rom_word_eq_81 : std_logic;
+  signal cm_rom_word_eq_82 : std_logic;
+  signal cm_rom_word_eq_83 : std_logic;
+  signal cm_rom_word_eq_84 : std_logic;
+  signal cm_rom_word_eq_85 : std_logic;
+  signal cm_rom_word_eq_86 : std_logic;
+  signal cm_rom_word_eq_87 : std_logic;
+  signal cm_rom_word_eq_88 : std_logic;
+  signal cm_rom_word_eq_89 : std_logic;
+  signal cm_rom_word_eq_90 : std_logic;
+  signal cm_rom_word_eq_91 : std_logic;
+  signal cm_rom_word_eq_92 : std_logic;
+  signal cm_rom_word_eq_93 : std_logic;
+  signal cm_rom_word_eq_94 : std_logic;
+  signal cm_rom_word_eq_95 : std_logic;
+  signal cm_rom_word_eq_96 : std_logic;
+  signal cm_rom_word_eq_97 : std_logic;
+  signal cm_rom_word_eq_98 : std_logic;
+  signal cm_rom_word_eq_99 : std_logic;
+  signal cm_rom_word_eq_100 : std_logic;
+  signal cm_rom_word_eq_101 : std_logic;
+  signal cm_rom_word_eq_102 : std_logic;
+  signal cm_rom_word_eq_103 : std_logic;
+  signal cm_rom_word_eq_104 : std_logic;
+  signal cm_rom_word_eq_105 : std_logic;
+  signal cm_rom_word_eq_106 : std_logic;
+  signal cm_rom_word_eq_107 : std_logic;
+  signal cm_rom_word_eq_108 : std_logic;
+  signal cm_rom_word_eq_109 : std_logic;
+  signal cm_rom_word_eq_110 : std_logic;
+  signal cm_rom_word_eq_111 : std_logic;
+  signal cm_rom_word_eq_112 : std_logic;
+  signal cm_rom_word_eq_113 : std_logic;
+  signal cm_rom_word_eq_114 : std_logic;
+  signal cm_rom_word_eq_115 : std_logic;
+  signal cm_rom_word_eq_116 : std_logic;
+  signal cm_rom_word_eq_117 : std_logic;
+  signal cm_rom_word_eq_118 : std_logic;
+  signal cm_rom_word_eq_119 : std_logic;
+  signal cm_rom_word_eq_120 : std_logic;
+  signal cm_rom_word_eq_121 : std_logic;
+  signal cm_rom_word_eq_122 : std_logic;
+  signal cm_rom_word_eq_123 : std_logic;
+  signal cm_rom_word_eq_124 : std_logic;
+  signal cm_rom_word_eq_125 : std_logic;
+  signal cm_rom_word_eq_126 : std_logic;
+  signal cm_rom_word_eq_127 : std_logic;
+  signal cm_rom_word_eq_128 : std_logic;
+  signal cm_rom_word_eq_129 : std_logic;
+  signal cm_rom_word_eq_130 : std_logic;
+  signal cm_rom_word_eq_131 : std_logic;
+  signal cm_rom_word_eq_132 : std_logic;
+  signal cm_rom_word_eq_133 : std_logic;
+  signal cm_rom_word_eq_134 : std_logic;
+  signal cm_rom_word_eq_135 : std_logic;
+  signal cm_rom_word_eq_136 : std_logic;
+  signal cm_rom_word_eq_137 : std_logic;
+  signal cm_rom_word_eq_138 : std_logic;
+  signal cm_rom_word_eq_139 : std_logic;
+  signal cm_rom_word_eq_140 : std_logic;
+  signal cm_rom_word_eq_141 : std_logic;
+  signal cm_rom_word_eq_142 : std_logic;
+  signal cm_rom_word_eq_143 : std_logic;
+  signal cm_rom_word_eq_144 : std_logic;
+  signal cm_rom_word_eq_145 : std_logic;
+  signal cm_rom_word_eq_146 : std_logic;
+  signal cm_rom_word_eq_147 : std_logic;
+  signal cm_rom_word_eq_148 : std_logic;
+  signal cm_rom_word_eq_149 : std_logic;
+  signal cm_rom_word_eq_150 : std_logic;
+  signal cm_rom_word_eq_151 : std_logic;
+  signal cm_rom_word_eq_152 : std_logic;
+  signal cm_rom_word_eq_153 : std_logic;
+  signal cm_rom_word_eq_154 : std_logic;
+  signal cm_rom_word_eq_155 : std_logic;
+  signal cm_rom_word_eq_156 : std_logic;
+  signal cm_rom_word_eq_157 : std_logic;
+  signal cm_rom_word_eq_158 : std_logic;
+  signal cm_rom_word_eq_159 : std_logic;
+  signal cm_rom_word_eq_160 : std_logic;
+  signal cm_rom_word_eq_161 : std_logic;
+  signal cm_rom_word_eq_162 : std_logic;
+  signal cm_rom_word_eq_163 : std_logic;
+  signal cm_rom_word_eq_164 : std_logic;
+  signal cm_rom_word_eq_165 : std_logic;
+  signal cm_rom_word_eq_166 : std_logic;
+  signal cm_rom_word_eq_167 : std_logic;
+  signal cm_rom_word_eq_168 : std_logic;
+  signal cm_rom_word_eq_169 : std_logic;
+  signal cm_rom_word_eq_170 : std_logic;
+  signal cm_rom_word_eq_171 : std_logic;
+  signal cm_rom_word_eq_172 : std_logic;
+  signal cm_rom_word_eq_173 : std_logic;
+  signal cm_rom_word_eq_174 : std_logic;
+  signal cm_rom_word_eq_175 : std_logic;
+  signal cm_rom_word_eq_176 : std_logic;
+  signal cm_rom_word_eq_177 : std_logic;
+  signal cm_rom_word_eq_178 : std_logic;
+  signal cm_rom_word_eq_179 : std_logic;
+  signal cm_rom_word_eq_180 : std_logic;
+  signal cm_rom_word_eq_181 : std_logic;
+  signal cm_rom_word_eq_182 : std_logic;
+  signal cm_rom_word_eq_183 : std_logic;
+  signal cm_rom_word_eq_184 : std_logic;
+  signal cm_rom_word_eq_185 : std_logic;
+  signal cm_rom_word_eq_186 : std_logic;
+  signal cm_rom_word_eq_187 : std_logic;
+  signal cm_rom_word_eq_188 : std_logic;
+  signal cm_rom_word_eq_189 : std_logic;
+  signal cm_rom_word_eq_190 : std_logic;
+  signal cm_rom_word_eq_191 : std_logic;
+  signal cm_rom_word_eq_192 : std_logic;
+  signal cm_rom_word_eq_193 : std_logic;
+  signal cm_rom_word_eq_194 : std_logic;
+  signal cm_rom_word_eq_195 : std_logic;
+  signal cm_rom_word_eq_196 : std_logic;
+  signal cm_rom_word_eq_197 : std_logic;
+  signal cm_rom_word_eq_198 : std_logic;
+  signal cm_rom_word_eq_199 : std_logic;
+  signal cm_rom_word_eq_200 : std_logic;
+  signal cm_rom_word_eq_201 : std_logic;
+  signal cm_rom_word_eq_202 : std_logic;
+  signal cm_rom_word_eq_203 : std_logic;
+  signal cm_rom_word_eq_204 : std_logic;
+  signal cm_rom_word_eq_205 : std_logic;
+  signal cm_rom_word_logic_not : std_logic;
+  signal cm_rom_word_next : unsigned(91 downto 0);
+  signal cm_rom_word_reduce_or : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
   signal cm_step_next : unsigned(7 downto 0);
   signal cm_step_reduce_and : std_logic;
-  signal cordic_nd : std_logic;
-  signal cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_x_in_mux : unsigned(15 downto 0);
-  signal cordic_x_in_mux_2 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_3 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_4 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_5 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_6 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_7 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_8 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_9 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_10 : unsigned(15 downto 0);
-  signal cordic_x_in_next : unsigned(15 downto 0);
-  signal cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_y_in_mux : unsigned(15 downto 0);
-  signal cordic_y_in_mux_2 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_3 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_4 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_5 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_6 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_7 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_8 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_9 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_10 : unsigned(15 downto 0);
-  signal cordic_y_in_next : unsigned(15 downto 0);
-  signal cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_z_in_mux : unsigned(15 downto 0);
-  signal cordic_z_in_mux_2 : unsigned(15 downto 0);
-  signal cordic_z_in_next : unsigned(15 downto 0);
-  signal cordic_z_in_reduce_or : std_logic;
-  signal cycles : unsigned(15 downto 0) := "0000000000000000";
-  signal cycles_add : unsigned(15 downto 0);
-  signal cycles_next : unsigned(15 downto 0);
-  signal cycles_reduce_and : std_logic;
-  signal cycles_reduce_bool : std_logic;
-  signal cycles_reduce_or : std_logic;
-  signal done_flag : std_logic := '0';
-  signal err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal err_code_add : unsigned(9 downto 0);
-  signal err_code_mux : unsigned(2 downto 0);
-  signal err_code_mux_2 : unsigned(9 downto 0);
-  signal err_code_mux_3 : unsigned(7 downto 0);
-  signal err_code_mux_4 : unsigned(9 downto 0);
-  signal err_code_pmux : unsigned(9 downto 0);
-  signal err_flag : std_logic := '0';
-  signal err_flag_next : std_logic;
-  signal feasible_any : std_logic := '0';
-  signal flag_invalid : std_logic := '0';
-  signal flag_invalid_ne : std_logic;
-  signal flag_invalid_reduce_and : std_logic;
-  signal flag_out_of_limits : std_logic := '0';
-  signal flag_out_of_limits_ne : std_logic;
-  signal flag_out_of_limits_next : std_logic;
-  signal flag_out_of_limits_reduce_and : std_logic;
-  signal flag_shoulder_singular : std_logic := '0';
-  signal flag_shoulder_singular_next : std_logic;
-  signal flag_unreachable : std_logic := '0';
-  signal flag_unreachable_ne : std_logic;
-  signal flag_unreachable_ne_2 : std_logic;
-  signal flag_unreachable_next : std_logic;
-  signal flag_unreachable_reduce_and : std_logic;
-  signal flag_wrist_singular : std_logic := '0';
-  signal flag_wrist_singular_next : std_logic;
-  signal flag_wrist_singular_shr : std_logic;
-  signal flush : std_logic := '0';
-  signal flush_next : std_logic;
-  signal gdb_from_trace : std_logic := '0';
-  signal gdb_from_trace_next : std_logic;
-  signal gdb_r_int : unsigned(15 downto 0);
-  signal gdb_r_mem_v2_add : unsigned(7 downto 0);
-  signal gdb_r_mem_v2_add_2 : unsigned(7 downto 0);
-  signal gdb_r_mem_v2_add_3 : unsigned(7 downto 0);
-  signal gdb_r_mem_v2_and : std_logic;
-  signal gdb_r_mem_v2_and_2 : std_logic;
-  signal gdb_r_mem_v2_and_3 : std_logic;
-  signal gdb_r_or : unsigned(15 downto 0);
-  signal gdb_r_or_2 : unsigned(15 downto 0);
-  signal gdb_r_or_3 : unsigned(15 downto 0);
-  signal gdb_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal gdb_reg_next : unsigned(15 downto 0);
-  signal gdb_reg_not : std_logic;
-  signal gdb_reg_reduce_and : std_logic;
-  signal gdb_reg_reduce_or : std_logic;
-  signal h_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal h_ax_reduce_and : std_logic;
-  signal h_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal h_ay_reduce_and : std_logic;
-  signal h_az : unsigned(15 downto 0) := "0000000000000000";
-  signal h_az_reduce_and : std_logic;
-  signal h_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur1_reduce_and : std_logic;
-  signal h_cur2 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur2_reduce_and : std_logic;
-  signal h_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur3_reduce_and : std_logic;
-  signal h_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur4_reduce_and : std_logic;
-  signal h_cur5 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur5_reduce_and : std_logic;
-  signal h_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal h_cur6_reduce_and : std_logic;
-  signal h_nx : unsigned(15 downto 0) := "0000000000000000";
-  signal h_nx_reduce_and : std_logic;
-  signal h_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal h_ny_reduce_and : std_logic;
-  signal h_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal h_nz_reduce_and : std_logic;
-  signal h_ox : unsigned(15 downto 0) := "0000000000000000";
-  signal h_ox_reduce_and : std_logic;
-  signal h_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal h_oy_reduce_and : std_logic;
-  signal h_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal h_oz_reduce_and : std_logic;
-  signal h_px : unsigned(15 downto 0) := "0000000000000000";
-  signal h_px_reduce_and : std_logic;
-  signal h_py : unsigned(15 downto 0) := "0000000000000000";
-  signal h_py_reduce_and : std_logic;
-  signal h_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal h_pz_reduce_and : std_logic;
-  signal irq_and : unsigned(1 downto 0);
-  signal irq_clear : unsigned(1 downto 0);
-  signal irq_clear_mux : unsigned(1 downto 0);
-  signal irq_enable : unsigned(1 downto 0) := "00";
-  signal irq_enable_reduce_and : std_logic;
-  signal irq_int : std_logic;
-  signal irq_lines_before : unsigned(1 downto 0) := "00";
-  signal irq_pending : unsigned(1 downto 0) := "00";
-  signal irq_pending_and : unsigned(1 downto 0);
-  signal irq_pending_and_2 : unsigned(1 downto 0);
-  signal irq_pending_next : unsigned(1 downto 0);
-  signal irq_pending_not : unsigned(1 downto 0);
-  signal irq_pending_not_2 : unsigned(1 downto 0);
-  signal joint_q1 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q1_next : unsigned(15 downto 0);
-  signal joint_q2 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q2_mux : unsigned(15 downto 0);
-  signal joint_q2_mux_2 : unsigned(15 downto 0);
-  signal joint_q2_next : unsigned(15 downto 0);
-  signal joint_q3 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q3_next : unsigned(15 downto 0);
-  signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q4_mux : unsigned(15 downto 0);
-  signal joint_q4_mux_2 : unsigned(15 downto 0);
-  signal joint_q4_mux_3 : unsigned(15 downto 0);
-  signal joint_q4_mux_4 : unsigned(15 downto 0);
-  signal joint_q4_mux_5 : unsigned(15 downto 0);
-  signal joint_q4_mux_6 : unsigned(15 downto 0);
-  signal joint_q4_next : unsigned(15 downto 0);
-  signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q5_mux : unsigned(15 downto 0);
-  signal joint_q5_mux_2 : unsigned(15 downto 0);
-  signal joint_q5_next : unsigned(15 downto 0);
-  signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal joint_q6_mux : unsigned(15 downto 0);
-  signal joint_q6_mux_2 : unsigned(15 downto 0);
-  signal joint_q6_mux_3 : unsigned(15 downto 0);
-  signal joint_q6_mux_4 : unsigned(15 downto 0);
-  signal joint_q6_mux_5 : unsigned(15 downto 0);
-  signal joint_q6_mux_6 : unsigned(15 downto 0);
-  signal joint_q6_next : unsigned(15 downto 0);
-  signal rf0 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf0_mux : unsigned(15 downto 0);
-  signal rf0_next : unsigned(15 downto 0);
-  signal rf1 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf1_mux : unsigned(15 downto 0);
-  signal rf1_next : unsigned(15 downto 0);
-  signal rf2 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf2_mux : unsigned(15 downto 0);
-  signal rf2_next : unsigned(15 downto 0);
-  signal rf3 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf3_mux : unsigned(15 downto 0);
-  signal rf3_next : unsigned(15 downto 0);
-  signal rf4 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf4_mux : unsigned(15 downto 0);
-  signal rf4_next : unsigned(15 downto 0);
-  signal rf5 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf5_mux : unsigned(15 downto 0);
-  signal rf5_next : unsigned(15 downto 0);
-  signal rf6 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf6_mux : unsigned(15 downto 0);
-  signal rf6_next : unsigned(15 downto 0);
-  signal rf7 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf7_mux : unsigned(15 downto 0);
-  signal rf7_next : unsigned(15 downto 0);
-  signal rf8 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf8_mux : unsigned(15 downto 0);
-  signal rf8_next : unsigned(15 downto 0);
-  signal rf9 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf9_mux : unsigned(15 downto 0);
-  signal rf9_next : unsigned(15 downto 0);
-  signal rf10 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf10_mux : unsigned(15 downto 0);
-  signal rf10_next : unsigned(15 downto 0);
-  signal rf11 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf11_mux : unsigned(15 downto 0);
-  signal rf11_next : unsigned(15 downto 0);
-  signal rf12 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf12_mux : unsigned(15 downto 0);
-  signal rf12_next : unsigned(15 downto 0);
-  signal rf13 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf13_mux : unsigned(15 downto 0);
-  signal rf13_next : unsigned(15 downto 0);
-  signal rf14 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf14_mux : unsigned(15 downto 0);
-  signal rf14_next : unsigned(15 downto 0);
-  signal rf15 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf15_mux : unsigned(15 downto 0);
-  signal rf15_next : unsigned(15 downto 0);
-  signal rf16 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf16_mux : unsigned(15 downto 0);
-  signal rf16_next : unsigned(15 downto 0);
-  signal rf17 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf17_mux : unsigned(15 downto 0);
-  signal rf17_next : unsigned(15 downto 0);
-  signal rf18 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf18_and : std_logic;
-  signal rf18_eq : std_logic;
-  signal rf18_next : unsigned(15 downto 0);
-  signal rf18_reduce_bool : std_logic;
-  signal rf19 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf19_and : std_logic;
-  signal rf19_eq : std_logic;
-  signal rf20 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf20_and : std_logic;
-  signal rf20_eq : std_logic;
-  signal rf21 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf21_and : std_logic;
-  signal rf21_eq : std_logic;
-  signal rf22 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf22_and : std_logic;
-  signal rf22_eq : std_logic;
-  signal rf23 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf23_and : std_logic;
-  signal rf23_eq : std_logic;
-  signal rf23_mux : unsigned(15 downto 0);
-  signal rf23_next : unsigned(15 downto 0);
-  signal rf23_reduce_bool : std_logic;
-  signal rf24 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf24_and : std_logic;
-  signal rf24_eq : std_logic;
-  signal rf25 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf25_and : std_logic;
-  signal rf25_eq : std_logic;
-  signal rf26 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf26_and : std_logic;
-  signal rf26_eq : std_logic;
-  signal rf27 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf27_and : std_logic;
-  signal rf27_eq : std_logic;
-  signal rf28 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf28_and : std_logic;
-  signal rf28_eq : std_logic;
-  signal rf29 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf29_and : std_logic;
-  signal rf29_eq : std_logic;
-  signal rf30 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf30_and : std_logic;
-  signal rf30_eq : std_logic;
-  signal rom_addr : unsigned(7 downto 0);
-  signal rom_addr_add : unsigned(7 downto 0);
-  signal rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal rom_word_eq : std_logic;
-  signal rom_word_eq_2 : std_logic;
-  signal rom_word_eq_3 : std_logic;
-  signal rom_word_eq_4 : std_logic;
-  signal rom_word_eq_5 : std_logic;
-  signal rom_word_eq_6 : std_logic;
-  signal rom_word_eq_7 : std_logic;
-  signal rom_word_eq_8 : std_logic;
-  signal rom_word_eq_9 : std_logic;
-  signal rom_word_eq_10 : std_logic;
-  signal rom_word_eq_11 : std_logic;
-  signal rom_word_eq_12 : std_logic;
-  signal rom_word_eq_13 : std_logic;
-  signal rom_word_eq_14 : std_logic;
-  signal rom_word_eq_15 : std_logic;
-  signal rom_word_eq_16 : std_logic;
-  signal rom_word_eq_17 : std_logic;
-  signal rom_word_eq_18 : std_logic;
-  signal rom_word_eq_19 : std_logic;
-  signal rom_word_eq_20 : std_logic;
-  signal rom_word_eq_21 : std_logic;
-  signal rom_word_eq_22 : std_logic;
-  signal rom_word_eq_23 : std_logic;
-  signal rom_word_eq_24 : std_logic;
-  signal rom_word_eq_25 : std_logic;
-  signal rom_word_eq_26 : std_logic;
-  signal rom_word_eq_27 : std_logic;
-  signal rom_word_eq_28 : std_logic;
-  signal rom_word_eq_29 : std_logic;
-  signal rom_word_eq_30 : std_logic;
-  signal rom_word_eq_31 : std_logic;
-  signal rom_word_eq_32 : std_logic;
-  signal rom_word_eq_33 : std_logic;
-  signal rom_word_eq_34 : std_logic;
-  signal rom_word_eq_35 : std_logic;
-  signal rom_word_eq_36 : std_logic;
-  signal rom_word_eq_37 : std_logic;
-  signal rom_word_eq_38 : std_logic;
-  signal rom_word_eq_39 : std_logic;
-  signal rom_word_eq_40 : std_logic;
-  signal rom_word_eq_41 : std_logic;
-  signal rom_word_eq_42 : std_logic;
-  signal rom_word_eq_43 : std_logic;
-  signal rom_word_eq_44 : std_logic;
-  signal rom_word_eq_45 : std_logic;
-  signal rom_word_eq_46 : std_logic;
-  signal rom_word_eq_47 : std_logic;
-  signal rom_word_eq_48 : std_logic;
-  signal rom_word_eq_49 : std_logic;
-  signal rom_word_eq_50 : std_logic;
-  signal rom_word_eq_51 : std_logic;
-  signal rom_word_eq_52 : std_logic;
-  signal rom_word_eq_53 : std_logic;
-  signal rom_word_eq_54 : std_logic;
-  signal rom_word_eq_55 : std_logic;
-  signal rom_word_eq_56 : std_logic;
-  signal rom_word_eq_57 : std_logic;
-  signal rom_word_eq_58 : std_logic;
-  signal rom_word_eq_59 : std_logic;
-  signal rom_word_eq_60 : std_logic;
-  signal rom_word_eq_61 : std_logic;
-  signal rom_word_eq_62 : std_logic;
-  signal rom_word_eq_63 : std_logic;
-  signal rom_word_eq_64 : std_logic;
-  signal rom_word_eq_65 : std_logic;
-  signal rom_word_eq_66 : std_logic;
-  signal rom_word_eq_67 : std_logic;
-  signal rom_word_eq_68 : std_logic;
-  signal rom_word_eq_69 : std_logic;
-  signal rom_word_eq_70 : std_logic;
-  signal rom_word_eq_71 : std_logic;
-  signal rom_word_eq_72 : std_logic;
-  signal rom_word_eq_73 : std_logic;
-  signal rom_word_eq_74 : std_logic;
-  signal rom_word_eq_75 : std_logic;
-  signal rom_word_eq_76 : std_logic;
-  signal rom_word_eq_77 : std_logic;
-  signal rom_word_eq_78 : std_logic;
-  signal rom_word_eq_79 : std_logic;
-  signal rom_word_eq_80 : std_logic;
-  signal rom_word_eq_81 : std_logic;
-  signal rom_word_eq_82 : std_logic;
-  signal rom_word_eq_83 : std_logic;
-  signal rom_word_eq_84 : std_logic;
-  signal rom_word_eq_85 : std_logic;
-  signal rom_word_eq_86 : std_logic;
-  signal rom_word_eq_87 : std_logic;
-  signal rom_word_eq_88 : std_logic;
-  signal rom_word_eq_89 : std_logic;
-  signal rom_word_eq_90 : std_logic;
-  signal rom_word_eq_91 : std_logic;
-  signal rom_word_eq_92 : std_logic;
-  signal rom_word_eq_93 : std_logic;
-  signal rom_word_eq_94 : std_logic;
-  signal rom_word_eq_95 : std_logic;
-  signal rom_word_eq_96 : std_logic;
-  signal rom_word_eq_97 : std_logic;
-  signal rom_word_eq_98 : std_logic;
-  signal rom_word_eq_99 : std_logic;
-  signal rom_word_eq_100 : std_logic;
-  signal rom_word_eq_101 : std_logic;
-  signal rom_word_eq_102 : std_logic;
-  signal rom_word_eq_103 : std_logic;
-  signal rom_word_eq_104 : std_logic;
-  signal rom_word_eq_105 : std_logic;
-  signal rom_word_eq_106 : std_logic;
-  signal rom_word_eq_107 : std_logic;
-  signal rom_word_eq_108 : std_logic;
-  signal rom_word_eq_109 : std_logic;
-  signal rom_word_eq_110 : std_logic;
-  signal rom_word_eq_111 : std_logic;
-  signal rom_word_eq_112 : std_logic;
-  signal rom_word_eq_113 : std_logic;
-  signal rom_word_eq_114 : std_logic;
-  signal rom_word_eq_115 : std_logic;
-  signal rom_word_eq_116 : std_logic;
-  signal rom_word_eq_117 : std_logic;
-  signal rom_word_eq_118 : std_logic;
-  signal rom_word_eq_119 : std_logic;
-  signal rom_word_eq_120 : std_logic;
-  signal rom_word_eq_121 : std_logic;
-  signal rom_word_eq_122 : std_logic;
-  signal rom_word_eq_123 : std_logic;
-  signal rom_word_eq_124 : std_logic;
-  signal rom_word_eq_125 : std_logic;
-  signal rom_word_eq_126 : std_logic;
-  signal rom_word_eq_127 : std_logic;
-  signal rom_word_eq_128 : std_logic;
-  signal rom_word_eq_129 : std_logic;
-  signal rom_word_eq_130 : std_logic;
-  signal rom_word_eq_131 : std_logic;
-  signal rom_word_eq_132 : std_logic;
-  signal rom_word_eq_133 : std_logic;
-  signal rom_word_eq_134 : std_logic;
-  signal rom_word_eq_135 : std_logic;
-  signal rom_word_eq_136 : std_logic;
-  signal rom_word_eq_137 : std_logic;
-  signal rom_word_eq_138 : std_logic;
-  signal rom_word_eq_139 : std_logic;
-  signal rom_word_eq_140 : std_logic;
-  signal rom_word_eq_141 : std_logic;
-  signal rom_word_eq_142 : std_logic;
-  signal rom_word_eq_143 : std_logic;
-  signal rom_word_eq_144 : std_logic;
-  signal rom_word_eq_145 : std_logic;
-  signal rom_word_eq_146 : std_logic;
-  signal rom_word_eq_147 : std_logic;
-  signal rom_word_eq_148 : std_logic;
-  signal rom_word_eq_149 : std_logic;
-  signal rom_word_eq_150 : std_logic;
-  signal rom_word_eq_151 : std_logic;
-  signal rom_word_eq_152 : std_logic;
-  signal rom_word_eq_153 : std_logic;
-  signal rom_word_eq_154 : std_logic;
-  signal rom_word_eq_155 : std_logic;
-  signal rom_word_eq_156 : std_logic;
-  signal rom_word_eq_157 : std_logic;
-  signal rom_word_eq_158 : std_logic;
-  signal rom_word_eq_159 : std_logic;
-  signal rom_word_eq_160 : std_logic;
-  signal rom_word_eq_161 : std_logic;
-  signal rom_word_eq_162 : std_logic;
-  signal rom_word_eq_163 : std_logic;
-  signal rom_word_eq_164 : std_logic;
-  signal rom_word_eq_165 : std_logic;
-  signal rom_word_eq_166 : std_logic;
-  signal rom_word_eq_167 : std_logic;
-  signal rom_word_eq_168 : std_logic;
-  signal rom_word_eq_169 : std_logic;
-  signal rom_word_eq_170 : std_logic;
-  signal rom_word_eq_171 : std_logic;
-  signal rom_word_eq_172 : std_logic;
-  signal rom_word_eq_173 : std_logic;
-  signal rom_word_eq_174 : std_logic;
-  signal rom_word_eq_175 : std_logic;
-  signal rom_word_eq_176 : std_logic;
-  signal rom_word_eq_177 : std_logic;
-  signal rom_word_eq_178 : std_logic;
-  signal rom_word_eq_179 : std_logic;
-  signal rom_word_eq_180 : std_logic;
-  signal rom_word_eq_181 : std_logic;
-  signal rom_word_eq_182 : std_logic;
-  signal rom_word_eq_183 : std_logic;
-  signal rom_word_eq_184 : std_logic;
-  signal rom_word_eq_185 : std_logic;
-  signal rom_word_eq_186 : std_logic;
-  signal rom_word_eq_187 : std_logic;
-  signal rom_word_eq_188 : std_logic;
-  signal rom_word_eq_189 : std_logic;
-  signal rom_word_eq_190 : std_logic;
-  signal rom_word_eq_191 : std_logic;
-  signal rom_word_eq_192 : std_logic;
-  signal rom_word_eq_193 : std_logic;
-  signal rom_word_eq_194 : std_logic;
-  signal rom_word_eq_195 : std_logic;
-  signal rom_word_eq_196 : std_logic;
-  signal rom_word_eq_197 : std_logic;
-  signal rom_word_eq_198 : std_logic;
-  signal rom_word_eq_199 : std_logic;
-  signal rom_word_eq_200 : std_logic;
-  signal rom_word_eq_201 : std_logic;
-  signal rom_word_eq_202 : std_logic;
-  signal rom_word_eq_203 : std_logic;
-  signal rom_word_eq_204 : std_logic;
-  signal rom_word_eq_205 : std_logic;
-  signal rom_word_logic_not : std_logic;
-  signal rom_word_next : unsigned(91 downto 0);
-  signal rom_word_reduce_or : std_logic;
-  signal rp_addr : unsigned(7 downto 0);
-  signal rp_addr_pmux : unsigned(7 downto 0);
-  signal rp_addr_reduce_or : std_logic;
-  signal rp_addr_reduce_or_2 : std_logic;
-  signal rp_addr_reduce_or_3 : std_logic;
-  signal rp_addr_reduce_or_4 : std_logic;
-  signal rp_addr_reduce_or_5 : std_logic;
-  signal rp_addr_reduce_or_6 : std_logic;
-  signal rp_addr_reduce_or_7 : std_logic;
-  signal rp_addr_reduce_or_8 : std_logic;
-  signal rp_addr_reduce_or_9 : std_logic;
-  signal rp_addr_reduce_or_10 : std_logic;
-  signal rp_addr_reduce_or_11 : std_logic;
-  signal rp_addr_reduce_or_12 : std_logic;
-  signal rp_addr_reduce_or_13 : std_logic;
-  signal rp_addr_reduce_or_14 : std_logic;
-  signal rp_addr_reduce_or_15 : std_logic;
-  signal rp_addr_reduce_or_16 : std_logic;
-  signal rp_data : unsigned(15 downto 0);
-  signal rp_en : std_logic;
-  signal sol_chosen : unsigned(2 downto 0) := "000";
-  signal sol_singular : unsigned(7 downto 0) := "00000000";
-  signal sol_valid : unsigned(7 downto 0) := "00000000";
-  signal start_prev : std_logic := '0';
-  signal start_req : std_logic;
-  signal start_req_and : std_logic;
-  signal start_req_not : std_logic;
-  signal status : unsigned(13 downto 0);
-  signal status_add : unsigned(2 downto 0);
-  signal status_add_2 : unsigned(3 downto 0);
-  signal status_add_3 : unsigned(8 downto 0);
-  signal status_add_4 : unsigned(9 downto 0);
-  signal status_add_5 : unsigned(10 downto 0);
-  signal status_add_6 : unsigned(11 downto 0);
-  signal status_add_7 : unsigned(12 downto 0);
-  signal t1 : unsigned(7 downto 0);
-  signal t2 : unsigned(2 downto 0);
-  signal t3 : unsigned(7 downto 0);
+  signal cm_trace_off_next : unsigned(2 downto 0);
+  signal cm_trace_off_z_out : unsigned(1 downto 0);
+  signal cm_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal cm_word_mux : unsigned(27 downto 0);
+  signal interrupt_irq : std_logic;
+  signal interrupt_irq_and : unsigned(1 downto 0);
+  signal interrupt_lines_before : unsigned(1 downto 0) := "00";
+  signal interrupt_regs_clear : unsigned(1 downto 0);
+  signal interrupt_regs_clear_mux : unsigned(1 downto 0);
+  signal interrupt_regs_enable : unsigned(1 downto 0) := "00";
+  signal interrupt_regs_enable_reduce_and : std_logic;
+  signal interrupt_regs_pending : unsigned(1 downto 0) := "00";
+  signal interrupt_regs_pending_and : unsigned(1 downto 0);
+  signal interrupt_regs_pending_and_2 : unsigned(1 downto 0);
+  signal interrupt_regs_pending_next : unsigned(1 downto 0);
+  signal interrupt_regs_pending_not : unsigned(1 downto 0);
+  signal interrupt_regs_pending_not_2 : unsigned(1 downto 0);
+  signal io_0 : unsigned(15 downto 0);
+  signal io_1 : unsigned(15 downto 0);
+  signal io_2 : unsigned(15 downto 0);
+  signal io_3 : unsigned(15 downto 0);
+  signal io_bus_acked : std_logic := '0';
+  signal io_bus_acked_next : std_logic;
+  signal io_bus_err : std_logic := '0';
+  signal io_bus_err_and : std_logic;
+  signal io_bus_err_mux : std_logic;
+  signal io_bus_err_mux_2 : std_logic;
+  signal io_bus_err_next : std_logic;
+  signal io_bus_err_pmux : std_logic;
+  signal io_bus_err_reduce_or : std_logic;
+  signal io_gdb_from_trace : std_logic := '0';
+  signal io_gdb_from_trace_next : std_logic;
+  signal io_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal io_gdb_reg_next : unsigned(15 downto 0);
+  signal io_gdb_reg_not : std_logic;
+  signal io_gdb_reg_reduce_and : std_logic;
+  signal io_gdb_reg_reduce_or : std_logic;
+  signal io_h_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_ax_reduce_and : std_logic;
+  signal io_h_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_ay_reduce_and : std_logic;
+  signal io_h_az : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_az_reduce_and : std_logic;
+  signal io_h_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur1_reduce_and : std_logic;
+  signal io_h_cur2 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur2_reduce_and : std_logic;
+  signal io_h_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur3_reduce_and : std_logic;
+  signal io_h_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur4_reduce_and : std_logic;
+  signal io_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur5_reduce_and : std_logic;
+  signal io_h_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur6_reduce_and : std_logic;
+  signal io_h_nx : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_nx_reduce_and : std_logic;
+  signal io_h_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_ny_reduce_and : std_logic;
+  signal io_h_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_nz_reduce_and : std_logic;
+  signal io_h_ox : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_ox_reduce_and : std_logic;
+  signal io_h_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_oy_reduce_and : std_logic;
+  signal io_h_oz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_oz_reduce_and : std_logic;
+  signal io_h_px : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_px_reduce_and : std_logic;
+  signal io_h_py : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_py_reduce_and : std_logic;
+  signal io_h_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_pz_reduce_and : std_logic;
+  signal io_rp_addr : unsigned(7 downto 0);
+  signal io_rp_addr_pmux : unsigned(7 downto 0);
+  signal io_rp_addr_reduce_or : std_logic;
+  signal io_rp_addr_reduce_or_2 : std_logic;
+  signal io_rp_addr_reduce_or_3 : std_logic;
+  signal io_rp_addr_reduce_or_4 : std_logic;
+  signal io_rp_addr_reduce_or_5 : std_logic;
+  signal io_rp_addr_reduce_or_6 : std_logic;
+  signal io_rp_addr_reduce_or_7 : std_logic;
+  signal io_rp_addr_reduce_or_8 : std_logic;
+  signal io_rp_addr_reduce_or_9 : std_logic;
+  signal io_rp_addr_reduce_or_10 : std_logic;
+  signal io_rp_addr_reduce_or_11 : std_logic;
+  signal io_rp_addr_reduce_or_12 : std_logic;
+  signal io_rp_addr_reduce_or_13 : std_logic;
+  signal io_rp_addr_reduce_or_14 : std_logic;
+  signal io_rp_addr_reduce_or_15 : std_logic;
+  signal io_rp_addr_reduce_or_16 : std_logic;
+  signal io_rp_en : std_logic;
+  signal io_start_prev : std_logic := '0';
+  signal io_v_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_az : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur2 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur5 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_nx : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_ox : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_oz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_px : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_py : unsigned(15 downto 0) := "0000000000000000";
+  signal io_v_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal io_write_start : std_logic;
+  signal io_write_start_mux : std_logic;
+  signal t1 : std_logic;
+  signal t2 : std_logic;
+  signal t3 : std_logic;
   signal t4 : std_logic;
   signal t5 : std_logic;
   signal t6 : std_logic;
@@ -4329,8 +4406,8 @@ architecture rtl of ikcordic_top is
   signal t14 : std_logic;
   signal t15 : std_logic;
   signal t16 : std_logic;
-  signal t17 : std_logic;
-  signal t18 : std_logic;
+  signal t17 : unsigned(7 downto 0);
+  signal t18 : unsigned(2 downto 0);
   signal t19 : std_logic;
   signal t20 : std_logic;
   signal t21 : std_logic;
@@ -4345,9 +4422,9 @@ architecture rtl of ikcordic_top is
   signal t30 : std_logic;
   signal t31 : std_logic;
   signal t32 : std_logic;
-  signal t33 : std_logic;
-  signal t34 : std_logic;
-  signal t35 : std_logic;
+  signal t33 : unsigned(1 downto 0);
+  signal t34 : unsigned(15 downto 0);
+  signal t35 : unsigned(15 downto 0);
   signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
@@ -4428,37 +4505,37 @@ architecture rtl of ikcordic_top is
   signal t113 : std_logic;
   signal t114 : std_logic;
   signal t115 : std_logic;
-  signal t116 : unsigned(15 downto 0);
-  signal t117 : unsigned(15 downto 0);
-  signal t118 : unsigned(15 downto 0);
-  signal t119 : unsigned(15 downto 0);
-  signal t120 : unsigned(15 downto 0);
-  signal t121 : unsigned(15 downto 0);
-  signal t122 : unsigned(15 downto 0);
-  signal t123 : unsigned(15 downto 0);
-  signal t124 : unsigned(15 downto 0);
-  signal t125 : unsigned(15 downto 0);
-  signal t126 : unsigned(15 downto 0);
-  signal t127 : unsigned(15 downto 0);
-  signal t128 : unsigned(15 downto 0);
-  signal t129 : unsigned(15 downto 0);
-  signal t130 : unsigned(15 downto 0);
-  signal t131 : unsigned(15 downto 0);
-  signal t132 : unsigned(15 downto 0);
-  signal t133 : unsigned(15 downto 0);
-  signal t134 : unsigned(15 downto 0);
-  signal t135 : unsigned(15 downto 0);
-  signal t136 : unsigned(15 downto 0);
-  signal t137 : unsigned(15 downto 0);
-  signal t138 : unsigned(15 downto 0);
-  signal t139 : unsigned(15 downto 0);
-  signal t140 : unsigned(15 downto 0);
-  signal t141 : unsigned(15 downto 0);
-  signal t142 : unsigned(15 downto 0);
-  signal t143 : unsigned(15 downto 0);
-  signal t144 : unsigned(15 downto 0);
-  signal t145 : unsigned(15 downto 0);
-  signal t146 : unsigned(15 downto 0);
+  signal t116 : std_logic;
+  signal t117 : std_logic;
+  signal t118 : std_logic;
+  signal t119 : std_logic;
+  signal t120 : std_logic;
+  signal t121 : std_logic;
+  signal t122 : std_logic;
+  signal t123 : std_logic;
+  signal t124 : std_logic;
+  signal t125 : std_logic;
+  signal t126 : std_logic;
+  signal t127 : std_logic;
+  signal t128 : std_logic;
+  signal t129 : std_logic;
+  signal t130 : std_logic;
+  signal t131 : std_logic;
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : std_logic;
+  signal t138 : std_logic;
+  signal t139 : std_logic;
+  signal t140 : std_logic;
+  signal t141 : std_logic;
+  signal t142 : std_logic;
+  signal t143 : std_logic;
+  signal t144 : std_logic;
+  signal t145 : std_logic;
+  signal t146 : std_logic;
   signal t147 : std_logic;
   signal t148 : std_logic;
   signal t149 : std_logic;
@@ -4688,112 +4765,7 @@ architecture rtl of ikcordic_top is
   signal t373 : std_logic;
   signal t374 : std_logic;
   signal t375 : std_logic;
-  signal t376 : std_logic;
-  signal t377 : std_logic;
-  signal t378 : std_logic;
-  signal t379 : std_logic;
-  signal t380 : std_logic;
-  signal t381 : std_logic;
-  signal t382 : std_logic;
-  signal t383 : std_logic;
-  signal t384 : std_logic;
-  signal t385 : std_logic;
-  signal t386 : std_logic;
-  signal t387 : std_logic;
-  signal t388 : std_logic;
-  signal t389 : std_logic;
-  signal t390 : std_logic;
-  signal t391 : std_logic;
-  signal t392 : std_logic;
-  signal t393 : std_logic;
-  signal t394 : std_logic;
-  signal t395 : std_logic;
-  signal t396 : std_logic;
-  signal t397 : std_logic;
-  signal t398 : std_logic;
-  signal t399 : std_logic;
-  signal t400 : std_logic;
-  signal t401 : std_logic;
-  signal t402 : std_logic;
-  signal t403 : std_logic;
-  signal t404 : std_logic;
-  signal t405 : std_logic;
-  signal t406 : std_logic;
-  signal t407 : std_logic;
-  signal t408 : std_logic;
-  signal t409 : std_logic;
-  signal t410 : std_logic;
-  signal t411 : std_logic;
-  signal t412 : std_logic;
-  signal t413 : std_logic;
-  signal t414 : std_logic;
-  signal t415 : std_logic;
-  signal t416 : std_logic;
-  signal t417 : std_logic;
-  signal t418 : std_logic;
-  signal t419 : std_logic;
-  signal t420 : std_logic;
-  signal t421 : std_logic;
-  signal t422 : std_logic;
-  signal t423 : std_logic;
-  signal t424 : std_logic;
-  signal t425 : std_logic;
-  signal t426 : std_logic;
-  signal t427 : std_logic;
-  signal t428 : std_logic;
-  signal t429 : std_logic;
-  signal t430 : std_logic;
-  signal t431 : std_logic;
-  signal t432 : std_logic;
-  signal t433 : std_logic;
-  signal t434 : std_logic;
-  signal t435 : std_logic;
-  signal t436 : std_logic;
-  signal t437 : std_logic;
-  signal t438 : std_logic;
-  signal t439 : std_logic;
-  signal t440 : std_logic;
-  signal t441 : std_logic;
-  signal t442 : std_logic;
-  signal t443 : std_logic;
-  signal t444 : std_logic;
-  signal t445 : std_logic;
-  signal t446 : unsigned(7 downto 0);
-  signal t447 : unsigned(7 downto 0);
-  signal t448 : unsigned(1 downto 0);
-  signal t449 : unsigned(15 downto 0);
-  signal t450 : unsigned(15 downto 0);
-  signal trace_off_next : unsigned(2 downto 0);
-  signal trace_off_z_out : unsigned(1 downto 0);
-  signal trace_r_out_rdata : unsigned(15 downto 0);
-  signal trace_row : unsigned(7 downto 0) := "00000000";
-  signal trace_row_mux : unsigned(7 downto 0);
-  signal trace_row_next : unsigned(7 downto 0);
-  signal trace_y_out_rdata : unsigned(15 downto 0);
-  signal trace_z_out_rdata : unsigned(15 downto 0);
-  signal v_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal v_az : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur2 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur5 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_nx : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal v_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ox : unsigned(15 downto 0) := "0000000000000000";
-  signal v_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal v_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_px : unsigned(15 downto 0) := "0000000000000000";
-  signal v_py : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal word_mux : unsigned(27 downto 0);
-  signal wp_en : std_logic;
-  signal write_start : std_logic;
-  signal write_start_mux : std_logic;
+  signal t376 : unsigned(7 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -4805,11 +4777,11 @@ architecture rtl of ikcordic_top is
   signal cordic_mode : std_logic;
   signal cordic_ori : std_logic;
   signal cordic_rdy : std_logic;
-  signal cordic_x_in_2 : signed(15 downto 0);
+  signal cordic_x_in : signed(15 downto 0);
   signal cordic_x_out : signed(15 downto 0);
-  signal cordic_y_in_2 : signed(15 downto 0);
+  signal cordic_y_in : signed(15 downto 0);
   signal cordic_y_out : signed(15 downto 0);
-  signal cordic_z_in_2 : signed(15 downto 0);
+  signal cordic_z_in : signed(15 downto 0);
   signal cordic_z_out : signed(15 downto 0);
 
   -- the one bit of a 1-bit unsigned expression (for std_logic targets)
@@ -4818,1337 +4790,1098 @@ architecture rtl of ikcordic_top is
     return v(v'low);
   end function;
 begin
-  gdb_r <= gdb_r_int;
-  hold <= bus_first;
-  done <= done_flag;
-  err <= err_flag;
-  irq <= irq_int;
+  gdb_r <= bus_gdb_r;
+  hold <= bus_hold;
+  done <= cm_local_status_done;
+  err <= cm_local_status_err;
+  irq <= interrupt_irq;
 
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000100") when word(15) = '1' else unsigned'("1111110100011111");
-  a_in_mux_2 <= unsigned'("11001001000100") when word(15) = '1' else unsigned'("00011100110011");
-  a_in_mux_3 <= a_in_mux when word(16) = '1' else unsigned'("00" & a_in_mux_2);
-  a_in_mux_4 <= unsigned(cordic_z_out) when word(15) = '1' else unsigned(cordic_x_out);
-  a_in_mux_5 <= unsigned(arith_r_out) when word(15) = '1' else rf29;
-  a_in_mux_6 <= a_in_mux_4 when word(16) = '1' else a_in_mux_5;
-  a_in_mux_7 <= a_in_mux_3 when word(17) = '1' else a_in_mux_6;
-  a_in_mux_8 <= rf28 when word(15) = '1' else rf27;
-  a_in_mux_9 <= rf26 when word(15) = '1' else rf25;
-  a_in_mux_10 <= a_in_mux_8 when word(16) = '1' else a_in_mux_9;
-  a_in_mux_11 <= rf24 when word(15) = '1' else rf23;
-  a_in_mux_12 <= rf22 when word(15) = '1' else rf21;
-  a_in_mux_13 <= a_in_mux_11 when word(16) = '1' else a_in_mux_12;
-  a_in_mux_14 <= a_in_mux_10 when word(17) = '1' else a_in_mux_13;
-  a_in_mux_15 <= a_in_mux_7 when word(18) = '1' else a_in_mux_14;
-  a_in_mux_16 <= rf17 when word(15) = '1' else rf16;
-  a_in_mux_17 <= rf15 when word(15) = '1' else rf14;
-  a_in_mux_18 <= a_in_mux_16 when word(16) = '1' else a_in_mux_17;
-  a_in_mux_19 <= rf13 when word(15) = '1' else rf12;
-  a_in_mux_20 <= rf11 when word(15) = '1' else rf10;
-  a_in_mux_21 <= a_in_mux_19 when word(16) = '1' else a_in_mux_20;
-  a_in_mux_22 <= a_in_mux_18 when word(17) = '1' else a_in_mux_21;
-  a_in_mux_23 <= rf9 when word(15) = '1' else rf7;
-  a_in_mux_24 <= rf6 when word(15) = '1' else rf5;
-  a_in_mux_25 <= a_in_mux_23 when word(16) = '1' else a_in_mux_24;
-  a_in_mux_26 <= rf4 when word(15) = '1' else rf3;
-  a_in_mux_27 <= rf2 when word(15) = '1' else rf0;
-  a_in_mux_28 <= a_in_mux_26 when word(16) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_25 when word(17) = '1' else a_in_mux_28;
-  a_in_mux_30 <= a_in_mux_22 when word(18) = '1' else a_in_mux_29;
-  a_in_next <= a_in_mux_15 when word(19) = '1' else a_in_mux_30;
-  a_in_reduce_or <= '1' when unsigned'(word(20) & rst) /= 0 else '0';
+  a_in_mux <= unsigned'("0000000000000100") when cm_word(15) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("11001001000100") when cm_word(15) = '1' else unsigned'("00011100110011");
+  a_in_mux_3 <= a_in_mux when cm_word(16) = '1' else unsigned'("00" & a_in_mux_2);
+  a_in_mux_4 <= unsigned(cordic_z_out) when cm_word(15) = '1' else unsigned(cordic_x_out);
+  a_in_mux_5 <= unsigned(arith_r_out) when cm_word(15) = '1' else cm_local_file_29;
+  a_in_mux_6 <= a_in_mux_4 when cm_word(16) = '1' else a_in_mux_5;
+  a_in_mux_7 <= a_in_mux_3 when cm_word(17) = '1' else a_in_mux_6;
+  a_in_mux_8 <= cm_local_file_28 when cm_word(15) = '1' else cm_local_file_27;
+  a_in_mux_9 <= cm_local_file_26 when cm_word(15) = '1' else cm_local_file_25;
+  a_in_mux_10 <= a_in_mux_8 when cm_word(16) = '1' else a_in_mux_9;
+  a_in_mux_11 <= cm_local_file_24 when cm_word(15) = '1' else cm_local_file_23;
+  a_in_mux_12 <= cm_local_file_22 when cm_word(15) = '1' else cm_local_file_21;
+  a_in_mux_13 <= a_in_mux_11 when cm_word(16) = '1' else a_in_mux_12;
+  a_in_mux_14 <= a_in_mux_10 when cm_word(17) = '1' else a_in_mux_13;
+  a_in_mux_15 <= a_in_mux_7 when cm_word(18) = '1' else a_in_mux_14;
+  a_in_mux_16 <= cm_local_file_17 when cm_word(15) = '1' else cm_local_file_16;
+  a_in_mux_17 <= cm_local_file_15 when cm_word(15) = '1' else cm_local_file_14;
+  a_in_mux_18 <= a_in_mux_16 when cm_word(16) = '1' else a_in_mux_17;
+  a_in_mux_19 <= cm_local_file_13 when cm_word(15) = '1' else cm_local_file_12;
+  a_in_mux_20 <= cm_local_file_11 when cm_word(15) = '1' else cm_local_file_10;
+  a_in_mux_21 <= a_in_mux_19 when cm_word(16) = '1' else a_in_mux_20;
+  a_in_mux_22 <= a_in_mux_18 when cm_word(17) = '1' else a_in_mux_21;
+  a_in_mux_23 <= cm_local_file_9 when cm_word(15) = '1' else cm_local_file_7;
+  a_in_mux_24 <= cm_local_file_6 when cm_word(15) = '1' else cm_local_file_5;
+  a_in_mux_25 <= a_in_mux_23 when cm_word(16) = '1' else a_in_mux_24;
+  a_in_mux_26 <= cm_local_file_4 when cm_word(15) = '1' else cm_local_file_3;
+  a_in_mux_27 <= cm_local_file_2 when cm_word(15) = '1' else cm_local_file_0;
+  a_in_mux_28 <= a_in_mux_26 when cm_word(16) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_25 when cm_word(17) = '1' else a_in_mux_28;
+  a_in_mux_30 <= a_in_mux_22 when cm_word(18) = '1' else a_in_mux_29;
+  a_in_next <= a_in_mux_15 when cm_word(19) = '1' else a_in_mux_30;
+  a_in_reduce_or <= '1' when unsigned'(cm_word(20) & rst) /= 0 else '0';
 
   -- ==== arith a ====
   arith_a_in <= signed(a_in);
 
   -- ==== arith b ====
   arith_b_in_2 <= signed(arith_b_in);
-  arith_b_in_mux <= unsigned'("000") when word(26) = '1' else unsigned'("100");
-  arith_b_in_mux_2 <= unsigned'("000") when word(27) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("1111100000000000") when word(25) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_4 <= unsigned'("0011001001000100") when word(25) = '1' else unsigned(cordic_z_out);
-  arith_b_in_mux_5 <= arith_b_in_mux_3 when word(26) = '1' else arith_b_in_mux_4;
-  arith_b_in_mux_6 <= unsigned(arith_r_out) when word(25) = '1' else rf23;
-  arith_b_in_mux_7 <= rf22 when word(25) = '1' else rf20;
-  arith_b_in_mux_8 <= arith_b_in_mux_6 when word(26) = '1' else arith_b_in_mux_7;
-  arith_b_in_mux_9 <= arith_b_in_mux_5 when word(27) = '1' else arith_b_in_mux_8;
-  arith_b_in_mux_10 <= unsigned'("0000000000000" &
-        arith_b_in_mux_2) when word(28) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= rf17 when word(25) = '1' else rf16;
-  arith_b_in_mux_12 <= rf15 when word(25) = '1' else rf12;
-  arith_b_in_mux_13 <= arith_b_in_mux_11 when word(26) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= rf11 when word(25) = '1' else rf10;
-  arith_b_in_mux_15 <= rf9 when word(25) = '1' else rf8;
-  arith_b_in_mux_16 <= arith_b_in_mux_14 when word(26) = '1' else arith_b_in_mux_15;
-  arith_b_in_mux_17 <= arith_b_in_mux_13 when word(27) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= rf7 when word(25) = '1' else rf6;
-  arith_b_in_mux_19 <= rf5 when word(25) = '1' else rf4;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= rf3 when word(25) = '1' else rf2;
-  arith_b_in_mux_22 <= rf1 when word(25) = '1' else rf0;
-  arith_b_in_mux_23 <= arith_b_in_mux_21 when word(26) = '1' else arith_b_in_mux_22;
-  arith_b_in_mux_24 <= arith_b_in_mux_20 when word(27) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= arith_b_in_mux_17 when word(28) = '1' else arith_b_in_mux_24;
-  arith_b_in_next <= arith_b_in_mux_10 when word(29) = '1' else arith_b_in_mux_25;
+  arith_b_in_mux <= unsigned'("000") when cm_word(26) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("0000000000000000") when cm_word(27) = '1' else unsigned'("0000000000000" &
+        arith_b_in_mux);
+  arith_b_in_mux_3 <= unsigned'("1111100000000000") when cm_word(25) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_4 <= unsigned'("0011001001000100") when cm_word(25) = '1' else unsigned(cordic_z_out);
+  arith_b_in_mux_5 <= arith_b_in_mux_3 when cm_word(26) = '1' else arith_b_in_mux_4;
+  arith_b_in_mux_6 <= unsigned(arith_r_out) when cm_word(25) = '1' else cm_local_file_23;
+  arith_b_in_mux_7 <= cm_local_file_22 when cm_word(25) = '1' else cm_local_file_20;
+  arith_b_in_mux_8 <= arith_b_in_mux_6 when cm_word(26) = '1' else arith_b_in_mux_7;
+  arith_b_in_mux_9 <= arith_b_in_mux_5 when cm_word(27) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux_10 <= arith_b_in_mux_2 when cm_word(28) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= cm_local_file_17 when cm_word(25) = '1' else cm_local_file_16;
+  arith_b_in_mux_12 <= cm_local_file_15 when cm_word(25) = '1' else cm_local_file_12;
+  arith_b_in_mux_13 <= arith_b_in_mux_11 when cm_word(26) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= cm_local_file_11 when cm_word(25) = '1' else cm_local_file_10;
+  arith_b_in_mux_15 <= cm_local_file_9 when cm_word(25) = '1' else cm_local_file_8;
+  arith_b_in_mux_16 <= arith_b_in_mux_14 when cm_word(26) = '1' else arith_b_in_mux_15;
+  arith_b_in_mux_17 <= arith_b_in_mux_13 when cm_word(27) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= cm_local_file_7 when cm_word(25) = '1' else cm_local_file_6;
+  arith_b_in_mux_19 <= cm_local_file_5 when cm_word(25) = '1' else cm_local_file_4;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when cm_word(26) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= cm_local_file_3 when cm_word(25) = '1' else cm_local_file_2;
+  arith_b_in_mux_22 <= cm_local_file_1 when cm_word(25) = '1' else cm_local_file_0;
+  arith_b_in_mux_23 <= arith_b_in_mux_21 when cm_word(26) = '1' else arith_b_in_mux_22;
+  arith_b_in_mux_24 <= arith_b_in_mux_20 when cm_word(27) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_17 when cm_word(28) = '1' else arith_b_in_mux_24;
+  arith_b_in_next <= arith_b_in_mux_10 when cm_word(29) = '1' else arith_b_in_mux_25;
 
   -- ==== arith c ====
   arith_c_in_2 <= signed(arith_c_in);
-  arith_c_in_mux <= unsigned'("1000000000000") when word(30) = '1' else unsigned'("0001100001010");
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(31) = '1' else unsigned'("111" &
+  arith_c_in_mux <= unsigned'("1000000000000") when cm_word(30) = '1' else unsigned'("0001100001010");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when cm_word(31) = '1' else unsigned'("111" &
         arith_c_in_mux);
-  arith_c_in_mux_3 <= unsigned'("0001000000000000") when word(30) = '1' else unsigned(arith_r_out);
-  arith_c_in_mux_4 <= rf21 when word(30) = '1' else rf19;
-  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(31) = '1' else arith_c_in_mux_4;
-  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(32) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= rf18 when word(30) = '1' else rf15;
-  arith_c_in_mux_8 <= rf8 when word(30) = '1' else rf5;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= rf4 when word(30) = '1' else rf2;
-  arith_c_in_mux_11 <= rf1 when word(30) = '1' else rf0;
-  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(31) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(32) = '1' else arith_c_in_mux_12;
-  arith_c_in_next <= arith_c_in_mux_6 when word(33) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_3 <= unsigned'("0001000000000000") when cm_word(30) = '1' else unsigned(arith_r_out);
+  arith_c_in_mux_4 <= cm_local_file_21 when cm_word(30) = '1' else cm_local_file_19;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when cm_word(31) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when cm_word(32) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= cm_local_file_18 when cm_word(30) = '1' else cm_local_file_15;
+  arith_c_in_mux_8 <= cm_local_file_8 when cm_word(30) = '1' else cm_local_file_5;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when cm_word(31) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= cm_local_file_4 when cm_word(30) = '1' else cm_local_file_2;
+  arith_c_in_mux_11 <= cm_local_file_1 when cm_word(30) = '1' else cm_local_file_0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when cm_word(31) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when cm_word(32) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when cm_word(33) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
-  arith_op <= word(24 downto 21);
-  arith_nd <= cm_run and word(14);
-
-  -- ==== bmax0 ====
-  bmax0_gt <= '1' when arith_r_out > signed(bmax0) else '0';
-  bmax0_and <= cm_run and word(84);
-  bmax0_and_2 <= bmax0_and and bmax0_gt;
-
-  -- ==== bmax1 ====
-  bmax1_gt <= '1' when arith_r_out > signed(bmax1) else '0';
-  bmax1_and <= cm_run and word(85);
-  bmax1_and_2 <= bmax1_and and bmax1_gt;
-
-  -- ==== bmax2 ====
-  bmax2_gt <= '1' when arith_r_out > signed(bmax2) else '0';
-  bmax2_and <= cm_run and word(86);
-  bmax2_and_2 <= bmax2_and and bmax2_gt;
-
-  -- ==== bmax3 ====
-  bmax3_gt <= '1' when arith_r_out > signed(bmax3) else '0';
-  bmax3_and <= cm_run and word(87);
-  bmax3_and_2 <= bmax3_and and bmax3_gt;
-
-  -- ==== bmax4 ====
-  bmax4_gt <= '1' when arith_r_out > signed(bmax4) else '0';
-  bmax4_and <= cm_run and word(88);
-  bmax4_and_2 <= bmax4_and and bmax4_gt;
-
-  -- ==== bmax5 ====
-  bmax5_gt <= '1' when arith_r_out > signed(bmax5) else '0';
-  bmax5_and <= cm_run and word(89);
-  bmax5_and_2 <= bmax5_and and bmax5_gt;
-
-  -- ==== bmax6 ====
-  bmax6_gt <= '1' when arith_r_out > signed(bmax6) else '0';
-  bmax6_and <= cm_run and word(90);
-  bmax6_and_2 <= bmax6_and and bmax6_gt;
-
-  -- ==== bmax7 ====
-  bmax7_gt <= '1' when arith_r_out > signed(bmax7) else '0';
-  bmax7_and <= cm_run and word(91);
-  bmax7_and_2 <= bmax7_and and bmax7_gt;
+  arith_op <= cm_word(24 downto 21);
+  arith_nd <= cm_chooser_run and cm_word(14);
 
   -- ==== bus ====
-  bus_first_not <= not bus_acked;
-  t112 <= not rd;
-  t115 <= rd or wr;
-  bus_acked_next <= cs and t115;
-  bus_first <= bus_acked_next and bus_first_not;
-  t19 <= bus_first and wr;
-  t20 <= t19 and t112;
-  t223 <= '1' when gab = unsigned'("100010010") else '0';
-  t382 <= '1' when gab = unsigned'("100011011") else '0';
-  t383 <= '1' when gab = unsigned'("100011010") else '0';
-  t384 <= '1' when gab = unsigned'("100011001") else '0';
-  t385 <= '1' when gab = unsigned'("100011000") else '0';
-  t386 <= '1' when gab = unsigned'("100010111") else '0';
-  t387 <= '1' when gab = unsigned'("100010110") else '0';
-  t388 <= '1' when gab = unsigned'("100010101") else '0';
-  t389 <= '1' when gab = unsigned'("100010100") else '0';
-  t390 <= '1' when gab = unsigned'("100010011") else '0';
-  t391 <= '1' when gab = unsigned'("100010001") else '0';
-  t392 <= '1' when gab = unsigned'("100010000") else '0';
-  t393 <= '1' when gab = unsigned'("100001111") else '0';
-  t394 <= '1' when gab = unsigned'("100001110") else '0';
-  t395 <= '1' when gab = unsigned'("100001101") else '0';
-  t396 <= '1' when gab = unsigned'("100001100") else '0';
-  t397 <= '1' when gab = unsigned'("100001011") else '0';
-  t398 <= '1' when gab = unsigned'("100001010") else '0';
-  t399 <= '1' when gab = unsigned'("100001001") else '0';
-  t400 <= '1' when gab = unsigned'("100001000") else '0';
-  t401 <= '1' when gab = unsigned'("100000111") else '0';
-  t402 <= '1' when gab = unsigned'("100000110") else '0';
-  t403 <= '1' when gab = unsigned'("100000101") else '0';
-  t404 <= '1' when gab = unsigned'("100000100") else '0';
-  t405 <= '1' when gab = unsigned'("100000011") else '0';
-  t406 <= '1' when gab = unsigned'("100000010") else '0';
-  t407 <= '1' when gab = unsigned'("100000001") else '0';
-  t408 <= '1' when gab = unsigned'("100000000") else '0';
-  t409 <= '1' when gab = unsigned'("000110101") else '0';
-  t410 <= '1' when gab = unsigned'("000110100") else '0';
-  t411 <= '1' when gab = unsigned'("000110011") else '0';
-  t412 <= '1' when gab = unsigned'("000110010") else '0';
-  t413 <= '1' when gab = unsigned'("000110001") else '0';
-  t414 <= '1' when gab = unsigned'("000110000") else '0';
-  t415 <= '1' when gab = unsigned'("000100001") else '0';
-  t416 <= '1' when gab = unsigned'("000100000") else '0';
-  t417 <= '1' when gab = unsigned'("000011111") else '0';
-  t418 <= '1' when gab = unsigned'("000011110") else '0';
-  t419 <= '1' when gab = unsigned'("000011101") else '0';
-  t420 <= '1' when gab = unsigned'("000011100") else '0';
-  t421 <= '1' when gab = unsigned'("000011011") else '0';
-  t422 <= '1' when gab = unsigned'("000011010") else '0';
-  t423 <= '1' when gab = unsigned'("000011001") else '0';
-  t424 <= '1' when gab = unsigned'("000011000") else '0';
-  t425 <= '1' when gab = unsigned'("000010111") else '0';
-  t426 <= '1' when gab = unsigned'("000010110") else '0';
-  t427 <= '1' when gab = unsigned'("000010101") else '0';
-  t428 <= '1' when gab = unsigned'("000010100") else '0';
-  t429 <= '1' when gab = unsigned'("000010011") else '0';
-  t430 <= '1' when gab = unsigned'("000010010") else '0';
-  t431 <= '1' when gab = unsigned'("000010001") else '0';
-  t432 <= '1' when gab = unsigned'("000010000") else '0';
-  t433 <= '1' when gab = unsigned'("000111001") else '0';
-  t434 <= '1' when gab = unsigned'("000111000") else '0';
-  t435 <= '1' when gab = unsigned'("000110111") else '0';
-  t436 <= '1' when gab = unsigned'("000110110") else '0';
-  t437 <= '1' when gab = unsigned'("000001001") else '0';
-  t438 <= '1' when gab = unsigned'("000001000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t437 & t438 & t432 & t431 & t430 & t429 & t428 & t427 &
-        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 &
-        t415) /= 0 else '0';
-  t439 <= '1' when gab = unsigned'("000000111") else '0';
-  t440 <= '1' when gab = unsigned'("000000110") else '0';
-  t441 <= '1' when gab = unsigned'("000000101") else '0';
-  t442 <= '1' when gab = unsigned'("000000011") else '0';
-  t443 <= '1' when gab = unsigned'("000000010") else '0';
-  t444 <= '1' when gab = unsigned'("000000001") else '0';
-  t445 <= '1' when gab = 0 else '0';
-  t49 <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 & t149 & t287 &
-        t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 & t274 & t273 &
-        t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 &
-        t148 & t147 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 & t247 & t246 &
-        t245 & t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 & t233 & t232 &
-        t231 & t230 & t229 & t228 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
-        t369 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t356 & t355 &
-        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 &
-        t340 & t339 & t338 & t337 & t336 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 &
-        t326 & t325 & t323 & t322 & t321 & t320 & t158 & t319 & t318 & t317 & t316 & t315 & t313 &
-        t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 & t300 & t299 &
-        t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t280 & t269 & t258 &
-        t249 & t238 & t227 & t368 & t357 & t346 & t335 & t324 & t314 & t303 & t292 & t226 & t225 &
-        t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 &
-        t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 &
-        t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 &
-        t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 &
-        t165 & t164 & t163 & t162 & t161 & t160 & t159 & t437 & t445 & t444 & t443 & t442 & t441 &
-        t440 & t439 & t436 & t435 & t434 & t433 & t414 & t413 & t412 & t411 & t410 & t409 & t408 &
-        t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 &
-        t394 & t393 & t392 & t391 & t223 & t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 &
-        t382 & t381 & t380 & t379 & t438 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 &
-        t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 & t415) /= 0 else '0';
-  t222 <= bus_err when t49 = '1' else '1';
-  t224 <= t222 when t18 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t224;
-  with gab select bus_err_pmux <=
-      t224 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
-      bus_err_mux when "000000100",
-      '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t20 = '1' else t224;
-  bus_err_and <= start_req and busy;
-  bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
-
-  -- ==== write ====
-  t221 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t221 = '1' else '0';
-  write_start <= write_start_mux when t20 = '1' else '0';
-
-  -- ==== start ====
-  start_req_not <= not start_prev;
-  start_req_and <= start and start_req_not;
-  start_req <= start_req_and or write_start;
-
-  -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t415 & t20) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t416 & t20) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t417 & t20) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t418 & t20) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t419 & t20) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t420 & t20) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t421 & t20) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t422 & t20) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t423 & t20) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t424 & t20) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t425 & t20) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t426 & t20) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t427 & t20) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t428 & t20) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t429 & t20) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t430 & t20) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t431 & t20) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t432 & t20) = unsigned'("11") else '0';
-
-  -- ==== choose ====
-  choose_win0 <= '1' when signed(bmax0) <= signed(bmax1) else '0';
-  choose_win1 <= '1' when signed(bmax1) < signed(bmax0) else '0';
-  choose_win2_le <= '1' when signed(choose0_d2) <= signed(choose0_d3) else '0';
-  choose_win2_lt <= '1' when signed(choose0_d2) < signed(choose0_d0) else '0';
-  choose_win2_lt_2 <= '1' when signed(choose0_d2) < signed(choose0_d1) else '0';
-  choose_win3_lt <= '1' when signed(choose0_d3) < signed(choose0_d0) else '0';
-  choose_win3_lt_2 <= '1' when signed(choose0_d3) < signed(choose0_d1) else '0';
-  choose_win3_lt_3 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
-  t111 <= not choose0_f0;
-  choose_win2_or <= t111 or choose_win2_lt;
-  choose_win2_or_2 <= t111 or choose_win2_lt_2;
-  choose_win2_or_3 <= t111 or choose_win2_le;
-  choose_win2_reduce_and <= '1' when unsigned'(choose_win2_or_3 & choose_win2_or_2 &
-        choose_win2_or) = unsigned'("111") else '0';
-  choose_win2 <= choose0_f0 and choose_win2_reduce_and;
-  choose_win3_or <= t111 or choose_win3_lt;
-  choose_win3_or_2 <= t111 or choose_win3_lt_2;
-  choose_win3_or_3 <= t111 or choose_win3_lt_3;
-  choose_win3_reduce_and <= '1' when unsigned'(choose_win3_or_3 & choose_win3_or_2 &
-        choose_win3_or) = unsigned'("111") else '0';
-  choose_win3 <= choose0_f0 and choose_win3_reduce_and;
-  t218 <= '1' when cm_state = unsigned'("011") else '0';
-  t219 <= '1' when cm_state = unsigned'("010") else '0';
-  choose_step <= '1' when unsigned'(t219 & t218) /= 0 else '0';
-
-  -- ==== choose0 ====
-  choose0_d0_mux <= bmax0 when choose_win0 = '1' else unsigned'("0000000000000000");
-  choose0_d0_mux_2 <= bmax1 when choose_win1 = '1' else unsigned'("0000000000000000");
-  choose0_d0_next <= choose0_d0_mux or choose0_d0_mux_2;
-  choose0_i0_mux <= '1' when choose_win1 = '1' else '0';
-  t100 <= '1' when signed(bmax2) <= signed(bmax3) else '0';
-  choose0_d1_mux <= bmax2 when t100 = '1' else unsigned'("0000000000000000");
-  choose0_i1_mux <= unsigned'("10") when t100 = '1' else unsigned'("00");
-  t101 <= '1' when signed(bmax4) <= signed(bmax5) else '0';
-  choose0_d2_mux <= bmax4 when t101 = '1' else unsigned'("0000000000000000");
-  choose0_i2_mux <= unsigned'("100") when t101 = '1' else unsigned'("000");
-  t102 <= '1' when signed(bmax6) <= signed(bmax7) else '0';
-  choose0_d3_mux <= bmax6 when t102 = '1' else unsigned'("0000000000000000");
-  choose0_i3_mux <= unsigned'("110") when t102 = '1' else unsigned'("000");
-  t104 <= '1' when signed(bmax3) < signed(bmax2) else '0';
-  choose0_d1_mux_2 <= bmax3 when t104 = '1' else unsigned'("0000000000000000");
-  choose0_d1_next <= choose0_d1_mux or choose0_d1_mux_2;
-  choose0_i1_mux_2 <= unsigned'("11") when t104 = '1' else unsigned'("00");
-  choose0_i1_or <= choose0_i1_mux or choose0_i1_mux_2;
-  t105 <= '1' when signed(bmax5) < signed(bmax4) else '0';
-  choose0_d2_mux_2 <= bmax5 when t105 = '1' else unsigned'("0000000000000000");
-  choose0_d2_next <= choose0_d2_mux or choose0_d2_mux_2;
-  choose0_i2_mux_2 <= unsigned'("101") when t105 = '1' else unsigned'("000");
-  choose0_i2_next <= choose0_i2_mux or choose0_i2_mux_2;
-  t106 <= '1' when signed(bmax7) < signed(bmax6) else '0';
-  choose0_d3_mux_2 <= bmax7 when t106 = '1' else unsigned'("0000000000000000");
-  choose0_d3_next <= choose0_d3_mux or choose0_d3_mux_2;
-  choose0_i3_mux_2 <= unsigned'("111") when t106 = '1' else unsigned'("000");
-  choose0_i3_next <= choose0_i3_mux or choose0_i3_mux_2;
-
-  -- ==== chosen ====
-  chosen_le <= '1' when signed(choose0_d0) <= signed(choose0_d1) else '0';
-  chosen_le_2 <= '1' when signed(choose0_d0) <= signed(choose0_d2) else '0';
-  chosen_le_3 <= '1' when signed(choose0_d0) <= signed(choose0_d3) else '0';
-  chosen_le_4 <= '1' when signed(choose0_d1) <= signed(choose0_d2) else '0';
-  chosen_le_5 <= '1' when signed(choose0_d1) <= signed(choose0_d3) else '0';
-  chosen_lt <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
-  chosen_mux_3 <= choose0_i2 when choose_win2 = '1' else unsigned'("000");
-  chosen_mux_4 <= choose0_i3 when choose_win3 = '1' else unsigned'("000");
-  chosen_or_3 <= t111 or chosen_le;
-  chosen_or_4 <= t111 or chosen_le_2;
-  chosen_or_5 <= t111 or chosen_le_3;
-  chosen_or_6 <= t111 or chosen_lt;
-  chosen_or_7 <= t111 or chosen_le_4;
-  chosen_or_8 <= t111 or chosen_le_5;
-  chosen_reduce_and <= '1' when unsigned'(chosen_or_5 & chosen_or_4 &
-        chosen_or_3) = unsigned'("111") else '0';
-  chosen_and <= choose0_f0 and chosen_reduce_and;
-  chosen_mux <= choose0_i0 when chosen_and = '1' else unsigned'("000");
-  chosen_reduce_and_2 <= '1' when unsigned'(chosen_or_8 & chosen_or_7 &
-        chosen_or_6) = unsigned'("111") else '0';
-  chosen_and_2 <= choose0_f0 and chosen_reduce_and_2;
-  chosen_mux_2 <= choose0_i1 when chosen_and_2 = '1' else unsigned'("000");
-  chosen_or <= chosen_mux or chosen_mux_2;
-  chosen_or_2 <= chosen_or or chosen_mux_3;
-  chosen_next <= chosen_or_2 or chosen_mux_4;
+  bus_gdb_r_or <= io_1 or io_2;
+  bus_gdb_r_or_2 <= bus_gdb_r_or or io_3;
+  bus_gdb_r_or_3 <= bus_gdb_r_or_2 or io_0;
+  bus_gdb_r <= bus_gdb_r_or_3 when io_gdb_from_trace = '1' else io_gdb_reg;
+  bus_hold_not <= not io_bus_acked;
+  bus_hold <= io_bus_acked_next and bus_hold_not;
 
   -- ==== cm ====
-  cm_run <= '1' when cm_state = unsigned'("001") else '0';
-  cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
-  t3 <= cm_step + unsigned'("00000001");
-  cm_step_next <= t3 when cm_run = '1' else unsigned'("00000000");
-  t14 <= word(45) and arith_err;
-  t107 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t108 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t109 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
-  t15 <= t14 and t109;
-  t113 <= t107 or t108;
-  t114 <= t17 or t15;
-  cm_state_mux <= unsigned'("00") when t114 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t113 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t114 &
-        t113) /= unsigned'("1000") else '0';
-  with cm_state select cm_state_next <=
+  cm_chooser_bmax0_gt <= '1' when arith_r_out > signed(cm_chooser_bmax0) else '0';
+  cm_chooser_bmax1_gt <= '1' when arith_r_out > signed(cm_chooser_bmax1) else '0';
+  cm_chooser_bmax2_gt <= '1' when arith_r_out > signed(cm_chooser_bmax2) else '0';
+  cm_chooser_bmax3_gt <= '1' when arith_r_out > signed(cm_chooser_bmax3) else '0';
+  cm_chooser_bmax4_gt <= '1' when arith_r_out > signed(cm_chooser_bmax4) else '0';
+  cm_chooser_bmax5_gt <= '1' when arith_r_out > signed(cm_chooser_bmax5) else '0';
+  cm_chooser_bmax6_gt <= '1' when arith_r_out > signed(cm_chooser_bmax6) else '0';
+  cm_chooser_bmax7_gt <= '1' when arith_r_out > signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose_win0 <= '1' when signed(cm_chooser_bmax0) <= signed(cm_chooser_bmax1) else '0';
+  cm_chooser_choose0_d0_mux <= cm_chooser_bmax0 when cm_chooser_choose_win0 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose_win1 <= '1' when signed(cm_chooser_bmax1) < signed(cm_chooser_bmax0) else '0';
+  cm_chooser_choose0_d0_mux_2 <= cm_chooser_bmax1 when cm_chooser_choose_win1 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_d0_next <= cm_chooser_choose0_d0_mux or cm_chooser_choose0_d0_mux_2;
+  cm_chooser_choose0_i0_mux <= '1' when cm_chooser_choose_win1 = '1' else '0';
+  cm_chooser_choose_win2_le <= '1' when signed(cm_chooser_choose0_d2) <= signed(cm_chooser_choose0_d3) else '0';
+  cm_chooser_choose_win2_lt <= '1' when signed(cm_chooser_choose0_d2) < signed(cm_chooser_choose0_d0) else '0';
+  cm_chooser_choose_win2_lt_2 <= '1' when signed(cm_chooser_choose0_d2) < signed(cm_chooser_choose0_d1) else '0';
+  cm_chooser_choose_win3_lt <= '1' when signed(cm_chooser_choose0_d3) < signed(cm_chooser_choose0_d0) else '0';
+  cm_chooser_choose_win3_lt_2 <= '1' when signed(cm_chooser_choose0_d3) < signed(cm_chooser_choose0_d1) else '0';
+  cm_chooser_choose_win3_lt_3 <= '1' when signed(cm_chooser_choose0_d3) < signed(cm_chooser_choose0_d2) else '0';
+  cm_chooser_index_le <= '1' when signed(cm_chooser_choose0_d0) <= signed(cm_chooser_choose0_d1) else '0';
+  cm_chooser_index_le_2 <= '1' when signed(cm_chooser_choose0_d0) <= signed(cm_chooser_choose0_d2) else '0';
+  cm_chooser_index_le_3 <= '1' when signed(cm_chooser_choose0_d0) <= signed(cm_chooser_choose0_d3) else '0';
+  cm_chooser_index_le_4 <= '1' when signed(cm_chooser_choose0_d1) <= signed(cm_chooser_choose0_d2) else '0';
+  cm_chooser_index_le_5 <= '1' when signed(cm_chooser_choose0_d1) <= signed(cm_chooser_choose0_d3) else '0';
+  cm_chooser_index_lt <= '1' when signed(cm_chooser_choose0_d1) < signed(cm_chooser_choose0_d0) else '0';
+  cm_chooser_run <= '1' when cm_fsm_state = unsigned'("001") else '0';
+  cm_chooser_bmax0_and <= cm_chooser_run and cm_word(84);
+  cm_chooser_bmax0_and_2 <= cm_chooser_bmax0_and and cm_chooser_bmax0_gt;
+  cm_chooser_bmax1_and <= cm_chooser_run and cm_word(85);
+  cm_chooser_bmax1_and_2 <= cm_chooser_bmax1_and and cm_chooser_bmax1_gt;
+  cm_chooser_bmax2_and <= cm_chooser_run and cm_word(86);
+  cm_chooser_bmax2_and_2 <= cm_chooser_bmax2_and and cm_chooser_bmax2_gt;
+  cm_chooser_bmax3_and <= cm_chooser_run and cm_word(87);
+  cm_chooser_bmax3_and_2 <= cm_chooser_bmax3_and and cm_chooser_bmax3_gt;
+  cm_chooser_bmax4_and <= cm_chooser_run and cm_word(88);
+  cm_chooser_bmax4_and_2 <= cm_chooser_bmax4_and and cm_chooser_bmax4_gt;
+  cm_chooser_bmax5_and <= cm_chooser_run and cm_word(89);
+  cm_chooser_bmax5_and_2 <= cm_chooser_bmax5_and and cm_chooser_bmax5_gt;
+  cm_chooser_bmax6_and <= cm_chooser_run and cm_word(90);
+  cm_chooser_bmax6_and_2 <= cm_chooser_bmax6_and and cm_chooser_bmax6_gt;
+  cm_chooser_bmax7_and <= cm_chooser_run and cm_word(91);
+  cm_chooser_bmax7_and_2 <= cm_chooser_bmax7_and and cm_chooser_bmax7_gt;
+  cm_cordic_nd <= cm_chooser_run and cm_word(0);
+  cm_cordic_x_in_mux <= unsigned'("0001110011001101") when cm_word(2) = '1' else unsigned(cordic_x_out);
+  cm_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when cm_word(3) = '1' else cm_cordic_x_in_mux;
+  cm_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when cm_word(4) = '1' else cm_cordic_x_in_mux_2;
+  cm_cordic_x_in_mux_4 <= unsigned(arith_r_out) when cm_word(2) = '1' else cm_local_file_23;
+  cm_cordic_x_in_mux_5 <= cm_local_file_19 when cm_word(2) = '1' else cm_local_file_15;
+  cm_cordic_x_in_mux_6 <= cm_cordic_x_in_mux_4 when cm_word(3) = '1' else cm_cordic_x_in_mux_5;
+  cm_cordic_x_in_mux_7 <= cm_local_file_11 when cm_word(2) = '1' else cm_local_file_10;
+  cm_cordic_x_in_mux_8 <= cm_local_file_8 when cm_word(2) = '1' else cm_local_file_2;
+  cm_cordic_x_in_mux_9 <= cm_cordic_x_in_mux_7 when cm_word(3) = '1' else cm_cordic_x_in_mux_8;
+  cm_cordic_x_in_mux_10 <= cm_cordic_x_in_mux_6 when cm_word(4) = '1' else cm_cordic_x_in_mux_9;
+  cm_cordic_x_in_next <= cm_cordic_x_in_mux_3 when cm_word(5) = '1' else cm_cordic_x_in_mux_10;
+  cm_cordic_y_in_mux <= unsigned'("0000000000000000") when cm_word(7) = '1' else unsigned(cordic_x_out);
+  cm_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when cm_word(8) = '1' else cm_cordic_y_in_mux;
+  cm_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when cm_word(9) = '1' else cm_cordic_y_in_mux_2;
+  cm_cordic_y_in_mux_4 <= unsigned(arith_r_out) when cm_word(7) = '1' else cm_local_file_19;
+  cm_cordic_y_in_mux_5 <= cm_local_file_18 when cm_word(7) = '1' else cm_local_file_17;
+  cm_cordic_y_in_mux_6 <= cm_cordic_y_in_mux_4 when cm_word(8) = '1' else cm_cordic_y_in_mux_5;
+  cm_cordic_y_in_mux_7 <= cm_local_file_16 when cm_word(7) = '1' else cm_local_file_15;
+  cm_cordic_y_in_mux_8 <= cm_local_file_2 when cm_word(7) = '1' else cm_local_file_0;
+  cm_cordic_y_in_mux_9 <= cm_cordic_y_in_mux_7 when cm_word(8) = '1' else cm_cordic_y_in_mux_8;
+  cm_cordic_y_in_mux_10 <= cm_cordic_y_in_mux_6 when cm_word(9) = '1' else cm_cordic_y_in_mux_9;
+  cm_cordic_y_in_next <= cm_cordic_y_in_mux_3 when cm_word(10) = '1' else cm_cordic_y_in_mux_10;
+  cm_cordic_z_in_mux <= unsigned(arith_r_out) when cm_word(11) = '1' else cm_local_file_19;
+  cm_cordic_z_in_mux_2 <= cm_local_file_5 when cm_word(11) = '1' else cm_local_file_2;
+  cm_cordic_z_in_next <= cm_cordic_z_in_mux when cm_word(12) = '1' else cm_cordic_z_in_mux_2;
+  cm_cordic_z_in_reduce_or <= '1' when unsigned'(cm_word(13) & rst) /= 0 else '0';
+  cm_fsm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
+  cm_local_file_0_logic_not <= '1' when cm_word(83 downto 79) = 0 else '0';
+  cm_local_file_1_eq <= '1' when cm_word(83 downto 79) = unsigned'("00001") else '0';
+  cm_local_file_2_eq <= '1' when cm_word(62 downto 58) = unsigned'("00010") else '0';
+  cm_local_file_3_eq <= '1' when cm_word(83 downto 79) = unsigned'("00011") else '0';
+  cm_local_file_4_eq <= '1' when cm_word(76 downto 72) = unsigned'("00100") else '0';
+  cm_local_file_5_eq <= '1' when cm_word(83 downto 79) = unsigned'("00101") else '0';
+  cm_local_file_6_eq <= '1' when cm_word(83 downto 79) = unsigned'("00110") else '0';
+  cm_local_file_7_eq <= '1' when cm_word(62 downto 58) = unsigned'("00111") else '0';
+  cm_local_file_8_eq <= '1' when cm_word(83 downto 79) = unsigned'("01000") else '0';
+  cm_local_file_9_eq <= '1' when cm_word(83 downto 79) = unsigned'("01001") else '0';
+  cm_local_file_10_eq <= '1' when cm_word(83 downto 79) = unsigned'("01010") else '0';
+  cm_local_file_11_eq <= '1' when cm_word(62 downto 58) = unsigned'("01011") else '0';
+  cm_local_file_12_eq <= '1' when cm_word(76 downto 72) = unsigned'("01100") else '0';
+  cm_local_file_13_eq <= '1' when cm_word(69 downto 65) = unsigned'("01101") else '0';
+  cm_local_file_14_eq <= '1' when cm_word(69 downto 65) = unsigned'("01110") else '0';
+  cm_local_file_15_eq <= '1' when cm_word(69 downto 65) = unsigned'("01111") else '0';
+  cm_local_file_16_eq <= '1' when cm_word(76 downto 72) = unsigned'("10000") else '0';
+  cm_local_file_17_eq <= '1' when cm_word(76 downto 72) = unsigned'("10001") else '0';
+  cm_local_file_18_eq <= '1' when cm_word(69 downto 65) = unsigned'("10010") else '0';
+  cm_local_file_19_eq <= '1' when cm_word(83 downto 79) = unsigned'("10011") else '0';
+  cm_local_file_20_eq <= '1' when cm_word(83 downto 79) = unsigned'("10100") else '0';
+  cm_local_file_21_eq <= '1' when cm_word(83 downto 79) = unsigned'("10101") else '0';
+  cm_local_file_22_eq <= '1' when cm_word(76 downto 72) = unsigned'("10110") else '0';
+  cm_local_file_23_eq <= '1' when cm_word(62 downto 58) = unsigned'("10111") else '0';
+  cm_local_file_24_eq <= '1' when cm_word(83 downto 79) = unsigned'("11000") else '0';
+  cm_local_file_25_eq <= '1' when cm_word(83 downto 79) = unsigned'("11001") else '0';
+  cm_local_file_26_eq <= '1' when cm_word(76 downto 72) = unsigned'("11010") else '0';
+  cm_local_file_27_eq <= '1' when cm_word(83 downto 79) = unsigned'("11011") else '0';
+  cm_local_file_28_eq <= '1' when cm_word(83 downto 79) = unsigned'("11100") else '0';
+  cm_local_file_29_eq <= '1' when cm_word(76 downto 72) = unsigned'("11101") else '0';
+  cm_local_file_30_eq <= '1' when cm_word(83 downto 79) = unsigned'("11110") else '0';
+  cm_local_results_r_out_file_en <= cm_chooser_run and cm_word(78);
+  cm_local_file_0_and <= cm_local_results_r_out_file_en and cm_local_file_0_logic_not;
+  cm_local_file_1_and <= cm_local_results_r_out_file_en and cm_local_file_1_eq;
+  cm_local_file_3_and <= cm_local_results_r_out_file_en and cm_local_file_3_eq;
+  cm_local_file_5_and <= cm_local_results_r_out_file_en and cm_local_file_5_eq;
+  cm_local_file_6_and <= cm_local_results_r_out_file_en and cm_local_file_6_eq;
+  cm_local_file_8_and <= cm_local_results_r_out_file_en and cm_local_file_8_eq;
+  cm_local_file_9_and <= cm_local_results_r_out_file_en and cm_local_file_9_eq;
+  cm_local_file_10_and <= cm_local_results_r_out_file_en and cm_local_file_10_eq;
+  cm_local_file_19_and <= cm_local_results_r_out_file_en and cm_local_file_19_eq;
+  cm_local_file_20_and <= cm_local_results_r_out_file_en and cm_local_file_20_eq;
+  cm_local_file_21_and <= cm_local_results_r_out_file_en and cm_local_file_21_eq;
+  cm_local_file_24_and <= cm_local_results_r_out_file_en and cm_local_file_24_eq;
+  cm_local_file_25_and <= cm_local_results_r_out_file_en and cm_local_file_25_eq;
+  cm_local_file_27_and <= cm_local_results_r_out_file_en and cm_local_file_27_eq;
+  cm_local_file_28_and <= cm_local_results_r_out_file_en and cm_local_file_28_eq;
+  cm_local_file_30_and <= cm_local_results_r_out_file_en and cm_local_file_30_eq;
+  cm_local_results_r_out_trace_en <= cm_chooser_run and cm_word(77);
+  cm_local_results_x_out_file_en <= cm_chooser_run and cm_word(57);
+  cm_local_file_2_and <= cm_local_results_x_out_file_en and cm_local_file_2_eq;
+  cm_local_file_7_and <= cm_local_results_x_out_file_en and cm_local_file_7_eq;
+  cm_local_file_11_and <= cm_local_results_x_out_file_en and cm_local_file_11_eq;
+  cm_local_file_23_and <= cm_local_results_x_out_file_en and cm_local_file_23_eq;
+  cm_local_results_x_out_trace_en <= cm_chooser_run and cm_word(56);
+  cm_local_results_y_out_file_en <= cm_chooser_run and cm_word(64);
+  cm_local_file_13_and <= cm_local_results_y_out_file_en and cm_local_file_13_eq;
+  cm_local_file_14_and <= cm_local_results_y_out_file_en and cm_local_file_14_eq;
+  cm_local_file_15_and <= cm_local_results_y_out_file_en and cm_local_file_15_eq;
+  cm_local_file_18_and <= cm_local_results_y_out_file_en and cm_local_file_18_eq;
+  cm_local_results_y_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(cm_word(56 downto 56), 8);
+  cm_local_results_y_out_trace_en <= cm_chooser_run and cm_word(63);
+  cm_local_results_z_out_file_en <= cm_chooser_run and cm_word(71);
+  cm_local_file_4_and <= cm_local_results_z_out_file_en and cm_local_file_4_eq;
+  cm_local_file_12_and <= cm_local_results_z_out_file_en and cm_local_file_12_eq;
+  cm_local_file_16_and <= cm_local_results_z_out_file_en and cm_local_file_16_eq;
+  cm_local_file_17_and <= cm_local_results_z_out_file_en and cm_local_file_17_eq;
+  cm_local_file_22_and <= cm_local_results_z_out_file_en and cm_local_file_22_eq;
+  cm_local_file_26_and <= cm_local_results_z_out_file_en and cm_local_file_26_eq;
+  cm_local_file_29_and <= cm_local_results_z_out_file_en and cm_local_file_29_eq;
+  cm_local_results_z_out_trace_en <= cm_chooser_run and cm_word(70);
+  cm_local_start_not <= not io_start_prev;
+  cm_local_start_and <= start and cm_local_start_not;
+  cm_local_status_cycles_add <= cm_local_status_cycles + unsigned'("0000000000000001");
+  cm_local_status_err_code_mux <= unsigned'("011") when cm_local_file_1(15) = '1' else unsigned'("100");
+  cm_local_status_joints_0_next <= cm_local_file_3 when cm_chooser_index(2) = '1' else cm_local_file_5;
+  cm_local_status_joints_1_mux <= cm_local_file_21 when cm_chooser_index(1) = '1' else cm_local_file_8;
+  cm_local_status_joints_1_mux_2 <= cm_local_file_12 when cm_chooser_index(1) = '1' else cm_local_file_4;
+  cm_local_status_joints_1_next <= cm_local_status_joints_1_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_1_mux_2;
+  cm_local_status_joints_2_next <= cm_local_file_9 when cm_chooser_index(1) = '1' else cm_local_file_22;
+  cm_local_status_joints_3_mux <= cm_local_file_13 when cm_chooser_index(0) = '1' else cm_local_file_15;
+  cm_local_status_joints_3_mux_2 <= cm_local_file_2 when cm_chooser_index(0) = '1' else cm_local_file_17;
+  cm_local_status_joints_3_mux_3 <= cm_local_status_joints_3_mux when cm_chooser_index(1) = '1' else cm_local_status_joints_3_mux_2;
+  cm_local_status_joints_3_mux_4 <= cm_local_file_17 when cm_chooser_index(0) = '1' else cm_local_file_2;
+  cm_local_status_joints_3_mux_5 <= cm_local_file_15 when cm_chooser_index(0) = '1' else cm_local_file_13;
+  cm_local_status_joints_3_mux_6 <= cm_local_status_joints_3_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_3_mux_5;
+  cm_local_status_joints_3_next <= cm_local_status_joints_3_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_3_mux_6;
+  cm_local_status_joints_5_mux <= cm_local_file_16 when cm_chooser_index(0) = '1' else cm_local_file_11;
+  cm_local_status_joints_5_mux_2 <= cm_local_file_28 when cm_chooser_index(0) = '1' else cm_local_file_27;
+  cm_local_status_joints_5_mux_3 <= cm_local_status_joints_5_mux when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_2;
+  cm_local_status_joints_5_mux_4 <= cm_local_file_25 when cm_chooser_index(0) = '1' else cm_local_file_24;
+  cm_local_status_joints_5_mux_5 <= cm_local_file_23 when cm_chooser_index(0) = '1' else cm_local_file_14;
+  cm_local_status_joints_5_mux_6 <= cm_local_status_joints_5_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_5;
+  cm_local_status_joints_5_next <= cm_local_status_joints_5_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_5_mux_6;
+  cm_local_status_out_of_limits_next <= '1' when cm_fsm_state = unsigned'("100") else '0';
+  cm_local_status_err_next <= '1' when unsigned'(cm_local_status_out_of_limits_next &
+        cm_chooser_run) /= 0 else '0';
+  cm_local_status_busy_next <= '0' when cm_local_status_err_next = '1' else '1';
+  cm_local_status_invalid_ne <= '1' when unsigned'(cm_local_file_1(15) &
+        cm_local_status_out_of_limits_next) /= unsigned'("01") else '0';
+  cm_local_status_out_of_limits_ne <= '1' when unsigned'(cm_local_status_out_of_limits_next &
+        cm_any) /= unsigned'("11") else '0';
+  cm_local_status_shoulder_singular_next <= cm_local_file_6(15) when cm_local_status_out_of_limits_next = '1' else '0';
+  cm_local_status_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(cm_local_file_18(15) &
+        cm_local_file_18(15) & cm_local_file_19(15) & cm_local_file_19(15) & cm_local_file_19(15) &
+        cm_local_file_19(15) & cm_local_file_18(15) &
+        cm_local_file_18(15)), to_integer(cm_chooser_index)), 1));
+  cm_local_status_wrist_singular_next <= cm_local_status_wrist_singular_shr when cm_local_status_out_of_limits_next = '1' else '0';
+  cm_trace_off_z_out <= resize(cm_word(56 downto 56), 2) + resize(cm_word(63 downto 63), 2);
+  cm_local_results_z_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_z_out, 8);
+  cm_word_mux <= cm_rom_word(27 downto 0) when cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
+  t9 <= '1' when unsigned'(cm_local_file_1(15) &
+        cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
+  t17 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t17 + unsigned'("00000001");
+  cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
+  cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
+  cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
+  cm_rom_word_eq_3 <= '1' when cm_rom_addr = unsigned'("11001011") else '0';
+  cm_rom_word_eq_4 <= '1' when cm_rom_addr = unsigned'("11001010") else '0';
+  cm_rom_word_eq_5 <= '1' when cm_rom_addr = unsigned'("11001001") else '0';
+  cm_rom_word_eq_6 <= '1' when cm_rom_addr = unsigned'("11001000") else '0';
+  cm_rom_word_eq_7 <= '1' when cm_rom_addr = unsigned'("11000111") else '0';
+  cm_rom_word_eq_8 <= '1' when cm_rom_addr = unsigned'("11000110") else '0';
+  cm_rom_word_eq_9 <= '1' when cm_rom_addr = unsigned'("11000101") else '0';
+  cm_rom_word_eq_10 <= '1' when cm_rom_addr = unsigned'("11000100") else '0';
+  cm_rom_word_eq_11 <= '1' when cm_rom_addr = unsigned'("11000011") else '0';
+  cm_rom_word_eq_12 <= '1' when cm_rom_addr = unsigned'("11000010") else '0';
+  cm_rom_word_eq_13 <= '1' when cm_rom_addr = unsigned'("11000001") else '0';
+  cm_rom_word_eq_14 <= '1' when cm_rom_addr = unsigned'("11000000") else '0';
+  cm_rom_word_eq_15 <= '1' when cm_rom_addr = unsigned'("10111111") else '0';
+  cm_rom_word_eq_16 <= '1' when cm_rom_addr = unsigned'("10111110") else '0';
+  cm_rom_word_eq_17 <= '1' when cm_rom_addr = unsigned'("10111101") else '0';
+  cm_rom_word_eq_18 <= '1' when cm_rom_addr = unsigned'("10111100") else '0';
+  cm_rom_word_eq_19 <= '1' when cm_rom_addr = unsigned'("10111011") else '0';
+  cm_rom_word_eq_20 <= '1' when cm_rom_addr = unsigned'("10111010") else '0';
+  cm_rom_word_eq_21 <= '1' when cm_rom_addr = unsigned'("10111001") else '0';
+  cm_rom_word_eq_22 <= '1' when cm_rom_addr = unsigned'("10111000") else '0';
+  cm_rom_word_eq_23 <= '1' when cm_rom_addr = unsigned'("10110111") else '0';
+  cm_rom_word_eq_24 <= '1' when cm_rom_addr = unsigned'("10110110") else '0';
+  cm_rom_word_eq_25 <= '1' when cm_rom_addr = unsigned'("10110101") else '0';
+  cm_rom_word_eq_26 <= '1' when cm_rom_addr = unsigned'("10110100") else '0';
+  cm_rom_word_eq_27 <= '1' when cm_rom_addr = unsigned'("10110011") else '0';
+  cm_rom_word_eq_28 <= '1' when cm_rom_addr = unsigned'("10110010") else '0';
+  cm_rom_word_eq_29 <= '1' when cm_rom_addr = unsigned'("10110001") else '0';
+  cm_rom_word_eq_30 <= '1' when cm_rom_addr = unsigned'("10110000") else '0';
+  cm_rom_word_eq_31 <= '1' when cm_rom_addr = unsigned'("10101111") else '0';
+  cm_rom_word_eq_32 <= '1' when cm_rom_addr = unsigned'("10101110") else '0';
+  cm_rom_word_eq_33 <= '1' when cm_rom_addr = unsigned'("10101101") else '0';
+  cm_rom_word_eq_34 <= '1' when cm_rom_addr = unsigned'("10101100") else '0';
+  cm_rom_word_eq_35 <= '1' when cm_rom_addr = unsigned'("10101011") else '0';
+  cm_rom_word_eq_36 <= '1' when cm_rom_addr = unsigned'("10101010") else '0';
+  cm_rom_word_eq_37 <= '1' when cm_rom_addr = unsigned'("10101001") else '0';
+  cm_rom_word_eq_38 <= '1' when cm_rom_addr = unsigned'("10101000") else '0';
+  cm_rom_word_eq_39 <= '1' when cm_rom_addr = unsigned'("10100111") else '0';
+  cm_rom_word_eq_40 <= '1' when cm_rom_addr = unsigned'("10100110") else '0';
+  cm_rom_word_eq_41 <= '1' when cm_rom_addr = unsigned'("10100101") else '0';
+  cm_rom_word_eq_42 <= '1' when cm_rom_addr = unsigned'("10100100") else '0';
+  cm_rom_word_eq_43 <= '1' when cm_rom_addr = unsigned'("10100011") else '0';
+  cm_rom_word_eq_44 <= '1' when cm_rom_addr = unsigned'("10100010") else '0';
+  cm_rom_word_eq_45 <= '1' when cm_rom_addr = unsigned'("10100001") else '0';
+  cm_rom_word_eq_46 <= '1' when cm_rom_addr = unsigned'("10100000") else '0';
+  cm_rom_word_eq_47 <= '1' when cm_rom_addr = unsigned'("10011111") else '0';
+  cm_rom_word_eq_48 <= '1' when cm_rom_addr = unsigned'("10011110") else '0';
+  cm_rom_word_eq_49 <= '1' when cm_rom_addr = unsigned'("10011101") else '0';
+  cm_rom_word_eq_50 <= '1' when cm_rom_addr = unsigned'("10011100") else '0';
+  cm_rom_word_eq_51 <= '1' when cm_rom_addr = unsigned'("10011011") else '0';
+  cm_rom_word_eq_52 <= '1' when cm_rom_addr = unsigned'("10011010") else '0';
+  cm_rom_word_eq_53 <= '1' when cm_rom_addr = unsigned'("10011001") else '0';
+  cm_rom_word_eq_54 <= '1' when cm_rom_addr = unsigned'("10011000") else '0';
+  cm_rom_word_eq_55 <= '1' when cm_rom_addr = unsigned'("10010111") else '0';
+  cm_rom_word_eq_56 <= '1' when cm_rom_addr = unsigned'("10010110") else '0';
+  cm_rom_word_eq_57 <= '1' when cm_rom_addr = unsigned'("10010101") else '0';
+  cm_rom_word_eq_58 <= '1' when cm_rom_addr = unsigned'("10010100") else '0';
+  cm_rom_word_eq_59 <= '1' when cm_rom_addr = unsigned'("10010011") else '0';
+  cm_rom_word_eq_60 <= '1' when cm_rom_addr = unsigned'("10010010") else '0';
+  cm_rom_word_eq_61 <= '1' when cm_rom_addr = unsigned'("10010001") else '0';
+  cm_rom_word_eq_62 <= '1' when cm_rom_addr = unsigned'("10010000") else '0';
+  cm_rom_word_eq_63 <= '1' when cm_rom_addr = unsigned'("10001111") else '0';
+  cm_rom_word_eq_64 <= '1' when cm_rom_addr = unsigned'("10001110") else '0';
+  cm_rom_word_eq_65 <= '1' when cm_rom_addr = unsigned'("10001101") else '0';
+  cm_rom_word_eq_66 <= '1' when cm_rom_addr = unsigned'("10001100") else '0';
+  cm_rom_word_eq_67 <= '1' when cm_rom_addr = unsigned'("10001011") else '0';
+  cm_rom_word_eq_68 <= '1' when cm_rom_addr = unsigned'("10001010") else '0';
+  cm_rom_word_eq_69 <= '1' when cm_rom_addr = unsigned'("10001001") else '0';
+  cm_rom_word_eq_70 <= '1' when cm_rom_addr = unsigned'("10001000") else '0';
+  cm_rom_word_eq_71 <= '1' when cm_rom_addr = unsigned'("10000111") else '0';
+  cm_rom_word_eq_72 <= '1' when cm_rom_addr = unsigned'("10000110") else '0';
+  cm_rom_word_eq_73 <= '1' when cm_rom_addr = unsigned'("10000101") else '0';
+  cm_rom_word_eq_74 <= '1' when cm_rom_addr = unsigned'("10000100") else '0';
+  cm_rom_word_eq_75 <= '1' when cm_rom_addr = unsigned'("10000011") else '0';
+  cm_rom_word_eq_76 <= '1' when cm_rom_addr = unsigned'("10000010") else '0';
+  cm_rom_word_eq_77 <= '1' when cm_rom_addr = unsigned'("10000001") else '0';
+  cm_rom_word_eq_78 <= '1' when cm_rom_addr = unsigned'("10000000") else '0';
+  cm_rom_word_eq_79 <= '1' when cm_rom_addr = unsigned'("01111111") else '0';
+  cm_rom_word_eq_80 <= '1' when cm_rom_addr = unsigned'("01111110") else '0';
+  cm_rom_word_eq_81 <= '1' when cm_rom_addr = unsigned'("01111101") else '0';
+  cm_rom_word_eq_82 <= '1' when cm_rom_addr = unsigned'("01111100") else '0';
+  cm_rom_word_eq_83 <= '1' when cm_rom_addr = unsigned'("01111011") else '0';
+  cm_rom_word_eq_84 <= '1' when cm_rom_addr = unsigned'("01111010") else '0';
+  cm_rom_word_eq_85 <= '1' when cm_rom_addr = unsigned'("01111001") else '0';
+  cm_rom_word_eq_86 <= '1' when cm_rom_addr = unsigned'("01111000") else '0';
+  cm_rom_word_eq_87 <= '1' when cm_rom_addr = unsigned'("01110111") else '0';
+  cm_rom_word_eq_88 <= '1' when cm_rom_addr = unsigned'("01110110") else '0';
+  cm_rom_word_eq_89 <= '1' when cm_rom_addr = unsigned'("01110101") else '0';
+  cm_rom_word_eq_90 <= '1' when cm_rom_addr = unsigned'("01110100") else '0';
+  cm_rom_word_eq_91 <= '1' when cm_rom_addr = unsigned'("01110011") else '0';
+  cm_rom_word_eq_92 <= '1' when cm_rom_addr = unsigned'("01110010") else '0';
+  cm_rom_word_eq_93 <= '1' when cm_rom_addr = unsigned'("01110001") else '0';
+  cm_rom_word_eq_94 <= '1' when cm_rom_addr = unsigned'("01110000") else '0';
+  cm_rom_word_eq_95 <= '1' when cm_rom_addr = unsigned'("01101111") else '0';
+  cm_rom_word_eq_96 <= '1' when cm_rom_addr = unsigned'("01101110") else '0';
+  cm_rom_word_eq_97 <= '1' when cm_rom_addr = unsigned'("01101101") else '0';
+  cm_rom_word_eq_98 <= '1' when cm_rom_addr = unsigned'("01101100") else '0';
+  cm_rom_word_eq_99 <= '1' when cm_rom_addr = unsigned'("01101011") else '0';
+  cm_rom_word_eq_100 <= '1' when cm_rom_addr = unsigned'("01101010") else '0';
+  cm_rom_word_eq_101 <= '1' when cm_rom_addr = unsigned'("01101001") else '0';
+  cm_rom_word_eq_102 <= '1' when cm_rom_addr = unsigned'("01101000") else '0';
+  cm_rom_word_eq_103 <= '1' when cm_rom_addr = unsigned'("01100111") else '0';
+  cm_rom_word_eq_104 <= '1' when cm_rom_addr = unsigned'("01100110") else '0';
+  cm_rom_word_eq_105 <= '1' when cm_rom_addr = unsigned'("01100101") else '0';
+  cm_rom_word_eq_106 <= '1' when cm_rom_addr = unsigned'("01100100") else '0';
+  cm_rom_word_eq_107 <= '1' when cm_rom_addr = unsigned'("01100011") else '0';
+  cm_rom_word_eq_108 <= '1' when cm_rom_addr = unsigned'("01100010") else '0';
+  cm_rom_word_eq_109 <= '1' when cm_rom_addr = unsigned'("01100001") else '0';
+  cm_rom_word_eq_110 <= '1' when cm_rom_addr = unsigned'("01100000") else '0';
+  cm_rom_word_eq_111 <= '1' when cm_rom_addr = unsigned'("01011111") else '0';
+  cm_rom_word_eq_112 <= '1' when cm_rom_addr = unsigned'("01011110") else '0';
+  cm_rom_word_eq_113 <= '1' when cm_rom_addr = unsigned'("01011101") else '0';
+  cm_rom_word_eq_114 <= '1' when cm_rom_addr = unsigned'("01011100") else '0';
+  cm_rom_word_eq_115 <= '1' when cm_rom_addr = unsigned'("01011011") else '0';
+  cm_rom_word_eq_116 <= '1' when cm_rom_addr = unsigned'("01011010") else '0';
+  cm_rom_word_eq_117 <= '1' when cm_rom_addr = unsigned'("01011001") else '0';
+  cm_rom_word_eq_118 <= '1' when cm_rom_addr = unsigned'("01011000") else '0';
+  cm_rom_word_eq_119 <= '1' when cm_rom_addr = unsigned'("01010111") else '0';
+  cm_rom_word_eq_120 <= '1' when cm_rom_addr = unsigned'("01010110") else '0';
+  cm_rom_word_eq_121 <= '1' when cm_rom_addr = unsigned'("01010101") else '0';
+  cm_rom_word_eq_122 <= '1' when cm_rom_addr = unsigned'("01010100") else '0';
+  cm_rom_word_eq_123 <= '1' when cm_rom_addr = unsigned'("01010011") else '0';
+  cm_rom_word_eq_124 <= '1' when cm_rom_addr = unsigned'("01010010") else '0';
+  cm_rom_word_eq_125 <= '1' when cm_rom_addr = unsigned'("01010001") else '0';
+  cm_rom_word_eq_126 <= '1' when cm_rom_addr = unsigned'("01010000") else '0';
+  cm_rom_word_eq_127 <= '1' when cm_rom_addr = unsigned'("01001111") else '0';
+  cm_rom_word_eq_128 <= '1' when cm_rom_addr = unsigned'("01001110") else '0';
+  cm_rom_word_eq_129 <= '1' when cm_rom_addr = unsigned'("01001101") else '0';
+  cm_rom_word_eq_130 <= '1' when cm_rom_addr = unsigned'("01001100") else '0';
+  cm_rom_word_eq_131 <= '1' when cm_rom_addr = unsigned'("01001011") else '0';
+  cm_rom_word_eq_132 <= '1' when cm_rom_addr = unsigned'("01001010") else '0';
+  cm_rom_word_eq_133 <= '1' when cm_rom_addr = unsigned'("01001001") else '0';
+  cm_rom_word_eq_134 <= '1' when cm_rom_addr = unsigned'("01001000") else '0';
+  cm_rom_word_eq_135 <= '1' when cm_rom_addr = unsigned'("01000111") else '0';
+  cm_rom_word_eq_136 <= '1' when cm_rom_addr = unsigned'("01000110") else '0';
+  cm_rom_word_eq_137 <= '1' when cm_rom_addr = unsigned'("01000101") else '0';
+  cm_rom_word_eq_138 <= '1' when cm_rom_addr = unsigned'("01000100") else '0';
+  cm_rom_word_eq_139 <= '1' when cm_rom_addr = unsigned'("01000011") else '0';
+  cm_rom_word_eq_140 <= '1' when cm_rom_addr = unsigned'("01000010") else '0';
+  cm_rom_word_eq_141 <= '1' when cm_rom_addr = unsigned'("01000001") else '0';
+  cm_rom_word_eq_142 <= '1' when cm_rom_addr = unsigned'("01000000") else '0';
+  cm_rom_word_eq_143 <= '1' when cm_rom_addr = unsigned'("00111111") else '0';
+  cm_rom_word_eq_144 <= '1' when cm_rom_addr = unsigned'("00111110") else '0';
+  cm_rom_word_eq_145 <= '1' when cm_rom_addr = unsigned'("00111101") else '0';
+  cm_rom_word_eq_146 <= '1' when cm_rom_addr = unsigned'("00111100") else '0';
+  cm_rom_word_eq_147 <= '1' when cm_rom_addr = unsigned'("00111011") else '0';
+  cm_rom_word_eq_148 <= '1' when cm_rom_addr = unsigned'("00111010") else '0';
+  cm_rom_word_eq_149 <= '1' when cm_rom_addr = unsigned'("00111001") else '0';
+  cm_rom_word_eq_150 <= '1' when cm_rom_addr = unsigned'("00111000") else '0';
+  cm_rom_word_eq_151 <= '1' when cm_rom_addr = unsigned'("00110111") else '0';
+  cm_rom_word_eq_152 <= '1' when cm_rom_addr = unsigned'("00110110") else '0';
+  cm_rom_word_eq_153 <= '1' when cm_rom_addr = unsigned'("00110101") else '0';
+  cm_rom_word_eq_154 <= '1' when cm_rom_addr = unsigned'("00110100") else '0';
+  cm_rom_word_eq_155 <= '1' when cm_rom_addr = unsigned'("00110011") else '0';
+  cm_rom_word_eq_156 <= '1' when cm_rom_addr = unsigned'("00110010") else '0';
+  cm_rom_word_eq_157 <= '1' when cm_rom_addr = unsigned'("00110001") else '0';
+  cm_rom_word_eq_158 <= '1' when cm_rom_addr = unsigned'("00110000") else '0';
+  cm_rom_word_eq_159 <= '1' when cm_rom_addr = unsigned'("00101111") else '0';
+  cm_rom_word_eq_160 <= '1' when cm_rom_addr = unsigned'("00101110") else '0';
+  cm_rom_word_eq_161 <= '1' when cm_rom_addr = unsigned'("00101101") else '0';
+  cm_rom_word_eq_162 <= '1' when cm_rom_addr = unsigned'("00101100") else '0';
+  cm_rom_word_eq_163 <= '1' when cm_rom_addr = unsigned'("00101011") else '0';
+  cm_rom_word_eq_164 <= '1' when cm_rom_addr = unsigned'("00101010") else '0';
+  cm_rom_word_eq_165 <= '1' when cm_rom_addr = unsigned'("00101001") else '0';
+  cm_rom_word_eq_166 <= '1' when cm_rom_addr = unsigned'("00101000") else '0';
+  cm_rom_word_eq_167 <= '1' when cm_rom_addr = unsigned'("00100111") else '0';
+  cm_rom_word_eq_168 <= '1' when cm_rom_addr = unsigned'("00100110") else '0';
+  cm_rom_word_eq_169 <= '1' when cm_rom_addr = unsigned'("00100101") else '0';
+  cm_rom_word_eq_170 <= '1' when cm_rom_addr = unsigned'("00100100") else '0';
+  cm_rom_word_eq_171 <= '1' when cm_rom_addr = unsigned'("00100011") else '0';
+  cm_rom_word_eq_172 <= '1' when cm_rom_addr = unsigned'("00100010") else '0';
+  cm_rom_word_eq_173 <= '1' when cm_rom_addr = unsigned'("00100001") else '0';
+  cm_rom_word_eq_174 <= '1' when cm_rom_addr = unsigned'("00100000") else '0';
+  cm_rom_word_eq_175 <= '1' when cm_rom_addr = unsigned'("00011111") else '0';
+  cm_rom_word_eq_176 <= '1' when cm_rom_addr = unsigned'("00011110") else '0';
+  cm_rom_word_eq_177 <= '1' when cm_rom_addr = unsigned'("00011101") else '0';
+  cm_rom_word_eq_178 <= '1' when cm_rom_addr = unsigned'("00011100") else '0';
+  cm_rom_word_eq_179 <= '1' when cm_rom_addr = unsigned'("00011011") else '0';
+  cm_rom_word_eq_180 <= '1' when cm_rom_addr = unsigned'("00011010") else '0';
+  cm_rom_word_eq_181 <= '1' when cm_rom_addr = unsigned'("00011001") else '0';
+  cm_rom_word_eq_182 <= '1' when cm_rom_addr = unsigned'("00011000") else '0';
+  cm_rom_word_eq_183 <= '1' when cm_rom_addr = unsigned'("00010111") else '0';
+  cm_rom_word_eq_184 <= '1' when cm_rom_addr = unsigned'("00010110") else '0';
+  cm_rom_word_eq_185 <= '1' when cm_rom_addr = unsigned'("00010101") else '0';
+  cm_rom_word_eq_186 <= '1' when cm_rom_addr = unsigned'("00010100") else '0';
+  cm_rom_word_eq_187 <= '1' when cm_rom_addr = unsigned'("00010011") else '0';
+  cm_rom_word_eq_188 <= '1' when cm_rom_addr = unsigned'("00010010") else '0';
+  cm_rom_word_eq_189 <= '1' when cm_rom_addr = unsigned'("00010001") else '0';
+  cm_rom_word_eq_190 <= '1' when cm_rom_addr = unsigned'("00010000") else '0';
+  cm_rom_word_eq_191 <= '1' when cm_rom_addr = unsigned'("00001111") else '0';
+  cm_rom_word_eq_192 <= '1' when cm_rom_addr = unsigned'("00001110") else '0';
+  cm_rom_word_eq_193 <= '1' when cm_rom_addr = unsigned'("00001101") else '0';
+  cm_rom_word_eq_194 <= '1' when cm_rom_addr = unsigned'("00001100") else '0';
+  cm_rom_word_eq_195 <= '1' when cm_rom_addr = unsigned'("00001011") else '0';
+  cm_rom_word_eq_196 <= '1' when cm_rom_addr = unsigned'("00001010") else '0';
+  cm_rom_word_eq_197 <= '1' when cm_rom_addr = unsigned'("00001001") else '0';
+  cm_rom_word_eq_198 <= '1' when cm_rom_addr = unsigned'("00001000") else '0';
+  cm_rom_word_eq_199 <= '1' when cm_rom_addr = unsigned'("00000111") else '0';
+  cm_rom_word_eq_200 <= '1' when cm_rom_addr = unsigned'("00000110") else '0';
+  cm_rom_word_eq_201 <= '1' when cm_rom_addr = unsigned'("00000101") else '0';
+  cm_rom_word_eq_202 <= '1' when cm_rom_addr = unsigned'("00000100") else '0';
+  cm_rom_word_eq_203 <= '1' when cm_rom_addr = unsigned'("00000011") else '0';
+  cm_rom_word_eq_204 <= '1' when cm_rom_addr = unsigned'("00000010") else '0';
+  cm_rom_word_eq_205 <= '1' when cm_rom_addr = unsigned'("00000001") else '0';
+  cm_rom_word_logic_not <= '1' when cm_rom_addr = 0 else '0';
+  with cm_rom_addr select cm_rom_word_next <=
+      -- cm_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
+      -- cm_rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
+      -- cm_rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
+      -- cm_rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
+      -- cm_rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
+      -- cm_rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
+      -- cm_rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
+      -- cm_rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
+      -- cm_rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
+      -- cm_rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
+      -- cm_rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
+      -- cm_rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
+      -- cm_rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
+      -- cm_rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
+      -- cm_rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
+      -- cm_rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
+      -- cm_rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
+      -- cm_rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
+      -- cm_rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
+      -- cm_rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
+      -- cm_rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
+      -- cm_rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
+      -- cm_rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
+      -- cm_rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
+      -- cm_rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
+      -- cm_rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
+      -- cm_rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
+      -- cm_rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
+      -- cm_rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
+      -- cm_rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
+      -- cm_rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
+      -- cm_rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
+      -- cm_rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
+      -- cm_rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
+      -- cm_rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
+      -- cm_rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
+      -- cm_rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
+      -- cm_rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
+      -- cm_rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
+      -- cm_rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
+      -- cm_rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
+      -- cm_rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
+      -- cm_rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
+      -- cm_rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
+      -- cm_rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
+      -- cm_rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
+      -- cm_rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
+      -- cm_rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
+      -- cm_rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
+      -- cm_rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
+      -- cm_rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
+      -- cm_rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
+      -- cm_rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
+      -- cm_rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
+      -- cm_rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
+      -- cm_rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
+      -- cm_rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
+      -- cm_rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
+      -- cm_rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
+      -- cm_rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
+      -- cm_rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
+      -- cm_rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
+      -- cm_rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
+      -- cm_rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
+      -- cm_rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
+      -- cm_rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
+      -- cm_rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
+      -- cm_rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
+      -- cm_rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
+      -- cm_rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
+      -- cm_rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
+      -- cm_rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
+      -- cm_rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
+      -- cm_rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
+      -- cm_rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
+      -- cm_rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
+      -- cm_rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
+      -- cm_rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
+      -- cm_rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
+      -- cm_rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
+      -- cm_rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
+      -- cm_rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
+      -- cm_rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
+      -- cm_rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
+      -- cm_rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
+      -- cm_rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
+      -- cm_rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
+      -- cm_rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
+      -- cm_rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
+      -- cm_rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
+      -- cm_rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
+      -- cm_rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
+      -- cm_rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
+      -- cm_rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
+      -- cm_rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
+      -- cm_rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
+      -- cm_rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
+      -- cm_rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
+      -- cm_rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
+      -- cm_rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
+      -- cm_rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
+      -- cm_rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
+      -- cm_rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
+      -- cm_rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
+      -- cm_rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
+      -- cm_rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
+      -- cm_rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
+      -- cm_rom_word 77: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "01001101" | "01001110" | "01010001" | "01010010" | "01010011" | "01010101" | "01010110" | "01010111" | "01011000" | "01011001" | "01011010" | "01011011" | "01011100" | "01011101" | "01011110" | "01101011" | "01101101" | "01101110" | "01101111" | "01110000" | "01110001" | "01110010" | "01110011" | "01110100" | "01110101" | "01110110" | "01110111" | "01111000" | "01111001" | "01111010" | "01111011" | "01111100" | "01111101" | "01111110" | "10001101" | "10001110" | "10001111" | "10010000" | "10010001" | "10010010" | "10010011" | "10010100" | "10010101" | "10010110" | "10010111" | "10011000" | "10011001" | "10011010" | "10011011" | "10011100" | "10011101" | "10011110",
+      -- cm_rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
+      -- cm_rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
+      -- cm_rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
+      -- cm_rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
+      -- cm_rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
+      -- cm_rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
+      -- cm_rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
+      -- cm_rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
+      -- cm_rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
+      -- cm_rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
+      -- cm_rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
+      -- cm_rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
+      -- cm_rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
+      -- cm_rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
+      -- cm_rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
+      -- cm_rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
+      -- cm_rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
+      -- cm_rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
+      -- cm_rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
+      -- cm_rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
+      -- cm_rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
+      -- cm_rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
+      -- cm_rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
+      -- cm_rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
+      -- cm_rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
+      -- cm_rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
+      -- cm_rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
+      -- cm_rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
+      -- cm_rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
+      -- cm_rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
+      -- cm_rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
+      -- cm_rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
+      -- cm_rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
+      -- cm_rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
+      -- cm_rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
+      -- cm_rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
+      -- cm_rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
+      -- cm_rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
+      -- cm_rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
+      -- cm_rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
+      -- cm_rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
+      -- cm_rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
+      -- cm_rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
+      -- cm_rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
+      -- cm_rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
+      -- cm_rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
+      -- cm_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
+  cm_rom_word_reduce_or <= '1' when unsigned'(cm_rom_word_eq_48 & cm_rom_word_eq_49 &
+        cm_rom_word_eq_50 & cm_rom_word_eq_51 & cm_rom_word_eq_52 & cm_rom_word_eq_53 &
+        cm_rom_word_eq_54 & cm_rom_word_eq_55 & cm_rom_word_eq_56 & cm_rom_word_eq_57 &
+        cm_rom_word_eq_58 & cm_rom_word_eq_59 & cm_rom_word_eq_60 & cm_rom_word_eq_61 &
+        cm_rom_word_eq_62 & cm_rom_word_eq_63 & cm_rom_word_eq_64 & cm_rom_word_eq_65 &
+        cm_rom_word_eq_80 & cm_rom_word_eq_81 & cm_rom_word_eq_82 & cm_rom_word_eq_83 &
+        cm_rom_word_eq_84 & cm_rom_word_eq_85 & cm_rom_word_eq_86 & cm_rom_word_eq_87 &
+        cm_rom_word_eq_88 & cm_rom_word_eq_89 & cm_rom_word_eq_90 & cm_rom_word_eq_91 &
+        cm_rom_word_eq_92 & cm_rom_word_eq_93 & cm_rom_word_eq_94 & cm_rom_word_eq_95 &
+        cm_rom_word_eq_96 & cm_rom_word_eq_97 & cm_rom_word_eq_99 & cm_rom_word_eq_112 &
+        cm_rom_word_eq_113 & cm_rom_word_eq_114 & cm_rom_word_eq_115 & cm_rom_word_eq_116 &
+        cm_rom_word_eq_117 & cm_rom_word_eq_118 & cm_rom_word_eq_119 & cm_rom_word_eq_120 &
+        cm_rom_word_eq_121 & cm_rom_word_eq_123 & cm_rom_word_eq_124 & cm_rom_word_eq_125 &
+        cm_rom_word_eq_128 & cm_rom_word_eq_129) /= 0 else '0';
+  cm_step_next <= t17 when cm_chooser_run = '1' else unsigned'("00000000");
+  t18 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t18(1 downto 0), 8);
+  cm_trace_off_next <= t18 + resize(cm_word(77 downto 77), 3);
+  cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
+  cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
+  t19 <= cm_word(34) and cordic_err;
+  t26 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t20 <= t19 and t26;
+  cm_local_status_err_code_mux_3 <= cm_word(44 downto 37) when t20 = '1' else cm_word(55 downto 48);
+  cm_local_status_err_code_add <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_3, 10);
+  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t28 &
+        cm_chooser_run) /= unsigned'("11") else '0';
+  cm_fsm_state_mux <= unsigned'("00") when t29 = '1' else unsigned'("10");
+  cm_fsm_state_mux_2 <= unsigned'("000") when t28 = '1' else unsigned'("0" & cm_fsm_state_mux);
+  cm_fsm_state_ne <= '1' when unsigned'(t28 & t29 & cm_fsm_state_eq &
+        cm_chooser_run) /= unsigned'("0001") else '0';
+  with cm_fsm_state select cm_fsm_state_next <=
       unsigned'("000") when "100",
       unsigned'("100") when "011",
       unsigned'("011") when "010",
-      unsigned'("0" & cm_state_mux_2) when "001",
+      cm_fsm_state_mux_2 when "001",
       unsigned'("001") when others;
-  t220 <= '1' when cm_state = 0 else '0';
-  cm_state_reduce_bool <= '1' when unsigned'(t220 & cm_run & t219 & t218 &
-        flag_out_of_limits_next) /= 0 else '0';
-  t53 <= '1' when unsigned'(t220 & cm_run) /= 0 else '0';
-  cm_starting <= start_req when t220 = '1' else '0';
-  cm_state_reduce_and <= '1' when unsigned'(t57 & cm_state_ne &
-        cm_state_reduce_bool) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t57 & t53) = unsigned'("11") else '0';
-
-  -- ==== rom ====
-  rom_addr_add <= t3 + unsigned'("00000001");
-  rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000001");
-  rom_word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
-  rom_word_eq_2 <= '1' when rom_addr = unsigned'("11001100") else '0';
-  rom_word_eq_3 <= '1' when rom_addr = unsigned'("11001011") else '0';
-  rom_word_eq_4 <= '1' when rom_addr = unsigned'("11001010") else '0';
-  rom_word_eq_5 <= '1' when rom_addr = unsigned'("11001001") else '0';
-  rom_word_eq_6 <= '1' when rom_addr = unsigned'("11001000") else '0';
-  rom_word_eq_7 <= '1' when rom_addr = unsigned'("11000111") else '0';
-  rom_word_eq_8 <= '1' when rom_addr = unsigned'("11000110") else '0';
-  rom_word_eq_9 <= '1' when rom_addr = unsigned'("11000101") else '0';
-  rom_word_eq_10 <= '1' when rom_addr = unsigned'("11000100") else '0';
-  rom_word_eq_11 <= '1' when rom_addr = unsigned'("11000011") else '0';
-  rom_word_eq_12 <= '1' when rom_addr = unsigned'("11000010") else '0';
-  rom_word_eq_13 <= '1' when rom_addr = unsigned'("11000001") else '0';
-  rom_word_eq_14 <= '1' when rom_addr = unsigned'("11000000") else '0';
-  rom_word_eq_15 <= '1' when rom_addr = unsigned'("10111111") else '0';
-  rom_word_eq_16 <= '1' when rom_addr = unsigned'("10111110") else '0';
-  rom_word_eq_17 <= '1' when rom_addr = unsigned'("10111101") else '0';
-  rom_word_eq_18 <= '1' when rom_addr = unsigned'("10111100") else '0';
-  rom_word_eq_19 <= '1' when rom_addr = unsigned'("10111011") else '0';
-  rom_word_eq_20 <= '1' when rom_addr = unsigned'("10111010") else '0';
-  rom_word_eq_21 <= '1' when rom_addr = unsigned'("10111001") else '0';
-  rom_word_eq_22 <= '1' when rom_addr = unsigned'("10111000") else '0';
-  rom_word_eq_23 <= '1' when rom_addr = unsigned'("10110111") else '0';
-  rom_word_eq_24 <= '1' when rom_addr = unsigned'("10110110") else '0';
-  rom_word_eq_25 <= '1' when rom_addr = unsigned'("10110101") else '0';
-  rom_word_eq_26 <= '1' when rom_addr = unsigned'("10110100") else '0';
-  rom_word_eq_27 <= '1' when rom_addr = unsigned'("10110011") else '0';
-  rom_word_eq_28 <= '1' when rom_addr = unsigned'("10110010") else '0';
-  rom_word_eq_29 <= '1' when rom_addr = unsigned'("10110001") else '0';
-  rom_word_eq_30 <= '1' when rom_addr = unsigned'("10110000") else '0';
-  rom_word_eq_31 <= '1' when rom_addr = unsigned'("10101111") else '0';
-  rom_word_eq_32 <= '1' when rom_addr = unsigned'("10101110") else '0';
-  rom_word_eq_33 <= '1' when rom_addr = unsigned'("10101101") else '0';
-  rom_word_eq_34 <= '1' when rom_addr = unsigned'("10101100") else '0';
-  rom_word_eq_35 <= '1' when rom_addr = unsigned'("10101011") else '0';
-  rom_word_eq_36 <= '1' when rom_addr = unsigned'("10101010") else '0';
-  rom_word_eq_37 <= '1' when rom_addr = unsigned'("10101001") else '0';
-  rom_word_eq_38 <= '1' when rom_addr = unsigned'("10101000") else '0';
-  rom_word_eq_39 <= '1' when rom_addr = unsigned'("10100111") else '0';
-  rom_word_eq_40 <= '1' when rom_addr = unsigned'("10100110") else '0';
-  rom_word_eq_41 <= '1' when rom_addr = unsigned'("10100101") else '0';
-  rom_word_eq_42 <= '1' when rom_addr = unsigned'("10100100") else '0';
-  rom_word_eq_43 <= '1' when rom_addr = unsigned'("10100011") else '0';
-  rom_word_eq_44 <= '1' when rom_addr = unsigned'("10100010") else '0';
-  rom_word_eq_45 <= '1' when rom_addr = unsigned'("10100001") else '0';
-  rom_word_eq_46 <= '1' when rom_addr = unsigned'("10100000") else '0';
-  rom_word_eq_47 <= '1' when rom_addr = unsigned'("10011111") else '0';
-  rom_word_eq_48 <= '1' when rom_addr = unsigned'("10011110") else '0';
-  rom_word_eq_49 <= '1' when rom_addr = unsigned'("10011101") else '0';
-  rom_word_eq_50 <= '1' when rom_addr = unsigned'("10011100") else '0';
-  rom_word_eq_51 <= '1' when rom_addr = unsigned'("10011011") else '0';
-  rom_word_eq_52 <= '1' when rom_addr = unsigned'("10011010") else '0';
-  rom_word_eq_53 <= '1' when rom_addr = unsigned'("10011001") else '0';
-  rom_word_eq_54 <= '1' when rom_addr = unsigned'("10011000") else '0';
-  rom_word_eq_55 <= '1' when rom_addr = unsigned'("10010111") else '0';
-  rom_word_eq_56 <= '1' when rom_addr = unsigned'("10010110") else '0';
-  rom_word_eq_57 <= '1' when rom_addr = unsigned'("10010101") else '0';
-  rom_word_eq_58 <= '1' when rom_addr = unsigned'("10010100") else '0';
-  rom_word_eq_59 <= '1' when rom_addr = unsigned'("10010011") else '0';
-  rom_word_eq_60 <= '1' when rom_addr = unsigned'("10010010") else '0';
-  rom_word_eq_61 <= '1' when rom_addr = unsigned'("10010001") else '0';
-  rom_word_eq_62 <= '1' when rom_addr = unsigned'("10010000") else '0';
-  rom_word_eq_63 <= '1' when rom_addr = unsigned'("10001111") else '0';
-  rom_word_eq_64 <= '1' when rom_addr = unsigned'("10001110") else '0';
-  rom_word_eq_65 <= '1' when rom_addr = unsigned'("10001101") else '0';
-  rom_word_eq_66 <= '1' when rom_addr = unsigned'("10001100") else '0';
-  rom_word_eq_67 <= '1' when rom_addr = unsigned'("10001011") else '0';
-  rom_word_eq_68 <= '1' when rom_addr = unsigned'("10001010") else '0';
-  rom_word_eq_69 <= '1' when rom_addr = unsigned'("10001001") else '0';
-  rom_word_eq_70 <= '1' when rom_addr = unsigned'("10001000") else '0';
-  rom_word_eq_71 <= '1' when rom_addr = unsigned'("10000111") else '0';
-  rom_word_eq_72 <= '1' when rom_addr = unsigned'("10000110") else '0';
-  rom_word_eq_73 <= '1' when rom_addr = unsigned'("10000101") else '0';
-  rom_word_eq_74 <= '1' when rom_addr = unsigned'("10000100") else '0';
-  rom_word_eq_75 <= '1' when rom_addr = unsigned'("10000011") else '0';
-  rom_word_eq_76 <= '1' when rom_addr = unsigned'("10000010") else '0';
-  rom_word_eq_77 <= '1' when rom_addr = unsigned'("10000001") else '0';
-  rom_word_eq_78 <= '1' when rom_addr = unsigned'("10000000") else '0';
-  rom_word_eq_79 <= '1' when rom_addr = unsigned'("01111111") else '0';
-  rom_word_eq_80 <= '1' when rom_addr = unsigned'("01111110") else '0';
-  rom_word_eq_81 <= '1' when rom_addr = unsigned'("01111101") else '0';
-  rom_word_eq_82 <= '1' when rom_addr = unsigned'("01111100") else '0';
-  rom_word_eq_83 <= '1' when rom_addr = unsigned'("01111011") else '0';
-  rom_word_eq_84 <= '1' when rom_addr = unsigned'("01111010") else '0';
-  rom_word_eq_85 <= '1' when rom_addr = unsigned'("01111001") else '0';
-  rom_word_eq_86 <= '1' when rom_addr = unsigned'("01111000") else '0';
-  rom_word_eq_87 <= '1' when rom_addr = unsigned'("01110111") else '0';
-  rom_word_eq_88 <= '1' when rom_addr = unsigned'("01110110") else '0';
-  rom_word_eq_89 <= '1' when rom_addr = unsigned'("01110101") else '0';
-  rom_word_eq_90 <= '1' when rom_addr = unsigned'("01110100") else '0';
-  rom_word_eq_91 <= '1' when rom_addr = unsigned'("01110011") else '0';
-  rom_word_eq_92 <= '1' when rom_addr = unsigned'("01110010") else '0';
-  rom_word_eq_93 <= '1' when rom_addr = unsigned'("01110001") else '0';
-  rom_word_eq_94 <= '1' when rom_addr = unsigned'("01110000") else '0';
-  rom_word_eq_95 <= '1' when rom_addr = unsigned'("01101111") else '0';
-  rom_word_eq_96 <= '1' when rom_addr = unsigned'("01101110") else '0';
-  rom_word_eq_97 <= '1' when rom_addr = unsigned'("01101101") else '0';
-  rom_word_eq_98 <= '1' when rom_addr = unsigned'("01101100") else '0';
-  rom_word_eq_99 <= '1' when rom_addr = unsigned'("01101011") else '0';
-  rom_word_eq_100 <= '1' when rom_addr = unsigned'("01101010") else '0';
-  rom_word_eq_101 <= '1' when rom_addr = unsigned'("01101001") else '0';
-  rom_word_eq_102 <= '1' when rom_addr = unsigned'("01101000") else '0';
-  rom_word_eq_103 <= '1' when rom_addr = unsigned'("01100111") else '0';
-  rom_word_eq_104 <= '1' when rom_addr = unsigned'("01100110") else '0';
-  rom_word_eq_105 <= '1' when rom_addr = unsigned'("01100101") else '0';
-  rom_word_eq_106 <= '1' when rom_addr = unsigned'("01100100") else '0';
-  rom_word_eq_107 <= '1' when rom_addr = unsigned'("01100011") else '0';
-  rom_word_eq_108 <= '1' when rom_addr = unsigned'("01100010") else '0';
-  rom_word_eq_109 <= '1' when rom_addr = unsigned'("01100001") else '0';
-  rom_word_eq_110 <= '1' when rom_addr = unsigned'("01100000") else '0';
-  rom_word_eq_111 <= '1' when rom_addr = unsigned'("01011111") else '0';
-  rom_word_eq_112 <= '1' when rom_addr = unsigned'("01011110") else '0';
-  rom_word_eq_113 <= '1' when rom_addr = unsigned'("01011101") else '0';
-  rom_word_eq_114 <= '1' when rom_addr = unsigned'("01011100") else '0';
-  rom_word_eq_115 <= '1' when rom_addr = unsigned'("01011011") else '0';
-  rom_word_eq_116 <= '1' when rom_addr = unsigned'("01011010") else '0';
-  rom_word_eq_117 <= '1' when rom_addr = unsigned'("01011001") else '0';
-  rom_word_eq_118 <= '1' when rom_addr = unsigned'("01011000") else '0';
-  rom_word_eq_119 <= '1' when rom_addr = unsigned'("01010111") else '0';
-  rom_word_eq_120 <= '1' when rom_addr = unsigned'("01010110") else '0';
-  rom_word_eq_121 <= '1' when rom_addr = unsigned'("01010101") else '0';
-  rom_word_eq_122 <= '1' when rom_addr = unsigned'("01010100") else '0';
-  rom_word_eq_123 <= '1' when rom_addr = unsigned'("01010011") else '0';
-  rom_word_eq_124 <= '1' when rom_addr = unsigned'("01010010") else '0';
-  rom_word_eq_125 <= '1' when rom_addr = unsigned'("01010001") else '0';
-  rom_word_eq_126 <= '1' when rom_addr = unsigned'("01010000") else '0';
-  rom_word_eq_127 <= '1' when rom_addr = unsigned'("01001111") else '0';
-  rom_word_eq_128 <= '1' when rom_addr = unsigned'("01001110") else '0';
-  rom_word_eq_129 <= '1' when rom_addr = unsigned'("01001101") else '0';
-  rom_word_eq_130 <= '1' when rom_addr = unsigned'("01001100") else '0';
-  rom_word_eq_131 <= '1' when rom_addr = unsigned'("01001011") else '0';
-  rom_word_eq_132 <= '1' when rom_addr = unsigned'("01001010") else '0';
-  rom_word_eq_133 <= '1' when rom_addr = unsigned'("01001001") else '0';
-  rom_word_eq_134 <= '1' when rom_addr = unsigned'("01001000") else '0';
-  rom_word_eq_135 <= '1' when rom_addr = unsigned'("01000111") else '0';
-  rom_word_eq_136 <= '1' when rom_addr = unsigned'("01000110") else '0';
-  rom_word_eq_137 <= '1' when rom_addr = unsigned'("01000101") else '0';
-  rom_word_eq_138 <= '1' when rom_addr = unsigned'("01000100") else '0';
-  rom_word_eq_139 <= '1' when rom_addr = unsigned'("01000011") else '0';
-  rom_word_eq_140 <= '1' when rom_addr = unsigned'("01000010") else '0';
-  rom_word_eq_141 <= '1' when rom_addr = unsigned'("01000001") else '0';
-  rom_word_eq_142 <= '1' when rom_addr = unsigned'("01000000") else '0';
-  rom_word_eq_143 <= '1' when rom_addr = unsigned'("00111111") else '0';
-  rom_word_eq_144 <= '1' when rom_addr = unsigned'("00111110") else '0';
-  rom_word_eq_145 <= '1' when rom_addr = unsigned'("00111101") else '0';
-  rom_word_eq_146 <= '1' when rom_addr = unsigned'("00111100") else '0';
-  rom_word_eq_147 <= '1' when rom_addr = unsigned'("00111011") else '0';
-  rom_word_eq_148 <= '1' when rom_addr = unsigned'("00111010") else '0';
-  rom_word_eq_149 <= '1' when rom_addr = unsigned'("00111001") else '0';
-  rom_word_eq_150 <= '1' when rom_addr = unsigned'("00111000") else '0';
-  rom_word_eq_151 <= '1' when rom_addr = unsigned'("00110111") else '0';
-  rom_word_eq_152 <= '1' when rom_addr = unsigned'("00110110") else '0';
-  rom_word_eq_153 <= '1' when rom_addr = unsigned'("00110101") else '0';
-  rom_word_eq_154 <= '1' when rom_addr = unsigned'("00110100") else '0';
-  rom_word_eq_155 <= '1' when rom_addr = unsigned'("00110011") else '0';
-  rom_word_eq_156 <= '1' when rom_addr = unsigned'("00110010") else '0';
-  rom_word_eq_157 <= '1' when rom_addr = unsigned'("00110001") else '0';
-  rom_word_eq_158 <= '1' when rom_addr = unsigned'("00110000") else '0';
-  rom_word_eq_159 <= '1' when rom_addr = unsigned'("00101111") else '0';
-  rom_word_eq_160 <= '1' when rom_addr = unsigned'("00101110") else '0';
-  rom_word_eq_161 <= '1' when rom_addr = unsigned'("00101101") else '0';
-  rom_word_eq_162 <= '1' when rom_addr = unsigned'("00101100") else '0';
-  rom_word_eq_163 <= '1' when rom_addr = unsigned'("00101011") else '0';
-  rom_word_eq_164 <= '1' when rom_addr = unsigned'("00101010") else '0';
-  rom_word_eq_165 <= '1' when rom_addr = unsigned'("00101001") else '0';
-  rom_word_eq_166 <= '1' when rom_addr = unsigned'("00101000") else '0';
-  rom_word_eq_167 <= '1' when rom_addr = unsigned'("00100111") else '0';
-  rom_word_eq_168 <= '1' when rom_addr = unsigned'("00100110") else '0';
-  rom_word_eq_169 <= '1' when rom_addr = unsigned'("00100101") else '0';
-  rom_word_eq_170 <= '1' when rom_addr = unsigned'("00100100") else '0';
-  rom_word_eq_171 <= '1' when rom_addr = unsigned'("00100011") else '0';
-  rom_word_eq_172 <= '1' when rom_addr = unsigned'("00100010") else '0';
-  rom_word_eq_173 <= '1' when rom_addr = unsigned'("00100001") else '0';
-  rom_word_eq_174 <= '1' when rom_addr = unsigned'("00100000") else '0';
-  rom_word_eq_175 <= '1' when rom_addr = unsigned'("00011111") else '0';
-  rom_word_eq_176 <= '1' when rom_addr = unsigned'("00011110") else '0';
-  rom_word_eq_177 <= '1' when rom_addr = unsigned'("00011101") else '0';
-  rom_word_eq_178 <= '1' when rom_addr = unsigned'("00011100") else '0';
-  rom_word_eq_179 <= '1' when rom_addr = unsigned'("00011011") else '0';
-  rom_word_eq_180 <= '1' when rom_addr = unsigned'("00011010") else '0';
-  rom_word_eq_181 <= '1' when rom_addr = unsigned'("00011001") else '0';
-  rom_word_eq_182 <= '1' when rom_addr = unsigned'("00011000") else '0';
-  rom_word_eq_183 <= '1' when rom_addr = unsigned'("00010111") else '0';
-  rom_word_eq_184 <= '1' when rom_addr = unsigned'("00010110") else '0';
-  rom_word_eq_185 <= '1' when rom_addr = unsigned'("00010101") else '0';
-  rom_word_eq_186 <= '1' when rom_addr = unsigned'("00010100") else '0';
-  rom_word_eq_187 <= '1' when rom_addr = unsigned'("00010011") else '0';
-  rom_word_eq_188 <= '1' when rom_addr = unsigned'("00010010") else '0';
-  rom_word_eq_189 <= '1' when rom_addr = unsigned'("00010001") else '0';
-  rom_word_eq_190 <= '1' when rom_addr = unsigned'("00010000") else '0';
-  rom_word_eq_191 <= '1' when rom_addr = unsigned'("00001111") else '0';
-  rom_word_eq_192 <= '1' when rom_addr = unsigned'("00001110") else '0';
-  rom_word_eq_193 <= '1' when rom_addr = unsigned'("00001101") else '0';
-  rom_word_eq_194 <= '1' when rom_addr = unsigned'("00001100") else '0';
-  rom_word_eq_195 <= '1' when rom_addr = unsigned'("00001011") else '0';
-  rom_word_eq_196 <= '1' when rom_addr = unsigned'("00001010") else '0';
-  rom_word_eq_197 <= '1' when rom_addr = unsigned'("00001001") else '0';
-  rom_word_eq_198 <= '1' when rom_addr = unsigned'("00001000") else '0';
-  rom_word_eq_199 <= '1' when rom_addr = unsigned'("00000111") else '0';
-  rom_word_eq_200 <= '1' when rom_addr = unsigned'("00000110") else '0';
-  rom_word_eq_201 <= '1' when rom_addr = unsigned'("00000101") else '0';
-  rom_word_eq_202 <= '1' when rom_addr = unsigned'("00000100") else '0';
-  rom_word_eq_203 <= '1' when rom_addr = unsigned'("00000011") else '0';
-  rom_word_eq_204 <= '1' when rom_addr = unsigned'("00000010") else '0';
-  rom_word_eq_205 <= '1' when rom_addr = unsigned'("00000001") else '0';
-  rom_word_logic_not <= '1' when rom_addr = 0 else '0';
-  with rom_addr select rom_word_next <=
-      -- rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
-      -- rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
-      -- rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
-      -- rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
-      -- rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
-      -- rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
-      -- rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
-      -- rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
-      -- rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
-      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
-      -- rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
-      -- rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
-      -- rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
-      -- rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
-      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
-      -- rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
-      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
-      -- rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
-      -- rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
-      -- rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
-      -- rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
-      -- rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
-      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
-      -- rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
-      -- rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
-      -- rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
-      -- rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
-      -- rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
-      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
-      -- rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
-      -- rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
-      -- rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
-      -- rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
-      -- rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
-      -- rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
-      -- rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
-      -- rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
-      -- rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
-      -- rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
-      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
-      -- rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
-      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
-      -- rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
-      -- rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
-      -- rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
-      -- rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
-      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
-      -- rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
-      -- rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
-      -- rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
-      -- rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
-      -- rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
-      -- rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
-      -- rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
-      -- rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
-      -- rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
-      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
-      -- rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
-      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
-      -- rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
-      -- rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
-      -- rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
-      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
-      -- rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
-      -- rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
-      -- rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
-      -- rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
-      -- rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
-      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
-      -- rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
-      -- rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
-      -- rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
-      -- rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
-      -- rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
-      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
-      -- rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
-      -- rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
-      -- rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
-      -- rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
-      -- rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
-      -- rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
-      -- rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
-      -- rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
-      -- rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
-      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
-      -- rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
-      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
-      -- rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
-      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
-      -- rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
-      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
-      -- rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
-      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
-      -- rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
-      -- rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
-      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
-      -- rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
-      -- rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
-      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
-      -- rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
-      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
-      -- rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
-      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
-      -- rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
-      -- rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
-      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
-      -- rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
-      -- rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
-      -- rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
-      -- rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
-      -- rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
-      -- rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
-      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
-      -- rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
-      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
-      -- rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
-      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
-      -- rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
-      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
-      -- rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
-      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
-      -- rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
-      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
-      -- rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
-      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
-      -- rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
-      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
-      -- rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
-      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
-      -- rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
-      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
-      -- rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
-      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
-      -- rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
-      -- rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
-      -- rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
-      -- rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
-      -- rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
-      -- rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
-      -- rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
-      -- rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
-      -- rom_word 158: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010011" | "10010010" | "10010001" | "10010000" | "10001111" | "10001110" | "10001101" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101011" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010011" | "01010010" | "01010001" | "01001110" | "01001101",
-      -- rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
-      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
-      -- rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
-      -- rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
-      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
-      -- rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
-      -- rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
-      -- rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
-      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
-      -- rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
-      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
-      -- rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
-      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
-      -- rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
-      -- rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
-      -- rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
-      -- rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
-      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
-      -- rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
-      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
-      -- rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
-      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
-      -- rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
-      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
-      -- rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
-      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
-      -- rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
-      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
-      -- rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
-      -- rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
-      -- rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
-      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
-      -- rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
-      -- rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
-      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
-      -- rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
-      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
-      -- rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
-      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
-      -- rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
-      -- rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
-      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
-      -- rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
-      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
-      -- rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
-      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
-      -- rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
-      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
-      -- rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
-      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
-      -- rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
-      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
-      -- rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
-      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
-      -- rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
-      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
-      -- rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
-      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
-      -- rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
-      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
-      -- rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
-      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
-      -- rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
-      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
-      -- rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
-      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
-      -- rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
-      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
-      -- rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
-      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
-      -- rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
-      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
-      -- rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
-      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
-      -- rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
-      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
-      -- rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
-      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
-      -- rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
-      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
-      -- rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
-      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
-      -- rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
-      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  rom_word_reduce_or <= '1' when unsigned'(rom_word_eq_129 & rom_word_eq_128 & rom_word_eq_125 &
-        rom_word_eq_124 & rom_word_eq_123 & rom_word_eq_121 & rom_word_eq_120 & rom_word_eq_119 &
-        rom_word_eq_118 & rom_word_eq_117 & rom_word_eq_116 & rom_word_eq_115 & rom_word_eq_114 &
-        rom_word_eq_113 & rom_word_eq_112 & rom_word_eq_99 & rom_word_eq_97 & rom_word_eq_96 &
-        rom_word_eq_95 & rom_word_eq_94 & rom_word_eq_93 & rom_word_eq_92 & rom_word_eq_91 &
-        rom_word_eq_90 & rom_word_eq_89 & rom_word_eq_88 & rom_word_eq_87 & rom_word_eq_86 &
-        rom_word_eq_85 & rom_word_eq_84 & rom_word_eq_83 & rom_word_eq_82 & rom_word_eq_81 &
-        rom_word_eq_80 & rom_word_eq_65 & rom_word_eq_64 & rom_word_eq_63 & rom_word_eq_62 &
-        rom_word_eq_61 & rom_word_eq_60 & rom_word_eq_59 & rom_word_eq_58 & rom_word_eq_57 &
-        rom_word_eq_56 & rom_word_eq_55 & rom_word_eq_54 & rom_word_eq_53 & rom_word_eq_52 &
-        rom_word_eq_51 & rom_word_eq_50 & rom_word_eq_49 & rom_word_eq_48) /= 0 else '0';
-
-  -- ==== flush ====
-  flush_next <= '1' when t113 = '1' else t114;
-
-  -- ==== word ====
-  word_mux <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
+  cm_local_status_unreachable_ne <= '1' when unsigned'(t29 &
+        cm_chooser_run) /= unsigned'("01") else '0';
+  t5 <= '1' when unsigned'(t28 & t29 & cm_chooser_run) /= unsigned'("001") else '0';
+  t30 <= '1' when cm_fsm_state = unsigned'("011") else '0';
+  t31 <= '1' when cm_fsm_state = unsigned'("010") else '0';
+  cm_chooser_step <= '1' when unsigned'(t30 & t31) /= 0 else '0';
+  cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next & t30 &
+        t31 & cm_chooser_run) /= 0 else '0';
+  t32 <= '1' when cm_fsm_state = 0 else '0';
+  cm_fsm_state_reduce_bool <= '1' when unsigned'(t30 & t31 & cm_chooser_run & t32 &
+        cm_local_status_out_of_limits_next) /= 0 else '0';
+  cm_local_status_cycles_next <= unsigned'("0000000000000001") when t32 = '1' else cm_local_status_cycles_add;
+  cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t32 &
+        cm_local_status_cycles_reduce_or) /= 0 else '0';
+  t3 <= '1' when unsigned'(cm_chooser_run & t32 & cm_local_status_out_of_limits_next) /= 0 else '0';
+  t6 <= '1' when unsigned'(cm_chooser_run & t32) /= 0 else '0';
+  t8 <= '1' when unsigned'(t32 & cm_local_status_out_of_limits_next) /= 0 else '0';
+  t33 <= cm_word(36 downto 35) when t20 = '1' else cm_word(47 downto 46);
+  t23 <= '1' when t33 = unsigned'("01") else '0';
+  cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t23 = '1' else cm_local_status_err_code_add;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t28 = '1' else cm_local_status_err_code_mux_4;
+  with cm_fsm_state select cm_local_status_err_code_next <=
+      unsigned'("0000000000000" & cm_local_status_err_code_mux) when "100",
+      unsigned'("000000" & cm_local_status_err_code_mux_2) when "001",
+      unsigned'("0000000000000000") when others;
+  cm_local_status_unreachable_next <= t23 when cm_chooser_run = '1' else '0';
+  t34 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
+  t35 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
+  cm_local_status_joints_4_mux <= t34 when cm_chooser_index(1) = '1' else t35;
+  cm_local_status_joints_4_mux_2 <= t35 when cm_chooser_index(1) = '1' else t34;
+  cm_local_status_joints_4_next <= cm_local_status_joints_4_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_4_mux_2;
+  t36 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
+  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t36 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i1_mux <= unsigned'("10") when t36 = '1' else unsigned'("00");
+  t37 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
+  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t37 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i2_mux <= unsigned'("100") when t37 = '1' else unsigned'("000");
+  t38 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t38 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i3_mux <= unsigned'("110") when t38 = '1' else unsigned'("000");
+  t39 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
+  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t39 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_d1_next <= cm_chooser_choose0_d1_mux or cm_chooser_choose0_d1_mux_2;
+  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  cm_chooser_choose0_i1_or <= cm_chooser_choose0_i1_mux or cm_chooser_choose0_i1_mux_2;
+  t40 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
+  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t40 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_d2_next <= cm_chooser_choose0_d2_mux or cm_chooser_choose0_d2_mux_2;
+  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t40 = '1' else unsigned'("000");
+  cm_chooser_choose0_i2_next <= cm_chooser_choose0_i2_mux or cm_chooser_choose0_i2_mux_2;
+  t41 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
+  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t41 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_d3_next <= cm_chooser_choose0_d3_mux or cm_chooser_choose0_d3_mux_2;
+  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t41 = '1' else unsigned'("000");
+  cm_chooser_choose0_i3_next <= cm_chooser_choose0_i3_mux or cm_chooser_choose0_i3_mux_2;
+  t42 <= not cm_chooser_choose0_f0;
+  cm_chooser_choose_win2_or <= t42 or cm_chooser_choose_win2_lt;
+  cm_chooser_choose_win2_or_2 <= t42 or cm_chooser_choose_win2_lt_2;
+  cm_chooser_choose_win2_or_3 <= t42 or cm_chooser_choose_win2_le;
+  cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(cm_chooser_choose_win2_or_3 &
+        cm_chooser_choose_win2_or_2 & cm_chooser_choose_win2_or) = unsigned'("111") else '0';
+  cm_chooser_choose_win2 <= cm_chooser_choose0_f0 and cm_chooser_choose_win2_reduce_and;
+  cm_chooser_choose_win3_or <= t42 or cm_chooser_choose_win3_lt;
+  cm_chooser_choose_win3_or_2 <= t42 or cm_chooser_choose_win3_lt_2;
+  cm_chooser_choose_win3_or_3 <= t42 or cm_chooser_choose_win3_lt_3;
+  cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(cm_chooser_choose_win3_or_3 &
+        cm_chooser_choose_win3_or_2 & cm_chooser_choose_win3_or) = unsigned'("111") else '0';
+  cm_chooser_choose_win3 <= cm_chooser_choose0_f0 and cm_chooser_choose_win3_reduce_and;
+  cm_chooser_index_mux_3 <= cm_chooser_choose0_i2 when cm_chooser_choose_win2 = '1' else unsigned'("000");
+  cm_chooser_index_mux_4 <= cm_chooser_choose0_i3 when cm_chooser_choose_win3 = '1' else unsigned'("000");
+  cm_chooser_index_or_3 <= t42 or cm_chooser_index_le;
+  cm_chooser_index_or_4 <= t42 or cm_chooser_index_le_2;
+  cm_chooser_index_or_5 <= t42 or cm_chooser_index_le_3;
+  cm_chooser_index_or_6 <= t42 or cm_chooser_index_lt;
+  cm_chooser_index_or_7 <= t42 or cm_chooser_index_le_4;
+  cm_chooser_index_or_8 <= t42 or cm_chooser_index_le_5;
+  cm_chooser_index_reduce_and <= '1' when unsigned'(cm_chooser_index_or_4 & cm_chooser_index_or_3 &
+        cm_chooser_index_or_5) = unsigned'("111") else '0';
+  cm_chooser_index_and <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and;
+  cm_chooser_index_mux <= cm_chooser_choose0_i0 when cm_chooser_index_and = '1' else unsigned'("000");
+  cm_chooser_index_reduce_and_2 <= '1' when unsigned'(cm_chooser_index_or_8 & cm_chooser_index_or_7 &
+        cm_chooser_index_or_6) = unsigned'("111") else '0';
+  cm_chooser_index_and_2 <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and_2;
+  cm_chooser_index_mux_2 <= cm_chooser_choose0_i1 when cm_chooser_index_and_2 = '1' else unsigned'("000");
+  cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
+  cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
+  cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
+  t62 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t43 <= cm_local_results_y_out_file_en and t62;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t43 = '1' else unsigned(cordic_x_out);
+  t63 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t44 <= cm_local_results_r_out_file_en and t63;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t44 = '1' else cm_local_file_2_mux_2;
+  t64 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t45 <= cm_local_results_r_out_file_en and t64;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t45 = '1' else unsigned(cordic_z_out);
+  t65 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t46 <= cm_local_results_r_out_file_en and t65;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t46 = '1' else unsigned(cordic_x_out);
+  t66 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t47 <= cm_local_results_y_out_file_en and t66;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t47 = '1' else unsigned(cordic_x_out);
+  t67 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t48 <= cm_local_results_z_out_file_en and t67;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t48 = '1' else cm_local_file_11_mux_3;
+  t68 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t49 <= cm_local_results_r_out_file_en and t68;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t49 = '1' else cm_local_file_11_mux_2;
+  t69 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t50 <= cm_local_results_z_out_file_en and t69;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t50 = '1' else unsigned(cordic_y_out);
+  t70 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t51 <= cm_local_results_r_out_file_en and t70;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t51 = '1' else cm_local_file_13_mux_2;
+  t71 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t52 <= cm_local_results_r_out_file_en and t71;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t52 = '1' else unsigned(cordic_y_out);
+  t72 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t53 <= cm_local_results_r_out_file_en and t72;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t53 = '1' else unsigned(cordic_y_out);
+  t73 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t54 <= cm_local_results_r_out_file_en and t73;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t54 = '1' else unsigned(cordic_z_out);
+  t74 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t55 <= cm_local_results_r_out_file_en and t74;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t55 = '1' else unsigned(cordic_z_out);
+  t75 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t56 <= cm_local_results_r_out_file_en and t75;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_y_out);
+  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t56) /= 0 else '0';
+  t76 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t57 <= cm_local_results_y_out_file_en and t76;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t57 = '1' else unsigned(cordic_x_out);
+  t77 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t58 <= cm_local_results_r_out_file_en and t77;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t58 = '1' else cm_local_file_23_mux;
+  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t57 &
+        t58) /= 0 else '0';
+  cm_local_start <= cm_local_start_and or io_write_start;
+  cm_chooser_clear <= cm_local_start when t32 = '1' else '0';
+  cm_local_file_0_next <= io_h_py when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_0_reduce_bool <= '1' when unsigned'(cm_local_file_0_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_1_next <= io_h_px when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_1_reduce_bool <= '1' when unsigned'(cm_local_file_1_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
+  cm_local_file_2_reduce_bool <= '1' when unsigned'(t44 & cm_local_file_2_and & t43 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_3_next <= io_h_cur1 when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_3_reduce_bool <= '1' when unsigned'(cm_local_file_3_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_4_next <= io_h_cur4 when cm_chooser_clear = '1' else cm_local_file_4_mux;
+  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t45 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_5_next <= io_h_ay when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_5_reduce_bool <= '1' when unsigned'(cm_local_file_5_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_6_next <= io_h_ny when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_6_reduce_bool <= '1' when unsigned'(cm_local_file_6_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_7_next <= io_h_oy when cm_chooser_clear = '1' else cm_local_file_7_mux;
+  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t46 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_8_next <= io_h_ax when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_8_reduce_bool <= '1' when unsigned'(cm_local_file_8_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_9_next <= io_h_cur5 when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_9_reduce_bool <= '1' when unsigned'(cm_local_file_9_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_10_next <= io_h_nx when cm_chooser_clear = '1' else unsigned(arith_r_out);
+  cm_local_file_10_reduce_bool <= '1' when unsigned'(cm_local_file_10_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_11_next <= io_h_ox when cm_chooser_clear = '1' else cm_local_file_11_mux;
+  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t47 & t48 & t49 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_12_next <= io_h_cur2 when cm_chooser_clear = '1' else unsigned(cordic_z_out);
+  cm_local_file_12_reduce_bool <= '1' when unsigned'(cm_local_file_12_and &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_13_next <= io_h_cur3 when cm_chooser_clear = '1' else cm_local_file_13_mux;
+  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t50 & t51 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_14_next <= io_h_cur6 when cm_chooser_clear = '1' else cm_local_file_14_mux;
+  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t52 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_15_next <= io_h_az when cm_chooser_clear = '1' else cm_local_file_15_mux;
+  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t53 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_16_next <= io_h_nz when cm_chooser_clear = '1' else cm_local_file_16_mux;
+  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t54 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_file_17_next <= io_h_oz when cm_chooser_clear = '1' else cm_local_file_17_mux;
+  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t55 &
+        cm_chooser_clear) /= 0 else '0';
+  cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
+        cm_chooser_run) /= 0 else '0';
+  t4 <= '1' when unsigned'(cm_local_start & t32) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t4 & cm_fsm_state_reduce_bool &
+        cm_fsm_state_ne) = unsigned'("111") else '0';
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(t3 & t4 & t5) = unsigned'("111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t4 &
+        cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t4 & t8 &
+        cm_local_status_invalid_ne) = unsigned'("111") else '0';
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t4 & t8 & t9 &
+        cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t4 & t6 &
+        cm_local_status_unreachable_ne &
+        cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t4 & t6) = unsigned'("11") else '0';
 
   -- ==== cordic ====
-  cordic_mode <= word(1);
-  cordic_nd <= cm_run and word(0);
-  cordic_ori <= word(6);
-
-  -- ==== rf19 ====
-  rf19_eq <= '1' when word(83 downto 79) = unsigned'("10011") else '0';
-  t48 <= cm_run and word(78);
-  rf19_and <= t48 and rf19_eq;
-
-  -- ==== rf18 ====
-  rf18_eq <= '1' when word(69 downto 65) = unsigned'("10010") else '0';
-  t46 <= cm_run and word(64);
-  rf18_and <= t46 and rf18_eq;
-  t72 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
-  t11 <= t48 and t72;
-  rf18_next <= unsigned(arith_r_out) when t11 = '1' else unsigned(cordic_y_out);
-  rf18_reduce_bool <= '1' when unsigned'(t11 & rf18_and) /= 0 else '0';
-
-  -- ==== rf20 ====
-  rf20_eq <= '1' when word(83 downto 79) = unsigned'("10100") else '0';
-  rf20_and <= t48 and rf20_eq;
-
-  -- ==== rf21 ====
-  rf21_eq <= '1' when word(83 downto 79) = unsigned'("10101") else '0';
-  rf21_and <= t48 and rf21_eq;
-
-  -- ==== rf22 ====
-  rf22_eq <= '1' when word(76 downto 72) = unsigned'("10110") else '0';
-  t43 <= cm_run and word(71);
-  rf22_and <= t43 and rf22_eq;
-
-  -- ==== rf23 ====
-  rf23_eq <= '1' when word(62 downto 58) = unsigned'("10111") else '0';
-  t36 <= cm_run and word(57);
-  rf23_and <= t36 and rf23_eq;
-  t73 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
-  t12 <= t46 and t73;
-  rf23_mux <= unsigned(cordic_y_out) when t12 = '1' else unsigned(cordic_x_out);
-  t74 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
-  t13 <= t48 and t74;
-  rf23_next <= unsigned(arith_r_out) when t13 = '1' else rf23_mux;
-  rf23_reduce_bool <= '1' when unsigned'(t13 & t12 & rf23_and) /= 0 else '0';
-
-  -- ==== rf24 ====
-  rf24_eq <= '1' when word(83 downto 79) = unsigned'("11000") else '0';
-  rf24_and <= t48 and rf24_eq;
-
-  -- ==== rf25 ====
-  rf25_eq <= '1' when word(83 downto 79) = unsigned'("11001") else '0';
-  rf25_and <= t48 and rf25_eq;
-
-  -- ==== rf26 ====
-  rf26_eq <= '1' when word(76 downto 72) = unsigned'("11010") else '0';
-  rf26_and <= t43 and rf26_eq;
-
-  -- ==== rf27 ====
-  rf27_eq <= '1' when word(83 downto 79) = unsigned'("11011") else '0';
-  rf27_and <= t48 and rf27_eq;
-
-  -- ==== rf28 ====
-  rf28_eq <= '1' when word(83 downto 79) = unsigned'("11100") else '0';
-  rf28_and <= t48 and rf28_eq;
-
-  -- ==== rf29 ====
-  rf29_eq <= '1' when word(76 downto 72) = unsigned'("11101") else '0';
-  rf29_and <= t43 and rf29_eq;
-
-  -- ==== rf30 ====
-  rf30_eq <= '1' when word(83 downto 79) = unsigned'("11110") else '0';
-  rf30_and <= t48 and rf30_eq;
-
-  -- ==== rf15 ====
-  t66 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
-  t5 <= t46 and t66;
-  t67 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
-  t6 <= t48 and t67;
-  t121 <= unsigned(cordic_y_out) when t5 = '1' else rf15;
-  t120 <= unsigned(arith_r_out) when t6 = '1' else t121;
-  rf15_mux <= h_az when start_req = '1' else t120;
-  rf15_next <= rf15_mux when t220 = '1' else t120;
-
-  -- ==== rf16 ====
-  t68 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
-  t7 <= t43 and t68;
-  t69 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
-  t8 <= t48 and t69;
-  t119 <= unsigned(cordic_z_out) when t7 = '1' else rf16;
-  t118 <= unsigned(arith_r_out) when t8 = '1' else t119;
-  rf16_mux <= h_nz when start_req = '1' else t118;
-  rf16_next <= rf16_mux when t220 = '1' else t118;
-
-  -- ==== rf17 ====
-  t70 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
-  t9 <= t43 and t70;
-  t71 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
-  t10 <= t48 and t71;
-  t117 <= unsigned(cordic_z_out) when t9 = '1' else rf17;
-  t116 <= unsigned(arith_r_out) when t10 = '1' else t117;
-  rf17_mux <= h_oz when start_req = '1' else t116;
-  rf17_next <= rf17_mux when t220 = '1' else t116;
-
-  -- ==== rf1 ====
-  t76 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
-  t22 <= t48 and t76;
-  t145 <= unsigned(arith_r_out) when t22 = '1' else rf1;
-  rf1_mux <= h_px when start_req = '1' else t145;
-  rf1_next <= rf1_mux when t220 = '1' else t145;
-
-  -- ==== rf2 ====
-  t77 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
-  t23 <= t36 and t77;
-  t78 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
-  t24 <= t46 and t78;
-  t79 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
-  t25 <= t48 and t79;
-  t144 <= unsigned(cordic_x_out) when t23 = '1' else rf2;
-  t143 <= unsigned(cordic_y_out) when t24 = '1' else t144;
-  t142 <= unsigned(arith_r_out) when t25 = '1' else t143;
-  rf2_mux <= h_pz when start_req = '1' else t142;
-  rf2_next <= rf2_mux when t220 = '1' else t142;
-
-  -- ==== rf3 ====
-  t80 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
-  t26 <= t48 and t80;
-  t141 <= unsigned(arith_r_out) when t26 = '1' else rf3;
-  rf3_mux <= h_cur1 when start_req = '1' else t141;
-  rf3_next <= rf3_mux when t220 = '1' else t141;
-
-  -- ==== rf4 ====
-  t81 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
-  t27 <= t43 and t81;
-  t82 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
-  t28 <= t48 and t82;
-  t140 <= unsigned(cordic_z_out) when t27 = '1' else rf4;
-  t139 <= unsigned(arith_r_out) when t28 = '1' else t140;
-  rf4_mux <= h_cur4 when start_req = '1' else t139;
-  rf4_next <= rf4_mux when t220 = '1' else t139;
-
-  -- ==== rf5 ====
-  t83 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
-  t29 <= t48 and t83;
-  t138 <= unsigned(arith_r_out) when t29 = '1' else rf5;
-  rf5_mux <= h_ay when start_req = '1' else t138;
-  rf5_next <= rf5_mux when t220 = '1' else t138;
-
-  -- ==== cordic z ====
-  cordic_z_in_2 <= signed(cordic_z_in);
-  cordic_z_in_mux <= unsigned(arith_r_out) when word(11) = '1' else rf19;
-  cordic_z_in_mux_2 <= rf5 when word(11) = '1' else rf2;
-  cordic_z_in_next <= cordic_z_in_mux when word(12) = '1' else cordic_z_in_mux_2;
-  cordic_z_in_reduce_or <= '1' when unsigned'(word(13) & rst) /= 0 else '0';
-
-  -- ==== rf6 ====
-  t84 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
-  t30 <= t48 and t84;
-  t137 <= unsigned(arith_r_out) when t30 = '1' else rf6;
-  rf6_mux <= h_ny when start_req = '1' else t137;
-  rf6_next <= rf6_mux when t220 = '1' else t137;
-
-  -- ==== rf7 ====
-  t85 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
-  t31 <= t36 and t85;
-  t86 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
-  t32 <= t48 and t86;
-  t136 <= unsigned(cordic_x_out) when t31 = '1' else rf7;
-  t135 <= unsigned(arith_r_out) when t32 = '1' else t136;
-  rf7_mux <= h_oy when start_req = '1' else t135;
-  rf7_next <= rf7_mux when t220 = '1' else t135;
-
-  -- ==== rf8 ====
-  t87 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
-  t33 <= t48 and t87;
-  t134 <= unsigned(arith_r_out) when t33 = '1' else rf8;
-  rf8_mux <= h_ax when start_req = '1' else t134;
-  rf8_next <= rf8_mux when t220 = '1' else t134;
-
-  -- ==== rf9 ====
-  t88 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
-  t34 <= t48 and t88;
-  t133 <= unsigned(arith_r_out) when t34 = '1' else rf9;
-  rf9_mux <= h_cur5 when start_req = '1' else t133;
-  rf9_next <= rf9_mux when t220 = '1' else t133;
-
-  -- ==== rf10 ====
-  t89 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
-  t35 <= t48 and t89;
-  t132 <= unsigned(arith_r_out) when t35 = '1' else rf10;
-  rf10_mux <= h_nx when start_req = '1' else t132;
-  rf10_next <= rf10_mux when t220 = '1' else t132;
-
-  -- ==== rf11 ====
-  t90 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
-  t37 <= t36 and t90;
-  t91 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
-  t38 <= t46 and t91;
-  t92 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
-  t39 <= t43 and t92;
-  t93 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
-  t40 <= t48 and t93;
-  t131 <= unsigned(cordic_x_out) when t37 = '1' else rf11;
-  t130 <= unsigned(cordic_y_out) when t38 = '1' else t131;
-  t129 <= unsigned(cordic_z_out) when t39 = '1' else t130;
-  t128 <= unsigned(arith_r_out) when t40 = '1' else t129;
-  rf11_mux <= h_ox when start_req = '1' else t128;
-  rf11_next <= rf11_mux when t220 = '1' else t128;
+  cordic_mode <= cm_word(1);
+  cordic_ori <= cm_word(6);
 
   -- ==== cordic x ====
-  cordic_x_in_2 <= signed(cordic_x_in);
-  cordic_x_in_mux <= unsigned'("0001110011001101") when word(2) = '1' else unsigned(cordic_x_out);
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= unsigned(arith_r_out) when word(2) = '1' else rf23;
-  cordic_x_in_mux_5 <= rf19 when word(2) = '1' else rf15;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= rf11 when word(2) = '1' else rf10;
-  cordic_x_in_mux_8 <= rf8 when word(2) = '1' else rf2;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_next <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
-
-  -- ==== rf12 ====
-  t94 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
-  t41 <= t43 and t94;
-  t127 <= unsigned(cordic_z_out) when t41 = '1' else rf12;
-  rf12_mux <= h_cur2 when start_req = '1' else t127;
-  rf12_next <= rf12_mux when t220 = '1' else t127;
-
-  -- ==== rf13 ====
-  t95 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
-  t42 <= t46 and t95;
-  t96 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
-  t44 <= t43 and t96;
-  t97 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
-  t45 <= t48 and t97;
-  t126 <= unsigned(cordic_y_out) when t42 = '1' else rf13;
-  t125 <= unsigned(cordic_z_out) when t44 = '1' else t126;
-  t124 <= unsigned(arith_r_out) when t45 = '1' else t125;
-  rf13_mux <= h_cur3 when start_req = '1' else t124;
-  rf13_next <= rf13_mux when t220 = '1' else t124;
-
-  -- ==== rf14 ====
-  t98 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
-  t47 <= t46 and t98;
-  t99 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
-  t4 <= t48 and t99;
-  t123 <= unsigned(cordic_y_out) when t47 = '1' else rf14;
-  t122 <= unsigned(arith_r_out) when t4 = '1' else t123;
-  rf14_mux <= h_cur6 when start_req = '1' else t122;
-  rf14_next <= rf14_mux when t220 = '1' else t122;
-
-  -- ==== joint ====
-  joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
-  joint_q2_mux <= rf21 when chosen(1) = '1' else rf8;
-  joint_q2_mux_2 <= rf12 when chosen(1) = '1' else rf4;
-  joint_q2_next <= joint_q2_mux when chosen(2) = '1' else joint_q2_mux_2;
-  joint_q3_next <= rf9 when chosen(1) = '1' else rf22;
-  joint_q4_mux <= rf13 when chosen(0) = '1' else rf15;
-  joint_q4_mux_2 <= rf2 when chosen(0) = '1' else rf17;
-  joint_q4_mux_3 <= joint_q4_mux when chosen(1) = '1' else joint_q4_mux_2;
-  joint_q4_mux_4 <= rf17 when chosen(0) = '1' else rf2;
-  joint_q4_mux_5 <= rf15 when chosen(0) = '1' else rf13;
-  joint_q4_mux_6 <= joint_q4_mux_4 when chosen(1) = '1' else joint_q4_mux_5;
-  joint_q4_next <= joint_q4_mux_3 when chosen(2) = '1' else joint_q4_mux_6;
-  joint_q6_mux <= rf16 when chosen(0) = '1' else rf11;
-  joint_q6_mux_2 <= rf28 when chosen(0) = '1' else rf27;
-  joint_q6_mux_3 <= joint_q6_mux when chosen(1) = '1' else joint_q6_mux_2;
-  joint_q6_mux_4 <= rf25 when chosen(0) = '1' else rf24;
-  joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
-  joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
-  joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
-  t449 <= rf7 when chosen(0) = '1' else rf29;
-  t450 <= rf30 when chosen(0) = '1' else rf26;
-  joint_q5_mux <= t450 when chosen(1) = '1' else t449;
-  joint_q5_mux_2 <= t449 when chosen(1) = '1' else t450;
-  joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
-
-  -- ==== rf0 ====
-  t103 <= '1' when word(83 downto 79) = 0 else '0';
-  t21 <= t48 and t103;
-  t146 <= unsigned(arith_r_out) when t21 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t146;
-  rf0_next <= rf0_mux when t220 = '1' else t146;
+  cordic_x_in <= signed(cm_cordic_x_in);
 
   -- ==== cordic y ====
-  cordic_y_in_2 <= signed(cordic_y_in);
-  cordic_y_in_mux <= unsigned'("0000000000000000") when word(7) = '1' else unsigned(cordic_x_out);
-  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux;
-  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= unsigned(arith_r_out) when word(7) = '1' else rf19;
-  cordic_y_in_mux_5 <= rf18 when word(7) = '1' else rf17;
-  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(8) = '1' else cordic_y_in_mux_5;
-  cordic_y_in_mux_7 <= rf16 when word(7) = '1' else rf15;
-  cordic_y_in_mux_8 <= rf2 when word(7) = '1' else rf0;
-  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_8;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(9) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_next <= cordic_y_in_mux_3 when word(10) = '1' else cordic_y_in_mux_10;
+  cordic_y_in <= signed(cm_cordic_y_in);
 
-  -- ==== wp ====
-  wp_en <= cm_run and word(56);
+  -- ==== cordic z ====
+  cordic_z_in <= signed(cm_cordic_z_in);
 
-  -- ==== cycles ====
-  cycles_add <= cycles + unsigned'("0000000000000001");
-  cycles_reduce_or <= '1' when unsigned'(t219 & t218 & flag_out_of_limits_next &
-        cm_run) /= 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t220 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t220 & cycles_reduce_or) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t57 & cycles_reduce_bool) = unsigned'("11") else '0';
+  -- ==== interrupt ====
+  interrupt_irq_and <= interrupt_regs_pending and interrupt_regs_enable;
+  interrupt_irq <= '1' when interrupt_irq_and /= 0 else '0';
+  interrupt_regs_pending_not <= not interrupt_lines_before;
+  interrupt_regs_pending_and_2 <= unsigned'(cm_local_status_err &
+        cm_local_status_done) and interrupt_regs_pending_not;
+  t78 <= not rd;
+  t60 <= bus_hold and wr;
+  t61 <= t60 and t78;
+  t296 <= '1' when gab = unsigned'("000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t296 = '1' else unsigned'("00");
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t61 = '1' else unsigned'("00");
+  interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
+  interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
+  interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
+  t297 <= '1' when gab = unsigned'("000001000") else '0';
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t61 & t297) = unsigned'("11") else '0';
 
-  -- ==== err ====
-  err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
-  err_flag_next <= '1' when unsigned'(flag_out_of_limits_next & cm_run) /= 0 else '0';
-  t16 <= word(34) and cordic_err;
-  t110 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
-  t17 <= t16 and t110;
-  err_code_mux_3 <= word(44 downto 37) when t17 = '1' else word(55 downto 48);
-  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
-  t448 <= word(36 downto 35) when t17 = '1' else word(47 downto 46);
-  t75 <= '1' when t448 = unsigned'("01") else '0';
-  err_code_mux_4 <= unsigned'("0000000001") when t75 = '1' else err_code_add;
-  err_code_mux_2 <= unsigned'("0000000010") when t113 = '1' else err_code_mux_4;
-  with cm_state select err_code_pmux <=
-      unsigned'("0000000" & err_code_mux) when "100",
-      err_code_mux_2 when "001",
-      unsigned'("0000000000") when others;
-
-  -- ==== irq ====
-  irq_and <= irq_pending and irq_enable;
-  irq_int <= '1' when irq_and /= 0 else '0';
-  irq_pending_not_2 <= not irq_lines_before;
-  irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_clear_mux <= gdb_w(1 downto 0) when t437 = '1' else unsigned'("00");
-  irq_clear <= irq_clear_mux when t20 = '1' else unsigned'("00");
-  irq_pending_not <= not irq_clear;
-  irq_pending_and <= irq_pending and irq_pending_not;
-  irq_pending_next <= irq_pending_and or irq_pending_and_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t438 & t20) = unsigned'("11") else '0';
-
-  -- ==== flag ====
-  flag_out_of_limits_next <= '1' when cm_state = unsigned'("100") else '0';
-  flag_invalid_ne <= '1' when unsigned'(flag_out_of_limits_next &
-        rf1(15)) /= unsigned'("10") else '0';
-  flag_out_of_limits_ne <= '1' when unsigned'(flag_out_of_limits_next &
-        feasible_any) /= unsigned'("11") else '0';
-  flag_shoulder_singular_next <= rf6(15) when flag_out_of_limits_next = '1' else '0';
-  flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
-        rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
-  flag_wrist_singular_next <= flag_wrist_singular_shr when flag_out_of_limits_next = '1' else '0';
-  t55 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t113) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t114) /= unsigned'("10") else '0';
-  t56 <= '1' when unsigned'(t220 & flag_out_of_limits_next) /= 0 else '0';
-  flag_unreachable_next <= t75 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t57 & t56 &
-        flag_invalid_ne) = unsigned'("111") else '0';
-  flag_out_of_limits_reduce_and <= '1' when unsigned'(t57 & t55 & t56 &
-        flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t57 & t53 & flag_unreachable_ne &
-        flag_unreachable_ne_2) = unsigned'("1111") else '0';
-
-  -- ==== busy ====
-  busy_next <= '0' when err_flag_next = '1' else '1';
-  t50 <= '1' when unsigned'(cm_run & t114 & t113) /= unsigned'("100") else '0';
-  t51 <= '1' when unsigned'(t220 & cm_run & flag_out_of_limits_next) /= 0 else '0';
-  t57 <= '1' when unsigned'(t220 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t50 & t57 & t51) = unsigned'("111") else '0';
-
-  -- ==== status ====
-  status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
-  status_add_2 <= resize(status_add, 4) + resize(unsigned'(err_flag & "00"), 4);
-  status_add_3 <= resize(status_add_2, 9) + resize(unsigned'(bus_err & "0000000"), 9);
-  status_add_4 <= resize(status_add_3, 10) + resize(unsigned'(flag_shoulder_singular & "000"), 10);
-  status_add_5 <= resize(status_add_4, 11) + resize(unsigned'(flag_wrist_singular & "0000"), 11);
-  status_add_6 <= resize(status_add_5, 12) + resize(unsigned'(flag_unreachable & "00000"), 12);
-  status_add_7 <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
-  status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
-
-  -- ==== other logic ====
-  t52 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
-        feasible_any) /= unsigned'("101") else '0';
-  t54 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
-  t64 <= not cm_run;
-  t63 <= '1' when unsigned'(rst & t64) /= 0 else '0';
-  t65 <= not rf1(15);
-  t61 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
-        t65) = unsigned'("111") else '0';
-  t58 <= '1' when unsigned'(t50 & t57 & t51 & t52) = unsigned'("1111") else '0';
-  t59 <= '1' when unsigned'(t57 & t54 & t55 & t56) = unsigned'("1111") else '0';
-  t60 <= '1' when unsigned'(t220 & start_req) = unsigned'("11") else '0';
-  t62 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
-
-  -- ==== gdb ====
-  gdb_r_mem_v2_add <= trace_row + resize(word(56 downto 56), 8);
-  gdb_r_mem_v2_and <= cm_run and word(63);
-  gdb_r_mem_v2_and_2 <= cm_run and word(70);
-  gdb_r_mem_v2_and_3 <= cm_run and word(77);
-  gdb_r_or <= rp_data or trace_y_out_rdata;
-  gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
-  gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
-  gdb_r_int <= gdb_r_or_3 when gdb_from_trace = '1' else gdb_reg;
-  with gab select gdb_reg_next <=
-      unsigned'("0000000000000100") when "100011110" | "100011101" | "100011100",
+  -- ==== io ====
+  with gab select io_gdb_reg_next <=
+      unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
       unsigned'("0000100000000000") when "100011001",
@@ -6158,335 +5891,455 @@ begin
       unsigned'("1111110100011111") when "100010101",
       unsigned'("0000011100110011") when "100010100",
       unsigned'("1111000000000000") when "100010011",
-      v_cur6 when "100010001",
-      v_cur5 when "100010000",
-      v_cur4 when "100001111",
-      v_cur3 when "100001110",
-      v_cur2 when "100001101",
-      v_cur1 when "100001100",
-      v_az when "100001011",
-      v_ay when "100001010",
-      v_ax when "100001001",
-      v_oz when "100001000",
-      v_oy when "100000111",
-      v_ox when "100000110",
-      v_nz when "100000101",
-      v_ny when "100000100",
-      v_nx when "100000011",
-      v_pz when "100000010",
-      v_py when "100000001",
-      v_px when "100000000",
-      joint_q6 when "000110101",
-      joint_q5 when "000110100",
-      joint_q4 when "000110011",
-      joint_q3 when "000110010",
-      joint_q2 when "000110001",
-      joint_q1 when "000110000",
-      h_cur6 when "000100001",
-      h_cur5 when "000100000",
-      h_cur4 when "000011111",
-      h_cur3 when "000011110",
-      h_cur2 when "000011101",
-      h_cur1 when "000011100",
-      h_az when "000011011",
-      h_ay when "000011010",
-      h_ax when "000011001",
-      h_oz when "000011000",
-      h_oy when "000010111",
-      h_ox when "000010110",
-      h_nz when "000010101",
-      h_ny when "000010100",
-      h_nx when "000010011",
-      h_pz when "000010010",
-      h_py when "000010001",
-      h_px when "000010000",
-      unsigned'("00000000" & sol_singular) when "000111000",
-      unsigned'("00000000" & sol_valid) when "000110111",
-      unsigned'("0000000000000" & sol_chosen) when "000110110",
-      unsigned'("00000000000000" & irq_pending) when "000001001",
-      unsigned'("00000000000000" & irq_enable) when "000001000",
-      cycles when "000000111",
-      err_code when "000000110",
-      unsigned'("00" & status) when "000000101",
+      io_v_cur6 when "100010001",
+      io_v_cur5 when "100010000",
+      io_v_cur4 when "100001111",
+      io_v_cur3 when "100001110",
+      io_v_cur2 when "100001101",
+      io_v_cur1 when "100001100",
+      io_v_az when "100001011",
+      io_v_ay when "100001010",
+      io_v_ax when "100001001",
+      io_v_oz when "100001000",
+      io_v_oy when "100000111",
+      io_v_ox when "100000110",
+      io_v_nz when "100000101",
+      io_v_ny when "100000100",
+      io_v_nx when "100000011",
+      io_v_pz when "100000010",
+      io_v_py when "100000001",
+      io_v_px when "100000000",
+      cm_local_status_joints_5 when "000110101",
+      cm_local_status_joints_4 when "000110100",
+      cm_local_status_joints_3 when "000110011",
+      cm_local_status_joints_2 when "000110010",
+      cm_local_status_joints_1 when "000110001",
+      cm_local_status_joints_0 when "000110000",
+      io_h_cur6 when "000100001",
+      io_h_cur5 when "000100000",
+      io_h_cur4 when "000011111",
+      io_h_cur3 when "000011110",
+      io_h_cur2 when "000011101",
+      io_h_cur1 when "000011100",
+      io_h_az when "000011011",
+      io_h_ay when "000011010",
+      io_h_ax when "000011001",
+      io_h_oz when "000011000",
+      io_h_oy when "000010111",
+      io_h_ox when "000010110",
+      io_h_nz when "000010101",
+      io_h_ny when "000010100",
+      io_h_nx when "000010011",
+      io_h_pz when "000010010",
+      io_h_py when "000010001",
+      io_h_px when "000010000",
+      unsigned'("00000000" & cm_local_status_sol_singular) when "000111000",
+      unsigned'("00000000" & cm_local_status_sol_valid) when "000110111",
+      unsigned'("0000000000000" & cm_local_status_sol_chosen) when "000110110",
+      unsigned'("00000000000000" & interrupt_regs_pending) when "000001001",
+      unsigned'("00000000000000" & interrupt_regs_enable) when "000001000",
+      cm_local_status_cycles when "000000111",
+      cm_local_status_err_code when "000000110",
+      unsigned'("0000000" & cm_local_status_out_of_limits & io_bus_err & cm_local_status_invalid &
+        cm_local_status_unreachable & cm_local_status_wrist_singular &
+        cm_local_status_shoulder_singular & cm_local_status_err & cm_local_status_done &
+        cm_local_status_busy) when "000000101",
       unsigned'("1111001110101101") when "000000011",
       unsigned'("0001000000001100") when "000000010",
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  t18 <= bus_first and rd;
-  t147 <= '1' when gab = unsigned'("110011111") else '0';
-  t148 <= '1' when gab = unsigned'("110100000") else '0';
-  t149 <= '1' when gab = unsigned'("110111100") else '0';
-  t150 <= '1' when gab = unsigned'("110111101") else '0';
-  t151 <= '1' when gab = unsigned'("110111110") else '0';
-  t152 <= '1' when gab = unsigned'("110111111") else '0';
-  t153 <= '1' when gab = unsigned'("111000000") else '0';
-  t154 <= '1' when gab = unsigned'("111000001") else '0';
-  t155 <= '1' when gab = unsigned'("111000010") else '0';
-  t156 <= '1' when gab = unsigned'("111000011") else '0';
-  t157 <= '1' when gab = unsigned'("111000100") else '0';
-  t158 <= '1' when gab = unsigned'("101001100") else '0';
-  t159 <= '1' when gab = unsigned'("010001101") else '0';
-  t160 <= '1' when gab = unsigned'("010001100") else '0';
-  t161 <= '1' when gab = unsigned'("010001011") else '0';
-  t162 <= '1' when gab = unsigned'("010001010") else '0';
-  t163 <= '1' when gab = unsigned'("010001001") else '0';
-  t164 <= '1' when gab = unsigned'("010001000") else '0';
-  t165 <= '1' when gab = unsigned'("010000101") else '0';
-  t166 <= '1' when gab = unsigned'("010000100") else '0';
-  t167 <= '1' when gab = unsigned'("010000011") else '0';
-  t168 <= '1' when gab = unsigned'("010000010") else '0';
-  t169 <= '1' when gab = unsigned'("010000001") else '0';
-  t170 <= '1' when gab = unsigned'("010000000") else '0';
-  t171 <= '1' when gab = unsigned'("001111101") else '0';
-  t172 <= '1' when gab = unsigned'("001111100") else '0';
-  t173 <= '1' when gab = unsigned'("001111011") else '0';
-  t174 <= '1' when gab = unsigned'("001111010") else '0';
-  t175 <= '1' when gab = unsigned'("001111001") else '0';
-  t176 <= '1' when gab = unsigned'("001111000") else '0';
-  t177 <= '1' when gab = unsigned'("001110101") else '0';
-  t178 <= '1' when gab = unsigned'("001110100") else '0';
-  t179 <= '1' when gab = unsigned'("001110011") else '0';
-  t180 <= '1' when gab = unsigned'("001110010") else '0';
-  t181 <= '1' when gab = unsigned'("001110001") else '0';
-  t182 <= '1' when gab = unsigned'("001110000") else '0';
-  t183 <= '1' when gab = unsigned'("001101101") else '0';
-  t184 <= '1' when gab = unsigned'("001101100") else '0';
-  t185 <= '1' when gab = unsigned'("001101011") else '0';
-  t186 <= '1' when gab = unsigned'("001101010") else '0';
-  t187 <= '1' when gab = unsigned'("001101001") else '0';
-  t188 <= '1' when gab = unsigned'("001101000") else '0';
-  t189 <= '1' when gab = unsigned'("001100101") else '0';
-  t190 <= '1' when gab = unsigned'("001100100") else '0';
-  t191 <= '1' when gab = unsigned'("001100011") else '0';
-  t192 <= '1' when gab = unsigned'("001100010") else '0';
-  t193 <= '1' when gab = unsigned'("001100001") else '0';
-  t194 <= '1' when gab = unsigned'("001100000") else '0';
-  t195 <= '1' when gab = unsigned'("001011101") else '0';
-  t196 <= '1' when gab = unsigned'("001011100") else '0';
-  t197 <= '1' when gab = unsigned'("001011011") else '0';
-  t198 <= '1' when gab = unsigned'("001011010") else '0';
-  t199 <= '1' when gab = unsigned'("001011001") else '0';
-  t200 <= '1' when gab = unsigned'("001011000") else '0';
-  t201 <= '1' when gab = unsigned'("001010101") else '0';
-  t202 <= '1' when gab = unsigned'("001010100") else '0';
-  t203 <= '1' when gab = unsigned'("001010011") else '0';
-  t204 <= '1' when gab = unsigned'("001010010") else '0';
-  t205 <= '1' when gab = unsigned'("001010001") else '0';
-  t206 <= '1' when gab = unsigned'("001010000") else '0';
-  t207 <= '1' when gab = unsigned'("001001010") else '0';
-  t208 <= '1' when gab = unsigned'("001001001") else '0';
-  t209 <= '1' when gab = unsigned'("001001000") else '0';
-  t210 <= '1' when gab = unsigned'("001000111") else '0';
-  t211 <= '1' when gab = unsigned'("001000110") else '0';
-  t212 <= '1' when gab = unsigned'("001000101") else '0';
-  t213 <= '1' when gab = unsigned'("001000100") else '0';
-  t214 <= '1' when gab = unsigned'("001000011") else '0';
-  t215 <= '1' when gab = unsigned'("001000010") else '0';
-  t216 <= '1' when gab = unsigned'("001000001") else '0';
-  t217 <= '1' when gab = unsigned'("001000000") else '0';
-  t225 <= '1' when gab = unsigned'("100011111") else '0';
-  t226 <= '1' when gab = unsigned'("100100000") else '0';
-  t227 <= '1' when gab = unsigned'("100101001") else '0';
-  t228 <= '1' when gab = unsigned'("110000011") else '0';
-  t229 <= '1' when gab = unsigned'("110000100") else '0';
-  t230 <= '1' when gab = unsigned'("110000101") else '0';
-  t231 <= '1' when gab = unsigned'("110000110") else '0';
-  t232 <= '1' when gab = unsigned'("110000111") else '0';
-  t233 <= '1' when gab = unsigned'("110001000") else '0';
-  t234 <= '1' when gab = unsigned'("110001001") else '0';
-  t235 <= '1' when gab = unsigned'("110001010") else '0';
-  t236 <= '1' when gab = unsigned'("110001011") else '0';
-  t237 <= '1' when gab = unsigned'("110001100") else '0';
-  t238 <= '1' when gab = unsigned'("100101010") else '0';
-  t239 <= '1' when gab = unsigned'("110001101") else '0';
-  t240 <= '1' when gab = unsigned'("110001110") else '0';
-  t241 <= '1' when gab = unsigned'("110001111") else '0';
-  t242 <= '1' when gab = unsigned'("110010000") else '0';
-  t243 <= '1' when gab = unsigned'("110010001") else '0';
-  t244 <= '1' when gab = unsigned'("110010010") else '0';
-  t245 <= '1' when gab = unsigned'("110010011") else '0';
-  t246 <= '1' when gab = unsigned'("110010100") else '0';
-  t247 <= '1' when gab = unsigned'("110010101") else '0';
-  t248 <= '1' when gab = unsigned'("110010110") else '0';
-  t249 <= '1' when gab = unsigned'("100101011") else '0';
-  t250 <= '1' when gab = unsigned'("110010111") else '0';
-  t251 <= '1' when gab = unsigned'("110011000") else '0';
-  t252 <= '1' when gab = unsigned'("110011001") else '0';
-  t253 <= '1' when gab = unsigned'("110011010") else '0';
-  t254 <= '1' when gab = unsigned'("110011011") else '0';
-  t255 <= '1' when gab = unsigned'("110011100") else '0';
-  t256 <= '1' when gab = unsigned'("110011101") else '0';
-  t257 <= '1' when gab = unsigned'("110011110") else '0';
-  t258 <= '1' when gab = unsigned'("100101100") else '0';
-  t259 <= '1' when gab = unsigned'("110100001") else '0';
-  t260 <= '1' when gab = unsigned'("110100010") else '0';
-  t261 <= '1' when gab = unsigned'("110100011") else '0';
-  t262 <= '1' when gab = unsigned'("110100100") else '0';
-  t263 <= '1' when gab = unsigned'("110100101") else '0';
-  t264 <= '1' when gab = unsigned'("110100110") else '0';
-  t265 <= '1' when gab = unsigned'("110100111") else '0';
-  t266 <= '1' when gab = unsigned'("110101000") else '0';
-  t267 <= '1' when gab = unsigned'("110101001") else '0';
-  t268 <= '1' when gab = unsigned'("110101010") else '0';
-  t269 <= '1' when gab = unsigned'("100101101") else '0';
-  t270 <= '1' when gab = unsigned'("110101011") else '0';
-  t271 <= '1' when gab = unsigned'("110101100") else '0';
-  t272 <= '1' when gab = unsigned'("110101101") else '0';
-  t273 <= '1' when gab = unsigned'("110101110") else '0';
-  t274 <= '1' when gab = unsigned'("110101111") else '0';
-  t275 <= '1' when gab = unsigned'("110110000") else '0';
-  t276 <= '1' when gab = unsigned'("110110001") else '0';
-  t277 <= '1' when gab = unsigned'("110110010") else '0';
-  t278 <= '1' when gab = unsigned'("110110011") else '0';
-  t279 <= '1' when gab = unsigned'("110110100") else '0';
-  t280 <= '1' when gab = unsigned'("100101110") else '0';
-  t281 <= '1' when gab = unsigned'("110110101") else '0';
-  t282 <= '1' when gab = unsigned'("110110110") else '0';
-  t283 <= '1' when gab = unsigned'("110110111") else '0';
-  t284 <= '1' when gab = unsigned'("110111000") else '0';
-  t285 <= '1' when gab = unsigned'("110111001") else '0';
-  t286 <= '1' when gab = unsigned'("110111010") else '0';
-  t287 <= '1' when gab = unsigned'("110111011") else '0';
-  t288 <= '1' when gab = unsigned'("100101111") else '0';
-  t289 <= '1' when gab = unsigned'("100110000") else '0';
-  t290 <= '1' when gab = unsigned'("100110001") else '0';
-  t291 <= '1' when gab = unsigned'("100110010") else '0';
-  t292 <= '1' when gab = unsigned'("100100001") else '0';
-  t293 <= '1' when gab = unsigned'("100110011") else '0';
-  t294 <= '1' when gab = unsigned'("100110100") else '0';
-  t295 <= '1' when gab = unsigned'("100110101") else '0';
-  t296 <= '1' when gab = unsigned'("100110110") else '0';
-  t297 <= '1' when gab = unsigned'("100110111") else '0';
-  t298 <= '1' when gab = unsigned'("100111000") else '0';
-  t299 <= '1' when gab = unsigned'("100111001") else '0';
-  t300 <= '1' when gab = unsigned'("100111010") else '0';
-  t301 <= '1' when gab = unsigned'("100111011") else '0';
-  t302 <= '1' when gab = unsigned'("100111100") else '0';
-  t303 <= '1' when gab = unsigned'("100100010") else '0';
-  t304 <= '1' when gab = unsigned'("100111101") else '0';
-  t305 <= '1' when gab = unsigned'("100111110") else '0';
-  t306 <= '1' when gab = unsigned'("100111111") else '0';
-  t307 <= '1' when gab = unsigned'("101000000") else '0';
-  t308 <= '1' when gab = unsigned'("101000001") else '0';
-  t309 <= '1' when gab = unsigned'("101000010") else '0';
-  t310 <= '1' when gab = unsigned'("101000011") else '0';
-  t311 <= '1' when gab = unsigned'("101000100") else '0';
-  t312 <= '1' when gab = unsigned'("101000101") else '0';
-  t313 <= '1' when gab = unsigned'("101000110") else '0';
-  t314 <= '1' when gab = unsigned'("100100011") else '0';
-  t315 <= '1' when gab = unsigned'("101000111") else '0';
-  t316 <= '1' when gab = unsigned'("101001000") else '0';
-  t317 <= '1' when gab = unsigned'("101001001") else '0';
-  t318 <= '1' when gab = unsigned'("101001010") else '0';
-  t319 <= '1' when gab = unsigned'("101001011") else '0';
-  t320 <= '1' when gab = unsigned'("101001101") else '0';
-  t321 <= '1' when gab = unsigned'("101001110") else '0';
-  t322 <= '1' when gab = unsigned'("101001111") else '0';
-  t323 <= '1' when gab = unsigned'("101010000") else '0';
-  t324 <= '1' when gab = unsigned'("100100100") else '0';
-  t325 <= '1' when gab = unsigned'("101010001") else '0';
-  t326 <= '1' when gab = unsigned'("101010010") else '0';
-  t327 <= '1' when gab = unsigned'("101010011") else '0';
-  t328 <= '1' when gab = unsigned'("101010100") else '0';
-  t329 <= '1' when gab = unsigned'("101010101") else '0';
-  t330 <= '1' when gab = unsigned'("101010110") else '0';
-  t331 <= '1' when gab = unsigned'("101010111") else '0';
-  t332 <= '1' when gab = unsigned'("101011000") else '0';
-  t333 <= '1' when gab = unsigned'("101011001") else '0';
-  t334 <= '1' when gab = unsigned'("101011010") else '0';
-  t335 <= '1' when gab = unsigned'("100100101") else '0';
-  t336 <= '1' when gab = unsigned'("101011011") else '0';
-  t337 <= '1' when gab = unsigned'("101011100") else '0';
-  t338 <= '1' when gab = unsigned'("101011101") else '0';
-  t339 <= '1' when gab = unsigned'("101011110") else '0';
-  t340 <= '1' when gab = unsigned'("101011111") else '0';
-  t341 <= '1' when gab = unsigned'("101100000") else '0';
-  t342 <= '1' when gab = unsigned'("101100001") else '0';
-  t343 <= '1' when gab = unsigned'("101100010") else '0';
-  t344 <= '1' when gab = unsigned'("101100011") else '0';
-  t345 <= '1' when gab = unsigned'("101100100") else '0';
-  t346 <= '1' when gab = unsigned'("100100110") else '0';
-  t347 <= '1' when gab = unsigned'("101100101") else '0';
-  t348 <= '1' when gab = unsigned'("101100110") else '0';
-  t349 <= '1' when gab = unsigned'("101100111") else '0';
-  t350 <= '1' when gab = unsigned'("101101000") else '0';
-  t351 <= '1' when gab = unsigned'("101101001") else '0';
-  t352 <= '1' when gab = unsigned'("101101010") else '0';
-  t353 <= '1' when gab = unsigned'("101101011") else '0';
-  t354 <= '1' when gab = unsigned'("101101100") else '0';
-  t355 <= '1' when gab = unsigned'("101101101") else '0';
-  t356 <= '1' when gab = unsigned'("101101110") else '0';
-  t357 <= '1' when gab = unsigned'("100100111") else '0';
-  t358 <= '1' when gab = unsigned'("101101111") else '0';
-  t359 <= '1' when gab = unsigned'("101110000") else '0';
-  t360 <= '1' when gab = unsigned'("101110001") else '0';
-  t361 <= '1' when gab = unsigned'("101110010") else '0';
-  t362 <= '1' when gab = unsigned'("101110011") else '0';
-  t363 <= '1' when gab = unsigned'("101110100") else '0';
-  t364 <= '1' when gab = unsigned'("101110101") else '0';
-  t365 <= '1' when gab = unsigned'("101110110") else '0';
-  t366 <= '1' when gab = unsigned'("101110111") else '0';
-  t367 <= '1' when gab = unsigned'("101111000") else '0';
-  t368 <= '1' when gab = unsigned'("100101000") else '0';
-  t369 <= '1' when gab = unsigned'("101111001") else '0';
-  t370 <= '1' when gab = unsigned'("101111010") else '0';
-  t371 <= '1' when gab = unsigned'("101111011") else '0';
-  t372 <= '1' when gab = unsigned'("101111100") else '0';
-  t373 <= '1' when gab = unsigned'("101111101") else '0';
-  t374 <= '1' when gab = unsigned'("101111110") else '0';
-  t375 <= '1' when gab = unsigned'("101111111") else '0';
-  t376 <= '1' when gab = unsigned'("110000000") else '0';
-  t377 <= '1' when gab = unsigned'("110000001") else '0';
-  t378 <= '1' when gab = unsigned'("110000010") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 &
-        t149 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 &
-        t274 & t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 &
-        t260 & t259 & t148 & t147 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 &
-        t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 &
-        t233 & t232 & t231 & t230 & t229 & t228 & t378 & t377 & t376 & t375 & t374 & t373 & t372 &
-        t371 & t370 & t369 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 &
-        t356 & t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 &
-        t342 & t341 & t340 & t339 & t338 & t337 & t336 & t334 & t333 & t332 & t331 & t330 & t329 &
-        t328 & t327 & t326 & t325 & t323 & t322 & t321 & t320 & t158 & t319 & t318 & t317 & t316 &
-        t315 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 &
-        t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t280 &
-        t269 & t258 & t249 & t238 & t227 & t368 & t357 & t346 & t335 & t324 & t314 & t303 & t292 &
-        t226 & t225 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 &
+  t79 <= rd or wr;
+  io_bus_acked_next <= cs and t79;
+  t59 <= bus_hold and rd;
+  t80 <= '1' when gab = unsigned'("000000100") else '0';
+  io_write_start_mux <= gdb_w(0) when t80 = '1' else '0';
+  io_write_start <= io_write_start_mux when t61 = '1' else '0';
+  io_bus_err_and <= cm_local_start and cm_local_status_busy;
+  t81 <= '1' when gab = unsigned'("001100001") else '0';
+  t83 <= '1' when gab = unsigned'("001010000") else '0';
+  t84 <= '1' when gab = unsigned'("110000011") else '0';
+  t85 <= '1' when gab = unsigned'("110000100") else '0';
+  t86 <= '1' when gab = unsigned'("110000101") else '0';
+  t87 <= '1' when gab = unsigned'("110000110") else '0';
+  t88 <= '1' when gab = unsigned'("110000111") else '0';
+  t89 <= '1' when gab = unsigned'("110001000") else '0';
+  t90 <= '1' when gab = unsigned'("110001001") else '0';
+  t91 <= '1' when gab = unsigned'("110001010") else '0';
+  t92 <= '1' when gab = unsigned'("110001011") else '0';
+  t93 <= '1' when gab = unsigned'("110001100") else '0';
+  t94 <= '1' when gab = unsigned'("110001101") else '0';
+  t95 <= '1' when gab = unsigned'("110001110") else '0';
+  t96 <= '1' when gab = unsigned'("110001111") else '0';
+  t97 <= '1' when gab = unsigned'("110010000") else '0';
+  t98 <= '1' when gab = unsigned'("110010001") else '0';
+  t99 <= '1' when gab = unsigned'("110010010") else '0';
+  t100 <= '1' when gab = unsigned'("110010011") else '0';
+  t101 <= '1' when gab = unsigned'("110010100") else '0';
+  t102 <= '1' when gab = unsigned'("110010101") else '0';
+  t103 <= '1' when gab = unsigned'("110010110") else '0';
+  t104 <= '1' when gab = unsigned'("110010111") else '0';
+  t105 <= '1' when gab = unsigned'("110011000") else '0';
+  t106 <= '1' when gab = unsigned'("110011001") else '0';
+  t107 <= '1' when gab = unsigned'("110011010") else '0';
+  t108 <= '1' when gab = unsigned'("110011011") else '0';
+  t109 <= '1' when gab = unsigned'("110011100") else '0';
+  t110 <= '1' when gab = unsigned'("110011101") else '0';
+  t111 <= '1' when gab = unsigned'("110011110") else '0';
+  t112 <= '1' when gab = unsigned'("110011111") else '0';
+  t113 <= '1' when gab = unsigned'("110100000") else '0';
+  t114 <= '1' when gab = unsigned'("100101100") else '0';
+  t115 <= '1' when gab = unsigned'("110100001") else '0';
+  t116 <= '1' when gab = unsigned'("110100010") else '0';
+  t117 <= '1' when gab = unsigned'("110100011") else '0';
+  t118 <= '1' when gab = unsigned'("110100100") else '0';
+  t119 <= '1' when gab = unsigned'("110100101") else '0';
+  t120 <= '1' when gab = unsigned'("110100110") else '0';
+  t121 <= '1' when gab = unsigned'("110100111") else '0';
+  t122 <= '1' when gab = unsigned'("110101000") else '0';
+  t123 <= '1' when gab = unsigned'("110101001") else '0';
+  t124 <= '1' when gab = unsigned'("110101010") else '0';
+  t125 <= '1' when gab = unsigned'("100101101") else '0';
+  t126 <= '1' when gab = unsigned'("110101011") else '0';
+  t127 <= '1' when gab = unsigned'("110101100") else '0';
+  t128 <= '1' when gab = unsigned'("110101101") else '0';
+  t129 <= '1' when gab = unsigned'("110101110") else '0';
+  t130 <= '1' when gab = unsigned'("110101111") else '0';
+  t131 <= '1' when gab = unsigned'("110110000") else '0';
+  t132 <= '1' when gab = unsigned'("110110001") else '0';
+  t133 <= '1' when gab = unsigned'("110110010") else '0';
+  t134 <= '1' when gab = unsigned'("110110011") else '0';
+  t135 <= '1' when gab = unsigned'("110110100") else '0';
+  t136 <= '1' when gab = unsigned'("100101110") else '0';
+  t137 <= '1' when gab = unsigned'("110110101") else '0';
+  t138 <= '1' when gab = unsigned'("110110110") else '0';
+  t139 <= '1' when gab = unsigned'("110110111") else '0';
+  t140 <= '1' when gab = unsigned'("110111000") else '0';
+  t141 <= '1' when gab = unsigned'("110111001") else '0';
+  t142 <= '1' when gab = unsigned'("110111010") else '0';
+  t143 <= '1' when gab = unsigned'("110111011") else '0';
+  t144 <= '1' when gab = unsigned'("110111100") else '0';
+  t145 <= '1' when gab = unsigned'("110111101") else '0';
+  t146 <= '1' when gab = unsigned'("110111110") else '0';
+  t147 <= '1' when gab = unsigned'("100101111") else '0';
+  t148 <= '1' when gab = unsigned'("110111111") else '0';
+  t149 <= '1' when gab = unsigned'("111000000") else '0';
+  t150 <= '1' when gab = unsigned'("111000001") else '0';
+  t151 <= '1' when gab = unsigned'("111000010") else '0';
+  t152 <= '1' when gab = unsigned'("111000011") else '0';
+  t153 <= '1' when gab = unsigned'("111000100") else '0';
+  t154 <= '1' when gab = unsigned'("100110000") else '0';
+  t155 <= '1' when gab = unsigned'("100110001") else '0';
+  t156 <= '1' when gab = unsigned'("100110010") else '0';
+  t157 <= '1' when gab = unsigned'("100110011") else '0';
+  t158 <= '1' when gab = unsigned'("100110100") else '0';
+  t159 <= '1' when gab = unsigned'("100110101") else '0';
+  t160 <= '1' when gab = unsigned'("100110110") else '0';
+  t161 <= '1' when gab = unsigned'("100110111") else '0';
+  t162 <= '1' when gab = unsigned'("100111000") else '0';
+  t163 <= '1' when gab = unsigned'("100111001") else '0';
+  t164 <= '1' when gab = unsigned'("100111010") else '0';
+  t165 <= '1' when gab = unsigned'("100111011") else '0';
+  t166 <= '1' when gab = unsigned'("100111100") else '0';
+  t167 <= '1' when gab = unsigned'("100111101") else '0';
+  t168 <= '1' when gab = unsigned'("100111110") else '0';
+  t169 <= '1' when gab = unsigned'("100111111") else '0';
+  t170 <= '1' when gab = unsigned'("101000000") else '0';
+  t171 <= '1' when gab = unsigned'("101000001") else '0';
+  t172 <= '1' when gab = unsigned'("101000010") else '0';
+  t173 <= '1' when gab = unsigned'("101000011") else '0';
+  t174 <= '1' when gab = unsigned'("101000100") else '0';
+  t175 <= '1' when gab = unsigned'("101000101") else '0';
+  t176 <= '1' when gab = unsigned'("101000110") else '0';
+  t177 <= '1' when gab = unsigned'("101000111") else '0';
+  t178 <= '1' when gab = unsigned'("101001000") else '0';
+  t179 <= '1' when gab = unsigned'("101001001") else '0';
+  t180 <= '1' when gab = unsigned'("101001010") else '0';
+  t181 <= '1' when gab = unsigned'("101001011") else '0';
+  t182 <= '1' when gab = unsigned'("101001100") else '0';
+  t183 <= '1' when gab = unsigned'("101001101") else '0';
+  t184 <= '1' when gab = unsigned'("101001110") else '0';
+  t185 <= '1' when gab = unsigned'("101001111") else '0';
+  t186 <= '1' when gab = unsigned'("101010000") else '0';
+  t187 <= '1' when gab = unsigned'("101010001") else '0';
+  t188 <= '1' when gab = unsigned'("101010010") else '0';
+  t189 <= '1' when gab = unsigned'("101010011") else '0';
+  t190 <= '1' when gab = unsigned'("101010100") else '0';
+  t191 <= '1' when gab = unsigned'("101010101") else '0';
+  t192 <= '1' when gab = unsigned'("101010110") else '0';
+  t193 <= '1' when gab = unsigned'("101010111") else '0';
+  t194 <= '1' when gab = unsigned'("101011000") else '0';
+  t195 <= '1' when gab = unsigned'("101011001") else '0';
+  t196 <= '1' when gab = unsigned'("101011010") else '0';
+  t197 <= '1' when gab = unsigned'("101011011") else '0';
+  t198 <= '1' when gab = unsigned'("101011100") else '0';
+  t199 <= '1' when gab = unsigned'("101011101") else '0';
+  t200 <= '1' when gab = unsigned'("101011110") else '0';
+  t201 <= '1' when gab = unsigned'("101011111") else '0';
+  t202 <= '1' when gab = unsigned'("101100000") else '0';
+  t203 <= '1' when gab = unsigned'("101100001") else '0';
+  t204 <= '1' when gab = unsigned'("101100010") else '0';
+  t205 <= '1' when gab = unsigned'("101100011") else '0';
+  t206 <= '1' when gab = unsigned'("101100100") else '0';
+  t207 <= '1' when gab = unsigned'("101100101") else '0';
+  t208 <= '1' when gab = unsigned'("101100110") else '0';
+  t209 <= '1' when gab = unsigned'("101100111") else '0';
+  t210 <= '1' when gab = unsigned'("101101000") else '0';
+  t211 <= '1' when gab = unsigned'("101101001") else '0';
+  t212 <= '1' when gab = unsigned'("101101010") else '0';
+  t213 <= '1' when gab = unsigned'("101101011") else '0';
+  t214 <= '1' when gab = unsigned'("101101100") else '0';
+  t215 <= '1' when gab = unsigned'("101101101") else '0';
+  t216 <= '1' when gab = unsigned'("101101110") else '0';
+  t217 <= '1' when gab = unsigned'("101101111") else '0';
+  t218 <= '1' when gab = unsigned'("101110000") else '0';
+  t219 <= '1' when gab = unsigned'("101110001") else '0';
+  t220 <= '1' when gab = unsigned'("101110010") else '0';
+  t221 <= '1' when gab = unsigned'("101110011") else '0';
+  t222 <= '1' when gab = unsigned'("101110100") else '0';
+  t223 <= '1' when gab = unsigned'("101110101") else '0';
+  t224 <= '1' when gab = unsigned'("101110110") else '0';
+  t225 <= '1' when gab = unsigned'("101110111") else '0';
+  t226 <= '1' when gab = unsigned'("101111000") else '0';
+  t227 <= '1' when gab = unsigned'("101111001") else '0';
+  t228 <= '1' when gab = unsigned'("101111010") else '0';
+  t229 <= '1' when gab = unsigned'("101111011") else '0';
+  t230 <= '1' when gab = unsigned'("101111100") else '0';
+  t231 <= '1' when gab = unsigned'("101111101") else '0';
+  t232 <= '1' when gab = unsigned'("101111110") else '0';
+  t233 <= '1' when gab = unsigned'("101111111") else '0';
+  t234 <= '1' when gab = unsigned'("110000000") else '0';
+  t235 <= '1' when gab = unsigned'("110000001") else '0';
+  t236 <= '1' when gab = unsigned'("110000010") else '0';
+  t237 <= '1' when gab = unsigned'("100011110") else '0';
+  t238 <= '1' when gab = unsigned'("100011101") else '0';
+  t239 <= '1' when gab = unsigned'("100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t237 & t238 & t239) /= 0 else '0';
+  t240 <= '1' when gab = unsigned'("100011011") else '0';
+  t241 <= '1' when gab = unsigned'("100011010") else '0';
+  t242 <= '1' when gab = unsigned'("100011001") else '0';
+  t243 <= '1' when gab = unsigned'("100011000") else '0';
+  t244 <= '1' when gab = unsigned'("100010111") else '0';
+  t245 <= '1' when gab = unsigned'("100010110") else '0';
+  t246 <= '1' when gab = unsigned'("100010101") else '0';
+  t247 <= '1' when gab = unsigned'("100010100") else '0';
+  t248 <= '1' when gab = unsigned'("100010011") else '0';
+  t249 <= '1' when gab = unsigned'("100010010") else '0';
+  t250 <= '1' when gab = unsigned'("100010001") else '0';
+  t251 <= '1' when gab = unsigned'("100010000") else '0';
+  t252 <= '1' when gab = unsigned'("100001111") else '0';
+  t253 <= '1' when gab = unsigned'("100001110") else '0';
+  t254 <= '1' when gab = unsigned'("100001101") else '0';
+  t255 <= '1' when gab = unsigned'("100001100") else '0';
+  t256 <= '1' when gab = unsigned'("100001011") else '0';
+  t257 <= '1' when gab = unsigned'("100001010") else '0';
+  t258 <= '1' when gab = unsigned'("100001001") else '0';
+  t259 <= '1' when gab = unsigned'("100001000") else '0';
+  t260 <= '1' when gab = unsigned'("100000111") else '0';
+  t261 <= '1' when gab = unsigned'("100000110") else '0';
+  t262 <= '1' when gab = unsigned'("100000101") else '0';
+  t263 <= '1' when gab = unsigned'("100000100") else '0';
+  t264 <= '1' when gab = unsigned'("100000011") else '0';
+  t265 <= '1' when gab = unsigned'("100000010") else '0';
+  t266 <= '1' when gab = unsigned'("100000001") else '0';
+  t267 <= '1' when gab = unsigned'("100000000") else '0';
+  t268 <= '1' when gab = unsigned'("000110101") else '0';
+  t269 <= '1' when gab = unsigned'("000110100") else '0';
+  t270 <= '1' when gab = unsigned'("000110011") else '0';
+  t271 <= '1' when gab = unsigned'("000110010") else '0';
+  t272 <= '1' when gab = unsigned'("000110001") else '0';
+  t273 <= '1' when gab = unsigned'("000110000") else '0';
+  t274 <= '1' when gab = unsigned'("000100001") else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t61 & t274) = unsigned'("11") else '0';
+  t275 <= '1' when gab = unsigned'("000100000") else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t61 & t275) = unsigned'("11") else '0';
+  t276 <= '1' when gab = unsigned'("000011111") else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t61 & t276) = unsigned'("11") else '0';
+  t277 <= '1' when gab = unsigned'("000011110") else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t61 & t277) = unsigned'("11") else '0';
+  t278 <= '1' when gab = unsigned'("000011101") else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t61 & t278) = unsigned'("11") else '0';
+  t279 <= '1' when gab = unsigned'("000011100") else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t61 & t279) = unsigned'("11") else '0';
+  t280 <= '1' when gab = unsigned'("000011011") else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t61 & t280) = unsigned'("11") else '0';
+  t281 <= '1' when gab = unsigned'("000011010") else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t61 & t281) = unsigned'("11") else '0';
+  t282 <= '1' when gab = unsigned'("000011001") else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t61 & t282) = unsigned'("11") else '0';
+  t283 <= '1' when gab = unsigned'("000011000") else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t61 & t283) = unsigned'("11") else '0';
+  t284 <= '1' when gab = unsigned'("000010111") else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t61 & t284) = unsigned'("11") else '0';
+  t285 <= '1' when gab = unsigned'("000010110") else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t61 & t285) = unsigned'("11") else '0';
+  t286 <= '1' when gab = unsigned'("000010101") else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t61 & t286) = unsigned'("11") else '0';
+  t287 <= '1' when gab = unsigned'("000010100") else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t61 & t287) = unsigned'("11") else '0';
+  t288 <= '1' when gab = unsigned'("000010011") else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t61 & t288) = unsigned'("11") else '0';
+  t289 <= '1' when gab = unsigned'("000010010") else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t61 & t289) = unsigned'("11") else '0';
+  t290 <= '1' when gab = unsigned'("000010001") else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t61 & t290) = unsigned'("11") else '0';
+  t291 <= '1' when gab = unsigned'("000010000") else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t61 & t291) = unsigned'("11") else '0';
+  t292 <= '1' when gab = unsigned'("000111001") else '0';
+  t293 <= '1' when gab = unsigned'("000111000") else '0';
+  t294 <= '1' when gab = unsigned'("000110111") else '0';
+  t295 <= '1' when gab = unsigned'("000110110") else '0';
+  io_bus_err_reduce_or <= '1' when unsigned'(t296 & t274 & t275 & t276 & t277 & t278 & t279 & t280 &
+        t281 & t282 & t283 & t284 & t285 & t286 & t287 & t288 & t289 & t290 & t291 &
+        t297) /= 0 else '0';
+  t298 <= '1' when gab = unsigned'("000000111") else '0';
+  t299 <= '1' when gab = unsigned'("000000110") else '0';
+  t300 <= '1' when gab = unsigned'("000000101") else '0';
+  t301 <= '1' when gab = unsigned'("000000011") else '0';
+  t302 <= '1' when gab = unsigned'("000000010") else '0';
+  t303 <= '1' when gab = unsigned'("000000001") else '0';
+  t304 <= '1' when gab = 0 else '0';
+  t306 <= '1' when gab = unsigned'("010001101") else '0';
+  t307 <= '1' when gab = unsigned'("010001100") else '0';
+  t308 <= '1' when gab = unsigned'("010001011") else '0';
+  t309 <= '1' when gab = unsigned'("010001010") else '0';
+  t310 <= '1' when gab = unsigned'("010001001") else '0';
+  t311 <= '1' when gab = unsigned'("010001000") else '0';
+  t312 <= '1' when gab = unsigned'("010000101") else '0';
+  t313 <= '1' when gab = unsigned'("010000100") else '0';
+  t314 <= '1' when gab = unsigned'("010000011") else '0';
+  t315 <= '1' when gab = unsigned'("010000010") else '0';
+  t316 <= '1' when gab = unsigned'("010000001") else '0';
+  io_rp_addr_reduce_or_13 <= '1' when unsigned'(t310 & t316) /= 0 else '0';
+  t317 <= '1' when gab = unsigned'("010000000") else '0';
+  t318 <= '1' when gab = unsigned'("001111101") else '0';
+  t319 <= '1' when gab = unsigned'("001111100") else '0';
+  t320 <= '1' when gab = unsigned'("001111011") else '0';
+  t321 <= '1' when gab = unsigned'("001111010") else '0';
+  t322 <= '1' when gab = unsigned'("001111001") else '0';
+  t323 <= '1' when gab = unsigned'("001111000") else '0';
+  t324 <= '1' when gab = unsigned'("001110101") else '0';
+  t325 <= '1' when gab = unsigned'("001110100") else '0';
+  t326 <= '1' when gab = unsigned'("001110011") else '0';
+  t327 <= '1' when gab = unsigned'("001110010") else '0';
+  t328 <= '1' when gab = unsigned'("001110001") else '0';
+  io_rp_addr_reduce_or_6 <= '1' when unsigned'(t322 & t328) /= 0 else '0';
+  t329 <= '1' when gab = unsigned'("001110000") else '0';
+  io_rp_addr_reduce_or_12 <= '1' when unsigned'(t311 & t317 & t323 & t329) /= 0 else '0';
+  t330 <= '1' when gab = unsigned'("001101101") else '0';
+  t331 <= '1' when gab = unsigned'("001101100") else '0';
+  io_rp_addr_reduce_or_9 <= '1' when unsigned'(t319 & t331) /= 0 else '0';
+  t332 <= '1' when gab = unsigned'("001101011") else '0';
+  io_rp_addr_reduce_or_4 <= '1' when unsigned'(t326 & t332) /= 0 else '0';
+  t333 <= '1' when gab = unsigned'("001101010") else '0';
+  t334 <= '1' when gab = unsigned'("001101001") else '0';
+  io_rp_addr_reduce_or_3 <= '1' when unsigned'(t334 & t81) /= 0 else '0';
+  t335 <= '1' when gab = unsigned'("001101000") else '0';
+  t336 <= '1' when gab = unsigned'("001100101") else '0';
+  t337 <= '1' when gab = unsigned'("001100100") else '0';
+  io_rp_addr_reduce_or_5 <= '1' when unsigned'(t325 & t337) /= 0 else '0';
+  t338 <= '1' when gab = unsigned'("001100011") else '0';
+  io_rp_addr_reduce_or_8 <= '1' when unsigned'(t320 & t338) /= 0 else '0';
+  t339 <= '1' when gab = unsigned'("001100010") else '0';
+  io_rp_addr_reduce_or_14 <= '1' when unsigned'(t309 & t315 & t333 & t339) /= 0 else '0';
+  t340 <= '1' when gab = unsigned'("001100000") else '0';
+  t341 <= '1' when gab = unsigned'("001011101") else '0';
+  t342 <= '1' when gab = unsigned'("001011100") else '0';
+  io_rp_addr_reduce_or_16 <= '1' when unsigned'(t307 & t342) /= 0 else '0';
+  t343 <= '1' when gab = unsigned'("001011011") else '0';
+  io_rp_addr_reduce_or_10 <= '1' when unsigned'(t314 & t343) /= 0 else '0';
+  t344 <= '1' when gab = unsigned'("001011010") else '0';
+  t345 <= '1' when gab = unsigned'("001011001") else '0';
+  t346 <= '1' when gab = unsigned'("001011000") else '0';
+  io_rp_addr_reduce_or_2 <= '1' when unsigned'(t335 & t340 & t346 & t83) /= 0 else '0';
+  t347 <= '1' when gab = unsigned'("001010101") else '0';
+  t348 <= '1' when gab = unsigned'("001010100") else '0';
+  io_rp_addr_reduce_or_11 <= '1' when unsigned'(t313 & t348) /= 0 else '0';
+  t349 <= '1' when gab = unsigned'("001010011") else '0';
+  io_rp_addr_reduce_or_15 <= '1' when unsigned'(t308 & t349) /= 0 else '0';
+  t350 <= '1' when gab = unsigned'("001010010") else '0';
+  io_rp_addr_reduce_or_7 <= '1' when unsigned'(t321 & t327 & t344 & t350) /= 0 else '0';
+  t351 <= '1' when gab = unsigned'("001010001") else '0';
+  io_rp_addr_reduce_or <= '1' when unsigned'(t345 & t351) /= 0 else '0';
+  t352 <= '1' when gab = unsigned'("001001010") else '0';
+  t353 <= '1' when gab = unsigned'("001001001") else '0';
+  t354 <= '1' when gab = unsigned'("001001000") else '0';
+  t355 <= '1' when gab = unsigned'("001000111") else '0';
+  t356 <= '1' when gab = unsigned'("001000110") else '0';
+  t357 <= '1' when gab = unsigned'("001000101") else '0';
+  t358 <= '1' when gab = unsigned'("001000100") else '0';
+  t359 <= '1' when gab = unsigned'("001000011") else '0';
+  t360 <= '1' when gab = unsigned'("001000010") else '0';
+  t361 <= '1' when gab = unsigned'("001000001") else '0';
+  t362 <= '1' when gab = unsigned'("001000000") else '0';
+  t363 <= '1' when gab = unsigned'("100011111") else '0';
+  t364 <= '1' when gab = unsigned'("100100000") else '0';
+  t365 <= '1' when gab = unsigned'("100101001") else '0';
+  t366 <= '1' when gab = unsigned'("100101010") else '0';
+  t367 <= '1' when gab = unsigned'("100101011") else '0';
+  t368 <= '1' when gab = unsigned'("100100001") else '0';
+  t369 <= '1' when gab = unsigned'("100100010") else '0';
+  t370 <= '1' when gab = unsigned'("100100011") else '0';
+  t371 <= '1' when gab = unsigned'("100100100") else '0';
+  t372 <= '1' when gab = unsigned'("100100101") else '0';
+  t373 <= '1' when gab = unsigned'("100100110") else '0';
+  t374 <= '1' when gab = unsigned'("100100111") else '0';
+  t375 <= '1' when gab = unsigned'("100101000") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 &
+        t314 & t315 & t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 &
+        t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 &
+        t81 & t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 & t350 & t351 &
+        t83 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t153 &
+        t152 & t151 & t150 & t149 & t148 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 &
+        t138 & t137 & t135 & t134 & t133 & t132 & t131 & t130 & t129 & t128 & t127 & t126 & t124 &
+        t123 & t122 & t121 & t120 & t119 & t118 & t117 & t116 & t115 & t113 & t112 & t111 & t110 &
+        t109 & t108 & t107 & t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 &
+        t95 & t94 & t93 & t92 & t91 & t90 & t89 & t88 & t87 & t86 & t85 & t84 & t236 & t235 & t234 &
+        t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 &
+        t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 &
+        t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 &
+        t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 &
+        t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 &
+        t168 & t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 &
+        t155 & t154 & t147 & t136 & t125 & t114 & t367 & t366 & t365 & t375 & t374 & t373 & t372 &
+        t371 & t370 & t369 & t368 & t364 & t363) /= 0 else '0';
+  io_gdb_reg_not <= not io_gdb_from_trace_next;
+  io_gdb_reg_reduce_and <= '1' when unsigned'(t59 & io_gdb_reg_not) = unsigned'("11") else '0';
+  io_rp_en <= io_gdb_from_trace_next when t59 = '1' else '0';
+  t1 <= '1' when unsigned'(t296 & t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 & t314 &
+        t315 & t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 & t327 &
+        t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t81 &
+        t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 & t350 & t351 & t83 &
+        t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t153 & t152 &
+        t151 & t150 & t149 & t148 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 & t138 &
+        t137 & t135 & t134 & t133 & t132 & t131 & t130 & t129 & t128 & t127 & t126 & t124 & t123 &
+        t122 & t121 & t120 & t119 & t118 & t117 & t116 & t115 & t113 & t112 & t111 & t110 & t109 &
+        t108 & t107 & t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 &
+        t94 & t93 & t92 & t91 & t90 & t89 & t88 & t87 & t86 & t85 & t84 & t236 & t235 & t234 & t233 &
+        t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 &
+        t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 &
         t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 &
         t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 &
         t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 &
-        t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159) /= 0 else '0';
-  gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t18 & gdb_reg_not) = unsigned'("11") else '0';
-  t379 <= '1' when gab = unsigned'("100011110") else '0';
-  t380 <= '1' when gab = unsigned'("100011101") else '0';
-  t381 <= '1' when gab = unsigned'("100011100") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t381 & t380 & t379) /= 0 else '0';
-  gdb_r_mem_v2_add_2 <= trace_row + resize(trace_off_z_out, 8);
-  t2 <= resize(trace_off_z_out, 3) + resize(word(70 downto 70), 3);
-  gdb_r_mem_v2_add_3 <= trace_row + resize(t2(1 downto 0), 8);
-
-  -- ==== rp ====
-  rp_addr_reduce_or_13 <= '1' when unsigned'(t169 & t163) /= 0 else '0';
-  rp_addr_reduce_or_6 <= '1' when unsigned'(t181 & t175) /= 0 else '0';
-  rp_addr_reduce_or_12 <= '1' when unsigned'(t182 & t176 & t170 & t164) /= 0 else '0';
-  rp_addr_reduce_or_9 <= '1' when unsigned'(t184 & t172) /= 0 else '0';
-  rp_addr_reduce_or_4 <= '1' when unsigned'(t185 & t179) /= 0 else '0';
-  rp_addr_reduce_or_5 <= '1' when unsigned'(t190 & t178) /= 0 else '0';
-  rp_addr_reduce_or_8 <= '1' when unsigned'(t191 & t173) /= 0 else '0';
-  rp_addr_reduce_or_14 <= '1' when unsigned'(t192 & t186 & t168 & t162) /= 0 else '0';
-  rp_addr_reduce_or_3 <= '1' when unsigned'(t193 & t187) /= 0 else '0';
-  rp_addr_reduce_or_16 <= '1' when unsigned'(t196 & t160) /= 0 else '0';
-  rp_addr_reduce_or_10 <= '1' when unsigned'(t197 & t167) /= 0 else '0';
-  rp_addr_reduce_or_11 <= '1' when unsigned'(t202 & t166) /= 0 else '0';
-  rp_addr_reduce_or_15 <= '1' when unsigned'(t203 & t161) /= 0 else '0';
-  rp_addr_reduce_or_7 <= '1' when unsigned'(t204 & t198 & t180 & t174) /= 0 else '0';
-  rp_addr_reduce_or <= '1' when unsigned'(t205 & t199) /= 0 else '0';
-  rp_addr_reduce_or_2 <= '1' when unsigned'(t206 & t200 & t194 & t188) /= 0 else '0';
-  rp_en <= gdb_from_trace_next when t18 = '1' else '0';
-  t447 <= gab(7 downto 0) - unsigned'("00000000");
-  with gab select rp_addr_pmux <=
+        t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 &
+        t154 & t147 & t136 & t125 & t114 & t367 & t366 & t365 & t375 & t374 & t373 & t372 & t371 &
+        t370 & t369 & t368 & t364 & t363 & t274 & t275 & t276 & t277 & t278 & t279 & t280 & t281 &
+        t282 & t283 & t284 & t285 & t286 & t287 & t288 & t289 & t290 & t291 & t297 & t237 & t238 &
+        t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 & t247 & t248 & t249 & t250 & t251 &
+        t252 & t253 & t254 & t255 & t256 & t257 & t258 & t259 & t260 & t261 & t262 & t263 & t264 &
+        t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 & t273 & t292 & t293 & t294 & t295 &
+        t298 & t299 & t300 & t301 & t302 & t303 & t304) /= 0 else '0';
+  t82 <= io_bus_err when t1 = '1' else '1';
+  t305 <= t82 when t59 = '1' else io_bus_err;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t305;
+  with gab select io_bus_err_pmux <=
+      t305 when "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001" | "000001001",
+      io_bus_err_mux when "000000100",
+      '1' when others;
+  io_bus_err_mux_2 <= io_bus_err_pmux when t61 = '1' else t305;
+  io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
+  t376 <= gab(7 downto 0) - unsigned'("00000000");
+  with gab select io_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
       unsigned'("00100001") when "001000010",
@@ -6499,53 +6352,68 @@ begin
       unsigned'("01100110") when "001001001",
       unsigned'("01111111") when "001001010",
       unsigned'("10100111") when "001010101",
-      unsigned'("01110011") when "001011001" | "001010001",
+      unsigned'("01110011") when "001010001" | "001011001",
       unsigned'("10101001") when "001011101",
       unsigned'("10101101") when "001100101",
-      unsigned'("01000111") when "001101000" | "001100000" | "001011000" | "001010000",
-      unsigned'("01110100") when "001101001" | "001100001",
+      unsigned'("01000111") when "001010000" | "001011000" | "001100000" | "001101000",
+      unsigned'("01110100") when "001100001" | "001101001",
       unsigned'("10101110") when "001101101",
-      unsigned'("10101010") when "001110011" | "001101011",
-      unsigned'("10110010") when "001110100" | "001100100",
+      unsigned'("10101010") when "001101011" | "001110011",
+      unsigned'("10110010") when "001100100" | "001110100",
       unsigned'("10110000") when "001110101",
-      unsigned'("01111000") when "001111001" | "001110001",
-      unsigned'("01101101") when "001111010" | "001110010" | "001011010" | "001010010",
-      unsigned'("10100101") when "001111011" | "001100011",
-      unsigned'("10111000") when "001111100" | "001101100",
+      unsigned'("01111000") when "001110001" | "001111001",
+      unsigned'("01101101") when "001010010" | "001011010" | "001110010" | "001111010",
+      unsigned'("10100101") when "001100011" | "001111011",
+      unsigned'("10111000") when "001101100" | "001111100",
       unsigned'("10110001") when "001111101",
-      unsigned'("10100100") when "010000011" | "001011011",
-      unsigned'("10101111") when "010000100" | "001010100",
+      unsigned'("10100100") when "001011011" | "010000011",
+      unsigned'("10101111") when "001010100" | "010000100",
       unsigned'("10101011") when "010000101",
-      unsigned'("01011010") when "010001000" | "010000000" | "001111000" | "001110000",
-      unsigned'("01110110") when "010001001" | "010000001",
-      unsigned'("01110000") when "010001010" | "010000010" | "001101010" | "001100010",
-      unsigned'("10100010") when "010001011" | "001010011",
-      unsigned'("10110110") when "010001100" | "001011100",
+      unsigned'("01011010") when "001110000" | "001111000" | "010000000" | "010001000",
+      unsigned'("01110110") when "010000001" | "010001001",
+      unsigned'("01110000") when "001100010" | "001101010" | "010000010" | "010001010",
+      unsigned'("10100010") when "001010011" | "010001011",
+      unsigned'("10110110") when "001011100" | "010001100",
       unsigned'("10101100") when "010001101",
-      t447 when others;
-  rp_addr <= rp_addr_pmux when t18 = '1' else t447;
+      t376 when others;
+  io_rp_addr <= io_rp_addr_pmux when t59 = '1' else t376;
 
-  -- ==== trace ====
-  trace_off_z_out <= resize(word(56 downto 56), 2) + resize(word(63 downto 63), 2);
-  trace_off_next <= t2 + resize(word(77 downto 77), 3);
-  t1 <= trace_row + resize(trace_off_next, 8);
-  t446 <= t1 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t446;
-  trace_row_next <= trace_row_mux when t220 = '1' else t446;
+  -- ==== other logic ====
+  t2 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
+        cm_any) /= unsigned'("011") else '0';
+  t7 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
+  t15 <= not cm_chooser_run;
+  t14 <= '1' when unsigned'(rst & t15) /= 0 else '0';
+  t16 <= not cm_local_file_1(15);
+  t12 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
+        t16) = unsigned'("111") else '0';
+  t10 <= '1' when unsigned'(t4 & t7 & t8 & t9) = unsigned'("1111") else '0';
+  t11 <= '1' when unsigned'(t3 & t4 & t5 & t2) = unsigned'("1111") else '0';
+  t13 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
+
+  -- ==== arith sclr ====
+  t21 <= cm_word(45) and arith_err;
+  t24 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t25 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t27 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t22 <= t21 and t27;
+  t28 <= t24 or t25;
+  t29 <= t20 or t22;
+  arith_sclr_next <= '1' when t28 = '1' else t29;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
     port map (
       rst => rst,
       nd => arith_nd,
+      r_out => arith_r_out,
+      err => arith_err,
+      rdy => arith_rdy,
       op => arith_op,
       a_in => arith_a_in,
       b_in => arith_b_in_2,
       c_in => arith_c_in_2,
-      sclr => flush,
-      r_out => arith_r_out,
-      err => arith_err,
-      rdy => arith_rdy,
+      sclr => arith_sclr,
       clk => clk
     );
 
@@ -6553,28 +6421,28 @@ begin
   cordic : entity work.ikcordic_top_cordic
     port map (
       rst => rst,
-      nd => cordic_nd,
-      mode => cordic_mode,
-      ori => cordic_ori,
-      x_in => cordic_x_in_2,
-      y_in => cordic_y_in_2,
-      z_in => cordic_z_in_2,
-      sclr => flush,
+      nd => cm_cordic_nd,
       rdy => cordic_rdy,
       err => cordic_err,
       x_out => cordic_x_out,
       y_out => cordic_y_out,
       z_out => cordic_z_out,
+      mode => cordic_mode,
+      ori => cordic_ori,
+      x_in => cordic_x_in,
+      y_in => cordic_y_in,
+      z_in => cordic_z_in,
+      sclr => arith_sclr,
       clk => clk
     );
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax0 <= "0000000000000000";
-      elsif bmax0_and_2 = '1' then
-        bmax0 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax0 <= "0000000000000000";
+      elsif cm_chooser_bmax0_and_2 = '1' then
+        cm_chooser_bmax0 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6582,10 +6450,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax1 <= "0000000000000000";
-      elsif bmax1_and_2 = '1' then
-        bmax1 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax1 <= "0000000000000000";
+      elsif cm_chooser_bmax1_and_2 = '1' then
+        cm_chooser_bmax1 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6593,10 +6461,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax2 <= "0000000000000000";
-      elsif bmax2_and_2 = '1' then
-        bmax2 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax2 <= "0000000000000000";
+      elsif cm_chooser_bmax2_and_2 = '1' then
+        cm_chooser_bmax2 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6604,10 +6472,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax3 <= "0000000000000000";
-      elsif bmax3_and_2 = '1' then
-        bmax3 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax3 <= "0000000000000000";
+      elsif cm_chooser_bmax3_and_2 = '1' then
+        cm_chooser_bmax3 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6615,10 +6483,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax4 <= "0000000000000000";
-      elsif bmax4_and_2 = '1' then
-        bmax4 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax4 <= "0000000000000000";
+      elsif cm_chooser_bmax4_and_2 = '1' then
+        cm_chooser_bmax4 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6626,10 +6494,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax5 <= "0000000000000000";
-      elsif bmax5_and_2 = '1' then
-        bmax5 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax5 <= "0000000000000000";
+      elsif cm_chooser_bmax5_and_2 = '1' then
+        cm_chooser_bmax5 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6637,10 +6505,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax6 <= "0000000000000000";
-      elsif bmax6_and_2 = '1' then
-        bmax6 <= unsigned(arith_r_out);
+      if t13 = '1' then
+        cm_chooser_bmax6 <= "0000000000000000";
+      elsif cm_chooser_bmax6_and_2 = '1' then
+        cm_chooser_bmax6 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6648,21 +6516,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t62 = '1' then
-        bmax7 <= "0000000000000000";
-      elsif bmax7_and_2 = '1' then
-        bmax7 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        busy <= '0';
-      elsif busy_reduce_and = '1' then
-        busy <= busy_next;
+      if t13 = '1' then
+        cm_chooser_bmax7 <= "0000000000000000";
+      elsif cm_chooser_bmax7_and_2 = '1' then
+        cm_chooser_bmax7 <= unsigned(arith_r_out);
       end if;
     end if;
   end process;
@@ -6671,29 +6528,43 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        choose0_d0 <= "0000000000000000";
-        choose0_d1 <= "0000000000000000";
-        choose0_d2 <= "0000000000000000";
-        choose0_d3 <= "0000000000000000";
-        choose0_f0 <= '0';
-        choose0_i0 <= "000";
-        choose0_i1 <= "000";
-        choose0_i2 <= "000";
-        choose0_i3 <= "000";
-        chosen <= "000";
-        feasible_any <= '0';
-      elsif choose_step = '1' then
-        choose0_d0 <= choose0_d0_next;
-        choose0_d1 <= choose0_d1_next;
-        choose0_d2 <= choose0_d2_next;
-        choose0_d3 <= choose0_d3_next;
-        choose0_f0 <= '1';
-        choose0_i0 <= unsigned'("00" & choose0_i0_mux);
-        choose0_i1 <= unsigned'("0" & choose0_i1_or);
-        choose0_i2 <= choose0_i2_next;
-        choose0_i3 <= choose0_i3_next;
-        chosen <= chosen_next;
-        feasible_any <= choose0_f0;
+        io_v_ax <= "0000000000000000";
+        io_v_ay <= "0000000000000000";
+        io_v_az <= "0000000000000000";
+        io_v_cur1 <= "0000000000000000";
+        io_v_cur2 <= "0000000000000000";
+        io_v_cur3 <= "0000000000000000";
+        io_v_cur4 <= "0000000000000000";
+        io_v_cur5 <= "0000000000000000";
+        io_v_cur6 <= "0000000000000000";
+        io_v_nx <= "0000000000000000";
+        io_v_ny <= "0000000000000000";
+        io_v_nz <= "0000000000000000";
+        io_v_ox <= "0000000000000000";
+        io_v_oy <= "0000000000000000";
+        io_v_oz <= "0000000000000000";
+        io_v_px <= "0000000000000000";
+        io_v_py <= "0000000000000000";
+        io_v_pz <= "0000000000000000";
+      elsif cm_chooser_clear = '1' then
+        io_v_ax <= io_h_ax;
+        io_v_ay <= io_h_ay;
+        io_v_az <= io_h_az;
+        io_v_cur1 <= io_h_cur1;
+        io_v_cur2 <= io_h_cur2;
+        io_v_cur3 <= io_h_cur3;
+        io_v_cur4 <= io_h_cur4;
+        io_v_cur5 <= io_h_cur5;
+        io_v_cur6 <= io_h_cur6;
+        io_v_nx <= io_h_nx;
+        io_v_ny <= io_h_ny;
+        io_v_nz <= io_h_nz;
+        io_v_ox <= io_h_ox;
+        io_v_oy <= io_h_oy;
+        io_v_oz <= io_h_oz;
+        io_v_px <= io_h_px;
+        io_v_py <= io_h_py;
+        io_v_pz <= io_h_pz;
       end if;
     end if;
   end process;
@@ -6702,9 +6573,447 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_state <= "000";
-      elsif cm_state_reduce_and = '1' then
-        cm_state <= cm_state_next;
+        cm_any <= '0';
+        cm_chooser_choose0_d0 <= "0000000000000000";
+        cm_chooser_choose0_d1 <= "0000000000000000";
+        cm_chooser_choose0_d2 <= "0000000000000000";
+        cm_chooser_choose0_d3 <= "0000000000000000";
+        cm_chooser_choose0_f0 <= '0';
+        cm_chooser_choose0_i0 <= "000";
+        cm_chooser_choose0_i1 <= "000";
+        cm_chooser_choose0_i2 <= "000";
+        cm_chooser_choose0_i3 <= "000";
+        cm_chooser_index <= "000";
+      elsif cm_chooser_step = '1' then
+        cm_any <= cm_chooser_choose0_f0;
+        cm_chooser_choose0_d0 <= cm_chooser_choose0_d0_next;
+        cm_chooser_choose0_d1 <= cm_chooser_choose0_d1_next;
+        cm_chooser_choose0_d2 <= cm_chooser_choose0_d2_next;
+        cm_chooser_choose0_d3 <= cm_chooser_choose0_d3_next;
+        cm_chooser_choose0_f0 <= '1';
+        cm_chooser_choose0_i0 <= unsigned'("00" & cm_chooser_choose0_i0_mux);
+        cm_chooser_choose0_i1 <= unsigned'("0" & cm_chooser_choose0_i1_or);
+        cm_chooser_choose0_i2 <= cm_chooser_choose0_i2_next;
+        cm_chooser_choose0_i3 <= cm_chooser_choose0_i3_next;
+        cm_chooser_index <= cm_chooser_index_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_fsm_state <= "000";
+      elsif cm_fsm_state_reduce_and = '1' then
+        cm_fsm_state <= cm_fsm_state_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_0 <= "0000000000000000";
+      elsif cm_local_file_0_reduce_bool = '1' then
+        cm_local_file_0 <= cm_local_file_0_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_10 <= "0000000000000000";
+      elsif cm_local_file_10_reduce_bool = '1' then
+        cm_local_file_10 <= cm_local_file_10_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_11 <= "0000000000000000";
+      elsif cm_local_file_11_reduce_bool = '1' then
+        cm_local_file_11 <= cm_local_file_11_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_12 <= "0000000000000000";
+      elsif cm_local_file_12_reduce_bool = '1' then
+        cm_local_file_12 <= cm_local_file_12_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_13 <= "0000000000000000";
+      elsif cm_local_file_13_reduce_bool = '1' then
+        cm_local_file_13 <= cm_local_file_13_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_14 <= "0000000000000000";
+      elsif cm_local_file_14_reduce_bool = '1' then
+        cm_local_file_14 <= cm_local_file_14_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_15 <= "0000000000000000";
+      elsif cm_local_file_15_reduce_bool = '1' then
+        cm_local_file_15 <= cm_local_file_15_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_16 <= "0000000000000000";
+      elsif cm_local_file_16_reduce_bool = '1' then
+        cm_local_file_16 <= cm_local_file_16_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_17 <= "0000000000000000";
+      elsif cm_local_file_17_reduce_bool = '1' then
+        cm_local_file_17 <= cm_local_file_17_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_18 <= "0000000000000000";
+      elsif cm_local_file_18_reduce_bool = '1' then
+        cm_local_file_18 <= cm_local_file_18_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_19 <= "0000000000000000";
+      elsif cm_local_file_19_and = '1' then
+        cm_local_file_19 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_1 <= "0000000000000000";
+      elsif cm_local_file_1_reduce_bool = '1' then
+        cm_local_file_1 <= cm_local_file_1_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_20 <= "0000000000000000";
+      elsif cm_local_file_20_and = '1' then
+        cm_local_file_20 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_21 <= "0000000000000000";
+      elsif cm_local_file_21_and = '1' then
+        cm_local_file_21 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_22 <= "0000000000000000";
+      elsif cm_local_file_22_and = '1' then
+        cm_local_file_22 <= unsigned(cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_23 <= "0000000000000000";
+      elsif cm_local_file_23_reduce_bool = '1' then
+        cm_local_file_23 <= cm_local_file_23_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_24 <= "0000000000000000";
+      elsif cm_local_file_24_and = '1' then
+        cm_local_file_24 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_25 <= "0000000000000000";
+      elsif cm_local_file_25_and = '1' then
+        cm_local_file_25 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_26 <= "0000000000000000";
+      elsif cm_local_file_26_and = '1' then
+        cm_local_file_26 <= unsigned(cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_27 <= "0000000000000000";
+      elsif cm_local_file_27_and = '1' then
+        cm_local_file_27 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_28 <= "0000000000000000";
+      elsif cm_local_file_28_and = '1' then
+        cm_local_file_28 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_29 <= "0000000000000000";
+      elsif cm_local_file_29_and = '1' then
+        cm_local_file_29 <= unsigned(cordic_z_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_2 <= "0000000000000000";
+      elsif cm_local_file_2_reduce_bool = '1' then
+        cm_local_file_2 <= cm_local_file_2_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_30 <= "0000000000000000";
+      elsif cm_local_file_30_and = '1' then
+        cm_local_file_30 <= unsigned(arith_r_out);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_3 <= "0000000000000000";
+      elsif cm_local_file_3_reduce_bool = '1' then
+        cm_local_file_3 <= cm_local_file_3_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_4 <= "0000000000000000";
+      elsif cm_local_file_4_reduce_bool = '1' then
+        cm_local_file_4 <= cm_local_file_4_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_5 <= "0000000000000000";
+      elsif cm_local_file_5_reduce_bool = '1' then
+        cm_local_file_5 <= cm_local_file_5_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_6 <= "0000000000000000";
+      elsif cm_local_file_6_reduce_bool = '1' then
+        cm_local_file_6 <= cm_local_file_6_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_7 <= "0000000000000000";
+      elsif cm_local_file_7_reduce_bool = '1' then
+        cm_local_file_7 <= cm_local_file_7_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_8 <= "0000000000000000";
+      elsif cm_local_file_8_reduce_bool = '1' then
+        cm_local_file_8 <= cm_local_file_8_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_9 <= "0000000000000000";
+      elsif cm_local_file_9_reduce_bool = '1' then
+        cm_local_file_9 <= cm_local_file_9_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_results_x_out_trace_addr <= "00000000";
+      elsif cm_local_results_x_out_trace_addr_reduce_bool = '1' then
+        cm_local_results_x_out_trace_addr <= cm_local_results_x_out_trace_addr_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_busy <= '0';
+      elsif cm_local_status_busy_reduce_and = '1' then
+        cm_local_status_busy <= cm_local_status_busy_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_cycles <= "0000000000000000";
+      elsif cm_local_status_cycles_reduce_and = '1' then
+        cm_local_status_cycles <= cm_local_status_cycles_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_invalid <= '0';
+      elsif cm_local_status_invalid_reduce_and = '1' then
+        cm_local_status_invalid <= cm_local_status_out_of_limits_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_out_of_limits <= '0';
+      elsif cm_local_status_out_of_limits_reduce_and = '1' then
+        cm_local_status_out_of_limits <= cm_local_status_out_of_limits_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_unreachable <= '0';
+      elsif cm_local_status_unreachable_reduce_and = '1' then
+        cm_local_status_unreachable <= cm_local_status_unreachable_next;
       end if;
     end if;
   end process;
@@ -6724,9 +7033,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cycles <= "0000000000000000";
-      elsif cycles_reduce_and = '1' then
-        cycles <= cycles_next;
+        interrupt_regs_enable <= "00";
+      elsif interrupt_regs_enable_reduce_and = '1' then
+        interrupt_regs_enable <= gdb_w(1 downto 0);
       end if;
     end if;
   end process;
@@ -6735,9 +7044,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        flag_invalid <= '0';
-      elsif flag_invalid_reduce_and = '1' then
-        flag_invalid <= flag_out_of_limits_next;
+        io_gdb_reg <= "0000000000000000";
+      elsif io_gdb_reg_reduce_and = '1' then
+        io_gdb_reg <= io_gdb_reg_next;
       end if;
     end if;
   end process;
@@ -6746,9 +7055,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        flag_out_of_limits <= '0';
-      elsif flag_out_of_limits_reduce_and = '1' then
-        flag_out_of_limits <= flag_out_of_limits_next;
+        io_h_ax <= "0000000000000000";
+      elsif io_h_ax_reduce_and = '1' then
+        io_h_ax <= gdb_w;
       end if;
     end if;
   end process;
@@ -6757,9 +7066,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        flag_unreachable <= '0';
-      elsif flag_unreachable_reduce_and = '1' then
-        flag_unreachable <= flag_unreachable_next;
+        io_h_ay <= "0000000000000000";
+      elsif io_h_ay_reduce_and = '1' then
+        io_h_ay <= gdb_w;
       end if;
     end if;
   end process;
@@ -6768,9 +7077,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        gdb_reg <= "0000000000000000";
-      elsif gdb_reg_reduce_and = '1' then
-        gdb_reg <= gdb_reg_next;
+        io_h_az <= "0000000000000000";
+      elsif io_h_az_reduce_and = '1' then
+        io_h_az <= gdb_w;
       end if;
     end if;
   end process;
@@ -6779,9 +7088,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ax <= "0000000000000000";
-      elsif h_ax_reduce_and = '1' then
-        h_ax <= gdb_w;
+        io_h_cur1 <= "0000000000000000";
+      elsif io_h_cur1_reduce_and = '1' then
+        io_h_cur1 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6790,9 +7099,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ay <= "0000000000000000";
-      elsif h_ay_reduce_and = '1' then
-        h_ay <= gdb_w;
+        io_h_cur2 <= "0000000000000000";
+      elsif io_h_cur2_reduce_and = '1' then
+        io_h_cur2 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6801,9 +7110,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_az <= "0000000000000000";
-      elsif h_az_reduce_and = '1' then
-        h_az <= gdb_w;
+        io_h_cur3 <= "0000000000000000";
+      elsif io_h_cur3_reduce_and = '1' then
+        io_h_cur3 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6812,9 +7121,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur1 <= "0000000000000000";
-      elsif h_cur1_reduce_and = '1' then
-        h_cur1 <= gdb_w;
+        io_h_cur4 <= "0000000000000000";
+      elsif io_h_cur4_reduce_and = '1' then
+        io_h_cur4 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6823,9 +7132,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur2 <= "0000000000000000";
-      elsif h_cur2_reduce_and = '1' then
-        h_cur2 <= gdb_w;
+        io_h_cur5 <= "0000000000000000";
+      elsif io_h_cur5_reduce_and = '1' then
+        io_h_cur5 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6834,9 +7143,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur3 <= "0000000000000000";
-      elsif h_cur3_reduce_and = '1' then
-        h_cur3 <= gdb_w;
+        io_h_cur6 <= "0000000000000000";
+      elsif io_h_cur6_reduce_and = '1' then
+        io_h_cur6 <= gdb_w;
       end if;
     end if;
   end process;
@@ -6845,9 +7154,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur4 <= "0000000000000000";
-      elsif h_cur4_reduce_and = '1' then
-        h_cur4 <= gdb_w;
+        io_h_nx <= "0000000000000000";
+      elsif io_h_nx_reduce_and = '1' then
+        io_h_nx <= gdb_w;
       end if;
     end if;
   end process;
@@ -6856,9 +7165,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur5 <= "0000000000000000";
-      elsif h_cur5_reduce_and = '1' then
-        h_cur5 <= gdb_w;
+        io_h_ny <= "0000000000000000";
+      elsif io_h_ny_reduce_and = '1' then
+        io_h_ny <= gdb_w;
       end if;
     end if;
   end process;
@@ -6867,9 +7176,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur6 <= "0000000000000000";
-      elsif h_cur6_reduce_and = '1' then
-        h_cur6 <= gdb_w;
+        io_h_nz <= "0000000000000000";
+      elsif io_h_nz_reduce_and = '1' then
+        io_h_nz <= gdb_w;
       end if;
     end if;
   end process;
@@ -6878,9 +7187,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_nx <= "0000000000000000";
-      elsif h_nx_reduce_and = '1' then
-        h_nx <= gdb_w;
+        io_h_ox <= "0000000000000000";
+      elsif io_h_ox_reduce_and = '1' then
+        io_h_ox <= gdb_w;
       end if;
     end if;
   end process;
@@ -6889,9 +7198,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ny <= "0000000000000000";
-      elsif h_ny_reduce_and = '1' then
-        h_ny <= gdb_w;
+        io_h_oy <= "0000000000000000";
+      elsif io_h_oy_reduce_and = '1' then
+        io_h_oy <= gdb_w;
       end if;
     end if;
   end process;
@@ -6900,9 +7209,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_nz <= "0000000000000000";
-      elsif h_nz_reduce_and = '1' then
-        h_nz <= gdb_w;
+        io_h_oz <= "0000000000000000";
+      elsif io_h_oz_reduce_and = '1' then
+        io_h_oz <= gdb_w;
       end if;
     end if;
   end process;
@@ -6911,9 +7220,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ox <= "0000000000000000";
-      elsif h_ox_reduce_and = '1' then
-        h_ox <= gdb_w;
+        io_h_px <= "0000000000000000";
+      elsif io_h_px_reduce_and = '1' then
+        io_h_px <= gdb_w;
       end if;
     end if;
   end process;
@@ -6922,9 +7231,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_oy <= "0000000000000000";
-      elsif h_oy_reduce_and = '1' then
-        h_oy <= gdb_w;
+        io_h_py <= "0000000000000000";
+      elsif io_h_py_reduce_and = '1' then
+        io_h_py <= gdb_w;
       end if;
     end if;
   end process;
@@ -6933,9 +7242,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_oz <= "0000000000000000";
-      elsif h_oz_reduce_and = '1' then
-        h_oz <= gdb_w;
+        io_h_pz <= "0000000000000000";
+      elsif io_h_pz_reduce_and = '1' then
+        io_h_pz <= gdb_w;
       end if;
     end if;
   end process;
@@ -6944,9 +7253,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_px <= "0000000000000000";
-      elsif h_px_reduce_and = '1' then
-        h_px <= gdb_w;
+        cm_local_status_done <= '0';
+        cm_local_status_shoulder_singular <= '0';
+        cm_local_status_wrist_singular <= '0';
+      elsif t10 = '1' then
+        cm_local_status_done <= cm_local_status_out_of_limits_next;
+        cm_local_status_shoulder_singular <= cm_local_status_shoulder_singular_next;
+        cm_local_status_wrist_singular <= cm_local_status_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -6955,9 +7268,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_py <= "0000000000000000";
-      elsif h_py_reduce_and = '1' then
-        h_py <= gdb_w;
+        cm_local_status_err <= '0';
+        cm_local_status_err_code <= "0000000000000000";
+      elsif t11 = '1' then
+        cm_local_status_err <= cm_local_status_err_next;
+        cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
     end if;
   end process;
@@ -6966,9 +7281,25 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_pz <= "0000000000000000";
-      elsif h_pz_reduce_and = '1' then
-        h_pz <= gdb_w;
+        cm_local_status_joints_0 <= "0000000000000000";
+        cm_local_status_joints_1 <= "0000000000000000";
+        cm_local_status_joints_2 <= "0000000000000000";
+        cm_local_status_joints_3 <= "0000000000000000";
+        cm_local_status_joints_4 <= "0000000000000000";
+        cm_local_status_joints_5 <= "0000000000000000";
+        cm_local_status_sol_chosen <= "000";
+        cm_local_status_sol_singular <= "00000000";
+        cm_local_status_sol_valid <= "00000000";
+      elsif t12 = '1' then
+        cm_local_status_joints_0 <= cm_local_status_joints_0_next;
+        cm_local_status_joints_1 <= cm_local_status_joints_1_next;
+        cm_local_status_joints_2 <= cm_local_status_joints_2_next;
+        cm_local_status_joints_3 <= cm_local_status_joints_3_next;
+        cm_local_status_joints_4 <= cm_local_status_joints_4_next;
+        cm_local_status_joints_5 <= cm_local_status_joints_5_next;
+        cm_local_status_sol_chosen <= cm_chooser_index;
+        cm_local_status_sol_singular <= unsigned'(cm_local_file_18(15) & cm_local_file_18(15) & cm_local_file_19(15) & cm_local_file_19(15) & cm_local_file_19(15) & cm_local_file_19(15) & cm_local_file_18(15) & cm_local_file_18(15));
+        cm_local_status_sol_valid <= unsigned'("11111111");
       end if;
     end if;
   end process;
@@ -6977,263 +7308,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        irq_enable <= "00";
-      elsif irq_enable_reduce_and = '1' then
-        irq_enable <= gdb_w(1 downto 0);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf18 <= "0000000000000000";
-      elsif rf18_reduce_bool = '1' then
-        rf18 <= rf18_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf19 <= "0000000000000000";
-      elsif rf19_and = '1' then
-        rf19 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf20 <= "0000000000000000";
-      elsif rf20_and = '1' then
-        rf20 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf21 <= "0000000000000000";
-      elsif rf21_and = '1' then
-        rf21 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf22 <= "0000000000000000";
-      elsif rf22_and = '1' then
-        rf22 <= unsigned(cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf23 <= "0000000000000000";
-      elsif rf23_reduce_bool = '1' then
-        rf23 <= rf23_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf24 <= "0000000000000000";
-      elsif rf24_and = '1' then
-        rf24 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf25 <= "0000000000000000";
-      elsif rf25_and = '1' then
-        rf25 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf26 <= "0000000000000000";
-      elsif rf26_and = '1' then
-        rf26 <= unsigned(cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf27 <= "0000000000000000";
-      elsif rf27_and = '1' then
-        rf27 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf28 <= "0000000000000000";
-      elsif rf28_and = '1' then
-        rf28 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf29 <= "0000000000000000";
-      elsif rf29_and = '1' then
-        rf29 <= unsigned(cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf30 <= "0000000000000000";
-      elsif rf30_and = '1' then
-        rf30 <= unsigned(arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        gdb_from_trace <= '0';
-      elsif t18 = '1' then
-        gdb_from_trace <= gdb_from_trace_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= '0';
-      elsif t58 = '1' then
-        err_code <= unsigned'("000000" & err_code_pmux);
-        err_flag <= err_flag_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= '0';
-        flag_shoulder_singular <= '0';
-        flag_wrist_singular <= '0';
+        io_gdb_from_trace <= '0';
       elsif t59 = '1' then
-        done_flag <= flag_out_of_limits_next;
-        flag_shoulder_singular <= flag_shoulder_singular_next;
-        flag_wrist_singular <= flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_ax <= "0000000000000000";
-        v_ay <= "0000000000000000";
-        v_az <= "0000000000000000";
-        v_cur1 <= "0000000000000000";
-        v_cur2 <= "0000000000000000";
-        v_cur3 <= "0000000000000000";
-        v_cur4 <= "0000000000000000";
-        v_cur5 <= "0000000000000000";
-        v_cur6 <= "0000000000000000";
-        v_nx <= "0000000000000000";
-        v_ny <= "0000000000000000";
-        v_nz <= "0000000000000000";
-        v_ox <= "0000000000000000";
-        v_oy <= "0000000000000000";
-        v_oz <= "0000000000000000";
-        v_px <= "0000000000000000";
-        v_py <= "0000000000000000";
-        v_pz <= "0000000000000000";
-      elsif t60 = '1' then
-        v_ax <= h_ax;
-        v_ay <= h_ay;
-        v_az <= h_az;
-        v_cur1 <= h_cur1;
-        v_cur2 <= h_cur2;
-        v_cur3 <= h_cur3;
-        v_cur4 <= h_cur4;
-        v_cur5 <= h_cur5;
-        v_cur6 <= h_cur6;
-        v_nx <= h_nx;
-        v_ny <= h_ny;
-        v_nz <= h_nz;
-        v_ox <= h_ox;
-        v_oy <= h_oy;
-        v_oz <= h_oz;
-        v_px <= h_px;
-        v_py <= h_py;
-        v_pz <= h_pz;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        joint_q1 <= "0000000000000000";
-        joint_q2 <= "0000000000000000";
-        joint_q3 <= "0000000000000000";
-        joint_q4 <= "0000000000000000";
-        joint_q5 <= "0000000000000000";
-        joint_q6 <= "0000000000000000";
-        sol_chosen <= "000";
-        sol_singular <= "00000000";
-        sol_valid <= "00000000";
-      elsif t61 = '1' then
-        joint_q1 <= joint_q1_next;
-        joint_q2 <= joint_q2_next;
-        joint_q3 <= joint_q3_next;
-        joint_q4 <= joint_q4_next;
-        joint_q5 <= joint_q5_next;
-        joint_q6 <= joint_q6_next;
-        sol_chosen <= chosen;
-        sol_singular <= unsigned'(rf18(15) & rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
-        sol_valid <= unsigned'("11111111");
+        io_gdb_from_trace <= io_gdb_from_trace_next;
       end if;
     end if;
   end process;
@@ -7252,10 +7329,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if cordic_z_in_reduce_or = '1' then
-        cordic_z_in <= "0000000000000000";
+      if cm_cordic_z_in_reduce_or = '1' then
+        cm_cordic_z_in <= "0000000000000000";
       else
-        cordic_z_in <= cordic_z_in_next;
+        cm_cordic_z_in <= cm_cordic_z_in_next;
       end if;
     end if;
   end process;
@@ -7266,71 +7343,33 @@ begin
       if rst = '1' then
         arith_b_in <= "0000000000000000";
         arith_c_in <= "0000000000000000";
-        bus_acked <= '0';
-        bus_err <= '0';
-        cordic_x_in <= "0000000000000000";
-        cordic_y_in <= "0000000000000000";
-        irq_lines_before <= "00";
-        irq_pending <= "00";
-        rf0 <= "0000000000000000";
-        rf1 <= "0000000000000000";
-        rf2 <= "0000000000000000";
-        rf3 <= "0000000000000000";
-        rf4 <= "0000000000000000";
-        rf5 <= "0000000000000000";
-        rf6 <= "0000000000000000";
-        rf7 <= "0000000000000000";
-        rf8 <= "0000000000000000";
-        rf9 <= "0000000000000000";
-        rf10 <= "0000000000000000";
-        rf11 <= "0000000000000000";
-        rf12 <= "0000000000000000";
-        rf13 <= "0000000000000000";
-        rf14 <= "0000000000000000";
-        rf15 <= "0000000000000000";
-        rf16 <= "0000000000000000";
-        rf17 <= "0000000000000000";
-        rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-        start_prev <= '0';
-        trace_row <= "00000000";
-        word(13) <= '0';
-        word(19 downto 16) <= "0000";
-        word(25) <= '0';
-        word(27) <= '0';
+        cm_cordic_x_in <= "0000000000000000";
+        cm_cordic_y_in <= "0000000000000000";
+        cm_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        cm_word(13) <= '0';
+        cm_word(19 downto 16) <= "0000";
+        cm_word(25) <= '0';
+        cm_word(27) <= '0';
+        interrupt_lines_before <= "00";
+        interrupt_regs_pending <= "00";
+        io_bus_acked <= '0';
+        io_bus_err <= '0';
+        io_start_prev <= '0';
       else
         arith_b_in <= arith_b_in_next;
         arith_c_in <= arith_c_in_next;
-        bus_acked <= bus_acked_next;
-        bus_err <= bus_err_next;
-        cordic_x_in <= cordic_x_in_next;
-        cordic_y_in <= cordic_y_in_next;
-        irq_lines_before <= unsigned'(err_flag & done_flag);
-        irq_pending <= irq_pending_next;
-        rf0 <= rf0_next;
-        rf1 <= rf1_next;
-        rf2 <= rf2_next;
-        rf3 <= rf3_next;
-        rf4 <= rf4_next;
-        rf5 <= rf5_next;
-        rf6 <= rf6_next;
-        rf7 <= rf7_next;
-        rf8 <= rf8_next;
-        rf9 <= rf9_next;
-        rf10 <= rf10_next;
-        rf11 <= rf11_next;
-        rf12 <= rf12_next;
-        rf13 <= rf13_next;
-        rf14 <= rf14_next;
-        rf15 <= rf15_next;
-        rf16 <= rf16_next;
-        rf17 <= rf17_next;
-        rom_word <= rom_word_next;
-        start_prev <= start;
-        trace_row <= trace_row_next;
-        word(13) <= word_mux(13);
-        word(19 downto 16) <= word_mux(19 downto 16);
-        word(25) <= word_mux(25);
-        word(27) <= word_mux(27);
+        cm_cordic_x_in <= cm_cordic_x_in_next;
+        cm_cordic_y_in <= cm_cordic_y_in_next;
+        cm_rom_word <= cm_rom_word_next;
+        cm_word(13) <= cm_word_mux(13);
+        cm_word(19 downto 16) <= cm_word_mux(19 downto 16);
+        cm_word(25) <= cm_word_mux(25);
+        cm_word(27) <= cm_word_mux(27);
+        interrupt_lines_before <= unsigned'(cm_local_status_err & cm_local_status_done);
+        interrupt_regs_pending <= interrupt_regs_pending_next;
+        io_bus_acked <= io_bus_acked_next;
+        io_bus_err <= io_bus_err_next;
+        io_start_prev <= start;
       end if;
     end if;
   end process;
@@ -7338,72 +7377,72 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t63 = '1' then
-        flush <= '0';
-        word(12 downto 0) <= "0000000000000";
-        word(15 downto 14) <= "00";
-        word(24 downto 20) <= "00000";
-        word(26) <= '0';
-        word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
+      if t14 = '1' then
+        arith_sclr <= '0';
+        cm_word(12 downto 0) <= "0000000000000";
+        cm_word(15 downto 14) <= "00";
+        cm_word(24 downto 20) <= "00000";
+        cm_word(26) <= '0';
+        cm_word(91 downto 28) <= "0000000000000000000000000000000000000000000000000000000000000000";
       else
-        flush <= flush_next;
-        word(12 downto 0) <= rom_word(12 downto 0);
-        word(15 downto 14) <= rom_word(15 downto 14);
-        word(24 downto 20) <= rom_word(24 downto 20);
-        word(26) <= rom_word(26);
-        word(91 downto 28) <= rom_word(91 downto 28);
+        arith_sclr <= arith_sclr_next;
+        cm_word(12 downto 0) <= cm_rom_word(12 downto 0);
+        cm_word(15 downto 14) <= cm_rom_word(15 downto 14);
+        cm_word(24 downto 20) <= cm_rom_word(24 downto 20);
+        cm_word(26) <= cm_rom_word(26);
+        cm_word(91 downto 28) <= cm_rom_word(91 downto 28);
       end if;
     end if;
   end process;
 
-  -- block RAM trace_r_out: one write port, one registered read port
+  -- block RAM io_trace_r_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if gdb_r_mem_v2_and_3 = '1' then
-        trace_r_out(to_integer(gdb_r_mem_v2_add_3)) <= unsigned(arith_r_out);
+      if cm_local_results_r_out_trace_en = '1' then
+        io_trace_r_out(to_integer(cm_local_results_r_out_trace_addr)) <= unsigned(arith_r_out);
       end if;
-      if rp_en = '1' then
-        trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
+      if io_rp_en = '1' then
+        io_0 <= io_trace_r_out(to_integer(io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM trace_x_out: one write port, one registered read port
+  -- block RAM io_trace_x_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if wp_en = '1' then
-        trace_x_out(to_integer(trace_row)) <= unsigned(cordic_x_out);
+      if cm_local_results_x_out_trace_en = '1' then
+        io_trace_x_out(to_integer(cm_local_results_x_out_trace_addr)) <= unsigned(cordic_x_out);
       end if;
-      if rp_en = '1' then
-        rp_data <= trace_x_out(to_integer(rp_addr));
+      if io_rp_en = '1' then
+        io_1 <= io_trace_x_out(to_integer(io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM trace_y_out: one write port, one registered read port
+  -- block RAM io_trace_y_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if gdb_r_mem_v2_and = '1' then
-        trace_y_out(to_integer(gdb_r_mem_v2_add)) <= unsigned(cordic_y_out);
+      if cm_local_results_y_out_trace_en = '1' then
+        io_trace_y_out(to_integer(cm_local_results_y_out_trace_addr)) <= unsigned(cordic_y_out);
       end if;
-      if rp_en = '1' then
-        trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
+      if io_rp_en = '1' then
+        io_2 <= io_trace_y_out(to_integer(io_rp_addr));
       end if;
     end if;
   end process;
 
-  -- block RAM trace_z_out: one write port, one registered read port
+  -- block RAM io_trace_z_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if gdb_r_mem_v2_and_2 = '1' then
-        trace_z_out(to_integer(gdb_r_mem_v2_add_2)) <= unsigned(cordic_z_out);
+      if cm_local_results_z_out_trace_en = '1' then
+        io_trace_z_out(to_integer(cm_local_results_z_out_trace_addr)) <= unsigned(cordic_z_out);
       end if;
-      if rp_en = '1' then
-        trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));
+      if io_rp_en = '1' then
+        io_3 <= io_trace_z_out(to_integer(io_rp_addr));
       end if;
     end if;
   end process;

@@ -1,4 +1,4 @@
-"""The chooser's registered tournament (amaranth.sim) against the branch rule of
+"""The chooser (amaranth.sim, through its ports) against the branch rule of
 ``ikcordic.branches.choose``: the nearest feasible branch, the lowest index on a tie.
 
 Distances are drawn from a few values so that ties (the common case on the co-processor,
@@ -6,11 +6,10 @@ where branches share joints) and all-infeasible sets are frequent."""
 
 import numpy as np
 import pytest
-from amaranth.hdl import Module
 from amaranth.sim import Simulator
 
 from ikcordic.branches import N_BRANCHES, choose
-from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser, add_running_max, add_tournament
+from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser
 
 WIDTH = 16
 
@@ -26,18 +25,26 @@ def _cases(rng, n):
 def test_tournament_is_the_branch_rule():
     rng = np.random.default_rng(5)
     cases = list(_cases(rng, 600))
-    ch = Chooser(WIDTH)
-    m = Module()
-    add_tournament(m, ch, WIDTH)
-    sim = Simulator(m)
+    # one distance input per branch, each marking its own: a RUN cycle after a clear loads
+    # every branch's maximum
+    ch = Chooser(WIDTH, inputs=N_BRANCHES)
+    sim = Simulator(ch)
     sim.add_clock(1e-6)
     got = []
 
     async def tb(ctx):
+        for b in range(N_BRANCHES):
+            ctx.set(ch.mask[b], 1 << b)
         for dist, feasible in cases:
-            for reg, d in zip(ch.bmax, dist):
-                ctx.set(reg, int(d))
-            ctx.set(ch.feasible, sum(int(f) << b for b, f in enumerate(feasible)))
+            ctx.set(ch.clear, 1)
+            await ctx.tick()
+            ctx.set(ch.clear, 0)
+            for b, d in enumerate(dist):
+                ctx.set(ch.dist[b], int(d))
+            ctx.set(ch.run, 1)
+            await ctx.tick()
+            ctx.set(ch.run, 0)
+            ctx.set(ch.out_of_limits, sum(int(not f) << b for b, f in enumerate(feasible)))
             ctx.set(ch.step, 1)
             for _ in range(CHOOSE_CYCLES):
                 await ctx.tick()
@@ -62,20 +69,14 @@ def test_tournament_is_the_branch_rule():
 def test_running_max_of_every_marked_result(inputs):
     """The per-branch running maximum with one distance-writing unit (the default) or more
     (``units(arith=n)``: several may mark the same branch in one cycle): against NumPy."""
-    from amaranth.hdl import Signal, signed
-
     rng = np.random.default_rng(inputs)
-    ch = Chooser(WIDTH)
-    results = [Signal(signed(WIDTH), name=f"r{k}") for k in range(inputs)]
-    masks = [Signal(N_BRANCHES, name=f"bm{k}") for k in range(inputs)]
-    run, clear = Signal(), Signal()
-    m = Module()
-    add_running_max(m, ch, run, list(zip(results, masks)), clear)
+    ch = Chooser(WIDTH, inputs=inputs)
+    results, masks, run, clear = ch.dist, ch.mask, ch.run, ch.clear
     steps = []
     for _ in range(400):
         steps.append((rng.integers(0, 6, inputs), rng.integers(0, 1 << N_BRANCHES, inputs),
                       rng.random() < 0.8, rng.random() < 0.05))
-    sim = Simulator(m)
+    sim = Simulator(ch)
     sim.add_clock(1e-6)
     got = []
 

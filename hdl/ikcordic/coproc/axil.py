@@ -16,8 +16,6 @@ from amaranth.hdl import Mux, Signal
 from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.bridge import DATA_WIDTH, LANES, BridgedCoprocessor
-from ikcordic.cores.fixed import CoreConfig
-from ikcordic.robot import Robot
 
 __all__ = ["IKAxiLite", "OKAY", "SLVERR"]
 
@@ -25,9 +23,6 @@ OKAY, SLVERR = 0b00, 0b10
 
 
 class IKAxiLite(BridgedCoprocessor):
-    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig()):
-        super().__init__(robot, cfg)
-
     def bus_ports(self, regmap):
         aw = regmap.addr_bits + 2          # byte address
         return {

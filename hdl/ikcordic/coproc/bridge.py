@@ -23,8 +23,10 @@ from amaranth.hdl import Module, Mux, Signal
 from amaranth.lib import data, stream, wiring
 from amaranth.lib.wiring import In, Out
 
-from ikcordic.coproc.hostbus import HostBusSignature
+from ikcordic.coproc.hostbus import BusPins, HostBusSignature
 from ikcordic.coproc.regmap import RegisterMap
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.robot import Robot
 
 __all__ = ["DATA_WIDTH", "LANES", "NativeBridge", "BridgedCoprocessor", "add_bridged_coprocessor",
            "signed_ranges", "needed_lanes"]
@@ -103,13 +105,13 @@ class NativeBridge(wiring.Component):
 
 
 class BridgedCoprocessor(wiring.Component):
-    """A wrapper: the co-processor (``self.coproc``, with adapter ports) behind a bridge,
-    and ``irq``; a subclass declares its bus ports (``bus_ports(regmap)``) and wires them to
-    the bridge in ``connect(m, bridge)``."""
+    """A wrapper: the co-processor (``self.coproc``, with adapter ports; ``description``: see
+    ``IKCoprocessor``) behind a bridge, and ``irq``; a subclass declares its bus ports
+    (``bus_ports(regmap)``) and wires them to the bridge in ``connect(m, bridge)``."""
 
-    def __init__(self, robot, cfg):
+    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig(), description=None):
         from ikcordic.coproc.top import IKCoprocessor
-        self.coproc = IKCoprocessor(robot, cfg, adapter_ports=True)
+        self.coproc = IKCoprocessor(robot, cfg, adapter_ports=True, description=description)
         self.robot, self.cfg, self.regmap = robot, cfg, self.coproc.regmap
         super().__init__({**self.bus_ports(self.regmap), "irq": Out(1)})
 
@@ -141,10 +143,7 @@ def add_bridged_coprocessor(m, coproc) -> NativeBridge:
     bridge = NativeBridge(coproc.regmap, coproc.cfg.width)
     m.submodules.coproc = coproc
     m.submodules.bridge = bridge
-    # the signature's members in their order (``wiring.connect`` takes them sorted by name: the
-    # same logic, another numbering of the wires in the generated Verilog)
-    for name, member in bridge.native_signature.members.items():
-        a, b = getattr(bridge, name), getattr(coproc, name)
-        m.d.comb += b.eq(a) if member.flow == Out else a.eq(b)
+    wiring.connect(m, BusPins(bridge, bridge.native_signature),
+                   BusPins(coproc, coproc.bus_signature))
     m.d.comb += coproc.start.eq(0)
     return bridge

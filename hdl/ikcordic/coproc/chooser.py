@@ -1,4 +1,4 @@
-"""The chooser: the branch rule of :mod:`ikcordic.branches` in hardware, beside the CM.
+"""The chooser: the branch rule of :mod:`ikcordic.branches` in hardware, a block of the CM.
 
 The data flow computes every joint value's distance from the current joint on the arithmetic
 core; the microcode marks each such result with the branches it belongs to (``dist_bm``).
@@ -15,11 +15,13 @@ from __future__ import annotations
 import operator
 from functools import reduce
 
-from amaranth.hdl import Cat, Const, Mux, Signal, signed
+from amaranth.hdl import Cat, Const, Module, Mux, Signal, signed
+from amaranth.lib import wiring
+from amaranth.lib.wiring import In, Out
 
 from ikcordic.branches import N_BRANCHES
 
-__all__ = ["Chooser", "add_chooser", "add_running_max", "add_tournament"]
+__all__ = ["GROUPS_PER_CYCLE", "CHOOSE_CYCLES", "Chooser"]
 
 
 #: The tournament's group sizes per CHOOSE cycle (a register after each cycle): a group's
@@ -31,36 +33,39 @@ GROUPS_PER_CYCLE = (2, 4)
 CHOOSE_CYCLES = len(GROUPS_PER_CYCLE)
 
 
-class Chooser:
-    """The chooser's state: ``bmax`` (per branch), the branches inside their limits
-    (``feasible``), and what the tournament registers in the last CHOOSE cycle: ``index`` (the
-    nearest feasible branch) and ``any`` (some branch is feasible). ``step``: drive high in
-    every CHOOSE cycle."""
+class Chooser(wiring.Component):
+    """The chooser of ``inputs`` distance-writing unit outputs.
 
-    def __init__(self, width: int):
+    In: ``dist[k]`` and ``mask[k]`` (a result and its branch mask, the microcode field),
+    ``run`` (a RUN cycle: the results are valid), ``clear`` (Start), ``step`` (high in every
+    CHOOSE cycle) and, with ``limits``, ``out_of_limits`` (per branch, high where it violates a
+    joint limit). Out: ``feasible`` (the branches inside their limits) and what the
+    tournament registers in the last CHOOSE cycle, ``index`` (the nearest feasible branch) and
+    ``any`` (some branch is feasible). ``bmax``: each branch's largest distance so far."""
+
+    def __init__(self, width: int, inputs: int = 1, limits: bool = True):
+        self.width, self.limits = width, limits
         self.bmax = [Signal(signed(width), name=f"bmax{b}") for b in range(N_BRANCHES)]
-        self.feasible = Signal(N_BRANCHES, name="feasible")
-        self.index = Signal(range(N_BRANCHES), name="chosen")
-        self.any = Signal(name="feasible_any")
-        self.step = Signal(name="choose_step")
+        super().__init__({
+            "run": In(1), "clear": In(1), "step": In(1),
+            "dist": In(signed(width)).array(inputs), "mask": In(N_BRANCHES).array(inputs),
+            **({"out_of_limits": In(N_BRANCHES)} if limits else {}),
+            "feasible": Out(N_BRANCHES), "index": Out(range(N_BRANCHES)), "any": Out(1),
+        })
+
+    def elaborate(self, platform):
+        m = Module()
+        _running_max(m, self.bmax, self.run, list(zip(self.dist, self.mask)), self.clear)
+        m.d.comb += self.feasible.eq(~self.out_of_limits if self.limits
+                                     else Const((1 << N_BRANCHES) - 1, N_BRANCHES))
+        _tournament(m, self)
+        return m
 
 
-def add_chooser(m, width: int, run, distances, out_of_limits, clear) -> Chooser:
-    """``distances``: (result, branch mask) of each unit output that writes joint distances
-    (the mask is its microcode field); ``out_of_limits``: per branch, a bit high where the
-    branch violates a joint limit (None: the robot has no limits); ``clear``: Start."""
-    ch = Chooser(width)
-    add_running_max(m, ch, run, distances, clear)
-    m.d.comb += ch.feasible.eq(Const((1 << N_BRANCHES) - 1, N_BRANCHES) if out_of_limits is None
-                               else ~Cat(*out_of_limits))
-    add_tournament(m, ch, width)
-    return ch
-
-
-def add_running_max(m, ch: Chooser, run, distances, clear) -> None:
-    """Each ``ch.bmax[b]`` becomes the largest of itself and every result of ``distances``
-    whose mask marks branch b in a ``run`` cycle; 0 on ``clear``."""
-    for b, reg in enumerate(ch.bmax):
+def _running_max(m, bmax, run, distances, clear) -> None:
+    """Each ``bmax[b]`` becomes the largest of itself and every result of ``distances``
+    ((result, mask) pairs) whose mask marks branch b in a ``run`` cycle; 0 on ``clear``."""
+    for b, reg in enumerate(bmax):
         # Later statements win, so a result is taken if it beats the register and no earlier
         # marked result beats it.
         (r0, bm0), rest = distances[0], distances[1:]
@@ -74,7 +79,7 @@ def add_running_max(m, ch: Chooser, run, distances, clear) -> None:
                 m.d.sync += reg.eq(rk)
 
 
-def add_tournament(m, ch: Chooser, width: int) -> None:
+def _tournament(m, ch: Chooser) -> None:
     """The registered tournament of ``ch.bmax`` and ``ch.feasible``: ``ch.index`` and
     ``ch.any`` are loaded in the last of CHOOSE_CYCLES cycles with ``ch.step`` high."""
     level = [(d, Const(b, range(N_BRANCHES)), ch.feasible[b]) for b, d in enumerate(ch.bmax)]
@@ -84,7 +89,7 @@ def add_tournament(m, ch: Chooser, width: int) -> None:
             break
         held = []            # the register between this CHOOSE cycle and the next
         for k, (d, i, f) in enumerate(level):
-            rd = Signal(signed(width), name=f"choose{stage}_d{k}")
+            rd = Signal(signed(ch.width), name=f"choose{stage}_d{k}")
             ri = Signal(range(N_BRANCHES), name=f"choose{stage}_i{k}")
             rf = Signal(name=f"choose{stage}_f{k}")
             with m.If(ch.step):

@@ -1,18 +1,19 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the execution units.
 
-An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE. Start latches
-the host's inputs into the register file (and into the input registers the host reads back
-as VALUE_*); RUN steps the microcode ROM (``coproc.microcode``) one word per cycle: it loads
-the operand registers for the next issue (a multiplexer per operand port over the registers,
-forwarded core outputs and constants that port reads), issues to the cores, checks the
-results due in that cycle and writes them into the register file where the allocation keeps
-them and into the trace RAM (one bank per core output; a value's row is its VALUE_* index,
-and rows a bank never writes stay 0, so the host reads the OR of the banks) and feeds the
-joint distances to the chooser (``coproc.chooser``); CHOOSE runs the chooser's tournament;
-FINISH decides the pose check and the joint limits and writes the chosen branch's joints and
-the per-branch registers. The first core ``err`` that a node's policy does not cover ends
-the computation with Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome``
-states the same rules for the testbenches.
+An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE, with the IO on
+the local bus (``coproc.localbus``) and a port per unit. A Start has the IO latch the host's
+inputs into the register file (and into the VALUE_* registers); RUN steps the microcode ROM
+(``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
+(a multiplexer per operand port over the registers, forwarded core outputs and constants
+that port reads), issues to the cores, checks the results due in that cycle, writes them
+into the register file where the allocation keeps them and into the trace RAM (one bank per
+core output; a value's row is its VALUE_* index, and rows a bank never writes stay 0, so the
+host reads the OR of the banks) and feeds the joint distances to the chooser
+(``coproc.chooser``); CHOOSE runs the chooser's tournament; FINISH decides the pose check and
+the joint limits and writes the chosen branch's joints and the per-branch registers. The first
+core ``err`` that a node's policy does not cover ends the computation with Err in that cycle
+and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules for the
+testbenches.
 """
 
 from __future__ import annotations
@@ -20,121 +21,178 @@ from __future__ import annotations
 import operator
 from functools import reduce
 
-from amaranth.hdl import Cat, Const, Mux, Signal, signed
+from amaranth.hdl import Cat, Const, Module, Mux, Signal, signed
+from amaranth.lib import wiring
+from amaranth.lib.wiring import In, Out
 
-from ikcordic.coproc.chooser import CHOOSE_CYCLES, add_chooser
-from ikcordic.coproc.microcode import POLICY
-from ikcordic.coproc.regfile import mux_tree
+from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser
+from ikcordic.coproc.localbus import FLAGS, LocalBus
+from ikcordic.coproc.microcode import POLICY, Microcode
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
-from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
-from ikcordic.ik.schedule import INPUT_LATCH
 
-__all__ = ["add_cm"]
+__all__ = ["CM", "mux_tree"]
 
 
-def add_cm(m, top, io) -> Signal:
-    """The CM of ``top`` (an ``IKCoprocessor``) on the IO state ``io``; returns the Start
-    request (a pin edge or a CONTROL.START write)."""
-    T = len(top.ucode)
-    step = Signal(range(T + 1), name="cm_step")     # microcode cycle
-    run = Signal(name="cm_run")
-    word, rom_addr = _rom(m, top.ucode, run)
-    flush = Signal(name="flush")                     # the cores' sclr: drop what is in flight
-    outs = _core_outputs(m, top)
-    _drive_cores(m, top, io, word, run, flush, outs)
-    ucode = top.ucode
-    for r, writers in enumerate(ucode.writers):     # the allocation's write ports
-        for port in writers:
-            if port != INPUT_LATCH:
-                with m.If(run & word[f"{port}_we"] & (word[f"{port}_dst"] == r)):
-                    m.d.sync += io.file[r].eq(outs[port])
-    _write_trace(m, top, io, word, run, outs)
-    starting = Signal(name="cm_starting")           # the Start edge, in IDLE
-    regs, graph, w = top.schedule.registers, top.graph, top.cfg.width
-    sign = lambda value: io.file[regs[value]][w - 1]       # noqa: E731  a flag value < 0
-    distances = [(outs[u.result_ports[0]], word[u.dist_field]) for u in ucode.dist_units]
-    limits = graph.masks.get("out_of_limits")
-    chooser = add_chooser(m, w, run, distances, limits and [sign(v) for v in limits],
-                          clear=starting)
-    chosen, feasible_any = chooser.index, chooser.any
+class CM(wiring.Component):
+    """The CM of the microcode ``ucode`` (for ``graph``, whose values the schedule keeps in
+    the registers ``registers``: value -> index). Members: ``local`` (:class:`LocalBus`) and,
+    per unit, its core's signature flipped (``cordic``, ``arith``, ...: the CM drives the
+    core's inputs)."""
 
-    # Error checks on the results due in this cycle; the first unit in the table reports
-    # first when several err in one cycle.
-    covered = POLICY["covered"]
-    units = ucode.units
-    bad = [word[u.field("due")] & outs[f"{u.name}_err"] & (word[u.field("pol")] != covered)
-           for u in units]
-    out_of_step = reduce(operator.or_, [word[u.field("due")] != outs[f"{u.name}_rdy"]
-                                        for u in units])
+    def __init__(self, ucode: Microcode, graph, registers: dict[str, int],
+                 const_codes: dict[str, int], local: LocalBus, cores: dict):
+        self.ucode, self.graph, self.registers = ucode, graph, registers
+        self.const_codes, self.width = const_codes, local.width
+        self.local_signature = local
+        super().__init__({"local": Out(local),
+                          **{name: In(core.signature) for name, core in cores.items()}})
 
-    start_prev, start_req = Signal(name="start_prev"), Signal(name="start_req")
-    m.d.sync += start_prev.eq(top.start)
-    m.d.comb += start_req.eq((top.start & ~start_prev) | io.write_start)
+    def elaborate(self, platform):
+        m = Module()
+        ucode, local = self.ucode, self.local
+        T = len(ucode)
+        step = Signal(range(T + 1), name="step")        # microcode cycle
+        run = Signal(name="run")
+        word, rom_addr = _rom(m, ucode, run)
+        flush = Signal(name="flush")                # the cores' sclr: drop what is in flight
+        outs = self._core_outputs()
+        self._drive_cores(m, word, run, flush, outs)
+        for port in ucode.write_ports:          # the allocation's register-file writes
+            res = getattr(local.results, port)
+            m.d.comb += [res.data.eq(outs[port]), res.file_en.eq(run & word[f"{port}_we"]),
+                         res.file_addr.eq(word[f"{port}_dst"])]
+        self._write_trace(m, word, run)
+        starting = Signal(name="starting")              # the Start edge, in IDLE
+        regs, graph, w, st = self.registers, self.graph, self.width, local.status
+        sign = lambda value: local.file[regs[value]][w - 1]    # noqa: E731  a flag value < 0
 
-    m.d.sync += flush.eq(0)
-    with m.FSM(name="cm"):
-        with m.State("IDLE"):
-            with m.If(start_req):
-                m.d.comb += starting.eq(1)
-                m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
-                             io.cycles.eq(1), step.eq(0)]
-                m.d.sync += [f.eq(0) for f in io.flags.values()]
-                m.d.sync += io.trace_row.eq(io.trace_base)
-                for name in POSE_INPUTS + CURRENT_INPUTS:   # latch the inputs
-                    m.d.sync += io.inputs[name].eq(io.host[name])
-                    if name in regs:
-                        m.d.sync += io.file[regs[name]].eq(io.host[name])
-                m.next = "RUN"
-        with m.State("RUN"):
-            # the next word's address, one further ahead for the register after the ROM
-            m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
-            m.d.sync += [step.eq(step + 1), io.cycles.eq(io.cycles + 1)]
-            with m.If(out_of_step):
-                m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
-                             flush.eq(1)]
+        limits = graph.masks.get("out_of_limits")
+        m.submodules.chooser = chooser = Chooser(w, len(ucode.dist_units), limits is not None)
+        for k, u in enumerate(ucode.dist_units):
+            m.d.comb += [chooser.dist[k].eq(outs[u.result_ports[0]]),
+                         chooser.mask[k].eq(word[u.dist_field])]
+        m.d.comb += [chooser.run.eq(run), chooser.clear.eq(starting)]
+        if limits:
+            m.d.comb += chooser.out_of_limits.eq(Cat(*(sign(v) for v in limits)))
+
+        # Error checks on the results due in this cycle; the first unit in the table reports
+        # first when several err in one cycle.
+        covered = POLICY["covered"]
+        units = ucode.units
+        bad = [word[u.field("due")] & outs[f"{u.name}_err"] & (word[u.field("pol")] != covered)
+               for u in units]
+        out_of_step = reduce(operator.or_, [word[u.field("due")] != outs[f"{u.name}_rdy"]
+                                            for u in units])
+
+        m.d.sync += flush.eq(0)
+        with m.FSM(name="fsm"):
+            with m.State("IDLE"):
+                with m.If(local.start):
+                    m.d.comb += [starting.eq(1), local.latch.eq(1)]
+                    m.d.sync += [st.busy.eq(1), st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
+                                 st.cycles.eq(1), step.eq(0)]
+                    m.d.sync += [getattr(st, k.lower()).eq(0) for k in FLAGS]
+                    m.next = "RUN"
+            with m.State("RUN"):
+                # the next word's address, one further ahead for the register after the ROM
+                m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
+                m.d.sync += [step.eq(step + 1), st.cycles.eq(st.cycles + 1)]
+                with m.If(out_of_step):
+                    m.d.sync += [st.err_code.eq(ErrCode.INTERNAL), st.err.eq(1),
+                                 st.busy.eq(0), flush.eq(1)]
+                    m.next = "IDLE"
+                with m.Elif(reduce(operator.or_, bad)):
+                    unreachable = _first(bad, [word[u.field("pol")] for u in units]) \
+                        == POLICY["unreachable"]
+                    node = _first(bad, [word[u.field("node")] for u in units])
+                    m.d.sync += [st.err.eq(1), st.busy.eq(0), flush.eq(1),
+                                 st.unreachable.eq(unreachable),
+                                 st.err_code.eq(Mux(unreachable, ErrCode.UNREACHABLE,
+                                                    NODE_ERR_BASE + node))]
+                    m.next = "IDLE"
+                with m.Elif(step == T - 1):
+                    m.next = "CHOOSE0"
+            for k in range(CHOOSE_CYCLES):
+                with m.State(f"CHOOSE{k}"):
+                    m.d.comb += chooser.step.eq(1)
+                    m.d.sync += st.cycles.eq(st.cycles + 1)
+                    m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
+            with m.State("FINISH"):
+                m.d.sync += [st.busy.eq(0), st.cycles.eq(st.cycles + 1)]
+                # The pose check (graph flag invalid_pose) and the joint limits are decided
+                # here, at the end: a non-rotation, or no branch inside the limits, ends with
+                # Err and writes no joints.
+                with m.If(sign(graph.flags["invalid_pose"])):
+                    m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.INVALID),
+                                 st.invalid.eq(1)]
+                with m.Elif(~chooser.any):
+                    m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.OUT_OF_LIMITS),
+                                 st.out_of_limits.eq(1)]
+                with m.Else():
+                    m.d.sync += st.done.eq(1)
+                    for i, joint in enumerate(st.joints):
+                        branch_values = [local.file[regs[q[i]]] for q in graph.solutions]
+                        m.d.sync += joint.eq(mux_tree(branch_values, chooser.index, w))
+                    wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
+                    m.d.sync += [st.shoulder_singular.eq(sign(graph.flags["shoulder_singular"])),
+                                 st.wrist_singular.eq(wrist.bit_select(chooser.index, 1)),
+                                 st.sol_chosen.eq(chooser.index),
+                                 st.sol_valid.eq(chooser.feasible),
+                                 st.sol_singular.eq(wrist),
+                                 st.sol_limits.eq(~chooser.feasible)]
                 m.next = "IDLE"
-            with m.Elif(reduce(operator.or_, bad)):
-                unreachable = _first(bad, [word[u.field("pol")] for u in units]) \
-                    == POLICY["unreachable"]
-                node = _first(bad, [word[u.field("node")] for u in units])
-                m.d.sync += [io.err.eq(1), io.busy.eq(0), flush.eq(1),
-                             io.flags["UNREACHABLE"].eq(unreachable),
-                             io.err_code.eq(Mux(unreachable, ErrCode.UNREACHABLE,
-                                                NODE_ERR_BASE + node))]
-                m.next = "IDLE"
-            with m.Elif(step == T - 1):
-                m.next = "CHOOSE0"
-        for k in range(CHOOSE_CYCLES):
-            with m.State(f"CHOOSE{k}"):
-                m.d.comb += chooser.step.eq(1)
-                m.d.sync += io.cycles.eq(io.cycles + 1)
-                m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
-        with m.State("FINISH"):
-            m.d.sync += [io.busy.eq(0), io.cycles.eq(io.cycles + 1)]
-            # The pose check (graph flag invalid_pose) and the joint limits are decided here,
-            # at the end: a non-rotation, or no branch inside the limits, ends with Err and
-            # writes no joints.
-            with m.If(sign(graph.flags["invalid_pose"])):
-                m.d.sync += [io.err.eq(1), io.err_code.eq(ErrCode.INVALID),
-                             io.flags["INVALID"].eq(1)]
-            with m.Elif(~feasible_any):
-                m.d.sync += [io.err.eq(1), io.err_code.eq(ErrCode.OUT_OF_LIMITS),
-                             io.flags["OUT_OF_LIMITS"].eq(1)]
-            with m.Else():
-                m.d.sync += io.done.eq(1)
-                for i, joint in enumerate(io.joints):
-                    branch_values = [io.file[regs[q[i]]] for q in graph.solutions]
-                    m.d.sync += joint.eq(mux_tree(branch_values, chosen, w))
-                wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
-                shoulder = sign(graph.flags["shoulder_singular"])
-                m.d.sync += [io.flags["SHOULDER_SINGULAR"].eq(shoulder),
-                             io.flags["WRIST_SINGULAR"].eq(wrist.bit_select(chosen, 1)),
-                             io.sol["SOL_CHOSEN"].eq(chosen),
-                             io.sol["SOL_VALID"].eq(chooser.feasible),
-                             io.sol["SOL_SINGULAR"].eq(wrist),
-                             io.sol["SOL_LIMITS"].eq(~chooser.feasible)]
-            m.next = "IDLE"
-    return start_req
+        return m
+
+    def _drive_cores(self, m, word, run, flush, outs) -> None:
+        """Controls from the word; operands from each port's multiplexer into the core's input,
+        a register loaded a cycle ahead of the issue."""
+        w = self.width
+        for key, sources in self.ucode.sources.items():
+            inputs = [self.local.file[what] if kind == "reg" else outs[what]
+                      if kind == "port" else Const(self.const_codes[what], signed(w))
+                      for kind, what in sources]
+            unit, port = self.ucode.operands[key]
+            core_in = getattr(getattr(self, unit.name), f"{port}_in")
+            m.d.sync += core_in.eq(mux_tree(inputs, word[key], w))
+        for u in self.ucode.units:
+            core = getattr(self, u.name)
+            m.d.comb += core.ce.eq(1)  # the CM issues every cycle; nothing stalls the cores
+            m.d.comb += [core.sclr.eq(flush), core.nd.eq(run & word[u.field("nd")]),
+                         *(getattr(core, c).eq(word[u.field(c)]) for c, _ in u.kind.controls)]
+
+    def _write_trace(self, m, word, run) -> None:
+        """Every result into its bank of the trace at the next rows, in the microcode's port
+        order (the rows the register map gives the VALUE_* registers). A port's row is the
+        row plus the count of the ports before it that write in this cycle: a count of a few
+        bits, added to the row once per port (side by side, not one adder after another)."""
+        lb = self.local_signature
+        row = Signal(range(lb.trace_depth + 1), name="trace_row")
+        ports = self.ucode.write_ports
+        with m.If(self.local.latch):
+            m.d.sync += row.eq(lb.trace_base)
+        for k, port in enumerate(ports + [None]):
+            before = [word[f"{p}_tr"] for p in ports[:k]]
+            offset = Signal(range(k + 1), name=f"trace_off_{port or 'next'}")
+            m.d.comb += offset.eq(sum(before) if before else 0)
+            if port is None:
+                with m.If(run):
+                    m.d.sync += row.eq(row + offset)
+            else:
+                res = getattr(self.local.results, port)
+                m.d.comb += [res.trace_addr.eq(row + offset),
+                             res.trace_en.eq(run & word[f"{port}_tr"])]
+
+    def _core_outputs(self) -> dict:
+        """The units' outputs by ``<unit>_<port>`` (``cordic_x_out``, ``arith_rdy``, ...) and
+        the results also by their write-port names (``x_out``, ``r_out``)."""
+        outs = {}
+        for u in self.ucode.units:
+            core = getattr(self, u.name)
+            for port in u.kind.results + ("rdy", "err"):
+                outs[f"{u.name}_{port}"] = getattr(core, port)
+            for port, wp in zip(u.kind.results, u.result_ports):
+                outs[wp] = getattr(core, port)
+        return outs
 
 
 def _rom(m, ucode, run):
@@ -169,63 +227,17 @@ def _first(bad, values):
     return acc
 
 
-def _drive_cores(m, top, io, word, run, flush, outs) -> None:
-    """Controls from the word; operands from the operand registers, loaded a cycle ahead from
-    each port's multiplexer. Every port is driven from a signal named after it
-    (cordic_x_in, arith_nd, ...), so the instances in the generated HDL read as the design."""
-    w = top.cfg.width
-    operand, fields = {}, top.ucode.operands
-    for key, sources in top.ucode.sources.items():
-        inputs = [io.file[what] if kind == "reg" else outs[what] if kind == "port"
-                  else Const(top.const_codes[what], signed(w)) for kind, what in sources]
-        unit, port = fields[key]
-        operand[key] = Signal(signed(w), name=f"{unit.name}_{port}_in")
-        m.d.sync += operand[key].eq(mux_tree(inputs, word[key], w))
-    for u in top.ucode.units:
-        core = top.cores[u.name]
-        ports = {"sclr": flush, "nd": run & word[u.field("nd")],
-                 **{c: word[u.field(c)] for c, _ in u.kind.controls},
-                 **{f"{p}_in": operand[u.field(p)] for p in u.kind.operands}}
-        m.d.comb += core.ce.eq(1)      # the CM issues every cycle; nothing stalls the cores
-        for port, value in ports.items():
-            sig = getattr(core, port)
-            if not isinstance(value, Signal):
-                named = Signal(sig.shape(), name=f"{u.name}_{port}")
-                m.d.comb += named.eq(value)
-                value = named
-            m.d.comb += sig.eq(value)
-
-
-def _write_trace(m, top, io, word, run, outs) -> None:
-    """Every result into its bank of the trace at the next rows, in the microcode's port
-    order (the rows the register map gives the VALUE_* registers). A port's row is the row
-    plus the count of the ports before it that write in this cycle: a count of a few bits,
-    added to the row once per port (side by side, not one adder after another)."""
-    ports = top.ucode.write_ports
-    for k, port in enumerate(ports + [None]):
-        before = [word[f"{p}_tr"] for p in ports[:k]]
-        offset = Signal(range(k + 1), name=f"trace_off_{port or 'next'}")
-        m.d.comb += offset.eq(sum(before) if before else 0)
-        if port is None:
-            with m.If(run):
-                m.d.sync += io.trace_row.eq(io.trace_row + offset)
-        else:
-            wp = io.trace[port].write_port()
-            m.d.comb += [wp.addr.eq(io.trace_row + offset), wp.en.eq(run & word[f"{port}_tr"]),
-                         wp.data.eq(outs[port])]
-
-
-def _core_outputs(m, top) -> dict:
-    """The units' outputs under names of their own (``cordic_x_out``, ``arith_rdy``, ...);
-    the results also under their write-port names (``x_out``, ``r_out``)."""
-    outs = {}
-    for u in top.ucode.units:
-        core = top.cores[u.name]
-        for port in u.kind.results + ("rdy", "err"):
-            sig = getattr(core, port)
-            outs[f"{u.name}_{port}"] = Signal(sig.shape(), name=f"{u.name}_{port}")
-            m.d.comb += outs[f"{u.name}_{port}"].eq(sig)
-    for u in top.ucode.units:
-        for port, wp in zip(u.kind.results, u.result_ports):
-            outs[wp] = outs[f"{u.name}_{port}"]
-    return outs
+def mux_tree(values, sel, width):
+    """values[sel] as a balanced tree of 2:1 multiplexers on the bits of sel (0 beyond the
+    end). An Array index becomes a one-hot decoded AND-OR that Yosys maps to a 20-level
+    LUT/MUXF chain here; the tree is log2(len) levels of 2:1 muxes, which pack into LUT4s and
+    MUXF5s."""
+    level = list(values)
+    for bit in range(len(sel)):
+        if len(level) == 1:
+            break
+        if len(level) % 2:
+            level.append(Const(0, signed(width)))
+        level = [Mux(sel[bit], level[i + 1], level[i]) for i in range(0, len(level), 2)]
+    assert len(level) == 1, "select narrower than the register file"
+    return level[0]

@@ -8,19 +8,40 @@ DONE/ERR stay readable in STATUS until the next Start.
 
 from __future__ import annotations
 
-from amaranth.hdl import Cat, Signal
+from amaranth.hdl import Cat, Module, Signal
+from amaranth.lib import wiring
+from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.regmap import IrqBit
 
-__all__ = ["add_irq"]
+__all__ = ["IrqRegisters", "Irq"]
 
 
-def add_irq(m, io):
-    """The pending bits of ``io`` (an ``IO``) and the level of ``irq``: returned."""
-    lines = {IrqBit.DONE: io.done, IrqBit.ERR: io.err}
-    now = Cat(*(lines[b] for b in sorted(IrqBit)))
-    before = Signal.like(io.irq_pending, name="irq_lines_before")
-    m.d.sync += before.eq(now)
-    # A write of 1 clears; an event in the same cycle is kept (it wins).
-    m.d.sync += io.irq_pending.eq((io.irq_pending & ~io.irq_clear) | (now & ~before))
-    return (io.irq_pending & io.irq_enable).any()
+class IrqRegisters(wiring.Signature):
+    """IRQ_ENABLE and IRQ_PENDING as the register decode (the IO) sees them: ``enable`` (the
+    register), ``clear`` (a write's bits, for one cycle) out; ``pending`` in."""
+
+    def __init__(self):
+        n = len(IrqBit)
+        super().__init__({"enable": Out(n), "clear": Out(n), "pending": In(n)})
+
+
+class Irq(wiring.Component):
+    """``done``, ``err``: the End and Err lines; ``irq``: high while an enabled event is
+    pending."""
+
+    def __init__(self):
+        super().__init__({"regs": In(IrqRegisters()), "done": In(1), "err": In(1),
+                          "irq": Out(1)})
+
+    def elaborate(self, platform):
+        m = Module()
+        lines = {IrqBit.DONE: self.done, IrqBit.ERR: self.err}
+        now = Cat(*(lines[b] for b in sorted(IrqBit)))
+        pending = self.regs.pending
+        before = Signal.like(pending, name="lines_before")
+        m.d.sync += before.eq(now)
+        # A write of 1 clears; an event in the same cycle is kept (it wins).
+        m.d.sync += pending.eq((pending & ~self.regs.clear) | (now & ~before))
+        m.d.comb += self.irq.eq((pending & self.regs.enable).any())
+        return m

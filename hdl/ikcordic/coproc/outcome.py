@@ -4,8 +4,8 @@ written once in Python, from the bit-exact model's evaluation of the graph.
 The rules (the RTL's CM in ``coproc.cm`` implements them in hardware; the testbenches and the
 bus model compare it with this): the first core ``err`` that a node's policy does not cover
 stops the CM in the cycle the result is due (the first unit of the table before the others
-in the same cycle): Err, ERR_CODE = unreachable or the node's code, no joints written, CYCLES up to that
-cycle. Without one, the pose check and the joint limits are decided at the end: a
+in the same cycle): Err, ERR_CODE = unreachable or the node's code, no joints written,
+CYCLES up to that cycle. Without one, the pose check and the joint limits are decided at the end: a
 non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err and
 ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
 the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS).

@@ -25,6 +25,10 @@ are levels, cleared by the next Start. ``hold`` stands for the paper's wait sign
 (``wait`` is reserved too). ``irq``: high while an enabled event is pending (IRQ_ENABLE,
 IRQ_PENDING; ``coproc.irq``).
 
+Blocks (submodules, each a component connected by its signature): ``cm`` (``coproc.cm``,
+with the chooser), ``io`` (``coproc.regfile``) on the local bus (``coproc.localbus``) between
+them, ``interrupt`` (``coproc.irq``) and the cores, one per execution unit.
+
 ``adapter_ports=True`` adds what a bus adapter (``coproc.bridge``: the AXI4-Lite and Wishbone
 wrappers) needs beyond the paper's bus: ``refuse`` (in, sampled with an access: refuse it as
 misuse, e.g. missing byte lanes) and ``fault`` (out, valid once ``hold`` is low: the access
@@ -33,48 +37,88 @@ was refused and set BUS_ERR, to answer with a bus error).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from amaranth.hdl import Module
 from amaranth.lib import wiring
+from amaranth.lib.wiring import connect, flipped
 
 from ikcordic.coproc.chooser import CHOOSE_CYCLES
-from ikcordic.coproc.cm import add_cm
+from ikcordic.coproc.cm import CM
 from ikcordic.coproc.hostbus import ADAPTER, LINES, BusPins, HostBusSignature, bus_members
-from ikcordic.coproc.irq import add_irq
-from ikcordic.coproc.microcode import microcode
-from ikcordic.coproc.regfile import IO, add_host_bus, register_sources, trace_reads
-from ikcordic.coproc.regmap import build_register_map
+from ikcordic.coproc.irq import Irq
+from ikcordic.coproc.localbus import LocalBus
+from ikcordic.coproc.microcode import Microcode, microcode
+from ikcordic.coproc.regfile import IO
+from ikcordic.coproc.regmap import RegisterMap, build_register_map
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.cores.units import DEFAULT_UNITS, Unit
 from ikcordic.ik.dataflow import const_codes
 from ikcordic.ik.ranges import check_ranges
-from ikcordic.ik.schedule import schedule
+from ikcordic.ik.schedule import Schedule, schedule
 from ikcordic.ik.solvers import fixed_graph
 from ikcordic.robot import Robot
 
-__all__ = ["IKCoprocessor"]
+__all__ = ["Description", "describe", "IKCoprocessor"]
+
+
+@dataclass(frozen=True)
+class Description:
+    """Everything a co-processor is made from, for one robot, configuration and set of
+    units: built once (:func:`describe`) and shared by the top and its wrappers."""
+    robot: Robot
+    cfg: CoreConfig
+    units: tuple[Unit, ...]
+    graph: object            # ik.dataflow.Graph, fixed point
+    ranges: object           # ik.ranges: every value's range, checked
+    schedule: Schedule
+    regmap: RegisterMap
+    ucode: Microcode
+    const_codes: dict
+
+
+def describe(robot: Robot, cfg: CoreConfig = CoreConfig(),
+             units: tuple[Unit, ...] = DEFAULT_UNITS) -> Description:
+    """Raises ValueError (RobotError, range errors) for a robot or configuration the design
+    cannot serve."""
+    graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
+    ranges = check_ranges(graph, robot, cfg.fmt)
+    latency = {u.name: u.kind.component(cfg).latency for u in units}
+    sched = schedule(graph, latency, units)
+    regmap = build_register_map(sched, cfg, robot.constants_checksum())
+    return Description(robot, cfg, tuple(units), graph, ranges, sched, regmap,
+                       microcode(sched), const_codes(graph, cfg.fmt))
 
 
 class IKCoprocessor(wiring.Component):
-    """The IK co-processor for one robot and one core configuration."""
+    """The IK co-processor for one robot and one core configuration (``description``: one
+    :func:`describe` made already, for the same robot, configuration and units)."""
 
     def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig(), *,
-                 adapter_ports: bool = False, units: tuple[Unit, ...] = DEFAULT_UNITS):
+                 adapter_ports: bool = False, units: tuple[Unit, ...] = DEFAULT_UNITS,
+                 description: Description | None = None):
+        d = description or describe(robot, cfg, units)
+        if (d.robot, d.cfg, d.units) != (robot, cfg, tuple(units)):
+            raise ValueError("IKCoprocessor: the description is of another robot, "
+                             "configuration or set of units")
+        self.description = d
         self.robot, self.cfg = robot, cfg
         # Also used as a descriptor (schedule, register map) without being elaborated.
         self._MustUse__silence = True
         #: unit name -> its core (the submodule of that name)
         self.cores = {u.name: u.kind.component(cfg) for u in units}
-        self.graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
-        self.ranges = check_ranges(self.graph, robot, cfg.fmt)
-        self.schedule = schedule(self.graph, {n: c.latency for n, c in self.cores.items()},
-                                 units)
-        self.regmap = build_register_map(self.schedule, cfg, robot.constants_checksum())
-        self.ucode = microcode(self.schedule)
-        self.const_codes = const_codes(self.graph, cfg.fmt)
+        self.graph, self.ranges, self.schedule = d.graph, d.ranges, d.schedule
+        self.regmap, self.ucode, self.const_codes = d.regmap, d.ucode, d.const_codes
         self.adapter_ports = adapter_ports
         #: the host bus (``coproc.hostbus``), with a bus adapter's lines if ``adapter_ports``
         self.bus_signature = HostBusSignature(self.regmap.addr_bits, self.regmap.bus_width,
                                               adapter_ports)
+        rows = self.regmap.trace_rows
+        trace_base = min(rows.values())
+        #: between the CM and the IO
+        self.local_signature = LocalBus(cfg.width, self.schedule.file_size,
+                                        self.ucode.write_ports, trace_base,
+                                        trace_base + len(rows))
         super().__init__({**bus_members(self.regmap.addr_bits, self.regmap.bus_width),
                           **LINES, **(ADAPTER if adapter_ports else {})})
 
@@ -88,16 +132,21 @@ class IKCoprocessor(wiring.Component):
         m = Module()
         for name, core in self.cores.items():
             m.submodules[name] = core
-        io = IO.build(self.cfg.width, self.schedule.file_size, self.regmap.trace_rows,
-                      self.ucode.write_ports)
-        m.d.comb += [self.done.eq(io.done), self.err.eq(io.err)]
-        start_req = add_cm(m, self, io)
-        sources = register_sources(io, self.cfg, self.graph, self.const_codes,
-                                   self.robot.constants_checksum())
-        add_host_bus(m, BusPins(self, self.bus_signature), io, self.regmap, sources,
-                     trace_reads(self.regmap, self.graph), start_req,
-                     self.refuse if self.adapter_ports else None)
-        m.d.comb += self.irq.eq(add_irq(m, io))
-        if self.adapter_ports:
-            m.d.comb += self.fault.eq(io.fault)
+        m.submodules.cm = cm = CM(self.ucode, self.graph, self.schedule.registers,
+                                  self.const_codes, self.local_signature, self.cores)
+        m.submodules.io = io = IO(
+            self.regmap, self.local_signature, graph=self.graph, cfg=self.cfg,
+            const_codes=self.const_codes, robot_crc=self.robot.constants_checksum(),
+            registers=self.schedule.registers, writers=self.ucode.writers,
+            adapter=self.adapter_ports)
+        m.submodules.interrupt = irq = Irq()
+        for name, core in self.cores.items():
+            connect(m, getattr(cm, name), core)
+        connect(m, cm.local, io.local)
+        connect(m, io.irq, irq.regs)
+        connect(m, flipped(BusPins(self, self.bus_signature)), io.bus)
+        status = cm.local.status
+        m.d.comb += [io.start.eq(self.start), self.done.eq(status.done),
+                     self.err.eq(status.err), irq.done.eq(status.done), irq.err.eq(status.err),
+                     self.irq.eq(irq.irq)]
         return m

@@ -15,16 +15,11 @@ from __future__ import annotations
 from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.bridge import DATA_WIDTH, LANES, BridgedCoprocessor
-from ikcordic.cores.fixed import CoreConfig
-from ikcordic.robot import Robot
 
 __all__ = ["IKWishbone"]
 
 
 class IKWishbone(BridgedCoprocessor):
-    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig()):
-        super().__init__(robot, cfg)
-
     def bus_ports(self, regmap):
         return {
             "wb_adr_i": In(regmap.addr_bits), "wb_dat_i": In(DATA_WIDTH),

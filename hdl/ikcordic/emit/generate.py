@@ -115,19 +115,25 @@ def _yowasp_version() -> str:
 
 
 def build_core(core: str, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None,
-               units=None):
+               units=None, description=None):
     """The Amaranth component of ``core`` (the top needs the robot; default ``paper``).
-    ``units``: the co-processor's execution units (``cores.units``; default one of each)."""
+    ``units``: the top's execution units (``cores.units``; default one of each);
+    ``description``: a co-processor's (``coproc.top.describe``) to build it from."""
     if core in ROBOT_CORES:
         extra = {} if units is None else {"units": units}
+        if description is not None:
+            if core != TOP:
+                extra = {}               # the wrappers take the description's units
+            extra["description"] = description
         return core_class(core)(robot or Robot.load("paper"), cfg, **extra)
     return core_class(core)(cfg)
 
 
 def verilog_text(core: str, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None,
-                 units=None) -> str:
+                 units=None, description=None) -> str:
     """The Verilog of one core, module named ``core``, with a reproducible header."""
-    return component_verilog(build_core(core, cfg, robot, units), core, cfg, robot)
+    return component_verilog(build_core(core, cfg, robot, units, description), core, cfg,
+                             robot)
 
 
 def component_verilog(top, core: str, cfg: CoreConfig, robot: Robot | None = None) -> str:
@@ -155,8 +161,8 @@ def vhdl_text(core: str, verilog: str, cfg: CoreConfig, robot_note: str = "",
 def rom_annotations(top) -> dict:
     """The microcode ROM described word by word in the VHDL of the top and of the wrappers
     (where the flattened register is named after the co-processor instance)."""
-    return {TOP: {"rom_word": top.ucode.describe},
-            **{w: {"coproc_rom_word": top.ucode.describe} for w in WRAPPERS}}
+    return {TOP: {"cm_rom_word": top.ucode.describe},
+            **{w: {"coproc_cm_rom_word": top.ucode.describe} for w in WRAPPERS}}
 
 
 # Cores whose Spartan-3 figures are also broken down by register rank (synth/<core>_breakdown.txt):
@@ -279,7 +285,8 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
 
     ``top``: the co-processor of ``cfg`` and ``robot`` already built (:func:`run` builds it
     while checking the parameters); its description (graph, schedule, register map, microcode)
-    serves the top's Verilog, the register map, the header, the ranges and the ROM notes.
+    serves the top's and the wrappers' Verilog, the register map, the header, the ranges and
+    the ROM notes.
 
     ``synth=False`` leaves out ``synth/`` (the slow part: about a minute); the MANIFEST then
     lists only what was written. Returns the written paths (the MANIFEST last). Raises
@@ -294,7 +301,8 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     elif top.cfg != cfg or top.robot is not robot:
         raise ValueError("generate: top was built for another configuration or robot")
     verilog = {core: component_verilog(top, core, cfg, robot) if core == TOP
-               else verilog_text(core, cfg, robot) for core in CORES}
+               else verilog_text(core, cfg, robot, description=top.description)
+               for core in CORES}
     texts = {f"verilog/{core}.v": verilog[core] for core in CORES}
     if progress:
         progress(f"Verilog of {len(verilog)} designs done")

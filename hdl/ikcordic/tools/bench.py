@@ -598,6 +598,8 @@ def main(argv=None) -> int:
     ap.add_argument("--circle-sim", default="verilator",
                     help="simulator that runs the whole circle (RTL accuracy)")
     ap.add_argument("--gen", default="gen", help="generated output (for gen/synth)")
+    ap.add_argument("--write-docs", action="store_true",
+                    help="also rewrite the table's section in docs/benchmarks.md")
     a = ap.parse_args(argv)
     sims = tuple(s for s in a.sims.split(",") if s and s != "none")
     bad = [s for s in sims if s not in SIMULATORS]
@@ -611,7 +613,22 @@ def main(argv=None) -> int:
     out.write_text(json.dumps(_jsonable(doc), indent=1) + "\n")
     print(format_table(doc))
     print(f"\nwrote {out}")
+    if a.write_docs:
+        from ikcordic.emit.docsections import write_results
+        from ikcordic.emit.tool import EmitError
+        try:
+            changed = write_results(Path("."), "bench", [doc], _docs_block, "bench")
+        except EmitError as e:
+            say(f"error: {e}")
+            return 2
+        for path in changed:
+            print(f"wrote {path}")
     return 0
+
+
+def _docs_block(docs: list[dict]) -> str:
+    """The table as docs/benchmarks.md shows it: as printed, in a code block."""
+    return "```\n" + format_table(docs[0]) + "\n```\n"
 
 
 if __name__ == "__main__":
