@@ -322,6 +322,156 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_VALUE_D_THETA6_S 0x1C3u  /* ro Q3.12 */
 #define IKC_VALUE_D_THETA6_SW 0x1C4u  /* ro Q3.12 */
 
+/* Float windows: IEEE-754 views of the registers above, converted in hardware.
+   Native bus: 16 bits per address, least significant first. On a 32-bit bus,
+   word IKC_WORD(a, n) holds bits 32n+31..32n of the pattern at native a. */
+#define IKC_WIDE_BASE 0x200u
+#define IKC_WORD(a, n) (IKC_WIDE_BASE + (((a) - IKC_WIDE_BASE) >> 1) + (n))
+#define IKC_F64_POSE_PX 0x200u  /* rw binary64 of POSE_PX */
+#define IKC_F64_POSE_PY 0x204u  /* rw binary64 of POSE_PY */
+#define IKC_F64_POSE_PZ 0x208u  /* rw binary64 of POSE_PZ */
+#define IKC_F64_POSE_NX 0x20Cu  /* rw binary64 of POSE_NX */
+#define IKC_F64_POSE_NY 0x210u  /* rw binary64 of POSE_NY */
+#define IKC_F64_POSE_NZ 0x214u  /* rw binary64 of POSE_NZ */
+#define IKC_F64_POSE_OX 0x218u  /* rw binary64 of POSE_OX */
+#define IKC_F64_POSE_OY 0x21Cu  /* rw binary64 of POSE_OY */
+#define IKC_F64_POSE_OZ 0x220u  /* rw binary64 of POSE_OZ */
+#define IKC_F64_POSE_AX 0x224u  /* rw binary64 of POSE_AX */
+#define IKC_F64_POSE_AY 0x228u  /* rw binary64 of POSE_AY */
+#define IKC_F64_POSE_AZ 0x22Cu  /* rw binary64 of POSE_AZ */
+#define IKC_F64_CURRENT_Q1 0x230u  /* rw binary64 of CURRENT_Q1 */
+#define IKC_F64_CURRENT_Q2 0x234u  /* rw binary64 of CURRENT_Q2 */
+#define IKC_F64_CURRENT_Q3 0x238u  /* rw binary64 of CURRENT_Q3 */
+#define IKC_F64_CURRENT_Q4 0x23Cu  /* rw binary64 of CURRENT_Q4 */
+#define IKC_F64_CURRENT_Q5 0x240u  /* rw binary64 of CURRENT_Q5 */
+#define IKC_F64_CURRENT_Q6 0x244u  /* rw binary64 of CURRENT_Q6 */
+#define IKC_F64_JOINT_Q1 0x248u  /* ro binary64 of JOINT_Q1 */
+#define IKC_F64_JOINT_Q2 0x24Cu  /* ro binary64 of JOINT_Q2 */
+#define IKC_F64_JOINT_Q3 0x250u  /* ro binary64 of JOINT_Q3 */
+#define IKC_F64_JOINT_Q4 0x254u  /* ro binary64 of JOINT_Q4 */
+#define IKC_F64_JOINT_Q5 0x258u  /* ro binary64 of JOINT_Q5 */
+#define IKC_F64_JOINT_Q6 0x25Cu  /* ro binary64 of JOINT_Q6 */
+#define IKC_F64_SOL_B0_Q1 0x260u  /* ro binary64 of SOL_B0_Q1 */
+#define IKC_F64_SOL_B0_Q2 0x264u  /* ro binary64 of SOL_B0_Q2 */
+#define IKC_F64_SOL_B0_Q3 0x268u  /* ro binary64 of SOL_B0_Q3 */
+#define IKC_F64_SOL_B0_Q4 0x26Cu  /* ro binary64 of SOL_B0_Q4 */
+#define IKC_F64_SOL_B0_Q5 0x270u  /* ro binary64 of SOL_B0_Q5 */
+#define IKC_F64_SOL_B0_Q6 0x274u  /* ro binary64 of SOL_B0_Q6 */
+#define IKC_F64_SOL_B1_Q1 0x278u  /* ro binary64 of SOL_B1_Q1 */
+#define IKC_F64_SOL_B1_Q2 0x27Cu  /* ro binary64 of SOL_B1_Q2 */
+#define IKC_F64_SOL_B1_Q3 0x280u  /* ro binary64 of SOL_B1_Q3 */
+#define IKC_F64_SOL_B1_Q4 0x284u  /* ro binary64 of SOL_B1_Q4 */
+#define IKC_F64_SOL_B1_Q5 0x288u  /* ro binary64 of SOL_B1_Q5 */
+#define IKC_F64_SOL_B1_Q6 0x28Cu  /* ro binary64 of SOL_B1_Q6 */
+#define IKC_F64_SOL_B2_Q1 0x290u  /* ro binary64 of SOL_B2_Q1 */
+#define IKC_F64_SOL_B2_Q2 0x294u  /* ro binary64 of SOL_B2_Q2 */
+#define IKC_F64_SOL_B2_Q3 0x298u  /* ro binary64 of SOL_B2_Q3 */
+#define IKC_F64_SOL_B2_Q4 0x29Cu  /* ro binary64 of SOL_B2_Q4 */
+#define IKC_F64_SOL_B2_Q5 0x2A0u  /* ro binary64 of SOL_B2_Q5 */
+#define IKC_F64_SOL_B2_Q6 0x2A4u  /* ro binary64 of SOL_B2_Q6 */
+#define IKC_F64_SOL_B3_Q1 0x2A8u  /* ro binary64 of SOL_B3_Q1 */
+#define IKC_F64_SOL_B3_Q2 0x2ACu  /* ro binary64 of SOL_B3_Q2 */
+#define IKC_F64_SOL_B3_Q3 0x2B0u  /* ro binary64 of SOL_B3_Q3 */
+#define IKC_F64_SOL_B3_Q4 0x2B4u  /* ro binary64 of SOL_B3_Q4 */
+#define IKC_F64_SOL_B3_Q5 0x2B8u  /* ro binary64 of SOL_B3_Q5 */
+#define IKC_F64_SOL_B3_Q6 0x2BCu  /* ro binary64 of SOL_B3_Q6 */
+#define IKC_F64_SOL_B4_Q1 0x2C0u  /* ro binary64 of SOL_B4_Q1 */
+#define IKC_F64_SOL_B4_Q2 0x2C4u  /* ro binary64 of SOL_B4_Q2 */
+#define IKC_F64_SOL_B4_Q3 0x2C8u  /* ro binary64 of SOL_B4_Q3 */
+#define IKC_F64_SOL_B4_Q4 0x2CCu  /* ro binary64 of SOL_B4_Q4 */
+#define IKC_F64_SOL_B4_Q5 0x2D0u  /* ro binary64 of SOL_B4_Q5 */
+#define IKC_F64_SOL_B4_Q6 0x2D4u  /* ro binary64 of SOL_B4_Q6 */
+#define IKC_F64_SOL_B5_Q1 0x2D8u  /* ro binary64 of SOL_B5_Q1 */
+#define IKC_F64_SOL_B5_Q2 0x2DCu  /* ro binary64 of SOL_B5_Q2 */
+#define IKC_F64_SOL_B5_Q3 0x2E0u  /* ro binary64 of SOL_B5_Q3 */
+#define IKC_F64_SOL_B5_Q4 0x2E4u  /* ro binary64 of SOL_B5_Q4 */
+#define IKC_F64_SOL_B5_Q5 0x2E8u  /* ro binary64 of SOL_B5_Q5 */
+#define IKC_F64_SOL_B5_Q6 0x2ECu  /* ro binary64 of SOL_B5_Q6 */
+#define IKC_F64_SOL_B6_Q1 0x2F0u  /* ro binary64 of SOL_B6_Q1 */
+#define IKC_F64_SOL_B6_Q2 0x2F4u  /* ro binary64 of SOL_B6_Q2 */
+#define IKC_F64_SOL_B6_Q3 0x2F8u  /* ro binary64 of SOL_B6_Q3 */
+#define IKC_F64_SOL_B6_Q4 0x2FCu  /* ro binary64 of SOL_B6_Q4 */
+#define IKC_F64_SOL_B6_Q5 0x300u  /* ro binary64 of SOL_B6_Q5 */
+#define IKC_F64_SOL_B6_Q6 0x304u  /* ro binary64 of SOL_B6_Q6 */
+#define IKC_F64_SOL_B7_Q1 0x308u  /* ro binary64 of SOL_B7_Q1 */
+#define IKC_F64_SOL_B7_Q2 0x30Cu  /* ro binary64 of SOL_B7_Q2 */
+#define IKC_F64_SOL_B7_Q3 0x310u  /* ro binary64 of SOL_B7_Q3 */
+#define IKC_F64_SOL_B7_Q4 0x314u  /* ro binary64 of SOL_B7_Q4 */
+#define IKC_F64_SOL_B7_Q5 0x318u  /* ro binary64 of SOL_B7_Q5 */
+#define IKC_F64_SOL_B7_Q6 0x31Cu  /* ro binary64 of SOL_B7_Q6 */
+#define IKC_F32_POSE_PX 0x340u  /* rw binary32 of POSE_PX */
+#define IKC_F32_POSE_PY 0x342u  /* rw binary32 of POSE_PY */
+#define IKC_F32_POSE_PZ 0x344u  /* rw binary32 of POSE_PZ */
+#define IKC_F32_POSE_NX 0x346u  /* rw binary32 of POSE_NX */
+#define IKC_F32_POSE_NY 0x348u  /* rw binary32 of POSE_NY */
+#define IKC_F32_POSE_NZ 0x34Au  /* rw binary32 of POSE_NZ */
+#define IKC_F32_POSE_OX 0x34Cu  /* rw binary32 of POSE_OX */
+#define IKC_F32_POSE_OY 0x34Eu  /* rw binary32 of POSE_OY */
+#define IKC_F32_POSE_OZ 0x350u  /* rw binary32 of POSE_OZ */
+#define IKC_F32_POSE_AX 0x352u  /* rw binary32 of POSE_AX */
+#define IKC_F32_POSE_AY 0x354u  /* rw binary32 of POSE_AY */
+#define IKC_F32_POSE_AZ 0x356u  /* rw binary32 of POSE_AZ */
+#define IKC_F32_CURRENT_Q1 0x358u  /* rw binary32 of CURRENT_Q1 */
+#define IKC_F32_CURRENT_Q2 0x35Au  /* rw binary32 of CURRENT_Q2 */
+#define IKC_F32_CURRENT_Q3 0x35Cu  /* rw binary32 of CURRENT_Q3 */
+#define IKC_F32_CURRENT_Q4 0x35Eu  /* rw binary32 of CURRENT_Q4 */
+#define IKC_F32_CURRENT_Q5 0x360u  /* rw binary32 of CURRENT_Q5 */
+#define IKC_F32_CURRENT_Q6 0x362u  /* rw binary32 of CURRENT_Q6 */
+#define IKC_F32_JOINT_Q1 0x364u  /* ro binary32 of JOINT_Q1 */
+#define IKC_F32_JOINT_Q2 0x366u  /* ro binary32 of JOINT_Q2 */
+#define IKC_F32_JOINT_Q3 0x368u  /* ro binary32 of JOINT_Q3 */
+#define IKC_F32_JOINT_Q4 0x36Au  /* ro binary32 of JOINT_Q4 */
+#define IKC_F32_JOINT_Q5 0x36Cu  /* ro binary32 of JOINT_Q5 */
+#define IKC_F32_JOINT_Q6 0x36Eu  /* ro binary32 of JOINT_Q6 */
+#define IKC_F32_SOL_B0_Q1 0x370u  /* ro binary32 of SOL_B0_Q1 */
+#define IKC_F32_SOL_B0_Q2 0x372u  /* ro binary32 of SOL_B0_Q2 */
+#define IKC_F32_SOL_B0_Q3 0x374u  /* ro binary32 of SOL_B0_Q3 */
+#define IKC_F32_SOL_B0_Q4 0x376u  /* ro binary32 of SOL_B0_Q4 */
+#define IKC_F32_SOL_B0_Q5 0x378u  /* ro binary32 of SOL_B0_Q5 */
+#define IKC_F32_SOL_B0_Q6 0x37Au  /* ro binary32 of SOL_B0_Q6 */
+#define IKC_F32_SOL_B1_Q1 0x37Cu  /* ro binary32 of SOL_B1_Q1 */
+#define IKC_F32_SOL_B1_Q2 0x37Eu  /* ro binary32 of SOL_B1_Q2 */
+#define IKC_F32_SOL_B1_Q3 0x380u  /* ro binary32 of SOL_B1_Q3 */
+#define IKC_F32_SOL_B1_Q4 0x382u  /* ro binary32 of SOL_B1_Q4 */
+#define IKC_F32_SOL_B1_Q5 0x384u  /* ro binary32 of SOL_B1_Q5 */
+#define IKC_F32_SOL_B1_Q6 0x386u  /* ro binary32 of SOL_B1_Q6 */
+#define IKC_F32_SOL_B2_Q1 0x388u  /* ro binary32 of SOL_B2_Q1 */
+#define IKC_F32_SOL_B2_Q2 0x38Au  /* ro binary32 of SOL_B2_Q2 */
+#define IKC_F32_SOL_B2_Q3 0x38Cu  /* ro binary32 of SOL_B2_Q3 */
+#define IKC_F32_SOL_B2_Q4 0x38Eu  /* ro binary32 of SOL_B2_Q4 */
+#define IKC_F32_SOL_B2_Q5 0x390u  /* ro binary32 of SOL_B2_Q5 */
+#define IKC_F32_SOL_B2_Q6 0x392u  /* ro binary32 of SOL_B2_Q6 */
+#define IKC_F32_SOL_B3_Q1 0x394u  /* ro binary32 of SOL_B3_Q1 */
+#define IKC_F32_SOL_B3_Q2 0x396u  /* ro binary32 of SOL_B3_Q2 */
+#define IKC_F32_SOL_B3_Q3 0x398u  /* ro binary32 of SOL_B3_Q3 */
+#define IKC_F32_SOL_B3_Q4 0x39Au  /* ro binary32 of SOL_B3_Q4 */
+#define IKC_F32_SOL_B3_Q5 0x39Cu  /* ro binary32 of SOL_B3_Q5 */
+#define IKC_F32_SOL_B3_Q6 0x39Eu  /* ro binary32 of SOL_B3_Q6 */
+#define IKC_F32_SOL_B4_Q1 0x3A0u  /* ro binary32 of SOL_B4_Q1 */
+#define IKC_F32_SOL_B4_Q2 0x3A2u  /* ro binary32 of SOL_B4_Q2 */
+#define IKC_F32_SOL_B4_Q3 0x3A4u  /* ro binary32 of SOL_B4_Q3 */
+#define IKC_F32_SOL_B4_Q4 0x3A6u  /* ro binary32 of SOL_B4_Q4 */
+#define IKC_F32_SOL_B4_Q5 0x3A8u  /* ro binary32 of SOL_B4_Q5 */
+#define IKC_F32_SOL_B4_Q6 0x3AAu  /* ro binary32 of SOL_B4_Q6 */
+#define IKC_F32_SOL_B5_Q1 0x3ACu  /* ro binary32 of SOL_B5_Q1 */
+#define IKC_F32_SOL_B5_Q2 0x3AEu  /* ro binary32 of SOL_B5_Q2 */
+#define IKC_F32_SOL_B5_Q3 0x3B0u  /* ro binary32 of SOL_B5_Q3 */
+#define IKC_F32_SOL_B5_Q4 0x3B2u  /* ro binary32 of SOL_B5_Q4 */
+#define IKC_F32_SOL_B5_Q5 0x3B4u  /* ro binary32 of SOL_B5_Q5 */
+#define IKC_F32_SOL_B5_Q6 0x3B6u  /* ro binary32 of SOL_B5_Q6 */
+#define IKC_F32_SOL_B6_Q1 0x3B8u  /* ro binary32 of SOL_B6_Q1 */
+#define IKC_F32_SOL_B6_Q2 0x3BAu  /* ro binary32 of SOL_B6_Q2 */
+#define IKC_F32_SOL_B6_Q3 0x3BCu  /* ro binary32 of SOL_B6_Q3 */
+#define IKC_F32_SOL_B6_Q4 0x3BEu  /* ro binary32 of SOL_B6_Q4 */
+#define IKC_F32_SOL_B6_Q5 0x3C0u  /* ro binary32 of SOL_B6_Q5 */
+#define IKC_F32_SOL_B6_Q6 0x3C2u  /* ro binary32 of SOL_B6_Q6 */
+#define IKC_F32_SOL_B7_Q1 0x3C4u  /* ro binary32 of SOL_B7_Q1 */
+#define IKC_F32_SOL_B7_Q2 0x3C6u  /* ro binary32 of SOL_B7_Q2 */
+#define IKC_F32_SOL_B7_Q3 0x3C8u  /* ro binary32 of SOL_B7_Q3 */
+#define IKC_F32_SOL_B7_Q4 0x3CAu  /* ro binary32 of SOL_B7_Q4 */
+#define IKC_F32_SOL_B7_Q5 0x3CCu  /* ro binary32 of SOL_B7_Q5 */
+#define IKC_F32_SOL_B7_Q6 0x3CEu  /* ro binary32 of SOL_B7_Q6 */
+
 #define IKC_STATUS_BUSY (1u << 0)
 #define IKC_STATUS_DONE (1u << 1)
 #define IKC_STATUS_ERR (1u << 2)
@@ -340,6 +490,7 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_ERRCODE_INTERNAL 2u
 #define IKC_ERRCODE_INVALID 3u
 #define IKC_ERRCODE_OUT_OF_LIMITS 4u
+#define IKC_ERRCODE_INPUT_BASE 0x020u  /* + input index: a refused float */
 #define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
 #define IKC_BRANCHES 8u  /* b = 4 shoulder + 2 elbow + wrist */
 #define IKC_SOL(b, n) (0x050u + 8u * (b) + (n) - 1u)  /* SOL_B<b>_Q<n>, n = 1..6 */

@@ -24,9 +24,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ikcordic.coproc.outcome import Outcome, outcome
+from ikcordic.coproc.floatio import from_code, to_code
+from ikcordic.coproc.outcome import Outcome, outcome, refused_outcome
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
+    FLOAT_INPUTS,
     ID_MAGIC,
     POSE_BASE,
     RESULT_BASE,
@@ -84,6 +86,12 @@ class BusModel:
     irq_enable: int = 0
     pending: dict = field(default_factory=dict)   # IrqBit -> edges it was set at, not cleared
     refused: bool = False                         # the last access set BUS_ERR
+    #: the float windows: the parts written so far (pattern, the next part's address), and
+    #: per input whether it holds a refused value
+    held: int = 0
+    expect: int | None = None
+    conv_edge: int = -1        # the edge a conversion's result is written at
+    bad: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.width = self.top.cfg.width
@@ -92,6 +100,8 @@ class BusModel:
         self.reset()
         rm = self.top.regmap
         self.readable = {r.addr for r in rm.registers if r.readable}
+        self.float_parts = rm.float_parts()
+        self.input_of = {rm[n].addr: INPUTS[i] for i, n in enumerate(FLOAT_INPUTS)}
         self.inputs = {r.addr for r in rm.registers if r.access == "rw"} - {Reg.IRQ_ENABLE}
         # debug registers: address -> the value it reads
         self.debug = {r.addr: r.name[len("VALUE_"):].lower() for r in rm.registers
@@ -123,6 +133,8 @@ class BusModel:
         self.latch_edge = -1
         self.irq_enable = 0
         self.pending = {b: [] for b in IrqBit}
+        self.held, self.expect = 0, None
+        self.bad = {k: False for k in INPUTS}
 
     def _settle(self, r: int):
         """Apply a computation that has ended before the state edge ``r`` reads."""
@@ -166,10 +178,17 @@ class BusModel:
 
     # --- events at an edge ------------------------------------------------------------------
     def start(self, k: int) -> bool:
-        """A Start request (pin edge or CONTROL.START) at edge k; False: refused (busy)."""
+        """A Start request (pin edge or CONTROL.START) at edge k; False: refused (busy). One
+        in the cycle of a float window's conversion is taken at the next edge."""
+        if k == self.conv_edge:
+            k += 1
         if self.busy(k) or (self.run is not None and self.run.start == k):
             self.bus_err = 1
             return False
+        refused = [i for i, n in enumerate(INPUTS) if self.bad[n]]
+        if refused:         # Err at once, nothing latched
+            self.run = _Run(k, k, refused_outcome(refused[0]), {})
+            return True
         codes = {n: self.host[n] for n in INPUTS}
         key = tuple(codes.values())
         if key not in self.computations:
@@ -186,6 +205,9 @@ class BusModel:
         """Expected read data at edge r (None: not predicted, a debug register). ``refuse``:
         a bus adapter refused the access."""
         self._settle(r)
+        if addr in self.float_parts and not refuse:
+            self.refused = False
+            return self._float_read(r, addr)
         self.refused = refuse or addr not in self.readable
         if self.refused:
             self.bus_err = 1
@@ -214,6 +236,31 @@ class BusModel:
             return self.sol[addr]
         return self._debug(r, self.debug[addr])
 
+    def _float_read(self, r: int, addr: int) -> int | None:
+        """A part of a float register: the fixed-point register it shows, converted."""
+        f, k = self.float_parts[addr]
+        code = self.read(r, self.top.regmap[f.of].addr)
+        self.refused = False
+        if code is None:
+            return None
+        code -= (1 << self.width) if code >> (self.width - 1) else 0
+        return from_code(code, f.ieee, self.top.cfg.frac) >> (16 * k) & 0xFFFF
+
+    def _float_write(self, e: int, addr: int, data: int):
+        f, k = self.float_parts[addr]
+        if f.access != "rw" or (k and self.expect != addr):
+            self.refused, self.bus_err, self.expect = True, 1, None
+            return
+        self.held = (self.held if k else 0) & ~(0xFFFF << (16 * k)) | (data & 0xFFFF) << (16 * k)
+        self.expect = addr + 1 if k + 1 < f.parts else None
+        if k + 1 == f.parts:
+            self.conv_edge = e + 1
+            name = self.input_of[self.top.regmap[f.of].addr]
+            code = to_code(self.held, f.ieee, self.width, self.top.cfg.frac)
+            self.bad[name] = code is None
+            if code is not None:
+                self.host[name] = code
+
     def _debug(self, r: int, value: str) -> int | None:
         """A VALUE_*/TERM_* read: the latched input, the constant, or the trace row (None
         while a computation runs: it may be writing that row)."""
@@ -241,12 +288,15 @@ class BusModel:
             for b in IrqBit:
                 if data & b.mask:
                     self.pending[b] = [s for s in self.pending[b] if s >= e]
+        elif addr in self.float_parts:
+            self._float_write(e, addr, data)
         elif addr in self.inputs:
             v = data & self.mask
             v -= (1 << self.width) if v >> (self.width - 1) else 0
             names = POSE_INPUTS if addr < CURRENT_BASE else CURRENT_INPUTS
             base = POSE_BASE if addr < CURRENT_BASE else CURRENT_BASE
             self.host[names[addr - base]] = v
+            self.bad[names[addr - base]] = False
         elif addr == Reg.CONTROL:
             if data & ControlBit.CLEAR.mask:
                 self.bus_err = 0

@@ -49,7 +49,7 @@ class RandomTraffic:
         self.top = IKCoprocessor(ROBOT, cfg)
         self.model = BusModel(self.top, FixedSolver(ROBOT, cfg))
         regmap = self.top.regmap
-        self.defined = sorted(regmap.by_addr())
+        self.defined = sorted(set(regmap.by_addr()) | set(regmap.float_parts()))
         self.n_addr = 1 << regmap.addr_bits
         self.bw = regmap.bus_width
         self.errors, self.counts, self.t = [], {}, 0
@@ -126,7 +126,8 @@ class BusFuzz(RandomTraffic):
 
     def __init__(self, dut, cfg, rng, sabotage=False, trace=False):
         super().__init__(dut, cfg, rng, sabotage, trace)
-        self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS)
+        self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS,
+                           slow=self.top.regmap.float_parts())
         dut.rst.value = 0
 
     async def read(self, addr, ws):

@@ -25,7 +25,7 @@ import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
-from ikcordic.coproc.regmap import ControlBit, IrqBit, Reg
+from ikcordic.coproc.regmap import WIDE_BASE, ControlBit, IrqBit, Reg, bus32_word, native_of_word
 from ikcordic.rtlsim.bus import raw_bits
 from ikcordic.rtlsim.std_bus import host_for
 
@@ -43,8 +43,10 @@ class NativeMonitor:
     def __init__(self, fz):
         self.fz = fz
         dut = fz.dut
-        self.h = {k: self._handle(dut, k) for k in ("access", "access_addr", "access_write",
-                                                    "access_data", "access_lanes_ok")}
+        # the native access as the bridge drives it (gab, gdb_w, refuse: a float window's
+        # word is two native accesses)
+        self.h = {k: self._handle(dut, k) for k in ("access", "access_write", "access_lanes_ok",
+                                                    "gab", "gdb_w", "refuse")}
         self.reads, self.writes = deque(), deque()
         cocotb.start_soon(self._run())
 
@@ -62,22 +64,39 @@ class NativeMonitor:
             await ReadOnly()
             now = raw_bits(self.h["access"])
             if now == "1" and before == "0":
-                self._take(int(raw_bits(self.h["access_addr"]), 2),
+                self._take(int(raw_bits(self.h["gab"]), 2),
                            raw_bits(self.h["access_write"]) == "1",
-                           int(raw_bits(self.h["access_data"]), 2),
-                           raw_bits(self.h["access_lanes_ok"]) == "1")
+                           int(raw_bits(self.h["gdb_w"]), 2),
+                           raw_bits(self.h["access_lanes_ok"]) == "1",
+                           raw_bits(self.h["refuse"]) == "1")
             before = now
 
-    def _take(self, addr, write, data, lanes_ok):
+    def _take(self, addr, write, data, lanes_ok, refuse):
         fz, model = self.fz, self.fz.model
         e = fz.drv.edge + 1          # taken at this edge; the native access acts on the next
         if write:
-            model.write(e, addr, data, refuse=not lanes_ok)
+            model.write(e, addr, data, refuse=refuse)
             fz.sabotage_start(addr, data)
             self.writes.append((addr, model.refused, data, lanes_ok))
         else:
-            want = model.read(e, addr)
+            want = model.read(e, addr, refuse=refuse)
             self.reads.append((addr, want, model.refused))
+
+    def pop(self, write: bool, word: int):
+        """The native access(es) of one bus access to ``word``: (native address, refused,
+        data, lanes ok) for a write, (native address, prediction, refused) for a read; a
+        float window's word is its two native accesses, combined (None: not all seen)."""
+        queue = self.writes if write else self.reads
+        if word < WIDE_BASE:
+            return queue.popleft() if queue else None
+        if len(queue) < 2:
+            queue.clear()
+            return None
+        lo, hi = queue.popleft(), queue.popleft()
+        if write:
+            return lo[0], lo[1] or hi[1], lo[2] | hi[2] << 16, lo[3]
+        want = None if lo[1] is None or hi[1] is None else lo[1] | hi[1] << 16
+        return lo[0], want, lo[2] or hi[2]
 
 
 class StdFuzz(RandomTraffic):
@@ -85,6 +104,8 @@ class StdFuzz(RandomTraffic):
         super().__init__(dut, cfg, rng, **kw)
         self.bus = bus_of(dut)
         self.lanes = -(-self.top.regmap.bus_width // 8)
+        # the 32-bit bus's words: a float window's two native parts are one word
+        self.defined = sorted({bus32_word(a) for a in self.defined})
 
     async def start(self):
         self.drv = host_for(self.bus, self.dut, self.top.regmap, self.top.cfg.width,
@@ -128,27 +149,31 @@ class StdFuzz(RandomTraffic):
             kind = "write" if write else "read"
             self.counts[kind] = self.counts.get(kind, 0) + 1
             self.counts["error"] = self.counts.get("error", 0) + error
-            queue = self.mon.writes if write else self.mon.reads
-            if not queue:
+            taken = self.mon.pop(write, addr)
+            if taken is None:
                 self.check(False, f"no native access seen for {'write' if write else 'read'} "
                                   f"0x{addr:03X}")
                 continue
+            wide = addr >= WIDE_BASE
             if write:
-                seen, refused, seen_data, lanes_ok = queue.popleft()
-                need = (1 << self.lanes) - 1
+                seen, refused, seen_data, lanes_ok = taken
+                need = 0xF if wide else (1 << self.lanes) - 1
                 strobed = sum(0xFF << 8 * i for i in range(4) if lanes >> i & 1)
+                mask = 0xFFFFFFFF if wide else self.model.bus_mask
                 self.check(lanes_ok == ((lanes & need) == need) and
-                           seen_data & strobed == data & strobed & self.model.bus_mask,
+                           seen_data & strobed == data & strobed & mask,
                            f"write 0x{addr:03X} 0x{data:X} lanes 0b{lanes:04b} reached the "
                            f"native bus as 0x{seen_data:X}, lanes ok {lanes_ok}")
             else:
-                seen, want, refused = queue.popleft()
-                if want is not None and seen == addr:
+                seen, want, refused = taken
+                if want is not None and seen == native_of_word(addr):
                     self.debug_checked += addr in self.model.debug
                     expect = self.drv.expected_word(addr, want)
                     self.check(word == expect, f"read 0x{addr:03X} = 0x{word:08X}, model "
                                                f"0x{expect:08X}")
-            self.check(seen == addr, f"native access to 0x{seen:03X}, bus access to 0x{addr:03X}")
+            native = native_of_word(addr) & ((1 << self.top.regmap.addr_bits) - 1)
+            self.check(seen == native, f"native access to 0x{seen:03X}, bus access to "
+                                       f"0x{addr:03X}")
             self.check(error == refused, f"{'write' if write else 'read'} 0x{addr:03X} "
                                          f"(data 0x{data:X}, lanes 0b{lanes:04b}): error "
                                          f"response {error}, model {refused}")

@@ -26,6 +26,8 @@ from ikcordic.coproc.regmap import (
     StatusBit,
 )
 from ikcordic.coproc.top import IKCoprocessor
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.solvers import fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.rtlsim.std_bus import host_for
 from ikcordic.robot import N_JOINTS
@@ -246,4 +248,69 @@ async def std_interrupt(dut):
     assert await irq() == "0"
     assert await host.read(Reg.IRQ_PENDING) == 0 and await host.read(Reg.IRQ_ENABLE) == 0
     assert not sb.errors, "\n".join(sb.errors)
+    check_watch(watch)
+
+
+@cocotb.test()
+async def std_float_windows(dut):
+    """The float windows as one 32-bit word per binary32 and two per binary64: the pose
+    written as binary64, then as binary32, the joints and a branch read back in both
+    formats, against floatio's model and the same codes through the fixed-point registers; a
+    refused value (NaN) and a word past the windows answered as the register map says."""
+    from ikcordic.coproc.bridge import words_end
+    from ikcordic.coproc.floatio import BINARY32, BINARY64, from_code, to_code
+    from ikcordic.coproc.regmap import FLOAT_INPUTS, INPUT_ERR_BASE, bus32_word
+
+    from cocotb_top import _pattern
+
+    top, host, watch = await setup(dut)
+    rm, cfg = top.regmap, top.cfg
+    w, fr = cfg.width, cfg.frac
+    signed = lambda c: c - (1 << w) if c >> (w - 1) else c   # noqa: E731
+    pc, Rc, q0 = circle_poses(ROBOT, points=8)
+    rng = np.random.default_rng(harness.seed_from_env())
+
+    async def put(f, bits):
+        for k in range(f.parts // 2):
+            await host.write(bus32_word(f.addr) + k, bits >> (32 * k) & 0xFFFFFFFF)
+
+    async def get(f):
+        out = 0
+        for k in range(f.parts // 2):
+            out |= await host.read(bus32_word(f.addr) + k) << (32 * k)
+        return out
+
+    for ieee, short in ((BINARY64, "F64"), (BINARY32, "F32")):
+        host.pause(rng, 0.3)
+        codes, _ = fixed_inputs(pc[2][None], Rc[2][None], q0[None], cfg.fmt)
+        values = [float(cfg.fmt.to_float(codes[k][0])) - 0.4 * cfg.fmt.lsb
+                  for k in POSE_INPUTS + CURRENT_INPUTS]
+        want = []
+        for name, v in zip(FLOAT_INPUTS, values):
+            bits = _pattern(v, ieee)
+            await put(rm.float_named(f"{short}_{name}"), bits)
+            want.append(to_code(bits, ieee, w, fr))
+        assert [signed(await host.read(rm[n].addr)) for n in FLOAT_INPUTS] == want
+        await host.start()
+        await host.wait_end()
+        by_float = await host.results()
+        fixed = await host.solve(want[:len(POSE_INPUTS)], want[len(POSE_INPUTS):])
+        assert by_float == fixed and fixed["joints"] is not None, (by_float, fixed)
+        for name in [f"JOINT_Q{k + 1}" for k in range(N_JOINTS)] + ["SOL_B5_Q2", "POSE_AZ"]:
+            code = signed(await host.read(rm[name].addr))
+            for s2, fmt in (("F64", BINARY64), ("F32", BINARY32)):
+                assert await get(rm.float_named(f"{s2}_{name}")) == from_code(code, fmt, fr)
+    host.pause(rng, 0.0)
+    f = rm.float_named("F64_POSE_NZ")
+    await put(f, (BINARY64.exp_max << BINARY64.mant_bits) | 1)          # a NaN
+    await host.start()
+    await host.wait_end()
+    out = await host.results()
+    assert out["err_code"] == INPUT_ERR_BASE + FLOAT_INPUTS.index("POSE_NZ"), out
+    _, error = await host.access(words_end(rm), False)
+    assert error, "a word past the float windows: no error response"
+    _, error = await host.access(bus32_word(f.addr), True, 0, 0b0011)   # two lanes of four
+    assert error, "a float word written with missing lanes: no error response"
+    await host.write(Reg.CONTROL, CLEAR)
+    await host.write(rm["POSE_NZ"].addr, want[FLOAT_INPUTS.index("POSE_NZ")])
     check_watch(watch)

@@ -426,3 +426,115 @@ async def top_misuse(dut):
     assert not m.sb.errors, "\n".join(m.sb.errors)
     assert not watch.bad, "\n".join(watch.bad)
     dut._log.info("misuse: %d cycles watched, %d bus accesses", watch.cycles, bus.accesses)
+
+
+# --- float windows: IEEE-754 in and out (issue 24) -----------------------------------------
+
+def _pattern(v: float, ieee) -> int:
+    import struct
+    if ieee.bits == 32:
+        return struct.unpack("<I", struct.pack("<f", v))[0]
+    return struct.unpack("<Q", struct.pack("<d", v))[0]
+
+
+async def write_float(bus, f, bits):
+    for k in range(f.parts):
+        await bus.write(f.addr + k, bits >> (16 * k) & 0xFFFF)
+
+
+async def read_float(bus, f):
+    out = 0
+    for k in range(f.parts):
+        out |= (await bus.read(f.addr + k) & 0xFFFF) << (16 * k)
+    return out
+
+
+@cocotb.test()
+async def top_float_windows(dut):
+    """Pose and current joints written as binary64 and as binary32, joints and a branch read
+    back in both: the codes are the exact rounding of what was written (floatio's model,
+    itself judged against rational arithmetic in tests/coproc/test_floatio.py), the joints
+    those of the same codes through the fixed-point registers, every float read the exact
+    pattern of the fixed-point register. Then the refusals and the misuse of the windows."""
+    from ikcordic.coproc.floatio import BINARY32, BINARY64, from_code, to_code
+    from ikcordic.coproc.regmap import FLOAT_INPUTS, INPUT_ERR_BASE
+
+    cfg = harness.config_from_env()
+    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
+    rm, w, fr = top.regmap, cfg.width, cfg.frac
+    bus = await setup(dut, wait_states=1)
+    bus.slow = set(rm.float_parts())
+    mask = (1 << w) - 1
+    signed = lambda c: c - (1 << w) if c >> (w - 1) else c   # noqa: E731
+    p, R, q0 = circle_poses(ROBOT, points=8)
+    checked = 0
+    for ieee, short in ((BINARY64, "F64"), (BINARY32, "F32")):
+        for i in (1, 5):
+            codes, _ = fixed_inputs(p[i][None], R[i][None], q0[None], cfg.fmt)
+            values = [float(cfg.fmt.to_float(codes[k][0])) + 0.3 * cfg.fmt.lsb
+                      for k in POSE_INPUTS + CURRENT_INPUTS]      # between two codes
+            want = []
+            for name, v in zip(FLOAT_INPUTS, values):
+                bits = _pattern(v, ieee)
+                await write_float(bus, rm.float_named(f"{short}_{name}"), bits)
+                want.append(to_code(bits, ieee, w, fr))
+            got = [signed(await bus.read(rm[n].addr) & mask) for n in FLOAT_INPUTS]
+            assert got == want, (short, got, want)
+            await bus.start()
+            await bus.wait_end()
+            by_float = await bus.results()
+            fixed = await bus.solve(want[:len(POSE_INPUTS)], want[len(POSE_INPUTS):])
+            assert by_float == fixed and fixed["joints"] is not None, (by_float, fixed)
+            b = (i + 3) % N_BRANCHES
+            for name in [f"JOINT_Q{k + 1}" for k in range(N_JOINTS)] + \
+                        [f"SOL_B{b}_Q{k + 1}" for k in range(N_JOINTS)] + FLOAT_INPUTS[:3]:
+                code = signed(await bus.read(rm[name].addr) & mask)
+                for fmt_short, fmt in (("F64", BINARY64), ("F32", BINARY32)):
+                    bits = await read_float(bus, rm.float_named(f"{fmt_short}_{name}"))
+                    assert bits == from_code(code, fmt, fr), (fmt_short, name, code, hex(bits))
+                    checked += 1
+
+    # Refusals: the register keeps its value, the next Start is Err with the input's code.
+    target = FLOAT_INPUTS.index("CURRENT_Q3")
+    reg = rm["CURRENT_Q3"].addr
+    before = await bus.read(reg)
+    big = 2.0 ** (w - fr - 1)
+    for ieee, short in ((BINARY64, "F64"), (BINARY32, "F32")):
+        f = rm.float_named(f"{short}_CURRENT_Q3")
+        nan = (ieee.exp_max << ieee.mant_bits) | 1 << (ieee.mant_bits - 1)
+        for label, bits in (("NaN", nan), ("+inf", ieee.exp_max << ieee.mant_bits),
+                            ("-inf", 1 << (ieee.bits - 1) | ieee.exp_max << ieee.mant_bits),
+                            ("2^(int bits)", _pattern(big, ieee)),
+                            ("-(2^(int bits) + 1 LSB)", _pattern(-big - cfg.fmt.lsb, ieee)),
+                            ("1e30", _pattern(1e30, ieee))):
+            await write_float(bus, f, bits)
+            assert await bus.read(reg) == before, label
+            await bus.start()
+            await bus.wait_end()
+            out = await bus.results()
+            assert out["status"] & ~bit("BUS_ERR") == bit("ERR") and out["cycles"] == 1 and \
+                out["err_code"] == INPUT_ERR_BASE + target, (short, label, out)
+        for label, bits in (("-0.0", 1 << (ieee.bits - 1)), ("subnormal", 1),
+                            ("-subnormal", 1 << (ieee.bits - 1) | 3)):
+            await write_float(bus, f, bits)
+            assert await bus.read(reg) == 0, (short, label)
+            await bus.start()
+            await bus.wait_end()
+            out = await bus.results()
+            assert out["err_code"] != INPUT_ERR_BASE + target, (short, label, out)
+        await bus.write(reg, before)
+    # Misuse: parts out of order, a result's window written: BUS_ERR, nothing converted.
+    await bus.write(Reg.CONTROL, CLEAR)
+    f = rm.float_named("F64_POSE_PX")
+    old = await bus.read(rm["POSE_PX"].addr)
+    await bus.write(f.addr + 1, 0x1234)
+    assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
+    await bus.write(Reg.CONTROL, CLEAR)
+    for k in (0, 1, 3):                            # part 2 left out
+        await bus.write(f.addr + k, 0x4000)
+    assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
+    assert await bus.read(rm["POSE_PX"].addr) == old
+    await bus.write(Reg.CONTROL, CLEAR)
+    await write_float(bus, rm.float_named("F32_JOINT_Q1"), 0)
+    assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
+    dut._log.info("float windows: %d float reads checked", checked)

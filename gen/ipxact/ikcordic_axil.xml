@@ -188,7 +188,7 @@
         <ipxact:name>registers</ipxact:name>
         <ipxact:description>Q3.12 registers; register word address a is at byte address 4 a (ikcordic.coproc.regmap)</ipxact:description>
         <ipxact:baseAddress>0</ipxact:baseAddress>
-        <ipxact:range>'h800</ipxact:range>
+        <ipxact:range>'h1000</ipxact:range>
         <ipxact:width>32</ipxact:width>
         <ipxact:usage>register</ipxact:usage>
         <ipxact:register>
@@ -7128,7 +7128,7 @@
           <ipxact:direction>in</ipxact:direction>
           <ipxact:vectors>
             <ipxact:vector>
-              <ipxact:left>10</ipxact:left>
+              <ipxact:left>11</ipxact:left>
               <ipxact:right>0</ipxact:right>
             </ipxact:vector>
           </ipxact:vectors>
@@ -7250,7 +7250,7 @@
           <ipxact:direction>in</ipxact:direction>
           <ipxact:vectors>
             <ipxact:vector>
-              <ipxact:left>10</ipxact:left>
+              <ipxact:left>11</ipxact:left>
               <ipxact:right>0</ipxact:right>
             </ipxact:vector>
           </ipxact:vectors>
@@ -7301,7 +7301,7 @@
     <ipxact:parameter parameterId="addr_bits" resolve="immediate" type="int">
       <ipxact:name>ADDR_BITS</ipxact:name>
       <ipxact:description>register word address bits; fixed when the HDL was generated</ipxact:description>
-      <ipxact:value>9</ipxact:value>
+      <ipxact:value>10</ipxact:value>
     </ipxact:parameter>
     <ipxact:parameter parameterId="robot" resolve="immediate" type="string">
       <ipxact:name>ROBOT</ipxact:name>

@@ -27,8 +27,8 @@ module ikcordic_wb(wb_dat_i, wb_sel_i, wb_we_i, wb_stb_i, wb_cyc_i, clk, rst, wb
   wire wb_stall_o;
   output irq;
   wire irq;
-  input [8:0] wb_adr_i;
-  wire [8:0] wb_adr_i;
+  input [9:0] wb_adr_i;
+  wire [9:0] wb_adr_i;
   wire \$1 ;
   wire \$2 ;
   wire \$3 ;
@@ -36,8 +36,8 @@ module ikcordic_wb(wb_dat_i, wb_sel_i, wb_we_i, wb_stb_i, wb_cyc_i, clk, rst, wb
   wire \cs$14 ;
   wire fault;
   wire \fault$16 ;
-  wire [8:0] gab;
-  wire [8:0] \gab$18 ;
+  wire [9:0] gab;
+  wire [9:0] \gab$18 ;
   wire [15:0] gdb_r;
   wire [15:0] \gdb_r$20 ;
   wire [15:0] gdb_w;
@@ -49,8 +49,8 @@ module ikcordic_wb(wb_dat_i, wb_sel_i, wb_we_i, wb_stb_i, wb_cyc_i, clk, rst, wb
   wire \rd$26 ;
   wire refuse;
   wire \refuse$28 ;
-  wire [45:0] req__payload;
-  wire [8:0] \req__payload.addr ;
+  wire [46:0] req__payload;
+  wire [9:0] \req__payload.addr ;
   wire [31:0] \req__payload.data ;
   wire [3:0] \req__payload.sel ;
   wire \req__payload.write ;
@@ -117,21 +117,21 @@ module ikcordic_wb(wb_dat_i, wb_sel_i, wb_we_i, wb_stb_i, wb_cyc_i, clk, rst, wb
   assign \irq$32  = irq;
   assign resp__ready = 1'h1;
   assign wb_dat_o = resp__payload[31:0];
-  assign \req__payload.addr  = req__payload[8:0];
-  assign \req__payload.write  = req__payload[9];
-  assign \req__payload.data  = req__payload[41:10];
-  assign \req__payload.sel  = req__payload[45:42];
+  assign \req__payload.addr  = req__payload[9:0];
+  assign \req__payload.write  = req__payload[10];
+  assign \req__payload.data  = req__payload[42:11];
+  assign \req__payload.sel  = req__payload[46:43];
   assign \resp__payload.data  = resp__payload[31:0];
   assign \resp__payload.error  = resp__payload[32];
   assign \resp__payload.write  = resp__payload[33];
-  assign req__payload[45:42] = wb_sel_i;
-  assign req__payload[41:10] = wb_dat_i;
-  assign req__payload[9] = wb_we_i;
-  assign req__payload[8:0] = wb_adr_i;
+  assign req__payload[46:43] = wb_sel_i;
+  assign req__payload[42:11] = wb_dat_i;
+  assign req__payload[10] = wb_we_i;
+  assign req__payload[9:0] = wb_adr_i;
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, rd, wr, refuse, req__payload, fault, resp__valid, access, gab, gdb_w, resp__payload, clk);
+module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, gdb_w, rd, wr, refuse, req__payload, fault, resp__valid, access, gab, resp__payload, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$13  = 0;
   input rst;
   wire rst;
@@ -143,30 +143,37 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, rd, wr, re
   wire [15:0] gdb_r;
   output req__ready;
   wire req__ready;
+  output [15:0] gdb_w;
+  wire [15:0] gdb_w;
   output rd;
   wire rd;
   output wr;
   wire wr;
   output refuse;
   wire refuse;
-  input [45:0] req__payload;
-  wire [45:0] req__payload;
+  input [46:0] req__payload;
+  wire [46:0] req__payload;
   input fault;
   wire fault;
   output resp__valid;
   reg resp__valid = 1'h0;
   output access;
   reg access = 1'h0;
-  output [8:0] gab;
-  reg [8:0] gab = 9'h000;
-  output [15:0] gdb_w;
-  reg [15:0] gdb_w = 16'h0000;
+  output [9:0] gab;
+  reg [9:0] gab = 10'h000;
   output [33:0] resp__payload;
   reg [33:0] resp__payload = 34'h000000000;
   input clk;
   wire clk;
   wire \$1 ;
   wire \$10 ;
+  reg \$100 ;
+  reg [9:0] \$101 ;
+  reg \$102 ;
+  reg \$103 ;
+  reg [15:0] \$104 ;
+  reg \$105 ;
+  reg [33:0] \$106 ;
   wire \$11 ;
   wire \$12 ;
   wire \$13 ;
@@ -206,30 +213,79 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, rd, wr, re
   wire \$44 ;
   wire \$45 ;
   wire \$46 ;
-  wire [16:0] \$47 ;
-  wire [16:0] \$48 ;
-  reg \$49 ;
+  wire \$47 ;
+  wire \$48 ;
+  wire \$49 ;
   wire \$5 ;
-  reg \$50 ;
-  reg [8:0] \$51 ;
-  reg \$52 ;
-  reg [15:0] \$53 ;
-  reg \$54 ;
-  reg [33:0] \$55 ;
+  wire \$50 ;
+  wire \$51 ;
+  wire \$52 ;
+  wire \$53 ;
+  wire \$54 ;
+  wire \$55 ;
+  wire \$56 ;
+  wire \$57 ;
+  wire \$58 ;
+  wire \$59 ;
   wire \$6 ;
+  wire \$60 ;
+  wire \$61 ;
+  wire \$62 ;
+  wire \$63 ;
+  wire \$64 ;
+  wire \$65 ;
+  wire \$66 ;
+  wire \$67 ;
+  wire \$68 ;
+  wire \$69 ;
   wire \$7 ;
-  wire \$8 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire \$75 ;
+  wire \$76 ;
+  wire \$77 ;
+  wire [10:0] \$78 ;
+  wire [11:0] \$79 ;
+  wire [31:0] \$8 ;
+  wire [12:0] \$80 ;
+  wire [12:0] \$81 ;
+  wire \$82 ;
+  wire \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire [10:0] \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
   wire \$9 ;
-  (* init = 9'h000 *)
-  wire [8:0] access_addr;
-  (* init = 16'h0000 *)
-  wire [15:0] access_data;
+  wire \$90 ;
+  wire [16:0] \$91 ;
+  wire [32:0] \$92 ;
+  wire [32:0] \$93 ;
+  reg \$94 ;
+  reg \$95 ;
+  reg \$96 ;
+  reg [31:0] \$97 ;
+  reg \$98 ;
+  reg \$99 ;
+  (* init = 10'h000 *)
+  wire [9:0] access_addr;
+  reg access_beyond = 1'h0;
+  reg [31:0] access_data = 32'd0;
+  reg access_gap = 1'h0;
   reg access_lanes_ok = 1'h0;
+  reg access_low = 1'h0;
+  reg [15:0] access_low_data = 16'h0000;
+  reg access_low_fault = 1'h0;
   reg access_signed;
+  reg access_wide = 1'h0;
   reg access_write = 1'h0;
   (* init = 1'h0 *)
   wire cs;
-  wire [8:0] \req__payload.addr ;
+  wire [9:0] \req__payload.addr ;
   wire [31:0] \req__payload.data ;
   wire [3:0] \req__payload.sel ;
   wire \req__payload.write ;
@@ -237,205 +293,350 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, rd, wr, re
   wire \resp__payload.error ;
   wire \resp__payload.write ;
   wire resp__ready;
-  assign \$41  = \$39  & \$40 ;
-  assign \$43  = req__valid & req__ready;
-  assign \$44  = & req__payload[43:42];
-  assign \$45  = ~ hold;
-  assign \$46  = access & \$45 ;
-  assign \$47  = access_signed ? { gdb_r[15], gdb_r } : { 1'h0, gdb_r };
-  assign \$48  = access_write ? 17'h00000 : \$47 ;
-  always @(posedge clk)
-    resp__valid <= \$49 ;
-  always @(posedge clk)
-    access <= \$50 ;
-  always @(posedge clk)
-    gab <= \$51 ;
-  always @(posedge clk)
-    access_write <= \$52 ;
-  always @(posedge clk)
-    gdb_w <= \$53 ;
-  always @(posedge clk)
-    access_lanes_ok <= \$54 ;
-  always @(posedge clk)
-    resp__payload <= \$55 ;
   assign \$1  = ~ access;
-  assign \$2  = ~ resp__valid;
-  assign \$4  = ~ access_write;
-  assign rd = access & \$4 ;
+  assign \$2  = ~ access_gap;
+  assign \$3  = \$1  & \$2 ;
+  assign \$4  = ~ resp__valid;
+  assign \$6  = ~ access_low;
+  assign \$7  = access_wide & \$6 ;
+  assign \$8  = \$7  ? { 16'h0000, access_data[31:16] } : access_data;
+  assign gdb_w = access_wide ? \$8 [15:0] : access_data[15:0];
+  assign \$9  = ~ access_write;
+  assign rd = access & \$9 ;
   assign wr = access & access_write;
-  assign \$5  = ~ access_lanes_ok;
-  assign refuse = access_write & \$5 ;
-  assign \$6  = gab >= 5'h10;
-  assign \$7  = gab <= 6'h21;
-  assign \$8  = \$6  & \$7 ;
-  assign \$9  = gab >= 6'h30;
-  assign \$10  = gab <= 6'h35;
-  assign \$11  = \$9  & \$10 ;
-  assign \$12  = gab >= 7'h40;
-  assign \$13  = gab <= 7'h4a;
+  assign \$10  = ~ access_lanes_ok;
+  assign \$11  = access_write & \$10 ;
+  assign refuse = \$11  | access_beyond;
+  assign \$12  = ~ access_wide;
+  assign \$13  = gab >= 5'h10;
   assign \$14  = \$12  & \$13 ;
-  assign \$15  = gab >= 7'h50;
-  assign \$16  = gab <= 7'h55;
-  assign \$17  = \$15  & \$16 ;
-  assign \$18  = gab >= 7'h58;
-  assign \$19  = gab <= 7'h5d;
-  assign \$20  = \$18  & \$19 ;
-  assign \$21  = gab >= 7'h60;
-  assign \$22  = gab <= 7'h65;
-  assign \$23  = \$21  & \$22 ;
-  assign \$24  = gab >= 7'h68;
-  assign \$25  = gab <= 7'h6d;
+  assign \$15  = gab <= 6'h21;
+  assign \$16  = \$14  & \$15 ;
+  assign \$17  = ~ access_wide;
+  assign \$18  = gab >= 6'h30;
+  assign \$19  = \$17  & \$18 ;
+  assign \$20  = gab <= 6'h35;
+  assign \$21  = \$19  & \$20 ;
+  assign \$22  = ~ access_wide;
+  assign \$23  = gab >= 7'h40;
+  assign \$24  = \$22  & \$23 ;
+  assign \$25  = gab <= 7'h4a;
   assign \$26  = \$24  & \$25 ;
-  assign \$27  = gab >= 7'h70;
-  assign \$28  = gab <= 7'h75;
+  assign \$27  = ~ access_wide;
+  assign \$28  = gab >= 7'h50;
   assign \$29  = \$27  & \$28 ;
-  assign \$30  = gab >= 7'h78;
-  assign \$31  = gab <= 7'h7d;
-  assign \$32  = \$30  & \$31 ;
-  assign \$33  = gab >= 8'h80;
-  assign \$34  = gab <= 8'h85;
-  assign \$35  = \$33  & \$34 ;
-  assign \$36  = gab >= 8'h88;
-  assign \$37  = gab <= 8'h8d;
-  assign \$38  = \$36  & \$37 ;
-  assign \$39  = gab >= 9'h100;
-  assign \$40  = gab <= 9'h1c4;
+  assign \$30  = gab <= 7'h55;
+  assign \$31  = \$29  & \$30 ;
+  assign \$32  = ~ access_wide;
+  assign \$33  = gab >= 7'h58;
+  assign \$34  = \$32  & \$33 ;
+  assign \$35  = gab <= 7'h5d;
+  assign \$36  = \$34  & \$35 ;
+  assign \$37  = ~ access_wide;
+  assign \$38  = gab >= 7'h60;
+  assign \$39  = \$37  & \$38 ;
+  assign \$40  = gab <= 7'h65;
+  assign \$41  = \$39  & \$40 ;
+  assign \$42  = ~ access_wide;
+  assign \$43  = gab >= 7'h68;
+  assign \$44  = \$42  & \$43 ;
+  assign \$45  = gab <= 7'h6d;
+  assign \$46  = \$44  & \$45 ;
+  assign \$47  = ~ access_wide;
+  assign \$48  = gab >= 7'h70;
+  assign \$49  = \$47  & \$48 ;
+  assign \$50  = gab <= 7'h75;
+  assign \$51  = \$49  & \$50 ;
+  assign \$52  = ~ access_wide;
+  assign \$53  = gab >= 7'h78;
+  assign \$54  = \$52  & \$53 ;
+  assign \$55  = gab <= 7'h7d;
+  assign \$56  = \$54  & \$55 ;
+  assign \$57  = ~ access_wide;
+  assign \$58  = gab >= 8'h80;
+  assign \$59  = \$57  & \$58 ;
+  assign \$60  = gab <= 8'h85;
+  assign \$61  = \$59  & \$60 ;
+  assign \$62  = ~ access_wide;
+  assign \$63  = gab >= 8'h88;
+  assign \$64  = \$62  & \$63 ;
+  assign \$65  = gab <= 8'h8d;
+  assign \$66  = \$64  & \$65 ;
+  assign \$67  = ~ access_wide;
+  assign \$68  = gab >= 9'h100;
+  assign \$69  = \$67  & \$68 ;
+  assign \$70  = gab <= 9'h1c4;
+  assign \$71  = \$69  & \$70 ;
+  assign \$73  = req__valid & req__ready;
+  assign \$74  = req__payload[9:0] >= 10'h200;
+  assign \$75  = req__payload[9:0] >= 10'h200;
+  assign \$76  = req__payload[9:0] >= 10'h300;
+  assign \$77  = req__payload[9:0] >= 10'h200;
+  assign \$78  = req__payload[9:0] - 10'h200;
+  assign \$80  = $signed(11'h200) + $signed(\$79 );
+  assign \$81  = \$77  ? \$80  : { 3'h0, req__payload[9:0] };
+  assign \$82  = req__payload[9:0] >= 10'h200;
+  assign \$83  = & req__payload[46:43];
+  assign \$84  = & req__payload[44:43];
+  assign \$85  = \$82  ? \$83  : \$84 ;
+  assign \$86  = gab + 1'h1;
+  assign \$87  = ~ hold;
+  assign \$88  = access & \$87 ;
+  assign \$89  = access_wide & access_low_fault;
+  assign \$90  = fault | \$89 ;
+  assign \$91  = access_signed ? { gdb_r[15], gdb_r } : { 1'h0, gdb_r };
+  assign \$92  = access_wide ? { 1'h0, gdb_r, access_low_data } : { \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91 [16], \$91  };
+  assign \$93  = access_write ? 33'h000000000 : \$92 ;
+  always @(posedge clk)
+    resp__valid <= \$94 ;
+  always @(posedge clk)
+    access <= \$95 ;
+  always @(posedge clk)
+    access_write <= \$96 ;
+  always @(posedge clk)
+    access_data <= \$97 ;
+  always @(posedge clk)
+    access_wide <= \$98 ;
+  always @(posedge clk)
+    access_low <= \$99 ;
+  always @(posedge clk)
+    access_beyond <= \$100 ;
+  always @(posedge clk)
+    gab <= \$101 ;
+  always @(posedge clk)
+    access_lanes_ok <= \$102 ;
+  always @(posedge clk)
+    access_gap <= \$103 ;
+  always @(posedge clk)
+    access_low_data <= \$104 ;
+  always @(posedge clk)
+    access_low_fault <= \$105 ;
+  always @(posedge clk)
+    resp__payload <= \$106 ;
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     access_signed = 1'h0;
-    if (\$8 ) begin
+    if (\$16 ) begin
       access_signed = 1'h1;
     end
-    if (\$11 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$14 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$17 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$20 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$23 ) begin
+    if (\$21 ) begin
       access_signed = 1'h1;
     end
     if (\$26 ) begin
       access_signed = 1'h1;
     end
-    if (\$29 ) begin
+    if (\$31 ) begin
       access_signed = 1'h1;
     end
-    if (\$32 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$35 ) begin
-      access_signed = 1'h1;
-    end
-    if (\$38 ) begin
+    if (\$36 ) begin
       access_signed = 1'h1;
     end
     if (\$41 ) begin
       access_signed = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$49  = resp__valid;
-    if (\$42 ) begin
-      \$49  = 1'h0;
-    end
     if (\$46 ) begin
-      \$49  = 1'h1;
+      access_signed = 1'h1;
     end
-    if (rst) begin
-      \$49  = 1'h0;
+    if (\$51 ) begin
+      access_signed = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$50  = access;
-    if (\$43 ) begin
-      \$50  = 1'h1;
+    if (\$56 ) begin
+      access_signed = 1'h1;
     end
-    if (\$46 ) begin
-      \$50  = 1'h0;
+    if (\$61 ) begin
+      access_signed = 1'h1;
     end
-    if (rst) begin
-      \$50  = 1'h0;
+    if (\$66 ) begin
+      access_signed = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$51  = gab;
-    if (\$43 ) begin
-      \$51  = req__payload[8:0];
-    end
-    if (rst) begin
-      \$51  = 9'h000;
+    if (\$71 ) begin
+      access_signed = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$52  = access_write;
-    if (\$43 ) begin
-      \$52  = req__payload[9];
+    \$94  = resp__valid;
+    if (\$72 ) begin
+      \$94  = 1'h0;
+    end
+    if (\$88 ) begin
+      (* full_case = 1 *)
+      if (access_low) begin
+      end else begin
+        \$94  = 1'h1;
+      end
     end
     if (rst) begin
-      \$52  = 1'h0;
+      \$94  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$53  = gdb_w;
-    if (\$43 ) begin
-      \$53  = req__payload[25:10];
+    \$95  = access;
+    if (\$73 ) begin
+      \$95  = 1'h1;
+    end
+    if (access_gap) begin
+      \$95  = 1'h1;
+    end
+    if (\$88 ) begin
+      \$95  = 1'h0;
     end
     if (rst) begin
-      \$53  = 16'h0000;
+      \$95  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$54  = access_lanes_ok;
-    if (\$43 ) begin
-      \$54  = \$44 ;
+    \$96  = access_write;
+    if (\$73 ) begin
+      \$96  = req__payload[10];
     end
     if (rst) begin
-      \$54  = 1'h0;
+      \$96  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
-    \$55  = resp__payload;
-    if (\$46 ) begin
-      \$55 [33] = access_write;
-      \$55 [32] = fault;
-      \$55 [31:0] = { \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48  };
+    \$97  = access_data;
+    if (\$73 ) begin
+      \$97  = req__payload[42:11];
     end
     if (rst) begin
-      \$55  = 34'h000000000;
+      \$97  = 32'd0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$98  = access_wide;
+    if (\$73 ) begin
+      \$98  = \$74 ;
+    end
+    if (rst) begin
+      \$98  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$99  = access_low;
+    if (\$73 ) begin
+      \$99  = \$75 ;
+    end
+    if (\$88 ) begin
+      if (access_low) begin
+        \$99  = 1'h0;
+      end
+    end
+    if (rst) begin
+      \$99  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$100  = access_beyond;
+    if (\$73 ) begin
+      \$100  = \$76 ;
+    end
+    if (rst) begin
+      \$100  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$101  = gab;
+    if (\$73 ) begin
+      \$101  = \$81 [9:0];
+    end
+    if (access_gap) begin
+      \$101  = \$86 [9:0];
+    end
+    if (rst) begin
+      \$101  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$102  = access_lanes_ok;
+    if (\$73 ) begin
+      \$102  = \$85 ;
+    end
+    if (rst) begin
+      \$102  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$103  = access_gap;
+    if (access_gap) begin
+      \$103  = 1'h0;
+    end
+    if (\$88 ) begin
+      if (access_low) begin
+        \$103  = 1'h1;
+      end
+    end
+    if (rst) begin
+      \$103  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$104  = access_low_data;
+    if (\$88 ) begin
+      if (access_low) begin
+        \$104  = gdb_r;
+      end
+    end
+    if (rst) begin
+      \$104  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$105  = access_low_fault;
+    if (\$88 ) begin
+      if (access_low) begin
+        \$105  = fault;
+      end
+    end
+    if (rst) begin
+      \$105  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$106  = resp__payload;
+    if (\$88 ) begin
+      (* full_case = 1 *)
+      if (access_low) begin
+      end else begin
+        \$106 [33] = access_write;
+        \$106 [32] = \$90 ;
+        \$106 [31:0] = \$93 [31:0];
+      end
+    end
+    if (rst) begin
+      \$106  = 34'h000000000;
     end
   end
   assign resp__ready = 1'h1;
   assign access_addr = gab;
-  assign access_data = gdb_w;
   assign cs = access;
-  assign \req__payload.addr  = req__payload[8:0];
-  assign \req__payload.write  = req__payload[9];
-  assign \req__payload.data  = req__payload[41:10];
-  assign \req__payload.sel  = req__payload[45:42];
+  assign \req__payload.addr  = req__payload[9:0];
+  assign \req__payload.write  = req__payload[10];
+  assign \req__payload.data  = req__payload[42:11];
+  assign \req__payload.sel  = req__payload[46:43];
   assign \resp__payload.data  = resp__payload[31:0];
   assign \resp__payload.error  = resp__payload[32];
   assign \resp__payload.write  = resp__payload[33];
-  assign \$3  = 1'h1;
-  assign req__ready = \$1 ;
-  assign \$42  = resp__valid;
+  assign \$5  = 1'h1;
+  assign req__ready = \$3 ;
+  assign \$72  = resp__valid;
+  assign \$79  = { \$78 , 1'h0 };
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse, fault, bus__cs, bus__gab, bus__gdb_w, clk);
+module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__gdb_w, bus__rd, bus__wr, bus__refuse, fault, bus__cs, bus__gab, clk);
   input rst;
   wire rst;
   output hold;
@@ -444,6 +645,8 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   wire [15:0] gdb_r;
   output irq;
   wire irq;
+  input [15:0] bus__gdb_w;
+  wire [15:0] bus__gdb_w;
   input bus__rd;
   wire bus__rd;
   input bus__wr;
@@ -454,10 +657,8 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   wire fault;
   input bus__cs;
   wire bus__cs;
-  input [8:0] bus__gab;
-  wire [8:0] bus__gab;
-  input [15:0] bus__gdb_w;
-  wire [15:0] bus__gdb_w;
+  input [9:0] bus__gab;
+  wire [9:0] bus__gab;
   input clk;
   wire clk;
   wire signed [15:0] a_in;
@@ -503,14 +704,14 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   wire signed [15:0] cordic__z_out;
   wire cs;
   wire done;
-  wire \done$220 ;
+  wire \done$224 ;
   wire err;
-  wire \err$219 ;
-  wire \err$221 ;
+  wire \err$223 ;
+  wire \err$225 ;
   wire \err$35 ;
-  wire [8:0] gab;
+  wire [9:0] gab;
   wire [15:0] gdb_w;
-  wire \irq$223 ;
+  wire \irq$227 ;
   wire [1:0] irq__clear;
   wire [1:0] irq__enable;
   wire [1:0] irq__pending;
@@ -578,88 +779,92 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   wire signed [15:0] \local__file__9$65 ;
   wire local__latch;
   wire \local__latch$109 ;
+  wire local__refused;
+  wire \local__refused$111 ;
+  wire [4:0] local__refused_input;
+  wire [4:0] \local__refused_input$113 ;
   wire signed [15:0] local__results__r_out__data;
-  wire signed [15:0] \local__results__r_out__data$111 ;
+  wire signed [15:0] \local__results__r_out__data$115 ;
   wire [4:0] local__results__r_out__file_addr;
-  wire [4:0] \local__results__r_out__file_addr$113 ;
+  wire [4:0] \local__results__r_out__file_addr$117 ;
   wire local__results__r_out__file_en;
-  wire \local__results__r_out__file_en$115 ;
+  wire \local__results__r_out__file_en$119 ;
   wire [7:0] local__results__r_out__trace_addr;
-  wire [7:0] \local__results__r_out__trace_addr$117 ;
+  wire [7:0] \local__results__r_out__trace_addr$121 ;
   wire local__results__r_out__trace_en;
-  wire \local__results__r_out__trace_en$119 ;
+  wire \local__results__r_out__trace_en$123 ;
   wire signed [15:0] local__results__x_out__data;
-  wire signed [15:0] \local__results__x_out__data$121 ;
+  wire signed [15:0] \local__results__x_out__data$125 ;
   wire [4:0] local__results__x_out__file_addr;
-  wire [4:0] \local__results__x_out__file_addr$123 ;
+  wire [4:0] \local__results__x_out__file_addr$127 ;
   wire local__results__x_out__file_en;
-  wire \local__results__x_out__file_en$125 ;
+  wire \local__results__x_out__file_en$129 ;
   wire [7:0] local__results__x_out__trace_addr;
-  wire [7:0] \local__results__x_out__trace_addr$127 ;
+  wire [7:0] \local__results__x_out__trace_addr$131 ;
   wire local__results__x_out__trace_en;
-  wire \local__results__x_out__trace_en$129 ;
+  wire \local__results__x_out__trace_en$133 ;
   wire signed [15:0] local__results__y_out__data;
-  wire signed [15:0] \local__results__y_out__data$131 ;
+  wire signed [15:0] \local__results__y_out__data$135 ;
   wire [4:0] local__results__y_out__file_addr;
-  wire [4:0] \local__results__y_out__file_addr$133 ;
+  wire [4:0] \local__results__y_out__file_addr$137 ;
   wire local__results__y_out__file_en;
-  wire \local__results__y_out__file_en$135 ;
+  wire \local__results__y_out__file_en$139 ;
   wire [7:0] local__results__y_out__trace_addr;
-  wire [7:0] \local__results__y_out__trace_addr$137 ;
+  wire [7:0] \local__results__y_out__trace_addr$141 ;
   wire local__results__y_out__trace_en;
-  wire \local__results__y_out__trace_en$139 ;
+  wire \local__results__y_out__trace_en$143 ;
   wire signed [15:0] local__results__z_out__data;
-  wire signed [15:0] \local__results__z_out__data$141 ;
+  wire signed [15:0] \local__results__z_out__data$145 ;
   wire [4:0] local__results__z_out__file_addr;
-  wire [4:0] \local__results__z_out__file_addr$143 ;
+  wire [4:0] \local__results__z_out__file_addr$147 ;
   wire local__results__z_out__file_en;
-  wire \local__results__z_out__file_en$145 ;
+  wire \local__results__z_out__file_en$149 ;
   wire [7:0] local__results__z_out__trace_addr;
-  wire [7:0] \local__results__z_out__trace_addr$147 ;
+  wire [7:0] \local__results__z_out__trace_addr$151 ;
   wire local__results__z_out__trace_en;
-  wire \local__results__z_out__trace_en$149 ;
+  wire \local__results__z_out__trace_en$153 ;
   wire local__start;
-  wire \local__start$151 ;
+  wire \local__start$155 ;
   wire local__status__busy;
-  wire \local__status__busy$153 ;
+  wire \local__status__busy$157 ;
   wire [15:0] local__status__cycles;
-  wire [15:0] \local__status__cycles$155 ;
+  wire [15:0] \local__status__cycles$159 ;
   wire local__status__done;
-  wire \local__status__done$157 ;
+  wire \local__status__done$161 ;
   wire local__status__err;
-  wire \local__status__err$159 ;
+  wire \local__status__err$163 ;
   wire [15:0] local__status__err_code;
-  wire [15:0] \local__status__err_code$161 ;
+  wire [15:0] \local__status__err_code$165 ;
   wire local__status__invalid;
-  wire \local__status__invalid$163 ;
+  wire \local__status__invalid$167 ;
   wire signed [15:0] local__status__joints__0;
-  wire signed [15:0] \local__status__joints__0$165 ;
+  wire signed [15:0] \local__status__joints__0$169 ;
   wire signed [15:0] local__status__joints__1;
-  wire signed [15:0] \local__status__joints__1$167 ;
+  wire signed [15:0] \local__status__joints__1$171 ;
   wire signed [15:0] local__status__joints__2;
-  wire signed [15:0] \local__status__joints__2$169 ;
+  wire signed [15:0] \local__status__joints__2$173 ;
   wire signed [15:0] local__status__joints__3;
-  wire signed [15:0] \local__status__joints__3$171 ;
+  wire signed [15:0] \local__status__joints__3$175 ;
   wire signed [15:0] local__status__joints__4;
-  wire signed [15:0] \local__status__joints__4$173 ;
+  wire signed [15:0] \local__status__joints__4$177 ;
   wire signed [15:0] local__status__joints__5;
-  wire signed [15:0] \local__status__joints__5$175 ;
+  wire signed [15:0] \local__status__joints__5$179 ;
   wire local__status__out_of_limits;
-  wire \local__status__out_of_limits$177 ;
+  wire \local__status__out_of_limits$181 ;
   wire local__status__shoulder_singular;
-  wire \local__status__shoulder_singular$179 ;
+  wire \local__status__shoulder_singular$183 ;
   wire [2:0] local__status__sol_chosen;
-  wire [2:0] \local__status__sol_chosen$181 ;
+  wire [2:0] \local__status__sol_chosen$185 ;
   wire [7:0] local__status__sol_limits;
-  wire [7:0] \local__status__sol_limits$183 ;
+  wire [7:0] \local__status__sol_limits$187 ;
   wire [7:0] local__status__sol_singular;
-  wire [7:0] \local__status__sol_singular$185 ;
+  wire [7:0] \local__status__sol_singular$189 ;
   wire [7:0] local__status__sol_valid;
-  wire [7:0] \local__status__sol_valid$187 ;
+  wire [7:0] \local__status__sol_valid$191 ;
   wire local__status__unreachable;
-  wire \local__status__unreachable$189 ;
+  wire \local__status__unreachable$193 ;
   wire local__status__wrist_singular;
-  wire \local__status__wrist_singular$191 ;
+  wire \local__status__wrist_singular$195 ;
   wire mode;
   wire nd;
   wire \nd$36 ;
@@ -686,7 +891,7 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   wire sclr;
   wire \sclr$44 ;
   wire start;
-  wire \start$217 ;
+  wire \start$221 ;
   wire wr;
   wire signed [15:0] x_in;
   wire signed [15:0] x_out;
@@ -760,6 +965,8 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
     .local__file__8(local__file__8),
     .local__file__9(local__file__9),
     .local__latch(local__latch),
+    .local__refused(local__refused),
+    .local__refused_input(local__refused_input),
     .local__results__r_out__file_addr(local__results__r_out__file_addr),
     .local__results__r_out__file_en(local__results__r_out__file_en),
     .local__results__r_out__trace_addr(local__results__r_out__trace_addr),
@@ -832,11 +1039,13 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
     .bus__gab(bus__gab),
     .bus__gdb_r(gdb_r),
     .bus__gdb_w(bus__gdb_w),
+    .bus__hold(hold),
     .bus__rd(bus__rd),
     .bus__refuse(bus__refuse),
     .bus__wr(bus__wr),
-    .bus_first(hold),
     .clk(clk),
+    .fw_first(local__refused_input),
+    .fw_refused_any(local__refused),
     .irq__clear(regs__clear),
     .irq__enable(regs__enable),
     .irq__pending(irq__pending),
@@ -907,13 +1116,13 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
     .local__status__wrist_singular(local__status__wrist_singular),
     .rst(rst),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$119 (local__results__y_out__trace_addr),
-    .\wp__addr$124 (local__results__z_out__trace_addr),
-    .\wp__addr$129 (local__results__r_out__trace_addr),
+    .\wp__addr$169 (local__results__y_out__trace_addr),
+    .\wp__addr$174 (local__results__z_out__trace_addr),
+    .\wp__addr$179 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$121 (local__results__y_out__trace_en),
-    .\wp__en$126 (local__results__z_out__trace_en),
-    .\wp__en$131 (local__results__r_out__trace_en)
+    .\wp__en$171 (local__results__y_out__trace_en),
+    .\wp__en$176 (local__results__z_out__trace_en),
+    .\wp__en$181 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -973,51 +1182,53 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   assign \local__file__29$105  = local__file__29;
   assign \local__file__30$107  = local__file__30;
   assign \local__latch$109  = local__latch;
+  assign \local__refused$111  = local__refused;
+  assign \local__refused_input$113  = local__refused_input;
   assign local__results__r_out__data = arith__r_out;
-  assign \local__results__r_out__data$111  = arith__r_out;
-  assign \local__results__r_out__file_addr$113  = local__results__r_out__file_addr;
-  assign \local__results__r_out__file_en$115  = local__results__r_out__file_en;
-  assign \local__results__r_out__trace_addr$117  = local__results__r_out__trace_addr;
-  assign \local__results__r_out__trace_en$119  = local__results__r_out__trace_en;
+  assign \local__results__r_out__data$115  = arith__r_out;
+  assign \local__results__r_out__file_addr$117  = local__results__r_out__file_addr;
+  assign \local__results__r_out__file_en$119  = local__results__r_out__file_en;
+  assign \local__results__r_out__trace_addr$121  = local__results__r_out__trace_addr;
+  assign \local__results__r_out__trace_en$123  = local__results__r_out__trace_en;
   assign local__results__x_out__data = cordic__x_out;
-  assign \local__results__x_out__data$121  = cordic__x_out;
-  assign \local__results__x_out__file_addr$123  = local__results__x_out__file_addr;
-  assign \local__results__x_out__file_en$125  = local__results__x_out__file_en;
-  assign \local__results__x_out__trace_addr$127  = local__results__x_out__trace_addr;
-  assign \local__results__x_out__trace_en$129  = local__results__x_out__trace_en;
+  assign \local__results__x_out__data$125  = cordic__x_out;
+  assign \local__results__x_out__file_addr$127  = local__results__x_out__file_addr;
+  assign \local__results__x_out__file_en$129  = local__results__x_out__file_en;
+  assign \local__results__x_out__trace_addr$131  = local__results__x_out__trace_addr;
+  assign \local__results__x_out__trace_en$133  = local__results__x_out__trace_en;
   assign local__results__y_out__data = cordic__y_out;
-  assign \local__results__y_out__data$131  = cordic__y_out;
-  assign \local__results__y_out__file_addr$133  = local__results__y_out__file_addr;
-  assign \local__results__y_out__file_en$135  = local__results__y_out__file_en;
-  assign \local__results__y_out__trace_addr$137  = local__results__y_out__trace_addr;
-  assign \local__results__y_out__trace_en$139  = local__results__y_out__trace_en;
+  assign \local__results__y_out__data$135  = cordic__y_out;
+  assign \local__results__y_out__file_addr$137  = local__results__y_out__file_addr;
+  assign \local__results__y_out__file_en$139  = local__results__y_out__file_en;
+  assign \local__results__y_out__trace_addr$141  = local__results__y_out__trace_addr;
+  assign \local__results__y_out__trace_en$143  = local__results__y_out__trace_en;
   assign local__results__z_out__data = cordic__z_out;
-  assign \local__results__z_out__data$141  = cordic__z_out;
-  assign \local__results__z_out__file_addr$143  = local__results__z_out__file_addr;
-  assign \local__results__z_out__file_en$145  = local__results__z_out__file_en;
-  assign \local__results__z_out__trace_addr$147  = local__results__z_out__trace_addr;
-  assign \local__results__z_out__trace_en$149  = local__results__z_out__trace_en;
-  assign \local__start$151  = local__start;
-  assign \local__status__busy$153  = local__status__busy;
-  assign \local__status__cycles$155  = local__status__cycles;
-  assign \local__status__done$157  = local__status__done;
-  assign \local__status__err$159  = local__status__err;
-  assign \local__status__err_code$161  = local__status__err_code;
-  assign \local__status__invalid$163  = local__status__invalid;
-  assign \local__status__joints__0$165  = local__status__joints__0;
-  assign \local__status__joints__1$167  = local__status__joints__1;
-  assign \local__status__joints__2$169  = local__status__joints__2;
-  assign \local__status__joints__3$171  = local__status__joints__3;
-  assign \local__status__joints__4$173  = local__status__joints__4;
-  assign \local__status__joints__5$175  = local__status__joints__5;
-  assign \local__status__out_of_limits$177  = local__status__out_of_limits;
-  assign \local__status__shoulder_singular$179  = local__status__shoulder_singular;
-  assign \local__status__sol_chosen$181  = local__status__sol_chosen;
-  assign \local__status__sol_limits$183  = local__status__sol_limits;
-  assign \local__status__sol_singular$185  = local__status__sol_singular;
-  assign \local__status__sol_valid$187  = local__status__sol_valid;
-  assign \local__status__unreachable$189  = local__status__unreachable;
-  assign \local__status__wrist_singular$191  = local__status__wrist_singular;
+  assign \local__results__z_out__data$145  = cordic__z_out;
+  assign \local__results__z_out__file_addr$147  = local__results__z_out__file_addr;
+  assign \local__results__z_out__file_en$149  = local__results__z_out__file_en;
+  assign \local__results__z_out__trace_addr$151  = local__results__z_out__trace_addr;
+  assign \local__results__z_out__trace_en$153  = local__results__z_out__trace_en;
+  assign \local__start$155  = local__start;
+  assign \local__status__busy$157  = local__status__busy;
+  assign \local__status__cycles$159  = local__status__cycles;
+  assign \local__status__done$161  = local__status__done;
+  assign \local__status__err$163  = local__status__err;
+  assign \local__status__err_code$165  = local__status__err_code;
+  assign \local__status__invalid$167  = local__status__invalid;
+  assign \local__status__joints__0$169  = local__status__joints__0;
+  assign \local__status__joints__1$171  = local__status__joints__1;
+  assign \local__status__joints__2$173  = local__status__joints__2;
+  assign \local__status__joints__3$175  = local__status__joints__3;
+  assign \local__status__joints__4$177  = local__status__joints__4;
+  assign \local__status__joints__5$179  = local__status__joints__5;
+  assign \local__status__out_of_limits$181  = local__status__out_of_limits;
+  assign \local__status__shoulder_singular$183  = local__status__shoulder_singular;
+  assign \local__status__sol_chosen$185  = local__status__sol_chosen;
+  assign \local__status__sol_limits$187  = local__status__sol_limits;
+  assign \local__status__sol_singular$189  = local__status__sol_singular;
+  assign \local__status__sol_valid$191  = local__status__sol_valid;
+  assign \local__status__unreachable$193  = local__status__unreachable;
+  assign \local__status__wrist_singular$195  = local__status__wrist_singular;
   assign irq__clear = regs__clear;
   assign irq__enable = regs__enable;
   assign regs__pending = irq__pending;
@@ -1031,12 +1242,12 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__rd, bus__wr, bus__refuse
   assign refuse = bus__refuse;
   assign wr = bus__wr;
   assign start = 1'h0;
-  assign \start$217  = 1'h0;
+  assign \start$221  = 1'h0;
   assign done = local__status__done;
-  assign \err$219  = local__status__err;
-  assign \done$220  = local__status__done;
-  assign \err$221  = local__status__err;
-  assign \irq$223  = irq;
+  assign \err$223  = local__status__err;
+  assign \done$224  = local__status__done;
+  assign \err$225  = local__status__err;
+  assign \irq$227  = irq;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -1720,11 +1931,11 @@ module \ikcordic_wb.coproc.arith (rst, nd, r_out, err, rdy, op, a_in, b_in, c_in
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data, cordic__z_out
-, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__busy, local__status__done, local__status__err, local__status__err_code
-, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3
-, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24
-, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, clk);
+module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__refused, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data
+, cordic__z_out, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__done, local__status__err, local__status__err_code
+, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__busy, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2
+, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23
+, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, local__refused_input, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$15  = 0;
   input rst;
   wire rst;
@@ -1756,6 +1967,8 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [7:0] local__results__r_out__trace_addr;
   output local__results__r_out__trace_en;
   wire local__results__r_out__trace_en;
+  input local__refused;
+  wire local__refused;
   input local__start;
   wire local__start;
   input cordic__rdy;
@@ -1812,8 +2025,6 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   reg signed [15:0] arith__c_in = 16'h0000;
   output flush;
   reg flush = 1'h0;
-  output local__status__busy;
-  reg local__status__busy = 1'h0;
   output local__status__done;
   reg local__status__done = 1'h0;
   output local__status__err;
@@ -1832,6 +2043,8 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   reg local__status__invalid = 1'h0;
   output local__status__out_of_limits;
   reg local__status__out_of_limits = 1'h0;
+  output local__status__busy;
+  reg local__status__busy = 1'h0;
   output signed [15:0] local__status__joints__0;
   reg signed [15:0] local__status__joints__0 = 16'h0000;
   output signed [15:0] local__status__joints__1;
@@ -1916,6 +2129,8 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire signed [15:0] local__file__29;
   input signed [15:0] local__file__30;
   wire signed [15:0] local__file__30;
+  input [4:0] local__refused_input;
+  wire [4:0] local__refused_input;
   input clk;
   wire clk;
   wire [15:0] \$1 ;
@@ -1931,9 +2146,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [15:0] \$108 ;
   wire [8:0] \$109 ;
   wire [15:0] \$11 ;
-  wire [8:0] \$110 ;
-  wire [16:0] \$111 ;
-  wire \$112 ;
+  wire [6:0] \$110 ;
+  wire [8:0] \$111 ;
+  wire [16:0] \$112 ;
   wire \$113 ;
   wire \$114 ;
   wire \$115 ;
@@ -1948,26 +2163,26 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire \$123 ;
   wire \$124 ;
   wire \$125 ;
-  wire [1:0] \$126 ;
-  wire \$127 ;
+  wire \$126 ;
+  wire [1:0] \$127 ;
   wire \$128 ;
   wire \$129 ;
   wire [15:0] \$13 ;
   wire \$130 ;
-  wire [1:0] \$131 ;
-  wire \$132 ;
+  wire \$131 ;
+  wire [1:0] \$132 ;
   wire \$133 ;
   wire \$134 ;
   wire \$135 ;
-  wire [7:0] \$136 ;
-  wire [9:0] \$137 ;
+  wire \$136 ;
+  wire [7:0] \$137 ;
   wire [9:0] \$138 ;
-  wire [16:0] \$139 ;
+  wire [9:0] \$139 ;
   wire [15:0] \$14 ;
   wire [16:0] \$140 ;
   wire [16:0] \$141 ;
-  wire \$142 ;
-  wire [15:0] \$143 ;
+  wire [16:0] \$142 ;
+  wire \$143 ;
   wire [15:0] \$144 ;
   wire [15:0] \$145 ;
   wire [15:0] \$146 ;
@@ -2013,43 +2228,43 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [15:0] \$182 ;
   wire [15:0] \$183 ;
   wire [15:0] \$184 ;
-  wire \$185 ;
-  wire [7:0] \$186 ;
-  wire [8:0] \$187 ;
-  wire [1:0] \$188 ;
-  wire [8:0] \$189 ;
+  wire [15:0] \$185 ;
+  wire \$186 ;
+  wire [7:0] \$187 ;
+  wire [8:0] \$188 ;
+  wire [1:0] \$189 ;
   wire [15:0] \$19 ;
-  wire [1:0] \$190 ;
-  wire [2:0] \$191 ;
-  wire [8:0] \$192 ;
-  wire [1:0] \$193 ;
-  wire [2:0] \$194 ;
-  wire [3:0] \$195 ;
-  wire [8:0] \$196 ;
-  wire [1:0] \$197 ;
-  wire [2:0] \$198 ;
-  wire [3:0] \$199 ;
+  wire [8:0] \$190 ;
+  wire [1:0] \$191 ;
+  wire [2:0] \$192 ;
+  wire [8:0] \$193 ;
+  wire [1:0] \$194 ;
+  wire [2:0] \$195 ;
+  wire [3:0] \$196 ;
+  wire [8:0] \$197 ;
+  wire [1:0] \$198 ;
+  wire [2:0] \$199 ;
   wire [15:0] \$2 ;
   wire [15:0] \$20 ;
-  wire [4:0] \$200 ;
-  wire [8:0] \$201 ;
-  wire [9:0] \$202 ;
-  wire \$203 ;
+  wire [3:0] \$200 ;
+  wire [4:0] \$201 ;
+  wire [8:0] \$202 ;
+  wire [9:0] \$203 ;
   wire \$204 ;
   wire \$205 ;
   wire \$206 ;
   wire \$207 ;
-  reg [91:0] \$208 ;
+  wire \$208 ;
   reg [91:0] \$209 ;
   wire [15:0] \$21 ;
-  reg [15:0] \$210 ;
+  reg [91:0] \$210 ;
   reg [15:0] \$211 ;
   reg [15:0] \$212 ;
   reg [15:0] \$213 ;
   reg [15:0] \$214 ;
   reg [15:0] \$215 ;
-  reg [7:0] \$216 ;
-  reg \$217 ;
+  reg [15:0] \$216 ;
+  reg [7:0] \$217 ;
   reg \$218 ;
   reg \$219 ;
   wire [15:0] \$22 ;
@@ -2062,19 +2277,20 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   reg \$226 ;
   reg \$227 ;
   reg \$228 ;
-  reg [2:0] \$229 ;
+  reg \$229 ;
   wire [15:0] \$23 ;
-  reg [15:0] \$230 ;
+  reg [2:0] \$230 ;
   reg [15:0] \$231 ;
   reg [15:0] \$232 ;
   reg [15:0] \$233 ;
   reg [15:0] \$234 ;
   reg [15:0] \$235 ;
-  reg [2:0] \$236 ;
-  reg [7:0] \$237 ;
+  reg [15:0] \$236 ;
+  reg [2:0] \$237 ;
   reg [7:0] \$238 ;
   reg [7:0] \$239 ;
   wire [15:0] \$24 ;
+  reg [7:0] \$240 ;
   wire [15:0] \$25 ;
   wire [15:0] \$26 ;
   wire [15:0] \$27 ;
@@ -2207,10 +2423,10 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   reg run;
-  wire \run$116 ;
+  wire \run$118 ;
   wire starting;
   reg [7:0] step = 8'h00;
-  reg \step$119 ;
+  reg \step$121 ;
   wire [2:0] trace_off_next;
   wire [1:0] trace_off_r_out;
   wire [-1:0] trace_off_x_out;
@@ -2346,122 +2562,121 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   assign \$106  = word[31] ? \$104  : \$105 ;
   assign \$107  = word[32] ? \$103  : \$106 ;
   assign \$108  = word[33] ? \$100  : \$107 ;
-  assign \$109  = trace_row + \$200 [2:0];
-  assign \$110  = step + 1'h1;
-  assign \$111  = local__status__cycles + 1'h1;
-  assign \$112  = word[34] != cordic__rdy;
-  assign \$113  = word[45] != arith__rdy;
-  assign \$114  = \$112  | \$113 ;
-  assign \$115  = word[34] & cordic__err;
-  assign \$116  = word[36:35] != 2'h2;
-  assign \$117  = \$115  & \$116 ;
-  assign \$118  = word[45] & arith__err;
-  assign \$119  = word[47:46] != 2'h2;
-  assign \$120  = \$118  & \$119 ;
-  assign \$121  = \$117  | \$120 ;
-  assign \$122  = step == 8'hcd;
-  assign \$123  = word[34] & cordic__err;
-  assign \$124  = word[36:35] != 2'h2;
-  assign \$125  = \$123  & \$124 ;
-  assign \$126  = \$125  ? word[36:35] : word[47:46];
-  assign \$127  = \$126  == 1'h1;
-  assign \$128  = word[34] & cordic__err;
-  assign \$129  = word[36:35] != 2'h2;
-  assign \$130  = \$128  & \$129 ;
-  assign \$131  = \$130  ? word[36:35] : word[47:46];
-  assign \$132  = \$131  == 1'h1;
-  assign \$133  = word[34] & cordic__err;
-  assign \$134  = word[36:35] != 2'h2;
-  assign \$135  = \$133  & \$134 ;
-  assign \$136  = \$135  ? word[44:37] : word[55:48];
-  assign \$137  = 9'h100 + \$136 ;
-  assign \$138  = \$132  ? 10'h001 : \$137 ;
-  assign \$139  = local__status__cycles + 1'h1;
+  assign \$109  = trace_row + \$201 [2:0];
+  assign \$110  = 6'h20 + local__refused_input;
+  assign \$111  = step + 1'h1;
+  assign \$112  = local__status__cycles + 1'h1;
+  assign \$113  = word[34] != cordic__rdy;
+  assign \$114  = word[45] != arith__rdy;
+  assign \$115  = \$113  | \$114 ;
+  assign \$116  = word[34] & cordic__err;
+  assign \$117  = word[36:35] != 2'h2;
+  assign \$118  = \$116  & \$117 ;
+  assign \$119  = word[45] & arith__err;
+  assign \$120  = word[47:46] != 2'h2;
+  assign \$121  = \$119  & \$120 ;
+  assign \$122  = \$118  | \$121 ;
+  assign \$123  = step == 8'hcd;
+  assign \$124  = word[34] & cordic__err;
+  assign \$125  = word[36:35] != 2'h2;
+  assign \$126  = \$124  & \$125 ;
+  assign \$127  = \$126  ? word[36:35] : word[47:46];
+  assign \$128  = \$127  == 1'h1;
+  assign \$129  = word[34] & cordic__err;
+  assign \$130  = word[36:35] != 2'h2;
+  assign \$131  = \$129  & \$130 ;
+  assign \$132  = \$131  ? word[36:35] : word[47:46];
+  assign \$133  = \$132  == 1'h1;
+  assign \$134  = word[34] & cordic__err;
+  assign \$135  = word[36:35] != 2'h2;
+  assign \$136  = \$134  & \$135 ;
+  assign \$137  = \$136  ? word[44:37] : word[55:48];
+  assign \$138  = 9'h100 + \$137 ;
+  assign \$139  = \$133  ? 10'h001 : \$138 ;
   assign \$140  = local__status__cycles + 1'h1;
   assign \$141  = local__status__cycles + 1'h1;
-  assign \$142  = ~ any;
-  assign \$149  = index[2] ? \$145  : \$148 ;
-  assign \$152  = index[1] ? \$150  : \$151 ;
-  assign \$155  = index[1] ? \$153  : \$154 ;
-  assign \$156  = index[2] ? \$152  : \$155 ;
-  assign \$159  = index[1] ? \$157  : \$158 ;
-  assign \$162  = index[1] ? \$160  : \$161 ;
-  assign \$163  = index[2] ? \$159  : \$162 ;
-  assign \$164  = index[0] ? local__file__13 : local__file__15;
-  assign \$165  = index[0] ? local__file__2 : local__file__17;
-  assign \$166  = index[1] ? \$164  : \$165 ;
-  assign \$167  = index[0] ? local__file__17 : local__file__2;
-  assign \$168  = index[0] ? local__file__15 : local__file__13;
-  assign \$169  = index[1] ? \$167  : \$168 ;
-  assign \$170  = index[2] ? \$166  : \$169 ;
-  assign \$171  = index[0] ? local__file__30 : local__file__26;
-  assign \$172  = index[0] ? local__file__7 : local__file__29;
-  assign \$173  = index[1] ? \$171  : \$172 ;
-  assign \$174  = index[0] ? local__file__7 : local__file__29;
-  assign \$175  = index[0] ? local__file__30 : local__file__26;
-  assign \$176  = index[1] ? \$174  : \$175 ;
-  assign \$177  = index[2] ? \$173  : \$176 ;
-  assign \$178  = index[0] ? local__file__16 : local__file__11;
-  assign \$179  = index[0] ? local__file__28 : local__file__27;
-  assign \$180  = index[1] ? \$178  : \$179 ;
-  assign \$181  = index[0] ? local__file__25 : local__file__24;
-  assign \$182  = index[0] ? local__file__23 : local__file__14;
-  assign \$183  = index[1] ? \$181  : \$182 ;
-  assign \$184  = index[2] ? \$180  : \$183 ;
-  assign \$185  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$142  = local__status__cycles + 1'h1;
+  assign \$143  = ~ any;
+  assign \$150  = index[2] ? \$146  : \$149 ;
+  assign \$153  = index[1] ? \$151  : \$152 ;
+  assign \$156  = index[1] ? \$154  : \$155 ;
+  assign \$157  = index[2] ? \$153  : \$156 ;
+  assign \$160  = index[1] ? \$158  : \$159 ;
+  assign \$163  = index[1] ? \$161  : \$162 ;
+  assign \$164  = index[2] ? \$160  : \$163 ;
+  assign \$165  = index[0] ? local__file__13 : local__file__15;
+  assign \$166  = index[0] ? local__file__2 : local__file__17;
+  assign \$167  = index[1] ? \$165  : \$166 ;
+  assign \$168  = index[0] ? local__file__17 : local__file__2;
+  assign \$169  = index[0] ? local__file__15 : local__file__13;
+  assign \$170  = index[1] ? \$168  : \$169 ;
+  assign \$171  = index[2] ? \$167  : \$170 ;
+  assign \$172  = index[0] ? local__file__30 : local__file__26;
+  assign \$173  = index[0] ? local__file__7 : local__file__29;
+  assign \$174  = index[1] ? \$172  : \$173 ;
+  assign \$175  = index[0] ? local__file__7 : local__file__29;
+  assign \$176  = index[0] ? local__file__30 : local__file__26;
+  assign \$177  = index[1] ? \$175  : \$176 ;
+  assign \$178  = index[2] ? \$174  : \$177 ;
+  assign \$179  = index[0] ? local__file__16 : local__file__11;
+  assign \$180  = index[0] ? local__file__28 : local__file__27;
+  assign \$181  = index[1] ? \$179  : \$180 ;
+  assign \$182  = index[0] ? local__file__25 : local__file__24;
+  assign \$183  = index[0] ? local__file__23 : local__file__14;
+  assign \$184  = index[1] ? \$182  : \$183 ;
+  assign \$185  = index[2] ? \$181  : \$184 ;
+  assign \$186  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
   assign cordic__nd = run & word[0];
   assign arith__nd = run & word[14];
   assign local__results__x_out__file_en = run & word[57];
   assign local__results__y_out__file_en = run & word[64];
   assign local__results__z_out__file_en = run & word[71];
   assign local__results__r_out__file_en = run & word[78];
-  assign \$187  = trace_row + 1'h0;
+  assign \$188  = trace_row + 1'h0;
   assign local__results__x_out__trace_en = run & word[56];
-  assign \$188  = 1'h0 + word[56];
-  assign \$189  = trace_row + \$188 [0];
+  assign \$189  = 1'h0 + word[56];
+  assign \$190  = trace_row + \$189 [0];
   assign local__results__y_out__trace_en = run & word[63];
-  assign \$190  = 1'h0 + word[56];
-  assign \$191  = \$190  + word[63];
-  assign \$192  = trace_row + \$191 [1:0];
+  assign \$191  = 1'h0 + word[56];
+  assign \$192  = \$191  + word[63];
+  assign \$193  = trace_row + \$192 [1:0];
   assign local__results__z_out__trace_en = run & word[70];
-  assign \$193  = 1'h0 + word[56];
-  assign \$194  = \$193  + word[63];
-  assign \$195  = \$194  + word[70];
-  assign \$196  = trace_row + \$195 [1:0];
+  assign \$194  = 1'h0 + word[56];
+  assign \$195  = \$194  + word[63];
+  assign \$196  = \$195  + word[70];
+  assign \$197  = trace_row + \$196 [1:0];
   assign local__results__r_out__trace_en = run & word[77];
-  assign \$197  = 1'h0 + word[56];
-  assign \$198  = \$197  + word[63];
-  assign \$199  = \$198  + word[70];
-  assign \$200  = \$199  + word[77];
-  assign \$201  = step + 1'h1;
-  assign \$202  = \$201  + 1'h1;
-  assign \$203  = ! fsm_state;
-  assign \$204  = fsm_state == 1'h1;
-  assign \$205  = fsm_state == 2'h2;
-  assign \$206  = fsm_state == 2'h3;
-  assign \$207  = fsm_state == 3'h4;
+  assign \$198  = 1'h0 + word[56];
+  assign \$199  = \$198  + word[63];
+  assign \$200  = \$199  + word[70];
+  assign \$201  = \$200  + word[77];
+  assign \$202  = step + 1'h1;
+  assign \$203  = \$202  + 1'h1;
+  assign \$204  = ! fsm_state;
+  assign \$205  = fsm_state == 1'h1;
+  assign \$206  = fsm_state == 2'h2;
+  assign \$207  = fsm_state == 2'h3;
+  assign \$208  = fsm_state == 3'h4;
   always @(posedge clk)
-    rom_word <= \$208 ;
+    rom_word <= \$209 ;
   always @(posedge clk)
-    word <= \$209 ;
+    word <= \$210 ;
   always @(posedge clk)
-    cordic__x_in <= \$210 ;
+    cordic__x_in <= \$211 ;
   always @(posedge clk)
-    cordic__y_in <= \$211 ;
+    cordic__y_in <= \$212 ;
   always @(posedge clk)
-    cordic__z_in <= \$212 ;
+    cordic__z_in <= \$213 ;
   always @(posedge clk)
-    arith__a_in <= \$213 ;
+    arith__a_in <= \$214 ;
   always @(posedge clk)
-    arith__b_in <= \$214 ;
+    arith__b_in <= \$215 ;
   always @(posedge clk)
-    arith__c_in <= \$215 ;
+    arith__c_in <= \$216 ;
   always @(posedge clk)
-    trace_row <= \$216 ;
+    trace_row <= \$217 ;
   always @(posedge clk)
-    flush <= \$217 ;
-  always @(posedge clk)
-    local__status__busy <= \$218 ;
+    flush <= \$218 ;
   always @(posedge clk)
     local__status__done <= \$219 ;
   always @(posedge clk)
@@ -2483,27 +2698,29 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   always @(posedge clk)
     local__status__out_of_limits <= \$228 ;
   always @(posedge clk)
-    fsm_state <= \$229 ;
+    local__status__busy <= \$229 ;
   always @(posedge clk)
-    local__status__joints__0 <= \$230 ;
+    fsm_state <= \$230 ;
   always @(posedge clk)
-    local__status__joints__1 <= \$231 ;
+    local__status__joints__0 <= \$231 ;
   always @(posedge clk)
-    local__status__joints__2 <= \$232 ;
+    local__status__joints__1 <= \$232 ;
   always @(posedge clk)
-    local__status__joints__3 <= \$233 ;
+    local__status__joints__2 <= \$233 ;
   always @(posedge clk)
-    local__status__joints__4 <= \$234 ;
+    local__status__joints__3 <= \$234 ;
   always @(posedge clk)
-    local__status__joints__5 <= \$235 ;
+    local__status__joints__4 <= \$235 ;
   always @(posedge clk)
-    local__status__sol_chosen <= \$236 ;
+    local__status__joints__5 <= \$236 ;
   always @(posedge clk)
-    local__status__sol_valid <= \$237 ;
+    local__status__sol_chosen <= \$237 ;
   always @(posedge clk)
-    local__status__sol_singular <= \$238 ;
+    local__status__sol_valid <= \$238 ;
   always @(posedge clk)
-    local__status__sol_limits <= \$239 ;
+    local__status__sol_singular <= \$239 ;
+  always @(posedge clk)
+    local__status__sol_limits <= \$240 ;
   \ikcordic_wb.coproc.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -2513,535 +2730,510 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
     .mask__0(word[91:84]),
     .rst(rst),
     .run(run),
-    .step(\step$119 )
+    .step(\step$121 )
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$208  = 92'h0000000000000000a0f2000;
+          \$209  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$208  = 92'h000000000000000508f6000;
+          \$209  = 92'h000000000000000508f6000;
       8'h02:
-          \$208  = 92'h0000000000000009a8f6000;
+          \$209  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$208  = 92'h000000000000003b4816000;
+          \$209  = 92'h000000000000003b4816000;
       8'h04:
-          \$208  = 92'h000000000000003b4e26000;
+          \$209  = 92'h000000000000003b4e26000;
       8'h05:
-          \$208  = 92'h0006000000a6003264ce000;
+          \$209  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$208  = 92'h000600000096003b482e01c;
+          \$209  = 92'h000600000096003b482e01c;
       8'h07:
-          \$208  = 92'h0002000000b6003a64e6041;
+          \$209  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$208  = 92'h000e00000002003b4236000;
+          \$209  = 92'h000e00000002003b4236000;
       8'h09:
-          \$208  = 92'h0016000000820035c476000;
+          \$209  = 92'h0016000000820035c476000;
       8'h0a:
-          \$208  = 92'h00020000010600280806000;
+          \$209  = 92'h00020000010600280806000;
       8'h0b:
-          \$208  = 92'h0006000000620035e87e000;
+          \$209  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$208  = 92'h001e000000c60039e876000;
+          \$209  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$208  = 92'h0096000000720014e676000;
+          \$209  = 92'h0096000000720014e676000;
       8'h0e:
-          \$208  = 92'h00020000061a0028c82e000;
+          \$209  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$208  = 92'h00020000011600286816000;
+          \$209  = 92'h00020000011600286816000;
       8'h10:
-          \$208  = 92'h00020000064a0028e836000;
+          \$209  = 92'h00020000064a0028e836000;
       8'h11:
-          \$208  = 92'h00020000067a0028e82e000;
+          \$209  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$208  = 92'h0026000006aa003b481e000;
+          \$209  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$208  = 92'h00020000062a00294e46000;
+          \$209  = 92'h00020000062a00294e46000;
       8'h14:
-          \$208  = 92'h009e00000126002ec8ce3a4;
+          \$209  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$208  = 92'h00020000065a0029684e043;
+          \$209  = 92'h00020000065a0029684e043;
       8'h16:
-          \$208  = 92'h00020000068a00296846000;
+          \$209  = 92'h00020000068a00296846000;
       8'h17:
-          \$208  = 92'h00a600000032003b4876000;
+          \$209  = 92'h00a600000032003b4876000;
       8'h18:
-          \$208  = 92'h00020000063a002b44ce000;
+          \$209  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$208  = 92'h002600000162000dea06000;
+          \$209  = 92'h002600000162000dea06000;
       8'h1a:
-          \$208  = 92'h00020000066a002b48ce000;
+          \$209  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$208  = 92'h002e0000069a0011ea46000;
+          \$209  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$208  = 92'h002e0000060200134826000;
+          \$209  = 92'h002e0000060200134826000;
       8'h1d:
-          \$208  = 92'h00020000070a003a6afe000;
+          \$209  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$208  = 92'h00ae000006ba003b4246000;
+          \$209  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$208  = 92'h00020000072a003a64fe000;
+          \$209  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$208  = 92'h0002000006ca00296226000;
+          \$209  = 92'h0002000006ca00296226000;
       8'h21:
-          \$208  = 92'h002f6c05f75a1b7b08d6000;
+          \$209  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$208  = 92'h00360000071a0019622e000;
+          \$209  = 92'h00360000071a0019622e000;
       8'h23:
-          \$208  = 92'h002e000005f20038a8fe000;
+          \$209  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$208  = 92'h00020000073a002a622e000;
+          \$209  = 92'h00020000073a002a622e000;
       8'h25:
-          \$208  = 92'h00ae000006da00274c86000;
+          \$209  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$208  = 92'h0036000000e200282a8e000;
+          \$209  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$208  = 92'h0002000006ea0028ec26000;
+          \$209  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$208  = 92'h002e0000076a00274886000;
+          \$209  = 92'h002e0000076a00274886000;
       8'h29:
-          \$208  = 92'h00020000074a0010aace000;
+          \$209  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$208  = 92'h00020000078a003a6cfe000;
+          \$209  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$208  = 92'h002e000000f2003b423d884;
+          \$209  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$208  = 92'h0002000006fa002b4ecc809;
+          \$209  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$208  = 92'h0002000007ba003a6afca8d;
+          \$209  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$208  = 92'h00060000077a003b4256001;
+          \$209  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$208  = 92'h00160001f79a26faced6320;
+          \$209  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$208  = 92'h003e00000042003ae636041;
+          \$209  = 92'h003e00000042003ae636041;
       8'h31:
-          \$208  = 92'h0006000007ea00084606000;
+          \$209  = 92'h0006000007ea00084606000;
       8'h32:
-          \$208  = 92'h0016000007ca003b4c5e000;
+          \$209  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$208  = 92'h004600000012003b4e66000;
+          \$209  = 92'h004600000012003b4e66000;
       8'h34:
-          \$208  = 92'h00ae0000017200386ece000;
+          \$209  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$208  = 92'h004e00000182003a46ce000;
+          \$209  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$208  = 92'h00ae000007aa003a4686000;
+          \$209  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$208  = 92'h004e000000220038663e000;
+          \$209  = 92'h004e000000220038663e000;
       8'h38:
-          \$208  = 92'h005600000052003aa626000;
+          \$209  = 92'h005600000052003aa626000;
       8'h39:
-          \$208  = 92'h0002000001e2002a4e1e000;
+          \$209  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$208  = 92'h0002000001c20028681e000;
+          \$209  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$208  = 92'h0002000003c20028681e000;
+          \$209  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$208  = 92'h0002000003e2002a481e000;
+          \$209  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$208  = 92'h001e000005c200084886000;
+          \$209  = 92'h001e000005c200084886000;
       8'h3e:
-          \$208  = 92'h0002000001f2003b4cce000;
+          \$209  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$208  = 92'h0002000001d2003b44ce000;
+          \$209  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$208  = 92'h0002000003d2003b44ce000;
+          \$209  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$208  = 92'h0002000003f2003b44ce000;
+          \$209  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$208  = 92'h0006000007da003804fe000;
+          \$209  = 92'h0006000007da003804fe000;
       8'h43:
-          \$208  = 92'h001600000202003b4236000;
+          \$209  = 92'h001600000202003b4236000;
       8'h44:
-          \$208  = 92'h00020000021200382426380;
+          \$209  = 92'h00020000021200382426380;
       8'h45:
-          \$208  = 92'h00160000041200383016041;
+          \$209  = 92'h00160000041200383016041;
       8'h46:
-          \$208  = 92'h00020258b402367b510609c;
+          \$209  = 92'h00020258b402367b510609c;
       8'h47:
-          \$208  = 92'h0002000af7fa326a6002041;
+          \$209  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$208  = 92'h0006000df882347b4d06000;
+          \$209  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$208  = 92'h0f0200000812003b4102000;
+          \$209  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$208  = 92'hf0036c000932287a80ea000;
+          \$209  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$208  = 92'h00000000000000392e8e000;
+          \$209  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$208  = 92'h000e0000080a003b5106000;
+          \$209  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h4e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h4f:
-          \$208  = 92'h004e00000152003920ca000;
+          \$209  = 92'h004e00000152003920ca000;
       8'h50:
-          \$208  = 92'h330200000832003b5106000;
+          \$209  = 92'h330200000832003b5106000;
       8'h51:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h52:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h53:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h54:
-          \$208  = 92'hcc02000008c2003b4102000;
+          \$209  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h56:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h57:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h58:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h59:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5a:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5b:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5c:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h5f:
-          \$208  = 92'h00004c000000447a20da000;
+          \$209  = 92'h00004c000000447a20da000;
       8'h60:
-          \$208  = 92'h00000000000000388eee000;
+          \$209  = 92'h00000000000000388eee000;
       8'h61:
-          \$208  = 92'h0000cc00000084792ede000;
+          \$209  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$208  = 92'h00000000000000398eee000;
+          \$209  = 92'h00000000000000398eee000;
       8'h63:
-          \$208  = 92'h00000000000000390e1e000;
+          \$209  = 92'h00000000000000390e1e000;
       8'h64:
-          \$208  = 92'h009e0000023200391055900;
+          \$209  = 92'h009e0000023200391055900;
       8'h65:
-          \$208  = 92'h00ae000005d2003910cd18d;
+          \$209  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$208  = 92'h001600000432003b5105901;
+          \$209  = 92'h001600000432003b5105901;
       8'h67:
-          \$208  = 92'h0046000005e2003900c9219;
+          \$209  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$208  = 92'h030200000822003b510418d;
+          \$209  = 92'h030200000822003b510418d;
       8'h69:
-          \$208  = 92'h0c02000008b2003b4100219;
+          \$209  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$208  = 92'hc00200000972003b4102001;
+          \$209  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h6c:
-          \$208  = 92'h300200000942003b4102000;
+          \$209  = 92'h300200000942003b4102000;
       8'h6d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h6e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h6f:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h70:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h71:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h72:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h73:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h74:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h75:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h76:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h77:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h78:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h79:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7a:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7b:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7c:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h7f:
-          \$208  = 92'h0000005810004c7b40d2000;
+          \$209  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$208  = 92'h000001781000484b44d6000;
+          \$209  = 92'h000001781000484b44d6000;
       8'h81:
-          \$208  = 92'h000001f810008c7b4ad6000;
+          \$209  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$208  = 92'h000001b810004a7b44d6000;
+          \$209  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$208  = 92'h000002f81000885b44d6000;
+          \$209  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$208  = 92'h000201d812728a7b4ad629c;
+          \$209  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$208  = 92'h009e000002d2003b445e041;
+          \$209  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$208  = 92'h000200000472003b446629c;
+          \$209  = 92'h000200000472003b446629c;
       8'h87:
-          \$208  = 92'h0002000002e2003b45063d5;
+          \$209  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$208  = 92'h009e000004d2003b4102041;
+          \$209  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$208  = 92'h0002000004e2003b4102394;
+          \$209  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$208  = 92'h0002000002a2003b41023cd;
+          \$209  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$208  = 92'h0002000004a2003b41023d9;
+          \$209  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$208  = 92'h000000000000003b4102041;
+          \$209  = 92'h000000000000003b4102041;
       8'h8d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h8e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h8f:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h90:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h91:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h92:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h93:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h94:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h95:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h96:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h97:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h98:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h99:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9a:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9b:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9c:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9d:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9e:
-          \$208  = 92'h000000000000003b4102000;
+          \$209  = 92'h000000000000003b4102000;
       8'h9f:
-          \$208  = 92'h0000bc001000517b20d2400;
+          \$209  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$208  = 92'h000000000000003aa24e041;
+          \$209  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$208  = 92'h0000dc001000917b2ed6410;
+          \$209  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$208  = 92'h0000040000005e7a02de041;
+          \$209  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$208  = 92'h000000000000003aae5e000;
+          \$209  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$208  = 92'h0096040002c29e7a0ede000;
+          \$209  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$208  = 92'h00770c000322577aaede000;
+          \$209  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$208  = 92'h009f1c0004c2977aaede000;
+          \$209  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$208  = 92'h000200000302000b4ece000;
+          \$209  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$208  = 92'h001600000522001e0a4e000;
+          \$209  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$208  = 92'h000200000502001b4cce000;
+          \$209  = 92'h000200000502001b4cce000;
       8'haa:
-          \$208  = 92'h007600000332001e0a66000;
+          \$209  = 92'h007600000332001e0a66000;
       8'hab:
-          \$208  = 92'h005e0000053200220c5e000;
+          \$209  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$208  = 92'h007e00000312003aacce000;
+          \$209  = 92'h007e00000312003aacce000;
       8'had:
-          \$208  = 92'h006e00000352001dae76000;
+          \$209  = 92'h006e00000352001dae76000;
       8'hae:
-          \$208  = 92'h00be00000512003aacce000;
+          \$209  = 92'h00be00000512003aacce000;
       8'haf:
-          \$208  = 92'h007e00000362001dae66000;
+          \$209  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$208  = 92'h00160000055200220c0e000;
+          \$209  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$208  = 92'h008600000342001e6c76000;
+          \$209  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$208  = 92'h007600000382001dcc66000;
+          \$209  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$208  = 92'h00860000054200224c7e000;
+          \$209  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$208  = 92'h00be0000039200224c4e000;
+          \$209  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$208  = 92'h008e000005620021cc7e000;
+          \$209  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$208  = 92'h005e000003a20021cc4e000;
+          \$209  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$208  = 92'h0086000003b2003a0c5e000;
+          \$209  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$208  = 92'h00c60000058200395066000;
+          \$209  = 92'h00c60000058200395066000;
       8'hb9:
-          \$208  = 92'h00ce00000592003a106e000;
+          \$209  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$208  = 92'h00dfac0005a2527a9106000;
+          \$209  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$208  = 92'h00e6000005b20038eeae000;
+          \$209  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$208  = 92'h8103dc000842927a9106000;
+          \$209  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$208  = 92'h01020000086200380eae000;
+          \$209  = 92'h01020000086200380eae000;
       8'hbe:
-          \$208  = 92'h42020000087200395096000;
+          \$209  = 92'h42020000087200395096000;
       8'hbf:
-          \$208  = 92'h00f600000372003a100e000;
+          \$209  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$208  = 92'h4102000008520038f0c6000;
+          \$209  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$208  = 92'h003e000005720039509e000;
+          \$209  = 92'h003e000005720039509e000;
       8'hc2:
-          \$208  = 92'h820200000892003a107e000;
+          \$209  = 92'h820200000892003a107e000;
       8'hc3:
-          \$208  = 92'h0202000008a2003810c6000;
+          \$209  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$208  = 92'h2402000008d2003950a6000;
+          \$209  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$208  = 92'h1402000008e2003950b6000;
+          \$209  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$208  = 92'h0402000008f2003950be000;
+          \$209  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$208  = 92'h1802000009020039504e000;
+          \$209  = 92'h1802000009020039504e000;
       8'hc8:
-          \$208  = 92'h28020000091200395076000;
+          \$209  = 92'h28020000091200395076000;
       8'hc9:
-          \$208  = 92'h080200000922003b5106000;
+          \$209  = 92'h080200000922003b5106000;
       8'hca:
-          \$208  = 92'h100200000952003b4102000;
+          \$209  = 92'h100200000952003b4102000;
       8'hcb:
-          \$208  = 92'h200200000962003b4102000;
+          \$209  = 92'h200200000962003b4102000;
       8'hcc:
-          \$208  = 92'h400200000982003b4102000;
+          \$209  = 92'h400200000982003b4102000;
       8'hcd:
-          \$208  = 92'h800200000992003b4102000;
+          \$209  = 92'h800200000992003b4102000;
       default:
-          \$208  = 92'h00000000000000000000000;
+          \$209  = 92'h00000000000000000000000;
     endcase
-    if (rst) begin
-      \$208  = 92'h00000000000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    (* full_case = 1 *)
-    if (run) begin
-      \$209  = rom_word;
-    end else begin
-      \$209  = 92'h0000000000000000a0f2000;
-    end
     if (rst) begin
       \$209  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$210  = \$11 ;
+    (* full_case = 1 *)
+    if (run) begin
+      \$210  = rom_word;
+    end else begin
+      \$210  = 92'h0000000000000000a0f2000;
+    end
     if (rst) begin
-      \$210  = 16'h0000;
+      \$210  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$211  = \$22 ;
+    \$211  = \$11 ;
     if (rst) begin
       \$211  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$212  = \$28 ;
+    \$212  = \$22 ;
     if (rst) begin
       \$212  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$213  = \$65 ;
+    \$213  = \$28 ;
     if (rst) begin
       \$213  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$214  = \$93 ;
+    \$214  = \$65 ;
     if (rst) begin
       \$214  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$215  = \$108 ;
+    \$215  = \$93 ;
     if (rst) begin
       \$215  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$216  = trace_row;
+    \$216  = \$108 ;
+    if (rst) begin
+      \$216  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$217  = trace_row;
     if (local__latch) begin
-      \$216  = 8'h1f;
+      \$217  = 8'h1f;
     end
     if (run) begin
-      \$216  = \$109 [7:0];
+      \$217  = \$109 [7:0];
     end
     if (rst) begin
-      \$216  = 8'h00;
+      \$217  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$217  = 1'h0;
+    \$218  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
       3'h1:
-          if (\$114 ) begin
-            \$217  = 1'h1;
-          end else if (\$121 ) begin
-            \$217  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$217  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$218  = local__status__busy;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
+          if (\$115 ) begin
+            \$218  = 1'h1;
+          end else if (\$122 ) begin
             \$218  = 1'h1;
           end
-      3'h1:
-          if (\$114 ) begin
-            \$218  = 1'h0;
-          end else if (\$121 ) begin
-            \$218  = 1'h0;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          \$218  = 1'h0;
     endcase
     if (rst) begin
       \$218  = 1'h0;
@@ -3064,7 +3256,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
             \$219  = 1'h1;
           end
@@ -3080,11 +3272,14 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h0:
           if (local__start) begin
             \$220  = 1'h0;
+            if (local__refused) begin
+              \$220  = 1'h1;
+            end
           end
       3'h1:
-          if (\$114 ) begin
+          if (\$115 ) begin
             \$220  = 1'h1;
-          end else if (\$121 ) begin
+          end else if (\$122 ) begin
             \$220  = 1'h1;
           end
       3'h2:
@@ -3094,7 +3289,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           if (local__file__1[15]) begin
             \$220  = 1'h1;
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
             \$220  = 1'h1;
           end
     endcase
@@ -3109,12 +3304,15 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h0:
           if (local__start) begin
             \$221  = 16'h0000;
+            if (local__refused) begin
+              \$221  = { 9'h000, \$110  };
+            end
           end
       3'h1:
-          if (\$114 ) begin
+          if (\$115 ) begin
             \$221  = 16'h0002;
-          end else if (\$121 ) begin
-            \$221  = { 6'h00, \$138  };
+          end else if (\$122 ) begin
+            \$221  = { 6'h00, \$139  };
           end
       3'h2:
           /* empty */;
@@ -3123,7 +3321,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           if (local__file__1[15]) begin
             \$221  = 16'h0003;
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
             \$221  = 16'h0004;
           end
     endcase
@@ -3140,13 +3338,13 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
             \$222  = 16'h0001;
           end
       3'h1:
-          \$222  = \$111 [15:0];
+          \$222  = \$112 [15:0];
       3'h2:
-          \$222  = \$139 [15:0];
-      3'h3:
           \$222  = \$140 [15:0];
-      3'h4:
+      3'h3:
           \$222  = \$141 [15:0];
+      3'h4:
+          \$222  = \$142 [15:0];
     endcase
     if (rst) begin
       \$222  = 16'h0000;
@@ -3161,7 +3359,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
             \$223  = 8'h00;
           end
       3'h1:
-          \$223  = \$110 [7:0];
+          \$223  = \$111 [7:0];
     endcase
     if (rst) begin
       \$223  = 8'h00;
@@ -3184,7 +3382,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
             \$224  = local__file__6[15];
           end
@@ -3210,9 +3408,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$225  = \$185 ;
+            \$225  = \$186 ;
           end
     endcase
     if (rst) begin
@@ -3228,9 +3426,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
             \$226  = 1'h0;
           end
       3'h1:
-          if (\$114 ) begin
-          end else if (\$121 ) begin
-            \$226  = \$127 ;
+          if (\$115 ) begin
+          end else if (\$122 ) begin
+            \$226  = \$128 ;
           end
     endcase
     if (rst) begin
@@ -3276,7 +3474,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
           /* empty */;
       3'h4:
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
             \$228  = 1'h1;
           end
     endcase
@@ -3286,34 +3484,67 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$229  = fsm_state;
+    \$229  = local__status__busy;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$229  = 3'h1;
+            (* full_case = 1 *)
+            if (local__refused) begin
+            end else begin
+              \$229  = 1'h1;
+            end
           end
       3'h1:
-          if (\$114 ) begin
-            \$229  = 3'h0;
-          end else if (\$121 ) begin
-            \$229  = 3'h0;
+          if (\$115 ) begin
+            \$229  = 1'h0;
           end else if (\$122 ) begin
-            \$229  = 3'h2;
+            \$229  = 1'h0;
           end
       3'h2:
-          \$229  = 3'h3;
+          /* empty */;
       3'h3:
-          \$229  = 3'h4;
+          /* empty */;
       3'h4:
-          \$229  = 3'h0;
+          \$229  = 1'h0;
     endcase
     if (rst) begin
-      \$229  = 3'h0;
+      \$229  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$230  = local__status__joints__0;
+    \$230  = fsm_state;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            (* full_case = 1 *)
+            if (local__refused) begin
+            end else begin
+              \$230  = 3'h1;
+            end
+          end
+      3'h1:
+          if (\$115 ) begin
+            \$230  = 3'h0;
+          end else if (\$122 ) begin
+            \$230  = 3'h0;
+          end else if (\$123 ) begin
+            \$230  = 3'h2;
+          end
+      3'h2:
+          \$230  = 3'h3;
+      3'h3:
+          \$230  = 3'h4;
+      3'h4:
+          \$230  = 3'h0;
+    endcase
+    if (rst) begin
+      \$230  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$231  = local__status__joints__0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3326,33 +3557,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$230  = \$149 ;
-          end
-    endcase
-    if (rst) begin
-      \$230  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$231  = local__status__joints__1;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$142 ) begin
-          end else begin
-            \$231  = \$156 ;
+            \$231  = \$150 ;
           end
     endcase
     if (rst) begin
@@ -3361,7 +3568,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$232  = local__status__joints__2;
+    \$232  = local__status__joints__1;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3374,9 +3581,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$232  = \$163 ;
+            \$232  = \$157 ;
           end
     endcase
     if (rst) begin
@@ -3385,7 +3592,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$233  = local__status__joints__3;
+    \$233  = local__status__joints__2;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3398,9 +3605,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$233  = \$170 ;
+            \$233  = \$164 ;
           end
     endcase
     if (rst) begin
@@ -3409,7 +3616,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$234  = local__status__joints__4;
+    \$234  = local__status__joints__3;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3422,9 +3629,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$234  = \$177 ;
+            \$234  = \$171 ;
           end
     endcase
     if (rst) begin
@@ -3433,7 +3640,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$235  = local__status__joints__5;
+    \$235  = local__status__joints__4;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3446,9 +3653,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$235  = \$184 ;
+            \$235  = \$178 ;
           end
     endcase
     if (rst) begin
@@ -3457,7 +3664,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$236  = local__status__sol_chosen;
+    \$236  = local__status__joints__5;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3470,18 +3677,18 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$236  = index;
+            \$236  = \$185 ;
           end
     endcase
     if (rst) begin
-      \$236  = 3'h0;
+      \$236  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$237  = local__status__sol_valid;
+    \$237  = local__status__sol_chosen;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3494,18 +3701,18 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$237  = 8'hff;
+            \$237  = index;
           end
     endcase
     if (rst) begin
-      \$237  = 8'h00;
+      \$237  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$238  = local__status__sol_singular;
+    \$238  = local__status__sol_valid;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3518,9 +3725,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$238  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+            \$238  = 8'hff;
           end
     endcase
     if (rst) begin
@@ -3529,7 +3736,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$239  = local__status__sol_limits;
+    \$239  = local__status__sol_singular;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3542,9 +3749,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$142 ) begin
+          end else if (\$143 ) begin
           end else begin
-            \$239  = \$186 ;
+            \$239  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
           end
     endcase
     if (rst) begin
@@ -3553,11 +3760,39 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$240  = local__status__sol_limits;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$143 ) begin
+          end else begin
+            \$240  = \$187 ;
+          end
+    endcase
+    if (rst) begin
+      \$240  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     clear = 1'h0;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            clear = 1'h1;
+            (* full_case = 1 *)
+            if (local__refused) begin
+            end else begin
+              clear = 1'h1;
+            end
           end
     endcase
   end
@@ -3567,7 +3802,11 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            local__latch = 1'h1;
+            (* full_case = 1 *)
+            if (local__refused) begin
+            end else begin
+              local__latch = 1'h1;
+            end
           end
     endcase
   end
@@ -3588,24 +3827,24 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h0:
           /* empty */;
       3'h1:
-          rom_addr = \$202 [7:0];
+          rom_addr = \$203 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \step$119  = 1'h0;
+    \step$121  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
       3'h1:
           /* empty */;
       3'h2:
-          \step$119  = 1'h1;
+          \step$121  = 1'h1;
       3'h3:
-          \step$119  = 1'h1;
+          \step$121  = 1'h1;
     endcase
   end
-  assign trace_off_next = \$200 [2:0];
+  assign trace_off_next = \$201 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -3615,17 +3854,17 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$188 [0];
-  assign trace_off_z_out = \$191 [1:0];
-  assign trace_off_r_out = \$195 [1:0];
+  assign trace_off_y_out = \$189 [0];
+  assign trace_off_z_out = \$192 [1:0];
+  assign trace_off_r_out = \$196 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
-  assign \run$116  = run;
+  assign \run$118  = run;
   assign starting = clear;
-  assign local__results__x_out__trace_addr = \$187 [7:0];
-  assign local__results__y_out__trace_addr = \$189 [7:0];
-  assign local__results__z_out__trace_addr = \$192 [7:0];
-  assign local__results__r_out__trace_addr = \$196 [7:0];
+  assign local__results__x_out__trace_addr = \$188 [7:0];
+  assign local__results__y_out__trace_addr = \$190 [7:0];
+  assign local__results__z_out__trace_addr = \$193 [7:0];
+  assign local__results__r_out__trace_addr = \$197 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -3703,21 +3942,21 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   assign \$66  = 16'h0000;
   assign \$67  = 16'h0004;
   assign \$94  = 16'h0000;
-  assign \$143  = local__file__3;
   assign \$144  = local__file__3;
-  assign \$145  = \$144 ;
-  assign \$146  = local__file__5;
+  assign \$145  = local__file__3;
+  assign \$146  = \$145 ;
   assign \$147  = local__file__5;
-  assign \$148  = \$147 ;
-  assign \$150  = local__file__21;
-  assign \$151  = local__file__8;
-  assign \$153  = local__file__12;
-  assign \$154  = local__file__4;
-  assign \$157  = local__file__9;
-  assign \$158  = local__file__22;
-  assign \$160  = local__file__9;
-  assign \$161  = local__file__22;
-  assign \$186  = 8'h00;
+  assign \$148  = local__file__5;
+  assign \$149  = \$148 ;
+  assign \$151  = local__file__21;
+  assign \$152  = local__file__8;
+  assign \$154  = local__file__12;
+  assign \$155  = local__file__4;
+  assign \$158  = local__file__9;
+  assign \$159  = local__file__22;
+  assign \$161  = local__file__9;
+  assign \$162  = local__file__22;
+  assign \$187  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -10643,11 +10882,11 @@ module \ikcordic_wb.coproc.interrupt (rst, irq, done, err, regs__enable, regs__c
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$119 , \wp__en$121 , \wp__addr$124 , \wp__en$126 , \wp__addr$129 , \wp__en$131 , local__start, bus_first, bus__gdb_r, bus__rd, bus__wr, bus__refuse, local__results__x_out__data, local__results__y_out__data
-, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4
-, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14
-, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, bus__fault, irq__enable, irq__clear, irq__pending, bus__cs
-, bus__gab, bus__gdb_w, clk);
+module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$169 , \wp__en$171 , \wp__addr$174 , \wp__en$176 , \wp__addr$179 , \wp__en$181 , fw_refused_any, bus__hold, bus__gdb_r, local__start, bus__gdb_w, bus__rd, bus__wr, bus__refuse
+, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__busy, local__status__joints__0, local__status__joints__1, local__status__joints__2
+, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12
+, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, bus__fault, irq__enable, fw_first
+, irq__clear, irq__pending, bus__cs, bus__gab, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$19  = 0;
   input rst;
   wire rst;
@@ -10663,24 +10902,28 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$119 ;
-  wire [7:0] \wp__addr$119 ;
-  input \wp__en$121 ;
-  wire \wp__en$121 ;
-  input [7:0] \wp__addr$124 ;
-  wire [7:0] \wp__addr$124 ;
-  input \wp__en$126 ;
-  wire \wp__en$126 ;
-  input [7:0] \wp__addr$129 ;
-  wire [7:0] \wp__addr$129 ;
-  input \wp__en$131 ;
-  wire \wp__en$131 ;
-  output local__start;
-  wire local__start;
-  output bus_first;
-  wire bus_first;
+  input [7:0] \wp__addr$169 ;
+  wire [7:0] \wp__addr$169 ;
+  input \wp__en$171 ;
+  wire \wp__en$171 ;
+  input [7:0] \wp__addr$174 ;
+  wire [7:0] \wp__addr$174 ;
+  input \wp__en$176 ;
+  wire \wp__en$176 ;
+  input [7:0] \wp__addr$179 ;
+  wire [7:0] \wp__addr$179 ;
+  input \wp__en$181 ;
+  wire \wp__en$181 ;
+  output fw_refused_any;
+  wire fw_refused_any;
+  output bus__hold;
+  wire bus__hold;
   output [15:0] bus__gdb_r;
   wire [15:0] bus__gdb_r;
+  output local__start;
+  wire local__start;
+  input [15:0] bus__gdb_w;
+  wire [15:0] bus__gdb_w;
   input bus__rd;
   wire bus__rd;
   input bus__wr;
@@ -10703,8 +10946,6 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [4:0] local__results__z_out__file_addr;
   input [4:0] local__results__r_out__file_addr;
   wire [4:0] local__results__r_out__file_addr;
-  input local__status__busy;
-  wire local__status__busy;
   input local__status__done;
   wire local__status__done;
   input local__status__err;
@@ -10723,6 +10964,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire local__status__invalid;
   input local__status__out_of_limits;
   wire local__status__out_of_limits;
+  input local__status__busy;
+  wire local__status__busy;
   input signed [15:0] local__status__joints__0;
   wire signed [15:0] local__status__joints__0;
   input signed [15:0] local__status__joints__1;
@@ -10811,16 +11054,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg bus__fault = 1'h0;
   output [1:0] irq__enable;
   reg [1:0] irq__enable = 2'h0;
+  output [4:0] fw_first;
+  reg [4:0] fw_first;
   output [1:0] irq__clear;
   reg [1:0] irq__clear;
   input [1:0] irq__pending;
   wire [1:0] irq__pending;
   input bus__cs;
   wire bus__cs;
-  input [8:0] bus__gab;
-  wire [8:0] bus__gab;
-  input [15:0] bus__gdb_w;
-  wire [15:0] bus__gdb_w;
+  input [9:0] bus__gab;
+  wire [9:0] bus__gab;
   input clk;
   wire clk;
   wire \$1 ;
@@ -10836,129 +11079,340 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$108 ;
   wire \$109 ;
   wire \$11 ;
-  wire \$110 ;
+  wire [10:0] \$110 ;
   wire \$111 ;
   wire \$112 ;
-  wire [9:0] \$113 ;
-  wire [15:0] \$114 ;
-  wire [15:0] \$115 ;
-  wire [15:0] \$116 ;
-  wire [15:0] \$117 ;
-  wire \$118 ;
-  wire \$119 ;
+  wire \$113 ;
+  wire \$114 ;
+  wire \$115 ;
+  wire \$116 ;
+  wire \$117 ;
+  wire [9:0] \$118 ;
+  wire [9:0] \$119 ;
   wire \$12 ;
-  wire \$120 ;
-  wire \$121 ;
-  wire \$122 ;
-  wire \$123 ;
-  wire \$124 ;
-  wire \$125 ;
-  reg [15:0] \$126 ;
-  reg [15:0] \$127 ;
-  reg [15:0] \$128 ;
-  reg [15:0] \$129 ;
+  wire [9:0] \$120 ;
+  wire [9:0] \$121 ;
+  wire [9:0] \$122 ;
+  wire [9:0] \$123 ;
+  wire [9:0] \$124 ;
+  wire [10:0] \$125 ;
+  wire [10:0] \$126 ;
+  wire [10:0] \$127 ;
+  wire [9:0] \$128 ;
+  wire [9:0] \$129 ;
   wire \$13 ;
-  reg [15:0] \$130 ;
-  reg [15:0] \$131 ;
-  reg [15:0] \$132 ;
-  reg [15:0] \$133 ;
-  reg [15:0] \$134 ;
-  reg [15:0] \$135 ;
-  reg [15:0] \$136 ;
-  reg [15:0] \$137 ;
-  reg [15:0] \$138 ;
-  reg [15:0] \$139 ;
+  wire [9:0] \$130 ;
+  wire [9:0] \$131 ;
+  wire [9:0] \$132 ;
+  wire [9:0] \$133 ;
+  wire [9:0] \$134 ;
+  wire [9:0] \$135 ;
+  wire [9:0] \$136 ;
+  wire [9:0] \$137 ;
+  wire [9:0] \$138 ;
+  wire [9:0] \$139 ;
   wire \$14 ;
-  reg [15:0] \$140 ;
-  reg [15:0] \$141 ;
-  reg [15:0] \$142 ;
-  reg [15:0] \$143 ;
-  reg [15:0] \$144 ;
-  reg [15:0] \$145 ;
-  reg [15:0] \$146 ;
-  reg [15:0] \$147 ;
-  reg [15:0] \$148 ;
-  reg [15:0] \$149 ;
+  wire [9:0] \$140 ;
+  wire [9:0] \$141 ;
+  wire [9:0] \$142 ;
+  wire [9:0] \$143 ;
+  wire [9:0] \$144 ;
+  wire [9:0] \$145 ;
+  wire [9:0] \$146 ;
+  wire [9:0] \$147 ;
+  wire [9:0] \$148 ;
+  wire [9:0] \$149 ;
   wire \$15 ;
-  reg [15:0] \$150 ;
-  reg [15:0] \$151 ;
-  reg [15:0] \$152 ;
-  reg [15:0] \$153 ;
-  reg [15:0] \$154 ;
-  reg [15:0] \$155 ;
-  reg [15:0] \$156 ;
-  reg [15:0] \$157 ;
-  reg [15:0] \$158 ;
-  reg [15:0] \$159 ;
+  wire [9:0] \$150 ;
+  wire [9:0] \$151 ;
+  wire [9:0] \$152 ;
+  wire [9:0] \$153 ;
+  wire [9:0] \$154 ;
+  wire [9:0] \$155 ;
+  wire [9:0] \$156 ;
+  wire [9:0] \$157 ;
+  wire [9:0] \$158 ;
+  wire [9:0] \$159 ;
   wire \$16 ;
-  reg [15:0] \$160 ;
-  reg [15:0] \$161 ;
-  reg [15:0] \$162 ;
-  reg [15:0] \$163 ;
-  reg [15:0] \$164 ;
-  reg [15:0] \$165 ;
-  reg [15:0] \$166 ;
-  reg [15:0] \$167 ;
-  reg [15:0] \$168 ;
-  reg [15:0] \$169 ;
+  wire [9:0] \$160 ;
+  wire [9:0] \$161 ;
+  wire [9:0] \$162 ;
+  wire [9:0] \$163 ;
+  wire [9:0] \$164 ;
+  wire [9:0] \$165 ;
+  wire [9:0] \$166 ;
+  wire [9:0] \$167 ;
+  wire [9:0] \$168 ;
+  wire [9:0] \$169 ;
   wire \$17 ;
-  reg [15:0] \$170 ;
-  reg [15:0] \$171 ;
-  reg [15:0] \$172 ;
-  reg [15:0] \$173 ;
-  reg [15:0] \$174 ;
-  reg \$175 ;
-  reg \$176 ;
-  reg \$177 ;
-  reg [15:0] \$178 ;
-  reg \$179 ;
+  wire [9:0] \$170 ;
+  wire [9:0] \$171 ;
+  wire [9:0] \$172 ;
+  wire [9:0] \$173 ;
+  wire [9:0] \$174 ;
+  wire [9:0] \$175 ;
+  wire [9:0] \$176 ;
+  wire [9:0] \$177 ;
+  wire [9:0] \$178 ;
+  wire [9:0] \$179 ;
   wire \$18 ;
-  reg \$180 ;
-  reg [1:0] \$181 ;
-  reg [15:0] \$182 ;
-  reg [15:0] \$183 ;
-  reg [15:0] \$184 ;
-  reg [15:0] \$185 ;
-  reg [15:0] \$186 ;
-  reg [15:0] \$187 ;
-  reg [15:0] \$188 ;
-  reg [15:0] \$189 ;
+  wire [9:0] \$180 ;
+  wire [9:0] \$181 ;
+  wire [9:0] \$182 ;
+  wire [9:0] \$183 ;
+  wire [9:0] \$184 ;
+  wire [9:0] \$185 ;
+  wire [9:0] \$186 ;
+  wire [9:0] \$187 ;
+  wire [9:0] \$188 ;
+  wire [9:0] \$189 ;
   wire \$19 ;
-  reg [15:0] \$190 ;
-  reg [15:0] \$191 ;
-  reg [15:0] \$192 ;
-  reg [15:0] \$193 ;
-  reg [15:0] \$194 ;
-  reg [15:0] \$195 ;
-  reg [15:0] \$196 ;
-  reg [15:0] \$197 ;
-  reg [15:0] \$198 ;
-  reg [15:0] \$199 ;
+  wire [9:0] \$190 ;
+  wire [10:0] \$191 ;
+  wire \$192 ;
+  wire \$193 ;
+  wire [15:0] \$194 ;
+  wire [15:0] \$195 ;
+  wire [15:0] \$196 ;
+  wire [15:0] \$197 ;
+  wire [15:0] \$198 ;
+  wire \$199 ;
   wire \$2 ;
   wire \$20 ;
+  wire [63:0] \$200 ;
+  wire [63:0] \$201 ;
+  wire [15:0] \$202 ;
+  wire [63:0] \$203 ;
+  wire [63:0] \$204 ;
+  wire [15:0] \$205 ;
+  wire [15:0] \$206 ;
+  wire \$207 ;
+  wire \$208 ;
+  wire \$209 ;
   wire \$21 ;
+  wire \$210 ;
+  wire \$211 ;
+  wire \$212 ;
+  wire \$213 ;
+  wire \$214 ;
+  wire \$215 ;
+  wire \$216 ;
+  wire \$217 ;
+  wire \$218 ;
+  wire \$219 ;
   wire \$22 ;
+  wire \$220 ;
+  wire \$221 ;
+  wire \$222 ;
+  wire \$223 ;
+  wire \$224 ;
+  wire [15:0] \$225 ;
+  wire [15:0] \$226 ;
+  wire [15:0] \$227 ;
+  wire [15:0] \$228 ;
+  wire [15:0] \$229 ;
   wire \$23 ;
+  wire [15:0] \$230 ;
+  wire [15:0] \$231 ;
+  wire [15:0] \$232 ;
+  wire [15:0] \$233 ;
+  wire [15:0] \$234 ;
+  wire [15:0] \$235 ;
+  wire [15:0] \$236 ;
+  wire [15:0] \$237 ;
+  wire [15:0] \$238 ;
+  wire [15:0] \$239 ;
   wire \$24 ;
+  wire [15:0] \$240 ;
+  wire [15:0] \$241 ;
+  wire [15:0] \$242 ;
+  wire [15:0] \$243 ;
+  wire \$244 ;
+  wire \$245 ;
+  wire \$246 ;
+  wire \$247 ;
+  wire \$248 ;
+  wire \$249 ;
   wire \$25 ;
+  wire \$250 ;
+  wire \$251 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire \$255 ;
+  wire \$256 ;
+  wire \$257 ;
+  wire \$258 ;
+  wire \$259 ;
   wire \$26 ;
+  wire \$260 ;
+  wire \$261 ;
+  wire [10:0] \$262 ;
+  wire [10:0] \$263 ;
+  wire [10:0] \$264 ;
+  wire [10:0] \$265 ;
+  wire [10:0] \$266 ;
+  wire [10:0] \$267 ;
+  wire \$268 ;
+  wire \$269 ;
   wire \$27 ;
+  wire \$270 ;
+  wire \$271 ;
+  wire [10:0] \$272 ;
+  wire [10:0] \$273 ;
+  wire [10:0] \$274 ;
+  wire [10:0] \$275 ;
+  wire [10:0] \$276 ;
+  wire [10:0] \$277 ;
+  wire \$278 ;
+  wire [9:0] \$279 ;
   wire \$28 ;
+  wire [10:0] \$280 ;
+  wire [10:0] \$281 ;
+  wire [10:0] \$282 ;
+  wire [9:0] \$283 ;
+  wire [9:0] \$284 ;
+  wire [9:0] \$285 ;
+  wire [9:0] \$286 ;
+  wire [9:0] \$287 ;
+  wire [9:0] \$288 ;
+  wire [9:0] \$289 ;
   wire \$29 ;
+  wire [9:0] \$290 ;
+  wire [9:0] \$291 ;
+  wire [9:0] \$292 ;
+  wire [9:0] \$293 ;
+  wire [9:0] \$294 ;
+  wire [9:0] \$295 ;
+  wire [9:0] \$296 ;
+  wire [9:0] \$297 ;
+  wire [10:0] \$298 ;
+  wire [10:0] \$299 ;
   wire \$3 ;
   wire \$30 ;
+  wire [15:0] \$300 ;
+  wire [15:0] \$301 ;
+  wire [15:0] \$302 ;
+  wire [15:0] \$303 ;
+  wire [15:0] \$304 ;
+  wire \$305 ;
+  wire [10:0] \$306 ;
+  wire \$307 ;
+  wire \$308 ;
+  wire \$309 ;
   wire \$31 ;
+  wire \$310 ;
+  wire \$311 ;
+  wire \$312 ;
+  wire \$313 ;
+  wire \$314 ;
+  wire \$315 ;
+  wire \$316 ;
+  wire \$317 ;
+  wire \$318 ;
+  wire \$319 ;
   wire \$32 ;
+  wire \$320 ;
+  wire \$321 ;
+  reg [15:0] \$322 ;
+  reg [15:0] \$323 ;
+  reg [15:0] \$324 ;
+  reg [15:0] \$325 ;
+  reg [15:0] \$326 ;
+  reg [15:0] \$327 ;
+  reg [15:0] \$328 ;
+  reg [15:0] \$329 ;
   wire \$33 ;
+  reg [15:0] \$330 ;
+  reg [15:0] \$331 ;
+  reg [15:0] \$332 ;
+  reg [15:0] \$333 ;
+  reg [15:0] \$334 ;
+  reg [15:0] \$335 ;
+  reg [15:0] \$336 ;
+  reg [15:0] \$337 ;
+  reg [15:0] \$338 ;
+  reg [15:0] \$339 ;
   wire \$34 ;
+  reg [15:0] \$340 ;
+  reg [15:0] \$341 ;
+  reg [15:0] \$342 ;
+  reg [15:0] \$343 ;
+  reg [15:0] \$344 ;
+  reg [15:0] \$345 ;
+  reg [15:0] \$346 ;
+  reg [15:0] \$347 ;
+  reg [15:0] \$348 ;
+  reg [15:0] \$349 ;
   wire \$35 ;
+  reg [15:0] \$350 ;
+  reg [15:0] \$351 ;
+  reg [15:0] \$352 ;
+  reg \$353 ;
+  reg \$354 ;
+  reg \$355 ;
+  reg \$356 ;
+  reg \$357 ;
+  reg \$358 ;
+  reg [63:0] \$359 ;
   wire \$36 ;
+  reg [9:0] \$360 ;
+  reg \$361 ;
+  reg [4:0] \$362 ;
+  reg [17:0] \$363 ;
+  reg [1:0] \$364 ;
+  reg [1:0] \$365 ;
+  reg \$366 ;
+  reg [9:0] \$367 ;
+  reg [15:0] \$368 ;
+  reg [15:0] \$369 ;
   wire \$37 ;
+  reg \$370 ;
+  reg [15:0] \$371 ;
+  reg \$372 ;
+  reg [1:0] \$373 ;
+  reg [15:0] \$374 ;
+  reg [15:0] \$375 ;
+  reg [15:0] \$376 ;
+  reg [15:0] \$377 ;
+  reg [15:0] \$378 ;
+  reg [15:0] \$379 ;
   wire \$38 ;
+  reg [15:0] \$380 ;
+  reg [15:0] \$381 ;
+  reg [15:0] \$382 ;
+  reg [15:0] \$383 ;
+  reg [15:0] \$384 ;
+  reg [15:0] \$385 ;
+  reg [15:0] \$386 ;
+  reg [15:0] \$387 ;
+  reg [15:0] \$388 ;
+  reg [15:0] \$389 ;
   wire \$39 ;
+  reg [15:0] \$390 ;
+  reg [15:0] \$391 ;
+  reg \$392 ;
+  reg [15:0] \$393 ;
+  reg [15:0] \$394 ;
+  reg [15:0] \$395 ;
+  reg [15:0] \$396 ;
+  reg [15:0] \$397 ;
+  reg [15:0] \$398 ;
+  reg [15:0] \$399 ;
   wire \$4 ;
   wire \$40 ;
+  reg [15:0] \$400 ;
+  reg [15:0] \$401 ;
+  reg [15:0] \$402 ;
+  reg [15:0] \$403 ;
+  reg [15:0] \$404 ;
+  reg [15:0] \$405 ;
+  reg [15:0] \$406 ;
+  reg [15:0] \$407 ;
+  reg [15:0] \$408 ;
+  reg [15:0] \$409 ;
   wire \$41 ;
+  reg [15:0] \$410 ;
   wire \$42 ;
   wire \$43 ;
   wire \$44 ;
@@ -11022,9 +11476,54 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$97 ;
   wire \$98 ;
   wire \$99 ;
-  wire bus__hold;
   reg bus_acked = 1'h0;
   reg bus_err = 1'h0;
+  wire bus_first;
+  wire signed [15:0] code;
+  (* init = 16'h0000 *)
+  wire signed [15:0] \code$205 ;
+  wire [9:0] decode_addr;
+  wire [9:0] fw_addr;
+  reg fw_clear_0;
+  reg fw_clear_1;
+  reg fw_clear_10;
+  reg fw_clear_11;
+  reg fw_clear_12;
+  reg fw_clear_13;
+  reg fw_clear_14;
+  reg fw_clear_15;
+  reg fw_clear_16;
+  reg fw_clear_17;
+  reg fw_clear_2;
+  reg fw_clear_3;
+  reg fw_clear_4;
+  reg fw_clear_5;
+  reg fw_clear_6;
+  reg fw_clear_7;
+  reg fw_clear_8;
+  reg fw_clear_9;
+  reg fw_convert = 1'h0;
+  reg fw_convert_single = 1'h0;
+  reg [9:0] fw_expect = 10'h000;
+  reg fw_expecting = 1'h0;
+  reg [63:0] fw_held = 64'h0000000000000000;
+  wire fw_hit;
+  wire fw_hold;
+  reg [6:0] fw_index;
+  reg fw_last;
+  reg [1:0] fw_part;
+  reg [9:0] fw_read_addr = 10'h000;
+  reg [15:0] fw_read_data = 16'h0000;
+  reg [1:0] fw_read_part = 2'h0;
+  reg fw_read_single = 1'h0;
+  reg [1:0] fw_read_stage = 2'h0;
+  reg signed [15:0] fw_read_value = 16'h0000;
+  reg [17:0] fw_refused = 18'h00000;
+  wire fw_reissue_read;
+  wire fw_reissue_write;
+  reg fw_single;
+  reg [4:0] fw_target = 5'h00;
+  reg gdb_from_float = 1'h0;
   reg gdb_from_trace = 1'h0;
   reg [15:0] gdb_reg = 16'h0000;
   reg signed [15:0] h_ax = 16'h0000;
@@ -11045,6 +11544,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg signed [15:0] h_px = 16'h0000;
   reg signed [15:0] h_py = 16'h0000;
   reg signed [15:0] h_pz = 16'h0000;
+  wire local__refused;
+  wire [4:0] local__refused_input;
   wire [7:0] local__results__r_out__trace_addr;
   wire local__results__r_out__trace_en;
   wire [7:0] local__results__x_out__trace_addr;
@@ -11053,22 +11554,31 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire local__results__y_out__trace_en;
   wire [7:0] local__results__z_out__trace_addr;
   wire local__results__z_out__trace_en;
-  wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$146 ;
-  wire [7:0] \rp__addr$148 ;
-  wire [7:0] \rp__addr$150 ;
+  wire ok;
+  (* init = 64'h0000000000000000 *)
+  wire [63:0] raw;
+  wire [31:0] raw32;
+  wire [63:0] raw64;
+  wire [7:0] read_row;
+  reg [7:0] rp__addr;
+  wire [7:0] \rp__addr$195 ;
+  wire [7:0] \rp__addr$197 ;
+  wire [7:0] \rp__addr$199 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$154 ;
-  wire [15:0] \rp__data$155 ;
-  wire [15:0] \rp__data$156 ;
+  wire [15:0] \rp__data$96 ;
+  wire [15:0] \rp__data$97 ;
+  wire [15:0] \rp__data$98 ;
   reg rp__en;
-  wire \rp__en$147 ;
-  wire \rp__en$149 ;
-  wire \rp__en$151 ;
+  wire \rp__en$196 ;
+  wire \rp__en$198 ;
+  wire \rp__en$200 ;
+  (* init = 1'h0 *)
+  wire single;
   wire start;
   reg start_prev = 1'h0;
+  wire start_request;
+  reg start_waiting = 1'h0;
   wire [15:0] status;
-  reg [7:0] trace_raddr;
   wire trace_ren;
   reg signed [15:0] v_ax = 16'h0000;
   reg signed [15:0] v_ay = 16'h0000;
@@ -11089,9 +11599,9 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$123 ;
-  wire [15:0] \wp__data$128 ;
-  wire [15:0] \wp__data$133 ;
+  wire [15:0] \wp__data$173 ;
+  wire [15:0] \wp__data$178 ;
+  wire [15:0] \wp__data$183 ;
   reg write_start;
   reg [15:0] trace_r_out [196:0];
   initial begin
@@ -11294,16 +11804,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$131 )
-      trace_r_out[\wp__addr$129 ] <= local__results__r_out__data;
+    if (\wp__en$181 )
+      trace_r_out[\wp__addr$179 ] <= local__results__r_out__data;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _0_ <= trace_r_out[trace_raddr];
+      _0_ <= trace_r_out[rp__addr];
     end
   end
-  assign \rp__data$156  = _0_;
+  assign \rp__data$98  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -11511,7 +12021,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg [15:0] _1_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _1_ <= trace_x_out[trace_raddr];
+      _1_ <= trace_x_out[rp__addr];
     end
   end
   assign rp__data = _1_;
@@ -11716,16 +12226,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$121 )
-      trace_y_out[\wp__addr$119 ] <= local__results__y_out__data;
+    if (\wp__en$171 )
+      trace_y_out[\wp__addr$169 ] <= local__results__y_out__data;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _2_ <= trace_y_out[trace_raddr];
+      _2_ <= trace_y_out[rp__addr];
     end
   end
-  assign \rp__data$154  = _2_;
+  assign \rp__data$96  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -11927,16 +12437,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$126 )
-      trace_z_out[\wp__addr$124 ] <= local__results__z_out__data;
+    if (\wp__en$176 )
+      trace_z_out[\wp__addr$174 ] <= local__results__z_out__data;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _3_ <= trace_z_out[trace_raddr];
+      _3_ <= trace_z_out[rp__addr];
     end
   end
-  assign \rp__data$155  = _3_;
+  assign \rp__data$97  = _3_;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
   assign \$3  = local__results__r_out__file_addr == 1'h1;
@@ -12033,3149 +12543,4305 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   assign \$94  = local__results__r_out__file_en & \$93 ;
   assign \$95  = bus__rd | bus__wr;
   assign \$96  = bus__cs & \$95 ;
-  assign \$97  = bus_first & bus__refuse;
-  assign \$98  = bus_first & bus__rd;
-  assign \$99  = ~ bus__refuse;
-  assign \$100  = \$98  & \$99 ;
-  assign \$101  = bus_first & bus__wr;
-  assign \$102  = ~ bus__rd;
-  assign \$103  = \$101  & \$102 ;
-  assign \$104  = ~ bus__refuse;
-  assign \$105  = \$103  & \$104 ;
-  assign \$106  = local__start & local__status__busy;
-  assign \$107  = write_start & local__status__busy;
-  assign \$108  = ~ start_prev;
-  assign \$110  = bus__rd | bus__wr;
-  assign \$111  = bus__cs & \$110 ;
-  assign \$112  = ~ bus_acked;
-  assign bus_first = \$111  & \$112 ;
-  assign \$113  = bus__gab - 9'h100;
-  assign \$115  = \$114  | \rp__data$154 ;
-  assign \$116  = \$115  | \rp__data$155 ;
-  assign \$117  = \$116  | \rp__data$156 ;
-  assign bus__gdb_r = gdb_from_trace ? \$117  : gdb_reg;
-  assign \$118  = bus_first & bus__rd;
-  assign \$119  = ~ bus__refuse;
-  assign \$120  = \$118  & \$119 ;
-  assign \$121  = bus_first & bus__wr;
-  assign \$122  = ~ bus__rd;
-  assign \$123  = \$121  & \$122 ;
-  assign \$124  = ~ bus__refuse;
-  assign \$125  = \$123  & \$124 ;
+  assign \$97  = bus_first & bus__wr;
+  assign \$98  = ~ bus__rd;
+  assign \$99  = \$97  & \$98 ;
+  assign \$100  = ~ bus__refuse;
+  assign \$101  = \$99  & \$100 ;
+  assign \$102  = \$101  & fw_hit;
+  assign \$103  = fw_index >= 5'h12;
+  assign \$104  = ! fw_part;
+  assign \$105  = fw_expect == bus__gab;
+  assign \$106  = fw_expecting & \$105 ;
+  assign \$107  = \$104  | \$106 ;
+  assign \$108  = ~ \$107 ;
+  assign \$109  = \$103  | \$108 ;
+  assign \$110  = bus__gab + 1'h1;
+  assign \$111  = ~ fw_last;
+  assign \$112  = ~ ok;
+  assign \$113  = fw_convert & \$112 ;
+  assign \$114  = bus_first & bus__rd;
+  assign \$115  = ~ bus__refuse;
+  assign \$116  = \$114  & \$115 ;
+  assign \$117  = \$116  & fw_hit;
+  assign \$118  = fw_index[0] ? 10'h08d : 10'h08c;
+  assign \$119  = fw_index[0] ? 10'h08b : 10'h08a;
+  assign \$120  = fw_index[1] ? \$118  : \$119 ;
+  assign \$121  = fw_index[0] ? 10'h089 : 10'h088;
+  assign \$122  = fw_index[0] ? 10'h085 : 10'h084;
+  assign \$123  = fw_index[1] ? \$121  : \$122 ;
+  assign \$124  = fw_index[2] ? \$120  : \$123 ;
+  assign \$125  = fw_index[3] ? 11'h000 : { 1'h0, \$124  };
+  assign \$126  = fw_index[4] ? 11'h000 : \$125 ;
+  assign \$127  = fw_index[5] ? 11'h000 : \$126 ;
+  assign \$128  = fw_index[0] ? 10'h083 : 10'h082;
+  assign \$129  = fw_index[0] ? 10'h081 : 10'h080;
+  assign \$130  = fw_index[1] ? \$128  : \$129 ;
+  assign \$131  = fw_index[0] ? 10'h07d : 10'h07c;
+  assign \$132  = fw_index[0] ? 10'h07b : 10'h07a;
+  assign \$133  = fw_index[1] ? \$131  : \$132 ;
+  assign \$134  = fw_index[2] ? \$130  : \$133 ;
+  assign \$135  = fw_index[0] ? 10'h079 : 10'h078;
+  assign \$136  = fw_index[0] ? 10'h075 : 10'h074;
+  assign \$137  = fw_index[1] ? \$135  : \$136 ;
+  assign \$138  = fw_index[0] ? 10'h073 : 10'h072;
+  assign \$139  = fw_index[0] ? 10'h071 : 10'h070;
+  assign \$140  = fw_index[1] ? \$138  : \$139 ;
+  assign \$141  = fw_index[2] ? \$137  : \$140 ;
+  assign \$142  = fw_index[3] ? \$134  : \$141 ;
+  assign \$143  = fw_index[0] ? 10'h06d : 10'h06c;
+  assign \$144  = fw_index[0] ? 10'h06b : 10'h06a;
+  assign \$145  = fw_index[1] ? \$143  : \$144 ;
+  assign \$146  = fw_index[0] ? 10'h069 : 10'h068;
+  assign \$147  = fw_index[0] ? 10'h065 : 10'h064;
+  assign \$148  = fw_index[1] ? \$146  : \$147 ;
+  assign \$149  = fw_index[2] ? \$145  : \$148 ;
+  assign \$150  = fw_index[0] ? 10'h063 : 10'h062;
+  assign \$151  = fw_index[0] ? 10'h061 : 10'h060;
+  assign \$152  = fw_index[1] ? \$150  : \$151 ;
+  assign \$153  = fw_index[0] ? 10'h05d : 10'h05c;
+  assign \$154  = fw_index[0] ? 10'h05b : 10'h05a;
+  assign \$155  = fw_index[1] ? \$153  : \$154 ;
+  assign \$156  = fw_index[2] ? \$152  : \$155 ;
+  assign \$157  = fw_index[3] ? \$149  : \$156 ;
+  assign \$158  = fw_index[4] ? \$142  : \$157 ;
+  assign \$159  = fw_index[0] ? 10'h059 : 10'h058;
+  assign \$160  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$161  = fw_index[1] ? \$159  : \$160 ;
+  assign \$162  = fw_index[0] ? 10'h053 : 10'h052;
+  assign \$163  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$164  = fw_index[1] ? \$162  : \$163 ;
+  assign \$165  = fw_index[2] ? \$161  : \$164 ;
+  assign \$166  = fw_index[0] ? 10'h035 : 10'h034;
+  assign \$167  = fw_index[0] ? 10'h033 : 10'h032;
+  assign \$168  = fw_index[1] ? \$166  : \$167 ;
+  assign \$169  = fw_index[0] ? 10'h031 : 10'h030;
+  assign \$170  = fw_index[0] ? 10'h021 : 10'h020;
+  assign \$171  = fw_index[1] ? \$169  : \$170 ;
+  assign \$172  = fw_index[2] ? \$168  : \$171 ;
+  assign \$173  = fw_index[3] ? \$165  : \$172 ;
+  assign \$174  = fw_index[0] ? 10'h01f : 10'h01e;
+  assign \$175  = fw_index[0] ? 10'h01d : 10'h01c;
+  assign \$176  = fw_index[1] ? \$174  : \$175 ;
+  assign \$177  = fw_index[0] ? 10'h01b : 10'h01a;
+  assign \$178  = fw_index[0] ? 10'h019 : 10'h018;
+  assign \$179  = fw_index[1] ? \$177  : \$178 ;
+  assign \$180  = fw_index[2] ? \$176  : \$179 ;
+  assign \$181  = fw_index[0] ? 10'h017 : 10'h016;
+  assign \$182  = fw_index[0] ? 10'h015 : 10'h014;
+  assign \$183  = fw_index[1] ? \$181  : \$182 ;
+  assign \$184  = fw_index[0] ? 10'h013 : 10'h012;
+  assign \$185  = fw_index[0] ? 10'h011 : 10'h010;
+  assign \$186  = fw_index[1] ? \$184  : \$185 ;
+  assign \$187  = fw_index[2] ? \$183  : \$186 ;
+  assign \$188  = fw_index[3] ? \$180  : \$187 ;
+  assign \$189  = fw_index[4] ? \$173  : \$188 ;
+  assign \$190  = fw_index[5] ? \$158  : \$189 ;
+  assign \$191  = fw_index[6] ? \$127  : { 1'h0, \$190  };
+  assign \$192  = fw_read_stage == 1'h1;
+  assign \$193  = fw_read_stage == 2'h2;
+  assign \$195  = \$194  | \rp__data$96 ;
+  assign \$196  = \$195  | \rp__data$97 ;
+  assign \$197  = \$196  | \rp__data$98 ;
+  assign \$198  = gdb_from_trace ? \$197  : gdb_reg;
+  assign \$199  = fw_read_stage == 2'h3;
+  assign \$200  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$201  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$202  = fw_read_part[0] ? \$200 [63:48] : \$201 [47:32];
+  assign \$203  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$204  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$205  = fw_read_part[0] ? \$203 [31:16] : \$204 [15:0];
+  assign \$206  = fw_read_part[1] ? \$202  : \$205 ;
+  assign \$207  = bus_first & bus__rd;
+  assign \$208  = ~ bus__refuse;
+  assign \$209  = fw_hit & \$208 ;
+  assign \$210  = bus_first & bus__refuse;
+  assign \$211  = bus_first & bus__rd;
+  assign \$212  = ~ bus__refuse;
+  assign \$213  = \$211  & \$212 ;
+  assign \$214  = ~ fw_hit;
+  assign \$215  = \$213  & \$214 ;
+  assign \$216  = \$215  | fw_reissue_read;
+  assign \$217  = bus_first & bus__wr;
+  assign \$218  = ~ bus__rd;
+  assign \$219  = \$217  & \$218 ;
+  assign \$220  = ~ bus__refuse;
+  assign \$221  = \$219  & \$220 ;
+  assign \$222  = ~ fw_hit;
+  assign \$223  = \$221  & \$222 ;
+  assign \$224  = \$223  | fw_reissue_write;
+  assign \$225  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$226  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$227  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$228  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$229  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$230  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$231  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$232  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$233  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$234  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$235  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$236  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$237  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$238  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$239  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$240  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$241  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$242  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$243  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$244  = local__start & local__status__busy;
+  assign \$245  = write_start & local__status__busy;
+  assign \$246  = start_request & fw_convert;
+  assign \$247  = ~ start_prev;
+  assign start_request = \$249  | start_waiting;
+  assign \$250  = bus__rd | bus__wr;
+  assign \$251  = bus__cs & \$250 ;
+  assign \$252  = ~ bus_acked;
+  assign bus_first = \$251  & \$252 ;
+  assign \$253  = bus__gab >= 10'h200;
+  assign \$254  = bus__gab < 10'h320;
+  assign \$255  = \$253  & \$254 ;
+  assign \$256  = bus__gab >= 10'h340;
+  assign \$257  = bus__gab < 10'h3d0;
+  assign \$258  = \$256  & \$257 ;
+  assign fw_hit = | { \$258 , \$255  };
+  assign \$259  = bus__gab >= 10'h200;
+  assign \$260  = bus__gab < 10'h320;
+  assign \$261  = \$259  & \$260 ;
+  assign \$262  = bus__gab - 10'h200;
+  assign \$264  = bus__gab - 10'h200;
+  assign \$266  = bus__gab - 10'h200;
+  assign \$268  = \$267  == 2'h3;
+  assign \$269  = bus__gab >= 10'h340;
+  assign \$270  = bus__gab < 10'h3d0;
+  assign \$271  = \$269  & \$270 ;
+  assign \$272  = bus__gab - 10'h340;
+  assign \$274  = bus__gab - 10'h340;
+  assign \$276  = bus__gab - 10'h340;
+  assign \$278  = \$277  == 1'h1;
+  assign fw_refused_any = | fw_refused;
+  assign fw_reissue_read = fw_read_stage == 1'h1;
+  assign fw_reissue_write = fw_convert & ok;
+  assign \$279  = fw_target[0] ? 10'h021 : 10'h020;
+  assign \$280  = fw_target[1] ? 11'h000 : { 1'h0, \$279  };
+  assign \$281  = fw_target[2] ? 11'h000 : \$280 ;
+  assign \$282  = fw_target[3] ? 11'h000 : \$281 ;
+  assign \$283  = fw_target[0] ? 10'h01f : 10'h01e;
+  assign \$284  = fw_target[0] ? 10'h01d : 10'h01c;
+  assign \$285  = fw_target[1] ? \$283  : \$284 ;
+  assign \$286  = fw_target[0] ? 10'h01b : 10'h01a;
+  assign \$287  = fw_target[0] ? 10'h019 : 10'h018;
+  assign \$288  = fw_target[1] ? \$286  : \$287 ;
+  assign \$289  = fw_target[2] ? \$285  : \$288 ;
+  assign \$290  = fw_target[0] ? 10'h017 : 10'h016;
+  assign \$291  = fw_target[0] ? 10'h015 : 10'h014;
+  assign \$292  = fw_target[1] ? \$290  : \$291 ;
+  assign \$293  = fw_target[0] ? 10'h013 : 10'h012;
+  assign \$294  = fw_target[0] ? 10'h011 : 10'h010;
+  assign \$295  = fw_target[1] ? \$293  : \$294 ;
+  assign \$296  = fw_target[2] ? \$292  : \$295 ;
+  assign \$297  = fw_target[3] ? \$289  : \$296 ;
+  assign \$298  = fw_target[4] ? \$282  : { 1'h0, \$297  };
+  assign \$299  = fw_convert ? \$298  : { 1'h0, fw_read_addr };
+  assign fw_hold = | fw_read_stage;
+  assign bus__hold = bus_first | fw_hold;
+  assign \$301  = \$300  | \rp__data$96 ;
+  assign \$302  = \$301  | \rp__data$97 ;
+  assign \$303  = \$302  | \rp__data$98 ;
+  assign \$304  = gdb_from_trace ? \$303  : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$304 ;
+  assign \$305  = fw_reissue_read | fw_reissue_write;
+  assign decode_addr = \$305  ? \$299 [9:0] : bus__gab;
+  assign \$306  = decode_addr - 9'h100;
+  assign \$307  = bus_first & bus__rd;
+  assign \$308  = ~ bus__refuse;
+  assign \$309  = \$307  & \$308 ;
+  assign \$310  = ~ fw_hit;
+  assign \$311  = \$309  & \$310 ;
+  assign \$312  = \$311  | fw_reissue_read;
+  assign \$313  = bus_first & bus__wr;
+  assign \$314  = ~ bus__rd;
+  assign \$315  = \$313  & \$314 ;
+  assign \$316  = ~ bus__refuse;
+  assign \$317  = \$315  & \$316 ;
+  assign \$318  = ~ fw_hit;
+  assign \$319  = \$317  & \$318 ;
+  assign \$320  = \$319  | fw_reissue_write;
+  assign \$321  = ~ fw_convert;
+  assign local__start = start_request & \$321 ;
+  always @(posedge clk)
+    local__file__0 <= \$322 ;
+  always @(posedge clk)
+    local__file__1 <= \$323 ;
+  always @(posedge clk)
+    local__file__2 <= \$324 ;
+  always @(posedge clk)
+    local__file__3 <= \$325 ;
+  always @(posedge clk)
+    local__file__4 <= \$326 ;
+  always @(posedge clk)
+    local__file__5 <= \$327 ;
+  always @(posedge clk)
+    local__file__6 <= \$328 ;
+  always @(posedge clk)
+    local__file__7 <= \$329 ;
+  always @(posedge clk)
+    local__file__8 <= \$330 ;
+  always @(posedge clk)
+    local__file__9 <= \$331 ;
+  always @(posedge clk)
+    local__file__10 <= \$332 ;
+  always @(posedge clk)
+    local__file__11 <= \$333 ;
+  always @(posedge clk)
+    local__file__12 <= \$334 ;
   always @(posedge clk)
-    v_px <= \$126 ;
+    local__file__13 <= \$335 ;
   always @(posedge clk)
-    v_py <= \$127 ;
+    local__file__14 <= \$336 ;
   always @(posedge clk)
-    v_pz <= \$128 ;
+    local__file__15 <= \$337 ;
   always @(posedge clk)
-    v_nx <= \$129 ;
+    local__file__16 <= \$338 ;
   always @(posedge clk)
-    v_ny <= \$130 ;
+    local__file__17 <= \$339 ;
   always @(posedge clk)
-    v_nz <= \$131 ;
+    local__file__18 <= \$340 ;
   always @(posedge clk)
-    v_ox <= \$132 ;
+    local__file__19 <= \$341 ;
   always @(posedge clk)
-    v_oy <= \$133 ;
+    local__file__20 <= \$342 ;
   always @(posedge clk)
-    v_oz <= \$134 ;
+    local__file__21 <= \$343 ;
   always @(posedge clk)
-    v_ax <= \$135 ;
+    local__file__22 <= \$344 ;
   always @(posedge clk)
-    v_ay <= \$136 ;
+    local__file__23 <= \$345 ;
   always @(posedge clk)
-    v_az <= \$137 ;
+    local__file__24 <= \$346 ;
   always @(posedge clk)
-    v_cur1 <= \$138 ;
+    local__file__25 <= \$347 ;
   always @(posedge clk)
-    v_cur2 <= \$139 ;
+    local__file__26 <= \$348 ;
   always @(posedge clk)
-    v_cur3 <= \$140 ;
+    local__file__27 <= \$349 ;
   always @(posedge clk)
-    v_cur4 <= \$141 ;
+    local__file__28 <= \$350 ;
   always @(posedge clk)
-    v_cur5 <= \$142 ;
+    local__file__29 <= \$351 ;
   always @(posedge clk)
-    v_cur6 <= \$143 ;
+    local__file__30 <= \$352 ;
   always @(posedge clk)
-    local__file__0 <= \$144 ;
+    start_prev <= \$353 ;
   always @(posedge clk)
-    local__file__1 <= \$145 ;
+    bus_acked <= \$354 ;
   always @(posedge clk)
-    local__file__2 <= \$146 ;
+    bus__fault <= \$355 ;
   always @(posedge clk)
-    local__file__3 <= \$147 ;
+    fw_convert <= \$356 ;
   always @(posedge clk)
-    local__file__4 <= \$148 ;
+    bus_err <= \$357 ;
   always @(posedge clk)
-    local__file__5 <= \$149 ;
+    fw_expecting <= \$358 ;
   always @(posedge clk)
-    local__file__6 <= \$150 ;
+    fw_held <= \$359 ;
   always @(posedge clk)
-    local__file__7 <= \$151 ;
+    fw_expect <= \$360 ;
   always @(posedge clk)
-    local__file__8 <= \$152 ;
+    fw_convert_single <= \$361 ;
   always @(posedge clk)
-    local__file__9 <= \$153 ;
+    fw_target <= \$362 ;
   always @(posedge clk)
-    local__file__10 <= \$154 ;
+    fw_refused <= \$363 ;
   always @(posedge clk)
-    local__file__11 <= \$155 ;
+    fw_read_stage <= \$364 ;
   always @(posedge clk)
-    local__file__12 <= \$156 ;
+    fw_read_part <= \$365 ;
   always @(posedge clk)
-    local__file__13 <= \$157 ;
+    fw_read_single <= \$366 ;
   always @(posedge clk)
-    local__file__14 <= \$158 ;
+    fw_read_addr <= \$367 ;
   always @(posedge clk)
-    local__file__15 <= \$159 ;
+    fw_read_value <= \$368 ;
   always @(posedge clk)
-    local__file__16 <= \$160 ;
+    fw_read_data <= \$369 ;
   always @(posedge clk)
-    local__file__17 <= \$161 ;
+    gdb_from_float <= \$370 ;
   always @(posedge clk)
-    local__file__18 <= \$162 ;
+    gdb_reg <= \$371 ;
   always @(posedge clk)
-    local__file__19 <= \$163 ;
+    gdb_from_trace <= \$372 ;
   always @(posedge clk)
-    local__file__20 <= \$164 ;
+    irq__enable <= \$373 ;
   always @(posedge clk)
-    local__file__21 <= \$165 ;
+    h_px <= \$374 ;
   always @(posedge clk)
-    local__file__22 <= \$166 ;
+    h_py <= \$375 ;
   always @(posedge clk)
-    local__file__23 <= \$167 ;
+    h_pz <= \$376 ;
   always @(posedge clk)
-    local__file__24 <= \$168 ;
+    h_nx <= \$377 ;
   always @(posedge clk)
-    local__file__25 <= \$169 ;
+    h_ny <= \$378 ;
   always @(posedge clk)
-    local__file__26 <= \$170 ;
+    h_nz <= \$379 ;
   always @(posedge clk)
-    local__file__27 <= \$171 ;
+    h_ox <= \$380 ;
   always @(posedge clk)
-    local__file__28 <= \$172 ;
+    h_oy <= \$381 ;
   always @(posedge clk)
-    local__file__29 <= \$173 ;
+    h_oz <= \$382 ;
   always @(posedge clk)
-    local__file__30 <= \$174 ;
+    h_ax <= \$383 ;
   always @(posedge clk)
-    start_prev <= \$175 ;
+    h_ay <= \$384 ;
   always @(posedge clk)
-    bus_acked <= \$176 ;
+    h_az <= \$385 ;
   always @(posedge clk)
-    bus__fault <= \$177 ;
+    h_cur1 <= \$386 ;
   always @(posedge clk)
-    gdb_reg <= \$178 ;
+    h_cur2 <= \$387 ;
   always @(posedge clk)
-    gdb_from_trace <= \$179 ;
+    h_cur3 <= \$388 ;
   always @(posedge clk)
-    bus_err <= \$180 ;
+    h_cur4 <= \$389 ;
   always @(posedge clk)
-    irq__enable <= \$181 ;
+    h_cur5 <= \$390 ;
   always @(posedge clk)
-    h_px <= \$182 ;
+    h_cur6 <= \$391 ;
   always @(posedge clk)
-    h_py <= \$183 ;
+    start_waiting <= \$392 ;
   always @(posedge clk)
-    h_pz <= \$184 ;
+    v_px <= \$393 ;
   always @(posedge clk)
-    h_nx <= \$185 ;
+    v_py <= \$394 ;
   always @(posedge clk)
-    h_ny <= \$186 ;
+    v_pz <= \$395 ;
   always @(posedge clk)
-    h_nz <= \$187 ;
+    v_nx <= \$396 ;
   always @(posedge clk)
-    h_ox <= \$188 ;
+    v_ny <= \$397 ;
   always @(posedge clk)
-    h_oy <= \$189 ;
+    v_nz <= \$398 ;
   always @(posedge clk)
-    h_oz <= \$190 ;
+    v_ox <= \$399 ;
   always @(posedge clk)
-    h_ax <= \$191 ;
+    v_oy <= \$400 ;
   always @(posedge clk)
-    h_ay <= \$192 ;
+    v_oz <= \$401 ;
   always @(posedge clk)
-    h_az <= \$193 ;
+    v_ax <= \$402 ;
   always @(posedge clk)
-    h_cur1 <= \$194 ;
+    v_ay <= \$403 ;
   always @(posedge clk)
-    h_cur2 <= \$195 ;
+    v_az <= \$404 ;
   always @(posedge clk)
-    h_cur3 <= \$196 ;
+    v_cur1 <= \$405 ;
   always @(posedge clk)
-    h_cur4 <= \$197 ;
+    v_cur2 <= \$406 ;
   always @(posedge clk)
-    h_cur5 <= \$198 ;
+    v_cur3 <= \$407 ;
   always @(posedge clk)
-    h_cur6 <= \$199 ;
+    v_cur4 <= \$408 ;
+  always @(posedge clk)
+    v_cur5 <= \$409 ;
+  always @(posedge clk)
+    v_cur6 <= \$410 ;
+  \ikcordic_wb.coproc.io.from_fixed  from_fixed (
+    .code(fw_read_value),
+    .raw32(raw32),
+    .raw64(raw64)
+  );
+  \ikcordic_wb.coproc.io.to_fixed  to_fixed (
+    .code(code),
+    .ok(ok),
+    .raw(fw_held),
+    .single(fw_convert_single)
+  );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$126  = v_px;
-    if (local__latch) begin
-      \$126  = h_px;
-    end
-    if (rst) begin
-      \$126  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$127  = v_py;
-    if (local__latch) begin
-      \$127  = h_py;
-    end
-    if (rst) begin
-      \$127  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$128  = v_pz;
-    if (local__latch) begin
-      \$128  = h_pz;
-    end
-    if (rst) begin
-      \$128  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$129  = v_nx;
-    if (local__latch) begin
-      \$129  = h_nx;
-    end
-    if (rst) begin
-      \$129  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$130  = v_ny;
-    if (local__latch) begin
-      \$130  = h_ny;
-    end
-    if (rst) begin
-      \$130  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$131  = v_nz;
-    if (local__latch) begin
-      \$131  = h_nz;
-    end
-    if (rst) begin
-      \$131  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$132  = v_ox;
-    if (local__latch) begin
-      \$132  = h_ox;
-    end
-    if (rst) begin
-      \$132  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$133  = v_oy;
-    if (local__latch) begin
-      \$133  = h_oy;
-    end
-    if (rst) begin
-      \$133  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$134  = v_oz;
-    if (local__latch) begin
-      \$134  = h_oz;
-    end
-    if (rst) begin
-      \$134  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$135  = v_ax;
-    if (local__latch) begin
-      \$135  = h_ax;
-    end
-    if (rst) begin
-      \$135  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$136  = v_ay;
-    if (local__latch) begin
-      \$136  = h_ay;
-    end
-    if (rst) begin
-      \$136  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$137  = v_az;
-    if (local__latch) begin
-      \$137  = h_az;
-    end
-    if (rst) begin
-      \$137  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$138  = v_cur1;
-    if (local__latch) begin
-      \$138  = h_cur1;
-    end
-    if (rst) begin
-      \$138  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$139  = v_cur2;
-    if (local__latch) begin
-      \$139  = h_cur2;
-    end
-    if (rst) begin
-      \$139  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$140  = v_cur3;
-    if (local__latch) begin
-      \$140  = h_cur3;
-    end
-    if (rst) begin
-      \$140  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$141  = v_cur4;
-    if (local__latch) begin
-      \$141  = h_cur4;
-    end
-    if (rst) begin
-      \$141  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$142  = v_cur5;
-    if (local__latch) begin
-      \$142  = h_cur5;
-    end
-    if (rst) begin
-      \$142  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$143  = v_cur6;
-    if (local__latch) begin
-      \$143  = h_cur6;
-    end
-    if (rst) begin
-      \$143  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$144  = local__file__0;
+    \$322  = local__file__0;
     if (\$2 ) begin
-      \$144  = local__results__r_out__data;
+      \$322  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$144  = h_py;
+      \$322  = h_py;
     end
     if (rst) begin
-      \$144  = 16'h0000;
+      \$322  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$145  = local__file__1;
+    \$323  = local__file__1;
     if (\$4 ) begin
-      \$145  = local__results__r_out__data;
+      \$323  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$145  = h_px;
+      \$323  = h_px;
     end
     if (rst) begin
-      \$145  = 16'h0000;
+      \$323  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$146  = local__file__2;
+    \$324  = local__file__2;
     if (\$6 ) begin
-      \$146  = local__results__x_out__data;
+      \$324  = local__results__x_out__data;
     end
     if (\$8 ) begin
-      \$146  = local__results__y_out__data;
+      \$324  = local__results__y_out__data;
     end
     if (\$10 ) begin
-      \$146  = local__results__r_out__data;
+      \$324  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$146  = h_pz;
+      \$324  = h_pz;
     end
     if (rst) begin
-      \$146  = 16'h0000;
+      \$324  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$147  = local__file__3;
+    \$325  = local__file__3;
     if (\$12 ) begin
-      \$147  = local__results__r_out__data;
+      \$325  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$147  = h_cur1;
+      \$325  = h_cur1;
     end
     if (rst) begin
-      \$147  = 16'h0000;
+      \$325  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$148  = local__file__4;
+    \$326  = local__file__4;
     if (\$14 ) begin
-      \$148  = local__results__z_out__data;
+      \$326  = local__results__z_out__data;
     end
     if (\$16 ) begin
-      \$148  = local__results__r_out__data;
+      \$326  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$148  = h_cur4;
+      \$326  = h_cur4;
     end
     if (rst) begin
-      \$148  = 16'h0000;
+      \$326  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$149  = local__file__5;
+    \$327  = local__file__5;
     if (\$18 ) begin
-      \$149  = local__results__r_out__data;
+      \$327  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$149  = h_ay;
+      \$327  = h_ay;
     end
     if (rst) begin
-      \$149  = 16'h0000;
+      \$327  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$150  = local__file__6;
+    \$328  = local__file__6;
     if (\$20 ) begin
-      \$150  = local__results__r_out__data;
+      \$328  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$150  = h_ny;
+      \$328  = h_ny;
     end
     if (rst) begin
-      \$150  = 16'h0000;
+      \$328  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$151  = local__file__7;
+    \$329  = local__file__7;
     if (\$22 ) begin
-      \$151  = local__results__x_out__data;
+      \$329  = local__results__x_out__data;
     end
     if (\$24 ) begin
-      \$151  = local__results__r_out__data;
+      \$329  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$151  = h_oy;
+      \$329  = h_oy;
     end
     if (rst) begin
-      \$151  = 16'h0000;
+      \$329  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$152  = local__file__8;
+    \$330  = local__file__8;
     if (\$26 ) begin
-      \$152  = local__results__r_out__data;
+      \$330  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$152  = h_ax;
+      \$330  = h_ax;
     end
     if (rst) begin
-      \$152  = 16'h0000;
+      \$330  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$153  = local__file__9;
+    \$331  = local__file__9;
     if (\$28 ) begin
-      \$153  = local__results__r_out__data;
+      \$331  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$153  = h_cur5;
+      \$331  = h_cur5;
     end
     if (rst) begin
-      \$153  = 16'h0000;
+      \$331  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$154  = local__file__10;
+    \$332  = local__file__10;
     if (\$30 ) begin
-      \$154  = local__results__r_out__data;
+      \$332  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$154  = h_nx;
+      \$332  = h_nx;
     end
     if (rst) begin
-      \$154  = 16'h0000;
+      \$332  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$155  = local__file__11;
+    \$333  = local__file__11;
     if (\$32 ) begin
-      \$155  = local__results__x_out__data;
+      \$333  = local__results__x_out__data;
     end
     if (\$34 ) begin
-      \$155  = local__results__y_out__data;
+      \$333  = local__results__y_out__data;
     end
     if (\$36 ) begin
-      \$155  = local__results__z_out__data;
+      \$333  = local__results__z_out__data;
     end
     if (\$38 ) begin
-      \$155  = local__results__r_out__data;
+      \$333  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$155  = h_ox;
+      \$333  = h_ox;
     end
     if (rst) begin
-      \$155  = 16'h0000;
+      \$333  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$156  = local__file__12;
+    \$334  = local__file__12;
     if (\$40 ) begin
-      \$156  = local__results__z_out__data;
+      \$334  = local__results__z_out__data;
     end
     if (local__latch) begin
-      \$156  = h_cur2;
+      \$334  = h_cur2;
     end
     if (rst) begin
-      \$156  = 16'h0000;
+      \$334  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$157  = local__file__13;
+    \$335  = local__file__13;
     if (\$42 ) begin
-      \$157  = local__results__y_out__data;
+      \$335  = local__results__y_out__data;
     end
     if (\$44 ) begin
-      \$157  = local__results__z_out__data;
+      \$335  = local__results__z_out__data;
     end
     if (\$46 ) begin
-      \$157  = local__results__r_out__data;
+      \$335  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$157  = h_cur3;
+      \$335  = h_cur3;
     end
     if (rst) begin
-      \$157  = 16'h0000;
+      \$335  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$158  = local__file__14;
+    \$336  = local__file__14;
     if (\$48 ) begin
-      \$158  = local__results__y_out__data;
+      \$336  = local__results__y_out__data;
     end
     if (\$50 ) begin
-      \$158  = local__results__r_out__data;
+      \$336  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$158  = h_cur6;
+      \$336  = h_cur6;
     end
     if (rst) begin
-      \$158  = 16'h0000;
+      \$336  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$159  = local__file__15;
+    \$337  = local__file__15;
     if (\$52 ) begin
-      \$159  = local__results__y_out__data;
+      \$337  = local__results__y_out__data;
     end
     if (\$54 ) begin
-      \$159  = local__results__r_out__data;
+      \$337  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$159  = h_az;
+      \$337  = h_az;
     end
     if (rst) begin
-      \$159  = 16'h0000;
+      \$337  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$160  = local__file__16;
+    \$338  = local__file__16;
     if (\$56 ) begin
-      \$160  = local__results__z_out__data;
+      \$338  = local__results__z_out__data;
     end
     if (\$58 ) begin
-      \$160  = local__results__r_out__data;
+      \$338  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$160  = h_nz;
+      \$338  = h_nz;
     end
     if (rst) begin
-      \$160  = 16'h0000;
+      \$338  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$161  = local__file__17;
+    \$339  = local__file__17;
     if (\$60 ) begin
-      \$161  = local__results__z_out__data;
+      \$339  = local__results__z_out__data;
     end
     if (\$62 ) begin
-      \$161  = local__results__r_out__data;
+      \$339  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$161  = h_oz;
+      \$339  = h_oz;
     end
     if (rst) begin
-      \$161  = 16'h0000;
+      \$339  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$162  = local__file__18;
+    \$340  = local__file__18;
     if (\$64 ) begin
-      \$162  = local__results__y_out__data;
+      \$340  = local__results__y_out__data;
     end
     if (\$66 ) begin
-      \$162  = local__results__r_out__data;
+      \$340  = local__results__r_out__data;
     end
     if (rst) begin
-      \$162  = 16'h0000;
+      \$340  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$163  = local__file__19;
+    \$341  = local__file__19;
     if (\$68 ) begin
-      \$163  = local__results__r_out__data;
+      \$341  = local__results__r_out__data;
     end
     if (rst) begin
-      \$163  = 16'h0000;
+      \$341  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$164  = local__file__20;
+    \$342  = local__file__20;
     if (\$70 ) begin
-      \$164  = local__results__r_out__data;
+      \$342  = local__results__r_out__data;
     end
     if (rst) begin
-      \$164  = 16'h0000;
+      \$342  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$165  = local__file__21;
+    \$343  = local__file__21;
     if (\$72 ) begin
-      \$165  = local__results__r_out__data;
+      \$343  = local__results__r_out__data;
     end
     if (rst) begin
-      \$165  = 16'h0000;
+      \$343  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$166  = local__file__22;
+    \$344  = local__file__22;
     if (\$74 ) begin
-      \$166  = local__results__z_out__data;
+      \$344  = local__results__z_out__data;
     end
     if (rst) begin
-      \$166  = 16'h0000;
+      \$344  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$167  = local__file__23;
+    \$345  = local__file__23;
     if (\$76 ) begin
-      \$167  = local__results__x_out__data;
+      \$345  = local__results__x_out__data;
     end
     if (\$78 ) begin
-      \$167  = local__results__y_out__data;
+      \$345  = local__results__y_out__data;
     end
     if (\$80 ) begin
-      \$167  = local__results__r_out__data;
+      \$345  = local__results__r_out__data;
     end
     if (rst) begin
-      \$167  = 16'h0000;
+      \$345  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$168  = local__file__24;
+    \$346  = local__file__24;
     if (\$82 ) begin
-      \$168  = local__results__r_out__data;
+      \$346  = local__results__r_out__data;
     end
     if (rst) begin
-      \$168  = 16'h0000;
+      \$346  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$169  = local__file__25;
+    \$347  = local__file__25;
     if (\$84 ) begin
-      \$169  = local__results__r_out__data;
+      \$347  = local__results__r_out__data;
     end
     if (rst) begin
-      \$169  = 16'h0000;
+      \$347  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$170  = local__file__26;
+    \$348  = local__file__26;
     if (\$86 ) begin
-      \$170  = local__results__z_out__data;
+      \$348  = local__results__z_out__data;
     end
     if (rst) begin
-      \$170  = 16'h0000;
+      \$348  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$171  = local__file__27;
+    \$349  = local__file__27;
     if (\$88 ) begin
-      \$171  = local__results__r_out__data;
+      \$349  = local__results__r_out__data;
     end
     if (rst) begin
-      \$171  = 16'h0000;
+      \$349  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$172  = local__file__28;
+    \$350  = local__file__28;
     if (\$90 ) begin
-      \$172  = local__results__r_out__data;
+      \$350  = local__results__r_out__data;
     end
     if (rst) begin
-      \$172  = 16'h0000;
+      \$350  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$173  = local__file__29;
+    \$351  = local__file__29;
     if (\$92 ) begin
-      \$173  = local__results__z_out__data;
+      \$351  = local__results__z_out__data;
     end
     if (rst) begin
-      \$173  = 16'h0000;
+      \$351  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$174  = local__file__30;
+    \$352  = local__file__30;
     if (\$94 ) begin
-      \$174  = local__results__r_out__data;
+      \$352  = local__results__r_out__data;
     end
     if (rst) begin
-      \$174  = 16'h0000;
+      \$352  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$175  = 1'h0;
+    \$353  = 1'h0;
     if (rst) begin
-      \$175  = 1'h0;
+      \$353  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$176  = \$96 ;
+    \$354  = \$96 ;
     if (rst) begin
-      \$176  = 1'h0;
+      \$354  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$177  = bus__fault;
+    \$355  = bus__fault;
     if (bus_first) begin
-      \$177  = 1'h0;
+      \$355  = 1'h0;
     end
-    if (\$97 ) begin
-      \$177  = 1'h1;
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$355  = 1'h1;
+      end
     end
-    if (\$100 ) begin
+    if (\$210 ) begin
+      \$355  = 1'h1;
+    end
+    if (\$216 ) begin
       (* full_case = 1 *)
-      casez (bus__gab)
-        9'h000:
+      casez (decode_addr)
+        10'h000:
             /* empty */;
-        9'h001:
+        10'h001:
             /* empty */;
-        9'h002:
+        10'h002:
             /* empty */;
-        9'h003:
+        10'h003:
             /* empty */;
-        9'h005:
+        10'h005:
             /* empty */;
-        9'h006:
+        10'h006:
             /* empty */;
-        9'h007:
+        10'h007:
             /* empty */;
-        9'h008:
+        10'h008:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h036:
+        10'h036:
             /* empty */;
-        9'h037:
+        10'h037:
             /* empty */;
-        9'h038:
+        10'h038:
             /* empty */;
-        9'h039:
+        10'h039:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h030:
+        10'h030:
             /* empty */;
-        9'h031:
+        10'h031:
             /* empty */;
-        9'h032:
+        10'h032:
             /* empty */;
-        9'h033:
+        10'h033:
             /* empty */;
-        9'h034:
+        10'h034:
             /* empty */;
-        9'h035:
+        10'h035:
             /* empty */;
-        9'h100:
+        10'h100:
             /* empty */;
-        9'h101:
+        10'h101:
             /* empty */;
-        9'h102:
+        10'h102:
             /* empty */;
-        9'h103:
+        10'h103:
             /* empty */;
-        9'h104:
+        10'h104:
             /* empty */;
-        9'h105:
+        10'h105:
             /* empty */;
-        9'h106:
+        10'h106:
             /* empty */;
-        9'h107:
+        10'h107:
             /* empty */;
-        9'h108:
+        10'h108:
             /* empty */;
-        9'h109:
+        10'h109:
             /* empty */;
-        9'h10a:
+        10'h10a:
             /* empty */;
-        9'h10b:
+        10'h10b:
             /* empty */;
-        9'h10c:
+        10'h10c:
             /* empty */;
-        9'h10d:
+        10'h10d:
             /* empty */;
-        9'h10e:
+        10'h10e:
             /* empty */;
-        9'h10f:
+        10'h10f:
             /* empty */;
-        9'h110:
+        10'h110:
             /* empty */;
-        9'h111:
+        10'h111:
             /* empty */;
-        9'h112:
+        10'h112:
             /* empty */;
-        9'h113:
+        10'h113:
             /* empty */;
-        9'h114:
+        10'h114:
             /* empty */;
-        9'h115:
+        10'h115:
             /* empty */;
-        9'h116:
+        10'h116:
             /* empty */;
-        9'h117:
+        10'h117:
             /* empty */;
-        9'h118:
+        10'h118:
             /* empty */;
-        9'h119:
+        10'h119:
             /* empty */;
-        9'h11a:
+        10'h11a:
             /* empty */;
-        9'h11b:
+        10'h11b:
             /* empty */;
-        9'h11c:
+        10'h11c:
             /* empty */;
-        9'h11d:
+        10'h11d:
             /* empty */;
-        9'h11e:
+        10'h11e:
             /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
             /* empty */;
-        9'h040:
+        10'h040:
             /* empty */;
-        9'h041:
+        10'h041:
             /* empty */;
-        9'h042:
+        10'h042:
             /* empty */;
-        9'h043:
+        10'h043:
             /* empty */;
-        9'h044:
+        10'h044:
             /* empty */;
-        9'h045:
+        10'h045:
             /* empty */;
-        9'h046:
+        10'h046:
             /* empty */;
-        9'h047:
+        10'h047:
             /* empty */;
-        9'h048:
+        10'h048:
             /* empty */;
-        9'h049:
+        10'h049:
             /* empty */;
-        9'h04a:
+        10'h04a:
             /* empty */;
-        9'h050:
+        10'h050:
             /* empty */;
-        9'h051:
+        10'h051:
             /* empty */;
-        9'h052:
+        10'h052:
             /* empty */;
-        9'h053:
+        10'h053:
             /* empty */;
-        9'h054:
+        10'h054:
             /* empty */;
-        9'h055:
+        10'h055:
             /* empty */;
-        9'h058:
+        10'h058:
             /* empty */;
-        9'h059:
+        10'h059:
             /* empty */;
-        9'h05a:
+        10'h05a:
             /* empty */;
-        9'h05b:
+        10'h05b:
             /* empty */;
-        9'h05c:
+        10'h05c:
             /* empty */;
-        9'h05d:
+        10'h05d:
             /* empty */;
-        9'h060:
+        10'h060:
             /* empty */;
-        9'h061:
+        10'h061:
             /* empty */;
-        9'h062:
+        10'h062:
             /* empty */;
-        9'h063:
+        10'h063:
             /* empty */;
-        9'h064:
+        10'h064:
             /* empty */;
-        9'h065:
+        10'h065:
             /* empty */;
-        9'h068:
+        10'h068:
             /* empty */;
-        9'h069:
+        10'h069:
             /* empty */;
-        9'h06a:
+        10'h06a:
             /* empty */;
-        9'h06b:
+        10'h06b:
             /* empty */;
-        9'h06c:
+        10'h06c:
             /* empty */;
-        9'h06d:
+        10'h06d:
             /* empty */;
-        9'h070:
+        10'h070:
             /* empty */;
-        9'h071:
+        10'h071:
             /* empty */;
-        9'h072:
+        10'h072:
             /* empty */;
-        9'h073:
+        10'h073:
             /* empty */;
-        9'h074:
+        10'h074:
             /* empty */;
-        9'h075:
+        10'h075:
             /* empty */;
-        9'h078:
+        10'h078:
             /* empty */;
-        9'h079:
+        10'h079:
             /* empty */;
-        9'h07a:
+        10'h07a:
             /* empty */;
-        9'h07b:
+        10'h07b:
             /* empty */;
-        9'h07c:
+        10'h07c:
             /* empty */;
-        9'h07d:
+        10'h07d:
             /* empty */;
-        9'h080:
+        10'h080:
             /* empty */;
-        9'h081:
+        10'h081:
             /* empty */;
-        9'h082:
+        10'h082:
             /* empty */;
-        9'h083:
+        10'h083:
             /* empty */;
-        9'h084:
+        10'h084:
             /* empty */;
-        9'h085:
+        10'h085:
             /* empty */;
-        9'h088:
+        10'h088:
             /* empty */;
-        9'h089:
+        10'h089:
             /* empty */;
-        9'h08a:
+        10'h08a:
             /* empty */;
-        9'h08b:
+        10'h08b:
             /* empty */;
-        9'h08c:
+        10'h08c:
             /* empty */;
-        9'h08d:
+        10'h08d:
             /* empty */;
         default:
-            \$177  = 1'h1;
+            \$355  = 1'h1;
       endcase
     end
-    if (\$105 ) begin
+    if (\$224 ) begin
       (* full_case = 1 *)
-      casez (bus__gab)
-        9'h008:
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h004:
+        10'h004:
             /* empty */;
         default:
-            \$177  = 1'h1;
+            \$355  = 1'h1;
       endcase
     end
-    if (\$107 ) begin
-      \$177  = 1'h1;
+    if (\$245 ) begin
+      \$355  = 1'h1;
     end
     if (rst) begin
-      \$177  = 1'h0;
+      \$355  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$178  = gdb_reg;
-    if (\$97 ) begin
-      \$178  = 16'h0000;
-    end
-    if (\$100 ) begin
+    \$356  = 1'h0;
+    if (\$102 ) begin
       (* full_case = 1 *)
-      casez (bus__gab)
-        9'h000:
-            \$178  = 16'h1c0d;
-        9'h001:
-            \$178  = 16'h0001;
-        9'h002:
-            \$178  = 16'h100c;
-        9'h003:
-            \$178  = 16'hf3ad;
-        9'h005:
-            \$178  = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
-        9'h006:
-            \$178  = local__status__err_code;
-        9'h007:
-            \$178  = local__status__cycles;
-        9'h008:
-            \$178  = { 14'h0000, irq__enable };
-        9'h009:
-            \$178  = { 14'h0000, irq__pending };
-        9'h036:
-            \$178  = { 13'h0000, local__status__sol_chosen };
-        9'h037:
-            \$178  = { 8'h00, local__status__sol_valid };
-        9'h038:
-            \$178  = { 8'h00, local__status__sol_singular };
-        9'h039:
-            \$178  = { 8'h00, local__status__sol_limits };
-        9'h010:
-            \$178  = h_px;
-        9'h011:
-            \$178  = h_py;
-        9'h012:
-            \$178  = h_pz;
-        9'h013:
-            \$178  = h_nx;
-        9'h014:
-            \$178  = h_ny;
-        9'h015:
-            \$178  = h_nz;
-        9'h016:
-            \$178  = h_ox;
-        9'h017:
-            \$178  = h_oy;
-        9'h018:
-            \$178  = h_oz;
-        9'h019:
-            \$178  = h_ax;
-        9'h01a:
-            \$178  = h_ay;
-        9'h01b:
-            \$178  = h_az;
-        9'h01c:
-            \$178  = h_cur1;
-        9'h01d:
-            \$178  = h_cur2;
-        9'h01e:
-            \$178  = h_cur3;
-        9'h01f:
-            \$178  = h_cur4;
-        9'h020:
-            \$178  = h_cur5;
-        9'h021:
-            \$178  = h_cur6;
-        9'h030:
-            \$178  = local__status__joints__0;
-        9'h031:
-            \$178  = local__status__joints__1;
-        9'h032:
-            \$178  = local__status__joints__2;
-        9'h033:
-            \$178  = local__status__joints__3;
-        9'h034:
-            \$178  = local__status__joints__4;
-        9'h035:
-            \$178  = local__status__joints__5;
-        9'h100:
-            \$178  = v_px;
-        9'h101:
-            \$178  = v_py;
-        9'h102:
-            \$178  = v_pz;
-        9'h103:
-            \$178  = v_nx;
-        9'h104:
-            \$178  = v_ny;
-        9'h105:
-            \$178  = v_nz;
-        9'h106:
-            \$178  = v_ox;
-        9'h107:
-            \$178  = v_oy;
-        9'h108:
-            \$178  = v_oz;
-        9'h109:
-            \$178  = v_ax;
-        9'h10a:
-            \$178  = v_ay;
-        9'h10b:
-            \$178  = v_az;
-        9'h10c:
-            \$178  = v_cur1;
-        9'h10d:
-            \$178  = v_cur2;
-        9'h10e:
-            \$178  = v_cur3;
-        9'h10f:
-            \$178  = v_cur4;
-        9'h110:
-            \$178  = v_cur5;
-        9'h111:
-            \$178  = v_cur6;
-        9'h112:
-            \$178  = 16'h0000;
-        9'h113:
-            \$178  = 16'hf000;
-        9'h114:
-            \$178  = 16'h0733;
-        9'h115:
-            \$178  = 16'hfd1f;
-        9'h116:
-            \$178  = 16'he30a;
-        9'h117:
-            \$178  = 16'h1ccd;
-        9'h118:
-            \$178  = 16'h1000;
-        9'h119:
-            \$178  = 16'h0800;
-        9'h11a:
-            \$178  = 16'hf800;
-        9'h11b:
-            \$178  = 16'h3244;
-        9'h11c:
-            \$178  = 16'h0004;
-        9'h11d:
-            \$178  = 16'h0004;
-        9'h11e:
-            \$178  = 16'h0004;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        9'h050:
-            /* empty */;
-        9'h051:
-            /* empty */;
-        9'h052:
-            /* empty */;
-        9'h053:
-            /* empty */;
-        9'h054:
-            /* empty */;
-        9'h055:
-            /* empty */;
-        9'h058:
-            /* empty */;
-        9'h059:
-            /* empty */;
-        9'h05a:
-            /* empty */;
-        9'h05b:
-            /* empty */;
-        9'h05c:
-            /* empty */;
-        9'h05d:
-            /* empty */;
-        9'h060:
-            /* empty */;
-        9'h061:
-            /* empty */;
-        9'h062:
-            /* empty */;
-        9'h063:
-            /* empty */;
-        9'h064:
-            /* empty */;
-        9'h065:
-            /* empty */;
-        9'h068:
-            /* empty */;
-        9'h069:
-            /* empty */;
-        9'h06a:
-            /* empty */;
-        9'h06b:
-            /* empty */;
-        9'h06c:
-            /* empty */;
-        9'h06d:
-            /* empty */;
-        9'h070:
-            /* empty */;
-        9'h071:
-            /* empty */;
-        9'h072:
-            /* empty */;
-        9'h073:
-            /* empty */;
-        9'h074:
-            /* empty */;
-        9'h075:
-            /* empty */;
-        9'h078:
-            /* empty */;
-        9'h079:
-            /* empty */;
-        9'h07a:
-            /* empty */;
-        9'h07b:
-            /* empty */;
-        9'h07c:
-            /* empty */;
-        9'h07d:
-            /* empty */;
-        9'h080:
-            /* empty */;
-        9'h081:
-            /* empty */;
-        9'h082:
-            /* empty */;
-        9'h083:
-            /* empty */;
-        9'h084:
-            /* empty */;
-        9'h085:
-            /* empty */;
-        9'h088:
-            /* empty */;
-        9'h089:
-            /* empty */;
-        9'h08a:
-            /* empty */;
-        9'h08b:
-            /* empty */;
-        9'h08c:
-            /* empty */;
-        9'h08d:
-            /* empty */;
-        default:
-            \$178  = 16'h0000;
-      endcase
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$356  = 1'h1;
+        end
+      end
     end
     if (rst) begin
-      \$178  = 16'h0000;
+      \$356  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$179  = gdb_from_trace;
-    if (\$97 ) begin
-      \$179  = 1'h0;
+    \$357  = bus_err;
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$357  = 1'h1;
+      end
     end
-    if (\$100 ) begin
-      \$179  = 1'h0;
-      casez (bus__gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h008:
-            /* empty */;
-        9'h009:
-            /* empty */;
-        9'h036:
-            /* empty */;
-        9'h037:
-            /* empty */;
-        9'h038:
-            /* empty */;
-        9'h039:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            \$179  = 1'h1;
-        9'h040:
-            \$179  = 1'h1;
-        9'h041:
-            \$179  = 1'h1;
-        9'h042:
-            \$179  = 1'h1;
-        9'h043:
-            \$179  = 1'h1;
-        9'h044:
-            \$179  = 1'h1;
-        9'h045:
-            \$179  = 1'h1;
-        9'h046:
-            \$179  = 1'h1;
-        9'h047:
-            \$179  = 1'h1;
-        9'h048:
-            \$179  = 1'h1;
-        9'h049:
-            \$179  = 1'h1;
-        9'h04a:
-            \$179  = 1'h1;
-        9'h050:
-            \$179  = 1'h1;
-        9'h051:
-            \$179  = 1'h1;
-        9'h052:
-            \$179  = 1'h1;
-        9'h053:
-            \$179  = 1'h1;
-        9'h054:
-            \$179  = 1'h1;
-        9'h055:
-            \$179  = 1'h1;
-        9'h058:
-            \$179  = 1'h1;
-        9'h059:
-            \$179  = 1'h1;
-        9'h05a:
-            \$179  = 1'h1;
-        9'h05b:
-            \$179  = 1'h1;
-        9'h05c:
-            \$179  = 1'h1;
-        9'h05d:
-            \$179  = 1'h1;
-        9'h060:
-            \$179  = 1'h1;
-        9'h061:
-            \$179  = 1'h1;
-        9'h062:
-            \$179  = 1'h1;
-        9'h063:
-            \$179  = 1'h1;
-        9'h064:
-            \$179  = 1'h1;
-        9'h065:
-            \$179  = 1'h1;
-        9'h068:
-            \$179  = 1'h1;
-        9'h069:
-            \$179  = 1'h1;
-        9'h06a:
-            \$179  = 1'h1;
-        9'h06b:
-            \$179  = 1'h1;
-        9'h06c:
-            \$179  = 1'h1;
-        9'h06d:
-            \$179  = 1'h1;
-        9'h070:
-            \$179  = 1'h1;
-        9'h071:
-            \$179  = 1'h1;
-        9'h072:
-            \$179  = 1'h1;
-        9'h073:
-            \$179  = 1'h1;
-        9'h074:
-            \$179  = 1'h1;
-        9'h075:
-            \$179  = 1'h1;
-        9'h078:
-            \$179  = 1'h1;
-        9'h079:
-            \$179  = 1'h1;
-        9'h07a:
-            \$179  = 1'h1;
-        9'h07b:
-            \$179  = 1'h1;
-        9'h07c:
-            \$179  = 1'h1;
-        9'h07d:
-            \$179  = 1'h1;
-        9'h080:
-            \$179  = 1'h1;
-        9'h081:
-            \$179  = 1'h1;
-        9'h082:
-            \$179  = 1'h1;
-        9'h083:
-            \$179  = 1'h1;
-        9'h084:
-            \$179  = 1'h1;
-        9'h085:
-            \$179  = 1'h1;
-        9'h088:
-            \$179  = 1'h1;
-        9'h089:
-            \$179  = 1'h1;
-        9'h08a:
-            \$179  = 1'h1;
-        9'h08b:
-            \$179  = 1'h1;
-        9'h08c:
-            \$179  = 1'h1;
-        9'h08d:
-            \$179  = 1'h1;
-      endcase
+    if (\$210 ) begin
+      \$357  = 1'h1;
     end
-    if (rst) begin
-      \$179  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$180  = bus_err;
-    if (\$97 ) begin
-      \$180  = 1'h1;
-    end
-    if (\$100 ) begin
+    if (\$216 ) begin
       (* full_case = 1 *)
-      casez (bus__gab)
-        9'h000:
+      casez (decode_addr)
+        10'h000:
             /* empty */;
-        9'h001:
+        10'h001:
             /* empty */;
-        9'h002:
+        10'h002:
             /* empty */;
-        9'h003:
+        10'h003:
             /* empty */;
-        9'h005:
+        10'h005:
             /* empty */;
-        9'h006:
+        10'h006:
             /* empty */;
-        9'h007:
+        10'h007:
             /* empty */;
-        9'h008:
+        10'h008:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h036:
+        10'h036:
             /* empty */;
-        9'h037:
+        10'h037:
             /* empty */;
-        9'h038:
+        10'h038:
             /* empty */;
-        9'h039:
+        10'h039:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h030:
+        10'h030:
             /* empty */;
-        9'h031:
+        10'h031:
             /* empty */;
-        9'h032:
+        10'h032:
             /* empty */;
-        9'h033:
+        10'h033:
             /* empty */;
-        9'h034:
+        10'h034:
             /* empty */;
-        9'h035:
+        10'h035:
             /* empty */;
-        9'h100:
+        10'h100:
             /* empty */;
-        9'h101:
+        10'h101:
             /* empty */;
-        9'h102:
+        10'h102:
             /* empty */;
-        9'h103:
+        10'h103:
             /* empty */;
-        9'h104:
+        10'h104:
             /* empty */;
-        9'h105:
+        10'h105:
             /* empty */;
-        9'h106:
+        10'h106:
             /* empty */;
-        9'h107:
+        10'h107:
             /* empty */;
-        9'h108:
+        10'h108:
             /* empty */;
-        9'h109:
+        10'h109:
             /* empty */;
-        9'h10a:
+        10'h10a:
             /* empty */;
-        9'h10b:
+        10'h10b:
             /* empty */;
-        9'h10c:
+        10'h10c:
             /* empty */;
-        9'h10d:
+        10'h10d:
             /* empty */;
-        9'h10e:
+        10'h10e:
             /* empty */;
-        9'h10f:
+        10'h10f:
             /* empty */;
-        9'h110:
+        10'h110:
             /* empty */;
-        9'h111:
+        10'h111:
             /* empty */;
-        9'h112:
+        10'h112:
             /* empty */;
-        9'h113:
+        10'h113:
             /* empty */;
-        9'h114:
+        10'h114:
             /* empty */;
-        9'h115:
+        10'h115:
             /* empty */;
-        9'h116:
+        10'h116:
             /* empty */;
-        9'h117:
+        10'h117:
             /* empty */;
-        9'h118:
+        10'h118:
             /* empty */;
-        9'h119:
+        10'h119:
             /* empty */;
-        9'h11a:
+        10'h11a:
             /* empty */;
-        9'h11b:
+        10'h11b:
             /* empty */;
-        9'h11c:
+        10'h11c:
             /* empty */;
-        9'h11d:
+        10'h11d:
             /* empty */;
-        9'h11e:
+        10'h11e:
             /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
             /* empty */;
-        9'h040:
+        10'h040:
             /* empty */;
-        9'h041:
+        10'h041:
             /* empty */;
-        9'h042:
+        10'h042:
             /* empty */;
-        9'h043:
+        10'h043:
             /* empty */;
-        9'h044:
+        10'h044:
             /* empty */;
-        9'h045:
+        10'h045:
             /* empty */;
-        9'h046:
+        10'h046:
             /* empty */;
-        9'h047:
+        10'h047:
             /* empty */;
-        9'h048:
+        10'h048:
             /* empty */;
-        9'h049:
+        10'h049:
             /* empty */;
-        9'h04a:
+        10'h04a:
             /* empty */;
-        9'h050:
+        10'h050:
             /* empty */;
-        9'h051:
+        10'h051:
             /* empty */;
-        9'h052:
+        10'h052:
             /* empty */;
-        9'h053:
+        10'h053:
             /* empty */;
-        9'h054:
+        10'h054:
             /* empty */;
-        9'h055:
+        10'h055:
             /* empty */;
-        9'h058:
+        10'h058:
             /* empty */;
-        9'h059:
+        10'h059:
             /* empty */;
-        9'h05a:
+        10'h05a:
             /* empty */;
-        9'h05b:
+        10'h05b:
             /* empty */;
-        9'h05c:
+        10'h05c:
             /* empty */;
-        9'h05d:
+        10'h05d:
             /* empty */;
-        9'h060:
+        10'h060:
             /* empty */;
-        9'h061:
+        10'h061:
             /* empty */;
-        9'h062:
+        10'h062:
             /* empty */;
-        9'h063:
+        10'h063:
             /* empty */;
-        9'h064:
+        10'h064:
             /* empty */;
-        9'h065:
+        10'h065:
             /* empty */;
-        9'h068:
+        10'h068:
             /* empty */;
-        9'h069:
+        10'h069:
             /* empty */;
-        9'h06a:
+        10'h06a:
             /* empty */;
-        9'h06b:
+        10'h06b:
             /* empty */;
-        9'h06c:
+        10'h06c:
             /* empty */;
-        9'h06d:
+        10'h06d:
             /* empty */;
-        9'h070:
+        10'h070:
             /* empty */;
-        9'h071:
+        10'h071:
             /* empty */;
-        9'h072:
+        10'h072:
             /* empty */;
-        9'h073:
+        10'h073:
             /* empty */;
-        9'h074:
+        10'h074:
             /* empty */;
-        9'h075:
+        10'h075:
             /* empty */;
-        9'h078:
+        10'h078:
             /* empty */;
-        9'h079:
+        10'h079:
             /* empty */;
-        9'h07a:
+        10'h07a:
             /* empty */;
-        9'h07b:
+        10'h07b:
             /* empty */;
-        9'h07c:
+        10'h07c:
             /* empty */;
-        9'h07d:
+        10'h07d:
             /* empty */;
-        9'h080:
+        10'h080:
             /* empty */;
-        9'h081:
+        10'h081:
             /* empty */;
-        9'h082:
+        10'h082:
             /* empty */;
-        9'h083:
+        10'h083:
             /* empty */;
-        9'h084:
+        10'h084:
             /* empty */;
-        9'h085:
+        10'h085:
             /* empty */;
-        9'h088:
+        10'h088:
             /* empty */;
-        9'h089:
+        10'h089:
             /* empty */;
-        9'h08a:
+        10'h08a:
             /* empty */;
-        9'h08b:
+        10'h08b:
             /* empty */;
-        9'h08c:
+        10'h08c:
             /* empty */;
-        9'h08d:
+        10'h08d:
             /* empty */;
         default:
-            \$180  = 1'h1;
+            \$357  = 1'h1;
       endcase
     end
-    if (\$105 ) begin
+    if (\$224 ) begin
       (* full_case = 1 *)
-      casez (bus__gab)
-        9'h008:
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h004:
+        10'h004:
             if (bus__gdb_w[1]) begin
-              \$180  = 1'h0;
+              \$357  = 1'h0;
             end
         default:
-            \$180  = 1'h1;
+            \$357  = 1'h1;
       endcase
     end
-    if (\$106 ) begin
-      \$180  = 1'h1;
+    if (\$244 ) begin
+      \$357  = 1'h1;
     end
     if (rst) begin
-      \$180  = 1'h0;
+      \$357  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$181  = irq__enable;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            \$181  = bus__gdb_w[1:0];
-      endcase
+    \$358  = fw_expecting;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+        \$358  = 1'h0;
+      end else begin
+        \$358  = \$111 ;
+      end
     end
     if (rst) begin
-      \$181  = 2'h0;
+      \$358  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$182  = h_px;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            \$182  = bus__gdb_w;
-      endcase
+    \$359  = fw_held;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        (* full_case = 1 *)
+        casez (fw_part)
+          2'h0:
+              \$359 [15:0] = bus__gdb_w;
+          2'h1:
+              \$359 [31:16] = bus__gdb_w;
+          2'h2:
+              \$359 [47:32] = bus__gdb_w;
+          2'h3:
+              \$359 [63:48] = bus__gdb_w;
+        endcase
+      end
     end
     if (rst) begin
-      \$182  = 16'h0000;
+      \$359  = 64'h0000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$183  = h_py;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            \$183  = bus__gdb_w;
-      endcase
+    \$360  = fw_expect;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        \$360  = \$110 [9:0];
+      end
     end
     if (rst) begin
-      \$183  = 16'h0000;
+      \$360  = 10'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$184  = h_pz;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            \$184  = bus__gdb_w;
-      endcase
+    \$361  = fw_convert_single;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$361  = fw_single;
+        end
+      end
     end
     if (rst) begin
-      \$184  = 16'h0000;
+      \$361  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$185  = h_nx;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            \$185  = bus__gdb_w;
-      endcase
+    \$362  = fw_target;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$362  = fw_index[4:0];
+        end
+      end
     end
     if (rst) begin
-      \$185  = 16'h0000;
+      \$362  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$186  = h_ny;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            \$186  = bus__gdb_w;
+    \$363  = fw_refused;
+    if (\$113 ) begin
+      casez (fw_target)
+        5'h00:
+            \$363 [0] = 1'h1;
+        5'h01:
+            \$363 [1] = 1'h1;
+        5'h02:
+            \$363 [2] = 1'h1;
+        5'h03:
+            \$363 [3] = 1'h1;
+        5'h04:
+            \$363 [4] = 1'h1;
+        5'h05:
+            \$363 [5] = 1'h1;
+        5'h06:
+            \$363 [6] = 1'h1;
+        5'h07:
+            \$363 [7] = 1'h1;
+        5'h08:
+            \$363 [8] = 1'h1;
+        5'h09:
+            \$363 [9] = 1'h1;
+        5'h0a:
+            \$363 [10] = 1'h1;
+        5'h0b:
+            \$363 [11] = 1'h1;
+        5'h0c:
+            \$363 [12] = 1'h1;
+        5'h0d:
+            \$363 [13] = 1'h1;
+        5'h0e:
+            \$363 [14] = 1'h1;
+        5'h0f:
+            \$363 [15] = 1'h1;
+        5'h10:
+            \$363 [16] = 1'h1;
+        5'h11:
+            \$363 [17] = 1'h1;
       endcase
     end
+    if (fw_clear_0) begin
+      \$363 [0] = 1'h0;
+    end
+    if (fw_clear_1) begin
+      \$363 [1] = 1'h0;
+    end
+    if (fw_clear_2) begin
+      \$363 [2] = 1'h0;
+    end
+    if (fw_clear_3) begin
+      \$363 [3] = 1'h0;
+    end
+    if (fw_clear_4) begin
+      \$363 [4] = 1'h0;
+    end
+    if (fw_clear_5) begin
+      \$363 [5] = 1'h0;
+    end
+    if (fw_clear_6) begin
+      \$363 [6] = 1'h0;
+    end
+    if (fw_clear_7) begin
+      \$363 [7] = 1'h0;
+    end
+    if (fw_clear_8) begin
+      \$363 [8] = 1'h0;
+    end
+    if (fw_clear_9) begin
+      \$363 [9] = 1'h0;
+    end
+    if (fw_clear_10) begin
+      \$363 [10] = 1'h0;
+    end
+    if (fw_clear_11) begin
+      \$363 [11] = 1'h0;
+    end
+    if (fw_clear_12) begin
+      \$363 [12] = 1'h0;
+    end
+    if (fw_clear_13) begin
+      \$363 [13] = 1'h0;
+    end
+    if (fw_clear_14) begin
+      \$363 [14] = 1'h0;
+    end
+    if (fw_clear_15) begin
+      \$363 [15] = 1'h0;
+    end
+    if (fw_clear_16) begin
+      \$363 [16] = 1'h0;
+    end
+    if (fw_clear_17) begin
+      \$363 [17] = 1'h0;
+    end
     if (rst) begin
-      \$186  = 16'h0000;
+      \$363  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$187  = h_nz;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            \$187  = bus__gdb_w;
-      endcase
+    \$364  = fw_read_stage;
+    if (\$117 ) begin
+      \$364  = 2'h1;
+    end
+    if (\$192 ) begin
+      \$364  = 2'h2;
+    end
+    if (\$193 ) begin
+      \$364  = 2'h3;
+    end
+    if (\$199 ) begin
+      \$364  = 2'h0;
     end
     if (rst) begin
-      \$187  = 16'h0000;
+      \$364  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$188  = h_ox;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            \$188  = bus__gdb_w;
-      endcase
+    \$365  = fw_read_part;
+    if (\$117 ) begin
+      \$365  = fw_part;
     end
     if (rst) begin
-      \$188  = 16'h0000;
+      \$365  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$189  = h_oy;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            \$189  = bus__gdb_w;
-      endcase
+    \$366  = fw_read_single;
+    if (\$117 ) begin
+      \$366  = fw_single;
     end
     if (rst) begin
-      \$189  = 16'h0000;
+      \$366  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$190  = h_oz;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            \$190  = bus__gdb_w;
-      endcase
+    \$367  = fw_read_addr;
+    if (\$117 ) begin
+      \$367  = \$191 [9:0];
     end
     if (rst) begin
-      \$190  = 16'h0000;
+      \$367  = 10'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$191  = h_ax;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            \$191  = bus__gdb_w;
-      endcase
+    \$368  = fw_read_value;
+    if (\$193 ) begin
+      \$368  = \$198 ;
     end
     if (rst) begin
-      \$191  = 16'h0000;
+      \$368  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$192  = h_ay;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            \$192  = bus__gdb_w;
-      endcase
+    \$369  = fw_read_data;
+    if (\$199 ) begin
+      \$369  = \$206 ;
     end
     if (rst) begin
-      \$192  = 16'h0000;
+      \$369  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$193  = h_az;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            \$193  = bus__gdb_w;
-      endcase
+    \$370  = gdb_from_float;
+    if (\$207 ) begin
+      \$370  = \$209 ;
     end
     if (rst) begin
-      \$193  = 16'h0000;
+      \$370  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$194  = h_cur1;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
+    \$371  = gdb_reg;
+    if (\$210 ) begin
+      \$371  = 16'h0000;
+    end
+    if (\$216 ) begin
+      (* full_case = 1 *)
+      casez (decode_addr)
+        10'h000:
+            \$371  = 16'h1c0d;
+        10'h001:
+            \$371  = 16'h0001;
+        10'h002:
+            \$371  = 16'h100c;
+        10'h003:
+            \$371  = 16'hf3ad;
+        10'h005:
+            \$371  = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        10'h006:
+            \$371  = local__status__err_code;
+        10'h007:
+            \$371  = local__status__cycles;
+        10'h008:
+            \$371  = { 14'h0000, irq__enable };
+        10'h009:
+            \$371  = { 14'h0000, irq__pending };
+        10'h036:
+            \$371  = { 13'h0000, local__status__sol_chosen };
+        10'h037:
+            \$371  = { 8'h00, local__status__sol_valid };
+        10'h038:
+            \$371  = { 8'h00, local__status__sol_singular };
+        10'h039:
+            \$371  = { 8'h00, local__status__sol_limits };
+        10'h010:
+            \$371  = h_px;
+        10'h011:
+            \$371  = h_py;
+        10'h012:
+            \$371  = h_pz;
+        10'h013:
+            \$371  = h_nx;
+        10'h014:
+            \$371  = h_ny;
+        10'h015:
+            \$371  = h_nz;
+        10'h016:
+            \$371  = h_ox;
+        10'h017:
+            \$371  = h_oy;
+        10'h018:
+            \$371  = h_oz;
+        10'h019:
+            \$371  = h_ax;
+        10'h01a:
+            \$371  = h_ay;
+        10'h01b:
+            \$371  = h_az;
+        10'h01c:
+            \$371  = h_cur1;
+        10'h01d:
+            \$371  = h_cur2;
+        10'h01e:
+            \$371  = h_cur3;
+        10'h01f:
+            \$371  = h_cur4;
+        10'h020:
+            \$371  = h_cur5;
+        10'h021:
+            \$371  = h_cur6;
+        10'h030:
+            \$371  = local__status__joints__0;
+        10'h031:
+            \$371  = local__status__joints__1;
+        10'h032:
+            \$371  = local__status__joints__2;
+        10'h033:
+            \$371  = local__status__joints__3;
+        10'h034:
+            \$371  = local__status__joints__4;
+        10'h035:
+            \$371  = local__status__joints__5;
+        10'h100:
+            \$371  = v_px;
+        10'h101:
+            \$371  = v_py;
+        10'h102:
+            \$371  = v_pz;
+        10'h103:
+            \$371  = v_nx;
+        10'h104:
+            \$371  = v_ny;
+        10'h105:
+            \$371  = v_nz;
+        10'h106:
+            \$371  = v_ox;
+        10'h107:
+            \$371  = v_oy;
+        10'h108:
+            \$371  = v_oz;
+        10'h109:
+            \$371  = v_ax;
+        10'h10a:
+            \$371  = v_ay;
+        10'h10b:
+            \$371  = v_az;
+        10'h10c:
+            \$371  = v_cur1;
+        10'h10d:
+            \$371  = v_cur2;
+        10'h10e:
+            \$371  = v_cur3;
+        10'h10f:
+            \$371  = v_cur4;
+        10'h110:
+            \$371  = v_cur5;
+        10'h111:
+            \$371  = v_cur6;
+        10'h112:
+            \$371  = 16'h0000;
+        10'h113:
+            \$371  = 16'hf000;
+        10'h114:
+            \$371  = 16'h0733;
+        10'h115:
+            \$371  = 16'hfd1f;
+        10'h116:
+            \$371  = 16'he30a;
+        10'h117:
+            \$371  = 16'h1ccd;
+        10'h118:
+            \$371  = 16'h1000;
+        10'h119:
+            \$371  = 16'h0800;
+        10'h11a:
+            \$371  = 16'hf800;
+        10'h11b:
+            \$371  = 16'h3244;
+        10'h11c:
+            \$371  = 16'h0004;
+        10'h11d:
+            \$371  = 16'h0004;
+        10'h11e:
+            \$371  = 16'h0004;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
             /* empty */;
-        9'h010:
+        10'h040:
             /* empty */;
-        9'h011:
+        10'h041:
             /* empty */;
-        9'h012:
+        10'h042:
             /* empty */;
-        9'h013:
+        10'h043:
             /* empty */;
-        9'h014:
+        10'h044:
             /* empty */;
-        9'h015:
+        10'h045:
             /* empty */;
-        9'h016:
+        10'h046:
             /* empty */;
-        9'h017:
+        10'h047:
             /* empty */;
-        9'h018:
+        10'h048:
             /* empty */;
-        9'h019:
+        10'h049:
             /* empty */;
-        9'h01a:
+        10'h04a:
             /* empty */;
-        9'h01b:
+        10'h050:
             /* empty */;
-        9'h01c:
-            \$194  = bus__gdb_w;
+        10'h051:
+            /* empty */;
+        10'h052:
+            /* empty */;
+        10'h053:
+            /* empty */;
+        10'h054:
+            /* empty */;
+        10'h055:
+            /* empty */;
+        10'h058:
+            /* empty */;
+        10'h059:
+            /* empty */;
+        10'h05a:
+            /* empty */;
+        10'h05b:
+            /* empty */;
+        10'h05c:
+            /* empty */;
+        10'h05d:
+            /* empty */;
+        10'h060:
+            /* empty */;
+        10'h061:
+            /* empty */;
+        10'h062:
+            /* empty */;
+        10'h063:
+            /* empty */;
+        10'h064:
+            /* empty */;
+        10'h065:
+            /* empty */;
+        10'h068:
+            /* empty */;
+        10'h069:
+            /* empty */;
+        10'h06a:
+            /* empty */;
+        10'h06b:
+            /* empty */;
+        10'h06c:
+            /* empty */;
+        10'h06d:
+            /* empty */;
+        10'h070:
+            /* empty */;
+        10'h071:
+            /* empty */;
+        10'h072:
+            /* empty */;
+        10'h073:
+            /* empty */;
+        10'h074:
+            /* empty */;
+        10'h075:
+            /* empty */;
+        10'h078:
+            /* empty */;
+        10'h079:
+            /* empty */;
+        10'h07a:
+            /* empty */;
+        10'h07b:
+            /* empty */;
+        10'h07c:
+            /* empty */;
+        10'h07d:
+            /* empty */;
+        10'h080:
+            /* empty */;
+        10'h081:
+            /* empty */;
+        10'h082:
+            /* empty */;
+        10'h083:
+            /* empty */;
+        10'h084:
+            /* empty */;
+        10'h085:
+            /* empty */;
+        10'h088:
+            /* empty */;
+        10'h089:
+            /* empty */;
+        10'h08a:
+            /* empty */;
+        10'h08b:
+            /* empty */;
+        10'h08c:
+            /* empty */;
+        10'h08d:
+            /* empty */;
+        default:
+            \$371  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$194  = 16'h0000;
+      \$371  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$195  = h_cur2;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
+    \$372  = gdb_from_trace;
+    if (\$210 ) begin
+      \$372  = 1'h0;
+    end
+    if (\$216 ) begin
+      \$372  = 1'h0;
+      casez (decode_addr)
+        10'h000:
             /* empty */;
-        9'h010:
+        10'h001:
             /* empty */;
-        9'h011:
+        10'h002:
             /* empty */;
-        9'h012:
+        10'h003:
             /* empty */;
-        9'h013:
+        10'h005:
             /* empty */;
-        9'h014:
+        10'h006:
             /* empty */;
-        9'h015:
+        10'h007:
             /* empty */;
-        9'h016:
+        10'h008:
             /* empty */;
-        9'h017:
+        10'h009:
             /* empty */;
-        9'h018:
+        10'h036:
             /* empty */;
-        9'h019:
+        10'h037:
             /* empty */;
-        9'h01a:
+        10'h038:
             /* empty */;
-        9'h01b:
+        10'h039:
             /* empty */;
-        9'h01c:
+        10'h010:
             /* empty */;
-        9'h01d:
-            \$195  = bus__gdb_w;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            \$372  = 1'h1;
+        10'h040:
+            \$372  = 1'h1;
+        10'h041:
+            \$372  = 1'h1;
+        10'h042:
+            \$372  = 1'h1;
+        10'h043:
+            \$372  = 1'h1;
+        10'h044:
+            \$372  = 1'h1;
+        10'h045:
+            \$372  = 1'h1;
+        10'h046:
+            \$372  = 1'h1;
+        10'h047:
+            \$372  = 1'h1;
+        10'h048:
+            \$372  = 1'h1;
+        10'h049:
+            \$372  = 1'h1;
+        10'h04a:
+            \$372  = 1'h1;
+        10'h050:
+            \$372  = 1'h1;
+        10'h051:
+            \$372  = 1'h1;
+        10'h052:
+            \$372  = 1'h1;
+        10'h053:
+            \$372  = 1'h1;
+        10'h054:
+            \$372  = 1'h1;
+        10'h055:
+            \$372  = 1'h1;
+        10'h058:
+            \$372  = 1'h1;
+        10'h059:
+            \$372  = 1'h1;
+        10'h05a:
+            \$372  = 1'h1;
+        10'h05b:
+            \$372  = 1'h1;
+        10'h05c:
+            \$372  = 1'h1;
+        10'h05d:
+            \$372  = 1'h1;
+        10'h060:
+            \$372  = 1'h1;
+        10'h061:
+            \$372  = 1'h1;
+        10'h062:
+            \$372  = 1'h1;
+        10'h063:
+            \$372  = 1'h1;
+        10'h064:
+            \$372  = 1'h1;
+        10'h065:
+            \$372  = 1'h1;
+        10'h068:
+            \$372  = 1'h1;
+        10'h069:
+            \$372  = 1'h1;
+        10'h06a:
+            \$372  = 1'h1;
+        10'h06b:
+            \$372  = 1'h1;
+        10'h06c:
+            \$372  = 1'h1;
+        10'h06d:
+            \$372  = 1'h1;
+        10'h070:
+            \$372  = 1'h1;
+        10'h071:
+            \$372  = 1'h1;
+        10'h072:
+            \$372  = 1'h1;
+        10'h073:
+            \$372  = 1'h1;
+        10'h074:
+            \$372  = 1'h1;
+        10'h075:
+            \$372  = 1'h1;
+        10'h078:
+            \$372  = 1'h1;
+        10'h079:
+            \$372  = 1'h1;
+        10'h07a:
+            \$372  = 1'h1;
+        10'h07b:
+            \$372  = 1'h1;
+        10'h07c:
+            \$372  = 1'h1;
+        10'h07d:
+            \$372  = 1'h1;
+        10'h080:
+            \$372  = 1'h1;
+        10'h081:
+            \$372  = 1'h1;
+        10'h082:
+            \$372  = 1'h1;
+        10'h083:
+            \$372  = 1'h1;
+        10'h084:
+            \$372  = 1'h1;
+        10'h085:
+            \$372  = 1'h1;
+        10'h088:
+            \$372  = 1'h1;
+        10'h089:
+            \$372  = 1'h1;
+        10'h08a:
+            \$372  = 1'h1;
+        10'h08b:
+            \$372  = 1'h1;
+        10'h08c:
+            \$372  = 1'h1;
+        10'h08d:
+            \$372  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$195  = 16'h0000;
+      \$372  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$196  = h_cur3;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            \$196  = bus__gdb_w;
+    \$373  = irq__enable;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            \$373  = \$225 [1:0];
       endcase
     end
     if (rst) begin
-      \$196  = 16'h0000;
+      \$373  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$197  = h_cur4;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
+    \$374  = h_px;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            \$197  = bus__gdb_w;
+        10'h010:
+            \$374  = \$226 ;
       endcase
     end
     if (rst) begin
-      \$197  = 16'h0000;
+      \$374  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$198  = h_cur5;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
+    \$375  = h_py;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            \$198  = bus__gdb_w;
+        10'h011:
+            \$375  = \$227 ;
       endcase
     end
     if (rst) begin
-      \$198  = 16'h0000;
+      \$375  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$199  = h_cur6;
-    if (\$105 ) begin
-      casez (bus__gab)
-        9'h008:
+    \$376  = h_pz;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            \$199  = bus__gdb_w;
+        10'h012:
+            \$376  = \$228 ;
       endcase
     end
     if (rst) begin
-      \$199  = 16'h0000;
+      \$376  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    trace_raddr = \$113 [7:0];
-    if (\$120 ) begin
-      casez (bus__gab)
-        9'h000:
+    \$377  = h_nx;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$377  = \$229 ;
+      endcase
+    end
+    if (rst) begin
+      \$377  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$378  = h_ny;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$378  = \$230 ;
+      endcase
+    end
+    if (rst) begin
+      \$378  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$379  = h_nz;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h001:
+        10'h010:
             /* empty */;
-        9'h002:
+        10'h011:
             /* empty */;
-        9'h003:
+        10'h012:
             /* empty */;
-        9'h005:
+        10'h013:
             /* empty */;
-        9'h006:
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$379  = \$231 ;
+      endcase
+    end
+    if (rst) begin
+      \$379  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$380  = h_ox;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h007:
+        10'h010:
             /* empty */;
-        9'h008:
+        10'h011:
             /* empty */;
-        9'h009:
+        10'h012:
             /* empty */;
-        9'h036:
+        10'h013:
             /* empty */;
-        9'h037:
+        10'h014:
             /* empty */;
-        9'h038:
+        10'h015:
             /* empty */;
-        9'h039:
+        10'h016:
+            \$380  = \$232 ;
+      endcase
+    end
+    if (rst) begin
+      \$380  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$381  = h_oy;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
+            \$381  = \$233 ;
+      endcase
+    end
+    if (rst) begin
+      \$381  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$382  = h_oz;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h018:
+        10'h010:
             /* empty */;
-        9'h019:
+        10'h011:
             /* empty */;
-        9'h01a:
+        10'h012:
             /* empty */;
-        9'h01b:
+        10'h013:
             /* empty */;
-        9'h01c:
+        10'h014:
             /* empty */;
-        9'h01d:
+        10'h015:
             /* empty */;
-        9'h01e:
+        10'h016:
             /* empty */;
-        9'h01f:
+        10'h017:
             /* empty */;
-        9'h020:
+        10'h018:
+            \$382  = \$234 ;
+      endcase
+    end
+    if (rst) begin
+      \$382  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$383  = h_ax;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h021:
+        10'h010:
             /* empty */;
-        9'h030:
+        10'h011:
             /* empty */;
-        9'h031:
+        10'h012:
             /* empty */;
-        9'h032:
+        10'h013:
             /* empty */;
-        9'h033:
+        10'h014:
             /* empty */;
-        9'h034:
+        10'h015:
             /* empty */;
-        9'h035:
+        10'h016:
             /* empty */;
-        9'h100:
+        10'h017:
             /* empty */;
-        9'h101:
+        10'h018:
             /* empty */;
-        9'h102:
+        10'h019:
+            \$383  = \$235 ;
+      endcase
+    end
+    if (rst) begin
+      \$383  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$384  = h_ay;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h103:
+        10'h010:
             /* empty */;
-        9'h104:
+        10'h011:
             /* empty */;
-        9'h105:
+        10'h012:
             /* empty */;
-        9'h106:
+        10'h013:
             /* empty */;
-        9'h107:
+        10'h014:
             /* empty */;
-        9'h108:
+        10'h015:
             /* empty */;
-        9'h109:
+        10'h016:
             /* empty */;
-        9'h10a:
+        10'h017:
             /* empty */;
-        9'h10b:
+        10'h018:
             /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            /* empty */;
-        9'h040:
-            trace_raddr = 8'h20;
-        9'h041:
-            trace_raddr = 8'h1f;
-        9'h042:
-            trace_raddr = 8'h21;
-        9'h043:
-            trace_raddr = 8'h2e;
-        9'h044:
-            trace_raddr = 8'h33;
-        9'h045:
-            trace_raddr = 8'h51;
-        9'h046:
-            trace_raddr = 8'h3b;
-        9'h047:
-            trace_raddr = 8'h5c;
-        9'h048:
-            trace_raddr = 8'h5b;
-        9'h049:
-            trace_raddr = 8'h66;
-        9'h04a:
-            trace_raddr = 8'h7f;
-        9'h050:
-            trace_raddr = 8'h47;
-        9'h051:
-            trace_raddr = 8'h73;
-        9'h052:
-            trace_raddr = 8'h6d;
-        9'h053:
-            trace_raddr = 8'ha2;
-        9'h054:
-            trace_raddr = 8'haf;
-        9'h055:
-            trace_raddr = 8'ha7;
-        9'h058:
-            trace_raddr = 8'h47;
-        9'h059:
-            trace_raddr = 8'h73;
-        9'h05a:
-            trace_raddr = 8'h6d;
-        9'h05b:
-            trace_raddr = 8'ha4;
-        9'h05c:
-            trace_raddr = 8'hb6;
-        9'h05d:
-            trace_raddr = 8'ha9;
-        9'h060:
-            trace_raddr = 8'h47;
-        9'h061:
-            trace_raddr = 8'h74;
-        9'h062:
-            trace_raddr = 8'h70;
-        9'h063:
-            trace_raddr = 8'ha5;
-        9'h064:
-            trace_raddr = 8'hb2;
-        9'h065:
-            trace_raddr = 8'had;
-        9'h068:
-            trace_raddr = 8'h47;
-        9'h069:
-            trace_raddr = 8'h74;
-        9'h06a:
-            trace_raddr = 8'h70;
-        9'h06b:
-            trace_raddr = 8'haa;
-        9'h06c:
-            trace_raddr = 8'hb8;
-        9'h06d:
-            trace_raddr = 8'hae;
-        9'h070:
-            trace_raddr = 8'h5a;
-        9'h071:
-            trace_raddr = 8'h78;
-        9'h072:
-            trace_raddr = 8'h6d;
-        9'h073:
-            trace_raddr = 8'haa;
-        9'h074:
-            trace_raddr = 8'hb2;
-        9'h075:
-            trace_raddr = 8'hb0;
-        9'h078:
-            trace_raddr = 8'h5a;
-        9'h079:
-            trace_raddr = 8'h78;
-        9'h07a:
-            trace_raddr = 8'h6d;
-        9'h07b:
-            trace_raddr = 8'ha5;
-        9'h07c:
-            trace_raddr = 8'hb8;
-        9'h07d:
-            trace_raddr = 8'hb1;
-        9'h080:
-            trace_raddr = 8'h5a;
-        9'h081:
-            trace_raddr = 8'h76;
-        9'h082:
-            trace_raddr = 8'h70;
-        9'h083:
-            trace_raddr = 8'ha4;
-        9'h084:
-            trace_raddr = 8'haf;
-        9'h085:
-            trace_raddr = 8'hab;
-        9'h088:
-            trace_raddr = 8'h5a;
-        9'h089:
-            trace_raddr = 8'h76;
-        9'h08a:
-            trace_raddr = 8'h70;
-        9'h08b:
-            trace_raddr = 8'ha2;
-        9'h08c:
-            trace_raddr = 8'hb6;
-        9'h08d:
-            trace_raddr = 8'hac;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$384  = \$236 ;
+      endcase
+    end
+    if (rst) begin
+      \$384  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$385  = h_az;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$385  = \$237 ;
+      endcase
+    end
+    if (rst) begin
+      \$385  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$386  = h_cur1;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$386  = \$238 ;
+      endcase
+    end
+    if (rst) begin
+      \$386  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$387  = h_cur2;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$387  = \$239 ;
+      endcase
+    end
+    if (rst) begin
+      \$387  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$388  = h_cur3;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            \$388  = \$240 ;
+      endcase
+    end
+    if (rst) begin
+      \$388  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$389  = h_cur4;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            \$389  = \$241 ;
+      endcase
+    end
+    if (rst) begin
+      \$389  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$390  = h_cur5;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            \$390  = \$242 ;
+      endcase
+    end
+    if (rst) begin
+      \$390  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$391  = h_cur6;
+    if (\$224 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            \$391  = \$243 ;
+      endcase
+    end
+    if (rst) begin
+      \$391  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$392  = \$246 ;
+    if (rst) begin
+      \$392  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$393  = v_px;
+    if (local__latch) begin
+      \$393  = h_px;
+    end
+    if (rst) begin
+      \$393  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$394  = v_py;
+    if (local__latch) begin
+      \$394  = h_py;
+    end
+    if (rst) begin
+      \$394  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$395  = v_pz;
+    if (local__latch) begin
+      \$395  = h_pz;
+    end
+    if (rst) begin
+      \$395  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$396  = v_nx;
+    if (local__latch) begin
+      \$396  = h_nx;
+    end
+    if (rst) begin
+      \$396  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$397  = v_ny;
+    if (local__latch) begin
+      \$397  = h_ny;
+    end
+    if (rst) begin
+      \$397  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$398  = v_nz;
+    if (local__latch) begin
+      \$398  = h_nz;
+    end
+    if (rst) begin
+      \$398  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$399  = v_ox;
+    if (local__latch) begin
+      \$399  = h_ox;
+    end
+    if (rst) begin
+      \$399  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$400  = v_oy;
+    if (local__latch) begin
+      \$400  = h_oy;
+    end
+    if (rst) begin
+      \$400  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$401  = v_oz;
+    if (local__latch) begin
+      \$401  = h_oz;
+    end
+    if (rst) begin
+      \$401  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$402  = v_ax;
+    if (local__latch) begin
+      \$402  = h_ax;
+    end
+    if (rst) begin
+      \$402  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$403  = v_ay;
+    if (local__latch) begin
+      \$403  = h_ay;
+    end
+    if (rst) begin
+      \$403  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$404  = v_az;
+    if (local__latch) begin
+      \$404  = h_az;
+    end
+    if (rst) begin
+      \$404  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$405  = v_cur1;
+    if (local__latch) begin
+      \$405  = h_cur1;
+    end
+    if (rst) begin
+      \$405  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$406  = v_cur2;
+    if (local__latch) begin
+      \$406  = h_cur2;
+    end
+    if (rst) begin
+      \$406  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$407  = v_cur3;
+    if (local__latch) begin
+      \$407  = h_cur3;
+    end
+    if (rst) begin
+      \$407  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$408  = v_cur4;
+    if (local__latch) begin
+      \$408  = h_cur4;
+    end
+    if (rst) begin
+      \$408  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$409  = v_cur5;
+    if (local__latch) begin
+      \$409  = h_cur5;
+    end
+    if (rst) begin
+      \$409  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$410  = v_cur6;
+    if (local__latch) begin
+      \$410  = h_cur6;
+    end
+    if (rst) begin
+      \$410  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_index = 7'h00;
+    if (\$261 ) begin
+      fw_index = \$263 [6:0];
+    end
+    if (\$271 ) begin
+      fw_index = \$273 [6:0];
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_part = 2'h0;
+    if (\$261 ) begin
+      fw_part = \$265 [1:0];
+    end
+    if (\$271 ) begin
+      fw_part = \$275 [1:0];
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_last = 1'h0;
+    if (\$261 ) begin
+      fw_last = \$268 ;
+    end
+    if (\$271 ) begin
+      fw_last = \$278 ;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_single = 1'h0;
+    if (\$261 ) begin
+      fw_single = 1'h0;
+    end
+    if (\$271 ) begin
+      fw_single = 1'h1;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_first = 5'h00;
+    if (fw_refused[17]) begin
+      fw_first = 5'h11;
+    end
+    if (fw_refused[16]) begin
+      fw_first = 5'h10;
+    end
+    if (fw_refused[15]) begin
+      fw_first = 5'h0f;
+    end
+    if (fw_refused[14]) begin
+      fw_first = 5'h0e;
+    end
+    if (fw_refused[13]) begin
+      fw_first = 5'h0d;
+    end
+    if (fw_refused[12]) begin
+      fw_first = 5'h0c;
+    end
+    if (fw_refused[11]) begin
+      fw_first = 5'h0b;
+    end
+    if (fw_refused[10]) begin
+      fw_first = 5'h0a;
+    end
+    if (fw_refused[9]) begin
+      fw_first = 5'h09;
+    end
+    if (fw_refused[8]) begin
+      fw_first = 5'h08;
+    end
+    if (fw_refused[7]) begin
+      fw_first = 5'h07;
+    end
+    if (fw_refused[6]) begin
+      fw_first = 5'h06;
+    end
+    if (fw_refused[5]) begin
+      fw_first = 5'h05;
+    end
+    if (fw_refused[4]) begin
+      fw_first = 5'h04;
+    end
+    if (fw_refused[3]) begin
+      fw_first = 5'h03;
+    end
+    if (fw_refused[2]) begin
+      fw_first = 5'h02;
+    end
+    if (fw_refused[1]) begin
+      fw_first = 5'h01;
+    end
+    if (fw_refused[0]) begin
+      fw_first = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    rp__addr = \$306 [7:0];
+    if (\$312 ) begin
+      casez (decode_addr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            /* empty */;
+        10'h040:
+            rp__addr = 8'h20;
+        10'h041:
+            rp__addr = 8'h1f;
+        10'h042:
+            rp__addr = 8'h21;
+        10'h043:
+            rp__addr = 8'h2e;
+        10'h044:
+            rp__addr = 8'h33;
+        10'h045:
+            rp__addr = 8'h51;
+        10'h046:
+            rp__addr = 8'h3b;
+        10'h047:
+            rp__addr = 8'h5c;
+        10'h048:
+            rp__addr = 8'h5b;
+        10'h049:
+            rp__addr = 8'h66;
+        10'h04a:
+            rp__addr = 8'h7f;
+        10'h050:
+            rp__addr = 8'h47;
+        10'h051:
+            rp__addr = 8'h73;
+        10'h052:
+            rp__addr = 8'h6d;
+        10'h053:
+            rp__addr = 8'ha2;
+        10'h054:
+            rp__addr = 8'haf;
+        10'h055:
+            rp__addr = 8'ha7;
+        10'h058:
+            rp__addr = 8'h47;
+        10'h059:
+            rp__addr = 8'h73;
+        10'h05a:
+            rp__addr = 8'h6d;
+        10'h05b:
+            rp__addr = 8'ha4;
+        10'h05c:
+            rp__addr = 8'hb6;
+        10'h05d:
+            rp__addr = 8'ha9;
+        10'h060:
+            rp__addr = 8'h47;
+        10'h061:
+            rp__addr = 8'h74;
+        10'h062:
+            rp__addr = 8'h70;
+        10'h063:
+            rp__addr = 8'ha5;
+        10'h064:
+            rp__addr = 8'hb2;
+        10'h065:
+            rp__addr = 8'had;
+        10'h068:
+            rp__addr = 8'h47;
+        10'h069:
+            rp__addr = 8'h74;
+        10'h06a:
+            rp__addr = 8'h70;
+        10'h06b:
+            rp__addr = 8'haa;
+        10'h06c:
+            rp__addr = 8'hb8;
+        10'h06d:
+            rp__addr = 8'hae;
+        10'h070:
+            rp__addr = 8'h5a;
+        10'h071:
+            rp__addr = 8'h78;
+        10'h072:
+            rp__addr = 8'h6d;
+        10'h073:
+            rp__addr = 8'haa;
+        10'h074:
+            rp__addr = 8'hb2;
+        10'h075:
+            rp__addr = 8'hb0;
+        10'h078:
+            rp__addr = 8'h5a;
+        10'h079:
+            rp__addr = 8'h78;
+        10'h07a:
+            rp__addr = 8'h6d;
+        10'h07b:
+            rp__addr = 8'ha5;
+        10'h07c:
+            rp__addr = 8'hb8;
+        10'h07d:
+            rp__addr = 8'hb1;
+        10'h080:
+            rp__addr = 8'h5a;
+        10'h081:
+            rp__addr = 8'h76;
+        10'h082:
+            rp__addr = 8'h70;
+        10'h083:
+            rp__addr = 8'ha4;
+        10'h084:
+            rp__addr = 8'haf;
+        10'h085:
+            rp__addr = 8'hab;
+        10'h088:
+            rp__addr = 8'h5a;
+        10'h089:
+            rp__addr = 8'h76;
+        10'h08a:
+            rp__addr = 8'h70;
+        10'h08b:
+            rp__addr = 8'ha2;
+        10'h08c:
+            rp__addr = 8'hb6;
+        10'h08d:
+            rp__addr = 8'hac;
       endcase
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     rp__en = 1'h0;
-    if (\$120 ) begin
-      casez (bus__gab)
-        9'h000:
+    if (\$312 ) begin
+      casez (decode_addr)
+        10'h000:
             /* empty */;
-        9'h001:
+        10'h001:
             /* empty */;
-        9'h002:
+        10'h002:
             /* empty */;
-        9'h003:
+        10'h003:
             /* empty */;
-        9'h005:
+        10'h005:
             /* empty */;
-        9'h006:
+        10'h006:
             /* empty */;
-        9'h007:
+        10'h007:
             /* empty */;
-        9'h008:
+        10'h008:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h036:
+        10'h036:
             /* empty */;
-        9'h037:
+        10'h037:
             /* empty */;
-        9'h038:
+        10'h038:
             /* empty */;
-        9'h039:
+        10'h039:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h030:
+        10'h030:
             /* empty */;
-        9'h031:
+        10'h031:
             /* empty */;
-        9'h032:
+        10'h032:
             /* empty */;
-        9'h033:
+        10'h033:
             /* empty */;
-        9'h034:
+        10'h034:
             /* empty */;
-        9'h035:
+        10'h035:
             /* empty */;
-        9'h100:
+        10'h100:
             /* empty */;
-        9'h101:
+        10'h101:
             /* empty */;
-        9'h102:
+        10'h102:
             /* empty */;
-        9'h103:
+        10'h103:
             /* empty */;
-        9'h104:
+        10'h104:
             /* empty */;
-        9'h105:
+        10'h105:
             /* empty */;
-        9'h106:
+        10'h106:
             /* empty */;
-        9'h107:
+        10'h107:
             /* empty */;
-        9'h108:
+        10'h108:
             /* empty */;
-        9'h109:
+        10'h109:
             /* empty */;
-        9'h10a:
+        10'h10a:
             /* empty */;
-        9'h10b:
+        10'h10b:
             /* empty */;
-        9'h10c:
+        10'h10c:
             /* empty */;
-        9'h10d:
+        10'h10d:
             /* empty */;
-        9'h10e:
+        10'h10e:
             /* empty */;
-        9'h10f:
+        10'h10f:
             /* empty */;
-        9'h110:
+        10'h110:
             /* empty */;
-        9'h111:
+        10'h111:
             /* empty */;
-        9'h112:
+        10'h112:
             /* empty */;
-        9'h113:
+        10'h113:
             /* empty */;
-        9'h114:
+        10'h114:
             /* empty */;
-        9'h115:
+        10'h115:
             /* empty */;
-        9'h116:
+        10'h116:
             /* empty */;
-        9'h117:
+        10'h117:
             /* empty */;
-        9'h118:
+        10'h118:
             /* empty */;
-        9'h119:
+        10'h119:
             /* empty */;
-        9'h11a:
+        10'h11a:
             /* empty */;
-        9'h11b:
+        10'h11b:
             /* empty */;
-        9'h11c:
+        10'h11c:
             /* empty */;
-        9'h11d:
+        10'h11d:
             /* empty */;
-        9'h11e:
+        10'h11e:
             /* empty */;
-        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
             rp__en = 1'h1;
-        9'h040:
+        10'h040:
             rp__en = 1'h1;
-        9'h041:
+        10'h041:
             rp__en = 1'h1;
-        9'h042:
+        10'h042:
             rp__en = 1'h1;
-        9'h043:
+        10'h043:
             rp__en = 1'h1;
-        9'h044:
+        10'h044:
             rp__en = 1'h1;
-        9'h045:
+        10'h045:
             rp__en = 1'h1;
-        9'h046:
+        10'h046:
             rp__en = 1'h1;
-        9'h047:
+        10'h047:
             rp__en = 1'h1;
-        9'h048:
+        10'h048:
             rp__en = 1'h1;
-        9'h049:
+        10'h049:
             rp__en = 1'h1;
-        9'h04a:
+        10'h04a:
             rp__en = 1'h1;
-        9'h050:
+        10'h050:
             rp__en = 1'h1;
-        9'h051:
+        10'h051:
             rp__en = 1'h1;
-        9'h052:
+        10'h052:
             rp__en = 1'h1;
-        9'h053:
+        10'h053:
             rp__en = 1'h1;
-        9'h054:
+        10'h054:
             rp__en = 1'h1;
-        9'h055:
+        10'h055:
             rp__en = 1'h1;
-        9'h058:
+        10'h058:
             rp__en = 1'h1;
-        9'h059:
+        10'h059:
             rp__en = 1'h1;
-        9'h05a:
+        10'h05a:
             rp__en = 1'h1;
-        9'h05b:
+        10'h05b:
             rp__en = 1'h1;
-        9'h05c:
+        10'h05c:
             rp__en = 1'h1;
-        9'h05d:
+        10'h05d:
             rp__en = 1'h1;
-        9'h060:
+        10'h060:
             rp__en = 1'h1;
-        9'h061:
+        10'h061:
             rp__en = 1'h1;
-        9'h062:
+        10'h062:
             rp__en = 1'h1;
-        9'h063:
+        10'h063:
             rp__en = 1'h1;
-        9'h064:
+        10'h064:
             rp__en = 1'h1;
-        9'h065:
+        10'h065:
             rp__en = 1'h1;
-        9'h068:
+        10'h068:
             rp__en = 1'h1;
-        9'h069:
+        10'h069:
             rp__en = 1'h1;
-        9'h06a:
+        10'h06a:
             rp__en = 1'h1;
-        9'h06b:
+        10'h06b:
             rp__en = 1'h1;
-        9'h06c:
+        10'h06c:
             rp__en = 1'h1;
-        9'h06d:
+        10'h06d:
             rp__en = 1'h1;
-        9'h070:
+        10'h070:
             rp__en = 1'h1;
-        9'h071:
+        10'h071:
             rp__en = 1'h1;
-        9'h072:
+        10'h072:
             rp__en = 1'h1;
-        9'h073:
+        10'h073:
             rp__en = 1'h1;
-        9'h074:
+        10'h074:
             rp__en = 1'h1;
-        9'h075:
+        10'h075:
             rp__en = 1'h1;
-        9'h078:
+        10'h078:
             rp__en = 1'h1;
-        9'h079:
+        10'h079:
             rp__en = 1'h1;
-        9'h07a:
+        10'h07a:
             rp__en = 1'h1;
-        9'h07b:
+        10'h07b:
             rp__en = 1'h1;
-        9'h07c:
+        10'h07c:
             rp__en = 1'h1;
-        9'h07d:
+        10'h07d:
             rp__en = 1'h1;
-        9'h080:
+        10'h080:
             rp__en = 1'h1;
-        9'h081:
+        10'h081:
             rp__en = 1'h1;
-        9'h082:
+        10'h082:
             rp__en = 1'h1;
-        9'h083:
+        10'h083:
             rp__en = 1'h1;
-        9'h084:
+        10'h084:
             rp__en = 1'h1;
-        9'h085:
+        10'h085:
             rp__en = 1'h1;
-        9'h088:
+        10'h088:
             rp__en = 1'h1;
-        9'h089:
+        10'h089:
             rp__en = 1'h1;
-        9'h08a:
+        10'h08a:
             rp__en = 1'h1;
-        9'h08b:
+        10'h08b:
             rp__en = 1'h1;
-        9'h08c:
+        10'h08c:
             rp__en = 1'h1;
-        9'h08d:
+        10'h08d:
             rp__en = 1'h1;
       endcase
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_0 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            fw_clear_0 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_1 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            fw_clear_1 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_2 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            fw_clear_2 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_3 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            fw_clear_3 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_4 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            fw_clear_4 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_5 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            fw_clear_5 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_6 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            fw_clear_6 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_7 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            fw_clear_7 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_8 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            fw_clear_8 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_9 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            fw_clear_9 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_10 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            fw_clear_10 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_11 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            fw_clear_11 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_12 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            fw_clear_12 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_13 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            fw_clear_13 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_14 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            fw_clear_14 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_15 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            fw_clear_15 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_16 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            fw_clear_16 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_17 = 1'h0;
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            fw_clear_17 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     irq__clear = 2'h0;
-    if (\$125 ) begin
-      casez (bus__gab)
-        9'h008:
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h009:
+        10'h009:
             irq__clear = bus__gdb_w[1:0];
       endcase
     end
@@ -15183,49 +16849,49 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     write_start = 1'h0;
-    if (\$125 ) begin
-      casez (bus__gab)
-        9'h008:
+    if (\$320 ) begin
+      casez (decode_addr)
+        10'h008:
             /* empty */;
-        9'h010:
+        10'h010:
             /* empty */;
-        9'h011:
+        10'h011:
             /* empty */;
-        9'h012:
+        10'h012:
             /* empty */;
-        9'h013:
+        10'h013:
             /* empty */;
-        9'h014:
+        10'h014:
             /* empty */;
-        9'h015:
+        10'h015:
             /* empty */;
-        9'h016:
+        10'h016:
             /* empty */;
-        9'h017:
+        10'h017:
             /* empty */;
-        9'h018:
+        10'h018:
             /* empty */;
-        9'h019:
+        10'h019:
             /* empty */;
-        9'h01a:
+        10'h01a:
             /* empty */;
-        9'h01b:
+        10'h01b:
             /* empty */;
-        9'h01c:
+        10'h01c:
             /* empty */;
-        9'h01d:
+        10'h01d:
             /* empty */;
-        9'h01e:
+        10'h01e:
             /* empty */;
-        9'h01f:
+        10'h01f:
             /* empty */;
-        9'h020:
+        10'h020:
             /* empty */;
-        9'h021:
+        10'h021:
             /* empty */;
-        9'h009:
+        10'h009:
             /* empty */;
-        9'h004:
+        10'h004:
             write_start = bus__gdb_w[0];
       endcase
     end
@@ -15235,25 +16901,353 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
   assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$119 ;
-  assign local__results__y_out__trace_en = \wp__en$121 ;
-  assign \wp__data$123  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$124 ;
-  assign local__results__z_out__trace_en = \wp__en$126 ;
-  assign \wp__data$128  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$129 ;
-  assign local__results__r_out__trace_en = \wp__en$131 ;
-  assign \wp__data$133  = local__results__r_out__data;
-  assign bus__hold = bus_first;
-  assign rp__addr = trace_raddr;
+  assign local__results__y_out__trace_addr = \wp__addr$169 ;
+  assign local__results__y_out__trace_en = \wp__en$171 ;
+  assign \wp__data$173  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$174 ;
+  assign local__results__z_out__trace_en = \wp__en$176 ;
+  assign \wp__data$178  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$179 ;
+  assign local__results__r_out__trace_en = \wp__en$181 ;
+  assign \wp__data$183  = local__results__r_out__data;
+  assign read_row = rp__addr;
   assign trace_ren = rp__en;
-  assign \rp__addr$146  = trace_raddr;
-  assign \rp__en$147  = rp__en;
-  assign \rp__addr$148  = trace_raddr;
-  assign \rp__en$149  = rp__en;
-  assign \rp__addr$150  = trace_raddr;
-  assign \rp__en$151  = rp__en;
-  assign \$109  = 1'h0;
-  assign local__start = write_start;
-  assign \$114  = rp__data;
+  assign \rp__addr$195  = rp__addr;
+  assign \rp__en$196  = rp__en;
+  assign \rp__addr$197  = rp__addr;
+  assign \rp__en$198  = rp__en;
+  assign \rp__addr$199  = rp__addr;
+  assign \rp__en$200  = rp__en;
+  assign raw = fw_held;
+  assign single = fw_convert_single;
+  assign \code$205  = fw_read_value;
+  assign fw_addr = \$299 [9:0];
+  assign local__refused = fw_refused_any;
+  assign local__refused_input = fw_first;
+  assign \$194  = rp__data;
+  assign \$248  = 1'h0;
+  assign \$249  = write_start;
+  assign \$263  = { \$262 [10], \$262 [10], \$262 [10:2] };
+  assign \$265 [10:2] = 9'h000;
+  assign \$265 [1:0] = \$264 [1:0];
+  assign \$267 [10:2] = 9'h000;
+  assign \$267 [1:0] = \$266 [1:0];
+  assign \$273  = { \$272 [10], \$272 [10:1] };
+  assign \$275 [10:1] = 10'h000;
+  assign \$275 [0] = \$274 [0];
+  assign \$277 [10:1] = 10'h000;
+  assign \$277 [0] = \$276 [0];
+  assign \$300  = rp__data;
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_wb.coproc.io.from_fixed (raw64, code, raw32);
+  reg \$auto$verilog_backend.cc:2542:dump_module$20  = 0;
+  output [63:0] raw64;
+  wire [63:0] raw64;
+  input signed [15:0] code;
+  wire signed [15:0] code;
+  output [31:0] raw32;
+  wire [31:0] raw32;
+  wire [16:0] \$1 ;
+  wire [15:0] \$10 ;
+  wire [15:0] \$11 ;
+  wire [15:0] \$12 ;
+  wire [15:0] \$13 ;
+  wire [15:0] \$14 ;
+  wire [15:0] \$15 ;
+  wire [15:0] \$16 ;
+  wire [15:0] \$17 ;
+  wire \$18 ;
+  wire \$19 ;
+  wire [16:0] \$2 ;
+  wire [4:0] \$3 ;
+  wire [15:0] \$4 ;
+  wire [15:0] \$5 ;
+  wire [15:0] \$6 ;
+  wire [15:0] \$7 ;
+  wire [15:0] \$8 ;
+  wire [15:0] \$9 ;
+  wire [7:0] exp32;
+  wire [10:0] exp64;
+  reg [3:0] lead;
+  wire [15:0] mag;
+  wire [15:0] norm;
+  wire [3:0] shift;
+  assign \$1  = - $signed(code);
+  assign \$2  = code[15] ? \$1  : { code[15], code };
+  assign \$3  = 4'hf - lead;
+  assign \$4  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$5  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$6  = \$3 [1] ? { \$4 [13:0], 2'h0 } : \$5 ;
+  assign \$7  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$8  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$9  = \$3 [1] ? { \$7 [13:0], 2'h0 } : \$8 ;
+  assign \$10  = \$3 [2] ? { \$6 [11:0], 4'h0 } : \$9 ;
+  assign \$11  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$12  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$13  = \$3 [1] ? { \$11 [13:0], 2'h0 } : \$12 ;
+  assign \$14  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$15  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
+  assign \$16  = \$3 [1] ? { \$14 [13:0], 2'h0 } : \$15 ;
+  assign \$17  = \$3 [2] ? { \$13 [11:0], 4'h0 } : \$16 ;
+  assign norm = \$3 [3] ? { \$10 [7:0], 8'h00 } : \$17 ;
+  assign exp32 = lead + 7'h73;
+  assign \$18  = ! \$2 [15:0];
+  assign raw32 = \$18  ? 32'd0 : { code[15], exp32, norm[14:0], 8'h00 };
+  assign exp64 = lead + 10'h3f3;
+  assign \$19  = ! \$2 [15:0];
+  assign raw64 = \$19  ? 64'h0000000000000000 : { code[15], exp64, norm[14:0], 37'h0000000000 };
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    lead = 4'h0;
+    if (\$2 [0]) begin
+      lead = 4'h0;
+    end
+    if (\$2 [1]) begin
+      lead = 4'h1;
+    end
+    if (\$2 [2]) begin
+      lead = 4'h2;
+    end
+    if (\$2 [3]) begin
+      lead = 4'h3;
+    end
+    if (\$2 [4]) begin
+      lead = 4'h4;
+    end
+    if (\$2 [5]) begin
+      lead = 4'h5;
+    end
+    if (\$2 [6]) begin
+      lead = 4'h6;
+    end
+    if (\$2 [7]) begin
+      lead = 4'h7;
+    end
+    if (\$2 [8]) begin
+      lead = 4'h8;
+    end
+    if (\$2 [9]) begin
+      lead = 4'h9;
+    end
+    if (\$2 [10]) begin
+      lead = 4'ha;
+    end
+    if (\$2 [11]) begin
+      lead = 4'hb;
+    end
+    if (\$2 [12]) begin
+      lead = 4'hc;
+    end
+    if (\$2 [13]) begin
+      lead = 4'hd;
+    end
+    if (\$2 [14]) begin
+      lead = 4'he;
+    end
+    if (\$2 [15]) begin
+      lead = 4'hf;
+    end
+  end
+  assign mag = \$2 [15:0];
+  assign shift = \$3 [3:0];
+endmodule
+
+(* generator = "Amaranth" *)
+module \ikcordic_wb.coproc.io.to_fixed (code, raw, single, ok);
+  output signed [15:0] code;
+  wire signed [15:0] code;
+  input [63:0] raw;
+  wire [63:0] raw;
+  input single;
+  wire single;
+  output ok;
+  wire ok;
+  wire \$1 ;
+  wire [16:0] \$10 ;
+  wire [16:0] \$11 ;
+  wire [16:0] \$12 ;
+  wire [16:0] \$13 ;
+  wire [16:0] \$14 ;
+  wire [16:0] \$15 ;
+  wire [16:0] \$16 ;
+  wire [16:0] \$17 ;
+  wire [16:0] \$18 ;
+  wire [16:0] \$19 ;
+  wire \$2 ;
+  wire [16:0] \$20 ;
+  wire [16:0] \$21 ;
+  wire [16:0] \$22 ;
+  wire [16:0] \$23 ;
+  wire [16:0] \$24 ;
+  wire [16:0] \$25 ;
+  wire [16:0] \$26 ;
+  wire [16:0] \$27 ;
+  wire [16:0] \$28 ;
+  wire [16:0] \$29 ;
+  wire [10:0] \$3 ;
+  wire [16:0] \$30 ;
+  wire [16:0] \$31 ;
+  wire [16:0] \$32 ;
+  wire [16:0] \$33 ;
+  wire [16:0] \$34 ;
+  wire [16:0] \$35 ;
+  wire [16:0] \$36 ;
+  wire \$37 ;
+  wire \$38 ;
+  wire \$39 ;
+  wire [10:0] \$4 ;
+  wire \$40 ;
+  wire \$41 ;
+  wire \$42 ;
+  wire \$43 ;
+  wire \$44 ;
+  wire \$45 ;
+  wire \$46 ;
+  wire \$47 ;
+  wire \$48 ;
+  wire \$49 ;
+  wire [10:0] \$5 ;
+  wire \$50 ;
+  wire \$51 ;
+  wire \$52 ;
+  wire \$53 ;
+  wire \$54 ;
+  wire \$55 ;
+  wire \$56 ;
+  wire \$57 ;
+  wire \$58 ;
+  wire \$59 ;
+  wire [11:0] \$6 ;
+  wire \$60 ;
+  wire \$61 ;
+  wire \$62 ;
+  wire \$63 ;
+  wire \$64 ;
+  wire \$65 ;
+  wire \$66 ;
+  wire \$67 ;
+  wire \$68 ;
+  wire \$69 ;
+  wire [16:0] \$7 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire [17:0] \$73 ;
+  wire \$74 ;
+  wire [17:0] \$75 ;
+  wire \$76 ;
+  wire [17:0] \$77 ;
+  wire \$78 ;
+  wire \$79 ;
+  wire [16:0] \$8 ;
+  wire \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire [16:0] \$9 ;
+  wire [4:0] \dist ;
+  wire lost;
+  wire signed [17:0] neg;
+  wire signed [17:0] pos;
+  wire [63:0] raw64;
+  wire signed [17:0] rounded;
+  wire [16:0] t;
+  assign \$14  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$15  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$16  = \$6 [1] ? { 2'h0, \$14 [16:2] } : \$15 ;
+  assign \$17  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$18  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$19  = \$6 [1] ? { 2'h0, \$17 [16:2] } : \$18 ;
+  assign \$20  = \$6 [2] ? { 4'h0, \$16 [16:4] } : \$19 ;
+  assign \$21  = \$6 [3] ? { 8'h00, \$13 [16:8] } : \$20 ;
+  assign \$22  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$23  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$24  = \$6 [1] ? { 2'h0, \$22 [16:2] } : \$23 ;
+  assign \$25  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$26  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$27  = \$6 [1] ? { 2'h0, \$25 [16:2] } : \$26 ;
+  assign \$28  = \$6 [2] ? { 4'h0, \$24 [16:4] } : \$27 ;
+  assign \$29  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$30  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$31  = \$6 [1] ? { 2'h0, \$29 [16:2] } : \$30 ;
+  assign \$32  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$33  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$34  = \$6 [1] ? { 2'h0, \$32 [16:2] } : \$33 ;
+  assign \$35  = \$6 [2] ? { 4'h0, \$31 [16:4] } : \$34 ;
+  assign \$36  = \$6 [3] ? { 8'h00, \$28 [16:8] } : \$35 ;
+  assign t = \$6 [4] ? { 16'h0000, \$21 [16] } : \$36 ;
+  assign \$37  = | raw64[35:0];
+  assign \$38  = \$6 [4:0] > 1'h0;
+  assign \$39  = raw64[36] & \$38 ;
+  assign \$40  = \$6 [4:0] > 1'h1;
+  assign \$41  = raw64[37] & \$40 ;
+  assign \$42  = \$6 [4:0] > 2'h2;
+  assign \$43  = raw64[38] & \$42 ;
+  assign \$44  = \$6 [4:0] > 2'h3;
+  assign \$45  = raw64[39] & \$44 ;
+  assign \$46  = \$6 [4:0] > 3'h4;
+  assign \$47  = raw64[40] & \$46 ;
+  assign \$48  = \$6 [4:0] > 3'h5;
+  assign \$49  = raw64[41] & \$48 ;
+  assign \$50  = \$6 [4:0] > 3'h6;
+  assign \$51  = raw64[42] & \$50 ;
+  assign \$52  = \$6 [4:0] > 3'h7;
+  assign \$53  = raw64[43] & \$52 ;
+  assign \$54  = \$6 [4:0] > 4'h8;
+  assign \$55  = raw64[44] & \$54 ;
+  assign \$56  = \$6 [4:0] > 4'h9;
+  assign \$57  = raw64[45] & \$56 ;
+  assign \$58  = \$6 [4:0] > 4'ha;
+  assign \$59  = raw64[46] & \$58 ;
+  assign \$60  = \$6 [4:0] > 4'hb;
+  assign \$61  = raw64[47] & \$60 ;
+  assign \$62  = \$6 [4:0] > 4'hc;
+  assign \$63  = raw64[48] & \$62 ;
+  assign \$64  = \$6 [4:0] > 4'hd;
+  assign \$65  = raw64[49] & \$64 ;
+  assign \$66  = \$6 [4:0] > 4'he;
+  assign \$67  = raw64[50] & \$66 ;
+  assign \$68  = \$6 [4:0] > 4'hf;
+  assign \$69  = raw64[51] & \$68 ;
+  assign \$70  = \$6 [4:0] > 5'h10;
+  assign \$72  = | { \$71 , \$69 , \$67 , \$65 , \$63 , \$61 , \$59 , \$57 , \$55 , \$53 , \$51 , \$49 , \$47 , \$45 , \$43 , \$41 , \$39  };
+  assign lost = \$37  | \$72 ;
+  assign \$73  = t + 1'h1;
+  assign \$74  = ~ lost;
+  assign \$75  = \$74  - t;
+  assign \$76  = raw64[62:52] < 10'h3f2;
+  assign \$77  = raw64[63] ? neg : pos;
+  assign rounded = \$76  ? 18'h00000 : \$77 ;
+  assign \$78  = raw64[62:52] == 11'h7ff;
+  assign \$79  = ~ \$78 ;
+  assign \$80  = raw64[62:52] > 11'h402;
+  assign \$81  = ~ \$80 ;
+  assign \$82  = \$79  & \$81 ;
+  assign \$83  = $signed(rounded) >= $signed(16'h8000);
+  assign \$84  = $signed(rounded) < $signed(17'h08000);
+  assign \$85  = \$83  & \$84 ;
+  assign ok = \$82  & \$85 ;
+  assign code = ok ? rounded[15:0] : 16'h0000;
+  assign \$1  = ! raw[30:23];
+  assign \$2  = raw[30:23] == 8'hff;
+  assign \$3  = raw[30:23] + 10'h380;
+  assign \$4  = \$2  ? 11'h7ff : \$3 ;
+  assign \$5  = \$1  ? 11'h000 : \$4 ;
+  assign raw64 = single ? { raw[31], \$5 , raw[22:0], 29'h00000000 } : raw;
+  assign \$6  = 11'h402 - raw64[62:52];
+  assign \$7  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$8  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$9  = \$6 [1] ? { 2'h0, \$7 [16:2] } : \$8 ;
+  assign \$10  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$11  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
+  assign \$12  = \$6 [1] ? { 2'h0, \$10 [16:2] } : \$11 ;
+  assign \$13  = \$6 [2] ? { 4'h0, \$9 [16:4] } : \$12 ;
+  assign \dist  = \$6 [4:0];
+  assign \$71  = \$70 ;
+  assign pos = { 1'h0, \$73 [17:1] };
+  assign neg = { \$75 [17], \$75 [17:1] };
 endmodule

@@ -3587,7 +3587,7 @@ entity ikcordic_top is
     done : out std_logic;
     err : out std_logic;
     irq : out std_logic;
-    gab : in unsigned(8 downto 0)
+    gab : in unsigned(9 downto 0)
   );
 end entity ikcordic_top;
 
@@ -3679,11 +3679,7 @@ architecture rtl of ikcordic_top is
   signal arith_sclr : std_logic := '0';
   signal arith_sclr_next : std_logic;
   signal bus_gdb_r : unsigned(15 downto 0);
-  signal bus_gdb_r_or : unsigned(15 downto 0);
-  signal bus_gdb_r_or_2 : unsigned(15 downto 0);
-  signal bus_gdb_r_or_3 : unsigned(15 downto 0);
   signal bus_hold : std_logic;
-  signal bus_hold_not : std_logic;
   signal cm_any : std_logic := '0';
   signal cm_chooser_bmax0 : unsigned(15 downto 0) := "0000000000000000";
   signal cm_chooser_bmax0_and : std_logic;
@@ -3767,6 +3763,8 @@ architecture rtl of ikcordic_top is
   signal cm_chooser_choose_win3_or_3 : std_logic;
   signal cm_chooser_choose_win3_reduce_and : std_logic;
   signal cm_chooser_clear : std_logic;
+  signal cm_chooser_clear_mux : std_logic;
+  signal cm_chooser_clear_mux_2 : std_logic;
   signal cm_chooser_index : unsigned(2 downto 0) := "000";
   signal cm_chooser_index_and : std_logic;
   signal cm_chooser_index_and_2 : std_logic;
@@ -3978,6 +3976,25 @@ architecture rtl of ikcordic_top is
   signal cm_local_file_30 : unsigned(15 downto 0) := "0000000000000000";
   signal cm_local_file_30_and : std_logic;
   signal cm_local_file_30_eq : std_logic;
+  signal cm_local_refused : std_logic;
+  signal cm_local_refused_input : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_2 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_3 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_4 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_5 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_6 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_7 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_8 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_9 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_10 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_11 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_12 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_13 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_14 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_15 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_16 : unsigned(4 downto 0);
+  signal cm_local_refused_input_mux_17 : unsigned(4 downto 0);
   signal cm_local_results_r_out_file_en : std_logic;
   signal cm_local_results_r_out_trace_addr : unsigned(7 downto 0);
   signal cm_local_results_r_out_trace_en : std_logic;
@@ -3994,7 +4011,6 @@ architecture rtl of ikcordic_top is
   signal cm_local_results_z_out_trace_addr : unsigned(7 downto 0);
   signal cm_local_results_z_out_trace_en : std_logic;
   signal cm_local_start : std_logic;
-  signal cm_local_start_and : std_logic;
   signal cm_local_start_not : std_logic;
   signal cm_local_status_busy : std_logic := '0';
   signal cm_local_status_busy_next : std_logic;
@@ -4008,11 +4024,13 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_done : std_logic := '0';
   signal cm_local_status_err : std_logic := '0';
   signal cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal cm_local_status_err_code_add : unsigned(6 downto 0);
+  signal cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
-  signal cm_local_status_err_code_mux_3 : unsigned(7 downto 0);
-  signal cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
+  signal cm_local_status_err_code_mux_3 : unsigned(6 downto 0);
+  signal cm_local_status_err_code_mux_4 : unsigned(7 downto 0);
+  signal cm_local_status_err_code_mux_5 : unsigned(9 downto 0);
   signal cm_local_status_err_code_next : unsigned(15 downto 0);
   signal cm_local_status_err_next : std_logic;
   signal cm_local_status_invalid : std_logic := '0';
@@ -4307,6 +4325,248 @@ architecture rtl of ikcordic_top is
   signal io_bus_err_next : std_logic;
   signal io_bus_err_pmux : std_logic;
   signal io_bus_err_reduce_or : std_logic;
+  signal io_bus_first : std_logic;
+  signal io_bus_first_not : std_logic;
+  signal io_code : unsigned(15 downto 0);
+  signal io_decode_addr : unsigned(9 downto 0);
+  signal io_decode_addr_or : std_logic;
+  signal io_from_fixed_code : unsigned(15 downto 0) := "0000000000000000";
+  signal io_from_fixed_code_next : unsigned(15 downto 0);
+  signal io_from_fixed_exp32 : unsigned(7 downto 0);
+  signal io_from_fixed_exp64 : unsigned(10 downto 0);
+  signal io_from_fixed_lead : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_2 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_3 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_4 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_5 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_6 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_7 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_8 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_9 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_10 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_11 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_12 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_13 : unsigned(3 downto 0);
+  signal io_from_fixed_lead_mux_14 : std_logic;
+  signal io_from_fixed_mag : unsigned(15 downto 0);
+  signal io_from_fixed_mag_neg : unsigned(15 downto 0);
+  signal io_from_fixed_raw32 : unsigned(31 downto 0);
+  signal io_from_fixed_raw64 : unsigned(63 downto 0);
+  signal io_from_fixed_shift : unsigned(3 downto 0);
+  signal io_fw_addr : unsigned(9 downto 0);
+  signal io_fw_addr_mux : std_logic;
+  signal io_fw_addr_mux_2 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_3 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_4 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_5 : std_logic;
+  signal io_fw_addr_mux_6 : std_logic;
+  signal io_fw_addr_mux_7 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_8 : std_logic;
+  signal io_fw_addr_mux_9 : std_logic;
+  signal io_fw_addr_mux_10 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_11 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_12 : std_logic;
+  signal io_fw_addr_mux_13 : std_logic;
+  signal io_fw_addr_mux_14 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_15 : std_logic;
+  signal io_fw_addr_mux_16 : std_logic;
+  signal io_fw_addr_mux_17 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_18 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_19 : unsigned(9 downto 0);
+  signal io_fw_addr_mux_20 : unsigned(9 downto 0);
+  signal io_fw_clear_0 : std_logic;
+  signal io_fw_clear_1 : std_logic;
+  signal io_fw_clear_2 : std_logic;
+  signal io_fw_clear_3 : std_logic;
+  signal io_fw_clear_4 : std_logic;
+  signal io_fw_clear_5 : std_logic;
+  signal io_fw_clear_6 : std_logic;
+  signal io_fw_clear_7 : std_logic;
+  signal io_fw_clear_8 : std_logic;
+  signal io_fw_clear_9 : std_logic;
+  signal io_fw_clear_10 : std_logic;
+  signal io_fw_clear_11 : std_logic;
+  signal io_fw_clear_12 : std_logic;
+  signal io_fw_clear_13 : std_logic;
+  signal io_fw_clear_14 : std_logic;
+  signal io_fw_clear_15 : std_logic;
+  signal io_fw_clear_16 : std_logic;
+  signal io_fw_clear_17 : std_logic;
+  signal io_fw_convert : std_logic := '0';
+  signal io_fw_convert_not : std_logic;
+  signal io_fw_convert_reduce_or : std_logic;
+  signal io_fw_convert_single : std_logic := '0';
+  signal io_fw_expect : unsigned(9 downto 0) := "0000000000";
+  signal io_fw_expect_next : unsigned(9 downto 0);
+  signal io_fw_expect_reduce_and : std_logic;
+  signal io_fw_expecting : std_logic := '0';
+  signal io_fw_expecting_next : std_logic;
+  signal io_fw_expecting_not : std_logic;
+  signal io_fw_held : unsigned(63 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000";
+  signal io_fw_held_not : std_logic;
+  signal io_fw_held_reduce_and : std_logic;
+  signal io_fw_held_reduce_and_2 : std_logic;
+  signal io_fw_held_reduce_and_3 : std_logic;
+  signal io_fw_held_reduce_and_4 : std_logic;
+  signal io_fw_held_reduce_or : std_logic;
+  signal io_fw_hit : std_logic;
+  signal io_fw_hold : std_logic;
+  signal io_fw_index : unsigned(6 downto 0);
+  signal io_fw_index_mux : unsigned(6 downto 0);
+  signal io_fw_last : std_logic;
+  signal io_fw_last_eq : std_logic;
+  signal io_fw_last_mux : std_logic;
+  signal io_fw_part : unsigned(1 downto 0);
+  signal io_fw_part_mux : unsigned(1 downto 0);
+  signal io_fw_read_addr : unsigned(9 downto 0) := "0000000000";
+  signal io_fw_read_addr_mux : std_logic;
+  signal io_fw_read_addr_mux_2 : std_logic;
+  signal io_fw_read_addr_mux_3 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_4 : std_logic;
+  signal io_fw_read_addr_mux_5 : std_logic;
+  signal io_fw_read_addr_mux_6 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_7 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_8 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_9 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_10 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_11 : std_logic;
+  signal io_fw_read_addr_mux_12 : std_logic;
+  signal io_fw_read_addr_mux_13 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_14 : std_logic;
+  signal io_fw_read_addr_mux_15 : std_logic;
+  signal io_fw_read_addr_mux_16 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_17 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_18 : std_logic;
+  signal io_fw_read_addr_mux_19 : std_logic;
+  signal io_fw_read_addr_mux_20 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_21 : std_logic;
+  signal io_fw_read_addr_mux_22 : std_logic;
+  signal io_fw_read_addr_mux_23 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_24 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_25 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_26 : std_logic;
+  signal io_fw_read_addr_mux_27 : std_logic;
+  signal io_fw_read_addr_mux_28 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_29 : std_logic;
+  signal io_fw_read_addr_mux_30 : std_logic;
+  signal io_fw_read_addr_mux_31 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_32 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_33 : std_logic;
+  signal io_fw_read_addr_mux_34 : std_logic;
+  signal io_fw_read_addr_mux_35 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_36 : std_logic;
+  signal io_fw_read_addr_mux_37 : std_logic;
+  signal io_fw_read_addr_mux_38 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_39 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_40 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_41 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_42 : std_logic;
+  signal io_fw_read_addr_mux_43 : std_logic;
+  signal io_fw_read_addr_mux_44 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_45 : std_logic;
+  signal io_fw_read_addr_mux_46 : std_logic;
+  signal io_fw_read_addr_mux_47 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_48 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_49 : std_logic;
+  signal io_fw_read_addr_mux_50 : std_logic;
+  signal io_fw_read_addr_mux_51 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_52 : std_logic;
+  signal io_fw_read_addr_mux_53 : std_logic;
+  signal io_fw_read_addr_mux_54 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_55 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_56 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_57 : std_logic;
+  signal io_fw_read_addr_mux_58 : std_logic;
+  signal io_fw_read_addr_mux_59 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_60 : std_logic;
+  signal io_fw_read_addr_mux_61 : std_logic;
+  signal io_fw_read_addr_mux_62 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_63 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_64 : std_logic;
+  signal io_fw_read_addr_mux_65 : std_logic;
+  signal io_fw_read_addr_mux_66 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_67 : std_logic;
+  signal io_fw_read_addr_mux_68 : std_logic;
+  signal io_fw_read_addr_mux_69 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_70 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_71 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_72 : unsigned(9 downto 0);
+  signal io_fw_read_addr_mux_73 : unsigned(9 downto 0);
+  signal io_fw_read_addr_next : unsigned(9 downto 0);
+  signal io_fw_read_data : unsigned(15 downto 0) := "0000000000000000";
+  signal io_fw_read_data_mux : unsigned(15 downto 0);
+  signal io_fw_read_data_mux_2 : unsigned(15 downto 0);
+  signal io_fw_read_data_next : unsigned(15 downto 0);
+  signal io_fw_read_part : unsigned(1 downto 0) := "00";
+  signal io_fw_read_single : std_logic := '0';
+  signal io_fw_read_stage : unsigned(1 downto 0) := "00";
+  signal io_fw_read_stage_mux : unsigned(1 downto 0);
+  signal io_fw_read_stage_next : unsigned(1 downto 0);
+  signal io_fw_read_stage_reduce_bool : std_logic;
+  signal io_fw_read_stage_reduce_or : std_logic;
+  signal io_fw_refused : unsigned(17 downto 0) := "000000000000000000";
+  signal io_fw_refused_eq : std_logic;
+  signal io_fw_refused_eq_2 : std_logic;
+  signal io_fw_refused_eq_3 : std_logic;
+  signal io_fw_refused_eq_4 : std_logic;
+  signal io_fw_refused_eq_5 : std_logic;
+  signal io_fw_refused_eq_6 : std_logic;
+  signal io_fw_refused_eq_7 : std_logic;
+  signal io_fw_refused_eq_8 : std_logic;
+  signal io_fw_refused_eq_9 : std_logic;
+  signal io_fw_refused_eq_10 : std_logic;
+  signal io_fw_refused_eq_11 : std_logic;
+  signal io_fw_refused_eq_12 : std_logic;
+  signal io_fw_refused_eq_13 : std_logic;
+  signal io_fw_refused_eq_14 : std_logic;
+  signal io_fw_refused_eq_15 : std_logic;
+  signal io_fw_refused_eq_16 : std_logic;
+  signal io_fw_refused_eq_17 : std_logic;
+  signal io_fw_refused_logic_not : std_logic;
+  signal io_fw_refused_reduce_and : std_logic;
+  signal io_fw_refused_reduce_and_2 : std_logic;
+  signal io_fw_refused_reduce_and_3 : std_logic;
+  signal io_fw_refused_reduce_and_4 : std_logic;
+  signal io_fw_refused_reduce_and_5 : std_logic;
+  signal io_fw_refused_reduce_and_6 : std_logic;
+  signal io_fw_refused_reduce_and_7 : std_logic;
+  signal io_fw_refused_reduce_and_8 : std_logic;
+  signal io_fw_refused_reduce_and_9 : std_logic;
+  signal io_fw_refused_reduce_and_10 : std_logic;
+  signal io_fw_refused_reduce_and_11 : std_logic;
+  signal io_fw_refused_reduce_and_12 : std_logic;
+  signal io_fw_refused_reduce_and_13 : std_logic;
+  signal io_fw_refused_reduce_and_14 : std_logic;
+  signal io_fw_refused_reduce_and_15 : std_logic;
+  signal io_fw_refused_reduce_and_16 : std_logic;
+  signal io_fw_refused_reduce_and_17 : std_logic;
+  signal io_fw_refused_reduce_and_18 : std_logic;
+  signal io_fw_refused_reduce_or : std_logic;
+  signal io_fw_refused_reduce_or_2 : std_logic;
+  signal io_fw_refused_reduce_or_3 : std_logic;
+  signal io_fw_refused_reduce_or_4 : std_logic;
+  signal io_fw_refused_reduce_or_5 : std_logic;
+  signal io_fw_refused_reduce_or_6 : std_logic;
+  signal io_fw_refused_reduce_or_7 : std_logic;
+  signal io_fw_refused_reduce_or_8 : std_logic;
+  signal io_fw_refused_reduce_or_9 : std_logic;
+  signal io_fw_refused_reduce_or_10 : std_logic;
+  signal io_fw_refused_reduce_or_11 : std_logic;
+  signal io_fw_refused_reduce_or_12 : std_logic;
+  signal io_fw_refused_reduce_or_13 : std_logic;
+  signal io_fw_refused_reduce_or_14 : std_logic;
+  signal io_fw_refused_reduce_or_15 : std_logic;
+  signal io_fw_refused_reduce_or_16 : std_logic;
+  signal io_fw_refused_reduce_or_17 : std_logic;
+  signal io_fw_refused_reduce_or_18 : std_logic;
+  signal io_fw_reissue_read : std_logic;
+  signal io_fw_reissue_write : std_logic;
+  signal io_fw_single : std_logic;
+  signal io_fw_single_ge : std_logic;
+  signal io_fw_single_lt : std_logic;
+  signal io_fw_target : unsigned(4 downto 0) := "00000";
+  signal io_gdb_from_float : std_logic := '0';
   signal io_gdb_from_trace : std_logic := '0';
   signal io_gdb_from_trace_next : std_logic;
   signal io_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -4331,6 +4591,7 @@ architecture rtl of ikcordic_top is
   signal io_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal io_h_cur5_reduce_and : std_logic;
   signal io_h_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal io_h_cur6_next : unsigned(15 downto 0);
   signal io_h_cur6_reduce_and : std_logic;
   signal io_h_nx : unsigned(15 downto 0) := "0000000000000000";
   signal io_h_nx_reduce_and : std_logic;
@@ -4350,26 +4611,95 @@ architecture rtl of ikcordic_top is
   signal io_h_py_reduce_and : std_logic;
   signal io_h_pz : unsigned(15 downto 0) := "0000000000000000";
   signal io_h_pz_reduce_and : std_logic;
-  signal io_rp_addr : unsigned(7 downto 0);
-  signal io_rp_addr_pmux : unsigned(7 downto 0);
-  signal io_rp_addr_reduce_or : std_logic;
-  signal io_rp_addr_reduce_or_2 : std_logic;
-  signal io_rp_addr_reduce_or_3 : std_logic;
-  signal io_rp_addr_reduce_or_4 : std_logic;
-  signal io_rp_addr_reduce_or_5 : std_logic;
-  signal io_rp_addr_reduce_or_6 : std_logic;
-  signal io_rp_addr_reduce_or_7 : std_logic;
-  signal io_rp_addr_reduce_or_8 : std_logic;
-  signal io_rp_addr_reduce_or_9 : std_logic;
-  signal io_rp_addr_reduce_or_10 : std_logic;
-  signal io_rp_addr_reduce_or_11 : std_logic;
-  signal io_rp_addr_reduce_or_12 : std_logic;
-  signal io_rp_addr_reduce_or_13 : std_logic;
-  signal io_rp_addr_reduce_or_14 : std_logic;
-  signal io_rp_addr_reduce_or_15 : std_logic;
-  signal io_rp_addr_reduce_or_16 : std_logic;
+  signal io_ok : std_logic;
+  signal io_ok_and : std_logic;
+  signal io_ok_and_2 : std_logic;
+  signal io_ok_eq : std_logic;
+  signal io_ok_ge : std_logic;
+  signal io_ok_gt : std_logic;
+  signal io_ok_lt : std_logic;
+  signal io_ok_not : std_logic;
+  signal io_ok_not_2 : std_logic;
+  signal io_read_row : unsigned(7 downto 0);
+  signal io_read_row_pmux : unsigned(7 downto 0);
+  signal io_read_row_reduce_or : std_logic;
+  signal io_read_row_reduce_or_2 : std_logic;
+  signal io_read_row_reduce_or_3 : std_logic;
+  signal io_read_row_reduce_or_4 : std_logic;
+  signal io_read_row_reduce_or_5 : std_logic;
+  signal io_read_row_reduce_or_6 : std_logic;
+  signal io_read_row_reduce_or_7 : std_logic;
+  signal io_read_row_reduce_or_8 : std_logic;
+  signal io_read_row_reduce_or_9 : std_logic;
+  signal io_read_row_reduce_or_10 : std_logic;
+  signal io_read_row_reduce_or_11 : std_logic;
+  signal io_read_row_reduce_or_12 : std_logic;
+  signal io_read_row_reduce_or_13 : std_logic;
+  signal io_read_row_reduce_or_14 : std_logic;
+  signal io_read_row_reduce_or_15 : std_logic;
+  signal io_read_row_reduce_or_16 : std_logic;
   signal io_rp_en : std_logic;
   signal io_start_prev : std_logic := '0';
+  signal io_start_request : std_logic;
+  signal io_start_request_and : std_logic;
+  signal io_start_request_not : std_logic;
+  signal io_start_request_or : std_logic;
+  signal io_start_waiting : std_logic := '0';
+  signal io_start_waiting_next : std_logic;
+  signal io_to_fixed_dist : unsigned(4 downto 0);
+  signal io_to_fixed_lost : std_logic;
+  signal io_to_fixed_lost_and : std_logic;
+  signal io_to_fixed_lost_and_2 : std_logic;
+  signal io_to_fixed_lost_and_3 : std_logic;
+  signal io_to_fixed_lost_and_4 : std_logic;
+  signal io_to_fixed_lost_and_5 : std_logic;
+  signal io_to_fixed_lost_and_6 : std_logic;
+  signal io_to_fixed_lost_and_7 : std_logic;
+  signal io_to_fixed_lost_and_8 : std_logic;
+  signal io_to_fixed_lost_and_9 : std_logic;
+  signal io_to_fixed_lost_and_10 : std_logic;
+  signal io_to_fixed_lost_and_11 : std_logic;
+  signal io_to_fixed_lost_and_12 : std_logic;
+  signal io_to_fixed_lost_and_13 : std_logic;
+  signal io_to_fixed_lost_and_14 : std_logic;
+  signal io_to_fixed_lost_and_15 : std_logic;
+  signal io_to_fixed_lost_and_16 : std_logic;
+  signal io_to_fixed_lost_gt : std_logic;
+  signal io_to_fixed_lost_gt_2 : std_logic;
+  signal io_to_fixed_lost_gt_3 : std_logic;
+  signal io_to_fixed_lost_gt_4 : std_logic;
+  signal io_to_fixed_lost_gt_5 : std_logic;
+  signal io_to_fixed_lost_gt_6 : std_logic;
+  signal io_to_fixed_lost_gt_7 : std_logic;
+  signal io_to_fixed_lost_gt_8 : std_logic;
+  signal io_to_fixed_lost_gt_9 : std_logic;
+  signal io_to_fixed_lost_gt_10 : std_logic;
+  signal io_to_fixed_lost_gt_11 : std_logic;
+  signal io_to_fixed_lost_gt_12 : std_logic;
+  signal io_to_fixed_lost_gt_13 : std_logic;
+  signal io_to_fixed_lost_gt_14 : std_logic;
+  signal io_to_fixed_lost_gt_15 : std_logic;
+  signal io_to_fixed_lost_gt_16 : std_logic;
+  signal io_to_fixed_lost_gt_17 : std_logic;
+  signal io_to_fixed_lost_reduce_or : std_logic;
+  signal io_to_fixed_lost_reduce_or_2 : std_logic;
+  signal io_to_fixed_raw64 : unsigned(63 downto 0);
+  signal io_to_fixed_raw64_add : unsigned(10 downto 0);
+  signal io_to_fixed_raw64_eq : std_logic;
+  signal io_to_fixed_raw64_logic_not : std_logic;
+  signal io_to_fixed_raw64_mux : unsigned(10 downto 0);
+  signal io_to_fixed_raw64_mux_2 : unsigned(10 downto 0);
+  signal io_to_fixed_rounded : unsigned(17 downto 0);
+  signal io_to_fixed_rounded_add : unsigned(17 downto 0);
+  signal io_to_fixed_rounded_lt : std_logic;
+  signal io_to_fixed_rounded_mux : unsigned(17 downto 0);
+  signal io_to_fixed_rounded_not : std_logic;
+  signal io_to_fixed_rounded_sub : unsigned(17 downto 0);
+  signal io_to_fixed_t : unsigned(16 downto 0);
+  signal io_to_fixed_t_mux : unsigned(16 downto 0);
+  signal io_to_fixed_t_mux_2 : unsigned(16 downto 0);
+  signal io_to_fixed_t_mux_3 : unsigned(16 downto 0);
+  signal io_to_fixed_t_mux_4 : unsigned(16 downto 0);
   signal io_v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal io_v_ay : unsigned(15 downto 0) := "0000000000000000";
   signal io_v_az : unsigned(15 downto 0) := "0000000000000000";
@@ -4406,12 +4736,12 @@ architecture rtl of ikcordic_top is
   signal t14 : std_logic;
   signal t15 : std_logic;
   signal t16 : std_logic;
-  signal t17 : unsigned(7 downto 0);
-  signal t18 : unsigned(2 downto 0);
+  signal t17 : std_logic;
+  signal t18 : std_logic;
   signal t19 : std_logic;
   signal t20 : std_logic;
-  signal t21 : std_logic;
-  signal t22 : std_logic;
+  signal t21 : unsigned(7 downto 0);
+  signal t22 : unsigned(2 downto 0);
   signal t23 : std_logic;
   signal t24 : std_logic;
   signal t25 : std_logic;
@@ -4422,13 +4752,13 @@ architecture rtl of ikcordic_top is
   signal t30 : std_logic;
   signal t31 : std_logic;
   signal t32 : std_logic;
-  signal t33 : unsigned(1 downto 0);
-  signal t34 : unsigned(15 downto 0);
-  signal t35 : unsigned(15 downto 0);
+  signal t33 : std_logic;
+  signal t34 : std_logic;
+  signal t35 : std_logic;
   signal t36 : std_logic;
-  signal t37 : std_logic;
-  signal t38 : std_logic;
-  signal t39 : std_logic;
+  signal t37 : unsigned(1 downto 0);
+  signal t38 : unsigned(15 downto 0);
+  signal t39 : unsigned(15 downto 0);
   signal t40 : std_logic;
   signal t41 : std_logic;
   signal t42 : std_logic;
@@ -4491,9 +4821,9 @@ architecture rtl of ikcordic_top is
   signal t99 : std_logic;
   signal t100 : std_logic;
   signal t101 : std_logic;
-  signal t102 : std_logic;
-  signal t103 : std_logic;
-  signal t104 : std_logic;
+  signal t102 : unsigned(15 downto 0);
+  signal t103 : unsigned(15 downto 0);
+  signal t104 : unsigned(15 downto 0);
   signal t105 : std_logic;
   signal t106 : std_logic;
   signal t107 : std_logic;
@@ -4765,7 +5095,48 @@ architecture rtl of ikcordic_top is
   signal t373 : std_logic;
   signal t374 : std_logic;
   signal t375 : std_logic;
-  signal t376 : unsigned(7 downto 0);
+  signal t376 : std_logic;
+  signal t377 : std_logic;
+  signal t378 : std_logic;
+  signal t379 : std_logic;
+  signal t380 : std_logic;
+  signal t381 : std_logic;
+  signal t382 : std_logic;
+  signal t383 : std_logic;
+  signal t384 : std_logic;
+  signal t385 : std_logic;
+  signal t386 : std_logic;
+  signal t387 : std_logic;
+  signal t388 : std_logic;
+  signal t389 : std_logic;
+  signal t390 : std_logic;
+  signal t391 : std_logic;
+  signal t392 : std_logic;
+  signal t393 : std_logic;
+  signal t394 : std_logic;
+  signal t395 : std_logic;
+  signal t396 : std_logic;
+  signal t397 : std_logic;
+  signal t398 : std_logic;
+  signal t399 : std_logic;
+  signal t400 : std_logic;
+  signal t401 : std_logic;
+  signal t402 : std_logic;
+  signal t403 : std_logic;
+  signal t404 : std_logic;
+  signal t405 : std_logic;
+  signal t406 : std_logic;
+  signal t407 : std_logic;
+  signal t408 : std_logic;
+  signal t409 : unsigned(8 downto 0);
+  signal t410 : unsigned(7 downto 0);
+  signal t411 : unsigned(7 downto 0);
+  signal t412 : unsigned(63 downto 0);
+  signal t413 : std_logic;
+  signal t414 : unsigned(14 downto 0);
+  signal t415 : unsigned(14 downto 0);
+  signal t416 : unsigned(14 downto 0);
+  signal t417 : unsigned(14 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -4886,14 +5257,6 @@ begin
   arith_op <= cm_word(24 downto 21);
   arith_nd <= cm_chooser_run and cm_word(14);
 
-  -- ==== bus ====
-  bus_gdb_r_or <= io_1 or io_2;
-  bus_gdb_r_or_2 <= bus_gdb_r_or or io_3;
-  bus_gdb_r_or_3 <= bus_gdb_r_or_2 or io_0;
-  bus_gdb_r <= bus_gdb_r_or_3 when io_gdb_from_trace = '1' else io_gdb_reg;
-  bus_hold_not <= not io_bus_acked;
-  bus_hold <= io_bus_acked_next and bus_hold_not;
-
   -- ==== cm ====
   cm_chooser_bmax0_gt <= '1' when arith_r_out > signed(cm_chooser_bmax0) else '0';
   cm_chooser_bmax1_gt <= '1' when arith_r_out > signed(cm_chooser_bmax1) else '0';
@@ -4997,6 +5360,26 @@ begin
   cm_local_file_28_eq <= '1' when cm_word(83 downto 79) = unsigned'("11100") else '0';
   cm_local_file_29_eq <= '1' when cm_word(76 downto 72) = unsigned'("11101") else '0';
   cm_local_file_30_eq <= '1' when cm_word(83 downto 79) = unsigned'("11110") else '0';
+  cm_local_refused <= '1' when io_fw_refused /= 0 else '0';
+  cm_chooser_clear_mux <= '0' when cm_local_refused = '1' else '1';
+  cm_local_refused_input_mux_17 <= unsigned'("10001") when io_fw_refused(17) = '1' else unsigned'("00000");
+  cm_local_refused_input_mux_16 <= unsigned'("10000") when io_fw_refused(16) = '1' else cm_local_refused_input_mux_17;
+  cm_local_refused_input_mux_15 <= unsigned'("01111") when io_fw_refused(15) = '1' else cm_local_refused_input_mux_16;
+  cm_local_refused_input_mux_14 <= unsigned'("01110") when io_fw_refused(14) = '1' else cm_local_refused_input_mux_15;
+  cm_local_refused_input_mux_13 <= unsigned'("01101") when io_fw_refused(13) = '1' else cm_local_refused_input_mux_14;
+  cm_local_refused_input_mux_12 <= unsigned'("01100") when io_fw_refused(12) = '1' else cm_local_refused_input_mux_13;
+  cm_local_refused_input_mux_11 <= unsigned'("01011") when io_fw_refused(11) = '1' else cm_local_refused_input_mux_12;
+  cm_local_refused_input_mux_10 <= unsigned'("01010") when io_fw_refused(10) = '1' else cm_local_refused_input_mux_11;
+  cm_local_refused_input_mux_9 <= unsigned'("01001") when io_fw_refused(9) = '1' else cm_local_refused_input_mux_10;
+  cm_local_refused_input_mux_8 <= unsigned'("01000") when io_fw_refused(8) = '1' else cm_local_refused_input_mux_9;
+  cm_local_refused_input_mux_7 <= unsigned'("00111") when io_fw_refused(7) = '1' else cm_local_refused_input_mux_8;
+  cm_local_refused_input_mux_6 <= unsigned'("00110") when io_fw_refused(6) = '1' else cm_local_refused_input_mux_7;
+  cm_local_refused_input_mux_5 <= unsigned'("00101") when io_fw_refused(5) = '1' else cm_local_refused_input_mux_6;
+  cm_local_refused_input_mux_4 <= unsigned'("00100") when io_fw_refused(4) = '1' else cm_local_refused_input_mux_5;
+  cm_local_refused_input_mux_3 <= unsigned'("00011") when io_fw_refused(3) = '1' else cm_local_refused_input_mux_4;
+  cm_local_refused_input_mux_2 <= unsigned'("00010") when io_fw_refused(2) = '1' else cm_local_refused_input_mux_3;
+  cm_local_refused_input_mux <= unsigned'("00001") when io_fw_refused(1) = '1' else cm_local_refused_input_mux_2;
+  cm_local_refused_input <= unsigned'("00000") when io_fw_refused(0) = '1' else cm_local_refused_input_mux;
   cm_local_results_r_out_file_en <= cm_chooser_run and cm_word(78);
   cm_local_file_0_and <= cm_local_results_r_out_file_en and cm_local_file_0_logic_not;
   cm_local_file_1_and <= cm_local_results_r_out_file_en and cm_local_file_1_eq;
@@ -5037,10 +5420,11 @@ begin
   cm_local_file_26_and <= cm_local_results_z_out_file_en and cm_local_file_26_eq;
   cm_local_file_29_and <= cm_local_results_z_out_file_en and cm_local_file_29_eq;
   cm_local_results_z_out_trace_en <= cm_chooser_run and cm_word(70);
-  cm_local_start_not <= not io_start_prev;
-  cm_local_start_and <= start and cm_local_start_not;
+  cm_local_start_not <= not io_fw_convert;
   cm_local_status_cycles_add <= cm_local_status_cycles + unsigned'("0000000000000001");
+  cm_local_status_err_code_add <= unsigned'("0100000") + resize(cm_local_refused_input, 7);
   cm_local_status_err_code_mux <= unsigned'("011") when cm_local_file_1(15) = '1' else unsigned'("100");
+  cm_local_status_err_code_mux_3 <= cm_local_status_err_code_add when cm_local_refused = '1' else unsigned'("0000000");
   cm_local_status_joints_0_next <= cm_local_file_3 when cm_chooser_index(2) = '1' else cm_local_file_5;
   cm_local_status_joints_1_mux <= cm_local_file_21 when cm_chooser_index(1) = '1' else cm_local_file_8;
   cm_local_status_joints_1_mux_2 <= cm_local_file_12 when cm_chooser_index(1) = '1' else cm_local_file_4;
@@ -5061,9 +5445,6 @@ begin
   cm_local_status_joints_5_mux_6 <= cm_local_status_joints_5_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_5;
   cm_local_status_joints_5_next <= cm_local_status_joints_5_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_5_mux_6;
   cm_local_status_out_of_limits_next <= '1' when cm_fsm_state = unsigned'("100") else '0';
-  cm_local_status_err_next <= '1' when unsigned'(cm_local_status_out_of_limits_next &
-        cm_chooser_run) /= 0 else '0';
-  cm_local_status_busy_next <= '0' when cm_local_status_err_next = '1' else '1';
   cm_local_status_invalid_ne <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("01") else '0';
   cm_local_status_out_of_limits_ne <= '1' when unsigned'(cm_local_status_out_of_limits_next &
@@ -5077,10 +5458,13 @@ begin
   cm_trace_off_z_out <= resize(cm_word(56 downto 56), 2) + resize(cm_word(63 downto 63), 2);
   cm_local_results_z_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_z_out, 8);
   cm_word_mux <= cm_rom_word(27 downto 0) when cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
-  t9 <= '1' when unsigned'(cm_local_file_1(15) &
+  t2 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_chooser_run) /= 0 else '0';
+  cm_local_status_busy_next <= '0' when t2 = '1' else '1';
+  cm_local_status_err_next <= '1' when t2 = '1' else cm_local_refused;
+  t4 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
-  t17 <= cm_step + unsigned'("00000001");
-  cm_rom_addr_add <= t17 + unsigned'("00000001");
+  t21 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t21 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
   cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
   cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
@@ -5614,22 +5998,22 @@ begin
         cm_rom_word_eq_117 & cm_rom_word_eq_118 & cm_rom_word_eq_119 & cm_rom_word_eq_120 &
         cm_rom_word_eq_121 & cm_rom_word_eq_123 & cm_rom_word_eq_124 & cm_rom_word_eq_125 &
         cm_rom_word_eq_128 & cm_rom_word_eq_129) /= 0 else '0';
-  cm_step_next <= t17 when cm_chooser_run = '1' else unsigned'("00000000");
-  t18 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
-  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t18(1 downto 0), 8);
-  cm_trace_off_next <= t18 + resize(cm_word(77 downto 77), 3);
+  cm_step_next <= t21 when cm_chooser_run = '1' else unsigned'("00000000");
+  t22 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t22(1 downto 0), 8);
+  cm_trace_off_next <= t22 + resize(cm_word(77 downto 77), 3);
   cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
   cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
-  t19 <= cm_word(34) and cordic_err;
-  t26 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t20 <= t19 and t26;
-  cm_local_status_err_code_mux_3 <= cm_word(44 downto 37) when t20 = '1' else cm_word(55 downto 48);
-  cm_local_status_err_code_add <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_3, 10);
-  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t28 &
+  t23 <= cm_word(34) and cordic_err;
+  t30 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t24 <= t23 and t30;
+  cm_local_status_err_code_mux_4 <= cm_word(44 downto 37) when t24 = '1' else cm_word(55 downto 48);
+  cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_4, 10);
+  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t32 &
         cm_chooser_run) /= unsigned'("11") else '0';
-  cm_fsm_state_mux <= unsigned'("00") when t29 = '1' else unsigned'("10");
-  cm_fsm_state_mux_2 <= unsigned'("000") when t28 = '1' else unsigned'("0" & cm_fsm_state_mux);
-  cm_fsm_state_ne <= '1' when unsigned'(t28 & t29 & cm_fsm_state_eq &
+  cm_fsm_state_mux <= unsigned'("00") when t33 = '1' else unsigned'("10");
+  cm_fsm_state_mux_2 <= unsigned'("000") when t32 = '1' else unsigned'("0" & cm_fsm_state_mux);
+  cm_fsm_state_ne <= '1' when unsigned'(t32 & t33 & cm_fsm_state_eq &
         cm_chooser_run) /= unsigned'("0001") else '0';
   with cm_fsm_state select cm_fsm_state_next <=
       unsigned'("000") when "100",
@@ -5637,82 +6021,83 @@ begin
       unsigned'("011") when "010",
       cm_fsm_state_mux_2 when "001",
       unsigned'("001") when others;
-  cm_local_status_unreachable_ne <= '1' when unsigned'(t29 &
+  cm_local_status_unreachable_ne <= '1' when unsigned'(t33 &
         cm_chooser_run) /= unsigned'("01") else '0';
-  t5 <= '1' when unsigned'(t28 & t29 & cm_chooser_run) /= unsigned'("001") else '0';
-  t30 <= '1' when cm_fsm_state = unsigned'("011") else '0';
-  t31 <= '1' when cm_fsm_state = unsigned'("010") else '0';
-  cm_chooser_step <= '1' when unsigned'(t30 & t31) /= 0 else '0';
-  cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next & t30 &
-        t31 & cm_chooser_run) /= 0 else '0';
-  t32 <= '1' when cm_fsm_state = 0 else '0';
-  cm_fsm_state_reduce_bool <= '1' when unsigned'(t30 & t31 & cm_chooser_run & t32 &
+  t9 <= '1' when unsigned'(t32 & t33 & cm_chooser_run) /= unsigned'("001") else '0';
+  t34 <= '1' when cm_fsm_state = unsigned'("011") else '0';
+  t35 <= '1' when cm_fsm_state = unsigned'("010") else '0';
+  cm_chooser_step <= '1' when unsigned'(t34 & t35) /= 0 else '0';
+  cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next & t34 &
+        t35 & cm_chooser_run) /= 0 else '0';
+  t36 <= '1' when cm_fsm_state = 0 else '0';
+  cm_fsm_state_reduce_bool <= '1' when unsigned'(t34 & t35 & cm_chooser_run & t36 &
         cm_local_status_out_of_limits_next) /= 0 else '0';
-  cm_local_status_cycles_next <= unsigned'("0000000000000001") when t32 = '1' else cm_local_status_cycles_add;
-  cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t32 &
+  cm_local_status_cycles_next <= unsigned'("0000000000000001") when t36 = '1' else cm_local_status_cycles_add;
+  cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t36 &
         cm_local_status_cycles_reduce_or) /= 0 else '0';
-  t3 <= '1' when unsigned'(cm_chooser_run & t32 & cm_local_status_out_of_limits_next) /= 0 else '0';
-  t6 <= '1' when unsigned'(cm_chooser_run & t32) /= 0 else '0';
-  t8 <= '1' when unsigned'(t32 & cm_local_status_out_of_limits_next) /= 0 else '0';
-  t33 <= cm_word(36 downto 35) when t20 = '1' else cm_word(47 downto 46);
-  t23 <= '1' when t33 = unsigned'("01") else '0';
-  cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t23 = '1' else cm_local_status_err_code_add;
-  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t28 = '1' else cm_local_status_err_code_mux_4;
+  t6 <= '1' when unsigned'(cm_chooser_run & t36) /= 0 else '0';
+  t7 <= '1' when unsigned'(t36 & cm_local_status_out_of_limits_next) /= 0 else '0';
+  t8 <= '1' when unsigned'(cm_chooser_run & t36 & cm_local_status_out_of_limits_next) /= 0 else '0';
+  t10 <= '1' when unsigned'(cm_local_refused & t36) /= unsigned'("11") else '0';
+  t37 <= cm_word(36 downto 35) when t24 = '1' else cm_word(47 downto 46);
+  t27 <= '1' when t37 = unsigned'("01") else '0';
+  cm_local_status_err_code_mux_5 <= unsigned'("0000000001") when t27 = '1' else cm_local_status_err_code_add_2;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t32 = '1' else cm_local_status_err_code_mux_5;
   with cm_fsm_state select cm_local_status_err_code_next <=
       unsigned'("0000000000000" & cm_local_status_err_code_mux) when "100",
       unsigned'("000000" & cm_local_status_err_code_mux_2) when "001",
-      unsigned'("0000000000000000") when others;
-  cm_local_status_unreachable_next <= t23 when cm_chooser_run = '1' else '0';
-  t34 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
-  t35 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
-  cm_local_status_joints_4_mux <= t34 when cm_chooser_index(1) = '1' else t35;
-  cm_local_status_joints_4_mux_2 <= t35 when cm_chooser_index(1) = '1' else t34;
+      unsigned'("000000000" & cm_local_status_err_code_mux_3) when others;
+  cm_local_status_unreachable_next <= t27 when cm_chooser_run = '1' else '0';
+  t38 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
+  t39 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
+  cm_local_status_joints_4_mux <= t38 when cm_chooser_index(1) = '1' else t39;
+  cm_local_status_joints_4_mux_2 <= t39 when cm_chooser_index(1) = '1' else t38;
   cm_local_status_joints_4_next <= cm_local_status_joints_4_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_4_mux_2;
-  t36 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
-  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t36 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i1_mux <= unsigned'("10") when t36 = '1' else unsigned'("00");
-  t37 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
-  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t37 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i2_mux <= unsigned'("100") when t37 = '1' else unsigned'("000");
-  t38 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
-  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t38 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i3_mux <= unsigned'("110") when t38 = '1' else unsigned'("000");
-  t39 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
-  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t39 = '1' else unsigned'("0000000000000000");
+  t40 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
+  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t40 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i1_mux <= unsigned'("10") when t40 = '1' else unsigned'("00");
+  t41 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
+  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t41 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i2_mux <= unsigned'("100") when t41 = '1' else unsigned'("000");
+  t42 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t42 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i3_mux <= unsigned'("110") when t42 = '1' else unsigned'("000");
+  t43 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
+  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t43 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d1_next <= cm_chooser_choose0_d1_mux or cm_chooser_choose0_d1_mux_2;
-  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   cm_chooser_choose0_i1_or <= cm_chooser_choose0_i1_mux or cm_chooser_choose0_i1_mux_2;
-  t40 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
-  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t40 = '1' else unsigned'("0000000000000000");
+  t44 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
+  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t44 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d2_next <= cm_chooser_choose0_d2_mux or cm_chooser_choose0_d2_mux_2;
-  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t40 = '1' else unsigned'("000");
+  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t44 = '1' else unsigned'("000");
   cm_chooser_choose0_i2_next <= cm_chooser_choose0_i2_mux or cm_chooser_choose0_i2_mux_2;
-  t41 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
-  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t41 = '1' else unsigned'("0000000000000000");
+  t45 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
+  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t45 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d3_next <= cm_chooser_choose0_d3_mux or cm_chooser_choose0_d3_mux_2;
-  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t41 = '1' else unsigned'("000");
+  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t45 = '1' else unsigned'("000");
   cm_chooser_choose0_i3_next <= cm_chooser_choose0_i3_mux or cm_chooser_choose0_i3_mux_2;
-  t42 <= not cm_chooser_choose0_f0;
-  cm_chooser_choose_win2_or <= t42 or cm_chooser_choose_win2_lt;
-  cm_chooser_choose_win2_or_2 <= t42 or cm_chooser_choose_win2_lt_2;
-  cm_chooser_choose_win2_or_3 <= t42 or cm_chooser_choose_win2_le;
+  t46 <= not cm_chooser_choose0_f0;
+  cm_chooser_choose_win2_or <= t46 or cm_chooser_choose_win2_lt;
+  cm_chooser_choose_win2_or_2 <= t46 or cm_chooser_choose_win2_lt_2;
+  cm_chooser_choose_win2_or_3 <= t46 or cm_chooser_choose_win2_le;
   cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(cm_chooser_choose_win2_or_3 &
         cm_chooser_choose_win2_or_2 & cm_chooser_choose_win2_or) = unsigned'("111") else '0';
   cm_chooser_choose_win2 <= cm_chooser_choose0_f0 and cm_chooser_choose_win2_reduce_and;
-  cm_chooser_choose_win3_or <= t42 or cm_chooser_choose_win3_lt;
-  cm_chooser_choose_win3_or_2 <= t42 or cm_chooser_choose_win3_lt_2;
-  cm_chooser_choose_win3_or_3 <= t42 or cm_chooser_choose_win3_lt_3;
+  cm_chooser_choose_win3_or <= t46 or cm_chooser_choose_win3_lt;
+  cm_chooser_choose_win3_or_2 <= t46 or cm_chooser_choose_win3_lt_2;
+  cm_chooser_choose_win3_or_3 <= t46 or cm_chooser_choose_win3_lt_3;
   cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(cm_chooser_choose_win3_or_3 &
         cm_chooser_choose_win3_or_2 & cm_chooser_choose_win3_or) = unsigned'("111") else '0';
   cm_chooser_choose_win3 <= cm_chooser_choose0_f0 and cm_chooser_choose_win3_reduce_and;
   cm_chooser_index_mux_3 <= cm_chooser_choose0_i2 when cm_chooser_choose_win2 = '1' else unsigned'("000");
   cm_chooser_index_mux_4 <= cm_chooser_choose0_i3 when cm_chooser_choose_win3 = '1' else unsigned'("000");
-  cm_chooser_index_or_3 <= t42 or cm_chooser_index_le;
-  cm_chooser_index_or_4 <= t42 or cm_chooser_index_le_2;
-  cm_chooser_index_or_5 <= t42 or cm_chooser_index_le_3;
-  cm_chooser_index_or_6 <= t42 or cm_chooser_index_lt;
-  cm_chooser_index_or_7 <= t42 or cm_chooser_index_le_4;
-  cm_chooser_index_or_8 <= t42 or cm_chooser_index_le_5;
+  cm_chooser_index_or_3 <= t46 or cm_chooser_index_le;
+  cm_chooser_index_or_4 <= t46 or cm_chooser_index_le_2;
+  cm_chooser_index_or_5 <= t46 or cm_chooser_index_le_3;
+  cm_chooser_index_or_6 <= t46 or cm_chooser_index_lt;
+  cm_chooser_index_or_7 <= t46 or cm_chooser_index_le_4;
+  cm_chooser_index_or_8 <= t46 or cm_chooser_index_le_5;
   cm_chooser_index_reduce_and <= '1' when unsigned'(cm_chooser_index_or_4 & cm_chooser_index_or_3 &
         cm_chooser_index_or_5) = unsigned'("111") else '0';
   cm_chooser_index_and <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and;
@@ -5724,59 +6109,60 @@ begin
   cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
   cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
   cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
-  t62 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t43 <= cm_local_results_y_out_file_en and t62;
-  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t43 = '1' else unsigned(cordic_x_out);
-  t63 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t44 <= cm_local_results_r_out_file_en and t63;
-  cm_local_file_2_mux <= unsigned(arith_r_out) when t44 = '1' else cm_local_file_2_mux_2;
-  t64 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t45 <= cm_local_results_r_out_file_en and t64;
-  cm_local_file_4_mux <= unsigned(arith_r_out) when t45 = '1' else unsigned(cordic_z_out);
-  t65 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t46 <= cm_local_results_r_out_file_en and t65;
-  cm_local_file_7_mux <= unsigned(arith_r_out) when t46 = '1' else unsigned(cordic_x_out);
-  t66 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t47 <= cm_local_results_y_out_file_en and t66;
-  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t47 = '1' else unsigned(cordic_x_out);
-  t67 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t48 <= cm_local_results_z_out_file_en and t67;
-  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t48 = '1' else cm_local_file_11_mux_3;
-  t68 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t49 <= cm_local_results_r_out_file_en and t68;
-  cm_local_file_11_mux <= unsigned(arith_r_out) when t49 = '1' else cm_local_file_11_mux_2;
-  t69 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t50 <= cm_local_results_z_out_file_en and t69;
-  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t50 = '1' else unsigned(cordic_y_out);
-  t70 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t51 <= cm_local_results_r_out_file_en and t70;
-  cm_local_file_13_mux <= unsigned(arith_r_out) when t51 = '1' else cm_local_file_13_mux_2;
-  t71 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t52 <= cm_local_results_r_out_file_en and t71;
-  cm_local_file_14_mux <= unsigned(arith_r_out) when t52 = '1' else unsigned(cordic_y_out);
-  t72 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t53 <= cm_local_results_r_out_file_en and t72;
-  cm_local_file_15_mux <= unsigned(arith_r_out) when t53 = '1' else unsigned(cordic_y_out);
-  t73 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t54 <= cm_local_results_r_out_file_en and t73;
-  cm_local_file_16_mux <= unsigned(arith_r_out) when t54 = '1' else unsigned(cordic_z_out);
-  t74 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t55 <= cm_local_results_r_out_file_en and t74;
-  cm_local_file_17_mux <= unsigned(arith_r_out) when t55 = '1' else unsigned(cordic_z_out);
-  t75 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t56 <= cm_local_results_r_out_file_en and t75;
-  cm_local_file_18_next <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_y_out);
-  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t56) /= 0 else '0';
-  t76 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t57 <= cm_local_results_y_out_file_en and t76;
-  cm_local_file_23_mux <= unsigned(cordic_y_out) when t57 = '1' else unsigned(cordic_x_out);
-  t77 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t58 <= cm_local_results_r_out_file_en and t77;
-  cm_local_file_23_next <= unsigned(arith_r_out) when t58 = '1' else cm_local_file_23_mux;
-  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t57 &
-        t58) /= 0 else '0';
-  cm_local_start <= cm_local_start_and or io_write_start;
-  cm_chooser_clear <= cm_local_start when t32 = '1' else '0';
+  t73 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t47 <= cm_local_results_y_out_file_en and t73;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t47 = '1' else unsigned(cordic_x_out);
+  t74 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t48 <= cm_local_results_r_out_file_en and t74;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t48 = '1' else cm_local_file_2_mux_2;
+  t75 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t49 <= cm_local_results_r_out_file_en and t75;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t49 = '1' else unsigned(cordic_z_out);
+  t76 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t50 <= cm_local_results_r_out_file_en and t76;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t50 = '1' else unsigned(cordic_x_out);
+  t77 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t51 <= cm_local_results_y_out_file_en and t77;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t51 = '1' else unsigned(cordic_x_out);
+  t78 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t52 <= cm_local_results_z_out_file_en and t78;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t52 = '1' else cm_local_file_11_mux_3;
+  t79 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t53 <= cm_local_results_r_out_file_en and t79;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t53 = '1' else cm_local_file_11_mux_2;
+  t80 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t54 <= cm_local_results_z_out_file_en and t80;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t54 = '1' else unsigned(cordic_y_out);
+  t81 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t55 <= cm_local_results_r_out_file_en and t81;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t55 = '1' else cm_local_file_13_mux_2;
+  t82 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t56 <= cm_local_results_r_out_file_en and t82;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_y_out);
+  t83 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t57 <= cm_local_results_r_out_file_en and t83;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t57 = '1' else unsigned(cordic_y_out);
+  t84 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t58 <= cm_local_results_r_out_file_en and t84;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t58 = '1' else unsigned(cordic_z_out);
+  t85 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t59 <= cm_local_results_r_out_file_en and t85;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t59 = '1' else unsigned(cordic_z_out);
+  t86 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t60 <= cm_local_results_r_out_file_en and t86;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t60 = '1' else unsigned(cordic_y_out);
+  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t60) /= 0 else '0';
+  t87 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t61 <= cm_local_results_y_out_file_en and t87;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t61 = '1' else unsigned(cordic_x_out);
+  t88 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t62 <= cm_local_results_r_out_file_en and t88;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t62 = '1' else cm_local_file_23_mux;
+  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t61 &
+        t62) /= 0 else '0';
+  cm_local_start <= io_start_request and cm_local_start_not;
+  cm_chooser_clear_mux_2 <= cm_chooser_clear_mux when cm_local_start = '1' else '0';
+  cm_chooser_clear <= cm_chooser_clear_mux_2 when t36 = '1' else '0';
   cm_local_file_0_next <= io_h_py when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_0_reduce_bool <= '1' when unsigned'(cm_local_file_0_and &
         cm_chooser_clear) /= 0 else '0';
@@ -5784,13 +6170,13 @@ begin
   cm_local_file_1_reduce_bool <= '1' when unsigned'(cm_local_file_1_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
-  cm_local_file_2_reduce_bool <= '1' when unsigned'(t44 & cm_local_file_2_and & t43 &
+  cm_local_file_2_reduce_bool <= '1' when unsigned'(t48 & cm_local_file_2_and & t47 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_3_next <= io_h_cur1 when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_3_reduce_bool <= '1' when unsigned'(cm_local_file_3_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_4_next <= io_h_cur4 when cm_chooser_clear = '1' else cm_local_file_4_mux;
-  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t45 &
+  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t49 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_5_next <= io_h_ay when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_5_reduce_bool <= '1' when unsigned'(cm_local_file_5_and &
@@ -5799,7 +6185,7 @@ begin
   cm_local_file_6_reduce_bool <= '1' when unsigned'(cm_local_file_6_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_7_next <= io_h_oy when cm_chooser_clear = '1' else cm_local_file_7_mux;
-  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t46 &
+  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t50 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_8_next <= io_h_ax when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_8_reduce_bool <= '1' when unsigned'(cm_local_file_8_and &
@@ -5811,42 +6197,43 @@ begin
   cm_local_file_10_reduce_bool <= '1' when unsigned'(cm_local_file_10_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_11_next <= io_h_ox when cm_chooser_clear = '1' else cm_local_file_11_mux;
-  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t47 & t48 & t49 &
+  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t51 & t52 & t53 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_12_next <= io_h_cur2 when cm_chooser_clear = '1' else unsigned(cordic_z_out);
   cm_local_file_12_reduce_bool <= '1' when unsigned'(cm_local_file_12_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_13_next <= io_h_cur3 when cm_chooser_clear = '1' else cm_local_file_13_mux;
-  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t50 & t51 &
+  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t54 & t55 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_14_next <= io_h_cur6 when cm_chooser_clear = '1' else cm_local_file_14_mux;
-  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t52 &
+  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t56 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_15_next <= io_h_az when cm_chooser_clear = '1' else cm_local_file_15_mux;
-  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t53 &
+  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t57 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_16_next <= io_h_nz when cm_chooser_clear = '1' else cm_local_file_16_mux;
-  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t54 &
+  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t58 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_17_next <= io_h_oz when cm_chooser_clear = '1' else cm_local_file_17_mux;
-  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t55 &
+  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t59 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t4 <= '1' when unsigned'(cm_local_start & t32) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t4 & cm_fsm_state_reduce_bool &
-        cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(t3 & t4 & t5) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t4 &
+  t11 <= '1' when unsigned'(cm_local_start & t36) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t11 & t10 & cm_fsm_state_reduce_bool &
+        cm_fsm_state_ne) = unsigned'("1111") else '0';
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(t11 & t8 & t9 &
+        t10) = unsigned'("1111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t11 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t4 & t8 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t7 & t11 &
         cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t4 & t8 & t9 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t7 & t4 & t11 &
         cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t4 & t6 &
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t11 & t6 &
         cm_local_status_unreachable_ne &
         cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t4 & t6) = unsigned'("11") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t11 & t6) = unsigned'("11") else '0';
 
   -- ==== cordic ====
   cordic_mode <= cm_word(1);
@@ -5861,545 +6248,968 @@ begin
   -- ==== cordic z ====
   cordic_z_in <= signed(cm_cordic_z_in);
 
+  -- ==== arith sclr ====
+  t25 <= cm_word(45) and arith_err;
+  t28 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t29 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t31 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t26 <= t25 and t31;
+  t32 <= t28 or t29;
+  t33 <= t24 or t26;
+  arith_sclr_next <= '1' when t32 = '1' else t33;
+
   -- ==== interrupt ====
   interrupt_irq_and <= interrupt_regs_pending and interrupt_regs_enable;
   interrupt_irq <= '1' when interrupt_irq_and /= 0 else '0';
   interrupt_regs_pending_not <= not interrupt_lines_before;
   interrupt_regs_pending_and_2 <= unsigned'(cm_local_status_err &
         cm_local_status_done) and interrupt_regs_pending_not;
-  t78 <= not rd;
-  t60 <= bus_hold and wr;
-  t61 <= t60 and t78;
-  t296 <= '1' when gab = unsigned'("000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t296 = '1' else unsigned'("00");
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t61 = '1' else unsigned'("00");
+  t72 <= t71 and t98;
+  t106 <= t72 or io_fw_reissue_write;
+  t163 <= '1' when io_decode_addr = unsigned'("0000001000") else '0';
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t106 & t163) = unsigned'("11") else '0';
+  t391 <= '1' when io_decode_addr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t391 = '1' else unsigned'("00");
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t106 = '1' else unsigned'("00");
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
-  t297 <= '1' when gab = unsigned'("000001000") else '0';
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t61 & t297) = unsigned'("11") else '0';
 
   -- ==== io ====
-  with gab select io_gdb_reg_next <=
-      unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
-      unsigned'("0011001001000100") when "100011011",
-      unsigned'("1111100000000000") when "100011010",
-      unsigned'("0000100000000000") when "100011001",
-      unsigned'("0001000000000000") when "100011000",
-      unsigned'("0001110011001101") when "100010111",
-      unsigned'("1110001100001010") when "100010110",
-      unsigned'("1111110100011111") when "100010101",
-      unsigned'("0000011100110011") when "100010100",
-      unsigned'("1111000000000000") when "100010011",
-      io_v_cur6 when "100010001",
-      io_v_cur5 when "100010000",
-      io_v_cur4 when "100001111",
-      io_v_cur3 when "100001110",
-      io_v_cur2 when "100001101",
-      io_v_cur1 when "100001100",
-      io_v_az when "100001011",
-      io_v_ay when "100001010",
-      io_v_ax when "100001001",
-      io_v_oz when "100001000",
-      io_v_oy when "100000111",
-      io_v_ox when "100000110",
-      io_v_nz when "100000101",
-      io_v_ny when "100000100",
-      io_v_nx when "100000011",
-      io_v_pz when "100000010",
-      io_v_py when "100000001",
-      io_v_px when "100000000",
-      cm_local_status_joints_5 when "000110101",
-      cm_local_status_joints_4 when "000110100",
-      cm_local_status_joints_3 when "000110011",
-      cm_local_status_joints_2 when "000110010",
-      cm_local_status_joints_1 when "000110001",
-      cm_local_status_joints_0 when "000110000",
-      io_h_cur6 when "000100001",
-      io_h_cur5 when "000100000",
-      io_h_cur4 when "000011111",
-      io_h_cur3 when "000011110",
-      io_h_cur2 when "000011101",
-      io_h_cur1 when "000011100",
-      io_h_az when "000011011",
-      io_h_ay when "000011010",
-      io_h_ax when "000011001",
-      io_h_oz when "000011000",
-      io_h_oy when "000010111",
-      io_h_ox when "000010110",
-      io_h_nz when "000010101",
-      io_h_ny when "000010100",
-      io_h_nx when "000010011",
-      io_h_pz when "000010010",
-      io_h_py when "000010001",
-      io_h_px when "000010000",
-      unsigned'("00000000" & cm_local_status_sol_singular) when "000111000",
-      unsigned'("00000000" & cm_local_status_sol_valid) when "000110111",
-      unsigned'("0000000000000" & cm_local_status_sol_chosen) when "000110110",
-      unsigned'("00000000000000" & interrupt_regs_pending) when "000001001",
-      unsigned'("00000000000000" & interrupt_regs_enable) when "000001000",
-      cm_local_status_cycles when "000000111",
-      cm_local_status_err_code when "000000110",
+  io_bus_first_not <= not io_bus_acked;
+  io_from_fixed_mag_neg <= to_unsigned(0, 16) - io_from_fixed_code;
+  io_from_fixed_mag <= io_from_fixed_mag_neg when io_from_fixed_code(15) = '1' else unsigned'("0" &
+        io_from_fixed_code(14 downto 0));
+  io_from_fixed_lead_mux_14 <= '1' when io_from_fixed_mag(1) = '1' else '0';
+  io_from_fixed_lead_mux_13 <= unsigned'("0010") when io_from_fixed_mag(2) = '1' else unsigned'("000" &
+        io_from_fixed_lead_mux_14);
+  io_from_fixed_lead_mux_12 <= unsigned'("0011") when io_from_fixed_mag(3) = '1' else io_from_fixed_lead_mux_13;
+  io_from_fixed_lead_mux_11 <= unsigned'("0100") when io_from_fixed_mag(4) = '1' else io_from_fixed_lead_mux_12;
+  io_from_fixed_lead_mux_10 <= unsigned'("0101") when io_from_fixed_mag(5) = '1' else io_from_fixed_lead_mux_11;
+  io_from_fixed_lead_mux_9 <= unsigned'("0110") when io_from_fixed_mag(6) = '1' else io_from_fixed_lead_mux_10;
+  io_from_fixed_lead_mux_8 <= unsigned'("0111") when io_from_fixed_mag(7) = '1' else io_from_fixed_lead_mux_9;
+  io_from_fixed_lead_mux_7 <= unsigned'("1000") when io_from_fixed_mag(8) = '1' else io_from_fixed_lead_mux_8;
+  io_from_fixed_lead_mux_6 <= unsigned'("1001") when io_from_fixed_mag(9) = '1' else io_from_fixed_lead_mux_7;
+  io_from_fixed_lead_mux_5 <= unsigned'("1010") when io_from_fixed_mag(10) = '1' else io_from_fixed_lead_mux_6;
+  io_from_fixed_lead_mux_4 <= unsigned'("1011") when io_from_fixed_mag(11) = '1' else io_from_fixed_lead_mux_5;
+  io_from_fixed_lead_mux_3 <= unsigned'("1100") when io_from_fixed_mag(12) = '1' else io_from_fixed_lead_mux_4;
+  io_from_fixed_lead_mux_2 <= unsigned'("1101") when io_from_fixed_mag(13) = '1' else io_from_fixed_lead_mux_3;
+  io_from_fixed_lead_mux <= unsigned'("1110") when io_from_fixed_mag(14) = '1' else io_from_fixed_lead_mux_2;
+  io_from_fixed_lead <= unsigned'("1111") when io_from_fixed_mag(15) = '1' else io_from_fixed_lead_mux;
+  io_from_fixed_exp32 <= resize(io_from_fixed_lead, 8) + unsigned'("01110011");
+  io_from_fixed_exp64 <= resize(io_from_fixed_lead, 11) + unsigned'("01111110011");
+  io_from_fixed_shift <= unsigned'("1111") - io_from_fixed_lead;
+  io_fw_addr_mux <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_2 <= unsigned'("0000000000") when io_fw_target(1) = '1' else unsigned'("000010000" &
+        io_fw_addr_mux);
+  io_fw_addr_mux_3 <= unsigned'("0000000000") when io_fw_target(2) = '1' else io_fw_addr_mux_2;
+  io_fw_addr_mux_4 <= unsigned'("0000000000") when io_fw_target(3) = '1' else io_fw_addr_mux_3;
+  io_fw_addr_mux_5 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_6 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_7 <= unsigned'("000001111" &
+        io_fw_addr_mux_5) when io_fw_target(1) = '1' else unsigned'("000001110" & io_fw_addr_mux_6);
+  io_fw_addr_mux_8 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_9 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_10 <= unsigned'("000001101" &
+        io_fw_addr_mux_8) when io_fw_target(1) = '1' else unsigned'("000001100" & io_fw_addr_mux_9);
+  io_fw_addr_mux_11 <= io_fw_addr_mux_7 when io_fw_target(2) = '1' else io_fw_addr_mux_10;
+  io_fw_addr_mux_12 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_13 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_14 <= unsigned'("000001011" &
+        io_fw_addr_mux_12) when io_fw_target(1) = '1' else unsigned'("000001010" &
+        io_fw_addr_mux_13);
+  io_fw_addr_mux_15 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_16 <= '1' when io_fw_target(0) = '1' else '0';
+  io_fw_addr_mux_17 <= unsigned'("000001001" &
+        io_fw_addr_mux_15) when io_fw_target(1) = '1' else unsigned'("000001000" &
+        io_fw_addr_mux_16);
+  io_fw_addr_mux_18 <= io_fw_addr_mux_14 when io_fw_target(2) = '1' else io_fw_addr_mux_17;
+  io_fw_addr_mux_19 <= io_fw_addr_mux_11 when io_fw_target(3) = '1' else io_fw_addr_mux_18;
+  io_fw_addr_mux_20 <= io_fw_addr_mux_4 when io_fw_target(4) = '1' else io_fw_addr_mux_19;
+  io_fw_addr <= io_fw_addr_mux_20 when io_fw_convert = '1' else io_fw_read_addr;
+  io_fw_expect_next <= gab + unsigned'("0000000001");
+  io_fw_hold <= '1' when io_fw_read_stage /= 0 else '0';
+  io_fw_refused_eq <= '1' when io_fw_target = unsigned'("10001") else '0';
+  io_fw_refused_eq_2 <= '1' when io_fw_target = unsigned'("01110") else '0';
+  io_fw_refused_eq_3 <= '1' when io_fw_target = unsigned'("01100") else '0';
+  io_fw_refused_eq_4 <= '1' when io_fw_target = unsigned'("01010") else '0';
+  io_fw_refused_eq_5 <= '1' when io_fw_target = unsigned'("01000") else '0';
+  io_fw_refused_eq_6 <= '1' when io_fw_target = unsigned'("00110") else '0';
+  io_fw_refused_eq_7 <= '1' when io_fw_target = unsigned'("00100") else '0';
+  io_fw_refused_eq_8 <= '1' when io_fw_target = unsigned'("00010") else '0';
+  io_fw_refused_eq_9 <= '1' when io_fw_target = unsigned'("10000") else '0';
+  io_fw_refused_eq_10 <= '1' when io_fw_target = unsigned'("01011") else '0';
+  io_fw_refused_eq_11 <= '1' when io_fw_target = unsigned'("00111") else '0';
+  io_fw_refused_eq_12 <= '1' when io_fw_target = unsigned'("00011") else '0';
+  io_fw_refused_eq_13 <= '1' when io_fw_target = unsigned'("01111") else '0';
+  io_fw_refused_eq_14 <= '1' when io_fw_target = unsigned'("01001") else '0';
+  io_fw_refused_eq_15 <= '1' when io_fw_target = unsigned'("00001") else '0';
+  io_fw_refused_eq_16 <= '1' when io_fw_target = unsigned'("00101") else '0';
+  io_fw_refused_eq_17 <= '1' when io_fw_target = unsigned'("01101") else '0';
+  io_fw_refused_logic_not <= '1' when io_fw_target = 0 else '0';
+  io_fw_reissue_read <= '1' when io_fw_read_stage = unsigned'("01") else '0';
+  io_fw_read_stage_mux <= unsigned'("10") when io_fw_reissue_read = '1' else unsigned'("01");
+  io_fw_single_ge <= '1' when gab >= unsigned'("1101000000") else '0';
+  io_fw_single_lt <= '1' when gab < unsigned'("1111010000") else '0';
+  io_fw_single <= io_fw_single_ge and io_fw_single_lt;
+  io_start_request_not <= not io_start_prev;
+  io_start_request_and <= start and io_start_request_not;
+  io_to_fixed_raw64_add <= resize(io_fw_held(30 downto 23), 11) + unsigned'("01110000000");
+  io_to_fixed_raw64_eq <= '1' when io_fw_held(30 downto 23) = unsigned'("11111111") else '0';
+  io_to_fixed_raw64_logic_not <= '1' when io_fw_held(30 downto 23) = 0 else '0';
+  io_to_fixed_raw64_mux <= unsigned'("11111111111") when io_to_fixed_raw64_eq = '1' else io_to_fixed_raw64_add;
+  io_to_fixed_raw64_mux_2 <= unsigned'("00000000000") when io_to_fixed_raw64_logic_not = '1' else io_to_fixed_raw64_mux;
+  io_to_fixed_raw64 <= unsigned'(io_fw_held(31) & io_to_fixed_raw64_mux_2 & io_fw_held(22 downto 0) &
+        "00000000000000000000000000000") when io_fw_convert_single = '1' else io_fw_held;
+  io_ok_eq <= '1' when io_to_fixed_raw64(62 downto 52) = unsigned'("11111111111") else '0';
+  io_ok_gt <= '1' when io_to_fixed_raw64(62 downto 52) > unsigned'("10000000010") else '0';
+  io_ok_not <= not io_ok_eq;
+  io_ok_not_2 <= not io_ok_gt;
+  io_ok_and <= io_ok_not and io_ok_not_2;
+  io_to_fixed_dist <= unsigned'("00010") - io_to_fixed_raw64(56 downto 52);
+  io_to_fixed_lost_gt <= '1' when io_to_fixed_dist > unsigned'("00000") else '0';
+  io_to_fixed_lost_and <= io_to_fixed_raw64(36) and io_to_fixed_lost_gt;
+  io_to_fixed_lost_gt_2 <= '1' when io_to_fixed_dist > unsigned'("00001") else '0';
+  io_to_fixed_lost_and_2 <= io_to_fixed_raw64(37) and io_to_fixed_lost_gt_2;
+  io_to_fixed_lost_gt_3 <= '1' when io_to_fixed_dist > unsigned'("00010") else '0';
+  io_to_fixed_lost_and_3 <= io_to_fixed_raw64(38) and io_to_fixed_lost_gt_3;
+  io_to_fixed_lost_gt_4 <= '1' when io_to_fixed_dist > unsigned'("00011") else '0';
+  io_to_fixed_lost_and_4 <= io_to_fixed_raw64(39) and io_to_fixed_lost_gt_4;
+  io_to_fixed_lost_gt_5 <= '1' when io_to_fixed_dist > unsigned'("00100") else '0';
+  io_to_fixed_lost_and_5 <= io_to_fixed_raw64(40) and io_to_fixed_lost_gt_5;
+  io_to_fixed_lost_gt_6 <= '1' when io_to_fixed_dist > unsigned'("00101") else '0';
+  io_to_fixed_lost_and_6 <= io_to_fixed_raw64(41) and io_to_fixed_lost_gt_6;
+  io_to_fixed_lost_gt_7 <= '1' when io_to_fixed_dist > unsigned'("00110") else '0';
+  io_to_fixed_lost_and_7 <= io_to_fixed_raw64(42) and io_to_fixed_lost_gt_7;
+  io_to_fixed_lost_gt_8 <= '1' when io_to_fixed_dist > unsigned'("00111") else '0';
+  io_to_fixed_lost_and_8 <= io_to_fixed_raw64(43) and io_to_fixed_lost_gt_8;
+  io_to_fixed_lost_gt_9 <= '1' when io_to_fixed_dist > unsigned'("01000") else '0';
+  io_to_fixed_lost_and_9 <= io_to_fixed_raw64(44) and io_to_fixed_lost_gt_9;
+  io_to_fixed_lost_gt_10 <= '1' when io_to_fixed_dist > unsigned'("01001") else '0';
+  io_to_fixed_lost_and_10 <= io_to_fixed_raw64(45) and io_to_fixed_lost_gt_10;
+  io_to_fixed_lost_gt_11 <= '1' when io_to_fixed_dist > unsigned'("01010") else '0';
+  io_to_fixed_lost_and_11 <= io_to_fixed_raw64(46) and io_to_fixed_lost_gt_11;
+  io_to_fixed_lost_gt_12 <= '1' when io_to_fixed_dist > unsigned'("01011") else '0';
+  io_to_fixed_lost_and_12 <= io_to_fixed_raw64(47) and io_to_fixed_lost_gt_12;
+  io_to_fixed_lost_gt_13 <= '1' when io_to_fixed_dist > unsigned'("01100") else '0';
+  io_to_fixed_lost_and_13 <= io_to_fixed_raw64(48) and io_to_fixed_lost_gt_13;
+  io_to_fixed_lost_gt_14 <= '1' when io_to_fixed_dist > unsigned'("01101") else '0';
+  io_to_fixed_lost_and_14 <= io_to_fixed_raw64(49) and io_to_fixed_lost_gt_14;
+  io_to_fixed_lost_gt_15 <= '1' when io_to_fixed_dist > unsigned'("01110") else '0';
+  io_to_fixed_lost_and_15 <= io_to_fixed_raw64(50) and io_to_fixed_lost_gt_15;
+  io_to_fixed_lost_gt_16 <= '1' when io_to_fixed_dist > unsigned'("01111") else '0';
+  io_to_fixed_lost_and_16 <= io_to_fixed_raw64(51) and io_to_fixed_lost_gt_16;
+  io_to_fixed_lost_gt_17 <= '1' when io_to_fixed_dist > unsigned'("10000") else '0';
+  io_to_fixed_lost_reduce_or <= '1' when io_to_fixed_raw64(35 downto 0) /= 0 else '0';
+  io_to_fixed_lost_reduce_or_2 <= '1' when unsigned'(io_to_fixed_lost_gt_17 &
+        io_to_fixed_lost_and_16 & io_to_fixed_lost_and_15 & io_to_fixed_lost_and_14 &
+        io_to_fixed_lost_and_13 & io_to_fixed_lost_and_12 & io_to_fixed_lost_and_11 &
+        io_to_fixed_lost_and_10 & io_to_fixed_lost_and_9 & io_to_fixed_lost_and_8 &
+        io_to_fixed_lost_and_7 & io_to_fixed_lost_and_6 & io_to_fixed_lost_and_5 &
+        io_to_fixed_lost_and_4 & io_to_fixed_lost_and_3 & io_to_fixed_lost_and_2 &
+        io_to_fixed_lost_and) /= 0 else '0';
+  io_to_fixed_lost <= io_to_fixed_lost_reduce_or or io_to_fixed_lost_reduce_or_2;
+  io_to_fixed_rounded_lt <= '1' when io_to_fixed_raw64(62 downto 52) < unsigned'("01111110010") else '0';
+  io_to_fixed_rounded_not <= not io_to_fixed_lost;
+  io_to_fixed_t_mux <= unsigned'("01" &
+        io_to_fixed_raw64(51 downto 37)) when io_to_fixed_dist(0) = '1' else unsigned'("1" &
+        io_to_fixed_raw64(51 downto 36));
+  io_to_fixed_t_mux_3 <= unsigned'("00" &
+        io_to_fixed_t_mux(16 downto 2)) when io_to_fixed_dist(1) = '1' else io_to_fixed_t_mux;
+  io_to_fixed_t_mux_4 <= unsigned'("0000" &
+        io_to_fixed_t_mux_3(16 downto 4)) when io_to_fixed_dist(2) = '1' else io_to_fixed_t_mux_3;
+  io_to_fixed_t_mux_2 <= unsigned'("00000000" &
+        io_to_fixed_t_mux_4(16 downto 8)) when io_to_fixed_dist(3) = '1' else io_to_fixed_t_mux_4;
+  io_to_fixed_t <= unsigned'("0000000000000000" &
+        io_to_fixed_t_mux_2(16)) when io_to_fixed_dist(4) = '1' else io_to_fixed_t_mux_2;
+  io_to_fixed_rounded_add <= resize(io_to_fixed_t, 18) + unsigned'("000000000000000001");
+  io_to_fixed_rounded_sub <= resize(unsigned'(0 => io_to_fixed_rounded_not), 18) - resize(io_to_fixed_t, 18);
+  io_to_fixed_rounded_mux <= unsigned'(io_to_fixed_rounded_sub(17) &
+        io_to_fixed_rounded_sub(17 downto 1)) when io_to_fixed_raw64(63) = '1' else unsigned'("0" &
+        io_to_fixed_rounded_add(17 downto 1));
+  io_to_fixed_rounded <= unsigned'("000000000000000000") when io_to_fixed_rounded_lt = '1' else io_to_fixed_rounded_mux;
+  io_ok_ge <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  io_ok_lt <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  io_ok_and_2 <= io_ok_ge and io_ok_lt;
+  io_ok <= io_ok_and and io_ok_and_2;
+  io_code <= io_to_fixed_rounded(15 downto 0) when io_ok = '1' else unsigned'("0000000000000000");
+  io_fw_reissue_write <= io_fw_convert and io_ok;
+  io_decode_addr_or <= io_fw_reissue_read or io_fw_reissue_write;
+  io_decode_addr <= io_fw_addr when io_decode_addr_or = '1' else gab;
+  with io_decode_addr select io_gdb_reg_next <=
+      unsigned'("0000000000000100") when "0100011100" | "0100011101" | "0100011110",
+      unsigned'("0011001001000100") when "0100011011",
+      unsigned'("1111100000000000") when "0100011010",
+      unsigned'("0000100000000000") when "0100011001",
+      unsigned'("0001000000000000") when "0100011000",
+      unsigned'("0001110011001101") when "0100010111",
+      unsigned'("1110001100001010") when "0100010110",
+      unsigned'("1111110100011111") when "0100010101",
+      unsigned'("0000011100110011") when "0100010100",
+      unsigned'("1111000000000000") when "0100010011",
+      io_v_cur6 when "0100010001",
+      io_v_cur5 when "0100010000",
+      io_v_cur4 when "0100001111",
+      io_v_cur3 when "0100001110",
+      io_v_cur2 when "0100001101",
+      io_v_cur1 when "0100001100",
+      io_v_az when "0100001011",
+      io_v_ay when "0100001010",
+      io_v_ax when "0100001001",
+      io_v_oz when "0100001000",
+      io_v_oy when "0100000111",
+      io_v_ox when "0100000110",
+      io_v_nz when "0100000101",
+      io_v_ny when "0100000100",
+      io_v_nx when "0100000011",
+      io_v_pz when "0100000010",
+      io_v_py when "0100000001",
+      io_v_px when "0100000000",
+      cm_local_status_joints_5 when "0000110101",
+      cm_local_status_joints_4 when "0000110100",
+      cm_local_status_joints_3 when "0000110011",
+      cm_local_status_joints_2 when "0000110010",
+      cm_local_status_joints_1 when "0000110001",
+      cm_local_status_joints_0 when "0000110000",
+      io_h_cur6 when "0000100001",
+      io_h_cur5 when "0000100000",
+      io_h_cur4 when "0000011111",
+      io_h_cur3 when "0000011110",
+      io_h_cur2 when "0000011101",
+      io_h_cur1 when "0000011100",
+      io_h_az when "0000011011",
+      io_h_ay when "0000011010",
+      io_h_ax when "0000011001",
+      io_h_oz when "0000011000",
+      io_h_oy when "0000010111",
+      io_h_ox when "0000010110",
+      io_h_nz when "0000010101",
+      io_h_ny when "0000010100",
+      io_h_nx when "0000010011",
+      io_h_pz when "0000010010",
+      io_h_py when "0000010001",
+      io_h_px when "0000010000",
+      unsigned'("00000000" & cm_local_status_sol_singular) when "0000111000",
+      unsigned'("00000000" & cm_local_status_sol_valid) when "0000110111",
+      unsigned'("0000000000000" & cm_local_status_sol_chosen) when "0000110110",
+      unsigned'("00000000000000" & interrupt_regs_pending) when "0000001001",
+      unsigned'("00000000000000" & interrupt_regs_enable) when "0000001000",
+      cm_local_status_cycles when "0000000111",
+      cm_local_status_err_code when "0000000110",
       unsigned'("0000000" & cm_local_status_out_of_limits & io_bus_err & cm_local_status_invalid &
         cm_local_status_unreachable & cm_local_status_wrist_singular &
         cm_local_status_shoulder_singular & cm_local_status_err & cm_local_status_done &
-        cm_local_status_busy) when "000000101",
-      unsigned'("1111001110101101") when "000000011",
-      unsigned'("0001000000001100") when "000000010",
-      unsigned'("0000000000000001") when "000000001",
-      unsigned'("0001110000001101") when "000000000",
+        cm_local_status_busy) when "0000000101",
+      unsigned'("1111001110101101") when "0000000011",
+      unsigned'("0001000000001100") when "0000000010",
+      unsigned'("0000000000000001") when "0000000001",
+      unsigned'("0001110000001101") when "0000000000",
       unsigned'("0000000000000000") when others;
-  t79 <= rd or wr;
-  io_bus_acked_next <= cs and t79;
-  t59 <= bus_hold and rd;
-  t80 <= '1' when gab = unsigned'("000000100") else '0';
-  io_write_start_mux <= gdb_w(0) when t80 = '1' else '0';
-  io_write_start <= io_write_start_mux when t61 = '1' else '0';
-  io_bus_err_and <= cm_local_start and cm_local_status_busy;
-  t81 <= '1' when gab = unsigned'("001100001") else '0';
-  t83 <= '1' when gab = unsigned'("001010000") else '0';
-  t84 <= '1' when gab = unsigned'("110000011") else '0';
-  t85 <= '1' when gab = unsigned'("110000100") else '0';
-  t86 <= '1' when gab = unsigned'("110000101") else '0';
-  t87 <= '1' when gab = unsigned'("110000110") else '0';
-  t88 <= '1' when gab = unsigned'("110000111") else '0';
-  t89 <= '1' when gab = unsigned'("110001000") else '0';
-  t90 <= '1' when gab = unsigned'("110001001") else '0';
-  t91 <= '1' when gab = unsigned'("110001010") else '0';
-  t92 <= '1' when gab = unsigned'("110001011") else '0';
-  t93 <= '1' when gab = unsigned'("110001100") else '0';
-  t94 <= '1' when gab = unsigned'("110001101") else '0';
-  t95 <= '1' when gab = unsigned'("110001110") else '0';
-  t96 <= '1' when gab = unsigned'("110001111") else '0';
-  t97 <= '1' when gab = unsigned'("110010000") else '0';
-  t98 <= '1' when gab = unsigned'("110010001") else '0';
-  t99 <= '1' when gab = unsigned'("110010010") else '0';
-  t100 <= '1' when gab = unsigned'("110010011") else '0';
-  t101 <= '1' when gab = unsigned'("110010100") else '0';
-  t102 <= '1' when gab = unsigned'("110010101") else '0';
-  t103 <= '1' when gab = unsigned'("110010110") else '0';
-  t104 <= '1' when gab = unsigned'("110010111") else '0';
-  t105 <= '1' when gab = unsigned'("110011000") else '0';
-  t106 <= '1' when gab = unsigned'("110011001") else '0';
-  t107 <= '1' when gab = unsigned'("110011010") else '0';
-  t108 <= '1' when gab = unsigned'("110011011") else '0';
-  t109 <= '1' when gab = unsigned'("110011100") else '0';
-  t110 <= '1' when gab = unsigned'("110011101") else '0';
-  t111 <= '1' when gab = unsigned'("110011110") else '0';
-  t112 <= '1' when gab = unsigned'("110011111") else '0';
-  t113 <= '1' when gab = unsigned'("110100000") else '0';
-  t114 <= '1' when gab = unsigned'("100101100") else '0';
-  t115 <= '1' when gab = unsigned'("110100001") else '0';
-  t116 <= '1' when gab = unsigned'("110100010") else '0';
-  t117 <= '1' when gab = unsigned'("110100011") else '0';
-  t118 <= '1' when gab = unsigned'("110100100") else '0';
-  t119 <= '1' when gab = unsigned'("110100101") else '0';
-  t120 <= '1' when gab = unsigned'("110100110") else '0';
-  t121 <= '1' when gab = unsigned'("110100111") else '0';
-  t122 <= '1' when gab = unsigned'("110101000") else '0';
-  t123 <= '1' when gab = unsigned'("110101001") else '0';
-  t124 <= '1' when gab = unsigned'("110101010") else '0';
-  t125 <= '1' when gab = unsigned'("100101101") else '0';
-  t126 <= '1' when gab = unsigned'("110101011") else '0';
-  t127 <= '1' when gab = unsigned'("110101100") else '0';
-  t128 <= '1' when gab = unsigned'("110101101") else '0';
-  t129 <= '1' when gab = unsigned'("110101110") else '0';
-  t130 <= '1' when gab = unsigned'("110101111") else '0';
-  t131 <= '1' when gab = unsigned'("110110000") else '0';
-  t132 <= '1' when gab = unsigned'("110110001") else '0';
-  t133 <= '1' when gab = unsigned'("110110010") else '0';
-  t134 <= '1' when gab = unsigned'("110110011") else '0';
-  t135 <= '1' when gab = unsigned'("110110100") else '0';
-  t136 <= '1' when gab = unsigned'("100101110") else '0';
-  t137 <= '1' when gab = unsigned'("110110101") else '0';
-  t138 <= '1' when gab = unsigned'("110110110") else '0';
-  t139 <= '1' when gab = unsigned'("110110111") else '0';
-  t140 <= '1' when gab = unsigned'("110111000") else '0';
-  t141 <= '1' when gab = unsigned'("110111001") else '0';
-  t142 <= '1' when gab = unsigned'("110111010") else '0';
-  t143 <= '1' when gab = unsigned'("110111011") else '0';
-  t144 <= '1' when gab = unsigned'("110111100") else '0';
-  t145 <= '1' when gab = unsigned'("110111101") else '0';
-  t146 <= '1' when gab = unsigned'("110111110") else '0';
-  t147 <= '1' when gab = unsigned'("100101111") else '0';
-  t148 <= '1' when gab = unsigned'("110111111") else '0';
-  t149 <= '1' when gab = unsigned'("111000000") else '0';
-  t150 <= '1' when gab = unsigned'("111000001") else '0';
-  t151 <= '1' when gab = unsigned'("111000010") else '0';
-  t152 <= '1' when gab = unsigned'("111000011") else '0';
-  t153 <= '1' when gab = unsigned'("111000100") else '0';
-  t154 <= '1' when gab = unsigned'("100110000") else '0';
-  t155 <= '1' when gab = unsigned'("100110001") else '0';
-  t156 <= '1' when gab = unsigned'("100110010") else '0';
-  t157 <= '1' when gab = unsigned'("100110011") else '0';
-  t158 <= '1' when gab = unsigned'("100110100") else '0';
-  t159 <= '1' when gab = unsigned'("100110101") else '0';
-  t160 <= '1' when gab = unsigned'("100110110") else '0';
-  t161 <= '1' when gab = unsigned'("100110111") else '0';
-  t162 <= '1' when gab = unsigned'("100111000") else '0';
-  t163 <= '1' when gab = unsigned'("100111001") else '0';
-  t164 <= '1' when gab = unsigned'("100111010") else '0';
-  t165 <= '1' when gab = unsigned'("100111011") else '0';
-  t166 <= '1' when gab = unsigned'("100111100") else '0';
-  t167 <= '1' when gab = unsigned'("100111101") else '0';
-  t168 <= '1' when gab = unsigned'("100111110") else '0';
-  t169 <= '1' when gab = unsigned'("100111111") else '0';
-  t170 <= '1' when gab = unsigned'("101000000") else '0';
-  t171 <= '1' when gab = unsigned'("101000001") else '0';
-  t172 <= '1' when gab = unsigned'("101000010") else '0';
-  t173 <= '1' when gab = unsigned'("101000011") else '0';
-  t174 <= '1' when gab = unsigned'("101000100") else '0';
-  t175 <= '1' when gab = unsigned'("101000101") else '0';
-  t176 <= '1' when gab = unsigned'("101000110") else '0';
-  t177 <= '1' when gab = unsigned'("101000111") else '0';
-  t178 <= '1' when gab = unsigned'("101001000") else '0';
-  t179 <= '1' when gab = unsigned'("101001001") else '0';
-  t180 <= '1' when gab = unsigned'("101001010") else '0';
-  t181 <= '1' when gab = unsigned'("101001011") else '0';
-  t182 <= '1' when gab = unsigned'("101001100") else '0';
-  t183 <= '1' when gab = unsigned'("101001101") else '0';
-  t184 <= '1' when gab = unsigned'("101001110") else '0';
-  t185 <= '1' when gab = unsigned'("101001111") else '0';
-  t186 <= '1' when gab = unsigned'("101010000") else '0';
-  t187 <= '1' when gab = unsigned'("101010001") else '0';
-  t188 <= '1' when gab = unsigned'("101010010") else '0';
-  t189 <= '1' when gab = unsigned'("101010011") else '0';
-  t190 <= '1' when gab = unsigned'("101010100") else '0';
-  t191 <= '1' when gab = unsigned'("101010101") else '0';
-  t192 <= '1' when gab = unsigned'("101010110") else '0';
-  t193 <= '1' when gab = unsigned'("101010111") else '0';
-  t194 <= '1' when gab = unsigned'("101011000") else '0';
-  t195 <= '1' when gab = unsigned'("101011001") else '0';
-  t196 <= '1' when gab = unsigned'("101011010") else '0';
-  t197 <= '1' when gab = unsigned'("101011011") else '0';
-  t198 <= '1' when gab = unsigned'("101011100") else '0';
-  t199 <= '1' when gab = unsigned'("101011101") else '0';
-  t200 <= '1' when gab = unsigned'("101011110") else '0';
-  t201 <= '1' when gab = unsigned'("101011111") else '0';
-  t202 <= '1' when gab = unsigned'("101100000") else '0';
-  t203 <= '1' when gab = unsigned'("101100001") else '0';
-  t204 <= '1' when gab = unsigned'("101100010") else '0';
-  t205 <= '1' when gab = unsigned'("101100011") else '0';
-  t206 <= '1' when gab = unsigned'("101100100") else '0';
-  t207 <= '1' when gab = unsigned'("101100101") else '0';
-  t208 <= '1' when gab = unsigned'("101100110") else '0';
-  t209 <= '1' when gab = unsigned'("101100111") else '0';
-  t210 <= '1' when gab = unsigned'("101101000") else '0';
-  t211 <= '1' when gab = unsigned'("101101001") else '0';
-  t212 <= '1' when gab = unsigned'("101101010") else '0';
-  t213 <= '1' when gab = unsigned'("101101011") else '0';
-  t214 <= '1' when gab = unsigned'("101101100") else '0';
-  t215 <= '1' when gab = unsigned'("101101101") else '0';
-  t216 <= '1' when gab = unsigned'("101101110") else '0';
-  t217 <= '1' when gab = unsigned'("101101111") else '0';
-  t218 <= '1' when gab = unsigned'("101110000") else '0';
-  t219 <= '1' when gab = unsigned'("101110001") else '0';
-  t220 <= '1' when gab = unsigned'("101110010") else '0';
-  t221 <= '1' when gab = unsigned'("101110011") else '0';
-  t222 <= '1' when gab = unsigned'("101110100") else '0';
-  t223 <= '1' when gab = unsigned'("101110101") else '0';
-  t224 <= '1' when gab = unsigned'("101110110") else '0';
-  t225 <= '1' when gab = unsigned'("101110111") else '0';
-  t226 <= '1' when gab = unsigned'("101111000") else '0';
-  t227 <= '1' when gab = unsigned'("101111001") else '0';
-  t228 <= '1' when gab = unsigned'("101111010") else '0';
-  t229 <= '1' when gab = unsigned'("101111011") else '0';
-  t230 <= '1' when gab = unsigned'("101111100") else '0';
-  t231 <= '1' when gab = unsigned'("101111101") else '0';
-  t232 <= '1' when gab = unsigned'("101111110") else '0';
-  t233 <= '1' when gab = unsigned'("101111111") else '0';
-  t234 <= '1' when gab = unsigned'("110000000") else '0';
-  t235 <= '1' when gab = unsigned'("110000001") else '0';
-  t236 <= '1' when gab = unsigned'("110000010") else '0';
-  t237 <= '1' when gab = unsigned'("100011110") else '0';
-  t238 <= '1' when gab = unsigned'("100011101") else '0';
-  t239 <= '1' when gab = unsigned'("100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t237 & t238 & t239) /= 0 else '0';
-  t240 <= '1' when gab = unsigned'("100011011") else '0';
-  t241 <= '1' when gab = unsigned'("100011010") else '0';
-  t242 <= '1' when gab = unsigned'("100011001") else '0';
-  t243 <= '1' when gab = unsigned'("100011000") else '0';
-  t244 <= '1' when gab = unsigned'("100010111") else '0';
-  t245 <= '1' when gab = unsigned'("100010110") else '0';
-  t246 <= '1' when gab = unsigned'("100010101") else '0';
-  t247 <= '1' when gab = unsigned'("100010100") else '0';
-  t248 <= '1' when gab = unsigned'("100010011") else '0';
-  t249 <= '1' when gab = unsigned'("100010010") else '0';
-  t250 <= '1' when gab = unsigned'("100010001") else '0';
-  t251 <= '1' when gab = unsigned'("100010000") else '0';
-  t252 <= '1' when gab = unsigned'("100001111") else '0';
-  t253 <= '1' when gab = unsigned'("100001110") else '0';
-  t254 <= '1' when gab = unsigned'("100001101") else '0';
-  t255 <= '1' when gab = unsigned'("100001100") else '0';
-  t256 <= '1' when gab = unsigned'("100001011") else '0';
-  t257 <= '1' when gab = unsigned'("100001010") else '0';
-  t258 <= '1' when gab = unsigned'("100001001") else '0';
-  t259 <= '1' when gab = unsigned'("100001000") else '0';
-  t260 <= '1' when gab = unsigned'("100000111") else '0';
-  t261 <= '1' when gab = unsigned'("100000110") else '0';
-  t262 <= '1' when gab = unsigned'("100000101") else '0';
-  t263 <= '1' when gab = unsigned'("100000100") else '0';
-  t264 <= '1' when gab = unsigned'("100000011") else '0';
-  t265 <= '1' when gab = unsigned'("100000010") else '0';
-  t266 <= '1' when gab = unsigned'("100000001") else '0';
-  t267 <= '1' when gab = unsigned'("100000000") else '0';
-  t268 <= '1' when gab = unsigned'("000110101") else '0';
-  t269 <= '1' when gab = unsigned'("000110100") else '0';
-  t270 <= '1' when gab = unsigned'("000110011") else '0';
-  t271 <= '1' when gab = unsigned'("000110010") else '0';
-  t272 <= '1' when gab = unsigned'("000110001") else '0';
-  t273 <= '1' when gab = unsigned'("000110000") else '0';
-  t274 <= '1' when gab = unsigned'("000100001") else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t61 & t274) = unsigned'("11") else '0';
-  t275 <= '1' when gab = unsigned'("000100000") else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t61 & t275) = unsigned'("11") else '0';
-  t276 <= '1' when gab = unsigned'("000011111") else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t61 & t276) = unsigned'("11") else '0';
-  t277 <= '1' when gab = unsigned'("000011110") else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t61 & t277) = unsigned'("11") else '0';
-  t278 <= '1' when gab = unsigned'("000011101") else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t61 & t278) = unsigned'("11") else '0';
-  t279 <= '1' when gab = unsigned'("000011100") else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t61 & t279) = unsigned'("11") else '0';
-  t280 <= '1' when gab = unsigned'("000011011") else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t61 & t280) = unsigned'("11") else '0';
-  t281 <= '1' when gab = unsigned'("000011010") else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t61 & t281) = unsigned'("11") else '0';
-  t282 <= '1' when gab = unsigned'("000011001") else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t61 & t282) = unsigned'("11") else '0';
-  t283 <= '1' when gab = unsigned'("000011000") else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t61 & t283) = unsigned'("11") else '0';
-  t284 <= '1' when gab = unsigned'("000010111") else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t61 & t284) = unsigned'("11") else '0';
-  t285 <= '1' when gab = unsigned'("000010110") else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t61 & t285) = unsigned'("11") else '0';
-  t286 <= '1' when gab = unsigned'("000010101") else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t61 & t286) = unsigned'("11") else '0';
-  t287 <= '1' when gab = unsigned'("000010100") else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t61 & t287) = unsigned'("11") else '0';
-  t288 <= '1' when gab = unsigned'("000010011") else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t61 & t288) = unsigned'("11") else '0';
-  t289 <= '1' when gab = unsigned'("000010010") else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t61 & t289) = unsigned'("11") else '0';
-  t290 <= '1' when gab = unsigned'("000010001") else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t61 & t290) = unsigned'("11") else '0';
-  t291 <= '1' when gab = unsigned'("000010000") else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t61 & t291) = unsigned'("11") else '0';
-  t292 <= '1' when gab = unsigned'("000111001") else '0';
-  t293 <= '1' when gab = unsigned'("000111000") else '0';
-  t294 <= '1' when gab = unsigned'("000110111") else '0';
-  t295 <= '1' when gab = unsigned'("000110110") else '0';
-  io_bus_err_reduce_or <= '1' when unsigned'(t296 & t274 & t275 & t276 & t277 & t278 & t279 & t280 &
-        t281 & t282 & t283 & t284 & t285 & t286 & t287 & t288 & t289 & t290 & t291 &
-        t297) /= 0 else '0';
-  t298 <= '1' when gab = unsigned'("000000111") else '0';
-  t299 <= '1' when gab = unsigned'("000000110") else '0';
-  t300 <= '1' when gab = unsigned'("000000101") else '0';
-  t301 <= '1' when gab = unsigned'("000000011") else '0';
-  t302 <= '1' when gab = unsigned'("000000010") else '0';
-  t303 <= '1' when gab = unsigned'("000000001") else '0';
-  t304 <= '1' when gab = 0 else '0';
-  t306 <= '1' when gab = unsigned'("010001101") else '0';
-  t307 <= '1' when gab = unsigned'("010001100") else '0';
-  t308 <= '1' when gab = unsigned'("010001011") else '0';
-  t309 <= '1' when gab = unsigned'("010001010") else '0';
-  t310 <= '1' when gab = unsigned'("010001001") else '0';
-  t311 <= '1' when gab = unsigned'("010001000") else '0';
-  t312 <= '1' when gab = unsigned'("010000101") else '0';
-  t313 <= '1' when gab = unsigned'("010000100") else '0';
-  t314 <= '1' when gab = unsigned'("010000011") else '0';
-  t315 <= '1' when gab = unsigned'("010000010") else '0';
-  t316 <= '1' when gab = unsigned'("010000001") else '0';
-  io_rp_addr_reduce_or_13 <= '1' when unsigned'(t310 & t316) /= 0 else '0';
-  t317 <= '1' when gab = unsigned'("010000000") else '0';
-  t318 <= '1' when gab = unsigned'("001111101") else '0';
-  t319 <= '1' when gab = unsigned'("001111100") else '0';
-  t320 <= '1' when gab = unsigned'("001111011") else '0';
-  t321 <= '1' when gab = unsigned'("001111010") else '0';
-  t322 <= '1' when gab = unsigned'("001111001") else '0';
-  t323 <= '1' when gab = unsigned'("001111000") else '0';
-  t324 <= '1' when gab = unsigned'("001110101") else '0';
-  t325 <= '1' when gab = unsigned'("001110100") else '0';
-  t326 <= '1' when gab = unsigned'("001110011") else '0';
-  t327 <= '1' when gab = unsigned'("001110010") else '0';
-  t328 <= '1' when gab = unsigned'("001110001") else '0';
-  io_rp_addr_reduce_or_6 <= '1' when unsigned'(t322 & t328) /= 0 else '0';
-  t329 <= '1' when gab = unsigned'("001110000") else '0';
-  io_rp_addr_reduce_or_12 <= '1' when unsigned'(t311 & t317 & t323 & t329) /= 0 else '0';
-  t330 <= '1' when gab = unsigned'("001101101") else '0';
-  t331 <= '1' when gab = unsigned'("001101100") else '0';
-  io_rp_addr_reduce_or_9 <= '1' when unsigned'(t319 & t331) /= 0 else '0';
-  t332 <= '1' when gab = unsigned'("001101011") else '0';
-  io_rp_addr_reduce_or_4 <= '1' when unsigned'(t326 & t332) /= 0 else '0';
-  t333 <= '1' when gab = unsigned'("001101010") else '0';
-  t334 <= '1' when gab = unsigned'("001101001") else '0';
-  io_rp_addr_reduce_or_3 <= '1' when unsigned'(t334 & t81) /= 0 else '0';
-  t335 <= '1' when gab = unsigned'("001101000") else '0';
-  t336 <= '1' when gab = unsigned'("001100101") else '0';
-  t337 <= '1' when gab = unsigned'("001100100") else '0';
-  io_rp_addr_reduce_or_5 <= '1' when unsigned'(t325 & t337) /= 0 else '0';
-  t338 <= '1' when gab = unsigned'("001100011") else '0';
-  io_rp_addr_reduce_or_8 <= '1' when unsigned'(t320 & t338) /= 0 else '0';
-  t339 <= '1' when gab = unsigned'("001100010") else '0';
-  io_rp_addr_reduce_or_14 <= '1' when unsigned'(t309 & t315 & t333 & t339) /= 0 else '0';
-  t340 <= '1' when gab = unsigned'("001100000") else '0';
-  t341 <= '1' when gab = unsigned'("001011101") else '0';
-  t342 <= '1' when gab = unsigned'("001011100") else '0';
-  io_rp_addr_reduce_or_16 <= '1' when unsigned'(t307 & t342) /= 0 else '0';
-  t343 <= '1' when gab = unsigned'("001011011") else '0';
-  io_rp_addr_reduce_or_10 <= '1' when unsigned'(t314 & t343) /= 0 else '0';
-  t344 <= '1' when gab = unsigned'("001011010") else '0';
-  t345 <= '1' when gab = unsigned'("001011001") else '0';
-  t346 <= '1' when gab = unsigned'("001011000") else '0';
-  io_rp_addr_reduce_or_2 <= '1' when unsigned'(t335 & t340 & t346 & t83) /= 0 else '0';
-  t347 <= '1' when gab = unsigned'("001010101") else '0';
-  t348 <= '1' when gab = unsigned'("001010100") else '0';
-  io_rp_addr_reduce_or_11 <= '1' when unsigned'(t313 & t348) /= 0 else '0';
-  t349 <= '1' when gab = unsigned'("001010011") else '0';
-  io_rp_addr_reduce_or_15 <= '1' when unsigned'(t308 & t349) /= 0 else '0';
-  t350 <= '1' when gab = unsigned'("001010010") else '0';
-  io_rp_addr_reduce_or_7 <= '1' when unsigned'(t321 & t327 & t344 & t350) /= 0 else '0';
-  t351 <= '1' when gab = unsigned'("001010001") else '0';
-  io_rp_addr_reduce_or <= '1' when unsigned'(t345 & t351) /= 0 else '0';
-  t352 <= '1' when gab = unsigned'("001001010") else '0';
-  t353 <= '1' when gab = unsigned'("001001001") else '0';
-  t354 <= '1' when gab = unsigned'("001001000") else '0';
-  t355 <= '1' when gab = unsigned'("001000111") else '0';
-  t356 <= '1' when gab = unsigned'("001000110") else '0';
-  t357 <= '1' when gab = unsigned'("001000101") else '0';
-  t358 <= '1' when gab = unsigned'("001000100") else '0';
-  t359 <= '1' when gab = unsigned'("001000011") else '0';
-  t360 <= '1' when gab = unsigned'("001000010") else '0';
-  t361 <= '1' when gab = unsigned'("001000001") else '0';
-  t362 <= '1' when gab = unsigned'("001000000") else '0';
-  t363 <= '1' when gab = unsigned'("100011111") else '0';
-  t364 <= '1' when gab = unsigned'("100100000") else '0';
-  t365 <= '1' when gab = unsigned'("100101001") else '0';
-  t366 <= '1' when gab = unsigned'("100101010") else '0';
-  t367 <= '1' when gab = unsigned'("100101011") else '0';
-  t368 <= '1' when gab = unsigned'("100100001") else '0';
-  t369 <= '1' when gab = unsigned'("100100010") else '0';
-  t370 <= '1' when gab = unsigned'("100100011") else '0';
-  t371 <= '1' when gab = unsigned'("100100100") else '0';
-  t372 <= '1' when gab = unsigned'("100100101") else '0';
-  t373 <= '1' when gab = unsigned'("100100110") else '0';
-  t374 <= '1' when gab = unsigned'("100100111") else '0';
-  t375 <= '1' when gab = unsigned'("100101000") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 &
-        t314 & t315 & t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 &
-        t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 &
-        t81 & t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 & t350 & t351 &
-        t83 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t153 &
-        t152 & t151 & t150 & t149 & t148 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 &
-        t138 & t137 & t135 & t134 & t133 & t132 & t131 & t130 & t129 & t128 & t127 & t126 & t124 &
-        t123 & t122 & t121 & t120 & t119 & t118 & t117 & t116 & t115 & t113 & t112 & t111 & t110 &
-        t109 & t108 & t107 & t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 &
-        t95 & t94 & t93 & t92 & t91 & t90 & t89 & t88 & t87 & t86 & t85 & t84 & t236 & t235 & t234 &
-        t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 &
-        t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 &
-        t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 &
-        t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 &
-        t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 &
-        t168 & t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 &
-        t155 & t154 & t147 & t136 & t125 & t114 & t367 & t366 & t365 & t375 & t374 & t373 & t372 &
-        t371 & t370 & t369 & t368 & t364 & t363) /= 0 else '0';
+  io_h_cur6_next <= io_code when io_fw_reissue_write = '1' else gdb_w;
+  t89 <= '1' when io_fw_expect = gab else '0';
+  t64 <= io_fw_expecting and t89;
+  t90 <= '1' when io_fw_read_stage = unsigned'("10") else '0';
+  io_fw_read_stage_next <= unsigned'("11") when t90 = '1' else io_fw_read_stage_mux;
+  t91 <= '1' when io_fw_read_stage = unsigned'("11") else '0';
+  io_fw_read_stage_reduce_or <= '1' when unsigned'(t91 & rst) /= 0 else '0';
+  t93 <= '1' when gab >= unsigned'("1000000000") else '0';
+  t94 <= '1' when gab < unsigned'("1100100000") else '0';
+  t67 <= t93 and t94;
+  io_fw_hit <= '1' when unsigned'(t67 & io_fw_single) /= 0 else '0';
+  t96 <= not io_ok;
+  t65 <= io_fw_convert and t96;
+  io_fw_refused_reduce_and <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_15) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_4) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_10) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_3) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_17) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_2) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_13) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_9) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_8) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_12) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_7) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_16) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_6) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_11) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_5) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t65 &
+        io_fw_refused_logic_not) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t65 &
+        io_fw_refused_eq_14) = unsigned'("11") else '0';
+  t97 <= not rd;
+  t98 <= not io_fw_hit;
+  t101 <= rd or wr;
+  io_bus_acked_next <= cs and t101;
+  io_bus_first <= io_bus_acked_next and io_bus_first_not;
+  t68 <= io_bus_first and rd;
+  t66 <= t68 and io_fw_hit;
+  io_fw_read_stage_reduce_bool <= '1' when unsigned'(t66 & t90 & io_fw_reissue_read) /= 0 else '0';
+  t69 <= t68 and t98;
+  t70 <= io_bus_first and wr;
+  t71 <= t70 and t97;
+  t63 <= t71 and io_fw_hit;
+  io_fw_convert_not <= not t63;
+  t102 <= io_1 or io_2;
+  t103 <= t102 or io_3;
+  t104 <= t103 or io_0;
+  io_from_fixed_code_next <= t104 when io_gdb_from_trace = '1' else io_gdb_reg;
+  t105 <= t69 or io_fw_reissue_read;
+  t107 <= '1' when io_decode_addr = unsigned'("0001110001") else '0';
+  t108 <= '1' when io_decode_addr = unsigned'("0001110000") else '0';
+  t109 <= '1' when io_decode_addr = unsigned'("0001101101") else '0';
+  t110 <= '1' when io_decode_addr = unsigned'("0001101100") else '0';
+  t111 <= '1' when io_decode_addr = unsigned'("0001101011") else '0';
+  t112 <= '1' when io_decode_addr = unsigned'("0001101010") else '0';
+  t113 <= '1' when io_decode_addr = unsigned'("0001101001") else '0';
+  t114 <= '1' when io_decode_addr = unsigned'("0001101000") else '0';
+  t115 <= '1' when io_decode_addr = unsigned'("0001100101") else '0';
+  t116 <= '1' when io_decode_addr = unsigned'("0001100100") else '0';
+  t117 <= '1' when io_decode_addr = unsigned'("0001100011") else '0';
+  t118 <= '1' when io_decode_addr = unsigned'("0001100010") else '0';
+  t119 <= '1' when io_decode_addr = unsigned'("0001100001") else '0';
+  io_read_row_reduce_or_3 <= '1' when unsigned'(t113 & t119) /= 0 else '0';
+  t120 <= '1' when io_decode_addr = unsigned'("0001100000") else '0';
+  t121 <= '1' when io_decode_addr = unsigned'("0001011101") else '0';
+  t122 <= '1' when io_decode_addr = unsigned'("0001011100") else '0';
+  t123 <= '1' when io_decode_addr = unsigned'("0001011011") else '0';
+  t124 <= '1' when io_decode_addr = unsigned'("0001011010") else '0';
+  t125 <= '1' when io_decode_addr = unsigned'("0001011001") else '0';
+  t126 <= '1' when io_decode_addr = unsigned'("0001011000") else '0';
+  t127 <= '1' when io_decode_addr = unsigned'("0001010101") else '0';
+  t128 <= '1' when io_decode_addr = unsigned'("0001010100") else '0';
+  t129 <= '1' when io_decode_addr = unsigned'("0001010011") else '0';
+  t130 <= '1' when io_decode_addr = unsigned'("0001010010") else '0';
+  t131 <= '1' when io_decode_addr = unsigned'("0001010001") else '0';
+  io_read_row_reduce_or <= '1' when unsigned'(t125 & t131) /= 0 else '0';
+  t132 <= '1' when io_decode_addr = unsigned'("0001010000") else '0';
+  io_read_row_reduce_or_2 <= '1' when unsigned'(t114 & t120 & t126 & t132) /= 0 else '0';
+  t133 <= '1' when io_decode_addr = unsigned'("0001001010") else '0';
+  t134 <= '1' when io_decode_addr = unsigned'("0001001001") else '0';
+  t135 <= '1' when io_decode_addr = unsigned'("0001001000") else '0';
+  t136 <= '1' when io_decode_addr = unsigned'("0001000111") else '0';
+  t137 <= '1' when io_decode_addr = unsigned'("0001000110") else '0';
+  t138 <= '1' when io_decode_addr = unsigned'("0001000100") else '0';
+  t139 <= '1' when io_decode_addr = unsigned'("0001000011") else '0';
+  t140 <= '1' when io_decode_addr = unsigned'("0001000010") else '0';
+  t141 <= '1' when io_decode_addr = unsigned'("0001000001") else '0';
+  t142 <= '1' when io_decode_addr = unsigned'("0001000000") else '0';
+  t143 <= '1' when io_decode_addr = unsigned'("0100011111") else '0';
+  t144 <= '1' when io_decode_addr = unsigned'("0100100000") else '0';
+  t145 <= '1' when io_decode_addr = unsigned'("0000100001") else '0';
+  io_fw_clear_17 <= t145 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_9 <= '1' when unsigned'(io_fw_clear_17 & rst) /= 0 else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t106 & t145) = unsigned'("11") else '0';
+  t146 <= '1' when io_decode_addr = unsigned'("0000100000") else '0';
+  io_fw_clear_16 <= t146 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_10 <= '1' when unsigned'(io_fw_clear_16 & rst) /= 0 else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t106 & t146) = unsigned'("11") else '0';
+  t147 <= '1' when io_decode_addr = unsigned'("0000011111") else '0';
+  io_fw_clear_15 <= t147 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_11 <= '1' when unsigned'(io_fw_clear_15 & rst) /= 0 else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t106 & t147) = unsigned'("11") else '0';
+  t148 <= '1' when io_decode_addr = unsigned'("0000011110") else '0';
+  io_fw_clear_14 <= t148 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_12 <= '1' when unsigned'(io_fw_clear_14 & rst) /= 0 else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t106 & t148) = unsigned'("11") else '0';
+  t149 <= '1' when io_decode_addr = unsigned'("0000011101") else '0';
+  io_fw_clear_13 <= t149 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_13 <= '1' when unsigned'(io_fw_clear_13 & rst) /= 0 else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t106 & t149) = unsigned'("11") else '0';
+  t150 <= '1' when io_decode_addr = unsigned'("0000011100") else '0';
+  io_fw_clear_12 <= t150 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_14 <= '1' when unsigned'(io_fw_clear_12 & rst) /= 0 else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t106 & t150) = unsigned'("11") else '0';
+  t151 <= '1' when io_decode_addr = unsigned'("0000011011") else '0';
+  io_fw_clear_11 <= t151 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_15 <= '1' when unsigned'(io_fw_clear_11 & rst) /= 0 else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t106 & t151) = unsigned'("11") else '0';
+  t152 <= '1' when io_decode_addr = unsigned'("0000011010") else '0';
+  io_fw_clear_10 <= t152 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t106 & t152) = unsigned'("11") else '0';
+  t153 <= '1' when io_decode_addr = unsigned'("0000011001") else '0';
+  io_fw_clear_9 <= t153 when t106 = '1' else '0';
+  io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t106 & t153) = unsigned'("11") else '0';
+  t154 <= '1' when io_decode_addr = unsigned'("0000011000") else '0';
+  io_fw_clear_8 <= t154 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t106 & t154) = unsigned'("11") else '0';
+  t155 <= '1' when io_decode_addr = unsigned'("0000010111") else '0';
+  io_fw_clear_7 <= t155 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t106 & t155) = unsigned'("11") else '0';
+  t156 <= '1' when io_decode_addr = unsigned'("0000010110") else '0';
+  io_fw_clear_6 <= t156 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_4 <= '1' when unsigned'(io_fw_clear_6 & rst) /= 0 else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t106 & t156) = unsigned'("11") else '0';
+  t157 <= '1' when io_decode_addr = unsigned'("0000010101") else '0';
+  io_fw_clear_5 <= t157 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_5 <= '1' when unsigned'(io_fw_clear_5 & rst) /= 0 else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t106 & t157) = unsigned'("11") else '0';
+  t158 <= '1' when io_decode_addr = unsigned'("0000010100") else '0';
+  io_fw_clear_4 <= t158 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_6 <= '1' when unsigned'(io_fw_clear_4 & rst) /= 0 else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t106 & t158) = unsigned'("11") else '0';
+  t159 <= '1' when io_decode_addr = unsigned'("0000010011") else '0';
+  io_fw_clear_3 <= t159 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_7 <= '1' when unsigned'(io_fw_clear_3 & rst) /= 0 else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t106 & t159) = unsigned'("11") else '0';
+  t160 <= '1' when io_decode_addr = unsigned'("0000010010") else '0';
+  io_fw_clear_2 <= t160 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_8 <= '1' when unsigned'(io_fw_clear_2 & rst) /= 0 else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t106 & t160) = unsigned'("11") else '0';
+  t161 <= '1' when io_decode_addr = unsigned'("0000010001") else '0';
+  io_fw_clear_1 <= t161 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t106 & t161) = unsigned'("11") else '0';
+  t162 <= '1' when io_decode_addr = unsigned'("0000010000") else '0';
+  io_fw_clear_0 <= t162 when t106 = '1' else '0';
+  io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t106 & t162) = unsigned'("11") else '0';
+  t164 <= '1' when io_decode_addr = unsigned'("0010001101") else '0';
+  t165 <= '1' when io_decode_addr = unsigned'("0010001100") else '0';
+  io_read_row_reduce_or_16 <= '1' when unsigned'(t165 & t122) /= 0 else '0';
+  t166 <= '1' when io_decode_addr = unsigned'("0010001011") else '0';
+  io_read_row_reduce_or_15 <= '1' when unsigned'(t166 & t129) /= 0 else '0';
+  t167 <= '1' when io_decode_addr = unsigned'("0010001010") else '0';
+  t168 <= '1' when io_decode_addr = unsigned'("0010001001") else '0';
+  t169 <= '1' when io_decode_addr = unsigned'("0010001000") else '0';
+  t170 <= '1' when io_decode_addr = unsigned'("0010000101") else '0';
+  t171 <= '1' when io_decode_addr = unsigned'("0010000100") else '0';
+  io_read_row_reduce_or_11 <= '1' when unsigned'(t171 & t128) /= 0 else '0';
+  t172 <= '1' when io_decode_addr = unsigned'("0010000011") else '0';
+  io_read_row_reduce_or_10 <= '1' when unsigned'(t172 & t123) /= 0 else '0';
+  t173 <= '1' when io_decode_addr = unsigned'("0010000010") else '0';
+  io_read_row_reduce_or_14 <= '1' when unsigned'(t167 & t173 & t112 & t118) /= 0 else '0';
+  t174 <= '1' when io_decode_addr = unsigned'("0010000001") else '0';
+  io_read_row_reduce_or_13 <= '1' when unsigned'(t168 & t174) /= 0 else '0';
+  t175 <= '1' when io_decode_addr = unsigned'("0010000000") else '0';
+  t176 <= '1' when io_decode_addr = unsigned'("0001111101") else '0';
+  t177 <= '1' when io_decode_addr = unsigned'("0001111100") else '0';
+  io_read_row_reduce_or_9 <= '1' when unsigned'(t177 & t110) /= 0 else '0';
+  t178 <= '1' when io_decode_addr = unsigned'("0001111011") else '0';
+  io_read_row_reduce_or_8 <= '1' when unsigned'(t178 & t117) /= 0 else '0';
+  t179 <= '1' when io_decode_addr = unsigned'("0001111010") else '0';
+  t180 <= '1' when io_decode_addr = unsigned'("0001111001") else '0';
+  io_read_row_reduce_or_6 <= '1' when unsigned'(t180 & t107) /= 0 else '0';
+  t181 <= '1' when io_decode_addr = unsigned'("0001111000") else '0';
+  io_read_row_reduce_or_12 <= '1' when unsigned'(t169 & t175 & t181 & t108) /= 0 else '0';
+  t182 <= '1' when io_decode_addr = unsigned'("0001110101") else '0';
+  t183 <= '1' when io_decode_addr = unsigned'("0001110100") else '0';
+  io_read_row_reduce_or_5 <= '1' when unsigned'(t183 & t116) /= 0 else '0';
+  t184 <= '1' when io_decode_addr = unsigned'("0001110011") else '0';
+  io_read_row_reduce_or_4 <= '1' when unsigned'(t184 & t111) /= 0 else '0';
+  t185 <= '1' when io_decode_addr = unsigned'("0001110010") else '0';
+  io_read_row_reduce_or_7 <= '1' when unsigned'(t179 & t185 & t124 & t130) /= 0 else '0';
+  t186 <= '1' when io_decode_addr = unsigned'("0001000101") else '0';
+  t187 <= '1' when io_decode_addr = unsigned'("0100101001") else '0';
+  t188 <= '1' when io_decode_addr = unsigned'("0110000011") else '0';
+  t189 <= '1' when io_decode_addr = unsigned'("0110000100") else '0';
+  t190 <= '1' when io_decode_addr = unsigned'("0110000101") else '0';
+  t191 <= '1' when io_decode_addr = unsigned'("0110000110") else '0';
+  t192 <= '1' when io_decode_addr = unsigned'("0110000111") else '0';
+  t193 <= '1' when io_decode_addr = unsigned'("0110001000") else '0';
+  t194 <= '1' when io_decode_addr = unsigned'("0110001001") else '0';
+  t195 <= '1' when io_decode_addr = unsigned'("0110001010") else '0';
+  t196 <= '1' when io_decode_addr = unsigned'("0110001011") else '0';
+  t197 <= '1' when io_decode_addr = unsigned'("0110001100") else '0';
+  t198 <= '1' when io_decode_addr = unsigned'("0100101010") else '0';
+  t199 <= '1' when io_decode_addr = unsigned'("0110001101") else '0';
+  t200 <= '1' when io_decode_addr = unsigned'("0110001110") else '0';
+  t201 <= '1' when io_decode_addr = unsigned'("0110001111") else '0';
+  t202 <= '1' when io_decode_addr = unsigned'("0110010000") else '0';
+  t203 <= '1' when io_decode_addr = unsigned'("0110010001") else '0';
+  t204 <= '1' when io_decode_addr = unsigned'("0110010010") else '0';
+  t205 <= '1' when io_decode_addr = unsigned'("0110010011") else '0';
+  t206 <= '1' when io_decode_addr = unsigned'("0110010100") else '0';
+  t207 <= '1' when io_decode_addr = unsigned'("0110010101") else '0';
+  t208 <= '1' when io_decode_addr = unsigned'("0110010110") else '0';
+  t209 <= '1' when io_decode_addr = unsigned'("0100101011") else '0';
+  t210 <= '1' when io_decode_addr = unsigned'("0110010111") else '0';
+  t211 <= '1' when io_decode_addr = unsigned'("0110011000") else '0';
+  t212 <= '1' when io_decode_addr = unsigned'("0110011001") else '0';
+  t213 <= '1' when io_decode_addr = unsigned'("0110011010") else '0';
+  t214 <= '1' when io_decode_addr = unsigned'("0110011011") else '0';
+  t215 <= '1' when io_decode_addr = unsigned'("0110011100") else '0';
+  t216 <= '1' when io_decode_addr = unsigned'("0110011101") else '0';
+  t217 <= '1' when io_decode_addr = unsigned'("0110011110") else '0';
+  t218 <= '1' when io_decode_addr = unsigned'("0110011111") else '0';
+  t219 <= '1' when io_decode_addr = unsigned'("0110100000") else '0';
+  t220 <= '1' when io_decode_addr = unsigned'("0100101100") else '0';
+  t221 <= '1' when io_decode_addr = unsigned'("0110100001") else '0';
+  t222 <= '1' when io_decode_addr = unsigned'("0110100010") else '0';
+  t223 <= '1' when io_decode_addr = unsigned'("0110100011") else '0';
+  t224 <= '1' when io_decode_addr = unsigned'("0110100100") else '0';
+  t225 <= '1' when io_decode_addr = unsigned'("0110100101") else '0';
+  t226 <= '1' when io_decode_addr = unsigned'("0110100110") else '0';
+  t227 <= '1' when io_decode_addr = unsigned'("0110100111") else '0';
+  t228 <= '1' when io_decode_addr = unsigned'("0110101000") else '0';
+  t229 <= '1' when io_decode_addr = unsigned'("0110101001") else '0';
+  t230 <= '1' when io_decode_addr = unsigned'("0110101010") else '0';
+  t231 <= '1' when io_decode_addr = unsigned'("0100101101") else '0';
+  t232 <= '1' when io_decode_addr = unsigned'("0110101011") else '0';
+  t233 <= '1' when io_decode_addr = unsigned'("0110101100") else '0';
+  t234 <= '1' when io_decode_addr = unsigned'("0110101101") else '0';
+  t235 <= '1' when io_decode_addr = unsigned'("0110101110") else '0';
+  t236 <= '1' when io_decode_addr = unsigned'("0110101111") else '0';
+  t237 <= '1' when io_decode_addr = unsigned'("0110110000") else '0';
+  t238 <= '1' when io_decode_addr = unsigned'("0110110001") else '0';
+  t239 <= '1' when io_decode_addr = unsigned'("0110110010") else '0';
+  t240 <= '1' when io_decode_addr = unsigned'("0110110011") else '0';
+  t241 <= '1' when io_decode_addr = unsigned'("0110110100") else '0';
+  t242 <= '1' when io_decode_addr = unsigned'("0100101110") else '0';
+  t243 <= '1' when io_decode_addr = unsigned'("0110110101") else '0';
+  t244 <= '1' when io_decode_addr = unsigned'("0110110110") else '0';
+  t245 <= '1' when io_decode_addr = unsigned'("0110110111") else '0';
+  t246 <= '1' when io_decode_addr = unsigned'("0110111000") else '0';
+  t247 <= '1' when io_decode_addr = unsigned'("0110111001") else '0';
+  t248 <= '1' when io_decode_addr = unsigned'("0110111010") else '0';
+  t249 <= '1' when io_decode_addr = unsigned'("0110111011") else '0';
+  t250 <= '1' when io_decode_addr = unsigned'("0110111100") else '0';
+  t251 <= '1' when io_decode_addr = unsigned'("0110111101") else '0';
+  t252 <= '1' when io_decode_addr = unsigned'("0110111110") else '0';
+  t253 <= '1' when io_decode_addr = unsigned'("0100101111") else '0';
+  t254 <= '1' when io_decode_addr = unsigned'("0110111111") else '0';
+  t255 <= '1' when io_decode_addr = unsigned'("0111000000") else '0';
+  t256 <= '1' when io_decode_addr = unsigned'("0111000001") else '0';
+  t257 <= '1' when io_decode_addr = unsigned'("0111000010") else '0';
+  t258 <= '1' when io_decode_addr = unsigned'("0111000011") else '0';
+  t259 <= '1' when io_decode_addr = unsigned'("0111000100") else '0';
+  t260 <= '1' when io_decode_addr = unsigned'("0100110000") else '0';
+  t261 <= '1' when io_decode_addr = unsigned'("0100110001") else '0';
+  t262 <= '1' when io_decode_addr = unsigned'("0100110010") else '0';
+  t263 <= '1' when io_decode_addr = unsigned'("0100100001") else '0';
+  t264 <= '1' when io_decode_addr = unsigned'("0100110011") else '0';
+  t265 <= '1' when io_decode_addr = unsigned'("0100110100") else '0';
+  t266 <= '1' when io_decode_addr = unsigned'("0100110101") else '0';
+  t267 <= '1' when io_decode_addr = unsigned'("0100110110") else '0';
+  t268 <= '1' when io_decode_addr = unsigned'("0100110111") else '0';
+  t269 <= '1' when io_decode_addr = unsigned'("0100111000") else '0';
+  t270 <= '1' when io_decode_addr = unsigned'("0100111001") else '0';
+  t271 <= '1' when io_decode_addr = unsigned'("0100111010") else '0';
+  t272 <= '1' when io_decode_addr = unsigned'("0100111011") else '0';
+  t273 <= '1' when io_decode_addr = unsigned'("0100111100") else '0';
+  t274 <= '1' when io_decode_addr = unsigned'("0100100010") else '0';
+  t275 <= '1' when io_decode_addr = unsigned'("0100111101") else '0';
+  t276 <= '1' when io_decode_addr = unsigned'("0100111110") else '0';
+  t277 <= '1' when io_decode_addr = unsigned'("0100111111") else '0';
+  t278 <= '1' when io_decode_addr = unsigned'("0101000000") else '0';
+  t279 <= '1' when io_decode_addr = unsigned'("0101000001") else '0';
+  t280 <= '1' when io_decode_addr = unsigned'("0101000010") else '0';
+  t281 <= '1' when io_decode_addr = unsigned'("0101000011") else '0';
+  t282 <= '1' when io_decode_addr = unsigned'("0101000100") else '0';
+  t283 <= '1' when io_decode_addr = unsigned'("0101000101") else '0';
+  t284 <= '1' when io_decode_addr = unsigned'("0101000110") else '0';
+  t285 <= '1' when io_decode_addr = unsigned'("0100100011") else '0';
+  t286 <= '1' when io_decode_addr = unsigned'("0101000111") else '0';
+  t287 <= '1' when io_decode_addr = unsigned'("0101001000") else '0';
+  t288 <= '1' when io_decode_addr = unsigned'("0101001001") else '0';
+  t289 <= '1' when io_decode_addr = unsigned'("0101001010") else '0';
+  t290 <= '1' when io_decode_addr = unsigned'("0101001011") else '0';
+  t291 <= '1' when io_decode_addr = unsigned'("0101001100") else '0';
+  t292 <= '1' when io_decode_addr = unsigned'("0101001101") else '0';
+  t293 <= '1' when io_decode_addr = unsigned'("0101001110") else '0';
+  t294 <= '1' when io_decode_addr = unsigned'("0101001111") else '0';
+  t295 <= '1' when io_decode_addr = unsigned'("0101010000") else '0';
+  t296 <= '1' when io_decode_addr = unsigned'("0100100100") else '0';
+  t297 <= '1' when io_decode_addr = unsigned'("0101010001") else '0';
+  t298 <= '1' when io_decode_addr = unsigned'("0101010010") else '0';
+  t299 <= '1' when io_decode_addr = unsigned'("0101010011") else '0';
+  t300 <= '1' when io_decode_addr = unsigned'("0101010100") else '0';
+  t301 <= '1' when io_decode_addr = unsigned'("0101010101") else '0';
+  t302 <= '1' when io_decode_addr = unsigned'("0101010110") else '0';
+  t303 <= '1' when io_decode_addr = unsigned'("0101010111") else '0';
+  t304 <= '1' when io_decode_addr = unsigned'("0101011000") else '0';
+  t305 <= '1' when io_decode_addr = unsigned'("0101011001") else '0';
+  t306 <= '1' when io_decode_addr = unsigned'("0101011010") else '0';
+  t307 <= '1' when io_decode_addr = unsigned'("0100100101") else '0';
+  t308 <= '1' when io_decode_addr = unsigned'("0101011011") else '0';
+  t309 <= '1' when io_decode_addr = unsigned'("0101011100") else '0';
+  t310 <= '1' when io_decode_addr = unsigned'("0101011101") else '0';
+  t311 <= '1' when io_decode_addr = unsigned'("0101011110") else '0';
+  t312 <= '1' when io_decode_addr = unsigned'("0101011111") else '0';
+  t313 <= '1' when io_decode_addr = unsigned'("0101100000") else '0';
+  t314 <= '1' when io_decode_addr = unsigned'("0101100001") else '0';
+  t315 <= '1' when io_decode_addr = unsigned'("0101100010") else '0';
+  t316 <= '1' when io_decode_addr = unsigned'("0101100011") else '0';
+  t317 <= '1' when io_decode_addr = unsigned'("0101100100") else '0';
+  t318 <= '1' when io_decode_addr = unsigned'("0100100110") else '0';
+  t319 <= '1' when io_decode_addr = unsigned'("0101100101") else '0';
+  t320 <= '1' when io_decode_addr = unsigned'("0101100110") else '0';
+  t321 <= '1' when io_decode_addr = unsigned'("0101100111") else '0';
+  t322 <= '1' when io_decode_addr = unsigned'("0101101000") else '0';
+  t323 <= '1' when io_decode_addr = unsigned'("0101101001") else '0';
+  t324 <= '1' when io_decode_addr = unsigned'("0101101010") else '0';
+  t325 <= '1' when io_decode_addr = unsigned'("0101101011") else '0';
+  t326 <= '1' when io_decode_addr = unsigned'("0101101100") else '0';
+  t327 <= '1' when io_decode_addr = unsigned'("0101101101") else '0';
+  t328 <= '1' when io_decode_addr = unsigned'("0101101110") else '0';
+  t329 <= '1' when io_decode_addr = unsigned'("0100100111") else '0';
+  t330 <= '1' when io_decode_addr = unsigned'("0101101111") else '0';
+  t331 <= '1' when io_decode_addr = unsigned'("0101110000") else '0';
+  t332 <= '1' when io_decode_addr = unsigned'("0101110001") else '0';
+  t333 <= '1' when io_decode_addr = unsigned'("0101110010") else '0';
+  t334 <= '1' when io_decode_addr = unsigned'("0101110011") else '0';
+  t335 <= '1' when io_decode_addr = unsigned'("0101110100") else '0';
+  t336 <= '1' when io_decode_addr = unsigned'("0101110101") else '0';
+  t337 <= '1' when io_decode_addr = unsigned'("0101110110") else '0';
+  t338 <= '1' when io_decode_addr = unsigned'("0101110111") else '0';
+  t339 <= '1' when io_decode_addr = unsigned'("0101111000") else '0';
+  t340 <= '1' when io_decode_addr = unsigned'("0100101000") else '0';
+  t341 <= '1' when io_decode_addr = unsigned'("0101111001") else '0';
+  t342 <= '1' when io_decode_addr = unsigned'("0101111010") else '0';
+  t343 <= '1' when io_decode_addr = unsigned'("0101111011") else '0';
+  t344 <= '1' when io_decode_addr = unsigned'("0101111100") else '0';
+  t345 <= '1' when io_decode_addr = unsigned'("0101111101") else '0';
+  t346 <= '1' when io_decode_addr = unsigned'("0101111110") else '0';
+  t347 <= '1' when io_decode_addr = unsigned'("0101111111") else '0';
+  t348 <= '1' when io_decode_addr = unsigned'("0110000000") else '0';
+  t349 <= '1' when io_decode_addr = unsigned'("0110000001") else '0';
+  t350 <= '1' when io_decode_addr = unsigned'("0110000010") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 &
+        t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 &
+        t185 & t107 & t108 & t109 & t110 & t111 & t112 & t113 & t114 & t115 & t116 & t117 & t118 &
+        t119 & t120 & t121 & t122 & t123 & t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 &
+        t132 & t133 & t134 & t135 & t136 & t137 & t186 & t138 & t139 & t140 & t141 & t142 & t259 &
+        t258 & t257 & t256 & t255 & t254 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 &
+        t244 & t243 & t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t232 & t230 &
+        t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t219 & t218 & t217 & t216 &
+        t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 & t206 & t205 & t204 & t203 & t202 &
+        t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 &
+        t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 &
+        t336 & t335 & t334 & t333 & t332 & t331 & t330 & t328 & t327 & t326 & t325 & t324 & t323 &
+        t322 & t321 & t320 & t319 & t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 &
+        t308 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t295 & t294 &
+        t293 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t284 & t283 & t282 & t281 & t280 &
+        t279 & t278 & t277 & t276 & t275 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 &
+        t265 & t264 & t262 & t261 & t260 & t253 & t242 & t231 & t220 & t209 & t198 & t187 & t340 &
+        t329 & t318 & t307 & t296 & t285 & t274 & t263 & t144 & t143) /= 0 else '0';
   io_gdb_reg_not <= not io_gdb_from_trace_next;
-  io_gdb_reg_reduce_and <= '1' when unsigned'(t59 & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_rp_en <= io_gdb_from_trace_next when t59 = '1' else '0';
-  t1 <= '1' when unsigned'(t296 & t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 & t314 &
-        t315 & t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 & t327 &
-        t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t81 &
-        t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 & t350 & t351 & t83 &
-        t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t153 & t152 &
-        t151 & t150 & t149 & t148 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 & t138 &
-        t137 & t135 & t134 & t133 & t132 & t131 & t130 & t129 & t128 & t127 & t126 & t124 & t123 &
-        t122 & t121 & t120 & t119 & t118 & t117 & t116 & t115 & t113 & t112 & t111 & t110 & t109 &
-        t108 & t107 & t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 &
-        t94 & t93 & t92 & t91 & t90 & t89 & t88 & t87 & t86 & t85 & t84 & t236 & t235 & t234 & t233 &
-        t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 &
-        t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 &
-        t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 &
-        t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 &
-        t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 &
-        t167 & t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 &
-        t154 & t147 & t136 & t125 & t114 & t367 & t366 & t365 & t375 & t374 & t373 & t372 & t371 &
-        t370 & t369 & t368 & t364 & t363 & t274 & t275 & t276 & t277 & t278 & t279 & t280 & t281 &
-        t282 & t283 & t284 & t285 & t286 & t287 & t288 & t289 & t290 & t291 & t297 & t237 & t238 &
-        t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 & t247 & t248 & t249 & t250 & t251 &
-        t252 & t253 & t254 & t255 & t256 & t257 & t258 & t259 & t260 & t261 & t262 & t263 & t264 &
-        t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 & t273 & t292 & t293 & t294 & t295 &
-        t298 & t299 & t300 & t301 & t302 & t303 & t304) /= 0 else '0';
-  t82 <= io_bus_err when t1 = '1' else '1';
-  t305 <= t82 when t59 = '1' else io_bus_err;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t305;
-  with gab select io_bus_err_pmux <=
-      t305 when "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001" | "000001001",
-      io_bus_err_mux when "000000100",
+  io_gdb_reg_reduce_and <= '1' when unsigned'(t105 & io_gdb_reg_not) = unsigned'("11") else '0';
+  io_rp_en <= io_gdb_from_trace_next when t105 = '1' else '0';
+  t351 <= '1' when io_decode_addr = unsigned'("0100011110") else '0';
+  t352 <= '1' when io_decode_addr = unsigned'("0100011101") else '0';
+  t353 <= '1' when io_decode_addr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t351 & t352 & t353) /= 0 else '0';
+  t354 <= '1' when io_decode_addr = unsigned'("0100011011") else '0';
+  t355 <= '1' when io_decode_addr = unsigned'("0100011010") else '0';
+  t356 <= '1' when io_decode_addr = unsigned'("0100011001") else '0';
+  t357 <= '1' when io_decode_addr = unsigned'("0100011000") else '0';
+  t358 <= '1' when io_decode_addr = unsigned'("0100010111") else '0';
+  t359 <= '1' when io_decode_addr = unsigned'("0100010110") else '0';
+  t360 <= '1' when io_decode_addr = unsigned'("0100010101") else '0';
+  t361 <= '1' when io_decode_addr = unsigned'("0100010100") else '0';
+  t362 <= '1' when io_decode_addr = unsigned'("0100010011") else '0';
+  t363 <= '1' when io_decode_addr = unsigned'("0100010001") else '0';
+  t364 <= '1' when io_decode_addr = unsigned'("0100010000") else '0';
+  t365 <= '1' when io_decode_addr = unsigned'("0100001111") else '0';
+  t366 <= '1' when io_decode_addr = unsigned'("0100001110") else '0';
+  t367 <= '1' when io_decode_addr = unsigned'("0100001101") else '0';
+  t368 <= '1' when io_decode_addr = unsigned'("0100001100") else '0';
+  t369 <= '1' when io_decode_addr = unsigned'("0100001011") else '0';
+  t370 <= '1' when io_decode_addr = unsigned'("0100001010") else '0';
+  t371 <= '1' when io_decode_addr = unsigned'("0100001001") else '0';
+  t372 <= '1' when io_decode_addr = unsigned'("0100001000") else '0';
+  t373 <= '1' when io_decode_addr = unsigned'("0100000111") else '0';
+  t374 <= '1' when io_decode_addr = unsigned'("0100000110") else '0';
+  t375 <= '1' when io_decode_addr = unsigned'("0100000101") else '0';
+  t376 <= '1' when io_decode_addr = unsigned'("0100000100") else '0';
+  t377 <= '1' when io_decode_addr = unsigned'("0100000011") else '0';
+  t378 <= '1' when io_decode_addr = unsigned'("0100000010") else '0';
+  t379 <= '1' when io_decode_addr = unsigned'("0100000001") else '0';
+  t380 <= '1' when io_decode_addr = unsigned'("0100000000") else '0';
+  t381 <= '1' when io_decode_addr = unsigned'("0000110101") else '0';
+  t382 <= '1' when io_decode_addr = unsigned'("0000110100") else '0';
+  t383 <= '1' when io_decode_addr = unsigned'("0000110011") else '0';
+  t384 <= '1' when io_decode_addr = unsigned'("0000110010") else '0';
+  t385 <= '1' when io_decode_addr = unsigned'("0000110001") else '0';
+  t386 <= '1' when io_decode_addr = unsigned'("0000110000") else '0';
+  t387 <= '1' when io_decode_addr = unsigned'("0000111001") else '0';
+  t388 <= '1' when io_decode_addr = unsigned'("0000111000") else '0';
+  t389 <= '1' when io_decode_addr = unsigned'("0000110111") else '0';
+  t390 <= '1' when io_decode_addr = unsigned'("0000110110") else '0';
+  io_bus_err_reduce_or <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 &
+        t154 & t153 & t152 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t391 &
+        t163) /= 0 else '0';
+  t392 <= '1' when io_decode_addr = unsigned'("0000000111") else '0';
+  t393 <= '1' when io_decode_addr = unsigned'("0000000110") else '0';
+  t394 <= '1' when io_decode_addr = unsigned'("0000000101") else '0';
+  t395 <= '1' when io_decode_addr = unsigned'("0000000011") else '0';
+  t396 <= '1' when io_decode_addr = unsigned'("0000000010") else '0';
+  t397 <= '1' when io_decode_addr = unsigned'("0000000001") else '0';
+  t398 <= '1' when io_decode_addr = 0 else '0';
+  t403 <= '1' when io_decode_addr = unsigned'("0000000100") else '0';
+  io_write_start_mux <= gdb_w(0) when t403 = '1' else '0';
+  io_write_start <= io_write_start_mux when t106 = '1' else '0';
+  io_start_request_or <= io_start_request_and or io_write_start;
+  io_start_request <= io_start_request_or or io_start_waiting;
+  io_bus_err_and <= cm_local_start and cm_local_status_busy;
+  io_start_waiting_next <= io_start_request and io_fw_convert;
+  t405 <= '1' when io_decode_addr = unsigned'("0100010010") else '0';
+  t1 <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t154 & t153 &
+        t152 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t391 & t164 & t165 & t166 & t167 &
+        t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 &
+        t181 & t182 & t183 & t184 & t185 & t107 & t108 & t109 & t110 & t111 & t112 & t113 & t114 &
+        t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 & t124 & t125 & t126 & t127 &
+        t128 & t129 & t130 & t131 & t132 & t133 & t134 & t135 & t136 & t137 & t186 & t138 & t139 &
+        t140 & t141 & t142 & t259 & t258 & t257 & t256 & t255 & t254 & t252 & t251 & t250 & t249 &
+        t248 & t247 & t246 & t245 & t244 & t243 & t241 & t240 & t239 & t238 & t237 & t236 & t235 &
+        t234 & t233 & t232 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 &
+        t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 & t206 &
+        t205 & t204 & t203 & t202 & t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 & t192 &
+        t191 & t190 & t189 & t188 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 &
+        t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t328 & t327 &
+        t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t317 & t316 & t315 & t314 & t313 &
+        t312 & t311 & t310 & t309 & t308 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 &
+        t298 & t297 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t284 &
+        t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t273 & t272 & t271 & t270 &
+        t269 & t268 & t267 & t266 & t265 & t264 & t262 & t261 & t260 & t253 & t242 & t231 & t220 &
+        t209 & t198 & t187 & t340 & t329 & t318 & t307 & t296 & t285 & t274 & t263 & t144 & t143 &
+        t163 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
+        t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 & t374 & t375 &
+        t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 &
+        t389 & t390 & t392 & t393 & t394 & t395 & t396 & t397 & t398 & t405) /= 0 else '0';
+  t409 <= gab(8 downto 0) - unsigned'("000000000");
+  io_fw_index_mux <= t409(8 downto 2) when t67 = '1' else unsigned'("0000000");
+  io_fw_last_eq <= '1' when t409(1 downto 0) = unsigned'("11") else '0';
+  io_fw_last_mux <= io_fw_last_eq when t67 = '1' else '0';
+  io_fw_part_mux <= t409(1 downto 0) when t67 = '1' else unsigned'("00");
+  t410 <= gab(7 downto 0) - unsigned'("01000000");
+  io_fw_index <= t410(7 downto 1) when io_fw_single = '1' else io_fw_index_mux;
+  io_fw_last <= t410(0) when io_fw_single = '1' else io_fw_last_mux;
+  io_fw_expecting_not <= not io_fw_last;
+  io_fw_part <= unsigned'("0" & t410(0)) when io_fw_single = '1' else io_fw_part_mux;
+  io_fw_read_addr_mux <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_2 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_3 <= unsigned'("001000110" &
+        io_fw_read_addr_mux) when io_fw_index(1) = '1' else unsigned'("001000101" &
+        io_fw_read_addr_mux_2);
+  io_fw_read_addr_mux_4 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_5 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_6 <= unsigned'("001000100" &
+        io_fw_read_addr_mux_4) when io_fw_index(1) = '1' else unsigned'("001000010" &
+        io_fw_read_addr_mux_5);
+  io_fw_read_addr_mux_7 <= io_fw_read_addr_mux_3 when io_fw_index(2) = '1' else io_fw_read_addr_mux_6;
+  io_fw_read_addr_mux_8 <= unsigned'("0000000000") when io_fw_index(3) = '1' else io_fw_read_addr_mux_7;
+  io_fw_read_addr_mux_9 <= unsigned'("0000000000") when io_fw_index(4) = '1' else io_fw_read_addr_mux_8;
+  io_fw_read_addr_mux_10 <= unsigned'("0000000000") when io_fw_index(5) = '1' else io_fw_read_addr_mux_9;
+  io_fw_read_addr_mux_11 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_12 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_13 <= unsigned'("001000001" &
+        io_fw_read_addr_mux_11) when io_fw_index(1) = '1' else unsigned'("001000000" &
+        io_fw_read_addr_mux_12);
+  io_fw_read_addr_mux_14 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_15 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_16 <= unsigned'("000111110" &
+        io_fw_read_addr_mux_14) when io_fw_index(1) = '1' else unsigned'("000111101" &
+        io_fw_read_addr_mux_15);
+  io_fw_read_addr_mux_17 <= io_fw_read_addr_mux_13 when io_fw_index(2) = '1' else io_fw_read_addr_mux_16;
+  io_fw_read_addr_mux_18 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_19 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_20 <= unsigned'("000111100" &
+        io_fw_read_addr_mux_18) when io_fw_index(1) = '1' else unsigned'("000111010" &
+        io_fw_read_addr_mux_19);
+  io_fw_read_addr_mux_21 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_22 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_23 <= unsigned'("000111001" &
+        io_fw_read_addr_mux_21) when io_fw_index(1) = '1' else unsigned'("000111000" &
+        io_fw_read_addr_mux_22);
+  io_fw_read_addr_mux_24 <= io_fw_read_addr_mux_20 when io_fw_index(2) = '1' else io_fw_read_addr_mux_23;
+  io_fw_read_addr_mux_25 <= io_fw_read_addr_mux_17 when io_fw_index(3) = '1' else io_fw_read_addr_mux_24;
+  io_fw_read_addr_mux_26 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_27 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_28 <= unsigned'("000110110" &
+        io_fw_read_addr_mux_26) when io_fw_index(1) = '1' else unsigned'("000110101" &
+        io_fw_read_addr_mux_27);
+  io_fw_read_addr_mux_29 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_30 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_31 <= unsigned'("000110100" &
+        io_fw_read_addr_mux_29) when io_fw_index(1) = '1' else unsigned'("000110010" &
+        io_fw_read_addr_mux_30);
+  io_fw_read_addr_mux_32 <= io_fw_read_addr_mux_28 when io_fw_index(2) = '1' else io_fw_read_addr_mux_31;
+  io_fw_read_addr_mux_33 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_34 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_35 <= unsigned'("000110001" &
+        io_fw_read_addr_mux_33) when io_fw_index(1) = '1' else unsigned'("000110000" &
+        io_fw_read_addr_mux_34);
+  io_fw_read_addr_mux_36 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_37 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_38 <= unsigned'("000101110" &
+        io_fw_read_addr_mux_36) when io_fw_index(1) = '1' else unsigned'("000101101" &
+        io_fw_read_addr_mux_37);
+  io_fw_read_addr_mux_39 <= io_fw_read_addr_mux_35 when io_fw_index(2) = '1' else io_fw_read_addr_mux_38;
+  io_fw_read_addr_mux_40 <= io_fw_read_addr_mux_32 when io_fw_index(3) = '1' else io_fw_read_addr_mux_39;
+  io_fw_read_addr_mux_41 <= io_fw_read_addr_mux_25 when io_fw_index(4) = '1' else io_fw_read_addr_mux_40;
+  io_fw_read_addr_mux_42 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_43 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_44 <= unsigned'("000101100" &
+        io_fw_read_addr_mux_42) when io_fw_index(1) = '1' else unsigned'("000101010" &
+        io_fw_read_addr_mux_43);
+  io_fw_read_addr_mux_45 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_46 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_47 <= unsigned'("000101001" &
+        io_fw_read_addr_mux_45) when io_fw_index(1) = '1' else unsigned'("000101000" &
+        io_fw_read_addr_mux_46);
+  io_fw_read_addr_mux_48 <= io_fw_read_addr_mux_44 when io_fw_index(2) = '1' else io_fw_read_addr_mux_47;
+  io_fw_read_addr_mux_49 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_50 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_51 <= unsigned'("000011010" &
+        io_fw_read_addr_mux_49) when io_fw_index(1) = '1' else unsigned'("000011001" &
+        io_fw_read_addr_mux_50);
+  io_fw_read_addr_mux_52 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_53 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_54 <= unsigned'("000011000" &
+        io_fw_read_addr_mux_52) when io_fw_index(1) = '1' else unsigned'("000010000" &
+        io_fw_read_addr_mux_53);
+  io_fw_read_addr_mux_55 <= io_fw_read_addr_mux_51 when io_fw_index(2) = '1' else io_fw_read_addr_mux_54;
+  io_fw_read_addr_mux_56 <= io_fw_read_addr_mux_48 when io_fw_index(3) = '1' else io_fw_read_addr_mux_55;
+  io_fw_read_addr_mux_57 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_58 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_59 <= unsigned'("000001111" &
+        io_fw_read_addr_mux_57) when io_fw_index(1) = '1' else unsigned'("000001110" &
+        io_fw_read_addr_mux_58);
+  io_fw_read_addr_mux_60 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_61 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_62 <= unsigned'("000001101" &
+        io_fw_read_addr_mux_60) when io_fw_index(1) = '1' else unsigned'("000001100" &
+        io_fw_read_addr_mux_61);
+  io_fw_read_addr_mux_63 <= io_fw_read_addr_mux_59 when io_fw_index(2) = '1' else io_fw_read_addr_mux_62;
+  io_fw_read_addr_mux_64 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_65 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_66 <= unsigned'("000001011" &
+        io_fw_read_addr_mux_64) when io_fw_index(1) = '1' else unsigned'("000001010" &
+        io_fw_read_addr_mux_65);
+  io_fw_read_addr_mux_67 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_68 <= '1' when io_fw_index(0) = '1' else '0';
+  io_fw_read_addr_mux_69 <= unsigned'("000001001" &
+        io_fw_read_addr_mux_67) when io_fw_index(1) = '1' else unsigned'("000001000" &
+        io_fw_read_addr_mux_68);
+  io_fw_read_addr_mux_70 <= io_fw_read_addr_mux_66 when io_fw_index(2) = '1' else io_fw_read_addr_mux_69;
+  io_fw_read_addr_mux_71 <= io_fw_read_addr_mux_63 when io_fw_index(3) = '1' else io_fw_read_addr_mux_70;
+  io_fw_read_addr_mux_72 <= io_fw_read_addr_mux_56 when io_fw_index(4) = '1' else io_fw_read_addr_mux_71;
+  io_fw_read_addr_mux_73 <= io_fw_read_addr_mux_41 when io_fw_index(5) = '1' else io_fw_read_addr_mux_72;
+  io_fw_read_addr_next <= io_fw_read_addr_mux_10 when io_fw_index(6) = '1' else io_fw_read_addr_mux_73;
+  t92 <= '1' when io_fw_index >= unsigned'("0010010") else '0';
+  t399 <= '1' when io_fw_part = unsigned'("11") else '0';
+  t400 <= '1' when io_fw_part = unsigned'("10") else '0';
+  t401 <= '1' when io_fw_part = unsigned'("01") else '0';
+  io_fw_held_reduce_or <= '1' when unsigned'(t399 & t400 & t401) /= 0 else '0';
+  io_fw_held_not <= not io_fw_held_reduce_or;
+  t402 <= '1' when io_fw_part = 0 else '0';
+  t99 <= t402 or t64;
+  t95 <= not t99;
+  t100 <= t92 or t95;
+  io_fw_convert_reduce_or <= '1' when unsigned'(t100 & rst & io_fw_convert_not) /= 0 else '0';
+  io_fw_expecting_next <= '0' when t100 = '1' else io_fw_expecting_not;
+  t20 <= not t100;
+  io_fw_expect_reduce_and <= '1' when unsigned'(t63 & t20) = unsigned'("11") else '0';
+  io_fw_held_reduce_and <= '1' when unsigned'(t63 & io_fw_held_not &
+        t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t63 & t401 & t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t63 & t400 & t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t63 & t399 & t20) = unsigned'("111") else '0';
+  t407 <= '1' when t100 = '1' else io_bus_err;
+  t408 <= t407 when t63 = '1' else io_bus_err;
+  t404 <= t408 when t1 = '1' else '1';
+  t406 <= t404 when t105 = '1' else t408;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t406;
+  with io_decode_addr select io_bus_err_pmux <=
+      t406 when "0000001000" | "0000001001" | "0000100001" | "0000100000" | "0000011111" | "0000011110" | "0000011101" | "0000011100" | "0000011011" | "0000011010" | "0000011001" | "0000011000" | "0000010111" | "0000010110" | "0000010101" | "0000010100" | "0000010011" | "0000010010" | "0000010001" | "0000010000",
+      io_bus_err_mux when "0000000100",
       '1' when others;
-  io_bus_err_mux_2 <= io_bus_err_pmux when t61 = '1' else t305;
+  io_bus_err_mux_2 <= io_bus_err_pmux when t106 = '1' else t406;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
-  t376 <= gab(7 downto 0) - unsigned'("00000000");
-  with gab select io_rp_addr_pmux <=
-      unsigned'("00100000") when "001000000",
-      unsigned'("00011111") when "001000001",
-      unsigned'("00100001") when "001000010",
-      unsigned'("00101110") when "001000011",
-      unsigned'("00110011") when "001000100",
-      unsigned'("01010001") when "001000101",
-      unsigned'("00111011") when "001000110",
-      unsigned'("01011100") when "001000111",
-      unsigned'("01011011") when "001001000",
-      unsigned'("01100110") when "001001001",
-      unsigned'("01111111") when "001001010",
-      unsigned'("10100111") when "001010101",
-      unsigned'("01110011") when "001010001" | "001011001",
-      unsigned'("10101001") when "001011101",
-      unsigned'("10101101") when "001100101",
-      unsigned'("01000111") when "001010000" | "001011000" | "001100000" | "001101000",
-      unsigned'("01110100") when "001100001" | "001101001",
-      unsigned'("10101110") when "001101101",
-      unsigned'("10101010") when "001101011" | "001110011",
-      unsigned'("10110010") when "001100100" | "001110100",
-      unsigned'("10110000") when "001110101",
-      unsigned'("01111000") when "001110001" | "001111001",
-      unsigned'("01101101") when "001010010" | "001011010" | "001110010" | "001111010",
-      unsigned'("10100101") when "001100011" | "001111011",
-      unsigned'("10111000") when "001101100" | "001111100",
-      unsigned'("10110001") when "001111101",
-      unsigned'("10100100") when "001011011" | "010000011",
-      unsigned'("10101111") when "001010100" | "010000100",
-      unsigned'("10101011") when "010000101",
-      unsigned'("01011010") when "001110000" | "001111000" | "010000000" | "010001000",
-      unsigned'("01110110") when "010000001" | "010001001",
-      unsigned'("01110000") when "001100010" | "001101010" | "010000010" | "010001010",
-      unsigned'("10100010") when "001010011" | "010001011",
-      unsigned'("10110110") when "001011100" | "010001100",
-      unsigned'("10101100") when "010001101",
-      t376 when others;
-  io_rp_addr <= io_rp_addr_pmux when t59 = '1' else t376;
+  t411 <= io_decode_addr(7 downto 0) - unsigned'("00000000");
+  with io_decode_addr select io_read_row_pmux <=
+      unsigned'("00100000") when "0001000000",
+      unsigned'("00011111") when "0001000001",
+      unsigned'("00100001") when "0001000010",
+      unsigned'("00101110") when "0001000011",
+      unsigned'("00110011") when "0001000100",
+      unsigned'("01010001") when "0001000101",
+      unsigned'("00111011") when "0001000110",
+      unsigned'("01011100") when "0001000111",
+      unsigned'("01011011") when "0001001000",
+      unsigned'("01100110") when "0001001001",
+      unsigned'("01111111") when "0001001010",
+      unsigned'("10100111") when "0001010101",
+      unsigned'("01110011") when "0001010001" | "0001011001",
+      unsigned'("10101001") when "0001011101",
+      unsigned'("10101101") when "0001100101",
+      unsigned'("01000111") when "0001010000" | "0001011000" | "0001100000" | "0001101000",
+      unsigned'("01110100") when "0001100001" | "0001101001",
+      unsigned'("10101110") when "0001101101",
+      unsigned'("10101010") when "0001101011" | "0001110011",
+      unsigned'("10110010") when "0001100100" | "0001110100",
+      unsigned'("10110000") when "0001110101",
+      unsigned'("01111000") when "0001110001" | "0001111001",
+      unsigned'("01101101") when "0001010010" | "0001011010" | "0001110010" | "0001111010",
+      unsigned'("10100101") when "0001100011" | "0001111011",
+      unsigned'("10111000") when "0001101100" | "0001111100",
+      unsigned'("10110001") when "0001111101",
+      unsigned'("10100100") when "0001011011" | "0010000011",
+      unsigned'("10101111") when "0001010100" | "0010000100",
+      unsigned'("10101011") when "0010000101",
+      unsigned'("01011010") when "0001110000" | "0001111000" | "0010000000" | "0010001000",
+      unsigned'("01110110") when "0010000001" | "0010001001",
+      unsigned'("01110000") when "0001100010" | "0001101010" | "0010000010" | "0010001010",
+      unsigned'("10100010") when "0001010011" | "0010001011",
+      unsigned'("10110110") when "0001011100" | "0010001100",
+      unsigned'("10101100") when "0010001101",
+      t411 when others;
+  io_read_row <= io_read_row_pmux when t105 = '1' else t411;
+  t413 <= '1' when io_from_fixed_mag = 0 else '0';
+  t414 <= unsigned'(io_from_fixed_mag(13 downto 0) &
+        "0") when io_from_fixed_shift(0) = '1' else io_from_fixed_mag(14 downto 0);
+  t415 <= unsigned'(t414(12 downto 0) & "00") when io_from_fixed_shift(1) = '1' else t414;
+  t416 <= unsigned'(t415(10 downto 0) & "0000") when io_from_fixed_shift(2) = '1' else t415;
+  t417 <= unsigned'(t416(6 downto 0) & "00000000") when io_from_fixed_shift(3) = '1' else t416;
+  io_from_fixed_raw32 <= unsigned'("00000000000000000000000000000000") when t413 = '1' else unsigned'(io_from_fixed_code(15) &
+        io_from_fixed_exp32 & t417 & "00000000");
+  io_from_fixed_raw64 <= unsigned'("0000000000000000000000000000000000000000000000000000000000000000") when t413 = '1' else unsigned'(io_from_fixed_code(15) &
+        io_from_fixed_exp64 & t417 & "0000000000000000000000000000000000000");
+  t412 <= unsigned'("00000000000000000000000000000000" &
+        io_from_fixed_raw32) when io_fw_read_single = '1' else io_from_fixed_raw64;
+  io_fw_read_data_mux <= t412(63 downto 48) when io_fw_read_part(0) = '1' else t412(47 downto 32);
+  io_fw_read_data_mux_2 <= t412(31 downto 16) when io_fw_read_part(0) = '1' else t412(15 downto 0);
+  io_fw_read_data_next <= io_fw_read_data_mux when io_fw_read_part(1) = '1' else io_fw_read_data_mux_2;
 
   -- ==== other logic ====
-  t2 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
+  t3 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
+  t5 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
         cm_any) /= unsigned'("011") else '0';
-  t7 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
-  t15 <= not cm_chooser_run;
-  t14 <= '1' when unsigned'(rst & t15) /= 0 else '0';
-  t16 <= not cm_local_file_1(15);
-  t12 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
-        t16) = unsigned'("111") else '0';
-  t10 <= '1' when unsigned'(t4 & t7 & t8 & t9) = unsigned'("1111") else '0';
-  t11 <= '1' when unsigned'(t3 & t4 & t5 & t2) = unsigned'("1111") else '0';
-  t13 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
+  t18 <= not cm_chooser_run;
+  t17 <= '1' when unsigned'(rst & t18) /= 0 else '0';
+  t19 <= not cm_local_file_1(15);
+  t14 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
+        t19) = unsigned'("111") else '0';
+  t12 <= '1' when unsigned'(t11 & t5 & t8 & t9) = unsigned'("1111") else '0';
+  t13 <= '1' when unsigned'(t3 & t7 & t4 & t11) = unsigned'("1111") else '0';
+  t16 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
+  t15 <= '1' when unsigned'(t63 & io_fw_last & t20) = unsigned'("111") else '0';
 
-  -- ==== arith sclr ====
-  t21 <= cm_word(45) and arith_err;
-  t24 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t25 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t27 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t22 <= t21 and t27;
-  t28 <= t24 or t25;
-  t29 <= t20 or t22;
-  arith_sclr_next <= '1' when t28 = '1' else t29;
+  -- ==== bus ====
+  bus_hold <= io_bus_first or io_fw_hold;
+  bus_gdb_r <= io_fw_read_data when io_gdb_from_float = '1' else io_from_fixed_code_next;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -6439,7 +7249,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax0 <= "0000000000000000";
       elsif cm_chooser_bmax0_and_2 = '1' then
         cm_chooser_bmax0 <= unsigned(arith_r_out);
@@ -6450,7 +7260,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax1 <= "0000000000000000";
       elsif cm_chooser_bmax1_and_2 = '1' then
         cm_chooser_bmax1 <= unsigned(arith_r_out);
@@ -6461,7 +7271,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax2 <= "0000000000000000";
       elsif cm_chooser_bmax2_and_2 = '1' then
         cm_chooser_bmax2 <= unsigned(arith_r_out);
@@ -6472,7 +7282,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax3 <= "0000000000000000";
       elsif cm_chooser_bmax3_and_2 = '1' then
         cm_chooser_bmax3 <= unsigned(arith_r_out);
@@ -6483,7 +7293,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax4 <= "0000000000000000";
       elsif cm_chooser_bmax4_and_2 = '1' then
         cm_chooser_bmax4 <= unsigned(arith_r_out);
@@ -6494,7 +7304,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax5 <= "0000000000000000";
       elsif cm_chooser_bmax5_and_2 = '1' then
         cm_chooser_bmax5 <= unsigned(arith_r_out);
@@ -6505,7 +7315,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax6 <= "0000000000000000";
       elsif cm_chooser_bmax6_and_2 = '1' then
         cm_chooser_bmax6 <= unsigned(arith_r_out);
@@ -6516,7 +7326,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t13 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax7 <= "0000000000000000";
       elsif cm_chooser_bmax7_and_2 = '1' then
         cm_chooser_bmax7 <= unsigned(arith_r_out);
@@ -7035,7 +7845,271 @@ begin
       if rst = '1' then
         interrupt_regs_enable <= "00";
       elsif interrupt_regs_enable_reduce_and = '1' then
-        interrupt_regs_enable <= gdb_w(1 downto 0);
+        interrupt_regs_enable <= io_h_cur6_next(1 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_expect <= "0000000000";
+      elsif io_fw_expect_reduce_and = '1' then
+        io_fw_expect <= io_fw_expect_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_held(15 downto 0) <= "0000000000000000";
+      elsif io_fw_held_reduce_and = '1' then
+        io_fw_held(15 downto 0) <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_held(31 downto 16) <= "0000000000000000";
+      elsif io_fw_held_reduce_and_2 = '1' then
+        io_fw_held(31 downto 16) <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_held(47 downto 32) <= "0000000000000000";
+      elsif io_fw_held_reduce_and_3 = '1' then
+        io_fw_held(47 downto 32) <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_held(63 downto 48) <= "0000000000000000";
+      elsif io_fw_held_reduce_and_4 = '1' then
+        io_fw_held(63 downto 48) <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_read_stage_reduce_or = '1' then
+        io_fw_read_stage <= "00";
+      elsif io_fw_read_stage_reduce_bool = '1' then
+        io_fw_read_stage <= io_fw_read_stage_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_17 = '1' then
+        io_fw_refused(1) <= '0';
+      elsif io_fw_refused_reduce_and = '1' then
+        io_fw_refused(1) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_8 = '1' then
+        io_fw_refused(2) <= '0';
+      elsif io_fw_refused_reduce_and_10 = '1' then
+        io_fw_refused(2) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_7 = '1' then
+        io_fw_refused(3) <= '0';
+      elsif io_fw_refused_reduce_and_11 = '1' then
+        io_fw_refused(3) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_6 = '1' then
+        io_fw_refused(4) <= '0';
+      elsif io_fw_refused_reduce_and_12 = '1' then
+        io_fw_refused(4) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_5 = '1' then
+        io_fw_refused(5) <= '0';
+      elsif io_fw_refused_reduce_and_13 = '1' then
+        io_fw_refused(5) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_4 = '1' then
+        io_fw_refused(6) <= '0';
+      elsif io_fw_refused_reduce_and_14 = '1' then
+        io_fw_refused(6) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_3 = '1' then
+        io_fw_refused(7) <= '0';
+      elsif io_fw_refused_reduce_and_15 = '1' then
+        io_fw_refused(7) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_2 = '1' then
+        io_fw_refused(8) <= '0';
+      elsif io_fw_refused_reduce_and_16 = '1' then
+        io_fw_refused(8) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_18 = '1' then
+        io_fw_refused(0) <= '0';
+      elsif io_fw_refused_reduce_and_17 = '1' then
+        io_fw_refused(0) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or = '1' then
+        io_fw_refused(9) <= '0';
+      elsif io_fw_refused_reduce_and_18 = '1' then
+        io_fw_refused(9) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_16 = '1' then
+        io_fw_refused(10) <= '0';
+      elsif io_fw_refused_reduce_and_2 = '1' then
+        io_fw_refused(10) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_15 = '1' then
+        io_fw_refused(11) <= '0';
+      elsif io_fw_refused_reduce_and_3 = '1' then
+        io_fw_refused(11) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_14 = '1' then
+        io_fw_refused(12) <= '0';
+      elsif io_fw_refused_reduce_and_4 = '1' then
+        io_fw_refused(12) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_13 = '1' then
+        io_fw_refused(13) <= '0';
+      elsif io_fw_refused_reduce_and_5 = '1' then
+        io_fw_refused(13) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_12 = '1' then
+        io_fw_refused(14) <= '0';
+      elsif io_fw_refused_reduce_and_6 = '1' then
+        io_fw_refused(14) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_11 = '1' then
+        io_fw_refused(15) <= '0';
+      elsif io_fw_refused_reduce_and_7 = '1' then
+        io_fw_refused(15) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_10 = '1' then
+        io_fw_refused(16) <= '0';
+      elsif io_fw_refused_reduce_and_8 = '1' then
+        io_fw_refused(16) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_9 = '1' then
+        io_fw_refused(17) <= '0';
+      elsif io_fw_refused_reduce_and_9 = '1' then
+        io_fw_refused(17) <= '1';
       end if;
     end if;
   end process;
@@ -7057,7 +8131,7 @@ begin
       if rst = '1' then
         io_h_ax <= "0000000000000000";
       elsif io_h_ax_reduce_and = '1' then
-        io_h_ax <= gdb_w;
+        io_h_ax <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7068,7 +8142,7 @@ begin
       if rst = '1' then
         io_h_ay <= "0000000000000000";
       elsif io_h_ay_reduce_and = '1' then
-        io_h_ay <= gdb_w;
+        io_h_ay <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7079,7 +8153,7 @@ begin
       if rst = '1' then
         io_h_az <= "0000000000000000";
       elsif io_h_az_reduce_and = '1' then
-        io_h_az <= gdb_w;
+        io_h_az <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7090,7 +8164,7 @@ begin
       if rst = '1' then
         io_h_cur1 <= "0000000000000000";
       elsif io_h_cur1_reduce_and = '1' then
-        io_h_cur1 <= gdb_w;
+        io_h_cur1 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7101,7 +8175,7 @@ begin
       if rst = '1' then
         io_h_cur2 <= "0000000000000000";
       elsif io_h_cur2_reduce_and = '1' then
-        io_h_cur2 <= gdb_w;
+        io_h_cur2 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7112,7 +8186,7 @@ begin
       if rst = '1' then
         io_h_cur3 <= "0000000000000000";
       elsif io_h_cur3_reduce_and = '1' then
-        io_h_cur3 <= gdb_w;
+        io_h_cur3 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7123,7 +8197,7 @@ begin
       if rst = '1' then
         io_h_cur4 <= "0000000000000000";
       elsif io_h_cur4_reduce_and = '1' then
-        io_h_cur4 <= gdb_w;
+        io_h_cur4 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7134,7 +8208,7 @@ begin
       if rst = '1' then
         io_h_cur5 <= "0000000000000000";
       elsif io_h_cur5_reduce_and = '1' then
-        io_h_cur5 <= gdb_w;
+        io_h_cur5 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7145,7 +8219,7 @@ begin
       if rst = '1' then
         io_h_cur6 <= "0000000000000000";
       elsif io_h_cur6_reduce_and = '1' then
-        io_h_cur6 <= gdb_w;
+        io_h_cur6 <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7156,7 +8230,7 @@ begin
       if rst = '1' then
         io_h_nx <= "0000000000000000";
       elsif io_h_nx_reduce_and = '1' then
-        io_h_nx <= gdb_w;
+        io_h_nx <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7167,7 +8241,7 @@ begin
       if rst = '1' then
         io_h_ny <= "0000000000000000";
       elsif io_h_ny_reduce_and = '1' then
-        io_h_ny <= gdb_w;
+        io_h_ny <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7178,7 +8252,7 @@ begin
       if rst = '1' then
         io_h_nz <= "0000000000000000";
       elsif io_h_nz_reduce_and = '1' then
-        io_h_nz <= gdb_w;
+        io_h_nz <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7189,7 +8263,7 @@ begin
       if rst = '1' then
         io_h_ox <= "0000000000000000";
       elsif io_h_ox_reduce_and = '1' then
-        io_h_ox <= gdb_w;
+        io_h_ox <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7200,7 +8274,7 @@ begin
       if rst = '1' then
         io_h_oy <= "0000000000000000";
       elsif io_h_oy_reduce_and = '1' then
-        io_h_oy <= gdb_w;
+        io_h_oy <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7211,7 +8285,7 @@ begin
       if rst = '1' then
         io_h_oz <= "0000000000000000";
       elsif io_h_oz_reduce_and = '1' then
-        io_h_oz <= gdb_w;
+        io_h_oz <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7222,7 +8296,7 @@ begin
       if rst = '1' then
         io_h_px <= "0000000000000000";
       elsif io_h_px_reduce_and = '1' then
-        io_h_px <= gdb_w;
+        io_h_px <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7233,7 +8307,7 @@ begin
       if rst = '1' then
         io_h_py <= "0000000000000000";
       elsif io_h_py_reduce_and = '1' then
-        io_h_py <= gdb_w;
+        io_h_py <= io_h_cur6_next;
       end if;
     end if;
   end process;
@@ -7244,7 +8318,31 @@ begin
       if rst = '1' then
         io_h_pz <= "0000000000000000";
       elsif io_h_pz_reduce_and = '1' then
-        io_h_pz <= gdb_w;
+        io_h_pz <= io_h_cur6_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_gdb_from_trace <= '0';
+      elsif t105 = '1' then
+        io_gdb_from_trace <= io_gdb_from_trace_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_err <= '0';
+        cm_local_status_err_code <= "0000000000000000";
+      elsif t12 = '1' then
+        cm_local_status_err <= cm_local_status_err_next;
+        cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
     end if;
   end process;
@@ -7256,23 +8354,10 @@ begin
         cm_local_status_done <= '0';
         cm_local_status_shoulder_singular <= '0';
         cm_local_status_wrist_singular <= '0';
-      elsif t10 = '1' then
+      elsif t13 = '1' then
         cm_local_status_done <= cm_local_status_out_of_limits_next;
         cm_local_status_shoulder_singular <= cm_local_status_shoulder_singular_next;
         cm_local_status_wrist_singular <= cm_local_status_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_status_err <= '0';
-        cm_local_status_err_code <= "0000000000000000";
-      elsif t11 = '1' then
-        cm_local_status_err <= cm_local_status_err_next;
-        cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
     end if;
   end process;
@@ -7290,7 +8375,7 @@ begin
         cm_local_status_sol_chosen <= "000";
         cm_local_status_sol_singular <= "00000000";
         cm_local_status_sol_valid <= "00000000";
-      elsif t12 = '1' then
+      elsif t14 = '1' then
         cm_local_status_joints_0 <= cm_local_status_joints_0_next;
         cm_local_status_joints_1 <= cm_local_status_joints_1_next;
         cm_local_status_joints_2 <= cm_local_status_joints_2_next;
@@ -7308,9 +8393,70 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        io_gdb_from_trace <= '0';
-      elsif t59 = '1' then
-        io_gdb_from_trace <= io_gdb_from_trace_next;
+        io_fw_convert_single <= '0';
+        io_fw_target <= "00000";
+      elsif t15 = '1' then
+        io_fw_convert_single <= io_fw_single;
+        io_fw_target <= io_fw_index(4 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_expecting <= '0';
+      elsif t63 = '1' then
+        io_fw_expecting <= io_fw_expecting_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_read_addr <= "0000000000";
+        io_fw_read_part <= "00";
+        io_fw_read_single <= '0';
+      elsif t66 = '1' then
+        io_fw_read_addr <= io_fw_read_addr_next;
+        io_fw_read_part <= io_fw_part;
+        io_fw_read_single <= io_fw_single;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_gdb_from_float <= '0';
+      elsif t68 = '1' then
+        io_gdb_from_float <= io_fw_hit;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_from_fixed_code <= "0000000000000000";
+      elsif t90 = '1' then
+        io_from_fixed_code <= io_from_fixed_code_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_read_data <= "0000000000000000";
+      elsif t91 = '1' then
+        io_fw_read_data <= io_fw_read_data_next;
       end if;
     end if;
   end process;
@@ -7340,6 +8486,17 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
+      if io_fw_convert_reduce_or = '1' then
+        io_fw_convert <= '0';
+      else
+        io_fw_convert <= io_fw_last;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
       if rst = '1' then
         arith_b_in <= "0000000000000000";
         arith_c_in <= "0000000000000000";
@@ -7355,6 +8512,7 @@ begin
         io_bus_acked <= '0';
         io_bus_err <= '0';
         io_start_prev <= '0';
+        io_start_waiting <= '0';
       else
         arith_b_in <= arith_b_in_next;
         arith_c_in <= arith_c_in_next;
@@ -7370,6 +8528,7 @@ begin
         io_bus_acked <= io_bus_acked_next;
         io_bus_err <= io_bus_err_next;
         io_start_prev <= start;
+        io_start_waiting <= io_start_waiting_next;
       end if;
     end if;
   end process;
@@ -7377,7 +8536,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t14 = '1' then
+      if t17 = '1' then
         arith_sclr <= '0';
         cm_word(12 downto 0) <= "0000000000000";
         cm_word(15 downto 14) <= "00";
@@ -7403,7 +8562,7 @@ begin
         io_trace_r_out(to_integer(cm_local_results_r_out_trace_addr)) <= unsigned(arith_r_out);
       end if;
       if io_rp_en = '1' then
-        io_0 <= io_trace_r_out(to_integer(io_rp_addr));
+        io_0 <= io_trace_r_out(to_integer(io_read_row));
       end if;
     end if;
   end process;
@@ -7416,7 +8575,7 @@ begin
         io_trace_x_out(to_integer(cm_local_results_x_out_trace_addr)) <= unsigned(cordic_x_out);
       end if;
       if io_rp_en = '1' then
-        io_1 <= io_trace_x_out(to_integer(io_rp_addr));
+        io_1 <= io_trace_x_out(to_integer(io_read_row));
       end if;
     end if;
   end process;
@@ -7429,7 +8588,7 @@ begin
         io_trace_y_out(to_integer(cm_local_results_y_out_trace_addr)) <= unsigned(cordic_y_out);
       end if;
       if io_rp_en = '1' then
-        io_2 <= io_trace_y_out(to_integer(io_rp_addr));
+        io_2 <= io_trace_y_out(to_integer(io_read_row));
       end if;
     end if;
   end process;
@@ -7442,7 +8601,7 @@ begin
         io_trace_z_out(to_integer(cm_local_results_z_out_trace_addr)) <= unsigned(cordic_z_out);
       end if;
       if io_rp_en = '1' then
-        io_3 <= io_trace_z_out(to_integer(io_rp_addr));
+        io_3 <= io_trace_z_out(to_integer(io_read_row));
       end if;
     end if;
   end process;

@@ -26,6 +26,7 @@ module system_axil_top #(
     // ikcordic.rtlsim.host_system)
     parameter integer IKC_ADDR_BITS = 9,
     parameter integer IKC_DATA_BITS = 16,
+    parameter integer IKC_WIDE_BASE = 512,  // unused: the wrapper's bridge has its own
     parameter integer WAIT_STATES = 3,      // unused: the wrapper's timing is its own
     parameter integer COPROC = 1            // unused: always with the co-processor
 ) (

@@ -26,6 +26,7 @@ module system_top #(
     // ikcordic.rtlsim.host_system)
     parameter integer IKC_ADDR_BITS = 9,
     parameter integer IKC_DATA_BITS = 16,
+    parameter integer IKC_WIDE_BASE = 512,
     parameter integer WAIT_STATES = 3,
     parameter integer COPROC = 1
 ) (
@@ -101,7 +102,7 @@ module system_top #(
     wire        bridge_ready;
     wire [31:0] bridge_rdata;
     ikc_bridge #(.WAIT_STATES(WAIT_STATES), .ADDR_BITS(IKC_ADDR_BITS),
-                 .DATA_BITS(IKC_DATA_BITS)) bridge (
+                 .DATA_BITS(IKC_DATA_BITS), .WIDE_BASE(IKC_WIDE_BASE)) bridge (
         .clk(clk), .rst(rst),
         .valid(mem_valid && ikc_sel && !bridge_ready), .addr(mem_addr - IKC_BASE),
         .wdata(mem_wdata), .wstrb(mem_wstrb), .ready(bridge_ready), .rdata(bridge_rdata),

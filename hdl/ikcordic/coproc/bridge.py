@@ -11,6 +11,10 @@ turned into an access of the co-processor's native bus (``coproc.top``), and its
   lane that holds the register's bits (lanes 0 and 1 for 16-bit data), which the bridge
   hands to the native decode as ``refuse`` so that BUS_ERR is set for it too.
 
+- **Float windows**: a word from WIDE_BASE on is two native registers (``regmap.bus32_word``):
+  two native accesses, the low half first; a write needs all four byte lanes; the error is
+  either access's. A word past the native address space is refused.
+
 Timing: a request is taken in one cycle; the native access raises cs with rd/wr until
 ``hold`` is low (two cycles); the response is valid from the next cycle until it is taken,
 and the next request can be taken in that cycle (the native bus needs the strobe low for a
@@ -19,16 +23,16 @@ cycle between accesses, which this gives). So an access takes three cycles at fu
 
 from __future__ import annotations
 
-from amaranth.hdl import Module, Mux, Signal
+from amaranth.hdl import Cat, Module, Mux, Signal
 from amaranth.lib import data, stream, wiring
 from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.hostbus import BusPins, HostBusSignature
-from ikcordic.coproc.regmap import RegisterMap
+from ikcordic.coproc.regmap import WIDE_BASE, RegisterMap, bus32_word
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.robot import Robot
 
-__all__ = ["DATA_WIDTH", "LANES", "NativeBridge", "BridgedCoprocessor", "add_bridged_coprocessor",
+__all__ = ["DATA_WIDTH", "LANES", "NativeBridge", "words_end", "BridgedCoprocessor", "add_bridged_coprocessor",
            "signed_ranges", "needed_lanes"]
 
 DATA_WIDTH = 32           # the wrappers' data bus
@@ -44,6 +48,12 @@ def signed_ranges(regmap: RegisterMap) -> list[tuple[int, int]]:
         else:
             runs.append([addr, addr])
     return [tuple(r) for r in runs]
+
+
+def words_end(regmap: RegisterMap) -> int:
+    """The first 32-bit bus word past the native address space (its float windows' words
+    end there): such a word is refused."""
+    return bus32_word(1 << regmap.addr_bits)
 
 
 def needed_lanes(regmap: RegisterMap) -> int:
@@ -70,37 +80,56 @@ class NativeBridge(wiring.Component):
 
     def elaborate(self, platform):
         m = Module()
-        busy = Signal(name="access")          # the native access is under way
+        busy = Signal(name="access")          # a native access is under way
+        gap = Signal(name="access_gap")       # between a wide word's two native accesses
         addr = Signal.like(self.gab, name="access_addr")
         write = Signal(name="access_write")
-        wdata = Signal.like(self.gdb_w, name="access_data")
+        wdata = Signal(DATA_WIDTH, name="access_data")
         lanes_ok = Signal(name="access_lanes_ok")
+        wide = Signal(name="access_wide")     # a float window's word: two native accesses
+        low = Signal(name="access_low")       # ... of which this is the first
+        low_data = Signal(16, name="access_low_data")
+        low_fault = Signal(name="access_low_fault")
+        beyond = Signal(name="access_beyond")   # a word past the native addresses: refused
         req, resp = self.req, self.resp
+        bw = self.regmap.bus_width
 
-        m.d.comb += req.ready.eq(~busy & (~resp.valid | resp.ready))
+        m.d.comb += req.ready.eq(~busy & ~gap & (~resp.valid | resp.ready))
         with m.If(resp.valid & resp.ready):
             m.d.sync += resp.valid.eq(0)
         with m.If(req.valid & req.ready):
             p = req.payload
-            m.d.sync += [busy.eq(1), addr.eq(p.addr), write.eq(p.write),
-                         wdata.eq(p.data[:len(wdata)]),
-                         lanes_ok.eq(p.sel[:needed_lanes(self.regmap)].all())]
+            is_wide = p.addr >= WIDE_BASE
+            m.d.sync += [busy.eq(1), write.eq(p.write), wdata.eq(p.data), wide.eq(is_wide),
+                         low.eq(is_wide), beyond.eq(p.addr >= words_end(self.regmap)),
+                         addr.eq(Mux(is_wide, WIDE_BASE + ((p.addr - WIDE_BASE) << 1), p.addr)),
+                         lanes_ok.eq(Mux(is_wide, p.sel.all(),
+                                         p.sel[:needed_lanes(self.regmap)].all()))]
 
-        m.d.comb += [self.gab.eq(addr), self.gdb_w.eq(wdata), self.cs.eq(busy),
-                     self.rd.eq(busy & ~write), self.wr.eq(busy & write),
-                     self.refuse.eq(write & ~lanes_ok)]
+        part = Mux(wide & ~low, wdata[16:], wdata)      # the high half in the second access
+        m.d.comb += [self.gab.eq(addr), self.gdb_w.eq(Mux(wide, part[:16], wdata[:bw])),
+                     self.cs.eq(busy), self.rd.eq(busy & ~write), self.wr.eq(busy & write),
+                     self.refuse.eq((write & ~lanes_ok) | beyond)]
 
         signed = Signal(name="access_signed")
         m.d.comb += signed.eq(0)
         for lo, hi in signed_ranges(self.regmap):
-            with m.If((addr >= lo) & (addr <= hi)):
+            with m.If(~wide & (addr >= lo) & (addr <= hi)):
                 m.d.comb += signed.eq(1)
         code = self.gdb_r[:self.width]
         packed = Mux(signed, code.as_signed(), self.gdb_r)    # extended to 32 bits
+        with m.If(gap):
+            m.d.sync += [gap.eq(0), busy.eq(1), addr.eq(addr + 1)]
         with m.If(busy & ~self.hold):
-            m.d.sync += [busy.eq(0), resp.valid.eq(1), resp.payload.write.eq(write),
-                         resp.payload.error.eq(self.fault),
-                         resp.payload.data.eq(Mux(write, 0, packed))]
+            m.d.sync += busy.eq(0)
+            with m.If(low):     # the low half done: the high one after a cycle without strobe
+                m.d.sync += [low.eq(0), gap.eq(1), low_data.eq(self.gdb_r[:16]),
+                             low_fault.eq(self.fault)]
+            with m.Else():
+                m.d.sync += [resp.valid.eq(1), resp.payload.write.eq(write),
+                             resp.payload.error.eq(self.fault | (wide & low_fault)),
+                             resp.payload.data.eq(Mux(write, 0, Mux(
+                                 wide, Cat(low_data, self.gdb_r[:16]), packed)))]
         return m
 
 

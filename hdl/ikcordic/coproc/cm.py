@@ -28,9 +28,10 @@ from amaranth.lib.wiring import In, Out
 from ikcordic.coproc.chooser import CHOOSE_CYCLES, Chooser
 from ikcordic.coproc.localbus import FLAGS, LocalBus
 from ikcordic.coproc.microcode import POLICY, Microcode
-from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
+from ikcordic.coproc.muxes import mux_tree
+from ikcordic.coproc.regmap import INPUT_ERR_BASE, NODE_ERR_BASE, ErrCode
 
-__all__ = ["CM", "mux_tree"]
+__all__ = ["CM"]
 
 
 class CM(wiring.Component):
@@ -88,11 +89,16 @@ class CM(wiring.Component):
         with m.FSM(name="fsm"):
             with m.State("IDLE"):
                 with m.If(local.start):
-                    m.d.comb += [starting.eq(1), local.latch.eq(1)]
-                    m.d.sync += [st.busy.eq(1), st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
+                    m.d.sync += [st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
                                  st.cycles.eq(1), step.eq(0)]
                     m.d.sync += [getattr(st, k.lower()).eq(0) for k in FLAGS]
-                    m.next = "RUN"
+                    with m.If(local.refused):      # an input holds a refused float: Err now
+                        m.d.sync += [st.err.eq(1),
+                                     st.err_code.eq(INPUT_ERR_BASE + local.refused_input)]
+                    with m.Else():
+                        m.d.comb += [starting.eq(1), local.latch.eq(1)]
+                        m.d.sync += st.busy.eq(1)
+                        m.next = "RUN"
             with m.State("RUN"):
                 # the next word's address, one further ahead for the register after the ROM
                 m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
@@ -225,19 +231,3 @@ def _first(bad, values):
     for b, v in reversed(list(zip(bad[:-1], values[:-1]))):
         acc = Mux(b, v, acc)
     return acc
-
-
-def mux_tree(values, sel, width):
-    """values[sel] as a balanced tree of 2:1 multiplexers on the bits of sel (0 beyond the
-    end). An Array index becomes a one-hot decoded AND-OR that Yosys maps to a 20-level
-    LUT/MUXF chain here; the tree is log2(len) levels of 2:1 muxes, which pack into LUT4s and
-    MUXF5s."""
-    level = list(values)
-    for bit in range(len(sel)):
-        if len(level) == 1:
-            break
-        if len(level) % 2:
-            level.append(Const(0, signed(width)))
-        level = [Mux(sel[bit], level[i + 1], level[i]) for i in range(0, len(level), 2)]
-    assert len(level) == 1, "select narrower than the register file"
-    return level[0]

@@ -2,7 +2,8 @@
 registers over LAB/LDB/LCB), as a wiring signature seen from the CM.
 
 - ``start`` (in): a Start request, decoded by the IO (the pin's rising edge or a write of
-  CONTROL.START);
+  CONTROL.START); ``refused`` (in): the Start must be refused, input ``refused_input``
+  holds a value a float window refused;
 - ``latch`` (out): the CM takes the Start: the IO copies the host's inputs into the register
   file and into the VALUE_* registers;
 - ``file`` (in): the register file (the values the schedule keeps, shared by live range);
@@ -20,6 +21,7 @@ from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
 from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.regmap import FLOAT_INPUTS
 from ikcordic.robot import N_JOINTS
 
 __all__ = ["FLAGS", "SOL", "ResultPort", "Status", "LocalBus"]
@@ -64,7 +66,8 @@ class LocalBus(wiring.Signature):
         self.trace_base, self.trace_depth = trace_base, trace_depth
         port = ResultPort(width, file_size, trace_depth)
         super().__init__({
-            "start": In(1), "latch": Out(1),
+            "start": In(1), "refused": In(1), "refused_input": In(range(len(FLOAT_INPUTS))),
+            "latch": Out(1),
             "file": In(signed(width)).array(file_size),
             "results": Out(wiring.Signature({p: Out(port) for p in self.write_ports})),
             "status": Out(Status(width)),

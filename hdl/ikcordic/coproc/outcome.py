@@ -5,10 +5,12 @@ The rules (the RTL's CM in ``coproc.cm`` implements them in hardware; the testbe
 bus model compare it with this): the first core ``err`` that a node's policy does not cover
 stops the CM in the cycle the result is due (the first unit of the table before the others
 in the same cycle): Err, ERR_CODE = unreachable or the node's code, no joints written,
-CYCLES up to that cycle. Without one, the pose check and the joint limits are decided at the end: a
-non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err and
-ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
-the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS).
+CYCLES up to that cycle. Without one, the pose check and the joint limits are decided at the
+end: a non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err
+and ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
+the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS). Before all that,
+a Start while an input holds a value a float window refused ends at once
+(:func:`refused_outcome`).
 """
 
 from __future__ import annotations
@@ -16,10 +18,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ikcordic.branches import N_BRANCHES
-from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode, StatusBit, status_word
+from ikcordic.coproc.regmap import (
+    INPUT_ERR_BASE,
+    NODE_ERR_BASE,
+    ErrCode,
+    StatusBit,
+    status_word,
+)
 from ikcordic.model.float_ik import Status
 
-__all__ = ["Outcome", "outcome", "first_stop"]
+__all__ = ["Outcome", "outcome", "refused_outcome", "first_stop"]
 
 
 @dataclass
@@ -31,6 +39,13 @@ class Outcome:
     stop_cycle: int | None      # the microcode cycle an err stopped the CM in (None: ran out)
     #: SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS as written at End (None: not written)
     sol: dict | None = None
+
+
+def refused_outcome(index: int) -> Outcome:
+    """A Start refused because input ``index`` (``regmap.FLOAT_INPUTS`` order) holds a value a
+    float window refused: Err in the Start's cycle (CYCLES 1), no computation, nothing
+    latched, no joints."""
+    return Outcome(1, StatusBit.ERR.mask, INPUT_ERR_BASE + index, None, -1)
 
 
 def first_stop(top, errs: dict, row: int = 0) -> tuple[int, int] | None:

@@ -18,12 +18,14 @@ from amaranth.lib import wiring
 from amaranth.lib.memory import Memory
 from amaranth.lib.wiring import In, Out
 
+from ikcordic.coproc.floatwin import FloatBus, add_float_windows
 from ikcordic.coproc.hostbus import HostBusSignature
 from ikcordic.coproc.irq import IrqRegisters
 from ikcordic.coproc.localbus import FLAGS, SOL, LocalBus
 from ikcordic.coproc.regmap import (
     ID_MAGIC,
     VALUE_BASE,
+    FLOAT_INPUTS,
     ControlBit,
     Reg,
     RegisterMap,
@@ -66,17 +68,12 @@ class IO(wiring.Component):
         w, local = self.cfg.width, self.local
         host = {n: Signal(signed(w), name=f"h_{n}") for n in INPUTS}
         inputs = {n: Signal(signed(w), name=f"v_{n}") for n in INPUTS}
-        with m.If(local.latch):              # Start: the inputs as the CM computes with them
-            m.d.sync += [inputs[n].eq(host[n]) for n in INPUTS]
         for r, writers in enumerate(self.writers):
             for port in writers:
                 if port != INPUT_LATCH:
                     res = getattr(local.results, port)
                     with m.If(res.file_en & (res.file_addr == r)):
                         m.d.sync += local.file[r].eq(res.data)
-        with m.If(local.latch):
-            m.d.sync += [local.file[self.registers[n]].eq(host[n]) for n in INPUTS
-                         if n in self.registers]
         trace = {}
         for port in self.local_signature.write_ports:
             res = getattr(local.results, port)
@@ -88,9 +85,18 @@ class IO(wiring.Component):
 
         write_start = Signal(name="write_start")
         start_prev = Signal(name="start_prev")
+        waiting = Signal(name="start_waiting")    # a Start that came during a conversion
+        request = Signal(name="start_request")
         m.d.sync += start_prev.eq(self.start)
-        m.d.comb += local.start.eq((self.start & ~start_prev) | write_start)
-        _add_host_bus(m, self, host, inputs, trace, write_start)
+        m.d.comb += request.eq((self.start & ~start_prev) | write_start | waiting)
+        fb = _add_host_bus(m, self, host, inputs, trace, write_start)
+        m.d.comb += local.start.eq(request & ~fb.converting)
+        m.d.sync += waiting.eq(request & fb.converting)
+        m.d.comb += [local.refused.eq(fb.refused), local.refused_input.eq(fb.refused_input)]
+        with m.If(local.latch):              # Start: the inputs as the CM computes with them
+            m.d.sync += [inputs[n].eq(host[n]) for n in INPUTS]
+            m.d.sync += [local.file[self.registers[n]].eq(host[n]) for n in INPUTS
+                         if n in self.registers]
         return m
 
     def sources(self, host, inputs) -> dict:
@@ -137,12 +143,12 @@ def trace_reads(regmap, graph) -> dict[int, int]:
     return reads
 
 
-def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> None:
+def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     """The host bus decoding the register map: reads from the register sources or the trace
-    banks, writes of the "rw" registers, IRQ_PENDING's clear and CONTROL. With the adapter
-    lines, ``refuse`` (sampled with the access) refuses it as the map refuses misuse (no
-    effect, a read returns 0, BUS_ERR), and ``fault`` tells, once ``hold`` is low, whether
-    the access was refused."""
+    banks, writes of the "rw" registers, IRQ_PENDING's clear and CONTROL, and the float
+    windows (``coproc.floatwin``). With the adapter lines, ``refuse`` (sampled with the
+    access) refuses it as the map refuses misuse (no effect, a read returns 0, BUS_ERR), and
+    ``fault`` tells, once ``hold`` is low, whether the access was refused."""
     bus, regmap, st = io.bus, io.regmap, io.local.status
     refuse = bus.refuse if io.adapter else Const(0)
     fault = bus.fault if io.adapter else Signal(name="bus_fault")
@@ -150,7 +156,9 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> None:
     strobe = bus.cs & (bus.rd | bus.wr)
     acked, first = Signal(name="bus_acked"), Signal(name="bus_first")
     m.d.sync += acked.eq(strobe)
-    m.d.comb += [first.eq(strobe & ~acked), bus.hold.eq(first)]
+    m.d.comb += first.eq(strobe & ~acked)
+    with m.If(first):      # (before every statement that sets it: the later one wins)
+        m.d.sync += fault.eq(0)
 
     status = Signal(16, name="status")
     m.d.comb += status.eq(io.status_word(bus_err))
@@ -167,44 +175,62 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> None:
     bw = regmap.bus_width
     gdb_reg = Signal(bw, name="gdb_reg")           # the read data of the other registers
     from_trace = Signal(name="gdb_from_trace")     # the access being answered reads the trace
-    ram_addr = Signal(range(io.local_signature.trace_depth), name="trace_raddr")
+    # (named to sort before the read ports' rp__addr: the VHDL and make equiv name the net by it)
+    ram_addr = Signal(range(io.local_signature.trace_depth), name="read_row")
     ram_en = Signal(name="trace_ren")
-    m.d.comb += ram_addr.eq(bus.gab - VALUE_BASE)
     trace_data = Const(0, bw)
     for mem in trace.values():
         rp = mem.read_port(transparent_for=())
         m.d.comb += [rp.addr.eq(ram_addr), rp.en.eq(ram_en)]
         trace_data = trace_data | rp.data
-    m.d.comb += bus.gdb_r.eq(Mux(from_trace, trace_data, gdb_reg))
+    read = Mux(from_trace, trace_data, gdb_reg)
 
-    with m.If(first):
-        m.d.sync += fault.eq(0)
+    # The float windows: an access there is one of the register it shows, issued again to
+    # the decode below (its address and data then come from the windows).
+    fb = add_float_windows(m, regmap=regmap, width=io.cfg.width, frac=io.cfg.frac, bus=bus,
+                           first=first, refuse=refuse, value=read, bus_err=bus_err,
+                           fault=fault)
+    from_float = Signal(name="gdb_from_float")   # the access being answered reads a window
+    with m.If(first & bus.rd):
+        m.d.sync += from_float.eq(fb.hit & ~refuse)
+    m.d.comb += [bus.hold.eq(first | fb.hold), bus.gdb_r.eq(Mux(from_float, fb.data, read))]
+    reissue = fb.reissue_read | fb.reissue_write
+    addr = Signal.like(bus.gab, name="decode_addr")
+    m.d.comb += addr.eq(Mux(reissue, fb.addr, bus.gab))
+    wdata = Mux(fb.reissue_write, fb.code.as_unsigned(), bus.gdb_w[:io.cfg.width])
+    reading = (first & bus.rd & ~refuse & ~fb.hit) | fb.reissue_read
+    writing = (first & bus.wr & ~bus.rd & ~refuse & ~fb.hit) | fb.reissue_write
+    m.d.comb += ram_addr.eq(addr - VALUE_BASE)
+
     with m.If(first & refuse):
         m.d.sync += [gdb_reg.eq(0), from_trace.eq(0), bus_err.eq(1), fault.eq(1)]
-    with m.If(first & bus.rd & ~refuse):
+    with m.If(reading):
         m.d.sync += from_trace.eq(0)
-        with m.Switch(bus.gab):
-            for addr, v in readable.items():
-                with m.Case(addr):
+        with m.Switch(addr):
+            for a, v in readable.items():
+                with m.Case(a):
                     m.d.sync += gdb_reg.eq(v.as_unsigned() if v.shape().signed else v)
             direct = [a for a, row in from_ram.items() if a - VALUE_BASE == row]
             with m.Case(*direct):                  # VALUE_*: the row is the address
                 m.d.comb += ram_en.eq(1)
                 m.d.sync += from_trace.eq(1)
-            for addr, row in from_ram.items():
-                if addr not in direct:      # TERM_*, SOL_B*: the row of the value it names
-                    with m.Case(addr):
+            for a, row in from_ram.items():
+                if a not in direct:         # TERM_*, SOL_B*: the row of the value it names
+                    with m.Case(a):
                         m.d.comb += [ram_en.eq(1), ram_addr.eq(row)]
                         m.d.sync += from_trace.eq(1)
             with m.Default():
                 m.d.sync += [gdb_reg.eq(0), bus_err.eq(1), fault.eq(1)]
-    with m.If(first & bus.wr & ~bus.rd & ~refuse):
-        with m.Switch(bus.gab):
-            for addr, reg in writable.items():
-                with m.Case(addr):
-                    m.d.sync += reg.eq(bus.gdb_w[:io.cfg.width])
-            for addr, clear in clears.items():
-                with m.Case(addr):
+    input_regs = {regmap[n].addr: n for n in FLOAT_INPUTS}
+    with m.If(writing):
+        with m.Switch(addr):
+            for a, reg in writable.items():
+                with m.Case(a):
+                    m.d.sync += reg.eq(wdata)
+                    if a in input_regs:
+                        m.d.comb += fb.clear_refusal[input_regs[a]].eq(1)
+            for a, clear in clears.items():
+                with m.Case(a):
                     m.d.comb += clear.eq(bus.gdb_w[:len(clear)])
             with m.Case(Reg.CONTROL):
                 m.d.comb += write_start.eq(bus.gdb_w[ControlBit.START])
@@ -217,3 +243,4 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> None:
         m.d.sync += bus_err.eq(1)
     with m.If(write_start & st.busy):
         m.d.sync += fault.eq(1)
+    return fb

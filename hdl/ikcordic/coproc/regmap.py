@@ -6,13 +6,18 @@ Fixed-point registers hold two's complement codes in the configuration's format 
 default: metres for positions, radians for angles, plain numbers for rotation entries).
 On the AXI4-Lite and Wishbone wrappers (``coproc.bridge``) a register is one 32-bit word:
 its bits in the low bits, fixed-point registers sign-extended (:attr:`Register.signed`).
+
+The float windows (:class:`FloatRegister`, from :data:`WIDE_BASE` on) show the inputs and
+results as IEEE-754 binary32 and binary64, converted in hardware (:mod:`ikcordic.coproc.floatio`):
+on the native bus a pattern is 16 bits per address, least significant first; on a 32-bit bus
+each word from WIDE_BASE on holds two of those (:func:`bus32_word`).
 """
 
 from __future__ import annotations
 
 import enum
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 from ikcordic import __version__
 from ikcordic.cores.fixed import CoreConfig
@@ -22,7 +27,8 @@ from ikcordic.branches import N_BRANCHES, branch_label
 from ikcordic.model.float_ik import FAILED, Status
 from ikcordic.robot import N_JOINTS
 
-__all__ = ["SOL_BASE", "SOL_STRIDE", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
+__all__ = ["SOL_BASE", "SOL_STRIDE", "WIDE_BASE", "FLOAT_BASES", "INPUT_ERR_BASE", "FLOAT_INPUTS",
+           "FLOAT_RESULTS", "FloatRegister", "bus32_word", "native_of_word", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
            "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
@@ -62,6 +68,27 @@ class Reg(enum.IntEnum):
 POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
 #: SOL_B<b>_Q<n> (branch b's joint n, 1..6) is at SOL_BASE + SOL_STRIDE * b + n - 1.
 SOL_BASE, SOL_STRIDE = 0x50, 8
+
+#: Native addresses from here on are the float windows' 16-bit parts; on a 32-bit bus, word
+#: WIDE_BASE + k holds native WIDE_BASE + 2k (bits 15:0) and WIDE_BASE + 2k + 1 (31:16).
+WIDE_BASE = 0x200
+#: Each format's window: value i (FLOAT_INPUTS, then FLOAT_RESULTS) at base + parts * i.
+FLOAT_BASES = {"binary64": 0x200, "binary32": 0x340}
+#: ERR_CODE INPUT_ERR_BASE + i: Start refused, input i (POSE_*, then CURRENT_Q*) holds a value
+#: written through a float window that the format cannot hold (NaN, infinity, out of range).
+INPUT_ERR_BASE = 0x020
+
+
+def bus32_word(addr: int) -> int:
+    """The 32-bit bus word of native address ``addr`` (a float window's part, or a register
+    below WIDE_BASE: the same address)."""
+    return addr if addr < WIDE_BASE else WIDE_BASE + (addr - WIDE_BASE) // 2
+
+
+def native_of_word(word: int) -> int:
+    """The native address of a 32-bit bus word (for a word from WIDE_BASE on, its bits 15:0;
+    bits 31:16 are at the next address)."""
+    return word if word < WIDE_BASE else WIDE_BASE + 2 * (word - WIDE_BASE)
 
 
 class _Bit(enum.IntEnum):
@@ -239,6 +266,48 @@ class Register:
         return self.access != "wo"
 
 
+def _float_names() -> tuple[list[str], list[str]]:
+    from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+    inputs = [f"POSE_{n.upper()}" for n in POSE_INPUTS] + \
+        [f"CURRENT_Q{i + 1}" for i in range(len(CURRENT_INPUTS))]
+    results = [f"JOINT_Q{i + 1}" for i in range(N_JOINTS)] + \
+        [f"SOL_B{b}_Q{i + 1}" for b in range(N_BRANCHES) for i in range(N_JOINTS)]
+    return inputs, results
+
+
+#: The fixed-point registers the float windows show, in window order: the inputs (writable)
+#: ...
+FLOAT_INPUTS, FLOAT_RESULTS = _float_names()
+
+
+@dataclass(frozen=True)
+class FloatRegister:
+    """An IEEE-754 view of the fixed-point register ``of``: ``parts`` native addresses from
+    ``addr`` on (16 bits each, least significant first). Writable for an input: the last
+    part's write converts the pattern into ``of`` (the parts in order, each after the one
+    before it); reading any part converts ``of`` as it is."""
+    name: str
+    addr: int
+    access: str       # "rw" (an input) or "ro"
+    format: str       # "binary32" or "binary64"
+    of: str
+    doc: str
+
+    @property
+    def ieee(self):
+        from ikcordic.coproc.floatio import BINARY32, BINARY64
+        return {"binary32": BINARY32, "binary64": BINARY64}[self.format]
+
+    @property
+    def parts(self) -> int:
+        return self.ieee.bits // 16
+
+    @property
+    def input_index(self) -> int | None:
+        """Its index in FLOAT_INPUTS (the ERR_CODE offset of a refusal), None for a result."""
+        return FLOAT_INPUTS.index(self.of) if self.of in FLOAT_INPUTS else None
+
+
 @dataclass
 class RegisterMap:
     cfg: CoreConfig
@@ -250,6 +319,7 @@ class RegisterMap:
     node_names: list[str]
     addr_bits: int
     bus_width: int
+    floats: list[FloatRegister] = field(default_factory=list)
 
     def __getitem__(self, name: str) -> Register:
         for r in self.registers:
@@ -259,6 +329,16 @@ class RegisterMap:
 
     def by_addr(self) -> dict[int, Register]:
         return {r.addr: r for r in self.registers}
+
+    def float_parts(self) -> dict[int, tuple[FloatRegister, int]]:
+        """Native address -> (the float register, which 16-bit part, 0 least significant)."""
+        return {f.addr + k: (f, k) for f in self.floats for k in range(f.parts)}
+
+    def float_named(self, name: str) -> FloatRegister:
+        for f in self.floats:
+            if f.name == name:
+                return f
+        raise KeyError(name)
 
     @property
     def trace_rows(self) -> dict[str, int]:
@@ -275,9 +355,14 @@ class RegisterMap:
             "control_bits": {k: v[0] for k, v in CONTROL_BITS.items()},
             "irq_bits": {k: v[0] for k, v in IRQ_BITS.items()},
             "err_codes": {**{str(k): v for k, v in ERR_CODES.items()},
+                          **{str(INPUT_ERR_BASE + i): f"input {n}: refused float"
+                             for i, n in enumerate(FLOAT_INPUTS)},
                           **{str(NODE_ERR_BASE + i): f"err at node {n}"
                              for i, n in enumerate(self.node_names)}},
             "registers": [asdict(r) for r in self.registers],
+            "wide_base": WIDE_BASE, "input_err_base": INPUT_ERR_BASE,
+            "floats": [asdict(f) | {"parts": f.parts, "bus32_word": bus32_word(f.addr)}
+                       for f in self.floats],
         }
         return json.dumps(doc, indent=2) + "\n"
 
@@ -292,6 +377,24 @@ class RegisterMap:
         for r in self.registers:
             lines.append(f"| 0x{r.addr:03X} | {r.name} | {r.access} | {r.format} | "
                          f"{cell(r.doc)} |")
+        lines += ["", "## Float windows (IEEE-754, converted in hardware)", "",
+                  "Each is a view of a fixed-point register above. Native bus: 16 bits per "
+                  "address, least significant first; an input's value is converted when its "
+                  "last part is written, the parts written in order (another order sets "
+                  "BUS_ERR and converts nothing). A value the format cannot hold (NaN, "
+                  "infinity, beyond the format) leaves the register as it was and makes the "
+                  f"next Start end with Err, ERR_CODE 0x{INPUT_ERR_BASE:03X} + the input's "
+                  "index (the order below), until the input is written again. Reading converts "
+                  "the register as it is (exact); a part's read takes two wait states more. "
+                  f"32-bit bus: word 0x{WIDE_BASE:03X} + k holds native addresses "
+                  f"0x{WIDE_BASE:03X} + 2k (bits 15:0) and the next (bits 31:16).", "",
+                  "| address | 32-bit bus word | name | access | of |", "|---|---|---|---|---|"]
+        for f in self.floats:
+            words = bus32_word(f.addr)
+            span = f"0x{words:03X}" + (f"-0x{words + f.parts // 2 - 1:03X}"
+                                       if f.parts > 2 else "")
+            lines.append(f"| 0x{f.addr:03X}-0x{f.addr + f.parts - 1:03X} | {span} | {f.name} | "
+                         f"{f.access} | {f.of} |")
         lines += ["", "## STATUS bits", "", "| bit | name | meaning |", "|---|---|---|"]
         lines += [f"| {b} | {k} | {cell(d)} |" for k, (b, d) in STATUS_BITS.items()]
         lines += ["", "## CONTROL bits", "", "| bit | name | meaning |", "|---|---|---|"]
@@ -305,6 +408,9 @@ class RegisterMap:
         lines += [f"| {b} | {k} | {d} |" for k, (b, d) in IRQ_BITS.items()]
         lines += ["", "## ERR_CODE", "", "| code | meaning |", "|---|---|"]
         lines += [f"| 0x{k:03X} | {v} |" for k, v in ERR_CODES.items()]
+        lines += [f"| 0x{INPUT_ERR_BASE + i:03X} | Start refused: input {n} holds a refused "
+                  "float (NaN, infinity or beyond the format) |"
+                  for i, n in enumerate(FLOAT_INPUTS)]
         lines += [f"| 0x{NODE_ERR_BASE + i:03X} | err at data-flow node `{n}` |"
                   for i, n in enumerate(self.node_names)]
         lines += ["", "## Behaviour under misuse", "", "| the host does | the co-processor |",
@@ -340,6 +446,14 @@ class RegisterMap:
                "}", ""]
         for r in self.registers:
             out.append(f"#define IKC_{r.name.upper()} 0x{r.addr:03X}u  /* {r.access} {r.format} */")
+        out += ["", "/* Float windows: IEEE-754 views of the registers above, converted in hardware.",
+                "   Native bus: 16 bits per address, least significant first. On a 32-bit bus,",
+                "   word IKC_WORD(a, n) holds bits 32n+31..32n of the pattern at native a. */",
+                f"#define IKC_WIDE_BASE 0x{WIDE_BASE:03X}u",
+                "#define IKC_WORD(a, n) (IKC_WIDE_BASE + (((a) - IKC_WIDE_BASE) >> 1) + (n))"]
+        for f in self.floats:
+            out.append(f"#define IKC_{f.name} 0x{f.addr:03X}u  /* {f.access} {f.format} of "
+                       f"{f.of} */")
         out.append("")
         for k, (b, _) in STATUS_BITS.items():
             out.append(f"#define IKC_STATUS_{k} (1u << {b})")
@@ -349,6 +463,8 @@ class RegisterMap:
             out.append(f"#define IKC_IRQ_{k} (1u << {b})")
         for c in ErrCode:       # C names from the enum's, never from the descriptions
             out.append(f"#define IKC_ERRCODE_{c.name} {int(c)}u")
+        out.append(f"#define IKC_ERRCODE_INPUT_BASE 0x{INPUT_ERR_BASE:03X}u  "
+                   "/* + input index: a refused float */")
         out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
                    "/* + node index: see regmap.md */")
         out.append(f"#define IKC_BRANCHES {N_BRANCHES}u  /* b = 4 shoulder + 2 elbow + wrist */")
@@ -416,9 +532,18 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
                 "data-flow value, from the trace RAM (rows in the order the CM writes them)")
         regs.append(Register(f"VALUE_{value.upper()}", VALUE_BASE + idx, "ro", fmt,
                              f"{what} (debug)"))
-    top = max(r.addr for r in regs)
+    floats = []
+    for fmt_name, window in FLOAT_BASES.items():
+        parts = {"binary32": 2, "binary64": 4}[fmt_name]
+        short = "F32" if fmt_name == "binary32" else "F64"
+        for i, of in enumerate(FLOAT_INPUTS + FLOAT_RESULTS):
+            floats.append(FloatRegister(
+                f"{short}_{of}", window + parts * i, "rw" if of in FLOAT_INPUTS else "ro",
+                fmt_name, of, f"{of} as {fmt_name}"))
+    top = max([r.addr for r in regs] + [f.addr + f.parts - 1 for f in floats])
     rm = RegisterMap(cfg=cfg, registers=regs, values=values,
                      node_names=[n.name for n in graph.nodes],
-                     addr_bits=max(9, top.bit_length()), bus_width=max(16, cfg.width))
+                     addr_bits=max(9, top.bit_length()), bus_width=max(16, cfg.width),
+                     floats=floats)
     rm._trace_base = base
     return rm

@@ -2,8 +2,9 @@
 
 The host side of `ikcordic.coproc.top`: an access raises ``cs`` with ``rd`` or ``wr`` for at least
 1 + ``wait_states`` cycles and until ``hold`` is seen low at a rising edge, then drops the
-strobe for one cycle. ``wait_states`` models the AT91's programmable wait states (the paper
-ran with three).
+strobe for one cycle; a read's data is taken at that edge. ``wait_states`` models the AT91's
+programmable wait states (the paper ran with three). A float window's read holds the host
+``floatwin.READ_WAIT`` cycles longer (``slow``: the addresses, for the bus-rule check).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
 from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.floatwin import READ_WAIT
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
     POSE_BASE,
@@ -84,8 +86,10 @@ class RegisterHost:
 
 
 class HostBus(RegisterHost):
-    def __init__(self, dut, width: int, wait_states: int = 0, period_ns: int | None = None):
+    def __init__(self, dut, width: int, wait_states: int = 0, period_ns: int | None = None,
+                 slow=()):
         self.dut, self.width, self.wait_states = dut, width, wait_states
+        self.slow = set(slow)
         self.period_ns = period_ns
         self.clk = dut.clk
         self.accesses = 0
@@ -114,8 +118,9 @@ class HostBus(RegisterHost):
         """One access: strobe up now (call it after a falling edge), down at the falling edge
         after ``1 + wait_states`` cycles with ``hold`` low, then (``idle``) one idle cycle.
         ``check(ok, message)``, if given, is told whether ``hold`` was high in the first
-        cycle and low from the second (the bus rules). Returns (the number of the access's
-        first rising edge, counted by this driver, and the data on ``gdb_r`` there)."""
+        cycle and low from the second (the bus rules; from the 2 + READ_WAIT-th for a read
+        of a ``slow`` address). Returns (the number of the access's first rising edge,
+        counted by this driver, and the data on ``gdb_r`` when ``hold`` is seen low)."""
         d = self.dut
         ws = self.wait_states if wait_states is None else wait_states
         d.gab.value = addr
@@ -128,6 +133,7 @@ class HostBus(RegisterHost):
         await ReadOnly()
         if check:
             check(raw_bits(d.hold) == "1", f"hold low in the first cycle at 0x{addr:03X}")
+        long = 0 if write or addr not in self.slow else READ_WAIT
         held, first_edge, value = 0, None, None
         while True:
             await RisingEdge(self.clk)
@@ -135,11 +141,13 @@ class HostBus(RegisterHost):
             held += 1
             await ReadOnly()
             if first_edge is None:
-                first_edge, value = self.edge, _bits(d.gdb_r)
-                if check:
-                    check(raw_bits(d.hold) == "0", f"hold high after the first cycle at "
-                                                   f"0x{addr:03X}")
-            if held > ws and not _bits(d.hold):
+                first_edge = self.edge
+            if check and held <= long + 1:
+                check(raw_bits(d.hold) == ("0" if held == long + 1 else "1"),
+                      f"hold {'high' if held == long + 1 else 'low'} after {held} cycle(s) "
+                      f"at 0x{addr:03X}")
+            if held > max(ws, long) and not _bits(d.hold):
+                value = _bits(d.gdb_r)
                 break
             if held > 64:
                 raise TimeoutError(f"hold stuck high on access to 0x{addr:03X}")

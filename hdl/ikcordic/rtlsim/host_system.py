@@ -156,7 +156,8 @@ def _host_bus_params(root: Path) -> dict[str, int]:
     """The co-processor's host-bus widths for the system tops, from the register map it was
     generated with (gen/regmap.json)."""
     doc = json.loads((root / "gen" / "regmap.json").read_text())
-    return {"IKC_ADDR_BITS": doc["addr_bits"], "IKC_DATA_BITS": doc["bus_width"]}
+    return {"IKC_ADDR_BITS": doc["addr_bits"], "IKC_DATA_BITS": doc["bus_width"],
+            "IKC_WIDE_BASE": doc["wide_base"]}
 
 
 def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True,

@@ -24,7 +24,7 @@ import cocotb
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
-from ikcordic.coproc.regmap import ControlBit, IrqBit, Reg, RegisterMap, StatusBit
+from ikcordic.coproc.regmap import ControlBit, IrqBit, Reg, RegisterMap, StatusBit, bus32_word
 from ikcordic.rtlsim.bus import RegisterHost
 
 __all__ = ["BusError", "StdBusHost", "AxiLiteHost", "WishboneHost", "HOSTS", "host_for",
@@ -46,11 +46,14 @@ def random_pauses(rng, p: float):
 
 class StdBusHost(RegisterHost):
     """``signed``: the addresses of the fixed-point registers; ``bus_width``: the native
-    data width (both from the register map: :func:`host_for`)."""
+    data width; ``wide``: the words of the float windows, 32 bits each (all from the register
+    map: :func:`host_for`)."""
 
-    def __init__(self, dut, width: int, bus_width: int, signed, period_ns: int = 10):
+    def __init__(self, dut, width: int, bus_width: int, signed, period_ns: int = 10,
+                 wide=()):
         self.dut, self.width, self.period_ns = dut, width, period_ns
         self.signed = set(signed)
+        self.wide = set(wide)
         self.bus_mask = (1 << bus_width) - 1
         self.use_irq = False
         self.accesses = self.errors = self.irqs = 0
@@ -68,10 +71,10 @@ class StdBusHost(RegisterHost):
         if addr in self.signed:
             code = bits & ((1 << self.width) - 1)
             return (code - (1 << self.width) if code >> (self.width - 1) else code) & 0xFFFFFFFF
-        return bits & self.bus_mask
+        return bits & (0xFFFFFFFF if addr in self.wide else self.bus_mask)
 
     def unpack(self, addr: int, word: int) -> int:
-        bits = word & self.bus_mask
+        bits = word & (0xFFFFFFFF if addr in self.wide else self.bus_mask)
         if word != self.expected_word(addr, bits):
             raise BusError(f"read 0x{addr:03X}: word 0x{word:08X} is not the register's "
                            f"{'sign' if addr in self.signed else 'zero'}-extension")
@@ -240,4 +243,5 @@ def host_for(bus: str, dut, regmap: RegisterMap, width: int, **kw) -> StdBusHost
     the first clock edge: on Icarus a master that sets its outputs at time 0 leaves the
     Wishbone wrapper's responses X (its first evaluation is lost)."""
     return HOSTS[bus](dut, width, regmap.bus_width,
-                      [r.addr for r in regmap.registers if r.signed], **kw)
+                      [r.addr for r in regmap.registers if r.signed],
+                      wide={bus32_word(a) for a in regmap.float_parts()}, **kw)

@@ -1,0 +1,169 @@
+"""The float windows of the IO's host bus (:class:`ikcordic.coproc.regmap.FloatRegister`):
+IEEE-754 binary32 and binary64 views of the inputs and results, converted by
+:mod:`ikcordic.coproc.floatio`'s blocks.
+
+A window's access becomes an access of the fixed-point register it shows, issued again to
+the same register decode a cycle later (``reissue``: the decode's address and write data
+come from here then), so the windows add the conversions and no multiplexer of their own
+over the registers or the trace.
+
+- Write: a part goes into a 64-bit holding register; the write of the value's last part
+  (each part after the one before it: anything else is refused as misuse) converts the
+  pattern in the next cycle and, if the format holds the value, writes the code to the input
+  register; if not, the input is marked refused (the register keeps its value) until it is
+  written again. A Start in the cycle of a conversion (the start pin can rise then) is taken
+  a cycle later (``converting``).
+- Read: the register is read in the cycle after the access's first (the decode loads its
+  value, or reads the trace RAM's row for SOL_B*), registered in the next, converted and the
+  part registered in the one after: ``READ_WAIT`` cycles more than a register's read, with
+  ``hold`` high.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from amaranth.hdl import Cat, Const, Mux, Signal, signed
+
+from ikcordic.coproc.floatio import FromFixed, ToFixed
+from ikcordic.coproc.muxes import mux_tree
+from ikcordic.coproc.regmap import FLOAT_INPUTS, FLOAT_RESULTS, RegisterMap
+
+__all__ = ["PART", "READ_WAIT", "Window", "windows", "FloatBus", "add_float_windows"]
+
+PART = 16       # bits of a pattern per native address
+#: The cycles a read of a float window's part holds the host beyond a register's read.
+READ_WAIT = 3
+
+
+@dataclass(frozen=True)
+class Window:
+    """One format's window: value i (FLOAT_INPUTS, then FLOAT_RESULTS) at base + parts * i."""
+    format: str
+    base: int
+    parts: int
+    count: int
+
+    @property
+    def end(self) -> int:
+        return self.base + self.parts * self.count
+
+
+def windows(regmap: RegisterMap) -> list[Window]:
+    """The windows of ``regmap``'s float registers (checked to be laid out as stated)."""
+    out = []
+    for fmt in dict.fromkeys(f.format for f in regmap.floats):
+        regs = [f for f in regmap.floats if f.format == fmt]
+        win = Window(fmt, regs[0].addr, regs[0].parts, len(regs))
+        names = FLOAT_INPUTS + FLOAT_RESULTS
+        assert [(f.addr, f.of) for f in regs] == \
+            [(win.base + win.parts * i, n) for i, n in enumerate(names)], fmt
+        out.append(win)
+    return out
+
+
+@dataclass
+class FloatBus:
+    """What the windows give the IO's decode and the rest of the IO."""
+    hit: Signal           # the access's address is in a window (the decode leaves it alone)
+    reissue_read: Signal  # the decode reads ``addr`` this cycle
+    reissue_write: Signal  # the decode writes ``code`` to ``addr`` this cycle
+    addr: Signal          # the register the window shows
+    code: Signal          # the converted input
+    data: Signal          # a read's part, valid once ``hold`` is low
+    hold: Signal          # keep the host waiting
+    refused: Signal       # some input holds a refused value ...
+    refused_input: Signal  # ... the first such input's index (FLOAT_INPUTS)
+    clear_refusal: dict   # input name -> drive 1 when its register is written
+    converting: Signal    # an input is being converted: a Start waits a cycle
+
+
+def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, first, refuse,
+                      value, bus_err, fault) -> FloatBus:
+    """The windows beside the register decode of ``bus`` (the IO's host bus): ``first`` (an
+    access's first cycle), ``refuse`` (the adapter refuses it), ``value`` (what the decode
+    read, in the cycle after the re-issued read), and the IO's ``bus_err`` and ``fault``."""
+    wins = windows(regmap)
+    n_in, names = len(FLOAT_INPUTS), FLOAT_INPUTS + FLOAT_RESULTS
+    gab = bus.gab
+    hits = [(gab >= w.base) & (gab < w.end) for w in wins]
+    hit = Signal(name="fw_hit")
+    m.d.comb += hit.eq(Cat(*hits).any())
+    index = Signal(range(len(names)), name="fw_index")
+    part = Signal(2, name="fw_part")
+    last = Signal(name="fw_last")                     # the value's last part
+    single = Signal(name="fw_single")                 # a binary32 window
+    for w, h in zip(wins, hits):
+        off = gab - w.base
+        with m.If(h):
+            m.d.comb += [index.eq(off >> (w.parts.bit_length() - 1)),
+                         part.eq(off & (w.parts - 1)),
+                         last.eq((off & (w.parts - 1)) == w.parts - 1),
+                         single.eq(w.format == "binary32")]
+    ab = len(gab)
+    shows = [Const(regmap[n].addr, ab) for n in names]    # index -> the register it shows
+
+    # --- writes: parts into the holding register, the last one converts -----------------
+    held = Signal(64, name="fw_held")
+    expect = Signal(ab, name="fw_expect")                # the next part's address
+    expecting = Signal(name="fw_expecting")
+    conv = Signal(name="fw_convert")                     # converting this cycle
+    conv_single = Signal(name="fw_convert_single")
+    target = Signal(range(n_in), name="fw_target")
+    bad = Signal(n_in, name="fw_refused")                # per input, until rewritten
+    m.submodules.to_fixed = to_fixed = ToFixed(width, frac)
+    m.d.comb += [to_fixed.raw.eq(held), to_fixed.single.eq(conv_single)]
+    m.d.sync += conv.eq(0)
+    with m.If(first & bus.wr & ~bus.rd & ~refuse & hit):
+        in_order = (part == 0) | (expecting & (expect == gab))
+        with m.If((index >= n_in) | ~in_order):            # a result, or a part out of order
+            m.d.sync += [bus_err.eq(1), fault.eq(1), expecting.eq(0)]
+        with m.Else():
+            with m.Switch(part):
+                for k in range(4):
+                    with m.Case(k):
+                        m.d.sync += held[PART * k:PART * (k + 1)].eq(bus.gdb_w[:PART])
+            m.d.sync += [expect.eq(gab + 1), expecting.eq(~last)]
+            with m.If(last):
+                m.d.sync += [conv.eq(1), conv_single.eq(single), target.eq(index)]
+    clear = {n: Signal(name=f"fw_clear_{k}") for k, n in enumerate(FLOAT_INPUTS)}
+    with m.If(conv & ~to_fixed.ok):
+        m.d.sync += bad.bit_select(target, 1).eq(1)
+    for k, n in enumerate(FLOAT_INPUTS):    # a write of the register (also the converted one)
+        with m.If(clear[n]):
+            m.d.sync += bad[k].eq(0)
+    refused, refused_input = Signal(name="fw_refused_any"), Signal(range(n_in), name="fw_first")
+    m.d.comb += refused.eq(bad.any())
+    for k in reversed(range(n_in)):                     # the lowest refused input
+        with m.If(bad[k]):
+            m.d.comb += refused_input.eq(k)
+
+    # --- reads: re-issue, register, convert -----------------------------------------------
+    stage = Signal(range(4), name="fw_read_stage")
+    r_part, r_single = Signal(2, name="fw_read_part"), Signal(name="fw_read_single")
+    r_addr = Signal(ab, name="fw_read_addr")
+    fixed = Signal(signed(width), name="fw_read_value")       # the register's value
+    data = Signal(PART, name="fw_read_data")                  # the part, for gdb_r
+    m.submodules.from_fixed = from_fixed = FromFixed(width, frac)
+    m.d.comb += from_fixed.code.eq(fixed)
+    with m.If(first & bus.rd & ~refuse & hit):
+        m.d.sync += [stage.eq(1), r_part.eq(part), r_single.eq(single),
+                     r_addr.eq(mux_tree(shows, index, ab))]
+    with m.If(stage == 1):
+        m.d.sync += stage.eq(2)
+    with m.If(stage == 2):
+        m.d.sync += [fixed.eq(value[:width]), stage.eq(3)]
+    with m.If(stage == 3):
+        pattern = Mux(r_single, from_fixed.raw32, from_fixed.raw64)
+        parts = [pattern[PART * k:PART * (k + 1)] for k in range(4)]
+        m.d.sync += [data.eq(Mux(r_part[1], Mux(r_part[0], parts[3], parts[2]),
+                                 Mux(r_part[0], parts[1], parts[0]))), stage.eq(0)]
+
+    reissue_read, reissue_write = Signal(name="fw_reissue_read"), Signal(name="fw_reissue_write")
+    addr = Signal(ab, name="fw_addr")
+    hold = Signal(name="fw_hold")
+    m.d.comb += [reissue_read.eq(stage == 1), reissue_write.eq(conv & to_fixed.ok),
+                 addr.eq(Mux(conv, mux_tree(shows[:n_in], target, ab), r_addr)),
+                 hold.eq(stage != 0)]
+    return FloatBus(hit, reissue_read, reissue_write, addr, to_fixed.code, data, hold,
+                    refused, refused_input, clear, conv)
