@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 PYTEST := $(BIN)/python -m pytest -n $(JOBS)
 
-.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain docs
+.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain docs litex
 
 help:
 	@echo "make generate   emit Verilog, VHDL, Spartan-3 figures, FuseSoC/UCF and register map into gen/"
@@ -26,6 +26,7 @@ help:
 	@echo "make equiv      prove each design's VHDL (through ghdl --synth) equal to its Verilog -> build/equiv/"
 	@echo "make system     PicoRV32 + firmware: software IK vs the co-processor over the circle -> build/system/"
 	@echo "                (SYSTEM_BUS=native|axil|native,axil: the co-processor's bus, default both)"
+	@echo "make litex      LiteX SoC (VexRiscv + ikcordic_wb + irq) in litex_sim: README's driver -> build/litex/"
 	@echo "make clean      remove build outputs (keeps .venv); make distclean also removes .venv"
 
 # Two install steps: what generation needs (Amaranth, its Yosys, the Yosys of the VHDL and the
@@ -183,6 +184,22 @@ equiv: $(STAMP)
 SYSTEM_BUS ?= native,axil
 system: $(STAMP) simulators riscv-toolchain
 	$(BIN)/python -m ikcordic.tools.system -o build/system --bus $(SYSTEM_BUS) $(SYSTEM_ARGS)
+
+# A LiteX SoC (hdl/ikcordic/flows/litex_soc.py, docs/litex.md): VexRiscv, ikcordic_wb on its
+# Wishbone bus and its irq on the CPU's interrupt, built by LiteX's builder, linted by Verilator,
+# compiled and run by litex_sim's Verilator flow; firmware/litex/ runs README.md's driver,
+# polling and interrupt-driven, over LITEX_POINTS poses of the circle (default 8), each
+# byte-identical to ikcordic ik --model fixed -> build/litex/litex.txt and .json. About a
+# minute the first time (the Verilator build, kept while the SoC is unchanged), then 10 s.
+# litex_sim's C core needs libevent, json-c and zlib.
+LITEX_POINTS ?= 8
+LITEX_DEBIAN := /usr/include/event2/event.h=libevent-dev /usr/include/json-c/json.h=libjson-c-dev \
+  /usr/include/zlib.h=zlib1g-dev
+litex: $(STAMP) riscv-toolchain
+	$(call need_debian,$(LITEX_DEBIAN) g++ make)
+	@$(BIN)/python -c "import litex, migen, pythondata_cpu_vexriscv" 2>/dev/null || \
+	  $(BIN)/python -m pip install -q -e '.[litex]'
+	$(BIN)/python -m ikcordic.flows.litex_soc -o build/litex --points $(LITEX_POINTS)
 
 clean:
 	rm -rf build sim_build .pytest_cache .hypothesis

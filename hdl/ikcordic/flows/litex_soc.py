@@ -142,6 +142,7 @@ def build_soc(out: Path, origin: int = DEFAULT_BASE, rom_init=(), gen: Path = RO
 
     from ikcordic.flows.litex_ip import IKCordicSimSoC, sim_config
 
+    out = out.resolve()
     out.mkdir(parents=True, exist_ok=True)
     log = log or out / "build.log"
     with open(log, "w") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
