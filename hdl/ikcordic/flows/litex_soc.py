@@ -147,8 +147,11 @@ def build_soc(out: Path, origin: int = DEFAULT_BASE, rom_init=(), gen: Path = RO
     log = log or out / "build.log"
     with open(log, "w") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
         import logging
-        handler = logging.StreamHandler(fh)
-        logging.getLogger().addHandler(handler)
+        handler = logging.StreamHandler(fh)      # LiteX's log as its own basicConfig writes it
+        handler.setFormatter(logging.Formatter("%(levelname)s:%(name)s:%(message)s"))
+        root, level = logging.getLogger(), logging.getLogger().level
+        root.addHandler(handler)
+        root.setLevel(logging.INFO)
         try:
             soc = IKCordicSimSoC(gen, origin, rom_init=rom_init)
             builder = Builder(soc, output_dir=str(out), csr_json=str(out / "csr.json"),
@@ -156,10 +159,13 @@ def build_soc(out: Path, origin: int = DEFAULT_BASE, rom_init=(), gen: Path = RO
             builder.build(sim_config=sim_config(), run=False, jobs=os.cpu_count() or 1)
         except Exception as exc:  # LiteX reports its own errors as exceptions (SoCError ...)
             print(f"{type(exc).__name__}: {exc}", file=fh)
-            raise LiteXFlowError(f"LiteX's builder failed: {type(exc).__name__}: {exc} "
-                                 f"(log: {log})") from None
+            fh.flush()
+            why = f"{type(exc).__name__}" + (f": {exc}" if str(exc).strip() else "")
+            raise LiteXFlowError(f"LiteX's builder failed ({why})" + _logged_error(log)
+                                 + f"\n(log: {log})") from None
         finally:
-            logging.getLogger().removeHandler(handler)
+            root.removeHandler(handler)
+            root.setLevel(level)
     gateware = out / "gateware"
     sources = [Path(f) if Path(f).is_absolute() else gateware / f
                for f, *_ in soc.platform.sources]
@@ -167,8 +173,15 @@ def build_soc(out: Path, origin: int = DEFAULT_BASE, rom_init=(), gen: Path = RO
     return {"out": out, "gateware": gateware, "verilog": gateware / "sim.v",
             "generated": out / "software" / "include" / "generated", "csr_json": out / "csr.json",
             "sources": sources, "origin": region.origin, "size": region.size,
-            "irq": soc.irq.locs["ikcordic"], "log": log,
+            "irq": soc.irq.locs.get("ikcordic"), "log": log,
             "cpu": f"{soc.cpu.human_name} ({soc.cpu_variant})"}
+
+
+def _logged_error(log: Path, lines: int = 4) -> str:
+    """LiteX's own words for an error: its log from the first ERROR line, colours removed."""
+    text = re.sub(r"\x1b\[[0-9;]*m", "", log.read_text(errors="replace")).splitlines()
+    first = next((k for k, ln in enumerate(text) if ln.startswith("ERROR")), None)
+    return "" if first is None else "\n  " + "\n  ".join(text[first:first + lines])
 
 
 def lint(soc: dict) -> Path:
