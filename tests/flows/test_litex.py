@@ -138,7 +138,7 @@ def _fixed_run(tmp_path, points=3):
 
 def _uart(q, irq_counts=None, end=True, status="0002"):
     n = len(q)
-    lines = [f"[clocker] loaded", f"IKC begin {n}"]
+    lines = ["[clocker] loaded", f"IKC begin {n}"]
     for d in ("polling", "irq"):
         for i, qi in enumerate(q):
             k = (irq_counts or {}).get((d, i), 1 if d == "irq" else 0)
