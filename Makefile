@@ -189,8 +189,9 @@ system: $(STAMP) simulators riscv-toolchain
 # Wishbone bus and its irq on the CPU's interrupt, built by LiteX's builder, linted by Verilator,
 # compiled and run by litex_sim's Verilator flow; firmware/litex/ runs README.md's driver,
 # polling and interrupt-driven, over LITEX_POINTS poses of the circle (default 8), each
-# byte-identical to ikcordic ik --model fixed -> build/litex/litex.txt and .json. About a
-# minute the first time (the Verilator build, kept while the SoC is unchanged), then 10 s.
+# byte-identical to ikcordic ik --model fixed -> build/litex/litex.txt and .json. 1 to 2
+# minutes the first time (the Verilator build, kept while the SoC is unchanged), then 10 s;
+# LITEX_POINTS=400 (the whole circle) simulates for about 2 minutes more.
 # litex_sim's C core needs libevent, json-c and zlib.
 LITEX_POINTS ?= 8
 LITEX_DEBIAN := /usr/include/event2/event.h=libevent-dev /usr/include/json-c/json.h=libjson-c-dev \

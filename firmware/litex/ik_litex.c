@@ -31,9 +31,9 @@
 #include "job.h"              /* JOB_POSES, job_q0[6], job_pose[JOB_POSES][12] */
 
 #define IKC_LINE (1u << IKCORDIC_INTERRUPT)
-/* Iterations of the interrupt-driven wait before it gives up (a pose takes a few thousand
-   cycles; this is some millions). */
-#define SPIN_LIMIT (1u << 20)
+/* Iterations of the interrupt-driven wait before it gives up: Start -> End is a few hundred
+   cycles, this some hundred thousand. */
+#define SPIN_LIMIT (1u << 16)
 
 static volatile uint32_t ikc_irqs;    /* co-processor interrupts taken by isr() */
 

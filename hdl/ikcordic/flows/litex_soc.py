@@ -457,8 +457,10 @@ def format_report(doc: dict) -> str:
              f"Verilog {doc['verilog']}: Verilator lint clean ({doc['lint_log']})"]
     for d, v in doc.get("drivers", {}).items():
         solved = sum(1 for s in v["per_pose_status"] if s == "ok")
-        lines.append(f"{d:8s} {doc['points']} poses, {solved} solved, interrupts per pose "
-                     f"{v['interrupts_per_pose']}: "
+        irqs = set(v["interrupts_per_pose"])
+        taken = (f"{irqs.pop()} interrupt(s) per pose" if len(irqs) == 1 else
+                 f"interrupts per pose {v['interrupts_per_pose']}")
+        lines.append(f"{d:8s} {doc['points']} poses, {solved} solved, {taken}: "
                      + ("byte-identical to ikcordic ik --model fixed" if
                         v["csv_identical_to_fixed_model"] else "DIFFERS from --model fixed"))
     lines.append("times (s): " + ", ".join(f"{k[:-2]} {v}" for k, v in doc["times"].items()))
