@@ -1,6 +1,6 @@
 # Firmware of the system simulation (sim/system): program (a) ik_soft, the IK in software,
-# and (b) ik_coproc, the IK through the co-processor (polling; ik_coproc_irq: the same
-# source interrupt-driven), for PicoRV32 (RV32IM, no FPU), built
+# and (b) ik_coproc_<api>, the IK through the co-processor (polling; _irq: the same source
+# interrupt-driven), for PicoRV32 (RV32IM, no FPU), built
 # with Debian's gcc-riscv64-unknown-elf and picolibc-riscv64-unknown-elf. The top Makefile's
 # `make system` calls this (through ikcordic.rtlsim.host_system) with O= the build directory.
 # Outputs: $(O)/PROGRAM.elf and .bin (RAM images from address 0) for each program.
@@ -19,7 +19,10 @@ LDFLAGS := -nostartfiles -Wl,--no-warn-rwx-segments -T $(O)/link.ld -Wl,--gc-sec
 COMMON  := start.S system.h memmap.h $(O)/link.ld
 
 .PHONY: all clean
-all: $(O)/ik_soft.bin $(O)/ik_coproc.bin $(O)/ik_coproc_irq.bin
+.SECONDARY:          # keep the .elf files (the soft-float check reads them)
+# (ikcordic.rtlsim.host_system passes its PROGRAMS; this default is the same list)
+PROGRAMS ?= ik_soft $(foreach a,double float fixed,ik_coproc_$(a) ik_coproc_$(a)_irq)
+all: $(PROGRAMS:%=$(O)/%.bin)
 
 $(O):
 	mkdir -p $@
@@ -28,13 +31,14 @@ $(O)/link.ld: link.ld memmap.h | $(O)
 	$(CC) -E -P -x c -I. link.ld -o $@
 
 # README.md's host code in C: every ```c block of its section "The host's sequence, in C"
-# (ikc_solve() polling, ikc_start()/ikc_irq_handler()/ikc_finish() interrupt-driven), each
+# (ikc_solve(), _f, _q polling, ikc_start()/ikc_irq_handler()/ikc_finish() interrupt-driven), each
 # with a #line so that the compiler's messages point into README.md.
 $(O)/ikc_host.inc: $(README) | $(O)
 	@awk 'c && /^```$$/ { c = 0; next } c { print; next } \
 	     /^### The host.s sequence, in C$$/ { s = 1; next } s && /^#/ { exit } \
 	     s && /^```c$$/ { c = 1; printf "#line %d \"README.md\"\n", NR + 1 }' $(README) > $@.tmp
-	@for f in 'static uint16_t ikc_solve(' 'static int ikc_start(' 'void ikc_irq_handler(' \
+	@for f in 'static uint16_t ikc_solve(' 'static uint16_t ikc_solve_f(' \
+	          'static uint16_t ikc_solve_q(' 'static void ikc_start(' 'void ikc_irq_handler(' \
 	          'static uint16_t ikc_finish('; do grep -qF "$$f" $@.tmp || { rm -f $@.tmp; \
 	  echo "error: $(README) has no '$$f' in a C block of its section \"The host's sequence, in C\"" >&2; \
 	  exit 1; }; done
@@ -43,11 +47,17 @@ $(O)/ikc_host.inc: $(README) | $(O)
 $(O)/ik_soft.elf: ik_soft.c $(COMMON)
 	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
 
-$(O)/ik_coproc.elf: ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
-	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
-
-$(O)/ik_coproc_irq.elf: ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
-	$(CC) $(CFLAGS) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+# Program (b), once per API (double, float, fixed: the README's ikc_solve, _f, _q) and driver
+# (polling; _irq: interrupt-driven). -fno-inline keeps the README's functions functions, so
+# that the soft-float check (ikcordic.tools.system) finds what each one calls.
+API_double := -DAPI_DOUBLE
+API_float  := -DAPI_FLOAT
+API_fixed  := -DAPI_FIXED
+COPROC_DEPS := ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
+$(O)/ik_coproc_%_irq.elf: $(COPROC_DEPS)
+	$(CC) $(CFLAGS) -fno-inline $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+$(O)/ik_coproc_%.elf: $(COPROC_DEPS)
+	$(CC) $(CFLAGS) -fno-inline $(API_$*) start.S $< $(LDFLAGS) -lm -o $@
 
 $(O)/%.bin: $(O)/%.elf
 	$(OBJCOPY) -O binary $< $@

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ikcordic.coproc.floatio import from_code, to_code
+from ikcordic.coproc.floatwin import WRITE_WAIT
 from ikcordic.coproc.outcome import Outcome, outcome, refused_outcome
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
@@ -179,15 +180,16 @@ class BusModel:
     # --- events at an edge ------------------------------------------------------------------
     def start(self, k: int) -> bool:
         """A Start request (pin edge or CONTROL.START) at edge k; False: refused (busy). One
-        in the cycle of a float window's conversion is taken at the next edge."""
-        if k == self.conv_edge:
-            k += 1
+        in the two cycles of a float window's conversion is taken after them."""
+        if self.conv_edge - 1 <= k <= self.conv_edge:
+            k = self.conv_edge + 1
         if self.busy(k) or (self.run is not None and self.run.start == k):
             self.bus_err = 1
             return False
         refused = [i for i, n in enumerate(INPUTS) if self.bad[n]]
-        if refused:         # Err at once, nothing latched
-            self.run = _Run(k, k, refused_outcome(refused[0]), {})
+        if refused:         # Err a cycle later, nothing latched
+            out = refused_outcome(refused[0])
+            self.run = _Run(k, k + out.cycles - 1, out, {})
             return True
         codes = {n: self.host[n] for n in INPUTS}
         key = tuple(codes.values())
@@ -254,7 +256,7 @@ class BusModel:
         self.held = (self.held if k else 0) & ~(0xFFFF << (16 * k)) | (data & 0xFFFF) << (16 * k)
         self.expect = addr + 1 if k + 1 < f.parts else None
         if k + 1 == f.parts:
-            self.conv_edge = e + 1
+            self.conv_edge = e + 1 + WRITE_WAIT
             name = self.input_of[self.top.regmap[f.of].addr]
             code = to_code(self.held, f.ieee, self.width, self.top.cfg.frac)
             self.bad[name] = code is None

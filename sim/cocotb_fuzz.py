@@ -24,6 +24,7 @@ import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, ReadOnly
 
+from ikcordic.coproc.floatwin import slow_accesses
 from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, ControlBit, Reg, StatusBit
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
@@ -127,7 +128,7 @@ class BusFuzz(RandomTraffic):
     def __init__(self, dut, cfg, rng, sabotage=False, trace=False):
         super().__init__(dut, cfg, rng, sabotage, trace)
         self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS,
-                           slow=self.top.regmap.float_parts())
+                           slow=slow_accesses(self.top.regmap))
         dut.rst.value = 0
 
     async def read(self, addr, ws):

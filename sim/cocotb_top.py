@@ -14,6 +14,7 @@ from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
 from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.floatwin import slow_accesses
 from ikcordic.coproc.outcome import outcome
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
@@ -463,7 +464,7 @@ async def top_float_windows(dut):
     top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
     rm, w, fr = top.regmap, cfg.width, cfg.frac
     bus = await setup(dut, wait_states=1)
-    bus.slow = set(rm.float_parts())
+    bus.slow = slow_accesses(rm)
     mask = (1 << w) - 1
     signed = lambda c: c - (1 << w) if c >> (w - 1) else c   # noqa: E731
     p, R, q0 = circle_poses(ROBOT, points=8)
@@ -512,7 +513,8 @@ async def top_float_windows(dut):
             await bus.start()
             await bus.wait_end()
             out = await bus.results()
-            assert out["status"] & ~bit("BUS_ERR") == bit("ERR") and out["cycles"] == 1 and \
+            assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INPUT_REFUSED") and \
+                out["cycles"] == 2 and \
                 out["err_code"] == INPUT_ERR_BASE + target, (short, label, out)
         for label, bits in (("-0.0", 1 << (ieee.bits - 1)), ("subnormal", 1),
                             ("-subnormal", 1 << (ieee.bits - 1) | 3)):

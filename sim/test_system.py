@@ -65,18 +65,22 @@ def doc(tmp_path_factory):
                                    host_alone=False, progress=False, buses=BUSES), out
 
 
-VARIANTS = [(bus, driver) for bus in BUSES for driver in experiment.DRIVERS]
+VARIANTS = [(bus, api, driver) for bus in BUSES for api in sysim.APIS
+            for driver in experiment.DRIVERS]
+#: The accesses an IK makes per API: (input writes, joint reads) and whether each is a float
+#: window's 32-bit word (two native accesses) or a register
+ACCESSES = {"double": (36, 12, True), "float": (18, 6, True), "fixed": (18, 6, False)}
 
 
-def _variant(d, bus, driver):
-    (v,) = [v for v in d["variants"] if (v["bus"], v["driver"]) == (bus, driver)]
+def _variant(d, bus, api, driver):
+    (v,) = [v for v in d["variants"] if (v["bus"], v["api"], v["driver"]) == (bus, api, driver)]
     return v
 
 
 def test_all_programs_pass_their_checks(doc):
     d, _ = doc
     assert d["checks"]["problems"] == []
-    assert [(v["bus"], v["driver"]) for v in d["variants"]] == VARIANTS
+    assert [(v["bus"], v["api"], v["driver"]) for v in d["variants"]] == VARIANTS
     assert all(v["csv_identical_to_fixed_model"] for v in d["variants"])
     assert d["software"]["max_rad_from_float_model"] <= 1e-9
     assert d["software"]["statuses_equal_float_model"]
@@ -101,25 +105,33 @@ def test_joints_reach_the_poses(doc):
         assert v["tool_point_error"]["solved"] == 5
 
 
+@pytest.mark.parametrize("api", sysim.APIS)
 @pytest.mark.parametrize("driver", experiment.DRIVERS)
-def test_bus_timing_and_breakdown(doc, driver):
+def test_bus_timing_and_breakdown(doc, api, driver):
     """On the native bus each access holds the CPU for 1 (decode) + 1 + wait states
-    (strobe) + 1 (ready) clocks; Start -> End is the co-processor's own cycle count; a pose
-    that does not fit is never started; every part of the period is positive and they add
-    up to the call. Polling reads STATUS until DONE; the interrupt-driven driver reads it
-    once, after its handler has read IRQ_PENDING."""
+    (strobe) + 1 (ready) clocks, a float window's word for two strobes with an edge between
+    (2 + 2 wait states + 3; a read's strobes are as long as hold keeps them); Start -> End is the co-processor's own cycle count; a pose that
+    does not fit is refused (the float APIs: the co-processor's Err at Start; the codes API:
+    never sent); every part of the period is positive and they add up to the call. Polling
+    reads STATUS until DONE; the interrupt-driven driver reads it once, after its handler
+    has read IRQ_PENDING."""
+    from ikcordic.coproc.floatwin import READ_WAIT
     d, _ = doc
-    c = _variant(d, "native", driver)
+    c = _variant(d, "native", api, driver)
     per_access = WAIT_STATES + 3
+    writes, reads, wide = ACCESSES[api]
+    per_part = 2 * WAIT_STATES + 5 if wide else per_access
+    # a float part's read holds the strobe until hold drops: READ_WAIT cycles after the first
+    per_read = 2 * max(1 + WAIT_STATES, 2 + READ_WAIT) + 3 if wide else per_access
     bd = c["per_pose_breakdown"]
     status = c["per_pose_status"]
     for i, st in enumerate(status):
-        if i == 6:                          # not sent: no bus access started
+        if i == 6 and not wide:             # not sent: no bus access started
             assert bd["writes"][i] is None
             continue
-        assert bd["writes"][i] == 19 * per_access
+        assert bd["writes"][i] == writes * per_part + per_access
         solved = st in ("ok", "wrist_singular")
-        assert bd["reads"][i] == (6 * per_access if solved else 0)
+        assert bd["reads"][i] == (reads * per_read if solved else 0)
         assert bd["computing"][i] >= (c["coproc_cycles"] if solved else 1)
         assert bd["driver"][i] > 0
         assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
@@ -128,8 +140,10 @@ def test_bus_timing_and_breakdown(doc, driver):
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
     if driver == "irq":
         assert c["polls_mean"] == 1
-        # 19 writes, IRQ_PENDING read and write-1-to-clear, STATUS, 6 joints (solved poses)
-        assert c["accesses_per_ik"] in ([22, 28], [28])
+        # the writes and Start, IRQ_PENDING read and write-1-to-clear, STATUS, the joint
+        # reads (solved poses)
+        assert c["accesses_per_ik"] in ([writes + 4, writes + 4 + reads],
+                                        [writes + 4 + reads])
         assert 0 < c["irq_to_handler_cycles_mean"] < 400
     else:
         assert c["polls_mean"] > 1 and c["irq_to_handler_cycles_mean"] is None
@@ -137,21 +151,27 @@ def test_bus_timing_and_breakdown(doc, driver):
     assert c["speedup"] > 2
 
 
+@pytest.mark.parametrize("api", sysim.APIS)
 @pytest.mark.parametrize("driver", experiment.DRIVERS)
-def test_axil_timing_and_breakdown(doc, driver):
+def test_axil_timing_and_breakdown(doc, api, driver):
     """picorv32_axi through the decoder to ikcordic_axil: a read holds the CPU 4 clocks (the
     wrapper takes the request at once, its native access is 2 edges, the response the clock
-    after), a write 5 (its address and data are buffered first; docs/bus_wrappers.md); the
-    same Start -> End, the same accesses (but for the number of polls), no SLVERR."""
+    after), a write 5 (its address and data are buffered first; docs/bus_wrappers.md), a
+    float window's word 3 more (a second native access after an edge without strobe) and a
+    read of one READ_WAIT more; the same Start -> End, the same accesses (but for the number
+    of polls), no SLVERR."""
+    from ikcordic.coproc.floatwin import READ_WAIT
     d, _ = doc
-    c, native = _variant(d, "axil", driver), _variant(d, "native", driver)
+    c, native = _variant(d, "axil", api, driver), _variant(d, "native", api, driver)
+    writes, reads, wide = ACCESSES[api]
     bd = c["per_pose_breakdown"]
     for i, st in enumerate(c["per_pose_status"]):
-        if i == 6:
+        if i == 6 and not wide:
             assert bd["writes"][i] is None
             continue
-        assert bd["writes"][i] == 19 * 5
-        assert bd["reads"][i] == (6 * 4 if st in ("ok", "wrist_singular") else 0)
+        assert bd["writes"][i] == writes * (8 if wide else 5) + 5
+        assert bd["reads"][i] == (reads * (7 + 2 * READ_WAIT if wide else 4)
+                                  if st in ("ok", "wrist_singular") else 0)
         assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
                 == c["per_pose_cycles"][i])
     assert c["start_to_end_cycles"] == native["start_to_end_cycles"]   # End, and Err early
@@ -183,6 +203,20 @@ def test_firmware_build_refuses_a_readme_without_the_host_code(tmp_path):
                        capture_output=True, text=True)
     assert r.returncode != 0
     assert "has no 'static uint16_t ikc_solve(' in a C block of its section" in r.stderr
+
+
+def test_soft_float_check_sees_what_a_function_reaches(doc):
+    """The check that keeps soft-float off the driver's path can fail: the software IK's
+    main() reaches libgcc's double routines and libm; the README's driver reaches none."""
+    _, out = doc
+    fw = out / "firmware"
+    fns = experiment.readme_functions(fw / "ikc_host.inc")
+    assert {"ikc_solve", "ikc_solve_f", "ikc_solve_q", "ikc_start"} <= fns
+    soft = experiment.soft_float_reached(fw / "ik_soft.elf", {"main"})
+    assert {"__muldf3", "__adddf3", "sqrt", "atan2"} <= soft
+    for api in sysim.APIS:
+        assert experiment.soft_float_reached(fw / f"{sysim.coproc_program(api, False)}.elf",
+                                             fns) == set()
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,9 @@
 
        IKC <polling|irq> <i> <STATUS, 4 hex digits> <interrupts taken> <q1> ... <q6>
 
-   q as the 16 hex digits of the double's bits (NaN where there is no solution); STATUS 0000:
-   a value did not fit the format, nothing was started; "timeout" instead of the status: the
+   q as the 16 hex digits of the double's bits (NaN where there is no solution; the
+   co-processor converts the doubles: a value the format cannot hold ends the Start with ERR);
+   "timeout" instead of the status: the
    interrupt-driven wait saw no interrupt. Then "IKC end" and the simulation is finished
    (LiteX's SimFinish CSR). */
 
@@ -97,14 +98,17 @@ static void finish(void)
 static uint16_t solve_irq(const double pose[12], const double current[6], double joints[6],
                           int *timeout)
 {
-    if (!ikc_start(pose, current))
-        return 0;
+    ikc_write_inputs(pose, current);
+    ikc_start();
     for (uint32_t n = 0; !ikc_events; n++)
         if (n == SPIN_LIMIT) {
             *timeout = 1;
             return 0;
         }
-    return ikc_finish(joints);
+    uint16_t st = ikc_finish();
+    if (st & IKC_STATUS_DONE)
+        ikc_read_joints(joints);
+    return st;
 }
 
 static void run(int use_irq)

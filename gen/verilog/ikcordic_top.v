@@ -74,11 +74,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] cordic__y_out;
   wire signed [15:0] cordic__z_in;
   wire signed [15:0] cordic__z_out;
-  wire \done$223 ;
+  wire \done$225 ;
   wire \err$16 ;
-  wire \err$224 ;
+  wire \err$226 ;
   wire \err$48 ;
-  wire \irq$225 ;
+  wire \irq$227 ;
   wire [1:0] irq__clear;
   wire [1:0] irq__enable;
   wire [1:0] irq__pending;
@@ -202,36 +202,38 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \local__status__err$176 ;
   wire [15:0] local__status__err_code;
   wire [15:0] \local__status__err_code$178 ;
+  wire local__status__input_refused;
+  wire \local__status__input_refused$180 ;
   wire local__status__invalid;
-  wire \local__status__invalid$180 ;
+  wire \local__status__invalid$182 ;
   wire signed [15:0] local__status__joints__0;
-  wire signed [15:0] \local__status__joints__0$182 ;
+  wire signed [15:0] \local__status__joints__0$184 ;
   wire signed [15:0] local__status__joints__1;
-  wire signed [15:0] \local__status__joints__1$184 ;
+  wire signed [15:0] \local__status__joints__1$186 ;
   wire signed [15:0] local__status__joints__2;
-  wire signed [15:0] \local__status__joints__2$186 ;
+  wire signed [15:0] \local__status__joints__2$188 ;
   wire signed [15:0] local__status__joints__3;
-  wire signed [15:0] \local__status__joints__3$188 ;
+  wire signed [15:0] \local__status__joints__3$190 ;
   wire signed [15:0] local__status__joints__4;
-  wire signed [15:0] \local__status__joints__4$190 ;
+  wire signed [15:0] \local__status__joints__4$192 ;
   wire signed [15:0] local__status__joints__5;
-  wire signed [15:0] \local__status__joints__5$192 ;
+  wire signed [15:0] \local__status__joints__5$194 ;
   wire local__status__out_of_limits;
-  wire \local__status__out_of_limits$194 ;
+  wire \local__status__out_of_limits$196 ;
   wire local__status__shoulder_singular;
-  wire \local__status__shoulder_singular$196 ;
+  wire \local__status__shoulder_singular$198 ;
   wire [2:0] local__status__sol_chosen;
-  wire [2:0] \local__status__sol_chosen$198 ;
+  wire [2:0] \local__status__sol_chosen$200 ;
   wire [7:0] local__status__sol_limits;
-  wire [7:0] \local__status__sol_limits$200 ;
+  wire [7:0] \local__status__sol_limits$202 ;
   wire [7:0] local__status__sol_singular;
-  wire [7:0] \local__status__sol_singular$202 ;
+  wire [7:0] \local__status__sol_singular$204 ;
   wire [7:0] local__status__sol_valid;
-  wire [7:0] \local__status__sol_valid$204 ;
+  wire [7:0] \local__status__sol_valid$206 ;
   wire local__status__unreachable;
-  wire \local__status__unreachable$206 ;
+  wire \local__status__unreachable$208 ;
   wire local__status__wrist_singular;
-  wire \local__status__wrist_singular$208 ;
+  wire \local__status__wrist_singular$210 ;
   wire mode;
   wire nd;
   wire \nd$49 ;
@@ -255,7 +257,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [1:0] regs__pending;
   wire sclr;
   wire \sclr$57 ;
-  wire \start$222 ;
+  wire \start$224 ;
   wire signed [15:0] x_in;
   wire signed [15:0] x_out;
   wire signed [15:0] y_in;
@@ -353,6 +355,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__status__done(done),
     .local__status__err(err),
     .local__status__err_code(local__status__err_code),
+    .local__status__input_refused(local__status__input_refused),
     .local__status__invalid(local__status__invalid),
     .local__status__joints__0(local__status__joints__0),
     .local__status__joints__1(local__status__joints__1),
@@ -460,6 +463,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__status__done(done),
     .local__status__err(err),
     .local__status__err_code(local__status__err_code),
+    .local__status__input_refused(local__status__input_refused),
     .local__status__invalid(local__status__invalid),
     .local__status__joints__0(local__status__joints__0),
     .local__status__joints__1(local__status__joints__1),
@@ -478,13 +482,13 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .rst(rst),
     .start(start),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$168 (local__results__y_out__trace_addr),
-    .\wp__addr$173 (local__results__z_out__trace_addr),
-    .\wp__addr$178 (local__results__r_out__trace_addr),
+    .\wp__addr$176 (local__results__y_out__trace_addr),
+    .\wp__addr$181 (local__results__z_out__trace_addr),
+    .\wp__addr$186 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$170 (local__results__y_out__trace_en),
-    .\wp__en$175 (local__results__z_out__trace_en),
-    .\wp__en$180 (local__results__r_out__trace_en)
+    .\wp__en$178 (local__results__y_out__trace_en),
+    .\wp__en$183 (local__results__z_out__trace_en),
+    .\wp__en$188 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -578,21 +582,22 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign local__status__err = err;
   assign \local__status__err$176  = err;
   assign \local__status__err_code$178  = local__status__err_code;
-  assign \local__status__invalid$180  = local__status__invalid;
-  assign \local__status__joints__0$182  = local__status__joints__0;
-  assign \local__status__joints__1$184  = local__status__joints__1;
-  assign \local__status__joints__2$186  = local__status__joints__2;
-  assign \local__status__joints__3$188  = local__status__joints__3;
-  assign \local__status__joints__4$190  = local__status__joints__4;
-  assign \local__status__joints__5$192  = local__status__joints__5;
-  assign \local__status__out_of_limits$194  = local__status__out_of_limits;
-  assign \local__status__shoulder_singular$196  = local__status__shoulder_singular;
-  assign \local__status__sol_chosen$198  = local__status__sol_chosen;
-  assign \local__status__sol_limits$200  = local__status__sol_limits;
-  assign \local__status__sol_singular$202  = local__status__sol_singular;
-  assign \local__status__sol_valid$204  = local__status__sol_valid;
-  assign \local__status__unreachable$206  = local__status__unreachable;
-  assign \local__status__wrist_singular$208  = local__status__wrist_singular;
+  assign \local__status__input_refused$180  = local__status__input_refused;
+  assign \local__status__invalid$182  = local__status__invalid;
+  assign \local__status__joints__0$184  = local__status__joints__0;
+  assign \local__status__joints__1$186  = local__status__joints__1;
+  assign \local__status__joints__2$188  = local__status__joints__2;
+  assign \local__status__joints__3$190  = local__status__joints__3;
+  assign \local__status__joints__4$192  = local__status__joints__4;
+  assign \local__status__joints__5$194  = local__status__joints__5;
+  assign \local__status__out_of_limits$196  = local__status__out_of_limits;
+  assign \local__status__shoulder_singular$198  = local__status__shoulder_singular;
+  assign \local__status__sol_chosen$200  = local__status__sol_chosen;
+  assign \local__status__sol_limits$202  = local__status__sol_limits;
+  assign \local__status__sol_singular$204  = local__status__sol_singular;
+  assign \local__status__sol_valid$206  = local__status__sol_valid;
+  assign \local__status__unreachable$208  = local__status__unreachable;
+  assign \local__status__wrist_singular$210  = local__status__wrist_singular;
   assign irq__clear = regs__clear;
   assign irq__enable = regs__enable;
   assign regs__pending = irq__pending;
@@ -603,10 +608,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign bus__hold = hold;
   assign bus__rd = rd;
   assign bus__wr = wr;
-  assign \start$222  = start;
-  assign \done$223  = done;
-  assign \err$224  = err;
-  assign \irq$225  = irq;
+  assign \start$224  = start;
+  assign \done$225  = done;
+  assign \err$226  = err;
+  assign \irq$227  = irq;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -1291,10 +1296,10 @@ endmodule
 
 (* generator = "Amaranth" *)
 module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__refused, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data
-, cordic__z_out, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__done, local__status__err, local__status__err_code
-, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__busy, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2
-, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23
-, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, local__refused_input, clk);
+, cordic__z_out, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__busy, local__status__done, local__status__err
+, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1
+, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22
+, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, local__refused_input, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
   input rst;
   wire rst;
@@ -1384,6 +1389,8 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg signed [15:0] arith__c_in = 16'h0000;
   output flush;
   reg flush = 1'h0;
+  output local__status__busy;
+  reg local__status__busy = 1'h0;
   output local__status__done;
   reg local__status__done = 1'h0;
   output local__status__err;
@@ -1402,8 +1409,8 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg local__status__invalid = 1'h0;
   output local__status__out_of_limits;
   reg local__status__out_of_limits = 1'h0;
-  output local__status__busy;
-  reg local__status__busy = 1'h0;
+  output local__status__input_refused;
+  reg local__status__input_refused = 1'h0;
   output signed [15:0] local__status__joints__0;
   reg signed [15:0] local__status__joints__0 = 16'h0000;
   output signed [15:0] local__status__joints__1;
@@ -1505,10 +1512,10 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire [15:0] \$108 ;
   wire [8:0] \$109 ;
   wire [15:0] \$11 ;
-  wire [6:0] \$110 ;
-  wire [8:0] \$111 ;
-  wire [16:0] \$112 ;
-  wire \$113 ;
+  wire [16:0] \$110 ;
+  wire [6:0] \$111 ;
+  wire [8:0] \$112 ;
+  wire [16:0] \$113 ;
   wire \$114 ;
   wire \$115 ;
   wire \$116 ;
@@ -1523,26 +1530,26 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$124 ;
   wire \$125 ;
   wire \$126 ;
-  wire [1:0] \$127 ;
-  wire \$128 ;
+  wire \$127 ;
+  wire [1:0] \$128 ;
   wire \$129 ;
   wire [15:0] \$13 ;
   wire \$130 ;
   wire \$131 ;
-  wire [1:0] \$132 ;
-  wire \$133 ;
+  wire \$132 ;
+  wire [1:0] \$133 ;
   wire \$134 ;
   wire \$135 ;
   wire \$136 ;
-  wire [7:0] \$137 ;
-  wire [9:0] \$138 ;
+  wire \$137 ;
+  wire [7:0] \$138 ;
   wire [9:0] \$139 ;
   wire [15:0] \$14 ;
-  wire [16:0] \$140 ;
+  wire [9:0] \$140 ;
   wire [16:0] \$141 ;
   wire [16:0] \$142 ;
-  wire \$143 ;
-  wire [15:0] \$144 ;
+  wire [16:0] \$143 ;
+  wire \$144 ;
   wire [15:0] \$145 ;
   wire [15:0] \$146 ;
   wire [15:0] \$147 ;
@@ -1588,68 +1595,71 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire [15:0] \$183 ;
   wire [15:0] \$184 ;
   wire [15:0] \$185 ;
-  wire \$186 ;
-  wire [7:0] \$187 ;
-  wire [8:0] \$188 ;
-  wire [1:0] \$189 ;
+  wire [15:0] \$186 ;
+  wire \$187 ;
+  wire [7:0] \$188 ;
+  wire [8:0] \$189 ;
   wire [15:0] \$19 ;
-  wire [8:0] \$190 ;
-  wire [1:0] \$191 ;
-  wire [2:0] \$192 ;
-  wire [8:0] \$193 ;
-  wire [1:0] \$194 ;
-  wire [2:0] \$195 ;
-  wire [3:0] \$196 ;
-  wire [8:0] \$197 ;
-  wire [1:0] \$198 ;
-  wire [2:0] \$199 ;
+  wire [1:0] \$190 ;
+  wire [8:0] \$191 ;
+  wire [1:0] \$192 ;
+  wire [2:0] \$193 ;
+  wire [8:0] \$194 ;
+  wire [1:0] \$195 ;
+  wire [2:0] \$196 ;
+  wire [3:0] \$197 ;
+  wire [8:0] \$198 ;
+  wire [1:0] \$199 ;
   wire [15:0] \$2 ;
   wire [15:0] \$20 ;
-  wire [3:0] \$200 ;
-  wire [4:0] \$201 ;
-  wire [8:0] \$202 ;
-  wire [9:0] \$203 ;
-  wire \$204 ;
+  wire [2:0] \$200 ;
+  wire [3:0] \$201 ;
+  wire [4:0] \$202 ;
+  wire [8:0] \$203 ;
+  wire [9:0] \$204 ;
   wire \$205 ;
   wire \$206 ;
   wire \$207 ;
   wire \$208 ;
-  reg [91:0] \$209 ;
+  wire \$209 ;
   wire [15:0] \$21 ;
-  reg [91:0] \$210 ;
-  reg [15:0] \$211 ;
-  reg [15:0] \$212 ;
+  wire \$210 ;
+  reg [91:0] \$211 ;
+  reg [91:0] \$212 ;
   reg [15:0] \$213 ;
   reg [15:0] \$214 ;
   reg [15:0] \$215 ;
   reg [15:0] \$216 ;
-  reg [7:0] \$217 ;
-  reg \$218 ;
-  reg \$219 ;
+  reg [15:0] \$217 ;
+  reg [15:0] \$218 ;
+  reg [7:0] \$219 ;
   wire [15:0] \$22 ;
   reg \$220 ;
-  reg [15:0] \$221 ;
-  reg [15:0] \$222 ;
-  reg [7:0] \$223 ;
-  reg \$224 ;
-  reg \$225 ;
-  reg \$226 ;
+  reg \$221 ;
+  reg \$222 ;
+  reg \$223 ;
+  reg [15:0] \$224 ;
+  reg [15:0] \$225 ;
+  reg [7:0] \$226 ;
   reg \$227 ;
   reg \$228 ;
   reg \$229 ;
   wire [15:0] \$23 ;
-  reg [2:0] \$230 ;
-  reg [15:0] \$231 ;
-  reg [15:0] \$232 ;
-  reg [15:0] \$233 ;
+  reg \$230 ;
+  reg \$231 ;
+  reg \$232 ;
+  reg [2:0] \$233 ;
   reg [15:0] \$234 ;
   reg [15:0] \$235 ;
   reg [15:0] \$236 ;
-  reg [2:0] \$237 ;
-  reg [7:0] \$238 ;
-  reg [7:0] \$239 ;
+  reg [15:0] \$237 ;
+  reg [15:0] \$238 ;
+  reg [15:0] \$239 ;
   wire [15:0] \$24 ;
-  reg [7:0] \$240 ;
+  reg [2:0] \$240 ;
+  reg [7:0] \$241 ;
+  reg [7:0] \$242 ;
+  reg [7:0] \$243 ;
   wire [15:0] \$25 ;
   wire [15:0] \$26 ;
   wire [15:0] \$27 ;
@@ -1782,10 +1792,10 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   reg run;
-  wire \run$118 ;
+  wire \run$119 ;
   wire starting;
   reg [7:0] step = 8'h00;
-  reg \step$121 ;
+  reg \step$122 ;
   wire [2:0] trace_off_next;
   wire [1:0] trace_off_r_out;
   wire [-1:0] trace_off_x_out;
@@ -1921,165 +1931,169 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \$106  = word[31] ? \$104  : \$105 ;
   assign \$107  = word[32] ? \$103  : \$106 ;
   assign \$108  = word[33] ? \$100  : \$107 ;
-  assign \$109  = trace_row + \$201 [2:0];
-  assign \$110  = 6'h20 + local__refused_input;
-  assign \$111  = step + 1'h1;
-  assign \$112  = local__status__cycles + 1'h1;
-  assign \$113  = word[34] != cordic__rdy;
-  assign \$114  = word[45] != arith__rdy;
-  assign \$115  = \$113  | \$114 ;
-  assign \$116  = word[34] & cordic__err;
-  assign \$117  = word[36:35] != 2'h2;
-  assign \$118  = \$116  & \$117 ;
-  assign \$119  = word[45] & arith__err;
-  assign \$120  = word[47:46] != 2'h2;
-  assign \$121  = \$119  & \$120 ;
-  assign \$122  = \$118  | \$121 ;
-  assign \$123  = step == 8'hcd;
-  assign \$124  = word[34] & cordic__err;
-  assign \$125  = word[36:35] != 2'h2;
-  assign \$126  = \$124  & \$125 ;
-  assign \$127  = \$126  ? word[36:35] : word[47:46];
-  assign \$128  = \$127  == 1'h1;
-  assign \$129  = word[34] & cordic__err;
-  assign \$130  = word[36:35] != 2'h2;
-  assign \$131  = \$129  & \$130 ;
-  assign \$132  = \$131  ? word[36:35] : word[47:46];
-  assign \$133  = \$132  == 1'h1;
-  assign \$134  = word[34] & cordic__err;
-  assign \$135  = word[36:35] != 2'h2;
-  assign \$136  = \$134  & \$135 ;
-  assign \$137  = \$136  ? word[44:37] : word[55:48];
-  assign \$138  = 9'h100 + \$137 ;
-  assign \$139  = \$133  ? 10'h001 : \$138 ;
-  assign \$140  = local__status__cycles + 1'h1;
+  assign \$109  = trace_row + \$202 [2:0];
+  assign \$110  = local__status__cycles + 1'h1;
+  assign \$111  = 6'h20 + local__refused_input;
+  assign \$112  = step + 1'h1;
+  assign \$113  = local__status__cycles + 1'h1;
+  assign \$114  = word[34] != cordic__rdy;
+  assign \$115  = word[45] != arith__rdy;
+  assign \$116  = \$114  | \$115 ;
+  assign \$117  = word[34] & cordic__err;
+  assign \$118  = word[36:35] != 2'h2;
+  assign \$119  = \$117  & \$118 ;
+  assign \$120  = word[45] & arith__err;
+  assign \$121  = word[47:46] != 2'h2;
+  assign \$122  = \$120  & \$121 ;
+  assign \$123  = \$119  | \$122 ;
+  assign \$124  = step == 8'hcd;
+  assign \$125  = word[34] & cordic__err;
+  assign \$126  = word[36:35] != 2'h2;
+  assign \$127  = \$125  & \$126 ;
+  assign \$128  = \$127  ? word[36:35] : word[47:46];
+  assign \$129  = \$128  == 1'h1;
+  assign \$130  = word[34] & cordic__err;
+  assign \$131  = word[36:35] != 2'h2;
+  assign \$132  = \$130  & \$131 ;
+  assign \$133  = \$132  ? word[36:35] : word[47:46];
+  assign \$134  = \$133  == 1'h1;
+  assign \$135  = word[34] & cordic__err;
+  assign \$136  = word[36:35] != 2'h2;
+  assign \$137  = \$135  & \$136 ;
+  assign \$138  = \$137  ? word[44:37] : word[55:48];
+  assign \$139  = 9'h100 + \$138 ;
+  assign \$140  = \$134  ? 10'h001 : \$139 ;
   assign \$141  = local__status__cycles + 1'h1;
   assign \$142  = local__status__cycles + 1'h1;
-  assign \$143  = ~ any;
-  assign \$150  = index[2] ? \$146  : \$149 ;
-  assign \$153  = index[1] ? \$151  : \$152 ;
-  assign \$156  = index[1] ? \$154  : \$155 ;
-  assign \$157  = index[2] ? \$153  : \$156 ;
-  assign \$160  = index[1] ? \$158  : \$159 ;
-  assign \$163  = index[1] ? \$161  : \$162 ;
-  assign \$164  = index[2] ? \$160  : \$163 ;
-  assign \$165  = index[0] ? local__file__13 : local__file__15;
-  assign \$166  = index[0] ? local__file__2 : local__file__17;
-  assign \$167  = index[1] ? \$165  : \$166 ;
-  assign \$168  = index[0] ? local__file__17 : local__file__2;
-  assign \$169  = index[0] ? local__file__15 : local__file__13;
-  assign \$170  = index[1] ? \$168  : \$169 ;
-  assign \$171  = index[2] ? \$167  : \$170 ;
-  assign \$172  = index[0] ? local__file__30 : local__file__26;
-  assign \$173  = index[0] ? local__file__7 : local__file__29;
-  assign \$174  = index[1] ? \$172  : \$173 ;
-  assign \$175  = index[0] ? local__file__7 : local__file__29;
-  assign \$176  = index[0] ? local__file__30 : local__file__26;
-  assign \$177  = index[1] ? \$175  : \$176 ;
-  assign \$178  = index[2] ? \$174  : \$177 ;
-  assign \$179  = index[0] ? local__file__16 : local__file__11;
-  assign \$180  = index[0] ? local__file__28 : local__file__27;
-  assign \$181  = index[1] ? \$179  : \$180 ;
-  assign \$182  = index[0] ? local__file__25 : local__file__24;
-  assign \$183  = index[0] ? local__file__23 : local__file__14;
-  assign \$184  = index[1] ? \$182  : \$183 ;
-  assign \$185  = index[2] ? \$181  : \$184 ;
-  assign \$186  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$143  = local__status__cycles + 1'h1;
+  assign \$144  = ~ any;
+  assign \$151  = index[2] ? \$147  : \$150 ;
+  assign \$154  = index[1] ? \$152  : \$153 ;
+  assign \$157  = index[1] ? \$155  : \$156 ;
+  assign \$158  = index[2] ? \$154  : \$157 ;
+  assign \$161  = index[1] ? \$159  : \$160 ;
+  assign \$164  = index[1] ? \$162  : \$163 ;
+  assign \$165  = index[2] ? \$161  : \$164 ;
+  assign \$166  = index[0] ? local__file__13 : local__file__15;
+  assign \$167  = index[0] ? local__file__2 : local__file__17;
+  assign \$168  = index[1] ? \$166  : \$167 ;
+  assign \$169  = index[0] ? local__file__17 : local__file__2;
+  assign \$170  = index[0] ? local__file__15 : local__file__13;
+  assign \$171  = index[1] ? \$169  : \$170 ;
+  assign \$172  = index[2] ? \$168  : \$171 ;
+  assign \$173  = index[0] ? local__file__30 : local__file__26;
+  assign \$174  = index[0] ? local__file__7 : local__file__29;
+  assign \$175  = index[1] ? \$173  : \$174 ;
+  assign \$176  = index[0] ? local__file__7 : local__file__29;
+  assign \$177  = index[0] ? local__file__30 : local__file__26;
+  assign \$178  = index[1] ? \$176  : \$177 ;
+  assign \$179  = index[2] ? \$175  : \$178 ;
+  assign \$180  = index[0] ? local__file__16 : local__file__11;
+  assign \$181  = index[0] ? local__file__28 : local__file__27;
+  assign \$182  = index[1] ? \$180  : \$181 ;
+  assign \$183  = index[0] ? local__file__25 : local__file__24;
+  assign \$184  = index[0] ? local__file__23 : local__file__14;
+  assign \$185  = index[1] ? \$183  : \$184 ;
+  assign \$186  = index[2] ? \$182  : \$185 ;
+  assign \$187  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
   assign cordic__nd = run & word[0];
   assign arith__nd = run & word[14];
   assign local__results__x_out__file_en = run & word[57];
   assign local__results__y_out__file_en = run & word[64];
   assign local__results__z_out__file_en = run & word[71];
   assign local__results__r_out__file_en = run & word[78];
-  assign \$188  = trace_row + 1'h0;
+  assign \$189  = trace_row + 1'h0;
   assign local__results__x_out__trace_en = run & word[56];
-  assign \$189  = 1'h0 + word[56];
-  assign \$190  = trace_row + \$189 [0];
+  assign \$190  = 1'h0 + word[56];
+  assign \$191  = trace_row + \$190 [0];
   assign local__results__y_out__trace_en = run & word[63];
-  assign \$191  = 1'h0 + word[56];
-  assign \$192  = \$191  + word[63];
-  assign \$193  = trace_row + \$192 [1:0];
+  assign \$192  = 1'h0 + word[56];
+  assign \$193  = \$192  + word[63];
+  assign \$194  = trace_row + \$193 [1:0];
   assign local__results__z_out__trace_en = run & word[70];
-  assign \$194  = 1'h0 + word[56];
-  assign \$195  = \$194  + word[63];
-  assign \$196  = \$195  + word[70];
-  assign \$197  = trace_row + \$196 [1:0];
+  assign \$195  = 1'h0 + word[56];
+  assign \$196  = \$195  + word[63];
+  assign \$197  = \$196  + word[70];
+  assign \$198  = trace_row + \$197 [1:0];
   assign local__results__r_out__trace_en = run & word[77];
-  assign \$198  = 1'h0 + word[56];
-  assign \$199  = \$198  + word[63];
-  assign \$200  = \$199  + word[70];
-  assign \$201  = \$200  + word[77];
-  assign \$202  = step + 1'h1;
-  assign \$203  = \$202  + 1'h1;
-  assign \$204  = ! fsm_state;
-  assign \$205  = fsm_state == 1'h1;
-  assign \$206  = fsm_state == 2'h2;
-  assign \$207  = fsm_state == 2'h3;
-  assign \$208  = fsm_state == 3'h4;
+  assign \$199  = 1'h0 + word[56];
+  assign \$200  = \$199  + word[63];
+  assign \$201  = \$200  + word[70];
+  assign \$202  = \$201  + word[77];
+  assign \$203  = step + 1'h1;
+  assign \$204  = \$203  + 1'h1;
+  assign \$205  = ! fsm_state;
+  assign \$206  = fsm_state == 1'h1;
+  assign \$207  = fsm_state == 2'h2;
+  assign \$208  = fsm_state == 2'h3;
+  assign \$209  = fsm_state == 3'h4;
+  assign \$210  = fsm_state == 3'h5;
   always @(posedge clk)
-    rom_word <= \$209 ;
+    rom_word <= \$211 ;
   always @(posedge clk)
-    word <= \$210 ;
+    word <= \$212 ;
   always @(posedge clk)
-    cordic__x_in <= \$211 ;
+    cordic__x_in <= \$213 ;
   always @(posedge clk)
-    cordic__y_in <= \$212 ;
+    cordic__y_in <= \$214 ;
   always @(posedge clk)
-    cordic__z_in <= \$213 ;
+    cordic__z_in <= \$215 ;
   always @(posedge clk)
-    arith__a_in <= \$214 ;
+    arith__a_in <= \$216 ;
   always @(posedge clk)
-    arith__b_in <= \$215 ;
+    arith__b_in <= \$217 ;
   always @(posedge clk)
-    arith__c_in <= \$216 ;
+    arith__c_in <= \$218 ;
   always @(posedge clk)
-    trace_row <= \$217 ;
+    trace_row <= \$219 ;
   always @(posedge clk)
-    flush <= \$218 ;
+    flush <= \$220 ;
   always @(posedge clk)
-    local__status__done <= \$219 ;
+    local__status__busy <= \$221 ;
   always @(posedge clk)
-    local__status__err <= \$220 ;
+    local__status__done <= \$222 ;
   always @(posedge clk)
-    local__status__err_code <= \$221 ;
+    local__status__err <= \$223 ;
   always @(posedge clk)
-    local__status__cycles <= \$222 ;
+    local__status__err_code <= \$224 ;
   always @(posedge clk)
-    step <= \$223 ;
+    local__status__cycles <= \$225 ;
   always @(posedge clk)
-    local__status__shoulder_singular <= \$224 ;
+    step <= \$226 ;
   always @(posedge clk)
-    local__status__wrist_singular <= \$225 ;
+    local__status__shoulder_singular <= \$227 ;
   always @(posedge clk)
-    local__status__unreachable <= \$226 ;
+    local__status__wrist_singular <= \$228 ;
   always @(posedge clk)
-    local__status__invalid <= \$227 ;
+    local__status__unreachable <= \$229 ;
   always @(posedge clk)
-    local__status__out_of_limits <= \$228 ;
+    local__status__invalid <= \$230 ;
   always @(posedge clk)
-    local__status__busy <= \$229 ;
+    local__status__out_of_limits <= \$231 ;
   always @(posedge clk)
-    fsm_state <= \$230 ;
+    local__status__input_refused <= \$232 ;
   always @(posedge clk)
-    local__status__joints__0 <= \$231 ;
+    fsm_state <= \$233 ;
   always @(posedge clk)
-    local__status__joints__1 <= \$232 ;
+    local__status__joints__0 <= \$234 ;
   always @(posedge clk)
-    local__status__joints__2 <= \$233 ;
+    local__status__joints__1 <= \$235 ;
   always @(posedge clk)
-    local__status__joints__3 <= \$234 ;
+    local__status__joints__2 <= \$236 ;
   always @(posedge clk)
-    local__status__joints__4 <= \$235 ;
+    local__status__joints__3 <= \$237 ;
   always @(posedge clk)
-    local__status__joints__5 <= \$236 ;
+    local__status__joints__4 <= \$238 ;
   always @(posedge clk)
-    local__status__sol_chosen <= \$237 ;
+    local__status__joints__5 <= \$239 ;
   always @(posedge clk)
-    local__status__sol_valid <= \$238 ;
+    local__status__sol_chosen <= \$240 ;
   always @(posedge clk)
-    local__status__sol_singular <= \$239 ;
+    local__status__sol_valid <= \$241 ;
   always @(posedge clk)
-    local__status__sol_limits <= \$240 ;
+    local__status__sol_singular <= \$242 ;
+  always @(posedge clk)
+    local__status__sol_limits <= \$243 ;
   \ikcordic_top.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -2089,566 +2103,510 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
     .mask__0(word[91:84]),
     .rst(rst),
     .run(run),
-    .step(\step$121 )
+    .step(\step$122 )
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$209  = 92'h0000000000000000a0f2000;
+          \$211  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$209  = 92'h000000000000000508f6000;
+          \$211  = 92'h000000000000000508f6000;
       8'h02:
-          \$209  = 92'h0000000000000009a8f6000;
+          \$211  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$209  = 92'h000000000000003b4816000;
+          \$211  = 92'h000000000000003b4816000;
       8'h04:
-          \$209  = 92'h000000000000003b4e26000;
+          \$211  = 92'h000000000000003b4e26000;
       8'h05:
-          \$209  = 92'h0006000000a6003264ce000;
+          \$211  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$209  = 92'h000600000096003b482e01c;
+          \$211  = 92'h000600000096003b482e01c;
       8'h07:
-          \$209  = 92'h0002000000b6003a64e6041;
+          \$211  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$209  = 92'h000e00000002003b4236000;
+          \$211  = 92'h000e00000002003b4236000;
       8'h09:
-          \$209  = 92'h0016000000820035c476000;
+          \$211  = 92'h0016000000820035c476000;
       8'h0a:
-          \$209  = 92'h00020000010600280806000;
+          \$211  = 92'h00020000010600280806000;
       8'h0b:
-          \$209  = 92'h0006000000620035e87e000;
+          \$211  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$209  = 92'h001e000000c60039e876000;
+          \$211  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$209  = 92'h0096000000720014e676000;
+          \$211  = 92'h0096000000720014e676000;
       8'h0e:
-          \$209  = 92'h00020000061a0028c82e000;
+          \$211  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$209  = 92'h00020000011600286816000;
+          \$211  = 92'h00020000011600286816000;
       8'h10:
-          \$209  = 92'h00020000064a0028e836000;
+          \$211  = 92'h00020000064a0028e836000;
       8'h11:
-          \$209  = 92'h00020000067a0028e82e000;
+          \$211  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$209  = 92'h0026000006aa003b481e000;
+          \$211  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$209  = 92'h00020000062a00294e46000;
+          \$211  = 92'h00020000062a00294e46000;
       8'h14:
-          \$209  = 92'h009e00000126002ec8ce3a4;
+          \$211  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$209  = 92'h00020000065a0029684e043;
+          \$211  = 92'h00020000065a0029684e043;
       8'h16:
-          \$209  = 92'h00020000068a00296846000;
+          \$211  = 92'h00020000068a00296846000;
       8'h17:
-          \$209  = 92'h00a600000032003b4876000;
+          \$211  = 92'h00a600000032003b4876000;
       8'h18:
-          \$209  = 92'h00020000063a002b44ce000;
+          \$211  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$209  = 92'h002600000162000dea06000;
+          \$211  = 92'h002600000162000dea06000;
       8'h1a:
-          \$209  = 92'h00020000066a002b48ce000;
+          \$211  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$209  = 92'h002e0000069a0011ea46000;
+          \$211  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$209  = 92'h002e0000060200134826000;
+          \$211  = 92'h002e0000060200134826000;
       8'h1d:
-          \$209  = 92'h00020000070a003a6afe000;
+          \$211  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$209  = 92'h00ae000006ba003b4246000;
+          \$211  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$209  = 92'h00020000072a003a64fe000;
+          \$211  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$209  = 92'h0002000006ca00296226000;
+          \$211  = 92'h0002000006ca00296226000;
       8'h21:
-          \$209  = 92'h002f6c05f75a1b7b08d6000;
+          \$211  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$209  = 92'h00360000071a0019622e000;
+          \$211  = 92'h00360000071a0019622e000;
       8'h23:
-          \$209  = 92'h002e000005f20038a8fe000;
+          \$211  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$209  = 92'h00020000073a002a622e000;
+          \$211  = 92'h00020000073a002a622e000;
       8'h25:
-          \$209  = 92'h00ae000006da00274c86000;
+          \$211  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$209  = 92'h0036000000e200282a8e000;
+          \$211  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$209  = 92'h0002000006ea0028ec26000;
+          \$211  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$209  = 92'h002e0000076a00274886000;
+          \$211  = 92'h002e0000076a00274886000;
       8'h29:
-          \$209  = 92'h00020000074a0010aace000;
+          \$211  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$209  = 92'h00020000078a003a6cfe000;
+          \$211  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$209  = 92'h002e000000f2003b423d884;
+          \$211  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$209  = 92'h0002000006fa002b4ecc809;
+          \$211  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$209  = 92'h0002000007ba003a6afca8d;
+          \$211  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$209  = 92'h00060000077a003b4256001;
+          \$211  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$209  = 92'h00160001f79a26faced6320;
+          \$211  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$209  = 92'h003e00000042003ae636041;
+          \$211  = 92'h003e00000042003ae636041;
       8'h31:
-          \$209  = 92'h0006000007ea00084606000;
+          \$211  = 92'h0006000007ea00084606000;
       8'h32:
-          \$209  = 92'h0016000007ca003b4c5e000;
+          \$211  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$209  = 92'h004600000012003b4e66000;
+          \$211  = 92'h004600000012003b4e66000;
       8'h34:
-          \$209  = 92'h00ae0000017200386ece000;
+          \$211  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$209  = 92'h004e00000182003a46ce000;
+          \$211  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$209  = 92'h00ae000007aa003a4686000;
+          \$211  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$209  = 92'h004e000000220038663e000;
+          \$211  = 92'h004e000000220038663e000;
       8'h38:
-          \$209  = 92'h005600000052003aa626000;
+          \$211  = 92'h005600000052003aa626000;
       8'h39:
-          \$209  = 92'h0002000001e2002a4e1e000;
+          \$211  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$209  = 92'h0002000001c20028681e000;
+          \$211  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$209  = 92'h0002000003c20028681e000;
+          \$211  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$209  = 92'h0002000003e2002a481e000;
+          \$211  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$209  = 92'h001e000005c200084886000;
+          \$211  = 92'h001e000005c200084886000;
       8'h3e:
-          \$209  = 92'h0002000001f2003b4cce000;
+          \$211  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$209  = 92'h0002000001d2003b44ce000;
+          \$211  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$209  = 92'h0002000003d2003b44ce000;
+          \$211  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$209  = 92'h0002000003f2003b44ce000;
+          \$211  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$209  = 92'h0006000007da003804fe000;
+          \$211  = 92'h0006000007da003804fe000;
       8'h43:
-          \$209  = 92'h001600000202003b4236000;
+          \$211  = 92'h001600000202003b4236000;
       8'h44:
-          \$209  = 92'h00020000021200382426380;
+          \$211  = 92'h00020000021200382426380;
       8'h45:
-          \$209  = 92'h00160000041200383016041;
+          \$211  = 92'h00160000041200383016041;
       8'h46:
-          \$209  = 92'h00020258b402367b510609c;
+          \$211  = 92'h00020258b402367b510609c;
       8'h47:
-          \$209  = 92'h0002000af7fa326a6002041;
+          \$211  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$209  = 92'h0006000df882347b4d06000;
+          \$211  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$209  = 92'h0f0200000812003b4102000;
+          \$211  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$209  = 92'hf0036c000932287a80ea000;
+          \$211  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$209  = 92'h00000000000000392e8e000;
+          \$211  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$209  = 92'h000e0000080a003b5106000;
+          \$211  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h4e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h4f:
-          \$209  = 92'h004e00000152003920ca000;
+          \$211  = 92'h004e00000152003920ca000;
       8'h50:
-          \$209  = 92'h330200000832003b5106000;
+          \$211  = 92'h330200000832003b5106000;
       8'h51:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h52:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h53:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h54:
-          \$209  = 92'hcc02000008c2003b4102000;
+          \$211  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h56:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h57:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h58:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h59:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5a:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5b:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5c:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h5f:
-          \$209  = 92'h00004c000000447a20da000;
+          \$211  = 92'h00004c000000447a20da000;
       8'h60:
-          \$209  = 92'h00000000000000388eee000;
+          \$211  = 92'h00000000000000388eee000;
       8'h61:
-          \$209  = 92'h0000cc00000084792ede000;
+          \$211  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$209  = 92'h00000000000000398eee000;
+          \$211  = 92'h00000000000000398eee000;
       8'h63:
-          \$209  = 92'h00000000000000390e1e000;
+          \$211  = 92'h00000000000000390e1e000;
       8'h64:
-          \$209  = 92'h009e0000023200391055900;
+          \$211  = 92'h009e0000023200391055900;
       8'h65:
-          \$209  = 92'h00ae000005d2003910cd18d;
+          \$211  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$209  = 92'h001600000432003b5105901;
+          \$211  = 92'h001600000432003b5105901;
       8'h67:
-          \$209  = 92'h0046000005e2003900c9219;
+          \$211  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$209  = 92'h030200000822003b510418d;
+          \$211  = 92'h030200000822003b510418d;
       8'h69:
-          \$209  = 92'h0c02000008b2003b4100219;
+          \$211  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$209  = 92'hc00200000972003b4102001;
+          \$211  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h6c:
-          \$209  = 92'h300200000942003b4102000;
+          \$211  = 92'h300200000942003b4102000;
       8'h6d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h6e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h6f:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h70:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h71:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h72:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h73:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h74:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h75:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h76:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h77:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h78:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h79:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7a:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7b:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7c:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h7f:
-          \$209  = 92'h0000005810004c7b40d2000;
+          \$211  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$209  = 92'h000001781000484b44d6000;
+          \$211  = 92'h000001781000484b44d6000;
       8'h81:
-          \$209  = 92'h000001f810008c7b4ad6000;
+          \$211  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$209  = 92'h000001b810004a7b44d6000;
+          \$211  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$209  = 92'h000002f81000885b44d6000;
+          \$211  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$209  = 92'h000201d812728a7b4ad629c;
+          \$211  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$209  = 92'h009e000002d2003b445e041;
+          \$211  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$209  = 92'h000200000472003b446629c;
+          \$211  = 92'h000200000472003b446629c;
       8'h87:
-          \$209  = 92'h0002000002e2003b45063d5;
+          \$211  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$209  = 92'h009e000004d2003b4102041;
+          \$211  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$209  = 92'h0002000004e2003b4102394;
+          \$211  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$209  = 92'h0002000002a2003b41023cd;
+          \$211  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$209  = 92'h0002000004a2003b41023d9;
+          \$211  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$209  = 92'h000000000000003b4102041;
+          \$211  = 92'h000000000000003b4102041;
       8'h8d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h8e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h8f:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h90:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h91:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h92:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h93:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h94:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h95:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h96:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h97:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h98:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h99:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9a:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9b:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9c:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9d:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9e:
-          \$209  = 92'h000000000000003b4102000;
+          \$211  = 92'h000000000000003b4102000;
       8'h9f:
-          \$209  = 92'h0000bc001000517b20d2400;
+          \$211  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$209  = 92'h000000000000003aa24e041;
+          \$211  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$209  = 92'h0000dc001000917b2ed6410;
+          \$211  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$209  = 92'h0000040000005e7a02de041;
+          \$211  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$209  = 92'h000000000000003aae5e000;
+          \$211  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$209  = 92'h0096040002c29e7a0ede000;
+          \$211  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$209  = 92'h00770c000322577aaede000;
+          \$211  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$209  = 92'h009f1c0004c2977aaede000;
+          \$211  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$209  = 92'h000200000302000b4ece000;
+          \$211  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$209  = 92'h001600000522001e0a4e000;
+          \$211  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$209  = 92'h000200000502001b4cce000;
+          \$211  = 92'h000200000502001b4cce000;
       8'haa:
-          \$209  = 92'h007600000332001e0a66000;
+          \$211  = 92'h007600000332001e0a66000;
       8'hab:
-          \$209  = 92'h005e0000053200220c5e000;
+          \$211  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$209  = 92'h007e00000312003aacce000;
+          \$211  = 92'h007e00000312003aacce000;
       8'had:
-          \$209  = 92'h006e00000352001dae76000;
+          \$211  = 92'h006e00000352001dae76000;
       8'hae:
-          \$209  = 92'h00be00000512003aacce000;
+          \$211  = 92'h00be00000512003aacce000;
       8'haf:
-          \$209  = 92'h007e00000362001dae66000;
+          \$211  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$209  = 92'h00160000055200220c0e000;
+          \$211  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$209  = 92'h008600000342001e6c76000;
+          \$211  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$209  = 92'h007600000382001dcc66000;
+          \$211  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$209  = 92'h00860000054200224c7e000;
+          \$211  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$209  = 92'h00be0000039200224c4e000;
+          \$211  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$209  = 92'h008e000005620021cc7e000;
+          \$211  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$209  = 92'h005e000003a20021cc4e000;
+          \$211  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$209  = 92'h0086000003b2003a0c5e000;
+          \$211  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$209  = 92'h00c60000058200395066000;
+          \$211  = 92'h00c60000058200395066000;
       8'hb9:
-          \$209  = 92'h00ce00000592003a106e000;
+          \$211  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$209  = 92'h00dfac0005a2527a9106000;
+          \$211  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$209  = 92'h00e6000005b20038eeae000;
+          \$211  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$209  = 92'h8103dc000842927a9106000;
+          \$211  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$209  = 92'h01020000086200380eae000;
+          \$211  = 92'h01020000086200380eae000;
       8'hbe:
-          \$209  = 92'h42020000087200395096000;
+          \$211  = 92'h42020000087200395096000;
       8'hbf:
-          \$209  = 92'h00f600000372003a100e000;
+          \$211  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$209  = 92'h4102000008520038f0c6000;
+          \$211  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$209  = 92'h003e000005720039509e000;
+          \$211  = 92'h003e000005720039509e000;
       8'hc2:
-          \$209  = 92'h820200000892003a107e000;
+          \$211  = 92'h820200000892003a107e000;
       8'hc3:
-          \$209  = 92'h0202000008a2003810c6000;
+          \$211  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$209  = 92'h2402000008d2003950a6000;
+          \$211  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$209  = 92'h1402000008e2003950b6000;
+          \$211  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$209  = 92'h0402000008f2003950be000;
+          \$211  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$209  = 92'h1802000009020039504e000;
+          \$211  = 92'h1802000009020039504e000;
       8'hc8:
-          \$209  = 92'h28020000091200395076000;
+          \$211  = 92'h28020000091200395076000;
       8'hc9:
-          \$209  = 92'h080200000922003b5106000;
+          \$211  = 92'h080200000922003b5106000;
       8'hca:
-          \$209  = 92'h100200000952003b4102000;
+          \$211  = 92'h100200000952003b4102000;
       8'hcb:
-          \$209  = 92'h200200000962003b4102000;
+          \$211  = 92'h200200000962003b4102000;
       8'hcc:
-          \$209  = 92'h400200000982003b4102000;
+          \$211  = 92'h400200000982003b4102000;
       8'hcd:
-          \$209  = 92'h800200000992003b4102000;
+          \$211  = 92'h800200000992003b4102000;
       default:
-          \$209  = 92'h00000000000000000000000;
+          \$211  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$209  = 92'h00000000000000000000000;
+      \$211  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     if (run) begin
-      \$210  = rom_word;
+      \$212  = rom_word;
     end else begin
-      \$210  = 92'h0000000000000000a0f2000;
+      \$212  = 92'h0000000000000000a0f2000;
     end
     if (rst) begin
-      \$210  = 92'h00000000000000000000000;
+      \$212  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$211  = \$11 ;
-    if (rst) begin
-      \$211  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$212  = \$22 ;
-    if (rst) begin
-      \$212  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$213  = \$28 ;
+    \$213  = \$11 ;
     if (rst) begin
       \$213  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$214  = \$65 ;
+    \$214  = \$22 ;
     if (rst) begin
       \$214  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$215  = \$93 ;
+    \$215  = \$28 ;
     if (rst) begin
       \$215  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$216  = \$108 ;
+    \$216  = \$65 ;
     if (rst) begin
       \$216  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$217  = trace_row;
+    \$217  = \$93 ;
+    if (rst) begin
+      \$217  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$218  = \$108 ;
+    if (rst) begin
+      \$218  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$219  = trace_row;
     if (local__latch) begin
-      \$217  = 8'h1f;
+      \$219  = 8'h1f;
     end
     if (run) begin
-      \$217  = \$109 [7:0];
+      \$219  = \$109 [7:0];
     end
     if (rst) begin
-      \$217  = 8'h00;
+      \$219  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$218  = 1'h0;
+    \$220  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
-      3'h1:
-          if (\$115 ) begin
-            \$218  = 1'h1;
-          end else if (\$122 ) begin
-            \$218  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$218  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$219  = local__status__done;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$219  = 1'h0;
-          end
       3'h1:
           /* empty */;
       3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-          end else begin
-            \$219  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$219  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$220  = local__status__err;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$220  = 1'h0;
-            if (local__refused) begin
-              \$220  = 1'h1;
-            end
-          end
-      3'h1:
-          if (\$115 ) begin
+          if (\$116 ) begin
             \$220  = 1'h1;
-          end else if (\$122 ) begin
-            \$220  = 1'h1;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (local__file__1[15]) begin
-            \$220  = 1'h1;
-          end else if (\$143 ) begin
+          end else if (\$123 ) begin
             \$220  = 1'h1;
           end
     endcase
@@ -2658,79 +2616,38 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$221  = local__status__err_code;
+    \$221  = local__status__busy;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$221  = 16'h0000;
-            if (local__refused) begin
-              \$221  = { 9'h000, \$110  };
-            end
+            \$221  = 1'h1;
           end
       3'h1:
-          if (\$115 ) begin
-            \$221  = 16'h0002;
-          end else if (\$122 ) begin
-            \$221  = { 6'h00, \$139  };
-          end
+          \$221  = 1'h0;
       3'h2:
-          /* empty */;
+          if (\$116 ) begin
+            \$221  = 1'h0;
+          end else if (\$123 ) begin
+            \$221  = 1'h0;
+          end
       3'h3:
           /* empty */;
       3'h4:
-          if (local__file__1[15]) begin
-            \$221  = 16'h0003;
-          end else if (\$143 ) begin
-            \$221  = 16'h0004;
-          end
+          /* empty */;
+      3'h5:
+          \$221  = 1'h0;
     endcase
     if (rst) begin
-      \$221  = 16'h0000;
+      \$221  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$222  = local__status__cycles;
+    \$222  = local__status__done;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$222  = 16'h0001;
-          end
-      3'h1:
-          \$222  = \$112 [15:0];
-      3'h2:
-          \$222  = \$140 [15:0];
-      3'h3:
-          \$222  = \$141 [15:0];
-      3'h4:
-          \$222  = \$142 [15:0];
-    endcase
-    if (rst) begin
-      \$222  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$223  = step;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$223  = 8'h00;
-          end
-      3'h1:
-          \$223  = \$111 [7:0];
-    endcase
-    if (rst) begin
-      \$223  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$224  = local__status__shoulder_singular;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$224  = 1'h0;
+            \$222  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -2739,64 +2656,124 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$224  = local__file__6[15];
+            \$222  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$224  = 1'h0;
+      \$222  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$225  = local__status__wrist_singular;
+    \$223  = local__status__err;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$225  = 1'h0;
+            \$223  = 1'h0;
+          end
+      3'h1:
+          \$223  = 1'h1;
+      3'h2:
+          if (\$116 ) begin
+            \$223  = 1'h1;
+          end else if (\$123 ) begin
+            \$223  = 1'h1;
+          end
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+            \$223  = 1'h1;
+          end else if (\$144 ) begin
+            \$223  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$223  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$224  = local__status__err_code;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$224  = 16'h0000;
+          end
+      3'h1:
+          \$224  = { 9'h000, \$111  };
+      3'h2:
+          if (\$116 ) begin
+            \$224  = 16'h0002;
+          end else if (\$123 ) begin
+            \$224  = { 6'h00, \$140  };
+          end
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+            \$224  = 16'h0003;
+          end else if (\$144 ) begin
+            \$224  = 16'h0004;
+          end
+    endcase
+    if (rst) begin
+      \$224  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$225  = local__status__cycles;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$225  = 16'h0001;
+          end
+      3'h1:
+          \$225  = \$110 [15:0];
+      3'h2:
+          \$225  = \$113 [15:0];
+      3'h3:
+          \$225  = \$141 [15:0];
+      3'h4:
+          \$225  = \$142 [15:0];
+      3'h5:
+          \$225  = \$143 [15:0];
+    endcase
+    if (rst) begin
+      \$225  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$226  = step;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$226  = 8'h00;
           end
       3'h1:
           /* empty */;
       3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-          end else begin
-            \$225  = \$186 ;
-          end
+          \$226  = \$112 [7:0];
     endcase
     if (rst) begin
-      \$225  = 1'h0;
+      \$226  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$226  = local__status__unreachable;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$226  = 1'h0;
-          end
-      3'h1:
-          if (\$115 ) begin
-          end else if (\$122 ) begin
-            \$226  = \$128 ;
-          end
-    endcase
-    if (rst) begin
-      \$226  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$227  = local__status__invalid;
+    \$227  = local__status__shoulder_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
@@ -2809,8 +2786,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
           if (local__file__1[15]) begin
-            \$227  = 1'h1;
+          end else if (\$144 ) begin
+          end else begin
+            \$227  = local__file__6[15];
           end
     endcase
     if (rst) begin
@@ -2819,7 +2801,7 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$228  = local__status__out_of_limits;
+    \$228  = local__status__wrist_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
@@ -2832,9 +2814,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-            \$228  = 1'h1;
+          end else if (\$144 ) begin
+          end else begin
+            \$228  = \$187 ;
           end
     endcase
     if (rst) begin
@@ -2843,28 +2829,19 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$229  = local__status__busy;
+    \$229  = local__status__unreachable;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            (* full_case = 1 *)
-            if (local__refused) begin
-            end else begin
-              \$229  = 1'h1;
-            end
+            \$229  = 1'h0;
           end
       3'h1:
-          if (\$115 ) begin
-            \$229  = 1'h0;
-          end else if (\$122 ) begin
-            \$229  = 1'h0;
-          end
+          /* empty */;
       3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          \$229  = 1'h0;
+          if (\$116 ) begin
+          end else if (\$123 ) begin
+            \$229  = \$129 ;
+          end
     endcase
     if (rst) begin
       \$229  = 1'h0;
@@ -2872,38 +2849,107 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$230  = fsm_state;
+    \$230  = local__status__invalid;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$230  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+            \$230  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$230  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$231  = local__status__out_of_limits;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$231  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+          end else if (\$144 ) begin
+            \$231  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$231  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$232  = local__status__input_refused;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$232  = 1'h0;
+          end
+      3'h1:
+          \$232  = 1'h1;
+    endcase
+    if (rst) begin
+      \$232  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$233  = fsm_state;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             (* full_case = 1 *)
             if (local__refused) begin
+              \$233  = 3'h1;
             end else begin
-              \$230  = 3'h1;
+              \$233  = 3'h2;
             end
           end
       3'h1:
-          if (\$115 ) begin
-            \$230  = 3'h0;
-          end else if (\$122 ) begin
-            \$230  = 3'h0;
+          \$233  = 3'h0;
+      3'h2:
+          if (\$116 ) begin
+            \$233  = 3'h0;
           end else if (\$123 ) begin
-            \$230  = 3'h2;
+            \$233  = 3'h0;
+          end else if (\$124 ) begin
+            \$233  = 3'h3;
           end
-      3'h2:
-          \$230  = 3'h3;
       3'h3:
-          \$230  = 3'h4;
+          \$233  = 3'h4;
       3'h4:
-          \$230  = 3'h0;
+          \$233  = 3'h5;
+      3'h5:
+          \$233  = 3'h0;
     endcase
     if (rst) begin
-      \$230  = 3'h0;
+      \$233  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$231  = local__status__joints__0;
+    \$234  = local__status__joints__0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -2914,83 +2960,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$231  = \$150 ;
-          end
-    endcase
-    if (rst) begin
-      \$231  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$232  = local__status__joints__1;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-          end else begin
-            \$232  = \$157 ;
-          end
-    endcase
-    if (rst) begin
-      \$232  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$233  = local__status__joints__2;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-          end else begin
-            \$233  = \$164 ;
-          end
-    endcase
-    if (rst) begin
-      \$233  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$234  = local__status__joints__3;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$143 ) begin
-          end else begin
-            \$234  = \$171 ;
+            \$234  = \$151 ;
           end
     endcase
     if (rst) begin
@@ -2999,7 +2975,7 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$235  = local__status__joints__4;
+    \$235  = local__status__joints__1;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3010,11 +2986,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$235  = \$178 ;
+            \$235  = \$158 ;
           end
     endcase
     if (rst) begin
@@ -3023,7 +3001,7 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$236  = local__status__joints__5;
+    \$236  = local__status__joints__2;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3034,11 +3012,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$236  = \$185 ;
+            \$236  = \$165 ;
           end
     endcase
     if (rst) begin
@@ -3047,7 +3027,7 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$237  = local__status__sol_chosen;
+    \$237  = local__status__joints__3;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3058,20 +3038,22 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$237  = index;
+            \$237  = \$172 ;
           end
     endcase
     if (rst) begin
-      \$237  = 3'h0;
+      \$237  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$238  = local__status__sol_valid;
+    \$238  = local__status__joints__4;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3082,20 +3064,22 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$238  = 8'hff;
+            \$238  = \$179 ;
           end
     endcase
     if (rst) begin
-      \$238  = 8'h00;
+      \$238  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$239  = local__status__sol_singular;
+    \$239  = local__status__joints__5;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3106,20 +3090,22 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$239  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+            \$239  = \$186 ;
           end
     endcase
     if (rst) begin
-      \$239  = 8'h00;
+      \$239  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$240  = local__status__sol_limits;
+    \$240  = local__status__sol_chosen;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3130,15 +3116,95 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h3:
           /* empty */;
       3'h4:
+          /* empty */;
+      3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$143 ) begin
+          end else if (\$144 ) begin
           end else begin
-            \$240  = \$187 ;
+            \$240  = index;
           end
     endcase
     if (rst) begin
-      \$240  = 8'h00;
+      \$240  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$241  = local__status__sol_valid;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$144 ) begin
+          end else begin
+            \$241  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$241  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$242  = local__status__sol_singular;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$144 ) begin
+          end else begin
+            \$242  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+          end
+    endcase
+    if (rst) begin
+      \$242  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$243  = local__status__sol_limits;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$144 ) begin
+          end else begin
+            \$243  = \$188 ;
+          end
+    endcase
+    if (rst) begin
+      \$243  = 8'h00;
     end
   end
   always @* begin
@@ -3176,6 +3242,8 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h0:
           /* empty */;
       3'h1:
+          /* empty */;
+      3'h2:
           run = 1'h1;
     endcase
   end
@@ -3186,24 +3254,28 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h0:
           /* empty */;
       3'h1:
-          rom_addr = \$203 [7:0];
+          /* empty */;
+      3'h2:
+          rom_addr = \$204 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \step$121  = 1'h0;
+    \step$122  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
       3'h1:
           /* empty */;
       3'h2:
-          \step$121  = 1'h1;
+          /* empty */;
       3'h3:
-          \step$121  = 1'h1;
+          \step$122  = 1'h1;
+      3'h4:
+          \step$122  = 1'h1;
     endcase
   end
-  assign trace_off_next = \$201 [2:0];
+  assign trace_off_next = \$202 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -3213,17 +3285,17 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$189 [0];
-  assign trace_off_z_out = \$192 [1:0];
-  assign trace_off_r_out = \$196 [1:0];
+  assign trace_off_y_out = \$190 [0];
+  assign trace_off_z_out = \$193 [1:0];
+  assign trace_off_r_out = \$197 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
-  assign \run$118  = run;
+  assign \run$119  = run;
   assign starting = clear;
-  assign local__results__x_out__trace_addr = \$188 [7:0];
-  assign local__results__y_out__trace_addr = \$190 [7:0];
-  assign local__results__z_out__trace_addr = \$193 [7:0];
-  assign local__results__r_out__trace_addr = \$197 [7:0];
+  assign local__results__x_out__trace_addr = \$189 [7:0];
+  assign local__results__y_out__trace_addr = \$191 [7:0];
+  assign local__results__z_out__trace_addr = \$194 [7:0];
+  assign local__results__r_out__trace_addr = \$198 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -3301,21 +3373,21 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \$66  = 16'h0000;
   assign \$67  = 16'h0004;
   assign \$94  = 16'h0000;
-  assign \$144  = local__file__3;
   assign \$145  = local__file__3;
-  assign \$146  = \$145 ;
-  assign \$147  = local__file__5;
+  assign \$146  = local__file__3;
+  assign \$147  = \$146 ;
   assign \$148  = local__file__5;
-  assign \$149  = \$148 ;
-  assign \$151  = local__file__21;
-  assign \$152  = local__file__8;
-  assign \$154  = local__file__12;
-  assign \$155  = local__file__4;
-  assign \$158  = local__file__9;
-  assign \$159  = local__file__22;
-  assign \$161  = local__file__9;
-  assign \$162  = local__file__22;
-  assign \$187  = 8'h00;
+  assign \$149  = local__file__5;
+  assign \$150  = \$149 ;
+  assign \$152  = local__file__21;
+  assign \$153  = local__file__8;
+  assign \$155  = local__file__12;
+  assign \$156  = local__file__4;
+  assign \$159  = local__file__9;
+  assign \$160  = local__file__22;
+  assign \$162  = local__file__9;
+  assign \$163  = local__file__22;
+  assign \$188  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -10241,11 +10313,11 @@ module \ikcordic_top.interrupt (rst, irq, done, err, regs__enable, regs__clear, 
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$168 , \wp__en$170 , \wp__addr$173 , \wp__en$175 , \wp__addr$178 , \wp__en$180 , fw_refused_any, bus__hold
-, bus__gdb_r, local__start, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__busy, local__status__joints__0
-, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10
-, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, irq__enable
-, fw_first, irq__clear, irq__pending, bus__gab);
+module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$176 , \wp__en$178 , \wp__addr$181 , \wp__en$183 , \wp__addr$186 , \wp__en$188 , fw_refused_any, bus__hold
+, bus__gdb_r, local__start, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused
+, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9
+, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30
+, irq__enable, fw_first, irq__clear, irq__pending, bus__gab);
   reg \$auto$verilog_backend.cc:2542:dump_module$18  = 0;
   input [15:0] bus__gdb_w;
   wire [15:0] bus__gdb_w;
@@ -10273,18 +10345,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$168 ;
-  wire [7:0] \wp__addr$168 ;
-  input \wp__en$170 ;
-  wire \wp__en$170 ;
-  input [7:0] \wp__addr$173 ;
-  wire [7:0] \wp__addr$173 ;
-  input \wp__en$175 ;
-  wire \wp__en$175 ;
-  input [7:0] \wp__addr$178 ;
-  wire [7:0] \wp__addr$178 ;
-  input \wp__en$180 ;
-  wire \wp__en$180 ;
+  input [7:0] \wp__addr$176 ;
+  wire [7:0] \wp__addr$176 ;
+  input \wp__en$178 ;
+  wire \wp__en$178 ;
+  input [7:0] \wp__addr$181 ;
+  wire [7:0] \wp__addr$181 ;
+  input \wp__en$183 ;
+  wire \wp__en$183 ;
+  input [7:0] \wp__addr$186 ;
+  wire [7:0] \wp__addr$186 ;
+  input \wp__en$188 ;
+  wire \wp__en$188 ;
   output fw_refused_any;
   wire fw_refused_any;
   output bus__hold;
@@ -10309,6 +10381,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [4:0] local__results__z_out__file_addr;
   input [4:0] local__results__r_out__file_addr;
   wire [4:0] local__results__r_out__file_addr;
+  input local__status__busy;
+  wire local__status__busy;
   input local__status__done;
   wire local__status__done;
   input local__status__err;
@@ -10327,8 +10401,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire local__status__invalid;
   input local__status__out_of_limits;
   wire local__status__out_of_limits;
-  input local__status__busy;
-  wire local__status__busy;
+  input local__status__input_refused;
+  wire local__status__input_refused;
   input signed [15:0] local__status__joints__0;
   wire signed [15:0] local__status__joints__0;
   input signed [15:0] local__status__joints__1;
@@ -10444,17 +10518,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$115 ;
   wire \$116 ;
   wire \$117 ;
-  wire [9:0] \$118 ;
-  wire [9:0] \$119 ;
+  wire \$118 ;
+  wire \$119 ;
   wire \$12 ;
-  wire [9:0] \$120 ;
-  wire [9:0] \$121 ;
-  wire [9:0] \$122 ;
-  wire [9:0] \$123 ;
-  wire [9:0] \$124 ;
-  wire [10:0] \$125 ;
-  wire [10:0] \$126 ;
-  wire [10:0] \$127 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire \$123 ;
+  wire \$124 ;
+  wire \$125 ;
+  wire \$126 ;
+  wire [9:0] \$127 ;
   wire [9:0] \$128 ;
   wire [9:0] \$129 ;
   wire \$13 ;
@@ -10462,9 +10536,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [9:0] \$131 ;
   wire [9:0] \$132 ;
   wire [9:0] \$133 ;
-  wire [9:0] \$134 ;
-  wire [9:0] \$135 ;
-  wire [9:0] \$136 ;
+  wire [10:0] \$134 ;
+  wire [10:0] \$135 ;
+  wire [10:0] \$136 ;
   wire [9:0] \$137 ;
   wire [9:0] \$138 ;
   wire [9:0] \$139 ;
@@ -10525,34 +10599,34 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [9:0] \$189 ;
   wire \$19 ;
   wire [9:0] \$190 ;
-  wire [10:0] \$191 ;
-  wire \$192 ;
-  wire \$193 ;
-  wire [15:0] \$194 ;
-  wire [15:0] \$195 ;
-  wire [15:0] \$196 ;
-  wire [15:0] \$197 ;
-  wire [15:0] \$198 ;
-  wire \$199 ;
+  wire [9:0] \$191 ;
+  wire [9:0] \$192 ;
+  wire [9:0] \$193 ;
+  wire [9:0] \$194 ;
+  wire [9:0] \$195 ;
+  wire [9:0] \$196 ;
+  wire [9:0] \$197 ;
+  wire [9:0] \$198 ;
+  wire [9:0] \$199 ;
   wire \$2 ;
   wire \$20 ;
-  wire [63:0] \$200 ;
-  wire [63:0] \$201 ;
-  wire [15:0] \$202 ;
-  wire [63:0] \$203 ;
-  wire [63:0] \$204 ;
+  wire [10:0] \$200 ;
+  wire \$201 ;
+  wire \$202 ;
+  wire [15:0] \$203 ;
+  wire [15:0] \$204 ;
   wire [15:0] \$205 ;
   wire [15:0] \$206 ;
-  wire \$207 ;
+  wire [15:0] \$207 ;
   wire \$208 ;
-  wire \$209 ;
+  wire [63:0] \$209 ;
   wire \$21 ;
-  wire \$210 ;
-  wire \$211 ;
-  wire \$212 ;
-  wire \$213 ;
-  wire \$214 ;
-  wire \$215 ;
+  wire [63:0] \$210 ;
+  wire [15:0] \$211 ;
+  wire [63:0] \$212 ;
+  wire [63:0] \$213 ;
+  wire [15:0] \$214 ;
+  wire [15:0] \$215 ;
   wire \$216 ;
   wire \$217 ;
   wire \$218 ;
@@ -10563,16 +10637,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$222 ;
   wire \$223 ;
   wire \$224 ;
-  wire [15:0] \$225 ;
-  wire [15:0] \$226 ;
-  wire [15:0] \$227 ;
-  wire [15:0] \$228 ;
-  wire [15:0] \$229 ;
+  wire \$225 ;
+  wire \$226 ;
+  wire \$227 ;
+  wire \$228 ;
+  wire \$229 ;
   wire \$23 ;
-  wire [15:0] \$230 ;
-  wire [15:0] \$231 ;
-  wire [15:0] \$232 ;
-  wire [15:0] \$233 ;
+  wire \$230 ;
+  wire \$231 ;
+  wire \$232 ;
+  wire \$233 ;
   wire [15:0] \$234 ;
   wire [15:0] \$235 ;
   wire [15:0] \$236 ;
@@ -10584,16 +10658,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [15:0] \$241 ;
   wire [15:0] \$242 ;
   wire [15:0] \$243 ;
-  wire \$244 ;
-  wire \$245 ;
-  wire \$246 ;
-  wire \$247 ;
-  wire \$248 ;
-  wire \$249 ;
+  wire [15:0] \$244 ;
+  wire [15:0] \$245 ;
+  wire [15:0] \$246 ;
+  wire [15:0] \$247 ;
+  wire [15:0] \$248 ;
+  wire [15:0] \$249 ;
   wire \$25 ;
-  wire \$250 ;
-  wire \$251 ;
-  wire \$252 ;
+  wire [15:0] \$250 ;
+  wire [15:0] \$251 ;
+  wire [15:0] \$252 ;
   wire \$253 ;
   wire \$254 ;
   wire \$255 ;
@@ -10604,85 +10678,85 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$26 ;
   wire \$260 ;
   wire \$261 ;
-  wire [10:0] \$262 ;
-  wire [10:0] \$263 ;
-  wire [10:0] \$264 ;
-  wire [10:0] \$265 ;
-  wire [10:0] \$266 ;
-  wire [10:0] \$267 ;
+  wire \$262 ;
+  wire \$263 ;
+  wire \$264 ;
+  wire \$265 ;
+  wire \$266 ;
+  wire \$267 ;
   wire \$268 ;
   wire \$269 ;
   wire \$27 ;
   wire \$270 ;
-  wire \$271 ;
+  wire [10:0] \$271 ;
   wire [10:0] \$272 ;
   wire [10:0] \$273 ;
   wire [10:0] \$274 ;
   wire [10:0] \$275 ;
   wire [10:0] \$276 ;
-  wire [10:0] \$277 ;
+  wire \$277 ;
   wire \$278 ;
-  wire [9:0] \$279 ;
+  wire \$279 ;
   wire \$28 ;
-  wire [10:0] \$280 ;
+  wire \$280 ;
   wire [10:0] \$281 ;
   wire [10:0] \$282 ;
-  wire [9:0] \$283 ;
-  wire [9:0] \$284 ;
-  wire [9:0] \$285 ;
-  wire [9:0] \$286 ;
-  wire [9:0] \$287 ;
+  wire [10:0] \$283 ;
+  wire [10:0] \$284 ;
+  wire [10:0] \$285 ;
+  wire [10:0] \$286 ;
+  wire \$287 ;
   wire [9:0] \$288 ;
-  wire [9:0] \$289 ;
+  wire [10:0] \$289 ;
   wire \$29 ;
-  wire [9:0] \$290 ;
-  wire [9:0] \$291 ;
+  wire [10:0] \$290 ;
+  wire [10:0] \$291 ;
   wire [9:0] \$292 ;
   wire [9:0] \$293 ;
   wire [9:0] \$294 ;
   wire [9:0] \$295 ;
   wire [9:0] \$296 ;
   wire [9:0] \$297 ;
-  wire [10:0] \$298 ;
-  wire [10:0] \$299 ;
+  wire [9:0] \$298 ;
+  wire [9:0] \$299 ;
   wire \$3 ;
   wire \$30 ;
-  wire [15:0] \$300 ;
-  wire [15:0] \$301 ;
-  wire [15:0] \$302 ;
-  wire [15:0] \$303 ;
-  wire [15:0] \$304 ;
-  wire \$305 ;
-  wire [10:0] \$306 ;
-  wire \$307 ;
-  wire \$308 ;
+  wire [9:0] \$300 ;
+  wire [9:0] \$301 ;
+  wire [9:0] \$302 ;
+  wire [9:0] \$303 ;
+  wire [9:0] \$304 ;
+  wire [9:0] \$305 ;
+  wire [9:0] \$306 ;
+  wire [10:0] \$307 ;
+  wire [10:0] \$308 ;
   wire \$309 ;
   wire \$31 ;
   wire \$310 ;
-  wire \$311 ;
-  wire \$312 ;
-  wire \$313 ;
-  wire \$314 ;
-  wire \$315 ;
+  wire [15:0] \$311 ;
+  wire [15:0] \$312 ;
+  wire [15:0] \$313 ;
+  wire [15:0] \$314 ;
+  wire [15:0] \$315 ;
   wire \$316 ;
-  wire \$317 ;
+  wire [10:0] \$317 ;
   wire \$318 ;
   wire \$319 ;
   wire \$32 ;
   wire \$320 ;
   wire \$321 ;
-  reg [15:0] \$322 ;
-  reg [15:0] \$323 ;
-  reg [15:0] \$324 ;
-  reg [15:0] \$325 ;
-  reg [15:0] \$326 ;
-  reg [15:0] \$327 ;
-  reg [15:0] \$328 ;
-  reg [15:0] \$329 ;
+  wire \$322 ;
+  wire \$323 ;
+  wire \$324 ;
+  wire \$325 ;
+  wire \$326 ;
+  wire \$327 ;
+  wire \$328 ;
+  wire \$329 ;
   wire \$33 ;
-  reg [15:0] \$330 ;
-  reg [15:0] \$331 ;
-  reg [15:0] \$332 ;
+  wire \$330 ;
+  wire \$331 ;
+  wire \$332 ;
   reg [15:0] \$333 ;
   reg [15:0] \$334 ;
   reg [15:0] \$335 ;
@@ -10705,50 +10779,50 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg [15:0] \$350 ;
   reg [15:0] \$351 ;
   reg [15:0] \$352 ;
-  reg \$353 ;
-  reg \$354 ;
-  reg \$355 ;
-  reg \$356 ;
-  reg \$357 ;
-  reg \$358 ;
-  reg [63:0] \$359 ;
+  reg [15:0] \$353 ;
+  reg [15:0] \$354 ;
+  reg [15:0] \$355 ;
+  reg [15:0] \$356 ;
+  reg [15:0] \$357 ;
+  reg [15:0] \$358 ;
+  reg [15:0] \$359 ;
   wire \$36 ;
-  reg [9:0] \$360 ;
-  reg \$361 ;
-  reg [4:0] \$362 ;
-  reg [17:0] \$363 ;
-  reg [1:0] \$364 ;
-  reg [1:0] \$365 ;
+  reg [15:0] \$360 ;
+  reg [15:0] \$361 ;
+  reg [15:0] \$362 ;
+  reg [15:0] \$363 ;
+  reg \$364 ;
+  reg \$365 ;
   reg \$366 ;
-  reg [9:0] \$367 ;
-  reg [15:0] \$368 ;
-  reg [15:0] \$369 ;
+  reg \$367 ;
+  reg \$368 ;
+  reg \$369 ;
   wire \$37 ;
-  reg \$370 ;
-  reg [15:0] \$371 ;
+  reg [63:0] \$370 ;
+  reg [9:0] \$371 ;
   reg \$372 ;
-  reg [1:0] \$373 ;
-  reg [15:0] \$374 ;
-  reg [15:0] \$375 ;
-  reg [15:0] \$376 ;
-  reg [15:0] \$377 ;
-  reg [15:0] \$378 ;
-  reg [15:0] \$379 ;
+  reg [4:0] \$373 ;
+  reg [2:0] \$374 ;
+  reg \$375 ;
+  reg [4:0] \$376 ;
+  reg \$377 ;
+  reg [4:0] \$378 ;
+  reg \$379 ;
   wire \$38 ;
-  reg [15:0] \$380 ;
-  reg [15:0] \$381 ;
-  reg [15:0] \$382 ;
-  reg [15:0] \$383 ;
-  reg [15:0] \$384 ;
-  reg [15:0] \$385 ;
+  reg [4:0] \$380 ;
+  reg [17:0] \$381 ;
+  reg [1:0] \$382 ;
+  reg [1:0] \$383 ;
+  reg \$384 ;
+  reg [9:0] \$385 ;
   reg [15:0] \$386 ;
   reg [15:0] \$387 ;
-  reg [15:0] \$388 ;
+  reg \$388 ;
   reg [15:0] \$389 ;
   wire \$39 ;
-  reg [15:0] \$390 ;
-  reg [15:0] \$391 ;
-  reg \$392 ;
+  reg \$390 ;
+  reg [1:0] \$391 ;
+  reg [15:0] \$392 ;
   reg [15:0] \$393 ;
   reg [15:0] \$394 ;
   reg [15:0] \$395 ;
@@ -10769,8 +10843,26 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg [15:0] \$408 ;
   reg [15:0] \$409 ;
   wire \$41 ;
-  reg [15:0] \$410 ;
+  reg \$410 ;
+  reg [15:0] \$411 ;
+  reg [15:0] \$412 ;
+  reg [15:0] \$413 ;
+  reg [15:0] \$414 ;
+  reg [15:0] \$415 ;
+  reg [15:0] \$416 ;
+  reg [15:0] \$417 ;
+  reg [15:0] \$418 ;
+  reg [15:0] \$419 ;
   wire \$42 ;
+  reg [15:0] \$420 ;
+  reg [15:0] \$421 ;
+  reg [15:0] \$422 ;
+  reg [15:0] \$423 ;
+  reg [15:0] \$424 ;
+  reg [15:0] \$425 ;
+  reg [15:0] \$426 ;
+  reg [15:0] \$427 ;
+  reg [15:0] \$428 ;
   wire \$43 ;
   wire \$44 ;
   wire \$45 ;
@@ -10839,7 +10931,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire bus_first;
   wire signed [15:0] code;
   (* init = 16'h0000 *)
-  wire signed [15:0] \code$204 ;
+  wire signed [15:0] \code$213 ;
   wire [9:0] decode_addr;
   wire [9:0] fw_addr;
   reg fw_clear_0;
@@ -10861,7 +10953,11 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg fw_clear_8;
   reg fw_clear_9;
   reg fw_convert = 1'h0;
+  reg fw_convert1 = 1'h0;
+  reg fw_convert2 = 1'h0;
+  reg fw_convert3 = 1'h0;
   reg fw_convert_single = 1'h0;
+  wire fw_converting;
   reg [9:0] fw_expect = 10'h000;
   reg fw_expecting = 1'h0;
   reg [63:0] fw_held = 64'h0000000000000000;
@@ -10881,6 +10977,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire fw_reissue_write;
   reg fw_single;
   reg [4:0] fw_target = 5'h00;
+  reg [4:0] fw_target1 = 5'h00;
+  reg [4:0] fw_target2 = 5'h00;
+  reg [4:0] fw_target3 = 5'h00;
+  reg [2:0] fw_write_wait = 3'h0;
   reg gdb_from_float = 1'h0;
   reg gdb_from_trace = 1'h0;
   reg [15:0] gdb_reg = 16'h0000;
@@ -10919,17 +11019,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [63:0] raw64;
   wire [7:0] read_row;
   reg [7:0] rp__addr;
-  wire [7:0] \rp__addr$194 ;
-  wire [7:0] \rp__addr$196 ;
-  wire [7:0] \rp__addr$198 ;
+  wire [7:0] \rp__addr$203 ;
+  wire [7:0] \rp__addr$205 ;
+  wire [7:0] \rp__addr$207 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$95 ;
-  wire [15:0] \rp__data$96 ;
-  wire [15:0] \rp__data$97 ;
+  wire [15:0] \rp__data$102 ;
+  wire [15:0] \rp__data$103 ;
+  wire [15:0] \rp__data$104 ;
   reg rp__en;
-  wire \rp__en$195 ;
-  wire \rp__en$197 ;
-  wire \rp__en$199 ;
+  wire \rp__en$204 ;
+  wire \rp__en$206 ;
+  wire \rp__en$208 ;
   (* init = 1'h0 *)
   wire single;
   reg start_prev = 1'h0;
@@ -10956,9 +11056,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$172 ;
-  wire [15:0] \wp__data$177 ;
-  wire [15:0] \wp__data$182 ;
+  wire [15:0] \wp__data$180 ;
+  wire [15:0] \wp__data$185 ;
+  wire [15:0] \wp__data$190 ;
   reg write_start;
   reg [15:0] trace_r_out [196:0];
   initial begin
@@ -11161,8 +11261,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$180 )
-      trace_r_out[\wp__addr$178 ] <= local__results__r_out__data;
+    if (\wp__en$188 )
+      trace_r_out[\wp__addr$186 ] <= local__results__r_out__data;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
@@ -11170,7 +11270,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
       _0_ <= trace_r_out[rp__addr];
     end
   end
-  assign \rp__data$97  = _0_;
+  assign \rp__data$104  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -11583,8 +11683,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$170 )
-      trace_y_out[\wp__addr$168 ] <= local__results__y_out__data;
+    if (\wp__en$178 )
+      trace_y_out[\wp__addr$176 ] <= local__results__y_out__data;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
@@ -11592,7 +11692,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
       _2_ <= trace_y_out[rp__addr];
     end
   end
-  assign \rp__data$95  = _2_;
+  assign \rp__data$102  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -11794,8 +11894,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$175 )
-      trace_z_out[\wp__addr$173 ] <= local__results__z_out__data;
+    if (\wp__en$183 )
+      trace_z_out[\wp__addr$181 ] <= local__results__z_out__data;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
@@ -11803,7 +11903,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
       _3_ <= trace_z_out[rp__addr];
     end
   end
-  assign \rp__data$96  = _3_;
+  assign \rp__data$103  = _3_;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
   assign \$3  = local__results__r_out__file_addr == 1'h1;
@@ -11913,118 +12013,116 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   assign \$109  = \$103  | \$108 ;
   assign \$110  = bus__gab + 1'h1;
   assign \$111  = ~ fw_last;
-  assign \$112  = ~ ok;
-  assign \$113  = fw_convert & \$112 ;
-  assign \$114  = bus_first & bus__rd;
+  assign \$112  = bus_first & bus__wr;
+  assign \$113  = ~ bus__rd;
+  assign \$114  = \$112  & \$113 ;
   assign \$117  = \$116  & fw_hit;
-  assign \$118  = fw_index[0] ? 10'h08d : 10'h08c;
-  assign \$119  = fw_index[0] ? 10'h08b : 10'h08a;
-  assign \$120  = fw_index[1] ? \$118  : \$119 ;
-  assign \$121  = fw_index[0] ? 10'h089 : 10'h088;
-  assign \$122  = fw_index[0] ? 10'h085 : 10'h084;
-  assign \$123  = fw_index[1] ? \$121  : \$122 ;
-  assign \$124  = fw_index[2] ? \$120  : \$123 ;
-  assign \$125  = fw_index[3] ? 11'h000 : { 1'h0, \$124  };
-  assign \$126  = fw_index[4] ? 11'h000 : \$125 ;
-  assign \$127  = fw_index[5] ? 11'h000 : \$126 ;
-  assign \$128  = fw_index[0] ? 10'h083 : 10'h082;
-  assign \$129  = fw_index[0] ? 10'h081 : 10'h080;
-  assign \$130  = fw_index[1] ? \$128  : \$129 ;
-  assign \$131  = fw_index[0] ? 10'h07d : 10'h07c;
-  assign \$132  = fw_index[0] ? 10'h07b : 10'h07a;
-  assign \$133  = fw_index[1] ? \$131  : \$132 ;
-  assign \$134  = fw_index[2] ? \$130  : \$133 ;
-  assign \$135  = fw_index[0] ? 10'h079 : 10'h078;
-  assign \$136  = fw_index[0] ? 10'h075 : 10'h074;
-  assign \$137  = fw_index[1] ? \$135  : \$136 ;
-  assign \$138  = fw_index[0] ? 10'h073 : 10'h072;
-  assign \$139  = fw_index[0] ? 10'h071 : 10'h070;
-  assign \$140  = fw_index[1] ? \$138  : \$139 ;
-  assign \$141  = fw_index[2] ? \$137  : \$140 ;
-  assign \$142  = fw_index[3] ? \$134  : \$141 ;
-  assign \$143  = fw_index[0] ? 10'h06d : 10'h06c;
-  assign \$144  = fw_index[0] ? 10'h06b : 10'h06a;
-  assign \$145  = fw_index[1] ? \$143  : \$144 ;
-  assign \$146  = fw_index[0] ? 10'h069 : 10'h068;
-  assign \$147  = fw_index[0] ? 10'h065 : 10'h064;
-  assign \$148  = fw_index[1] ? \$146  : \$147 ;
-  assign \$149  = fw_index[2] ? \$145  : \$148 ;
-  assign \$150  = fw_index[0] ? 10'h063 : 10'h062;
-  assign \$151  = fw_index[0] ? 10'h061 : 10'h060;
-  assign \$152  = fw_index[1] ? \$150  : \$151 ;
-  assign \$153  = fw_index[0] ? 10'h05d : 10'h05c;
-  assign \$154  = fw_index[0] ? 10'h05b : 10'h05a;
-  assign \$155  = fw_index[1] ? \$153  : \$154 ;
-  assign \$156  = fw_index[2] ? \$152  : \$155 ;
-  assign \$157  = fw_index[3] ? \$149  : \$156 ;
-  assign \$158  = fw_index[4] ? \$142  : \$157 ;
-  assign \$159  = fw_index[0] ? 10'h059 : 10'h058;
-  assign \$160  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$118  = \$117  & fw_last;
+  assign \$119  = fw_index < 5'h12;
+  assign \$120  = \$118  & \$119 ;
+  assign \$121  = ~ ok;
+  assign \$122  = fw_convert3 & \$121 ;
+  assign \$123  = bus_first & bus__rd;
+  assign \$126  = \$125  & fw_hit;
+  assign \$127  = fw_index[0] ? 10'h08d : 10'h08c;
+  assign \$128  = fw_index[0] ? 10'h08b : 10'h08a;
+  assign \$129  = fw_index[1] ? \$127  : \$128 ;
+  assign \$130  = fw_index[0] ? 10'h089 : 10'h088;
+  assign \$131  = fw_index[0] ? 10'h085 : 10'h084;
+  assign \$132  = fw_index[1] ? \$130  : \$131 ;
+  assign \$133  = fw_index[2] ? \$129  : \$132 ;
+  assign \$134  = fw_index[3] ? 11'h000 : { 1'h0, \$133  };
+  assign \$135  = fw_index[4] ? 11'h000 : \$134 ;
+  assign \$136  = fw_index[5] ? 11'h000 : \$135 ;
+  assign \$137  = fw_index[0] ? 10'h083 : 10'h082;
+  assign \$138  = fw_index[0] ? 10'h081 : 10'h080;
+  assign \$139  = fw_index[1] ? \$137  : \$138 ;
+  assign \$140  = fw_index[0] ? 10'h07d : 10'h07c;
+  assign \$141  = fw_index[0] ? 10'h07b : 10'h07a;
+  assign \$142  = fw_index[1] ? \$140  : \$141 ;
+  assign \$143  = fw_index[2] ? \$139  : \$142 ;
+  assign \$144  = fw_index[0] ? 10'h079 : 10'h078;
+  assign \$145  = fw_index[0] ? 10'h075 : 10'h074;
+  assign \$146  = fw_index[1] ? \$144  : \$145 ;
+  assign \$147  = fw_index[0] ? 10'h073 : 10'h072;
+  assign \$148  = fw_index[0] ? 10'h071 : 10'h070;
+  assign \$149  = fw_index[1] ? \$147  : \$148 ;
+  assign \$150  = fw_index[2] ? \$146  : \$149 ;
+  assign \$151  = fw_index[3] ? \$143  : \$150 ;
+  assign \$152  = fw_index[0] ? 10'h06d : 10'h06c;
+  assign \$153  = fw_index[0] ? 10'h06b : 10'h06a;
+  assign \$154  = fw_index[1] ? \$152  : \$153 ;
+  assign \$155  = fw_index[0] ? 10'h069 : 10'h068;
+  assign \$156  = fw_index[0] ? 10'h065 : 10'h064;
+  assign \$157  = fw_index[1] ? \$155  : \$156 ;
+  assign \$158  = fw_index[2] ? \$154  : \$157 ;
+  assign \$159  = fw_index[0] ? 10'h063 : 10'h062;
+  assign \$160  = fw_index[0] ? 10'h061 : 10'h060;
   assign \$161  = fw_index[1] ? \$159  : \$160 ;
-  assign \$162  = fw_index[0] ? 10'h053 : 10'h052;
-  assign \$163  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$162  = fw_index[0] ? 10'h05d : 10'h05c;
+  assign \$163  = fw_index[0] ? 10'h05b : 10'h05a;
   assign \$164  = fw_index[1] ? \$162  : \$163 ;
   assign \$165  = fw_index[2] ? \$161  : \$164 ;
-  assign \$166  = fw_index[0] ? 10'h035 : 10'h034;
-  assign \$167  = fw_index[0] ? 10'h033 : 10'h032;
-  assign \$168  = fw_index[1] ? \$166  : \$167 ;
-  assign \$169  = fw_index[0] ? 10'h031 : 10'h030;
-  assign \$170  = fw_index[0] ? 10'h021 : 10'h020;
-  assign \$171  = fw_index[1] ? \$169  : \$170 ;
-  assign \$172  = fw_index[2] ? \$168  : \$171 ;
-  assign \$173  = fw_index[3] ? \$165  : \$172 ;
-  assign \$174  = fw_index[0] ? 10'h01f : 10'h01e;
-  assign \$175  = fw_index[0] ? 10'h01d : 10'h01c;
-  assign \$176  = fw_index[1] ? \$174  : \$175 ;
-  assign \$177  = fw_index[0] ? 10'h01b : 10'h01a;
-  assign \$178  = fw_index[0] ? 10'h019 : 10'h018;
-  assign \$179  = fw_index[1] ? \$177  : \$178 ;
-  assign \$180  = fw_index[2] ? \$176  : \$179 ;
-  assign \$181  = fw_index[0] ? 10'h017 : 10'h016;
-  assign \$182  = fw_index[0] ? 10'h015 : 10'h014;
-  assign \$183  = fw_index[1] ? \$181  : \$182 ;
-  assign \$184  = fw_index[0] ? 10'h013 : 10'h012;
-  assign \$185  = fw_index[0] ? 10'h011 : 10'h010;
-  assign \$186  = fw_index[1] ? \$184  : \$185 ;
-  assign \$187  = fw_index[2] ? \$183  : \$186 ;
-  assign \$188  = fw_index[3] ? \$180  : \$187 ;
-  assign \$189  = fw_index[4] ? \$173  : \$188 ;
-  assign \$190  = fw_index[5] ? \$158  : \$189 ;
-  assign \$191  = fw_index[6] ? \$127  : { 1'h0, \$190  };
-  assign \$192  = fw_read_stage == 1'h1;
-  assign \$193  = fw_read_stage == 2'h2;
-  assign \$195  = \$194  | \rp__data$95 ;
-  assign \$196  = \$195  | \rp__data$96 ;
-  assign \$197  = \$196  | \rp__data$97 ;
-  assign \$198  = gdb_from_trace ? \$197  : gdb_reg;
-  assign \$199  = fw_read_stage == 2'h3;
-  assign \$200  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$201  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$202  = fw_read_part[0] ? \$200 [63:48] : \$201 [47:32];
-  assign \$203  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$204  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$205  = fw_read_part[0] ? \$203 [31:16] : \$204 [15:0];
-  assign \$206  = fw_read_part[1] ? \$202  : \$205 ;
-  assign \$207  = bus_first & bus__rd;
-  assign \$211  = bus_first & bus__rd;
-  assign \$214  = ~ fw_hit;
-  assign \$215  = \$213  & \$214 ;
-  assign \$216  = \$215  | fw_reissue_read;
-  assign \$217  = bus_first & bus__wr;
-  assign \$218  = ~ bus__rd;
-  assign \$219  = \$217  & \$218 ;
-  assign \$222  = ~ fw_hit;
-  assign \$223  = \$221  & \$222 ;
-  assign \$224  = \$223  | fw_reissue_write;
-  assign \$225  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$226  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$227  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$228  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$229  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$230  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$231  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$232  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$233  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$166  = fw_index[3] ? \$158  : \$165 ;
+  assign \$167  = fw_index[4] ? \$151  : \$166 ;
+  assign \$168  = fw_index[0] ? 10'h059 : 10'h058;
+  assign \$169  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$170  = fw_index[1] ? \$168  : \$169 ;
+  assign \$171  = fw_index[0] ? 10'h053 : 10'h052;
+  assign \$172  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$173  = fw_index[1] ? \$171  : \$172 ;
+  assign \$174  = fw_index[2] ? \$170  : \$173 ;
+  assign \$175  = fw_index[0] ? 10'h035 : 10'h034;
+  assign \$176  = fw_index[0] ? 10'h033 : 10'h032;
+  assign \$177  = fw_index[1] ? \$175  : \$176 ;
+  assign \$178  = fw_index[0] ? 10'h031 : 10'h030;
+  assign \$179  = fw_index[0] ? 10'h021 : 10'h020;
+  assign \$180  = fw_index[1] ? \$178  : \$179 ;
+  assign \$181  = fw_index[2] ? \$177  : \$180 ;
+  assign \$182  = fw_index[3] ? \$174  : \$181 ;
+  assign \$183  = fw_index[0] ? 10'h01f : 10'h01e;
+  assign \$184  = fw_index[0] ? 10'h01d : 10'h01c;
+  assign \$185  = fw_index[1] ? \$183  : \$184 ;
+  assign \$186  = fw_index[0] ? 10'h01b : 10'h01a;
+  assign \$187  = fw_index[0] ? 10'h019 : 10'h018;
+  assign \$188  = fw_index[1] ? \$186  : \$187 ;
+  assign \$189  = fw_index[2] ? \$185  : \$188 ;
+  assign \$190  = fw_index[0] ? 10'h017 : 10'h016;
+  assign \$191  = fw_index[0] ? 10'h015 : 10'h014;
+  assign \$192  = fw_index[1] ? \$190  : \$191 ;
+  assign \$193  = fw_index[0] ? 10'h013 : 10'h012;
+  assign \$194  = fw_index[0] ? 10'h011 : 10'h010;
+  assign \$195  = fw_index[1] ? \$193  : \$194 ;
+  assign \$196  = fw_index[2] ? \$192  : \$195 ;
+  assign \$197  = fw_index[3] ? \$189  : \$196 ;
+  assign \$198  = fw_index[4] ? \$182  : \$197 ;
+  assign \$199  = fw_index[5] ? \$167  : \$198 ;
+  assign \$200  = fw_index[6] ? \$136  : { 1'h0, \$199  };
+  assign \$201  = fw_read_stage == 1'h1;
+  assign \$202  = fw_read_stage == 2'h2;
+  assign \$204  = \$203  | \rp__data$102 ;
+  assign \$205  = \$204  | \rp__data$103 ;
+  assign \$206  = \$205  | \rp__data$104 ;
+  assign \$207  = gdb_from_trace ? \$206  : gdb_reg;
+  assign \$208  = fw_read_stage == 2'h3;
+  assign \$209  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$210  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$211  = fw_read_part[0] ? \$209 [63:48] : \$210 [47:32];
+  assign \$212  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$213  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$214  = fw_read_part[0] ? \$212 [31:16] : \$213 [15:0];
+  assign \$215  = fw_read_part[1] ? \$211  : \$214 ;
+  assign \$216  = bus_first & bus__rd;
+  assign \$220  = bus_first & bus__rd;
+  assign \$223  = ~ fw_hit;
+  assign \$224  = \$222  & \$223 ;
+  assign \$225  = \$224  | fw_reissue_read;
+  assign \$226  = bus_first & bus__wr;
+  assign \$227  = ~ bus__rd;
+  assign \$228  = \$226  & \$227 ;
+  assign \$231  = ~ fw_hit;
+  assign \$232  = \$230  & \$231 ;
+  assign \$233  = \$232  | fw_reissue_write;
   assign \$234  = fw_reissue_write ? code : bus__gdb_w;
   assign \$235  = fw_reissue_write ? code : bus__gdb_w;
   assign \$236  = fw_reissue_write ? code : bus__gdb_w;
@@ -12035,445 +12133,497 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   assign \$241  = fw_reissue_write ? code : bus__gdb_w;
   assign \$242  = fw_reissue_write ? code : bus__gdb_w;
   assign \$243  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$244  = local__start & local__status__busy;
-  assign \$245  = write_start & local__status__busy;
-  assign \$246  = start_request & fw_convert;
-  assign \$247  = ~ start_prev;
-  assign \$248  = start & \$247 ;
-  assign \$249  = \$248  | write_start;
-  assign start_request = \$249  | start_waiting;
-  assign \$250  = bus__rd | bus__wr;
-  assign \$251  = bus__cs & \$250 ;
-  assign \$252  = ~ bus_acked;
-  assign bus_first = \$251  & \$252 ;
-  assign \$253  = bus__gab >= 10'h200;
-  assign \$254  = bus__gab < 10'h320;
-  assign \$255  = \$253  & \$254 ;
-  assign \$256  = bus__gab >= 10'h340;
-  assign \$257  = bus__gab < 10'h3d0;
-  assign \$258  = \$256  & \$257 ;
-  assign fw_hit = | { \$258 , \$255  };
-  assign \$259  = bus__gab >= 10'h200;
-  assign \$260  = bus__gab < 10'h320;
-  assign \$261  = \$259  & \$260 ;
-  assign \$262  = bus__gab - 10'h200;
-  assign \$264  = bus__gab - 10'h200;
-  assign \$266  = bus__gab - 10'h200;
-  assign \$268  = \$267  == 2'h3;
-  assign \$269  = bus__gab >= 10'h340;
-  assign \$270  = bus__gab < 10'h3d0;
-  assign \$271  = \$269  & \$270 ;
-  assign \$272  = bus__gab - 10'h340;
-  assign \$274  = bus__gab - 10'h340;
-  assign \$276  = bus__gab - 10'h340;
-  assign \$278  = \$277  == 1'h1;
+  assign \$244  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$245  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$246  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$247  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$248  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$249  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$250  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$251  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$252  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$253  = local__start & local__status__busy;
+  assign \$254  = write_start & local__status__busy;
+  assign \$255  = start_request & fw_converting;
+  assign \$256  = ~ start_prev;
+  assign \$257  = start & \$256 ;
+  assign \$258  = \$257  | write_start;
+  assign start_request = \$258  | start_waiting;
+  assign \$259  = bus__rd | bus__wr;
+  assign \$260  = bus__cs & \$259 ;
+  assign \$261  = ~ bus_acked;
+  assign bus_first = \$260  & \$261 ;
+  assign \$262  = bus__gab >= 10'h200;
+  assign \$263  = bus__gab < 10'h320;
+  assign \$264  = \$262  & \$263 ;
+  assign \$265  = bus__gab >= 10'h340;
+  assign \$266  = bus__gab < 10'h3d0;
+  assign \$267  = \$265  & \$266 ;
+  assign fw_hit = | { \$267 , \$264  };
+  assign \$268  = bus__gab >= 10'h200;
+  assign \$269  = bus__gab < 10'h320;
+  assign \$270  = \$268  & \$269 ;
+  assign \$271  = bus__gab - 10'h200;
+  assign \$273  = bus__gab - 10'h200;
+  assign \$275  = bus__gab - 10'h200;
+  assign \$277  = \$276  == 2'h3;
+  assign \$278  = bus__gab >= 10'h340;
+  assign \$279  = bus__gab < 10'h3d0;
+  assign \$280  = \$278  & \$279 ;
+  assign \$281  = bus__gab - 10'h340;
+  assign \$283  = bus__gab - 10'h340;
+  assign \$285  = bus__gab - 10'h340;
+  assign \$287  = \$286  == 1'h1;
   assign fw_refused_any = | fw_refused;
   assign fw_reissue_read = fw_read_stage == 1'h1;
-  assign fw_reissue_write = fw_convert & ok;
-  assign \$279  = fw_target[0] ? 10'h021 : 10'h020;
-  assign \$280  = fw_target[1] ? 11'h000 : { 1'h0, \$279  };
-  assign \$281  = fw_target[2] ? 11'h000 : \$280 ;
-  assign \$282  = fw_target[3] ? 11'h000 : \$281 ;
-  assign \$283  = fw_target[0] ? 10'h01f : 10'h01e;
-  assign \$284  = fw_target[0] ? 10'h01d : 10'h01c;
-  assign \$285  = fw_target[1] ? \$283  : \$284 ;
-  assign \$286  = fw_target[0] ? 10'h01b : 10'h01a;
-  assign \$287  = fw_target[0] ? 10'h019 : 10'h018;
-  assign \$288  = fw_target[1] ? \$286  : \$287 ;
-  assign \$289  = fw_target[2] ? \$285  : \$288 ;
-  assign \$290  = fw_target[0] ? 10'h017 : 10'h016;
-  assign \$291  = fw_target[0] ? 10'h015 : 10'h014;
-  assign \$292  = fw_target[1] ? \$290  : \$291 ;
-  assign \$293  = fw_target[0] ? 10'h013 : 10'h012;
-  assign \$294  = fw_target[0] ? 10'h011 : 10'h010;
-  assign \$295  = fw_target[1] ? \$293  : \$294 ;
-  assign \$296  = fw_target[2] ? \$292  : \$295 ;
-  assign \$297  = fw_target[3] ? \$289  : \$296 ;
-  assign \$298  = fw_target[4] ? \$282  : { 1'h0, \$297  };
-  assign \$299  = fw_convert ? \$298  : { 1'h0, fw_read_addr };
-  assign fw_hold = | fw_read_stage;
+  assign fw_reissue_write = fw_convert3 & ok;
+  assign \$288  = fw_target3[0] ? 10'h021 : 10'h020;
+  assign \$289  = fw_target3[1] ? 11'h000 : { 1'h0, \$288  };
+  assign \$290  = fw_target3[2] ? 11'h000 : \$289 ;
+  assign \$291  = fw_target3[3] ? 11'h000 : \$290 ;
+  assign \$292  = fw_target3[0] ? 10'h01f : 10'h01e;
+  assign \$293  = fw_target3[0] ? 10'h01d : 10'h01c;
+  assign \$294  = fw_target3[1] ? \$292  : \$293 ;
+  assign \$295  = fw_target3[0] ? 10'h01b : 10'h01a;
+  assign \$296  = fw_target3[0] ? 10'h019 : 10'h018;
+  assign \$297  = fw_target3[1] ? \$295  : \$296 ;
+  assign \$298  = fw_target3[2] ? \$294  : \$297 ;
+  assign \$299  = fw_target3[0] ? 10'h017 : 10'h016;
+  assign \$300  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$301  = fw_target3[1] ? \$299  : \$300 ;
+  assign \$302  = fw_target3[0] ? 10'h013 : 10'h012;
+  assign \$303  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$304  = fw_target3[1] ? \$302  : \$303 ;
+  assign \$305  = fw_target3[2] ? \$301  : \$304 ;
+  assign \$306  = fw_target3[3] ? \$298  : \$305 ;
+  assign \$307  = fw_target3[4] ? \$291  : { 1'h0, \$306  };
+  assign \$308  = fw_convert3 ? \$307  : { 1'h0, fw_read_addr };
+  assign \$309  = | fw_read_stage;
+  assign \$310  = | fw_write_wait;
+  assign fw_hold = \$309  | \$310 ;
+  assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
   assign bus__hold = bus_first | fw_hold;
-  assign \$301  = \$300  | \rp__data$95 ;
-  assign \$302  = \$301  | \rp__data$96 ;
-  assign \$303  = \$302  | \rp__data$97 ;
-  assign \$304  = gdb_from_trace ? \$303  : gdb_reg;
-  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$304 ;
-  assign \$305  = fw_reissue_read | fw_reissue_write;
-  assign decode_addr = \$305  ? \$299 [9:0] : bus__gab;
-  assign \$306  = decode_addr - 9'h100;
-  assign \$307  = bus_first & bus__rd;
-  assign \$310  = ~ fw_hit;
-  assign \$311  = \$309  & \$310 ;
-  assign \$312  = \$311  | fw_reissue_read;
-  assign \$313  = bus_first & bus__wr;
-  assign \$314  = ~ bus__rd;
-  assign \$315  = \$313  & \$314 ;
-  assign \$318  = ~ fw_hit;
-  assign \$319  = \$317  & \$318 ;
-  assign \$320  = \$319  | fw_reissue_write;
-  assign \$321  = ~ fw_convert;
-  assign local__start = start_request & \$321 ;
+  assign \$312  = \$311  | \rp__data$102 ;
+  assign \$313  = \$312  | \rp__data$103 ;
+  assign \$314  = \$313  | \rp__data$104 ;
+  assign \$315  = gdb_from_trace ? \$314  : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$315 ;
+  assign \$316  = fw_reissue_read | fw_reissue_write;
+  assign decode_addr = \$316  ? \$308 [9:0] : bus__gab;
+  assign \$317  = decode_addr - 9'h100;
+  assign \$318  = bus_first & bus__rd;
+  assign \$321  = ~ fw_hit;
+  assign \$322  = \$320  & \$321 ;
+  assign \$323  = \$322  | fw_reissue_read;
+  assign \$324  = bus_first & bus__wr;
+  assign \$325  = ~ bus__rd;
+  assign \$326  = \$324  & \$325 ;
+  assign \$329  = ~ fw_hit;
+  assign \$330  = \$328  & \$329 ;
+  assign \$331  = \$330  | fw_reissue_write;
+  assign \$332  = ~ fw_converting;
+  assign local__start = start_request & \$332 ;
   always @(posedge clk)
-    local__file__0 <= \$322 ;
+    local__file__0 <= \$333 ;
   always @(posedge clk)
-    local__file__1 <= \$323 ;
+    local__file__1 <= \$334 ;
   always @(posedge clk)
-    local__file__2 <= \$324 ;
+    local__file__2 <= \$335 ;
   always @(posedge clk)
-    local__file__3 <= \$325 ;
+    local__file__3 <= \$336 ;
   always @(posedge clk)
-    local__file__4 <= \$326 ;
+    local__file__4 <= \$337 ;
   always @(posedge clk)
-    local__file__5 <= \$327 ;
+    local__file__5 <= \$338 ;
   always @(posedge clk)
-    local__file__6 <= \$328 ;
+    local__file__6 <= \$339 ;
   always @(posedge clk)
-    local__file__7 <= \$329 ;
+    local__file__7 <= \$340 ;
   always @(posedge clk)
-    local__file__8 <= \$330 ;
+    local__file__8 <= \$341 ;
   always @(posedge clk)
-    local__file__9 <= \$331 ;
+    local__file__9 <= \$342 ;
   always @(posedge clk)
-    local__file__10 <= \$332 ;
+    local__file__10 <= \$343 ;
   always @(posedge clk)
-    local__file__11 <= \$333 ;
+    local__file__11 <= \$344 ;
   always @(posedge clk)
-    local__file__12 <= \$334 ;
+    local__file__12 <= \$345 ;
   always @(posedge clk)
-    local__file__13 <= \$335 ;
+    local__file__13 <= \$346 ;
   always @(posedge clk)
-    local__file__14 <= \$336 ;
+    local__file__14 <= \$347 ;
   always @(posedge clk)
-    local__file__15 <= \$337 ;
+    local__file__15 <= \$348 ;
   always @(posedge clk)
-    local__file__16 <= \$338 ;
+    local__file__16 <= \$349 ;
   always @(posedge clk)
-    local__file__17 <= \$339 ;
+    local__file__17 <= \$350 ;
   always @(posedge clk)
-    local__file__18 <= \$340 ;
+    local__file__18 <= \$351 ;
   always @(posedge clk)
-    local__file__19 <= \$341 ;
+    local__file__19 <= \$352 ;
   always @(posedge clk)
-    local__file__20 <= \$342 ;
+    local__file__20 <= \$353 ;
   always @(posedge clk)
-    local__file__21 <= \$343 ;
+    local__file__21 <= \$354 ;
   always @(posedge clk)
-    local__file__22 <= \$344 ;
+    local__file__22 <= \$355 ;
   always @(posedge clk)
-    local__file__23 <= \$345 ;
+    local__file__23 <= \$356 ;
   always @(posedge clk)
-    local__file__24 <= \$346 ;
+    local__file__24 <= \$357 ;
   always @(posedge clk)
-    local__file__25 <= \$347 ;
+    local__file__25 <= \$358 ;
   always @(posedge clk)
-    local__file__26 <= \$348 ;
+    local__file__26 <= \$359 ;
   always @(posedge clk)
-    local__file__27 <= \$349 ;
+    local__file__27 <= \$360 ;
   always @(posedge clk)
-    local__file__28 <= \$350 ;
+    local__file__28 <= \$361 ;
   always @(posedge clk)
-    local__file__29 <= \$351 ;
+    local__file__29 <= \$362 ;
   always @(posedge clk)
-    local__file__30 <= \$352 ;
+    local__file__30 <= \$363 ;
   always @(posedge clk)
-    start_prev <= \$353 ;
+    start_prev <= \$364 ;
   always @(posedge clk)
-    bus_acked <= \$354 ;
+    bus_acked <= \$365 ;
   always @(posedge clk)
-    bus_fault <= \$355 ;
+    bus_fault <= \$366 ;
   always @(posedge clk)
-    fw_convert <= \$356 ;
+    fw_convert <= \$367 ;
   always @(posedge clk)
-    bus_err <= \$357 ;
+    bus_err <= \$368 ;
   always @(posedge clk)
-    fw_expecting <= \$358 ;
+    fw_expecting <= \$369 ;
   always @(posedge clk)
-    fw_held <= \$359 ;
+    fw_held <= \$370 ;
   always @(posedge clk)
-    fw_expect <= \$360 ;
+    fw_expect <= \$371 ;
   always @(posedge clk)
-    fw_convert_single <= \$361 ;
+    fw_convert_single <= \$372 ;
   always @(posedge clk)
-    fw_target <= \$362 ;
+    fw_target <= \$373 ;
   always @(posedge clk)
-    fw_refused <= \$363 ;
+    fw_write_wait <= \$374 ;
   always @(posedge clk)
-    fw_read_stage <= \$364 ;
+    fw_convert1 <= \$375 ;
   always @(posedge clk)
-    fw_read_part <= \$365 ;
+    fw_target1 <= \$376 ;
   always @(posedge clk)
-    fw_read_single <= \$366 ;
+    fw_convert2 <= \$377 ;
   always @(posedge clk)
-    fw_read_addr <= \$367 ;
+    fw_target2 <= \$378 ;
   always @(posedge clk)
-    fw_read_value <= \$368 ;
+    fw_convert3 <= \$379 ;
   always @(posedge clk)
-    fw_read_data <= \$369 ;
+    fw_target3 <= \$380 ;
   always @(posedge clk)
-    gdb_from_float <= \$370 ;
+    fw_refused <= \$381 ;
   always @(posedge clk)
-    gdb_reg <= \$371 ;
+    fw_read_stage <= \$382 ;
   always @(posedge clk)
-    gdb_from_trace <= \$372 ;
+    fw_read_part <= \$383 ;
   always @(posedge clk)
-    irq__enable <= \$373 ;
+    fw_read_single <= \$384 ;
   always @(posedge clk)
-    h_px <= \$374 ;
+    fw_read_addr <= \$385 ;
   always @(posedge clk)
-    h_py <= \$375 ;
+    fw_read_value <= \$386 ;
   always @(posedge clk)
-    h_pz <= \$376 ;
+    fw_read_data <= \$387 ;
   always @(posedge clk)
-    h_nx <= \$377 ;
+    gdb_from_float <= \$388 ;
   always @(posedge clk)
-    h_ny <= \$378 ;
+    gdb_reg <= \$389 ;
   always @(posedge clk)
-    h_nz <= \$379 ;
+    gdb_from_trace <= \$390 ;
   always @(posedge clk)
-    h_ox <= \$380 ;
+    irq__enable <= \$391 ;
   always @(posedge clk)
-    h_oy <= \$381 ;
+    h_px <= \$392 ;
   always @(posedge clk)
-    h_oz <= \$382 ;
+    h_py <= \$393 ;
   always @(posedge clk)
-    h_ax <= \$383 ;
+    h_pz <= \$394 ;
   always @(posedge clk)
-    h_ay <= \$384 ;
+    h_nx <= \$395 ;
   always @(posedge clk)
-    h_az <= \$385 ;
+    h_ny <= \$396 ;
   always @(posedge clk)
-    h_cur1 <= \$386 ;
+    h_nz <= \$397 ;
   always @(posedge clk)
-    h_cur2 <= \$387 ;
+    h_ox <= \$398 ;
   always @(posedge clk)
-    h_cur3 <= \$388 ;
+    h_oy <= \$399 ;
   always @(posedge clk)
-    h_cur4 <= \$389 ;
+    h_oz <= \$400 ;
   always @(posedge clk)
-    h_cur5 <= \$390 ;
+    h_ax <= \$401 ;
   always @(posedge clk)
-    h_cur6 <= \$391 ;
+    h_ay <= \$402 ;
   always @(posedge clk)
-    start_waiting <= \$392 ;
+    h_az <= \$403 ;
   always @(posedge clk)
-    v_px <= \$393 ;
+    h_cur1 <= \$404 ;
   always @(posedge clk)
-    v_py <= \$394 ;
+    h_cur2 <= \$405 ;
   always @(posedge clk)
-    v_pz <= \$395 ;
+    h_cur3 <= \$406 ;
   always @(posedge clk)
-    v_nx <= \$396 ;
+    h_cur4 <= \$407 ;
   always @(posedge clk)
-    v_ny <= \$397 ;
+    h_cur5 <= \$408 ;
   always @(posedge clk)
-    v_nz <= \$398 ;
+    h_cur6 <= \$409 ;
   always @(posedge clk)
-    v_ox <= \$399 ;
+    start_waiting <= \$410 ;
   always @(posedge clk)
-    v_oy <= \$400 ;
+    v_px <= \$411 ;
   always @(posedge clk)
-    v_oz <= \$401 ;
+    v_py <= \$412 ;
   always @(posedge clk)
-    v_ax <= \$402 ;
+    v_pz <= \$413 ;
   always @(posedge clk)
-    v_ay <= \$403 ;
+    v_nx <= \$414 ;
   always @(posedge clk)
-    v_az <= \$404 ;
+    v_ny <= \$415 ;
   always @(posedge clk)
-    v_cur1 <= \$405 ;
+    v_nz <= \$416 ;
   always @(posedge clk)
-    v_cur2 <= \$406 ;
+    v_ox <= \$417 ;
   always @(posedge clk)
-    v_cur3 <= \$407 ;
+    v_oy <= \$418 ;
   always @(posedge clk)
-    v_cur4 <= \$408 ;
+    v_oz <= \$419 ;
   always @(posedge clk)
-    v_cur5 <= \$409 ;
+    v_ax <= \$420 ;
   always @(posedge clk)
-    v_cur6 <= \$410 ;
+    v_ay <= \$421 ;
+  always @(posedge clk)
+    v_az <= \$422 ;
+  always @(posedge clk)
+    v_cur1 <= \$423 ;
+  always @(posedge clk)
+    v_cur2 <= \$424 ;
+  always @(posedge clk)
+    v_cur3 <= \$425 ;
+  always @(posedge clk)
+    v_cur4 <= \$426 ;
+  always @(posedge clk)
+    v_cur5 <= \$427 ;
+  always @(posedge clk)
+    v_cur6 <= \$428 ;
   \ikcordic_top.io.from_fixed  from_fixed (
     .code(fw_read_value),
     .raw32(raw32),
     .raw64(raw64)
   );
   \ikcordic_top.io.to_fixed  to_fixed (
+    .clk(clk),
     .code(code),
     .ok(ok),
     .raw(fw_held),
+    .rst(rst),
     .single(fw_convert_single)
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$322  = local__file__0;
+    fw_clear_16 = 1'h0;
+    if (\$331 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            fw_clear_16 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    fw_clear_17 = 1'h0;
+    if (\$331 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            fw_clear_17 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    irq__clear = 2'h0;
+    if (\$331 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            irq__clear = bus__gdb_w[1:0];
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    write_start = 1'h0;
+    if (\$331 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            write_start = bus__gdb_w[0];
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$333  = local__file__0;
     if (\$2 ) begin
-      \$322  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$322  = h_py;
-    end
-    if (rst) begin
-      \$322  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$323  = local__file__1;
-    if (\$4 ) begin
-      \$323  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$323  = h_px;
-    end
-    if (rst) begin
-      \$323  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$324  = local__file__2;
-    if (\$6 ) begin
-      \$324  = local__results__x_out__data;
-    end
-    if (\$8 ) begin
-      \$324  = local__results__y_out__data;
-    end
-    if (\$10 ) begin
-      \$324  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$324  = h_pz;
-    end
-    if (rst) begin
-      \$324  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$325  = local__file__3;
-    if (\$12 ) begin
-      \$325  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$325  = h_cur1;
-    end
-    if (rst) begin
-      \$325  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$326  = local__file__4;
-    if (\$14 ) begin
-      \$326  = local__results__z_out__data;
-    end
-    if (\$16 ) begin
-      \$326  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$326  = h_cur4;
-    end
-    if (rst) begin
-      \$326  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$327  = local__file__5;
-    if (\$18 ) begin
-      \$327  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$327  = h_ay;
-    end
-    if (rst) begin
-      \$327  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$328  = local__file__6;
-    if (\$20 ) begin
-      \$328  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$328  = h_ny;
-    end
-    if (rst) begin
-      \$328  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$329  = local__file__7;
-    if (\$22 ) begin
-      \$329  = local__results__x_out__data;
-    end
-    if (\$24 ) begin
-      \$329  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$329  = h_oy;
-    end
-    if (rst) begin
-      \$329  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$330  = local__file__8;
-    if (\$26 ) begin
-      \$330  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$330  = h_ax;
-    end
-    if (rst) begin
-      \$330  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$331  = local__file__9;
-    if (\$28 ) begin
-      \$331  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$331  = h_cur5;
-    end
-    if (rst) begin
-      \$331  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$332  = local__file__10;
-    if (\$30 ) begin
-      \$332  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$332  = h_nx;
-    end
-    if (rst) begin
-      \$332  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$333  = local__file__11;
-    if (\$32 ) begin
-      \$333  = local__results__x_out__data;
-    end
-    if (\$34 ) begin
-      \$333  = local__results__y_out__data;
-    end
-    if (\$36 ) begin
-      \$333  = local__results__z_out__data;
-    end
-    if (\$38 ) begin
       \$333  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$333  = h_ox;
+      \$333  = h_py;
     end
     if (rst) begin
       \$333  = 16'h0000;
@@ -12481,12 +12631,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$334  = local__file__12;
-    if (\$40 ) begin
-      \$334  = local__results__z_out__data;
+    \$334  = local__file__1;
+    if (\$4 ) begin
+      \$334  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$334  = h_cur2;
+      \$334  = h_px;
     end
     if (rst) begin
       \$334  = 16'h0000;
@@ -12494,18 +12644,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$335  = local__file__13;
-    if (\$42 ) begin
+    \$335  = local__file__2;
+    if (\$6 ) begin
+      \$335  = local__results__x_out__data;
+    end
+    if (\$8 ) begin
       \$335  = local__results__y_out__data;
     end
-    if (\$44 ) begin
-      \$335  = local__results__z_out__data;
-    end
-    if (\$46 ) begin
+    if (\$10 ) begin
       \$335  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$335  = h_cur3;
+      \$335  = h_pz;
     end
     if (rst) begin
       \$335  = 16'h0000;
@@ -12513,15 +12663,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$336  = local__file__14;
-    if (\$48 ) begin
-      \$336  = local__results__y_out__data;
-    end
-    if (\$50 ) begin
+    \$336  = local__file__3;
+    if (\$12 ) begin
       \$336  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$336  = h_cur6;
+      \$336  = h_cur1;
     end
     if (rst) begin
       \$336  = 16'h0000;
@@ -12529,15 +12676,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$337  = local__file__15;
-    if (\$52 ) begin
-      \$337  = local__results__y_out__data;
+    \$337  = local__file__4;
+    if (\$14 ) begin
+      \$337  = local__results__z_out__data;
     end
-    if (\$54 ) begin
+    if (\$16 ) begin
       \$337  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$337  = h_az;
+      \$337  = h_cur4;
     end
     if (rst) begin
       \$337  = 16'h0000;
@@ -12545,15 +12692,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$338  = local__file__16;
-    if (\$56 ) begin
-      \$338  = local__results__z_out__data;
-    end
-    if (\$58 ) begin
+    \$338  = local__file__5;
+    if (\$18 ) begin
       \$338  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$338  = h_nz;
+      \$338  = h_ay;
     end
     if (rst) begin
       \$338  = 16'h0000;
@@ -12561,15 +12705,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$339  = local__file__17;
-    if (\$60 ) begin
-      \$339  = local__results__z_out__data;
-    end
-    if (\$62 ) begin
+    \$339  = local__file__6;
+    if (\$20 ) begin
       \$339  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$339  = h_oz;
+      \$339  = h_ny;
     end
     if (rst) begin
       \$339  = 16'h0000;
@@ -12577,12 +12718,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$340  = local__file__18;
-    if (\$64 ) begin
-      \$340  = local__results__y_out__data;
+    \$340  = local__file__7;
+    if (\$22 ) begin
+      \$340  = local__results__x_out__data;
     end
-    if (\$66 ) begin
+    if (\$24 ) begin
       \$340  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$340  = h_oy;
     end
     if (rst) begin
       \$340  = 16'h0000;
@@ -12590,9 +12734,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$341  = local__file__19;
-    if (\$68 ) begin
+    \$341  = local__file__8;
+    if (\$26 ) begin
       \$341  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$341  = h_ax;
     end
     if (rst) begin
       \$341  = 16'h0000;
@@ -12600,9 +12747,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$342  = local__file__20;
-    if (\$70 ) begin
+    \$342  = local__file__9;
+    if (\$28 ) begin
       \$342  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$342  = h_cur5;
     end
     if (rst) begin
       \$342  = 16'h0000;
@@ -12610,9 +12760,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$343  = local__file__21;
-    if (\$72 ) begin
+    \$343  = local__file__10;
+    if (\$30 ) begin
       \$343  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$343  = h_nx;
     end
     if (rst) begin
       \$343  = 16'h0000;
@@ -12620,9 +12773,21 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$344  = local__file__22;
-    if (\$74 ) begin
+    \$344  = local__file__11;
+    if (\$32 ) begin
+      \$344  = local__results__x_out__data;
+    end
+    if (\$34 ) begin
+      \$344  = local__results__y_out__data;
+    end
+    if (\$36 ) begin
       \$344  = local__results__z_out__data;
+    end
+    if (\$38 ) begin
+      \$344  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$344  = h_ox;
     end
     if (rst) begin
       \$344  = 16'h0000;
@@ -12630,15 +12795,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$345  = local__file__23;
-    if (\$76 ) begin
-      \$345  = local__results__x_out__data;
+    \$345  = local__file__12;
+    if (\$40 ) begin
+      \$345  = local__results__z_out__data;
     end
-    if (\$78 ) begin
-      \$345  = local__results__y_out__data;
-    end
-    if (\$80 ) begin
-      \$345  = local__results__r_out__data;
+    if (local__latch) begin
+      \$345  = h_cur2;
     end
     if (rst) begin
       \$345  = 16'h0000;
@@ -12646,9 +12808,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$346  = local__file__24;
-    if (\$82 ) begin
+    \$346  = local__file__13;
+    if (\$42 ) begin
+      \$346  = local__results__y_out__data;
+    end
+    if (\$44 ) begin
+      \$346  = local__results__z_out__data;
+    end
+    if (\$46 ) begin
       \$346  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$346  = h_cur3;
     end
     if (rst) begin
       \$346  = 16'h0000;
@@ -12656,9 +12827,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$347  = local__file__25;
-    if (\$84 ) begin
+    \$347  = local__file__14;
+    if (\$48 ) begin
+      \$347  = local__results__y_out__data;
+    end
+    if (\$50 ) begin
       \$347  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$347  = h_cur6;
     end
     if (rst) begin
       \$347  = 16'h0000;
@@ -12666,9 +12843,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$348  = local__file__26;
-    if (\$86 ) begin
-      \$348  = local__results__z_out__data;
+    \$348  = local__file__15;
+    if (\$52 ) begin
+      \$348  = local__results__y_out__data;
+    end
+    if (\$54 ) begin
+      \$348  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$348  = h_az;
     end
     if (rst) begin
       \$348  = 16'h0000;
@@ -12676,9 +12859,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$349  = local__file__27;
-    if (\$88 ) begin
+    \$349  = local__file__16;
+    if (\$56 ) begin
+      \$349  = local__results__z_out__data;
+    end
+    if (\$58 ) begin
       \$349  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$349  = h_nz;
     end
     if (rst) begin
       \$349  = 16'h0000;
@@ -12686,9 +12875,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$350  = local__file__28;
-    if (\$90 ) begin
+    \$350  = local__file__17;
+    if (\$60 ) begin
+      \$350  = local__results__z_out__data;
+    end
+    if (\$62 ) begin
       \$350  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$350  = h_oz;
     end
     if (rst) begin
       \$350  = 16'h0000;
@@ -12696,9 +12891,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$351  = local__file__29;
-    if (\$92 ) begin
-      \$351  = local__results__z_out__data;
+    \$351  = local__file__18;
+    if (\$64 ) begin
+      \$351  = local__results__y_out__data;
+    end
+    if (\$66 ) begin
+      \$351  = local__results__r_out__data;
     end
     if (rst) begin
       \$351  = 16'h0000;
@@ -12706,8 +12904,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$352  = local__file__30;
-    if (\$94 ) begin
+    \$352  = local__file__19;
+    if (\$68 ) begin
       \$352  = local__results__r_out__data;
     end
     if (rst) begin
@@ -12716,33 +12914,149 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$353  = start;
+    \$353  = local__file__20;
+    if (\$70 ) begin
+      \$353  = local__results__r_out__data;
+    end
     if (rst) begin
-      \$353  = 1'h0;
+      \$353  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$354  = \$96 ;
+    \$354  = local__file__21;
+    if (\$72 ) begin
+      \$354  = local__results__r_out__data;
+    end
     if (rst) begin
-      \$354  = 1'h0;
+      \$354  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$355  = bus_fault;
+    \$355  = local__file__22;
+    if (\$74 ) begin
+      \$355  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$355  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$356  = local__file__23;
+    if (\$76 ) begin
+      \$356  = local__results__x_out__data;
+    end
+    if (\$78 ) begin
+      \$356  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
+      \$356  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$356  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$357  = local__file__24;
+    if (\$82 ) begin
+      \$357  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$357  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$358  = local__file__25;
+    if (\$84 ) begin
+      \$358  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$358  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$359  = local__file__26;
+    if (\$86 ) begin
+      \$359  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$359  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$360  = local__file__27;
+    if (\$88 ) begin
+      \$360  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$360  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$361  = local__file__28;
+    if (\$90 ) begin
+      \$361  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$361  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$362  = local__file__29;
+    if (\$92 ) begin
+      \$362  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$362  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$363  = local__file__30;
+    if (\$94 ) begin
+      \$363  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$363  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$364  = start;
+    if (rst) begin
+      \$364  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$365  = \$96 ;
+    if (rst) begin
+      \$365  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$366  = bus_fault;
     if (bus_first) begin
-      \$355  = 1'h0;
+      \$366  = 1'h0;
     end
     if (\$102 ) begin
       if (\$109 ) begin
-        \$355  = 1'h1;
+        \$366  = 1'h1;
       end
     end
-    if (\$210 ) begin
-      \$355  = 1'h1;
+    if (\$219 ) begin
+      \$366  = 1'h1;
     end
-    if (\$216 ) begin
+    if (\$225 ) begin
       (* full_case = 1 *)
       casez (decode_addr)
         10'h000:
@@ -13002,10 +13316,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h08d:
             /* empty */;
         default:
-            \$355  = 1'h1;
+            \$366  = 1'h1;
       endcase
     end
-    if (\$224 ) begin
+    if (\$233 ) begin
       (* full_case = 1 *)
       casez (decode_addr)
         10'h008:
@@ -13051,44 +13365,44 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h004:
             /* empty */;
         default:
-            \$355  = 1'h1;
+            \$366  = 1'h1;
       endcase
     end
-    if (\$245 ) begin
-      \$355  = 1'h1;
+    if (\$254 ) begin
+      \$366  = 1'h1;
     end
     if (rst) begin
-      \$355  = 1'h0;
+      \$366  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$356  = 1'h0;
+    \$367  = 1'h0;
     if (\$102 ) begin
       (* full_case = 1 *)
       if (\$109 ) begin
       end else begin
         if (fw_last) begin
-          \$356  = 1'h1;
+          \$367  = 1'h1;
         end
       end
     end
     if (rst) begin
-      \$356  = 1'h0;
+      \$367  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$357  = bus_err;
+    \$368  = bus_err;
     if (\$102 ) begin
       if (\$109 ) begin
-        \$357  = 1'h1;
+        \$368  = 1'h1;
       end
     end
-    if (\$210 ) begin
-      \$357  = 1'h1;
+    if (\$219 ) begin
+      \$368  = 1'h1;
     end
-    if (\$216 ) begin
+    if (\$225 ) begin
       (* full_case = 1 *)
       casez (decode_addr)
         10'h000:
@@ -13348,10 +13662,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h08d:
             /* empty */;
         default:
-            \$357  = 1'h1;
+            \$368  = 1'h1;
       endcase
     end
-    if (\$224 ) begin
+    if (\$233 ) begin
       (* full_case = 1 *)
       casez (decode_addr)
         10'h008:
@@ -13396,37 +13710,37 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
             /* empty */;
         10'h004:
             if (bus__gdb_w[1]) begin
-              \$357  = 1'h0;
+              \$368  = 1'h0;
             end
         default:
-            \$357  = 1'h1;
+            \$368  = 1'h1;
       endcase
     end
-    if (\$244 ) begin
-      \$357  = 1'h1;
+    if (\$253 ) begin
+      \$368  = 1'h1;
     end
     if (rst) begin
-      \$357  = 1'h0;
+      \$368  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$358  = fw_expecting;
+    \$369  = fw_expecting;
     if (\$102 ) begin
       (* full_case = 1 *)
       if (\$109 ) begin
-        \$358  = 1'h0;
+        \$369  = 1'h0;
       end else begin
-        \$358  = \$111 ;
+        \$369  = \$111 ;
       end
     end
     if (rst) begin
-      \$358  = 1'h0;
+      \$369  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$359  = fw_held;
+    \$370  = fw_held;
     if (\$102 ) begin
       (* full_case = 1 *)
       if (\$109 ) begin
@@ -13434,391 +13748,440 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         (* full_case = 1 *)
         casez (fw_part)
           2'h0:
-              \$359 [15:0] = bus__gdb_w;
+              \$370 [15:0] = bus__gdb_w;
           2'h1:
-              \$359 [31:16] = bus__gdb_w;
+              \$370 [31:16] = bus__gdb_w;
           2'h2:
-              \$359 [47:32] = bus__gdb_w;
+              \$370 [47:32] = bus__gdb_w;
           2'h3:
-              \$359 [63:48] = bus__gdb_w;
+              \$370 [63:48] = bus__gdb_w;
         endcase
       end
     end
     if (rst) begin
-      \$359  = 64'h0000000000000000;
+      \$370  = 64'h0000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$360  = fw_expect;
+    \$371  = fw_expect;
     if (\$102 ) begin
       (* full_case = 1 *)
       if (\$109 ) begin
       end else begin
-        \$360  = \$110 [9:0];
+        \$371  = \$110 [9:0];
       end
     end
     if (rst) begin
-      \$360  = 10'h000;
+      \$371  = 10'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$361  = fw_convert_single;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$361  = fw_single;
-        end
-      end
-    end
-    if (rst) begin
-      \$361  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$362  = fw_target;
+    \$372  = fw_convert_single;
     if (\$102 ) begin
       (* full_case = 1 *)
       if (\$109 ) begin
       end else begin
         if (fw_last) begin
-          \$362  = fw_index[4:0];
+          \$372  = fw_single;
         end
       end
     end
     if (rst) begin
-      \$362  = 5'h00;
+      \$372  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$363  = fw_refused;
-    if (\$113 ) begin
-      casez (fw_target)
+    \$373  = fw_target;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$373  = fw_index[4:0];
+        end
+      end
+    end
+    if (rst) begin
+      \$373  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$374  = { fw_write_wait[1:0], \$120  };
+    if (rst) begin
+      \$374  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$375  = fw_convert;
+    if (rst) begin
+      \$375  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$376  = fw_target;
+    if (rst) begin
+      \$376  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$377  = fw_convert1;
+    if (rst) begin
+      \$377  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$378  = fw_target1;
+    if (rst) begin
+      \$378  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$379  = fw_convert2;
+    if (rst) begin
+      \$379  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$380  = fw_target2;
+    if (rst) begin
+      \$380  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$381  = fw_refused;
+    if (\$122 ) begin
+      casez (fw_target3)
         5'h00:
-            \$363 [0] = 1'h1;
+            \$381 [0] = 1'h1;
         5'h01:
-            \$363 [1] = 1'h1;
+            \$381 [1] = 1'h1;
         5'h02:
-            \$363 [2] = 1'h1;
+            \$381 [2] = 1'h1;
         5'h03:
-            \$363 [3] = 1'h1;
+            \$381 [3] = 1'h1;
         5'h04:
-            \$363 [4] = 1'h1;
+            \$381 [4] = 1'h1;
         5'h05:
-            \$363 [5] = 1'h1;
+            \$381 [5] = 1'h1;
         5'h06:
-            \$363 [6] = 1'h1;
+            \$381 [6] = 1'h1;
         5'h07:
-            \$363 [7] = 1'h1;
+            \$381 [7] = 1'h1;
         5'h08:
-            \$363 [8] = 1'h1;
+            \$381 [8] = 1'h1;
         5'h09:
-            \$363 [9] = 1'h1;
+            \$381 [9] = 1'h1;
         5'h0a:
-            \$363 [10] = 1'h1;
+            \$381 [10] = 1'h1;
         5'h0b:
-            \$363 [11] = 1'h1;
+            \$381 [11] = 1'h1;
         5'h0c:
-            \$363 [12] = 1'h1;
+            \$381 [12] = 1'h1;
         5'h0d:
-            \$363 [13] = 1'h1;
+            \$381 [13] = 1'h1;
         5'h0e:
-            \$363 [14] = 1'h1;
+            \$381 [14] = 1'h1;
         5'h0f:
-            \$363 [15] = 1'h1;
+            \$381 [15] = 1'h1;
         5'h10:
-            \$363 [16] = 1'h1;
+            \$381 [16] = 1'h1;
         5'h11:
-            \$363 [17] = 1'h1;
+            \$381 [17] = 1'h1;
       endcase
     end
     if (fw_clear_0) begin
-      \$363 [0] = 1'h0;
+      \$381 [0] = 1'h0;
     end
     if (fw_clear_1) begin
-      \$363 [1] = 1'h0;
+      \$381 [1] = 1'h0;
     end
     if (fw_clear_2) begin
-      \$363 [2] = 1'h0;
+      \$381 [2] = 1'h0;
     end
     if (fw_clear_3) begin
-      \$363 [3] = 1'h0;
+      \$381 [3] = 1'h0;
     end
     if (fw_clear_4) begin
-      \$363 [4] = 1'h0;
+      \$381 [4] = 1'h0;
     end
     if (fw_clear_5) begin
-      \$363 [5] = 1'h0;
+      \$381 [5] = 1'h0;
     end
     if (fw_clear_6) begin
-      \$363 [6] = 1'h0;
+      \$381 [6] = 1'h0;
     end
     if (fw_clear_7) begin
-      \$363 [7] = 1'h0;
+      \$381 [7] = 1'h0;
     end
     if (fw_clear_8) begin
-      \$363 [8] = 1'h0;
+      \$381 [8] = 1'h0;
     end
     if (fw_clear_9) begin
-      \$363 [9] = 1'h0;
+      \$381 [9] = 1'h0;
     end
     if (fw_clear_10) begin
-      \$363 [10] = 1'h0;
+      \$381 [10] = 1'h0;
     end
     if (fw_clear_11) begin
-      \$363 [11] = 1'h0;
+      \$381 [11] = 1'h0;
     end
     if (fw_clear_12) begin
-      \$363 [12] = 1'h0;
+      \$381 [12] = 1'h0;
     end
     if (fw_clear_13) begin
-      \$363 [13] = 1'h0;
+      \$381 [13] = 1'h0;
     end
     if (fw_clear_14) begin
-      \$363 [14] = 1'h0;
+      \$381 [14] = 1'h0;
     end
     if (fw_clear_15) begin
-      \$363 [15] = 1'h0;
+      \$381 [15] = 1'h0;
     end
     if (fw_clear_16) begin
-      \$363 [16] = 1'h0;
+      \$381 [16] = 1'h0;
     end
     if (fw_clear_17) begin
-      \$363 [17] = 1'h0;
+      \$381 [17] = 1'h0;
     end
     if (rst) begin
-      \$363  = 18'h00000;
+      \$381  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$364  = fw_read_stage;
-    if (\$117 ) begin
-      \$364  = 2'h1;
+    \$382  = fw_read_stage;
+    if (\$126 ) begin
+      \$382  = 2'h1;
     end
-    if (\$192 ) begin
-      \$364  = 2'h2;
+    if (\$201 ) begin
+      \$382  = 2'h2;
     end
-    if (\$193 ) begin
-      \$364  = 2'h3;
+    if (\$202 ) begin
+      \$382  = 2'h3;
     end
-    if (\$199 ) begin
-      \$364  = 2'h0;
+    if (\$208 ) begin
+      \$382  = 2'h0;
     end
     if (rst) begin
-      \$364  = 2'h0;
+      \$382  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$365  = fw_read_part;
-    if (\$117 ) begin
-      \$365  = fw_part;
+    \$383  = fw_read_part;
+    if (\$126 ) begin
+      \$383  = fw_part;
     end
     if (rst) begin
-      \$365  = 2'h0;
+      \$383  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$366  = fw_read_single;
-    if (\$117 ) begin
-      \$366  = fw_single;
+    \$384  = fw_read_single;
+    if (\$126 ) begin
+      \$384  = fw_single;
     end
     if (rst) begin
-      \$366  = 1'h0;
+      \$384  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$367  = fw_read_addr;
-    if (\$117 ) begin
-      \$367  = \$191 [9:0];
+    \$385  = fw_read_addr;
+    if (\$126 ) begin
+      \$385  = \$200 [9:0];
     end
     if (rst) begin
-      \$367  = 10'h000;
+      \$385  = 10'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$368  = fw_read_value;
-    if (\$193 ) begin
-      \$368  = \$198 ;
+    \$386  = fw_read_value;
+    if (\$202 ) begin
+      \$386  = \$207 ;
     end
     if (rst) begin
-      \$368  = 16'h0000;
+      \$386  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$369  = fw_read_data;
-    if (\$199 ) begin
-      \$369  = \$206 ;
+    \$387  = fw_read_data;
+    if (\$208 ) begin
+      \$387  = \$215 ;
     end
     if (rst) begin
-      \$369  = 16'h0000;
+      \$387  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$370  = gdb_from_float;
-    if (\$207 ) begin
-      \$370  = \$209 ;
-    end
-    if (rst) begin
-      \$370  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$371  = gdb_reg;
-    if (\$210 ) begin
-      \$371  = 16'h0000;
-    end
+    \$388  = gdb_from_float;
     if (\$216 ) begin
+      \$388  = \$218 ;
+    end
+    if (rst) begin
+      \$388  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$389  = gdb_reg;
+    if (\$219 ) begin
+      \$389  = 16'h0000;
+    end
+    if (\$225 ) begin
       (* full_case = 1 *)
       casez (decode_addr)
         10'h000:
-            \$371  = 16'h1c0d;
+            \$389  = 16'h1c0d;
         10'h001:
-            \$371  = 16'h0001;
+            \$389  = 16'h0001;
         10'h002:
-            \$371  = 16'h100c;
+            \$389  = 16'h100c;
         10'h003:
-            \$371  = 16'hf3ad;
+            \$389  = 16'hf3ad;
         10'h005:
-            \$371  = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+            \$389  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
         10'h006:
-            \$371  = local__status__err_code;
+            \$389  = local__status__err_code;
         10'h007:
-            \$371  = local__status__cycles;
+            \$389  = local__status__cycles;
         10'h008:
-            \$371  = { 14'h0000, irq__enable };
+            \$389  = { 14'h0000, irq__enable };
         10'h009:
-            \$371  = { 14'h0000, irq__pending };
+            \$389  = { 14'h0000, irq__pending };
         10'h036:
-            \$371  = { 13'h0000, local__status__sol_chosen };
+            \$389  = { 13'h0000, local__status__sol_chosen };
         10'h037:
-            \$371  = { 8'h00, local__status__sol_valid };
+            \$389  = { 8'h00, local__status__sol_valid };
         10'h038:
-            \$371  = { 8'h00, local__status__sol_singular };
+            \$389  = { 8'h00, local__status__sol_singular };
         10'h039:
-            \$371  = { 8'h00, local__status__sol_limits };
+            \$389  = { 8'h00, local__status__sol_limits };
         10'h010:
-            \$371  = h_px;
+            \$389  = h_px;
         10'h011:
-            \$371  = h_py;
+            \$389  = h_py;
         10'h012:
-            \$371  = h_pz;
+            \$389  = h_pz;
         10'h013:
-            \$371  = h_nx;
+            \$389  = h_nx;
         10'h014:
-            \$371  = h_ny;
+            \$389  = h_ny;
         10'h015:
-            \$371  = h_nz;
+            \$389  = h_nz;
         10'h016:
-            \$371  = h_ox;
+            \$389  = h_ox;
         10'h017:
-            \$371  = h_oy;
+            \$389  = h_oy;
         10'h018:
-            \$371  = h_oz;
+            \$389  = h_oz;
         10'h019:
-            \$371  = h_ax;
+            \$389  = h_ax;
         10'h01a:
-            \$371  = h_ay;
+            \$389  = h_ay;
         10'h01b:
-            \$371  = h_az;
+            \$389  = h_az;
         10'h01c:
-            \$371  = h_cur1;
+            \$389  = h_cur1;
         10'h01d:
-            \$371  = h_cur2;
+            \$389  = h_cur2;
         10'h01e:
-            \$371  = h_cur3;
+            \$389  = h_cur3;
         10'h01f:
-            \$371  = h_cur4;
+            \$389  = h_cur4;
         10'h020:
-            \$371  = h_cur5;
+            \$389  = h_cur5;
         10'h021:
-            \$371  = h_cur6;
+            \$389  = h_cur6;
         10'h030:
-            \$371  = local__status__joints__0;
+            \$389  = local__status__joints__0;
         10'h031:
-            \$371  = local__status__joints__1;
+            \$389  = local__status__joints__1;
         10'h032:
-            \$371  = local__status__joints__2;
+            \$389  = local__status__joints__2;
         10'h033:
-            \$371  = local__status__joints__3;
+            \$389  = local__status__joints__3;
         10'h034:
-            \$371  = local__status__joints__4;
+            \$389  = local__status__joints__4;
         10'h035:
-            \$371  = local__status__joints__5;
+            \$389  = local__status__joints__5;
         10'h100:
-            \$371  = v_px;
+            \$389  = v_px;
         10'h101:
-            \$371  = v_py;
+            \$389  = v_py;
         10'h102:
-            \$371  = v_pz;
+            \$389  = v_pz;
         10'h103:
-            \$371  = v_nx;
+            \$389  = v_nx;
         10'h104:
-            \$371  = v_ny;
+            \$389  = v_ny;
         10'h105:
-            \$371  = v_nz;
+            \$389  = v_nz;
         10'h106:
-            \$371  = v_ox;
+            \$389  = v_ox;
         10'h107:
-            \$371  = v_oy;
+            \$389  = v_oy;
         10'h108:
-            \$371  = v_oz;
+            \$389  = v_oz;
         10'h109:
-            \$371  = v_ax;
+            \$389  = v_ax;
         10'h10a:
-            \$371  = v_ay;
+            \$389  = v_ay;
         10'h10b:
-            \$371  = v_az;
+            \$389  = v_az;
         10'h10c:
-            \$371  = v_cur1;
+            \$389  = v_cur1;
         10'h10d:
-            \$371  = v_cur2;
+            \$389  = v_cur2;
         10'h10e:
-            \$371  = v_cur3;
+            \$389  = v_cur3;
         10'h10f:
-            \$371  = v_cur4;
+            \$389  = v_cur4;
         10'h110:
-            \$371  = v_cur5;
+            \$389  = v_cur5;
         10'h111:
-            \$371  = v_cur6;
+            \$389  = v_cur6;
         10'h112:
-            \$371  = 16'h0000;
+            \$389  = 16'h0000;
         10'h113:
-            \$371  = 16'hf000;
+            \$389  = 16'hf000;
         10'h114:
-            \$371  = 16'h0733;
+            \$389  = 16'h0733;
         10'h115:
-            \$371  = 16'hfd1f;
+            \$389  = 16'hfd1f;
         10'h116:
-            \$371  = 16'he30a;
+            \$389  = 16'he30a;
         10'h117:
-            \$371  = 16'h1ccd;
+            \$389  = 16'h1ccd;
         10'h118:
-            \$371  = 16'h1000;
+            \$389  = 16'h1000;
         10'h119:
-            \$371  = 16'h0800;
+            \$389  = 16'h0800;
         10'h11a:
-            \$371  = 16'hf800;
+            \$389  = 16'hf800;
         10'h11b:
-            \$371  = 16'h3244;
+            \$389  = 16'h3244;
         10'h11c:
-            \$371  = 16'h0004;
+            \$389  = 16'h0004;
         10'h11d:
-            \$371  = 16'h0004;
+            \$389  = 16'h0004;
         10'h11e:
-            \$371  = 16'h0004;
+            \$389  = 16'h0004;
         10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
             /* empty */;
         10'h040:
@@ -13940,771 +14303,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h08d:
             /* empty */;
         default:
-            \$371  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$371  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$372  = gdb_from_trace;
-    if (\$210 ) begin
-      \$372  = 1'h0;
-    end
-    if (\$216 ) begin
-      \$372  = 1'h0;
-      casez (decode_addr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            \$372  = 1'h1;
-        10'h040:
-            \$372  = 1'h1;
-        10'h041:
-            \$372  = 1'h1;
-        10'h042:
-            \$372  = 1'h1;
-        10'h043:
-            \$372  = 1'h1;
-        10'h044:
-            \$372  = 1'h1;
-        10'h045:
-            \$372  = 1'h1;
-        10'h046:
-            \$372  = 1'h1;
-        10'h047:
-            \$372  = 1'h1;
-        10'h048:
-            \$372  = 1'h1;
-        10'h049:
-            \$372  = 1'h1;
-        10'h04a:
-            \$372  = 1'h1;
-        10'h050:
-            \$372  = 1'h1;
-        10'h051:
-            \$372  = 1'h1;
-        10'h052:
-            \$372  = 1'h1;
-        10'h053:
-            \$372  = 1'h1;
-        10'h054:
-            \$372  = 1'h1;
-        10'h055:
-            \$372  = 1'h1;
-        10'h058:
-            \$372  = 1'h1;
-        10'h059:
-            \$372  = 1'h1;
-        10'h05a:
-            \$372  = 1'h1;
-        10'h05b:
-            \$372  = 1'h1;
-        10'h05c:
-            \$372  = 1'h1;
-        10'h05d:
-            \$372  = 1'h1;
-        10'h060:
-            \$372  = 1'h1;
-        10'h061:
-            \$372  = 1'h1;
-        10'h062:
-            \$372  = 1'h1;
-        10'h063:
-            \$372  = 1'h1;
-        10'h064:
-            \$372  = 1'h1;
-        10'h065:
-            \$372  = 1'h1;
-        10'h068:
-            \$372  = 1'h1;
-        10'h069:
-            \$372  = 1'h1;
-        10'h06a:
-            \$372  = 1'h1;
-        10'h06b:
-            \$372  = 1'h1;
-        10'h06c:
-            \$372  = 1'h1;
-        10'h06d:
-            \$372  = 1'h1;
-        10'h070:
-            \$372  = 1'h1;
-        10'h071:
-            \$372  = 1'h1;
-        10'h072:
-            \$372  = 1'h1;
-        10'h073:
-            \$372  = 1'h1;
-        10'h074:
-            \$372  = 1'h1;
-        10'h075:
-            \$372  = 1'h1;
-        10'h078:
-            \$372  = 1'h1;
-        10'h079:
-            \$372  = 1'h1;
-        10'h07a:
-            \$372  = 1'h1;
-        10'h07b:
-            \$372  = 1'h1;
-        10'h07c:
-            \$372  = 1'h1;
-        10'h07d:
-            \$372  = 1'h1;
-        10'h080:
-            \$372  = 1'h1;
-        10'h081:
-            \$372  = 1'h1;
-        10'h082:
-            \$372  = 1'h1;
-        10'h083:
-            \$372  = 1'h1;
-        10'h084:
-            \$372  = 1'h1;
-        10'h085:
-            \$372  = 1'h1;
-        10'h088:
-            \$372  = 1'h1;
-        10'h089:
-            \$372  = 1'h1;
-        10'h08a:
-            \$372  = 1'h1;
-        10'h08b:
-            \$372  = 1'h1;
-        10'h08c:
-            \$372  = 1'h1;
-        10'h08d:
-            \$372  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$372  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$373  = irq__enable;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            \$373  = \$225 [1:0];
-      endcase
-    end
-    if (rst) begin
-      \$373  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$374  = h_px;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            \$374  = \$226 ;
-      endcase
-    end
-    if (rst) begin
-      \$374  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$375  = h_py;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            \$375  = \$227 ;
-      endcase
-    end
-    if (rst) begin
-      \$375  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$376  = h_pz;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            \$376  = \$228 ;
-      endcase
-    end
-    if (rst) begin
-      \$376  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$377  = h_nx;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            \$377  = \$229 ;
-      endcase
-    end
-    if (rst) begin
-      \$377  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$378  = h_ny;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            \$378  = \$230 ;
-      endcase
-    end
-    if (rst) begin
-      \$378  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$379  = h_nz;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            \$379  = \$231 ;
-      endcase
-    end
-    if (rst) begin
-      \$379  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$380  = h_ox;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            \$380  = \$232 ;
-      endcase
-    end
-    if (rst) begin
-      \$380  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$381  = h_oy;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            \$381  = \$233 ;
-      endcase
-    end
-    if (rst) begin
-      \$381  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$382  = h_oz;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            \$382  = \$234 ;
-      endcase
-    end
-    if (rst) begin
-      \$382  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$383  = h_ax;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            \$383  = \$235 ;
-      endcase
-    end
-    if (rst) begin
-      \$383  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$384  = h_ay;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            \$384  = \$236 ;
-      endcase
-    end
-    if (rst) begin
-      \$384  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$385  = h_az;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            \$385  = \$237 ;
-      endcase
-    end
-    if (rst) begin
-      \$385  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$386  = h_cur1;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            \$386  = \$238 ;
-      endcase
-    end
-    if (rst) begin
-      \$386  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$387  = h_cur2;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            \$387  = \$239 ;
-      endcase
-    end
-    if (rst) begin
-      \$387  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$388  = h_cur3;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            \$388  = \$240 ;
-      endcase
-    end
-    if (rst) begin
-      \$388  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$389  = h_cur4;
-    if (\$224 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            \$389  = \$241 ;
+            \$389  = 16'h0000;
       endcase
     end
     if (rst) begin
@@ -14713,8 +14312,772 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$390  = h_cur5;
-    if (\$224 ) begin
+    \$390  = gdb_from_trace;
+    if (\$219 ) begin
+      \$390  = 1'h0;
+    end
+    if (\$225 ) begin
+      \$390  = 1'h0;
+      casez (decode_addr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            \$390  = 1'h1;
+        10'h040:
+            \$390  = 1'h1;
+        10'h041:
+            \$390  = 1'h1;
+        10'h042:
+            \$390  = 1'h1;
+        10'h043:
+            \$390  = 1'h1;
+        10'h044:
+            \$390  = 1'h1;
+        10'h045:
+            \$390  = 1'h1;
+        10'h046:
+            \$390  = 1'h1;
+        10'h047:
+            \$390  = 1'h1;
+        10'h048:
+            \$390  = 1'h1;
+        10'h049:
+            \$390  = 1'h1;
+        10'h04a:
+            \$390  = 1'h1;
+        10'h050:
+            \$390  = 1'h1;
+        10'h051:
+            \$390  = 1'h1;
+        10'h052:
+            \$390  = 1'h1;
+        10'h053:
+            \$390  = 1'h1;
+        10'h054:
+            \$390  = 1'h1;
+        10'h055:
+            \$390  = 1'h1;
+        10'h058:
+            \$390  = 1'h1;
+        10'h059:
+            \$390  = 1'h1;
+        10'h05a:
+            \$390  = 1'h1;
+        10'h05b:
+            \$390  = 1'h1;
+        10'h05c:
+            \$390  = 1'h1;
+        10'h05d:
+            \$390  = 1'h1;
+        10'h060:
+            \$390  = 1'h1;
+        10'h061:
+            \$390  = 1'h1;
+        10'h062:
+            \$390  = 1'h1;
+        10'h063:
+            \$390  = 1'h1;
+        10'h064:
+            \$390  = 1'h1;
+        10'h065:
+            \$390  = 1'h1;
+        10'h068:
+            \$390  = 1'h1;
+        10'h069:
+            \$390  = 1'h1;
+        10'h06a:
+            \$390  = 1'h1;
+        10'h06b:
+            \$390  = 1'h1;
+        10'h06c:
+            \$390  = 1'h1;
+        10'h06d:
+            \$390  = 1'h1;
+        10'h070:
+            \$390  = 1'h1;
+        10'h071:
+            \$390  = 1'h1;
+        10'h072:
+            \$390  = 1'h1;
+        10'h073:
+            \$390  = 1'h1;
+        10'h074:
+            \$390  = 1'h1;
+        10'h075:
+            \$390  = 1'h1;
+        10'h078:
+            \$390  = 1'h1;
+        10'h079:
+            \$390  = 1'h1;
+        10'h07a:
+            \$390  = 1'h1;
+        10'h07b:
+            \$390  = 1'h1;
+        10'h07c:
+            \$390  = 1'h1;
+        10'h07d:
+            \$390  = 1'h1;
+        10'h080:
+            \$390  = 1'h1;
+        10'h081:
+            \$390  = 1'h1;
+        10'h082:
+            \$390  = 1'h1;
+        10'h083:
+            \$390  = 1'h1;
+        10'h084:
+            \$390  = 1'h1;
+        10'h085:
+            \$390  = 1'h1;
+        10'h088:
+            \$390  = 1'h1;
+        10'h089:
+            \$390  = 1'h1;
+        10'h08a:
+            \$390  = 1'h1;
+        10'h08b:
+            \$390  = 1'h1;
+        10'h08c:
+            \$390  = 1'h1;
+        10'h08d:
+            \$390  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$390  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$391  = irq__enable;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            \$391  = \$234 [1:0];
+      endcase
+    end
+    if (rst) begin
+      \$391  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$392  = h_px;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            \$392  = \$235 ;
+      endcase
+    end
+    if (rst) begin
+      \$392  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$393  = h_py;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            \$393  = \$236 ;
+      endcase
+    end
+    if (rst) begin
+      \$393  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$394  = h_pz;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            \$394  = \$237 ;
+      endcase
+    end
+    if (rst) begin
+      \$394  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$395  = h_nx;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$395  = \$238 ;
+      endcase
+    end
+    if (rst) begin
+      \$395  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$396  = h_ny;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$396  = \$239 ;
+      endcase
+    end
+    if (rst) begin
+      \$396  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$397  = h_nz;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$397  = \$240 ;
+      endcase
+    end
+    if (rst) begin
+      \$397  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$398  = h_ox;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            \$398  = \$241 ;
+      endcase
+    end
+    if (rst) begin
+      \$398  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$399  = h_oy;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            \$399  = \$242 ;
+      endcase
+    end
+    if (rst) begin
+      \$399  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$400  = h_oz;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            \$400  = \$243 ;
+      endcase
+    end
+    if (rst) begin
+      \$400  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$401  = h_ax;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            \$401  = \$244 ;
+      endcase
+    end
+    if (rst) begin
+      \$401  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$402  = h_ay;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$402  = \$245 ;
+      endcase
+    end
+    if (rst) begin
+      \$402  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$403  = h_az;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$403  = \$246 ;
+      endcase
+    end
+    if (rst) begin
+      \$403  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$404  = h_cur1;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$404  = \$247 ;
+      endcase
+    end
+    if (rst) begin
+      \$404  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$405  = h_cur2;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$405  = \$248 ;
+      endcase
+    end
+    if (rst) begin
+      \$405  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$406  = h_cur3;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            \$406  = \$249 ;
+      endcase
+    end
+    if (rst) begin
+      \$406  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$407  = h_cur4;
+    if (\$233 ) begin
+      casez (decode_addr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            \$407  = \$250 ;
+      endcase
+    end
+    if (rst) begin
+      \$407  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$408  = h_cur5;
+    if (\$233 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -14751,17 +15114,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h01f:
             /* empty */;
         10'h020:
-            \$390  = \$242 ;
+            \$408  = \$251 ;
       endcase
     end
     if (rst) begin
-      \$390  = 16'h0000;
+      \$408  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$391  = h_cur6;
-    if (\$224 ) begin
+    \$409  = h_cur6;
+    if (\$233 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -14800,185 +15163,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h020:
             /* empty */;
         10'h021:
-            \$391  = \$243 ;
+            \$409  = \$252 ;
       endcase
-    end
-    if (rst) begin
-      \$391  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$392  = \$246 ;
-    if (rst) begin
-      \$392  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$393  = v_px;
-    if (local__latch) begin
-      \$393  = h_px;
-    end
-    if (rst) begin
-      \$393  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$394  = v_py;
-    if (local__latch) begin
-      \$394  = h_py;
-    end
-    if (rst) begin
-      \$394  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$395  = v_pz;
-    if (local__latch) begin
-      \$395  = h_pz;
-    end
-    if (rst) begin
-      \$395  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$396  = v_nx;
-    if (local__latch) begin
-      \$396  = h_nx;
-    end
-    if (rst) begin
-      \$396  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$397  = v_ny;
-    if (local__latch) begin
-      \$397  = h_ny;
-    end
-    if (rst) begin
-      \$397  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$398  = v_nz;
-    if (local__latch) begin
-      \$398  = h_nz;
-    end
-    if (rst) begin
-      \$398  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$399  = v_ox;
-    if (local__latch) begin
-      \$399  = h_ox;
-    end
-    if (rst) begin
-      \$399  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$400  = v_oy;
-    if (local__latch) begin
-      \$400  = h_oy;
-    end
-    if (rst) begin
-      \$400  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$401  = v_oz;
-    if (local__latch) begin
-      \$401  = h_oz;
-    end
-    if (rst) begin
-      \$401  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$402  = v_ax;
-    if (local__latch) begin
-      \$402  = h_ax;
-    end
-    if (rst) begin
-      \$402  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$403  = v_ay;
-    if (local__latch) begin
-      \$403  = h_ay;
-    end
-    if (rst) begin
-      \$403  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$404  = v_az;
-    if (local__latch) begin
-      \$404  = h_az;
-    end
-    if (rst) begin
-      \$404  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$405  = v_cur1;
-    if (local__latch) begin
-      \$405  = h_cur1;
-    end
-    if (rst) begin
-      \$405  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$406  = v_cur2;
-    if (local__latch) begin
-      \$406  = h_cur2;
-    end
-    if (rst) begin
-      \$406  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$407  = v_cur3;
-    if (local__latch) begin
-      \$407  = h_cur3;
-    end
-    if (rst) begin
-      \$407  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$408  = v_cur4;
-    if (local__latch) begin
-      \$408  = h_cur4;
-    end
-    if (rst) begin
-      \$408  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$409  = v_cur5;
-    if (local__latch) begin
-      \$409  = h_cur5;
     end
     if (rst) begin
       \$409  = 16'h0000;
@@ -14986,51 +15172,228 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$410  = v_cur6;
+    \$410  = \$255 ;
+    if (rst) begin
+      \$410  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$411  = v_px;
     if (local__latch) begin
-      \$410  = h_cur6;
+      \$411  = h_px;
     end
     if (rst) begin
-      \$410  = 16'h0000;
+      \$411  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$412  = v_py;
+    if (local__latch) begin
+      \$412  = h_py;
+    end
+    if (rst) begin
+      \$412  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$413  = v_pz;
+    if (local__latch) begin
+      \$413  = h_pz;
+    end
+    if (rst) begin
+      \$413  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$414  = v_nx;
+    if (local__latch) begin
+      \$414  = h_nx;
+    end
+    if (rst) begin
+      \$414  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$415  = v_ny;
+    if (local__latch) begin
+      \$415  = h_ny;
+    end
+    if (rst) begin
+      \$415  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$416  = v_nz;
+    if (local__latch) begin
+      \$416  = h_nz;
+    end
+    if (rst) begin
+      \$416  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$417  = v_ox;
+    if (local__latch) begin
+      \$417  = h_ox;
+    end
+    if (rst) begin
+      \$417  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$418  = v_oy;
+    if (local__latch) begin
+      \$418  = h_oy;
+    end
+    if (rst) begin
+      \$418  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$419  = v_oz;
+    if (local__latch) begin
+      \$419  = h_oz;
+    end
+    if (rst) begin
+      \$419  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$420  = v_ax;
+    if (local__latch) begin
+      \$420  = h_ax;
+    end
+    if (rst) begin
+      \$420  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$421  = v_ay;
+    if (local__latch) begin
+      \$421  = h_ay;
+    end
+    if (rst) begin
+      \$421  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$422  = v_az;
+    if (local__latch) begin
+      \$422  = h_az;
+    end
+    if (rst) begin
+      \$422  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$423  = v_cur1;
+    if (local__latch) begin
+      \$423  = h_cur1;
+    end
+    if (rst) begin
+      \$423  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$424  = v_cur2;
+    if (local__latch) begin
+      \$424  = h_cur2;
+    end
+    if (rst) begin
+      \$424  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$425  = v_cur3;
+    if (local__latch) begin
+      \$425  = h_cur3;
+    end
+    if (rst) begin
+      \$425  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$426  = v_cur4;
+    if (local__latch) begin
+      \$426  = h_cur4;
+    end
+    if (rst) begin
+      \$426  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$427  = v_cur5;
+    if (local__latch) begin
+      \$427  = h_cur5;
+    end
+    if (rst) begin
+      \$427  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$428  = v_cur6;
+    if (local__latch) begin
+      \$428  = h_cur6;
+    end
+    if (rst) begin
+      \$428  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_index = 7'h00;
-    if (\$261 ) begin
-      fw_index = \$263 [6:0];
+    if (\$270 ) begin
+      fw_index = \$272 [6:0];
     end
-    if (\$271 ) begin
-      fw_index = \$273 [6:0];
+    if (\$280 ) begin
+      fw_index = \$282 [6:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_part = 2'h0;
-    if (\$261 ) begin
-      fw_part = \$265 [1:0];
+    if (\$270 ) begin
+      fw_part = \$274 [1:0];
     end
-    if (\$271 ) begin
-      fw_part = \$275 [1:0];
+    if (\$280 ) begin
+      fw_part = \$284 [1:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_last = 1'h0;
-    if (\$261 ) begin
-      fw_last = \$268 ;
+    if (\$270 ) begin
+      fw_last = \$277 ;
     end
-    if (\$271 ) begin
-      fw_last = \$278 ;
+    if (\$280 ) begin
+      fw_last = \$287 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_single = 1'h0;
-    if (\$261 ) begin
+    if (\$270 ) begin
       fw_single = 1'h0;
     end
-    if (\$271 ) begin
+    if (\$280 ) begin
       fw_single = 1'h1;
     end
   end
@@ -15094,8 +15457,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    rp__addr = \$306 [7:0];
-    if (\$312 ) begin
+    rp__addr = \$317 [7:0];
+    if (\$323 ) begin
       casez (decode_addr)
         10'h000:
             /* empty */;
@@ -15359,7 +15722,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     rp__en = 1'h0;
-    if (\$312 ) begin
+    if (\$323 ) begin
       casez (decode_addr)
         10'h000:
             /* empty */;
@@ -15623,7 +15986,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_0 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15635,7 +15998,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_1 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15649,7 +16012,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_2 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15665,7 +16028,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_3 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15683,7 +16046,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_4 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15703,7 +16066,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_5 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15725,7 +16088,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_6 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15749,7 +16112,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_7 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15775,7 +16138,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_8 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15803,7 +16166,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_9 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15833,7 +16196,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_10 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15865,7 +16228,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_11 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15899,7 +16262,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_12 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15935,7 +16298,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_13 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -15973,7 +16336,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_14 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -16013,7 +16376,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_15 = 1'h0;
-    if (\$320 ) begin
+    if (\$331 ) begin
       casez (decode_addr)
         10'h008:
             /* empty */;
@@ -16052,253 +16415,66 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
       endcase
     end
   end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    fw_clear_16 = 1'h0;
-    if (\$320 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            fw_clear_16 = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    fw_clear_17 = 1'h0;
-    if (\$320 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            fw_clear_17 = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    irq__clear = 2'h0;
-    if (\$320 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            irq__clear = bus__gdb_w[1:0];
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    write_start = 1'h0;
-    if (\$320 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            write_start = bus__gdb_w[0];
-      endcase
-    end
-  end
-  assign status = { 7'h00, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+  assign status = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
   assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$168 ;
-  assign local__results__y_out__trace_en = \wp__en$170 ;
-  assign \wp__data$172  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$173 ;
-  assign local__results__z_out__trace_en = \wp__en$175 ;
-  assign \wp__data$177  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$178 ;
-  assign local__results__r_out__trace_en = \wp__en$180 ;
-  assign \wp__data$182  = local__results__r_out__data;
+  assign local__results__y_out__trace_addr = \wp__addr$176 ;
+  assign local__results__y_out__trace_en = \wp__en$178 ;
+  assign \wp__data$180  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$181 ;
+  assign local__results__z_out__trace_en = \wp__en$183 ;
+  assign \wp__data$185  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$186 ;
+  assign local__results__r_out__trace_en = \wp__en$188 ;
+  assign \wp__data$190  = local__results__r_out__data;
   assign read_row = rp__addr;
   assign trace_ren = rp__en;
-  assign \rp__addr$194  = rp__addr;
-  assign \rp__en$195  = rp__en;
-  assign \rp__addr$196  = rp__addr;
-  assign \rp__en$197  = rp__en;
-  assign \rp__addr$198  = rp__addr;
-  assign \rp__en$199  = rp__en;
+  assign \rp__addr$203  = rp__addr;
+  assign \rp__en$204  = rp__en;
+  assign \rp__addr$205  = rp__addr;
+  assign \rp__en$206  = rp__en;
+  assign \rp__addr$207  = rp__addr;
+  assign \rp__en$208  = rp__en;
   assign raw = fw_held;
   assign single = fw_convert_single;
-  assign \code$204  = fw_read_value;
-  assign fw_addr = \$299 [9:0];
+  assign \code$213  = fw_read_value;
+  assign fw_addr = \$308 [9:0];
   assign local__refused = fw_refused_any;
   assign local__refused_input = fw_first;
   assign \$100  = 1'h1;
   assign \$101  = \$99 ;
   assign \$115  = 1'h1;
   assign \$116  = \$114 ;
-  assign \$194  = rp__data;
-  assign \$208  = 1'h1;
-  assign \$209  = fw_hit;
-  assign \$210  = 1'h0;
-  assign \$212  = 1'h1;
-  assign \$213  = \$211 ;
-  assign \$220  = 1'h1;
-  assign \$221  = \$219 ;
-  assign \$263  = { \$262 [10], \$262 [10], \$262 [10:2] };
-  assign \$265 [10:2] = 9'h000;
-  assign \$265 [1:0] = \$264 [1:0];
-  assign \$267 [10:2] = 9'h000;
-  assign \$267 [1:0] = \$266 [1:0];
-  assign \$273  = { \$272 [10], \$272 [10:1] };
-  assign \$275 [10:1] = 10'h000;
-  assign \$275 [0] = \$274 [0];
-  assign \$277 [10:1] = 10'h000;
-  assign \$277 [0] = \$276 [0];
-  assign \$300  = rp__data;
-  assign \$308  = 1'h1;
-  assign \$309  = \$307 ;
-  assign \$316  = 1'h1;
-  assign \$317  = \$315 ;
+  assign \$124  = 1'h1;
+  assign \$125  = \$123 ;
+  assign \$203  = rp__data;
+  assign \$217  = 1'h1;
+  assign \$218  = fw_hit;
+  assign \$219  = 1'h0;
+  assign \$221  = 1'h1;
+  assign \$222  = \$220 ;
+  assign \$229  = 1'h1;
+  assign \$230  = \$228 ;
+  assign \$272  = { \$271 [10], \$271 [10], \$271 [10:2] };
+  assign \$274 [10:2] = 9'h000;
+  assign \$274 [1:0] = \$273 [1:0];
+  assign \$276 [10:2] = 9'h000;
+  assign \$276 [1:0] = \$275 [1:0];
+  assign \$282  = { \$281 [10], \$281 [10:1] };
+  assign \$284 [10:1] = 10'h000;
+  assign \$284 [0] = \$283 [0];
+  assign \$286 [10:1] = 10'h000;
+  assign \$286 [0] = \$285 [0];
+  assign \$311  = rp__data;
+  assign \$319  = 1'h1;
+  assign \$320  = \$318 ;
+  assign \$327  = 1'h1;
+  assign \$328  = \$326 ;
 endmodule
 
 (* generator = "Amaranth" *)
 module \ikcordic_top.io.from_fixed (raw64, code, raw32);
-  reg \$auto$verilog_backend.cc:2542:dump_module$19  = 0;
   output [63:0] raw64;
   wire [63:0] raw64;
   input signed [15:0] code;
@@ -16306,126 +16482,86 @@ module \ikcordic_top.io.from_fixed (raw64, code, raw32);
   output [31:0] raw32;
   wire [31:0] raw32;
   wire [16:0] \$1 ;
-  wire [15:0] \$10 ;
-  wire [15:0] \$11 ;
-  wire [15:0] \$12 ;
-  wire [15:0] \$13 ;
-  wire [15:0] \$14 ;
-  wire [15:0] \$15 ;
-  wire [15:0] \$16 ;
-  wire [15:0] \$17 ;
-  wire \$18 ;
-  wire \$19 ;
   wire [16:0] \$2 ;
-  wire [4:0] \$3 ;
-  wire [15:0] \$4 ;
-  wire [15:0] \$5 ;
-  wire [15:0] \$6 ;
-  wire [15:0] \$7 ;
-  wire [15:0] \$8 ;
-  wire [15:0] \$9 ;
+  wire \$3 ;
+  wire \$4 ;
+  wire \$5 ;
+  wire \$6 ;
+  wire [4:0] \$7 ;
+  wire \$8 ;
+  wire \$9 ;
   wire [7:0] exp32;
   wire [10:0] exp64;
-  reg [3:0] lead;
+  wire [3:0] lead;
   wire [15:0] mag;
-  wire [15:0] norm;
+  wire [15:0] norm1;
+  wire [15:0] norm2;
+  wire [15:0] norm4;
+  wire [15:0] norm8;
   wire [3:0] shift;
+  wire top1_zero;
+  wire top2_zero;
+  wire top4_zero;
+  wire top8_zero;
   assign \$1  = - $signed(code);
   assign \$2  = code[15] ? \$1  : { code[15], code };
-  assign \$3  = 4'hf - lead;
-  assign \$4  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$5  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$6  = \$3 [1] ? { \$4 [13:0], 2'h0 } : \$5 ;
-  assign \$7  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$8  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$9  = \$3 [1] ? { \$7 [13:0], 2'h0 } : \$8 ;
-  assign \$10  = \$3 [2] ? { \$6 [11:0], 4'h0 } : \$9 ;
-  assign \$11  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$12  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$13  = \$3 [1] ? { \$11 [13:0], 2'h0 } : \$12 ;
-  assign \$14  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$15  = \$3 [0] ? { \$2 [14:0], 1'h0 } : \$2 [15:0];
-  assign \$16  = \$3 [1] ? { \$14 [13:0], 2'h0 } : \$15 ;
-  assign \$17  = \$3 [2] ? { \$13 [11:0], 4'h0 } : \$16 ;
-  assign norm = \$3 [3] ? { \$10 [7:0], 8'h00 } : \$17 ;
-  assign exp32 = lead + 7'h73;
-  assign \$18  = ! \$2 [15:0];
-  assign raw32 = \$18  ? 32'd0 : { code[15], exp32, norm[14:0], 8'h00 };
-  assign exp64 = lead + 10'h3f3;
-  assign \$19  = ! \$2 [15:0];
-  assign raw64 = \$19  ? 64'h0000000000000000 : { code[15], exp64, norm[14:0], 37'h0000000000 };
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    lead = 4'h0;
-    if (\$2 [0]) begin
-      lead = 4'h0;
-    end
-    if (\$2 [1]) begin
-      lead = 4'h1;
-    end
-    if (\$2 [2]) begin
-      lead = 4'h2;
-    end
-    if (\$2 [3]) begin
-      lead = 4'h3;
-    end
-    if (\$2 [4]) begin
-      lead = 4'h4;
-    end
-    if (\$2 [5]) begin
-      lead = 4'h5;
-    end
-    if (\$2 [6]) begin
-      lead = 4'h6;
-    end
-    if (\$2 [7]) begin
-      lead = 4'h7;
-    end
-    if (\$2 [8]) begin
-      lead = 4'h8;
-    end
-    if (\$2 [9]) begin
-      lead = 4'h9;
-    end
-    if (\$2 [10]) begin
-      lead = 4'ha;
-    end
-    if (\$2 [11]) begin
-      lead = 4'hb;
-    end
-    if (\$2 [12]) begin
-      lead = 4'hc;
-    end
-    if (\$2 [13]) begin
-      lead = 4'hd;
-    end
-    if (\$2 [14]) begin
-      lead = 4'he;
-    end
-    if (\$2 [15]) begin
-      lead = 4'hf;
-    end
-  end
+  assign \$3  = | \$2 [15:8];
+  assign top8_zero = ~ \$3 ;
+  assign norm8 = \$3  ? \$2 [15:0] : { \$2 [7:0], 8'h00 };
+  assign \$4  = | norm8[15:12];
+  assign top4_zero = ~ \$4 ;
+  assign norm4 = \$4  ? norm8 : { norm8[11:0], 4'h0 };
+  assign \$5  = | norm4[15:14];
+  assign top2_zero = ~ \$5 ;
+  assign norm2 = \$5  ? norm4 : { norm4[13:0], 2'h0 };
+  assign top1_zero = ~ \$6 ;
+  assign norm1 = \$6  ? norm2 : { norm2[14:0], 1'h0 };
+  assign \$7  = 4'hf - { top8_zero, top4_zero, top2_zero, top1_zero };
+  assign exp32 = \$7 [3:0] + 7'h73;
+  assign \$8  = ! \$2 [15:0];
+  assign raw32 = \$8  ? 32'd0 : { code[15], exp32, norm1[14:0], 8'h00 };
+  assign exp64 = \$7 [3:0] + 10'h3f3;
+  assign \$9  = ! \$2 [15:0];
+  assign raw64 = \$9  ? 64'h0000000000000000 : { code[15], exp64, norm1[14:0], 37'h0000000000 };
   assign mag = \$2 [15:0];
-  assign shift = \$3 [3:0];
+  assign shift = { top8_zero, top4_zero, top2_zero, top1_zero };
+  assign lead = \$7 [3:0];
+  assign \$6  = norm2[15];
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.io.to_fixed (code, raw, single, ok);
-  output signed [15:0] code;
-  wire signed [15:0] code;
+module \ikcordic_top.io.to_fixed (rst, raw, single, ok, code, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$19  = 0;
+  input rst;
+  wire rst;
   input [63:0] raw;
   wire [63:0] raw;
   input single;
   wire single;
   output ok;
-  wire ok;
+  reg ok = 1'h0;
+  output signed [15:0] code;
+  reg signed [15:0] code = 16'h0000;
+  input clk;
+  wire clk;
   wire \$1 ;
-  wire [16:0] \$10 ;
-  wire [16:0] \$11 ;
-  wire [16:0] \$12 ;
-  wire [16:0] \$13 ;
-  wire [16:0] \$14 ;
+  wire \$10 ;
+  reg \$100 ;
+  reg [16:0] \$101 ;
+  reg \$102 ;
+  reg [4:0] \$103 ;
+  reg \$104 ;
+  reg \$105 ;
+  reg \$106 ;
+  reg \$107 ;
+  reg [16:0] \$108 ;
+  reg \$109 ;
+  wire \$11 ;
+  reg \$110 ;
+  reg [15:0] \$111 ;
+  wire \$12 ;
+  wire \$13 ;
+  wire [11:0] \$14 ;
   wire [16:0] \$15 ;
   wire [16:0] \$16 ;
   wire [16:0] \$17 ;
@@ -16450,16 +16586,16 @@ module \ikcordic_top.io.to_fixed (code, raw, single, ok);
   wire [16:0] \$34 ;
   wire [16:0] \$35 ;
   wire [16:0] \$36 ;
-  wire \$37 ;
-  wire \$38 ;
-  wire \$39 ;
+  wire [16:0] \$37 ;
+  wire [16:0] \$38 ;
+  wire [16:0] \$39 ;
   wire [10:0] \$4 ;
-  wire \$40 ;
-  wire \$41 ;
-  wire \$42 ;
-  wire \$43 ;
-  wire \$44 ;
-  wire \$45 ;
+  wire [16:0] \$40 ;
+  wire [16:0] \$41 ;
+  wire [16:0] \$42 ;
+  wire [16:0] \$43 ;
+  wire [16:0] \$44 ;
+  wire [16:0] \$45 ;
   wire \$46 ;
   wire \$47 ;
   wire \$48 ;
@@ -16475,7 +16611,7 @@ module \ikcordic_top.io.to_fixed (code, raw, single, ok);
   wire \$57 ;
   wire \$58 ;
   wire \$59 ;
-  wire [11:0] \$6 ;
+  wire [17:0] \$6 ;
   wire \$60 ;
   wire \$61 ;
   wire \$62 ;
@@ -16486,124 +16622,289 @@ module \ikcordic_top.io.to_fixed (code, raw, single, ok);
   wire \$67 ;
   wire \$68 ;
   wire \$69 ;
-  wire [16:0] \$7 ;
+  wire \$7 ;
   wire \$70 ;
   wire \$71 ;
   wire \$72 ;
-  wire [17:0] \$73 ;
+  wire \$73 ;
   wire \$74 ;
-  wire [17:0] \$75 ;
+  wire \$75 ;
   wire \$76 ;
-  wire [17:0] \$77 ;
+  wire \$77 ;
   wire \$78 ;
   wire \$79 ;
-  wire [16:0] \$8 ;
+  wire [17:0] \$8 ;
   wire \$80 ;
   wire \$81 ;
   wire \$82 ;
   wire \$83 ;
   wire \$84 ;
   wire \$85 ;
-  wire [16:0] \$9 ;
-  wire [4:0] \dist ;
-  wire lost;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire [17:0] \$9 ;
+  wire \$90 ;
+  wire \$91 ;
+  wire \$92 ;
+  wire \$93 ;
+  wire \$94 ;
+  wire \$95 ;
+  wire [15:0] \$96 ;
+  reg \$97 ;
+  reg \$98 ;
+  reg \$99 ;
+  reg big = 1'h0;
+  reg big2 = 1'h0;
+  reg [4:0] \dist  = 5'h00;
+  reg lost = 1'h0;
   wire signed [17:0] neg;
   wire signed [17:0] pos;
   wire [63:0] raw64;
+  reg rest = 1'h0;
   wire signed [17:0] rounded;
-  wire [16:0] t;
-  assign \$14  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$15  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$16  = \$6 [1] ? { 2'h0, \$14 [16:2] } : \$15 ;
-  assign \$17  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$18  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$19  = \$6 [1] ? { 2'h0, \$17 [16:2] } : \$18 ;
-  assign \$20  = \$6 [2] ? { 4'h0, \$16 [16:4] } : \$19 ;
-  assign \$21  = \$6 [3] ? { 8'h00, \$13 [16:8] } : \$20 ;
-  assign \$22  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$23  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$24  = \$6 [1] ? { 2'h0, \$22 [16:2] } : \$23 ;
-  assign \$25  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$26  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$27  = \$6 [1] ? { 2'h0, \$25 [16:2] } : \$26 ;
-  assign \$28  = \$6 [2] ? { 4'h0, \$24 [16:4] } : \$27 ;
-  assign \$29  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$30  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$31  = \$6 [1] ? { 2'h0, \$29 [16:2] } : \$30 ;
-  assign \$32  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$33  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$34  = \$6 [1] ? { 2'h0, \$32 [16:2] } : \$33 ;
-  assign \$35  = \$6 [2] ? { 4'h0, \$31 [16:4] } : \$34 ;
-  assign \$36  = \$6 [3] ? { 8'h00, \$28 [16:8] } : \$35 ;
-  assign t = \$6 [4] ? { 16'h0000, \$21 [16] } : \$36 ;
-  assign \$37  = | raw64[35:0];
-  assign \$38  = \$6 [4:0] > 1'h0;
-  assign \$39  = raw64[36] & \$38 ;
-  assign \$40  = \$6 [4:0] > 1'h1;
-  assign \$41  = raw64[37] & \$40 ;
-  assign \$42  = \$6 [4:0] > 2'h2;
-  assign \$43  = raw64[38] & \$42 ;
-  assign \$44  = \$6 [4:0] > 2'h3;
-  assign \$45  = raw64[39] & \$44 ;
-  assign \$46  = \$6 [4:0] > 3'h4;
-  assign \$47  = raw64[40] & \$46 ;
-  assign \$48  = \$6 [4:0] > 3'h5;
-  assign \$49  = raw64[41] & \$48 ;
-  assign \$50  = \$6 [4:0] > 3'h6;
-  assign \$51  = raw64[42] & \$50 ;
-  assign \$52  = \$6 [4:0] > 3'h7;
-  assign \$53  = raw64[43] & \$52 ;
-  assign \$54  = \$6 [4:0] > 4'h8;
-  assign \$55  = raw64[44] & \$54 ;
-  assign \$56  = \$6 [4:0] > 4'h9;
-  assign \$57  = raw64[45] & \$56 ;
-  assign \$58  = \$6 [4:0] > 4'ha;
-  assign \$59  = raw64[46] & \$58 ;
-  assign \$60  = \$6 [4:0] > 4'hb;
-  assign \$61  = raw64[47] & \$60 ;
-  assign \$62  = \$6 [4:0] > 4'hc;
-  assign \$63  = raw64[48] & \$62 ;
-  assign \$64  = \$6 [4:0] > 4'hd;
-  assign \$65  = raw64[49] & \$64 ;
-  assign \$66  = \$6 [4:0] > 4'he;
-  assign \$67  = raw64[50] & \$66 ;
-  assign \$68  = \$6 [4:0] > 4'hf;
-  assign \$69  = raw64[51] & \$68 ;
-  assign \$70  = \$6 [4:0] > 5'h10;
-  assign \$72  = | { \$71 , \$69 , \$67 , \$65 , \$63 , \$61 , \$59 , \$57 , \$55 , \$53 , \$51 , \$49 , \$47 , \$45 , \$43 , \$41 , \$39  };
-  assign lost = \$37  | \$72 ;
-  assign \$73  = t + 1'h1;
-  assign \$74  = ~ lost;
-  assign \$75  = \$74  - t;
-  assign \$76  = raw64[62:52] < 10'h3f2;
-  assign \$77  = raw64[63] ? neg : pos;
-  assign rounded = \$76  ? 18'h00000 : \$77 ;
-  assign \$78  = raw64[62:52] == 11'h7ff;
-  assign \$79  = ~ \$78 ;
-  assign \$80  = raw64[62:52] > 11'h402;
-  assign \$81  = ~ \$80 ;
-  assign \$82  = \$79  & \$81 ;
-  assign \$83  = $signed(rounded) >= $signed(16'h8000);
-  assign \$84  = $signed(rounded) < $signed(17'h08000);
-  assign \$85  = \$83  & \$84 ;
-  assign ok = \$82  & \$85 ;
-  assign code = ok ? rounded[15:0] : 16'h0000;
+  reg sign = 1'h0;
+  reg sign2 = 1'h0;
+  reg \small  = 1'h0;
+  reg small2 = 1'h0;
+  reg special = 1'h0;
+  reg special2 = 1'h0;
+  reg [16:0] t = 17'h00000;
+  reg [16:0] top = 17'h00000;
   assign \$1  = ! raw[30:23];
   assign \$2  = raw[30:23] == 8'hff;
   assign \$3  = raw[30:23] + 10'h380;
   assign \$4  = \$2  ? 11'h7ff : \$3 ;
   assign \$5  = \$1  ? 11'h000 : \$4 ;
   assign raw64 = single ? { raw[31], \$5 , raw[22:0], 29'h00000000 } : raw;
-  assign \$6  = 11'h402 - raw64[62:52];
-  assign \$7  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$8  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$9  = \$6 [1] ? { 2'h0, \$7 [16:2] } : \$8 ;
-  assign \$10  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$11  = \$6 [0] ? { 2'h1, raw64[51:37] } : { 1'h1, raw64[51:36] };
-  assign \$12  = \$6 [1] ? { 2'h0, \$10 [16:2] } : \$11 ;
-  assign \$13  = \$6 [2] ? { 4'h0, \$9 [16:4] } : \$12 ;
-  assign \dist  = \$6 [4:0];
-  assign \$71  = \$70 ;
-  assign pos = { 1'h0, \$73 [17:1] };
-  assign neg = { \$75 [17], \$75 [17:1] };
+  assign \$6  = t + 1'h1;
+  assign \$7  = ~ lost;
+  assign \$8  = \$7  - t;
+  assign \$9  = sign2 ? neg : pos;
+  assign rounded = small2 ? 18'h00000 : \$9 ;
+  assign \$10  = raw64[62:52] == 11'h7ff;
+  assign \$11  = raw64[62:52] > 11'h402;
+  assign \$12  = raw64[62:52] < 10'h3f2;
+  assign \$13  = | raw64[35:0];
+  assign \$14  = 11'h402 - raw64[62:52];
+  assign \$15  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$16  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$17  = \dist [1] ? { 2'h0, \$15 [16:2] } : \$16 ;
+  assign \$18  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$19  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$20  = \dist [1] ? { 2'h0, \$18 [16:2] } : \$19 ;
+  assign \$21  = \dist [2] ? { 4'h0, \$17 [16:4] } : \$20 ;
+  assign \$22  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$23  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$24  = \dist [1] ? { 2'h0, \$22 [16:2] } : \$23 ;
+  assign \$25  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$26  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$27  = \dist [1] ? { 2'h0, \$25 [16:2] } : \$26 ;
+  assign \$28  = \dist [2] ? { 4'h0, \$24 [16:4] } : \$27 ;
+  assign \$29  = \dist [3] ? { 8'h00, \$21 [16:8] } : \$28 ;
+  assign \$30  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$31  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$32  = \dist [1] ? { 2'h0, \$30 [16:2] } : \$31 ;
+  assign \$33  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$34  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$35  = \dist [1] ? { 2'h0, \$33 [16:2] } : \$34 ;
+  assign \$36  = \dist [2] ? { 4'h0, \$32 [16:4] } : \$35 ;
+  assign \$37  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$38  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$39  = \dist [1] ? { 2'h0, \$37 [16:2] } : \$38 ;
+  assign \$40  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$41  = \dist [0] ? { 1'h0, top[16:1] } : top;
+  assign \$42  = \dist [1] ? { 2'h0, \$40 [16:2] } : \$41 ;
+  assign \$43  = \dist [2] ? { 4'h0, \$39 [16:4] } : \$42 ;
+  assign \$44  = \dist [3] ? { 8'h00, \$36 [16:8] } : \$43 ;
+  assign \$45  = \dist [4] ? { 16'h0000, \$29 [16] } : \$44 ;
+  assign \$46  = \dist  > 1'h0;
+  assign \$47  = top[0] & \$46 ;
+  assign \$48  = \dist  > 1'h1;
+  assign \$49  = top[1] & \$48 ;
+  assign \$50  = \dist  > 2'h2;
+  assign \$51  = top[2] & \$50 ;
+  assign \$52  = \dist  > 2'h3;
+  assign \$53  = top[3] & \$52 ;
+  assign \$54  = \dist  > 3'h4;
+  assign \$55  = top[4] & \$54 ;
+  assign \$56  = \dist  > 3'h5;
+  assign \$57  = top[5] & \$56 ;
+  assign \$58  = \dist  > 3'h6;
+  assign \$59  = top[6] & \$58 ;
+  assign \$60  = \dist  > 3'h7;
+  assign \$61  = top[7] & \$60 ;
+  assign \$62  = \dist  > 4'h8;
+  assign \$63  = top[8] & \$62 ;
+  assign \$64  = \dist  > 4'h9;
+  assign \$65  = top[9] & \$64 ;
+  assign \$66  = \dist  > 4'ha;
+  assign \$67  = top[10] & \$66 ;
+  assign \$68  = \dist  > 4'hb;
+  assign \$69  = top[11] & \$68 ;
+  assign \$70  = \dist  > 4'hc;
+  assign \$71  = top[12] & \$70 ;
+  assign \$72  = \dist  > 4'hd;
+  assign \$73  = top[13] & \$72 ;
+  assign \$74  = \dist  > 4'he;
+  assign \$75  = top[14] & \$74 ;
+  assign \$76  = \dist  > 4'hf;
+  assign \$77  = top[15] & \$76 ;
+  assign \$78  = \dist  > 5'h10;
+  assign \$79  = top[16] & \$78 ;
+  assign \$80  = | { \$79 , \$77 , \$75 , \$73 , \$71 , \$69 , \$67 , \$65 , \$63 , \$61 , \$59 , \$57 , \$55 , \$53 , \$51 , \$49 , \$47  };
+  assign \$81  = rest | \$80 ;
+  assign \$82  = ~ special2;
+  assign \$83  = ~ big2;
+  assign \$84  = \$82  & \$83 ;
+  assign \$85  = $signed(rounded) >= $signed(16'h8000);
+  assign \$86  = $signed(rounded) < $signed(17'h08000);
+  assign \$87  = \$85  & \$86 ;
+  assign \$88  = \$84  & \$87 ;
+  assign \$89  = ~ special2;
+  assign \$90  = ~ big2;
+  assign \$91  = \$89  & \$90 ;
+  assign \$92  = $signed(rounded) >= $signed(16'h8000);
+  assign \$93  = $signed(rounded) < $signed(17'h08000);
+  assign \$94  = \$92  & \$93 ;
+  assign \$95  = \$91  & \$94 ;
+  assign \$96  = \$95  ? rounded[15:0] : 16'h0000;
+  always @(posedge clk)
+    sign <= \$97 ;
+  always @(posedge clk)
+    special <= \$98 ;
+  always @(posedge clk)
+    big <= \$99 ;
+  always @(posedge clk)
+    \small  <= \$100 ;
+  always @(posedge clk)
+    top <= \$101 ;
+  always @(posedge clk)
+    rest <= \$102 ;
+  always @(posedge clk)
+    \dist  <= \$103 ;
+  always @(posedge clk)
+    sign2 <= \$104 ;
+  always @(posedge clk)
+    special2 <= \$105 ;
+  always @(posedge clk)
+    big2 <= \$106 ;
+  always @(posedge clk)
+    small2 <= \$107 ;
+  always @(posedge clk)
+    t <= \$108 ;
+  always @(posedge clk)
+    lost <= \$109 ;
+  always @(posedge clk)
+    ok <= \$110 ;
+  always @(posedge clk)
+    code <= \$111 ;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$97  = raw64[63];
+    if (rst) begin
+      \$97  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$98  = \$10 ;
+    if (rst) begin
+      \$98  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$99  = \$11 ;
+    if (rst) begin
+      \$99  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$100  = \$12 ;
+    if (rst) begin
+      \$100  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$101  = { 1'h1, raw64[51:36] };
+    if (rst) begin
+      \$101  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$102  = \$13 ;
+    if (rst) begin
+      \$102  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$103  = \$14 [4:0];
+    if (rst) begin
+      \$103  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$104  = sign;
+    if (rst) begin
+      \$104  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$105  = special;
+    if (rst) begin
+      \$105  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$106  = big;
+    if (rst) begin
+      \$106  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$107  = \small ;
+    if (rst) begin
+      \$107  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$108  = \$45 ;
+    if (rst) begin
+      \$108  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$109  = \$81 ;
+    if (rst) begin
+      \$109  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$110  = \$88 ;
+    if (rst) begin
+      \$110  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$111  = \$96 ;
+    if (rst) begin
+      \$111  = 16'h0000;
+    end
+  end
+  assign pos = { 1'h0, \$6 [17:1] };
+  assign neg = { \$8 [17], \$8 [17:1] };
 endmodule

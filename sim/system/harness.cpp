@@ -10,7 +10,8 @@
 //   V c text        a host-bus rule broken (ikcordic.coproc.top's protocol)
 //   F c text        the run stopped: CPU trap, unmapped address, bridge misuse, time-out
 // Plusargs: +firmware=HEX +job=HEX (read by system_top), +log=FILE, +max_cycles=N,
-// +wait_states=N (the bridge's, to check the strobe length against), +bus=native|axil (which
+// +wait_states=N (the bridge's, to check the strobe length against), +wide_base=N and
+// +wide_wait=N (an access of a float window may hold longer), +bus=native|axil (which
 // top it was built with: system_top.v or system_axil_top.v, the same ports; only the meaning
 // of bridge_misuse differs).
 #include <cinttypes>
@@ -62,6 +63,11 @@ int main(int argc, char **argv) {
     }
     const uint64_t max_cycles = std::strtoull(max_arg.c_str(), nullptr, 10);
     const unsigned wait_states = std::strtoul(ws_arg.c_str(), nullptr, 10);
+    // an access of a float window's part (gab >= +wide_base) may hold the host +wide_wait
+    // cycles more (ikcordic.coproc.floatwin.READ_WAIT, WRITE_WAIT)
+    const std::string wide_arg = plusarg(*ctx, "wide_base"), ww_arg = plusarg(*ctx, "wide_wait");
+    const unsigned wide_base = wide_arg.empty() ? ~0u : std::strtoul(wide_arg.c_str(), nullptr, 10);
+    const unsigned wide_wait = ww_arg.empty() ? 0 : std::strtoul(ww_arg.c_str(), nullptr, 10);
     FILE *log = std::fopen(log_name.c_str(), "w");
     if (!log) {
         std::perror(log_name.c_str());
@@ -111,7 +117,8 @@ int main(int argc, char **argv) {
             if (!s.hold) violation("hold low in the first cycle of an access");
         }
         if (strobe) {
-            if (acc_edges > 0 && s.hold) violation("hold high after the first cycle");
+            const unsigned longest = acc_gab >= wide_base ? 1 + wide_wait : 1;
+            if (acc_edges >= longest && s.hold) violation("hold high after the first cycle");
             if (s.gab != acc_gab || s.wr != acc_wr || s.rd != acc_rd ||
                 (s.wr && s.gdb_w != acc_data))
                 violation("gab, gdb_w or the strobe changed during an access");

@@ -122,13 +122,13 @@ module system_axil_top #(
     wire [31:0] ikc_araddr = s_araddr[32 +: 32] - IKC_BASE;
     ikcordic_axil coproc (
         .clk(clk), .rst(rst),
-        .s_axil_awaddr(ikc_awaddr[10:0]), .s_axil_awprot(s_awprot[3 +: 3]),
+        .s_axil_awaddr(ikc_awaddr[IKC_ADDR_BITS+1:0]), .s_axil_awprot(s_awprot[3 +: 3]),
         .s_axil_awvalid(s_awvalid[1]), .s_axil_awready(s_awready[1]),
         .s_axil_wdata(s_wdata[32 +: 32]), .s_axil_wstrb(s_wstrb[4 +: 4]),
         .s_axil_wvalid(s_wvalid[1]), .s_axil_wready(s_wready[1]),
         .s_axil_bresp(s_bresp[2 +: 2]), .s_axil_bvalid(s_bvalid[1]),
         .s_axil_bready(s_bready[1]),
-        .s_axil_araddr(ikc_araddr[10:0]), .s_axil_arprot(s_arprot[3 +: 3]),
+        .s_axil_araddr(ikc_araddr[IKC_ADDR_BITS+1:0]), .s_axil_arprot(s_arprot[3 +: 3]),
         .s_axil_arvalid(s_arvalid[1]), .s_axil_arready(s_arready[1]),
         .s_axil_rdata(s_rdata[32 +: 32]), .s_axil_rresp(s_rresp[2 +: 2]),
         .s_axil_rvalid(s_rvalid[1]), .s_axil_rready(s_rready[1]),
@@ -141,8 +141,10 @@ module system_axil_top #(
     assign ikc_gab = coproc.gab;
     assign ikc_gdb_w = coproc.gdb_w;
     assign ikc_gdb_r = coproc.gdb_r;
-    assign ikc_done = coproc.coproc.done;
-    assign ikc_err = coproc.coproc.err;
+    // End and Err as the CM drives them (the wrapper has no such ports, and Amaranth drops the
+    // co-processor's unused done/err ports there: the local bus's status is what they show)
+    assign ikc_done = coproc.coproc.local__status__done;
+    assign ikc_err = coproc.coproc.local__status__err;
 
     // The CPU's side of a co-processor access: from its address (or data) at the port to
     // the response taken.

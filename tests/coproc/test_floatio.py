@@ -130,17 +130,24 @@ def test_to_fixed_block_is_the_model(width, frac):
              for b in inputs(ieee, width, frac, rng, per_exponent=1 if ieee is BINARY64 else 3)]
     dut = ToFixed(width, frac)
     sim = Simulator(dut)
+    sim.add_clock(1e-6)
     got = []
 
     async def tb(ctx):
-        for ieee, b in cases:
-            # a binary32 arrives in the low half; the high half is whatever the bus held
-            ctx.set(dut.raw, b | (rng.getrandbits(32) << 32 if ieee is BINARY32 else 0))
-            ctx.set(dut.single, int(ieee is BINARY32))
-            got.append((ctx.get(dut.ok), ctx.get(dut.code)))
+        # one input per cycle; each result ToFixed.LATENCY cycles after its input
+        for k in range(len(cases) + ToFixed.LATENCY - 1):
+            if k < len(cases):
+                ieee, b = cases[k]
+                # a binary32 arrives in the low half; the high half is whatever the bus held
+                ctx.set(dut.raw, b | (rng.getrandbits(32) << 32 if ieee is BINARY32 else 0))
+                ctx.set(dut.single, int(ieee is BINARY32))
+            await ctx.tick()
+            if k + 1 >= ToFixed.LATENCY:
+                got.append((ctx.get(dut.ok), ctx.get(dut.code)))
 
     sim.add_testbench(tb)
     sim.run()
+    assert len(got) == len(cases)
     for (ieee, b), (ok, code) in zip(cases, got):
         want = to_code(b, ieee, width, frac)
         assert (bool(ok), code if ok else None) == (want is not None, want), (ieee.name, hex(b))

@@ -23,42 +23,73 @@ def _compile(tmp_path, body: str):
     return tmp_path / "host"
 
 
-def test_readme_example_compiles_against_the_generated_header(tmp_path):
+_SIM = ("static uint16_t regs[1u << 10];\n#define IKC_BASE regs\n"
+        "#include <stdio.h>\n")
+#: C helpers for the tests' main(): a pattern's 16-bit parts in the simulated registers
+_PARTS = """
+static int parts_are(unsigned a, const void *v, int n)
+{ uint16_t w[4]; memcpy(w, v, 2 * n); for (int k = 0; k < n; k++) if (regs[a + k] != w[k]) return 0; return 1; }
+static void put_parts(unsigned a, const void *v, int n)
+{ uint16_t w[4]; memcpy(w, v, 2 * n); for (int k = 0; k < n; k++) regs[a + k] = w[k]; }
+"""
+
+
+def _readme_blocks():
     blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
-    assert blocks, "README has no C example"
-    static_regs = "static uint16_t regs[512];\n#define IKC_BASE regs\n"
-    body = blocks[0].replace('#include "ikcordic_regs.h"',
-                             '#include "ikcordic_regs.h"\n' + static_regs, 1)
-    body += ("\nint main(void) { double p[12] = {0}, c[6] = {0}, j[6];\n"
-             "  regs[IKC_STATUS] = IKC_STATUS_DONE; regs[IKC_JOINT_Q1] = 4096;\n"
-             "  uint16_t st = ikc_solve(p, c, j);\n"
-             "  return (st == IKC_STATUS_DONE && j[0] == 1.0 && regs[IKC_CONTROL] == 1) ? 0 : 1; }\n")
+    assert len(blocks) >= 2, "README has no polling and interrupt-driven C examples"
+    return [blocks[0].replace('#include "ikcordic_regs.h"', '#include "ikcordic_regs.h"\n' + _SIM,
+                              1) + _PARTS, blocks[1]]
+
+
+def test_readme_example_compiles_against_the_generated_header(tmp_path):
+    """The polling driver in each format on a simulated register file (the 16-bit bus): the
+    inputs land in their float window's parts (double, float) or in the registers (codes),
+    Start is written, the joints come from the window's parts or the registers."""
+    body = _readme_blocks()[0]
+    body += """
+int main(void) {
+  double p[12] = {0}, c[6] = {0}, j[6] = {0}, one = 1.0;
+  float pf[12] = {0}, cf[6] = {0}, jf[6] = {0}, half = 0.5f;
+  ikc_word_t pq[12] = {0}, cq[6] = {0}, jq[6] = {0};
+  p[0] = -0.25; c[5] = 3.0; pf[0] = 0.5f; pq[0] = 2048;
+  regs[IKC_STATUS] = IKC_STATUS_DONE;
+  put_parts(IKC_F64_JOINT_Q1, &one, 4); put_parts(IKC_F32_JOINT_Q1, &half, 2);
+  regs[IKC_JOINT_Q1] = 4096;
+  if (ikc_solve(p, c, j) != IKC_STATUS_DONE || j[0] != 1.0 || regs[IKC_CONTROL] != 1) return 1;
+  if (!parts_are(IKC_F64_POSE_PX, &p[0], 4) || !parts_are(IKC_F64_CURRENT_Q6, &c[5], 4)) return 2;
+  regs[IKC_CONTROL] = 0;
+  if (ikc_solve_f(pf, cf, jf) != IKC_STATUS_DONE || jf[0] != 0.5f || regs[IKC_CONTROL] != 1) return 3;
+  if (!parts_are(IKC_F32_POSE_PX, &pf[0], 2)) return 4;
+  if (ikc_solve_q(pq, cq, jq) != IKC_STATUS_DONE || jq[0] != 4096 || regs[IKC_POSE_PX] != 2048) return 5;
+  regs[IKC_STATUS] = IKC_STATUS_ERR; j[0] = 7.0;
+  if (ikc_solve(p, c, j) != IKC_STATUS_ERR || j[0] != 7.0) return 6;   /* no joints on ERR */
+  return 0; }
+"""
     exe = _compile(tmp_path, body)
     assert subprocess.run([str(exe)]).returncode == 0
 
 
 def test_readme_interrupt_example_compiles_and_acknowledges(tmp_path):
-    """The interrupt-driven variant: init enables DONE and ERR, start writes the inputs and
-    Start (nothing for a pose that does not fit), the handler clears what is pending (write
-    1), finish returns STATUS with the joints after DONE."""
-    blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
-    assert len(blocks) >= 2, "README has no interrupt-driven C example"
-    static_regs = "static uint16_t regs[512];\n#define IKC_BASE regs\n"
-    body = blocks[0].replace('#include "ikcordic_regs.h"',
-                             '#include "ikcordic_regs.h"\n' + static_regs, 1) + blocks[1]
-    body += ("\nint main(void) { double p[12] = {0}, c[6] = {0}, j[6]; (void)ikc_solve;\n"
-             "  ikc_irq_init();\n"
-             "  if (regs[IKC_IRQ_ENABLE] != 3 || regs[IKC_IRQ_PENDING] != 3) return 1;\n"
-             "  p[0] = 9.0; if (ikc_start(p, c) || regs[IKC_CONTROL]) return 2;\n"
-             "  p[0] = 0.5; if (!ikc_start(p, c) || regs[IKC_CONTROL] != IKC_CONTROL_START\n"
-             "      || regs[IKC_POSE_PX] != 2048 || ikc_events) return 3;\n"
-             "  regs[IKC_IRQ_PENDING] = IKC_IRQ_DONE; regs[IKC_JOINT_Q1] = 4096;\n"
-             "  regs[IKC_STATUS] = IKC_STATUS_DONE;\n"
-             "  ikc_irq_handler();\n"
-             "  if (ikc_events != IKC_IRQ_DONE) return 4;\n"
-             "  if (ikc_finish(j) != IKC_STATUS_DONE || j[0] != 1.0) return 5;\n"
-             "  j[0] = 0; regs[IKC_STATUS] = IKC_STATUS_ERR;\n"
-             "  return ikc_finish(j) == IKC_STATUS_ERR && j[0] == 0 ? 0 : 6; }\n")
+    """The interrupt-driven variant: init enables DONE and ERR, start writes Start and forgets
+    older events, the handler clears what is pending (write 1), finish returns STATUS."""
+    first, second = _readme_blocks()
+    body = first + second + """
+int main(void) {
+  double p[12] = {0}, c[6] = {0}, j[6] = {0}, one = 1.0;
+  (void)ikc_solve; (void)ikc_solve_f; (void)ikc_solve_q;
+  ikc_irq_init();
+  if (regs[IKC_IRQ_ENABLE] != 3 || regs[IKC_IRQ_PENDING] != 3) return 1;
+  p[0] = 0.5; ikc_write_inputs(p, c); ikc_events = 2; ikc_start();
+  if (regs[IKC_CONTROL] != IKC_CONTROL_START || !parts_are(IKC_F64_POSE_PX, &p[0], 4)
+      || ikc_events) return 3;
+  regs[IKC_IRQ_PENDING] = IKC_IRQ_DONE; put_parts(IKC_F64_JOINT_Q1, &one, 4);
+  regs[IKC_STATUS] = IKC_STATUS_DONE;
+  ikc_irq_handler();
+  if (ikc_events != IKC_IRQ_DONE) return 4;
+  if (ikc_finish() != IKC_STATUS_DONE) return 5;
+  ikc_read_joints(j);
+  return j[0] == 1.0 ? 0 : 6; }
+"""
     exe = _compile(tmp_path, body)
     assert subprocess.run([str(exe)]).returncode == 0
 

@@ -174,7 +174,7 @@ def test_failure_midway_leaves_previous_output_untouched(tmp_path, monkeypatch):
     before = _snapshot(out)
     real = gen.verilog_text
 
-    def broken(core, cfg, robot=None):
+    def broken(core, cfg, robot=None, units=None, description=None):
         if core == "arith":
             raise RuntimeError("simulated failure")
         return real(core, cfg, robot).replace("module", "module /* changed */")

@@ -128,8 +128,9 @@ def test_access_in_our_header_is_the_rdl_fields_access(theirs):
 
 def test_error_codes_are_the_rdl_enum(theirs):
     _, roots = theirs
-    from ikcordic.coproc.regmap import NODE_ERR_BASE      # IKC_ERRCODE_NODE_BASE: not a code
-    ours = {int(m[2], 0) for m in ERR_RE.finditer(OURS.read_text())} - {NODE_ERR_BASE}
+    # IKC_ERRCODE_NODE_BASE and _INPUT_BASE: the bases of the node and input codes, not codes
+    ours = {int(m[2], 0) for m in ERR_RE.finditer(OURS.read_text())
+            if not m[1].endswith("_BASE")}
     enum = roots[BUS32].find_by_path("ERR_CODE.VALUE").get_property("encode")
     assert ours == {m.value for m in enum}
 

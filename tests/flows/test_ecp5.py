@@ -71,8 +71,8 @@ def test_top_lpf_pins_the_whole_bus():
     assert set(located) <= bits                                     # every pinned bit exists
     assert len(set(located.values())) == len(located)               # no site used twice
     assert set(located.values()) <= set(ULX3S_SITES.values())       # all ULX3S sites
-    assert unpinned == [] and set(located) == bits                  # 49 bus bits + clk + rst
-    assert len(bits) == 51
+    assert unpinned == [] and set(located) == bits                  # the bus + clk + rst
+    assert len(bits) == sum(len(bit_names(p)) for p in ports if p.name in HOST_BUS) + 2
     assert located["clk"] == ULX3S_SITES["clk_25mhz"]
     assert located["rst"] in {v for k, v in ULX3S_SITES.items() if k.startswith("btn")}
     bus = [b for name in HOST_BUS for p in ports if p.name == name for b in bit_names(p)]

@@ -116,7 +116,7 @@ def test_the_firmware_builds_from_the_readme_against_litex_headers(soc, tmp_path
                                                       if len(ln.split()) == 3)}
     assert syms["_start"] == 0 and {"isr", "trap_entry", "main"} <= set(syms)
     inc = (tmp_path / "fw" / "ikc_host.inc").read_text()
-    assert '#line' in inc and "README.md" in inc and "ikc_finish(double joints[6])" in inc
+    assert '#line' in inc and "README.md" in inc and "ikc_finish(void)" in inc
     job = (tmp_path / "fw" / "job.h").read_text()
     assert "#define JOB_POSES 2u" in job and float(1.0).hex() in job
 

@@ -1,6 +1,7 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the execution units.
 
-An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE, with the IO on
+An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE (or IDLE ->
+REFUSE -> IDLE when an input holds a value a float window refused), with the IO on
 the local bus (``coproc.localbus``) and a port per unit. A Start has the IO latch the host's
 inputs into the register file (and into the VALUE_* registers); RUN steps the microcode ROM
 (``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
@@ -89,16 +90,19 @@ class CM(wiring.Component):
         with m.FSM(name="fsm"):
             with m.State("IDLE"):
                 with m.If(local.start):
-                    m.d.sync += [st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
+                    m.d.sync += [st.busy.eq(1), st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
                                  st.cycles.eq(1), step.eq(0)]
                     m.d.sync += [getattr(st, k.lower()).eq(0) for k in FLAGS]
-                    with m.If(local.refused):      # an input holds a refused float: Err now
-                        m.d.sync += [st.err.eq(1),
-                                     st.err_code.eq(INPUT_ERR_BASE + local.refused_input)]
+                    with m.If(local.refused):      # an input holds a refused float
+                        m.next = "REFUSE"
                     with m.Else():
                         m.d.comb += [starting.eq(1), local.latch.eq(1)]
-                        m.d.sync += st.busy.eq(1)
                         m.next = "RUN"
+            with m.State("REFUSE"):   # Err a cycle after Start (so that Err rises again)
+                m.d.sync += [st.busy.eq(0), st.err.eq(1), st.input_refused.eq(1),
+                             st.cycles.eq(st.cycles + 1),
+                             st.err_code.eq(INPUT_ERR_BASE + local.refused_input)]
+                m.next = "IDLE"
             with m.State("RUN"):
                 # the next word's address, one further ahead for the register after the ROM
                 m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]

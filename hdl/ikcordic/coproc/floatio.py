@@ -116,13 +116,18 @@ def _shift(value, amount, right: bool):
 
 class ToFixed(wiring.Component):
     """``raw`` (a binary64, or with ``single`` a binary32 in its low 32 bits) -> ``code`` and
-    ``ok`` (low: refused; ``code`` is then 0). Combinational.
+    ``ok`` (low: refused; ``code`` is then 0), :attr:`LATENCY` cycles later: a pipeline of
+    three register ranks (one input per cycle), each rank a few logic levels deep (the whole
+    conversion in one cycle is the longest path of the co-processor by far).
 
     Only exponents from -(frac+1) to width-frac-1 can give a code other than 0 or a refusal:
     the top width+1 bits of the significand, shifted into place at frac+1 fractional bits
-    (``t``, truncated), and whether anything below was lost (``sticky``), are enough to
-    round half up: ``(t + 1) >> 1`` for a positive value, ``(!sticky - t) >> 1`` for a
-    negative one."""
+    (``t``, truncated), and whether anything below was lost (``lost``), are enough to round
+    half up: ``(t + 1) >> 1`` for a positive value, ``(!lost - t) >> 1`` for a negative one.
+    Rank 1: the fields, the exponent's class and the shift distance; rank 2: the shift and
+    ``lost``; rank 3: the rounding and the range check."""
+
+    LATENCY = 3
 
     def __init__(self, width: int, frac: int):
         self.width, self.frac = width, frac
@@ -134,37 +139,43 @@ class ToFixed(wiring.Component):
         f, w, fr = BINARY64, self.width, self.frac
         raw = Signal(64, name="raw64")
         m.d.comb += raw.eq(Mux(self.single, _widen_hw(self.raw[:32]), self.raw))
-        sign = raw[63]
         exp = raw[f.mant_bits:63]
         frac_field = raw[:f.mant_bits]
-        special = exp == f.exp_max
         lo_e, hi_e = -(fr + 1), w - fr - 1             # unbiased exponents that matter
-        big = exp > f.bias + hi_e
-        small = exp < f.bias + lo_e                     # zero, subnormal or below half an LSB
-        # significand's top w+1 bits (the leading 1 first) and the OR of the rest
-        top = Cat(frac_field[f.mant_bits - w:], Const(1, 1))
-        rest = frac_field[:f.mant_bits - w].any()
-        # shift right by hi_e - e so that the leading 1 lands at bit e + fr + 1 (0..w)
-        dist = Signal(range(w + 1), name="dist")
-        m.d.comb += dist.eq(f.bias + hi_e - exp)
-        t = Signal(w + 1, name="t")
-        lost = Signal(name="lost")
-        m.d.comb += [t.eq(_shift(top, dist, right=True)),
-                     lost.eq(rest | Cat(*(top[j] & (dist > j) for j in range(w + 1))).any())]
+        # rank 1
+        sign1, special1, big1, small1 = (Signal(name=n) for n in ("sign", "special", "big",
+                                                                   "small"))
+        top1 = Signal(w + 1, name="top")     # the significand's top w+1 bits, the leading 1 first
+        rest1 = Signal(name="rest")          # the OR of the bits below them
+        dist1 = Signal(range(w + 1), name="dist")   # the leading 1 to bit e + fr + 1 (0..w)
+        m.d.sync += [sign1.eq(raw[63]), special1.eq(exp == f.exp_max),
+                     big1.eq(exp > f.bias + hi_e),
+                     small1.eq(exp < f.bias + lo_e),      # zero, subnormal, below half an LSB
+                     top1.eq(Cat(frac_field[f.mant_bits - w:], Const(1, 1))),
+                     rest1.eq(frac_field[:f.mant_bits - w].any()),
+                     dist1.eq(f.bias + hi_e - exp)]
+        # rank 2
+        sign2, special2, big2, small2 = (Signal(name=f"{n}2") for n in ("sign", "special",
+                                                                         "big", "small"))
+        t2, lost2 = Signal(w + 1, name="t"), Signal(name="lost")
+        m.d.sync += [sign2.eq(sign1), special2.eq(special1), big2.eq(big1), small2.eq(small1),
+                     t2.eq(_shift(top1, dist1, right=True)),
+                     lost2.eq(rest1 | Cat(*(top1[j] & (dist1 > j) for j in range(w + 1))).any())]
+        # rank 3
         pos = Signal(signed(w + 2), name="pos")
         neg = Signal(signed(w + 2), name="neg")
-        m.d.comb += [pos.eq((t + 1) >> 1), neg.eq((~lost - t).as_signed() >> 1)]
+        m.d.comb += [pos.eq((t2 + 1) >> 1), neg.eq((~lost2 - t2).as_signed() >> 1)]
         value = Signal(signed(w + 2), name="rounded")
-        m.d.comb += value.eq(Mux(small, 0, Mux(sign, neg, pos)))
+        m.d.comb += value.eq(Mux(small2, 0, Mux(sign2, neg, pos)))
         fits = (value >= -(1 << (w - 1))) & (value < (1 << (w - 1)))
-        m.d.comb += self.ok.eq(~special & ~big & fits)
-        m.d.comb += self.code.eq(Mux(self.ok, value[:w], 0))
+        ok = ~special2 & ~big2 & fits
+        m.d.sync += [self.ok.eq(ok), self.code.eq(Mux(ok, value[:w], 0))]
         return m
 
 
 class FromFixed(wiring.Component):
     """``code`` -> ``raw64`` (binary64) and ``raw32`` (binary32) of the same value.
-    Combinational: a leading-one search and a shift."""
+    Combinational: the magnitude normalised in log2(width) ranks."""
 
     def __init__(self, width: int, frac: int):
         if width > BINARY32.mant_bits + 1:
@@ -178,13 +189,21 @@ class FromFixed(wiring.Component):
         sign = self.code[w - 1]
         mag = Signal(w, name="mag")
         m.d.comb += mag.eq(Mux(sign, -self.code, self.code))
-        lead = Signal(range(w), name="lead")            # the leading 1's position
-        for p in range(w):                               # the last assignment wins: highest
-            with m.If(mag[p]):
-                m.d.comb += lead.eq(p)
+        # normalise in log2(w) ranks: shift left by k where the top k bits are 0, for k =
+        # 8, 4, 2, 1 (at 16 bits); the shifts taken add up to w - 1 - the leading 1's position
+        norm, shifts = mag, []
+        k = 1 << ((w - 1).bit_length() - 1)
+        while k:
+            zero = Signal(name=f"top{k}_zero")
+            m.d.comb += zero.eq(~norm[w - k:].any())
+            shifted = Signal(w, name=f"norm{k}")
+            m.d.comb += shifted.eq(Mux(zero, Cat(Const(0, k), norm[:w - k]), norm))
+            norm, k = shifted, k >> 1
+            shifts.append(zero)
         shift = Signal(range(w), name="shift")
-        norm = Signal(w, name="norm")                   # the leading 1 at the top bit
-        m.d.comb += [shift.eq(w - 1 - lead), norm.eq(_shift(mag, shift, right=False))]
+        m.d.comb += shift.eq(Cat(*reversed(shifts)))
+        lead = Signal(range(w), name="lead")            # the leading 1's position
+        m.d.comb += lead.eq(w - 1 - shift)
         below = norm[:w - 1]
         zero = mag == 0
         for ieee, out in ((BINARY32, self.raw32), (BINARY64, self.raw64)):

@@ -9,10 +9,11 @@ over the registers or the trace.
 
 - Write: a part goes into a 64-bit holding register; the write of the value's last part
   (each part after the one before it: anything else is refused as misuse) converts the
-  pattern in the next cycle and, if the format holds the value, writes the code to the input
-  register; if not, the input is marked refused (the register keeps its value) until it is
-  written again. A Start in the cycle of a conversion (the start pin can rise then) is taken
-  a cycle later (``converting``).
+  pattern (``ToFixed``'s pipeline, ``WRITE_WAIT`` cycles, ``hold`` high) and then, if the
+  format holds the value, writes the code to the input register, in the cycle ``hold`` is
+  low; if not, the input is marked refused (the register keeps its value) until it is
+  written again. A Start while a conversion is under way (the start pin can rise then) is
+  taken after it (``converting``).
 - Read: the register is read in the cycle after the access's first (the decode loads its
   value, or reads the trace RAM's row for SOL_B*), registered in the next, converted and the
   part registered in the one after: ``READ_WAIT`` cycles more than a register's read, with
@@ -29,11 +30,14 @@ from ikcordic.coproc.floatio import FromFixed, ToFixed
 from ikcordic.coproc.muxes import mux_tree
 from ikcordic.coproc.regmap import FLOAT_INPUTS, FLOAT_RESULTS, RegisterMap
 
-__all__ = ["PART", "READ_WAIT", "Window", "windows", "FloatBus", "add_float_windows"]
+__all__ = ["PART", "READ_WAIT", "WRITE_WAIT", "Window", "windows", "slow_accesses", "FloatBus",
+           "add_float_windows"]
 
 PART = 16       # bits of a pattern per native address
 #: The cycles a read of a float window's part holds the host beyond a register's read.
 READ_WAIT = 3
+#: ... and a write of an input's last part (accepted or not) beyond a register's write.
+WRITE_WAIT = ToFixed.LATENCY
 
 
 @dataclass(frozen=True)
@@ -47,6 +51,13 @@ class Window:
     @property
     def end(self) -> int:
         return self.base + self.parts * self.count
+
+
+def slow_accesses(regmap: RegisterMap) -> dict[int, tuple[int, int]]:
+    """Native address -> (extra hold cycles of a read, of a write) for the windows' parts:
+    READ_WAIT for every part's read, WRITE_WAIT for the write of an input's last part."""
+    return {a: (READ_WAIT, WRITE_WAIT if f.access == "rw" and k == f.parts - 1 else 0)
+            for a, (f, k) in regmap.float_parts().items()}
 
 
 def windows(regmap: RegisterMap) -> list[Window]:
@@ -126,9 +137,22 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
             m.d.sync += [expect.eq(gab + 1), expecting.eq(~last)]
             with m.If(last):
                 m.d.sync += [conv.eq(1), conv_single.eq(single), target.eq(index)]
+    # a write of an input's last part holds the host while a conversion would run (accepted
+    # or not: the wait depends on the address alone)
+    wwait = Signal(WRITE_WAIT, name="fw_write_wait")
+    m.d.sync += wwait.eq(Cat(first & bus.wr & ~bus.rd & ~refuse & hit & last & (index < n_in),
+                             wwait[:-1]))
+    # the conversion's pipeline: which input each rank holds, and whether it is one
+    valid = [conv] + [Signal(name=f"fw_convert{k}") for k in range(1, ToFixed.LATENCY + 1)]
+    which = [target] + [Signal(range(n_in), name=f"fw_target{k}")
+                        for k in range(1, ToFixed.LATENCY + 1)]
+    for k in range(1, ToFixed.LATENCY + 1):
+        m.d.sync += [valid[k].eq(valid[k - 1]), which[k].eq(which[k - 1])]
+    conv_done, done_input = valid[-1], which[-1]        # the code: write it now
+    code, ok = to_fixed.code, to_fixed.ok
     clear = {n: Signal(name=f"fw_clear_{k}") for k, n in enumerate(FLOAT_INPUTS)}
-    with m.If(conv & ~to_fixed.ok):
-        m.d.sync += bad.bit_select(target, 1).eq(1)
+    with m.If(conv_done & ~ok):
+        m.d.sync += bad.bit_select(done_input, 1).eq(1)
     for k, n in enumerate(FLOAT_INPUTS):    # a write of the register (also the converted one)
         with m.If(clear[n]):
             m.d.sync += bad[k].eq(0)
@@ -162,8 +186,11 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
     reissue_read, reissue_write = Signal(name="fw_reissue_read"), Signal(name="fw_reissue_write")
     addr = Signal(ab, name="fw_addr")
     hold = Signal(name="fw_hold")
-    m.d.comb += [reissue_read.eq(stage == 1), reissue_write.eq(conv & to_fixed.ok),
-                 addr.eq(Mux(conv, mux_tree(shows[:n_in], target, ab), r_addr)),
-                 hold.eq(stage != 0)]
-    return FloatBus(hit, reissue_read, reissue_write, addr, to_fixed.code, data, hold,
-                    refused, refused_input, clear, conv)
+    converting = Signal(name="fw_converting")
+    m.d.comb += [reissue_read.eq(stage == 1), reissue_write.eq(conv_done & ok),
+                 addr.eq(Mux(conv_done, mux_tree(shows[:n_in], done_input, ab), r_addr)),
+                 # a read converts; a write of the last part waits for its conversion
+                 hold.eq((stage != 0) | wwait.any()),
+                 converting.eq(Cat(*valid).any())]
+    return FloatBus(hit, reissue_read, reissue_write, addr, code, data, hold,
+                    refused, refused_input, clear, converting)

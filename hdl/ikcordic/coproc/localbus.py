@@ -27,7 +27,8 @@ from ikcordic.robot import N_JOINTS
 __all__ = ["FLAGS", "SOL", "ResultPort", "Status", "LocalBus"]
 
 #: The STATUS flags the CM decides (each a :class:`ikcordic.coproc.regmap.StatusBit`).
-FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID", "OUT_OF_LIMITS")
+FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID", "OUT_OF_LIMITS",
+         "INPUT_REFUSED")
 #: The per-branch registers written at End (SOL_CHOSEN and the masks).
 SOL = ("SOL_CHOSEN", "SOL_VALID", "SOL_SINGULAR", "SOL_LIMITS")
 

@@ -43,9 +43,10 @@ class Outcome:
 
 def refused_outcome(index: int) -> Outcome:
     """A Start refused because input ``index`` (``regmap.FLOAT_INPUTS`` order) holds a value a
-    float window refused: Err in the Start's cycle (CYCLES 1), no computation, nothing
+    float window refused: Err one cycle after the Start (CYCLES 2), no computation, nothing
     latched, no joints."""
-    return Outcome(1, StatusBit.ERR.mask, INPUT_ERR_BASE + index, None, -1)
+    return Outcome(2, StatusBit.ERR.mask | StatusBit.INPUT_REFUSED.mask, INPUT_ERR_BASE + index,
+                   None, -1)
 
 
 def first_stop(top, errs: dict, row: int = 0) -> tuple[int, int] | None:

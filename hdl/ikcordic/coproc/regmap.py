@@ -110,6 +110,7 @@ class StatusBit(_Bit):
     INVALID = 6
     BUS_ERR = 7
     OUT_OF_LIMITS = 8
+    INPUT_REFUSED = 9
 
 
 class ControlBit(_Bit):
@@ -146,6 +147,9 @@ _STATUS_DOCS = {
                         "component of |a - n x o| above the pose-check tolerance, "
                         f"{ORTHO_TOL_LSB} LSB): Err, no joints written"),
     StatusBit.OUT_OF_LIMITS: "every branch violates the joint limits: Err, no joints written",
+    StatusBit.INPUT_REFUSED: ("an input holds a value a float window refused (NaN, infinity, "
+                              "beyond the format): Err a cycle after Start, ERR_CODE 0x020 + the "
+                              "input's index, nothing computed, no joints written"),
     StatusBit.BUS_ERR: ("sticky: a bus access the map refuses (read of an undefined or "
                         "write-only address, write to a read-only or undefined one, a write "
                         "with missing byte lanes on AXI4-Lite/Wishbone) or Start while busy; "
@@ -176,6 +180,8 @@ _FLAG_BITS = ((Status.SHOULDER_SINGULAR, StatusBit.SHOULDER_SINGULAR),
               (Status.WRIST_SINGULAR, StatusBit.WRIST_SINGULAR),
               (Status.UNREACHABLE, StatusBit.UNREACHABLE), (Status.INVALID, StatusBit.INVALID),
               (Status.OUT_OF_LIMITS, StatusBit.OUT_OF_LIMITS))
+#: STATUS bits that mean the inputs could not be taken: the golden model's "invalid"
+_REFUSED_BITS = (StatusBit.INPUT_REFUSED,)
 
 
 def status_word(status: int) -> int:
@@ -195,7 +201,7 @@ def status_of_word(word: int) -> Status:
             flags |= flag
     if word & StatusBit.DONE.mask:
         return flags & (Status.SHOULDER_SINGULAR | Status.WRIST_SINGULAR)
-    if flags & Status.INVALID:
+    if flags & Status.INVALID or any(word & b.mask for b in _REFUSED_BITS):
         return Status.INVALID
     if flags & Status.UNREACHABLE:
         return Status.UNREACHABLE

@@ -13,7 +13,8 @@ Host bus (GAB/GDB), all signals active high and synchronous to ``clk``:
 - in the first cycle of every access ``hold`` is high (the co-processor holds the host, as the
   paper's AT91M40800 ran with wait states); from the second cycle ``hold`` is low, a read's
   ``gdb_r`` is valid, and a write has taken effect (once per access, however long the host
-  keeps the strobe);
+  keeps the strobe); a read of a float window's part (``coproc.floatwin``) keeps ``hold``
+  high for ``floatwin.READ_WAIT`` cycles more, and its data is valid once ``hold`` is low;
 - the host must drop the strobe between accesses;
 - a read of a VALUE_*/TERM_* register of a produced value is answered by the trace RAM: its
   read port is enabled in the first cycle and ``gdb_r`` shows its output (through the bank OR

@@ -413,7 +413,8 @@ def run(out: Path, points: int = DEFAULT_POINTS, origin: int = DEFAULT_BASE,
         circle, fixed_csv = out / "circle.csv", out / "fixed.csv"
         try:
             _cli("circle", "--points", str(points), "-o", str(circle))
-            _cli("ik", "--model", "fixed", "--follow", "--quiet", str(circle), "-o",
+            _cli("ik", "--model", "fixed", "--input-path", "binary64", "--follow", "--quiet",
+                 str(circle), "-o",
                  str(fixed_csv))
         except SystemCheckError as exc:
             raise LiteXFlowError(str(exc)) from None

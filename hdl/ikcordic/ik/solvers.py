@@ -179,10 +179,20 @@ def joint_codes(q, fmt) -> np.ndarray:
     return np.where(np.abs(c) > P, np.mod(c + P - 1, 2 * P) - P + 1, c)
 
 
-def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]:
+#: How a host gives the co-processor its inputs: "fixed" (it rounds them to the format
+#: itself, as ``ikc_to_fixed`` does), or "binary32"/"binary64" through the float windows (the
+#: hardware rounds the value exactly; a binary32 is the double rounded to float first).
+INPUT_PATHS = ("fixed", "binary32", "binary64")
+
+
+def fixed_inputs(p, R, current, fmt, path: str = "fixed"
+                 ) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """Codes of the graph's inputs and the mask of poses that can be sent at all: finite and
     representable in ``fmt``. Rows outside the mask hold zeros. Whether the rotation is a
-    rotation is the graph's (the co-processor's) check, not the host's."""
+    rotation is the graph's (the co-processor's) check, not the host's. ``path``: one of
+    :data:`INPUT_PATHS`."""
+    if path != "fixed":
+        return _window_inputs(p, R, current, fmt, path)
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
     current = np.zeros((len(p), N_JOINTS)) if current is None else current
@@ -201,6 +211,35 @@ def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]
     return codes, valid
 
 
+def _window_inputs(p, R, current, fmt, path: str):
+    """:func:`fixed_inputs` through a float window: each value's code as the co-processor
+    converts it (``coproc.floatio.to_code``; a refused value makes the pose invalid)."""
+    from ikcordic.coproc.floatio import BINARY32, BINARY64, to_code
+    if path not in INPUT_PATHS:
+        raise ValueError(f"input path {path!r}: one of {', '.join(INPUT_PATHS)}")
+    ieee = BINARY32 if path == "binary32" else BINARY64
+    p = np.atleast_2d(np.asarray(p, dtype=np.float64))
+    R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    current = np.zeros((len(p), N_JOINTS)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), N_JOINTS))
+    v = np.concatenate([pose_to_vector(np.nan_to_num(p), np.nan_to_num(R)), cur], axis=1)
+    finite = np.isfinite(p).all(1) & np.isfinite(R).all((1, 2)) & np.isfinite(cur).all(1)
+    with np.errstate(over="ignore"):
+        bits = (v.astype(np.float32).view(np.uint32) if ieee is BINARY32
+                else v.view(np.uint64))
+    codes = np.zeros(v.shape, dtype=np.int64)
+    valid = finite.copy()
+    for (r, k), b in np.ndenumerate(bits):
+        c = to_code(int(b), ieee, fmt.width, fmt.frac)
+        if c is None:
+            valid[r] = False
+        else:
+            codes[r, k] = c
+    codes[~valid] = 0
+    names = list(POSE_INPUTS) + list(CURRENT_INPUTS)
+    return {k: codes[:, i] for i, k in enumerate(names)}, valid
+
+
 class FixedSolver:
     """Bit-exact IK for one robot and configuration (graph and core models built once)."""
 
@@ -215,10 +254,11 @@ class FixedSolver:
         res.stages = node_stages
         return res
 
-    def solve(self, p, R, current=None, stages=False) -> GraphIKResult:
+    def solve(self, p, R, current=None, stages=False, path: str = "fixed") -> GraphIKResult:
         """A pose that is invalid or does not fit the format is ``invalid`` (it cannot be
-        written to the co-processor's registers). ``values`` holds codes."""
-        codes, valid = fixed_inputs(p, R, current, self.cfg.fmt)
+        written to the co-processor's registers). ``values`` holds codes. ``path``: how the
+        inputs reach it (:data:`INPUT_PATHS`)."""
+        codes, valid = fixed_inputs(p, R, current, self.cfg.fmt, path)
         return self.solve_codes(codes, valid, stages)
 
 

@@ -3,8 +3,9 @@
 The host side of `ikcordic.coproc.top`: an access raises ``cs`` with ``rd`` or ``wr`` for at least
 1 + ``wait_states`` cycles and until ``hold`` is seen low at a rising edge, then drops the
 strobe for one cycle; a read's data is taken at that edge. ``wait_states`` models the AT91's
-programmable wait states (the paper ran with three). A float window's read holds the host
-``floatwin.READ_WAIT`` cycles longer (``slow``: the addresses, for the bus-rule check).
+programmable wait states (the paper ran with three). A float window's read and an input's
+last-part write hold the host longer (``slow``: ``floatwin.slow_accesses``, for the bus-rule
+check).
 """
 
 from __future__ import annotations
@@ -13,7 +14,6 @@ from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
 from ikcordic.branches import N_BRANCHES
-from ikcordic.coproc.floatwin import READ_WAIT
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
     POSE_BASE,
@@ -89,7 +89,7 @@ class HostBus(RegisterHost):
     def __init__(self, dut, width: int, wait_states: int = 0, period_ns: int | None = None,
                  slow=()):
         self.dut, self.width, self.wait_states = dut, width, wait_states
-        self.slow = set(slow)
+        self.slow = dict(slow or {})
         self.period_ns = period_ns
         self.clk = dut.clk
         self.accesses = 0
@@ -118,8 +118,8 @@ class HostBus(RegisterHost):
         """One access: strobe up now (call it after a falling edge), down at the falling edge
         after ``1 + wait_states`` cycles with ``hold`` low, then (``idle``) one idle cycle.
         ``check(ok, message)``, if given, is told whether ``hold`` was high in the first
-        cycle and low from the second (the bus rules; from the 2 + READ_WAIT-th for a read
-        of a ``slow`` address). Returns (the number of the access's first rising edge,
+        cycle and low from the second (the bus rules; later by the ``slow`` cycles of the
+        address). Returns (the number of the access's first rising edge,
         counted by this driver, and the data on ``gdb_r`` when ``hold`` is seen low)."""
         d = self.dut
         ws = self.wait_states if wait_states is None else wait_states
@@ -133,7 +133,7 @@ class HostBus(RegisterHost):
         await ReadOnly()
         if check:
             check(raw_bits(d.hold) == "1", f"hold low in the first cycle at 0x{addr:03X}")
-        long = 0 if write or addr not in self.slow else READ_WAIT
+        long = self.slow.get(addr, (0, 0))[1 if write else 0]
         held, first_edge, value = 0, None, None
         while True:
             await RisingEdge(self.clk)

@@ -30,13 +30,25 @@ from pathlib import Path
 
 import numpy as np
 
+from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
 from ikcordic.rtlsim.run import build_environment, setup_verilator
 from ikcordic.robot import N_JOINTS
 
-__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
+__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "APIS", "coproc_program",
+           "PROGRAMS", "defines",
            "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
 
-PROGRAMS = ("ik_soft", "ik_coproc", "ik_coproc_irq")
+#: Program (b)'s APIs: the README's ikc_solve() (double, binary64 through the float windows),
+#: ikc_solve_f() (float, binary32) and ikc_solve_q() (the fixed-point codes).
+APIS = ("double", "float", "fixed")
+
+
+def coproc_program(api: str, irq: bool) -> str:
+    """Program (b)'s firmware for one API and driver (firmware/Makefile builds it)."""
+    return f"ik_coproc_{api}" + ("_irq" if irq else "")
+
+
+PROGRAMS = ("ik_soft", *(coproc_program(a, irq) for a in APIS for irq in (False, True)))
 #: The co-processor's place in the system: "native", PicoRV32's own bus and sim/system/
 #: ikc_bridge.v to the paper's bus; "axil", picorv32_axi and the AXI4-Lite wrapper
 #: ikcordic_axil behind sim/system/axil_decoder.v.
@@ -136,11 +148,12 @@ def _hex_words(data: bytes, word_address: int = 0) -> str:
 
 
 def build_firmware(root: Path, out: Path) -> dict[str, Path]:
-    """Both programs as $readmemh images; returns {program: hex file}."""
+    """The programs (PROGRAMS) as $readmemh images; returns {program: hex file}."""
     toolchain_check()
     out.mkdir(parents=True, exist_ok=True)
     cmd = ["make", "-s", "-C", str(root / "firmware"), f"O={out.resolve()}",
-           f"GEN={(root / 'gen').resolve()}", f"README={(root / 'README.md').resolve()}"]
+           f"GEN={(root / 'gen').resolve()}", f"README={(root / 'README.md').resolve()}",
+           f"PROGRAMS={' '.join(PROGRAMS)}"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode:
         raise SystemSimError(f"building the firmware failed:\n{r.stdout}{r.stderr}")
@@ -344,7 +357,9 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
         max_cycles = 1_000_000 + 2_000_000 * expect
     cmd = [str(exe), f"+firmware={image}", f"+job={job}", f"+log={log}",
            f"+max_cycles={max_cycles}", f"+bus={bus}",
-           f"+wait_states={WRAPPER_WAIT_STATES.get(bus, wait_states)}"]
+           f"+wait_states={WRAPPER_WAIT_STATES.get(bus, wait_states)}",
+           f"+wide_base={_host_bus_params(root)['IKC_WIDE_BASE']}",
+           f"+wide_wait={max(READ_WAIT, WRITE_WAIT)}"]
     t = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True)
     seconds = time.perf_counter() - t

@@ -540,18 +540,18 @@ def _system_rows(sy: dict) -> list[tuple]:
          f"paper: {pap['software_ms']} ms (AT91M40800); {n} poses",
          f"{a['ms']['mean'] / pap['software_ms']:.2f}"),
     ] + [
-        (f"system (b) period incl. driver, {v['driver']}, {v['bus']}",
+        (f"system (b) period, {v.get('api', 'double')} API, {v['driver']}, {v['bus']}",
          f"{v['cycles']['mean']:,.0f} cycles = {v['us']['mean']:.1f} us",
-         f"paper: {pap['period_ms']} ms; {n} poses"
+         f"(a) and paper's 2.3x; {n} poses"
          + (f"; bridge {sy['wait_states']} ws" if v["bus"] == "native" else ""),
-         f"{v['us']['mean'] / 1e3 / pap['period_ms']:.3f}")
+         f"{v['speedup']:.0f}x (a), {v['speedup'] / pap['speedup']:.0f}x paper's")
         for v in sy["variants"]
     ] + [
         ("system speed-up (a) / (b)", f"{sy['speedup']['mean']:.1f}x",
          f"paper: {pap['speedup']:.1f}x", ok),
         ("  (b): writes / computing / reads / driver",
          " / ".join(f"{bd[k]:,.0f}" for k in ("writes", "computing", "reads", "driver"))
-         + " cycles", f"{b['driver']}, {b['bus']}; Start->End "
+         + " cycles", f"{b.get('api', 'double')} API, {b['driver']}, {b['bus']}; Start->End "
          f"{', '.join(map(str, b['start_to_end_cycles']))}",
          f"driver {100 * bd['driver'] / b['cycles']['mean']:.1f} %"),
         ("  checks (a) vs float, (b) vs fixed",

@@ -19,6 +19,7 @@ from ikcordic import __version__
 from ikcordic.contract import add_config_arguments, config_from_args
 from ikcordic.ik.fit import FitError
 from ikcordic.ik.ranges import RangeError
+from ikcordic.ik.solvers import INPUT_PATHS
 from ikcordic.model.circle import MAX_POINTS, circle_poses, max_radius
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
 from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
@@ -110,12 +111,14 @@ def _fixed_solver(robot, args):
     from ikcordic.ik.solvers import FixedSolver
     solver = FixedSolver(robot, _core_config(args))
 
+    path = getattr(args, "input_path", "fixed")
+
     def one(p, R, current):
-        res = solver.solve(p, R, current)
+        res = solver.solve(p, R, current, path=path)
         return res.q, res.status
 
     def every(p, R, current):
-        res = solver.solve(p, R, current)
+        res = solver.solve(p, R, current, path=path)
         n = len(res.status)
         feasible = ~res.masks.get("out_of_limits", np.zeros((n, N_BRANCHES), bool))
         bst = branch_status(res.status, feasible, res.masks["wrist_singular"])
@@ -301,6 +304,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="for --model rtl: the co-processor's own host bus (default), or "
                          "its AXI4-Lite or Wishbone wrapper driven by cocotbext-axi / "
                          "cocotbext-wishbone"),
+    sp.add_argument("--input-path", choices=INPUT_PATHS, default="fixed",
+                    help="for --model fixed: how the host hands over the inputs: fixed (it "
+                         "rounds them to the format itself; default), binary32 or binary64 "
+                         "(through the float windows: the co-processor rounds them)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
     add_config_arguments(sp, "for --model fixed/rtl")
     sp.add_argument("input", metavar="POSES.csv",

@@ -263,7 +263,7 @@ PART_COLOUR = {"writes": "tab:blue", "computing": "tab:green", "reads": "tab:cya
                "driver": "tab:gray"}
 PART_LABEL = {"writes": "pose, current joint and Start writes", "reads": "joint reads",
               "computing": "computing (Start -> DONE seen)",
-              "driver": "driver (C: double <-> Q3.12)"}
+              "driver": "driver (C)"}
 
 
 def system_figure(plt, sy: dict, path: Path) -> None:

@@ -33,7 +33,9 @@ the output directory. Cycles are the CPU's cycle counter around one IK call; the
 from __future__ import annotations
 
 import argparse
+import functools
 import json
+import re
 import subprocess
 import sys
 import time
@@ -41,8 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, Reg, StatusBit, \
-    status_of_word
+from ikcordic.coproc.regmap import FLOAT_INPUTS, Reg, StatusBit, status_of_word
 from ikcordic.model.circle import circle_errors_mm
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS
 from ikcordic.model.float_ik import Status, status_names
@@ -63,13 +64,33 @@ PAPER_SYSTEM = {**{k: PAPER[k] for k in ("clock_mhz", "wait_states", "software_m
 FLOAT_TOL_RAD = 1e-9
 #: Poses of (a) also run on the whole system to show that the host-only model is the same.
 CROSS_CHECK_POSES = 3
-WRITES = (set(range(POSE_BASE, POSE_BASE + 12))
-          | set(range(CURRENT_BASE, CURRENT_BASE + N_JOINTS)))
-JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + N_JOINTS))
+@functools.cache
+def io_addresses() -> tuple[frozenset, frozenset]:
+    """Native addresses of the accesses that write the inputs and read the joints, in any
+    API's format: the fixed-point registers and every part of the float registers that
+    show them."""
+    from ikcordic.coproc.top import describe
+    rm = describe(Robot.load("paper")).regmap
+    parts = rm.float_parts()
+
+    def of(names):
+        return frozenset({rm[n].addr for n in names}
+                         | {a for a, (f, _) in parts.items() if f.of in names})
+    return of(FLOAT_INPUTS), of([f"JOINT_Q{i + 1}" for i in range(N_JOINTS)])
 PARTS = ("writes", "computing", "reads", "driver")
-#: Program (b)'s two drivers: README.md's polling ikc_solve() and its interrupt-driven variant
-DRIVERS = {"polling": "ik_coproc", "irq": "ik_coproc_irq"}
+#: Program (b)'s two drivers: README.md's polling ikc_solve*() and its interrupt-driven variant
+DRIVERS = ("polling", "irq")
 DRIVER_LABEL = {"polling": "polling", "irq": "interrupt"}
+#: Program (b)'s APIs (sysim.APIS): the README's function, and the input path the bit-exact
+#: model is told (``ikcordic ik --model fixed --input-path``) so that it sees what the
+#: hardware saw
+API_FUNCTION = {"double": "ikc_solve()", "float": "ikc_solve_f()", "fixed": "ikc_solve_q()"}
+API_INPUT_PATH = {"double": "binary64", "float": "binary32", "fixed": "fixed"}
+#: What no function of the README's driver may reach on a CPU without an FPU: libgcc's
+#: soft-float routines and libm.
+SOFT_FLOAT = re.compile(r"__(?:add|sub|mul|div|neg|fix|fixuns|float|floatun|extend|trunc|eq|ne|"
+                        r"lt|le|gt|ge|unord|cmp)[a-z]*[sdt]f\d?|floor|ceil|round|trunc|sqrt|"
+                        r"sin|cos|atan2?|fabs|fmod")
 BUS_LABEL = {"native": "native bus + bridge", "axil": "AXI4-Lite"}
 
 
@@ -117,8 +138,9 @@ def breakdown(pose: sysim.Pose) -> dict | None:
     e = ends[0]
     handler = next((i for i, a in enumerate(acc) if s < i < e and not a.write
                     and a.address == Reg.IRQ_PENDING), None)
-    writes = sum(a.cycles for a in acc[:s + 1] if a.write and a.address in WRITES | {Reg.CONTROL})
-    reads = sum(a.cycles for a in acc[e + 1:] if not a.write and a.address in JOINT_READS)
+    inputs, joints = io_addresses()
+    writes = sum(a.cycles for a in acc[:s + 1] if a.write and a.address in inputs | {Reg.CONTROL})
+    reads = sum(a.cycles for a in acc[e + 1:] if not a.write and a.address in joints)
     computing = acc[e].ready - acc[s].ready
     end_edges = pose.done + pose.err
     out = {"writes": writes, "computing": computing, "reads": reads,
@@ -192,9 +214,12 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     t_start = time.perf_counter()
     robot = Robot.load("paper")
     out.mkdir(parents=True, exist_ok=True)
-    fixed_csv, float_csv = out / "fixed.csv", out / "float.csv"
-    tell("the reference models (ikcordic ik --follow, float and --model fixed)")
-    _cli("ik", "--model", "fixed", "--follow", "--quiet", str(poses_csv), "-o", str(fixed_csv))
+    float_csv = out / "float.csv"
+    fixed_csv = {api: out / f"fixed-{path}.csv" for api, path in API_INPUT_PATH.items()}
+    tell("the reference models (ikcordic ik --follow, float and --model fixed per input path)")
+    for api, path in API_INPUT_PATH.items():
+        _cli("ik", "--model", "fixed", "--input-path", path, "--follow", "--quiet",
+             str(poses_csv), "-o", str(fixed_csv[api]))
     _cli("ik", "--follow", "--quiet", str(poses_csv), "-o", str(float_csv))
     table = read_table(str(poses_csv), required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     poses, _ = table.numbers(POSE_COLUMNS)
@@ -209,6 +234,14 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
 
     tell("firmware (riscv64-unknown-elf-gcc, picolibc)")
     images = sysim.build_firmware(root, out / "firmware")
+    driver_functions = readme_functions(out / "firmware" / "ikc_host.inc")
+    for api in sysim.APIS:
+        for irq in (False, True):
+            prog = sysim.coproc_program(api, irq)
+            reached = soft_float_reached(out / "firmware" / f"{prog}.elf", driver_functions)
+            if reached:
+                raise SystemCheckError(f"{prog}: the README's driver reaches soft-float or "
+                                       f"libm routines: {', '.join(sorted(reached))}")
     tell("Verilator model(s), cached")
     whole = _model(root, True, wait_states)
     problems = []
@@ -237,14 +270,18 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     variants = []
     for bus in buses:
         model = whole if bus == "native" else _model(root, True, wait_states, bus)
-        for driver, prog in DRIVERS.items():
-            tell(f"(b) co-processor, {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}, {n} poses")
-            r = sysim.run(model, images[prog], job, out / f"{prog}-{bus}.log", program=prog,
-                          wait_states=wait_states, root=root, expect=n, bus=bus)
-            v, why = _coproc_variant(r, bus, driver, table, fixed_csv, out, robot, poses,
-                                     coproc_cycles)
-            variants.append(v)
-            problems += why
+        for api in sysim.APIS:
+            for driver in DRIVERS:
+                prog = sysim.coproc_program(api, driver == "irq")
+                tell(f"(b) co-processor, {api}, {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}, "
+                     f"{n} poses")
+                r = sysim.run(model, images[prog], job, out / f"{prog}-{bus}.log",
+                              program=prog, wait_states=wait_states, root=root, expect=n,
+                              bus=bus)
+                v, why = _coproc_variant(r, bus, api, driver, table, fixed_csv[api], out,
+                                         robot, poses, coproc_cycles)
+                variants.append(v)
+                problems += why
 
     from ikcordic.tools.cli import ik_output
     # (a): the golden model in C against the golden model.
@@ -293,29 +330,67 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     return doc
 
 
-def _coproc_variant(r: sysim.Run, bus: str, driver: str, table, fixed_csv: Path, out: Path,
-                    robot, poses, coproc_cycles: int) -> tuple[dict, list]:
+def readme_functions(host_c: Path) -> set[str]:
+    """The functions the README's C (the firmware's extract of it) defines."""
+    return set(re.findall(r"^(?:static\s+)?(?:[A-Za-z_]\w*\s+)+\**(ikc_\w+)\s*\(",
+                          host_c.read_text(), re.M))
+
+
+def soft_float_reached(elf: Path, functions: set[str]) -> set[str]:
+    """The soft-float and libm routines (SOFT_FLOAT) that those of ``functions`` in ``elf``
+    (built with -fno-inline) call, directly or through other functions: from the
+    disassembly's calls."""
+    objdump = sysim.CROSS_GCC.replace("gcc", "objdump")
+    r = subprocess.run([objdump, "-d", str(elf)], capture_output=True, text=True)
+    if r.returncode:
+        raise SystemCheckError(f"{objdump} -d {elf}: {r.stderr.strip()}")
+    calls: dict[str, set[str]] = {}
+    fn = None
+    for line in r.stdout.splitlines():
+        head = re.match(r"^[0-9a-f]+ <([^>]+)>:$", line)
+        if head:
+            fn = head[1]
+            calls[fn] = set()
+            continue
+        call = re.search(r"\bj(?:al)?r?\s+(?:[a-z0-9]+,)?\s*[0-9a-f]+ <([^>+]+)[>+]", line)
+        if fn and call and call[1] != fn:
+            calls[fn].add(call[1])
+    roots = [f for f in calls if f in functions]
+    if not roots:
+        raise SystemCheckError(f"{elf.name}: none of the README's functions in the disassembly "
+                               "(inlined? the driver is built with -fno-inline)")
+    seen, todo = set(), list(roots)
+    while todo:
+        f = todo.pop()
+        if f not in seen:
+            seen.add(f)
+            todo += calls.get(f, ())
+    return {f for f in seen if SOFT_FLOAT.fullmatch(f)}
+
+
+def _coproc_variant(r: sysim.Run, bus: str, api: str, driver: str, table, fixed_csv: Path,
+                    out: Path, robot, poses, coproc_cycles: int) -> tuple[dict, list]:
     """One run of program (b): its checks (problems) and figures."""
     from ikcordic.tools.cli import ik_output
-    name = f"(b) {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}"
+    name = f"(b) {api}, {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}"
     problems = []
     # The README's driver on the hardware against the bit-exact model, byte for byte.
     # A STATUS word of 0 is a pose the driver could not send: invalid, as --model fixed says.
     status = np.array([int(status_of_word(w)) if w else int(Status.INVALID) for w in r.status],
                       dtype=np.int64)
-    csv = out / f"{DRIVERS[driver]}-{bus}.csv"
+    csv = out / f"{sysim.coproc_program(api, driver == 'irq')}-{bus}.csv"
     write_table(str(csv), *ik_output(table, r.q, status))
     same_bytes = csv.read_bytes() == fixed_csv.read_bytes()
     if not same_bytes:
-        problems.append(f"{name}: {csv} differs from ikcordic ik --model fixed --follow "
-                        f"({fixed_csv})")
+        problems.append(f"{name}: {csv} differs from ikcordic ik --model fixed --input-path "
+                        f"{API_INPUT_PATH[api]} --follow ({fixed_csv})")
     bus_err = int(np.count_nonzero(r.status & StatusBit.BUS_ERR.mask))
     if bus_err:
         problems.append(f"{name}: STATUS showed BUS_ERR on {bus_err} poses")
     parts = [breakdown(p) for p in r.poses]
     started = [b for b in parts if b is not None]
     solved = [b for b, p in zip(parts, r.poses) if b is not None and p.done]
-    s2e = sorted({b["start_to_end"] for b in started})
+    s2e = sorted({b["start_to_end"] for b in started if b["start_to_end"] is not None})
     if any(b["start_to_end"] != coproc_cycles for b in solved):
         problems.append(f"{name}: Start -> End took {s2e} cycles, the co-processor's is "
                         f"{coproc_cycles}")
@@ -334,10 +409,10 @@ def _coproc_variant(r: sysim.Run, bus: str, driver: str, table, fixed_csv: Path,
     mhz = PAPER_SYSTEM["clock_mhz"]
     handler = [b["irq_to_handler"] for b in started if b.get("irq_to_handler") is not None]
     return {
-        "program": f"firmware/ik_coproc.c as {DRIVERS[driver]} (README.md's "
-                   + ("ikc_solve()" if driver == "polling" else
-                      "ikc_start(), ikc_irq_handler(), ikc_finish()") + ")",
-        "bus": bus, "driver": driver, "label": name,
+        "program": f"firmware/ik_coproc.c as {sysim.coproc_program(api, driver == 'irq')} "
+                   "(README.md's " + (API_FUNCTION[api] if driver == "polling" else
+                                      "ikc_start(), ikc_irq_handler(), ikc_finish()") + ")",
+        "bus": bus, "api": api, "driver": driver, "label": name,
         "cycles": _stats(cyc), "us": _stats(cyc / mhz),
         "per_pose_cycles": r.cycles.tolist(), "per_pose_status": status_names(status),
         "breakdown_cycles_mean": {k: float(np.mean([b[k] for b in started])) if started
@@ -410,7 +485,8 @@ def format_table(d: dict) -> str:
               f"{d['compiler']}; simulated {sum(r['edges'] for r in runs):,} clocks in "
               f"{sum(r['sim_seconds'] for r in runs):.0f} s (Verilator)",
               "computing: Start write -> STATUS read with DONE (polls, or interrupt, handler "
-              "and wake-up); driver: C code, double <-> Q3.12 conversions",
+              "and wake-up); driver: the C code (loops, calls; the co-processor converts "
+              "the floats)",
               "checks: " + ("all passed" if d["checks"]["passed"]
                             else "FAILED: " + "; ".join(d["checks"]["problems"]))]
     return "\n".join(lines)
