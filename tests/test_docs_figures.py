@@ -28,6 +28,7 @@ from ikcordic.cores.fixed import CoreConfig
 from ikcordic.emit import parse_ports
 from ikcordic.emit.docsections import read_section
 from ikcordic.emit.generate import UCF_CLOCK_MHZ
+from ikcordic.paper import PAPER
 from ikcordic.robot import Robot
 
 REPO = Path(__file__).resolve().parent.parent
@@ -568,10 +569,14 @@ def test_circle_error_figures():
     assert same(got[0], mx) and same(got[2], mean), f"docs/system.md: (b) tool-point error {got}"
 
 
-VARIANTS = {"polling, native": ("(b) polling, native bus + bridge (3 ws)", "polling, native"),
-            "irq, native": ("(b) interrupt, native bus + bridge (3 ws)", "interrupt, native"),
-            "polling, axil": ("(b) polling, AXI4-Lite", "polling, AXI4-Lite"),
-            "irq, axil": ("(b) interrupt, AXI4-Lite", "interrupt, AXI4-Lite")}
+def _variants():
+    """(API, driver, bus) of every (b) run, with its label in docs/system.md and its row in
+    docs/benchmarks.md (both written by the same run's --write-docs)."""
+    from ikcordic.rtlsim.host_system import APIS, BUSES
+    from ikcordic.tools.system import BUS_LABEL, DRIVER_LABEL, DRIVERS
+    return [(api, drv, bus, f"(b) {api}, {DRIVER_LABEL[drv]}, {BUS_LABEL[bus]}",
+             f"system (b) period, {api} API, {drv}, {bus}")
+            for bus in BUSES for api in APIS for drv in DRIVERS]
 
 
 def _cycles(cell: str) -> int:
@@ -579,35 +584,32 @@ def _cycles(cell: str) -> int:
 
 
 def test_system_table_is_consistent():
-    """docs/system.md's results (one `make system` run): µs and speed-ups follow from the
-    cycles, Start -> End is the design's, and the bench block shows the same run."""
+    """docs/system.md's results (one `make system` run, its --write-docs): µs and speed-ups
+    follow from the cycles, Start -> End is the design's, and the bench block shows the same
+    run."""
     rows = system_rows()
     mhz = UCF_CLOCK_MHZ
     a = _cycles(rows["(a) software IK, cycles per IK"])
     m = re.fullmatch(r"\*\*([\d.]+) ms\*\*", rows["(a) software IK at 48 MHz"])
     assert m and same(m[1], a / mhz / 1000), rows["(a) software IK at 48 MHz"]
     lines = system_lines()
-    for bench_key, (label, _) in VARIANTS.items():
-        i = next(k for k, (q, _) in enumerate(lines) if q.startswith(label))
+    for *_, label, bench_key in _variants():
+        i = next(k for k, (q, _) in enumerate(lines) if q.startswith(label + ":"))
         b = _cycles(lines[i][1])
-        m = re.fullmatch(r"\*\*([\d.]+) µs; ([\d.]+)×\*\*", lines[i + 1][1])
-        assert m and same(m[1], b / mhz) and same(m[2], a / b), \
-            f"docs/system.md: {label}: {lines[i + 1][1]}, from {b} cycles: {b / mhz:.2f} µs, " \
-            f"{a / b:.2f}×"
-        row = bench(f"system (b) period incl. driver, {bench_key}")[0]
+        m = re.fullmatch(r"\*\*([\d.]+) µs; (\d+)×\*\*, (\d+)× the paper's", lines[i + 1][1])
+        assert m and same(m[1], b / mhz) and int(m[2]) == round(a / b) \
+            and int(m[3]) == round(a / b / (PAPER["software_ms"] / PAPER["period_ms"])), \
+            f"docs/system.md: {label}: {lines[i + 1][1]}, from {b} cycles"
+        row = bench(bench_key)[0]
         m = re.fullmatch(r"([\d,]+) cycles = ([\d.]+) us", row)
         assert m and num(m[1]) == b and same(m[2], b / mhz), \
             f"docs/benchmarks.md: {row}, system.md: {b}"
     row = bench("system (a) software IK, PicoRV32 48 MHz")[0]
     m = re.fullmatch(r"([\d,]+) cycles = ([\d.]+) ms", row)
     assert m and num(m[1]) == a and same(m[2], a / mhz / 1000), row
-    native = _cycles(rows["(b) polling, native bus + bridge (3 ws): period incl. driver, cycles"])
-    assert bench("system speed-up (a) / (b)")[0] == f"{a / native:.1f}x"
-    assert rows["Start → End (bus trace), every variant"] == f"{top().cycles} cycles", \
-        f"docs/system.md: Start -> End {rows['Start → End (bus trace), every variant']}, the " \
-        f"design's {top().cycles}"
-    m = find("system", r"is the co-processor's (\d+) cycles;", "Start -> End check")
-    assert int(m[1]) == top().cycles, m[0]
+    first = _cycles(next(v for q, v in rows.items() if q.startswith(_variants()[0][3] + ":")))
+    assert bench("system speed-up (a) / (b)")[0] == f"{a / first:.1f}x"
+    assert f"{top().cycles} for a solved pose" in rows["Start → End (bus trace), every variant"]
 
 
 @cache
@@ -622,52 +624,18 @@ def breakdown() -> dict[str, dict[str, int]]:
     return out
 
 
-def test_system_breakdown_and_prose():
-    rows, parts, mhz = system_rows(), breakdown(), UCF_CLOCK_MHZ
-    period = {}
-    for label, name in VARIANTS.values():
-        b = _cycles(next(v for q, v in rows.items() if q.startswith(label)))
-        p = parts[name]
-        assert sum(p.values()) == b, f"docs/system.md: {name}: {p} do not add up to {b}"
-        period[name] = b
-    native, axil = parts["polling, native"], parts["polling, AXI4-Lite"]
-    m = find("system", r"\| polling, native \| \d+ \((\d+) per access\) \|", "native access")
-    assert native["writes"] == 19 * int(m[1]) and native["reads"] == 6 * int(m[1])
-    m = find("system", r"\| polling, AXI4-Lite \| \d+ \((\d+) per write\) \| \d+ \| \d+ \((\d+) per read\)",
-             "AXI access")
-    assert axil["writes"] == 19 * int(m[1]) and axil["reads"] == 6 * int(m[2])
-    m = find("system", r"\(6 clocks per access on the native bus; 4 per read\s+and 5 per write on "
-             r"AXI4-Lite\)", "bus timing")
-    assert (native["writes"] // 19, axil["reads"] // 6, axil["writes"] // 19) == (6, 4, 5), m[0]
-    bus = native["writes"] + native["reads"]
-    m = find("system", r"Of those ([\d ]+) cycles the co-processor computes (\d+) and the bus "
-             r"transfers take (\d+):", "period split")
-    assert about(num(m[1]), period["polling, native"], 0.01) and int(m[2]) == top().cycles \
-        and int(m[3]) == bus, m[0]
-    direct = bus + native["computing"]
-    for m in find_all("system", r"(\d+) cycles \((\d+\.\d) µs", "bus + co-processor cycles"):
-        if int(m[1]) == direct:
-            assert same(m[2], direct / mhz), m[0]
-    assert len(find_all("system", rf"\b{direct} cycles \(", "bus + computing cycles")) == 2, \
-        f"docs/system.md: the bus + computing figure is {direct} cycles"
-    m = find("system", r"\*\*Interrupt against polling\*\*: (\d+) cycles \(([\d.]+) µs\) more per "
-             r"IK on the native bus, (\d+) on\s+AXI4-Lite", "interrupt cost")
-    d_native = period["interrupt, native"] - period["polling, native"]
-    d_axil = period["interrupt, AXI4-Lite"] - period["polling, AXI4-Lite"]
-    assert (int(m[1]), int(m[3])) == (d_native, d_axil) and same(m[2], d_native / mhz), \
-        f"docs/system.md: {m[0]!r}; the table: {d_native}, {d_axil}"
-    m = find("system", r"\*\*AXI4-Lite against the native bridge\*\*: (\d+) cycles less per IK "
-             r"polling .*?, (\d+) interrupt-driven", "AXI against native", re.DOTALL)
-    assert (int(m[1]), int(m[2])) == (period["polling, native"] - period["polling, AXI4-Lite"],
-                                      period["interrupt, native"] - period["interrupt, AXI4-Lite"]), m[0]
-    m = find("system", r"so the driver's ([\d ]+) cycles are identical", "driver cycles")
-    assert num(m[1]) == native["driver"] == axil["driver"], m[0]
-    cyc = int(re.fullmatch(r"[\d.]+ us \((\d+) cycles\)", bench("period incl. bus, 48 MHz, 3 ws")[0])[1])
-    m = find("system", r"`make bench`'s \"period incl\. bus\" \(([\d.]+) µs, (\d+) cycles\)", "bench period")
-    assert int(m[2]) == cyc and same(m[1], cyc / mhz), \
-        f"docs/system.md: {m[0]}; docs/benchmarks.md's row: {cyc} cycles"
-    m = find("system", r"\((466 363) for \(a\) either way\)", "(a) with interrupts enabled")
-    assert num(m[1]) == _cycles(rows["(a) software IK, cycles per IK"]), m[0]
+def test_system_breakdown_adds_up():
+    """Each variant's parts add up to its period; the codes API writes registers (18 + Start),
+    the float APIs a float word or two per value; computing is at least the co-processor's."""
+    rows, parts = system_rows(), breakdown()
+    for api, _, _, label, _ in _variants():
+        b = _cycles(rows[label + ": period incl. driver, cycles"])
+        p = parts[label.removeprefix("(b) ")]
+        assert sum(p.values()) == b, f"docs/system.md: {label}: {p} do not add up to {b}"
+        assert p["computing"] >= top().cycles, (label, p)
+    for bus in ("native bus + bridge", "AXI4-Lite"):
+        q = {api: parts[f"{api}, polling, {bus}"] for api in ("double", "float", "fixed")}
+        assert q["fixed"]["writes"] < q["float"]["writes"] < q["double"]["writes"], (bus, q)
 
 
 def test_system_memory_map():
@@ -770,16 +738,13 @@ def test_clocks_and_tool_versions():
 
 def test_system_what_it_shows():
     """The bullets under docs/system.md's tables, from its results table."""
-    rows, parts, mhz = system_rows(), breakdown(), UCF_CLOCK_MHZ
+    rows, mhz = system_rows(), UCF_CLOCK_MHZ
     a = _cycles(rows["(a) software IK, cycles per IK"])
-    b = _cycles(rows["(b) polling, native bus + bridge (3 ws): period incl. driver, cycles"])
     m = find("system", r"The software IK on PicoRV32 takes ([\d.]+) ms at (\d+) MHz", "(a) time")
     assert same(m[1], a / mhz / 1000) and float(m[2]) == mhz, m[0]
-    m = find("system", r"Through the co-processor the period is ([\d.]+) ms, ([\d.]+)× faster", "(b) time")
-    assert same(m[1], b / mhz / 1000) and same(m[2], a / b), m[0]
-    share = parts["polling, native"]["driver"] / b
-    for m in find_all("system", r"\b(\d+) % (?:is the driver's|of the period|conversion share)",
-                      "driver share"):
-        assert same(m[1], 100 * share), f"docs/system.md: {m[0]}; the driver takes {share:.1%}"
-    m = find("system", r"the host's software the rest of the (\d+) µs", "period in µs")
-    assert same(m[1], b / mhz), m[0]
+    for m in find_all("system", r"with the (\w+) API the period is ([\d ]+) cycles "
+                      r"\(([\d.]+) µs\) on the (native bus|AXI4-Lite), (\d+)× the software IK",
+                      "period per API"):
+        bus = "native bus + bridge" if m[4] == "native bus" else "AXI4-Lite"
+        b = _cycles(rows[f"(b) {m[1]}, polling, {bus}: period incl. driver, cycles"])
+        assert num(m[2]) == b and same(m[3], b / mhz) and int(m[5]) == round(a / b), m[0]

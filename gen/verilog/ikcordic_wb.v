@@ -1120,13 +1120,13 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__gdb_w, bus__rd, bus__wr,
     .local__status__wrist_singular(local__status__wrist_singular),
     .rst(rst),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$177 (local__results__y_out__trace_addr),
-    .\wp__addr$182 (local__results__z_out__trace_addr),
-    .\wp__addr$187 (local__results__r_out__trace_addr),
+    .\wp__addr$178 (local__results__y_out__trace_addr),
+    .\wp__addr$183 (local__results__z_out__trace_addr),
+    .\wp__addr$188 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$179 (local__results__y_out__trace_en),
-    .\wp__en$184 (local__results__z_out__trace_en),
-    .\wp__en$189 (local__results__r_out__trace_en)
+    .\wp__en$180 (local__results__y_out__trace_en),
+    .\wp__en$185 (local__results__z_out__trace_en),
+    .\wp__en$190 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -10954,7 +10954,7 @@ module \ikcordic_wb.coproc.interrupt (rst, irq, done, err, regs__enable, regs__c
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$177 , \wp__en$179 , \wp__addr$182 , \wp__en$184 , \wp__addr$187 , \wp__en$189 , fw_refused_any, bus__hold, bus__gdb_r, local__start, bus__gdb_w, bus__rd, bus__wr, bus__refuse
+module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$178 , \wp__en$180 , \wp__addr$183 , \wp__en$185 , \wp__addr$188 , \wp__en$190 , fw_refused_any, bus__hold, bus__gdb_r, local__start, bus__gdb_w, bus__rd, bus__wr, bus__refuse
 , local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__joints__0, local__status__joints__1
 , local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11
 , local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, bus__fault, irq__enable
@@ -10974,18 +10974,18 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$177 ;
-  wire [7:0] \wp__addr$177 ;
-  input \wp__en$179 ;
-  wire \wp__en$179 ;
-  input [7:0] \wp__addr$182 ;
-  wire [7:0] \wp__addr$182 ;
-  input \wp__en$184 ;
-  wire \wp__en$184 ;
-  input [7:0] \wp__addr$187 ;
-  wire [7:0] \wp__addr$187 ;
-  input \wp__en$189 ;
-  wire \wp__en$189 ;
+  input [7:0] \wp__addr$178 ;
+  wire [7:0] \wp__addr$178 ;
+  input \wp__en$180 ;
+  wire \wp__en$180 ;
+  input [7:0] \wp__addr$183 ;
+  wire [7:0] \wp__addr$183 ;
+  input \wp__en$185 ;
+  wire \wp__en$185 ;
+  input [7:0] \wp__addr$188 ;
+  wire [7:0] \wp__addr$188 ;
+  input \wp__en$190 ;
+  wire \wp__en$190 ;
   output fw_refused_any;
   wire fw_refused_any;
   output bus__hold;
@@ -11331,36 +11331,36 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$269 ;
   wire \$27 ;
   wire \$270 ;
-  wire [10:0] \$271 ;
-  wire [10:0] \$272 ;
-  wire [10:0] \$273 ;
-  wire [10:0] \$274 ;
-  wire [10:0] \$275 ;
-  wire [10:0] \$276 ;
+  wire \$271 ;
+  wire \$272 ;
+  wire \$273 ;
+  wire \$274 ;
+  wire \$275 ;
+  wire \$276 ;
   wire \$277 ;
-  wire \$278 ;
-  wire \$279 ;
+  wire [10:0] \$278 ;
+  wire [10:0] \$279 ;
   wire \$28 ;
-  wire \$280 ;
+  wire [10:0] \$280 ;
   wire [10:0] \$281 ;
   wire [10:0] \$282 ;
   wire [10:0] \$283 ;
-  wire [10:0] \$284 ;
-  wire [10:0] \$285 ;
-  wire [10:0] \$286 ;
+  wire \$284 ;
+  wire \$285 ;
+  wire \$286 ;
   wire \$287 ;
-  wire [9:0] \$288 ;
+  wire [10:0] \$288 ;
   wire [10:0] \$289 ;
   wire \$29 ;
   wire [10:0] \$290 ;
   wire [10:0] \$291 ;
-  wire [9:0] \$292 ;
-  wire [9:0] \$293 ;
-  wire [9:0] \$294 ;
+  wire [10:0] \$292 ;
+  wire [10:0] \$293 ;
+  wire \$294 ;
   wire [9:0] \$295 ;
-  wire [9:0] \$296 ;
-  wire [9:0] \$297 ;
-  wire [9:0] \$298 ;
+  wire [10:0] \$296 ;
+  wire [10:0] \$297 ;
+  wire [10:0] \$298 ;
   wire [9:0] \$299 ;
   wire \$3 ;
   wire \$30 ;
@@ -11371,24 +11371,24 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [9:0] \$304 ;
   wire [9:0] \$305 ;
   wire [9:0] \$306 ;
-  wire [10:0] \$307 ;
-  wire [10:0] \$308 ;
-  wire \$309 ;
+  wire [9:0] \$307 ;
+  wire [9:0] \$308 ;
+  wire [9:0] \$309 ;
   wire \$31 ;
-  wire \$310 ;
-  wire [15:0] \$311 ;
-  wire [15:0] \$312 ;
-  wire [15:0] \$313 ;
-  wire [15:0] \$314 ;
-  wire [15:0] \$315 ;
+  wire [9:0] \$310 ;
+  wire [9:0] \$311 ;
+  wire [9:0] \$312 ;
+  wire [9:0] \$313 ;
+  wire [10:0] \$314 ;
+  wire \$315 ;
   wire \$316 ;
-  wire [10:0] \$317 ;
-  wire \$318 ;
-  wire \$319 ;
+  wire [15:0] \$317 ;
+  wire [15:0] \$318 ;
+  wire [15:0] \$319 ;
   wire \$32 ;
-  wire \$320 ;
-  wire \$321 ;
-  wire \$322 ;
+  wire [15:0] \$320 ;
+  wire [15:0] \$321 ;
+  wire [10:0] \$322 ;
   wire \$323 ;
   wire \$324 ;
   wire \$325 ;
@@ -11400,19 +11400,19 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$330 ;
   wire \$331 ;
   wire \$332 ;
-  reg [15:0] \$333 ;
-  reg [15:0] \$334 ;
-  reg [15:0] \$335 ;
-  reg [15:0] \$336 ;
-  reg [15:0] \$337 ;
-  reg [15:0] \$338 ;
-  reg [15:0] \$339 ;
+  wire \$333 ;
+  wire \$334 ;
+  wire \$335 ;
+  wire \$336 ;
+  wire \$337 ;
+  wire \$338 ;
+  wire \$339 ;
   wire \$34 ;
-  reg [15:0] \$340 ;
-  reg [15:0] \$341 ;
-  reg [15:0] \$342 ;
-  reg [15:0] \$343 ;
-  reg [15:0] \$344 ;
+  wire \$340 ;
+  wire \$341 ;
+  wire \$342 ;
+  wire \$343 ;
+  wire \$344 ;
   reg [15:0] \$345 ;
   reg [15:0] \$346 ;
   reg [15:0] \$347 ;
@@ -11434,51 +11434,51 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg [15:0] \$361 ;
   reg [15:0] \$362 ;
   reg [15:0] \$363 ;
-  reg \$364 ;
-  reg \$365 ;
-  reg \$366 ;
-  reg \$367 ;
-  reg \$368 ;
-  reg \$369 ;
+  reg [15:0] \$364 ;
+  reg [15:0] \$365 ;
+  reg [15:0] \$366 ;
+  reg [15:0] \$367 ;
+  reg [15:0] \$368 ;
+  reg [15:0] \$369 ;
   wire \$37 ;
-  reg [63:0] \$370 ;
-  reg [9:0] \$371 ;
-  reg \$372 ;
-  reg [4:0] \$373 ;
-  reg [2:0] \$374 ;
-  reg \$375 ;
-  reg [4:0] \$376 ;
+  reg [15:0] \$370 ;
+  reg [15:0] \$371 ;
+  reg [15:0] \$372 ;
+  reg [15:0] \$373 ;
+  reg [15:0] \$374 ;
+  reg [15:0] \$375 ;
+  reg \$376 ;
   reg \$377 ;
-  reg [4:0] \$378 ;
+  reg \$378 ;
   reg \$379 ;
   wire \$38 ;
-  reg [4:0] \$380 ;
-  reg [17:0] \$381 ;
-  reg [1:0] \$382 ;
-  reg [1:0] \$383 ;
+  reg \$380 ;
+  reg \$381 ;
+  reg [63:0] \$382 ;
+  reg [9:0] \$383 ;
   reg \$384 ;
-  reg [9:0] \$385 ;
-  reg [15:0] \$386 ;
-  reg [15:0] \$387 ;
-  reg \$388 ;
-  reg [15:0] \$389 ;
+  reg [4:0] \$385 ;
+  reg [2:0] \$386 ;
+  reg \$387 ;
+  reg [4:0] \$388 ;
+  reg \$389 ;
   wire \$39 ;
-  reg \$390 ;
-  reg [1:0] \$391 ;
-  reg [15:0] \$392 ;
-  reg [15:0] \$393 ;
-  reg [15:0] \$394 ;
-  reg [15:0] \$395 ;
-  reg [15:0] \$396 ;
-  reg [15:0] \$397 ;
+  reg [4:0] \$390 ;
+  reg \$391 ;
+  reg [4:0] \$392 ;
+  reg [17:0] \$393 ;
+  reg [1:0] \$394 ;
+  reg [1:0] \$395 ;
+  reg \$396 ;
+  reg [9:0] \$397 ;
   reg [15:0] \$398 ;
   reg [15:0] \$399 ;
   wire \$4 ;
   wire \$40 ;
-  reg [15:0] \$400 ;
+  reg \$400 ;
   reg [15:0] \$401 ;
-  reg [15:0] \$402 ;
-  reg [15:0] \$403 ;
+  reg \$402 ;
+  reg [1:0] \$403 ;
   reg [15:0] \$404 ;
   reg [15:0] \$405 ;
   reg [15:0] \$406 ;
@@ -11486,7 +11486,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg [15:0] \$408 ;
   reg [15:0] \$409 ;
   wire \$41 ;
-  reg \$410 ;
+  reg [15:0] \$410 ;
   reg [15:0] \$411 ;
   reg [15:0] \$412 ;
   reg [15:0] \$413 ;
@@ -11499,15 +11499,27 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$42 ;
   reg [15:0] \$420 ;
   reg [15:0] \$421 ;
-  reg [15:0] \$422 ;
+  reg \$422 ;
   reg [15:0] \$423 ;
   reg [15:0] \$424 ;
   reg [15:0] \$425 ;
   reg [15:0] \$426 ;
   reg [15:0] \$427 ;
   reg [15:0] \$428 ;
+  reg [15:0] \$429 ;
   wire \$43 ;
+  reg [15:0] \$430 ;
+  reg [15:0] \$431 ;
+  reg [15:0] \$432 ;
+  reg [15:0] \$433 ;
+  reg [15:0] \$434 ;
+  reg [15:0] \$435 ;
+  reg [15:0] \$436 ;
+  reg [15:0] \$437 ;
+  reg [15:0] \$438 ;
+  reg [15:0] \$439 ;
   wire \$44 ;
+  reg [15:0] \$440 ;
   wire \$45 ;
   wire \$46 ;
   wire \$47 ;
@@ -11573,9 +11585,9 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire bus_first;
   wire signed [15:0] code;
   (* init = 16'h0000 *)
-  wire signed [15:0] \code$214 ;
-  wire [9:0] decode_addr;
-  wire [9:0] fw_addr;
+  wire signed [15:0] \code$215 ;
+  wire [9:0] decode_raddr;
+  wire [9:0] decode_waddr;
   reg fw_clear_0;
   reg fw_clear_1;
   reg fw_clear_10;
@@ -11622,6 +11634,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg [4:0] fw_target1 = 5'h00;
   reg [4:0] fw_target2 = 5'h00;
   reg [4:0] fw_target3 = 5'h00;
+  wire [9:0] fw_write_addr;
   reg [2:0] fw_write_wait = 3'h0;
   reg gdb_from_float = 1'h0;
   reg gdb_from_trace = 1'h0;
@@ -11661,17 +11674,17 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [63:0] raw64;
   wire [7:0] read_row;
   reg [7:0] rp__addr;
-  wire [7:0] \rp__addr$204 ;
-  wire [7:0] \rp__addr$206 ;
-  wire [7:0] \rp__addr$208 ;
+  wire [7:0] \rp__addr$205 ;
+  wire [7:0] \rp__addr$207 ;
+  wire [7:0] \rp__addr$209 ;
   wire [15:0] rp__data;
   wire [15:0] \rp__data$103 ;
   wire [15:0] \rp__data$104 ;
   wire [15:0] \rp__data$105 ;
   reg rp__en;
-  wire \rp__en$205 ;
-  wire \rp__en$207 ;
-  wire \rp__en$209 ;
+  wire \rp__en$206 ;
+  wire \rp__en$208 ;
+  wire \rp__en$210 ;
   (* init = 1'h0 *)
   wire single;
   wire start;
@@ -11699,9 +11712,9 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$181 ;
-  wire [15:0] \wp__data$186 ;
-  wire [15:0] \wp__data$191 ;
+  wire [15:0] \wp__data$182 ;
+  wire [15:0] \wp__data$187 ;
+  wire [15:0] \wp__data$192 ;
   reg write_start;
   reg [15:0] trace_r_out [196:0];
   initial begin
@@ -11904,8 +11917,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$189 )
-      trace_r_out[\wp__addr$187 ] <= local__results__r_out__data;
+    if (\wp__en$190 )
+      trace_r_out[\wp__addr$188 ] <= local__results__r_out__data;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
@@ -12326,8 +12339,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$179 )
-      trace_y_out[\wp__addr$177 ] <= local__results__y_out__data;
+    if (\wp__en$180 )
+      trace_y_out[\wp__addr$178 ] <= local__results__y_out__data;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
@@ -12537,8 +12550,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$184 )
-      trace_z_out[\wp__addr$182 ] <= local__results__z_out__data;
+    if (\wp__en$185 )
+      trace_z_out[\wp__addr$183 ] <= local__results__z_out__data;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
@@ -12547,6 +12560,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     end
   end
   assign \rp__data$104  = _3_;
+  always @(posedge clk)
+    v_cur6 <= \$440 ;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
   assign \$3  = local__results__r_out__file_addr == 1'h1;
@@ -12798,281 +12813,292 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   assign \$250  = fw_reissue_write ? code : bus__gdb_w;
   assign \$251  = fw_reissue_write ? code : bus__gdb_w;
   assign \$252  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$253  = local__start & local__status__busy;
-  assign \$254  = write_start & local__status__busy;
-  assign \$255  = start_request & fw_converting;
-  assign \$256  = ~ start_prev;
-  assign start_request = \$258  | start_waiting;
-  assign \$259  = bus__rd | bus__wr;
-  assign \$260  = bus__cs & \$259 ;
-  assign \$261  = ~ bus_acked;
-  assign bus_first = \$260  & \$261 ;
-  assign \$262  = bus__gab >= 10'h200;
-  assign \$263  = bus__gab < 10'h320;
-  assign \$264  = \$262  & \$263 ;
-  assign \$265  = bus__gab >= 10'h340;
-  assign \$266  = bus__gab < 10'h3d0;
-  assign \$267  = \$265  & \$266 ;
-  assign fw_hit = | { \$267 , \$264  };
-  assign \$268  = bus__gab >= 10'h200;
-  assign \$269  = bus__gab < 10'h320;
-  assign \$270  = \$268  & \$269 ;
-  assign \$271  = bus__gab - 10'h200;
-  assign \$273  = bus__gab - 10'h200;
-  assign \$275  = bus__gab - 10'h200;
-  assign \$277  = \$276  == 2'h3;
-  assign \$278  = bus__gab >= 10'h340;
-  assign \$279  = bus__gab < 10'h3d0;
-  assign \$280  = \$278  & \$279 ;
-  assign \$281  = bus__gab - 10'h340;
-  assign \$283  = bus__gab - 10'h340;
-  assign \$285  = bus__gab - 10'h340;
-  assign \$287  = \$286  == 1'h1;
+  assign \$253  = bus_first & bus__wr;
+  assign \$254  = ~ bus__rd;
+  assign \$255  = \$253  & \$254 ;
+  assign \$256  = ~ bus__refuse;
+  assign \$257  = \$255  & \$256 ;
+  assign \$258  = bus__gab == 3'h4;
+  assign \$259  = \$257  & \$258 ;
+  assign \$260  = local__start & local__status__busy;
+  assign \$261  = write_start & local__status__busy;
+  assign \$262  = start_request & fw_converting;
+  assign \$263  = ~ start_prev;
+  assign start_request = \$265  | start_waiting;
+  assign \$266  = bus__rd | bus__wr;
+  assign \$267  = bus__cs & \$266 ;
+  assign \$268  = ~ bus_acked;
+  assign bus_first = \$267  & \$268 ;
+  assign \$269  = bus__gab >= 10'h200;
+  assign \$270  = bus__gab < 10'h320;
+  assign \$271  = \$269  & \$270 ;
+  assign \$272  = bus__gab >= 10'h340;
+  assign \$273  = bus__gab < 10'h3d0;
+  assign \$274  = \$272  & \$273 ;
+  assign fw_hit = | { \$274 , \$271  };
+  assign \$275  = bus__gab >= 10'h200;
+  assign \$276  = bus__gab < 10'h320;
+  assign \$277  = \$275  & \$276 ;
+  assign \$278  = bus__gab - 10'h200;
+  assign \$280  = bus__gab - 10'h200;
+  assign \$282  = bus__gab - 10'h200;
+  assign \$284  = \$283  == 2'h3;
+  assign \$285  = bus__gab >= 10'h340;
+  assign \$286  = bus__gab < 10'h3d0;
+  assign \$287  = \$285  & \$286 ;
+  assign \$288  = bus__gab - 10'h340;
+  assign \$290  = bus__gab - 10'h340;
+  assign \$292  = bus__gab - 10'h340;
+  assign \$294  = \$293  == 1'h1;
   assign fw_refused_any = | fw_refused;
   assign fw_reissue_read = fw_read_stage == 1'h1;
   assign fw_reissue_write = fw_convert3 & ok;
-  assign \$288  = fw_target3[0] ? 10'h021 : 10'h020;
-  assign \$289  = fw_target3[1] ? 11'h000 : { 1'h0, \$288  };
-  assign \$290  = fw_target3[2] ? 11'h000 : \$289 ;
-  assign \$291  = fw_target3[3] ? 11'h000 : \$290 ;
-  assign \$292  = fw_target3[0] ? 10'h01f : 10'h01e;
-  assign \$293  = fw_target3[0] ? 10'h01d : 10'h01c;
-  assign \$294  = fw_target3[1] ? \$292  : \$293 ;
-  assign \$295  = fw_target3[0] ? 10'h01b : 10'h01a;
-  assign \$296  = fw_target3[0] ? 10'h019 : 10'h018;
-  assign \$297  = fw_target3[1] ? \$295  : \$296 ;
-  assign \$298  = fw_target3[2] ? \$294  : \$297 ;
-  assign \$299  = fw_target3[0] ? 10'h017 : 10'h016;
-  assign \$300  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$295  = fw_target3[0] ? 10'h021 : 10'h020;
+  assign \$296  = fw_target3[1] ? 11'h000 : { 1'h0, \$295  };
+  assign \$297  = fw_target3[2] ? 11'h000 : \$296 ;
+  assign \$298  = fw_target3[3] ? 11'h000 : \$297 ;
+  assign \$299  = fw_target3[0] ? 10'h01f : 10'h01e;
+  assign \$300  = fw_target3[0] ? 10'h01d : 10'h01c;
   assign \$301  = fw_target3[1] ? \$299  : \$300 ;
-  assign \$302  = fw_target3[0] ? 10'h013 : 10'h012;
-  assign \$303  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$302  = fw_target3[0] ? 10'h01b : 10'h01a;
+  assign \$303  = fw_target3[0] ? 10'h019 : 10'h018;
   assign \$304  = fw_target3[1] ? \$302  : \$303 ;
   assign \$305  = fw_target3[2] ? \$301  : \$304 ;
-  assign \$306  = fw_target3[3] ? \$298  : \$305 ;
-  assign \$307  = fw_target3[4] ? \$291  : { 1'h0, \$306  };
-  assign \$308  = fw_convert3 ? \$307  : { 1'h0, fw_read_addr };
-  assign \$309  = | fw_read_stage;
-  assign \$310  = | fw_write_wait;
-  assign fw_hold = \$309  | \$310 ;
+  assign \$306  = fw_target3[0] ? 10'h017 : 10'h016;
+  assign \$307  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$308  = fw_target3[1] ? \$306  : \$307 ;
+  assign \$309  = fw_target3[0] ? 10'h013 : 10'h012;
+  assign \$310  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$311  = fw_target3[1] ? \$309  : \$310 ;
+  assign \$312  = fw_target3[2] ? \$308  : \$311 ;
+  assign \$313  = fw_target3[3] ? \$305  : \$312 ;
+  assign \$314  = fw_target3[4] ? \$298  : { 1'h0, \$313  };
+  assign \$315  = | fw_read_stage;
+  assign \$316  = | fw_write_wait;
+  assign fw_hold = \$315  | \$316 ;
   assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
   assign bus__hold = bus_first | fw_hold;
-  assign \$312  = \$311  | \rp__data$103 ;
-  assign \$313  = \$312  | \rp__data$104 ;
-  assign \$314  = \$313  | \rp__data$105 ;
-  assign \$315  = gdb_from_trace ? \$314  : gdb_reg;
-  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$315 ;
-  assign \$316  = fw_reissue_read | fw_reissue_write;
-  assign decode_addr = \$316  ? \$308 [9:0] : bus__gab;
-  assign \$317  = decode_addr - 9'h100;
-  assign \$318  = bus_first & bus__rd;
-  assign \$319  = ~ bus__refuse;
-  assign \$320  = \$318  & \$319 ;
-  assign \$321  = ~ fw_hit;
-  assign \$322  = \$320  & \$321 ;
-  assign \$323  = \$322  | fw_reissue_read;
-  assign \$324  = bus_first & bus__wr;
-  assign \$325  = ~ bus__rd;
-  assign \$326  = \$324  & \$325 ;
-  assign \$327  = ~ bus__refuse;
-  assign \$328  = \$326  & \$327 ;
-  assign \$329  = ~ fw_hit;
-  assign \$330  = \$328  & \$329 ;
-  assign \$331  = \$330  | fw_reissue_write;
-  assign \$332  = ~ fw_converting;
-  assign local__start = start_request & \$332 ;
+  assign \$318  = \$317  | \rp__data$103 ;
+  assign \$319  = \$318  | \rp__data$104 ;
+  assign \$320  = \$319  | \rp__data$105 ;
+  assign \$321  = gdb_from_trace ? \$320  : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$321 ;
+  assign decode_raddr = fw_reissue_read ? fw_read_addr : bus__gab;
+  assign decode_waddr = fw_reissue_write ? \$314 [9:0] : bus__gab;
+  assign \$322  = decode_raddr - 9'h100;
+  assign \$323  = bus_first & bus__rd;
+  assign \$324  = ~ bus__refuse;
+  assign \$325  = \$323  & \$324 ;
+  assign \$326  = ~ fw_hit;
+  assign \$327  = \$325  & \$326 ;
+  assign \$328  = \$327  | fw_reissue_read;
+  assign \$329  = bus_first & bus__wr;
+  assign \$330  = ~ bus__rd;
+  assign \$331  = \$329  & \$330 ;
+  assign \$332  = ~ bus__refuse;
+  assign \$333  = \$331  & \$332 ;
+  assign \$334  = ~ fw_hit;
+  assign \$335  = \$333  & \$334 ;
+  assign \$336  = \$335  | fw_reissue_write;
+  assign \$337  = bus_first & bus__wr;
+  assign \$338  = ~ bus__rd;
+  assign \$339  = \$337  & \$338 ;
+  assign \$340  = ~ bus__refuse;
+  assign \$341  = \$339  & \$340 ;
+  assign \$342  = bus__gab == 3'h4;
+  assign \$343  = \$341  & \$342 ;
+  assign \$344  = ~ fw_converting;
+  assign local__start = start_request & \$344 ;
   always @(posedge clk)
-    local__file__0 <= \$333 ;
+    local__file__0 <= \$345 ;
   always @(posedge clk)
-    local__file__1 <= \$334 ;
+    local__file__1 <= \$346 ;
   always @(posedge clk)
-    local__file__2 <= \$335 ;
+    local__file__2 <= \$347 ;
   always @(posedge clk)
-    local__file__3 <= \$336 ;
+    local__file__3 <= \$348 ;
   always @(posedge clk)
-    local__file__4 <= \$337 ;
+    local__file__4 <= \$349 ;
   always @(posedge clk)
-    local__file__5 <= \$338 ;
+    local__file__5 <= \$350 ;
   always @(posedge clk)
-    local__file__6 <= \$339 ;
+    local__file__6 <= \$351 ;
   always @(posedge clk)
-    local__file__7 <= \$340 ;
+    local__file__7 <= \$352 ;
   always @(posedge clk)
-    local__file__8 <= \$341 ;
+    local__file__8 <= \$353 ;
   always @(posedge clk)
-    local__file__9 <= \$342 ;
+    local__file__9 <= \$354 ;
   always @(posedge clk)
-    local__file__10 <= \$343 ;
+    local__file__10 <= \$355 ;
   always @(posedge clk)
-    local__file__11 <= \$344 ;
+    local__file__11 <= \$356 ;
   always @(posedge clk)
-    local__file__12 <= \$345 ;
+    local__file__12 <= \$357 ;
   always @(posedge clk)
-    local__file__13 <= \$346 ;
+    local__file__13 <= \$358 ;
   always @(posedge clk)
-    local__file__14 <= \$347 ;
+    local__file__14 <= \$359 ;
   always @(posedge clk)
-    local__file__15 <= \$348 ;
+    local__file__15 <= \$360 ;
   always @(posedge clk)
-    local__file__16 <= \$349 ;
+    local__file__16 <= \$361 ;
   always @(posedge clk)
-    local__file__17 <= \$350 ;
+    local__file__17 <= \$362 ;
   always @(posedge clk)
-    local__file__18 <= \$351 ;
+    local__file__18 <= \$363 ;
   always @(posedge clk)
-    local__file__19 <= \$352 ;
+    local__file__19 <= \$364 ;
   always @(posedge clk)
-    local__file__20 <= \$353 ;
+    local__file__20 <= \$365 ;
   always @(posedge clk)
-    local__file__21 <= \$354 ;
+    local__file__21 <= \$366 ;
   always @(posedge clk)
-    local__file__22 <= \$355 ;
+    local__file__22 <= \$367 ;
   always @(posedge clk)
-    local__file__23 <= \$356 ;
+    local__file__23 <= \$368 ;
   always @(posedge clk)
-    local__file__24 <= \$357 ;
+    local__file__24 <= \$369 ;
   always @(posedge clk)
-    local__file__25 <= \$358 ;
+    local__file__25 <= \$370 ;
   always @(posedge clk)
-    local__file__26 <= \$359 ;
+    local__file__26 <= \$371 ;
   always @(posedge clk)
-    local__file__27 <= \$360 ;
+    local__file__27 <= \$372 ;
   always @(posedge clk)
-    local__file__28 <= \$361 ;
+    local__file__28 <= \$373 ;
   always @(posedge clk)
-    local__file__29 <= \$362 ;
+    local__file__29 <= \$374 ;
   always @(posedge clk)
-    local__file__30 <= \$363 ;
+    local__file__30 <= \$375 ;
   always @(posedge clk)
-    start_prev <= \$364 ;
+    start_prev <= \$376 ;
   always @(posedge clk)
-    bus_acked <= \$365 ;
+    bus_acked <= \$377 ;
   always @(posedge clk)
-    bus__fault <= \$366 ;
+    bus__fault <= \$378 ;
   always @(posedge clk)
-    fw_convert <= \$367 ;
+    fw_convert <= \$379 ;
   always @(posedge clk)
-    bus_err <= \$368 ;
+    bus_err <= \$380 ;
   always @(posedge clk)
-    fw_expecting <= \$369 ;
+    fw_expecting <= \$381 ;
   always @(posedge clk)
-    fw_held <= \$370 ;
+    fw_held <= \$382 ;
   always @(posedge clk)
-    fw_expect <= \$371 ;
+    fw_expect <= \$383 ;
   always @(posedge clk)
-    fw_convert_single <= \$372 ;
+    fw_convert_single <= \$384 ;
   always @(posedge clk)
-    fw_target <= \$373 ;
+    fw_target <= \$385 ;
   always @(posedge clk)
-    fw_write_wait <= \$374 ;
+    fw_write_wait <= \$386 ;
   always @(posedge clk)
-    fw_convert1 <= \$375 ;
+    fw_convert1 <= \$387 ;
   always @(posedge clk)
-    fw_target1 <= \$376 ;
+    fw_target1 <= \$388 ;
   always @(posedge clk)
-    fw_convert2 <= \$377 ;
+    fw_convert2 <= \$389 ;
   always @(posedge clk)
-    fw_target2 <= \$378 ;
+    fw_target2 <= \$390 ;
   always @(posedge clk)
-    fw_convert3 <= \$379 ;
+    fw_convert3 <= \$391 ;
   always @(posedge clk)
-    fw_target3 <= \$380 ;
+    fw_target3 <= \$392 ;
   always @(posedge clk)
-    fw_refused <= \$381 ;
+    fw_refused <= \$393 ;
   always @(posedge clk)
-    fw_read_stage <= \$382 ;
+    fw_read_stage <= \$394 ;
   always @(posedge clk)
-    fw_read_part <= \$383 ;
+    fw_read_part <= \$395 ;
   always @(posedge clk)
-    fw_read_single <= \$384 ;
+    fw_read_single <= \$396 ;
   always @(posedge clk)
-    fw_read_addr <= \$385 ;
+    fw_read_addr <= \$397 ;
   always @(posedge clk)
-    fw_read_value <= \$386 ;
+    fw_read_value <= \$398 ;
   always @(posedge clk)
-    fw_read_data <= \$387 ;
+    fw_read_data <= \$399 ;
   always @(posedge clk)
-    gdb_from_float <= \$388 ;
+    gdb_from_float <= \$400 ;
   always @(posedge clk)
-    gdb_reg <= \$389 ;
+    gdb_reg <= \$401 ;
   always @(posedge clk)
-    gdb_from_trace <= \$390 ;
+    gdb_from_trace <= \$402 ;
   always @(posedge clk)
-    irq__enable <= \$391 ;
+    irq__enable <= \$403 ;
   always @(posedge clk)
-    h_px <= \$392 ;
+    h_px <= \$404 ;
   always @(posedge clk)
-    h_py <= \$393 ;
+    h_py <= \$405 ;
   always @(posedge clk)
-    h_pz <= \$394 ;
+    h_pz <= \$406 ;
   always @(posedge clk)
-    h_nx <= \$395 ;
+    h_nx <= \$407 ;
   always @(posedge clk)
-    h_ny <= \$396 ;
+    h_ny <= \$408 ;
   always @(posedge clk)
-    h_nz <= \$397 ;
+    h_nz <= \$409 ;
   always @(posedge clk)
-    h_ox <= \$398 ;
+    h_ox <= \$410 ;
   always @(posedge clk)
-    h_oy <= \$399 ;
+    h_oy <= \$411 ;
   always @(posedge clk)
-    h_oz <= \$400 ;
+    h_oz <= \$412 ;
   always @(posedge clk)
-    h_ax <= \$401 ;
+    h_ax <= \$413 ;
   always @(posedge clk)
-    h_ay <= \$402 ;
+    h_ay <= \$414 ;
   always @(posedge clk)
-    h_az <= \$403 ;
+    h_az <= \$415 ;
   always @(posedge clk)
-    h_cur1 <= \$404 ;
+    h_cur1 <= \$416 ;
   always @(posedge clk)
-    h_cur2 <= \$405 ;
+    h_cur2 <= \$417 ;
   always @(posedge clk)
-    h_cur3 <= \$406 ;
+    h_cur3 <= \$418 ;
   always @(posedge clk)
-    h_cur4 <= \$407 ;
+    h_cur4 <= \$419 ;
   always @(posedge clk)
-    h_cur5 <= \$408 ;
+    h_cur5 <= \$420 ;
   always @(posedge clk)
-    h_cur6 <= \$409 ;
+    h_cur6 <= \$421 ;
   always @(posedge clk)
-    start_waiting <= \$410 ;
+    start_waiting <= \$422 ;
   always @(posedge clk)
-    v_px <= \$411 ;
+    v_px <= \$423 ;
   always @(posedge clk)
-    v_py <= \$412 ;
+    v_py <= \$424 ;
   always @(posedge clk)
-    v_pz <= \$413 ;
+    v_pz <= \$425 ;
   always @(posedge clk)
-    v_nx <= \$414 ;
+    v_nx <= \$426 ;
   always @(posedge clk)
-    v_ny <= \$415 ;
+    v_ny <= \$427 ;
   always @(posedge clk)
-    v_nz <= \$416 ;
+    v_nz <= \$428 ;
   always @(posedge clk)
-    v_ox <= \$417 ;
+    v_ox <= \$429 ;
   always @(posedge clk)
-    v_oy <= \$418 ;
+    v_oy <= \$430 ;
   always @(posedge clk)
-    v_oz <= \$419 ;
+    v_oz <= \$431 ;
   always @(posedge clk)
-    v_ax <= \$420 ;
+    v_ax <= \$432 ;
   always @(posedge clk)
-    v_ay <= \$421 ;
+    v_ay <= \$433 ;
   always @(posedge clk)
-    v_az <= \$422 ;
+    v_az <= \$434 ;
   always @(posedge clk)
-    v_cur1 <= \$423 ;
+    v_cur1 <= \$435 ;
   always @(posedge clk)
-    v_cur2 <= \$424 ;
+    v_cur2 <= \$436 ;
   always @(posedge clk)
-    v_cur3 <= \$425 ;
+    v_cur3 <= \$437 ;
   always @(posedge clk)
-    v_cur4 <= \$426 ;
+    v_cur4 <= \$438 ;
   always @(posedge clk)
-    v_cur5 <= \$427 ;
-  always @(posedge clk)
-    v_cur6 <= \$428 ;
+    v_cur5 <= \$439 ;
   \ikcordic_wb.coproc.io.from_fixed  from_fixed (
     .code(fw_read_value),
     .raw32(raw32),
@@ -13088,2970 +13114,51 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    fw_clear_16 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            fw_clear_16 = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    fw_clear_17 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            fw_clear_17 = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    irq__clear = 2'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            irq__clear = bus__gdb_w[1:0];
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    write_start = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            write_start = bus__gdb_w[0];
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$333  = local__file__0;
-    if (\$2 ) begin
-      \$333  = local__results__r_out__data;
-    end
+    \$440  = v_cur6;
     if (local__latch) begin
-      \$333  = h_py;
+      \$440  = h_cur6;
     end
     if (rst) begin
-      \$333  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$334  = local__file__1;
-    if (\$4 ) begin
-      \$334  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$334  = h_px;
-    end
-    if (rst) begin
-      \$334  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$335  = local__file__2;
-    if (\$6 ) begin
-      \$335  = local__results__x_out__data;
-    end
-    if (\$8 ) begin
-      \$335  = local__results__y_out__data;
-    end
-    if (\$10 ) begin
-      \$335  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$335  = h_pz;
-    end
-    if (rst) begin
-      \$335  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$336  = local__file__3;
-    if (\$12 ) begin
-      \$336  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$336  = h_cur1;
-    end
-    if (rst) begin
-      \$336  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$337  = local__file__4;
-    if (\$14 ) begin
-      \$337  = local__results__z_out__data;
-    end
-    if (\$16 ) begin
-      \$337  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$337  = h_cur4;
-    end
-    if (rst) begin
-      \$337  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$338  = local__file__5;
-    if (\$18 ) begin
-      \$338  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$338  = h_ay;
-    end
-    if (rst) begin
-      \$338  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$339  = local__file__6;
-    if (\$20 ) begin
-      \$339  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$339  = h_ny;
-    end
-    if (rst) begin
-      \$339  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$340  = local__file__7;
-    if (\$22 ) begin
-      \$340  = local__results__x_out__data;
-    end
-    if (\$24 ) begin
-      \$340  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$340  = h_oy;
-    end
-    if (rst) begin
-      \$340  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$341  = local__file__8;
-    if (\$26 ) begin
-      \$341  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$341  = h_ax;
-    end
-    if (rst) begin
-      \$341  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$342  = local__file__9;
-    if (\$28 ) begin
-      \$342  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$342  = h_cur5;
-    end
-    if (rst) begin
-      \$342  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$343  = local__file__10;
-    if (\$30 ) begin
-      \$343  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$343  = h_nx;
-    end
-    if (rst) begin
-      \$343  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$344  = local__file__11;
-    if (\$32 ) begin
-      \$344  = local__results__x_out__data;
-    end
-    if (\$34 ) begin
-      \$344  = local__results__y_out__data;
-    end
-    if (\$36 ) begin
-      \$344  = local__results__z_out__data;
-    end
-    if (\$38 ) begin
-      \$344  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$344  = h_ox;
-    end
-    if (rst) begin
-      \$344  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$345  = local__file__12;
-    if (\$40 ) begin
-      \$345  = local__results__z_out__data;
-    end
-    if (local__latch) begin
-      \$345  = h_cur2;
-    end
-    if (rst) begin
-      \$345  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$346  = local__file__13;
-    if (\$42 ) begin
-      \$346  = local__results__y_out__data;
-    end
-    if (\$44 ) begin
-      \$346  = local__results__z_out__data;
-    end
-    if (\$46 ) begin
-      \$346  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$346  = h_cur3;
-    end
-    if (rst) begin
-      \$346  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$347  = local__file__14;
-    if (\$48 ) begin
-      \$347  = local__results__y_out__data;
-    end
-    if (\$50 ) begin
-      \$347  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$347  = h_cur6;
-    end
-    if (rst) begin
-      \$347  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$348  = local__file__15;
-    if (\$52 ) begin
-      \$348  = local__results__y_out__data;
-    end
-    if (\$54 ) begin
-      \$348  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$348  = h_az;
-    end
-    if (rst) begin
-      \$348  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$349  = local__file__16;
-    if (\$56 ) begin
-      \$349  = local__results__z_out__data;
-    end
-    if (\$58 ) begin
-      \$349  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$349  = h_nz;
-    end
-    if (rst) begin
-      \$349  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$350  = local__file__17;
-    if (\$60 ) begin
-      \$350  = local__results__z_out__data;
-    end
-    if (\$62 ) begin
-      \$350  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$350  = h_oz;
-    end
-    if (rst) begin
-      \$350  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$351  = local__file__18;
-    if (\$64 ) begin
-      \$351  = local__results__y_out__data;
-    end
-    if (\$66 ) begin
-      \$351  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$351  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$352  = local__file__19;
-    if (\$68 ) begin
-      \$352  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$352  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$353  = local__file__20;
-    if (\$70 ) begin
-      \$353  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$353  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$354  = local__file__21;
-    if (\$72 ) begin
-      \$354  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$354  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$355  = local__file__22;
-    if (\$74 ) begin
-      \$355  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$355  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$356  = local__file__23;
-    if (\$76 ) begin
-      \$356  = local__results__x_out__data;
-    end
-    if (\$78 ) begin
-      \$356  = local__results__y_out__data;
-    end
-    if (\$80 ) begin
-      \$356  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$356  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$357  = local__file__24;
-    if (\$82 ) begin
-      \$357  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$357  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$358  = local__file__25;
-    if (\$84 ) begin
-      \$358  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$358  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$359  = local__file__26;
-    if (\$86 ) begin
-      \$359  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$359  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$360  = local__file__27;
-    if (\$88 ) begin
-      \$360  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$360  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$361  = local__file__28;
-    if (\$90 ) begin
-      \$361  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$361  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$362  = local__file__29;
-    if (\$92 ) begin
-      \$362  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$362  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$363  = local__file__30;
-    if (\$94 ) begin
-      \$363  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$363  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$364  = 1'h0;
-    if (rst) begin
-      \$364  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$365  = \$96 ;
-    if (rst) begin
-      \$365  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$366  = bus__fault;
-    if (bus_first) begin
-      \$366  = 1'h0;
-    end
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$366  = 1'h1;
-      end
-    end
-    if (\$219 ) begin
-      \$366  = 1'h1;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_addr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$366  = 1'h1;
-      endcase
-    end
-    if (\$233 ) begin
-      (* full_case = 1 *)
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$366  = 1'h1;
-      endcase
-    end
-    if (\$254 ) begin
-      \$366  = 1'h1;
-    end
-    if (rst) begin
-      \$366  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$367  = 1'h0;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$367  = 1'h1;
-        end
-      end
-    end
-    if (rst) begin
-      \$367  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$368  = bus_err;
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$368  = 1'h1;
-      end
-    end
-    if (\$219 ) begin
-      \$368  = 1'h1;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_addr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$368  = 1'h1;
-      endcase
-    end
-    if (\$233 ) begin
-      (* full_case = 1 *)
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            if (bus__gdb_w[1]) begin
-              \$368  = 1'h0;
-            end
-        default:
-            \$368  = 1'h1;
-      endcase
-    end
-    if (\$253 ) begin
-      \$368  = 1'h1;
-    end
-    if (rst) begin
-      \$368  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$369  = fw_expecting;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-        \$369  = 1'h0;
-      end else begin
-        \$369  = \$111 ;
-      end
-    end
-    if (rst) begin
-      \$369  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$370  = fw_held;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        (* full_case = 1 *)
-        casez (fw_part)
-          2'h0:
-              \$370 [15:0] = bus__gdb_w;
-          2'h1:
-              \$370 [31:16] = bus__gdb_w;
-          2'h2:
-              \$370 [47:32] = bus__gdb_w;
-          2'h3:
-              \$370 [63:48] = bus__gdb_w;
-        endcase
-      end
-    end
-    if (rst) begin
-      \$370  = 64'h0000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$371  = fw_expect;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        \$371  = \$110 [9:0];
-      end
-    end
-    if (rst) begin
-      \$371  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$372  = fw_convert_single;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$372  = fw_single;
-        end
-      end
-    end
-    if (rst) begin
-      \$372  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$373  = fw_target;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$373  = fw_index[4:0];
-        end
-      end
-    end
-    if (rst) begin
-      \$373  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$374  = { fw_write_wait[1:0], \$120  };
-    if (rst) begin
-      \$374  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$375  = fw_convert;
-    if (rst) begin
-      \$375  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$376  = fw_target;
-    if (rst) begin
-      \$376  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$377  = fw_convert1;
-    if (rst) begin
-      \$377  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$378  = fw_target1;
-    if (rst) begin
-      \$378  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$379  = fw_convert2;
-    if (rst) begin
-      \$379  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$380  = fw_target2;
-    if (rst) begin
-      \$380  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$381  = fw_refused;
-    if (\$122 ) begin
-      casez (fw_target3)
-        5'h00:
-            \$381 [0] = 1'h1;
-        5'h01:
-            \$381 [1] = 1'h1;
-        5'h02:
-            \$381 [2] = 1'h1;
-        5'h03:
-            \$381 [3] = 1'h1;
-        5'h04:
-            \$381 [4] = 1'h1;
-        5'h05:
-            \$381 [5] = 1'h1;
-        5'h06:
-            \$381 [6] = 1'h1;
-        5'h07:
-            \$381 [7] = 1'h1;
-        5'h08:
-            \$381 [8] = 1'h1;
-        5'h09:
-            \$381 [9] = 1'h1;
-        5'h0a:
-            \$381 [10] = 1'h1;
-        5'h0b:
-            \$381 [11] = 1'h1;
-        5'h0c:
-            \$381 [12] = 1'h1;
-        5'h0d:
-            \$381 [13] = 1'h1;
-        5'h0e:
-            \$381 [14] = 1'h1;
-        5'h0f:
-            \$381 [15] = 1'h1;
-        5'h10:
-            \$381 [16] = 1'h1;
-        5'h11:
-            \$381 [17] = 1'h1;
-      endcase
-    end
-    if (fw_clear_0) begin
-      \$381 [0] = 1'h0;
-    end
-    if (fw_clear_1) begin
-      \$381 [1] = 1'h0;
-    end
-    if (fw_clear_2) begin
-      \$381 [2] = 1'h0;
-    end
-    if (fw_clear_3) begin
-      \$381 [3] = 1'h0;
-    end
-    if (fw_clear_4) begin
-      \$381 [4] = 1'h0;
-    end
-    if (fw_clear_5) begin
-      \$381 [5] = 1'h0;
-    end
-    if (fw_clear_6) begin
-      \$381 [6] = 1'h0;
-    end
-    if (fw_clear_7) begin
-      \$381 [7] = 1'h0;
-    end
-    if (fw_clear_8) begin
-      \$381 [8] = 1'h0;
-    end
-    if (fw_clear_9) begin
-      \$381 [9] = 1'h0;
-    end
-    if (fw_clear_10) begin
-      \$381 [10] = 1'h0;
-    end
-    if (fw_clear_11) begin
-      \$381 [11] = 1'h0;
-    end
-    if (fw_clear_12) begin
-      \$381 [12] = 1'h0;
-    end
-    if (fw_clear_13) begin
-      \$381 [13] = 1'h0;
-    end
-    if (fw_clear_14) begin
-      \$381 [14] = 1'h0;
-    end
-    if (fw_clear_15) begin
-      \$381 [15] = 1'h0;
-    end
-    if (fw_clear_16) begin
-      \$381 [16] = 1'h0;
-    end
-    if (fw_clear_17) begin
-      \$381 [17] = 1'h0;
-    end
-    if (rst) begin
-      \$381  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$382  = fw_read_stage;
-    if (\$126 ) begin
-      \$382  = 2'h1;
-    end
-    if (\$201 ) begin
-      \$382  = 2'h2;
-    end
-    if (\$202 ) begin
-      \$382  = 2'h3;
-    end
-    if (\$208 ) begin
-      \$382  = 2'h0;
-    end
-    if (rst) begin
-      \$382  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$383  = fw_read_part;
-    if (\$126 ) begin
-      \$383  = fw_part;
-    end
-    if (rst) begin
-      \$383  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$384  = fw_read_single;
-    if (\$126 ) begin
-      \$384  = fw_single;
-    end
-    if (rst) begin
-      \$384  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$385  = fw_read_addr;
-    if (\$126 ) begin
-      \$385  = \$200 [9:0];
-    end
-    if (rst) begin
-      \$385  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$386  = fw_read_value;
-    if (\$202 ) begin
-      \$386  = \$207 ;
-    end
-    if (rst) begin
-      \$386  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$387  = fw_read_data;
-    if (\$208 ) begin
-      \$387  = \$215 ;
-    end
-    if (rst) begin
-      \$387  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$388  = gdb_from_float;
-    if (\$216 ) begin
-      \$388  = \$218 ;
-    end
-    if (rst) begin
-      \$388  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$389  = gdb_reg;
-    if (\$219 ) begin
-      \$389  = 16'h0000;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_addr)
-        10'h000:
-            \$389  = 16'h1c0d;
-        10'h001:
-            \$389  = 16'h0001;
-        10'h002:
-            \$389  = 16'h100c;
-        10'h003:
-            \$389  = 16'hf3ad;
-        10'h005:
-            \$389  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
-        10'h006:
-            \$389  = local__status__err_code;
-        10'h007:
-            \$389  = local__status__cycles;
-        10'h008:
-            \$389  = { 14'h0000, irq__enable };
-        10'h009:
-            \$389  = { 14'h0000, irq__pending };
-        10'h036:
-            \$389  = { 13'h0000, local__status__sol_chosen };
-        10'h037:
-            \$389  = { 8'h00, local__status__sol_valid };
-        10'h038:
-            \$389  = { 8'h00, local__status__sol_singular };
-        10'h039:
-            \$389  = { 8'h00, local__status__sol_limits };
-        10'h010:
-            \$389  = h_px;
-        10'h011:
-            \$389  = h_py;
-        10'h012:
-            \$389  = h_pz;
-        10'h013:
-            \$389  = h_nx;
-        10'h014:
-            \$389  = h_ny;
-        10'h015:
-            \$389  = h_nz;
-        10'h016:
-            \$389  = h_ox;
-        10'h017:
-            \$389  = h_oy;
-        10'h018:
-            \$389  = h_oz;
-        10'h019:
-            \$389  = h_ax;
-        10'h01a:
-            \$389  = h_ay;
-        10'h01b:
-            \$389  = h_az;
-        10'h01c:
-            \$389  = h_cur1;
-        10'h01d:
-            \$389  = h_cur2;
-        10'h01e:
-            \$389  = h_cur3;
-        10'h01f:
-            \$389  = h_cur4;
-        10'h020:
-            \$389  = h_cur5;
-        10'h021:
-            \$389  = h_cur6;
-        10'h030:
-            \$389  = local__status__joints__0;
-        10'h031:
-            \$389  = local__status__joints__1;
-        10'h032:
-            \$389  = local__status__joints__2;
-        10'h033:
-            \$389  = local__status__joints__3;
-        10'h034:
-            \$389  = local__status__joints__4;
-        10'h035:
-            \$389  = local__status__joints__5;
-        10'h100:
-            \$389  = v_px;
-        10'h101:
-            \$389  = v_py;
-        10'h102:
-            \$389  = v_pz;
-        10'h103:
-            \$389  = v_nx;
-        10'h104:
-            \$389  = v_ny;
-        10'h105:
-            \$389  = v_nz;
-        10'h106:
-            \$389  = v_ox;
-        10'h107:
-            \$389  = v_oy;
-        10'h108:
-            \$389  = v_oz;
-        10'h109:
-            \$389  = v_ax;
-        10'h10a:
-            \$389  = v_ay;
-        10'h10b:
-            \$389  = v_az;
-        10'h10c:
-            \$389  = v_cur1;
-        10'h10d:
-            \$389  = v_cur2;
-        10'h10e:
-            \$389  = v_cur3;
-        10'h10f:
-            \$389  = v_cur4;
-        10'h110:
-            \$389  = v_cur5;
-        10'h111:
-            \$389  = v_cur6;
-        10'h112:
-            \$389  = 16'h0000;
-        10'h113:
-            \$389  = 16'hf000;
-        10'h114:
-            \$389  = 16'h0733;
-        10'h115:
-            \$389  = 16'hfd1f;
-        10'h116:
-            \$389  = 16'he30a;
-        10'h117:
-            \$389  = 16'h1ccd;
-        10'h118:
-            \$389  = 16'h1000;
-        10'h119:
-            \$389  = 16'h0800;
-        10'h11a:
-            \$389  = 16'hf800;
-        10'h11b:
-            \$389  = 16'h3244;
-        10'h11c:
-            \$389  = 16'h0004;
-        10'h11d:
-            \$389  = 16'h0004;
-        10'h11e:
-            \$389  = 16'h0004;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$389  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$389  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$390  = gdb_from_trace;
-    if (\$219 ) begin
-      \$390  = 1'h0;
-    end
-    if (\$225 ) begin
-      \$390  = 1'h0;
-      casez (decode_addr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            \$390  = 1'h1;
-        10'h040:
-            \$390  = 1'h1;
-        10'h041:
-            \$390  = 1'h1;
-        10'h042:
-            \$390  = 1'h1;
-        10'h043:
-            \$390  = 1'h1;
-        10'h044:
-            \$390  = 1'h1;
-        10'h045:
-            \$390  = 1'h1;
-        10'h046:
-            \$390  = 1'h1;
-        10'h047:
-            \$390  = 1'h1;
-        10'h048:
-            \$390  = 1'h1;
-        10'h049:
-            \$390  = 1'h1;
-        10'h04a:
-            \$390  = 1'h1;
-        10'h050:
-            \$390  = 1'h1;
-        10'h051:
-            \$390  = 1'h1;
-        10'h052:
-            \$390  = 1'h1;
-        10'h053:
-            \$390  = 1'h1;
-        10'h054:
-            \$390  = 1'h1;
-        10'h055:
-            \$390  = 1'h1;
-        10'h058:
-            \$390  = 1'h1;
-        10'h059:
-            \$390  = 1'h1;
-        10'h05a:
-            \$390  = 1'h1;
-        10'h05b:
-            \$390  = 1'h1;
-        10'h05c:
-            \$390  = 1'h1;
-        10'h05d:
-            \$390  = 1'h1;
-        10'h060:
-            \$390  = 1'h1;
-        10'h061:
-            \$390  = 1'h1;
-        10'h062:
-            \$390  = 1'h1;
-        10'h063:
-            \$390  = 1'h1;
-        10'h064:
-            \$390  = 1'h1;
-        10'h065:
-            \$390  = 1'h1;
-        10'h068:
-            \$390  = 1'h1;
-        10'h069:
-            \$390  = 1'h1;
-        10'h06a:
-            \$390  = 1'h1;
-        10'h06b:
-            \$390  = 1'h1;
-        10'h06c:
-            \$390  = 1'h1;
-        10'h06d:
-            \$390  = 1'h1;
-        10'h070:
-            \$390  = 1'h1;
-        10'h071:
-            \$390  = 1'h1;
-        10'h072:
-            \$390  = 1'h1;
-        10'h073:
-            \$390  = 1'h1;
-        10'h074:
-            \$390  = 1'h1;
-        10'h075:
-            \$390  = 1'h1;
-        10'h078:
-            \$390  = 1'h1;
-        10'h079:
-            \$390  = 1'h1;
-        10'h07a:
-            \$390  = 1'h1;
-        10'h07b:
-            \$390  = 1'h1;
-        10'h07c:
-            \$390  = 1'h1;
-        10'h07d:
-            \$390  = 1'h1;
-        10'h080:
-            \$390  = 1'h1;
-        10'h081:
-            \$390  = 1'h1;
-        10'h082:
-            \$390  = 1'h1;
-        10'h083:
-            \$390  = 1'h1;
-        10'h084:
-            \$390  = 1'h1;
-        10'h085:
-            \$390  = 1'h1;
-        10'h088:
-            \$390  = 1'h1;
-        10'h089:
-            \$390  = 1'h1;
-        10'h08a:
-            \$390  = 1'h1;
-        10'h08b:
-            \$390  = 1'h1;
-        10'h08c:
-            \$390  = 1'h1;
-        10'h08d:
-            \$390  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$390  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$391  = irq__enable;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            \$391  = \$234 [1:0];
-      endcase
-    end
-    if (rst) begin
-      \$391  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$392  = h_px;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            \$392  = \$235 ;
-      endcase
-    end
-    if (rst) begin
-      \$392  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$393  = h_py;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            \$393  = \$236 ;
-      endcase
-    end
-    if (rst) begin
-      \$393  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$394  = h_pz;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            \$394  = \$237 ;
-      endcase
-    end
-    if (rst) begin
-      \$394  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$395  = h_nx;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            \$395  = \$238 ;
-      endcase
-    end
-    if (rst) begin
-      \$395  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$396  = h_ny;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            \$396  = \$239 ;
-      endcase
-    end
-    if (rst) begin
-      \$396  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$397  = h_nz;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            \$397  = \$240 ;
-      endcase
-    end
-    if (rst) begin
-      \$397  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$398  = h_ox;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            \$398  = \$241 ;
-      endcase
-    end
-    if (rst) begin
-      \$398  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$399  = h_oy;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            \$399  = \$242 ;
-      endcase
-    end
-    if (rst) begin
-      \$399  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$400  = h_oz;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            \$400  = \$243 ;
-      endcase
-    end
-    if (rst) begin
-      \$400  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$401  = h_ax;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            \$401  = \$244 ;
-      endcase
-    end
-    if (rst) begin
-      \$401  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$402  = h_ay;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            \$402  = \$245 ;
-      endcase
-    end
-    if (rst) begin
-      \$402  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$403  = h_az;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            \$403  = \$246 ;
-      endcase
-    end
-    if (rst) begin
-      \$403  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$404  = h_cur1;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            \$404  = \$247 ;
-      endcase
-    end
-    if (rst) begin
-      \$404  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$405  = h_cur2;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            \$405  = \$248 ;
-      endcase
-    end
-    if (rst) begin
-      \$405  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$406  = h_cur3;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            \$406  = \$249 ;
-      endcase
-    end
-    if (rst) begin
-      \$406  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$407  = h_cur4;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            \$407  = \$250 ;
-      endcase
-    end
-    if (rst) begin
-      \$407  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$408  = h_cur5;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            \$408  = \$251 ;
-      endcase
-    end
-    if (rst) begin
-      \$408  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$409  = h_cur6;
-    if (\$233 ) begin
-      casez (decode_addr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            \$409  = \$252 ;
-      endcase
-    end
-    if (rst) begin
-      \$409  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$410  = \$255 ;
-    if (rst) begin
-      \$410  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$411  = v_px;
-    if (local__latch) begin
-      \$411  = h_px;
-    end
-    if (rst) begin
-      \$411  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$412  = v_py;
-    if (local__latch) begin
-      \$412  = h_py;
-    end
-    if (rst) begin
-      \$412  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$413  = v_pz;
-    if (local__latch) begin
-      \$413  = h_pz;
-    end
-    if (rst) begin
-      \$413  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$414  = v_nx;
-    if (local__latch) begin
-      \$414  = h_nx;
-    end
-    if (rst) begin
-      \$414  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$415  = v_ny;
-    if (local__latch) begin
-      \$415  = h_ny;
-    end
-    if (rst) begin
-      \$415  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$416  = v_nz;
-    if (local__latch) begin
-      \$416  = h_nz;
-    end
-    if (rst) begin
-      \$416  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$417  = v_ox;
-    if (local__latch) begin
-      \$417  = h_ox;
-    end
-    if (rst) begin
-      \$417  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$418  = v_oy;
-    if (local__latch) begin
-      \$418  = h_oy;
-    end
-    if (rst) begin
-      \$418  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$419  = v_oz;
-    if (local__latch) begin
-      \$419  = h_oz;
-    end
-    if (rst) begin
-      \$419  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$420  = v_ax;
-    if (local__latch) begin
-      \$420  = h_ax;
-    end
-    if (rst) begin
-      \$420  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$421  = v_ay;
-    if (local__latch) begin
-      \$421  = h_ay;
-    end
-    if (rst) begin
-      \$421  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$422  = v_az;
-    if (local__latch) begin
-      \$422  = h_az;
-    end
-    if (rst) begin
-      \$422  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$423  = v_cur1;
-    if (local__latch) begin
-      \$423  = h_cur1;
-    end
-    if (rst) begin
-      \$423  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$424  = v_cur2;
-    if (local__latch) begin
-      \$424  = h_cur2;
-    end
-    if (rst) begin
-      \$424  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$425  = v_cur3;
-    if (local__latch) begin
-      \$425  = h_cur3;
-    end
-    if (rst) begin
-      \$425  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$426  = v_cur4;
-    if (local__latch) begin
-      \$426  = h_cur4;
-    end
-    if (rst) begin
-      \$426  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$427  = v_cur5;
-    if (local__latch) begin
-      \$427  = h_cur5;
-    end
-    if (rst) begin
-      \$427  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$428  = v_cur6;
-    if (local__latch) begin
-      \$428  = h_cur6;
-    end
-    if (rst) begin
-      \$428  = 16'h0000;
+      \$440  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_index = 7'h00;
-    if (\$270 ) begin
-      fw_index = \$272 [6:0];
+    if (\$277 ) begin
+      fw_index = \$279 [6:0];
     end
-    if (\$280 ) begin
-      fw_index = \$282 [6:0];
+    if (\$287 ) begin
+      fw_index = \$289 [6:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_part = 2'h0;
-    if (\$270 ) begin
-      fw_part = \$274 [1:0];
+    if (\$277 ) begin
+      fw_part = \$281 [1:0];
     end
-    if (\$280 ) begin
-      fw_part = \$284 [1:0];
+    if (\$287 ) begin
+      fw_part = \$291 [1:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_last = 1'h0;
-    if (\$270 ) begin
-      fw_last = \$277 ;
+    if (\$277 ) begin
+      fw_last = \$284 ;
     end
-    if (\$280 ) begin
-      fw_last = \$287 ;
+    if (\$287 ) begin
+      fw_last = \$294 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_single = 1'h0;
-    if (\$270 ) begin
+    if (\$277 ) begin
       fw_single = 1'h0;
     end
-    if (\$280 ) begin
+    if (\$287 ) begin
       fw_single = 1'h1;
     end
   end
@@ -16115,9 +13222,9 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    rp__addr = \$317 [7:0];
-    if (\$323 ) begin
-      casez (decode_addr)
+    rp__addr = \$322 [7:0];
+    if (\$328 ) begin
+      casez (decode_raddr)
         10'h000:
             /* empty */;
         10'h001:
@@ -16380,8 +13487,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     rp__en = 1'h0;
-    if (\$323 ) begin
-      casez (decode_addr)
+    if (\$328 ) begin
+      casez (decode_raddr)
         10'h000:
             /* empty */;
         10'h001:
@@ -16644,8 +13751,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_0 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16656,8 +13763,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_1 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16670,8 +13777,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_2 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16686,8 +13793,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_3 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16704,8 +13811,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_4 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16724,8 +13831,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_5 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16746,8 +13853,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_6 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16770,8 +13877,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_7 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16796,8 +13903,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_8 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16824,8 +13931,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_9 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16854,8 +13961,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_10 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16886,8 +13993,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_11 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16920,8 +14027,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_12 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16956,8 +14063,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_13 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -16994,8 +14101,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_14 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -17034,8 +14141,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_15 = 1'h0;
-    if (\$331 ) begin
-      casez (decode_addr)
+    if (\$336 ) begin
+      casez (decode_waddr)
         10'h008:
             /* empty */;
         10'h010:
@@ -17073,48 +14180,2927 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
       endcase
     end
   end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_16 = 1'h0;
+    if (\$336 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            fw_clear_16 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_clear_17 = 1'h0;
+    if (\$336 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            fw_clear_17 = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    irq__clear = 2'h0;
+    if (\$336 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            irq__clear = bus__gdb_w[1:0];
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    write_start = 1'h0;
+    if (\$343 ) begin
+      write_start = bus__gdb_w[0];
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$345  = local__file__0;
+    if (\$2 ) begin
+      \$345  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$345  = h_py;
+    end
+    if (rst) begin
+      \$345  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$346  = local__file__1;
+    if (\$4 ) begin
+      \$346  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$346  = h_px;
+    end
+    if (rst) begin
+      \$346  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$347  = local__file__2;
+    if (\$6 ) begin
+      \$347  = local__results__x_out__data;
+    end
+    if (\$8 ) begin
+      \$347  = local__results__y_out__data;
+    end
+    if (\$10 ) begin
+      \$347  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$347  = h_pz;
+    end
+    if (rst) begin
+      \$347  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$348  = local__file__3;
+    if (\$12 ) begin
+      \$348  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$348  = h_cur1;
+    end
+    if (rst) begin
+      \$348  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$349  = local__file__4;
+    if (\$14 ) begin
+      \$349  = local__results__z_out__data;
+    end
+    if (\$16 ) begin
+      \$349  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$349  = h_cur4;
+    end
+    if (rst) begin
+      \$349  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$350  = local__file__5;
+    if (\$18 ) begin
+      \$350  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$350  = h_ay;
+    end
+    if (rst) begin
+      \$350  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$351  = local__file__6;
+    if (\$20 ) begin
+      \$351  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$351  = h_ny;
+    end
+    if (rst) begin
+      \$351  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$352  = local__file__7;
+    if (\$22 ) begin
+      \$352  = local__results__x_out__data;
+    end
+    if (\$24 ) begin
+      \$352  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$352  = h_oy;
+    end
+    if (rst) begin
+      \$352  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$353  = local__file__8;
+    if (\$26 ) begin
+      \$353  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$353  = h_ax;
+    end
+    if (rst) begin
+      \$353  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$354  = local__file__9;
+    if (\$28 ) begin
+      \$354  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$354  = h_cur5;
+    end
+    if (rst) begin
+      \$354  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$355  = local__file__10;
+    if (\$30 ) begin
+      \$355  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$355  = h_nx;
+    end
+    if (rst) begin
+      \$355  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$356  = local__file__11;
+    if (\$32 ) begin
+      \$356  = local__results__x_out__data;
+    end
+    if (\$34 ) begin
+      \$356  = local__results__y_out__data;
+    end
+    if (\$36 ) begin
+      \$356  = local__results__z_out__data;
+    end
+    if (\$38 ) begin
+      \$356  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$356  = h_ox;
+    end
+    if (rst) begin
+      \$356  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$357  = local__file__12;
+    if (\$40 ) begin
+      \$357  = local__results__z_out__data;
+    end
+    if (local__latch) begin
+      \$357  = h_cur2;
+    end
+    if (rst) begin
+      \$357  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$358  = local__file__13;
+    if (\$42 ) begin
+      \$358  = local__results__y_out__data;
+    end
+    if (\$44 ) begin
+      \$358  = local__results__z_out__data;
+    end
+    if (\$46 ) begin
+      \$358  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$358  = h_cur3;
+    end
+    if (rst) begin
+      \$358  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$359  = local__file__14;
+    if (\$48 ) begin
+      \$359  = local__results__y_out__data;
+    end
+    if (\$50 ) begin
+      \$359  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$359  = h_cur6;
+    end
+    if (rst) begin
+      \$359  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$360  = local__file__15;
+    if (\$52 ) begin
+      \$360  = local__results__y_out__data;
+    end
+    if (\$54 ) begin
+      \$360  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$360  = h_az;
+    end
+    if (rst) begin
+      \$360  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$361  = local__file__16;
+    if (\$56 ) begin
+      \$361  = local__results__z_out__data;
+    end
+    if (\$58 ) begin
+      \$361  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$361  = h_nz;
+    end
+    if (rst) begin
+      \$361  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$362  = local__file__17;
+    if (\$60 ) begin
+      \$362  = local__results__z_out__data;
+    end
+    if (\$62 ) begin
+      \$362  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$362  = h_oz;
+    end
+    if (rst) begin
+      \$362  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$363  = local__file__18;
+    if (\$64 ) begin
+      \$363  = local__results__y_out__data;
+    end
+    if (\$66 ) begin
+      \$363  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$363  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$364  = local__file__19;
+    if (\$68 ) begin
+      \$364  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$364  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$365  = local__file__20;
+    if (\$70 ) begin
+      \$365  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$365  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$366  = local__file__21;
+    if (\$72 ) begin
+      \$366  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$366  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$367  = local__file__22;
+    if (\$74 ) begin
+      \$367  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$367  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$368  = local__file__23;
+    if (\$76 ) begin
+      \$368  = local__results__x_out__data;
+    end
+    if (\$78 ) begin
+      \$368  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
+      \$368  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$368  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$369  = local__file__24;
+    if (\$82 ) begin
+      \$369  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$369  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$370  = local__file__25;
+    if (\$84 ) begin
+      \$370  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$370  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$371  = local__file__26;
+    if (\$86 ) begin
+      \$371  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$371  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$372  = local__file__27;
+    if (\$88 ) begin
+      \$372  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$372  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$373  = local__file__28;
+    if (\$90 ) begin
+      \$373  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$373  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$374  = local__file__29;
+    if (\$92 ) begin
+      \$374  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$374  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$375  = local__file__30;
+    if (\$94 ) begin
+      \$375  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$375  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$376  = 1'h0;
+    if (rst) begin
+      \$376  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$377  = \$96 ;
+    if (rst) begin
+      \$377  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$378  = bus__fault;
+    if (bus_first) begin
+      \$378  = 1'h0;
+    end
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$378  = 1'h1;
+      end
+    end
+    if (\$219 ) begin
+      \$378  = 1'h1;
+    end
+    if (\$225 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            /* empty */;
+        10'h040:
+            /* empty */;
+        10'h041:
+            /* empty */;
+        10'h042:
+            /* empty */;
+        10'h043:
+            /* empty */;
+        10'h044:
+            /* empty */;
+        10'h045:
+            /* empty */;
+        10'h046:
+            /* empty */;
+        10'h047:
+            /* empty */;
+        10'h048:
+            /* empty */;
+        10'h049:
+            /* empty */;
+        10'h04a:
+            /* empty */;
+        10'h050:
+            /* empty */;
+        10'h051:
+            /* empty */;
+        10'h052:
+            /* empty */;
+        10'h053:
+            /* empty */;
+        10'h054:
+            /* empty */;
+        10'h055:
+            /* empty */;
+        10'h058:
+            /* empty */;
+        10'h059:
+            /* empty */;
+        10'h05a:
+            /* empty */;
+        10'h05b:
+            /* empty */;
+        10'h05c:
+            /* empty */;
+        10'h05d:
+            /* empty */;
+        10'h060:
+            /* empty */;
+        10'h061:
+            /* empty */;
+        10'h062:
+            /* empty */;
+        10'h063:
+            /* empty */;
+        10'h064:
+            /* empty */;
+        10'h065:
+            /* empty */;
+        10'h068:
+            /* empty */;
+        10'h069:
+            /* empty */;
+        10'h06a:
+            /* empty */;
+        10'h06b:
+            /* empty */;
+        10'h06c:
+            /* empty */;
+        10'h06d:
+            /* empty */;
+        10'h070:
+            /* empty */;
+        10'h071:
+            /* empty */;
+        10'h072:
+            /* empty */;
+        10'h073:
+            /* empty */;
+        10'h074:
+            /* empty */;
+        10'h075:
+            /* empty */;
+        10'h078:
+            /* empty */;
+        10'h079:
+            /* empty */;
+        10'h07a:
+            /* empty */;
+        10'h07b:
+            /* empty */;
+        10'h07c:
+            /* empty */;
+        10'h07d:
+            /* empty */;
+        10'h080:
+            /* empty */;
+        10'h081:
+            /* empty */;
+        10'h082:
+            /* empty */;
+        10'h083:
+            /* empty */;
+        10'h084:
+            /* empty */;
+        10'h085:
+            /* empty */;
+        10'h088:
+            /* empty */;
+        10'h089:
+            /* empty */;
+        10'h08a:
+            /* empty */;
+        10'h08b:
+            /* empty */;
+        10'h08c:
+            /* empty */;
+        10'h08d:
+            /* empty */;
+        default:
+            \$378  = 1'h1;
+      endcase
+    end
+    if (\$233 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$378  = 1'h1;
+      endcase
+    end
+    if (\$261 ) begin
+      \$378  = 1'h1;
+    end
+    if (rst) begin
+      \$378  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$379  = 1'h0;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$379  = 1'h1;
+        end
+      end
+    end
+    if (rst) begin
+      \$379  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$380  = bus_err;
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$380  = 1'h1;
+      end
+    end
+    if (\$219 ) begin
+      \$380  = 1'h1;
+    end
+    if (\$225 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            /* empty */;
+        10'h040:
+            /* empty */;
+        10'h041:
+            /* empty */;
+        10'h042:
+            /* empty */;
+        10'h043:
+            /* empty */;
+        10'h044:
+            /* empty */;
+        10'h045:
+            /* empty */;
+        10'h046:
+            /* empty */;
+        10'h047:
+            /* empty */;
+        10'h048:
+            /* empty */;
+        10'h049:
+            /* empty */;
+        10'h04a:
+            /* empty */;
+        10'h050:
+            /* empty */;
+        10'h051:
+            /* empty */;
+        10'h052:
+            /* empty */;
+        10'h053:
+            /* empty */;
+        10'h054:
+            /* empty */;
+        10'h055:
+            /* empty */;
+        10'h058:
+            /* empty */;
+        10'h059:
+            /* empty */;
+        10'h05a:
+            /* empty */;
+        10'h05b:
+            /* empty */;
+        10'h05c:
+            /* empty */;
+        10'h05d:
+            /* empty */;
+        10'h060:
+            /* empty */;
+        10'h061:
+            /* empty */;
+        10'h062:
+            /* empty */;
+        10'h063:
+            /* empty */;
+        10'h064:
+            /* empty */;
+        10'h065:
+            /* empty */;
+        10'h068:
+            /* empty */;
+        10'h069:
+            /* empty */;
+        10'h06a:
+            /* empty */;
+        10'h06b:
+            /* empty */;
+        10'h06c:
+            /* empty */;
+        10'h06d:
+            /* empty */;
+        10'h070:
+            /* empty */;
+        10'h071:
+            /* empty */;
+        10'h072:
+            /* empty */;
+        10'h073:
+            /* empty */;
+        10'h074:
+            /* empty */;
+        10'h075:
+            /* empty */;
+        10'h078:
+            /* empty */;
+        10'h079:
+            /* empty */;
+        10'h07a:
+            /* empty */;
+        10'h07b:
+            /* empty */;
+        10'h07c:
+            /* empty */;
+        10'h07d:
+            /* empty */;
+        10'h080:
+            /* empty */;
+        10'h081:
+            /* empty */;
+        10'h082:
+            /* empty */;
+        10'h083:
+            /* empty */;
+        10'h084:
+            /* empty */;
+        10'h085:
+            /* empty */;
+        10'h088:
+            /* empty */;
+        10'h089:
+            /* empty */;
+        10'h08a:
+            /* empty */;
+        10'h08b:
+            /* empty */;
+        10'h08c:
+            /* empty */;
+        10'h08d:
+            /* empty */;
+        default:
+            \$380  = 1'h1;
+      endcase
+    end
+    if (\$233 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$380  = 1'h1;
+      endcase
+    end
+    if (\$259 ) begin
+      if (bus__gdb_w[1]) begin
+        \$380  = 1'h0;
+      end
+    end
+    if (\$260 ) begin
+      \$380  = 1'h1;
+    end
+    if (rst) begin
+      \$380  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$381  = fw_expecting;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+        \$381  = 1'h0;
+      end else begin
+        \$381  = \$111 ;
+      end
+    end
+    if (rst) begin
+      \$381  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$382  = fw_held;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        (* full_case = 1 *)
+        casez (fw_part)
+          2'h0:
+              \$382 [15:0] = bus__gdb_w;
+          2'h1:
+              \$382 [31:16] = bus__gdb_w;
+          2'h2:
+              \$382 [47:32] = bus__gdb_w;
+          2'h3:
+              \$382 [63:48] = bus__gdb_w;
+        endcase
+      end
+    end
+    if (rst) begin
+      \$382  = 64'h0000000000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$383  = fw_expect;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        \$383  = \$110 [9:0];
+      end
+    end
+    if (rst) begin
+      \$383  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$384  = fw_convert_single;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$384  = fw_single;
+        end
+      end
+    end
+    if (rst) begin
+      \$384  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$385  = fw_target;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$385  = fw_index[4:0];
+        end
+      end
+    end
+    if (rst) begin
+      \$385  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$386  = { fw_write_wait[1:0], \$120  };
+    if (rst) begin
+      \$386  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$387  = fw_convert;
+    if (rst) begin
+      \$387  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$388  = fw_target;
+    if (rst) begin
+      \$388  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$389  = fw_convert1;
+    if (rst) begin
+      \$389  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$390  = fw_target1;
+    if (rst) begin
+      \$390  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$391  = fw_convert2;
+    if (rst) begin
+      \$391  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$392  = fw_target2;
+    if (rst) begin
+      \$392  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$393  = fw_refused;
+    if (\$122 ) begin
+      casez (fw_target3)
+        5'h00:
+            \$393 [0] = 1'h1;
+        5'h01:
+            \$393 [1] = 1'h1;
+        5'h02:
+            \$393 [2] = 1'h1;
+        5'h03:
+            \$393 [3] = 1'h1;
+        5'h04:
+            \$393 [4] = 1'h1;
+        5'h05:
+            \$393 [5] = 1'h1;
+        5'h06:
+            \$393 [6] = 1'h1;
+        5'h07:
+            \$393 [7] = 1'h1;
+        5'h08:
+            \$393 [8] = 1'h1;
+        5'h09:
+            \$393 [9] = 1'h1;
+        5'h0a:
+            \$393 [10] = 1'h1;
+        5'h0b:
+            \$393 [11] = 1'h1;
+        5'h0c:
+            \$393 [12] = 1'h1;
+        5'h0d:
+            \$393 [13] = 1'h1;
+        5'h0e:
+            \$393 [14] = 1'h1;
+        5'h0f:
+            \$393 [15] = 1'h1;
+        5'h10:
+            \$393 [16] = 1'h1;
+        5'h11:
+            \$393 [17] = 1'h1;
+      endcase
+    end
+    if (fw_clear_0) begin
+      \$393 [0] = 1'h0;
+    end
+    if (fw_clear_1) begin
+      \$393 [1] = 1'h0;
+    end
+    if (fw_clear_2) begin
+      \$393 [2] = 1'h0;
+    end
+    if (fw_clear_3) begin
+      \$393 [3] = 1'h0;
+    end
+    if (fw_clear_4) begin
+      \$393 [4] = 1'h0;
+    end
+    if (fw_clear_5) begin
+      \$393 [5] = 1'h0;
+    end
+    if (fw_clear_6) begin
+      \$393 [6] = 1'h0;
+    end
+    if (fw_clear_7) begin
+      \$393 [7] = 1'h0;
+    end
+    if (fw_clear_8) begin
+      \$393 [8] = 1'h0;
+    end
+    if (fw_clear_9) begin
+      \$393 [9] = 1'h0;
+    end
+    if (fw_clear_10) begin
+      \$393 [10] = 1'h0;
+    end
+    if (fw_clear_11) begin
+      \$393 [11] = 1'h0;
+    end
+    if (fw_clear_12) begin
+      \$393 [12] = 1'h0;
+    end
+    if (fw_clear_13) begin
+      \$393 [13] = 1'h0;
+    end
+    if (fw_clear_14) begin
+      \$393 [14] = 1'h0;
+    end
+    if (fw_clear_15) begin
+      \$393 [15] = 1'h0;
+    end
+    if (fw_clear_16) begin
+      \$393 [16] = 1'h0;
+    end
+    if (fw_clear_17) begin
+      \$393 [17] = 1'h0;
+    end
+    if (rst) begin
+      \$393  = 18'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$394  = fw_read_stage;
+    if (\$126 ) begin
+      \$394  = 2'h1;
+    end
+    if (\$201 ) begin
+      \$394  = 2'h2;
+    end
+    if (\$202 ) begin
+      \$394  = 2'h3;
+    end
+    if (\$208 ) begin
+      \$394  = 2'h0;
+    end
+    if (rst) begin
+      \$394  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$395  = fw_read_part;
+    if (\$126 ) begin
+      \$395  = fw_part;
+    end
+    if (rst) begin
+      \$395  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$396  = fw_read_single;
+    if (\$126 ) begin
+      \$396  = fw_single;
+    end
+    if (rst) begin
+      \$396  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$397  = fw_read_addr;
+    if (\$126 ) begin
+      \$397  = \$200 [9:0];
+    end
+    if (rst) begin
+      \$397  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$398  = fw_read_value;
+    if (\$202 ) begin
+      \$398  = \$207 ;
+    end
+    if (rst) begin
+      \$398  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$399  = fw_read_data;
+    if (\$208 ) begin
+      \$399  = \$215 ;
+    end
+    if (rst) begin
+      \$399  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$400  = gdb_from_float;
+    if (\$216 ) begin
+      \$400  = \$218 ;
+    end
+    if (rst) begin
+      \$400  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$401  = gdb_reg;
+    if (\$219 ) begin
+      \$401  = 16'h0000;
+    end
+    if (\$225 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            \$401  = 16'h1c0d;
+        10'h001:
+            \$401  = 16'h0001;
+        10'h002:
+            \$401  = 16'h100c;
+        10'h003:
+            \$401  = 16'hf3ad;
+        10'h005:
+            \$401  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        10'h006:
+            \$401  = local__status__err_code;
+        10'h007:
+            \$401  = local__status__cycles;
+        10'h008:
+            \$401  = { 14'h0000, irq__enable };
+        10'h009:
+            \$401  = { 14'h0000, irq__pending };
+        10'h036:
+            \$401  = { 13'h0000, local__status__sol_chosen };
+        10'h037:
+            \$401  = { 8'h00, local__status__sol_valid };
+        10'h038:
+            \$401  = { 8'h00, local__status__sol_singular };
+        10'h039:
+            \$401  = { 8'h00, local__status__sol_limits };
+        10'h010:
+            \$401  = h_px;
+        10'h011:
+            \$401  = h_py;
+        10'h012:
+            \$401  = h_pz;
+        10'h013:
+            \$401  = h_nx;
+        10'h014:
+            \$401  = h_ny;
+        10'h015:
+            \$401  = h_nz;
+        10'h016:
+            \$401  = h_ox;
+        10'h017:
+            \$401  = h_oy;
+        10'h018:
+            \$401  = h_oz;
+        10'h019:
+            \$401  = h_ax;
+        10'h01a:
+            \$401  = h_ay;
+        10'h01b:
+            \$401  = h_az;
+        10'h01c:
+            \$401  = h_cur1;
+        10'h01d:
+            \$401  = h_cur2;
+        10'h01e:
+            \$401  = h_cur3;
+        10'h01f:
+            \$401  = h_cur4;
+        10'h020:
+            \$401  = h_cur5;
+        10'h021:
+            \$401  = h_cur6;
+        10'h030:
+            \$401  = local__status__joints__0;
+        10'h031:
+            \$401  = local__status__joints__1;
+        10'h032:
+            \$401  = local__status__joints__2;
+        10'h033:
+            \$401  = local__status__joints__3;
+        10'h034:
+            \$401  = local__status__joints__4;
+        10'h035:
+            \$401  = local__status__joints__5;
+        10'h100:
+            \$401  = v_px;
+        10'h101:
+            \$401  = v_py;
+        10'h102:
+            \$401  = v_pz;
+        10'h103:
+            \$401  = v_nx;
+        10'h104:
+            \$401  = v_ny;
+        10'h105:
+            \$401  = v_nz;
+        10'h106:
+            \$401  = v_ox;
+        10'h107:
+            \$401  = v_oy;
+        10'h108:
+            \$401  = v_oz;
+        10'h109:
+            \$401  = v_ax;
+        10'h10a:
+            \$401  = v_ay;
+        10'h10b:
+            \$401  = v_az;
+        10'h10c:
+            \$401  = v_cur1;
+        10'h10d:
+            \$401  = v_cur2;
+        10'h10e:
+            \$401  = v_cur3;
+        10'h10f:
+            \$401  = v_cur4;
+        10'h110:
+            \$401  = v_cur5;
+        10'h111:
+            \$401  = v_cur6;
+        10'h112:
+            \$401  = 16'h0000;
+        10'h113:
+            \$401  = 16'hf000;
+        10'h114:
+            \$401  = 16'h0733;
+        10'h115:
+            \$401  = 16'hfd1f;
+        10'h116:
+            \$401  = 16'he30a;
+        10'h117:
+            \$401  = 16'h1ccd;
+        10'h118:
+            \$401  = 16'h1000;
+        10'h119:
+            \$401  = 16'h0800;
+        10'h11a:
+            \$401  = 16'hf800;
+        10'h11b:
+            \$401  = 16'h3244;
+        10'h11c:
+            \$401  = 16'h0004;
+        10'h11d:
+            \$401  = 16'h0004;
+        10'h11e:
+            \$401  = 16'h0004;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            /* empty */;
+        10'h040:
+            /* empty */;
+        10'h041:
+            /* empty */;
+        10'h042:
+            /* empty */;
+        10'h043:
+            /* empty */;
+        10'h044:
+            /* empty */;
+        10'h045:
+            /* empty */;
+        10'h046:
+            /* empty */;
+        10'h047:
+            /* empty */;
+        10'h048:
+            /* empty */;
+        10'h049:
+            /* empty */;
+        10'h04a:
+            /* empty */;
+        10'h050:
+            /* empty */;
+        10'h051:
+            /* empty */;
+        10'h052:
+            /* empty */;
+        10'h053:
+            /* empty */;
+        10'h054:
+            /* empty */;
+        10'h055:
+            /* empty */;
+        10'h058:
+            /* empty */;
+        10'h059:
+            /* empty */;
+        10'h05a:
+            /* empty */;
+        10'h05b:
+            /* empty */;
+        10'h05c:
+            /* empty */;
+        10'h05d:
+            /* empty */;
+        10'h060:
+            /* empty */;
+        10'h061:
+            /* empty */;
+        10'h062:
+            /* empty */;
+        10'h063:
+            /* empty */;
+        10'h064:
+            /* empty */;
+        10'h065:
+            /* empty */;
+        10'h068:
+            /* empty */;
+        10'h069:
+            /* empty */;
+        10'h06a:
+            /* empty */;
+        10'h06b:
+            /* empty */;
+        10'h06c:
+            /* empty */;
+        10'h06d:
+            /* empty */;
+        10'h070:
+            /* empty */;
+        10'h071:
+            /* empty */;
+        10'h072:
+            /* empty */;
+        10'h073:
+            /* empty */;
+        10'h074:
+            /* empty */;
+        10'h075:
+            /* empty */;
+        10'h078:
+            /* empty */;
+        10'h079:
+            /* empty */;
+        10'h07a:
+            /* empty */;
+        10'h07b:
+            /* empty */;
+        10'h07c:
+            /* empty */;
+        10'h07d:
+            /* empty */;
+        10'h080:
+            /* empty */;
+        10'h081:
+            /* empty */;
+        10'h082:
+            /* empty */;
+        10'h083:
+            /* empty */;
+        10'h084:
+            /* empty */;
+        10'h085:
+            /* empty */;
+        10'h088:
+            /* empty */;
+        10'h089:
+            /* empty */;
+        10'h08a:
+            /* empty */;
+        10'h08b:
+            /* empty */;
+        10'h08c:
+            /* empty */;
+        10'h08d:
+            /* empty */;
+        default:
+            \$401  = 16'h0000;
+      endcase
+    end
+    if (rst) begin
+      \$401  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$402  = gdb_from_trace;
+    if (\$219 ) begin
+      \$402  = 1'h0;
+    end
+    if (\$225 ) begin
+      \$402  = 1'h0;
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
+            \$402  = 1'h1;
+        10'h040:
+            \$402  = 1'h1;
+        10'h041:
+            \$402  = 1'h1;
+        10'h042:
+            \$402  = 1'h1;
+        10'h043:
+            \$402  = 1'h1;
+        10'h044:
+            \$402  = 1'h1;
+        10'h045:
+            \$402  = 1'h1;
+        10'h046:
+            \$402  = 1'h1;
+        10'h047:
+            \$402  = 1'h1;
+        10'h048:
+            \$402  = 1'h1;
+        10'h049:
+            \$402  = 1'h1;
+        10'h04a:
+            \$402  = 1'h1;
+        10'h050:
+            \$402  = 1'h1;
+        10'h051:
+            \$402  = 1'h1;
+        10'h052:
+            \$402  = 1'h1;
+        10'h053:
+            \$402  = 1'h1;
+        10'h054:
+            \$402  = 1'h1;
+        10'h055:
+            \$402  = 1'h1;
+        10'h058:
+            \$402  = 1'h1;
+        10'h059:
+            \$402  = 1'h1;
+        10'h05a:
+            \$402  = 1'h1;
+        10'h05b:
+            \$402  = 1'h1;
+        10'h05c:
+            \$402  = 1'h1;
+        10'h05d:
+            \$402  = 1'h1;
+        10'h060:
+            \$402  = 1'h1;
+        10'h061:
+            \$402  = 1'h1;
+        10'h062:
+            \$402  = 1'h1;
+        10'h063:
+            \$402  = 1'h1;
+        10'h064:
+            \$402  = 1'h1;
+        10'h065:
+            \$402  = 1'h1;
+        10'h068:
+            \$402  = 1'h1;
+        10'h069:
+            \$402  = 1'h1;
+        10'h06a:
+            \$402  = 1'h1;
+        10'h06b:
+            \$402  = 1'h1;
+        10'h06c:
+            \$402  = 1'h1;
+        10'h06d:
+            \$402  = 1'h1;
+        10'h070:
+            \$402  = 1'h1;
+        10'h071:
+            \$402  = 1'h1;
+        10'h072:
+            \$402  = 1'h1;
+        10'h073:
+            \$402  = 1'h1;
+        10'h074:
+            \$402  = 1'h1;
+        10'h075:
+            \$402  = 1'h1;
+        10'h078:
+            \$402  = 1'h1;
+        10'h079:
+            \$402  = 1'h1;
+        10'h07a:
+            \$402  = 1'h1;
+        10'h07b:
+            \$402  = 1'h1;
+        10'h07c:
+            \$402  = 1'h1;
+        10'h07d:
+            \$402  = 1'h1;
+        10'h080:
+            \$402  = 1'h1;
+        10'h081:
+            \$402  = 1'h1;
+        10'h082:
+            \$402  = 1'h1;
+        10'h083:
+            \$402  = 1'h1;
+        10'h084:
+            \$402  = 1'h1;
+        10'h085:
+            \$402  = 1'h1;
+        10'h088:
+            \$402  = 1'h1;
+        10'h089:
+            \$402  = 1'h1;
+        10'h08a:
+            \$402  = 1'h1;
+        10'h08b:
+            \$402  = 1'h1;
+        10'h08c:
+            \$402  = 1'h1;
+        10'h08d:
+            \$402  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$402  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$403  = irq__enable;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            \$403  = \$234 [1:0];
+      endcase
+    end
+    if (rst) begin
+      \$403  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$404  = h_px;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            \$404  = \$235 ;
+      endcase
+    end
+    if (rst) begin
+      \$404  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$405  = h_py;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            \$405  = \$236 ;
+      endcase
+    end
+    if (rst) begin
+      \$405  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$406  = h_pz;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            \$406  = \$237 ;
+      endcase
+    end
+    if (rst) begin
+      \$406  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$407  = h_nx;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$407  = \$238 ;
+      endcase
+    end
+    if (rst) begin
+      \$407  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$408  = h_ny;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$408  = \$239 ;
+      endcase
+    end
+    if (rst) begin
+      \$408  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$409  = h_nz;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$409  = \$240 ;
+      endcase
+    end
+    if (rst) begin
+      \$409  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$410  = h_ox;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            \$410  = \$241 ;
+      endcase
+    end
+    if (rst) begin
+      \$410  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$411  = h_oy;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            \$411  = \$242 ;
+      endcase
+    end
+    if (rst) begin
+      \$411  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$412  = h_oz;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            \$412  = \$243 ;
+      endcase
+    end
+    if (rst) begin
+      \$412  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$413  = h_ax;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            \$413  = \$244 ;
+      endcase
+    end
+    if (rst) begin
+      \$413  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$414  = h_ay;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$414  = \$245 ;
+      endcase
+    end
+    if (rst) begin
+      \$414  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$415  = h_az;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$415  = \$246 ;
+      endcase
+    end
+    if (rst) begin
+      \$415  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$416  = h_cur1;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$416  = \$247 ;
+      endcase
+    end
+    if (rst) begin
+      \$416  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$417  = h_cur2;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$417  = \$248 ;
+      endcase
+    end
+    if (rst) begin
+      \$417  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$418  = h_cur3;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            \$418  = \$249 ;
+      endcase
+    end
+    if (rst) begin
+      \$418  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$419  = h_cur4;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            \$419  = \$250 ;
+      endcase
+    end
+    if (rst) begin
+      \$419  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$420  = h_cur5;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            \$420  = \$251 ;
+      endcase
+    end
+    if (rst) begin
+      \$420  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$421  = h_cur6;
+    if (\$233 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            \$421  = \$252 ;
+      endcase
+    end
+    if (rst) begin
+      \$421  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$422  = \$262 ;
+    if (rst) begin
+      \$422  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$423  = v_px;
+    if (local__latch) begin
+      \$423  = h_px;
+    end
+    if (rst) begin
+      \$423  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$424  = v_py;
+    if (local__latch) begin
+      \$424  = h_py;
+    end
+    if (rst) begin
+      \$424  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$425  = v_pz;
+    if (local__latch) begin
+      \$425  = h_pz;
+    end
+    if (rst) begin
+      \$425  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$426  = v_nx;
+    if (local__latch) begin
+      \$426  = h_nx;
+    end
+    if (rst) begin
+      \$426  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$427  = v_ny;
+    if (local__latch) begin
+      \$427  = h_ny;
+    end
+    if (rst) begin
+      \$427  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$428  = v_nz;
+    if (local__latch) begin
+      \$428  = h_nz;
+    end
+    if (rst) begin
+      \$428  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$429  = v_ox;
+    if (local__latch) begin
+      \$429  = h_ox;
+    end
+    if (rst) begin
+      \$429  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$430  = v_oy;
+    if (local__latch) begin
+      \$430  = h_oy;
+    end
+    if (rst) begin
+      \$430  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$431  = v_oz;
+    if (local__latch) begin
+      \$431  = h_oz;
+    end
+    if (rst) begin
+      \$431  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$432  = v_ax;
+    if (local__latch) begin
+      \$432  = h_ax;
+    end
+    if (rst) begin
+      \$432  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$433  = v_ay;
+    if (local__latch) begin
+      \$433  = h_ay;
+    end
+    if (rst) begin
+      \$433  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$434  = v_az;
+    if (local__latch) begin
+      \$434  = h_az;
+    end
+    if (rst) begin
+      \$434  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$435  = v_cur1;
+    if (local__latch) begin
+      \$435  = h_cur1;
+    end
+    if (rst) begin
+      \$435  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$436  = v_cur2;
+    if (local__latch) begin
+      \$436  = h_cur2;
+    end
+    if (rst) begin
+      \$436  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$437  = v_cur3;
+    if (local__latch) begin
+      \$437  = h_cur3;
+    end
+    if (rst) begin
+      \$437  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$438  = v_cur4;
+    if (local__latch) begin
+      \$438  = h_cur4;
+    end
+    if (rst) begin
+      \$438  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$439  = v_cur5;
+    if (local__latch) begin
+      \$439  = h_cur5;
+    end
+    if (rst) begin
+      \$439  = 16'h0000;
+    end
+  end
   assign start = 1'h0;
   assign status = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
   assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$177 ;
-  assign local__results__y_out__trace_en = \wp__en$179 ;
-  assign \wp__data$181  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$182 ;
-  assign local__results__z_out__trace_en = \wp__en$184 ;
-  assign \wp__data$186  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$187 ;
-  assign local__results__r_out__trace_en = \wp__en$189 ;
-  assign \wp__data$191  = local__results__r_out__data;
+  assign local__results__y_out__trace_addr = \wp__addr$178 ;
+  assign local__results__y_out__trace_en = \wp__en$180 ;
+  assign \wp__data$182  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$183 ;
+  assign local__results__z_out__trace_en = \wp__en$185 ;
+  assign \wp__data$187  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$188 ;
+  assign local__results__r_out__trace_en = \wp__en$190 ;
+  assign \wp__data$192  = local__results__r_out__data;
   assign read_row = rp__addr;
   assign trace_ren = rp__en;
-  assign \rp__addr$204  = rp__addr;
-  assign \rp__en$205  = rp__en;
-  assign \rp__addr$206  = rp__addr;
-  assign \rp__en$207  = rp__en;
-  assign \rp__addr$208  = rp__addr;
-  assign \rp__en$209  = rp__en;
+  assign \rp__addr$205  = rp__addr;
+  assign \rp__en$206  = rp__en;
+  assign \rp__addr$207  = rp__addr;
+  assign \rp__en$208  = rp__en;
+  assign \rp__addr$209  = rp__addr;
+  assign \rp__en$210  = rp__en;
   assign raw = fw_held;
   assign single = fw_convert_single;
-  assign \code$214  = fw_read_value;
-  assign fw_addr = \$308 [9:0];
+  assign \code$215  = fw_read_value;
+  assign fw_write_addr = \$314 [9:0];
   assign local__refused = fw_refused_any;
   assign local__refused_input = fw_first;
   assign \$203  = rp__data;
-  assign \$257  = 1'h0;
-  assign \$258  = write_start;
-  assign \$272  = { \$271 [10], \$271 [10], \$271 [10:2] };
-  assign \$274 [10:2] = 9'h000;
-  assign \$274 [1:0] = \$273 [1:0];
-  assign \$276 [10:2] = 9'h000;
-  assign \$276 [1:0] = \$275 [1:0];
-  assign \$282  = { \$281 [10], \$281 [10:1] };
-  assign \$284 [10:1] = 10'h000;
-  assign \$284 [0] = \$283 [0];
-  assign \$286 [10:1] = 10'h000;
-  assign \$286 [0] = \$285 [0];
-  assign \$311  = rp__data;
+  assign \$264  = 1'h0;
+  assign \$265  = write_start;
+  assign \$279  = { \$278 [10], \$278 [10], \$278 [10:2] };
+  assign \$281 [10:2] = 9'h000;
+  assign \$281 [1:0] = \$280 [1:0];
+  assign \$283 [10:2] = 9'h000;
+  assign \$283 [1:0] = \$282 [1:0];
+  assign \$289  = { \$288 [10], \$288 [10:1] };
+  assign \$291 [10:1] = 10'h000;
+  assign \$291 [0] = \$290 [0];
+  assign \$293 [10:1] = 10'h000;
+  assign \$293 [0] = \$292 [0];
+  assign \$317  = rp__data;
 endmodule
 
 (* generator = "Amaranth" *)

@@ -4328,15 +4328,13 @@ architecture rtl of ikcordic_top is
   signal io_bus_err_mux : std_logic;
   signal io_bus_err_mux_2 : std_logic;
   signal io_bus_err_next : std_logic;
-  signal io_bus_err_pmux : std_logic;
-  signal io_bus_err_reduce_or : std_logic;
   signal io_bus_first : std_logic;
   signal io_bus_first_not : std_logic;
   signal io_code : unsigned(15 downto 0) := "0000000000000000";
   signal io_code_not : std_logic;
   signal io_code_reduce_or : std_logic;
-  signal io_decode_addr : unsigned(9 downto 0);
-  signal io_decode_addr_or : std_logic;
+  signal io_decode_raddr : unsigned(9 downto 0);
+  signal io_decode_waddr : unsigned(9 downto 0);
   signal io_from_fixed_code : unsigned(15 downto 0) := "0000000000000000";
   signal io_from_fixed_code_next : unsigned(15 downto 0);
   signal io_from_fixed_exp32 : unsigned(7 downto 0);
@@ -4353,27 +4351,6 @@ architecture rtl of ikcordic_top is
   signal io_from_fixed_top2_zero : std_logic;
   signal io_from_fixed_top4_zero : std_logic;
   signal io_from_fixed_top8_zero : std_logic;
-  signal io_fw_addr : unsigned(9 downto 0);
-  signal io_fw_addr_mux : std_logic;
-  signal io_fw_addr_mux_2 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_3 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_4 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_5 : std_logic;
-  signal io_fw_addr_mux_6 : std_logic;
-  signal io_fw_addr_mux_7 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_8 : std_logic;
-  signal io_fw_addr_mux_9 : std_logic;
-  signal io_fw_addr_mux_10 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_11 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_12 : std_logic;
-  signal io_fw_addr_mux_13 : std_logic;
-  signal io_fw_addr_mux_14 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_15 : std_logic;
-  signal io_fw_addr_mux_16 : std_logic;
-  signal io_fw_addr_mux_17 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_18 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_19 : unsigned(9 downto 0);
-  signal io_fw_addr_mux_20 : unsigned(9 downto 0);
   signal io_fw_clear_0 : std_logic;
   signal io_fw_clear_1 : std_logic;
   signal io_fw_clear_2 : std_logic;
@@ -4574,6 +4551,26 @@ architecture rtl of ikcordic_top is
   signal io_fw_target1 : unsigned(4 downto 0) := "00000";
   signal io_fw_target2 : unsigned(4 downto 0) := "00000";
   signal io_fw_target3 : unsigned(4 downto 0) := "00000";
+  signal io_fw_write_addr : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux : std_logic;
+  signal io_fw_write_addr_mux_2 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_3 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_4 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_5 : std_logic;
+  signal io_fw_write_addr_mux_6 : std_logic;
+  signal io_fw_write_addr_mux_7 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_8 : std_logic;
+  signal io_fw_write_addr_mux_9 : std_logic;
+  signal io_fw_write_addr_mux_10 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_11 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_12 : std_logic;
+  signal io_fw_write_addr_mux_13 : std_logic;
+  signal io_fw_write_addr_mux_14 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_15 : std_logic;
+  signal io_fw_write_addr_mux_16 : std_logic;
+  signal io_fw_write_addr_mux_17 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_18 : unsigned(9 downto 0);
+  signal io_fw_write_addr_mux_19 : unsigned(9 downto 0);
   signal io_fw_write_wait : unsigned(2 downto 0) := "000";
   signal io_fw_write_wait_and : std_logic;
   signal io_fw_write_wait_and_2 : std_logic;
@@ -4738,7 +4735,6 @@ architecture rtl of ikcordic_top is
   signal io_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal io_v_pz : unsigned(15 downto 0) := "0000000000000000";
   signal io_write_start : std_logic;
-  signal io_write_start_mux : std_logic;
   signal t1 : std_logic;
   signal t2 : std_logic;
   signal t3 : std_logic;
@@ -4758,9 +4754,9 @@ architecture rtl of ikcordic_top is
   signal t17 : std_logic;
   signal t18 : std_logic;
   signal t19 : std_logic;
-  signal t20 : unsigned(7 downto 0);
-  signal t21 : unsigned(2 downto 0);
-  signal t22 : std_logic;
+  signal t20 : std_logic;
+  signal t21 : unsigned(7 downto 0);
+  signal t22 : unsigned(2 downto 0);
   signal t23 : std_logic;
   signal t24 : std_logic;
   signal t25 : std_logic;
@@ -4773,10 +4769,10 @@ architecture rtl of ikcordic_top is
   signal t32 : std_logic;
   signal t33 : std_logic;
   signal t34 : std_logic;
-  signal t35 : unsigned(1 downto 0);
-  signal t36 : unsigned(15 downto 0);
+  signal t35 : std_logic;
+  signal t36 : unsigned(1 downto 0);
   signal t37 : unsigned(15 downto 0);
-  signal t38 : std_logic;
+  signal t38 : unsigned(15 downto 0);
   signal t39 : std_logic;
   signal t40 : std_logic;
   signal t41 : std_logic;
@@ -4838,12 +4834,12 @@ architecture rtl of ikcordic_top is
   signal t97 : std_logic;
   signal t98 : std_logic;
   signal t99 : std_logic;
-  signal t100 : unsigned(15 downto 0);
-  signal t101 : unsigned(15 downto 0);
-  signal t102 : unsigned(15 downto 0);
-  signal t103 : std_logic;
-  signal t104 : std_logic;
-  signal t105 : std_logic;
+  signal t100 : std_logic;
+  signal t101 : std_logic;
+  signal t102 : std_logic;
+  signal t103 : unsigned(15 downto 0);
+  signal t104 : unsigned(15 downto 0);
+  signal t105 : unsigned(15 downto 0);
   signal t106 : std_logic;
   signal t107 : std_logic;
   signal t108 : std_logic;
@@ -5145,25 +5141,50 @@ architecture rtl of ikcordic_top is
   signal t404 : std_logic;
   signal t405 : std_logic;
   signal t406 : std_logic;
-  signal t407 : unsigned(8 downto 0);
-  signal t408 : unsigned(7 downto 0);
-  signal t409 : unsigned(7 downto 0);
-  signal t410 : unsigned(63 downto 0);
+  signal t407 : std_logic;
+  signal t408 : std_logic;
+  signal t409 : std_logic;
+  signal t410 : std_logic;
   signal t411 : std_logic;
   signal t412 : std_logic;
   signal t413 : std_logic;
   signal t414 : std_logic;
-  signal t415 : unsigned(14 downto 0);
+  signal t415 : std_logic;
   signal t416 : std_logic;
   signal t417 : std_logic;
   signal t418 : std_logic;
   signal t419 : std_logic;
   signal t420 : std_logic;
   signal t421 : std_logic;
-  signal t422 : unsigned(16 downto 0);
-  signal t423 : unsigned(16 downto 0);
-  signal t424 : unsigned(16 downto 0);
-  signal t425 : unsigned(16 downto 0);
+  signal t422 : std_logic;
+  signal t423 : std_logic;
+  signal t424 : std_logic;
+  signal t425 : std_logic;
+  signal t426 : std_logic;
+  signal t427 : std_logic;
+  signal t428 : std_logic;
+  signal t429 : std_logic;
+  signal t430 : std_logic;
+  signal t431 : std_logic;
+  signal t432 : unsigned(8 downto 0);
+  signal t433 : unsigned(7 downto 0);
+  signal t434 : unsigned(7 downto 0);
+  signal t435 : unsigned(63 downto 0);
+  signal t436 : std_logic;
+  signal t437 : std_logic;
+  signal t438 : std_logic;
+  signal t439 : std_logic;
+  signal t440 : unsigned(14 downto 0);
+  signal t441 : std_logic;
+  signal t442 : std_logic;
+  signal t443 : std_logic;
+  signal t444 : std_logic;
+  signal t445 : std_logic;
+  signal t446 : std_logic;
+  signal t447 : unsigned(16 downto 0);
+  signal t448 : unsigned(16 downto 0);
+  signal t449 : unsigned(16 downto 0);
+  signal t450 : unsigned(16 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -5496,13 +5517,13 @@ begin
         cm_local_status_input_refused_next) /= 0 else '0';
   cm_local_status_busy_reduce_bool <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
         t2) /= 0 else '0';
-  t8 <= '1' when unsigned'(cm_local_status_busy_next &
+  t7 <= '1' when unsigned'(cm_local_status_busy_next &
         cm_local_status_out_of_limits_next) /= 0 else '0';
   t9 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next) /= 0 else '0';
-  t10 <= '1' when unsigned'(cm_local_file_1(15) &
+  t11 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
-  t20 <= cm_step + unsigned'("00000001");
-  cm_rom_addr_add <= t20 + unsigned'("00000001");
+  t21 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t21 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
   cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
   cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
@@ -6036,22 +6057,22 @@ begin
         cm_rom_word_eq_117 & cm_rom_word_eq_118 & cm_rom_word_eq_119 & cm_rom_word_eq_120 &
         cm_rom_word_eq_121 & cm_rom_word_eq_123 & cm_rom_word_eq_124 & cm_rom_word_eq_125 &
         cm_rom_word_eq_128 & cm_rom_word_eq_129) /= 0 else '0';
-  cm_step_next <= t20 when cm_chooser_run = '1' else unsigned'("00000000");
-  t21 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
-  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t21(1 downto 0), 8);
-  cm_trace_off_next <= t21 + resize(cm_word(77 downto 77), 3);
+  cm_step_next <= t21 when cm_chooser_run = '1' else unsigned'("00000000");
+  t22 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t22(1 downto 0), 8);
+  cm_trace_off_next <= t22 + resize(cm_word(77 downto 77), 3);
   cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
   cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
-  t22 <= cm_word(34) and cordic_err;
-  t29 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t23 <= t22 and t29;
-  cm_local_status_err_code_mux_3 <= cm_word(44 downto 37) when t23 = '1' else cm_word(55 downto 48);
+  t23 <= cm_word(34) and cordic_err;
+  t30 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t24 <= t23 and t30;
+  cm_local_status_err_code_mux_3 <= cm_word(44 downto 37) when t24 = '1' else cm_word(55 downto 48);
   cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_3, 10);
-  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t31 &
+  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t32 &
         cm_chooser_run) /= unsigned'("11") else '0';
-  cm_fsm_state_mux <= unsigned'("00") when t32 = '1' else unsigned'("11");
-  cm_fsm_state_mux_2 <= unsigned'("000") when t31 = '1' else unsigned'("0" & cm_fsm_state_mux);
-  cm_fsm_state_ne <= '1' when unsigned'(t31 & t32 & cm_fsm_state_eq &
+  cm_fsm_state_mux <= unsigned'("00") when t33 = '1' else unsigned'("11");
+  cm_fsm_state_mux_2 <= unsigned'("000") when t32 = '1' else unsigned'("0" & cm_fsm_state_mux);
+  cm_fsm_state_ne <= '1' when unsigned'(t32 & t33 & cm_fsm_state_eq &
         cm_chooser_run) /= unsigned'("0001") else '0';
   with cm_fsm_state select cm_fsm_state_next <=
       unsigned'("0" & cm_fsm_state_mux_3) when "000",
@@ -6059,78 +6080,78 @@ begin
       unsigned'("100") when "011",
       unsigned'("101") when "100",
       unsigned'("000") when others;
-  cm_local_status_unreachable_ne <= '1' when unsigned'(t32 &
+  cm_local_status_unreachable_ne <= '1' when unsigned'(t33 &
         cm_chooser_run) /= unsigned'("01") else '0';
-  t4 <= '1' when unsigned'(t31 & t32 & cm_chooser_run) /= unsigned'("001") else '0';
-  t33 <= '1' when cm_fsm_state = unsigned'("100") else '0';
-  t34 <= '1' when cm_fsm_state = unsigned'("011") else '0';
-  cm_chooser_step <= '1' when unsigned'(t33 & t34) /= 0 else '0';
-  cm_fsm_state_reduce_bool <= '1' when unsigned'(t33 & t34 & cm_chooser_run &
+  t6 <= '1' when unsigned'(t32 & t33 & cm_chooser_run) /= unsigned'("001") else '0';
+  t34 <= '1' when cm_fsm_state = unsigned'("100") else '0';
+  t35 <= '1' when cm_fsm_state = unsigned'("011") else '0';
+  cm_chooser_step <= '1' when unsigned'(t34 & t35) /= 0 else '0';
+  cm_fsm_state_reduce_bool <= '1' when unsigned'(t34 & t35 & cm_chooser_run &
         cm_local_status_busy_next & t2) /= 0 else '0';
   cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next &
-        cm_local_status_input_refused_next & t33 & t34 & cm_chooser_run) /= 0 else '0';
+        cm_local_status_input_refused_next & t34 & t35 & cm_chooser_run) /= 0 else '0';
   cm_local_status_cycles_reduce_bool <= '1' when unsigned'(cm_local_status_busy_next &
         cm_local_status_cycles_reduce_or) /= 0 else '0';
-  t35 <= cm_word(36 downto 35) when t23 = '1' else cm_word(47 downto 46);
-  t26 <= '1' when t35 = unsigned'("01") else '0';
-  cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t26 = '1' else cm_local_status_err_code_add_2;
-  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t31 = '1' else cm_local_status_err_code_mux_4;
+  t36 <= cm_word(36 downto 35) when t24 = '1' else cm_word(47 downto 46);
+  t27 <= '1' when t36 = unsigned'("01") else '0';
+  cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t27 = '1' else cm_local_status_err_code_add_2;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t32 = '1' else cm_local_status_err_code_mux_4;
   with cm_fsm_state select cm_local_status_err_code_next <=
       unsigned'("0000000000000" & cm_local_status_err_code_mux) when "101",
       unsigned'("000000" & cm_local_status_err_code_mux_2) when "010",
       unsigned'("000000000" & cm_local_status_err_code_add) when "001",
       unsigned'("0000000000000000") when others;
-  cm_local_status_unreachable_next <= t26 when cm_chooser_run = '1' else '0';
-  t36 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
-  t37 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
-  cm_local_status_joints_4_mux <= t36 when cm_chooser_index(1) = '1' else t37;
-  cm_local_status_joints_4_mux_2 <= t37 when cm_chooser_index(1) = '1' else t36;
+  cm_local_status_unreachable_next <= t27 when cm_chooser_run = '1' else '0';
+  t37 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
+  t38 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
+  cm_local_status_joints_4_mux <= t37 when cm_chooser_index(1) = '1' else t38;
+  cm_local_status_joints_4_mux_2 <= t38 when cm_chooser_index(1) = '1' else t37;
   cm_local_status_joints_4_next <= cm_local_status_joints_4_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_4_mux_2;
-  t38 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
-  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t38 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i1_mux <= unsigned'("10") when t38 = '1' else unsigned'("00");
-  t39 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
-  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t39 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i2_mux <= unsigned'("100") when t39 = '1' else unsigned'("000");
-  t40 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
-  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t40 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i3_mux <= unsigned'("110") when t40 = '1' else unsigned'("000");
-  t41 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
-  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t41 = '1' else unsigned'("0000000000000000");
+  t39 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
+  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t39 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i1_mux <= unsigned'("10") when t39 = '1' else unsigned'("00");
+  t40 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
+  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t40 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i2_mux <= unsigned'("100") when t40 = '1' else unsigned'("000");
+  t41 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t41 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i3_mux <= unsigned'("110") when t41 = '1' else unsigned'("000");
+  t42 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
+  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t42 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d1_next <= cm_chooser_choose0_d1_mux or cm_chooser_choose0_d1_mux_2;
-  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
   cm_chooser_choose0_i1_or <= cm_chooser_choose0_i1_mux or cm_chooser_choose0_i1_mux_2;
-  t42 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
-  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t42 = '1' else unsigned'("0000000000000000");
+  t43 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
+  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t43 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d2_next <= cm_chooser_choose0_d2_mux or cm_chooser_choose0_d2_mux_2;
-  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t42 = '1' else unsigned'("000");
+  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t43 = '1' else unsigned'("000");
   cm_chooser_choose0_i2_next <= cm_chooser_choose0_i2_mux or cm_chooser_choose0_i2_mux_2;
-  t43 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
-  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t43 = '1' else unsigned'("0000000000000000");
+  t44 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
+  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t44 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d3_next <= cm_chooser_choose0_d3_mux or cm_chooser_choose0_d3_mux_2;
-  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t43 = '1' else unsigned'("000");
+  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t44 = '1' else unsigned'("000");
   cm_chooser_choose0_i3_next <= cm_chooser_choose0_i3_mux or cm_chooser_choose0_i3_mux_2;
-  t44 <= not cm_chooser_choose0_f0;
-  cm_chooser_choose_win2_or <= t44 or cm_chooser_choose_win2_lt;
-  cm_chooser_choose_win2_or_2 <= t44 or cm_chooser_choose_win2_lt_2;
-  cm_chooser_choose_win2_or_3 <= t44 or cm_chooser_choose_win2_le;
+  t45 <= not cm_chooser_choose0_f0;
+  cm_chooser_choose_win2_or <= t45 or cm_chooser_choose_win2_lt;
+  cm_chooser_choose_win2_or_2 <= t45 or cm_chooser_choose_win2_lt_2;
+  cm_chooser_choose_win2_or_3 <= t45 or cm_chooser_choose_win2_le;
   cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(cm_chooser_choose_win2_or_3 &
         cm_chooser_choose_win2_or_2 & cm_chooser_choose_win2_or) = unsigned'("111") else '0';
   cm_chooser_choose_win2 <= cm_chooser_choose0_f0 and cm_chooser_choose_win2_reduce_and;
-  cm_chooser_choose_win3_or <= t44 or cm_chooser_choose_win3_lt;
-  cm_chooser_choose_win3_or_2 <= t44 or cm_chooser_choose_win3_lt_2;
-  cm_chooser_choose_win3_or_3 <= t44 or cm_chooser_choose_win3_lt_3;
+  cm_chooser_choose_win3_or <= t45 or cm_chooser_choose_win3_lt;
+  cm_chooser_choose_win3_or_2 <= t45 or cm_chooser_choose_win3_lt_2;
+  cm_chooser_choose_win3_or_3 <= t45 or cm_chooser_choose_win3_lt_3;
   cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(cm_chooser_choose_win3_or_3 &
         cm_chooser_choose_win3_or_2 & cm_chooser_choose_win3_or) = unsigned'("111") else '0';
   cm_chooser_choose_win3 <= cm_chooser_choose0_f0 and cm_chooser_choose_win3_reduce_and;
   cm_chooser_index_mux_3 <= cm_chooser_choose0_i2 when cm_chooser_choose_win2 = '1' else unsigned'("000");
   cm_chooser_index_mux_4 <= cm_chooser_choose0_i3 when cm_chooser_choose_win3 = '1' else unsigned'("000");
-  cm_chooser_index_or_3 <= t44 or cm_chooser_index_le;
-  cm_chooser_index_or_4 <= t44 or cm_chooser_index_le_2;
-  cm_chooser_index_or_5 <= t44 or cm_chooser_index_le_3;
-  cm_chooser_index_or_6 <= t44 or cm_chooser_index_lt;
-  cm_chooser_index_or_7 <= t44 or cm_chooser_index_le_4;
-  cm_chooser_index_or_8 <= t44 or cm_chooser_index_le_5;
+  cm_chooser_index_or_3 <= t45 or cm_chooser_index_le;
+  cm_chooser_index_or_4 <= t45 or cm_chooser_index_le_2;
+  cm_chooser_index_or_5 <= t45 or cm_chooser_index_le_3;
+  cm_chooser_index_or_6 <= t45 or cm_chooser_index_lt;
+  cm_chooser_index_or_7 <= t45 or cm_chooser_index_le_4;
+  cm_chooser_index_or_8 <= t45 or cm_chooser_index_le_5;
   cm_chooser_index_reduce_and <= '1' when unsigned'(cm_chooser_index_or_4 & cm_chooser_index_or_3 &
         cm_chooser_index_or_5) = unsigned'("111") else '0';
   cm_chooser_index_and <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and;
@@ -6142,57 +6163,57 @@ begin
   cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
   cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
   cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
-  t71 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t45 <= cm_local_results_y_out_file_en and t71;
-  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t45 = '1' else unsigned(cordic_x_out);
-  t72 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t46 <= cm_local_results_r_out_file_en and t72;
-  cm_local_file_2_mux <= unsigned(arith_r_out) when t46 = '1' else cm_local_file_2_mux_2;
-  t73 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t47 <= cm_local_results_r_out_file_en and t73;
-  cm_local_file_4_mux <= unsigned(arith_r_out) when t47 = '1' else unsigned(cordic_z_out);
-  t74 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t48 <= cm_local_results_r_out_file_en and t74;
-  cm_local_file_7_mux <= unsigned(arith_r_out) when t48 = '1' else unsigned(cordic_x_out);
-  t75 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t49 <= cm_local_results_y_out_file_en and t75;
-  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t49 = '1' else unsigned(cordic_x_out);
-  t76 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t50 <= cm_local_results_z_out_file_en and t76;
-  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t50 = '1' else cm_local_file_11_mux_3;
-  t77 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t51 <= cm_local_results_r_out_file_en and t77;
-  cm_local_file_11_mux <= unsigned(arith_r_out) when t51 = '1' else cm_local_file_11_mux_2;
-  t78 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t52 <= cm_local_results_z_out_file_en and t78;
-  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t52 = '1' else unsigned(cordic_y_out);
-  t79 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t53 <= cm_local_results_r_out_file_en and t79;
-  cm_local_file_13_mux <= unsigned(arith_r_out) when t53 = '1' else cm_local_file_13_mux_2;
-  t80 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t54 <= cm_local_results_r_out_file_en and t80;
-  cm_local_file_14_mux <= unsigned(arith_r_out) when t54 = '1' else unsigned(cordic_y_out);
-  t81 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t55 <= cm_local_results_r_out_file_en and t81;
-  cm_local_file_15_mux <= unsigned(arith_r_out) when t55 = '1' else unsigned(cordic_y_out);
-  t82 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t56 <= cm_local_results_r_out_file_en and t82;
-  cm_local_file_16_mux <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_z_out);
-  t83 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t57 <= cm_local_results_r_out_file_en and t83;
-  cm_local_file_17_mux <= unsigned(arith_r_out) when t57 = '1' else unsigned(cordic_z_out);
-  t84 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t58 <= cm_local_results_r_out_file_en and t84;
-  cm_local_file_18_next <= unsigned(arith_r_out) when t58 = '1' else unsigned(cordic_y_out);
-  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t58) /= 0 else '0';
-  t85 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t59 <= cm_local_results_y_out_file_en and t85;
-  cm_local_file_23_mux <= unsigned(cordic_y_out) when t59 = '1' else unsigned(cordic_x_out);
-  t86 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t60 <= cm_local_results_r_out_file_en and t86;
-  cm_local_file_23_next <= unsigned(arith_r_out) when t60 = '1' else cm_local_file_23_mux;
-  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t59 &
-        t60) /= 0 else '0';
+  t73 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t46 <= cm_local_results_y_out_file_en and t73;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t46 = '1' else unsigned(cordic_x_out);
+  t74 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t47 <= cm_local_results_r_out_file_en and t74;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t47 = '1' else cm_local_file_2_mux_2;
+  t75 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t48 <= cm_local_results_r_out_file_en and t75;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t48 = '1' else unsigned(cordic_z_out);
+  t76 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t49 <= cm_local_results_r_out_file_en and t76;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t49 = '1' else unsigned(cordic_x_out);
+  t77 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t50 <= cm_local_results_y_out_file_en and t77;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t50 = '1' else unsigned(cordic_x_out);
+  t78 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t51 <= cm_local_results_z_out_file_en and t78;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t51 = '1' else cm_local_file_11_mux_3;
+  t79 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t52 <= cm_local_results_r_out_file_en and t79;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t52 = '1' else cm_local_file_11_mux_2;
+  t80 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t53 <= cm_local_results_z_out_file_en and t80;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t53 = '1' else unsigned(cordic_y_out);
+  t81 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t54 <= cm_local_results_r_out_file_en and t81;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t54 = '1' else cm_local_file_13_mux_2;
+  t82 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t55 <= cm_local_results_r_out_file_en and t82;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t55 = '1' else unsigned(cordic_y_out);
+  t83 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t56 <= cm_local_results_r_out_file_en and t83;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_y_out);
+  t84 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t57 <= cm_local_results_r_out_file_en and t84;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t57 = '1' else unsigned(cordic_z_out);
+  t85 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t58 <= cm_local_results_r_out_file_en and t85;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t58 = '1' else unsigned(cordic_z_out);
+  t86 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t59 <= cm_local_results_r_out_file_en and t86;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t59 = '1' else unsigned(cordic_y_out);
+  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t59) /= 0 else '0';
+  t87 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t60 <= cm_local_results_y_out_file_en and t87;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t60 = '1' else unsigned(cordic_x_out);
+  t88 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t61 <= cm_local_results_r_out_file_en and t88;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t61 = '1' else cm_local_file_23_mux;
+  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t60 &
+        t61) /= 0 else '0';
   cm_local_start <= io_start_request and cm_local_start_not;
   cm_chooser_clear_mux_2 <= cm_chooser_clear_mux when cm_local_start = '1' else '0';
   cm_chooser_clear <= cm_chooser_clear_mux_2 when cm_local_status_busy_next = '1' else '0';
@@ -6203,13 +6224,13 @@ begin
   cm_local_file_1_reduce_bool <= '1' when unsigned'(cm_local_file_1_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
-  cm_local_file_2_reduce_bool <= '1' when unsigned'(t46 & cm_local_file_2_and & t45 &
+  cm_local_file_2_reduce_bool <= '1' when unsigned'(t47 & cm_local_file_2_and & t46 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_3_next <= io_h_cur1 when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_3_reduce_bool <= '1' when unsigned'(cm_local_file_3_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_4_next <= io_h_cur4 when cm_chooser_clear = '1' else cm_local_file_4_mux;
-  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t47 &
+  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t48 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_5_next <= io_h_ay when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_5_reduce_bool <= '1' when unsigned'(cm_local_file_5_and &
@@ -6218,7 +6239,7 @@ begin
   cm_local_file_6_reduce_bool <= '1' when unsigned'(cm_local_file_6_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_7_next <= io_h_oy when cm_chooser_clear = '1' else cm_local_file_7_mux;
-  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t48 &
+  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t49 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_8_next <= io_h_ax when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_8_reduce_bool <= '1' when unsigned'(cm_local_file_8_and &
@@ -6230,45 +6251,45 @@ begin
   cm_local_file_10_reduce_bool <= '1' when unsigned'(cm_local_file_10_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_11_next <= io_h_ox when cm_chooser_clear = '1' else cm_local_file_11_mux;
-  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t49 & t50 & t51 &
+  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t50 & t51 & t52 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_12_next <= io_h_cur2 when cm_chooser_clear = '1' else unsigned(cordic_z_out);
   cm_local_file_12_reduce_bool <= '1' when unsigned'(cm_local_file_12_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_13_next <= io_h_cur3 when cm_chooser_clear = '1' else cm_local_file_13_mux;
-  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t52 & t53 &
+  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t53 & t54 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_14_next <= io_h_cur6 when cm_chooser_clear = '1' else cm_local_file_14_mux;
-  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t54 &
+  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t55 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_15_next <= io_h_az when cm_chooser_clear = '1' else cm_local_file_15_mux;
-  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t55 &
+  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t56 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_16_next <= io_h_nz when cm_chooser_clear = '1' else cm_local_file_16_mux;
-  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t56 &
+  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t57 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_17_next <= io_h_oz when cm_chooser_clear = '1' else cm_local_file_17_mux;
-  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t57 &
+  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t58 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t3 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t3 & cm_fsm_state_reduce_bool &
+  t10 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t10 & cm_fsm_state_reduce_bool &
         cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t3 &
-        t4) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t3 &
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t10 &
+        t6) = unsigned'("111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t10 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t3 &
+  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t10 &
         cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t3 & t8 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t10 & t7 &
         cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t3 & t8 & t10 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t10 & t7 & t11 &
         cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t3 & t9 &
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t10 & t9 &
         cm_local_status_unreachable_ne &
         cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t3 & t9) = unsigned'("11") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t10 & t9) = unsigned'("11") else '0';
 
   -- ==== cordic ====
   cordic_mode <= cm_word(1);
@@ -6284,14 +6305,14 @@ begin
   cordic_z_in <= signed(cm_cordic_z_in);
 
   -- ==== arith sclr ====
-  t24 <= cm_word(45) and arith_err;
-  t27 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t28 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t30 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t25 <= t24 and t30;
-  t31 <= t27 or t28;
-  t32 <= t23 or t25;
-  arith_sclr_next <= '1' when t31 = '1' else t32;
+  t25 <= cm_word(45) and arith_err;
+  t28 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t29 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t31 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t26 <= t25 and t31;
+  t32 <= t28 or t29;
+  t33 <= t24 or t26;
+  arith_sclr_next <= '1' when t32 = '1' else t33;
 
   -- ==== interrupt ====
   interrupt_irq_and <= interrupt_regs_pending and interrupt_regs_enable;
@@ -6299,52 +6320,22 @@ begin
   interrupt_regs_pending_not <= not interrupt_lines_before;
   interrupt_regs_pending_and_2 <= unsigned'(cm_local_status_err &
         cm_local_status_done) and interrupt_regs_pending_not;
-  t70 <= t69 and t96;
-  t104 <= t70 or io_fw_reissue_write;
-  t154 <= '1' when io_decode_addr = unsigned'("0000001000") else '0';
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t104 & t154) = unsigned'("11") else '0';
-  t389 <= '1' when io_decode_addr = unsigned'("0000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t389 = '1' else unsigned'("00");
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t104 = '1' else unsigned'("00");
+  t70 <= t63 and t98;
+  t107 <= t70 or io_fw_reissue_write;
+  t399 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t399 = '1' else unsigned'("00");
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t107 = '1' else unsigned'("00");
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
+  t413 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t107 & t413) = unsigned'("11") else '0';
 
   -- ==== io ====
   io_bus_first_not <= not io_bus_acked;
   io_from_fixed_mag_neg <= to_unsigned(0, 16) - io_from_fixed_code;
   io_from_fixed_mag <= io_from_fixed_mag_neg when io_from_fixed_code(15) = '1' else unsigned'("0" &
         io_from_fixed_code(14 downto 0));
-  io_fw_addr_mux <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_2 <= unsigned'("0000000000") when io_fw_target3(1) = '1' else unsigned'("000010000" &
-        io_fw_addr_mux);
-  io_fw_addr_mux_3 <= unsigned'("0000000000") when io_fw_target3(2) = '1' else io_fw_addr_mux_2;
-  io_fw_addr_mux_4 <= unsigned'("0000000000") when io_fw_target3(3) = '1' else io_fw_addr_mux_3;
-  io_fw_addr_mux_5 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_6 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_7 <= unsigned'("000001111" &
-        io_fw_addr_mux_5) when io_fw_target3(1) = '1' else unsigned'("000001110" &
-        io_fw_addr_mux_6);
-  io_fw_addr_mux_8 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_9 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_10 <= unsigned'("000001101" &
-        io_fw_addr_mux_8) when io_fw_target3(1) = '1' else unsigned'("000001100" &
-        io_fw_addr_mux_9);
-  io_fw_addr_mux_11 <= io_fw_addr_mux_7 when io_fw_target3(2) = '1' else io_fw_addr_mux_10;
-  io_fw_addr_mux_12 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_13 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_14 <= unsigned'("000001011" &
-        io_fw_addr_mux_12) when io_fw_target3(1) = '1' else unsigned'("000001010" &
-        io_fw_addr_mux_13);
-  io_fw_addr_mux_15 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_16 <= '1' when io_fw_target3(0) = '1' else '0';
-  io_fw_addr_mux_17 <= unsigned'("000001001" &
-        io_fw_addr_mux_15) when io_fw_target3(1) = '1' else unsigned'("000001000" &
-        io_fw_addr_mux_16);
-  io_fw_addr_mux_18 <= io_fw_addr_mux_14 when io_fw_target3(2) = '1' else io_fw_addr_mux_17;
-  io_fw_addr_mux_19 <= io_fw_addr_mux_11 when io_fw_target3(3) = '1' else io_fw_addr_mux_18;
-  io_fw_addr_mux_20 <= io_fw_addr_mux_4 when io_fw_target3(4) = '1' else io_fw_addr_mux_19;
-  io_fw_addr <= io_fw_addr_mux_20 when io_fw_convert3 = '1' else io_fw_read_addr;
   io_fw_converting <= '1' when unsigned'(io_fw_convert & io_fw_convert1 & io_fw_convert2 &
         io_fw_convert3) /= 0 else '0';
   io_fw_expect_next <= gab + unsigned'("0000000001");
@@ -6370,14 +6361,43 @@ begin
   io_fw_refused_eq_17 <= '1' when io_fw_target3 = unsigned'("01101") else '0';
   io_fw_refused_logic_not <= '1' when io_fw_target3 = 0 else '0';
   io_fw_reissue_read <= '1' when io_fw_read_stage = unsigned'("01") else '0';
+  io_decode_raddr <= io_fw_read_addr when io_fw_reissue_read = '1' else gab;
   io_fw_read_stage_mux <= unsigned'("10") when io_fw_reissue_read = '1' else unsigned'("01");
   io_fw_reissue_write <= io_fw_convert3 and io_ok;
-  io_decode_addr_or <= io_fw_reissue_read or io_fw_reissue_write;
-  io_decode_addr <= io_fw_addr when io_decode_addr_or = '1' else gab;
   io_fw_single_ge <= '1' when gab >= unsigned'("1101000000") else '0';
   io_fw_single_lt <= '1' when gab < unsigned'("1111010000") else '0';
   io_fw_single <= io_fw_single_ge and io_fw_single_lt;
-  with io_decode_addr select io_gdb_reg_next <=
+  io_fw_write_addr_mux <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_2 <= unsigned'("0000000000") when io_fw_target3(1) = '1' else unsigned'("000010000" &
+        io_fw_write_addr_mux);
+  io_fw_write_addr_mux_3 <= unsigned'("0000000000") when io_fw_target3(2) = '1' else io_fw_write_addr_mux_2;
+  io_fw_write_addr_mux_4 <= unsigned'("0000000000") when io_fw_target3(3) = '1' else io_fw_write_addr_mux_3;
+  io_fw_write_addr_mux_5 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_6 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_7 <= unsigned'("000001111" &
+        io_fw_write_addr_mux_5) when io_fw_target3(1) = '1' else unsigned'("000001110" &
+        io_fw_write_addr_mux_6);
+  io_fw_write_addr_mux_8 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_9 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_10 <= unsigned'("000001101" &
+        io_fw_write_addr_mux_8) when io_fw_target3(1) = '1' else unsigned'("000001100" &
+        io_fw_write_addr_mux_9);
+  io_fw_write_addr_mux_11 <= io_fw_write_addr_mux_7 when io_fw_target3(2) = '1' else io_fw_write_addr_mux_10;
+  io_fw_write_addr_mux_12 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_13 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_14 <= unsigned'("000001011" &
+        io_fw_write_addr_mux_12) when io_fw_target3(1) = '1' else unsigned'("000001010" &
+        io_fw_write_addr_mux_13);
+  io_fw_write_addr_mux_15 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_16 <= '1' when io_fw_target3(0) = '1' else '0';
+  io_fw_write_addr_mux_17 <= unsigned'("000001001" &
+        io_fw_write_addr_mux_15) when io_fw_target3(1) = '1' else unsigned'("000001000" &
+        io_fw_write_addr_mux_16);
+  io_fw_write_addr_mux_18 <= io_fw_write_addr_mux_14 when io_fw_target3(2) = '1' else io_fw_write_addr_mux_17;
+  io_fw_write_addr_mux_19 <= io_fw_write_addr_mux_11 when io_fw_target3(3) = '1' else io_fw_write_addr_mux_18;
+  io_fw_write_addr <= io_fw_write_addr_mux_4 when io_fw_target3(4) = '1' else io_fw_write_addr_mux_19;
+  io_decode_waddr <= io_fw_write_addr when io_fw_reissue_write = '1' else gab;
+  with io_decode_raddr select io_gdb_reg_next <=
       unsigned'("0000000000000100") when "0100011100" | "0100011101" | "0100011110",
       unsigned'("0011001001000100") when "0100011011",
       unsigned'("1111100000000000") when "0100011010",
@@ -6512,498 +6532,518 @@ begin
   io_to_fixed_t_reduce_or <= '1' when unsigned'(io_to_fixed_dist(4) & rst) /= 0 else '0';
   io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         io_to_fixed_raw64(51 downto 36));
-  t87 <= '1' when io_fw_expect = gab else '0';
-  t61 <= io_fw_expecting and t87;
-  t88 <= '1' when io_fw_read_stage = unsigned'("10") else '0';
-  io_fw_read_stage_next <= unsigned'("11") when t88 = '1' else io_fw_read_stage_mux;
-  t89 <= '1' when io_fw_read_stage = unsigned'("11") else '0';
-  io_fw_read_stage_reduce_or <= '1' when unsigned'(t89 & rst) /= 0 else '0';
-  t91 <= '1' when gab >= unsigned'("1000000000") else '0';
-  t92 <= '1' when gab < unsigned'("1100100000") else '0';
-  t65 <= t91 and t92;
-  io_fw_hit <= '1' when unsigned'(t65 & io_fw_single) /= 0 else '0';
-  t94 <= not io_ok;
-  t63 <= io_fw_convert3 and t94;
-  io_fw_refused_reduce_and <= '1' when unsigned'(t63 &
+  t89 <= '1' when io_fw_expect = gab else '0';
+  t62 <= io_fw_expecting and t89;
+  t90 <= '1' when io_fw_read_stage = unsigned'("10") else '0';
+  io_fw_read_stage_next <= unsigned'("11") when t90 = '1' else io_fw_read_stage_mux;
+  t91 <= '1' when io_fw_read_stage = unsigned'("11") else '0';
+  io_fw_read_stage_reduce_or <= '1' when unsigned'(t91 & rst) /= 0 else '0';
+  t92 <= '1' when gab = unsigned'("0000000100") else '0';
+  t94 <= '1' when gab >= unsigned'("1000000000") else '0';
+  t95 <= '1' when gab < unsigned'("1100100000") else '0';
+  t67 <= t94 and t95;
+  io_fw_hit <= '1' when unsigned'(t67 & io_fw_single) /= 0 else '0';
+  t97 <= not io_ok;
+  t65 <= io_fw_convert3 and t97;
+  io_fw_refused_reduce_and <= '1' when unsigned'(t65 &
         io_fw_refused_eq_15) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_4) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_10) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_3) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_17) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_2) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_13) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_9) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t65 &
         io_fw_refused_eq) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_8) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_12) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_7) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_16) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_6) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_11) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_5) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t65 &
         io_fw_refused_logic_not) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t63 &
+  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t65 &
         io_fw_refused_eq_14) = unsigned'("11") else '0';
-  t95 <= not rd;
-  t96 <= not io_fw_hit;
-  t99 <= rd or wr;
-  io_bus_acked_next <= cs and t99;
+  t98 <= not io_fw_hit;
+  t99 <= not rd;
+  t102 <= rd or wr;
+  io_bus_acked_next <= cs and t102;
   io_bus_first <= io_bus_acked_next and io_bus_first_not;
-  t66 <= io_bus_first and rd;
-  t64 <= t66 and io_fw_hit;
-  io_fw_read_stage_reduce_bool <= '1' when unsigned'(t64 & t88 & io_fw_reissue_read) /= 0 else '0';
-  t67 <= t66 and t96;
-  t68 <= io_bus_first and wr;
-  t69 <= t68 and t95;
-  t62 <= t69 and io_fw_hit;
-  io_fw_convert_not <= not t62;
-  t100 <= io_1 or io_2;
-  t101 <= t100 or io_3;
-  t102 <= t101 or io_0;
-  io_from_fixed_code_next <= t102 when io_gdb_from_trace = '1' else io_gdb_reg;
-  t103 <= t67 or io_fw_reissue_read;
-  t105 <= '1' when io_decode_addr = unsigned'("0100110111") else '0';
-  t106 <= '1' when io_decode_addr = unsigned'("0100111000") else '0';
-  t107 <= '1' when io_decode_addr = unsigned'("0100111001") else '0';
-  t108 <= '1' when io_decode_addr = unsigned'("0100111010") else '0';
-  t109 <= '1' when io_decode_addr = unsigned'("0100111011") else '0';
-  t110 <= '1' when io_decode_addr = unsigned'("0100111100") else '0';
-  t111 <= '1' when io_decode_addr = unsigned'("0100111101") else '0';
-  t112 <= '1' when io_decode_addr = unsigned'("0100111110") else '0';
-  t113 <= '1' when io_decode_addr = unsigned'("0100111111") else '0';
-  t114 <= '1' when io_decode_addr = unsigned'("0101000000") else '0';
-  t115 <= '1' when io_decode_addr = unsigned'("0101000001") else '0';
-  t116 <= '1' when io_decode_addr = unsigned'("0101000010") else '0';
-  t117 <= '1' when io_decode_addr = unsigned'("0101000011") else '0';
-  t118 <= '1' when io_decode_addr = unsigned'("0101000100") else '0';
-  t119 <= '1' when io_decode_addr = unsigned'("0101000101") else '0';
-  t120 <= '1' when io_decode_addr = unsigned'("0101000110") else '0';
-  t121 <= '1' when io_decode_addr = unsigned'("0101000111") else '0';
-  t122 <= '1' when io_decode_addr = unsigned'("0101001000") else '0';
-  t123 <= '1' when io_decode_addr = unsigned'("0101001001") else '0';
-  t124 <= '1' when io_decode_addr = unsigned'("0101001010") else '0';
-  t125 <= '1' when io_decode_addr = unsigned'("0101001011") else '0';
-  t126 <= '1' when io_decode_addr = unsigned'("0101001100") else '0';
-  t127 <= '1' when io_decode_addr = unsigned'("0101001110") else '0';
-  t128 <= '1' when io_decode_addr = unsigned'("0101001111") else '0';
-  t129 <= '1' when io_decode_addr = unsigned'("0101010000") else '0';
-  t130 <= '1' when io_decode_addr = unsigned'("0101010001") else '0';
-  t131 <= '1' when io_decode_addr = unsigned'("0101010010") else '0';
-  t132 <= '1' when io_decode_addr = unsigned'("0101010011") else '0';
-  t133 <= '1' when io_decode_addr = unsigned'("0101010100") else '0';
-  t134 <= '1' when io_decode_addr = unsigned'("0101010101") else '0';
-  t135 <= '1' when io_decode_addr = unsigned'("0101010110") else '0';
-  t136 <= '1' when io_decode_addr = unsigned'("0000100001") else '0';
-  io_fw_clear_17 <= t136 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_9 <= '1' when unsigned'(io_fw_clear_17 & rst) /= 0 else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t104 & t136) = unsigned'("11") else '0';
-  t137 <= '1' when io_decode_addr = unsigned'("0000100000") else '0';
-  io_fw_clear_16 <= t137 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_10 <= '1' when unsigned'(io_fw_clear_16 & rst) /= 0 else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t104 & t137) = unsigned'("11") else '0';
-  t138 <= '1' when io_decode_addr = unsigned'("0000011111") else '0';
-  io_fw_clear_15 <= t138 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_11 <= '1' when unsigned'(io_fw_clear_15 & rst) /= 0 else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t104 & t138) = unsigned'("11") else '0';
-  t139 <= '1' when io_decode_addr = unsigned'("0000011110") else '0';
-  io_fw_clear_14 <= t139 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_12 <= '1' when unsigned'(io_fw_clear_14 & rst) /= 0 else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t104 & t139) = unsigned'("11") else '0';
-  t140 <= '1' when io_decode_addr = unsigned'("0000011101") else '0';
-  io_fw_clear_13 <= t140 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_13 <= '1' when unsigned'(io_fw_clear_13 & rst) /= 0 else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t104 & t140) = unsigned'("11") else '0';
-  t141 <= '1' when io_decode_addr = unsigned'("0000011100") else '0';
-  io_fw_clear_12 <= t141 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_14 <= '1' when unsigned'(io_fw_clear_12 & rst) /= 0 else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t104 & t141) = unsigned'("11") else '0';
-  t142 <= '1' when io_decode_addr = unsigned'("0000011011") else '0';
-  io_fw_clear_11 <= t142 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_15 <= '1' when unsigned'(io_fw_clear_11 & rst) /= 0 else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t104 & t142) = unsigned'("11") else '0';
-  t143 <= '1' when io_decode_addr = unsigned'("0000011010") else '0';
-  io_fw_clear_10 <= t143 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t104 & t143) = unsigned'("11") else '0';
-  t144 <= '1' when io_decode_addr = unsigned'("0000011001") else '0';
-  io_fw_clear_9 <= t144 when t104 = '1' else '0';
-  io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t104 & t144) = unsigned'("11") else '0';
-  t145 <= '1' when io_decode_addr = unsigned'("0000011000") else '0';
-  io_fw_clear_8 <= t145 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t104 & t145) = unsigned'("11") else '0';
-  t146 <= '1' when io_decode_addr = unsigned'("0000010111") else '0';
-  io_fw_clear_7 <= t146 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t104 & t146) = unsigned'("11") else '0';
-  t147 <= '1' when io_decode_addr = unsigned'("0000010110") else '0';
-  io_fw_clear_6 <= t147 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_4 <= '1' when unsigned'(io_fw_clear_6 & rst) /= 0 else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t104 & t147) = unsigned'("11") else '0';
-  t148 <= '1' when io_decode_addr = unsigned'("0000010101") else '0';
-  io_fw_clear_5 <= t148 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_5 <= '1' when unsigned'(io_fw_clear_5 & rst) /= 0 else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t104 & t148) = unsigned'("11") else '0';
-  t149 <= '1' when io_decode_addr = unsigned'("0000010100") else '0';
-  io_fw_clear_4 <= t149 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_6 <= '1' when unsigned'(io_fw_clear_4 & rst) /= 0 else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t104 & t149) = unsigned'("11") else '0';
-  t150 <= '1' when io_decode_addr = unsigned'("0000010011") else '0';
-  io_fw_clear_3 <= t150 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_7 <= '1' when unsigned'(io_fw_clear_3 & rst) /= 0 else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t104 & t150) = unsigned'("11") else '0';
-  t151 <= '1' when io_decode_addr = unsigned'("0000010010") else '0';
-  io_fw_clear_2 <= t151 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_8 <= '1' when unsigned'(io_fw_clear_2 & rst) /= 0 else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t104 & t151) = unsigned'("11") else '0';
-  t152 <= '1' when io_decode_addr = unsigned'("0000010001") else '0';
-  io_fw_clear_1 <= t152 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t104 & t152) = unsigned'("11") else '0';
-  t153 <= '1' when io_decode_addr = unsigned'("0000010000") else '0';
-  io_fw_clear_0 <= t153 when t104 = '1' else '0';
-  io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t104 & t153) = unsigned'("11") else '0';
-  t155 <= '1' when io_decode_addr = unsigned'("0010001101") else '0';
-  t156 <= '1' when io_decode_addr = unsigned'("0010001100") else '0';
-  t157 <= '1' when io_decode_addr = unsigned'("0010001011") else '0';
-  t158 <= '1' when io_decode_addr = unsigned'("0010001010") else '0';
-  t159 <= '1' when io_decode_addr = unsigned'("0010001001") else '0';
-  t160 <= '1' when io_decode_addr = unsigned'("0010001000") else '0';
-  t161 <= '1' when io_decode_addr = unsigned'("0010000101") else '0';
-  t162 <= '1' when io_decode_addr = unsigned'("0010000100") else '0';
-  t163 <= '1' when io_decode_addr = unsigned'("0010000011") else '0';
-  t164 <= '1' when io_decode_addr = unsigned'("0010000010") else '0';
-  t165 <= '1' when io_decode_addr = unsigned'("0010000001") else '0';
-  io_read_row_reduce_or_13 <= '1' when unsigned'(t159 & t165) /= 0 else '0';
-  t166 <= '1' when io_decode_addr = unsigned'("0010000000") else '0';
-  t167 <= '1' when io_decode_addr = unsigned'("0001111101") else '0';
-  t168 <= '1' when io_decode_addr = unsigned'("0001111100") else '0';
-  t169 <= '1' when io_decode_addr = unsigned'("0001111011") else '0';
-  t170 <= '1' when io_decode_addr = unsigned'("0001111010") else '0';
-  t171 <= '1' when io_decode_addr = unsigned'("0001111001") else '0';
-  t172 <= '1' when io_decode_addr = unsigned'("0001111000") else '0';
-  t173 <= '1' when io_decode_addr = unsigned'("0001110101") else '0';
-  t174 <= '1' when io_decode_addr = unsigned'("0001110100") else '0';
-  t175 <= '1' when io_decode_addr = unsigned'("0001110011") else '0';
-  t176 <= '1' when io_decode_addr = unsigned'("0001110010") else '0';
-  t177 <= '1' when io_decode_addr = unsigned'("0001110001") else '0';
-  io_read_row_reduce_or_6 <= '1' when unsigned'(t171 & t177) /= 0 else '0';
-  t178 <= '1' when io_decode_addr = unsigned'("0001110000") else '0';
-  io_read_row_reduce_or_12 <= '1' when unsigned'(t160 & t166 & t172 & t178) /= 0 else '0';
-  t179 <= '1' when io_decode_addr = unsigned'("0001101101") else '0';
-  t180 <= '1' when io_decode_addr = unsigned'("0001101100") else '0';
-  io_read_row_reduce_or_9 <= '1' when unsigned'(t168 & t180) /= 0 else '0';
-  t181 <= '1' when io_decode_addr = unsigned'("0001101011") else '0';
-  io_read_row_reduce_or_4 <= '1' when unsigned'(t175 & t181) /= 0 else '0';
-  t182 <= '1' when io_decode_addr = unsigned'("0001101010") else '0';
-  t183 <= '1' when io_decode_addr = unsigned'("0001101001") else '0';
-  t184 <= '1' when io_decode_addr = unsigned'("0001101000") else '0';
-  t185 <= '1' when io_decode_addr = unsigned'("0001100101") else '0';
-  t186 <= '1' when io_decode_addr = unsigned'("0001100100") else '0';
-  io_read_row_reduce_or_5 <= '1' when unsigned'(t174 & t186) /= 0 else '0';
-  t187 <= '1' when io_decode_addr = unsigned'("0001100011") else '0';
-  io_read_row_reduce_or_8 <= '1' when unsigned'(t169 & t187) /= 0 else '0';
-  t188 <= '1' when io_decode_addr = unsigned'("0001100010") else '0';
-  io_read_row_reduce_or_14 <= '1' when unsigned'(t158 & t164 & t182 & t188) /= 0 else '0';
-  t189 <= '1' when io_decode_addr = unsigned'("0001100001") else '0';
-  io_read_row_reduce_or_3 <= '1' when unsigned'(t183 & t189) /= 0 else '0';
-  t190 <= '1' when io_decode_addr = unsigned'("0001100000") else '0';
-  t191 <= '1' when io_decode_addr = unsigned'("0001011101") else '0';
-  t192 <= '1' when io_decode_addr = unsigned'("0001011100") else '0';
-  io_read_row_reduce_or_16 <= '1' when unsigned'(t156 & t192) /= 0 else '0';
-  t193 <= '1' when io_decode_addr = unsigned'("0001011011") else '0';
-  io_read_row_reduce_or_10 <= '1' when unsigned'(t163 & t193) /= 0 else '0';
-  t194 <= '1' when io_decode_addr = unsigned'("0001011010") else '0';
-  t195 <= '1' when io_decode_addr = unsigned'("0001011001") else '0';
-  t196 <= '1' when io_decode_addr = unsigned'("0001011000") else '0';
-  t197 <= '1' when io_decode_addr = unsigned'("0001010101") else '0';
-  t198 <= '1' when io_decode_addr = unsigned'("0001010100") else '0';
-  io_read_row_reduce_or_11 <= '1' when unsigned'(t162 & t198) /= 0 else '0';
-  t199 <= '1' when io_decode_addr = unsigned'("0001010011") else '0';
-  io_read_row_reduce_or_15 <= '1' when unsigned'(t157 & t199) /= 0 else '0';
-  t200 <= '1' when io_decode_addr = unsigned'("0001010010") else '0';
-  io_read_row_reduce_or_7 <= '1' when unsigned'(t170 & t176 & t194 & t200) /= 0 else '0';
-  t201 <= '1' when io_decode_addr = unsigned'("0001010001") else '0';
-  io_read_row_reduce_or <= '1' when unsigned'(t195 & t201) /= 0 else '0';
-  t202 <= '1' when io_decode_addr = unsigned'("0001010000") else '0';
-  io_read_row_reduce_or_2 <= '1' when unsigned'(t184 & t190 & t196 & t202) /= 0 else '0';
-  t203 <= '1' when io_decode_addr = unsigned'("0001001010") else '0';
-  t204 <= '1' when io_decode_addr = unsigned'("0001001001") else '0';
-  t205 <= '1' when io_decode_addr = unsigned'("0001001000") else '0';
-  t206 <= '1' when io_decode_addr = unsigned'("0001000111") else '0';
-  t207 <= '1' when io_decode_addr = unsigned'("0001000110") else '0';
-  t208 <= '1' when io_decode_addr = unsigned'("0001000101") else '0';
-  t209 <= '1' when io_decode_addr = unsigned'("0001000100") else '0';
-  t210 <= '1' when io_decode_addr = unsigned'("0001000011") else '0';
-  t211 <= '1' when io_decode_addr = unsigned'("0001000010") else '0';
-  t212 <= '1' when io_decode_addr = unsigned'("0001000001") else '0';
-  t213 <= '1' when io_decode_addr = unsigned'("0001000000") else '0';
-  t214 <= '1' when io_decode_addr = unsigned'("0100011111") else '0';
-  t215 <= '1' when io_decode_addr = unsigned'("0100100000") else '0';
-  t216 <= '1' when io_decode_addr = unsigned'("0100101001") else '0';
-  t217 <= '1' when io_decode_addr = unsigned'("0110000011") else '0';
-  t218 <= '1' when io_decode_addr = unsigned'("0110000100") else '0';
-  t219 <= '1' when io_decode_addr = unsigned'("0110000101") else '0';
-  t220 <= '1' when io_decode_addr = unsigned'("0110000110") else '0';
-  t221 <= '1' when io_decode_addr = unsigned'("0110000111") else '0';
-  t222 <= '1' when io_decode_addr = unsigned'("0110001000") else '0';
-  t223 <= '1' when io_decode_addr = unsigned'("0110001001") else '0';
-  t224 <= '1' when io_decode_addr = unsigned'("0110001010") else '0';
-  t225 <= '1' when io_decode_addr = unsigned'("0110001011") else '0';
-  t226 <= '1' when io_decode_addr = unsigned'("0110001100") else '0';
-  t227 <= '1' when io_decode_addr = unsigned'("0100101010") else '0';
-  t228 <= '1' when io_decode_addr = unsigned'("0110001101") else '0';
-  t229 <= '1' when io_decode_addr = unsigned'("0110001110") else '0';
-  t230 <= '1' when io_decode_addr = unsigned'("0110001111") else '0';
-  t231 <= '1' when io_decode_addr = unsigned'("0110010000") else '0';
-  t232 <= '1' when io_decode_addr = unsigned'("0110010001") else '0';
-  t233 <= '1' when io_decode_addr = unsigned'("0110010010") else '0';
-  t234 <= '1' when io_decode_addr = unsigned'("0110010011") else '0';
-  t235 <= '1' when io_decode_addr = unsigned'("0110010100") else '0';
-  t236 <= '1' when io_decode_addr = unsigned'("0110010101") else '0';
-  t237 <= '1' when io_decode_addr = unsigned'("0110010110") else '0';
-  t238 <= '1' when io_decode_addr = unsigned'("0100101011") else '0';
-  t239 <= '1' when io_decode_addr = unsigned'("0110010111") else '0';
-  t240 <= '1' when io_decode_addr = unsigned'("0110011000") else '0';
-  t241 <= '1' when io_decode_addr = unsigned'("0110011001") else '0';
-  t242 <= '1' when io_decode_addr = unsigned'("0110011010") else '0';
-  t243 <= '1' when io_decode_addr = unsigned'("0110011011") else '0';
-  t244 <= '1' when io_decode_addr = unsigned'("0110011100") else '0';
-  t245 <= '1' when io_decode_addr = unsigned'("0110011101") else '0';
-  t246 <= '1' when io_decode_addr = unsigned'("0110011110") else '0';
-  t247 <= '1' when io_decode_addr = unsigned'("0110011111") else '0';
-  t248 <= '1' when io_decode_addr = unsigned'("0110100000") else '0';
-  t249 <= '1' when io_decode_addr = unsigned'("0100101100") else '0';
-  t250 <= '1' when io_decode_addr = unsigned'("0110100001") else '0';
-  t251 <= '1' when io_decode_addr = unsigned'("0110100010") else '0';
-  t252 <= '1' when io_decode_addr = unsigned'("0110100011") else '0';
-  t253 <= '1' when io_decode_addr = unsigned'("0110100100") else '0';
-  t254 <= '1' when io_decode_addr = unsigned'("0110100101") else '0';
-  t255 <= '1' when io_decode_addr = unsigned'("0110100110") else '0';
-  t256 <= '1' when io_decode_addr = unsigned'("0110100111") else '0';
-  t257 <= '1' when io_decode_addr = unsigned'("0110101000") else '0';
-  t258 <= '1' when io_decode_addr = unsigned'("0110101001") else '0';
-  t259 <= '1' when io_decode_addr = unsigned'("0110101010") else '0';
-  t260 <= '1' when io_decode_addr = unsigned'("0100101101") else '0';
-  t261 <= '1' when io_decode_addr = unsigned'("0110101011") else '0';
-  t262 <= '1' when io_decode_addr = unsigned'("0110101100") else '0';
-  t263 <= '1' when io_decode_addr = unsigned'("0110101101") else '0';
-  t264 <= '1' when io_decode_addr = unsigned'("0110101110") else '0';
-  t265 <= '1' when io_decode_addr = unsigned'("0110101111") else '0';
-  t266 <= '1' when io_decode_addr = unsigned'("0110110000") else '0';
-  t267 <= '1' when io_decode_addr = unsigned'("0110110001") else '0';
-  t268 <= '1' when io_decode_addr = unsigned'("0110110010") else '0';
-  t269 <= '1' when io_decode_addr = unsigned'("0110110011") else '0';
-  t270 <= '1' when io_decode_addr = unsigned'("0110110100") else '0';
-  t271 <= '1' when io_decode_addr = unsigned'("0100101110") else '0';
-  t272 <= '1' when io_decode_addr = unsigned'("0110110101") else '0';
-  t273 <= '1' when io_decode_addr = unsigned'("0110110110") else '0';
-  t274 <= '1' when io_decode_addr = unsigned'("0110110111") else '0';
-  t275 <= '1' when io_decode_addr = unsigned'("0110111000") else '0';
-  t276 <= '1' when io_decode_addr = unsigned'("0110111001") else '0';
-  t277 <= '1' when io_decode_addr = unsigned'("0110111010") else '0';
-  t278 <= '1' when io_decode_addr = unsigned'("0110111011") else '0';
-  t279 <= '1' when io_decode_addr = unsigned'("0110111100") else '0';
-  t280 <= '1' when io_decode_addr = unsigned'("0110111101") else '0';
-  t281 <= '1' when io_decode_addr = unsigned'("0110111110") else '0';
-  t282 <= '1' when io_decode_addr = unsigned'("0100101111") else '0';
-  t283 <= '1' when io_decode_addr = unsigned'("0110111111") else '0';
-  t284 <= '1' when io_decode_addr = unsigned'("0111000000") else '0';
-  t285 <= '1' when io_decode_addr = unsigned'("0111000001") else '0';
-  t286 <= '1' when io_decode_addr = unsigned'("0111000010") else '0';
-  t287 <= '1' when io_decode_addr = unsigned'("0111000011") else '0';
-  t288 <= '1' when io_decode_addr = unsigned'("0111000100") else '0';
-  t289 <= '1' when io_decode_addr = unsigned'("0100110000") else '0';
-  t290 <= '1' when io_decode_addr = unsigned'("0100110001") else '0';
-  t291 <= '1' when io_decode_addr = unsigned'("0100110010") else '0';
-  t292 <= '1' when io_decode_addr = unsigned'("0100100001") else '0';
-  t293 <= '1' when io_decode_addr = unsigned'("0100110011") else '0';
-  t294 <= '1' when io_decode_addr = unsigned'("0100110100") else '0';
-  t295 <= '1' when io_decode_addr = unsigned'("0100110101") else '0';
-  t296 <= '1' when io_decode_addr = unsigned'("0100110110") else '0';
-  t297 <= '1' when io_decode_addr = unsigned'("0100100010") else '0';
-  t298 <= '1' when io_decode_addr = unsigned'("0100100011") else '0';
-  t299 <= '1' when io_decode_addr = unsigned'("0101001101") else '0';
-  t300 <= '1' when io_decode_addr = unsigned'("0100100100") else '0';
-  t301 <= '1' when io_decode_addr = unsigned'("0101010111") else '0';
-  t302 <= '1' when io_decode_addr = unsigned'("0101011000") else '0';
-  t303 <= '1' when io_decode_addr = unsigned'("0101011001") else '0';
-  t304 <= '1' when io_decode_addr = unsigned'("0101011010") else '0';
-  t305 <= '1' when io_decode_addr = unsigned'("0100100101") else '0';
-  t306 <= '1' when io_decode_addr = unsigned'("0101011011") else '0';
-  t307 <= '1' when io_decode_addr = unsigned'("0101011100") else '0';
-  t308 <= '1' when io_decode_addr = unsigned'("0101011101") else '0';
-  t309 <= '1' when io_decode_addr = unsigned'("0101011110") else '0';
-  t310 <= '1' when io_decode_addr = unsigned'("0101011111") else '0';
-  t311 <= '1' when io_decode_addr = unsigned'("0101100000") else '0';
-  t312 <= '1' when io_decode_addr = unsigned'("0101100001") else '0';
-  t313 <= '1' when io_decode_addr = unsigned'("0101100010") else '0';
-  t314 <= '1' when io_decode_addr = unsigned'("0101100011") else '0';
-  t315 <= '1' when io_decode_addr = unsigned'("0101100100") else '0';
-  t316 <= '1' when io_decode_addr = unsigned'("0100100110") else '0';
-  t317 <= '1' when io_decode_addr = unsigned'("0101100101") else '0';
-  t318 <= '1' when io_decode_addr = unsigned'("0101100110") else '0';
-  t319 <= '1' when io_decode_addr = unsigned'("0101100111") else '0';
-  t320 <= '1' when io_decode_addr = unsigned'("0101101000") else '0';
-  t321 <= '1' when io_decode_addr = unsigned'("0101101001") else '0';
-  t322 <= '1' when io_decode_addr = unsigned'("0101101010") else '0';
-  t323 <= '1' when io_decode_addr = unsigned'("0101101011") else '0';
-  t324 <= '1' when io_decode_addr = unsigned'("0101101100") else '0';
-  t325 <= '1' when io_decode_addr = unsigned'("0101101101") else '0';
-  t326 <= '1' when io_decode_addr = unsigned'("0101101110") else '0';
-  t327 <= '1' when io_decode_addr = unsigned'("0100100111") else '0';
-  t328 <= '1' when io_decode_addr = unsigned'("0101101111") else '0';
-  t329 <= '1' when io_decode_addr = unsigned'("0101110000") else '0';
-  t330 <= '1' when io_decode_addr = unsigned'("0101110001") else '0';
-  t331 <= '1' when io_decode_addr = unsigned'("0101110010") else '0';
-  t332 <= '1' when io_decode_addr = unsigned'("0101110011") else '0';
-  t333 <= '1' when io_decode_addr = unsigned'("0101110100") else '0';
-  t334 <= '1' when io_decode_addr = unsigned'("0101110101") else '0';
-  t335 <= '1' when io_decode_addr = unsigned'("0101110110") else '0';
-  t336 <= '1' when io_decode_addr = unsigned'("0101110111") else '0';
-  t337 <= '1' when io_decode_addr = unsigned'("0101111000") else '0';
-  t338 <= '1' when io_decode_addr = unsigned'("0100101000") else '0';
-  t339 <= '1' when io_decode_addr = unsigned'("0101111001") else '0';
-  t340 <= '1' when io_decode_addr = unsigned'("0101111010") else '0';
-  t341 <= '1' when io_decode_addr = unsigned'("0101111011") else '0';
-  t342 <= '1' when io_decode_addr = unsigned'("0101111100") else '0';
-  t343 <= '1' when io_decode_addr = unsigned'("0101111101") else '0';
-  t344 <= '1' when io_decode_addr = unsigned'("0101111110") else '0';
-  t345 <= '1' when io_decode_addr = unsigned'("0101111111") else '0';
-  t346 <= '1' when io_decode_addr = unsigned'("0110000000") else '0';
-  t347 <= '1' when io_decode_addr = unsigned'("0110000001") else '0';
-  t348 <= '1' when io_decode_addr = unsigned'("0110000010") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t155 & t156 & t157 & t158 & t159 & t160 & t161 & t162 &
-        t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 &
-        t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 &
-        t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 &
-        t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t288 &
-        t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 &
-        t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t259 &
-        t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 & t247 & t246 & t245 &
-        t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 & t233 & t232 & t231 &
-        t230 & t229 & t228 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 &
-        t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t337 & t336 & t335 &
-        t334 & t333 & t332 & t331 & t330 & t329 & t328 & t326 & t325 & t324 & t323 & t322 & t321 &
-        t320 & t319 & t318 & t317 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 &
-        t306 & t304 & t303 & t302 & t301 & t135 & t134 & t133 & t132 & t131 & t130 & t129 & t128 &
-        t127 & t299 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 & t117 & t116 &
-        t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 & t105 & t296 & t295 &
-        t294 & t293 & t291 & t290 & t289 & t282 & t271 & t260 & t249 & t238 & t227 & t216 & t338 &
-        t327 & t316 & t305 & t300 & t298 & t297 & t292 & t215 & t214) /= 0 else '0';
-  io_gdb_reg_not <= not io_gdb_from_trace_next;
-  io_gdb_reg_reduce_and <= '1' when unsigned'(t103 & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_rp_en <= io_gdb_from_trace_next when t103 = '1' else '0';
-  t349 <= '1' when io_decode_addr = unsigned'("0100011110") else '0';
-  t350 <= '1' when io_decode_addr = unsigned'("0100011101") else '0';
-  t351 <= '1' when io_decode_addr = unsigned'("0100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t349 & t350 & t351) /= 0 else '0';
-  t352 <= '1' when io_decode_addr = unsigned'("0100011011") else '0';
-  t353 <= '1' when io_decode_addr = unsigned'("0100011010") else '0';
-  t354 <= '1' when io_decode_addr = unsigned'("0100011001") else '0';
-  t355 <= '1' when io_decode_addr = unsigned'("0100011000") else '0';
-  t356 <= '1' when io_decode_addr = unsigned'("0100010111") else '0';
-  t357 <= '1' when io_decode_addr = unsigned'("0100010110") else '0';
-  t358 <= '1' when io_decode_addr = unsigned'("0100010101") else '0';
-  t359 <= '1' when io_decode_addr = unsigned'("0100010100") else '0';
-  t360 <= '1' when io_decode_addr = unsigned'("0100010011") else '0';
-  t361 <= '1' when io_decode_addr = unsigned'("0100010001") else '0';
-  t362 <= '1' when io_decode_addr = unsigned'("0100010000") else '0';
-  t363 <= '1' when io_decode_addr = unsigned'("0100001111") else '0';
-  t364 <= '1' when io_decode_addr = unsigned'("0100001110") else '0';
-  t365 <= '1' when io_decode_addr = unsigned'("0100001101") else '0';
-  t366 <= '1' when io_decode_addr = unsigned'("0100001100") else '0';
-  t367 <= '1' when io_decode_addr = unsigned'("0100001011") else '0';
-  t368 <= '1' when io_decode_addr = unsigned'("0100001010") else '0';
-  t369 <= '1' when io_decode_addr = unsigned'("0100001001") else '0';
-  t370 <= '1' when io_decode_addr = unsigned'("0100001000") else '0';
-  t371 <= '1' when io_decode_addr = unsigned'("0100000111") else '0';
-  t372 <= '1' when io_decode_addr = unsigned'("0100000110") else '0';
-  t373 <= '1' when io_decode_addr = unsigned'("0100000101") else '0';
-  t374 <= '1' when io_decode_addr = unsigned'("0100000100") else '0';
-  t375 <= '1' when io_decode_addr = unsigned'("0100000011") else '0';
-  t376 <= '1' when io_decode_addr = unsigned'("0100000010") else '0';
-  t377 <= '1' when io_decode_addr = unsigned'("0100000001") else '0';
-  t378 <= '1' when io_decode_addr = unsigned'("0100000000") else '0';
-  t379 <= '1' when io_decode_addr = unsigned'("0000110101") else '0';
-  t380 <= '1' when io_decode_addr = unsigned'("0000110100") else '0';
-  t381 <= '1' when io_decode_addr = unsigned'("0000110011") else '0';
-  t382 <= '1' when io_decode_addr = unsigned'("0000110010") else '0';
-  t383 <= '1' when io_decode_addr = unsigned'("0000110001") else '0';
-  t384 <= '1' when io_decode_addr = unsigned'("0000110000") else '0';
-  t385 <= '1' when io_decode_addr = unsigned'("0000111001") else '0';
-  t386 <= '1' when io_decode_addr = unsigned'("0000111000") else '0';
-  t387 <= '1' when io_decode_addr = unsigned'("0000110111") else '0';
-  t388 <= '1' when io_decode_addr = unsigned'("0000110110") else '0';
-  io_bus_err_reduce_or <= '1' when unsigned'(t137 & t136 & t153 & t152 & t151 & t150 & t149 & t148 &
-        t147 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 & t138 & t154 &
-        t389) /= 0 else '0';
-  t390 <= '1' when io_decode_addr = unsigned'("0000000111") else '0';
-  t391 <= '1' when io_decode_addr = unsigned'("0000000110") else '0';
-  t392 <= '1' when io_decode_addr = unsigned'("0000000101") else '0';
-  t393 <= '1' when io_decode_addr = unsigned'("0000000011") else '0';
-  t394 <= '1' when io_decode_addr = unsigned'("0000000010") else '0';
-  t395 <= '1' when io_decode_addr = unsigned'("0000000001") else '0';
-  t396 <= '1' when io_decode_addr = 0 else '0';
-  t401 <= '1' when io_decode_addr = unsigned'("0000000100") else '0';
-  io_write_start_mux <= gdb_w(0) when t401 = '1' else '0';
-  io_write_start <= io_write_start_mux when t104 = '1' else '0';
+  t68 <= io_bus_first and rd;
+  t66 <= t68 and io_fw_hit;
+  io_fw_read_stage_reduce_bool <= '1' when unsigned'(t66 & t90 & io_fw_reissue_read) /= 0 else '0';
+  t69 <= t68 and t98;
+  t71 <= io_bus_first and wr;
+  t63 <= t71 and t99;
+  t64 <= t63 and io_fw_hit;
+  io_fw_convert_not <= not t64;
+  t72 <= t63 and t92;
+  io_write_start <= gdb_w(0) when t72 = '1' else '0';
   io_start_request_or <= io_start_request_and or io_write_start;
   io_start_request <= io_start_request_or or io_start_waiting;
   io_bus_err_and <= cm_local_start and cm_local_status_busy;
   io_start_waiting_next <= io_start_request and io_fw_converting;
-  t403 <= '1' when io_decode_addr = unsigned'("0100010010") else '0';
-  t1 <= '1' when unsigned'(t137 & t136 & t153 & t152 & t151 & t150 & t149 & t148 & t147 & t146 &
-        t145 & t144 & t143 & t142 & t141 & t140 & t139 & t138 & t155 & t156 & t157 & t158 & t159 &
-        t160 & t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 &
-        t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 &
-        t186 & t187 & t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 &
-        t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 &
-        t212 & t213 & t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 &
-        t276 & t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 &
-        t262 & t261 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t248 &
-        t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t237 & t236 & t235 & t234 &
-        t233 & t232 & t231 & t230 & t229 & t228 & t226 & t225 & t224 & t223 & t222 & t221 & t220 &
-        t219 & t218 & t217 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 &
-        t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t326 & t325 & t324 &
-        t323 & t322 & t321 & t320 & t319 & t318 & t317 & t315 & t314 & t313 & t312 & t311 & t310 &
-        t309 & t308 & t307 & t306 & t304 & t303 & t302 & t301 & t135 & t134 & t133 & t132 & t131 &
-        t130 & t129 & t128 & t127 & t299 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 &
-        t118 & t117 & t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 &
-        t105 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t282 & t271 & t260 & t249 & t238 &
-        t227 & t216 & t338 & t327 & t316 & t305 & t300 & t298 & t297 & t292 & t215 & t214 & t154 &
-        t349 & t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 &
-        t362 & t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 & t374 &
-        t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 &
-        t388 & t389 & t390 & t391 & t392 & t393 & t394 & t395 & t396 & t403) /= 0 else '0';
-  t407 <= gab(8 downto 0) - unsigned'("000000000");
-  io_fw_index_mux <= t407(8 downto 2) when t65 = '1' else unsigned'("0000000");
-  io_fw_last_eq <= '1' when t407(1 downto 0) = unsigned'("11") else '0';
-  io_fw_last_mux <= io_fw_last_eq when t65 = '1' else '0';
-  io_fw_part_mux <= t407(1 downto 0) when t65 = '1' else unsigned'("00");
-  t408 <= gab(7 downto 0) - unsigned'("01000000");
-  io_fw_index <= t408(7 downto 1) when io_fw_single = '1' else io_fw_index_mux;
-  io_fw_last <= t408(0) when io_fw_single = '1' else io_fw_last_mux;
+  t103 <= io_1 or io_2;
+  t104 <= t103 or io_3;
+  t105 <= t104 or io_0;
+  io_from_fixed_code_next <= t105 when io_gdb_from_trace = '1' else io_gdb_reg;
+  t106 <= t69 or io_fw_reissue_read;
+  t108 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
+  io_fw_clear_7 <= t108 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t107 & t108) = unsigned'("11") else '0';
+  t109 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
+  io_fw_clear_6 <= t109 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_4 <= '1' when unsigned'(io_fw_clear_6 & rst) /= 0 else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t107 & t109) = unsigned'("11") else '0';
+  t110 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
+  io_fw_clear_5 <= t110 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_5 <= '1' when unsigned'(io_fw_clear_5 & rst) /= 0 else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t107 & t110) = unsigned'("11") else '0';
+  t111 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
+  io_fw_clear_4 <= t111 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_6 <= '1' when unsigned'(io_fw_clear_4 & rst) /= 0 else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t107 & t111) = unsigned'("11") else '0';
+  t112 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
+  io_fw_clear_2 <= t112 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_8 <= '1' when unsigned'(io_fw_clear_2 & rst) /= 0 else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t107 & t112) = unsigned'("11") else '0';
+  t113 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
+  t114 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
+  t115 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
+  t116 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
+  t117 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
+  t118 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
+  t119 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
+  t120 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
+  t121 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
+  t122 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
+  t123 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
+  t124 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
+  io_read_row_reduce_or_13 <= '1' when unsigned'(t118 & t124) /= 0 else '0';
+  t125 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
+  t126 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
+  t127 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
+  t128 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
+  t129 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
+  t130 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
+  t131 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
+  t132 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
+  t133 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
+  t134 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
+  t135 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
+  t136 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
+  io_read_row_reduce_or_9 <= '1' when unsigned'(t127 & t136) /= 0 else '0';
+  t137 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
+  io_read_row_reduce_or_4 <= '1' when unsigned'(t134 & t137) /= 0 else '0';
+  t138 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
+  t139 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
+  t140 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
+  t141 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
+  t142 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
+  t143 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
+  t144 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
+  io_read_row_reduce_or_11 <= '1' when unsigned'(t121 & t144) /= 0 else '0';
+  t145 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
+  io_read_row_reduce_or_15 <= '1' when unsigned'(t116 & t145) /= 0 else '0';
+  t146 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
+  t147 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
+  io_read_row_reduce_or <= '1' when unsigned'(t141 & t147) /= 0 else '0';
+  t148 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
+  t149 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
+  t150 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
+  t151 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
+  t152 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
+  t153 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
+  t154 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
+  t155 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
+  t156 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
+  t157 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
+  t158 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
+  t159 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
+  t160 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
+  t161 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
+  t162 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
+  t163 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
+  t164 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
+  t165 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
+  t166 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
+  t167 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
+  t168 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
+  t169 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
+  t170 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
+  t171 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
+  t172 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
+  t173 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
+  t174 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
+  t175 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
+  t176 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
+  t177 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
+  t178 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
+  t179 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
+  t180 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
+  t181 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
+  t182 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
+  t183 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
+  t184 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
+  t185 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
+  t186 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
+  t187 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
+  t188 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
+  t189 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
+  t190 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
+  t191 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
+  t192 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
+  t193 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
+  t194 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
+  t195 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
+  t196 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
+  t197 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
+  t198 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
+  t199 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
+  t200 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
+  t201 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
+  t202 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
+  t203 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
+  t204 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
+  t205 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
+  t206 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
+  t207 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
+  t208 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
+  t209 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
+  t210 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
+  t211 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
+  t212 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
+  t213 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
+  t214 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
+  t215 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
+  t216 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
+  t217 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
+  t218 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
+  t219 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
+  t220 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
+  t221 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
+  t222 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
+  t223 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
+  t224 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
+  t225 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
+  t226 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
+  t227 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
+  t228 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
+  t229 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
+  t230 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
+  t231 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
+  t232 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
+  t233 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
+  t234 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
+  t235 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
+  t236 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
+  t237 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
+  t238 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
+  t239 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
+  t240 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
+  t241 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
+  t242 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
+  t243 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
+  t244 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
+  t245 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
+  t246 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
+  t247 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
+  t248 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
+  t249 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
+  t250 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
+  t251 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
+  t252 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
+  t253 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
+  t254 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
+  t255 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
+  t256 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
+  t257 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
+  t258 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
+  t259 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
+  t260 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
+  t261 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
+  t262 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
+  t263 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
+  t264 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
+  t265 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
+  t266 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
+  t267 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
+  t268 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
+  t269 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
+  t270 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
+  t271 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
+  t272 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
+  t273 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
+  t274 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
+  t275 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
+  t276 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
+  t277 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
+  t278 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
+  t279 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
+  t280 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
+  t281 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
+  t282 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
+  t283 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
+  t284 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
+  t285 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
+  t286 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
+  t287 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
+  t288 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
+  t289 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
+  t290 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
+  t291 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
+  t292 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
+  t293 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
+  t294 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
+  t295 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
+  t296 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
+  t297 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
+  t298 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
+  t299 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
+  t300 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
+  t301 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
+  t302 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
+  t303 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
+  t304 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
+  t305 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
+  t306 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
+  t307 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
+  t308 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
+  t309 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
+  t310 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
+  t311 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
+  t312 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
+  t313 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
+  t314 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
+  t315 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
+  t316 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
+  t317 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
+  t318 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
+  t319 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
+  t320 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
+  t321 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
+  t322 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
+  t323 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
+  t324 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
+  t325 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
+  t326 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
+  t327 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
+  t328 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t326 & t327 & t328) /= 0 else '0';
+  t329 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
+  t330 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
+  t331 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
+  t332 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
+  t333 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
+  t334 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
+  t335 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
+  t336 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
+  t337 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
+  t338 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
+  t339 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
+  t340 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
+  t341 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
+  t342 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
+  t343 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
+  t344 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
+  t345 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
+  t346 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
+  t347 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
+  t348 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
+  t349 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
+  t350 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
+  t351 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
+  t352 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
+  t353 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
+  t354 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
+  t355 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
+  t356 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
+  t357 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
+  t358 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
+  t359 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
+  t360 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
+  t361 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
+  t362 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
+  t363 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
+  t364 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
+  t365 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
+  t366 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
+  t367 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
+  t368 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
+  t369 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
+  t370 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
+  t371 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
+  t372 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
+  t373 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
+  t374 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
+  t375 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
+  t376 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
+  t377 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
+  t378 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
+  t379 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
+  t380 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
+  t381 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
+  t382 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
+  t383 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
+  t384 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
+  t385 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
+  t386 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
+  t387 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
+  t388 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
+  t389 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
+  t390 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
+  t391 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
+  t392 <= '1' when io_decode_raddr = 0 else '0';
+  t398 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
+  t400 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
+  io_fw_clear_17 <= t400 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_9 <= '1' when unsigned'(io_fw_clear_17 & rst) /= 0 else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t107 & t400) = unsigned'("11") else '0';
+  t401 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
+  io_fw_clear_16 <= t401 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_10 <= '1' when unsigned'(io_fw_clear_16 & rst) /= 0 else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t107 & t401) = unsigned'("11") else '0';
+  t402 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
+  io_fw_clear_15 <= t402 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_11 <= '1' when unsigned'(io_fw_clear_15 & rst) /= 0 else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t107 & t402) = unsigned'("11") else '0';
+  t403 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
+  io_fw_clear_14 <= t403 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_12 <= '1' when unsigned'(io_fw_clear_14 & rst) /= 0 else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t107 & t403) = unsigned'("11") else '0';
+  t404 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
+  io_fw_clear_13 <= t404 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_13 <= '1' when unsigned'(io_fw_clear_13 & rst) /= 0 else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t107 & t404) = unsigned'("11") else '0';
+  t405 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
+  io_fw_clear_12 <= t405 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_14 <= '1' when unsigned'(io_fw_clear_12 & rst) /= 0 else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t107 & t405) = unsigned'("11") else '0';
+  t406 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
+  io_fw_clear_11 <= t406 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_15 <= '1' when unsigned'(io_fw_clear_11 & rst) /= 0 else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t107 & t406) = unsigned'("11") else '0';
+  t407 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
+  io_fw_clear_10 <= t407 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t107 & t407) = unsigned'("11") else '0';
+  t408 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
+  io_fw_clear_9 <= t408 when t107 = '1' else '0';
+  io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t107 & t408) = unsigned'("11") else '0';
+  t409 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
+  io_fw_clear_8 <= t409 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t107 & t409) = unsigned'("11") else '0';
+  t410 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
+  io_fw_clear_3 <= t410 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_7 <= '1' when unsigned'(io_fw_clear_3 & rst) /= 0 else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t107 & t410) = unsigned'("11") else '0';
+  t411 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
+  io_fw_clear_1 <= t411 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t107 & t411) = unsigned'("11") else '0';
+  t412 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
+  io_fw_clear_0 <= t412 when t107 = '1' else '0';
+  io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t107 & t412) = unsigned'("11") else '0';
+  t3 <= '1' when unsigned'(t412 & t411 & t112 & t410 & t111 & t110 & t109 & t108 & t409 & t408 &
+        t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t413 & t398 & t399) /= 0 else '0';
+  t416 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
+  t417 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
+  io_read_row_reduce_or_6 <= '1' when unsigned'(t130 & t417) /= 0 else '0';
+  t418 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
+  io_read_row_reduce_or_12 <= '1' when unsigned'(t119 & t125 & t131 & t418) /= 0 else '0';
+  t419 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
+  io_read_row_reduce_or_5 <= '1' when unsigned'(t133 & t419) /= 0 else '0';
+  t420 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
+  io_read_row_reduce_or_8 <= '1' when unsigned'(t128 & t420) /= 0 else '0';
+  t421 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
+  io_read_row_reduce_or_14 <= '1' when unsigned'(t117 & t123 & t113 & t421) /= 0 else '0';
+  t422 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
+  io_read_row_reduce_or_3 <= '1' when unsigned'(t138 & t422) /= 0 else '0';
+  t423 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
+  io_read_row_reduce_or_2 <= '1' when unsigned'(t139 & t423 & t142 & t148) /= 0 else '0';
+  t424 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
+  t425 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
+  io_read_row_reduce_or_16 <= '1' when unsigned'(t115 & t425) /= 0 else '0';
+  t426 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
+  io_read_row_reduce_or_10 <= '1' when unsigned'(t122 & t426) /= 0 else '0';
+  t427 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 &
+        t122 & t123 & t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 &
+        t416 & t417 & t418 & t135 & t136 & t137 & t113 & t138 & t139 & t140 & t419 & t420 & t421 &
+        t422 & t423 & t424 & t425 & t426 & t427 & t141 & t142 & t143 & t144 & t145 & t146 & t147 &
+        t148 & t149 & t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t234 &
+        t233 & t232 & t231 & t230 & t229 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 &
+        t219 & t218 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 &
+        t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 &
+        t190 & t189 & t188 & t187 & t186 & t185 & t183 & t182 & t181 & t180 & t179 & t178 & t177 &
+        t176 & t175 & t174 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 &
+        t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 &
+        t311 & t310 & t309 & t308 & t307 & t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 &
+        t297 & t296 & t295 & t294 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 &
+        t283 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 &
+        t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t259 & t258 & t257 & t256 & t255 &
+        t254 & t253 & t252 & t251 & t250 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 &
+        t240 & t239 & t237 & t236 & t235 & t228 & t217 & t206 & t195 & t184 & t173 & t162 & t315 &
+        t304 & t293 & t282 & t271 & t260 & t249 & t238 & t161 & t160) /= 0 else '0';
+  io_gdb_reg_not <= not io_gdb_from_trace_next;
+  io_gdb_reg_reduce_and <= '1' when unsigned'(t106 & io_gdb_reg_not) = unsigned'("11") else '0';
+  io_read_row_reduce_or_7 <= '1' when unsigned'(t129 & t416 & t427 & t146) /= 0 else '0';
+  io_rp_en <= io_gdb_from_trace_next when t106 = '1' else '0';
+  t428 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
+  t1 <= '1' when unsigned'(t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 &
+        t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 & t416 & t417 &
+        t418 & t135 & t136 & t137 & t113 & t138 & t139 & t140 & t419 & t420 & t421 & t422 & t423 &
+        t424 & t425 & t426 & t427 & t141 & t142 & t143 & t144 & t145 & t146 & t147 & t148 & t149 &
+        t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t234 & t233 & t232 &
+        t231 & t230 & t229 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 &
+        t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 & t204 & t203 &
+        t202 & t201 & t200 & t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 & t190 & t189 &
+        t188 & t187 & t186 & t185 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 &
+        t174 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 & t325 & t324 &
+        t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 & t311 & t310 &
+        t309 & t308 & t307 & t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 &
+        t295 & t294 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 &
+        t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 &
+        t266 & t265 & t264 & t263 & t262 & t261 & t259 & t258 & t257 & t256 & t255 & t254 & t253 &
+        t252 & t251 & t250 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 &
+        t237 & t236 & t235 & t228 & t217 & t206 & t195 & t184 & t173 & t162 & t315 & t304 & t293 &
+        t282 & t271 & t260 & t249 & t238 & t161 & t160 & t326 & t327 & t328 & t329 & t330 & t331 &
+        t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t340 & t341 & t342 & t343 & t344 &
+        t345 & t346 & t347 & t348 & t349 & t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 &
+        t358 & t359 & t360 & t361 & t362 & t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 &
+        t371 & t372 & t373 & t374 & t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 &
+        t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t428) /= 0 else '0';
+  t432 <= gab(8 downto 0) - unsigned'("000000000");
+  io_fw_index_mux <= t432(8 downto 2) when t67 = '1' else unsigned'("0000000");
+  io_fw_last_eq <= '1' when t432(1 downto 0) = unsigned'("11") else '0';
+  io_fw_last_mux <= io_fw_last_eq when t67 = '1' else '0';
+  io_fw_part_mux <= t432(1 downto 0) when t67 = '1' else unsigned'("00");
+  t433 <= gab(7 downto 0) - unsigned'("01000000");
+  io_fw_index <= t433(7 downto 1) when io_fw_single = '1' else io_fw_index_mux;
+  io_fw_last <= t433(0) when io_fw_single = '1' else io_fw_last_mux;
   io_fw_expecting_not <= not io_fw_last;
-  io_fw_part <= unsigned'("0" & t408(0)) when io_fw_single = '1' else io_fw_part_mux;
+  io_fw_part <= unsigned'("0" & t433(0)) when io_fw_single = '1' else io_fw_part_mux;
   io_fw_read_addr_mux <= '1' when io_fw_index(0) = '1' else '0';
   io_fw_read_addr_mux_2 <= '1' when io_fw_index(0) = '1' else '0';
   io_fw_read_addr_mux_3 <= unsigned'("001000110" &
@@ -7114,41 +7154,39 @@ begin
   io_fw_read_addr_mux_72 <= io_fw_read_addr_mux_56 when io_fw_index(4) = '1' else io_fw_read_addr_mux_71;
   io_fw_read_addr_mux_73 <= io_fw_read_addr_mux_41 when io_fw_index(5) = '1' else io_fw_read_addr_mux_72;
   io_fw_read_addr_next <= io_fw_read_addr_mux_10 when io_fw_index(6) = '1' else io_fw_read_addr_mux_73;
-  io_fw_write_wait_and <= t62 and io_fw_last;
+  io_fw_write_wait_and <= t64 and io_fw_last;
   io_fw_write_wait_lt <= '1' when io_fw_index < unsigned'("0010010") else '0';
   io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_write_wait_lt;
-  t90 <= '1' when io_fw_index >= unsigned'("0010010") else '0';
-  t397 <= '1' when io_fw_part = unsigned'("11") else '0';
-  t398 <= '1' when io_fw_part = unsigned'("10") else '0';
-  t399 <= '1' when io_fw_part = unsigned'("01") else '0';
-  io_fw_held_reduce_or <= '1' when unsigned'(t397 & t398 & t399) /= 0 else '0';
+  t93 <= '1' when io_fw_index >= unsigned'("0010010") else '0';
+  t393 <= '1' when io_fw_part = unsigned'("11") else '0';
+  t394 <= '1' when io_fw_part = unsigned'("10") else '0';
+  t395 <= '1' when io_fw_part = unsigned'("01") else '0';
+  io_fw_held_reduce_or <= '1' when unsigned'(t393 & t394 & t395) /= 0 else '0';
   io_fw_held_not <= not io_fw_held_reduce_or;
-  t400 <= '1' when io_fw_part = 0 else '0';
-  t97 <= t400 or t61;
-  t93 <= not t97;
-  t98 <= t90 or t93;
-  io_fw_convert_reduce_or <= '1' when unsigned'(t98 & rst & io_fw_convert_not) /= 0 else '0';
-  io_fw_expecting_next <= '0' when t98 = '1' else io_fw_expecting_not;
-  t19 <= not t98;
-  io_fw_expect_reduce_and <= '1' when unsigned'(t62 & t19) = unsigned'("11") else '0';
-  io_fw_held_reduce_and <= '1' when unsigned'(t62 & io_fw_held_not &
-        t19) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_2 <= '1' when unsigned'(t62 & t399 & t19) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_3 <= '1' when unsigned'(t62 & t398 & t19) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_4 <= '1' when unsigned'(t62 & t397 & t19) = unsigned'("111") else '0';
-  t405 <= '1' when t98 = '1' else io_bus_err;
-  t406 <= t405 when t62 = '1' else io_bus_err;
-  t402 <= t406 when t1 = '1' else '1';
-  t404 <= t402 when t103 = '1' else t406;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t404;
-  with io_decode_addr select io_bus_err_pmux <=
-      t404 when "0000001001" | "0000001000" | "0000011111" | "0000011110" | "0000011101" | "0000011100" | "0000011011" | "0000011010" | "0000011001" | "0000011000" | "0000010111" | "0000010110" | "0000010101" | "0000010100" | "0000010011" | "0000010010" | "0000010001" | "0000010000" | "0000100001" | "0000100000",
-      io_bus_err_mux when "0000000100",
-      '1' when others;
-  io_bus_err_mux_2 <= io_bus_err_pmux when t104 = '1' else t404;
+  t396 <= '1' when io_fw_part = 0 else '0';
+  t100 <= t396 or t62;
+  t96 <= not t100;
+  t101 <= t93 or t96;
+  io_fw_convert_reduce_or <= '1' when unsigned'(t101 & rst & io_fw_convert_not) /= 0 else '0';
+  io_fw_expecting_next <= '0' when t101 = '1' else io_fw_expecting_not;
+  t20 <= not t101;
+  io_fw_expect_reduce_and <= '1' when unsigned'(t64 & t20) = unsigned'("11") else '0';
+  io_fw_held_reduce_and <= '1' when unsigned'(t64 & io_fw_held_not &
+        t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t64 & t395 & t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t64 & t394 & t20) = unsigned'("111") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t64 & t393 & t20) = unsigned'("111") else '0';
+  t430 <= '1' when t101 = '1' else io_bus_err;
+  t431 <= t430 when t64 = '1' else io_bus_err;
+  t415 <= t431 when t1 = '1' else '1';
+  t429 <= t415 when t106 = '1' else t431;
+  t397 <= t429 when t3 = '1' else '1';
+  t414 <= t397 when t107 = '1' else t429;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t414;
+  io_bus_err_mux_2 <= io_bus_err_mux when t72 = '1' else t414;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
-  t409 <= io_decode_addr(7 downto 0) - unsigned'("00000000");
-  with io_decode_addr select io_read_row_pmux <=
+  t434 <= io_decode_raddr(7 downto 0) - unsigned'("00000000");
+  with io_decode_raddr select io_read_row_pmux <=
       unsigned'("00100000") when "0001000000",
       unsigned'("00011111") when "0001000001",
       unsigned'("00100001") when "0001000010",
@@ -7184,68 +7222,68 @@ begin
       unsigned'("10100010") when "0001010011" | "0010001011",
       unsigned'("10110110") when "0001011100" | "0010001100",
       unsigned'("10101100") when "0010001101",
-      t409 when others;
-  io_read_row <= io_read_row_pmux when t103 = '1' else t409;
-  t411 <= '1' when io_from_fixed_mag = 0 else '0';
-  t412 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  io_from_fixed_norm8 <= io_from_fixed_mag when t412 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
+      t434 when others;
+  io_read_row <= io_read_row_pmux when t106 = '1' else t434;
+  t436 <= '1' when io_from_fixed_mag = 0 else '0';
+  t437 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  io_from_fixed_norm8 <= io_from_fixed_mag when t437 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
         "00000000");
-  io_from_fixed_top8_zero <= not t412;
-  t413 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  io_from_fixed_norm4 <= io_from_fixed_norm8 when t413 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
+  io_from_fixed_top8_zero <= not t437;
+  t438 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  io_from_fixed_norm4 <= io_from_fixed_norm8 when t438 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
         "0000");
-  io_from_fixed_top4_zero <= not t413;
-  t414 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  io_from_fixed_norm2 <= io_from_fixed_norm4 when t414 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
+  io_from_fixed_top4_zero <= not t438;
+  t439 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  io_from_fixed_norm2 <= io_from_fixed_norm4 when t439 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
         "00");
   io_from_fixed_top1_zero <= not io_from_fixed_norm2(15);
-  io_from_fixed_top2_zero <= not t414;
+  io_from_fixed_top2_zero <= not t439;
   io_from_fixed_lead <= unsigned'("1111") - unsigned'(io_from_fixed_top8_zero &
         io_from_fixed_top4_zero & io_from_fixed_top2_zero & io_from_fixed_top1_zero);
   io_from_fixed_exp32 <= resize(io_from_fixed_lead, 8) + unsigned'("01110011");
   io_from_fixed_exp64 <= resize(io_from_fixed_lead, 11) + unsigned'("01111110011");
-  t415 <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
+  t440 <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
         "0");
-  io_from_fixed_raw32 <= unsigned'("00000000000000000000000000000000") when t411 = '1' else unsigned'(io_from_fixed_code(15) &
-        io_from_fixed_exp32 & t415 & "00000000");
-  io_from_fixed_raw64 <= unsigned'("0000000000000000000000000000000000000000000000000000000000000000") when t411 = '1' else unsigned'(io_from_fixed_code(15) &
-        io_from_fixed_exp64 & t415 & "0000000000000000000000000000000000000");
-  t410 <= unsigned'("00000000000000000000000000000000" &
+  io_from_fixed_raw32 <= unsigned'("00000000000000000000000000000000") when t436 = '1' else unsigned'(io_from_fixed_code(15) &
+        io_from_fixed_exp32 & t440 & "00000000");
+  io_from_fixed_raw64 <= unsigned'("0000000000000000000000000000000000000000000000000000000000000000") when t436 = '1' else unsigned'(io_from_fixed_code(15) &
+        io_from_fixed_exp64 & t440 & "0000000000000000000000000000000000000");
+  t435 <= unsigned'("00000000000000000000000000000000" &
         io_from_fixed_raw32) when io_fw_read_single = '1' else io_from_fixed_raw64;
-  io_fw_read_data_mux <= t410(63 downto 48) when io_fw_read_part(0) = '1' else t410(47 downto 32);
-  io_fw_read_data_mux_2 <= t410(31 downto 16) when io_fw_read_part(0) = '1' else t410(15 downto 0);
+  io_fw_read_data_mux <= t435(63 downto 48) when io_fw_read_part(0) = '1' else t435(47 downto 32);
+  io_fw_read_data_mux_2 <= t435(31 downto 16) when io_fw_read_part(0) = '1' else t435(15 downto 0);
   io_fw_read_data_next <= io_fw_read_data_mux when io_fw_read_part(1) = '1' else io_fw_read_data_mux_2;
-  t418 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t419 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t417 <= t418 and t419;
-  t420 <= not io_to_fixed_special2;
-  t421 <= not io_to_fixed_big2;
-  t416 <= t420 and t421;
-  io_ok_next <= t416 and t417;
+  t443 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t444 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t442 <= t443 and t444;
+  t445 <= not io_to_fixed_special2;
+  t446 <= not io_to_fixed_big2;
+  t441 <= t445 and t446;
+  io_ok_next <= t441 and t442;
   io_code_not <= not io_ok_next;
   io_code_reduce_or <= '1' when unsigned'(rst & io_code_not) /= 0 else '0';
-  t422 <= unsigned'("0" &
+  t447 <= unsigned'("0" &
         io_to_fixed_top(16 downto 1)) when io_to_fixed_dist(0) = '1' else io_to_fixed_top;
-  t423 <= unsigned'("00" & t422(16 downto 2)) when io_to_fixed_dist(1) = '1' else t422;
-  t424 <= unsigned'("0000" & t423(16 downto 4)) when io_to_fixed_dist(2) = '1' else t423;
-  t425 <= unsigned'("00000000" & t424(16 downto 8)) when io_to_fixed_dist(3) = '1' else t424;
-  io_to_fixed_t_mux <= t425(16) when io_to_fixed_dist(4) = '1' else t425(0);
+  t448 <= unsigned'("00" & t447(16 downto 2)) when io_to_fixed_dist(1) = '1' else t447;
+  t449 <= unsigned'("0000" & t448(16 downto 4)) when io_to_fixed_dist(2) = '1' else t448;
+  t450 <= unsigned'("00000000" & t449(16 downto 8)) when io_to_fixed_dist(3) = '1' else t449;
+  io_to_fixed_t_mux <= t450(16) when io_to_fixed_dist(4) = '1' else t450(0);
 
   -- ==== other logic ====
-  t5 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
+  t4 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
         cm_any) /= unsigned'("011") else '0';
-  t6 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
+  t5 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
         cm_local_status_out_of_limits_next & cm_local_status_input_refused_next) /= 0 else '0';
-  t7 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
-  t17 <= not cm_chooser_run;
-  t16 <= '1' when unsigned'(rst & t17) /= 0 else '0';
-  t18 <= not cm_local_file_1(15);
-  t13 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
-        t18) = unsigned'("111") else '0';
-  t11 <= '1' when unsigned'(t3 & t4 & t5 & t6) = unsigned'("1111") else '0';
-  t12 <= '1' when unsigned'(t3 & t7 & t8 & t10) = unsigned'("1111") else '0';
-  t15 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
-  t14 <= '1' when unsigned'(t62 & io_fw_last & t19) = unsigned'("111") else '0';
+  t8 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
+  t18 <= not cm_chooser_run;
+  t17 <= '1' when unsigned'(rst & t18) /= 0 else '0';
+  t19 <= not cm_local_file_1(15);
+  t14 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
+        t19) = unsigned'("111") else '0';
+  t12 <= '1' when unsigned'(t10 & t6 & t4 & t5) = unsigned'("1111") else '0';
+  t13 <= '1' when unsigned'(t10 & t8 & t7 & t11) = unsigned'("1111") else '0';
+  t16 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
+  t15 <= '1' when unsigned'(t64 & io_fw_last & t20) = unsigned'("111") else '0';
 
   -- ==== bus ====
   bus_hold <= io_bus_first or io_fw_hold;
@@ -7296,7 +7334,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax0 <= "0000000000000000";
       elsif cm_chooser_bmax0_and_2 = '1' then
         cm_chooser_bmax0 <= unsigned(arith_r_out);
@@ -7307,7 +7345,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax1 <= "0000000000000000";
       elsif cm_chooser_bmax1_and_2 = '1' then
         cm_chooser_bmax1 <= unsigned(arith_r_out);
@@ -7318,7 +7356,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax2 <= "0000000000000000";
       elsif cm_chooser_bmax2_and_2 = '1' then
         cm_chooser_bmax2 <= unsigned(arith_r_out);
@@ -7329,7 +7367,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax3 <= "0000000000000000";
       elsif cm_chooser_bmax3_and_2 = '1' then
         cm_chooser_bmax3 <= unsigned(arith_r_out);
@@ -7340,7 +7378,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax4 <= "0000000000000000";
       elsif cm_chooser_bmax4_and_2 = '1' then
         cm_chooser_bmax4 <= unsigned(arith_r_out);
@@ -7351,7 +7389,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax5 <= "0000000000000000";
       elsif cm_chooser_bmax5_and_2 = '1' then
         cm_chooser_bmax5 <= unsigned(arith_r_out);
@@ -7362,7 +7400,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax6 <= "0000000000000000";
       elsif cm_chooser_bmax6_and_2 = '1' then
         cm_chooser_bmax6 <= unsigned(arith_r_out);
@@ -7373,7 +7411,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         cm_chooser_bmax7 <= "0000000000000000";
       elsif cm_chooser_bmax7_and_2 = '1' then
         cm_chooser_bmax7 <= unsigned(arith_r_out);
@@ -8386,7 +8424,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_gdb_from_trace <= '0';
-      elsif t103 = '1' then
+      elsif t106 = '1' then
         io_gdb_from_trace <= io_gdb_from_trace_next;
       end if;
     end if;
@@ -8398,7 +8436,7 @@ begin
       if rst = '1' then
         cm_local_status_err <= '0';
         cm_local_status_err_code <= "0000000000000000";
-      elsif t11 = '1' then
+      elsif t12 = '1' then
         cm_local_status_err <= cm_local_status_err_next;
         cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
@@ -8412,7 +8450,7 @@ begin
         cm_local_status_done <= '0';
         cm_local_status_shoulder_singular <= '0';
         cm_local_status_wrist_singular <= '0';
-      elsif t12 = '1' then
+      elsif t13 = '1' then
         cm_local_status_done <= cm_local_status_out_of_limits_next;
         cm_local_status_shoulder_singular <= cm_local_status_shoulder_singular_next;
         cm_local_status_wrist_singular <= cm_local_status_wrist_singular_next;
@@ -8433,7 +8471,7 @@ begin
         cm_local_status_sol_chosen <= "000";
         cm_local_status_sol_singular <= "00000000";
         cm_local_status_sol_valid <= "00000000";
-      elsif t13 = '1' then
+      elsif t14 = '1' then
         cm_local_status_joints_0 <= cm_local_status_joints_0_next;
         cm_local_status_joints_1 <= cm_local_status_joints_1_next;
         cm_local_status_joints_2 <= cm_local_status_joints_2_next;
@@ -8453,7 +8491,7 @@ begin
       if rst = '1' then
         io_fw_convert_single <= '0';
         io_fw_target <= "00000";
-      elsif t14 = '1' then
+      elsif t15 = '1' then
         io_fw_convert_single <= io_fw_single;
         io_fw_target <= io_fw_index(4 downto 0);
       end if;
@@ -8465,7 +8503,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_fw_expecting <= '0';
-      elsif t62 = '1' then
+      elsif t64 = '1' then
         io_fw_expecting <= io_fw_expecting_next;
       end if;
     end if;
@@ -8478,7 +8516,7 @@ begin
         io_fw_read_addr <= "0000000000";
         io_fw_read_part <= "00";
         io_fw_read_single <= '0';
-      elsif t64 = '1' then
+      elsif t66 = '1' then
         io_fw_read_addr <= io_fw_read_addr_next;
         io_fw_read_part <= io_fw_part;
         io_fw_read_single <= io_fw_single;
@@ -8491,7 +8529,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_gdb_from_float <= '0';
-      elsif t66 = '1' then
+      elsif t68 = '1' then
         io_gdb_from_float <= io_fw_hit;
       end if;
     end if;
@@ -8502,7 +8540,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_from_fixed_code <= "0000000000000000";
-      elsif t88 = '1' then
+      elsif t90 = '1' then
         io_from_fixed_code <= io_from_fixed_code_next;
       end if;
     end if;
@@ -8513,7 +8551,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_fw_read_data <= "0000000000000000";
-      elsif t89 = '1' then
+      elsif t91 = '1' then
         io_fw_read_data <= io_fw_read_data_next;
       end if;
     end if;
@@ -8569,7 +8607,7 @@ begin
       if io_to_fixed_t_reduce_or = '1' then
         io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        io_to_fixed_t(16 downto 1) <= t425(16 downto 1);
+        io_to_fixed_t(16 downto 1) <= t450(16 downto 1);
       end if;
     end if;
   end process;
@@ -8658,7 +8696,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         arith_sclr <= '0';
         cm_word(12 downto 0) <= "0000000000000";
         cm_word(15 downto 14) <= "00";

@@ -79,7 +79,8 @@ class FloatBus:
     hit: Signal           # the access's address is in a window (the decode leaves it alone)
     reissue_read: Signal  # the decode reads ``addr`` this cycle
     reissue_write: Signal  # the decode writes ``code`` to ``addr`` this cycle
-    addr: Signal          # the register the window shows
+    read_addr: Signal     # the register a re-issued read reads
+    write_addr: Signal    # ... and a re-issued write writes
     code: Signal          # the converted input
     data: Signal          # a read's part, valid once ``hold`` is low
     hold: Signal          # keep the host waiting
@@ -184,13 +185,13 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
                                  Mux(r_part[0], parts[1], parts[0]))), stage.eq(0)]
 
     reissue_read, reissue_write = Signal(name="fw_reissue_read"), Signal(name="fw_reissue_write")
-    addr = Signal(ab, name="fw_addr")
+    write_addr = Signal(ab, name="fw_write_addr")
     hold = Signal(name="fw_hold")
     converting = Signal(name="fw_converting")
     m.d.comb += [reissue_read.eq(stage == 1), reissue_write.eq(conv_done & ok),
-                 addr.eq(Mux(conv_done, mux_tree(shows[:n_in], done_input, ab), r_addr)),
+                 write_addr.eq(mux_tree(shows[:n_in], done_input, ab)),
                  # a read converts; a write of the last part waits for its conversion
                  hold.eq((stage != 0) | wwait.any()),
                  converting.eq(Cat(*valid).any())]
-    return FloatBus(hit, reissue_read, reissue_write, addr, code, data, hold,
+    return FloatBus(hit, reissue_read, reissue_write, r_addr, write_addr, code, data, hold,
                     refused, refused_input, clear, converting)

@@ -194,19 +194,22 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     with m.If(first & bus.rd):
         m.d.sync += from_float.eq(fb.hit & ~refuse)
     m.d.comb += [bus.hold.eq(first | fb.hold), bus.gdb_r.eq(Mux(from_float, fb.data, read))]
-    reissue = fb.reissue_read | fb.reissue_write
-    addr = Signal.like(bus.gab, name="decode_addr")
-    m.d.comb += addr.eq(Mux(reissue, fb.addr, bus.gab))
+    # (a read's and a write's address apart: the conversion's pipeline stays off the trace
+    # RAM's read address)
+    raddr = Signal.like(bus.gab, name="decode_raddr")
+    waddr = Signal.like(bus.gab, name="decode_waddr")
+    m.d.comb += [raddr.eq(Mux(fb.reissue_read, fb.read_addr, bus.gab)),
+                 waddr.eq(Mux(fb.reissue_write, fb.write_addr, bus.gab))]
     wdata = Mux(fb.reissue_write, fb.code.as_unsigned(), bus.gdb_w[:io.cfg.width])
     reading = (first & bus.rd & ~refuse & ~fb.hit) | fb.reissue_read
     writing = (first & bus.wr & ~bus.rd & ~refuse & ~fb.hit) | fb.reissue_write
-    m.d.comb += ram_addr.eq(addr - VALUE_BASE)
+    m.d.comb += ram_addr.eq(raddr - VALUE_BASE)
 
     with m.If(first & refuse):
         m.d.sync += [gdb_reg.eq(0), from_trace.eq(0), bus_err.eq(1), fault.eq(1)]
     with m.If(reading):
         m.d.sync += from_trace.eq(0)
-        with m.Switch(addr):
+        with m.Switch(raddr):
             for a, v in readable.items():
                 with m.Case(a):
                     m.d.sync += gdb_reg.eq(v.as_unsigned() if v.shape().signed else v)
@@ -223,7 +226,7 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
                 m.d.sync += [gdb_reg.eq(0), bus_err.eq(1), fault.eq(1)]
     input_regs = {regmap[n].addr: n for n in FLOAT_INPUTS}
     with m.If(writing):
-        with m.Switch(addr):
+        with m.Switch(waddr):
             for a, reg in writable.items():
                 with m.Case(a):
                     m.d.sync += reg.eq(wdata)
@@ -233,11 +236,15 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
                 with m.Case(a):
                     m.d.comb += clear.eq(bus.gdb_w[:len(clear)])
             with m.Case(Reg.CONTROL):
-                m.d.comb += write_start.eq(bus.gdb_w[ControlBit.START])
-                with m.If(bus.gdb_w[ControlBit.CLEAR]):
-                    m.d.sync += bus_err.eq(0)
+                pass                                  # below: the host's write only
             with m.Default():
                 m.d.sync += [bus_err.eq(1), fault.eq(1)]
+    # CONTROL decoded from the host's access alone, so that no re-issued write (and none of
+    # the float conversion behind it) is on the path from the bus to the Start
+    with m.If(first & bus.wr & ~bus.rd & ~refuse & (bus.gab == Reg.CONTROL)):
+        m.d.comb += write_start.eq(bus.gdb_w[ControlBit.START])
+        with m.If(bus.gdb_w[ControlBit.CLEAR]):
+            m.d.sync += bus_err.eq(0)
     # Start while busy is ignored and flagged (after the bus writes, so it wins).
     with m.If(io.local.start & st.busy):
         m.d.sync += bus_err.eq(1)

@@ -492,6 +492,79 @@ def format_table(d: dict) -> str:
     return "\n".join(lines)
 
 
+def _n(x: float) -> str:
+    """A count as the docs write it (a thin gap every three digits)."""
+    return f"{x:,.0f}".replace(",", " ")
+
+
+def _span(c: dict) -> str:
+    return f"{_n(c['mean'])}; {_n(c['min'])}..{_n(c['max'])}"
+
+
+def markdown_results(docs: list[dict]) -> str:
+    """docs/system.md's results: the table of every program and the breakdown of (b)."""
+    d = docs[0]
+    mhz, a, pap = d["clock_mhz"], d["software"], d["paper"]
+    rows = ["| quantity | measured (mean; min..max) | paper (AT91M40800) |", "|---|---|---|",
+            f"| (a) software IK, cycles per IK | {_span(a['cycles'])} | "
+            f"{_n(pap['software_ms'] * mhz * 1e3)} |",
+            f"| (a) software IK at {mhz:g} MHz | **{a['ms']['mean']:.2f} ms** | "
+            f"{pap['software_ms']} ms |"]
+    for v in d["variants"]:
+        rows += [f"| {v['label']}: period incl. driver, cycles | {_span(v['cycles'])} | "
+                 f"{_n(pap['period_ms'] * mhz * 1e3)} |",
+                 f"| — period at {mhz:g} MHz; speed-up (a) / (b), against the paper's | "
+                 f"**{v['us']['mean']:.1f} µs; {v['speedup']:.0f}×**, "
+                 f"{v['speedup'] / pap['speedup']:.0f}× the paper's | "
+                 f"{pap['period_ms']} ms; {pap['speedup']:.1f}× |"]
+    s2e = sorted({c for v in d["variants"] for c in v["start_to_end_cycles"]})
+    ok = all(v["csv_identical_to_fixed_model"] for v in d["variants"])
+    ea, eb = a["tool_point_error"], d["coproc"]["tool_point_error"]
+    rows += [f"| Start → End (bus trace), every variant | {', '.join(map(str, s2e))} cycles "
+             f"(the computations that ended; {d['coproc']['coproc_cycles']} for a solved "
+             f"pose) | co-processor: {d['coproc']['coproc_cycles']} |",
+             f"| (a) joints vs float golden model | max {a['max_rad_from_float_model']:.1e} rad "
+             f"| ≤ {FLOAT_TOL_RAD:g} rad |",
+             "| (b) output vs `ikcordic ik --model fixed --input-path <its API's> --follow`, "
+             f"every variant | {'byte-identical' if ok else 'DIFFERENT'} | |",
+             f"| (a) / (b) tool-point error max / mean | {ea['max_mm']:.2g} / "
+             f"{ea['mean_mm']:.2g} mm; {eb['max_mm']:.3g} / {eb['mean_mm']:.3g} mm | < 3 mm |",
+             "", "Where (b)'s period goes (cycles per IK, mean; from the bus trace):", "",
+             "| (b) | writes (inputs + Start) | computing (Start → STATUS read with DONE) | "
+             "joint reads | driver (C) | waiting |", "|---|---|---|---|---|---|"]
+    for v in d["variants"]:
+        bd, total = v["breakdown_cycles_mean"], v["cycles"]["mean"]
+        wait = (f"{v['polls_mean']:.1f} STATUS polls" if v["driver"] == "polling" else
+                f"one interrupt; irq → handler {v['irq_to_handler_cycles_mean']:.0f} cycles")
+        rows.append(f"| {v['label'].removeprefix('(b) ')} | {_n(bd['writes'])} | "
+                    f"{_n(bd['computing'])} | {_n(bd['reads'])} | {_n(bd['driver'])} "
+                    f"({100 * bd['driver'] / total:.1f} %) | {wait} |")
+    return "\n".join(rows) + "\n"
+
+
+def markdown_summary(docs: list[dict]) -> str:
+    """README.md's summary of the same run: the period of each API on each bus."""
+    d = docs[0]
+    mhz, a, pap = d["clock_mhz"], d["software"], d["paper"]
+    rows = [f"| per IK, {mhz:g} MHz | PicoRV32 here | speed-up over (a) | the paper (AT91M40800) |",
+            "|---|---|---|---|",
+            f"| (a) software IK | {_n(a['cycles']['mean'])} cycles = **{a['ms']['mean']:.2f} "
+            f"ms** | | {pap['software_ms']} ms |"]
+    for v in d["variants"]:
+        rows.append(f"| {v['label']} | {_n(v['cycles']['mean'])} cycles = "
+                    f"**{v['us']['mean']:.1f} µs** | {v['speedup']:.0f}× | "
+                    + (f"{pap['period_ms']} ms ({pap['speedup']:.1f}×)" if v is d["variants"][0]
+                       else "") + " |")
+    return "\n".join(rows) + "\n"
+
+
+def write_docs(doc: dict, root: Path = Path(".")) -> list[Path]:
+    """Rewrite the sections of docs/system.md and README.md made from this run."""
+    from ikcordic.emit.docsections import write_results
+    return (write_results(root, "system-results", [doc], markdown_results, "system")
+            + write_results(root, "system-summary", [doc], markdown_summary, "system"))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m ikcordic.tools.system",
                                  description=__doc__.split("\n\n")[0])
@@ -504,6 +577,8 @@ def main(argv=None) -> int:
                          "bridge to the paper's bus), axil (picorv32_axi + ikcordic_axil); "
                          "default both")
     ap.add_argument("--root", default=".", help="the repository (firmware/, sim/, gen/)")
+    ap.add_argument("--write-docs", action="store_true",
+                    help="also rewrite the results in docs/system.md and README.md")
     a = ap.parse_args(argv)
     buses = tuple(dict.fromkeys(b.strip() for b in a.bus.split(",") if b.strip()))
     if not buses or any(b not in sysim.BUSES for b in buses):
@@ -520,6 +595,9 @@ def main(argv=None) -> int:
         return 1
     print(format_table(doc))
     print(f"\nwrote {Path(a.output) / 'system.json'} and system.txt")
+    if a.write_docs and doc["checks"]["passed"]:
+        for path in write_docs(doc, Path(a.root)):
+            print(f"wrote {path}")
     return 0 if doc["checks"]["passed"] else 1
 
 
