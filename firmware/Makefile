@@ -19,10 +19,10 @@ LDFLAGS := -nostartfiles -Wl,--no-warn-rwx-segments -T $(O)/link.ld -Wl,--gc-sec
 COMMON  := start.S system.h memmap.h $(O)/link.ld
 
 .PHONY: all clean
-.SECONDARY:          # keep the .elf files (the soft-float check reads them)
+.SECONDARY:          # keep the .elf files
 # (ikcordic.rtlsim.host_system passes its PROGRAMS; this default is the same list)
 PROGRAMS ?= ik_soft $(foreach a,double float fixed,ik_coproc_$(a) ik_coproc_$(a)_irq)
-all: $(PROGRAMS:%=$(O)/%.bin)
+all: $(PROGRAMS:%=$(O)/%.bin) $(patsubst %,$(O)/check/%.elf,$(filter ik_coproc_%,$(PROGRAMS)))
 
 $(O):
 	mkdir -p $@
@@ -48,15 +48,22 @@ $(O)/ik_soft.elf: ik_soft.c $(COMMON)
 	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
 
 # Program (b), once per API (double, float, fixed: the README's ikc_solve, _f, _q) and driver
-# (polling; _irq: interrupt-driven). -fno-inline keeps the README's functions functions, so
-# that the soft-float check (ikcordic.tools.system) finds what each one calls.
+# (polling; _irq: interrupt-driven), -O2 as everything else. And each again with -fno-inline
+# into check/: the README's functions stay functions there, so that the soft-float check
+# (ikcordic.tools.system) sees what each one calls; the same source, so the same code.
 API_double := -DAPI_DOUBLE
 API_float  := -DAPI_FLOAT
 API_fixed  := -DAPI_FIXED
 COPROC_DEPS := ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
 $(O)/ik_coproc_%_irq.elf: $(COPROC_DEPS)
-	$(CC) $(CFLAGS) -fno-inline $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+	$(CC) $(CFLAGS) $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
 $(O)/ik_coproc_%.elf: $(COPROC_DEPS)
+	$(CC) $(CFLAGS) $(API_$*) start.S $< $(LDFLAGS) -lm -o $@
+$(O)/check/ik_coproc_%_irq.elf: $(COPROC_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -fno-inline $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+$(O)/check/ik_coproc_%.elf: $(COPROC_DEPS)
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fno-inline $(API_$*) start.S $< $(LDFLAGS) -lm -o $@
 
 $(O)/%.bin: $(O)/%.elf

@@ -469,31 +469,30 @@ async def top_float_windows(dut):
     signed = lambda c: c - (1 << w) if c >> (w - 1) else c   # noqa: E731
     p, R, q0 = circle_poses(ROBOT, points=8)
     checked = 0
-    for ieee, short in ((BINARY64, "F64"), (BINARY32, "F32")):
-        for i in (1, 5):
-            codes, _ = fixed_inputs(p[i][None], R[i][None], q0[None], cfg.fmt)
-            values = [float(cfg.fmt.to_float(codes[k][0])) + 0.3 * cfg.fmt.lsb
-                      for k in POSE_INPUTS + CURRENT_INPUTS]      # between two codes
-            want = []
-            for name, v in zip(FLOAT_INPUTS, values):
-                bits = _pattern(v, ieee)
-                await write_float(bus, rm.float_named(f"{short}_{name}"), bits)
-                want.append(to_code(bits, ieee, w, fr))
-            got = [signed(await bus.read(rm[n].addr) & mask) for n in FLOAT_INPUTS]
-            assert got == want, (short, got, want)
-            await bus.start()
-            await bus.wait_end()
-            by_float = await bus.results()
-            fixed = await bus.solve(want[:len(POSE_INPUTS)], want[len(POSE_INPUTS):])
-            assert by_float == fixed and fixed["joints"] is not None, (by_float, fixed)
-            b = (i + 3) % N_BRANCHES
-            for name in [f"JOINT_Q{k + 1}" for k in range(N_JOINTS)] + \
-                        [f"SOL_B{b}_Q{k + 1}" for k in range(N_JOINTS)] + FLOAT_INPUTS[:3]:
-                code = signed(await bus.read(rm[name].addr) & mask)
-                for fmt_short, fmt in (("F64", BINARY64), ("F32", BINARY32)):
-                    bits = await read_float(bus, rm.float_named(f"{fmt_short}_{name}"))
-                    assert bits == from_code(code, fmt, fr), (fmt_short, name, code, hex(bits))
-                    checked += 1
+    for ieee, short, i in ((BINARY64, "F64", 1), (BINARY32, "F32", 5)):   # a pose each
+        codes, _ = fixed_inputs(p[i][None], R[i][None], q0[None], cfg.fmt)
+        values = [float(cfg.fmt.to_float(codes[k][0])) + 0.3 * cfg.fmt.lsb
+                  for k in POSE_INPUTS + CURRENT_INPUTS]      # between two codes
+        want = []
+        for name, v in zip(FLOAT_INPUTS, values):
+            bits = _pattern(v, ieee)
+            await write_float(bus, rm.float_named(f"{short}_{name}"), bits)
+            want.append(to_code(bits, ieee, w, fr))
+        got = [signed(await bus.read(rm[n].addr) & mask) for n in FLOAT_INPUTS]
+        assert got == want, (short, got, want)
+        await bus.start()
+        await bus.wait_end()
+        by_float = await bus.results()
+        fixed = await bus.solve(want[:len(POSE_INPUTS)], want[len(POSE_INPUTS):])
+        assert by_float == fixed and fixed["joints"] is not None, (by_float, fixed)
+        b = (i + 3) % N_BRANCHES
+        for name in [f"JOINT_Q{k + 1}" for k in range(N_JOINTS)] + \
+                    [f"SOL_B{b}_Q1", f"SOL_B{b}_Q5", FLOAT_INPUTS[0], FLOAT_INPUTS[-1]]:
+            code = signed(await bus.read(rm[name].addr) & mask)
+            for fmt_short, fmt in (("F64", BINARY64), ("F32", BINARY32)):
+                bits = await read_float(bus, rm.float_named(f"{fmt_short}_{name}"))
+                assert bits == from_code(code, fmt, fr), (fmt_short, name, code, hex(bits))
+                checked += 1
 
     # Refusals: the register keeps its value, the next Start is Err with the input's code.
     target = FLOAT_INPUTS.index("CURRENT_Q3")

@@ -215,8 +215,8 @@ def test_soft_float_check_sees_what_a_function_reaches(doc):
     soft = experiment.soft_float_reached(fw / "ik_soft.elf", {"main"})
     assert {"__muldf3", "__adddf3", "sqrt", "atan2"} <= soft
     for api in sysim.APIS:
-        assert experiment.soft_float_reached(fw / f"{sysim.coproc_program(api, False)}.elf",
-                                             fns) == set()
+        assert experiment.soft_float_reached(
+            fw / "check" / f"{sysim.coproc_program(api, False)}.elf", fns) == set()
 
 
 @pytest.fixture(scope="module")

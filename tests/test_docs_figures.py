@@ -221,7 +221,7 @@ def test_ecp5_cycles_and_pins():
         f"gdb_r {p['gdb_r']}, {singles} single bits"
     bits = sum(p[n] for n in HOST_BUS)
     assert int(m[7]) == bits == sum(int(g) for g in m.groups()[2:6]), m[0]
-    m = find("fpga_ecp5", r"\(`gp\[0\]`\.\.`(gp\[\d+\])`; the last (\w+) pins stay free\)",
+    m = find("fpga_ecp5", r"\(`gp\[0\]`\.\.`(g[pn]\[\d+\])`; the last (\w+) pins stay free\)",
              "the last pin used")
     words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
              "eight": 8, "nine": 9}
@@ -246,9 +246,10 @@ def test_ecp5_what_the_numbers_say():
     assert int(m[3]) == cycles, f"docs/fpga_ecp5.md: {m[3]} cycles, the design's {cycles}"
     assert same(m[4], cycles / fmax) and same(m[5], cycles / BOARD_OSCILLATOR_MHZ), m[0]
     assert ecp5("ikcordic_top", "us per IK") == f"{m[4]} ({cycles} cycles)"
-    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is the chooser's running maximum",
+    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now the float windows' read",
              "critical path delay")
-    assert same(m[1], 1000 / fmax) and "`bmax0[" in ecp5("ikcordic_top", "critical path"), \
+    assert same(m[1], 1000 / fmax) and "`io.fw_read_stage[" in ecp5("ikcordic_top",
+                                                                    "critical path"), \
         f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {ecp5('ikcordic_top', 'critical path')}"
     m = find("fpga_ecp5", r"\(CORDIC alone ([\d.]+) MHz on (`\w+`) -> (`\w+`), arith alone "
              r"([\d.]+) MHz\)", "the cores' Fmax")
@@ -742,9 +743,9 @@ def test_system_what_it_shows():
     a = _cycles(rows["(a) software IK, cycles per IK"])
     m = find("system", r"The software IK on PicoRV32 takes ([\d.]+) ms at (\d+) MHz", "(a) time")
     assert same(m[1], a / mhz / 1000) and float(m[2]) == mhz, m[0]
-    for m in find_all("system", r"with the (\w+) API the period is ([\d ]+) cycles "
-                      r"\(([\d.]+) µs\) on the (native bus|AXI4-Lite), (\d+)× the software IK",
-                      "period per API"):
+    for m in find_all("system", r"with the\s+(\w+)\s+API\s+the\s+period\s+is\s+([\d ]+)\s+cycles\s+"
+                      r"\(([\d.]+)\s+µs\)\s+on\s+the\s+(native bus|AXI4-Lite),\s+(\d+)×\s+the\s+"
+                      r"software\s+IK", "period per API"):
         bus = "native bus + bridge" if m[4] == "native bus" else "AXI4-Lite"
         b = _cycles(rows[f"(b) {m[1]}, polling, {bus}: period incl. driver, cycles"])
         assert num(m[2]) == b and same(m[3], b / mhz) and int(m[5]) == round(a / b), m[0]

@@ -238,7 +238,8 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     for api in sysim.APIS:
         for irq in (False, True):
             prog = sysim.coproc_program(api, irq)
-            reached = soft_float_reached(out / "firmware" / f"{prog}.elf", driver_functions)
+            reached = soft_float_reached(out / "firmware" / "check" / f"{prog}.elf",
+                                         driver_functions)
             if reached:
                 raise SystemCheckError(f"{prog}: the README's driver reaches soft-float or "
                                        f"libm routines: {', '.join(sorted(reached))}")
@@ -338,8 +339,8 @@ def readme_functions(host_c: Path) -> set[str]:
 
 def soft_float_reached(elf: Path, functions: set[str]) -> set[str]:
     """The soft-float and libm routines (SOFT_FLOAT) that those of ``functions`` in ``elf``
-    (built with -fno-inline) call, directly or through other functions: from the
-    disassembly's calls."""
+    (the -fno-inline build of a program, firmware/Makefile's check/) call, directly or
+    through other functions: from the disassembly's calls."""
     objdump = sysim.CROSS_GCC.replace("gcc", "objdump")
     r = subprocess.run([objdump, "-d", str(elf)], capture_output=True, text=True)
     if r.returncode:
