@@ -180,8 +180,10 @@ equiv: $(STAMP)
 # PicoRV32 at 48 MHz runs the IK in software and through the co-processor (polling and
 # interrupt-driven) over the circle, with the checks; table in build/system/system.txt and
 # .json. SYSTEM_BUS: the co-processor's bus(es), native (the bridge to the paper's bus),
-# axil (picorv32_axi + ikcordic_axil) or both (default). About 4 minutes the first time
-# (three Verilator builds, cached), then 3. SYSTEM_ARGS="--points 40" for fewer points.
+# axil (picorv32_axi + ikcordic_axil) or both (default); on each, the README driver's three
+# APIs (double, float, codes), polling and interrupt-driven. About 5 minutes the first time
+# (three Verilator builds, cached), then 4. SYSTEM_ARGS="--points 40" for fewer points,
+# SYSTEM_ARGS=--write-docs to write the results into docs/system.md and README.md.
 SYSTEM_BUS ?= native,axil
 system: $(STAMP) simulators riscv-toolchain
 	$(BIN)/python -m ikcordic.tools.system -o build/system --bus $(SYSTEM_BUS) $(SYSTEM_ARGS)

@@ -50,12 +50,23 @@ class NativeMonitor:
         self.reads, self.writes = deque(), deque()
         cocotb.start_soon(self._run())
 
-    @staticmethod
-    def _handle(dut, name):
-        try:
-            return getattr(dut.bridge, name)
-        except AttributeError:
-            return getattr(dut, f"bridge_{name}")      # the flattened VHDL
+    #: the same net under another name in the flattened VHDL (``gab`` is the address register)
+    ALIASES = {"gab": "access_addr"}
+
+    @classmethod
+    def _handle(cls, dut, name):
+        for n in (name, cls.ALIASES.get(name)):
+            if n is None:
+                continue
+            try:
+                return getattr(dut.bridge, n)
+            except AttributeError:
+                pass
+            try:
+                return getattr(dut, f"bridge_{n}")      # the flattened VHDL
+            except AttributeError:
+                pass
+        raise AttributeError(f"the bridge's {name} is not visible in {dut._name}")
 
     async def _run(self):
         before = "0"

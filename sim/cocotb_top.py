@@ -469,7 +469,10 @@ async def top_float_windows(dut):
     signed = lambda c: c - (1 << w) if c >> (w - 1) else c   # noqa: E731
     p, R, q0 = circle_poses(ROBOT, points=8)
     checked = 0
-    for ieee, short, i in ((BINARY64, "F64", 1), (BINARY32, "F32", 5)):   # a pose each
+    # the formats this configuration has a window for (binary32 holds codes of <= 24 bits)
+    present = {f.format for f in rm.floats}
+    formats = [(f, s) for f, s in ((BINARY64, "F64"), (BINARY32, "F32")) if f.name in present]
+    for (ieee, short), i in zip(formats, (1, 5)):       # a pose each
         codes, _ = fixed_inputs(p[i][None], R[i][None], q0[None], cfg.fmt)
         values = [float(cfg.fmt.to_float(codes[k][0])) + 0.3 * cfg.fmt.lsb
                   for k in POSE_INPUTS + CURRENT_INPUTS]      # between two codes
@@ -489,7 +492,7 @@ async def top_float_windows(dut):
         for name in [f"JOINT_Q{k + 1}" for k in range(N_JOINTS)] + \
                     [f"SOL_B{b}_Q1", f"SOL_B{b}_Q5", FLOAT_INPUTS[0], FLOAT_INPUTS[-1]]:
             code = signed(await bus.read(rm[name].addr) & mask)
-            for fmt_short, fmt in (("F64", BINARY64), ("F32", BINARY32)):
+            for fmt, fmt_short in formats:
                 bits = await read_float(bus, rm.float_named(f"{fmt_short}_{name}"))
                 assert bits == from_code(code, fmt, fr), (fmt_short, name, code, hex(bits))
                 checked += 1
@@ -499,7 +502,7 @@ async def top_float_windows(dut):
     reg = rm["CURRENT_Q3"].addr
     before = await bus.read(reg)
     big = 2.0 ** (w - fr - 1)
-    for ieee, short in ((BINARY64, "F64"), (BINARY32, "F32")):
+    for ieee, short in formats:
         f = rm.float_named(f"{short}_CURRENT_Q3")
         nan = (ieee.exp_max << ieee.mant_bits) | 1 << (ieee.mant_bits - 1)
         for label, bits in (("NaN", nan), ("+inf", ieee.exp_max << ieee.mant_bits),
@@ -536,6 +539,6 @@ async def top_float_windows(dut):
     assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
     assert await bus.read(rm["POSE_PX"].addr) == old
     await bus.write(Reg.CONTROL, CLEAR)
-    await write_float(bus, rm.float_named("F32_JOINT_Q1"), 0)
+    await write_float(bus, rm.float_named(f"{formats[-1][1]}_JOINT_Q1"), 0)   # a result
     assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
     dut._log.info("float windows: %d float reads checked", checked)

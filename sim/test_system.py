@@ -115,21 +115,22 @@ def test_bus_timing_and_breakdown(doc, api, driver):
     never sent); every part of the period is positive and they add up to the call. Polling
     reads STATUS until DONE; the interrupt-driven driver reads it once, after its handler
     has read IRQ_PENDING."""
-    from ikcordic.coproc.floatwin import READ_WAIT
+    from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
     d, _ = doc
     c = _variant(d, "native", api, driver)
     per_access = WAIT_STATES + 3
     writes, reads, wide = ACCESSES[api]
     per_part = 2 * WAIT_STATES + 5 if wide else per_access
-    # a float part's read holds the strobe until hold drops: READ_WAIT cycles after the first
+    # a float part's read, and a value's last part's write, hold the strobe until hold drops
     per_read = 2 * max(1 + WAIT_STATES, 2 + READ_WAIT) + 3 if wide else per_access
+    last_extra = max(0, (2 + WRITE_WAIT) - (1 + WAIT_STATES)) if wide else 0
     bd = c["per_pose_breakdown"]
     status = c["per_pose_status"]
     for i, st in enumerate(status):
         if i == 6 and not wide:             # not sent: no bus access started
             assert bd["writes"][i] is None
             continue
-        assert bd["writes"][i] == writes * per_part + per_access
+        assert bd["writes"][i] == writes * per_part + 18 * last_extra + per_access
         solved = st in ("ok", "wrist_singular")
         assert bd["reads"][i] == (reads * per_read if solved else 0)
         assert bd["computing"][i] >= (c["coproc_cycles"] if solved else 1)
@@ -160,7 +161,7 @@ def test_axil_timing_and_breakdown(doc, api, driver):
     float window's word 3 more (a second native access after an edge without strobe) and a
     read of one READ_WAIT more; the same Start -> End, the same accesses (but for the number
     of polls), no SLVERR."""
-    from ikcordic.coproc.floatwin import READ_WAIT
+    from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
     d, _ = doc
     c, native = _variant(d, "axil", api, driver), _variant(d, "native", api, driver)
     writes, reads, wide = ACCESSES[api]
@@ -169,7 +170,8 @@ def test_axil_timing_and_breakdown(doc, api, driver):
         if i == 6 and not wide:
             assert bd["writes"][i] is None
             continue
-        assert bd["writes"][i] == writes * (8 if wide else 5) + 5
+        # a value's last part holds the host WRITE_WAIT cycles more
+        assert bd["writes"][i] == writes * (8 if wide else 5) + (18 * WRITE_WAIT if wide else 0) + 5
         assert bd["reads"][i] == (reads * (7 + 2 * READ_WAIT if wide else 4)
                                   if st in ("ok", "wrist_singular") else 0)
         assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]

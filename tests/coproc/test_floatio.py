@@ -177,3 +177,15 @@ def test_from_fixed_block_is_the_model(width, frac):
 def test_from_fixed_refuses_codes_binary32_cannot_hold():
     with pytest.raises(ValueError, match="not exact in binary32"):
         FromFixed(25, 12)
+    FromFixed(28, 20, single=False)          # binary64 alone: exact
+
+
+def test_wide_formats_have_no_binary32_window():
+    from ikcordic.coproc.top import describe
+    from ikcordic.cores.fixed import CoreConfig
+    from ikcordic.robot import Robot
+    from ikcordic.contract import accepted
+    wide = describe(Robot.load("paper"), accepted(28)).regmap
+    assert {f.format for f in wide.floats} == {"binary64"}
+    assert {f.format for f in describe(Robot.load("paper"), CoreConfig()).regmap.floats} \
+        == {"binary32", "binary64"}

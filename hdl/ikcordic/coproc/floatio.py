@@ -177,10 +177,11 @@ class FromFixed(wiring.Component):
     """``code`` -> ``raw64`` (binary64) and ``raw32`` (binary32) of the same value.
     Combinational: the magnitude normalised in log2(width) ranks."""
 
-    def __init__(self, width: int, frac: int):
-        if width > BINARY32.mant_bits + 1:
+    def __init__(self, width: int, frac: int, single: bool = True):
+        """``single``: give ``raw32`` too (only for codes binary32 holds exactly)."""
+        if single and width > BINARY32.mant_bits + 1:
             raise ValueError(f"a {width}-bit code is not exact in binary32")
-        self.width, self.frac = width, frac
+        self.width, self.frac, self.single = width, frac, single
         super().__init__({"code": In(signed(width)), "raw64": Out(64), "raw32": Out(32)})
 
     def elaborate(self, platform):
@@ -206,7 +207,8 @@ class FromFixed(wiring.Component):
         m.d.comb += lead.eq(w - 1 - shift)
         below = norm[:w - 1]
         zero = mag == 0
-        for ieee, out in ((BINARY32, self.raw32), (BINARY64, self.raw64)):
+        for ieee, out in ((BINARY32, self.raw32), (BINARY64, self.raw64))[
+                0 if self.single else 1:]:
             e = Signal(ieee.exp_bits, name=f"exp{ieee.bits}")
             m.d.comb += e.eq(lead + (ieee.bias - fr))
             frac_bits = Cat(Const(0, ieee.mant_bits - (w - 1)), below)

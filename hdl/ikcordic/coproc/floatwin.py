@@ -169,7 +169,8 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
     r_addr = Signal(ab, name="fw_read_addr")
     fixed = Signal(signed(width), name="fw_read_value")       # the register's value
     data = Signal(PART, name="fw_read_data")                  # the part, for gdb_r
-    m.submodules.from_fixed = from_fixed = FromFixed(width, frac)
+    m.submodules.from_fixed = from_fixed = FromFixed(
+        width, frac, single=any(w.format == "binary32" for w in wins))
     m.d.comb += from_fixed.code.eq(fixed)
     with m.If(first & bus.rd & ~refuse & hit):
         m.d.sync += [stage.eq(1), r_part.eq(part), r_single.eq(single),

@@ -540,6 +540,8 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
                              f"{what} (debug)"))
     floats = []
     for fmt_name, window in FLOAT_BASES.items():
+        if fmt_name == "binary32" and cfg.width > 24:
+            continue              # a code of more than 24 bits is not exact in binary32
         parts = {"binary32": 2, "binary64": 4}[fmt_name]
         short = "F32" if fmt_name == "binary32" else "F64"
         for i, of in enumerate(FLOAT_INPUTS + FLOAT_RESULTS):
