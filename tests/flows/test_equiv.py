@@ -213,6 +213,64 @@ def test_a_change_shows_in_its_own_part_only(hier, tmp_path, where, old, new):
     assert not r.ok and bad == {where}, r
 
 
+class _RamIO(wiring.Component):
+    """As the top's IO: a RAM of 137 rows inside a submodule, written at a counter's row and
+    read synchronously (an enable, not transparent) at a registered address."""
+    d: In(9)
+    we: In(1)
+    at: In(8)
+    re: In(1)
+    q: Out(9)
+
+    def elaborate(self, platform):
+        m = Module()
+        m.submodules.ram = ram = Memory(shape=unsigned(9), depth=137, init=[])
+        wp, rp = ram.write_port(), ram.read_port(transparent_for=())
+        row, read_row = Signal(8, name="write_row"), Signal(8, name="read_row")
+        m.d.sync += [row.eq(Mux(row == 136, 0, row + 1)), read_row.eq(self.at)]
+        m.d.comb += [wp.addr.eq(row), wp.data.eq(self.d), wp.en.eq(self.we),
+                     rp.addr.eq(read_row), rp.en.eq(self.re), self.q.eq(rp.data)]
+        return m
+
+
+class _SubRam(wiring.Component):
+    d: In(9)
+    we: In(1)
+    at: In(8)
+    re: In(1)
+    q: Out(9)
+
+    def elaborate(self, platform):
+        m = Module()
+        m.submodules.io = io = _RamIO()
+        m.d.comb += [io.d.eq(self.d ^ 0x0F), io.we.eq(self.we), io.at.eq(self.at),
+                     io.re.eq(self.re)]
+        m.d.sync += self.q.eq(io.q + 1)
+        return m
+
+
+@pytest.mark.parametrize("old, new", [
+    (None, None),
+    ("= unsigned'(\"10001000\")", "= unsigned'(\"10000111\")"),    # the write row wraps early
+])
+def test_a_memory_inside_a_submodule_is_merged_and_its_inputs_proven(tmp_path, old, new):
+    # flattened, the Verilog's memory is `io.ram`, the VHDL's `io_ram`: each pair gets one
+    # name and MEMID, else equiv_make keeps two cells and their read data are unprovable
+    v = verilog.convert(_SubRam(), name="subram", emit_src=False)
+    vhdl = verilog_to_vhdl(v, "subram")
+    if old is not None:
+        assert vhdl.count(old) == 1, old
+        vhdl = vhdl.replace(old, new)
+    (tmp_path / "subram.v").write_text(v)
+    (tmp_path / "subram.vhd").write_text(vhdl)
+    r = prove("subram", tmp_path / "subram.v", tmp_path / "subram.vhd", tmp_path / "w")
+    assert r.memories == 1, r
+    if old is None:
+        assert r.ok, r
+    else:
+        assert not r.ok and any("write_row" in n for n in r.unproven_signals), r
+
+
 class _Split(wiring.Component):
     """Registers the VHDL writer's clean-up splits and merges, as in the top: ``r``'s halves
     load on different conditions (two registers, as the top's CORDIC's ``msr_m``), ``flags``'

@@ -299,8 +299,9 @@ def pair_memories(gold: list[_Mem], gate: list[_Mem]) -> list[tuple[_Mem, _Mem]]
     clocks, widths, transparency: every parameter of the cell), except that the VHDL declares
     every row its address can reach (2^ABITS: 256 for the Verilog's 137), rows the Verilog does
     not have and reads as undefined; the rows both have must start with the same content and
-    the VHDL's extra rows with zeros. Merged into one cell (equiv_struct), a pair turns "the
-    read data are equal" into "the ports' inputs are equal", proven like everything else."""
+    the VHDL's extra rows with zeros. Given one cell name and MEMID on both sides (:func:`_side`),
+    a pair is merged into one cell by equiv_make, which turns "the read data are equal" into
+    "the ports' inputs are equal", proven like everything else."""
     by_name = {m.memid: m for m in gate}
     if len(by_name) != len(gate) or len({m.memid for m in gold}) != len(gold):
         raise EmitError("equiv", "two memories of one name")
@@ -390,11 +391,18 @@ def _side(tag: str, il: str, top: str, muls: list[tuple[str, int]],
         # A shared public name for the paired products: equiv_make puts $equiv on it.
         lines += [f"add -wire ikc_mul{k} {width}", f"connect -set ikc_mul{k} {product}"]
     for k, (m, gate) in enumerate(mems):
+        # one shared MEMID (a parameter: cells are merged only if all of theirs are equal)
+        lines.append(f'setparam -set MEMID "\\ikc_ram{k}" {top}/{m.cell}')
         if m is not gate:     # gold's memory takes the VHDL's rows (see pair_memories)
             lines += [f"setparam -set SIZE {gate.size} {top}/{m.cell}",
                       f"setparam -set INIT {len(gate.init)}'b{gate.init} {top}/{m.cell}"]
     # the read data of paired memories get one shared name, on which equiv_make puts $equiv
     renames = [*renames, *((m.rd_data, f"ikc_mem{k}") for k, (m, _) in enumerate(mems))]
+    # and paired memories one shared cell name and MEMID, so that equiv_make merges each pair
+    # into one cell with an obligation on every input bit that differs (the flattened
+    # Verilog's `io.trace_x_out` is the VHDL's `io_trace_x_out`: pairs of different names or
+    # MEMIDs stay two cells, whose read data cannot be proven equal)
+    renames += [(m.cell, f"ikc_ram{k}") for k, (m, _) in enumerate(mems)]
     renames += [(m.rd_reg, f"ikc_memq{k}") for k, (m, g) in enumerate(mems)
                 if m.rd_reg and g.rd_reg]
     if renames:       # rename works inside the current module only
@@ -506,7 +514,7 @@ def prove(design: str, verilog: Path, vhdl: Path, workdir: Path, jobs: int = 1,
 
 def format_results(results: list[EquivResult], versions: dict[str, str]) -> str:
     lines = ["VHDL (GHDL synthesis) = Verilog (Amaranth), proven by Yosys (equiv_make, "
-             "equiv_struct on the multipliers and memories, equiv_induct)",
+             "memories merged by name, equiv_struct on the multipliers, equiv_induct)",
              f"tools: {', '.join(f'{k} {v}' for k, v in versions.items())}", "",
              f"{'design':<14} {'result':<10} {'proven':>7} {'unproven':>9} {'mults':>6} "
              f"{'mems':>5} {'seconds':>8}"]
