@@ -122,7 +122,7 @@
       <ipxact:name>registers</ipxact:name>
       <ipxact:addressBlock>
         <ipxact:name>registers</ipxact:name>
-        <ipxact:description>Q3.12 registers; register word address a is at byte address 4 a (ikcordic.coproc.regmap)</ipxact:description>
+        <ipxact:description>Q3.12 registers; register word address a is at byte address 4 a, a float window at native address a at byte address 4 bus32_word(a) (ikcordic.coproc.regmap)</ipxact:description>
         <ipxact:baseAddress>0</ipxact:baseAddress>
         <ipxact:range>'h1000</ipxact:range>
         <ipxact:width>32</ipxact:width>
@@ -6974,6 +6974,2262 @@
             <ipxact:description>the sign of VALUE, repeated (reads only; writes ignore it)</ipxact:description>
             <ipxact:bitOffset>16</ipxact:bitOffset>
             <ipxact:bitWidth>16</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_PX</ipxact:name>
+          <ipxact:description>POSE_PX as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h800</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_PX. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_PX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PX keeps its value and a Start ends with ERR, ERR_CODE 0x020 (INPUT_ERR_BASE + 0), until POSE_PX is written again (directly or through a window). A read converts POSE_PX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_PY</ipxact:name>
+          <ipxact:description>POSE_PY as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h808</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_PY. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_PY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PY keeps its value and a Start ends with ERR, ERR_CODE 0x021 (INPUT_ERR_BASE + 1), until POSE_PY is written again (directly or through a window). A read converts POSE_PY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_PZ</ipxact:name>
+          <ipxact:description>POSE_PZ as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h810</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_PZ. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_PZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PZ keeps its value and a Start ends with ERR, ERR_CODE 0x022 (INPUT_ERR_BASE + 2), until POSE_PZ is written again (directly or through a window). A read converts POSE_PZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_NX</ipxact:name>
+          <ipxact:description>POSE_NX as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h818</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_NX. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_NX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NX keeps its value and a Start ends with ERR, ERR_CODE 0x023 (INPUT_ERR_BASE + 3), until POSE_NX is written again (directly or through a window). A read converts POSE_NX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_NY</ipxact:name>
+          <ipxact:description>POSE_NY as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h820</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_NY. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_NY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NY keeps its value and a Start ends with ERR, ERR_CODE 0x024 (INPUT_ERR_BASE + 4), until POSE_NY is written again (directly or through a window). A read converts POSE_NY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_NZ</ipxact:name>
+          <ipxact:description>POSE_NZ as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h828</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_NZ. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_NZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NZ keeps its value and a Start ends with ERR, ERR_CODE 0x025 (INPUT_ERR_BASE + 5), until POSE_NZ is written again (directly or through a window). A read converts POSE_NZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_OX</ipxact:name>
+          <ipxact:description>POSE_OX as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h830</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_OX. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_OX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OX keeps its value and a Start ends with ERR, ERR_CODE 0x026 (INPUT_ERR_BASE + 6), until POSE_OX is written again (directly or through a window). A read converts POSE_OX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_OY</ipxact:name>
+          <ipxact:description>POSE_OY as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h838</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_OY. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_OY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OY keeps its value and a Start ends with ERR, ERR_CODE 0x027 (INPUT_ERR_BASE + 7), until POSE_OY is written again (directly or through a window). A read converts POSE_OY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_OZ</ipxact:name>
+          <ipxact:description>POSE_OZ as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h840</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_OZ. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_OZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OZ keeps its value and a Start ends with ERR, ERR_CODE 0x028 (INPUT_ERR_BASE + 8), until POSE_OZ is written again (directly or through a window). A read converts POSE_OZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_AX</ipxact:name>
+          <ipxact:description>POSE_AX as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h848</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_AX. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_AX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AX keeps its value and a Start ends with ERR, ERR_CODE 0x029 (INPUT_ERR_BASE + 9), until POSE_AX is written again (directly or through a window). A read converts POSE_AX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_AY</ipxact:name>
+          <ipxact:description>POSE_AY as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h850</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_AY. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_AY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AY keeps its value and a Start ends with ERR, ERR_CODE 0x02A (INPUT_ERR_BASE + 10), until POSE_AY is written again (directly or through a window). A read converts POSE_AY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_POSE_AZ</ipxact:name>
+          <ipxact:description>POSE_AZ as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h858</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of POSE_AZ. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into POSE_AZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AZ keeps its value and a Start ends with ERR, ERR_CODE 0x02B (INPUT_ERR_BASE + 11), until POSE_AZ is written again (directly or through a window). A read converts POSE_AZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q1</ipxact:name>
+          <ipxact:description>CURRENT_Q1 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h860</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q1. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q1. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q1 keeps its value and a Start ends with ERR, ERR_CODE 0x02C (INPUT_ERR_BASE + 12), until CURRENT_Q1 is written again (directly or through a window). A read converts CURRENT_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q2</ipxact:name>
+          <ipxact:description>CURRENT_Q2 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h868</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q2. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q2. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q2 keeps its value and a Start ends with ERR, ERR_CODE 0x02D (INPUT_ERR_BASE + 13), until CURRENT_Q2 is written again (directly or through a window). A read converts CURRENT_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q3</ipxact:name>
+          <ipxact:description>CURRENT_Q3 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h870</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q3. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q3. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q3 keeps its value and a Start ends with ERR, ERR_CODE 0x02E (INPUT_ERR_BASE + 14), until CURRENT_Q3 is written again (directly or through a window). A read converts CURRENT_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q4</ipxact:name>
+          <ipxact:description>CURRENT_Q4 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h878</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q4. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q4. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q4 keeps its value and a Start ends with ERR, ERR_CODE 0x02F (INPUT_ERR_BASE + 15), until CURRENT_Q4 is written again (directly or through a window). A read converts CURRENT_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q5</ipxact:name>
+          <ipxact:description>CURRENT_Q5 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h880</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q5. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q5. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q5 keeps its value and a Start ends with ERR, ERR_CODE 0x030 (INPUT_ERR_BASE + 16), until CURRENT_Q5 is written again (directly or through a window). A read converts CURRENT_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_CURRENT_Q6</ipxact:name>
+          <ipxact:description>CURRENT_Q6 as binary64, converted in hardware [rw, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h888</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of CURRENT_Q6. Written as its 2 words (32 bits each) in order, least significant first, each after the one before (out of order: BUS_ERR, nothing converted); the last one's write converts the pattern into CURRENT_Q6. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q6 keeps its value and a Start ends with ERR, ERR_CODE 0x031 (INPUT_ERR_BASE + 17), until CURRENT_Q6 is written again (directly or through a window). A read converts CURRENT_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q1</ipxact:name>
+          <ipxact:description>JOINT_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h890</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q1, read-only: a read converts JOINT_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q2</ipxact:name>
+          <ipxact:description>JOINT_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h898</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q2, read-only: a read converts JOINT_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q3</ipxact:name>
+          <ipxact:description>JOINT_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8A0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q3, read-only: a read converts JOINT_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q4</ipxact:name>
+          <ipxact:description>JOINT_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8A8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q4, read-only: a read converts JOINT_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q5</ipxact:name>
+          <ipxact:description>JOINT_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8B0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q5, read-only: a read converts JOINT_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_JOINT_Q6</ipxact:name>
+          <ipxact:description>JOINT_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8B8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of JOINT_Q6, read-only: a read converts JOINT_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q1</ipxact:name>
+          <ipxact:description>SOL_B0_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8C0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q1, read-only: a read converts SOL_B0_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q2</ipxact:name>
+          <ipxact:description>SOL_B0_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8C8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q2, read-only: a read converts SOL_B0_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q3</ipxact:name>
+          <ipxact:description>SOL_B0_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8D0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q3, read-only: a read converts SOL_B0_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q4</ipxact:name>
+          <ipxact:description>SOL_B0_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8D8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q4, read-only: a read converts SOL_B0_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q5</ipxact:name>
+          <ipxact:description>SOL_B0_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8E0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q5, read-only: a read converts SOL_B0_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B0_Q6</ipxact:name>
+          <ipxact:description>SOL_B0_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8E8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B0_Q6, read-only: a read converts SOL_B0_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q1</ipxact:name>
+          <ipxact:description>SOL_B1_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8F0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q1, read-only: a read converts SOL_B1_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q2</ipxact:name>
+          <ipxact:description>SOL_B1_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h8F8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q2, read-only: a read converts SOL_B1_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q3</ipxact:name>
+          <ipxact:description>SOL_B1_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h900</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q3, read-only: a read converts SOL_B1_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q4</ipxact:name>
+          <ipxact:description>SOL_B1_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h908</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q4, read-only: a read converts SOL_B1_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q5</ipxact:name>
+          <ipxact:description>SOL_B1_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h910</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q5, read-only: a read converts SOL_B1_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B1_Q6</ipxact:name>
+          <ipxact:description>SOL_B1_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h918</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B1_Q6, read-only: a read converts SOL_B1_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q1</ipxact:name>
+          <ipxact:description>SOL_B2_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h920</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q1, read-only: a read converts SOL_B2_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q2</ipxact:name>
+          <ipxact:description>SOL_B2_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h928</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q2, read-only: a read converts SOL_B2_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q3</ipxact:name>
+          <ipxact:description>SOL_B2_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h930</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q3, read-only: a read converts SOL_B2_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q4</ipxact:name>
+          <ipxact:description>SOL_B2_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h938</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q4, read-only: a read converts SOL_B2_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q5</ipxact:name>
+          <ipxact:description>SOL_B2_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h940</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q5, read-only: a read converts SOL_B2_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B2_Q6</ipxact:name>
+          <ipxact:description>SOL_B2_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h948</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B2_Q6, read-only: a read converts SOL_B2_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q1</ipxact:name>
+          <ipxact:description>SOL_B3_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h950</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q1, read-only: a read converts SOL_B3_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q2</ipxact:name>
+          <ipxact:description>SOL_B3_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h958</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q2, read-only: a read converts SOL_B3_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q3</ipxact:name>
+          <ipxact:description>SOL_B3_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h960</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q3, read-only: a read converts SOL_B3_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q4</ipxact:name>
+          <ipxact:description>SOL_B3_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h968</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q4, read-only: a read converts SOL_B3_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q5</ipxact:name>
+          <ipxact:description>SOL_B3_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h970</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q5, read-only: a read converts SOL_B3_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B3_Q6</ipxact:name>
+          <ipxact:description>SOL_B3_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h978</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B3_Q6, read-only: a read converts SOL_B3_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q1</ipxact:name>
+          <ipxact:description>SOL_B4_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h980</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q1, read-only: a read converts SOL_B4_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q2</ipxact:name>
+          <ipxact:description>SOL_B4_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h988</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q2, read-only: a read converts SOL_B4_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q3</ipxact:name>
+          <ipxact:description>SOL_B4_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h990</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q3, read-only: a read converts SOL_B4_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q4</ipxact:name>
+          <ipxact:description>SOL_B4_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h998</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q4, read-only: a read converts SOL_B4_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q5</ipxact:name>
+          <ipxact:description>SOL_B4_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9A0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q5, read-only: a read converts SOL_B4_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B4_Q6</ipxact:name>
+          <ipxact:description>SOL_B4_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9A8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B4_Q6, read-only: a read converts SOL_B4_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q1</ipxact:name>
+          <ipxact:description>SOL_B5_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9B0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q1, read-only: a read converts SOL_B5_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q2</ipxact:name>
+          <ipxact:description>SOL_B5_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9B8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q2, read-only: a read converts SOL_B5_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q3</ipxact:name>
+          <ipxact:description>SOL_B5_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9C0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q3, read-only: a read converts SOL_B5_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q4</ipxact:name>
+          <ipxact:description>SOL_B5_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9C8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q4, read-only: a read converts SOL_B5_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q5</ipxact:name>
+          <ipxact:description>SOL_B5_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9D0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q5, read-only: a read converts SOL_B5_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B5_Q6</ipxact:name>
+          <ipxact:description>SOL_B5_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9D8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B5_Q6, read-only: a read converts SOL_B5_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q1</ipxact:name>
+          <ipxact:description>SOL_B6_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9E0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q1, read-only: a read converts SOL_B6_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q2</ipxact:name>
+          <ipxact:description>SOL_B6_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9E8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q2, read-only: a read converts SOL_B6_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q3</ipxact:name>
+          <ipxact:description>SOL_B6_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9F0</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q3, read-only: a read converts SOL_B6_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q4</ipxact:name>
+          <ipxact:description>SOL_B6_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'h9F8</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q4, read-only: a read converts SOL_B6_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q5</ipxact:name>
+          <ipxact:description>SOL_B6_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA00</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q5, read-only: a read converts SOL_B6_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B6_Q6</ipxact:name>
+          <ipxact:description>SOL_B6_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA08</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B6_Q6, read-only: a read converts SOL_B6_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q1</ipxact:name>
+          <ipxact:description>SOL_B7_Q1 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA10</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q1, read-only: a read converts SOL_B7_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q2</ipxact:name>
+          <ipxact:description>SOL_B7_Q2 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA18</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q2, read-only: a read converts SOL_B7_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q3</ipxact:name>
+          <ipxact:description>SOL_B7_Q3 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA20</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q3, read-only: a read converts SOL_B7_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q4</ipxact:name>
+          <ipxact:description>SOL_B7_Q4 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA28</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q4, read-only: a read converts SOL_B7_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q5</ipxact:name>
+          <ipxact:description>SOL_B7_Q5 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA30</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q5, read-only: a read converts SOL_B7_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F64_SOL_B7_Q6</ipxact:name>
+          <ipxact:description>SOL_B7_Q6 as binary64, converted in hardware [ro, binary64]</ipxact:description>
+          <ipxact:addressOffset>'hA38</ipxact:addressOffset>
+          <ipxact:size>64</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary64 pattern of SOL_B7_Q6, read-only: a read converts SOL_B7_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>64</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_PX</ipxact:name>
+          <ipxact:description>POSE_PX as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA80</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_PX. A write converts the pattern into POSE_PX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PX keeps its value and a Start ends with ERR, ERR_CODE 0x020 (INPUT_ERR_BASE + 0), until POSE_PX is written again (directly or through a window). A read converts POSE_PX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_PY</ipxact:name>
+          <ipxact:description>POSE_PY as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA84</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_PY. A write converts the pattern into POSE_PY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PY keeps its value and a Start ends with ERR, ERR_CODE 0x021 (INPUT_ERR_BASE + 1), until POSE_PY is written again (directly or through a window). A read converts POSE_PY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_PZ</ipxact:name>
+          <ipxact:description>POSE_PZ as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA88</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_PZ. A write converts the pattern into POSE_PZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_PZ keeps its value and a Start ends with ERR, ERR_CODE 0x022 (INPUT_ERR_BASE + 2), until POSE_PZ is written again (directly or through a window). A read converts POSE_PZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_NX</ipxact:name>
+          <ipxact:description>POSE_NX as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA8C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_NX. A write converts the pattern into POSE_NX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NX keeps its value and a Start ends with ERR, ERR_CODE 0x023 (INPUT_ERR_BASE + 3), until POSE_NX is written again (directly or through a window). A read converts POSE_NX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_NY</ipxact:name>
+          <ipxact:description>POSE_NY as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA90</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_NY. A write converts the pattern into POSE_NY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NY keeps its value and a Start ends with ERR, ERR_CODE 0x024 (INPUT_ERR_BASE + 4), until POSE_NY is written again (directly or through a window). A read converts POSE_NY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_NZ</ipxact:name>
+          <ipxact:description>POSE_NZ as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA94</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_NZ. A write converts the pattern into POSE_NZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_NZ keeps its value and a Start ends with ERR, ERR_CODE 0x025 (INPUT_ERR_BASE + 5), until POSE_NZ is written again (directly or through a window). A read converts POSE_NZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_OX</ipxact:name>
+          <ipxact:description>POSE_OX as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA98</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_OX. A write converts the pattern into POSE_OX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OX keeps its value and a Start ends with ERR, ERR_CODE 0x026 (INPUT_ERR_BASE + 6), until POSE_OX is written again (directly or through a window). A read converts POSE_OX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_OY</ipxact:name>
+          <ipxact:description>POSE_OY as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hA9C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_OY. A write converts the pattern into POSE_OY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OY keeps its value and a Start ends with ERR, ERR_CODE 0x027 (INPUT_ERR_BASE + 7), until POSE_OY is written again (directly or through a window). A read converts POSE_OY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_OZ</ipxact:name>
+          <ipxact:description>POSE_OZ as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAA0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_OZ. A write converts the pattern into POSE_OZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_OZ keeps its value and a Start ends with ERR, ERR_CODE 0x028 (INPUT_ERR_BASE + 8), until POSE_OZ is written again (directly or through a window). A read converts POSE_OZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_AX</ipxact:name>
+          <ipxact:description>POSE_AX as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAA4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_AX. A write converts the pattern into POSE_AX. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AX keeps its value and a Start ends with ERR, ERR_CODE 0x029 (INPUT_ERR_BASE + 9), until POSE_AX is written again (directly or through a window). A read converts POSE_AX as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_AY</ipxact:name>
+          <ipxact:description>POSE_AY as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAA8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_AY. A write converts the pattern into POSE_AY. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AY keeps its value and a Start ends with ERR, ERR_CODE 0x02A (INPUT_ERR_BASE + 10), until POSE_AY is written again (directly or through a window). A read converts POSE_AY as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_POSE_AZ</ipxact:name>
+          <ipxact:description>POSE_AZ as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAAC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of POSE_AZ. A write converts the pattern into POSE_AZ. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: POSE_AZ keeps its value and a Start ends with ERR, ERR_CODE 0x02B (INPUT_ERR_BASE + 11), until POSE_AZ is written again (directly or through a window). A read converts POSE_AZ as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q1</ipxact:name>
+          <ipxact:description>CURRENT_Q1 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAB0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q1. A write converts the pattern into CURRENT_Q1. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q1 keeps its value and a Start ends with ERR, ERR_CODE 0x02C (INPUT_ERR_BASE + 12), until CURRENT_Q1 is written again (directly or through a window). A read converts CURRENT_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q2</ipxact:name>
+          <ipxact:description>CURRENT_Q2 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAB4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q2. A write converts the pattern into CURRENT_Q2. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q2 keeps its value and a Start ends with ERR, ERR_CODE 0x02D (INPUT_ERR_BASE + 13), until CURRENT_Q2 is written again (directly or through a window). A read converts CURRENT_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q3</ipxact:name>
+          <ipxact:description>CURRENT_Q3 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAB8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q3. A write converts the pattern into CURRENT_Q3. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q3 keeps its value and a Start ends with ERR, ERR_CODE 0x02E (INPUT_ERR_BASE + 14), until CURRENT_Q3 is written again (directly or through a window). A read converts CURRENT_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q4</ipxact:name>
+          <ipxact:description>CURRENT_Q4 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hABC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q4. A write converts the pattern into CURRENT_Q4. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q4 keeps its value and a Start ends with ERR, ERR_CODE 0x02F (INPUT_ERR_BASE + 15), until CURRENT_Q4 is written again (directly or through a window). A read converts CURRENT_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q5</ipxact:name>
+          <ipxact:description>CURRENT_Q5 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAC0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q5. A write converts the pattern into CURRENT_Q5. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q5 keeps its value and a Start ends with ERR, ERR_CODE 0x030 (INPUT_ERR_BASE + 16), until CURRENT_Q5 is written again (directly or through a window). A read converts CURRENT_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_CURRENT_Q6</ipxact:name>
+          <ipxact:description>CURRENT_Q6 as binary32, converted in hardware [rw, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAC4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of CURRENT_Q6. A write converts the pattern into CURRENT_Q6. A value Q3.12 cannot hold (NaN, infinity, out of range) is refused: CURRENT_Q6 keeps its value and a Start ends with ERR, ERR_CODE 0x031 (INPUT_ERR_BASE + 17), until CURRENT_Q6 is written again (directly or through a window). A read converts CURRENT_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q1</ipxact:name>
+          <ipxact:description>JOINT_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAC8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q1, read-only: a read converts JOINT_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q2</ipxact:name>
+          <ipxact:description>JOINT_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hACC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q2, read-only: a read converts JOINT_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q3</ipxact:name>
+          <ipxact:description>JOINT_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAD0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q3, read-only: a read converts JOINT_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q4</ipxact:name>
+          <ipxact:description>JOINT_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAD4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q4, read-only: a read converts JOINT_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q5</ipxact:name>
+          <ipxact:description>JOINT_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAD8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q5, read-only: a read converts JOINT_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_JOINT_Q6</ipxact:name>
+          <ipxact:description>JOINT_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hADC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of JOINT_Q6, read-only: a read converts JOINT_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q1</ipxact:name>
+          <ipxact:description>SOL_B0_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAE0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q1, read-only: a read converts SOL_B0_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q2</ipxact:name>
+          <ipxact:description>SOL_B0_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAE4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q2, read-only: a read converts SOL_B0_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q3</ipxact:name>
+          <ipxact:description>SOL_B0_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAE8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q3, read-only: a read converts SOL_B0_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q4</ipxact:name>
+          <ipxact:description>SOL_B0_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAEC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q4, read-only: a read converts SOL_B0_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q5</ipxact:name>
+          <ipxact:description>SOL_B0_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAF0</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q5, read-only: a read converts SOL_B0_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B0_Q6</ipxact:name>
+          <ipxact:description>SOL_B0_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAF4</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B0_Q6, read-only: a read converts SOL_B0_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q1</ipxact:name>
+          <ipxact:description>SOL_B1_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAF8</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q1, read-only: a read converts SOL_B1_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q2</ipxact:name>
+          <ipxact:description>SOL_B1_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hAFC</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q2, read-only: a read converts SOL_B1_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q3</ipxact:name>
+          <ipxact:description>SOL_B1_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB00</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q3, read-only: a read converts SOL_B1_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q4</ipxact:name>
+          <ipxact:description>SOL_B1_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB04</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q4, read-only: a read converts SOL_B1_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q5</ipxact:name>
+          <ipxact:description>SOL_B1_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB08</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q5, read-only: a read converts SOL_B1_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B1_Q6</ipxact:name>
+          <ipxact:description>SOL_B1_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB0C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B1_Q6, read-only: a read converts SOL_B1_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q1</ipxact:name>
+          <ipxact:description>SOL_B2_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB10</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q1, read-only: a read converts SOL_B2_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q2</ipxact:name>
+          <ipxact:description>SOL_B2_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB14</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q2, read-only: a read converts SOL_B2_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q3</ipxact:name>
+          <ipxact:description>SOL_B2_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB18</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q3, read-only: a read converts SOL_B2_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q4</ipxact:name>
+          <ipxact:description>SOL_B2_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB1C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q4, read-only: a read converts SOL_B2_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q5</ipxact:name>
+          <ipxact:description>SOL_B2_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB20</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q5, read-only: a read converts SOL_B2_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B2_Q6</ipxact:name>
+          <ipxact:description>SOL_B2_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB24</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B2_Q6, read-only: a read converts SOL_B2_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q1</ipxact:name>
+          <ipxact:description>SOL_B3_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB28</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q1, read-only: a read converts SOL_B3_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q2</ipxact:name>
+          <ipxact:description>SOL_B3_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB2C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q2, read-only: a read converts SOL_B3_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q3</ipxact:name>
+          <ipxact:description>SOL_B3_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB30</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q3, read-only: a read converts SOL_B3_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q4</ipxact:name>
+          <ipxact:description>SOL_B3_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB34</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q4, read-only: a read converts SOL_B3_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q5</ipxact:name>
+          <ipxact:description>SOL_B3_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB38</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q5, read-only: a read converts SOL_B3_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B3_Q6</ipxact:name>
+          <ipxact:description>SOL_B3_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB3C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B3_Q6, read-only: a read converts SOL_B3_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q1</ipxact:name>
+          <ipxact:description>SOL_B4_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB40</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q1, read-only: a read converts SOL_B4_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q2</ipxact:name>
+          <ipxact:description>SOL_B4_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB44</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q2, read-only: a read converts SOL_B4_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q3</ipxact:name>
+          <ipxact:description>SOL_B4_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB48</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q3, read-only: a read converts SOL_B4_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q4</ipxact:name>
+          <ipxact:description>SOL_B4_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB4C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q4, read-only: a read converts SOL_B4_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q5</ipxact:name>
+          <ipxact:description>SOL_B4_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB50</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q5, read-only: a read converts SOL_B4_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B4_Q6</ipxact:name>
+          <ipxact:description>SOL_B4_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB54</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B4_Q6, read-only: a read converts SOL_B4_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q1</ipxact:name>
+          <ipxact:description>SOL_B5_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB58</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q1, read-only: a read converts SOL_B5_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q2</ipxact:name>
+          <ipxact:description>SOL_B5_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB5C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q2, read-only: a read converts SOL_B5_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q3</ipxact:name>
+          <ipxact:description>SOL_B5_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB60</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q3, read-only: a read converts SOL_B5_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q4</ipxact:name>
+          <ipxact:description>SOL_B5_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB64</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q4, read-only: a read converts SOL_B5_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q5</ipxact:name>
+          <ipxact:description>SOL_B5_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB68</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q5, read-only: a read converts SOL_B5_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B5_Q6</ipxact:name>
+          <ipxact:description>SOL_B5_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB6C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B5_Q6, read-only: a read converts SOL_B5_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q1</ipxact:name>
+          <ipxact:description>SOL_B6_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB70</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q1, read-only: a read converts SOL_B6_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q2</ipxact:name>
+          <ipxact:description>SOL_B6_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB74</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q2, read-only: a read converts SOL_B6_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q3</ipxact:name>
+          <ipxact:description>SOL_B6_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB78</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q3, read-only: a read converts SOL_B6_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q4</ipxact:name>
+          <ipxact:description>SOL_B6_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB7C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q4, read-only: a read converts SOL_B6_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q5</ipxact:name>
+          <ipxact:description>SOL_B6_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB80</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q5, read-only: a read converts SOL_B6_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B6_Q6</ipxact:name>
+          <ipxact:description>SOL_B6_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB84</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B6_Q6, read-only: a read converts SOL_B6_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q1</ipxact:name>
+          <ipxact:description>SOL_B7_Q1 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB88</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q1, read-only: a read converts SOL_B7_Q1 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q2</ipxact:name>
+          <ipxact:description>SOL_B7_Q2 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB8C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q2, read-only: a read converts SOL_B7_Q2 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q3</ipxact:name>
+          <ipxact:description>SOL_B7_Q3 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB90</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q3, read-only: a read converts SOL_B7_Q3 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q4</ipxact:name>
+          <ipxact:description>SOL_B7_Q4 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB94</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q4, read-only: a read converts SOL_B7_Q4 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q5</ipxact:name>
+          <ipxact:description>SOL_B7_Q5 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB98</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q5, read-only: a read converts SOL_B7_Q5 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+        </ipxact:register>
+        <ipxact:register>
+          <ipxact:name>F32_SOL_B7_Q6</ipxact:name>
+          <ipxact:description>SOL_B7_Q6 as binary32, converted in hardware [ro, binary32]</ipxact:description>
+          <ipxact:addressOffset>'hB9C</ipxact:addressOffset>
+          <ipxact:size>32</ipxact:size>
+          <ipxact:field>
+            <ipxact:name>VALUE</ipxact:name>
+            <ipxact:description>IEEE-754 binary32 pattern of SOL_B7_Q6, read-only: a read converts SOL_B7_Q6 as it is (exact)</ipxact:description>
+            <ipxact:bitOffset>0</ipxact:bitOffset>
+            <ipxact:bitWidth>32</ipxact:bitWidth>
             <ipxact:volatile>true</ipxact:volatile>
             <ipxact:access>read-only</ipxact:access>
           </ipxact:field>

@@ -3,7 +3,9 @@ we did not write:
 
 - peakrdl-ipxact's importer reads each component's memory map into systemrdl-compiler (every
   warning on, no message), and the result equals ikcordic.coproc.regmap register by register
-  (tests/rdlcheck.py: address, width, fields, access incl. write-1-to-clear, the enum);
+  (tests/rdlcheck.py: address, width, fields, access incl. write-1-to-clear, the enum, the
+  float windows' 64- and 32-bit registers), also for wider configurations (18 bits; 28, which
+  has no binary32 window);
 - ipyxact (Olof Kindgren's reader, as FuseSoC uses it) reads the ports, the bus interface
   with its port map, the file sets and the parameters, compared with the generated Verilog's
   module header and the configuration;
@@ -91,7 +93,25 @@ def test_gen_is_what_generate_emits(design, regmap):
 def test_peakrdl_ipxact_imports_the_register_map(design, regmap):
     top, msgs = imported(GEN / ipxact_path(design))
     assert msgs == [], msgs
-    bad = mismatches(top, regmap, 4, 32, True)
+    bad = mismatches(top, regmap, 4, 32, True, accesswidth=False)
+    assert bad == [], "\n".join(bad)
+
+
+@pytest.mark.parametrize("width", (18, 28))
+def test_a_wider_configuration_imports_the_register_map(width, tmp_path):
+    from ikcordic.contract import default_config
+    cfg, robot = default_config(width), Robot.load("paper")
+    rm = IKCoprocessor(robot, cfg).regmap
+    assert any(f.format == "binary32" for f in rm.floats) == (width <= 24)
+    # the ports come from gen/'s Verilog (a wider one is minutes to build): the memory map,
+    # checked here, is the register map's alone
+    design = DESIGNS[0]
+    path = tmp_path / f"w{width}.xml"
+    path.write_text(component_xml(design, (GEN / f"verilog/{design}.v").read_text(), rm, cfg,
+                                  robot.name, robot.constants_checksum()))
+    top, msgs = imported(path)
+    assert msgs == [], msgs
+    bad = mismatches(top, rm, 4, 32, True, accesswidth=False)
     assert bad == [], "\n".join(bad)
 
 
@@ -162,13 +182,21 @@ def _mutate(tmp_path, design, *subs):
 
 def test_each_judge_fails_on_a_mutated_file(tmp_path, regmap):
     design = DESIGNS[0]
-    # the importer: IRQ_PENDING's write-1-to-clear dropped, a field moved
+    # the importer: IRQ_PENDING's write-1-to-clear dropped, a field moved, a float window
+    # narrowed to its low word, another made read-only
+    text = (GEN / ipxact_path(design)).read_text()
+    f64 = re.search(r"<ipxact:name>F64_POSE_PX</ipxact:name>.*?</ipxact:register>", text, re.S)[0]
+    f32 = re.search(r"<ipxact:name>F32_POSE_PY</ipxact:name>.*?</ipxact:register>", text, re.S)[0]
     path = _mutate(tmp_path, design,
                    ("<ipxact:modifiedWriteValue>oneToClear</ipxact:modifiedWriteValue>", ""),
-                   ("<ipxact:name>DONE</ipxact:name>", "<ipxact:name>DONE_X</ipxact:name>"))
+                   ("<ipxact:name>DONE</ipxact:name>", "<ipxact:name>DONE_X</ipxact:name>"),
+                   (f64, f64.replace("size>64<", "size>32<")
+                    .replace("bitWidth>64<", "bitWidth>32<")),
+                   (f32, f32.replace("read-write", "read-only")))
     top, msgs = imported(path)
-    bad = mismatches(top, regmap, 4, 32, True)
-    assert any("IRQ_PENDING" in b for b in bad) and any("STATUS" in b for b in bad), bad
+    bad = mismatches(top, regmap, 4, 32, True, accesswidth=False)
+    for name in ("IRQ_PENDING", "STATUS", "F64_POSE_PX", "F32_POSE_PY"):
+        assert any(b.startswith(name + ":") for b in bad), (name, bad)
     # the binding: a value outside an enumeration, an element the schema does not know,
     # two elements out of order
     text = (GEN / ipxact_path(design)).read_text()

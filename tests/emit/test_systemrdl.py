@@ -1,8 +1,9 @@
 """gen/ikcordic.rdl (ikcordic.emit.systemrdl): compiled by systemrdl-compiler (Accellera's
 SystemRDL 2.0 reference compiler, not ours) with every warning enabled and no message, and
 its two address maps compared with ikcordic.coproc.regmap register by register: address,
-width, fields, access, the error-code enum. The comparison is shown to fail on mistakes
-(mutations of the file, and of the register map)."""
+width, access width, fields, access, the error-code enum, the float windows (one 64- or 32-bit
+register each, one per 16-bit part on a native bus wider than 16 bits). The comparison is
+shown to fail on mistakes (mutations of the file, and of the register map)."""
 
 import dataclasses
 import re
@@ -67,6 +68,9 @@ def test_constants_and_resets(regmap):
     assert value("ROBOT_CRC") == Robot.load("paper").constants_checksum()
     assert not regs["ID"].get_child_by_name("VALUE").is_hw_writable   # a constant
     assert value("POSE_PX") == 0 and value("VALUE_PX") is None          # trace/latches: none
+    # a float window reads its register converted: reset to 0, it reads +0.0 (pattern 0)
+    assert value("F64_POSE_PX") == 0 and value("F32_JOINT_Q1") == 0
+    assert value("F64_SOL_B0_Q1") is None
 
 
 def _block(text: str, reg: str, top: str) -> tuple[int, int]:
@@ -101,6 +105,12 @@ MUTATIONS = {
     "enum value changed": lambda t: t.replace("OUT_OF_LIMITS = 4 {", "OUT_OF_LIMITS = 5 {", 1),
     "register dropped": lambda t: t[:_block(t, "CYCLES", BUS32)[0]]
     + t[t.index("\n", _block(t, "CYCLES", BUS32)[1]) + 1:],
+    "float window moved": lambda t: t.replace("} F64_POSE_PY @ 0x808;",   # to free words 0x0A-B
+                                              "} F64_POSE_PY @ 0x28;", 1),
+    "float window accessed in 64 bits": _in_block("F64_POSE_PX", "accesswidth = 32;",
+                                                  "accesswidth = 64;", BUS32),
+    "float input made read-only": _in_block("F32_CURRENT_Q1", "sw = rw;", "sw = r;"),
+    "wrong refusal code": _in_block("F64_POSE_PZ", "ERR_CODE 0x022", "ERR_CODE 0x023", BUS32),
 }
 
 
@@ -121,19 +131,25 @@ def test_the_comparison_fails_on_a_mutated_register_map(regmap):
     regs[i] = dataclasses.replace(regs[i], access="ro")
     j = next(k for k, r in enumerate(regs) if r.name == "POSE_PY")
     regs[j] = dataclasses.replace(regs[j], addr=0x0B)
-    other = dataclasses.replace(regmap, registers=regs)
+    floats = list(regmap.floats)
+    floats[0] = dataclasses.replace(floats[0], addr=floats[0].addr + 2)
+    other = dataclasses.replace(regmap, registers=regs, floats=floats)
     bad, _ = check(GEN / RDL_FILE, other)
-    assert any("IRQ_ENABLE" in b for b in bad) and any("POSE_PY" in b for b in bad), bad
+    for name in ("IRQ_ENABLE", "POSE_PY", floats[0].name):
+        assert any(b.split(": ")[1] == name for b in bad), (name, bad)
 
 
-def test_a_wider_configuration_has_32_bit_native_registers(tmp_path):
+@pytest.mark.parametrize("width", (18, 28))
+def test_a_wider_configuration_has_32_bit_native_registers(width, tmp_path):
+    """... and a register per float part natively; 28 bits have no binary32 window."""
     from ikcordic.contract import default_config
-    cfg = default_config(18)
+    cfg = default_config(width)
     robot = Robot.load("paper")
     rm = IKCoprocessor(robot, cfg).regmap
-    path = tmp_path / "w18.rdl"
+    path = tmp_path / f"w{width}.rdl"
     path.write_text(rdl_text(rm, robot.constants_checksum()))
     assert native_stride(rm) == 4
+    assert any(f.format == "binary32" for f in rm.floats) == (width <= 24)
     bad, msgs = check(path, rm)
     assert msgs == [] and bad == [], (msgs, bad)
 

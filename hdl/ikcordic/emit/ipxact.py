@@ -14,9 +14,13 @@ Each component has
   STB_I, CYC_I, ACK_O, ERR_O, STALL_O). ``irq`` is a plain port;
 - the memory map of the 32-bit address map (byte address 4 a, 32-bit registers), every
   register and field of :func:`ikcordic.emit.systemrdl.fields` with access, reset, the
-  write-1-to-clear of IRQ_PENDING (modifiedWriteValue oneToClear) and the ERR_CODE values;
-  on Wishbone, whose ``wb_adr_i`` is the word address, the bus interface's addressing is
-  the word, stated in its description (IP-XACT's map stays in bytes);
+  write-1-to-clear of IRQ_PENDING (modifiedWriteValue oneToClear) and the ERR_CODE values,
+  then the float windows as in the SystemRDL's ``ikcordic_bus32``
+  (:func:`ikcordic.emit.systemrdl.window_registers`): a binary64 window one register of size
+  64 over two words (IP-XACT 2014 has no access width: the address block's width, 32, is
+  the bus word), a binary32 one of size 32; on Wishbone, whose ``wb_adr_i`` is the word
+  address, the bus interface's addressing is the word, stated in its description (IP-XACT's
+  map stays in bytes);
 - views and component instantiations for Verilog and VHDL over two file sets (paths relative
   to the XML file: ``../verilog/<design>.v``, ``../vhdl/<design>.vhd``);
 - the configuration as parameters (WIDTH, FRAC, ITERATIONS, GUARD_BITS, ADDR_BITS, ROBOT):
@@ -35,7 +39,7 @@ from ikcordic.coproc.regmap import ERR_CODES, ErrCode, RegisterMap
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.emit import EmitError
 from ikcordic.emit.handoff import parse_ports
-from ikcordic.emit.systemrdl import fields, reset_values
+from ikcordic.emit.systemrdl import Field, fields, reset_values, window_registers
 
 __all__ = ["NS", "BUS", "ipxact_path", "component_xml"]
 
@@ -110,6 +114,37 @@ def _bus_interface(root, design, ports):
     _el(slave, "memoryMapRef", memoryMapRef="registers")
 
 
+def _field(reg, f: Field):
+    fe = _el(reg, "field")
+    _el(fe, "name", f.name)
+    _el(fe, "description", f.desc)
+    _el(fe, "bitOffset", f.lsb)
+    if f.reset is not None:
+        _el(_el(_el(fe, "resets"), "reset"), "value", _hex(f.reset))
+    _el(fe, "bitWidth", f.width)
+    _el(fe, "volatile", "false" if f.constant or f.access in ("rw", "wo") else "true")
+    _el(fe, "access", _ACCESS[f.access])
+    if f.enum:
+        evs = _el(fe, "enumeratedValues")
+        for c in ErrCode:
+            ev = _el(evs, "enumeratedValue")
+            _el(ev, "name", c.name)
+            _el(ev, "description", ERR_CODES[int(c)])
+            _el(ev, "value", int(c))
+    if f.access == "rw1c":
+        _el(fe, "modifiedWriteValue", "oneToClear")
+
+
+def _register(ab, name: str, desc: str, offset: int, size: int, flds: list[Field]):
+    reg = _el(ab, "register")
+    _el(reg, "name", name)
+    _el(reg, "description", desc)
+    _el(reg, "addressOffset", _hex(offset))
+    _el(reg, "size", size)
+    for f in flds:
+        _field(reg, f)
+
+
 def _memory_map(root, rm: RegisterMap, robot_checksum: int):
     resets = reset_values(rm, robot_checksum)
     mms = _el(root, "memoryMaps")
@@ -118,37 +153,17 @@ def _memory_map(root, rm: RegisterMap, robot_checksum: int):
     ab = _el(mm, "addressBlock")
     _el(ab, "name", "registers")
     _el(ab, "description", f"{rm.cfg.fmt.name} registers; register word address a is at "
-                           "byte address 4 a (ikcordic.coproc.regmap)")
+                           "byte address 4 a, a float window at native address a at byte "
+                           "address 4 bus32_word(a) (ikcordic.coproc.regmap)")
     _el(ab, "baseAddress", "0")
     _el(ab, "range", _hex(4 << rm.addr_bits))
     _el(ab, "width", "32")
     _el(ab, "usage", "register")
     for r in rm.registers:
-        reg = _el(ab, "register")
-        _el(reg, "name", r.name)
-        _el(reg, "description", f"{r.doc} [{r.access}, {r.format}]")
-        _el(reg, "addressOffset", _hex(4 * r.addr))
-        _el(reg, "size", "32")
-        for f in fields(rm, r, resets[r.name], 32, True):
-            fe = _el(reg, "field")
-            _el(fe, "name", f.name)
-            _el(fe, "description", f.desc)
-            _el(fe, "bitOffset", f.lsb)
-            if f.reset is not None:
-                _el(_el(_el(fe, "resets"), "reset"), "value", _hex(f.reset))
-            _el(fe, "bitWidth", f.width)
-            _el(fe, "volatile", "false" if f.constant or f.access in ("rw", "wo")
-                else "true")
-            _el(fe, "access", _ACCESS[f.access])
-            if f.enum:
-                evs = _el(fe, "enumeratedValues")
-                for c in ErrCode:
-                    ev = _el(evs, "enumeratedValue")
-                    _el(ev, "name", c.name)
-                    _el(ev, "description", ERR_CODES[int(c)])
-                    _el(ev, "value", int(c))
-            if f.access == "rw1c":
-                _el(fe, "modifiedWriteValue", "oneToClear")
+        _register(ab, r.name, f"{r.doc} [{r.access}, {r.format}]", 4 * r.addr, 32,
+                  fields(rm, r, resets[r.name], 32, True))
+    for w in window_registers(rm, True, resets):
+        _register(ab, w.name, w.desc, w.offset, w.regwidth, [w.field])
     _el(mm, "addressUnitBits", "8")
 
 

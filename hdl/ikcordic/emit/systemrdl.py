@@ -23,6 +23,23 @@ field has the :class:`~ikcordic.coproc.regmap.ErrCode` values as an enum (a node
 NODE_ERR_BASE + k is in the description). Reset values: the constants (ID, VERSION, CONFIG,
 ROBOT_CRC) and 0 for everything the reset clears; none for what is read from the trace RAM
 or latched inputs and constants (VALUE_*, TERM_*, SOL_B*), which a reset does not define.
+
+The float windows (``RegisterMap.floats``: F64_<reg>, F32_<reg>, IEEE-754 views of register
+<reg>, converted in hardware) follow the registers, one field over the pattern with access
+``rw`` (an input: the last part's write converts) or ``ro`` (a result) and the reset of the
+register shown (0, the pattern of +0.0; none for a window of a trace-RAM register, SOL_B*):
+a window reads its register converted, so its reset is defined (and systemrdl-compiler warns
+of a writable field without one).
+
+- ``ikcordic_bus32``: one register of the pattern's width (``regwidth`` 64 or 32,
+  ``accesswidth = 32``) at byte 4 ``bus32_word(a)`` for the window at native address a,
+  field ``VALUE``;
+- ``ikcordic_native`` on the 16-bit bus (stride 2): its parts are byte-contiguous, so one
+  register as on the 32-bit bus, ``accesswidth = 16``, at byte 2 a;
+- ``ikcordic_native`` on a wider bus (stride 4): a native address is a 32-bit register with
+  its 16-bit part in bits 15:0, so one register ``<window>_P<k>`` per part k (P0 least
+  significant) at byte 4 (a + k), field ``PART``; one register over all the parts would
+  claim the bits between them.
 """
 
 from __future__ import annotations
@@ -31,10 +48,12 @@ from dataclasses import dataclass
 
 from ikcordic import __version__
 from ikcordic.branches import N_BRANCHES
-from ikcordic.coproc.regmap import (CONTROL_BITS, ERR_CODES, ID_MAGIC, IRQ_BITS, NODE_ERR_BASE,
-                                    STATUS_BITS, ErrCode, Reg, RegisterMap, version_word)
+from ikcordic.coproc.regmap import (CONTROL_BITS, ERR_CODES, ID_MAGIC, INPUT_ERR_BASE, IRQ_BITS,
+                                    NODE_ERR_BASE, STATUS_BITS, WIDE_BASE, ErrCode,
+                                    FloatRegister, Reg, RegisterMap, bus32_word, version_word)
 
-__all__ = ["NATIVE", "BUS32", "Field", "fields", "ERR_ENUM", "native_stride", "rdl_text", "reset_values", "RDL_FILE"]
+__all__ = ["NATIVE", "BUS32", "Field", "fields", "WindowReg", "window_registers", "ERR_ENUM",
+           "native_stride", "rdl_text", "reset_values", "RDL_FILE"]
 
 NATIVE, BUS32 = "ikcordic_native", "ikcordic_bus32"
 RDL_FILE = "ikcordic.rdl"
@@ -119,6 +138,63 @@ def fields(rm: RegisterMap, r, reset, regwidth: int, bus32: bool) -> list[Field]
                   enum=r.name == Reg.ERR_CODE.name)]
 
 
+@dataclass(frozen=True)
+class WindowReg:
+    """A float window's register in one address map (the module docstring says which)."""
+    name: str
+    offset: int                  # byte address
+    regwidth: int
+    accesswidth: int
+    desc: str
+    field: Field
+
+
+def _window_desc(rm: RegisterMap, f: FloatRegister, parts: str | None) -> str:
+    """What a window's field does; ``parts`` names the units a host writes the pattern in
+    (None: one access writes it all)."""
+    head = f"IEEE-754 {f.format} pattern of {f.of}"
+    if f.access == "ro":
+        return f"{head}, read-only: a read converts {f.of} as it is (exact)"
+    i = f.input_index
+    write = (f"A write converts the pattern into {f.of}" if parts is None else
+             f"Written as {parts} in order, least significant first, each after the one before "
+             f"(out of order: BUS_ERR, nothing converted); the last one's write converts the "
+             f"pattern into {f.of}")
+    return (f"{head}. {write}. A value {rm.cfg.fmt.name} cannot hold (NaN, infinity, out of "
+            f"range) is refused: {f.of} keeps its value and a Start ends with ERR, ERR_CODE "
+            f"0x{INPUT_ERR_BASE + i:03X} (INPUT_ERR_BASE + {i}), until {f.of} is written "
+            f"again (directly or through a window). A read converts {f.of} as it is (exact)")
+
+
+def window_registers(rm: RegisterMap, bus32: bool, resets: dict) -> list[WindowReg]:
+    """The float windows as registers of the 32-bit map (``bus32``) or of the native one."""
+    stride = 4 if bus32 else native_stride(rm)
+    out = []
+    for f in rm.floats:
+        bits = f.ieee.bits
+        part = bits // f.parts
+        # a window reads its register converted: one reset to 0 reads +0.0, pattern 0
+        reset = None if resets[f.of] is None else 0
+        tail = f"converted in hardware [{f.access}, {f.format}]"
+        if bus32 or 8 * stride == part:            # the parts byte-contiguous: one register
+            words = (None if bits == 8 * stride else f"its {bits // 32} words (32 bits each)"
+                     if bus32 else f"its {f.parts} parts ({part} bits each, one per native "
+                     "address)")
+            desc = _window_desc(rm, f, words)
+            out.append(WindowReg(f.name, 4 * bus32_word(f.addr) if bus32 else stride * f.addr,
+                                 bits, 8 * stride, f"{f.doc}, {tail}",
+                                 Field("VALUE", 0, bits, f.access, desc, reset)))
+            continue
+        names = f"its parts {f.name}_P0 .. _P{f.parts - 1}"
+        for k in range(f.parts):
+            desc = (f"Part {k} (bits {part * k + part - 1}:{part * k}) of the "
+                    + _window_desc(rm, f, names))
+            out.append(WindowReg(f"{f.name}_P{k}", stride * (f.addr + k), 8 * stride,
+                                 8 * stride, f"{f.doc}, part {k}, {tail}",
+                                 Field("PART", 0, part, f.access, desc, reset)))
+    return out
+
+
 def _field(f: Field) -> list[str]:
     body = _access(f.access, f.constant) + [f"desc = {_s(f.desc)};"]
     if f.signed_frac is not None:
@@ -143,8 +219,15 @@ def _enum() -> list[str]:
 
 def _addrmap(rm: RegisterMap, name: str, regwidth: int, stride: int, bus32: bool,
              resets: dict, desc: str) -> list[str]:
+    where = (f"4 (0x{WIDE_BASE:X} + (a - 0x{WIDE_BASE:X}) / 2), a word holding two 16-bit parts"
+             if bus32 else "2 a, one register over its 16-bit parts" if stride == 2 else
+             "4 (a + k) for its 16-bit part k, a register <window>_P<k> each (bits 15:0)")
+    about = (f"Generated from ikcordic.coproc.regmap by ikcordic {__version__} (make generate); "
+             f"do not edit. {rm.cfg.fmt.name} registers; a register at word address a is at byte "
+             f"address {stride} a. The float windows (F64_*, F32_*): the one at native address a "
+             f"is at byte address {where}.")
     lines = [f"addrmap {name} {{", f"    name = {_s('ikcordic co-processor, ' + desc)};",
-             f"    desc = {_s('Generated from ikcordic.coproc.regmap by ikcordic ' + __version__ + ' (make generate); do not edit. ' + rm.cfg.fmt.name + ' registers; a register at word address a is at byte address ' + str(stride) + ' a.')};",
+             f"    desc = {_s(about)};",
              f"    default regwidth = {regwidth};", f"    default accesswidth = {regwidth};",
              ""]
     for r in rm.registers:
@@ -156,6 +239,11 @@ def _addrmap(rm: RegisterMap, name: str, regwidth: int, stride: int, bus32: bool
         body += _fields(rm, r, resets[r.name], regwidth, bus32)
         lines += ["    reg {", *("        " + b for b in body),
                   f"    }} {r.name} @ 0x{stride * r.addr:X};"]
+    for w in window_registers(rm, bus32, resets):
+        body = [f"name = {_s(w.name)};", f"desc = {_s(w.desc)};",
+                f"regwidth = {w.regwidth};", f"accesswidth = {w.accesswidth};", *_field(w.field)]
+        lines += ["    reg {", *("        " + b for b in body),
+                  f"    }} {w.name} @ 0x{w.offset:X};"]
     return lines + ["};", ""]
 
 
