@@ -248,8 +248,8 @@ def test_ecp5_what_the_numbers_say():
     assert ecp5("ikcordic_top", "us per IK") == f"{m[4]} ({cycles} cycles)"
     m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now the float windows' read",
              "critical path delay")
-    assert same(m[1], 1000 / fmax) and "`io.fw_read_stage[" in ecp5("ikcordic_top",
-                                                                    "critical path"), \
+    assert same(m[1], 1000 / fmax) and "`io.gdb_reg[" in ecp5("ikcordic_top",
+                                                              "critical path"), \
         f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {ecp5('ikcordic_top', 'critical path')}"
     m = find("fpga_ecp5", r"\(CORDIC alone ([\d.]+) MHz on (`\w+`) -> (`\w+`), arith alone "
              r"([\d.]+) MHz\)", "the cores' Fmax")

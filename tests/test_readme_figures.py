@@ -179,3 +179,21 @@ def test_layout_names_every_module():
         if name not in layout:
             missing.append(str(rel))
     assert not missing, f"README ## Layout does not name: {', '.join(missing)}"
+
+
+def test_float_window_waits():
+    """The float windows' extra hold cycles, in the README and in docs/bus_wrappers.md's
+    bridge timing (a word of a window: two native accesses with a cycle between them)."""
+    from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
+    m = find(r"holds the host (\d+) cycles\s+more than a register's read "
+             r"\(`floatwin.READ_WAIT`; the last part's write (\d+) more", "window waits")
+    assert (int(m[1]), int(m[2])) == (READ_WAIT, WRITE_WAIT), m[0]
+    doc = (REPO / "docs" / "bus_wrappers.md").read_text(encoding="utf-8")
+    m = re.search(r"a float\s+window's read (\d+) more, the write of an input's last part (\d+) "
+                  r"more\).*?between them: (\d+), the word with an input's last part (\d+), "
+                  r"a\s+read of one (\d+)\)", doc, re.S)
+    assert m, "docs/bus_wrappers.md: the bridge timing sentence was not found: reworded?"
+    native = 2                      # a register's access: hold in the first of two cycles
+    word = 2 * (native + 1)         # two accesses, each followed by the bridge's cycle
+    assert [int(g) for g in m.groups()] == [READ_WAIT, WRITE_WAIT, word, word + WRITE_WAIT,
+                                            word + 2 * READ_WAIT], m[0]

@@ -1120,13 +1120,13 @@ module \ikcordic_wb.coproc (rst, hold, gdb_r, irq, bus__gdb_w, bus__rd, bus__wr,
     .local__status__wrist_singular(local__status__wrist_singular),
     .rst(rst),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$178 (local__results__y_out__trace_addr),
-    .\wp__addr$183 (local__results__z_out__trace_addr),
-    .\wp__addr$188 (local__results__r_out__trace_addr),
+    .\wp__addr$180 (local__results__y_out__trace_addr),
+    .\wp__addr$185 (local__results__z_out__trace_addr),
+    .\wp__addr$190 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$180 (local__results__y_out__trace_en),
-    .\wp__en$185 (local__results__z_out__trace_en),
-    .\wp__en$190 (local__results__r_out__trace_en)
+    .\wp__en$182 (local__results__y_out__trace_en),
+    .\wp__en$187 (local__results__z_out__trace_en),
+    .\wp__en$192 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -10954,7 +10954,7 @@ module \ikcordic_wb.coproc.interrupt (rst, irq, done, err, regs__enable, regs__c
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$178 , \wp__en$180 , \wp__addr$183 , \wp__en$185 , \wp__addr$188 , \wp__en$190 , fw_refused_any, bus__hold, bus__gdb_r, local__start, bus__gdb_w, bus__rd, bus__wr, bus__refuse
+module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$180 , \wp__en$182 , \wp__addr$185 , \wp__en$187 , \wp__addr$190 , \wp__en$192 , fw_refused_any, bus__hold, bus__gdb_r, local__start, bus__gdb_w, bus__rd, bus__wr, bus__refuse
 , local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__joints__0, local__status__joints__1
 , local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11
 , local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, bus__fault, irq__enable
@@ -10974,18 +10974,18 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$178 ;
-  wire [7:0] \wp__addr$178 ;
-  input \wp__en$180 ;
-  wire \wp__en$180 ;
-  input [7:0] \wp__addr$183 ;
-  wire [7:0] \wp__addr$183 ;
-  input \wp__en$185 ;
-  wire \wp__en$185 ;
-  input [7:0] \wp__addr$188 ;
-  wire [7:0] \wp__addr$188 ;
-  input \wp__en$190 ;
-  wire \wp__en$190 ;
+  input [7:0] \wp__addr$180 ;
+  wire [7:0] \wp__addr$180 ;
+  input \wp__en$182 ;
+  wire \wp__en$182 ;
+  input [7:0] \wp__addr$185 ;
+  wire [7:0] \wp__addr$185 ;
+  input \wp__en$187 ;
+  wire \wp__en$187 ;
+  input [7:0] \wp__addr$190 ;
+  wire [7:0] \wp__addr$190 ;
+  input \wp__en$192 ;
+  wire \wp__en$192 ;
   output fw_refused_any;
   wire fw_refused_any;
   output bus__hold;
@@ -11170,7 +11170,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$123 ;
   wire \$124 ;
   wire \$125 ;
-  wire \$126 ;
+  wire [9:0] \$126 ;
   wire [9:0] \$127 ;
   wire [9:0] \$128 ;
   wire [9:0] \$129 ;
@@ -11178,10 +11178,10 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [9:0] \$130 ;
   wire [9:0] \$131 ;
   wire [9:0] \$132 ;
-  wire [9:0] \$133 ;
+  wire [10:0] \$133 ;
   wire [10:0] \$134 ;
   wire [10:0] \$135 ;
-  wire [10:0] \$136 ;
+  wire [9:0] \$136 ;
   wire [9:0] \$137 ;
   wire [9:0] \$138 ;
   wire [9:0] \$139 ;
@@ -11250,149 +11250,149 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [9:0] \$196 ;
   wire [9:0] \$197 ;
   wire [9:0] \$198 ;
-  wire [9:0] \$199 ;
+  wire [10:0] \$199 ;
   wire \$2 ;
   wire \$20 ;
-  wire [10:0] \$200 ;
-  wire \$201 ;
-  wire \$202 ;
-  wire [15:0] \$203 ;
-  wire [15:0] \$204 ;
-  wire [15:0] \$205 ;
-  wire [15:0] \$206 ;
-  wire [15:0] \$207 ;
-  wire \$208 ;
-  wire [63:0] \$209 ;
+  wire [7:0] \$200 ;
+  wire [7:0] \$201 ;
+  wire [7:0] \$202 ;
+  wire [7:0] \$203 ;
+  wire [7:0] \$204 ;
+  wire [7:0] \$205 ;
+  wire [7:0] \$206 ;
+  wire [8:0] \$207 ;
+  wire [8:0] \$208 ;
+  wire [8:0] \$209 ;
   wire \$21 ;
-  wire [63:0] \$210 ;
-  wire [15:0] \$211 ;
-  wire [63:0] \$212 ;
-  wire [63:0] \$213 ;
-  wire [15:0] \$214 ;
-  wire [15:0] \$215 ;
-  wire \$216 ;
-  wire \$217 ;
-  wire \$218 ;
-  wire \$219 ;
+  wire [7:0] \$210 ;
+  wire [7:0] \$211 ;
+  wire [7:0] \$212 ;
+  wire [7:0] \$213 ;
+  wire [7:0] \$214 ;
+  wire [7:0] \$215 ;
+  wire [7:0] \$216 ;
+  wire [7:0] \$217 ;
+  wire [7:0] \$218 ;
+  wire [7:0] \$219 ;
   wire \$22 ;
-  wire \$220 ;
-  wire \$221 ;
-  wire \$222 ;
-  wire \$223 ;
-  wire \$224 ;
-  wire \$225 ;
-  wire \$226 ;
-  wire \$227 ;
-  wire \$228 ;
-  wire \$229 ;
+  wire [7:0] \$220 ;
+  wire [7:0] \$221 ;
+  wire [7:0] \$222 ;
+  wire [7:0] \$223 ;
+  wire [7:0] \$224 ;
+  wire [7:0] \$225 ;
+  wire [7:0] \$226 ;
+  wire [7:0] \$227 ;
+  wire [7:0] \$228 ;
+  wire [7:0] \$229 ;
   wire \$23 ;
-  wire \$230 ;
-  wire \$231 ;
-  wire \$232 ;
-  wire \$233 ;
-  wire [15:0] \$234 ;
-  wire [15:0] \$235 ;
-  wire [15:0] \$236 ;
-  wire [15:0] \$237 ;
-  wire [15:0] \$238 ;
-  wire [15:0] \$239 ;
+  wire [7:0] \$230 ;
+  wire [7:0] \$231 ;
+  wire [7:0] \$232 ;
+  wire [7:0] \$233 ;
+  wire [7:0] \$234 ;
+  wire [7:0] \$235 ;
+  wire [7:0] \$236 ;
+  wire [7:0] \$237 ;
+  wire [7:0] \$238 ;
+  wire [7:0] \$239 ;
   wire \$24 ;
-  wire [15:0] \$240 ;
-  wire [15:0] \$241 ;
-  wire [15:0] \$242 ;
-  wire [15:0] \$243 ;
-  wire [15:0] \$244 ;
-  wire [15:0] \$245 ;
-  wire [15:0] \$246 ;
-  wire [15:0] \$247 ;
-  wire [15:0] \$248 ;
-  wire [15:0] \$249 ;
+  wire [7:0] \$240 ;
+  wire [7:0] \$241 ;
+  wire [7:0] \$242 ;
+  wire [7:0] \$243 ;
+  wire [7:0] \$244 ;
+  wire [7:0] \$245 ;
+  wire [7:0] \$246 ;
+  wire [7:0] \$247 ;
+  wire [7:0] \$248 ;
+  wire [7:0] \$249 ;
   wire \$25 ;
-  wire [15:0] \$250 ;
-  wire [15:0] \$251 ;
-  wire [15:0] \$252 ;
-  wire \$253 ;
-  wire \$254 ;
-  wire \$255 ;
-  wire \$256 ;
-  wire \$257 ;
-  wire \$258 ;
-  wire \$259 ;
+  wire [7:0] \$250 ;
+  wire [7:0] \$251 ;
+  wire [7:0] \$252 ;
+  wire [7:0] \$253 ;
+  wire [7:0] \$254 ;
+  wire [7:0] \$255 ;
+  wire [7:0] \$256 ;
+  wire [7:0] \$257 ;
+  wire [7:0] \$258 ;
+  wire [7:0] \$259 ;
   wire \$26 ;
-  wire \$260 ;
-  wire \$261 ;
-  wire \$262 ;
-  wire \$263 ;
-  wire \$264 ;
-  wire \$265 ;
-  wire \$266 ;
-  wire \$267 ;
-  wire \$268 ;
-  wire \$269 ;
+  wire [7:0] \$260 ;
+  wire [7:0] \$261 ;
+  wire [7:0] \$262 ;
+  wire [7:0] \$263 ;
+  wire [7:0] \$264 ;
+  wire [7:0] \$265 ;
+  wire [7:0] \$266 ;
+  wire [7:0] \$267 ;
+  wire [7:0] \$268 ;
+  wire [7:0] \$269 ;
   wire \$27 ;
-  wire \$270 ;
-  wire \$271 ;
-  wire \$272 ;
-  wire \$273 ;
+  wire [7:0] \$270 ;
+  wire [7:0] \$271 ;
+  wire [7:0] \$272 ;
+  wire [8:0] \$273 ;
   wire \$274 ;
   wire \$275 ;
   wire \$276 ;
   wire \$277 ;
-  wire [10:0] \$278 ;
-  wire [10:0] \$279 ;
+  wire [15:0] \$278 ;
+  wire [15:0] \$279 ;
   wire \$28 ;
-  wire [10:0] \$280 ;
-  wire [10:0] \$281 ;
-  wire [10:0] \$282 ;
-  wire [10:0] \$283 ;
-  wire \$284 ;
-  wire \$285 ;
-  wire \$286 ;
-  wire \$287 ;
-  wire [10:0] \$288 ;
-  wire [10:0] \$289 ;
+  wire [15:0] \$280 ;
+  wire [15:0] \$281 ;
+  wire [15:0] \$282 ;
+  wire [63:0] \$283 ;
+  wire [63:0] \$284 ;
+  wire [15:0] \$285 ;
+  wire [63:0] \$286 ;
+  wire [63:0] \$287 ;
+  wire [15:0] \$288 ;
+  wire [15:0] \$289 ;
   wire \$29 ;
-  wire [10:0] \$290 ;
-  wire [10:0] \$291 ;
-  wire [10:0] \$292 ;
-  wire [10:0] \$293 ;
+  wire \$290 ;
+  wire \$291 ;
+  wire \$292 ;
+  wire \$293 ;
   wire \$294 ;
-  wire [9:0] \$295 ;
-  wire [10:0] \$296 ;
-  wire [10:0] \$297 ;
-  wire [10:0] \$298 ;
-  wire [9:0] \$299 ;
+  wire \$295 ;
+  wire \$296 ;
+  wire \$297 ;
+  wire \$298 ;
+  wire \$299 ;
   wire \$3 ;
   wire \$30 ;
-  wire [9:0] \$300 ;
-  wire [9:0] \$301 ;
-  wire [9:0] \$302 ;
-  wire [9:0] \$303 ;
-  wire [9:0] \$304 ;
-  wire [9:0] \$305 ;
-  wire [9:0] \$306 ;
-  wire [9:0] \$307 ;
-  wire [9:0] \$308 ;
-  wire [9:0] \$309 ;
+  wire \$300 ;
+  wire \$301 ;
+  wire \$302 ;
+  wire \$303 ;
+  wire \$304 ;
+  wire \$305 ;
+  wire \$306 ;
+  wire \$307 ;
+  wire [15:0] \$308 ;
+  wire [15:0] \$309 ;
   wire \$31 ;
-  wire [9:0] \$310 ;
-  wire [9:0] \$311 ;
-  wire [9:0] \$312 ;
-  wire [9:0] \$313 ;
-  wire [10:0] \$314 ;
-  wire \$315 ;
-  wire \$316 ;
+  wire [15:0] \$310 ;
+  wire [15:0] \$311 ;
+  wire [15:0] \$312 ;
+  wire [15:0] \$313 ;
+  wire [15:0] \$314 ;
+  wire [15:0] \$315 ;
+  wire [15:0] \$316 ;
   wire [15:0] \$317 ;
   wire [15:0] \$318 ;
   wire [15:0] \$319 ;
   wire \$32 ;
   wire [15:0] \$320 ;
   wire [15:0] \$321 ;
-  wire [10:0] \$322 ;
-  wire \$323 ;
-  wire \$324 ;
-  wire \$325 ;
-  wire \$326 ;
+  wire [15:0] \$322 ;
+  wire [15:0] \$323 ;
+  wire [15:0] \$324 ;
+  wire [15:0] \$325 ;
+  wire [15:0] \$326 ;
   wire \$327 ;
   wire \$328 ;
   wire \$329 ;
@@ -11413,144 +11413,433 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire \$342 ;
   wire \$343 ;
   wire \$344 ;
-  reg [15:0] \$345 ;
-  reg [15:0] \$346 ;
-  reg [15:0] \$347 ;
-  reg [15:0] \$348 ;
-  reg [15:0] \$349 ;
+  wire \$345 ;
+  wire \$346 ;
+  wire \$347 ;
+  wire \$348 ;
+  wire \$349 ;
   wire \$35 ;
-  reg [15:0] \$350 ;
-  reg [15:0] \$351 ;
-  reg [15:0] \$352 ;
-  reg [15:0] \$353 ;
-  reg [15:0] \$354 ;
-  reg [15:0] \$355 ;
-  reg [15:0] \$356 ;
-  reg [15:0] \$357 ;
-  reg [15:0] \$358 ;
-  reg [15:0] \$359 ;
+  wire \$350 ;
+  wire \$351 ;
+  wire \$352 ;
+  wire \$353 ;
+  wire \$354 ;
+  wire \$355 ;
+  wire \$356 ;
+  wire \$357 ;
+  wire \$358 ;
+  wire \$359 ;
   wire \$36 ;
-  reg [15:0] \$360 ;
-  reg [15:0] \$361 ;
-  reg [15:0] \$362 ;
-  reg [15:0] \$363 ;
-  reg [15:0] \$364 ;
-  reg [15:0] \$365 ;
-  reg [15:0] \$366 ;
-  reg [15:0] \$367 ;
-  reg [15:0] \$368 ;
-  reg [15:0] \$369 ;
+  wire \$360 ;
+  wire \$361 ;
+  wire \$362 ;
+  wire \$363 ;
+  wire \$364 ;
+  wire \$365 ;
+  wire \$366 ;
+  wire \$367 ;
+  wire \$368 ;
+  wire \$369 ;
   wire \$37 ;
-  reg [15:0] \$370 ;
-  reg [15:0] \$371 ;
-  reg [15:0] \$372 ;
-  reg [15:0] \$373 ;
-  reg [15:0] \$374 ;
-  reg [15:0] \$375 ;
-  reg \$376 ;
-  reg \$377 ;
-  reg \$378 ;
-  reg \$379 ;
+  wire \$370 ;
+  wire \$371 ;
+  wire \$372 ;
+  wire \$373 ;
+  wire \$374 ;
+  wire \$375 ;
+  wire \$376 ;
+  wire \$377 ;
+  wire \$378 ;
+  wire \$379 ;
   wire \$38 ;
-  reg \$380 ;
-  reg \$381 ;
-  reg [63:0] \$382 ;
-  reg [9:0] \$383 ;
-  reg \$384 ;
-  reg [4:0] \$385 ;
-  reg [2:0] \$386 ;
-  reg \$387 ;
-  reg [4:0] \$388 ;
-  reg \$389 ;
+  wire \$380 ;
+  wire \$381 ;
+  wire \$382 ;
+  wire \$383 ;
+  wire \$384 ;
+  wire \$385 ;
+  wire \$386 ;
+  wire \$387 ;
+  wire \$388 ;
+  wire \$389 ;
   wire \$39 ;
-  reg [4:0] \$390 ;
-  reg \$391 ;
-  reg [4:0] \$392 ;
-  reg [17:0] \$393 ;
-  reg [1:0] \$394 ;
-  reg [1:0] \$395 ;
-  reg \$396 ;
-  reg [9:0] \$397 ;
-  reg [15:0] \$398 ;
-  reg [15:0] \$399 ;
+  wire \$390 ;
+  wire \$391 ;
+  wire \$392 ;
+  wire \$393 ;
+  wire \$394 ;
+  wire \$395 ;
+  wire \$396 ;
+  wire \$397 ;
+  wire \$398 ;
+  wire \$399 ;
   wire \$4 ;
   wire \$40 ;
-  reg \$400 ;
-  reg [15:0] \$401 ;
-  reg \$402 ;
-  reg [1:0] \$403 ;
-  reg [15:0] \$404 ;
-  reg [15:0] \$405 ;
-  reg [15:0] \$406 ;
-  reg [15:0] \$407 ;
-  reg [15:0] \$408 ;
-  reg [15:0] \$409 ;
+  wire \$400 ;
+  wire \$401 ;
+  wire \$402 ;
+  wire \$403 ;
+  wire \$404 ;
+  wire \$405 ;
+  wire \$406 ;
+  wire \$407 ;
+  wire \$408 ;
+  wire \$409 ;
   wire \$41 ;
-  reg [15:0] \$410 ;
-  reg [15:0] \$411 ;
-  reg [15:0] \$412 ;
-  reg [15:0] \$413 ;
-  reg [15:0] \$414 ;
-  reg [15:0] \$415 ;
-  reg [15:0] \$416 ;
-  reg [15:0] \$417 ;
-  reg [15:0] \$418 ;
-  reg [15:0] \$419 ;
+  wire \$410 ;
+  wire \$411 ;
+  wire \$412 ;
+  wire \$413 ;
+  wire \$414 ;
+  wire \$415 ;
+  wire \$416 ;
+  wire \$417 ;
+  wire \$418 ;
+  wire \$419 ;
   wire \$42 ;
-  reg [15:0] \$420 ;
-  reg [15:0] \$421 ;
-  reg \$422 ;
-  reg [15:0] \$423 ;
-  reg [15:0] \$424 ;
-  reg [15:0] \$425 ;
-  reg [15:0] \$426 ;
-  reg [15:0] \$427 ;
-  reg [15:0] \$428 ;
-  reg [15:0] \$429 ;
+  wire \$420 ;
+  wire \$421 ;
+  wire \$422 ;
+  wire [4:0] \$423 ;
+  wire [4:0] \$424 ;
+  wire [4:0] \$425 ;
+  wire \$426 ;
+  wire [4:0] \$427 ;
+  wire \$428 ;
+  wire [4:0] \$429 ;
   wire \$43 ;
-  reg [15:0] \$430 ;
-  reg [15:0] \$431 ;
-  reg [15:0] \$432 ;
-  reg [15:0] \$433 ;
-  reg [15:0] \$434 ;
-  reg [15:0] \$435 ;
-  reg [15:0] \$436 ;
-  reg [15:0] \$437 ;
-  reg [15:0] \$438 ;
-  reg [15:0] \$439 ;
+  wire \$430 ;
+  wire \$431 ;
+  wire [4:0] \$432 ;
+  wire \$433 ;
+  wire [4:0] \$434 ;
+  wire \$435 ;
+  wire \$436 ;
+  wire \$437 ;
+  wire [9:0] \$438 ;
+  wire [10:0] \$439 ;
   wire \$44 ;
-  reg [15:0] \$440 ;
+  wire [10:0] \$440 ;
+  wire [10:0] \$441 ;
+  wire [9:0] \$442 ;
+  wire [9:0] \$443 ;
+  wire [9:0] \$444 ;
+  wire [9:0] \$445 ;
+  wire [9:0] \$446 ;
+  wire [9:0] \$447 ;
+  wire [9:0] \$448 ;
+  wire [9:0] \$449 ;
   wire \$45 ;
+  wire [9:0] \$450 ;
+  wire [9:0] \$451 ;
+  wire [9:0] \$452 ;
+  wire [9:0] \$453 ;
+  wire [9:0] \$454 ;
+  wire [9:0] \$455 ;
+  wire [9:0] \$456 ;
+  wire [10:0] \$457 ;
+  wire \$458 ;
+  wire \$459 ;
   wire \$46 ;
+  wire [15:0] \$460 ;
+  wire [15:0] \$461 ;
+  wire [15:0] \$462 ;
+  wire [15:0] \$463 ;
+  wire [15:0] \$464 ;
+  wire \$465 ;
+  wire \$466 ;
+  wire \$467 ;
+  wire \$468 ;
+  wire \$469 ;
   wire \$47 ;
+  wire [7:0] \$470 ;
+  wire [8:0] \$471 ;
+  wire [7:0] \$472 ;
+  wire [7:0] \$473 ;
+  wire [7:0] \$474 ;
+  wire [8:0] \$475 ;
+  wire [7:0] \$476 ;
+  wire [7:0] \$477 ;
+  wire [7:0] \$478 ;
+  wire [7:0] \$479 ;
   wire \$48 ;
+  wire [7:0] \$480 ;
+  wire [7:0] \$481 ;
+  wire [7:0] \$482 ;
+  wire [8:0] \$483 ;
+  wire [8:0] \$484 ;
+  wire [8:0] \$485 ;
+  wire [8:0] \$486 ;
+  wire [7:0] \$487 ;
+  wire [7:0] \$488 ;
+  wire [7:0] \$489 ;
   wire \$49 ;
+  wire [7:0] \$490 ;
+  wire [7:0] \$491 ;
+  wire [7:0] \$492 ;
+  wire [7:0] \$493 ;
+  wire [7:0] \$494 ;
+  wire [7:0] \$495 ;
+  wire [7:0] \$496 ;
+  wire [7:0] \$497 ;
+  wire [7:0] \$498 ;
+  wire [7:0] \$499 ;
   wire \$5 ;
   wire \$50 ;
+  wire [7:0] \$500 ;
+  wire [7:0] \$501 ;
+  wire [7:0] \$502 ;
+  wire [7:0] \$503 ;
+  wire [7:0] \$504 ;
+  wire [7:0] \$505 ;
+  wire [7:0] \$506 ;
+  wire [7:0] \$507 ;
+  wire [7:0] \$508 ;
+  wire [7:0] \$509 ;
   wire \$51 ;
+  wire [7:0] \$510 ;
+  wire [7:0] \$511 ;
+  wire [7:0] \$512 ;
+  wire [7:0] \$513 ;
+  wire [7:0] \$514 ;
+  wire [7:0] \$515 ;
+  wire [7:0] \$516 ;
+  wire [7:0] \$517 ;
+  wire [7:0] \$518 ;
+  wire [7:0] \$519 ;
   wire \$52 ;
+  wire [7:0] \$520 ;
+  wire [7:0] \$521 ;
+  wire [7:0] \$522 ;
+  wire [7:0] \$523 ;
+  wire [7:0] \$524 ;
+  wire [7:0] \$525 ;
+  wire [7:0] \$526 ;
+  wire [7:0] \$527 ;
+  wire [7:0] \$528 ;
+  wire [7:0] \$529 ;
   wire \$53 ;
+  wire [7:0] \$530 ;
+  wire [7:0] \$531 ;
+  wire [7:0] \$532 ;
+  wire [7:0] \$533 ;
+  wire [7:0] \$534 ;
+  wire [7:0] \$535 ;
+  wire [7:0] \$536 ;
+  wire [7:0] \$537 ;
+  wire [7:0] \$538 ;
+  wire [7:0] \$539 ;
   wire \$54 ;
+  wire [7:0] \$540 ;
+  wire [7:0] \$541 ;
+  wire [7:0] \$542 ;
+  wire [7:0] \$543 ;
+  wire [7:0] \$544 ;
+  wire [7:0] \$545 ;
+  wire [7:0] \$546 ;
+  wire [7:0] \$547 ;
+  wire [7:0] \$548 ;
+  wire [7:0] \$549 ;
   wire \$55 ;
+  wire [7:0] \$550 ;
+  wire [7:0] \$551 ;
+  wire [7:0] \$552 ;
+  wire [7:0] \$553 ;
+  wire [7:0] \$554 ;
+  wire [7:0] \$555 ;
+  wire [7:0] \$556 ;
+  wire [7:0] \$557 ;
+  wire [7:0] \$558 ;
+  wire [7:0] \$559 ;
   wire \$56 ;
+  wire [7:0] \$560 ;
+  wire [7:0] \$561 ;
+  wire [7:0] \$562 ;
+  wire [7:0] \$563 ;
+  wire [7:0] \$564 ;
+  wire [7:0] \$565 ;
+  wire [7:0] \$566 ;
+  wire [7:0] \$567 ;
+  wire [7:0] \$568 ;
+  wire [7:0] \$569 ;
   wire \$57 ;
+  wire [7:0] \$570 ;
+  wire [7:0] \$571 ;
+  wire [7:0] \$572 ;
+  wire [7:0] \$573 ;
+  wire [7:0] \$574 ;
+  wire [7:0] \$575 ;
+  wire [7:0] \$576 ;
+  wire [7:0] \$577 ;
+  wire [7:0] \$578 ;
+  wire [7:0] \$579 ;
   wire \$58 ;
+  wire [7:0] \$580 ;
+  wire [7:0] \$581 ;
+  wire [7:0] \$582 ;
+  wire [7:0] \$583 ;
+  wire [7:0] \$584 ;
+  wire [7:0] \$585 ;
+  wire [7:0] \$586 ;
+  wire [7:0] \$587 ;
+  wire [7:0] \$588 ;
+  wire [7:0] \$589 ;
   wire \$59 ;
+  wire [7:0] \$590 ;
+  wire [7:0] \$591 ;
+  wire [7:0] \$592 ;
+  wire [7:0] \$593 ;
+  wire [7:0] \$594 ;
+  wire [7:0] \$595 ;
+  wire [7:0] \$596 ;
+  wire [7:0] \$597 ;
+  wire [7:0] \$598 ;
+  wire [7:0] \$599 ;
   wire \$6 ;
   wire \$60 ;
+  wire [7:0] \$600 ;
+  wire [7:0] \$601 ;
+  wire [7:0] \$602 ;
+  wire [7:0] \$603 ;
+  wire [7:0] \$604 ;
+  wire [7:0] \$605 ;
+  wire [7:0] \$606 ;
+  wire [7:0] \$607 ;
+  wire [7:0] \$608 ;
+  wire [7:0] \$609 ;
   wire \$61 ;
+  wire [7:0] \$610 ;
+  wire [7:0] \$611 ;
+  wire [7:0] \$612 ;
+  wire [7:0] \$613 ;
+  wire [8:0] \$614 ;
+  wire [8:0] \$615 ;
+  wire [8:0] \$616 ;
+  wire \$617 ;
+  wire \$618 ;
+  wire \$619 ;
   wire \$62 ;
+  wire \$620 ;
+  wire \$621 ;
+  wire \$622 ;
+  wire \$623 ;
+  wire \$624 ;
+  wire \$625 ;
+  wire \$626 ;
+  wire \$627 ;
+  wire \$628 ;
+  wire \$629 ;
   wire \$63 ;
+  wire \$630 ;
+  wire \$631 ;
+  wire \$632 ;
+  reg [15:0] \$633 ;
+  reg [15:0] \$634 ;
+  reg [15:0] \$635 ;
+  reg [15:0] \$636 ;
+  reg [15:0] \$637 ;
+  reg [15:0] \$638 ;
+  reg [15:0] \$639 ;
   wire \$64 ;
+  reg [15:0] \$640 ;
+  reg [15:0] \$641 ;
+  reg [15:0] \$642 ;
+  reg [15:0] \$643 ;
+  reg [15:0] \$644 ;
+  reg [15:0] \$645 ;
+  reg [15:0] \$646 ;
+  reg [15:0] \$647 ;
+  reg [15:0] \$648 ;
+  reg [15:0] \$649 ;
   wire \$65 ;
+  reg [15:0] \$650 ;
+  reg [15:0] \$651 ;
+  reg [15:0] \$652 ;
+  reg [15:0] \$653 ;
+  reg [15:0] \$654 ;
+  reg [15:0] \$655 ;
+  reg [15:0] \$656 ;
+  reg [15:0] \$657 ;
+  reg [15:0] \$658 ;
+  reg [15:0] \$659 ;
   wire \$66 ;
+  reg [15:0] \$660 ;
+  reg [15:0] \$661 ;
+  reg [15:0] \$662 ;
+  reg [15:0] \$663 ;
+  reg \$664 ;
+  reg \$665 ;
+  reg \$666 ;
+  reg \$667 ;
+  reg [63:0] \$668 ;
+  reg \$669 ;
   wire \$67 ;
+  reg \$670 ;
+  reg [9:0] \$671 ;
+  reg \$672 ;
+  reg [4:0] \$673 ;
+  reg [2:0] \$674 ;
+  reg \$675 ;
+  reg [4:0] \$676 ;
+  reg \$677 ;
+  reg [4:0] \$678 ;
+  reg \$679 ;
   wire \$68 ;
+  reg [4:0] \$680 ;
+  reg [17:0] \$681 ;
+  reg [1:0] \$682 ;
+  reg \$683 ;
+  reg [9:0] \$684 ;
+  reg [7:0] \$685 ;
+  reg [3:0] \$686 ;
+  reg [15:0] \$687 ;
+  reg [15:0] \$688 ;
+  reg \$689 ;
   wire \$69 ;
+  reg [15:0] \$690 ;
+  reg \$691 ;
+  reg [1:0] \$692 ;
+  reg [15:0] \$693 ;
+  reg [15:0] \$694 ;
+  reg [15:0] \$695 ;
+  reg [15:0] \$696 ;
+  reg [15:0] \$697 ;
+  reg [15:0] \$698 ;
+  reg [15:0] \$699 ;
   wire \$7 ;
   wire \$70 ;
+  reg [15:0] \$700 ;
+  reg [15:0] \$701 ;
+  reg [15:0] \$702 ;
+  reg [15:0] \$703 ;
+  reg [15:0] \$704 ;
+  reg [15:0] \$705 ;
+  reg [15:0] \$706 ;
+  reg [15:0] \$707 ;
+  reg [15:0] \$708 ;
+  reg [15:0] \$709 ;
   wire \$71 ;
+  reg [15:0] \$710 ;
+  reg \$711 ;
+  reg [15:0] \$712 ;
+  reg [15:0] \$713 ;
+  reg [15:0] \$714 ;
+  reg [15:0] \$715 ;
+  reg [15:0] \$716 ;
+  reg [15:0] \$717 ;
+  reg [15:0] \$718 ;
+  reg [15:0] \$719 ;
   wire \$72 ;
+  reg [15:0] \$720 ;
+  reg [15:0] \$721 ;
+  reg [15:0] \$722 ;
+  reg [15:0] \$723 ;
+  reg [15:0] \$724 ;
+  reg [15:0] \$725 ;
+  reg [15:0] \$726 ;
+  reg [15:0] \$727 ;
+  reg [15:0] \$728 ;
+  reg [15:0] \$729 ;
   wire \$73 ;
   wire \$74 ;
   wire \$75 ;
@@ -11585,7 +11874,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire bus_first;
   wire signed [15:0] code;
   (* init = 16'h0000 *)
-  wire signed [15:0] \code$215 ;
+  wire signed [15:0] \code$217 ;
   wire [9:0] decode_raddr;
   wire [9:0] decode_waddr;
   reg fw_clear_0;
@@ -11618,13 +11907,15 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire fw_hit;
   wire fw_hold;
   reg [6:0] fw_index;
+  reg fw_is_input;
   reg fw_last;
   reg [1:0] fw_part;
   reg [9:0] fw_read_addr = 10'h000;
   reg [15:0] fw_read_data = 16'h0000;
   reg [1:0] fw_read_part = 2'h0;
+  reg [7:0] fw_read_row = 8'h00;
   reg fw_read_single = 1'h0;
-  reg [1:0] fw_read_stage = 2'h0;
+  reg [3:0] fw_read_stage = 4'h0;
   reg signed [15:0] fw_read_value = 16'h0000;
   reg [17:0] fw_refused = 18'h00000;
   wire fw_reissue_read;
@@ -11673,18 +11964,18 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   wire [31:0] raw32;
   wire [63:0] raw64;
   wire [7:0] read_row;
-  reg [7:0] rp__addr;
-  wire [7:0] \rp__addr$205 ;
+  wire [7:0] rp__addr;
   wire [7:0] \rp__addr$207 ;
   wire [7:0] \rp__addr$209 ;
+  wire [7:0] \rp__addr$211 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$103 ;
-  wire [15:0] \rp__data$104 ;
   wire [15:0] \rp__data$105 ;
-  reg rp__en;
-  wire \rp__en$206 ;
+  wire [15:0] \rp__data$106 ;
+  wire [15:0] \rp__data$107 ;
+  wire rp__en;
   wire \rp__en$208 ;
   wire \rp__en$210 ;
+  wire \rp__en$212 ;
   (* init = 1'h0 *)
   wire single;
   wire start;
@@ -11712,9 +12003,9 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$182 ;
-  wire [15:0] \wp__data$187 ;
-  wire [15:0] \wp__data$192 ;
+  wire [15:0] \wp__data$184 ;
+  wire [15:0] \wp__data$189 ;
+  wire [15:0] \wp__data$194 ;
   reg write_start;
   reg [15:0] trace_r_out [196:0];
   initial begin
@@ -11917,16 +12208,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$190 )
-      trace_r_out[\wp__addr$188 ] <= local__results__r_out__data;
+    if (\wp__en$192 )
+      trace_r_out[\wp__addr$190 ] <= local__results__r_out__data;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _0_ <= trace_r_out[rp__addr];
+      _0_ <= trace_r_out[\$616 [7:0]];
     end
   end
-  assign \rp__data$105  = _0_;
+  assign \rp__data$107  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -12134,7 +12425,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   reg [15:0] _1_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _1_ <= trace_x_out[rp__addr];
+      _1_ <= trace_x_out[\$616 [7:0]];
     end
   end
   assign rp__data = _1_;
@@ -12339,16 +12630,16 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$180 )
-      trace_y_out[\wp__addr$178 ] <= local__results__y_out__data;
+    if (\wp__en$182 )
+      trace_y_out[\wp__addr$180 ] <= local__results__y_out__data;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _2_ <= trace_y_out[rp__addr];
+      _2_ <= trace_y_out[\$616 [7:0]];
     end
   end
-  assign \rp__data$103  = _2_;
+  assign \rp__data$105  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -12550,18 +12841,497 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$185 )
-      trace_z_out[\wp__addr$183 ] <= local__results__z_out__data;
+    if (\wp__en$187 )
+      trace_z_out[\wp__addr$185 ] <= local__results__z_out__data;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _3_ <= trace_z_out[rp__addr];
+      _3_ <= trace_z_out[\$616 [7:0]];
     end
   end
-  assign \rp__data$104  = _3_;
+  assign \rp__data$106  = _3_;
+  assign \$271  = fw_index[4] ? \$255  : 8'h00;
+  assign \$272  = fw_index[5] ? \$240  : \$271 ;
+  assign \$273  = fw_index[6] ? \$209  : { 1'h0, \$272  };
+  assign \$274  = bus_first & bus__rd;
+  assign \$275  = ~ bus__refuse;
+  assign \$276  = \$274  & \$275 ;
+  assign \$277  = \$276  & fw_hit;
+  assign \$279  = \$278  | \rp__data$105 ;
+  assign \$280  = \$279  | \rp__data$106 ;
+  assign \$281  = \$280  | \rp__data$107 ;
+  assign \$282  = gdb_from_trace ? \$281  : gdb_reg;
+  assign \$283  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$284  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$285  = fw_read_part[0] ? \$283 [63:48] : \$284 [47:32];
+  assign \$286  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$287  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$288  = fw_read_part[0] ? \$286 [31:16] : \$287 [15:0];
+  assign \$289  = fw_read_part[1] ? \$285  : \$288 ;
+  assign \$290  = bus_first & bus__rd;
+  assign \$291  = ~ bus__refuse;
+  assign \$292  = fw_hit & \$291 ;
+  assign \$293  = bus_first & bus__refuse;
+  assign \$294  = bus_first & bus__rd;
+  assign \$295  = ~ bus__refuse;
+  assign \$296  = \$294  & \$295 ;
+  assign \$297  = ~ fw_hit;
+  assign \$298  = \$296  & \$297 ;
+  assign \$299  = \$298  | fw_read_stage[0];
+  assign \$300  = bus_first & bus__wr;
+  assign \$301  = ~ bus__rd;
+  assign \$302  = \$300  & \$301 ;
+  assign \$303  = ~ bus__refuse;
+  assign \$304  = \$302  & \$303 ;
+  assign \$305  = ~ fw_hit;
+  assign \$306  = \$304  & \$305 ;
+  assign \$307  = \$306  | fw_reissue_write;
+  assign \$308  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$309  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$310  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$311  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$312  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$313  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$314  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$315  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$316  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$317  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$318  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$319  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$320  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$321  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$322  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$323  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$324  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$325  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$326  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$327  = bus_first & bus__wr;
+  assign \$328  = ~ bus__rd;
+  assign \$329  = \$327  & \$328 ;
+  assign \$330  = ~ bus__refuse;
+  assign \$331  = \$329  & \$330 ;
+  assign \$332  = bus__gab == 3'h4;
+  assign \$333  = \$331  & \$332 ;
+  assign \$334  = local__start & local__status__busy;
+  assign \$335  = write_start & local__status__busy;
+  assign \$336  = start_request & fw_converting;
+  assign \$337  = ~ start_prev;
+  assign start_request = \$339  | start_waiting;
+  assign \$340  = bus__rd | bus__wr;
+  assign \$341  = bus__cs & \$340 ;
+  assign \$342  = ~ bus_acked;
+  assign bus_first = \$341  & \$342 ;
+  assign \$343  = ~ bus__gab[9];
+  assign \$346  = ~ bus__gab[5];
+  assign \$347  = bus__gab[9:6] == 4'hc;
+  assign \$348  = \$346  & \$347 ;
+  assign \$349  = ~ bus__gab[8];
+  assign \$351  = \$349  & \$350 ;
+  assign \$352  = ~ bus__gab[9];
+  assign \$353  = | { \$352 , \$351 , \$348  };
+  assign \$354  = \$345  & \$353 ;
+  assign \$355  = ~ bus__gab[6];
+  assign \$356  = bus__gab[9:7] == 3'h6;
+  assign \$357  = \$355  & \$356 ;
+  assign \$358  = ~ bus__gab[8];
+  assign \$360  = \$358  & \$359 ;
+  assign \$361  = ~ bus__gab[9];
+  assign \$362  = | { \$361 , \$360 , \$357  };
+  assign \$363  = ~ \$362 ;
+  assign \$364  = ~ bus__gab[4];
+  assign \$365  = bus__gab[9:5] == 5'h1e;
+  assign \$366  = \$364  & \$365 ;
+  assign \$367  = ~ bus__gab[6];
+  assign \$368  = bus__gab[9:7] == 3'h7;
+  assign \$369  = \$367  & \$368 ;
+  assign \$370  = ~ bus__gab[7];
+  assign \$371  = bus__gab[9:8] == 2'h3;
+  assign \$372  = \$370  & \$371 ;
+  assign \$373  = ~ bus__gab[8];
+  assign \$375  = \$373  & \$374 ;
+  assign \$376  = ~ bus__gab[9];
+  assign \$377  = | { \$376 , \$375 , \$372 , \$369 , \$366  };
+  assign \$378  = \$363  & \$377 ;
+  assign fw_hit = | { \$378 , \$354  };
+  assign \$379  = ~ bus__gab[9];
+  assign \$382  = ~ bus__gab[5];
+  assign \$383  = bus__gab[9:6] == 4'hc;
+  assign \$384  = \$382  & \$383 ;
+  assign \$385  = ~ bus__gab[8];
+  assign \$387  = \$385  & \$386 ;
+  assign \$388  = ~ bus__gab[9];
+  assign \$389  = | { \$388 , \$387 , \$384  };
+  assign \$390  = \$381  & \$389 ;
+  assign \$391  = bus__gab[1:0] == 2'h3;
+  assign \$392  = ~ bus__gab[3];
+  assign \$393  = bus__gab[8:4] == 3'h4;
+  assign \$394  = \$392  & \$393 ;
+  assign \$395  = ~ bus__gab[6];
+  assign \$396  = ! bus__gab[8:7];
+  assign \$397  = \$395  & \$396 ;
+  assign \$398  = | { \$397 , \$394  };
+  assign \$399  = ~ bus__gab[6];
+  assign \$400  = bus__gab[9:7] == 3'h6;
+  assign \$401  = \$399  & \$400 ;
+  assign \$402  = ~ bus__gab[8];
+  assign \$404  = \$402  & \$403 ;
+  assign \$405  = ~ bus__gab[9];
+  assign \$406  = | { \$405 , \$404 , \$401  };
+  assign \$407  = ~ \$406 ;
+  assign \$408  = ~ bus__gab[4];
+  assign \$409  = bus__gab[9:5] == 5'h1e;
+  assign \$410  = \$408  & \$409 ;
+  assign \$411  = ~ bus__gab[6];
+  assign \$412  = bus__gab[9:7] == 3'h7;
+  assign \$413  = \$411  & \$412 ;
+  assign \$414  = ~ bus__gab[7];
+  assign \$415  = bus__gab[9:8] == 2'h3;
+  assign \$416  = \$414  & \$415 ;
+  assign \$417  = ~ bus__gab[8];
+  assign \$419  = \$417  & \$418 ;
+  assign \$420  = ~ bus__gab[9];
+  assign \$421  = | { \$420 , \$419 , \$416 , \$413 , \$410  };
+  assign \$422  = \$407  & \$421 ;
+  assign \$423  = bus__gab[9:6] - 4'hd;
+  assign \$424  = bus__gab[9:6] - 4'hd;
+  assign \$425  = bus__gab[9:6] - 4'hd;
+  assign \$427  = bus__gab[9:6] - 4'hd;
+  assign \$428  = ~ bus__gab[2];
+  assign \$429  = bus__gab[9:6] - 4'hd;
+  assign \$430  = { \$429 [1:0], bus__gab[5:3] } == 3'h4;
+  assign \$431  = \$428  & \$430 ;
+  assign \$432  = bus__gab[9:6] - 4'hd;
+  assign \$433  = ~ bus__gab[5];
+  assign \$434  = bus__gab[9:6] - 4'hd;
+  assign \$435  = ! \$434 [1:0];
+  assign \$436  = \$433  & \$435 ;
+  assign \$437  = | { \$436 , \$431  };
+  assign fw_refused_any = | fw_refused;
+  assign fw_reissue_write = fw_convert3 & ok;
+  assign \$438  = fw_target3[0] ? 10'h021 : 10'h020;
+  assign \$439  = fw_target3[1] ? 11'h000 : { 1'h0, \$438  };
+  assign \$440  = fw_target3[2] ? 11'h000 : \$439 ;
+  assign \$441  = fw_target3[3] ? 11'h000 : \$440 ;
+  assign \$442  = fw_target3[0] ? 10'h01f : 10'h01e;
+  assign \$443  = fw_target3[0] ? 10'h01d : 10'h01c;
+  assign \$444  = fw_target3[1] ? \$442  : \$443 ;
+  assign \$445  = fw_target3[0] ? 10'h01b : 10'h01a;
+  assign \$446  = fw_target3[0] ? 10'h019 : 10'h018;
+  assign \$447  = fw_target3[1] ? \$445  : \$446 ;
+  assign \$448  = fw_target3[2] ? \$444  : \$447 ;
+  assign \$449  = fw_target3[0] ? 10'h017 : 10'h016;
+  assign \$450  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$451  = fw_target3[1] ? \$449  : \$450 ;
+  assign \$452  = fw_target3[0] ? 10'h013 : 10'h012;
+  assign \$453  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$454  = fw_target3[1] ? \$452  : \$453 ;
+  assign \$455  = fw_target3[2] ? \$451  : \$454 ;
+  assign \$456  = fw_target3[3] ? \$448  : \$455 ;
+  assign \$457  = fw_target3[4] ? \$441  : { 1'h0, \$456  };
+  assign \$458  = | fw_read_stage;
+  assign \$459  = | fw_write_wait;
+  assign fw_hold = \$458  | \$459 ;
+  assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
+  assign bus__hold = bus_first | fw_hold;
+  assign \$461  = \$460  | \rp__data$105 ;
+  assign \$462  = \$461  | \rp__data$106 ;
+  assign \$463  = \$462  | \rp__data$107 ;
+  assign \$464  = gdb_from_trace ? \$463  : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$464 ;
+  assign decode_raddr = fw_read_stage[0] ? fw_read_addr : bus__gab;
+  assign decode_waddr = fw_reissue_write ? \$457 [9:0] : bus__gab;
+  assign \$465  = bus_first & bus__rd;
+  assign \$466  = ~ bus__refuse;
+  assign \$467  = \$465  & \$466 ;
+  assign \$468  = ~ fw_hit;
+  assign \$469  = \$467  & \$468 ;
+  assign rp__en = \$469  | fw_read_stage[0];
+  assign \$470  = bus__gab[0] ? 8'hac : 8'hb6;
+  assign \$471  = bus__gab[1] ? 9'h000 : { 1'h0, \$470  };
+  assign \$472  = bus__gab[0] ? 8'ha2 : 8'h70;
+  assign \$473  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$474  = bus__gab[1] ? \$472  : \$473 ;
+  assign \$475  = bus__gab[2] ? \$471  : { 1'h0, \$474  };
+  assign \$477  = bus__gab[0] ? 8'hab : 8'haf;
+  assign \$478  = bus__gab[1] ? 8'h00 : \$477 ;
+  assign \$479  = bus__gab[0] ? 8'ha4 : 8'h70;
+  assign \$480  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$481  = bus__gab[1] ? \$479  : \$480 ;
+  assign \$482  = bus__gab[2] ? \$478  : \$481 ;
+  assign \$483  = bus__gab[3] ? \$475  : { 1'h0, \$482  };
+  assign \$484  = bus__gab[4] ? 9'h000 : \$483 ;
+  assign \$485  = bus__gab[5] ? 9'h000 : \$484 ;
+  assign \$486  = bus__gab[6] ? 9'h000 : \$485 ;
+  assign \$488  = bus__gab[0] ? 8'hb1 : 8'hb8;
+  assign \$489  = bus__gab[1] ? 8'h00 : \$488 ;
+  assign \$490  = bus__gab[0] ? 8'ha5 : 8'h6d;
+  assign \$491  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$492  = bus__gab[1] ? \$490  : \$491 ;
+  assign \$493  = bus__gab[2] ? \$489  : \$492 ;
+  assign \$495  = bus__gab[0] ? 8'hb0 : 8'hb2;
+  assign \$496  = bus__gab[1] ? 8'h00 : \$495 ;
+  assign \$497  = bus__gab[0] ? 8'haa : 8'h6d;
+  assign \$498  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$499  = bus__gab[1] ? \$497  : \$498 ;
+  assign \$500  = bus__gab[2] ? \$496  : \$499 ;
+  assign \$501  = bus__gab[3] ? \$493  : \$500 ;
+  assign \$503  = bus__gab[0] ? 8'hae : 8'hb8;
+  assign \$504  = bus__gab[1] ? 8'h00 : \$503 ;
+  assign \$505  = bus__gab[0] ? 8'haa : 8'h70;
+  assign \$506  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$507  = bus__gab[1] ? \$505  : \$506 ;
+  assign \$508  = bus__gab[2] ? \$504  : \$507 ;
+  assign \$510  = bus__gab[0] ? 8'had : 8'hb2;
+  assign \$511  = bus__gab[1] ? 8'h00 : \$510 ;
+  assign \$512  = bus__gab[0] ? 8'ha5 : 8'h70;
+  assign \$513  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$514  = bus__gab[1] ? \$512  : \$513 ;
+  assign \$515  = bus__gab[2] ? \$511  : \$514 ;
+  assign \$516  = bus__gab[3] ? \$508  : \$515 ;
+  assign \$517  = bus__gab[4] ? \$501  : \$516 ;
+  assign \$519  = bus__gab[0] ? 8'ha9 : 8'hb6;
+  assign \$520  = bus__gab[1] ? 8'h00 : \$519 ;
+  assign \$521  = bus__gab[0] ? 8'ha4 : 8'h6d;
+  assign \$522  = bus__gab[0] ? 8'h73 : 8'h47;
+  assign \$523  = bus__gab[1] ? \$521  : \$522 ;
+  assign \$524  = bus__gab[2] ? \$520  : \$523 ;
+  assign \$526  = bus__gab[0] ? 8'ha7 : 8'haf;
+  assign \$527  = bus__gab[1] ? 8'h00 : \$526 ;
+  assign \$528  = bus__gab[0] ? 8'ha2 : 8'h6d;
+  assign \$529  = bus__gab[0] ? 8'h73 : 8'h47;
+  assign \$530  = bus__gab[1] ? \$528  : \$529 ;
+  assign \$531  = bus__gab[2] ? \$527  : \$530 ;
+  assign \$532  = bus__gab[3] ? \$524  : \$531 ;
+  assign \$536  = bus__gab[0] ? 8'h00 : 8'h7f;
+  assign \$537  = bus__gab[0] ? 8'h66 : 8'h5b;
+  assign \$538  = bus__gab[1] ? \$536  : \$537 ;
+  assign \$539  = bus__gab[2] ? 8'h00 : \$538 ;
+  assign \$540  = bus__gab[0] ? 8'h5c : 8'h3b;
+  assign \$541  = bus__gab[0] ? 8'h51 : 8'h33;
+  assign \$542  = bus__gab[1] ? \$540  : \$541 ;
+  assign \$543  = bus__gab[0] ? 8'h2e : 8'h21;
+  assign \$544  = bus__gab[0] ? 8'h1f : 8'h20;
+  assign \$545  = bus__gab[1] ? \$543  : \$544 ;
+  assign \$546  = bus__gab[2] ? \$542  : \$545 ;
+  assign \$547  = bus__gab[3] ? \$539  : \$546 ;
+  assign \$548  = bus__gab[4] ? \$532  : \$547 ;
+  assign \$549  = bus__gab[5] ? \$517  : \$548 ;
+  assign \$613  = bus__gab[6] ? \$549  : 8'h00;
+  assign \$614  = bus__gab[7] ? \$486  : { 1'h0, \$613  };
+  assign \$615  = bus__gab[8] ? { 1'h0, bus__gab[7:0] } : \$614 ;
+  assign \$616  = fw_read_stage[0] ? { 1'h0, fw_read_row } : \$615 ;
+  assign \$617  = bus_first & bus__wr;
+  assign \$618  = ~ bus__rd;
+  assign \$619  = \$617  & \$618 ;
+  assign \$620  = ~ bus__refuse;
+  assign \$621  = \$619  & \$620 ;
+  assign \$622  = ~ fw_hit;
+  assign \$623  = \$621  & \$622 ;
+  assign \$624  = \$623  | fw_reissue_write;
+  assign \$625  = bus_first & bus__wr;
+  assign \$626  = ~ bus__rd;
+  assign \$627  = \$625  & \$626 ;
+  assign \$628  = ~ bus__refuse;
+  assign \$629  = \$627  & \$628 ;
+  assign \$630  = bus__gab == 3'h4;
+  assign \$631  = \$629  & \$630 ;
+  assign \$632  = ~ fw_converting;
+  assign local__start = start_request & \$632 ;
   always @(posedge clk)
-    v_cur6 <= \$440 ;
+    local__file__0 <= \$633 ;
+  always @(posedge clk)
+    local__file__1 <= \$634 ;
+  always @(posedge clk)
+    local__file__2 <= \$635 ;
+  always @(posedge clk)
+    local__file__3 <= \$636 ;
+  always @(posedge clk)
+    local__file__4 <= \$637 ;
+  always @(posedge clk)
+    local__file__5 <= \$638 ;
+  always @(posedge clk)
+    local__file__6 <= \$639 ;
+  always @(posedge clk)
+    local__file__7 <= \$640 ;
+  always @(posedge clk)
+    local__file__8 <= \$641 ;
+  always @(posedge clk)
+    local__file__9 <= \$642 ;
+  always @(posedge clk)
+    local__file__10 <= \$643 ;
+  always @(posedge clk)
+    local__file__11 <= \$644 ;
+  always @(posedge clk)
+    local__file__12 <= \$645 ;
+  always @(posedge clk)
+    local__file__13 <= \$646 ;
+  always @(posedge clk)
+    local__file__14 <= \$647 ;
+  always @(posedge clk)
+    local__file__15 <= \$648 ;
+  always @(posedge clk)
+    local__file__16 <= \$649 ;
+  always @(posedge clk)
+    local__file__17 <= \$650 ;
+  always @(posedge clk)
+    local__file__18 <= \$651 ;
+  always @(posedge clk)
+    local__file__19 <= \$652 ;
+  always @(posedge clk)
+    local__file__20 <= \$653 ;
+  always @(posedge clk)
+    local__file__21 <= \$654 ;
+  always @(posedge clk)
+    local__file__22 <= \$655 ;
+  always @(posedge clk)
+    local__file__23 <= \$656 ;
+  always @(posedge clk)
+    local__file__24 <= \$657 ;
+  always @(posedge clk)
+    local__file__25 <= \$658 ;
+  always @(posedge clk)
+    local__file__26 <= \$659 ;
+  always @(posedge clk)
+    local__file__27 <= \$660 ;
+  always @(posedge clk)
+    local__file__28 <= \$661 ;
+  always @(posedge clk)
+    local__file__29 <= \$662 ;
+  always @(posedge clk)
+    local__file__30 <= \$663 ;
+  always @(posedge clk)
+    start_prev <= \$664 ;
+  always @(posedge clk)
+    bus_acked <= \$665 ;
+  always @(posedge clk)
+    bus__fault <= \$666 ;
+  always @(posedge clk)
+    fw_convert <= \$667 ;
+  always @(posedge clk)
+    fw_held <= \$668 ;
+  always @(posedge clk)
+    bus_err <= \$669 ;
+  always @(posedge clk)
+    fw_expecting <= \$670 ;
+  always @(posedge clk)
+    fw_expect <= \$671 ;
+  always @(posedge clk)
+    fw_convert_single <= \$672 ;
+  always @(posedge clk)
+    fw_target <= \$673 ;
+  always @(posedge clk)
+    fw_write_wait <= \$674 ;
+  always @(posedge clk)
+    fw_convert1 <= \$675 ;
+  always @(posedge clk)
+    fw_target1 <= \$676 ;
+  always @(posedge clk)
+    fw_convert2 <= \$677 ;
+  always @(posedge clk)
+    fw_target2 <= \$678 ;
+  always @(posedge clk)
+    fw_convert3 <= \$679 ;
+  always @(posedge clk)
+    fw_target3 <= \$680 ;
+  always @(posedge clk)
+    fw_refused <= \$681 ;
+  always @(posedge clk)
+    fw_read_part <= \$682 ;
+  always @(posedge clk)
+    fw_read_single <= \$683 ;
+  always @(posedge clk)
+    fw_read_addr <= \$684 ;
+  always @(posedge clk)
+    fw_read_row <= \$685 ;
+  always @(posedge clk)
+    fw_read_stage <= \$686 ;
+  always @(posedge clk)
+    fw_read_value <= \$687 ;
+  always @(posedge clk)
+    fw_read_data <= \$688 ;
+  always @(posedge clk)
+    gdb_from_float <= \$689 ;
+  always @(posedge clk)
+    gdb_reg <= \$690 ;
+  always @(posedge clk)
+    gdb_from_trace <= \$691 ;
+  always @(posedge clk)
+    irq__enable <= \$692 ;
+  always @(posedge clk)
+    h_px <= \$693 ;
+  always @(posedge clk)
+    h_py <= \$694 ;
+  always @(posedge clk)
+    h_pz <= \$695 ;
+  always @(posedge clk)
+    h_nx <= \$696 ;
+  always @(posedge clk)
+    h_ny <= \$697 ;
+  always @(posedge clk)
+    h_nz <= \$698 ;
+  always @(posedge clk)
+    h_ox <= \$699 ;
+  always @(posedge clk)
+    h_oy <= \$700 ;
+  always @(posedge clk)
+    h_oz <= \$701 ;
+  always @(posedge clk)
+    h_ax <= \$702 ;
+  always @(posedge clk)
+    h_ay <= \$703 ;
+  always @(posedge clk)
+    h_az <= \$704 ;
+  always @(posedge clk)
+    h_cur1 <= \$705 ;
+  always @(posedge clk)
+    h_cur2 <= \$706 ;
+  always @(posedge clk)
+    h_cur3 <= \$707 ;
+  always @(posedge clk)
+    h_cur4 <= \$708 ;
+  always @(posedge clk)
+    h_cur5 <= \$709 ;
+  always @(posedge clk)
+    h_cur6 <= \$710 ;
+  always @(posedge clk)
+    start_waiting <= \$711 ;
+  always @(posedge clk)
+    v_px <= \$712 ;
+  always @(posedge clk)
+    v_py <= \$713 ;
+  always @(posedge clk)
+    v_pz <= \$714 ;
+  always @(posedge clk)
+    v_nx <= \$715 ;
+  always @(posedge clk)
+    v_ny <= \$716 ;
+  always @(posedge clk)
+    v_nz <= \$717 ;
+  always @(posedge clk)
+    v_ox <= \$718 ;
+  always @(posedge clk)
+    v_oy <= \$719 ;
+  always @(posedge clk)
+    v_oz <= \$720 ;
+  always @(posedge clk)
+    v_ax <= \$721 ;
+  always @(posedge clk)
+    v_ay <= \$722 ;
+  always @(posedge clk)
+    v_az <= \$723 ;
+  always @(posedge clk)
+    v_cur1 <= \$724 ;
+  always @(posedge clk)
+    v_cur2 <= \$725 ;
+  always @(posedge clk)
+    v_cur3 <= \$726 ;
+  always @(posedge clk)
+    v_cur4 <= \$727 ;
+  always @(posedge clk)
+    v_cur5 <= \$728 ;
+  always @(posedge clk)
+    v_cur6 <= \$729 ;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
   assign \$3  = local__results__r_out__file_addr == 1'h1;
@@ -12664,7 +13434,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   assign \$100  = ~ bus__refuse;
   assign \$101  = \$99  & \$100 ;
   assign \$102  = \$101  & fw_hit;
-  assign \$103  = fw_index >= 5'h12;
+  assign \$103  = ~ fw_is_input;
   assign \$104  = ! fw_part;
   assign \$105  = fw_expect == bus__gab;
   assign \$106  = fw_expecting & \$105 ;
@@ -12680,429 +13450,142 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   assign \$116  = \$114  & \$115 ;
   assign \$117  = \$116  & fw_hit;
   assign \$118  = \$117  & fw_last;
-  assign \$119  = fw_index < 5'h12;
-  assign \$120  = \$118  & \$119 ;
-  assign \$121  = ~ ok;
-  assign \$122  = fw_convert3 & \$121 ;
-  assign \$123  = bus_first & bus__rd;
-  assign \$124  = ~ bus__refuse;
-  assign \$125  = \$123  & \$124 ;
-  assign \$126  = \$125  & fw_hit;
-  assign \$127  = fw_index[0] ? 10'h08d : 10'h08c;
-  assign \$128  = fw_index[0] ? 10'h08b : 10'h08a;
-  assign \$129  = fw_index[1] ? \$127  : \$128 ;
-  assign \$130  = fw_index[0] ? 10'h089 : 10'h088;
-  assign \$131  = fw_index[0] ? 10'h085 : 10'h084;
-  assign \$132  = fw_index[1] ? \$130  : \$131 ;
-  assign \$133  = fw_index[2] ? \$129  : \$132 ;
-  assign \$134  = fw_index[3] ? 11'h000 : { 1'h0, \$133  };
-  assign \$135  = fw_index[4] ? 11'h000 : \$134 ;
-  assign \$136  = fw_index[5] ? 11'h000 : \$135 ;
-  assign \$137  = fw_index[0] ? 10'h083 : 10'h082;
-  assign \$138  = fw_index[0] ? 10'h081 : 10'h080;
-  assign \$139  = fw_index[1] ? \$137  : \$138 ;
-  assign \$140  = fw_index[0] ? 10'h07d : 10'h07c;
-  assign \$141  = fw_index[0] ? 10'h07b : 10'h07a;
-  assign \$142  = fw_index[1] ? \$140  : \$141 ;
-  assign \$143  = fw_index[2] ? \$139  : \$142 ;
-  assign \$144  = fw_index[0] ? 10'h079 : 10'h078;
-  assign \$145  = fw_index[0] ? 10'h075 : 10'h074;
-  assign \$146  = fw_index[1] ? \$144  : \$145 ;
-  assign \$147  = fw_index[0] ? 10'h073 : 10'h072;
-  assign \$148  = fw_index[0] ? 10'h071 : 10'h070;
-  assign \$149  = fw_index[1] ? \$147  : \$148 ;
-  assign \$150  = fw_index[2] ? \$146  : \$149 ;
-  assign \$151  = fw_index[3] ? \$143  : \$150 ;
-  assign \$152  = fw_index[0] ? 10'h06d : 10'h06c;
-  assign \$153  = fw_index[0] ? 10'h06b : 10'h06a;
-  assign \$154  = fw_index[1] ? \$152  : \$153 ;
-  assign \$155  = fw_index[0] ? 10'h069 : 10'h068;
-  assign \$156  = fw_index[0] ? 10'h065 : 10'h064;
-  assign \$157  = fw_index[1] ? \$155  : \$156 ;
-  assign \$158  = fw_index[2] ? \$154  : \$157 ;
-  assign \$159  = fw_index[0] ? 10'h063 : 10'h062;
-  assign \$160  = fw_index[0] ? 10'h061 : 10'h060;
-  assign \$161  = fw_index[1] ? \$159  : \$160 ;
-  assign \$162  = fw_index[0] ? 10'h05d : 10'h05c;
-  assign \$163  = fw_index[0] ? 10'h05b : 10'h05a;
-  assign \$164  = fw_index[1] ? \$162  : \$163 ;
-  assign \$165  = fw_index[2] ? \$161  : \$164 ;
-  assign \$166  = fw_index[3] ? \$158  : \$165 ;
-  assign \$167  = fw_index[4] ? \$151  : \$166 ;
-  assign \$168  = fw_index[0] ? 10'h059 : 10'h058;
-  assign \$169  = fw_index[0] ? 10'h055 : 10'h054;
-  assign \$170  = fw_index[1] ? \$168  : \$169 ;
-  assign \$171  = fw_index[0] ? 10'h053 : 10'h052;
-  assign \$172  = fw_index[0] ? 10'h051 : 10'h050;
-  assign \$173  = fw_index[1] ? \$171  : \$172 ;
-  assign \$174  = fw_index[2] ? \$170  : \$173 ;
-  assign \$175  = fw_index[0] ? 10'h035 : 10'h034;
-  assign \$176  = fw_index[0] ? 10'h033 : 10'h032;
-  assign \$177  = fw_index[1] ? \$175  : \$176 ;
-  assign \$178  = fw_index[0] ? 10'h031 : 10'h030;
-  assign \$179  = fw_index[0] ? 10'h021 : 10'h020;
-  assign \$180  = fw_index[1] ? \$178  : \$179 ;
-  assign \$181  = fw_index[2] ? \$177  : \$180 ;
-  assign \$182  = fw_index[3] ? \$174  : \$181 ;
-  assign \$183  = fw_index[0] ? 10'h01f : 10'h01e;
-  assign \$184  = fw_index[0] ? 10'h01d : 10'h01c;
-  assign \$185  = fw_index[1] ? \$183  : \$184 ;
-  assign \$186  = fw_index[0] ? 10'h01b : 10'h01a;
-  assign \$187  = fw_index[0] ? 10'h019 : 10'h018;
-  assign \$188  = fw_index[1] ? \$186  : \$187 ;
-  assign \$189  = fw_index[2] ? \$185  : \$188 ;
-  assign \$190  = fw_index[0] ? 10'h017 : 10'h016;
-  assign \$191  = fw_index[0] ? 10'h015 : 10'h014;
-  assign \$192  = fw_index[1] ? \$190  : \$191 ;
-  assign \$193  = fw_index[0] ? 10'h013 : 10'h012;
-  assign \$194  = fw_index[0] ? 10'h011 : 10'h010;
-  assign \$195  = fw_index[1] ? \$193  : \$194 ;
-  assign \$196  = fw_index[2] ? \$192  : \$195 ;
-  assign \$197  = fw_index[3] ? \$189  : \$196 ;
-  assign \$198  = fw_index[4] ? \$182  : \$197 ;
-  assign \$199  = fw_index[5] ? \$167  : \$198 ;
-  assign \$200  = fw_index[6] ? \$136  : { 1'h0, \$199  };
-  assign \$201  = fw_read_stage == 1'h1;
-  assign \$202  = fw_read_stage == 2'h2;
-  assign \$204  = \$203  | \rp__data$103 ;
-  assign \$205  = \$204  | \rp__data$104 ;
-  assign \$206  = \$205  | \rp__data$105 ;
-  assign \$207  = gdb_from_trace ? \$206  : gdb_reg;
-  assign \$208  = fw_read_stage == 2'h3;
-  assign \$209  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$210  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$211  = fw_read_part[0] ? \$209 [63:48] : \$210 [47:32];
-  assign \$212  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$213  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$214  = fw_read_part[0] ? \$212 [31:16] : \$213 [15:0];
-  assign \$215  = fw_read_part[1] ? \$211  : \$214 ;
-  assign \$216  = bus_first & bus__rd;
-  assign \$217  = ~ bus__refuse;
-  assign \$218  = fw_hit & \$217 ;
-  assign \$219  = bus_first & bus__refuse;
-  assign \$220  = bus_first & bus__rd;
-  assign \$221  = ~ bus__refuse;
-  assign \$222  = \$220  & \$221 ;
-  assign \$223  = ~ fw_hit;
-  assign \$224  = \$222  & \$223 ;
-  assign \$225  = \$224  | fw_reissue_read;
-  assign \$226  = bus_first & bus__wr;
-  assign \$227  = ~ bus__rd;
-  assign \$228  = \$226  & \$227 ;
-  assign \$229  = ~ bus__refuse;
-  assign \$230  = \$228  & \$229 ;
-  assign \$231  = ~ fw_hit;
-  assign \$232  = \$230  & \$231 ;
-  assign \$233  = \$232  | fw_reissue_write;
-  assign \$234  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$235  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$236  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$237  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$238  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$239  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$240  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$241  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$242  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$243  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$244  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$245  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$246  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$247  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$248  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$249  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$250  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$251  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$252  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$253  = bus_first & bus__wr;
-  assign \$254  = ~ bus__rd;
-  assign \$255  = \$253  & \$254 ;
-  assign \$256  = ~ bus__refuse;
-  assign \$257  = \$255  & \$256 ;
-  assign \$258  = bus__gab == 3'h4;
-  assign \$259  = \$257  & \$258 ;
-  assign \$260  = local__start & local__status__busy;
-  assign \$261  = write_start & local__status__busy;
-  assign \$262  = start_request & fw_converting;
-  assign \$263  = ~ start_prev;
-  assign start_request = \$265  | start_waiting;
-  assign \$266  = bus__rd | bus__wr;
-  assign \$267  = bus__cs & \$266 ;
-  assign \$268  = ~ bus_acked;
-  assign bus_first = \$267  & \$268 ;
-  assign \$269  = bus__gab >= 10'h200;
-  assign \$270  = bus__gab < 10'h320;
-  assign \$271  = \$269  & \$270 ;
-  assign \$272  = bus__gab >= 10'h340;
-  assign \$273  = bus__gab < 10'h3d0;
-  assign \$274  = \$272  & \$273 ;
-  assign fw_hit = | { \$274 , \$271  };
-  assign \$275  = bus__gab >= 10'h200;
-  assign \$276  = bus__gab < 10'h320;
-  assign \$277  = \$275  & \$276 ;
-  assign \$278  = bus__gab - 10'h200;
-  assign \$280  = bus__gab - 10'h200;
-  assign \$282  = bus__gab - 10'h200;
-  assign \$284  = \$283  == 2'h3;
-  assign \$285  = bus__gab >= 10'h340;
-  assign \$286  = bus__gab < 10'h3d0;
-  assign \$287  = \$285  & \$286 ;
-  assign \$288  = bus__gab - 10'h340;
-  assign \$290  = bus__gab - 10'h340;
-  assign \$292  = bus__gab - 10'h340;
-  assign \$294  = \$293  == 1'h1;
-  assign fw_refused_any = | fw_refused;
-  assign fw_reissue_read = fw_read_stage == 1'h1;
-  assign fw_reissue_write = fw_convert3 & ok;
-  assign \$295  = fw_target3[0] ? 10'h021 : 10'h020;
-  assign \$296  = fw_target3[1] ? 11'h000 : { 1'h0, \$295  };
-  assign \$297  = fw_target3[2] ? 11'h000 : \$296 ;
-  assign \$298  = fw_target3[3] ? 11'h000 : \$297 ;
-  assign \$299  = fw_target3[0] ? 10'h01f : 10'h01e;
-  assign \$300  = fw_target3[0] ? 10'h01d : 10'h01c;
-  assign \$301  = fw_target3[1] ? \$299  : \$300 ;
-  assign \$302  = fw_target3[0] ? 10'h01b : 10'h01a;
-  assign \$303  = fw_target3[0] ? 10'h019 : 10'h018;
-  assign \$304  = fw_target3[1] ? \$302  : \$303 ;
-  assign \$305  = fw_target3[2] ? \$301  : \$304 ;
-  assign \$306  = fw_target3[0] ? 10'h017 : 10'h016;
-  assign \$307  = fw_target3[0] ? 10'h015 : 10'h014;
-  assign \$308  = fw_target3[1] ? \$306  : \$307 ;
-  assign \$309  = fw_target3[0] ? 10'h013 : 10'h012;
-  assign \$310  = fw_target3[0] ? 10'h011 : 10'h010;
-  assign \$311  = fw_target3[1] ? \$309  : \$310 ;
-  assign \$312  = fw_target3[2] ? \$308  : \$311 ;
-  assign \$313  = fw_target3[3] ? \$305  : \$312 ;
-  assign \$314  = fw_target3[4] ? \$298  : { 1'h0, \$313  };
-  assign \$315  = | fw_read_stage;
-  assign \$316  = | fw_write_wait;
-  assign fw_hold = \$315  | \$316 ;
-  assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
-  assign bus__hold = bus_first | fw_hold;
-  assign \$318  = \$317  | \rp__data$103 ;
-  assign \$319  = \$318  | \rp__data$104 ;
-  assign \$320  = \$319  | \rp__data$105 ;
-  assign \$321  = gdb_from_trace ? \$320  : gdb_reg;
-  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$321 ;
-  assign decode_raddr = fw_reissue_read ? fw_read_addr : bus__gab;
-  assign decode_waddr = fw_reissue_write ? \$314 [9:0] : bus__gab;
-  assign \$322  = decode_raddr - 9'h100;
-  assign \$323  = bus_first & bus__rd;
-  assign \$324  = ~ bus__refuse;
-  assign \$325  = \$323  & \$324 ;
-  assign \$326  = ~ fw_hit;
-  assign \$327  = \$325  & \$326 ;
-  assign \$328  = \$327  | fw_reissue_read;
-  assign \$329  = bus_first & bus__wr;
-  assign \$330  = ~ bus__rd;
-  assign \$331  = \$329  & \$330 ;
-  assign \$332  = ~ bus__refuse;
-  assign \$333  = \$331  & \$332 ;
-  assign \$334  = ~ fw_hit;
-  assign \$335  = \$333  & \$334 ;
-  assign \$336  = \$335  | fw_reissue_write;
-  assign \$337  = bus_first & bus__wr;
-  assign \$338  = ~ bus__rd;
-  assign \$339  = \$337  & \$338 ;
-  assign \$340  = ~ bus__refuse;
-  assign \$341  = \$339  & \$340 ;
-  assign \$342  = bus__gab == 3'h4;
-  assign \$343  = \$341  & \$342 ;
-  assign \$344  = ~ fw_converting;
-  assign local__start = start_request & \$344 ;
-  always @(posedge clk)
-    local__file__0 <= \$345 ;
-  always @(posedge clk)
-    local__file__1 <= \$346 ;
-  always @(posedge clk)
-    local__file__2 <= \$347 ;
-  always @(posedge clk)
-    local__file__3 <= \$348 ;
-  always @(posedge clk)
-    local__file__4 <= \$349 ;
-  always @(posedge clk)
-    local__file__5 <= \$350 ;
-  always @(posedge clk)
-    local__file__6 <= \$351 ;
-  always @(posedge clk)
-    local__file__7 <= \$352 ;
-  always @(posedge clk)
-    local__file__8 <= \$353 ;
-  always @(posedge clk)
-    local__file__9 <= \$354 ;
-  always @(posedge clk)
-    local__file__10 <= \$355 ;
-  always @(posedge clk)
-    local__file__11 <= \$356 ;
-  always @(posedge clk)
-    local__file__12 <= \$357 ;
-  always @(posedge clk)
-    local__file__13 <= \$358 ;
-  always @(posedge clk)
-    local__file__14 <= \$359 ;
-  always @(posedge clk)
-    local__file__15 <= \$360 ;
-  always @(posedge clk)
-    local__file__16 <= \$361 ;
-  always @(posedge clk)
-    local__file__17 <= \$362 ;
-  always @(posedge clk)
-    local__file__18 <= \$363 ;
-  always @(posedge clk)
-    local__file__19 <= \$364 ;
-  always @(posedge clk)
-    local__file__20 <= \$365 ;
-  always @(posedge clk)
-    local__file__21 <= \$366 ;
-  always @(posedge clk)
-    local__file__22 <= \$367 ;
-  always @(posedge clk)
-    local__file__23 <= \$368 ;
-  always @(posedge clk)
-    local__file__24 <= \$369 ;
-  always @(posedge clk)
-    local__file__25 <= \$370 ;
-  always @(posedge clk)
-    local__file__26 <= \$371 ;
-  always @(posedge clk)
-    local__file__27 <= \$372 ;
-  always @(posedge clk)
-    local__file__28 <= \$373 ;
-  always @(posedge clk)
-    local__file__29 <= \$374 ;
-  always @(posedge clk)
-    local__file__30 <= \$375 ;
-  always @(posedge clk)
-    start_prev <= \$376 ;
-  always @(posedge clk)
-    bus_acked <= \$377 ;
-  always @(posedge clk)
-    bus__fault <= \$378 ;
-  always @(posedge clk)
-    fw_convert <= \$379 ;
-  always @(posedge clk)
-    bus_err <= \$380 ;
-  always @(posedge clk)
-    fw_expecting <= \$381 ;
-  always @(posedge clk)
-    fw_held <= \$382 ;
-  always @(posedge clk)
-    fw_expect <= \$383 ;
-  always @(posedge clk)
-    fw_convert_single <= \$384 ;
-  always @(posedge clk)
-    fw_target <= \$385 ;
-  always @(posedge clk)
-    fw_write_wait <= \$386 ;
-  always @(posedge clk)
-    fw_convert1 <= \$387 ;
-  always @(posedge clk)
-    fw_target1 <= \$388 ;
-  always @(posedge clk)
-    fw_convert2 <= \$389 ;
-  always @(posedge clk)
-    fw_target2 <= \$390 ;
-  always @(posedge clk)
-    fw_convert3 <= \$391 ;
-  always @(posedge clk)
-    fw_target3 <= \$392 ;
-  always @(posedge clk)
-    fw_refused <= \$393 ;
-  always @(posedge clk)
-    fw_read_stage <= \$394 ;
-  always @(posedge clk)
-    fw_read_part <= \$395 ;
-  always @(posedge clk)
-    fw_read_single <= \$396 ;
-  always @(posedge clk)
-    fw_read_addr <= \$397 ;
-  always @(posedge clk)
-    fw_read_value <= \$398 ;
-  always @(posedge clk)
-    fw_read_data <= \$399 ;
-  always @(posedge clk)
-    gdb_from_float <= \$400 ;
-  always @(posedge clk)
-    gdb_reg <= \$401 ;
-  always @(posedge clk)
-    gdb_from_trace <= \$402 ;
-  always @(posedge clk)
-    irq__enable <= \$403 ;
-  always @(posedge clk)
-    h_px <= \$404 ;
-  always @(posedge clk)
-    h_py <= \$405 ;
-  always @(posedge clk)
-    h_pz <= \$406 ;
-  always @(posedge clk)
-    h_nx <= \$407 ;
-  always @(posedge clk)
-    h_ny <= \$408 ;
-  always @(posedge clk)
-    h_nz <= \$409 ;
-  always @(posedge clk)
-    h_ox <= \$410 ;
-  always @(posedge clk)
-    h_oy <= \$411 ;
-  always @(posedge clk)
-    h_oz <= \$412 ;
-  always @(posedge clk)
-    h_ax <= \$413 ;
-  always @(posedge clk)
-    h_ay <= \$414 ;
-  always @(posedge clk)
-    h_az <= \$415 ;
-  always @(posedge clk)
-    h_cur1 <= \$416 ;
-  always @(posedge clk)
-    h_cur2 <= \$417 ;
-  always @(posedge clk)
-    h_cur3 <= \$418 ;
-  always @(posedge clk)
-    h_cur4 <= \$419 ;
-  always @(posedge clk)
-    h_cur5 <= \$420 ;
-  always @(posedge clk)
-    h_cur6 <= \$421 ;
-  always @(posedge clk)
-    start_waiting <= \$422 ;
-  always @(posedge clk)
-    v_px <= \$423 ;
-  always @(posedge clk)
-    v_py <= \$424 ;
-  always @(posedge clk)
-    v_pz <= \$425 ;
-  always @(posedge clk)
-    v_nx <= \$426 ;
-  always @(posedge clk)
-    v_ny <= \$427 ;
-  always @(posedge clk)
-    v_nz <= \$428 ;
-  always @(posedge clk)
-    v_ox <= \$429 ;
-  always @(posedge clk)
-    v_oy <= \$430 ;
-  always @(posedge clk)
-    v_oz <= \$431 ;
-  always @(posedge clk)
-    v_ax <= \$432 ;
-  always @(posedge clk)
-    v_ay <= \$433 ;
-  always @(posedge clk)
-    v_az <= \$434 ;
-  always @(posedge clk)
-    v_cur1 <= \$435 ;
-  always @(posedge clk)
-    v_cur2 <= \$436 ;
-  always @(posedge clk)
-    v_cur3 <= \$437 ;
-  always @(posedge clk)
-    v_cur4 <= \$438 ;
-  always @(posedge clk)
-    v_cur5 <= \$439 ;
+  assign \$119  = \$118  & fw_is_input;
+  assign \$120  = ~ ok;
+  assign \$121  = fw_convert3 & \$120 ;
+  assign \$122  = bus_first & bus__rd;
+  assign \$123  = ~ bus__refuse;
+  assign \$124  = \$122  & \$123 ;
+  assign \$125  = \$124  & fw_hit;
+  assign \$126  = fw_index[0] ? 10'h08d : 10'h08c;
+  assign \$127  = fw_index[0] ? 10'h08b : 10'h08a;
+  assign \$128  = fw_index[1] ? \$126  : \$127 ;
+  assign \$129  = fw_index[0] ? 10'h089 : 10'h088;
+  assign \$130  = fw_index[0] ? 10'h085 : 10'h084;
+  assign \$131  = fw_index[1] ? \$129  : \$130 ;
+  assign \$132  = fw_index[2] ? \$128  : \$131 ;
+  assign \$133  = fw_index[3] ? 11'h000 : { 1'h0, \$132  };
+  assign \$134  = fw_index[4] ? 11'h000 : \$133 ;
+  assign \$135  = fw_index[5] ? 11'h000 : \$134 ;
+  assign \$136  = fw_index[0] ? 10'h083 : 10'h082;
+  assign \$137  = fw_index[0] ? 10'h081 : 10'h080;
+  assign \$138  = fw_index[1] ? \$136  : \$137 ;
+  assign \$139  = fw_index[0] ? 10'h07d : 10'h07c;
+  assign \$140  = fw_index[0] ? 10'h07b : 10'h07a;
+  assign \$141  = fw_index[1] ? \$139  : \$140 ;
+  assign \$142  = fw_index[2] ? \$138  : \$141 ;
+  assign \$143  = fw_index[0] ? 10'h079 : 10'h078;
+  assign \$144  = fw_index[0] ? 10'h075 : 10'h074;
+  assign \$145  = fw_index[1] ? \$143  : \$144 ;
+  assign \$146  = fw_index[0] ? 10'h073 : 10'h072;
+  assign \$147  = fw_index[0] ? 10'h071 : 10'h070;
+  assign \$148  = fw_index[1] ? \$146  : \$147 ;
+  assign \$149  = fw_index[2] ? \$145  : \$148 ;
+  assign \$150  = fw_index[3] ? \$142  : \$149 ;
+  assign \$151  = fw_index[0] ? 10'h06d : 10'h06c;
+  assign \$152  = fw_index[0] ? 10'h06b : 10'h06a;
+  assign \$153  = fw_index[1] ? \$151  : \$152 ;
+  assign \$154  = fw_index[0] ? 10'h069 : 10'h068;
+  assign \$155  = fw_index[0] ? 10'h065 : 10'h064;
+  assign \$156  = fw_index[1] ? \$154  : \$155 ;
+  assign \$157  = fw_index[2] ? \$153  : \$156 ;
+  assign \$158  = fw_index[0] ? 10'h063 : 10'h062;
+  assign \$159  = fw_index[0] ? 10'h061 : 10'h060;
+  assign \$160  = fw_index[1] ? \$158  : \$159 ;
+  assign \$161  = fw_index[0] ? 10'h05d : 10'h05c;
+  assign \$162  = fw_index[0] ? 10'h05b : 10'h05a;
+  assign \$163  = fw_index[1] ? \$161  : \$162 ;
+  assign \$164  = fw_index[2] ? \$160  : \$163 ;
+  assign \$165  = fw_index[3] ? \$157  : \$164 ;
+  assign \$166  = fw_index[4] ? \$150  : \$165 ;
+  assign \$167  = fw_index[0] ? 10'h059 : 10'h058;
+  assign \$168  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$169  = fw_index[1] ? \$167  : \$168 ;
+  assign \$170  = fw_index[0] ? 10'h053 : 10'h052;
+  assign \$171  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$172  = fw_index[1] ? \$170  : \$171 ;
+  assign \$173  = fw_index[2] ? \$169  : \$172 ;
+  assign \$174  = fw_index[0] ? 10'h035 : 10'h034;
+  assign \$175  = fw_index[0] ? 10'h033 : 10'h032;
+  assign \$176  = fw_index[1] ? \$174  : \$175 ;
+  assign \$177  = fw_index[0] ? 10'h031 : 10'h030;
+  assign \$178  = fw_index[0] ? 10'h021 : 10'h020;
+  assign \$179  = fw_index[1] ? \$177  : \$178 ;
+  assign \$180  = fw_index[2] ? \$176  : \$179 ;
+  assign \$181  = fw_index[3] ? \$173  : \$180 ;
+  assign \$182  = fw_index[0] ? 10'h01f : 10'h01e;
+  assign \$183  = fw_index[0] ? 10'h01d : 10'h01c;
+  assign \$184  = fw_index[1] ? \$182  : \$183 ;
+  assign \$185  = fw_index[0] ? 10'h01b : 10'h01a;
+  assign \$186  = fw_index[0] ? 10'h019 : 10'h018;
+  assign \$187  = fw_index[1] ? \$185  : \$186 ;
+  assign \$188  = fw_index[2] ? \$184  : \$187 ;
+  assign \$189  = fw_index[0] ? 10'h017 : 10'h016;
+  assign \$190  = fw_index[0] ? 10'h015 : 10'h014;
+  assign \$191  = fw_index[1] ? \$189  : \$190 ;
+  assign \$192  = fw_index[0] ? 10'h013 : 10'h012;
+  assign \$193  = fw_index[0] ? 10'h011 : 10'h010;
+  assign \$194  = fw_index[1] ? \$192  : \$193 ;
+  assign \$195  = fw_index[2] ? \$191  : \$194 ;
+  assign \$196  = fw_index[3] ? \$188  : \$195 ;
+  assign \$197  = fw_index[4] ? \$181  : \$196 ;
+  assign \$198  = fw_index[5] ? \$166  : \$197 ;
+  assign \$199  = fw_index[6] ? \$135  : { 1'h0, \$198  };
+  assign \$200  = fw_index[0] ? 8'hac : 8'hb6;
+  assign \$201  = fw_index[0] ? 8'ha2 : 8'h70;
+  assign \$202  = fw_index[1] ? \$200  : \$201 ;
+  assign \$203  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$204  = fw_index[0] ? 8'hab : 8'haf;
+  assign \$205  = fw_index[1] ? \$203  : \$204 ;
+  assign \$206  = fw_index[2] ? \$202  : \$205 ;
+  assign \$207  = fw_index[3] ? 9'h000 : { 1'h0, \$206  };
+  assign \$208  = fw_index[4] ? 9'h000 : \$207 ;
+  assign \$209  = fw_index[5] ? 9'h000 : \$208 ;
+  assign \$210  = fw_index[0] ? 8'ha4 : 8'h70;
+  assign \$211  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$212  = fw_index[1] ? \$210  : \$211 ;
+  assign \$213  = fw_index[0] ? 8'hb1 : 8'hb8;
+  assign \$214  = fw_index[0] ? 8'ha5 : 8'h6d;
+  assign \$215  = fw_index[1] ? \$213  : \$214 ;
+  assign \$216  = fw_index[2] ? \$212  : \$215 ;
+  assign \$217  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$218  = fw_index[0] ? 8'hb0 : 8'hb2;
+  assign \$219  = fw_index[1] ? \$217  : \$218 ;
+  assign \$220  = fw_index[0] ? 8'haa : 8'h6d;
+  assign \$221  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$222  = fw_index[1] ? \$220  : \$221 ;
+  assign \$223  = fw_index[2] ? \$219  : \$222 ;
+  assign \$224  = fw_index[3] ? \$216  : \$223 ;
+  assign \$225  = fw_index[0] ? 8'hae : 8'hb8;
+  assign \$226  = fw_index[0] ? 8'haa : 8'h70;
+  assign \$227  = fw_index[1] ? \$225  : \$226 ;
+  assign \$228  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$229  = fw_index[0] ? 8'had : 8'hb2;
+  assign \$230  = fw_index[1] ? \$228  : \$229 ;
+  assign \$231  = fw_index[2] ? \$227  : \$230 ;
+  assign \$232  = fw_index[0] ? 8'ha5 : 8'h70;
+  assign \$233  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$234  = fw_index[1] ? \$232  : \$233 ;
+  assign \$235  = fw_index[0] ? 8'ha9 : 8'hb6;
+  assign \$236  = fw_index[0] ? 8'ha4 : 8'h6d;
+  assign \$237  = fw_index[1] ? \$235  : \$236 ;
+  assign \$238  = fw_index[2] ? \$234  : \$237 ;
+  assign \$239  = fw_index[3] ? \$231  : \$238 ;
+  assign \$240  = fw_index[4] ? \$224  : \$239 ;
+  assign \$241  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$242  = fw_index[0] ? 8'ha7 : 8'haf;
+  assign \$243  = fw_index[1] ? \$241  : \$242 ;
+  assign \$244  = fw_index[0] ? 8'ha2 : 8'h6d;
+  assign \$245  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$246  = fw_index[1] ? \$244  : \$245 ;
+  assign \$247  = fw_index[2] ? \$243  : \$246 ;
+  assign \$255  = fw_index[3] ? \$247  : 8'h00;
   \ikcordic_wb.coproc.io.from_fixed  from_fixed (
+    .clk(clk),
     .code(fw_read_value),
     .raw32(raw32),
-    .raw64(raw64)
+    .raw64(raw64),
+    .rst(rst)
   );
   \ikcordic_wb.coproc.io.to_fixed  to_fixed (
     .clk(clk),
@@ -13114,52 +13597,2318 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$440  = v_cur6;
+    \$633  = local__file__0;
+    if (\$2 ) begin
+      \$633  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$440  = h_cur6;
+      \$633  = h_py;
     end
     if (rst) begin
-      \$440  = 16'h0000;
+      \$633  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$634  = local__file__1;
+    if (\$4 ) begin
+      \$634  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$634  = h_px;
+    end
+    if (rst) begin
+      \$634  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$635  = local__file__2;
+    if (\$6 ) begin
+      \$635  = local__results__x_out__data;
+    end
+    if (\$8 ) begin
+      \$635  = local__results__y_out__data;
+    end
+    if (\$10 ) begin
+      \$635  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$635  = h_pz;
+    end
+    if (rst) begin
+      \$635  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$636  = local__file__3;
+    if (\$12 ) begin
+      \$636  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$636  = h_cur1;
+    end
+    if (rst) begin
+      \$636  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$637  = local__file__4;
+    if (\$14 ) begin
+      \$637  = local__results__z_out__data;
+    end
+    if (\$16 ) begin
+      \$637  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$637  = h_cur4;
+    end
+    if (rst) begin
+      \$637  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$638  = local__file__5;
+    if (\$18 ) begin
+      \$638  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$638  = h_ay;
+    end
+    if (rst) begin
+      \$638  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$639  = local__file__6;
+    if (\$20 ) begin
+      \$639  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$639  = h_ny;
+    end
+    if (rst) begin
+      \$639  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$640  = local__file__7;
+    if (\$22 ) begin
+      \$640  = local__results__x_out__data;
+    end
+    if (\$24 ) begin
+      \$640  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$640  = h_oy;
+    end
+    if (rst) begin
+      \$640  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$641  = local__file__8;
+    if (\$26 ) begin
+      \$641  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$641  = h_ax;
+    end
+    if (rst) begin
+      \$641  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$642  = local__file__9;
+    if (\$28 ) begin
+      \$642  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$642  = h_cur5;
+    end
+    if (rst) begin
+      \$642  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$643  = local__file__10;
+    if (\$30 ) begin
+      \$643  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$643  = h_nx;
+    end
+    if (rst) begin
+      \$643  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$644  = local__file__11;
+    if (\$32 ) begin
+      \$644  = local__results__x_out__data;
+    end
+    if (\$34 ) begin
+      \$644  = local__results__y_out__data;
+    end
+    if (\$36 ) begin
+      \$644  = local__results__z_out__data;
+    end
+    if (\$38 ) begin
+      \$644  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$644  = h_ox;
+    end
+    if (rst) begin
+      \$644  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$645  = local__file__12;
+    if (\$40 ) begin
+      \$645  = local__results__z_out__data;
+    end
+    if (local__latch) begin
+      \$645  = h_cur2;
+    end
+    if (rst) begin
+      \$645  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$646  = local__file__13;
+    if (\$42 ) begin
+      \$646  = local__results__y_out__data;
+    end
+    if (\$44 ) begin
+      \$646  = local__results__z_out__data;
+    end
+    if (\$46 ) begin
+      \$646  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$646  = h_cur3;
+    end
+    if (rst) begin
+      \$646  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$647  = local__file__14;
+    if (\$48 ) begin
+      \$647  = local__results__y_out__data;
+    end
+    if (\$50 ) begin
+      \$647  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$647  = h_cur6;
+    end
+    if (rst) begin
+      \$647  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$648  = local__file__15;
+    if (\$52 ) begin
+      \$648  = local__results__y_out__data;
+    end
+    if (\$54 ) begin
+      \$648  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$648  = h_az;
+    end
+    if (rst) begin
+      \$648  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$649  = local__file__16;
+    if (\$56 ) begin
+      \$649  = local__results__z_out__data;
+    end
+    if (\$58 ) begin
+      \$649  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$649  = h_nz;
+    end
+    if (rst) begin
+      \$649  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$650  = local__file__17;
+    if (\$60 ) begin
+      \$650  = local__results__z_out__data;
+    end
+    if (\$62 ) begin
+      \$650  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$650  = h_oz;
+    end
+    if (rst) begin
+      \$650  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$651  = local__file__18;
+    if (\$64 ) begin
+      \$651  = local__results__y_out__data;
+    end
+    if (\$66 ) begin
+      \$651  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$651  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$652  = local__file__19;
+    if (\$68 ) begin
+      \$652  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$652  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$653  = local__file__20;
+    if (\$70 ) begin
+      \$653  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$653  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$654  = local__file__21;
+    if (\$72 ) begin
+      \$654  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$654  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$655  = local__file__22;
+    if (\$74 ) begin
+      \$655  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$655  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$656  = local__file__23;
+    if (\$76 ) begin
+      \$656  = local__results__x_out__data;
+    end
+    if (\$78 ) begin
+      \$656  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
+      \$656  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$656  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$657  = local__file__24;
+    if (\$82 ) begin
+      \$657  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$657  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$658  = local__file__25;
+    if (\$84 ) begin
+      \$658  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$658  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$659  = local__file__26;
+    if (\$86 ) begin
+      \$659  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$659  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$660  = local__file__27;
+    if (\$88 ) begin
+      \$660  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$660  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$661  = local__file__28;
+    if (\$90 ) begin
+      \$661  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$661  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$662  = local__file__29;
+    if (\$92 ) begin
+      \$662  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$662  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$663  = local__file__30;
+    if (\$94 ) begin
+      \$663  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$663  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$664  = 1'h0;
+    if (rst) begin
+      \$664  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$665  = \$96 ;
+    if (rst) begin
+      \$665  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$666  = bus__fault;
+    if (bus_first) begin
+      \$666  = 1'h0;
+    end
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$666  = 1'h1;
+      end
+    end
+    if (\$293 ) begin
+      \$666  = 1'h1;
+    end
+    if (\$299 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$666  = 1'h1;
+      endcase
+    end
+    if (\$307 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$666  = 1'h1;
+      endcase
+    end
+    if (\$335 ) begin
+      \$666  = 1'h1;
+    end
+    if (rst) begin
+      \$666  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$667  = 1'h0;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$667  = 1'h1;
+        end
+      end
+    end
+    if (rst) begin
+      \$667  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$668  = fw_held;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      casez (fw_part)
+        2'h0:
+            \$668 [15:0] = bus__gdb_w;
+        2'h1:
+            \$668 [31:16] = bus__gdb_w;
+        2'h2:
+            \$668 [47:32] = bus__gdb_w;
+        2'h3:
+            \$668 [63:48] = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$668  = 64'h0000000000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$669  = bus_err;
+    if (\$102 ) begin
+      if (\$109 ) begin
+        \$669  = 1'h1;
+      end
+    end
+    if (\$293 ) begin
+      \$669  = 1'h1;
+    end
+    if (\$299 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$669  = 1'h1;
+      endcase
+    end
+    if (\$307 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$669  = 1'h1;
+      endcase
+    end
+    if (\$333 ) begin
+      if (bus__gdb_w[1]) begin
+        \$669  = 1'h0;
+      end
+    end
+    if (\$334 ) begin
+      \$669  = 1'h1;
+    end
+    if (rst) begin
+      \$669  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$670  = fw_expecting;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+        \$670  = 1'h0;
+      end else begin
+        \$670  = \$111 ;
+      end
+    end
+    if (rst) begin
+      \$670  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$671  = fw_expect;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        \$671  = \$110 [9:0];
+      end
+    end
+    if (rst) begin
+      \$671  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$672  = fw_convert_single;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$672  = fw_single;
+        end
+      end
+    end
+    if (rst) begin
+      \$672  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$673  = fw_target;
+    if (\$102 ) begin
+      (* full_case = 1 *)
+      if (\$109 ) begin
+      end else begin
+        if (fw_last) begin
+          \$673  = fw_index[4:0];
+        end
+      end
+    end
+    if (rst) begin
+      \$673  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$674  = { fw_write_wait[1:0], \$119  };
+    if (rst) begin
+      \$674  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$675  = fw_convert;
+    if (rst) begin
+      \$675  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$676  = fw_target;
+    if (rst) begin
+      \$676  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$677  = fw_convert1;
+    if (rst) begin
+      \$677  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$678  = fw_target1;
+    if (rst) begin
+      \$678  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$679  = fw_convert2;
+    if (rst) begin
+      \$679  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$680  = fw_target2;
+    if (rst) begin
+      \$680  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$681  = fw_refused;
+    if (\$121 ) begin
+      casez (fw_target3)
+        5'h00:
+            \$681 [0] = 1'h1;
+        5'h01:
+            \$681 [1] = 1'h1;
+        5'h02:
+            \$681 [2] = 1'h1;
+        5'h03:
+            \$681 [3] = 1'h1;
+        5'h04:
+            \$681 [4] = 1'h1;
+        5'h05:
+            \$681 [5] = 1'h1;
+        5'h06:
+            \$681 [6] = 1'h1;
+        5'h07:
+            \$681 [7] = 1'h1;
+        5'h08:
+            \$681 [8] = 1'h1;
+        5'h09:
+            \$681 [9] = 1'h1;
+        5'h0a:
+            \$681 [10] = 1'h1;
+        5'h0b:
+            \$681 [11] = 1'h1;
+        5'h0c:
+            \$681 [12] = 1'h1;
+        5'h0d:
+            \$681 [13] = 1'h1;
+        5'h0e:
+            \$681 [14] = 1'h1;
+        5'h0f:
+            \$681 [15] = 1'h1;
+        5'h10:
+            \$681 [16] = 1'h1;
+        5'h11:
+            \$681 [17] = 1'h1;
+      endcase
+    end
+    if (fw_clear_0) begin
+      \$681 [0] = 1'h0;
+    end
+    if (fw_clear_1) begin
+      \$681 [1] = 1'h0;
+    end
+    if (fw_clear_2) begin
+      \$681 [2] = 1'h0;
+    end
+    if (fw_clear_3) begin
+      \$681 [3] = 1'h0;
+    end
+    if (fw_clear_4) begin
+      \$681 [4] = 1'h0;
+    end
+    if (fw_clear_5) begin
+      \$681 [5] = 1'h0;
+    end
+    if (fw_clear_6) begin
+      \$681 [6] = 1'h0;
+    end
+    if (fw_clear_7) begin
+      \$681 [7] = 1'h0;
+    end
+    if (fw_clear_8) begin
+      \$681 [8] = 1'h0;
+    end
+    if (fw_clear_9) begin
+      \$681 [9] = 1'h0;
+    end
+    if (fw_clear_10) begin
+      \$681 [10] = 1'h0;
+    end
+    if (fw_clear_11) begin
+      \$681 [11] = 1'h0;
+    end
+    if (fw_clear_12) begin
+      \$681 [12] = 1'h0;
+    end
+    if (fw_clear_13) begin
+      \$681 [13] = 1'h0;
+    end
+    if (fw_clear_14) begin
+      \$681 [14] = 1'h0;
+    end
+    if (fw_clear_15) begin
+      \$681 [15] = 1'h0;
+    end
+    if (fw_clear_16) begin
+      \$681 [16] = 1'h0;
+    end
+    if (fw_clear_17) begin
+      \$681 [17] = 1'h0;
+    end
+    if (rst) begin
+      \$681  = 18'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$682  = fw_read_part;
+    if (\$125 ) begin
+      \$682  = fw_part;
+    end
+    if (rst) begin
+      \$682  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$683  = fw_read_single;
+    if (\$125 ) begin
+      \$683  = fw_single;
+    end
+    if (rst) begin
+      \$683  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$684  = fw_read_addr;
+    if (\$125 ) begin
+      \$684  = \$199 [9:0];
+    end
+    if (rst) begin
+      \$684  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$685  = fw_read_row;
+    if (\$125 ) begin
+      \$685  = \$273 [7:0];
+    end
+    if (rst) begin
+      \$685  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$686  = { fw_read_stage[2:0], \$277  };
+    if (rst) begin
+      \$686  = 4'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$687  = fw_read_value;
+    if (fw_read_stage[1]) begin
+      \$687  = \$282 ;
+    end
+    if (rst) begin
+      \$687  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$688  = fw_read_data;
+    if (fw_read_stage[3]) begin
+      \$688  = \$289 ;
+    end
+    if (rst) begin
+      \$688  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$689  = gdb_from_float;
+    if (\$290 ) begin
+      \$689  = \$292 ;
+    end
+    if (rst) begin
+      \$689  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$690  = gdb_reg;
+    if (\$293 ) begin
+      \$690  = 16'h0000;
+    end
+    if (\$299 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            \$690  = 16'h1c0d;
+        10'h001:
+            \$690  = 16'h0001;
+        10'h002:
+            \$690  = 16'h100c;
+        10'h003:
+            \$690  = 16'hf3ad;
+        10'h005:
+            \$690  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        10'h006:
+            \$690  = local__status__err_code;
+        10'h007:
+            \$690  = local__status__cycles;
+        10'h008:
+            \$690  = { 14'h0000, irq__enable };
+        10'h009:
+            \$690  = { 14'h0000, irq__pending };
+        10'h036:
+            \$690  = { 13'h0000, local__status__sol_chosen };
+        10'h037:
+            \$690  = { 8'h00, local__status__sol_valid };
+        10'h038:
+            \$690  = { 8'h00, local__status__sol_singular };
+        10'h039:
+            \$690  = { 8'h00, local__status__sol_limits };
+        10'h010:
+            \$690  = h_px;
+        10'h011:
+            \$690  = h_py;
+        10'h012:
+            \$690  = h_pz;
+        10'h013:
+            \$690  = h_nx;
+        10'h014:
+            \$690  = h_ny;
+        10'h015:
+            \$690  = h_nz;
+        10'h016:
+            \$690  = h_ox;
+        10'h017:
+            \$690  = h_oy;
+        10'h018:
+            \$690  = h_oz;
+        10'h019:
+            \$690  = h_ax;
+        10'h01a:
+            \$690  = h_ay;
+        10'h01b:
+            \$690  = h_az;
+        10'h01c:
+            \$690  = h_cur1;
+        10'h01d:
+            \$690  = h_cur2;
+        10'h01e:
+            \$690  = h_cur3;
+        10'h01f:
+            \$690  = h_cur4;
+        10'h020:
+            \$690  = h_cur5;
+        10'h021:
+            \$690  = h_cur6;
+        10'h030:
+            \$690  = local__status__joints__0;
+        10'h031:
+            \$690  = local__status__joints__1;
+        10'h032:
+            \$690  = local__status__joints__2;
+        10'h033:
+            \$690  = local__status__joints__3;
+        10'h034:
+            \$690  = local__status__joints__4;
+        10'h035:
+            \$690  = local__status__joints__5;
+        10'h100:
+            \$690  = v_px;
+        10'h101:
+            \$690  = v_py;
+        10'h102:
+            \$690  = v_pz;
+        10'h103:
+            \$690  = v_nx;
+        10'h104:
+            \$690  = v_ny;
+        10'h105:
+            \$690  = v_nz;
+        10'h106:
+            \$690  = v_ox;
+        10'h107:
+            \$690  = v_oy;
+        10'h108:
+            \$690  = v_oz;
+        10'h109:
+            \$690  = v_ax;
+        10'h10a:
+            \$690  = v_ay;
+        10'h10b:
+            \$690  = v_az;
+        10'h10c:
+            \$690  = v_cur1;
+        10'h10d:
+            \$690  = v_cur2;
+        10'h10e:
+            \$690  = v_cur3;
+        10'h10f:
+            \$690  = v_cur4;
+        10'h110:
+            \$690  = v_cur5;
+        10'h111:
+            \$690  = v_cur6;
+        10'h112:
+            \$690  = 16'h0000;
+        10'h113:
+            \$690  = 16'hf000;
+        10'h114:
+            \$690  = 16'h0733;
+        10'h115:
+            \$690  = 16'hfd1f;
+        10'h116:
+            \$690  = 16'he30a;
+        10'h117:
+            \$690  = 16'h1ccd;
+        10'h118:
+            \$690  = 16'h1000;
+        10'h119:
+            \$690  = 16'h0800;
+        10'h11a:
+            \$690  = 16'hf800;
+        10'h11b:
+            \$690  = 16'h3244;
+        10'h11c:
+            \$690  = 16'h0004;
+        10'h11d:
+            \$690  = 16'h0004;
+        10'h11e:
+            \$690  = 16'h0004;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$690  = 16'h0000;
+      endcase
+    end
+    if (rst) begin
+      \$690  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$691  = gdb_from_trace;
+    if (\$293 ) begin
+      \$691  = 1'h0;
+    end
+    if (\$299 ) begin
+      \$691  = 1'h0;
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            \$691  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$691  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$692  = irq__enable;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            \$692  = \$308 [1:0];
+      endcase
+    end
+    if (rst) begin
+      \$692  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$693  = h_px;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            \$693  = \$309 ;
+      endcase
+    end
+    if (rst) begin
+      \$693  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$694  = h_py;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            \$694  = \$310 ;
+      endcase
+    end
+    if (rst) begin
+      \$694  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$695  = h_pz;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            \$695  = \$311 ;
+      endcase
+    end
+    if (rst) begin
+      \$695  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$696  = h_nx;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$696  = \$312 ;
+      endcase
+    end
+    if (rst) begin
+      \$696  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$697  = h_ny;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$697  = \$313 ;
+      endcase
+    end
+    if (rst) begin
+      \$697  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$698  = h_nz;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$698  = \$314 ;
+      endcase
+    end
+    if (rst) begin
+      \$698  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$699  = h_ox;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            \$699  = \$315 ;
+      endcase
+    end
+    if (rst) begin
+      \$699  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$700  = h_oy;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            \$700  = \$316 ;
+      endcase
+    end
+    if (rst) begin
+      \$700  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$701  = h_oz;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            \$701  = \$317 ;
+      endcase
+    end
+    if (rst) begin
+      \$701  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$702  = h_ax;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            \$702  = \$318 ;
+      endcase
+    end
+    if (rst) begin
+      \$702  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$703  = h_ay;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$703  = \$319 ;
+      endcase
+    end
+    if (rst) begin
+      \$703  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$704  = h_az;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$704  = \$320 ;
+      endcase
+    end
+    if (rst) begin
+      \$704  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$705  = h_cur1;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$705  = \$321 ;
+      endcase
+    end
+    if (rst) begin
+      \$705  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$706  = h_cur2;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$706  = \$322 ;
+      endcase
+    end
+    if (rst) begin
+      \$706  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$707  = h_cur3;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            \$707  = \$323 ;
+      endcase
+    end
+    if (rst) begin
+      \$707  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$708  = h_cur4;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            \$708  = \$324 ;
+      endcase
+    end
+    if (rst) begin
+      \$708  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$709  = h_cur5;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            \$709  = \$325 ;
+      endcase
+    end
+    if (rst) begin
+      \$709  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$710  = h_cur6;
+    if (\$307 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            \$710  = \$326 ;
+      endcase
+    end
+    if (rst) begin
+      \$710  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$711  = \$336 ;
+    if (rst) begin
+      \$711  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$712  = v_px;
+    if (local__latch) begin
+      \$712  = h_px;
+    end
+    if (rst) begin
+      \$712  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$713  = v_py;
+    if (local__latch) begin
+      \$713  = h_py;
+    end
+    if (rst) begin
+      \$713  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$714  = v_pz;
+    if (local__latch) begin
+      \$714  = h_pz;
+    end
+    if (rst) begin
+      \$714  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$715  = v_nx;
+    if (local__latch) begin
+      \$715  = h_nx;
+    end
+    if (rst) begin
+      \$715  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$716  = v_ny;
+    if (local__latch) begin
+      \$716  = h_ny;
+    end
+    if (rst) begin
+      \$716  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$717  = v_nz;
+    if (local__latch) begin
+      \$717  = h_nz;
+    end
+    if (rst) begin
+      \$717  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$718  = v_ox;
+    if (local__latch) begin
+      \$718  = h_ox;
+    end
+    if (rst) begin
+      \$718  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$719  = v_oy;
+    if (local__latch) begin
+      \$719  = h_oy;
+    end
+    if (rst) begin
+      \$719  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$720  = v_oz;
+    if (local__latch) begin
+      \$720  = h_oz;
+    end
+    if (rst) begin
+      \$720  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$721  = v_ax;
+    if (local__latch) begin
+      \$721  = h_ax;
+    end
+    if (rst) begin
+      \$721  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$722  = v_ay;
+    if (local__latch) begin
+      \$722  = h_ay;
+    end
+    if (rst) begin
+      \$722  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$723  = v_az;
+    if (local__latch) begin
+      \$723  = h_az;
+    end
+    if (rst) begin
+      \$723  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$724  = v_cur1;
+    if (local__latch) begin
+      \$724  = h_cur1;
+    end
+    if (rst) begin
+      \$724  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$725  = v_cur2;
+    if (local__latch) begin
+      \$725  = h_cur2;
+    end
+    if (rst) begin
+      \$725  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$726  = v_cur3;
+    if (local__latch) begin
+      \$726  = h_cur3;
+    end
+    if (rst) begin
+      \$726  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$727  = v_cur4;
+    if (local__latch) begin
+      \$727  = h_cur4;
+    end
+    if (rst) begin
+      \$727  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$728  = v_cur5;
+    if (local__latch) begin
+      \$728  = h_cur5;
+    end
+    if (rst) begin
+      \$728  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    \$729  = v_cur6;
+    if (local__latch) begin
+      \$729  = h_cur6;
+    end
+    if (rst) begin
+      \$729  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_index = 7'h00;
-    if (\$277 ) begin
-      fw_index = \$279 [6:0];
+    if (\$390 ) begin
+      fw_index = bus__gab[8:2];
     end
-    if (\$287 ) begin
-      fw_index = \$289 [6:0];
+    if (\$422 ) begin
+      fw_index = { \$423 [1:0], bus__gab[5:1] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_part = 2'h0;
-    if (\$277 ) begin
-      fw_part = \$281 [1:0];
+    if (\$390 ) begin
+      fw_part = bus__gab[1:0];
     end
-    if (\$287 ) begin
-      fw_part = \$291 [1:0];
+    if (\$422 ) begin
+      fw_part = { 1'h0, bus__gab[0] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_last = 1'h0;
-    if (\$277 ) begin
-      fw_last = \$284 ;
+    if (\$390 ) begin
+      fw_last = \$391 ;
     end
-    if (\$287 ) begin
-      fw_last = \$294 ;
+    if (\$422 ) begin
+      fw_last = \$426 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_single = 1'h0;
-    if (\$277 ) begin
+    if (\$390 ) begin
       fw_single = 1'h0;
     end
-    if (\$287 ) begin
+    if (\$422 ) begin
       fw_single = 1'h1;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
+    fw_is_input = 1'h0;
+    if (\$390 ) begin
+      fw_is_input = \$398 ;
+    end
+    if (\$422 ) begin
+      fw_is_input = \$437 ;
     end
   end
   always @* begin
@@ -13222,536 +15971,8 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    rp__addr = \$322 [7:0];
-    if (\$328 ) begin
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            rp__addr = 8'h20;
-        10'h041:
-            rp__addr = 8'h1f;
-        10'h042:
-            rp__addr = 8'h21;
-        10'h043:
-            rp__addr = 8'h2e;
-        10'h044:
-            rp__addr = 8'h33;
-        10'h045:
-            rp__addr = 8'h51;
-        10'h046:
-            rp__addr = 8'h3b;
-        10'h047:
-            rp__addr = 8'h5c;
-        10'h048:
-            rp__addr = 8'h5b;
-        10'h049:
-            rp__addr = 8'h66;
-        10'h04a:
-            rp__addr = 8'h7f;
-        10'h050:
-            rp__addr = 8'h47;
-        10'h051:
-            rp__addr = 8'h73;
-        10'h052:
-            rp__addr = 8'h6d;
-        10'h053:
-            rp__addr = 8'ha2;
-        10'h054:
-            rp__addr = 8'haf;
-        10'h055:
-            rp__addr = 8'ha7;
-        10'h058:
-            rp__addr = 8'h47;
-        10'h059:
-            rp__addr = 8'h73;
-        10'h05a:
-            rp__addr = 8'h6d;
-        10'h05b:
-            rp__addr = 8'ha4;
-        10'h05c:
-            rp__addr = 8'hb6;
-        10'h05d:
-            rp__addr = 8'ha9;
-        10'h060:
-            rp__addr = 8'h47;
-        10'h061:
-            rp__addr = 8'h74;
-        10'h062:
-            rp__addr = 8'h70;
-        10'h063:
-            rp__addr = 8'ha5;
-        10'h064:
-            rp__addr = 8'hb2;
-        10'h065:
-            rp__addr = 8'had;
-        10'h068:
-            rp__addr = 8'h47;
-        10'h069:
-            rp__addr = 8'h74;
-        10'h06a:
-            rp__addr = 8'h70;
-        10'h06b:
-            rp__addr = 8'haa;
-        10'h06c:
-            rp__addr = 8'hb8;
-        10'h06d:
-            rp__addr = 8'hae;
-        10'h070:
-            rp__addr = 8'h5a;
-        10'h071:
-            rp__addr = 8'h78;
-        10'h072:
-            rp__addr = 8'h6d;
-        10'h073:
-            rp__addr = 8'haa;
-        10'h074:
-            rp__addr = 8'hb2;
-        10'h075:
-            rp__addr = 8'hb0;
-        10'h078:
-            rp__addr = 8'h5a;
-        10'h079:
-            rp__addr = 8'h78;
-        10'h07a:
-            rp__addr = 8'h6d;
-        10'h07b:
-            rp__addr = 8'ha5;
-        10'h07c:
-            rp__addr = 8'hb8;
-        10'h07d:
-            rp__addr = 8'hb1;
-        10'h080:
-            rp__addr = 8'h5a;
-        10'h081:
-            rp__addr = 8'h76;
-        10'h082:
-            rp__addr = 8'h70;
-        10'h083:
-            rp__addr = 8'ha4;
-        10'h084:
-            rp__addr = 8'haf;
-        10'h085:
-            rp__addr = 8'hab;
-        10'h088:
-            rp__addr = 8'h5a;
-        10'h089:
-            rp__addr = 8'h76;
-        10'h08a:
-            rp__addr = 8'h70;
-        10'h08b:
-            rp__addr = 8'ha2;
-        10'h08c:
-            rp__addr = 8'hb6;
-        10'h08d:
-            rp__addr = 8'hac;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    rp__en = 1'h0;
-    if (\$328 ) begin
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            rp__en = 1'h1;
-        10'h040:
-            rp__en = 1'h1;
-        10'h041:
-            rp__en = 1'h1;
-        10'h042:
-            rp__en = 1'h1;
-        10'h043:
-            rp__en = 1'h1;
-        10'h044:
-            rp__en = 1'h1;
-        10'h045:
-            rp__en = 1'h1;
-        10'h046:
-            rp__en = 1'h1;
-        10'h047:
-            rp__en = 1'h1;
-        10'h048:
-            rp__en = 1'h1;
-        10'h049:
-            rp__en = 1'h1;
-        10'h04a:
-            rp__en = 1'h1;
-        10'h050:
-            rp__en = 1'h1;
-        10'h051:
-            rp__en = 1'h1;
-        10'h052:
-            rp__en = 1'h1;
-        10'h053:
-            rp__en = 1'h1;
-        10'h054:
-            rp__en = 1'h1;
-        10'h055:
-            rp__en = 1'h1;
-        10'h058:
-            rp__en = 1'h1;
-        10'h059:
-            rp__en = 1'h1;
-        10'h05a:
-            rp__en = 1'h1;
-        10'h05b:
-            rp__en = 1'h1;
-        10'h05c:
-            rp__en = 1'h1;
-        10'h05d:
-            rp__en = 1'h1;
-        10'h060:
-            rp__en = 1'h1;
-        10'h061:
-            rp__en = 1'h1;
-        10'h062:
-            rp__en = 1'h1;
-        10'h063:
-            rp__en = 1'h1;
-        10'h064:
-            rp__en = 1'h1;
-        10'h065:
-            rp__en = 1'h1;
-        10'h068:
-            rp__en = 1'h1;
-        10'h069:
-            rp__en = 1'h1;
-        10'h06a:
-            rp__en = 1'h1;
-        10'h06b:
-            rp__en = 1'h1;
-        10'h06c:
-            rp__en = 1'h1;
-        10'h06d:
-            rp__en = 1'h1;
-        10'h070:
-            rp__en = 1'h1;
-        10'h071:
-            rp__en = 1'h1;
-        10'h072:
-            rp__en = 1'h1;
-        10'h073:
-            rp__en = 1'h1;
-        10'h074:
-            rp__en = 1'h1;
-        10'h075:
-            rp__en = 1'h1;
-        10'h078:
-            rp__en = 1'h1;
-        10'h079:
-            rp__en = 1'h1;
-        10'h07a:
-            rp__en = 1'h1;
-        10'h07b:
-            rp__en = 1'h1;
-        10'h07c:
-            rp__en = 1'h1;
-        10'h07d:
-            rp__en = 1'h1;
-        10'h080:
-            rp__en = 1'h1;
-        10'h081:
-            rp__en = 1'h1;
-        10'h082:
-            rp__en = 1'h1;
-        10'h083:
-            rp__en = 1'h1;
-        10'h084:
-            rp__en = 1'h1;
-        10'h085:
-            rp__en = 1'h1;
-        10'h088:
-            rp__en = 1'h1;
-        10'h089:
-            rp__en = 1'h1;
-        10'h08a:
-            rp__en = 1'h1;
-        10'h08b:
-            rp__en = 1'h1;
-        10'h08c:
-            rp__en = 1'h1;
-        10'h08d:
-            rp__en = 1'h1;
-      endcase
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_0 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13763,7 +15984,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_1 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13777,7 +15998,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_2 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13793,7 +16014,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_3 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13811,7 +16032,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_4 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13831,7 +16052,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_5 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13853,7 +16074,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_6 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13877,7 +16098,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_7 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13903,7 +16124,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_8 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13931,7 +16152,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_9 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13961,7 +16182,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_10 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -13993,7 +16214,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_11 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14027,7 +16248,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_12 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14063,7 +16284,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_13 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14101,7 +16322,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_14 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14141,7 +16362,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_15 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14183,7 +16404,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_16 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14227,7 +16448,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     fw_clear_17 = 1'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14273,7 +16494,7 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     irq__clear = 2'h0;
-    if (\$336 ) begin
+    if (\$624 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -14321,2797 +16542,169 @@ module \ikcordic_wb.coproc.io (rst, local__results__x_out__file_en, local__resul
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
     write_start = 1'h0;
-    if (\$343 ) begin
+    if (\$631 ) begin
       write_start = bus__gdb_w[0];
     end
   end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$345  = local__file__0;
-    if (\$2 ) begin
-      \$345  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$345  = h_py;
-    end
-    if (rst) begin
-      \$345  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$346  = local__file__1;
-    if (\$4 ) begin
-      \$346  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$346  = h_px;
-    end
-    if (rst) begin
-      \$346  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$347  = local__file__2;
-    if (\$6 ) begin
-      \$347  = local__results__x_out__data;
-    end
-    if (\$8 ) begin
-      \$347  = local__results__y_out__data;
-    end
-    if (\$10 ) begin
-      \$347  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$347  = h_pz;
-    end
-    if (rst) begin
-      \$347  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$348  = local__file__3;
-    if (\$12 ) begin
-      \$348  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$348  = h_cur1;
-    end
-    if (rst) begin
-      \$348  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$349  = local__file__4;
-    if (\$14 ) begin
-      \$349  = local__results__z_out__data;
-    end
-    if (\$16 ) begin
-      \$349  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$349  = h_cur4;
-    end
-    if (rst) begin
-      \$349  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$350  = local__file__5;
-    if (\$18 ) begin
-      \$350  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$350  = h_ay;
-    end
-    if (rst) begin
-      \$350  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$351  = local__file__6;
-    if (\$20 ) begin
-      \$351  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$351  = h_ny;
-    end
-    if (rst) begin
-      \$351  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$352  = local__file__7;
-    if (\$22 ) begin
-      \$352  = local__results__x_out__data;
-    end
-    if (\$24 ) begin
-      \$352  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$352  = h_oy;
-    end
-    if (rst) begin
-      \$352  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$353  = local__file__8;
-    if (\$26 ) begin
-      \$353  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$353  = h_ax;
-    end
-    if (rst) begin
-      \$353  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$354  = local__file__9;
-    if (\$28 ) begin
-      \$354  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$354  = h_cur5;
-    end
-    if (rst) begin
-      \$354  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$355  = local__file__10;
-    if (\$30 ) begin
-      \$355  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$355  = h_nx;
-    end
-    if (rst) begin
-      \$355  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$356  = local__file__11;
-    if (\$32 ) begin
-      \$356  = local__results__x_out__data;
-    end
-    if (\$34 ) begin
-      \$356  = local__results__y_out__data;
-    end
-    if (\$36 ) begin
-      \$356  = local__results__z_out__data;
-    end
-    if (\$38 ) begin
-      \$356  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$356  = h_ox;
-    end
-    if (rst) begin
-      \$356  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$357  = local__file__12;
-    if (\$40 ) begin
-      \$357  = local__results__z_out__data;
-    end
-    if (local__latch) begin
-      \$357  = h_cur2;
-    end
-    if (rst) begin
-      \$357  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$358  = local__file__13;
-    if (\$42 ) begin
-      \$358  = local__results__y_out__data;
-    end
-    if (\$44 ) begin
-      \$358  = local__results__z_out__data;
-    end
-    if (\$46 ) begin
-      \$358  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$358  = h_cur3;
-    end
-    if (rst) begin
-      \$358  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$359  = local__file__14;
-    if (\$48 ) begin
-      \$359  = local__results__y_out__data;
-    end
-    if (\$50 ) begin
-      \$359  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$359  = h_cur6;
-    end
-    if (rst) begin
-      \$359  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$360  = local__file__15;
-    if (\$52 ) begin
-      \$360  = local__results__y_out__data;
-    end
-    if (\$54 ) begin
-      \$360  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$360  = h_az;
-    end
-    if (rst) begin
-      \$360  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$361  = local__file__16;
-    if (\$56 ) begin
-      \$361  = local__results__z_out__data;
-    end
-    if (\$58 ) begin
-      \$361  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$361  = h_nz;
-    end
-    if (rst) begin
-      \$361  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$362  = local__file__17;
-    if (\$60 ) begin
-      \$362  = local__results__z_out__data;
-    end
-    if (\$62 ) begin
-      \$362  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$362  = h_oz;
-    end
-    if (rst) begin
-      \$362  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$363  = local__file__18;
-    if (\$64 ) begin
-      \$363  = local__results__y_out__data;
-    end
-    if (\$66 ) begin
-      \$363  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$363  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$364  = local__file__19;
-    if (\$68 ) begin
-      \$364  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$364  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$365  = local__file__20;
-    if (\$70 ) begin
-      \$365  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$365  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$366  = local__file__21;
-    if (\$72 ) begin
-      \$366  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$366  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$367  = local__file__22;
-    if (\$74 ) begin
-      \$367  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$367  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$368  = local__file__23;
-    if (\$76 ) begin
-      \$368  = local__results__x_out__data;
-    end
-    if (\$78 ) begin
-      \$368  = local__results__y_out__data;
-    end
-    if (\$80 ) begin
-      \$368  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$368  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$369  = local__file__24;
-    if (\$82 ) begin
-      \$369  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$369  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$370  = local__file__25;
-    if (\$84 ) begin
-      \$370  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$370  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$371  = local__file__26;
-    if (\$86 ) begin
-      \$371  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$371  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$372  = local__file__27;
-    if (\$88 ) begin
-      \$372  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$372  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$373  = local__file__28;
-    if (\$90 ) begin
-      \$373  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$373  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$374  = local__file__29;
-    if (\$92 ) begin
-      \$374  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$374  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$375  = local__file__30;
-    if (\$94 ) begin
-      \$375  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$375  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$376  = 1'h0;
-    if (rst) begin
-      \$376  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$377  = \$96 ;
-    if (rst) begin
-      \$377  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$378  = bus__fault;
-    if (bus_first) begin
-      \$378  = 1'h0;
-    end
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$378  = 1'h1;
-      end
-    end
-    if (\$219 ) begin
-      \$378  = 1'h1;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$378  = 1'h1;
-      endcase
-    end
-    if (\$233 ) begin
-      (* full_case = 1 *)
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$378  = 1'h1;
-      endcase
-    end
-    if (\$261 ) begin
-      \$378  = 1'h1;
-    end
-    if (rst) begin
-      \$378  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$379  = 1'h0;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$379  = 1'h1;
-        end
-      end
-    end
-    if (rst) begin
-      \$379  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$380  = bus_err;
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$380  = 1'h1;
-      end
-    end
-    if (\$219 ) begin
-      \$380  = 1'h1;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$380  = 1'h1;
-      endcase
-    end
-    if (\$233 ) begin
-      (* full_case = 1 *)
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$380  = 1'h1;
-      endcase
-    end
-    if (\$259 ) begin
-      if (bus__gdb_w[1]) begin
-        \$380  = 1'h0;
-      end
-    end
-    if (\$260 ) begin
-      \$380  = 1'h1;
-    end
-    if (rst) begin
-      \$380  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$381  = fw_expecting;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-        \$381  = 1'h0;
-      end else begin
-        \$381  = \$111 ;
-      end
-    end
-    if (rst) begin
-      \$381  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$382  = fw_held;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        (* full_case = 1 *)
-        casez (fw_part)
-          2'h0:
-              \$382 [15:0] = bus__gdb_w;
-          2'h1:
-              \$382 [31:16] = bus__gdb_w;
-          2'h2:
-              \$382 [47:32] = bus__gdb_w;
-          2'h3:
-              \$382 [63:48] = bus__gdb_w;
-        endcase
-      end
-    end
-    if (rst) begin
-      \$382  = 64'h0000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$383  = fw_expect;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        \$383  = \$110 [9:0];
-      end
-    end
-    if (rst) begin
-      \$383  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$384  = fw_convert_single;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$384  = fw_single;
-        end
-      end
-    end
-    if (rst) begin
-      \$384  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$385  = fw_target;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$385  = fw_index[4:0];
-        end
-      end
-    end
-    if (rst) begin
-      \$385  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$386  = { fw_write_wait[1:0], \$120  };
-    if (rst) begin
-      \$386  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$387  = fw_convert;
-    if (rst) begin
-      \$387  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$388  = fw_target;
-    if (rst) begin
-      \$388  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$389  = fw_convert1;
-    if (rst) begin
-      \$389  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$390  = fw_target1;
-    if (rst) begin
-      \$390  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$391  = fw_convert2;
-    if (rst) begin
-      \$391  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$392  = fw_target2;
-    if (rst) begin
-      \$392  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$393  = fw_refused;
-    if (\$122 ) begin
-      casez (fw_target3)
-        5'h00:
-            \$393 [0] = 1'h1;
-        5'h01:
-            \$393 [1] = 1'h1;
-        5'h02:
-            \$393 [2] = 1'h1;
-        5'h03:
-            \$393 [3] = 1'h1;
-        5'h04:
-            \$393 [4] = 1'h1;
-        5'h05:
-            \$393 [5] = 1'h1;
-        5'h06:
-            \$393 [6] = 1'h1;
-        5'h07:
-            \$393 [7] = 1'h1;
-        5'h08:
-            \$393 [8] = 1'h1;
-        5'h09:
-            \$393 [9] = 1'h1;
-        5'h0a:
-            \$393 [10] = 1'h1;
-        5'h0b:
-            \$393 [11] = 1'h1;
-        5'h0c:
-            \$393 [12] = 1'h1;
-        5'h0d:
-            \$393 [13] = 1'h1;
-        5'h0e:
-            \$393 [14] = 1'h1;
-        5'h0f:
-            \$393 [15] = 1'h1;
-        5'h10:
-            \$393 [16] = 1'h1;
-        5'h11:
-            \$393 [17] = 1'h1;
-      endcase
-    end
-    if (fw_clear_0) begin
-      \$393 [0] = 1'h0;
-    end
-    if (fw_clear_1) begin
-      \$393 [1] = 1'h0;
-    end
-    if (fw_clear_2) begin
-      \$393 [2] = 1'h0;
-    end
-    if (fw_clear_3) begin
-      \$393 [3] = 1'h0;
-    end
-    if (fw_clear_4) begin
-      \$393 [4] = 1'h0;
-    end
-    if (fw_clear_5) begin
-      \$393 [5] = 1'h0;
-    end
-    if (fw_clear_6) begin
-      \$393 [6] = 1'h0;
-    end
-    if (fw_clear_7) begin
-      \$393 [7] = 1'h0;
-    end
-    if (fw_clear_8) begin
-      \$393 [8] = 1'h0;
-    end
-    if (fw_clear_9) begin
-      \$393 [9] = 1'h0;
-    end
-    if (fw_clear_10) begin
-      \$393 [10] = 1'h0;
-    end
-    if (fw_clear_11) begin
-      \$393 [11] = 1'h0;
-    end
-    if (fw_clear_12) begin
-      \$393 [12] = 1'h0;
-    end
-    if (fw_clear_13) begin
-      \$393 [13] = 1'h0;
-    end
-    if (fw_clear_14) begin
-      \$393 [14] = 1'h0;
-    end
-    if (fw_clear_15) begin
-      \$393 [15] = 1'h0;
-    end
-    if (fw_clear_16) begin
-      \$393 [16] = 1'h0;
-    end
-    if (fw_clear_17) begin
-      \$393 [17] = 1'h0;
-    end
-    if (rst) begin
-      \$393  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$394  = fw_read_stage;
-    if (\$126 ) begin
-      \$394  = 2'h1;
-    end
-    if (\$201 ) begin
-      \$394  = 2'h2;
-    end
-    if (\$202 ) begin
-      \$394  = 2'h3;
-    end
-    if (\$208 ) begin
-      \$394  = 2'h0;
-    end
-    if (rst) begin
-      \$394  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$395  = fw_read_part;
-    if (\$126 ) begin
-      \$395  = fw_part;
-    end
-    if (rst) begin
-      \$395  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$396  = fw_read_single;
-    if (\$126 ) begin
-      \$396  = fw_single;
-    end
-    if (rst) begin
-      \$396  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$397  = fw_read_addr;
-    if (\$126 ) begin
-      \$397  = \$200 [9:0];
-    end
-    if (rst) begin
-      \$397  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$398  = fw_read_value;
-    if (\$202 ) begin
-      \$398  = \$207 ;
-    end
-    if (rst) begin
-      \$398  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$399  = fw_read_data;
-    if (\$208 ) begin
-      \$399  = \$215 ;
-    end
-    if (rst) begin
-      \$399  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$400  = gdb_from_float;
-    if (\$216 ) begin
-      \$400  = \$218 ;
-    end
-    if (rst) begin
-      \$400  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$401  = gdb_reg;
-    if (\$219 ) begin
-      \$401  = 16'h0000;
-    end
-    if (\$225 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            \$401  = 16'h1c0d;
-        10'h001:
-            \$401  = 16'h0001;
-        10'h002:
-            \$401  = 16'h100c;
-        10'h003:
-            \$401  = 16'hf3ad;
-        10'h005:
-            \$401  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
-        10'h006:
-            \$401  = local__status__err_code;
-        10'h007:
-            \$401  = local__status__cycles;
-        10'h008:
-            \$401  = { 14'h0000, irq__enable };
-        10'h009:
-            \$401  = { 14'h0000, irq__pending };
-        10'h036:
-            \$401  = { 13'h0000, local__status__sol_chosen };
-        10'h037:
-            \$401  = { 8'h00, local__status__sol_valid };
-        10'h038:
-            \$401  = { 8'h00, local__status__sol_singular };
-        10'h039:
-            \$401  = { 8'h00, local__status__sol_limits };
-        10'h010:
-            \$401  = h_px;
-        10'h011:
-            \$401  = h_py;
-        10'h012:
-            \$401  = h_pz;
-        10'h013:
-            \$401  = h_nx;
-        10'h014:
-            \$401  = h_ny;
-        10'h015:
-            \$401  = h_nz;
-        10'h016:
-            \$401  = h_ox;
-        10'h017:
-            \$401  = h_oy;
-        10'h018:
-            \$401  = h_oz;
-        10'h019:
-            \$401  = h_ax;
-        10'h01a:
-            \$401  = h_ay;
-        10'h01b:
-            \$401  = h_az;
-        10'h01c:
-            \$401  = h_cur1;
-        10'h01d:
-            \$401  = h_cur2;
-        10'h01e:
-            \$401  = h_cur3;
-        10'h01f:
-            \$401  = h_cur4;
-        10'h020:
-            \$401  = h_cur5;
-        10'h021:
-            \$401  = h_cur6;
-        10'h030:
-            \$401  = local__status__joints__0;
-        10'h031:
-            \$401  = local__status__joints__1;
-        10'h032:
-            \$401  = local__status__joints__2;
-        10'h033:
-            \$401  = local__status__joints__3;
-        10'h034:
-            \$401  = local__status__joints__4;
-        10'h035:
-            \$401  = local__status__joints__5;
-        10'h100:
-            \$401  = v_px;
-        10'h101:
-            \$401  = v_py;
-        10'h102:
-            \$401  = v_pz;
-        10'h103:
-            \$401  = v_nx;
-        10'h104:
-            \$401  = v_ny;
-        10'h105:
-            \$401  = v_nz;
-        10'h106:
-            \$401  = v_ox;
-        10'h107:
-            \$401  = v_oy;
-        10'h108:
-            \$401  = v_oz;
-        10'h109:
-            \$401  = v_ax;
-        10'h10a:
-            \$401  = v_ay;
-        10'h10b:
-            \$401  = v_az;
-        10'h10c:
-            \$401  = v_cur1;
-        10'h10d:
-            \$401  = v_cur2;
-        10'h10e:
-            \$401  = v_cur3;
-        10'h10f:
-            \$401  = v_cur4;
-        10'h110:
-            \$401  = v_cur5;
-        10'h111:
-            \$401  = v_cur6;
-        10'h112:
-            \$401  = 16'h0000;
-        10'h113:
-            \$401  = 16'hf000;
-        10'h114:
-            \$401  = 16'h0733;
-        10'h115:
-            \$401  = 16'hfd1f;
-        10'h116:
-            \$401  = 16'he30a;
-        10'h117:
-            \$401  = 16'h1ccd;
-        10'h118:
-            \$401  = 16'h1000;
-        10'h119:
-            \$401  = 16'h0800;
-        10'h11a:
-            \$401  = 16'hf800;
-        10'h11b:
-            \$401  = 16'h3244;
-        10'h11c:
-            \$401  = 16'h0004;
-        10'h11d:
-            \$401  = 16'h0004;
-        10'h11e:
-            \$401  = 16'h0004;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            /* empty */;
-        10'h040:
-            /* empty */;
-        10'h041:
-            /* empty */;
-        10'h042:
-            /* empty */;
-        10'h043:
-            /* empty */;
-        10'h044:
-            /* empty */;
-        10'h045:
-            /* empty */;
-        10'h046:
-            /* empty */;
-        10'h047:
-            /* empty */;
-        10'h048:
-            /* empty */;
-        10'h049:
-            /* empty */;
-        10'h04a:
-            /* empty */;
-        10'h050:
-            /* empty */;
-        10'h051:
-            /* empty */;
-        10'h052:
-            /* empty */;
-        10'h053:
-            /* empty */;
-        10'h054:
-            /* empty */;
-        10'h055:
-            /* empty */;
-        10'h058:
-            /* empty */;
-        10'h059:
-            /* empty */;
-        10'h05a:
-            /* empty */;
-        10'h05b:
-            /* empty */;
-        10'h05c:
-            /* empty */;
-        10'h05d:
-            /* empty */;
-        10'h060:
-            /* empty */;
-        10'h061:
-            /* empty */;
-        10'h062:
-            /* empty */;
-        10'h063:
-            /* empty */;
-        10'h064:
-            /* empty */;
-        10'h065:
-            /* empty */;
-        10'h068:
-            /* empty */;
-        10'h069:
-            /* empty */;
-        10'h06a:
-            /* empty */;
-        10'h06b:
-            /* empty */;
-        10'h06c:
-            /* empty */;
-        10'h06d:
-            /* empty */;
-        10'h070:
-            /* empty */;
-        10'h071:
-            /* empty */;
-        10'h072:
-            /* empty */;
-        10'h073:
-            /* empty */;
-        10'h074:
-            /* empty */;
-        10'h075:
-            /* empty */;
-        10'h078:
-            /* empty */;
-        10'h079:
-            /* empty */;
-        10'h07a:
-            /* empty */;
-        10'h07b:
-            /* empty */;
-        10'h07c:
-            /* empty */;
-        10'h07d:
-            /* empty */;
-        10'h080:
-            /* empty */;
-        10'h081:
-            /* empty */;
-        10'h082:
-            /* empty */;
-        10'h083:
-            /* empty */;
-        10'h084:
-            /* empty */;
-        10'h085:
-            /* empty */;
-        10'h088:
-            /* empty */;
-        10'h089:
-            /* empty */;
-        10'h08a:
-            /* empty */;
-        10'h08b:
-            /* empty */;
-        10'h08c:
-            /* empty */;
-        10'h08d:
-            /* empty */;
-        default:
-            \$401  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$401  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$402  = gdb_from_trace;
-    if (\$219 ) begin
-      \$402  = 1'h0;
-    end
-    if (\$225 ) begin
-      \$402  = 1'h0;
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4:
-            \$402  = 1'h1;
-        10'h040:
-            \$402  = 1'h1;
-        10'h041:
-            \$402  = 1'h1;
-        10'h042:
-            \$402  = 1'h1;
-        10'h043:
-            \$402  = 1'h1;
-        10'h044:
-            \$402  = 1'h1;
-        10'h045:
-            \$402  = 1'h1;
-        10'h046:
-            \$402  = 1'h1;
-        10'h047:
-            \$402  = 1'h1;
-        10'h048:
-            \$402  = 1'h1;
-        10'h049:
-            \$402  = 1'h1;
-        10'h04a:
-            \$402  = 1'h1;
-        10'h050:
-            \$402  = 1'h1;
-        10'h051:
-            \$402  = 1'h1;
-        10'h052:
-            \$402  = 1'h1;
-        10'h053:
-            \$402  = 1'h1;
-        10'h054:
-            \$402  = 1'h1;
-        10'h055:
-            \$402  = 1'h1;
-        10'h058:
-            \$402  = 1'h1;
-        10'h059:
-            \$402  = 1'h1;
-        10'h05a:
-            \$402  = 1'h1;
-        10'h05b:
-            \$402  = 1'h1;
-        10'h05c:
-            \$402  = 1'h1;
-        10'h05d:
-            \$402  = 1'h1;
-        10'h060:
-            \$402  = 1'h1;
-        10'h061:
-            \$402  = 1'h1;
-        10'h062:
-            \$402  = 1'h1;
-        10'h063:
-            \$402  = 1'h1;
-        10'h064:
-            \$402  = 1'h1;
-        10'h065:
-            \$402  = 1'h1;
-        10'h068:
-            \$402  = 1'h1;
-        10'h069:
-            \$402  = 1'h1;
-        10'h06a:
-            \$402  = 1'h1;
-        10'h06b:
-            \$402  = 1'h1;
-        10'h06c:
-            \$402  = 1'h1;
-        10'h06d:
-            \$402  = 1'h1;
-        10'h070:
-            \$402  = 1'h1;
-        10'h071:
-            \$402  = 1'h1;
-        10'h072:
-            \$402  = 1'h1;
-        10'h073:
-            \$402  = 1'h1;
-        10'h074:
-            \$402  = 1'h1;
-        10'h075:
-            \$402  = 1'h1;
-        10'h078:
-            \$402  = 1'h1;
-        10'h079:
-            \$402  = 1'h1;
-        10'h07a:
-            \$402  = 1'h1;
-        10'h07b:
-            \$402  = 1'h1;
-        10'h07c:
-            \$402  = 1'h1;
-        10'h07d:
-            \$402  = 1'h1;
-        10'h080:
-            \$402  = 1'h1;
-        10'h081:
-            \$402  = 1'h1;
-        10'h082:
-            \$402  = 1'h1;
-        10'h083:
-            \$402  = 1'h1;
-        10'h084:
-            \$402  = 1'h1;
-        10'h085:
-            \$402  = 1'h1;
-        10'h088:
-            \$402  = 1'h1;
-        10'h089:
-            \$402  = 1'h1;
-        10'h08a:
-            \$402  = 1'h1;
-        10'h08b:
-            \$402  = 1'h1;
-        10'h08c:
-            \$402  = 1'h1;
-        10'h08d:
-            \$402  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$402  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$403  = irq__enable;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            \$403  = \$234 [1:0];
-      endcase
-    end
-    if (rst) begin
-      \$403  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$404  = h_px;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            \$404  = \$235 ;
-      endcase
-    end
-    if (rst) begin
-      \$404  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$405  = h_py;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            \$405  = \$236 ;
-      endcase
-    end
-    if (rst) begin
-      \$405  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$406  = h_pz;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            \$406  = \$237 ;
-      endcase
-    end
-    if (rst) begin
-      \$406  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$407  = h_nx;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            \$407  = \$238 ;
-      endcase
-    end
-    if (rst) begin
-      \$407  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$408  = h_ny;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            \$408  = \$239 ;
-      endcase
-    end
-    if (rst) begin
-      \$408  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$409  = h_nz;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            \$409  = \$240 ;
-      endcase
-    end
-    if (rst) begin
-      \$409  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$410  = h_ox;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            \$410  = \$241 ;
-      endcase
-    end
-    if (rst) begin
-      \$410  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$411  = h_oy;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            \$411  = \$242 ;
-      endcase
-    end
-    if (rst) begin
-      \$411  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$412  = h_oz;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            \$412  = \$243 ;
-      endcase
-    end
-    if (rst) begin
-      \$412  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$413  = h_ax;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            \$413  = \$244 ;
-      endcase
-    end
-    if (rst) begin
-      \$413  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$414  = h_ay;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            \$414  = \$245 ;
-      endcase
-    end
-    if (rst) begin
-      \$414  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$415  = h_az;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            \$415  = \$246 ;
-      endcase
-    end
-    if (rst) begin
-      \$415  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$416  = h_cur1;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            \$416  = \$247 ;
-      endcase
-    end
-    if (rst) begin
-      \$416  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$417  = h_cur2;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            \$417  = \$248 ;
-      endcase
-    end
-    if (rst) begin
-      \$417  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$418  = h_cur3;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            \$418  = \$249 ;
-      endcase
-    end
-    if (rst) begin
-      \$418  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$419  = h_cur4;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            \$419  = \$250 ;
-      endcase
-    end
-    if (rst) begin
-      \$419  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$420  = h_cur5;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            \$420  = \$251 ;
-      endcase
-    end
-    if (rst) begin
-      \$420  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$421  = h_cur6;
-    if (\$233 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            \$421  = \$252 ;
-      endcase
-    end
-    if (rst) begin
-      \$421  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$422  = \$262 ;
-    if (rst) begin
-      \$422  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$423  = v_px;
-    if (local__latch) begin
-      \$423  = h_px;
-    end
-    if (rst) begin
-      \$423  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$424  = v_py;
-    if (local__latch) begin
-      \$424  = h_py;
-    end
-    if (rst) begin
-      \$424  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$425  = v_pz;
-    if (local__latch) begin
-      \$425  = h_pz;
-    end
-    if (rst) begin
-      \$425  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$426  = v_nx;
-    if (local__latch) begin
-      \$426  = h_nx;
-    end
-    if (rst) begin
-      \$426  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$427  = v_ny;
-    if (local__latch) begin
-      \$427  = h_ny;
-    end
-    if (rst) begin
-      \$427  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$428  = v_nz;
-    if (local__latch) begin
-      \$428  = h_nz;
-    end
-    if (rst) begin
-      \$428  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$429  = v_ox;
-    if (local__latch) begin
-      \$429  = h_ox;
-    end
-    if (rst) begin
-      \$429  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$430  = v_oy;
-    if (local__latch) begin
-      \$430  = h_oy;
-    end
-    if (rst) begin
-      \$430  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$431  = v_oz;
-    if (local__latch) begin
-      \$431  = h_oz;
-    end
-    if (rst) begin
-      \$431  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$432  = v_ax;
-    if (local__latch) begin
-      \$432  = h_ax;
-    end
-    if (rst) begin
-      \$432  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$433  = v_ay;
-    if (local__latch) begin
-      \$433  = h_ay;
-    end
-    if (rst) begin
-      \$433  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$434  = v_az;
-    if (local__latch) begin
-      \$434  = h_az;
-    end
-    if (rst) begin
-      \$434  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$435  = v_cur1;
-    if (local__latch) begin
-      \$435  = h_cur1;
-    end
-    if (rst) begin
-      \$435  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$436  = v_cur2;
-    if (local__latch) begin
-      \$436  = h_cur2;
-    end
-    if (rst) begin
-      \$436  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$437  = v_cur3;
-    if (local__latch) begin
-      \$437  = h_cur3;
-    end
-    if (rst) begin
-      \$437  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$438  = v_cur4;
-    if (local__latch) begin
-      \$438  = h_cur4;
-    end
-    if (rst) begin
-      \$438  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$19 ) begin end
-    \$439  = v_cur5;
-    if (local__latch) begin
-      \$439  = h_cur5;
-    end
-    if (rst) begin
-      \$439  = 16'h0000;
-    end
-  end
   assign start = 1'h0;
+  assign fw_reissue_read = fw_read_stage[0];
   assign status = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
   assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$178 ;
-  assign local__results__y_out__trace_en = \wp__en$180 ;
-  assign \wp__data$182  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$183 ;
-  assign local__results__z_out__trace_en = \wp__en$185 ;
-  assign \wp__data$187  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$188 ;
-  assign local__results__r_out__trace_en = \wp__en$190 ;
-  assign \wp__data$192  = local__results__r_out__data;
-  assign read_row = rp__addr;
+  assign local__results__y_out__trace_addr = \wp__addr$180 ;
+  assign local__results__y_out__trace_en = \wp__en$182 ;
+  assign \wp__data$184  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$185 ;
+  assign local__results__z_out__trace_en = \wp__en$187 ;
+  assign \wp__data$189  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$190 ;
+  assign local__results__r_out__trace_en = \wp__en$192 ;
+  assign \wp__data$194  = local__results__r_out__data;
+  assign rp__addr = \$616 [7:0];
+  assign read_row = \$616 [7:0];
   assign trace_ren = rp__en;
-  assign \rp__addr$205  = rp__addr;
-  assign \rp__en$206  = rp__en;
-  assign \rp__addr$207  = rp__addr;
+  assign \rp__addr$207  = \$616 [7:0];
   assign \rp__en$208  = rp__en;
-  assign \rp__addr$209  = rp__addr;
+  assign \rp__addr$209  = \$616 [7:0];
   assign \rp__en$210  = rp__en;
+  assign \rp__addr$211  = \$616 [7:0];
+  assign \rp__en$212  = rp__en;
   assign raw = fw_held;
   assign single = fw_convert_single;
-  assign \code$215  = fw_read_value;
-  assign fw_write_addr = \$314 [9:0];
+  assign \code$217  = fw_read_value;
+  assign fw_write_addr = \$457 [9:0];
   assign local__refused = fw_refused_any;
   assign local__refused_input = fw_first;
-  assign \$203  = rp__data;
-  assign \$264  = 1'h0;
-  assign \$265  = write_start;
-  assign \$279  = { \$278 [10], \$278 [10], \$278 [10:2] };
-  assign \$281 [10:2] = 9'h000;
-  assign \$281 [1:0] = \$280 [1:0];
-  assign \$283 [10:2] = 9'h000;
-  assign \$283 [1:0] = \$282 [1:0];
-  assign \$289  = { \$288 [10], \$288 [10:1] };
-  assign \$291 [10:1] = 10'h000;
-  assign \$291 [0] = \$290 [0];
-  assign \$293 [10:1] = 10'h000;
-  assign \$293 [0] = \$292 [0];
-  assign \$317  = rp__data;
+  assign \$344  = \$343 ;
+  assign \$345  = bus__gab[9];
+  assign \$350  = bus__gab[9];
+  assign \$359  = bus__gab[9];
+  assign \$374  = bus__gab[9];
+  assign \$248  = 8'h00;
+  assign \$249  = 8'h00;
+  assign \$250  = \$249 ;
+  assign \$251  = 8'h00;
+  assign \$252  = 8'h00;
+  assign \$253  = \$252 ;
+  assign \$254  = \$253 ;
+  assign \$256  = 8'h00;
+  assign \$257  = 8'h00;
+  assign \$258  = \$257 ;
+  assign \$259  = 8'h00;
+  assign \$260  = 8'h00;
+  assign \$261  = \$260 ;
+  assign \$262  = \$261 ;
+  assign \$263  = 8'h00;
+  assign \$264  = 8'h00;
+  assign \$265  = \$264 ;
+  assign \$266  = 8'h00;
+  assign \$267  = 8'h00;
+  assign \$268  = \$267 ;
+  assign \$269  = \$268 ;
+  assign \$270  = \$269 ;
+  assign \$278  = rp__data;
+  assign \$338  = 1'h0;
+  assign \$339  = write_start;
+  assign \$380  = \$379 ;
+  assign \$381  = bus__gab[9];
+  assign \$386  = bus__gab[9];
+  assign \$403  = bus__gab[9];
+  assign \$418  = bus__gab[9];
+  assign \$426  = bus__gab[0];
+  assign \$460  = rp__data;
+  assign \$476  = 8'h00;
+  assign \$487  = 8'h00;
+  assign \$494  = 8'h00;
+  assign \$502  = 8'h00;
+  assign \$509  = 8'h00;
+  assign \$518  = 8'h00;
+  assign \$525  = 8'h00;
+  assign \$533  = 8'h00;
+  assign \$534  = 8'h00;
+  assign \$535  = \$534 ;
+  assign \$550  = 8'h00;
+  assign \$551  = 8'h00;
+  assign \$552  = \$551 ;
+  assign \$553  = 8'h00;
+  assign \$554  = 8'h00;
+  assign \$555  = \$554 ;
+  assign \$556  = \$555 ;
+  assign \$557  = 8'h00;
+  assign \$558  = 8'h00;
+  assign \$559  = \$558 ;
+  assign \$560  = 8'h00;
+  assign \$561  = 8'h00;
+  assign \$562  = \$561 ;
+  assign \$563  = \$562 ;
+  assign \$564  = \$563 ;
+  assign \$565  = 8'h00;
+  assign \$566  = 8'h00;
+  assign \$567  = \$566 ;
+  assign \$568  = 8'h00;
+  assign \$569  = 8'h00;
+  assign \$570  = \$569 ;
+  assign \$571  = \$570 ;
+  assign \$572  = 8'h00;
+  assign \$573  = 8'h00;
+  assign \$574  = \$573 ;
+  assign \$575  = 8'h00;
+  assign \$576  = 8'h00;
+  assign \$577  = \$576 ;
+  assign \$578  = \$577 ;
+  assign \$579  = \$578 ;
+  assign \$580  = \$579 ;
+  assign \$581  = 8'h00;
+  assign \$582  = 8'h00;
+  assign \$583  = \$582 ;
+  assign \$584  = 8'h00;
+  assign \$585  = 8'h00;
+  assign \$586  = \$585 ;
+  assign \$587  = \$586 ;
+  assign \$588  = 8'h00;
+  assign \$589  = 8'h00;
+  assign \$590  = \$589 ;
+  assign \$591  = 8'h00;
+  assign \$592  = 8'h00;
+  assign \$593  = \$592 ;
+  assign \$594  = \$593 ;
+  assign \$595  = \$594 ;
+  assign \$596  = 8'h00;
+  assign \$597  = 8'h00;
+  assign \$598  = \$597 ;
+  assign \$599  = 8'h00;
+  assign \$600  = 8'h00;
+  assign \$601  = \$600 ;
+  assign \$602  = \$601 ;
+  assign \$603  = 8'h00;
+  assign \$604  = 8'h00;
+  assign \$605  = \$604 ;
+  assign \$606  = 8'h00;
+  assign \$607  = 8'h00;
+  assign \$608  = \$607 ;
+  assign \$609  = \$608 ;
+  assign \$610  = \$609 ;
+  assign \$611  = \$610 ;
+  assign \$612  = \$611 ;
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.io.from_fixed (raw64, code, raw32);
+module \ikcordic_wb.coproc.io.from_fixed (rst, raw32, raw64, code, clk);
+  reg \$auto$verilog_backend.cc:2542:dump_module$20  = 0;
+  input rst;
+  wire rst;
+  output [31:0] raw32;
+  wire [31:0] raw32;
   output [63:0] raw64;
   wire [63:0] raw64;
   input signed [15:0] code;
   wire signed [15:0] code;
-  output [31:0] raw32;
-  wire [31:0] raw32;
+  input clk;
+  wire clk;
   wire [16:0] \$1 ;
+  reg \$10 ;
+  reg [14:0] \$11 ;
+  reg [3:0] \$12 ;
   wire [16:0] \$2 ;
   wire \$3 ;
   wire \$4 ;
@@ -17119,16 +16712,19 @@ module \ikcordic_wb.coproc.io.from_fixed (raw64, code, raw32);
   wire \$6 ;
   wire [4:0] \$7 ;
   wire \$8 ;
-  wire \$9 ;
+  reg \$9 ;
+  reg [14:0] below = 15'h0000;
   wire [7:0] exp32;
   wire [10:0] exp64;
+  reg is_zero = 1'h0;
   wire [3:0] lead;
   wire [15:0] mag;
   wire [15:0] norm1;
   wire [15:0] norm2;
   wire [15:0] norm4;
   wire [15:0] norm8;
-  wire [3:0] shift;
+  reg [3:0] shift = 4'h0;
+  reg sign = 1'h0;
   wire top1_zero;
   wire top2_zero;
   wire top4_zero;
@@ -17146,22 +16742,56 @@ module \ikcordic_wb.coproc.io.from_fixed (raw64, code, raw32);
   assign norm2 = \$5  ? norm4 : { norm4[13:0], 2'h0 };
   assign top1_zero = ~ \$6 ;
   assign norm1 = \$6  ? norm2 : { norm2[14:0], 1'h0 };
-  assign \$7  = 4'hf - { top8_zero, top4_zero, top2_zero, top1_zero };
+  assign \$7  = 4'hf - shift;
   assign exp32 = \$7 [3:0] + 7'h73;
-  assign \$8  = ! \$2 [15:0];
-  assign raw32 = \$8  ? 32'd0 : { code[15], exp32, norm1[14:0], 8'h00 };
+  assign raw32 = is_zero ? 32'd0 : { sign, exp32, below, 8'h00 };
   assign exp64 = \$7 [3:0] + 10'h3f3;
-  assign \$9  = ! \$2 [15:0];
-  assign raw64 = \$9  ? 64'h0000000000000000 : { code[15], exp64, norm1[14:0], 37'h0000000000 };
+  assign raw64 = is_zero ? 64'h0000000000000000 : { sign, exp64, below, 37'h0000000000 };
+  assign \$8  = ! \$2 [15:0];
+  always @(posedge clk)
+    sign <= \$9 ;
+  always @(posedge clk)
+    is_zero <= \$10 ;
+  always @(posedge clk)
+    below <= \$11 ;
+  always @(posedge clk)
+    shift <= \$12 ;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    \$9  = code[15];
+    if (rst) begin
+      \$9  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    \$10  = \$8 ;
+    if (rst) begin
+      \$10  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    \$11  = norm1[14:0];
+    if (rst) begin
+      \$11  = 15'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    \$12  = { top8_zero, top4_zero, top2_zero, top1_zero };
+    if (rst) begin
+      \$12  = 4'h0;
+    end
+  end
   assign mag = \$2 [15:0];
-  assign shift = { top8_zero, top4_zero, top2_zero, top1_zero };
   assign lead = \$7 [3:0];
   assign \$6  = norm2[15];
 endmodule
 
 (* generator = "Amaranth" *)
 module \ikcordic_wb.coproc.io.to_fixed (rst, raw, single, ok, code, clk);
-  reg \$auto$verilog_backend.cc:2542:dump_module$20  = 0;
+  reg \$auto$verilog_backend.cc:2542:dump_module$21  = 0;
   input rst;
   wire rst;
   input [63:0] raw;
@@ -17431,105 +17061,105 @@ module \ikcordic_wb.coproc.io.to_fixed (rst, raw, single, ok, code, clk);
   always @(posedge clk)
     code <= \$111 ;
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$97  = raw64[63];
     if (rst) begin
       \$97  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$98  = \$10 ;
     if (rst) begin
       \$98  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$99  = \$11 ;
     if (rst) begin
       \$99  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$100  = \$12 ;
     if (rst) begin
       \$100  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$101  = { 1'h1, raw64[51:36] };
     if (rst) begin
       \$101  = 17'h00000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$102  = \$13 ;
     if (rst) begin
       \$102  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$103  = \$14 [4:0];
     if (rst) begin
       \$103  = 5'h00;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$104  = sign;
     if (rst) begin
       \$104  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$105  = special;
     if (rst) begin
       \$105  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$106  = big;
     if (rst) begin
       \$106  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$107  = \small ;
     if (rst) begin
       \$107  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$108  = \$45 ;
     if (rst) begin
       \$108  = 17'h00000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$109  = \$81 ;
     if (rst) begin
       \$109  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$110  = \$88 ;
     if (rst) begin
       \$110  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$20 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$21 ) begin end
     \$111  = \$96 ;
     if (rst) begin
       \$111  = 16'h0000;

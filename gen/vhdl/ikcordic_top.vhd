@@ -4335,10 +4335,15 @@ architecture rtl of ikcordic_top is
   signal io_code_reduce_or : std_logic;
   signal io_decode_raddr : unsigned(9 downto 0);
   signal io_decode_waddr : unsigned(9 downto 0);
+  signal io_from_fixed_below : unsigned(14 downto 0) := "000000000000000";
+  signal io_from_fixed_below_mux : unsigned(14 downto 0);
+  signal io_from_fixed_below_reduce_or : std_logic;
   signal io_from_fixed_code : unsigned(15 downto 0) := "0000000000000000";
   signal io_from_fixed_code_next : unsigned(15 downto 0);
   signal io_from_fixed_exp32 : unsigned(7 downto 0);
   signal io_from_fixed_exp64 : unsigned(10 downto 0);
+  signal io_from_fixed_is_zero : std_logic := '0';
+  signal io_from_fixed_is_zero_next : std_logic;
   signal io_from_fixed_lead : unsigned(3 downto 0);
   signal io_from_fixed_mag : unsigned(15 downto 0);
   signal io_from_fixed_mag_neg : unsigned(15 downto 0);
@@ -4347,6 +4352,8 @@ architecture rtl of ikcordic_top is
   signal io_from_fixed_norm8 : unsigned(15 downto 0);
   signal io_from_fixed_raw32 : unsigned(31 downto 0);
   signal io_from_fixed_raw64 : unsigned(63 downto 0);
+  signal io_from_fixed_shift : unsigned(3 downto 0) := "0000";
+  signal io_from_fixed_sign : std_logic := '0';
   signal io_from_fixed_top1_zero : std_logic;
   signal io_from_fixed_top2_zero : std_logic;
   signal io_from_fixed_top4_zero : std_logic;
@@ -4396,6 +4403,20 @@ architecture rtl of ikcordic_top is
   signal io_fw_hold_reduce_or_2 : std_logic;
   signal io_fw_index : unsigned(6 downto 0);
   signal io_fw_index_mux : unsigned(6 downto 0);
+  signal io_fw_is_input : std_logic;
+  signal io_fw_is_input_and : std_logic;
+  signal io_fw_is_input_and_2 : std_logic;
+  signal io_fw_is_input_and_3 : std_logic;
+  signal io_fw_is_input_and_4 : std_logic;
+  signal io_fw_is_input_eq : std_logic;
+  signal io_fw_is_input_eq_2 : std_logic;
+  signal io_fw_is_input_logic_not : std_logic;
+  signal io_fw_is_input_logic_not_2 : std_logic;
+  signal io_fw_is_input_mux : std_logic;
+  signal io_fw_is_input_not : std_logic;
+  signal io_fw_is_input_not_2 : std_logic;
+  signal io_fw_is_input_reduce_or : std_logic;
+  signal io_fw_is_input_reduce_or_2 : std_logic;
   signal io_fw_last : std_logic;
   signal io_fw_last_eq : std_logic;
   signal io_fw_last_mux : std_logic;
@@ -4481,12 +4502,53 @@ architecture rtl of ikcordic_top is
   signal io_fw_read_data_mux_2 : unsigned(15 downto 0);
   signal io_fw_read_data_next : unsigned(15 downto 0);
   signal io_fw_read_part : unsigned(1 downto 0) := "00";
+  signal io_fw_read_row : unsigned(7 downto 0) := "00000000";
+  signal io_fw_read_row_mux : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_2 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_3 : unsigned(4 downto 0);
+  signal io_fw_read_row_mux_4 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_5 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_6 : unsigned(2 downto 0);
+  signal io_fw_read_row_mux_7 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_8 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_9 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_10 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_11 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_12 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_13 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_14 : unsigned(3 downto 0);
+  signal io_fw_read_row_mux_15 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_16 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_17 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_18 : unsigned(1 downto 0);
+  signal io_fw_read_row_mux_19 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_20 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_21 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_22 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_23 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_24 : unsigned(4 downto 0);
+  signal io_fw_read_row_mux_25 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_26 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_27 : unsigned(4 downto 0);
+  signal io_fw_read_row_mux_28 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_29 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_30 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_31 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_32 : unsigned(4 downto 0);
+  signal io_fw_read_row_mux_33 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_34 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_35 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_36 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_37 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_38 : unsigned(3 downto 0);
+  signal io_fw_read_row_mux_39 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_40 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_41 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_42 : unsigned(7 downto 0);
+  signal io_fw_read_row_mux_43 : unsigned(7 downto 0);
+  signal io_fw_read_row_next : unsigned(7 downto 0);
   signal io_fw_read_single : std_logic := '0';
-  signal io_fw_read_stage : unsigned(1 downto 0) := "00";
-  signal io_fw_read_stage_mux : unsigned(1 downto 0);
-  signal io_fw_read_stage_next : unsigned(1 downto 0);
-  signal io_fw_read_stage_reduce_bool : std_logic;
-  signal io_fw_read_stage_reduce_or : std_logic;
+  signal io_fw_read_stage : unsigned(3 downto 0) := "0000";
   signal io_fw_refused : unsigned(17 downto 0) := "000000000000000000";
   signal io_fw_refused_eq : std_logic;
   signal io_fw_refused_eq_2 : std_logic;
@@ -4542,11 +4604,21 @@ architecture rtl of ikcordic_top is
   signal io_fw_refused_reduce_or_16 : std_logic;
   signal io_fw_refused_reduce_or_17 : std_logic;
   signal io_fw_refused_reduce_or_18 : std_logic;
-  signal io_fw_reissue_read : std_logic;
   signal io_fw_reissue_write : std_logic;
   signal io_fw_single : std_logic;
-  signal io_fw_single_ge : std_logic;
-  signal io_fw_single_lt : std_logic;
+  signal io_fw_single_and : std_logic;
+  signal io_fw_single_and_2 : std_logic;
+  signal io_fw_single_and_3 : std_logic;
+  signal io_fw_single_and_4 : std_logic;
+  signal io_fw_single_eq : std_logic;
+  signal io_fw_single_eq_2 : std_logic;
+  signal io_fw_single_eq_3 : std_logic;
+  signal io_fw_single_eq_4 : std_logic;
+  signal io_fw_single_not : std_logic;
+  signal io_fw_single_not_2 : std_logic;
+  signal io_fw_single_not_3 : std_logic;
+  signal io_fw_single_reduce_or : std_logic;
+  signal io_fw_single_reduce_or_2 : std_logic;
   signal io_fw_target : unsigned(4 downto 0) := "00000";
   signal io_fw_target1 : unsigned(4 downto 0) := "00000";
   signal io_fw_target2 : unsigned(4 downto 0) := "00000";
@@ -4574,7 +4646,6 @@ architecture rtl of ikcordic_top is
   signal io_fw_write_wait : unsigned(2 downto 0) := "000";
   signal io_fw_write_wait_and : std_logic;
   signal io_fw_write_wait_and_2 : std_logic;
-  signal io_fw_write_wait_lt : std_logic;
   signal io_gdb_from_float : std_logic := '0';
   signal io_gdb_from_trace : std_logic := '0';
   signal io_gdb_from_trace_next : std_logic;
@@ -4623,24 +4694,73 @@ architecture rtl of ikcordic_top is
   signal io_ok : std_logic := '0';
   signal io_ok_next : std_logic;
   signal io_read_row : unsigned(7 downto 0);
-  signal io_read_row_pmux : unsigned(7 downto 0);
-  signal io_read_row_reduce_or : std_logic;
-  signal io_read_row_reduce_or_2 : std_logic;
-  signal io_read_row_reduce_or_3 : std_logic;
-  signal io_read_row_reduce_or_4 : std_logic;
-  signal io_read_row_reduce_or_5 : std_logic;
-  signal io_read_row_reduce_or_6 : std_logic;
-  signal io_read_row_reduce_or_7 : std_logic;
-  signal io_read_row_reduce_or_8 : std_logic;
-  signal io_read_row_reduce_or_9 : std_logic;
-  signal io_read_row_reduce_or_10 : std_logic;
-  signal io_read_row_reduce_or_11 : std_logic;
-  signal io_read_row_reduce_or_12 : std_logic;
-  signal io_read_row_reduce_or_13 : std_logic;
-  signal io_read_row_reduce_or_14 : std_logic;
-  signal io_read_row_reduce_or_15 : std_logic;
-  signal io_read_row_reduce_or_16 : std_logic;
+  signal io_read_row_mux : unsigned(4 downto 0);
+  signal io_read_row_mux_2 : unsigned(7 downto 0);
+  signal io_read_row_mux_3 : unsigned(7 downto 0);
+  signal io_read_row_mux_4 : unsigned(7 downto 0);
+  signal io_read_row_mux_5 : unsigned(7 downto 0);
+  signal io_read_row_mux_6 : unsigned(2 downto 0);
+  signal io_read_row_mux_7 : unsigned(7 downto 0);
+  signal io_read_row_mux_8 : unsigned(7 downto 0);
+  signal io_read_row_mux_9 : unsigned(7 downto 0);
+  signal io_read_row_mux_10 : unsigned(7 downto 0);
+  signal io_read_row_mux_11 : unsigned(7 downto 0);
+  signal io_read_row_mux_12 : unsigned(7 downto 0);
+  signal io_read_row_mux_13 : unsigned(7 downto 0);
+  signal io_read_row_mux_14 : unsigned(7 downto 0);
+  signal io_read_row_mux_15 : unsigned(3 downto 0);
+  signal io_read_row_mux_16 : unsigned(7 downto 0);
+  signal io_read_row_mux_17 : unsigned(7 downto 0);
+  signal io_read_row_mux_18 : unsigned(7 downto 0);
+  signal io_read_row_mux_19 : unsigned(7 downto 0);
+  signal io_read_row_mux_20 : unsigned(1 downto 0);
+  signal io_read_row_mux_21 : unsigned(7 downto 0);
+  signal io_read_row_mux_22 : unsigned(7 downto 0);
+  signal io_read_row_mux_23 : unsigned(7 downto 0);
+  signal io_read_row_mux_24 : unsigned(7 downto 0);
+  signal io_read_row_mux_25 : unsigned(7 downto 0);
+  signal io_read_row_mux_26 : unsigned(4 downto 0);
+  signal io_read_row_mux_27 : unsigned(7 downto 0);
+  signal io_read_row_mux_28 : unsigned(7 downto 0);
+  signal io_read_row_mux_29 : unsigned(7 downto 0);
+  signal io_read_row_mux_30 : unsigned(7 downto 0);
+  signal io_read_row_mux_31 : unsigned(4 downto 0);
+  signal io_read_row_mux_32 : unsigned(7 downto 0);
+  signal io_read_row_mux_33 : unsigned(7 downto 0);
+  signal io_read_row_mux_34 : unsigned(7 downto 0);
+  signal io_read_row_mux_35 : unsigned(7 downto 0);
+  signal io_read_row_mux_36 : unsigned(7 downto 0);
+  signal io_read_row_mux_37 : unsigned(7 downto 0);
+  signal io_read_row_mux_38 : unsigned(4 downto 0);
+  signal io_read_row_mux_39 : unsigned(7 downto 0);
+  signal io_read_row_mux_40 : unsigned(7 downto 0);
+  signal io_read_row_mux_41 : unsigned(7 downto 0);
+  signal io_read_row_mux_42 : unsigned(7 downto 0);
+  signal io_read_row_mux_43 : unsigned(3 downto 0);
+  signal io_read_row_mux_44 : unsigned(7 downto 0);
+  signal io_read_row_mux_45 : unsigned(7 downto 0);
+  signal io_read_row_mux_46 : unsigned(7 downto 0);
+  signal io_read_row_mux_47 : unsigned(7 downto 0);
+  signal io_read_row_mux_48 : unsigned(7 downto 0);
+  signal io_read_row_mux_49 : unsigned(6 downto 0);
+  signal io_read_row_mux_50 : unsigned(5 downto 0);
+  signal io_read_row_mux_51 : unsigned(7 downto 0);
+  signal io_read_row_mux_52 : unsigned(7 downto 0);
+  signal io_read_row_mux_53 : unsigned(6 downto 0);
+  signal io_read_row_mux_54 : unsigned(6 downto 0);
+  signal io_read_row_mux_55 : unsigned(7 downto 0);
+  signal io_read_row_mux_56 : unsigned(3 downto 0);
+  signal io_read_row_mux_57 : unsigned(5 downto 0);
+  signal io_read_row_mux_58 : unsigned(7 downto 0);
+  signal io_read_row_mux_59 : unsigned(7 downto 0);
+  signal io_read_row_mux_60 : unsigned(7 downto 0);
+  signal io_read_row_mux_61 : unsigned(7 downto 0);
+  signal io_read_row_mux_62 : unsigned(7 downto 0);
+  signal io_read_row_mux_63 : unsigned(7 downto 0);
+  signal io_read_row_mux_64 : unsigned(7 downto 0);
+  signal io_read_row_mux_65 : unsigned(7 downto 0);
   signal io_rp_en : std_logic;
+  signal io_rp_en_and : std_logic;
   signal io_start_prev : std_logic := '0';
   signal io_start_request : std_logic;
   signal io_start_request_and : std_logic;
@@ -4836,10 +4956,10 @@ architecture rtl of ikcordic_top is
   signal t99 : std_logic;
   signal t100 : std_logic;
   signal t101 : std_logic;
-  signal t102 : std_logic;
+  signal t102 : unsigned(15 downto 0);
   signal t103 : unsigned(15 downto 0);
   signal t104 : unsigned(15 downto 0);
-  signal t105 : unsigned(15 downto 0);
+  signal t105 : std_logic;
   signal t106 : std_logic;
   signal t107 : std_logic;
   signal t108 : std_logic;
@@ -5166,25 +5286,31 @@ architecture rtl of ikcordic_top is
   signal t429 : std_logic;
   signal t430 : std_logic;
   signal t431 : std_logic;
-  signal t432 : unsigned(8 downto 0);
-  signal t433 : unsigned(7 downto 0);
-  signal t434 : unsigned(7 downto 0);
+  signal t432 : std_logic;
+  signal t433 : std_logic;
+  signal t434 : unsigned(1 downto 0);
   signal t435 : unsigned(63 downto 0);
-  signal t436 : std_logic;
-  signal t437 : std_logic;
-  signal t438 : std_logic;
-  signal t439 : std_logic;
-  signal t440 : unsigned(14 downto 0);
-  signal t441 : std_logic;
-  signal t442 : std_logic;
-  signal t443 : std_logic;
+  signal t436 : unsigned(5 downto 0);
+  signal t437 : unsigned(5 downto 0);
+  signal t438 : unsigned(5 downto 0);
+  signal t439 : unsigned(5 downto 0);
+  signal t440 : unsigned(5 downto 0);
+  signal t441 : unsigned(5 downto 0);
+  signal t442 : unsigned(5 downto 0);
+  signal t443 : unsigned(5 downto 0);
   signal t444 : std_logic;
   signal t445 : std_logic;
   signal t446 : std_logic;
-  signal t447 : unsigned(16 downto 0);
-  signal t448 : unsigned(16 downto 0);
-  signal t449 : unsigned(16 downto 0);
-  signal t450 : unsigned(16 downto 0);
+  signal t447 : std_logic;
+  signal t448 : std_logic;
+  signal t449 : std_logic;
+  signal t450 : std_logic;
+  signal t451 : std_logic;
+  signal t452 : std_logic;
+  signal t453 : unsigned(16 downto 0);
+  signal t454 : unsigned(16 downto 0);
+  signal t455 : unsigned(16 downto 0);
+  signal t456 : unsigned(16 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -5513,15 +5639,15 @@ begin
   cm_local_results_z_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_z_out, 8);
   cm_word_mux <= cm_rom_word(27 downto 0) when cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
   cm_local_start_not <= not io_fw_converting;
-  t2 <= '1' when unsigned'(cm_local_status_out_of_limits_next &
+  t3 <= '1' when unsigned'(cm_local_status_out_of_limits_next &
         cm_local_status_input_refused_next) /= 0 else '0';
   cm_local_status_busy_reduce_bool <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
-        t2) /= 0 else '0';
-  t7 <= '1' when unsigned'(cm_local_status_busy_next &
+        t3) /= 0 else '0';
+  t6 <= '1' when unsigned'(cm_local_status_busy_next &
         cm_local_status_out_of_limits_next) /= 0 else '0';
-  t9 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next) /= 0 else '0';
-  t11 <= '1' when unsigned'(cm_local_file_1(15) &
+  t7 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
+  t11 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next) /= 0 else '0';
   t21 <= cm_step + unsigned'("00000001");
   cm_rom_addr_add <= t21 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
@@ -6082,12 +6208,12 @@ begin
       unsigned'("000") when others;
   cm_local_status_unreachable_ne <= '1' when unsigned'(t33 &
         cm_chooser_run) /= unsigned'("01") else '0';
-  t6 <= '1' when unsigned'(t32 & t33 & cm_chooser_run) /= unsigned'("001") else '0';
+  t4 <= '1' when unsigned'(t32 & t33 & cm_chooser_run) /= unsigned'("001") else '0';
   t34 <= '1' when cm_fsm_state = unsigned'("100") else '0';
   t35 <= '1' when cm_fsm_state = unsigned'("011") else '0';
   cm_chooser_step <= '1' when unsigned'(t34 & t35) /= 0 else '0';
   cm_fsm_state_reduce_bool <= '1' when unsigned'(t34 & t35 & cm_chooser_run &
-        cm_local_status_busy_next & t2) /= 0 else '0';
+        cm_local_status_busy_next & t3) /= 0 else '0';
   cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next &
         cm_local_status_input_refused_next & t34 & t35 & cm_chooser_run) /= 0 else '0';
   cm_local_status_cycles_reduce_bool <= '1' when unsigned'(cm_local_status_busy_next &
@@ -6163,57 +6289,57 @@ begin
   cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
   cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
   cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
-  t73 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t46 <= cm_local_results_y_out_file_en and t73;
-  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t46 = '1' else unsigned(cordic_x_out);
-  t74 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t47 <= cm_local_results_r_out_file_en and t74;
-  cm_local_file_2_mux <= unsigned(arith_r_out) when t47 = '1' else cm_local_file_2_mux_2;
-  t75 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t48 <= cm_local_results_r_out_file_en and t75;
-  cm_local_file_4_mux <= unsigned(arith_r_out) when t48 = '1' else unsigned(cordic_z_out);
-  t76 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t49 <= cm_local_results_r_out_file_en and t76;
-  cm_local_file_7_mux <= unsigned(arith_r_out) when t49 = '1' else unsigned(cordic_x_out);
-  t77 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t50 <= cm_local_results_y_out_file_en and t77;
-  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t50 = '1' else unsigned(cordic_x_out);
-  t78 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t51 <= cm_local_results_z_out_file_en and t78;
-  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t51 = '1' else cm_local_file_11_mux_3;
-  t79 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t52 <= cm_local_results_r_out_file_en and t79;
-  cm_local_file_11_mux <= unsigned(arith_r_out) when t52 = '1' else cm_local_file_11_mux_2;
-  t80 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t53 <= cm_local_results_z_out_file_en and t80;
-  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t53 = '1' else unsigned(cordic_y_out);
-  t81 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t54 <= cm_local_results_r_out_file_en and t81;
-  cm_local_file_13_mux <= unsigned(arith_r_out) when t54 = '1' else cm_local_file_13_mux_2;
-  t82 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t55 <= cm_local_results_r_out_file_en and t82;
-  cm_local_file_14_mux <= unsigned(arith_r_out) when t55 = '1' else unsigned(cordic_y_out);
-  t83 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t56 <= cm_local_results_r_out_file_en and t83;
-  cm_local_file_15_mux <= unsigned(arith_r_out) when t56 = '1' else unsigned(cordic_y_out);
-  t84 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t57 <= cm_local_results_r_out_file_en and t84;
-  cm_local_file_16_mux <= unsigned(arith_r_out) when t57 = '1' else unsigned(cordic_z_out);
-  t85 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t58 <= cm_local_results_r_out_file_en and t85;
-  cm_local_file_17_mux <= unsigned(arith_r_out) when t58 = '1' else unsigned(cordic_z_out);
-  t86 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t59 <= cm_local_results_r_out_file_en and t86;
-  cm_local_file_18_next <= unsigned(arith_r_out) when t59 = '1' else unsigned(cordic_y_out);
-  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t59) /= 0 else '0';
-  t87 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t60 <= cm_local_results_y_out_file_en and t87;
-  cm_local_file_23_mux <= unsigned(cordic_y_out) when t60 = '1' else unsigned(cordic_x_out);
-  t88 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t61 <= cm_local_results_r_out_file_en and t88;
-  cm_local_file_23_next <= unsigned(arith_r_out) when t61 = '1' else cm_local_file_23_mux;
-  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t60 &
-        t61) /= 0 else '0';
+  t76 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t51 <= cm_local_results_y_out_file_en and t76;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t51 = '1' else unsigned(cordic_x_out);
+  t77 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t52 <= cm_local_results_r_out_file_en and t77;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t52 = '1' else cm_local_file_2_mux_2;
+  t78 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t53 <= cm_local_results_r_out_file_en and t78;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t53 = '1' else unsigned(cordic_z_out);
+  t79 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t54 <= cm_local_results_r_out_file_en and t79;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t54 = '1' else unsigned(cordic_x_out);
+  t80 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t55 <= cm_local_results_y_out_file_en and t80;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t55 = '1' else unsigned(cordic_x_out);
+  t81 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t56 <= cm_local_results_z_out_file_en and t81;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t56 = '1' else cm_local_file_11_mux_3;
+  t82 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t57 <= cm_local_results_r_out_file_en and t82;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t57 = '1' else cm_local_file_11_mux_2;
+  t83 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t58 <= cm_local_results_z_out_file_en and t83;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t58 = '1' else unsigned(cordic_y_out);
+  t84 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t59 <= cm_local_results_r_out_file_en and t84;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t59 = '1' else cm_local_file_13_mux_2;
+  t85 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t60 <= cm_local_results_r_out_file_en and t85;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t60 = '1' else unsigned(cordic_y_out);
+  t86 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t61 <= cm_local_results_r_out_file_en and t86;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t61 = '1' else unsigned(cordic_y_out);
+  t87 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t62 <= cm_local_results_r_out_file_en and t87;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t62 = '1' else unsigned(cordic_z_out);
+  t88 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t63 <= cm_local_results_r_out_file_en and t88;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t63 = '1' else unsigned(cordic_z_out);
+  t89 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t64 <= cm_local_results_r_out_file_en and t89;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t64 = '1' else unsigned(cordic_y_out);
+  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t64) /= 0 else '0';
+  t90 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t65 <= cm_local_results_y_out_file_en and t90;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t65 = '1' else unsigned(cordic_x_out);
+  t91 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t66 <= cm_local_results_r_out_file_en and t91;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t66 = '1' else cm_local_file_23_mux;
+  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t65 &
+        t66) /= 0 else '0';
   cm_local_start <= io_start_request and cm_local_start_not;
   cm_chooser_clear_mux_2 <= cm_chooser_clear_mux when cm_local_start = '1' else '0';
   cm_chooser_clear <= cm_chooser_clear_mux_2 when cm_local_status_busy_next = '1' else '0';
@@ -6224,13 +6350,13 @@ begin
   cm_local_file_1_reduce_bool <= '1' when unsigned'(cm_local_file_1_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
-  cm_local_file_2_reduce_bool <= '1' when unsigned'(t47 & cm_local_file_2_and & t46 &
+  cm_local_file_2_reduce_bool <= '1' when unsigned'(t52 & cm_local_file_2_and & t51 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_3_next <= io_h_cur1 when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_3_reduce_bool <= '1' when unsigned'(cm_local_file_3_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_4_next <= io_h_cur4 when cm_chooser_clear = '1' else cm_local_file_4_mux;
-  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t48 &
+  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t53 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_5_next <= io_h_ay when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_5_reduce_bool <= '1' when unsigned'(cm_local_file_5_and &
@@ -6239,7 +6365,7 @@ begin
   cm_local_file_6_reduce_bool <= '1' when unsigned'(cm_local_file_6_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_7_next <= io_h_oy when cm_chooser_clear = '1' else cm_local_file_7_mux;
-  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t49 &
+  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t54 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_8_next <= io_h_ax when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_8_reduce_bool <= '1' when unsigned'(cm_local_file_8_and &
@@ -6251,45 +6377,45 @@ begin
   cm_local_file_10_reduce_bool <= '1' when unsigned'(cm_local_file_10_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_11_next <= io_h_ox when cm_chooser_clear = '1' else cm_local_file_11_mux;
-  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t50 & t51 & t52 &
+  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t55 & t56 & t57 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_12_next <= io_h_cur2 when cm_chooser_clear = '1' else unsigned(cordic_z_out);
   cm_local_file_12_reduce_bool <= '1' when unsigned'(cm_local_file_12_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_13_next <= io_h_cur3 when cm_chooser_clear = '1' else cm_local_file_13_mux;
-  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t53 & t54 &
+  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t58 & t59 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_14_next <= io_h_cur6 when cm_chooser_clear = '1' else cm_local_file_14_mux;
-  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t55 &
+  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t60 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_15_next <= io_h_az when cm_chooser_clear = '1' else cm_local_file_15_mux;
-  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t56 &
+  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t61 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_16_next <= io_h_nz when cm_chooser_clear = '1' else cm_local_file_16_mux;
-  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t57 &
+  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t62 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_17_next <= io_h_oz when cm_chooser_clear = '1' else cm_local_file_17_mux;
-  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t58 &
+  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t63 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t10 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t10 & cm_fsm_state_reduce_bool &
+  t8 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t8 & cm_fsm_state_reduce_bool &
         cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t10 &
-        t6) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t10 &
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t8 &
+        t4) = unsigned'("111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t8 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t10 &
+  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t8 &
         cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t10 & t7 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t8 & t6 &
         cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t10 & t7 & t11 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t8 & t6 & t7 &
         cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t10 & t9 &
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t8 & t11 &
         cm_local_status_unreachable_ne &
         cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t10 & t9) = unsigned'("11") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t8 & t11) = unsigned'("11") else '0';
 
   -- ==== cordic ====
   cordic_mode <= cm_word(1);
@@ -6320,28 +6446,46 @@ begin
   interrupt_regs_pending_not <= not interrupt_lines_before;
   interrupt_regs_pending_and_2 <= unsigned'(cm_local_status_err &
         cm_local_status_done) and interrupt_regs_pending_not;
-  t70 <= t63 and t98;
-  t107 <= t70 or io_fw_reissue_write;
-  t399 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t399 = '1' else unsigned'("00");
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t107 = '1' else unsigned'("00");
+  t100 <= not rd;
+  t68 <= io_bus_first and wr;
+  t69 <= t68 and t100;
+  t118 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
+  t413 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t413 = '1' else unsigned'("00");
+  t49 <= t69 and t97;
+  t105 <= t49 or io_fw_reissue_write;
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t105 = '1' else unsigned'("00");
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t105 & t118) = unsigned'("11") else '0';
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
-  t413 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t107 & t413) = unsigned'("11") else '0';
 
   -- ==== io ====
   io_bus_first_not <= not io_bus_acked;
+  io_decode_raddr <= io_fw_read_addr when io_fw_read_stage(0) = '1' else gab;
+  io_from_fixed_lead <= unsigned'("1111") - io_from_fixed_shift;
+  io_from_fixed_exp32 <= resize(io_from_fixed_lead, 8) + unsigned'("01110011");
+  io_from_fixed_exp64 <= resize(io_from_fixed_lead, 11) + unsigned'("01111110011");
   io_from_fixed_mag_neg <= to_unsigned(0, 16) - io_from_fixed_code;
   io_from_fixed_mag <= io_from_fixed_mag_neg when io_from_fixed_code(15) = '1' else unsigned'("0" &
         io_from_fixed_code(14 downto 0));
+  io_from_fixed_is_zero_next <= '1' when io_from_fixed_mag = 0 else '0';
+  io_from_fixed_raw32 <= unsigned'("00000000000000000000000000000000") when io_from_fixed_is_zero = '1' else unsigned'(io_from_fixed_sign &
+        io_from_fixed_exp32 & io_from_fixed_below & "00000000");
+  io_from_fixed_raw64 <= unsigned'("0000000000000000000000000000000000000000000000000000000000000000") when io_from_fixed_is_zero = '1' else unsigned'(io_from_fixed_sign &
+        io_from_fixed_exp64 & io_from_fixed_below & "0000000000000000000000000000000000000");
   io_fw_converting <= '1' when unsigned'(io_fw_convert & io_fw_convert1 & io_fw_convert2 &
         io_fw_convert3) /= 0 else '0';
   io_fw_expect_next <= gab + unsigned'("0000000001");
   io_fw_hold_reduce_or <= '1' when io_fw_read_stage /= 0 else '0';
   io_fw_hold_reduce_or_2 <= '1' when io_fw_write_wait /= 0 else '0';
   io_fw_hold <= io_fw_hold_reduce_or or io_fw_hold_reduce_or_2;
+  io_fw_is_input_eq <= '1' when gab(8 downto 4) = unsigned'("00100") else '0';
+  io_fw_is_input_logic_not <= '1' when gab(8 downto 7) = 0 else '0';
+  io_fw_is_input_not <= not gab(3);
+  io_fw_is_input_and <= io_fw_is_input_not and io_fw_is_input_eq;
+  io_fw_is_input_not_2 <= not gab(2);
+  io_fw_last_eq <= '1' when gab(1 downto 0) = unsigned'("11") else '0';
   io_fw_refused_eq <= '1' when io_fw_target3 = unsigned'("10001") else '0';
   io_fw_refused_eq_2 <= '1' when io_fw_target3 = unsigned'("01110") else '0';
   io_fw_refused_eq_3 <= '1' when io_fw_target3 = unsigned'("01100") else '0';
@@ -6360,13 +6504,15 @@ begin
   io_fw_refused_eq_16 <= '1' when io_fw_target3 = unsigned'("00101") else '0';
   io_fw_refused_eq_17 <= '1' when io_fw_target3 = unsigned'("01101") else '0';
   io_fw_refused_logic_not <= '1' when io_fw_target3 = 0 else '0';
-  io_fw_reissue_read <= '1' when io_fw_read_stage = unsigned'("01") else '0';
-  io_decode_raddr <= io_fw_read_addr when io_fw_reissue_read = '1' else gab;
-  io_fw_read_stage_mux <= unsigned'("10") when io_fw_reissue_read = '1' else unsigned'("01");
   io_fw_reissue_write <= io_fw_convert3 and io_ok;
-  io_fw_single_ge <= '1' when gab >= unsigned'("1101000000") else '0';
-  io_fw_single_lt <= '1' when gab < unsigned'("1111010000") else '0';
-  io_fw_single <= io_fw_single_ge and io_fw_single_lt;
+  io_fw_single_eq <= '1' when gab(9 downto 7) = unsigned'("110") else '0';
+  io_fw_single_eq_2 <= '1' when gab(9 downto 5) = unsigned'("11110") else '0';
+  io_fw_single_eq_3 <= '1' when gab(9 downto 7) = unsigned'("111") else '0';
+  io_fw_single_eq_4 <= '1' when gab(9 downto 8) = unsigned'("11") else '0';
+  io_fw_single_not_2 <= not gab(4);
+  io_fw_single_and_2 <= io_fw_single_not_2 and io_fw_single_eq_2;
+  io_fw_single_not_3 <= not gab(7);
+  io_fw_single_and_4 <= io_fw_single_not_3 and io_fw_single_eq_4;
   io_fw_write_addr_mux <= '1' when io_fw_target3(0) = '1' else '0';
   io_fw_write_addr_mux_2 <= unsigned'("0000000000") when io_fw_target3(1) = '1' else unsigned'("000010000" &
         io_fw_write_addr_mux);
@@ -6467,6 +6613,53 @@ begin
       unsigned'("0001110000001101") when "0000000000",
       unsigned'("0000000000000000") when others;
   io_h_cur6_next <= io_code when io_fw_reissue_write = '1' else gdb_w;
+  io_read_row_mux <= unsigned'("01100") when gab(0) = '1' else unsigned'("10110");
+  io_read_row_mux_2 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101" &
+        io_read_row_mux);
+  io_read_row_mux_3 <= unsigned'("10100010") when gab(0) = '1' else unsigned'("01110000");
+  io_read_row_mux_6 <= unsigned'("011") when gab(0) = '1' else unsigned'("111");
+  io_read_row_mux_7 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("10101" &
+        io_read_row_mux_6);
+  io_read_row_mux_8 <= unsigned'("10100100") when gab(0) = '1' else unsigned'("01110000");
+  io_read_row_mux_15 <= unsigned'("0001") when gab(0) = '1' else unsigned'("1000");
+  io_read_row_mux_16 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("1011" &
+        io_read_row_mux_15);
+  io_read_row_mux_17 <= unsigned'("10100101") when gab(0) = '1' else unsigned'("01101101");
+  io_read_row_mux_20 <= unsigned'("00") when gab(0) = '1' else unsigned'("10");
+  io_read_row_mux_21 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101100" &
+        io_read_row_mux_20);
+  io_read_row_mux_22 <= unsigned'("10101010") when gab(0) = '1' else unsigned'("01101101");
+  io_read_row_mux_26 <= unsigned'("01110") when gab(0) = '1' else unsigned'("11000");
+  io_read_row_mux_27 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101" &
+        io_read_row_mux_26);
+  io_read_row_mux_28 <= unsigned'("10101010") when gab(0) = '1' else unsigned'("01110000");
+  io_read_row_mux_31 <= unsigned'("01101") when gab(0) = '1' else unsigned'("10010");
+  io_read_row_mux_32 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101" &
+        io_read_row_mux_31);
+  io_read_row_mux_33 <= unsigned'("10100101") when gab(0) = '1' else unsigned'("01110000");
+  io_read_row_mux_38 <= unsigned'("01001") when gab(0) = '1' else unsigned'("10110");
+  io_read_row_mux_39 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101" &
+        io_read_row_mux_38);
+  io_read_row_mux_40 <= unsigned'("10100100") when gab(0) = '1' else unsigned'("01101101");
+  io_read_row_mux_43 <= unsigned'("0111") when gab(0) = '1' else unsigned'("1111");
+  io_read_row_mux_44 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("1010" &
+        io_read_row_mux_43);
+  io_read_row_mux_45 <= unsigned'("10100010") when gab(0) = '1' else unsigned'("01101101");
+  io_read_row_mux_49 <= unsigned'("0000000") when gab(0) = '1' else unsigned'("1111111");
+  io_read_row_mux_50 <= unsigned'("100110") when gab(0) = '1' else unsigned'("011011");
+  io_read_row_mux_51 <= unsigned'("0" & io_read_row_mux_49) when gab(1) = '1' else unsigned'("01" &
+        io_read_row_mux_50);
+  io_read_row_mux_52 <= unsigned'("00000000") when gab(2) = '1' else io_read_row_mux_51;
+  io_read_row_mux_53 <= unsigned'("1011100") when gab(0) = '1' else unsigned'("0111011");
+  io_read_row_mux_54 <= unsigned'("1010001") when gab(0) = '1' else unsigned'("0110011");
+  io_read_row_mux_55 <= unsigned'("0" & io_read_row_mux_53) when gab(1) = '1' else unsigned'("0" &
+        io_read_row_mux_54);
+  io_read_row_mux_56 <= unsigned'("1110") when gab(0) = '1' else unsigned'("0001");
+  io_read_row_mux_57 <= unsigned'("011111") when gab(0) = '1' else unsigned'("100000");
+  io_read_row_mux_58 <= unsigned'("0010" & io_read_row_mux_56) when gab(1) = '1' else unsigned'("00" &
+        io_read_row_mux_57);
+  io_read_row_mux_59 <= io_read_row_mux_55 when gab(2) = '1' else io_read_row_mux_58;
+  io_read_row_mux_60 <= io_read_row_mux_52 when gab(3) = '1' else io_read_row_mux_59;
   io_start_request_not <= not io_start_prev;
   io_start_request_and <= start and io_start_request_not;
   io_to_fixed_lost_gt <= '1' when io_to_fixed_dist > unsigned'("00000") else '0';
@@ -6532,518 +6725,528 @@ begin
   io_to_fixed_t_reduce_or <= '1' when unsigned'(io_to_fixed_dist(4) & rst) /= 0 else '0';
   io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         io_to_fixed_raw64(51 downto 36));
-  t89 <= '1' when io_fw_expect = gab else '0';
-  t62 <= io_fw_expecting and t89;
-  t90 <= '1' when io_fw_read_stage = unsigned'("10") else '0';
-  io_fw_read_stage_next <= unsigned'("11") when t90 = '1' else io_fw_read_stage_mux;
-  t91 <= '1' when io_fw_read_stage = unsigned'("11") else '0';
-  io_fw_read_stage_reduce_or <= '1' when unsigned'(t91 & rst) /= 0 else '0';
-  t92 <= '1' when gab = unsigned'("0000000100") else '0';
-  t94 <= '1' when gab >= unsigned'("1000000000") else '0';
-  t95 <= '1' when gab < unsigned'("1100100000") else '0';
-  t67 <= t94 and t95;
-  io_fw_hit <= '1' when unsigned'(t67 & io_fw_single) /= 0 else '0';
-  t97 <= not io_ok;
-  t65 <= io_fw_convert3 and t97;
-  io_fw_refused_reduce_and <= '1' when unsigned'(t65 &
-        io_fw_refused_eq_15) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t65 &
+  t74 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
+  t75 <= '1' when gab = unsigned'("0000000100") else '0';
+  t92 <= '1' when io_fw_expect = gab else '0';
+  t67 <= io_fw_expecting and t92;
+  t93 <= not gab(6);
+  io_fw_is_input_and_2 <= t93 and io_fw_is_input_logic_not;
+  io_fw_is_input_reduce_or <= '1' when unsigned'(io_fw_is_input_and &
+        io_fw_is_input_and_2) /= 0 else '0';
+  io_fw_single_and <= t93 and io_fw_single_eq;
+  io_fw_single_and_3 <= t93 and io_fw_single_eq_3;
+  t94 <= not gab(8);
+  t48 <= t94 and gab(9);
+  t95 <= not gab(9);
+  io_fw_single_reduce_or <= '1' when unsigned'(io_fw_single_and & t48 & t95) /= 0 else '0';
+  io_fw_single_not <= not io_fw_single_reduce_or;
+  io_fw_single_reduce_or_2 <= '1' when unsigned'(io_fw_single_and_2 & io_fw_single_and_3 &
+        io_fw_single_and_4 & t48 & t95) /= 0 else '0';
+  io_fw_single <= io_fw_single_not and io_fw_single_reduce_or_2;
+  t96 <= not gab(5);
+  t46 <= t96 and t74;
+  t101 <= not io_ok;
+  t71 <= io_fw_convert3 and t101;
+  io_fw_refused_reduce_and <= '1' when unsigned'(t71 &
         io_fw_refused_eq_4) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_10) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_3) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_17) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_2) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_13) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_9) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t71 &
         io_fw_refused_eq) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_8) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_12) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_7) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_16) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_6) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_11) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_5) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t65 &
-        io_fw_refused_logic_not) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t65 &
+  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t71 &
         io_fw_refused_eq_14) = unsigned'("11") else '0';
-  t98 <= not io_fw_hit;
-  t99 <= not rd;
-  t102 <= rd or wr;
-  io_bus_acked_next <= cs and t102;
+  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t71 &
+        io_fw_refused_eq_15) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t71 &
+        io_fw_refused_logic_not) = unsigned'("11") else '0';
+  t102 <= io_1 or io_2;
+  t103 <= t102 or io_3;
+  t104 <= t103 or io_0;
+  io_from_fixed_code_next <= t104 when io_gdb_from_trace = '1' else io_gdb_reg;
+  t106 <= rd or wr;
+  io_bus_acked_next <= cs and t106;
   io_bus_first <= io_bus_acked_next and io_bus_first_not;
-  t68 <= io_bus_first and rd;
-  t66 <= t68 and io_fw_hit;
-  io_fw_read_stage_reduce_bool <= '1' when unsigned'(t66 & t90 & io_fw_reissue_read) /= 0 else '0';
-  t69 <= t68 and t98;
-  t71 <= io_bus_first and wr;
-  t63 <= t71 and t99;
-  t64 <= t63 and io_fw_hit;
-  io_fw_convert_not <= not t64;
-  t72 <= t63 and t92;
-  io_write_start <= gdb_w(0) when t72 = '1' else '0';
+  t50 <= t69 and t75;
+  io_write_start <= gdb_w(0) when t50 = '1' else '0';
   io_start_request_or <= io_start_request_and or io_write_start;
   io_start_request <= io_start_request_or or io_start_waiting;
   io_bus_err_and <= cm_local_start and cm_local_status_busy;
   io_start_waiting_next <= io_start_request and io_fw_converting;
-  t103 <= io_1 or io_2;
-  t104 <= t103 or io_3;
-  t105 <= t104 or io_0;
-  io_from_fixed_code_next <= t105 when io_gdb_from_trace = '1' else io_gdb_reg;
-  t106 <= t69 or io_fw_reissue_read;
-  t108 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
-  io_fw_clear_7 <= t108 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t107 & t108) = unsigned'("11") else '0';
-  t109 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
-  io_fw_clear_6 <= t109 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_4 <= '1' when unsigned'(io_fw_clear_6 & rst) /= 0 else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t107 & t109) = unsigned'("11") else '0';
-  t110 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
-  io_fw_clear_5 <= t110 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_5 <= '1' when unsigned'(io_fw_clear_5 & rst) /= 0 else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t107 & t110) = unsigned'("11") else '0';
-  t111 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
-  io_fw_clear_4 <= t111 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_6 <= '1' when unsigned'(io_fw_clear_4 & rst) /= 0 else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t107 & t111) = unsigned'("11") else '0';
-  t112 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
-  io_fw_clear_2 <= t112 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_8 <= '1' when unsigned'(io_fw_clear_2 & rst) /= 0 else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t107 & t112) = unsigned'("11") else '0';
-  t113 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
-  t114 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
-  t115 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
-  t116 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
-  t117 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
-  t118 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
-  t119 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
-  t120 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
-  t121 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
-  t122 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
-  t123 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
-  t124 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
-  io_read_row_reduce_or_13 <= '1' when unsigned'(t118 & t124) /= 0 else '0';
-  t125 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
-  t126 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
-  t127 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
-  t128 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
-  t129 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
-  t130 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
-  t131 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
-  t132 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
-  t133 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
-  t134 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
-  t135 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
-  t136 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
-  io_read_row_reduce_or_9 <= '1' when unsigned'(t127 & t136) /= 0 else '0';
-  t137 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
-  io_read_row_reduce_or_4 <= '1' when unsigned'(t134 & t137) /= 0 else '0';
-  t138 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
-  t139 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
-  t140 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
-  t141 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
-  t142 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
-  t143 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
-  t144 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
-  io_read_row_reduce_or_11 <= '1' when unsigned'(t121 & t144) /= 0 else '0';
-  t145 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
-  io_read_row_reduce_or_15 <= '1' when unsigned'(t116 & t145) /= 0 else '0';
-  t146 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
-  t147 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
-  io_read_row_reduce_or <= '1' when unsigned'(t141 & t147) /= 0 else '0';
-  t148 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
-  t149 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
-  t150 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
-  t151 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
-  t152 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
-  t153 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
-  t154 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
-  t155 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
-  t156 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
-  t157 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
-  t158 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
-  t159 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
-  t160 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
-  t161 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
-  t162 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
-  t163 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
-  t164 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
-  t165 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
-  t166 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
-  t167 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
-  t168 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
-  t169 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
-  t170 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
-  t171 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
-  t172 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
-  t173 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
-  t174 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
-  t175 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
-  t176 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
-  t177 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
-  t178 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
-  t179 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
-  t180 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
-  t181 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
-  t182 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
-  t183 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
-  t184 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
-  t185 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
-  t186 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
-  t187 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
-  t188 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
-  t189 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
-  t190 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
-  t191 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
-  t192 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
-  t193 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
-  t194 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
-  t195 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
-  t196 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
-  t197 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
-  t198 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
-  t199 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
-  t200 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
-  t201 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
-  t202 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
-  t203 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
-  t204 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
-  t205 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
-  t206 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
-  t207 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
-  t208 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
-  t209 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
-  t210 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
-  t211 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
-  t212 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
-  t213 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
-  t214 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
-  t215 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
-  t216 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
-  t217 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
-  t218 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
-  t219 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
-  t220 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
-  t221 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
-  t222 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
-  t223 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
-  t224 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
-  t225 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
-  t226 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
-  t227 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
-  t228 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
-  t229 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
-  t230 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
-  t231 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
-  t232 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
-  t233 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
-  t234 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
-  t235 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
-  t236 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
-  t237 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
-  t238 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
-  t239 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
-  t240 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
-  t241 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
-  t242 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
-  t243 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
-  t244 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
-  t245 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
-  t246 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
-  t247 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
-  t248 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
-  t249 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
-  t250 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
-  t251 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
-  t252 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
-  t253 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
-  t254 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
-  t255 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
-  t256 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
-  t257 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
-  t258 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
-  t259 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
-  t260 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
-  t261 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
-  t262 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
-  t263 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
-  t264 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
-  t265 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
-  t266 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
-  t267 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
-  t268 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
-  t269 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
-  t270 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
-  t271 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
-  t272 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
-  t273 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
-  t274 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
-  t275 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
-  t276 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
-  t277 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
-  t278 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
-  t279 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
-  t280 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
-  t281 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
-  t282 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
-  t283 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
-  t284 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
-  t285 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
-  t286 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
-  t287 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
-  t288 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
-  t289 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
-  t290 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
-  t291 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
-  t292 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
-  t293 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
-  t294 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
-  t295 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
-  t296 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
-  t297 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
-  t298 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
-  t299 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
-  t300 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
-  t301 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
-  t302 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
-  t303 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
-  t304 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
-  t305 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
-  t306 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
-  t307 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
-  t308 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
-  t309 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
-  t310 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
-  t311 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
-  t312 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
-  t313 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
-  t314 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
-  t315 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
-  t316 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
-  t317 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
-  t318 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
-  t319 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
-  t320 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
-  t321 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
-  t322 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
-  t323 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
-  t324 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
-  t325 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
-  t326 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
-  t327 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
-  t328 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t326 & t327 & t328) /= 0 else '0';
-  t329 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
-  t330 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
-  t331 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
-  t332 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
-  t333 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
-  t334 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
-  t335 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
-  t336 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
-  t337 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
-  t338 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
-  t339 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
-  t340 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
-  t341 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
-  t342 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
-  t343 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
-  t344 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
-  t345 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
-  t346 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
-  t347 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
-  t348 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
-  t349 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
-  t350 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
-  t351 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
-  t352 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
-  t353 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
-  t354 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
-  t355 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
-  t356 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
-  t357 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
-  t358 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
-  t359 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
-  t360 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
-  t361 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
-  t362 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
-  t363 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
-  t364 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
-  t365 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
-  t366 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
-  t367 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
-  t368 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
-  t369 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
-  t370 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
-  t371 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
-  t372 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
-  t373 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
-  t374 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
-  t375 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
-  t376 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
-  t377 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
-  t378 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
-  t379 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
-  t380 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
-  t381 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
-  t382 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
-  t383 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
-  t384 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
-  t385 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
-  t386 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
-  t387 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
-  t388 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
-  t389 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
-  t390 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
-  t391 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
-  t392 <= '1' when io_decode_raddr = 0 else '0';
-  t398 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
-  t400 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
-  io_fw_clear_17 <= t400 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_9 <= '1' when unsigned'(io_fw_clear_17 & rst) /= 0 else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t107 & t400) = unsigned'("11") else '0';
-  t401 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
-  io_fw_clear_16 <= t401 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_10 <= '1' when unsigned'(io_fw_clear_16 & rst) /= 0 else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t107 & t401) = unsigned'("11") else '0';
-  t402 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
-  io_fw_clear_15 <= t402 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_11 <= '1' when unsigned'(io_fw_clear_15 & rst) /= 0 else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t107 & t402) = unsigned'("11") else '0';
-  t403 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
-  io_fw_clear_14 <= t403 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_12 <= '1' when unsigned'(io_fw_clear_14 & rst) /= 0 else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t107 & t403) = unsigned'("11") else '0';
-  t404 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
-  io_fw_clear_13 <= t404 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_13 <= '1' when unsigned'(io_fw_clear_13 & rst) /= 0 else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t107 & t404) = unsigned'("11") else '0';
-  t405 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
-  io_fw_clear_12 <= t405 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_14 <= '1' when unsigned'(io_fw_clear_12 & rst) /= 0 else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t107 & t405) = unsigned'("11") else '0';
-  t406 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
-  io_fw_clear_11 <= t406 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_15 <= '1' when unsigned'(io_fw_clear_11 & rst) /= 0 else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t107 & t406) = unsigned'("11") else '0';
-  t407 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
-  io_fw_clear_10 <= t407 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t107 & t407) = unsigned'("11") else '0';
-  t408 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
-  io_fw_clear_9 <= t408 when t107 = '1' else '0';
-  io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t107 & t408) = unsigned'("11") else '0';
-  t409 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
-  io_fw_clear_8 <= t409 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t107 & t409) = unsigned'("11") else '0';
-  t410 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
-  io_fw_clear_3 <= t410 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_7 <= '1' when unsigned'(io_fw_clear_3 & rst) /= 0 else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t107 & t410) = unsigned'("11") else '0';
-  t411 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
-  io_fw_clear_1 <= t411 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t107 & t411) = unsigned'("11") else '0';
-  t412 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
-  io_fw_clear_0 <= t412 when t107 = '1' else '0';
-  io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t107 & t412) = unsigned'("11") else '0';
-  t3 <= '1' when unsigned'(t412 & t411 & t112 & t410 & t111 & t110 & t109 & t108 & t409 & t408 &
-        t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t413 & t398 & t399) /= 0 else '0';
-  t416 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
-  t417 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
-  io_read_row_reduce_or_6 <= '1' when unsigned'(t130 & t417) /= 0 else '0';
-  t418 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
-  io_read_row_reduce_or_12 <= '1' when unsigned'(t119 & t125 & t131 & t418) /= 0 else '0';
-  t419 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
-  io_read_row_reduce_or_5 <= '1' when unsigned'(t133 & t419) /= 0 else '0';
-  t420 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
-  io_read_row_reduce_or_8 <= '1' when unsigned'(t128 & t420) /= 0 else '0';
-  t421 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
-  io_read_row_reduce_or_14 <= '1' when unsigned'(t117 & t123 & t113 & t421) /= 0 else '0';
-  t422 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
-  io_read_row_reduce_or_3 <= '1' when unsigned'(t138 & t422) /= 0 else '0';
-  t423 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
-  io_read_row_reduce_or_2 <= '1' when unsigned'(t139 & t423 & t142 & t148) /= 0 else '0';
-  t424 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
-  t425 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
-  io_read_row_reduce_or_16 <= '1' when unsigned'(t115 & t425) /= 0 else '0';
-  t426 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
-  io_read_row_reduce_or_10 <= '1' when unsigned'(t122 & t426) /= 0 else '0';
-  t427 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 &
-        t122 & t123 & t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 &
-        t416 & t417 & t418 & t135 & t136 & t137 & t113 & t138 & t139 & t140 & t419 & t420 & t421 &
-        t422 & t423 & t424 & t425 & t426 & t427 & t141 & t142 & t143 & t144 & t145 & t146 & t147 &
-        t148 & t149 & t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t234 &
-        t233 & t232 & t231 & t230 & t229 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 &
-        t219 & t218 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 &
-        t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 &
-        t190 & t189 & t188 & t187 & t186 & t185 & t183 & t182 & t181 & t180 & t179 & t178 & t177 &
-        t176 & t175 & t174 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 &
-        t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 &
-        t311 & t310 & t309 & t308 & t307 & t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 &
-        t297 & t296 & t295 & t294 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 &
-        t283 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 &
-        t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t259 & t258 & t257 & t256 & t255 &
-        t254 & t253 & t252 & t251 & t250 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 &
-        t240 & t239 & t237 & t236 & t235 & t228 & t217 & t206 & t195 & t184 & t173 & t162 & t315 &
-        t304 & t293 & t282 & t271 & t260 & t249 & t238 & t161 & t160) /= 0 else '0';
+  t72 <= io_bus_first and rd;
+  t109 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
+  t110 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
+  t111 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
+  t112 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
+  t113 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
+  t114 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
+  t115 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
+  t116 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
+  t117 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
+  t119 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
+  t120 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
+  t121 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
+  t122 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
+  t123 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
+  t124 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
+  t125 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
+  t126 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
+  t127 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
+  t128 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
+  t129 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
+  t130 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
+  t131 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
+  t132 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
+  t133 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
+  t134 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
+  t135 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
+  t136 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
+  t137 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
+  t138 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
+  t139 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
+  t140 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
+  t141 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
+  t142 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
+  t143 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
+  t144 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
+  t145 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
+  t146 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
+  t147 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
+  t148 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
+  t149 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
+  t150 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
+  t151 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
+  t152 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
+  t153 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
+  t154 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
+  t155 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
+  t156 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
+  t157 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
+  t158 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
+  t159 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
+  t160 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
+  t161 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
+  t162 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
+  t163 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
+  t164 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
+  t165 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
+  t166 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
+  t167 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
+  t168 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
+  t169 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
+  t170 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
+  t171 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
+  t172 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
+  t173 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
+  t174 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
+  t175 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
+  t176 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
+  t177 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
+  t178 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
+  t179 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
+  t180 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
+  t181 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
+  t182 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
+  t183 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
+  t184 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
+  t185 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
+  t186 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
+  t187 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
+  t188 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
+  t189 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
+  t190 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
+  t191 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
+  t192 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
+  t193 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
+  t194 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
+  t195 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
+  t196 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
+  t197 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
+  t198 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
+  t199 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
+  t200 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
+  t201 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
+  t202 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
+  t203 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
+  t204 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
+  t205 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
+  t206 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
+  t207 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
+  t208 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
+  t209 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
+  t210 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
+  t211 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
+  t212 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
+  t213 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
+  t214 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
+  t215 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
+  t216 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
+  t217 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
+  t218 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
+  t219 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
+  t220 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
+  t221 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
+  t222 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
+  t223 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
+  t224 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
+  t225 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
+  t226 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
+  t227 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
+  t228 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
+  t229 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
+  t230 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
+  t231 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
+  t232 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
+  t233 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
+  t234 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
+  t235 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
+  t236 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
+  t237 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
+  t238 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
+  t239 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
+  t240 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
+  t241 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
+  t242 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
+  t243 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
+  t244 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
+  t245 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
+  t246 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
+  t247 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
+  t248 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
+  t249 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
+  t250 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
+  t251 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
+  t252 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
+  t253 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
+  t254 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
+  t255 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
+  t256 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
+  t257 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
+  t258 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
+  t259 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
+  t260 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
+  t261 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
+  t262 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
+  t263 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
+  t264 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
+  t265 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
+  t266 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
+  t267 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
+  t268 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
+  t269 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
+  t270 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
+  t271 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
+  t272 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
+  t273 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
+  t274 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
+  t275 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
+  t276 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
+  t277 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
+  t278 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
+  t279 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
+  t280 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
+  t281 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
+  t282 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
+  t283 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
+  t284 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
+  t285 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
+  t286 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
+  t287 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
+  t288 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
+  t289 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
+  t290 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
+  t291 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
+  t292 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
+  t293 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
+  t294 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
+  t295 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
+  t296 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
+  t297 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
+  t298 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
+  t299 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
+  t300 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
+  t301 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
+  t302 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
+  t303 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
+  t304 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
+  t305 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
+  t306 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
+  t307 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
+  t308 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
+  t309 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
+  t310 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
+  t311 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
+  t312 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
+  t313 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
+  t314 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
+  t315 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
+  t316 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
+  t317 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
+  t318 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
+  t319 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
+  t320 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
+  t321 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
+  t322 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
+  t323 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
+  t324 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
+  t325 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
+  t326 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
+  t327 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
+  t328 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
+  t329 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
+  t330 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
+  t331 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
+  t332 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
+  t333 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
+  t334 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
+  t335 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
+  t336 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
+  t337 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
+  t338 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
+  t339 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
+  t340 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
+  t341 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
+  t342 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
+  t343 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 &
+        t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 &
+        t236 & t235 & t234 & t233 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 &
+        t221 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 &
+        t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 &
+        t192 & t191 & t190 & t189 & t188 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 &
+        t178 & t177 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t164 &
+        t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t153 & t152 & t151 & t150 &
+        t149 & t148 & t147 & t146 & t145 & t144 & t142 & t141 & t140 & t139 & t138 & t137 & t136 &
+        t135 & t134 & t133 & t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 &
+        t343 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t332 & t331 & t330 &
+        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t321 & t320 & t319 & t318 & t317 & t316 &
+        t315 & t314 & t313 & t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 &
+        t301 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 &
+        t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 &
+        t272 & t271 & t270 & t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t254 &
+        t243 & t232 & t220 & t209 & t198 & t187 & t176 & t165 & t154 & t143 & t132 & t121 & t333 &
+        t322 & t311 & t300 & t289 & t278 & t267 & t231 & t120 & t119) /= 0 else '0';
   io_gdb_reg_not <= not io_gdb_from_trace_next;
-  io_gdb_reg_reduce_and <= '1' when unsigned'(t106 & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_read_row_reduce_or_7 <= '1' when unsigned'(t129 & t416 & t427 & t146) /= 0 else '0';
-  io_rp_en <= io_gdb_from_trace_next when t106 = '1' else '0';
-  t428 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
-  t1 <= '1' when unsigned'(t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 &
-        t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 & t416 & t417 &
-        t418 & t135 & t136 & t137 & t113 & t138 & t139 & t140 & t419 & t420 & t421 & t422 & t423 &
-        t424 & t425 & t426 & t427 & t141 & t142 & t143 & t144 & t145 & t146 & t147 & t148 & t149 &
-        t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t234 & t233 & t232 &
-        t231 & t230 & t229 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 &
-        t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 & t204 & t203 &
-        t202 & t201 & t200 & t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 & t190 & t189 &
-        t188 & t187 & t186 & t185 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 &
-        t174 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 & t325 & t324 &
-        t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 & t311 & t310 &
-        t309 & t308 & t307 & t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 &
-        t295 & t294 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 &
-        t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 &
-        t266 & t265 & t264 & t263 & t262 & t261 & t259 & t258 & t257 & t256 & t255 & t254 & t253 &
-        t252 & t251 & t250 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 &
-        t237 & t236 & t235 & t228 & t217 & t206 & t195 & t184 & t173 & t162 & t315 & t304 & t293 &
-        t282 & t271 & t260 & t249 & t238 & t161 & t160 & t326 & t327 & t328 & t329 & t330 & t331 &
-        t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t340 & t341 & t342 & t343 & t344 &
-        t345 & t346 & t347 & t348 & t349 & t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 &
-        t358 & t359 & t360 & t361 & t362 & t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 &
-        t371 & t372 & t373 & t374 & t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 &
-        t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t428) /= 0 else '0';
-  t432 <= gab(8 downto 0) - unsigned'("000000000");
-  io_fw_index_mux <= t432(8 downto 2) when t67 = '1' else unsigned'("0000000");
-  io_fw_last_eq <= '1' when t432(1 downto 0) = unsigned'("11") else '0';
-  io_fw_last_mux <= io_fw_last_eq when t67 = '1' else '0';
-  io_fw_part_mux <= t432(1 downto 0) when t67 = '1' else unsigned'("00");
-  t433 <= gab(7 downto 0) - unsigned'("01000000");
-  io_fw_index <= t433(7 downto 1) when io_fw_single = '1' else io_fw_index_mux;
-  io_fw_last <= t433(0) when io_fw_single = '1' else io_fw_last_mux;
+  t344 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
+  t345 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
+  t346 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t344 & t345 & t346) /= 0 else '0';
+  t347 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
+  t348 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
+  t349 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
+  t350 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
+  t351 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
+  t352 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
+  t353 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
+  t354 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
+  t355 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
+  t356 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
+  t357 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
+  t358 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
+  t359 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
+  t360 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
+  t361 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
+  t362 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
+  t363 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
+  t364 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
+  t365 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
+  t366 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
+  t367 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
+  t368 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
+  t369 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
+  t370 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
+  t371 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
+  t372 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
+  t373 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
+  t374 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
+  t375 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
+  t376 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
+  t377 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
+  t378 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
+  t379 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
+  t380 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
+  t381 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
+  t382 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
+  t383 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
+  t384 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
+  t385 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
+  t386 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
+  t387 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
+  t388 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
+  t389 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
+  t390 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
+  t391 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
+  t392 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
+  t393 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
+  t394 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
+  t395 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
+  t396 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
+  t397 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
+  t398 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
+  t399 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
+  t400 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
+  t401 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
+  t402 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
+  t403 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
+  t404 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
+  t405 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
+  t406 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
+  t407 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
+  t408 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
+  t409 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
+  t410 <= '1' when io_decode_raddr = 0 else '0';
+  t412 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
+  t414 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
+  t415 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
+  t416 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
+  t417 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
+  t418 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
+  t419 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
+  t420 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
+  t421 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
+  t422 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
+  t2 <= '1' when unsigned'(t117 & t116 & t115 & t422 & t421 & t114 & t113 & t420 & t419 & t418 &
+        t417 & t416 & t415 & t414 & t112 & t111 & t110 & t109 & t413 & t118 & t412) /= 0 else '0';
+  t425 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
+  t1 <= '1' when unsigned'(t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 & t250 & t249 &
+        t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 & t236 & t235 &
+        t234 & t233 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t219 &
+        t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 & t206 & t205 &
+        t204 & t203 & t202 & t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 & t192 & t191 &
+        t190 & t189 & t188 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 &
+        t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t164 & t163 & t162 &
+        t161 & t160 & t159 & t158 & t157 & t156 & t155 & t153 & t152 & t151 & t150 & t149 & t148 &
+        t147 & t146 & t145 & t144 & t142 & t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 &
+        t133 & t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t343 & t342 &
+        t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t332 & t331 & t330 & t329 & t328 &
+        t327 & t326 & t325 & t324 & t323 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 &
+        t313 & t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t299 &
+        t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 & t286 & t285 &
+        t284 & t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
+        t270 & t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t254 & t243 & t232 &
+        t220 & t209 & t198 & t187 & t176 & t165 & t154 & t143 & t132 & t121 & t333 & t322 & t311 &
+        t300 & t289 & t278 & t267 & t231 & t120 & t119 & t344 & t345 & t346 & t347 & t348 & t349 &
+        t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
+        t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 & t374 & t375 &
+        t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 &
+        t389 & t390 & t391 & t392 & t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 &
+        t402 & t403 & t404 & t405 & t406 & t407 & t408 & t409 & t410 & t425) /= 0 else '0';
+  t433 <= '1' when unsigned'(t46 & t48 & t95) /= 0 else '0';
+  t47 <= gab(9) and t433;
+  io_fw_hit <= '1' when unsigned'(t47 & io_fw_single) /= 0 else '0';
+  io_fw_index_mux <= gab(8 downto 2) when t47 = '1' else unsigned'("0000000");
+  io_fw_is_input_mux <= io_fw_is_input_reduce_or when t47 = '1' else '0';
+  io_fw_last_mux <= io_fw_last_eq when t47 = '1' else '0';
+  io_fw_last <= gab(0) when io_fw_single = '1' else io_fw_last_mux;
   io_fw_expecting_not <= not io_fw_last;
-  io_fw_part <= unsigned'("0" & t433(0)) when io_fw_single = '1' else io_fw_part_mux;
+  io_fw_part_mux <= gab(1 downto 0) when t47 = '1' else unsigned'("00");
+  io_fw_part <= unsigned'("0" & gab(0)) when io_fw_single = '1' else io_fw_part_mux;
+  t70 <= t69 and io_fw_hit;
+  io_fw_convert_not <= not t70;
+  io_fw_write_wait_and <= t70 and io_fw_last;
+  t73 <= t72 and io_fw_hit;
+  t97 <= not io_fw_hit;
+  io_rp_en_and <= t72 and t97;
+  io_rp_en <= io_rp_en_and or io_fw_read_stage(0);
+  io_gdb_reg_reduce_and <= '1' when unsigned'(io_rp_en & io_gdb_reg_not) = unsigned'("11") else '0';
+  io_fw_clear_0 <= t117 when t105 = '1' else '0';
+  io_fw_clear_1 <= t116 when t105 = '1' else '0';
+  io_fw_clear_2 <= t115 when t105 = '1' else '0';
+  io_fw_clear_3 <= t422 when t105 = '1' else '0';
+  io_fw_clear_4 <= t421 when t105 = '1' else '0';
+  io_fw_clear_5 <= t114 when t105 = '1' else '0';
+  io_fw_clear_6 <= t113 when t105 = '1' else '0';
+  io_fw_clear_7 <= t420 when t105 = '1' else '0';
+  io_fw_clear_8 <= t419 when t105 = '1' else '0';
+  io_fw_clear_9 <= t418 when t105 = '1' else '0';
+  io_fw_clear_10 <= t417 when t105 = '1' else '0';
+  io_fw_clear_11 <= t416 when t105 = '1' else '0';
+  io_fw_clear_12 <= t415 when t105 = '1' else '0';
+  io_fw_clear_13 <= t414 when t105 = '1' else '0';
+  io_fw_clear_14 <= t112 when t105 = '1' else '0';
+  io_fw_clear_15 <= t111 when t105 = '1' else '0';
+  io_fw_clear_16 <= t110 when t105 = '1' else '0';
+  io_fw_clear_17 <= t109 when t105 = '1' else '0';
+  io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_4 <= '1' when unsigned'(io_fw_clear_6 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_5 <= '1' when unsigned'(io_fw_clear_5 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_6 <= '1' when unsigned'(io_fw_clear_4 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_7 <= '1' when unsigned'(io_fw_clear_3 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_8 <= '1' when unsigned'(io_fw_clear_2 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_9 <= '1' when unsigned'(io_fw_clear_17 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_10 <= '1' when unsigned'(io_fw_clear_16 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_11 <= '1' when unsigned'(io_fw_clear_15 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_12 <= '1' when unsigned'(io_fw_clear_14 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_13 <= '1' when unsigned'(io_fw_clear_13 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_14 <= '1' when unsigned'(io_fw_clear_12 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_15 <= '1' when unsigned'(io_fw_clear_11 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
+  io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t105 & t418) = unsigned'("11") else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t105 & t417) = unsigned'("11") else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t105 & t416) = unsigned'("11") else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t105 & t415) = unsigned'("11") else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t105 & t414) = unsigned'("11") else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t105 & t112) = unsigned'("11") else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t105 & t111) = unsigned'("11") else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t105 & t110) = unsigned'("11") else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t105 & t109) = unsigned'("11") else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t105 & t422) = unsigned'("11") else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t105 & t421) = unsigned'("11") else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t105 & t114) = unsigned'("11") else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t105 & t113) = unsigned'("11") else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t105 & t420) = unsigned'("11") else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t105 & t419) = unsigned'("11") else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t105 & t117) = unsigned'("11") else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t105 & t116) = unsigned'("11") else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t105 & t115) = unsigned'("11") else '0';
+  t429 <= '1' when io_fw_part = unsigned'("11") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t70 & t429) = unsigned'("11") else '0';
+  t430 <= '1' when io_fw_part = unsigned'("10") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t70 & t430) = unsigned'("11") else '0';
+  t431 <= '1' when io_fw_part = unsigned'("01") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t70 & t431) = unsigned'("11") else '0';
+  io_fw_held_reduce_or <= '1' when unsigned'(t429 & t430 & t431) /= 0 else '0';
+  io_fw_held_not <= not io_fw_held_reduce_or;
+  io_fw_held_reduce_and <= '1' when unsigned'(t70 & io_fw_held_not) = unsigned'("11") else '0';
+  t432 <= '1' when io_fw_part = 0 else '0';
+  t107 <= t432 or t67;
+  t99 <= not t107;
+  t434 <= gab(7 downto 6) - unsigned'("01");
+  io_fw_index <= unsigned'(t434 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
+  io_fw_is_input_eq_2 <= '1' when unsigned'(t434 & gab(5 downto 3)) = unsigned'("00100") else '0';
+  io_fw_is_input_and_3 <= io_fw_is_input_not_2 and io_fw_is_input_eq_2;
+  io_fw_is_input_logic_not_2 <= '1' when t434 = 0 else '0';
+  io_fw_is_input_and_4 <= t96 and io_fw_is_input_logic_not_2;
+  io_fw_is_input_reduce_or_2 <= '1' when unsigned'(io_fw_is_input_and_3 &
+        io_fw_is_input_and_4) /= 0 else '0';
+  io_fw_is_input <= io_fw_is_input_reduce_or_2 when io_fw_single = '1' else io_fw_is_input_mux;
   io_fw_read_addr_mux <= '1' when io_fw_index(0) = '1' else '0';
   io_fw_read_addr_mux_2 <= '1' when io_fw_index(0) = '1' else '0';
   io_fw_read_addr_mux_3 <= unsigned'("001000110" &
@@ -7154,140 +7357,172 @@ begin
   io_fw_read_addr_mux_72 <= io_fw_read_addr_mux_56 when io_fw_index(4) = '1' else io_fw_read_addr_mux_71;
   io_fw_read_addr_mux_73 <= io_fw_read_addr_mux_41 when io_fw_index(5) = '1' else io_fw_read_addr_mux_72;
   io_fw_read_addr_next <= io_fw_read_addr_mux_10 when io_fw_index(6) = '1' else io_fw_read_addr_mux_73;
-  io_fw_write_wait_and <= t64 and io_fw_last;
-  io_fw_write_wait_lt <= '1' when io_fw_index < unsigned'("0010010") else '0';
-  io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_write_wait_lt;
-  t93 <= '1' when io_fw_index >= unsigned'("0010010") else '0';
-  t393 <= '1' when io_fw_part = unsigned'("11") else '0';
-  t394 <= '1' when io_fw_part = unsigned'("10") else '0';
-  t395 <= '1' when io_fw_part = unsigned'("01") else '0';
-  io_fw_held_reduce_or <= '1' when unsigned'(t393 & t394 & t395) /= 0 else '0';
-  io_fw_held_not <= not io_fw_held_reduce_or;
-  t396 <= '1' when io_fw_part = 0 else '0';
-  t100 <= t396 or t62;
-  t96 <= not t100;
-  t101 <= t93 or t96;
-  io_fw_convert_reduce_or <= '1' when unsigned'(t101 & rst & io_fw_convert_not) /= 0 else '0';
-  io_fw_expecting_next <= '0' when t101 = '1' else io_fw_expecting_not;
-  t20 <= not t101;
-  io_fw_expect_reduce_and <= '1' when unsigned'(t64 & t20) = unsigned'("11") else '0';
-  io_fw_held_reduce_and <= '1' when unsigned'(t64 & io_fw_held_not &
-        t20) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_2 <= '1' when unsigned'(t64 & t395 & t20) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_3 <= '1' when unsigned'(t64 & t394 & t20) = unsigned'("111") else '0';
-  io_fw_held_reduce_and_4 <= '1' when unsigned'(t64 & t393 & t20) = unsigned'("111") else '0';
-  t430 <= '1' when t101 = '1' else io_bus_err;
-  t431 <= t430 when t64 = '1' else io_bus_err;
-  t415 <= t431 when t1 = '1' else '1';
-  t429 <= t415 when t106 = '1' else t431;
-  t397 <= t429 when t3 = '1' else '1';
-  t414 <= t397 when t107 = '1' else t429;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t414;
-  io_bus_err_mux_2 <= io_bus_err_mux when t72 = '1' else t414;
+  io_fw_read_row_mux_3 <= unsigned'("01100") when io_fw_index(0) = '1' else unsigned'("10110");
+  io_fw_read_row_mux_4 <= unsigned'("10100010") when io_fw_index(0) = '1' else unsigned'("01110000");
+  io_fw_read_row_mux_5 <= unsigned'("101" &
+        io_fw_read_row_mux_3) when io_fw_index(1) = '1' else io_fw_read_row_mux_4;
+  io_fw_read_row_mux_6 <= unsigned'("011") when io_fw_index(0) = '1' else unsigned'("111");
+  io_fw_read_row_mux_12 <= unsigned'("10100100") when io_fw_index(0) = '1' else unsigned'("01110000");
+  io_fw_read_row_mux_14 <= unsigned'("0001") when io_fw_index(0) = '1' else unsigned'("1000");
+  io_fw_read_row_mux_15 <= unsigned'("10100101") when io_fw_index(0) = '1' else unsigned'("01101101");
+  io_fw_read_row_mux_16 <= unsigned'("1011" &
+        io_fw_read_row_mux_14) when io_fw_index(1) = '1' else io_fw_read_row_mux_15;
+  io_fw_read_row_mux_18 <= unsigned'("00") when io_fw_index(0) = '1' else unsigned'("10");
+  io_fw_read_row_mux_20 <= unsigned'("10101010") when io_fw_index(0) = '1' else unsigned'("01101101");
+  io_fw_read_row_mux_24 <= unsigned'("01110") when io_fw_index(0) = '1' else unsigned'("11000");
+  io_fw_read_row_mux_25 <= unsigned'("10101010") when io_fw_index(0) = '1' else unsigned'("01110000");
+  io_fw_read_row_mux_26 <= unsigned'("101" &
+        io_fw_read_row_mux_24) when io_fw_index(1) = '1' else io_fw_read_row_mux_25;
+  io_fw_read_row_mux_27 <= unsigned'("01101") when io_fw_index(0) = '1' else unsigned'("10010");
+  io_fw_read_row_mux_30 <= unsigned'("10100101") when io_fw_index(0) = '1' else unsigned'("01110000");
+  io_fw_read_row_mux_32 <= unsigned'("01001") when io_fw_index(0) = '1' else unsigned'("10110");
+  io_fw_read_row_mux_33 <= unsigned'("10100100") when io_fw_index(0) = '1' else unsigned'("01101101");
+  io_fw_read_row_mux_34 <= unsigned'("101" &
+        io_fw_read_row_mux_32) when io_fw_index(1) = '1' else io_fw_read_row_mux_33;
+  io_fw_read_row_mux_38 <= unsigned'("0111") when io_fw_index(0) = '1' else unsigned'("1111");
+  io_fw_read_row_mux_40 <= unsigned'("10100010") when io_fw_index(0) = '1' else unsigned'("01101101");
+  io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_is_input;
+  t98 <= not io_fw_is_input;
+  t108 <= t98 or t99;
+  io_fw_convert_reduce_or <= '1' when unsigned'(t108 & rst & io_fw_convert_not) /= 0 else '0';
+  io_fw_expecting_next <= '0' when t108 = '1' else io_fw_expecting_not;
+  t20 <= not t108;
+  io_fw_expect_reduce_and <= '1' when unsigned'(t70 & t20) = unsigned'("11") else '0';
+  t427 <= '1' when t108 = '1' else io_bus_err;
+  t428 <= t427 when t70 = '1' else io_bus_err;
+  t424 <= t428 when t1 = '1' else '1';
+  t426 <= t424 when io_rp_en = '1' else t428;
+  t411 <= t426 when t2 = '1' else '1';
+  t423 <= t411 when t105 = '1' else t426;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t423;
+  io_bus_err_mux_2 <= io_bus_err_mux when t50 = '1' else t423;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
-  t434 <= io_decode_raddr(7 downto 0) - unsigned'("00000000");
-  with io_decode_raddr select io_read_row_pmux <=
-      unsigned'("00100000") when "0001000000",
-      unsigned'("00011111") when "0001000001",
-      unsigned'("00100001") when "0001000010",
-      unsigned'("00101110") when "0001000011",
-      unsigned'("00110011") when "0001000100",
-      unsigned'("01010001") when "0001000101",
-      unsigned'("00111011") when "0001000110",
-      unsigned'("01011100") when "0001000111",
-      unsigned'("01011011") when "0001001000",
-      unsigned'("01100110") when "0001001001",
-      unsigned'("01111111") when "0001001010",
-      unsigned'("10100111") when "0001010101",
-      unsigned'("01110011") when "0001010001" | "0001011001",
-      unsigned'("10101001") when "0001011101",
-      unsigned'("10101101") when "0001100101",
-      unsigned'("01000111") when "0001010000" | "0001011000" | "0001100000" | "0001101000",
-      unsigned'("01110100") when "0001100001" | "0001101001",
-      unsigned'("10101110") when "0001101101",
-      unsigned'("10101010") when "0001101011" | "0001110011",
-      unsigned'("10110010") when "0001100100" | "0001110100",
-      unsigned'("10110000") when "0001110101",
-      unsigned'("01111000") when "0001110001" | "0001111001",
-      unsigned'("01101101") when "0001010010" | "0001011010" | "0001110010" | "0001111010",
-      unsigned'("10100101") when "0001100011" | "0001111011",
-      unsigned'("10111000") when "0001101100" | "0001111100",
-      unsigned'("10110001") when "0001111101",
-      unsigned'("10100100") when "0001011011" | "0010000011",
-      unsigned'("10101111") when "0001010100" | "0010000100",
-      unsigned'("10101011") when "0010000101",
-      unsigned'("01011010") when "0001110000" | "0001111000" | "0010000000" | "0010001000",
-      unsigned'("01110110") when "0010000001" | "0010001001",
-      unsigned'("01110000") when "0001100010" | "0001101010" | "0010000010" | "0010001010",
-      unsigned'("10100010") when "0001010011" | "0010001011",
-      unsigned'("10110110") when "0001011100" | "0010001100",
-      unsigned'("10101100") when "0010001101",
-      t434 when others;
-  io_read_row <= io_read_row_pmux when t106 = '1' else t434;
-  t436 <= '1' when io_from_fixed_mag = 0 else '0';
-  t437 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  io_from_fixed_norm8 <= io_from_fixed_mag when t437 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
-        "00000000");
-  io_from_fixed_top8_zero <= not t437;
-  t438 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  io_from_fixed_norm4 <= io_from_fixed_norm8 when t438 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
-        "0000");
-  io_from_fixed_top4_zero <= not t438;
-  t439 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  io_from_fixed_norm2 <= io_from_fixed_norm4 when t439 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
-        "00");
-  io_from_fixed_top1_zero <= not io_from_fixed_norm2(15);
-  io_from_fixed_top2_zero <= not t439;
-  io_from_fixed_lead <= unsigned'("1111") - unsigned'(io_from_fixed_top8_zero &
-        io_from_fixed_top4_zero & io_from_fixed_top2_zero & io_from_fixed_top1_zero);
-  io_from_fixed_exp32 <= resize(io_from_fixed_lead, 8) + unsigned'("01110011");
-  io_from_fixed_exp64 <= resize(io_from_fixed_lead, 11) + unsigned'("01111110011");
-  t440 <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
-        "0");
-  io_from_fixed_raw32 <= unsigned'("00000000000000000000000000000000") when t436 = '1' else unsigned'(io_from_fixed_code(15) &
-        io_from_fixed_exp32 & t440 & "00000000");
-  io_from_fixed_raw64 <= unsigned'("0000000000000000000000000000000000000000000000000000000000000000") when t436 = '1' else unsigned'(io_from_fixed_code(15) &
-        io_from_fixed_exp64 & t440 & "0000000000000000000000000000000000000");
   t435 <= unsigned'("00000000000000000000000000000000" &
         io_from_fixed_raw32) when io_fw_read_single = '1' else io_from_fixed_raw64;
   io_fw_read_data_mux <= t435(63 downto 48) when io_fw_read_part(0) = '1' else t435(47 downto 32);
   io_fw_read_data_mux_2 <= t435(31 downto 16) when io_fw_read_part(0) = '1' else t435(15 downto 0);
   io_fw_read_data_next <= io_fw_read_data_mux when io_fw_read_part(1) = '1' else io_fw_read_data_mux_2;
-  t443 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t444 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t442 <= t443 and t444;
-  t445 <= not io_to_fixed_special2;
-  t446 <= not io_to_fixed_big2;
-  t441 <= t445 and t446;
-  io_ok_next <= t441 and t442;
+  t436 <= unsigned'("110110") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_4 <= io_read_row_mux_3 when gab(1) = '1' else unsigned'("01" & t436);
+  io_read_row_mux_5 <= io_read_row_mux_2 when gab(2) = '1' else io_read_row_mux_4;
+  io_read_row_mux_9 <= io_read_row_mux_8 when gab(1) = '1' else unsigned'("01" & t436);
+  io_read_row_mux_10 <= io_read_row_mux_7 when gab(2) = '1' else io_read_row_mux_9;
+  io_read_row_mux_11 <= io_read_row_mux_5 when gab(3) = '1' else io_read_row_mux_10;
+  io_read_row_mux_12 <= unsigned'("00000000") when gab(4) = '1' else io_read_row_mux_11;
+  io_read_row_mux_13 <= unsigned'("00000000") when gab(5) = '1' else io_read_row_mux_12;
+  io_read_row_mux_14 <= unsigned'("00000000") when gab(6) = '1' else io_read_row_mux_13;
+  t437 <= unsigned'("111000") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_18 <= io_read_row_mux_17 when gab(1) = '1' else unsigned'("01" & t437);
+  io_read_row_mux_19 <= io_read_row_mux_16 when gab(2) = '1' else io_read_row_mux_18;
+  io_read_row_mux_23 <= io_read_row_mux_22 when gab(1) = '1' else unsigned'("01" & t437);
+  io_read_row_mux_24 <= io_read_row_mux_21 when gab(2) = '1' else io_read_row_mux_23;
+  io_read_row_mux_25 <= io_read_row_mux_19 when gab(3) = '1' else io_read_row_mux_24;
+  t438 <= unsigned'("110100") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_29 <= io_read_row_mux_28 when gab(1) = '1' else unsigned'("01" & t438);
+  io_read_row_mux_30 <= io_read_row_mux_27 when gab(2) = '1' else io_read_row_mux_29;
+  io_read_row_mux_34 <= io_read_row_mux_33 when gab(1) = '1' else unsigned'("01" & t438);
+  io_read_row_mux_35 <= io_read_row_mux_32 when gab(2) = '1' else io_read_row_mux_34;
+  io_read_row_mux_36 <= io_read_row_mux_30 when gab(3) = '1' else io_read_row_mux_35;
+  io_read_row_mux_37 <= io_read_row_mux_25 when gab(4) = '1' else io_read_row_mux_36;
+  t439 <= unsigned'("110011") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_41 <= io_read_row_mux_40 when gab(1) = '1' else unsigned'("01" & t439);
+  io_read_row_mux_42 <= io_read_row_mux_39 when gab(2) = '1' else io_read_row_mux_41;
+  io_read_row_mux_46 <= io_read_row_mux_45 when gab(1) = '1' else unsigned'("01" & t439);
+  io_read_row_mux_47 <= io_read_row_mux_44 when gab(2) = '1' else io_read_row_mux_46;
+  io_read_row_mux_48 <= io_read_row_mux_42 when gab(3) = '1' else io_read_row_mux_47;
+  io_read_row_mux_61 <= io_read_row_mux_48 when gab(4) = '1' else io_read_row_mux_60;
+  io_read_row_mux_62 <= io_read_row_mux_37 when gab(5) = '1' else io_read_row_mux_61;
+  io_read_row_mux_63 <= io_read_row_mux_62 when gab(6) = '1' else unsigned'("00000000");
+  io_read_row_mux_64 <= io_read_row_mux_14 when gab(7) = '1' else io_read_row_mux_63;
+  io_read_row_mux_65 <= gab(7 downto 0) when gab(8) = '1' else io_read_row_mux_64;
+  io_read_row <= io_fw_read_row when io_fw_read_stage(0) = '1' else io_read_row_mux_65;
+  t440 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_7 <= unsigned'("01" & t440) when io_fw_index(1) = '1' else unsigned'("10101" &
+        io_fw_read_row_mux_6);
+  io_fw_read_row_mux_8 <= io_fw_read_row_mux_5 when io_fw_index(2) = '1' else io_fw_read_row_mux_7;
+  io_fw_read_row_mux_9 <= unsigned'("00000000") when io_fw_index(3) = '1' else io_fw_read_row_mux_8;
+  io_fw_read_row_mux_10 <= unsigned'("00000000") when io_fw_index(4) = '1' else io_fw_read_row_mux_9;
+  io_fw_read_row_mux_11 <= unsigned'("00000000") when io_fw_index(5) = '1' else io_fw_read_row_mux_10;
+  io_fw_read_row_mux_13 <= io_fw_read_row_mux_12 when io_fw_index(1) = '1' else unsigned'("01" &
+        t440);
+  io_fw_read_row_mux_17 <= io_fw_read_row_mux_13 when io_fw_index(2) = '1' else io_fw_read_row_mux_16;
+  t441 <= unsigned'("111000") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_19 <= unsigned'("01" & t441) when io_fw_index(1) = '1' else unsigned'("101100" &
+        io_fw_read_row_mux_18);
+  io_fw_read_row_mux_21 <= io_fw_read_row_mux_20 when io_fw_index(1) = '1' else unsigned'("01" &
+        t441);
+  io_fw_read_row_mux_22 <= io_fw_read_row_mux_19 when io_fw_index(2) = '1' else io_fw_read_row_mux_21;
+  io_fw_read_row_mux_23 <= io_fw_read_row_mux_17 when io_fw_index(3) = '1' else io_fw_read_row_mux_22;
+  t442 <= unsigned'("110100") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_28 <= unsigned'("01" & t442) when io_fw_index(1) = '1' else unsigned'("101" &
+        io_fw_read_row_mux_27);
+  io_fw_read_row_mux_29 <= io_fw_read_row_mux_26 when io_fw_index(2) = '1' else io_fw_read_row_mux_28;
+  io_fw_read_row_mux_31 <= io_fw_read_row_mux_30 when io_fw_index(1) = '1' else unsigned'("01" &
+        t442);
+  io_fw_read_row_mux_35 <= io_fw_read_row_mux_31 when io_fw_index(2) = '1' else io_fw_read_row_mux_34;
+  io_fw_read_row_mux_36 <= io_fw_read_row_mux_29 when io_fw_index(3) = '1' else io_fw_read_row_mux_35;
+  io_fw_read_row_mux_37 <= io_fw_read_row_mux_23 when io_fw_index(4) = '1' else io_fw_read_row_mux_36;
+  t443 <= unsigned'("110011") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_39 <= unsigned'("01" & t443) when io_fw_index(1) = '1' else unsigned'("1010" &
+        io_fw_read_row_mux_38);
+  io_fw_read_row_mux_41 <= io_fw_read_row_mux_40 when io_fw_index(1) = '1' else unsigned'("01" &
+        t443);
+  io_fw_read_row_mux_42 <= io_fw_read_row_mux_39 when io_fw_index(2) = '1' else io_fw_read_row_mux_41;
+  io_fw_read_row_mux_43 <= io_fw_read_row_mux_42 when io_fw_index(3) = '1' else unsigned'("00000000");
+  io_fw_read_row_mux <= io_fw_read_row_mux_43 when io_fw_index(4) = '1' else unsigned'("00000000");
+  io_fw_read_row_mux_2 <= io_fw_read_row_mux_37 when io_fw_index(5) = '1' else io_fw_read_row_mux;
+  io_fw_read_row_next <= io_fw_read_row_mux_11 when io_fw_index(6) = '1' else io_fw_read_row_mux_2;
+  t444 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  io_from_fixed_norm8 <= io_from_fixed_mag when t444 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
+        "00000000");
+  io_from_fixed_top8_zero <= not t444;
+  t445 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  io_from_fixed_norm4 <= io_from_fixed_norm8 when t445 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
+        "0000");
+  io_from_fixed_top4_zero <= not t445;
+  t446 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  io_from_fixed_norm2 <= io_from_fixed_norm4 when t446 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
+        "00");
+  io_from_fixed_below_mux <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
+        "0");
+  io_from_fixed_top1_zero <= not io_from_fixed_norm2(15);
+  io_from_fixed_below_reduce_or <= '1' when unsigned'(io_from_fixed_top1_zero & rst) /= 0 else '0';
+  io_from_fixed_top2_zero <= not t446;
+  t449 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t450 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t448 <= t449 and t450;
+  t451 <= not io_to_fixed_special2;
+  t452 <= not io_to_fixed_big2;
+  t447 <= t451 and t452;
+  io_ok_next <= t447 and t448;
   io_code_not <= not io_ok_next;
   io_code_reduce_or <= '1' when unsigned'(rst & io_code_not) /= 0 else '0';
-  t447 <= unsigned'("0" &
+  t453 <= unsigned'("0" &
         io_to_fixed_top(16 downto 1)) when io_to_fixed_dist(0) = '1' else io_to_fixed_top;
-  t448 <= unsigned'("00" & t447(16 downto 2)) when io_to_fixed_dist(1) = '1' else t447;
-  t449 <= unsigned'("0000" & t448(16 downto 4)) when io_to_fixed_dist(2) = '1' else t448;
-  t450 <= unsigned'("00000000" & t449(16 downto 8)) when io_to_fixed_dist(3) = '1' else t449;
-  io_to_fixed_t_mux <= t450(16) when io_to_fixed_dist(4) = '1' else t450(0);
+  t454 <= unsigned'("00" & t453(16 downto 2)) when io_to_fixed_dist(1) = '1' else t453;
+  t455 <= unsigned'("0000" & t454(16 downto 4)) when io_to_fixed_dist(2) = '1' else t454;
+  t456 <= unsigned'("00000000" & t455(16 downto 8)) when io_to_fixed_dist(3) = '1' else t455;
+  io_to_fixed_t_mux <= t456(16) when io_to_fixed_dist(4) = '1' else t456(0);
 
   -- ==== other logic ====
-  t4 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
+  t5 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
+  t9 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
         cm_any) /= unsigned'("011") else '0';
-  t5 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
+  t10 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
         cm_local_status_out_of_limits_next & cm_local_status_input_refused_next) /= 0 else '0';
-  t8 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
   t18 <= not cm_chooser_run;
   t17 <= '1' when unsigned'(rst & t18) /= 0 else '0';
   t19 <= not cm_local_file_1(15);
   t14 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
         t19) = unsigned'("111") else '0';
-  t12 <= '1' when unsigned'(t10 & t6 & t4 & t5) = unsigned'("1111") else '0';
-  t13 <= '1' when unsigned'(t10 & t8 & t7 & t11) = unsigned'("1111") else '0';
+  t12 <= '1' when unsigned'(t8 & t5 & t6 & t7) = unsigned'("1111") else '0';
+  t13 <= '1' when unsigned'(t8 & t4 & t9 & t10) = unsigned'("1111") else '0';
   t16 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
-  t15 <= '1' when unsigned'(t64 & io_fw_last & t20) = unsigned'("111") else '0';
+  t15 <= '1' when unsigned'(t70 & io_fw_last & t20) = unsigned'("111") else '0';
 
   -- ==== bus ====
-  bus_hold <= io_bus_first or io_fw_hold;
   bus_gdb_r <= io_fw_read_data when io_gdb_from_float = '1' else io_from_fixed_code_next;
+  bus_hold <= io_bus_first or io_fw_hold;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -8004,10 +8239,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if io_fw_read_stage_reduce_or = '1' then
-        io_fw_read_stage <= "00";
-      elsif io_fw_read_stage_reduce_bool = '1' then
-        io_fw_read_stage <= io_fw_read_stage_next;
+      if rst = '1' then
+        io_from_fixed_code <= "0000000000000000";
+      elsif io_fw_read_stage(1) = '1' then
+        io_from_fixed_code <= io_from_fixed_code_next;
       end if;
     end if;
   end process;
@@ -8015,21 +8250,21 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if io_fw_refused_reduce_or_17 = '1' then
-        io_fw_refused(1) <= '0';
+      if rst = '1' then
+        io_fw_read_data <= "0000000000000000";
+      elsif io_fw_read_stage(3) = '1' then
+        io_fw_read_data <= io_fw_read_data_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_16 = '1' then
+        io_fw_refused(10) <= '0';
       elsif io_fw_refused_reduce_and = '1' then
-        io_fw_refused(1) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if io_fw_refused_reduce_or_8 = '1' then
-        io_fw_refused(2) <= '0';
-      elsif io_fw_refused_reduce_and_10 = '1' then
-        io_fw_refused(2) <= '1';
+        io_fw_refused(10) <= '1';
       end if;
     end if;
   end process;
@@ -8039,7 +8274,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_7 = '1' then
         io_fw_refused(3) <= '0';
-      elsif io_fw_refused_reduce_and_11 = '1' then
+      elsif io_fw_refused_reduce_and_10 = '1' then
         io_fw_refused(3) <= '1';
       end if;
     end if;
@@ -8050,7 +8285,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_6 = '1' then
         io_fw_refused(4) <= '0';
-      elsif io_fw_refused_reduce_and_12 = '1' then
+      elsif io_fw_refused_reduce_and_11 = '1' then
         io_fw_refused(4) <= '1';
       end if;
     end if;
@@ -8061,7 +8296,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_5 = '1' then
         io_fw_refused(5) <= '0';
-      elsif io_fw_refused_reduce_and_13 = '1' then
+      elsif io_fw_refused_reduce_and_12 = '1' then
         io_fw_refused(5) <= '1';
       end if;
     end if;
@@ -8072,7 +8307,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_4 = '1' then
         io_fw_refused(6) <= '0';
-      elsif io_fw_refused_reduce_and_14 = '1' then
+      elsif io_fw_refused_reduce_and_13 = '1' then
         io_fw_refused(6) <= '1';
       end if;
     end if;
@@ -8083,7 +8318,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_3 = '1' then
         io_fw_refused(7) <= '0';
-      elsif io_fw_refused_reduce_and_15 = '1' then
+      elsif io_fw_refused_reduce_and_14 = '1' then
         io_fw_refused(7) <= '1';
       end if;
     end if;
@@ -8094,19 +8329,8 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_2 = '1' then
         io_fw_refused(8) <= '0';
-      elsif io_fw_refused_reduce_and_16 = '1' then
+      elsif io_fw_refused_reduce_and_15 = '1' then
         io_fw_refused(8) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if io_fw_refused_reduce_or_18 = '1' then
-        io_fw_refused(0) <= '0';
-      elsif io_fw_refused_reduce_and_17 = '1' then
-        io_fw_refused(0) <= '1';
       end if;
     end if;
   end process;
@@ -8116,7 +8340,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or = '1' then
         io_fw_refused(9) <= '0';
-      elsif io_fw_refused_reduce_and_18 = '1' then
+      elsif io_fw_refused_reduce_and_16 = '1' then
         io_fw_refused(9) <= '1';
       end if;
     end if;
@@ -8125,10 +8349,21 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if io_fw_refused_reduce_or_16 = '1' then
-        io_fw_refused(10) <= '0';
-      elsif io_fw_refused_reduce_and_2 = '1' then
-        io_fw_refused(10) <= '1';
+      if io_fw_refused_reduce_or_17 = '1' then
+        io_fw_refused(1) <= '0';
+      elsif io_fw_refused_reduce_and_17 = '1' then
+        io_fw_refused(1) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_18 = '1' then
+        io_fw_refused(0) <= '0';
+      elsif io_fw_refused_reduce_and_18 = '1' then
+        io_fw_refused(0) <= '1';
       end if;
     end if;
   end process;
@@ -8138,7 +8373,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_15 = '1' then
         io_fw_refused(11) <= '0';
-      elsif io_fw_refused_reduce_and_3 = '1' then
+      elsif io_fw_refused_reduce_and_2 = '1' then
         io_fw_refused(11) <= '1';
       end if;
     end if;
@@ -8149,7 +8384,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_14 = '1' then
         io_fw_refused(12) <= '0';
-      elsif io_fw_refused_reduce_and_4 = '1' then
+      elsif io_fw_refused_reduce_and_3 = '1' then
         io_fw_refused(12) <= '1';
       end if;
     end if;
@@ -8160,7 +8395,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_13 = '1' then
         io_fw_refused(13) <= '0';
-      elsif io_fw_refused_reduce_and_5 = '1' then
+      elsif io_fw_refused_reduce_and_4 = '1' then
         io_fw_refused(13) <= '1';
       end if;
     end if;
@@ -8171,7 +8406,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_12 = '1' then
         io_fw_refused(14) <= '0';
-      elsif io_fw_refused_reduce_and_6 = '1' then
+      elsif io_fw_refused_reduce_and_5 = '1' then
         io_fw_refused(14) <= '1';
       end if;
     end if;
@@ -8182,7 +8417,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_11 = '1' then
         io_fw_refused(15) <= '0';
-      elsif io_fw_refused_reduce_and_7 = '1' then
+      elsif io_fw_refused_reduce_and_6 = '1' then
         io_fw_refused(15) <= '1';
       end if;
     end if;
@@ -8193,7 +8428,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_10 = '1' then
         io_fw_refused(16) <= '0';
-      elsif io_fw_refused_reduce_and_8 = '1' then
+      elsif io_fw_refused_reduce_and_7 = '1' then
         io_fw_refused(16) <= '1';
       end if;
     end if;
@@ -8204,8 +8439,19 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_9 = '1' then
         io_fw_refused(17) <= '0';
-      elsif io_fw_refused_reduce_and_9 = '1' then
+      elsif io_fw_refused_reduce_and_8 = '1' then
         io_fw_refused(17) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if io_fw_refused_reduce_or_8 = '1' then
+        io_fw_refused(2) <= '0';
+      elsif io_fw_refused_reduce_and_9 = '1' then
+        io_fw_refused(2) <= '1';
       end if;
     end if;
   end process;
@@ -8424,21 +8670,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_gdb_from_trace <= '0';
-      elsif t106 = '1' then
+      elsif io_rp_en = '1' then
         io_gdb_from_trace <= io_gdb_from_trace_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_status_err <= '0';
-        cm_local_status_err_code <= "0000000000000000";
-      elsif t12 = '1' then
-        cm_local_status_err <= cm_local_status_err_next;
-        cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
     end if;
   end process;
@@ -8450,10 +8683,23 @@ begin
         cm_local_status_done <= '0';
         cm_local_status_shoulder_singular <= '0';
         cm_local_status_wrist_singular <= '0';
-      elsif t13 = '1' then
+      elsif t12 = '1' then
         cm_local_status_done <= cm_local_status_out_of_limits_next;
         cm_local_status_shoulder_singular <= cm_local_status_shoulder_singular_next;
         cm_local_status_wrist_singular <= cm_local_status_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_status_err <= '0';
+        cm_local_status_err_code <= "0000000000000000";
+      elsif t13 = '1' then
+        cm_local_status_err <= cm_local_status_err_next;
+        cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
     end if;
   end process;
@@ -8503,8 +8749,19 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_fw_expecting <= '0';
-      elsif t64 = '1' then
+      elsif t70 = '1' then
         io_fw_expecting <= io_fw_expecting_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_gdb_from_float <= '0';
+      elsif t72 = '1' then
+        io_gdb_from_float <= io_fw_hit;
       end if;
     end if;
   end process;
@@ -8515,44 +8772,13 @@ begin
       if rst = '1' then
         io_fw_read_addr <= "0000000000";
         io_fw_read_part <= "00";
+        io_fw_read_row <= "00000000";
         io_fw_read_single <= '0';
-      elsif t66 = '1' then
+      elsif t73 = '1' then
         io_fw_read_addr <= io_fw_read_addr_next;
         io_fw_read_part <= io_fw_part;
+        io_fw_read_row <= io_fw_read_row_next;
         io_fw_read_single <= io_fw_single;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_gdb_from_float <= '0';
-      elsif t68 = '1' then
-        io_gdb_from_float <= io_fw_hit;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_from_fixed_code <= "0000000000000000";
-      elsif t90 = '1' then
-        io_from_fixed_code <= io_from_fixed_code_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_fw_read_data <= "0000000000000000";
-      elsif t91 = '1' then
-        io_fw_read_data <= io_fw_read_data_next;
       end if;
     end if;
   end process;
@@ -8593,6 +8819,17 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
+      if io_from_fixed_below_reduce_or = '1' then
+        io_from_fixed_below(0) <= '0';
+      else
+        io_from_fixed_below(0) <= io_from_fixed_norm2(0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
       if io_fw_convert_reduce_or = '1' then
         io_fw_convert <= '0';
       else
@@ -8607,7 +8844,7 @@ begin
       if io_to_fixed_t_reduce_or = '1' then
         io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        io_to_fixed_t(16 downto 1) <= t450(16 downto 1);
+        io_to_fixed_t(16 downto 1) <= t456(16 downto 1);
       end if;
     end if;
   end process;
@@ -8629,9 +8866,14 @@ begin
         interrupt_regs_pending <= "00";
         io_bus_acked <= '0';
         io_bus_err <= '0';
+        io_from_fixed_below(14 downto 1) <= "00000000000000";
+        io_from_fixed_is_zero <= '0';
+        io_from_fixed_shift <= "0000";
+        io_from_fixed_sign <= '0';
         io_fw_convert1 <= '0';
         io_fw_convert2 <= '0';
         io_fw_convert3 <= '0';
+        io_fw_read_stage <= "0000";
         io_fw_target1 <= "00000";
         io_fw_target2 <= "00000";
         io_fw_target3 <= "00000";
@@ -8666,9 +8908,14 @@ begin
         interrupt_regs_pending <= interrupt_regs_pending_next;
         io_bus_acked <= io_bus_acked_next;
         io_bus_err <= io_bus_err_next;
+        io_from_fixed_below(14 downto 1) <= io_from_fixed_below_mux(14 downto 1);
+        io_from_fixed_is_zero <= io_from_fixed_is_zero_next;
+        io_from_fixed_shift <= unsigned'(io_from_fixed_top8_zero & io_from_fixed_top4_zero & io_from_fixed_top2_zero & io_from_fixed_top1_zero);
+        io_from_fixed_sign <= io_from_fixed_code(15);
         io_fw_convert1 <= io_fw_convert;
         io_fw_convert2 <= io_fw_convert1;
         io_fw_convert3 <= io_fw_convert2;
+        io_fw_read_stage <= unsigned'(io_fw_read_stage(2 downto 0) & t73);
         io_fw_target1 <= io_fw_target;
         io_fw_target2 <= io_fw_target1;
         io_fw_target3 <= io_fw_target2;

@@ -161,15 +161,21 @@ def test_from_fixed_block_is_the_model(width, frac):
         codes = codes[::5] + [-(1 << (width - 1)), (1 << (width - 1)) - 1, -1, 0, 1]
     dut = FromFixed(width, frac)
     sim = Simulator(dut)
+    sim.add_clock(1e-6)
     got = []
 
     async def tb(ctx):
-        for c in codes:
-            ctx.set(dut.code, c)
-            got.append((ctx.get(dut.raw32), ctx.get(dut.raw64)))
+        # one code per cycle; each pattern FromFixed.LATENCY cycles after its code
+        for k in range(len(codes) + FromFixed.LATENCY):
+            if k < len(codes):
+                ctx.set(dut.code, codes[k])
+            if k >= FromFixed.LATENCY:
+                got.append((ctx.get(dut.raw32), ctx.get(dut.raw64)))
+            await ctx.tick()
 
     sim.add_testbench(tb)
     sim.run()
+    assert len(got) == len(codes)
     for c, raws in zip(codes, got):
         assert raws == (from_code(c, BINARY32, frac), from_code(c, BINARY64, frac)), c
 

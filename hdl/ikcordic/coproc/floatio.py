@@ -174,8 +174,13 @@ class ToFixed(wiring.Component):
 
 
 class FromFixed(wiring.Component):
-    """``code`` -> ``raw64`` (binary64) and ``raw32`` (binary32) of the same value.
-    Combinational: the magnitude normalised in log2(width) ranks."""
+    """``code`` -> ``raw64`` (binary64) and ``raw32`` (binary32) of the same value,
+    :attr:`LATENCY` cycles later (one input per cycle): the magnitude normalised in
+    log2(width) ranks and registered, then the fields packed (the two halves of the path
+    from the register read to the window's part; in one cycle it was the longest path of the
+    wrappers)."""
+
+    LATENCY = 1
 
     def __init__(self, width: int, frac: int, single: bool = True):
         """``single``: give ``raw32`` too (only for codes binary32 holds exactly)."""
@@ -187,9 +192,8 @@ class FromFixed(wiring.Component):
     def elaborate(self, platform):
         m = Module()
         w, fr = self.width, self.frac
-        sign = self.code[w - 1]
         mag = Signal(w, name="mag")
-        m.d.comb += mag.eq(Mux(sign, -self.code, self.code))
+        m.d.comb += mag.eq(Mux(self.code[w - 1], -self.code, self.code))
         # normalise in log2(w) ranks: shift left by k where the top k bits are 0, for k =
         # 8, 4, 2, 1 (at 16 bits); the shifts taken add up to w - 1 - the leading 1's position
         norm, shifts = mag, []
@@ -201,16 +205,18 @@ class FromFixed(wiring.Component):
             m.d.comb += shifted.eq(Mux(zero, Cat(Const(0, k), norm[:w - k]), norm))
             norm, k = shifted, k >> 1
             shifts.append(zero)
+        # the register rank
+        sign, is_zero = Signal(name="sign"), Signal(name="is_zero")
+        below = Signal(w - 1, name="below")             # the bits below the leading 1
         shift = Signal(range(w), name="shift")
-        m.d.comb += shift.eq(Cat(*reversed(shifts)))
+        m.d.sync += [sign.eq(self.code[w - 1]), is_zero.eq(mag == 0),
+                     below.eq(norm[:w - 1]), shift.eq(Cat(*reversed(shifts)))]
         lead = Signal(range(w), name="lead")            # the leading 1's position
         m.d.comb += lead.eq(w - 1 - shift)
-        below = norm[:w - 1]
-        zero = mag == 0
         for ieee, out in ((BINARY32, self.raw32), (BINARY64, self.raw64))[
                 0 if self.single else 1:]:
             e = Signal(ieee.exp_bits, name=f"exp{ieee.bits}")
             m.d.comb += e.eq(lead + (ieee.bias - fr))
             frac_bits = Cat(Const(0, ieee.mant_bits - (w - 1)), below)
-            m.d.comb += out.eq(Mux(zero, 0, Cat(frac_bits, e, sign)))
+            m.d.comb += out.eq(Mux(is_zero, 0, Cat(frac_bits, e, sign)))
         return m

@@ -15,9 +15,14 @@ over the registers or the trace.
   written again. A Start while a conversion is under way (the start pin can rise then) is
   taken after it (``converting``).
 - Read: the register is read in the cycle after the access's first (the decode loads its
-  value, or reads the trace RAM's row for SOL_B*), registered in the next, converted and the
-  part registered in the one after: ``READ_WAIT`` cycles more than a register's read, with
-  ``hold`` high.
+  value, or the trace RAM reads the row the window gives it for SOL_B*), registered in the
+  next, converted
+  (``FromFixed``'s rank) and the part registered after that: ``READ_WAIT`` cycles more than
+  a register's read, with ``hold`` high.
+
+The windows' addresses are decoded as logic, not compared with carry chains (``below``),
+and a part's offset in its window is the address's low bits with the high bits less the
+base's (the bits where the base has its trailing zeros need no subtraction).
 """
 
 from __future__ import annotations
@@ -27,15 +32,16 @@ from dataclasses import dataclass
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.coproc.floatio import FromFixed, ToFixed
-from ikcordic.coproc.muxes import mux_tree
+from ikcordic.coproc.muxes import below, mux_tree
 from ikcordic.coproc.regmap import FLOAT_INPUTS, FLOAT_RESULTS, RegisterMap
 
 __all__ = ["PART", "READ_WAIT", "WRITE_WAIT", "Window", "windows", "slow_accesses", "FloatBus",
            "add_float_windows"]
 
 PART = 16       # bits of a pattern per native address
-#: The cycles a read of a float window's part holds the host beyond a register's read.
-READ_WAIT = 3
+#: The cycles a read of a float window's part holds the host beyond a register's read:
+#: re-issue, register, FromFixed's ranks, the part.
+READ_WAIT = 3 + FromFixed.LATENCY
 #: ... and a write of an input's last part (accepted or not) beyond a register's write.
 WRITE_WAIT = ToFixed.LATENCY
 
@@ -51,6 +57,18 @@ class Window:
     @property
     def end(self) -> int:
         return self.base + self.parts * self.count
+
+    @property
+    def offset_bits(self) -> int:
+        """The bits of a part's offset in the window."""
+        return (self.parts * self.count - 1).bit_length()
+
+    def offset(self, addr):
+        """``addr - base`` (for an address in the window), subtracting only above the base's
+        trailing zeros."""
+        k = min((self.base & -self.base).bit_length() - 1, self.offset_bits)
+        high = (addr[k:] - (self.base >> k))[:self.offset_bits - k]
+        return Cat(addr[:k], high) if k < self.offset_bits else addr[:k]
 
 
 def slow_accesses(regmap: RegisterMap) -> dict[int, tuple[int, int]]:
@@ -79,7 +97,8 @@ class FloatBus:
     hit: Signal           # the access's address is in a window (the decode leaves it alone)
     reissue_read: Signal  # the decode reads ``addr`` this cycle
     reissue_write: Signal  # the decode writes ``code`` to ``addr`` this cycle
-    read_addr: Signal     # the register a re-issued read reads
+    read_addr: Signal     # the register a re-issued read reads ...
+    read_row: Signal      # ... and the trace RAM's row of it (if it is read from there)
     write_addr: Signal    # ... and a re-issued write writes
     code: Signal          # the converted input
     data: Signal          # a read's part, valid once ``hold`` is low
@@ -90,29 +109,32 @@ class FloatBus:
     converting: Signal    # an input is being converted: a Start waits a cycle
 
 
-def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, first, refuse,
-                      value, bus_err, fault) -> FloatBus:
-    """The windows beside the register decode of ``bus`` (the IO's host bus): ``first`` (an
-    access's first cycle), ``refuse`` (the adapter refuses it), ``value`` (what the decode
-    read, in the cycle after the re-issued read), and the IO's ``bus_err`` and ``fault``."""
+def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, trace_rows, bus,
+                      first, refuse, value, bus_err, fault) -> FloatBus:
+    """The windows beside the register decode of ``bus`` (the IO's host bus): ``trace_rows``
+    (address -> trace row, of the registers read from the trace RAM), ``first`` (an access's
+    first cycle), ``refuse`` (the adapter refuses it), ``value`` (what the decode read, in
+    the cycle after the re-issued read), and the IO's ``bus_err`` and ``fault``."""
     wins = windows(regmap)
     n_in, names = len(FLOAT_INPUTS), FLOAT_INPUTS + FLOAT_RESULTS
     gab = bus.gab
-    hits = [(gab >= w.base) & (gab < w.end) for w in wins]
+    ab = len(gab)
+    offs = [w.offset(gab) for w in wins]
+    hits = [~below(gab, w.base) & below(gab, w.end) for w in wins]
     hit = Signal(name="fw_hit")
     m.d.comb += hit.eq(Cat(*hits).any())
     index = Signal(range(len(names)), name="fw_index")
     part = Signal(2, name="fw_part")
     last = Signal(name="fw_last")                     # the value's last part
     single = Signal(name="fw_single")                 # a binary32 window
-    for w, h in zip(wins, hits):
-        off = gab - w.base
+    is_input = Signal(name="fw_is_input")             # an input's part, not a result's
+    for w, h, off in zip(wins, hits, offs):
+        p = w.parts.bit_length() - 1
         with m.If(h):
-            m.d.comb += [index.eq(off >> (w.parts.bit_length() - 1)),
-                         part.eq(off & (w.parts - 1)),
-                         last.eq((off & (w.parts - 1)) == w.parts - 1),
-                         single.eq(w.format == "binary32")]
-    ab = len(gab)
+            m.d.comb += [index.eq(off[p:]), part.eq(off[:p]),
+                         last.eq(off[:p] == w.parts - 1),
+                         single.eq(w.format == "binary32"),
+                         is_input.eq(below(off, w.parts * n_in))]
     shows = [Const(regmap[n].addr, ab) for n in names]    # index -> the register it shows
 
     # --- writes: parts into the holding register, the last one converts -----------------
@@ -127,21 +149,23 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
     m.d.comb += [to_fixed.raw.eq(held), to_fixed.single.eq(conv_single)]
     m.d.sync += conv.eq(0)
     with m.If(first & bus.wr & ~bus.rd & ~refuse & hit):
+        # (the part is held even if the write is refused below: a refusal ends the sequence,
+        # and the next one rewrites every part before its last converts)
+        with m.Switch(part):
+            for k in range(4):
+                with m.Case(k):
+                    m.d.sync += held[PART * k:PART * (k + 1)].eq(bus.gdb_w[:PART])
         in_order = (part == 0) | (expecting & (expect == gab))
-        with m.If((index >= n_in) | ~in_order):            # a result, or a part out of order
+        with m.If(~is_input | ~in_order):                  # a result, or a part out of order
             m.d.sync += [bus_err.eq(1), fault.eq(1), expecting.eq(0)]
         with m.Else():
-            with m.Switch(part):
-                for k in range(4):
-                    with m.Case(k):
-                        m.d.sync += held[PART * k:PART * (k + 1)].eq(bus.gdb_w[:PART])
             m.d.sync += [expect.eq(gab + 1), expecting.eq(~last)]
             with m.If(last):
                 m.d.sync += [conv.eq(1), conv_single.eq(single), target.eq(index)]
     # a write of an input's last part holds the host while a conversion would run (accepted
     # or not: the wait depends on the address alone)
     wwait = Signal(WRITE_WAIT, name="fw_write_wait")
-    m.d.sync += wwait.eq(Cat(first & bus.wr & ~bus.rd & ~refuse & hit & last & (index < n_in),
+    m.d.sync += wwait.eq(Cat(first & bus.wr & ~bus.rd & ~refuse & hit & last & is_input,
                              wwait[:-1]))
     # the conversion's pipeline: which input each rank holds, and whether it is one
     valid = [conv] + [Signal(name=f"fw_convert{k}") for k in range(1, ToFixed.LATENCY + 1)]
@@ -164,35 +188,38 @@ def add_float_windows(m, *, regmap: RegisterMap, width: int, frac: int, bus, fir
             m.d.comb += refused_input.eq(k)
 
     # --- reads: re-issue, register, convert -----------------------------------------------
-    stage = Signal(range(4), name="fw_read_stage")
+    # one bit per cycle of the read (one-hot: the re-issue is a flip-flop, not a compare)
+    stage = Signal(READ_WAIT, name="fw_read_stage")
     r_part, r_single = Signal(2, name="fw_read_part"), Signal(name="fw_read_single")
     r_addr = Signal(ab, name="fw_read_addr")
+    rb = max(trace_rows.values()).bit_length()
+    r_row = Signal(rb, name="fw_read_row")
+    rows = [Const(trace_rows.get(regmap[n].addr, 0), rb) for n in names]
     fixed = Signal(signed(width), name="fw_read_value")       # the register's value
     data = Signal(PART, name="fw_read_data")                  # the part, for gdb_r
     m.submodules.from_fixed = from_fixed = FromFixed(
         width, frac, single=any(w.format == "binary32" for w in wins))
     m.d.comb += from_fixed.code.eq(fixed)
     with m.If(first & bus.rd & ~refuse & hit):
-        m.d.sync += [stage.eq(1), r_part.eq(part), r_single.eq(single),
-                     r_addr.eq(mux_tree(shows, index, ab))]
-    with m.If(stage == 1):
-        m.d.sync += stage.eq(2)
-    with m.If(stage == 2):
-        m.d.sync += [fixed.eq(value[:width]), stage.eq(3)]
-    with m.If(stage == 3):
+        m.d.sync += [r_part.eq(part), r_single.eq(single),
+                     r_addr.eq(mux_tree(shows, index, ab)), r_row.eq(mux_tree(rows, index, rb))]
+    m.d.sync += stage.eq(Cat(first & bus.rd & ~refuse & hit, stage[:-1]))
+    with m.If(stage[1]):                                # the cycle after the re-issue
+        m.d.sync += fixed.eq(value[:width])
+    with m.If(stage[-1]):                               # after FromFixed's ranks
         pattern = Mux(r_single, from_fixed.raw32, from_fixed.raw64)
         parts = [pattern[PART * k:PART * (k + 1)] for k in range(4)]
         m.d.sync += [data.eq(Mux(r_part[1], Mux(r_part[0], parts[3], parts[2]),
-                                 Mux(r_part[0], parts[1], parts[0]))), stage.eq(0)]
+                                 Mux(r_part[0], parts[1], parts[0])))]
 
     reissue_read, reissue_write = Signal(name="fw_reissue_read"), Signal(name="fw_reissue_write")
     write_addr = Signal(ab, name="fw_write_addr")
     hold = Signal(name="fw_hold")
     converting = Signal(name="fw_converting")
-    m.d.comb += [reissue_read.eq(stage == 1), reissue_write.eq(conv_done & ok),
+    m.d.comb += [reissue_read.eq(stage[0]), reissue_write.eq(conv_done & ok),
                  write_addr.eq(mux_tree(shows[:n_in], done_input, ab)),
                  # a read converts; a write of the last part waits for its conversion
-                 hold.eq((stage != 0) | wwait.any()),
+                 hold.eq(stage.any() | wwait.any()),
                  converting.eq(Cat(*valid).any())]
-    return FloatBus(hit, reissue_read, reissue_write, r_addr, write_addr, code, data, hold,
-                    refused, refused_input, clear, converting)
+    return FloatBus(hit, reissue_read, reissue_write, r_addr, r_row, write_addr, code, data,
+                    hold, refused, refused_input, clear, converting)

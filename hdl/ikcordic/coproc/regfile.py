@@ -22,6 +22,7 @@ from ikcordic.coproc.floatwin import FloatBus, add_float_windows
 from ikcordic.coproc.hostbus import HostBusSignature
 from ikcordic.coproc.irq import IrqRegisters
 from ikcordic.coproc.localbus import FLAGS, SOL, LocalBus
+from ikcordic.coproc.muxes import mux_tree
 from ikcordic.coproc.regmap import (
     ID_MAGIC,
     VALUE_BASE,
@@ -187,9 +188,9 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
 
     # The float windows: an access there is one of the register it shows, issued again to
     # the decode below (its address and data then come from the windows).
-    fb = add_float_windows(m, regmap=regmap, width=io.cfg.width, frac=io.cfg.frac, bus=bus,
-                           first=first, refuse=refuse, value=read, bus_err=bus_err,
-                           fault=fault)
+    fb = add_float_windows(m, regmap=regmap, width=io.cfg.width, frac=io.cfg.frac,
+                           trace_rows=from_ram, bus=bus, first=first, refuse=refuse,
+                           value=read, bus_err=bus_err, fault=fault)
     from_float = Signal(name="gdb_from_float")   # the access being answered reads a window
     with m.If(first & bus.rd):
         m.d.sync += from_float.eq(fb.hit & ~refuse)
@@ -203,7 +204,17 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     wdata = Mux(fb.reissue_write, fb.code.as_unsigned(), bus.gdb_w[:io.cfg.width])
     reading = (first & bus.rd & ~refuse & ~fb.hit) | fb.reissue_read
     writing = (first & bus.wr & ~bus.rd & ~refuse & ~fb.hit) | fb.reissue_write
-    m.d.comb += ram_addr.eq(raddr - VALUE_BASE)
+    # The trace RAM is read on every read (the decode's from_trace picks its data or
+    # gdb_reg's) at the row the host's address names: VALUE_* at VALUE_BASE + row (the row is
+    # the address's low bits), TERM_* and SOL_B* below VALUE_BASE (a table of the address's
+    # low bits); a window's re-issued read at the row the window gives. Neither the decode
+    # nor the window's stage is on the way to the RAM's address.
+    rb, vb = len(ram_addr), VALUE_BASE.bit_length() - 1
+    indirect = {a: row for a, row in from_ram.items() if a - VALUE_BASE != row}
+    assert VALUE_BASE == 1 << vb and rb <= vb and max(indirect) < VALUE_BASE
+    table = [Const(indirect.get(a, 0), rb) for a in range(max(indirect) + 1)]
+    host_row = Mux(bus.gab[vb], bus.gab[:rb], mux_tree(table, bus.gab[:vb], rb))
+    m.d.comb += [ram_en.eq(reading), ram_addr.eq(Mux(fb.reissue_read, fb.read_row, host_row))]
 
     with m.If(first & refuse):
         m.d.sync += [gdb_reg.eq(0), from_trace.eq(0), bus_err.eq(1), fault.eq(1)]
@@ -213,15 +224,8 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
             for a, v in readable.items():
                 with m.Case(a):
                     m.d.sync += gdb_reg.eq(v.as_unsigned() if v.shape().signed else v)
-            direct = [a for a, row in from_ram.items() if a - VALUE_BASE == row]
-            with m.Case(*direct):                  # VALUE_*: the row is the address
-                m.d.comb += ram_en.eq(1)
+            with m.Case(*from_ram):                 # VALUE_*, TERM_*, SOL_B*
                 m.d.sync += from_trace.eq(1)
-            for a, row in from_ram.items():
-                if a not in direct:         # TERM_*, SOL_B*: the row of the value it names
-                    with m.Case(a):
-                        m.d.comb += [ram_en.eq(1), ram_addr.eq(row)]
-                        m.d.sync += from_trace.eq(1)
             with m.Default():
                 m.d.sync += [gdb_reg.eq(0), bus_err.eq(1), fault.eq(1)]
     input_regs = {regmap[n].addr: n for n in FLOAT_INPUTS}
