@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ikcordic.coproc.regmap import Reg
 from ikcordic.model import float_ik
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector
@@ -108,35 +109,57 @@ def test_joints_reach_the_poses(doc):
 @pytest.mark.parametrize("api", sysim.APIS)
 @pytest.mark.parametrize("driver", experiment.DRIVERS)
 def test_bus_timing_and_breakdown(doc, api, driver):
-    """On the native bus each access holds the CPU for 1 (decode) + 1 + wait states
-    (strobe) + 1 (ready) clocks, a float window's word for two strobes with an edge between
-    (2 + 2 wait states + 3; a read's strobes are as long as hold keeps them); Start -> End is the co-processor's own cycle count; a pose that
-    does not fit is refused (the float APIs: the co-processor's Err at Start; the codes API:
-    never sent); every part of the period is positive and they add up to the call. Polling
-    reads STATUS until DONE; the interrupt-driven driver reads it once, after its handler
-    has read IRQ_PENDING."""
-    from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
-    d, _ = doc
+    """On the native bus each access's strobe is 1 + wait states edges long (a float
+    window's word: two strobes with an edge between; a read's part, and a value's last part's
+    write, as long as hold keeps them). A read holds the CPU to its end: 1 (decode) + the
+    strobes + 1 (ready) clocks. A write is posted: the bridge answers it the clock after it
+    takes it, which it does at once, or the edge after the access before it is over (its
+    last strobe's edges and the edge without strobe); the writes of the breakdown are those
+    clocks. Start -> End is the co-processor's own cycle count; a pose that does not fit is
+    refused (the float APIs: the co-processor's Err at Start; the codes API: never sent);
+    every part of the period is positive and they add up to the call. Polling reads STATUS
+    until DONE; the interrupt-driven driver reads it once, after its handler has read
+    IRQ_PENDING."""
+    from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT, slow_accesses
+    from ikcordic.coproc.top import describe
+    d, out = doc
     c = _variant(d, "native", api, driver)
+    program = sysim.coproc_program(api, driver == "irq")
+    run = sysim.read_log(out / f"{program}-native.log", program, REPO)
+    slow = slow_accesses(describe(Robot.load("paper")).regmap)
     per_access = WAIT_STATES + 3
     writes, reads, wide = ACCESSES[api]
-    per_part = 2 * WAIT_STATES + 5 if wide else per_access
-    # a float part's read, and a value's last part's write, hold the strobe until hold drops
+    # a float part's read holds the strobe until hold drops
     per_read = 2 * max(1 + WAIT_STATES, 2 + READ_WAIT) + 3 if wide else per_access
-    last_extra = max(0, (2 + WRITE_WAIT) - (1 + WAIT_STATES)) if wide else 0
+    inputs, _ = experiment.io_addresses()
     bd = c["per_pose_breakdown"]
     status = c["per_pose_status"]
-    for i, st in enumerate(status):
+    prev = None
+    for i, (st, pose) in enumerate(zip(status, run.poses)):
         if i == 6 and not wide:             # not sent: no bus access started
-            assert bd["writes"][i] is None
+            assert bd["writes"][i] is None and not pose.accesses
             continue
-        assert bd["writes"][i] == writes * per_part + 18 * last_extra + per_access
+        held = 0
+        for a in pose.accesses:
+            if a.write:
+                # the strobe (of a float word, its last part's): a value's last part holds
+                # it for the conversion
+                long = slow.get(a.address, (0, 0))[1]
+                assert a.strobe_edges == max(1 + WAIT_STATES, 2 + long if long else 0)
+                free = prev.strobe_first + prev.strobe_edges + 1 if prev else a.valid
+                assert a.ready == max(a.valid, free) + 1, (i, a)
+                if a.address in inputs or a.address == Reg.CONTROL:
+                    held += a.cycles
+            prev = a
+        assert bd["writes"][i] == held
+        assert held >= 2 * (writes + 1)
         solved = st in ("ok", "wrist_singular")
         assert bd["reads"][i] == (reads * per_read if solved else 0)
         assert bd["computing"][i] >= (c["coproc_cycles"] if solved else 1)
         assert bd["driver"][i] > 0
         assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
                 == c["per_pose_cycles"][i])
+    assert WRITE_WAIT > 0       # (else the strobe check above would not see the hold)
     assert c["coproc_cycles"] in c["start_to_end_cycles"]
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
     if driver == "irq":
@@ -182,7 +205,10 @@ def test_axil_timing_and_breakdown(doc, api, driver):
         assert c["accesses_per_ik"] == native["accesses_per_ik"]
     assert abs(c["polls_mean"] - native["polls_mean"]) <= 1
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
-    assert c["cycles"]["mean"] < native["cycles"]["mean"]
+    # the same firmware: its own clocks are the same on either bus, only the waits differ
+    # (the native bridge posts writes, AXI4-Lite waits for each write's response)
+    assert c["breakdown_cycles_mean"]["driver"] == native["breakdown_cycles_mean"]["driver"]
+    assert c["breakdown_cycles_mean"]["writes"] > native["breakdown_cycles_mean"]["writes"]
 
 
 def test_firmware_constants_are_the_golden_models():

@@ -197,3 +197,27 @@ def test_float_window_waits():
     word = 2 * (native + 1)         # two accesses, each followed by the bridge's cycle
     assert [int(g) for g in m.groups()] == [READ_WAIT, WRITE_WAIT, word, word + WRITE_WAIT,
                                             word + 2 * READ_WAIT], m[0]
+
+
+def test_float_converters_area():
+    """The float converters' area in the README: each synthesised again from gen/verilog (as
+    ``python -m ikcordic.tools.blockarea`` does), and its share of the top's LUT4 in
+    gen/synth."""
+    import json
+
+    from ikcordic.tools.blockarea import FLOAT_CONVERTERS, block_area
+    m = find(r"to the\s+code \(binary64 and binary32\) (\d+) LUT4 and (\d+) flip-flops on "
+             r"Spartan-3, (\d+) LUT4 and (\d+) CCU2C\s+on ECP5; from the code \(both formats\) "
+             r"(\d+) LUT4 and (\d+) flip-flops, (\d+) LUT4 and (\d+) CCU2C;\s+together about "
+             r"(\d+) % of the top's ([\d ]+) Spartan-3 LUT4", "float converters' area")
+    text = (REPO / "gen" / "verilog" / "ikcordic_top.v").read_text()
+    got = []
+    for module in FLOAT_CONVERTERS:
+        r = block_area(text, module)
+        got += [r["spartan3"]["lut4"], r["spartan3"]["ff"], r["ecp5"]["LUT4"],
+                r["ecp5"]["CCU2C"]]
+    assert [int(g) for g in m.groups()[:8]] == got, m[0]
+    synth = json.loads((REPO / "gen" / "synth" / "ikcordic_top.json").read_text())
+    lut4 = synth["resources"]["lut4"]["with_lutram"]
+    assert int(m[10].replace(" ", "")) == lut4, m[0]
+    assert int(m[9]) == round(100 * (got[0] + got[4]) / lut4), m[0]

@@ -6,6 +6,7 @@
 //   A v r rw gab data edges s   one co-processor access: the CPU's request first seen at
 //                   edge v, its answer at edge r; w/r, register address, data written or
 //                   read, the edges the host-bus strobe was high for, the first of them s
+//                   (a posted write's line comes when its strobe ends, after r)
 //   D c / E c / I c the co-processor's done / err / irq line rose
 //   V c text        a host-bus rule broken (ikcordic.coproc.top's protocol)
 //   F c text        the run stopped: CPU trap, unmapped address, bridge misuse, time-out
@@ -91,7 +92,14 @@ int main(int argc, char **argv) {
     bool acc_wr = false, acc_rd = false;
     uint64_t valid_since = 0;
     bool valid_seen = false;
+    bool posted = false;               // a write answered before its access ended
+    uint64_t posted_valid = 0, posted_ready = 0;
     int rc = -1;
+    auto access_line = [&](uint64_t v, uint64_t r) {
+        std::fprintf(log, "A %" PRIu64 " %" PRIu64 " %c %03X %04X %u %" PRIu64 "\n", v, r,
+                     acc_wr ? 'w' : 'r', acc_gab, acc_wr ? acc_data : acc_read, acc_edges,
+                     acc_first);
+    };
     auto violation = [&](const char *what) {
         std::fprintf(log, "V %" PRIu64 " %s\n", cycle, what);
         violations++;
@@ -127,15 +135,25 @@ int main(int argc, char **argv) {
         } else if (in_access) {
             in_access = false;
             if (acc_edges < 1 + wait_states) violation("strobe shorter than 1 + wait states");
+            // a posted write's line once its last strobe is over (a float word: two)
+            const bool low_part = acc_gab >= wide_base && ((acc_gab - wide_base) & 1) == 0;
+            if (posted && !low_part) {
+                access_line(posted_valid, posted_ready);
+                posted = false;
+            }
         }
         if (s.valid && !valid_seen) {
             valid_seen = true;
             valid_since = cycle;
         }
         if (s.ready && valid_seen) {
-            std::fprintf(log, "A %" PRIu64 " %" PRIu64 " %c %03X %04X %u %" PRIu64 "\n",
-                         valid_since, cycle, acc_wr ? 'w' : 'r', acc_gab,
-                         acc_wr ? acc_data : acc_read, acc_edges, acc_first);
+            if (in_access && acc_wr) {       // answered while its strobe runs: posted
+                posted = true;
+                posted_valid = valid_since;
+                posted_ready = cycle;
+            } else {
+                access_line(valid_since, cycle);
+            }
             valid_seen = false;
         }
         if (s.done && !prev.done) std::fprintf(log, "D %" PRIu64 "\n", cycle);

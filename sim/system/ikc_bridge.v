@@ -16,8 +16,16 @@
 // Timing, as the paper's AT91M40800 with programmable wait states drives the bus (and as
 // ikcordic.rtlsim.bus.HostBus does): the strobe is high for 1 + WAIT_STATES clock edges
 // and until `hold` is seen low at an edge, then low for at least one edge before the next
-// access; gab and gdb_w are stable while the strobe is high. The CPU sees mem_ready one
+// access; gab and gdb_w are stable while the strobe is high. A read's mem_ready comes one
 // clock after the strobe drops, with gdb_r as it was at the strobe's last edge.
+//
+// Writes are posted (a one-access write buffer, as a CPU's bus interface commonly has): a
+// store the bridge can pass on is answered the clock after it is taken, and its native
+// access(es) run while the CPU goes on; the CPU waits only when it comes back to the bridge
+// before they are done. Nothing is lost: the host bus sees the same accesses in the same
+// order, and a store the bridge cannot pass on is refused (`misuse`) when it is taken
+// (PicoRV32's native bus has no write error to report later). A read holds the CPU to its
+// end.
 module ikc_bridge #(
     parameter integer WAIT_STATES = 3,
     parameter integer ADDR_BITS = 9,
@@ -82,6 +90,7 @@ module ikc_bridge #(
                             high_data <= wdata[31:16];
                             {wide, low} <= {is_wide, is_wide};
                             writing <= wstrb != 4'b0000;
+                            ready <= wstrb != 4'b0000;      // posted
                             cs <= 1'b1;
                             rd <= wstrb == 4'b0000;
                             wr <= wstrb != 4'b0000;
@@ -99,7 +108,8 @@ module ikc_bridge #(
                         end else begin
                             rdata <= wide ? {gdb_r[15:0], low_data}
                                           : {{(32-DATA_BITS){1'b0}}, gdb_r};
-                            ready <= 1'b1;
+                            // a posted write was answered when it was taken
+                            ready <= !writing;
                             state <= ACK;
                         end
                     end else if (edges != 8'hFF) begin
@@ -114,7 +124,8 @@ module ikc_bridge #(
                     edges <= 8'd0;
                     state <= STROBE;
                 end
-                default:           // ACK: the CPU takes mem_ready and drops mem_valid
+                default:           // ACK: the CPU takes mem_ready and drops mem_valid (or,
+                                   // after a posted write, the strobe's edge low)
                     state <= IDLE;
             endcase
         end

@@ -36,7 +36,8 @@ from ikcordic.robot import N_JOINTS
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "APIS", "coproc_program",
            "PROGRAMS", "defines",
-           "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
+           "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job",
+           "read_log", "run"]
 
 #: Program (b)'s APIs: the README's ikc_solve() (double, binary64 through the float windows),
 #: ikc_solve_f() (float, binary32) and ikc_solve_q() (the fixed-point codes).
@@ -343,6 +344,11 @@ def _parse(program: str, text: str, fw: dict) -> Run:
             p.err = [d for d in err if b <= d <= e]
             p.irq = [d for d in irq if b <= d <= e]
     return Run(program, poses, exit_code, last, violations, fatal)
+
+
+def read_log(log: Path, program: str, root: Path = Path(".")) -> Run:
+    """A testbench log as :func:`run` reads it (without its checks)."""
+    return _parse(program, log.read_text(), _firmware(root))
 
 
 def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: str = "",
