@@ -1,8 +1,8 @@
 # Firmware of the system simulation (sim/system): program (a) ik_soft, the IK in software,
 # and (b) ik_coproc_<api>, the IK through the co-processor (polling; _irq: the same source
-# interrupt-driven), for PicoRV32 (RV32IM, no FPU), built
-# with Debian's gcc-riscv64-unknown-elf and picolibc-riscv64-unknown-elf. The top Makefile's
-# `make system` calls this (through ikcordic.rtlsim.host_system) with O= the build directory.
+# interrupt-driven; _pipe: pipelined, the next pose written while the co-processor works),
+# for PicoRV32 (RV32IM, no FPU), built with Debian's gcc-riscv64-unknown-elf and
+# picolibc-riscv64-unknown-elf. The top Makefile's `make system` calls this (through ikcordic.rtlsim.host_system) with O= the build directory.
 # Outputs: $(O)/PROGRAM.elf and .bin (RAM images from address 0) for each program.
 
 CROSS   ?= riscv64-unknown-elf-
@@ -21,7 +21,7 @@ COMMON  := start.S system.h memmap.h $(O)/link.ld
 .PHONY: all clean
 .SECONDARY:          # keep the .elf files
 # (ikcordic.rtlsim.host_system passes its PROGRAMS; this default is the same list)
-PROGRAMS ?= ik_soft $(foreach a,double float fixed,ik_coproc_$(a) ik_coproc_$(a)_irq)
+PROGRAMS ?= ik_soft $(foreach a,double float fixed,ik_coproc_$(a) ik_coproc_$(a)_irq ik_coproc_$(a)_pipe)
 all: $(PROGRAMS:%=$(O)/%.bin) $(patsubst %,$(O)/check/%.elf,$(filter ik_coproc_%,$(PROGRAMS)))
 
 $(O):
@@ -38,7 +38,9 @@ $(O)/ikc_host.inc: $(README) | $(O)
 	     /^### The host.s sequence, in C$$/ { s = 1; next } s && /^#/ { exit } \
 	     s && /^```c$$/ { c = 1; printf "#line %d \"README.md\"\n", NR + 1 }' $(README) > $@.tmp
 	@for f in 'static uint16_t ikc_solve(' 'static uint16_t ikc_solve_f(' \
-	          'static uint16_t ikc_solve_q(' 'static void ikc_start(' 'void ikc_irq_handler(' \
+	          'static uint16_t ikc_solve_q(' 'static uint16_t ikc_step(' \
+	          'static uint16_t ikc_step_f(' 'static uint16_t ikc_step_q(' \
+	          'static void ikc_start(' 'void ikc_irq_handler(' \
 	          'static uint16_t ikc_finish('; do grep -qF "$$f" $@.tmp || { rm -f $@.tmp; \
 	  echo "error: $(README) has no '$$f' in a C block of its section \"The host's sequence, in C\"" >&2; \
 	  exit 1; }; done
@@ -48,7 +50,7 @@ $(O)/ik_soft.elf: ik_soft.c $(COMMON)
 	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
 
 # Program (b), once per API (double, float, fixed: the README's ikc_solve, _f, _q) and driver
-# (polling; _irq: interrupt-driven), -O2 as everything else. And each again with -fno-inline
+# (polling; _irq: interrupt-driven; _pipe: ikc_step*), -O2 as everything else. And each again with -fno-inline
 # into check/: the README's functions stay functions there, so that the soft-float check
 # (ikcordic.tools.system) sees what each one calls; the same source, so the same code.
 API_double := -DAPI_DOUBLE
@@ -57,11 +59,16 @@ API_fixed  := -DAPI_FIXED
 COPROC_DEPS := ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
 $(O)/ik_coproc_%_irq.elf: $(COPROC_DEPS)
 	$(CC) $(CFLAGS) $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+$(O)/ik_coproc_%_pipe.elf: $(COPROC_DEPS)
+	$(CC) $(CFLAGS) $(API_$*) -DPIPELINED start.S $< $(LDFLAGS) -lm -o $@
 $(O)/ik_coproc_%.elf: $(COPROC_DEPS)
 	$(CC) $(CFLAGS) $(API_$*) start.S $< $(LDFLAGS) -lm -o $@
 $(O)/check/ik_coproc_%_irq.elf: $(COPROC_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fno-inline $(API_$*) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
+$(O)/check/ik_coproc_%_pipe.elf: $(COPROC_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -fno-inline $(API_$*) -DPIPELINED start.S $< $(LDFLAGS) -lm -o $@
 $(O)/check/ik_coproc_%.elf: $(COPROC_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fno-inline $(API_$*) start.S $< $(LDFLAGS) -lm -o $@

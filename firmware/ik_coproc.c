@@ -4,8 +4,10 @@
    README's ikc_solve(), binary64 through the float windows), API_FLOAT (ikc_solve_f(),
    binary32) or API_FIXED (ikc_solve_q(), the codes), polling STATUS, or with USE_IRQ:
    ikc_write_inputs*(), ikc_start(), sleep in PicoRV32's waitirq until the co-processor's irq,
-   whose handler is the README's ikc_irq_handler(), ikc_finish() and ikc_read_joints*().
-   Follows the path point to point: a solved pose's joints are the next pose's current
+   whose handler is the README's ikc_irq_handler(), ikc_finish() and ikc_read_joints*(),
+   or with PIPELINED: ikc_step*() (the current joints, Start, the next pose written while
+   the co-processor works, the wait, the joints; the first pose written before the first
+   call). Follows the path point to point: a solved pose's joints are the next pose's current
    joints. Per pose it reports the STATUS word (0: the codes API's value did not fit, nothing
    sent), the cycles of the IK call (the API's call,
    in the API's format: the job's doubles are put into it before the clock starts and the
@@ -23,22 +25,28 @@
 #if defined(API_FLOAT)
 typedef float value_t;
 #define WRITE_INPUTS ikc_write_inputs_f
+#define WRITE_POSE ikc_write_pose_f
 #define READ_JOINTS ikc_read_joints_f
 #define SOLVE ikc_solve_f
+#define STEP ikc_step_f
 #define TO_VALUE(x) ((float)(x))
 #define TO_DOUBLE(v) ((double)(v))
 #elif defined(API_FIXED)
 typedef ikc_word_t value_t;
 #define WRITE_INPUTS ikc_write_inputs_q
+#define WRITE_POSE ikc_write_pose_q
 #define READ_JOINTS ikc_read_joints_q
 #define SOLVE ikc_solve_q
+#define STEP ikc_step_q
 #define TO_VALUE(x) ikc_to_fixed((x), &fits)
 #define TO_DOUBLE(v) ikc_to_double(v)
 #else
 typedef double value_t;
 #define WRITE_INPUTS ikc_write_inputs
+#define WRITE_POSE ikc_write_pose
 #define READ_JOINTS ikc_read_joints
 #define SOLVE ikc_solve
+#define STEP ikc_step
 #define TO_VALUE(x) (x)
 #define TO_DOUBLE(v) (v)
 #endif
@@ -73,10 +81,20 @@ static uint16_t solve(const value_t pose[12], const value_t current[6], value_t 
 #define solve SOLVE
 #endif
 
+/* Job pose i in the API's format; 0 if the codes API cannot hold it (the host rounds). */
+static int convert_pose(uint32_t i, value_t pose[12])
+{
+    int fits = 1;
+    for (int j = 0; j < 12; j++)
+        pose[j] = TO_VALUE(JOB->pose[i][j]);
+    (void)fits;
+    return fits;
+}
+
 int main(void)
 {
     double cur[6], q[6];
-    value_t pose[12], current[6], joints[6];
+    value_t current[6], joints[6];
     if (IKC_REG(IKC_ID) != IKC_ID_MAGIC)
         return EXIT_NO_COPROC;
     if (!job_begin(cur))
@@ -84,17 +102,36 @@ int main(void)
 #ifdef USE_IRQ
     ikc_irq_init();
 #endif
+#ifdef PIPELINED
+    value_t next[12];
+    int next_fits = JOB->poses ? convert_pose(0, next) : 0;
+    if (next_fits)
+        WRITE_POSE(next);
+#endif
     for (uint32_t i = 0; i < JOB->poses; i++) {
         int fits = 1;      /* the codes API: the host rounds, and does not send what does not fit */
-        for (int j = 0; j < 12; j++)
-            pose[j] = TO_VALUE(JOB->pose[i][j]);
         for (int j = 0; j < 6; j++)
             current[j] = TO_VALUE(cur[j]);
-        (void)fits;
+#ifdef PIPELINED
+        int sent = fits && next_fits;           /* this pose is in the registers */
+        int more = i + 1 < JOB->poses;
+        next_fits = more ? convert_pose(i + 1, next) : 0;
+        result_mark(MARK_BEGIN);
+        uint32_t t0 = cycles();
+        uint16_t st = 0;                        /* 0: not sent */
+        if (sent)
+            st = STEP(current, next_fits ? next : 0, joints);
+        else if (next_fits)                     /* not started: the next pose all the same */
+            WRITE_POSE(next);
+        uint32_t t1 = cycles();
+#else
+        value_t pose[12];
+        fits = fits && convert_pose(i, pose);
         result_mark(MARK_BEGIN);
         uint32_t t0 = cycles();
         uint16_t st = fits ? solve(pose, current, joints) : 0;   /* 0: not sent */
         uint32_t t1 = cycles();
+#endif
         result_mark(MARK_END);
         for (int j = 0; j < 6; j++)
             q[j] = TO_DOUBLE(joints[j]);

@@ -73,6 +73,13 @@ VARIANTS = [(bus, api, driver) for bus in BUSES for api in sysim.APIS
 ACCESSES = {"double": (36, 12, True), "float": (18, 6, True), "fixed": (18, 6, False)}
 
 
+def _before_start(api, driver):
+    """(input writes before Start, values among them): all 18 inputs, or, pipelined, the 6
+    current joints (the pose was written during the computation before)."""
+    writes, _, _ = ACCESSES[api]
+    return (writes, 18) if driver != "pipelined" else (writes // 3, 6)
+
+
 def _variant(d, bus, api, driver):
     (v,) = [v for v in d["variants"] if (v["bus"], v["api"], v["driver"]) == (bus, api, driver)]
     return v
@@ -124,11 +131,12 @@ def test_bus_timing_and_breakdown(doc, api, driver):
     from ikcordic.coproc.top import describe
     d, out = doc
     c = _variant(d, "native", api, driver)
-    program = sysim.coproc_program(api, driver == "irq")
+    program = sysim.coproc_program(api, driver)
     run = sysim.read_log(out / f"{program}-native.log", program, REPO)
     slow = slow_accesses(describe(Robot.load("paper")).regmap)
     per_access = WAIT_STATES + 3
-    writes, reads, wide = ACCESSES[api]
+    _, reads, wide = ACCESSES[api]
+    writes, _ = _before_start(api, driver)
     # a float part's read holds the strobe until hold drops
     per_read = 2 * max(1 + WAIT_STATES, 2 + READ_WAIT) + 3 if wide else per_access
     inputs, _ = experiment.io_addresses()
@@ -136,10 +144,12 @@ def test_bus_timing_and_breakdown(doc, api, driver):
     status = c["per_pose_status"]
     prev = None
     for i, (st, pose) in enumerate(zip(status, run.poses)):
-        if i == 6 and not wide:             # not sent: no bus access started
-            assert bd["writes"][i] is None and not pose.accesses
+        if i == 6 and not wide:             # not sent: not started (pipelined: the next pose)
+            assert bd["writes"][i] is None
+            assert not [a for a in pose.accesses if a.address == Reg.CONTROL or not a.write]
+            assert driver == "pipelined" or not pose.accesses
             continue
-        held = 0
+        held, started = 0, False
         for a in pose.accesses:
             if a.write:
                 # the strobe (of a float word, its last part's): a value's last part holds
@@ -148,8 +158,9 @@ def test_bus_timing_and_breakdown(doc, api, driver):
                 assert a.strobe_edges == max(1 + WAIT_STATES, 2 + long if long else 0)
                 free = prev.strobe_first + prev.strobe_edges + 1 if prev else a.valid
                 assert a.ready == max(a.valid, free) + 1, (i, a)
-                if a.address in inputs or a.address == Reg.CONTROL:
+                if not started and (a.address in inputs or a.address == Reg.CONTROL):
                     held += a.cycles
+                started = started or a.address == Reg.CONTROL
             prev = a
         assert bd["writes"][i] == held
         assert held >= 2 * (writes + 1)
@@ -170,7 +181,10 @@ def test_bus_timing_and_breakdown(doc, api, driver):
                                         [writes + 4 + reads])
         assert 0 < c["irq_to_handler_cycles_mean"] < 400
     else:
-        assert c["polls_mean"] > 1 and c["irq_to_handler_cycles_mean"] is None
+        assert c["irq_to_handler_cycles_mean"] is None
+        assert c["polls_mean"] > 1 if driver == "polling" else c["polls_mean"] >= 1
+        if driver == "pipelined":           # the next pose's writes fill most of the wait
+            assert c["polls_mean"] < _variant(d, "native", api, "polling")["polls_mean"]
     # The software IK is the slower one by far on this CPU (the paper: 2.3x).
     assert c["speedup"] > 2
 
@@ -187,14 +201,16 @@ def test_axil_timing_and_breakdown(doc, api, driver):
     from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
     d, _ = doc
     c, native = _variant(d, "axil", api, driver), _variant(d, "native", api, driver)
-    writes, reads, wide = ACCESSES[api]
+    _, reads, wide = ACCESSES[api]
+    writes, values = _before_start(api, driver)
     bd = c["per_pose_breakdown"]
     for i, st in enumerate(c["per_pose_status"]):
         if i == 6 and not wide:
             assert bd["writes"][i] is None
             continue
         # a value's last part holds the host WRITE_WAIT cycles more
-        assert bd["writes"][i] == writes * (8 if wide else 5) + (18 * WRITE_WAIT if wide else 0) + 5
+        assert bd["writes"][i] == (writes * (8 if wide else 5)
+                                   + (values * WRITE_WAIT if wide else 0) + 5)
         assert bd["reads"][i] == (reads * (7 + 2 * READ_WAIT if wide else 4)
                                   if st in ("ok", "wrist_singular") else 0)
         assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
@@ -239,12 +255,12 @@ def test_soft_float_check_sees_what_a_function_reaches(doc):
     _, out = doc
     fw = out / "firmware"
     fns = experiment.readme_functions(fw / "ikc_host.inc")
-    assert {"ikc_solve", "ikc_solve_f", "ikc_solve_q", "ikc_start"} <= fns
+    assert {"ikc_solve", "ikc_solve_f", "ikc_solve_q", "ikc_start", "ikc_step"} <= fns
     soft = experiment.soft_float_reached(fw / "ik_soft.elf", {"main"})
     assert {"__muldf3", "__adddf3", "sqrt", "atan2"} <= soft
     for api in sysim.APIS:
         assert experiment.soft_float_reached(
-            fw / "check" / f"{sysim.coproc_program(api, False)}.elf", fns) == set()
+            fw / "check" / f"{sysim.coproc_program(api, 'polling')}.elf", fns) == set()
 
 
 @pytest.fixture(scope="module")

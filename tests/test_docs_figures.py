@@ -584,6 +584,11 @@ def _cycles(cell: str) -> int:
     return num(cell.split(";")[0])
 
 
+def _ratio(shown: str, a: float, b: int, scale: float = 1.0) -> bool:
+    """``shown`` is round(a / b / scale) for a mean b the table rounded to whole cycles."""
+    return int(shown) in {round(a / (b + d) / scale) for d in (-0.5, 0, 0.5)}
+
+
 def test_system_table_is_consistent():
     """docs/system.md's results (one `make system` run, its --write-docs): µs and speed-ups
     follow from the cycles, Start -> End is the design's, and the bench block shows the same
@@ -598,8 +603,8 @@ def test_system_table_is_consistent():
         i = next(k for k, (q, _) in enumerate(lines) if q.startswith(label + ":"))
         b = _cycles(lines[i][1])
         m = re.fullmatch(r"\*\*([\d.]+) µs; (\d+)×\*\*, (\d+)× the paper's", lines[i + 1][1])
-        assert m and same(m[1], b / mhz) and int(m[2]) == round(a / b) \
-            and int(m[3]) == round(a / b / (PAPER["software_ms"] / PAPER["period_ms"])), \
+        assert m and same(m[1], b / mhz) and _ratio(m[2], a, b) \
+            and _ratio(m[3], a, b, PAPER["software_ms"] / PAPER["period_ms"]), \
             f"docs/system.md: {label}: {lines[i + 1][1]}, from {b} cycles"
         row = bench(bench_key)[0]
         m = re.fullmatch(r"([\d,]+) cycles = ([\d.]+) us", row)
@@ -749,3 +754,7 @@ def test_system_what_it_shows():
         bus = "native bus + bridge" if m[4] == "native bus" else "AXI4-Lite"
         b = _cycles(rows[f"(b) {m[1]}, polling, {bus}: period incl. driver, cycles"])
         assert num(m[2]) == b and same(m[3], b / mhz) and int(m[5]) == round(a / b), m[0]
+    m = find("system", r"Following the path\s+pipelined.*?the double API's period is ([\d ]+) "
+             r"cycles \(([\d.]+) µs\) on the native bus,\s+(\d+)× the software IK", "pipelined", re.S)
+    b = _cycles(rows["(b) double, pipelined, native bus + bridge: period incl. driver, cycles"])
+    assert num(m[1]) == b and same(m[2], b / mhz) and _ratio(m[3], a, b), m[0]

@@ -63,6 +63,16 @@ int main(void) {
   if (ikc_solve_q(pq, cq, jq) != IKC_STATUS_DONE || jq[0] != 4096 || regs[IKC_POSE_PX] != 2048) return 5;
   regs[IKC_STATUS] = IKC_STATUS_ERR; j[0] = 7.0;
   if (ikc_solve(p, c, j) != IKC_STATUS_ERR || j[0] != 7.0) return 6;   /* no joints on ERR */
+  /* pipelined: the current joints, Start, then the next pose; none after the last */
+  double nx[12] = {0}; float nxf[12] = {0}; ikc_word_t nxq[12] = {0};
+  nx[0] = 2.5; c[5] = -1.5; nxf[0] = -0.75f; nxq[0] = 1024;
+  regs[IKC_STATUS] = IKC_STATUS_DONE; regs[IKC_CONTROL] = 0; j[0] = 0;
+  if (ikc_step(c, nx, j) != IKC_STATUS_DONE || j[0] != 1.0 || regs[IKC_CONTROL] != 1) return 7;
+  if (!parts_are(IKC_F64_CURRENT_Q6, &c[5], 4) || !parts_are(IKC_F64_POSE_PX, &nx[0], 4)) return 8;
+  nx[0] = 9.5;
+  if (ikc_step(c, 0, j) != IKC_STATUS_DONE || parts_are(IKC_F64_POSE_PX, &nx[0], 4)) return 9;
+  if (ikc_step_f(cf, nxf, jf) != IKC_STATUS_DONE || !parts_are(IKC_F32_POSE_PX, &nxf[0], 2)) return 10;
+  if (ikc_step_q(cq, nxq, jq) != IKC_STATUS_DONE || regs[IKC_POSE_PX] != 1024 || jq[0] != 4096) return 11;
   return 0; }
 """
     exe = _compile(tmp_path, body)
@@ -77,6 +87,7 @@ def test_readme_interrupt_example_compiles_and_acknowledges(tmp_path):
 int main(void) {
   double p[12] = {0}, c[6] = {0}, j[6] = {0}, one = 1.0;
   (void)ikc_solve; (void)ikc_solve_f; (void)ikc_solve_q;
+  (void)ikc_step; (void)ikc_step_f; (void)ikc_step_q;
   ikc_irq_init();
   if (regs[IKC_IRQ_ENABLE] != 3 || regs[IKC_IRQ_PENDING] != 3) return 1;
   p[0] = 0.5; ikc_write_inputs(p, c); ikc_events = 2; ikc_start();

@@ -34,7 +34,8 @@ from ikcordic.coproc.floatwin import READ_WAIT, WRITE_WAIT
 from ikcordic.rtlsim.run import build_environment, setup_verilator
 from ikcordic.robot import N_JOINTS
 
-__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "APIS", "coproc_program",
+__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "APIS", "DRIVERS",
+           "coproc_program",
            "PROGRAMS", "defines",
            "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job",
            "read_log", "run"]
@@ -44,12 +45,18 @@ __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "APIS", "copr
 APIS = ("double", "float", "fixed")
 
 
-def coproc_program(api: str, irq: bool) -> str:
+#: Program (b)'s drivers, each with its firmware's name suffix (firmware/Makefile): the README's
+#: ikc_solve*() polling STATUS; ikc_start()/ikc_irq_handler()/ikc_finish() on the interrupt;
+#: ikc_step*(), pipelined (the next pose written while the co-processor works).
+DRIVERS = {"polling": "", "irq": "_irq", "pipelined": "_pipe"}
+
+
+def coproc_program(api: str, driver: str) -> str:
     """Program (b)'s firmware for one API and driver (firmware/Makefile builds it)."""
-    return f"ik_coproc_{api}" + ("_irq" if irq else "")
+    return f"ik_coproc_{api}{DRIVERS[driver]}"
 
 
-PROGRAMS = ("ik_soft", *(coproc_program(a, irq) for a in APIS for irq in (False, True)))
+PROGRAMS = ("ik_soft", *(coproc_program(a, d) for a in APIS for d in DRIVERS))
 #: The co-processor's place in the system: "native", PicoRV32's own bus and sim/system/
 #: ikc_bridge.v to the paper's bus; "axil", picorv32_axi and the AXI4-Lite wrapper
 #: ikcordic_axil behind sim/system/axil_decoder.v.

@@ -9,9 +9,10 @@ point to point (``ikcordic circle``, 400 poses),
 (a) ``firmware/ik_soft.c``: the IK in software, the golden model's algorithm in C (double,
     libm): the paper's 17.6 ms;
 (b) ``firmware/ik_coproc.c``: the IK through the co-processor with ``gen/ikcordic_regs.h``
-    and README.md's host code: ``ikc_solve()`` polling (``ik_coproc``), and the
+    and README.md's host code: ``ikc_solve()`` polling (``ik_coproc``), the
     interrupt-driven ``ikc_start()``/``ikc_irq_handler()``/``ikc_finish()`` with PicoRV32's
-    IRQ (``ik_coproc_irq``): the paper's 7.5 ms calculation period. Each on every bus of
+    IRQ (``ik_coproc_irq``), and ``ikc_step()`` pipelined, the next pose written while the
+    co-processor works (``ik_coproc_pipe``): the paper's 7.5 ms calculation period. Each on every bus of
     ``--bus``: ``native``, the CPU's own bus and a bridge with the paper's three wait states
     (``sim/system/system_top.v``); ``axil``, ``picorv32_axi`` and the AXI4-Lite wrapper
     ``ikcordic_axil`` behind ``sim/system/axil_decoder.v`` (``system_axil_top.v``).
@@ -78,13 +79,19 @@ def io_addresses() -> tuple[frozenset, frozenset]:
                          | {a for a, (f, _) in parts.items() if f.of in names})
     return of(FLOAT_INPUTS), of([f"JOINT_Q{i + 1}" for i in range(N_JOINTS)])
 PARTS = ("writes", "computing", "reads", "driver")
-#: Program (b)'s two drivers: README.md's polling ikc_solve*() and its interrupt-driven variant
-DRIVERS = ("polling", "irq")
-DRIVER_LABEL = {"polling": "polling", "irq": "interrupt"}
+#: Program (b)'s drivers (sysim.DRIVERS): README.md's polling ikc_solve*(), its
+#: interrupt-driven variant and the pipelined ikc_step*()
+DRIVERS = tuple(sysim.DRIVERS)
+DRIVER_LABEL = {"polling": "polling", "irq": "interrupt", "pipelined": "pipelined"}
 #: Program (b)'s APIs (sysim.APIS): the README's function, and the input path the bit-exact
 #: model is told (``ikcordic ik --model fixed --input-path``) so that it sees what the
 #: hardware saw
 API_FUNCTION = {"double": "ikc_solve()", "float": "ikc_solve_f()", "fixed": "ikc_solve_q()"}
+#: ... and per driver
+DRIVER_FUNCTIONS = {
+    "polling": API_FUNCTION,
+    "irq": dict.fromkeys(API_FUNCTION, "ikc_start(), ikc_irq_handler(), ikc_finish()"),
+    "pipelined": {"double": "ikc_step()", "float": "ikc_step_f()", "fixed": "ikc_step_q()"}}
 API_INPUT_PATH = {"double": "binary64", "float": "binary32", "fixed": "fixed"}
 #: What no function of the README's driver may reach on a CPU without an FPU: libgcc's
 #: soft-float routines and libm.
@@ -236,8 +243,8 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     images = sysim.build_firmware(root, out / "firmware")
     driver_functions = readme_functions(out / "firmware" / "ikc_host.inc")
     for api in sysim.APIS:
-        for irq in (False, True):
-            prog = sysim.coproc_program(api, irq)
+        for driver in DRIVERS:
+            prog = sysim.coproc_program(api, driver)
             reached = soft_float_reached(out / "firmware" / "check" / f"{prog}.elf",
                                          driver_functions)
             if reached:
@@ -273,7 +280,7 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
         model = whole if bus == "native" else _model(root, True, wait_states, bus)
         for api in sysim.APIS:
             for driver in DRIVERS:
-                prog = sysim.coproc_program(api, driver == "irq")
+                prog = sysim.coproc_program(api, driver)
                 tell(f"(b) co-processor, {api}, {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}, "
                      f"{n} poses")
                 r = sysim.run(model, images[prog], job, out / f"{prog}-{bus}.log",
@@ -379,7 +386,7 @@ def _coproc_variant(r: sysim.Run, bus: str, api: str, driver: str, table, fixed_
     # A STATUS word of 0 is a pose the driver could not send: invalid, as --model fixed says.
     status = np.array([int(status_of_word(w)) if w else int(Status.INVALID) for w in r.status],
                       dtype=np.int64)
-    csv = out / f"{sysim.coproc_program(api, driver == 'irq')}-{bus}.csv"
+    csv = out / f"{sysim.coproc_program(api, driver)}-{bus}.csv"
     write_table(str(csv), *ik_output(table, r.q, status))
     same_bytes = csv.read_bytes() == fixed_csv.read_bytes()
     if not same_bytes:
@@ -410,9 +417,8 @@ def _coproc_variant(r: sysim.Run, bus: str, api: str, driver: str, table, fixed_
     mhz = PAPER_SYSTEM["clock_mhz"]
     handler = [b["irq_to_handler"] for b in started if b.get("irq_to_handler") is not None]
     return {
-        "program": f"firmware/ik_coproc.c as {sysim.coproc_program(api, driver == 'irq')} "
-                   "(README.md's " + (API_FUNCTION[api] if driver == "polling" else
-                                      "ikc_start(), ikc_irq_handler(), ikc_finish()") + ")",
+        "program": f"firmware/ik_coproc.c as {sysim.coproc_program(api, driver)} "
+                   f"(README.md's {DRIVER_FUNCTIONS[driver][api]})",
         "bus": bus, "api": api, "driver": driver, "label": name,
         "cycles": _stats(cyc), "us": _stats(cyc / mhz),
         "per_pose_cycles": r.cycles.tolist(), "per_pose_status": status_names(status),
@@ -456,7 +462,7 @@ def format_table(d: dict) -> str:
              f"{pap['software_ms']} ms")]
     for b in d["variants"]:
         bd, total = b["breakdown_cycles_mean"], b["cycles"]["mean"]
-        wait = (f"{b['polls_mean']:.1f} polls" if b["driver"] == "polling" else
+        wait = (f"{b['polls_mean']:.1f} polls" if b["driver"] != "irq" else
                 f"irq -> handler {b['irq_to_handler_cycles_mean']:.0f} cycles")
         rows += [(f"{b['label']}: period incl. driver, cycles",
                   f"{total:,.0f}; {b['cycles']['min']:,.0f}..{b['cycles']['max']:,.0f}",
@@ -535,7 +541,7 @@ def markdown_results(docs: list[dict]) -> str:
              "joint reads | driver (C) | waiting |", "|---|---|---|---|---|---|"]
     for v in d["variants"]:
         bd, total = v["breakdown_cycles_mean"], v["cycles"]["mean"]
-        wait = (f"{v['polls_mean']:.1f} STATUS polls" if v["driver"] == "polling" else
+        wait = (f"{v['polls_mean']:.1f} STATUS polls" if v["driver"] != "irq" else
                 f"one interrupt; irq → handler {v['irq_to_handler_cycles_mean']:.0f} cycles")
         rows.append(f"| {v['label'].removeprefix('(b) ')} | {_n(bd['writes'])} | "
                     f"{_n(bd['computing'])} | {_n(bd['reads'])} | {_n(bd['driver'])} "
