@@ -478,6 +478,11 @@
                 <ipxact:description>out of limits: no branch inside the joint limits</ipxact:description>
                 <ipxact:value>4</ipxact:value>
               </ipxact:enumeratedValue>
+              <ipxact:enumeratedValue>
+                <ipxact:name>UCODE_PARITY</ipxact:name>
+                <ipxact:description>microcode parity: a word the CM read (ROM or its register) has a flipped bit; no joints written</ipxact:description>
+                <ipxact:value>5</ipxact:value>
+              </ipxact:enumeratedValue>
             </ipxact:enumeratedValues>
           </ipxact:field>
         </ipxact:register>

@@ -2140,7 +2140,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [4:0] local__refused_input;
   input clk;
   wire clk;
-  wire [15:0] \$1 ;
+  wire \$1 ;
   wire [15:0] \$10 ;
   wire [15:0] \$100 ;
   wire [15:0] \$101 ;
@@ -2151,13 +2151,13 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [15:0] \$106 ;
   wire [15:0] \$107 ;
   wire [15:0] \$108 ;
-  wire [8:0] \$109 ;
+  wire [15:0] \$109 ;
   wire [15:0] \$11 ;
-  wire [16:0] \$110 ;
-  wire [6:0] \$111 ;
-  wire [8:0] \$112 ;
-  wire [16:0] \$113 ;
-  wire \$114 ;
+  wire [8:0] \$110 ;
+  wire [16:0] \$111 ;
+  wire [6:0] \$112 ;
+  wire [8:0] \$113 ;
+  wire [16:0] \$114 ;
   wire \$115 ;
   wire \$116 ;
   wire \$117 ;
@@ -2172,26 +2172,26 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire \$125 ;
   wire \$126 ;
   wire \$127 ;
-  wire [1:0] \$128 ;
-  wire \$129 ;
+  wire \$128 ;
+  wire [1:0] \$129 ;
   wire [15:0] \$13 ;
   wire \$130 ;
   wire \$131 ;
   wire \$132 ;
-  wire [1:0] \$133 ;
-  wire \$134 ;
+  wire \$133 ;
+  wire [1:0] \$134 ;
   wire \$135 ;
   wire \$136 ;
   wire \$137 ;
-  wire [7:0] \$138 ;
-  wire [9:0] \$139 ;
+  wire \$138 ;
+  wire [7:0] \$139 ;
   wire [15:0] \$14 ;
   wire [9:0] \$140 ;
-  wire [16:0] \$141 ;
+  wire [9:0] \$141 ;
   wire [16:0] \$142 ;
   wire [16:0] \$143 ;
-  wire \$144 ;
-  wire [15:0] \$145 ;
+  wire [16:0] \$144 ;
+  wire \$145 ;
   wire [15:0] \$146 ;
   wire [15:0] \$147 ;
   wire [15:0] \$148 ;
@@ -2237,70 +2237,74 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [15:0] \$184 ;
   wire [15:0] \$185 ;
   wire [15:0] \$186 ;
-  wire \$187 ;
-  wire [7:0] \$188 ;
-  wire [8:0] \$189 ;
+  wire [15:0] \$187 ;
+  wire \$188 ;
+  wire [7:0] \$189 ;
   wire [15:0] \$19 ;
-  wire [1:0] \$190 ;
-  wire [8:0] \$191 ;
-  wire [1:0] \$192 ;
-  wire [2:0] \$193 ;
-  wire [8:0] \$194 ;
-  wire [1:0] \$195 ;
-  wire [2:0] \$196 ;
-  wire [3:0] \$197 ;
-  wire [8:0] \$198 ;
-  wire [1:0] \$199 ;
+  wire [8:0] \$190 ;
+  wire [1:0] \$191 ;
+  wire [8:0] \$192 ;
+  wire [1:0] \$193 ;
+  wire [2:0] \$194 ;
+  wire [8:0] \$195 ;
+  wire [1:0] \$196 ;
+  wire [2:0] \$197 ;
+  wire [3:0] \$198 ;
+  wire [8:0] \$199 ;
   wire [15:0] \$2 ;
   wire [15:0] \$20 ;
-  wire [2:0] \$200 ;
-  wire [3:0] \$201 ;
-  wire [4:0] \$202 ;
-  wire [8:0] \$203 ;
-  wire [9:0] \$204 ;
-  wire \$205 ;
+  wire [1:0] \$200 ;
+  wire [2:0] \$201 ;
+  wire [3:0] \$202 ;
+  wire [4:0] \$203 ;
+  wire [8:0] \$204 ;
+  wire [9:0] \$205 ;
   wire \$206 ;
   wire \$207 ;
   wire \$208 ;
   wire \$209 ;
   wire [15:0] \$21 ;
   wire \$210 ;
-  reg [91:0] \$211 ;
+  wire \$211 ;
   reg [91:0] \$212 ;
-  reg [15:0] \$213 ;
-  reg [15:0] \$214 ;
-  reg [15:0] \$215 ;
-  reg [15:0] \$216 ;
+  reg \$213 ;
+  reg [91:0] \$214 ;
+  reg \$215 ;
+  reg \$216 ;
   reg [15:0] \$217 ;
   reg [15:0] \$218 ;
-  reg [7:0] \$219 ;
+  reg [15:0] \$219 ;
   wire [15:0] \$22 ;
-  reg \$220 ;
-  reg \$221 ;
-  reg \$222 ;
-  reg \$223 ;
-  reg [15:0] \$224 ;
-  reg [15:0] \$225 ;
-  reg [7:0] \$226 ;
+  reg [15:0] \$220 ;
+  reg [15:0] \$221 ;
+  reg [15:0] \$222 ;
+  reg [7:0] \$223 ;
+  reg \$224 ;
+  reg \$225 ;
+  reg \$226 ;
   reg \$227 ;
-  reg \$228 ;
-  reg \$229 ;
+  reg [15:0] \$228 ;
+  reg [15:0] \$229 ;
   wire [15:0] \$23 ;
-  reg \$230 ;
+  reg [7:0] \$230 ;
   reg \$231 ;
   reg \$232 ;
-  reg [2:0] \$233 ;
-  reg [15:0] \$234 ;
-  reg [15:0] \$235 ;
-  reg [15:0] \$236 ;
-  reg [15:0] \$237 ;
+  reg \$233 ;
+  reg \$234 ;
+  reg \$235 ;
+  reg \$236 ;
+  reg [2:0] \$237 ;
   reg [15:0] \$238 ;
   reg [15:0] \$239 ;
   wire [15:0] \$24 ;
-  reg [2:0] \$240 ;
-  reg [7:0] \$241 ;
-  reg [7:0] \$242 ;
-  reg [7:0] \$243 ;
+  reg [15:0] \$240 ;
+  reg [15:0] \$241 ;
+  reg [15:0] \$242 ;
+  reg [15:0] \$243 ;
+  reg [2:0] \$244 ;
+  reg [7:0] \$245 ;
+  reg [7:0] \$246 ;
+  reg [7:0] \$247 ;
   wire [15:0] \$25 ;
   wire [15:0] \$26 ;
   wire [15:0] \$27 ;
@@ -2400,7 +2404,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire signed [15:0] local__results__x_out__data;
   wire signed [15:0] local__results__z_out__data;
   wire [7:0] mask__0;
+  reg parity_err = 1'h0;
   reg [7:0] rom_addr;
+  reg rom_parity = 1'h0;
   reg [91:0] rom_word = 92'h00000000000000000000000;
   wire [5:0] \rom_word.a_a ;
   wire [4:0] \rom_word.a_b ;
@@ -2433,10 +2439,10 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   reg run;
-  wire \run$119 ;
+  wire \run$122 ;
   wire starting;
   reg [7:0] step = 8'h00;
-  reg \step$122 ;
+  reg \step$125 ;
   wire [2:0] trace_off_next;
   wire [1:0] trace_off_r_out;
   wire [-1:0] trace_off_x_out;
@@ -2474,267 +2480,275 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   wire [4:0] \word.z_out_dst ;
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
-  assign \$1  = word[2] ? 16'h1ccd : cordic__x_out;
-  assign \$2  = word[3] ? 16'h0000 : \$1 ;
-  assign \$3  = word[4] ? 16'h0000 : \$2 ;
-  assign \$4  = word[2] ? arith__r_out : local__file__23;
-  assign \$5  = word[2] ? local__file__19 : local__file__15;
-  assign \$6  = word[3] ? \$4  : \$5 ;
-  assign \$7  = word[2] ? local__file__11 : local__file__10;
-  assign \$8  = word[2] ? local__file__8 : local__file__2;
-  assign \$9  = word[3] ? \$7  : \$8 ;
-  assign \$10  = word[4] ? \$6  : \$9 ;
-  assign \$11  = word[5] ? \$3  : \$10 ;
-  assign \$12  = word[7] ? 16'h0000 : cordic__x_out;
-  assign \$13  = word[8] ? 16'h0000 : \$12 ;
-  assign \$14  = word[9] ? 16'h0000 : \$13 ;
-  assign \$15  = word[7] ? arith__r_out : local__file__19;
-  assign \$16  = word[7] ? local__file__18 : local__file__17;
-  assign \$17  = word[8] ? \$15  : \$16 ;
-  assign \$18  = word[7] ? local__file__16 : local__file__15;
-  assign \$19  = word[7] ? local__file__2 : local__file__0;
-  assign \$20  = word[8] ? \$18  : \$19 ;
-  assign \$21  = word[9] ? \$17  : \$20 ;
-  assign \$22  = word[10] ? \$14  : \$21 ;
-  assign \$25  = word[11] ? arith__r_out : local__file__19;
-  assign \$26  = word[11] ? local__file__5 : local__file__2;
-  assign \$27  = word[12] ? \$25  : \$26 ;
-  assign \$28  = word[13] ? 16'h0000 : \$27 ;
-  assign \$34  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$35  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$36  = word[16] ? \$34  : \$35 ;
-  assign \$37  = word[15] ? cordic__z_out : cordic__x_out;
-  assign \$38  = word[15] ? arith__r_out : local__file__29;
-  assign \$39  = word[16] ? \$37  : \$38 ;
-  assign \$40  = word[17] ? \$36  : \$39 ;
-  assign \$41  = word[15] ? local__file__28 : local__file__27;
-  assign \$42  = word[15] ? local__file__26 : local__file__25;
-  assign \$43  = word[16] ? \$41  : \$42 ;
-  assign \$44  = word[15] ? local__file__24 : local__file__23;
-  assign \$45  = word[15] ? local__file__22 : local__file__21;
-  assign \$46  = word[16] ? \$44  : \$45 ;
-  assign \$47  = word[17] ? \$43  : \$46 ;
-  assign \$48  = word[18] ? \$40  : \$47 ;
-  assign \$49  = word[15] ? local__file__17 : local__file__16;
-  assign \$50  = word[15] ? local__file__15 : local__file__14;
-  assign \$51  = word[16] ? \$49  : \$50 ;
-  assign \$52  = word[15] ? local__file__13 : local__file__12;
-  assign \$53  = word[15] ? local__file__11 : local__file__10;
-  assign \$54  = word[16] ? \$52  : \$53 ;
-  assign \$55  = word[17] ? \$51  : \$54 ;
-  assign \$56  = word[15] ? local__file__9 : local__file__7;
-  assign \$57  = word[15] ? local__file__6 : local__file__5;
-  assign \$58  = word[16] ? \$56  : \$57 ;
-  assign \$59  = word[15] ? local__file__4 : local__file__3;
-  assign \$60  = word[15] ? local__file__2 : local__file__0;
-  assign \$61  = word[16] ? \$59  : \$60 ;
-  assign \$62  = word[17] ? \$58  : \$61 ;
-  assign \$63  = word[18] ? \$55  : \$62 ;
-  assign \$64  = word[19] ? \$48  : \$63 ;
-  assign \$65  = word[20] ? 16'h0000 : \$64 ;
-  assign \$68  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$69  = word[27] ? 16'h0000 : \$68 ;
-  assign \$70  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$71  = word[25] ? 16'h3244 : cordic__z_out;
-  assign \$72  = word[26] ? \$70  : \$71 ;
-  assign \$73  = word[25] ? arith__r_out : local__file__23;
-  assign \$74  = word[25] ? local__file__22 : local__file__20;
-  assign \$75  = word[26] ? \$73  : \$74 ;
-  assign \$76  = word[27] ? \$72  : \$75 ;
-  assign \$77  = word[28] ? \$69  : \$76 ;
-  assign \$78  = word[25] ? local__file__17 : local__file__16;
-  assign \$79  = word[25] ? local__file__15 : local__file__12;
-  assign \$80  = word[26] ? \$78  : \$79 ;
-  assign \$81  = word[25] ? local__file__11 : local__file__10;
-  assign \$82  = word[25] ? local__file__9 : local__file__8;
-  assign \$83  = word[26] ? \$81  : \$82 ;
-  assign \$84  = word[27] ? \$80  : \$83 ;
-  assign \$85  = word[25] ? local__file__7 : local__file__6;
-  assign \$86  = word[25] ? local__file__5 : local__file__4;
-  assign \$87  = word[26] ? \$85  : \$86 ;
-  assign \$88  = word[25] ? local__file__3 : local__file__2;
-  assign \$89  = word[25] ? local__file__1 : local__file__0;
-  assign \$90  = word[26] ? \$88  : \$89 ;
-  assign \$91  = word[27] ? \$87  : \$90 ;
-  assign \$92  = word[28] ? \$84  : \$91 ;
-  assign \$93  = word[29] ? \$77  : \$92 ;
-  assign \$95  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$96  = word[31] ? 16'h0000 : \$95 ;
-  assign \$97  = word[30] ? 16'h1000 : arith__r_out;
-  assign \$98  = word[30] ? local__file__21 : local__file__19;
-  assign \$99  = word[31] ? \$97  : \$98 ;
-  assign \$100  = word[32] ? \$96  : \$99 ;
-  assign \$101  = word[30] ? local__file__18 : local__file__15;
-  assign \$102  = word[30] ? local__file__8 : local__file__5;
-  assign \$103  = word[31] ? \$101  : \$102 ;
-  assign \$104  = word[30] ? local__file__4 : local__file__2;
-  assign \$105  = word[30] ? local__file__1 : local__file__0;
-  assign \$106  = word[31] ? \$104  : \$105 ;
-  assign \$107  = word[32] ? \$103  : \$106 ;
-  assign \$108  = word[33] ? \$100  : \$107 ;
-  assign \$109  = trace_row + \$202 [2:0];
-  assign \$110  = local__status__cycles + 1'h1;
-  assign \$111  = 6'h20 + local__refused_input;
-  assign \$112  = step + 1'h1;
-  assign \$113  = local__status__cycles + 1'h1;
-  assign \$114  = word[34] != cordic__rdy;
-  assign \$115  = word[45] != arith__rdy;
-  assign \$116  = \$114  | \$115 ;
-  assign \$117  = word[34] & cordic__err;
-  assign \$118  = word[36:35] != 2'h2;
-  assign \$119  = \$117  & \$118 ;
-  assign \$120  = word[45] & arith__err;
-  assign \$121  = word[47:46] != 2'h2;
-  assign \$122  = \$120  & \$121 ;
-  assign \$123  = \$119  | \$122 ;
-  assign \$124  = step == 8'hcd;
-  assign \$125  = word[34] & cordic__err;
-  assign \$126  = word[36:35] != 2'h2;
-  assign \$127  = \$125  & \$126 ;
-  assign \$128  = \$127  ? word[36:35] : word[47:46];
-  assign \$129  = \$128  == 1'h1;
-  assign \$130  = word[34] & cordic__err;
-  assign \$131  = word[36:35] != 2'h2;
-  assign \$132  = \$130  & \$131 ;
-  assign \$133  = \$132  ? word[36:35] : word[47:46];
-  assign \$134  = \$133  == 1'h1;
-  assign \$135  = word[34] & cordic__err;
-  assign \$136  = word[36:35] != 2'h2;
-  assign \$137  = \$135  & \$136 ;
-  assign \$138  = \$137  ? word[44:37] : word[55:48];
-  assign \$139  = 9'h100 + \$138 ;
-  assign \$140  = \$134  ? 10'h001 : \$139 ;
-  assign \$141  = local__status__cycles + 1'h1;
+  reg word_parity = 1'h0;
+  assign \$1  = ^ { word_parity, word };
+  assign \$2  = word[2] ? 16'h1ccd : cordic__x_out;
+  assign \$3  = word[3] ? 16'h0000 : \$2 ;
+  assign \$4  = word[4] ? 16'h0000 : \$3 ;
+  assign \$5  = word[2] ? arith__r_out : local__file__23;
+  assign \$6  = word[2] ? local__file__19 : local__file__15;
+  assign \$7  = word[3] ? \$5  : \$6 ;
+  assign \$8  = word[2] ? local__file__11 : local__file__10;
+  assign \$9  = word[2] ? local__file__8 : local__file__2;
+  assign \$10  = word[3] ? \$8  : \$9 ;
+  assign \$11  = word[4] ? \$7  : \$10 ;
+  assign \$12  = word[5] ? \$4  : \$11 ;
+  assign \$13  = word[7] ? 16'h0000 : cordic__x_out;
+  assign \$14  = word[8] ? 16'h0000 : \$13 ;
+  assign \$15  = word[9] ? 16'h0000 : \$14 ;
+  assign \$16  = word[7] ? arith__r_out : local__file__19;
+  assign \$17  = word[7] ? local__file__18 : local__file__17;
+  assign \$18  = word[8] ? \$16  : \$17 ;
+  assign \$19  = word[7] ? local__file__16 : local__file__15;
+  assign \$20  = word[7] ? local__file__2 : local__file__0;
+  assign \$21  = word[8] ? \$19  : \$20 ;
+  assign \$22  = word[9] ? \$18  : \$21 ;
+  assign \$23  = word[10] ? \$15  : \$22 ;
+  assign \$26  = word[11] ? arith__r_out : local__file__19;
+  assign \$27  = word[11] ? local__file__5 : local__file__2;
+  assign \$28  = word[12] ? \$26  : \$27 ;
+  assign \$29  = word[13] ? 16'h0000 : \$28 ;
+  assign \$35  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$36  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$37  = word[16] ? \$35  : \$36 ;
+  assign \$38  = word[15] ? cordic__z_out : cordic__x_out;
+  assign \$39  = word[15] ? arith__r_out : local__file__29;
+  assign \$40  = word[16] ? \$38  : \$39 ;
+  assign \$41  = word[17] ? \$37  : \$40 ;
+  assign \$42  = word[15] ? local__file__28 : local__file__27;
+  assign \$43  = word[15] ? local__file__26 : local__file__25;
+  assign \$44  = word[16] ? \$42  : \$43 ;
+  assign \$45  = word[15] ? local__file__24 : local__file__23;
+  assign \$46  = word[15] ? local__file__22 : local__file__21;
+  assign \$47  = word[16] ? \$45  : \$46 ;
+  assign \$48  = word[17] ? \$44  : \$47 ;
+  assign \$49  = word[18] ? \$41  : \$48 ;
+  assign \$50  = word[15] ? local__file__17 : local__file__16;
+  assign \$51  = word[15] ? local__file__15 : local__file__14;
+  assign \$52  = word[16] ? \$50  : \$51 ;
+  assign \$53  = word[15] ? local__file__13 : local__file__12;
+  assign \$54  = word[15] ? local__file__11 : local__file__10;
+  assign \$55  = word[16] ? \$53  : \$54 ;
+  assign \$56  = word[17] ? \$52  : \$55 ;
+  assign \$57  = word[15] ? local__file__9 : local__file__7;
+  assign \$58  = word[15] ? local__file__6 : local__file__5;
+  assign \$59  = word[16] ? \$57  : \$58 ;
+  assign \$60  = word[15] ? local__file__4 : local__file__3;
+  assign \$61  = word[15] ? local__file__2 : local__file__0;
+  assign \$62  = word[16] ? \$60  : \$61 ;
+  assign \$63  = word[17] ? \$59  : \$62 ;
+  assign \$64  = word[18] ? \$56  : \$63 ;
+  assign \$65  = word[19] ? \$49  : \$64 ;
+  assign \$66  = word[20] ? 16'h0000 : \$65 ;
+  assign \$69  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$70  = word[27] ? 16'h0000 : \$69 ;
+  assign \$71  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$72  = word[25] ? 16'h3244 : cordic__z_out;
+  assign \$73  = word[26] ? \$71  : \$72 ;
+  assign \$74  = word[25] ? arith__r_out : local__file__23;
+  assign \$75  = word[25] ? local__file__22 : local__file__20;
+  assign \$76  = word[26] ? \$74  : \$75 ;
+  assign \$77  = word[27] ? \$73  : \$76 ;
+  assign \$78  = word[28] ? \$70  : \$77 ;
+  assign \$79  = word[25] ? local__file__17 : local__file__16;
+  assign \$80  = word[25] ? local__file__15 : local__file__12;
+  assign \$81  = word[26] ? \$79  : \$80 ;
+  assign \$82  = word[25] ? local__file__11 : local__file__10;
+  assign \$83  = word[25] ? local__file__9 : local__file__8;
+  assign \$84  = word[26] ? \$82  : \$83 ;
+  assign \$85  = word[27] ? \$81  : \$84 ;
+  assign \$86  = word[25] ? local__file__7 : local__file__6;
+  assign \$87  = word[25] ? local__file__5 : local__file__4;
+  assign \$88  = word[26] ? \$86  : \$87 ;
+  assign \$89  = word[25] ? local__file__3 : local__file__2;
+  assign \$90  = word[25] ? local__file__1 : local__file__0;
+  assign \$91  = word[26] ? \$89  : \$90 ;
+  assign \$92  = word[27] ? \$88  : \$91 ;
+  assign \$93  = word[28] ? \$85  : \$92 ;
+  assign \$94  = word[29] ? \$78  : \$93 ;
+  assign \$96  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$97  = word[31] ? 16'h0000 : \$96 ;
+  assign \$98  = word[30] ? 16'h1000 : arith__r_out;
+  assign \$99  = word[30] ? local__file__21 : local__file__19;
+  assign \$100  = word[31] ? \$98  : \$99 ;
+  assign \$101  = word[32] ? \$97  : \$100 ;
+  assign \$102  = word[30] ? local__file__18 : local__file__15;
+  assign \$103  = word[30] ? local__file__8 : local__file__5;
+  assign \$104  = word[31] ? \$102  : \$103 ;
+  assign \$105  = word[30] ? local__file__4 : local__file__2;
+  assign \$106  = word[30] ? local__file__1 : local__file__0;
+  assign \$107  = word[31] ? \$105  : \$106 ;
+  assign \$108  = word[32] ? \$104  : \$107 ;
+  assign \$109  = word[33] ? \$101  : \$108 ;
+  assign \$110  = trace_row + \$203 [2:0];
+  assign \$111  = local__status__cycles + 1'h1;
+  assign \$112  = 6'h20 + local__refused_input;
+  assign \$113  = step + 1'h1;
+  assign \$114  = local__status__cycles + 1'h1;
+  assign \$115  = word[34] != cordic__rdy;
+  assign \$116  = word[45] != arith__rdy;
+  assign \$117  = \$115  | \$116 ;
+  assign \$118  = word[34] & cordic__err;
+  assign \$119  = word[36:35] != 2'h2;
+  assign \$120  = \$118  & \$119 ;
+  assign \$121  = word[45] & arith__err;
+  assign \$122  = word[47:46] != 2'h2;
+  assign \$123  = \$121  & \$122 ;
+  assign \$124  = \$120  | \$123 ;
+  assign \$125  = step == 8'hcd;
+  assign \$126  = word[34] & cordic__err;
+  assign \$127  = word[36:35] != 2'h2;
+  assign \$128  = \$126  & \$127 ;
+  assign \$129  = \$128  ? word[36:35] : word[47:46];
+  assign \$130  = \$129  == 1'h1;
+  assign \$131  = word[34] & cordic__err;
+  assign \$132  = word[36:35] != 2'h2;
+  assign \$133  = \$131  & \$132 ;
+  assign \$134  = \$133  ? word[36:35] : word[47:46];
+  assign \$135  = \$134  == 1'h1;
+  assign \$136  = word[34] & cordic__err;
+  assign \$137  = word[36:35] != 2'h2;
+  assign \$138  = \$136  & \$137 ;
+  assign \$139  = \$138  ? word[44:37] : word[55:48];
+  assign \$140  = 9'h100 + \$139 ;
+  assign \$141  = \$135  ? 10'h001 : \$140 ;
   assign \$142  = local__status__cycles + 1'h1;
   assign \$143  = local__status__cycles + 1'h1;
-  assign \$144  = ~ any;
-  assign \$151  = index[2] ? \$147  : \$150 ;
-  assign \$154  = index[1] ? \$152  : \$153 ;
-  assign \$157  = index[1] ? \$155  : \$156 ;
-  assign \$158  = index[2] ? \$154  : \$157 ;
-  assign \$161  = index[1] ? \$159  : \$160 ;
-  assign \$164  = index[1] ? \$162  : \$163 ;
-  assign \$165  = index[2] ? \$161  : \$164 ;
-  assign \$166  = index[0] ? local__file__13 : local__file__15;
-  assign \$167  = index[0] ? local__file__2 : local__file__17;
-  assign \$168  = index[1] ? \$166  : \$167 ;
-  assign \$169  = index[0] ? local__file__17 : local__file__2;
-  assign \$170  = index[0] ? local__file__15 : local__file__13;
-  assign \$171  = index[1] ? \$169  : \$170 ;
-  assign \$172  = index[2] ? \$168  : \$171 ;
-  assign \$173  = index[0] ? local__file__30 : local__file__26;
-  assign \$174  = index[0] ? local__file__7 : local__file__29;
-  assign \$175  = index[1] ? \$173  : \$174 ;
-  assign \$176  = index[0] ? local__file__7 : local__file__29;
-  assign \$177  = index[0] ? local__file__30 : local__file__26;
-  assign \$178  = index[1] ? \$176  : \$177 ;
-  assign \$179  = index[2] ? \$175  : \$178 ;
-  assign \$180  = index[0] ? local__file__16 : local__file__11;
-  assign \$181  = index[0] ? local__file__28 : local__file__27;
-  assign \$182  = index[1] ? \$180  : \$181 ;
-  assign \$183  = index[0] ? local__file__25 : local__file__24;
-  assign \$184  = index[0] ? local__file__23 : local__file__14;
-  assign \$185  = index[1] ? \$183  : \$184 ;
-  assign \$186  = index[2] ? \$182  : \$185 ;
-  assign \$187  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$144  = local__status__cycles + 1'h1;
+  assign \$145  = ~ any;
+  assign \$152  = index[2] ? \$148  : \$151 ;
+  assign \$155  = index[1] ? \$153  : \$154 ;
+  assign \$158  = index[1] ? \$156  : \$157 ;
+  assign \$159  = index[2] ? \$155  : \$158 ;
+  assign \$162  = index[1] ? \$160  : \$161 ;
+  assign \$165  = index[1] ? \$163  : \$164 ;
+  assign \$166  = index[2] ? \$162  : \$165 ;
+  assign \$167  = index[0] ? local__file__13 : local__file__15;
+  assign \$168  = index[0] ? local__file__2 : local__file__17;
+  assign \$169  = index[1] ? \$167  : \$168 ;
+  assign \$170  = index[0] ? local__file__17 : local__file__2;
+  assign \$171  = index[0] ? local__file__15 : local__file__13;
+  assign \$172  = index[1] ? \$170  : \$171 ;
+  assign \$173  = index[2] ? \$169  : \$172 ;
+  assign \$174  = index[0] ? local__file__30 : local__file__26;
+  assign \$175  = index[0] ? local__file__7 : local__file__29;
+  assign \$176  = index[1] ? \$174  : \$175 ;
+  assign \$177  = index[0] ? local__file__7 : local__file__29;
+  assign \$178  = index[0] ? local__file__30 : local__file__26;
+  assign \$179  = index[1] ? \$177  : \$178 ;
+  assign \$180  = index[2] ? \$176  : \$179 ;
+  assign \$181  = index[0] ? local__file__16 : local__file__11;
+  assign \$182  = index[0] ? local__file__28 : local__file__27;
+  assign \$183  = index[1] ? \$181  : \$182 ;
+  assign \$184  = index[0] ? local__file__25 : local__file__24;
+  assign \$185  = index[0] ? local__file__23 : local__file__14;
+  assign \$186  = index[1] ? \$184  : \$185 ;
+  assign \$187  = index[2] ? \$183  : \$186 ;
+  assign \$188  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
   assign cordic__nd = run & word[0];
   assign arith__nd = run & word[14];
   assign local__results__x_out__file_en = run & word[57];
   assign local__results__y_out__file_en = run & word[64];
   assign local__results__z_out__file_en = run & word[71];
   assign local__results__r_out__file_en = run & word[78];
-  assign \$189  = trace_row + 1'h0;
+  assign \$190  = trace_row + 1'h0;
   assign local__results__x_out__trace_en = run & word[56];
-  assign \$190  = 1'h0 + word[56];
-  assign \$191  = trace_row + \$190 [0];
+  assign \$191  = 1'h0 + word[56];
+  assign \$192  = trace_row + \$191 [0];
   assign local__results__y_out__trace_en = run & word[63];
-  assign \$192  = 1'h0 + word[56];
-  assign \$193  = \$192  + word[63];
-  assign \$194  = trace_row + \$193 [1:0];
+  assign \$193  = 1'h0 + word[56];
+  assign \$194  = \$193  + word[63];
+  assign \$195  = trace_row + \$194 [1:0];
   assign local__results__z_out__trace_en = run & word[70];
-  assign \$195  = 1'h0 + word[56];
-  assign \$196  = \$195  + word[63];
-  assign \$197  = \$196  + word[70];
-  assign \$198  = trace_row + \$197 [1:0];
+  assign \$196  = 1'h0 + word[56];
+  assign \$197  = \$196  + word[63];
+  assign \$198  = \$197  + word[70];
+  assign \$199  = trace_row + \$198 [1:0];
   assign local__results__r_out__trace_en = run & word[77];
-  assign \$199  = 1'h0 + word[56];
-  assign \$200  = \$199  + word[63];
-  assign \$201  = \$200  + word[70];
-  assign \$202  = \$201  + word[77];
-  assign \$203  = step + 1'h1;
-  assign \$204  = \$203  + 1'h1;
-  assign \$205  = ! fsm_state;
-  assign \$206  = fsm_state == 1'h1;
-  assign \$207  = fsm_state == 2'h2;
-  assign \$208  = fsm_state == 2'h3;
-  assign \$209  = fsm_state == 3'h4;
-  assign \$210  = fsm_state == 3'h5;
+  assign \$200  = 1'h0 + word[56];
+  assign \$201  = \$200  + word[63];
+  assign \$202  = \$201  + word[70];
+  assign \$203  = \$202  + word[77];
+  assign \$204  = step + 1'h1;
+  assign \$205  = \$204  + 1'h1;
+  assign \$206  = ! fsm_state;
+  assign \$207  = fsm_state == 1'h1;
+  assign \$208  = fsm_state == 2'h2;
+  assign \$209  = fsm_state == 2'h3;
+  assign \$210  = fsm_state == 3'h4;
+  assign \$211  = fsm_state == 3'h5;
   always @(posedge clk)
-    rom_word <= \$211 ;
+    rom_word <= \$212 ;
   always @(posedge clk)
-    word <= \$212 ;
+    rom_parity <= \$213 ;
   always @(posedge clk)
-    cordic__x_in <= \$213 ;
+    word <= \$214 ;
   always @(posedge clk)
-    cordic__y_in <= \$214 ;
+    word_parity <= \$215 ;
   always @(posedge clk)
-    cordic__z_in <= \$215 ;
+    parity_err <= \$216 ;
   always @(posedge clk)
-    arith__a_in <= \$216 ;
+    cordic__x_in <= \$217 ;
   always @(posedge clk)
-    arith__b_in <= \$217 ;
+    cordic__y_in <= \$218 ;
   always @(posedge clk)
-    arith__c_in <= \$218 ;
+    cordic__z_in <= \$219 ;
   always @(posedge clk)
-    trace_row <= \$219 ;
+    arith__a_in <= \$220 ;
   always @(posedge clk)
-    flush <= \$220 ;
+    arith__b_in <= \$221 ;
   always @(posedge clk)
-    local__status__busy <= \$221 ;
+    arith__c_in <= \$222 ;
   always @(posedge clk)
-    local__status__done <= \$222 ;
+    trace_row <= \$223 ;
   always @(posedge clk)
-    local__status__err <= \$223 ;
+    flush <= \$224 ;
   always @(posedge clk)
-    local__status__err_code <= \$224 ;
+    local__status__busy <= \$225 ;
   always @(posedge clk)
-    local__status__cycles <= \$225 ;
+    local__status__done <= \$226 ;
   always @(posedge clk)
-    step <= \$226 ;
+    local__status__err <= \$227 ;
   always @(posedge clk)
-    local__status__shoulder_singular <= \$227 ;
+    local__status__err_code <= \$228 ;
   always @(posedge clk)
-    local__status__wrist_singular <= \$228 ;
+    local__status__cycles <= \$229 ;
   always @(posedge clk)
-    local__status__unreachable <= \$229 ;
+    step <= \$230 ;
   always @(posedge clk)
-    local__status__invalid <= \$230 ;
+    local__status__shoulder_singular <= \$231 ;
   always @(posedge clk)
-    local__status__out_of_limits <= \$231 ;
+    local__status__wrist_singular <= \$232 ;
   always @(posedge clk)
-    local__status__input_refused <= \$232 ;
+    local__status__unreachable <= \$233 ;
   always @(posedge clk)
-    fsm_state <= \$233 ;
+    local__status__invalid <= \$234 ;
   always @(posedge clk)
-    local__status__joints__0 <= \$234 ;
+    local__status__out_of_limits <= \$235 ;
   always @(posedge clk)
-    local__status__joints__1 <= \$235 ;
+    local__status__input_refused <= \$236 ;
   always @(posedge clk)
-    local__status__joints__2 <= \$236 ;
+    fsm_state <= \$237 ;
   always @(posedge clk)
-    local__status__joints__3 <= \$237 ;
+    local__status__joints__0 <= \$238 ;
   always @(posedge clk)
-    local__status__joints__4 <= \$238 ;
+    local__status__joints__1 <= \$239 ;
   always @(posedge clk)
-    local__status__joints__5 <= \$239 ;
+    local__status__joints__2 <= \$240 ;
   always @(posedge clk)
-    local__status__sol_chosen <= \$240 ;
+    local__status__joints__3 <= \$241 ;
   always @(posedge clk)
-    local__status__sol_valid <= \$241 ;
+    local__status__joints__4 <= \$242 ;
   always @(posedge clk)
-    local__status__sol_singular <= \$242 ;
+    local__status__joints__5 <= \$243 ;
   always @(posedge clk)
-    local__status__sol_limits <= \$243 ;
+    local__status__sol_chosen <= \$244 ;
+  always @(posedge clk)
+    local__status__sol_valid <= \$245 ;
+  always @(posedge clk)
+    local__status__sol_singular <= \$246 ;
+  always @(posedge clk)
+    local__status__sol_limits <= \$247 ;
   \ikcordic_wb.coproc.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -2744,551 +2758,999 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
     .mask__0(word[91:84]),
     .rst(rst),
     .run(run),
-    .step(\step$122 )
+    .step(\step$125 )
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$211  = 92'h0000000000000000a0f2000;
+          \$212  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$211  = 92'h000000000000000508f6000;
+          \$212  = 92'h000000000000000508f6000;
       8'h02:
-          \$211  = 92'h0000000000000009a8f6000;
+          \$212  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$211  = 92'h000000000000003b4816000;
+          \$212  = 92'h000000000000003b4816000;
       8'h04:
-          \$211  = 92'h000000000000003b4e26000;
+          \$212  = 92'h000000000000003b4e26000;
       8'h05:
-          \$211  = 92'h0006000000a6003264ce000;
+          \$212  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$211  = 92'h000600000096003b482e01c;
+          \$212  = 92'h000600000096003b482e01c;
       8'h07:
-          \$211  = 92'h0002000000b6003a64e6041;
+          \$212  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$211  = 92'h000e00000002003b4236000;
+          \$212  = 92'h000e00000002003b4236000;
       8'h09:
-          \$211  = 92'h0016000000820035c476000;
+          \$212  = 92'h0016000000820035c476000;
       8'h0a:
-          \$211  = 92'h00020000010600280806000;
+          \$212  = 92'h00020000010600280806000;
       8'h0b:
-          \$211  = 92'h0006000000620035e87e000;
+          \$212  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$211  = 92'h001e000000c60039e876000;
+          \$212  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$211  = 92'h0096000000720014e676000;
+          \$212  = 92'h0096000000720014e676000;
       8'h0e:
-          \$211  = 92'h00020000061a0028c82e000;
+          \$212  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$211  = 92'h00020000011600286816000;
+          \$212  = 92'h00020000011600286816000;
       8'h10:
-          \$211  = 92'h00020000064a0028e836000;
+          \$212  = 92'h00020000064a0028e836000;
       8'h11:
-          \$211  = 92'h00020000067a0028e82e000;
+          \$212  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$211  = 92'h0026000006aa003b481e000;
+          \$212  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$211  = 92'h00020000062a00294e46000;
+          \$212  = 92'h00020000062a00294e46000;
       8'h14:
-          \$211  = 92'h009e00000126002ec8ce3a4;
+          \$212  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$211  = 92'h00020000065a0029684e043;
+          \$212  = 92'h00020000065a0029684e043;
       8'h16:
-          \$211  = 92'h00020000068a00296846000;
+          \$212  = 92'h00020000068a00296846000;
       8'h17:
-          \$211  = 92'h00a600000032003b4876000;
+          \$212  = 92'h00a600000032003b4876000;
       8'h18:
-          \$211  = 92'h00020000063a002b44ce000;
+          \$212  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$211  = 92'h002600000162000dea06000;
+          \$212  = 92'h002600000162000dea06000;
       8'h1a:
-          \$211  = 92'h00020000066a002b48ce000;
+          \$212  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$211  = 92'h002e0000069a0011ea46000;
+          \$212  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$211  = 92'h002e0000060200134826000;
+          \$212  = 92'h002e0000060200134826000;
       8'h1d:
-          \$211  = 92'h00020000070a003a6afe000;
+          \$212  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$211  = 92'h00ae000006ba003b4246000;
+          \$212  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$211  = 92'h00020000072a003a64fe000;
+          \$212  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$211  = 92'h0002000006ca00296226000;
+          \$212  = 92'h0002000006ca00296226000;
       8'h21:
-          \$211  = 92'h002f6c05f75a1b7b08d6000;
+          \$212  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$211  = 92'h00360000071a0019622e000;
+          \$212  = 92'h00360000071a0019622e000;
       8'h23:
-          \$211  = 92'h002e000005f20038a8fe000;
+          \$212  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$211  = 92'h00020000073a002a622e000;
+          \$212  = 92'h00020000073a002a622e000;
       8'h25:
-          \$211  = 92'h00ae000006da00274c86000;
+          \$212  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$211  = 92'h0036000000e200282a8e000;
+          \$212  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$211  = 92'h0002000006ea0028ec26000;
+          \$212  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$211  = 92'h002e0000076a00274886000;
+          \$212  = 92'h002e0000076a00274886000;
       8'h29:
-          \$211  = 92'h00020000074a0010aace000;
+          \$212  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$211  = 92'h00020000078a003a6cfe000;
+          \$212  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$211  = 92'h002e000000f2003b423d884;
+          \$212  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$211  = 92'h0002000006fa002b4ecc809;
+          \$212  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$211  = 92'h0002000007ba003a6afca8d;
+          \$212  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$211  = 92'h00060000077a003b4256001;
+          \$212  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$211  = 92'h00160001f79a26faced6320;
+          \$212  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$211  = 92'h003e00000042003ae636041;
+          \$212  = 92'h003e00000042003ae636041;
       8'h31:
-          \$211  = 92'h0006000007ea00084606000;
+          \$212  = 92'h0006000007ea00084606000;
       8'h32:
-          \$211  = 92'h0016000007ca003b4c5e000;
+          \$212  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$211  = 92'h004600000012003b4e66000;
+          \$212  = 92'h004600000012003b4e66000;
       8'h34:
-          \$211  = 92'h00ae0000017200386ece000;
+          \$212  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$211  = 92'h004e00000182003a46ce000;
+          \$212  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$211  = 92'h00ae000007aa003a4686000;
+          \$212  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$211  = 92'h004e000000220038663e000;
+          \$212  = 92'h004e000000220038663e000;
       8'h38:
-          \$211  = 92'h005600000052003aa626000;
+          \$212  = 92'h005600000052003aa626000;
       8'h39:
-          \$211  = 92'h0002000001e2002a4e1e000;
+          \$212  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$211  = 92'h0002000001c20028681e000;
+          \$212  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$211  = 92'h0002000003c20028681e000;
+          \$212  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$211  = 92'h0002000003e2002a481e000;
+          \$212  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$211  = 92'h001e000005c200084886000;
+          \$212  = 92'h001e000005c200084886000;
       8'h3e:
-          \$211  = 92'h0002000001f2003b4cce000;
+          \$212  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$211  = 92'h0002000001d2003b44ce000;
+          \$212  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$211  = 92'h0002000003d2003b44ce000;
+          \$212  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$211  = 92'h0002000003f2003b44ce000;
+          \$212  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$211  = 92'h0006000007da003804fe000;
+          \$212  = 92'h0006000007da003804fe000;
       8'h43:
-          \$211  = 92'h001600000202003b4236000;
+          \$212  = 92'h001600000202003b4236000;
       8'h44:
-          \$211  = 92'h00020000021200382426380;
+          \$212  = 92'h00020000021200382426380;
       8'h45:
-          \$211  = 92'h00160000041200383016041;
+          \$212  = 92'h00160000041200383016041;
       8'h46:
-          \$211  = 92'h00020258b402367b510609c;
+          \$212  = 92'h00020258b402367b510609c;
       8'h47:
-          \$211  = 92'h0002000af7fa326a6002041;
+          \$212  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$211  = 92'h0006000df882347b4d06000;
+          \$212  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$211  = 92'h0f0200000812003b4102000;
+          \$212  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$211  = 92'hf0036c000932287a80ea000;
+          \$212  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$211  = 92'h00000000000000392e8e000;
+          \$212  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$211  = 92'h000e0000080a003b5106000;
+          \$212  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h4e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h4f:
-          \$211  = 92'h004e00000152003920ca000;
+          \$212  = 92'h004e00000152003920ca000;
       8'h50:
-          \$211  = 92'h330200000832003b5106000;
+          \$212  = 92'h330200000832003b5106000;
       8'h51:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h52:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h53:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h54:
-          \$211  = 92'hcc02000008c2003b4102000;
+          \$212  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h56:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h57:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h58:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h59:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5a:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5b:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5c:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h5f:
-          \$211  = 92'h00004c000000447a20da000;
+          \$212  = 92'h00004c000000447a20da000;
       8'h60:
-          \$211  = 92'h00000000000000388eee000;
+          \$212  = 92'h00000000000000388eee000;
       8'h61:
-          \$211  = 92'h0000cc00000084792ede000;
+          \$212  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$211  = 92'h00000000000000398eee000;
+          \$212  = 92'h00000000000000398eee000;
       8'h63:
-          \$211  = 92'h00000000000000390e1e000;
+          \$212  = 92'h00000000000000390e1e000;
       8'h64:
-          \$211  = 92'h009e0000023200391055900;
+          \$212  = 92'h009e0000023200391055900;
       8'h65:
-          \$211  = 92'h00ae000005d2003910cd18d;
+          \$212  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$211  = 92'h001600000432003b5105901;
+          \$212  = 92'h001600000432003b5105901;
       8'h67:
-          \$211  = 92'h0046000005e2003900c9219;
+          \$212  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$211  = 92'h030200000822003b510418d;
+          \$212  = 92'h030200000822003b510418d;
       8'h69:
-          \$211  = 92'h0c02000008b2003b4100219;
+          \$212  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$211  = 92'hc00200000972003b4102001;
+          \$212  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h6c:
-          \$211  = 92'h300200000942003b4102000;
+          \$212  = 92'h300200000942003b4102000;
       8'h6d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h6e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h6f:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h70:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h71:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h72:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h73:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h74:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h75:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h76:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h77:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h78:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h79:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7a:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7b:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7c:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h7f:
-          \$211  = 92'h0000005810004c7b40d2000;
+          \$212  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$211  = 92'h000001781000484b44d6000;
+          \$212  = 92'h000001781000484b44d6000;
       8'h81:
-          \$211  = 92'h000001f810008c7b4ad6000;
+          \$212  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$211  = 92'h000001b810004a7b44d6000;
+          \$212  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$211  = 92'h000002f81000885b44d6000;
+          \$212  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$211  = 92'h000201d812728a7b4ad629c;
+          \$212  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$211  = 92'h009e000002d2003b445e041;
+          \$212  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$211  = 92'h000200000472003b446629c;
+          \$212  = 92'h000200000472003b446629c;
       8'h87:
-          \$211  = 92'h0002000002e2003b45063d5;
+          \$212  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$211  = 92'h009e000004d2003b4102041;
+          \$212  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$211  = 92'h0002000004e2003b4102394;
+          \$212  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$211  = 92'h0002000002a2003b41023cd;
+          \$212  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$211  = 92'h0002000004a2003b41023d9;
+          \$212  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$211  = 92'h000000000000003b4102041;
+          \$212  = 92'h000000000000003b4102041;
       8'h8d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h8e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h8f:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h90:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h91:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h92:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h93:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h94:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h95:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h96:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h97:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h98:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h99:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9a:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9b:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9c:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9d:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9e:
-          \$211  = 92'h000000000000003b4102000;
+          \$212  = 92'h000000000000003b4102000;
       8'h9f:
-          \$211  = 92'h0000bc001000517b20d2400;
+          \$212  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$211  = 92'h000000000000003aa24e041;
+          \$212  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$211  = 92'h0000dc001000917b2ed6410;
+          \$212  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$211  = 92'h0000040000005e7a02de041;
+          \$212  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$211  = 92'h000000000000003aae5e000;
+          \$212  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$211  = 92'h0096040002c29e7a0ede000;
+          \$212  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$211  = 92'h00770c000322577aaede000;
+          \$212  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$211  = 92'h009f1c0004c2977aaede000;
+          \$212  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$211  = 92'h000200000302000b4ece000;
+          \$212  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$211  = 92'h001600000522001e0a4e000;
+          \$212  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$211  = 92'h000200000502001b4cce000;
+          \$212  = 92'h000200000502001b4cce000;
       8'haa:
-          \$211  = 92'h007600000332001e0a66000;
+          \$212  = 92'h007600000332001e0a66000;
       8'hab:
-          \$211  = 92'h005e0000053200220c5e000;
+          \$212  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$211  = 92'h007e00000312003aacce000;
+          \$212  = 92'h007e00000312003aacce000;
       8'had:
-          \$211  = 92'h006e00000352001dae76000;
+          \$212  = 92'h006e00000352001dae76000;
       8'hae:
-          \$211  = 92'h00be00000512003aacce000;
+          \$212  = 92'h00be00000512003aacce000;
       8'haf:
-          \$211  = 92'h007e00000362001dae66000;
+          \$212  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$211  = 92'h00160000055200220c0e000;
+          \$212  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$211  = 92'h008600000342001e6c76000;
+          \$212  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$211  = 92'h007600000382001dcc66000;
+          \$212  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$211  = 92'h00860000054200224c7e000;
+          \$212  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$211  = 92'h00be0000039200224c4e000;
+          \$212  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$211  = 92'h008e000005620021cc7e000;
+          \$212  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$211  = 92'h005e000003a20021cc4e000;
+          \$212  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$211  = 92'h0086000003b2003a0c5e000;
+          \$212  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$211  = 92'h00c60000058200395066000;
+          \$212  = 92'h00c60000058200395066000;
       8'hb9:
-          \$211  = 92'h00ce00000592003a106e000;
+          \$212  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$211  = 92'h00dfac0005a2527a9106000;
+          \$212  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$211  = 92'h00e6000005b20038eeae000;
+          \$212  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$211  = 92'h8103dc000842927a9106000;
+          \$212  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$211  = 92'h01020000086200380eae000;
+          \$212  = 92'h01020000086200380eae000;
       8'hbe:
-          \$211  = 92'h42020000087200395096000;
+          \$212  = 92'h42020000087200395096000;
       8'hbf:
-          \$211  = 92'h00f600000372003a100e000;
+          \$212  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$211  = 92'h4102000008520038f0c6000;
+          \$212  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$211  = 92'h003e000005720039509e000;
+          \$212  = 92'h003e000005720039509e000;
       8'hc2:
-          \$211  = 92'h820200000892003a107e000;
+          \$212  = 92'h820200000892003a107e000;
       8'hc3:
-          \$211  = 92'h0202000008a2003810c6000;
+          \$212  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$211  = 92'h2402000008d2003950a6000;
+          \$212  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$211  = 92'h1402000008e2003950b6000;
+          \$212  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$211  = 92'h0402000008f2003950be000;
+          \$212  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$211  = 92'h1802000009020039504e000;
+          \$212  = 92'h1802000009020039504e000;
       8'hc8:
-          \$211  = 92'h28020000091200395076000;
+          \$212  = 92'h28020000091200395076000;
       8'hc9:
-          \$211  = 92'h080200000922003b5106000;
+          \$212  = 92'h080200000922003b5106000;
       8'hca:
-          \$211  = 92'h100200000952003b4102000;
+          \$212  = 92'h100200000952003b4102000;
       8'hcb:
-          \$211  = 92'h200200000962003b4102000;
+          \$212  = 92'h200200000962003b4102000;
       8'hcc:
-          \$211  = 92'h400200000982003b4102000;
+          \$212  = 92'h400200000982003b4102000;
       8'hcd:
-          \$211  = 92'h800200000992003b4102000;
+          \$212  = 92'h800200000992003b4102000;
       default:
-          \$211  = 92'h00000000000000000000000;
+          \$212  = 92'h00000000000000000000000;
     endcase
-    if (rst) begin
-      \$211  = 92'h00000000000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    (* full_case = 1 *)
-    if (run) begin
-      \$212  = rom_word;
-    end else begin
-      \$212  = 92'h0000000000000000a0f2000;
-    end
     if (rst) begin
       \$212  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$213  = \$11 ;
+    (* full_case = 1 *)
+    casez (rom_addr)
+      8'h00:
+          \$213  = 1'h1;
+      8'h01:
+          \$213  = 1'h1;
+      8'h02:
+          \$213  = 1'h1;
+      8'h03:
+          \$213  = 1'h0;
+      8'h04:
+          \$213  = 1'h0;
+      8'h05:
+          \$213  = 1'h1;
+      8'h06:
+          \$213  = 1'h0;
+      8'h07:
+          \$213  = 1'h0;
+      8'h08:
+          \$213  = 1'h1;
+      8'h09:
+          \$213  = 1'h1;
+      8'h0a:
+          \$213  = 1'h1;
+      8'h0b:
+          \$213  = 1'h1;
+      8'h0c:
+          \$213  = 1'h1;
+      8'h0d:
+          \$213  = 1'h0;
+      8'h0e:
+          \$213  = 1'h1;
+      8'h0f:
+          \$213  = 1'h1;
+      8'h10:
+          \$213  = 1'h0;
+      8'h11:
+          \$213  = 1'h0;
+      8'h12:
+          \$213  = 1'h0;
+      8'h13:
+          \$213  = 1'h0;
+      8'h14:
+          \$213  = 1'h0;
+      8'h15:
+          \$213  = 1'h0;
+      8'h16:
+          \$213  = 1'h1;
+      8'h17:
+          \$213  = 1'h1;
+      8'h18:
+          \$213  = 1'h0;
+      8'h19:
+          \$213  = 1'h1;
+      8'h1a:
+          \$213  = 1'h0;
+      8'h1b:
+          \$213  = 1'h0;
+      8'h1c:
+          \$213  = 1'h1;
+      8'h1d:
+          \$213  = 1'h1;
+      8'h1e:
+          \$213  = 1'h0;
+      8'h1f:
+          \$213  = 1'h1;
+      8'h20:
+          \$213  = 1'h0;
+      8'h21:
+          \$213  = 1'h0;
+      8'h22:
+          \$213  = 1'h0;
+      8'h23:
+          \$213  = 1'h0;
+      8'h24:
+          \$213  = 1'h0;
+      8'h25:
+          \$213  = 1'h0;
+      8'h26:
+          \$213  = 1'h1;
+      8'h27:
+          \$213  = 1'h0;
+      8'h28:
+          \$213  = 1'h0;
+      8'h29:
+          \$213  = 1'h1;
+      8'h2a:
+          \$213  = 1'h0;
+      8'h2b:
+          \$213  = 1'h0;
+      8'h2c:
+          \$213  = 1'h0;
+      8'h2d:
+          \$213  = 1'h1;
+      8'h2e:
+          \$213  = 1'h0;
+      8'h2f:
+          \$213  = 1'h1;
+      8'h30:
+          \$213  = 1'h0;
+      8'h31:
+          \$213  = 1'h0;
+      8'h32:
+          \$213  = 1'h1;
+      8'h33:
+          \$213  = 1'h0;
+      8'h34:
+          \$213  = 1'h1;
+      8'h35:
+          \$213  = 1'h1;
+      8'h36:
+          \$213  = 1'h0;
+      8'h37:
+          \$213  = 1'h0;
+      8'h38:
+          \$213  = 1'h0;
+      8'h39:
+          \$213  = 1'h1;
+      8'h3a:
+          \$213  = 1'h0;
+      8'h3b:
+          \$213  = 1'h1;
+      8'h3c:
+          \$213  = 1'h0;
+      8'h3d:
+          \$213  = 1'h1;
+      8'h3e:
+          \$213  = 1'h0;
+      8'h3f:
+          \$213  = 1'h0;
+      8'h40:
+          \$213  = 1'h1;
+      8'h41:
+          \$213  = 1'h0;
+      8'h42:
+          \$213  = 1'h1;
+      8'h43:
+          \$213  = 1'h0;
+      8'h44:
+          \$213  = 1'h1;
+      8'h45:
+          \$213  = 1'h0;
+      8'h46:
+          \$213  = 1'h1;
+      8'h47:
+          \$213  = 1'h0;
+      8'h48:
+          \$213  = 1'h1;
+      8'h49:
+          \$213  = 1'h0;
+      8'h4a:
+          \$213  = 1'h0;
+      8'h4b:
+          \$213  = 1'h0;
+      8'h4c:
+          \$213  = 1'h0;
+      8'h4d:
+          \$213  = 1'h0;
+      8'h4e:
+          \$213  = 1'h0;
+      8'h4f:
+          \$213  = 1'h1;
+      8'h50:
+          \$213  = 1'h1;
+      8'h51:
+          \$213  = 1'h0;
+      8'h52:
+          \$213  = 1'h0;
+      8'h53:
+          \$213  = 1'h0;
+      8'h54:
+          \$213  = 1'h1;
+      8'h55:
+          \$213  = 1'h0;
+      8'h56:
+          \$213  = 1'h0;
+      8'h57:
+          \$213  = 1'h0;
+      8'h58:
+          \$213  = 1'h0;
+      8'h59:
+          \$213  = 1'h0;
+      8'h5a:
+          \$213  = 1'h0;
+      8'h5b:
+          \$213  = 1'h0;
+      8'h5c:
+          \$213  = 1'h0;
+      8'h5d:
+          \$213  = 1'h0;
+      8'h5e:
+          \$213  = 1'h0;
+      8'h5f:
+          \$213  = 1'h0;
+      8'h60:
+          \$213  = 1'h1;
+      8'h61:
+          \$213  = 1'h1;
+      8'h62:
+          \$213  = 1'h0;
+      8'h63:
+          \$213  = 1'h1;
+      8'h64:
+          \$213  = 1'h0;
+      8'h65:
+          \$213  = 1'h0;
+      8'h66:
+          \$213  = 1'h0;
+      8'h67:
+          \$213  = 1'h1;
+      8'h68:
+          \$213  = 1'h0;
+      8'h69:
+          \$213  = 1'h1;
+      8'h6a:
+          \$213  = 1'h0;
+      8'h6b:
+          \$213  = 1'h0;
+      8'h6c:
+          \$213  = 1'h1;
+      8'h6d:
+          \$213  = 1'h0;
+      8'h6e:
+          \$213  = 1'h0;
+      8'h6f:
+          \$213  = 1'h0;
+      8'h70:
+          \$213  = 1'h0;
+      8'h71:
+          \$213  = 1'h0;
+      8'h72:
+          \$213  = 1'h0;
+      8'h73:
+          \$213  = 1'h0;
+      8'h74:
+          \$213  = 1'h0;
+      8'h75:
+          \$213  = 1'h0;
+      8'h76:
+          \$213  = 1'h0;
+      8'h77:
+          \$213  = 1'h0;
+      8'h78:
+          \$213  = 1'h0;
+      8'h79:
+          \$213  = 1'h0;
+      8'h7a:
+          \$213  = 1'h0;
+      8'h7b:
+          \$213  = 1'h0;
+      8'h7c:
+          \$213  = 1'h0;
+      8'h7d:
+          \$213  = 1'h0;
+      8'h7e:
+          \$213  = 1'h0;
+      8'h7f:
+          \$213  = 1'h0;
+      8'h80:
+          \$213  = 1'h1;
+      8'h81:
+          \$213  = 1'h0;
+      8'h82:
+          \$213  = 1'h0;
+      8'h83:
+          \$213  = 1'h1;
+      8'h84:
+          \$213  = 1'h0;
+      8'h85:
+          \$213  = 1'h0;
+      8'h86:
+          \$213  = 1'h0;
+      8'h87:
+          \$213  = 1'h1;
+      8'h88:
+          \$213  = 1'h0;
+      8'h89:
+          \$213  = 1'h1;
+      8'h8a:
+          \$213  = 1'h0;
+      8'h8b:
+          \$213  = 1'h0;
+      8'h8c:
+          \$213  = 1'h0;
+      8'h8d:
+          \$213  = 1'h0;
+      8'h8e:
+          \$213  = 1'h0;
+      8'h8f:
+          \$213  = 1'h0;
+      8'h90:
+          \$213  = 1'h0;
+      8'h91:
+          \$213  = 1'h0;
+      8'h92:
+          \$213  = 1'h0;
+      8'h93:
+          \$213  = 1'h0;
+      8'h94:
+          \$213  = 1'h0;
+      8'h95:
+          \$213  = 1'h0;
+      8'h96:
+          \$213  = 1'h0;
+      8'h97:
+          \$213  = 1'h0;
+      8'h98:
+          \$213  = 1'h0;
+      8'h99:
+          \$213  = 1'h0;
+      8'h9a:
+          \$213  = 1'h0;
+      8'h9b:
+          \$213  = 1'h0;
+      8'h9c:
+          \$213  = 1'h0;
+      8'h9d:
+          \$213  = 1'h0;
+      8'h9e:
+          \$213  = 1'h0;
+      8'h9f:
+          \$213  = 1'h1;
+      8'ha0:
+          \$213  = 1'h1;
+      8'ha1:
+          \$213  = 1'h0;
+      8'ha2:
+          \$213  = 1'h0;
+      8'ha3:
+          \$213  = 1'h0;
+      8'ha4:
+          \$213  = 1'h0;
+      8'ha5:
+          \$213  = 1'h1;
+      8'ha6:
+          \$213  = 1'h0;
+      8'ha7:
+          \$213  = 1'h0;
+      8'ha8:
+          \$213  = 1'h1;
+      8'ha9:
+          \$213  = 1'h0;
+      8'haa:
+          \$213  = 1'h0;
+      8'hab:
+          \$213  = 1'h1;
+      8'hac:
+          \$213  = 1'h1;
+      8'had:
+          \$213  = 1'h0;
+      8'hae:
+          \$213  = 1'h1;
+      8'haf:
+          \$213  = 1'h0;
+      8'hb0:
+          \$213  = 1'h1;
+      8'hb1:
+          \$213  = 1'h0;
+      8'hb2:
+          \$213  = 1'h1;
+      8'hb3:
+          \$213  = 1'h0;
+      8'hb4:
+          \$213  = 1'h0;
+      8'hb5:
+          \$213  = 1'h1;
+      8'hb6:
+          \$213  = 1'h0;
+      8'hb7:
+          \$213  = 1'h0;
+      8'hb8:
+          \$213  = 1'h0;
+      8'hb9:
+          \$213  = 1'h0;
+      8'hba:
+          \$213  = 1'h1;
+      8'hbb:
+          \$213  = 1'h1;
+      8'hbc:
+          \$213  = 1'h1;
+      8'hbd:
+          \$213  = 1'h1;
+      8'hbe:
+          \$213  = 1'h0;
+      8'hbf:
+          \$213  = 1'h0;
+      8'hc0:
+          \$213  = 1'h0;
+      8'hc1:
+          \$213  = 1'h0;
+      8'hc2:
+          \$213  = 1'h0;
+      8'hc3:
+          \$213  = 1'h0;
+      8'hc4:
+          \$213  = 1'h0;
+      8'hc5:
+          \$213  = 1'h1;
+      8'hc6:
+          \$213  = 1'h0;
+      8'hc7:
+          \$213  = 1'h0;
+      8'hc8:
+          \$213  = 1'h0;
+      8'hc9:
+          \$213  = 1'h0;
+      8'hca:
+          \$213  = 1'h1;
+      8'hcb:
+          \$213  = 1'h1;
+      8'hcc:
+          \$213  = 1'h0;
+      8'hcd:
+          \$213  = 1'h1;
+      default:
+          \$213  = 1'h0;
+    endcase
     if (rst) begin
-      \$213  = 16'h0000;
+      \$213  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$214  = \$22 ;
+    (* full_case = 1 *)
+    if (run) begin
+      \$214  = rom_word;
+    end else begin
+      \$214  = 92'h0000000000000000a0f2000;
+    end
     if (rst) begin
-      \$214  = 16'h0000;
+      \$214  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$215  = \$28 ;
+    (* full_case = 1 *)
+    if (run) begin
+      \$215  = rom_parity;
+    end else begin
+      \$215  = 1'h1;
+    end
     if (rst) begin
-      \$215  = 16'h0000;
+      \$215  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$216  = \$65 ;
+    \$216  = \$1 ;
     if (rst) begin
-      \$216  = 16'h0000;
+      \$216  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$217  = \$93 ;
+    \$217  = \$12 ;
     if (rst) begin
       \$217  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$218  = \$108 ;
+    \$218  = \$23 ;
     if (rst) begin
       \$218  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$219  = trace_row;
-    if (local__latch) begin
-      \$219  = 8'h1f;
-    end
-    if (run) begin
-      \$219  = \$109 [7:0];
-    end
+    \$219  = \$29 ;
     if (rst) begin
-      \$219  = 8'h00;
+      \$219  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$220  = 1'h0;
+    \$220  = \$66 ;
+    if (rst) begin
+      \$220  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$221  = \$94 ;
+    if (rst) begin
+      \$221  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$222  = \$109 ;
+    if (rst) begin
+      \$222  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$223  = trace_row;
+    if (local__latch) begin
+      \$223  = 8'h1f;
+    end
+    if (run) begin
+      \$223  = \$110 [7:0];
+    end
+    if (rst) begin
+      \$223  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$224  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
       3'h1:
           /* empty */;
       3'h2:
-          if (\$116 ) begin
-            \$220  = 1'h1;
-          end else if (\$123 ) begin
-            \$220  = 1'h1;
+          if (parity_err) begin
+            \$224  = 1'h1;
+          end else if (\$117 ) begin
+            \$224  = 1'h1;
+          end else if (\$124 ) begin
+            \$224  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$220  = 1'h0;
+      \$224  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$221  = local__status__busy;
+    \$225  = local__status__busy;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$221  = 1'h1;
+            \$225  = 1'h1;
           end
       3'h1:
-          \$221  = 1'h0;
+          \$225  = 1'h0;
       3'h2:
-          if (\$116 ) begin
-            \$221  = 1'h0;
-          end else if (\$123 ) begin
-            \$221  = 1'h0;
+          if (parity_err) begin
+            \$225  = 1'h0;
+          end else if (\$117 ) begin
+            \$225  = 1'h0;
+          end else if (\$124 ) begin
+            \$225  = 1'h0;
           end
       3'h3:
-          /* empty */;
+          if (parity_err) begin
+            \$225  = 1'h0;
+          end
       3'h4:
           /* empty */;
       3'h5:
-          \$221  = 1'h0;
+          \$225  = 1'h0;
     endcase
     if (rst) begin
-      \$221  = 1'h0;
+      \$225  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$222  = local__status__done;
+    \$226  = local__status__done;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$222  = 1'h0;
+            \$226  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3301,139 +3763,44 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$222  = 1'h1;
+            \$226  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$222  = 1'h0;
+      \$226  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$223  = local__status__err;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$223  = 1'h0;
-          end
-      3'h1:
-          \$223  = 1'h1;
-      3'h2:
-          if (\$116 ) begin
-            \$223  = 1'h1;
-          end else if (\$123 ) begin
-            \$223  = 1'h1;
-          end
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (local__file__1[15]) begin
-            \$223  = 1'h1;
-          end else if (\$144 ) begin
-            \$223  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$223  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$224  = local__status__err_code;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$224  = 16'h0000;
-          end
-      3'h1:
-          \$224  = { 9'h000, \$111  };
-      3'h2:
-          if (\$116 ) begin
-            \$224  = 16'h0002;
-          end else if (\$123 ) begin
-            \$224  = { 6'h00, \$140  };
-          end
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (local__file__1[15]) begin
-            \$224  = 16'h0003;
-          end else if (\$144 ) begin
-            \$224  = 16'h0004;
-          end
-    endcase
-    if (rst) begin
-      \$224  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$225  = local__status__cycles;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$225  = 16'h0001;
-          end
-      3'h1:
-          \$225  = \$110 [15:0];
-      3'h2:
-          \$225  = \$113 [15:0];
-      3'h3:
-          \$225  = \$141 [15:0];
-      3'h4:
-          \$225  = \$142 [15:0];
-      3'h5:
-          \$225  = \$143 [15:0];
-    endcase
-    if (rst) begin
-      \$225  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$226  = step;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$226  = 8'h00;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          \$226  = \$112 [7:0];
-    endcase
-    if (rst) begin
-      \$226  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$227  = local__status__shoulder_singular;
+    \$227  = local__status__err;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             \$227  = 1'h0;
           end
       3'h1:
-          /* empty */;
+          \$227  = 1'h1;
       3'h2:
-          /* empty */;
+          if (parity_err) begin
+            \$227  = 1'h1;
+          end else if (\$117 ) begin
+            \$227  = 1'h1;
+          end else if (\$124 ) begin
+            \$227  = 1'h1;
+          end
       3'h3:
-          /* empty */;
+          if (parity_err) begin
+            \$227  = 1'h1;
+          end
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$227  = local__file__6[15];
+            \$227  = 1'h1;
+          end else if (\$145 ) begin
+            \$227  = 1'h1;
           end
     endcase
     if (rst) begin
@@ -3442,80 +3809,82 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$228  = local__status__wrist_singular;
+    \$228  = local__status__err_code;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$228  = 1'h0;
+            \$228  = 16'h0000;
           end
       3'h1:
-          /* empty */;
+          \$228  = { 9'h000, \$112  };
       3'h2:
-          /* empty */;
+          if (parity_err) begin
+            \$228  = 16'h0005;
+          end else if (\$117 ) begin
+            \$228  = 16'h0002;
+          end else if (\$124 ) begin
+            \$228  = { 6'h00, \$141  };
+          end
       3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$228  = \$187 ;
+          if (parity_err) begin
+            \$228  = 16'h0005;
           end
-    endcase
-    if (rst) begin
-      \$228  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$229  = local__status__unreachable;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$229  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          if (\$116 ) begin
-          end else if (\$123 ) begin
-            \$229  = \$129 ;
-          end
-    endcase
-    if (rst) begin
-      \$229  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$230  = local__status__invalid;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$230  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
       3'h4:
           /* empty */;
       3'h5:
           if (local__file__1[15]) begin
-            \$230  = 1'h1;
+            \$228  = 16'h0003;
+          end else if (\$145 ) begin
+            \$228  = 16'h0004;
           end
     endcase
     if (rst) begin
-      \$230  = 1'h0;
+      \$228  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$231  = local__status__out_of_limits;
+    \$229  = local__status__cycles;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$229  = 16'h0001;
+          end
+      3'h1:
+          \$229  = \$111 [15:0];
+      3'h2:
+          \$229  = \$114 [15:0];
+      3'h3:
+          \$229  = \$142 [15:0];
+      3'h4:
+          \$229  = \$143 [15:0];
+      3'h5:
+          \$229  = \$144 [15:0];
+    endcase
+    if (rst) begin
+      \$229  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$230  = step;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$230  = 8'h00;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          \$230  = \$113 [7:0];
+    endcase
+    if (rst) begin
+      \$230  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$231  = local__status__shoulder_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
@@ -3530,9 +3899,11 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h4:
           /* empty */;
       3'h5:
+          (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-            \$231  = 1'h1;
+          end else if (\$145 ) begin
+          end else begin
+            \$231  = local__file__6[15];
           end
     endcase
     if (rst) begin
@@ -3541,14 +3912,27 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$232  = local__status__input_refused;
+    \$232  = local__status__wrist_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             \$232  = 1'h0;
           end
       3'h1:
-          \$232  = 1'h1;
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+          end else begin
+            \$232  = \$188 ;
+          end
     endcase
     if (rst) begin
       \$232  = 1'h0;
@@ -3556,41 +3940,135 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$233  = fsm_state;
+    \$233  = local__status__unreachable;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$233  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          if (parity_err) begin
+          end else if (\$117 ) begin
+          end else if (\$124 ) begin
+            \$233  = \$130 ;
+          end
+    endcase
+    if (rst) begin
+      \$233  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$234  = local__status__invalid;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$234  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+            \$234  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$234  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$235  = local__status__out_of_limits;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$235  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+            \$235  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$235  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$236  = local__status__input_refused;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$236  = 1'h0;
+          end
+      3'h1:
+          \$236  = 1'h1;
+    endcase
+    if (rst) begin
+      \$236  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$237  = fsm_state;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             (* full_case = 1 *)
             if (local__refused) begin
-              \$233  = 3'h1;
+              \$237  = 3'h1;
             end else begin
-              \$233  = 3'h2;
+              \$237  = 3'h2;
             end
           end
       3'h1:
-          \$233  = 3'h0;
+          \$237  = 3'h0;
       3'h2:
-          if (\$116 ) begin
-            \$233  = 3'h0;
-          end else if (\$123 ) begin
-            \$233  = 3'h0;
+          if (parity_err) begin
+            \$237  = 3'h0;
+          end else if (\$117 ) begin
+            \$237  = 3'h0;
           end else if (\$124 ) begin
-            \$233  = 3'h3;
+            \$237  = 3'h0;
+          end else if (\$125 ) begin
+            \$237  = 3'h3;
           end
       3'h3:
-          \$233  = 3'h4;
+        begin
+          \$237  = 3'h4;
+          if (parity_err) begin
+            \$237  = 3'h0;
+          end
+        end
       3'h4:
-          \$233  = 3'h5;
+          \$237  = 3'h5;
       3'h5:
-          \$233  = 3'h0;
+          \$237  = 3'h0;
     endcase
     if (rst) begin
-      \$233  = 3'h0;
+      \$237  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$234  = local__status__joints__0;
+    \$238  = local__status__joints__0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3605,113 +4083,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$234  = \$151 ;
-          end
-    endcase
-    if (rst) begin
-      \$234  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$235  = local__status__joints__1;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$235  = \$158 ;
-          end
-    endcase
-    if (rst) begin
-      \$235  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$236  = local__status__joints__2;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$236  = \$165 ;
-          end
-    endcase
-    if (rst) begin
-      \$236  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$237  = local__status__joints__3;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$237  = \$172 ;
-          end
-    endcase
-    if (rst) begin
-      \$237  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$238  = local__status__joints__4;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$144 ) begin
-          end else begin
-            \$238  = \$179 ;
+            \$238  = \$152 ;
           end
     endcase
     if (rst) begin
@@ -3720,7 +4094,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$239  = local__status__joints__5;
+    \$239  = local__status__joints__1;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3735,9 +4109,9 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$239  = \$186 ;
+            \$239  = \$159 ;
           end
     endcase
     if (rst) begin
@@ -3746,7 +4120,7 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$240  = local__status__sol_chosen;
+    \$240  = local__status__joints__2;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3761,18 +4135,18 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$240  = index;
+            \$240  = \$166 ;
           end
     endcase
     if (rst) begin
-      \$240  = 3'h0;
+      \$240  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$241  = local__status__sol_valid;
+    \$241  = local__status__joints__3;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3787,18 +4161,18 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$241  = 8'hff;
+            \$241  = \$173 ;
           end
     endcase
     if (rst) begin
-      \$241  = 8'h00;
+      \$241  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$242  = local__status__sol_singular;
+    \$242  = local__status__joints__4;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3813,18 +4187,18 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$242  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+            \$242  = \$180 ;
           end
     endcase
     if (rst) begin
-      \$242  = 8'h00;
+      \$242  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \$243  = local__status__sol_limits;
+    \$243  = local__status__joints__5;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3839,13 +4213,117 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h5:
           (* full_case = 1 *)
           if (local__file__1[15]) begin
-          end else if (\$144 ) begin
+          end else if (\$145 ) begin
           end else begin
-            \$243  = \$188 ;
+            \$243  = \$187 ;
           end
     endcase
     if (rst) begin
-      \$243  = 8'h00;
+      \$243  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$244  = local__status__sol_chosen;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+          end else begin
+            \$244  = index;
+          end
+    endcase
+    if (rst) begin
+      \$244  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$245  = local__status__sol_valid;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+          end else begin
+            \$245  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$245  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$246  = local__status__sol_singular;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+          end else begin
+            \$246  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+          end
+    endcase
+    if (rst) begin
+      \$246  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
+    \$247  = local__status__sol_limits;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          (* full_case = 1 *)
+          if (local__file__1[15]) begin
+          end else if (\$145 ) begin
+          end else begin
+            \$247  = \$189 ;
+          end
+    endcase
+    if (rst) begin
+      \$247  = 8'h00;
     end
   end
   always @* begin
@@ -3897,12 +4375,12 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h1:
           /* empty */;
       3'h2:
-          rom_addr = \$204 [7:0];
+          rom_addr = \$205 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
-    \step$122  = 1'h0;
+    \step$125  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3911,12 +4389,12 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
       3'h2:
           /* empty */;
       3'h3:
-          \step$122  = 1'h1;
+          \step$125  = 1'h1;
       3'h4:
-          \step$122  = 1'h1;
+          \step$125  = 1'h1;
     endcase
   end
-  assign trace_off_next = \$202 [2:0];
+  assign trace_off_next = \$203 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -3926,17 +4404,17 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$190 [0];
-  assign trace_off_z_out = \$193 [1:0];
-  assign trace_off_r_out = \$197 [1:0];
+  assign trace_off_y_out = \$191 [0];
+  assign trace_off_z_out = \$194 [1:0];
+  assign trace_off_r_out = \$198 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
-  assign \run$119  = run;
+  assign \run$122  = run;
   assign starting = clear;
-  assign local__results__x_out__trace_addr = \$189 [7:0];
-  assign local__results__y_out__trace_addr = \$191 [7:0];
-  assign local__results__z_out__trace_addr = \$194 [7:0];
-  assign local__results__r_out__trace_addr = \$198 [7:0];
+  assign local__results__x_out__trace_addr = \$190 [7:0];
+  assign local__results__y_out__trace_addr = \$192 [7:0];
+  assign local__results__z_out__trace_addr = \$195 [7:0];
+  assign local__results__r_out__trace_addr = \$199 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -4004,31 +4482,31 @@ module \ikcordic_wb.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_out
   assign \word.r_out_we  = word[78];
   assign \word.r_out_dst  = word[83:79];
   assign \word.dist_bm  = word[91:84];
-  assign \$23  = 16'h0000;
-  assign \$24  = \$23 ;
-  assign \$29  = 16'h0000;
-  assign \$30  = \$29 ;
+  assign \$24  = 16'h0000;
+  assign \$25  = \$24 ;
+  assign \$30  = 16'h0000;
   assign \$31  = \$30 ;
   assign \$32  = \$31 ;
   assign \$33  = \$32 ;
-  assign \$66  = 16'h0000;
-  assign \$67  = 16'h0004;
-  assign \$94  = 16'h0000;
-  assign \$145  = local__file__3;
+  assign \$34  = \$33 ;
+  assign \$67  = 16'h0000;
+  assign \$68  = 16'h0004;
+  assign \$95  = 16'h0000;
   assign \$146  = local__file__3;
-  assign \$147  = \$146 ;
-  assign \$148  = local__file__5;
+  assign \$147  = local__file__3;
+  assign \$148  = \$147 ;
   assign \$149  = local__file__5;
-  assign \$150  = \$149 ;
-  assign \$152  = local__file__21;
-  assign \$153  = local__file__8;
-  assign \$155  = local__file__12;
-  assign \$156  = local__file__4;
-  assign \$159  = local__file__9;
-  assign \$160  = local__file__22;
-  assign \$162  = local__file__9;
-  assign \$163  = local__file__22;
-  assign \$188  = 8'h00;
+  assign \$150  = local__file__5;
+  assign \$151  = \$150 ;
+  assign \$153  = local__file__21;
+  assign \$154  = local__file__8;
+  assign \$156  = local__file__12;
+  assign \$157  = local__file__4;
+  assign \$160  = local__file__9;
+  assign \$161  = local__file__22;
+  assign \$163  = local__file__9;
+  assign \$164  = local__file__22;
+  assign \$189  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)

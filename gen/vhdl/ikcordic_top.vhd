@@ -3677,6 +3677,7 @@ architecture rtl of ikcordic_top is
   signal arith_c_in_next : unsigned(15 downto 0);
   signal arith_nd : std_logic;
   signal arith_sclr : std_logic := '0';
+  signal arith_sclr_mux : std_logic;
   signal arith_sclr_next : std_logic;
   signal bus_gdb_r : unsigned(15 downto 0);
   signal bus_hold : std_logic;
@@ -3823,9 +3824,11 @@ architecture rtl of ikcordic_top is
   signal cm_cordic_z_in_reduce_or : std_logic;
   signal cm_fsm_state : unsigned(2 downto 0) := "000";
   signal cm_fsm_state_eq : std_logic;
-  signal cm_fsm_state_mux : unsigned(1 downto 0);
-  signal cm_fsm_state_mux_2 : unsigned(2 downto 0);
-  signal cm_fsm_state_mux_3 : unsigned(1 downto 0);
+  signal cm_fsm_state_mux : unsigned(2 downto 0);
+  signal cm_fsm_state_mux_2 : unsigned(1 downto 0);
+  signal cm_fsm_state_mux_3 : unsigned(2 downto 0);
+  signal cm_fsm_state_mux_4 : unsigned(2 downto 0);
+  signal cm_fsm_state_mux_5 : unsigned(1 downto 0);
   signal cm_fsm_state_ne : std_logic;
   signal cm_fsm_state_next : unsigned(2 downto 0);
   signal cm_fsm_state_reduce_and : std_logic;
@@ -4030,8 +4033,9 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
-  signal cm_local_status_err_code_mux_3 : unsigned(7 downto 0);
-  signal cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
+  signal cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
+  signal cm_local_status_err_code_mux_4 : unsigned(7 downto 0);
+  signal cm_local_status_err_code_mux_5 : unsigned(9 downto 0);
   signal cm_local_status_err_code_next : unsigned(15 downto 0);
   signal cm_local_status_err_next : std_logic;
   signal cm_local_status_input_refused : std_logic := '0';
@@ -4081,13 +4085,18 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_unreachable : std_logic := '0';
   signal cm_local_status_unreachable_ne : std_logic;
   signal cm_local_status_unreachable_ne_2 : std_logic;
+  signal cm_local_status_unreachable_ne_3 : std_logic;
   signal cm_local_status_unreachable_next : std_logic;
   signal cm_local_status_unreachable_reduce_and : std_logic;
   signal cm_local_status_wrist_singular : std_logic := '0';
   signal cm_local_status_wrist_singular_next : std_logic;
   signal cm_local_status_wrist_singular_shr : std_logic;
+  signal cm_parity_err : std_logic := '0';
+  signal cm_parity_err_next : std_logic;
   signal cm_rom_addr : unsigned(7 downto 0);
   signal cm_rom_addr_add : unsigned(7 downto 0);
+  signal cm_rom_parity : std_logic := '0';
+  signal cm_rom_parity_next : std_logic;
   signal cm_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal cm_rom_word_eq : std_logic;
   signal cm_rom_word_eq_2 : std_logic;
@@ -4232,69 +4241,6 @@ architecture rtl of ikcordic_top is
   signal cm_rom_word_eq_141 : std_logic;
   signal cm_rom_word_eq_142 : std_logic;
   signal cm_rom_word_eq_143 : std_logic;
-  signal cm_rom_word_eq_144 : std_logic;
-  signal cm_rom_word_eq_145 : std_logic;
-  signal cm_rom_word_eq_146 : std_logic;
-  signal cm_rom_word_eq_147 : std_logic;
-  signal cm_rom_word_eq_148 : std_logic;
-  signal cm_rom_word_eq_149 : std_logic;
-  signal cm_rom_word_eq_150 : std_logic;
-  signal cm_rom_word_eq_151 : std_logic;
-  signal cm_rom_word_eq_152 : std_logic;
-  signal cm_rom_word_eq_153 : std_logic;
-  signal cm_rom_word_eq_154 : std_logic;
-  signal cm_rom_word_eq_155 : std_logic;
-  signal cm_rom_word_eq_156 : std_logic;
-  signal cm_rom_word_eq_157 : std_logic;
-  signal cm_rom_word_eq_158 : std_logic;
-  signal cm_rom_word_eq_159 : std_logic;
-  signal cm_rom_word_eq_160 : std_logic;
-  signal cm_rom_word_eq_161 : std_logic;
-  signal cm_rom_word_eq_162 : std_logic;
-  signal cm_rom_word_eq_163 : std_logic;
-  signal cm_rom_word_eq_164 : std_logic;
-  signal cm_rom_word_eq_165 : std_logic;
-  signal cm_rom_word_eq_166 : std_logic;
-  signal cm_rom_word_eq_167 : std_logic;
-  signal cm_rom_word_eq_168 : std_logic;
-  signal cm_rom_word_eq_169 : std_logic;
-  signal cm_rom_word_eq_170 : std_logic;
-  signal cm_rom_word_eq_171 : std_logic;
-  signal cm_rom_word_eq_172 : std_logic;
-  signal cm_rom_word_eq_173 : std_logic;
-  signal cm_rom_word_eq_174 : std_logic;
-  signal cm_rom_word_eq_175 : std_logic;
-  signal cm_rom_word_eq_176 : std_logic;
-  signal cm_rom_word_eq_177 : std_logic;
-  signal cm_rom_word_eq_178 : std_logic;
-  signal cm_rom_word_eq_179 : std_logic;
-  signal cm_rom_word_eq_180 : std_logic;
-  signal cm_rom_word_eq_181 : std_logic;
-  signal cm_rom_word_eq_182 : std_logic;
-  signal cm_rom_word_eq_183 : std_logic;
-  signal cm_rom_word_eq_184 : std_logic;
-  signal cm_rom_word_eq_185 : std_logic;
-  signal cm_rom_word_eq_186 : std_logic;
-  signal cm_rom_word_eq_187 : std_logic;
-  signal cm_rom_word_eq_188 : std_logic;
-  signal cm_rom_word_eq_189 : std_logic;
-  signal cm_rom_word_eq_190 : std_logic;
-  signal cm_rom_word_eq_191 : std_logic;
-  signal cm_rom_word_eq_192 : std_logic;
-  signal cm_rom_word_eq_193 : std_logic;
-  signal cm_rom_word_eq_194 : std_logic;
-  signal cm_rom_word_eq_195 : std_logic;
-  signal cm_rom_word_eq_196 : std_logic;
-  signal cm_rom_word_eq_197 : std_logic;
-  signal cm_rom_word_eq_198 : std_logic;
-  signal cm_rom_word_eq_199 : std_logic;
-  signal cm_rom_word_eq_200 : std_logic;
-  signal cm_rom_word_eq_201 : std_logic;
-  signal cm_rom_word_eq_202 : std_logic;
-  signal cm_rom_word_eq_203 : std_logic;
-  signal cm_rom_word_eq_204 : std_logic;
-  signal cm_rom_word_eq_205 : std_logic;
-  signal cm_rom_word_logic_not : std_logic;
   signal cm_rom_word_next : unsigned(91 downto 0);
   signal cm_rom_word_reduce_or : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
@@ -4304,6 +4250,8 @@ architecture rtl of ikcordic_top is
   signal cm_trace_off_z_out : unsigned(1 downto 0);
   signal cm_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal cm_word_mux : unsigned(27 downto 0);
+  signal cm_word_parity : std_logic := '0';
+  signal cm_word_parity_next : std_logic;
   signal interrupt_irq : std_logic;
   signal interrupt_irq_and : unsigned(1 downto 0);
   signal interrupt_lines_before : unsigned(1 downto 0) := "00";
@@ -4875,9 +4823,9 @@ architecture rtl of ikcordic_top is
   signal t18 : std_logic;
   signal t19 : std_logic;
   signal t20 : std_logic;
-  signal t21 : unsigned(7 downto 0);
-  signal t22 : unsigned(2 downto 0);
-  signal t23 : std_logic;
+  signal t21 : std_logic;
+  signal t22 : unsigned(7 downto 0);
+  signal t23 : unsigned(2 downto 0);
   signal t24 : std_logic;
   signal t25 : std_logic;
   signal t26 : std_logic;
@@ -4890,9 +4838,9 @@ architecture rtl of ikcordic_top is
   signal t33 : std_logic;
   signal t34 : std_logic;
   signal t35 : std_logic;
-  signal t36 : unsigned(1 downto 0);
-  signal t37 : unsigned(15 downto 0);
-  signal t38 : unsigned(15 downto 0);
+  signal t36 : std_logic;
+  signal t37 : std_logic;
+  signal t38 : std_logic;
   signal t39 : std_logic;
   signal t40 : std_logic;
   signal t41 : std_logic;
@@ -4954,11 +4902,11 @@ architecture rtl of ikcordic_top is
   signal t97 : std_logic;
   signal t98 : std_logic;
   signal t99 : std_logic;
-  signal t100 : std_logic;
-  signal t101 : std_logic;
+  signal t100 : unsigned(1 downto 0);
+  signal t101 : unsigned(15 downto 0);
   signal t102 : unsigned(15 downto 0);
-  signal t103 : unsigned(15 downto 0);
-  signal t104 : unsigned(15 downto 0);
+  signal t103 : std_logic;
+  signal t104 : std_logic;
   signal t105 : std_logic;
   signal t106 : std_logic;
   signal t107 : std_logic;
@@ -5020,9 +4968,9 @@ architecture rtl of ikcordic_top is
   signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
-  signal t166 : std_logic;
-  signal t167 : std_logic;
-  signal t168 : std_logic;
+  signal t166 : unsigned(15 downto 0);
+  signal t167 : unsigned(15 downto 0);
+  signal t168 : unsigned(15 downto 0);
   signal t169 : std_logic;
   signal t170 : std_logic;
   signal t171 : std_logic;
@@ -5288,16 +5236,16 @@ architecture rtl of ikcordic_top is
   signal t431 : std_logic;
   signal t432 : std_logic;
   signal t433 : std_logic;
-  signal t434 : unsigned(1 downto 0);
-  signal t435 : unsigned(63 downto 0);
-  signal t436 : unsigned(5 downto 0);
-  signal t437 : unsigned(5 downto 0);
-  signal t438 : unsigned(5 downto 0);
-  signal t439 : unsigned(5 downto 0);
-  signal t440 : unsigned(5 downto 0);
-  signal t441 : unsigned(5 downto 0);
-  signal t442 : unsigned(5 downto 0);
-  signal t443 : unsigned(5 downto 0);
+  signal t434 : std_logic;
+  signal t435 : std_logic;
+  signal t436 : std_logic;
+  signal t437 : std_logic;
+  signal t438 : std_logic;
+  signal t439 : std_logic;
+  signal t440 : std_logic;
+  signal t441 : std_logic;
+  signal t442 : std_logic;
+  signal t443 : std_logic;
   signal t444 : std_logic;
   signal t445 : std_logic;
   signal t446 : std_logic;
@@ -5307,10 +5255,74 @@ architecture rtl of ikcordic_top is
   signal t450 : std_logic;
   signal t451 : std_logic;
   signal t452 : std_logic;
-  signal t453 : unsigned(16 downto 0);
-  signal t454 : unsigned(16 downto 0);
-  signal t455 : unsigned(16 downto 0);
-  signal t456 : unsigned(16 downto 0);
+  signal t453 : std_logic;
+  signal t454 : std_logic;
+  signal t455 : std_logic;
+  signal t456 : std_logic;
+  signal t457 : std_logic;
+  signal t458 : std_logic;
+  signal t459 : std_logic;
+  signal t460 : std_logic;
+  signal t461 : std_logic;
+  signal t462 : std_logic;
+  signal t463 : std_logic;
+  signal t464 : std_logic;
+  signal t465 : std_logic;
+  signal t466 : std_logic;
+  signal t467 : std_logic;
+  signal t468 : std_logic;
+  signal t469 : std_logic;
+  signal t470 : std_logic;
+  signal t471 : std_logic;
+  signal t472 : std_logic;
+  signal t473 : std_logic;
+  signal t474 : std_logic;
+  signal t475 : std_logic;
+  signal t476 : std_logic;
+  signal t477 : std_logic;
+  signal t478 : std_logic;
+  signal t479 : std_logic;
+  signal t480 : std_logic;
+  signal t481 : std_logic;
+  signal t482 : std_logic;
+  signal t483 : std_logic;
+  signal t484 : std_logic;
+  signal t485 : std_logic;
+  signal t486 : std_logic;
+  signal t487 : std_logic;
+  signal t488 : std_logic;
+  signal t489 : std_logic;
+  signal t490 : std_logic;
+  signal t491 : std_logic;
+  signal t492 : std_logic;
+  signal t493 : std_logic;
+  signal t494 : std_logic;
+  signal t495 : std_logic;
+  signal t496 : std_logic;
+  signal t497 : std_logic;
+  signal t498 : unsigned(1 downto 0);
+  signal t499 : unsigned(63 downto 0);
+  signal t500 : unsigned(5 downto 0);
+  signal t501 : unsigned(5 downto 0);
+  signal t502 : unsigned(5 downto 0);
+  signal t503 : unsigned(5 downto 0);
+  signal t504 : unsigned(5 downto 0);
+  signal t505 : unsigned(5 downto 0);
+  signal t506 : unsigned(5 downto 0);
+  signal t507 : unsigned(5 downto 0);
+  signal t508 : std_logic;
+  signal t509 : std_logic;
+  signal t510 : std_logic;
+  signal t511 : std_logic;
+  signal t512 : std_logic;
+  signal t513 : std_logic;
+  signal t514 : std_logic;
+  signal t515 : std_logic;
+  signal t516 : std_logic;
+  signal t517 : unsigned(16 downto 0);
+  signal t518 : unsigned(16 downto 0);
+  signal t519 : unsigned(16 downto 0);
+  signal t520 : unsigned(16 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -5333,6 +5345,15 @@ architecture rtl of ikcordic_top is
   function ikc_bit(v : unsigned) return std_logic is
   begin
     return v(v'low);
+  end function;
+
+  function ikc_reduce_xor(v : unsigned) return std_logic is
+    variable acc : std_logic := '0';
+  begin
+    for k in v'range loop
+      acc := acc xor v(k);
+    end loop;
+    return acc;
   end function;
 begin
   gdb_r <= bus_gdb_r;
@@ -5503,6 +5524,7 @@ begin
   cm_cordic_z_in_next <= cm_cordic_z_in_mux when cm_word(12) = '1' else cm_cordic_z_in_mux_2;
   cm_cordic_z_in_reduce_or <= '1' when unsigned'(cm_word(13) & rst) /= 0 else '0';
   cm_fsm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
+  cm_fsm_state_mux <= unsigned'("000") when cm_parity_err = '1' else unsigned'("100");
   cm_local_file_0_logic_not <= '1' when cm_word(83 downto 79) = 0 else '0';
   cm_local_file_1_eq <= '1' when cm_word(83 downto 79) = unsigned'("00001") else '0';
   cm_local_file_2_eq <= '1' when cm_word(62 downto 58) = unsigned'("00010") else '0';
@@ -5536,7 +5558,7 @@ begin
   cm_local_file_30_eq <= '1' when cm_word(83 downto 79) = unsigned'("11110") else '0';
   cm_local_refused <= '1' when io_fw_refused /= 0 else '0';
   cm_chooser_clear_mux <= '0' when cm_local_refused = '1' else '1';
-  cm_fsm_state_mux_3 <= unsigned'("01") when cm_local_refused = '1' else unsigned'("10");
+  cm_fsm_state_mux_5 <= unsigned'("01") when cm_local_refused = '1' else unsigned'("10");
   cm_local_refused_input_mux_17 <= unsigned'("10001") when io_fw_refused(17) = '1' else unsigned'("00000");
   cm_local_refused_input_mux_16 <= unsigned'("10000") when io_fw_refused(16) = '1' else cm_local_refused_input_mux_17;
   cm_local_refused_input_mux_15 <= unsigned'("01111") when io_fw_refused(15) = '1' else cm_local_refused_input_mux_16;
@@ -5623,240 +5645,177 @@ begin
   cm_local_status_joints_5_mux_6 <= cm_local_status_joints_5_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_5;
   cm_local_status_joints_5_next <= cm_local_status_joints_5_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_5_mux_6;
   cm_local_status_out_of_limits_next <= '1' when cm_fsm_state = unsigned'("101") else '0';
-  cm_local_status_err_next <= '1' when unsigned'(cm_local_status_out_of_limits_next &
-        cm_local_status_input_refused_next & cm_chooser_run) /= 0 else '0';
   cm_local_status_invalid_ne <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("01") else '0';
   cm_local_status_out_of_limits_ne <= '1' when unsigned'(cm_local_status_out_of_limits_next &
         cm_any) /= unsigned'("11") else '0';
   cm_local_status_shoulder_singular_next <= cm_local_file_6(15) when cm_local_status_out_of_limits_next = '1' else '0';
+  cm_local_status_unreachable_ne <= '1' when unsigned'(cm_parity_err &
+        cm_chooser_run) /= unsigned'("11") else '0';
   cm_local_status_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(cm_local_file_18(15) &
         cm_local_file_18(15) & cm_local_file_19(15) & cm_local_file_19(15) & cm_local_file_19(15) &
         cm_local_file_19(15) & cm_local_file_18(15) &
         cm_local_file_18(15)), to_integer(cm_chooser_index)), 1));
   cm_local_status_wrist_singular_next <= cm_local_status_wrist_singular_shr when cm_local_status_out_of_limits_next = '1' else '0';
+  cm_parity_err_next <= '1' when ikc_reduce_xor(unsigned'(cm_word_parity & cm_word)) = '1' else '0';
   cm_trace_off_z_out <= resize(cm_word(56 downto 56), 2) + resize(cm_word(63 downto 63), 2);
   cm_local_results_z_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_z_out, 8);
   cm_word_mux <= cm_rom_word(27 downto 0) when cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
+  cm_word_parity_next <= cm_rom_parity when cm_chooser_run = '1' else '1';
   cm_local_start_not <= not io_fw_converting;
   t3 <= '1' when unsigned'(cm_local_status_out_of_limits_next &
         cm_local_status_input_refused_next) /= 0 else '0';
-  cm_local_status_busy_reduce_bool <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
-        t3) /= 0 else '0';
-  t6 <= '1' when unsigned'(cm_local_status_busy_next &
+  t9 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next) /= 0 else '0';
+  t10 <= '1' when unsigned'(cm_local_status_busy_next &
         cm_local_status_out_of_limits_next) /= 0 else '0';
-  t7 <= '1' when unsigned'(cm_local_file_1(15) &
+  t12 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_out_of_limits_next) /= unsigned'("11") else '0';
-  t11 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next) /= 0 else '0';
-  t21 <= cm_step + unsigned'("00000001");
-  cm_rom_addr_add <= t21 + unsigned'("00000001");
+  t22 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t22 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
-  cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
-  cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
-  cm_rom_word_eq_3 <= '1' when cm_rom_addr = unsigned'("11001011") else '0';
-  cm_rom_word_eq_4 <= '1' when cm_rom_addr = unsigned'("11001010") else '0';
-  cm_rom_word_eq_5 <= '1' when cm_rom_addr = unsigned'("11001001") else '0';
-  cm_rom_word_eq_6 <= '1' when cm_rom_addr = unsigned'("11001000") else '0';
-  cm_rom_word_eq_7 <= '1' when cm_rom_addr = unsigned'("11000111") else '0';
-  cm_rom_word_eq_8 <= '1' when cm_rom_addr = unsigned'("11000110") else '0';
-  cm_rom_word_eq_9 <= '1' when cm_rom_addr = unsigned'("11000101") else '0';
-  cm_rom_word_eq_10 <= '1' when cm_rom_addr = unsigned'("11000100") else '0';
-  cm_rom_word_eq_11 <= '1' when cm_rom_addr = unsigned'("11000011") else '0';
-  cm_rom_word_eq_12 <= '1' when cm_rom_addr = unsigned'("11000010") else '0';
-  cm_rom_word_eq_13 <= '1' when cm_rom_addr = unsigned'("11000001") else '0';
-  cm_rom_word_eq_14 <= '1' when cm_rom_addr = unsigned'("11000000") else '0';
-  cm_rom_word_eq_15 <= '1' when cm_rom_addr = unsigned'("10111111") else '0';
-  cm_rom_word_eq_16 <= '1' when cm_rom_addr = unsigned'("10111110") else '0';
-  cm_rom_word_eq_17 <= '1' when cm_rom_addr = unsigned'("10111101") else '0';
-  cm_rom_word_eq_18 <= '1' when cm_rom_addr = unsigned'("10111100") else '0';
-  cm_rom_word_eq_19 <= '1' when cm_rom_addr = unsigned'("10111011") else '0';
-  cm_rom_word_eq_20 <= '1' when cm_rom_addr = unsigned'("10111010") else '0';
-  cm_rom_word_eq_21 <= '1' when cm_rom_addr = unsigned'("10111001") else '0';
-  cm_rom_word_eq_22 <= '1' when cm_rom_addr = unsigned'("10111000") else '0';
-  cm_rom_word_eq_23 <= '1' when cm_rom_addr = unsigned'("10110111") else '0';
-  cm_rom_word_eq_24 <= '1' when cm_rom_addr = unsigned'("10110110") else '0';
-  cm_rom_word_eq_25 <= '1' when cm_rom_addr = unsigned'("10110101") else '0';
-  cm_rom_word_eq_26 <= '1' when cm_rom_addr = unsigned'("10110100") else '0';
-  cm_rom_word_eq_27 <= '1' when cm_rom_addr = unsigned'("10110011") else '0';
-  cm_rom_word_eq_28 <= '1' when cm_rom_addr = unsigned'("10110010") else '0';
-  cm_rom_word_eq_29 <= '1' when cm_rom_addr = unsigned'("10110001") else '0';
-  cm_rom_word_eq_30 <= '1' when cm_rom_addr = unsigned'("10110000") else '0';
-  cm_rom_word_eq_31 <= '1' when cm_rom_addr = unsigned'("10101111") else '0';
-  cm_rom_word_eq_32 <= '1' when cm_rom_addr = unsigned'("10101110") else '0';
-  cm_rom_word_eq_33 <= '1' when cm_rom_addr = unsigned'("10101101") else '0';
-  cm_rom_word_eq_34 <= '1' when cm_rom_addr = unsigned'("10101100") else '0';
-  cm_rom_word_eq_35 <= '1' when cm_rom_addr = unsigned'("10101011") else '0';
-  cm_rom_word_eq_36 <= '1' when cm_rom_addr = unsigned'("10101010") else '0';
-  cm_rom_word_eq_37 <= '1' when cm_rom_addr = unsigned'("10101001") else '0';
-  cm_rom_word_eq_38 <= '1' when cm_rom_addr = unsigned'("10101000") else '0';
-  cm_rom_word_eq_39 <= '1' when cm_rom_addr = unsigned'("10100111") else '0';
-  cm_rom_word_eq_40 <= '1' when cm_rom_addr = unsigned'("10100110") else '0';
-  cm_rom_word_eq_41 <= '1' when cm_rom_addr = unsigned'("10100101") else '0';
-  cm_rom_word_eq_42 <= '1' when cm_rom_addr = unsigned'("10100100") else '0';
-  cm_rom_word_eq_43 <= '1' when cm_rom_addr = unsigned'("10100011") else '0';
-  cm_rom_word_eq_44 <= '1' when cm_rom_addr = unsigned'("10100010") else '0';
-  cm_rom_word_eq_45 <= '1' when cm_rom_addr = unsigned'("10100001") else '0';
-  cm_rom_word_eq_46 <= '1' when cm_rom_addr = unsigned'("10100000") else '0';
-  cm_rom_word_eq_47 <= '1' when cm_rom_addr = unsigned'("10011111") else '0';
-  cm_rom_word_eq_48 <= '1' when cm_rom_addr = unsigned'("10011110") else '0';
-  cm_rom_word_eq_49 <= '1' when cm_rom_addr = unsigned'("10011101") else '0';
-  cm_rom_word_eq_50 <= '1' when cm_rom_addr = unsigned'("10011100") else '0';
-  cm_rom_word_eq_51 <= '1' when cm_rom_addr = unsigned'("10011011") else '0';
-  cm_rom_word_eq_52 <= '1' when cm_rom_addr = unsigned'("10011010") else '0';
-  cm_rom_word_eq_53 <= '1' when cm_rom_addr = unsigned'("10011001") else '0';
-  cm_rom_word_eq_54 <= '1' when cm_rom_addr = unsigned'("10011000") else '0';
-  cm_rom_word_eq_55 <= '1' when cm_rom_addr = unsigned'("10010111") else '0';
-  cm_rom_word_eq_56 <= '1' when cm_rom_addr = unsigned'("10010110") else '0';
-  cm_rom_word_eq_57 <= '1' when cm_rom_addr = unsigned'("10010101") else '0';
-  cm_rom_word_eq_58 <= '1' when cm_rom_addr = unsigned'("10010100") else '0';
-  cm_rom_word_eq_59 <= '1' when cm_rom_addr = unsigned'("10010011") else '0';
-  cm_rom_word_eq_60 <= '1' when cm_rom_addr = unsigned'("10010010") else '0';
-  cm_rom_word_eq_61 <= '1' when cm_rom_addr = unsigned'("10010001") else '0';
-  cm_rom_word_eq_62 <= '1' when cm_rom_addr = unsigned'("10010000") else '0';
-  cm_rom_word_eq_63 <= '1' when cm_rom_addr = unsigned'("10001111") else '0';
-  cm_rom_word_eq_64 <= '1' when cm_rom_addr = unsigned'("10001110") else '0';
-  cm_rom_word_eq_65 <= '1' when cm_rom_addr = unsigned'("10001101") else '0';
-  cm_rom_word_eq_66 <= '1' when cm_rom_addr = unsigned'("10001100") else '0';
-  cm_rom_word_eq_67 <= '1' when cm_rom_addr = unsigned'("10001011") else '0';
-  cm_rom_word_eq_68 <= '1' when cm_rom_addr = unsigned'("10001010") else '0';
-  cm_rom_word_eq_69 <= '1' when cm_rom_addr = unsigned'("10001001") else '0';
-  cm_rom_word_eq_70 <= '1' when cm_rom_addr = unsigned'("10001000") else '0';
-  cm_rom_word_eq_71 <= '1' when cm_rom_addr = unsigned'("10000111") else '0';
-  cm_rom_word_eq_72 <= '1' when cm_rom_addr = unsigned'("10000110") else '0';
-  cm_rom_word_eq_73 <= '1' when cm_rom_addr = unsigned'("10000101") else '0';
-  cm_rom_word_eq_74 <= '1' when cm_rom_addr = unsigned'("10000100") else '0';
-  cm_rom_word_eq_75 <= '1' when cm_rom_addr = unsigned'("10000011") else '0';
-  cm_rom_word_eq_76 <= '1' when cm_rom_addr = unsigned'("10000010") else '0';
-  cm_rom_word_eq_77 <= '1' when cm_rom_addr = unsigned'("10000001") else '0';
-  cm_rom_word_eq_78 <= '1' when cm_rom_addr = unsigned'("10000000") else '0';
-  cm_rom_word_eq_79 <= '1' when cm_rom_addr = unsigned'("01111111") else '0';
-  cm_rom_word_eq_80 <= '1' when cm_rom_addr = unsigned'("01111110") else '0';
-  cm_rom_word_eq_81 <= '1' when cm_rom_addr = unsigned'("01111101") else '0';
-  cm_rom_word_eq_82 <= '1' when cm_rom_addr = unsigned'("01111100") else '0';
-  cm_rom_word_eq_83 <= '1' when cm_rom_addr = unsigned'("01111011") else '0';
-  cm_rom_word_eq_84 <= '1' when cm_rom_addr = unsigned'("01111010") else '0';
-  cm_rom_word_eq_85 <= '1' when cm_rom_addr = unsigned'("01111001") else '0';
-  cm_rom_word_eq_86 <= '1' when cm_rom_addr = unsigned'("01111000") else '0';
-  cm_rom_word_eq_87 <= '1' when cm_rom_addr = unsigned'("01110111") else '0';
-  cm_rom_word_eq_88 <= '1' when cm_rom_addr = unsigned'("01110110") else '0';
-  cm_rom_word_eq_89 <= '1' when cm_rom_addr = unsigned'("01110101") else '0';
-  cm_rom_word_eq_90 <= '1' when cm_rom_addr = unsigned'("01110100") else '0';
-  cm_rom_word_eq_91 <= '1' when cm_rom_addr = unsigned'("01110011") else '0';
-  cm_rom_word_eq_92 <= '1' when cm_rom_addr = unsigned'("01110010") else '0';
-  cm_rom_word_eq_93 <= '1' when cm_rom_addr = unsigned'("01110001") else '0';
-  cm_rom_word_eq_94 <= '1' when cm_rom_addr = unsigned'("01110000") else '0';
-  cm_rom_word_eq_95 <= '1' when cm_rom_addr = unsigned'("01101111") else '0';
-  cm_rom_word_eq_96 <= '1' when cm_rom_addr = unsigned'("01101110") else '0';
-  cm_rom_word_eq_97 <= '1' when cm_rom_addr = unsigned'("01101101") else '0';
-  cm_rom_word_eq_98 <= '1' when cm_rom_addr = unsigned'("01101100") else '0';
-  cm_rom_word_eq_99 <= '1' when cm_rom_addr = unsigned'("01101011") else '0';
-  cm_rom_word_eq_100 <= '1' when cm_rom_addr = unsigned'("01101010") else '0';
-  cm_rom_word_eq_101 <= '1' when cm_rom_addr = unsigned'("01101001") else '0';
-  cm_rom_word_eq_102 <= '1' when cm_rom_addr = unsigned'("01101000") else '0';
-  cm_rom_word_eq_103 <= '1' when cm_rom_addr = unsigned'("01100111") else '0';
-  cm_rom_word_eq_104 <= '1' when cm_rom_addr = unsigned'("01100110") else '0';
-  cm_rom_word_eq_105 <= '1' when cm_rom_addr = unsigned'("01100101") else '0';
-  cm_rom_word_eq_106 <= '1' when cm_rom_addr = unsigned'("01100100") else '0';
-  cm_rom_word_eq_107 <= '1' when cm_rom_addr = unsigned'("01100011") else '0';
-  cm_rom_word_eq_108 <= '1' when cm_rom_addr = unsigned'("01100010") else '0';
-  cm_rom_word_eq_109 <= '1' when cm_rom_addr = unsigned'("01100001") else '0';
-  cm_rom_word_eq_110 <= '1' when cm_rom_addr = unsigned'("01100000") else '0';
-  cm_rom_word_eq_111 <= '1' when cm_rom_addr = unsigned'("01011111") else '0';
-  cm_rom_word_eq_112 <= '1' when cm_rom_addr = unsigned'("01011110") else '0';
-  cm_rom_word_eq_113 <= '1' when cm_rom_addr = unsigned'("01011101") else '0';
-  cm_rom_word_eq_114 <= '1' when cm_rom_addr = unsigned'("01011100") else '0';
-  cm_rom_word_eq_115 <= '1' when cm_rom_addr = unsigned'("01011011") else '0';
-  cm_rom_word_eq_116 <= '1' when cm_rom_addr = unsigned'("01011010") else '0';
-  cm_rom_word_eq_117 <= '1' when cm_rom_addr = unsigned'("01011001") else '0';
-  cm_rom_word_eq_118 <= '1' when cm_rom_addr = unsigned'("01011000") else '0';
-  cm_rom_word_eq_119 <= '1' when cm_rom_addr = unsigned'("01010111") else '0';
-  cm_rom_word_eq_120 <= '1' when cm_rom_addr = unsigned'("01010110") else '0';
-  cm_rom_word_eq_121 <= '1' when cm_rom_addr = unsigned'("01010101") else '0';
-  cm_rom_word_eq_122 <= '1' when cm_rom_addr = unsigned'("01010100") else '0';
-  cm_rom_word_eq_123 <= '1' when cm_rom_addr = unsigned'("01010011") else '0';
-  cm_rom_word_eq_124 <= '1' when cm_rom_addr = unsigned'("01010010") else '0';
-  cm_rom_word_eq_125 <= '1' when cm_rom_addr = unsigned'("01010001") else '0';
-  cm_rom_word_eq_126 <= '1' when cm_rom_addr = unsigned'("01010000") else '0';
-  cm_rom_word_eq_127 <= '1' when cm_rom_addr = unsigned'("01001111") else '0';
-  cm_rom_word_eq_128 <= '1' when cm_rom_addr = unsigned'("01001110") else '0';
-  cm_rom_word_eq_129 <= '1' when cm_rom_addr = unsigned'("01001101") else '0';
-  cm_rom_word_eq_130 <= '1' when cm_rom_addr = unsigned'("01001100") else '0';
-  cm_rom_word_eq_131 <= '1' when cm_rom_addr = unsigned'("01001011") else '0';
-  cm_rom_word_eq_132 <= '1' when cm_rom_addr = unsigned'("01001010") else '0';
-  cm_rom_word_eq_133 <= '1' when cm_rom_addr = unsigned'("01001001") else '0';
-  cm_rom_word_eq_134 <= '1' when cm_rom_addr = unsigned'("01001000") else '0';
-  cm_rom_word_eq_135 <= '1' when cm_rom_addr = unsigned'("01000111") else '0';
-  cm_rom_word_eq_136 <= '1' when cm_rom_addr = unsigned'("01000110") else '0';
-  cm_rom_word_eq_137 <= '1' when cm_rom_addr = unsigned'("01000101") else '0';
-  cm_rom_word_eq_138 <= '1' when cm_rom_addr = unsigned'("01000100") else '0';
-  cm_rom_word_eq_139 <= '1' when cm_rom_addr = unsigned'("01000011") else '0';
-  cm_rom_word_eq_140 <= '1' when cm_rom_addr = unsigned'("01000010") else '0';
-  cm_rom_word_eq_141 <= '1' when cm_rom_addr = unsigned'("01000001") else '0';
-  cm_rom_word_eq_142 <= '1' when cm_rom_addr = unsigned'("01000000") else '0';
-  cm_rom_word_eq_143 <= '1' when cm_rom_addr = unsigned'("00111111") else '0';
-  cm_rom_word_eq_144 <= '1' when cm_rom_addr = unsigned'("00111110") else '0';
-  cm_rom_word_eq_145 <= '1' when cm_rom_addr = unsigned'("00111101") else '0';
-  cm_rom_word_eq_146 <= '1' when cm_rom_addr = unsigned'("00111100") else '0';
-  cm_rom_word_eq_147 <= '1' when cm_rom_addr = unsigned'("00111011") else '0';
-  cm_rom_word_eq_148 <= '1' when cm_rom_addr = unsigned'("00111010") else '0';
-  cm_rom_word_eq_149 <= '1' when cm_rom_addr = unsigned'("00111001") else '0';
-  cm_rom_word_eq_150 <= '1' when cm_rom_addr = unsigned'("00111000") else '0';
-  cm_rom_word_eq_151 <= '1' when cm_rom_addr = unsigned'("00110111") else '0';
-  cm_rom_word_eq_152 <= '1' when cm_rom_addr = unsigned'("00110110") else '0';
-  cm_rom_word_eq_153 <= '1' when cm_rom_addr = unsigned'("00110101") else '0';
-  cm_rom_word_eq_154 <= '1' when cm_rom_addr = unsigned'("00110100") else '0';
-  cm_rom_word_eq_155 <= '1' when cm_rom_addr = unsigned'("00110011") else '0';
-  cm_rom_word_eq_156 <= '1' when cm_rom_addr = unsigned'("00110010") else '0';
-  cm_rom_word_eq_157 <= '1' when cm_rom_addr = unsigned'("00110001") else '0';
-  cm_rom_word_eq_158 <= '1' when cm_rom_addr = unsigned'("00110000") else '0';
-  cm_rom_word_eq_159 <= '1' when cm_rom_addr = unsigned'("00101111") else '0';
-  cm_rom_word_eq_160 <= '1' when cm_rom_addr = unsigned'("00101110") else '0';
-  cm_rom_word_eq_161 <= '1' when cm_rom_addr = unsigned'("00101101") else '0';
-  cm_rom_word_eq_162 <= '1' when cm_rom_addr = unsigned'("00101100") else '0';
-  cm_rom_word_eq_163 <= '1' when cm_rom_addr = unsigned'("00101011") else '0';
-  cm_rom_word_eq_164 <= '1' when cm_rom_addr = unsigned'("00101010") else '0';
-  cm_rom_word_eq_165 <= '1' when cm_rom_addr = unsigned'("00101001") else '0';
-  cm_rom_word_eq_166 <= '1' when cm_rom_addr = unsigned'("00101000") else '0';
-  cm_rom_word_eq_167 <= '1' when cm_rom_addr = unsigned'("00100111") else '0';
-  cm_rom_word_eq_168 <= '1' when cm_rom_addr = unsigned'("00100110") else '0';
-  cm_rom_word_eq_169 <= '1' when cm_rom_addr = unsigned'("00100101") else '0';
-  cm_rom_word_eq_170 <= '1' when cm_rom_addr = unsigned'("00100100") else '0';
-  cm_rom_word_eq_171 <= '1' when cm_rom_addr = unsigned'("00100011") else '0';
-  cm_rom_word_eq_172 <= '1' when cm_rom_addr = unsigned'("00100010") else '0';
-  cm_rom_word_eq_173 <= '1' when cm_rom_addr = unsigned'("00100001") else '0';
-  cm_rom_word_eq_174 <= '1' when cm_rom_addr = unsigned'("00100000") else '0';
-  cm_rom_word_eq_175 <= '1' when cm_rom_addr = unsigned'("00011111") else '0';
-  cm_rom_word_eq_176 <= '1' when cm_rom_addr = unsigned'("00011110") else '0';
-  cm_rom_word_eq_177 <= '1' when cm_rom_addr = unsigned'("00011101") else '0';
-  cm_rom_word_eq_178 <= '1' when cm_rom_addr = unsigned'("00011100") else '0';
-  cm_rom_word_eq_179 <= '1' when cm_rom_addr = unsigned'("00011011") else '0';
-  cm_rom_word_eq_180 <= '1' when cm_rom_addr = unsigned'("00011010") else '0';
-  cm_rom_word_eq_181 <= '1' when cm_rom_addr = unsigned'("00011001") else '0';
-  cm_rom_word_eq_182 <= '1' when cm_rom_addr = unsigned'("00011000") else '0';
-  cm_rom_word_eq_183 <= '1' when cm_rom_addr = unsigned'("00010111") else '0';
-  cm_rom_word_eq_184 <= '1' when cm_rom_addr = unsigned'("00010110") else '0';
-  cm_rom_word_eq_185 <= '1' when cm_rom_addr = unsigned'("00010101") else '0';
-  cm_rom_word_eq_186 <= '1' when cm_rom_addr = unsigned'("00010100") else '0';
-  cm_rom_word_eq_187 <= '1' when cm_rom_addr = unsigned'("00010011") else '0';
-  cm_rom_word_eq_188 <= '1' when cm_rom_addr = unsigned'("00010010") else '0';
-  cm_rom_word_eq_189 <= '1' when cm_rom_addr = unsigned'("00010001") else '0';
-  cm_rom_word_eq_190 <= '1' when cm_rom_addr = unsigned'("00010000") else '0';
-  cm_rom_word_eq_191 <= '1' when cm_rom_addr = unsigned'("00001111") else '0';
-  cm_rom_word_eq_192 <= '1' when cm_rom_addr = unsigned'("00001110") else '0';
-  cm_rom_word_eq_193 <= '1' when cm_rom_addr = unsigned'("00001101") else '0';
-  cm_rom_word_eq_194 <= '1' when cm_rom_addr = unsigned'("00001100") else '0';
-  cm_rom_word_eq_195 <= '1' when cm_rom_addr = unsigned'("00001011") else '0';
-  cm_rom_word_eq_196 <= '1' when cm_rom_addr = unsigned'("00001010") else '0';
-  cm_rom_word_eq_197 <= '1' when cm_rom_addr = unsigned'("00001001") else '0';
-  cm_rom_word_eq_198 <= '1' when cm_rom_addr = unsigned'("00001000") else '0';
-  cm_rom_word_eq_199 <= '1' when cm_rom_addr = unsigned'("00000111") else '0';
-  cm_rom_word_eq_200 <= '1' when cm_rom_addr = unsigned'("00000110") else '0';
-  cm_rom_word_eq_201 <= '1' when cm_rom_addr = unsigned'("00000101") else '0';
-  cm_rom_word_eq_202 <= '1' when cm_rom_addr = unsigned'("00000100") else '0';
-  cm_rom_word_eq_203 <= '1' when cm_rom_addr = unsigned'("00000011") else '0';
-  cm_rom_word_eq_204 <= '1' when cm_rom_addr = unsigned'("00000010") else '0';
-  cm_rom_word_eq_205 <= '1' when cm_rom_addr = unsigned'("00000001") else '0';
-  cm_rom_word_logic_not <= '1' when cm_rom_addr = 0 else '0';
+  cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
+  cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001001") else '0';
+  cm_rom_word_eq_3 <= '1' when cm_rom_addr = unsigned'("11001000") else '0';
+  cm_rom_word_eq_4 <= '1' when cm_rom_addr = unsigned'("11000111") else '0';
+  cm_rom_word_eq_5 <= '1' when cm_rom_addr = unsigned'("11000110") else '0';
+  cm_rom_word_eq_6 <= '1' when cm_rom_addr = unsigned'("11000100") else '0';
+  cm_rom_word_eq_7 <= '1' when cm_rom_addr = unsigned'("11000011") else '0';
+  cm_rom_word_eq_8 <= '1' when cm_rom_addr = unsigned'("11000010") else '0';
+  cm_rom_word_eq_9 <= '1' when cm_rom_addr = unsigned'("11000001") else '0';
+  cm_rom_word_eq_10 <= '1' when cm_rom_addr = unsigned'("11000000") else '0';
+  cm_rom_word_eq_11 <= '1' when cm_rom_addr = unsigned'("10111111") else '0';
+  cm_rom_word_eq_12 <= '1' when cm_rom_addr = unsigned'("10111110") else '0';
+  cm_rom_word_eq_13 <= '1' when cm_rom_addr = unsigned'("10111001") else '0';
+  cm_rom_word_eq_14 <= '1' when cm_rom_addr = unsigned'("10111000") else '0';
+  cm_rom_word_eq_15 <= '1' when cm_rom_addr = unsigned'("10110111") else '0';
+  cm_rom_word_eq_16 <= '1' when cm_rom_addr = unsigned'("10110110") else '0';
+  cm_rom_word_eq_17 <= '1' when cm_rom_addr = unsigned'("10110100") else '0';
+  cm_rom_word_eq_18 <= '1' when cm_rom_addr = unsigned'("10110011") else '0';
+  cm_rom_word_eq_19 <= '1' when cm_rom_addr = unsigned'("10110001") else '0';
+  cm_rom_word_eq_20 <= '1' when cm_rom_addr = unsigned'("10101111") else '0';
+  cm_rom_word_eq_21 <= '1' when cm_rom_addr = unsigned'("10101101") else '0';
+  cm_rom_word_eq_22 <= '1' when cm_rom_addr = unsigned'("10101010") else '0';
+  cm_rom_word_eq_23 <= '1' when cm_rom_addr = unsigned'("10101001") else '0';
+  cm_rom_word_eq_24 <= '1' when cm_rom_addr = unsigned'("10100111") else '0';
+  cm_rom_word_eq_25 <= '1' when cm_rom_addr = unsigned'("10100110") else '0';
+  cm_rom_word_eq_26 <= '1' when cm_rom_addr = unsigned'("10100100") else '0';
+  cm_rom_word_eq_27 <= '1' when cm_rom_addr = unsigned'("10100011") else '0';
+  cm_rom_word_eq_28 <= '1' when cm_rom_addr = unsigned'("10100010") else '0';
+  cm_rom_word_eq_29 <= '1' when cm_rom_addr = unsigned'("10100001") else '0';
+  cm_rom_word_eq_30 <= '1' when cm_rom_addr = unsigned'("10011110") else '0';
+  cm_rom_word_eq_31 <= '1' when cm_rom_addr = unsigned'("10011101") else '0';
+  cm_rom_word_eq_32 <= '1' when cm_rom_addr = unsigned'("10011100") else '0';
+  cm_rom_word_eq_33 <= '1' when cm_rom_addr = unsigned'("10011011") else '0';
+  cm_rom_word_eq_34 <= '1' when cm_rom_addr = unsigned'("10011010") else '0';
+  cm_rom_word_eq_35 <= '1' when cm_rom_addr = unsigned'("10011001") else '0';
+  cm_rom_word_eq_36 <= '1' when cm_rom_addr = unsigned'("10011000") else '0';
+  cm_rom_word_eq_37 <= '1' when cm_rom_addr = unsigned'("10010111") else '0';
+  cm_rom_word_eq_38 <= '1' when cm_rom_addr = unsigned'("10010110") else '0';
+  cm_rom_word_eq_39 <= '1' when cm_rom_addr = unsigned'("10010101") else '0';
+  cm_rom_word_eq_40 <= '1' when cm_rom_addr = unsigned'("10010100") else '0';
+  cm_rom_word_eq_41 <= '1' when cm_rom_addr = unsigned'("10010011") else '0';
+  cm_rom_word_eq_42 <= '1' when cm_rom_addr = unsigned'("10010010") else '0';
+  cm_rom_word_eq_43 <= '1' when cm_rom_addr = unsigned'("10010001") else '0';
+  cm_rom_word_eq_44 <= '1' when cm_rom_addr = unsigned'("10010000") else '0';
+  cm_rom_word_eq_45 <= '1' when cm_rom_addr = unsigned'("10001111") else '0';
+  cm_rom_word_eq_46 <= '1' when cm_rom_addr = unsigned'("10001110") else '0';
+  cm_rom_word_eq_47 <= '1' when cm_rom_addr = unsigned'("10001101") else '0';
+  cm_rom_word_eq_48 <= '1' when cm_rom_addr = unsigned'("10001100") else '0';
+  cm_rom_word_eq_49 <= '1' when cm_rom_addr = unsigned'("10001011") else '0';
+  cm_rom_word_eq_50 <= '1' when cm_rom_addr = unsigned'("10001010") else '0';
+  cm_rom_word_eq_51 <= '1' when cm_rom_addr = unsigned'("10001000") else '0';
+  cm_rom_word_eq_52 <= '1' when cm_rom_addr = unsigned'("10000110") else '0';
+  cm_rom_word_eq_53 <= '1' when cm_rom_addr = unsigned'("10000101") else '0';
+  cm_rom_word_eq_54 <= '1' when cm_rom_addr = unsigned'("10000100") else '0';
+  cm_rom_word_eq_55 <= '1' when cm_rom_addr = unsigned'("10000010") else '0';
+  cm_rom_word_eq_56 <= '1' when cm_rom_addr = unsigned'("10000001") else '0';
+  cm_rom_word_eq_57 <= '1' when cm_rom_addr = unsigned'("01111111") else '0';
+  cm_rom_word_eq_58 <= '1' when cm_rom_addr = unsigned'("01111110") else '0';
+  cm_rom_word_eq_59 <= '1' when cm_rom_addr = unsigned'("01111101") else '0';
+  cm_rom_word_eq_60 <= '1' when cm_rom_addr = unsigned'("01111100") else '0';
+  cm_rom_word_eq_61 <= '1' when cm_rom_addr = unsigned'("01111011") else '0';
+  cm_rom_word_eq_62 <= '1' when cm_rom_addr = unsigned'("01111010") else '0';
+  cm_rom_word_eq_63 <= '1' when cm_rom_addr = unsigned'("01111001") else '0';
+  cm_rom_word_eq_64 <= '1' when cm_rom_addr = unsigned'("01111000") else '0';
+  cm_rom_word_eq_65 <= '1' when cm_rom_addr = unsigned'("01110111") else '0';
+  cm_rom_word_eq_66 <= '1' when cm_rom_addr = unsigned'("01110110") else '0';
+  cm_rom_word_eq_67 <= '1' when cm_rom_addr = unsigned'("01110101") else '0';
+  cm_rom_word_eq_68 <= '1' when cm_rom_addr = unsigned'("01110100") else '0';
+  cm_rom_word_eq_69 <= '1' when cm_rom_addr = unsigned'("01110011") else '0';
+  cm_rom_word_eq_70 <= '1' when cm_rom_addr = unsigned'("01110010") else '0';
+  cm_rom_word_eq_71 <= '1' when cm_rom_addr = unsigned'("01110001") else '0';
+  cm_rom_word_eq_72 <= '1' when cm_rom_addr = unsigned'("01110000") else '0';
+  cm_rom_word_eq_73 <= '1' when cm_rom_addr = unsigned'("01101111") else '0';
+  cm_rom_word_eq_74 <= '1' when cm_rom_addr = unsigned'("01101110") else '0';
+  cm_rom_word_eq_75 <= '1' when cm_rom_addr = unsigned'("01101101") else '0';
+  cm_rom_word_eq_76 <= '1' when cm_rom_addr = unsigned'("01101011") else '0';
+  cm_rom_word_eq_77 <= '1' when cm_rom_addr = unsigned'("01101010") else '0';
+  cm_rom_word_eq_78 <= '1' when cm_rom_addr = unsigned'("01101000") else '0';
+  cm_rom_word_eq_79 <= '1' when cm_rom_addr = unsigned'("01100110") else '0';
+  cm_rom_word_eq_80 <= '1' when cm_rom_addr = unsigned'("01100101") else '0';
+  cm_rom_word_eq_81 <= '1' when cm_rom_addr = unsigned'("01100100") else '0';
+  cm_rom_word_eq_82 <= '1' when cm_rom_addr = unsigned'("01100010") else '0';
+  cm_rom_word_eq_83 <= '1' when cm_rom_addr = unsigned'("01011111") else '0';
+  cm_rom_word_eq_84 <= '1' when cm_rom_addr = unsigned'("01011110") else '0';
+  cm_rom_word_eq_85 <= '1' when cm_rom_addr = unsigned'("01011101") else '0';
+  cm_rom_word_eq_86 <= '1' when cm_rom_addr = unsigned'("01011100") else '0';
+  cm_rom_word_eq_87 <= '1' when cm_rom_addr = unsigned'("01011011") else '0';
+  cm_rom_word_eq_88 <= '1' when cm_rom_addr = unsigned'("01011010") else '0';
+  cm_rom_word_eq_89 <= '1' when cm_rom_addr = unsigned'("01011001") else '0';
+  cm_rom_word_eq_90 <= '1' when cm_rom_addr = unsigned'("01011000") else '0';
+  cm_rom_word_eq_91 <= '1' when cm_rom_addr = unsigned'("01010111") else '0';
+  cm_rom_word_eq_92 <= '1' when cm_rom_addr = unsigned'("01010110") else '0';
+  cm_rom_word_eq_93 <= '1' when cm_rom_addr = unsigned'("01010101") else '0';
+  cm_rom_word_eq_94 <= '1' when cm_rom_addr = unsigned'("01010011") else '0';
+  cm_rom_word_eq_95 <= '1' when cm_rom_addr = unsigned'("01010010") else '0';
+  cm_rom_word_eq_96 <= '1' when cm_rom_addr = unsigned'("01010001") else '0';
+  cm_rom_word_eq_97 <= '1' when cm_rom_addr = unsigned'("01001110") else '0';
+  cm_rom_word_eq_98 <= '1' when cm_rom_addr = unsigned'("01001101") else '0';
+  cm_rom_word_eq_99 <= '1' when cm_rom_addr = unsigned'("01001100") else '0';
+  cm_rom_word_eq_100 <= '1' when cm_rom_addr = unsigned'("01001011") else '0';
+  cm_rom_word_eq_101 <= '1' when cm_rom_addr = unsigned'("01001010") else '0';
+  cm_rom_word_eq_102 <= '1' when cm_rom_addr = unsigned'("01001001") else '0';
+  cm_rom_word_eq_103 <= '1' when cm_rom_addr = unsigned'("01000111") else '0';
+  cm_rom_word_eq_104 <= '1' when cm_rom_addr = unsigned'("01000101") else '0';
+  cm_rom_word_eq_105 <= '1' when cm_rom_addr = unsigned'("01000011") else '0';
+  cm_rom_word_eq_106 <= '1' when cm_rom_addr = unsigned'("01000001") else '0';
+  cm_rom_word_eq_107 <= '1' when cm_rom_addr = unsigned'("00111111") else '0';
+  cm_rom_word_eq_108 <= '1' when cm_rom_addr = unsigned'("00111110") else '0';
+  cm_rom_word_eq_109 <= '1' when cm_rom_addr = unsigned'("00111100") else '0';
+  cm_rom_word_eq_110 <= '1' when cm_rom_addr = unsigned'("00111010") else '0';
+  cm_rom_word_eq_111 <= '1' when cm_rom_addr = unsigned'("00111000") else '0';
+  cm_rom_word_eq_112 <= '1' when cm_rom_addr = unsigned'("00110111") else '0';
+  cm_rom_word_eq_113 <= '1' when cm_rom_addr = unsigned'("00110110") else '0';
+  cm_rom_word_eq_114 <= '1' when cm_rom_addr = unsigned'("00110011") else '0';
+  cm_rom_word_eq_115 <= '1' when cm_rom_addr = unsigned'("00110001") else '0';
+  cm_rom_word_eq_116 <= '1' when cm_rom_addr = unsigned'("00110000") else '0';
+  cm_rom_word_eq_117 <= '1' when cm_rom_addr = unsigned'("00101110") else '0';
+  cm_rom_word_eq_118 <= '1' when cm_rom_addr = unsigned'("00101100") else '0';
+  cm_rom_word_eq_119 <= '1' when cm_rom_addr = unsigned'("00101011") else '0';
+  cm_rom_word_eq_120 <= '1' when cm_rom_addr = unsigned'("00101010") else '0';
+  cm_rom_word_eq_121 <= '1' when cm_rom_addr = unsigned'("00101000") else '0';
+  cm_rom_word_eq_122 <= '1' when cm_rom_addr = unsigned'("00100111") else '0';
+  cm_rom_word_eq_123 <= '1' when cm_rom_addr = unsigned'("00100101") else '0';
+  cm_rom_word_eq_124 <= '1' when cm_rom_addr = unsigned'("00100100") else '0';
+  cm_rom_word_eq_125 <= '1' when cm_rom_addr = unsigned'("00100011") else '0';
+  cm_rom_word_eq_126 <= '1' when cm_rom_addr = unsigned'("00100010") else '0';
+  cm_rom_word_eq_127 <= '1' when cm_rom_addr = unsigned'("00100001") else '0';
+  cm_rom_word_eq_128 <= '1' when cm_rom_addr = unsigned'("00100000") else '0';
+  cm_rom_word_eq_129 <= '1' when cm_rom_addr = unsigned'("00011110") else '0';
+  cm_rom_word_eq_130 <= '1' when cm_rom_addr = unsigned'("00011011") else '0';
+  cm_rom_word_eq_131 <= '1' when cm_rom_addr = unsigned'("00011010") else '0';
+  cm_rom_word_eq_132 <= '1' when cm_rom_addr = unsigned'("00011000") else '0';
+  cm_rom_word_eq_133 <= '1' when cm_rom_addr = unsigned'("00010101") else '0';
+  cm_rom_word_eq_134 <= '1' when cm_rom_addr = unsigned'("00010100") else '0';
+  cm_rom_word_eq_135 <= '1' when cm_rom_addr = unsigned'("00010011") else '0';
+  cm_rom_word_eq_136 <= '1' when cm_rom_addr = unsigned'("00010010") else '0';
+  cm_rom_word_eq_137 <= '1' when cm_rom_addr = unsigned'("00010001") else '0';
+  cm_rom_word_eq_138 <= '1' when cm_rom_addr = unsigned'("00010000") else '0';
+  cm_rom_word_eq_139 <= '1' when cm_rom_addr = unsigned'("00001101") else '0';
+  cm_rom_word_eq_140 <= '1' when cm_rom_addr = unsigned'("00000111") else '0';
+  cm_rom_word_eq_141 <= '1' when cm_rom_addr = unsigned'("00000110") else '0';
+  cm_rom_word_eq_142 <= '1' when cm_rom_addr = unsigned'("00000100") else '0';
+  cm_rom_word_eq_143 <= '1' when cm_rom_addr = unsigned'("00000011") else '0';
   with cm_rom_addr select cm_rom_word_next <=
       -- cm_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
       unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
@@ -6169,115 +6128,193 @@ begin
       -- cm_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
       unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
       unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  cm_rom_word_reduce_or <= '1' when unsigned'(cm_rom_word_eq_48 & cm_rom_word_eq_49 &
-        cm_rom_word_eq_50 & cm_rom_word_eq_51 & cm_rom_word_eq_52 & cm_rom_word_eq_53 &
-        cm_rom_word_eq_54 & cm_rom_word_eq_55 & cm_rom_word_eq_56 & cm_rom_word_eq_57 &
+  cm_rom_word_reduce_or <= '1' when unsigned'(cm_rom_word_eq_30 & cm_rom_word_eq_31 &
+        cm_rom_word_eq_32 & cm_rom_word_eq_33 & cm_rom_word_eq_34 & cm_rom_word_eq_35 &
+        cm_rom_word_eq_36 & cm_rom_word_eq_37 & cm_rom_word_eq_38 & cm_rom_word_eq_39 &
+        cm_rom_word_eq_40 & cm_rom_word_eq_41 & cm_rom_word_eq_42 & cm_rom_word_eq_43 &
+        cm_rom_word_eq_44 & cm_rom_word_eq_45 & cm_rom_word_eq_46 & cm_rom_word_eq_47 &
         cm_rom_word_eq_58 & cm_rom_word_eq_59 & cm_rom_word_eq_60 & cm_rom_word_eq_61 &
         cm_rom_word_eq_62 & cm_rom_word_eq_63 & cm_rom_word_eq_64 & cm_rom_word_eq_65 &
-        cm_rom_word_eq_80 & cm_rom_word_eq_81 & cm_rom_word_eq_82 & cm_rom_word_eq_83 &
-        cm_rom_word_eq_84 & cm_rom_word_eq_85 & cm_rom_word_eq_86 & cm_rom_word_eq_87 &
-        cm_rom_word_eq_88 & cm_rom_word_eq_89 & cm_rom_word_eq_90 & cm_rom_word_eq_91 &
-        cm_rom_word_eq_92 & cm_rom_word_eq_93 & cm_rom_word_eq_94 & cm_rom_word_eq_95 &
-        cm_rom_word_eq_96 & cm_rom_word_eq_97 & cm_rom_word_eq_99 & cm_rom_word_eq_112 &
-        cm_rom_word_eq_113 & cm_rom_word_eq_114 & cm_rom_word_eq_115 & cm_rom_word_eq_116 &
-        cm_rom_word_eq_117 & cm_rom_word_eq_118 & cm_rom_word_eq_119 & cm_rom_word_eq_120 &
-        cm_rom_word_eq_121 & cm_rom_word_eq_123 & cm_rom_word_eq_124 & cm_rom_word_eq_125 &
-        cm_rom_word_eq_128 & cm_rom_word_eq_129) /= 0 else '0';
-  cm_step_next <= t21 when cm_chooser_run = '1' else unsigned'("00000000");
-  t22 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
-  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t22(1 downto 0), 8);
-  cm_trace_off_next <= t22 + resize(cm_word(77 downto 77), 3);
+        cm_rom_word_eq_66 & cm_rom_word_eq_67 & cm_rom_word_eq_68 & cm_rom_word_eq_69 &
+        cm_rom_word_eq_70 & cm_rom_word_eq_71 & cm_rom_word_eq_72 & cm_rom_word_eq_73 &
+        cm_rom_word_eq_74 & cm_rom_word_eq_75 & cm_rom_word_eq_76 & cm_rom_word_eq_84 &
+        cm_rom_word_eq_85 & cm_rom_word_eq_86 & cm_rom_word_eq_87 & cm_rom_word_eq_88 &
+        cm_rom_word_eq_89 & cm_rom_word_eq_90 & cm_rom_word_eq_91 & cm_rom_word_eq_92 &
+        cm_rom_word_eq_93 & cm_rom_word_eq_94 & cm_rom_word_eq_95 & cm_rom_word_eq_96 &
+        cm_rom_word_eq_97 & cm_rom_word_eq_98) /= 0 else '0';
+  cm_step_next <= t22 when cm_chooser_run = '1' else unsigned'("00000000");
+  t23 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t23(1 downto 0), 8);
+  cm_trace_off_next <= t23 + resize(cm_word(77 downto 77), 3);
   cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
   cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
-  t23 <= cm_word(34) and cordic_err;
-  t30 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t24 <= t23 and t30;
-  cm_local_status_err_code_mux_3 <= cm_word(44 downto 37) when t24 = '1' else cm_word(55 downto 48);
-  cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_3, 10);
-  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t32 &
+  t24 <= cm_word(34) and cordic_err;
+  t31 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t25 <= t24 and t31;
+  cm_local_status_err_code_mux_4 <= cm_word(44 downto 37) when t25 = '1' else cm_word(55 downto 48);
+  cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_4, 10);
+  cm_local_status_unreachable_ne_3 <= '1' when unsigned'(t33 &
         cm_chooser_run) /= unsigned'("11") else '0';
-  cm_fsm_state_mux <= unsigned'("00") when t33 = '1' else unsigned'("11");
-  cm_fsm_state_mux_2 <= unsigned'("000") when t32 = '1' else unsigned'("0" & cm_fsm_state_mux);
-  cm_fsm_state_ne <= '1' when unsigned'(t32 & t33 & cm_fsm_state_eq &
-        cm_chooser_run) /= unsigned'("0001") else '0';
+  cm_fsm_state_mux_2 <= unsigned'("00") when t34 = '1' else unsigned'("11");
+  cm_fsm_state_mux_3 <= unsigned'("000") when t33 = '1' else unsigned'("0" & cm_fsm_state_mux_2);
+  cm_fsm_state_mux_4 <= unsigned'("000") when cm_parity_err = '1' else cm_fsm_state_mux_3;
+  cm_fsm_state_ne <= '1' when unsigned'(t33 & t34 & cm_fsm_state_eq & cm_parity_err &
+        cm_chooser_run) /= unsigned'("00001") else '0';
   with cm_fsm_state select cm_fsm_state_next <=
-      unsigned'("0" & cm_fsm_state_mux_3) when "000",
-      cm_fsm_state_mux_2 when "010",
-      unsigned'("100") when "011",
+      unsigned'("0" & cm_fsm_state_mux_5) when "000",
+      cm_fsm_state_mux_4 when "010",
+      cm_fsm_state_mux when "011",
       unsigned'("101") when "100",
       unsigned'("000") when others;
-  cm_local_status_unreachable_ne <= '1' when unsigned'(t33 &
+  cm_local_status_unreachable_ne_2 <= '1' when unsigned'(t34 &
         cm_chooser_run) /= unsigned'("01") else '0';
-  t4 <= '1' when unsigned'(t32 & t33 & cm_chooser_run) /= unsigned'("001") else '0';
-  t34 <= '1' when cm_fsm_state = unsigned'("100") else '0';
-  t35 <= '1' when cm_fsm_state = unsigned'("011") else '0';
-  cm_chooser_step <= '1' when unsigned'(t34 & t35) /= 0 else '0';
-  cm_fsm_state_reduce_bool <= '1' when unsigned'(t34 & t35 & cm_chooser_run &
+  t6 <= '1' when unsigned'(t33 & t34 & cm_parity_err &
+        cm_chooser_run) /= unsigned'("0001") else '0';
+  t35 <= '1' when cm_fsm_state = unsigned'("100") else '0';
+  t36 <= '1' when cm_fsm_state = unsigned'("011") else '0';
+  cm_chooser_step <= '1' when unsigned'(t35 & t36) /= 0 else '0';
+  cm_fsm_state_reduce_bool <= '1' when unsigned'(t35 & t36 & cm_chooser_run &
+        cm_local_status_busy_next & t3) /= 0 else '0';
+  cm_local_status_busy_reduce_bool <= '1' when unsigned'(t36 & cm_chooser_run &
         cm_local_status_busy_next & t3) /= 0 else '0';
   cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_out_of_limits_next &
-        cm_local_status_input_refused_next & t34 & t35 & cm_chooser_run) /= 0 else '0';
+        cm_local_status_input_refused_next & t35 & t36 & cm_chooser_run) /= 0 else '0';
   cm_local_status_cycles_reduce_bool <= '1' when unsigned'(cm_local_status_busy_next &
         cm_local_status_cycles_reduce_or) /= 0 else '0';
-  t36 <= cm_word(36 downto 35) when t24 = '1' else cm_word(47 downto 46);
-  t27 <= '1' when t36 = unsigned'("01") else '0';
-  cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t27 = '1' else cm_local_status_err_code_add_2;
-  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t32 = '1' else cm_local_status_err_code_mux_4;
+  cm_local_status_err_next <= '1' when unsigned'(cm_local_status_out_of_limits_next &
+        cm_local_status_input_refused_next & t36 & cm_chooser_run) /= 0 else '0';
+  t7 <= '1' when unsigned'(cm_parity_err & t36) /= unsigned'("01") else '0';
+  t37 <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
+  t38 <= '1' when cm_rom_addr = unsigned'("11001011") else '0';
+  t39 <= '1' when cm_rom_addr = unsigned'("11001010") else '0';
+  t40 <= '1' when cm_rom_addr = unsigned'("11000101") else '0';
+  t41 <= '1' when cm_rom_addr = unsigned'("10111101") else '0';
+  t42 <= '1' when cm_rom_addr = unsigned'("10111100") else '0';
+  t43 <= '1' when cm_rom_addr = unsigned'("10111011") else '0';
+  t44 <= '1' when cm_rom_addr = unsigned'("10111010") else '0';
+  t45 <= '1' when cm_rom_addr = unsigned'("10110101") else '0';
+  t46 <= '1' when cm_rom_addr = unsigned'("10110010") else '0';
+  t47 <= '1' when cm_rom_addr = unsigned'("10110000") else '0';
+  t48 <= '1' when cm_rom_addr = unsigned'("10101110") else '0';
+  t49 <= '1' when cm_rom_addr = unsigned'("10101100") else '0';
+  t50 <= '1' when cm_rom_addr = unsigned'("10101011") else '0';
+  t51 <= '1' when cm_rom_addr = unsigned'("10101000") else '0';
+  t52 <= '1' when cm_rom_addr = unsigned'("10100101") else '0';
+  t53 <= '1' when cm_rom_addr = unsigned'("10100000") else '0';
+  t54 <= '1' when cm_rom_addr = unsigned'("10011111") else '0';
+  t55 <= '1' when cm_rom_addr = unsigned'("10001001") else '0';
+  t56 <= '1' when cm_rom_addr = unsigned'("10000111") else '0';
+  t57 <= '1' when cm_rom_addr = unsigned'("10000011") else '0';
+  t58 <= '1' when cm_rom_addr = unsigned'("10000000") else '0';
+  t59 <= '1' when cm_rom_addr = unsigned'("01101100") else '0';
+  t60 <= '1' when cm_rom_addr = unsigned'("01101001") else '0';
+  t61 <= '1' when cm_rom_addr = unsigned'("01100111") else '0';
+  t62 <= '1' when cm_rom_addr = unsigned'("01100011") else '0';
+  t63 <= '1' when cm_rom_addr = unsigned'("01100001") else '0';
+  t64 <= '1' when cm_rom_addr = unsigned'("01100000") else '0';
+  t65 <= '1' when cm_rom_addr = unsigned'("01010100") else '0';
+  t66 <= '1' when cm_rom_addr = unsigned'("01010000") else '0';
+  t67 <= '1' when cm_rom_addr = unsigned'("01001111") else '0';
+  t68 <= '1' when cm_rom_addr = unsigned'("01001000") else '0';
+  t69 <= '1' when cm_rom_addr = unsigned'("01000110") else '0';
+  t70 <= '1' when cm_rom_addr = unsigned'("01000100") else '0';
+  t71 <= '1' when cm_rom_addr = unsigned'("01000010") else '0';
+  t72 <= '1' when cm_rom_addr = unsigned'("01000000") else '0';
+  t73 <= '1' when cm_rom_addr = unsigned'("00111101") else '0';
+  t74 <= '1' when cm_rom_addr = unsigned'("00111011") else '0';
+  t75 <= '1' when cm_rom_addr = unsigned'("00111001") else '0';
+  t76 <= '1' when cm_rom_addr = unsigned'("00110101") else '0';
+  t77 <= '1' when cm_rom_addr = unsigned'("00110100") else '0';
+  t78 <= '1' when cm_rom_addr = unsigned'("00110010") else '0';
+  t79 <= '1' when cm_rom_addr = unsigned'("00101111") else '0';
+  t80 <= '1' when cm_rom_addr = unsigned'("00101101") else '0';
+  t81 <= '1' when cm_rom_addr = unsigned'("00101001") else '0';
+  t82 <= '1' when cm_rom_addr = unsigned'("00100110") else '0';
+  t83 <= '1' when cm_rom_addr = unsigned'("00011111") else '0';
+  t84 <= '1' when cm_rom_addr = unsigned'("00011101") else '0';
+  t85 <= '1' when cm_rom_addr = unsigned'("00011100") else '0';
+  t86 <= '1' when cm_rom_addr = unsigned'("00011001") else '0';
+  t87 <= '1' when cm_rom_addr = unsigned'("00010111") else '0';
+  t88 <= '1' when cm_rom_addr = unsigned'("00010110") else '0';
+  t89 <= '1' when cm_rom_addr = unsigned'("00001111") else '0';
+  t90 <= '1' when cm_rom_addr = unsigned'("00001110") else '0';
+  t91 <= '1' when cm_rom_addr = unsigned'("00001100") else '0';
+  t92 <= '1' when cm_rom_addr = unsigned'("00001011") else '0';
+  t93 <= '1' when cm_rom_addr = unsigned'("00001010") else '0';
+  t94 <= '1' when cm_rom_addr = unsigned'("00001001") else '0';
+  t95 <= '1' when cm_rom_addr = unsigned'("00001000") else '0';
+  t96 <= '1' when cm_rom_addr = unsigned'("00000101") else '0';
+  t97 <= '1' when cm_rom_addr = unsigned'("00000010") else '0';
+  t98 <= '1' when cm_rom_addr = unsigned'("00000001") else '0';
+  t99 <= '1' when cm_rom_addr = 0 else '0';
+  cm_rom_parity_next <= '1' when unsigned'(t37 & t38 & t39 & t40 & t41 & t42 & t43 & t44 & t45 & t46 &
+        t47 & t48 & t49 & t50 & t51 & t52 & t53 & t54 & t55 & t56 & t57 & t58 & t59 & t60 & t61 &
+        t62 & t63 & t64 & t65 & t66 & t67 & t68 & t69 & t70 & t71 & t72 & t73 & t74 & t75 & t76 &
+        t77 & t78 & t79 & t80 & t81 & t82 & t83 & t84 & t85 & t86 & t87 & t88 & t89 & t90 & t91 &
+        t92 & t93 & t94 & t95 & t96 & t97 & t98 & t99) /= 0 else '0';
+  t100 <= cm_word(36 downto 35) when t25 = '1' else cm_word(47 downto 46);
+  t28 <= '1' when t100 = unsigned'("01") else '0';
+  cm_local_status_err_code_mux_5 <= unsigned'("0000000001") when t28 = '1' else cm_local_status_err_code_add_2;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t33 = '1' else cm_local_status_err_code_mux_5;
+  cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when cm_parity_err = '1' else unsigned'("000000" &
+        cm_local_status_err_code_mux_2);
   with cm_fsm_state select cm_local_status_err_code_next <=
       unsigned'("0000000000000" & cm_local_status_err_code_mux) when "101",
-      unsigned'("000000" & cm_local_status_err_code_mux_2) when "010",
+      unsigned'("0000000000000101") when "011",
+      cm_local_status_err_code_mux_3 when "010",
       unsigned'("000000000" & cm_local_status_err_code_add) when "001",
       unsigned'("0000000000000000") when others;
-  cm_local_status_unreachable_next <= t27 when cm_chooser_run = '1' else '0';
-  t37 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
-  t38 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
-  cm_local_status_joints_4_mux <= t37 when cm_chooser_index(1) = '1' else t38;
-  cm_local_status_joints_4_mux_2 <= t38 when cm_chooser_index(1) = '1' else t37;
+  cm_local_status_unreachable_next <= t28 when cm_chooser_run = '1' else '0';
+  t101 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
+  t102 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
+  cm_local_status_joints_4_mux <= t101 when cm_chooser_index(1) = '1' else t102;
+  cm_local_status_joints_4_mux_2 <= t102 when cm_chooser_index(1) = '1' else t101;
   cm_local_status_joints_4_next <= cm_local_status_joints_4_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_4_mux_2;
-  t39 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
-  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t39 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i1_mux <= unsigned'("10") when t39 = '1' else unsigned'("00");
-  t40 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
-  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t40 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i2_mux <= unsigned'("100") when t40 = '1' else unsigned'("000");
-  t41 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
-  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t41 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i3_mux <= unsigned'("110") when t41 = '1' else unsigned'("000");
-  t42 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
-  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t42 = '1' else unsigned'("0000000000000000");
+  t103 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
+  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t103 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i1_mux <= unsigned'("10") when t103 = '1' else unsigned'("00");
+  t104 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
+  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t104 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i2_mux <= unsigned'("100") when t104 = '1' else unsigned'("000");
+  t105 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t105 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i3_mux <= unsigned'("110") when t105 = '1' else unsigned'("000");
+  t106 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
+  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t106 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d1_next <= cm_chooser_choose0_d1_mux or cm_chooser_choose0_d1_mux_2;
-  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t106 = '1' else unsigned'("00");
   cm_chooser_choose0_i1_or <= cm_chooser_choose0_i1_mux or cm_chooser_choose0_i1_mux_2;
-  t43 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
-  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t43 = '1' else unsigned'("0000000000000000");
+  t107 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
+  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t107 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d2_next <= cm_chooser_choose0_d2_mux or cm_chooser_choose0_d2_mux_2;
-  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t43 = '1' else unsigned'("000");
+  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t107 = '1' else unsigned'("000");
   cm_chooser_choose0_i2_next <= cm_chooser_choose0_i2_mux or cm_chooser_choose0_i2_mux_2;
-  t44 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
-  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t44 = '1' else unsigned'("0000000000000000");
+  t108 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
+  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t108 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d3_next <= cm_chooser_choose0_d3_mux or cm_chooser_choose0_d3_mux_2;
-  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t44 = '1' else unsigned'("000");
+  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t108 = '1' else unsigned'("000");
   cm_chooser_choose0_i3_next <= cm_chooser_choose0_i3_mux or cm_chooser_choose0_i3_mux_2;
-  t45 <= not cm_chooser_choose0_f0;
-  cm_chooser_choose_win2_or <= t45 or cm_chooser_choose_win2_lt;
-  cm_chooser_choose_win2_or_2 <= t45 or cm_chooser_choose_win2_lt_2;
-  cm_chooser_choose_win2_or_3 <= t45 or cm_chooser_choose_win2_le;
+  t109 <= not cm_chooser_choose0_f0;
+  cm_chooser_choose_win2_or <= t109 or cm_chooser_choose_win2_lt;
+  cm_chooser_choose_win2_or_2 <= t109 or cm_chooser_choose_win2_lt_2;
+  cm_chooser_choose_win2_or_3 <= t109 or cm_chooser_choose_win2_le;
   cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(cm_chooser_choose_win2_or_3 &
         cm_chooser_choose_win2_or_2 & cm_chooser_choose_win2_or) = unsigned'("111") else '0';
   cm_chooser_choose_win2 <= cm_chooser_choose0_f0 and cm_chooser_choose_win2_reduce_and;
-  cm_chooser_choose_win3_or <= t45 or cm_chooser_choose_win3_lt;
-  cm_chooser_choose_win3_or_2 <= t45 or cm_chooser_choose_win3_lt_2;
-  cm_chooser_choose_win3_or_3 <= t45 or cm_chooser_choose_win3_lt_3;
+  cm_chooser_choose_win3_or <= t109 or cm_chooser_choose_win3_lt;
+  cm_chooser_choose_win3_or_2 <= t109 or cm_chooser_choose_win3_lt_2;
+  cm_chooser_choose_win3_or_3 <= t109 or cm_chooser_choose_win3_lt_3;
   cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(cm_chooser_choose_win3_or_3 &
         cm_chooser_choose_win3_or_2 & cm_chooser_choose_win3_or) = unsigned'("111") else '0';
   cm_chooser_choose_win3 <= cm_chooser_choose0_f0 and cm_chooser_choose_win3_reduce_and;
   cm_chooser_index_mux_3 <= cm_chooser_choose0_i2 when cm_chooser_choose_win2 = '1' else unsigned'("000");
   cm_chooser_index_mux_4 <= cm_chooser_choose0_i3 when cm_chooser_choose_win3 = '1' else unsigned'("000");
-  cm_chooser_index_or_3 <= t45 or cm_chooser_index_le;
-  cm_chooser_index_or_4 <= t45 or cm_chooser_index_le_2;
-  cm_chooser_index_or_5 <= t45 or cm_chooser_index_le_3;
-  cm_chooser_index_or_6 <= t45 or cm_chooser_index_lt;
-  cm_chooser_index_or_7 <= t45 or cm_chooser_index_le_4;
-  cm_chooser_index_or_8 <= t45 or cm_chooser_index_le_5;
+  cm_chooser_index_or_3 <= t109 or cm_chooser_index_le;
+  cm_chooser_index_or_4 <= t109 or cm_chooser_index_le_2;
+  cm_chooser_index_or_5 <= t109 or cm_chooser_index_le_3;
+  cm_chooser_index_or_6 <= t109 or cm_chooser_index_lt;
+  cm_chooser_index_or_7 <= t109 or cm_chooser_index_le_4;
+  cm_chooser_index_or_8 <= t109 or cm_chooser_index_le_5;
   cm_chooser_index_reduce_and <= '1' when unsigned'(cm_chooser_index_or_4 & cm_chooser_index_or_3 &
         cm_chooser_index_or_5) = unsigned'("111") else '0';
   cm_chooser_index_and <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and;
@@ -6289,57 +6326,57 @@ begin
   cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
   cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
   cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
-  t76 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t51 <= cm_local_results_y_out_file_en and t76;
-  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t51 = '1' else unsigned(cordic_x_out);
-  t77 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t52 <= cm_local_results_r_out_file_en and t77;
-  cm_local_file_2_mux <= unsigned(arith_r_out) when t52 = '1' else cm_local_file_2_mux_2;
-  t78 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t53 <= cm_local_results_r_out_file_en and t78;
-  cm_local_file_4_mux <= unsigned(arith_r_out) when t53 = '1' else unsigned(cordic_z_out);
-  t79 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t54 <= cm_local_results_r_out_file_en and t79;
-  cm_local_file_7_mux <= unsigned(arith_r_out) when t54 = '1' else unsigned(cordic_x_out);
-  t80 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t55 <= cm_local_results_y_out_file_en and t80;
-  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t55 = '1' else unsigned(cordic_x_out);
-  t81 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t56 <= cm_local_results_z_out_file_en and t81;
-  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t56 = '1' else cm_local_file_11_mux_3;
-  t82 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t57 <= cm_local_results_r_out_file_en and t82;
-  cm_local_file_11_mux <= unsigned(arith_r_out) when t57 = '1' else cm_local_file_11_mux_2;
-  t83 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t58 <= cm_local_results_z_out_file_en and t83;
-  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t58 = '1' else unsigned(cordic_y_out);
-  t84 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t59 <= cm_local_results_r_out_file_en and t84;
-  cm_local_file_13_mux <= unsigned(arith_r_out) when t59 = '1' else cm_local_file_13_mux_2;
-  t85 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t60 <= cm_local_results_r_out_file_en and t85;
-  cm_local_file_14_mux <= unsigned(arith_r_out) when t60 = '1' else unsigned(cordic_y_out);
-  t86 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t61 <= cm_local_results_r_out_file_en and t86;
-  cm_local_file_15_mux <= unsigned(arith_r_out) when t61 = '1' else unsigned(cordic_y_out);
-  t87 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t62 <= cm_local_results_r_out_file_en and t87;
-  cm_local_file_16_mux <= unsigned(arith_r_out) when t62 = '1' else unsigned(cordic_z_out);
-  t88 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t63 <= cm_local_results_r_out_file_en and t88;
-  cm_local_file_17_mux <= unsigned(arith_r_out) when t63 = '1' else unsigned(cordic_z_out);
-  t89 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t64 <= cm_local_results_r_out_file_en and t89;
-  cm_local_file_18_next <= unsigned(arith_r_out) when t64 = '1' else unsigned(cordic_y_out);
-  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t64) /= 0 else '0';
-  t90 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t65 <= cm_local_results_y_out_file_en and t90;
-  cm_local_file_23_mux <= unsigned(cordic_y_out) when t65 = '1' else unsigned(cordic_x_out);
-  t91 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t66 <= cm_local_results_r_out_file_en and t91;
-  cm_local_file_23_next <= unsigned(arith_r_out) when t66 = '1' else cm_local_file_23_mux;
-  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t65 &
-        t66) /= 0 else '0';
+  t140 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t115 <= cm_local_results_y_out_file_en and t140;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t115 = '1' else unsigned(cordic_x_out);
+  t141 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t116 <= cm_local_results_r_out_file_en and t141;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t116 = '1' else cm_local_file_2_mux_2;
+  t142 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t117 <= cm_local_results_r_out_file_en and t142;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t117 = '1' else unsigned(cordic_z_out);
+  t143 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t118 <= cm_local_results_r_out_file_en and t143;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t118 = '1' else unsigned(cordic_x_out);
+  t144 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t119 <= cm_local_results_y_out_file_en and t144;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t119 = '1' else unsigned(cordic_x_out);
+  t145 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t120 <= cm_local_results_z_out_file_en and t145;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t120 = '1' else cm_local_file_11_mux_3;
+  t146 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t121 <= cm_local_results_r_out_file_en and t146;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t121 = '1' else cm_local_file_11_mux_2;
+  t147 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t122 <= cm_local_results_z_out_file_en and t147;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t122 = '1' else unsigned(cordic_y_out);
+  t148 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t123 <= cm_local_results_r_out_file_en and t148;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t123 = '1' else cm_local_file_13_mux_2;
+  t149 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t124 <= cm_local_results_r_out_file_en and t149;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t124 = '1' else unsigned(cordic_y_out);
+  t150 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t125 <= cm_local_results_r_out_file_en and t150;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t125 = '1' else unsigned(cordic_y_out);
+  t151 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t126 <= cm_local_results_r_out_file_en and t151;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t126 = '1' else unsigned(cordic_z_out);
+  t152 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t127 <= cm_local_results_r_out_file_en and t152;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t127 = '1' else unsigned(cordic_z_out);
+  t153 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t128 <= cm_local_results_r_out_file_en and t153;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t128 = '1' else unsigned(cordic_y_out);
+  cm_local_file_18_reduce_bool <= '1' when unsigned'(cm_local_file_18_and & t128) /= 0 else '0';
+  t154 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t129 <= cm_local_results_y_out_file_en and t154;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t129 = '1' else unsigned(cordic_x_out);
+  t155 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t130 <= cm_local_results_r_out_file_en and t155;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t130 = '1' else cm_local_file_23_mux;
+  cm_local_file_23_reduce_bool <= '1' when unsigned'(cm_local_file_23_and & t129 &
+        t130) /= 0 else '0';
   cm_local_start <= io_start_request and cm_local_start_not;
   cm_chooser_clear_mux_2 <= cm_chooser_clear_mux when cm_local_start = '1' else '0';
   cm_chooser_clear <= cm_chooser_clear_mux_2 when cm_local_status_busy_next = '1' else '0';
@@ -6350,13 +6387,13 @@ begin
   cm_local_file_1_reduce_bool <= '1' when unsigned'(cm_local_file_1_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
-  cm_local_file_2_reduce_bool <= '1' when unsigned'(t52 & cm_local_file_2_and & t51 &
+  cm_local_file_2_reduce_bool <= '1' when unsigned'(t116 & cm_local_file_2_and & t115 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_3_next <= io_h_cur1 when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_3_reduce_bool <= '1' when unsigned'(cm_local_file_3_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_4_next <= io_h_cur4 when cm_chooser_clear = '1' else cm_local_file_4_mux;
-  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t53 &
+  cm_local_file_4_reduce_bool <= '1' when unsigned'(cm_local_file_4_and & t117 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_5_next <= io_h_ay when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_5_reduce_bool <= '1' when unsigned'(cm_local_file_5_and &
@@ -6365,7 +6402,7 @@ begin
   cm_local_file_6_reduce_bool <= '1' when unsigned'(cm_local_file_6_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_7_next <= io_h_oy when cm_chooser_clear = '1' else cm_local_file_7_mux;
-  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t54 &
+  cm_local_file_7_reduce_bool <= '1' when unsigned'(cm_local_file_7_and & t118 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_8_next <= io_h_ax when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_8_reduce_bool <= '1' when unsigned'(cm_local_file_8_and &
@@ -6377,45 +6414,45 @@ begin
   cm_local_file_10_reduce_bool <= '1' when unsigned'(cm_local_file_10_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_11_next <= io_h_ox when cm_chooser_clear = '1' else cm_local_file_11_mux;
-  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t55 & t56 & t57 &
+  cm_local_file_11_reduce_bool <= '1' when unsigned'(cm_local_file_11_and & t119 & t120 & t121 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_12_next <= io_h_cur2 when cm_chooser_clear = '1' else unsigned(cordic_z_out);
   cm_local_file_12_reduce_bool <= '1' when unsigned'(cm_local_file_12_and &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_13_next <= io_h_cur3 when cm_chooser_clear = '1' else cm_local_file_13_mux;
-  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t58 & t59 &
+  cm_local_file_13_reduce_bool <= '1' when unsigned'(cm_local_file_13_and & t122 & t123 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_14_next <= io_h_cur6 when cm_chooser_clear = '1' else cm_local_file_14_mux;
-  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t60 &
+  cm_local_file_14_reduce_bool <= '1' when unsigned'(cm_local_file_14_and & t124 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_15_next <= io_h_az when cm_chooser_clear = '1' else cm_local_file_15_mux;
-  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t61 &
+  cm_local_file_15_reduce_bool <= '1' when unsigned'(cm_local_file_15_and & t125 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_16_next <= io_h_nz when cm_chooser_clear = '1' else cm_local_file_16_mux;
-  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t62 &
+  cm_local_file_16_reduce_bool <= '1' when unsigned'(cm_local_file_16_and & t126 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_file_17_next <= io_h_oz when cm_chooser_clear = '1' else cm_local_file_17_mux;
-  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t63 &
+  cm_local_file_17_reduce_bool <= '1' when unsigned'(cm_local_file_17_and & t127 &
         cm_chooser_clear) /= 0 else '0';
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t8 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t8 & cm_fsm_state_reduce_bool &
+  t11 <= '1' when unsigned'(cm_local_start & cm_local_status_busy_next) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t11 & cm_fsm_state_reduce_bool &
         cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t8 &
-        t4) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t8 &
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(cm_local_status_busy_reduce_bool & t11 & t6 &
+        t7) = unsigned'("1111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t11 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t8 &
+  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t11 &
         cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t8 & t6 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t11 & t10 &
         cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t8 & t6 & t7 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t11 & t10 & t12 &
         cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t8 & t11 &
-        cm_local_status_unreachable_ne &
-        cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t8 & t11) = unsigned'("11") else '0';
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t11 & t9 &
+        cm_local_status_unreachable_ne & cm_local_status_unreachable_ne_2 &
+        cm_local_status_unreachable_ne_3) = unsigned'("11111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t11 & t9) = unsigned'("11") else '0';
 
   -- ==== cordic ====
   cordic_mode <= cm_word(1);
@@ -6431,14 +6468,15 @@ begin
   cordic_z_in <= signed(cm_cordic_z_in);
 
   -- ==== arith sclr ====
-  t25 <= cm_word(45) and arith_err;
-  t28 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t29 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t31 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t26 <= t25 and t31;
-  t32 <= t28 or t29;
-  t33 <= t24 or t26;
-  arith_sclr_next <= '1' when t32 = '1' else t33;
+  t26 <= cm_word(45) and arith_err;
+  t29 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t30 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t32 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t27 <= t26 and t32;
+  t33 <= t29 or t30;
+  t34 <= t25 or t27;
+  arith_sclr_mux <= '1' when t33 = '1' else t34;
+  arith_sclr_next <= '1' when cm_parity_err = '1' else arith_sclr_mux;
 
   -- ==== interrupt ====
   interrupt_irq_and <= interrupt_regs_pending and interrupt_regs_enable;
@@ -6446,16 +6484,16 @@ begin
   interrupt_regs_pending_not <= not interrupt_lines_before;
   interrupt_regs_pending_and_2 <= unsigned'(cm_local_status_err &
         cm_local_status_done) and interrupt_regs_pending_not;
-  t100 <= not rd;
-  t68 <= io_bus_first and wr;
-  t69 <= t68 and t100;
-  t118 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
-  t413 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t413 = '1' else unsigned'("00");
-  t49 <= t69 and t97;
-  t105 <= t49 or io_fw_reissue_write;
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t105 = '1' else unsigned'("00");
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t105 & t118) = unsigned'("11") else '0';
+  t164 <= not rd;
+  t132 <= io_bus_first and wr;
+  t133 <= t132 and t164;
+  t474 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(1 downto 0) when t474 = '1' else unsigned'("00");
+  t486 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
+  t113 <= t133 and t161;
+  t169 <= t113 or io_fw_reissue_write;
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t169 = '1' else unsigned'("00");
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t169 & t486) = unsigned'("11") else '0';
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
@@ -6725,471 +6763,471 @@ begin
   io_to_fixed_t_reduce_or <= '1' when unsigned'(io_to_fixed_dist(4) & rst) /= 0 else '0';
   io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         io_to_fixed_raw64(51 downto 36));
-  t74 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
-  t75 <= '1' when gab = unsigned'("0000000100") else '0';
-  t92 <= '1' when io_fw_expect = gab else '0';
-  t67 <= io_fw_expecting and t92;
-  t93 <= not gab(6);
-  io_fw_is_input_and_2 <= t93 and io_fw_is_input_logic_not;
+  t138 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
+  t139 <= '1' when gab = unsigned'("0000000100") else '0';
+  t156 <= '1' when io_fw_expect = gab else '0';
+  t131 <= io_fw_expecting and t156;
+  t157 <= not gab(6);
+  io_fw_is_input_and_2 <= t157 and io_fw_is_input_logic_not;
   io_fw_is_input_reduce_or <= '1' when unsigned'(io_fw_is_input_and &
         io_fw_is_input_and_2) /= 0 else '0';
-  io_fw_single_and <= t93 and io_fw_single_eq;
-  io_fw_single_and_3 <= t93 and io_fw_single_eq_3;
-  t94 <= not gab(8);
-  t48 <= t94 and gab(9);
-  t95 <= not gab(9);
-  io_fw_single_reduce_or <= '1' when unsigned'(io_fw_single_and & t48 & t95) /= 0 else '0';
+  io_fw_single_and <= t157 and io_fw_single_eq;
+  io_fw_single_and_3 <= t157 and io_fw_single_eq_3;
+  t158 <= not gab(8);
+  t112 <= t158 and gab(9);
+  t159 <= not gab(9);
+  io_fw_single_reduce_or <= '1' when unsigned'(io_fw_single_and & t112 & t159) /= 0 else '0';
   io_fw_single_not <= not io_fw_single_reduce_or;
   io_fw_single_reduce_or_2 <= '1' when unsigned'(io_fw_single_and_2 & io_fw_single_and_3 &
-        io_fw_single_and_4 & t48 & t95) /= 0 else '0';
+        io_fw_single_and_4 & t112 & t159) /= 0 else '0';
   io_fw_single <= io_fw_single_not and io_fw_single_reduce_or_2;
-  t96 <= not gab(5);
-  t46 <= t96 and t74;
-  t101 <= not io_ok;
-  t71 <= io_fw_convert3 and t101;
-  io_fw_refused_reduce_and <= '1' when unsigned'(t71 &
+  t160 <= not gab(5);
+  t110 <= t160 and t138;
+  t165 <= not io_ok;
+  t135 <= io_fw_convert3 and t165;
+  io_fw_refused_reduce_and <= '1' when unsigned'(t135 &
         io_fw_refused_eq_4) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_10) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_3) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_17) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_2) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_13) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_9) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t135 &
         io_fw_refused_eq) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_8) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_12) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_7) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_16) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_6) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_11) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_5) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_14) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t135 &
         io_fw_refused_eq_15) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t71 &
+  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t135 &
         io_fw_refused_logic_not) = unsigned'("11") else '0';
-  t102 <= io_1 or io_2;
-  t103 <= t102 or io_3;
-  t104 <= t103 or io_0;
-  io_from_fixed_code_next <= t104 when io_gdb_from_trace = '1' else io_gdb_reg;
-  t106 <= rd or wr;
-  io_bus_acked_next <= cs and t106;
+  t166 <= io_1 or io_2;
+  t167 <= t166 or io_3;
+  t168 <= t167 or io_0;
+  io_from_fixed_code_next <= t168 when io_gdb_from_trace = '1' else io_gdb_reg;
+  t170 <= rd or wr;
+  io_bus_acked_next <= cs and t170;
   io_bus_first <= io_bus_acked_next and io_bus_first_not;
-  t50 <= t69 and t75;
-  io_write_start <= gdb_w(0) when t50 = '1' else '0';
+  t114 <= t133 and t139;
+  io_write_start <= gdb_w(0) when t114 = '1' else '0';
   io_start_request_or <= io_start_request_and or io_write_start;
   io_start_request <= io_start_request_or or io_start_waiting;
   io_bus_err_and <= cm_local_start and cm_local_status_busy;
   io_start_waiting_next <= io_start_request and io_fw_converting;
-  t72 <= io_bus_first and rd;
-  t109 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
-  t110 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
-  t111 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
-  t112 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
-  t113 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
-  t114 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
-  t115 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
-  t116 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
-  t117 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
-  t119 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
-  t120 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
-  t121 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
-  t122 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
-  t123 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
-  t124 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
-  t125 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
-  t126 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
-  t127 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
-  t128 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
-  t129 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
-  t130 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
-  t131 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
-  t132 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
-  t133 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
-  t134 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
-  t135 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
-  t136 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
-  t137 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
-  t138 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
-  t139 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
-  t140 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
-  t141 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
-  t142 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
-  t143 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
-  t144 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
-  t145 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
-  t146 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
-  t147 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
-  t148 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
-  t149 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
-  t150 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
-  t151 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
-  t152 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
-  t153 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
-  t154 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
-  t155 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
-  t156 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
-  t157 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
-  t158 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
-  t159 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
-  t160 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
-  t161 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
-  t162 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
-  t163 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
-  t164 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
-  t165 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
-  t166 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
-  t167 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
-  t168 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
-  t169 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
-  t170 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
-  t171 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
-  t172 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
-  t173 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
-  t174 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
-  t175 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
-  t176 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
-  t177 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
-  t178 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
-  t179 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
-  t180 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
-  t181 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
-  t182 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
-  t183 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
-  t184 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
-  t185 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
-  t186 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
-  t187 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
-  t188 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
-  t189 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
-  t190 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
-  t191 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
-  t192 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
-  t193 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
-  t194 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
-  t195 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
-  t196 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
-  t197 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
-  t198 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
-  t199 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
-  t200 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
-  t201 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
-  t202 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
-  t203 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
-  t204 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
-  t205 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
-  t206 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
-  t207 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
-  t208 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
-  t209 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
-  t210 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
-  t211 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
-  t212 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
-  t213 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
-  t214 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
-  t215 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
-  t216 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
-  t217 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
-  t218 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
-  t219 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
-  t220 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
-  t221 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
-  t222 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
-  t223 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
-  t224 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
-  t225 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
-  t226 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
-  t227 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
-  t228 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
-  t229 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
-  t230 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
-  t231 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
-  t232 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
-  t233 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
-  t234 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
-  t235 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
-  t236 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
-  t237 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
-  t238 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
-  t239 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
-  t240 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
-  t241 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
-  t242 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
-  t243 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
-  t244 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
-  t245 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
-  t246 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
-  t247 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
-  t248 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
-  t249 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
-  t250 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
-  t251 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
-  t252 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
-  t253 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
-  t254 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
-  t255 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
-  t256 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
-  t257 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
-  t258 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
-  t259 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
-  t260 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
-  t261 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
-  t262 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
-  t263 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
-  t264 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
-  t265 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
-  t266 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
-  t267 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
-  t268 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
-  t269 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
-  t270 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
-  t271 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
-  t272 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
-  t273 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
-  t274 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
-  t275 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
-  t276 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
-  t277 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
-  t278 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
-  t279 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
-  t280 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
-  t281 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
-  t282 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
-  t283 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
-  t284 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
-  t285 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
-  t286 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
-  t287 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
-  t288 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
-  t289 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
-  t290 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
-  t291 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
-  t292 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
-  t293 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
-  t294 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
-  t295 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
-  t296 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
-  t297 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
-  t298 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
-  t299 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
-  t300 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
-  t301 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
-  t302 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
-  t303 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
-  t304 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
-  t305 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
-  t306 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
-  t307 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
-  t308 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
-  t309 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
-  t310 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
-  t311 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
-  t312 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
-  t313 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
-  t314 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
-  t315 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
-  t316 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
-  t317 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
-  t318 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
-  t319 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
-  t320 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
-  t321 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
-  t322 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
-  t323 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
-  t324 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
-  t325 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
-  t326 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
-  t327 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
-  t328 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
-  t329 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
-  t330 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
-  t331 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
-  t332 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
-  t333 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
-  t334 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
-  t335 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
-  t336 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
-  t337 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
-  t338 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
-  t339 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
-  t340 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
-  t341 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
-  t342 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
-  t343 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 &
-        t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 &
-        t236 & t235 & t234 & t233 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 &
-        t221 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 &
-        t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 &
-        t192 & t191 & t190 & t189 & t188 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 &
-        t178 & t177 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t164 &
-        t163 & t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t153 & t152 & t151 & t150 &
-        t149 & t148 & t147 & t146 & t145 & t144 & t142 & t141 & t140 & t139 & t138 & t137 & t136 &
-        t135 & t134 & t133 & t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 &
-        t343 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t332 & t331 & t330 &
-        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t321 & t320 & t319 & t318 & t317 & t316 &
-        t315 & t314 & t313 & t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 &
-        t301 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 &
-        t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 &
-        t272 & t271 & t270 & t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t254 &
-        t243 & t232 & t220 & t209 & t198 & t187 & t176 & t165 & t154 & t143 & t132 & t121 & t333 &
-        t322 & t311 & t300 & t289 & t278 & t267 & t231 & t120 & t119) /= 0 else '0';
+  t136 <= io_bus_first and rd;
+  t173 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
+  t174 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
+  t175 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
+  t176 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
+  t177 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
+  t178 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
+  t179 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
+  t180 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
+  t181 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
+  t182 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
+  t183 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
+  t184 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
+  t185 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
+  t186 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
+  t187 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
+  t188 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
+  t189 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
+  t190 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
+  t191 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
+  t192 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
+  t193 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
+  t194 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
+  t195 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
+  t196 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
+  t197 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
+  t198 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
+  t199 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
+  t200 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
+  t201 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
+  t202 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
+  t203 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
+  t204 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
+  t205 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
+  t206 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
+  t207 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
+  t208 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
+  t209 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
+  t210 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
+  t211 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
+  t212 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
+  t213 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
+  t214 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
+  t215 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
+  t216 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
+  t217 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
+  t218 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
+  t219 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
+  t220 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
+  t221 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
+  t222 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
+  t223 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
+  t224 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
+  t225 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
+  t226 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
+  t227 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
+  t228 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
+  t229 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
+  t230 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
+  t231 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
+  t232 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
+  t233 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
+  t234 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
+  t235 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
+  t236 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
+  t237 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
+  t238 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
+  t239 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
+  t240 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
+  t241 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
+  t242 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
+  t243 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
+  t244 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
+  t245 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
+  t246 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
+  t247 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
+  t248 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
+  t249 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
+  t250 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
+  t251 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
+  t252 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
+  t253 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
+  t254 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
+  t255 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
+  t256 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
+  t257 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
+  t258 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
+  t259 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
+  t260 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
+  t261 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
+  t262 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
+  t263 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
+  t264 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
+  t265 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
+  t266 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
+  t267 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
+  t268 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
+  t269 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
+  t270 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
+  t271 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
+  t272 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
+  t273 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
+  t274 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
+  t275 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
+  t276 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
+  t277 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
+  t278 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
+  t279 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
+  t280 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
+  t281 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
+  t282 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
+  t283 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
+  t284 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
+  t285 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
+  t286 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
+  t287 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
+  t288 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
+  t289 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
+  t290 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
+  t291 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
+  t292 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
+  t293 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
+  t294 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
+  t295 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
+  t296 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
+  t297 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
+  t298 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
+  t299 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
+  t300 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
+  t301 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
+  t302 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
+  t303 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
+  t304 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
+  t305 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
+  t306 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
+  t307 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
+  t308 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
+  t309 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
+  t310 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
+  t311 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
+  t312 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
+  t313 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
+  t314 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
+  t315 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
+  t316 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
+  t317 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
+  t318 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
+  t319 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
+  t320 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
+  t321 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
+  t322 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
+  t323 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
+  t324 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
+  t325 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
+  t326 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
+  t327 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
+  t328 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
+  t329 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
+  t330 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
+  t331 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
+  t332 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
+  t333 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
+  t334 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
+  t335 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
+  t336 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
+  t337 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
+  t338 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
+  t339 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
+  t340 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
+  t341 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
+  t342 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
+  t343 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
+  t344 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
+  t345 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
+  t346 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
+  t347 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
+  t348 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
+  t349 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
+  t350 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
+  t351 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
+  t352 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
+  t353 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
+  t354 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
+  t355 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
+  t356 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
+  t357 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
+  t358 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
+  t359 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
+  t360 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
+  t361 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
+  t362 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
+  t363 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
+  t364 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
+  t365 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
+  t366 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
+  t367 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
+  t368 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
+  t369 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
+  t370 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
+  t371 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
+  t372 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
+  t373 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
+  t374 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
+  t375 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
+  t376 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
+  t377 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
+  t378 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
+  t379 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
+  t380 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
+  t381 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
+  t382 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
+  t383 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
+  t384 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
+  t385 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
+  t386 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
+  t387 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
+  t388 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
+  t389 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
+  t390 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
+  t391 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
+  t392 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
+  t393 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
+  t394 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
+  t395 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
+  t396 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
+  t397 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
+  t398 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
+  t399 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
+  t400 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
+  t401 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
+  t402 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
+  t403 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
+  t404 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t317 & t316 & t315 & t314 & t313 & t311 & t310 & t309 &
+        t308 & t307 & t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 & t296 & t295 &
+        t294 & t293 & t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 &
+        t280 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t267 & t266 &
+        t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 & t253 & t252 &
+        t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 &
+        t237 & t236 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t223 &
+        t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t212 & t211 & t210 & t209 &
+        t208 & t207 & t206 & t205 & t204 & t203 & t201 & t200 & t199 & t198 & t197 & t196 & t195 &
+        t194 & t193 & t192 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 &
+        t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 & t386 & t385 & t384 &
+        t383 & t382 & t381 & t380 & t379 & t378 & t377 & t375 & t374 & t373 & t372 & t371 & t370 &
+        t369 & t368 & t367 & t366 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 &
+        t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 &
+        t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 &
+        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t312 &
+        t301 & t290 & t279 & t268 & t257 & t246 & t235 & t224 & t213 & t202 & t191 & t180 & t387 &
+        t376 & t365 & t404 & t403 & t402 & t401 & t400 & t399 & t398) /= 0 else '0';
   io_gdb_reg_not <= not io_gdb_from_trace_next;
-  t344 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
-  t345 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
-  t346 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t344 & t345 & t346) /= 0 else '0';
-  t347 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
-  t348 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
-  t349 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
-  t350 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
-  t351 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
-  t352 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
-  t353 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
-  t354 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
-  t355 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
-  t356 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
-  t357 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
-  t358 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
-  t359 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
-  t360 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
-  t361 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
-  t362 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
-  t363 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
-  t364 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
-  t365 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
-  t366 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
-  t367 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
-  t368 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
-  t369 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
-  t370 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
-  t371 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
-  t372 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
-  t373 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
-  t374 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
-  t375 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
-  t376 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
-  t377 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
-  t378 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
-  t379 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
-  t380 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
-  t381 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
-  t382 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
-  t383 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
-  t384 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
-  t385 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
-  t386 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
-  t387 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
-  t388 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
-  t389 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
-  t390 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
-  t391 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
-  t392 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
-  t393 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
-  t394 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
-  t395 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
-  t396 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
-  t397 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
-  t398 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
-  t399 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
-  t400 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
-  t401 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
-  t402 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
-  t403 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
-  t404 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
-  t405 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
-  t406 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
-  t407 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
-  t408 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
-  t409 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
-  t410 <= '1' when io_decode_raddr = 0 else '0';
-  t412 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
-  t414 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
-  t415 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
-  t416 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
-  t417 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
-  t418 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
-  t419 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
-  t420 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
-  t421 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
-  t422 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
-  t2 <= '1' when unsigned'(t117 & t116 & t115 & t422 & t421 & t114 & t113 & t420 & t419 & t418 &
-        t417 & t416 & t415 & t414 & t112 & t111 & t110 & t109 & t413 & t118 & t412) /= 0 else '0';
-  t425 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
-  t1 <= '1' when unsigned'(t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 & t250 & t249 &
-        t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 & t236 & t235 &
-        t234 & t233 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t219 &
-        t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t208 & t207 & t206 & t205 &
-        t204 & t203 & t202 & t201 & t200 & t199 & t197 & t196 & t195 & t194 & t193 & t192 & t191 &
-        t190 & t189 & t188 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 &
-        t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t164 & t163 & t162 &
-        t161 & t160 & t159 & t158 & t157 & t156 & t155 & t153 & t152 & t151 & t150 & t149 & t148 &
-        t147 & t146 & t145 & t144 & t142 & t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 &
-        t133 & t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t343 & t342 &
-        t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t332 & t331 & t330 & t329 & t328 &
-        t327 & t326 & t325 & t324 & t323 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 &
-        t313 & t312 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t299 &
-        t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t288 & t287 & t286 & t285 &
-        t284 & t283 & t282 & t281 & t280 & t279 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
-        t270 & t269 & t268 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t254 & t243 & t232 &
-        t220 & t209 & t198 & t187 & t176 & t165 & t154 & t143 & t132 & t121 & t333 & t322 & t311 &
-        t300 & t289 & t278 & t267 & t231 & t120 & t119 & t344 & t345 & t346 & t347 & t348 & t349 &
-        t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
-        t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 & t374 & t375 &
-        t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 &
-        t389 & t390 & t391 & t392 & t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 &
-        t402 & t403 & t404 & t405 & t406 & t407 & t408 & t409 & t410 & t425) /= 0 else '0';
-  t433 <= '1' when unsigned'(t46 & t48 & t95) /= 0 else '0';
-  t47 <= gab(9) and t433;
-  io_fw_hit <= '1' when unsigned'(t47 & io_fw_single) /= 0 else '0';
-  io_fw_index_mux <= gab(8 downto 2) when t47 = '1' else unsigned'("0000000");
-  io_fw_is_input_mux <= io_fw_is_input_reduce_or when t47 = '1' else '0';
-  io_fw_last_mux <= io_fw_last_eq when t47 = '1' else '0';
+  t405 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
+  t406 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
+  t407 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t405 & t406 & t407) /= 0 else '0';
+  t408 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
+  t409 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
+  t410 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
+  t411 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
+  t412 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
+  t413 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
+  t414 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
+  t415 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
+  t416 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
+  t417 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
+  t418 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
+  t419 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
+  t420 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
+  t421 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
+  t422 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
+  t423 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
+  t424 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
+  t425 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
+  t426 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
+  t427 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
+  t428 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
+  t429 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
+  t430 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
+  t431 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
+  t432 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
+  t433 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
+  t434 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
+  t435 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
+  t436 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
+  t437 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
+  t438 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
+  t439 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
+  t440 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
+  t441 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
+  t442 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
+  t443 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
+  t444 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
+  t445 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
+  t446 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
+  t447 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
+  t448 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
+  t449 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
+  t450 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
+  t451 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
+  t452 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
+  t453 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
+  t454 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
+  t455 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
+  t456 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
+  t457 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
+  t458 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
+  t459 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
+  t460 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
+  t461 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
+  t462 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
+  t463 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
+  t464 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
+  t465 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
+  t466 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
+  t467 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
+  t468 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
+  t469 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
+  t470 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
+  t471 <= '1' when io_decode_raddr = 0 else '0';
+  t473 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
+  t475 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
+  t476 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
+  t477 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
+  t478 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
+  t479 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
+  t480 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
+  t481 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
+  t482 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
+  t483 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
+  t484 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
+  t485 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
+  t2 <= '1' when unsigned'(t179 & t178 & t485 & t484 & t483 & t482 & t481 & t480 & t479 & t177 &
+        t176 & t175 & t174 & t173 & t478 & t477 & t476 & t475 & t474 & t486 & t473) /= 0 else '0';
+  t489 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
+  t1 <= '1' when unsigned'(t317 & t316 & t315 & t314 & t313 & t311 & t310 & t309 & t308 & t307 &
+        t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 &
+        t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t278 &
+        t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t267 & t266 & t265 & t264 &
+        t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 & t253 & t252 & t251 & t250 &
+        t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t237 & t236 &
+        t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t223 & t222 & t221 &
+        t220 & t219 & t218 & t217 & t216 & t215 & t214 & t212 & t211 & t210 & t209 & t208 & t207 &
+        t206 & t205 & t204 & t203 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 &
+        t192 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t397 & t396 &
+        t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 & t386 & t385 & t384 & t383 & t382 &
+        t381 & t380 & t379 & t378 & t377 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 &
+        t367 & t366 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 &
+        t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 &
+        t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 &
+        t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t312 & t301 & t290 &
+        t279 & t268 & t257 & t246 & t235 & t224 & t213 & t202 & t191 & t180 & t387 & t376 & t365 &
+        t404 & t403 & t402 & t401 & t400 & t399 & t398 & t405 & t406 & t407 & t408 & t409 & t410 &
+        t411 & t412 & t413 & t414 & t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 & t423 &
+        t424 & t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 &
+        t437 & t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 &
+        t450 & t451 & t452 & t453 & t454 & t455 & t456 & t457 & t458 & t459 & t460 & t461 & t462 &
+        t463 & t464 & t465 & t466 & t467 & t468 & t469 & t470 & t471 & t489) /= 0 else '0';
+  t497 <= '1' when unsigned'(t110 & t112 & t159) /= 0 else '0';
+  t111 <= gab(9) and t497;
+  io_fw_hit <= '1' when unsigned'(t111 & io_fw_single) /= 0 else '0';
+  io_fw_index_mux <= gab(8 downto 2) when t111 = '1' else unsigned'("0000000");
+  io_fw_is_input_mux <= io_fw_is_input_reduce_or when t111 = '1' else '0';
+  io_fw_last_mux <= io_fw_last_eq when t111 = '1' else '0';
   io_fw_last <= gab(0) when io_fw_single = '1' else io_fw_last_mux;
   io_fw_expecting_not <= not io_fw_last;
-  io_fw_part_mux <= gab(1 downto 0) when t47 = '1' else unsigned'("00");
+  io_fw_part_mux <= gab(1 downto 0) when t111 = '1' else unsigned'("00");
   io_fw_part <= unsigned'("0" & gab(0)) when io_fw_single = '1' else io_fw_part_mux;
-  t70 <= t69 and io_fw_hit;
-  io_fw_convert_not <= not t70;
-  io_fw_write_wait_and <= t70 and io_fw_last;
-  t73 <= t72 and io_fw_hit;
-  t97 <= not io_fw_hit;
-  io_rp_en_and <= t72 and t97;
+  t134 <= t133 and io_fw_hit;
+  io_fw_convert_not <= not t134;
+  io_fw_write_wait_and <= t134 and io_fw_last;
+  t137 <= t136 and io_fw_hit;
+  t161 <= not io_fw_hit;
+  io_rp_en_and <= t136 and t161;
   io_rp_en <= io_rp_en_and or io_fw_read_stage(0);
   io_gdb_reg_reduce_and <= '1' when unsigned'(io_rp_en & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_fw_clear_0 <= t117 when t105 = '1' else '0';
-  io_fw_clear_1 <= t116 when t105 = '1' else '0';
-  io_fw_clear_2 <= t115 when t105 = '1' else '0';
-  io_fw_clear_3 <= t422 when t105 = '1' else '0';
-  io_fw_clear_4 <= t421 when t105 = '1' else '0';
-  io_fw_clear_5 <= t114 when t105 = '1' else '0';
-  io_fw_clear_6 <= t113 when t105 = '1' else '0';
-  io_fw_clear_7 <= t420 when t105 = '1' else '0';
-  io_fw_clear_8 <= t419 when t105 = '1' else '0';
-  io_fw_clear_9 <= t418 when t105 = '1' else '0';
-  io_fw_clear_10 <= t417 when t105 = '1' else '0';
-  io_fw_clear_11 <= t416 when t105 = '1' else '0';
-  io_fw_clear_12 <= t415 when t105 = '1' else '0';
-  io_fw_clear_13 <= t414 when t105 = '1' else '0';
-  io_fw_clear_14 <= t112 when t105 = '1' else '0';
-  io_fw_clear_15 <= t111 when t105 = '1' else '0';
-  io_fw_clear_16 <= t110 when t105 = '1' else '0';
-  io_fw_clear_17 <= t109 when t105 = '1' else '0';
+  io_fw_clear_0 <= t179 when t169 = '1' else '0';
+  io_fw_clear_1 <= t178 when t169 = '1' else '0';
+  io_fw_clear_2 <= t485 when t169 = '1' else '0';
+  io_fw_clear_3 <= t484 when t169 = '1' else '0';
+  io_fw_clear_4 <= t483 when t169 = '1' else '0';
+  io_fw_clear_5 <= t482 when t169 = '1' else '0';
+  io_fw_clear_6 <= t481 when t169 = '1' else '0';
+  io_fw_clear_7 <= t480 when t169 = '1' else '0';
+  io_fw_clear_8 <= t479 when t169 = '1' else '0';
+  io_fw_clear_9 <= t177 when t169 = '1' else '0';
+  io_fw_clear_10 <= t176 when t169 = '1' else '0';
+  io_fw_clear_11 <= t175 when t169 = '1' else '0';
+  io_fw_clear_12 <= t174 when t169 = '1' else '0';
+  io_fw_clear_13 <= t173 when t169 = '1' else '0';
+  io_fw_clear_14 <= t478 when t169 = '1' else '0';
+  io_fw_clear_15 <= t477 when t169 = '1' else '0';
+  io_fw_clear_16 <= t476 when t169 = '1' else '0';
+  io_fw_clear_17 <= t475 when t169 = '1' else '0';
   io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
@@ -7208,42 +7246,42 @@ begin
   io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t105 & t418) = unsigned'("11") else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t105 & t417) = unsigned'("11") else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t105 & t416) = unsigned'("11") else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t105 & t415) = unsigned'("11") else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t105 & t414) = unsigned'("11") else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t105 & t112) = unsigned'("11") else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t105 & t111) = unsigned'("11") else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t105 & t110) = unsigned'("11") else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t105 & t109) = unsigned'("11") else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t105 & t422) = unsigned'("11") else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t105 & t421) = unsigned'("11") else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t105 & t114) = unsigned'("11") else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t105 & t113) = unsigned'("11") else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t105 & t420) = unsigned'("11") else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t105 & t419) = unsigned'("11") else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t105 & t117) = unsigned'("11") else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t105 & t116) = unsigned'("11") else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t105 & t115) = unsigned'("11") else '0';
-  t429 <= '1' when io_fw_part = unsigned'("11") else '0';
-  io_fw_held_reduce_and_4 <= '1' when unsigned'(t70 & t429) = unsigned'("11") else '0';
-  t430 <= '1' when io_fw_part = unsigned'("10") else '0';
-  io_fw_held_reduce_and_3 <= '1' when unsigned'(t70 & t430) = unsigned'("11") else '0';
-  t431 <= '1' when io_fw_part = unsigned'("01") else '0';
-  io_fw_held_reduce_and_2 <= '1' when unsigned'(t70 & t431) = unsigned'("11") else '0';
-  io_fw_held_reduce_or <= '1' when unsigned'(t429 & t430 & t431) /= 0 else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t169 & t177) = unsigned'("11") else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t169 & t176) = unsigned'("11") else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t169 & t175) = unsigned'("11") else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t169 & t174) = unsigned'("11") else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t169 & t173) = unsigned'("11") else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t169 & t478) = unsigned'("11") else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t169 & t477) = unsigned'("11") else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t169 & t476) = unsigned'("11") else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t169 & t475) = unsigned'("11") else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t169 & t484) = unsigned'("11") else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t169 & t483) = unsigned'("11") else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t169 & t482) = unsigned'("11") else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t169 & t481) = unsigned'("11") else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t169 & t480) = unsigned'("11") else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t169 & t479) = unsigned'("11") else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t169 & t179) = unsigned'("11") else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t169 & t178) = unsigned'("11") else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t169 & t485) = unsigned'("11") else '0';
+  t493 <= '1' when io_fw_part = unsigned'("11") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t134 & t493) = unsigned'("11") else '0';
+  t494 <= '1' when io_fw_part = unsigned'("10") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t134 & t494) = unsigned'("11") else '0';
+  t495 <= '1' when io_fw_part = unsigned'("01") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t134 & t495) = unsigned'("11") else '0';
+  io_fw_held_reduce_or <= '1' when unsigned'(t493 & t494 & t495) /= 0 else '0';
   io_fw_held_not <= not io_fw_held_reduce_or;
-  io_fw_held_reduce_and <= '1' when unsigned'(t70 & io_fw_held_not) = unsigned'("11") else '0';
-  t432 <= '1' when io_fw_part = 0 else '0';
-  t107 <= t432 or t67;
-  t99 <= not t107;
-  t434 <= gab(7 downto 6) - unsigned'("01");
-  io_fw_index <= unsigned'(t434 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
-  io_fw_is_input_eq_2 <= '1' when unsigned'(t434 & gab(5 downto 3)) = unsigned'("00100") else '0';
+  io_fw_held_reduce_and <= '1' when unsigned'(t134 & io_fw_held_not) = unsigned'("11") else '0';
+  t496 <= '1' when io_fw_part = 0 else '0';
+  t171 <= t496 or t131;
+  t163 <= not t171;
+  t498 <= gab(7 downto 6) - unsigned'("01");
+  io_fw_index <= unsigned'(t498 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
+  io_fw_is_input_eq_2 <= '1' when unsigned'(t498 & gab(5 downto 3)) = unsigned'("00100") else '0';
   io_fw_is_input_and_3 <= io_fw_is_input_not_2 and io_fw_is_input_eq_2;
-  io_fw_is_input_logic_not_2 <= '1' when t434 = 0 else '0';
-  io_fw_is_input_and_4 <= t96 and io_fw_is_input_logic_not_2;
+  io_fw_is_input_logic_not_2 <= '1' when t498 = 0 else '0';
+  io_fw_is_input_and_4 <= t160 and io_fw_is_input_logic_not_2;
   io_fw_is_input_reduce_or_2 <= '1' when unsigned'(io_fw_is_input_and_3 &
         io_fw_is_input_and_4) /= 0 else '0';
   io_fw_is_input <= io_fw_is_input_reduce_or_2 when io_fw_single = '1' else io_fw_is_input_mux;
@@ -7382,52 +7420,52 @@ begin
   io_fw_read_row_mux_38 <= unsigned'("0111") when io_fw_index(0) = '1' else unsigned'("1111");
   io_fw_read_row_mux_40 <= unsigned'("10100010") when io_fw_index(0) = '1' else unsigned'("01101101");
   io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_is_input;
-  t98 <= not io_fw_is_input;
-  t108 <= t98 or t99;
-  io_fw_convert_reduce_or <= '1' when unsigned'(t108 & rst & io_fw_convert_not) /= 0 else '0';
-  io_fw_expecting_next <= '0' when t108 = '1' else io_fw_expecting_not;
-  t20 <= not t108;
-  io_fw_expect_reduce_and <= '1' when unsigned'(t70 & t20) = unsigned'("11") else '0';
-  t427 <= '1' when t108 = '1' else io_bus_err;
-  t428 <= t427 when t70 = '1' else io_bus_err;
-  t424 <= t428 when t1 = '1' else '1';
-  t426 <= t424 when io_rp_en = '1' else t428;
-  t411 <= t426 when t2 = '1' else '1';
-  t423 <= t411 when t105 = '1' else t426;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t423;
-  io_bus_err_mux_2 <= io_bus_err_mux when t50 = '1' else t423;
+  t162 <= not io_fw_is_input;
+  t172 <= t162 or t163;
+  io_fw_convert_reduce_or <= '1' when unsigned'(t172 & rst & io_fw_convert_not) /= 0 else '0';
+  io_fw_expecting_next <= '0' when t172 = '1' else io_fw_expecting_not;
+  t21 <= not t172;
+  io_fw_expect_reduce_and <= '1' when unsigned'(t134 & t21) = unsigned'("11") else '0';
+  t491 <= '1' when t172 = '1' else io_bus_err;
+  t492 <= t491 when t134 = '1' else io_bus_err;
+  t488 <= t492 when t1 = '1' else '1';
+  t490 <= t488 when io_rp_en = '1' else t492;
+  t472 <= t490 when t2 = '1' else '1';
+  t487 <= t472 when t169 = '1' else t490;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t487;
+  io_bus_err_mux_2 <= io_bus_err_mux when t114 = '1' else t487;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
-  t435 <= unsigned'("00000000000000000000000000000000" &
+  t499 <= unsigned'("00000000000000000000000000000000" &
         io_from_fixed_raw32) when io_fw_read_single = '1' else io_from_fixed_raw64;
-  io_fw_read_data_mux <= t435(63 downto 48) when io_fw_read_part(0) = '1' else t435(47 downto 32);
-  io_fw_read_data_mux_2 <= t435(31 downto 16) when io_fw_read_part(0) = '1' else t435(15 downto 0);
+  io_fw_read_data_mux <= t499(63 downto 48) when io_fw_read_part(0) = '1' else t499(47 downto 32);
+  io_fw_read_data_mux_2 <= t499(31 downto 16) when io_fw_read_part(0) = '1' else t499(15 downto 0);
   io_fw_read_data_next <= io_fw_read_data_mux when io_fw_read_part(1) = '1' else io_fw_read_data_mux_2;
-  t436 <= unsigned'("110110") when gab(0) = '1' else unsigned'("011010");
-  io_read_row_mux_4 <= io_read_row_mux_3 when gab(1) = '1' else unsigned'("01" & t436);
+  t500 <= unsigned'("110110") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_4 <= io_read_row_mux_3 when gab(1) = '1' else unsigned'("01" & t500);
   io_read_row_mux_5 <= io_read_row_mux_2 when gab(2) = '1' else io_read_row_mux_4;
-  io_read_row_mux_9 <= io_read_row_mux_8 when gab(1) = '1' else unsigned'("01" & t436);
+  io_read_row_mux_9 <= io_read_row_mux_8 when gab(1) = '1' else unsigned'("01" & t500);
   io_read_row_mux_10 <= io_read_row_mux_7 when gab(2) = '1' else io_read_row_mux_9;
   io_read_row_mux_11 <= io_read_row_mux_5 when gab(3) = '1' else io_read_row_mux_10;
   io_read_row_mux_12 <= unsigned'("00000000") when gab(4) = '1' else io_read_row_mux_11;
   io_read_row_mux_13 <= unsigned'("00000000") when gab(5) = '1' else io_read_row_mux_12;
   io_read_row_mux_14 <= unsigned'("00000000") when gab(6) = '1' else io_read_row_mux_13;
-  t437 <= unsigned'("111000") when gab(0) = '1' else unsigned'("011010");
-  io_read_row_mux_18 <= io_read_row_mux_17 when gab(1) = '1' else unsigned'("01" & t437);
+  t501 <= unsigned'("111000") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_18 <= io_read_row_mux_17 when gab(1) = '1' else unsigned'("01" & t501);
   io_read_row_mux_19 <= io_read_row_mux_16 when gab(2) = '1' else io_read_row_mux_18;
-  io_read_row_mux_23 <= io_read_row_mux_22 when gab(1) = '1' else unsigned'("01" & t437);
+  io_read_row_mux_23 <= io_read_row_mux_22 when gab(1) = '1' else unsigned'("01" & t501);
   io_read_row_mux_24 <= io_read_row_mux_21 when gab(2) = '1' else io_read_row_mux_23;
   io_read_row_mux_25 <= io_read_row_mux_19 when gab(3) = '1' else io_read_row_mux_24;
-  t438 <= unsigned'("110100") when gab(0) = '1' else unsigned'("000111");
-  io_read_row_mux_29 <= io_read_row_mux_28 when gab(1) = '1' else unsigned'("01" & t438);
+  t502 <= unsigned'("110100") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_29 <= io_read_row_mux_28 when gab(1) = '1' else unsigned'("01" & t502);
   io_read_row_mux_30 <= io_read_row_mux_27 when gab(2) = '1' else io_read_row_mux_29;
-  io_read_row_mux_34 <= io_read_row_mux_33 when gab(1) = '1' else unsigned'("01" & t438);
+  io_read_row_mux_34 <= io_read_row_mux_33 when gab(1) = '1' else unsigned'("01" & t502);
   io_read_row_mux_35 <= io_read_row_mux_32 when gab(2) = '1' else io_read_row_mux_34;
   io_read_row_mux_36 <= io_read_row_mux_30 when gab(3) = '1' else io_read_row_mux_35;
   io_read_row_mux_37 <= io_read_row_mux_25 when gab(4) = '1' else io_read_row_mux_36;
-  t439 <= unsigned'("110011") when gab(0) = '1' else unsigned'("000111");
-  io_read_row_mux_41 <= io_read_row_mux_40 when gab(1) = '1' else unsigned'("01" & t439);
+  t503 <= unsigned'("110011") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_41 <= io_read_row_mux_40 when gab(1) = '1' else unsigned'("01" & t503);
   io_read_row_mux_42 <= io_read_row_mux_39 when gab(2) = '1' else io_read_row_mux_41;
-  io_read_row_mux_46 <= io_read_row_mux_45 when gab(1) = '1' else unsigned'("01" & t439);
+  io_read_row_mux_46 <= io_read_row_mux_45 when gab(1) = '1' else unsigned'("01" & t503);
   io_read_row_mux_47 <= io_read_row_mux_44 when gab(2) = '1' else io_read_row_mux_46;
   io_read_row_mux_48 <= io_read_row_mux_42 when gab(3) = '1' else io_read_row_mux_47;
   io_read_row_mux_61 <= io_read_row_mux_48 when gab(4) = '1' else io_read_row_mux_60;
@@ -7436,89 +7474,89 @@ begin
   io_read_row_mux_64 <= io_read_row_mux_14 when gab(7) = '1' else io_read_row_mux_63;
   io_read_row_mux_65 <= gab(7 downto 0) when gab(8) = '1' else io_read_row_mux_64;
   io_read_row <= io_fw_read_row when io_fw_read_stage(0) = '1' else io_read_row_mux_65;
-  t440 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
-  io_fw_read_row_mux_7 <= unsigned'("01" & t440) when io_fw_index(1) = '1' else unsigned'("10101" &
+  t504 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_7 <= unsigned'("01" & t504) when io_fw_index(1) = '1' else unsigned'("10101" &
         io_fw_read_row_mux_6);
   io_fw_read_row_mux_8 <= io_fw_read_row_mux_5 when io_fw_index(2) = '1' else io_fw_read_row_mux_7;
   io_fw_read_row_mux_9 <= unsigned'("00000000") when io_fw_index(3) = '1' else io_fw_read_row_mux_8;
   io_fw_read_row_mux_10 <= unsigned'("00000000") when io_fw_index(4) = '1' else io_fw_read_row_mux_9;
   io_fw_read_row_mux_11 <= unsigned'("00000000") when io_fw_index(5) = '1' else io_fw_read_row_mux_10;
   io_fw_read_row_mux_13 <= io_fw_read_row_mux_12 when io_fw_index(1) = '1' else unsigned'("01" &
-        t440);
+        t504);
   io_fw_read_row_mux_17 <= io_fw_read_row_mux_13 when io_fw_index(2) = '1' else io_fw_read_row_mux_16;
-  t441 <= unsigned'("111000") when io_fw_index(0) = '1' else unsigned'("011010");
-  io_fw_read_row_mux_19 <= unsigned'("01" & t441) when io_fw_index(1) = '1' else unsigned'("101100" &
+  t505 <= unsigned'("111000") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_19 <= unsigned'("01" & t505) when io_fw_index(1) = '1' else unsigned'("101100" &
         io_fw_read_row_mux_18);
   io_fw_read_row_mux_21 <= io_fw_read_row_mux_20 when io_fw_index(1) = '1' else unsigned'("01" &
-        t441);
+        t505);
   io_fw_read_row_mux_22 <= io_fw_read_row_mux_19 when io_fw_index(2) = '1' else io_fw_read_row_mux_21;
   io_fw_read_row_mux_23 <= io_fw_read_row_mux_17 when io_fw_index(3) = '1' else io_fw_read_row_mux_22;
-  t442 <= unsigned'("110100") when io_fw_index(0) = '1' else unsigned'("000111");
-  io_fw_read_row_mux_28 <= unsigned'("01" & t442) when io_fw_index(1) = '1' else unsigned'("101" &
+  t506 <= unsigned'("110100") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_28 <= unsigned'("01" & t506) when io_fw_index(1) = '1' else unsigned'("101" &
         io_fw_read_row_mux_27);
   io_fw_read_row_mux_29 <= io_fw_read_row_mux_26 when io_fw_index(2) = '1' else io_fw_read_row_mux_28;
   io_fw_read_row_mux_31 <= io_fw_read_row_mux_30 when io_fw_index(1) = '1' else unsigned'("01" &
-        t442);
+        t506);
   io_fw_read_row_mux_35 <= io_fw_read_row_mux_31 when io_fw_index(2) = '1' else io_fw_read_row_mux_34;
   io_fw_read_row_mux_36 <= io_fw_read_row_mux_29 when io_fw_index(3) = '1' else io_fw_read_row_mux_35;
   io_fw_read_row_mux_37 <= io_fw_read_row_mux_23 when io_fw_index(4) = '1' else io_fw_read_row_mux_36;
-  t443 <= unsigned'("110011") when io_fw_index(0) = '1' else unsigned'("000111");
-  io_fw_read_row_mux_39 <= unsigned'("01" & t443) when io_fw_index(1) = '1' else unsigned'("1010" &
+  t507 <= unsigned'("110011") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_39 <= unsigned'("01" & t507) when io_fw_index(1) = '1' else unsigned'("1010" &
         io_fw_read_row_mux_38);
   io_fw_read_row_mux_41 <= io_fw_read_row_mux_40 when io_fw_index(1) = '1' else unsigned'("01" &
-        t443);
+        t507);
   io_fw_read_row_mux_42 <= io_fw_read_row_mux_39 when io_fw_index(2) = '1' else io_fw_read_row_mux_41;
   io_fw_read_row_mux_43 <= io_fw_read_row_mux_42 when io_fw_index(3) = '1' else unsigned'("00000000");
   io_fw_read_row_mux <= io_fw_read_row_mux_43 when io_fw_index(4) = '1' else unsigned'("00000000");
   io_fw_read_row_mux_2 <= io_fw_read_row_mux_37 when io_fw_index(5) = '1' else io_fw_read_row_mux;
   io_fw_read_row_next <= io_fw_read_row_mux_11 when io_fw_index(6) = '1' else io_fw_read_row_mux_2;
-  t444 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  io_from_fixed_norm8 <= io_from_fixed_mag when t444 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
+  t508 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  io_from_fixed_norm8 <= io_from_fixed_mag when t508 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
         "00000000");
-  io_from_fixed_top8_zero <= not t444;
-  t445 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  io_from_fixed_norm4 <= io_from_fixed_norm8 when t445 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
+  io_from_fixed_top8_zero <= not t508;
+  t509 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  io_from_fixed_norm4 <= io_from_fixed_norm8 when t509 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
         "0000");
-  io_from_fixed_top4_zero <= not t445;
-  t446 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  io_from_fixed_norm2 <= io_from_fixed_norm4 when t446 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
+  io_from_fixed_top4_zero <= not t509;
+  t510 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  io_from_fixed_norm2 <= io_from_fixed_norm4 when t510 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
         "00");
   io_from_fixed_below_mux <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
         "0");
   io_from_fixed_top1_zero <= not io_from_fixed_norm2(15);
   io_from_fixed_below_reduce_or <= '1' when unsigned'(io_from_fixed_top1_zero & rst) /= 0 else '0';
-  io_from_fixed_top2_zero <= not t446;
-  t449 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t450 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t448 <= t449 and t450;
-  t451 <= not io_to_fixed_special2;
-  t452 <= not io_to_fixed_big2;
-  t447 <= t451 and t452;
-  io_ok_next <= t447 and t448;
+  io_from_fixed_top2_zero <= not t510;
+  t513 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t514 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t512 <= t513 and t514;
+  t515 <= not io_to_fixed_special2;
+  t516 <= not io_to_fixed_big2;
+  t511 <= t515 and t516;
+  io_ok_next <= t511 and t512;
   io_code_not <= not io_ok_next;
   io_code_reduce_or <= '1' when unsigned'(rst & io_code_not) /= 0 else '0';
-  t453 <= unsigned'("0" &
+  t517 <= unsigned'("0" &
         io_to_fixed_top(16 downto 1)) when io_to_fixed_dist(0) = '1' else io_to_fixed_top;
-  t454 <= unsigned'("00" & t453(16 downto 2)) when io_to_fixed_dist(1) = '1' else t453;
-  t455 <= unsigned'("0000" & t454(16 downto 4)) when io_to_fixed_dist(2) = '1' else t454;
-  t456 <= unsigned'("00000000" & t455(16 downto 8)) when io_to_fixed_dist(3) = '1' else t455;
-  io_to_fixed_t_mux <= t456(16) when io_to_fixed_dist(4) = '1' else t456(0);
+  t518 <= unsigned'("00" & t517(16 downto 2)) when io_to_fixed_dist(1) = '1' else t517;
+  t519 <= unsigned'("0000" & t518(16 downto 4)) when io_to_fixed_dist(2) = '1' else t518;
+  t520 <= unsigned'("00000000" & t519(16 downto 8)) when io_to_fixed_dist(3) = '1' else t519;
+  io_to_fixed_t_mux <= t520(16) when io_to_fixed_dist(4) = '1' else t520(0);
 
   -- ==== other logic ====
-  t5 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
-  t9 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
+  t4 <= '1' when unsigned'(cm_local_file_1(15) & cm_local_status_out_of_limits_next &
         cm_any) /= unsigned'("011") else '0';
-  t10 <= '1' when unsigned'(cm_chooser_run & cm_local_status_busy_next &
+  t8 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any) /= unsigned'("10") else '0';
+  t19 <= not cm_chooser_run;
+  t18 <= '1' when unsigned'(rst & t19) /= 0 else '0';
+  t20 <= not cm_local_file_1(15);
+  t15 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
+        t20) = unsigned'("111") else '0';
+  t5 <= '1' when unsigned'(t36 & cm_chooser_run & cm_local_status_busy_next &
         cm_local_status_out_of_limits_next & cm_local_status_input_refused_next) /= 0 else '0';
-  t18 <= not cm_chooser_run;
-  t17 <= '1' when unsigned'(rst & t18) /= 0 else '0';
-  t19 <= not cm_local_file_1(15);
-  t14 <= '1' when unsigned'(cm_local_status_out_of_limits_next & cm_any &
-        t19) = unsigned'("111") else '0';
-  t12 <= '1' when unsigned'(t8 & t5 & t6 & t7) = unsigned'("1111") else '0';
-  t13 <= '1' when unsigned'(t8 & t4 & t9 & t10) = unsigned'("1111") else '0';
-  t16 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
-  t15 <= '1' when unsigned'(t70 & io_fw_last & t20) = unsigned'("111") else '0';
+  t13 <= '1' when unsigned'(t11 & t8 & t10 & t12) = unsigned'("1111") else '0';
+  t14 <= '1' when unsigned'(t11 & t6 & t7 & t4 & t5) = unsigned'("11111") else '0';
+  t17 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
+  t16 <= '1' when unsigned'(t134 & io_fw_last & t21) = unsigned'("111") else '0';
 
   -- ==== bus ====
   bus_gdb_r <= io_fw_read_data when io_gdb_from_float = '1' else io_from_fixed_code_next;
@@ -7569,7 +7607,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax0 <= "0000000000000000";
       elsif cm_chooser_bmax0_and_2 = '1' then
         cm_chooser_bmax0 <= unsigned(arith_r_out);
@@ -7580,7 +7618,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax1 <= "0000000000000000";
       elsif cm_chooser_bmax1_and_2 = '1' then
         cm_chooser_bmax1 <= unsigned(arith_r_out);
@@ -7591,7 +7629,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax2 <= "0000000000000000";
       elsif cm_chooser_bmax2_and_2 = '1' then
         cm_chooser_bmax2 <= unsigned(arith_r_out);
@@ -7602,7 +7640,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax3 <= "0000000000000000";
       elsif cm_chooser_bmax3_and_2 = '1' then
         cm_chooser_bmax3 <= unsigned(arith_r_out);
@@ -7613,7 +7651,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax4 <= "0000000000000000";
       elsif cm_chooser_bmax4_and_2 = '1' then
         cm_chooser_bmax4 <= unsigned(arith_r_out);
@@ -7624,7 +7662,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax5 <= "0000000000000000";
       elsif cm_chooser_bmax5_and_2 = '1' then
         cm_chooser_bmax5 <= unsigned(arith_r_out);
@@ -7635,7 +7673,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax6 <= "0000000000000000";
       elsif cm_chooser_bmax6_and_2 = '1' then
         cm_chooser_bmax6 <= unsigned(arith_r_out);
@@ -7646,7 +7684,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         cm_chooser_bmax7 <= "0000000000000000";
       elsif cm_chooser_bmax7_and_2 = '1' then
         cm_chooser_bmax7 <= unsigned(arith_r_out);
@@ -8683,7 +8721,7 @@ begin
         cm_local_status_done <= '0';
         cm_local_status_shoulder_singular <= '0';
         cm_local_status_wrist_singular <= '0';
-      elsif t12 = '1' then
+      elsif t13 = '1' then
         cm_local_status_done <= cm_local_status_out_of_limits_next;
         cm_local_status_shoulder_singular <= cm_local_status_shoulder_singular_next;
         cm_local_status_wrist_singular <= cm_local_status_wrist_singular_next;
@@ -8695,9 +8733,48 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        io_fw_expecting <= '0';
+      elsif t134 = '1' then
+        io_fw_expecting <= io_fw_expecting_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_gdb_from_float <= '0';
+      elsif t136 = '1' then
+        io_gdb_from_float <= io_fw_hit;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_read_addr <= "0000000000";
+        io_fw_read_part <= "00";
+        io_fw_read_row <= "00000000";
+        io_fw_read_single <= '0';
+      elsif t137 = '1' then
+        io_fw_read_addr <= io_fw_read_addr_next;
+        io_fw_read_part <= io_fw_part;
+        io_fw_read_row <= io_fw_read_row_next;
+        io_fw_read_single <= io_fw_single;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         cm_local_status_err <= '0';
         cm_local_status_err_code <= "0000000000000000";
-      elsif t13 = '1' then
+      elsif t14 = '1' then
         cm_local_status_err <= cm_local_status_err_next;
         cm_local_status_err_code <= cm_local_status_err_code_next;
       end if;
@@ -8717,7 +8794,7 @@ begin
         cm_local_status_sol_chosen <= "000";
         cm_local_status_sol_singular <= "00000000";
         cm_local_status_sol_valid <= "00000000";
-      elsif t14 = '1' then
+      elsif t15 = '1' then
         cm_local_status_joints_0 <= cm_local_status_joints_0_next;
         cm_local_status_joints_1 <= cm_local_status_joints_1_next;
         cm_local_status_joints_2 <= cm_local_status_joints_2_next;
@@ -8737,48 +8814,9 @@ begin
       if rst = '1' then
         io_fw_convert_single <= '0';
         io_fw_target <= "00000";
-      elsif t15 = '1' then
+      elsif t16 = '1' then
         io_fw_convert_single <= io_fw_single;
         io_fw_target <= io_fw_index(4 downto 0);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_fw_expecting <= '0';
-      elsif t70 = '1' then
-        io_fw_expecting <= io_fw_expecting_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_gdb_from_float <= '0';
-      elsif t72 = '1' then
-        io_gdb_from_float <= io_fw_hit;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_fw_read_addr <= "0000000000";
-        io_fw_read_part <= "00";
-        io_fw_read_row <= "00000000";
-        io_fw_read_single <= '0';
-      elsif t73 = '1' then
-        io_fw_read_addr <= io_fw_read_addr_next;
-        io_fw_read_part <= io_fw_part;
-        io_fw_read_row <= io_fw_read_row_next;
-        io_fw_read_single <= io_fw_single;
       end if;
     end if;
   end process;
@@ -8844,7 +8882,7 @@ begin
       if io_to_fixed_t_reduce_or = '1' then
         io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        io_to_fixed_t(16 downto 1) <= t456(16 downto 1);
+        io_to_fixed_t(16 downto 1) <= t520(16 downto 1);
       end if;
     end if;
   end process;
@@ -8857,11 +8895,14 @@ begin
         arith_c_in <= "0000000000000000";
         cm_cordic_x_in <= "0000000000000000";
         cm_cordic_y_in <= "0000000000000000";
+        cm_parity_err <= '0';
+        cm_rom_parity <= '0';
         cm_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         cm_word(13) <= '0';
         cm_word(19 downto 16) <= "0000";
         cm_word(25) <= '0';
         cm_word(27) <= '0';
+        cm_word_parity <= '0';
         interrupt_lines_before <= "00";
         interrupt_regs_pending <= "00";
         io_bus_acked <= '0';
@@ -8899,11 +8940,14 @@ begin
         arith_c_in <= arith_c_in_next;
         cm_cordic_x_in <= cm_cordic_x_in_next;
         cm_cordic_y_in <= cm_cordic_y_in_next;
+        cm_parity_err <= cm_parity_err_next;
+        cm_rom_parity <= cm_rom_parity_next;
         cm_rom_word <= cm_rom_word_next;
         cm_word(13) <= cm_word_mux(13);
         cm_word(19 downto 16) <= cm_word_mux(19 downto 16);
         cm_word(25) <= cm_word_mux(25);
         cm_word(27) <= cm_word_mux(27);
+        cm_word_parity <= cm_word_parity_next;
         interrupt_lines_before <= unsigned'(cm_local_status_err & cm_local_status_done);
         interrupt_regs_pending <= interrupt_regs_pending_next;
         io_bus_acked <= io_bus_acked_next;
@@ -8915,7 +8959,7 @@ begin
         io_fw_convert1 <= io_fw_convert;
         io_fw_convert2 <= io_fw_convert1;
         io_fw_convert3 <= io_fw_convert2;
-        io_fw_read_stage <= unsigned'(io_fw_read_stage(2 downto 0) & t73);
+        io_fw_read_stage <= unsigned'(io_fw_read_stage(2 downto 0) & t137);
         io_fw_target1 <= io_fw_target;
         io_fw_target2 <= io_fw_target1;
         io_fw_target3 <= io_fw_target2;
@@ -8943,7 +8987,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t17 = '1' then
+      if t18 = '1' then
         arith_sclr <= '0';
         cm_word(12 downto 0) <= "0000000000000";
         cm_word(15 downto 14) <= "00";

@@ -3781,6 +3781,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_c_in_next : unsigned(15 downto 0);
   signal coproc_arith_nd : std_logic;
   signal coproc_arith_sclr : std_logic := '0';
+  signal coproc_arith_sclr_mux : std_logic;
   signal coproc_arith_sclr_next : std_logic;
   signal coproc_cm_any : std_logic := '0';
   signal coproc_cm_chooser_bmax0 : unsigned(15 downto 0) := "0000000000000000";
@@ -3925,9 +3926,11 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_cordic_z_in_reduce_or : std_logic;
   signal coproc_cm_fsm_state : unsigned(2 downto 0) := "000";
   signal coproc_cm_fsm_state_eq : std_logic;
-  signal coproc_cm_fsm_state_mux : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux : unsigned(2 downto 0);
   signal coproc_cm_fsm_state_mux_2 : unsigned(1 downto 0);
   signal coproc_cm_fsm_state_mux_3 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_4 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_5 : unsigned(1 downto 0);
   signal coproc_cm_fsm_state_ne : std_logic;
   signal coproc_cm_fsm_state_next : unsigned(2 downto 0);
   signal coproc_cm_fsm_state_reduce_and : std_logic;
@@ -4126,15 +4129,15 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_cycles_reduce_bool : std_logic;
   signal coproc_cm_local_status_cycles_reduce_or : std_logic;
   signal coproc_cm_local_status_done : std_logic := '0';
-  signal coproc_cm_local_status_done_next : std_logic;
   signal coproc_cm_local_status_err : std_logic := '0';
   signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_err_code_add : unsigned(6 downto 0);
   signal coproc_cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
-  signal coproc_cm_local_status_err_code_mux_3 : unsigned(7 downto 0);
-  signal coproc_cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux_3 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux_4 : unsigned(7 downto 0);
+  signal coproc_cm_local_status_err_code_mux_5 : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_code_pmux : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_next : std_logic;
   signal coproc_cm_local_status_input_refused : std_logic := '0';
@@ -4143,6 +4146,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_input_refused_reduce_bool : std_logic;
   signal coproc_cm_local_status_invalid : std_logic := '0';
   signal coproc_cm_local_status_invalid_ne : std_logic;
+  signal coproc_cm_local_status_invalid_next : std_logic;
   signal coproc_cm_local_status_invalid_reduce_and : std_logic;
   signal coproc_cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_joints_0_next : unsigned(15 downto 0);
@@ -4183,13 +4187,18 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_unreachable : std_logic := '0';
   signal coproc_cm_local_status_unreachable_ne : std_logic;
   signal coproc_cm_local_status_unreachable_ne_2 : std_logic;
+  signal coproc_cm_local_status_unreachable_ne_3 : std_logic;
   signal coproc_cm_local_status_unreachable_next : std_logic;
   signal coproc_cm_local_status_unreachable_reduce_and : std_logic;
   signal coproc_cm_local_status_wrist_singular : std_logic := '0';
   signal coproc_cm_local_status_wrist_singular_next : std_logic;
   signal coproc_cm_local_status_wrist_singular_shr : std_logic;
+  signal coproc_cm_parity_err : std_logic := '0';
+  signal coproc_cm_parity_err_next : std_logic;
   signal coproc_cm_rom_addr : unsigned(7 downto 0);
   signal coproc_cm_rom_addr_add : unsigned(7 downto 0);
+  signal coproc_cm_rom_parity : std_logic := '0';
+  signal coproc_cm_rom_parity_next : std_logic;
   signal coproc_cm_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal coproc_cm_rom_word_eq : std_logic;
   signal coproc_cm_rom_word_eq_2 : std_logic;
@@ -4334,69 +4343,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_rom_word_eq_141 : std_logic;
   signal coproc_cm_rom_word_eq_142 : std_logic;
   signal coproc_cm_rom_word_eq_143 : std_logic;
-  signal coproc_cm_rom_word_eq_144 : std_logic;
-  signal coproc_cm_rom_word_eq_145 : std_logic;
-  signal coproc_cm_rom_word_eq_146 : std_logic;
-  signal coproc_cm_rom_word_eq_147 : std_logic;
-  signal coproc_cm_rom_word_eq_148 : std_logic;
-  signal coproc_cm_rom_word_eq_149 : std_logic;
-  signal coproc_cm_rom_word_eq_150 : std_logic;
-  signal coproc_cm_rom_word_eq_151 : std_logic;
-  signal coproc_cm_rom_word_eq_152 : std_logic;
-  signal coproc_cm_rom_word_eq_153 : std_logic;
-  signal coproc_cm_rom_word_eq_154 : std_logic;
-  signal coproc_cm_rom_word_eq_155 : std_logic;
-  signal coproc_cm_rom_word_eq_156 : std_logic;
-  signal coproc_cm_rom_word_eq_157 : std_logic;
-  signal coproc_cm_rom_word_eq_158 : std_logic;
-  signal coproc_cm_rom_word_eq_159 : std_logic;
-  signal coproc_cm_rom_word_eq_160 : std_logic;
-  signal coproc_cm_rom_word_eq_161 : std_logic;
-  signal coproc_cm_rom_word_eq_162 : std_logic;
-  signal coproc_cm_rom_word_eq_163 : std_logic;
-  signal coproc_cm_rom_word_eq_164 : std_logic;
-  signal coproc_cm_rom_word_eq_165 : std_logic;
-  signal coproc_cm_rom_word_eq_166 : std_logic;
-  signal coproc_cm_rom_word_eq_167 : std_logic;
-  signal coproc_cm_rom_word_eq_168 : std_logic;
-  signal coproc_cm_rom_word_eq_169 : std_logic;
-  signal coproc_cm_rom_word_eq_170 : std_logic;
-  signal coproc_cm_rom_word_eq_171 : std_logic;
-  signal coproc_cm_rom_word_eq_172 : std_logic;
-  signal coproc_cm_rom_word_eq_173 : std_logic;
-  signal coproc_cm_rom_word_eq_174 : std_logic;
-  signal coproc_cm_rom_word_eq_175 : std_logic;
-  signal coproc_cm_rom_word_eq_176 : std_logic;
-  signal coproc_cm_rom_word_eq_177 : std_logic;
-  signal coproc_cm_rom_word_eq_178 : std_logic;
-  signal coproc_cm_rom_word_eq_179 : std_logic;
-  signal coproc_cm_rom_word_eq_180 : std_logic;
-  signal coproc_cm_rom_word_eq_181 : std_logic;
-  signal coproc_cm_rom_word_eq_182 : std_logic;
-  signal coproc_cm_rom_word_eq_183 : std_logic;
-  signal coproc_cm_rom_word_eq_184 : std_logic;
-  signal coproc_cm_rom_word_eq_185 : std_logic;
-  signal coproc_cm_rom_word_eq_186 : std_logic;
-  signal coproc_cm_rom_word_eq_187 : std_logic;
-  signal coproc_cm_rom_word_eq_188 : std_logic;
-  signal coproc_cm_rom_word_eq_189 : std_logic;
-  signal coproc_cm_rom_word_eq_190 : std_logic;
-  signal coproc_cm_rom_word_eq_191 : std_logic;
-  signal coproc_cm_rom_word_eq_192 : std_logic;
-  signal coproc_cm_rom_word_eq_193 : std_logic;
-  signal coproc_cm_rom_word_eq_194 : std_logic;
-  signal coproc_cm_rom_word_eq_195 : std_logic;
-  signal coproc_cm_rom_word_eq_196 : std_logic;
-  signal coproc_cm_rom_word_eq_197 : std_logic;
-  signal coproc_cm_rom_word_eq_198 : std_logic;
-  signal coproc_cm_rom_word_eq_199 : std_logic;
-  signal coproc_cm_rom_word_eq_200 : std_logic;
-  signal coproc_cm_rom_word_eq_201 : std_logic;
-  signal coproc_cm_rom_word_eq_202 : std_logic;
-  signal coproc_cm_rom_word_eq_203 : std_logic;
-  signal coproc_cm_rom_word_eq_204 : std_logic;
-  signal coproc_cm_rom_word_eq_205 : std_logic;
-  signal coproc_cm_rom_word_logic_not : std_logic;
   signal coproc_cm_rom_word_next : unsigned(91 downto 0);
   signal coproc_cm_rom_word_reduce_or : std_logic;
   signal coproc_cm_step : unsigned(7 downto 0) := "00000000";
@@ -4406,6 +4352,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_trace_off_z_out : unsigned(1 downto 0);
   signal coproc_cm_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal coproc_cm_word_mux : unsigned(27 downto 0);
+  signal coproc_cm_word_parity : std_logic := '0';
+  signal coproc_cm_word_parity_next : std_logic;
   signal coproc_interrupt_irq : std_logic;
   signal coproc_interrupt_irq_and : unsigned(1 downto 0);
   signal coproc_interrupt_lines_before : unsigned(1 downto 0) := "00";
@@ -4770,6 +4718,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_h_cur3 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_cur3_reduce_and : std_logic;
   signal coproc_io_h_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_cur4_next : unsigned(15 downto 0);
   signal coproc_io_h_cur4_reduce_and : std_logic;
   signal coproc_io_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_cur5_reduce_and : std_logic;
@@ -4782,7 +4731,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_h_nz : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_nz_reduce_and : std_logic;
   signal coproc_io_h_ox : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_io_h_ox_next : unsigned(15 downto 0);
   signal coproc_io_h_ox_reduce_and : std_logic;
   signal coproc_io_h_oy : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_oy_reduce_and : std_logic;
@@ -4991,9 +4939,9 @@ architecture rtl of ikcordic_wb is
   signal t28 : std_logic;
   signal t29 : std_logic;
   signal t30 : std_logic;
-  signal t31 : unsigned(2 downto 0);
+  signal t31 : std_logic;
   signal t32 : unsigned(7 downto 0);
-  signal t33 : std_logic;
+  signal t33 : unsigned(2 downto 0);
   signal t34 : std_logic;
   signal t35 : std_logic;
   signal t36 : std_logic;
@@ -5006,9 +4954,9 @@ architecture rtl of ikcordic_wb is
   signal t43 : std_logic;
   signal t44 : std_logic;
   signal t45 : std_logic;
-  signal t46 : unsigned(1 downto 0);
-  signal t47 : unsigned(15 downto 0);
-  signal t48 : unsigned(15 downto 0);
+  signal t46 : std_logic;
+  signal t47 : std_logic;
+  signal t48 : std_logic;
   signal t49 : std_logic;
   signal t50 : std_logic;
   signal t51 : std_logic;
@@ -5070,20 +5018,20 @@ architecture rtl of ikcordic_wb is
   signal t107 : std_logic;
   signal t108 : std_logic;
   signal t109 : std_logic;
-  signal t110 : std_logic;
-  signal t111 : std_logic;
-  signal t112 : std_logic;
+  signal t110 : unsigned(1 downto 0);
+  signal t111 : unsigned(15 downto 0);
+  signal t112 : unsigned(15 downto 0);
   signal t113 : std_logic;
   signal t114 : std_logic;
   signal t115 : std_logic;
-  signal t116 : unsigned(15 downto 0);
-  signal t117 : unsigned(15 downto 0);
-  signal t118 : unsigned(15 downto 0);
+  signal t116 : std_logic;
+  signal t117 : std_logic;
+  signal t118 : std_logic;
   signal t119 : std_logic;
   signal t120 : std_logic;
   signal t121 : std_logic;
   signal t122 : std_logic;
-  signal t123 : unsigned(15 downto 0);
+  signal t123 : std_logic;
   signal t124 : std_logic;
   signal t125 : std_logic;
   signal t126 : std_logic;
@@ -5140,15 +5088,15 @@ architecture rtl of ikcordic_wb is
   signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
-  signal t180 : std_logic;
-  signal t181 : std_logic;
-  signal t182 : std_logic;
+  signal t180 : unsigned(15 downto 0);
+  signal t181 : unsigned(15 downto 0);
+  signal t182 : unsigned(15 downto 0);
   signal t183 : std_logic;
   signal t184 : std_logic;
   signal t185 : std_logic;
   signal t186 : std_logic;
   signal t187 : std_logic;
-  signal t188 : std_logic;
+  signal t188 : unsigned(15 downto 0);
   signal t189 : std_logic;
   signal t190 : std_logic;
   signal t191 : std_logic;
@@ -5417,16 +5365,16 @@ architecture rtl of ikcordic_wb is
   signal t454 : std_logic;
   signal t455 : std_logic;
   signal t456 : std_logic;
-  signal t457 : unsigned(1 downto 0);
-  signal t458 : unsigned(63 downto 0);
-  signal t459 : unsigned(5 downto 0);
-  signal t460 : unsigned(5 downto 0);
-  signal t461 : unsigned(5 downto 0);
-  signal t462 : unsigned(5 downto 0);
-  signal t463 : unsigned(5 downto 0);
-  signal t464 : unsigned(5 downto 0);
-  signal t465 : unsigned(5 downto 0);
-  signal t466 : unsigned(5 downto 0);
+  signal t457 : std_logic;
+  signal t458 : std_logic;
+  signal t459 : std_logic;
+  signal t460 : std_logic;
+  signal t461 : std_logic;
+  signal t462 : std_logic;
+  signal t463 : std_logic;
+  signal t464 : std_logic;
+  signal t465 : std_logic;
+  signal t466 : std_logic;
   signal t467 : std_logic;
   signal t468 : std_logic;
   signal t469 : std_logic;
@@ -5436,10 +5384,74 @@ architecture rtl of ikcordic_wb is
   signal t473 : std_logic;
   signal t474 : std_logic;
   signal t475 : std_logic;
-  signal t476 : unsigned(16 downto 0);
-  signal t477 : unsigned(16 downto 0);
-  signal t478 : unsigned(16 downto 0);
-  signal t479 : unsigned(16 downto 0);
+  signal t476 : std_logic;
+  signal t477 : std_logic;
+  signal t478 : std_logic;
+  signal t479 : std_logic;
+  signal t480 : std_logic;
+  signal t481 : std_logic;
+  signal t482 : std_logic;
+  signal t483 : std_logic;
+  signal t484 : std_logic;
+  signal t485 : std_logic;
+  signal t486 : std_logic;
+  signal t487 : std_logic;
+  signal t488 : std_logic;
+  signal t489 : std_logic;
+  signal t490 : std_logic;
+  signal t491 : std_logic;
+  signal t492 : std_logic;
+  signal t493 : std_logic;
+  signal t494 : std_logic;
+  signal t495 : std_logic;
+  signal t496 : std_logic;
+  signal t497 : std_logic;
+  signal t498 : std_logic;
+  signal t499 : std_logic;
+  signal t500 : std_logic;
+  signal t501 : std_logic;
+  signal t502 : std_logic;
+  signal t503 : std_logic;
+  signal t504 : std_logic;
+  signal t505 : std_logic;
+  signal t506 : std_logic;
+  signal t507 : std_logic;
+  signal t508 : std_logic;
+  signal t509 : std_logic;
+  signal t510 : std_logic;
+  signal t511 : std_logic;
+  signal t512 : std_logic;
+  signal t513 : std_logic;
+  signal t514 : std_logic;
+  signal t515 : std_logic;
+  signal t516 : std_logic;
+  signal t517 : std_logic;
+  signal t518 : std_logic;
+  signal t519 : std_logic;
+  signal t520 : std_logic;
+  signal t521 : unsigned(1 downto 0);
+  signal t522 : unsigned(63 downto 0);
+  signal t523 : unsigned(5 downto 0);
+  signal t524 : unsigned(5 downto 0);
+  signal t525 : unsigned(5 downto 0);
+  signal t526 : unsigned(5 downto 0);
+  signal t527 : unsigned(5 downto 0);
+  signal t528 : unsigned(5 downto 0);
+  signal t529 : unsigned(5 downto 0);
+  signal t530 : unsigned(5 downto 0);
+  signal t531 : std_logic;
+  signal t532 : std_logic;
+  signal t533 : std_logic;
+  signal t534 : std_logic;
+  signal t535 : std_logic;
+  signal t536 : std_logic;
+  signal t537 : std_logic;
+  signal t538 : std_logic;
+  signal t539 : std_logic;
+  signal t540 : unsigned(16 downto 0);
+  signal t541 : unsigned(16 downto 0);
+  signal t542 : unsigned(16 downto 0);
+  signal t543 : unsigned(16 downto 0);
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
@@ -5468,6 +5480,15 @@ architecture rtl of ikcordic_wb is
   function ikc_bit(v : unsigned) return std_logic is
   begin
     return v(v'low);
+  end function;
+
+  function ikc_reduce_xor(v : unsigned) return std_logic is
+    variable acc : std_logic := '0';
+  begin
+    for k in v'range loop
+      acc := acc xor v(k);
+    end loop;
+    return acc;
   end function;
 begin
   wb_dat_o <= resp_payload(31 downto 0);
@@ -5522,34 +5543,34 @@ begin
   bridge_resp_valid_next <= '0' when bridge_access_low = '1' else '1';
   bridge_wr <= bridge_access and bridge_access_write;
   bridge_access_addr_next <= coproc_io_fw_expect_next when bridge_access_gap = '1' else bridge_access_addr_mux;
-  t23 <= not bridge_access_low;
-  bridge_gdb_w_and <= bridge_access_wide and t23;
+  t24 <= not bridge_access_low;
+  bridge_gdb_w_and <= bridge_access_wide and t24;
   bridge_gdb_w_mux <= bridge_access_data(31 downto 16) when bridge_gdb_w_and = '1' else bridge_access_data(15 downto 0);
   bridge_gdb_w <= bridge_gdb_w_mux when bridge_access_wide = '1' else bridge_access_data(15 downto 0);
-  t28 <= not bridge_access_wide;
-  bridge_access_signed_and <= t28 and bridge_access_signed_ge;
+  t29 <= not bridge_access_wide;
+  bridge_access_signed_and <= t29 and bridge_access_signed_ge;
   bridge_access_signed_and_2 <= bridge_access_signed_and and bridge_access_signed_le;
-  bridge_access_signed_and_3 <= t28 and bridge_access_signed_ge_2;
+  bridge_access_signed_and_3 <= t29 and bridge_access_signed_ge_2;
   bridge_access_signed_and_4 <= bridge_access_signed_and_3 and bridge_access_signed_le_2;
-  bridge_access_signed_and_5 <= t28 and bridge_access_signed_ge_3;
+  bridge_access_signed_and_5 <= t29 and bridge_access_signed_ge_3;
   bridge_access_signed_and_6 <= bridge_access_signed_and_5 and bridge_access_signed_le_3;
-  bridge_access_signed_and_7 <= t28 and bridge_access_signed_ge_4;
+  bridge_access_signed_and_7 <= t29 and bridge_access_signed_ge_4;
   bridge_access_signed_and_8 <= bridge_access_signed_and_7 and bridge_access_signed_le_4;
-  bridge_access_signed_and_9 <= t28 and bridge_access_signed_ge_5;
+  bridge_access_signed_and_9 <= t29 and bridge_access_signed_ge_5;
   bridge_access_signed_and_10 <= bridge_access_signed_and_9 and bridge_access_signed_le_5;
-  bridge_access_signed_and_11 <= t28 and bridge_access_signed_ge_6;
+  bridge_access_signed_and_11 <= t29 and bridge_access_signed_ge_6;
   bridge_access_signed_and_12 <= bridge_access_signed_and_11 and bridge_access_signed_le_6;
-  bridge_access_signed_and_13 <= t28 and bridge_access_signed_ge_7;
+  bridge_access_signed_and_13 <= t29 and bridge_access_signed_ge_7;
   bridge_access_signed_and_14 <= bridge_access_signed_and_13 and bridge_access_signed_le_7;
-  bridge_access_signed_and_15 <= t28 and bridge_access_signed_ge_8;
+  bridge_access_signed_and_15 <= t29 and bridge_access_signed_ge_8;
   bridge_access_signed_and_16 <= bridge_access_signed_and_15 and bridge_access_signed_le_8;
-  bridge_access_signed_and_17 <= t28 and bridge_access_signed_ge_9;
+  bridge_access_signed_and_17 <= t29 and bridge_access_signed_ge_9;
   bridge_access_signed_and_18 <= bridge_access_signed_and_17 and bridge_access_signed_le_9;
-  bridge_access_signed_and_19 <= t28 and bridge_access_signed_ge_10;
+  bridge_access_signed_and_19 <= t29 and bridge_access_signed_ge_10;
   bridge_access_signed_and_20 <= bridge_access_signed_and_19 and bridge_access_signed_le_10;
-  bridge_access_signed_and_21 <= t28 and bridge_access_signed_ge_11;
+  bridge_access_signed_and_21 <= t29 and bridge_access_signed_ge_11;
   bridge_access_signed_and_22 <= bridge_access_signed_and_21 and bridge_access_signed_le_11;
-  bridge_access_signed_and_23 <= t28 and bridge_access_signed_ge_12;
+  bridge_access_signed_and_23 <= t29 and bridge_access_signed_ge_12;
   bridge_access_signed_and_24 <= bridge_access_signed_and_23 and bridge_access_signed_le_12;
   bridge_access_signed_mux_10 <= '1' when bridge_access_signed_and_4 = '1' else bridge_access_signed_and_2;
   bridge_access_signed_mux_9 <= '1' when bridge_access_signed_and_6 = '1' else bridge_access_signed_mux_10;
@@ -5562,32 +5583,32 @@ begin
   bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_20 = '1' else bridge_access_signed_mux_3;
   bridge_access_signed_mux <= '1' when bridge_access_signed_and_22 = '1' else bridge_access_signed_mux_2;
   bridge_access_signed <= '1' when bridge_access_signed_and_24 = '1' else bridge_access_signed_mux;
-  t30 <= bridge_access_wide_next when t26 = '1' else bridge_access_low;
-  bridge_access_low_mux <= '0' when bridge_access_low = '1' else t30;
-  t113 <= not bridge_rd;
+  t31 <= bridge_access_wide_next when t27 = '1' else bridge_access_low;
+  bridge_access_low_mux <= '0' when bridge_access_low = '1' else t31;
+  t177 <= not bridge_rd;
   bridge_gdb_r <= coproc_io_fw_read_data when coproc_io_gdb_from_float = '1' else coproc_io_from_fixed_code_next;
   bridge_hold <= coproc_io_bus_first or coproc_io_fw_hold;
-  t29 <= not bridge_hold;
-  t27 <= bridge_access and t29;
-  bridge_access_low_next <= bridge_access_low_mux when t27 = '1' else t30;
-  bridge_access_reduce_or <= '1' when unsigned'(t27 & rst) /= 0 else '0';
-  t79 <= coproc_io_bus_first and bridge_wr;
-  t80 <= t79 and t113;
-  t81 <= t80 and t115;
+  t30 <= not bridge_hold;
+  t28 <= bridge_access and t30;
+  bridge_access_low_next <= bridge_access_low_mux when t28 = '1' else t31;
+  bridge_access_reduce_or <= '1' when unsigned'(t28 & rst) /= 0 else '0';
+  t143 <= coproc_io_bus_first and bridge_wr;
+  t144 <= t143 and t177;
+  t145 <= t144 and t179;
   bridge_fault_and <= coproc_io_write_start and coproc_cm_local_status_busy;
-  t136 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
-  t2 <= '1' when unsigned'(t136 & t156 & t137 & t138 & t139 & t140 & t141 & t142 & t143 & t144 &
-        t145 & t146 & t147 & t148 & t149 & t150 & t151 & t152 & t153 & t154 & t155) /= 0 else '0';
-  t455 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
-  t60 <= t81 and t110;
-  t119 <= t60 or coproc_io_fw_reissue_write;
-  t453 <= '1' when t122 = '1' else t455;
-  t454 <= t453 when t82 = '1' else t455;
-  t452 <= '1' when t56 = '1' else t454;
-  t157 <= t452 when t1 = '1' else '1';
-  t451 <= t157 when coproc_io_rp_en = '1' else t452;
-  bridge_fault_mux <= t451 when t2 = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t119 = '1' else t451;
+  t200 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
+  t2 <= '1' when unsigned'(t200 & t220 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 &
+        t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219) /= 0 else '0';
+  t519 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
+  t124 <= t145 and t174;
+  t183 <= t124 or coproc_io_fw_reissue_write;
+  t517 <= '1' when t186 = '1' else t519;
+  t518 <= t517 when t146 = '1' else t519;
+  t516 <= '1' when t120 = '1' else t518;
+  t221 <= t516 when t1 = '1' else '1';
+  t515 <= t221 when coproc_io_rp_en = '1' else t516;
+  bridge_fault_mux <= t515 when t2 = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t183 = '1' else t515;
   bridge_fault_next <= '1' when bridge_fault_and = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
@@ -5742,6 +5763,7 @@ begin
   coproc_cm_cordic_z_in_next <= coproc_cm_cordic_z_in_mux when coproc_cm_word(12) = '1' else coproc_cm_cordic_z_in_mux_2;
   coproc_cm_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
   coproc_cm_fsm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
+  coproc_cm_fsm_state_mux <= unsigned'("000") when coproc_cm_parity_err = '1' else unsigned'("100");
   coproc_cm_local_file_0_logic_not <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
   coproc_cm_local_file_1_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
   coproc_cm_local_file_2_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
@@ -5775,7 +5797,7 @@ begin
   coproc_cm_local_file_30_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
   coproc_cm_local_refused <= '1' when coproc_io_fw_refused /= 0 else '0';
   coproc_cm_chooser_clear_mux <= '0' when coproc_cm_local_refused = '1' else '1';
-  coproc_cm_fsm_state_mux_3 <= unsigned'("01") when coproc_cm_local_refused = '1' else unsigned'("10");
+  coproc_cm_fsm_state_mux_5 <= unsigned'("01") when coproc_cm_local_refused = '1' else unsigned'("10");
   coproc_cm_local_refused_input_mux_17 <= unsigned'("10001") when coproc_io_fw_refused(17) = '1' else unsigned'("00000");
   coproc_cm_local_refused_input_mux_16 <= unsigned'("10000") when coproc_io_fw_refused(16) = '1' else coproc_cm_local_refused_input_mux_17;
   coproc_cm_local_refused_input_mux_15 <= unsigned'("01111") when coproc_io_fw_refused(15) = '1' else coproc_cm_local_refused_input_mux_16;
@@ -5837,15 +5859,13 @@ begin
   coproc_cm_local_status_busy_next <= '1' when coproc_cm_fsm_state = 0 else '0';
   coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
   coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when coproc_cm_local_status_busy_next = '1' else coproc_cm_local_status_cycles_add;
-  coproc_cm_local_status_done_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
   coproc_cm_local_status_err_code_add <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
   coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
   coproc_cm_local_status_input_refused_next <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
-  coproc_cm_local_status_err_next <= '1' when unsigned'(coproc_cm_chooser_run &
-        coproc_cm_local_status_input_refused_next & coproc_cm_local_status_done_next) /= 0 else '0';
   coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_busy_next) /= 0 else '0';
-  coproc_cm_local_status_invalid_ne <= '1' when unsigned'(coproc_cm_local_status_done_next &
+  coproc_cm_local_status_invalid_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
+  coproc_cm_local_status_invalid_ne <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("10") else '0';
   coproc_cm_local_status_joints_0_next <= coproc_cm_local_file_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_5;
   coproc_cm_local_status_joints_1_mux <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
@@ -5867,16 +5887,21 @@ begin
   coproc_cm_local_status_joints_5_mux_6 <= coproc_cm_local_status_joints_5_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_5;
   coproc_cm_local_status_joints_5_next <= coproc_cm_local_status_joints_5_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_5_mux_6;
   coproc_cm_local_status_out_of_limits_ne <= '1' when unsigned'(coproc_cm_any &
-        coproc_cm_local_status_done_next) /= unsigned'("11") else '0';
-  coproc_cm_local_status_shoulder_singular_next <= coproc_cm_local_file_6(15) when coproc_cm_local_status_done_next = '1' else '0';
+        coproc_cm_local_status_invalid_next) /= unsigned'("11") else '0';
+  coproc_cm_local_status_shoulder_singular_next <= coproc_cm_local_file_6(15) when coproc_cm_local_status_invalid_next = '1' else '0';
+  coproc_cm_local_status_unreachable_ne_3 <= '1' when unsigned'(coproc_cm_chooser_run &
+        coproc_cm_parity_err) /= unsigned'("11") else '0';
   coproc_cm_local_status_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(coproc_cm_local_file_18(15) &
         coproc_cm_local_file_18(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) &
         coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_18(15) &
         coproc_cm_local_file_18(15)), to_integer(coproc_cm_chooser_index)), 1));
-  coproc_cm_local_status_wrist_singular_next <= coproc_cm_local_status_wrist_singular_shr when coproc_cm_local_status_done_next = '1' else '0';
+  coproc_cm_local_status_wrist_singular_next <= coproc_cm_local_status_wrist_singular_shr when coproc_cm_local_status_invalid_next = '1' else '0';
+  coproc_cm_parity_err_next <= '1' when ikc_reduce_xor(unsigned'(coproc_cm_word_parity &
+        coproc_cm_word)) = '1' else '0';
   coproc_cm_trace_off_z_out <= resize(coproc_cm_word(56 downto 56), 2) + resize(coproc_cm_word(63 downto 63), 2);
   coproc_cm_local_results_z_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_z_out, 8);
   coproc_cm_word_mux <= coproc_cm_rom_word(27 downto 0) when coproc_cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
+  coproc_cm_word_parity_next <= coproc_cm_rom_parity when coproc_cm_chooser_run = '1' else '1';
   coproc_cordic_mode <= coproc_cm_word(1);
   coproc_cordic_ori <= coproc_cm_word(6);
   coproc_cordic_x_in <= signed(coproc_cm_cordic_x_in);
@@ -6095,229 +6120,159 @@ begin
   coproc_io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         coproc_io_to_fixed_raw64(51 downto 36));
   t3 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        coproc_cm_local_status_done_next) /= 0 else '0';
-  coproc_cm_local_status_busy_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_run &
-        coproc_cm_local_status_busy_next & t3) /= 0 else '0';
-  t5 <= '1' when unsigned'(coproc_cm_local_status_done_next &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
+  t7 <= '1' when unsigned'(coproc_cm_local_status_busy_next & coproc_cm_chooser_run) /= 0 else '0';
+  t8 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
-  t6 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
-        coproc_cm_local_status_done_next) /= 0 else '0';
-  t11 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_local_status_busy_next) /= 0 else '0';
-  coproc_io_h_ox_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
-  t31 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
-  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t31(1 downto 0), 8);
-  coproc_cm_trace_off_next <= t31 + resize(coproc_cm_word(77 downto 77), 3);
-  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
-  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t9 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
+  coproc_io_h_cur4_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
   t32 <= coproc_cm_step + unsigned'("00000001");
   coproc_cm_rom_addr_add <= t32 + unsigned'("00000001");
   coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
-  coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
-  coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
-  coproc_cm_rom_word_eq_3 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
-  coproc_cm_rom_word_eq_4 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
-  coproc_cm_rom_word_eq_5 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
-  coproc_cm_rom_word_eq_6 <= '1' when coproc_cm_rom_addr = unsigned'("11001000") else '0';
-  coproc_cm_rom_word_eq_7 <= '1' when coproc_cm_rom_addr = unsigned'("11000111") else '0';
-  coproc_cm_rom_word_eq_8 <= '1' when coproc_cm_rom_addr = unsigned'("11000110") else '0';
-  coproc_cm_rom_word_eq_9 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
-  coproc_cm_rom_word_eq_10 <= '1' when coproc_cm_rom_addr = unsigned'("11000100") else '0';
-  coproc_cm_rom_word_eq_11 <= '1' when coproc_cm_rom_addr = unsigned'("11000011") else '0';
-  coproc_cm_rom_word_eq_12 <= '1' when coproc_cm_rom_addr = unsigned'("11000010") else '0';
-  coproc_cm_rom_word_eq_13 <= '1' when coproc_cm_rom_addr = unsigned'("11000001") else '0';
-  coproc_cm_rom_word_eq_14 <= '1' when coproc_cm_rom_addr = unsigned'("11000000") else '0';
-  coproc_cm_rom_word_eq_15 <= '1' when coproc_cm_rom_addr = unsigned'("10111111") else '0';
-  coproc_cm_rom_word_eq_16 <= '1' when coproc_cm_rom_addr = unsigned'("10111110") else '0';
-  coproc_cm_rom_word_eq_17 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
-  coproc_cm_rom_word_eq_18 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
-  coproc_cm_rom_word_eq_19 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
-  coproc_cm_rom_word_eq_20 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
-  coproc_cm_rom_word_eq_21 <= '1' when coproc_cm_rom_addr = unsigned'("10111001") else '0';
-  coproc_cm_rom_word_eq_22 <= '1' when coproc_cm_rom_addr = unsigned'("10111000") else '0';
-  coproc_cm_rom_word_eq_23 <= '1' when coproc_cm_rom_addr = unsigned'("10110111") else '0';
-  coproc_cm_rom_word_eq_24 <= '1' when coproc_cm_rom_addr = unsigned'("10110110") else '0';
-  coproc_cm_rom_word_eq_25 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
-  coproc_cm_rom_word_eq_26 <= '1' when coproc_cm_rom_addr = unsigned'("10110100") else '0';
-  coproc_cm_rom_word_eq_27 <= '1' when coproc_cm_rom_addr = unsigned'("10110011") else '0';
-  coproc_cm_rom_word_eq_28 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
-  coproc_cm_rom_word_eq_29 <= '1' when coproc_cm_rom_addr = unsigned'("10110001") else '0';
-  coproc_cm_rom_word_eq_30 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
-  coproc_cm_rom_word_eq_31 <= '1' when coproc_cm_rom_addr = unsigned'("10101111") else '0';
-  coproc_cm_rom_word_eq_32 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
-  coproc_cm_rom_word_eq_33 <= '1' when coproc_cm_rom_addr = unsigned'("10101101") else '0';
-  coproc_cm_rom_word_eq_34 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
-  coproc_cm_rom_word_eq_35 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
-  coproc_cm_rom_word_eq_36 <= '1' when coproc_cm_rom_addr = unsigned'("10101010") else '0';
-  coproc_cm_rom_word_eq_37 <= '1' when coproc_cm_rom_addr = unsigned'("10101001") else '0';
-  coproc_cm_rom_word_eq_38 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
-  coproc_cm_rom_word_eq_39 <= '1' when coproc_cm_rom_addr = unsigned'("10100111") else '0';
-  coproc_cm_rom_word_eq_40 <= '1' when coproc_cm_rom_addr = unsigned'("10100110") else '0';
-  coproc_cm_rom_word_eq_41 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
-  coproc_cm_rom_word_eq_42 <= '1' when coproc_cm_rom_addr = unsigned'("10100100") else '0';
-  coproc_cm_rom_word_eq_43 <= '1' when coproc_cm_rom_addr = unsigned'("10100011") else '0';
-  coproc_cm_rom_word_eq_44 <= '1' when coproc_cm_rom_addr = unsigned'("10100010") else '0';
-  coproc_cm_rom_word_eq_45 <= '1' when coproc_cm_rom_addr = unsigned'("10100001") else '0';
-  coproc_cm_rom_word_eq_46 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
-  coproc_cm_rom_word_eq_47 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
-  coproc_cm_rom_word_eq_48 <= '1' when coproc_cm_rom_addr = unsigned'("10011110") else '0';
-  coproc_cm_rom_word_eq_49 <= '1' when coproc_cm_rom_addr = unsigned'("10011101") else '0';
-  coproc_cm_rom_word_eq_50 <= '1' when coproc_cm_rom_addr = unsigned'("10011100") else '0';
-  coproc_cm_rom_word_eq_51 <= '1' when coproc_cm_rom_addr = unsigned'("10011011") else '0';
-  coproc_cm_rom_word_eq_52 <= '1' when coproc_cm_rom_addr = unsigned'("10011010") else '0';
-  coproc_cm_rom_word_eq_53 <= '1' when coproc_cm_rom_addr = unsigned'("10011001") else '0';
-  coproc_cm_rom_word_eq_54 <= '1' when coproc_cm_rom_addr = unsigned'("10011000") else '0';
-  coproc_cm_rom_word_eq_55 <= '1' when coproc_cm_rom_addr = unsigned'("10010111") else '0';
-  coproc_cm_rom_word_eq_56 <= '1' when coproc_cm_rom_addr = unsigned'("10010110") else '0';
-  coproc_cm_rom_word_eq_57 <= '1' when coproc_cm_rom_addr = unsigned'("10010101") else '0';
-  coproc_cm_rom_word_eq_58 <= '1' when coproc_cm_rom_addr = unsigned'("10010100") else '0';
-  coproc_cm_rom_word_eq_59 <= '1' when coproc_cm_rom_addr = unsigned'("10010011") else '0';
-  coproc_cm_rom_word_eq_60 <= '1' when coproc_cm_rom_addr = unsigned'("10010010") else '0';
-  coproc_cm_rom_word_eq_61 <= '1' when coproc_cm_rom_addr = unsigned'("10010001") else '0';
-  coproc_cm_rom_word_eq_62 <= '1' when coproc_cm_rom_addr = unsigned'("10010000") else '0';
-  coproc_cm_rom_word_eq_63 <= '1' when coproc_cm_rom_addr = unsigned'("10001111") else '0';
-  coproc_cm_rom_word_eq_64 <= '1' when coproc_cm_rom_addr = unsigned'("10001110") else '0';
-  coproc_cm_rom_word_eq_65 <= '1' when coproc_cm_rom_addr = unsigned'("10001101") else '0';
-  coproc_cm_rom_word_eq_66 <= '1' when coproc_cm_rom_addr = unsigned'("10001100") else '0';
-  coproc_cm_rom_word_eq_67 <= '1' when coproc_cm_rom_addr = unsigned'("10001011") else '0';
-  coproc_cm_rom_word_eq_68 <= '1' when coproc_cm_rom_addr = unsigned'("10001010") else '0';
-  coproc_cm_rom_word_eq_69 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
-  coproc_cm_rom_word_eq_70 <= '1' when coproc_cm_rom_addr = unsigned'("10001000") else '0';
-  coproc_cm_rom_word_eq_71 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
-  coproc_cm_rom_word_eq_72 <= '1' when coproc_cm_rom_addr = unsigned'("10000110") else '0';
-  coproc_cm_rom_word_eq_73 <= '1' when coproc_cm_rom_addr = unsigned'("10000101") else '0';
-  coproc_cm_rom_word_eq_74 <= '1' when coproc_cm_rom_addr = unsigned'("10000100") else '0';
-  coproc_cm_rom_word_eq_75 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
-  coproc_cm_rom_word_eq_76 <= '1' when coproc_cm_rom_addr = unsigned'("10000010") else '0';
-  coproc_cm_rom_word_eq_77 <= '1' when coproc_cm_rom_addr = unsigned'("10000001") else '0';
-  coproc_cm_rom_word_eq_78 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
-  coproc_cm_rom_word_eq_79 <= '1' when coproc_cm_rom_addr = unsigned'("01111111") else '0';
-  coproc_cm_rom_word_eq_80 <= '1' when coproc_cm_rom_addr = unsigned'("01111110") else '0';
-  coproc_cm_rom_word_eq_81 <= '1' when coproc_cm_rom_addr = unsigned'("01111101") else '0';
-  coproc_cm_rom_word_eq_82 <= '1' when coproc_cm_rom_addr = unsigned'("01111100") else '0';
-  coproc_cm_rom_word_eq_83 <= '1' when coproc_cm_rom_addr = unsigned'("01111011") else '0';
-  coproc_cm_rom_word_eq_84 <= '1' when coproc_cm_rom_addr = unsigned'("01111010") else '0';
-  coproc_cm_rom_word_eq_85 <= '1' when coproc_cm_rom_addr = unsigned'("01111001") else '0';
-  coproc_cm_rom_word_eq_86 <= '1' when coproc_cm_rom_addr = unsigned'("01111000") else '0';
-  coproc_cm_rom_word_eq_87 <= '1' when coproc_cm_rom_addr = unsigned'("01110111") else '0';
-  coproc_cm_rom_word_eq_88 <= '1' when coproc_cm_rom_addr = unsigned'("01110110") else '0';
-  coproc_cm_rom_word_eq_89 <= '1' when coproc_cm_rom_addr = unsigned'("01110101") else '0';
-  coproc_cm_rom_word_eq_90 <= '1' when coproc_cm_rom_addr = unsigned'("01110100") else '0';
-  coproc_cm_rom_word_eq_91 <= '1' when coproc_cm_rom_addr = unsigned'("01110011") else '0';
-  coproc_cm_rom_word_eq_92 <= '1' when coproc_cm_rom_addr = unsigned'("01110010") else '0';
-  coproc_cm_rom_word_eq_93 <= '1' when coproc_cm_rom_addr = unsigned'("01110001") else '0';
-  coproc_cm_rom_word_eq_94 <= '1' when coproc_cm_rom_addr = unsigned'("01110000") else '0';
-  coproc_cm_rom_word_eq_95 <= '1' when coproc_cm_rom_addr = unsigned'("01101111") else '0';
-  coproc_cm_rom_word_eq_96 <= '1' when coproc_cm_rom_addr = unsigned'("01101110") else '0';
-  coproc_cm_rom_word_eq_97 <= '1' when coproc_cm_rom_addr = unsigned'("01101101") else '0';
-  coproc_cm_rom_word_eq_98 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
-  coproc_cm_rom_word_eq_99 <= '1' when coproc_cm_rom_addr = unsigned'("01101011") else '0';
-  coproc_cm_rom_word_eq_100 <= '1' when coproc_cm_rom_addr = unsigned'("01101010") else '0';
-  coproc_cm_rom_word_eq_101 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
-  coproc_cm_rom_word_eq_102 <= '1' when coproc_cm_rom_addr = unsigned'("01101000") else '0';
-  coproc_cm_rom_word_eq_103 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
-  coproc_cm_rom_word_eq_104 <= '1' when coproc_cm_rom_addr = unsigned'("01100110") else '0';
-  coproc_cm_rom_word_eq_105 <= '1' when coproc_cm_rom_addr = unsigned'("01100101") else '0';
-  coproc_cm_rom_word_eq_106 <= '1' when coproc_cm_rom_addr = unsigned'("01100100") else '0';
-  coproc_cm_rom_word_eq_107 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
-  coproc_cm_rom_word_eq_108 <= '1' when coproc_cm_rom_addr = unsigned'("01100010") else '0';
-  coproc_cm_rom_word_eq_109 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
-  coproc_cm_rom_word_eq_110 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
-  coproc_cm_rom_word_eq_111 <= '1' when coproc_cm_rom_addr = unsigned'("01011111") else '0';
-  coproc_cm_rom_word_eq_112 <= '1' when coproc_cm_rom_addr = unsigned'("01011110") else '0';
-  coproc_cm_rom_word_eq_113 <= '1' when coproc_cm_rom_addr = unsigned'("01011101") else '0';
-  coproc_cm_rom_word_eq_114 <= '1' when coproc_cm_rom_addr = unsigned'("01011100") else '0';
-  coproc_cm_rom_word_eq_115 <= '1' when coproc_cm_rom_addr = unsigned'("01011011") else '0';
-  coproc_cm_rom_word_eq_116 <= '1' when coproc_cm_rom_addr = unsigned'("01011010") else '0';
-  coproc_cm_rom_word_eq_117 <= '1' when coproc_cm_rom_addr = unsigned'("01011001") else '0';
-  coproc_cm_rom_word_eq_118 <= '1' when coproc_cm_rom_addr = unsigned'("01011000") else '0';
-  coproc_cm_rom_word_eq_119 <= '1' when coproc_cm_rom_addr = unsigned'("01010111") else '0';
-  coproc_cm_rom_word_eq_120 <= '1' when coproc_cm_rom_addr = unsigned'("01010110") else '0';
-  coproc_cm_rom_word_eq_121 <= '1' when coproc_cm_rom_addr = unsigned'("01010101") else '0';
-  coproc_cm_rom_word_eq_122 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
-  coproc_cm_rom_word_eq_123 <= '1' when coproc_cm_rom_addr = unsigned'("01010011") else '0';
-  coproc_cm_rom_word_eq_124 <= '1' when coproc_cm_rom_addr = unsigned'("01010010") else '0';
-  coproc_cm_rom_word_eq_125 <= '1' when coproc_cm_rom_addr = unsigned'("01010001") else '0';
-  coproc_cm_rom_word_eq_126 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
-  coproc_cm_rom_word_eq_127 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
-  coproc_cm_rom_word_eq_128 <= '1' when coproc_cm_rom_addr = unsigned'("01001110") else '0';
-  coproc_cm_rom_word_eq_129 <= '1' when coproc_cm_rom_addr = unsigned'("01001101") else '0';
-  coproc_cm_rom_word_eq_130 <= '1' when coproc_cm_rom_addr = unsigned'("01001100") else '0';
-  coproc_cm_rom_word_eq_131 <= '1' when coproc_cm_rom_addr = unsigned'("01001011") else '0';
-  coproc_cm_rom_word_eq_132 <= '1' when coproc_cm_rom_addr = unsigned'("01001010") else '0';
-  coproc_cm_rom_word_eq_133 <= '1' when coproc_cm_rom_addr = unsigned'("01001001") else '0';
-  coproc_cm_rom_word_eq_134 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
-  coproc_cm_rom_word_eq_135 <= '1' when coproc_cm_rom_addr = unsigned'("01000111") else '0';
-  coproc_cm_rom_word_eq_136 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
-  coproc_cm_rom_word_eq_137 <= '1' when coproc_cm_rom_addr = unsigned'("01000101") else '0';
-  coproc_cm_rom_word_eq_138 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
-  coproc_cm_rom_word_eq_139 <= '1' when coproc_cm_rom_addr = unsigned'("01000011") else '0';
-  coproc_cm_rom_word_eq_140 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
-  coproc_cm_rom_word_eq_141 <= '1' when coproc_cm_rom_addr = unsigned'("01000001") else '0';
-  coproc_cm_rom_word_eq_142 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
-  coproc_cm_rom_word_eq_143 <= '1' when coproc_cm_rom_addr = unsigned'("00111111") else '0';
-  coproc_cm_rom_word_eq_144 <= '1' when coproc_cm_rom_addr = unsigned'("00111110") else '0';
-  coproc_cm_rom_word_eq_145 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
-  coproc_cm_rom_word_eq_146 <= '1' when coproc_cm_rom_addr = unsigned'("00111100") else '0';
-  coproc_cm_rom_word_eq_147 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
-  coproc_cm_rom_word_eq_148 <= '1' when coproc_cm_rom_addr = unsigned'("00111010") else '0';
-  coproc_cm_rom_word_eq_149 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
-  coproc_cm_rom_word_eq_150 <= '1' when coproc_cm_rom_addr = unsigned'("00111000") else '0';
-  coproc_cm_rom_word_eq_151 <= '1' when coproc_cm_rom_addr = unsigned'("00110111") else '0';
-  coproc_cm_rom_word_eq_152 <= '1' when coproc_cm_rom_addr = unsigned'("00110110") else '0';
-  coproc_cm_rom_word_eq_153 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
-  coproc_cm_rom_word_eq_154 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
-  coproc_cm_rom_word_eq_155 <= '1' when coproc_cm_rom_addr = unsigned'("00110011") else '0';
-  coproc_cm_rom_word_eq_156 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
-  coproc_cm_rom_word_eq_157 <= '1' when coproc_cm_rom_addr = unsigned'("00110001") else '0';
-  coproc_cm_rom_word_eq_158 <= '1' when coproc_cm_rom_addr = unsigned'("00110000") else '0';
-  coproc_cm_rom_word_eq_159 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
-  coproc_cm_rom_word_eq_160 <= '1' when coproc_cm_rom_addr = unsigned'("00101110") else '0';
-  coproc_cm_rom_word_eq_161 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
-  coproc_cm_rom_word_eq_162 <= '1' when coproc_cm_rom_addr = unsigned'("00101100") else '0';
-  coproc_cm_rom_word_eq_163 <= '1' when coproc_cm_rom_addr = unsigned'("00101011") else '0';
-  coproc_cm_rom_word_eq_164 <= '1' when coproc_cm_rom_addr = unsigned'("00101010") else '0';
-  coproc_cm_rom_word_eq_165 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
-  coproc_cm_rom_word_eq_166 <= '1' when coproc_cm_rom_addr = unsigned'("00101000") else '0';
-  coproc_cm_rom_word_eq_167 <= '1' when coproc_cm_rom_addr = unsigned'("00100111") else '0';
-  coproc_cm_rom_word_eq_168 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
-  coproc_cm_rom_word_eq_169 <= '1' when coproc_cm_rom_addr = unsigned'("00100101") else '0';
-  coproc_cm_rom_word_eq_170 <= '1' when coproc_cm_rom_addr = unsigned'("00100100") else '0';
-  coproc_cm_rom_word_eq_171 <= '1' when coproc_cm_rom_addr = unsigned'("00100011") else '0';
-  coproc_cm_rom_word_eq_172 <= '1' when coproc_cm_rom_addr = unsigned'("00100010") else '0';
-  coproc_cm_rom_word_eq_173 <= '1' when coproc_cm_rom_addr = unsigned'("00100001") else '0';
-  coproc_cm_rom_word_eq_174 <= '1' when coproc_cm_rom_addr = unsigned'("00100000") else '0';
-  coproc_cm_rom_word_eq_175 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
-  coproc_cm_rom_word_eq_176 <= '1' when coproc_cm_rom_addr = unsigned'("00011110") else '0';
-  coproc_cm_rom_word_eq_177 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
-  coproc_cm_rom_word_eq_178 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
-  coproc_cm_rom_word_eq_179 <= '1' when coproc_cm_rom_addr = unsigned'("00011011") else '0';
-  coproc_cm_rom_word_eq_180 <= '1' when coproc_cm_rom_addr = unsigned'("00011010") else '0';
-  coproc_cm_rom_word_eq_181 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
-  coproc_cm_rom_word_eq_182 <= '1' when coproc_cm_rom_addr = unsigned'("00011000") else '0';
-  coproc_cm_rom_word_eq_183 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
-  coproc_cm_rom_word_eq_184 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
-  coproc_cm_rom_word_eq_185 <= '1' when coproc_cm_rom_addr = unsigned'("00010101") else '0';
-  coproc_cm_rom_word_eq_186 <= '1' when coproc_cm_rom_addr = unsigned'("00010100") else '0';
-  coproc_cm_rom_word_eq_187 <= '1' when coproc_cm_rom_addr = unsigned'("00010011") else '0';
-  coproc_cm_rom_word_eq_188 <= '1' when coproc_cm_rom_addr = unsigned'("00010010") else '0';
-  coproc_cm_rom_word_eq_189 <= '1' when coproc_cm_rom_addr = unsigned'("00010001") else '0';
-  coproc_cm_rom_word_eq_190 <= '1' when coproc_cm_rom_addr = unsigned'("00010000") else '0';
-  coproc_cm_rom_word_eq_191 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
-  coproc_cm_rom_word_eq_192 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
-  coproc_cm_rom_word_eq_193 <= '1' when coproc_cm_rom_addr = unsigned'("00001101") else '0';
-  coproc_cm_rom_word_eq_194 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
-  coproc_cm_rom_word_eq_195 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
-  coproc_cm_rom_word_eq_196 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
-  coproc_cm_rom_word_eq_197 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
-  coproc_cm_rom_word_eq_198 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
-  coproc_cm_rom_word_eq_199 <= '1' when coproc_cm_rom_addr = unsigned'("00000111") else '0';
-  coproc_cm_rom_word_eq_200 <= '1' when coproc_cm_rom_addr = unsigned'("00000110") else '0';
-  coproc_cm_rom_word_eq_201 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
-  coproc_cm_rom_word_eq_202 <= '1' when coproc_cm_rom_addr = unsigned'("00000100") else '0';
-  coproc_cm_rom_word_eq_203 <= '1' when coproc_cm_rom_addr = unsigned'("00000011") else '0';
-  coproc_cm_rom_word_eq_204 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
-  coproc_cm_rom_word_eq_205 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
-  coproc_cm_rom_word_logic_not <= '1' when coproc_cm_rom_addr = 0 else '0';
+  coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
+  coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
+  coproc_cm_rom_word_eq_3 <= '1' when coproc_cm_rom_addr = unsigned'("11001000") else '0';
+  coproc_cm_rom_word_eq_4 <= '1' when coproc_cm_rom_addr = unsigned'("11000111") else '0';
+  coproc_cm_rom_word_eq_5 <= '1' when coproc_cm_rom_addr = unsigned'("11000110") else '0';
+  coproc_cm_rom_word_eq_6 <= '1' when coproc_cm_rom_addr = unsigned'("11000100") else '0';
+  coproc_cm_rom_word_eq_7 <= '1' when coproc_cm_rom_addr = unsigned'("11000011") else '0';
+  coproc_cm_rom_word_eq_8 <= '1' when coproc_cm_rom_addr = unsigned'("11000010") else '0';
+  coproc_cm_rom_word_eq_9 <= '1' when coproc_cm_rom_addr = unsigned'("11000001") else '0';
+  coproc_cm_rom_word_eq_10 <= '1' when coproc_cm_rom_addr = unsigned'("11000000") else '0';
+  coproc_cm_rom_word_eq_11 <= '1' when coproc_cm_rom_addr = unsigned'("10111111") else '0';
+  coproc_cm_rom_word_eq_12 <= '1' when coproc_cm_rom_addr = unsigned'("10111110") else '0';
+  coproc_cm_rom_word_eq_13 <= '1' when coproc_cm_rom_addr = unsigned'("10111001") else '0';
+  coproc_cm_rom_word_eq_14 <= '1' when coproc_cm_rom_addr = unsigned'("10111000") else '0';
+  coproc_cm_rom_word_eq_15 <= '1' when coproc_cm_rom_addr = unsigned'("10110111") else '0';
+  coproc_cm_rom_word_eq_16 <= '1' when coproc_cm_rom_addr = unsigned'("10110110") else '0';
+  coproc_cm_rom_word_eq_17 <= '1' when coproc_cm_rom_addr = unsigned'("10110100") else '0';
+  coproc_cm_rom_word_eq_18 <= '1' when coproc_cm_rom_addr = unsigned'("10110011") else '0';
+  coproc_cm_rom_word_eq_19 <= '1' when coproc_cm_rom_addr = unsigned'("10110001") else '0';
+  coproc_cm_rom_word_eq_20 <= '1' when coproc_cm_rom_addr = unsigned'("10101111") else '0';
+  coproc_cm_rom_word_eq_21 <= '1' when coproc_cm_rom_addr = unsigned'("10101101") else '0';
+  coproc_cm_rom_word_eq_22 <= '1' when coproc_cm_rom_addr = unsigned'("10101010") else '0';
+  coproc_cm_rom_word_eq_23 <= '1' when coproc_cm_rom_addr = unsigned'("10101001") else '0';
+  coproc_cm_rom_word_eq_24 <= '1' when coproc_cm_rom_addr = unsigned'("10100111") else '0';
+  coproc_cm_rom_word_eq_25 <= '1' when coproc_cm_rom_addr = unsigned'("10100110") else '0';
+  coproc_cm_rom_word_eq_26 <= '1' when coproc_cm_rom_addr = unsigned'("10100100") else '0';
+  coproc_cm_rom_word_eq_27 <= '1' when coproc_cm_rom_addr = unsigned'("10100011") else '0';
+  coproc_cm_rom_word_eq_28 <= '1' when coproc_cm_rom_addr = unsigned'("10100010") else '0';
+  coproc_cm_rom_word_eq_29 <= '1' when coproc_cm_rom_addr = unsigned'("10100001") else '0';
+  coproc_cm_rom_word_eq_30 <= '1' when coproc_cm_rom_addr = unsigned'("10011110") else '0';
+  coproc_cm_rom_word_eq_31 <= '1' when coproc_cm_rom_addr = unsigned'("10011101") else '0';
+  coproc_cm_rom_word_eq_32 <= '1' when coproc_cm_rom_addr = unsigned'("10011100") else '0';
+  coproc_cm_rom_word_eq_33 <= '1' when coproc_cm_rom_addr = unsigned'("10011011") else '0';
+  coproc_cm_rom_word_eq_34 <= '1' when coproc_cm_rom_addr = unsigned'("10011010") else '0';
+  coproc_cm_rom_word_eq_35 <= '1' when coproc_cm_rom_addr = unsigned'("10011001") else '0';
+  coproc_cm_rom_word_eq_36 <= '1' when coproc_cm_rom_addr = unsigned'("10011000") else '0';
+  coproc_cm_rom_word_eq_37 <= '1' when coproc_cm_rom_addr = unsigned'("10010111") else '0';
+  coproc_cm_rom_word_eq_38 <= '1' when coproc_cm_rom_addr = unsigned'("10010110") else '0';
+  coproc_cm_rom_word_eq_39 <= '1' when coproc_cm_rom_addr = unsigned'("10010101") else '0';
+  coproc_cm_rom_word_eq_40 <= '1' when coproc_cm_rom_addr = unsigned'("10010100") else '0';
+  coproc_cm_rom_word_eq_41 <= '1' when coproc_cm_rom_addr = unsigned'("10010011") else '0';
+  coproc_cm_rom_word_eq_42 <= '1' when coproc_cm_rom_addr = unsigned'("10010010") else '0';
+  coproc_cm_rom_word_eq_43 <= '1' when coproc_cm_rom_addr = unsigned'("10010001") else '0';
+  coproc_cm_rom_word_eq_44 <= '1' when coproc_cm_rom_addr = unsigned'("10010000") else '0';
+  coproc_cm_rom_word_eq_45 <= '1' when coproc_cm_rom_addr = unsigned'("10001111") else '0';
+  coproc_cm_rom_word_eq_46 <= '1' when coproc_cm_rom_addr = unsigned'("10001110") else '0';
+  coproc_cm_rom_word_eq_47 <= '1' when coproc_cm_rom_addr = unsigned'("10001101") else '0';
+  coproc_cm_rom_word_eq_48 <= '1' when coproc_cm_rom_addr = unsigned'("10001100") else '0';
+  coproc_cm_rom_word_eq_49 <= '1' when coproc_cm_rom_addr = unsigned'("10001011") else '0';
+  coproc_cm_rom_word_eq_50 <= '1' when coproc_cm_rom_addr = unsigned'("10001010") else '0';
+  coproc_cm_rom_word_eq_51 <= '1' when coproc_cm_rom_addr = unsigned'("10001000") else '0';
+  coproc_cm_rom_word_eq_52 <= '1' when coproc_cm_rom_addr = unsigned'("10000110") else '0';
+  coproc_cm_rom_word_eq_53 <= '1' when coproc_cm_rom_addr = unsigned'("10000101") else '0';
+  coproc_cm_rom_word_eq_54 <= '1' when coproc_cm_rom_addr = unsigned'("10000100") else '0';
+  coproc_cm_rom_word_eq_55 <= '1' when coproc_cm_rom_addr = unsigned'("10000010") else '0';
+  coproc_cm_rom_word_eq_56 <= '1' when coproc_cm_rom_addr = unsigned'("10000001") else '0';
+  coproc_cm_rom_word_eq_57 <= '1' when coproc_cm_rom_addr = unsigned'("01111111") else '0';
+  coproc_cm_rom_word_eq_58 <= '1' when coproc_cm_rom_addr = unsigned'("01111110") else '0';
+  coproc_cm_rom_word_eq_59 <= '1' when coproc_cm_rom_addr = unsigned'("01111101") else '0';
+  coproc_cm_rom_word_eq_60 <= '1' when coproc_cm_rom_addr = unsigned'("01111100") else '0';
+  coproc_cm_rom_word_eq_61 <= '1' when coproc_cm_rom_addr = unsigned'("01111011") else '0';
+  coproc_cm_rom_word_eq_62 <= '1' when coproc_cm_rom_addr = unsigned'("01111010") else '0';
+  coproc_cm_rom_word_eq_63 <= '1' when coproc_cm_rom_addr = unsigned'("01111001") else '0';
+  coproc_cm_rom_word_eq_64 <= '1' when coproc_cm_rom_addr = unsigned'("01111000") else '0';
+  coproc_cm_rom_word_eq_65 <= '1' when coproc_cm_rom_addr = unsigned'("01110111") else '0';
+  coproc_cm_rom_word_eq_66 <= '1' when coproc_cm_rom_addr = unsigned'("01110110") else '0';
+  coproc_cm_rom_word_eq_67 <= '1' when coproc_cm_rom_addr = unsigned'("01110101") else '0';
+  coproc_cm_rom_word_eq_68 <= '1' when coproc_cm_rom_addr = unsigned'("01110100") else '0';
+  coproc_cm_rom_word_eq_69 <= '1' when coproc_cm_rom_addr = unsigned'("01110011") else '0';
+  coproc_cm_rom_word_eq_70 <= '1' when coproc_cm_rom_addr = unsigned'("01110010") else '0';
+  coproc_cm_rom_word_eq_71 <= '1' when coproc_cm_rom_addr = unsigned'("01110001") else '0';
+  coproc_cm_rom_word_eq_72 <= '1' when coproc_cm_rom_addr = unsigned'("01110000") else '0';
+  coproc_cm_rom_word_eq_73 <= '1' when coproc_cm_rom_addr = unsigned'("01101111") else '0';
+  coproc_cm_rom_word_eq_74 <= '1' when coproc_cm_rom_addr = unsigned'("01101110") else '0';
+  coproc_cm_rom_word_eq_75 <= '1' when coproc_cm_rom_addr = unsigned'("01101101") else '0';
+  coproc_cm_rom_word_eq_76 <= '1' when coproc_cm_rom_addr = unsigned'("01101011") else '0';
+  coproc_cm_rom_word_eq_77 <= '1' when coproc_cm_rom_addr = unsigned'("01101010") else '0';
+  coproc_cm_rom_word_eq_78 <= '1' when coproc_cm_rom_addr = unsigned'("01101000") else '0';
+  coproc_cm_rom_word_eq_79 <= '1' when coproc_cm_rom_addr = unsigned'("01100110") else '0';
+  coproc_cm_rom_word_eq_80 <= '1' when coproc_cm_rom_addr = unsigned'("01100101") else '0';
+  coproc_cm_rom_word_eq_81 <= '1' when coproc_cm_rom_addr = unsigned'("01100100") else '0';
+  coproc_cm_rom_word_eq_82 <= '1' when coproc_cm_rom_addr = unsigned'("01100010") else '0';
+  coproc_cm_rom_word_eq_83 <= '1' when coproc_cm_rom_addr = unsigned'("01011111") else '0';
+  coproc_cm_rom_word_eq_84 <= '1' when coproc_cm_rom_addr = unsigned'("01011110") else '0';
+  coproc_cm_rom_word_eq_85 <= '1' when coproc_cm_rom_addr = unsigned'("01011101") else '0';
+  coproc_cm_rom_word_eq_86 <= '1' when coproc_cm_rom_addr = unsigned'("01011100") else '0';
+  coproc_cm_rom_word_eq_87 <= '1' when coproc_cm_rom_addr = unsigned'("01011011") else '0';
+  coproc_cm_rom_word_eq_88 <= '1' when coproc_cm_rom_addr = unsigned'("01011010") else '0';
+  coproc_cm_rom_word_eq_89 <= '1' when coproc_cm_rom_addr = unsigned'("01011001") else '0';
+  coproc_cm_rom_word_eq_90 <= '1' when coproc_cm_rom_addr = unsigned'("01011000") else '0';
+  coproc_cm_rom_word_eq_91 <= '1' when coproc_cm_rom_addr = unsigned'("01010111") else '0';
+  coproc_cm_rom_word_eq_92 <= '1' when coproc_cm_rom_addr = unsigned'("01010110") else '0';
+  coproc_cm_rom_word_eq_93 <= '1' when coproc_cm_rom_addr = unsigned'("01010101") else '0';
+  coproc_cm_rom_word_eq_94 <= '1' when coproc_cm_rom_addr = unsigned'("01010011") else '0';
+  coproc_cm_rom_word_eq_95 <= '1' when coproc_cm_rom_addr = unsigned'("01010010") else '0';
+  coproc_cm_rom_word_eq_96 <= '1' when coproc_cm_rom_addr = unsigned'("01010001") else '0';
+  coproc_cm_rom_word_eq_97 <= '1' when coproc_cm_rom_addr = unsigned'("01001110") else '0';
+  coproc_cm_rom_word_eq_98 <= '1' when coproc_cm_rom_addr = unsigned'("01001101") else '0';
+  coproc_cm_rom_word_eq_99 <= '1' when coproc_cm_rom_addr = unsigned'("01001100") else '0';
+  coproc_cm_rom_word_eq_100 <= '1' when coproc_cm_rom_addr = unsigned'("01001011") else '0';
+  coproc_cm_rom_word_eq_101 <= '1' when coproc_cm_rom_addr = unsigned'("01001010") else '0';
+  coproc_cm_rom_word_eq_102 <= '1' when coproc_cm_rom_addr = unsigned'("01001001") else '0';
+  coproc_cm_rom_word_eq_103 <= '1' when coproc_cm_rom_addr = unsigned'("01000111") else '0';
+  coproc_cm_rom_word_eq_104 <= '1' when coproc_cm_rom_addr = unsigned'("01000101") else '0';
+  coproc_cm_rom_word_eq_105 <= '1' when coproc_cm_rom_addr = unsigned'("01000011") else '0';
+  coproc_cm_rom_word_eq_106 <= '1' when coproc_cm_rom_addr = unsigned'("01000001") else '0';
+  coproc_cm_rom_word_eq_107 <= '1' when coproc_cm_rom_addr = unsigned'("00111111") else '0';
+  coproc_cm_rom_word_eq_108 <= '1' when coproc_cm_rom_addr = unsigned'("00111110") else '0';
+  coproc_cm_rom_word_eq_109 <= '1' when coproc_cm_rom_addr = unsigned'("00111100") else '0';
+  coproc_cm_rom_word_eq_110 <= '1' when coproc_cm_rom_addr = unsigned'("00111010") else '0';
+  coproc_cm_rom_word_eq_111 <= '1' when coproc_cm_rom_addr = unsigned'("00111000") else '0';
+  coproc_cm_rom_word_eq_112 <= '1' when coproc_cm_rom_addr = unsigned'("00110111") else '0';
+  coproc_cm_rom_word_eq_113 <= '1' when coproc_cm_rom_addr = unsigned'("00110110") else '0';
+  coproc_cm_rom_word_eq_114 <= '1' when coproc_cm_rom_addr = unsigned'("00110011") else '0';
+  coproc_cm_rom_word_eq_115 <= '1' when coproc_cm_rom_addr = unsigned'("00110001") else '0';
+  coproc_cm_rom_word_eq_116 <= '1' when coproc_cm_rom_addr = unsigned'("00110000") else '0';
+  coproc_cm_rom_word_eq_117 <= '1' when coproc_cm_rom_addr = unsigned'("00101110") else '0';
+  coproc_cm_rom_word_eq_118 <= '1' when coproc_cm_rom_addr = unsigned'("00101100") else '0';
+  coproc_cm_rom_word_eq_119 <= '1' when coproc_cm_rom_addr = unsigned'("00101011") else '0';
+  coproc_cm_rom_word_eq_120 <= '1' when coproc_cm_rom_addr = unsigned'("00101010") else '0';
+  coproc_cm_rom_word_eq_121 <= '1' when coproc_cm_rom_addr = unsigned'("00101000") else '0';
+  coproc_cm_rom_word_eq_122 <= '1' when coproc_cm_rom_addr = unsigned'("00100111") else '0';
+  coproc_cm_rom_word_eq_123 <= '1' when coproc_cm_rom_addr = unsigned'("00100101") else '0';
+  coproc_cm_rom_word_eq_124 <= '1' when coproc_cm_rom_addr = unsigned'("00100100") else '0';
+  coproc_cm_rom_word_eq_125 <= '1' when coproc_cm_rom_addr = unsigned'("00100011") else '0';
+  coproc_cm_rom_word_eq_126 <= '1' when coproc_cm_rom_addr = unsigned'("00100010") else '0';
+  coproc_cm_rom_word_eq_127 <= '1' when coproc_cm_rom_addr = unsigned'("00100001") else '0';
+  coproc_cm_rom_word_eq_128 <= '1' when coproc_cm_rom_addr = unsigned'("00100000") else '0';
+  coproc_cm_rom_word_eq_129 <= '1' when coproc_cm_rom_addr = unsigned'("00011110") else '0';
+  coproc_cm_rom_word_eq_130 <= '1' when coproc_cm_rom_addr = unsigned'("00011011") else '0';
+  coproc_cm_rom_word_eq_131 <= '1' when coproc_cm_rom_addr = unsigned'("00011010") else '0';
+  coproc_cm_rom_word_eq_132 <= '1' when coproc_cm_rom_addr = unsigned'("00011000") else '0';
+  coproc_cm_rom_word_eq_133 <= '1' when coproc_cm_rom_addr = unsigned'("00010101") else '0';
+  coproc_cm_rom_word_eq_134 <= '1' when coproc_cm_rom_addr = unsigned'("00010100") else '0';
+  coproc_cm_rom_word_eq_135 <= '1' when coproc_cm_rom_addr = unsigned'("00010011") else '0';
+  coproc_cm_rom_word_eq_136 <= '1' when coproc_cm_rom_addr = unsigned'("00010010") else '0';
+  coproc_cm_rom_word_eq_137 <= '1' when coproc_cm_rom_addr = unsigned'("00010001") else '0';
+  coproc_cm_rom_word_eq_138 <= '1' when coproc_cm_rom_addr = unsigned'("00010000") else '0';
+  coproc_cm_rom_word_eq_139 <= '1' when coproc_cm_rom_addr = unsigned'("00001101") else '0';
+  coproc_cm_rom_word_eq_140 <= '1' when coproc_cm_rom_addr = unsigned'("00000111") else '0';
+  coproc_cm_rom_word_eq_141 <= '1' when coproc_cm_rom_addr = unsigned'("00000110") else '0';
+  coproc_cm_rom_word_eq_142 <= '1' when coproc_cm_rom_addr = unsigned'("00000100") else '0';
+  coproc_cm_rom_word_eq_143 <= '1' when coproc_cm_rom_addr = unsigned'("00000011") else '0';
   with coproc_cm_rom_addr select coproc_cm_rom_word_next <=
       -- coproc_cm_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
       unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
@@ -6630,126 +6585,211 @@ begin
       -- coproc_cm_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
       unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
       unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  coproc_cm_rom_word_reduce_or <= '1' when unsigned'(coproc_cm_rom_word_eq_129 &
-        coproc_cm_rom_word_eq_128 & coproc_cm_rom_word_eq_125 & coproc_cm_rom_word_eq_124 &
-        coproc_cm_rom_word_eq_123 & coproc_cm_rom_word_eq_121 & coproc_cm_rom_word_eq_120 &
-        coproc_cm_rom_word_eq_119 & coproc_cm_rom_word_eq_118 & coproc_cm_rom_word_eq_117 &
-        coproc_cm_rom_word_eq_116 & coproc_cm_rom_word_eq_115 & coproc_cm_rom_word_eq_114 &
-        coproc_cm_rom_word_eq_113 & coproc_cm_rom_word_eq_112 & coproc_cm_rom_word_eq_99 &
+  coproc_cm_rom_word_reduce_or <= '1' when unsigned'(coproc_cm_rom_word_eq_98 &
         coproc_cm_rom_word_eq_97 & coproc_cm_rom_word_eq_96 & coproc_cm_rom_word_eq_95 &
         coproc_cm_rom_word_eq_94 & coproc_cm_rom_word_eq_93 & coproc_cm_rom_word_eq_92 &
         coproc_cm_rom_word_eq_91 & coproc_cm_rom_word_eq_90 & coproc_cm_rom_word_eq_89 &
         coproc_cm_rom_word_eq_88 & coproc_cm_rom_word_eq_87 & coproc_cm_rom_word_eq_86 &
-        coproc_cm_rom_word_eq_85 & coproc_cm_rom_word_eq_84 & coproc_cm_rom_word_eq_83 &
-        coproc_cm_rom_word_eq_82 & coproc_cm_rom_word_eq_81 & coproc_cm_rom_word_eq_80 &
-        coproc_cm_rom_word_eq_65 & coproc_cm_rom_word_eq_64 & coproc_cm_rom_word_eq_63 &
-        coproc_cm_rom_word_eq_62 & coproc_cm_rom_word_eq_61 & coproc_cm_rom_word_eq_60 &
-        coproc_cm_rom_word_eq_59 & coproc_cm_rom_word_eq_58 & coproc_cm_rom_word_eq_57 &
-        coproc_cm_rom_word_eq_56 & coproc_cm_rom_word_eq_55 & coproc_cm_rom_word_eq_54 &
-        coproc_cm_rom_word_eq_53 & coproc_cm_rom_word_eq_52 & coproc_cm_rom_word_eq_51 &
-        coproc_cm_rom_word_eq_50 & coproc_cm_rom_word_eq_49 &
-        coproc_cm_rom_word_eq_48) /= 0 else '0';
+        coproc_cm_rom_word_eq_85 & coproc_cm_rom_word_eq_84 & coproc_cm_rom_word_eq_76 &
+        coproc_cm_rom_word_eq_75 & coproc_cm_rom_word_eq_74 & coproc_cm_rom_word_eq_73 &
+        coproc_cm_rom_word_eq_72 & coproc_cm_rom_word_eq_71 & coproc_cm_rom_word_eq_70 &
+        coproc_cm_rom_word_eq_69 & coproc_cm_rom_word_eq_68 & coproc_cm_rom_word_eq_67 &
+        coproc_cm_rom_word_eq_66 & coproc_cm_rom_word_eq_65 & coproc_cm_rom_word_eq_64 &
+        coproc_cm_rom_word_eq_63 & coproc_cm_rom_word_eq_62 & coproc_cm_rom_word_eq_61 &
+        coproc_cm_rom_word_eq_60 & coproc_cm_rom_word_eq_59 & coproc_cm_rom_word_eq_58 &
+        coproc_cm_rom_word_eq_47 & coproc_cm_rom_word_eq_46 & coproc_cm_rom_word_eq_45 &
+        coproc_cm_rom_word_eq_44 & coproc_cm_rom_word_eq_43 & coproc_cm_rom_word_eq_42 &
+        coproc_cm_rom_word_eq_41 & coproc_cm_rom_word_eq_40 & coproc_cm_rom_word_eq_39 &
+        coproc_cm_rom_word_eq_38 & coproc_cm_rom_word_eq_37 & coproc_cm_rom_word_eq_36 &
+        coproc_cm_rom_word_eq_35 & coproc_cm_rom_word_eq_34 & coproc_cm_rom_word_eq_33 &
+        coproc_cm_rom_word_eq_32 & coproc_cm_rom_word_eq_31 &
+        coproc_cm_rom_word_eq_30) /= 0 else '0';
   coproc_cm_step_next <= t32 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
-  t33 <= coproc_cm_word(34) and coproc_cordic_err;
-  t35 <= coproc_cm_word(45) and coproc_arith_err;
-  t38 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t39 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t40 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t34 <= t33 and t40;
-  coproc_cm_local_status_err_code_mux_3 <= coproc_cm_word(44 downto 37) when t34 = '1' else coproc_cm_word(55 downto 48);
-  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_3, 10);
-  t41 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t36 <= t35 and t41;
-  t42 <= t38 or t39;
+  t33 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t33(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t33 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
+  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t34 <= coproc_cm_word(34) and coproc_cordic_err;
+  t36 <= coproc_cm_word(45) and coproc_arith_err;
+  t39 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t40 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t41 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t35 <= t34 and t41;
+  coproc_cm_local_status_err_code_mux_4 <= coproc_cm_word(44 downto 37) when t35 = '1' else coproc_cm_word(55 downto 48);
+  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_4, 10);
+  t42 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t37 <= t36 and t42;
+  t43 <= t39 or t40;
   coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
-        t42) /= unsigned'("11") else '0';
-  t43 <= t34 or t36;
-  coproc_arith_sclr_next <= '1' when t42 = '1' else t43;
-  coproc_cm_fsm_state_mux <= unsigned'("00") when t43 = '1' else unsigned'("11");
-  coproc_cm_fsm_state_mux_2 <= unsigned'("00") when t42 = '1' else coproc_cm_fsm_state_mux;
-  coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_fsm_state_eq & t43 &
-        t42) /= unsigned'("1000") else '0';
+        t43) /= unsigned'("11") else '0';
+  t44 <= t35 or t37;
+  coproc_arith_sclr_mux <= '1' when t43 = '1' else t44;
+  coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux;
+  coproc_cm_fsm_state_mux_2 <= unsigned'("00") when t44 = '1' else unsigned'("11");
+  coproc_cm_fsm_state_mux_3 <= unsigned'("00") when t43 = '1' else coproc_cm_fsm_state_mux_2;
+  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_3;
+  coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err &
+        coproc_cm_fsm_state_eq & t44 & t43) /= unsigned'("10000") else '0';
   with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
-      unsigned'("0" & coproc_cm_fsm_state_mux_3) when "000",
-      unsigned'("0" & coproc_cm_fsm_state_mux_2) when "010",
-      unsigned'("100") when "011",
+      unsigned'("0" & coproc_cm_fsm_state_mux_5) when "000",
+      unsigned'("0" & coproc_cm_fsm_state_mux_4) when "010",
+      coproc_cm_fsm_state_mux when "011",
       unsigned'("101") when "100",
       unsigned'("000") when others;
   coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
-        t43) /= unsigned'("10") else '0';
-  t9 <= '1' when unsigned'(coproc_cm_chooser_run & t43 & t42) /= unsigned'("100") else '0';
-  t44 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
-  t45 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
-  coproc_cm_chooser_step <= '1' when unsigned'(t45 & t44) /= 0 else '0';
-  coproc_cm_fsm_state_reduce_bool <= '1' when unsigned'(t45 & t44 & coproc_cm_chooser_run &
-        coproc_cm_local_status_busy_next & t3) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t45 & t44 &
-        coproc_cm_local_status_input_refused_next & coproc_cm_local_status_done_next) /= 0 else '0';
+        t44) /= unsigned'("10") else '0';
+  t11 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & t44 &
+        t43) /= unsigned'("1000") else '0';
+  t45 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  t46 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t46 & t45) /= 0 else '0';
+  coproc_cm_fsm_state_reduce_bool <= '1' when unsigned'(t46 & coproc_cm_local_status_busy_next &
+        coproc_cm_chooser_run & t45 & t3) /= 0 else '0';
+  coproc_cm_local_status_busy_reduce_bool <= '1' when unsigned'(t46 &
+        coproc_cm_local_status_busy_next & coproc_cm_chooser_run & t3) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t46 & t45 &
+        coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
   coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_busy_next &
         coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
-  t46 <= coproc_cm_word(36 downto 35) when t34 = '1' else coproc_cm_word(47 downto 46);
-  t37 <= '1' when t46 = unsigned'("01") else '0';
-  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000001") when t37 = '1' else coproc_cm_local_status_err_code_add_2;
-  coproc_cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t42 = '1' else coproc_cm_local_status_err_code_mux_4;
+  coproc_cm_local_status_err_next <= '1' when unsigned'(coproc_cm_chooser_run & t46 &
+        coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
+  t12 <= '1' when unsigned'(t46 & coproc_cm_parity_err) /= unsigned'("10") else '0';
+  t47 <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
+  t48 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
+  t49 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
+  t50 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
+  t51 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
+  t52 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
+  t53 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
+  t54 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
+  t55 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
+  t56 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
+  t57 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
+  t58 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
+  t59 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
+  t60 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
+  t61 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
+  t62 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
+  t63 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
+  t64 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
+  t65 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
+  t66 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
+  t67 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
+  t68 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
+  t69 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
+  t70 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
+  t71 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
+  t72 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
+  t73 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
+  t74 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
+  t75 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  t76 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  t77 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  t78 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  t79 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  t80 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  t81 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  t82 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  t83 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  t84 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  t85 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  t86 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  t87 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  t88 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  t89 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  t90 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  t91 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  t92 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  t93 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  t94 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  t95 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  t96 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
+  t97 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t98 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  t99 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
+  t100 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
+  t101 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
+  t102 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
+  t103 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
+  t104 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
+  t105 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
+  t106 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
+  t107 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
+  t108 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
+  t109 <= '1' when coproc_cm_rom_addr = 0 else '0';
+  coproc_cm_rom_parity_next <= '1' when unsigned'(t109 & t108 & t107 & t106 & t105 & t104 & t103 &
+        t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 & t92 & t91 & t90 & t89 & t88 &
+        t87 & t86 & t85 & t84 & t83 & t82 & t81 & t80 & t79 & t78 & t77 & t76 & t75 & t74 & t73 &
+        t72 & t71 & t70 & t69 & t68 & t67 & t66 & t65 & t64 & t63 & t62 & t61 & t60 & t59 & t58 &
+        t57 & t56 & t55 & t54 & t53 & t52 & t51 & t50 & t49 & t48 & t47) /= 0 else '0';
+  t110 <= coproc_cm_word(36 downto 35) when t35 = '1' else coproc_cm_word(47 downto 46);
+  t38 <= '1' when t110 = unsigned'("01") else '0';
+  coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000001") when t38 = '1' else coproc_cm_local_status_err_code_add_2;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t43 = '1' else coproc_cm_local_status_err_code_mux_5;
+  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_2;
   with coproc_cm_fsm_state select coproc_cm_local_status_err_code_pmux <=
       unsigned'("0000000" & coproc_cm_local_status_err_code_mux) when "101",
-      coproc_cm_local_status_err_code_mux_2 when "010",
+      unsigned'("0000000101") when "011",
+      coproc_cm_local_status_err_code_mux_3 when "010",
       unsigned'("000" & coproc_cm_local_status_err_code_add) when "001",
       unsigned'("0000000000") when others;
-  coproc_cm_local_status_unreachable_next <= t37 when coproc_cm_chooser_run = '1' else '0';
-  t47 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
-  t48 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
-  coproc_cm_local_status_joints_4_mux <= t47 when coproc_cm_chooser_index(1) = '1' else t48;
-  coproc_cm_local_status_joints_4_mux_2 <= t48 when coproc_cm_chooser_index(1) = '1' else t47;
+  coproc_cm_local_status_unreachable_next <= t38 when coproc_cm_chooser_run = '1' else '0';
+  t111 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  t112 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  coproc_cm_local_status_joints_4_mux <= t111 when coproc_cm_chooser_index(1) = '1' else t112;
+  coproc_cm_local_status_joints_4_mux_2 <= t112 when coproc_cm_chooser_index(1) = '1' else t111;
   coproc_cm_local_status_joints_4_next <= coproc_cm_local_status_joints_4_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_4_mux_2;
-  t49 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
-  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t49 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t49 = '1' else unsigned'("00");
-  t50 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
-  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t50 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t50 = '1' else unsigned'("000");
-  t51 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
-  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t51 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t51 = '1' else unsigned'("000");
-  t52 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
-  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t52 = '1' else unsigned'("0000000000000000");
+  t113 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
+  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t113 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t113 = '1' else unsigned'("00");
+  t114 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
+  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t114 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t114 = '1' else unsigned'("000");
+  t115 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
+  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t115 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t115 = '1' else unsigned'("000");
+  t116 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
+  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t116 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d1_next <= coproc_cm_chooser_choose0_d1_mux or coproc_cm_chooser_choose0_d1_mux_2;
-  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t116 = '1' else unsigned'("00");
   coproc_cm_chooser_choose0_i1_next <= unsigned'("0" &
         coproc_cm_chooser_choose0_i1_mux) or unsigned'("0" & coproc_cm_chooser_choose0_i1_mux_2);
-  t53 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
-  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t53 = '1' else unsigned'("0000000000000000");
+  t117 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
+  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t117 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d2_next <= coproc_cm_chooser_choose0_d2_mux or coproc_cm_chooser_choose0_d2_mux_2;
-  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t53 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t117 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i2_next <= coproc_cm_chooser_choose0_i2_mux or coproc_cm_chooser_choose0_i2_mux_2;
-  t54 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
-  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t54 = '1' else unsigned'("0000000000000000");
+  t118 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
+  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t118 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d3_next <= coproc_cm_chooser_choose0_d3_mux or coproc_cm_chooser_choose0_d3_mux_2;
-  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t54 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t118 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i3_next <= coproc_cm_chooser_choose0_i3_mux or coproc_cm_chooser_choose0_i3_mux_2;
-  t55 <= not coproc_cm_chooser_choose0_f0;
-  coproc_cm_chooser_choose_win2_or <= t55 or coproc_cm_chooser_choose_win2_lt;
-  coproc_cm_chooser_choose_win2_or_2 <= t55 or coproc_cm_chooser_choose_win2_lt_2;
-  coproc_cm_chooser_choose_win2_or_3 <= t55 or coproc_cm_chooser_choose_win2_le;
+  t119 <= not coproc_cm_chooser_choose0_f0;
+  coproc_cm_chooser_choose_win2_or <= t119 or coproc_cm_chooser_choose_win2_lt;
+  coproc_cm_chooser_choose_win2_or_2 <= t119 or coproc_cm_chooser_choose_win2_lt_2;
+  coproc_cm_chooser_choose_win2_or_3 <= t119 or coproc_cm_chooser_choose_win2_le;
   coproc_cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win2_or &
         coproc_cm_chooser_choose_win2_or_2 &
         coproc_cm_chooser_choose_win2_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win2 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win2_reduce_and;
-  coproc_cm_chooser_choose_win3_or <= t55 or coproc_cm_chooser_choose_win3_lt;
-  coproc_cm_chooser_choose_win3_or_2 <= t55 or coproc_cm_chooser_choose_win3_lt_2;
-  coproc_cm_chooser_choose_win3_or_3 <= t55 or coproc_cm_chooser_choose_win3_lt_3;
+  coproc_cm_chooser_choose_win3_or <= t119 or coproc_cm_chooser_choose_win3_lt;
+  coproc_cm_chooser_choose_win3_or_2 <= t119 or coproc_cm_chooser_choose_win3_lt_2;
+  coproc_cm_chooser_choose_win3_or_3 <= t119 or coproc_cm_chooser_choose_win3_lt_3;
   coproc_cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win3_or &
         coproc_cm_chooser_choose_win3_or_2 &
         coproc_cm_chooser_choose_win3_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win3 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win3_reduce_and;
   coproc_cm_chooser_index_mux_3 <= coproc_cm_chooser_choose0_i2 when coproc_cm_chooser_choose_win2 = '1' else unsigned'("000");
   coproc_cm_chooser_index_mux_4 <= coproc_cm_chooser_choose0_i3 when coproc_cm_chooser_choose_win3 = '1' else unsigned'("000");
-  coproc_cm_chooser_index_or_3 <= t55 or coproc_cm_chooser_index_le;
-  coproc_cm_chooser_index_or_4 <= t55 or coproc_cm_chooser_index_le_2;
-  coproc_cm_chooser_index_or_5 <= t55 or coproc_cm_chooser_index_le_3;
-  coproc_cm_chooser_index_or_6 <= t55 or coproc_cm_chooser_index_lt;
-  coproc_cm_chooser_index_or_7 <= t55 or coproc_cm_chooser_index_le_4;
-  coproc_cm_chooser_index_or_8 <= t55 or coproc_cm_chooser_index_le_5;
+  coproc_cm_chooser_index_or_3 <= t119 or coproc_cm_chooser_index_le;
+  coproc_cm_chooser_index_or_4 <= t119 or coproc_cm_chooser_index_le_2;
+  coproc_cm_chooser_index_or_5 <= t119 or coproc_cm_chooser_index_le_3;
+  coproc_cm_chooser_index_or_6 <= t119 or coproc_cm_chooser_index_lt;
+  coproc_cm_chooser_index_or_7 <= t119 or coproc_cm_chooser_index_le_4;
+  coproc_cm_chooser_index_or_8 <= t119 or coproc_cm_chooser_index_le_5;
   coproc_cm_chooser_index_reduce_and <= '1' when unsigned'(coproc_cm_chooser_index_or_5 &
         coproc_cm_chooser_index_or_3 & coproc_cm_chooser_index_or_4) = unsigned'("111") else '0';
   coproc_cm_chooser_index_and <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_index_reduce_and;
@@ -6761,128 +6801,128 @@ begin
   coproc_cm_chooser_index_or <= coproc_cm_chooser_index_mux or coproc_cm_chooser_index_mux_2;
   coproc_cm_chooser_index_or_2 <= coproc_cm_chooser_index_or or coproc_cm_chooser_index_mux_3;
   coproc_cm_chooser_index_next <= coproc_cm_chooser_index_or_2 or coproc_cm_chooser_index_mux_4;
-  t87 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
-  t88 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
-  t89 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t62 <= coproc_cm_local_results_y_out_file_en and t89;
-  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t62 = '1' else unsigned(coproc_cordic_x_out);
-  t90 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t63 <= coproc_cm_local_results_r_out_file_en and t90;
-  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t63 = '1' else coproc_cm_local_file_2_mux_2;
-  t91 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t64 <= coproc_cm_local_results_r_out_file_en and t91;
-  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t64 = '1' else unsigned(coproc_cordic_z_out);
-  t92 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t65 <= coproc_cm_local_results_r_out_file_en and t92;
-  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t65 = '1' else unsigned(coproc_cordic_x_out);
-  t93 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t66 <= coproc_cm_local_results_y_out_file_en and t93;
-  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t66 = '1' else unsigned(coproc_cordic_x_out);
-  t94 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t67 <= coproc_cm_local_results_z_out_file_en and t94;
-  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t67 = '1' else coproc_cm_local_file_11_mux_3;
-  t95 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t68 <= coproc_cm_local_results_r_out_file_en and t95;
-  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t68 = '1' else coproc_cm_local_file_11_mux_2;
-  t96 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t69 <= coproc_cm_local_results_z_out_file_en and t96;
-  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t69 = '1' else unsigned(coproc_cordic_y_out);
-  t97 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t70 <= coproc_cm_local_results_r_out_file_en and t97;
-  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t70 = '1' else coproc_cm_local_file_13_mux_2;
-  t98 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t71 <= coproc_cm_local_results_r_out_file_en and t98;
-  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t71 = '1' else unsigned(coproc_cordic_y_out);
-  t99 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t72 <= coproc_cm_local_results_r_out_file_en and t99;
-  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t72 = '1' else unsigned(coproc_cordic_y_out);
-  t100 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t73 <= coproc_cm_local_results_r_out_file_en and t100;
-  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t73 = '1' else unsigned(coproc_cordic_z_out);
-  t101 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t74 <= coproc_cm_local_results_r_out_file_en and t101;
-  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t74 = '1' else unsigned(coproc_cordic_z_out);
-  t102 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t75 <= coproc_cm_local_results_r_out_file_en and t102;
-  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t75 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_cm_local_file_18_reduce_bool <= '1' when unsigned'(t75 &
+  t151 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
+  t152 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
+  t153 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t126 <= coproc_cm_local_results_y_out_file_en and t153;
+  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t126 = '1' else unsigned(coproc_cordic_x_out);
+  t154 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t127 <= coproc_cm_local_results_r_out_file_en and t154;
+  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t127 = '1' else coproc_cm_local_file_2_mux_2;
+  t155 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t128 <= coproc_cm_local_results_r_out_file_en and t155;
+  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t128 = '1' else unsigned(coproc_cordic_z_out);
+  t156 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t129 <= coproc_cm_local_results_r_out_file_en and t156;
+  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t129 = '1' else unsigned(coproc_cordic_x_out);
+  t157 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t130 <= coproc_cm_local_results_y_out_file_en and t157;
+  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t130 = '1' else unsigned(coproc_cordic_x_out);
+  t158 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t131 <= coproc_cm_local_results_z_out_file_en and t158;
+  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t131 = '1' else coproc_cm_local_file_11_mux_3;
+  t159 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t132 <= coproc_cm_local_results_r_out_file_en and t159;
+  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t132 = '1' else coproc_cm_local_file_11_mux_2;
+  t160 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t133 <= coproc_cm_local_results_z_out_file_en and t160;
+  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t133 = '1' else unsigned(coproc_cordic_y_out);
+  t161 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t134 <= coproc_cm_local_results_r_out_file_en and t161;
+  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t134 = '1' else coproc_cm_local_file_13_mux_2;
+  t162 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t135 <= coproc_cm_local_results_r_out_file_en and t162;
+  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t135 = '1' else unsigned(coproc_cordic_y_out);
+  t163 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t136 <= coproc_cm_local_results_r_out_file_en and t163;
+  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t136 = '1' else unsigned(coproc_cordic_y_out);
+  t164 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t137 <= coproc_cm_local_results_r_out_file_en and t164;
+  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t137 = '1' else unsigned(coproc_cordic_z_out);
+  t165 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t138 <= coproc_cm_local_results_r_out_file_en and t165;
+  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t138 = '1' else unsigned(coproc_cordic_z_out);
+  t166 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t139 <= coproc_cm_local_results_r_out_file_en and t166;
+  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t139 = '1' else unsigned(coproc_cordic_y_out);
+  coproc_cm_local_file_18_reduce_bool <= '1' when unsigned'(t139 &
         coproc_cm_local_file_18_and) /= 0 else '0';
-  t103 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t76 <= coproc_cm_local_results_y_out_file_en and t103;
-  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t76 = '1' else unsigned(coproc_cordic_x_out);
-  t104 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t77 <= coproc_cm_local_results_r_out_file_en and t104;
-  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t77 = '1' else coproc_cm_local_file_23_mux;
-  coproc_cm_local_file_23_reduce_bool <= '1' when unsigned'(t77 & t76 &
+  t167 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t140 <= coproc_cm_local_results_y_out_file_en and t167;
+  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t140 = '1' else unsigned(coproc_cordic_x_out);
+  t168 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t141 <= coproc_cm_local_results_r_out_file_en and t168;
+  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t141 = '1' else coproc_cm_local_file_23_mux;
+  coproc_cm_local_file_23_reduce_bool <= '1' when unsigned'(t141 & t140 &
         coproc_cm_local_file_23_and) /= 0 else '0';
-  t105 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
-  t78 <= coproc_io_fw_expecting and t105;
-  t106 <= not bridge_access_addr(6);
-  coproc_io_fw_is_input_and_2 <= t106 and coproc_io_fw_is_input_logic_not;
+  t169 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
+  t142 <= coproc_io_fw_expecting and t169;
+  t170 <= not bridge_access_addr(6);
+  coproc_io_fw_is_input_and_2 <= t170 and coproc_io_fw_is_input_logic_not;
   coproc_io_fw_is_input_reduce_or <= '1' when unsigned'(coproc_io_fw_is_input_and_2 &
         coproc_io_fw_is_input_and) /= 0 else '0';
-  coproc_io_fw_single_and <= t106 and coproc_io_fw_single_eq;
-  coproc_io_fw_single_and_3 <= t106 and coproc_io_fw_single_eq_3;
-  t107 <= not bridge_access_addr(8);
-  t59 <= t107 and bridge_access_addr(9);
-  t108 <= not bridge_access_addr(9);
-  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t108 & t59 &
+  coproc_io_fw_single_and <= t170 and coproc_io_fw_single_eq;
+  coproc_io_fw_single_and_3 <= t170 and coproc_io_fw_single_eq_3;
+  t171 <= not bridge_access_addr(8);
+  t123 <= t171 and bridge_access_addr(9);
+  t172 <= not bridge_access_addr(9);
+  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t172 & t123 &
         coproc_io_fw_single_and) /= 0 else '0';
   coproc_io_fw_single_not <= not coproc_io_fw_single_reduce_or;
-  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t108 & t59 & coproc_io_fw_single_and_4 &
+  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t172 & t123 & coproc_io_fw_single_and_4 &
         coproc_io_fw_single_and_3 & coproc_io_fw_single_and_2) /= 0 else '0';
   coproc_io_fw_single <= coproc_io_fw_single_not and coproc_io_fw_single_reduce_or_2;
-  t109 <= not bridge_access_addr(5);
-  t57 <= t109 and t87;
-  t114 <= not coproc_io_ok;
-  t83 <= coproc_io_fw_convert3 and t114;
-  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
-        t83) = unsigned'("11") else '0';
+  t173 <= not bridge_access_addr(5);
+  t121 <= t173 and t151;
+  t178 <= not coproc_io_ok;
+  t147 <= coproc_io_fw_convert3 and t178;
+  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_6 <= '1' when unsigned'(coproc_io_fw_refused_eq_7 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_7 <= '1' when unsigned'(coproc_io_fw_refused_eq_12 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_8 <= '1' when unsigned'(coproc_io_fw_refused_eq_8 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_13 <= '1' when unsigned'(coproc_io_fw_refused_eq_17 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_14 <= '1' when unsigned'(coproc_io_fw_refused_eq_3 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_15 <= '1' when unsigned'(coproc_io_fw_refused_eq_10 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_16 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
-        t83) = unsigned'("11") else '0';
+        t147) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_17 <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
-        t83) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
-        t83) = unsigned'("11") else '0';
-  t115 <= not bridge_refuse;
-  t116 <= coproc_io_1 or coproc_io_2;
-  t117 <= t116 or coproc_io_3;
-  t118 <= t117 or coproc_io_0;
-  coproc_io_from_fixed_code_next <= t118 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
-  t120 <= bridge_rd or bridge_wr;
-  coproc_io_bus_acked_next <= bridge_access and t120;
+        t147) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
+        t147) = unsigned'("11") else '0';
+  t179 <= not bridge_refuse;
+  t180 <= coproc_io_1 or coproc_io_2;
+  t181 <= t180 or coproc_io_3;
+  t182 <= t181 or coproc_io_0;
+  coproc_io_from_fixed_code_next <= t182 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
+  t184 <= bridge_rd or bridge_wr;
+  coproc_io_bus_acked_next <= bridge_access and t184;
   coproc_io_bus_first <= coproc_io_bus_acked_next and coproc_io_bus_first_not;
-  t56 <= coproc_io_bus_first and bridge_refuse;
-  t61 <= t81 and t88;
-  coproc_io_write_start <= bridge_gdb_w(0) when t61 = '1' else '0';
+  t120 <= coproc_io_bus_first and bridge_refuse;
+  t125 <= t145 and t152;
+  coproc_io_write_start <= bridge_gdb_w(0) when t125 = '1' else '0';
   coproc_io_start_request <= coproc_io_write_start or coproc_io_start_waiting;
   coproc_cm_local_start <= coproc_io_start_request and coproc_cm_local_start_not;
   coproc_cm_chooser_clear_mux_2 <= coproc_cm_chooser_clear_mux when coproc_cm_local_start = '1' else '0';
@@ -6894,13 +6934,13 @@ begin
   coproc_cm_local_file_1_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
         coproc_cm_local_file_1_and) /= 0 else '0';
   coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
-  coproc_cm_local_file_2_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t62 &
-        coproc_cm_local_file_2_and & t63) /= 0 else '0';
+  coproc_cm_local_file_2_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t126 &
+        coproc_cm_local_file_2_and & t127) /= 0 else '0';
   coproc_cm_local_file_3_next <= coproc_io_h_cur1 when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_3_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
         coproc_cm_local_file_3_and) /= 0 else '0';
   coproc_cm_local_file_4_next <= coproc_io_h_cur4 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_4_mux;
-  coproc_cm_local_file_4_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t64 &
+  coproc_cm_local_file_4_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t128 &
         coproc_cm_local_file_4_and) /= 0 else '0';
   coproc_cm_local_file_5_next <= coproc_io_h_ay when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_5_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
@@ -6909,7 +6949,7 @@ begin
   coproc_cm_local_file_6_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
         coproc_cm_local_file_6_and) /= 0 else '0';
   coproc_cm_local_file_7_next <= coproc_io_h_oy when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_7_mux;
-  coproc_cm_local_file_7_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t65 &
+  coproc_cm_local_file_7_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t129 &
         coproc_cm_local_file_7_and) /= 0 else '0';
   coproc_cm_local_file_8_next <= coproc_io_h_ax when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_8_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
@@ -6921,53 +6961,53 @@ begin
   coproc_cm_local_file_10_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
         coproc_cm_local_file_10_and) /= 0 else '0';
   coproc_cm_local_file_11_next <= coproc_io_h_ox when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_11_mux;
-  coproc_cm_local_file_11_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t68 & t67 &
-        t66 & coproc_cm_local_file_11_and) /= 0 else '0';
+  coproc_cm_local_file_11_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t132 & t131 &
+        t130 & coproc_cm_local_file_11_and) /= 0 else '0';
   coproc_cm_local_file_12_next <= coproc_io_h_cur2 when coproc_cm_chooser_clear = '1' else unsigned(coproc_cordic_z_out);
   coproc_cm_local_file_12_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
         coproc_cm_local_file_12_and) /= 0 else '0';
   coproc_cm_local_file_13_next <= coproc_io_h_cur3 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_13_mux;
-  coproc_cm_local_file_13_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t70 & t69 &
+  coproc_cm_local_file_13_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t134 & t133 &
         coproc_cm_local_file_13_and) /= 0 else '0';
   coproc_cm_local_file_14_next <= coproc_io_h_cur6 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_14_mux;
-  coproc_cm_local_file_14_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t71 &
+  coproc_cm_local_file_14_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t135 &
         coproc_cm_local_file_14_and) /= 0 else '0';
   coproc_cm_local_file_15_next <= coproc_io_h_az when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_15_mux;
-  coproc_cm_local_file_15_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t72 &
+  coproc_cm_local_file_15_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t136 &
         coproc_cm_local_file_15_and) /= 0 else '0';
   coproc_cm_local_file_16_next <= coproc_io_h_nz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_16_mux;
-  coproc_cm_local_file_16_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t73 &
+  coproc_cm_local_file_16_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t137 &
         coproc_cm_local_file_16_and) /= 0 else '0';
   coproc_cm_local_file_17_next <= coproc_io_h_oz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_17_mux;
-  coproc_cm_local_file_17_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t74 &
+  coproc_cm_local_file_17_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t138 &
         coproc_cm_local_file_17_and) /= 0 else '0';
   coproc_cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_run &
         coproc_cm_chooser_clear) /= 0 else '0';
   coproc_io_bus_err_and <= coproc_cm_local_start and coproc_cm_local_status_busy;
   coproc_io_start_waiting_next <= coproc_io_start_request and coproc_io_fw_converting;
-  t7 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
+  t5 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
         coproc_cm_local_start) /= unsigned'("10") else '0';
-  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t7 & coproc_cm_fsm_state_reduce_bool &
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t5 & coproc_cm_fsm_state_reduce_bool &
         coproc_cm_fsm_state_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t7 & t9 &
-        coproc_cm_local_status_busy_reduce_bool) = unsigned'("111") else '0';
-  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t7 &
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t5 &
+        coproc_cm_local_status_busy_reduce_bool & t11 & t12) = unsigned'("1111") else '0';
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t5 &
         coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t7 &
+  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t5 &
         coproc_cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t7 & t6 &
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t5 & t9 &
         coproc_cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t7 & t5 & t6 &
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t5 & t8 & t9 &
         coproc_cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t7 & t11 &
-        coproc_cm_local_status_unreachable_ne &
-        coproc_cm_local_status_unreachable_ne_2) = unsigned'("1111") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t7 & t11) = unsigned'("11") else '0';
-  t84 <= coproc_io_bus_first and bridge_rd;
-  t85 <= t84 and t115;
-  t123 <= unsigned'("0000000000000000") when t56 = '1' else coproc_io_gdb_reg;
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t5 & t7 &
+        coproc_cm_local_status_unreachable_ne & coproc_cm_local_status_unreachable_ne_2 &
+        coproc_cm_local_status_unreachable_ne_3) = unsigned'("11111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t5 & t7) = unsigned'("11") else '0';
+  t148 <= coproc_io_bus_first and bridge_rd;
+  t149 <= t148 and t179;
+  t188 <= unsigned'("0000000000000000") when t120 = '1' else coproc_io_gdb_reg;
   with coproc_io_decode_raddr select coproc_io_gdb_reg_pmux <=
-      t123 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
+      t188 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
       unsigned'("0000000000000100") when "0100011110" | "0100011101" | "0100011100",
       unsigned'("0011001001000100") when "0100011011",
       unsigned'("1111100000000000") when "0100011010",
@@ -7037,408 +7077,408 @@ begin
       unsigned'("0000000000000001") when "0000000001",
       unsigned'("0001110000001101") when "0000000000",
       unsigned'("0000000000000000") when others;
-  t137 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
-  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(1 downto 0) when t137 = '1' else unsigned'("00");
-  t138 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
-  t139 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
-  t140 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
-  t141 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
-  t142 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
-  t143 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
-  t144 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
-  t145 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
-  t146 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
-  t147 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
-  t148 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
-  t149 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
-  t150 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
-  t151 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
-  t152 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
-  t153 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
-  t154 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
-  t155 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
-  t156 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
-  t158 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
-  t159 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
-  t160 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
-  t161 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
-  t162 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
-  t163 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
-  t164 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
-  t165 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
-  t166 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
-  t167 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
-  t168 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
-  t169 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
-  t170 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
-  t171 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
-  t172 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
-  t173 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
-  t174 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
-  t175 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
-  t176 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
-  t177 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
-  t178 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
-  t179 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
-  t180 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
-  t181 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
-  t182 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
-  t183 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
-  t184 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
-  t185 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
-  t186 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
-  t187 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
-  t188 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
-  t189 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
-  t190 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
-  t191 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
-  t192 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
-  t193 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
-  t194 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
-  t195 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
-  t196 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
-  t197 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
-  t198 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
-  t199 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
-  t200 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
-  t201 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
-  t202 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
-  t203 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
-  t204 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
-  t205 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
-  t206 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
-  t207 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
-  t208 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
-  t209 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
-  t210 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
-  t211 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
-  t212 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
-  t213 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
-  t214 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
-  t215 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
-  t216 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
-  t217 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
-  t218 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
-  t219 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
-  t220 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
-  t221 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
-  t222 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
-  t223 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
-  t224 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
-  t225 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
-  t226 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
-  t227 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
-  t228 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
-  t229 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
-  t230 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
-  t231 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
-  t232 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
-  t233 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
-  t234 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
-  t235 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
-  t236 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
-  t237 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
-  t238 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
-  t239 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
-  t240 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
-  t241 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
-  t242 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
-  t243 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
-  t244 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
-  t245 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
-  t246 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
-  t247 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
-  t248 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
-  t249 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
-  t250 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
-  t251 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
-  t252 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
-  t253 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
-  t254 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
-  t255 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
-  t256 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
-  t257 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
-  t258 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
-  t259 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
-  t260 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
-  t261 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
-  t262 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
-  t263 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
-  t264 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
-  t265 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
-  t266 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
-  t267 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
-  t268 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
-  t269 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
-  t270 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
-  t271 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
-  t272 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
-  t273 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
-  t274 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
-  t275 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
-  t276 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
-  t277 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
-  t278 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
-  t279 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
-  t280 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
-  t281 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
-  t282 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
-  t283 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
-  t284 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
-  t285 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
-  t286 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
-  t287 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
-  t288 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
-  t289 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
-  t290 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
-  t291 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
-  t292 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
-  t293 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
-  t294 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
-  t295 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
-  t296 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
-  t297 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
-  t298 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
-  t299 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
-  t300 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
-  t301 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
-  t302 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
-  t303 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
-  t304 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
-  t305 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
-  t306 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
-  t307 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
-  t308 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
-  t309 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
-  t310 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
-  t311 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
-  t312 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
-  t313 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
-  t314 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
-  t315 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
-  t316 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
-  t317 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
-  t318 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
-  t319 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
-  t320 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
-  t321 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
-  t322 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
-  t323 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
-  t324 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
-  t325 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
-  t326 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
-  t327 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
-  t328 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
-  t329 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
-  t330 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
-  t331 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
-  t332 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
-  t333 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
-  t334 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
-  t335 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
-  t336 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
-  t337 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
-  t338 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
-  t339 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
-  t340 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
-  t341 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
-  t342 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
-  t343 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
-  t344 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
-  t345 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
-  t346 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
-  t347 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
-  t348 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
-  t349 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
-  t350 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
-  t351 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
-  t352 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
-  t353 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
-  t354 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
-  t355 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
-  t356 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
-  t357 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
-  t358 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
-  t359 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
-  t360 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
-  t361 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
-  t362 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
-  t363 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
-  t364 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
-  t365 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
-  t366 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
-  t367 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
-  t368 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
-  t369 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
-  t370 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
-  t371 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
-  t372 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
-  t373 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
-  t374 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
-  t375 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
-  t376 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
-  t377 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
-  t378 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
-  t379 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
-  t380 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
-  t381 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
-  t382 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
-  t127 <= '1' when unsigned'(t298 & t297 & t296 & t295 & t294 & t292 & t291 & t290 & t289 & t288 &
-        t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 &
-        t273 & t272 & t269 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t258 &
-        t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t247 & t246 & t245 & t244 &
-        t243 & t242 & t241 & t240 & t239 & t238 & t236 & t235 & t234 & t233 & t232 & t231 & t230 &
-        t229 & t228 & t227 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 &
-        t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t203 & t202 & t201 &
-        t200 & t199 & t198 & t197 & t196 & t195 & t194 & t192 & t191 & t190 & t189 & t188 & t187 &
-        t186 & t185 & t184 & t183 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 &
-        t172 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 & t162 & t161 & t382 & t381 &
-        t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t371 & t370 & t369 & t368 & t367 &
-        t366 & t365 & t364 & t363 & t362 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 &
-        t352 & t351 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t338 &
-        t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t327 & t326 & t325 & t324 &
-        t323 & t322 & t321 & t320 & t319 & t318 & t316 & t315 & t314 & t313 & t312 & t311 & t310 &
-        t309 & t308 & t307 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t293 & t282 & t271 &
-        t259 & t248 & t237 & t226 & t215 & t204 & t193 & t182 & t171 & t160 & t372 & t361 & t350 &
-        t339 & t328 & t317 & t306 & t270 & t159 & t158) /= 0 else '0';
-  t383 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
-  t384 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
-  t385 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
-  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t385 & t384 & t383) /= 0 else '0';
-  t386 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
-  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
-  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
-  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
-  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
-  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
-  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
-  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
-  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
-  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
-  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
-  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
-  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
-  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
-  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
-  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
-  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
-  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
-  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
-  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
-  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
-  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
-  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
-  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
-  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
-  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
-  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
-  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
-  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
-  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
-  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
-  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
-  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
-  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
-  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
-  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
-  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
-  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
-  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
-  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
-  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
-  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
-  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
-  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
-  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
-  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
-  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
-  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
-  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
-  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
-  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
-  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
-  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
-  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
-  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
-  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
-  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
-  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
-  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
-  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
-  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
-  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
-  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
-  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
-  t450 <= '1' when coproc_io_decode_raddr = 0 else '0';
-  t1 <= '1' when unsigned'(t395 & t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 & t442 &
-        t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 & t429 &
-        t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 &
-        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 &
-        t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 & t392 & t391 & t390 & t389 &
-        t388 & t387 & t386 & t385 & t384 & t383 & t298 & t297 & t296 & t295 & t294 & t292 & t291 &
-        t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 &
-        t276 & t275 & t274 & t273 & t272 & t269 & t268 & t267 & t266 & t265 & t264 & t263 & t262 &
-        t261 & t260 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t247 &
-        t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t236 & t235 & t234 & t233 &
-        t232 & t231 & t230 & t229 & t228 & t227 & t225 & t224 & t223 & t222 & t221 & t220 & t219 &
-        t218 & t217 & t216 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 &
-        t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t192 & t191 & t190 &
-        t189 & t188 & t187 & t186 & t185 & t184 & t183 & t181 & t180 & t179 & t178 & t177 & t176 &
-        t175 & t174 & t173 & t172 & t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 & t162 &
-        t161 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t371 & t370 &
-        t369 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t360 & t359 & t358 & t357 & t356 &
-        t355 & t354 & t353 & t352 & t351 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 &
-        t341 & t340 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t327 &
-        t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t316 & t315 & t314 & t313 &
-        t312 & t311 & t310 & t309 & t308 & t307 & t305 & t304 & t303 & t302 & t301 & t300 & t299 &
-        t293 & t282 & t271 & t259 & t248 & t237 & t226 & t215 & t204 & t193 & t182 & t171 & t160 &
-        t372 & t361 & t350 & t339 & t328 & t317 & t306 & t270 & t159 & t158) /= 0 else '0';
-  t456 <= '1' when unsigned'(t108 & t59 & t57) /= 0 else '0';
-  t58 <= bridge_access_addr(9) and t456;
-  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t58) /= 0 else '0';
-  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t58 = '1' else unsigned'("0000000");
-  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t58 = '1' else '0';
-  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t58 = '1' else '0';
+  t201 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
+  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(1 downto 0) when t201 = '1' else unsigned'("00");
+  t202 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
+  t203 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
+  t204 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
+  t205 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
+  t206 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
+  t207 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
+  t208 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
+  t209 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
+  t210 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
+  t211 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
+  t212 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
+  t213 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
+  t214 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
+  t215 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
+  t216 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
+  t217 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
+  t218 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
+  t219 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
+  t220 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
+  t222 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
+  t223 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
+  t224 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
+  t225 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
+  t226 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
+  t227 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
+  t228 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
+  t229 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
+  t230 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
+  t231 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
+  t232 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
+  t233 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
+  t234 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
+  t235 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
+  t236 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
+  t237 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
+  t238 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
+  t239 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
+  t240 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
+  t241 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
+  t242 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
+  t243 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
+  t244 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
+  t245 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
+  t246 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
+  t247 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
+  t248 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
+  t249 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
+  t250 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
+  t251 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
+  t252 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
+  t253 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
+  t254 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
+  t255 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
+  t256 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
+  t257 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
+  t258 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
+  t259 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
+  t260 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
+  t261 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
+  t262 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
+  t263 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
+  t264 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
+  t265 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
+  t266 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
+  t267 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
+  t268 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
+  t269 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
+  t270 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
+  t271 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
+  t272 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
+  t273 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
+  t274 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
+  t275 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
+  t276 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
+  t277 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
+  t278 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
+  t279 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
+  t280 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
+  t281 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
+  t282 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
+  t283 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
+  t284 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
+  t285 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
+  t286 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
+  t287 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
+  t288 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
+  t289 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
+  t290 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
+  t291 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
+  t292 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
+  t293 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
+  t294 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
+  t295 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
+  t296 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
+  t297 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
+  t298 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
+  t299 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
+  t300 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
+  t301 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
+  t302 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
+  t303 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
+  t304 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
+  t305 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
+  t306 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
+  t307 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
+  t308 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
+  t309 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
+  t310 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
+  t311 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
+  t312 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
+  t313 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
+  t314 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
+  t315 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
+  t316 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
+  t317 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
+  t318 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
+  t319 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
+  t320 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
+  t321 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
+  t322 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
+  t323 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
+  t324 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
+  t325 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
+  t326 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
+  t327 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
+  t328 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
+  t329 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
+  t330 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
+  t331 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
+  t332 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
+  t333 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
+  t334 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
+  t335 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
+  t336 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
+  t337 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
+  t338 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
+  t339 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
+  t340 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
+  t341 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
+  t342 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
+  t343 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
+  t344 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
+  t345 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
+  t346 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
+  t347 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
+  t348 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
+  t349 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
+  t350 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
+  t351 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
+  t352 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
+  t353 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
+  t354 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
+  t355 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
+  t356 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
+  t357 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
+  t358 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
+  t359 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
+  t360 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
+  t361 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
+  t362 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
+  t363 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
+  t364 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
+  t365 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
+  t366 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
+  t367 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
+  t368 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
+  t369 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
+  t370 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
+  t371 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
+  t372 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
+  t373 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
+  t374 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
+  t375 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
+  t376 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
+  t377 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
+  t378 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
+  t379 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
+  t380 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
+  t381 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
+  t382 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
+  t383 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
+  t384 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
+  t385 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
+  t386 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
+  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
+  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
+  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
+  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
+  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
+  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
+  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
+  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
+  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
+  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
+  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
+  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
+  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
+  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
+  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
+  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
+  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
+  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
+  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
+  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
+  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
+  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
+  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
+  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
+  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
+  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
+  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
+  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
+  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
+  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
+  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
+  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
+  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
+  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
+  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
+  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
+  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
+  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
+  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
+  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
+  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
+  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
+  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
+  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
+  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
+  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
+  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
+  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
+  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
+  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
+  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
+  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
+  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
+  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
+  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
+  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
+  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
+  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
+  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
+  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
+  t187 <= '1' when unsigned'(t362 & t361 & t360 & t359 & t358 & t356 & t355 & t354 & t353 & t352 &
+        t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 &
+        t337 & t336 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t322 &
+        t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t311 & t310 & t309 & t308 &
+        t307 & t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 & t296 & t295 & t294 &
+        t293 & t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
+        t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t267 & t266 & t265 &
+        t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 & t253 & t252 & t251 &
+        t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t237 &
+        t236 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t446 & t445 &
+        t444 & t443 & t442 & t441 & t440 & t439 & t438 & t437 & t435 & t434 & t433 & t432 & t431 &
+        t430 & t429 & t428 & t427 & t426 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
+        t416 & t415 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t402 &
+        t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t391 & t390 & t389 & t388 &
+        t387 & t386 & t385 & t384 & t383 & t382 & t380 & t379 & t378 & t377 & t376 & t375 & t374 &
+        t373 & t372 & t371 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t357 & t346 & t335 &
+        t323 & t312 & t301 & t290 & t279 & t268 & t257 & t246 & t235 & t224 & t436 & t425 & t414 &
+        t403 & t392 & t381 & t370 & t334 & t223 & t222) /= 0 else '0';
+  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
+  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
+  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
+  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t449 & t448 & t447) /= 0 else '0';
+  t450 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
+  t451 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
+  t452 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
+  t453 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
+  t454 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
+  t455 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
+  t456 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
+  t457 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
+  t458 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
+  t459 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
+  t460 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
+  t461 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
+  t462 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
+  t463 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
+  t464 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
+  t465 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
+  t466 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
+  t467 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
+  t468 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
+  t469 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
+  t470 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
+  t471 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
+  t472 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
+  t473 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
+  t474 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
+  t475 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
+  t476 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
+  t477 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
+  t478 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
+  t479 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
+  t480 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
+  t481 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
+  t482 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
+  t483 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
+  t484 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
+  t485 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
+  t486 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
+  t487 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
+  t488 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
+  t489 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
+  t490 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
+  t491 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
+  t492 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
+  t493 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
+  t494 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
+  t495 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
+  t496 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
+  t497 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
+  t498 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
+  t499 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
+  t500 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
+  t501 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
+  t502 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
+  t503 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
+  t504 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
+  t505 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
+  t506 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
+  t507 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
+  t508 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
+  t509 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
+  t510 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
+  t511 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
+  t512 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
+  t513 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
+  t514 <= '1' when coproc_io_decode_raddr = 0 else '0';
+  t1 <= '1' when unsigned'(t459 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t507 & t506 &
+        t505 & t504 & t503 & t502 & t501 & t500 & t499 & t498 & t497 & t496 & t495 & t494 & t493 &
+        t492 & t491 & t490 & t489 & t488 & t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 &
+        t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 & t468 & t467 &
+        t466 & t465 & t464 & t463 & t462 & t461 & t460 & t458 & t457 & t456 & t455 & t454 & t453 &
+        t452 & t451 & t450 & t449 & t448 & t447 & t362 & t361 & t360 & t359 & t358 & t356 & t355 &
+        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 &
+        t340 & t339 & t338 & t337 & t336 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 &
+        t325 & t324 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t311 &
+        t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 &
+        t296 & t295 & t294 & t293 & t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 &
+        t282 & t281 & t280 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 &
+        t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 &
+        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 &
+        t239 & t238 & t237 & t236 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 &
+        t225 & t446 & t445 & t444 & t443 & t442 & t441 & t440 & t439 & t438 & t437 & t435 & t434 &
+        t433 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t424 & t423 & t422 & t421 & t420 &
+        t419 & t418 & t417 & t416 & t415 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 &
+        t405 & t404 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t391 &
+        t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t380 & t379 & t378 & t377 &
+        t376 & t375 & t374 & t373 & t372 & t371 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
+        t357 & t346 & t335 & t323 & t312 & t301 & t290 & t279 & t268 & t257 & t246 & t235 & t224 &
+        t436 & t425 & t414 & t403 & t392 & t381 & t370 & t334 & t223 & t222) /= 0 else '0';
+  t520 <= '1' when unsigned'(t172 & t123 & t121) /= 0 else '0';
+  t122 <= bridge_access_addr(9) and t520;
+  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t122) /= 0 else '0';
+  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t122 = '1' else unsigned'("0000000");
+  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t122 = '1' else '0';
+  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t122 = '1' else '0';
   coproc_io_fw_last <= bridge_access_addr(0) when coproc_io_fw_single = '1' else coproc_io_fw_last_mux;
   coproc_io_fw_expecting_not <= not coproc_io_fw_last;
-  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t58 = '1' else unsigned'("00");
+  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t122 = '1' else unsigned'("00");
   coproc_io_fw_part <= unsigned'("0" &
         bridge_access_addr(0)) when coproc_io_fw_single = '1' else coproc_io_fw_part_mux;
-  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t115;
-  t82 <= t81 and coproc_io_fw_hit;
-  coproc_io_fw_convert_not <= not t82;
-  coproc_io_fw_write_wait_and <= t82 and coproc_io_fw_last;
-  t86 <= t85 and coproc_io_fw_hit;
-  t110 <= not coproc_io_fw_hit;
-  coproc_io_rp_en_and <= t85 and t110;
+  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t179;
+  t146 <= t145 and coproc_io_fw_hit;
+  coproc_io_fw_convert_not <= not t146;
+  coproc_io_fw_write_wait_and <= t146 and coproc_io_fw_last;
+  t150 <= t149 and coproc_io_fw_hit;
+  t174 <= not coproc_io_fw_hit;
+  coproc_io_rp_en_and <= t149 and t174;
   coproc_io_rp_en <= coproc_io_rp_en_and or coproc_io_fw_read_stage(0);
-  coproc_io_gdb_from_trace_next <= t127 when coproc_io_rp_en = '1' else '0';
-  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t56) /= 0 else '0';
-  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t123;
-  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t119 = '1' else unsigned'("00");
-  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t156 &
-        t119) = unsigned'("11") else '0';
+  coproc_io_gdb_from_trace_next <= t187 when coproc_io_rp_en = '1' else '0';
+  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t120) /= 0 else '0';
+  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t188;
+  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t183 = '1' else unsigned'("00");
+  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t220 &
+        t183) = unsigned'("11") else '0';
   coproc_interrupt_regs_pending_not_2 <= not coproc_interrupt_regs_clear;
   coproc_interrupt_regs_pending_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_pending_not_2;
   coproc_interrupt_regs_pending_next <= coproc_interrupt_regs_pending_and or coproc_interrupt_regs_pending_and_2;
-  coproc_io_fw_clear_0 <= t155 when t119 = '1' else '0';
-  coproc_io_fw_clear_1 <= t154 when t119 = '1' else '0';
-  coproc_io_fw_clear_2 <= t153 when t119 = '1' else '0';
-  coproc_io_fw_clear_3 <= t152 when t119 = '1' else '0';
-  coproc_io_fw_clear_4 <= t151 when t119 = '1' else '0';
-  coproc_io_fw_clear_5 <= t150 when t119 = '1' else '0';
-  coproc_io_fw_clear_6 <= t149 when t119 = '1' else '0';
-  coproc_io_fw_clear_7 <= t148 when t119 = '1' else '0';
-  coproc_io_fw_clear_8 <= t147 when t119 = '1' else '0';
-  coproc_io_fw_clear_9 <= t146 when t119 = '1' else '0';
-  coproc_io_fw_clear_10 <= t145 when t119 = '1' else '0';
-  coproc_io_fw_clear_11 <= t144 when t119 = '1' else '0';
-  coproc_io_fw_clear_12 <= t143 when t119 = '1' else '0';
-  coproc_io_fw_clear_13 <= t142 when t119 = '1' else '0';
-  coproc_io_fw_clear_14 <= t141 when t119 = '1' else '0';
-  coproc_io_fw_clear_15 <= t140 when t119 = '1' else '0';
-  coproc_io_fw_clear_16 <= t139 when t119 = '1' else '0';
-  coproc_io_fw_clear_17 <= t138 when t119 = '1' else '0';
+  coproc_io_fw_clear_0 <= t219 when t183 = '1' else '0';
+  coproc_io_fw_clear_1 <= t218 when t183 = '1' else '0';
+  coproc_io_fw_clear_2 <= t217 when t183 = '1' else '0';
+  coproc_io_fw_clear_3 <= t216 when t183 = '1' else '0';
+  coproc_io_fw_clear_4 <= t215 when t183 = '1' else '0';
+  coproc_io_fw_clear_5 <= t214 when t183 = '1' else '0';
+  coproc_io_fw_clear_6 <= t213 when t183 = '1' else '0';
+  coproc_io_fw_clear_7 <= t212 when t183 = '1' else '0';
+  coproc_io_fw_clear_8 <= t211 when t183 = '1' else '0';
+  coproc_io_fw_clear_9 <= t210 when t183 = '1' else '0';
+  coproc_io_fw_clear_10 <= t209 when t183 = '1' else '0';
+  coproc_io_fw_clear_11 <= t208 when t183 = '1' else '0';
+  coproc_io_fw_clear_12 <= t207 when t183 = '1' else '0';
+  coproc_io_fw_clear_13 <= t206 when t183 = '1' else '0';
+  coproc_io_fw_clear_14 <= t205 when t183 = '1' else '0';
+  coproc_io_fw_clear_15 <= t204 when t183 = '1' else '0';
+  coproc_io_fw_clear_16 <= t203 when t183 = '1' else '0';
+  coproc_io_fw_clear_17 <= t202 when t183 = '1' else '0';
   coproc_io_fw_refused_reduce_or <= '1' when unsigned'(coproc_io_fw_clear_0 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_clear_1 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_3 <= '1' when unsigned'(coproc_io_fw_clear_10 & rst) /= 0 else '0';
@@ -7458,45 +7498,45 @@ begin
   coproc_io_fw_refused_reduce_or_16 <= '1' when unsigned'(coproc_io_fw_clear_7 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_17 <= '1' when unsigned'(coproc_io_fw_clear_8 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_18 <= '1' when unsigned'(coproc_io_fw_clear_9 & rst) /= 0 else '0';
-  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t146 & t119) = unsigned'("11") else '0';
-  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t145 & t119) = unsigned'("11") else '0';
-  coproc_io_h_az_reduce_and <= '1' when unsigned'(t144 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t143 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t142 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t141 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t140 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t139 & t119) = unsigned'("11") else '0';
-  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t138 & t119) = unsigned'("11") else '0';
-  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t152 & t119) = unsigned'("11") else '0';
-  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t151 & t119) = unsigned'("11") else '0';
-  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t150 & t119) = unsigned'("11") else '0';
-  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t149 & t119) = unsigned'("11") else '0';
-  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t148 & t119) = unsigned'("11") else '0';
-  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t147 & t119) = unsigned'("11") else '0';
-  coproc_io_h_px_reduce_and <= '1' when unsigned'(t155 & t119) = unsigned'("11") else '0';
-  coproc_io_h_py_reduce_and <= '1' when unsigned'(t154 & t119) = unsigned'("11") else '0';
-  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t153 & t119) = unsigned'("11") else '0';
-  t132 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t132 & t82) = unsigned'("11") else '0';
-  t133 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
-  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t133 & t82) = unsigned'("11") else '0';
-  t134 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
-  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t134 & t82) = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t134 & t133 & t132) /= 0 else '0';
+  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t210 & t183) = unsigned'("11") else '0';
+  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t209 & t183) = unsigned'("11") else '0';
+  coproc_io_h_az_reduce_and <= '1' when unsigned'(t208 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t207 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t206 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t205 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t204 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t203 & t183) = unsigned'("11") else '0';
+  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t202 & t183) = unsigned'("11") else '0';
+  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t216 & t183) = unsigned'("11") else '0';
+  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t215 & t183) = unsigned'("11") else '0';
+  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t214 & t183) = unsigned'("11") else '0';
+  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t213 & t183) = unsigned'("11") else '0';
+  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t212 & t183) = unsigned'("11") else '0';
+  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t211 & t183) = unsigned'("11") else '0';
+  coproc_io_h_px_reduce_and <= '1' when unsigned'(t219 & t183) = unsigned'("11") else '0';
+  coproc_io_h_py_reduce_and <= '1' when unsigned'(t218 & t183) = unsigned'("11") else '0';
+  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t217 & t183) = unsigned'("11") else '0';
+  t196 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t196 & t146) = unsigned'("11") else '0';
+  t197 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
+  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t197 & t146) = unsigned'("11") else '0';
+  t198 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
+  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t198 & t146) = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t198 & t197 & t196) /= 0 else '0';
   coproc_io_fw_held_not <= not coproc_io_fw_held_reduce_or;
-  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t82 &
+  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t146 &
         coproc_io_fw_held_not) = unsigned'("11") else '0';
-  t135 <= '1' when coproc_io_fw_part = 0 else '0';
-  t121 <= t135 or t78;
-  t112 <= not t121;
-  t457 <= bridge_access_addr(7 downto 6) - unsigned'("01");
-  coproc_io_fw_index <= unsigned'(t457 &
+  t199 <= '1' when coproc_io_fw_part = 0 else '0';
+  t185 <= t199 or t142;
+  t176 <= not t185;
+  t521 <= bridge_access_addr(7 downto 6) - unsigned'("01");
+  coproc_io_fw_index <= unsigned'(t521 &
         bridge_access_addr(5 downto 1)) when coproc_io_fw_single = '1' else coproc_io_fw_index_mux;
-  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t457 &
+  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t521 &
         bridge_access_addr(5 downto 3)) = unsigned'("00100") else '0';
   coproc_io_fw_is_input_and_3 <= coproc_io_fw_is_input_not_2 and coproc_io_fw_is_input_eq_2;
-  coproc_io_fw_is_input_logic_not_2 <= '1' when t457 = 0 else '0';
-  coproc_io_fw_is_input_and_4 <= t109 and coproc_io_fw_is_input_logic_not_2;
+  coproc_io_fw_is_input_logic_not_2 <= '1' when t521 = 0 else '0';
+  coproc_io_fw_is_input_and_4 <= t173 and coproc_io_fw_is_input_logic_not_2;
   coproc_io_fw_is_input_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_is_input_and_4 &
         coproc_io_fw_is_input_and_3) /= 0 else '0';
   coproc_io_fw_is_input <= coproc_io_fw_is_input_reduce_or_2 when coproc_io_fw_single = '1' else coproc_io_fw_is_input_mux;
@@ -7658,62 +7698,62 @@ begin
   coproc_io_fw_read_row_mux_38 <= unsigned'("0111") when coproc_io_fw_index(0) = '1' else unsigned'("1111");
   coproc_io_fw_read_row_mux_40 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
   coproc_io_fw_write_wait_and_2 <= coproc_io_fw_write_wait_and and coproc_io_fw_is_input;
-  t111 <= not coproc_io_fw_is_input;
-  t122 <= t111 or t112;
-  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t122 & rst &
+  t175 <= not coproc_io_fw_is_input;
+  t186 <= t175 or t176;
+  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t186 & rst &
         coproc_io_fw_convert_not) /= 0 else '0';
-  coproc_io_fw_expecting_next <= '0' when t122 = '1' else coproc_io_fw_expecting_not;
-  t24 <= not t122;
-  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t82 & t24) = unsigned'("11") else '0';
-  t130 <= '1' when t122 = '1' else coproc_io_bus_err;
-  t131 <= t130 when t82 = '1' else coproc_io_bus_err;
-  t129 <= '1' when t56 = '1' else t131;
-  t126 <= t129 when t1 = '1' else '1';
-  t128 <= t126 when coproc_io_rp_en = '1' else t129;
-  t124 <= t128 when t2 = '1' else '1';
-  t125 <= t124 when t119 = '1' else t128;
-  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t125;
-  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t61 = '1' else t125;
+  coproc_io_fw_expecting_next <= '0' when t186 = '1' else coproc_io_fw_expecting_not;
+  t26 <= not t186;
+  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t146 & t26) = unsigned'("11") else '0';
+  t194 <= '1' when t186 = '1' else coproc_io_bus_err;
+  t195 <= t194 when t146 = '1' else coproc_io_bus_err;
+  t193 <= '1' when t120 = '1' else t195;
+  t191 <= t193 when t1 = '1' else '1';
+  t192 <= t191 when coproc_io_rp_en = '1' else t193;
+  t189 <= t192 when t2 = '1' else '1';
+  t190 <= t189 when t183 = '1' else t192;
+  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t190;
+  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t125 = '1' else t190;
   coproc_io_bus_err_next <= '1' when coproc_io_bus_err_and = '1' else coproc_io_bus_err_mux_2;
-  t458 <= unsigned'("00000000000000000000000000000000" &
+  t522 <= unsigned'("00000000000000000000000000000000" &
         coproc_io_from_fixed_raw32) when coproc_io_fw_read_single = '1' else coproc_io_from_fixed_raw64;
-  coproc_io_fw_read_data_mux <= t458(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t458(47 downto 32);
-  coproc_io_fw_read_data_mux_2 <= t458(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t458(15 downto 0);
+  coproc_io_fw_read_data_mux <= t522(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t522(47 downto 32);
+  coproc_io_fw_read_data_mux_2 <= t522(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t522(15 downto 0);
   coproc_io_fw_read_data_next <= coproc_io_fw_read_data_mux when coproc_io_fw_read_part(1) = '1' else coproc_io_fw_read_data_mux_2;
-  t459 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t523 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_4 <= coproc_io_read_row_mux_3 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t459);
+        t523);
   coproc_io_read_row_mux_5 <= coproc_io_read_row_mux_2 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_4;
   coproc_io_read_row_mux_9 <= coproc_io_read_row_mux_8 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t459);
+        t523);
   coproc_io_read_row_mux_10 <= coproc_io_read_row_mux_7 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_9;
   coproc_io_read_row_mux_11 <= coproc_io_read_row_mux_5 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_10;
   coproc_io_read_row_mux_12 <= unsigned'("00000000") when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_11;
   coproc_io_read_row_mux_13 <= unsigned'("00000000") when bridge_access_addr(5) = '1' else coproc_io_read_row_mux_12;
   coproc_io_read_row_mux_14 <= unsigned'("00000000") when bridge_access_addr(6) = '1' else coproc_io_read_row_mux_13;
-  t460 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t524 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_18 <= coproc_io_read_row_mux_17 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t460);
+        t524);
   coproc_io_read_row_mux_19 <= coproc_io_read_row_mux_16 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_18;
   coproc_io_read_row_mux_23 <= coproc_io_read_row_mux_22 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t460);
+        t524);
   coproc_io_read_row_mux_24 <= coproc_io_read_row_mux_21 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_23;
   coproc_io_read_row_mux_25 <= coproc_io_read_row_mux_19 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_24;
-  t461 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t525 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_29 <= coproc_io_read_row_mux_28 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t461);
+        t525);
   coproc_io_read_row_mux_30 <= coproc_io_read_row_mux_27 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_29;
   coproc_io_read_row_mux_34 <= coproc_io_read_row_mux_33 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t461);
+        t525);
   coproc_io_read_row_mux_35 <= coproc_io_read_row_mux_32 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_34;
   coproc_io_read_row_mux_36 <= coproc_io_read_row_mux_30 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_35;
   coproc_io_read_row_mux_37 <= coproc_io_read_row_mux_25 when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_36;
-  t462 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t526 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_41 <= coproc_io_read_row_mux_40 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t462);
+        t526);
   coproc_io_read_row_mux_42 <= coproc_io_read_row_mux_39 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_41;
   coproc_io_read_row_mux_46 <= coproc_io_read_row_mux_45 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t462);
+        t526);
   coproc_io_read_row_mux_47 <= coproc_io_read_row_mux_44 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_46;
   coproc_io_read_row_mux_48 <= coproc_io_read_row_mux_42 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_47;
   coproc_io_read_row_mux_61 <= coproc_io_read_row_mux_48 when bridge_access_addr(4) = '1' else unsigned'("0" &
@@ -7723,77 +7763,77 @@ begin
   coproc_io_read_row_mux_64 <= coproc_io_read_row_mux_14 when bridge_access_addr(7) = '1' else coproc_io_read_row_mux_63;
   coproc_io_read_row_mux_65 <= bridge_access_addr(7 downto 0) when bridge_access_addr(8) = '1' else coproc_io_read_row_mux_64;
   coproc_io_read_row <= coproc_io_fw_read_row when coproc_io_fw_read_stage(0) = '1' else coproc_io_read_row_mux_65;
-  t463 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  t527 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
   coproc_io_fw_read_row_mux_7 <= unsigned'("01" &
-        t463) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
+        t527) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
         coproc_io_fw_read_row_mux_6);
   coproc_io_fw_read_row_mux_8 <= coproc_io_fw_read_row_mux_5 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_7;
   coproc_io_fw_read_row_mux_9 <= unsigned'("00000000") when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_8;
   coproc_io_fw_read_row_mux_10 <= unsigned'("00000000") when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_9;
   coproc_io_fw_read_row_mux_11 <= unsigned'("00000000") when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_10;
   coproc_io_fw_read_row_mux_13 <= coproc_io_fw_read_row_mux_12 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t463);
+        t527);
   coproc_io_fw_read_row_mux_17 <= coproc_io_fw_read_row_mux_13 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_16;
-  t464 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  t528 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
   coproc_io_fw_read_row_mux_19 <= unsigned'("01" &
-        t464) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
+        t528) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
         coproc_io_fw_read_row_mux_18);
   coproc_io_fw_read_row_mux_21 <= coproc_io_fw_read_row_mux_20 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t464);
+        t528);
   coproc_io_fw_read_row_mux_22 <= coproc_io_fw_read_row_mux_19 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_21;
   coproc_io_fw_read_row_mux_23 <= coproc_io_fw_read_row_mux_17 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_22;
-  t465 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  t529 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
   coproc_io_fw_read_row_mux_28 <= unsigned'("01" &
-        t465) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_27);
+        t529) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_27);
   coproc_io_fw_read_row_mux_29 <= coproc_io_fw_read_row_mux_26 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_28;
   coproc_io_fw_read_row_mux_31 <= coproc_io_fw_read_row_mux_30 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t465);
+        t529);
   coproc_io_fw_read_row_mux_35 <= coproc_io_fw_read_row_mux_31 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_34;
   coproc_io_fw_read_row_mux_36 <= coproc_io_fw_read_row_mux_29 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_35;
   coproc_io_fw_read_row_mux_37 <= coproc_io_fw_read_row_mux_23 when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_36;
-  t466 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  t530 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
   coproc_io_fw_read_row_mux_39 <= unsigned'("01" &
-        t466) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
+        t530) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
         coproc_io_fw_read_row_mux_38);
   coproc_io_fw_read_row_mux_41 <= coproc_io_fw_read_row_mux_40 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t466);
+        t530);
   coproc_io_fw_read_row_mux_42 <= coproc_io_fw_read_row_mux_39 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_41;
   coproc_io_fw_read_row_mux_43 <= coproc_io_fw_read_row_mux_42 when coproc_io_fw_index(3) = '1' else unsigned'("00000000");
   coproc_io_fw_read_row_mux <= coproc_io_fw_read_row_mux_43 when coproc_io_fw_index(4) = '1' else unsigned'("00000000");
   coproc_io_fw_read_row_mux_2 <= coproc_io_fw_read_row_mux_37 when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux;
   coproc_io_fw_read_row_next <= coproc_io_fw_read_row_mux_11 when coproc_io_fw_index(6) = '1' else coproc_io_fw_read_row_mux_2;
-  t467 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t467 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
+  t531 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t531 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
         "00000000");
-  coproc_io_from_fixed_top8_zero <= not t467;
-  t468 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t468 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
+  coproc_io_from_fixed_top8_zero <= not t531;
+  t532 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t532 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
         "0000");
-  coproc_io_from_fixed_top4_zero <= not t468;
-  t469 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t469 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
+  coproc_io_from_fixed_top4_zero <= not t532;
+  t533 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t533 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
         "00");
   coproc_io_from_fixed_below_mux <= coproc_io_from_fixed_norm2(14 downto 0) when coproc_io_from_fixed_norm2(15) = '1' else unsigned'(coproc_io_from_fixed_norm2(13 downto 0) &
         "0");
   coproc_io_from_fixed_top1_zero <= not coproc_io_from_fixed_norm2(15);
   coproc_io_from_fixed_below_reduce_or <= '1' when unsigned'(coproc_io_from_fixed_top1_zero &
         rst) /= 0 else '0';
-  coproc_io_from_fixed_top2_zero <= not t469;
-  t472 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t473 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t471 <= t472 and t473;
-  t474 <= not coproc_io_to_fixed_special2;
-  t475 <= not coproc_io_to_fixed_big2;
-  t470 <= t474 and t475;
-  coproc_io_ok_next <= t470 and t471;
+  coproc_io_from_fixed_top2_zero <= not t533;
+  t536 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t537 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t535 <= t536 and t537;
+  t538 <= not coproc_io_to_fixed_special2;
+  t539 <= not coproc_io_to_fixed_big2;
+  t534 <= t538 and t539;
+  coproc_io_ok_next <= t534 and t535;
   coproc_io_code_not <= not coproc_io_ok_next;
   coproc_io_code_reduce_or <= '1' when unsigned'(rst & coproc_io_code_not) /= 0 else '0';
-  t476 <= unsigned'("0" &
+  t541 <= unsigned'("0" &
         coproc_io_to_fixed_top(16 downto 1)) when coproc_io_to_fixed_dist(0) = '1' else coproc_io_to_fixed_top;
-  t477 <= unsigned'("00" & t476(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t476;
-  t478 <= unsigned'("0000" & t477(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t477;
-  t479 <= unsigned'("00000000" & t478(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t478;
-  coproc_io_to_fixed_t_mux <= t479(16) when coproc_io_to_fixed_dist(4) = '1' else t479(0);
+  t540 <= unsigned'("00" & t541(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t541;
+  t542 <= unsigned'("0000" & t540(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t540;
+  t543 <= unsigned'("00000000" & t542(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t542;
+  coproc_io_to_fixed_t_mux <= t543(16) when coproc_io_to_fixed_dist(4) = '1' else t543(0);
 
   -- ==== resp ====
   resp_payload_and <= bridge_access_wide and bridge_access_low_fault;
@@ -7807,29 +7847,30 @@ begin
         resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux(16) &
         resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux);
   resp_payload_mux_3 <= unsigned'("00000000000000000000000000000000") when bridge_access_write = '1' else resp_payload_mux_2;
-  resp_payload_reduce_and <= '1' when unsigned'(t23 & t27) = unsigned'("11") else '0';
+  resp_payload_reduce_and <= '1' when unsigned'(t24 & t28) = unsigned'("11") else '0';
 
   -- ==== other logic ====
-  t8 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_done_next &
+  t6 <= '1' when unsigned'(coproc_cm_any &
+        coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
+  t10 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("110") else '0';
-  t10 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next & coproc_cm_chooser_run &
-        coproc_cm_local_status_busy_next & coproc_cm_local_status_done_next) /= 0 else '0';
-  t12 <= '1' when unsigned'(coproc_cm_any &
-        coproc_cm_local_status_done_next) /= unsigned'("01") else '0';
-  t21 <= not coproc_cm_chooser_run;
-  t18 <= '1' when unsigned'(rst & t21) /= 0 else '0';
+  t22 <= not coproc_cm_chooser_run;
+  t19 <= '1' when unsigned'(rst & t22) /= 0 else '0';
   t25 <= not coproc_cm_local_file_1(15);
-  t17 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_done_next &
+  t17 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next &
         t25) = unsigned'("111") else '0';
-  t26 <= bridge_req_valid and bridge_req_ready;
-  t4 <= '1' when unsigned'(t26 & bridge_access_gap) /= 0 else '0';
-  t15 <= '1' when unsigned'(t27 & bridge_access_low) = unsigned'("11") else '0';
-  t22 <= not t27;
-  t20 <= '1' when unsigned'(rst & t22) /= 0 else '0';
-  t13 <= '1' when unsigned'(t7 & t8 & t9 & t10) = unsigned'("1111") else '0';
-  t14 <= '1' when unsigned'(t7 & t5 & t6 & t12) = unsigned'("1111") else '0';
-  t19 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
-  t16 <= '1' when unsigned'(coproc_io_fw_last & t82 & t24) = unsigned'("111") else '0';
+  t27 <= bridge_req_valid and bridge_req_ready;
+  t4 <= '1' when unsigned'(t27 & bridge_access_gap) /= 0 else '0';
+  t13 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next & t46 &
+        coproc_cm_local_status_busy_next & coproc_cm_chooser_run &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
+  t16 <= '1' when unsigned'(t28 & bridge_access_low) = unsigned'("11") else '0';
+  t23 <= not t28;
+  t21 <= '1' when unsigned'(rst & t23) /= 0 else '0';
+  t14 <= '1' when unsigned'(t5 & t8 & t9 & t6) = unsigned'("1111") else '0';
+  t15 <= '1' when unsigned'(t5 & t11 & t12 & t10 & t13) = unsigned'("11111") else '0';
+  t20 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
+  t18 <= '1' when unsigned'(coproc_io_fw_last & t146 & t26) = unsigned'("111") else '0';
 
   -- ==== wb ====
   wb_ack_o_not <= not resp_payload(32);
@@ -7884,7 +7925,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax0 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax0_and_2 = '1' then
         coproc_cm_chooser_bmax0 <= unsigned(coproc_arith_r_out);
@@ -7895,7 +7936,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax1 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax1_and_2 = '1' then
         coproc_cm_chooser_bmax1 <= unsigned(coproc_arith_r_out);
@@ -7906,7 +7947,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax2 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax2_and_2 = '1' then
         coproc_cm_chooser_bmax2 <= unsigned(coproc_arith_r_out);
@@ -7917,7 +7958,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax3 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax3_and_2 = '1' then
         coproc_cm_chooser_bmax3 <= unsigned(coproc_arith_r_out);
@@ -7928,7 +7969,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax4 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax4_and_2 = '1' then
         coproc_cm_chooser_bmax4 <= unsigned(coproc_arith_r_out);
@@ -7939,7 +7980,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax5 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax5_and_2 = '1' then
         coproc_cm_chooser_bmax5 <= unsigned(coproc_arith_r_out);
@@ -7950,7 +7991,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax6 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax6_and_2 = '1' then
         coproc_cm_chooser_bmax6 <= unsigned(coproc_arith_r_out);
@@ -7961,7 +8002,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t20 = '1' then
         coproc_cm_chooser_bmax7 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax7_and_2 = '1' then
         coproc_cm_chooser_bmax7 <= unsigned(coproc_arith_r_out);
@@ -8447,7 +8488,7 @@ begin
       if rst = '1' then
         coproc_cm_local_status_invalid <= '0';
       elsif coproc_cm_local_status_invalid_reduce_and = '1' then
-        coproc_cm_local_status_invalid <= coproc_cm_local_status_done_next;
+        coproc_cm_local_status_invalid <= coproc_cm_local_status_invalid_next;
       end if;
     end if;
   end process;
@@ -8458,7 +8499,7 @@ begin
       if rst = '1' then
         coproc_cm_local_status_out_of_limits <= '0';
       elsif coproc_cm_local_status_out_of_limits_reduce_and = '1' then
-        coproc_cm_local_status_out_of_limits <= coproc_cm_local_status_done_next;
+        coproc_cm_local_status_out_of_limits <= coproc_cm_local_status_invalid_next;
       end if;
     end if;
   end process;
@@ -8491,7 +8532,7 @@ begin
       if rst = '1' then
         coproc_interrupt_regs_enable <= "00";
       elsif coproc_interrupt_regs_enable_reduce_and = '1' then
-        coproc_interrupt_regs_enable <= coproc_io_h_ox_next(1 downto 0);
+        coproc_interrupt_regs_enable <= coproc_io_h_cur4_next(1 downto 0);
       end if;
     end if;
   end process;
@@ -8576,10 +8617,21 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_17 = '1' then
-        coproc_io_fw_refused(8) <= '0';
+      if coproc_io_fw_refused_reduce_or = '1' then
+        coproc_io_fw_refused(0) <= '0';
       elsif coproc_io_fw_refused_reduce_and = '1' then
-        coproc_io_fw_refused(8) <= '1';
+        coproc_io_fw_refused(0) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_10 = '1' then
+        coproc_io_fw_refused(17) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
+        coproc_io_fw_refused(17) <= '1';
       end if;
     end if;
   end process;
@@ -8589,7 +8641,7 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_9 = '1' then
         coproc_io_fw_refused(16) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_11 = '1' then
         coproc_io_fw_refused(16) <= '1';
       end if;
     end if;
@@ -8600,19 +8652,8 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_8 = '1' then
         coproc_io_fw_refused(15) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_11 = '1' then
-        coproc_io_fw_refused(15) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_7 = '1' then
-        coproc_io_fw_refused(14) <= '0';
       elsif coproc_io_fw_refused_reduce_and_12 = '1' then
-        coproc_io_fw_refused(14) <= '1';
+        coproc_io_fw_refused(15) <= '1';
       end if;
     end if;
   end process;
@@ -8675,10 +8716,21 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or = '1' then
-        coproc_io_fw_refused(0) <= '0';
+      if coproc_io_fw_refused_reduce_or_7 = '1' then
+        coproc_io_fw_refused(14) <= '0';
       elsif coproc_io_fw_refused_reduce_and_18 = '1' then
-        coproc_io_fw_refused(0) <= '1';
+        coproc_io_fw_refused(14) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_17 = '1' then
+        coproc_io_fw_refused(8) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_2 = '1' then
+        coproc_io_fw_refused(8) <= '1';
       end if;
     end if;
   end process;
@@ -8688,7 +8740,7 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_16 = '1' then
         coproc_io_fw_refused(7) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_2 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_3 = '1' then
         coproc_io_fw_refused(7) <= '1';
       end if;
     end if;
@@ -8699,7 +8751,7 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_15 = '1' then
         coproc_io_fw_refused(6) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_3 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_4 = '1' then
         coproc_io_fw_refused(6) <= '1';
       end if;
     end if;
@@ -8710,19 +8762,8 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_14 = '1' then
         coproc_io_fw_refused(5) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_4 = '1' then
-        coproc_io_fw_refused(5) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_18 = '1' then
-        coproc_io_fw_refused(9) <= '0';
       elsif coproc_io_fw_refused_reduce_and_5 = '1' then
-        coproc_io_fw_refused(9) <= '1';
+        coproc_io_fw_refused(5) <= '1';
       end if;
     end if;
   end process;
@@ -8763,10 +8804,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_10 = '1' then
-        coproc_io_fw_refused(17) <= '0';
+      if coproc_io_fw_refused_reduce_or_18 = '1' then
+        coproc_io_fw_refused(9) <= '0';
       elsif coproc_io_fw_refused_reduce_and_9 = '1' then
-        coproc_io_fw_refused(17) <= '1';
+        coproc_io_fw_refused(9) <= '1';
       end if;
     end if;
   end process;
@@ -8788,7 +8829,7 @@ begin
       if rst = '1' then
         coproc_io_h_ax <= "0000000000000000";
       elsif coproc_io_h_ax_reduce_and = '1' then
-        coproc_io_h_ax <= coproc_io_h_ox_next;
+        coproc_io_h_ax <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8799,7 +8840,7 @@ begin
       if rst = '1' then
         coproc_io_h_ay <= "0000000000000000";
       elsif coproc_io_h_ay_reduce_and = '1' then
-        coproc_io_h_ay <= coproc_io_h_ox_next;
+        coproc_io_h_ay <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8810,7 +8851,7 @@ begin
       if rst = '1' then
         coproc_io_h_az <= "0000000000000000";
       elsif coproc_io_h_az_reduce_and = '1' then
-        coproc_io_h_az <= coproc_io_h_ox_next;
+        coproc_io_h_az <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8821,7 +8862,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur1 <= "0000000000000000";
       elsif coproc_io_h_cur1_reduce_and = '1' then
-        coproc_io_h_cur1 <= coproc_io_h_ox_next;
+        coproc_io_h_cur1 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8832,7 +8873,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur2 <= "0000000000000000";
       elsif coproc_io_h_cur2_reduce_and = '1' then
-        coproc_io_h_cur2 <= coproc_io_h_ox_next;
+        coproc_io_h_cur2 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8843,7 +8884,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur3 <= "0000000000000000";
       elsif coproc_io_h_cur3_reduce_and = '1' then
-        coproc_io_h_cur3 <= coproc_io_h_ox_next;
+        coproc_io_h_cur3 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8854,7 +8895,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur4 <= "0000000000000000";
       elsif coproc_io_h_cur4_reduce_and = '1' then
-        coproc_io_h_cur4 <= coproc_io_h_ox_next;
+        coproc_io_h_cur4 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8865,7 +8906,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur5 <= "0000000000000000";
       elsif coproc_io_h_cur5_reduce_and = '1' then
-        coproc_io_h_cur5 <= coproc_io_h_ox_next;
+        coproc_io_h_cur5 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8876,7 +8917,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur6 <= "0000000000000000";
       elsif coproc_io_h_cur6_reduce_and = '1' then
-        coproc_io_h_cur6 <= coproc_io_h_ox_next;
+        coproc_io_h_cur6 <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8887,7 +8928,7 @@ begin
       if rst = '1' then
         coproc_io_h_nx <= "0000000000000000";
       elsif coproc_io_h_nx_reduce_and = '1' then
-        coproc_io_h_nx <= coproc_io_h_ox_next;
+        coproc_io_h_nx <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8898,7 +8939,7 @@ begin
       if rst = '1' then
         coproc_io_h_ny <= "0000000000000000";
       elsif coproc_io_h_ny_reduce_and = '1' then
-        coproc_io_h_ny <= coproc_io_h_ox_next;
+        coproc_io_h_ny <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8909,7 +8950,7 @@ begin
       if rst = '1' then
         coproc_io_h_nz <= "0000000000000000";
       elsif coproc_io_h_nz_reduce_and = '1' then
-        coproc_io_h_nz <= coproc_io_h_ox_next;
+        coproc_io_h_nz <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8920,7 +8961,7 @@ begin
       if rst = '1' then
         coproc_io_h_ox <= "0000000000000000";
       elsif coproc_io_h_ox_reduce_and = '1' then
-        coproc_io_h_ox <= coproc_io_h_ox_next;
+        coproc_io_h_ox <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8931,7 +8972,7 @@ begin
       if rst = '1' then
         coproc_io_h_oy <= "0000000000000000";
       elsif coproc_io_h_oy_reduce_and = '1' then
-        coproc_io_h_oy <= coproc_io_h_ox_next;
+        coproc_io_h_oy <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8942,7 +8983,7 @@ begin
       if rst = '1' then
         coproc_io_h_oz <= "0000000000000000";
       elsif coproc_io_h_oz_reduce_and = '1' then
-        coproc_io_h_oz <= coproc_io_h_ox_next;
+        coproc_io_h_oz <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8953,7 +8994,7 @@ begin
       if rst = '1' then
         coproc_io_h_px <= "0000000000000000";
       elsif coproc_io_h_px_reduce_and = '1' then
-        coproc_io_h_px <= coproc_io_h_ox_next;
+        coproc_io_h_px <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8964,7 +9005,7 @@ begin
       if rst = '1' then
         coproc_io_h_py <= "0000000000000000";
       elsif coproc_io_h_py_reduce_and = '1' then
-        coproc_io_h_py <= coproc_io_h_ox_next;
+        coproc_io_h_py <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8975,7 +9016,7 @@ begin
       if rst = '1' then
         coproc_io_h_pz <= "0000000000000000";
       elsif coproc_io_h_pz_reduce_and = '1' then
-        coproc_io_h_pz <= coproc_io_h_ox_next;
+        coproc_io_h_pz <= coproc_io_h_cur4_next;
       end if;
     end if;
   end process;
@@ -8995,24 +9036,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_status_err <= '0';
-        coproc_cm_local_status_err_code <= "0000000000000000";
-      elsif t13 = '1' then
-        coproc_cm_local_status_err <= coproc_cm_local_status_err_next;
-        coproc_cm_local_status_err_code <= unsigned'("000000" & coproc_cm_local_status_err_code_pmux);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         coproc_cm_local_status_done <= '0';
         coproc_cm_local_status_shoulder_singular <= '0';
         coproc_cm_local_status_wrist_singular <= '0';
       elsif t14 = '1' then
-        coproc_cm_local_status_done <= coproc_cm_local_status_done_next;
+        coproc_cm_local_status_done <= coproc_cm_local_status_invalid_next;
         coproc_cm_local_status_shoulder_singular <= coproc_cm_local_status_shoulder_singular_next;
         coproc_cm_local_status_wrist_singular <= coproc_cm_local_status_wrist_singular_next;
       end if;
@@ -9023,11 +9051,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        bridge_access_low_data <= "0000000000000000";
-        bridge_access_low_fault <= '0';
-      elsif t15 = '1' then
-        bridge_access_low_data <= bridge_gdb_r;
-        bridge_access_low_fault <= bridge_fault;
+        coproc_io_fw_expecting <= '0';
+      elsif t146 = '1' then
+        coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
       end if;
     end if;
   end process;
@@ -9036,11 +9062,52 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_io_fw_convert_single <= '0';
-        coproc_io_fw_target <= "00000";
+        coproc_io_gdb_from_float <= '0';
+      elsif t148 = '1' then
+        coproc_io_gdb_from_float <= coproc_io_gdb_from_float_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_err <= '0';
+        coproc_cm_local_status_err_code <= "0000000000000000";
+      elsif t15 = '1' then
+        coproc_cm_local_status_err <= coproc_cm_local_status_err_next;
+        coproc_cm_local_status_err_code <= unsigned'("000000" & coproc_cm_local_status_err_code_pmux);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_io_fw_read_addr <= "0000000000";
+        coproc_io_fw_read_part <= "00";
+        coproc_io_fw_read_row <= "00000000";
+        coproc_io_fw_read_single <= '0';
+      elsif t150 = '1' then
+        coproc_io_fw_read_addr <= unsigned'("00" & coproc_io_fw_read_addr_mux_74);
+        coproc_io_fw_read_part <= coproc_io_fw_part;
+        coproc_io_fw_read_row <= coproc_io_fw_read_row_next;
+        coproc_io_fw_read_single <= coproc_io_fw_single;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        bridge_access_low_data <= "0000000000000000";
+        bridge_access_low_fault <= '0';
       elsif t16 = '1' then
-        coproc_io_fw_convert_single <= coproc_io_fw_single;
-        coproc_io_fw_target <= coproc_io_fw_index(4 downto 0);
+        bridge_access_low_data <= bridge_gdb_r;
+        bridge_access_low_fault <= bridge_fault;
       end if;
     end if;
   end process;
@@ -9076,12 +9143,25 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_io_fw_convert_single <= '0';
+        coproc_io_fw_target <= "00000";
+      elsif t18 = '1' then
+        coproc_io_fw_convert_single <= coproc_io_fw_single;
+        coproc_io_fw_target <= coproc_io_fw_index(4 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         bridge_access_beyond <= '0';
         bridge_access_data <= "00000000000000000000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_wide <= '0';
         bridge_access_write <= '0';
-      elsif t26 = '1' then
+      elsif t27 = '1' then
         bridge_access_beyond <= bridge_access_beyond_next;
         bridge_access_data <= wb_dat_i;
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
@@ -9109,45 +9189,6 @@ begin
         bridge_access_addr <= "0000000000";
       elsif t4 = '1' then
         bridge_access_addr <= bridge_access_addr_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_fw_expecting <= '0';
-      elsif t82 = '1' then
-        coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_gdb_from_float <= '0';
-      elsif t84 = '1' then
-        coproc_io_gdb_from_float <= coproc_io_gdb_from_float_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_fw_read_addr <= "0000000000";
-        coproc_io_fw_read_part <= "00";
-        coproc_io_fw_read_row <= "00000000";
-        coproc_io_fw_read_single <= '0';
-      elsif t86 = '1' then
-        coproc_io_fw_read_addr <= unsigned'("00" & coproc_io_fw_read_addr_mux_74);
-        coproc_io_fw_read_part <= coproc_io_fw_part;
-        coproc_io_fw_read_row <= coproc_io_fw_read_row_next;
-        coproc_io_fw_read_single <= coproc_io_fw_single;
       end if;
     end if;
   end process;
@@ -9213,7 +9254,7 @@ begin
       if coproc_io_to_fixed_t_reduce_or = '1' then
         coproc_io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        coproc_io_to_fixed_t(16 downto 1) <= t479(16 downto 1);
+        coproc_io_to_fixed_t(16 downto 1) <= t543(16 downto 1);
       end if;
     end if;
   end process;
@@ -9228,11 +9269,14 @@ begin
         coproc_arith_c_in <= "0000000000000000";
         coproc_cm_cordic_x_in <= "0000000000000000";
         coproc_cm_cordic_y_in <= "0000000000000000";
+        coproc_cm_parity_err <= '0';
+        coproc_cm_rom_parity <= '0';
         coproc_cm_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         coproc_cm_word(13) <= '0';
         coproc_cm_word(19 downto 16) <= "0000";
         coproc_cm_word(25) <= '0';
         coproc_cm_word(27) <= '0';
+        coproc_cm_word_parity <= '0';
         coproc_interrupt_lines_before <= "00";
         coproc_interrupt_regs_pending <= "00";
         coproc_io_bus_acked <= '0';
@@ -9272,11 +9316,14 @@ begin
         coproc_arith_c_in <= coproc_arith_c_in_next;
         coproc_cm_cordic_x_in <= coproc_cm_cordic_x_in_next;
         coproc_cm_cordic_y_in <= coproc_cm_cordic_y_in_next;
+        coproc_cm_parity_err <= coproc_cm_parity_err_next;
+        coproc_cm_rom_parity <= coproc_cm_rom_parity_next;
         coproc_cm_rom_word <= coproc_cm_rom_word_next;
         coproc_cm_word(13) <= coproc_cm_word_mux(13);
         coproc_cm_word(19 downto 16) <= coproc_cm_word_mux(19 downto 16);
         coproc_cm_word(25) <= coproc_cm_word_mux(25);
         coproc_cm_word(27) <= coproc_cm_word_mux(27);
+        coproc_cm_word_parity <= coproc_cm_word_parity_next;
         coproc_interrupt_lines_before <= unsigned'(coproc_cm_local_status_err & coproc_cm_local_status_done);
         coproc_interrupt_regs_pending <= coproc_interrupt_regs_pending_next;
         coproc_io_bus_acked <= coproc_io_bus_acked_next;
@@ -9288,7 +9335,7 @@ begin
         coproc_io_fw_convert1 <= coproc_io_fw_convert;
         coproc_io_fw_convert2 <= coproc_io_fw_convert1;
         coproc_io_fw_convert3 <= coproc_io_fw_convert2;
-        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t86);
+        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t150);
         coproc_io_fw_target1 <= coproc_io_fw_target;
         coproc_io_fw_target2 <= coproc_io_fw_target1;
         coproc_io_fw_target3 <= coproc_io_fw_target2;
@@ -9316,7 +9363,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t18 = '1' then
+      if t19 = '1' then
         coproc_arith_sclr <= '0';
         coproc_cm_word(12 downto 0) <= "0000000000000";
         coproc_cm_word(15 downto 14) <= "00";
@@ -9337,7 +9384,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t21 = '1' then
         bridge_access_gap <= '0';
         bridge_resp_valid <= '0';
       else

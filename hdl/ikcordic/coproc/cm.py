@@ -14,7 +14,9 @@ host reads the OR of the banks) and feeds the joint distances to the chooser
 the joint limits and writes the chosen branch's joints and the per-branch registers. The first
 core ``err`` that a node's policy does not cover ends the computation with Err in that cycle
 and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules for the
-testbenches.
+testbenches. Every microcode word carries a parity bit: a word read with a flipped bit ends
+the computation with Err (ERR_CODE UCODE_PARITY) in the cycle after it (in RUN, or in CHOOSE0
+for the last word), before FINISH writes any joint.
 """
 
 from __future__ import annotations
@@ -55,7 +57,7 @@ class CM(wiring.Component):
         T = len(ucode)
         step = Signal(range(T + 1), name="step")        # microcode cycle
         run = Signal(name="run")
-        word, rom_addr = _rom(m, ucode, run)
+        word, rom_addr, parity_err = _rom(m, ucode, run)
         flush = Signal(name="flush")                # the cores' sclr: drop what is in flight
         outs = self._core_outputs()
         self._drive_cores(m, word, run, flush, outs)
@@ -107,7 +109,11 @@ class CM(wiring.Component):
                 # the next word's address, one further ahead for the register after the ROM
                 m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
                 m.d.sync += [step.eq(step + 1), st.cycles.eq(st.cycles + 1)]
-                with m.If(out_of_step):
+                with m.If(parity_err):          # the word before had a flipped bit
+                    m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), st.err.eq(1),
+                                 st.busy.eq(0), flush.eq(1)]
+                    m.next = "IDLE"
+                with m.Elif(out_of_step):
                     m.d.sync += [st.err_code.eq(ErrCode.INTERNAL), st.err.eq(1),
                                  st.busy.eq(0), flush.eq(1)]
                     m.next = "IDLE"
@@ -127,6 +133,11 @@ class CM(wiring.Component):
                     m.d.comb += chooser.step.eq(1)
                     m.d.sync += st.cycles.eq(st.cycles + 1)
                     m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
+                    if k == 0:                  # the last word's check
+                        with m.If(parity_err):
+                            m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), st.err.eq(1),
+                                         st.busy.eq(0)]
+                            m.next = "IDLE"
             with m.State("FINISH"):
                 m.d.sync += [st.busy.eq(0), st.cycles.eq(st.cycles + 1)]
                 # The pose check (graph flag invalid_pose) and the joint limits are decided
@@ -209,24 +220,32 @@ def _rom(m, ucode, run):
     """The microcode: a registered case ROM (Yosys maps it to block RAM) and a register after
     it, ``word`` (a DP16KD's clock-to-output is 5.8 ns on ECP5-6: the word's fan-out starts
     at a flip-flop instead), so the ROM is read two words ahead of the word's cycle. Returns
-    (word, the ROM address). Outside RUN the address is word 1's and
+    (word, the ROM address, parity_err). Outside RUN the address is word 1's and
     ``word`` loads word 0 as a constant, so whatever state RUN was left in, the first RUN
-    cycle sees word 0 and the ROM holds word 1."""
+    cycle sees word 0 and the ROM holds word 1.
+
+    Each word is stored with its parity bit (:meth:`Microcode.parity`), through the ROM and
+    the register; ``parity_err`` is the check of ``word`` and its bit, registered: high in the
+    cycle after a word with a flipped bit was used (off the word's own path)."""
     T = len(ucode)
     rom_word = Signal(ucode.layout, name="rom_word")
+    rom_parity = Signal(name="rom_parity")
     word = Signal(ucode.layout, name="word")
+    parity = Signal(name="word_parity")
+    parity_err = Signal(name="parity_err")
     addr = Signal(range(T + 2), name="rom_addr", init=1)
     with m.Switch(addr):
-        for i, wd in enumerate(ucode.words):
+        for i in range(T):
             with m.Case(i):
-                m.d.sync += rom_word.eq(ucode.layout.const(wd))
+                m.d.sync += [rom_word.eq(ucode.packed(i)), rom_parity.eq(ucode.parity(i))]
         with m.Default():
-            m.d.sync += rom_word.eq(0)
+            m.d.sync += [rom_word.eq(0), rom_parity.eq(0)]
     with m.If(run):
-        m.d.sync += word.eq(rom_word)
+        m.d.sync += [word.eq(rom_word), parity.eq(rom_parity)]
     with m.Else():
-        m.d.sync += word.eq(ucode.layout.const(ucode.words[0]))
-    return word, addr
+        m.d.sync += [word.eq(ucode.packed(0)), parity.eq(ucode.parity(0))]
+    m.d.sync += parity_err.eq(Cat(word.as_value(), parity).xor())
+    return word, addr, parity_err
 
 
 def _first(bad, values):

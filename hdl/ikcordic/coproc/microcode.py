@@ -83,6 +83,15 @@ class Microcode:
     def __len__(self) -> int:
         return len(self.words)
 
+    def packed(self, t: int) -> int:
+        """Word t as the ROM holds it."""
+        return self.layout.const(self.words[t]).as_bits()
+
+    def parity(self, t: int) -> int:
+        """Word t's parity bit, stored beside it: the word and its bit have an even number of
+        ones, so one flipped bit in either shows."""
+        return bin(self.packed(t)).count("1") & 1
+
     @property
     def operands(self) -> dict[str, tuple[Unit, str]]:
         return operand_fields(self.units)

@@ -132,6 +132,7 @@ class ErrCode(enum.IntEnum):
     INTERNAL = 2
     INVALID = 3
     OUT_OF_LIMITS = 4
+    UCODE_PARITY = 5
 
 
 NODE_ERR_BASE = 0x100
@@ -171,7 +172,9 @@ CONTROL_BITS = {b.name: (b.value, _CONTROL_DOCS[b]) for b in ControlBit}
 IRQ_BITS = {b.name: (b.value, _IRQ_DOCS[b]) for b in IrqBit}
 _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose",
-             ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits"}
+             ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits",
+             ErrCode.UCODE_PARITY: ("microcode parity: a word the CM read (ROM or its register) "
+                                    "has a flipped bit; no joints written")}
 ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
 
 #: The one map between the golden model's status flags and the STATUS register's result bits
