@@ -256,7 +256,10 @@ def test_ecp5_what_the_numbers_say():
     assert (m[1], m[4]) == (ecp5("cordic", "Fmax (MHz)"), ecp5("arith", "Fmax (MHz)")), m[0]
     assert f"{m[2][:-1]}[" in ecp5("cordic", "critical path") and \
         f"{m[3][:-1]}[" in ecp5("cordic", "critical path"), m[0]
-    m = find("fpga_ecp5", r"\(AXI4-Lite ([\d.]+) MHz, Wishbone ([\d.]+) MHz\)", "wrappers' Fmax")
+    m = find("fpga_ecp5", r"close at ([\d.]+) MHz \(AXI4-Lite\) and ([\d.]+) MHz \(Wishbone\), "
+             r"([\d.]+) us per\s+IK", "wrappers' Fmax")
+    assert m[3] == f"{cycles / max(float(m[1]), float(m[2])):.2f}" or \
+        m[3] == f"{cycles / min(float(m[1]), float(m[2])):.2f}", m[0]
     assert (m[1], m[2]) == (ecp5("ikcordic_axil", "Fmax (MHz)"), ecp5("ikcordic_wb", "Fmax (MHz)")), \
         f"docs/fpga_ecp5.md: {m[0]}; the table: {ecp5('ikcordic_axil', 'Fmax (MHz)')}, " \
         f"{ecp5('ikcordic_wb', 'Fmax (MHz)')}"
