@@ -761,3 +761,21 @@ def test_system_what_it_shows():
              r"cycles \(([\d.]+) µs\) on the native bus,\s+(\d+)× the software IK", "pipelined", re.S)
     b = _cycles(rows["(b) double, pipelined, native bus + bridge: period incl. driver, cycles"])
     assert num(m[1]) == b and same(m[2], b / mhz) and _ratio(m[3], a, b), m[0]
+
+
+def test_readme_system_row():
+    """The README's figures table row of `make system`: the same run as docs/system.md."""
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    m = re.search(r"\| `make system`: PicoRV32 at 48 MHz, software IK / co-processor period incl\. "
+                  r"driver \| ([\d.]+) ms / ([\d.]+) µs with doubles \((\d+)×\), ([\d.]+) µs with "
+                  r"floats \((\d+)×\), ([\d.]+) µs with codes \((\d+)×\), polling on the native "
+                  r"bus; ([\d.]+) µs with doubles following the path pipelined \((\d+)×\)", readme)
+    assert m, "README: the make system row of the figures table was not found: reworded?"
+    rows, mhz = system_rows(), UCF_CLOCK_MHZ
+    a = _cycles(rows["(a) software IK, cycles per IK"])
+    assert same(m[1], a / mhz / 1000), m[0]
+    for (us, x), (api, driver) in zip([(m[2], m[3]), (m[4], m[5]), (m[6], m[7]), (m[8], m[9])],
+                                      [("double", "polling"), ("float", "polling"),
+                                       ("fixed", "polling"), ("double", "pipelined")]):
+        b = _cycles(rows[f"(b) {api}, {driver}, native bus + bridge: period incl. driver, cycles"])
+        assert same(us, b / mhz) and _ratio(x, a, b), (api, driver, m[0])
