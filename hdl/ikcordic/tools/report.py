@@ -284,7 +284,7 @@ def system_figure(plt, sy: dict, path: Path) -> None:
         a1.text(v * 1.1, yy + 0.2, f"{v:g} ms", va="center", fontsize=8)
     for yy, v in zip(y, ours):
         a1.text(v * 1.1, yy - 0.2, f"{v:.3g} ms", va="center", fontsize=8)
-    a1.set_xscale("log"), a1.set_xlim(0.05, 1000)
+    a1.set_xscale("log"), a1.set_xlim(min(ours + paper) / 4, 1000)
     a1.set_yticks(y, labels), a1.invert_yaxis()
     a1.set_xlabel("time per IK (ms, log)")
     a1.set_title(f"speed-up: here {sy['speedup']['mean']:.1f}x, paper {pap['speedup']:.1f}x")
