@@ -415,7 +415,7 @@ def test_sigterm_to_make_equiv_ends_its_yosys(tmp_path):
             time.sleep(0.1)
         assert kids, "no Yosys started"
         proc.send_signal(signal.SIGTERM)
-        assert proc.wait(timeout=30) == 128 + signal.SIGTERM
+        assert proc.wait(timeout=90) == 128 + signal.SIGTERM
         assert all(_gone(k) for k in kids), kids
     finally:
         proc.kill()

@@ -89,8 +89,7 @@ def _kill(proc: subprocess.Popen) -> None:
 def kill_children() -> None:
     """Kill every tool run_tool has started and that is still running (for a signal handler
     or a ``finally`` of a command that runs tools in threads)."""
-    with _LIVE_LOCK:
-        live = list(_LIVE)
+    live = list(_LIVE)      # no lock: a signal handler may interrupt a holder of it
     for proc in live:
         _kill(proc)
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 import argparse
 import concurrent.futures
 import json
+import os
 import re
 import signal
 import sys
@@ -568,9 +569,13 @@ def _versions() -> dict[str, str]:
 
 
 def _on_sigterm(signum, frame):
-    """SIGTERM (make forwards it): end the Yosys and GHDL runs, then exit as terminated."""
+    """SIGTERM (make forwards it): end the Yosys and GHDL runs, then exit as terminated, at
+    once: not through SystemExit, which would wait for the worker threads (and let them start
+    the parts still queued) before the interpreter ends."""
     kill_children()
-    raise SystemExit(128 + signum)
+    sys.stdout.flush(), sys.stderr.flush()
+    kill_children()                 # a run a worker started meanwhile
+    os._exit(128 + signum)
 
 
 def main(argv: list[str] | None = None) -> int:
