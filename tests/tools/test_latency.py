@@ -50,3 +50,5 @@ def test_the_command_prints_the_figures_and_refuses_bad_options(capsys):
     assert latency.main(["--width", "3"]) == 2
     assert "error:" in capsys.readouterr().err
     assert latency.main(["--arith", "0"]) == 2
+    assert latency.main(["--mhz", "0"]) == 2 and latency.main(["--mhz", "-5"]) == 2
+    assert "--mhz" in capsys.readouterr().err

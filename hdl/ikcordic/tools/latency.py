@@ -104,9 +104,10 @@ def format_report(desc, clocks: list[tuple[str, float]]) -> str:
     cm = cm_cycles(len(desc.ucode))
     total = sum(cm.values())
     kinds: dict[str, tuple[int, int]] = {}
+    kind_of = {u.name: u.kind.name for u in desc.units}
     for st in path:
-        n, c = kinds.get(st.unit.rstrip("0123456789"), (0, st.cycles))
-        kinds[st.unit.rstrip("0123456789")] = (n + 1, c)
+        n, c = kinds.get(kind_of[st.unit], (0, st.cycles))
+        kinds[kind_of[st.unit]] = (n + 1, c)
     terms = " + ".join(f"{n} {k} x {c}" for k, (n, c) in kinds.items())
     waits = sum(st.waited for st in chain)
     lines = [f"{desc.robot.name}, {desc.cfg.width}-bit (frac {desc.cfg.frac}), units "
@@ -135,6 +136,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--mhz", type=float, action="append", default=[],
                     help="also the µs at this clock (repeatable)")
     a = ap.parse_args(argv)
+    if any(m <= 0 for m in a.mhz):
+        print("error: --mhz must be a clock above 0 MHz", file=sys.stderr)
+        return 2
     try:
         desc = describe(Robot.load(a.robot), config_from_args(a),
                         make_units(cordic=a.cordic, arith=a.arith))
