@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 PYTEST := $(BIN)/python -m pytest -n $(JOBS)
 
-.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain docs litex
+.PHONY: help test sim generate bench report fuzz faults sweep mutate accuracy clean distclean simulators check-gen system riscv-toolchain docs litex
 
 help:
 	@echo "make generate   emit Verilog, VHDL, Spartan-3 figures, FuseSoC/UCF and register map into gen/"
@@ -24,6 +24,7 @@ help:
 	@echo "make sweep      the accuracy contract on configurations drawn across the accepted space"
 	@echo "make mutate     deliberate consistent RTL+model mistakes; each must be caught by a test"
 	@echo "make fpga       ECP5 place and route for the ULX3S (LFE5U-85F-6) -> build/fpga/ (top: ~7 min)"
+	@echo "make faults     fault injection: FAULTS_N upsets + stuck-at faults in Verilator -> build/faults.json"
 	@echo "make equiv      prove each design's VHDL (through ghdl --synth) equal to its Verilog -> build/equiv/"
 	@echo "make system     PicoRV32 + firmware: software IK vs the co-processor over the circle -> build/system/"
 	@echo "                (SYSTEM_BUS=native|axil|native,axil: the co-processor's bus, default both)"
@@ -135,6 +136,14 @@ report: $(STAMP) riscv-toolchain
 fuzz: $(STAMP) simulators
 	FUZZ_LONG=1 FUZZ_N=$${FUZZ_N:-10000} FUZZ_SEED=$${FUZZ_SEED:-1} \
 	  $(BIN)/python -m pytest -q -n $(JOBS) sim/test_fuzz.py -k "test_fuzz_long or test_fuzz_std_long" -rA
+
+# Fault injection (hdl/ikcordic/tools/faults.py): FAULTS_N single-event upsets (default 10 000,
+# spread over the cores, the register file, the CM, the microcode ROM and the IO) and every
+# stuck-at fault of the core outputs, on Verilator; FAULTS_SEED reproduces the plan. About two
+# minutes; the table -> stdout, every run -> build/faults.json.
+faults: $(STAMP) simulators
+	$(BIN)/python -m ikcordic.tools.faults -n $${FAULTS_N:-10000} --seed $${FAULTS_SEED:-1} \
+	  -o build/faults.json $(FAULTS_ARGS)
 
 # The accuracy contract (hdl/ikcordic/contract.py): its tables in docs/cordic.md and README.md
 # are the regression reference of tests/test_contract.py (a few seconds).

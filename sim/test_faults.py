@@ -1,0 +1,76 @@
+"""A short fault-injection campaign (``ikcordic.tools.faults``, `make faults` runs the long one)
+on the committed `ikcordic_top` in Verilator, sharing sim/test_top.py's build."""
+
+import pytest
+
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.robot import Robot
+from ikcordic.tools import faults
+
+from . import harness
+
+CFG = CoreConfig()
+#: upsets in make test (30 per location), plus every stuck-at fault of the core outputs
+SHORT = 150
+
+
+def _build():
+    build_dir = harness.BUILD_ROOT / "ikcordic_top" / "verilator" / harness.config_id(CFG)
+    build_dir.mkdir(parents=True, exist_ok=True)
+    src = harness.hdl_source("ikcordic_top", "verilator", CFG, build_dir)
+    return src, build_dir
+
+
+@pytest.fixture(scope="module")
+def short():
+    src, build_dir = _build()
+    return faults.run_campaign(Robot.load("paper"), CFG, SHORT, 11, verilog=src.read_text(),
+                               build=(src, build_dir), progress=False)
+
+
+def test_the_campaigns_own_checks_pass(short):
+    """Fault-free control runs give the bit-exact model's joints; every injection took (the
+    register read back flipped; a ROM upset's register held that word when it was due)."""
+    c, records, s = short
+    assert not s["failures"], s["failures"][:3]
+    assert len(records) == len(faults.plan(c))
+    assert s["upsets"] == SHORT
+    assert sum(s["counts"]["control"].values()) == faults.CONTROLS
+
+
+def test_every_microcode_rom_upset_is_detected(short):
+    """The microcode words' parity: no upset of a stored ROM bit goes unnoticed."""
+    _, records, s = short
+    rom = [r for r in records if r["location"] == "ROM"]
+    assert len(rom) == SHORT // len(faults.LOCATIONS)
+    assert all(r["outcome"] == "detected" for r in rom), \
+        [r for r in rom if r["outcome"] != "detected"][:3]
+
+
+def test_outcomes_are_consistent(short):
+    _, records, s = short
+    for r in records:
+        if r["outcome"] == "detected":
+            assert r["err_code"] != 0
+        if r["outcome"] == "silent wrong":
+            assert r["joint_rad"] > 0
+    assert sum(sum(c.values()) for c in s["counts"].values()) == len(records)
+    print(faults.table(s))
+
+
+def test_a_wrong_joint_nothing_flags_is_silent_wrong():
+    """The campaign sees a silent wrong result: a joint register flipped after End, before
+    the host reads it, is classified so, with the tool-point distance it causes."""
+    src, build_dir = _build()
+    c = faults.Campaign(Robot.load("paper"), CFG, 0, 5, False, src.read_text())
+    runs = faults.plan(c)[:2]
+    for r, bit in zip(runs, (12, 3)):
+        r.update(kind="seu", location="CM", path=["cm", "local__status__joints__1"], bit=bit,
+                 cycle=c.top.cycles + 2, site=f"joint 2 bit {bit}")
+    records = faults.classify(c, runs, faults.simulate(c, runs, build=(src, build_dir),
+                                                       progress=False))
+    assert [r["outcome"] for r in records] == ["silent wrong"] * 2
+    lsb = CFG.fmt.lsb
+    assert records[0]["joint_rad"] == pytest.approx(2 ** 12 * lsb)
+    assert records[1]["joint_rad"] == pytest.approx(2 ** 3 * lsb)
+    assert records[0]["tool_mm"] > 1
