@@ -139,11 +139,14 @@ fuzz: $(STAMP) simulators
 
 # Fault injection (hdl/ikcordic/tools/faults.py): FAULTS_N single-event upsets (default 10 000,
 # spread over the cores, the register file, the CM, the microcode ROM and the IO) and every
-# stuck-at fault of the core outputs, on Verilator; FAULTS_SEED reproduces the plan. About two
-# minutes; the table -> stdout, every run -> build/faults.json.
+# stuck-at fault of the core outputs, on Verilator, on the co-processor without and with the
+# self-check; FAULTS_SEED reproduces the plan. About five minutes; the tables -> stdout, every
+# run -> build/faults.json, build/faults-check.json (FAULTS_ARGS=--write-docs: docs/faults.md).
 faults: $(STAMP) simulators
 	$(BIN)/python -m ikcordic.tools.faults -n $${FAULTS_N:-10000} --seed $${FAULTS_SEED:-1} \
 	  -o build/faults.json $(FAULTS_ARGS)
+	$(BIN)/python -m ikcordic.tools.faults -n $${FAULTS_N:-10000} --seed $${FAULTS_SEED:-1} \
+	  --check -o build/faults-check.json $(FAULTS_ARGS)
 
 # The accuracy contract (hdl/ikcordic/contract.py): its tables in docs/cordic.md and README.md
 # are the regression reference of tests/test_contract.py (a few seconds).

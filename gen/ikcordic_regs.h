@@ -482,16 +482,20 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_STATUS_BUS_ERR (1u << 7)
 #define IKC_STATUS_OUT_OF_LIMITS (1u << 8)
 #define IKC_STATUS_INPUT_REFUSED (1u << 9)
+#define IKC_STATUS_CHECKED (1u << 10)
 #define IKC_CONTROL_START (1u << 0)
 #define IKC_CONTROL_CLEAR (1u << 1)
 #define IKC_IRQ_DONE (1u << 0)
 #define IKC_IRQ_ERR (1u << 1)
+#define IKC_IRQ_CHECKED (1u << 2)
 #define IKC_ERRCODE_NONE 0u
 #define IKC_ERRCODE_UNREACHABLE 1u
 #define IKC_ERRCODE_INTERNAL 2u
 #define IKC_ERRCODE_INVALID 3u
 #define IKC_ERRCODE_OUT_OF_LIMITS 4u
 #define IKC_ERRCODE_UCODE_PARITY 5u
+#define IKC_ERRCODE_FILE_PARITY 6u
+#define IKC_ERRCODE_CHECK_MISMATCH 7u
 #define IKC_ERRCODE_INPUT_BASE 0x020u  /* + input index: a refused float */
 #define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
 #define IKC_BRANCHES 8u  /* b = 4 shoulder + 2 elbow + wrist */

@@ -141,7 +141,8 @@ class TopScoreboard:
                 err.append(f"SOL_B{b}_Q{i + 1} = {v} != model {want_v}")
         kind = ("invalid" if want.err_code == ErrCode.INVALID
                 else "unreachable" if want.err_code == ErrCode.UNREACHABLE
-                else "error" if want.err_code else "ok" if want.status == bit("DONE")
+                else "error" if want.err_code
+                else "ok" if want.status & ~bit("CHECKED") == bit("DONE")
                 else "singular")
         self.counts[kind] = self.counts.get(kind, 0) + 1
         status = got["status"]
@@ -189,6 +190,9 @@ async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False, rng=None):
     codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
     got = await bus.solve([int(codes[k][0]) for k in POSE_INPUTS],
                           [int(codes[k][0]) for k in CURRENT_INPUTS], use_pin=use_pin)
+    if top.check and got["status"] & bit("DONE"):      # with the check: to its end
+        await bus.wait_checked()
+        got = await bus.results()
     got.update(await read_debug(bus, top, rng))
     if got["joints"] is not None:
         got["joints"] = [j & ((1 << top.cfg.width) - 1) for j in got["joints"]]
@@ -199,7 +203,8 @@ async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False, rng=None):
 async def top_random_poses(dut):
     """Random, boundary, singular, unreachable and circle poses; every register checked."""
     cfg = harness.config_from_env()
-    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env())
+    top = IKCoprocessor(ROBOT, cfg, units=harness.units_from_env(),
+                        check=harness.check_from_env())
     rng = np.random.default_rng(harness.seed_from_env())
     n = harness.vectors_from_env(60)
     p, R, cur = poses(rng, n, cfg.fmt.lsb)

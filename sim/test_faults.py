@@ -14,10 +14,11 @@ CFG = CoreConfig()
 SHORT = 150
 
 
-def _build():
-    build_dir = harness.BUILD_ROOT / "ikcordic_top" / "verilator" / harness.config_id(CFG)
+def _build(check=False):
+    build_dir = harness.BUILD_ROOT / "ikcordic_top" / "verilator" / (
+        harness.config_id(CFG) + ("-check" if check else ""))
     build_dir.mkdir(parents=True, exist_ok=True)
-    src = harness.hdl_source("ikcordic_top", "verilator", CFG, build_dir)
+    src = harness.hdl_source("ikcordic_top", "verilator", CFG, build_dir, check=check)
     return src, build_dir
 
 
@@ -26,6 +27,24 @@ def short():
     src, build_dir = _build()
     return faults.run_campaign(Robot.load("paper"), CFG, SHORT, 11, verilog=src.read_text(),
                                build=(src, build_dir), progress=False)
+
+
+@pytest.fixture(scope="module")
+def checked():
+    src, build_dir = _build(check=True)
+    return faults.run_campaign(Robot.load("paper"), CFG, SHORT, 12, verilog=src.read_text(),
+                               build=(src, build_dir), progress=False, check=True,
+                               stuck=False)
+
+
+def test_with_the_check_no_upset_gives_a_silent_wrong_result(checked):
+    """The self-check's goal: every upset is masked (the host gets the fault-free joints) or
+    detected (Err), or the computation never ends (a host's time-out sees it)."""
+    c, records, s = checked
+    assert c.top.check and not s["failures"], s["failures"][:3]
+    assert s["upsets"] == SHORT
+    assert s["silent_wrong"] == 0, [r for r in records if r["outcome"] == "silent wrong"]
+    assert sum(r["outcome"] == "detected" for r in records) > SHORT // 4
 
 
 def test_the_campaigns_own_checks_pass(short):
@@ -49,9 +68,7 @@ def test_every_microcode_rom_upset_is_detected(short):
 
 def test_outcomes_are_consistent(short):
     _, records, s = short
-    for r in records:
-        if r["outcome"] == "detected":
-            assert r["err_code"] != 0
+    for r in records:       # (a detected run's ERR_CODE may be NONE: an upset of Err itself)
         if r["outcome"] == "silent wrong":
             assert r["joint_rad"] > 0
     assert sum(sum(c.values()) for c in s["counts"].values()) == len(records)

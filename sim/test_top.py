@@ -22,6 +22,14 @@ def test_top_with_two_arith_units_on_verilator():
                        vectors=60, unit_counts={"arith": 2})
 
 
+def test_top_with_the_check_on_verilator():
+    """The co-processor with the self-check (``describe(..., check=True)``): the same poses,
+    every register bit-exact with the model after the check, STATUS with CHECKED where the
+    joints were written (sim/cocotb_check.py tests the check's own rules)."""
+    harness.run_cocotb("ikcordic_top", "verilator", harness.CONFIGS["default"], "cocotb_top",
+                       vectors=60, check=True, testcase="top_random_poses")
+
+
 def test_top_18_bit_on_icarus():
     """The documented 18-bit configuration (default_config(18): Q3.14, 20 iterations, 5 guard
     bits; one MULT18X18 operand width) builds and is bit-exact too."""

@@ -221,3 +221,22 @@ def test_float_converters_area():
     lut4 = synth["resources"]["lut4"]["with_lutram"]
     assert int(m[10].replace(" ", "")) == lut4, m[0]
     assert int(m[9]) == round(100 * (got[0] + got[4]) / lut4), m[0]
+
+
+def _row(name: str) -> str:
+    return find(rf"\n\| 0x[0-9A-F]+(?:–0x[0-9A-F]+)? \| {name} \| [a-z0-9]+ \| ([^\n]*) \|\n",
+                f"{name} row").group(1)
+
+
+def test_register_table_bits_and_codes_are_the_register_maps():
+    """The README's register-map summary names every STATUS bit, IRQ bit and fixed ERR_CODE
+    of coproc/regmap.py at its position (the table is written by hand; this keeps it true)."""
+    from ikcordic.coproc.regmap import CONFIG_CHECK_BIT, ErrCode, IrqBit, StatusBit
+    status = re.findall(r"(\d+) ([A-Z_]+)", _row("STATUS"))
+    assert [(int(b), n) for b, n in status] == [(b.value, b.name) for b in StatusBit]
+    codes = re.findall(r"(?:^|, )(\d+) ([a-z -]+)", _row("ERR_CODE"))
+    assert [int(c) for c, _ in codes] == [int(c) for c in ErrCode]
+    for row in ("IRQ_ENABLE", "IRQ_PENDING"):
+        bits = re.findall(r"bit (\d+) ([A-Z_]+)", _row(row))
+        assert [(int(b), n) for b, n in bits] == [(b.value, b.name) for b in IrqBit]
+    assert f"bit {CONFIG_CHECK_BIT}: built with the self-check" in _row("VERSION, CONFIG, ROBOT_CRC")

@@ -306,7 +306,7 @@
           <ipxact:size>32</ipxact:size>
           <ipxact:field>
             <ipxact:name>BUSY</ipxact:name>
-            <ipxact:description>a computation is running (Start .. End/Err)</ipxact:description>
+            <ipxact:description>a computation is running (Start .. End/Err; with the check, to CHECKED or Err)</ipxact:description>
             <ipxact:bitOffset>0</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
@@ -434,6 +434,19 @@
             <ipxact:volatile>true</ipxact:volatile>
             <ipxact:access>read-only</ipxact:access>
           </ipxact:field>
+          <ipxact:field>
+            <ipxact:name>CHECKED</ipxact:name>
+            <ipxact:description>the joints of the last computation are checked (a co-processor built with the check, CONFIG bit 15: it computed them a second time, from the inputs it latched, and got the same bits); until then, and if the check fails (Err, ERR_CODE CHECK_MISMATCH, DONE cleared), a result is not checked</ipxact:description>
+            <ipxact:bitOffset>10</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>1</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
         </ipxact:register>
         <ipxact:register>
           <ipxact:name>ERR_CODE</ipxact:name>
@@ -482,6 +495,16 @@
                 <ipxact:name>UCODE_PARITY</ipxact:name>
                 <ipxact:description>microcode parity: a word the CM read (ROM or its register) has a flipped bit; no joints written</ipxact:description>
                 <ipxact:value>5</ipxact:value>
+              </ipxact:enumeratedValue>
+              <ipxact:enumeratedValue>
+                <ipxact:name>FILE_PARITY</ipxact:name>
+                <ipxact:description>register-file parity: a register the computation read (an operand, a chosen joint, a flag) has a flipped bit; no joints written</ipxact:description>
+                <ipxact:value>6</ipxact:value>
+              </ipxact:enumeratedValue>
+              <ipxact:enumeratedValue>
+                <ipxact:name>CHECK_MISMATCH</ipxact:name>
+                <ipxact:description>check failed: the second computation of the same inputs (co-processor with the check) gave other joints, another branch or an error: the joints are not valid, DONE cleared</ipxact:description>
+                <ipxact:value>7</ipxact:value>
               </ipxact:enumeratedValue>
             </ipxact:enumeratedValues>
           </ipxact:field>
@@ -536,6 +559,19 @@
             <ipxact:volatile>false</ipxact:volatile>
             <ipxact:access>read-write</ipxact:access>
           </ipxact:field>
+          <ipxact:field>
+            <ipxact:name>CHECKED</ipxact:name>
+            <ipxact:description>a computation's joints were checked (STATUS.CHECKED rose)</ipxact:description>
+            <ipxact:bitOffset>2</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>1</ipxact:bitWidth>
+            <ipxact:volatile>false</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+          </ipxact:field>
         </ipxact:register>
         <ipxact:register>
           <ipxact:name>IRQ_PENDING</ipxact:name>
@@ -560,6 +596,20 @@
             <ipxact:name>ERR</ipxact:name>
             <ipxact:description>a computation ended with an error (Err rose)</ipxact:description>
             <ipxact:bitOffset>1</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>1</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-write</ipxact:access>
+            <ipxact:modifiedWriteValue>oneToClear</ipxact:modifiedWriteValue>
+          </ipxact:field>
+          <ipxact:field>
+            <ipxact:name>CHECKED</ipxact:name>
+            <ipxact:description>a computation's joints were checked (STATUS.CHECKED rose)</ipxact:description>
+            <ipxact:bitOffset>2</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
                 <ipxact:value>'h0</ipxact:value>

@@ -29,6 +29,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire irq;
   input [9:0] gab;
   wire [9:0] gab;
+  wire \$1 ;
   wire signed [15:0] a_in;
   wire signed [15:0] arith__a_in;
   wire signed [15:0] arith__b_in;
@@ -61,6 +62,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] c_in;
   wire ce;
   wire \ce$45 ;
+  wire checked;
   wire cordic__ce;
   wire cordic__err;
   wire cordic__mode;
@@ -74,14 +76,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] cordic__y_out;
   wire signed [15:0] cordic__z_in;
   wire signed [15:0] cordic__z_out;
-  wire \done$225 ;
+  wire \done$291 ;
   wire \err$16 ;
-  wire \err$226 ;
+  wire \err$292 ;
   wire \err$48 ;
-  wire \irq$227 ;
-  wire [1:0] irq__clear;
-  wire [1:0] irq__enable;
-  wire [1:0] irq__pending;
+  wire \irq$294 ;
+  wire [2:0] irq__clear;
+  wire [2:0] irq__enable;
+  wire [2:0] irq__pending;
   wire signed [15:0] local__file__0;
   wire signed [15:0] \local__file__0$60 ;
   wire signed [15:0] local__file__1;
@@ -144,96 +146,162 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] \local__file__8$76 ;
   wire signed [15:0] local__file__9;
   wire signed [15:0] \local__file__9$78 ;
+  wire local__file_parity__0;
+  wire \local__file_parity__0$122 ;
+  wire local__file_parity__1;
+  wire \local__file_parity__1$124 ;
+  wire local__file_parity__10;
+  wire \local__file_parity__10$142 ;
+  wire local__file_parity__11;
+  wire \local__file_parity__11$144 ;
+  wire local__file_parity__12;
+  wire \local__file_parity__12$146 ;
+  wire local__file_parity__13;
+  wire \local__file_parity__13$148 ;
+  wire local__file_parity__14;
+  wire \local__file_parity__14$150 ;
+  wire local__file_parity__15;
+  wire \local__file_parity__15$152 ;
+  wire local__file_parity__16;
+  wire \local__file_parity__16$154 ;
+  wire local__file_parity__17;
+  wire \local__file_parity__17$156 ;
+  wire local__file_parity__18;
+  wire \local__file_parity__18$158 ;
+  wire local__file_parity__19;
+  wire \local__file_parity__19$160 ;
+  wire local__file_parity__2;
+  wire \local__file_parity__2$126 ;
+  wire local__file_parity__20;
+  wire \local__file_parity__20$162 ;
+  wire local__file_parity__21;
+  wire \local__file_parity__21$164 ;
+  wire local__file_parity__22;
+  wire \local__file_parity__22$166 ;
+  wire local__file_parity__23;
+  wire \local__file_parity__23$168 ;
+  wire local__file_parity__24;
+  wire \local__file_parity__24$170 ;
+  wire local__file_parity__25;
+  wire \local__file_parity__25$172 ;
+  wire local__file_parity__26;
+  wire \local__file_parity__26$174 ;
+  wire local__file_parity__27;
+  wire \local__file_parity__27$176 ;
+  wire local__file_parity__28;
+  wire \local__file_parity__28$178 ;
+  wire local__file_parity__29;
+  wire \local__file_parity__29$180 ;
+  wire local__file_parity__3;
+  wire \local__file_parity__3$128 ;
+  wire local__file_parity__30;
+  wire \local__file_parity__30$182 ;
+  wire local__file_parity__4;
+  wire \local__file_parity__4$130 ;
+  wire local__file_parity__5;
+  wire \local__file_parity__5$132 ;
+  wire local__file_parity__6;
+  wire \local__file_parity__6$134 ;
+  wire local__file_parity__7;
+  wire \local__file_parity__7$136 ;
+  wire local__file_parity__8;
+  wire \local__file_parity__8$138 ;
+  wire local__file_parity__9;
+  wire \local__file_parity__9$140 ;
   wire local__latch;
-  wire \local__latch$122 ;
+  wire \local__latch$184 ;
   wire local__refused;
-  wire \local__refused$124 ;
+  wire \local__refused$186 ;
   wire [4:0] local__refused_input;
-  wire [4:0] \local__refused_input$126 ;
+  wire [4:0] \local__refused_input$188 ;
+  wire local__relatch;
+  wire \local__relatch$190 ;
   wire signed [15:0] local__results__r_out__data;
-  wire signed [15:0] \local__results__r_out__data$128 ;
+  wire signed [15:0] \local__results__r_out__data$192 ;
   wire [4:0] local__results__r_out__file_addr;
-  wire [4:0] \local__results__r_out__file_addr$130 ;
+  wire [4:0] \local__results__r_out__file_addr$194 ;
   wire local__results__r_out__file_en;
-  wire \local__results__r_out__file_en$132 ;
+  wire \local__results__r_out__file_en$196 ;
   wire [7:0] local__results__r_out__trace_addr;
-  wire [7:0] \local__results__r_out__trace_addr$134 ;
+  wire [7:0] \local__results__r_out__trace_addr$198 ;
   wire local__results__r_out__trace_en;
-  wire \local__results__r_out__trace_en$136 ;
+  wire \local__results__r_out__trace_en$200 ;
   wire signed [15:0] local__results__x_out__data;
-  wire signed [15:0] \local__results__x_out__data$138 ;
+  wire signed [15:0] \local__results__x_out__data$202 ;
   wire [4:0] local__results__x_out__file_addr;
-  wire [4:0] \local__results__x_out__file_addr$140 ;
+  wire [4:0] \local__results__x_out__file_addr$204 ;
   wire local__results__x_out__file_en;
-  wire \local__results__x_out__file_en$142 ;
+  wire \local__results__x_out__file_en$206 ;
   wire [7:0] local__results__x_out__trace_addr;
-  wire [7:0] \local__results__x_out__trace_addr$144 ;
+  wire [7:0] \local__results__x_out__trace_addr$208 ;
   wire local__results__x_out__trace_en;
-  wire \local__results__x_out__trace_en$146 ;
+  wire \local__results__x_out__trace_en$210 ;
   wire signed [15:0] local__results__y_out__data;
-  wire signed [15:0] \local__results__y_out__data$148 ;
+  wire signed [15:0] \local__results__y_out__data$212 ;
   wire [4:0] local__results__y_out__file_addr;
-  wire [4:0] \local__results__y_out__file_addr$150 ;
+  wire [4:0] \local__results__y_out__file_addr$214 ;
   wire local__results__y_out__file_en;
-  wire \local__results__y_out__file_en$152 ;
+  wire \local__results__y_out__file_en$216 ;
   wire [7:0] local__results__y_out__trace_addr;
-  wire [7:0] \local__results__y_out__trace_addr$154 ;
+  wire [7:0] \local__results__y_out__trace_addr$218 ;
   wire local__results__y_out__trace_en;
-  wire \local__results__y_out__trace_en$156 ;
+  wire \local__results__y_out__trace_en$220 ;
   wire signed [15:0] local__results__z_out__data;
-  wire signed [15:0] \local__results__z_out__data$158 ;
+  wire signed [15:0] \local__results__z_out__data$222 ;
   wire [4:0] local__results__z_out__file_addr;
-  wire [4:0] \local__results__z_out__file_addr$160 ;
+  wire [4:0] \local__results__z_out__file_addr$224 ;
   wire local__results__z_out__file_en;
-  wire \local__results__z_out__file_en$162 ;
+  wire \local__results__z_out__file_en$226 ;
   wire [7:0] local__results__z_out__trace_addr;
-  wire [7:0] \local__results__z_out__trace_addr$164 ;
+  wire [7:0] \local__results__z_out__trace_addr$228 ;
   wire local__results__z_out__trace_en;
-  wire \local__results__z_out__trace_en$166 ;
+  wire \local__results__z_out__trace_en$230 ;
   wire local__start;
-  wire \local__start$168 ;
+  wire \local__start$232 ;
   wire local__status__busy;
-  wire \local__status__busy$170 ;
+  wire \local__status__busy$234 ;
+  wire local__status__checked;
+  wire \local__status__checked$236 ;
   wire [15:0] local__status__cycles;
-  wire [15:0] \local__status__cycles$172 ;
+  wire [15:0] \local__status__cycles$238 ;
   wire local__status__done;
-  wire \local__status__done$174 ;
+  wire \local__status__done$240 ;
   wire local__status__err;
-  wire \local__status__err$176 ;
+  wire \local__status__err$242 ;
   wire [15:0] local__status__err_code;
-  wire [15:0] \local__status__err_code$178 ;
+  wire [15:0] \local__status__err_code$244 ;
   wire local__status__input_refused;
-  wire \local__status__input_refused$180 ;
+  wire \local__status__input_refused$246 ;
   wire local__status__invalid;
-  wire \local__status__invalid$182 ;
+  wire \local__status__invalid$248 ;
   wire signed [15:0] local__status__joints__0;
-  wire signed [15:0] \local__status__joints__0$184 ;
+  wire signed [15:0] \local__status__joints__0$250 ;
   wire signed [15:0] local__status__joints__1;
-  wire signed [15:0] \local__status__joints__1$186 ;
+  wire signed [15:0] \local__status__joints__1$252 ;
   wire signed [15:0] local__status__joints__2;
-  wire signed [15:0] \local__status__joints__2$188 ;
+  wire signed [15:0] \local__status__joints__2$254 ;
   wire signed [15:0] local__status__joints__3;
-  wire signed [15:0] \local__status__joints__3$190 ;
+  wire signed [15:0] \local__status__joints__3$256 ;
   wire signed [15:0] local__status__joints__4;
-  wire signed [15:0] \local__status__joints__4$192 ;
+  wire signed [15:0] \local__status__joints__4$258 ;
   wire signed [15:0] local__status__joints__5;
-  wire signed [15:0] \local__status__joints__5$194 ;
+  wire signed [15:0] \local__status__joints__5$260 ;
   wire local__status__out_of_limits;
-  wire \local__status__out_of_limits$196 ;
+  wire \local__status__out_of_limits$262 ;
   wire local__status__shoulder_singular;
-  wire \local__status__shoulder_singular$198 ;
+  wire \local__status__shoulder_singular$264 ;
   wire [2:0] local__status__sol_chosen;
-  wire [2:0] \local__status__sol_chosen$200 ;
+  wire [2:0] \local__status__sol_chosen$266 ;
   wire [7:0] local__status__sol_limits;
-  wire [7:0] \local__status__sol_limits$202 ;
+  wire [7:0] \local__status__sol_limits$268 ;
   wire [7:0] local__status__sol_singular;
-  wire [7:0] \local__status__sol_singular$204 ;
+  wire [7:0] \local__status__sol_singular$270 ;
   wire [7:0] local__status__sol_valid;
-  wire [7:0] \local__status__sol_valid$206 ;
+  wire [7:0] \local__status__sol_valid$272 ;
   wire local__status__unreachable;
-  wire \local__status__unreachable$208 ;
+  wire \local__status__unreachable$274 ;
   wire local__status__wrist_singular;
-  wire \local__status__wrist_singular$210 ;
+  wire \local__status__wrist_singular$276 ;
   wire mode;
   wire nd;
   wire \nd$49 ;
@@ -252,18 +320,20 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] r_out;
   wire rdy;
   wire \rdy$56 ;
-  wire [1:0] regs__clear;
-  wire [1:0] regs__enable;
-  wire [1:0] regs__pending;
+  wire [2:0] regs__clear;
+  wire [2:0] regs__enable;
+  wire [2:0] regs__pending;
   wire sclr;
   wire \sclr$57 ;
-  wire \start$224 ;
+  wire \start$290 ;
   wire signed [15:0] x_in;
   wire signed [15:0] x_out;
   wire signed [15:0] y_in;
   wire signed [15:0] y_out;
   wire signed [15:0] z_in;
   wire signed [15:0] z_out;
+  assign \$1  = ~ local__status__busy;
+  assign checked = local__status__checked & \$1 ;
   \ikcordic_top.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -329,6 +399,37 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__file__7(local__file__7),
     .local__file__8(local__file__8),
     .local__file__9(local__file__9),
+    .local__file_parity__0(local__file_parity__0),
+    .local__file_parity__1(local__file_parity__1),
+    .local__file_parity__10(local__file_parity__10),
+    .local__file_parity__11(local__file_parity__11),
+    .local__file_parity__12(local__file_parity__12),
+    .local__file_parity__13(local__file_parity__13),
+    .local__file_parity__14(local__file_parity__14),
+    .local__file_parity__15(local__file_parity__15),
+    .local__file_parity__16(local__file_parity__16),
+    .local__file_parity__17(local__file_parity__17),
+    .local__file_parity__18(local__file_parity__18),
+    .local__file_parity__19(local__file_parity__19),
+    .local__file_parity__2(local__file_parity__2),
+    .local__file_parity__20(local__file_parity__20),
+    .local__file_parity__21(local__file_parity__21),
+    .local__file_parity__22(local__file_parity__22),
+    .local__file_parity__23(local__file_parity__23),
+    .local__file_parity__24(local__file_parity__24),
+    .local__file_parity__25(local__file_parity__25),
+    .local__file_parity__26(local__file_parity__26),
+    .local__file_parity__27(local__file_parity__27),
+    .local__file_parity__28(local__file_parity__28),
+    .local__file_parity__29(local__file_parity__29),
+    .local__file_parity__3(local__file_parity__3),
+    .local__file_parity__30(local__file_parity__30),
+    .local__file_parity__4(local__file_parity__4),
+    .local__file_parity__5(local__file_parity__5),
+    .local__file_parity__6(local__file_parity__6),
+    .local__file_parity__7(local__file_parity__7),
+    .local__file_parity__8(local__file_parity__8),
+    .local__file_parity__9(local__file_parity__9),
     .local__latch(local__latch),
     .local__refused(local__refused),
     .local__refused_input(local__refused_input),
@@ -351,6 +452,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__results__z_out__trace_en(local__results__z_out__trace_en),
     .local__start(local__start),
     .local__status__busy(local__status__busy),
+    .local__status__checked(local__status__checked),
     .local__status__cycles(local__status__cycles),
     .local__status__done(done),
     .local__status__err(err),
@@ -390,6 +492,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .z_out(cordic__z_out)
   );
   \ikcordic_top.interrupt  interrupt (
+    .checked(checked),
     .clk(clk),
     .done(done),
     .err(err),
@@ -444,6 +547,37 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__file__7(local__file__7),
     .local__file__8(local__file__8),
     .local__file__9(local__file__9),
+    .local__file_parity__0(local__file_parity__0),
+    .local__file_parity__1(local__file_parity__1),
+    .local__file_parity__10(local__file_parity__10),
+    .local__file_parity__11(local__file_parity__11),
+    .local__file_parity__12(local__file_parity__12),
+    .local__file_parity__13(local__file_parity__13),
+    .local__file_parity__14(local__file_parity__14),
+    .local__file_parity__15(local__file_parity__15),
+    .local__file_parity__16(local__file_parity__16),
+    .local__file_parity__17(local__file_parity__17),
+    .local__file_parity__18(local__file_parity__18),
+    .local__file_parity__19(local__file_parity__19),
+    .local__file_parity__2(local__file_parity__2),
+    .local__file_parity__20(local__file_parity__20),
+    .local__file_parity__21(local__file_parity__21),
+    .local__file_parity__22(local__file_parity__22),
+    .local__file_parity__23(local__file_parity__23),
+    .local__file_parity__24(local__file_parity__24),
+    .local__file_parity__25(local__file_parity__25),
+    .local__file_parity__26(local__file_parity__26),
+    .local__file_parity__27(local__file_parity__27),
+    .local__file_parity__28(local__file_parity__28),
+    .local__file_parity__29(local__file_parity__29),
+    .local__file_parity__3(local__file_parity__3),
+    .local__file_parity__30(local__file_parity__30),
+    .local__file_parity__4(local__file_parity__4),
+    .local__file_parity__5(local__file_parity__5),
+    .local__file_parity__6(local__file_parity__6),
+    .local__file_parity__7(local__file_parity__7),
+    .local__file_parity__8(local__file_parity__8),
+    .local__file_parity__9(local__file_parity__9),
     .local__latch(local__latch),
     .local__results__r_out__data(arith__r_out),
     .local__results__r_out__file_addr(local__results__r_out__file_addr),
@@ -459,6 +593,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__results__z_out__file_en(local__results__z_out__file_en),
     .local__start(local__start),
     .local__status__busy(local__status__busy),
+    .local__status__checked(local__status__checked),
     .local__status__cycles(local__status__cycles),
     .local__status__done(done),
     .local__status__err(err),
@@ -482,13 +617,13 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .rst(rst),
     .start(start),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$179 (local__results__y_out__trace_addr),
-    .\wp__addr$184 (local__results__z_out__trace_addr),
-    .\wp__addr$189 (local__results__r_out__trace_addr),
+    .\wp__addr$210 (local__results__y_out__trace_addr),
+    .\wp__addr$215 (local__results__z_out__trace_addr),
+    .\wp__addr$220 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$181 (local__results__y_out__trace_en),
-    .\wp__en$186 (local__results__z_out__trace_en),
-    .\wp__en$191 (local__results__r_out__trace_en)
+    .\wp__en$212 (local__results__y_out__trace_en),
+    .\wp__en$217 (local__results__z_out__trace_en),
+    .\wp__en$222 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -547,57 +682,91 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \local__file__28$116  = local__file__28;
   assign \local__file__29$118  = local__file__29;
   assign \local__file__30$120  = local__file__30;
-  assign \local__latch$122  = local__latch;
-  assign \local__refused$124  = local__refused;
-  assign \local__refused_input$126  = local__refused_input;
+  assign \local__file_parity__0$122  = local__file_parity__0;
+  assign \local__file_parity__1$124  = local__file_parity__1;
+  assign \local__file_parity__2$126  = local__file_parity__2;
+  assign \local__file_parity__3$128  = local__file_parity__3;
+  assign \local__file_parity__4$130  = local__file_parity__4;
+  assign \local__file_parity__5$132  = local__file_parity__5;
+  assign \local__file_parity__6$134  = local__file_parity__6;
+  assign \local__file_parity__7$136  = local__file_parity__7;
+  assign \local__file_parity__8$138  = local__file_parity__8;
+  assign \local__file_parity__9$140  = local__file_parity__9;
+  assign \local__file_parity__10$142  = local__file_parity__10;
+  assign \local__file_parity__11$144  = local__file_parity__11;
+  assign \local__file_parity__12$146  = local__file_parity__12;
+  assign \local__file_parity__13$148  = local__file_parity__13;
+  assign \local__file_parity__14$150  = local__file_parity__14;
+  assign \local__file_parity__15$152  = local__file_parity__15;
+  assign \local__file_parity__16$154  = local__file_parity__16;
+  assign \local__file_parity__17$156  = local__file_parity__17;
+  assign \local__file_parity__18$158  = local__file_parity__18;
+  assign \local__file_parity__19$160  = local__file_parity__19;
+  assign \local__file_parity__20$162  = local__file_parity__20;
+  assign \local__file_parity__21$164  = local__file_parity__21;
+  assign \local__file_parity__22$166  = local__file_parity__22;
+  assign \local__file_parity__23$168  = local__file_parity__23;
+  assign \local__file_parity__24$170  = local__file_parity__24;
+  assign \local__file_parity__25$172  = local__file_parity__25;
+  assign \local__file_parity__26$174  = local__file_parity__26;
+  assign \local__file_parity__27$176  = local__file_parity__27;
+  assign \local__file_parity__28$178  = local__file_parity__28;
+  assign \local__file_parity__29$180  = local__file_parity__29;
+  assign \local__file_parity__30$182  = local__file_parity__30;
+  assign \local__latch$184  = local__latch;
+  assign \local__refused$186  = local__refused;
+  assign \local__refused_input$188  = local__refused_input;
+  assign local__relatch = 1'h0;
+  assign \local__relatch$190  = 1'h0;
   assign local__results__r_out__data = arith__r_out;
-  assign \local__results__r_out__data$128  = arith__r_out;
-  assign \local__results__r_out__file_addr$130  = local__results__r_out__file_addr;
-  assign \local__results__r_out__file_en$132  = local__results__r_out__file_en;
-  assign \local__results__r_out__trace_addr$134  = local__results__r_out__trace_addr;
-  assign \local__results__r_out__trace_en$136  = local__results__r_out__trace_en;
+  assign \local__results__r_out__data$192  = arith__r_out;
+  assign \local__results__r_out__file_addr$194  = local__results__r_out__file_addr;
+  assign \local__results__r_out__file_en$196  = local__results__r_out__file_en;
+  assign \local__results__r_out__trace_addr$198  = local__results__r_out__trace_addr;
+  assign \local__results__r_out__trace_en$200  = local__results__r_out__trace_en;
   assign local__results__x_out__data = cordic__x_out;
-  assign \local__results__x_out__data$138  = cordic__x_out;
-  assign \local__results__x_out__file_addr$140  = local__results__x_out__file_addr;
-  assign \local__results__x_out__file_en$142  = local__results__x_out__file_en;
-  assign \local__results__x_out__trace_addr$144  = local__results__x_out__trace_addr;
-  assign \local__results__x_out__trace_en$146  = local__results__x_out__trace_en;
+  assign \local__results__x_out__data$202  = cordic__x_out;
+  assign \local__results__x_out__file_addr$204  = local__results__x_out__file_addr;
+  assign \local__results__x_out__file_en$206  = local__results__x_out__file_en;
+  assign \local__results__x_out__trace_addr$208  = local__results__x_out__trace_addr;
+  assign \local__results__x_out__trace_en$210  = local__results__x_out__trace_en;
   assign local__results__y_out__data = cordic__y_out;
-  assign \local__results__y_out__data$148  = cordic__y_out;
-  assign \local__results__y_out__file_addr$150  = local__results__y_out__file_addr;
-  assign \local__results__y_out__file_en$152  = local__results__y_out__file_en;
-  assign \local__results__y_out__trace_addr$154  = local__results__y_out__trace_addr;
-  assign \local__results__y_out__trace_en$156  = local__results__y_out__trace_en;
+  assign \local__results__y_out__data$212  = cordic__y_out;
+  assign \local__results__y_out__file_addr$214  = local__results__y_out__file_addr;
+  assign \local__results__y_out__file_en$216  = local__results__y_out__file_en;
+  assign \local__results__y_out__trace_addr$218  = local__results__y_out__trace_addr;
+  assign \local__results__y_out__trace_en$220  = local__results__y_out__trace_en;
   assign local__results__z_out__data = cordic__z_out;
-  assign \local__results__z_out__data$158  = cordic__z_out;
-  assign \local__results__z_out__file_addr$160  = local__results__z_out__file_addr;
-  assign \local__results__z_out__file_en$162  = local__results__z_out__file_en;
-  assign \local__results__z_out__trace_addr$164  = local__results__z_out__trace_addr;
-  assign \local__results__z_out__trace_en$166  = local__results__z_out__trace_en;
-  assign \local__start$168  = local__start;
-  assign \local__status__busy$170  = local__status__busy;
-  assign \local__status__cycles$172  = local__status__cycles;
+  assign \local__results__z_out__data$222  = cordic__z_out;
+  assign \local__results__z_out__file_addr$224  = local__results__z_out__file_addr;
+  assign \local__results__z_out__file_en$226  = local__results__z_out__file_en;
+  assign \local__results__z_out__trace_addr$228  = local__results__z_out__trace_addr;
+  assign \local__results__z_out__trace_en$230  = local__results__z_out__trace_en;
+  assign \local__start$232  = local__start;
+  assign \local__status__busy$234  = local__status__busy;
+  assign \local__status__checked$236  = local__status__checked;
+  assign \local__status__cycles$238  = local__status__cycles;
   assign local__status__done = done;
-  assign \local__status__done$174  = done;
+  assign \local__status__done$240  = done;
   assign local__status__err = err;
-  assign \local__status__err$176  = err;
-  assign \local__status__err_code$178  = local__status__err_code;
-  assign \local__status__input_refused$180  = local__status__input_refused;
-  assign \local__status__invalid$182  = local__status__invalid;
-  assign \local__status__joints__0$184  = local__status__joints__0;
-  assign \local__status__joints__1$186  = local__status__joints__1;
-  assign \local__status__joints__2$188  = local__status__joints__2;
-  assign \local__status__joints__3$190  = local__status__joints__3;
-  assign \local__status__joints__4$192  = local__status__joints__4;
-  assign \local__status__joints__5$194  = local__status__joints__5;
-  assign \local__status__out_of_limits$196  = local__status__out_of_limits;
-  assign \local__status__shoulder_singular$198  = local__status__shoulder_singular;
-  assign \local__status__sol_chosen$200  = local__status__sol_chosen;
-  assign \local__status__sol_limits$202  = local__status__sol_limits;
-  assign \local__status__sol_singular$204  = local__status__sol_singular;
-  assign \local__status__sol_valid$206  = local__status__sol_valid;
-  assign \local__status__unreachable$208  = local__status__unreachable;
-  assign \local__status__wrist_singular$210  = local__status__wrist_singular;
+  assign \local__status__err$242  = err;
+  assign \local__status__err_code$244  = local__status__err_code;
+  assign \local__status__input_refused$246  = local__status__input_refused;
+  assign \local__status__invalid$248  = local__status__invalid;
+  assign \local__status__joints__0$250  = local__status__joints__0;
+  assign \local__status__joints__1$252  = local__status__joints__1;
+  assign \local__status__joints__2$254  = local__status__joints__2;
+  assign \local__status__joints__3$256  = local__status__joints__3;
+  assign \local__status__joints__4$258  = local__status__joints__4;
+  assign \local__status__joints__5$260  = local__status__joints__5;
+  assign \local__status__out_of_limits$262  = local__status__out_of_limits;
+  assign \local__status__shoulder_singular$264  = local__status__shoulder_singular;
+  assign \local__status__sol_chosen$266  = local__status__sol_chosen;
+  assign \local__status__sol_limits$268  = local__status__sol_limits;
+  assign \local__status__sol_singular$270  = local__status__sol_singular;
+  assign \local__status__sol_valid$272  = local__status__sol_valid;
+  assign \local__status__unreachable$274  = local__status__unreachable;
+  assign \local__status__wrist_singular$276  = local__status__wrist_singular;
   assign irq__clear = regs__clear;
   assign irq__enable = regs__enable;
   assign regs__pending = irq__pending;
@@ -608,10 +777,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign bus__hold = hold;
   assign bus__rd = rd;
   assign bus__wr = wr;
-  assign \start$224  = start;
-  assign \done$225  = done;
-  assign \err$226  = err;
-  assign \irq$227  = irq;
+  assign \start$290  = start;
+  assign \done$291  = done;
+  assign \err$292  = err;
+  assign \irq$294  = irq;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -1297,9 +1466,11 @@ endmodule
 (* generator = "Amaranth" *)
 module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__refused, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data
 , cordic__z_out, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__busy, local__status__done, local__status__err
-, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1
-, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22
-, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30, local__refused_input, clk);
+, local__status__err_code, local__status__cycles, local__status__checked, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch, local__file__0
+, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3, local__file__4, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10, local__file_parity__10
+, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14, local__file_parity__14, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20, local__file__21
+, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24, local__file__25, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, local__refused_input, clk
+);
   reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
   input rst;
   wire rst;
@@ -1399,6 +1570,8 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg [15:0] local__status__err_code = 16'h0000;
   output [15:0] local__status__cycles;
   reg [15:0] local__status__cycles = 16'h0000;
+  output local__status__checked;
+  reg local__status__checked = 1'h0;
   output local__status__shoulder_singular;
   reg local__status__shoulder_singular = 1'h0;
   output local__status__wrist_singular;
@@ -1411,6 +1584,14 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg local__status__out_of_limits = 1'h0;
   output local__status__input_refused;
   reg local__status__input_refused = 1'h0;
+  output [2:0] local__status__sol_chosen;
+  reg [2:0] local__status__sol_chosen = 3'h0;
+  output [7:0] local__status__sol_valid;
+  reg [7:0] local__status__sol_valid = 8'h00;
+  output [7:0] local__status__sol_singular;
+  reg [7:0] local__status__sol_singular = 8'h00;
+  output [7:0] local__status__sol_limits;
+  reg [7:0] local__status__sol_limits = 8'h00;
   output signed [15:0] local__status__joints__0;
   reg signed [15:0] local__status__joints__0 = 16'h0000;
   output signed [15:0] local__status__joints__1;
@@ -1423,78 +1604,132 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg signed [15:0] local__status__joints__4 = 16'h0000;
   output signed [15:0] local__status__joints__5;
   reg signed [15:0] local__status__joints__5 = 16'h0000;
-  output [2:0] local__status__sol_chosen;
-  reg [2:0] local__status__sol_chosen = 3'h0;
-  output [7:0] local__status__sol_valid;
-  reg [7:0] local__status__sol_valid = 8'h00;
-  output [7:0] local__status__sol_singular;
-  reg [7:0] local__status__sol_singular = 8'h00;
-  output [7:0] local__status__sol_limits;
-  reg [7:0] local__status__sol_limits = 8'h00;
   output local__latch;
   reg local__latch;
   input signed [15:0] local__file__0;
   wire signed [15:0] local__file__0;
+  input local__file_parity__0;
+  wire local__file_parity__0;
   input signed [15:0] local__file__1;
   wire signed [15:0] local__file__1;
+  input local__file_parity__1;
+  wire local__file_parity__1;
   input signed [15:0] local__file__2;
   wire signed [15:0] local__file__2;
+  input local__file_parity__2;
+  wire local__file_parity__2;
   input signed [15:0] local__file__3;
   wire signed [15:0] local__file__3;
+  input local__file_parity__3;
+  wire local__file_parity__3;
   input signed [15:0] local__file__4;
   wire signed [15:0] local__file__4;
+  input local__file_parity__4;
+  wire local__file_parity__4;
   input signed [15:0] local__file__5;
   wire signed [15:0] local__file__5;
+  input local__file_parity__5;
+  wire local__file_parity__5;
   input signed [15:0] local__file__6;
   wire signed [15:0] local__file__6;
+  input local__file_parity__6;
+  wire local__file_parity__6;
   input signed [15:0] local__file__7;
   wire signed [15:0] local__file__7;
+  input local__file_parity__7;
+  wire local__file_parity__7;
   input signed [15:0] local__file__8;
   wire signed [15:0] local__file__8;
+  input local__file_parity__8;
+  wire local__file_parity__8;
   input signed [15:0] local__file__9;
   wire signed [15:0] local__file__9;
+  input local__file_parity__9;
+  wire local__file_parity__9;
   input signed [15:0] local__file__10;
   wire signed [15:0] local__file__10;
+  input local__file_parity__10;
+  wire local__file_parity__10;
   input signed [15:0] local__file__11;
   wire signed [15:0] local__file__11;
+  input local__file_parity__11;
+  wire local__file_parity__11;
   input signed [15:0] local__file__12;
   wire signed [15:0] local__file__12;
+  input local__file_parity__12;
+  wire local__file_parity__12;
   input signed [15:0] local__file__13;
   wire signed [15:0] local__file__13;
+  input local__file_parity__13;
+  wire local__file_parity__13;
   input signed [15:0] local__file__14;
   wire signed [15:0] local__file__14;
+  input local__file_parity__14;
+  wire local__file_parity__14;
   input signed [15:0] local__file__15;
   wire signed [15:0] local__file__15;
+  input local__file_parity__15;
+  wire local__file_parity__15;
   input signed [15:0] local__file__16;
   wire signed [15:0] local__file__16;
+  input local__file_parity__16;
+  wire local__file_parity__16;
   input signed [15:0] local__file__17;
   wire signed [15:0] local__file__17;
+  input local__file_parity__17;
+  wire local__file_parity__17;
   input signed [15:0] local__file__18;
   wire signed [15:0] local__file__18;
+  input local__file_parity__18;
+  wire local__file_parity__18;
   input signed [15:0] local__file__19;
   wire signed [15:0] local__file__19;
+  input local__file_parity__19;
+  wire local__file_parity__19;
   input signed [15:0] local__file__20;
   wire signed [15:0] local__file__20;
+  input local__file_parity__20;
+  wire local__file_parity__20;
   input signed [15:0] local__file__21;
   wire signed [15:0] local__file__21;
+  input local__file_parity__21;
+  wire local__file_parity__21;
   input signed [15:0] local__file__22;
   wire signed [15:0] local__file__22;
+  input local__file_parity__22;
+  wire local__file_parity__22;
   input signed [15:0] local__file__23;
   wire signed [15:0] local__file__23;
+  input local__file_parity__23;
+  wire local__file_parity__23;
   input signed [15:0] local__file__24;
   wire signed [15:0] local__file__24;
+  input local__file_parity__24;
+  wire local__file_parity__24;
   input signed [15:0] local__file__25;
   wire signed [15:0] local__file__25;
+  input local__file_parity__25;
+  wire local__file_parity__25;
   input signed [15:0] local__file__26;
   wire signed [15:0] local__file__26;
+  input local__file_parity__26;
+  wire local__file_parity__26;
   input signed [15:0] local__file__27;
   wire signed [15:0] local__file__27;
+  input local__file_parity__27;
+  wire local__file_parity__27;
   input signed [15:0] local__file__28;
   wire signed [15:0] local__file__28;
+  input local__file_parity__28;
+  wire local__file_parity__28;
   input signed [15:0] local__file__29;
   wire signed [15:0] local__file__29;
+  input local__file_parity__29;
+  wire local__file_parity__29;
   input signed [15:0] local__file__30;
   wire signed [15:0] local__file__30;
+  input local__file_parity__30;
+  wire local__file_parity__30;
   input [4:0] local__refused_input;
   wire [4:0] local__refused_input;
   input clk;
@@ -1512,228 +1747,795 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire [15:0] \$108 ;
   wire [15:0] \$109 ;
   wire [15:0] \$11 ;
-  wire [8:0] \$110 ;
-  wire [16:0] \$111 ;
-  wire [6:0] \$112 ;
-  wire [8:0] \$113 ;
-  wire [16:0] \$114 ;
-  wire \$115 ;
-  wire \$116 ;
-  wire \$117 ;
-  wire \$118 ;
-  wire \$119 ;
+  wire [15:0] \$110 ;
+  wire [15:0] \$111 ;
+  wire [15:0] \$112 ;
+  wire [15:0] \$113 ;
+  wire [15:0] \$114 ;
+  wire [15:0] \$115 ;
+  wire [15:0] \$116 ;
+  wire [15:0] \$117 ;
+  wire [15:0] \$118 ;
+  wire [15:0] \$119 ;
   wire [15:0] \$12 ;
-  wire \$120 ;
-  wire \$121 ;
-  wire \$122 ;
-  wire \$123 ;
-  wire \$124 ;
-  wire \$125 ;
-  wire \$126 ;
-  wire \$127 ;
-  wire \$128 ;
+  wire [15:0] \$120 ;
+  wire [15:0] \$121 ;
+  wire [15:0] \$122 ;
+  wire [15:0] \$123 ;
+  wire [15:0] \$124 ;
+  wire [15:0] \$125 ;
+  wire [1:0] \$126 ;
+  wire [1:0] \$127 ;
+  wire [1:0] \$128 ;
   wire [1:0] \$129 ;
-  wire [15:0] \$13 ;
-  wire \$130 ;
+  wire \$13 ;
+  wire [1:0] \$130 ;
   wire \$131 ;
   wire \$132 ;
   wire \$133 ;
-  wire [1:0] \$134 ;
+  wire \$134 ;
   wire \$135 ;
   wire \$136 ;
   wire \$137 ;
   wire \$138 ;
-  wire [7:0] \$139 ;
-  wire [15:0] \$14 ;
-  wire [9:0] \$140 ;
-  wire [9:0] \$141 ;
-  wire [16:0] \$142 ;
-  wire [16:0] \$143 ;
-  wire [16:0] \$144 ;
+  wire \$139 ;
+  wire [1:0] \$14 ;
+  wire \$140 ;
+  wire \$141 ;
+  wire \$142 ;
+  wire \$143 ;
+  wire \$144 ;
   wire \$145 ;
-  wire [15:0] \$146 ;
-  wire [15:0] \$147 ;
-  wire [15:0] \$148 ;
-  wire [15:0] \$149 ;
-  wire [15:0] \$15 ;
-  wire [15:0] \$150 ;
-  wire [15:0] \$151 ;
-  wire [15:0] \$152 ;
-  wire [15:0] \$153 ;
-  wire [15:0] \$154 ;
-  wire [15:0] \$155 ;
-  wire [15:0] \$156 ;
-  wire [15:0] \$157 ;
-  wire [15:0] \$158 ;
-  wire [15:0] \$159 ;
-  wire [15:0] \$16 ;
-  wire [15:0] \$160 ;
-  wire [15:0] \$161 ;
-  wire [15:0] \$162 ;
-  wire [15:0] \$163 ;
-  wire [15:0] \$164 ;
-  wire [15:0] \$165 ;
-  wire [15:0] \$166 ;
-  wire [15:0] \$167 ;
-  wire [15:0] \$168 ;
-  wire [15:0] \$169 ;
-  wire [15:0] \$17 ;
-  wire [15:0] \$170 ;
-  wire [15:0] \$171 ;
-  wire [15:0] \$172 ;
-  wire [15:0] \$173 ;
-  wire [15:0] \$174 ;
-  wire [15:0] \$175 ;
-  wire [15:0] \$176 ;
-  wire [15:0] \$177 ;
-  wire [15:0] \$178 ;
-  wire [15:0] \$179 ;
-  wire [15:0] \$18 ;
-  wire [15:0] \$180 ;
-  wire [15:0] \$181 ;
-  wire [15:0] \$182 ;
-  wire [15:0] \$183 ;
-  wire [15:0] \$184 ;
-  wire [15:0] \$185 ;
-  wire [15:0] \$186 ;
-  wire [15:0] \$187 ;
+  wire \$146 ;
+  wire \$147 ;
+  wire \$148 ;
+  wire \$149 ;
+  wire [1:0] \$15 ;
+  wire \$150 ;
+  wire \$151 ;
+  wire \$152 ;
+  wire \$153 ;
+  wire \$154 ;
+  wire \$155 ;
+  wire \$156 ;
+  wire \$157 ;
+  wire \$158 ;
+  wire \$159 ;
+  wire \$16 ;
+  wire \$160 ;
+  wire \$161 ;
+  wire [1:0] \$162 ;
+  wire [1:0] \$163 ;
+  wire [1:0] \$164 ;
+  wire [1:0] \$165 ;
+  wire [1:0] \$166 ;
+  wire [1:0] \$167 ;
+  wire \$168 ;
+  wire \$169 ;
+  wire \$17 ;
+  wire \$170 ;
+  wire \$171 ;
+  wire \$172 ;
+  wire \$173 ;
+  wire \$174 ;
+  wire \$175 ;
+  wire \$176 ;
+  wire \$177 ;
+  wire \$178 ;
+  wire \$179 ;
+  wire \$18 ;
+  wire \$180 ;
+  wire \$181 ;
+  wire \$182 ;
+  wire \$183 ;
+  wire \$184 ;
+  wire \$185 ;
+  wire \$186 ;
+  wire \$187 ;
   wire \$188 ;
-  wire [7:0] \$189 ;
-  wire [15:0] \$19 ;
-  wire [8:0] \$190 ;
-  wire [1:0] \$191 ;
-  wire [8:0] \$192 ;
-  wire [1:0] \$193 ;
-  wire [2:0] \$194 ;
-  wire [8:0] \$195 ;
-  wire [1:0] \$196 ;
-  wire [2:0] \$197 ;
-  wire [3:0] \$198 ;
-  wire [8:0] \$199 ;
+  wire \$189 ;
+  wire \$19 ;
+  wire \$190 ;
+  wire \$191 ;
+  wire \$192 ;
+  wire \$193 ;
+  wire \$194 ;
+  wire \$195 ;
+  wire \$196 ;
+  wire \$197 ;
+  wire \$198 ;
+  wire [1:0] \$199 ;
   wire [15:0] \$2 ;
-  wire [15:0] \$20 ;
+  wire \$20 ;
   wire [1:0] \$200 ;
-  wire [2:0] \$201 ;
-  wire [3:0] \$202 ;
-  wire [4:0] \$203 ;
-  wire [8:0] \$204 ;
-  wire [9:0] \$205 ;
-  wire \$206 ;
-  wire \$207 ;
-  wire \$208 ;
-  wire \$209 ;
-  wire [15:0] \$21 ;
-  wire \$210 ;
-  wire \$211 ;
-  reg [91:0] \$212 ;
-  reg \$213 ;
-  reg [91:0] \$214 ;
-  reg \$215 ;
-  reg \$216 ;
-  reg [15:0] \$217 ;
-  reg [15:0] \$218 ;
-  reg [15:0] \$219 ;
-  wire [15:0] \$22 ;
-  reg [15:0] \$220 ;
-  reg [15:0] \$221 ;
-  reg [15:0] \$222 ;
-  reg [7:0] \$223 ;
-  reg \$224 ;
-  reg \$225 ;
-  reg \$226 ;
-  reg \$227 ;
-  reg [15:0] \$228 ;
-  reg [15:0] \$229 ;
-  wire [15:0] \$23 ;
-  reg [7:0] \$230 ;
-  reg \$231 ;
-  reg \$232 ;
-  reg \$233 ;
-  reg \$234 ;
-  reg \$235 ;
-  reg \$236 ;
-  reg [2:0] \$237 ;
-  reg [15:0] \$238 ;
-  reg [15:0] \$239 ;
-  wire [15:0] \$24 ;
-  reg [15:0] \$240 ;
-  reg [15:0] \$241 ;
-  reg [15:0] \$242 ;
-  reg [15:0] \$243 ;
-  reg [2:0] \$244 ;
-  reg [7:0] \$245 ;
-  reg [7:0] \$246 ;
-  reg [7:0] \$247 ;
-  wire [15:0] \$25 ;
-  wire [15:0] \$26 ;
-  wire [15:0] \$27 ;
-  wire [15:0] \$28 ;
-  wire [15:0] \$29 ;
+  wire [15:0] \$201 ;
+  wire [15:0] \$202 ;
+  wire [15:0] \$203 ;
+  wire [15:0] \$204 ;
+  wire [15:0] \$205 ;
+  wire [15:0] \$206 ;
+  wire [15:0] \$207 ;
+  wire [15:0] \$208 ;
+  wire [15:0] \$209 ;
+  wire \$21 ;
+  wire [15:0] \$210 ;
+  wire [15:0] \$211 ;
+  wire [15:0] \$212 ;
+  wire [15:0] \$213 ;
+  wire [15:0] \$214 ;
+  wire [15:0] \$215 ;
+  wire [15:0] \$216 ;
+  wire [15:0] \$217 ;
+  wire [15:0] \$218 ;
+  wire [15:0] \$219 ;
+  wire \$22 ;
+  wire [15:0] \$220 ;
+  wire [15:0] \$221 ;
+  wire [15:0] \$222 ;
+  wire [15:0] \$223 ;
+  wire [15:0] \$224 ;
+  wire [15:0] \$225 ;
+  wire [15:0] \$226 ;
+  wire [15:0] \$227 ;
+  wire [15:0] \$228 ;
+  wire [1:0] \$229 ;
+  wire [1:0] \$23 ;
+  wire \$230 ;
+  wire [1:0] \$231 ;
+  wire [1:0] \$232 ;
+  wire \$233 ;
+  wire \$234 ;
+  wire \$235 ;
+  wire \$236 ;
+  wire \$237 ;
+  wire \$238 ;
+  wire \$239 ;
+  wire \$24 ;
+  wire [1:0] \$240 ;
+  wire \$241 ;
+  wire \$242 ;
+  wire \$243 ;
+  wire \$244 ;
+  wire \$245 ;
+  wire \$246 ;
+  wire \$247 ;
+  wire \$248 ;
+  wire \$249 ;
+  wire [1:0] \$25 ;
+  wire \$250 ;
+  wire \$251 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire \$255 ;
+  wire [1:0] \$256 ;
+  wire [1:0] \$257 ;
+  wire \$258 ;
+  wire [1:0] \$259 ;
+  wire [1:0] \$26 ;
+  wire [1:0] \$260 ;
+  wire \$261 ;
+  wire \$262 ;
+  wire \$263 ;
+  wire \$264 ;
+  wire \$265 ;
+  wire \$266 ;
+  wire \$267 ;
+  wire [1:0] \$268 ;
+  wire \$269 ;
+  wire \$27 ;
+  wire \$270 ;
+  wire \$271 ;
+  wire \$272 ;
+  wire \$273 ;
+  wire \$274 ;
+  wire \$275 ;
+  wire \$276 ;
+  wire \$277 ;
+  wire \$278 ;
+  wire \$279 ;
+  wire \$28 ;
+  wire \$280 ;
+  wire \$281 ;
+  wire \$282 ;
+  wire \$283 ;
+  wire [1:0] \$284 ;
+  wire [1:0] \$285 ;
+  wire [15:0] \$286 ;
+  wire [15:0] \$287 ;
+  wire [15:0] \$288 ;
+  wire [15:0] \$289 ;
+  wire \$29 ;
+  wire [15:0] \$290 ;
+  wire [15:0] \$291 ;
+  wire [15:0] \$292 ;
+  wire [15:0] \$293 ;
+  wire [15:0] \$294 ;
+  wire [15:0] \$295 ;
+  wire [15:0] \$296 ;
+  wire [15:0] \$297 ;
+  wire [15:0] \$298 ;
+  wire [15:0] \$299 ;
   wire [15:0] \$3 ;
-  wire [15:0] \$30 ;
-  wire [15:0] \$31 ;
-  wire [15:0] \$32 ;
-  wire [15:0] \$33 ;
-  wire [15:0] \$34 ;
-  wire [15:0] \$35 ;
+  wire \$30 ;
+  wire [15:0] \$300 ;
+  wire [1:0] \$301 ;
+  wire \$302 ;
+  wire [1:0] \$303 ;
+  wire \$304 ;
+  wire \$305 ;
+  wire \$306 ;
+  wire [1:0] \$307 ;
+  wire \$308 ;
+  wire \$309 ;
+  wire \$31 ;
+  wire \$310 ;
+  wire \$311 ;
+  wire \$312 ;
+  wire \$313 ;
+  wire \$314 ;
+  wire [1:0] \$315 ;
+  wire [1:0] \$316 ;
+  wire \$317 ;
+  wire [1:0] \$318 ;
+  wire \$319 ;
+  wire \$32 ;
+  wire \$320 ;
+  wire \$321 ;
+  wire [1:0] \$322 ;
+  wire \$323 ;
+  wire \$324 ;
+  wire \$325 ;
+  wire \$326 ;
+  wire \$327 ;
+  wire \$328 ;
+  wire \$329 ;
+  wire \$33 ;
+  wire [1:0] \$330 ;
+  wire [1:0] \$331 ;
+  wire \$332 ;
+  wire [8:0] \$333 ;
+  wire \$334 ;
+  wire \$335 ;
+  wire \$336 ;
+  wire \$337 ;
+  wire \$338 ;
+  wire \$339 ;
+  wire [1:0] \$34 ;
+  wire \$340 ;
+  wire \$341 ;
+  wire \$342 ;
+  wire \$343 ;
+  wire \$344 ;
+  wire \$345 ;
+  wire \$346 ;
+  wire \$347 ;
+  wire \$348 ;
+  wire \$349 ;
+  wire [1:0] \$35 ;
+  wire \$350 ;
+  wire \$351 ;
+  wire \$352 ;
+  wire \$353 ;
+  wire \$354 ;
+  wire \$355 ;
+  wire \$356 ;
+  wire \$357 ;
+  wire [16:0] \$358 ;
+  wire [6:0] \$359 ;
   wire [15:0] \$36 ;
+  wire [8:0] \$360 ;
+  wire \$361 ;
+  wire [16:0] \$362 ;
+  wire \$363 ;
+  wire \$364 ;
+  wire \$365 ;
+  wire \$366 ;
+  wire \$367 ;
+  wire \$368 ;
+  wire \$369 ;
   wire [15:0] \$37 ;
+  wire \$370 ;
+  wire \$371 ;
+  wire \$372 ;
+  wire \$373 ;
+  wire [2:0] \$374 ;
+  wire \$375 ;
+  wire \$376 ;
+  wire \$377 ;
+  wire [1:0] \$378 ;
+  wire \$379 ;
   wire [15:0] \$38 ;
+  wire \$380 ;
+  wire \$381 ;
+  wire \$382 ;
+  wire \$383 ;
+  wire \$384 ;
+  wire [1:0] \$385 ;
+  wire \$386 ;
+  wire \$387 ;
+  wire \$388 ;
+  wire \$389 ;
   wire [15:0] \$39 ;
+  wire [7:0] \$390 ;
+  wire [9:0] \$391 ;
+  wire [9:0] \$392 ;
+  wire [9:0] \$393 ;
+  wire \$394 ;
+  wire [16:0] \$395 ;
+  wire \$396 ;
+  wire [16:0] \$397 ;
+  wire \$398 ;
+  wire [16:0] \$399 ;
   wire [15:0] \$4 ;
   wire [15:0] \$40 ;
+  wire [15:0] \$400 ;
+  wire [15:0] \$401 ;
+  wire [15:0] \$402 ;
+  wire [15:0] \$403 ;
+  wire [15:0] \$404 ;
+  wire [15:0] \$405 ;
+  wire [15:0] \$406 ;
+  wire \$407 ;
+  wire \$408 ;
+  wire \$409 ;
   wire [15:0] \$41 ;
+  wire \$410 ;
+  wire \$411 ;
+  wire \$412 ;
+  wire \$413 ;
+  wire \$414 ;
+  wire \$415 ;
+  wire [15:0] \$416 ;
+  wire [15:0] \$417 ;
+  wire [15:0] \$418 ;
+  wire [15:0] \$419 ;
   wire [15:0] \$42 ;
+  wire [15:0] \$420 ;
+  wire [15:0] \$421 ;
+  wire [15:0] \$422 ;
+  wire \$423 ;
+  wire \$424 ;
+  wire \$425 ;
+  wire \$426 ;
+  wire \$427 ;
+  wire \$428 ;
+  wire \$429 ;
   wire [15:0] \$43 ;
+  wire \$430 ;
+  wire \$431 ;
+  wire \$432 ;
+  wire [15:0] \$433 ;
+  wire [15:0] \$434 ;
+  wire [15:0] \$435 ;
+  wire [15:0] \$436 ;
+  wire [15:0] \$437 ;
+  wire [15:0] \$438 ;
+  wire [15:0] \$439 ;
   wire [15:0] \$44 ;
+  wire \$440 ;
+  wire \$441 ;
+  wire \$442 ;
+  wire \$443 ;
+  wire \$444 ;
+  wire \$445 ;
+  wire \$446 ;
+  wire \$447 ;
+  wire \$448 ;
+  wire \$449 ;
   wire [15:0] \$45 ;
+  wire [15:0] \$450 ;
+  wire [15:0] \$451 ;
+  wire [15:0] \$452 ;
+  wire [15:0] \$453 ;
+  wire [15:0] \$454 ;
+  wire [15:0] \$455 ;
+  wire [15:0] \$456 ;
+  wire \$457 ;
+  wire \$458 ;
+  wire \$459 ;
   wire [15:0] \$46 ;
-  wire [15:0] \$47 ;
-  wire [15:0] \$48 ;
-  wire [15:0] \$49 ;
+  wire \$460 ;
+  wire \$461 ;
+  wire \$462 ;
+  wire \$463 ;
+  wire \$464 ;
+  wire \$465 ;
+  wire \$466 ;
+  wire [15:0] \$467 ;
+  wire [15:0] \$468 ;
+  wire [15:0] \$469 ;
+  wire [1:0] \$47 ;
+  wire [15:0] \$470 ;
+  wire [15:0] \$471 ;
+  wire [15:0] \$472 ;
+  wire [15:0] \$473 ;
+  wire \$474 ;
+  wire \$475 ;
+  wire \$476 ;
+  wire \$477 ;
+  wire \$478 ;
+  wire \$479 ;
+  wire [1:0] \$48 ;
+  wire \$480 ;
+  wire \$481 ;
+  wire \$482 ;
+  wire \$483 ;
+  wire [15:0] \$484 ;
+  wire [15:0] \$485 ;
+  wire [15:0] \$486 ;
+  wire [15:0] \$487 ;
+  wire [15:0] \$488 ;
+  wire [15:0] \$489 ;
+  wire [1:0] \$49 ;
+  wire [15:0] \$490 ;
+  wire \$491 ;
+  wire \$492 ;
+  wire \$493 ;
+  wire \$494 ;
+  wire \$495 ;
+  wire \$496 ;
+  wire \$497 ;
+  wire \$498 ;
+  wire \$499 ;
   wire [15:0] \$5 ;
-  wire [15:0] \$50 ;
-  wire [15:0] \$51 ;
-  wire [15:0] \$52 ;
-  wire [15:0] \$53 ;
-  wire [15:0] \$54 ;
-  wire [15:0] \$55 ;
-  wire [15:0] \$56 ;
-  wire [15:0] \$57 ;
-  wire [15:0] \$58 ;
-  wire [15:0] \$59 ;
+  wire \$50 ;
+  wire \$500 ;
+  wire \$501 ;
+  wire \$502 ;
+  wire \$503 ;
+  wire \$504 ;
+  wire \$505 ;
+  wire \$506 ;
+  wire \$507 ;
+  wire \$508 ;
+  wire \$509 ;
+  wire \$51 ;
+  wire \$510 ;
+  wire \$511 ;
+  wire \$512 ;
+  wire \$513 ;
+  wire \$514 ;
+  wire \$515 ;
+  wire [7:0] \$516 ;
+  wire [15:0] \$517 ;
+  wire [15:0] \$518 ;
+  wire [15:0] \$519 ;
+  wire \$52 ;
+  wire [15:0] \$520 ;
+  wire [15:0] \$521 ;
+  wire [15:0] \$522 ;
+  wire [15:0] \$523 ;
+  wire [15:0] \$524 ;
+  wire [15:0] \$525 ;
+  wire [15:0] \$526 ;
+  wire [15:0] \$527 ;
+  wire [15:0] \$528 ;
+  wire [15:0] \$529 ;
+  wire \$53 ;
+  wire [15:0] \$530 ;
+  wire [15:0] \$531 ;
+  wire [15:0] \$532 ;
+  wire [15:0] \$533 ;
+  wire [15:0] \$534 ;
+  wire [15:0] \$535 ;
+  wire [15:0] \$536 ;
+  wire [15:0] \$537 ;
+  wire [15:0] \$538 ;
+  wire [15:0] \$539 ;
+  wire \$54 ;
+  wire [15:0] \$540 ;
+  wire [15:0] \$541 ;
+  wire [15:0] \$542 ;
+  wire [15:0] \$543 ;
+  wire [15:0] \$544 ;
+  wire [15:0] \$545 ;
+  wire [15:0] \$546 ;
+  wire [15:0] \$547 ;
+  wire [15:0] \$548 ;
+  wire [15:0] \$549 ;
+  wire \$55 ;
+  wire [15:0] \$550 ;
+  wire [15:0] \$551 ;
+  wire [15:0] \$552 ;
+  wire [15:0] \$553 ;
+  wire [15:0] \$554 ;
+  wire [15:0] \$555 ;
+  wire [15:0] \$556 ;
+  wire [15:0] \$557 ;
+  wire [15:0] \$558 ;
+  wire [15:0] \$559 ;
+  wire \$56 ;
+  wire [15:0] \$560 ;
+  wire [15:0] \$561 ;
+  wire [15:0] \$562 ;
+  wire [15:0] \$563 ;
+  wire [15:0] \$564 ;
+  wire [15:0] \$565 ;
+  wire \$566 ;
+  wire \$567 ;
+  wire \$568 ;
+  wire \$569 ;
+  wire [1:0] \$57 ;
+  wire \$570 ;
+  wire \$571 ;
+  wire \$572 ;
+  wire \$573 ;
+  wire \$574 ;
+  wire [15:0] \$575 ;
+  wire [15:0] \$576 ;
+  wire [15:0] \$577 ;
+  wire [15:0] \$578 ;
+  wire [15:0] \$579 ;
+  wire [1:0] \$58 ;
+  wire [15:0] \$580 ;
+  wire [15:0] \$581 ;
+  wire \$582 ;
+  wire \$583 ;
+  wire \$584 ;
+  wire \$585 ;
+  wire \$586 ;
+  wire \$587 ;
+  wire \$588 ;
+  wire \$589 ;
+  wire [1:0] \$59 ;
+  wire \$590 ;
+  wire \$591 ;
+  wire [15:0] \$592 ;
+  wire [15:0] \$593 ;
+  wire [15:0] \$594 ;
+  wire [15:0] \$595 ;
+  wire [15:0] \$596 ;
+  wire [15:0] \$597 ;
+  wire [15:0] \$598 ;
+  wire \$599 ;
   wire [15:0] \$6 ;
-  wire [15:0] \$60 ;
-  wire [15:0] \$61 ;
-  wire [15:0] \$62 ;
-  wire [15:0] \$63 ;
-  wire [15:0] \$64 ;
-  wire [15:0] \$65 ;
-  wire [15:0] \$66 ;
-  wire [15:0] \$67 ;
-  wire [15:0] \$68 ;
-  wire [15:0] \$69 ;
+  wire [1:0] \$60 ;
+  wire \$600 ;
+  wire \$601 ;
+  wire \$602 ;
+  wire \$603 ;
+  wire \$604 ;
+  wire \$605 ;
+  wire \$606 ;
+  wire \$607 ;
+  wire \$608 ;
+  wire [15:0] \$609 ;
+  wire \$61 ;
+  wire [15:0] \$610 ;
+  wire [15:0] \$611 ;
+  wire [15:0] \$612 ;
+  wire [15:0] \$613 ;
+  wire [15:0] \$614 ;
+  wire [15:0] \$615 ;
+  wire \$616 ;
+  wire \$617 ;
+  wire \$618 ;
+  wire \$619 ;
+  wire \$62 ;
+  wire \$620 ;
+  wire \$621 ;
+  wire \$622 ;
+  wire \$623 ;
+  wire \$624 ;
+  wire \$625 ;
+  wire [15:0] \$626 ;
+  wire [15:0] \$627 ;
+  wire [15:0] \$628 ;
+  wire [15:0] \$629 ;
+  wire \$63 ;
+  wire [15:0] \$630 ;
+  wire [15:0] \$631 ;
+  wire [15:0] \$632 ;
+  wire \$633 ;
+  wire \$634 ;
+  wire \$635 ;
+  wire \$636 ;
+  wire \$637 ;
+  wire \$638 ;
+  wire \$639 ;
+  wire \$64 ;
+  wire \$640 ;
+  wire \$641 ;
+  wire \$642 ;
+  wire [15:0] \$643 ;
+  wire [15:0] \$644 ;
+  wire [15:0] \$645 ;
+  wire [15:0] \$646 ;
+  wire [15:0] \$647 ;
+  wire [15:0] \$648 ;
+  wire [15:0] \$649 ;
+  wire \$65 ;
+  wire \$650 ;
+  wire \$651 ;
+  wire \$652 ;
+  wire \$653 ;
+  wire \$654 ;
+  wire \$655 ;
+  wire \$656 ;
+  wire \$657 ;
+  wire \$658 ;
+  wire \$659 ;
+  wire \$66 ;
+  wire \$660 ;
+  wire \$661 ;
+  wire \$662 ;
+  wire \$663 ;
+  wire \$664 ;
+  wire \$665 ;
+  wire \$666 ;
+  wire \$667 ;
+  wire \$668 ;
+  wire \$669 ;
+  wire \$67 ;
+  wire \$670 ;
+  wire \$671 ;
+  wire \$672 ;
+  wire \$673 ;
+  wire \$674 ;
+  wire \$675 ;
+  wire \$676 ;
+  wire \$677 ;
+  wire \$678 ;
+  wire \$679 ;
+  wire [1:0] \$68 ;
+  wire \$680 ;
+  wire \$681 ;
+  wire \$682 ;
+  wire [7:0] \$683 ;
+  wire \$684 ;
+  wire \$685 ;
+  wire [15:0] \$686 ;
+  wire [15:0] \$687 ;
+  wire [15:0] \$688 ;
+  wire [15:0] \$689 ;
+  wire [1:0] \$69 ;
+  wire [15:0] \$690 ;
+  wire [15:0] \$691 ;
+  wire [15:0] \$692 ;
+  wire \$693 ;
+  wire \$694 ;
+  wire [15:0] \$695 ;
+  wire [15:0] \$696 ;
+  wire [15:0] \$697 ;
+  wire [15:0] \$698 ;
+  wire [15:0] \$699 ;
   wire [15:0] \$7 ;
   wire [15:0] \$70 ;
+  wire [15:0] \$700 ;
+  wire [15:0] \$701 ;
+  wire \$702 ;
+  wire \$703 ;
+  wire [15:0] \$704 ;
+  wire [15:0] \$705 ;
+  wire [15:0] \$706 ;
+  wire [15:0] \$707 ;
+  wire [15:0] \$708 ;
+  wire [15:0] \$709 ;
   wire [15:0] \$71 ;
+  wire [15:0] \$710 ;
+  wire \$711 ;
+  wire \$712 ;
+  wire [15:0] \$713 ;
+  wire [15:0] \$714 ;
+  wire [15:0] \$715 ;
+  wire [15:0] \$716 ;
+  wire [15:0] \$717 ;
+  wire [15:0] \$718 ;
+  wire [15:0] \$719 ;
   wire [15:0] \$72 ;
+  wire \$720 ;
+  wire \$721 ;
+  wire [15:0] \$722 ;
+  wire [15:0] \$723 ;
+  wire [15:0] \$724 ;
+  wire [15:0] \$725 ;
+  wire [15:0] \$726 ;
+  wire [15:0] \$727 ;
+  wire [15:0] \$728 ;
+  wire \$729 ;
   wire [15:0] \$73 ;
+  wire \$730 ;
+  wire [15:0] \$731 ;
+  wire [15:0] \$732 ;
+  wire [15:0] \$733 ;
+  wire [15:0] \$734 ;
+  wire [15:0] \$735 ;
+  wire [15:0] \$736 ;
+  wire [15:0] \$737 ;
+  wire \$738 ;
+  wire \$739 ;
   wire [15:0] \$74 ;
+  wire \$740 ;
+  wire \$741 ;
+  wire \$742 ;
+  wire [8:0] \$743 ;
+  wire [1:0] \$744 ;
+  wire [8:0] \$745 ;
+  wire [1:0] \$746 ;
+  wire [2:0] \$747 ;
+  wire [8:0] \$748 ;
+  wire [1:0] \$749 ;
   wire [15:0] \$75 ;
-  wire [15:0] \$76 ;
-  wire [15:0] \$77 ;
-  wire [15:0] \$78 ;
-  wire [15:0] \$79 ;
+  wire [2:0] \$750 ;
+  wire [3:0] \$751 ;
+  wire [8:0] \$752 ;
+  wire [1:0] \$753 ;
+  wire [2:0] \$754 ;
+  wire [3:0] \$755 ;
+  wire [4:0] \$756 ;
+  wire [8:0] \$757 ;
+  wire [9:0] \$758 ;
+  wire \$759 ;
+  wire [1:0] \$76 ;
+  wire \$760 ;
+  wire \$761 ;
+  wire \$762 ;
+  wire \$763 ;
+  wire \$764 ;
+  reg [91:0] \$765 ;
+  reg \$766 ;
+  reg [91:0] \$767 ;
+  reg \$768 ;
+  reg \$769 ;
+  wire [1:0] \$77 ;
+  reg [15:0] \$770 ;
+  reg \$771 ;
+  reg \$772 ;
+  reg [15:0] \$773 ;
+  reg \$774 ;
+  reg \$775 ;
+  reg [15:0] \$776 ;
+  reg \$777 ;
+  reg \$778 ;
+  reg [15:0] \$779 ;
+  wire \$78 ;
+  reg \$780 ;
+  reg \$781 ;
+  reg [15:0] \$782 ;
+  reg \$783 ;
+  reg \$784 ;
+  reg [15:0] \$785 ;
+  reg \$786 ;
+  reg \$787 ;
+  reg [7:0] \$788 ;
+  reg \$789 ;
+  wire \$79 ;
+  reg \$790 ;
+  reg \$791 ;
+  reg \$792 ;
+  reg \$793 ;
+  reg [15:0] \$794 ;
+  reg [15:0] \$795 ;
+  reg [7:0] \$796 ;
+  reg \$797 ;
+  reg \$798 ;
+  reg \$799 ;
   wire [15:0] \$8 ;
-  wire [15:0] \$80 ;
-  wire [15:0] \$81 ;
-  wire [15:0] \$82 ;
-  wire [15:0] \$83 ;
-  wire [15:0] \$84 ;
-  wire [15:0] \$85 ;
-  wire [15:0] \$86 ;
-  wire [15:0] \$87 ;
-  wire [15:0] \$88 ;
+  wire \$80 ;
+  reg \$800 ;
+  reg \$801 ;
+  reg \$802 ;
+  reg \$803 ;
+  reg [2:0] \$804 ;
+  reg [2:0] \$805 ;
+  reg [7:0] \$806 ;
+  reg [7:0] \$807 ;
+  reg [7:0] \$808 ;
+  reg [15:0] \$809 ;
+  wire [1:0] \$81 ;
+  reg [15:0] \$810 ;
+  reg [15:0] \$811 ;
+  reg [15:0] \$812 ;
+  reg [15:0] \$813 ;
+  reg [15:0] \$814 ;
+  wire [1:0] \$82 ;
+  wire [1:0] \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire [1:0] \$87 ;
+  wire [1:0] \$88 ;
   wire [15:0] \$89 ;
   wire [15:0] \$9 ;
   wire [15:0] \$90 ;
@@ -1746,24 +2548,39 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire [15:0] \$97 ;
   wire [15:0] \$98 ;
   wire [15:0] \$99 ;
+  reg a_a_from_file = 1'h0;
+  reg a_a_par = 1'h0;
+  reg a_b_from_file = 1'h0;
+  reg a_b_par = 1'h0;
+  reg a_c_from_file = 1'h0;
+  reg a_c_par = 1'h0;
   wire any;
   wire arith__ce;
   (* init = 1'h0 *)
   wire arith__sclr;
-  reg clear;
+  reg c_x_from_file = 1'h0;
+  reg c_x_par = 1'h0;
+  reg c_y_from_file = 1'h0;
+  reg c_y_par = 1'h0;
+  reg c_z_from_file = 1'h0;
+  reg c_z_par = 1'h0;
+  wire clear;
   wire cordic__ce;
   (* init = 1'h0 *)
   wire cordic__sclr;
   wire signed [15:0] cordic__y_out;
   wire signed [15:0] dist__0;
   wire [7:0] feasible;
+  reg file_perr = 1'h0;
   reg [2:0] fsm_state = 3'h0;
   wire [2:0] index;
+  wire local__relatch;
   wire signed [15:0] local__results__r_out__data;
   wire signed [15:0] local__results__x_out__data;
   wire signed [15:0] local__results__z_out__data;
   wire [7:0] mask__0;
   reg parity_err = 1'h0;
+  wire restarting;
   reg [7:0] rom_addr;
   reg rom_parity = 1'h0;
   reg [91:0] rom_word = 92'h00000000000000000000000;
@@ -1798,10 +2615,10 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   reg run;
-  wire \run$122 ;
-  wire starting;
+  wire \run$168 ;
+  reg starting;
   reg [7:0] step = 8'h00;
-  reg \step$125 ;
+  reg \step$172 ;
   wire [2:0] trace_off_next;
   wire [1:0] trace_off_r_out;
   wire [-1:0] trace_off_x_out;
@@ -1840,6 +2657,538 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
   reg word_parity = 1'h0;
+  assign \$198  = word[19] ? \$182  : 1'h1;
+  assign \$199  = word[20] ? 2'h0 : { 1'h0, \$198  };
+  assign \$200  = { 1'h0, run } & \$199 ;
+  assign \$203  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$204  = word[27] ? 16'h0000 : \$203 ;
+  assign \$205  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$206  = word[25] ? 16'h3244 : cordic__z_out;
+  assign \$207  = word[26] ? \$205  : \$206 ;
+  assign \$208  = word[25] ? arith__r_out : local__file__23;
+  assign \$209  = word[25] ? local__file__22 : local__file__20;
+  assign \$210  = word[26] ? \$208  : \$209 ;
+  assign \$211  = word[27] ? \$207  : \$210 ;
+  assign \$212  = word[28] ? \$204  : \$211 ;
+  assign \$213  = word[25] ? local__file__17 : local__file__16;
+  assign \$214  = word[25] ? local__file__15 : local__file__12;
+  assign \$215  = word[26] ? \$213  : \$214 ;
+  assign \$216  = word[25] ? local__file__11 : local__file__10;
+  assign \$217  = word[25] ? local__file__9 : local__file__8;
+  assign \$218  = word[26] ? \$216  : \$217 ;
+  assign \$219  = word[27] ? \$215  : \$218 ;
+  assign \$220  = word[25] ? local__file__7 : local__file__6;
+  assign \$221  = word[25] ? local__file__5 : local__file__4;
+  assign \$222  = word[26] ? \$220  : \$221 ;
+  assign \$223  = word[25] ? local__file__3 : local__file__2;
+  assign \$224  = word[25] ? local__file__1 : local__file__0;
+  assign \$225  = word[26] ? \$223  : \$224 ;
+  assign \$226  = word[27] ? \$222  : \$225 ;
+  assign \$227  = word[28] ? \$219  : \$226 ;
+  assign \$228  = word[29] ? \$212  : \$227 ;
+  assign \$236  = word[25] ? 1'h0 : local__file_parity__23;
+  assign \$237  = word[25] ? local__file_parity__22 : local__file_parity__20;
+  assign \$238  = word[26] ? \$236  : \$237 ;
+  assign \$239  = word[27] ? 1'h0 : \$238 ;
+  assign \$240  = word[28] ? 2'h0 : { 1'h0, \$239  };
+  assign \$241  = word[25] ? local__file_parity__17 : local__file_parity__16;
+  assign \$242  = word[25] ? local__file_parity__15 : local__file_parity__12;
+  assign \$243  = word[26] ? \$241  : \$242 ;
+  assign \$244  = word[25] ? local__file_parity__11 : local__file_parity__10;
+  assign \$245  = word[25] ? local__file_parity__9 : local__file_parity__8;
+  assign \$246  = word[26] ? \$244  : \$245 ;
+  assign \$247  = word[27] ? \$243  : \$246 ;
+  assign \$248  = word[25] ? local__file_parity__7 : local__file_parity__6;
+  assign \$249  = word[25] ? local__file_parity__5 : local__file_parity__4;
+  assign \$250  = word[26] ? \$248  : \$249 ;
+  assign \$251  = word[25] ? local__file_parity__3 : local__file_parity__2;
+  assign \$252  = word[25] ? local__file_parity__1 : local__file_parity__0;
+  assign \$253  = word[26] ? \$251  : \$252 ;
+  assign \$254  = word[27] ? \$250  : \$253 ;
+  assign \$255  = word[28] ? \$247  : \$254 ;
+  assign \$256  = word[29] ? \$240  : { 1'h0, \$255  };
+  assign \$264  = word[25] ? 1'h0 : 1'h1;
+  assign \$266  = word[26] ? \$264  : 1'h1;
+  assign \$267  = word[27] ? 1'h0 : \$266 ;
+  assign \$268  = word[28] ? 2'h0 : { 1'h0, \$267  };
+  assign \$284  = word[29] ? \$268  : 2'h1;
+  assign \$285  = { 1'h0, run } & \$284 ;
+  assign \$287  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$288  = word[31] ? 16'h0000 : \$287 ;
+  assign \$289  = word[30] ? 16'h1000 : arith__r_out;
+  assign \$290  = word[30] ? local__file__21 : local__file__19;
+  assign \$291  = word[31] ? \$289  : \$290 ;
+  assign \$292  = word[32] ? \$288  : \$291 ;
+  assign \$293  = word[30] ? local__file__18 : local__file__15;
+  assign \$294  = word[30] ? local__file__8 : local__file__5;
+  assign \$295  = word[31] ? \$293  : \$294 ;
+  assign \$296  = word[30] ? local__file__4 : local__file__2;
+  assign \$297  = word[30] ? local__file__1 : local__file__0;
+  assign \$298  = word[31] ? \$296  : \$297 ;
+  assign \$299  = word[32] ? \$295  : \$298 ;
+  assign \$300  = word[33] ? \$292  : \$299 ;
+  assign \$305  = word[30] ? local__file_parity__21 : local__file_parity__19;
+  assign \$306  = word[31] ? 1'h0 : \$305 ;
+  assign \$307  = word[32] ? 2'h0 : { 1'h0, \$306  };
+  assign \$308  = word[30] ? local__file_parity__18 : local__file_parity__15;
+  assign \$309  = word[30] ? local__file_parity__8 : local__file_parity__5;
+  assign \$310  = word[31] ? \$308  : \$309 ;
+  assign \$311  = word[30] ? local__file_parity__4 : local__file_parity__2;
+  assign \$312  = word[30] ? local__file_parity__1 : local__file_parity__0;
+  assign \$313  = word[31] ? \$311  : \$312 ;
+  assign \$314  = word[32] ? \$310  : \$313 ;
+  assign \$315  = word[33] ? \$307  : { 1'h0, \$314  };
+  assign \$321  = word[31] ? 1'h0 : 1'h1;
+  assign \$322  = word[32] ? 2'h0 : { 1'h0, \$321  };
+  assign \$330  = word[33] ? \$322  : 2'h1;
+  assign \$331  = { 1'h0, run } & \$330 ;
+  assign \$333  = trace_row + \$756 [2:0];
+  assign \$334  = ^ cordic__x_in;
+  assign \$335  = \$334  ^ c_x_par;
+  assign \$336  = c_x_from_file & \$335 ;
+  assign \$338  = ^ cordic__y_in;
+  assign \$339  = \$338  ^ c_y_par;
+  assign \$340  = c_y_from_file & \$339 ;
+  assign \$341  = \$337  | \$340 ;
+  assign \$342  = ^ cordic__z_in;
+  assign \$343  = \$342  ^ c_z_par;
+  assign \$344  = c_z_from_file & \$343 ;
+  assign \$345  = \$341  | \$344 ;
+  assign \$346  = ^ arith__a_in;
+  assign \$347  = \$346  ^ a_a_par;
+  assign \$348  = a_a_from_file & \$347 ;
+  assign \$349  = \$345  | \$348 ;
+  assign \$350  = ^ arith__b_in;
+  assign \$351  = \$350  ^ a_b_par;
+  assign \$352  = a_b_from_file & \$351 ;
+  assign \$353  = \$349  | \$352 ;
+  assign \$354  = ^ arith__c_in;
+  assign \$355  = \$354  ^ a_c_par;
+  assign \$356  = a_c_from_file & \$355 ;
+  assign \$357  = \$353  | \$356 ;
+  assign \$358  = local__status__cycles + 1'h1;
+  assign \$359  = 6'h20 + local__refused_input;
+  assign \$360  = step + 1'h1;
+  assign \$362  = local__status__cycles + 1'h1;
+  assign \$363  = word[34] != cordic__rdy;
+  assign \$364  = word[45] != arith__rdy;
+  assign \$365  = \$363  | \$364 ;
+  assign \$366  = word[34] & cordic__err;
+  assign \$367  = word[36:35] != 2'h2;
+  assign \$368  = \$366  & \$367 ;
+  assign \$369  = word[45] & arith__err;
+  assign \$370  = word[47:46] != 2'h2;
+  assign \$371  = \$369  & \$370 ;
+  assign \$372  = \$368  | \$371 ;
+  assign \$373  = step == 8'hcd;
+  assign \$375  = word[34] & cordic__err;
+  assign \$376  = word[36:35] != 2'h2;
+  assign \$377  = \$375  & \$376 ;
+  assign \$378  = \$377  ? word[36:35] : word[47:46];
+  assign \$379  = \$378  == 1'h1;
+  assign \$382  = word[34] & cordic__err;
+  assign \$383  = word[36:35] != 2'h2;
+  assign \$384  = \$382  & \$383 ;
+  assign \$385  = \$384  ? word[36:35] : word[47:46];
+  assign \$386  = \$385  == 1'h1;
+  assign \$387  = word[34] & cordic__err;
+  assign \$388  = word[36:35] != 2'h2;
+  assign \$389  = \$387  & \$388 ;
+  assign \$390  = \$389  ? word[44:37] : word[55:48];
+  assign \$391  = 9'h100 + \$390 ;
+  assign \$392  = \$386  ? 10'h001 : \$391 ;
+  assign \$395  = local__status__cycles + 1'h1;
+  assign \$397  = local__status__cycles + 1'h1;
+  assign \$399  = local__status__cycles + 1'h1;
+  assign \$406  = index[2] ? \$402  : \$405 ;
+  assign \$407  = ^ \$406 ;
+  assign \$414  = index[2] ? \$410  : \$413 ;
+  assign \$415  = \$407  ^ \$414 ;
+  assign \$418  = index[1] ? \$416  : \$417 ;
+  assign \$421  = index[1] ? \$419  : \$420 ;
+  assign \$422  = index[2] ? \$418  : \$421 ;
+  assign \$423  = ^ \$422 ;
+  assign \$426  = index[1] ? \$424  : \$425 ;
+  assign \$429  = index[1] ? \$427  : \$428 ;
+  assign \$430  = index[2] ? \$426  : \$429 ;
+  assign \$431  = \$423  ^ \$430 ;
+  assign \$432  = \$415  | \$431 ;
+  assign \$435  = index[1] ? \$433  : \$434 ;
+  assign \$438  = index[1] ? \$436  : \$437 ;
+  assign \$439  = index[2] ? \$435  : \$438 ;
+  assign \$440  = ^ \$439 ;
+  assign \$443  = index[1] ? \$441  : \$442 ;
+  assign \$446  = index[1] ? \$444  : \$445 ;
+  assign \$447  = index[2] ? \$443  : \$446 ;
+  assign \$448  = \$440  ^ \$447 ;
+  assign \$449  = \$432  | \$448 ;
+  assign \$450  = index[0] ? local__file__13 : local__file__15;
+  assign \$451  = index[0] ? local__file__2 : local__file__17;
+  assign \$452  = index[1] ? \$450  : \$451 ;
+  assign \$453  = index[0] ? local__file__17 : local__file__2;
+  assign \$454  = index[0] ? local__file__15 : local__file__13;
+  assign \$455  = index[1] ? \$453  : \$454 ;
+  assign \$456  = index[2] ? \$452  : \$455 ;
+  assign \$457  = ^ \$456 ;
+  assign \$458  = index[0] ? local__file_parity__13 : local__file_parity__15;
+  assign \$459  = index[0] ? local__file_parity__2 : local__file_parity__17;
+  assign \$460  = index[1] ? \$458  : \$459 ;
+  assign \$461  = index[0] ? local__file_parity__17 : local__file_parity__2;
+  assign \$462  = index[0] ? local__file_parity__15 : local__file_parity__13;
+  assign \$463  = index[1] ? \$461  : \$462 ;
+  assign \$464  = index[2] ? \$460  : \$463 ;
+  assign \$465  = \$457  ^ \$464 ;
+  assign \$466  = \$449  | \$465 ;
+  assign \$467  = index[0] ? local__file__30 : local__file__26;
+  assign \$468  = index[0] ? local__file__7 : local__file__29;
+  assign \$469  = index[1] ? \$467  : \$468 ;
+  assign \$470  = index[0] ? local__file__7 : local__file__29;
+  assign \$471  = index[0] ? local__file__30 : local__file__26;
+  assign \$472  = index[1] ? \$470  : \$471 ;
+  assign \$473  = index[2] ? \$469  : \$472 ;
+  assign \$474  = ^ \$473 ;
+  assign \$475  = index[0] ? local__file_parity__30 : local__file_parity__26;
+  assign \$476  = index[0] ? local__file_parity__7 : local__file_parity__29;
+  assign \$477  = index[1] ? \$475  : \$476 ;
+  assign \$478  = index[0] ? local__file_parity__7 : local__file_parity__29;
+  assign \$479  = index[0] ? local__file_parity__30 : local__file_parity__26;
+  assign \$480  = index[1] ? \$478  : \$479 ;
+  assign \$481  = index[2] ? \$477  : \$480 ;
+  assign \$482  = \$474  ^ \$481 ;
+  assign \$483  = \$466  | \$482 ;
+  assign \$484  = index[0] ? local__file__16 : local__file__11;
+  assign \$485  = index[0] ? local__file__28 : local__file__27;
+  assign \$486  = index[1] ? \$484  : \$485 ;
+  assign \$487  = index[0] ? local__file__25 : local__file__24;
+  assign \$488  = index[0] ? local__file__23 : local__file__14;
+  assign \$489  = index[1] ? \$487  : \$488 ;
+  assign \$490  = index[2] ? \$486  : \$489 ;
+  assign \$491  = ^ \$490 ;
+  assign \$492  = index[0] ? local__file_parity__16 : local__file_parity__11;
+  assign \$493  = index[0] ? local__file_parity__28 : local__file_parity__27;
+  assign \$494  = index[1] ? \$492  : \$493 ;
+  assign \$495  = index[0] ? local__file_parity__25 : local__file_parity__24;
+  assign \$496  = index[0] ? local__file_parity__23 : local__file_parity__14;
+  assign \$497  = index[1] ? \$495  : \$496 ;
+  assign \$498  = index[2] ? \$494  : \$497 ;
+  assign \$499  = \$491  ^ \$498 ;
+  assign \$500  = \$483  | \$499 ;
+  assign \$501  = ^ local__file__1;
+  assign \$502  = \$501  ^ local__file_parity__1;
+  assign \$503  = \$500  | \$502 ;
+  assign \$504  = ^ local__file__6;
+  assign \$505  = \$504  ^ local__file_parity__6;
+  assign \$506  = \$503  | \$505 ;
+  assign \$507  = ^ local__file__18;
+  assign \$508  = \$507  ^ local__file_parity__18;
+  assign \$509  = \$506  | \$508 ;
+  assign \$510  = ^ local__file__19;
+  assign \$511  = \$510  ^ local__file_parity__19;
+  assign \$512  = \$509  | \$511 ;
+  assign \$513  = file_perr | \$512 ;
+  assign \$514  = ~ any;
+  assign \$515  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$523  = index[2] ? \$519  : \$522 ;
+  assign \$526  = index[1] ? \$524  : \$525 ;
+  assign \$529  = index[1] ? \$527  : \$528 ;
+  assign \$530  = index[2] ? \$526  : \$529 ;
+  assign \$533  = index[1] ? \$531  : \$532 ;
+  assign \$536  = index[1] ? \$534  : \$535 ;
+  assign \$537  = index[2] ? \$533  : \$536 ;
+  assign \$538  = index[0] ? local__file__13 : local__file__15;
+  assign \$539  = index[0] ? local__file__2 : local__file__17;
+  assign \$540  = index[1] ? \$538  : \$539 ;
+  assign \$541  = index[0] ? local__file__17 : local__file__2;
+  assign \$542  = index[0] ? local__file__15 : local__file__13;
+  assign \$543  = index[1] ? \$541  : \$542 ;
+  assign \$544  = index[2] ? \$540  : \$543 ;
+  assign \$545  = index[0] ? local__file__30 : local__file__26;
+  assign \$546  = index[0] ? local__file__7 : local__file__29;
+  assign \$547  = index[1] ? \$545  : \$546 ;
+  assign \$548  = index[0] ? local__file__7 : local__file__29;
+  assign \$549  = index[0] ? local__file__30 : local__file__26;
+  assign \$550  = index[1] ? \$548  : \$549 ;
+  assign \$551  = index[2] ? \$547  : \$550 ;
+  assign \$552  = index[0] ? local__file__16 : local__file__11;
+  assign \$553  = index[0] ? local__file__28 : local__file__27;
+  assign \$554  = index[1] ? \$552  : \$553 ;
+  assign \$555  = index[0] ? local__file__25 : local__file__24;
+  assign \$556  = index[0] ? local__file__23 : local__file__14;
+  assign \$557  = index[1] ? \$555  : \$556 ;
+  assign \$558  = index[2] ? \$554  : \$557 ;
+  assign \$565  = index[2] ? \$561  : \$564 ;
+  assign \$566  = ^ \$565 ;
+  assign \$573  = index[2] ? \$569  : \$572 ;
+  assign \$574  = \$566  ^ \$573 ;
+  assign \$577  = index[1] ? \$575  : \$576 ;
+  assign \$580  = index[1] ? \$578  : \$579 ;
+  assign \$581  = index[2] ? \$577  : \$580 ;
+  assign \$582  = ^ \$581 ;
+  assign \$585  = index[1] ? \$583  : \$584 ;
+  assign \$588  = index[1] ? \$586  : \$587 ;
+  assign \$589  = index[2] ? \$585  : \$588 ;
+  assign \$590  = \$582  ^ \$589 ;
+  assign \$591  = \$574  | \$590 ;
+  assign \$594  = index[1] ? \$592  : \$593 ;
+  assign \$597  = index[1] ? \$595  : \$596 ;
+  assign \$598  = index[2] ? \$594  : \$597 ;
+  assign \$599  = ^ \$598 ;
+  assign \$602  = index[1] ? \$600  : \$601 ;
+  assign \$605  = index[1] ? \$603  : \$604 ;
+  assign \$606  = index[2] ? \$602  : \$605 ;
+  assign \$607  = \$599  ^ \$606 ;
+  assign \$608  = \$591  | \$607 ;
+  assign \$609  = index[0] ? local__file__13 : local__file__15;
+  assign \$610  = index[0] ? local__file__2 : local__file__17;
+  assign \$611  = index[1] ? \$609  : \$610 ;
+  assign \$612  = index[0] ? local__file__17 : local__file__2;
+  assign \$613  = index[0] ? local__file__15 : local__file__13;
+  assign \$614  = index[1] ? \$612  : \$613 ;
+  assign \$615  = index[2] ? \$611  : \$614 ;
+  assign \$616  = ^ \$615 ;
+  assign \$617  = index[0] ? local__file_parity__13 : local__file_parity__15;
+  assign \$618  = index[0] ? local__file_parity__2 : local__file_parity__17;
+  assign \$619  = index[1] ? \$617  : \$618 ;
+  assign \$620  = index[0] ? local__file_parity__17 : local__file_parity__2;
+  assign \$621  = index[0] ? local__file_parity__15 : local__file_parity__13;
+  assign \$622  = index[1] ? \$620  : \$621 ;
+  assign \$623  = index[2] ? \$619  : \$622 ;
+  assign \$624  = \$616  ^ \$623 ;
+  assign \$625  = \$608  | \$624 ;
+  assign \$626  = index[0] ? local__file__30 : local__file__26;
+  assign \$627  = index[0] ? local__file__7 : local__file__29;
+  assign \$628  = index[1] ? \$626  : \$627 ;
+  assign \$629  = index[0] ? local__file__7 : local__file__29;
+  assign \$630  = index[0] ? local__file__30 : local__file__26;
+  assign \$631  = index[1] ? \$629  : \$630 ;
+  assign \$632  = index[2] ? \$628  : \$631 ;
+  assign \$633  = ^ \$632 ;
+  assign \$634  = index[0] ? local__file_parity__30 : local__file_parity__26;
+  assign \$635  = index[0] ? local__file_parity__7 : local__file_parity__29;
+  assign \$636  = index[1] ? \$634  : \$635 ;
+  assign \$637  = index[0] ? local__file_parity__7 : local__file_parity__29;
+  assign \$638  = index[0] ? local__file_parity__30 : local__file_parity__26;
+  assign \$639  = index[1] ? \$637  : \$638 ;
+  assign \$640  = index[2] ? \$636  : \$639 ;
+  assign \$641  = \$633  ^ \$640 ;
+  assign \$642  = \$625  | \$641 ;
+  assign \$643  = index[0] ? local__file__16 : local__file__11;
+  assign \$644  = index[0] ? local__file__28 : local__file__27;
+  assign \$645  = index[1] ? \$643  : \$644 ;
+  assign \$646  = index[0] ? local__file__25 : local__file__24;
+  assign \$647  = index[0] ? local__file__23 : local__file__14;
+  assign \$648  = index[1] ? \$646  : \$647 ;
+  assign \$649  = index[2] ? \$645  : \$648 ;
+  assign \$650  = ^ \$649 ;
+  assign \$651  = index[0] ? local__file_parity__16 : local__file_parity__11;
+  assign \$652  = index[0] ? local__file_parity__28 : local__file_parity__27;
+  assign \$653  = index[1] ? \$651  : \$652 ;
+  assign \$654  = index[0] ? local__file_parity__25 : local__file_parity__24;
+  assign \$655  = index[0] ? local__file_parity__23 : local__file_parity__14;
+  assign \$656  = index[1] ? \$654  : \$655 ;
+  assign \$657  = index[2] ? \$653  : \$656 ;
+  assign \$658  = \$650  ^ \$657 ;
+  assign \$659  = \$642  | \$658 ;
+  assign \$660  = ^ local__file__1;
+  assign \$661  = \$660  ^ local__file_parity__1;
+  assign \$662  = \$659  | \$661 ;
+  assign \$663  = ^ local__file__6;
+  assign \$664  = \$663  ^ local__file_parity__6;
+  assign \$665  = \$662  | \$664 ;
+  assign \$666  = ^ local__file__18;
+  assign \$667  = \$666  ^ local__file_parity__18;
+  assign \$668  = \$665  | \$667 ;
+  assign \$669  = ^ local__file__19;
+  assign \$670  = \$669  ^ local__file_parity__19;
+  assign \$671  = \$668  | \$670 ;
+  assign \$672  = file_perr | \$671 ;
+  assign \$673  = local__status__shoulder_singular == local__file__6[15];
+  assign \$674  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$675  = local__status__wrist_singular == \$674 ;
+  assign \$676  = \$673  & \$675 ;
+  assign \$677  = local__status__sol_chosen == index;
+  assign \$678  = \$676  & \$677 ;
+  assign \$679  = local__status__sol_valid == 8'hff;
+  assign \$680  = \$678  & \$679 ;
+  assign \$681  = $signed(local__status__sol_singular) == $signed({ local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] });
+  assign \$682  = \$680  & \$681 ;
+  assign \$684  = ! local__status__sol_limits;
+  assign \$685  = \$682  & \$684 ;
+  assign \$692  = index[2] ? \$688  : \$691 ;
+  assign \$693  = local__status__joints__0 == \$692 ;
+  assign \$694  = \$685  & \$693 ;
+  assign \$697  = index[1] ? \$695  : \$696 ;
+  assign \$700  = index[1] ? \$698  : \$699 ;
+  assign \$701  = index[2] ? \$697  : \$700 ;
+  assign \$702  = local__status__joints__1 == \$701 ;
+  assign \$703  = \$694  & \$702 ;
+  assign \$706  = index[1] ? \$704  : \$705 ;
+  assign \$709  = index[1] ? \$707  : \$708 ;
+  assign \$710  = index[2] ? \$706  : \$709 ;
+  assign \$711  = local__status__joints__2 == \$710 ;
+  assign \$712  = \$703  & \$711 ;
+  assign \$713  = index[0] ? local__file__13 : local__file__15;
+  assign \$714  = index[0] ? local__file__2 : local__file__17;
+  assign \$715  = index[1] ? \$713  : \$714 ;
+  assign \$716  = index[0] ? local__file__17 : local__file__2;
+  assign \$717  = index[0] ? local__file__15 : local__file__13;
+  assign \$718  = index[1] ? \$716  : \$717 ;
+  assign \$719  = index[2] ? \$715  : \$718 ;
+  assign \$720  = local__status__joints__3 == \$719 ;
+  assign \$721  = \$712  & \$720 ;
+  assign \$722  = index[0] ? local__file__30 : local__file__26;
+  assign \$723  = index[0] ? local__file__7 : local__file__29;
+  assign \$724  = index[1] ? \$722  : \$723 ;
+  assign \$725  = index[0] ? local__file__7 : local__file__29;
+  assign \$726  = index[0] ? local__file__30 : local__file__26;
+  assign \$727  = index[1] ? \$725  : \$726 ;
+  assign \$728  = index[2] ? \$724  : \$727 ;
+  assign \$729  = local__status__joints__4 == \$728 ;
+  assign \$730  = \$721  & \$729 ;
+  assign \$731  = index[0] ? local__file__16 : local__file__11;
+  assign \$732  = index[0] ? local__file__28 : local__file__27;
+  assign \$733  = index[1] ? \$731  : \$732 ;
+  assign \$734  = index[0] ? local__file__25 : local__file__24;
+  assign \$735  = index[0] ? local__file__23 : local__file__14;
+  assign \$736  = index[1] ? \$734  : \$735 ;
+  assign \$737  = index[2] ? \$733  : \$736 ;
+  assign \$738  = local__status__joints__5 == \$737 ;
+  assign \$739  = \$730  & \$738 ;
+  assign \$740  = ~ local__file__1[15];
+  assign \$741  = \$739  & \$740 ;
+  assign \$742  = \$741  & any;
+  assign cordic__nd = run & word[0];
+  assign arith__nd = run & word[14];
+  assign local__results__x_out__file_en = run & word[57];
+  assign local__results__y_out__file_en = run & word[64];
+  assign local__results__z_out__file_en = run & word[71];
+  assign local__results__r_out__file_en = run & word[78];
+  assign \$743  = trace_row + 1'h0;
+  assign local__results__x_out__trace_en = run & word[56];
+  assign \$744  = 1'h0 + word[56];
+  assign \$745  = trace_row + \$744 [0];
+  assign local__results__y_out__trace_en = run & word[63];
+  assign \$746  = 1'h0 + word[56];
+  assign \$747  = \$746  + word[63];
+  assign \$748  = trace_row + \$747 [1:0];
+  assign local__results__z_out__trace_en = run & word[70];
+  assign \$749  = 1'h0 + word[56];
+  assign \$750  = \$749  + word[63];
+  assign \$751  = \$750  + word[70];
+  assign \$752  = trace_row + \$751 [1:0];
+  assign local__results__r_out__trace_en = run & word[77];
+  assign \$753  = 1'h0 + word[56];
+  assign \$754  = \$753  + word[63];
+  assign \$755  = \$754  + word[70];
+  assign \$756  = \$755  + word[77];
+  assign \$757  = step + 1'h1;
+  assign \$758  = \$757  + 1'h1;
+  assign \$759  = ! fsm_state;
+  assign \$760  = fsm_state == 1'h1;
+  assign \$761  = fsm_state == 2'h2;
+  assign \$762  = fsm_state == 2'h3;
+  assign \$763  = fsm_state == 3'h4;
+  assign \$764  = fsm_state == 3'h5;
+  always @(posedge clk)
+    rom_word <= \$765 ;
+  always @(posedge clk)
+    rom_parity <= \$766 ;
+  always @(posedge clk)
+    word <= \$767 ;
+  always @(posedge clk)
+    word_parity <= \$768 ;
+  always @(posedge clk)
+    parity_err <= \$769 ;
+  always @(posedge clk)
+    cordic__x_in <= \$770 ;
+  always @(posedge clk)
+    c_x_par <= \$771 ;
+  always @(posedge clk)
+    c_x_from_file <= \$772 ;
+  always @(posedge clk)
+    cordic__y_in <= \$773 ;
+  always @(posedge clk)
+    c_y_par <= \$774 ;
+  always @(posedge clk)
+    c_y_from_file <= \$775 ;
+  always @(posedge clk)
+    cordic__z_in <= \$776 ;
+  always @(posedge clk)
+    c_z_par <= \$777 ;
+  always @(posedge clk)
+    c_z_from_file <= \$778 ;
+  always @(posedge clk)
+    arith__a_in <= \$779 ;
+  always @(posedge clk)
+    a_a_par <= \$780 ;
+  always @(posedge clk)
+    a_a_from_file <= \$781 ;
+  always @(posedge clk)
+    arith__b_in <= \$782 ;
+  always @(posedge clk)
+    a_b_par <= \$783 ;
+  always @(posedge clk)
+    a_b_from_file <= \$784 ;
+  always @(posedge clk)
+    arith__c_in <= \$785 ;
+  always @(posedge clk)
+    a_c_par <= \$786 ;
+  always @(posedge clk)
+    a_c_from_file <= \$787 ;
+  always @(posedge clk)
+    trace_row <= \$788 ;
+  always @(posedge clk)
+    file_perr <= \$789 ;
+  always @(posedge clk)
+    flush <= \$790 ;
+  always @(posedge clk)
+    local__status__busy <= \$791 ;
+  always @(posedge clk)
+    local__status__done <= \$792 ;
+  always @(posedge clk)
+    local__status__err <= \$793 ;
+  always @(posedge clk)
+    local__status__err_code <= \$794 ;
+  always @(posedge clk)
+    local__status__cycles <= \$795 ;
+  always @(posedge clk)
+    step <= \$796 ;
+  always @(posedge clk)
+    local__status__checked <= \$797 ;
+  always @(posedge clk)
+    local__status__shoulder_singular <= \$798 ;
+  always @(posedge clk)
+    local__status__wrist_singular <= \$799 ;
+  always @(posedge clk)
+    local__status__unreachable <= \$800 ;
+  always @(posedge clk)
+    local__status__invalid <= \$801 ;
+  always @(posedge clk)
+    local__status__out_of_limits <= \$802 ;
+  always @(posedge clk)
+    local__status__input_refused <= \$803 ;
+  always @(posedge clk)
+    fsm_state <= \$804 ;
+  always @(posedge clk)
+    local__status__sol_chosen <= \$805 ;
+  always @(posedge clk)
+    local__status__sol_valid <= \$806 ;
+  always @(posedge clk)
+    local__status__sol_singular <= \$807 ;
+  always @(posedge clk)
+    local__status__sol_limits <= \$808 ;
+  always @(posedge clk)
+    local__status__joints__0 <= \$809 ;
+  always @(posedge clk)
+    local__status__joints__1 <= \$810 ;
+  always @(posedge clk)
+    local__status__joints__2 <= \$811 ;
+  always @(posedge clk)
+    local__status__joints__3 <= \$812 ;
+  always @(posedge clk)
+    local__status__joints__4 <= \$813 ;
+  always @(posedge clk)
+    local__status__joints__5 <= \$814 ;
   assign \$1  = ^ { word_parity, word };
   assign \$2  = word[2] ? 16'h1ccd : cordic__x_out;
   assign \$3  = word[3] ? 16'h0000 : \$2 ;
@@ -1852,262 +3201,119 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \$10  = word[3] ? \$8  : \$9 ;
   assign \$11  = word[4] ? \$7  : \$10 ;
   assign \$12  = word[5] ? \$4  : \$11 ;
-  assign \$13  = word[7] ? 16'h0000 : cordic__x_out;
-  assign \$14  = word[8] ? 16'h0000 : \$13 ;
-  assign \$15  = word[9] ? 16'h0000 : \$14 ;
-  assign \$16  = word[7] ? arith__r_out : local__file__19;
-  assign \$17  = word[7] ? local__file__18 : local__file__17;
-  assign \$18  = word[8] ? \$16  : \$17 ;
-  assign \$19  = word[7] ? local__file__16 : local__file__15;
-  assign \$20  = word[7] ? local__file__2 : local__file__0;
-  assign \$21  = word[8] ? \$19  : \$20 ;
-  assign \$22  = word[9] ? \$18  : \$21 ;
-  assign \$23  = word[10] ? \$15  : \$22 ;
-  assign \$26  = word[11] ? arith__r_out : local__file__19;
-  assign \$27  = word[11] ? local__file__5 : local__file__2;
-  assign \$28  = word[12] ? \$26  : \$27 ;
-  assign \$29  = word[13] ? 16'h0000 : \$28 ;
-  assign \$35  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$36  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$37  = word[16] ? \$35  : \$36 ;
-  assign \$38  = word[15] ? cordic__z_out : cordic__x_out;
-  assign \$39  = word[15] ? arith__r_out : local__file__29;
-  assign \$40  = word[16] ? \$38  : \$39 ;
-  assign \$41  = word[17] ? \$37  : \$40 ;
-  assign \$42  = word[15] ? local__file__28 : local__file__27;
-  assign \$43  = word[15] ? local__file__26 : local__file__25;
-  assign \$44  = word[16] ? \$42  : \$43 ;
-  assign \$45  = word[15] ? local__file__24 : local__file__23;
-  assign \$46  = word[15] ? local__file__22 : local__file__21;
-  assign \$47  = word[16] ? \$45  : \$46 ;
-  assign \$48  = word[17] ? \$44  : \$47 ;
-  assign \$49  = word[18] ? \$41  : \$48 ;
-  assign \$50  = word[15] ? local__file__17 : local__file__16;
-  assign \$51  = word[15] ? local__file__15 : local__file__14;
-  assign \$52  = word[16] ? \$50  : \$51 ;
-  assign \$53  = word[15] ? local__file__13 : local__file__12;
-  assign \$54  = word[15] ? local__file__11 : local__file__10;
-  assign \$55  = word[16] ? \$53  : \$54 ;
-  assign \$56  = word[17] ? \$52  : \$55 ;
-  assign \$57  = word[15] ? local__file__9 : local__file__7;
-  assign \$58  = word[15] ? local__file__6 : local__file__5;
-  assign \$59  = word[16] ? \$57  : \$58 ;
-  assign \$60  = word[15] ? local__file__4 : local__file__3;
-  assign \$61  = word[15] ? local__file__2 : local__file__0;
-  assign \$62  = word[16] ? \$60  : \$61 ;
-  assign \$63  = word[17] ? \$59  : \$62 ;
-  assign \$64  = word[18] ? \$56  : \$63 ;
-  assign \$65  = word[19] ? \$49  : \$64 ;
-  assign \$66  = word[20] ? 16'h0000 : \$65 ;
-  assign \$69  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$70  = word[27] ? 16'h0000 : \$69 ;
-  assign \$71  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$72  = word[25] ? 16'h3244 : cordic__z_out;
-  assign \$73  = word[26] ? \$71  : \$72 ;
-  assign \$74  = word[25] ? arith__r_out : local__file__23;
-  assign \$75  = word[25] ? local__file__22 : local__file__20;
-  assign \$76  = word[26] ? \$74  : \$75 ;
-  assign \$77  = word[27] ? \$73  : \$76 ;
-  assign \$78  = word[28] ? \$70  : \$77 ;
-  assign \$79  = word[25] ? local__file__17 : local__file__16;
-  assign \$80  = word[25] ? local__file__15 : local__file__12;
-  assign \$81  = word[26] ? \$79  : \$80 ;
-  assign \$82  = word[25] ? local__file__11 : local__file__10;
-  assign \$83  = word[25] ? local__file__9 : local__file__8;
-  assign \$84  = word[26] ? \$82  : \$83 ;
-  assign \$85  = word[27] ? \$81  : \$84 ;
-  assign \$86  = word[25] ? local__file__7 : local__file__6;
-  assign \$87  = word[25] ? local__file__5 : local__file__4;
-  assign \$88  = word[26] ? \$86  : \$87 ;
-  assign \$89  = word[25] ? local__file__3 : local__file__2;
-  assign \$90  = word[25] ? local__file__1 : local__file__0;
-  assign \$91  = word[26] ? \$89  : \$90 ;
-  assign \$92  = word[27] ? \$88  : \$91 ;
-  assign \$93  = word[28] ? \$85  : \$92 ;
-  assign \$94  = word[29] ? \$78  : \$93 ;
-  assign \$96  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$97  = word[31] ? 16'h0000 : \$96 ;
-  assign \$98  = word[30] ? 16'h1000 : arith__r_out;
-  assign \$99  = word[30] ? local__file__21 : local__file__19;
-  assign \$100  = word[31] ? \$98  : \$99 ;
-  assign \$101  = word[32] ? \$97  : \$100 ;
-  assign \$102  = word[30] ? local__file__18 : local__file__15;
-  assign \$103  = word[30] ? local__file__8 : local__file__5;
-  assign \$104  = word[31] ? \$102  : \$103 ;
-  assign \$105  = word[30] ? local__file__4 : local__file__2;
-  assign \$106  = word[30] ? local__file__1 : local__file__0;
-  assign \$107  = word[31] ? \$105  : \$106 ;
-  assign \$108  = word[32] ? \$104  : \$107 ;
-  assign \$109  = word[33] ? \$101  : \$108 ;
-  assign \$110  = trace_row + \$203 [2:0];
-  assign \$111  = local__status__cycles + 1'h1;
-  assign \$112  = 6'h20 + local__refused_input;
-  assign \$113  = step + 1'h1;
-  assign \$114  = local__status__cycles + 1'h1;
-  assign \$115  = word[34] != cordic__rdy;
-  assign \$116  = word[45] != arith__rdy;
-  assign \$117  = \$115  | \$116 ;
-  assign \$118  = word[34] & cordic__err;
-  assign \$119  = word[36:35] != 2'h2;
-  assign \$120  = \$118  & \$119 ;
-  assign \$121  = word[45] & arith__err;
-  assign \$122  = word[47:46] != 2'h2;
-  assign \$123  = \$121  & \$122 ;
-  assign \$124  = \$120  | \$123 ;
-  assign \$125  = step == 8'hcd;
-  assign \$126  = word[34] & cordic__err;
-  assign \$127  = word[36:35] != 2'h2;
-  assign \$128  = \$126  & \$127 ;
-  assign \$129  = \$128  ? word[36:35] : word[47:46];
-  assign \$130  = \$129  == 1'h1;
-  assign \$131  = word[34] & cordic__err;
-  assign \$132  = word[36:35] != 2'h2;
-  assign \$133  = \$131  & \$132 ;
-  assign \$134  = \$133  ? word[36:35] : word[47:46];
-  assign \$135  = \$134  == 1'h1;
-  assign \$136  = word[34] & cordic__err;
-  assign \$137  = word[36:35] != 2'h2;
-  assign \$138  = \$136  & \$137 ;
-  assign \$139  = \$138  ? word[44:37] : word[55:48];
-  assign \$140  = 9'h100 + \$139 ;
-  assign \$141  = \$135  ? 10'h001 : \$140 ;
-  assign \$142  = local__status__cycles + 1'h1;
-  assign \$143  = local__status__cycles + 1'h1;
-  assign \$144  = local__status__cycles + 1'h1;
-  assign \$145  = ~ any;
-  assign \$152  = index[2] ? \$148  : \$151 ;
-  assign \$155  = index[1] ? \$153  : \$154 ;
-  assign \$158  = index[1] ? \$156  : \$157 ;
-  assign \$159  = index[2] ? \$155  : \$158 ;
-  assign \$162  = index[1] ? \$160  : \$161 ;
-  assign \$165  = index[1] ? \$163  : \$164 ;
-  assign \$166  = index[2] ? \$162  : \$165 ;
-  assign \$167  = index[0] ? local__file__13 : local__file__15;
-  assign \$168  = index[0] ? local__file__2 : local__file__17;
-  assign \$169  = index[1] ? \$167  : \$168 ;
-  assign \$170  = index[0] ? local__file__17 : local__file__2;
-  assign \$171  = index[0] ? local__file__15 : local__file__13;
-  assign \$172  = index[1] ? \$170  : \$171 ;
-  assign \$173  = index[2] ? \$169  : \$172 ;
-  assign \$174  = index[0] ? local__file__30 : local__file__26;
-  assign \$175  = index[0] ? local__file__7 : local__file__29;
-  assign \$176  = index[1] ? \$174  : \$175 ;
-  assign \$177  = index[0] ? local__file__7 : local__file__29;
-  assign \$178  = index[0] ? local__file__30 : local__file__26;
-  assign \$179  = index[1] ? \$177  : \$178 ;
-  assign \$180  = index[2] ? \$176  : \$179 ;
-  assign \$181  = index[0] ? local__file__16 : local__file__11;
-  assign \$182  = index[0] ? local__file__28 : local__file__27;
-  assign \$183  = index[1] ? \$181  : \$182 ;
-  assign \$184  = index[0] ? local__file__25 : local__file__24;
-  assign \$185  = index[0] ? local__file__23 : local__file__14;
-  assign \$186  = index[1] ? \$184  : \$185 ;
-  assign \$187  = index[2] ? \$183  : \$186 ;
-  assign \$188  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
-  assign cordic__nd = run & word[0];
-  assign arith__nd = run & word[14];
-  assign local__results__x_out__file_en = run & word[57];
-  assign local__results__y_out__file_en = run & word[64];
-  assign local__results__z_out__file_en = run & word[71];
-  assign local__results__r_out__file_en = run & word[78];
-  assign \$190  = trace_row + 1'h0;
-  assign local__results__x_out__trace_en = run & word[56];
-  assign \$191  = 1'h0 + word[56];
-  assign \$192  = trace_row + \$191 [0];
-  assign local__results__y_out__trace_en = run & word[63];
-  assign \$193  = 1'h0 + word[56];
-  assign \$194  = \$193  + word[63];
-  assign \$195  = trace_row + \$194 [1:0];
-  assign local__results__z_out__trace_en = run & word[70];
-  assign \$196  = 1'h0 + word[56];
-  assign \$197  = \$196  + word[63];
-  assign \$198  = \$197  + word[70];
-  assign \$199  = trace_row + \$198 [1:0];
-  assign local__results__r_out__trace_en = run & word[77];
-  assign \$200  = 1'h0 + word[56];
-  assign \$201  = \$200  + word[63];
-  assign \$202  = \$201  + word[70];
-  assign \$203  = \$202  + word[77];
-  assign \$204  = step + 1'h1;
-  assign \$205  = \$204  + 1'h1;
-  assign \$206  = ! fsm_state;
-  assign \$207  = fsm_state == 1'h1;
-  assign \$208  = fsm_state == 2'h2;
-  assign \$209  = fsm_state == 2'h3;
-  assign \$210  = fsm_state == 3'h4;
-  assign \$211  = fsm_state == 3'h5;
-  always @(posedge clk)
-    rom_word <= \$212 ;
-  always @(posedge clk)
-    rom_parity <= \$213 ;
-  always @(posedge clk)
-    word <= \$214 ;
-  always @(posedge clk)
-    word_parity <= \$215 ;
-  always @(posedge clk)
-    parity_err <= \$216 ;
-  always @(posedge clk)
-    cordic__x_in <= \$217 ;
-  always @(posedge clk)
-    cordic__y_in <= \$218 ;
-  always @(posedge clk)
-    cordic__z_in <= \$219 ;
-  always @(posedge clk)
-    arith__a_in <= \$220 ;
-  always @(posedge clk)
-    arith__b_in <= \$221 ;
-  always @(posedge clk)
-    arith__c_in <= \$222 ;
-  always @(posedge clk)
-    trace_row <= \$223 ;
-  always @(posedge clk)
-    flush <= \$224 ;
-  always @(posedge clk)
-    local__status__busy <= \$225 ;
-  always @(posedge clk)
-    local__status__done <= \$226 ;
-  always @(posedge clk)
-    local__status__err <= \$227 ;
-  always @(posedge clk)
-    local__status__err_code <= \$228 ;
-  always @(posedge clk)
-    local__status__cycles <= \$229 ;
-  always @(posedge clk)
-    step <= \$230 ;
-  always @(posedge clk)
-    local__status__shoulder_singular <= \$231 ;
-  always @(posedge clk)
-    local__status__wrist_singular <= \$232 ;
-  always @(posedge clk)
-    local__status__unreachable <= \$233 ;
-  always @(posedge clk)
-    local__status__invalid <= \$234 ;
-  always @(posedge clk)
-    local__status__out_of_limits <= \$235 ;
-  always @(posedge clk)
-    local__status__input_refused <= \$236 ;
-  always @(posedge clk)
-    fsm_state <= \$237 ;
-  always @(posedge clk)
-    local__status__joints__0 <= \$238 ;
-  always @(posedge clk)
-    local__status__joints__1 <= \$239 ;
-  always @(posedge clk)
-    local__status__joints__2 <= \$240 ;
-  always @(posedge clk)
-    local__status__joints__3 <= \$241 ;
-  always @(posedge clk)
-    local__status__joints__4 <= \$242 ;
-  always @(posedge clk)
-    local__status__joints__5 <= \$243 ;
-  always @(posedge clk)
-    local__status__sol_chosen <= \$244 ;
-  always @(posedge clk)
-    local__status__sol_valid <= \$245 ;
-  always @(posedge clk)
-    local__status__sol_singular <= \$246 ;
-  always @(posedge clk)
-    local__status__sol_limits <= \$247 ;
+  assign \$16  = word[2] ? 1'h0 : local__file_parity__23;
+  assign \$17  = word[2] ? local__file_parity__19 : local__file_parity__15;
+  assign \$18  = word[3] ? \$16  : \$17 ;
+  assign \$19  = word[2] ? local__file_parity__11 : local__file_parity__10;
+  assign \$20  = word[2] ? local__file_parity__8 : local__file_parity__2;
+  assign \$21  = word[3] ? \$19  : \$20 ;
+  assign \$22  = word[4] ? \$18  : \$21 ;
+  assign \$23  = word[5] ? 2'h0 : { 1'h0, \$22  };
+  assign \$27  = word[2] ? 1'h0 : 1'h1;
+  assign \$29  = word[3] ? \$27  : 1'h1;
+  assign \$33  = word[4] ? \$29  : 1'h1;
+  assign \$34  = word[5] ? 2'h0 : { 1'h0, \$33  };
+  assign \$35  = { 1'h0, run } & \$34 ;
+  assign \$36  = word[7] ? 16'h0000 : cordic__x_out;
+  assign \$37  = word[8] ? 16'h0000 : \$36 ;
+  assign \$38  = word[9] ? 16'h0000 : \$37 ;
+  assign \$39  = word[7] ? arith__r_out : local__file__19;
+  assign \$40  = word[7] ? local__file__18 : local__file__17;
+  assign \$41  = word[8] ? \$39  : \$40 ;
+  assign \$42  = word[7] ? local__file__16 : local__file__15;
+  assign \$43  = word[7] ? local__file__2 : local__file__0;
+  assign \$44  = word[8] ? \$42  : \$43 ;
+  assign \$45  = word[9] ? \$41  : \$44 ;
+  assign \$46  = word[10] ? \$38  : \$45 ;
+  assign \$50  = word[7] ? 1'h0 : local__file_parity__19;
+  assign \$51  = word[7] ? local__file_parity__18 : local__file_parity__17;
+  assign \$52  = word[8] ? \$50  : \$51 ;
+  assign \$53  = word[7] ? local__file_parity__16 : local__file_parity__15;
+  assign \$54  = word[7] ? local__file_parity__2 : local__file_parity__0;
+  assign \$55  = word[8] ? \$53  : \$54 ;
+  assign \$56  = word[9] ? \$52  : \$55 ;
+  assign \$57  = word[10] ? 2'h0 : { 1'h0, \$56  };
+  assign \$61  = word[7] ? 1'h0 : 1'h1;
+  assign \$63  = word[8] ? \$61  : 1'h1;
+  assign \$67  = word[9] ? \$63  : 1'h1;
+  assign \$68  = word[10] ? 2'h0 : { 1'h0, \$67  };
+  assign \$69  = { 1'h0, run } & \$68 ;
+  assign \$72  = word[11] ? arith__r_out : local__file__19;
+  assign \$73  = word[11] ? local__file__5 : local__file__2;
+  assign \$74  = word[12] ? \$72  : \$73 ;
+  assign \$75  = word[13] ? 16'h0000 : \$74 ;
+  assign \$78  = word[11] ? 1'h0 : local__file_parity__19;
+  assign \$79  = word[11] ? local__file_parity__5 : local__file_parity__2;
+  assign \$80  = word[12] ? \$78  : \$79 ;
+  assign \$81  = word[13] ? 2'h0 : { 1'h0, \$80  };
+  assign \$84  = word[11] ? 1'h0 : 1'h1;
+  assign \$86  = word[12] ? \$84  : 1'h1;
+  assign \$87  = word[13] ? 2'h0 : { 1'h0, \$86  };
+  assign \$88  = { 1'h0, run } & \$87 ;
+  assign \$94  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$95  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$96  = word[16] ? \$94  : \$95 ;
+  assign \$97  = word[15] ? cordic__z_out : cordic__x_out;
+  assign \$98  = word[15] ? arith__r_out : local__file__29;
+  assign \$99  = word[16] ? \$97  : \$98 ;
+  assign \$100  = word[17] ? \$96  : \$99 ;
+  assign \$101  = word[15] ? local__file__28 : local__file__27;
+  assign \$102  = word[15] ? local__file__26 : local__file__25;
+  assign \$103  = word[16] ? \$101  : \$102 ;
+  assign \$104  = word[15] ? local__file__24 : local__file__23;
+  assign \$105  = word[15] ? local__file__22 : local__file__21;
+  assign \$106  = word[16] ? \$104  : \$105 ;
+  assign \$107  = word[17] ? \$103  : \$106 ;
+  assign \$108  = word[18] ? \$100  : \$107 ;
+  assign \$109  = word[15] ? local__file__17 : local__file__16;
+  assign \$110  = word[15] ? local__file__15 : local__file__14;
+  assign \$111  = word[16] ? \$109  : \$110 ;
+  assign \$112  = word[15] ? local__file__13 : local__file__12;
+  assign \$113  = word[15] ? local__file__11 : local__file__10;
+  assign \$114  = word[16] ? \$112  : \$113 ;
+  assign \$115  = word[17] ? \$111  : \$114 ;
+  assign \$116  = word[15] ? local__file__9 : local__file__7;
+  assign \$117  = word[15] ? local__file__6 : local__file__5;
+  assign \$118  = word[16] ? \$116  : \$117 ;
+  assign \$119  = word[15] ? local__file__4 : local__file__3;
+  assign \$120  = word[15] ? local__file__2 : local__file__0;
+  assign \$121  = word[16] ? \$119  : \$120 ;
+  assign \$122  = word[17] ? \$118  : \$121 ;
+  assign \$123  = word[18] ? \$115  : \$122 ;
+  assign \$124  = word[19] ? \$108  : \$123 ;
+  assign \$125  = word[20] ? 16'h0000 : \$124 ;
+  assign \$135  = word[15] ? 1'h0 : local__file_parity__29;
+  assign \$136  = word[16] ? 1'h0 : \$135 ;
+  assign \$137  = word[17] ? 1'h0 : \$136 ;
+  assign \$138  = word[15] ? local__file_parity__28 : local__file_parity__27;
+  assign \$139  = word[15] ? local__file_parity__26 : local__file_parity__25;
+  assign \$140  = word[16] ? \$138  : \$139 ;
+  assign \$141  = word[15] ? local__file_parity__24 : local__file_parity__23;
+  assign \$142  = word[15] ? local__file_parity__22 : local__file_parity__21;
+  assign \$143  = word[16] ? \$141  : \$142 ;
+  assign \$144  = word[17] ? \$140  : \$143 ;
+  assign \$145  = word[18] ? \$137  : \$144 ;
+  assign \$146  = word[15] ? local__file_parity__17 : local__file_parity__16;
+  assign \$147  = word[15] ? local__file_parity__15 : local__file_parity__14;
+  assign \$148  = word[16] ? \$146  : \$147 ;
+  assign \$149  = word[15] ? local__file_parity__13 : local__file_parity__12;
+  assign \$150  = word[15] ? local__file_parity__11 : local__file_parity__10;
+  assign \$151  = word[16] ? \$149  : \$150 ;
+  assign \$152  = word[17] ? \$148  : \$151 ;
+  assign \$153  = word[15] ? local__file_parity__9 : local__file_parity__7;
+  assign \$154  = word[15] ? local__file_parity__6 : local__file_parity__5;
+  assign \$155  = word[16] ? \$153  : \$154 ;
+  assign \$156  = word[15] ? local__file_parity__4 : local__file_parity__3;
+  assign \$157  = word[15] ? local__file_parity__2 : local__file_parity__0;
+  assign \$158  = word[16] ? \$156  : \$157 ;
+  assign \$159  = word[17] ? \$155  : \$158 ;
+  assign \$160  = word[18] ? \$152  : \$159 ;
+  assign \$161  = word[19] ? \$145  : \$160 ;
+  assign \$162  = word[20] ? 2'h0 : { 1'h0, \$161  };
+  assign \$172  = word[15] ? 1'h0 : 1'h1;
+  assign \$173  = word[16] ? 1'h0 : \$172 ;
+  assign \$174  = word[17] ? 1'h0 : \$173 ;
+  assign \$182  = word[18] ? \$174  : 1'h1;
   \ikcordic_top.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -2117,429 +3323,429 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
     .mask__0(word[91:84]),
     .rst(rst),
     .run(run),
-    .step(\step$125 )
+    .step(\step$172 )
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$212  = 92'h0000000000000000a0f2000;
+          \$765  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$212  = 92'h000000000000000508f6000;
+          \$765  = 92'h000000000000000508f6000;
       8'h02:
-          \$212  = 92'h0000000000000009a8f6000;
+          \$765  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$212  = 92'h000000000000003b4816000;
+          \$765  = 92'h000000000000003b4816000;
       8'h04:
-          \$212  = 92'h000000000000003b4e26000;
+          \$765  = 92'h000000000000003b4e26000;
       8'h05:
-          \$212  = 92'h0006000000a6003264ce000;
+          \$765  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$212  = 92'h000600000096003b482e01c;
+          \$765  = 92'h000600000096003b482e01c;
       8'h07:
-          \$212  = 92'h0002000000b6003a64e6041;
+          \$765  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$212  = 92'h000e00000002003b4236000;
+          \$765  = 92'h000e00000002003b4236000;
       8'h09:
-          \$212  = 92'h0016000000820035c476000;
+          \$765  = 92'h0016000000820035c476000;
       8'h0a:
-          \$212  = 92'h00020000010600280806000;
+          \$765  = 92'h00020000010600280806000;
       8'h0b:
-          \$212  = 92'h0006000000620035e87e000;
+          \$765  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$212  = 92'h001e000000c60039e876000;
+          \$765  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$212  = 92'h0096000000720014e676000;
+          \$765  = 92'h0096000000720014e676000;
       8'h0e:
-          \$212  = 92'h00020000061a0028c82e000;
+          \$765  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$212  = 92'h00020000011600286816000;
+          \$765  = 92'h00020000011600286816000;
       8'h10:
-          \$212  = 92'h00020000064a0028e836000;
+          \$765  = 92'h00020000064a0028e836000;
       8'h11:
-          \$212  = 92'h00020000067a0028e82e000;
+          \$765  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$212  = 92'h0026000006aa003b481e000;
+          \$765  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$212  = 92'h00020000062a00294e46000;
+          \$765  = 92'h00020000062a00294e46000;
       8'h14:
-          \$212  = 92'h009e00000126002ec8ce3a4;
+          \$765  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$212  = 92'h00020000065a0029684e043;
+          \$765  = 92'h00020000065a0029684e043;
       8'h16:
-          \$212  = 92'h00020000068a00296846000;
+          \$765  = 92'h00020000068a00296846000;
       8'h17:
-          \$212  = 92'h00a600000032003b4876000;
+          \$765  = 92'h00a600000032003b4876000;
       8'h18:
-          \$212  = 92'h00020000063a002b44ce000;
+          \$765  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$212  = 92'h002600000162000dea06000;
+          \$765  = 92'h002600000162000dea06000;
       8'h1a:
-          \$212  = 92'h00020000066a002b48ce000;
+          \$765  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$212  = 92'h002e0000069a0011ea46000;
+          \$765  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$212  = 92'h002e0000060200134826000;
+          \$765  = 92'h002e0000060200134826000;
       8'h1d:
-          \$212  = 92'h00020000070a003a6afe000;
+          \$765  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$212  = 92'h00ae000006ba003b4246000;
+          \$765  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$212  = 92'h00020000072a003a64fe000;
+          \$765  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$212  = 92'h0002000006ca00296226000;
+          \$765  = 92'h0002000006ca00296226000;
       8'h21:
-          \$212  = 92'h002f6c05f75a1b7b08d6000;
+          \$765  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$212  = 92'h00360000071a0019622e000;
+          \$765  = 92'h00360000071a0019622e000;
       8'h23:
-          \$212  = 92'h002e000005f20038a8fe000;
+          \$765  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$212  = 92'h00020000073a002a622e000;
+          \$765  = 92'h00020000073a002a622e000;
       8'h25:
-          \$212  = 92'h00ae000006da00274c86000;
+          \$765  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$212  = 92'h0036000000e200282a8e000;
+          \$765  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$212  = 92'h0002000006ea0028ec26000;
+          \$765  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$212  = 92'h002e0000076a00274886000;
+          \$765  = 92'h002e0000076a00274886000;
       8'h29:
-          \$212  = 92'h00020000074a0010aace000;
+          \$765  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$212  = 92'h00020000078a003a6cfe000;
+          \$765  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$212  = 92'h002e000000f2003b423d884;
+          \$765  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$212  = 92'h0002000006fa002b4ecc809;
+          \$765  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$212  = 92'h0002000007ba003a6afca8d;
+          \$765  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$212  = 92'h00060000077a003b4256001;
+          \$765  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$212  = 92'h00160001f79a26faced6320;
+          \$765  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$212  = 92'h003e00000042003ae636041;
+          \$765  = 92'h003e00000042003ae636041;
       8'h31:
-          \$212  = 92'h0006000007ea00084606000;
+          \$765  = 92'h0006000007ea00084606000;
       8'h32:
-          \$212  = 92'h0016000007ca003b4c5e000;
+          \$765  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$212  = 92'h004600000012003b4e66000;
+          \$765  = 92'h004600000012003b4e66000;
       8'h34:
-          \$212  = 92'h00ae0000017200386ece000;
+          \$765  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$212  = 92'h004e00000182003a46ce000;
+          \$765  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$212  = 92'h00ae000007aa003a4686000;
+          \$765  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$212  = 92'h004e000000220038663e000;
+          \$765  = 92'h004e000000220038663e000;
       8'h38:
-          \$212  = 92'h005600000052003aa626000;
+          \$765  = 92'h005600000052003aa626000;
       8'h39:
-          \$212  = 92'h0002000001e2002a4e1e000;
+          \$765  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$212  = 92'h0002000001c20028681e000;
+          \$765  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$212  = 92'h0002000003c20028681e000;
+          \$765  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$212  = 92'h0002000003e2002a481e000;
+          \$765  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$212  = 92'h001e000005c200084886000;
+          \$765  = 92'h001e000005c200084886000;
       8'h3e:
-          \$212  = 92'h0002000001f2003b4cce000;
+          \$765  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$212  = 92'h0002000001d2003b44ce000;
+          \$765  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$212  = 92'h0002000003d2003b44ce000;
+          \$765  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$212  = 92'h0002000003f2003b44ce000;
+          \$765  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$212  = 92'h0006000007da003804fe000;
+          \$765  = 92'h0006000007da003804fe000;
       8'h43:
-          \$212  = 92'h001600000202003b4236000;
+          \$765  = 92'h001600000202003b4236000;
       8'h44:
-          \$212  = 92'h00020000021200382426380;
+          \$765  = 92'h00020000021200382426380;
       8'h45:
-          \$212  = 92'h00160000041200383016041;
+          \$765  = 92'h00160000041200383016041;
       8'h46:
-          \$212  = 92'h00020258b402367b510609c;
+          \$765  = 92'h00020258b402367b510609c;
       8'h47:
-          \$212  = 92'h0002000af7fa326a6002041;
+          \$765  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$212  = 92'h0006000df882347b4d06000;
+          \$765  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$212  = 92'h0f0200000812003b4102000;
+          \$765  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$212  = 92'hf0036c000932287a80ea000;
+          \$765  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$212  = 92'h00000000000000392e8e000;
+          \$765  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$212  = 92'h000e0000080a003b5106000;
+          \$765  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h4e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h4f:
-          \$212  = 92'h004e00000152003920ca000;
+          \$765  = 92'h004e00000152003920ca000;
       8'h50:
-          \$212  = 92'h330200000832003b5106000;
+          \$765  = 92'h330200000832003b5106000;
       8'h51:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h52:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h53:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h54:
-          \$212  = 92'hcc02000008c2003b4102000;
+          \$765  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h56:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h57:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h58:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h59:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5a:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5b:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5c:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h5f:
-          \$212  = 92'h00004c000000447a20da000;
+          \$765  = 92'h00004c000000447a20da000;
       8'h60:
-          \$212  = 92'h00000000000000388eee000;
+          \$765  = 92'h00000000000000388eee000;
       8'h61:
-          \$212  = 92'h0000cc00000084792ede000;
+          \$765  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$212  = 92'h00000000000000398eee000;
+          \$765  = 92'h00000000000000398eee000;
       8'h63:
-          \$212  = 92'h00000000000000390e1e000;
+          \$765  = 92'h00000000000000390e1e000;
       8'h64:
-          \$212  = 92'h009e0000023200391055900;
+          \$765  = 92'h009e0000023200391055900;
       8'h65:
-          \$212  = 92'h00ae000005d2003910cd18d;
+          \$765  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$212  = 92'h001600000432003b5105901;
+          \$765  = 92'h001600000432003b5105901;
       8'h67:
-          \$212  = 92'h0046000005e2003900c9219;
+          \$765  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$212  = 92'h030200000822003b510418d;
+          \$765  = 92'h030200000822003b510418d;
       8'h69:
-          \$212  = 92'h0c02000008b2003b4100219;
+          \$765  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$212  = 92'hc00200000972003b4102001;
+          \$765  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h6c:
-          \$212  = 92'h300200000942003b4102000;
+          \$765  = 92'h300200000942003b4102000;
       8'h6d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h6e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h6f:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h70:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h71:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h72:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h73:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h74:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h75:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h76:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h77:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h78:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h79:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7a:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7b:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7c:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h7f:
-          \$212  = 92'h0000005810004c7b40d2000;
+          \$765  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$212  = 92'h000001781000484b44d6000;
+          \$765  = 92'h000001781000484b44d6000;
       8'h81:
-          \$212  = 92'h000001f810008c7b4ad6000;
+          \$765  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$212  = 92'h000001b810004a7b44d6000;
+          \$765  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$212  = 92'h000002f81000885b44d6000;
+          \$765  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$212  = 92'h000201d812728a7b4ad629c;
+          \$765  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$212  = 92'h009e000002d2003b445e041;
+          \$765  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$212  = 92'h000200000472003b446629c;
+          \$765  = 92'h000200000472003b446629c;
       8'h87:
-          \$212  = 92'h0002000002e2003b45063d5;
+          \$765  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$212  = 92'h009e000004d2003b4102041;
+          \$765  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$212  = 92'h0002000004e2003b4102394;
+          \$765  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$212  = 92'h0002000002a2003b41023cd;
+          \$765  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$212  = 92'h0002000004a2003b41023d9;
+          \$765  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$212  = 92'h000000000000003b4102041;
+          \$765  = 92'h000000000000003b4102041;
       8'h8d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h8e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h8f:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h90:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h91:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h92:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h93:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h94:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h95:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h96:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h97:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h98:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h99:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9a:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9b:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9c:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9d:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9e:
-          \$212  = 92'h000000000000003b4102000;
+          \$765  = 92'h000000000000003b4102000;
       8'h9f:
-          \$212  = 92'h0000bc001000517b20d2400;
+          \$765  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$212  = 92'h000000000000003aa24e041;
+          \$765  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$212  = 92'h0000dc001000917b2ed6410;
+          \$765  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$212  = 92'h0000040000005e7a02de041;
+          \$765  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$212  = 92'h000000000000003aae5e000;
+          \$765  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$212  = 92'h0096040002c29e7a0ede000;
+          \$765  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$212  = 92'h00770c000322577aaede000;
+          \$765  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$212  = 92'h009f1c0004c2977aaede000;
+          \$765  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$212  = 92'h000200000302000b4ece000;
+          \$765  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$212  = 92'h001600000522001e0a4e000;
+          \$765  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$212  = 92'h000200000502001b4cce000;
+          \$765  = 92'h000200000502001b4cce000;
       8'haa:
-          \$212  = 92'h007600000332001e0a66000;
+          \$765  = 92'h007600000332001e0a66000;
       8'hab:
-          \$212  = 92'h005e0000053200220c5e000;
+          \$765  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$212  = 92'h007e00000312003aacce000;
+          \$765  = 92'h007e00000312003aacce000;
       8'had:
-          \$212  = 92'h006e00000352001dae76000;
+          \$765  = 92'h006e00000352001dae76000;
       8'hae:
-          \$212  = 92'h00be00000512003aacce000;
+          \$765  = 92'h00be00000512003aacce000;
       8'haf:
-          \$212  = 92'h007e00000362001dae66000;
+          \$765  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$212  = 92'h00160000055200220c0e000;
+          \$765  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$212  = 92'h008600000342001e6c76000;
+          \$765  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$212  = 92'h007600000382001dcc66000;
+          \$765  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$212  = 92'h00860000054200224c7e000;
+          \$765  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$212  = 92'h00be0000039200224c4e000;
+          \$765  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$212  = 92'h008e000005620021cc7e000;
+          \$765  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$212  = 92'h005e000003a20021cc4e000;
+          \$765  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$212  = 92'h0086000003b2003a0c5e000;
+          \$765  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$212  = 92'h00c60000058200395066000;
+          \$765  = 92'h00c60000058200395066000;
       8'hb9:
-          \$212  = 92'h00ce00000592003a106e000;
+          \$765  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$212  = 92'h00dfac0005a2527a9106000;
+          \$765  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$212  = 92'h00e6000005b20038eeae000;
+          \$765  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$212  = 92'h8103dc000842927a9106000;
+          \$765  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$212  = 92'h01020000086200380eae000;
+          \$765  = 92'h01020000086200380eae000;
       8'hbe:
-          \$212  = 92'h42020000087200395096000;
+          \$765  = 92'h42020000087200395096000;
       8'hbf:
-          \$212  = 92'h00f600000372003a100e000;
+          \$765  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$212  = 92'h4102000008520038f0c6000;
+          \$765  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$212  = 92'h003e000005720039509e000;
+          \$765  = 92'h003e000005720039509e000;
       8'hc2:
-          \$212  = 92'h820200000892003a107e000;
+          \$765  = 92'h820200000892003a107e000;
       8'hc3:
-          \$212  = 92'h0202000008a2003810c6000;
+          \$765  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$212  = 92'h2402000008d2003950a6000;
+          \$765  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$212  = 92'h1402000008e2003950b6000;
+          \$765  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$212  = 92'h0402000008f2003950be000;
+          \$765  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$212  = 92'h1802000009020039504e000;
+          \$765  = 92'h1802000009020039504e000;
       8'hc8:
-          \$212  = 92'h28020000091200395076000;
+          \$765  = 92'h28020000091200395076000;
       8'hc9:
-          \$212  = 92'h080200000922003b5106000;
+          \$765  = 92'h080200000922003b5106000;
       8'hca:
-          \$212  = 92'h100200000952003b4102000;
+          \$765  = 92'h100200000952003b4102000;
       8'hcb:
-          \$212  = 92'h200200000962003b4102000;
+          \$765  = 92'h200200000962003b4102000;
       8'hcc:
-          \$212  = 92'h400200000982003b4102000;
+          \$765  = 92'h400200000982003b4102000;
       8'hcd:
-          \$212  = 92'h800200000992003b4102000;
+          \$765  = 92'h800200000992003b4102000;
       default:
-          \$212  = 92'h00000000000000000000000;
+          \$765  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$212  = 92'h00000000000000000000000;
+      \$765  = 92'h00000000000000000000000;
     end
   end
   always @* begin
@@ -2547,513 +3753,604 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h01:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h02:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h03:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h04:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h05:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h06:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h07:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h08:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h09:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h0a:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h0b:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h0c:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h0d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h0e:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h0f:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h10:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h11:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h12:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h13:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h14:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h15:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h16:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h17:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h18:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h19:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h1a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h1b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h1c:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h1d:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h1e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h1f:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h20:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h21:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h22:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h23:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h24:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h25:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h26:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h27:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h28:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h29:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h2a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h2b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h2c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h2d:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h2e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h2f:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h30:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h31:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h32:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h33:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h34:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h35:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h36:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h37:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h38:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h39:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h3a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h3b:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h3c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h3d:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h3e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h3f:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h40:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h41:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h42:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h43:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h44:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h45:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h46:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h47:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h48:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h49:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h4f:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h50:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h51:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h52:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h53:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h54:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h55:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h56:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h57:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h58:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h59:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h5f:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h60:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h61:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h62:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h63:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h64:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h65:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h66:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h67:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h68:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h69:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h6a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h6b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h6c:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h6d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h6e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h6f:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h70:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h71:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h72:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h73:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h74:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h75:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h76:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h77:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h78:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h79:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h7f:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h80:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h81:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h82:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h83:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h84:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h85:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h86:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h87:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h88:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h89:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'h8a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h8b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h8c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h8d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h8e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h8f:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h90:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h91:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h92:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h93:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h94:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h95:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h96:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h97:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h98:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h99:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9a:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9b:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9c:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9d:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9e:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'h9f:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'ha0:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'ha1:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha2:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha3:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha4:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha5:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'ha6:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha7:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'ha8:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'ha9:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'haa:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hab:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hac:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'had:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hae:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'haf:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb0:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hb1:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb2:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hb3:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb4:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb5:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hb6:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb7:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb8:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hb9:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hba:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hbb:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hbc:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hbd:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hbe:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hbf:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc0:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc1:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc2:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc3:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc4:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc5:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hc6:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc7:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc8:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hc9:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hca:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hcb:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       8'hcc:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
       8'hcd:
-          \$213  = 1'h1;
+          \$766  = 1'h1;
       default:
-          \$213  = 1'h0;
+          \$766  = 1'h0;
     endcase
     if (rst) begin
-      \$213  = 1'h0;
+      \$766  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     if (run) begin
-      \$214  = rom_word;
+      \$767  = rom_word;
     end else begin
-      \$214  = 92'h0000000000000000a0f2000;
+      \$767  = 92'h0000000000000000a0f2000;
     end
     if (rst) begin
-      \$214  = 92'h00000000000000000000000;
+      \$767  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     if (run) begin
-      \$215  = rom_parity;
+      \$768  = rom_parity;
     end else begin
-      \$215  = 1'h1;
+      \$768  = 1'h1;
     end
     if (rst) begin
-      \$215  = 1'h0;
+      \$768  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$216  = \$1 ;
+    \$769  = \$1 ;
     if (rst) begin
-      \$216  = 1'h0;
+      \$769  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$217  = \$12 ;
+    \$770  = \$12 ;
     if (rst) begin
-      \$217  = 16'h0000;
+      \$770  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$218  = \$23 ;
+    \$771  = \$23 [0];
     if (rst) begin
-      \$218  = 16'h0000;
+      \$771  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$219  = \$29 ;
+    \$772  = \$35 [0];
     if (rst) begin
-      \$219  = 16'h0000;
+      \$772  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$220  = \$66 ;
+    \$773  = \$46 ;
     if (rst) begin
-      \$220  = 16'h0000;
+      \$773  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$221  = \$94 ;
+    \$774  = \$57 [0];
     if (rst) begin
-      \$221  = 16'h0000;
+      \$774  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$222  = \$109 ;
+    \$775  = \$69 [0];
     if (rst) begin
-      \$222  = 16'h0000;
+      \$775  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$223  = trace_row;
-    if (local__latch) begin
-      \$223  = 8'h1f;
+    \$776  = \$75 ;
+    if (rst) begin
+      \$776  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$777  = \$81 [0];
+    if (rst) begin
+      \$777  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$778  = \$88 [0];
+    if (rst) begin
+      \$778  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$779  = \$125 ;
+    if (rst) begin
+      \$779  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$780  = \$162 [0];
+    if (rst) begin
+      \$780  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$781  = \$200 [0];
+    if (rst) begin
+      \$781  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$782  = \$228 ;
+    if (rst) begin
+      \$782  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$783  = \$256 [0];
+    if (rst) begin
+      \$783  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$784  = \$285 [0];
+    if (rst) begin
+      \$784  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$785  = \$300 ;
+    if (rst) begin
+      \$785  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$786  = \$315 [0];
+    if (rst) begin
+      \$786  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$787  = \$331 [0];
+    if (rst) begin
+      \$787  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$788  = trace_row;
+    if (\$332 ) begin
+      \$788  = 8'h1f;
     end
     if (run) begin
-      \$223  = \$110 [7:0];
+      \$788  = \$333 [7:0];
     end
     if (rst) begin
-      \$223  = 8'h00;
+      \$788  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$224  = 1'h0;
+    \$789  = \$357 ;
+    if (rst) begin
+      \$789  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$790  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3061,55 +4358,282 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
           /* empty */;
       3'h2:
           if (parity_err) begin
-            \$224  = 1'h1;
-          end else if (\$117 ) begin
-            \$224  = 1'h1;
-          end else if (\$124 ) begin
-            \$224  = 1'h1;
+            \$790  = 1'h1;
+          end else if (file_perr) begin
+            \$790  = 1'h1;
+          end else if (\$365 ) begin
+            \$790  = 1'h1;
+          end else if (\$372 ) begin
+            \$790  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$224  = 1'h0;
+      \$790  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$225  = local__status__busy;
+    \$791  = local__status__busy;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$225  = 1'h1;
+            \$791  = 1'h1;
           end
       3'h1:
-          \$225  = 1'h0;
+          \$791  = 1'h0;
       3'h2:
           if (parity_err) begin
-            \$225  = 1'h0;
-          end else if (\$117 ) begin
-            \$225  = 1'h0;
-          end else if (\$124 ) begin
-            \$225  = 1'h0;
+            \$791  = 1'h0;
+          end else if (file_perr) begin
+            \$791  = 1'h0;
+          end else if (\$365 ) begin
+            \$791  = 1'h0;
+          end else if (\$372 ) begin
+            \$791  = 1'h0;
           end
       3'h3:
           if (parity_err) begin
-            \$225  = 1'h0;
+            \$791  = 1'h0;
+          end else if (file_perr) begin
+            \$791  = 1'h0;
           end
       3'h4:
-          /* empty */;
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$791  = 1'h0;
+          endcase
       3'h5:
-          \$225  = 1'h0;
+          (* full_case = 1 *)
+          if (\$398 ) begin
+            \$791  = 1'h0;
+          end else begin
+            \$791  = 1'h0;
+          end
     endcase
     if (rst) begin
-      \$225  = 1'h0;
+      \$791  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$226  = local__status__done;
+    \$792  = local__status__done;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$226  = 1'h0;
+            \$792  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          if (parity_err) begin
+            \$792  = 1'h0;
+          end else if (file_perr) begin
+            \$792  = 1'h0;
+          end else if (\$365 ) begin
+            \$792  = 1'h0;
+          end else if (\$372 ) begin
+            \$792  = 1'h0;
+          end
+      3'h3:
+          if (parity_err) begin
+            \$792  = 1'h0;
+          end else if (file_perr) begin
+            \$792  = 1'h0;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$792  = 1'h0;
+          endcase
+      3'h5:
+          (* full_case = 1 *)
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$792  = 1'h1;
+            end
+          end else begin
+            (* full_case = 1 *)
+            if (\$672 ) begin
+              \$792  = 1'h0;
+            end else if (\$742 ) begin
+            end else begin
+              \$792  = 1'h0;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$792  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$793  = local__status__err;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$793  = 1'h0;
+          end
+      3'h1:
+          \$793  = 1'h1;
+      3'h2:
+          if (parity_err) begin
+            \$793  = 1'h1;
+          end else if (file_perr) begin
+            \$793  = 1'h1;
+          end else if (\$365 ) begin
+            \$793  = 1'h1;
+          end else if (\$372 ) begin
+            \$793  = 1'h1;
+          end
+      3'h3:
+          if (parity_err) begin
+            \$793  = 1'h1;
+          end else if (file_perr) begin
+            \$793  = 1'h1;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$793  = 1'h1;
+          endcase
+      3'h5:
+          (* full_case = 1 *)
+          if (\$398 ) begin
+            if (\$513 ) begin
+              \$793  = 1'h1;
+            end else if (local__file__1[15]) begin
+              \$793  = 1'h1;
+            end else if (\$514 ) begin
+              \$793  = 1'h1;
+            end
+          end else begin
+            (* full_case = 1 *)
+            if (\$672 ) begin
+              \$793  = 1'h1;
+            end else if (\$742 ) begin
+            end else begin
+              \$793  = 1'h1;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$793  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$794  = local__status__err_code;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$794  = 16'h0000;
+          end
+      3'h1:
+          \$794  = { 9'h000, \$359  };
+      3'h2:
+          if (parity_err) begin
+            \$794  = 16'h0005;
+          end else if (file_perr) begin
+            \$794  = 16'h0006;
+          end else if (\$365 ) begin
+            \$794  = { 13'h0000, \$374  };
+          end else if (\$372 ) begin
+            \$794  = { 6'h00, \$393  };
+          end
+      3'h3:
+          if (parity_err) begin
+            \$794  = 16'h0005;
+          end else if (file_perr) begin
+            \$794  = 16'h0006;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$794  = 16'h0006;
+          endcase
+      3'h5:
+          (* full_case = 1 *)
+          if (\$398 ) begin
+            if (\$513 ) begin
+              \$794  = 16'h0006;
+            end else if (local__file__1[15]) begin
+              \$794  = 16'h0003;
+            end else if (\$514 ) begin
+              \$794  = 16'h0004;
+            end
+          end else begin
+            (* full_case = 1 *)
+            if (\$672 ) begin
+              \$794  = 16'h0006;
+            end else if (\$742 ) begin
+            end else begin
+              \$794  = 16'h0007;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$794  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$795  = local__status__cycles;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$795  = 16'h0001;
+          end
+      3'h1:
+          \$795  = \$358 [15:0];
+      3'h2:
+          if (\$361 ) begin
+            \$795  = \$362 [15:0];
+          end
+      3'h3:
+          if (\$394 ) begin
+            \$795  = \$395 [15:0];
+          end
+      3'h4:
+          if (\$396 ) begin
+            \$795  = \$397 [15:0];
+          end
+      3'h5:
+          if (\$398 ) begin
+            \$795  = \$399 [15:0];
+          end
+    endcase
+    if (rst) begin
+      \$795  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$796  = step;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$796  = 8'h00;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          \$796  = \$360 [7:0];
+    endcase
+    if (rst) begin
+      \$796  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$797  = local__status__checked;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$797  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3121,133 +4645,28 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
           /* empty */;
       3'h5:
           (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
+          if (\$398 ) begin
           end else begin
-            \$226  = 1'h1;
+            (* full_case = 1 *)
+            if (\$672 ) begin
+            end else if (\$742 ) begin
+              \$797  = 1'h1;
+            end else begin
+              \$797  = 1'h0;
+            end
           end
     endcase
     if (rst) begin
-      \$226  = 1'h0;
+      \$797  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$227  = local__status__err;
+    \$798  = local__status__shoulder_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$227  = 1'h0;
-          end
-      3'h1:
-          \$227  = 1'h1;
-      3'h2:
-          if (parity_err) begin
-            \$227  = 1'h1;
-          end else if (\$117 ) begin
-            \$227  = 1'h1;
-          end else if (\$124 ) begin
-            \$227  = 1'h1;
-          end
-      3'h3:
-          if (parity_err) begin
-            \$227  = 1'h1;
-          end
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (local__file__1[15]) begin
-            \$227  = 1'h1;
-          end else if (\$145 ) begin
-            \$227  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$227  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$228  = local__status__err_code;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$228  = 16'h0000;
-          end
-      3'h1:
-          \$228  = { 9'h000, \$112  };
-      3'h2:
-          if (parity_err) begin
-            \$228  = 16'h0005;
-          end else if (\$117 ) begin
-            \$228  = 16'h0002;
-          end else if (\$124 ) begin
-            \$228  = { 6'h00, \$141  };
-          end
-      3'h3:
-          if (parity_err) begin
-            \$228  = 16'h0005;
-          end
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (local__file__1[15]) begin
-            \$228  = 16'h0003;
-          end else if (\$145 ) begin
-            \$228  = 16'h0004;
-          end
-    endcase
-    if (rst) begin
-      \$228  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$229  = local__status__cycles;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$229  = 16'h0001;
-          end
-      3'h1:
-          \$229  = \$111 [15:0];
-      3'h2:
-          \$229  = \$114 [15:0];
-      3'h3:
-          \$229  = \$142 [15:0];
-      3'h4:
-          \$229  = \$143 [15:0];
-      3'h5:
-          \$229  = \$144 [15:0];
-    endcase
-    if (rst) begin
-      \$229  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$230  = step;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$230  = 8'h00;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          \$230  = \$113 [7:0];
-    endcase
-    if (rst) begin
-      \$230  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$231  = local__status__shoulder_singular;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$231  = 1'h0;
+            \$798  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3258,24 +4677,27 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$231  = local__file__6[15];
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$798  = local__file__6[15];
+            end
           end
     endcase
     if (rst) begin
-      \$231  = 1'h0;
+      \$798  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$232  = local__status__wrist_singular;
+    \$799  = local__status__wrist_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$232  = 1'h0;
+            \$799  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3286,45 +4708,49 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$232  = \$188 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$799  = \$515 ;
+            end
           end
     endcase
     if (rst) begin
-      \$232  = 1'h0;
+      \$799  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$233  = local__status__unreachable;
+    \$800  = local__status__unreachable;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$233  = 1'h0;
+            \$800  = 1'h0;
           end
       3'h1:
           /* empty */;
       3'h2:
           if (parity_err) begin
-          end else if (\$117 ) begin
-          end else if (\$124 ) begin
-            \$233  = \$130 ;
+          end else if (file_perr) begin
+          end else if (\$365 ) begin
+          end else if (\$372 ) begin
+            \$800  = \$381 ;
           end
     endcase
     if (rst) begin
-      \$233  = 1'h0;
+      \$800  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$234  = local__status__invalid;
+    \$801  = local__status__invalid;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$234  = 1'h0;
+            \$801  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3335,21 +4761,24 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          if (local__file__1[15]) begin
-            \$234  = 1'h1;
+          if (\$398 ) begin
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+              \$801  = 1'h1;
+            end
           end
     endcase
     if (rst) begin
-      \$234  = 1'h0;
+      \$801  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$235  = local__status__out_of_limits;
+    \$802  = local__status__out_of_limits;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$235  = 1'h0;
+            \$802  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -3360,74 +4789,87 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-            \$235  = 1'h1;
+          if (\$398 ) begin
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+              \$802  = 1'h1;
+            end
           end
     endcase
     if (rst) begin
-      \$235  = 1'h0;
+      \$802  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$236  = local__status__input_refused;
+    \$803  = local__status__input_refused;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$236  = 1'h0;
+            \$803  = 1'h0;
           end
       3'h1:
-          \$236  = 1'h1;
+          \$803  = 1'h1;
     endcase
     if (rst) begin
-      \$236  = 1'h0;
+      \$803  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$237  = fsm_state;
+    \$804  = fsm_state;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             (* full_case = 1 *)
             if (local__refused) begin
-              \$237  = 3'h1;
+              \$804  = 3'h1;
             end else begin
-              \$237  = 3'h2;
+              \$804  = 3'h2;
             end
           end
       3'h1:
-          \$237  = 3'h0;
+          \$804  = 3'h0;
       3'h2:
           if (parity_err) begin
-            \$237  = 3'h0;
-          end else if (\$117 ) begin
-            \$237  = 3'h0;
-          end else if (\$124 ) begin
-            \$237  = 3'h0;
-          end else if (\$125 ) begin
-            \$237  = 3'h3;
+            \$804  = 3'h0;
+          end else if (file_perr) begin
+            \$804  = 3'h0;
+          end else if (\$365 ) begin
+            \$804  = 3'h0;
+          end else if (\$372 ) begin
+            \$804  = 3'h0;
+          end else if (\$373 ) begin
+            \$804  = 3'h3;
           end
       3'h3:
         begin
-          \$237  = 3'h4;
+          \$804  = 3'h4;
           if (parity_err) begin
-            \$237  = 3'h0;
+            \$804  = 3'h0;
+          end else if (file_perr) begin
+            \$804  = 3'h0;
           end
         end
       3'h4:
-          \$237  = 3'h5;
+        begin
+          \$804  = 3'h5;
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$804  = 3'h0;
+          endcase
+        end
       3'h5:
-          \$237  = 3'h0;
+          \$804  = 3'h0;
     endcase
     if (rst) begin
-      \$237  = 3'h0;
+      \$804  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$238  = local__status__joints__0;
+    \$805  = local__status__sol_chosen;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3440,20 +4882,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$238  = \$152 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$805  = index;
+            end
           end
     endcase
     if (rst) begin
-      \$238  = 16'h0000;
+      \$805  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$239  = local__status__joints__1;
+    \$806  = local__status__sol_valid;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3466,20 +4911,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$239  = \$159 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$806  = 8'hff;
+            end
           end
     endcase
     if (rst) begin
-      \$239  = 16'h0000;
+      \$806  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$240  = local__status__joints__2;
+    \$807  = local__status__sol_singular;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3492,20 +4940,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$240  = \$166 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$807  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+            end
           end
     endcase
     if (rst) begin
-      \$240  = 16'h0000;
+      \$807  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$241  = local__status__joints__3;
+    \$808  = local__status__sol_limits;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3518,20 +4969,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$241  = \$173 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$808  = \$516 ;
+            end
           end
     endcase
     if (rst) begin
-      \$241  = 16'h0000;
+      \$808  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$242  = local__status__joints__4;
+    \$809  = local__status__joints__0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3544,20 +4998,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$242  = \$180 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$809  = \$523 ;
+            end
           end
     endcase
     if (rst) begin
-      \$242  = 16'h0000;
+      \$809  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$243  = local__status__joints__5;
+    \$810  = local__status__joints__1;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3570,20 +5027,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$243  = \$187 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$810  = \$530 ;
+            end
           end
     endcase
     if (rst) begin
-      \$243  = 16'h0000;
+      \$810  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$244  = local__status__sol_chosen;
+    \$811  = local__status__joints__2;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3596,20 +5056,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$244  = index;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$811  = \$537 ;
+            end
           end
     endcase
     if (rst) begin
-      \$244  = 3'h0;
+      \$811  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$245  = local__status__sol_valid;
+    \$812  = local__status__joints__3;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3622,20 +5085,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$245  = 8'hff;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$812  = \$544 ;
+            end
           end
     endcase
     if (rst) begin
-      \$245  = 8'h00;
+      \$812  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$246  = local__status__sol_singular;
+    \$813  = local__status__joints__4;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3648,20 +5114,23 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$246  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$813  = \$551 ;
+            end
           end
     endcase
     if (rst) begin
-      \$246  = 8'h00;
+      \$813  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$247  = local__status__sol_limits;
+    \$814  = local__status__joints__5;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3674,27 +5143,30 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          (* full_case = 1 *)
-          if (local__file__1[15]) begin
-          end else if (\$145 ) begin
-          end else begin
-            \$247  = \$189 ;
+          if (\$398 ) begin
+            (* full_case = 1 *)
+            if (\$513 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$514 ) begin
+            end else begin
+              \$814  = \$558 ;
+            end
           end
     endcase
     if (rst) begin
-      \$247  = 8'h00;
+      \$814  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    clear = 1'h0;
+    starting = 1'h0;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             (* full_case = 1 *)
             if (local__refused) begin
             end else begin
-              clear = 1'h1;
+              starting = 1'h1;
             end
           end
     endcase
@@ -3734,12 +5206,12 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h1:
           /* empty */;
       3'h2:
-          rom_addr = \$205 [7:0];
+          rom_addr = \$758 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \step$125  = 1'h0;
+    \step$172  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -3748,12 +5220,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h2:
           /* empty */;
       3'h3:
-          \step$125  = 1'h1;
+          \step$172  = 1'h1;
       3'h4:
-          \step$125  = 1'h1;
+          \step$172  = 1'h1;
     endcase
   end
-  assign trace_off_next = \$203 [2:0];
+  assign local__relatch = 1'h0;
+  assign trace_off_next = \$756 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -3763,17 +5236,17 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$191 [0];
-  assign trace_off_z_out = \$194 [1:0];
-  assign trace_off_r_out = \$198 [1:0];
+  assign trace_off_y_out = \$744 [0];
+  assign trace_off_z_out = \$747 [1:0];
+  assign trace_off_r_out = \$751 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
-  assign \run$122  = run;
-  assign starting = clear;
-  assign local__results__x_out__trace_addr = \$190 [7:0];
-  assign local__results__y_out__trace_addr = \$192 [7:0];
-  assign local__results__z_out__trace_addr = \$195 [7:0];
-  assign local__results__r_out__trace_addr = \$199 [7:0];
+  assign \run$168  = run;
+  assign restarting = 1'h0;
+  assign local__results__x_out__trace_addr = \$743 [7:0];
+  assign local__results__y_out__trace_addr = \$745 [7:0];
+  assign local__results__z_out__trace_addr = \$748 [7:0];
+  assign local__results__r_out__trace_addr = \$752 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -3841,44 +5314,237 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \word.r_out_we  = word[78];
   assign \word.r_out_dst  = word[83:79];
   assign \word.dist_bm  = word[91:84];
-  assign \$24  = 16'h0000;
-  assign \$25  = \$24 ;
-  assign \$30  = 16'h0000;
-  assign \$31  = \$30 ;
+  assign \$13  = 1'h0;
+  assign \$14  = { 1'h0, \$13  };
+  assign \$15  = \$14 ;
+  assign \$24  = 1'h0;
+  assign \$25  = { 1'h0, \$24  };
+  assign \$26  = \$25 ;
+  assign \$28  = 1'h1;
+  assign \$30  = 1'h1;
+  assign \$31  = 1'h1;
   assign \$32  = \$31 ;
-  assign \$33  = \$32 ;
-  assign \$34  = \$33 ;
-  assign \$67  = 16'h0000;
-  assign \$68  = 16'h0004;
-  assign \$95  = 16'h0000;
-  assign \$146  = local__file__3;
-  assign \$147  = local__file__3;
-  assign \$148  = \$147 ;
-  assign \$149  = local__file__5;
-  assign \$150  = local__file__5;
-  assign \$151  = \$150 ;
-  assign \$153  = local__file__21;
-  assign \$154  = local__file__8;
-  assign \$156  = local__file__12;
-  assign \$157  = local__file__4;
-  assign \$160  = local__file__9;
-  assign \$161  = local__file__22;
-  assign \$163  = local__file__9;
-  assign \$164  = local__file__22;
-  assign \$189  = 8'h00;
+  assign \$47  = 2'h0;
+  assign \$48  = \$47 ;
+  assign \$49  = \$48 ;
+  assign \$58  = 2'h0;
+  assign \$59  = \$58 ;
+  assign \$60  = \$59 ;
+  assign \$62  = 1'h1;
+  assign \$64  = 1'h1;
+  assign \$65  = 1'h1;
+  assign \$66  = \$65 ;
+  assign \$70  = 16'h0000;
+  assign \$71  = \$70 ;
+  assign \$76  = 2'h0;
+  assign \$77  = \$76 ;
+  assign \$82  = 2'h0;
+  assign \$83  = \$82 ;
+  assign \$85  = 1'h1;
+  assign \$89  = 16'h0000;
+  assign \$90  = \$89 ;
+  assign \$91  = \$90 ;
+  assign \$92  = \$91 ;
+  assign \$93  = \$92 ;
+  assign \$126  = 2'h0;
+  assign \$127  = \$126 ;
+  assign \$128  = \$127 ;
+  assign \$129  = \$128 ;
+  assign \$130  = \$129 ;
+  assign \$131  = 1'h0;
+  assign \$132  = 1'h0;
+  assign \$133  = \$132 ;
+  assign \$134  = 1'h0;
+  assign \$163  = 2'h0;
+  assign \$164  = \$163 ;
+  assign \$165  = \$164 ;
+  assign \$166  = \$165 ;
+  assign \$167  = \$166 ;
+  assign \$168  = 1'h0;
+  assign \$169  = 1'h0;
+  assign \$170  = \$169 ;
+  assign \$171  = 1'h0;
+  assign \$175  = 1'h1;
+  assign \$176  = 1'h1;
+  assign \$177  = \$176 ;
+  assign \$178  = 1'h1;
+  assign \$179  = 1'h1;
+  assign \$180  = \$179 ;
+  assign \$181  = \$180 ;
+  assign \$183  = 1'h1;
+  assign \$184  = 1'h1;
+  assign \$185  = \$184 ;
+  assign \$186  = 1'h1;
+  assign \$187  = 1'h1;
+  assign \$188  = \$187 ;
+  assign \$189  = \$188 ;
+  assign \$190  = 1'h1;
+  assign \$191  = 1'h1;
+  assign \$192  = \$191 ;
+  assign \$193  = 1'h1;
+  assign \$194  = 1'h1;
+  assign \$195  = \$194 ;
+  assign \$196  = \$195 ;
+  assign \$197  = \$196 ;
+  assign \$201  = 16'h0000;
+  assign \$202  = 16'h0004;
+  assign \$229  = 2'h0;
+  assign \$230  = 1'h0;
+  assign \$231  = { 1'h0, \$230  };
+  assign \$232  = \$231 ;
+  assign \$233  = 1'h0;
+  assign \$234  = 1'h0;
+  assign \$235  = \$234 ;
+  assign \$257  = 2'h0;
+  assign \$258  = 1'h0;
+  assign \$259  = { 1'h0, \$258  };
+  assign \$260  = \$259 ;
+  assign \$261  = 1'h0;
+  assign \$262  = 1'h0;
+  assign \$263  = \$262 ;
+  assign \$265  = 1'h1;
+  assign \$269  = 1'h1;
+  assign \$270  = 1'h1;
+  assign \$271  = \$270 ;
+  assign \$272  = 1'h1;
+  assign \$273  = 1'h1;
+  assign \$274  = \$273 ;
+  assign \$275  = \$274 ;
+  assign \$276  = 1'h1;
+  assign \$277  = 1'h1;
+  assign \$278  = \$277 ;
+  assign \$279  = 1'h1;
+  assign \$280  = 1'h1;
+  assign \$281  = \$280 ;
+  assign \$282  = \$281 ;
+  assign \$283  = \$282 ;
+  assign \$286  = 16'h0000;
+  assign \$301  = 2'h0;
+  assign \$302  = 1'h0;
+  assign \$303  = { 1'h0, \$302  };
+  assign \$304  = 1'h0;
+  assign \$316  = 2'h0;
+  assign \$317  = 1'h0;
+  assign \$318  = { 1'h0, \$317  };
+  assign \$319  = 1'h0;
+  assign \$320  = 1'h1;
+  assign \$323  = 1'h1;
+  assign \$324  = 1'h1;
+  assign \$325  = \$324 ;
+  assign \$326  = 1'h1;
+  assign \$327  = 1'h1;
+  assign \$328  = \$327 ;
+  assign \$329  = \$328 ;
+  assign \$332  = local__latch;
+  assign \$337  = \$336 ;
+  assign \$361  = 1'h1;
+  assign \$374  = 3'h2;
+  assign \$380  = 1'h1;
+  assign \$381  = \$379 ;
+  assign \$393  = \$392 ;
+  assign \$394  = 1'h1;
+  assign \$396  = 1'h1;
+  assign \$398  = 1'h1;
+  assign \$400  = local__file__3;
+  assign \$401  = local__file__3;
+  assign \$402  = \$401 ;
+  assign \$403  = local__file__5;
+  assign \$404  = local__file__5;
+  assign \$405  = \$404 ;
+  assign \$408  = local__file_parity__3;
+  assign \$409  = local__file_parity__3;
+  assign \$410  = \$409 ;
+  assign \$411  = local__file_parity__5;
+  assign \$412  = local__file_parity__5;
+  assign \$413  = \$412 ;
+  assign \$416  = local__file__21;
+  assign \$417  = local__file__8;
+  assign \$419  = local__file__12;
+  assign \$420  = local__file__4;
+  assign \$424  = local__file_parity__21;
+  assign \$425  = local__file_parity__8;
+  assign \$427  = local__file_parity__12;
+  assign \$428  = local__file_parity__4;
+  assign \$433  = local__file__9;
+  assign \$434  = local__file__22;
+  assign \$436  = local__file__9;
+  assign \$437  = local__file__22;
+  assign \$441  = local__file_parity__9;
+  assign \$442  = local__file_parity__22;
+  assign \$444  = local__file_parity__9;
+  assign \$445  = local__file_parity__22;
+  assign \$516  = 8'h00;
+  assign \$517  = local__file__3;
+  assign \$518  = local__file__3;
+  assign \$519  = \$518 ;
+  assign \$520  = local__file__5;
+  assign \$521  = local__file__5;
+  assign \$522  = \$521 ;
+  assign \$524  = local__file__21;
+  assign \$525  = local__file__8;
+  assign \$527  = local__file__12;
+  assign \$528  = local__file__4;
+  assign \$531  = local__file__9;
+  assign \$532  = local__file__22;
+  assign \$534  = local__file__9;
+  assign \$535  = local__file__22;
+  assign \$559  = local__file__3;
+  assign \$560  = local__file__3;
+  assign \$561  = \$560 ;
+  assign \$562  = local__file__5;
+  assign \$563  = local__file__5;
+  assign \$564  = \$563 ;
+  assign \$567  = local__file_parity__3;
+  assign \$568  = local__file_parity__3;
+  assign \$569  = \$568 ;
+  assign \$570  = local__file_parity__5;
+  assign \$571  = local__file_parity__5;
+  assign \$572  = \$571 ;
+  assign \$575  = local__file__21;
+  assign \$576  = local__file__8;
+  assign \$578  = local__file__12;
+  assign \$579  = local__file__4;
+  assign \$583  = local__file_parity__21;
+  assign \$584  = local__file_parity__8;
+  assign \$586  = local__file_parity__12;
+  assign \$587  = local__file_parity__4;
+  assign \$592  = local__file__9;
+  assign \$593  = local__file__22;
+  assign \$595  = local__file__9;
+  assign \$596  = local__file__22;
+  assign \$600  = local__file_parity__9;
+  assign \$601  = local__file_parity__22;
+  assign \$603  = local__file_parity__9;
+  assign \$604  = local__file_parity__22;
+  assign \$683  = 8'h00;
+  assign \$686  = local__file__3;
+  assign \$687  = local__file__3;
+  assign \$688  = \$687 ;
+  assign \$689  = local__file__5;
+  assign \$690  = local__file__5;
+  assign \$691  = \$690 ;
+  assign \$695  = local__file__21;
+  assign \$696  = local__file__8;
+  assign \$698  = local__file__12;
+  assign \$699  = local__file__4;
+  assign \$704  = local__file__9;
+  assign \$705  = local__file__22;
+  assign \$707  = local__file__9;
+  assign \$708  = local__file__22;
+  assign clear = starting;
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.cm.chooser (rst, dist__0, mask__0, clear, run, step, index, any, clk);
+module \ikcordic_top.cm.chooser (rst, clear, dist__0, mask__0, run, step, index, any, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$15  = 0;
   input rst;
   wire rst;
+  input clear;
+  wire clear;
   input signed [15:0] dist__0;
   wire signed [15:0] dist__0;
   input [7:0] mask__0;
   wire [7:0] mask__0;
-  input clear;
-  wire clear;
   input run;
   wire run;
   input step;
@@ -10736,36 +12402,38 @@ module \ikcordic_top.cordic (rst, nd, rdy, err, x_out, y_out, z_out, mode, ori, 
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.interrupt (rst, irq, done, err, regs__enable, regs__clear, regs__pending, clk);
+module \ikcordic_top.interrupt (rst, checked, irq, done, err, regs__enable, regs__clear, regs__pending, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$17  = 0;
   input rst;
   wire rst;
+  input checked;
+  wire checked;
   output irq;
   wire irq;
   input done;
   wire done;
   input err;
   wire err;
-  input [1:0] regs__enable;
-  wire [1:0] regs__enable;
-  input [1:0] regs__clear;
-  wire [1:0] regs__clear;
-  output [1:0] regs__pending;
-  reg [1:0] regs__pending = 2'h0;
+  input [2:0] regs__enable;
+  wire [2:0] regs__enable;
+  input [2:0] regs__clear;
+  wire [2:0] regs__clear;
+  output [2:0] regs__pending;
+  reg [2:0] regs__pending = 3'h0;
   input clk;
   wire clk;
-  wire [1:0] \$1 ;
-  wire [1:0] \$2 ;
-  wire [1:0] \$3 ;
-  wire [1:0] \$4 ;
-  wire [1:0] \$5 ;
-  wire [1:0] \$6 ;
-  reg [1:0] \$7 ;
-  reg [1:0] \$8 ;
-  reg [1:0] lines_before = 2'h0;
+  wire [2:0] \$1 ;
+  wire [2:0] \$2 ;
+  wire [2:0] \$3 ;
+  wire [2:0] \$4 ;
+  wire [2:0] \$5 ;
+  wire [2:0] \$6 ;
+  reg [2:0] \$7 ;
+  reg [2:0] \$8 ;
+  reg [2:0] lines_before = 3'h0;
   assign \$2  = regs__pending & \$1 ;
   assign \$3  = ~ lines_before;
-  assign \$4  = { err, done } & \$3 ;
+  assign \$4  = { checked, err, done } & \$3 ;
   assign \$5  = \$2  | \$4 ;
   assign \$6  = regs__pending & regs__enable;
   assign irq = | \$6 ;
@@ -10776,26 +12444,27 @@ module \ikcordic_top.interrupt (rst, irq, done, err, regs__enable, regs__clear, 
   assign \$1  = ~ regs__clear;
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$17 ) begin end
-    \$7  = { err, done };
+    \$7  = { checked, err, done };
     if (rst) begin
-      \$7  = 2'h0;
+      \$7  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$17 ) begin end
     \$8  = \$5 ;
     if (rst) begin
-      \$8  = 2'h0;
+      \$8  = 3'h0;
     end
   end
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$179 , \wp__en$181 , \wp__addr$184 , \wp__en$186 , \wp__addr$189 , \wp__en$191 , fw_refused_any, bus__hold
-, bus__gdb_r, local__start, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused
-, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__latch, local__file__0, local__file__1, local__file__2, local__file__3, local__file__4, local__file__5, local__file__6, local__file__7, local__file__8, local__file__9
-, local__file__10, local__file__11, local__file__12, local__file__13, local__file__14, local__file__15, local__file__16, local__file__17, local__file__18, local__file__19, local__file__20, local__file__21, local__file__22, local__file__23, local__file__24, local__file__25, local__file__26, local__file__27, local__file__28, local__file__29, local__file__30
-, irq__enable, fw_first, irq__clear, irq__pending, bus__gab);
+module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$210 , \wp__en$212 , \wp__addr$215 , \wp__en$217 , \wp__addr$220 , \wp__en$222 , fw_refused_any, bus__hold
+, bus__gdb_r, local__start, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__checked, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits
+, local__status__input_refused, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch, local__file__0, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3, local__file__4
+, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10, local__file_parity__10, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14, local__file_parity__14
+, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20, local__file__21, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24, local__file__25
+, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, irq__enable, fw_first, irq__clear, irq__pending, bus__gab);
   reg \$auto$verilog_backend.cc:2542:dump_module$18  = 0;
   input [15:0] bus__gdb_w;
   wire [15:0] bus__gdb_w;
@@ -10823,18 +12492,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$179 ;
-  wire [7:0] \wp__addr$179 ;
-  input \wp__en$181 ;
-  wire \wp__en$181 ;
-  input [7:0] \wp__addr$184 ;
-  wire [7:0] \wp__addr$184 ;
-  input \wp__en$186 ;
-  wire \wp__en$186 ;
-  input [7:0] \wp__addr$189 ;
-  wire [7:0] \wp__addr$189 ;
-  input \wp__en$191 ;
-  wire \wp__en$191 ;
+  input [7:0] \wp__addr$210 ;
+  wire [7:0] \wp__addr$210 ;
+  input \wp__en$212 ;
+  wire \wp__en$212 ;
+  input [7:0] \wp__addr$215 ;
+  wire [7:0] \wp__addr$215 ;
+  input \wp__en$217 ;
+  wire \wp__en$217 ;
+  input [7:0] \wp__addr$220 ;
+  wire [7:0] \wp__addr$220 ;
+  input \wp__en$222 ;
+  wire \wp__en$222 ;
   output fw_refused_any;
   wire fw_refused_any;
   output bus__hold;
@@ -10869,6 +12538,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [15:0] local__status__err_code;
   input [15:0] local__status__cycles;
   wire [15:0] local__status__cycles;
+  input local__status__checked;
+  wire local__status__checked;
   input local__status__shoulder_singular;
   wire local__status__shoulder_singular;
   input local__status__wrist_singular;
@@ -10881,6 +12552,14 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire local__status__out_of_limits;
   input local__status__input_refused;
   wire local__status__input_refused;
+  input [2:0] local__status__sol_chosen;
+  wire [2:0] local__status__sol_chosen;
+  input [7:0] local__status__sol_valid;
+  wire [7:0] local__status__sol_valid;
+  input [7:0] local__status__sol_singular;
+  wire [7:0] local__status__sol_singular;
+  input [7:0] local__status__sol_limits;
+  wire [7:0] local__status__sol_limits;
   input signed [15:0] local__status__joints__0;
   wire signed [15:0] local__status__joints__0;
   input signed [15:0] local__status__joints__1;
@@ -10893,86 +12572,140 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire signed [15:0] local__status__joints__4;
   input signed [15:0] local__status__joints__5;
   wire signed [15:0] local__status__joints__5;
-  input [2:0] local__status__sol_chosen;
-  wire [2:0] local__status__sol_chosen;
-  input [7:0] local__status__sol_valid;
-  wire [7:0] local__status__sol_valid;
-  input [7:0] local__status__sol_singular;
-  wire [7:0] local__status__sol_singular;
-  input [7:0] local__status__sol_limits;
-  wire [7:0] local__status__sol_limits;
   input local__latch;
   wire local__latch;
   output signed [15:0] local__file__0;
   reg signed [15:0] local__file__0 = 16'h0000;
+  output local__file_parity__0;
+  reg local__file_parity__0 = 1'h0;
   output signed [15:0] local__file__1;
   reg signed [15:0] local__file__1 = 16'h0000;
+  output local__file_parity__1;
+  reg local__file_parity__1 = 1'h0;
   output signed [15:0] local__file__2;
   reg signed [15:0] local__file__2 = 16'h0000;
+  output local__file_parity__2;
+  reg local__file_parity__2 = 1'h0;
   output signed [15:0] local__file__3;
   reg signed [15:0] local__file__3 = 16'h0000;
+  output local__file_parity__3;
+  reg local__file_parity__3 = 1'h0;
   output signed [15:0] local__file__4;
   reg signed [15:0] local__file__4 = 16'h0000;
+  output local__file_parity__4;
+  reg local__file_parity__4 = 1'h0;
   output signed [15:0] local__file__5;
   reg signed [15:0] local__file__5 = 16'h0000;
+  output local__file_parity__5;
+  reg local__file_parity__5 = 1'h0;
   output signed [15:0] local__file__6;
   reg signed [15:0] local__file__6 = 16'h0000;
+  output local__file_parity__6;
+  reg local__file_parity__6 = 1'h0;
   output signed [15:0] local__file__7;
   reg signed [15:0] local__file__7 = 16'h0000;
+  output local__file_parity__7;
+  reg local__file_parity__7 = 1'h0;
   output signed [15:0] local__file__8;
   reg signed [15:0] local__file__8 = 16'h0000;
+  output local__file_parity__8;
+  reg local__file_parity__8 = 1'h0;
   output signed [15:0] local__file__9;
   reg signed [15:0] local__file__9 = 16'h0000;
+  output local__file_parity__9;
+  reg local__file_parity__9 = 1'h0;
   output signed [15:0] local__file__10;
   reg signed [15:0] local__file__10 = 16'h0000;
+  output local__file_parity__10;
+  reg local__file_parity__10 = 1'h0;
   output signed [15:0] local__file__11;
   reg signed [15:0] local__file__11 = 16'h0000;
+  output local__file_parity__11;
+  reg local__file_parity__11 = 1'h0;
   output signed [15:0] local__file__12;
   reg signed [15:0] local__file__12 = 16'h0000;
+  output local__file_parity__12;
+  reg local__file_parity__12 = 1'h0;
   output signed [15:0] local__file__13;
   reg signed [15:0] local__file__13 = 16'h0000;
+  output local__file_parity__13;
+  reg local__file_parity__13 = 1'h0;
   output signed [15:0] local__file__14;
   reg signed [15:0] local__file__14 = 16'h0000;
+  output local__file_parity__14;
+  reg local__file_parity__14 = 1'h0;
   output signed [15:0] local__file__15;
   reg signed [15:0] local__file__15 = 16'h0000;
+  output local__file_parity__15;
+  reg local__file_parity__15 = 1'h0;
   output signed [15:0] local__file__16;
   reg signed [15:0] local__file__16 = 16'h0000;
+  output local__file_parity__16;
+  reg local__file_parity__16 = 1'h0;
   output signed [15:0] local__file__17;
   reg signed [15:0] local__file__17 = 16'h0000;
+  output local__file_parity__17;
+  reg local__file_parity__17 = 1'h0;
   output signed [15:0] local__file__18;
   reg signed [15:0] local__file__18 = 16'h0000;
+  output local__file_parity__18;
+  reg local__file_parity__18 = 1'h0;
   output signed [15:0] local__file__19;
   reg signed [15:0] local__file__19 = 16'h0000;
+  output local__file_parity__19;
+  reg local__file_parity__19 = 1'h0;
   output signed [15:0] local__file__20;
   reg signed [15:0] local__file__20 = 16'h0000;
+  output local__file_parity__20;
+  reg local__file_parity__20 = 1'h0;
   output signed [15:0] local__file__21;
   reg signed [15:0] local__file__21 = 16'h0000;
+  output local__file_parity__21;
+  reg local__file_parity__21 = 1'h0;
   output signed [15:0] local__file__22;
   reg signed [15:0] local__file__22 = 16'h0000;
+  output local__file_parity__22;
+  reg local__file_parity__22 = 1'h0;
   output signed [15:0] local__file__23;
   reg signed [15:0] local__file__23 = 16'h0000;
+  output local__file_parity__23;
+  reg local__file_parity__23 = 1'h0;
   output signed [15:0] local__file__24;
   reg signed [15:0] local__file__24 = 16'h0000;
+  output local__file_parity__24;
+  reg local__file_parity__24 = 1'h0;
   output signed [15:0] local__file__25;
   reg signed [15:0] local__file__25 = 16'h0000;
+  output local__file_parity__25;
+  reg local__file_parity__25 = 1'h0;
   output signed [15:0] local__file__26;
   reg signed [15:0] local__file__26 = 16'h0000;
+  output local__file_parity__26;
+  reg local__file_parity__26 = 1'h0;
   output signed [15:0] local__file__27;
   reg signed [15:0] local__file__27 = 16'h0000;
+  output local__file_parity__27;
+  reg local__file_parity__27 = 1'h0;
   output signed [15:0] local__file__28;
   reg signed [15:0] local__file__28 = 16'h0000;
+  output local__file_parity__28;
+  reg local__file_parity__28 = 1'h0;
   output signed [15:0] local__file__29;
   reg signed [15:0] local__file__29 = 16'h0000;
+  output local__file_parity__29;
+  reg local__file_parity__29 = 1'h0;
   output signed [15:0] local__file__30;
   reg signed [15:0] local__file__30 = 16'h0000;
-  output [1:0] irq__enable;
-  reg [1:0] irq__enable = 2'h0;
+  output local__file_parity__30;
+  reg local__file_parity__30 = 1'h0;
+  output [2:0] irq__enable;
+  reg [2:0] irq__enable = 3'h0;
   output [4:0] fw_first;
   reg [4:0] fw_first;
-  output [1:0] irq__clear;
-  reg [1:0] irq__clear;
-  input [1:0] irq__pending;
-  wire [1:0] irq__pending;
+  output [2:0] irq__clear;
+  reg [2:0] irq__clear;
+  input [2:0] irq__pending;
+  wire [2:0] irq__pending;
   input [9:0] bus__gab;
   wire [9:0] bus__gab;
   wire \$1 ;
@@ -10988,7 +12721,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$108 ;
   wire \$109 ;
   wire \$11 ;
-  wire [10:0] \$110 ;
+  wire \$110 ;
   wire \$111 ;
   wire \$112 ;
   wire \$113 ;
@@ -11005,58 +12738,58 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$123 ;
   wire \$124 ;
   wire \$125 ;
-  wire [9:0] \$126 ;
-  wire [9:0] \$127 ;
-  wire [9:0] \$128 ;
-  wire [9:0] \$129 ;
+  wire \$126 ;
+  wire \$127 ;
+  wire \$128 ;
+  wire \$129 ;
   wire \$13 ;
-  wire [9:0] \$130 ;
-  wire [9:0] \$131 ;
-  wire [9:0] \$132 ;
-  wire [10:0] \$133 ;
-  wire [10:0] \$134 ;
-  wire [10:0] \$135 ;
-  wire [9:0] \$136 ;
-  wire [9:0] \$137 ;
-  wire [9:0] \$138 ;
-  wire [9:0] \$139 ;
+  wire \$130 ;
+  wire \$131 ;
+  wire \$132 ;
+  wire \$133 ;
+  wire \$134 ;
+  wire \$135 ;
+  wire \$136 ;
+  wire \$137 ;
+  wire \$138 ;
+  wire \$139 ;
   wire \$14 ;
-  wire [9:0] \$140 ;
-  wire [9:0] \$141 ;
-  wire [9:0] \$142 ;
-  wire [9:0] \$143 ;
-  wire [9:0] \$144 ;
-  wire [9:0] \$145 ;
-  wire [9:0] \$146 ;
-  wire [9:0] \$147 ;
-  wire [9:0] \$148 ;
-  wire [9:0] \$149 ;
+  wire \$140 ;
+  wire \$141 ;
+  wire \$142 ;
+  wire \$143 ;
+  wire \$144 ;
+  wire \$145 ;
+  wire \$146 ;
+  wire \$147 ;
+  wire \$148 ;
+  wire \$149 ;
   wire \$15 ;
-  wire [9:0] \$150 ;
-  wire [9:0] \$151 ;
-  wire [9:0] \$152 ;
-  wire [9:0] \$153 ;
-  wire [9:0] \$154 ;
-  wire [9:0] \$155 ;
-  wire [9:0] \$156 ;
-  wire [9:0] \$157 ;
-  wire [9:0] \$158 ;
-  wire [9:0] \$159 ;
+  wire \$150 ;
+  wire \$151 ;
+  wire \$152 ;
+  wire \$153 ;
+  wire \$154 ;
+  wire \$155 ;
+  wire \$156 ;
+  wire [10:0] \$157 ;
+  wire \$158 ;
+  wire \$159 ;
   wire \$16 ;
-  wire [9:0] \$160 ;
-  wire [9:0] \$161 ;
-  wire [9:0] \$162 ;
-  wire [9:0] \$163 ;
-  wire [9:0] \$164 ;
-  wire [9:0] \$165 ;
-  wire [9:0] \$166 ;
-  wire [9:0] \$167 ;
-  wire [9:0] \$168 ;
-  wire [9:0] \$169 ;
+  wire \$160 ;
+  wire \$161 ;
+  wire \$162 ;
+  wire \$163 ;
+  wire \$164 ;
+  wire \$165 ;
+  wire \$166 ;
+  wire \$167 ;
+  wire \$168 ;
+  wire \$169 ;
   wire \$17 ;
-  wire [9:0] \$170 ;
-  wire [9:0] \$171 ;
-  wire [9:0] \$172 ;
+  wire \$170 ;
+  wire \$171 ;
+  wire \$172 ;
   wire [9:0] \$173 ;
   wire [9:0] \$174 ;
   wire [9:0] \$175 ;
@@ -11065,9 +12798,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [9:0] \$178 ;
   wire [9:0] \$179 ;
   wire \$18 ;
-  wire [9:0] \$180 ;
-  wire [9:0] \$181 ;
-  wire [9:0] \$182 ;
+  wire [10:0] \$180 ;
+  wire [10:0] \$181 ;
+  wire [10:0] \$182 ;
   wire [9:0] \$183 ;
   wire [9:0] \$184 ;
   wire [9:0] \$185 ;
@@ -11085,60 +12818,60 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [9:0] \$196 ;
   wire [9:0] \$197 ;
   wire [9:0] \$198 ;
-  wire [10:0] \$199 ;
+  wire [9:0] \$199 ;
   wire \$2 ;
   wire \$20 ;
-  wire [7:0] \$200 ;
-  wire [7:0] \$201 ;
-  wire [7:0] \$202 ;
-  wire [7:0] \$203 ;
-  wire [7:0] \$204 ;
-  wire [7:0] \$205 ;
-  wire [7:0] \$206 ;
-  wire [8:0] \$207 ;
-  wire [8:0] \$208 ;
-  wire [8:0] \$209 ;
+  wire [9:0] \$200 ;
+  wire [9:0] \$201 ;
+  wire [9:0] \$202 ;
+  wire [9:0] \$203 ;
+  wire [9:0] \$204 ;
+  wire [9:0] \$205 ;
+  wire [9:0] \$206 ;
+  wire [9:0] \$207 ;
+  wire [9:0] \$208 ;
+  wire [9:0] \$209 ;
   wire \$21 ;
-  wire [7:0] \$210 ;
-  wire [7:0] \$211 ;
-  wire [7:0] \$212 ;
-  wire [7:0] \$213 ;
-  wire [7:0] \$214 ;
-  wire [7:0] \$215 ;
-  wire [7:0] \$216 ;
-  wire [7:0] \$217 ;
-  wire [7:0] \$218 ;
-  wire [7:0] \$219 ;
+  wire [9:0] \$210 ;
+  wire [9:0] \$211 ;
+  wire [9:0] \$212 ;
+  wire [9:0] \$213 ;
+  wire [9:0] \$214 ;
+  wire [9:0] \$215 ;
+  wire [9:0] \$216 ;
+  wire [9:0] \$217 ;
+  wire [9:0] \$218 ;
+  wire [9:0] \$219 ;
   wire \$22 ;
-  wire [7:0] \$220 ;
-  wire [7:0] \$221 ;
-  wire [7:0] \$222 ;
-  wire [7:0] \$223 ;
-  wire [7:0] \$224 ;
-  wire [7:0] \$225 ;
-  wire [7:0] \$226 ;
-  wire [7:0] \$227 ;
-  wire [7:0] \$228 ;
-  wire [7:0] \$229 ;
+  wire [9:0] \$220 ;
+  wire [9:0] \$221 ;
+  wire [9:0] \$222 ;
+  wire [9:0] \$223 ;
+  wire [9:0] \$224 ;
+  wire [9:0] \$225 ;
+  wire [9:0] \$226 ;
+  wire [9:0] \$227 ;
+  wire [9:0] \$228 ;
+  wire [9:0] \$229 ;
   wire \$23 ;
-  wire [7:0] \$230 ;
-  wire [7:0] \$231 ;
-  wire [7:0] \$232 ;
-  wire [7:0] \$233 ;
-  wire [7:0] \$234 ;
-  wire [7:0] \$235 ;
-  wire [7:0] \$236 ;
-  wire [7:0] \$237 ;
-  wire [7:0] \$238 ;
-  wire [7:0] \$239 ;
+  wire [9:0] \$230 ;
+  wire [9:0] \$231 ;
+  wire [9:0] \$232 ;
+  wire [9:0] \$233 ;
+  wire [9:0] \$234 ;
+  wire [9:0] \$235 ;
+  wire [9:0] \$236 ;
+  wire [9:0] \$237 ;
+  wire [9:0] \$238 ;
+  wire [9:0] \$239 ;
   wire \$24 ;
-  wire [7:0] \$240 ;
-  wire [7:0] \$241 ;
-  wire [7:0] \$242 ;
-  wire [7:0] \$243 ;
-  wire [7:0] \$244 ;
-  wire [7:0] \$245 ;
-  wire [7:0] \$246 ;
+  wire [9:0] \$240 ;
+  wire [9:0] \$241 ;
+  wire [9:0] \$242 ;
+  wire [9:0] \$243 ;
+  wire [9:0] \$244 ;
+  wire [9:0] \$245 ;
+  wire [10:0] \$246 ;
   wire [7:0] \$247 ;
   wire [7:0] \$248 ;
   wire [7:0] \$249 ;
@@ -11147,9 +12880,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$251 ;
   wire [7:0] \$252 ;
   wire [7:0] \$253 ;
-  wire [7:0] \$254 ;
-  wire [7:0] \$255 ;
-  wire [7:0] \$256 ;
+  wire [8:0] \$254 ;
+  wire [8:0] \$255 ;
+  wire [8:0] \$256 ;
   wire [7:0] \$257 ;
   wire [7:0] \$258 ;
   wire [7:0] \$259 ;
@@ -11168,77 +12901,77 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$270 ;
   wire [7:0] \$271 ;
   wire [7:0] \$272 ;
-  wire [8:0] \$273 ;
-  wire \$274 ;
-  wire \$275 ;
-  wire \$276 ;
-  wire \$277 ;
-  wire [15:0] \$278 ;
-  wire [15:0] \$279 ;
+  wire [7:0] \$273 ;
+  wire [7:0] \$274 ;
+  wire [7:0] \$275 ;
+  wire [7:0] \$276 ;
+  wire [7:0] \$277 ;
+  wire [7:0] \$278 ;
+  wire [7:0] \$279 ;
   wire \$28 ;
-  wire [15:0] \$280 ;
-  wire [15:0] \$281 ;
-  wire [15:0] \$282 ;
-  wire [63:0] \$283 ;
-  wire [63:0] \$284 ;
-  wire [15:0] \$285 ;
-  wire [63:0] \$286 ;
-  wire [63:0] \$287 ;
-  wire [15:0] \$288 ;
-  wire [15:0] \$289 ;
+  wire [7:0] \$280 ;
+  wire [7:0] \$281 ;
+  wire [7:0] \$282 ;
+  wire [7:0] \$283 ;
+  wire [7:0] \$284 ;
+  wire [7:0] \$285 ;
+  wire [7:0] \$286 ;
+  wire [7:0] \$287 ;
+  wire [7:0] \$288 ;
+  wire [7:0] \$289 ;
   wire \$29 ;
-  wire \$290 ;
-  wire \$291 ;
-  wire \$292 ;
-  wire \$293 ;
-  wire \$294 ;
-  wire \$295 ;
-  wire \$296 ;
-  wire \$297 ;
-  wire \$298 ;
-  wire \$299 ;
+  wire [7:0] \$290 ;
+  wire [7:0] \$291 ;
+  wire [7:0] \$292 ;
+  wire [7:0] \$293 ;
+  wire [7:0] \$294 ;
+  wire [7:0] \$295 ;
+  wire [7:0] \$296 ;
+  wire [7:0] \$297 ;
+  wire [7:0] \$298 ;
+  wire [7:0] \$299 ;
   wire \$3 ;
   wire \$30 ;
-  wire \$300 ;
-  wire \$301 ;
-  wire \$302 ;
-  wire \$303 ;
-  wire \$304 ;
-  wire \$305 ;
-  wire \$306 ;
-  wire \$307 ;
-  wire [15:0] \$308 ;
-  wire [15:0] \$309 ;
+  wire [7:0] \$300 ;
+  wire [7:0] \$301 ;
+  wire [7:0] \$302 ;
+  wire [7:0] \$303 ;
+  wire [7:0] \$304 ;
+  wire [7:0] \$305 ;
+  wire [7:0] \$306 ;
+  wire [7:0] \$307 ;
+  wire [7:0] \$308 ;
+  wire [7:0] \$309 ;
   wire \$31 ;
-  wire [15:0] \$310 ;
-  wire [15:0] \$311 ;
-  wire [15:0] \$312 ;
-  wire [15:0] \$313 ;
-  wire [15:0] \$314 ;
-  wire [15:0] \$315 ;
-  wire [15:0] \$316 ;
-  wire [15:0] \$317 ;
-  wire [15:0] \$318 ;
-  wire [15:0] \$319 ;
+  wire [7:0] \$310 ;
+  wire [7:0] \$311 ;
+  wire [7:0] \$312 ;
+  wire [7:0] \$313 ;
+  wire [7:0] \$314 ;
+  wire [7:0] \$315 ;
+  wire [7:0] \$316 ;
+  wire [7:0] \$317 ;
+  wire [7:0] \$318 ;
+  wire [7:0] \$319 ;
   wire \$32 ;
-  wire [15:0] \$320 ;
-  wire [15:0] \$321 ;
-  wire [15:0] \$322 ;
-  wire [15:0] \$323 ;
-  wire [15:0] \$324 ;
+  wire [8:0] \$320 ;
+  wire \$321 ;
+  wire \$322 ;
+  wire \$323 ;
+  wire \$324 ;
   wire [15:0] \$325 ;
   wire [15:0] \$326 ;
-  wire \$327 ;
-  wire \$328 ;
-  wire \$329 ;
+  wire [15:0] \$327 ;
+  wire [15:0] \$328 ;
+  wire [15:0] \$329 ;
   wire \$33 ;
-  wire \$330 ;
-  wire \$331 ;
-  wire \$332 ;
-  wire \$333 ;
-  wire \$334 ;
-  wire \$335 ;
-  wire \$336 ;
+  wire [63:0] \$330 ;
+  wire [63:0] \$331 ;
+  wire [15:0] \$332 ;
+  wire [63:0] \$333 ;
+  wire [63:0] \$334 ;
+  wire [15:0] \$335 ;
+  wire [15:0] \$336 ;
   wire \$337 ;
   wire \$338 ;
   wire \$339 ;
@@ -11259,27 +12992,27 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$352 ;
   wire \$353 ;
   wire \$354 ;
-  wire \$355 ;
-  wire \$356 ;
-  wire \$357 ;
-  wire \$358 ;
-  wire \$359 ;
+  wire [15:0] \$355 ;
+  wire [15:0] \$356 ;
+  wire [15:0] \$357 ;
+  wire [15:0] \$358 ;
+  wire [15:0] \$359 ;
   wire \$36 ;
-  wire \$360 ;
-  wire \$361 ;
-  wire \$362 ;
-  wire \$363 ;
-  wire \$364 ;
-  wire \$365 ;
-  wire \$366 ;
-  wire \$367 ;
-  wire \$368 ;
-  wire \$369 ;
+  wire [15:0] \$360 ;
+  wire [15:0] \$361 ;
+  wire [15:0] \$362 ;
+  wire [15:0] \$363 ;
+  wire [15:0] \$364 ;
+  wire [15:0] \$365 ;
+  wire [15:0] \$366 ;
+  wire [15:0] \$367 ;
+  wire [15:0] \$368 ;
+  wire [15:0] \$369 ;
   wire \$37 ;
-  wire \$370 ;
-  wire \$371 ;
-  wire \$372 ;
-  wire \$373 ;
+  wire [15:0] \$370 ;
+  wire [15:0] \$371 ;
+  wire [15:0] \$372 ;
+  wire [15:0] \$373 ;
   wire \$374 ;
   wire \$375 ;
   wire \$376 ;
@@ -11335,139 +13068,139 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$420 ;
   wire \$421 ;
   wire \$422 ;
-  wire [4:0] \$423 ;
-  wire [4:0] \$424 ;
-  wire [4:0] \$425 ;
+  wire \$423 ;
+  wire \$424 ;
+  wire \$425 ;
   wire \$426 ;
-  wire [4:0] \$427 ;
+  wire \$427 ;
   wire \$428 ;
-  wire [4:0] \$429 ;
+  wire \$429 ;
   wire \$43 ;
   wire \$430 ;
   wire \$431 ;
-  wire [4:0] \$432 ;
+  wire \$432 ;
   wire \$433 ;
-  wire [4:0] \$434 ;
+  wire \$434 ;
   wire \$435 ;
   wire \$436 ;
   wire \$437 ;
-  wire [9:0] \$438 ;
-  wire [10:0] \$439 ;
+  wire \$438 ;
+  wire \$439 ;
   wire \$44 ;
-  wire [10:0] \$440 ;
-  wire [10:0] \$441 ;
-  wire [9:0] \$442 ;
-  wire [9:0] \$443 ;
-  wire [9:0] \$444 ;
-  wire [9:0] \$445 ;
-  wire [9:0] \$446 ;
-  wire [9:0] \$447 ;
-  wire [9:0] \$448 ;
-  wire [9:0] \$449 ;
+  wire \$440 ;
+  wire \$441 ;
+  wire \$442 ;
+  wire \$443 ;
+  wire \$444 ;
+  wire \$445 ;
+  wire \$446 ;
+  wire \$447 ;
+  wire \$448 ;
+  wire \$449 ;
   wire \$45 ;
-  wire [9:0] \$450 ;
-  wire [9:0] \$451 ;
-  wire [9:0] \$452 ;
-  wire [9:0] \$453 ;
-  wire [9:0] \$454 ;
-  wire [9:0] \$455 ;
-  wire [9:0] \$456 ;
-  wire [10:0] \$457 ;
+  wire \$450 ;
+  wire \$451 ;
+  wire \$452 ;
+  wire \$453 ;
+  wire \$454 ;
+  wire \$455 ;
+  wire \$456 ;
+  wire \$457 ;
   wire \$458 ;
   wire \$459 ;
   wire \$46 ;
-  wire [15:0] \$460 ;
-  wire [15:0] \$461 ;
-  wire [15:0] \$462 ;
-  wire [15:0] \$463 ;
-  wire [15:0] \$464 ;
+  wire \$460 ;
+  wire \$461 ;
+  wire \$462 ;
+  wire \$463 ;
+  wire \$464 ;
   wire \$465 ;
   wire \$466 ;
   wire \$467 ;
   wire \$468 ;
   wire \$469 ;
   wire \$47 ;
-  wire [7:0] \$470 ;
-  wire [8:0] \$471 ;
-  wire [7:0] \$472 ;
-  wire [7:0] \$473 ;
-  wire [7:0] \$474 ;
-  wire [8:0] \$475 ;
-  wire [7:0] \$476 ;
-  wire [7:0] \$477 ;
-  wire [7:0] \$478 ;
-  wire [7:0] \$479 ;
+  wire \$470 ;
+  wire \$471 ;
+  wire \$472 ;
+  wire \$473 ;
+  wire \$474 ;
+  wire \$475 ;
+  wire \$476 ;
+  wire \$477 ;
+  wire \$478 ;
+  wire \$479 ;
   wire \$48 ;
-  wire [7:0] \$480 ;
-  wire [7:0] \$481 ;
-  wire [7:0] \$482 ;
-  wire [8:0] \$483 ;
-  wire [8:0] \$484 ;
-  wire [8:0] \$485 ;
-  wire [8:0] \$486 ;
-  wire [7:0] \$487 ;
-  wire [7:0] \$488 ;
-  wire [7:0] \$489 ;
+  wire \$480 ;
+  wire \$481 ;
+  wire \$482 ;
+  wire \$483 ;
+  wire \$484 ;
+  wire \$485 ;
+  wire \$486 ;
+  wire \$487 ;
+  wire \$488 ;
+  wire \$489 ;
   wire \$49 ;
-  wire [7:0] \$490 ;
-  wire [7:0] \$491 ;
-  wire [7:0] \$492 ;
-  wire [7:0] \$493 ;
-  wire [7:0] \$494 ;
-  wire [7:0] \$495 ;
-  wire [7:0] \$496 ;
-  wire [7:0] \$497 ;
-  wire [7:0] \$498 ;
-  wire [7:0] \$499 ;
+  wire [4:0] \$490 ;
+  wire [4:0] \$491 ;
+  wire [4:0] \$492 ;
+  wire \$493 ;
+  wire [4:0] \$494 ;
+  wire \$495 ;
+  wire [4:0] \$496 ;
+  wire \$497 ;
+  wire \$498 ;
+  wire [4:0] \$499 ;
   wire \$5 ;
   wire \$50 ;
-  wire [7:0] \$500 ;
-  wire [7:0] \$501 ;
-  wire [7:0] \$502 ;
-  wire [7:0] \$503 ;
-  wire [7:0] \$504 ;
-  wire [7:0] \$505 ;
-  wire [7:0] \$506 ;
-  wire [7:0] \$507 ;
-  wire [7:0] \$508 ;
-  wire [7:0] \$509 ;
+  wire \$500 ;
+  wire [4:0] \$501 ;
+  wire \$502 ;
+  wire \$503 ;
+  wire \$504 ;
+  wire [9:0] \$505 ;
+  wire [10:0] \$506 ;
+  wire [10:0] \$507 ;
+  wire [10:0] \$508 ;
+  wire [9:0] \$509 ;
   wire \$51 ;
-  wire [7:0] \$510 ;
-  wire [7:0] \$511 ;
-  wire [7:0] \$512 ;
-  wire [7:0] \$513 ;
-  wire [7:0] \$514 ;
-  wire [7:0] \$515 ;
-  wire [7:0] \$516 ;
-  wire [7:0] \$517 ;
-  wire [7:0] \$518 ;
-  wire [7:0] \$519 ;
+  wire [9:0] \$510 ;
+  wire [9:0] \$511 ;
+  wire [9:0] \$512 ;
+  wire [9:0] \$513 ;
+  wire [9:0] \$514 ;
+  wire [9:0] \$515 ;
+  wire [9:0] \$516 ;
+  wire [9:0] \$517 ;
+  wire [9:0] \$518 ;
+  wire [9:0] \$519 ;
   wire \$52 ;
-  wire [7:0] \$520 ;
-  wire [7:0] \$521 ;
-  wire [7:0] \$522 ;
-  wire [7:0] \$523 ;
-  wire [7:0] \$524 ;
-  wire [7:0] \$525 ;
-  wire [7:0] \$526 ;
-  wire [7:0] \$527 ;
-  wire [7:0] \$528 ;
-  wire [7:0] \$529 ;
+  wire [9:0] \$520 ;
+  wire [9:0] \$521 ;
+  wire [9:0] \$522 ;
+  wire [9:0] \$523 ;
+  wire [10:0] \$524 ;
+  wire \$525 ;
+  wire \$526 ;
+  wire [15:0] \$527 ;
+  wire [15:0] \$528 ;
+  wire [15:0] \$529 ;
   wire \$53 ;
-  wire [7:0] \$530 ;
-  wire [7:0] \$531 ;
-  wire [7:0] \$532 ;
-  wire [7:0] \$533 ;
-  wire [7:0] \$534 ;
-  wire [7:0] \$535 ;
-  wire [7:0] \$536 ;
+  wire [15:0] \$530 ;
+  wire [15:0] \$531 ;
+  wire \$532 ;
+  wire \$533 ;
+  wire \$534 ;
+  wire \$535 ;
+  wire \$536 ;
   wire [7:0] \$537 ;
-  wire [7:0] \$538 ;
+  wire [8:0] \$538 ;
   wire [7:0] \$539 ;
   wire \$54 ;
   wire [7:0] \$540 ;
   wire [7:0] \$541 ;
-  wire [7:0] \$542 ;
+  wire [8:0] \$542 ;
   wire [7:0] \$543 ;
   wire [7:0] \$544 ;
   wire [7:0] \$545 ;
@@ -11476,10 +13209,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$548 ;
   wire [7:0] \$549 ;
   wire \$55 ;
-  wire [7:0] \$550 ;
-  wire [7:0] \$551 ;
-  wire [7:0] \$552 ;
-  wire [7:0] \$553 ;
+  wire [8:0] \$550 ;
+  wire [8:0] \$551 ;
+  wire [8:0] \$552 ;
+  wire [8:0] \$553 ;
   wire [7:0] \$554 ;
   wire [7:0] \$555 ;
   wire [7:0] \$556 ;
@@ -11547,145 +13280,243 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$611 ;
   wire [7:0] \$612 ;
   wire [7:0] \$613 ;
-  wire [8:0] \$614 ;
-  wire [8:0] \$615 ;
-  wire [8:0] \$616 ;
-  wire \$617 ;
-  wire \$618 ;
-  wire \$619 ;
+  wire [7:0] \$614 ;
+  wire [7:0] \$615 ;
+  wire [7:0] \$616 ;
+  wire [7:0] \$617 ;
+  wire [7:0] \$618 ;
+  wire [7:0] \$619 ;
   wire \$62 ;
-  wire \$620 ;
-  wire \$621 ;
-  wire \$622 ;
-  wire \$623 ;
-  wire \$624 ;
-  wire \$625 ;
-  wire \$626 ;
-  wire \$627 ;
-  wire \$628 ;
-  wire \$629 ;
+  wire [7:0] \$620 ;
+  wire [7:0] \$621 ;
+  wire [7:0] \$622 ;
+  wire [7:0] \$623 ;
+  wire [7:0] \$624 ;
+  wire [7:0] \$625 ;
+  wire [7:0] \$626 ;
+  wire [7:0] \$627 ;
+  wire [7:0] \$628 ;
+  wire [7:0] \$629 ;
   wire \$63 ;
-  wire \$630 ;
-  wire \$631 ;
-  wire \$632 ;
-  reg [15:0] \$633 ;
-  reg [15:0] \$634 ;
-  reg [15:0] \$635 ;
-  reg [15:0] \$636 ;
-  reg [15:0] \$637 ;
-  reg [15:0] \$638 ;
-  reg [15:0] \$639 ;
+  wire [7:0] \$630 ;
+  wire [7:0] \$631 ;
+  wire [7:0] \$632 ;
+  wire [7:0] \$633 ;
+  wire [7:0] \$634 ;
+  wire [7:0] \$635 ;
+  wire [7:0] \$636 ;
+  wire [7:0] \$637 ;
+  wire [7:0] \$638 ;
+  wire [7:0] \$639 ;
   wire \$64 ;
-  reg [15:0] \$640 ;
-  reg [15:0] \$641 ;
-  reg [15:0] \$642 ;
-  reg [15:0] \$643 ;
-  reg [15:0] \$644 ;
-  reg [15:0] \$645 ;
-  reg [15:0] \$646 ;
-  reg [15:0] \$647 ;
-  reg [15:0] \$648 ;
-  reg [15:0] \$649 ;
+  wire [7:0] \$640 ;
+  wire [7:0] \$641 ;
+  wire [7:0] \$642 ;
+  wire [7:0] \$643 ;
+  wire [7:0] \$644 ;
+  wire [7:0] \$645 ;
+  wire [7:0] \$646 ;
+  wire [7:0] \$647 ;
+  wire [7:0] \$648 ;
+  wire [7:0] \$649 ;
   wire \$65 ;
-  reg [15:0] \$650 ;
-  reg [15:0] \$651 ;
-  reg [15:0] \$652 ;
-  reg [15:0] \$653 ;
-  reg [15:0] \$654 ;
-  reg [15:0] \$655 ;
-  reg [15:0] \$656 ;
-  reg [15:0] \$657 ;
-  reg [15:0] \$658 ;
-  reg [15:0] \$659 ;
+  wire [7:0] \$650 ;
+  wire [7:0] \$651 ;
+  wire [7:0] \$652 ;
+  wire [7:0] \$653 ;
+  wire [7:0] \$654 ;
+  wire [7:0] \$655 ;
+  wire [7:0] \$656 ;
+  wire [7:0] \$657 ;
+  wire [7:0] \$658 ;
+  wire [7:0] \$659 ;
   wire \$66 ;
-  reg [15:0] \$660 ;
-  reg [15:0] \$661 ;
-  reg [15:0] \$662 ;
-  reg [15:0] \$663 ;
-  reg \$664 ;
-  reg \$665 ;
-  reg \$666 ;
-  reg \$667 ;
-  reg [63:0] \$668 ;
-  reg \$669 ;
+  wire [7:0] \$660 ;
+  wire [7:0] \$661 ;
+  wire [7:0] \$662 ;
+  wire [7:0] \$663 ;
+  wire [7:0] \$664 ;
+  wire [7:0] \$665 ;
+  wire [7:0] \$666 ;
+  wire [7:0] \$667 ;
+  wire [7:0] \$668 ;
+  wire [7:0] \$669 ;
   wire \$67 ;
-  reg \$670 ;
-  reg [9:0] \$671 ;
-  reg \$672 ;
-  reg [4:0] \$673 ;
-  reg [2:0] \$674 ;
-  reg \$675 ;
-  reg [4:0] \$676 ;
-  reg \$677 ;
-  reg [4:0] \$678 ;
-  reg \$679 ;
+  wire [7:0] \$670 ;
+  wire [7:0] \$671 ;
+  wire [7:0] \$672 ;
+  wire [7:0] \$673 ;
+  wire [7:0] \$674 ;
+  wire [7:0] \$675 ;
+  wire [7:0] \$676 ;
+  wire [7:0] \$677 ;
+  wire [7:0] \$678 ;
+  wire [7:0] \$679 ;
   wire \$68 ;
-  reg [4:0] \$680 ;
-  reg [17:0] \$681 ;
-  reg [1:0] \$682 ;
-  reg \$683 ;
-  reg [9:0] \$684 ;
-  reg [7:0] \$685 ;
-  reg [3:0] \$686 ;
-  reg [15:0] \$687 ;
-  reg [15:0] \$688 ;
-  reg \$689 ;
+  wire [7:0] \$680 ;
+  wire [8:0] \$681 ;
+  wire [8:0] \$682 ;
+  wire [8:0] \$683 ;
+  wire \$684 ;
+  wire \$685 ;
+  wire \$686 ;
+  wire \$687 ;
+  wire \$688 ;
+  wire \$689 ;
   wire \$69 ;
-  reg [15:0] \$690 ;
-  reg \$691 ;
-  reg [1:0] \$692 ;
-  reg [15:0] \$693 ;
-  reg [15:0] \$694 ;
-  reg [15:0] \$695 ;
-  reg [15:0] \$696 ;
-  reg [15:0] \$697 ;
-  reg [15:0] \$698 ;
-  reg [15:0] \$699 ;
+  wire \$690 ;
+  wire \$691 ;
+  wire \$692 ;
+  wire \$693 ;
+  wire \$694 ;
+  wire \$695 ;
+  wire \$696 ;
+  wire \$697 ;
+  wire \$698 ;
+  wire \$699 ;
   wire \$7 ;
   wire \$70 ;
   reg [15:0] \$700 ;
-  reg [15:0] \$701 ;
+  reg \$701 ;
   reg [15:0] \$702 ;
-  reg [15:0] \$703 ;
+  reg \$703 ;
   reg [15:0] \$704 ;
-  reg [15:0] \$705 ;
+  reg \$705 ;
   reg [15:0] \$706 ;
-  reg [15:0] \$707 ;
+  reg \$707 ;
   reg [15:0] \$708 ;
-  reg [15:0] \$709 ;
+  reg \$709 ;
   wire \$71 ;
   reg [15:0] \$710 ;
   reg \$711 ;
   reg [15:0] \$712 ;
-  reg [15:0] \$713 ;
+  reg \$713 ;
   reg [15:0] \$714 ;
-  reg [15:0] \$715 ;
+  reg \$715 ;
   reg [15:0] \$716 ;
-  reg [15:0] \$717 ;
+  reg \$717 ;
   reg [15:0] \$718 ;
-  reg [15:0] \$719 ;
+  reg \$719 ;
   wire \$72 ;
   reg [15:0] \$720 ;
-  reg [15:0] \$721 ;
+  reg \$721 ;
   reg [15:0] \$722 ;
-  reg [15:0] \$723 ;
+  reg \$723 ;
   reg [15:0] \$724 ;
-  reg [15:0] \$725 ;
+  reg \$725 ;
   reg [15:0] \$726 ;
-  reg [15:0] \$727 ;
+  reg \$727 ;
   reg [15:0] \$728 ;
-  reg [15:0] \$729 ;
+  reg \$729 ;
   wire \$73 ;
+  reg [15:0] \$730 ;
+  reg \$731 ;
+  reg [15:0] \$732 ;
+  reg \$733 ;
+  reg [15:0] \$734 ;
+  reg \$735 ;
+  reg [15:0] \$736 ;
+  reg \$737 ;
+  reg [15:0] \$738 ;
+  reg \$739 ;
   wire \$74 ;
+  reg [15:0] \$740 ;
+  reg \$741 ;
+  reg [15:0] \$742 ;
+  reg \$743 ;
+  reg [15:0] \$744 ;
+  reg \$745 ;
+  reg [15:0] \$746 ;
+  reg \$747 ;
+  reg [15:0] \$748 ;
+  reg \$749 ;
   wire \$75 ;
+  reg [15:0] \$750 ;
+  reg \$751 ;
+  reg [15:0] \$752 ;
+  reg \$753 ;
+  reg [15:0] \$754 ;
+  reg \$755 ;
+  reg [15:0] \$756 ;
+  reg \$757 ;
+  reg [15:0] \$758 ;
+  reg \$759 ;
   wire \$76 ;
+  reg [15:0] \$760 ;
+  reg \$761 ;
+  reg \$762 ;
+  reg \$763 ;
+  reg \$764 ;
+  reg \$765 ;
+  reg [63:0] \$766 ;
+  reg \$767 ;
+  reg \$768 ;
+  reg [9:0] \$769 ;
   wire \$77 ;
+  reg \$770 ;
+  reg [4:0] \$771 ;
+  reg [2:0] \$772 ;
+  reg \$773 ;
+  reg [4:0] \$774 ;
+  reg \$775 ;
+  reg [4:0] \$776 ;
+  reg \$777 ;
+  reg [4:0] \$778 ;
+  reg [17:0] \$779 ;
   wire \$78 ;
+  reg [1:0] \$780 ;
+  reg \$781 ;
+  reg [9:0] \$782 ;
+  reg [7:0] \$783 ;
+  reg [3:0] \$784 ;
+  reg [15:0] \$785 ;
+  reg [15:0] \$786 ;
+  reg \$787 ;
+  reg [15:0] \$788 ;
+  reg \$789 ;
   wire \$79 ;
+  reg [2:0] \$790 ;
+  reg [15:0] \$791 ;
+  reg [15:0] \$792 ;
+  reg [15:0] \$793 ;
+  reg [15:0] \$794 ;
+  reg [15:0] \$795 ;
+  reg [15:0] \$796 ;
+  reg [15:0] \$797 ;
+  reg [15:0] \$798 ;
+  reg [15:0] \$799 ;
   wire \$8 ;
   wire \$80 ;
+  reg [15:0] \$800 ;
+  reg [15:0] \$801 ;
+  reg [15:0] \$802 ;
+  reg [15:0] \$803 ;
+  reg [15:0] \$804 ;
+  reg [15:0] \$805 ;
+  reg [15:0] \$806 ;
+  reg [15:0] \$807 ;
+  reg [15:0] \$808 ;
+  reg \$809 ;
   wire \$81 ;
+  reg [15:0] \$810 ;
+  reg [15:0] \$811 ;
+  reg [15:0] \$812 ;
+  reg [15:0] \$813 ;
+  reg [15:0] \$814 ;
+  reg [15:0] \$815 ;
+  reg [15:0] \$816 ;
+  reg [15:0] \$817 ;
+  reg [15:0] \$818 ;
+  reg [15:0] \$819 ;
   wire \$82 ;
+  reg [15:0] \$820 ;
+  reg [15:0] \$821 ;
+  reg [15:0] \$822 ;
+  reg [15:0] \$823 ;
+  reg [15:0] \$824 ;
+  reg [15:0] \$825 ;
+  reg [15:0] \$826 ;
+  reg [15:0] \$827 ;
   wire \$83 ;
   wire \$84 ;
   wire \$85 ;
@@ -11710,7 +13541,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire bus_first;
   wire signed [15:0] code;
   (* init = 16'h0000 *)
-  wire signed [15:0] \code$216 ;
+  wire signed [15:0] \code$248 ;
   wire [9:0] decode_raddr;
   wire [9:0] decode_waddr;
   reg fw_clear_0;
@@ -11801,17 +13632,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [63:0] raw64;
   wire [7:0] read_row;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$206 ;
-  wire [7:0] \rp__addr$208 ;
-  wire [7:0] \rp__addr$210 ;
+  wire [7:0] \rp__addr$238 ;
+  wire [7:0] \rp__addr$240 ;
+  wire [7:0] \rp__addr$242 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$104 ;
-  wire [15:0] \rp__data$105 ;
-  wire [15:0] \rp__data$106 ;
+  wire [15:0] \rp__data$135 ;
+  wire [15:0] \rp__data$136 ;
+  wire [15:0] \rp__data$137 ;
   wire rp__en;
-  wire \rp__en$207 ;
-  wire \rp__en$209 ;
-  wire \rp__en$211 ;
+  wire \rp__en$239 ;
+  wire \rp__en$241 ;
+  wire \rp__en$243 ;
   (* init = 1'h0 *)
   wire single;
   reg start_prev = 1'h0;
@@ -11838,9 +13669,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$183 ;
-  wire [15:0] \wp__data$188 ;
-  wire [15:0] \wp__data$193 ;
+  wire [15:0] \wp__data$214 ;
+  wire [15:0] \wp__data$219 ;
+  wire [15:0] \wp__data$224 ;
   reg write_start;
   reg [15:0] trace_r_out [196:0];
   initial begin
@@ -12043,16 +13874,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$191 )
-      trace_r_out[\wp__addr$189 ] <= local__results__r_out__data;
+    if (\wp__en$222 )
+      trace_r_out[\wp__addr$220 ] <= local__results__r_out__data;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _0_ <= trace_r_out[\$616 [7:0]];
+      _0_ <= trace_r_out[\$683 [7:0]];
     end
   end
-  assign \rp__data$106  = _0_;
+  assign \rp__data$137  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -12260,7 +14091,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg [15:0] _1_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _1_ <= trace_x_out[\$616 [7:0]];
+      _1_ <= trace_x_out[\$683 [7:0]];
     end
   end
   assign rp__data = _1_;
@@ -12465,16 +14296,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$181 )
-      trace_y_out[\wp__addr$179 ] <= local__results__y_out__data;
+    if (\wp__en$212 )
+      trace_y_out[\wp__addr$210 ] <= local__results__y_out__data;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _2_ <= trace_y_out[\$616 [7:0]];
+      _2_ <= trace_y_out[\$683 [7:0]];
     end
   end
-  assign \rp__data$104  = _2_;
+  assign \rp__data$135  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -12676,724 +14507,853 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$186 )
-      trace_z_out[\wp__addr$184 ] <= local__results__z_out__data;
+    if (\wp__en$217 )
+      trace_z_out[\wp__addr$215 ] <= local__results__z_out__data;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
     if (rp__en) begin
-      _3_ <= trace_z_out[\$616 [7:0]];
+      _3_ <= trace_z_out[\$683 [7:0]];
     end
   end
-  assign \rp__data$105  = _3_;
-  assign \$271  = fw_index[4] ? \$255  : 8'h00;
-  assign \$272  = fw_index[5] ? \$240  : \$271 ;
-  assign \$273  = fw_index[6] ? \$209  : { 1'h0, \$272  };
-  assign \$274  = bus_first & bus__rd;
-  assign \$277  = \$276  & fw_hit;
-  assign \$279  = \$278  | \rp__data$104 ;
-  assign \$280  = \$279  | \rp__data$105 ;
-  assign \$281  = \$280  | \rp__data$106 ;
-  assign \$282  = gdb_from_trace ? \$281  : gdb_reg;
-  assign \$283  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$284  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$285  = fw_read_part[0] ? \$283 [63:48] : \$284 [47:32];
-  assign \$286  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$287  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$288  = fw_read_part[0] ? \$286 [31:16] : \$287 [15:0];
-  assign \$289  = fw_read_part[1] ? \$285  : \$288 ;
-  assign \$290  = bus_first & bus__rd;
-  assign \$294  = bus_first & bus__rd;
-  assign \$297  = ~ fw_hit;
-  assign \$298  = \$296  & \$297 ;
-  assign \$299  = \$298  | fw_read_stage[0];
-  assign \$300  = bus_first & bus__wr;
-  assign \$301  = ~ bus__rd;
-  assign \$302  = \$300  & \$301 ;
-  assign \$305  = ~ fw_hit;
-  assign \$306  = \$304  & \$305 ;
-  assign \$307  = \$306  | fw_reissue_write;
-  assign \$308  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$309  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$310  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$311  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$312  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$313  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$314  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$315  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$316  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$317  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$318  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$319  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$320  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$321  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$322  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$323  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$324  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$325  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$326  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$327  = bus_first & bus__wr;
-  assign \$328  = ~ bus__rd;
-  assign \$329  = \$327  & \$328 ;
-  assign \$332  = bus__gab == 3'h4;
-  assign \$333  = \$331  & \$332 ;
-  assign \$334  = local__start & local__status__busy;
-  assign \$335  = write_start & local__status__busy;
-  assign \$336  = start_request & fw_converting;
-  assign \$337  = ~ start_prev;
-  assign \$338  = start & \$337 ;
-  assign \$339  = \$338  | write_start;
-  assign start_request = \$339  | start_waiting;
-  assign \$340  = bus__rd | bus__wr;
-  assign \$341  = bus__cs & \$340 ;
-  assign \$342  = ~ bus_acked;
-  assign bus_first = \$341  & \$342 ;
-  assign \$343  = ~ bus__gab[9];
-  assign \$346  = ~ bus__gab[5];
-  assign \$347  = bus__gab[9:6] == 4'hc;
-  assign \$348  = \$346  & \$347 ;
-  assign \$349  = ~ bus__gab[8];
-  assign \$351  = \$349  & \$350 ;
-  assign \$352  = ~ bus__gab[9];
-  assign \$353  = | { \$352 , \$351 , \$348  };
-  assign \$354  = \$345  & \$353 ;
-  assign \$355  = ~ bus__gab[6];
-  assign \$356  = bus__gab[9:7] == 3'h6;
-  assign \$357  = \$355  & \$356 ;
-  assign \$358  = ~ bus__gab[8];
-  assign \$360  = \$358  & \$359 ;
-  assign \$361  = ~ bus__gab[9];
-  assign \$362  = | { \$361 , \$360 , \$357  };
-  assign \$363  = ~ \$362 ;
-  assign \$364  = ~ bus__gab[4];
-  assign \$365  = bus__gab[9:5] == 5'h1e;
-  assign \$366  = \$364  & \$365 ;
-  assign \$367  = ~ bus__gab[6];
-  assign \$368  = bus__gab[9:7] == 3'h7;
-  assign \$369  = \$367  & \$368 ;
-  assign \$370  = ~ bus__gab[7];
-  assign \$371  = bus__gab[9:8] == 2'h3;
-  assign \$372  = \$370  & \$371 ;
-  assign \$373  = ~ bus__gab[8];
-  assign \$375  = \$373  & \$374 ;
-  assign \$376  = ~ bus__gab[9];
-  assign \$377  = | { \$376 , \$375 , \$372 , \$369 , \$366  };
-  assign \$378  = \$363  & \$377 ;
-  assign fw_hit = | { \$378 , \$354  };
-  assign \$379  = ~ bus__gab[9];
-  assign \$382  = ~ bus__gab[5];
-  assign \$383  = bus__gab[9:6] == 4'hc;
-  assign \$384  = \$382  & \$383 ;
-  assign \$385  = ~ bus__gab[8];
-  assign \$387  = \$385  & \$386 ;
-  assign \$388  = ~ bus__gab[9];
-  assign \$389  = | { \$388 , \$387 , \$384  };
-  assign \$390  = \$381  & \$389 ;
-  assign \$391  = bus__gab[1:0] == 2'h3;
-  assign \$392  = ~ bus__gab[3];
-  assign \$393  = bus__gab[8:4] == 3'h4;
-  assign \$394  = \$392  & \$393 ;
-  assign \$395  = ~ bus__gab[6];
-  assign \$396  = ! bus__gab[8:7];
-  assign \$397  = \$395  & \$396 ;
-  assign \$398  = | { \$397 , \$394  };
-  assign \$399  = ~ bus__gab[6];
-  assign \$400  = bus__gab[9:7] == 3'h6;
-  assign \$401  = \$399  & \$400 ;
-  assign \$402  = ~ bus__gab[8];
-  assign \$404  = \$402  & \$403 ;
-  assign \$405  = ~ bus__gab[9];
-  assign \$406  = | { \$405 , \$404 , \$401  };
-  assign \$407  = ~ \$406 ;
-  assign \$408  = ~ bus__gab[4];
-  assign \$409  = bus__gab[9:5] == 5'h1e;
-  assign \$410  = \$408  & \$409 ;
-  assign \$411  = ~ bus__gab[6];
-  assign \$412  = bus__gab[9:7] == 3'h7;
-  assign \$413  = \$411  & \$412 ;
-  assign \$414  = ~ bus__gab[7];
-  assign \$415  = bus__gab[9:8] == 2'h3;
-  assign \$416  = \$414  & \$415 ;
-  assign \$417  = ~ bus__gab[8];
-  assign \$419  = \$417  & \$418 ;
-  assign \$420  = ~ bus__gab[9];
-  assign \$421  = | { \$420 , \$419 , \$416 , \$413 , \$410  };
-  assign \$422  = \$407  & \$421 ;
-  assign \$423  = bus__gab[9:6] - 4'hd;
-  assign \$424  = bus__gab[9:6] - 4'hd;
-  assign \$425  = bus__gab[9:6] - 4'hd;
-  assign \$427  = bus__gab[9:6] - 4'hd;
-  assign \$428  = ~ bus__gab[2];
-  assign \$429  = bus__gab[9:6] - 4'hd;
-  assign \$430  = { \$429 [1:0], bus__gab[5:3] } == 3'h4;
-  assign \$431  = \$428  & \$430 ;
-  assign \$432  = bus__gab[9:6] - 4'hd;
-  assign \$433  = ~ bus__gab[5];
-  assign \$434  = bus__gab[9:6] - 4'hd;
-  assign \$435  = ! \$434 [1:0];
-  assign \$436  = \$433  & \$435 ;
-  assign \$437  = | { \$436 , \$431  };
+  assign \rp__data$136  = _3_;
+  assign \$173  = fw_index[0] ? 10'h08d : 10'h08c;
+  assign \$174  = fw_index[0] ? 10'h08b : 10'h08a;
+  assign \$175  = fw_index[1] ? \$173  : \$174 ;
+  assign \$176  = fw_index[0] ? 10'h089 : 10'h088;
+  assign \$177  = fw_index[0] ? 10'h085 : 10'h084;
+  assign \$178  = fw_index[1] ? \$176  : \$177 ;
+  assign \$179  = fw_index[2] ? \$175  : \$178 ;
+  assign \$180  = fw_index[3] ? 11'h000 : { 1'h0, \$179  };
+  assign \$181  = fw_index[4] ? 11'h000 : \$180 ;
+  assign \$182  = fw_index[5] ? 11'h000 : \$181 ;
+  assign \$183  = fw_index[0] ? 10'h083 : 10'h082;
+  assign \$184  = fw_index[0] ? 10'h081 : 10'h080;
+  assign \$185  = fw_index[1] ? \$183  : \$184 ;
+  assign \$186  = fw_index[0] ? 10'h07d : 10'h07c;
+  assign \$187  = fw_index[0] ? 10'h07b : 10'h07a;
+  assign \$188  = fw_index[1] ? \$186  : \$187 ;
+  assign \$189  = fw_index[2] ? \$185  : \$188 ;
+  assign \$190  = fw_index[0] ? 10'h079 : 10'h078;
+  assign \$191  = fw_index[0] ? 10'h075 : 10'h074;
+  assign \$192  = fw_index[1] ? \$190  : \$191 ;
+  assign \$193  = fw_index[0] ? 10'h073 : 10'h072;
+  assign \$194  = fw_index[0] ? 10'h071 : 10'h070;
+  assign \$195  = fw_index[1] ? \$193  : \$194 ;
+  assign \$196  = fw_index[2] ? \$192  : \$195 ;
+  assign \$197  = fw_index[3] ? \$189  : \$196 ;
+  assign \$198  = fw_index[0] ? 10'h06d : 10'h06c;
+  assign \$199  = fw_index[0] ? 10'h06b : 10'h06a;
+  assign \$200  = fw_index[1] ? \$198  : \$199 ;
+  assign \$201  = fw_index[0] ? 10'h069 : 10'h068;
+  assign \$202  = fw_index[0] ? 10'h065 : 10'h064;
+  assign \$203  = fw_index[1] ? \$201  : \$202 ;
+  assign \$204  = fw_index[2] ? \$200  : \$203 ;
+  assign \$205  = fw_index[0] ? 10'h063 : 10'h062;
+  assign \$206  = fw_index[0] ? 10'h061 : 10'h060;
+  assign \$207  = fw_index[1] ? \$205  : \$206 ;
+  assign \$208  = fw_index[0] ? 10'h05d : 10'h05c;
+  assign \$209  = fw_index[0] ? 10'h05b : 10'h05a;
+  assign \$210  = fw_index[1] ? \$208  : \$209 ;
+  assign \$211  = fw_index[2] ? \$207  : \$210 ;
+  assign \$212  = fw_index[3] ? \$204  : \$211 ;
+  assign \$213  = fw_index[4] ? \$197  : \$212 ;
+  assign \$214  = fw_index[0] ? 10'h059 : 10'h058;
+  assign \$215  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$216  = fw_index[1] ? \$214  : \$215 ;
+  assign \$217  = fw_index[0] ? 10'h053 : 10'h052;
+  assign \$218  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$219  = fw_index[1] ? \$217  : \$218 ;
+  assign \$220  = fw_index[2] ? \$216  : \$219 ;
+  assign \$221  = fw_index[0] ? 10'h035 : 10'h034;
+  assign \$222  = fw_index[0] ? 10'h033 : 10'h032;
+  assign \$223  = fw_index[1] ? \$221  : \$222 ;
+  assign \$224  = fw_index[0] ? 10'h031 : 10'h030;
+  assign \$225  = fw_index[0] ? 10'h021 : 10'h020;
+  assign \$226  = fw_index[1] ? \$224  : \$225 ;
+  assign \$227  = fw_index[2] ? \$223  : \$226 ;
+  assign \$228  = fw_index[3] ? \$220  : \$227 ;
+  assign \$229  = fw_index[0] ? 10'h01f : 10'h01e;
+  assign \$230  = fw_index[0] ? 10'h01d : 10'h01c;
+  assign \$231  = fw_index[1] ? \$229  : \$230 ;
+  assign \$232  = fw_index[0] ? 10'h01b : 10'h01a;
+  assign \$233  = fw_index[0] ? 10'h019 : 10'h018;
+  assign \$234  = fw_index[1] ? \$232  : \$233 ;
+  assign \$235  = fw_index[2] ? \$231  : \$234 ;
+  assign \$236  = fw_index[0] ? 10'h017 : 10'h016;
+  assign \$237  = fw_index[0] ? 10'h015 : 10'h014;
+  assign \$238  = fw_index[1] ? \$236  : \$237 ;
+  assign \$239  = fw_index[0] ? 10'h013 : 10'h012;
+  assign \$240  = fw_index[0] ? 10'h011 : 10'h010;
+  assign \$241  = fw_index[1] ? \$239  : \$240 ;
+  assign \$242  = fw_index[2] ? \$238  : \$241 ;
+  assign \$243  = fw_index[3] ? \$235  : \$242 ;
+  assign \$244  = fw_index[4] ? \$228  : \$243 ;
+  assign \$245  = fw_index[5] ? \$213  : \$244 ;
+  assign \$246  = fw_index[6] ? \$182  : { 1'h0, \$245  };
+  assign \$247  = fw_index[0] ? 8'hac : 8'hb6;
+  assign \$248  = fw_index[0] ? 8'ha2 : 8'h70;
+  assign \$249  = fw_index[1] ? \$247  : \$248 ;
+  assign \$250  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$251  = fw_index[0] ? 8'hab : 8'haf;
+  assign \$252  = fw_index[1] ? \$250  : \$251 ;
+  assign \$253  = fw_index[2] ? \$249  : \$252 ;
+  assign \$254  = fw_index[3] ? 9'h000 : { 1'h0, \$253  };
+  assign \$255  = fw_index[4] ? 9'h000 : \$254 ;
+  assign \$256  = fw_index[5] ? 9'h000 : \$255 ;
+  assign \$257  = fw_index[0] ? 8'ha4 : 8'h70;
+  assign \$258  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$259  = fw_index[1] ? \$257  : \$258 ;
+  assign \$260  = fw_index[0] ? 8'hb1 : 8'hb8;
+  assign \$261  = fw_index[0] ? 8'ha5 : 8'h6d;
+  assign \$262  = fw_index[1] ? \$260  : \$261 ;
+  assign \$263  = fw_index[2] ? \$259  : \$262 ;
+  assign \$264  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$265  = fw_index[0] ? 8'hb0 : 8'hb2;
+  assign \$266  = fw_index[1] ? \$264  : \$265 ;
+  assign \$267  = fw_index[0] ? 8'haa : 8'h6d;
+  assign \$268  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$269  = fw_index[1] ? \$267  : \$268 ;
+  assign \$270  = fw_index[2] ? \$266  : \$269 ;
+  assign \$271  = fw_index[3] ? \$263  : \$270 ;
+  assign \$272  = fw_index[0] ? 8'hae : 8'hb8;
+  assign \$273  = fw_index[0] ? 8'haa : 8'h70;
+  assign \$274  = fw_index[1] ? \$272  : \$273 ;
+  assign \$275  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$276  = fw_index[0] ? 8'had : 8'hb2;
+  assign \$277  = fw_index[1] ? \$275  : \$276 ;
+  assign \$278  = fw_index[2] ? \$274  : \$277 ;
+  assign \$279  = fw_index[0] ? 8'ha5 : 8'h70;
+  assign \$280  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$281  = fw_index[1] ? \$279  : \$280 ;
+  assign \$282  = fw_index[0] ? 8'ha9 : 8'hb6;
+  assign \$283  = fw_index[0] ? 8'ha4 : 8'h6d;
+  assign \$284  = fw_index[1] ? \$282  : \$283 ;
+  assign \$285  = fw_index[2] ? \$281  : \$284 ;
+  assign \$286  = fw_index[3] ? \$278  : \$285 ;
+  assign \$287  = fw_index[4] ? \$271  : \$286 ;
+  assign \$288  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$289  = fw_index[0] ? 8'ha7 : 8'haf;
+  assign \$290  = fw_index[1] ? \$288  : \$289 ;
+  assign \$291  = fw_index[0] ? 8'ha2 : 8'h6d;
+  assign \$292  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$293  = fw_index[1] ? \$291  : \$292 ;
+  assign \$294  = fw_index[2] ? \$290  : \$293 ;
+  assign \$302  = fw_index[3] ? \$294  : 8'h00;
+  assign \$318  = fw_index[4] ? \$302  : 8'h00;
+  assign \$319  = fw_index[5] ? \$287  : \$318 ;
+  assign \$320  = fw_index[6] ? \$256  : { 1'h0, \$319  };
+  assign \$321  = bus_first & bus__rd;
+  assign \$324  = \$323  & fw_hit;
+  assign \$326  = \$325  | \rp__data$135 ;
+  assign \$327  = \$326  | \rp__data$136 ;
+  assign \$328  = \$327  | \rp__data$137 ;
+  assign \$329  = gdb_from_trace ? \$328  : gdb_reg;
+  assign \$330  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$331  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$332  = fw_read_part[0] ? \$330 [63:48] : \$331 [47:32];
+  assign \$333  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$334  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$335  = fw_read_part[0] ? \$333 [31:16] : \$334 [15:0];
+  assign \$336  = fw_read_part[1] ? \$332  : \$335 ;
+  assign \$337  = bus_first & bus__rd;
+  assign \$341  = bus_first & bus__rd;
+  assign \$344  = ~ fw_hit;
+  assign \$345  = \$343  & \$344 ;
+  assign \$346  = \$345  | fw_read_stage[0];
+  assign \$347  = bus_first & bus__wr;
+  assign \$348  = ~ bus__rd;
+  assign \$349  = \$347  & \$348 ;
+  assign \$352  = ~ fw_hit;
+  assign \$353  = \$351  & \$352 ;
+  assign \$354  = \$353  | fw_reissue_write;
+  assign \$355  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$356  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$357  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$358  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$359  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$360  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$361  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$362  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$363  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$364  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$365  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$366  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$367  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$368  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$369  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$370  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$371  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$372  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$373  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$374  = bus_first & bus__wr;
+  assign \$375  = ~ bus__rd;
+  assign \$376  = \$374  & \$375 ;
+  assign \$379  = bus__gab == 3'h4;
+  assign \$380  = \$378  & \$379 ;
+  assign \$381  = local__start & local__status__busy;
+  assign \$382  = write_start & local__status__busy;
+  assign \$383  = start_request & fw_converting;
+  assign \$384  = ^ h_px;
+  assign \$385  = ^ h_py;
+  assign \$386  = ^ h_pz;
+  assign \$387  = ^ h_nx;
+  assign \$388  = ^ h_ny;
+  assign \$389  = ^ h_nz;
+  assign \$390  = ^ h_ox;
+  assign \$391  = ^ h_oy;
+  assign \$392  = ^ h_oz;
+  assign \$393  = ^ h_ax;
+  assign \$394  = ^ h_ay;
+  assign \$395  = ^ h_az;
+  assign \$396  = ^ h_cur1;
+  assign \$397  = ^ h_cur2;
+  assign \$398  = ^ h_cur3;
+  assign \$399  = ^ h_cur4;
+  assign \$400  = ^ h_cur5;
+  assign \$401  = ^ h_cur6;
+  assign \$402  = ~ start_prev;
+  assign \$403  = start & \$402 ;
+  assign \$404  = \$403  | write_start;
+  assign start_request = \$404  | start_waiting;
+  assign \$405  = bus__rd | bus__wr;
+  assign \$406  = bus__cs & \$405 ;
+  assign \$407  = ~ bus_acked;
+  assign bus_first = \$406  & \$407 ;
+  assign \$408  = ~ local__status__busy;
+  assign \$409  = local__status__checked & \$408 ;
+  assign \$410  = ~ bus__gab[9];
+  assign \$413  = ~ bus__gab[5];
+  assign \$414  = bus__gab[9:6] == 4'hc;
+  assign \$415  = \$413  & \$414 ;
+  assign \$416  = ~ bus__gab[8];
+  assign \$418  = \$416  & \$417 ;
+  assign \$419  = ~ bus__gab[9];
+  assign \$420  = | { \$419 , \$418 , \$415  };
+  assign \$421  = \$412  & \$420 ;
+  assign \$422  = ~ bus__gab[6];
+  assign \$423  = bus__gab[9:7] == 3'h6;
+  assign \$424  = \$422  & \$423 ;
+  assign \$425  = ~ bus__gab[8];
+  assign \$427  = \$425  & \$426 ;
+  assign \$428  = ~ bus__gab[9];
+  assign \$429  = | { \$428 , \$427 , \$424  };
+  assign \$430  = ~ \$429 ;
+  assign \$431  = ~ bus__gab[4];
+  assign \$432  = bus__gab[9:5] == 5'h1e;
+  assign \$433  = \$431  & \$432 ;
+  assign \$434  = ~ bus__gab[6];
+  assign \$435  = bus__gab[9:7] == 3'h7;
+  assign \$436  = \$434  & \$435 ;
+  assign \$437  = ~ bus__gab[7];
+  assign \$438  = bus__gab[9:8] == 2'h3;
+  assign \$439  = \$437  & \$438 ;
+  assign \$440  = ~ bus__gab[8];
+  assign \$442  = \$440  & \$441 ;
+  assign \$443  = ~ bus__gab[9];
+  assign \$444  = | { \$443 , \$442 , \$439 , \$436 , \$433  };
+  assign \$445  = \$430  & \$444 ;
+  assign fw_hit = | { \$445 , \$421  };
+  assign \$446  = ~ bus__gab[9];
+  assign \$449  = ~ bus__gab[5];
+  assign \$450  = bus__gab[9:6] == 4'hc;
+  assign \$451  = \$449  & \$450 ;
+  assign \$452  = ~ bus__gab[8];
+  assign \$454  = \$452  & \$453 ;
+  assign \$455  = ~ bus__gab[9];
+  assign \$456  = | { \$455 , \$454 , \$451  };
+  assign \$457  = \$448  & \$456 ;
+  assign \$458  = bus__gab[1:0] == 2'h3;
+  assign \$459  = ~ bus__gab[3];
+  assign \$460  = bus__gab[8:4] == 3'h4;
+  assign \$461  = \$459  & \$460 ;
+  assign \$462  = ~ bus__gab[6];
+  assign \$463  = ! bus__gab[8:7];
+  assign \$464  = \$462  & \$463 ;
+  assign \$465  = | { \$464 , \$461  };
+  assign \$466  = ~ bus__gab[6];
+  assign \$467  = bus__gab[9:7] == 3'h6;
+  assign \$468  = \$466  & \$467 ;
+  assign \$469  = ~ bus__gab[8];
+  assign \$471  = \$469  & \$470 ;
+  assign \$472  = ~ bus__gab[9];
+  assign \$473  = | { \$472 , \$471 , \$468  };
+  assign \$474  = ~ \$473 ;
+  assign \$475  = ~ bus__gab[4];
+  assign \$476  = bus__gab[9:5] == 5'h1e;
+  assign \$477  = \$475  & \$476 ;
+  assign \$478  = ~ bus__gab[6];
+  assign \$479  = bus__gab[9:7] == 3'h7;
+  assign \$480  = \$478  & \$479 ;
+  assign \$481  = ~ bus__gab[7];
+  assign \$482  = bus__gab[9:8] == 2'h3;
+  assign \$483  = \$481  & \$482 ;
+  assign \$484  = ~ bus__gab[8];
+  assign \$486  = \$484  & \$485 ;
+  assign \$487  = ~ bus__gab[9];
+  assign \$488  = | { \$487 , \$486 , \$483 , \$480 , \$477  };
+  assign \$489  = \$474  & \$488 ;
+  assign \$490  = bus__gab[9:6] - 4'hd;
+  assign \$491  = bus__gab[9:6] - 4'hd;
+  assign \$492  = bus__gab[9:6] - 4'hd;
+  assign \$494  = bus__gab[9:6] - 4'hd;
+  assign \$495  = ~ bus__gab[2];
+  assign \$496  = bus__gab[9:6] - 4'hd;
+  assign \$497  = { \$496 [1:0], bus__gab[5:3] } == 3'h4;
+  assign \$498  = \$495  & \$497 ;
+  assign \$499  = bus__gab[9:6] - 4'hd;
+  assign \$500  = ~ bus__gab[5];
+  assign \$501  = bus__gab[9:6] - 4'hd;
+  assign \$502  = ! \$501 [1:0];
+  assign \$503  = \$500  & \$502 ;
+  assign \$504  = | { \$503 , \$498  };
   assign fw_refused_any = | fw_refused;
   assign fw_reissue_write = fw_convert3 & ok;
-  assign \$438  = fw_target3[0] ? 10'h021 : 10'h020;
-  assign \$439  = fw_target3[1] ? 11'h000 : { 1'h0, \$438  };
-  assign \$440  = fw_target3[2] ? 11'h000 : \$439 ;
-  assign \$441  = fw_target3[3] ? 11'h000 : \$440 ;
-  assign \$442  = fw_target3[0] ? 10'h01f : 10'h01e;
-  assign \$443  = fw_target3[0] ? 10'h01d : 10'h01c;
-  assign \$444  = fw_target3[1] ? \$442  : \$443 ;
-  assign \$445  = fw_target3[0] ? 10'h01b : 10'h01a;
-  assign \$446  = fw_target3[0] ? 10'h019 : 10'h018;
-  assign \$447  = fw_target3[1] ? \$445  : \$446 ;
-  assign \$448  = fw_target3[2] ? \$444  : \$447 ;
-  assign \$449  = fw_target3[0] ? 10'h017 : 10'h016;
-  assign \$450  = fw_target3[0] ? 10'h015 : 10'h014;
-  assign \$451  = fw_target3[1] ? \$449  : \$450 ;
-  assign \$452  = fw_target3[0] ? 10'h013 : 10'h012;
-  assign \$453  = fw_target3[0] ? 10'h011 : 10'h010;
-  assign \$454  = fw_target3[1] ? \$452  : \$453 ;
-  assign \$455  = fw_target3[2] ? \$451  : \$454 ;
-  assign \$456  = fw_target3[3] ? \$448  : \$455 ;
-  assign \$457  = fw_target3[4] ? \$441  : { 1'h0, \$456  };
-  assign \$458  = | fw_read_stage;
-  assign \$459  = | fw_write_wait;
-  assign fw_hold = \$458  | \$459 ;
+  assign \$505  = fw_target3[0] ? 10'h021 : 10'h020;
+  assign \$506  = fw_target3[1] ? 11'h000 : { 1'h0, \$505  };
+  assign \$507  = fw_target3[2] ? 11'h000 : \$506 ;
+  assign \$508  = fw_target3[3] ? 11'h000 : \$507 ;
+  assign \$509  = fw_target3[0] ? 10'h01f : 10'h01e;
+  assign \$510  = fw_target3[0] ? 10'h01d : 10'h01c;
+  assign \$511  = fw_target3[1] ? \$509  : \$510 ;
+  assign \$512  = fw_target3[0] ? 10'h01b : 10'h01a;
+  assign \$513  = fw_target3[0] ? 10'h019 : 10'h018;
+  assign \$514  = fw_target3[1] ? \$512  : \$513 ;
+  assign \$515  = fw_target3[2] ? \$511  : \$514 ;
+  assign \$516  = fw_target3[0] ? 10'h017 : 10'h016;
+  assign \$517  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$518  = fw_target3[1] ? \$516  : \$517 ;
+  assign \$519  = fw_target3[0] ? 10'h013 : 10'h012;
+  assign \$520  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$521  = fw_target3[1] ? \$519  : \$520 ;
+  assign \$522  = fw_target3[2] ? \$518  : \$521 ;
+  assign \$523  = fw_target3[3] ? \$515  : \$522 ;
+  assign \$524  = fw_target3[4] ? \$508  : { 1'h0, \$523  };
+  assign \$525  = | fw_read_stage;
+  assign \$526  = | fw_write_wait;
+  assign fw_hold = \$525  | \$526 ;
   assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
   assign bus__hold = bus_first | fw_hold;
-  assign \$461  = \$460  | \rp__data$104 ;
-  assign \$462  = \$461  | \rp__data$105 ;
-  assign \$463  = \$462  | \rp__data$106 ;
-  assign \$464  = gdb_from_trace ? \$463  : gdb_reg;
-  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$464 ;
+  assign \$528  = \$527  | \rp__data$135 ;
+  assign \$529  = \$528  | \rp__data$136 ;
+  assign \$530  = \$529  | \rp__data$137 ;
+  assign \$531  = gdb_from_trace ? \$530  : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$531 ;
   assign decode_raddr = fw_read_stage[0] ? fw_read_addr : bus__gab;
-  assign decode_waddr = fw_reissue_write ? \$457 [9:0] : bus__gab;
-  assign \$465  = bus_first & bus__rd;
-  assign \$468  = ~ fw_hit;
-  assign \$469  = \$467  & \$468 ;
-  assign rp__en = \$469  | fw_read_stage[0];
-  assign \$470  = bus__gab[0] ? 8'hac : 8'hb6;
-  assign \$471  = bus__gab[1] ? 9'h000 : { 1'h0, \$470  };
-  assign \$472  = bus__gab[0] ? 8'ha2 : 8'h70;
-  assign \$473  = bus__gab[0] ? 8'h76 : 8'h5a;
-  assign \$474  = bus__gab[1] ? \$472  : \$473 ;
-  assign \$475  = bus__gab[2] ? \$471  : { 1'h0, \$474  };
-  assign \$477  = bus__gab[0] ? 8'hab : 8'haf;
-  assign \$478  = bus__gab[1] ? 8'h00 : \$477 ;
-  assign \$479  = bus__gab[0] ? 8'ha4 : 8'h70;
-  assign \$480  = bus__gab[0] ? 8'h76 : 8'h5a;
-  assign \$481  = bus__gab[1] ? \$479  : \$480 ;
-  assign \$482  = bus__gab[2] ? \$478  : \$481 ;
-  assign \$483  = bus__gab[3] ? \$475  : { 1'h0, \$482  };
-  assign \$484  = bus__gab[4] ? 9'h000 : \$483 ;
-  assign \$485  = bus__gab[5] ? 9'h000 : \$484 ;
-  assign \$486  = bus__gab[6] ? 9'h000 : \$485 ;
-  assign \$488  = bus__gab[0] ? 8'hb1 : 8'hb8;
-  assign \$489  = bus__gab[1] ? 8'h00 : \$488 ;
-  assign \$490  = bus__gab[0] ? 8'ha5 : 8'h6d;
-  assign \$491  = bus__gab[0] ? 8'h78 : 8'h5a;
-  assign \$492  = bus__gab[1] ? \$490  : \$491 ;
-  assign \$493  = bus__gab[2] ? \$489  : \$492 ;
-  assign \$495  = bus__gab[0] ? 8'hb0 : 8'hb2;
-  assign \$496  = bus__gab[1] ? 8'h00 : \$495 ;
-  assign \$497  = bus__gab[0] ? 8'haa : 8'h6d;
-  assign \$498  = bus__gab[0] ? 8'h78 : 8'h5a;
-  assign \$499  = bus__gab[1] ? \$497  : \$498 ;
-  assign \$500  = bus__gab[2] ? \$496  : \$499 ;
-  assign \$501  = bus__gab[3] ? \$493  : \$500 ;
-  assign \$503  = bus__gab[0] ? 8'hae : 8'hb8;
-  assign \$504  = bus__gab[1] ? 8'h00 : \$503 ;
-  assign \$505  = bus__gab[0] ? 8'haa : 8'h70;
-  assign \$506  = bus__gab[0] ? 8'h74 : 8'h47;
-  assign \$507  = bus__gab[1] ? \$505  : \$506 ;
-  assign \$508  = bus__gab[2] ? \$504  : \$507 ;
-  assign \$510  = bus__gab[0] ? 8'had : 8'hb2;
-  assign \$511  = bus__gab[1] ? 8'h00 : \$510 ;
-  assign \$512  = bus__gab[0] ? 8'ha5 : 8'h70;
-  assign \$513  = bus__gab[0] ? 8'h74 : 8'h47;
-  assign \$514  = bus__gab[1] ? \$512  : \$513 ;
-  assign \$515  = bus__gab[2] ? \$511  : \$514 ;
-  assign \$516  = bus__gab[3] ? \$508  : \$515 ;
-  assign \$517  = bus__gab[4] ? \$501  : \$516 ;
-  assign \$519  = bus__gab[0] ? 8'ha9 : 8'hb6;
-  assign \$520  = bus__gab[1] ? 8'h00 : \$519 ;
-  assign \$521  = bus__gab[0] ? 8'ha4 : 8'h6d;
-  assign \$522  = bus__gab[0] ? 8'h73 : 8'h47;
-  assign \$523  = bus__gab[1] ? \$521  : \$522 ;
-  assign \$524  = bus__gab[2] ? \$520  : \$523 ;
-  assign \$526  = bus__gab[0] ? 8'ha7 : 8'haf;
-  assign \$527  = bus__gab[1] ? 8'h00 : \$526 ;
-  assign \$528  = bus__gab[0] ? 8'ha2 : 8'h6d;
-  assign \$529  = bus__gab[0] ? 8'h73 : 8'h47;
-  assign \$530  = bus__gab[1] ? \$528  : \$529 ;
-  assign \$531  = bus__gab[2] ? \$527  : \$530 ;
-  assign \$532  = bus__gab[3] ? \$524  : \$531 ;
-  assign \$536  = bus__gab[0] ? 8'h00 : 8'h7f;
-  assign \$537  = bus__gab[0] ? 8'h66 : 8'h5b;
-  assign \$538  = bus__gab[1] ? \$536  : \$537 ;
-  assign \$539  = bus__gab[2] ? 8'h00 : \$538 ;
-  assign \$540  = bus__gab[0] ? 8'h5c : 8'h3b;
-  assign \$541  = bus__gab[0] ? 8'h51 : 8'h33;
-  assign \$542  = bus__gab[1] ? \$540  : \$541 ;
-  assign \$543  = bus__gab[0] ? 8'h2e : 8'h21;
-  assign \$544  = bus__gab[0] ? 8'h1f : 8'h20;
-  assign \$545  = bus__gab[1] ? \$543  : \$544 ;
-  assign \$546  = bus__gab[2] ? \$542  : \$545 ;
-  assign \$547  = bus__gab[3] ? \$539  : \$546 ;
-  assign \$548  = bus__gab[4] ? \$532  : \$547 ;
-  assign \$549  = bus__gab[5] ? \$517  : \$548 ;
-  assign \$613  = bus__gab[6] ? \$549  : 8'h00;
-  assign \$614  = bus__gab[7] ? \$486  : { 1'h0, \$613  };
-  assign \$615  = bus__gab[8] ? { 1'h0, bus__gab[7:0] } : \$614 ;
-  assign \$616  = fw_read_stage[0] ? { 1'h0, fw_read_row } : \$615 ;
-  assign \$617  = bus_first & bus__wr;
-  assign \$618  = ~ bus__rd;
-  assign \$619  = \$617  & \$618 ;
-  assign \$622  = ~ fw_hit;
-  assign \$623  = \$621  & \$622 ;
-  assign \$624  = \$623  | fw_reissue_write;
-  assign \$625  = bus_first & bus__wr;
-  assign \$626  = ~ bus__rd;
-  assign \$627  = \$625  & \$626 ;
-  assign \$630  = bus__gab == 3'h4;
-  assign \$631  = \$629  & \$630 ;
-  assign \$632  = ~ fw_converting;
-  assign local__start = start_request & \$632 ;
+  assign decode_waddr = fw_reissue_write ? \$524 [9:0] : bus__gab;
+  assign \$532  = bus_first & bus__rd;
+  assign \$535  = ~ fw_hit;
+  assign \$536  = \$534  & \$535 ;
+  assign rp__en = \$536  | fw_read_stage[0];
+  assign \$537  = bus__gab[0] ? 8'hac : 8'hb6;
+  assign \$538  = bus__gab[1] ? 9'h000 : { 1'h0, \$537  };
+  assign \$539  = bus__gab[0] ? 8'ha2 : 8'h70;
+  assign \$540  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$541  = bus__gab[1] ? \$539  : \$540 ;
+  assign \$542  = bus__gab[2] ? \$538  : { 1'h0, \$541  };
+  assign \$544  = bus__gab[0] ? 8'hab : 8'haf;
+  assign \$545  = bus__gab[1] ? 8'h00 : \$544 ;
+  assign \$546  = bus__gab[0] ? 8'ha4 : 8'h70;
+  assign \$547  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$548  = bus__gab[1] ? \$546  : \$547 ;
+  assign \$549  = bus__gab[2] ? \$545  : \$548 ;
+  assign \$550  = bus__gab[3] ? \$542  : { 1'h0, \$549  };
+  assign \$551  = bus__gab[4] ? 9'h000 : \$550 ;
+  assign \$552  = bus__gab[5] ? 9'h000 : \$551 ;
+  assign \$553  = bus__gab[6] ? 9'h000 : \$552 ;
+  assign \$555  = bus__gab[0] ? 8'hb1 : 8'hb8;
+  assign \$556  = bus__gab[1] ? 8'h00 : \$555 ;
+  assign \$557  = bus__gab[0] ? 8'ha5 : 8'h6d;
+  assign \$558  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$559  = bus__gab[1] ? \$557  : \$558 ;
+  assign \$560  = bus__gab[2] ? \$556  : \$559 ;
+  assign \$562  = bus__gab[0] ? 8'hb0 : 8'hb2;
+  assign \$563  = bus__gab[1] ? 8'h00 : \$562 ;
+  assign \$564  = bus__gab[0] ? 8'haa : 8'h6d;
+  assign \$565  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$566  = bus__gab[1] ? \$564  : \$565 ;
+  assign \$567  = bus__gab[2] ? \$563  : \$566 ;
+  assign \$568  = bus__gab[3] ? \$560  : \$567 ;
+  assign \$570  = bus__gab[0] ? 8'hae : 8'hb8;
+  assign \$571  = bus__gab[1] ? 8'h00 : \$570 ;
+  assign \$572  = bus__gab[0] ? 8'haa : 8'h70;
+  assign \$573  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$574  = bus__gab[1] ? \$572  : \$573 ;
+  assign \$575  = bus__gab[2] ? \$571  : \$574 ;
+  assign \$577  = bus__gab[0] ? 8'had : 8'hb2;
+  assign \$578  = bus__gab[1] ? 8'h00 : \$577 ;
+  assign \$579  = bus__gab[0] ? 8'ha5 : 8'h70;
+  assign \$580  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$581  = bus__gab[1] ? \$579  : \$580 ;
+  assign \$582  = bus__gab[2] ? \$578  : \$581 ;
+  assign \$583  = bus__gab[3] ? \$575  : \$582 ;
+  assign \$584  = bus__gab[4] ? \$568  : \$583 ;
+  assign \$586  = bus__gab[0] ? 8'ha9 : 8'hb6;
+  assign \$587  = bus__gab[1] ? 8'h00 : \$586 ;
+  assign \$588  = bus__gab[0] ? 8'ha4 : 8'h6d;
+  assign \$589  = bus__gab[0] ? 8'h73 : 8'h47;
+  assign \$590  = bus__gab[1] ? \$588  : \$589 ;
+  assign \$591  = bus__gab[2] ? \$587  : \$590 ;
+  assign \$593  = bus__gab[0] ? 8'ha7 : 8'haf;
+  assign \$594  = bus__gab[1] ? 8'h00 : \$593 ;
+  assign \$595  = bus__gab[0] ? 8'ha2 : 8'h6d;
+  assign \$596  = bus__gab[0] ? 8'h73 : 8'h47;
+  assign \$597  = bus__gab[1] ? \$595  : \$596 ;
+  assign \$598  = bus__gab[2] ? \$594  : \$597 ;
+  assign \$599  = bus__gab[3] ? \$591  : \$598 ;
+  assign \$603  = bus__gab[0] ? 8'h00 : 8'h7f;
+  assign \$604  = bus__gab[0] ? 8'h66 : 8'h5b;
+  assign \$605  = bus__gab[1] ? \$603  : \$604 ;
+  assign \$606  = bus__gab[2] ? 8'h00 : \$605 ;
+  assign \$607  = bus__gab[0] ? 8'h5c : 8'h3b;
+  assign \$608  = bus__gab[0] ? 8'h51 : 8'h33;
+  assign \$609  = bus__gab[1] ? \$607  : \$608 ;
+  assign \$610  = bus__gab[0] ? 8'h2e : 8'h21;
+  assign \$611  = bus__gab[0] ? 8'h1f : 8'h20;
+  assign \$612  = bus__gab[1] ? \$610  : \$611 ;
+  assign \$613  = bus__gab[2] ? \$609  : \$612 ;
+  assign \$614  = bus__gab[3] ? \$606  : \$613 ;
+  assign \$615  = bus__gab[4] ? \$599  : \$614 ;
+  assign \$616  = bus__gab[5] ? \$584  : \$615 ;
+  assign \$680  = bus__gab[6] ? \$616  : 8'h00;
+  assign \$681  = bus__gab[7] ? \$553  : { 1'h0, \$680  };
+  assign \$682  = bus__gab[8] ? { 1'h0, bus__gab[7:0] } : \$681 ;
+  assign \$683  = fw_read_stage[0] ? { 1'h0, fw_read_row } : \$682 ;
+  assign \$684  = bus_first & bus__wr;
+  assign \$685  = ~ bus__rd;
+  assign \$686  = \$684  & \$685 ;
+  assign \$689  = ~ fw_hit;
+  assign \$690  = \$688  & \$689 ;
+  assign \$691  = \$690  | fw_reissue_write;
+  assign \$692  = bus_first & bus__wr;
+  assign \$693  = ~ bus__rd;
+  assign \$694  = \$692  & \$693 ;
+  assign \$697  = bus__gab == 3'h4;
+  assign \$698  = \$696  & \$697 ;
+  assign \$699  = ~ fw_converting;
+  assign local__start = start_request & \$699 ;
   always @(posedge clk)
-    local__file__0 <= \$633 ;
+    local__file__0 <= \$700 ;
   always @(posedge clk)
-    local__file__1 <= \$634 ;
+    local__file_parity__0 <= \$701 ;
   always @(posedge clk)
-    local__file__2 <= \$635 ;
+    local__file__1 <= \$702 ;
   always @(posedge clk)
-    local__file__3 <= \$636 ;
+    local__file_parity__1 <= \$703 ;
   always @(posedge clk)
-    local__file__4 <= \$637 ;
+    local__file__2 <= \$704 ;
   always @(posedge clk)
-    local__file__5 <= \$638 ;
+    local__file_parity__2 <= \$705 ;
   always @(posedge clk)
-    local__file__6 <= \$639 ;
+    local__file__3 <= \$706 ;
   always @(posedge clk)
-    local__file__7 <= \$640 ;
+    local__file_parity__3 <= \$707 ;
   always @(posedge clk)
-    local__file__8 <= \$641 ;
+    local__file__4 <= \$708 ;
   always @(posedge clk)
-    local__file__9 <= \$642 ;
+    local__file_parity__4 <= \$709 ;
   always @(posedge clk)
-    local__file__10 <= \$643 ;
+    local__file__5 <= \$710 ;
   always @(posedge clk)
-    local__file__11 <= \$644 ;
+    local__file_parity__5 <= \$711 ;
   always @(posedge clk)
-    local__file__12 <= \$645 ;
+    local__file__6 <= \$712 ;
   always @(posedge clk)
-    local__file__13 <= \$646 ;
+    local__file_parity__6 <= \$713 ;
   always @(posedge clk)
-    local__file__14 <= \$647 ;
+    local__file__7 <= \$714 ;
   always @(posedge clk)
-    local__file__15 <= \$648 ;
+    local__file_parity__7 <= \$715 ;
   always @(posedge clk)
-    local__file__16 <= \$649 ;
+    local__file__8 <= \$716 ;
   always @(posedge clk)
-    local__file__17 <= \$650 ;
+    local__file_parity__8 <= \$717 ;
   always @(posedge clk)
-    local__file__18 <= \$651 ;
+    local__file__9 <= \$718 ;
   always @(posedge clk)
-    local__file__19 <= \$652 ;
+    local__file_parity__9 <= \$719 ;
   always @(posedge clk)
-    local__file__20 <= \$653 ;
+    local__file__10 <= \$720 ;
   always @(posedge clk)
-    local__file__21 <= \$654 ;
+    local__file_parity__10 <= \$721 ;
   always @(posedge clk)
-    local__file__22 <= \$655 ;
+    local__file__11 <= \$722 ;
   always @(posedge clk)
-    local__file__23 <= \$656 ;
+    local__file_parity__11 <= \$723 ;
   always @(posedge clk)
-    local__file__24 <= \$657 ;
+    local__file__12 <= \$724 ;
   always @(posedge clk)
-    local__file__25 <= \$658 ;
+    local__file_parity__12 <= \$725 ;
   always @(posedge clk)
-    local__file__26 <= \$659 ;
+    local__file__13 <= \$726 ;
   always @(posedge clk)
-    local__file__27 <= \$660 ;
+    local__file_parity__13 <= \$727 ;
   always @(posedge clk)
-    local__file__28 <= \$661 ;
+    local__file__14 <= \$728 ;
   always @(posedge clk)
-    local__file__29 <= \$662 ;
+    local__file_parity__14 <= \$729 ;
   always @(posedge clk)
-    local__file__30 <= \$663 ;
+    local__file__15 <= \$730 ;
   always @(posedge clk)
-    start_prev <= \$664 ;
+    local__file_parity__15 <= \$731 ;
   always @(posedge clk)
-    bus_acked <= \$665 ;
+    local__file__16 <= \$732 ;
   always @(posedge clk)
-    bus_fault <= \$666 ;
+    local__file_parity__16 <= \$733 ;
   always @(posedge clk)
-    fw_convert <= \$667 ;
+    local__file__17 <= \$734 ;
   always @(posedge clk)
-    fw_held <= \$668 ;
+    local__file_parity__17 <= \$735 ;
   always @(posedge clk)
-    bus_err <= \$669 ;
+    local__file__18 <= \$736 ;
   always @(posedge clk)
-    fw_expecting <= \$670 ;
+    local__file_parity__18 <= \$737 ;
   always @(posedge clk)
-    fw_expect <= \$671 ;
+    local__file__19 <= \$738 ;
   always @(posedge clk)
-    fw_convert_single <= \$672 ;
+    local__file_parity__19 <= \$739 ;
   always @(posedge clk)
-    fw_target <= \$673 ;
+    local__file__20 <= \$740 ;
   always @(posedge clk)
-    fw_write_wait <= \$674 ;
+    local__file_parity__20 <= \$741 ;
   always @(posedge clk)
-    fw_convert1 <= \$675 ;
+    local__file__21 <= \$742 ;
   always @(posedge clk)
-    fw_target1 <= \$676 ;
+    local__file_parity__21 <= \$743 ;
   always @(posedge clk)
-    fw_convert2 <= \$677 ;
+    local__file__22 <= \$744 ;
   always @(posedge clk)
-    fw_target2 <= \$678 ;
+    local__file_parity__22 <= \$745 ;
   always @(posedge clk)
-    fw_convert3 <= \$679 ;
+    local__file__23 <= \$746 ;
   always @(posedge clk)
-    fw_target3 <= \$680 ;
+    local__file_parity__23 <= \$747 ;
   always @(posedge clk)
-    fw_refused <= \$681 ;
+    local__file__24 <= \$748 ;
   always @(posedge clk)
-    fw_read_part <= \$682 ;
+    local__file_parity__24 <= \$749 ;
   always @(posedge clk)
-    fw_read_single <= \$683 ;
+    local__file__25 <= \$750 ;
   always @(posedge clk)
-    fw_read_addr <= \$684 ;
+    local__file_parity__25 <= \$751 ;
   always @(posedge clk)
-    fw_read_row <= \$685 ;
+    local__file__26 <= \$752 ;
   always @(posedge clk)
-    fw_read_stage <= \$686 ;
+    local__file_parity__26 <= \$753 ;
   always @(posedge clk)
-    fw_read_value <= \$687 ;
+    local__file__27 <= \$754 ;
   always @(posedge clk)
-    fw_read_data <= \$688 ;
+    local__file_parity__27 <= \$755 ;
   always @(posedge clk)
-    gdb_from_float <= \$689 ;
+    local__file__28 <= \$756 ;
   always @(posedge clk)
-    gdb_reg <= \$690 ;
+    local__file_parity__28 <= \$757 ;
   always @(posedge clk)
-    gdb_from_trace <= \$691 ;
+    local__file__29 <= \$758 ;
   always @(posedge clk)
-    irq__enable <= \$692 ;
+    local__file_parity__29 <= \$759 ;
   always @(posedge clk)
-    h_px <= \$693 ;
+    local__file__30 <= \$760 ;
   always @(posedge clk)
-    h_py <= \$694 ;
+    local__file_parity__30 <= \$761 ;
   always @(posedge clk)
-    h_pz <= \$695 ;
+    start_prev <= \$762 ;
   always @(posedge clk)
-    h_nx <= \$696 ;
+    bus_acked <= \$763 ;
   always @(posedge clk)
-    h_ny <= \$697 ;
+    bus_fault <= \$764 ;
   always @(posedge clk)
-    h_nz <= \$698 ;
+    fw_convert <= \$765 ;
   always @(posedge clk)
-    h_ox <= \$699 ;
+    fw_held <= \$766 ;
   always @(posedge clk)
-    h_oy <= \$700 ;
+    bus_err <= \$767 ;
   always @(posedge clk)
-    h_oz <= \$701 ;
+    fw_expecting <= \$768 ;
   always @(posedge clk)
-    h_ax <= \$702 ;
+    fw_expect <= \$769 ;
   always @(posedge clk)
-    h_ay <= \$703 ;
+    fw_convert_single <= \$770 ;
   always @(posedge clk)
-    h_az <= \$704 ;
+    fw_target <= \$771 ;
   always @(posedge clk)
-    h_cur1 <= \$705 ;
+    fw_write_wait <= \$772 ;
   always @(posedge clk)
-    h_cur2 <= \$706 ;
+    fw_convert1 <= \$773 ;
   always @(posedge clk)
-    h_cur3 <= \$707 ;
+    fw_target1 <= \$774 ;
   always @(posedge clk)
-    h_cur4 <= \$708 ;
+    fw_convert2 <= \$775 ;
   always @(posedge clk)
-    h_cur5 <= \$709 ;
+    fw_target2 <= \$776 ;
   always @(posedge clk)
-    h_cur6 <= \$710 ;
+    fw_convert3 <= \$777 ;
   always @(posedge clk)
-    start_waiting <= \$711 ;
+    fw_target3 <= \$778 ;
   always @(posedge clk)
-    v_px <= \$712 ;
+    fw_refused <= \$779 ;
   always @(posedge clk)
-    v_py <= \$713 ;
+    fw_read_part <= \$780 ;
   always @(posedge clk)
-    v_pz <= \$714 ;
+    fw_read_single <= \$781 ;
   always @(posedge clk)
-    v_nx <= \$715 ;
+    fw_read_addr <= \$782 ;
   always @(posedge clk)
-    v_ny <= \$716 ;
+    fw_read_row <= \$783 ;
   always @(posedge clk)
-    v_nz <= \$717 ;
+    fw_read_stage <= \$784 ;
   always @(posedge clk)
-    v_ox <= \$718 ;
+    fw_read_value <= \$785 ;
   always @(posedge clk)
-    v_oy <= \$719 ;
+    fw_read_data <= \$786 ;
   always @(posedge clk)
-    v_oz <= \$720 ;
+    gdb_from_float <= \$787 ;
   always @(posedge clk)
-    v_ax <= \$721 ;
+    gdb_reg <= \$788 ;
   always @(posedge clk)
-    v_ay <= \$722 ;
+    gdb_from_trace <= \$789 ;
   always @(posedge clk)
-    v_az <= \$723 ;
+    irq__enable <= \$790 ;
   always @(posedge clk)
-    v_cur1 <= \$724 ;
+    h_px <= \$791 ;
   always @(posedge clk)
-    v_cur2 <= \$725 ;
+    h_py <= \$792 ;
   always @(posedge clk)
-    v_cur3 <= \$726 ;
+    h_pz <= \$793 ;
   always @(posedge clk)
-    v_cur4 <= \$727 ;
+    h_nx <= \$794 ;
   always @(posedge clk)
-    v_cur5 <= \$728 ;
+    h_ny <= \$795 ;
   always @(posedge clk)
-    v_cur6 <= \$729 ;
+    h_nz <= \$796 ;
+  always @(posedge clk)
+    h_ox <= \$797 ;
+  always @(posedge clk)
+    h_oy <= \$798 ;
+  always @(posedge clk)
+    h_oz <= \$799 ;
+  always @(posedge clk)
+    h_ax <= \$800 ;
+  always @(posedge clk)
+    h_ay <= \$801 ;
+  always @(posedge clk)
+    h_az <= \$802 ;
+  always @(posedge clk)
+    h_cur1 <= \$803 ;
+  always @(posedge clk)
+    h_cur2 <= \$804 ;
+  always @(posedge clk)
+    h_cur3 <= \$805 ;
+  always @(posedge clk)
+    h_cur4 <= \$806 ;
+  always @(posedge clk)
+    h_cur5 <= \$807 ;
+  always @(posedge clk)
+    h_cur6 <= \$808 ;
+  always @(posedge clk)
+    start_waiting <= \$809 ;
+  always @(posedge clk)
+    v_px <= \$810 ;
+  always @(posedge clk)
+    v_py <= \$811 ;
+  always @(posedge clk)
+    v_pz <= \$812 ;
+  always @(posedge clk)
+    v_nx <= \$813 ;
+  always @(posedge clk)
+    v_ny <= \$814 ;
+  always @(posedge clk)
+    v_nz <= \$815 ;
+  always @(posedge clk)
+    v_ox <= \$816 ;
+  always @(posedge clk)
+    v_oy <= \$817 ;
+  always @(posedge clk)
+    v_oz <= \$818 ;
+  always @(posedge clk)
+    v_ax <= \$819 ;
+  always @(posedge clk)
+    v_ay <= \$820 ;
+  always @(posedge clk)
+    v_az <= \$821 ;
+  always @(posedge clk)
+    v_cur1 <= \$822 ;
+  always @(posedge clk)
+    v_cur2 <= \$823 ;
+  always @(posedge clk)
+    v_cur3 <= \$824 ;
+  always @(posedge clk)
+    v_cur4 <= \$825 ;
+  always @(posedge clk)
+    v_cur5 <= \$826 ;
+  always @(posedge clk)
+    v_cur6 <= \$827 ;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
-  assign \$3  = local__results__r_out__file_addr == 1'h1;
-  assign \$4  = local__results__r_out__file_en & \$3 ;
-  assign \$5  = local__results__x_out__file_addr == 2'h2;
-  assign \$6  = local__results__x_out__file_en & \$5 ;
-  assign \$7  = local__results__y_out__file_addr == 2'h2;
-  assign \$8  = local__results__y_out__file_en & \$7 ;
-  assign \$9  = local__results__r_out__file_addr == 2'h2;
-  assign \$10  = local__results__r_out__file_en & \$9 ;
-  assign \$11  = local__results__r_out__file_addr == 2'h3;
-  assign \$12  = local__results__r_out__file_en & \$11 ;
-  assign \$13  = local__results__z_out__file_addr == 3'h4;
-  assign \$14  = local__results__z_out__file_en & \$13 ;
-  assign \$15  = local__results__r_out__file_addr == 3'h4;
-  assign \$16  = local__results__r_out__file_en & \$15 ;
-  assign \$17  = local__results__r_out__file_addr == 3'h5;
-  assign \$18  = local__results__r_out__file_en & \$17 ;
-  assign \$19  = local__results__r_out__file_addr == 3'h6;
-  assign \$20  = local__results__r_out__file_en & \$19 ;
-  assign \$21  = local__results__x_out__file_addr == 3'h7;
-  assign \$22  = local__results__x_out__file_en & \$21 ;
-  assign \$23  = local__results__r_out__file_addr == 3'h7;
-  assign \$24  = local__results__r_out__file_en & \$23 ;
-  assign \$25  = local__results__r_out__file_addr == 4'h8;
+  assign \$3  = ^ local__results__r_out__data;
+  assign \$4  = local__results__r_out__file_addr == 1'h1;
+  assign \$5  = local__results__r_out__file_en & \$4 ;
+  assign \$6  = ^ local__results__r_out__data;
+  assign \$7  = local__results__x_out__file_addr == 2'h2;
+  assign \$8  = local__results__x_out__file_en & \$7 ;
+  assign \$9  = ^ local__results__x_out__data;
+  assign \$10  = local__results__y_out__file_addr == 2'h2;
+  assign \$11  = local__results__y_out__file_en & \$10 ;
+  assign \$12  = ^ local__results__y_out__data;
+  assign \$13  = local__results__r_out__file_addr == 2'h2;
+  assign \$14  = local__results__r_out__file_en & \$13 ;
+  assign \$15  = ^ local__results__r_out__data;
+  assign \$16  = local__results__r_out__file_addr == 2'h3;
+  assign \$17  = local__results__r_out__file_en & \$16 ;
+  assign \$18  = ^ local__results__r_out__data;
+  assign \$19  = local__results__z_out__file_addr == 3'h4;
+  assign \$20  = local__results__z_out__file_en & \$19 ;
+  assign \$21  = ^ local__results__z_out__data;
+  assign \$22  = local__results__r_out__file_addr == 3'h4;
+  assign \$23  = local__results__r_out__file_en & \$22 ;
+  assign \$24  = ^ local__results__r_out__data;
+  assign \$25  = local__results__r_out__file_addr == 3'h5;
   assign \$26  = local__results__r_out__file_en & \$25 ;
-  assign \$27  = local__results__r_out__file_addr == 4'h9;
-  assign \$28  = local__results__r_out__file_en & \$27 ;
-  assign \$29  = local__results__r_out__file_addr == 4'ha;
-  assign \$30  = local__results__r_out__file_en & \$29 ;
-  assign \$31  = local__results__x_out__file_addr == 4'hb;
+  assign \$27  = ^ local__results__r_out__data;
+  assign \$28  = local__results__r_out__file_addr == 3'h6;
+  assign \$29  = local__results__r_out__file_en & \$28 ;
+  assign \$30  = ^ local__results__r_out__data;
+  assign \$31  = local__results__x_out__file_addr == 3'h7;
   assign \$32  = local__results__x_out__file_en & \$31 ;
-  assign \$33  = local__results__y_out__file_addr == 4'hb;
-  assign \$34  = local__results__y_out__file_en & \$33 ;
-  assign \$35  = local__results__z_out__file_addr == 4'hb;
-  assign \$36  = local__results__z_out__file_en & \$35 ;
-  assign \$37  = local__results__r_out__file_addr == 4'hb;
+  assign \$33  = ^ local__results__x_out__data;
+  assign \$34  = local__results__r_out__file_addr == 3'h7;
+  assign \$35  = local__results__r_out__file_en & \$34 ;
+  assign \$36  = ^ local__results__r_out__data;
+  assign \$37  = local__results__r_out__file_addr == 4'h8;
   assign \$38  = local__results__r_out__file_en & \$37 ;
-  assign \$39  = local__results__z_out__file_addr == 4'hc;
-  assign \$40  = local__results__z_out__file_en & \$39 ;
-  assign \$41  = local__results__y_out__file_addr == 4'hd;
-  assign \$42  = local__results__y_out__file_en & \$41 ;
-  assign \$43  = local__results__z_out__file_addr == 4'hd;
-  assign \$44  = local__results__z_out__file_en & \$43 ;
-  assign \$45  = local__results__r_out__file_addr == 4'hd;
-  assign \$46  = local__results__r_out__file_en & \$45 ;
-  assign \$47  = local__results__y_out__file_addr == 4'he;
-  assign \$48  = local__results__y_out__file_en & \$47 ;
-  assign \$49  = local__results__r_out__file_addr == 4'he;
-  assign \$50  = local__results__r_out__file_en & \$49 ;
-  assign \$51  = local__results__y_out__file_addr == 4'hf;
-  assign \$52  = local__results__y_out__file_en & \$51 ;
-  assign \$53  = local__results__r_out__file_addr == 4'hf;
-  assign \$54  = local__results__r_out__file_en & \$53 ;
-  assign \$55  = local__results__z_out__file_addr == 5'h10;
-  assign \$56  = local__results__z_out__file_en & \$55 ;
-  assign \$57  = local__results__r_out__file_addr == 5'h10;
-  assign \$58  = local__results__r_out__file_en & \$57 ;
-  assign \$59  = local__results__z_out__file_addr == 5'h11;
-  assign \$60  = local__results__z_out__file_en & \$59 ;
-  assign \$61  = local__results__r_out__file_addr == 5'h11;
-  assign \$62  = local__results__r_out__file_en & \$61 ;
-  assign \$63  = local__results__y_out__file_addr == 5'h12;
-  assign \$64  = local__results__y_out__file_en & \$63 ;
-  assign \$65  = local__results__r_out__file_addr == 5'h12;
-  assign \$66  = local__results__r_out__file_en & \$65 ;
-  assign \$67  = local__results__r_out__file_addr == 5'h13;
+  assign \$39  = ^ local__results__r_out__data;
+  assign \$40  = local__results__r_out__file_addr == 4'h9;
+  assign \$41  = local__results__r_out__file_en & \$40 ;
+  assign \$42  = ^ local__results__r_out__data;
+  assign \$43  = local__results__r_out__file_addr == 4'ha;
+  assign \$44  = local__results__r_out__file_en & \$43 ;
+  assign \$45  = ^ local__results__r_out__data;
+  assign \$46  = local__results__x_out__file_addr == 4'hb;
+  assign \$47  = local__results__x_out__file_en & \$46 ;
+  assign \$48  = ^ local__results__x_out__data;
+  assign \$49  = local__results__y_out__file_addr == 4'hb;
+  assign \$50  = local__results__y_out__file_en & \$49 ;
+  assign \$51  = ^ local__results__y_out__data;
+  assign \$52  = local__results__z_out__file_addr == 4'hb;
+  assign \$53  = local__results__z_out__file_en & \$52 ;
+  assign \$54  = ^ local__results__z_out__data;
+  assign \$55  = local__results__r_out__file_addr == 4'hb;
+  assign \$56  = local__results__r_out__file_en & \$55 ;
+  assign \$57  = ^ local__results__r_out__data;
+  assign \$58  = local__results__z_out__file_addr == 4'hc;
+  assign \$59  = local__results__z_out__file_en & \$58 ;
+  assign \$60  = ^ local__results__z_out__data;
+  assign \$61  = local__results__y_out__file_addr == 4'hd;
+  assign \$62  = local__results__y_out__file_en & \$61 ;
+  assign \$63  = ^ local__results__y_out__data;
+  assign \$64  = local__results__z_out__file_addr == 4'hd;
+  assign \$65  = local__results__z_out__file_en & \$64 ;
+  assign \$66  = ^ local__results__z_out__data;
+  assign \$67  = local__results__r_out__file_addr == 4'hd;
   assign \$68  = local__results__r_out__file_en & \$67 ;
-  assign \$69  = local__results__r_out__file_addr == 5'h14;
-  assign \$70  = local__results__r_out__file_en & \$69 ;
-  assign \$71  = local__results__r_out__file_addr == 5'h15;
-  assign \$72  = local__results__r_out__file_en & \$71 ;
-  assign \$73  = local__results__z_out__file_addr == 5'h16;
-  assign \$74  = local__results__z_out__file_en & \$73 ;
-  assign \$75  = local__results__x_out__file_addr == 5'h17;
-  assign \$76  = local__results__x_out__file_en & \$75 ;
-  assign \$77  = local__results__y_out__file_addr == 5'h17;
-  assign \$78  = local__results__y_out__file_en & \$77 ;
-  assign \$79  = local__results__r_out__file_addr == 5'h17;
+  assign \$69  = ^ local__results__r_out__data;
+  assign \$70  = local__results__y_out__file_addr == 4'he;
+  assign \$71  = local__results__y_out__file_en & \$70 ;
+  assign \$72  = ^ local__results__y_out__data;
+  assign \$73  = local__results__r_out__file_addr == 4'he;
+  assign \$74  = local__results__r_out__file_en & \$73 ;
+  assign \$75  = ^ local__results__r_out__data;
+  assign \$76  = local__results__y_out__file_addr == 4'hf;
+  assign \$77  = local__results__y_out__file_en & \$76 ;
+  assign \$78  = ^ local__results__y_out__data;
+  assign \$79  = local__results__r_out__file_addr == 4'hf;
   assign \$80  = local__results__r_out__file_en & \$79 ;
-  assign \$81  = local__results__r_out__file_addr == 5'h18;
-  assign \$82  = local__results__r_out__file_en & \$81 ;
-  assign \$83  = local__results__r_out__file_addr == 5'h19;
-  assign \$84  = local__results__r_out__file_en & \$83 ;
-  assign \$85  = local__results__z_out__file_addr == 5'h1a;
-  assign \$86  = local__results__z_out__file_en & \$85 ;
-  assign \$87  = local__results__r_out__file_addr == 5'h1b;
-  assign \$88  = local__results__r_out__file_en & \$87 ;
-  assign \$89  = local__results__r_out__file_addr == 5'h1c;
-  assign \$90  = local__results__r_out__file_en & \$89 ;
-  assign \$91  = local__results__z_out__file_addr == 5'h1d;
-  assign \$92  = local__results__z_out__file_en & \$91 ;
-  assign \$93  = local__results__r_out__file_addr == 5'h1e;
-  assign \$94  = local__results__r_out__file_en & \$93 ;
-  assign \$95  = bus__rd | bus__wr;
-  assign \$96  = bus__cs & \$95 ;
-  assign \$97  = bus_first & bus__wr;
-  assign \$98  = ~ bus__rd;
-  assign \$99  = \$97  & \$98 ;
-  assign \$102  = \$101  & fw_hit;
-  assign \$103  = ~ fw_is_input;
-  assign \$104  = ! fw_part;
-  assign \$105  = fw_expect == bus__gab;
-  assign \$106  = fw_expecting & \$105 ;
-  assign \$107  = \$104  | \$106 ;
-  assign \$108  = ~ \$107 ;
-  assign \$109  = \$103  | \$108 ;
-  assign \$110  = bus__gab + 1'h1;
-  assign \$111  = ~ fw_last;
-  assign \$112  = bus_first & bus__wr;
-  assign \$113  = ~ bus__rd;
-  assign \$114  = \$112  & \$113 ;
-  assign \$117  = \$116  & fw_hit;
-  assign \$118  = \$117  & fw_last;
-  assign \$119  = \$118  & fw_is_input;
-  assign \$120  = ~ ok;
-  assign \$121  = fw_convert3 & \$120 ;
-  assign \$122  = bus_first & bus__rd;
-  assign \$125  = \$124  & fw_hit;
-  assign \$126  = fw_index[0] ? 10'h08d : 10'h08c;
-  assign \$127  = fw_index[0] ? 10'h08b : 10'h08a;
-  assign \$128  = fw_index[1] ? \$126  : \$127 ;
-  assign \$129  = fw_index[0] ? 10'h089 : 10'h088;
-  assign \$130  = fw_index[0] ? 10'h085 : 10'h084;
-  assign \$131  = fw_index[1] ? \$129  : \$130 ;
-  assign \$132  = fw_index[2] ? \$128  : \$131 ;
-  assign \$133  = fw_index[3] ? 11'h000 : { 1'h0, \$132  };
-  assign \$134  = fw_index[4] ? 11'h000 : \$133 ;
-  assign \$135  = fw_index[5] ? 11'h000 : \$134 ;
-  assign \$136  = fw_index[0] ? 10'h083 : 10'h082;
-  assign \$137  = fw_index[0] ? 10'h081 : 10'h080;
-  assign \$138  = fw_index[1] ? \$136  : \$137 ;
-  assign \$139  = fw_index[0] ? 10'h07d : 10'h07c;
-  assign \$140  = fw_index[0] ? 10'h07b : 10'h07a;
-  assign \$141  = fw_index[1] ? \$139  : \$140 ;
-  assign \$142  = fw_index[2] ? \$138  : \$141 ;
-  assign \$143  = fw_index[0] ? 10'h079 : 10'h078;
-  assign \$144  = fw_index[0] ? 10'h075 : 10'h074;
-  assign \$145  = fw_index[1] ? \$143  : \$144 ;
-  assign \$146  = fw_index[0] ? 10'h073 : 10'h072;
-  assign \$147  = fw_index[0] ? 10'h071 : 10'h070;
-  assign \$148  = fw_index[1] ? \$146  : \$147 ;
-  assign \$149  = fw_index[2] ? \$145  : \$148 ;
-  assign \$150  = fw_index[3] ? \$142  : \$149 ;
-  assign \$151  = fw_index[0] ? 10'h06d : 10'h06c;
-  assign \$152  = fw_index[0] ? 10'h06b : 10'h06a;
-  assign \$153  = fw_index[1] ? \$151  : \$152 ;
-  assign \$154  = fw_index[0] ? 10'h069 : 10'h068;
-  assign \$155  = fw_index[0] ? 10'h065 : 10'h064;
-  assign \$156  = fw_index[1] ? \$154  : \$155 ;
-  assign \$157  = fw_index[2] ? \$153  : \$156 ;
-  assign \$158  = fw_index[0] ? 10'h063 : 10'h062;
-  assign \$159  = fw_index[0] ? 10'h061 : 10'h060;
-  assign \$160  = fw_index[1] ? \$158  : \$159 ;
-  assign \$161  = fw_index[0] ? 10'h05d : 10'h05c;
-  assign \$162  = fw_index[0] ? 10'h05b : 10'h05a;
-  assign \$163  = fw_index[1] ? \$161  : \$162 ;
-  assign \$164  = fw_index[2] ? \$160  : \$163 ;
-  assign \$165  = fw_index[3] ? \$157  : \$164 ;
-  assign \$166  = fw_index[4] ? \$150  : \$165 ;
-  assign \$167  = fw_index[0] ? 10'h059 : 10'h058;
-  assign \$168  = fw_index[0] ? 10'h055 : 10'h054;
-  assign \$169  = fw_index[1] ? \$167  : \$168 ;
-  assign \$170  = fw_index[0] ? 10'h053 : 10'h052;
-  assign \$171  = fw_index[0] ? 10'h051 : 10'h050;
-  assign \$172  = fw_index[1] ? \$170  : \$171 ;
-  assign \$173  = fw_index[2] ? \$169  : \$172 ;
-  assign \$174  = fw_index[0] ? 10'h035 : 10'h034;
-  assign \$175  = fw_index[0] ? 10'h033 : 10'h032;
-  assign \$176  = fw_index[1] ? \$174  : \$175 ;
-  assign \$177  = fw_index[0] ? 10'h031 : 10'h030;
-  assign \$178  = fw_index[0] ? 10'h021 : 10'h020;
-  assign \$179  = fw_index[1] ? \$177  : \$178 ;
-  assign \$180  = fw_index[2] ? \$176  : \$179 ;
-  assign \$181  = fw_index[3] ? \$173  : \$180 ;
-  assign \$182  = fw_index[0] ? 10'h01f : 10'h01e;
-  assign \$183  = fw_index[0] ? 10'h01d : 10'h01c;
-  assign \$184  = fw_index[1] ? \$182  : \$183 ;
-  assign \$185  = fw_index[0] ? 10'h01b : 10'h01a;
-  assign \$186  = fw_index[0] ? 10'h019 : 10'h018;
-  assign \$187  = fw_index[1] ? \$185  : \$186 ;
-  assign \$188  = fw_index[2] ? \$184  : \$187 ;
-  assign \$189  = fw_index[0] ? 10'h017 : 10'h016;
-  assign \$190  = fw_index[0] ? 10'h015 : 10'h014;
-  assign \$191  = fw_index[1] ? \$189  : \$190 ;
-  assign \$192  = fw_index[0] ? 10'h013 : 10'h012;
-  assign \$193  = fw_index[0] ? 10'h011 : 10'h010;
-  assign \$194  = fw_index[1] ? \$192  : \$193 ;
-  assign \$195  = fw_index[2] ? \$191  : \$194 ;
-  assign \$196  = fw_index[3] ? \$188  : \$195 ;
-  assign \$197  = fw_index[4] ? \$181  : \$196 ;
-  assign \$198  = fw_index[5] ? \$166  : \$197 ;
-  assign \$199  = fw_index[6] ? \$135  : { 1'h0, \$198  };
-  assign \$200  = fw_index[0] ? 8'hac : 8'hb6;
-  assign \$201  = fw_index[0] ? 8'ha2 : 8'h70;
-  assign \$202  = fw_index[1] ? \$200  : \$201 ;
-  assign \$203  = fw_index[0] ? 8'h76 : 8'h5a;
-  assign \$204  = fw_index[0] ? 8'hab : 8'haf;
-  assign \$205  = fw_index[1] ? \$203  : \$204 ;
-  assign \$206  = fw_index[2] ? \$202  : \$205 ;
-  assign \$207  = fw_index[3] ? 9'h000 : { 1'h0, \$206  };
-  assign \$208  = fw_index[4] ? 9'h000 : \$207 ;
-  assign \$209  = fw_index[5] ? 9'h000 : \$208 ;
-  assign \$210  = fw_index[0] ? 8'ha4 : 8'h70;
-  assign \$211  = fw_index[0] ? 8'h76 : 8'h5a;
-  assign \$212  = fw_index[1] ? \$210  : \$211 ;
-  assign \$213  = fw_index[0] ? 8'hb1 : 8'hb8;
-  assign \$214  = fw_index[0] ? 8'ha5 : 8'h6d;
-  assign \$215  = fw_index[1] ? \$213  : \$214 ;
-  assign \$216  = fw_index[2] ? \$212  : \$215 ;
-  assign \$217  = fw_index[0] ? 8'h78 : 8'h5a;
-  assign \$218  = fw_index[0] ? 8'hb0 : 8'hb2;
-  assign \$219  = fw_index[1] ? \$217  : \$218 ;
-  assign \$220  = fw_index[0] ? 8'haa : 8'h6d;
-  assign \$221  = fw_index[0] ? 8'h78 : 8'h5a;
-  assign \$222  = fw_index[1] ? \$220  : \$221 ;
-  assign \$223  = fw_index[2] ? \$219  : \$222 ;
-  assign \$224  = fw_index[3] ? \$216  : \$223 ;
-  assign \$225  = fw_index[0] ? 8'hae : 8'hb8;
-  assign \$226  = fw_index[0] ? 8'haa : 8'h70;
-  assign \$227  = fw_index[1] ? \$225  : \$226 ;
-  assign \$228  = fw_index[0] ? 8'h74 : 8'h47;
-  assign \$229  = fw_index[0] ? 8'had : 8'hb2;
-  assign \$230  = fw_index[1] ? \$228  : \$229 ;
-  assign \$231  = fw_index[2] ? \$227  : \$230 ;
-  assign \$232  = fw_index[0] ? 8'ha5 : 8'h70;
-  assign \$233  = fw_index[0] ? 8'h74 : 8'h47;
-  assign \$234  = fw_index[1] ? \$232  : \$233 ;
-  assign \$235  = fw_index[0] ? 8'ha9 : 8'hb6;
-  assign \$236  = fw_index[0] ? 8'ha4 : 8'h6d;
-  assign \$237  = fw_index[1] ? \$235  : \$236 ;
-  assign \$238  = fw_index[2] ? \$234  : \$237 ;
-  assign \$239  = fw_index[3] ? \$231  : \$238 ;
-  assign \$240  = fw_index[4] ? \$224  : \$239 ;
-  assign \$241  = fw_index[0] ? 8'h73 : 8'h47;
-  assign \$242  = fw_index[0] ? 8'ha7 : 8'haf;
-  assign \$243  = fw_index[1] ? \$241  : \$242 ;
-  assign \$244  = fw_index[0] ? 8'ha2 : 8'h6d;
-  assign \$245  = fw_index[0] ? 8'h73 : 8'h47;
-  assign \$246  = fw_index[1] ? \$244  : \$245 ;
-  assign \$247  = fw_index[2] ? \$243  : \$246 ;
-  assign \$255  = fw_index[3] ? \$247  : 8'h00;
+  assign \$81  = ^ local__results__r_out__data;
+  assign \$82  = local__results__z_out__file_addr == 5'h10;
+  assign \$83  = local__results__z_out__file_en & \$82 ;
+  assign \$84  = ^ local__results__z_out__data;
+  assign \$85  = local__results__r_out__file_addr == 5'h10;
+  assign \$86  = local__results__r_out__file_en & \$85 ;
+  assign \$87  = ^ local__results__r_out__data;
+  assign \$88  = local__results__z_out__file_addr == 5'h11;
+  assign \$89  = local__results__z_out__file_en & \$88 ;
+  assign \$90  = ^ local__results__z_out__data;
+  assign \$91  = local__results__r_out__file_addr == 5'h11;
+  assign \$92  = local__results__r_out__file_en & \$91 ;
+  assign \$93  = ^ local__results__r_out__data;
+  assign \$94  = local__results__y_out__file_addr == 5'h12;
+  assign \$95  = local__results__y_out__file_en & \$94 ;
+  assign \$96  = ^ local__results__y_out__data;
+  assign \$97  = local__results__r_out__file_addr == 5'h12;
+  assign \$98  = local__results__r_out__file_en & \$97 ;
+  assign \$99  = ^ local__results__r_out__data;
+  assign \$100  = local__results__r_out__file_addr == 5'h13;
+  assign \$101  = local__results__r_out__file_en & \$100 ;
+  assign \$102  = ^ local__results__r_out__data;
+  assign \$103  = local__results__r_out__file_addr == 5'h14;
+  assign \$104  = local__results__r_out__file_en & \$103 ;
+  assign \$105  = ^ local__results__r_out__data;
+  assign \$106  = local__results__r_out__file_addr == 5'h15;
+  assign \$107  = local__results__r_out__file_en & \$106 ;
+  assign \$108  = ^ local__results__r_out__data;
+  assign \$109  = local__results__z_out__file_addr == 5'h16;
+  assign \$110  = local__results__z_out__file_en & \$109 ;
+  assign \$111  = ^ local__results__z_out__data;
+  assign \$112  = local__results__x_out__file_addr == 5'h17;
+  assign \$113  = local__results__x_out__file_en & \$112 ;
+  assign \$114  = ^ local__results__x_out__data;
+  assign \$115  = local__results__y_out__file_addr == 5'h17;
+  assign \$116  = local__results__y_out__file_en & \$115 ;
+  assign \$117  = ^ local__results__y_out__data;
+  assign \$118  = local__results__r_out__file_addr == 5'h17;
+  assign \$119  = local__results__r_out__file_en & \$118 ;
+  assign \$120  = ^ local__results__r_out__data;
+  assign \$121  = local__results__r_out__file_addr == 5'h18;
+  assign \$122  = local__results__r_out__file_en & \$121 ;
+  assign \$123  = ^ local__results__r_out__data;
+  assign \$124  = local__results__r_out__file_addr == 5'h19;
+  assign \$125  = local__results__r_out__file_en & \$124 ;
+  assign \$126  = ^ local__results__r_out__data;
+  assign \$127  = local__results__z_out__file_addr == 5'h1a;
+  assign \$128  = local__results__z_out__file_en & \$127 ;
+  assign \$129  = ^ local__results__z_out__data;
+  assign \$130  = local__results__r_out__file_addr == 5'h1b;
+  assign \$131  = local__results__r_out__file_en & \$130 ;
+  assign \$132  = ^ local__results__r_out__data;
+  assign \$133  = local__results__r_out__file_addr == 5'h1c;
+  assign \$134  = local__results__r_out__file_en & \$133 ;
+  assign \$135  = ^ local__results__r_out__data;
+  assign \$136  = local__results__z_out__file_addr == 5'h1d;
+  assign \$137  = local__results__z_out__file_en & \$136 ;
+  assign \$138  = ^ local__results__z_out__data;
+  assign \$139  = local__results__r_out__file_addr == 5'h1e;
+  assign \$140  = local__results__r_out__file_en & \$139 ;
+  assign \$141  = ^ local__results__r_out__data;
+  assign \$142  = bus__rd | bus__wr;
+  assign \$143  = bus__cs & \$142 ;
+  assign \$144  = bus_first & bus__wr;
+  assign \$145  = ~ bus__rd;
+  assign \$146  = \$144  & \$145 ;
+  assign \$149  = \$148  & fw_hit;
+  assign \$150  = ~ fw_is_input;
+  assign \$151  = ! fw_part;
+  assign \$152  = fw_expect == bus__gab;
+  assign \$153  = fw_expecting & \$152 ;
+  assign \$154  = \$151  | \$153 ;
+  assign \$155  = ~ \$154 ;
+  assign \$156  = \$150  | \$155 ;
+  assign \$157  = bus__gab + 1'h1;
+  assign \$158  = ~ fw_last;
+  assign \$159  = bus_first & bus__wr;
+  assign \$160  = ~ bus__rd;
+  assign \$161  = \$159  & \$160 ;
+  assign \$164  = \$163  & fw_hit;
+  assign \$165  = \$164  & fw_last;
+  assign \$166  = \$165  & fw_is_input;
+  assign \$167  = ~ ok;
+  assign \$168  = fw_convert3 & \$167 ;
+  assign \$169  = bus_first & bus__rd;
+  assign \$172  = \$171  & fw_hit;
   \ikcordic_top.io.from_fixed  from_fixed (
     .clk(clk),
     .code(fw_read_value),
@@ -13411,1678 +15371,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$633  = local__file__0;
+    \$700  = local__file__0;
     if (\$2 ) begin
-      \$633  = local__results__r_out__data;
+      \$700  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$633  = h_py;
-    end
-    if (rst) begin
-      \$633  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$634  = local__file__1;
-    if (\$4 ) begin
-      \$634  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$634  = h_px;
-    end
-    if (rst) begin
-      \$634  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$635  = local__file__2;
-    if (\$6 ) begin
-      \$635  = local__results__x_out__data;
-    end
-    if (\$8 ) begin
-      \$635  = local__results__y_out__data;
-    end
-    if (\$10 ) begin
-      \$635  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$635  = h_pz;
-    end
-    if (rst) begin
-      \$635  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$636  = local__file__3;
-    if (\$12 ) begin
-      \$636  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$636  = h_cur1;
-    end
-    if (rst) begin
-      \$636  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$637  = local__file__4;
-    if (\$14 ) begin
-      \$637  = local__results__z_out__data;
-    end
-    if (\$16 ) begin
-      \$637  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$637  = h_cur4;
-    end
-    if (rst) begin
-      \$637  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$638  = local__file__5;
-    if (\$18 ) begin
-      \$638  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$638  = h_ay;
-    end
-    if (rst) begin
-      \$638  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$639  = local__file__6;
-    if (\$20 ) begin
-      \$639  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$639  = h_ny;
-    end
-    if (rst) begin
-      \$639  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$640  = local__file__7;
-    if (\$22 ) begin
-      \$640  = local__results__x_out__data;
-    end
-    if (\$24 ) begin
-      \$640  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$640  = h_oy;
-    end
-    if (rst) begin
-      \$640  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$641  = local__file__8;
-    if (\$26 ) begin
-      \$641  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$641  = h_ax;
-    end
-    if (rst) begin
-      \$641  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$642  = local__file__9;
-    if (\$28 ) begin
-      \$642  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$642  = h_cur5;
-    end
-    if (rst) begin
-      \$642  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$643  = local__file__10;
-    if (\$30 ) begin
-      \$643  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$643  = h_nx;
-    end
-    if (rst) begin
-      \$643  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$644  = local__file__11;
-    if (\$32 ) begin
-      \$644  = local__results__x_out__data;
-    end
-    if (\$34 ) begin
-      \$644  = local__results__y_out__data;
-    end
-    if (\$36 ) begin
-      \$644  = local__results__z_out__data;
-    end
-    if (\$38 ) begin
-      \$644  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$644  = h_ox;
-    end
-    if (rst) begin
-      \$644  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$645  = local__file__12;
-    if (\$40 ) begin
-      \$645  = local__results__z_out__data;
-    end
-    if (local__latch) begin
-      \$645  = h_cur2;
-    end
-    if (rst) begin
-      \$645  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$646  = local__file__13;
-    if (\$42 ) begin
-      \$646  = local__results__y_out__data;
-    end
-    if (\$44 ) begin
-      \$646  = local__results__z_out__data;
-    end
-    if (\$46 ) begin
-      \$646  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$646  = h_cur3;
-    end
-    if (rst) begin
-      \$646  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$647  = local__file__14;
-    if (\$48 ) begin
-      \$647  = local__results__y_out__data;
-    end
-    if (\$50 ) begin
-      \$647  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$647  = h_cur6;
-    end
-    if (rst) begin
-      \$647  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$648  = local__file__15;
-    if (\$52 ) begin
-      \$648  = local__results__y_out__data;
-    end
-    if (\$54 ) begin
-      \$648  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$648  = h_az;
-    end
-    if (rst) begin
-      \$648  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$649  = local__file__16;
-    if (\$56 ) begin
-      \$649  = local__results__z_out__data;
-    end
-    if (\$58 ) begin
-      \$649  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$649  = h_nz;
-    end
-    if (rst) begin
-      \$649  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$650  = local__file__17;
-    if (\$60 ) begin
-      \$650  = local__results__z_out__data;
-    end
-    if (\$62 ) begin
-      \$650  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$650  = h_oz;
-    end
-    if (rst) begin
-      \$650  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$651  = local__file__18;
-    if (\$64 ) begin
-      \$651  = local__results__y_out__data;
-    end
-    if (\$66 ) begin
-      \$651  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$651  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$652  = local__file__19;
-    if (\$68 ) begin
-      \$652  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$652  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$653  = local__file__20;
-    if (\$70 ) begin
-      \$653  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$653  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$654  = local__file__21;
-    if (\$72 ) begin
-      \$654  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$654  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$655  = local__file__22;
-    if (\$74 ) begin
-      \$655  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$655  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$656  = local__file__23;
-    if (\$76 ) begin
-      \$656  = local__results__x_out__data;
-    end
-    if (\$78 ) begin
-      \$656  = local__results__y_out__data;
-    end
-    if (\$80 ) begin
-      \$656  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$656  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$657  = local__file__24;
-    if (\$82 ) begin
-      \$657  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$657  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$658  = local__file__25;
-    if (\$84 ) begin
-      \$658  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$658  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$659  = local__file__26;
-    if (\$86 ) begin
-      \$659  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$659  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$660  = local__file__27;
-    if (\$88 ) begin
-      \$660  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$660  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$661  = local__file__28;
-    if (\$90 ) begin
-      \$661  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$661  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$662  = local__file__29;
-    if (\$92 ) begin
-      \$662  = local__results__z_out__data;
-    end
-    if (rst) begin
-      \$662  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$663  = local__file__30;
-    if (\$94 ) begin
-      \$663  = local__results__r_out__data;
-    end
-    if (rst) begin
-      \$663  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$664  = start;
-    if (rst) begin
-      \$664  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$665  = \$96 ;
-    if (rst) begin
-      \$665  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$666  = bus_fault;
-    if (bus_first) begin
-      \$666  = 1'h0;
-    end
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$666  = 1'h1;
-      end
-    end
-    if (\$293 ) begin
-      \$666  = 1'h1;
-    end
-    if (\$299 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            /* empty */;
-        default:
-            \$666  = 1'h1;
-      endcase
-    end
-    if (\$307 ) begin
-      (* full_case = 1 *)
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$666  = 1'h1;
-      endcase
-    end
-    if (\$335 ) begin
-      \$666  = 1'h1;
-    end
-    if (rst) begin
-      \$666  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$667  = 1'h0;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$667  = 1'h1;
-        end
-      end
-    end
-    if (rst) begin
-      \$667  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$668  = fw_held;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      casez (fw_part)
-        2'h0:
-            \$668 [15:0] = bus__gdb_w;
-        2'h1:
-            \$668 [31:16] = bus__gdb_w;
-        2'h2:
-            \$668 [47:32] = bus__gdb_w;
-        2'h3:
-            \$668 [63:48] = bus__gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$668  = 64'h0000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$669  = bus_err;
-    if (\$102 ) begin
-      if (\$109 ) begin
-        \$669  = 1'h1;
-      end
-    end
-    if (\$293 ) begin
-      \$669  = 1'h1;
-    end
-    if (\$299 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            /* empty */;
-        default:
-            \$669  = 1'h1;
-      endcase
-    end
-    if (\$307 ) begin
-      (* full_case = 1 *)
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$669  = 1'h1;
-      endcase
-    end
-    if (\$333 ) begin
-      if (bus__gdb_w[1]) begin
-        \$669  = 1'h0;
-      end
-    end
-    if (\$334 ) begin
-      \$669  = 1'h1;
-    end
-    if (rst) begin
-      \$669  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$670  = fw_expecting;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-        \$670  = 1'h0;
-      end else begin
-        \$670  = \$111 ;
-      end
-    end
-    if (rst) begin
-      \$670  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$671  = fw_expect;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        \$671  = \$110 [9:0];
-      end
-    end
-    if (rst) begin
-      \$671  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$672  = fw_convert_single;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$672  = fw_single;
-        end
-      end
-    end
-    if (rst) begin
-      \$672  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$673  = fw_target;
-    if (\$102 ) begin
-      (* full_case = 1 *)
-      if (\$109 ) begin
-      end else begin
-        if (fw_last) begin
-          \$673  = fw_index[4:0];
-        end
-      end
-    end
-    if (rst) begin
-      \$673  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$674  = { fw_write_wait[1:0], \$119  };
-    if (rst) begin
-      \$674  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$675  = fw_convert;
-    if (rst) begin
-      \$675  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$676  = fw_target;
-    if (rst) begin
-      \$676  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$677  = fw_convert1;
-    if (rst) begin
-      \$677  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$678  = fw_target1;
-    if (rst) begin
-      \$678  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$679  = fw_convert2;
-    if (rst) begin
-      \$679  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$680  = fw_target2;
-    if (rst) begin
-      \$680  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$681  = fw_refused;
-    if (\$121 ) begin
-      casez (fw_target3)
-        5'h00:
-            \$681 [0] = 1'h1;
-        5'h01:
-            \$681 [1] = 1'h1;
-        5'h02:
-            \$681 [2] = 1'h1;
-        5'h03:
-            \$681 [3] = 1'h1;
-        5'h04:
-            \$681 [4] = 1'h1;
-        5'h05:
-            \$681 [5] = 1'h1;
-        5'h06:
-            \$681 [6] = 1'h1;
-        5'h07:
-            \$681 [7] = 1'h1;
-        5'h08:
-            \$681 [8] = 1'h1;
-        5'h09:
-            \$681 [9] = 1'h1;
-        5'h0a:
-            \$681 [10] = 1'h1;
-        5'h0b:
-            \$681 [11] = 1'h1;
-        5'h0c:
-            \$681 [12] = 1'h1;
-        5'h0d:
-            \$681 [13] = 1'h1;
-        5'h0e:
-            \$681 [14] = 1'h1;
-        5'h0f:
-            \$681 [15] = 1'h1;
-        5'h10:
-            \$681 [16] = 1'h1;
-        5'h11:
-            \$681 [17] = 1'h1;
-      endcase
-    end
-    if (fw_clear_0) begin
-      \$681 [0] = 1'h0;
-    end
-    if (fw_clear_1) begin
-      \$681 [1] = 1'h0;
-    end
-    if (fw_clear_2) begin
-      \$681 [2] = 1'h0;
-    end
-    if (fw_clear_3) begin
-      \$681 [3] = 1'h0;
-    end
-    if (fw_clear_4) begin
-      \$681 [4] = 1'h0;
-    end
-    if (fw_clear_5) begin
-      \$681 [5] = 1'h0;
-    end
-    if (fw_clear_6) begin
-      \$681 [6] = 1'h0;
-    end
-    if (fw_clear_7) begin
-      \$681 [7] = 1'h0;
-    end
-    if (fw_clear_8) begin
-      \$681 [8] = 1'h0;
-    end
-    if (fw_clear_9) begin
-      \$681 [9] = 1'h0;
-    end
-    if (fw_clear_10) begin
-      \$681 [10] = 1'h0;
-    end
-    if (fw_clear_11) begin
-      \$681 [11] = 1'h0;
-    end
-    if (fw_clear_12) begin
-      \$681 [12] = 1'h0;
-    end
-    if (fw_clear_13) begin
-      \$681 [13] = 1'h0;
-    end
-    if (fw_clear_14) begin
-      \$681 [14] = 1'h0;
-    end
-    if (fw_clear_15) begin
-      \$681 [15] = 1'h0;
-    end
-    if (fw_clear_16) begin
-      \$681 [16] = 1'h0;
-    end
-    if (fw_clear_17) begin
-      \$681 [17] = 1'h0;
-    end
-    if (rst) begin
-      \$681  = 18'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$682  = fw_read_part;
-    if (\$125 ) begin
-      \$682  = fw_part;
-    end
-    if (rst) begin
-      \$682  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$683  = fw_read_single;
-    if (\$125 ) begin
-      \$683  = fw_single;
-    end
-    if (rst) begin
-      \$683  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$684  = fw_read_addr;
-    if (\$125 ) begin
-      \$684  = \$199 [9:0];
-    end
-    if (rst) begin
-      \$684  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$685  = fw_read_row;
-    if (\$125 ) begin
-      \$685  = \$273 [7:0];
-    end
-    if (rst) begin
-      \$685  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$686  = { fw_read_stage[2:0], \$277  };
-    if (rst) begin
-      \$686  = 4'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$687  = fw_read_value;
-    if (fw_read_stage[1]) begin
-      \$687  = \$282 ;
-    end
-    if (rst) begin
-      \$687  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$688  = fw_read_data;
-    if (fw_read_stage[3]) begin
-      \$688  = \$289 ;
-    end
-    if (rst) begin
-      \$688  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$689  = gdb_from_float;
-    if (\$290 ) begin
-      \$689  = \$292 ;
-    end
-    if (rst) begin
-      \$689  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$690  = gdb_reg;
-    if (\$293 ) begin
-      \$690  = 16'h0000;
-    end
-    if (\$299 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            \$690  = 16'h1c0d;
-        10'h001:
-            \$690  = 16'h0001;
-        10'h002:
-            \$690  = 16'h100c;
-        10'h003:
-            \$690  = 16'hf3ad;
-        10'h005:
-            \$690  = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
-        10'h006:
-            \$690  = local__status__err_code;
-        10'h007:
-            \$690  = local__status__cycles;
-        10'h008:
-            \$690  = { 14'h0000, irq__enable };
-        10'h009:
-            \$690  = { 14'h0000, irq__pending };
-        10'h036:
-            \$690  = { 13'h0000, local__status__sol_chosen };
-        10'h037:
-            \$690  = { 8'h00, local__status__sol_valid };
-        10'h038:
-            \$690  = { 8'h00, local__status__sol_singular };
-        10'h039:
-            \$690  = { 8'h00, local__status__sol_limits };
-        10'h010:
-            \$690  = h_px;
-        10'h011:
-            \$690  = h_py;
-        10'h012:
-            \$690  = h_pz;
-        10'h013:
-            \$690  = h_nx;
-        10'h014:
-            \$690  = h_ny;
-        10'h015:
-            \$690  = h_nz;
-        10'h016:
-            \$690  = h_ox;
-        10'h017:
-            \$690  = h_oy;
-        10'h018:
-            \$690  = h_oz;
-        10'h019:
-            \$690  = h_ax;
-        10'h01a:
-            \$690  = h_ay;
-        10'h01b:
-            \$690  = h_az;
-        10'h01c:
-            \$690  = h_cur1;
-        10'h01d:
-            \$690  = h_cur2;
-        10'h01e:
-            \$690  = h_cur3;
-        10'h01f:
-            \$690  = h_cur4;
-        10'h020:
-            \$690  = h_cur5;
-        10'h021:
-            \$690  = h_cur6;
-        10'h030:
-            \$690  = local__status__joints__0;
-        10'h031:
-            \$690  = local__status__joints__1;
-        10'h032:
-            \$690  = local__status__joints__2;
-        10'h033:
-            \$690  = local__status__joints__3;
-        10'h034:
-            \$690  = local__status__joints__4;
-        10'h035:
-            \$690  = local__status__joints__5;
-        10'h100:
-            \$690  = v_px;
-        10'h101:
-            \$690  = v_py;
-        10'h102:
-            \$690  = v_pz;
-        10'h103:
-            \$690  = v_nx;
-        10'h104:
-            \$690  = v_ny;
-        10'h105:
-            \$690  = v_nz;
-        10'h106:
-            \$690  = v_ox;
-        10'h107:
-            \$690  = v_oy;
-        10'h108:
-            \$690  = v_oz;
-        10'h109:
-            \$690  = v_ax;
-        10'h10a:
-            \$690  = v_ay;
-        10'h10b:
-            \$690  = v_az;
-        10'h10c:
-            \$690  = v_cur1;
-        10'h10d:
-            \$690  = v_cur2;
-        10'h10e:
-            \$690  = v_cur3;
-        10'h10f:
-            \$690  = v_cur4;
-        10'h110:
-            \$690  = v_cur5;
-        10'h111:
-            \$690  = v_cur6;
-        10'h112:
-            \$690  = 16'h0000;
-        10'h113:
-            \$690  = 16'hf000;
-        10'h114:
-            \$690  = 16'h0733;
-        10'h115:
-            \$690  = 16'hfd1f;
-        10'h116:
-            \$690  = 16'he30a;
-        10'h117:
-            \$690  = 16'h1ccd;
-        10'h118:
-            \$690  = 16'h1000;
-        10'h119:
-            \$690  = 16'h0800;
-        10'h11a:
-            \$690  = 16'hf800;
-        10'h11b:
-            \$690  = 16'h3244;
-        10'h11c:
-            \$690  = 16'h0004;
-        10'h11d:
-            \$690  = 16'h0004;
-        10'h11e:
-            \$690  = 16'h0004;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            /* empty */;
-        default:
-            \$690  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$690  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$691  = gdb_from_trace;
-    if (\$293 ) begin
-      \$691  = 1'h0;
-    end
-    if (\$299 ) begin
-      \$691  = 1'h0;
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            \$691  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$691  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$692  = irq__enable;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            \$692  = \$308 [1:0];
-      endcase
-    end
-    if (rst) begin
-      \$692  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$693  = h_px;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            \$693  = \$309 ;
-      endcase
-    end
-    if (rst) begin
-      \$693  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$694  = h_py;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            \$694  = \$310 ;
-      endcase
-    end
-    if (rst) begin
-      \$694  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$695  = h_pz;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            \$695  = \$311 ;
-      endcase
-    end
-    if (rst) begin
-      \$695  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$696  = h_nx;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            \$696  = \$312 ;
-      endcase
-    end
-    if (rst) begin
-      \$696  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$697  = h_ny;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            \$697  = \$313 ;
-      endcase
-    end
-    if (rst) begin
-      \$697  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$698  = h_nz;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            \$698  = \$314 ;
-      endcase
-    end
-    if (rst) begin
-      \$698  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$699  = h_ox;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            \$699  = \$315 ;
-      endcase
-    end
-    if (rst) begin
-      \$699  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$700  = h_oy;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            \$700  = \$316 ;
-      endcase
+      \$700  = h_py;
     end
     if (rst) begin
       \$700  = 16'h0000;
@@ -15090,63 +15384,25 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$701  = h_oz;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            \$701  = \$317 ;
-      endcase
+    \$701  = local__file_parity__0;
+    if (\$2 ) begin
+      \$701  = \$3 ;
+    end
+    if (local__latch) begin
+      \$701  = \$385 ;
     end
     if (rst) begin
-      \$701  = 16'h0000;
+      \$701  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$702  = h_ax;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            \$702  = \$318 ;
-      endcase
+    \$702  = local__file__1;
+    if (\$5 ) begin
+      \$702  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$702  = h_px;
     end
     if (rst) begin
       \$702  = 16'h0000;
@@ -15154,71 +15410,31 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$703  = h_ay;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            \$703  = \$319 ;
-      endcase
+    \$703  = local__file_parity__1;
+    if (\$5 ) begin
+      \$703  = \$6 ;
+    end
+    if (local__latch) begin
+      \$703  = \$384 ;
     end
     if (rst) begin
-      \$703  = 16'h0000;
+      \$703  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$704  = h_az;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            \$704  = \$320 ;
-      endcase
+    \$704  = local__file__2;
+    if (\$8 ) begin
+      \$704  = local__results__x_out__data;
+    end
+    if (\$11 ) begin
+      \$704  = local__results__y_out__data;
+    end
+    if (\$14 ) begin
+      \$704  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$704  = h_pz;
     end
     if (rst) begin
       \$704  = 16'h0000;
@@ -15226,79 +15442,31 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$705  = h_cur1;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            \$705  = \$321 ;
-      endcase
+    \$705  = local__file_parity__2;
+    if (\$8 ) begin
+      \$705  = \$9 ;
+    end
+    if (\$11 ) begin
+      \$705  = \$12 ;
+    end
+    if (\$14 ) begin
+      \$705  = \$15 ;
+    end
+    if (local__latch) begin
+      \$705  = \$386 ;
     end
     if (rst) begin
-      \$705  = 16'h0000;
+      \$705  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$706  = h_cur2;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            \$706  = \$322 ;
-      endcase
+    \$706  = local__file__3;
+    if (\$17 ) begin
+      \$706  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$706  = h_cur1;
     end
     if (rst) begin
       \$706  = 16'h0000;
@@ -15306,87 +15474,28 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$707  = h_cur3;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            \$707  = \$323 ;
-      endcase
+    \$707  = local__file_parity__3;
+    if (\$17 ) begin
+      \$707  = \$18 ;
+    end
+    if (local__latch) begin
+      \$707  = \$396 ;
     end
     if (rst) begin
-      \$707  = 16'h0000;
+      \$707  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$708  = h_cur4;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            \$708  = \$324 ;
-      endcase
+    \$708  = local__file__4;
+    if (\$20 ) begin
+      \$708  = local__results__z_out__data;
+    end
+    if (\$23 ) begin
+      \$708  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$708  = h_cur4;
     end
     if (rst) begin
       \$708  = 16'h0000;
@@ -15394,95 +15503,28 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$709  = h_cur5;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            \$709  = \$325 ;
-      endcase
+    \$709  = local__file_parity__4;
+    if (\$20 ) begin
+      \$709  = \$21 ;
+    end
+    if (\$23 ) begin
+      \$709  = \$24 ;
+    end
+    if (local__latch) begin
+      \$709  = \$399 ;
     end
     if (rst) begin
-      \$709  = 16'h0000;
+      \$709  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$710  = h_cur6;
-    if (\$307 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            \$710  = \$326 ;
-      endcase
+    \$710  = local__file__5;
+    if (\$26 ) begin
+      \$710  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$710  = h_ay;
     end
     if (rst) begin
       \$710  = 16'h0000;
@@ -15490,16 +15532,25 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$711  = \$336 ;
+    \$711  = local__file_parity__5;
+    if (\$26 ) begin
+      \$711  = \$27 ;
+    end
+    if (local__latch) begin
+      \$711  = \$394 ;
+    end
     if (rst) begin
       \$711  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$712  = v_px;
+    \$712  = local__file__6;
+    if (\$29 ) begin
+      \$712  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$712  = h_px;
+      \$712  = h_ny;
     end
     if (rst) begin
       \$712  = 16'h0000;
@@ -15507,19 +15558,28 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$713  = v_py;
+    \$713  = local__file_parity__6;
+    if (\$29 ) begin
+      \$713  = \$30 ;
+    end
     if (local__latch) begin
-      \$713  = h_py;
+      \$713  = \$388 ;
     end
     if (rst) begin
-      \$713  = 16'h0000;
+      \$713  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$714  = v_pz;
+    \$714  = local__file__7;
+    if (\$32 ) begin
+      \$714  = local__results__x_out__data;
+    end
+    if (\$35 ) begin
+      \$714  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$714  = h_pz;
+      \$714  = h_oy;
     end
     if (rst) begin
       \$714  = 16'h0000;
@@ -15527,19 +15587,28 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$715  = v_nx;
+    \$715  = local__file_parity__7;
+    if (\$32 ) begin
+      \$715  = \$33 ;
+    end
+    if (\$35 ) begin
+      \$715  = \$36 ;
+    end
     if (local__latch) begin
-      \$715  = h_nx;
+      \$715  = \$391 ;
     end
     if (rst) begin
-      \$715  = 16'h0000;
+      \$715  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$716  = v_ny;
+    \$716  = local__file__8;
+    if (\$38 ) begin
+      \$716  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$716  = h_ny;
+      \$716  = h_ax;
     end
     if (rst) begin
       \$716  = 16'h0000;
@@ -15547,19 +15616,25 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$717  = v_nz;
+    \$717  = local__file_parity__8;
+    if (\$38 ) begin
+      \$717  = \$39 ;
+    end
     if (local__latch) begin
-      \$717  = h_nz;
+      \$717  = \$393 ;
     end
     if (rst) begin
-      \$717  = 16'h0000;
+      \$717  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$718  = v_ox;
+    \$718  = local__file__9;
+    if (\$41 ) begin
+      \$718  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$718  = h_ox;
+      \$718  = h_cur5;
     end
     if (rst) begin
       \$718  = 16'h0000;
@@ -15567,19 +15642,25 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$719  = v_oy;
+    \$719  = local__file_parity__9;
+    if (\$41 ) begin
+      \$719  = \$42 ;
+    end
     if (local__latch) begin
-      \$719  = h_oy;
+      \$719  = \$400 ;
     end
     if (rst) begin
-      \$719  = 16'h0000;
+      \$719  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$720  = v_oz;
+    \$720  = local__file__10;
+    if (\$44 ) begin
+      \$720  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$720  = h_oz;
+      \$720  = h_nx;
     end
     if (rst) begin
       \$720  = 16'h0000;
@@ -15587,19 +15668,34 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$721  = v_ax;
+    \$721  = local__file_parity__10;
+    if (\$44 ) begin
+      \$721  = \$45 ;
+    end
     if (local__latch) begin
-      \$721  = h_ax;
+      \$721  = \$387 ;
     end
     if (rst) begin
-      \$721  = 16'h0000;
+      \$721  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$722  = v_ay;
+    \$722  = local__file__11;
+    if (\$47 ) begin
+      \$722  = local__results__x_out__data;
+    end
+    if (\$50 ) begin
+      \$722  = local__results__y_out__data;
+    end
+    if (\$53 ) begin
+      \$722  = local__results__z_out__data;
+    end
+    if (\$56 ) begin
+      \$722  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$722  = h_ay;
+      \$722  = h_ox;
     end
     if (rst) begin
       \$722  = 16'h0000;
@@ -15607,19 +15703,34 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$723  = v_az;
+    \$723  = local__file_parity__11;
+    if (\$47 ) begin
+      \$723  = \$48 ;
+    end
+    if (\$50 ) begin
+      \$723  = \$51 ;
+    end
+    if (\$53 ) begin
+      \$723  = \$54 ;
+    end
+    if (\$56 ) begin
+      \$723  = \$57 ;
+    end
     if (local__latch) begin
-      \$723  = h_az;
+      \$723  = \$390 ;
     end
     if (rst) begin
-      \$723  = 16'h0000;
+      \$723  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$724  = v_cur1;
+    \$724  = local__file__12;
+    if (\$59 ) begin
+      \$724  = local__results__z_out__data;
+    end
     if (local__latch) begin
-      \$724  = h_cur1;
+      \$724  = h_cur2;
     end
     if (rst) begin
       \$724  = 16'h0000;
@@ -15627,17 +15738,29 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$725  = v_cur2;
+    \$725  = local__file_parity__12;
+    if (\$59 ) begin
+      \$725  = \$60 ;
+    end
     if (local__latch) begin
-      \$725  = h_cur2;
+      \$725  = \$397 ;
     end
     if (rst) begin
-      \$725  = 16'h0000;
+      \$725  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$726  = v_cur3;
+    \$726  = local__file__13;
+    if (\$62 ) begin
+      \$726  = local__results__y_out__data;
+    end
+    if (\$65 ) begin
+      \$726  = local__results__z_out__data;
+    end
+    if (\$68 ) begin
+      \$726  = local__results__r_out__data;
+    end
     if (local__latch) begin
       \$726  = h_cur3;
     end
@@ -15647,19 +15770,34 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$727  = v_cur4;
+    \$727  = local__file_parity__13;
+    if (\$62 ) begin
+      \$727  = \$63 ;
+    end
+    if (\$65 ) begin
+      \$727  = \$66 ;
+    end
+    if (\$68 ) begin
+      \$727  = \$69 ;
+    end
     if (local__latch) begin
-      \$727  = h_cur4;
+      \$727  = \$398 ;
     end
     if (rst) begin
-      \$727  = 16'h0000;
+      \$727  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$728  = v_cur5;
+    \$728  = local__file__14;
+    if (\$71 ) begin
+      \$728  = local__results__y_out__data;
+    end
+    if (\$74 ) begin
+      \$728  = local__results__r_out__data;
+    end
     if (local__latch) begin
-      \$728  = h_cur5;
+      \$728  = h_cur6;
     end
     if (rst) begin
       \$728  = 16'h0000;
@@ -15667,62 +15805,2296 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$729  = v_cur6;
+    \$729  = local__file_parity__14;
+    if (\$71 ) begin
+      \$729  = \$72 ;
+    end
+    if (\$74 ) begin
+      \$729  = \$75 ;
+    end
     if (local__latch) begin
-      \$729  = h_cur6;
+      \$729  = \$401 ;
     end
     if (rst) begin
-      \$729  = 16'h0000;
+      \$729  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$730  = local__file__15;
+    if (\$77 ) begin
+      \$730  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
+      \$730  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$730  = h_az;
+    end
+    if (rst) begin
+      \$730  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$731  = local__file_parity__15;
+    if (\$77 ) begin
+      \$731  = \$78 ;
+    end
+    if (\$80 ) begin
+      \$731  = \$81 ;
+    end
+    if (local__latch) begin
+      \$731  = \$395 ;
+    end
+    if (rst) begin
+      \$731  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$732  = local__file__16;
+    if (\$83 ) begin
+      \$732  = local__results__z_out__data;
+    end
+    if (\$86 ) begin
+      \$732  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$732  = h_nz;
+    end
+    if (rst) begin
+      \$732  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$733  = local__file_parity__16;
+    if (\$83 ) begin
+      \$733  = \$84 ;
+    end
+    if (\$86 ) begin
+      \$733  = \$87 ;
+    end
+    if (local__latch) begin
+      \$733  = \$389 ;
+    end
+    if (rst) begin
+      \$733  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$734  = local__file__17;
+    if (\$89 ) begin
+      \$734  = local__results__z_out__data;
+    end
+    if (\$92 ) begin
+      \$734  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$734  = h_oz;
+    end
+    if (rst) begin
+      \$734  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$735  = local__file_parity__17;
+    if (\$89 ) begin
+      \$735  = \$90 ;
+    end
+    if (\$92 ) begin
+      \$735  = \$93 ;
+    end
+    if (local__latch) begin
+      \$735  = \$392 ;
+    end
+    if (rst) begin
+      \$735  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$736  = local__file__18;
+    if (\$95 ) begin
+      \$736  = local__results__y_out__data;
+    end
+    if (\$98 ) begin
+      \$736  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$736  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$737  = local__file_parity__18;
+    if (\$95 ) begin
+      \$737  = \$96 ;
+    end
+    if (\$98 ) begin
+      \$737  = \$99 ;
+    end
+    if (rst) begin
+      \$737  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$738  = local__file__19;
+    if (\$101 ) begin
+      \$738  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$738  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$739  = local__file_parity__19;
+    if (\$101 ) begin
+      \$739  = \$102 ;
+    end
+    if (rst) begin
+      \$739  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$740  = local__file__20;
+    if (\$104 ) begin
+      \$740  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$740  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$741  = local__file_parity__20;
+    if (\$104 ) begin
+      \$741  = \$105 ;
+    end
+    if (rst) begin
+      \$741  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$742  = local__file__21;
+    if (\$107 ) begin
+      \$742  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$742  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$743  = local__file_parity__21;
+    if (\$107 ) begin
+      \$743  = \$108 ;
+    end
+    if (rst) begin
+      \$743  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$744  = local__file__22;
+    if (\$110 ) begin
+      \$744  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$744  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$745  = local__file_parity__22;
+    if (\$110 ) begin
+      \$745  = \$111 ;
+    end
+    if (rst) begin
+      \$745  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$746  = local__file__23;
+    if (\$113 ) begin
+      \$746  = local__results__x_out__data;
+    end
+    if (\$116 ) begin
+      \$746  = local__results__y_out__data;
+    end
+    if (\$119 ) begin
+      \$746  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$746  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$747  = local__file_parity__23;
+    if (\$113 ) begin
+      \$747  = \$114 ;
+    end
+    if (\$116 ) begin
+      \$747  = \$117 ;
+    end
+    if (\$119 ) begin
+      \$747  = \$120 ;
+    end
+    if (rst) begin
+      \$747  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$748  = local__file__24;
+    if (\$122 ) begin
+      \$748  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$748  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$749  = local__file_parity__24;
+    if (\$122 ) begin
+      \$749  = \$123 ;
+    end
+    if (rst) begin
+      \$749  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$750  = local__file__25;
+    if (\$125 ) begin
+      \$750  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$750  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$751  = local__file_parity__25;
+    if (\$125 ) begin
+      \$751  = \$126 ;
+    end
+    if (rst) begin
+      \$751  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$752  = local__file__26;
+    if (\$128 ) begin
+      \$752  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$752  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$753  = local__file_parity__26;
+    if (\$128 ) begin
+      \$753  = \$129 ;
+    end
+    if (rst) begin
+      \$753  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$754  = local__file__27;
+    if (\$131 ) begin
+      \$754  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$754  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$755  = local__file_parity__27;
+    if (\$131 ) begin
+      \$755  = \$132 ;
+    end
+    if (rst) begin
+      \$755  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$756  = local__file__28;
+    if (\$134 ) begin
+      \$756  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$756  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$757  = local__file_parity__28;
+    if (\$134 ) begin
+      \$757  = \$135 ;
+    end
+    if (rst) begin
+      \$757  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$758  = local__file__29;
+    if (\$137 ) begin
+      \$758  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$758  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$759  = local__file_parity__29;
+    if (\$137 ) begin
+      \$759  = \$138 ;
+    end
+    if (rst) begin
+      \$759  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$760  = local__file__30;
+    if (\$140 ) begin
+      \$760  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$760  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$761  = local__file_parity__30;
+    if (\$140 ) begin
+      \$761  = \$141 ;
+    end
+    if (rst) begin
+      \$761  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$762  = start;
+    if (rst) begin
+      \$762  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$763  = \$143 ;
+    if (rst) begin
+      \$763  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$764  = bus_fault;
+    if (bus_first) begin
+      \$764  = 1'h0;
+    end
+    if (\$149 ) begin
+      if (\$156 ) begin
+        \$764  = 1'h1;
+      end
+    end
+    if (\$340 ) begin
+      \$764  = 1'h1;
+    end
+    if (\$346 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$764  = 1'h1;
+      endcase
+    end
+    if (\$354 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$764  = 1'h1;
+      endcase
+    end
+    if (\$382 ) begin
+      \$764  = 1'h1;
+    end
+    if (rst) begin
+      \$764  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$765  = 1'h0;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      if (\$156 ) begin
+      end else begin
+        if (fw_last) begin
+          \$765  = 1'h1;
+        end
+      end
+    end
+    if (rst) begin
+      \$765  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$766  = fw_held;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      casez (fw_part)
+        2'h0:
+            \$766 [15:0] = bus__gdb_w;
+        2'h1:
+            \$766 [31:16] = bus__gdb_w;
+        2'h2:
+            \$766 [47:32] = bus__gdb_w;
+        2'h3:
+            \$766 [63:48] = bus__gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$766  = 64'h0000000000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$767  = bus_err;
+    if (\$149 ) begin
+      if (\$156 ) begin
+        \$767  = 1'h1;
+      end
+    end
+    if (\$340 ) begin
+      \$767  = 1'h1;
+    end
+    if (\$346 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$767  = 1'h1;
+      endcase
+    end
+    if (\$354 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h004:
+            /* empty */;
+        default:
+            \$767  = 1'h1;
+      endcase
+    end
+    if (\$380 ) begin
+      if (bus__gdb_w[1]) begin
+        \$767  = 1'h0;
+      end
+    end
+    if (\$381 ) begin
+      \$767  = 1'h1;
+    end
+    if (rst) begin
+      \$767  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$768  = fw_expecting;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      if (\$156 ) begin
+        \$768  = 1'h0;
+      end else begin
+        \$768  = \$158 ;
+      end
+    end
+    if (rst) begin
+      \$768  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$769  = fw_expect;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      if (\$156 ) begin
+      end else begin
+        \$769  = \$157 [9:0];
+      end
+    end
+    if (rst) begin
+      \$769  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$770  = fw_convert_single;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      if (\$156 ) begin
+      end else begin
+        if (fw_last) begin
+          \$770  = fw_single;
+        end
+      end
+    end
+    if (rst) begin
+      \$770  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$771  = fw_target;
+    if (\$149 ) begin
+      (* full_case = 1 *)
+      if (\$156 ) begin
+      end else begin
+        if (fw_last) begin
+          \$771  = fw_index[4:0];
+        end
+      end
+    end
+    if (rst) begin
+      \$771  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$772  = { fw_write_wait[1:0], \$166  };
+    if (rst) begin
+      \$772  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$773  = fw_convert;
+    if (rst) begin
+      \$773  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$774  = fw_target;
+    if (rst) begin
+      \$774  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$775  = fw_convert1;
+    if (rst) begin
+      \$775  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$776  = fw_target1;
+    if (rst) begin
+      \$776  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$777  = fw_convert2;
+    if (rst) begin
+      \$777  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$778  = fw_target2;
+    if (rst) begin
+      \$778  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$779  = fw_refused;
+    if (\$168 ) begin
+      casez (fw_target3)
+        5'h00:
+            \$779 [0] = 1'h1;
+        5'h01:
+            \$779 [1] = 1'h1;
+        5'h02:
+            \$779 [2] = 1'h1;
+        5'h03:
+            \$779 [3] = 1'h1;
+        5'h04:
+            \$779 [4] = 1'h1;
+        5'h05:
+            \$779 [5] = 1'h1;
+        5'h06:
+            \$779 [6] = 1'h1;
+        5'h07:
+            \$779 [7] = 1'h1;
+        5'h08:
+            \$779 [8] = 1'h1;
+        5'h09:
+            \$779 [9] = 1'h1;
+        5'h0a:
+            \$779 [10] = 1'h1;
+        5'h0b:
+            \$779 [11] = 1'h1;
+        5'h0c:
+            \$779 [12] = 1'h1;
+        5'h0d:
+            \$779 [13] = 1'h1;
+        5'h0e:
+            \$779 [14] = 1'h1;
+        5'h0f:
+            \$779 [15] = 1'h1;
+        5'h10:
+            \$779 [16] = 1'h1;
+        5'h11:
+            \$779 [17] = 1'h1;
+      endcase
+    end
+    if (fw_clear_0) begin
+      \$779 [0] = 1'h0;
+    end
+    if (fw_clear_1) begin
+      \$779 [1] = 1'h0;
+    end
+    if (fw_clear_2) begin
+      \$779 [2] = 1'h0;
+    end
+    if (fw_clear_3) begin
+      \$779 [3] = 1'h0;
+    end
+    if (fw_clear_4) begin
+      \$779 [4] = 1'h0;
+    end
+    if (fw_clear_5) begin
+      \$779 [5] = 1'h0;
+    end
+    if (fw_clear_6) begin
+      \$779 [6] = 1'h0;
+    end
+    if (fw_clear_7) begin
+      \$779 [7] = 1'h0;
+    end
+    if (fw_clear_8) begin
+      \$779 [8] = 1'h0;
+    end
+    if (fw_clear_9) begin
+      \$779 [9] = 1'h0;
+    end
+    if (fw_clear_10) begin
+      \$779 [10] = 1'h0;
+    end
+    if (fw_clear_11) begin
+      \$779 [11] = 1'h0;
+    end
+    if (fw_clear_12) begin
+      \$779 [12] = 1'h0;
+    end
+    if (fw_clear_13) begin
+      \$779 [13] = 1'h0;
+    end
+    if (fw_clear_14) begin
+      \$779 [14] = 1'h0;
+    end
+    if (fw_clear_15) begin
+      \$779 [15] = 1'h0;
+    end
+    if (fw_clear_16) begin
+      \$779 [16] = 1'h0;
+    end
+    if (fw_clear_17) begin
+      \$779 [17] = 1'h0;
+    end
+    if (rst) begin
+      \$779  = 18'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$780  = fw_read_part;
+    if (\$172 ) begin
+      \$780  = fw_part;
+    end
+    if (rst) begin
+      \$780  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$781  = fw_read_single;
+    if (\$172 ) begin
+      \$781  = fw_single;
+    end
+    if (rst) begin
+      \$781  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$782  = fw_read_addr;
+    if (\$172 ) begin
+      \$782  = \$246 [9:0];
+    end
+    if (rst) begin
+      \$782  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$783  = fw_read_row;
+    if (\$172 ) begin
+      \$783  = \$320 [7:0];
+    end
+    if (rst) begin
+      \$783  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$784  = { fw_read_stage[2:0], \$324  };
+    if (rst) begin
+      \$784  = 4'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$785  = fw_read_value;
+    if (fw_read_stage[1]) begin
+      \$785  = \$329 ;
+    end
+    if (rst) begin
+      \$785  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$786  = fw_read_data;
+    if (fw_read_stage[3]) begin
+      \$786  = \$336 ;
+    end
+    if (rst) begin
+      \$786  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$787  = gdb_from_float;
+    if (\$337 ) begin
+      \$787  = \$339 ;
+    end
+    if (rst) begin
+      \$787  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$788  = gdb_reg;
+    if (\$340 ) begin
+      \$788  = 16'h0000;
+    end
+    if (\$346 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            \$788  = 16'h1c0d;
+        10'h001:
+            \$788  = 16'h0001;
+        10'h002:
+            \$788  = 16'h100c;
+        10'h003:
+            \$788  = 16'hf3ad;
+        10'h005:
+            \$788  = { 5'h00, \$409 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        10'h006:
+            \$788  = local__status__err_code;
+        10'h007:
+            \$788  = local__status__cycles;
+        10'h008:
+            \$788  = { 13'h0000, irq__enable };
+        10'h009:
+            \$788  = { 13'h0000, irq__pending };
+        10'h036:
+            \$788  = { 13'h0000, local__status__sol_chosen };
+        10'h037:
+            \$788  = { 8'h00, local__status__sol_valid };
+        10'h038:
+            \$788  = { 8'h00, local__status__sol_singular };
+        10'h039:
+            \$788  = { 8'h00, local__status__sol_limits };
+        10'h010:
+            \$788  = h_px;
+        10'h011:
+            \$788  = h_py;
+        10'h012:
+            \$788  = h_pz;
+        10'h013:
+            \$788  = h_nx;
+        10'h014:
+            \$788  = h_ny;
+        10'h015:
+            \$788  = h_nz;
+        10'h016:
+            \$788  = h_ox;
+        10'h017:
+            \$788  = h_oy;
+        10'h018:
+            \$788  = h_oz;
+        10'h019:
+            \$788  = h_ax;
+        10'h01a:
+            \$788  = h_ay;
+        10'h01b:
+            \$788  = h_az;
+        10'h01c:
+            \$788  = h_cur1;
+        10'h01d:
+            \$788  = h_cur2;
+        10'h01e:
+            \$788  = h_cur3;
+        10'h01f:
+            \$788  = h_cur4;
+        10'h020:
+            \$788  = h_cur5;
+        10'h021:
+            \$788  = h_cur6;
+        10'h030:
+            \$788  = local__status__joints__0;
+        10'h031:
+            \$788  = local__status__joints__1;
+        10'h032:
+            \$788  = local__status__joints__2;
+        10'h033:
+            \$788  = local__status__joints__3;
+        10'h034:
+            \$788  = local__status__joints__4;
+        10'h035:
+            \$788  = local__status__joints__5;
+        10'h100:
+            \$788  = v_px;
+        10'h101:
+            \$788  = v_py;
+        10'h102:
+            \$788  = v_pz;
+        10'h103:
+            \$788  = v_nx;
+        10'h104:
+            \$788  = v_ny;
+        10'h105:
+            \$788  = v_nz;
+        10'h106:
+            \$788  = v_ox;
+        10'h107:
+            \$788  = v_oy;
+        10'h108:
+            \$788  = v_oz;
+        10'h109:
+            \$788  = v_ax;
+        10'h10a:
+            \$788  = v_ay;
+        10'h10b:
+            \$788  = v_az;
+        10'h10c:
+            \$788  = v_cur1;
+        10'h10d:
+            \$788  = v_cur2;
+        10'h10e:
+            \$788  = v_cur3;
+        10'h10f:
+            \$788  = v_cur4;
+        10'h110:
+            \$788  = v_cur5;
+        10'h111:
+            \$788  = v_cur6;
+        10'h112:
+            \$788  = 16'h0000;
+        10'h113:
+            \$788  = 16'hf000;
+        10'h114:
+            \$788  = 16'h0733;
+        10'h115:
+            \$788  = 16'hfd1f;
+        10'h116:
+            \$788  = 16'he30a;
+        10'h117:
+            \$788  = 16'h1ccd;
+        10'h118:
+            \$788  = 16'h1000;
+        10'h119:
+            \$788  = 16'h0800;
+        10'h11a:
+            \$788  = 16'hf800;
+        10'h11b:
+            \$788  = 16'h3244;
+        10'h11c:
+            \$788  = 16'h0004;
+        10'h11d:
+            \$788  = 16'h0004;
+        10'h11e:
+            \$788  = 16'h0004;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$788  = 16'h0000;
+      endcase
+    end
+    if (rst) begin
+      \$788  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$789  = gdb_from_trace;
+    if (\$340 ) begin
+      \$789  = 1'h0;
+    end
+    if (\$346 ) begin
+      \$789  = 1'h0;
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            \$789  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$789  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$790  = irq__enable;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            \$790  = \$355 [2:0];
+      endcase
+    end
+    if (rst) begin
+      \$790  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$791  = h_px;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            \$791  = \$356 ;
+      endcase
+    end
+    if (rst) begin
+      \$791  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$792  = h_py;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            \$792  = \$357 ;
+      endcase
+    end
+    if (rst) begin
+      \$792  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$793  = h_pz;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            \$793  = \$358 ;
+      endcase
+    end
+    if (rst) begin
+      \$793  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$794  = h_nx;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$794  = \$359 ;
+      endcase
+    end
+    if (rst) begin
+      \$794  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$795  = h_ny;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$795  = \$360 ;
+      endcase
+    end
+    if (rst) begin
+      \$795  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$796  = h_nz;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$796  = \$361 ;
+      endcase
+    end
+    if (rst) begin
+      \$796  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$797  = h_ox;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            \$797  = \$362 ;
+      endcase
+    end
+    if (rst) begin
+      \$797  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$798  = h_oy;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            \$798  = \$363 ;
+      endcase
+    end
+    if (rst) begin
+      \$798  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$799  = h_oz;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            \$799  = \$364 ;
+      endcase
+    end
+    if (rst) begin
+      \$799  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$800  = h_ax;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            \$800  = \$365 ;
+      endcase
+    end
+    if (rst) begin
+      \$800  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$801  = h_ay;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$801  = \$366 ;
+      endcase
+    end
+    if (rst) begin
+      \$801  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$802  = h_az;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$802  = \$367 ;
+      endcase
+    end
+    if (rst) begin
+      \$802  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$803  = h_cur1;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$803  = \$368 ;
+      endcase
+    end
+    if (rst) begin
+      \$803  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$804  = h_cur2;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$804  = \$369 ;
+      endcase
+    end
+    if (rst) begin
+      \$804  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$805  = h_cur3;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            \$805  = \$370 ;
+      endcase
+    end
+    if (rst) begin
+      \$805  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$806  = h_cur4;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            \$806  = \$371 ;
+      endcase
+    end
+    if (rst) begin
+      \$806  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$807  = h_cur5;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            \$807  = \$372 ;
+      endcase
+    end
+    if (rst) begin
+      \$807  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$808  = h_cur6;
+    if (\$354 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            \$808  = \$373 ;
+      endcase
+    end
+    if (rst) begin
+      \$808  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$809  = \$383 ;
+    if (rst) begin
+      \$809  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$810  = v_px;
+    if (local__latch) begin
+      \$810  = h_px;
+    end
+    if (rst) begin
+      \$810  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$811  = v_py;
+    if (local__latch) begin
+      \$811  = h_py;
+    end
+    if (rst) begin
+      \$811  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$812  = v_pz;
+    if (local__latch) begin
+      \$812  = h_pz;
+    end
+    if (rst) begin
+      \$812  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$813  = v_nx;
+    if (local__latch) begin
+      \$813  = h_nx;
+    end
+    if (rst) begin
+      \$813  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$814  = v_ny;
+    if (local__latch) begin
+      \$814  = h_ny;
+    end
+    if (rst) begin
+      \$814  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$815  = v_nz;
+    if (local__latch) begin
+      \$815  = h_nz;
+    end
+    if (rst) begin
+      \$815  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$816  = v_ox;
+    if (local__latch) begin
+      \$816  = h_ox;
+    end
+    if (rst) begin
+      \$816  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$817  = v_oy;
+    if (local__latch) begin
+      \$817  = h_oy;
+    end
+    if (rst) begin
+      \$817  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$818  = v_oz;
+    if (local__latch) begin
+      \$818  = h_oz;
+    end
+    if (rst) begin
+      \$818  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$819  = v_ax;
+    if (local__latch) begin
+      \$819  = h_ax;
+    end
+    if (rst) begin
+      \$819  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$820  = v_ay;
+    if (local__latch) begin
+      \$820  = h_ay;
+    end
+    if (rst) begin
+      \$820  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$821  = v_az;
+    if (local__latch) begin
+      \$821  = h_az;
+    end
+    if (rst) begin
+      \$821  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$822  = v_cur1;
+    if (local__latch) begin
+      \$822  = h_cur1;
+    end
+    if (rst) begin
+      \$822  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$823  = v_cur2;
+    if (local__latch) begin
+      \$823  = h_cur2;
+    end
+    if (rst) begin
+      \$823  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$824  = v_cur3;
+    if (local__latch) begin
+      \$824  = h_cur3;
+    end
+    if (rst) begin
+      \$824  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$825  = v_cur4;
+    if (local__latch) begin
+      \$825  = h_cur4;
+    end
+    if (rst) begin
+      \$825  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$826  = v_cur5;
+    if (local__latch) begin
+      \$826  = h_cur5;
+    end
+    if (rst) begin
+      \$826  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$827  = v_cur6;
+    if (local__latch) begin
+      \$827  = h_cur6;
+    end
+    if (rst) begin
+      \$827  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_index = 7'h00;
-    if (\$390 ) begin
+    if (\$457 ) begin
       fw_index = bus__gab[8:2];
     end
-    if (\$422 ) begin
-      fw_index = { \$423 [1:0], bus__gab[5:1] };
+    if (\$489 ) begin
+      fw_index = { \$490 [1:0], bus__gab[5:1] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_part = 2'h0;
-    if (\$390 ) begin
+    if (\$457 ) begin
       fw_part = bus__gab[1:0];
     end
-    if (\$422 ) begin
+    if (\$489 ) begin
       fw_part = { 1'h0, bus__gab[0] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_last = 1'h0;
-    if (\$390 ) begin
-      fw_last = \$391 ;
+    if (\$457 ) begin
+      fw_last = \$458 ;
     end
-    if (\$422 ) begin
-      fw_last = \$426 ;
+    if (\$489 ) begin
+      fw_last = \$493 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_single = 1'h0;
-    if (\$390 ) begin
+    if (\$457 ) begin
       fw_single = 1'h0;
     end
-    if (\$422 ) begin
+    if (\$489 ) begin
       fw_single = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_is_input = 1'h0;
-    if (\$390 ) begin
-      fw_is_input = \$398 ;
+    if (\$457 ) begin
+      fw_is_input = \$465 ;
     end
-    if (\$422 ) begin
-      fw_is_input = \$437 ;
+    if (\$489 ) begin
+      fw_is_input = \$504 ;
     end
   end
   always @* begin
@@ -15786,7 +18158,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_0 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15798,7 +18170,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_1 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15812,7 +18184,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_2 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15828,7 +18200,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_3 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15846,7 +18218,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_4 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15866,7 +18238,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_5 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15888,7 +18260,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_6 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15912,7 +18284,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_7 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15938,7 +18310,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_8 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15966,7 +18338,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_9 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -15996,7 +18368,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_10 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16028,7 +18400,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_11 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16062,7 +18434,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_12 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16098,7 +18470,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_13 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16136,7 +18508,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_14 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16176,7 +18548,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_15 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16218,7 +18590,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_16 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16262,7 +18634,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_17 = 1'h0;
-    if (\$624 ) begin
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16307,8 +18679,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    irq__clear = 2'h0;
-    if (\$624 ) begin
+    irq__clear = 3'h0;
+    if (\$691 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -16349,177 +18721,177 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h021:
             /* empty */;
         10'h009:
-            irq__clear = bus__gdb_w[1:0];
+            irq__clear = bus__gdb_w[2:0];
       endcase
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     write_start = 1'h0;
-    if (\$631 ) begin
+    if (\$698 ) begin
       write_start = bus__gdb_w[0];
     end
   end
   assign fw_reissue_read = fw_read_stage[0];
-  assign status = { 6'h00, local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+  assign status = { 5'h00, \$409 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
   assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$179 ;
-  assign local__results__y_out__trace_en = \wp__en$181 ;
-  assign \wp__data$183  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$184 ;
-  assign local__results__z_out__trace_en = \wp__en$186 ;
-  assign \wp__data$188  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$189 ;
-  assign local__results__r_out__trace_en = \wp__en$191 ;
-  assign \wp__data$193  = local__results__r_out__data;
-  assign rp__addr = \$616 [7:0];
-  assign read_row = \$616 [7:0];
+  assign local__results__y_out__trace_addr = \wp__addr$210 ;
+  assign local__results__y_out__trace_en = \wp__en$212 ;
+  assign \wp__data$214  = local__results__y_out__data;
+  assign local__results__z_out__trace_addr = \wp__addr$215 ;
+  assign local__results__z_out__trace_en = \wp__en$217 ;
+  assign \wp__data$219  = local__results__z_out__data;
+  assign local__results__r_out__trace_addr = \wp__addr$220 ;
+  assign local__results__r_out__trace_en = \wp__en$222 ;
+  assign \wp__data$224  = local__results__r_out__data;
+  assign rp__addr = \$683 [7:0];
+  assign read_row = \$683 [7:0];
   assign trace_ren = rp__en;
-  assign \rp__addr$206  = \$616 [7:0];
-  assign \rp__en$207  = rp__en;
-  assign \rp__addr$208  = \$616 [7:0];
-  assign \rp__en$209  = rp__en;
-  assign \rp__addr$210  = \$616 [7:0];
-  assign \rp__en$211  = rp__en;
+  assign \rp__addr$238  = \$683 [7:0];
+  assign \rp__en$239  = rp__en;
+  assign \rp__addr$240  = \$683 [7:0];
+  assign \rp__en$241  = rp__en;
+  assign \rp__addr$242  = \$683 [7:0];
+  assign \rp__en$243  = rp__en;
   assign raw = fw_held;
   assign single = fw_convert_single;
-  assign \code$216  = fw_read_value;
-  assign fw_write_addr = \$457 [9:0];
+  assign \code$248  = fw_read_value;
+  assign fw_write_addr = \$524 [9:0];
   assign local__refused = fw_refused_any;
   assign local__refused_input = fw_first;
-  assign \$100  = 1'h1;
-  assign \$101  = \$99 ;
-  assign \$344  = \$343 ;
-  assign \$345  = bus__gab[9];
-  assign \$350  = bus__gab[9];
-  assign \$359  = bus__gab[9];
-  assign \$374  = bus__gab[9];
-  assign \$115  = 1'h1;
-  assign \$116  = \$114 ;
-  assign \$123  = 1'h1;
-  assign \$124  = \$122 ;
-  assign \$248  = 8'h00;
-  assign \$249  = 8'h00;
-  assign \$250  = \$249 ;
-  assign \$251  = 8'h00;
-  assign \$252  = 8'h00;
-  assign \$253  = \$252 ;
-  assign \$254  = \$253 ;
-  assign \$256  = 8'h00;
-  assign \$257  = 8'h00;
-  assign \$258  = \$257 ;
-  assign \$259  = 8'h00;
-  assign \$260  = 8'h00;
-  assign \$261  = \$260 ;
-  assign \$262  = \$261 ;
-  assign \$263  = 8'h00;
-  assign \$264  = 8'h00;
-  assign \$265  = \$264 ;
-  assign \$266  = 8'h00;
-  assign \$267  = 8'h00;
-  assign \$268  = \$267 ;
-  assign \$269  = \$268 ;
-  assign \$270  = \$269 ;
-  assign \$275  = 1'h1;
-  assign \$276  = \$274 ;
-  assign \$278  = rp__data;
-  assign \$291  = 1'h1;
-  assign \$292  = fw_hit;
-  assign \$293  = 1'h0;
-  assign \$295  = 1'h1;
-  assign \$296  = \$294 ;
-  assign \$303  = 1'h1;
-  assign \$304  = \$302 ;
-  assign \$330  = 1'h1;
-  assign \$331  = \$329 ;
-  assign \$380  = \$379 ;
-  assign \$381  = bus__gab[9];
-  assign \$386  = bus__gab[9];
-  assign \$403  = bus__gab[9];
-  assign \$418  = bus__gab[9];
-  assign \$426  = bus__gab[0];
-  assign \$460  = rp__data;
-  assign \$466  = 1'h1;
-  assign \$467  = \$465 ;
-  assign \$476  = 8'h00;
-  assign \$487  = 8'h00;
-  assign \$494  = 8'h00;
-  assign \$502  = 8'h00;
-  assign \$509  = 8'h00;
-  assign \$518  = 8'h00;
-  assign \$525  = 8'h00;
-  assign \$533  = 8'h00;
-  assign \$534  = 8'h00;
-  assign \$535  = \$534 ;
-  assign \$550  = 8'h00;
-  assign \$551  = 8'h00;
-  assign \$552  = \$551 ;
-  assign \$553  = 8'h00;
+  assign \$147  = 1'h1;
+  assign \$148  = \$146 ;
+  assign \$411  = \$410 ;
+  assign \$412  = bus__gab[9];
+  assign \$417  = bus__gab[9];
+  assign \$426  = bus__gab[9];
+  assign \$441  = bus__gab[9];
+  assign \$162  = 1'h1;
+  assign \$163  = \$161 ;
+  assign \$170  = 1'h1;
+  assign \$171  = \$169 ;
+  assign \$295  = 8'h00;
+  assign \$296  = 8'h00;
+  assign \$297  = \$296 ;
+  assign \$298  = 8'h00;
+  assign \$299  = 8'h00;
+  assign \$300  = \$299 ;
+  assign \$301  = \$300 ;
+  assign \$303  = 8'h00;
+  assign \$304  = 8'h00;
+  assign \$305  = \$304 ;
+  assign \$306  = 8'h00;
+  assign \$307  = 8'h00;
+  assign \$308  = \$307 ;
+  assign \$309  = \$308 ;
+  assign \$310  = 8'h00;
+  assign \$311  = 8'h00;
+  assign \$312  = \$311 ;
+  assign \$313  = 8'h00;
+  assign \$314  = 8'h00;
+  assign \$315  = \$314 ;
+  assign \$316  = \$315 ;
+  assign \$317  = \$316 ;
+  assign \$322  = 1'h1;
+  assign \$323  = \$321 ;
+  assign \$325  = rp__data;
+  assign \$338  = 1'h1;
+  assign \$339  = fw_hit;
+  assign \$340  = 1'h0;
+  assign \$342  = 1'h1;
+  assign \$343  = \$341 ;
+  assign \$350  = 1'h1;
+  assign \$351  = \$349 ;
+  assign \$377  = 1'h1;
+  assign \$378  = \$376 ;
+  assign \$447  = \$446 ;
+  assign \$448  = bus__gab[9];
+  assign \$453  = bus__gab[9];
+  assign \$470  = bus__gab[9];
+  assign \$485  = bus__gab[9];
+  assign \$493  = bus__gab[0];
+  assign \$527  = rp__data;
+  assign \$533  = 1'h1;
+  assign \$534  = \$532 ;
+  assign \$543  = 8'h00;
   assign \$554  = 8'h00;
-  assign \$555  = \$554 ;
-  assign \$556  = \$555 ;
-  assign \$557  = 8'h00;
-  assign \$558  = 8'h00;
-  assign \$559  = \$558 ;
-  assign \$560  = 8'h00;
   assign \$561  = 8'h00;
-  assign \$562  = \$561 ;
-  assign \$563  = \$562 ;
-  assign \$564  = \$563 ;
-  assign \$565  = 8'h00;
-  assign \$566  = 8'h00;
-  assign \$567  = \$566 ;
-  assign \$568  = 8'h00;
   assign \$569  = 8'h00;
-  assign \$570  = \$569 ;
-  assign \$571  = \$570 ;
-  assign \$572  = 8'h00;
-  assign \$573  = 8'h00;
-  assign \$574  = \$573 ;
-  assign \$575  = 8'h00;
   assign \$576  = 8'h00;
-  assign \$577  = \$576 ;
-  assign \$578  = \$577 ;
-  assign \$579  = \$578 ;
-  assign \$580  = \$579 ;
-  assign \$581  = 8'h00;
-  assign \$582  = 8'h00;
-  assign \$583  = \$582 ;
-  assign \$584  = 8'h00;
   assign \$585  = 8'h00;
-  assign \$586  = \$585 ;
-  assign \$587  = \$586 ;
-  assign \$588  = 8'h00;
-  assign \$589  = 8'h00;
-  assign \$590  = \$589 ;
-  assign \$591  = 8'h00;
   assign \$592  = 8'h00;
-  assign \$593  = \$592 ;
-  assign \$594  = \$593 ;
-  assign \$595  = \$594 ;
-  assign \$596  = 8'h00;
-  assign \$597  = 8'h00;
-  assign \$598  = \$597 ;
-  assign \$599  = 8'h00;
   assign \$600  = 8'h00;
-  assign \$601  = \$600 ;
+  assign \$601  = 8'h00;
   assign \$602  = \$601 ;
-  assign \$603  = 8'h00;
-  assign \$604  = 8'h00;
-  assign \$605  = \$604 ;
-  assign \$606  = 8'h00;
-  assign \$607  = 8'h00;
-  assign \$608  = \$607 ;
-  assign \$609  = \$608 ;
-  assign \$610  = \$609 ;
-  assign \$611  = \$610 ;
-  assign \$612  = \$611 ;
-  assign \$620  = 1'h1;
-  assign \$621  = \$619 ;
-  assign \$628  = 1'h1;
-  assign \$629  = \$627 ;
+  assign \$617  = 8'h00;
+  assign \$618  = 8'h00;
+  assign \$619  = \$618 ;
+  assign \$620  = 8'h00;
+  assign \$621  = 8'h00;
+  assign \$622  = \$621 ;
+  assign \$623  = \$622 ;
+  assign \$624  = 8'h00;
+  assign \$625  = 8'h00;
+  assign \$626  = \$625 ;
+  assign \$627  = 8'h00;
+  assign \$628  = 8'h00;
+  assign \$629  = \$628 ;
+  assign \$630  = \$629 ;
+  assign \$631  = \$630 ;
+  assign \$632  = 8'h00;
+  assign \$633  = 8'h00;
+  assign \$634  = \$633 ;
+  assign \$635  = 8'h00;
+  assign \$636  = 8'h00;
+  assign \$637  = \$636 ;
+  assign \$638  = \$637 ;
+  assign \$639  = 8'h00;
+  assign \$640  = 8'h00;
+  assign \$641  = \$640 ;
+  assign \$642  = 8'h00;
+  assign \$643  = 8'h00;
+  assign \$644  = \$643 ;
+  assign \$645  = \$644 ;
+  assign \$646  = \$645 ;
+  assign \$647  = \$646 ;
+  assign \$648  = 8'h00;
+  assign \$649  = 8'h00;
+  assign \$650  = \$649 ;
+  assign \$651  = 8'h00;
+  assign \$652  = 8'h00;
+  assign \$653  = \$652 ;
+  assign \$654  = \$653 ;
+  assign \$655  = 8'h00;
+  assign \$656  = 8'h00;
+  assign \$657  = \$656 ;
+  assign \$658  = 8'h00;
+  assign \$659  = 8'h00;
+  assign \$660  = \$659 ;
+  assign \$661  = \$660 ;
+  assign \$662  = \$661 ;
+  assign \$663  = 8'h00;
+  assign \$664  = 8'h00;
+  assign \$665  = \$664 ;
+  assign \$666  = 8'h00;
+  assign \$667  = 8'h00;
+  assign \$668  = \$667 ;
+  assign \$669  = \$668 ;
+  assign \$670  = 8'h00;
+  assign \$671  = 8'h00;
+  assign \$672  = \$671 ;
+  assign \$673  = 8'h00;
+  assign \$674  = 8'h00;
+  assign \$675  = \$674 ;
+  assign \$676  = \$675 ;
+  assign \$677  = \$676 ;
+  assign \$678  = \$677 ;
+  assign \$679  = \$678 ;
+  assign \$687  = 1'h1;
+  assign \$688  = \$686 ;
+  assign \$695  = 1'h1;
+  assign \$696  = \$694 ;
 endmodule
 
 (* generator = "Amaranth" *)

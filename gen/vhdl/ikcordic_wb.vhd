@@ -3736,7 +3736,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_a_in_mux_29 : unsigned(15 downto 0);
   signal coproc_a_in_mux_30 : unsigned(15 downto 0);
   signal coproc_a_in_next : unsigned(15 downto 0);
-  signal coproc_a_in_reduce_or : std_logic;
   signal coproc_arith_b_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_arith_b_in_mux : unsigned(2 downto 0);
   signal coproc_arith_b_in_mux_2 : unsigned(2 downto 0);
@@ -3782,8 +3781,130 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_nd : std_logic;
   signal coproc_arith_sclr : std_logic := '0';
   signal coproc_arith_sclr_mux : std_logic;
+  signal coproc_arith_sclr_mux_2 : std_logic;
   signal coproc_arith_sclr_next : std_logic;
+  signal coproc_cm_a_a_from_file : std_logic := '0';
+  signal coproc_cm_a_a_from_file_mux : std_logic;
+  signal coproc_cm_a_a_from_file_mux_2 : std_logic;
+  signal coproc_cm_a_a_from_file_mux_3 : std_logic;
+  signal coproc_cm_a_a_from_file_mux_4 : std_logic;
+  signal coproc_cm_a_a_from_file_mux_5 : std_logic;
+  signal coproc_cm_a_a_from_file_mux_6 : std_logic;
+  signal coproc_cm_a_a_from_file_next : std_logic;
+  signal coproc_cm_a_a_par : std_logic := '0';
+  signal coproc_cm_a_a_par_mux : std_logic;
+  signal coproc_cm_a_a_par_mux_2 : std_logic;
+  signal coproc_cm_a_a_par_mux_3 : std_logic;
+  signal coproc_cm_a_a_par_mux_4 : std_logic;
+  signal coproc_cm_a_a_par_mux_5 : std_logic;
+  signal coproc_cm_a_a_par_mux_6 : std_logic;
+  signal coproc_cm_a_a_par_mux_7 : std_logic;
+  signal coproc_cm_a_a_par_mux_8 : std_logic;
+  signal coproc_cm_a_a_par_mux_9 : std_logic;
+  signal coproc_cm_a_a_par_mux_10 : std_logic;
+  signal coproc_cm_a_a_par_mux_11 : std_logic;
+  signal coproc_cm_a_a_par_mux_12 : std_logic;
+  signal coproc_cm_a_a_par_mux_13 : std_logic;
+  signal coproc_cm_a_a_par_mux_14 : std_logic;
+  signal coproc_cm_a_a_par_mux_15 : std_logic;
+  signal coproc_cm_a_a_par_mux_16 : std_logic;
+  signal coproc_cm_a_a_par_mux_17 : std_logic;
+  signal coproc_cm_a_a_par_mux_18 : std_logic;
+  signal coproc_cm_a_a_par_mux_19 : std_logic;
+  signal coproc_cm_a_a_par_mux_20 : std_logic;
+  signal coproc_cm_a_a_par_mux_21 : std_logic;
+  signal coproc_cm_a_a_par_mux_22 : std_logic;
+  signal coproc_cm_a_a_par_mux_23 : std_logic;
+  signal coproc_cm_a_a_par_mux_24 : std_logic;
+  signal coproc_cm_a_a_par_mux_25 : std_logic;
+  signal coproc_cm_a_a_par_mux_26 : std_logic;
+  signal coproc_cm_a_a_par_next : std_logic;
+  signal coproc_cm_a_b_from_file : std_logic := '0';
+  signal coproc_cm_a_b_from_file_mux : std_logic;
+  signal coproc_cm_a_b_from_file_mux_2 : std_logic;
+  signal coproc_cm_a_b_from_file_mux_3 : std_logic;
+  signal coproc_cm_a_b_from_file_mux_4 : std_logic;
+  signal coproc_cm_a_b_from_file_mux_5 : std_logic;
+  signal coproc_cm_a_b_from_file_next : std_logic;
+  signal coproc_cm_a_b_par : std_logic := '0';
+  signal coproc_cm_a_b_par_mux : std_logic;
+  signal coproc_cm_a_b_par_mux_2 : std_logic;
+  signal coproc_cm_a_b_par_mux_3 : std_logic;
+  signal coproc_cm_a_b_par_mux_4 : std_logic;
+  signal coproc_cm_a_b_par_mux_5 : std_logic;
+  signal coproc_cm_a_b_par_mux_6 : std_logic;
+  signal coproc_cm_a_b_par_mux_7 : std_logic;
+  signal coproc_cm_a_b_par_mux_8 : std_logic;
+  signal coproc_cm_a_b_par_mux_9 : std_logic;
+  signal coproc_cm_a_b_par_mux_10 : std_logic;
+  signal coproc_cm_a_b_par_mux_11 : std_logic;
+  signal coproc_cm_a_b_par_mux_12 : std_logic;
+  signal coproc_cm_a_b_par_mux_13 : std_logic;
+  signal coproc_cm_a_b_par_mux_14 : std_logic;
+  signal coproc_cm_a_b_par_mux_15 : std_logic;
+  signal coproc_cm_a_b_par_mux_16 : std_logic;
+  signal coproc_cm_a_b_par_mux_17 : std_logic;
+  signal coproc_cm_a_b_par_mux_18 : std_logic;
+  signal coproc_cm_a_b_par_mux_19 : std_logic;
+  signal coproc_cm_a_b_par_mux_20 : std_logic;
+  signal coproc_cm_a_b_par_next : std_logic;
+  signal coproc_cm_a_c_from_file : std_logic := '0';
+  signal coproc_cm_a_c_from_file_mux : std_logic;
+  signal coproc_cm_a_c_from_file_mux_2 : std_logic;
+  signal coproc_cm_a_c_from_file_mux_3 : std_logic;
+  signal coproc_cm_a_c_from_file_next : std_logic;
+  signal coproc_cm_a_c_par : std_logic := '0';
+  signal coproc_cm_a_c_par_mux : std_logic;
+  signal coproc_cm_a_c_par_mux_2 : std_logic;
+  signal coproc_cm_a_c_par_mux_3 : std_logic;
+  signal coproc_cm_a_c_par_mux_4 : std_logic;
+  signal coproc_cm_a_c_par_mux_5 : std_logic;
+  signal coproc_cm_a_c_par_mux_6 : std_logic;
+  signal coproc_cm_a_c_par_mux_7 : std_logic;
+  signal coproc_cm_a_c_par_mux_8 : std_logic;
+  signal coproc_cm_a_c_par_mux_9 : std_logic;
+  signal coproc_cm_a_c_par_mux_10 : std_logic;
+  signal coproc_cm_a_c_par_next : std_logic;
   signal coproc_cm_any : std_logic := '0';
+  signal coproc_cm_c_x_from_file : std_logic := '0';
+  signal coproc_cm_c_x_from_file_mux : std_logic;
+  signal coproc_cm_c_x_from_file_mux_2 : std_logic;
+  signal coproc_cm_c_x_from_file_mux_3 : std_logic;
+  signal coproc_cm_c_x_from_file_mux_4 : std_logic;
+  signal coproc_cm_c_x_from_file_next : std_logic;
+  signal coproc_cm_c_x_par : std_logic := '0';
+  signal coproc_cm_c_x_par_mux : std_logic;
+  signal coproc_cm_c_x_par_mux_2 : std_logic;
+  signal coproc_cm_c_x_par_mux_3 : std_logic;
+  signal coproc_cm_c_x_par_mux_4 : std_logic;
+  signal coproc_cm_c_x_par_mux_5 : std_logic;
+  signal coproc_cm_c_x_par_mux_6 : std_logic;
+  signal coproc_cm_c_x_par_next : std_logic;
+  signal coproc_cm_c_x_par_reduce_or : std_logic;
+  signal coproc_cm_c_y_from_file : std_logic := '0';
+  signal coproc_cm_c_y_from_file_mux : std_logic;
+  signal coproc_cm_c_y_from_file_mux_2 : std_logic;
+  signal coproc_cm_c_y_from_file_mux_3 : std_logic;
+  signal coproc_cm_c_y_from_file_mux_4 : std_logic;
+  signal coproc_cm_c_y_from_file_next : std_logic;
+  signal coproc_cm_c_y_par : std_logic := '0';
+  signal coproc_cm_c_y_par_mux : std_logic;
+  signal coproc_cm_c_y_par_mux_2 : std_logic;
+  signal coproc_cm_c_y_par_mux_3 : std_logic;
+  signal coproc_cm_c_y_par_mux_4 : std_logic;
+  signal coproc_cm_c_y_par_mux_5 : std_logic;
+  signal coproc_cm_c_y_par_mux_6 : std_logic;
+  signal coproc_cm_c_y_par_next : std_logic;
+  signal coproc_cm_c_y_par_reduce_or : std_logic;
+  signal coproc_cm_c_z_from_file : std_logic := '0';
+  signal coproc_cm_c_z_from_file_mux : std_logic;
+  signal coproc_cm_c_z_from_file_mux_2 : std_logic;
+  signal coproc_cm_c_z_from_file_mux_3 : std_logic;
+  signal coproc_cm_c_z_from_file_next : std_logic;
+  signal coproc_cm_c_z_par : std_logic := '0';
+  signal coproc_cm_c_z_par_mux : std_logic;
+  signal coproc_cm_c_z_par_mux_2 : std_logic;
+  signal coproc_cm_c_z_par_next : std_logic;
   signal coproc_cm_chooser_bmax0 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_chooser_bmax0_and : std_logic;
   signal coproc_cm_chooser_bmax0_and_2 : std_logic;
@@ -3923,165 +4044,193 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_cordic_z_in_mux : unsigned(15 downto 0);
   signal coproc_cm_cordic_z_in_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_cordic_z_in_next : unsigned(15 downto 0);
-  signal coproc_cm_cordic_z_in_reduce_or : std_logic;
+  signal coproc_cm_file_perr : std_logic := '0';
+  signal coproc_cm_file_perr_and : std_logic;
+  signal coproc_cm_file_perr_and_2 : std_logic;
+  signal coproc_cm_file_perr_and_3 : std_logic;
+  signal coproc_cm_file_perr_and_4 : std_logic;
+  signal coproc_cm_file_perr_and_5 : std_logic;
+  signal coproc_cm_file_perr_and_6 : std_logic;
+  signal coproc_cm_file_perr_next : std_logic;
+  signal coproc_cm_file_perr_or : std_logic;
+  signal coproc_cm_file_perr_or_2 : std_logic;
+  signal coproc_cm_file_perr_or_3 : std_logic;
+  signal coproc_cm_file_perr_or_4 : std_logic;
+  signal coproc_cm_file_perr_reduce_xor : std_logic;
+  signal coproc_cm_file_perr_reduce_xor_2 : std_logic;
+  signal coproc_cm_file_perr_reduce_xor_3 : std_logic;
+  signal coproc_cm_file_perr_reduce_xor_4 : std_logic;
+  signal coproc_cm_file_perr_reduce_xor_5 : std_logic;
+  signal coproc_cm_file_perr_reduce_xor_6 : std_logic;
+  signal coproc_cm_file_perr_xor : std_logic;
+  signal coproc_cm_file_perr_xor_2 : std_logic;
+  signal coproc_cm_file_perr_xor_3 : std_logic;
+  signal coproc_cm_file_perr_xor_4 : std_logic;
+  signal coproc_cm_file_perr_xor_5 : std_logic;
+  signal coproc_cm_file_perr_xor_6 : std_logic;
   signal coproc_cm_fsm_state : unsigned(2 downto 0) := "000";
   signal coproc_cm_fsm_state_eq : std_logic;
   signal coproc_cm_fsm_state_mux : unsigned(2 downto 0);
-  signal coproc_cm_fsm_state_mux_2 : unsigned(1 downto 0);
-  signal coproc_cm_fsm_state_mux_3 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_2 : unsigned(2 downto 0);
+  signal coproc_cm_fsm_state_mux_3 : unsigned(2 downto 0);
   signal coproc_cm_fsm_state_mux_4 : unsigned(1 downto 0);
   signal coproc_cm_fsm_state_mux_5 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_6 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_7 : unsigned(1 downto 0);
+  signal coproc_cm_fsm_state_mux_8 : unsigned(1 downto 0);
   signal coproc_cm_fsm_state_ne : std_logic;
   signal coproc_cm_fsm_state_next : unsigned(2 downto 0);
   signal coproc_cm_fsm_state_reduce_and : std_logic;
-  signal coproc_cm_fsm_state_reduce_bool : std_logic;
   signal coproc_cm_local_file_0 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_0_and : std_logic;
-  signal coproc_cm_local_file_0_logic_not : std_logic;
   signal coproc_cm_local_file_0_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_0_reduce_bool : std_logic;
   signal coproc_cm_local_file_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_1_and : std_logic;
-  signal coproc_cm_local_file_1_eq : std_logic;
   signal coproc_cm_local_file_1_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_1_reduce_bool : std_logic;
   signal coproc_cm_local_file_2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_2_and : std_logic;
-  signal coproc_cm_local_file_2_eq : std_logic;
   signal coproc_cm_local_file_2_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_2_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_file_2_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_2_reduce_bool : std_logic;
   signal coproc_cm_local_file_3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_3_and : std_logic;
-  signal coproc_cm_local_file_3_eq : std_logic;
   signal coproc_cm_local_file_3_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_3_reduce_bool : std_logic;
   signal coproc_cm_local_file_4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_4_and : std_logic;
-  signal coproc_cm_local_file_4_eq : std_logic;
   signal coproc_cm_local_file_4_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_4_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_4_reduce_bool : std_logic;
   signal coproc_cm_local_file_5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_5_and : std_logic;
-  signal coproc_cm_local_file_5_eq : std_logic;
   signal coproc_cm_local_file_5_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_5_reduce_bool : std_logic;
   signal coproc_cm_local_file_6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_6_and : std_logic;
-  signal coproc_cm_local_file_6_eq : std_logic;
   signal coproc_cm_local_file_6_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_6_reduce_bool : std_logic;
   signal coproc_cm_local_file_7 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_7_and : std_logic;
-  signal coproc_cm_local_file_7_eq : std_logic;
   signal coproc_cm_local_file_7_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_7_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_7_reduce_bool : std_logic;
   signal coproc_cm_local_file_8 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_8_and : std_logic;
-  signal coproc_cm_local_file_8_eq : std_logic;
   signal coproc_cm_local_file_8_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_8_reduce_bool : std_logic;
   signal coproc_cm_local_file_9 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_9_and : std_logic;
-  signal coproc_cm_local_file_9_eq : std_logic;
   signal coproc_cm_local_file_9_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_9_reduce_bool : std_logic;
   signal coproc_cm_local_file_10 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_10_and : std_logic;
-  signal coproc_cm_local_file_10_eq : std_logic;
   signal coproc_cm_local_file_10_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_10_reduce_bool : std_logic;
   signal coproc_cm_local_file_11 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_11_and : std_logic;
-  signal coproc_cm_local_file_11_eq : std_logic;
   signal coproc_cm_local_file_11_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_11_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_file_11_mux_3 : unsigned(15 downto 0);
   signal coproc_cm_local_file_11_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_11_reduce_bool : std_logic;
   signal coproc_cm_local_file_12 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_12_and : std_logic;
-  signal coproc_cm_local_file_12_eq : std_logic;
   signal coproc_cm_local_file_12_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_12_reduce_bool : std_logic;
   signal coproc_cm_local_file_13 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_13_and : std_logic;
-  signal coproc_cm_local_file_13_eq : std_logic;
   signal coproc_cm_local_file_13_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_13_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_file_13_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_13_reduce_bool : std_logic;
   signal coproc_cm_local_file_14 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_14_and : std_logic;
-  signal coproc_cm_local_file_14_eq : std_logic;
   signal coproc_cm_local_file_14_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_14_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_14_reduce_bool : std_logic;
   signal coproc_cm_local_file_15 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_15_and : std_logic;
-  signal coproc_cm_local_file_15_eq : std_logic;
   signal coproc_cm_local_file_15_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_15_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_15_reduce_bool : std_logic;
   signal coproc_cm_local_file_16 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_16_and : std_logic;
-  signal coproc_cm_local_file_16_eq : std_logic;
   signal coproc_cm_local_file_16_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_16_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_16_reduce_bool : std_logic;
   signal coproc_cm_local_file_17 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_17_and : std_logic;
-  signal coproc_cm_local_file_17_eq : std_logic;
   signal coproc_cm_local_file_17_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_17_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_17_reduce_bool : std_logic;
   signal coproc_cm_local_file_18 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_18_and : std_logic;
-  signal coproc_cm_local_file_18_eq : std_logic;
   signal coproc_cm_local_file_18_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_18_reduce_bool : std_logic;
   signal coproc_cm_local_file_19 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_19_and : std_logic;
-  signal coproc_cm_local_file_19_eq : std_logic;
   signal coproc_cm_local_file_20 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_20_and : std_logic;
-  signal coproc_cm_local_file_20_eq : std_logic;
   signal coproc_cm_local_file_21 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_21_and : std_logic;
-  signal coproc_cm_local_file_21_eq : std_logic;
   signal coproc_cm_local_file_22 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_22_and : std_logic;
-  signal coproc_cm_local_file_22_eq : std_logic;
   signal coproc_cm_local_file_23 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_23_and : std_logic;
-  signal coproc_cm_local_file_23_eq : std_logic;
   signal coproc_cm_local_file_23_mux : unsigned(15 downto 0);
   signal coproc_cm_local_file_23_next : unsigned(15 downto 0);
-  signal coproc_cm_local_file_23_reduce_bool : std_logic;
   signal coproc_cm_local_file_24 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_24_and : std_logic;
-  signal coproc_cm_local_file_24_eq : std_logic;
   signal coproc_cm_local_file_25 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_25_and : std_logic;
-  signal coproc_cm_local_file_25_eq : std_logic;
   signal coproc_cm_local_file_26 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_26_and : std_logic;
-  signal coproc_cm_local_file_26_eq : std_logic;
   signal coproc_cm_local_file_27 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_27_and : std_logic;
-  signal coproc_cm_local_file_27_eq : std_logic;
   signal coproc_cm_local_file_28 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_28_and : std_logic;
-  signal coproc_cm_local_file_28_eq : std_logic;
   signal coproc_cm_local_file_29 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_29_and : std_logic;
-  signal coproc_cm_local_file_29_eq : std_logic;
   signal coproc_cm_local_file_30 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_file_30_and : std_logic;
-  signal coproc_cm_local_file_30_eq : std_logic;
+  signal coproc_cm_local_file_parity_0 : std_logic := '0';
+  signal coproc_cm_local_file_parity_0_next : std_logic;
+  signal coproc_cm_local_file_parity_0_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_1 : std_logic := '0';
+  signal coproc_cm_local_file_parity_1_next : std_logic;
+  signal coproc_cm_local_file_parity_1_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_2 : std_logic := '0';
+  signal coproc_cm_local_file_parity_2_mux : std_logic;
+  signal coproc_cm_local_file_parity_2_mux_2 : std_logic;
+  signal coproc_cm_local_file_parity_2_next : std_logic;
+  signal coproc_cm_local_file_parity_2_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_3 : std_logic := '0';
+  signal coproc_cm_local_file_parity_3_next : std_logic;
+  signal coproc_cm_local_file_parity_3_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_4 : std_logic := '0';
+  signal coproc_cm_local_file_parity_4_mux : std_logic;
+  signal coproc_cm_local_file_parity_4_next : std_logic;
+  signal coproc_cm_local_file_parity_4_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_5 : std_logic := '0';
+  signal coproc_cm_local_file_parity_5_next : std_logic;
+  signal coproc_cm_local_file_parity_5_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_6 : std_logic := '0';
+  signal coproc_cm_local_file_parity_6_next : std_logic;
+  signal coproc_cm_local_file_parity_6_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_7 : std_logic := '0';
+  signal coproc_cm_local_file_parity_7_mux : std_logic;
+  signal coproc_cm_local_file_parity_7_next : std_logic;
+  signal coproc_cm_local_file_parity_7_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_8 : std_logic := '0';
+  signal coproc_cm_local_file_parity_8_next : std_logic;
+  signal coproc_cm_local_file_parity_8_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_9 : std_logic := '0';
+  signal coproc_cm_local_file_parity_9_next : std_logic;
+  signal coproc_cm_local_file_parity_9_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_10 : std_logic := '0';
+  signal coproc_cm_local_file_parity_10_next : std_logic;
+  signal coproc_cm_local_file_parity_10_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_11 : std_logic := '0';
+  signal coproc_cm_local_file_parity_11_mux : std_logic;
+  signal coproc_cm_local_file_parity_11_mux_2 : std_logic;
+  signal coproc_cm_local_file_parity_11_mux_3 : std_logic;
+  signal coproc_cm_local_file_parity_11_next : std_logic;
+  signal coproc_cm_local_file_parity_11_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_12 : std_logic := '0';
+  signal coproc_cm_local_file_parity_12_next : std_logic;
+  signal coproc_cm_local_file_parity_12_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_13 : std_logic := '0';
+  signal coproc_cm_local_file_parity_13_mux : std_logic;
+  signal coproc_cm_local_file_parity_13_mux_2 : std_logic;
+  signal coproc_cm_local_file_parity_13_next : std_logic;
+  signal coproc_cm_local_file_parity_13_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_14 : std_logic := '0';
+  signal coproc_cm_local_file_parity_14_mux : std_logic;
+  signal coproc_cm_local_file_parity_14_next : std_logic;
+  signal coproc_cm_local_file_parity_14_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_15 : std_logic := '0';
+  signal coproc_cm_local_file_parity_15_mux : std_logic;
+  signal coproc_cm_local_file_parity_15_next : std_logic;
+  signal coproc_cm_local_file_parity_15_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_16 : std_logic := '0';
+  signal coproc_cm_local_file_parity_16_mux : std_logic;
+  signal coproc_cm_local_file_parity_16_next : std_logic;
+  signal coproc_cm_local_file_parity_16_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_17 : std_logic := '0';
+  signal coproc_cm_local_file_parity_17_mux : std_logic;
+  signal coproc_cm_local_file_parity_17_next : std_logic;
+  signal coproc_cm_local_file_parity_17_reduce_xor : std_logic;
+  signal coproc_cm_local_file_parity_18 : std_logic := '0';
+  signal coproc_cm_local_file_parity_18_next : std_logic;
+  signal coproc_cm_local_file_parity_19 : std_logic := '0';
+  signal coproc_cm_local_file_parity_19_next : std_logic;
+  signal coproc_cm_local_file_parity_20 : std_logic := '0';
+  signal coproc_cm_local_file_parity_21 : std_logic := '0';
+  signal coproc_cm_local_file_parity_22 : std_logic := '0';
+  signal coproc_cm_local_file_parity_22_next : std_logic;
+  signal coproc_cm_local_file_parity_23 : std_logic := '0';
+  signal coproc_cm_local_file_parity_23_mux : std_logic;
+  signal coproc_cm_local_file_parity_23_next : std_logic;
+  signal coproc_cm_local_file_parity_24 : std_logic := '0';
+  signal coproc_cm_local_file_parity_25 : std_logic := '0';
+  signal coproc_cm_local_file_parity_26 : std_logic := '0';
+  signal coproc_cm_local_file_parity_27 : std_logic := '0';
+  signal coproc_cm_local_file_parity_28 : std_logic := '0';
+  signal coproc_cm_local_file_parity_29 : std_logic := '0';
+  signal coproc_cm_local_file_parity_30 : std_logic := '0';
   signal coproc_cm_local_refused : std_logic;
   signal coproc_cm_local_refused_input : unsigned(4 downto 0);
   signal coproc_cm_local_refused_input_mux : unsigned(4 downto 0);
@@ -4119,9 +4268,9 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_start : std_logic;
   signal coproc_cm_local_start_not : std_logic;
   signal coproc_cm_local_status_busy : std_logic := '0';
+  signal coproc_cm_local_status_busy_mux : std_logic;
   signal coproc_cm_local_status_busy_next : std_logic;
   signal coproc_cm_local_status_busy_reduce_and : std_logic;
-  signal coproc_cm_local_status_busy_reduce_bool : std_logic;
   signal coproc_cm_local_status_cycles : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_cycles_add : unsigned(15 downto 0);
   signal coproc_cm_local_status_cycles_next : unsigned(15 downto 0);
@@ -4129,17 +4278,26 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_cycles_reduce_bool : std_logic;
   signal coproc_cm_local_status_cycles_reduce_or : std_logic;
   signal coproc_cm_local_status_done : std_logic := '0';
+  signal coproc_cm_local_status_done_mux : std_logic;
+  signal coproc_cm_local_status_done_next : std_logic;
+  signal coproc_cm_local_status_done_reduce_and : std_logic;
+  signal coproc_cm_local_status_done_reduce_bool : std_logic;
   signal coproc_cm_local_status_err : std_logic := '0';
   signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_err_code_add : unsigned(6 downto 0);
   signal coproc_cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
-  signal coproc_cm_local_status_err_code_mux_2 : unsigned(9 downto 0);
-  signal coproc_cm_local_status_err_code_mux_3 : unsigned(9 downto 0);
-  signal coproc_cm_local_status_err_code_mux_4 : unsigned(7 downto 0);
+  signal coproc_cm_local_status_err_code_mux_2 : unsigned(2 downto 0);
+  signal coproc_cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_err_code_mux_4 : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_code_mux_5 : unsigned(9 downto 0);
-  signal coproc_cm_local_status_err_code_pmux : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux_6 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_mux_7 : unsigned(7 downto 0);
+  signal coproc_cm_local_status_err_code_mux_8 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_next : unsigned(15 downto 0);
+  signal coproc_cm_local_status_err_mux : std_logic;
   signal coproc_cm_local_status_err_next : std_logic;
+  signal coproc_cm_local_status_err_reduce_or : std_logic;
   signal coproc_cm_local_status_input_refused : std_logic := '0';
   signal coproc_cm_local_status_input_refused_next : std_logic;
   signal coproc_cm_local_status_input_refused_reduce_and : std_logic;
@@ -4151,30 +4309,14 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_joints_0_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_joints_1_mux : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_1_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_1_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_2 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_joints_2_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_joints_3_mux : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_3_mux_2 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_3_mux_3 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_3_mux_4 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_3_mux_5 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_3_mux_6 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_3_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_joints_4_mux : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_4_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_4_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_joints_5_mux : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_5_mux_2 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_5_mux_3 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_5_mux_4 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_5_mux_5 : unsigned(15 downto 0);
-  signal coproc_cm_local_status_joints_5_mux_6 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_5_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_out_of_limits : std_logic := '0';
   signal coproc_cm_local_status_out_of_limits_ne : std_logic;
@@ -4188,6 +4330,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_unreachable_ne : std_logic;
   signal coproc_cm_local_status_unreachable_ne_2 : std_logic;
   signal coproc_cm_local_status_unreachable_ne_3 : std_logic;
+  signal coproc_cm_local_status_unreachable_ne_4 : std_logic;
   signal coproc_cm_local_status_unreachable_next : std_logic;
   signal coproc_cm_local_status_unreachable_reduce_and : std_logic;
   signal coproc_cm_local_status_wrist_singular : std_logic := '0';
@@ -4355,18 +4498,17 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_word_parity : std_logic := '0';
   signal coproc_cm_word_parity_next : std_logic;
   signal coproc_interrupt_irq : std_logic;
-  signal coproc_interrupt_irq_and : unsigned(1 downto 0);
-  signal coproc_interrupt_lines_before : unsigned(1 downto 0) := "00";
-  signal coproc_interrupt_regs_clear : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_clear_mux : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_enable : unsigned(1 downto 0) := "00";
+  signal coproc_interrupt_irq_and : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_clear : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_clear_mux : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_enable : unsigned(2 downto 0) := "000";
   signal coproc_interrupt_regs_enable_reduce_and : std_logic;
-  signal coproc_interrupt_regs_pending : unsigned(1 downto 0) := "00";
-  signal coproc_interrupt_regs_pending_and : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_pending_and_2 : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_pending_next : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_pending_not : unsigned(1 downto 0);
-  signal coproc_interrupt_regs_pending_not_2 : unsigned(1 downto 0);
+  signal coproc_interrupt_regs_pending : unsigned(2 downto 0) := "000";
+  signal coproc_interrupt_regs_pending_and : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_pending_and_2 : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_pending_next : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_pending_not : unsigned(2 downto 0);
+  signal coproc_interrupt_regs_pending_not_2 : unsigned(2 downto 0);
   signal coproc_io_0 : unsigned(15 downto 0);
   signal coproc_io_1 : unsigned(15 downto 0);
   signal coproc_io_2 : unsigned(15 downto 0);
@@ -4573,44 +4715,44 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_fw_read_data_next : unsigned(15 downto 0);
   signal coproc_io_fw_read_part : unsigned(1 downto 0) := "00";
   signal coproc_io_fw_read_row : unsigned(7 downto 0) := "00000000";
-  signal coproc_io_fw_read_row_mux : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux : unsigned(4 downto 0);
   signal coproc_io_fw_read_row_mux_2 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_3 : unsigned(4 downto 0);
-  signal coproc_io_fw_read_row_mux_4 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_3 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_4 : unsigned(2 downto 0);
   signal coproc_io_fw_read_row_mux_5 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_6 : unsigned(2 downto 0);
+  signal coproc_io_fw_read_row_mux_6 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_7 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_8 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_9 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_10 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_11 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_12 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_12 : unsigned(3 downto 0);
   signal coproc_io_fw_read_row_mux_13 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_14 : unsigned(3 downto 0);
+  signal coproc_io_fw_read_row_mux_14 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_15 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_16 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_16 : unsigned(1 downto 0);
   signal coproc_io_fw_read_row_mux_17 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_18 : unsigned(1 downto 0);
+  signal coproc_io_fw_read_row_mux_18 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_19 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_20 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_21 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_22 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_22 : unsigned(4 downto 0);
   signal coproc_io_fw_read_row_mux_23 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_24 : unsigned(4 downto 0);
-  signal coproc_io_fw_read_row_mux_25 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_24 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_25 : unsigned(4 downto 0);
   signal coproc_io_fw_read_row_mux_26 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_27 : unsigned(4 downto 0);
+  signal coproc_io_fw_read_row_mux_27 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_28 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_29 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_30 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_30 : unsigned(4 downto 0);
   signal coproc_io_fw_read_row_mux_31 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_32 : unsigned(4 downto 0);
+  signal coproc_io_fw_read_row_mux_32 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_33 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_34 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_35 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_36 : unsigned(7 downto 0);
+  signal coproc_io_fw_read_row_mux_36 : unsigned(3 downto 0);
   signal coproc_io_fw_read_row_mux_37 : unsigned(7 downto 0);
-  signal coproc_io_fw_read_row_mux_38 : unsigned(3 downto 0);
+  signal coproc_io_fw_read_row_mux_38 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_39 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_40 : unsigned(7 downto 0);
   signal coproc_io_fw_read_row_mux_41 : unsigned(7 downto 0);
@@ -4718,7 +4860,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_h_cur3 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_cur3_reduce_and : std_logic;
   signal coproc_io_h_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_io_h_cur4_next : unsigned(15 downto 0);
   signal coproc_io_h_cur4_reduce_and : std_logic;
   signal coproc_io_h_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_cur5_reduce_and : std_logic;
@@ -4737,6 +4878,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_h_oz : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_oz_reduce_and : std_logic;
   signal coproc_io_h_px : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_io_h_px_next : unsigned(15 downto 0);
   signal coproc_io_h_px_reduce_and : std_logic;
   signal coproc_io_h_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_h_py_reduce_and : std_logic;
@@ -4902,6 +5044,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_io_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_v_pz : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_write_start : std_logic;
+  signal r1 : unsigned(1 downto 0) := "00";
   signal resp_payload : unsigned(32 downto 0) := "000000000000000000000000000000000";
   signal resp_payload_and : std_logic;
   signal resp_payload_mux : unsigned(16 downto 0);
@@ -4909,7 +5052,6 @@ architecture rtl of ikcordic_wb is
   signal resp_payload_mux_3 : unsigned(31 downto 0);
   signal resp_payload_or : std_logic;
   signal resp_payload_reduce_and : std_logic;
-  signal t1 : std_logic;
   signal t2 : std_logic;
   signal t3 : std_logic;
   signal t4 : std_logic;
@@ -4940,8 +5082,8 @@ architecture rtl of ikcordic_wb is
   signal t29 : std_logic;
   signal t30 : std_logic;
   signal t31 : std_logic;
-  signal t32 : unsigned(7 downto 0);
-  signal t33 : unsigned(2 downto 0);
+  signal t32 : std_logic;
+  signal t33 : std_logic;
   signal t34 : std_logic;
   signal t35 : std_logic;
   signal t36 : std_logic;
@@ -4965,8 +5107,8 @@ architecture rtl of ikcordic_wb is
   signal t54 : std_logic;
   signal t55 : std_logic;
   signal t56 : std_logic;
-  signal t57 : std_logic;
-  signal t58 : std_logic;
+  signal t57 : unsigned(7 downto 0);
+  signal t58 : unsigned(2 downto 0);
   signal t59 : std_logic;
   signal t60 : std_logic;
   signal t61 : std_logic;
@@ -4988,7 +5130,7 @@ architecture rtl of ikcordic_wb is
   signal t77 : std_logic;
   signal t78 : std_logic;
   signal t79 : std_logic;
-  signal t80 : std_logic;
+  signal t80 : unsigned(15 downto 0);
   signal t81 : std_logic;
   signal t82 : std_logic;
   signal t83 : std_logic;
@@ -5018,9 +5160,9 @@ architecture rtl of ikcordic_wb is
   signal t107 : std_logic;
   signal t108 : std_logic;
   signal t109 : std_logic;
-  signal t110 : unsigned(1 downto 0);
-  signal t111 : unsigned(15 downto 0);
-  signal t112 : unsigned(15 downto 0);
+  signal t110 : std_logic;
+  signal t111 : std_logic;
+  signal t112 : std_logic;
   signal t113 : std_logic;
   signal t114 : std_logic;
   signal t115 : std_logic;
@@ -5068,42 +5210,42 @@ architecture rtl of ikcordic_wb is
   signal t157 : std_logic;
   signal t158 : std_logic;
   signal t159 : std_logic;
-  signal t160 : std_logic;
+  signal t160 : unsigned(1 downto 0);
   signal t161 : std_logic;
-  signal t162 : std_logic;
-  signal t163 : std_logic;
+  signal t162 : unsigned(15 downto 0);
+  signal t163 : unsigned(15 downto 0);
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
-  signal t168 : std_logic;
-  signal t169 : std_logic;
-  signal t170 : std_logic;
-  signal t171 : std_logic;
-  signal t172 : std_logic;
-  signal t173 : std_logic;
+  signal t168 : unsigned(15 downto 0);
+  signal t169 : unsigned(15 downto 0);
+  signal t170 : unsigned(15 downto 0);
+  signal t171 : unsigned(15 downto 0);
+  signal t172 : unsigned(15 downto 0);
+  signal t173 : unsigned(15 downto 0);
   signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
-  signal t180 : unsigned(15 downto 0);
+  signal t180 : std_logic;
   signal t181 : unsigned(15 downto 0);
   signal t182 : unsigned(15 downto 0);
-  signal t183 : std_logic;
-  signal t184 : std_logic;
+  signal t183 : unsigned(15 downto 0);
+  signal t184 : unsigned(15 downto 0);
   signal t185 : std_logic;
   signal t186 : std_logic;
   signal t187 : std_logic;
-  signal t188 : unsigned(15 downto 0);
+  signal t188 : std_logic;
   signal t189 : std_logic;
-  signal t190 : std_logic;
-  signal t191 : std_logic;
-  signal t192 : std_logic;
-  signal t193 : std_logic;
-  signal t194 : std_logic;
-  signal t195 : std_logic;
+  signal t190 : unsigned(15 downto 0);
+  signal t191 : unsigned(15 downto 0);
+  signal t192 : unsigned(15 downto 0);
+  signal t193 : unsigned(15 downto 0);
+  signal t194 : unsigned(15 downto 0);
+  signal t195 : unsigned(15 downto 0);
   signal t196 : std_logic;
   signal t197 : std_logic;
   signal t198 : std_logic;
@@ -5250,15 +5392,15 @@ architecture rtl of ikcordic_wb is
   signal t339 : std_logic;
   signal t340 : std_logic;
   signal t341 : std_logic;
-  signal t342 : std_logic;
-  signal t343 : std_logic;
-  signal t344 : std_logic;
+  signal t342 : unsigned(15 downto 0);
+  signal t343 : unsigned(15 downto 0);
+  signal t344 : unsigned(15 downto 0);
   signal t345 : std_logic;
   signal t346 : std_logic;
   signal t347 : std_logic;
   signal t348 : std_logic;
   signal t349 : std_logic;
-  signal t350 : std_logic;
+  signal t350 : unsigned(15 downto 0);
   signal t351 : std_logic;
   signal t352 : std_logic;
   signal t353 : std_logic;
@@ -5429,16 +5571,16 @@ architecture rtl of ikcordic_wb is
   signal t518 : std_logic;
   signal t519 : std_logic;
   signal t520 : std_logic;
-  signal t521 : unsigned(1 downto 0);
-  signal t522 : unsigned(63 downto 0);
-  signal t523 : unsigned(5 downto 0);
-  signal t524 : unsigned(5 downto 0);
-  signal t525 : unsigned(5 downto 0);
-  signal t526 : unsigned(5 downto 0);
-  signal t527 : unsigned(5 downto 0);
-  signal t528 : unsigned(5 downto 0);
-  signal t529 : unsigned(5 downto 0);
-  signal t530 : unsigned(5 downto 0);
+  signal t521 : std_logic;
+  signal t522 : std_logic;
+  signal t523 : std_logic;
+  signal t524 : std_logic;
+  signal t525 : std_logic;
+  signal t526 : std_logic;
+  signal t527 : std_logic;
+  signal t528 : std_logic;
+  signal t529 : std_logic;
+  signal t530 : std_logic;
   signal t531 : std_logic;
   signal t532 : std_logic;
   signal t533 : std_logic;
@@ -5448,10 +5590,174 @@ architecture rtl of ikcordic_wb is
   signal t537 : std_logic;
   signal t538 : std_logic;
   signal t539 : std_logic;
-  signal t540 : unsigned(16 downto 0);
-  signal t541 : unsigned(16 downto 0);
-  signal t542 : unsigned(16 downto 0);
-  signal t543 : unsigned(16 downto 0);
+  signal t540 : std_logic;
+  signal t541 : std_logic;
+  signal t542 : std_logic;
+  signal t543 : std_logic;
+  signal t544 : std_logic;
+  signal t545 : std_logic;
+  signal t546 : std_logic;
+  signal t547 : std_logic;
+  signal t548 : std_logic;
+  signal t549 : std_logic;
+  signal t550 : std_logic;
+  signal t551 : std_logic;
+  signal t552 : std_logic;
+  signal t553 : std_logic;
+  signal t554 : std_logic;
+  signal t555 : std_logic;
+  signal t556 : std_logic;
+  signal t557 : std_logic;
+  signal t558 : std_logic;
+  signal t559 : std_logic;
+  signal t560 : std_logic;
+  signal t561 : std_logic;
+  signal t562 : std_logic;
+  signal t563 : std_logic;
+  signal t564 : std_logic;
+  signal t565 : std_logic;
+  signal t566 : std_logic;
+  signal t567 : std_logic;
+  signal t568 : std_logic;
+  signal t569 : std_logic;
+  signal t570 : std_logic;
+  signal t571 : std_logic;
+  signal t572 : std_logic;
+  signal t573 : std_logic;
+  signal t574 : std_logic;
+  signal t575 : std_logic;
+  signal t576 : std_logic;
+  signal t577 : std_logic;
+  signal t578 : std_logic;
+  signal t579 : std_logic;
+  signal t580 : std_logic;
+  signal t581 : std_logic;
+  signal t582 : std_logic;
+  signal t583 : std_logic;
+  signal t584 : std_logic;
+  signal t585 : std_logic;
+  signal t586 : std_logic;
+  signal t587 : std_logic;
+  signal t588 : std_logic;
+  signal t589 : std_logic;
+  signal t590 : std_logic;
+  signal t591 : std_logic;
+  signal t592 : std_logic;
+  signal t593 : std_logic;
+  signal t594 : std_logic;
+  signal t595 : std_logic;
+  signal t596 : std_logic;
+  signal t597 : std_logic;
+  signal t598 : std_logic;
+  signal t599 : std_logic;
+  signal t600 : std_logic;
+  signal t601 : std_logic;
+  signal t602 : std_logic;
+  signal t603 : std_logic;
+  signal t604 : std_logic;
+  signal t605 : std_logic;
+  signal t606 : std_logic;
+  signal t607 : std_logic;
+  signal t608 : std_logic;
+  signal t609 : std_logic;
+  signal t610 : std_logic;
+  signal t611 : std_logic;
+  signal t612 : std_logic;
+  signal t613 : std_logic;
+  signal t614 : std_logic;
+  signal t615 : std_logic;
+  signal t616 : std_logic;
+  signal t617 : std_logic;
+  signal t618 : std_logic;
+  signal t619 : std_logic;
+  signal t620 : std_logic;
+  signal t621 : std_logic;
+  signal t622 : std_logic;
+  signal t623 : std_logic;
+  signal t624 : std_logic;
+  signal t625 : std_logic;
+  signal t626 : std_logic;
+  signal t627 : std_logic;
+  signal t628 : std_logic;
+  signal t629 : std_logic;
+  signal t630 : std_logic;
+  signal t631 : std_logic;
+  signal t632 : std_logic;
+  signal t633 : std_logic;
+  signal t634 : std_logic;
+  signal t635 : std_logic;
+  signal t636 : std_logic;
+  signal t637 : std_logic;
+  signal t638 : std_logic;
+  signal t639 : std_logic;
+  signal t640 : std_logic;
+  signal t641 : std_logic;
+  signal t642 : std_logic;
+  signal t643 : std_logic;
+  signal t644 : std_logic;
+  signal t645 : std_logic;
+  signal t646 : std_logic;
+  signal t647 : std_logic;
+  signal t648 : std_logic;
+  signal t649 : std_logic;
+  signal t650 : std_logic;
+  signal t651 : std_logic;
+  signal t652 : std_logic;
+  signal t653 : std_logic;
+  signal t654 : std_logic;
+  signal t655 : std_logic;
+  signal t656 : std_logic;
+  signal t657 : std_logic;
+  signal t658 : std_logic;
+  signal t659 : std_logic;
+  signal t660 : std_logic;
+  signal t661 : std_logic;
+  signal t662 : std_logic;
+  signal t663 : std_logic;
+  signal t664 : std_logic;
+  signal t665 : std_logic;
+  signal t666 : std_logic;
+  signal t667 : std_logic;
+  signal t668 : std_logic;
+  signal t669 : std_logic;
+  signal t670 : std_logic;
+  signal t671 : std_logic;
+  signal t672 : std_logic;
+  signal t673 : std_logic;
+  signal t674 : std_logic;
+  signal t675 : std_logic;
+  signal t676 : std_logic;
+  signal t677 : std_logic;
+  signal t678 : std_logic;
+  signal t679 : std_logic;
+  signal t680 : std_logic;
+  signal t681 : std_logic;
+  signal t682 : std_logic;
+  signal t683 : std_logic;
+  signal t684 : std_logic;
+  signal t685 : unsigned(1 downto 0);
+  signal t686 : unsigned(5 downto 0);
+  signal t687 : unsigned(5 downto 0);
+  signal t688 : unsigned(5 downto 0);
+  signal t689 : unsigned(5 downto 0);
+  signal t690 : unsigned(63 downto 0);
+  signal t691 : unsigned(5 downto 0);
+  signal t692 : unsigned(5 downto 0);
+  signal t693 : unsigned(5 downto 0);
+  signal t694 : unsigned(5 downto 0);
+  signal t695 : std_logic;
+  signal t696 : std_logic;
+  signal t697 : std_logic;
+  signal t698 : std_logic;
+  signal t699 : std_logic;
+  signal t700 : std_logic;
+  signal t701 : std_logic;
+  signal t702 : std_logic;
+  signal t703 : std_logic;
+  signal t704 : unsigned(16 downto 0);
+  signal t705 : unsigned(16 downto 0);
+  signal t706 : unsigned(16 downto 0);
+  signal t707 : unsigned(16 downto 0);
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
@@ -5543,34 +5849,34 @@ begin
   bridge_resp_valid_next <= '0' when bridge_access_low = '1' else '1';
   bridge_wr <= bridge_access and bridge_access_write;
   bridge_access_addr_next <= coproc_io_fw_expect_next when bridge_access_gap = '1' else bridge_access_addr_mux;
-  t24 <= not bridge_access_low;
-  bridge_gdb_w_and <= bridge_access_wide and t24;
+  t48 <= not bridge_access_low;
+  bridge_gdb_w_and <= bridge_access_wide and t48;
   bridge_gdb_w_mux <= bridge_access_data(31 downto 16) when bridge_gdb_w_and = '1' else bridge_access_data(15 downto 0);
   bridge_gdb_w <= bridge_gdb_w_mux when bridge_access_wide = '1' else bridge_access_data(15 downto 0);
-  t29 <= not bridge_access_wide;
-  bridge_access_signed_and <= t29 and bridge_access_signed_ge;
+  t54 <= not bridge_access_wide;
+  bridge_access_signed_and <= t54 and bridge_access_signed_ge;
   bridge_access_signed_and_2 <= bridge_access_signed_and and bridge_access_signed_le;
-  bridge_access_signed_and_3 <= t29 and bridge_access_signed_ge_2;
+  bridge_access_signed_and_3 <= t54 and bridge_access_signed_ge_2;
   bridge_access_signed_and_4 <= bridge_access_signed_and_3 and bridge_access_signed_le_2;
-  bridge_access_signed_and_5 <= t29 and bridge_access_signed_ge_3;
+  bridge_access_signed_and_5 <= t54 and bridge_access_signed_ge_3;
   bridge_access_signed_and_6 <= bridge_access_signed_and_5 and bridge_access_signed_le_3;
-  bridge_access_signed_and_7 <= t29 and bridge_access_signed_ge_4;
+  bridge_access_signed_and_7 <= t54 and bridge_access_signed_ge_4;
   bridge_access_signed_and_8 <= bridge_access_signed_and_7 and bridge_access_signed_le_4;
-  bridge_access_signed_and_9 <= t29 and bridge_access_signed_ge_5;
+  bridge_access_signed_and_9 <= t54 and bridge_access_signed_ge_5;
   bridge_access_signed_and_10 <= bridge_access_signed_and_9 and bridge_access_signed_le_5;
-  bridge_access_signed_and_11 <= t29 and bridge_access_signed_ge_6;
+  bridge_access_signed_and_11 <= t54 and bridge_access_signed_ge_6;
   bridge_access_signed_and_12 <= bridge_access_signed_and_11 and bridge_access_signed_le_6;
-  bridge_access_signed_and_13 <= t29 and bridge_access_signed_ge_7;
+  bridge_access_signed_and_13 <= t54 and bridge_access_signed_ge_7;
   bridge_access_signed_and_14 <= bridge_access_signed_and_13 and bridge_access_signed_le_7;
-  bridge_access_signed_and_15 <= t29 and bridge_access_signed_ge_8;
+  bridge_access_signed_and_15 <= t54 and bridge_access_signed_ge_8;
   bridge_access_signed_and_16 <= bridge_access_signed_and_15 and bridge_access_signed_le_8;
-  bridge_access_signed_and_17 <= t29 and bridge_access_signed_ge_9;
+  bridge_access_signed_and_17 <= t54 and bridge_access_signed_ge_9;
   bridge_access_signed_and_18 <= bridge_access_signed_and_17 and bridge_access_signed_le_9;
-  bridge_access_signed_and_19 <= t29 and bridge_access_signed_ge_10;
+  bridge_access_signed_and_19 <= t54 and bridge_access_signed_ge_10;
   bridge_access_signed_and_20 <= bridge_access_signed_and_19 and bridge_access_signed_le_10;
-  bridge_access_signed_and_21 <= t29 and bridge_access_signed_ge_11;
+  bridge_access_signed_and_21 <= t54 and bridge_access_signed_ge_11;
   bridge_access_signed_and_22 <= bridge_access_signed_and_21 and bridge_access_signed_le_11;
-  bridge_access_signed_and_23 <= t29 and bridge_access_signed_ge_12;
+  bridge_access_signed_and_23 <= t54 and bridge_access_signed_ge_12;
   bridge_access_signed_and_24 <= bridge_access_signed_and_23 and bridge_access_signed_le_12;
   bridge_access_signed_mux_10 <= '1' when bridge_access_signed_and_4 = '1' else bridge_access_signed_and_2;
   bridge_access_signed_mux_9 <= '1' when bridge_access_signed_and_6 = '1' else bridge_access_signed_mux_10;
@@ -5583,32 +5889,32 @@ begin
   bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_20 = '1' else bridge_access_signed_mux_3;
   bridge_access_signed_mux <= '1' when bridge_access_signed_and_22 = '1' else bridge_access_signed_mux_2;
   bridge_access_signed <= '1' when bridge_access_signed_and_24 = '1' else bridge_access_signed_mux;
-  t31 <= bridge_access_wide_next when t27 = '1' else bridge_access_low;
-  bridge_access_low_mux <= '0' when bridge_access_low = '1' else t31;
-  t177 <= not bridge_rd;
+  t56 <= bridge_access_wide_next when t52 = '1' else bridge_access_low;
+  bridge_access_low_mux <= '0' when bridge_access_low = '1' else t56;
+  t339 <= not bridge_rd;
   bridge_gdb_r <= coproc_io_fw_read_data when coproc_io_gdb_from_float = '1' else coproc_io_from_fixed_code_next;
   bridge_hold <= coproc_io_bus_first or coproc_io_fw_hold;
-  t30 <= not bridge_hold;
-  t28 <= bridge_access and t30;
-  bridge_access_low_next <= bridge_access_low_mux when t28 = '1' else t31;
-  bridge_access_reduce_or <= '1' when unsigned'(t28 & rst) /= 0 else '0';
-  t143 <= coproc_io_bus_first and bridge_wr;
-  t144 <= t143 and t177;
-  t145 <= t144 and t179;
+  t55 <= not bridge_hold;
+  t53 <= bridge_access and t55;
+  bridge_access_low_next <= bridge_access_low_mux when t53 = '1' else t56;
+  bridge_access_reduce_or <= '1' when unsigned'(t53 & rst) /= 0 else '0';
+  t274 <= coproc_io_bus_first and bridge_wr;
+  t275 <= t274 and t339;
+  t276 <= t275 and t341;
   bridge_fault_and <= coproc_io_write_start and coproc_cm_local_status_busy;
-  t200 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
-  t2 <= '1' when unsigned'(t200 & t220 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 &
-        t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219) /= 0 else '0';
-  t519 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
-  t124 <= t145 and t174;
-  t183 <= t124 or coproc_io_fw_reissue_write;
-  t517 <= '1' when t186 = '1' else t519;
-  t518 <= t517 when t146 = '1' else t519;
-  t516 <= '1' when t120 = '1' else t518;
-  t221 <= t516 when t1 = '1' else '1';
-  t515 <= t221 when coproc_io_rp_en = '1' else t516;
-  bridge_fault_mux <= t515 when t2 = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t183 = '1' else t515;
+  t362 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
+  t3 <= '1' when unsigned'(t362 & t382 & t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 &
+        t371 & t372 & t373 & t374 & t375 & t376 & t377 & t378 & t379 & t380 & t381) /= 0 else '0';
+  t681 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
+  t224 <= t276 and t336;
+  t345 <= t224 or coproc_io_fw_reissue_write;
+  t679 <= '1' when t348 = '1' else t681;
+  t680 <= t679 when t277 = '1' else t681;
+  t678 <= '1' when t220 = '1' else t680;
+  t383 <= t678 when t2 = '1' else '1';
+  t677 <= t383 when coproc_io_rp_en = '1' else t678;
+  bridge_fault_mux <= t677 when t3 = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t345 = '1' else t677;
   bridge_fault_next <= '1' when bridge_fault_and = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
@@ -5644,7 +5950,6 @@ begin
   coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_cm_word(17) = '1' else coproc_a_in_mux_28;
   coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_cm_word(18) = '1' else coproc_a_in_mux_29;
   coproc_a_in_next <= coproc_a_in_mux_15 when coproc_cm_word(19) = '1' else coproc_a_in_mux_30;
-  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_cm_word(20) & rst) /= 0 else '0';
   coproc_arith_a_in <= signed(coproc_a_in);
   coproc_arith_b_in_2 <= signed(coproc_arith_b_in);
   coproc_arith_b_in_mux <= unsigned'("000") when coproc_cm_word(26) = '1' else unsigned'("100");
@@ -5691,6 +5996,109 @@ begin
   coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_cm_word(32) = '1' else coproc_arith_c_in_mux_12;
   coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_cm_word(33) = '1' else coproc_arith_c_in_mux_13;
   coproc_arith_op <= coproc_cm_word(24 downto 21);
+  coproc_cm_a_a_from_file_mux_3 <= '0' when coproc_cm_word(15) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_4 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_from_file_mux_3;
+  coproc_cm_a_a_from_file_mux_5 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_from_file_mux_4;
+  coproc_cm_a_a_from_file_mux_6 <= coproc_cm_a_a_from_file_mux_5 when coproc_cm_word(18) = '1' else '1';
+  coproc_cm_a_a_from_file_mux <= coproc_cm_a_a_from_file_mux_6 when coproc_cm_word(19) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_2 <= '0' when coproc_cm_word(20) = '1' else coproc_cm_a_a_from_file_mux;
+  coproc_cm_a_a_par_mux <= '0' when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_29;
+  coproc_cm_a_a_par_mux_2 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux;
+  coproc_cm_a_a_par_mux_3 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_2;
+  coproc_cm_a_a_par_mux_4 <= coproc_cm_local_file_parity_28 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_27;
+  coproc_cm_a_a_par_mux_5 <= coproc_cm_local_file_parity_26 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_25;
+  coproc_cm_a_a_par_mux_6 <= coproc_cm_a_a_par_mux_4 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_5;
+  coproc_cm_a_a_par_mux_7 <= coproc_cm_local_file_parity_24 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_23;
+  coproc_cm_a_a_par_mux_8 <= coproc_cm_local_file_parity_22 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_21;
+  coproc_cm_a_a_par_mux_9 <= coproc_cm_a_a_par_mux_7 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_8;
+  coproc_cm_a_a_par_mux_10 <= coproc_cm_a_a_par_mux_6 when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_9;
+  coproc_cm_a_a_par_mux_11 <= coproc_cm_a_a_par_mux_3 when coproc_cm_word(18) = '1' else coproc_cm_a_a_par_mux_10;
+  coproc_cm_a_a_par_mux_12 <= coproc_cm_local_file_parity_17 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_16;
+  coproc_cm_a_a_par_mux_13 <= coproc_cm_local_file_parity_15 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_14;
+  coproc_cm_a_a_par_mux_14 <= coproc_cm_a_a_par_mux_12 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_13;
+  coproc_cm_a_a_par_mux_15 <= coproc_cm_local_file_parity_13 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_12;
+  coproc_cm_a_a_par_mux_16 <= coproc_cm_local_file_parity_11 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_10;
+  coproc_cm_a_a_par_mux_17 <= coproc_cm_a_a_par_mux_15 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_16;
+  coproc_cm_a_a_par_mux_18 <= coproc_cm_a_a_par_mux_14 when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_17;
+  coproc_cm_a_a_par_mux_19 <= coproc_cm_local_file_parity_9 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_7;
+  coproc_cm_a_a_par_mux_20 <= coproc_cm_local_file_parity_6 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_5;
+  coproc_cm_a_a_par_mux_21 <= coproc_cm_a_a_par_mux_19 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_20;
+  coproc_cm_a_a_par_mux_22 <= coproc_cm_local_file_parity_4 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_3;
+  coproc_cm_a_a_par_mux_23 <= coproc_cm_local_file_parity_2 when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_0;
+  coproc_cm_a_a_par_mux_24 <= coproc_cm_a_a_par_mux_22 when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux_23;
+  coproc_cm_a_a_par_mux_25 <= coproc_cm_a_a_par_mux_21 when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_24;
+  coproc_cm_a_a_par_mux_26 <= coproc_cm_a_a_par_mux_18 when coproc_cm_word(18) = '1' else coproc_cm_a_a_par_mux_25;
+  coproc_cm_a_a_par_next <= coproc_cm_a_a_par_mux_11 when coproc_cm_word(19) = '1' else coproc_cm_a_a_par_mux_26;
+  coproc_cm_a_b_from_file_mux <= '0' when coproc_cm_word(25) = '1' else '1';
+  coproc_cm_a_b_from_file_mux_2 <= coproc_cm_a_b_from_file_mux when coproc_cm_word(26) = '1' else '1';
+  coproc_cm_a_b_from_file_mux_3 <= '0' when coproc_cm_word(27) = '1' else coproc_cm_a_b_from_file_mux_2;
+  coproc_cm_a_b_from_file_mux_4 <= '0' when coproc_cm_word(28) = '1' else coproc_cm_a_b_from_file_mux_3;
+  coproc_cm_a_b_from_file_mux_5 <= coproc_cm_a_b_from_file_mux_4 when coproc_cm_word(29) = '1' else '1';
+  coproc_cm_a_b_par_mux <= '0' when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_23;
+  coproc_cm_a_b_par_mux_2 <= coproc_cm_local_file_parity_22 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_20;
+  coproc_cm_a_b_par_mux_3 <= coproc_cm_a_b_par_mux when coproc_cm_word(26) = '1' else coproc_cm_a_b_par_mux_2;
+  coproc_cm_a_b_par_mux_4 <= '0' when coproc_cm_word(27) = '1' else coproc_cm_a_b_par_mux_3;
+  coproc_cm_a_b_par_mux_5 <= '0' when coproc_cm_word(28) = '1' else coproc_cm_a_b_par_mux_4;
+  coproc_cm_a_b_par_mux_6 <= coproc_cm_local_file_parity_17 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_16;
+  coproc_cm_a_b_par_mux_7 <= coproc_cm_local_file_parity_15 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_12;
+  coproc_cm_a_b_par_mux_8 <= coproc_cm_a_b_par_mux_6 when coproc_cm_word(26) = '1' else coproc_cm_a_b_par_mux_7;
+  coproc_cm_a_b_par_mux_9 <= coproc_cm_local_file_parity_11 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_10;
+  coproc_cm_a_b_par_mux_10 <= coproc_cm_local_file_parity_9 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_8;
+  coproc_cm_a_b_par_mux_11 <= coproc_cm_a_b_par_mux_9 when coproc_cm_word(26) = '1' else coproc_cm_a_b_par_mux_10;
+  coproc_cm_a_b_par_mux_12 <= coproc_cm_a_b_par_mux_8 when coproc_cm_word(27) = '1' else coproc_cm_a_b_par_mux_11;
+  coproc_cm_a_b_par_mux_13 <= coproc_cm_local_file_parity_7 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_6;
+  coproc_cm_a_b_par_mux_14 <= coproc_cm_local_file_parity_5 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_4;
+  coproc_cm_a_b_par_mux_15 <= coproc_cm_a_b_par_mux_13 when coproc_cm_word(26) = '1' else coproc_cm_a_b_par_mux_14;
+  coproc_cm_a_b_par_mux_16 <= coproc_cm_local_file_parity_3 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_2;
+  coproc_cm_a_b_par_mux_17 <= coproc_cm_local_file_parity_1 when coproc_cm_word(25) = '1' else coproc_cm_local_file_parity_0;
+  coproc_cm_a_b_par_mux_18 <= coproc_cm_a_b_par_mux_16 when coproc_cm_word(26) = '1' else coproc_cm_a_b_par_mux_17;
+  coproc_cm_a_b_par_mux_19 <= coproc_cm_a_b_par_mux_15 when coproc_cm_word(27) = '1' else coproc_cm_a_b_par_mux_18;
+  coproc_cm_a_b_par_mux_20 <= coproc_cm_a_b_par_mux_12 when coproc_cm_word(28) = '1' else coproc_cm_a_b_par_mux_19;
+  coproc_cm_a_b_par_next <= coproc_cm_a_b_par_mux_5 when coproc_cm_word(29) = '1' else coproc_cm_a_b_par_mux_20;
+  coproc_cm_a_c_from_file_mux <= '0' when coproc_cm_word(31) = '1' else '1';
+  coproc_cm_a_c_from_file_mux_2 <= '0' when coproc_cm_word(32) = '1' else coproc_cm_a_c_from_file_mux;
+  coproc_cm_a_c_from_file_mux_3 <= coproc_cm_a_c_from_file_mux_2 when coproc_cm_word(33) = '1' else '1';
+  coproc_cm_a_c_par_mux <= coproc_cm_local_file_parity_21 when coproc_cm_word(30) = '1' else coproc_cm_local_file_parity_19;
+  coproc_cm_a_c_par_mux_2 <= '0' when coproc_cm_word(31) = '1' else coproc_cm_a_c_par_mux;
+  coproc_cm_a_c_par_mux_3 <= '0' when coproc_cm_word(32) = '1' else coproc_cm_a_c_par_mux_2;
+  coproc_cm_a_c_par_mux_4 <= coproc_cm_local_file_parity_18 when coproc_cm_word(30) = '1' else coproc_cm_local_file_parity_15;
+  coproc_cm_a_c_par_mux_5 <= coproc_cm_local_file_parity_8 when coproc_cm_word(30) = '1' else coproc_cm_local_file_parity_5;
+  coproc_cm_a_c_par_mux_6 <= coproc_cm_a_c_par_mux_4 when coproc_cm_word(31) = '1' else coproc_cm_a_c_par_mux_5;
+  coproc_cm_a_c_par_mux_7 <= coproc_cm_local_file_parity_4 when coproc_cm_word(30) = '1' else coproc_cm_local_file_parity_2;
+  coproc_cm_a_c_par_mux_8 <= coproc_cm_local_file_parity_1 when coproc_cm_word(30) = '1' else coproc_cm_local_file_parity_0;
+  coproc_cm_a_c_par_mux_9 <= coproc_cm_a_c_par_mux_7 when coproc_cm_word(31) = '1' else coproc_cm_a_c_par_mux_8;
+  coproc_cm_a_c_par_mux_10 <= coproc_cm_a_c_par_mux_6 when coproc_cm_word(32) = '1' else coproc_cm_a_c_par_mux_9;
+  coproc_cm_a_c_par_next <= coproc_cm_a_c_par_mux_3 when coproc_cm_word(33) = '1' else coproc_cm_a_c_par_mux_10;
+  coproc_cm_c_x_from_file_mux <= '0' when coproc_cm_word(2) = '1' else '1';
+  coproc_cm_c_x_from_file_mux_2 <= coproc_cm_c_x_from_file_mux when coproc_cm_word(3) = '1' else '1';
+  coproc_cm_c_x_from_file_mux_3 <= coproc_cm_c_x_from_file_mux_2 when coproc_cm_word(4) = '1' else '1';
+  coproc_cm_c_x_from_file_mux_4 <= '0' when coproc_cm_word(5) = '1' else coproc_cm_c_x_from_file_mux_3;
+  coproc_cm_c_x_par_mux <= '0' when coproc_cm_word(2) = '1' else coproc_cm_local_file_parity_23;
+  coproc_cm_c_x_par_mux_2 <= coproc_cm_local_file_parity_19 when coproc_cm_word(2) = '1' else coproc_cm_local_file_parity_15;
+  coproc_cm_c_x_par_mux_3 <= coproc_cm_c_x_par_mux when coproc_cm_word(3) = '1' else coproc_cm_c_x_par_mux_2;
+  coproc_cm_c_x_par_mux_4 <= coproc_cm_local_file_parity_11 when coproc_cm_word(2) = '1' else coproc_cm_local_file_parity_10;
+  coproc_cm_c_x_par_mux_5 <= coproc_cm_local_file_parity_8 when coproc_cm_word(2) = '1' else coproc_cm_local_file_parity_2;
+  coproc_cm_c_x_par_mux_6 <= coproc_cm_c_x_par_mux_4 when coproc_cm_word(3) = '1' else coproc_cm_c_x_par_mux_5;
+  coproc_cm_c_x_par_next <= coproc_cm_c_x_par_mux_3 when coproc_cm_word(4) = '1' else coproc_cm_c_x_par_mux_6;
+  coproc_cm_c_x_par_reduce_or <= '1' when unsigned'(coproc_cm_word(5) & rst) /= 0 else '0';
+  coproc_cm_c_y_from_file_mux <= '0' when coproc_cm_word(7) = '1' else '1';
+  coproc_cm_c_y_from_file_mux_2 <= coproc_cm_c_y_from_file_mux when coproc_cm_word(8) = '1' else '1';
+  coproc_cm_c_y_from_file_mux_3 <= coproc_cm_c_y_from_file_mux_2 when coproc_cm_word(9) = '1' else '1';
+  coproc_cm_c_y_from_file_mux_4 <= '0' when coproc_cm_word(10) = '1' else coproc_cm_c_y_from_file_mux_3;
+  coproc_cm_c_y_par_mux <= '0' when coproc_cm_word(7) = '1' else coproc_cm_local_file_parity_19;
+  coproc_cm_c_y_par_mux_2 <= coproc_cm_local_file_parity_18 when coproc_cm_word(7) = '1' else coproc_cm_local_file_parity_17;
+  coproc_cm_c_y_par_mux_3 <= coproc_cm_c_y_par_mux when coproc_cm_word(8) = '1' else coproc_cm_c_y_par_mux_2;
+  coproc_cm_c_y_par_mux_4 <= coproc_cm_local_file_parity_16 when coproc_cm_word(7) = '1' else coproc_cm_local_file_parity_15;
+  coproc_cm_c_y_par_mux_5 <= coproc_cm_local_file_parity_2 when coproc_cm_word(7) = '1' else coproc_cm_local_file_parity_0;
+  coproc_cm_c_y_par_mux_6 <= coproc_cm_c_y_par_mux_4 when coproc_cm_word(8) = '1' else coproc_cm_c_y_par_mux_5;
+  coproc_cm_c_y_par_next <= coproc_cm_c_y_par_mux_3 when coproc_cm_word(9) = '1' else coproc_cm_c_y_par_mux_6;
+  coproc_cm_c_y_par_reduce_or <= '1' when unsigned'(coproc_cm_word(10) & rst) /= 0 else '0';
+  coproc_cm_c_z_from_file_mux <= '0' when coproc_cm_word(11) = '1' else '1';
+  coproc_cm_c_z_from_file_mux_2 <= coproc_cm_c_z_from_file_mux when coproc_cm_word(12) = '1' else '1';
+  coproc_cm_c_z_from_file_mux_3 <= '0' when coproc_cm_word(13) = '1' else coproc_cm_c_z_from_file_mux_2;
+  coproc_cm_c_z_par_mux <= '0' when coproc_cm_word(11) = '1' else coproc_cm_local_file_parity_19;
+  coproc_cm_c_z_par_mux_2 <= coproc_cm_local_file_parity_5 when coproc_cm_word(11) = '1' else coproc_cm_local_file_parity_2;
+  coproc_cm_c_z_par_next <= coproc_cm_c_z_par_mux when coproc_cm_word(12) = '1' else coproc_cm_c_z_par_mux_2;
   coproc_cm_chooser_bmax0_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax0) else '0';
   coproc_cm_chooser_bmax1_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax1) else '0';
   coproc_cm_chooser_bmax2_gt <= '1' when coproc_arith_r_out > signed(coproc_cm_chooser_bmax2) else '0';
@@ -5719,6 +6127,12 @@ begin
   coproc_cm_chooser_index_lt <= '1' when signed(coproc_cm_chooser_choose0_d1) < signed(coproc_cm_chooser_choose0_d0) else '0';
   coproc_cm_chooser_run <= '1' when coproc_cm_fsm_state = unsigned'("010") else '0';
   coproc_arith_nd <= coproc_cm_chooser_run and coproc_cm_word(14);
+  coproc_cm_a_a_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_a_from_file_mux_2;
+  coproc_cm_a_b_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_b_from_file_mux_5;
+  coproc_cm_a_c_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_c_from_file_mux_3;
+  coproc_cm_c_x_from_file_next <= coproc_cm_chooser_run and coproc_cm_c_x_from_file_mux_4;
+  coproc_cm_c_y_from_file_next <= coproc_cm_chooser_run and coproc_cm_c_y_from_file_mux_4;
+  coproc_cm_c_z_from_file_next <= coproc_cm_chooser_run and coproc_cm_c_z_from_file_mux_3;
   coproc_cm_chooser_bmax0_and <= coproc_cm_chooser_run and coproc_cm_word(84);
   coproc_cm_chooser_bmax0_and_2 <= coproc_cm_chooser_bmax0_and and coproc_cm_chooser_bmax0_gt;
   coproc_cm_chooser_bmax1_and <= coproc_cm_chooser_run and coproc_cm_word(85);
@@ -5761,43 +6175,56 @@ begin
   coproc_cm_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when coproc_cm_word(11) = '1' else coproc_cm_local_file_19;
   coproc_cm_cordic_z_in_mux_2 <= coproc_cm_local_file_5 when coproc_cm_word(11) = '1' else coproc_cm_local_file_2;
   coproc_cm_cordic_z_in_next <= coproc_cm_cordic_z_in_mux when coproc_cm_word(12) = '1' else coproc_cm_cordic_z_in_mux_2;
-  coproc_cm_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
+  coproc_cm_file_perr_reduce_xor <= '1' when ikc_reduce_xor(coproc_cm_cordic_x_in) = '1' else '0';
+  coproc_cm_file_perr_reduce_xor_2 <= '1' when ikc_reduce_xor(coproc_cm_cordic_y_in) = '1' else '0';
+  coproc_cm_file_perr_reduce_xor_3 <= '1' when ikc_reduce_xor(coproc_cm_cordic_z_in) = '1' else '0';
+  coproc_cm_file_perr_reduce_xor_4 <= '1' when ikc_reduce_xor(coproc_a_in) = '1' else '0';
+  coproc_cm_file_perr_reduce_xor_5 <= '1' when ikc_reduce_xor(coproc_arith_b_in) = '1' else '0';
+  coproc_cm_file_perr_reduce_xor_6 <= '1' when ikc_reduce_xor(coproc_arith_c_in) = '1' else '0';
+  coproc_cm_file_perr_xor <= coproc_cm_file_perr_reduce_xor xor coproc_cm_c_x_par;
+  coproc_cm_file_perr_and <= coproc_cm_c_x_from_file and coproc_cm_file_perr_xor;
+  coproc_cm_file_perr_xor_2 <= coproc_cm_file_perr_reduce_xor_2 xor coproc_cm_c_y_par;
+  coproc_cm_file_perr_and_2 <= coproc_cm_c_y_from_file and coproc_cm_file_perr_xor_2;
+  coproc_cm_file_perr_or <= coproc_cm_file_perr_and or coproc_cm_file_perr_and_2;
+  coproc_cm_file_perr_xor_3 <= coproc_cm_file_perr_reduce_xor_3 xor coproc_cm_c_z_par;
+  coproc_cm_file_perr_and_3 <= coproc_cm_c_z_from_file and coproc_cm_file_perr_xor_3;
+  coproc_cm_file_perr_or_2 <= coproc_cm_file_perr_or or coproc_cm_file_perr_and_3;
+  coproc_cm_file_perr_xor_4 <= coproc_cm_file_perr_reduce_xor_4 xor coproc_cm_a_a_par;
+  coproc_cm_file_perr_and_4 <= coproc_cm_a_a_from_file and coproc_cm_file_perr_xor_4;
+  coproc_cm_file_perr_or_3 <= coproc_cm_file_perr_or_2 or coproc_cm_file_perr_and_4;
+  coproc_cm_file_perr_xor_5 <= coproc_cm_file_perr_reduce_xor_5 xor coproc_cm_a_b_par;
+  coproc_cm_file_perr_and_5 <= coproc_cm_a_b_from_file and coproc_cm_file_perr_xor_5;
+  coproc_cm_file_perr_or_4 <= coproc_cm_file_perr_or_3 or coproc_cm_file_perr_and_5;
+  coproc_cm_file_perr_xor_6 <= coproc_cm_file_perr_reduce_xor_6 xor coproc_cm_a_c_par;
+  coproc_cm_file_perr_and_6 <= coproc_cm_a_c_from_file and coproc_cm_file_perr_xor_6;
+  coproc_cm_file_perr_next <= coproc_cm_file_perr_or_4 or coproc_cm_file_perr_and_6;
   coproc_cm_fsm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
-  coproc_cm_fsm_state_mux <= unsigned'("000") when coproc_cm_parity_err = '1' else unsigned'("100");
-  coproc_cm_local_file_0_logic_not <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
-  coproc_cm_local_file_1_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
-  coproc_cm_local_file_2_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
-  coproc_cm_local_file_3_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00011") else '0';
-  coproc_cm_local_file_4_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("00100") else '0';
-  coproc_cm_local_file_5_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00101") else '0';
-  coproc_cm_local_file_6_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00110") else '0';
-  coproc_cm_local_file_7_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00111") else '0';
-  coproc_cm_local_file_8_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01000") else '0';
-  coproc_cm_local_file_9_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01001") else '0';
-  coproc_cm_local_file_10_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01010") else '0';
-  coproc_cm_local_file_11_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("01011") else '0';
-  coproc_cm_local_file_12_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01100") else '0';
-  coproc_cm_local_file_13_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01101") else '0';
-  coproc_cm_local_file_14_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01110") else '0';
-  coproc_cm_local_file_15_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01111") else '0';
-  coproc_cm_local_file_16_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10000") else '0';
-  coproc_cm_local_file_17_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10001") else '0';
-  coproc_cm_local_file_18_eq <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
-  coproc_cm_local_file_19_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
-  coproc_cm_local_file_20_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
-  coproc_cm_local_file_21_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10101") else '0';
-  coproc_cm_local_file_22_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10110") else '0';
-  coproc_cm_local_file_23_eq <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
-  coproc_cm_local_file_24_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
-  coproc_cm_local_file_25_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
-  coproc_cm_local_file_26_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11010") else '0';
-  coproc_cm_local_file_27_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11011") else '0';
-  coproc_cm_local_file_28_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11100") else '0';
-  coproc_cm_local_file_29_eq <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11101") else '0';
-  coproc_cm_local_file_30_eq <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
+  coproc_cm_fsm_state_mux <= unsigned'("000") when coproc_cm_file_perr = '1' else unsigned'("101");
+  coproc_cm_fsm_state_mux_2 <= unsigned'("000") when coproc_cm_file_perr = '1' else unsigned'("100");
+  coproc_cm_fsm_state_mux_3 <= unsigned'("000") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_2;
+  coproc_cm_local_file_parity_0_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_py) = '1' else '0';
+  coproc_cm_local_file_parity_1_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_px) = '1' else '0';
+  coproc_cm_local_file_parity_2_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_pz) = '1' else '0';
+  coproc_cm_local_file_parity_3_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur1) = '1' else '0';
+  coproc_cm_local_file_parity_4_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur4) = '1' else '0';
+  coproc_cm_local_file_parity_5_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_ay) = '1' else '0';
+  coproc_cm_local_file_parity_6_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_ny) = '1' else '0';
+  coproc_cm_local_file_parity_7_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_oy) = '1' else '0';
+  coproc_cm_local_file_parity_8_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_ax) = '1' else '0';
+  coproc_cm_local_file_parity_9_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur5) = '1' else '0';
+  coproc_cm_local_file_parity_10_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_nx) = '1' else '0';
+  coproc_cm_local_file_parity_11_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_ox) = '1' else '0';
+  coproc_cm_local_file_parity_12_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur2) = '1' else '0';
+  coproc_cm_local_file_parity_13_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur3) = '1' else '0';
+  coproc_cm_local_file_parity_14_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_cur6) = '1' else '0';
+  coproc_cm_local_file_parity_15_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_az) = '1' else '0';
+  coproc_cm_local_file_parity_16_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_nz) = '1' else '0';
+  coproc_cm_local_file_parity_17_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_h_oz) = '1' else '0';
+  coproc_cm_local_file_parity_19_next <= '1' when ikc_reduce_xor(unsigned(coproc_arith_r_out)) = '1' else '0';
+  coproc_cm_local_file_parity_22_next <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_z_out)) = '1' else '0';
   coproc_cm_local_refused <= '1' when coproc_io_fw_refused /= 0 else '0';
   coproc_cm_chooser_clear_mux <= '0' when coproc_cm_local_refused = '1' else '1';
-  coproc_cm_fsm_state_mux_5 <= unsigned'("01") when coproc_cm_local_refused = '1' else unsigned'("10");
+  coproc_cm_fsm_state_mux_8 <= unsigned'("01") when coproc_cm_local_refused = '1' else unsigned'("10");
   coproc_cm_local_refused_input_mux_17 <= unsigned'("10001") when coproc_io_fw_refused(17) = '1' else unsigned'("00000");
   coproc_cm_local_refused_input_mux_16 <= unsigned'("10000") when coproc_io_fw_refused(16) = '1' else coproc_cm_local_refused_input_mux_17;
   coproc_cm_local_refused_input_mux_15 <= unsigned'("01111") when coproc_io_fw_refused(15) = '1' else coproc_cm_local_refused_input_mux_16;
@@ -5817,79 +6244,32 @@ begin
   coproc_cm_local_refused_input_mux <= unsigned'("00001") when coproc_io_fw_refused(1) = '1' else coproc_cm_local_refused_input_mux_2;
   coproc_cm_local_refused_input <= unsigned'("00000") when coproc_io_fw_refused(0) = '1' else coproc_cm_local_refused_input_mux;
   coproc_cm_local_results_r_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(78);
-  coproc_cm_local_file_0_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_0_logic_not;
-  coproc_cm_local_file_1_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_1_eq;
-  coproc_cm_local_file_3_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_3_eq;
-  coproc_cm_local_file_5_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_5_eq;
-  coproc_cm_local_file_6_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_6_eq;
-  coproc_cm_local_file_8_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_8_eq;
-  coproc_cm_local_file_9_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_9_eq;
-  coproc_cm_local_file_10_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_10_eq;
-  coproc_cm_local_file_19_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_19_eq;
-  coproc_cm_local_file_20_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_20_eq;
-  coproc_cm_local_file_21_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_21_eq;
-  coproc_cm_local_file_24_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_24_eq;
-  coproc_cm_local_file_25_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_25_eq;
-  coproc_cm_local_file_27_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_27_eq;
-  coproc_cm_local_file_28_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_28_eq;
-  coproc_cm_local_file_30_and <= coproc_cm_local_results_r_out_file_en and coproc_cm_local_file_30_eq;
   coproc_cm_local_results_r_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(77);
   coproc_cm_local_results_x_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(57);
-  coproc_cm_local_file_2_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_2_eq;
-  coproc_cm_local_file_7_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_7_eq;
-  coproc_cm_local_file_11_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_11_eq;
-  coproc_cm_local_file_23_and <= coproc_cm_local_results_x_out_file_en and coproc_cm_local_file_23_eq;
   coproc_cm_local_results_x_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(56);
   coproc_cm_local_results_y_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(64);
-  coproc_cm_local_file_13_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_13_eq;
-  coproc_cm_local_file_14_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_14_eq;
-  coproc_cm_local_file_15_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_15_eq;
-  coproc_cm_local_file_18_and <= coproc_cm_local_results_y_out_file_en and coproc_cm_local_file_18_eq;
   coproc_cm_local_results_y_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_word(56 downto 56), 8);
   coproc_cm_local_results_y_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(63);
   coproc_cm_local_results_z_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(71);
-  coproc_cm_local_file_4_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_4_eq;
-  coproc_cm_local_file_12_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_12_eq;
-  coproc_cm_local_file_16_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_16_eq;
-  coproc_cm_local_file_17_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_17_eq;
-  coproc_cm_local_file_22_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_22_eq;
-  coproc_cm_local_file_26_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_26_eq;
-  coproc_cm_local_file_29_and <= coproc_cm_local_results_z_out_file_en and coproc_cm_local_file_29_eq;
   coproc_cm_local_results_z_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(70);
-  coproc_cm_local_status_busy_next <= '1' when coproc_cm_fsm_state = 0 else '0';
   coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
-  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when coproc_cm_local_status_busy_next = '1' else coproc_cm_local_status_cycles_add;
   coproc_cm_local_status_err_code_add <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
   coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
   coproc_cm_local_status_input_refused_next <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
-  coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        coproc_cm_local_status_busy_next) /= 0 else '0';
   coproc_cm_local_status_invalid_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
+  coproc_cm_local_status_err_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run &
+        coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next) /= 0 else '0';
   coproc_cm_local_status_invalid_ne <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("10") else '0';
   coproc_cm_local_status_joints_0_next <= coproc_cm_local_file_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_5;
-  coproc_cm_local_status_joints_1_mux <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
-  coproc_cm_local_status_joints_1_mux_2 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
-  coproc_cm_local_status_joints_1_next <= coproc_cm_local_status_joints_1_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_1_mux_2;
   coproc_cm_local_status_joints_2_next <= coproc_cm_local_file_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_22;
-  coproc_cm_local_status_joints_3_mux <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
-  coproc_cm_local_status_joints_3_mux_2 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
-  coproc_cm_local_status_joints_3_mux_3 <= coproc_cm_local_status_joints_3_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_2;
-  coproc_cm_local_status_joints_3_mux_4 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
-  coproc_cm_local_status_joints_3_mux_5 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
-  coproc_cm_local_status_joints_3_mux_6 <= coproc_cm_local_status_joints_3_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_5;
-  coproc_cm_local_status_joints_3_next <= coproc_cm_local_status_joints_3_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_3_mux_6;
-  coproc_cm_local_status_joints_5_mux <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
-  coproc_cm_local_status_joints_5_mux_2 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
-  coproc_cm_local_status_joints_5_mux_3 <= coproc_cm_local_status_joints_5_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_2;
-  coproc_cm_local_status_joints_5_mux_4 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
-  coproc_cm_local_status_joints_5_mux_5 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
-  coproc_cm_local_status_joints_5_mux_6 <= coproc_cm_local_status_joints_5_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_5;
-  coproc_cm_local_status_joints_5_next <= coproc_cm_local_status_joints_5_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_5_mux_6;
   coproc_cm_local_status_out_of_limits_ne <= '1' when unsigned'(coproc_cm_any &
         coproc_cm_local_status_invalid_next) /= unsigned'("11") else '0';
   coproc_cm_local_status_shoulder_singular_next <= coproc_cm_local_file_6(15) when coproc_cm_local_status_invalid_next = '1' else '0';
   coproc_cm_local_status_unreachable_ne_3 <= '1' when unsigned'(coproc_cm_chooser_run &
+        coproc_cm_file_perr) /= unsigned'("11") else '0';
+  coproc_cm_local_status_unreachable_ne_4 <= '1' when unsigned'(coproc_cm_chooser_run &
         coproc_cm_parity_err) /= unsigned'("11") else '0';
   coproc_cm_local_status_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(coproc_cm_local_file_18(15) &
         coproc_cm_local_file_18(15) & coproc_cm_local_file_19(15) & coproc_cm_local_file_19(15) &
@@ -5909,9 +6289,9 @@ begin
   coproc_cordic_z_in <= signed(coproc_cm_cordic_z_in);
   coproc_interrupt_irq_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_enable;
   coproc_interrupt_irq <= '1' when coproc_interrupt_irq_and /= 0 else '0';
-  coproc_interrupt_regs_pending_not <= not coproc_interrupt_lines_before;
-  coproc_interrupt_regs_pending_and_2 <= unsigned'(coproc_cm_local_status_err &
-        coproc_cm_local_status_done) and coproc_interrupt_regs_pending_not;
+  coproc_interrupt_regs_pending_not <= not resize(r1, 3);
+  coproc_interrupt_regs_pending_and_2 <= resize(unsigned'(coproc_cm_local_status_err &
+        coproc_cm_local_status_done), 3) and coproc_interrupt_regs_pending_not;
   coproc_io_bus_first_not <= not coproc_io_bus_acked;
   coproc_io_decode_raddr <= coproc_io_fw_read_addr when coproc_io_fw_read_stage(0) = '1' else bridge_access_addr;
   coproc_io_decode_waddr_mux <= '1' when coproc_io_fw_target3(0) = '1' else '0';
@@ -6119,16 +6499,15 @@ begin
         rst) /= 0 else '0';
   coproc_io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         coproc_io_to_fixed_raw64(51 downto 36));
-  t3 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+  t4 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t7 <= '1' when unsigned'(coproc_cm_local_status_busy_next & coproc_cm_chooser_run) /= 0 else '0';
-  t8 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+  t10 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
-  t9 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
-        coproc_cm_local_status_invalid_next) /= 0 else '0';
-  coproc_io_h_cur4_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
-  t32 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_rom_addr_add <= t32 + unsigned'("00000001");
+  t18 <= '1' when unsigned'(coproc_cm_any &
+        coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
+  coproc_io_h_px_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
+  t57 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_rom_addr_add <= t57 + unsigned'("00000001");
   coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
   coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
   coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
@@ -6604,192 +6983,294 @@ begin
         coproc_cm_rom_word_eq_35 & coproc_cm_rom_word_eq_34 & coproc_cm_rom_word_eq_33 &
         coproc_cm_rom_word_eq_32 & coproc_cm_rom_word_eq_31 &
         coproc_cm_rom_word_eq_30) /= 0 else '0';
-  coproc_cm_step_next <= t32 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
-  t33 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
-  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t33(1 downto 0), 8);
-  coproc_cm_trace_off_next <= t33 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_step_next <= t57 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
+  t58 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t58(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t58 + resize(coproc_cm_word(77 downto 77), 3);
   coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
   coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
-  t34 <= coproc_cm_word(34) and coproc_cordic_err;
-  t36 <= coproc_cm_word(45) and coproc_arith_err;
-  t39 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t40 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t41 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t35 <= t34 and t41;
-  coproc_cm_local_status_err_code_mux_4 <= coproc_cm_word(44 downto 37) when t35 = '1' else coproc_cm_word(55 downto 48);
-  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_4, 10);
-  t42 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t37 <= t36 and t42;
-  t43 <= t39 or t40;
+  t59 <= coproc_cm_word(45) and coproc_arith_err;
+  t61 <= coproc_cm_word(34) and coproc_cordic_err;
+  t64 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t65 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t66 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t60 <= t59 and t66;
+  t67 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t62 <= t61 and t67;
+  coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t62 = '1' else coproc_cm_word(55 downto 48);
+  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
+  t68 <= t64 or t65;
   coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
-        t43) /= unsigned'("11") else '0';
-  t44 <= t35 or t37;
-  coproc_arith_sclr_mux <= '1' when t43 = '1' else t44;
-  coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux;
-  coproc_cm_fsm_state_mux_2 <= unsigned'("00") when t44 = '1' else unsigned'("11");
-  coproc_cm_fsm_state_mux_3 <= unsigned'("00") when t43 = '1' else coproc_cm_fsm_state_mux_2;
-  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_3;
+        t68) /= unsigned'("11") else '0';
+  t69 <= t62 or t60;
+  coproc_arith_sclr_mux <= '1' when t68 = '1' else t69;
+  coproc_arith_sclr_mux_2 <= '1' when coproc_cm_file_perr = '1' else coproc_arith_sclr_mux;
+  coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux_2;
+  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t69 = '1' else unsigned'("11");
+  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t68 = '1' else coproc_cm_fsm_state_mux_4;
+  coproc_cm_fsm_state_mux_6 <= unsigned'("00") when coproc_cm_file_perr = '1' else coproc_cm_fsm_state_mux_5;
+  coproc_cm_fsm_state_mux_7 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_6;
   coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err &
-        coproc_cm_fsm_state_eq & t44 & t43) /= unsigned'("10000") else '0';
+        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t69 & t68) /= unsigned'("100000") else '0';
   with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
-      unsigned'("0" & coproc_cm_fsm_state_mux_5) when "000",
-      unsigned'("0" & coproc_cm_fsm_state_mux_4) when "010",
-      coproc_cm_fsm_state_mux when "011",
-      unsigned'("101") when "100",
+      unsigned'("0" & coproc_cm_fsm_state_mux_8) when "000",
+      unsigned'("0" & coproc_cm_fsm_state_mux_7) when "010",
+      coproc_cm_fsm_state_mux_3 when "011",
+      coproc_cm_fsm_state_mux when "100",
       unsigned'("000") when others;
   coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
-        t44) /= unsigned'("10") else '0';
-  t11 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & t44 &
-        t43) /= unsigned'("1000") else '0';
-  t45 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
-  t46 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
-  coproc_cm_chooser_step <= '1' when unsigned'(t46 & t45) /= 0 else '0';
-  coproc_cm_fsm_state_reduce_bool <= '1' when unsigned'(t46 & coproc_cm_local_status_busy_next &
-        coproc_cm_chooser_run & t45 & t3) /= 0 else '0';
-  coproc_cm_local_status_busy_reduce_bool <= '1' when unsigned'(t46 &
-        coproc_cm_local_status_busy_next & coproc_cm_chooser_run & t3) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t46 & t45 &
+        t69) /= unsigned'("10") else '0';
+  t16 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t69 &
+        t68) /= unsigned'("10000") else '0';
+  t80 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
+  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t80;
+  t81 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
+  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t81;
+  with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
+      coproc_cm_local_status_err_mux when "011",
+      t81 when "100",
+      '1' when "101" | "001" | "010",
+      '0' when others;
+  t82 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  t83 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t83 & t82) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t83 & t82 &
         coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_busy_next &
+  t84 <= '1' when coproc_cm_fsm_state = 0 else '0';
+  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t84 = '1' else coproc_cm_local_status_cycles_add;
+  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t84 &
         coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
-  coproc_cm_local_status_err_next <= '1' when unsigned'(coproc_cm_chooser_run & t46 &
-        coproc_cm_local_status_input_refused_next &
-        coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t12 <= '1' when unsigned'(t46 & coproc_cm_parity_err) /= unsigned'("10") else '0';
-  t47 <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
-  t48 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
-  t49 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
-  t50 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
-  t51 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
-  t52 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
-  t53 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
-  t54 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
-  t55 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
-  t56 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
-  t57 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
-  t58 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
-  t59 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
-  t60 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
-  t61 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
-  t62 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
-  t63 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
-  t64 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
-  t65 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
-  t66 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
-  t67 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
-  t68 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
-  t69 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
-  t70 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
-  t71 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
-  t72 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
-  t73 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
-  t74 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
-  t75 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
-  t76 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
-  t77 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
-  t78 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
-  t79 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
-  t80 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
-  t81 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
-  t82 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
-  t83 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
-  t84 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
-  t85 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
-  t86 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
-  t87 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
-  t88 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
-  t89 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
-  t90 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
-  t91 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
-  t92 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
-  t93 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
-  t94 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
-  t95 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
-  t96 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
-  t97 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
-  t98 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
-  t99 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
-  t100 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
-  t101 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
-  t102 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
-  t103 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
-  t104 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
-  t105 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
-  t106 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
-  t107 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
-  t108 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
-  t109 <= '1' when coproc_cm_rom_addr = 0 else '0';
-  coproc_cm_rom_parity_next <= '1' when unsigned'(t109 & t108 & t107 & t106 & t105 & t104 & t103 &
-        t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 & t92 & t91 & t90 & t89 & t88 &
-        t87 & t86 & t85 & t84 & t83 & t82 & t81 & t80 & t79 & t78 & t77 & t76 & t75 & t74 & t73 &
-        t72 & t71 & t70 & t69 & t68 & t67 & t66 & t65 & t64 & t63 & t62 & t61 & t60 & t59 & t58 &
-        t57 & t56 & t55 & t54 & t53 & t52 & t51 & t50 & t49 & t48 & t47) /= 0 else '0';
-  t110 <= coproc_cm_word(36 downto 35) when t35 = '1' else coproc_cm_word(47 downto 46);
-  t38 <= '1' when t110 = unsigned'("01") else '0';
-  coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000001") when t38 = '1' else coproc_cm_local_status_err_code_add_2;
-  coproc_cm_local_status_err_code_mux_2 <= unsigned'("0000000010") when t43 = '1' else coproc_cm_local_status_err_code_mux_5;
-  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_2;
-  with coproc_cm_fsm_state select coproc_cm_local_status_err_code_pmux <=
-      unsigned'("0000000" & coproc_cm_local_status_err_code_mux) when "101",
-      unsigned'("0000000101") when "011",
-      coproc_cm_local_status_err_code_mux_3 when "010",
-      unsigned'("000" & coproc_cm_local_status_err_code_add) when "001",
-      unsigned'("0000000000") when others;
-  coproc_cm_local_status_unreachable_next <= t38 when coproc_cm_chooser_run = '1' else '0';
-  t111 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
-  t112 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
-  coproc_cm_local_status_joints_4_mux <= t111 when coproc_cm_chooser_index(1) = '1' else t112;
-  coproc_cm_local_status_joints_4_mux_2 <= t112 when coproc_cm_chooser_index(1) = '1' else t111;
-  coproc_cm_local_status_joints_4_next <= coproc_cm_local_status_joints_4_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_4_mux_2;
-  t113 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
-  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t113 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t113 = '1' else unsigned'("00");
-  t114 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
-  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t114 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t114 = '1' else unsigned'("000");
-  t115 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
-  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t115 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t115 = '1' else unsigned'("000");
-  t116 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
-  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t116 = '1' else unsigned'("0000000000000000");
+  coproc_cm_local_status_done_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+        t84 & coproc_cm_chooser_run & t83 & t82) /= 0 else '0';
+  coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+        t84) /= 0 else '0';
+  t12 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t84) /= 0 else '0';
+  t14 <= '1' when unsigned'(t84 & coproc_cm_chooser_run) /= 0 else '0';
+  t19 <= '1' when unsigned'(t84 & coproc_cm_chooser_run & t83 & t82 & t4) /= 0 else '0';
+  t85 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_done;
+  coproc_cm_local_status_done_mux <= '0' when coproc_cm_parity_err = '1' else t85;
+  with coproc_cm_fsm_state select coproc_cm_local_status_done_next <=
+      coproc_cm_local_status_done_mux when "011",
+      t85 when "100",
+      '1' when "101",
+      '0' when others;
+  t86 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_busy;
+  coproc_cm_local_status_busy_mux <= '0' when coproc_cm_parity_err = '1' else t86;
+  with coproc_cm_fsm_state select coproc_cm_local_status_busy_next <=
+      t86 when "100",
+      coproc_cm_local_status_busy_mux when "011",
+      '1' when "000",
+      '0' when others;
+  t87 <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
+  t88 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
+  t89 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
+  t90 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
+  t91 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
+  t92 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
+  t93 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
+  t94 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
+  t95 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
+  t96 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
+  t97 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
+  t98 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
+  t99 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
+  t100 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
+  t101 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
+  t102 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
+  t103 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
+  t104 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
+  t105 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
+  t106 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
+  t107 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
+  t108 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
+  t109 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
+  t110 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
+  t111 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
+  t112 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
+  t113 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
+  t114 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
+  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  t117 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  t118 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  t119 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  t120 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  t121 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  t122 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  t126 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  t127 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  t128 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  t129 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  t130 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  t131 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  t132 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  t133 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  t134 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  t135 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
+  t136 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t137 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  t138 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
+  t139 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
+  t140 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
+  t141 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
+  t142 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
+  t143 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
+  t144 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
+  t145 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
+  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
+  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
+  t148 <= '1' when coproc_cm_rom_addr = 0 else '0';
+  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  coproc_cm_rom_parity_next <= '1' when unsigned'(t148 & t147 & t146 & t145 & t144 & t143 & t142 &
+        t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 & t133 & t149 & t132 & t131 & t130 &
+        t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 & t117 &
+        t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 & t105 & t104 &
+        t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 & t92 & t91 & t90 & t89 &
+        t88 & t87) /= 0 else '0';
+  t150 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_0_next) = '1' else '0';
+  t152 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_2_next) = '1' else '0';
+  t156 <= '1' when ikc_reduce_xor(coproc_cm_local_file_1) = '1' else '0';
+  t157 <= '1' when ikc_reduce_xor(coproc_cm_local_file_6) = '1' else '0';
+  t158 <= '1' when ikc_reduce_xor(coproc_cm_local_file_18) = '1' else '0';
+  t159 <= '1' when ikc_reduce_xor(coproc_cm_local_file_19) = '1' else '0';
+  t160 <= coproc_cm_word(36 downto 35) when t62 = '1' else coproc_cm_word(47 downto 46);
+  t63 <= '1' when t160 = unsigned'("01") else '0';
+  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t63 = '1' else coproc_cm_local_status_err_code_add_2;
+  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t68 = '1' else coproc_cm_local_status_err_code_mux_8;
+  coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code_mux_4;
+  coproc_cm_local_status_err_code_mux_6 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_5;
+  coproc_cm_local_status_unreachable_next <= t63 when coproc_cm_chooser_run = '1' else '0';
+  t161 <= coproc_cm_local_file_parity_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_parity_5;
+  t162 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
+  t163 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
+  coproc_cm_local_status_joints_1_next <= t162 when coproc_cm_chooser_index(2) = '1' else t163;
+  t151 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_1_next) = '1' else '0';
+  t164 <= coproc_cm_local_file_parity_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_8;
+  t165 <= coproc_cm_local_file_parity_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_4;
+  t166 <= t164 when coproc_cm_chooser_index(2) = '1' else t165;
+  t167 <= coproc_cm_local_file_parity_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_22;
+  t168 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
+  t169 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  t170 <= t168 when coproc_cm_chooser_index(1) = '1' else t169;
+  t171 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
+  t172 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  t173 <= t171 when coproc_cm_chooser_index(1) = '1' else t172;
+  coproc_cm_local_status_joints_3_next <= t170 when coproc_cm_chooser_index(2) = '1' else t173;
+  t153 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
+  t174 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
+  t175 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
+  t176 <= t174 when coproc_cm_chooser_index(1) = '1' else t175;
+  t177 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
+  t178 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
+  t179 <= t177 when coproc_cm_chooser_index(1) = '1' else t178;
+  t180 <= t176 when coproc_cm_chooser_index(2) = '1' else t179;
+  t182 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  t183 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  t181 <= t183 when coproc_cm_chooser_index(1) = '1' else t182;
+  t184 <= t182 when coproc_cm_chooser_index(1) = '1' else t183;
+  coproc_cm_local_status_joints_4_next <= t181 when coproc_cm_chooser_index(2) = '1' else t184;
+  t154 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_4_next) = '1' else '0';
+  t186 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
+  t187 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
+  t185 <= t187 when coproc_cm_chooser_index(1) = '1' else t186;
+  t188 <= t186 when coproc_cm_chooser_index(1) = '1' else t187;
+  t189 <= t185 when coproc_cm_chooser_index(2) = '1' else t188;
+  t190 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
+  t191 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
+  t192 <= t190 when coproc_cm_chooser_index(1) = '1' else t191;
+  t193 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
+  t194 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
+  t195 <= t193 when coproc_cm_chooser_index(1) = '1' else t194;
+  coproc_cm_local_status_joints_5_next <= t192 when coproc_cm_chooser_index(2) = '1' else t195;
+  t155 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_5_next) = '1' else '0';
+  t196 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
+  t197 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
+  t198 <= t196 when coproc_cm_chooser_index(1) = '1' else t197;
+  t199 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
+  t200 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
+  t201 <= t199 when coproc_cm_chooser_index(1) = '1' else t200;
+  t202 <= t198 when coproc_cm_chooser_index(2) = '1' else t201;
+  t203 <= t150 xor t161;
+  t204 <= t151 xor t166;
+  t70 <= t203 or t204;
+  t205 <= t152 xor t167;
+  t71 <= t70 or t205;
+  t206 <= t153 xor t180;
+  t72 <= t71 or t206;
+  t207 <= t154 xor t189;
+  t73 <= t72 or t207;
+  t208 <= t155 xor t202;
+  t74 <= t73 or t208;
+  t209 <= t156 xor coproc_cm_local_file_parity_1;
+  t75 <= t74 or t209;
+  t210 <= t157 xor coproc_cm_local_file_parity_6;
+  t76 <= t75 or t210;
+  t211 <= t158 xor coproc_cm_local_file_parity_18;
+  t77 <= t76 or t211;
+  t212 <= t159 xor coproc_cm_local_file_parity_19;
+  t78 <= t77 or t212;
+  t79 <= coproc_cm_file_perr or t78;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t79 = '1' else coproc_cm_local_status_err_code_mux;
+  with coproc_cm_fsm_state select coproc_cm_local_status_err_code_next <=
+      unsigned'("0000000000000" & coproc_cm_local_status_err_code_mux_2) when "101",
+      t80 when "100",
+      coproc_cm_local_status_err_code_mux_3 when "011",
+      unsigned'("000000" & coproc_cm_local_status_err_code_mux_6) when "010",
+      unsigned'("000000000" & coproc_cm_local_status_err_code_add) when "001",
+      unsigned'("0000000000000000") when others;
+  t11 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t79) /= unsigned'("11") else '0';
+  t213 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
+  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t213 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t213 = '1' else unsigned'("00");
+  t214 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
+  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t214 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t214 = '1' else unsigned'("000");
+  t215 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
+  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t215 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t215 = '1' else unsigned'("000");
+  t216 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
+  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t216 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d1_next <= coproc_cm_chooser_choose0_d1_mux or coproc_cm_chooser_choose0_d1_mux_2;
-  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t116 = '1' else unsigned'("00");
+  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t216 = '1' else unsigned'("00");
   coproc_cm_chooser_choose0_i1_next <= unsigned'("0" &
         coproc_cm_chooser_choose0_i1_mux) or unsigned'("0" & coproc_cm_chooser_choose0_i1_mux_2);
-  t117 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
-  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t117 = '1' else unsigned'("0000000000000000");
+  t217 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
+  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t217 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d2_next <= coproc_cm_chooser_choose0_d2_mux or coproc_cm_chooser_choose0_d2_mux_2;
-  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t117 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t217 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i2_next <= coproc_cm_chooser_choose0_i2_mux or coproc_cm_chooser_choose0_i2_mux_2;
-  t118 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
-  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t118 = '1' else unsigned'("0000000000000000");
+  t218 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
+  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t218 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d3_next <= coproc_cm_chooser_choose0_d3_mux or coproc_cm_chooser_choose0_d3_mux_2;
-  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t118 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t218 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i3_next <= coproc_cm_chooser_choose0_i3_mux or coproc_cm_chooser_choose0_i3_mux_2;
-  t119 <= not coproc_cm_chooser_choose0_f0;
-  coproc_cm_chooser_choose_win2_or <= t119 or coproc_cm_chooser_choose_win2_lt;
-  coproc_cm_chooser_choose_win2_or_2 <= t119 or coproc_cm_chooser_choose_win2_lt_2;
-  coproc_cm_chooser_choose_win2_or_3 <= t119 or coproc_cm_chooser_choose_win2_le;
+  t219 <= not coproc_cm_chooser_choose0_f0;
+  coproc_cm_chooser_choose_win2_or <= t219 or coproc_cm_chooser_choose_win2_lt;
+  coproc_cm_chooser_choose_win2_or_2 <= t219 or coproc_cm_chooser_choose_win2_lt_2;
+  coproc_cm_chooser_choose_win2_or_3 <= t219 or coproc_cm_chooser_choose_win2_le;
   coproc_cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win2_or &
         coproc_cm_chooser_choose_win2_or_2 &
         coproc_cm_chooser_choose_win2_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win2 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win2_reduce_and;
-  coproc_cm_chooser_choose_win3_or <= t119 or coproc_cm_chooser_choose_win3_lt;
-  coproc_cm_chooser_choose_win3_or_2 <= t119 or coproc_cm_chooser_choose_win3_lt_2;
-  coproc_cm_chooser_choose_win3_or_3 <= t119 or coproc_cm_chooser_choose_win3_lt_3;
+  coproc_cm_chooser_choose_win3_or <= t219 or coproc_cm_chooser_choose_win3_lt;
+  coproc_cm_chooser_choose_win3_or_2 <= t219 or coproc_cm_chooser_choose_win3_lt_2;
+  coproc_cm_chooser_choose_win3_or_3 <= t219 or coproc_cm_chooser_choose_win3_lt_3;
   coproc_cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win3_or &
         coproc_cm_chooser_choose_win3_or_2 &
         coproc_cm_chooser_choose_win3_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win3 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win3_reduce_and;
   coproc_cm_chooser_index_mux_3 <= coproc_cm_chooser_choose0_i2 when coproc_cm_chooser_choose_win2 = '1' else unsigned'("000");
   coproc_cm_chooser_index_mux_4 <= coproc_cm_chooser_choose0_i3 when coproc_cm_chooser_choose_win3 = '1' else unsigned'("000");
-  coproc_cm_chooser_index_or_3 <= t119 or coproc_cm_chooser_index_le;
-  coproc_cm_chooser_index_or_4 <= t119 or coproc_cm_chooser_index_le_2;
-  coproc_cm_chooser_index_or_5 <= t119 or coproc_cm_chooser_index_le_3;
-  coproc_cm_chooser_index_or_6 <= t119 or coproc_cm_chooser_index_lt;
-  coproc_cm_chooser_index_or_7 <= t119 or coproc_cm_chooser_index_le_4;
-  coproc_cm_chooser_index_or_8 <= t119 or coproc_cm_chooser_index_le_5;
+  coproc_cm_chooser_index_or_3 <= t219 or coproc_cm_chooser_index_le;
+  coproc_cm_chooser_index_or_4 <= t219 or coproc_cm_chooser_index_le_2;
+  coproc_cm_chooser_index_or_5 <= t219 or coproc_cm_chooser_index_le_3;
+  coproc_cm_chooser_index_or_6 <= t219 or coproc_cm_chooser_index_lt;
+  coproc_cm_chooser_index_or_7 <= t219 or coproc_cm_chooser_index_le_4;
+  coproc_cm_chooser_index_or_8 <= t219 or coproc_cm_chooser_index_le_5;
   coproc_cm_chooser_index_reduce_and <= '1' when unsigned'(coproc_cm_chooser_index_or_5 &
         coproc_cm_chooser_index_or_3 & coproc_cm_chooser_index_or_4) = unsigned'("111") else '0';
   coproc_cm_chooser_index_and <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_index_reduce_and;
@@ -6801,213 +7282,190 @@ begin
   coproc_cm_chooser_index_or <= coproc_cm_chooser_index_mux or coproc_cm_chooser_index_mux_2;
   coproc_cm_chooser_index_or_2 <= coproc_cm_chooser_index_or or coproc_cm_chooser_index_mux_3;
   coproc_cm_chooser_index_next <= coproc_cm_chooser_index_or_2 or coproc_cm_chooser_index_mux_4;
-  t151 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
-  t152 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
-  t153 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t126 <= coproc_cm_local_results_y_out_file_en and t153;
-  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t126 = '1' else unsigned(coproc_cordic_x_out);
-  t154 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t127 <= coproc_cm_local_results_r_out_file_en and t154;
-  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t127 = '1' else coproc_cm_local_file_2_mux_2;
-  t155 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t128 <= coproc_cm_local_results_r_out_file_en and t155;
-  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t128 = '1' else unsigned(coproc_cordic_z_out);
-  t156 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t129 <= coproc_cm_local_results_r_out_file_en and t156;
-  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t129 = '1' else unsigned(coproc_cordic_x_out);
-  t157 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t130 <= coproc_cm_local_results_y_out_file_en and t157;
-  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t130 = '1' else unsigned(coproc_cordic_x_out);
-  t158 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t131 <= coproc_cm_local_results_z_out_file_en and t158;
-  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t131 = '1' else coproc_cm_local_file_11_mux_3;
-  t159 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t132 <= coproc_cm_local_results_r_out_file_en and t159;
-  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t132 = '1' else coproc_cm_local_file_11_mux_2;
-  t160 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t133 <= coproc_cm_local_results_z_out_file_en and t160;
-  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t133 = '1' else unsigned(coproc_cordic_y_out);
-  t161 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t134 <= coproc_cm_local_results_r_out_file_en and t161;
-  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t134 = '1' else coproc_cm_local_file_13_mux_2;
-  t162 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t135 <= coproc_cm_local_results_r_out_file_en and t162;
-  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t135 = '1' else unsigned(coproc_cordic_y_out);
-  t163 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t136 <= coproc_cm_local_results_r_out_file_en and t163;
-  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t136 = '1' else unsigned(coproc_cordic_y_out);
-  t164 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t137 <= coproc_cm_local_results_r_out_file_en and t164;
-  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t137 = '1' else unsigned(coproc_cordic_z_out);
-  t165 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t138 <= coproc_cm_local_results_r_out_file_en and t165;
-  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t138 = '1' else unsigned(coproc_cordic_z_out);
-  t166 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t139 <= coproc_cm_local_results_r_out_file_en and t166;
-  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t139 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_cm_local_file_18_reduce_bool <= '1' when unsigned'(t139 &
-        coproc_cm_local_file_18_and) /= 0 else '0';
-  t167 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t140 <= coproc_cm_local_results_y_out_file_en and t167;
-  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t140 = '1' else unsigned(coproc_cordic_x_out);
-  t168 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t141 <= coproc_cm_local_results_r_out_file_en and t168;
-  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t141 = '1' else coproc_cm_local_file_23_mux;
-  coproc_cm_local_file_23_reduce_bool <= '1' when unsigned'(t141 & t140 &
-        coproc_cm_local_file_23_and) /= 0 else '0';
-  t169 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
-  t142 <= coproc_io_fw_expecting and t169;
-  t170 <= not bridge_access_addr(6);
-  coproc_io_fw_is_input_and_2 <= t170 and coproc_io_fw_is_input_logic_not;
+  t282 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
+  t286 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t229 <= coproc_cm_local_results_y_out_file_en and t286;
+  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t229 = '1' else unsigned(coproc_cordic_x_out);
+  t287 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t230 <= coproc_cm_local_results_r_out_file_en and t287;
+  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t230 = '1' else coproc_cm_local_file_2_mux_2;
+  t290 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t233 <= coproc_cm_local_results_r_out_file_en and t290;
+  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t233 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_4_mux <= coproc_cm_local_file_parity_19_next when t233 = '1' else coproc_cm_local_file_parity_22_next;
+  t294 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t237 <= coproc_cm_local_results_r_out_file_en and t294;
+  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t237 = '1' else unsigned(coproc_cordic_x_out);
+  t299 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t242 <= coproc_cm_local_results_y_out_file_en and t299;
+  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t242 = '1' else unsigned(coproc_cordic_x_out);
+  t300 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t243 <= coproc_cm_local_results_z_out_file_en and t300;
+  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t243 = '1' else coproc_cm_local_file_11_mux_3;
+  t301 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t244 <= coproc_cm_local_results_r_out_file_en and t301;
+  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t244 = '1' else coproc_cm_local_file_11_mux_2;
+  t304 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t247 <= coproc_cm_local_results_z_out_file_en and t304;
+  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t247 = '1' else unsigned(coproc_cordic_y_out);
+  t305 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t248 <= coproc_cm_local_results_r_out_file_en and t305;
+  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t248 = '1' else coproc_cm_local_file_13_mux_2;
+  t307 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t250 <= coproc_cm_local_results_r_out_file_en and t307;
+  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t250 = '1' else unsigned(coproc_cordic_y_out);
+  t309 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t252 <= coproc_cm_local_results_r_out_file_en and t309;
+  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t252 = '1' else unsigned(coproc_cordic_y_out);
+  t311 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t254 <= coproc_cm_local_results_r_out_file_en and t311;
+  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t254 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_16_mux <= coproc_cm_local_file_parity_19_next when t254 = '1' else coproc_cm_local_file_parity_22_next;
+  t313 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t256 <= coproc_cm_local_results_r_out_file_en and t313;
+  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t256 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_17_mux <= coproc_cm_local_file_parity_19_next when t256 = '1' else coproc_cm_local_file_parity_22_next;
+  t315 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t258 <= coproc_cm_local_results_r_out_file_en and t315;
+  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t258 = '1' else unsigned(coproc_cordic_y_out);
+  t321 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t264 <= coproc_cm_local_results_y_out_file_en and t321;
+  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t264 = '1' else unsigned(coproc_cordic_x_out);
+  t322 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t265 <= coproc_cm_local_results_r_out_file_en and t322;
+  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t265 = '1' else coproc_cm_local_file_23_mux;
+  t330 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
+  t273 <= coproc_io_fw_expecting and t330;
+  t332 <= not bridge_access_addr(6);
+  coproc_io_fw_is_input_and_2 <= t332 and coproc_io_fw_is_input_logic_not;
   coproc_io_fw_is_input_reduce_or <= '1' when unsigned'(coproc_io_fw_is_input_and_2 &
         coproc_io_fw_is_input_and) /= 0 else '0';
-  coproc_io_fw_single_and <= t170 and coproc_io_fw_single_eq;
-  coproc_io_fw_single_and_3 <= t170 and coproc_io_fw_single_eq_3;
-  t171 <= not bridge_access_addr(8);
-  t123 <= t171 and bridge_access_addr(9);
-  t172 <= not bridge_access_addr(9);
-  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t172 & t123 &
+  coproc_io_fw_single_and <= t332 and coproc_io_fw_single_eq;
+  coproc_io_fw_single_and_3 <= t332 and coproc_io_fw_single_eq_3;
+  t333 <= not bridge_access_addr(8);
+  t223 <= t333 and bridge_access_addr(9);
+  t334 <= not bridge_access_addr(9);
+  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t334 & t223 &
         coproc_io_fw_single_and) /= 0 else '0';
   coproc_io_fw_single_not <= not coproc_io_fw_single_reduce_or;
-  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t172 & t123 & coproc_io_fw_single_and_4 &
+  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t334 & t223 & coproc_io_fw_single_and_4 &
         coproc_io_fw_single_and_3 & coproc_io_fw_single_and_2) /= 0 else '0';
   coproc_io_fw_single <= coproc_io_fw_single_not and coproc_io_fw_single_reduce_or_2;
-  t173 <= not bridge_access_addr(5);
-  t121 <= t173 and t151;
-  t178 <= not coproc_io_ok;
-  t147 <= coproc_io_fw_convert3 and t178;
-  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_6 <= '1' when unsigned'(coproc_io_fw_refused_eq_7 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_7 <= '1' when unsigned'(coproc_io_fw_refused_eq_12 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_8 <= '1' when unsigned'(coproc_io_fw_refused_eq_8 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_13 <= '1' when unsigned'(coproc_io_fw_refused_eq_17 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_14 <= '1' when unsigned'(coproc_io_fw_refused_eq_3 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_15 <= '1' when unsigned'(coproc_io_fw_refused_eq_10 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_16 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_17 <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
-        t147) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
-        t147) = unsigned'("11") else '0';
-  t179 <= not bridge_refuse;
-  t180 <= coproc_io_1 or coproc_io_2;
-  t181 <= t180 or coproc_io_3;
-  t182 <= t181 or coproc_io_0;
-  coproc_io_from_fixed_code_next <= t182 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
-  t184 <= bridge_rd or bridge_wr;
-  coproc_io_bus_acked_next <= bridge_access and t184;
+  t335 <= not bridge_access_addr(5);
+  t221 <= t335 and t282;
+  t340 <= not coproc_io_ok;
+  t278 <= coproc_io_fw_convert3 and t340;
+  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_6 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_7 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_8 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq_7 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq_12 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq_8 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_13 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_14 <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_15 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_16 <= '1' when unsigned'(coproc_io_fw_refused_eq_17 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_17 <= '1' when unsigned'(coproc_io_fw_refused_eq_3 &
+        t278) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_eq_10 &
+        t278) = unsigned'("11") else '0';
+  t341 <= not bridge_refuse;
+  t342 <= coproc_io_1 or coproc_io_2;
+  t343 <= t342 or coproc_io_3;
+  t344 <= t343 or coproc_io_0;
+  coproc_io_from_fixed_code_next <= t344 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
+  t346 <= bridge_rd or bridge_wr;
+  coproc_io_bus_acked_next <= bridge_access and t346;
   coproc_io_bus_first <= coproc_io_bus_acked_next and coproc_io_bus_first_not;
-  t120 <= coproc_io_bus_first and bridge_refuse;
-  t125 <= t145 and t152;
-  coproc_io_write_start <= bridge_gdb_w(0) when t125 = '1' else '0';
+  t220 <= coproc_io_bus_first and bridge_refuse;
+  t225 <= t276 and t283;
+  coproc_io_write_start <= bridge_gdb_w(0) when t225 = '1' else '0';
   coproc_io_start_request <= coproc_io_write_start or coproc_io_start_waiting;
   coproc_cm_local_start <= coproc_io_start_request and coproc_cm_local_start_not;
   coproc_cm_chooser_clear_mux_2 <= coproc_cm_chooser_clear_mux when coproc_cm_local_start = '1' else '0';
-  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when coproc_cm_local_status_busy_next = '1' else '0';
+  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t84 = '1' else '0';
   coproc_cm_local_file_0_next <= coproc_io_h_py when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_0_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_0_and) /= 0 else '0';
   coproc_cm_local_file_1_next <= coproc_io_h_px when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_1_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_1_and) /= 0 else '0';
   coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
-  coproc_cm_local_file_2_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t126 &
-        coproc_cm_local_file_2_and & t127) /= 0 else '0';
   coproc_cm_local_file_3_next <= coproc_io_h_cur1 when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_3_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_3_and) /= 0 else '0';
   coproc_cm_local_file_4_next <= coproc_io_h_cur4 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_4_mux;
-  coproc_cm_local_file_4_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t128 &
-        coproc_cm_local_file_4_and) /= 0 else '0';
   coproc_cm_local_file_5_next <= coproc_io_h_ay when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_5_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_5_and) /= 0 else '0';
   coproc_cm_local_file_6_next <= coproc_io_h_ny when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_6_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_6_and) /= 0 else '0';
   coproc_cm_local_file_7_next <= coproc_io_h_oy when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_7_mux;
-  coproc_cm_local_file_7_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t129 &
-        coproc_cm_local_file_7_and) /= 0 else '0';
   coproc_cm_local_file_8_next <= coproc_io_h_ax when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_8_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_8_and) /= 0 else '0';
   coproc_cm_local_file_9_next <= coproc_io_h_cur5 when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_9_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_9_and) /= 0 else '0';
   coproc_cm_local_file_10_next <= coproc_io_h_nx when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
-  coproc_cm_local_file_10_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_10_and) /= 0 else '0';
   coproc_cm_local_file_11_next <= coproc_io_h_ox when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_11_mux;
-  coproc_cm_local_file_11_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t132 & t131 &
-        t130 & coproc_cm_local_file_11_and) /= 0 else '0';
   coproc_cm_local_file_12_next <= coproc_io_h_cur2 when coproc_cm_chooser_clear = '1' else unsigned(coproc_cordic_z_out);
-  coproc_cm_local_file_12_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
-        coproc_cm_local_file_12_and) /= 0 else '0';
   coproc_cm_local_file_13_next <= coproc_io_h_cur3 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_13_mux;
-  coproc_cm_local_file_13_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t134 & t133 &
-        coproc_cm_local_file_13_and) /= 0 else '0';
   coproc_cm_local_file_14_next <= coproc_io_h_cur6 when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_14_mux;
-  coproc_cm_local_file_14_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t135 &
-        coproc_cm_local_file_14_and) /= 0 else '0';
   coproc_cm_local_file_15_next <= coproc_io_h_az when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_15_mux;
-  coproc_cm_local_file_15_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t136 &
-        coproc_cm_local_file_15_and) /= 0 else '0';
   coproc_cm_local_file_16_next <= coproc_io_h_nz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_16_mux;
-  coproc_cm_local_file_16_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t137 &
-        coproc_cm_local_file_16_and) /= 0 else '0';
   coproc_cm_local_file_17_next <= coproc_io_h_oz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_17_mux;
-  coproc_cm_local_file_17_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear & t138 &
-        coproc_cm_local_file_17_and) /= 0 else '0';
+  coproc_cm_local_file_parity_0_next <= coproc_cm_local_file_parity_0_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_1_next <= coproc_cm_local_file_parity_1_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_3_next <= coproc_cm_local_file_parity_3_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_4_next <= coproc_cm_local_file_parity_4_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_4_mux;
+  coproc_cm_local_file_parity_5_next <= coproc_cm_local_file_parity_5_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_6_next <= coproc_cm_local_file_parity_6_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_8_next <= coproc_cm_local_file_parity_8_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_9_next <= coproc_cm_local_file_parity_9_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_10_next <= coproc_cm_local_file_parity_10_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_19_next;
+  coproc_cm_local_file_parity_12_next <= coproc_cm_local_file_parity_12_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_22_next;
+  coproc_cm_local_file_parity_16_next <= coproc_cm_local_file_parity_16_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_16_mux;
+  coproc_cm_local_file_parity_17_next <= coproc_cm_local_file_parity_17_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_17_mux;
   coproc_cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_run &
         coproc_cm_chooser_clear) /= 0 else '0';
   coproc_io_bus_err_and <= coproc_cm_local_start and coproc_cm_local_status_busy;
   coproc_io_start_waiting_next <= coproc_io_start_request and coproc_io_fw_converting;
-  t5 <= '1' when unsigned'(coproc_cm_local_status_busy_next &
-        coproc_cm_local_start) /= unsigned'("10") else '0';
-  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t5 & coproc_cm_fsm_state_reduce_bool &
+  t13 <= '1' when unsigned'(t84 & coproc_cm_local_start) /= unsigned'("10") else '0';
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t19 & t13 &
         coproc_cm_fsm_state_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t5 &
-        coproc_cm_local_status_busy_reduce_bool & t11 & t12) = unsigned'("1111") else '0';
-  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t5 &
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t19 & t13 &
+        t16) = unsigned'("111") else '0';
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t13 &
         coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t5 &
+  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t13 & t10 & t11 & t18 & t16 &
+        coproc_cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
+  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t13 &
         coproc_cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t5 & t9 &
-        coproc_cm_local_status_invalid_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t5 & t8 & t9 &
-        coproc_cm_local_status_out_of_limits_ne) = unsigned'("1111") else '0';
-  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t5 & t7 &
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t13 & t11 & t12 &
+        coproc_cm_local_status_invalid_ne) = unsigned'("1111") else '0';
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t13 & t10 & t11 & t12 &
+        coproc_cm_local_status_out_of_limits_ne) = unsigned'("11111") else '0';
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t13 &
         coproc_cm_local_status_unreachable_ne & coproc_cm_local_status_unreachable_ne_2 &
-        coproc_cm_local_status_unreachable_ne_3) = unsigned'("11111") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t5 & t7) = unsigned'("11") else '0';
-  t148 <= coproc_io_bus_first and bridge_rd;
-  t149 <= t148 and t179;
-  t188 <= unsigned'("0000000000000000") when t120 = '1' else coproc_io_gdb_reg;
+        coproc_cm_local_status_unreachable_ne_3 & coproc_cm_local_status_unreachable_ne_4 &
+        t14) = unsigned'("111111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t13 & t14) = unsigned'("11") else '0';
+  t279 <= coproc_io_bus_first and bridge_rd;
+  t280 <= t279 and t341;
+  t350 <= unsigned'("0000000000000000") when t220 = '1' else coproc_io_gdb_reg;
   with coproc_io_decode_raddr select coproc_io_gdb_reg_pmux <=
-      t188 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
+      t350 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
       unsigned'("0000000000000100") when "0100011110" | "0100011101" | "0100011100",
       unsigned'("0011001001000100") when "0100011011",
       unsigned'("1111100000000000") when "0100011010",
@@ -7063,8 +7521,8 @@ begin
       unsigned'("00000000" & coproc_cm_local_status_sol_singular) when "0000111000",
       unsigned'("00000000" & coproc_cm_local_status_sol_valid) when "0000110111",
       unsigned'("0000000000000" & coproc_cm_local_status_sol_chosen) when "0000110110",
-      unsigned'("00000000000000" & coproc_interrupt_regs_pending) when "0000001001",
-      unsigned'("00000000000000" & coproc_interrupt_regs_enable) when "0000001000",
+      unsigned'("0000000000000" & coproc_interrupt_regs_pending) when "0000001001",
+      unsigned'("0000000000000" & coproc_interrupt_regs_enable) when "0000001000",
       coproc_cm_local_status_cycles when "0000000111",
       coproc_cm_local_status_err_code when "0000000110",
       unsigned'("000000" & coproc_cm_local_status_input_refused &
@@ -7077,408 +7535,408 @@ begin
       unsigned'("0000000000000001") when "0000000001",
       unsigned'("0001110000001101") when "0000000000",
       unsigned'("0000000000000000") when others;
-  t201 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
-  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(1 downto 0) when t201 = '1' else unsigned'("00");
-  t202 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
-  t203 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
-  t204 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
-  t205 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
-  t206 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
-  t207 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
-  t208 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
-  t209 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
-  t210 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
-  t211 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
-  t212 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
-  t213 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
-  t214 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
-  t215 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
-  t216 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
-  t217 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
-  t218 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
-  t219 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
-  t220 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
-  t222 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
-  t223 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
-  t224 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
-  t225 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
-  t226 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
-  t227 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
-  t228 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
-  t229 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
-  t230 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
-  t231 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
-  t232 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
-  t233 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
-  t234 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
-  t235 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
-  t236 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
-  t237 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
-  t238 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
-  t239 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
-  t240 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
-  t241 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
-  t242 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
-  t243 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
-  t244 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
-  t245 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
-  t246 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
-  t247 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
-  t248 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
-  t249 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
-  t250 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
-  t251 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
-  t252 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
-  t253 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
-  t254 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
-  t255 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
-  t256 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
-  t257 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
-  t258 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
-  t259 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
-  t260 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
-  t261 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
-  t262 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
-  t263 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
-  t264 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
-  t265 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
-  t266 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
-  t267 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
-  t268 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
-  t269 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
-  t270 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
-  t271 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
-  t272 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
-  t273 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
-  t274 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
-  t275 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
-  t276 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
-  t277 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
-  t278 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
-  t279 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
-  t280 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
-  t281 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
-  t282 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
-  t283 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
-  t284 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
-  t285 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
-  t286 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
-  t287 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
-  t288 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
-  t289 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
-  t290 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
-  t291 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
-  t292 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
-  t293 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
-  t294 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
-  t295 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
-  t296 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
-  t297 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
-  t298 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
-  t299 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
-  t300 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
-  t301 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
-  t302 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
-  t303 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
-  t304 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
-  t305 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
-  t306 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
-  t307 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
-  t308 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
-  t309 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
-  t310 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
-  t311 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
-  t312 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
-  t313 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
-  t314 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
-  t315 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
-  t316 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
-  t317 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
-  t318 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
-  t319 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
-  t320 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
-  t321 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
-  t322 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
-  t323 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
-  t324 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
-  t325 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
-  t326 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
-  t327 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
-  t328 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
-  t329 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
-  t330 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
-  t331 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
-  t332 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
-  t333 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
-  t334 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
-  t335 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
-  t336 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
-  t337 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
-  t338 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
-  t339 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
-  t340 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
-  t341 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
-  t342 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
-  t343 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
-  t344 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
-  t345 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
-  t346 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
-  t347 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
-  t348 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
-  t349 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
-  t350 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
-  t351 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
-  t352 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
-  t353 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
-  t354 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
-  t355 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
-  t356 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
-  t357 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
-  t358 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
-  t359 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
-  t360 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
-  t361 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
-  t362 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
-  t363 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
-  t364 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
-  t365 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
-  t366 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
-  t367 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
-  t368 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
-  t369 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
-  t370 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
-  t371 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
-  t372 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
-  t373 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
-  t374 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
-  t375 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
-  t376 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
-  t377 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
-  t378 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
-  t379 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
-  t380 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
-  t381 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
-  t382 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
-  t383 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
-  t384 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
-  t385 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
-  t386 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
-  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
-  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
-  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
-  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
-  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
-  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
-  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
-  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
-  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
-  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
-  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
-  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
-  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
-  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
-  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
-  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
-  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
-  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
-  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
-  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
-  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
-  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
-  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
-  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
-  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
-  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
-  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
-  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
-  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
-  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
-  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
-  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
-  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
-  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
-  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
-  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
-  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
-  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
-  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
-  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
-  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
-  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
-  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
-  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
-  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
-  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
-  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
-  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
-  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
-  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
-  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
-  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
-  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
-  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
-  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
-  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
-  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
-  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
-  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
-  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
-  t187 <= '1' when unsigned'(t362 & t361 & t360 & t359 & t358 & t356 & t355 & t354 & t353 & t352 &
-        t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 &
-        t337 & t336 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t322 &
-        t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t311 & t310 & t309 & t308 &
-        t307 & t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 & t296 & t295 & t294 &
-        t293 & t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
-        t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t267 & t266 & t265 &
-        t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 & t253 & t252 & t251 &
-        t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t237 &
-        t236 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t446 & t445 &
-        t444 & t443 & t442 & t441 & t440 & t439 & t438 & t437 & t435 & t434 & t433 & t432 & t431 &
-        t430 & t429 & t428 & t427 & t426 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
-        t416 & t415 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t402 &
-        t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t391 & t390 & t389 & t388 &
-        t387 & t386 & t385 & t384 & t383 & t382 & t380 & t379 & t378 & t377 & t376 & t375 & t374 &
-        t373 & t372 & t371 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t357 & t346 & t335 &
-        t323 & t312 & t301 & t290 & t279 & t268 & t257 & t246 & t235 & t224 & t436 & t425 & t414 &
-        t403 & t392 & t381 & t370 & t334 & t223 & t222) /= 0 else '0';
-  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
-  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
-  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
-  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t449 & t448 & t447) /= 0 else '0';
-  t450 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
-  t451 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
-  t452 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
-  t453 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
-  t454 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
-  t455 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
-  t456 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
-  t457 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
-  t458 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
-  t459 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
-  t460 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
-  t461 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
-  t462 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
-  t463 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
-  t464 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
-  t465 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
-  t466 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
-  t467 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
-  t468 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
-  t469 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
-  t470 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
-  t471 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
-  t472 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
-  t473 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
-  t474 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
-  t475 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
-  t476 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
-  t477 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
-  t478 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
-  t479 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
-  t480 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
-  t481 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
-  t482 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
-  t483 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
-  t484 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
-  t485 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
-  t486 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
-  t487 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
-  t488 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
-  t489 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
-  t490 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
-  t491 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
-  t492 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
-  t493 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
-  t494 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
-  t495 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
-  t496 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
-  t497 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
-  t498 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
-  t499 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
-  t500 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
-  t501 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
-  t502 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
-  t503 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
-  t504 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
-  t505 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
-  t506 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
-  t507 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
-  t508 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
-  t509 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
-  t510 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
-  t511 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
-  t512 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
-  t513 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
-  t514 <= '1' when coproc_io_decode_raddr = 0 else '0';
-  t1 <= '1' when unsigned'(t459 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t507 & t506 &
-        t505 & t504 & t503 & t502 & t501 & t500 & t499 & t498 & t497 & t496 & t495 & t494 & t493 &
-        t492 & t491 & t490 & t489 & t488 & t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 &
-        t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 & t468 & t467 &
-        t466 & t465 & t464 & t463 & t462 & t461 & t460 & t458 & t457 & t456 & t455 & t454 & t453 &
-        t452 & t451 & t450 & t449 & t448 & t447 & t362 & t361 & t360 & t359 & t358 & t356 & t355 &
-        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t345 & t344 & t343 & t342 & t341 &
-        t340 & t339 & t338 & t337 & t336 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 &
-        t325 & t324 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t311 &
-        t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t300 & t299 & t298 & t297 &
-        t296 & t295 & t294 & t293 & t292 & t291 & t289 & t288 & t287 & t286 & t285 & t284 & t283 &
-        t282 & t281 & t280 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 &
-        t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 &
-        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 &
-        t239 & t238 & t237 & t236 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 &
-        t225 & t446 & t445 & t444 & t443 & t442 & t441 & t440 & t439 & t438 & t437 & t435 & t434 &
-        t433 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t424 & t423 & t422 & t421 & t420 &
-        t419 & t418 & t417 & t416 & t415 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 &
-        t405 & t404 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t391 &
-        t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t380 & t379 & t378 & t377 &
-        t376 & t375 & t374 & t373 & t372 & t371 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
-        t357 & t346 & t335 & t323 & t312 & t301 & t290 & t279 & t268 & t257 & t246 & t235 & t224 &
-        t436 & t425 & t414 & t403 & t392 & t381 & t370 & t334 & t223 & t222) /= 0 else '0';
-  t520 <= '1' when unsigned'(t172 & t123 & t121) /= 0 else '0';
-  t122 <= bridge_access_addr(9) and t520;
-  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t122) /= 0 else '0';
-  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t122 = '1' else unsigned'("0000000");
-  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t122 = '1' else '0';
-  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t122 = '1' else '0';
+  t363 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
+  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(2 downto 0) when t363 = '1' else unsigned'("000");
+  t364 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
+  t365 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
+  t366 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
+  t367 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
+  t368 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
+  t369 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
+  t370 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
+  t371 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
+  t372 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
+  t373 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
+  t374 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
+  t375 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
+  t376 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
+  t377 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
+  t378 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
+  t379 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
+  t380 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
+  t381 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
+  t382 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
+  t384 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
+  t385 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
+  t386 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
+  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
+  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
+  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
+  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
+  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
+  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
+  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
+  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
+  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
+  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
+  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
+  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
+  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
+  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
+  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
+  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
+  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
+  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
+  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
+  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
+  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
+  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
+  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
+  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
+  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
+  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
+  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
+  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
+  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
+  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
+  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
+  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
+  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
+  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
+  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
+  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
+  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
+  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
+  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
+  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
+  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
+  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
+  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
+  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
+  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
+  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
+  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
+  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
+  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
+  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
+  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
+  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
+  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
+  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
+  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
+  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
+  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
+  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
+  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
+  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
+  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
+  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
+  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
+  t450 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
+  t451 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
+  t452 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
+  t453 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
+  t454 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
+  t455 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
+  t456 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
+  t457 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
+  t458 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
+  t459 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
+  t460 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
+  t461 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
+  t462 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
+  t463 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
+  t464 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
+  t465 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
+  t466 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
+  t467 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
+  t468 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
+  t469 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
+  t470 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
+  t471 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
+  t472 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
+  t473 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
+  t474 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
+  t475 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
+  t476 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
+  t477 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
+  t478 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
+  t479 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
+  t480 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
+  t481 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
+  t482 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
+  t483 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
+  t484 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
+  t485 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
+  t486 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
+  t487 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
+  t488 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
+  t489 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
+  t490 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
+  t491 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
+  t492 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
+  t493 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
+  t494 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
+  t495 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
+  t496 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
+  t497 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
+  t498 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
+  t499 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
+  t500 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
+  t501 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
+  t502 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
+  t503 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
+  t504 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
+  t505 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
+  t506 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
+  t507 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
+  t508 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
+  t509 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
+  t510 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
+  t511 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
+  t512 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
+  t513 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
+  t514 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
+  t515 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
+  t516 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
+  t517 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
+  t518 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
+  t519 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
+  t520 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
+  t521 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
+  t522 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
+  t523 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
+  t524 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
+  t525 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
+  t526 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
+  t527 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
+  t528 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
+  t529 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
+  t530 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
+  t531 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
+  t532 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
+  t533 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
+  t534 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
+  t535 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
+  t536 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
+  t537 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
+  t538 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
+  t539 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
+  t540 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
+  t541 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
+  t542 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
+  t543 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
+  t544 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
+  t545 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
+  t546 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
+  t547 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
+  t548 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
+  t549 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
+  t550 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
+  t551 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
+  t552 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
+  t553 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
+  t554 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
+  t555 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
+  t556 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
+  t557 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
+  t558 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
+  t559 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
+  t560 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
+  t561 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
+  t562 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
+  t563 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
+  t564 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
+  t565 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
+  t566 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
+  t567 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
+  t568 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
+  t569 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
+  t570 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
+  t571 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
+  t572 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
+  t573 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
+  t574 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
+  t575 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
+  t576 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
+  t577 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
+  t578 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
+  t579 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
+  t580 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
+  t581 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
+  t582 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
+  t583 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
+  t584 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
+  t585 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
+  t586 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
+  t587 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
+  t588 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
+  t589 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
+  t590 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
+  t591 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
+  t592 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
+  t593 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
+  t594 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
+  t595 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
+  t596 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
+  t597 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
+  t598 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
+  t599 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
+  t600 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
+  t601 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
+  t602 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
+  t603 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
+  t604 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
+  t605 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
+  t606 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
+  t607 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
+  t608 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
+  t349 <= '1' when unsigned'(t524 & t523 & t522 & t521 & t520 & t518 & t517 & t516 & t515 & t514 &
+        t513 & t512 & t511 & t510 & t509 & t507 & t506 & t505 & t504 & t503 & t502 & t501 & t500 &
+        t499 & t498 & t495 & t494 & t493 & t492 & t491 & t490 & t489 & t488 & t487 & t486 & t484 &
+        t483 & t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t473 & t472 & t471 & t470 &
+        t469 & t468 & t467 & t466 & t465 & t464 & t462 & t461 & t460 & t459 & t458 & t457 & t456 &
+        t455 & t454 & t453 & t451 & t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 & t442 &
+        t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t429 & t428 & t427 &
+        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t418 & t417 & t416 & t415 & t414 & t413 &
+        t412 & t411 & t410 & t409 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t399 &
+        t398 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 & t387 & t608 & t607 &
+        t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t597 & t596 & t595 & t594 & t593 &
+        t592 & t591 & t590 & t589 & t588 & t586 & t585 & t584 & t583 & t582 & t581 & t580 & t579 &
+        t578 & t577 & t575 & t574 & t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 &
+        t563 & t562 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t553 & t552 & t551 & t550 &
+        t549 & t548 & t547 & t546 & t545 & t544 & t542 & t541 & t540 & t539 & t538 & t537 & t536 &
+        t535 & t534 & t533 & t531 & t530 & t529 & t528 & t527 & t526 & t525 & t519 & t508 & t497 &
+        t485 & t474 & t463 & t452 & t441 & t430 & t419 & t408 & t397 & t386 & t598 & t587 & t576 &
+        t565 & t554 & t543 & t532 & t496 & t385 & t384) /= 0 else '0';
+  t609 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
+  t610 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
+  t611 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
+  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t611 & t610 & t609) /= 0 else '0';
+  t612 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
+  t613 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
+  t614 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
+  t615 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
+  t616 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
+  t617 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
+  t618 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
+  t619 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
+  t620 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
+  t621 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
+  t622 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
+  t623 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
+  t624 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
+  t625 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
+  t626 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
+  t627 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
+  t628 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
+  t629 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
+  t630 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
+  t631 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
+  t632 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
+  t633 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
+  t634 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
+  t635 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
+  t636 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
+  t637 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
+  t638 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
+  t639 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
+  t640 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
+  t641 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
+  t642 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
+  t643 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
+  t644 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
+  t645 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
+  t646 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
+  t647 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
+  t648 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
+  t649 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
+  t650 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
+  t651 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
+  t652 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
+  t653 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
+  t654 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
+  t655 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
+  t656 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
+  t657 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
+  t658 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
+  t659 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
+  t660 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
+  t661 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
+  t662 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
+  t663 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
+  t664 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
+  t665 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
+  t666 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
+  t667 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
+  t668 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
+  t669 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
+  t670 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
+  t671 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
+  t672 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
+  t673 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
+  t674 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
+  t675 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
+  t676 <= '1' when coproc_io_decode_raddr = 0 else '0';
+  t2 <= '1' when unsigned'(t621 & t676 & t675 & t674 & t673 & t672 & t671 & t670 & t669 & t668 &
+        t667 & t666 & t665 & t664 & t663 & t662 & t661 & t660 & t659 & t658 & t657 & t656 & t655 &
+        t654 & t653 & t652 & t651 & t650 & t649 & t648 & t647 & t646 & t645 & t644 & t643 & t642 &
+        t641 & t640 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 & t629 &
+        t628 & t627 & t626 & t625 & t624 & t623 & t622 & t620 & t619 & t618 & t617 & t616 & t615 &
+        t614 & t613 & t612 & t611 & t610 & t609 & t524 & t523 & t522 & t521 & t520 & t518 & t517 &
+        t516 & t515 & t514 & t513 & t512 & t511 & t510 & t509 & t507 & t506 & t505 & t504 & t503 &
+        t502 & t501 & t500 & t499 & t498 & t495 & t494 & t493 & t492 & t491 & t490 & t489 & t488 &
+        t487 & t486 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t473 &
+        t472 & t471 & t470 & t469 & t468 & t467 & t466 & t465 & t464 & t462 & t461 & t460 & t459 &
+        t458 & t457 & t456 & t455 & t454 & t453 & t451 & t450 & t449 & t448 & t447 & t446 & t445 &
+        t444 & t443 & t442 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 &
+        t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t418 & t417 & t416 &
+        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 & t405 & t404 & t403 & t402 &
+        t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
+        t387 & t608 & t607 & t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t597 & t596 &
+        t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t586 & t585 & t584 & t583 & t582 &
+        t581 & t580 & t579 & t578 & t577 & t575 & t574 & t573 & t572 & t571 & t570 & t569 & t568 &
+        t567 & t566 & t564 & t563 & t562 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t553 &
+        t552 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t544 & t542 & t541 & t540 & t539 &
+        t538 & t537 & t536 & t535 & t534 & t533 & t531 & t530 & t529 & t528 & t527 & t526 & t525 &
+        t519 & t508 & t497 & t485 & t474 & t463 & t452 & t441 & t430 & t419 & t408 & t397 & t386 &
+        t598 & t587 & t576 & t565 & t554 & t543 & t532 & t496 & t385 & t384) /= 0 else '0';
+  t682 <= '1' when unsigned'(t334 & t223 & t221) /= 0 else '0';
+  t222 <= bridge_access_addr(9) and t682;
+  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t222) /= 0 else '0';
+  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t222 = '1' else unsigned'("0000000");
+  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t222 = '1' else '0';
+  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t222 = '1' else '0';
   coproc_io_fw_last <= bridge_access_addr(0) when coproc_io_fw_single = '1' else coproc_io_fw_last_mux;
   coproc_io_fw_expecting_not <= not coproc_io_fw_last;
-  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t122 = '1' else unsigned'("00");
+  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t222 = '1' else unsigned'("00");
   coproc_io_fw_part <= unsigned'("0" &
         bridge_access_addr(0)) when coproc_io_fw_single = '1' else coproc_io_fw_part_mux;
-  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t179;
-  t146 <= t145 and coproc_io_fw_hit;
-  coproc_io_fw_convert_not <= not t146;
-  coproc_io_fw_write_wait_and <= t146 and coproc_io_fw_last;
-  t150 <= t149 and coproc_io_fw_hit;
-  t174 <= not coproc_io_fw_hit;
-  coproc_io_rp_en_and <= t149 and t174;
+  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t341;
+  t277 <= t276 and coproc_io_fw_hit;
+  coproc_io_fw_convert_not <= not t277;
+  coproc_io_fw_write_wait_and <= t277 and coproc_io_fw_last;
+  t281 <= t280 and coproc_io_fw_hit;
+  t336 <= not coproc_io_fw_hit;
+  coproc_io_rp_en_and <= t280 and t336;
   coproc_io_rp_en <= coproc_io_rp_en_and or coproc_io_fw_read_stage(0);
-  coproc_io_gdb_from_trace_next <= t187 when coproc_io_rp_en = '1' else '0';
-  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t120) /= 0 else '0';
-  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t188;
-  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t183 = '1' else unsigned'("00");
-  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t220 &
-        t183) = unsigned'("11") else '0';
+  coproc_io_gdb_from_trace_next <= t349 when coproc_io_rp_en = '1' else '0';
+  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t220) /= 0 else '0';
+  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t350;
+  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t345 = '1' else unsigned'("000");
+  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t382 &
+        t345) = unsigned'("11") else '0';
   coproc_interrupt_regs_pending_not_2 <= not coproc_interrupt_regs_clear;
   coproc_interrupt_regs_pending_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_pending_not_2;
   coproc_interrupt_regs_pending_next <= coproc_interrupt_regs_pending_and or coproc_interrupt_regs_pending_and_2;
-  coproc_io_fw_clear_0 <= t219 when t183 = '1' else '0';
-  coproc_io_fw_clear_1 <= t218 when t183 = '1' else '0';
-  coproc_io_fw_clear_2 <= t217 when t183 = '1' else '0';
-  coproc_io_fw_clear_3 <= t216 when t183 = '1' else '0';
-  coproc_io_fw_clear_4 <= t215 when t183 = '1' else '0';
-  coproc_io_fw_clear_5 <= t214 when t183 = '1' else '0';
-  coproc_io_fw_clear_6 <= t213 when t183 = '1' else '0';
-  coproc_io_fw_clear_7 <= t212 when t183 = '1' else '0';
-  coproc_io_fw_clear_8 <= t211 when t183 = '1' else '0';
-  coproc_io_fw_clear_9 <= t210 when t183 = '1' else '0';
-  coproc_io_fw_clear_10 <= t209 when t183 = '1' else '0';
-  coproc_io_fw_clear_11 <= t208 when t183 = '1' else '0';
-  coproc_io_fw_clear_12 <= t207 when t183 = '1' else '0';
-  coproc_io_fw_clear_13 <= t206 when t183 = '1' else '0';
-  coproc_io_fw_clear_14 <= t205 when t183 = '1' else '0';
-  coproc_io_fw_clear_15 <= t204 when t183 = '1' else '0';
-  coproc_io_fw_clear_16 <= t203 when t183 = '1' else '0';
-  coproc_io_fw_clear_17 <= t202 when t183 = '1' else '0';
+  coproc_io_fw_clear_0 <= t381 when t345 = '1' else '0';
+  coproc_io_fw_clear_1 <= t380 when t345 = '1' else '0';
+  coproc_io_fw_clear_2 <= t379 when t345 = '1' else '0';
+  coproc_io_fw_clear_3 <= t378 when t345 = '1' else '0';
+  coproc_io_fw_clear_4 <= t377 when t345 = '1' else '0';
+  coproc_io_fw_clear_5 <= t376 when t345 = '1' else '0';
+  coproc_io_fw_clear_6 <= t375 when t345 = '1' else '0';
+  coproc_io_fw_clear_7 <= t374 when t345 = '1' else '0';
+  coproc_io_fw_clear_8 <= t373 when t345 = '1' else '0';
+  coproc_io_fw_clear_9 <= t372 when t345 = '1' else '0';
+  coproc_io_fw_clear_10 <= t371 when t345 = '1' else '0';
+  coproc_io_fw_clear_11 <= t370 when t345 = '1' else '0';
+  coproc_io_fw_clear_12 <= t369 when t345 = '1' else '0';
+  coproc_io_fw_clear_13 <= t368 when t345 = '1' else '0';
+  coproc_io_fw_clear_14 <= t367 when t345 = '1' else '0';
+  coproc_io_fw_clear_15 <= t366 when t345 = '1' else '0';
+  coproc_io_fw_clear_16 <= t365 when t345 = '1' else '0';
+  coproc_io_fw_clear_17 <= t364 when t345 = '1' else '0';
   coproc_io_fw_refused_reduce_or <= '1' when unsigned'(coproc_io_fw_clear_0 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_clear_1 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_3 <= '1' when unsigned'(coproc_io_fw_clear_10 & rst) /= 0 else '0';
@@ -7498,45 +7956,66 @@ begin
   coproc_io_fw_refused_reduce_or_16 <= '1' when unsigned'(coproc_io_fw_clear_7 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_17 <= '1' when unsigned'(coproc_io_fw_clear_8 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_18 <= '1' when unsigned'(coproc_io_fw_clear_9 & rst) /= 0 else '0';
-  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t210 & t183) = unsigned'("11") else '0';
-  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t209 & t183) = unsigned'("11") else '0';
-  coproc_io_h_az_reduce_and <= '1' when unsigned'(t208 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t207 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t206 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t205 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t204 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t203 & t183) = unsigned'("11") else '0';
-  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t202 & t183) = unsigned'("11") else '0';
-  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t216 & t183) = unsigned'("11") else '0';
-  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t215 & t183) = unsigned'("11") else '0';
-  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t214 & t183) = unsigned'("11") else '0';
-  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t213 & t183) = unsigned'("11") else '0';
-  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t212 & t183) = unsigned'("11") else '0';
-  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t211 & t183) = unsigned'("11") else '0';
-  coproc_io_h_px_reduce_and <= '1' when unsigned'(t219 & t183) = unsigned'("11") else '0';
-  coproc_io_h_py_reduce_and <= '1' when unsigned'(t218 & t183) = unsigned'("11") else '0';
-  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t217 & t183) = unsigned'("11") else '0';
-  t196 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t196 & t146) = unsigned'("11") else '0';
-  t197 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
-  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t197 & t146) = unsigned'("11") else '0';
-  t198 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
-  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t198 & t146) = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t198 & t197 & t196) /= 0 else '0';
+  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t372 & t345) = unsigned'("11") else '0';
+  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t371 & t345) = unsigned'("11") else '0';
+  coproc_io_h_az_reduce_and <= '1' when unsigned'(t370 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t369 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t368 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t367 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t366 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t365 & t345) = unsigned'("11") else '0';
+  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t364 & t345) = unsigned'("11") else '0';
+  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t378 & t345) = unsigned'("11") else '0';
+  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t377 & t345) = unsigned'("11") else '0';
+  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t376 & t345) = unsigned'("11") else '0';
+  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t375 & t345) = unsigned'("11") else '0';
+  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t374 & t345) = unsigned'("11") else '0';
+  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t373 & t345) = unsigned'("11") else '0';
+  coproc_io_h_px_reduce_and <= '1' when unsigned'(t381 & t345) = unsigned'("11") else '0';
+  coproc_io_h_py_reduce_and <= '1' when unsigned'(t380 & t345) = unsigned'("11") else '0';
+  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t379 & t345) = unsigned'("11") else '0';
+  t358 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t358 & t277) = unsigned'("11") else '0';
+  t359 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
+  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t359 & t277) = unsigned'("11") else '0';
+  t360 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
+  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t360 & t277) = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t360 & t359 & t358) /= 0 else '0';
   coproc_io_fw_held_not <= not coproc_io_fw_held_reduce_or;
-  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t146 &
+  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t277 &
         coproc_io_fw_held_not) = unsigned'("11") else '0';
-  t199 <= '1' when coproc_io_fw_part = 0 else '0';
-  t185 <= t199 or t142;
-  t176 <= not t185;
-  t521 <= bridge_access_addr(7 downto 6) - unsigned'("01");
-  coproc_io_fw_index <= unsigned'(t521 &
+  t361 <= '1' when coproc_io_fw_part = 0 else '0';
+  t347 <= t361 or t273;
+  t338 <= not t347;
+  t683 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_x_out)) = '1' else '0';
+  coproc_cm_local_file_parity_7_mux <= coproc_cm_local_file_parity_19_next when t237 = '1' else t683;
+  coproc_cm_local_file_parity_7_next <= coproc_cm_local_file_parity_7_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_7_mux;
+  t684 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_y_out)) = '1' else '0';
+  coproc_cm_local_file_parity_2_mux_2 <= t684 when t229 = '1' else t683;
+  coproc_cm_local_file_parity_2_mux <= coproc_cm_local_file_parity_19_next when t230 = '1' else coproc_cm_local_file_parity_2_mux_2;
+  coproc_cm_local_file_parity_2_next <= coproc_cm_local_file_parity_2_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_2_mux;
+  coproc_cm_local_file_parity_11_mux_3 <= t684 when t242 = '1' else t683;
+  coproc_cm_local_file_parity_11_mux_2 <= coproc_cm_local_file_parity_22_next when t243 = '1' else coproc_cm_local_file_parity_11_mux_3;
+  coproc_cm_local_file_parity_11_mux <= coproc_cm_local_file_parity_19_next when t244 = '1' else coproc_cm_local_file_parity_11_mux_2;
+  coproc_cm_local_file_parity_11_next <= coproc_cm_local_file_parity_11_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_11_mux;
+  coproc_cm_local_file_parity_13_mux_2 <= coproc_cm_local_file_parity_22_next when t247 = '1' else t684;
+  coproc_cm_local_file_parity_13_mux <= coproc_cm_local_file_parity_19_next when t248 = '1' else coproc_cm_local_file_parity_13_mux_2;
+  coproc_cm_local_file_parity_13_next <= coproc_cm_local_file_parity_13_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_13_mux;
+  coproc_cm_local_file_parity_14_mux <= coproc_cm_local_file_parity_19_next when t250 = '1' else t684;
+  coproc_cm_local_file_parity_14_next <= coproc_cm_local_file_parity_14_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_14_mux;
+  coproc_cm_local_file_parity_15_mux <= coproc_cm_local_file_parity_19_next when t252 = '1' else t684;
+  coproc_cm_local_file_parity_15_next <= coproc_cm_local_file_parity_15_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_15_mux;
+  coproc_cm_local_file_parity_18_next <= coproc_cm_local_file_parity_19_next when t258 = '1' else t684;
+  coproc_cm_local_file_parity_23_mux <= t684 when t264 = '1' else t683;
+  coproc_cm_local_file_parity_23_next <= coproc_cm_local_file_parity_19_next when t265 = '1' else coproc_cm_local_file_parity_23_mux;
+  t685 <= bridge_access_addr(7 downto 6) - unsigned'("01");
+  coproc_io_fw_index <= unsigned'(t685 &
         bridge_access_addr(5 downto 1)) when coproc_io_fw_single = '1' else coproc_io_fw_index_mux;
-  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t521 &
+  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t685 &
         bridge_access_addr(5 downto 3)) = unsigned'("00100") else '0';
   coproc_io_fw_is_input_and_3 <= coproc_io_fw_is_input_not_2 and coproc_io_fw_is_input_eq_2;
-  coproc_io_fw_is_input_logic_not_2 <= '1' when t521 = 0 else '0';
-  coproc_io_fw_is_input_and_4 <= t173 and coproc_io_fw_is_input_logic_not_2;
+  coproc_io_fw_is_input_logic_not_2 <= '1' when t685 = 0 else '0';
+  coproc_io_fw_is_input_and_4 <= t335 and coproc_io_fw_is_input_logic_not_2;
   coproc_io_fw_is_input_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_is_input_and_4 &
         coproc_io_fw_is_input_and_3) /= 0 else '0';
   coproc_io_fw_is_input <= coproc_io_fw_is_input_reduce_or_2 when coproc_io_fw_single = '1' else coproc_io_fw_is_input_mux;
@@ -7673,87 +8152,126 @@ begin
   coproc_io_fw_read_addr_mux_73 <= coproc_io_fw_read_addr_mux_41 when coproc_io_fw_index(5) = '1' else unsigned'("0" &
         coproc_io_fw_read_addr_mux_72);
   coproc_io_fw_read_addr_mux_74 <= coproc_io_fw_read_addr_mux_10 when coproc_io_fw_index(6) = '1' else coproc_io_fw_read_addr_mux_73;
-  coproc_io_fw_read_row_mux_3 <= unsigned'("01100") when coproc_io_fw_index(0) = '1' else unsigned'("10110");
-  coproc_io_fw_read_row_mux_4 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
-  coproc_io_fw_read_row_mux_5 <= unsigned'("101" &
-        coproc_io_fw_read_row_mux_3) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_4;
-  coproc_io_fw_read_row_mux_6 <= unsigned'("011") when coproc_io_fw_index(0) = '1' else unsigned'("111");
-  coproc_io_fw_read_row_mux_12 <= unsigned'("10100100") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
-  coproc_io_fw_read_row_mux_14 <= unsigned'("0001") when coproc_io_fw_index(0) = '1' else unsigned'("1000");
-  coproc_io_fw_read_row_mux_15 <= unsigned'("10100101") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
-  coproc_io_fw_read_row_mux_16 <= unsigned'("1011" &
-        coproc_io_fw_read_row_mux_14) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_15;
-  coproc_io_fw_read_row_mux_18 <= unsigned'("00") when coproc_io_fw_index(0) = '1' else unsigned'("10");
-  coproc_io_fw_read_row_mux_20 <= unsigned'("10101010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
-  coproc_io_fw_read_row_mux_24 <= unsigned'("01110") when coproc_io_fw_index(0) = '1' else unsigned'("11000");
-  coproc_io_fw_read_row_mux_25 <= unsigned'("10101010") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
-  coproc_io_fw_read_row_mux_26 <= unsigned'("101" &
-        coproc_io_fw_read_row_mux_24) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_25;
-  coproc_io_fw_read_row_mux_27 <= unsigned'("01101") when coproc_io_fw_index(0) = '1' else unsigned'("10010");
-  coproc_io_fw_read_row_mux_30 <= unsigned'("10100101") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
-  coproc_io_fw_read_row_mux_32 <= unsigned'("01001") when coproc_io_fw_index(0) = '1' else unsigned'("10110");
-  coproc_io_fw_read_row_mux_33 <= unsigned'("10100100") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
-  coproc_io_fw_read_row_mux_34 <= unsigned'("101" &
-        coproc_io_fw_read_row_mux_32) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_33;
-  coproc_io_fw_read_row_mux_38 <= unsigned'("0111") when coproc_io_fw_index(0) = '1' else unsigned'("1111");
-  coproc_io_fw_read_row_mux_40 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
+  coproc_io_fw_read_row_mux <= unsigned'("01100") when coproc_io_fw_index(0) = '1' else unsigned'("10110");
+  coproc_io_fw_read_row_mux_2 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
+  coproc_io_fw_read_row_mux_3 <= unsigned'("101" &
+        coproc_io_fw_read_row_mux) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_2;
+  coproc_io_fw_read_row_mux_4 <= unsigned'("011") when coproc_io_fw_index(0) = '1' else unsigned'("111");
+  coproc_io_fw_read_row_mux_10 <= unsigned'("10100100") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
+  coproc_io_fw_read_row_mux_12 <= unsigned'("0001") when coproc_io_fw_index(0) = '1' else unsigned'("1000");
+  coproc_io_fw_read_row_mux_13 <= unsigned'("10100101") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
+  coproc_io_fw_read_row_mux_14 <= unsigned'("1011" &
+        coproc_io_fw_read_row_mux_12) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_13;
+  coproc_io_fw_read_row_mux_16 <= unsigned'("00") when coproc_io_fw_index(0) = '1' else unsigned'("10");
+  coproc_io_fw_read_row_mux_18 <= unsigned'("10101010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
+  coproc_io_fw_read_row_mux_22 <= unsigned'("01110") when coproc_io_fw_index(0) = '1' else unsigned'("11000");
+  coproc_io_fw_read_row_mux_23 <= unsigned'("10101010") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
+  coproc_io_fw_read_row_mux_24 <= unsigned'("101" &
+        coproc_io_fw_read_row_mux_22) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_23;
+  coproc_io_fw_read_row_mux_25 <= unsigned'("01101") when coproc_io_fw_index(0) = '1' else unsigned'("10010");
+  coproc_io_fw_read_row_mux_28 <= unsigned'("10100101") when coproc_io_fw_index(0) = '1' else unsigned'("01110000");
+  coproc_io_fw_read_row_mux_30 <= unsigned'("01001") when coproc_io_fw_index(0) = '1' else unsigned'("10110");
+  coproc_io_fw_read_row_mux_31 <= unsigned'("10100100") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
+  coproc_io_fw_read_row_mux_32 <= unsigned'("101" &
+        coproc_io_fw_read_row_mux_30) when coproc_io_fw_index(1) = '1' else coproc_io_fw_read_row_mux_31;
+  coproc_io_fw_read_row_mux_36 <= unsigned'("0111") when coproc_io_fw_index(0) = '1' else unsigned'("1111");
+  coproc_io_fw_read_row_mux_38 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
   coproc_io_fw_write_wait_and_2 <= coproc_io_fw_write_wait_and and coproc_io_fw_is_input;
-  t175 <= not coproc_io_fw_is_input;
-  t186 <= t175 or t176;
-  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t186 & rst &
+  t337 <= not coproc_io_fw_is_input;
+  t348 <= t337 or t338;
+  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t348 & rst &
         coproc_io_fw_convert_not) /= 0 else '0';
-  coproc_io_fw_expecting_next <= '0' when t186 = '1' else coproc_io_fw_expecting_not;
-  t26 <= not t186;
-  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t146 & t26) = unsigned'("11") else '0';
-  t194 <= '1' when t186 = '1' else coproc_io_bus_err;
-  t195 <= t194 when t146 = '1' else coproc_io_bus_err;
-  t193 <= '1' when t120 = '1' else t195;
-  t191 <= t193 when t1 = '1' else '1';
-  t192 <= t191 when coproc_io_rp_en = '1' else t193;
-  t189 <= t192 when t2 = '1' else '1';
-  t190 <= t189 when t183 = '1' else t192;
-  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t190;
-  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t125 = '1' else t190;
+  coproc_io_fw_expecting_next <= '0' when t348 = '1' else coproc_io_fw_expecting_not;
+  t51 <= not t348;
+  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t277 & t51) = unsigned'("11") else '0';
+  t356 <= '1' when t348 = '1' else coproc_io_bus_err;
+  t357 <= t356 when t277 = '1' else coproc_io_bus_err;
+  t355 <= '1' when t220 = '1' else t357;
+  t353 <= t355 when t2 = '1' else '1';
+  t354 <= t353 when coproc_io_rp_en = '1' else t355;
+  t351 <= t354 when t3 = '1' else '1';
+  t352 <= t351 when t345 = '1' else t354;
+  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t352;
+  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t225 = '1' else t352;
   coproc_io_bus_err_next <= '1' when coproc_io_bus_err_and = '1' else coproc_io_bus_err_mux_2;
-  t522 <= unsigned'("00000000000000000000000000000000" &
+  t686 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  coproc_io_fw_read_row_mux_5 <= unsigned'("01" &
+        t686) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
+        coproc_io_fw_read_row_mux_4);
+  coproc_io_fw_read_row_mux_6 <= coproc_io_fw_read_row_mux_3 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_5;
+  coproc_io_fw_read_row_mux_7 <= unsigned'("00000000") when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_6;
+  coproc_io_fw_read_row_mux_8 <= unsigned'("00000000") when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_7;
+  coproc_io_fw_read_row_mux_9 <= unsigned'("00000000") when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_8;
+  coproc_io_fw_read_row_mux_11 <= coproc_io_fw_read_row_mux_10 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
+        t686);
+  coproc_io_fw_read_row_mux_15 <= coproc_io_fw_read_row_mux_11 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_14;
+  t687 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  coproc_io_fw_read_row_mux_17 <= unsigned'("01" &
+        t687) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
+        coproc_io_fw_read_row_mux_16);
+  coproc_io_fw_read_row_mux_19 <= coproc_io_fw_read_row_mux_18 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
+        t687);
+  coproc_io_fw_read_row_mux_20 <= coproc_io_fw_read_row_mux_17 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_19;
+  coproc_io_fw_read_row_mux_21 <= coproc_io_fw_read_row_mux_15 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_20;
+  t688 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  coproc_io_fw_read_row_mux_26 <= unsigned'("01" &
+        t688) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_25);
+  coproc_io_fw_read_row_mux_27 <= coproc_io_fw_read_row_mux_24 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_26;
+  coproc_io_fw_read_row_mux_29 <= coproc_io_fw_read_row_mux_28 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
+        t688);
+  coproc_io_fw_read_row_mux_33 <= coproc_io_fw_read_row_mux_29 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_32;
+  coproc_io_fw_read_row_mux_34 <= coproc_io_fw_read_row_mux_27 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_33;
+  coproc_io_fw_read_row_mux_35 <= coproc_io_fw_read_row_mux_21 when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_34;
+  t689 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  coproc_io_fw_read_row_mux_37 <= unsigned'("01" &
+        t689) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
+        coproc_io_fw_read_row_mux_36);
+  coproc_io_fw_read_row_mux_39 <= coproc_io_fw_read_row_mux_38 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
+        t689);
+  coproc_io_fw_read_row_mux_40 <= coproc_io_fw_read_row_mux_37 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_39;
+  coproc_io_fw_read_row_mux_41 <= coproc_io_fw_read_row_mux_40 when coproc_io_fw_index(3) = '1' else unsigned'("00000000");
+  coproc_io_fw_read_row_mux_42 <= coproc_io_fw_read_row_mux_41 when coproc_io_fw_index(4) = '1' else unsigned'("00000000");
+  coproc_io_fw_read_row_mux_43 <= coproc_io_fw_read_row_mux_35 when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_42;
+  coproc_io_fw_read_row_next <= coproc_io_fw_read_row_mux_9 when coproc_io_fw_index(6) = '1' else coproc_io_fw_read_row_mux_43;
+  t690 <= unsigned'("00000000000000000000000000000000" &
         coproc_io_from_fixed_raw32) when coproc_io_fw_read_single = '1' else coproc_io_from_fixed_raw64;
-  coproc_io_fw_read_data_mux <= t522(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t522(47 downto 32);
-  coproc_io_fw_read_data_mux_2 <= t522(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t522(15 downto 0);
+  coproc_io_fw_read_data_mux <= t690(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t690(47 downto 32);
+  coproc_io_fw_read_data_mux_2 <= t690(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t690(15 downto 0);
   coproc_io_fw_read_data_next <= coproc_io_fw_read_data_mux when coproc_io_fw_read_part(1) = '1' else coproc_io_fw_read_data_mux_2;
-  t523 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t691 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_4 <= coproc_io_read_row_mux_3 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t523);
+        t691);
   coproc_io_read_row_mux_5 <= coproc_io_read_row_mux_2 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_4;
   coproc_io_read_row_mux_9 <= coproc_io_read_row_mux_8 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t523);
+        t691);
   coproc_io_read_row_mux_10 <= coproc_io_read_row_mux_7 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_9;
   coproc_io_read_row_mux_11 <= coproc_io_read_row_mux_5 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_10;
   coproc_io_read_row_mux_12 <= unsigned'("00000000") when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_11;
   coproc_io_read_row_mux_13 <= unsigned'("00000000") when bridge_access_addr(5) = '1' else coproc_io_read_row_mux_12;
   coproc_io_read_row_mux_14 <= unsigned'("00000000") when bridge_access_addr(6) = '1' else coproc_io_read_row_mux_13;
-  t524 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t692 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_18 <= coproc_io_read_row_mux_17 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t524);
+        t692);
   coproc_io_read_row_mux_19 <= coproc_io_read_row_mux_16 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_18;
   coproc_io_read_row_mux_23 <= coproc_io_read_row_mux_22 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t524);
+        t692);
   coproc_io_read_row_mux_24 <= coproc_io_read_row_mux_21 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_23;
   coproc_io_read_row_mux_25 <= coproc_io_read_row_mux_19 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_24;
-  t525 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t693 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_29 <= coproc_io_read_row_mux_28 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t525);
+        t693);
   coproc_io_read_row_mux_30 <= coproc_io_read_row_mux_27 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_29;
   coproc_io_read_row_mux_34 <= coproc_io_read_row_mux_33 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t525);
+        t693);
   coproc_io_read_row_mux_35 <= coproc_io_read_row_mux_32 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_34;
   coproc_io_read_row_mux_36 <= coproc_io_read_row_mux_30 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_35;
   coproc_io_read_row_mux_37 <= coproc_io_read_row_mux_25 when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_36;
-  t526 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t694 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_41 <= coproc_io_read_row_mux_40 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t526);
+        t694);
   coproc_io_read_row_mux_42 <= coproc_io_read_row_mux_39 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_41;
   coproc_io_read_row_mux_46 <= coproc_io_read_row_mux_45 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t526);
+        t694);
   coproc_io_read_row_mux_47 <= coproc_io_read_row_mux_44 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_46;
   coproc_io_read_row_mux_48 <= coproc_io_read_row_mux_42 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_47;
   coproc_io_read_row_mux_61 <= coproc_io_read_row_mux_48 when bridge_access_addr(4) = '1' else unsigned'("0" &
@@ -7763,77 +8281,38 @@ begin
   coproc_io_read_row_mux_64 <= coproc_io_read_row_mux_14 when bridge_access_addr(7) = '1' else coproc_io_read_row_mux_63;
   coproc_io_read_row_mux_65 <= bridge_access_addr(7 downto 0) when bridge_access_addr(8) = '1' else coproc_io_read_row_mux_64;
   coproc_io_read_row <= coproc_io_fw_read_row when coproc_io_fw_read_stage(0) = '1' else coproc_io_read_row_mux_65;
-  t527 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
-  coproc_io_fw_read_row_mux_7 <= unsigned'("01" &
-        t527) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
-        coproc_io_fw_read_row_mux_6);
-  coproc_io_fw_read_row_mux_8 <= coproc_io_fw_read_row_mux_5 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_7;
-  coproc_io_fw_read_row_mux_9 <= unsigned'("00000000") when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_8;
-  coproc_io_fw_read_row_mux_10 <= unsigned'("00000000") when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_9;
-  coproc_io_fw_read_row_mux_11 <= unsigned'("00000000") when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_10;
-  coproc_io_fw_read_row_mux_13 <= coproc_io_fw_read_row_mux_12 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t527);
-  coproc_io_fw_read_row_mux_17 <= coproc_io_fw_read_row_mux_13 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_16;
-  t528 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
-  coproc_io_fw_read_row_mux_19 <= unsigned'("01" &
-        t528) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
-        coproc_io_fw_read_row_mux_18);
-  coproc_io_fw_read_row_mux_21 <= coproc_io_fw_read_row_mux_20 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t528);
-  coproc_io_fw_read_row_mux_22 <= coproc_io_fw_read_row_mux_19 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_21;
-  coproc_io_fw_read_row_mux_23 <= coproc_io_fw_read_row_mux_17 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_22;
-  t529 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
-  coproc_io_fw_read_row_mux_28 <= unsigned'("01" &
-        t529) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_27);
-  coproc_io_fw_read_row_mux_29 <= coproc_io_fw_read_row_mux_26 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_28;
-  coproc_io_fw_read_row_mux_31 <= coproc_io_fw_read_row_mux_30 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t529);
-  coproc_io_fw_read_row_mux_35 <= coproc_io_fw_read_row_mux_31 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_34;
-  coproc_io_fw_read_row_mux_36 <= coproc_io_fw_read_row_mux_29 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_35;
-  coproc_io_fw_read_row_mux_37 <= coproc_io_fw_read_row_mux_23 when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_36;
-  t530 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
-  coproc_io_fw_read_row_mux_39 <= unsigned'("01" &
-        t530) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
-        coproc_io_fw_read_row_mux_38);
-  coproc_io_fw_read_row_mux_41 <= coproc_io_fw_read_row_mux_40 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t530);
-  coproc_io_fw_read_row_mux_42 <= coproc_io_fw_read_row_mux_39 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_41;
-  coproc_io_fw_read_row_mux_43 <= coproc_io_fw_read_row_mux_42 when coproc_io_fw_index(3) = '1' else unsigned'("00000000");
-  coproc_io_fw_read_row_mux <= coproc_io_fw_read_row_mux_43 when coproc_io_fw_index(4) = '1' else unsigned'("00000000");
-  coproc_io_fw_read_row_mux_2 <= coproc_io_fw_read_row_mux_37 when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux;
-  coproc_io_fw_read_row_next <= coproc_io_fw_read_row_mux_11 when coproc_io_fw_index(6) = '1' else coproc_io_fw_read_row_mux_2;
-  t531 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t531 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
+  t695 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t695 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
         "00000000");
-  coproc_io_from_fixed_top8_zero <= not t531;
-  t532 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t532 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
+  coproc_io_from_fixed_top8_zero <= not t695;
+  t696 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t696 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
         "0000");
-  coproc_io_from_fixed_top4_zero <= not t532;
-  t533 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t533 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
+  coproc_io_from_fixed_top4_zero <= not t696;
+  t697 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t697 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
         "00");
   coproc_io_from_fixed_below_mux <= coproc_io_from_fixed_norm2(14 downto 0) when coproc_io_from_fixed_norm2(15) = '1' else unsigned'(coproc_io_from_fixed_norm2(13 downto 0) &
         "0");
   coproc_io_from_fixed_top1_zero <= not coproc_io_from_fixed_norm2(15);
   coproc_io_from_fixed_below_reduce_or <= '1' when unsigned'(coproc_io_from_fixed_top1_zero &
         rst) /= 0 else '0';
-  coproc_io_from_fixed_top2_zero <= not t533;
-  t536 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t537 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t535 <= t536 and t537;
-  t538 <= not coproc_io_to_fixed_special2;
-  t539 <= not coproc_io_to_fixed_big2;
-  t534 <= t538 and t539;
-  coproc_io_ok_next <= t534 and t535;
+  coproc_io_from_fixed_top2_zero <= not t697;
+  t700 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t701 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t699 <= t700 and t701;
+  t702 <= not coproc_io_to_fixed_special2;
+  t703 <= not coproc_io_to_fixed_big2;
+  t698 <= t702 and t703;
+  coproc_io_ok_next <= t698 and t699;
   coproc_io_code_not <= not coproc_io_ok_next;
   coproc_io_code_reduce_or <= '1' when unsigned'(rst & coproc_io_code_not) /= 0 else '0';
-  t541 <= unsigned'("0" &
+  t704 <= unsigned'("0" &
         coproc_io_to_fixed_top(16 downto 1)) when coproc_io_to_fixed_dist(0) = '1' else coproc_io_to_fixed_top;
-  t540 <= unsigned'("00" & t541(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t541;
-  t542 <= unsigned'("0000" & t540(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t540;
-  t543 <= unsigned'("00000000" & t542(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t542;
-  coproc_io_to_fixed_t_mux <= t543(16) when coproc_io_to_fixed_dist(4) = '1' else t543(0);
+  t705 <= unsigned'("00" & t704(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t704;
+  t706 <= unsigned'("0000" & t705(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t705;
+  t707 <= unsigned'("00000000" & t706(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t706;
+  coproc_io_to_fixed_t_mux <= t707(16) when coproc_io_to_fixed_dist(4) = '1' else t707(0);
 
   -- ==== resp ====
   resp_payload_and <= bridge_access_wide and bridge_access_low_fault;
@@ -7847,30 +8326,113 @@ begin
         resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux(16) &
         resp_payload_mux(16) & resp_payload_mux(16) & resp_payload_mux);
   resp_payload_mux_3 <= unsigned'("00000000000000000000000000000000") when bridge_access_write = '1' else resp_payload_mux_2;
-  resp_payload_reduce_and <= '1' when unsigned'(t24 & t28) = unsigned'("11") else '0';
+  resp_payload_reduce_and <= '1' when unsigned'(t48 & t53) = unsigned'("11") else '0';
 
   -- ==== other logic ====
-  t6 <= '1' when unsigned'(coproc_cm_any &
-        coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
-  t10 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next &
-        coproc_cm_local_file_1(15)) /= unsigned'("110") else '0';
-  t22 <= not coproc_cm_chooser_run;
-  t19 <= '1' when unsigned'(rst & t22) /= 0 else '0';
-  t25 <= not coproc_cm_local_file_1(15);
-  t17 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next &
-        t25) = unsigned'("111") else '0';
-  t27 <= bridge_req_valid and bridge_req_ready;
-  t4 <= '1' when unsigned'(t27 & bridge_access_gap) /= 0 else '0';
-  t13 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next & t46 &
-        coproc_cm_local_status_busy_next & coproc_cm_chooser_run &
-        coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t16 <= '1' when unsigned'(t28 & bridge_access_low) = unsigned'("11") else '0';
-  t23 <= not t28;
-  t21 <= '1' when unsigned'(rst & t23) /= 0 else '0';
-  t14 <= '1' when unsigned'(t5 & t8 & t9 & t6) = unsigned'("1111") else '0';
-  t15 <= '1' when unsigned'(t5 & t11 & t12 & t10 & t13) = unsigned'("11111") else '0';
-  t20 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
-  t18 <= '1' when unsigned'(coproc_io_fw_last & t146 & t26) = unsigned'("111") else '0';
+  t41 <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
+  t42 <= '1' when unsigned'(coproc_cm_word(20) & rst) /= 0 else '0';
+  t46 <= not coproc_cm_chooser_run;
+  t43 <= '1' when unsigned'(rst & t46) /= 0 else '0';
+  t49 <= not coproc_cm_local_file_1(15);
+  t52 <= bridge_req_valid and bridge_req_ready;
+  t5 <= '1' when unsigned'(t52 & bridge_access_gap) /= 0 else '0';
+  t17 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next & t84 & coproc_cm_chooser_run & t83 &
+        t82) /= 0 else '0';
+  t15 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t79 &
+        coproc_cm_local_file_1(15)) /= unsigned'("1100") else '0';
+  t50 <= not t79;
+  t39 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t49 &
+        t50) = unsigned'("1111") else '0';
+  t284 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
+  t227 <= coproc_cm_local_results_r_out_file_en and t284;
+  t285 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
+  t228 <= coproc_cm_local_results_x_out_file_en and t285;
+  t288 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00011") else '0';
+  t231 <= coproc_cm_local_results_r_out_file_en and t288;
+  t289 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("00100") else '0';
+  t232 <= coproc_cm_local_results_z_out_file_en and t289;
+  t291 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00101") else '0';
+  t234 <= coproc_cm_local_results_r_out_file_en and t291;
+  t292 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00110") else '0';
+  t235 <= coproc_cm_local_results_r_out_file_en and t292;
+  t293 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00111") else '0';
+  t236 <= coproc_cm_local_results_x_out_file_en and t293;
+  t295 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01000") else '0';
+  t238 <= coproc_cm_local_results_r_out_file_en and t295;
+  t296 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01001") else '0';
+  t239 <= coproc_cm_local_results_r_out_file_en and t296;
+  t297 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01010") else '0';
+  t240 <= coproc_cm_local_results_r_out_file_en and t297;
+  t298 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("01011") else '0';
+  t241 <= coproc_cm_local_results_x_out_file_en and t298;
+  t302 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01100") else '0';
+  t245 <= coproc_cm_local_results_z_out_file_en and t302;
+  t303 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01101") else '0';
+  t246 <= coproc_cm_local_results_y_out_file_en and t303;
+  t306 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01110") else '0';
+  t249 <= coproc_cm_local_results_y_out_file_en and t306;
+  t308 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01111") else '0';
+  t251 <= coproc_cm_local_results_y_out_file_en and t308;
+  t310 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10000") else '0';
+  t253 <= coproc_cm_local_results_z_out_file_en and t310;
+  t312 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10001") else '0';
+  t255 <= coproc_cm_local_results_z_out_file_en and t312;
+  t314 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
+  t257 <= coproc_cm_local_results_y_out_file_en and t314;
+  t28 <= '1' when unsigned'(t258 & t257) /= 0 else '0';
+  t316 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
+  t259 <= coproc_cm_local_results_r_out_file_en and t316;
+  t317 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
+  t260 <= coproc_cm_local_results_r_out_file_en and t317;
+  t318 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10101") else '0';
+  t261 <= coproc_cm_local_results_r_out_file_en and t318;
+  t319 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10110") else '0';
+  t262 <= coproc_cm_local_results_z_out_file_en and t319;
+  t320 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
+  t263 <= coproc_cm_local_results_x_out_file_en and t320;
+  t27 <= '1' when unsigned'(t265 & t264 & t263) /= 0 else '0';
+  t323 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
+  t266 <= coproc_cm_local_results_r_out_file_en and t323;
+  t324 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
+  t267 <= coproc_cm_local_results_r_out_file_en and t324;
+  t325 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11010") else '0';
+  t268 <= coproc_cm_local_results_z_out_file_en and t325;
+  t326 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11011") else '0';
+  t269 <= coproc_cm_local_results_r_out_file_en and t326;
+  t327 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11100") else '0';
+  t270 <= coproc_cm_local_results_r_out_file_en and t327;
+  t328 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11101") else '0';
+  t271 <= coproc_cm_local_results_z_out_file_en and t328;
+  t329 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
+  t272 <= coproc_cm_local_results_r_out_file_en and t329;
+  t331 <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
+  t226 <= coproc_cm_local_results_r_out_file_en and t331;
+  t38 <= '1' when unsigned'(t53 & bridge_access_low) = unsigned'("11") else '0';
+  t47 <= not t53;
+  t45 <= '1' when unsigned'(rst & t47) /= 0 else '0';
+  t6 <= '1' when unsigned'(coproc_cm_chooser_clear & t240) /= 0 else '0';
+  t7 <= '1' when unsigned'(coproc_cm_chooser_clear & t239) /= 0 else '0';
+  t8 <= '1' when unsigned'(coproc_cm_chooser_clear & t238) /= 0 else '0';
+  t9 <= '1' when unsigned'(coproc_cm_chooser_clear & t237 & t236) /= 0 else '0';
+  t20 <= '1' when unsigned'(coproc_cm_chooser_clear & t235) /= 0 else '0';
+  t21 <= '1' when unsigned'(coproc_cm_chooser_clear & t234) /= 0 else '0';
+  t22 <= '1' when unsigned'(coproc_cm_chooser_clear & t233 & t232) /= 0 else '0';
+  t23 <= '1' when unsigned'(coproc_cm_chooser_clear & t231) /= 0 else '0';
+  t24 <= '1' when unsigned'(coproc_cm_chooser_clear & t228 & t230 & t229) /= 0 else '0';
+  t25 <= '1' when unsigned'(coproc_cm_chooser_clear & t227) /= 0 else '0';
+  t26 <= '1' when unsigned'(coproc_cm_chooser_clear & t226) /= 0 else '0';
+  t29 <= '1' when unsigned'(coproc_cm_chooser_clear & t256 & t255) /= 0 else '0';
+  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t254 & t253) /= 0 else '0';
+  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t252 & t251) /= 0 else '0';
+  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t250 & t249) /= 0 else '0';
+  t33 <= '1' when unsigned'(coproc_cm_chooser_clear & t248 & t247 & t246) /= 0 else '0';
+  t34 <= '1' when unsigned'(coproc_cm_chooser_clear & t245) /= 0 else '0';
+  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t244 & t243 & t242 & t241) /= 0 else '0';
+  t36 <= '1' when unsigned'(t13 & t10 & t11 & t12 & t18) = unsigned'("11111") else '0';
+  t37 <= '1' when unsigned'(t13 & t15 & t16 & t17) = unsigned'("1111") else '0';
+  t44 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
+  t40 <= '1' when unsigned'(coproc_io_fw_last & t277 & t51) = unsigned'("111") else '0';
 
   -- ==== wb ====
   wb_ack_o_not <= not resp_payload(32);
@@ -7925,7 +8487,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax0 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax0_and_2 = '1' then
         coproc_cm_chooser_bmax0 <= unsigned(coproc_arith_r_out);
@@ -7936,7 +8498,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax1 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax1_and_2 = '1' then
         coproc_cm_chooser_bmax1 <= unsigned(coproc_arith_r_out);
@@ -7947,7 +8509,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax2 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax2_and_2 = '1' then
         coproc_cm_chooser_bmax2 <= unsigned(coproc_arith_r_out);
@@ -7958,7 +8520,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax3 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax3_and_2 = '1' then
         coproc_cm_chooser_bmax3 <= unsigned(coproc_arith_r_out);
@@ -7969,7 +8531,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax4 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax4_and_2 = '1' then
         coproc_cm_chooser_bmax4 <= unsigned(coproc_arith_r_out);
@@ -7980,7 +8542,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax5 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax5_and_2 = '1' then
         coproc_cm_chooser_bmax5 <= unsigned(coproc_arith_r_out);
@@ -7991,7 +8553,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax6 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax6_and_2 = '1' then
         coproc_cm_chooser_bmax6 <= unsigned(coproc_arith_r_out);
@@ -8002,7 +8564,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t44 = '1' then
         coproc_cm_chooser_bmax7 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax7_and_2 = '1' then
         coproc_cm_chooser_bmax7 <= unsigned(coproc_arith_r_out);
@@ -8101,347 +8663,6 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_0 <= "0000000000000000";
-      elsif coproc_cm_local_file_0_reduce_bool = '1' then
-        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_10 <= "0000000000000000";
-      elsif coproc_cm_local_file_10_reduce_bool = '1' then
-        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_11 <= "0000000000000000";
-      elsif coproc_cm_local_file_11_reduce_bool = '1' then
-        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_12 <= "0000000000000000";
-      elsif coproc_cm_local_file_12_reduce_bool = '1' then
-        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_13 <= "0000000000000000";
-      elsif coproc_cm_local_file_13_reduce_bool = '1' then
-        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_14 <= "0000000000000000";
-      elsif coproc_cm_local_file_14_reduce_bool = '1' then
-        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_15 <= "0000000000000000";
-      elsif coproc_cm_local_file_15_reduce_bool = '1' then
-        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_16 <= "0000000000000000";
-      elsif coproc_cm_local_file_16_reduce_bool = '1' then
-        coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_17 <= "0000000000000000";
-      elsif coproc_cm_local_file_17_reduce_bool = '1' then
-        coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_18 <= "0000000000000000";
-      elsif coproc_cm_local_file_18_reduce_bool = '1' then
-        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_19 <= "0000000000000000";
-      elsif coproc_cm_local_file_19_and = '1' then
-        coproc_cm_local_file_19 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_1 <= "0000000000000000";
-      elsif coproc_cm_local_file_1_reduce_bool = '1' then
-        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_20 <= "0000000000000000";
-      elsif coproc_cm_local_file_20_and = '1' then
-        coproc_cm_local_file_20 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_21 <= "0000000000000000";
-      elsif coproc_cm_local_file_21_and = '1' then
-        coproc_cm_local_file_21 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_22 <= "0000000000000000";
-      elsif coproc_cm_local_file_22_and = '1' then
-        coproc_cm_local_file_22 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_23 <= "0000000000000000";
-      elsif coproc_cm_local_file_23_reduce_bool = '1' then
-        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_24 <= "0000000000000000";
-      elsif coproc_cm_local_file_24_and = '1' then
-        coproc_cm_local_file_24 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_25 <= "0000000000000000";
-      elsif coproc_cm_local_file_25_and = '1' then
-        coproc_cm_local_file_25 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_26 <= "0000000000000000";
-      elsif coproc_cm_local_file_26_and = '1' then
-        coproc_cm_local_file_26 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_27 <= "0000000000000000";
-      elsif coproc_cm_local_file_27_and = '1' then
-        coproc_cm_local_file_27 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_28 <= "0000000000000000";
-      elsif coproc_cm_local_file_28_and = '1' then
-        coproc_cm_local_file_28 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_29 <= "0000000000000000";
-      elsif coproc_cm_local_file_29_and = '1' then
-        coproc_cm_local_file_29 <= unsigned(coproc_cordic_z_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_2 <= "0000000000000000";
-      elsif coproc_cm_local_file_2_reduce_bool = '1' then
-        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_30 <= "0000000000000000";
-      elsif coproc_cm_local_file_30_and = '1' then
-        coproc_cm_local_file_30 <= unsigned(coproc_arith_r_out);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_3 <= "0000000000000000";
-      elsif coproc_cm_local_file_3_reduce_bool = '1' then
-        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_4 <= "0000000000000000";
-      elsif coproc_cm_local_file_4_reduce_bool = '1' then
-        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_5 <= "0000000000000000";
-      elsif coproc_cm_local_file_5_reduce_bool = '1' then
-        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_6 <= "0000000000000000";
-      elsif coproc_cm_local_file_6_reduce_bool = '1' then
-        coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_7 <= "0000000000000000";
-      elsif coproc_cm_local_file_7_reduce_bool = '1' then
-        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_8 <= "0000000000000000";
-      elsif coproc_cm_local_file_8_reduce_bool = '1' then
-        coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_9 <= "0000000000000000";
-      elsif coproc_cm_local_file_9_reduce_bool = '1' then
-        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         coproc_cm_local_results_x_out_trace_addr <= "00000000";
       elsif coproc_cm_local_results_x_out_trace_addr_reduce_bool = '1' then
         coproc_cm_local_results_x_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr_next;
@@ -8467,6 +8688,17 @@ begin
         coproc_cm_local_status_cycles <= "0000000000000000";
       elsif coproc_cm_local_status_cycles_reduce_and = '1' then
         coproc_cm_local_status_cycles <= coproc_cm_local_status_cycles_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_done <= '0';
+      elsif coproc_cm_local_status_done_reduce_and = '1' then
+        coproc_cm_local_status_done <= coproc_cm_local_status_done_next;
       end if;
     end if;
   end process;
@@ -8530,9 +8762,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_interrupt_regs_enable <= "00";
+        coproc_interrupt_regs_enable <= "000";
       elsif coproc_interrupt_regs_enable_reduce_and = '1' then
-        coproc_interrupt_regs_enable <= coproc_io_h_cur4_next(1 downto 0);
+        coproc_interrupt_regs_enable <= coproc_io_h_px_next(2 downto 0);
       end if;
     end if;
   end process;
@@ -8617,164 +8849,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or = '1' then
-        coproc_io_fw_refused(0) <= '0';
-      elsif coproc_io_fw_refused_reduce_and = '1' then
-        coproc_io_fw_refused(0) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_10 = '1' then
-        coproc_io_fw_refused(17) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
-        coproc_io_fw_refused(17) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_9 = '1' then
-        coproc_io_fw_refused(16) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_11 = '1' then
-        coproc_io_fw_refused(16) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_8 = '1' then
-        coproc_io_fw_refused(15) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_12 = '1' then
-        coproc_io_fw_refused(15) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_6 = '1' then
-        coproc_io_fw_refused(13) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_13 = '1' then
-        coproc_io_fw_refused(13) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_5 = '1' then
-        coproc_io_fw_refused(12) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_14 = '1' then
-        coproc_io_fw_refused(12) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_4 = '1' then
-        coproc_io_fw_refused(11) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_15 = '1' then
-        coproc_io_fw_refused(11) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_3 = '1' then
-        coproc_io_fw_refused(10) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_16 = '1' then
-        coproc_io_fw_refused(10) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_2 = '1' then
         coproc_io_fw_refused(1) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_17 = '1' then
+      elsif coproc_io_fw_refused_reduce_and = '1' then
         coproc_io_fw_refused(1) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_7 = '1' then
-        coproc_io_fw_refused(14) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_18 = '1' then
-        coproc_io_fw_refused(14) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_17 = '1' then
-        coproc_io_fw_refused(8) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_2 = '1' then
-        coproc_io_fw_refused(8) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_16 = '1' then
-        coproc_io_fw_refused(7) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_3 = '1' then
-        coproc_io_fw_refused(7) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_15 = '1' then
-        coproc_io_fw_refused(6) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_4 = '1' then
-        coproc_io_fw_refused(6) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_14 = '1' then
-        coproc_io_fw_refused(5) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_5 = '1' then
-        coproc_io_fw_refused(5) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_13 = '1' then
-        coproc_io_fw_refused(4) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_6 = '1' then
-        coproc_io_fw_refused(4) <= '1';
       end if;
     end if;
   end process;
@@ -8784,7 +8862,7 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_12 = '1' then
         coproc_io_fw_refused(3) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_7 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
         coproc_io_fw_refused(3) <= '1';
       end if;
     end if;
@@ -8795,8 +8873,107 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_11 = '1' then
         coproc_io_fw_refused(2) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_8 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_11 = '1' then
         coproc_io_fw_refused(2) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_10 = '1' then
+        coproc_io_fw_refused(17) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_12 = '1' then
+        coproc_io_fw_refused(17) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_9 = '1' then
+        coproc_io_fw_refused(16) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_13 = '1' then
+        coproc_io_fw_refused(16) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_8 = '1' then
+        coproc_io_fw_refused(15) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_14 = '1' then
+        coproc_io_fw_refused(15) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_7 = '1' then
+        coproc_io_fw_refused(14) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_15 = '1' then
+        coproc_io_fw_refused(14) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_6 = '1' then
+        coproc_io_fw_refused(13) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_16 = '1' then
+        coproc_io_fw_refused(13) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_5 = '1' then
+        coproc_io_fw_refused(12) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_17 = '1' then
+        coproc_io_fw_refused(12) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_4 = '1' then
+        coproc_io_fw_refused(11) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_18 = '1' then
+        coproc_io_fw_refused(11) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or = '1' then
+        coproc_io_fw_refused(0) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_2 = '1' then
+        coproc_io_fw_refused(0) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_3 = '1' then
+        coproc_io_fw_refused(10) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_3 = '1' then
+        coproc_io_fw_refused(10) <= '1';
       end if;
     end if;
   end process;
@@ -8806,8 +8983,63 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_18 = '1' then
         coproc_io_fw_refused(9) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_9 = '1' then
+      elsif coproc_io_fw_refused_reduce_and_4 = '1' then
         coproc_io_fw_refused(9) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_17 = '1' then
+        coproc_io_fw_refused(8) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_5 = '1' then
+        coproc_io_fw_refused(8) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_16 = '1' then
+        coproc_io_fw_refused(7) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_6 = '1' then
+        coproc_io_fw_refused(7) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_15 = '1' then
+        coproc_io_fw_refused(6) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_7 = '1' then
+        coproc_io_fw_refused(6) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_14 = '1' then
+        coproc_io_fw_refused(5) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_8 = '1' then
+        coproc_io_fw_refused(5) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_13 = '1' then
+        coproc_io_fw_refused(4) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_9 = '1' then
+        coproc_io_fw_refused(4) <= '1';
       end if;
     end if;
   end process;
@@ -8829,7 +9061,7 @@ begin
       if rst = '1' then
         coproc_io_h_ax <= "0000000000000000";
       elsif coproc_io_h_ax_reduce_and = '1' then
-        coproc_io_h_ax <= coproc_io_h_cur4_next;
+        coproc_io_h_ax <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8840,7 +9072,7 @@ begin
       if rst = '1' then
         coproc_io_h_ay <= "0000000000000000";
       elsif coproc_io_h_ay_reduce_and = '1' then
-        coproc_io_h_ay <= coproc_io_h_cur4_next;
+        coproc_io_h_ay <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8851,7 +9083,7 @@ begin
       if rst = '1' then
         coproc_io_h_az <= "0000000000000000";
       elsif coproc_io_h_az_reduce_and = '1' then
-        coproc_io_h_az <= coproc_io_h_cur4_next;
+        coproc_io_h_az <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8862,7 +9094,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur1 <= "0000000000000000";
       elsif coproc_io_h_cur1_reduce_and = '1' then
-        coproc_io_h_cur1 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur1 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8873,7 +9105,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur2 <= "0000000000000000";
       elsif coproc_io_h_cur2_reduce_and = '1' then
-        coproc_io_h_cur2 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur2 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8884,7 +9116,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur3 <= "0000000000000000";
       elsif coproc_io_h_cur3_reduce_and = '1' then
-        coproc_io_h_cur3 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur3 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8895,7 +9127,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur4 <= "0000000000000000";
       elsif coproc_io_h_cur4_reduce_and = '1' then
-        coproc_io_h_cur4 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur4 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8906,7 +9138,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur5 <= "0000000000000000";
       elsif coproc_io_h_cur5_reduce_and = '1' then
-        coproc_io_h_cur5 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur5 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8917,7 +9149,7 @@ begin
       if rst = '1' then
         coproc_io_h_cur6 <= "0000000000000000";
       elsif coproc_io_h_cur6_reduce_and = '1' then
-        coproc_io_h_cur6 <= coproc_io_h_cur4_next;
+        coproc_io_h_cur6 <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8928,7 +9160,7 @@ begin
       if rst = '1' then
         coproc_io_h_nx <= "0000000000000000";
       elsif coproc_io_h_nx_reduce_and = '1' then
-        coproc_io_h_nx <= coproc_io_h_cur4_next;
+        coproc_io_h_nx <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8939,7 +9171,7 @@ begin
       if rst = '1' then
         coproc_io_h_ny <= "0000000000000000";
       elsif coproc_io_h_ny_reduce_and = '1' then
-        coproc_io_h_ny <= coproc_io_h_cur4_next;
+        coproc_io_h_ny <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8950,7 +9182,7 @@ begin
       if rst = '1' then
         coproc_io_h_nz <= "0000000000000000";
       elsif coproc_io_h_nz_reduce_and = '1' then
-        coproc_io_h_nz <= coproc_io_h_cur4_next;
+        coproc_io_h_nz <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8961,7 +9193,7 @@ begin
       if rst = '1' then
         coproc_io_h_ox <= "0000000000000000";
       elsif coproc_io_h_ox_reduce_and = '1' then
-        coproc_io_h_ox <= coproc_io_h_cur4_next;
+        coproc_io_h_ox <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8972,7 +9204,7 @@ begin
       if rst = '1' then
         coproc_io_h_oy <= "0000000000000000";
       elsif coproc_io_h_oy_reduce_and = '1' then
-        coproc_io_h_oy <= coproc_io_h_cur4_next;
+        coproc_io_h_oy <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8983,7 +9215,7 @@ begin
       if rst = '1' then
         coproc_io_h_oz <= "0000000000000000";
       elsif coproc_io_h_oz_reduce_and = '1' then
-        coproc_io_h_oz <= coproc_io_h_cur4_next;
+        coproc_io_h_oz <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -8994,7 +9226,7 @@ begin
       if rst = '1' then
         coproc_io_h_px <= "0000000000000000";
       elsif coproc_io_h_px_reduce_and = '1' then
-        coproc_io_h_px <= coproc_io_h_cur4_next;
+        coproc_io_h_px <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -9005,7 +9237,7 @@ begin
       if rst = '1' then
         coproc_io_h_py <= "0000000000000000";
       elsif coproc_io_h_py_reduce_and = '1' then
-        coproc_io_h_py <= coproc_io_h_cur4_next;
+        coproc_io_h_py <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -9016,7 +9248,7 @@ begin
       if rst = '1' then
         coproc_io_h_pz <= "0000000000000000";
       elsif coproc_io_h_pz_reduce_and = '1' then
-        coproc_io_h_pz <= coproc_io_h_cur4_next;
+        coproc_io_h_pz <= coproc_io_h_px_next;
       end if;
     end if;
   end process;
@@ -9036,13 +9268,245 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_status_done <= '0';
-        coproc_cm_local_status_shoulder_singular <= '0';
-        coproc_cm_local_status_wrist_singular <= '0';
-      elsif t14 = '1' then
-        coproc_cm_local_status_done <= coproc_cm_local_status_invalid_next;
-        coproc_cm_local_status_shoulder_singular <= coproc_cm_local_status_shoulder_singular_next;
-        coproc_cm_local_status_wrist_singular <= coproc_cm_local_status_wrist_singular_next;
+        coproc_cm_local_file_6 <= "0000000000000000";
+        coproc_cm_local_file_parity_6 <= '0';
+      elsif t20 = '1' then
+        coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
+        coproc_cm_local_file_parity_6 <= coproc_cm_local_file_parity_6_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_5 <= "0000000000000000";
+        coproc_cm_local_file_parity_5 <= '0';
+      elsif t21 = '1' then
+        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
+        coproc_cm_local_file_parity_5 <= coproc_cm_local_file_parity_5_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_4 <= "0000000000000000";
+        coproc_cm_local_file_parity_4 <= '0';
+      elsif t22 = '1' then
+        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
+        coproc_cm_local_file_parity_4 <= coproc_cm_local_file_parity_4_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_3 <= "0000000000000000";
+        coproc_cm_local_file_parity_3 <= '0';
+      elsif t23 = '1' then
+        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
+        coproc_cm_local_file_parity_3 <= coproc_cm_local_file_parity_3_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_2 <= "0000000000000000";
+        coproc_cm_local_file_parity_2 <= '0';
+      elsif t24 = '1' then
+        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
+        coproc_cm_local_file_parity_2 <= coproc_cm_local_file_parity_2_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_1 <= "0000000000000000";
+        coproc_cm_local_file_parity_1 <= '0';
+      elsif t25 = '1' then
+        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
+        coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_19 <= "0000000000000000";
+        coproc_cm_local_file_parity_19 <= '0';
+      elsif t259 = '1' then
+        coproc_cm_local_file_19 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_19 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_0 <= "0000000000000000";
+        coproc_cm_local_file_parity_0 <= '0';
+      elsif t26 = '1' then
+        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
+        coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_20 <= "0000000000000000";
+        coproc_cm_local_file_parity_20 <= '0';
+      elsif t260 = '1' then
+        coproc_cm_local_file_20 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_20 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_21 <= "0000000000000000";
+        coproc_cm_local_file_parity_21 <= '0';
+      elsif t261 = '1' then
+        coproc_cm_local_file_21 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_21 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_22 <= "0000000000000000";
+        coproc_cm_local_file_parity_22 <= '0';
+      elsif t262 = '1' then
+        coproc_cm_local_file_22 <= unsigned(coproc_cordic_z_out);
+        coproc_cm_local_file_parity_22 <= coproc_cm_local_file_parity_22_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_24 <= "0000000000000000";
+        coproc_cm_local_file_parity_24 <= '0';
+      elsif t266 = '1' then
+        coproc_cm_local_file_24 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_24 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_25 <= "0000000000000000";
+        coproc_cm_local_file_parity_25 <= '0';
+      elsif t267 = '1' then
+        coproc_cm_local_file_25 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_25 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_26 <= "0000000000000000";
+        coproc_cm_local_file_parity_26 <= '0';
+      elsif t268 = '1' then
+        coproc_cm_local_file_26 <= unsigned(coproc_cordic_z_out);
+        coproc_cm_local_file_parity_26 <= coproc_cm_local_file_parity_22_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_27 <= "0000000000000000";
+        coproc_cm_local_file_parity_27 <= '0';
+      elsif t269 = '1' then
+        coproc_cm_local_file_27 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_27 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_23 <= "0000000000000000";
+        coproc_cm_local_file_parity_23 <= '0';
+      elsif t27 = '1' then
+        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
+        coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_28 <= "0000000000000000";
+        coproc_cm_local_file_parity_28 <= '0';
+      elsif t270 = '1' then
+        coproc_cm_local_file_28 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_28 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_29 <= "0000000000000000";
+        coproc_cm_local_file_parity_29 <= '0';
+      elsif t271 = '1' then
+        coproc_cm_local_file_29 <= unsigned(coproc_cordic_z_out);
+        coproc_cm_local_file_parity_29 <= coproc_cm_local_file_parity_22_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_30 <= "0000000000000000";
+        coproc_cm_local_file_parity_30 <= '0';
+      elsif t272 = '1' then
+        coproc_cm_local_file_30 <= unsigned(coproc_arith_r_out);
+        coproc_cm_local_file_parity_30 <= coproc_cm_local_file_parity_19_next;
       end if;
     end if;
   end process;
@@ -9052,7 +9516,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         coproc_io_fw_expecting <= '0';
-      elsif t146 = '1' then
+      elsif t277 = '1' then
         coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
       end if;
     end if;
@@ -9063,7 +9527,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         coproc_io_gdb_from_float <= '0';
-      elsif t148 = '1' then
+      elsif t279 = '1' then
         coproc_io_gdb_from_float <= coproc_io_gdb_from_float_next;
       end if;
     end if;
@@ -9073,11 +9537,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_status_err <= '0';
-        coproc_cm_local_status_err_code <= "0000000000000000";
-      elsif t15 = '1' then
-        coproc_cm_local_status_err <= coproc_cm_local_status_err_next;
-        coproc_cm_local_status_err_code <= unsigned'("000000" & coproc_cm_local_status_err_code_pmux);
+        coproc_cm_local_file_18 <= "0000000000000000";
+        coproc_cm_local_file_parity_18 <= '0';
+      elsif t28 = '1' then
+        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
+        coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
       end if;
     end if;
   end process;
@@ -9090,7 +9554,7 @@ begin
         coproc_io_fw_read_part <= "00";
         coproc_io_fw_read_row <= "00000000";
         coproc_io_fw_read_single <= '0';
-      elsif t150 = '1' then
+      elsif t281 = '1' then
         coproc_io_fw_read_addr <= unsigned'("00" & coproc_io_fw_read_addr_mux_74);
         coproc_io_fw_read_part <= coproc_io_fw_part;
         coproc_io_fw_read_row <= coproc_io_fw_read_row_next;
@@ -9103,9 +9567,126 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_17 <= "0000000000000000";
+        coproc_cm_local_file_parity_17 <= '0';
+      elsif t29 = '1' then
+        coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
+        coproc_cm_local_file_parity_17 <= coproc_cm_local_file_parity_17_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_16 <= "0000000000000000";
+        coproc_cm_local_file_parity_16 <= '0';
+      elsif t30 = '1' then
+        coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
+        coproc_cm_local_file_parity_16 <= coproc_cm_local_file_parity_16_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_15 <= "0000000000000000";
+        coproc_cm_local_file_parity_15 <= '0';
+      elsif t31 = '1' then
+        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
+        coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_14 <= "0000000000000000";
+        coproc_cm_local_file_parity_14 <= '0';
+      elsif t32 = '1' then
+        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
+        coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_13 <= "0000000000000000";
+        coproc_cm_local_file_parity_13 <= '0';
+      elsif t33 = '1' then
+        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
+        coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_12 <= "0000000000000000";
+        coproc_cm_local_file_parity_12 <= '0';
+      elsif t34 = '1' then
+        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
+        coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_11 <= "0000000000000000";
+        coproc_cm_local_file_parity_11 <= '0';
+      elsif t35 = '1' then
+        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
+        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_shoulder_singular <= '0';
+        coproc_cm_local_status_wrist_singular <= '0';
+      elsif t36 = '1' then
+        coproc_cm_local_status_shoulder_singular <= coproc_cm_local_status_shoulder_singular_next;
+        coproc_cm_local_status_wrist_singular <= coproc_cm_local_status_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_status_err <= '0';
+        coproc_cm_local_status_err_code <= "0000000000000000";
+      elsif t37 = '1' then
+        coproc_cm_local_status_err <= coproc_cm_local_status_err_next;
+        coproc_cm_local_status_err_code <= coproc_cm_local_status_err_code_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         bridge_access_low_data <= "0000000000000000";
         bridge_access_low_fault <= '0';
-      elsif t16 = '1' then
+      elsif t38 = '1' then
         bridge_access_low_data <= bridge_gdb_r;
         bridge_access_low_fault <= bridge_fault;
       end if;
@@ -9125,7 +9706,7 @@ begin
         coproc_cm_local_status_sol_chosen <= "000";
         coproc_cm_local_status_sol_singular <= "00000000";
         coproc_cm_local_status_sol_valid <= "00000000";
-      elsif t17 = '1' then
+      elsif t39 = '1' then
         coproc_cm_local_status_joints_0 <= coproc_cm_local_status_joints_0_next;
         coproc_cm_local_status_joints_1 <= coproc_cm_local_status_joints_1_next;
         coproc_cm_local_status_joints_2 <= coproc_cm_local_status_joints_2_next;
@@ -9145,9 +9726,31 @@ begin
       if rst = '1' then
         coproc_io_fw_convert_single <= '0';
         coproc_io_fw_target <= "00000";
-      elsif t18 = '1' then
+      elsif t40 = '1' then
         coproc_io_fw_convert_single <= coproc_io_fw_single;
         coproc_io_fw_target <= coproc_io_fw_index(4 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if bridge_access_reduce_or = '1' then
+        bridge_access <= '0';
+      elsif t5 = '1' then
+        bridge_access <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        bridge_access_addr <= "0000000000";
+      elsif t5 = '1' then
+        bridge_access_addr <= bridge_access_addr_next;
       end if;
     end if;
   end process;
@@ -9161,7 +9764,7 @@ begin
         bridge_access_lanes_ok <= '0';
         bridge_access_wide <= '0';
         bridge_access_write <= '0';
-      elsif t27 = '1' then
+      elsif t52 = '1' then
         bridge_access_beyond <= bridge_access_beyond_next;
         bridge_access_data <= wb_dat_i;
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
@@ -9174,10 +9777,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if bridge_access_reduce_or = '1' then
-        bridge_access <= '0';
-      elsif t4 = '1' then
-        bridge_access <= '1';
+      if rst = '1' then
+        coproc_cm_local_file_10 <= "0000000000000000";
+        coproc_cm_local_file_parity_10 <= '0';
+      elsif t6 = '1' then
+        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
+        coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
       end if;
     end if;
   end process;
@@ -9186,9 +9791,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        bridge_access_addr <= "0000000000";
-      elsif t4 = '1' then
-        bridge_access_addr <= bridge_access_addr_next;
+        coproc_cm_local_file_9 <= "0000000000000000";
+        coproc_cm_local_file_parity_9 <= '0';
+      elsif t7 = '1' then
+        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
+        coproc_cm_local_file_parity_9 <= coproc_cm_local_file_parity_9_next;
       end if;
     end if;
   end process;
@@ -9196,10 +9803,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_a_in_reduce_or = '1' then
-        coproc_a_in <= "0000000000000000";
-      else
-        coproc_a_in <= coproc_a_in_next;
+      if rst = '1' then
+        coproc_cm_local_file_8 <= "0000000000000000";
+        coproc_cm_local_file_parity_8 <= '0';
+      elsif t8 = '1' then
+        coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
+        coproc_cm_local_file_parity_8 <= coproc_cm_local_file_parity_8_next;
       end if;
     end if;
   end process;
@@ -9207,10 +9816,34 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_cm_cordic_z_in_reduce_or = '1' then
-        coproc_cm_cordic_z_in <= "0000000000000000";
+      if rst = '1' then
+        coproc_cm_local_file_7 <= "0000000000000000";
+        coproc_cm_local_file_parity_7 <= '0';
+      elsif t9 = '1' then
+        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
+        coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_cm_c_x_par_reduce_or = '1' then
+        coproc_cm_c_x_par <= '0';
       else
-        coproc_cm_cordic_z_in <= coproc_cm_cordic_z_in_next;
+        coproc_cm_c_x_par <= coproc_cm_c_x_par_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_cm_c_y_par_reduce_or = '1' then
+        coproc_cm_c_y_par <= '0';
+      else
+        coproc_cm_c_y_par <= coproc_cm_c_y_par_next;
       end if;
     end if;
   end process;
@@ -9254,7 +9887,7 @@ begin
       if coproc_io_to_fixed_t_reduce_or = '1' then
         coproc_io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        coproc_io_to_fixed_t(16 downto 1) <= t543(16 downto 1);
+        coproc_io_to_fixed_t(16 downto 1) <= t707(16 downto 1);
       end if;
     end if;
   end process;
@@ -9267,8 +9900,17 @@ begin
         bridge_fault <= '0';
         coproc_arith_b_in <= "0000000000000000";
         coproc_arith_c_in <= "0000000000000000";
+        coproc_cm_a_a_from_file <= '0';
+        coproc_cm_a_b_from_file <= '0';
+        coproc_cm_a_b_par <= '0';
+        coproc_cm_a_c_from_file <= '0';
+        coproc_cm_a_c_par <= '0';
+        coproc_cm_c_x_from_file <= '0';
+        coproc_cm_c_y_from_file <= '0';
+        coproc_cm_c_z_from_file <= '0';
         coproc_cm_cordic_x_in <= "0000000000000000";
         coproc_cm_cordic_y_in <= "0000000000000000";
+        coproc_cm_file_perr <= '0';
         coproc_cm_parity_err <= '0';
         coproc_cm_rom_parity <= '0';
         coproc_cm_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
@@ -9277,8 +9919,7 @@ begin
         coproc_cm_word(25) <= '0';
         coproc_cm_word(27) <= '0';
         coproc_cm_word_parity <= '0';
-        coproc_interrupt_lines_before <= "00";
-        coproc_interrupt_regs_pending <= "00";
+        coproc_interrupt_regs_pending <= "000";
         coproc_io_bus_acked <= '0';
         coproc_io_bus_err <= '0';
         coproc_io_from_fixed_below(14 downto 1) <= "00000000000000";
@@ -9309,13 +9950,23 @@ begin
         coproc_io_to_fixed_special2 <= '0';
         coproc_io_to_fixed_t(0) <= '0';
         coproc_io_to_fixed_top(15 downto 0) <= "0000000000000000";
+        r1 <= "00";
       else
         bridge_access_low <= bridge_access_low_next;
         bridge_fault <= bridge_fault_next;
         coproc_arith_b_in <= coproc_arith_b_in_next;
         coproc_arith_c_in <= coproc_arith_c_in_next;
+        coproc_cm_a_a_from_file <= coproc_cm_a_a_from_file_next;
+        coproc_cm_a_b_from_file <= coproc_cm_a_b_from_file_next;
+        coproc_cm_a_b_par <= coproc_cm_a_b_par_next;
+        coproc_cm_a_c_from_file <= coproc_cm_a_c_from_file_next;
+        coproc_cm_a_c_par <= coproc_cm_a_c_par_next;
+        coproc_cm_c_x_from_file <= coproc_cm_c_x_from_file_next;
+        coproc_cm_c_y_from_file <= coproc_cm_c_y_from_file_next;
+        coproc_cm_c_z_from_file <= coproc_cm_c_z_from_file_next;
         coproc_cm_cordic_x_in <= coproc_cm_cordic_x_in_next;
         coproc_cm_cordic_y_in <= coproc_cm_cordic_y_in_next;
+        coproc_cm_file_perr <= coproc_cm_file_perr_next;
         coproc_cm_parity_err <= coproc_cm_parity_err_next;
         coproc_cm_rom_parity <= coproc_cm_rom_parity_next;
         coproc_cm_rom_word <= coproc_cm_rom_word_next;
@@ -9324,7 +9975,6 @@ begin
         coproc_cm_word(25) <= coproc_cm_word_mux(25);
         coproc_cm_word(27) <= coproc_cm_word_mux(27);
         coproc_cm_word_parity <= coproc_cm_word_parity_next;
-        coproc_interrupt_lines_before <= unsigned'(coproc_cm_local_status_err & coproc_cm_local_status_done);
         coproc_interrupt_regs_pending <= coproc_interrupt_regs_pending_next;
         coproc_io_bus_acked <= coproc_io_bus_acked_next;
         coproc_io_bus_err <= coproc_io_bus_err_next;
@@ -9335,7 +9985,7 @@ begin
         coproc_io_fw_convert1 <= coproc_io_fw_convert;
         coproc_io_fw_convert2 <= coproc_io_fw_convert1;
         coproc_io_fw_convert3 <= coproc_io_fw_convert2;
-        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t150);
+        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t281);
         coproc_io_fw_target1 <= coproc_io_fw_target;
         coproc_io_fw_target2 <= coproc_io_fw_target1;
         coproc_io_fw_target3 <= coproc_io_fw_target2;
@@ -9356,6 +10006,7 @@ begin
         coproc_io_to_fixed_special2 <= coproc_io_to_fixed_special;
         coproc_io_to_fixed_t(0) <= coproc_io_to_fixed_t_mux;
         coproc_io_to_fixed_top(15 downto 0) <= coproc_io_to_fixed_raw64(51 downto 36);
+        r1 <= unsigned'(coproc_cm_local_status_err & coproc_cm_local_status_done);
       end if;
     end if;
   end process;
@@ -9363,7 +10014,33 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t19 = '1' then
+      if t41 = '1' then
+        coproc_cm_c_z_par <= '0';
+        coproc_cm_cordic_z_in <= "0000000000000000";
+      else
+        coproc_cm_c_z_par <= coproc_cm_c_z_par_next;
+        coproc_cm_cordic_z_in <= coproc_cm_cordic_z_in_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t42 = '1' then
+        coproc_a_in <= "0000000000000000";
+        coproc_cm_a_a_par <= '0';
+      else
+        coproc_a_in <= coproc_a_in_next;
+        coproc_cm_a_a_par <= coproc_cm_a_a_par_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t43 = '1' then
         coproc_arith_sclr <= '0';
         coproc_cm_word(12 downto 0) <= "0000000000000";
         coproc_cm_word(15 downto 14) <= "00";
@@ -9384,7 +10061,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t21 = '1' then
+      if t45 = '1' then
         bridge_access_gap <= '0';
         bridge_resp_valid <= '0';
       else

@@ -38,7 +38,7 @@ def _readme_blocks():
     blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
     assert len(blocks) >= 2, "README has no polling and interrupt-driven C examples"
     return [blocks[0].replace('#include "ikcordic_regs.h"', '#include "ikcordic_regs.h"\n' + _SIM,
-                              1) + _PARTS, blocks[1]]
+                              1) + _PARTS, blocks[1], blocks[2]]
 
 
 def test_readme_example_compiles_against_the_generated_header(tmp_path):
@@ -82,7 +82,7 @@ int main(void) {
 def test_readme_interrupt_example_compiles_and_acknowledges(tmp_path):
     """The interrupt-driven variant: init enables DONE and ERR, start writes Start and forgets
     older events, the handler clears what is pending (write 1), finish returns STATUS."""
-    first, second = _readme_blocks()
+    first, second, _ = _readme_blocks()
     body = first + second + """
 int main(void) {
   double p[12] = {0}, c[6] = {0}, j[6] = {0}, one = 1.0;
@@ -100,6 +100,28 @@ int main(void) {
   if (ikc_finish() != IKC_STATUS_DONE) return 5;
   ikc_read_joints(j);
   return j[0] == 1.0 ? 0 : 6; }
+"""
+    exe = _compile(tmp_path, body)
+    assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_readme_checked_example_waits_for_checked(tmp_path):
+    """The self-check's driver: Start, then STATUS until CHECKED or ERR; the joints read only
+    when CHECKED is set, never after an ERR."""
+    first, _, third = _readme_blocks()
+    body = first + third + """
+int main(void) {
+  double p[12] = {0}, c[6] = {0}, j[6] = {0}, one = 1.0;
+  (void)ikc_solve; (void)ikc_solve_f; (void)ikc_solve_q; (void)ikc_wait;
+  (void)ikc_step; (void)ikc_step_f; (void)ikc_step_q; (void)ikc_run;
+  put_parts(IKC_F64_JOINT_Q1, &one, 4);
+  regs[IKC_STATUS] = IKC_STATUS_DONE | IKC_STATUS_CHECKED;
+  if (ikc_solve_checked(p, c, j) != (IKC_STATUS_DONE | IKC_STATUS_CHECKED) || j[0] != 1.0
+      || regs[IKC_CONTROL] != IKC_CONTROL_START) return 1;
+  if (!parts_are(IKC_F64_POSE_PX, &p[0], 4)) return 2;
+  regs[IKC_STATUS] = IKC_STATUS_ERR; j[0] = 7.0;      /* a failed check: no joints */
+  if (ikc_solve_checked(p, c, j) != IKC_STATUS_ERR || j[0] != 7.0) return 3;
+  return 0; }
 """
     exe = _compile(tmp_path, body)
     assert subprocess.run([str(exe)]).returncode == 0

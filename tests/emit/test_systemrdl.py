@@ -102,7 +102,7 @@ MUTATIONS = {
     "status bit moved": _in_block("STATUS", "DONE[1:1]", "DONE[12:12]"),
     "field narrower": _in_block("POSE_PX", "VALUE[15:0]", "VALUE[14:0]"),
     "sign extension dropped": _in_block("JOINT_Q1", "SEXT[31:16]", "SEXT[30:16]", BUS32),
-    "enum value changed": lambda t: t.replace("OUT_OF_LIMITS = 4 {", "OUT_OF_LIMITS = 6 {", 1),
+    "enum value changed": lambda t: t.replace("OUT_OF_LIMITS = 4 {", "OUT_OF_LIMITS = 0x1f {", 1),
     "register dropped": lambda t: t[:_block(t, "CYCLES", BUS32)[0]]
     + t[t.index("\n", _block(t, "CYCLES", BUS32)[1]) + 1:],
     "float window moved": lambda t: t.replace("} F64_POSE_PY @ 0x808;",   # to free words 0x0A-B

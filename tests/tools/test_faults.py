@@ -33,8 +33,8 @@ def test_every_register_of_every_module_is_a_site_or_a_memory(top_text):
     assert len({f.path for f in s.flops}) == len(s.flops)
     assert {f.location for f in s.flops} == set(LOCATIONS)
     # the register file is the IO's local__file__*; the cores' outputs are flip-flops
-    assert s.bits("register file") == 16 * sum(f.path[-1].startswith("local__file__")
-                                               for f in s.flops)
+    assert s.bits("register file") == 17 * sum(f.path[-1].startswith("local__file__")
+                                               for f in s.flops)     # 16 bits and parity
     names = {f.name for f in s.flops}
     assert {"cordic.x_out", "arith.r_out", "cm.chooser.bmax0", "io.h_px"} <= names
     assert {f"cm.{r}" for r in ROM_REGISTERS} <= names
@@ -63,7 +63,7 @@ def test_the_plan_is_the_seeds_and_spreads_the_upsets_over_the_locations(top_tex
     assert len(upsets) == 60
     assert {loc: sum(r["location"] == loc for r in upsets) for loc in LOCATIONS} == \
         {loc: 12 for loc in LOCATIONS}
-    cycles = c.top.cycles
+    cycles = c.top.cycles - 1          # End is seen after edge cycles - 1 (sim/cocotb_check.py)
     for r in upsets:
         assert 0 <= r["cycle"] < cycles
         assert len(r["pose"]) == 12 and len(r["current"]) == 6

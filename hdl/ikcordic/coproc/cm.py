@@ -16,7 +16,10 @@ core ``err`` that a node's policy does not cover ends the computation with Err i
 and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules for the
 testbenches. Every microcode word carries a parity bit: a word read with a flipped bit ends
 the computation with Err (ERR_CODE UCODE_PARITY) in the cycle after it (in RUN, or in CHOOSE0
-for the last word), before FINISH writes any joint.
+for the last word), before FINISH writes any joint. So does every register of the register
+file (``localbus``): an operand loaded from a register whose bit does not match ends the
+computation with Err (FILE_PARITY) two cycles after the load (in RUN, CHOOSE or FINISH), and
+FINISH checks the chosen branch's joints and the flag registers as it reads them.
 """
 
 from __future__ import annotations
@@ -41,11 +44,13 @@ class CM(wiring.Component):
     """The CM of the microcode ``ucode`` (for ``graph``, whose values the schedule keeps in
     the registers ``registers``: value -> index). Members: ``local`` (:class:`LocalBus`) and,
     per unit, its core's signature flipped (``cordic``, ``arith``, ...: the CM drives the
-    core's inputs)."""
+    core's inputs). ``check``: after End, compute again and compare (the module's doc)."""
 
     def __init__(self, ucode: Microcode, graph, registers: dict[str, int],
-                 const_codes: dict[str, int], local: LocalBus, cores: dict):
+                 const_codes: dict[str, int], local: LocalBus, cores: dict,
+                 check: bool = False):
         self.ucode, self.graph, self.registers = ucode, graph, registers
+        self.check = check
         self.const_codes, self.width = const_codes, local.width
         self.local_signature = local
         super().__init__({"local": Out(local),
@@ -60,13 +65,16 @@ class CM(wiring.Component):
         word, rom_addr, parity_err = _rom(m, ucode, run)
         flush = Signal(name="flush")                # the cores' sclr: drop what is in flight
         outs = self._core_outputs()
-        self._drive_cores(m, word, run, flush, outs)
+        operand_perr = self._drive_cores(m, word, run, flush, outs)
         for port in ucode.write_ports:          # the allocation's register-file writes
             res = getattr(local.results, port)
             m.d.comb += [res.data.eq(outs[port]), res.file_en.eq(run & word[f"{port}_we"]),
                          res.file_addr.eq(word[f"{port}_dst"])]
         self._write_trace(m, word, run)
         starting = Signal(name="starting")              # the Start edge, in IDLE
+        # the check's second computation (a constant 0 without the check)
+        second = Signal(name="second_pass") if self.check else Const(0)
+        restarting = Signal(name="restarting")          # FINISH begins it
         regs, graph, w, st = self.registers, self.graph, self.width, local.status
         sign = lambda value: local.file[regs[value]][w - 1]    # noqa: E731  a flag value < 0
 
@@ -75,9 +83,24 @@ class CM(wiring.Component):
         for k, u in enumerate(ucode.dist_units):
             m.d.comb += [chooser.dist[k].eq(outs[u.result_ports[0]]),
                          chooser.mask[k].eq(word[u.dist_field])]
-        m.d.comb += [chooser.run.eq(run), chooser.clear.eq(starting)]
+        m.d.comb += [chooser.run.eq(run), chooser.clear.eq(starting | restarting)]
         if limits:
             m.d.comb += chooser.out_of_limits.eq(Cat(*(sign(v) for v in limits)))
+
+        # Register-file parity: an operand register loaded from a register whose bit does not
+        # match, flagged a cycle later (file_perr); at FINISH, the chosen branch's joints and
+        # every flag register it decides with, checked as they are read.
+        file_perr = Signal(name="file_perr")
+        m.d.sync += file_perr.eq(operand_perr)
+        par = local.file_parity
+        chosen = [mux_tree([local.file[regs[q[i]]] for q in graph.solutions], chooser.index, w)
+                  for i in range(len(st.joints))]      # the chosen branch's joints
+        chosen_bad = [v.xor() ^ mux_tree([par[regs[q[i]]] for q in graph.solutions],
+                                         chooser.index, 1) for i, v in enumerate(chosen)]
+        flag_regs = sorted({regs[v] for v in list(graph.flags.values())
+                            + [v for ms in graph.masks.values() for v in ms]})
+        flags_bad = [local.file[r].xor() ^ par[r] for r in flag_regs]
+        finish_perr = file_perr | reduce(operator.or_, chosen_bad + flags_bad)
 
         # Error checks on the results due in this cycle; the first unit in the table reports
         # first when several err in one cycle.
@@ -93,7 +116,9 @@ class CM(wiring.Component):
             with m.State("IDLE"):
                 with m.If(local.start):
                     m.d.sync += [st.busy.eq(1), st.done.eq(0), st.err.eq(0), st.err_code.eq(0),
-                                 st.cycles.eq(1), step.eq(0)]
+                                 st.cycles.eq(1), step.eq(0), st.checked.eq(0)]
+                    if self.check:
+                        m.d.sync += second.eq(0)
                     m.d.sync += [getattr(st, k.lower()).eq(0) for k in FLAGS]
                     with m.If(local.refused):      # an input holds a refused float
                         m.next = "REFUSE"
@@ -108,66 +133,92 @@ class CM(wiring.Component):
             with m.State("RUN"):
                 # the next word's address, one further ahead for the register after the ROM
                 m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + 1)]
-                m.d.sync += [step.eq(step + 1), st.cycles.eq(st.cycles + 1)]
+                m.d.sync += step.eq(step + 1)
+                with m.If(~second):             # CYCLES counts Start to End
+                    m.d.sync += st.cycles.eq(st.cycles + 1)
+                stop = [st.err.eq(1), st.busy.eq(0), st.done.eq(0), flush.eq(1)]
                 with m.If(parity_err):          # the word before had a flipped bit
-                    m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), st.err.eq(1),
-                                 st.busy.eq(0), flush.eq(1)]
+                    m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), *stop]
+                    m.next = "IDLE"
+                with m.Elif(file_perr):
+                    m.d.sync += [st.err_code.eq(ErrCode.FILE_PARITY), *stop]
                     m.next = "IDLE"
                 with m.Elif(out_of_step):
-                    m.d.sync += [st.err_code.eq(ErrCode.INTERNAL), st.err.eq(1),
-                                 st.busy.eq(0), flush.eq(1)]
+                    m.d.sync += [st.err_code.eq(Mux(second, ErrCode.CHECK_MISMATCH,
+                                                    ErrCode.INTERNAL)), *stop]
                     m.next = "IDLE"
                 with m.Elif(reduce(operator.or_, bad)):
                     unreachable = _first(bad, [word[u.field("pol")] for u in units]) \
                         == POLICY["unreachable"]
                     node = _first(bad, [word[u.field("node")] for u in units])
-                    m.d.sync += [st.err.eq(1), st.busy.eq(0), flush.eq(1),
-                                 st.unreachable.eq(unreachable),
-                                 st.err_code.eq(Mux(unreachable, ErrCode.UNREACHABLE,
-                                                    NODE_ERR_BASE + node))]
+                    code = Mux(unreachable, ErrCode.UNREACHABLE, NODE_ERR_BASE + node)
+                    m.d.sync += [*stop, st.unreachable.eq(unreachable & ~second),
+                                 st.err_code.eq(Mux(second, ErrCode.CHECK_MISMATCH, code))]
                     m.next = "IDLE"
                 with m.Elif(step == T - 1):
                     m.next = "CHOOSE0"
             for k in range(CHOOSE_CYCLES):
                 with m.State(f"CHOOSE{k}"):
                     m.d.comb += chooser.step.eq(1)
-                    m.d.sync += st.cycles.eq(st.cycles + 1)
+                    with m.If(~second):
+                        m.d.sync += st.cycles.eq(st.cycles + 1)
                     m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
-                    if k == 0:                  # the last word's check
-                        with m.If(parity_err):
-                            m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), st.err.eq(1),
-                                         st.busy.eq(0)]
-                            m.next = "IDLE"
+                    stop = [st.err.eq(1), st.busy.eq(0), st.done.eq(0)]
+                    with m.If(parity_err if k == 0 else Const(0)):   # the last word's check
+                        m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), *stop]
+                        m.next = "IDLE"
+                    with m.Elif(file_perr):
+                        m.d.sync += [st.err_code.eq(ErrCode.FILE_PARITY), *stop]
+                        m.next = "IDLE"
             with m.State("FINISH"):
-                m.d.sync += [st.busy.eq(0), st.cycles.eq(st.cycles + 1)]
-                # The pose check (graph flag invalid_pose) and the joint limits are decided
-                # here, at the end: a non-rotation, or no branch inside the limits, ends with
-                # Err and writes no joints.
-                with m.If(sign(graph.flags["invalid_pose"])):
-                    m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.INVALID),
-                                 st.invalid.eq(1)]
-                with m.Elif(~chooser.any):
-                    m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.OUT_OF_LIMITS),
-                                 st.out_of_limits.eq(1)]
-                with m.Else():
-                    m.d.sync += st.done.eq(1)
-                    for i, joint in enumerate(st.joints):
-                        branch_values = [local.file[regs[q[i]]] for q in graph.solutions]
-                        m.d.sync += joint.eq(mux_tree(branch_values, chooser.index, w))
-                    wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
-                    m.d.sync += [st.shoulder_singular.eq(sign(graph.flags["shoulder_singular"])),
-                                 st.wrist_singular.eq(wrist.bit_select(chooser.index, 1)),
-                                 st.sol_chosen.eq(chooser.index),
-                                 st.sol_valid.eq(chooser.feasible),
-                                 st.sol_singular.eq(wrist),
-                                 st.sol_limits.eq(~chooser.feasible)]
                 m.next = "IDLE"
+                wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
+                outcome = [(st.shoulder_singular, sign(graph.flags["shoulder_singular"])),
+                           (st.wrist_singular, wrist.bit_select(chooser.index, 1)),
+                           (st.sol_chosen, chooser.index), (st.sol_valid, chooser.feasible),
+                           (st.sol_singular, wrist), (st.sol_limits, ~chooser.feasible),
+                           *zip(st.joints, chosen)]
+                with m.If(~second):
+                    m.d.sync += [st.busy.eq(0), st.cycles.eq(st.cycles + 1)]
+                    # The pose check (graph flag invalid_pose) and the joint limits are
+                    # decided here, at the end: a non-rotation, or no branch inside the limits,
+                    # ends with Err and writes no joints.
+                    with m.If(finish_perr):
+                        m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.FILE_PARITY)]
+                    with m.Elif(sign(graph.flags["invalid_pose"])):
+                        m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.INVALID),
+                                     st.invalid.eq(1)]
+                    with m.Elif(~chooser.any):
+                        m.d.sync += [st.err.eq(1), st.err_code.eq(ErrCode.OUT_OF_LIMITS),
+                                     st.out_of_limits.eq(1)]
+                    with m.Else():
+                        m.d.sync += st.done.eq(1)
+                        m.d.sync += [reg.eq(v) for reg, v in outcome]
+                        if self.check:          # End now; the check runs while busy
+                            m.d.comb += [restarting.eq(1), local.relatch.eq(1)]
+                            m.d.sync += [st.busy.eq(1), second.eq(1), step.eq(0)]
+                            m.next = "RUN"
+                with m.Else():
+                    # The check's end: everything the first computation wrote, again.
+                    same = reduce(operator.and_, [reg == v for reg, v in outcome])
+                    m.d.sync += st.busy.eq(0)
+                    with m.If(finish_perr):
+                        m.d.sync += [st.err.eq(1), st.done.eq(0),
+                                     st.err_code.eq(ErrCode.FILE_PARITY)]
+                    with m.Elif(same & ~sign(graph.flags["invalid_pose"]) & chooser.any):
+                        m.d.sync += st.checked.eq(1)
+                    with m.Else():
+                        m.d.sync += [st.err.eq(1), st.done.eq(0), st.checked.eq(0),
+                                     st.err_code.eq(ErrCode.CHECK_MISMATCH)]
         return m
 
-    def _drive_cores(self, m, word, run, flush, outs) -> None:
+    def _drive_cores(self, m, word, run, flush, outs):
         """Controls from the word; operands from each port's multiplexer into the core's input,
-        a register loaded a cycle ahead of the issue."""
-        w = self.width
+        a register loaded a cycle ahead of the issue. Beside each operand register, the parity
+        bit of the register it was loaded from and whether it was one (a load in RUN from the
+        register file); returns the check of those, high in the cycle after a load from a
+        register whose bit does not match."""
+        w, bad = self.width, []
         for key, sources in self.ucode.sources.items():
             inputs = [self.local.file[what] if kind == "reg" else outs[what]
                       if kind == "port" else Const(self.const_codes[what], signed(w))
@@ -175,11 +226,22 @@ class CM(wiring.Component):
             unit, port = self.ucode.operands[key]
             core_in = getattr(getattr(self, unit.name), f"{port}_in")
             m.d.sync += core_in.eq(mux_tree(inputs, word[key], w))
+            if not any(kind == "reg" for kind, _ in sources):
+                continue
+            in_par = Signal(name=f"{key}_par")
+            in_reg = Signal(name=f"{key}_from_file")
+            m.d.sync += [
+                in_par.eq(mux_tree([self.local.file_parity[what] if kind == "reg" else Const(0)
+                                    for kind, what in sources], word[key], 1)),
+                in_reg.eq(run & mux_tree([Const(int(kind == "reg")) for kind, _ in sources],
+                                         word[key], 1))]
+            bad.append(in_reg & (core_in.xor() ^ in_par))
         for u in self.ucode.units:
             core = getattr(self, u.name)
             m.d.comb += core.ce.eq(1)  # the CM issues every cycle; nothing stalls the cores
             m.d.comb += [core.sclr.eq(flush), core.nd.eq(run & word[u.field("nd")]),
                          *(getattr(core, c).eq(word[u.field(c)]) for c, _ in u.kind.controls)]
+        return reduce(operator.or_, bad, Const(0))
 
     def _write_trace(self, m, word, run) -> None:
         """Every result into its bank of the trace at the next rows, in the microcode's port
@@ -189,7 +251,7 @@ class CM(wiring.Component):
         lb = self.local_signature
         row = Signal(range(lb.trace_depth + 1), name="trace_row")
         ports = self.ucode.write_ports
-        with m.If(self.local.latch):
+        with m.If(self.local.latch | self.local.relatch):
             m.d.sync += row.eq(lb.trace_base)
         for k, port in enumerate(ports + [None]):
             before = [word[f"{p}_tr"] for p in ports[:k]]

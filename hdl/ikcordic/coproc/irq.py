@@ -1,5 +1,5 @@
-"""The interrupt: IRQ_PENDING latches the rising edges of the End and Err lines, IRQ_ENABLE
-selects which of them raise ``irq`` (the bits are :class:`ikcordic.coproc.regmap.IrqBit`; the
+"""The interrupt: IRQ_PENDING latches the rising edges of the End and Err lines and of
+STATUS.CHECKED, IRQ_ENABLE selects which of them raise ``irq`` (the bits are :class:`ikcordic.coproc.regmap.IrqBit`; the
 rules are documented with the register map).
 
 An edge, not the level, sets a pending bit, so that clearing it acknowledges this event while
@@ -27,16 +27,16 @@ class IrqRegisters(wiring.Signature):
 
 
 class Irq(wiring.Component):
-    """``done``, ``err``: the End and Err lines; ``irq``: high while an enabled event is
-    pending."""
+    """``done``, ``err``: the End and Err lines; ``checked``: STATUS.CHECKED; ``irq``: high
+    while an enabled event is pending."""
 
     def __init__(self):
         super().__init__({"regs": In(IrqRegisters()), "done": In(1), "err": In(1),
-                          "irq": Out(1)})
+                          "checked": In(1), "irq": Out(1)})
 
     def elaborate(self, platform):
         m = Module()
-        lines = {IrqBit.DONE: self.done, IrqBit.ERR: self.err}
+        lines = {IrqBit.DONE: self.done, IrqBit.ERR: self.err, IrqBit.CHECKED: self.checked}
         now = Cat(*(lines[b] for b in sorted(IrqBit)))
         pending = self.regs.pending
         before = Signal.like(pending, name="lines_before")

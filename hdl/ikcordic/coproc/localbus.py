@@ -5,8 +5,11 @@ registers over LAB/LDB/LCB), as a wiring signature seen from the CM.
   CONTROL.START); ``refused`` (in): the Start must be refused, input ``refused_input``
   holds a value a float window refused;
 - ``latch`` (out): the CM takes the Start: the IO copies the host's inputs into the register
-  file and into the VALUE_* registers;
-- ``file`` (in): the register file (the values the schedule keeps, shared by live range);
+  file and into the VALUE_* registers; ``relatch`` (out): the check's second computation
+  begins: the IO copies the VALUE_* inputs (what the first one computed with) into the file;
+- ``file`` (in): the register file (the values the schedule keeps, shared by live range),
+  and ``file_parity`` (in), each register's parity bit, written with it (the register and its
+  bit hold an even number of ones), which the CM checks where the computation reads it;
 - ``results`` (out): per unit output that writes results (``Microcode.write_ports``): the
   value, its register-file write (``file_en``, ``file_addr``) and its write into that output's
   bank of the trace RAM (``trace_en``, ``trace_addr``);
@@ -47,7 +50,7 @@ class Status(wiring.Signature):
 
     def __init__(self, width: int):
         super().__init__({
-            "busy": Out(1), "done": Out(1), "err": Out(1),
+            "busy": Out(1), "done": Out(1), "err": Out(1), "checked": Out(1),
             "err_code": Out(16), "cycles": Out(16),
             **{k.lower(): Out(1) for k in FLAGS},
             **{k.lower(): Out(range(N_BRANCHES) if k == "SOL_CHOSEN" else N_BRANCHES)
@@ -68,8 +71,9 @@ class LocalBus(wiring.Signature):
         port = ResultPort(width, file_size, trace_depth)
         super().__init__({
             "start": In(1), "refused": In(1), "refused_input": In(range(len(FLOAT_INPUTS))),
-            "latch": Out(1),
+            "latch": Out(1), "relatch": Out(1),
             "file": In(signed(width)).array(file_size),
+            "file_parity": In(1).array(file_size),
             "results": Out(wiring.Signature({p: Out(port) for p in self.write_ports})),
             "status": Out(Status(width)),
         })

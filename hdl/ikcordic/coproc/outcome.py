@@ -8,7 +8,9 @@ in the same cycle): Err, ERR_CODE = unreachable or the node's code, no joints wr
 CYCLES up to that cycle. Without one, the pose check and the joint limits are decided at the
 end: a non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err
 and ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
-the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS). Before all that,
+the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS), and on a
+co-processor with the check, STATUS.CHECKED ``top.check_cycles`` cycles after End (BUSY
+until then; a fault-free check always passes: it computes the same bits). Before all that,
 a Start while an input holds a value a float window refused ends at once
 (:func:`refused_outcome`).
 """
@@ -39,6 +41,8 @@ class Outcome:
     stop_cycle: int | None      # the microcode cycle an err stopped the CM in (None: ran out)
     #: SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS as written at End (None: not written)
     sol: dict | None = None
+    #: cycles from End to STATUS.CHECKED (0: no check follows); ``status`` is the final one
+    check_cycles: int = 0
 
 
 def refused_outcome(index: int) -> Outcome:
@@ -87,4 +91,6 @@ def outcome(top, res, row: int = 0) -> Outcome:
     singular = bits(res.masks["wrist_singular"][row])
     sol = {"SOL_CHOSEN": b, "SOL_VALID": ((1 << N_BRANCHES) - 1) & ~limits,
            "SOL_SINGULAR": singular, "SOL_LIMITS": limits}
-    return Outcome(top.cycles, status_word(st), ErrCode.NONE, joints, None, sol)
+    checked = StatusBit.CHECKED.mask if top.check else 0
+    return Outcome(top.cycles, status_word(st) | checked, ErrCode.NONE, joints, None, sol,
+                   top.check_cycles)

@@ -54,8 +54,10 @@ class IO(wiring.Component):
     ``writers``: per register-file index, the unit outputs that write it."""
 
     def __init__(self, regmap: RegisterMap, local: LocalBus, *, graph, cfg, const_codes,
-                 robot_crc: int, registers: dict[str, int], writers, adapter: bool = False):
+                 robot_crc: int, registers: dict[str, int], writers, adapter: bool = False,
+                 check: bool = False):
         self.regmap, self.local_signature, self.graph, self.cfg = regmap, local, graph, cfg
+        self.check = check
         self.const_codes, self.robot_crc = const_codes, robot_crc
         self.registers, self.writers = registers, writers
         self.adapter = adapter
@@ -69,12 +71,17 @@ class IO(wiring.Component):
         w, local = self.cfg.width, self.local
         host = {n: Signal(signed(w), name=f"h_{n}") for n in INPUTS}
         inputs = {n: Signal(signed(w), name=f"v_{n}") for n in INPUTS}
+        # every register-file write also writes the register's parity bit (one XOR tree per
+        # write port, shared by the registers it writes)
+        parity = {port: getattr(local.results, port).data.xor()
+                  for port in self.local_signature.write_ports}
         for r, writers in enumerate(self.writers):
             for port in writers:
                 if port != INPUT_LATCH:
                     res = getattr(local.results, port)
                     with m.If(res.file_en & (res.file_addr == r)):
-                        m.d.sync += local.file[r].eq(res.data)
+                        m.d.sync += [local.file[r].eq(res.data),
+                                     local.file_parity[r].eq(parity[port])]
         trace = {}
         for port in self.local_signature.write_ports:
             res = getattr(local.results, port)
@@ -94,10 +101,21 @@ class IO(wiring.Component):
         m.d.comb += local.start.eq(request & ~fb.converting)
         m.d.sync += waiting.eq(request & fb.converting)
         m.d.comb += [local.refused.eq(fb.refused), local.refused_input.eq(fb.refused_input)]
+        # Start: the inputs as the CM computes with them, into VALUE_* and the register file;
+        # the check's second computation: those again, into the register file (one
+        # multiplexer per input in front of its register and parity bit)
+        filed = [n for n in INPUTS if n in self.registers]
         with m.If(local.latch):              # Start: the inputs as the CM computes with them
             m.d.sync += [inputs[n].eq(host[n]) for n in INPUTS]
-            m.d.sync += [local.file[self.registers[n]].eq(host[n]) for n in INPUTS
-                         if n in self.registers]
+            if not self.check:
+                m.d.sync += [local.file[self.registers[n]].eq(host[n]) for n in filed]
+                m.d.sync += [local.file_parity[self.registers[n]].eq(host[n].xor())
+                             for n in filed]
+        if self.check:
+            for n in filed:
+                src, r = Mux(local.relatch, inputs[n], host[n]), self.registers[n]
+                with m.If(local.latch | local.relatch):
+                    m.d.sync += [local.file[r].eq(src), local.file_parity[r].eq(src.xor())]
         return m
 
     def sources(self, host, inputs) -> dict:
@@ -105,7 +123,7 @@ class IO(wiring.Component):
         not included: the bus decode builds it)."""
         st, cfg, graph = self.local.status, self.cfg, self.graph
         src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),
-               Reg.CONFIG.name: Const(config_word(cfg), 16),
+               Reg.CONFIG.name: Const(config_word(cfg, self.check), 16),
                Reg.ROBOT_CRC.name: Const(self.robot_crc, 16),
                Reg.ERR_CODE.name: st.err_code, Reg.CYCLES.name: st.cycles,
                Reg.IRQ_ENABLE.name: self.irq.enable, Reg.IRQ_PENDING.name: self.irq.pending}
@@ -123,7 +141,7 @@ class IO(wiring.Component):
     def status_word(self, bus_err):
         st = self.local.status
         bits = {StatusBit.BUSY: st.busy, StatusBit.DONE: st.done, StatusBit.ERR: st.err,
-                StatusBit.BUS_ERR: bus_err,
+                StatusBit.BUS_ERR: bus_err, StatusBit.CHECKED: st.checked & ~st.busy,
                 **{StatusBit[k]: getattr(st, k.lower()) for k in FLAGS}}
         return Cat(*(bits[b] if b in bits else Const(0) for b in range(max(bits) + 1)))
 

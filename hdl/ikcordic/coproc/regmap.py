@@ -29,7 +29,7 @@ from ikcordic.robot import N_JOINTS
 
 __all__ = ["SOL_BASE", "SOL_STRIDE", "WIDE_BASE", "FLOAT_BASES", "INPUT_ERR_BASE", "FLOAT_INPUTS",
            "FLOAT_RESULTS", "FloatRegister", "bus32_word", "native_of_word", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
-           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "config_word", "CONFIG_CHECK_BIT", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
 
@@ -42,9 +42,14 @@ def version_word() -> int:
     return (major << 8) | minor
 
 
-def config_word(cfg: CoreConfig) -> int:
-    """The CONFIG register: width << 8 | frac of the fixed-point format."""
-    return (cfg.width << 8) | cfg.frac
+#: CONFIG's bit that says the co-processor checks its results (``coproc.top``'s ``check``).
+CONFIG_CHECK_BIT = 15
+
+
+def config_word(cfg: CoreConfig, check: bool = False) -> int:
+    """The CONFIG register: width << 8 | frac of the fixed-point format, and bit 15 set when
+    the co-processor checks its results (STATUS.CHECKED)."""
+    return (cfg.width << 8) | cfg.frac | (int(check) << CONFIG_CHECK_BIT)
 
 
 class Reg(enum.IntEnum):
@@ -111,6 +116,7 @@ class StatusBit(_Bit):
     BUS_ERR = 7
     OUT_OF_LIMITS = 8
     INPUT_REFUSED = 9
+    CHECKED = 10
 
 
 class ControlBit(_Bit):
@@ -123,6 +129,7 @@ class IrqBit(_Bit):
     """IRQ_ENABLE and IRQ_PENDING bits: the events that can raise ``irq``."""
     DONE = 0
     ERR = 1
+    CHECKED = 2
 
 
 class ErrCode(enum.IntEnum):
@@ -133,12 +140,15 @@ class ErrCode(enum.IntEnum):
     INVALID = 3
     OUT_OF_LIMITS = 4
     UCODE_PARITY = 5
+    FILE_PARITY = 6
+    CHECK_MISMATCH = 7
 
 
 NODE_ERR_BASE = 0x100
 
 _STATUS_DOCS = {
-    StatusBit.BUSY: "a computation is running (Start .. End/Err)",
+    StatusBit.BUSY: ("a computation is running (Start .. End/Err; with the check, "
+                     "to CHECKED or Err)"),
     StatusBit.DONE: "the last computation ended normally (mirrors the End line)",
     StatusBit.ERR: "the last computation ended with an error (mirrors the Err line); see ERR_CODE",
     StatusBit.SHOULDER_SINGULAR: "wrist centre on the base axis: theta1 kept at the current value",
@@ -155,6 +165,11 @@ _STATUS_DOCS = {
                         "write-only address, write to a read-only or undefined one, a write "
                         "with missing byte lanes on AXI4-Lite/Wishbone) or Start while busy; "
                         "cleared by CONTROL.CLEAR"),
+    StatusBit.CHECKED: ("the joints of the last computation are checked (a co-processor built "
+                        "with the check, CONFIG bit 15: it computed them a second time, from "
+                        "the inputs it latched, and got the same bits); until then, and if "
+                        "the check fails (Err, ERR_CODE CHECK_MISMATCH, DONE cleared), a "
+                        "result is not checked"),
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
 STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
@@ -165,6 +180,7 @@ _CONTROL_DOCS = {
 _IRQ_DOCS = {
     IrqBit.DONE: "a computation ended normally (End rose)",
     IrqBit.ERR: "a computation ended with an error (Err rose)",
+    IrqBit.CHECKED: "a computation's joints were checked (STATUS.CHECKED rose)",
 }
 #: CONTROL bits for the documents: name (the enum member's, as everywhere) -> (bit, meaning).
 CONTROL_BITS = {b.name: (b.value, _CONTROL_DOCS[b]) for b in ControlBit}
@@ -174,7 +190,14 @@ _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose",
              ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits",
              ErrCode.UCODE_PARITY: ("microcode parity: a word the CM read (ROM or its register) "
-                                    "has a flipped bit; no joints written")}
+                                    "has a flipped bit; no joints written"),
+             ErrCode.FILE_PARITY: ("register-file parity: a register the computation read (an "
+                                   "operand, a chosen joint, a flag) has a flipped bit; no "
+                                   "joints written"),
+             ErrCode.CHECK_MISMATCH: ("check failed: the second computation of the same inputs "
+                                      "(co-processor with the check) gave other joints, "
+                                      "another branch or an error: the joints are not valid, "
+                                      "DONE cleared")}
 ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
 
 #: The one map between the golden model's status flags and the STATUS register's result bits

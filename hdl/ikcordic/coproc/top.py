@@ -76,19 +76,21 @@ class Description:
     regmap: RegisterMap
     ucode: Microcode
     const_codes: dict
+    #: the self-check: after End, the CM computes the same inputs again and compares
+    check: bool = False
 
 
 def describe(robot: Robot, cfg: CoreConfig = CoreConfig(),
-             units: tuple[Unit, ...] = DEFAULT_UNITS) -> Description:
+             units: tuple[Unit, ...] = DEFAULT_UNITS, check: bool = False) -> Description:
     """Raises ValueError (RobotError, range errors) for a robot or configuration the design
-    cannot serve."""
+    cannot serve. ``check``: the co-processor checks its results (STATUS.CHECKED)."""
     graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
     ranges = check_ranges(graph, robot, cfg.fmt)
     latency = {u.name: u.kind.component(cfg).latency for u in units}
     sched = schedule(graph, latency, units)
     regmap = build_register_map(sched, cfg, robot.constants_checksum())
     return Description(robot, cfg, tuple(units), graph, ranges, sched, regmap,
-                       microcode(sched), const_codes(graph, cfg.fmt))
+                       microcode(sched), const_codes(graph, cfg.fmt), check)
 
 
 class IKCoprocessor(wiring.Component):
@@ -97,8 +99,8 @@ class IKCoprocessor(wiring.Component):
 
     def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig(), *,
                  adapter_ports: bool = False, units: tuple[Unit, ...] = DEFAULT_UNITS,
-                 description: Description | None = None):
-        d = description or describe(robot, cfg, units)
+                 description: Description | None = None, check: bool = False):
+        d = description or describe(robot, cfg, units, check)
         if (d.robot, d.cfg, d.units) != (robot, cfg, tuple(units)):
             raise ValueError("IKCoprocessor: the description is of another robot, "
                              "configuration or set of units")
@@ -110,6 +112,7 @@ class IKCoprocessor(wiring.Component):
         self.cores = {u.name: u.kind.component(cfg) for u in units}
         self.graph, self.ranges, self.schedule = d.graph, d.ranges, d.schedule
         self.regmap, self.ucode, self.const_codes = d.regmap, d.ucode, d.const_codes
+        self.check = d.check
         self.adapter_ports = adapter_ports
         #: the host bus (``coproc.hostbus``), with a bus adapter's lines if ``adapter_ports``
         self.bus_signature = HostBusSignature(self.regmap.addr_bits, self.regmap.bus_width,
@@ -129,17 +132,24 @@ class IKCoprocessor(wiring.Component):
         loads the first operands) + choose + finish."""
         return 1 + len(self.ucode) + CHOOSE_CYCLES + 1
 
+    @property
+    def check_cycles(self) -> int:
+        """Clock cycles from ``done`` to STATUS.CHECKED (0 without the check): the microcode
+        again, choose, finish."""
+        return len(self.ucode) + CHOOSE_CYCLES + 1 if self.check else 0
+
     def elaborate(self, platform):
         m = Module()
         for name, core in self.cores.items():
             m.submodules[name] = core
         m.submodules.cm = cm = CM(self.ucode, self.graph, self.schedule.registers,
-                                  self.const_codes, self.local_signature, self.cores)
+                                  self.const_codes, self.local_signature, self.cores,
+                                  check=self.check)
         m.submodules.io = io = IO(
             self.regmap, self.local_signature, graph=self.graph, cfg=self.cfg,
             const_codes=self.const_codes, robot_crc=self.robot.constants_checksum(),
             registers=self.schedule.registers, writers=self.ucode.writers,
-            adapter=self.adapter_ports)
+            adapter=self.adapter_ports, check=self.check)
         m.submodules.interrupt = irq = Irq()
         for name, core in self.cores.items():
             connect(m, getattr(cm, name), core)
@@ -149,5 +159,5 @@ class IKCoprocessor(wiring.Component):
         status = cm.local.status
         m.d.comb += [io.start.eq(self.start), self.done.eq(status.done),
                      self.err.eq(status.err), irq.done.eq(status.done), irq.err.eq(status.err),
-                     self.irq.eq(irq.irq)]
+                     irq.checked.eq(status.checked & ~status.busy), self.irq.eq(irq.irq)]
         return m

@@ -79,7 +79,9 @@ def _input_ranges(graph: Graph, robot: Robot) -> dict[str, Range]:
          "pz": Range(w.l1 - w.reach, w.l1 + w.reach)}
     for k in graph.inputs:
         if k not in r:
-            r[k] = Range(-math.pi, math.pi) if k.startswith("cur") else Range(-1.0, 1.0)
+            # angles: the current joints, the joints a check takes (ik.fkcheck.FK_INPUTS)
+            angle = k.startswith(("cur", "fk_q"))
+            r[k] = Range(-math.pi, math.pi) if angle else Range(-1.0, 1.0)
     return r
 
 
@@ -97,12 +99,14 @@ def _reachable_bounds(robot: Robot) -> dict[str, Range]:
             **{f"H{i}{x}": Range(-R * R, R * R) for i in (5, 6) for x in ("", "_e1")}}
 
 
-def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
-    """value name -> {"lo", "hi", "node", "op", "on_err", "raw_lo", "raw_hi"}."""
+def analyse(graph: Graph, robot: Robot, geometric: bool = True) -> dict[str, dict]:
+    """value name -> {"lo", "hi", "node", "op", "on_err", "raw_lo", "raw_hi"}.
+    ``geometric``: use the IK graph's geometric bounds (a graph without its values, such as
+    the forward-kinematics check alone, is analysed with the intervals only)."""
     rng = _input_ranges(graph, robot)
     for k, v in graph.consts.items():
         rng[k] = Range(v, v)
-    reach = _reachable_bounds(robot)
+    reach = _reachable_bounds(robot) if geometric else {}
     defined = {o for n in graph.nodes for o in n.outs if o is not None}
     if set(reach) - defined:   # a renamed value would silently lose its bound
         raise ValueError(f"geometric bounds for values the graph does not have: "
@@ -138,10 +142,11 @@ def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
     return out
 
 
-def check_ranges(graph: Graph, robot: Robot, fmt: Fixed, margin_lsb: int = 16) -> dict:
+def check_ranges(graph: Graph, robot: Robot, fmt: Fixed, margin_lsb: int = 16,
+                 geometric: bool = True) -> dict:
     """Analyse and refuse (RangeError) if a node that must not saturate can; returns the
     analysis with the integer bits each value needs."""
-    res = analyse(graph, robot)
+    res = analyse(graph, robot, geometric)
     bad = []
     for name, r in res.items():
         mag = max(abs(r["lo"]), abs(r["hi"])) + margin_lsb * fmt.lsb

@@ -69,6 +69,15 @@ class RegisterHost:
         await self.wait_end(timeout)
         return await self.results()
 
+    async def wait_checked(self, timeout: int = 100_000) -> int:
+        """After End on a co-processor with the check: poll STATUS until CHECKED or ERR;
+        returns STATUS."""
+        for _ in range(timeout):
+            status = await self.read(Reg.STATUS)
+            if status & (StatusBit.CHECKED.mask | StatusBit.ERR.mask):
+                return status
+        raise TimeoutError("neither CHECKED nor Err after End")
+
     async def results(self) -> dict:
         """STATUS, ERR_CODE, CYCLES and (after End) the joints and the chosen branch."""
         status = await self.read(Reg.STATUS)

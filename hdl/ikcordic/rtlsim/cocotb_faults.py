@@ -19,7 +19,11 @@ joints (codes) and a fault:
 
 Each run starts from a reset (so no fault outlives its run), writes the pose and current
 joints over the native bus, pulses the Start pin, injects, waits for End or Err (at most
-``timeout`` edges), then reads STATUS, ERR_CODE and, after End, JOINT_Q1..6. One JSON line
+``timeout`` edges), then reads STATUS, ERR_CODE and, after End, JOINT_Q1..6. With ``check``
+(a co-processor that checks its results) the host enables the interrupt for CHECKED and Err,
+waits for it instead (an interrupt with neither CHECKED nor ERR in STATUS is acknowledged
+and waited past, as the README's driver does), and reads the joints only when
+STATUS.CHECKED is set. One JSON line
 per run goes to the job's ``out`` file. An injection that did not take (the register read back
 without the flipped bit) is reported, not ignored.
 """
@@ -31,7 +35,7 @@ import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
-from ikcordic.coproc.regmap import RESULT_BASE, Reg, StatusBit
+from ikcordic.coproc.regmap import RESULT_BASE, IrqBit, Reg, StatusBit
 from ikcordic.robot import N_JOINTS
 from ikcordic.rtlsim.bus import HostBus, read_bits
 
@@ -72,11 +76,12 @@ async def _stuck(dut, handle, bit: int, value: int, state: dict):
         await FallingEdge(dut.clk)
 
 
-async def _wait_end(dut, timeout: int) -> int | None:
-    """Edges until End or Err is high (called between edges); None after ``timeout``."""
+async def _wait_end(dut, timeout: int, check: bool) -> int | None:
+    """Edges until End or Err is high (called between edges), or with the check the ``irq``
+    line (enabled for CHECKED and ERR); None after ``timeout``."""
     for k in range(timeout):
         await ReadOnly()
-        if read_bits(dut.done) or read_bits(dut.err):
+        if (read_bits(dut.irq) if check else read_bits(dut.done) or read_bits(dut.err)):
             return k
         await RisingEdge(dut.clk)
     return None
@@ -87,7 +92,7 @@ async def faults(dut):
     job = json.loads(open(os.environ["IKCORDIC_FAULTS_JOB"]).read())
     cocotb.start_soon(Clock(dut.clk, PERIOD_NS, unit="ns").start())
     bus = HostBus(dut, job["width"], 0, period_ns=PERIOD_NS)
-    timeout = job["timeout"]
+    timeout, check = job["timeout"], job["check"]
     with open(job["out"], "w") as out:
         for run in job["runs"]:
             fault = run["fault"]
@@ -96,6 +101,8 @@ async def faults(dut):
             await ClockCycles(dut.clk, 2)
             await FallingEdge(dut.clk)
             dut.rst.value = 0
+            if check:
+                await bus.write(Reg.IRQ_ENABLE, IrqBit.CHECKED.mask | IrqBit.ERR.mask)
             for i, c in enumerate(run["pose"] + run["current"]):
                 await bus.write((job["pose_base"] if i < 12 else job["current_base"] - 12) + i,
                                 int(c))
@@ -116,15 +123,23 @@ async def faults(dut):
                 row["inject_error"] = await _flip(_handle(dut, fault["path"]), fault["bit"],
                                                   fault.get("expect"))
                 await FallingEdge(dut.clk)
-            ended = await _wait_end(dut, timeout - cycle)
+            ended = await _wait_end(dut, timeout - cycle, check)
             if ended is not None:
                 ended += cycle
-            state["end"] = True
             await FallingEdge(dut.clk)
-            row["ended"] = ended
             status = await bus.read(Reg.STATUS)
+            done = StatusBit.CHECKED.mask if check else StatusBit.DONE.mask
+            while check and ended is not None and not status & (done | StatusBit.ERR.mask):
+                # an interrupt with neither CHECKED nor Err: acknowledge it, wait again
+                await bus.write(Reg.IRQ_PENDING, (1 << len(IrqBit)) - 1)
+                more = await _wait_end(dut, timeout - ended, check)
+                ended = None if more is None else ended + more + 1
+                await FallingEdge(dut.clk)
+                status = await bus.read(Reg.STATUS)
+            state["end"] = True
+            row["ended"] = ended
             row.update(status=status, err_code=await bus.read(Reg.ERR_CODE), joints=None)
-            if ended is not None and status & StatusBit.DONE.mask:
+            if ended is not None and status & done:
                 row["joints"] = [await bus.read_signed(RESULT_BASE + i) for i in range(N_JOINTS)]
             if not row.get("inject_error"):
                 row.pop("inject_error", None)

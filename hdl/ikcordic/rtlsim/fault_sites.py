@@ -70,7 +70,7 @@ def location_of(path: tuple[str, ...]) -> str:
         return "core"
     if head == "cm":
         return "ROM" if path[-1] in ROM_REGISTERS else "CM"
-    if head == "io" and path[-1].startswith("local__file__"):
+    if head == "io" and path[-1].startswith(("local__file__", "local__file_parity__")):
         return "register file"
     return "IO"
 

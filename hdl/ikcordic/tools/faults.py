@@ -1,9 +1,10 @@
 """``make faults``: a fault-injection campaign on the generated co-processor.
 
     python -m ikcordic.tools.faults                       # FAULTS_N upsets, FAULTS_SEED
+    python -m ikcordic.tools.faults --check               # the co-processor with the check
     python -m ikcordic.tools.faults -n 2000 --seed 3 -o build/faults.json
 
-Each run is one computation of a random regular pose (``accuracy.regular_joints``; current
+Each run is one computation (with ``--check``: to STATUS.CHECKED) of a random regular pose (``accuracy.regular_joints``; current
 joints within 0.05 rad of the pose's) on the generated Verilog in Verilator, driven over the
 native bus, with one fault (``rtlsim.cocotb_faults``):
 
@@ -19,7 +20,7 @@ native bus, with one fault (``rtlsim.cocotb_faults``):
 A run is **masked** (End, joints equal to the fault-free run's, i.e. the bit-exact model's),
 **detected** (Err), **hang** (neither End nor Err in twice the computation's cycles: a host's
 time-out sees it) or **silent wrong** (End with other joints: a wrong result that nothing
-flags). The report gives runs by location and outcome, the ERR_CODEs that detected them, each
+flags). With ``--check`` the host reads the joints at CHECKED, not at End. The report gives runs by location and outcome, the ERR_CODEs that detected them, each
 silent wrong run's site with the tool-point distance and joint distance it caused, and the
 diagnostic coverage, detected / (runs not masked). The plan is drawn from the seed alone: the
 same seed and count give the same runs and the same table.
@@ -69,16 +70,21 @@ class Campaign:
     n: int
     seed: int
     stuck: bool = True
-    #: the design's Verilog (default: generated for robot and cfg)
+    #: the design's Verilog (default: generated for robot, cfg and check)
     verilog: str | None = None
+    #: a co-processor that checks its results (``coproc.top.describe``'s ``check``)
+    check: bool = False
 
     def __post_init__(self):
         if self.n < 0:
             raise ValueError(f"the number of upsets must be >= 0, got {self.n}")
-        self.top = IKCoprocessor(self.robot, self.cfg)
+        from ikcordic.coproc.top import describe
+        self.description = describe(self.robot, self.cfg, check=self.check)
+        self.top = IKCoprocessor(self.robot, self.cfg, description=self.description)
         if self.verilog is None:
             from ikcordic.emit.generate import verilog_text
-            self.verilog = verilog_text("ikcordic_top", self.cfg, self.robot)
+            self.verilog = verilog_text("ikcordic_top", self.cfg, self.robot,
+                                        description=self.description)
         self.sites = design_sites(self.verilog, "ikcordic_top")
 
 
@@ -100,7 +106,9 @@ def plan(c: Campaign) -> list[dict]:
               for _ in range(max(CONTROLS, c.n // 200))]
     ucode = c.top.ucode
     by_loc = {loc: [f for f in c.sites.flops if f.location == loc] for loc in LOCATIONS}
-    cycles = c.top.cycles
+    # cycle k lies between the k-th and the next rising edge after the Start edge; End (with
+    # the check: CHECKED) is seen after edge cycles - 1 (+ check_cycles): no cycle after it
+    cycles = c.top.cycles - 1 + c.top.check_cycles
     for k in range(c.n):
         loc = LOCATIONS[k % len(LOCATIONS)]
         if loc == "ROM":
@@ -157,14 +165,15 @@ def simulate(c: Campaign, runs, sim: str = "verilator", cache: Path | None = Non
     """Run the plan in the simulator; one result row per run. ``build``: (Verilog file,
     build directory) of ``c.verilog`` to use instead of the cache's (the tests' build)."""
     if build is None:
-        from ikcordic.rtlsim.solver import RtlSolver
-        build = RtlSolver(c.robot, c.cfg, sim=sim, cache=cache)._source()
+        from ikcordic.rtlsim.solver import default_cache
+        build = _source(c, sim, cache or default_cache())
     src, build_dir = build
     with tempfile.TemporaryDirectory(prefix="ikcordic-faults-") as tmp:
         out, job = Path(tmp) / "rows.jsonl", Path(tmp) / "job.json"
         job.write_text(json.dumps({
             "width": c.cfg.width, "pose_base": POSE_BASE, "current_base": CURRENT_BASE,
-            "timeout": 2 * c.top.cycles, "out": str(out),
+            "timeout": 2 * (c.top.cycles + c.top.check_cycles), "out": str(out),
+            "check": c.check,
             "runs": [{"pose": r["pose"], "current": r["current"],
                       "fault": {k: r[k] for k in ("kind", "path", "bit", "cycle", "value",
                                                   "expect") if k in r}} for r in runs]}))
@@ -179,6 +188,21 @@ def simulate(c: Campaign, runs, sim: str = "verilator", cache: Path | None = Non
         raise SimulationError(sim, f"the campaign stopped after {len(rows)} of {len(runs)} "
                               "runs", log)
     return rows
+
+
+def _source(c: Campaign, sim: str, cache: Path) -> tuple[Path, Path]:
+    """The campaign's Verilog in a cache directory named by its hash (one build each)."""
+    import hashlib
+    if sim == "ghdl":
+        raise ValueError("the campaign runs on a Verilog simulator (the sites are Verilog's)")
+    build_dir = cache / sim / hashlib.sha256(c.verilog.encode()).hexdigest()[:16]
+    src = build_dir / "ikcordic_top.v"
+    if not src.is_file():
+        build_dir.mkdir(parents=True, exist_ok=True)
+        tmp = src.with_suffix(".tmp")
+        tmp.write_text(c.verilog)
+        tmp.replace(src)
+    return src, build_dir
 
 
 def classify(c: Campaign, runs, rows) -> list[dict]:
@@ -275,20 +299,21 @@ def silent_table(records, limit: int = 20) -> str:
 
 def run_campaign(robot: Robot, cfg: CoreConfig, n: int, seed: int, sim: str = "verilator",
                  stuck: bool = True, cache: Path | None = None, progress: bool = True,
-                 verilog: str | None = None, build: tuple[Path, Path] | None = None):
+                 verilog: str | None = None, build: tuple[Path, Path] | None = None,
+                 check: bool = False):
     """Plan, simulate and classify: (campaign, per-run records, :func:`summary`)."""
-    c = Campaign(robot, cfg, n, seed, stuck, verilog)
+    c = Campaign(robot, cfg, n, seed, stuck, verilog, check)
     runs = plan(c)
     rows = simulate(c, runs, sim, cache, progress, build)
     records = classify(c, runs, rows)
     return c, records, summary(records)
 
 
-def report(s: dict, records, seed: int, stuck: bool) -> str:
+def report(s: dict, records, seed: int, stuck: bool, check: bool = False) -> str:
     """The campaign's results in markdown (the table, the coverage, the worst silent runs)."""
     head = (f"`make faults` (seed {seed}, {s['upsets']} upsets"
             f"{', every stuck-at fault of the core outputs' if stuck else ''}; ikcordic_top "
-            "in Verilator):")
+            f"{'with' if check else 'without'} the self-check, in Verilator):")
     cov = (f"Diagnostic coverage of the upsets (detected / not masked): "
            f"**{100 * s['coverage']:.1f} %**; silent wrong runs: **{s['silent_wrong']}** "
            f"({sum(r['outcome'] == 'silent wrong' for r in records if r['kind'] != 'stuck')}"
@@ -305,6 +330,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=int(os.environ.get("FAULTS_SEED", 1)),
                     help="the plan's seed (default FAULTS_SEED or 1)")
     ap.add_argument("--no-stuck", action="store_true", help="no stuck-at runs")
+    ap.add_argument("--check", action="store_true",
+                    help="the co-processor with the self-check (the host waits for CHECKED)")
     ap.add_argument("--sim", default="verilator")
     ap.add_argument("-o", "--output", type=Path, help="write every run's record as JSON")
     ap.add_argument("--no-silent", action="store_true",
@@ -314,11 +341,11 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     try:
         c, records, s = run_campaign(Robot.load("paper"), CoreConfig(), args.n, args.seed,
-                                     args.sim, not args.no_stuck)
+                                     args.sim, not args.no_stuck, check=args.check)
     except (ValueError, SimulationError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    text = report(s, records, args.seed, not args.no_stuck)
+    text = report(s, records, args.seed, not args.no_stuck, args.check)
     print(text)
     if args.output:
         args.output.parent.mkdir(parents=True, exist_ok=True)
@@ -332,7 +359,8 @@ def main(argv=None) -> int:
         return 1
     if args.write_docs:
         from ikcordic.emit.docsections import write_sections
-        for path in write_sections(Path("."), {"faults-results": text}):
+        section = "faults-check-results" if args.check else "faults-results"
+        for path in write_sections(Path("."), {section: text}):
             print(f"wrote {path}")
     return 1 if args.no_silent and s["silent_wrong"] else 0
 
