@@ -31,6 +31,7 @@ from ikcordic.coproc.regmap import (
 )
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.fkcheck import FK_INPUTS
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
@@ -94,7 +95,7 @@ class TopScoreboard:
         self.dut, self.top = dut, top
         self.sched = top.schedule
         self.graph = top.graph
-        self.solver = FixedSolver(ROBOT, top.cfg)
+        self.solver = FixedSolver(ROBOT, top.cfg, check=top.check)
         assert self.solver.graph.nodes == top.graph.nodes
         self.values = top.regmap.values          # value name -> VALUE index
         # a trace row the CM never wrote reads 0 (block RAM initialised to 0); so does an
@@ -115,13 +116,20 @@ class TopScoreboard:
                     self.write_cycle[o] = self.sched.ready(n)
 
     def check(self, label, p, R, current, got):
-        res = self.solver.solve(p[None], R[None], current[None])
+        # with the check, the first computation's forward-kinematics inputs are the JOINT_Q
+        # registers at Start
+        res = self.solver.solve(p[None], R[None], current[None],
+                                fk_joints=np.array([self.joints]))
         codes = {k: int(v[0]) for k, v in
                  fixed_inputs(p[None], R[None], current[None], self.top.cfg.fmt)[0].items()}
         want = outcome(self.top, res)         # the CM's rules, written once
         err = []
         for name in POSE_INPUTS + CURRENT_INPUTS:
             self.mirror[name] = codes[name]
+        # VALUE_FK_Q*: latched from JOINT_Q at Start, then (the check) the joints written
+        fk_in = [n for n in FK_INPUTS if n in self.values]
+        for i, name in enumerate(fk_in):
+            self.mirror[name] = (want.joints if want.joints is not None else self.joints)[i]
         for name in self.values:
             if name in self.write_cycle and (want.stop_cycle is None
                                              or self.write_cycle[name] <= want.stop_cycle):
@@ -129,7 +137,7 @@ class TopScoreboard:
         if want.joints is not None:
             self.joints = want.joints
             self.sol = dict(want.sol)
-            if got["joints"] != [j & self.mask for j in self.joints]:
+            if want.status & bit("DONE") and got["joints"] != [j & self.mask for j in self.joints]:
                 err.append(f"joints {got['joints']} != model {self.joints}")
         for name, v in got["sol"].items():
             if v != self.sol[name]:

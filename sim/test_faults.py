@@ -33,8 +33,7 @@ def short():
 def checked():
     src, build_dir = _build(check=True)
     return faults.run_campaign(Robot.load("paper"), CFG, SHORT, 12, verilog=src.read_text(),
-                               build=(src, build_dir), progress=False, check=True,
-                               stuck=False)
+                               build=(src, build_dir), progress=False, check=True)
 
 
 def test_with_the_check_no_upset_gives_a_silent_wrong_result(checked):
@@ -43,8 +42,19 @@ def test_with_the_check_no_upset_gives_a_silent_wrong_result(checked):
     c, records, s = checked
     assert c.top.check and not s["failures"], s["failures"][:3]
     assert s["upsets"] == SHORT
-    assert s["silent_wrong"] == 0, [r for r in records if r["outcome"] == "silent wrong"]
-    assert sum(r["outcome"] == "detected" for r in records) > SHORT // 4
+    upsets = [r for r in records if r["kind"] in ("seu", "rom")]
+    assert not [r for r in upsets if r["outcome"] == "silent wrong"]
+    assert sum(r["outcome"] == "detected" for r in upsets) > SHORT // 4
+
+
+def test_with_the_check_its_forward_kinematics_catches_stuck_core_outputs(checked):
+    """A stuck bit makes both computations wrong the same way: the forward kinematics of the
+    joints against the pose is what sees it (ERR_CODE FK_RESIDUAL), for most of them."""
+    from ikcordic.coproc.regmap import ErrCode
+    _, records, s = checked
+    stuck = [r for r in records if r["kind"] == "stuck"]
+    fk = [r for r in stuck if r["outcome"] == "detected" and r["err_code"] == ErrCode.FK_RESIDUAL]
+    assert len(fk) > len(stuck) // 4, s["err_codes"][faults.STUCK]
 
 
 def test_the_campaigns_own_checks_pass(short):

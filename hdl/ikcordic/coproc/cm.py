@@ -48,9 +48,11 @@ class CM(wiring.Component):
 
     def __init__(self, ucode: Microcode, graph, registers: dict[str, int],
                  const_codes: dict[str, int], local: LocalBus, cores: dict,
-                 check: bool = False):
+                 check: bool = False, ik_length: int | None = None):
         self.ucode, self.graph, self.registers = ucode, graph, registers
         self.check = check
+        #: microcode words of the first computation (the check's nodes come after them)
+        self.ik_length = len(ucode) if ik_length is None else ik_length
         self.const_codes, self.width = const_codes, local.width
         self.local_signature = local
         super().__init__({"local": Out(local),
@@ -59,7 +61,7 @@ class CM(wiring.Component):
     def elaborate(self, platform):
         m = Module()
         ucode, local = self.ucode, self.local
-        T = len(ucode)
+        T, ucode_ik = len(ucode), self.ik_length
         step = Signal(range(T + 1), name="step")        # microcode cycle
         run = Signal(name="run")
         word, rom_addr, parity_err = _rom(m, ucode, run)
@@ -155,7 +157,10 @@ class CM(wiring.Component):
                     m.d.sync += [*stop, st.unreachable.eq(unreachable & ~second),
                                  st.err_code.eq(Mux(second, ErrCode.CHECK_MISMATCH, code))]
                     m.next = "IDLE"
-                with m.Elif(step == T - 1):
+                # the first computation ends with the IK's last word (the check's nodes after
+                # it are of the second's joints); the second runs the whole microcode
+                last = Mux(second, T - 1, ucode_ik - 1) if self.check else T - 1
+                with m.Elif(step == last):
                     m.next = "CHOOSE0"
             for k in range(CHOOSE_CYCLES):
                 with m.State(f"CHOOSE{k}"):
@@ -163,6 +168,11 @@ class CM(wiring.Component):
                     with m.If(~second):
                         m.d.sync += st.cycles.eq(st.cycles + 1)
                     m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
+                    if self.check and k == 0:
+                        # drop the check's nodes the first computation issued (the cores'
+                        # sclr in CHOOSE1: nothing of them is due in the second)
+                        with m.If(~second):
+                            m.d.sync += flush.eq(1)
                     stop = [st.err.eq(1), st.busy.eq(0), st.done.eq(0)]
                     with m.If(parity_err if k == 0 else Const(0)):   # the last word's check
                         m.d.sync += [st.err_code.eq(ErrCode.UCODE_PARITY), *stop]
@@ -195,22 +205,33 @@ class CM(wiring.Component):
                         m.d.sync += st.done.eq(1)
                         m.d.sync += [reg.eq(v) for reg, v in outcome]
                         if self.check:          # End now; the check runs while busy
-                            m.d.comb += [restarting.eq(1), local.relatch.eq(1)]
+                            m.d.comb += [restarting.eq(1), local.relatch.eq(1),
+                                         *(j.eq(v) for j, v in zip(local.check_joints, chosen))]
                             m.d.sync += [st.busy.eq(1), second.eq(1), step.eq(0)]
                             m.next = "RUN"
-                with m.Else():
-                    # The check's end: everything the first computation wrote, again.
-                    same = reduce(operator.and_, [reg == v for reg, v in outcome])
-                    m.d.sync += st.busy.eq(0)
-                    with m.If(finish_perr):
-                        m.d.sync += [st.err.eq(1), st.done.eq(0),
-                                     st.err_code.eq(ErrCode.FILE_PARITY)]
-                    with m.Elif(same & ~sign(graph.flags["invalid_pose"]) & chooser.any):
-                        m.d.sync += st.checked.eq(1)
-                    with m.Else():
-                        m.d.sync += [st.err.eq(1), st.done.eq(0), st.checked.eq(0),
-                                     st.err_code.eq(ErrCode.CHECK_MISMATCH)]
+                if self.check:
+                    self._check_end(m, st, outcome, finish_perr, sign, chooser)
         return m
+
+    def _check_end(self, m, st, outcome, finish_perr, sign, chooser) -> None:
+        """FINISH of the check's second computation (``with m.Else()`` of the first's): the
+        same bits as the first wrote, and the forward kinematics of its joints within the
+        bound, or Err."""
+        graph = self.graph
+        with m.Else():
+            same = reduce(operator.and_, [reg == v for reg, v in outcome])
+            fk = graph.flags.get("fk_residual")
+            fk_over = sign(fk) if fk is not None else Const(0)
+            m.d.sync += st.busy.eq(0)
+            with m.If(finish_perr):
+                m.d.sync += [st.err.eq(1), st.done.eq(0), st.err_code.eq(ErrCode.FILE_PARITY)]
+            with m.Elif(~same | sign(graph.flags["invalid_pose"]) | ~chooser.any):
+                m.d.sync += [st.err.eq(1), st.done.eq(0),
+                             st.err_code.eq(ErrCode.CHECK_MISMATCH)]
+            with m.Elif(fk_over):
+                m.d.sync += [st.err.eq(1), st.done.eq(0), st.err_code.eq(ErrCode.FK_RESIDUAL)]
+            with m.Else():
+                m.d.sync += st.checked.eq(1)
 
     def _drive_cores(self, m, word, run, flush, outs):
         """Controls from the word; operands from each port's multiplexer into the core's input,

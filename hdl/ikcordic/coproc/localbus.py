@@ -64,7 +64,7 @@ class LocalBus(wiring.Signature):
     results; ``trace_base``, ``trace_depth``: the trace RAM's first used row and its depth."""
 
     def __init__(self, width: int, file_size: int, write_ports, trace_base: int,
-                 trace_depth: int):
+                 trace_depth: int, check: bool = False):
         self.width, self.file_size = width, file_size
         self.write_ports = tuple(write_ports)
         self.trace_base, self.trace_depth = trace_base, trace_depth
@@ -76,4 +76,7 @@ class LocalBus(wiring.Signature):
             "file_parity": In(1).array(file_size),
             "results": Out(wiring.Signature({p: Out(port) for p in self.write_ports})),
             "status": Out(Status(width)),
+            # with the check: the joints FINISH writes, which the relatch copies into the
+            # forward-kinematics check's inputs
+            **({"check_joints": Out(signed(width)).array(N_JOINTS)} if check else {}),
         })

@@ -189,7 +189,8 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
         for port, out in zip(u.result_ports, node.outs):
             if out is None:
                 continue
-            d[f"{port}_tr"] = 1
+            if out in sched.trace:
+                d[f"{port}_tr"] = 1
             if out in regs:
                 d.update({f"{port}_we": 1, f"{port}_dst": regs[out]})
                 writers[regs[out]].add(port)

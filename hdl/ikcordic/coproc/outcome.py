@@ -10,7 +10,9 @@ end: a non-rotation ends with Err and ERR_CODE invalid, no branch inside the lim
 and ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
 the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS), and on a
 co-processor with the check, STATUS.CHECKED ``top.check_cycles`` cycles after End (BUSY
-until then; a fault-free check always passes: it computes the same bits). Before all that,
+until then; the second computation always gives the same bits without a fault), or Err
+with ERR_CODE FK_RESIDUAL and DONE cleared where the joints' forward kinematics is off the
+pose by more than its bound (``res.fk_failed``). Before all that,
 a Start while an input holds a value a float window refused ends at once
 (:func:`refused_outcome`).
 """
@@ -78,11 +80,14 @@ def outcome(top, res, row: int = 0) -> Outcome:
                            ErrCode.UNREACHABLE, None, cycle)
         return Outcome(1 + cycle + 1, StatusBit.ERR.mask, NODE_ERR_BASE + node, None, cycle)
     st = int(res.status[row])
+    # with the check the first computation ends after the IK's last word (the check's nodes
+    # after it are not issued)
+    ran_out = top.schedule.ik_length - 1 if top.check else None
     if st & Status.INVALID:
-        return Outcome(top.cycles, status_word(Status.INVALID), ErrCode.INVALID, None, None)
+        return Outcome(top.cycles, status_word(Status.INVALID), ErrCode.INVALID, None, ran_out)
     if st & Status.OUT_OF_LIMITS:
         return Outcome(top.cycles, status_word(Status.OUT_OF_LIMITS), ErrCode.OUT_OF_LIMITS,
-                       None, None)
+                       None, ran_out)
     b = int(res.branch[row])
     joints = [int(res.values[v][row]) for v in graph.solutions[b]]
     bits = lambda mask: sum(int(x) << i for i, x in enumerate(mask))  # noqa: E731
@@ -91,6 +96,10 @@ def outcome(top, res, row: int = 0) -> Outcome:
     singular = bits(res.masks["wrist_singular"][row])
     sol = {"SOL_CHOSEN": b, "SOL_VALID": ((1 << N_BRANCHES) - 1) & ~limits,
            "SOL_SINGULAR": singular, "SOL_LIMITS": limits}
+    if top.check and res.fk_failed[row]:      # the joints' forward kinematics is off
+        return Outcome(top.cycles, (status_word(st) & ~StatusBit.DONE.mask)
+                       | StatusBit.ERR.mask, ErrCode.FK_RESIDUAL, joints, None, sol,
+                       top.check_cycles)
     checked = StatusBit.CHECKED.mask if top.check else 0
     return Outcome(top.cycles, status_word(st) | checked, ErrCode.NONE, joints, None, sol,
                    top.check_cycles)

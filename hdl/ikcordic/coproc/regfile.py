@@ -35,6 +35,7 @@ from ikcordic.coproc.regmap import (
     version_word,
 )
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.fkcheck import FK_INPUTS
 from ikcordic.ik.schedule import INPUT_LATCH
 
 __all__ = ["IO", "trace_reads"]
@@ -58,6 +59,9 @@ class IO(wiring.Component):
                  check: bool = False):
         self.regmap, self.local_signature, self.graph, self.cfg = regmap, local, graph, cfg
         self.check = check
+        #: the forward-kinematics check's joints as latched (VALUE_FK_Q*), with the check
+        self.fk_inputs = {n: Signal(signed(cfg.width), name=f"v_{n}") for n in FK_INPUTS
+                          if n in graph.inputs}
         self.const_codes, self.robot_crc = const_codes, robot_crc
         self.registers, self.writers = registers, writers
         self.adapter = adapter
@@ -116,6 +120,17 @@ class IO(wiring.Component):
                 src, r = Mux(local.relatch, inputs[n], host[n]), self.registers[n]
                 with m.If(local.latch | local.relatch):
                     m.d.sync += [local.file[r].eq(src), local.file_parity[r].eq(src.xor())]
+            # the forward-kinematics check's joints: at Start the JOINT_Q registers, for the
+            # second computation the joints the first one wrote
+            for i, n in enumerate(FK_INPUTS):
+                if n not in self.graph.inputs:
+                    continue
+                src = Mux(local.relatch, local.check_joints[i], local.status.joints[i])
+                with m.If(local.latch | local.relatch):
+                    m.d.sync += self.fk_inputs[n].eq(src)
+                    if n in self.registers:
+                        r = self.registers[n]
+                        m.d.sync += [local.file[r].eq(src), local.file_parity[r].eq(src.xor())]
         return m
 
     def sources(self, host, inputs) -> dict:
@@ -132,6 +147,7 @@ class IO(wiring.Component):
         src.update({f"JOINT_Q{i + 1}": j for i, j in enumerate(st.joints)})
         src.update({k: getattr(st, k.lower()) for k in SOL})
         src.update({f"VALUE_{n.upper()}": r for n, r in inputs.items()})
+        src.update({f"VALUE_{n.upper()}": r for n, r in self.fk_inputs.items()})
         src.update({f"VALUE_{c.upper()}": Const(self.const_codes[c], signed(cfg.width))
                     for c in graph.consts})
         src.update({f"TERM_{t.upper()}": src[f"VALUE_{v.upper()}"]

@@ -142,6 +142,7 @@ class ErrCode(enum.IntEnum):
     UCODE_PARITY = 5
     FILE_PARITY = 6
     CHECK_MISMATCH = 7
+    FK_RESIDUAL = 8
 
 
 NODE_ERR_BASE = 0x100
@@ -167,9 +168,10 @@ _STATUS_DOCS = {
                         "cleared by CONTROL.CLEAR"),
     StatusBit.CHECKED: ("the joints of the last computation are checked (a co-processor built "
                         "with the check, CONFIG bit 15: it computed them a second time, from "
-                        "the inputs it latched, and got the same bits); until then, and if "
-                        "the check fails (Err, ERR_CODE CHECK_MISMATCH, DONE cleared), a "
-                        "result is not checked"),
+                        "the inputs it latched, and got the same bits, and their forward "
+                        "kinematics is within its bound of the pose); until then, and if "
+                        "the check fails (Err, ERR_CODE CHECK_MISMATCH or FK_RESIDUAL, DONE "
+                        "cleared), a result is not checked"),
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
 STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
@@ -197,7 +199,11 @@ _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.CHECK_MISMATCH: ("check failed: the second computation of the same inputs "
                                       "(co-processor with the check) gave other joints, "
                                       "another branch or an error: the joints are not valid, "
-                                      "DONE cleared")}
+                                      "DONE cleared"),
+             ErrCode.FK_RESIDUAL: ("check failed: the forward kinematics of the joints is off "
+                                   "the commanded pose by more than the bound the accuracy "
+                                   "contract allows (co-processor with the check; residuals "
+                                   "in VALUE_FK_E_*): the joints are not valid, DONE cleared")}
 ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
 
 #: The one map between the golden model's status flags and the STATUS register's result bits

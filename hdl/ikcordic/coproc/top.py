@@ -84,7 +84,7 @@ def describe(robot: Robot, cfg: CoreConfig = CoreConfig(),
              units: tuple[Unit, ...] = DEFAULT_UNITS, check: bool = False) -> Description:
     """Raises ValueError (RobotError, range errors) for a robot or configuration the design
     cannot serve. ``check``: the co-processor checks its results (STATUS.CHECKED)."""
-    graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
+    graph = fixed_graph(robot, cfg, check)   # refuses robots that do not fit
     ranges = check_ranges(graph, robot, cfg.fmt)
     latency = {u.name: u.kind.component(cfg).latency for u in units}
     sched = schedule(graph, latency, units)
@@ -122,20 +122,22 @@ class IKCoprocessor(wiring.Component):
         #: between the CM and the IO
         self.local_signature = LocalBus(cfg.width, self.schedule.file_size,
                                         self.ucode.write_ports, trace_base,
-                                        trace_base + len(rows))
+                                        trace_base + len(rows), check=self.check)
         super().__init__({**bus_members(self.regmap.addr_bits, self.regmap.bus_width),
                           **LINES, **(ADAPTER if adapter_ports else {})})
 
     @property
     def cycles(self) -> int:
         """Clock cycles from the Start edge to ``done``: latch + microcode (its first cycle
-        loads the first operands) + choose + finish."""
-        return 1 + len(self.ucode) + CHOOSE_CYCLES + 1
+        loads the first operands; with the check, up to the IK's last write) + choose +
+        finish."""
+        return 1 + self.schedule.ik_length + CHOOSE_CYCLES + 1
 
     @property
     def check_cycles(self) -> int:
-        """Clock cycles from ``done`` to STATUS.CHECKED (0 without the check): the microcode
-        again, choose, finish."""
+        """Clock cycles from ``done`` to STATUS.CHECKED (0 without the check): the whole
+        microcode again (the IK and the forward-kinematics check's nodes after it), choose,
+        finish."""
         return len(self.ucode) + CHOOSE_CYCLES + 1 if self.check else 0
 
     def elaborate(self, platform):
@@ -144,7 +146,7 @@ class IKCoprocessor(wiring.Component):
             m.submodules[name] = core
         m.submodules.cm = cm = CM(self.ucode, self.graph, self.schedule.registers,
                                   self.const_codes, self.local_signature, self.cores,
-                                  check=self.check)
+                                  check=self.check, ik_length=self.schedule.ik_length)
         m.submodules.io = io = IO(
             self.regmap, self.local_signature, graph=self.graph, cfg=self.cfg,
             const_codes=self.const_codes, robot_crc=self.robot.constants_checksum(),

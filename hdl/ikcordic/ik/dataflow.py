@@ -88,6 +88,9 @@ class Node:
     outs: tuple[str | None, ...]
     on_err: str = "fail"
     doc: str = ""
+    #: scheduled only into issue slots no other node wants (the check's nodes: they never
+    #: delay the IK)
+    background: bool = False
 
 
 @dataclass
@@ -105,6 +108,9 @@ class Graph:
     flags: dict[str, str] = field(default_factory=dict)
     #: per-branch flag name -> one value name per branch (bit b set where value b is < 0)
     masks: dict[str, list[str]] = field(default_factory=dict)
+    #: produced values not written into the trace (no VALUE_* register: the check's
+    #: intermediates, which would not fit the VALUE_* block)
+    untraced: frozenset = frozenset()
 
     @property
     def outputs(self) -> list[str]:
@@ -178,6 +184,7 @@ class GraphBuilder:
         self.terms: dict[str, str] = {}
         self.flags: dict[str, str] = {}
         self.masks: dict[str, list[str]] = {}
+        self.untraced: set[str] = set()
 
     def input(self, *names: str) -> tuple[str, ...]:
         self.inputs.extend(names)
@@ -189,8 +196,12 @@ class GraphBuilder:
         self.consts[name] = float(value)
         return name
 
+    #: nodes added while this is set are background nodes (:attr:`Node.background`)
+    background = False
+
     def _node(self, name, op, args, outs, on_err="fail", doc=""):
-        self.nodes.append(Node(name, op, tuple(args), tuple(outs), on_err, doc))
+        self.nodes.append(Node(name, op, tuple(args), tuple(outs), on_err, doc,
+                               self.background))
 
     # CORDIC
     def crot(self, x, y, z, outs, on_err="fail", doc=""):
@@ -216,7 +227,8 @@ class GraphBuilder:
 
     def build(self) -> Graph:
         g = Graph(list(self.inputs), dict(self.consts), list(self.nodes), list(self.solutions),
-                  list(self.distances), dict(self.terms), dict(self.flags), dict(self.masks))
+                  list(self.distances), dict(self.terms), dict(self.flags), dict(self.masks),
+                  frozenset(self.untraced))
         g.check()
         return g
 

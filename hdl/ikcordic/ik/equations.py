@@ -55,7 +55,10 @@ POSE_CHECK_TOL = 4 * ORTHO_TOL
 
 def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
                    wrist_tol: float = WRIST_SINGULAR_TOL,
-                   ortho_tol: float = POSE_CHECK_TOL) -> Graph:
+                   ortho_tol: float = POSE_CHECK_TOL, fk_tol: tuple | None = None) -> Graph:
+    """``fk_tol``: (position, direction) tolerances of the forward-kinematics check of the
+    joints in the inputs ``ik.fkcheck.FK_INPUTS`` (the co-processor's self-check: flag
+    ``fk_residual``), or None for none."""
     g = GraphBuilder()
     A = g.arith
     px, py, pz, nx, ny, nz, ox, oy, oz, ax, ay, az = g.input(*POSE_INPUTS)
@@ -138,6 +141,13 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     g.terms.update(pwx=pwx, pwy=pwy, pwz=pwz, H1=H1, H2=H2, H3=a0["H3"], H4=H4, H5=a0["H5"],
                    H6=a0["H6"], H7=H7, H8=a0["H8"])
     g.flags.update(shoulder_singular=shoulder_margin, invalid_pose=margin)
+    if fk_tol is not None:           # in slots the IK leaves free, never delaying it
+        from ikcordic.ik.fkcheck import FK_INPUTS, add_fk_check
+        pose = dict(zip(POSE_INPUTS, (px, py, pz, nx, ny, nz, ox, oy, oz, ax, ay, az)))
+        g.background = True
+        g.flags["fk_residual"] = add_fk_check(g, robot, pose, g.input(*FK_INPUTS),
+                                              (pwx, pwy, pwz), *fk_tol)
+        g.background = False
     return g.build()
 
 

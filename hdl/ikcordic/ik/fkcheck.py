@@ -83,7 +83,7 @@ def add_fk_check(g: GraphBuilder, robot: Robot, pose: dict, q: tuple, pw: tuple,
     """Add the check's nodes to ``g``: ``pose`` maps POSE_INPUTS to value names, ``q`` the
     six joints' value names, ``pw`` the commanded wrist centre's (pwx, pwy, pwz) value names;
     tolerances in the format's units. Returns the margin's value name (``fk_margin``)."""
-    A = g.arith
+    A, first = g.arith, len(g.nodes)
     zero, one = g.const("zero", 0.0), g.const("one", 1.0)
     k_l1, k_l2, k_l3 = g.const("l1", robot.l1), g.const("l2", robot.l2), g.const("l3", robot.l3)
     k_tp = g.const("fk_tol_position", tol_position)
@@ -118,6 +118,8 @@ def add_fk_check(g: GraphBuilder, robot: Robot, pose: dict, q: tuple, pw: tuple,
         for k in range(3):
             name = f"fk_e_{v}{k + 1}"
             errs[name] = got[k] if want[k] is None else A(Op.SUB, name, got[k], want[k])
+    # only the residuals and the margin are traced (VALUE_FK_E_*, VALUE_FK_MARGIN)
+    g.untraced.update(o for n in g.nodes[first:] for o in n.outs if o is not None)
     assert set(errs) == set(POSITION_RESIDUALS + DIRECTION_RESIDUALS)
     assert all(errs[k] == k for k in errs)          # each residual is the value of its name
     margin = None
@@ -125,7 +127,9 @@ def add_fk_check(g: GraphBuilder, robot: Robot, pose: dict, q: tuple, pw: tuple,
         tol = k_tp if name in POSITION_RESIDUALS else k_td
         m = A(Op.SUB, f"{name}_margin", tol, A(Op.CNEG, f"{name}_abs", e, e))
         margin = m if margin is None else A(Op.SEL, f"fk_margin_{name}", margin, m, m)
-    return A(Op.SEL, "fk_margin", margin, margin, margin)
+    out = A(Op.SEL, "fk_margin", margin, margin, margin)
+    g.untraced.difference_update(list(errs) + [out])
+    return out
 
 
 def fk_check_graph(robot: Robot, tol_position: float, tol_direction: float) -> Graph:

@@ -13,7 +13,8 @@ only constraint is each unit's issue slot. A node may issue on any unit of its k
 
 The lower bound is the graph's critical path with L + 1 cycles per node (plus the first
 cycle); the list scheduler picks, each cycle and for each unit, the ready node with the
-longest path to the end.
+longest path to the end (a background node, ``dataflow.Node.background``, only when no other
+node is ready for that unit).
 
 Register allocation: a value occupies a register of the file from the edge that writes it
 (the input latch at Start, or its result's rdy edge) until the last cycle the file is read
@@ -23,8 +24,9 @@ Registers are shared by values whose live ranges do not overlap (left-edge inter
 colouring), choosing among the free registers the one that adds the fewest new connections
 (a new core output on its write multiplexer, a new register on a reading port's operand
 multiplexer), so the file and the multiplexers are sized by the live values, not by all
-values. Every value the CM produces is also written into the trace (``trace``: its row, in
-the order the CM writes them), which is what the host reads back for debug.
+values. Every value the CM produces (but the graph's ``untraced``) is also written into the
+trace (``trace``: its row, in the order the CM writes them), which the host reads back for
+debug.
 """
 
 from __future__ import annotations
@@ -86,6 +88,13 @@ class Schedule:
 
     def writes_at(self, cycle: int) -> dict[str, Node]:
         return {self.unit[n.name]: n for n in self.graph.nodes if self.ready(n) == cycle}
+
+    @property
+    def ik_length(self) -> int:
+        """Cycles to the last write of a node that is not in the background (the IK without
+        the check's nodes; :attr:`length` when there are none)."""
+        fg = [n for n in self.graph.nodes if not n.background]
+        return max((self.ready(n) for n in fg), default=0) + 1 if fg else self.length
 
     @property
     def ratio(self) -> float:
@@ -222,7 +231,8 @@ def schedule(graph: Graph, latency: dict[str, int],
     cycle = READ_AHEAD
     while pending:
         taken = set()
-        for n in sorted(pending, key=lambda n: (-tail[n.name], graph.nodes.index(n))):
+        for n in sorted(pending, key=lambda n: (n.background, -tail[n.name],
+                                                graph.nodes.index(n))):
             free = [u for u in units if u.kind.name == n.op.core and u.name not in taken]
             if not free or earliest[n.name] > cycle:
                 continue
@@ -241,5 +251,6 @@ def schedule(graph: Graph, latency: dict[str, int],
                      unit=on, length=length, registers={}, bound=bound, critical_path=path)
     sched.live, sched.forwarded = _live_ranges(graph, sched)
     sched.registers = _allocate(graph, sched)
-    sched.trace = {v: i for i, (_, _, v) in enumerate(_writes(graph, sched))}
+    traced = [v for _, _, v in _writes(graph, sched) if v not in graph.untraced]
+    sched.trace = {v: i for i, v in enumerate(traced)}
     return sched

@@ -130,8 +130,10 @@ def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) ->
     return _result(graph, values, errs, valid)
 
 
-def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
-    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``.
+def fixed_graph(robot: Robot, cfg: CoreConfig, check: bool = False) -> Graph:
+    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``; with
+    ``check``, also the forward-kinematics check of the joints in ``fkcheck.FK_INPUTS``
+    (bounds :func:`ikcordic.ik.fkcheck.fk_bounds`).
 
     Raises :class:`ikcordic.ik.fit.FitError` if the robot's values do not fit the format (its
     results would otherwise saturate, which the data flow would report as unreachable), and
@@ -142,9 +144,14 @@ def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
     from ikcordic.ik.ranges import check_ranges
     check_fits(robot, cfg.fmt)
     tol = FIXED_TOL_LSB * cfg.fmt.lsb
+    fk_tol = None
+    if check:
+        from ikcordic.ik.fkcheck import fk_bounds
+        b = fk_bounds(robot)
+        fk_tol = (b.position * cfg.fmt.lsb, b.direction * cfg.fmt.lsb)
     graph = build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
                            wrist_tol=max(WRIST_SINGULAR_TOL, tol),
-                           ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb)
+                           ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb, fk_tol=fk_tol)
     check_ranges(graph, robot, cfg.fmt)
     return graph
 
@@ -241,25 +248,51 @@ def _window_inputs(p, R, current, fmt, path: str):
 
 
 class FixedSolver:
-    """Bit-exact IK for one robot and configuration (graph and core models built once)."""
+    """Bit-exact IK for one robot and configuration (graph and core models built once);
+    ``check``: the graph of a co-processor with the self-check (its forward-kinematics check,
+    ``ik.fkcheck``)."""
 
-    def __init__(self, robot: Robot, cfg: CoreConfig | None = None):
-        self.robot, self.cfg = robot, cfg or CoreConfig()
-        self.graph = fixed_graph(robot, self.cfg)
+    def __init__(self, robot: Robot, cfg: CoreConfig | None = None, check: bool = False):
+        self.robot, self.cfg, self.check = robot, cfg or CoreConfig(), check
+        self.graph = fixed_graph(robot, self.cfg, check)
         self.cores = {k.name: k.component(self.cfg) for k in KINDS}
 
-    def solve_codes(self, codes, valid, stages=False) -> GraphIKResult:
+    def solve_codes(self, codes, valid, stages=False, fk_joints=None) -> GraphIKResult:
+        """With the check, as the co-processor computes: the first computation with
+        ``fk_joints`` (N, 6 codes: the JOINT_Q registers at Start; default 0) in the check's
+        inputs, then, where it wrote joints, the second with those joints: ``values`` are the
+        second's there (what the trace holds after the check), and ``fk_failed`` says where
+        their forward kinematics is off the pose by more than its bound."""
+        if not self.check:
+            return self._evaluate(codes, valid, stages)
+        from ikcordic.ik.fkcheck import FK_INPUTS
+        n = len(valid)
+        first = np.zeros((n, len(FK_INPUTS)), np.int64) if fk_joints is None \
+            else np.asarray(fk_joints, dtype=np.int64).reshape(n, len(FK_INPUTS))
+        res = self._evaluate({**codes, **dict(zip(FK_INPUTS, first.T))}, valid, stages)
+        solved = ~np.isnan(res.q).any(1)
+        joints = np.where(solved[:, None], self.cfg.fmt.to_code(np.nan_to_num(res.q)), first)
+        again = self._evaluate({**codes, **dict(zip(FK_INPUTS, joints.astype(np.int64).T))},
+                               valid, stages)
+        for k, v in again.values.items():
+            res.values[k] = np.where(solved, v, res.values[k])
+        res.fk_failed = solved & (res.values[self.graph.flags["fk_residual"]] < 0)
+        return res
+
+    def _evaluate(self, codes, valid, stages) -> GraphIKResult:
         values, errs, node_stages = eval_fixed(self.graph, self.cores, codes, stages)
         res = _result(self.graph, values, errs, valid, self.cfg.fmt.to_float)
         res.stages = node_stages
+        res.fk_failed = np.zeros(len(valid), bool)
         return res
 
-    def solve(self, p, R, current=None, stages=False, path: str = "fixed") -> GraphIKResult:
+    def solve(self, p, R, current=None, stages=False, path: str = "fixed",
+              fk_joints=None) -> GraphIKResult:
         """A pose that is invalid or does not fit the format is ``invalid`` (it cannot be
         written to the co-processor's registers). ``values`` holds codes. ``path``: how the
-        inputs reach it (:data:`INPUT_PATHS`)."""
+        inputs reach it (:data:`INPUT_PATHS`); ``fk_joints``: see :meth:`solve_codes`."""
         codes, valid = fixed_inputs(p, R, current, self.cfg.fmt, path)
-        return self.solve_codes(codes, valid, stages)
+        return self.solve_codes(codes, valid, stages, fk_joints)
 
 
 def solve_fixed(robot: Robot, p, R, current=None, cfg: CoreConfig | None = None,

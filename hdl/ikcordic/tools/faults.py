@@ -118,8 +118,12 @@ def plan(c: Campaign) -> list[dict]:
             bit = int(rng.integers(0, ucode.layout.size + 1))
             parity = bit == ucode.layout.size
             reg = ROM_REGISTERS[1 if parity else 0]
+            # read in cycle word - 1 of the first computation, or (a word of the check's
+            # nodes, after the IK's) of the second, which begins after End's edge
+            first = word < c.top.schedule.ik_length
+            cycle = word - 1 if first else c.top.cycles - 1 + word - 1
             faults.append({"kind": "rom", "location": loc, "path": ["cm", reg],
-                           "bit": 0 if parity else bit, "cycle": word - 1,
+                           "bit": 0 if parity else bit, "cycle": cycle,
                            "expect": ucode.parity(word) if parity else ucode.packed(word),
                            "site": f"ROM word {word} bit {bit}"})
             continue
