@@ -496,6 +496,7 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_ERRCODE_UCODE_PARITY 5u
 #define IKC_ERRCODE_FILE_PARITY 6u
 #define IKC_ERRCODE_CHECK_MISMATCH 7u
+#define IKC_ERRCODE_FK_RESIDUAL 8u
 #define IKC_ERRCODE_INPUT_BASE 0x020u  /* + input index: a refused float */
 #define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
 #define IKC_BRANCHES 8u  /* b = 4 shoulder + 2 elbow + wrist */

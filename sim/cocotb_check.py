@@ -6,7 +6,10 @@ runs, and that it catches a wrong result (a flip-flop upset injected into the si
 The rules under test (``coproc.cm``, the register map): End and the joints at the same edge
 as without the check, BUSY held; STATUS.CHECKED ``top.check_cycles`` edges after End, with
 its IRQ_PENDING bit one edge later; a failed check ends with Err, ERR_CODE CHECK_MISMATCH and
-DONE cleared; an error before End (unreachable, invalid) is not followed by a check.
+DONE cleared; an error before End (unreachable, invalid) is not followed by a check. (That
+the forward kinematics of the joints catches what both computations get wrong alike, a
+stuck core output, is sim/test_faults.py's; that its residuals are bit-exact,
+sim/test_top.py's check variant.)
 """
 
 import cocotb

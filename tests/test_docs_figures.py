@@ -246,21 +246,20 @@ def test_ecp5_what_the_numbers_say():
     assert int(m[3]) == cycles, f"docs/fpga_ecp5.md: {m[3]} cycles, the design's {cycles}"
     assert same(m[4], cycles / fmax) and same(m[5], cycles / BOARD_OSCILLATOR_MHZ), m[0]
     assert ecp5("ikcordic_top", "us per IK") == f"{m[4]} ({cycles} cycles)"
-    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now the float windows' read",
-             "critical path delay")
-    assert same(m[1], 1000 / fmax) and "`io.gdb_reg[" in ecp5("ikcordic_top",
-                                                              "critical path"), \
-        f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {ecp5('ikcordic_top', 'critical path')}"
+    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now FINISH's check of the "
+             r"register file's parity.*?\((`[\w.]+`) -> (`\w+`)\)", "critical path delay", re.DOTALL)
+    path = ecp5("ikcordic_top", "critical path")
+    assert same(m[1], 1000 / fmax) and f"{m[2][:-1]}[" in path and m[3][1:-1] in path, \
+        f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {path}"
     m = find("fpga_ecp5", r"\(CORDIC alone ([\d.]+) MHz on (`\w+`) -> (`\w+`), arith alone "
              r"([\d.]+) MHz\)", "the cores' Fmax")
     assert (m[1], m[4]) == (ecp5("cordic", "Fmax (MHz)"), ecp5("arith", "Fmax (MHz)")), m[0]
     assert f"{m[2][:-1]}[" in ecp5("cordic", "critical path") and \
         f"{m[3][:-1]}[" in ecp5("cordic", "critical path"), m[0]
-    m = find("fpga_ecp5", r"close at ([\d.]+) MHz \(AXI4-Lite\) and ([\d.]+) MHz \(Wishbone\), "
-             r"([\d.]+) us per\s+IK", "wrappers' Fmax")
-    assert m[3] == f"{cycles / max(float(m[1]), float(m[2])):.2f}" or \
-        m[3] == f"{cycles / min(float(m[1]), float(m[2])):.2f}", m[0]
-    assert (m[1], m[2]) == (ecp5("ikcordic_axil", "Fmax (MHz)"), ecp5("ikcordic_wb", "Fmax (MHz)")), \
+    m = find("fpga_ecp5", r"close at ([\d.]+) MHz \(AXI4-Lite, ([\d.]+) us per IK\) and "
+             r"([\d.]+) MHz \(Wishbone,\s+([\d.]+) us\)", "wrappers' Fmax")
+    assert m[2] == f"{cycles / float(m[1]):.2f}" and m[4] == f"{cycles / float(m[3]):.2f}", m[0]
+    assert (m[1], m[3]) == (ecp5("ikcordic_axil", "Fmax (MHz)"), ecp5("ikcordic_wb", "Fmax (MHz)")), \
         f"docs/fpga_ecp5.md: {m[0]}; the table: {ecp5('ikcordic_axil', 'Fmax (MHz)')}, " \
         f"{ecp5('ikcordic_wb', 'Fmax (MHz)')}"
     m = find("fpga_ecp5", r"At (\d+) MHz the paper's bus", "bus remark")

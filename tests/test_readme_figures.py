@@ -240,3 +240,26 @@ def test_register_table_bits_and_codes_are_the_register_maps():
         bits = re.findall(r"bit (\d+) ([A-Z_]+)", _row(row))
         assert [(int(b), n) for b, n in bits] == [(b.value, b.name) for b in IrqBit]
     assert f"bit {CONFIG_CHECK_BIT}: built with the self-check" in _row("VERSION, CONFIG, ROBOT_CRC")
+
+
+def test_self_check_timing_and_bounds_as_documented():
+    """The self-check's End-to-CHECKED cycles (README, docs/faults.md) and its forward-
+    kinematics bounds (docs/faults.md) are the design's."""
+    from ikcordic.ik.fkcheck import fk_bounds
+    robot = Robot.load("paper")
+    checked = IKCoprocessor(robot, CoreConfig(), check=True)
+    assert checked.cycles == top().cycles                  # End as without the check
+    m = find(r"STATUS\.CHECKED rises (\d+) cycles after End", "End-to-CHECKED cycles")
+    assert int(m.group(1)) == checked.check_cycles
+    faults = (REPO / "docs" / "faults.md").read_text(encoding="utf-8")
+    m = re.search(r"\(and its interrupt, IRQ bit 2\), (\d+) cycles after End", faults)
+    assert m and int(m.group(1)) == checked.check_cycles
+    m = re.search(r"the graph in that design \((\d+) CORDIC\s+rotations, (\d+) arithmetic", faults)
+    more = {k: checked.graph.op_count()[k] - top().graph.op_count()[k] for k in ("cordic", "arith")}
+    assert m and (int(m.group(1)), int(m.group(2))) == (more["cordic"], more["arith"])
+    b, lsb = fk_bounds(robot), CoreConfig().fmt.lsb
+    m = re.search(r"Q3\.12: ([\d.]+) LSB \(([\d.]+) mm\) and ([\d.]+) LSB \(([\d.]+)\)", faults)
+    assert m, "docs/faults.md: the bounds' sentence"
+    assert (float(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4))) == (
+        round(b.position, 1), round(b.position * lsb * 1e3, 1), round(b.direction, 1),
+        round(b.direction * lsb, 4))

@@ -436,7 +436,7 @@
           </ipxact:field>
           <ipxact:field>
             <ipxact:name>CHECKED</ipxact:name>
-            <ipxact:description>the joints of the last computation are checked (a co-processor built with the check, CONFIG bit 15: it computed them a second time, from the inputs it latched, and got the same bits); until then, and if the check fails (Err, ERR_CODE CHECK_MISMATCH, DONE cleared), a result is not checked</ipxact:description>
+            <ipxact:description>the joints of the last computation are checked (a co-processor built with the check, CONFIG bit 15: it computed them a second time, from the inputs it latched, and got the same bits, and their forward kinematics is within its bound of the pose); until then, and if the check fails (Err, ERR_CODE CHECK_MISMATCH or FK_RESIDUAL, DONE cleared), a result is not checked</ipxact:description>
             <ipxact:bitOffset>10</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
@@ -505,6 +505,11 @@
                 <ipxact:name>CHECK_MISMATCH</ipxact:name>
                 <ipxact:description>check failed: the second computation of the same inputs (co-processor with the check) gave other joints, another branch or an error: the joints are not valid, DONE cleared</ipxact:description>
                 <ipxact:value>7</ipxact:value>
+              </ipxact:enumeratedValue>
+              <ipxact:enumeratedValue>
+                <ipxact:name>FK_RESIDUAL</ipxact:name>
+                <ipxact:description>check failed: the forward kinematics of the joints is off the commanded pose by more than the bound the accuracy contract allows (co-processor with the check; residuals in VALUE_FK_E_*): the joints are not valid, DONE cleared</ipxact:description>
+                <ipxact:value>8</ipxact:value>
               </ipxact:enumeratedValue>
             </ipxact:enumeratedValues>
           </ipxact:field>

@@ -2823,7 +2823,7 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   wire \$371 ;
   wire \$372 ;
   wire \$373 ;
-  wire [2:0] \$374 ;
+  wire [3:0] \$374 ;
   wire \$375 ;
   wire \$376 ;
   wire \$377 ;
@@ -3028,291 +3028,107 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   wire [15:0] \$556 ;
   wire [15:0] \$557 ;
   wire [15:0] \$558 ;
-  wire [15:0] \$559 ;
+  wire [8:0] \$559 ;
   wire \$56 ;
-  wire [15:0] \$560 ;
-  wire [15:0] \$561 ;
-  wire [15:0] \$562 ;
-  wire [15:0] \$563 ;
-  wire [15:0] \$564 ;
-  wire [15:0] \$565 ;
-  wire \$566 ;
-  wire \$567 ;
-  wire \$568 ;
-  wire \$569 ;
+  wire [1:0] \$560 ;
+  wire [8:0] \$561 ;
+  wire [1:0] \$562 ;
+  wire [2:0] \$563 ;
+  wire [8:0] \$564 ;
+  wire [1:0] \$565 ;
+  wire [2:0] \$566 ;
+  wire [3:0] \$567 ;
+  wire [8:0] \$568 ;
+  wire [1:0] \$569 ;
   wire [1:0] \$57 ;
-  wire \$570 ;
-  wire \$571 ;
-  wire \$572 ;
-  wire \$573 ;
-  wire \$574 ;
-  wire [15:0] \$575 ;
-  wire [15:0] \$576 ;
-  wire [15:0] \$577 ;
-  wire [15:0] \$578 ;
-  wire [15:0] \$579 ;
+  wire [2:0] \$570 ;
+  wire [3:0] \$571 ;
+  wire [4:0] \$572 ;
+  wire [8:0] \$573 ;
+  wire [9:0] \$574 ;
+  wire \$575 ;
+  wire \$576 ;
+  wire \$577 ;
+  wire \$578 ;
+  wire \$579 ;
   wire [1:0] \$58 ;
-  wire [15:0] \$580 ;
-  wire [15:0] \$581 ;
-  wire \$582 ;
-  wire \$583 ;
-  wire \$584 ;
-  wire \$585 ;
-  wire \$586 ;
-  wire \$587 ;
-  wire \$588 ;
-  wire \$589 ;
+  wire \$580 ;
+  reg [91:0] \$581 ;
+  reg \$582 ;
+  reg [91:0] \$583 ;
+  reg \$584 ;
+  reg \$585 ;
+  reg [15:0] \$586 ;
+  reg \$587 ;
+  reg \$588 ;
+  reg [15:0] \$589 ;
   wire [1:0] \$59 ;
-  wire \$590 ;
-  wire \$591 ;
-  wire [15:0] \$592 ;
-  wire [15:0] \$593 ;
-  wire [15:0] \$594 ;
-  wire [15:0] \$595 ;
-  wire [15:0] \$596 ;
-  wire [15:0] \$597 ;
-  wire [15:0] \$598 ;
-  wire \$599 ;
+  reg \$590 ;
+  reg \$591 ;
+  reg [15:0] \$592 ;
+  reg \$593 ;
+  reg \$594 ;
+  reg [15:0] \$595 ;
+  reg \$596 ;
+  reg \$597 ;
+  reg [15:0] \$598 ;
+  reg \$599 ;
   wire [15:0] \$6 ;
   wire [1:0] \$60 ;
-  wire \$600 ;
-  wire \$601 ;
-  wire \$602 ;
-  wire \$603 ;
-  wire \$604 ;
-  wire \$605 ;
-  wire \$606 ;
-  wire \$607 ;
-  wire \$608 ;
-  wire [15:0] \$609 ;
+  reg \$600 ;
+  reg [15:0] \$601 ;
+  reg \$602 ;
+  reg \$603 ;
+  reg [7:0] \$604 ;
+  reg \$605 ;
+  reg \$606 ;
+  reg \$607 ;
+  reg \$608 ;
+  reg \$609 ;
   wire \$61 ;
-  wire [15:0] \$610 ;
-  wire [15:0] \$611 ;
-  wire [15:0] \$612 ;
-  wire [15:0] \$613 ;
-  wire [15:0] \$614 ;
-  wire [15:0] \$615 ;
-  wire \$616 ;
-  wire \$617 ;
-  wire \$618 ;
-  wire \$619 ;
+  reg [15:0] \$610 ;
+  reg [15:0] \$611 ;
+  reg [7:0] \$612 ;
+  reg \$613 ;
+  reg \$614 ;
+  reg \$615 ;
+  reg \$616 ;
+  reg \$617 ;
+  reg \$618 ;
+  reg \$619 ;
   wire \$62 ;
-  wire \$620 ;
-  wire \$621 ;
-  wire \$622 ;
-  wire \$623 ;
-  wire \$624 ;
-  wire \$625 ;
-  wire [15:0] \$626 ;
-  wire [15:0] \$627 ;
-  wire [15:0] \$628 ;
-  wire [15:0] \$629 ;
+  reg [2:0] \$620 ;
+  reg [2:0] \$621 ;
+  reg [7:0] \$622 ;
+  reg [7:0] \$623 ;
+  reg [7:0] \$624 ;
+  reg [15:0] \$625 ;
+  reg [15:0] \$626 ;
+  reg [15:0] \$627 ;
+  reg [15:0] \$628 ;
+  reg [15:0] \$629 ;
   wire \$63 ;
-  wire [15:0] \$630 ;
-  wire [15:0] \$631 ;
-  wire [15:0] \$632 ;
-  wire \$633 ;
-  wire \$634 ;
-  wire \$635 ;
-  wire \$636 ;
-  wire \$637 ;
-  wire \$638 ;
-  wire \$639 ;
+  reg [15:0] \$630 ;
   wire \$64 ;
-  wire \$640 ;
-  wire \$641 ;
-  wire \$642 ;
-  wire [15:0] \$643 ;
-  wire [15:0] \$644 ;
-  wire [15:0] \$645 ;
-  wire [15:0] \$646 ;
-  wire [15:0] \$647 ;
-  wire [15:0] \$648 ;
-  wire [15:0] \$649 ;
   wire \$65 ;
-  wire \$650 ;
-  wire \$651 ;
-  wire \$652 ;
-  wire \$653 ;
-  wire \$654 ;
-  wire \$655 ;
-  wire \$656 ;
-  wire \$657 ;
-  wire \$658 ;
-  wire \$659 ;
   wire \$66 ;
-  wire \$660 ;
-  wire \$661 ;
-  wire \$662 ;
-  wire \$663 ;
-  wire \$664 ;
-  wire \$665 ;
-  wire \$666 ;
-  wire \$667 ;
-  wire \$668 ;
-  wire \$669 ;
   wire \$67 ;
-  wire \$670 ;
-  wire \$671 ;
-  wire \$672 ;
-  wire \$673 ;
-  wire \$674 ;
-  wire \$675 ;
-  wire \$676 ;
-  wire \$677 ;
-  wire \$678 ;
-  wire \$679 ;
   wire [1:0] \$68 ;
-  wire \$680 ;
-  wire \$681 ;
-  wire \$682 ;
-  wire [7:0] \$683 ;
-  wire \$684 ;
-  wire \$685 ;
-  wire [15:0] \$686 ;
-  wire [15:0] \$687 ;
-  wire [15:0] \$688 ;
-  wire [15:0] \$689 ;
   wire [1:0] \$69 ;
-  wire [15:0] \$690 ;
-  wire [15:0] \$691 ;
-  wire [15:0] \$692 ;
-  wire \$693 ;
-  wire \$694 ;
-  wire [15:0] \$695 ;
-  wire [15:0] \$696 ;
-  wire [15:0] \$697 ;
-  wire [15:0] \$698 ;
-  wire [15:0] \$699 ;
   wire [15:0] \$7 ;
   wire [15:0] \$70 ;
-  wire [15:0] \$700 ;
-  wire [15:0] \$701 ;
-  wire \$702 ;
-  wire \$703 ;
-  wire [15:0] \$704 ;
-  wire [15:0] \$705 ;
-  wire [15:0] \$706 ;
-  wire [15:0] \$707 ;
-  wire [15:0] \$708 ;
-  wire [15:0] \$709 ;
   wire [15:0] \$71 ;
-  wire [15:0] \$710 ;
-  wire \$711 ;
-  wire \$712 ;
-  wire [15:0] \$713 ;
-  wire [15:0] \$714 ;
-  wire [15:0] \$715 ;
-  wire [15:0] \$716 ;
-  wire [15:0] \$717 ;
-  wire [15:0] \$718 ;
-  wire [15:0] \$719 ;
   wire [15:0] \$72 ;
-  wire \$720 ;
-  wire \$721 ;
-  wire [15:0] \$722 ;
-  wire [15:0] \$723 ;
-  wire [15:0] \$724 ;
-  wire [15:0] \$725 ;
-  wire [15:0] \$726 ;
-  wire [15:0] \$727 ;
-  wire [15:0] \$728 ;
-  wire \$729 ;
   wire [15:0] \$73 ;
-  wire \$730 ;
-  wire [15:0] \$731 ;
-  wire [15:0] \$732 ;
-  wire [15:0] \$733 ;
-  wire [15:0] \$734 ;
-  wire [15:0] \$735 ;
-  wire [15:0] \$736 ;
-  wire [15:0] \$737 ;
-  wire \$738 ;
-  wire \$739 ;
   wire [15:0] \$74 ;
-  wire \$740 ;
-  wire \$741 ;
-  wire \$742 ;
-  wire [8:0] \$743 ;
-  wire [1:0] \$744 ;
-  wire [8:0] \$745 ;
-  wire [1:0] \$746 ;
-  wire [2:0] \$747 ;
-  wire [8:0] \$748 ;
-  wire [1:0] \$749 ;
   wire [15:0] \$75 ;
-  wire [2:0] \$750 ;
-  wire [3:0] \$751 ;
-  wire [8:0] \$752 ;
-  wire [1:0] \$753 ;
-  wire [2:0] \$754 ;
-  wire [3:0] \$755 ;
-  wire [4:0] \$756 ;
-  wire [8:0] \$757 ;
-  wire [9:0] \$758 ;
-  wire \$759 ;
   wire [1:0] \$76 ;
-  wire \$760 ;
-  wire \$761 ;
-  wire \$762 ;
-  wire \$763 ;
-  wire \$764 ;
-  reg [91:0] \$765 ;
-  reg \$766 ;
-  reg [91:0] \$767 ;
-  reg \$768 ;
-  reg \$769 ;
   wire [1:0] \$77 ;
-  reg [15:0] \$770 ;
-  reg \$771 ;
-  reg \$772 ;
-  reg [15:0] \$773 ;
-  reg \$774 ;
-  reg \$775 ;
-  reg [15:0] \$776 ;
-  reg \$777 ;
-  reg \$778 ;
-  reg [15:0] \$779 ;
   wire \$78 ;
-  reg \$780 ;
-  reg \$781 ;
-  reg [15:0] \$782 ;
-  reg \$783 ;
-  reg \$784 ;
-  reg [15:0] \$785 ;
-  reg \$786 ;
-  reg \$787 ;
-  reg [7:0] \$788 ;
-  reg \$789 ;
   wire \$79 ;
-  reg \$790 ;
-  reg \$791 ;
-  reg \$792 ;
-  reg \$793 ;
-  reg [15:0] \$794 ;
-  reg [15:0] \$795 ;
-  reg [7:0] \$796 ;
-  reg \$797 ;
-  reg \$798 ;
-  reg \$799 ;
   wire [15:0] \$8 ;
   wire \$80 ;
-  reg \$800 ;
-  reg \$801 ;
-  reg \$802 ;
-  reg \$803 ;
-  reg [2:0] \$804 ;
-  reg [2:0] \$805 ;
-  reg [7:0] \$806 ;
-  reg [7:0] \$807 ;
-  reg [7:0] \$808 ;
-  reg [15:0] \$809 ;
   wire [1:0] \$81 ;
-  reg [15:0] \$810 ;
-  reg [15:0] \$811 ;
-  reg [15:0] \$812 ;
-  reg [15:0] \$813 ;
-  reg [15:0] \$814 ;
   wire [1:0] \$82 ;
   wire [1:0] \$83 ;
   wire \$84 ;
@@ -3441,126 +3257,6 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
   reg word_parity = 1'h0;
-  assign \$198  = word[19] ? \$182  : 1'h1;
-  assign \$199  = word[20] ? 2'h0 : { 1'h0, \$198  };
-  assign \$200  = { 1'h0, run } & \$199 ;
-  assign \$203  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$204  = word[27] ? 16'h0000 : \$203 ;
-  assign \$205  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$206  = word[25] ? 16'h3244 : cordic__z_out;
-  assign \$207  = word[26] ? \$205  : \$206 ;
-  assign \$208  = word[25] ? arith__r_out : local__file__23;
-  assign \$209  = word[25] ? local__file__22 : local__file__20;
-  assign \$210  = word[26] ? \$208  : \$209 ;
-  assign \$211  = word[27] ? \$207  : \$210 ;
-  assign \$212  = word[28] ? \$204  : \$211 ;
-  assign \$213  = word[25] ? local__file__17 : local__file__16;
-  assign \$214  = word[25] ? local__file__15 : local__file__12;
-  assign \$215  = word[26] ? \$213  : \$214 ;
-  assign \$216  = word[25] ? local__file__11 : local__file__10;
-  assign \$217  = word[25] ? local__file__9 : local__file__8;
-  assign \$218  = word[26] ? \$216  : \$217 ;
-  assign \$219  = word[27] ? \$215  : \$218 ;
-  assign \$220  = word[25] ? local__file__7 : local__file__6;
-  assign \$221  = word[25] ? local__file__5 : local__file__4;
-  assign \$222  = word[26] ? \$220  : \$221 ;
-  assign \$223  = word[25] ? local__file__3 : local__file__2;
-  assign \$224  = word[25] ? local__file__1 : local__file__0;
-  assign \$225  = word[26] ? \$223  : \$224 ;
-  assign \$226  = word[27] ? \$222  : \$225 ;
-  assign \$227  = word[28] ? \$219  : \$226 ;
-  assign \$228  = word[29] ? \$212  : \$227 ;
-  assign \$236  = word[25] ? 1'h0 : local__file_parity__23;
-  assign \$237  = word[25] ? local__file_parity__22 : local__file_parity__20;
-  assign \$238  = word[26] ? \$236  : \$237 ;
-  assign \$239  = word[27] ? 1'h0 : \$238 ;
-  assign \$240  = word[28] ? 2'h0 : { 1'h0, \$239  };
-  assign \$241  = word[25] ? local__file_parity__17 : local__file_parity__16;
-  assign \$242  = word[25] ? local__file_parity__15 : local__file_parity__12;
-  assign \$243  = word[26] ? \$241  : \$242 ;
-  assign \$244  = word[25] ? local__file_parity__11 : local__file_parity__10;
-  assign \$245  = word[25] ? local__file_parity__9 : local__file_parity__8;
-  assign \$246  = word[26] ? \$244  : \$245 ;
-  assign \$247  = word[27] ? \$243  : \$246 ;
-  assign \$248  = word[25] ? local__file_parity__7 : local__file_parity__6;
-  assign \$249  = word[25] ? local__file_parity__5 : local__file_parity__4;
-  assign \$250  = word[26] ? \$248  : \$249 ;
-  assign \$251  = word[25] ? local__file_parity__3 : local__file_parity__2;
-  assign \$252  = word[25] ? local__file_parity__1 : local__file_parity__0;
-  assign \$253  = word[26] ? \$251  : \$252 ;
-  assign \$254  = word[27] ? \$250  : \$253 ;
-  assign \$255  = word[28] ? \$247  : \$254 ;
-  assign \$256  = word[29] ? \$240  : { 1'h0, \$255  };
-  assign \$264  = word[25] ? 1'h0 : 1'h1;
-  assign \$266  = word[26] ? \$264  : 1'h1;
-  assign \$267  = word[27] ? 1'h0 : \$266 ;
-  assign \$268  = word[28] ? 2'h0 : { 1'h0, \$267  };
-  assign \$284  = word[29] ? \$268  : 2'h1;
-  assign \$285  = { 1'h0, run } & \$284 ;
-  assign \$287  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$288  = word[31] ? 16'h0000 : \$287 ;
-  assign \$289  = word[30] ? 16'h1000 : arith__r_out;
-  assign \$290  = word[30] ? local__file__21 : local__file__19;
-  assign \$291  = word[31] ? \$289  : \$290 ;
-  assign \$292  = word[32] ? \$288  : \$291 ;
-  assign \$293  = word[30] ? local__file__18 : local__file__15;
-  assign \$294  = word[30] ? local__file__8 : local__file__5;
-  assign \$295  = word[31] ? \$293  : \$294 ;
-  assign \$296  = word[30] ? local__file__4 : local__file__2;
-  assign \$297  = word[30] ? local__file__1 : local__file__0;
-  assign \$298  = word[31] ? \$296  : \$297 ;
-  assign \$299  = word[32] ? \$295  : \$298 ;
-  assign \$300  = word[33] ? \$292  : \$299 ;
-  assign \$305  = word[30] ? local__file_parity__21 : local__file_parity__19;
-  assign \$306  = word[31] ? 1'h0 : \$305 ;
-  assign \$307  = word[32] ? 2'h0 : { 1'h0, \$306  };
-  assign \$308  = word[30] ? local__file_parity__18 : local__file_parity__15;
-  assign \$309  = word[30] ? local__file_parity__8 : local__file_parity__5;
-  assign \$310  = word[31] ? \$308  : \$309 ;
-  assign \$311  = word[30] ? local__file_parity__4 : local__file_parity__2;
-  assign \$312  = word[30] ? local__file_parity__1 : local__file_parity__0;
-  assign \$313  = word[31] ? \$311  : \$312 ;
-  assign \$314  = word[32] ? \$310  : \$313 ;
-  assign \$315  = word[33] ? \$307  : { 1'h0, \$314  };
-  assign \$321  = word[31] ? 1'h0 : 1'h1;
-  assign \$322  = word[32] ? 2'h0 : { 1'h0, \$321  };
-  assign \$330  = word[33] ? \$322  : 2'h1;
-  assign \$331  = { 1'h0, run } & \$330 ;
-  assign \$333  = trace_row + \$756 [2:0];
-  assign \$334  = ^ cordic__x_in;
-  assign \$335  = \$334  ^ c_x_par;
-  assign \$336  = c_x_from_file & \$335 ;
-  assign \$338  = ^ cordic__y_in;
-  assign \$339  = \$338  ^ c_y_par;
-  assign \$340  = c_y_from_file & \$339 ;
-  assign \$341  = \$337  | \$340 ;
-  assign \$342  = ^ cordic__z_in;
-  assign \$343  = \$342  ^ c_z_par;
-  assign \$344  = c_z_from_file & \$343 ;
-  assign \$345  = \$341  | \$344 ;
-  assign \$346  = ^ arith__a_in;
-  assign \$347  = \$346  ^ a_a_par;
-  assign \$348  = a_a_from_file & \$347 ;
-  assign \$349  = \$345  | \$348 ;
-  assign \$350  = ^ arith__b_in;
-  assign \$351  = \$350  ^ a_b_par;
-  assign \$352  = a_b_from_file & \$351 ;
-  assign \$353  = \$349  | \$352 ;
-  assign \$354  = ^ arith__c_in;
-  assign \$355  = \$354  ^ a_c_par;
-  assign \$356  = a_c_from_file & \$355 ;
-  assign \$357  = \$353  | \$356 ;
-  assign \$358  = local__status__cycles + 1'h1;
-  assign \$359  = 6'h20 + local__refused_input;
-  assign \$360  = step + 1'h1;
-  assign \$362  = local__status__cycles + 1'h1;
-  assign \$363  = word[34] != cordic__rdy;
-  assign \$364  = word[45] != arith__rdy;
-  assign \$365  = \$363  | \$364 ;
-  assign \$366  = word[34] & cordic__err;
-  assign \$367  = word[36:35] != 2'h2;
-  assign \$368  = \$366  & \$367 ;
-  assign \$369  = word[45] & arith__err;
   assign \$370  = word[47:46] != 2'h2;
   assign \$371  = \$369  & \$370 ;
   assign \$372  = \$368  | \$371 ;
@@ -3700,279 +3396,138 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   assign \$556  = index[0] ? local__file__23 : local__file__14;
   assign \$557  = index[1] ? \$555  : \$556 ;
   assign \$558  = index[2] ? \$554  : \$557 ;
-  assign \$565  = index[2] ? \$561  : \$564 ;
-  assign \$566  = ^ \$565 ;
-  assign \$573  = index[2] ? \$569  : \$572 ;
-  assign \$574  = \$566  ^ \$573 ;
-  assign \$577  = index[1] ? \$575  : \$576 ;
-  assign \$580  = index[1] ? \$578  : \$579 ;
-  assign \$581  = index[2] ? \$577  : \$580 ;
-  assign \$582  = ^ \$581 ;
-  assign \$585  = index[1] ? \$583  : \$584 ;
-  assign \$588  = index[1] ? \$586  : \$587 ;
-  assign \$589  = index[2] ? \$585  : \$588 ;
-  assign \$590  = \$582  ^ \$589 ;
-  assign \$591  = \$574  | \$590 ;
-  assign \$594  = index[1] ? \$592  : \$593 ;
-  assign \$597  = index[1] ? \$595  : \$596 ;
-  assign \$598  = index[2] ? \$594  : \$597 ;
-  assign \$599  = ^ \$598 ;
-  assign \$602  = index[1] ? \$600  : \$601 ;
-  assign \$605  = index[1] ? \$603  : \$604 ;
-  assign \$606  = index[2] ? \$602  : \$605 ;
-  assign \$607  = \$599  ^ \$606 ;
-  assign \$608  = \$591  | \$607 ;
-  assign \$609  = index[0] ? local__file__13 : local__file__15;
-  assign \$610  = index[0] ? local__file__2 : local__file__17;
-  assign \$611  = index[1] ? \$609  : \$610 ;
-  assign \$612  = index[0] ? local__file__17 : local__file__2;
-  assign \$613  = index[0] ? local__file__15 : local__file__13;
-  assign \$614  = index[1] ? \$612  : \$613 ;
-  assign \$615  = index[2] ? \$611  : \$614 ;
-  assign \$616  = ^ \$615 ;
-  assign \$617  = index[0] ? local__file_parity__13 : local__file_parity__15;
-  assign \$618  = index[0] ? local__file_parity__2 : local__file_parity__17;
-  assign \$619  = index[1] ? \$617  : \$618 ;
-  assign \$620  = index[0] ? local__file_parity__17 : local__file_parity__2;
-  assign \$621  = index[0] ? local__file_parity__15 : local__file_parity__13;
-  assign \$622  = index[1] ? \$620  : \$621 ;
-  assign \$623  = index[2] ? \$619  : \$622 ;
-  assign \$624  = \$616  ^ \$623 ;
-  assign \$625  = \$608  | \$624 ;
-  assign \$626  = index[0] ? local__file__30 : local__file__26;
-  assign \$627  = index[0] ? local__file__7 : local__file__29;
-  assign \$628  = index[1] ? \$626  : \$627 ;
-  assign \$629  = index[0] ? local__file__7 : local__file__29;
-  assign \$630  = index[0] ? local__file__30 : local__file__26;
-  assign \$631  = index[1] ? \$629  : \$630 ;
-  assign \$632  = index[2] ? \$628  : \$631 ;
-  assign \$633  = ^ \$632 ;
-  assign \$634  = index[0] ? local__file_parity__30 : local__file_parity__26;
-  assign \$635  = index[0] ? local__file_parity__7 : local__file_parity__29;
-  assign \$636  = index[1] ? \$634  : \$635 ;
-  assign \$637  = index[0] ? local__file_parity__7 : local__file_parity__29;
-  assign \$638  = index[0] ? local__file_parity__30 : local__file_parity__26;
-  assign \$639  = index[1] ? \$637  : \$638 ;
-  assign \$640  = index[2] ? \$636  : \$639 ;
-  assign \$641  = \$633  ^ \$640 ;
-  assign \$642  = \$625  | \$641 ;
-  assign \$643  = index[0] ? local__file__16 : local__file__11;
-  assign \$644  = index[0] ? local__file__28 : local__file__27;
-  assign \$645  = index[1] ? \$643  : \$644 ;
-  assign \$646  = index[0] ? local__file__25 : local__file__24;
-  assign \$647  = index[0] ? local__file__23 : local__file__14;
-  assign \$648  = index[1] ? \$646  : \$647 ;
-  assign \$649  = index[2] ? \$645  : \$648 ;
-  assign \$650  = ^ \$649 ;
-  assign \$651  = index[0] ? local__file_parity__16 : local__file_parity__11;
-  assign \$652  = index[0] ? local__file_parity__28 : local__file_parity__27;
-  assign \$653  = index[1] ? \$651  : \$652 ;
-  assign \$654  = index[0] ? local__file_parity__25 : local__file_parity__24;
-  assign \$655  = index[0] ? local__file_parity__23 : local__file_parity__14;
-  assign \$656  = index[1] ? \$654  : \$655 ;
-  assign \$657  = index[2] ? \$653  : \$656 ;
-  assign \$658  = \$650  ^ \$657 ;
-  assign \$659  = \$642  | \$658 ;
-  assign \$660  = ^ local__file__1;
-  assign \$661  = \$660  ^ local__file_parity__1;
-  assign \$662  = \$659  | \$661 ;
-  assign \$663  = ^ local__file__6;
-  assign \$664  = \$663  ^ local__file_parity__6;
-  assign \$665  = \$662  | \$664 ;
-  assign \$666  = ^ local__file__18;
-  assign \$667  = \$666  ^ local__file_parity__18;
-  assign \$668  = \$665  | \$667 ;
-  assign \$669  = ^ local__file__19;
-  assign \$670  = \$669  ^ local__file_parity__19;
-  assign \$671  = \$668  | \$670 ;
-  assign \$672  = file_perr | \$671 ;
-  assign \$673  = local__status__shoulder_singular == local__file__6[15];
-  assign \$674  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
-  assign \$675  = local__status__wrist_singular == \$674 ;
-  assign \$676  = \$673  & \$675 ;
-  assign \$677  = local__status__sol_chosen == index;
-  assign \$678  = \$676  & \$677 ;
-  assign \$679  = local__status__sol_valid == 8'hff;
-  assign \$680  = \$678  & \$679 ;
-  assign \$681  = $signed(local__status__sol_singular) == $signed({ local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] });
-  assign \$682  = \$680  & \$681 ;
-  assign \$684  = ! local__status__sol_limits;
-  assign \$685  = \$682  & \$684 ;
-  assign \$692  = index[2] ? \$688  : \$691 ;
-  assign \$693  = local__status__joints__0 == \$692 ;
-  assign \$694  = \$685  & \$693 ;
-  assign \$697  = index[1] ? \$695  : \$696 ;
-  assign \$700  = index[1] ? \$698  : \$699 ;
-  assign \$701  = index[2] ? \$697  : \$700 ;
-  assign \$702  = local__status__joints__1 == \$701 ;
-  assign \$703  = \$694  & \$702 ;
-  assign \$706  = index[1] ? \$704  : \$705 ;
-  assign \$709  = index[1] ? \$707  : \$708 ;
-  assign \$710  = index[2] ? \$706  : \$709 ;
-  assign \$711  = local__status__joints__2 == \$710 ;
-  assign \$712  = \$703  & \$711 ;
-  assign \$713  = index[0] ? local__file__13 : local__file__15;
-  assign \$714  = index[0] ? local__file__2 : local__file__17;
-  assign \$715  = index[1] ? \$713  : \$714 ;
-  assign \$716  = index[0] ? local__file__17 : local__file__2;
-  assign \$717  = index[0] ? local__file__15 : local__file__13;
-  assign \$718  = index[1] ? \$716  : \$717 ;
-  assign \$719  = index[2] ? \$715  : \$718 ;
-  assign \$720  = local__status__joints__3 == \$719 ;
-  assign \$721  = \$712  & \$720 ;
-  assign \$722  = index[0] ? local__file__30 : local__file__26;
-  assign \$723  = index[0] ? local__file__7 : local__file__29;
-  assign \$724  = index[1] ? \$722  : \$723 ;
-  assign \$725  = index[0] ? local__file__7 : local__file__29;
-  assign \$726  = index[0] ? local__file__30 : local__file__26;
-  assign \$727  = index[1] ? \$725  : \$726 ;
-  assign \$728  = index[2] ? \$724  : \$727 ;
-  assign \$729  = local__status__joints__4 == \$728 ;
-  assign \$730  = \$721  & \$729 ;
-  assign \$731  = index[0] ? local__file__16 : local__file__11;
-  assign \$732  = index[0] ? local__file__28 : local__file__27;
-  assign \$733  = index[1] ? \$731  : \$732 ;
-  assign \$734  = index[0] ? local__file__25 : local__file__24;
-  assign \$735  = index[0] ? local__file__23 : local__file__14;
-  assign \$736  = index[1] ? \$734  : \$735 ;
-  assign \$737  = index[2] ? \$733  : \$736 ;
-  assign \$738  = local__status__joints__5 == \$737 ;
-  assign \$739  = \$730  & \$738 ;
-  assign \$740  = ~ local__file__1[15];
-  assign \$741  = \$739  & \$740 ;
-  assign \$742  = \$741  & any;
   assign cordic__nd = run & word[0];
   assign arith__nd = run & word[14];
   assign local__results__x_out__file_en = run & word[57];
   assign local__results__y_out__file_en = run & word[64];
   assign local__results__z_out__file_en = run & word[71];
   assign local__results__r_out__file_en = run & word[78];
-  assign \$743  = trace_row + 1'h0;
+  assign \$559  = trace_row + 1'h0;
   assign local__results__x_out__trace_en = run & word[56];
-  assign \$744  = 1'h0 + word[56];
-  assign \$745  = trace_row + \$744 [0];
+  assign \$560  = 1'h0 + word[56];
+  assign \$561  = trace_row + \$560 [0];
   assign local__results__y_out__trace_en = run & word[63];
-  assign \$746  = 1'h0 + word[56];
-  assign \$747  = \$746  + word[63];
-  assign \$748  = trace_row + \$747 [1:0];
+  assign \$562  = 1'h0 + word[56];
+  assign \$563  = \$562  + word[63];
+  assign \$564  = trace_row + \$563 [1:0];
   assign local__results__z_out__trace_en = run & word[70];
-  assign \$749  = 1'h0 + word[56];
-  assign \$750  = \$749  + word[63];
-  assign \$751  = \$750  + word[70];
-  assign \$752  = trace_row + \$751 [1:0];
+  assign \$565  = 1'h0 + word[56];
+  assign \$566  = \$565  + word[63];
+  assign \$567  = \$566  + word[70];
+  assign \$568  = trace_row + \$567 [1:0];
   assign local__results__r_out__trace_en = run & word[77];
-  assign \$753  = 1'h0 + word[56];
-  assign \$754  = \$753  + word[63];
-  assign \$755  = \$754  + word[70];
-  assign \$756  = \$755  + word[77];
-  assign \$757  = step + 1'h1;
-  assign \$758  = \$757  + 1'h1;
-  assign \$759  = ! fsm_state;
-  assign \$760  = fsm_state == 1'h1;
-  assign \$761  = fsm_state == 2'h2;
-  assign \$762  = fsm_state == 2'h3;
-  assign \$763  = fsm_state == 3'h4;
-  assign \$764  = fsm_state == 3'h5;
+  assign \$569  = 1'h0 + word[56];
+  assign \$570  = \$569  + word[63];
+  assign \$571  = \$570  + word[70];
+  assign \$572  = \$571  + word[77];
+  assign \$573  = step + 1'h1;
+  assign \$574  = \$573  + 1'h1;
+  assign \$575  = ! fsm_state;
+  assign \$576  = fsm_state == 1'h1;
+  assign \$577  = fsm_state == 2'h2;
+  assign \$578  = fsm_state == 2'h3;
+  assign \$579  = fsm_state == 3'h4;
+  assign \$580  = fsm_state == 3'h5;
   always @(posedge clk)
-    rom_word <= \$765 ;
+    rom_word <= \$581 ;
   always @(posedge clk)
-    rom_parity <= \$766 ;
+    rom_parity <= \$582 ;
   always @(posedge clk)
-    word <= \$767 ;
+    word <= \$583 ;
   always @(posedge clk)
-    word_parity <= \$768 ;
+    word_parity <= \$584 ;
   always @(posedge clk)
-    parity_err <= \$769 ;
+    parity_err <= \$585 ;
   always @(posedge clk)
-    cordic__x_in <= \$770 ;
+    cordic__x_in <= \$586 ;
   always @(posedge clk)
-    c_x_par <= \$771 ;
+    c_x_par <= \$587 ;
   always @(posedge clk)
-    c_x_from_file <= \$772 ;
+    c_x_from_file <= \$588 ;
   always @(posedge clk)
-    cordic__y_in <= \$773 ;
+    cordic__y_in <= \$589 ;
   always @(posedge clk)
-    c_y_par <= \$774 ;
+    c_y_par <= \$590 ;
   always @(posedge clk)
-    c_y_from_file <= \$775 ;
+    c_y_from_file <= \$591 ;
   always @(posedge clk)
-    cordic__z_in <= \$776 ;
+    cordic__z_in <= \$592 ;
   always @(posedge clk)
-    c_z_par <= \$777 ;
+    c_z_par <= \$593 ;
   always @(posedge clk)
-    c_z_from_file <= \$778 ;
+    c_z_from_file <= \$594 ;
   always @(posedge clk)
-    arith__a_in <= \$779 ;
+    arith__a_in <= \$595 ;
   always @(posedge clk)
-    a_a_par <= \$780 ;
+    a_a_par <= \$596 ;
   always @(posedge clk)
-    a_a_from_file <= \$781 ;
+    a_a_from_file <= \$597 ;
   always @(posedge clk)
-    arith__b_in <= \$782 ;
+    arith__b_in <= \$598 ;
   always @(posedge clk)
-    a_b_par <= \$783 ;
+    a_b_par <= \$599 ;
   always @(posedge clk)
-    a_b_from_file <= \$784 ;
+    a_b_from_file <= \$600 ;
   always @(posedge clk)
-    arith__c_in <= \$785 ;
+    arith__c_in <= \$601 ;
   always @(posedge clk)
-    a_c_par <= \$786 ;
+    a_c_par <= \$602 ;
   always @(posedge clk)
-    a_c_from_file <= \$787 ;
+    a_c_from_file <= \$603 ;
   always @(posedge clk)
-    trace_row <= \$788 ;
+    trace_row <= \$604 ;
   always @(posedge clk)
-    file_perr <= \$789 ;
+    file_perr <= \$605 ;
   always @(posedge clk)
-    flush <= \$790 ;
+    flush <= \$606 ;
   always @(posedge clk)
-    local__status__busy <= \$791 ;
+    local__status__busy <= \$607 ;
   always @(posedge clk)
-    local__status__done <= \$792 ;
+    local__status__done <= \$608 ;
   always @(posedge clk)
-    local__status__err <= \$793 ;
+    local__status__err <= \$609 ;
   always @(posedge clk)
-    local__status__err_code <= \$794 ;
+    local__status__err_code <= \$610 ;
   always @(posedge clk)
-    local__status__cycles <= \$795 ;
+    local__status__cycles <= \$611 ;
   always @(posedge clk)
-    step <= \$796 ;
+    step <= \$612 ;
   always @(posedge clk)
-    local__status__checked <= \$797 ;
+    local__status__checked <= \$613 ;
   always @(posedge clk)
-    local__status__shoulder_singular <= \$798 ;
+    local__status__shoulder_singular <= \$614 ;
   always @(posedge clk)
-    local__status__wrist_singular <= \$799 ;
+    local__status__wrist_singular <= \$615 ;
   always @(posedge clk)
-    local__status__unreachable <= \$800 ;
+    local__status__unreachable <= \$616 ;
   always @(posedge clk)
-    local__status__invalid <= \$801 ;
+    local__status__invalid <= \$617 ;
   always @(posedge clk)
-    local__status__out_of_limits <= \$802 ;
+    local__status__out_of_limits <= \$618 ;
   always @(posedge clk)
-    local__status__input_refused <= \$803 ;
+    local__status__input_refused <= \$619 ;
   always @(posedge clk)
-    fsm_state <= \$804 ;
+    fsm_state <= \$620 ;
   always @(posedge clk)
-    local__status__sol_chosen <= \$805 ;
+    local__status__sol_chosen <= \$621 ;
   always @(posedge clk)
-    local__status__sol_valid <= \$806 ;
+    local__status__sol_valid <= \$622 ;
   always @(posedge clk)
-    local__status__sol_singular <= \$807 ;
+    local__status__sol_singular <= \$623 ;
   always @(posedge clk)
-    local__status__sol_limits <= \$808 ;
+    local__status__sol_limits <= \$624 ;
   always @(posedge clk)
-    local__status__joints__0 <= \$809 ;
+    local__status__joints__0 <= \$625 ;
   always @(posedge clk)
-    local__status__joints__1 <= \$810 ;
+    local__status__joints__1 <= \$626 ;
   always @(posedge clk)
-    local__status__joints__2 <= \$811 ;
+    local__status__joints__2 <= \$627 ;
   always @(posedge clk)
-    local__status__joints__3 <= \$812 ;
+    local__status__joints__3 <= \$628 ;
   always @(posedge clk)
-    local__status__joints__4 <= \$813 ;
+    local__status__joints__4 <= \$629 ;
   always @(posedge clk)
-    local__status__joints__5 <= \$814 ;
+    local__status__joints__5 <= \$630 ;
   assign \$1  = ^ { word_parity, word };
   assign \$2  = word[2] ? 16'h1ccd : cordic__x_out;
   assign \$3  = word[3] ? 16'h0000 : \$2 ;
@@ -4098,6 +3653,126 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   assign \$173  = word[16] ? 1'h0 : \$172 ;
   assign \$174  = word[17] ? 1'h0 : \$173 ;
   assign \$182  = word[18] ? \$174  : 1'h1;
+  assign \$198  = word[19] ? \$182  : 1'h1;
+  assign \$199  = word[20] ? 2'h0 : { 1'h0, \$198  };
+  assign \$200  = { 1'h0, run } & \$199 ;
+  assign \$203  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$204  = word[27] ? 16'h0000 : \$203 ;
+  assign \$205  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$206  = word[25] ? 16'h3244 : cordic__z_out;
+  assign \$207  = word[26] ? \$205  : \$206 ;
+  assign \$208  = word[25] ? arith__r_out : local__file__23;
+  assign \$209  = word[25] ? local__file__22 : local__file__20;
+  assign \$210  = word[26] ? \$208  : \$209 ;
+  assign \$211  = word[27] ? \$207  : \$210 ;
+  assign \$212  = word[28] ? \$204  : \$211 ;
+  assign \$213  = word[25] ? local__file__17 : local__file__16;
+  assign \$214  = word[25] ? local__file__15 : local__file__12;
+  assign \$215  = word[26] ? \$213  : \$214 ;
+  assign \$216  = word[25] ? local__file__11 : local__file__10;
+  assign \$217  = word[25] ? local__file__9 : local__file__8;
+  assign \$218  = word[26] ? \$216  : \$217 ;
+  assign \$219  = word[27] ? \$215  : \$218 ;
+  assign \$220  = word[25] ? local__file__7 : local__file__6;
+  assign \$221  = word[25] ? local__file__5 : local__file__4;
+  assign \$222  = word[26] ? \$220  : \$221 ;
+  assign \$223  = word[25] ? local__file__3 : local__file__2;
+  assign \$224  = word[25] ? local__file__1 : local__file__0;
+  assign \$225  = word[26] ? \$223  : \$224 ;
+  assign \$226  = word[27] ? \$222  : \$225 ;
+  assign \$227  = word[28] ? \$219  : \$226 ;
+  assign \$228  = word[29] ? \$212  : \$227 ;
+  assign \$236  = word[25] ? 1'h0 : local__file_parity__23;
+  assign \$237  = word[25] ? local__file_parity__22 : local__file_parity__20;
+  assign \$238  = word[26] ? \$236  : \$237 ;
+  assign \$239  = word[27] ? 1'h0 : \$238 ;
+  assign \$240  = word[28] ? 2'h0 : { 1'h0, \$239  };
+  assign \$241  = word[25] ? local__file_parity__17 : local__file_parity__16;
+  assign \$242  = word[25] ? local__file_parity__15 : local__file_parity__12;
+  assign \$243  = word[26] ? \$241  : \$242 ;
+  assign \$244  = word[25] ? local__file_parity__11 : local__file_parity__10;
+  assign \$245  = word[25] ? local__file_parity__9 : local__file_parity__8;
+  assign \$246  = word[26] ? \$244  : \$245 ;
+  assign \$247  = word[27] ? \$243  : \$246 ;
+  assign \$248  = word[25] ? local__file_parity__7 : local__file_parity__6;
+  assign \$249  = word[25] ? local__file_parity__5 : local__file_parity__4;
+  assign \$250  = word[26] ? \$248  : \$249 ;
+  assign \$251  = word[25] ? local__file_parity__3 : local__file_parity__2;
+  assign \$252  = word[25] ? local__file_parity__1 : local__file_parity__0;
+  assign \$253  = word[26] ? \$251  : \$252 ;
+  assign \$254  = word[27] ? \$250  : \$253 ;
+  assign \$255  = word[28] ? \$247  : \$254 ;
+  assign \$256  = word[29] ? \$240  : { 1'h0, \$255  };
+  assign \$264  = word[25] ? 1'h0 : 1'h1;
+  assign \$266  = word[26] ? \$264  : 1'h1;
+  assign \$267  = word[27] ? 1'h0 : \$266 ;
+  assign \$268  = word[28] ? 2'h0 : { 1'h0, \$267  };
+  assign \$284  = word[29] ? \$268  : 2'h1;
+  assign \$285  = { 1'h0, run } & \$284 ;
+  assign \$287  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$288  = word[31] ? 16'h0000 : \$287 ;
+  assign \$289  = word[30] ? 16'h1000 : arith__r_out;
+  assign \$290  = word[30] ? local__file__21 : local__file__19;
+  assign \$291  = word[31] ? \$289  : \$290 ;
+  assign \$292  = word[32] ? \$288  : \$291 ;
+  assign \$293  = word[30] ? local__file__18 : local__file__15;
+  assign \$294  = word[30] ? local__file__8 : local__file__5;
+  assign \$295  = word[31] ? \$293  : \$294 ;
+  assign \$296  = word[30] ? local__file__4 : local__file__2;
+  assign \$297  = word[30] ? local__file__1 : local__file__0;
+  assign \$298  = word[31] ? \$296  : \$297 ;
+  assign \$299  = word[32] ? \$295  : \$298 ;
+  assign \$300  = word[33] ? \$292  : \$299 ;
+  assign \$305  = word[30] ? local__file_parity__21 : local__file_parity__19;
+  assign \$306  = word[31] ? 1'h0 : \$305 ;
+  assign \$307  = word[32] ? 2'h0 : { 1'h0, \$306  };
+  assign \$308  = word[30] ? local__file_parity__18 : local__file_parity__15;
+  assign \$309  = word[30] ? local__file_parity__8 : local__file_parity__5;
+  assign \$310  = word[31] ? \$308  : \$309 ;
+  assign \$311  = word[30] ? local__file_parity__4 : local__file_parity__2;
+  assign \$312  = word[30] ? local__file_parity__1 : local__file_parity__0;
+  assign \$313  = word[31] ? \$311  : \$312 ;
+  assign \$314  = word[32] ? \$310  : \$313 ;
+  assign \$315  = word[33] ? \$307  : { 1'h0, \$314  };
+  assign \$321  = word[31] ? 1'h0 : 1'h1;
+  assign \$322  = word[32] ? 2'h0 : { 1'h0, \$321  };
+  assign \$330  = word[33] ? \$322  : 2'h1;
+  assign \$331  = { 1'h0, run } & \$330 ;
+  assign \$333  = trace_row + \$572 [2:0];
+  assign \$334  = ^ cordic__x_in;
+  assign \$335  = \$334  ^ c_x_par;
+  assign \$336  = c_x_from_file & \$335 ;
+  assign \$338  = ^ cordic__y_in;
+  assign \$339  = \$338  ^ c_y_par;
+  assign \$340  = c_y_from_file & \$339 ;
+  assign \$341  = \$337  | \$340 ;
+  assign \$342  = ^ cordic__z_in;
+  assign \$343  = \$342  ^ c_z_par;
+  assign \$344  = c_z_from_file & \$343 ;
+  assign \$345  = \$341  | \$344 ;
+  assign \$346  = ^ arith__a_in;
+  assign \$347  = \$346  ^ a_a_par;
+  assign \$348  = a_a_from_file & \$347 ;
+  assign \$349  = \$345  | \$348 ;
+  assign \$350  = ^ arith__b_in;
+  assign \$351  = \$350  ^ a_b_par;
+  assign \$352  = a_b_from_file & \$351 ;
+  assign \$353  = \$349  | \$352 ;
+  assign \$354  = ^ arith__c_in;
+  assign \$355  = \$354  ^ a_c_par;
+  assign \$356  = a_c_from_file & \$355 ;
+  assign \$357  = \$353  | \$356 ;
+  assign \$358  = local__status__cycles + 1'h1;
+  assign \$359  = 6'h20 + local__refused_input;
+  assign \$360  = step + 1'h1;
+  assign \$362  = local__status__cycles + 1'h1;
+  assign \$363  = word[34] != cordic__rdy;
+  assign \$364  = word[45] != arith__rdy;
+  assign \$365  = \$363  | \$364 ;
+  assign \$366  = word[34] & cordic__err;
+  assign \$367  = word[36:35] != 2'h2;
+  assign \$368  = \$366  & \$367 ;
+  assign \$369  = word[45] & arith__err;
   \ikcordic_axil.coproc.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -4114,422 +3789,422 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$765  = 92'h0000000000000000a0f2000;
+          \$581  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$765  = 92'h000000000000000508f6000;
+          \$581  = 92'h000000000000000508f6000;
       8'h02:
-          \$765  = 92'h0000000000000009a8f6000;
+          \$581  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$765  = 92'h000000000000003b4816000;
+          \$581  = 92'h000000000000003b4816000;
       8'h04:
-          \$765  = 92'h000000000000003b4e26000;
+          \$581  = 92'h000000000000003b4e26000;
       8'h05:
-          \$765  = 92'h0006000000a6003264ce000;
+          \$581  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$765  = 92'h000600000096003b482e01c;
+          \$581  = 92'h000600000096003b482e01c;
       8'h07:
-          \$765  = 92'h0002000000b6003a64e6041;
+          \$581  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$765  = 92'h000e00000002003b4236000;
+          \$581  = 92'h000e00000002003b4236000;
       8'h09:
-          \$765  = 92'h0016000000820035c476000;
+          \$581  = 92'h0016000000820035c476000;
       8'h0a:
-          \$765  = 92'h00020000010600280806000;
+          \$581  = 92'h00020000010600280806000;
       8'h0b:
-          \$765  = 92'h0006000000620035e87e000;
+          \$581  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$765  = 92'h001e000000c60039e876000;
+          \$581  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$765  = 92'h0096000000720014e676000;
+          \$581  = 92'h0096000000720014e676000;
       8'h0e:
-          \$765  = 92'h00020000061a0028c82e000;
+          \$581  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$765  = 92'h00020000011600286816000;
+          \$581  = 92'h00020000011600286816000;
       8'h10:
-          \$765  = 92'h00020000064a0028e836000;
+          \$581  = 92'h00020000064a0028e836000;
       8'h11:
-          \$765  = 92'h00020000067a0028e82e000;
+          \$581  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$765  = 92'h0026000006aa003b481e000;
+          \$581  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$765  = 92'h00020000062a00294e46000;
+          \$581  = 92'h00020000062a00294e46000;
       8'h14:
-          \$765  = 92'h009e00000126002ec8ce3a4;
+          \$581  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$765  = 92'h00020000065a0029684e043;
+          \$581  = 92'h00020000065a0029684e043;
       8'h16:
-          \$765  = 92'h00020000068a00296846000;
+          \$581  = 92'h00020000068a00296846000;
       8'h17:
-          \$765  = 92'h00a600000032003b4876000;
+          \$581  = 92'h00a600000032003b4876000;
       8'h18:
-          \$765  = 92'h00020000063a002b44ce000;
+          \$581  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$765  = 92'h002600000162000dea06000;
+          \$581  = 92'h002600000162000dea06000;
       8'h1a:
-          \$765  = 92'h00020000066a002b48ce000;
+          \$581  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$765  = 92'h002e0000069a0011ea46000;
+          \$581  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$765  = 92'h002e0000060200134826000;
+          \$581  = 92'h002e0000060200134826000;
       8'h1d:
-          \$765  = 92'h00020000070a003a6afe000;
+          \$581  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$765  = 92'h00ae000006ba003b4246000;
+          \$581  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$765  = 92'h00020000072a003a64fe000;
+          \$581  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$765  = 92'h0002000006ca00296226000;
+          \$581  = 92'h0002000006ca00296226000;
       8'h21:
-          \$765  = 92'h002f6c05f75a1b7b08d6000;
+          \$581  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$765  = 92'h00360000071a0019622e000;
+          \$581  = 92'h00360000071a0019622e000;
       8'h23:
-          \$765  = 92'h002e000005f20038a8fe000;
+          \$581  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$765  = 92'h00020000073a002a622e000;
+          \$581  = 92'h00020000073a002a622e000;
       8'h25:
-          \$765  = 92'h00ae000006da00274c86000;
+          \$581  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$765  = 92'h0036000000e200282a8e000;
+          \$581  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$765  = 92'h0002000006ea0028ec26000;
+          \$581  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$765  = 92'h002e0000076a00274886000;
+          \$581  = 92'h002e0000076a00274886000;
       8'h29:
-          \$765  = 92'h00020000074a0010aace000;
+          \$581  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$765  = 92'h00020000078a003a6cfe000;
+          \$581  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$765  = 92'h002e000000f2003b423d884;
+          \$581  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$765  = 92'h0002000006fa002b4ecc809;
+          \$581  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$765  = 92'h0002000007ba003a6afca8d;
+          \$581  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$765  = 92'h00060000077a003b4256001;
+          \$581  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$765  = 92'h00160001f79a26faced6320;
+          \$581  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$765  = 92'h003e00000042003ae636041;
+          \$581  = 92'h003e00000042003ae636041;
       8'h31:
-          \$765  = 92'h0006000007ea00084606000;
+          \$581  = 92'h0006000007ea00084606000;
       8'h32:
-          \$765  = 92'h0016000007ca003b4c5e000;
+          \$581  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$765  = 92'h004600000012003b4e66000;
+          \$581  = 92'h004600000012003b4e66000;
       8'h34:
-          \$765  = 92'h00ae0000017200386ece000;
+          \$581  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$765  = 92'h004e00000182003a46ce000;
+          \$581  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$765  = 92'h00ae000007aa003a4686000;
+          \$581  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$765  = 92'h004e000000220038663e000;
+          \$581  = 92'h004e000000220038663e000;
       8'h38:
-          \$765  = 92'h005600000052003aa626000;
+          \$581  = 92'h005600000052003aa626000;
       8'h39:
-          \$765  = 92'h0002000001e2002a4e1e000;
+          \$581  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$765  = 92'h0002000001c20028681e000;
+          \$581  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$765  = 92'h0002000003c20028681e000;
+          \$581  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$765  = 92'h0002000003e2002a481e000;
+          \$581  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$765  = 92'h001e000005c200084886000;
+          \$581  = 92'h001e000005c200084886000;
       8'h3e:
-          \$765  = 92'h0002000001f2003b4cce000;
+          \$581  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$765  = 92'h0002000001d2003b44ce000;
+          \$581  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$765  = 92'h0002000003d2003b44ce000;
+          \$581  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$765  = 92'h0002000003f2003b44ce000;
+          \$581  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$765  = 92'h0006000007da003804fe000;
+          \$581  = 92'h0006000007da003804fe000;
       8'h43:
-          \$765  = 92'h001600000202003b4236000;
+          \$581  = 92'h001600000202003b4236000;
       8'h44:
-          \$765  = 92'h00020000021200382426380;
+          \$581  = 92'h00020000021200382426380;
       8'h45:
-          \$765  = 92'h00160000041200383016041;
+          \$581  = 92'h00160000041200383016041;
       8'h46:
-          \$765  = 92'h00020258b402367b510609c;
+          \$581  = 92'h00020258b402367b510609c;
       8'h47:
-          \$765  = 92'h0002000af7fa326a6002041;
+          \$581  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$765  = 92'h0006000df882347b4d06000;
+          \$581  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$765  = 92'h0f0200000812003b4102000;
+          \$581  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$765  = 92'hf0036c000932287a80ea000;
+          \$581  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$765  = 92'h00000000000000392e8e000;
+          \$581  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$765  = 92'h000e0000080a003b5106000;
+          \$581  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h4e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h4f:
-          \$765  = 92'h004e00000152003920ca000;
+          \$581  = 92'h004e00000152003920ca000;
       8'h50:
-          \$765  = 92'h330200000832003b5106000;
+          \$581  = 92'h330200000832003b5106000;
       8'h51:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h52:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h53:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h54:
-          \$765  = 92'hcc02000008c2003b4102000;
+          \$581  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h56:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h57:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h58:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h59:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5a:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5b:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5c:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h5f:
-          \$765  = 92'h00004c000000447a20da000;
+          \$581  = 92'h00004c000000447a20da000;
       8'h60:
-          \$765  = 92'h00000000000000388eee000;
+          \$581  = 92'h00000000000000388eee000;
       8'h61:
-          \$765  = 92'h0000cc00000084792ede000;
+          \$581  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$765  = 92'h00000000000000398eee000;
+          \$581  = 92'h00000000000000398eee000;
       8'h63:
-          \$765  = 92'h00000000000000390e1e000;
+          \$581  = 92'h00000000000000390e1e000;
       8'h64:
-          \$765  = 92'h009e0000023200391055900;
+          \$581  = 92'h009e0000023200391055900;
       8'h65:
-          \$765  = 92'h00ae000005d2003910cd18d;
+          \$581  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$765  = 92'h001600000432003b5105901;
+          \$581  = 92'h001600000432003b5105901;
       8'h67:
-          \$765  = 92'h0046000005e2003900c9219;
+          \$581  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$765  = 92'h030200000822003b510418d;
+          \$581  = 92'h030200000822003b510418d;
       8'h69:
-          \$765  = 92'h0c02000008b2003b4100219;
+          \$581  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$765  = 92'hc00200000972003b4102001;
+          \$581  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h6c:
-          \$765  = 92'h300200000942003b4102000;
+          \$581  = 92'h300200000942003b4102000;
       8'h6d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h6e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h6f:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h70:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h71:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h72:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h73:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h74:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h75:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h76:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h77:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h78:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h79:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7a:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7b:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7c:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h7f:
-          \$765  = 92'h0000005810004c7b40d2000;
+          \$581  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$765  = 92'h000001781000484b44d6000;
+          \$581  = 92'h000001781000484b44d6000;
       8'h81:
-          \$765  = 92'h000001f810008c7b4ad6000;
+          \$581  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$765  = 92'h000001b810004a7b44d6000;
+          \$581  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$765  = 92'h000002f81000885b44d6000;
+          \$581  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$765  = 92'h000201d812728a7b4ad629c;
+          \$581  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$765  = 92'h009e000002d2003b445e041;
+          \$581  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$765  = 92'h000200000472003b446629c;
+          \$581  = 92'h000200000472003b446629c;
       8'h87:
-          \$765  = 92'h0002000002e2003b45063d5;
+          \$581  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$765  = 92'h009e000004d2003b4102041;
+          \$581  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$765  = 92'h0002000004e2003b4102394;
+          \$581  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$765  = 92'h0002000002a2003b41023cd;
+          \$581  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$765  = 92'h0002000004a2003b41023d9;
+          \$581  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$765  = 92'h000000000000003b4102041;
+          \$581  = 92'h000000000000003b4102041;
       8'h8d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h8e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h8f:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h90:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h91:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h92:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h93:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h94:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h95:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h96:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h97:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h98:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h99:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9a:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9b:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9c:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9d:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9e:
-          \$765  = 92'h000000000000003b4102000;
+          \$581  = 92'h000000000000003b4102000;
       8'h9f:
-          \$765  = 92'h0000bc001000517b20d2400;
+          \$581  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$765  = 92'h000000000000003aa24e041;
+          \$581  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$765  = 92'h0000dc001000917b2ed6410;
+          \$581  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$765  = 92'h0000040000005e7a02de041;
+          \$581  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$765  = 92'h000000000000003aae5e000;
+          \$581  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$765  = 92'h0096040002c29e7a0ede000;
+          \$581  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$765  = 92'h00770c000322577aaede000;
+          \$581  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$765  = 92'h009f1c0004c2977aaede000;
+          \$581  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$765  = 92'h000200000302000b4ece000;
+          \$581  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$765  = 92'h001600000522001e0a4e000;
+          \$581  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$765  = 92'h000200000502001b4cce000;
+          \$581  = 92'h000200000502001b4cce000;
       8'haa:
-          \$765  = 92'h007600000332001e0a66000;
+          \$581  = 92'h007600000332001e0a66000;
       8'hab:
-          \$765  = 92'h005e0000053200220c5e000;
+          \$581  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$765  = 92'h007e00000312003aacce000;
+          \$581  = 92'h007e00000312003aacce000;
       8'had:
-          \$765  = 92'h006e00000352001dae76000;
+          \$581  = 92'h006e00000352001dae76000;
       8'hae:
-          \$765  = 92'h00be00000512003aacce000;
+          \$581  = 92'h00be00000512003aacce000;
       8'haf:
-          \$765  = 92'h007e00000362001dae66000;
+          \$581  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$765  = 92'h00160000055200220c0e000;
+          \$581  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$765  = 92'h008600000342001e6c76000;
+          \$581  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$765  = 92'h007600000382001dcc66000;
+          \$581  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$765  = 92'h00860000054200224c7e000;
+          \$581  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$765  = 92'h00be0000039200224c4e000;
+          \$581  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$765  = 92'h008e000005620021cc7e000;
+          \$581  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$765  = 92'h005e000003a20021cc4e000;
+          \$581  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$765  = 92'h0086000003b2003a0c5e000;
+          \$581  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$765  = 92'h00c60000058200395066000;
+          \$581  = 92'h00c60000058200395066000;
       8'hb9:
-          \$765  = 92'h00ce00000592003a106e000;
+          \$581  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$765  = 92'h00dfac0005a2527a9106000;
+          \$581  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$765  = 92'h00e6000005b20038eeae000;
+          \$581  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$765  = 92'h8103dc000842927a9106000;
+          \$581  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$765  = 92'h01020000086200380eae000;
+          \$581  = 92'h01020000086200380eae000;
       8'hbe:
-          \$765  = 92'h42020000087200395096000;
+          \$581  = 92'h42020000087200395096000;
       8'hbf:
-          \$765  = 92'h00f600000372003a100e000;
+          \$581  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$765  = 92'h4102000008520038f0c6000;
+          \$581  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$765  = 92'h003e000005720039509e000;
+          \$581  = 92'h003e000005720039509e000;
       8'hc2:
-          \$765  = 92'h820200000892003a107e000;
+          \$581  = 92'h820200000892003a107e000;
       8'hc3:
-          \$765  = 92'h0202000008a2003810c6000;
+          \$581  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$765  = 92'h2402000008d2003950a6000;
+          \$581  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$765  = 92'h1402000008e2003950b6000;
+          \$581  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$765  = 92'h0402000008f2003950be000;
+          \$581  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$765  = 92'h1802000009020039504e000;
+          \$581  = 92'h1802000009020039504e000;
       8'hc8:
-          \$765  = 92'h28020000091200395076000;
+          \$581  = 92'h28020000091200395076000;
       8'hc9:
-          \$765  = 92'h080200000922003b5106000;
+          \$581  = 92'h080200000922003b5106000;
       8'hca:
-          \$765  = 92'h100200000952003b4102000;
+          \$581  = 92'h100200000952003b4102000;
       8'hcb:
-          \$765  = 92'h200200000962003b4102000;
+          \$581  = 92'h200200000962003b4102000;
       8'hcc:
-          \$765  = 92'h400200000982003b4102000;
+          \$581  = 92'h400200000982003b4102000;
       8'hcd:
-          \$765  = 92'h800200000992003b4102000;
+          \$581  = 92'h800200000992003b4102000;
       default:
-          \$765  = 92'h00000000000000000000000;
+          \$581  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$765  = 92'h00000000000000000000000;
+      \$581  = 92'h00000000000000000000000;
     end
   end
   always @* begin
@@ -4537,604 +4212,604 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h01:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h02:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h03:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h04:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h05:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h06:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h07:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h08:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h09:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h0a:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h0b:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h0c:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h0d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h0e:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h0f:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h10:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h11:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h12:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h13:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h14:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h15:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h16:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h17:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h18:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h19:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h1a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h1b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h1c:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h1d:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h1e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h1f:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h20:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h21:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h22:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h23:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h24:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h25:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h26:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h27:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h28:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h29:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h2a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h2b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h2c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h2d:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h2e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h2f:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h30:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h31:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h32:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h33:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h34:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h35:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h36:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h37:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h38:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h39:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h3a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h3b:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h3c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h3d:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h3e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h3f:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h40:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h41:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h42:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h43:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h44:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h45:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h46:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h47:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h48:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h49:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h4f:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h50:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h51:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h52:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h53:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h54:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h55:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h56:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h57:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h58:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h59:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h5f:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h60:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h61:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h62:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h63:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h64:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h65:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h66:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h67:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h68:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h69:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h6a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h6b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h6c:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h6d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h6e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h6f:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h70:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h71:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h72:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h73:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h74:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h75:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h76:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h77:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h78:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h79:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h7f:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h80:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h81:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h82:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h83:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h84:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h85:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h86:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h87:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h88:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h89:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'h8a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h8b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h8c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h8d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h8e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h8f:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h90:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h91:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h92:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h93:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h94:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h95:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h96:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h97:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h98:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h99:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9a:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9b:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9c:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9d:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9e:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'h9f:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'ha0:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'ha1:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha2:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha3:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha4:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha5:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'ha6:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha7:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'ha8:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'ha9:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'haa:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hab:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hac:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'had:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hae:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'haf:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb0:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hb1:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb2:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hb3:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb4:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb5:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hb6:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb7:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb8:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hb9:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hba:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hbb:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hbc:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hbd:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hbe:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hbf:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc0:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc1:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc2:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc3:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc4:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc5:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hc6:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc7:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc8:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hc9:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hca:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hcb:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       8'hcc:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
       8'hcd:
-          \$766  = 1'h1;
+          \$582  = 1'h1;
       default:
-          \$766  = 1'h0;
+          \$582  = 1'h0;
     endcase
     if (rst) begin
-      \$766  = 1'h0;
+      \$582  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     if (run) begin
-      \$767  = rom_word;
+      \$583  = rom_word;
     end else begin
-      \$767  = 92'h0000000000000000a0f2000;
+      \$583  = 92'h0000000000000000a0f2000;
     end
     if (rst) begin
-      \$767  = 92'h00000000000000000000000;
+      \$583  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
     (* full_case = 1 *)
     if (run) begin
-      \$768  = rom_parity;
+      \$584  = rom_parity;
     end else begin
-      \$768  = 1'h1;
+      \$584  = 1'h1;
     end
     if (rst) begin
-      \$768  = 1'h0;
+      \$584  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$769  = \$1 ;
+    \$585  = \$1 ;
     if (rst) begin
-      \$769  = 1'h0;
+      \$585  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$770  = \$12 ;
+    \$586  = \$12 ;
     if (rst) begin
-      \$770  = 16'h0000;
+      \$586  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$771  = \$23 [0];
+    \$587  = \$23 [0];
     if (rst) begin
-      \$771  = 1'h0;
+      \$587  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$772  = \$35 [0];
+    \$588  = \$35 [0];
     if (rst) begin
-      \$772  = 1'h0;
+      \$588  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$773  = \$46 ;
+    \$589  = \$46 ;
     if (rst) begin
-      \$773  = 16'h0000;
+      \$589  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$774  = \$57 [0];
+    \$590  = \$57 [0];
     if (rst) begin
-      \$774  = 1'h0;
+      \$590  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$775  = \$69 [0];
+    \$591  = \$69 [0];
     if (rst) begin
-      \$775  = 1'h0;
+      \$591  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$776  = \$75 ;
+    \$592  = \$75 ;
     if (rst) begin
-      \$776  = 16'h0000;
+      \$592  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$777  = \$81 [0];
+    \$593  = \$81 [0];
     if (rst) begin
-      \$777  = 1'h0;
+      \$593  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$778  = \$88 [0];
+    \$594  = \$88 [0];
     if (rst) begin
-      \$778  = 1'h0;
+      \$594  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$779  = \$125 ;
+    \$595  = \$125 ;
     if (rst) begin
-      \$779  = 16'h0000;
+      \$595  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$780  = \$162 [0];
+    \$596  = \$162 [0];
     if (rst) begin
-      \$780  = 1'h0;
+      \$596  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$781  = \$200 [0];
+    \$597  = \$200 [0];
     if (rst) begin
-      \$781  = 1'h0;
+      \$597  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$782  = \$228 ;
+    \$598  = \$228 ;
     if (rst) begin
-      \$782  = 16'h0000;
+      \$598  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$783  = \$256 [0];
+    \$599  = \$256 [0];
     if (rst) begin
-      \$783  = 1'h0;
+      \$599  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$784  = \$285 [0];
+    \$600  = \$285 [0];
     if (rst) begin
-      \$784  = 1'h0;
+      \$600  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$785  = \$300 ;
+    \$601  = \$300 ;
     if (rst) begin
-      \$785  = 16'h0000;
+      \$601  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$786  = \$315 [0];
+    \$602  = \$315 [0];
     if (rst) begin
-      \$786  = 1'h0;
+      \$602  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$787  = \$331 [0];
+    \$603  = \$331 [0];
     if (rst) begin
-      \$787  = 1'h0;
+      \$603  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$788  = trace_row;
+    \$604  = trace_row;
     if (\$332 ) begin
-      \$788  = 8'h1f;
+      \$604  = 8'h1f;
     end
     if (run) begin
-      \$788  = \$333 [7:0];
+      \$604  = \$333 [7:0];
     end
     if (rst) begin
-      \$788  = 8'h00;
+      \$604  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$789  = \$357 ;
+    \$605  = \$357 ;
     if (rst) begin
-      \$789  = 1'h0;
+      \$605  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$790  = 1'h0;
+    \$606  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5142,315 +4817,265 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
           /* empty */;
       3'h2:
           if (parity_err) begin
-            \$790  = 1'h1;
+            \$606  = 1'h1;
           end else if (file_perr) begin
-            \$790  = 1'h1;
+            \$606  = 1'h1;
           end else if (\$365 ) begin
-            \$790  = 1'h1;
+            \$606  = 1'h1;
           end else if (\$372 ) begin
-            \$790  = 1'h1;
+            \$606  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$790  = 1'h0;
+      \$606  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$791  = local__status__busy;
+    \$607  = local__status__busy;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$791  = 1'h1;
+            \$607  = 1'h1;
           end
       3'h1:
-          \$791  = 1'h0;
+          \$607  = 1'h0;
       3'h2:
           if (parity_err) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end else if (file_perr) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end else if (\$365 ) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end else if (\$372 ) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end
       3'h3:
           if (parity_err) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end else if (file_perr) begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end
       3'h4:
           casez ({ file_perr, 1'h0 })
             2'b1?:
-                \$791  = 1'h0;
+                \$607  = 1'h0;
           endcase
       3'h5:
-          (* full_case = 1 *)
           if (\$398 ) begin
-            \$791  = 1'h0;
-          end else begin
-            \$791  = 1'h0;
+            \$607  = 1'h0;
           end
     endcase
     if (rst) begin
-      \$791  = 1'h0;
+      \$607  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$792  = local__status__done;
+    \$608  = local__status__done;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end
       3'h1:
           /* empty */;
       3'h2:
           if (parity_err) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end else if (file_perr) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end else if (\$365 ) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end else if (\$372 ) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end
       3'h3:
           if (parity_err) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end else if (file_perr) begin
-            \$792  = 1'h0;
+            \$608  = 1'h0;
           end
       3'h4:
           casez ({ file_perr, 1'h0 })
             2'b1?:
-                \$792  = 1'h0;
+                \$608  = 1'h0;
           endcase
       3'h5:
-          (* full_case = 1 *)
           if (\$398 ) begin
             (* full_case = 1 *)
             if (\$513 ) begin
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$792  = 1'h1;
-            end
-          end else begin
-            (* full_case = 1 *)
-            if (\$672 ) begin
-              \$792  = 1'h0;
-            end else if (\$742 ) begin
-            end else begin
-              \$792  = 1'h0;
+              \$608  = 1'h1;
             end
           end
     endcase
     if (rst) begin
-      \$792  = 1'h0;
+      \$608  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$793  = local__status__err;
+    \$609  = local__status__err;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$793  = 1'h0;
+            \$609  = 1'h0;
           end
       3'h1:
-          \$793  = 1'h1;
+          \$609  = 1'h1;
       3'h2:
           if (parity_err) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end else if (file_perr) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end else if (\$365 ) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end else if (\$372 ) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end
       3'h3:
           if (parity_err) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end else if (file_perr) begin
-            \$793  = 1'h1;
+            \$609  = 1'h1;
           end
       3'h4:
           casez ({ file_perr, 1'h0 })
             2'b1?:
-                \$793  = 1'h1;
+                \$609  = 1'h1;
           endcase
       3'h5:
-          (* full_case = 1 *)
           if (\$398 ) begin
             if (\$513 ) begin
-              \$793  = 1'h1;
+              \$609  = 1'h1;
             end else if (local__file__1[15]) begin
-              \$793  = 1'h1;
+              \$609  = 1'h1;
             end else if (\$514 ) begin
-              \$793  = 1'h1;
-            end
-          end else begin
-            (* full_case = 1 *)
-            if (\$672 ) begin
-              \$793  = 1'h1;
-            end else if (\$742 ) begin
-            end else begin
-              \$793  = 1'h1;
+              \$609  = 1'h1;
             end
           end
     endcase
     if (rst) begin
-      \$793  = 1'h0;
+      \$609  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$794  = local__status__err_code;
+    \$610  = local__status__err_code;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$794  = 16'h0000;
+            \$610  = 16'h0000;
           end
       3'h1:
-          \$794  = { 9'h000, \$359  };
+          \$610  = { 9'h000, \$359  };
       3'h2:
           if (parity_err) begin
-            \$794  = 16'h0005;
+            \$610  = 16'h0005;
           end else if (file_perr) begin
-            \$794  = 16'h0006;
+            \$610  = 16'h0006;
           end else if (\$365 ) begin
-            \$794  = { 13'h0000, \$374  };
+            \$610  = { 12'h000, \$374  };
           end else if (\$372 ) begin
-            \$794  = { 6'h00, \$393  };
+            \$610  = { 6'h00, \$393  };
           end
       3'h3:
           if (parity_err) begin
-            \$794  = 16'h0005;
+            \$610  = 16'h0005;
           end else if (file_perr) begin
-            \$794  = 16'h0006;
+            \$610  = 16'h0006;
           end
       3'h4:
           casez ({ file_perr, 1'h0 })
             2'b1?:
-                \$794  = 16'h0006;
+                \$610  = 16'h0006;
           endcase
       3'h5:
-          (* full_case = 1 *)
           if (\$398 ) begin
             if (\$513 ) begin
-              \$794  = 16'h0006;
+              \$610  = 16'h0006;
             end else if (local__file__1[15]) begin
-              \$794  = 16'h0003;
+              \$610  = 16'h0003;
             end else if (\$514 ) begin
-              \$794  = 16'h0004;
-            end
-          end else begin
-            (* full_case = 1 *)
-            if (\$672 ) begin
-              \$794  = 16'h0006;
-            end else if (\$742 ) begin
-            end else begin
-              \$794  = 16'h0007;
+              \$610  = 16'h0004;
             end
           end
     endcase
     if (rst) begin
-      \$794  = 16'h0000;
+      \$610  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$795  = local__status__cycles;
+    \$611  = local__status__cycles;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$795  = 16'h0001;
+            \$611  = 16'h0001;
           end
       3'h1:
-          \$795  = \$358 [15:0];
+          \$611  = \$358 [15:0];
       3'h2:
           if (\$361 ) begin
-            \$795  = \$362 [15:0];
+            \$611  = \$362 [15:0];
           end
       3'h3:
           if (\$394 ) begin
-            \$795  = \$395 [15:0];
+            \$611  = \$395 [15:0];
           end
       3'h4:
           if (\$396 ) begin
-            \$795  = \$397 [15:0];
+            \$611  = \$397 [15:0];
           end
       3'h5:
           if (\$398 ) begin
-            \$795  = \$399 [15:0];
+            \$611  = \$399 [15:0];
           end
     endcase
     if (rst) begin
-      \$795  = 16'h0000;
+      \$611  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$796  = step;
+    \$612  = step;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$796  = 8'h00;
+            \$612  = 8'h00;
           end
       3'h1:
           /* empty */;
       3'h2:
-          \$796  = \$360 [7:0];
+          \$612  = \$360 [7:0];
     endcase
     if (rst) begin
-      \$796  = 8'h00;
+      \$612  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$797  = local__status__checked;
+    \$613  = local__status__checked;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$797  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          (* full_case = 1 *)
-          if (\$398 ) begin
-          end else begin
-            (* full_case = 1 *)
-            if (\$672 ) begin
-            end else if (\$742 ) begin
-              \$797  = 1'h1;
-            end else begin
-              \$797  = 1'h0;
-            end
+            \$613  = 1'h0;
           end
     endcase
     if (rst) begin
-      \$797  = 1'h0;
+      \$613  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$798  = local__status__shoulder_singular;
+    \$614  = local__status__shoulder_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$798  = 1'h0;
+            \$614  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -5467,21 +5092,21 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$798  = local__file__6[15];
+              \$614  = local__file__6[15];
             end
           end
     endcase
     if (rst) begin
-      \$798  = 1'h0;
+      \$614  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$799  = local__status__wrist_singular;
+    \$615  = local__status__wrist_singular;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$799  = 1'h0;
+            \$615  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -5498,21 +5123,21 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$799  = \$515 ;
+              \$615  = \$515 ;
             end
           end
     endcase
     if (rst) begin
-      \$799  = 1'h0;
+      \$615  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$800  = local__status__unreachable;
+    \$616  = local__status__unreachable;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$800  = 1'h0;
+            \$616  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -5521,20 +5146,20 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
           end else if (file_perr) begin
           end else if (\$365 ) begin
           end else if (\$372 ) begin
-            \$800  = \$381 ;
+            \$616  = \$381 ;
           end
     endcase
     if (rst) begin
-      \$800  = 1'h0;
+      \$616  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$801  = local__status__invalid;
+    \$617  = local__status__invalid;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$801  = 1'h0;
+            \$617  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -5548,21 +5173,21 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
           if (\$398 ) begin
             if (\$513 ) begin
             end else if (local__file__1[15]) begin
-              \$801  = 1'h1;
+              \$617  = 1'h1;
             end
           end
     endcase
     if (rst) begin
-      \$801  = 1'h0;
+      \$617  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$802  = local__status__out_of_limits;
+    \$618  = local__status__out_of_limits;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$802  = 1'h0;
+            \$618  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -5577,83 +5202,83 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             if (\$513 ) begin
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
-              \$802  = 1'h1;
+              \$618  = 1'h1;
             end
           end
     endcase
     if (rst) begin
-      \$802  = 1'h0;
+      \$618  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$803  = local__status__input_refused;
+    \$619  = local__status__input_refused;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
-            \$803  = 1'h0;
+            \$619  = 1'h0;
           end
       3'h1:
-          \$803  = 1'h1;
+          \$619  = 1'h1;
     endcase
     if (rst) begin
-      \$803  = 1'h0;
+      \$619  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$804  = fsm_state;
+    \$620  = fsm_state;
     casez (fsm_state)
       3'h0:
           if (local__start) begin
             (* full_case = 1 *)
             if (local__refused) begin
-              \$804  = 3'h1;
+              \$620  = 3'h1;
             end else begin
-              \$804  = 3'h2;
+              \$620  = 3'h2;
             end
           end
       3'h1:
-          \$804  = 3'h0;
+          \$620  = 3'h0;
       3'h2:
           if (parity_err) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end else if (file_perr) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end else if (\$365 ) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end else if (\$372 ) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end else if (\$373 ) begin
-            \$804  = 3'h3;
+            \$620  = 3'h3;
           end
       3'h3:
         begin
-          \$804  = 3'h4;
+          \$620  = 3'h4;
           if (parity_err) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end else if (file_perr) begin
-            \$804  = 3'h0;
+            \$620  = 3'h0;
           end
         end
       3'h4:
         begin
-          \$804  = 3'h5;
+          \$620  = 3'h5;
           casez ({ file_perr, 1'h0 })
             2'b1?:
-                \$804  = 3'h0;
+                \$620  = 3'h0;
           endcase
         end
       3'h5:
-          \$804  = 3'h0;
+          \$620  = 3'h0;
     endcase
     if (rst) begin
-      \$804  = 3'h0;
+      \$620  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$805  = local__status__sol_chosen;
+    \$621  = local__status__sol_chosen;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5672,17 +5297,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$805  = index;
+              \$621  = index;
             end
           end
     endcase
     if (rst) begin
-      \$805  = 3'h0;
+      \$621  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$806  = local__status__sol_valid;
+    \$622  = local__status__sol_valid;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5701,17 +5326,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$806  = 8'hff;
+              \$622  = 8'hff;
             end
           end
     endcase
     if (rst) begin
-      \$806  = 8'h00;
+      \$622  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$807  = local__status__sol_singular;
+    \$623  = local__status__sol_singular;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5730,17 +5355,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$807  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+              \$623  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
             end
           end
     endcase
     if (rst) begin
-      \$807  = 8'h00;
+      \$623  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$808  = local__status__sol_limits;
+    \$624  = local__status__sol_limits;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5759,17 +5384,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$808  = \$516 ;
+              \$624  = \$516 ;
             end
           end
     endcase
     if (rst) begin
-      \$808  = 8'h00;
+      \$624  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$809  = local__status__joints__0;
+    \$625  = local__status__joints__0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5788,17 +5413,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$809  = \$523 ;
+              \$625  = \$523 ;
             end
           end
     endcase
     if (rst) begin
-      \$809  = 16'h0000;
+      \$625  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$810  = local__status__joints__1;
+    \$626  = local__status__joints__1;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5817,17 +5442,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$810  = \$530 ;
+              \$626  = \$530 ;
             end
           end
     endcase
     if (rst) begin
-      \$810  = 16'h0000;
+      \$626  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$811  = local__status__joints__2;
+    \$627  = local__status__joints__2;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5846,17 +5471,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$811  = \$537 ;
+              \$627  = \$537 ;
             end
           end
     endcase
     if (rst) begin
-      \$811  = 16'h0000;
+      \$627  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$812  = local__status__joints__3;
+    \$628  = local__status__joints__3;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5875,17 +5500,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$812  = \$544 ;
+              \$628  = \$544 ;
             end
           end
     endcase
     if (rst) begin
-      \$812  = 16'h0000;
+      \$628  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$813  = local__status__joints__4;
+    \$629  = local__status__joints__4;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5904,17 +5529,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$813  = \$551 ;
+              \$629  = \$551 ;
             end
           end
     endcase
     if (rst) begin
-      \$813  = 16'h0000;
+      \$629  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$16 ) begin end
-    \$814  = local__status__joints__5;
+    \$630  = local__status__joints__5;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -5933,12 +5558,12 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
             end else if (local__file__1[15]) begin
             end else if (\$514 ) begin
             end else begin
-              \$814  = \$558 ;
+              \$630  = \$558 ;
             end
           end
     endcase
     if (rst) begin
-      \$814  = 16'h0000;
+      \$630  = 16'h0000;
     end
   end
   always @* begin
@@ -5990,7 +5615,7 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
       3'h1:
           /* empty */;
       3'h2:
-          rom_addr = \$758 [7:0];
+          rom_addr = \$574 [7:0];
     endcase
   end
   always @* begin
@@ -6010,7 +5635,7 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
     endcase
   end
   assign local__relatch = 1'h0;
-  assign trace_off_next = \$756 [2:0];
+  assign trace_off_next = \$572 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -6020,17 +5645,17 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$744 [0];
-  assign trace_off_z_out = \$747 [1:0];
-  assign trace_off_r_out = \$751 [1:0];
+  assign trace_off_y_out = \$560 [0];
+  assign trace_off_z_out = \$563 [1:0];
+  assign trace_off_r_out = \$567 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
   assign \run$168  = run;
   assign restarting = 1'h0;
-  assign local__results__x_out__trace_addr = \$743 [7:0];
-  assign local__results__y_out__trace_addr = \$745 [7:0];
-  assign local__results__z_out__trace_addr = \$748 [7:0];
-  assign local__results__r_out__trace_addr = \$752 [7:0];
+  assign local__results__x_out__trace_addr = \$559 [7:0];
+  assign local__results__y_out__trace_addr = \$561 [7:0];
+  assign local__results__z_out__trace_addr = \$564 [7:0];
+  assign local__results__r_out__trace_addr = \$568 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -6222,7 +5847,7 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   assign \$332  = local__latch;
   assign \$337  = \$336 ;
   assign \$361  = 1'h1;
-  assign \$374  = 3'h2;
+  assign \$374  = 4'h2;
   assign \$380  = 1'h1;
   assign \$381  = \$379 ;
   assign \$393  = \$392 ;
@@ -6272,49 +5897,6 @@ module \ikcordic_axil.coproc.cm (rst, cordic__nd, arith__nd, local__results__x_o
   assign \$532  = local__file__22;
   assign \$534  = local__file__9;
   assign \$535  = local__file__22;
-  assign \$559  = local__file__3;
-  assign \$560  = local__file__3;
-  assign \$561  = \$560 ;
-  assign \$562  = local__file__5;
-  assign \$563  = local__file__5;
-  assign \$564  = \$563 ;
-  assign \$567  = local__file_parity__3;
-  assign \$568  = local__file_parity__3;
-  assign \$569  = \$568 ;
-  assign \$570  = local__file_parity__5;
-  assign \$571  = local__file_parity__5;
-  assign \$572  = \$571 ;
-  assign \$575  = local__file__21;
-  assign \$576  = local__file__8;
-  assign \$578  = local__file__12;
-  assign \$579  = local__file__4;
-  assign \$583  = local__file_parity__21;
-  assign \$584  = local__file_parity__8;
-  assign \$586  = local__file_parity__12;
-  assign \$587  = local__file_parity__4;
-  assign \$592  = local__file__9;
-  assign \$593  = local__file__22;
-  assign \$595  = local__file__9;
-  assign \$596  = local__file__22;
-  assign \$600  = local__file_parity__9;
-  assign \$601  = local__file_parity__22;
-  assign \$603  = local__file_parity__9;
-  assign \$604  = local__file_parity__22;
-  assign \$683  = 8'h00;
-  assign \$686  = local__file__3;
-  assign \$687  = local__file__3;
-  assign \$688  = \$687 ;
-  assign \$689  = local__file__5;
-  assign \$690  = local__file__5;
-  assign \$691  = \$690 ;
-  assign \$695  = local__file__21;
-  assign \$696  = local__file__8;
-  assign \$698  = local__file__12;
-  assign \$699  = local__file__4;
-  assign \$704  = local__file__9;
-  assign \$705  = local__file__22;
-  assign \$707  = local__file__9;
-  assign \$708  = local__file__22;
   assign clear = starting;
 endmodule
 

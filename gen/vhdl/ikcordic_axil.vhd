@@ -4315,8 +4315,8 @@ architecture rtl of ikcordic_axil is
   signal coproc_cm_local_status_done_reduce_bool : std_logic;
   signal coproc_cm_local_status_err : std_logic := '0';
   signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_err_code_add : unsigned(6 downto 0);
-  signal coproc_cm_local_status_err_code_add_2 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_add_2 : unsigned(6 downto 0);
   signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_2 : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
@@ -5144,8 +5144,8 @@ architecture rtl of ikcordic_axil is
   signal t57 : std_logic;
   signal t58 : std_logic;
   signal t59 : std_logic;
-  signal t60 : unsigned(7 downto 0);
-  signal t61 : unsigned(2 downto 0);
+  signal t60 : unsigned(2 downto 0);
+  signal t61 : unsigned(7 downto 0);
   signal t62 : std_logic;
   signal t63 : std_logic;
   signal t64 : std_logic;
@@ -5167,10 +5167,10 @@ architecture rtl of ikcordic_axil is
   signal t80 : std_logic;
   signal t81 : std_logic;
   signal t82 : std_logic;
-  signal t83 : unsigned(15 downto 0);
+  signal t83 : std_logic;
   signal t84 : std_logic;
   signal t85 : std_logic;
-  signal t86 : std_logic;
+  signal t86 : unsigned(15 downto 0);
   signal t87 : std_logic;
   signal t88 : std_logic;
   signal t89 : std_logic;
@@ -5253,41 +5253,41 @@ architecture rtl of ikcordic_axil is
   signal t166 : std_logic;
   signal t167 : std_logic;
   signal t168 : std_logic;
-  signal t169 : unsigned(15 downto 0);
-  signal t170 : unsigned(15 downto 0);
-  signal t171 : unsigned(15 downto 0);
-  signal t172 : unsigned(15 downto 0);
-  signal t173 : unsigned(15 downto 0);
-  signal t174 : unsigned(15 downto 0);
+  signal t169 : std_logic;
+  signal t170 : std_logic;
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
+  signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
   signal t180 : std_logic;
-  signal t181 : std_logic;
+  signal t181 : unsigned(15 downto 0);
   signal t182 : unsigned(15 downto 0);
   signal t183 : unsigned(15 downto 0);
   signal t184 : unsigned(15 downto 0);
   signal t185 : unsigned(15 downto 0);
-  signal t186 : std_logic;
+  signal t186 : unsigned(15 downto 0);
   signal t187 : std_logic;
   signal t188 : std_logic;
   signal t189 : std_logic;
   signal t190 : std_logic;
-  signal t191 : unsigned(15 downto 0);
-  signal t192 : unsigned(15 downto 0);
-  signal t193 : unsigned(15 downto 0);
+  signal t191 : std_logic;
+  signal t192 : std_logic;
+  signal t193 : std_logic;
   signal t194 : unsigned(15 downto 0);
   signal t195 : unsigned(15 downto 0);
   signal t196 : unsigned(15 downto 0);
-  signal t197 : std_logic;
-  signal t198 : std_logic;
-  signal t199 : std_logic;
-  signal t200 : std_logic;
-  signal t201 : std_logic;
-  signal t202 : std_logic;
-  signal t203 : std_logic;
+  signal t197 : unsigned(15 downto 0);
+  signal t198 : unsigned(15 downto 0);
+  signal t199 : unsigned(15 downto 0);
+  signal t200 : unsigned(15 downto 0);
+  signal t201 : unsigned(15 downto 0);
+  signal t202 : unsigned(15 downto 0);
+  signal t203 : unsigned(15 downto 0);
   signal t204 : unsigned(15 downto 0);
   signal t205 : unsigned(15 downto 0);
   signal t206 : std_logic;
@@ -6061,12 +6061,12 @@ begin
   coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_cm_word(32) = '1' else coproc_arith_c_in_mux_12;
   coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_cm_word(33) = '1' else coproc_arith_c_in_mux_13;
   coproc_arith_op <= coproc_cm_word(24 downto 21);
-  coproc_cm_a_a_from_file_mux_3 <= '0' when coproc_cm_word(15) = '1' else '1';
-  coproc_cm_a_a_from_file_mux_4 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_from_file_mux_3;
-  coproc_cm_a_a_from_file_mux_5 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_from_file_mux_4;
-  coproc_cm_a_a_from_file_mux_6 <= coproc_cm_a_a_from_file_mux_5 when coproc_cm_word(18) = '1' else '1';
-  coproc_cm_a_a_from_file_mux <= coproc_cm_a_a_from_file_mux_6 when coproc_cm_word(19) = '1' else '1';
-  coproc_cm_a_a_from_file_mux_2 <= '0' when coproc_cm_word(20) = '1' else coproc_cm_a_a_from_file_mux;
+  coproc_cm_a_a_from_file_mux <= '0' when coproc_cm_word(15) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_2 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_from_file_mux;
+  coproc_cm_a_a_from_file_mux_3 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_from_file_mux_2;
+  coproc_cm_a_a_from_file_mux_4 <= coproc_cm_a_a_from_file_mux_3 when coproc_cm_word(18) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_5 <= coproc_cm_a_a_from_file_mux_4 when coproc_cm_word(19) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_6 <= '0' when coproc_cm_word(20) = '1' else coproc_cm_a_a_from_file_mux_5;
   coproc_cm_a_a_par_mux <= '0' when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_29;
   coproc_cm_a_a_par_mux_2 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux;
   coproc_cm_a_a_par_mux_3 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_2;
@@ -6192,7 +6192,7 @@ begin
   coproc_cm_chooser_index_lt <= '1' when signed(coproc_cm_chooser_choose0_d1) < signed(coproc_cm_chooser_choose0_d0) else '0';
   coproc_cm_chooser_run <= '1' when coproc_cm_fsm_state = unsigned'("010") else '0';
   coproc_arith_nd <= coproc_cm_chooser_run and coproc_cm_word(14);
-  coproc_cm_a_a_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_a_from_file_mux_2;
+  coproc_cm_a_a_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_a_from_file_mux_6;
   coproc_cm_a_b_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_b_from_file_mux_5;
   coproc_cm_a_c_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_c_from_file_mux_3;
   coproc_cm_c_x_from_file_next <= coproc_cm_chooser_run and coproc_cm_c_x_from_file_mux_4;
@@ -6318,7 +6318,7 @@ begin
   coproc_cm_local_results_z_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(71);
   coproc_cm_local_results_z_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(70);
   coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
-  coproc_cm_local_status_err_code_add <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
+  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
   coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
   coproc_cm_local_status_input_refused_next <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
   coproc_cm_local_status_invalid_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
@@ -6566,13 +6566,18 @@ begin
         coproc_io_to_fixed_raw64(51 downto 36));
   t6 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t25 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+  t20 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
-  t27 <= '1' when unsigned'(coproc_cm_any &
+  t26 <= '1' when unsigned'(coproc_cm_any &
         coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
   coproc_io_h_px_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
-  t60 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_rom_addr_add <= t60 + unsigned'("00000001");
+  t60 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t60(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t60 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
+  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t61 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_rom_addr_add <= t61 + unsigned'("00000001");
   coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
   coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
   coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
@@ -7048,71 +7053,66 @@ begin
         coproc_cm_rom_word_eq_35 & coproc_cm_rom_word_eq_34 & coproc_cm_rom_word_eq_33 &
         coproc_cm_rom_word_eq_32 & coproc_cm_rom_word_eq_31 &
         coproc_cm_rom_word_eq_30) /= 0 else '0';
-  coproc_cm_step_next <= t60 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
-  t61 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
-  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t61(1 downto 0), 8);
-  coproc_cm_trace_off_next <= t61 + resize(coproc_cm_word(77 downto 77), 3);
-  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
-  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
-  t62 <= coproc_cm_word(45) and coproc_arith_err;
-  t65 <= coproc_cm_word(34) and coproc_cordic_err;
-  t67 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t68 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t69 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t63 <= t62 and t69;
-  t70 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t64 <= t65 and t70;
+  coproc_cm_step_next <= t61 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
+  t63 <= coproc_cm_word(34) and coproc_cordic_err;
+  t65 <= coproc_cm_word(45) and coproc_arith_err;
+  t67 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t62 <= t65 and t67;
+  t68 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t64 <= t63 and t68;
   coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t64 = '1' else coproc_cm_word(55 downto 48);
-  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
-  t71 <= t67 or t68;
-  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
-        t71) /= unsigned'("11") else '0';
-  t72 <= t64 or t63;
-  coproc_arith_sclr_mux <= '1' when t71 = '1' else t72;
+  coproc_cm_local_status_err_code_add <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
+  t69 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t70 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t71 <= t64 or t62;
+  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t71 = '1' else unsigned'("11");
+  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
+        t71) /= unsigned'("10") else '0';
+  t82 <= t69 or t70;
+  coproc_arith_sclr_mux <= '1' when t82 = '1' else t71;
   coproc_arith_sclr_mux_2 <= '1' when coproc_cm_file_perr = '1' else coproc_arith_sclr_mux;
   coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux_2;
-  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t72 = '1' else unsigned'("11");
-  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t71 = '1' else coproc_cm_fsm_state_mux_4;
+  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t82 = '1' else coproc_cm_fsm_state_mux_4;
   coproc_cm_fsm_state_mux_6 <= unsigned'("00") when coproc_cm_file_perr = '1' else coproc_cm_fsm_state_mux_5;
   coproc_cm_fsm_state_mux_7 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_6;
   coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err &
-        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t72 & t71) /= unsigned'("100000") else '0';
+        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t71 & t82) /= unsigned'("100000") else '0';
   with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
       unsigned'("0" & coproc_cm_fsm_state_mux_8) when "000",
       unsigned'("0" & coproc_cm_fsm_state_mux_7) when "010",
       coproc_cm_fsm_state_mux_3 when "011",
       coproc_cm_fsm_state_mux when "100",
       unsigned'("000") when others;
-  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
-        t72) /= unsigned'("10") else '0';
-  t30 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t72 &
-        t71) /= unsigned'("10000") else '0';
-  t83 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
-  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t83;
-  t84 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
-  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t84;
-  with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
-      coproc_cm_local_status_err_mux when "011",
-      t84 when "100",
-      '1' when "101" | "001" | "010",
-      '0' when others;
-  t85 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
-  t86 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
-  coproc_cm_chooser_step <= '1' when unsigned'(t86 & t85) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t86 & t85 &
+  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
+        t82) /= unsigned'("11") else '0';
+  t27 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t71 &
+        t82) /= unsigned'("10000") else '0';
+  t83 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  t84 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t84 & t83) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t84 & t83 &
         coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t87 <= '1' when coproc_cm_fsm_state = 0 else '0';
-  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t87 = '1' else coproc_cm_local_status_cycles_add;
-  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t87 &
+  t85 <= '1' when coproc_cm_fsm_state = 0 else '0';
+  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t85 = '1' else coproc_cm_local_status_cycles_add;
+  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t85 &
         coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
-  coproc_cm_local_status_done_reduce_bool <= '1' when unsigned'(t87 & coproc_cm_chooser_run & t86 &
-        t85 & coproc_cm_local_status_invalid_next) /= 0 else '0';
+  coproc_cm_local_status_done_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+        t85 & coproc_cm_chooser_run & t84 & t83) /= 0 else '0';
   coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        t87) /= 0 else '0';
-  t21 <= '1' when unsigned'(t87 & coproc_cm_chooser_run) /= 0 else '0';
-  t22 <= '1' when unsigned'(t87 & coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t28 <= '1' when unsigned'(t87 & coproc_cm_chooser_run & t86 & t85 & t6) /= 0 else '0';
+        t85) /= 0 else '0';
+  t18 <= '1' when unsigned'(t85 & coproc_cm_chooser_run & t84 & t83 & t6) /= 0 else '0';
+  t21 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t85) /= 0 else '0';
+  t23 <= '1' when unsigned'(t85 & coproc_cm_chooser_run) /= 0 else '0';
+  t86 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
+  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t86;
+  t87 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
+  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t87;
+  with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
+      coproc_cm_local_status_err_mux when "011",
+      t87 when "100",
+      '1' when "101" | "001" | "010",
+      '0' when others;
   t88 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_done;
   coproc_cm_local_status_done_mux <= '0' when coproc_cm_parity_err = '1' else t88;
   with coproc_cm_fsm_state select coproc_cm_local_status_done_next <=
@@ -7143,58 +7143,58 @@ begin
   t103 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
   t104 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
   t105 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
-  t106 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
-  t107 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
-  t108 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
-  t109 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
-  t110 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
-  t111 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
-  t112 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
-  t113 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
-  t114 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
-  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
-  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
-  t117 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
-  t118 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
-  t119 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
-  t120 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
-  t121 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
-  t122 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
-  t123 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
-  t124 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
-  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
-  t126 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
-  t127 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
-  t128 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
-  t129 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
-  t130 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
-  t131 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
-  t132 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
-  t133 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
-  t134 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
-  t135 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
-  t136 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
-  t137 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
-  t138 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
-  t139 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
-  t140 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
-  t141 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
-  t142 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
-  t143 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
-  t144 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
-  t145 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
-  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
-  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
-  t148 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
-  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
-  t150 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
-  t151 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
-  t152 <= '1' when coproc_cm_rom_addr = 0 else '0';
-  coproc_cm_rom_parity_next <= '1' when unsigned'(t152 & t151 & t150 & t149 & t148 & t147 & t142 &
-        t141 & t140 & t139 & t138 & t137 & t136 & t135 & t146 & t145 & t144 & t134 & t133 & t132 &
-        t131 & t130 & t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 &
-        t118 & t117 & t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 &
-        t143 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 &
+  t106 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
+  t107 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
+  t108 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
+  t109 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
+  t110 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
+  t111 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
+  t112 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
+  t113 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
+  t114 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
+  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
+  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
+  t117 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  t118 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  t119 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  t120 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  t121 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  t122 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
+  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t126 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
+  t127 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
+  t128 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
+  t129 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
+  t130 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
+  t131 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
+  t132 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
+  t133 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
+  t134 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
+  t135 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
+  t136 <= '1' when coproc_cm_rom_addr = 0 else '0';
+  t137 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
+  t138 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  t139 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  t140 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  t141 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  t142 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  t143 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  t144 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  t145 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  t148 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  t150 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  t151 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  t152 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  coproc_cm_rom_parity_next <= '1' when unsigned'(t136 & t135 & t134 & t133 & t132 & t131 & t130 &
+        t129 & t128 & t127 & t126 & t152 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 &
+        t117 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t144 & t143 & t142 & t141 & t140 &
+        t139 & t138 & t137 & t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 &
+        t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 &
         t92 & t91 & t90) /= 0 else '0';
   t153 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_0_next) = '1' else '0';
   t155 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_2_next) = '1' else '0';
@@ -7204,8 +7204,8 @@ begin
   t162 <= '1' when ikc_reduce_xor(coproc_cm_local_file_19) = '1' else '0';
   t163 <= coproc_cm_word(36 downto 35) when t64 = '1' else coproc_cm_word(47 downto 46);
   t66 <= '1' when t163 = unsigned'("01") else '0';
-  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t66 = '1' else coproc_cm_local_status_err_code_add_2;
-  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t71 = '1' else coproc_cm_local_status_err_code_mux_8;
+  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t66 = '1' else coproc_cm_local_status_err_code_add;
+  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t82 = '1' else coproc_cm_local_status_err_code_mux_8;
   coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code_mux_4;
   coproc_cm_local_status_err_code_mux_6 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_5;
   coproc_cm_local_status_unreachable_next <= t66 when coproc_cm_chooser_run = '1' else '0';
@@ -7214,80 +7214,80 @@ begin
   t166 <= coproc_cm_local_file_parity_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_4;
   t167 <= t165 when coproc_cm_chooser_index(2) = '1' else t166;
   t168 <= coproc_cm_local_file_parity_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_22;
-  t169 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
-  t170 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  t169 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
+  t170 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
   t171 <= t169 when coproc_cm_chooser_index(1) = '1' else t170;
-  t172 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
-  t173 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  t172 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
+  t173 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
   t174 <= t172 when coproc_cm_chooser_index(1) = '1' else t173;
-  coproc_cm_local_status_joints_3_next <= t171 when coproc_cm_chooser_index(2) = '1' else t174;
-  t156 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
-  t175 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
-  t176 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
-  t177 <= t175 when coproc_cm_chooser_index(1) = '1' else t176;
-  t178 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
-  t179 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
-  t180 <= t178 when coproc_cm_chooser_index(1) = '1' else t179;
-  t181 <= t177 when coproc_cm_chooser_index(2) = '1' else t180;
-  t183 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
-  t184 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
-  t182 <= t184 when coproc_cm_chooser_index(1) = '1' else t183;
-  t185 <= t183 when coproc_cm_chooser_index(1) = '1' else t184;
-  coproc_cm_local_status_joints_4_next <= t182 when coproc_cm_chooser_index(2) = '1' else t185;
-  t157 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_4_next) = '1' else '0';
-  t187 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
-  t188 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
-  t186 <= t188 when coproc_cm_chooser_index(1) = '1' else t187;
-  t189 <= t187 when coproc_cm_chooser_index(1) = '1' else t188;
-  t190 <= t186 when coproc_cm_chooser_index(2) = '1' else t189;
-  t191 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
-  t192 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
-  t193 <= t191 when coproc_cm_chooser_index(1) = '1' else t192;
-  t194 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
-  t195 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
-  t196 <= t194 when coproc_cm_chooser_index(1) = '1' else t195;
-  coproc_cm_local_status_joints_5_next <= t193 when coproc_cm_chooser_index(2) = '1' else t196;
+  t175 <= t171 when coproc_cm_chooser_index(2) = '1' else t174;
+  t177 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
+  t178 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
+  t176 <= t178 when coproc_cm_chooser_index(1) = '1' else t177;
+  t179 <= t177 when coproc_cm_chooser_index(1) = '1' else t178;
+  t180 <= t176 when coproc_cm_chooser_index(2) = '1' else t179;
+  t181 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
+  t182 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
+  t183 <= t181 when coproc_cm_chooser_index(1) = '1' else t182;
+  t184 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
+  t185 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
+  t186 <= t184 when coproc_cm_chooser_index(1) = '1' else t185;
+  coproc_cm_local_status_joints_5_next <= t183 when coproc_cm_chooser_index(2) = '1' else t186;
   t158 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_5_next) = '1' else '0';
-  t197 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
-  t198 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
-  t199 <= t197 when coproc_cm_chooser_index(1) = '1' else t198;
-  t200 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
-  t201 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
-  t202 <= t200 when coproc_cm_chooser_index(1) = '1' else t201;
-  t203 <= t199 when coproc_cm_chooser_index(2) = '1' else t202;
-  t204 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
-  t205 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
-  coproc_cm_local_status_joints_1_next <= t204 when coproc_cm_chooser_index(2) = '1' else t205;
+  t187 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
+  t188 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
+  t189 <= t187 when coproc_cm_chooser_index(1) = '1' else t188;
+  t190 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
+  t191 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
+  t192 <= t190 when coproc_cm_chooser_index(1) = '1' else t191;
+  t193 <= t189 when coproc_cm_chooser_index(2) = '1' else t192;
+  t194 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
+  t195 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
+  coproc_cm_local_status_joints_1_next <= t194 when coproc_cm_chooser_index(2) = '1' else t195;
   t154 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_1_next) = '1' else '0';
+  t196 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
+  t197 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  t198 <= t196 when coproc_cm_chooser_index(1) = '1' else t197;
+  t199 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
+  t200 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  t201 <= t199 when coproc_cm_chooser_index(1) = '1' else t200;
+  coproc_cm_local_status_joints_3_next <= t198 when coproc_cm_chooser_index(2) = '1' else t201;
+  t156 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
+  t203 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  t204 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  t202 <= t204 when coproc_cm_chooser_index(1) = '1' else t203;
+  t205 <= t203 when coproc_cm_chooser_index(1) = '1' else t204;
+  coproc_cm_local_status_joints_4_next <= t202 when coproc_cm_chooser_index(2) = '1' else t205;
+  t157 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_4_next) = '1' else '0';
   t206 <= t153 xor t164;
   t207 <= t154 xor t167;
-  t73 <= t206 or t207;
+  t72 <= t206 or t207;
   t208 <= t155 xor t168;
-  t74 <= t73 or t208;
-  t209 <= t156 xor t181;
-  t75 <= t74 or t209;
-  t210 <= t157 xor t190;
-  t76 <= t75 or t210;
-  t211 <= t158 xor t203;
-  t77 <= t76 or t211;
+  t73 <= t72 or t208;
+  t209 <= t156 xor t175;
+  t74 <= t73 or t209;
+  t210 <= t157 xor t180;
+  t75 <= t74 or t210;
+  t211 <= t158 xor t193;
+  t76 <= t75 or t211;
   t212 <= t159 xor coproc_cm_local_file_parity_1;
-  t78 <= t77 or t212;
+  t77 <= t76 or t212;
   t213 <= t160 xor coproc_cm_local_file_parity_6;
-  t79 <= t78 or t213;
+  t78 <= t77 or t213;
   t214 <= t161 xor coproc_cm_local_file_parity_18;
-  t80 <= t79 or t214;
+  t79 <= t78 or t214;
   t215 <= t162 xor coproc_cm_local_file_parity_19;
-  t81 <= t80 or t215;
-  t82 <= coproc_cm_file_perr or t81;
-  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t82 = '1' else coproc_cm_local_status_err_code_mux;
+  t80 <= t79 or t215;
+  t81 <= coproc_cm_file_perr or t80;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t81 = '1' else coproc_cm_local_status_err_code_mux;
   with coproc_cm_fsm_state select coproc_cm_local_status_err_code_next <=
       unsigned'("0000000000000" & coproc_cm_local_status_err_code_mux_2) when "101",
-      t83 when "100",
+      t86 when "100",
       coproc_cm_local_status_err_code_mux_3 when "011",
       unsigned'("000000" & coproc_cm_local_status_err_code_mux_6) when "010",
-      unsigned'("000000000" & coproc_cm_local_status_err_code_add) when "001",
+      unsigned'("000000000" & coproc_cm_local_status_err_code_add_2) when "001",
       unsigned'("0000000000000000") when others;
-  t26 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t82) /= unsigned'("11") else '0';
+  t22 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t81) /= unsigned'("11") else '0';
   t216 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
   coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t216 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t216 = '1' else unsigned'("00");
@@ -7471,7 +7471,7 @@ begin
   coproc_io_start_request <= coproc_io_write_start or coproc_io_start_waiting;
   coproc_cm_local_start <= coproc_io_start_request and coproc_cm_local_start_not;
   coproc_cm_chooser_clear_mux_2 <= coproc_cm_chooser_clear_mux when coproc_cm_local_start = '1' else '0';
-  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t87 = '1' else '0';
+  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t85 = '1' else '0';
   coproc_cm_local_file_0_next <= coproc_io_h_py when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_1_next <= coproc_io_h_px when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
@@ -7506,26 +7506,26 @@ begin
         coproc_cm_chooser_clear) /= 0 else '0';
   coproc_io_bus_err_and <= coproc_cm_local_start and coproc_cm_local_status_busy;
   coproc_io_start_waiting_next <= coproc_io_start_request and coproc_io_fw_converting;
-  t29 <= '1' when unsigned'(t87 & coproc_cm_local_start) /= unsigned'("10") else '0';
-  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t28 & t29 &
+  t19 <= '1' when unsigned'(t85 & coproc_cm_local_start) /= unsigned'("10") else '0';
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t18 & t19 &
         coproc_cm_fsm_state_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t28 & t29 &
-        t30) = unsigned'("111") else '0';
-  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t29 &
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t18 & t19 &
+        t27) = unsigned'("111") else '0';
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t19 &
         coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t29 & t25 & t26 & t27 & t30 &
+  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t19 & t20 & t22 & t26 & t27 &
         coproc_cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
-  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t29 &
+  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t19 &
         coproc_cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t29 & t26 & t22 &
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t19 & t22 & t21 &
         coproc_cm_local_status_invalid_ne) = unsigned'("1111") else '0';
-  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t29 & t25 & t26 & t22 &
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t19 & t20 & t22 & t21 &
         coproc_cm_local_status_out_of_limits_ne) = unsigned'("11111") else '0';
-  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t29 &
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t19 &
         coproc_cm_local_status_unreachable_ne & coproc_cm_local_status_unreachable_ne_2 &
         coproc_cm_local_status_unreachable_ne_3 & coproc_cm_local_status_unreachable_ne_4 &
-        t21) = unsigned'("111111") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t29 & t21) = unsigned'("11") else '0';
+        t23) = unsigned'("111111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t19 & t23) = unsigned'("11") else '0';
   t282 <= coproc_io_bus_first and bridge_rd;
   t283 <= t282 and t344;
   t353 <= unsigned'("0000000000000000") when t223 = '1' else coproc_io_gdb_reg;
@@ -8410,14 +8410,15 @@ begin
   t44 <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
   t45 <= '1' when unsigned'(coproc_cm_word(20) & rst) /= 0 else '0';
   t48 <= not coproc_cm_chooser_run;
-  t47 <= '1' when unsigned'(rst & t48) /= 0 else '0';
+  t46 <= '1' when unsigned'(rst & t48) /= 0 else '0';
   t50 <= not coproc_cm_local_file_1(15);
   t8 <= '1' when unsigned'(t54 & bridge_access_gap) /= 0 else '0';
-  t24 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next & t87 & coproc_cm_chooser_run &
-        t86 & t85 & coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t23 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t82 &
+  t25 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next & t85 & coproc_cm_chooser_run & t84 &
+        t83) /= 0 else '0';
+  t24 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t81 &
         coproc_cm_local_file_1(15)) /= unsigned'("1100") else '0';
-  t51 <= not t82;
+  t51 <= not t81;
   t42 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t50 &
         t51) = unsigned'("1111") else '0';
   t287 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
@@ -8456,7 +8457,7 @@ begin
   t258 <= coproc_cm_local_results_z_out_file_en and t315;
   t317 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
   t260 <= coproc_cm_local_results_y_out_file_en and t317;
-  t36 <= '1' when unsigned'(t261 & t260) /= 0 else '0';
+  t34 <= '1' when unsigned'(t261 & t260) /= 0 else '0';
   t319 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
   t262 <= coproc_cm_local_results_r_out_file_en and t319;
   t320 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
@@ -8467,7 +8468,7 @@ begin
   t265 <= coproc_cm_local_results_z_out_file_en and t322;
   t323 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
   t266 <= coproc_cm_local_results_x_out_file_en and t323;
-  t35 <= '1' when unsigned'(t268 & t267 & t266) /= 0 else '0';
+  t33 <= '1' when unsigned'(t268 & t267 & t266) /= 0 else '0';
   t326 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
   t269 <= coproc_cm_local_results_r_out_file_en and t326;
   t327 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
@@ -8485,27 +8486,27 @@ begin
   t334 <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
   t229 <= coproc_cm_local_results_r_out_file_en and t334;
   t41 <= '1' when unsigned'(t55 & bridge_access_low) = unsigned'("11") else '0';
-  t9 <= '1' when unsigned'(coproc_cm_chooser_clear & t236 & t235) /= 0 else '0';
-  t10 <= '1' when unsigned'(coproc_cm_chooser_clear & t253 & t252) /= 0 else '0';
-  t11 <= '1' when unsigned'(coproc_cm_chooser_clear & t234) /= 0 else '0';
-  t12 <= '1' when unsigned'(coproc_cm_chooser_clear & t240 & t239) /= 0 else '0';
-  t13 <= '1' when unsigned'(coproc_cm_chooser_clear & t231 & t233 & t232) /= 0 else '0';
-  t14 <= '1' when unsigned'(coproc_cm_chooser_clear & t238) /= 0 else '0';
-  t15 <= '1' when unsigned'(coproc_cm_chooser_clear & t230) /= 0 else '0';
-  t16 <= '1' when unsigned'(coproc_cm_chooser_clear & t241) /= 0 else '0';
-  t17 <= '1' when unsigned'(coproc_cm_chooser_clear & t251 & t250 & t249) /= 0 else '0';
-  t18 <= '1' when unsigned'(coproc_cm_chooser_clear & t248) /= 0 else '0';
-  t19 <= '1' when unsigned'(coproc_cm_chooser_clear & t229) /= 0 else '0';
-  t20 <= '1' when unsigned'(coproc_cm_chooser_clear & t237) /= 0 else '0';
-  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t247 & t246 & t245 & t244) /= 0 else '0';
-  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t255 & t254) /= 0 else '0';
-  t33 <= '1' when unsigned'(coproc_cm_chooser_clear & t243) /= 0 else '0';
-  t34 <= '1' when unsigned'(coproc_cm_chooser_clear & t242) /= 0 else '0';
-  t37 <= '1' when unsigned'(coproc_cm_chooser_clear & t259 & t258) /= 0 else '0';
-  t38 <= '1' when unsigned'(coproc_cm_chooser_clear & t257 & t256) /= 0 else '0';
-  t39 <= '1' when unsigned'(t29 & t25 & t26 & t22 & t27) = unsigned'("11111") else '0';
-  t40 <= '1' when unsigned'(t29 & t23 & t30 & t24) = unsigned'("1111") else '0';
-  t46 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
+  t9 <= '1' when unsigned'(coproc_cm_chooser_clear & t231 & t233 & t232) /= 0 else '0';
+  t10 <= '1' when unsigned'(coproc_cm_chooser_clear & t248) /= 0 else '0';
+  t11 <= '1' when unsigned'(coproc_cm_chooser_clear & t238) /= 0 else '0';
+  t12 <= '1' when unsigned'(coproc_cm_chooser_clear & t230) /= 0 else '0';
+  t13 <= '1' when unsigned'(coproc_cm_chooser_clear & t237) /= 0 else '0';
+  t14 <= '1' when unsigned'(coproc_cm_chooser_clear & t229) /= 0 else '0';
+  t15 <= '1' when unsigned'(coproc_cm_chooser_clear & t236 & t235) /= 0 else '0';
+  t16 <= '1' when unsigned'(coproc_cm_chooser_clear & t247 & t246 & t245 & t244) /= 0 else '0';
+  t17 <= '1' when unsigned'(coproc_cm_chooser_clear & t234) /= 0 else '0';
+  t28 <= '1' when unsigned'(coproc_cm_chooser_clear & t243) /= 0 else '0';
+  t29 <= '1' when unsigned'(coproc_cm_chooser_clear & t242) /= 0 else '0';
+  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t251 & t250 & t249) /= 0 else '0';
+  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t241) /= 0 else '0';
+  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t240 & t239) /= 0 else '0';
+  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t259 & t258) /= 0 else '0';
+  t36 <= '1' when unsigned'(coproc_cm_chooser_clear & t257 & t256) /= 0 else '0';
+  t37 <= '1' when unsigned'(coproc_cm_chooser_clear & t255 & t254) /= 0 else '0';
+  t38 <= '1' when unsigned'(coproc_cm_chooser_clear & t253 & t252) /= 0 else '0';
+  t39 <= '1' when unsigned'(t19 & t20 & t22 & t21 & t26) = unsigned'("11111") else '0';
+  t40 <= '1' when unsigned'(t19 & t24 & t27 & t25) = unsigned'("1111") else '0';
+  t47 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
   t43 <= '1' when unsigned'(coproc_io_fw_last & t280 & t52) = unsigned'("111") else '0';
 
   -- coproc_arith: its own entity, ikcordic_axil_coproc_arith
@@ -8564,7 +8565,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax0 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax0_and_2 = '1' then
         coproc_cm_chooser_bmax0 <= unsigned(coproc_arith_r_out);
@@ -8575,7 +8576,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax1 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax1_and_2 = '1' then
         coproc_cm_chooser_bmax1 <= unsigned(coproc_arith_r_out);
@@ -8586,7 +8587,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax2 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax2_and_2 = '1' then
         coproc_cm_chooser_bmax2 <= unsigned(coproc_arith_r_out);
@@ -8597,7 +8598,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax3 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax3_and_2 = '1' then
         coproc_cm_chooser_bmax3 <= unsigned(coproc_arith_r_out);
@@ -8608,7 +8609,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax4 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax4_and_2 = '1' then
         coproc_cm_chooser_bmax4 <= unsigned(coproc_arith_r_out);
@@ -8619,7 +8620,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax5 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax5_and_2 = '1' then
         coproc_cm_chooser_bmax5 <= unsigned(coproc_arith_r_out);
@@ -8630,7 +8631,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax6 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax6_and_2 = '1' then
         coproc_cm_chooser_bmax6 <= unsigned(coproc_arith_r_out);
@@ -8641,7 +8642,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t46 = '1' then
+      if t47 = '1' then
         coproc_cm_chooser_bmax7 <= "0000000000000000";
       elsif coproc_cm_chooser_bmax7_and_2 = '1' then
         coproc_cm_chooser_bmax7 <= unsigned(coproc_arith_r_out);
@@ -9334,50 +9335,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_14 <= "0000000000000000";
-        coproc_cm_local_file_parity_14 <= '0';
+        coproc_cm_local_file_12 <= "0000000000000000";
+        coproc_cm_local_file_parity_12 <= '0';
       elsif t10 = '1' then
-        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
-        coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_3 <= "0000000000000000";
-        coproc_cm_local_file_parity_3 <= '0';
-      elsif t11 = '1' then
-        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
-        coproc_cm_local_file_parity_3 <= coproc_cm_local_file_parity_3_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_7 <= "0000000000000000";
-        coproc_cm_local_file_parity_7 <= '0';
-      elsif t12 = '1' then
-        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
-        coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_2 <= "0000000000000000";
-        coproc_cm_local_file_parity_2 <= '0';
-      elsif t13 = '1' then
-        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
-        coproc_cm_local_file_parity_2 <= coproc_cm_local_file_parity_2_next;
+        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
+        coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
       end if;
     end if;
   end process;
@@ -9388,7 +9350,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_6 <= "0000000000000000";
         coproc_cm_local_file_parity_6 <= '0';
-      elsif t14 = '1' then
+      elsif t11 = '1' then
         coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
         coproc_cm_local_file_parity_6 <= coproc_cm_local_file_parity_6_next;
       end if;
@@ -9401,7 +9363,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_1 <= "0000000000000000";
         coproc_cm_local_file_parity_1 <= '0';
-      elsif t15 = '1' then
+      elsif t12 = '1' then
         coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
         coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
       end if;
@@ -9412,37 +9374,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_8 <= "0000000000000000";
-        coproc_cm_local_file_parity_8 <= '0';
-      elsif t16 = '1' then
-        coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
-        coproc_cm_local_file_parity_8 <= coproc_cm_local_file_parity_8_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_13 <= "0000000000000000";
-        coproc_cm_local_file_parity_13 <= '0';
-      elsif t17 = '1' then
-        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
-        coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_12 <= "0000000000000000";
-        coproc_cm_local_file_parity_12 <= '0';
-      elsif t18 = '1' then
-        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
-        coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
+        coproc_cm_local_file_5 <= "0000000000000000";
+        coproc_cm_local_file_parity_5 <= '0';
+      elsif t13 = '1' then
+        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
+        coproc_cm_local_file_parity_5 <= coproc_cm_local_file_parity_5_next;
       end if;
     end if;
   end process;
@@ -9453,9 +9389,48 @@ begin
       if rst = '1' then
         coproc_cm_local_file_0 <= "0000000000000000";
         coproc_cm_local_file_parity_0 <= '0';
-      elsif t19 = '1' then
+      elsif t14 = '1' then
         coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
         coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_4 <= "0000000000000000";
+        coproc_cm_local_file_parity_4 <= '0';
+      elsif t15 = '1' then
+        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
+        coproc_cm_local_file_parity_4 <= coproc_cm_local_file_parity_4_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_11 <= "0000000000000000";
+        coproc_cm_local_file_parity_11 <= '0';
+      elsif t16 = '1' then
+        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
+        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_3 <= "0000000000000000";
+        coproc_cm_local_file_parity_3 <= '0';
+      elsif t17 = '1' then
+        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
+        coproc_cm_local_file_parity_3 <= coproc_cm_local_file_parity_3_next;
       end if;
     end if;
   end process;
@@ -9467,19 +9442,6 @@ begin
         aw_addr <= "0000000000";
       elsif t2 = '1' then
         aw_addr <= s_axil_awaddr(11 downto 2);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_5 <= "0000000000000000";
-        coproc_cm_local_file_parity_5 <= '0';
-      elsif t20 = '1' then
-        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
-        coproc_cm_local_file_parity_5 <= coproc_cm_local_file_parity_5_next;
       end if;
     end if;
   end process;
@@ -9631,6 +9593,19 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_10 <= "0000000000000000";
+        coproc_cm_local_file_parity_10 <= '0';
+      elsif t28 = '1' then
+        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
+        coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_io_fw_expecting <= '0';
       elsif t280 = '1' then
         coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
@@ -9670,6 +9645,19 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_9 <= "0000000000000000";
+        coproc_cm_local_file_parity_9 <= '0';
+      elsif t29 = '1' then
+        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
+        coproc_cm_local_file_parity_9 <= coproc_cm_local_file_parity_9_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         bridge_req_payload_data <= "00000000000000000000000000000000";
         bridge_req_payload_sel <= "0000";
       elsif t3 = '1' then
@@ -9683,11 +9671,24 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_11 <= "0000000000000000";
-        coproc_cm_local_file_parity_11 <= '0';
+        coproc_cm_local_file_13 <= "0000000000000000";
+        coproc_cm_local_file_parity_13 <= '0';
+      elsif t30 = '1' then
+        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
+        coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_8 <= "0000000000000000";
+        coproc_cm_local_file_parity_8 <= '0';
       elsif t31 = '1' then
-        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
-        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
+        coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
+        coproc_cm_local_file_parity_8 <= coproc_cm_local_file_parity_8_next;
       end if;
     end if;
   end process;
@@ -9696,37 +9697,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_15 <= "0000000000000000";
-        coproc_cm_local_file_parity_15 <= '0';
+        coproc_cm_local_file_7 <= "0000000000000000";
+        coproc_cm_local_file_parity_7 <= '0';
       elsif t32 = '1' then
-        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
-        coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_10 <= "0000000000000000";
-        coproc_cm_local_file_parity_10 <= '0';
-      elsif t33 = '1' then
-        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
-        coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_9 <= "0000000000000000";
-        coproc_cm_local_file_parity_9 <= '0';
-      elsif t34 = '1' then
-        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
-        coproc_cm_local_file_parity_9 <= coproc_cm_local_file_parity_9_next;
+        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
+        coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
       end if;
     end if;
   end process;
@@ -9737,7 +9712,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_23 <= "0000000000000000";
         coproc_cm_local_file_parity_23 <= '0';
-      elsif t35 = '1' then
+      elsif t33 = '1' then
         coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
         coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
       end if;
@@ -9750,7 +9725,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_18 <= "0000000000000000";
         coproc_cm_local_file_parity_18 <= '0';
-      elsif t36 = '1' then
+      elsif t34 = '1' then
         coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
         coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
       end if;
@@ -9763,7 +9738,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_17 <= "0000000000000000";
         coproc_cm_local_file_parity_17 <= '0';
-      elsif t37 = '1' then
+      elsif t35 = '1' then
         coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
         coproc_cm_local_file_parity_17 <= coproc_cm_local_file_parity_17_next;
       end if;
@@ -9776,9 +9751,35 @@ begin
       if rst = '1' then
         coproc_cm_local_file_16 <= "0000000000000000";
         coproc_cm_local_file_parity_16 <= '0';
-      elsif t38 = '1' then
+      elsif t36 = '1' then
         coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
         coproc_cm_local_file_parity_16 <= coproc_cm_local_file_parity_16_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_15 <= "0000000000000000";
+        coproc_cm_local_file_parity_15 <= '0';
+      elsif t37 = '1' then
+        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
+        coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_14 <= "0000000000000000";
+        coproc_cm_local_file_parity_14 <= '0';
+      elsif t38 = '1' then
+        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
+        coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
       end if;
     end if;
   end process;
@@ -9907,11 +9908,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_4 <= "0000000000000000";
-        coproc_cm_local_file_parity_4 <= '0';
+        coproc_cm_local_file_2 <= "0000000000000000";
+        coproc_cm_local_file_parity_2 <= '0';
       elsif t9 = '1' then
-        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
-        coproc_cm_local_file_parity_4 <= coproc_cm_local_file_parity_4_next;
+        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
+        coproc_cm_local_file_parity_2 <= coproc_cm_local_file_parity_2_next;
       end if;
     end if;
   end process;
@@ -10147,7 +10148,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t47 = '1' then
+      if t46 = '1' then
         coproc_arith_sclr <= '0';
         coproc_cm_word(12 downto 0) <= "0000000000000";
         coproc_cm_word(15 downto 14) <= "00";

@@ -1617,85 +1617,85 @@ begin
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
-  msr_kh_yx_eq <= '1' when unsigned'(msr_msb_x_pos & msr_msb_x_any) = unsigned'("111111") else '0';
+  msr_kh_yx_eq <= '1' when unsigned'(msr_msb_x_pos & msr_msb_x_any) = unsigned'("010101") else '0';
   msr_kh_yx_eq_2 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("111101") else '0';
-  msr_kh_yx_eq_3 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("111011") else '0';
-  msr_kh_yx_eq_4 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("111001") else '0';
-  msr_kh_yx_eq_5 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("110111") else '0';
-  msr_kh_yx_eq_6 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("110101") else '0';
-  msr_kh_yx_eq_7 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("110011") else '0';
-  msr_kh_yx_eq_8 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("110001") else '0';
-  msr_kh_yx_eq_9 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("101111") else '0';
-  msr_kh_yx_eq_10 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("101101") else '0';
-  msr_kh_yx_eq_11 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("101011") else '0';
-  msr_kh_yx_eq_12 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("101001") else '0';
-  msr_kh_yx_eq_13 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("100111") else '0';
-  msr_kh_yx_eq_14 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("100101") else '0';
-  msr_kh_yx_eq_15 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("100011") else '0';
-  msr_kh_yx_eq_16 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("100001") else '0';
-  msr_kh_yx_eq_17 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("011111") else '0';
-  msr_kh_yx_eq_18 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("011101") else '0';
-  msr_kh_yx_eq_19 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("011011") else '0';
-  msr_kh_yx_eq_20 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("011001") else '0';
-  msr_kh_yx_eq_21 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("010111") else '0';
-  msr_kh_yx_eq_22 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("010101") else '0';
-  msr_kh_yx_eq_23 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("010011") else '0';
-  msr_kh_yx_eq_24 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_3 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("010001") else '0';
-  msr_kh_yx_eq_25 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_4 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("001111") else '0';
-  msr_kh_yx_eq_26 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_5 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("001101") else '0';
-  msr_kh_yx_eq_27 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_6 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("001011") else '0';
-  msr_kh_yx_eq_28 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_7 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("001001") else '0';
-  msr_kh_yx_eq_29 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_8 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("000111") else '0';
-  msr_kh_yx_eq_30 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_9 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("000101") else '0';
-  msr_kh_yx_eq_31 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_10 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("000011") else '0';
-  msr_kh_yx_reduce_or <= '1' when unsigned'(msr_kh_yx_eq_17 & msr_kh_yx_eq_16 & msr_kh_yx_eq_15 &
-        msr_kh_yx_eq_14 & msr_kh_yx_eq_13 & msr_kh_yx_eq_12 & msr_kh_yx_eq_11 & msr_kh_yx_eq_10 &
-        msr_kh_yx_eq_9 & msr_kh_yx_eq_8 & msr_kh_yx_eq_7 & msr_kh_yx_eq_6 & msr_kh_yx_eq_5 &
-        msr_kh_yx_eq_4 & msr_kh_yx_eq_3 & msr_kh_yx_eq_2 & msr_kh_yx_eq) /= 0 else '0';
-  msr_kh_yx <= unsigned'("1110") when msr_kh_yx_eq_31 = '1' else
-      unsigned'("1101") when msr_kh_yx_eq_30 = '1' else
-      unsigned'("1100") when msr_kh_yx_eq_29 = '1' else
-      unsigned'("1011") when msr_kh_yx_eq_28 = '1' else
-      unsigned'("1010") when msr_kh_yx_eq_27 = '1' else
-      unsigned'("1001") when msr_kh_yx_eq_26 = '1' else
-      unsigned'("1000") when msr_kh_yx_eq_25 = '1' else
-      unsigned'("0111") when msr_kh_yx_eq_24 = '1' else
-      unsigned'("0110") when msr_kh_yx_eq_23 = '1' else
-      unsigned'("0101") when msr_kh_yx_eq_22 = '1' else
-      unsigned'("0100") when msr_kh_yx_eq_21 = '1' else
-      unsigned'("0011") when msr_kh_yx_eq_20 = '1' else
-      unsigned'("0010") when msr_kh_yx_eq_19 = '1' else
-      unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
+  msr_kh_yx_eq_11 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111111") else '0';
+  msr_kh_yx_eq_12 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111101") else '0';
+  msr_kh_yx_eq_13 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111011") else '0';
+  msr_kh_yx_eq_14 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111001") else '0';
+  msr_kh_yx_eq_15 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110111") else '0';
+  msr_kh_yx_eq_16 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110101") else '0';
+  msr_kh_yx_eq_17 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110011") else '0';
+  msr_kh_yx_eq_18 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110001") else '0';
+  msr_kh_yx_eq_19 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101111") else '0';
+  msr_kh_yx_eq_20 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101101") else '0';
+  msr_kh_yx_eq_21 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101011") else '0';
+  msr_kh_yx_eq_22 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101001") else '0';
+  msr_kh_yx_eq_23 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100111") else '0';
+  msr_kh_yx_eq_24 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100101") else '0';
+  msr_kh_yx_eq_25 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100011") else '0';
+  msr_kh_yx_eq_26 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100001") else '0';
+  msr_kh_yx_eq_27 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011111") else '0';
+  msr_kh_yx_eq_28 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011101") else '0';
+  msr_kh_yx_eq_29 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011011") else '0';
+  msr_kh_yx_eq_30 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011001") else '0';
+  msr_kh_yx_eq_31 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010111") else '0';
+  msr_kh_yx_reduce_or <= '1' when unsigned'(msr_kh_yx_eq_27 & msr_kh_yx_eq_26 & msr_kh_yx_eq_25 &
+        msr_kh_yx_eq_24 & msr_kh_yx_eq_23 & msr_kh_yx_eq_22 & msr_kh_yx_eq_21 & msr_kh_yx_eq_20 &
+        msr_kh_yx_eq_19 & msr_kh_yx_eq_18 & msr_kh_yx_eq_17 & msr_kh_yx_eq_16 & msr_kh_yx_eq_15 &
+        msr_kh_yx_eq_14 & msr_kh_yx_eq_13 & msr_kh_yx_eq_12 & msr_kh_yx_eq_11) /= 0 else '0';
+  msr_kh_yx <= unsigned'("1110") when msr_kh_yx_eq_10 = '1' else
+      unsigned'("1101") when msr_kh_yx_eq_9 = '1' else
+      unsigned'("1100") when msr_kh_yx_eq_8 = '1' else
+      unsigned'("1011") when msr_kh_yx_eq_7 = '1' else
+      unsigned'("1010") when msr_kh_yx_eq_6 = '1' else
+      unsigned'("1001") when msr_kh_yx_eq_5 = '1' else
+      unsigned'("1000") when msr_kh_yx_eq_4 = '1' else
+      unsigned'("0111") when msr_kh_yx_eq_3 = '1' else
+      unsigned'("0110") when msr_kh_yx_eq_2 = '1' else
+      unsigned'("0101") when msr_kh_yx_eq = '1' else
+      unsigned'("0100") when msr_kh_yx_eq_31 = '1' else
+      unsigned'("0011") when msr_kh_yx_eq_30 = '1' else
+      unsigned'("0010") when msr_kh_yx_eq_29 = '1' else
+      unsigned'("0001") when msr_kh_yx_eq_28 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
   t121 <= pre_y(8) or pre_y(9);
@@ -1842,84 +1842,84 @@ begin
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
-  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
   msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100111") else '0';
-  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100101") else '0';
-  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100011") else '0';
-  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100001") else '0';
-  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011111") else '0';
-  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011101") else '0';
-  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011011") else '0';
-  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011001") else '0';
-  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010111") else '0';
-  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010101") else '0';
-  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010011") else '0';
-  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010001") else '0';
-  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001111") else '0';
-  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001101") else '0';
-  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001011") else '0';
-  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001001") else '0';
-  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000111") else '0';
-  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000101") else '0';
-  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000011") else '0';
-  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111111") else '0';
-  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("111101") else '0';
-  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("111011") else '0';
-  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("111001") else '0';
-  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("110111") else '0';
-  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("110101") else '0';
-  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("110011") else '0';
-  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("110001") else '0';
-  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("101111") else '0';
-  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("101101") else '0';
-  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("101011") else '0';
-  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 &
-        msr_kc_eq_3 & msr_kc_eq_2 & msr_kc_eq & msr_kc_eq_31 & msr_kc_eq_30 & msr_kc_eq_29 &
-        msr_kc_eq_28 & msr_kc_eq_27 & msr_kc_eq_26 & msr_kc_eq_25 & msr_kc_eq_24 & msr_kc_eq_23 &
-        msr_kc_eq_22 & msr_kc_eq_21) /= 0 else '0';
-  msr_kc <= unsigned'("1101") when msr_kc_eq_20 = '1' else
-      unsigned'("1100") when msr_kc_eq_19 = '1' else
-      unsigned'("1011") when msr_kc_eq_18 = '1' else
-      unsigned'("1010") when msr_kc_eq_17 = '1' else
-      unsigned'("1001") when msr_kc_eq_16 = '1' else
-      unsigned'("1000") when msr_kc_eq_15 = '1' else
-      unsigned'("0111") when msr_kc_eq_14 = '1' else
-      unsigned'("0110") when msr_kc_eq_13 = '1' else
-      unsigned'("0101") when msr_kc_eq_12 = '1' else
-      unsigned'("0100") when msr_kc_eq_11 = '1' else
-      unsigned'("0011") when msr_kc_eq_10 = '1' else
-      unsigned'("0010") when msr_kc_eq_9 = '1' else
-      unsigned'("0001") when msr_kc_eq_8 = '1' else
+  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100111") else '0';
+  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100101") else '0';
+  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100011") else '0';
+  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100001") else '0';
+  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011111") else '0';
+  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011101") else '0';
+  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011011") else '0';
+  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011001") else '0';
+  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010111") else '0';
+  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010101") else '0';
+  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010011") else '0';
+  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010001") else '0';
+  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001111") else '0';
+  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001101") else '0';
+  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001011") else '0';
+  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001001") else '0';
+  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000111") else '0';
+  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000101") else '0';
+  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000011") else '0';
+  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
+        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
+        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
+        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
+  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
+      unsigned'("1100") when msr_kc_eq_30 = '1' else
+      unsigned'("1011") when msr_kc_eq_29 = '1' else
+      unsigned'("1010") when msr_kc_eq_28 = '1' else
+      unsigned'("1001") when msr_kc_eq_27 = '1' else
+      unsigned'("1000") when msr_kc_eq_26 = '1' else
+      unsigned'("0111") when msr_kc_eq_25 = '1' else
+      unsigned'("0110") when msr_kc_eq_24 = '1' else
+      unsigned'("0101") when msr_kc_eq_23 = '1' else
+      unsigned'("0100") when msr_kc_eq_22 = '1' else
+      unsigned'("0011") when msr_kc_eq_21 = '1' else
+      unsigned'("0010") when msr_kc_eq_20 = '1' else
+      unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
   t152 <= msr_kc when msr_cv = '1' else unsigned'("0000");
@@ -4182,8 +4182,8 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_done_reduce_bool : std_logic;
   signal cm_local_status_err : std_logic := '0';
   signal cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal cm_local_status_err_code_add : unsigned(6 downto 0);
-  signal cm_local_status_err_code_add_2 : unsigned(9 downto 0);
+  signal cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal cm_local_status_err_code_add_2 : unsigned(6 downto 0);
   signal cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal cm_local_status_err_code_mux_2 : unsigned(15 downto 0);
   signal cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
@@ -4991,8 +4991,8 @@ architecture rtl of ikcordic_top is
   signal t44 : std_logic;
   signal t45 : std_logic;
   signal t46 : std_logic;
-  signal t47 : unsigned(7 downto 0);
-  signal t48 : unsigned(2 downto 0);
+  signal t47 : unsigned(2 downto 0);
+  signal t48 : unsigned(7 downto 0);
   signal t49 : std_logic;
   signal t50 : std_logic;
   signal t51 : std_logic;
@@ -5272,10 +5272,10 @@ architecture rtl of ikcordic_top is
   signal t325 : std_logic;
   signal t326 : std_logic;
   signal t327 : std_logic;
-  signal t328 : unsigned(15 downto 0);
+  signal t328 : std_logic;
   signal t329 : unsigned(15 downto 0);
   signal t330 : unsigned(15 downto 0);
-  signal t331 : std_logic;
+  signal t331 : unsigned(15 downto 0);
   signal t332 : std_logic;
   signal t333 : std_logic;
   signal t334 : std_logic;
@@ -5758,12 +5758,12 @@ begin
   arith_nd <= cm_chooser_run and cm_word(14);
 
   -- ==== cm ====
-  cm_a_a_from_file_mux_3 <= '0' when cm_word(15) = '1' else '1';
-  cm_a_a_from_file_mux_4 <= '0' when cm_word(16) = '1' else cm_a_a_from_file_mux_3;
-  cm_a_a_from_file_mux_5 <= '0' when cm_word(17) = '1' else cm_a_a_from_file_mux_4;
-  cm_a_a_from_file_mux_6 <= cm_a_a_from_file_mux_5 when cm_word(18) = '1' else '1';
-  cm_a_a_from_file_mux <= cm_a_a_from_file_mux_6 when cm_word(19) = '1' else '1';
-  cm_a_a_from_file_mux_2 <= '0' when cm_word(20) = '1' else cm_a_a_from_file_mux;
+  cm_a_a_from_file_mux <= '0' when cm_word(15) = '1' else '1';
+  cm_a_a_from_file_mux_2 <= '0' when cm_word(16) = '1' else cm_a_a_from_file_mux;
+  cm_a_a_from_file_mux_3 <= '0' when cm_word(17) = '1' else cm_a_a_from_file_mux_2;
+  cm_a_a_from_file_mux_4 <= cm_a_a_from_file_mux_3 when cm_word(18) = '1' else '1';
+  cm_a_a_from_file_mux_5 <= cm_a_a_from_file_mux_4 when cm_word(19) = '1' else '1';
+  cm_a_a_from_file_mux_6 <= '0' when cm_word(20) = '1' else cm_a_a_from_file_mux_5;
   cm_a_a_par_mux <= '0' when cm_word(15) = '1' else cm_local_file_parity_29;
   cm_a_a_par_mux_2 <= '0' when cm_word(16) = '1' else cm_a_a_par_mux;
   cm_a_a_par_mux_3 <= '0' when cm_word(17) = '1' else cm_a_a_par_mux_2;
@@ -5888,7 +5888,7 @@ begin
   cm_chooser_index_le_5 <= '1' when signed(cm_chooser_choose0_d1) <= signed(cm_chooser_choose0_d3) else '0';
   cm_chooser_index_lt <= '1' when signed(cm_chooser_choose0_d1) < signed(cm_chooser_choose0_d0) else '0';
   cm_chooser_run <= '1' when cm_fsm_state = unsigned'("010") else '0';
-  cm_a_a_from_file_next <= cm_chooser_run and cm_a_a_from_file_mux_2;
+  cm_a_a_from_file_next <= cm_chooser_run and cm_a_a_from_file_mux_6;
   cm_a_b_from_file_next <= cm_chooser_run and cm_a_b_from_file_mux_5;
   cm_a_c_from_file_next <= cm_chooser_run and cm_a_c_from_file_mux_3;
   cm_c_x_from_file_next <= cm_chooser_run and cm_c_x_from_file_mux_4;
@@ -6014,7 +6014,7 @@ begin
   cm_local_results_z_out_file_en <= cm_chooser_run and cm_word(71);
   cm_local_results_z_out_trace_en <= cm_chooser_run and cm_word(70);
   cm_local_status_cycles_add <= cm_local_status_cycles + unsigned'("0000000000000001");
-  cm_local_status_err_code_add <= unsigned'("0100000") + resize(cm_local_refused_input, 7);
+  cm_local_status_err_code_add_2 <= unsigned'("0100000") + resize(cm_local_refused_input, 7);
   cm_local_status_err_code_mux <= unsigned'("011") when cm_local_file_1(15) = '1' else unsigned'("100");
   cm_local_status_input_refused_next <= '1' when cm_fsm_state = unsigned'("001") else '0';
   cm_local_status_invalid_next <= '1' when cm_fsm_state = unsigned'("101") else '0';
@@ -6042,13 +6042,18 @@ begin
   cm_word_mux <= cm_rom_word(27 downto 0) when cm_chooser_run = '1' else unsigned'("1010000011110010000000000000");
   cm_word_parity_next <= cm_rom_parity when cm_chooser_run = '1' else '1';
   cm_local_start_not <= not io_fw_converting;
-  t3 <= '1' when unsigned'(cm_local_status_invalid_next &
+  t4 <= '1' when unsigned'(cm_local_status_invalid_next &
         cm_local_status_input_refused_next) /= 0 else '0';
-  t11 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any) /= unsigned'("10") else '0';
-  t12 <= '1' when unsigned'(cm_local_file_1(15) &
+  t9 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_invalid_next) /= unsigned'("11") else '0';
-  t47 <= cm_step + unsigned'("00000001");
-  cm_rom_addr_add <= t47 + unsigned'("00000001");
+  t14 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any) /= unsigned'("10") else '0';
+  t47 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t47(1 downto 0), 8);
+  cm_trace_off_next <= t47 + resize(cm_word(77 downto 77), 3);
+  cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
+  cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
+  t48 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t48 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
   cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
   cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001001") else '0';
@@ -6519,24 +6524,19 @@ begin
         cm_rom_word_eq_89 & cm_rom_word_eq_90 & cm_rom_word_eq_91 & cm_rom_word_eq_92 &
         cm_rom_word_eq_93 & cm_rom_word_eq_94 & cm_rom_word_eq_95 & cm_rom_word_eq_96 &
         cm_rom_word_eq_97 & cm_rom_word_eq_98) /= 0 else '0';
-  cm_step_next <= t47 when cm_chooser_run = '1' else unsigned'("00000000");
-  t48 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
-  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t48(1 downto 0), 8);
-  cm_trace_off_next <= t48 + resize(cm_word(77 downto 77), 3);
-  cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
-  cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
-  t49 <= cm_word(34) and cordic_err;
-  t56 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t50 <= t49 and t56;
-  cm_local_status_err_code_mux_7 <= cm_word(44 downto 37) when t50 = '1' else cm_word(55 downto 48);
-  cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_7, 10);
-  cm_local_status_unreachable_ne_4 <= '1' when unsigned'(t58 &
-        cm_chooser_run) /= unsigned'("11") else '0';
-  cm_fsm_state_mux_4 <= unsigned'("00") when t59 = '1' else unsigned'("11");
-  cm_fsm_state_mux_5 <= unsigned'("000") when t58 = '1' else unsigned'("0" & cm_fsm_state_mux_4);
+  cm_step_next <= t48 when cm_chooser_run = '1' else unsigned'("00000000");
+  t50 <= cm_word(34) and cordic_err;
+  t55 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t51 <= t50 and t55;
+  cm_local_status_err_code_mux_7 <= cm_word(44 downto 37) when t51 = '1' else cm_word(55 downto 48);
+  cm_local_status_err_code_add <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_7, 10);
+  cm_fsm_state_mux_4 <= unsigned'("00") when t58 = '1' else unsigned'("11");
+  cm_local_status_unreachable_ne_3 <= '1' when unsigned'(t58 &
+        cm_chooser_run) /= unsigned'("01") else '0';
+  cm_fsm_state_mux_5 <= unsigned'("000") when t69 = '1' else unsigned'("0" & cm_fsm_state_mux_4);
   cm_fsm_state_mux_6 <= unsigned'("000") when cm_file_perr = '1' else cm_fsm_state_mux_5;
   cm_fsm_state_mux_7 <= unsigned'("000") when cm_parity_err = '1' else cm_fsm_state_mux_6;
-  cm_fsm_state_ne <= '1' when unsigned'(t58 & t59 & cm_fsm_state_eq & cm_file_perr & cm_parity_err &
+  cm_fsm_state_ne <= '1' when unsigned'(t69 & t58 & cm_fsm_state_eq & cm_file_perr & cm_parity_err &
         cm_chooser_run) /= unsigned'("000001") else '0';
   with cm_fsm_state select cm_fsm_state_next <=
       unsigned'("0" & cm_fsm_state_mux_8) when "000",
@@ -6544,9 +6544,9 @@ begin
       cm_fsm_state_mux_3 when "011",
       cm_fsm_state_mux when "100",
       unsigned'("000") when others;
-  cm_local_status_unreachable_ne_3 <= '1' when unsigned'(t59 &
-        cm_chooser_run) /= unsigned'("01") else '0';
-  t13 <= '1' when unsigned'(t58 & t59 & cm_file_perr & cm_parity_err &
+  cm_local_status_unreachable_ne_4 <= '1' when unsigned'(t69 &
+        cm_chooser_run) /= unsigned'("11") else '0';
+  t13 <= '1' when unsigned'(t69 & t58 & cm_file_perr & cm_parity_err &
         cm_chooser_run) /= unsigned'("00001") else '0';
   t70 <= '1' when cm_fsm_state = unsigned'("100") else '0';
   t71 <= '1' when cm_fsm_state = unsigned'("011") else '0';
@@ -6561,9 +6561,9 @@ begin
         cm_local_status_invalid_next) /= 0 else '0';
   cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(t72 &
         cm_local_status_input_refused_next) /= 0 else '0';
-  t6 <= '1' when unsigned'(cm_chooser_run & t72) /= 0 else '0';
-  t8 <= '1' when unsigned'(t72 & cm_local_status_invalid_next) /= 0 else '0';
-  t14 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & t3) /= 0 else '0';
+  t5 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & t4) /= 0 else '0';
+  t7 <= '1' when unsigned'(t72 & cm_local_status_invalid_next) /= 0 else '0';
+  t10 <= '1' when unsigned'(cm_chooser_run & t72) /= 0 else '0';
   t73 <= unsigned'("0000000000000110") when cm_file_perr = '1' else cm_local_status_err_code;
   cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when cm_parity_err = '1' else t73;
   t74 <= '1' when cm_file_perr = '1' else cm_local_status_err;
@@ -6662,10 +6662,10 @@ begin
   t147 <= '1' when ikc_reduce_xor(cm_local_file_6) = '1' else '0';
   t148 <= '1' when ikc_reduce_xor(cm_local_file_18) = '1' else '0';
   t149 <= '1' when ikc_reduce_xor(cm_local_file_19) = '1' else '0';
-  t150 <= cm_word(36 downto 35) when t50 = '1' else cm_word(47 downto 46);
+  t150 <= cm_word(36 downto 35) when t51 = '1' else cm_word(47 downto 46);
   t53 <= '1' when t150 = unsigned'("01") else '0';
-  cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t53 = '1' else cm_local_status_err_code_add_2;
-  cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t58 = '1' else cm_local_status_err_code_mux_8;
+  cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t53 = '1' else cm_local_status_err_code_add;
+  cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t69 = '1' else cm_local_status_err_code_mux_8;
   cm_local_status_err_code_mux_5 <= unsigned'("0000000000000110") when cm_file_perr = '1' else unsigned'("000000" &
         cm_local_status_err_code_mux_4);
   cm_local_status_err_code_mux_6 <= unsigned'("0000000000000101") when cm_parity_err = '1' else cm_local_status_err_code_mux_5;
@@ -6722,34 +6722,34 @@ begin
   t192 <= t188 when cm_chooser_index(2) = '1' else t191;
   t193 <= t140 xor t151;
   t194 <= t141 xor t156;
-  t60 <= t193 or t194;
+  t59 <= t193 or t194;
   t195 <= t142 xor t157;
-  t61 <= t60 or t195;
+  t60 <= t59 or t195;
   t196 <= t143 xor t170;
-  t62 <= t61 or t196;
+  t61 <= t60 or t196;
   t197 <= t144 xor t179;
-  t63 <= t62 or t197;
+  t62 <= t61 or t197;
   t198 <= t145 xor t192;
-  t64 <= t63 or t198;
+  t63 <= t62 or t198;
   t199 <= t146 xor cm_local_file_parity_1;
-  t65 <= t64 or t199;
+  t64 <= t63 or t199;
   t200 <= t147 xor cm_local_file_parity_6;
-  t66 <= t65 or t200;
+  t65 <= t64 or t200;
   t201 <= t148 xor cm_local_file_parity_18;
-  t67 <= t66 or t201;
+  t66 <= t65 or t201;
   t202 <= t149 xor cm_local_file_parity_19;
-  t68 <= t67 or t202;
-  t69 <= cm_file_perr or t68;
-  cm_local_status_err_code_mux_2 <= unsigned'("0000000000000110") when t69 = '1' else unsigned'("0000000000000" &
+  t67 <= t66 or t202;
+  t68 <= cm_file_perr or t67;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000000000110") when t68 = '1' else unsigned'("0000000000000" &
         cm_local_status_err_code_mux);
   with cm_fsm_state select cm_local_status_err_code_next <=
       cm_local_status_err_code_mux_2 when "101",
       t73 when "100",
       cm_local_status_err_code_mux_3 when "011",
       cm_local_status_err_code_mux_6 when "010",
-      unsigned'("000000000" & cm_local_status_err_code_add) when "001",
+      unsigned'("000000000" & cm_local_status_err_code_add_2) when "001",
       unsigned'("0000000000000000") when others;
-  t5 <= '1' when unsigned'(t69 & cm_local_status_invalid_next) /= unsigned'("11") else '0';
+  t8 <= '1' when unsigned'(t68 & cm_local_status_invalid_next) /= unsigned'("11") else '0';
   t203 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
   cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t203 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_i1_mux <= unsigned'("10") when t203 = '1' else unsigned'("00");
@@ -6892,25 +6892,25 @@ begin
   cm_local_file_parity_17_next <= cm_local_file_parity_17_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_17_mux;
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t7 <= '1' when unsigned'(cm_local_start & t72) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t14 & t7 &
+  t6 <= '1' when unsigned'(cm_local_start & t72) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t5 & t6 &
         cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(t14 & t7 & t13) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t7 &
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(t5 & t6 & t13) = unsigned'("111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t6 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_done_reduce_and <= '1' when unsigned'(t7 & t5 & t12 & t11 & t13 &
+  cm_local_status_done_reduce_and <= '1' when unsigned'(t6 & t8 & t9 & t14 & t13 &
         cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
-  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t7 &
+  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t6 &
         cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t7 & t8 & t5 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t6 & t7 & t8 &
         cm_local_status_invalid_ne) = unsigned'("1111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t7 &
-        cm_local_status_out_of_limits_ne & t8 & t5 & t12) = unsigned'("11111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t7 & t6 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t6 &
+        cm_local_status_out_of_limits_ne & t7 & t8 & t9) = unsigned'("11111") else '0';
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t6 & t10 &
         cm_local_status_unreachable_ne & cm_local_status_unreachable_ne_2 &
         cm_local_status_unreachable_ne_3 &
         cm_local_status_unreachable_ne_4) = unsigned'("111111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t7 & t6) = unsigned'("11") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t6 & t10) = unsigned'("11") else '0';
   t660 <= '1' when ikc_reduce_xor(unsigned(cordic_x_out)) = '1' else '0';
   cm_local_file_parity_7_mux <= cm_local_file_parity_30_next when t228 = '1' else t660;
   cm_local_file_parity_7_next <= cm_local_file_parity_7_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_7_mux;
@@ -6947,14 +6947,14 @@ begin
   cordic_z_in <= signed(cm_cordic_z_in);
 
   -- ==== arith sclr ====
-  t51 <= cm_word(45) and arith_err;
-  t54 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t55 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t57 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t52 <= t51 and t57;
-  t58 <= t54 or t55;
-  t59 <= t50 or t52;
-  arith_sclr_mux <= '1' when t58 = '1' else t59;
+  t52 <= cm_word(45) and arith_err;
+  t54 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t49 <= t52 and t54;
+  t56 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t57 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t58 <= t51 or t49;
+  t69 <= t56 or t57;
+  arith_sclr_mux <= '1' when t69 = '1' else t58;
   arith_sclr_mux_2 <= '1' when cm_file_perr = '1' else arith_sclr_mux;
   arith_sclr_next <= '1' when cm_parity_err = '1' else arith_sclr_mux_2;
 
@@ -6964,16 +6964,16 @@ begin
   interrupt_regs_pending_not <= not resize(r1, 3);
   interrupt_regs_pending_and_2 <= resize(unsigned'(cm_local_status_err &
         cm_local_status_done), 3) and interrupt_regs_pending_not;
-  t326 <= not rd;
-  t265 <= io_bus_first and wr;
-  t215 <= t265 and t326;
-  t598 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(2 downto 0) when t598 = '1' else unsigned'("000");
-  t612 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
+  t324 <= not rd;
+  t266 <= io_bus_first and wr;
+  t215 <= t266 and t324;
+  t629 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(2 downto 0) when t629 = '1' else unsigned'("000");
+  t648 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
   t214 <= t215 and t323;
-  t331 <= t214 or io_fw_reissue_write;
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t331 = '1' else unsigned'("000");
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t331 & t612) = unsigned'("11") else '0';
+  t332 <= t214 or io_fw_reissue_write;
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t332 = '1' else unsigned'("000");
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t332 & t648) = unsigned'("11") else '0';
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
@@ -7246,7 +7246,7 @@ begin
   t269 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
   t270 <= '1' when gab = unsigned'("0000000100") else '0';
   t317 <= '1' when io_fw_expect = gab else '0';
-  t264 <= io_fw_expecting and t317;
+  t265 <= io_fw_expecting and t317;
   t319 <= not gab(6);
   io_fw_is_input_and_2 <= t319 and io_fw_is_input_logic_not;
   io_fw_is_input_reduce_or <= '1' when unsigned'(io_fw_is_input_and &
@@ -7266,23 +7266,23 @@ begin
   t327 <= not io_ok;
   t267 <= io_fw_convert3 and t327;
   io_fw_refused_reduce_and <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_10) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_3) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_17) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_2) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_13) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_9) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_8) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t267 &
         io_fw_refused_eq_4) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_10) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_3) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_17) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_2) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_13) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_9) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t267 &
+        io_fw_refused_eq_8) = unsigned'("11") else '0';
   io_fw_refused_reduce_and_10 <= '1' when unsigned'(t267 &
         io_fw_refused_eq_12) = unsigned'("11") else '0';
   io_fw_refused_reduce_and_11 <= '1' when unsigned'(t267 &
@@ -7301,12 +7301,8 @@ begin
         io_fw_refused_eq_15) = unsigned'("11") else '0';
   io_fw_refused_reduce_and_18 <= '1' when unsigned'(t267 &
         io_fw_refused_logic_not) = unsigned'("11") else '0';
-  t328 <= io_1 or io_2;
-  t329 <= t328 or io_3;
-  t330 <= t329 or io_0;
-  io_from_fixed_code_next <= t330 when io_gdb_from_trace = '1' else io_gdb_reg;
-  t332 <= rd or wr;
-  io_bus_acked_next <= cs and t332;
+  t328 <= rd or wr;
+  io_bus_acked_next <= cs and t328;
   io_bus_first <= io_bus_acked_next and io_bus_first_not;
   t216 <= t215 and t270;
   io_write_start <= gdb_w(0) when t216 = '1' else '0';
@@ -7315,363 +7311,367 @@ begin
   io_bus_err_and <= cm_local_start and cm_local_status_busy;
   io_start_waiting_next <= io_start_request and io_fw_converting;
   t268 <= io_bus_first and rd;
-  t335 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
-  t336 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
-  t337 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
-  t338 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
-  t339 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
-  t340 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
-  t341 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
-  t342 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
-  t343 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
-  t344 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
-  t345 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
-  t346 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
-  t347 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
-  t348 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
-  t349 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
-  t350 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
-  t351 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
-  t352 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
-  t353 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
-  t354 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
-  t355 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
-  t356 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
-  t357 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
-  t358 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
-  t359 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
-  t360 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
-  t361 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
-  t362 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
-  t363 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
-  t364 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
-  t365 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
-  t366 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
-  t367 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
-  t368 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
-  t369 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
-  t370 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
-  t371 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
-  t372 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
-  t373 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
-  t374 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
-  t375 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
-  t376 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
-  t377 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
-  t378 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
-  t379 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
-  t380 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
-  t381 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
-  t382 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
-  t383 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
-  t384 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
-  t385 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
-  t386 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
-  t387 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
-  t388 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
-  t389 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
-  t390 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
-  t391 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
-  t392 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
-  t393 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
-  t394 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
-  t395 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
-  t396 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
-  t397 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
-  t398 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
-  t399 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
-  t400 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
-  t401 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
-  t402 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
-  t403 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
-  t404 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
-  t405 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
-  t406 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
-  t407 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
-  t408 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
-  t409 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
-  t410 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
-  t411 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
-  t412 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
-  t413 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
-  t414 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
-  t415 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
-  t416 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
-  t417 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
-  t418 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
-  t419 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
-  t420 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
-  t421 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
-  t422 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
-  t423 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
-  t424 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
-  t425 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
-  t426 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
-  t427 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
-  t428 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
-  t429 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
-  t430 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
-  t431 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
-  t432 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
-  t433 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
-  t434 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
-  t435 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
-  t436 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
-  t437 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
-  t438 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
-  t439 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
-  t440 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
-  t441 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
-  t442 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
-  t443 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
-  t444 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
-  t445 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
-  t446 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
-  t447 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
-  t448 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
-  t449 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
-  t450 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
-  t451 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
-  t452 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
-  t453 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
-  t454 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
-  t455 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
-  t456 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
-  t457 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
-  t458 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
-  t459 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
-  t460 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
-  t461 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
-  t462 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
-  t463 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
-  t464 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
-  t465 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
-  t466 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
-  t467 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
-  t468 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
-  t469 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
-  t470 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
-  t471 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
-  t472 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
-  t473 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
-  t474 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
-  t475 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
-  t476 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
-  t477 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
-  t478 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
-  t479 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
-  t480 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
-  t481 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
-  t482 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
-  t483 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
-  t484 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
-  t485 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
-  t486 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
-  t487 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
-  t488 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
-  t489 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
-  t490 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
-  t491 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
-  t492 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
-  t493 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
-  t494 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
-  t495 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
-  t496 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
-  t497 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
-  t498 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
-  t499 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
-  t500 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
-  t501 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
-  t502 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
-  t503 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
-  t504 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
-  t505 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
-  t506 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
-  t507 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
-  t508 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
-  t509 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
-  t510 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
-  t511 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
-  t512 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
-  t513 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
-  t514 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
-  t515 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
-  t516 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
-  t517 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
-  t518 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
-  t519 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
-  t520 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
-  t521 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
-  t522 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
-  t523 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
-  t524 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
-  t525 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
-  t526 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
-  t527 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
-  t528 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
-  t529 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
-  t530 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
-  t531 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t529 & t530 & t531) /= 0 else '0';
-  t532 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
-  t533 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
-  t534 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
-  t535 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
-  t536 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
-  t537 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
-  t538 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
-  t539 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
-  t540 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
-  t541 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
-  t542 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
-  t543 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
-  t544 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
-  t545 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
-  t546 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
-  t547 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
-  t548 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
-  t549 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
-  t550 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
-  t551 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
-  t552 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
-  t553 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
-  t554 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
-  t555 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
-  t556 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
-  t557 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
-  t558 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
-  t559 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
-  t560 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
-  t561 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
-  t562 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
-  t563 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
-  t564 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
-  t565 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
-  t566 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
-  t567 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
-  t568 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
-  t569 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
-  t570 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
-  t571 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
-  t572 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
-  t573 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
-  t574 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
-  t575 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
-  t576 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
-  t577 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
-  t578 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
-  t579 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
-  t580 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
-  t581 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
-  t582 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
-  t583 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
-  t584 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
-  t585 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
-  t586 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
-  t587 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
-  t588 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
-  t589 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
-  t590 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
-  t591 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
-  t592 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
-  t593 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
-  t594 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
-  t595 <= '1' when io_decode_raddr = 0 else '0';
-  t597 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
-  t599 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
-  t600 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
-  t601 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
-  t602 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
-  t603 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
-  t604 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
-  t605 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
-  t606 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
-  t607 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
-  t608 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
-  t609 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
-  t610 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
-  t611 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
-  t4 <= '1' when unsigned'(t611 & t610 & t339 & t338 & t337 & t336 & t335 & t609 & t608 & t607 &
-        t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t598 & t612 & t597) /= 0 else '0';
-  t615 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
-  t616 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
-  t617 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
-  t618 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
-  t619 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
-  t620 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
-  t621 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
-  t622 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
-  t623 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
-  t624 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
-  t625 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
-  t626 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
-  t627 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
-  t628 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
-  t629 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
-  t630 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
-  t631 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
-  t632 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
-  t633 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
-  t634 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
-  t635 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
-  t636 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
-  t637 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
-  t638 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
-  t639 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
-  t640 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
-  t641 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
-  t642 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
-  t643 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
-  t644 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
-  t645 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
-  t646 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
-  t647 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
-  t648 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
-  t649 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
-  t650 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t468 & t467 & t466 & t465 & t464 & t463 & t462 & t461 &
-        t460 & t459 & t458 & t457 & t456 & t455 & t454 & t453 & t452 & t451 & t450 & t449 & t448 &
-        t447 & t446 & t445 & t444 & t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 &
-        t433 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t420 & t419 &
-        t418 & t417 & t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 &
-        t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 &
-        t392 & t391 & t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 & t380 &
-        t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t369 & t368 & t367 & t366 &
-        t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 &
-        t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 &
-        t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 & t519 & t518 & t517 & t516 &
-        t515 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t507 & t506 & t505 & t504 & t503 &
-        t502 & t501 & t500 & t499 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 & t490 &
-        t489 & t488 & t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 &
-        t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 & t644 & t643 & t642 & t641 & t640 &
-        t639 & t638 & t637 & t636 & t635 & t633 & t632 & t631 & t630 & t629 & t628 & t627 & t626 &
-        t625 & t443 & t432 & t421 & t623 & t622 & t621 & t620 & t370 & t619 & t618 & t617 & t650 &
-        t649 & t648 & t647 & t646 & t645 & t634 & t624 & t616 & t615) /= 0 else '0';
-  io_gdb_reg_not <= not io_gdb_from_trace_next;
-  t651 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
-  t2 <= '1' when unsigned'(t468 & t467 & t466 & t465 & t464 & t463 & t462 & t461 & t460 & t459 &
-        t458 & t457 & t456 & t455 & t454 & t453 & t452 & t451 & t450 & t449 & t448 & t447 & t446 &
-        t445 & t444 & t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t431 &
-        t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t420 & t419 & t418 & t417 &
+  t329 <= io_1 or io_2;
+  t330 <= t329 or io_3;
+  t331 <= t330 or io_0;
+  io_from_fixed_code_next <= t331 when io_gdb_from_trace = '1' else io_gdb_reg;
+  t335 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
+  t336 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
+  t337 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
+  t338 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
+  t339 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
+  t340 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
+  t341 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
+  t342 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
+  t343 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
+  t344 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
+  t345 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
+  t346 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
+  t347 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
+  t348 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
+  t349 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
+  t350 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
+  t351 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
+  t352 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
+  t353 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
+  t354 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
+  t355 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
+  t356 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
+  t357 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
+  t358 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
+  t359 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
+  t360 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
+  t361 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
+  t362 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
+  t363 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
+  t364 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
+  t365 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
+  t366 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
+  t367 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
+  t368 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
+  t369 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
+  t370 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
+  t371 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
+  t372 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
+  t373 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
+  t374 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
+  t375 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
+  t376 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
+  t377 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
+  t378 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
+  t379 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
+  t380 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
+  t381 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
+  t382 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
+  t383 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
+  t384 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
+  t385 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
+  t386 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
+  t387 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
+  t388 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
+  t389 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
+  t390 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
+  t391 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
+  t392 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
+  t393 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
+  t394 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
+  t395 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
+  t396 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
+  t397 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
+  t398 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
+  t399 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
+  t400 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
+  t401 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
+  t402 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
+  t403 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
+  t404 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
+  t405 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
+  t406 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
+  t407 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
+  t408 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
+  t409 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
+  t410 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
+  t411 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
+  t412 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
+  t413 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
+  t414 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
+  t415 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
+  t416 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
+  t417 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
+  t418 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
+  t419 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
+  t420 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
+  t421 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
+  t422 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
+  t423 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
+  t424 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
+  t425 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
+  t426 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
+  t427 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
+  t428 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
+  t429 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
+  t430 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
+  t431 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
+  t432 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
+  t433 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
+  t434 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
+  t435 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
+  t436 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
+  t437 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
+  t438 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
+  t439 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
+  t440 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
+  t441 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
+  t442 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
+  t443 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
+  t444 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
+  t445 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
+  t446 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
+  t447 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
+  t448 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
+  t449 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
+  t450 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
+  t451 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
+  t452 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
+  t453 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
+  t454 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
+  t455 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
+  t456 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
+  t457 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
+  t458 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
+  t459 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
+  t460 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
+  t461 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
+  t462 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
+  t463 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
+  t464 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
+  t465 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
+  t466 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
+  t467 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
+  t468 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
+  t469 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
+  t470 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
+  t471 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
+  t472 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
+  t473 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
+  t474 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
+  t475 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
+  t476 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
+  t477 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
+  t478 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
+  t479 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
+  t480 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
+  t481 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
+  t482 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
+  t483 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
+  t484 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
+  t485 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
+  t486 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
+  t487 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
+  t488 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
+  t489 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
+  t490 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
+  t491 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
+  t492 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
+  t493 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
+  t494 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
+  t495 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
+  t496 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
+  t497 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
+  t498 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
+  t499 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
+  t500 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
+  t501 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
+  t502 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
+  t503 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
+  t504 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
+  t505 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
+  t506 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
+  t507 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
+  t508 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
+  t509 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
+  t510 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
+  t511 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
+  t512 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
+  t513 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
+  t514 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
+  t515 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
+  t516 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
+  t517 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
+  t518 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
+  t519 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
+  t520 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
+  t521 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
+  t522 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
+  t523 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
+  t524 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
+  t525 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
+  t526 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
+  t527 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
+  t528 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
+  t529 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
+  t530 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
+  t531 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
+  t532 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
+  t533 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
+  t534 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
+  t535 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
+  t536 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
+  t537 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
+  t538 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
+  t539 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
+  t540 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
+  t541 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
+  t542 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
+  t543 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
+  t544 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
+  t545 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
+  t546 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
+  t547 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
+  t548 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
+  t549 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
+  t550 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
+  t551 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
+  t552 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
+  t553 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
+  t554 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
+  t555 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
+  t556 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
+  t557 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
+  t558 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
+  t559 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 &
+        t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 &
+        t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
         t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 &
         t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 &
         t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
-        t377 & t376 & t375 & t374 & t373 & t372 & t371 & t369 & t368 & t367 & t366 & t365 & t364 &
-        t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t351 &
-        t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t528 & t527 &
-        t526 & t525 & t524 & t523 & t522 & t521 & t520 & t519 & t518 & t517 & t516 & t515 & t514 &
-        t513 & t512 & t511 & t510 & t509 & t508 & t507 & t506 & t505 & t504 & t503 & t502 & t501 &
-        t500 & t499 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 & t490 & t489 & t488 &
-        t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 &
-        t474 & t473 & t472 & t471 & t470 & t469 & t644 & t643 & t642 & t641 & t640 & t639 & t638 &
-        t637 & t636 & t635 & t633 & t632 & t631 & t630 & t629 & t628 & t627 & t626 & t625 & t443 &
-        t432 & t421 & t623 & t622 & t621 & t620 & t370 & t619 & t618 & t617 & t650 & t649 & t648 &
-        t647 & t646 & t645 & t634 & t624 & t616 & t615 & t529 & t530 & t531 & t532 & t533 & t534 &
-        t535 & t536 & t537 & t538 & t539 & t540 & t541 & t542 & t543 & t544 & t545 & t546 & t547 &
-        t548 & t549 & t550 & t551 & t552 & t553 & t554 & t555 & t556 & t557 & t558 & t559 & t560 &
-        t561 & t562 & t563 & t564 & t565 & t566 & t567 & t568 & t569 & t570 & t571 & t572 & t573 &
-        t574 & t575 & t576 & t577 & t578 & t579 & t580 & t581 & t582 & t583 & t584 & t585 & t586 &
-        t587 & t588 & t589 & t590 & t591 & t592 & t593 & t594 & t595 & t651) /= 0 else '0';
+        t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 &
+        t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 &
+        t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 &
+        t338 & t337 & t336 & t335 & t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 &
+        t559 & t558 & t557 & t556 & t555 & t554 & t553 & t552 & t551 & t550 & t452 & t451 & t548 &
+        t547 & t546 & t545 & t544 & t543 & t542 & t541 & t539 & t538 & t537 & t536 & t535 & t534 &
+        t533 & t532 & t531 & t530 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 &
+        t519 & t517 & t516 & t515 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t506 & t505 &
+        t504 & t503 & t502 & t501 & t500 & t499 & t498 & t497 & t495 & t494 & t493 & t492 & t491 &
+        t490 & t489 & t488 & t487 & t486 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 &
+        t476 & t475 & t473 & t472 & t471 & t470 & t469 & t468 & t467 & t466 & t465 & t455 & t549 &
+        t540 & t529 & t518 & t507 & t496 & t485 & t474 & t454 & t453) /= 0 else '0';
+  io_gdb_reg_not <= not io_gdb_from_trace_next;
+  t560 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
+  t561 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
+  t562 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t560 & t561 & t562) /= 0 else '0';
+  t563 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
+  t564 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
+  t565 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
+  t566 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
+  t567 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
+  t568 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
+  t569 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
+  t570 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
+  t571 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
+  t572 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
+  t573 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
+  t574 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
+  t575 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
+  t576 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
+  t577 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
+  t578 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
+  t579 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
+  t580 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
+  t581 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
+  t582 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
+  t583 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
+  t584 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
+  t585 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
+  t586 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
+  t587 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
+  t588 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
+  t589 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
+  t590 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
+  t591 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
+  t592 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
+  t593 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
+  t594 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
+  t595 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
+  t596 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
+  t597 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
+  t598 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
+  t599 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
+  t600 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
+  t601 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
+  t602 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
+  t603 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
+  t604 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
+  t605 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
+  t606 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
+  t607 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
+  t608 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
+  t609 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
+  t610 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
+  t611 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
+  t612 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
+  t613 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
+  t614 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
+  t615 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
+  t616 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
+  t617 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
+  t618 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
+  t619 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
+  t620 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
+  t621 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
+  t622 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
+  t623 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
+  t624 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
+  t625 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
+  t626 <= '1' when io_decode_raddr = 0 else '0';
+  t628 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
+  t630 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
+  t631 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
+  t632 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
+  t633 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
+  t634 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
+  t635 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
+  t636 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
+  t637 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
+  t638 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
+  t639 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
+  t640 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
+  t641 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
+  t642 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
+  t643 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
+  t644 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
+  t645 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
+  t646 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
+  t647 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
+  t2 <= '1' when unsigned'(t647 & t646 & t645 & t644 & t643 & t642 & t641 & t640 & t639 & t638 &
+        t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 & t629 & t648 & t628) /= 0 else '0';
+  t651 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
+  t3 <= '1' when unsigned'(t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 & t442 & t441 &
+        t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 & t429 & t428 &
+        t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 & t415 &
+        t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 &
+        t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 &
+        t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 &
+        t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
+        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t351 & t350 &
+        t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 & t337 &
+        t336 & t335 & t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 & t559 & t558 &
+        t557 & t556 & t555 & t554 & t553 & t552 & t551 & t550 & t452 & t451 & t548 & t547 & t546 &
+        t545 & t544 & t543 & t542 & t541 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 &
+        t531 & t530 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 & t519 & t517 &
+        t516 & t515 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t506 & t505 & t504 & t503 &
+        t502 & t501 & t500 & t499 & t498 & t497 & t495 & t494 & t493 & t492 & t491 & t490 & t489 &
+        t488 & t487 & t486 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 &
+        t473 & t472 & t471 & t470 & t469 & t468 & t467 & t466 & t465 & t455 & t549 & t540 & t529 &
+        t518 & t507 & t496 & t485 & t474 & t454 & t453 & t560 & t561 & t562 & t563 & t564 & t565 &
+        t566 & t567 & t568 & t569 & t570 & t571 & t572 & t573 & t574 & t575 & t576 & t577 & t578 &
+        t579 & t580 & t581 & t582 & t583 & t584 & t585 & t586 & t587 & t588 & t589 & t590 & t591 &
+        t592 & t593 & t594 & t595 & t596 & t597 & t598 & t599 & t600 & t601 & t602 & t603 & t604 &
+        t605 & t606 & t607 & t608 & t609 & t610 & t611 & t612 & t613 & t614 & t615 & t616 & t617 &
+        t618 & t619 & t620 & t621 & t622 & t623 & t624 & t625 & t626 & t651) /= 0 else '0';
   t659 <= '1' when unsigned'(t211 & t213 & t321) /= 0 else '0';
   t212 <= gab(9) and t659;
   io_fw_hit <= '1' when unsigned'(t212 & io_fw_single) /= 0 else '0';
@@ -7683,31 +7683,31 @@ begin
   io_fw_part_mux <= gab(1 downto 0) when t212 = '1' else unsigned'("00");
   io_fw_part <= unsigned'("0" & gab(0)) when io_fw_single = '1' else io_fw_part_mux;
   t210 <= t268 and io_fw_hit;
-  t266 <= t215 and io_fw_hit;
-  io_fw_convert_not <= not t266;
-  io_fw_write_wait_and <= t266 and io_fw_last;
+  t264 <= t215 and io_fw_hit;
+  io_fw_convert_not <= not t264;
+  io_fw_write_wait_and <= t264 and io_fw_last;
   t323 <= not io_fw_hit;
   io_rp_en_and <= t268 and t323;
   io_rp_en <= io_rp_en_and or io_fw_read_stage(0);
   io_gdb_reg_reduce_and <= '1' when unsigned'(io_rp_en & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_fw_clear_0 <= t611 when t331 = '1' else '0';
-  io_fw_clear_1 <= t610 when t331 = '1' else '0';
-  io_fw_clear_2 <= t339 when t331 = '1' else '0';
-  io_fw_clear_3 <= t338 when t331 = '1' else '0';
-  io_fw_clear_4 <= t337 when t331 = '1' else '0';
-  io_fw_clear_5 <= t336 when t331 = '1' else '0';
-  io_fw_clear_6 <= t335 when t331 = '1' else '0';
-  io_fw_clear_7 <= t609 when t331 = '1' else '0';
-  io_fw_clear_8 <= t608 when t331 = '1' else '0';
-  io_fw_clear_9 <= t607 when t331 = '1' else '0';
-  io_fw_clear_10 <= t606 when t331 = '1' else '0';
-  io_fw_clear_11 <= t605 when t331 = '1' else '0';
-  io_fw_clear_12 <= t604 when t331 = '1' else '0';
-  io_fw_clear_13 <= t603 when t331 = '1' else '0';
-  io_fw_clear_14 <= t602 when t331 = '1' else '0';
-  io_fw_clear_15 <= t601 when t331 = '1' else '0';
-  io_fw_clear_16 <= t600 when t331 = '1' else '0';
-  io_fw_clear_17 <= t599 when t331 = '1' else '0';
+  io_fw_clear_0 <= t647 when t332 = '1' else '0';
+  io_fw_clear_1 <= t646 when t332 = '1' else '0';
+  io_fw_clear_2 <= t645 when t332 = '1' else '0';
+  io_fw_clear_3 <= t644 when t332 = '1' else '0';
+  io_fw_clear_4 <= t643 when t332 = '1' else '0';
+  io_fw_clear_5 <= t642 when t332 = '1' else '0';
+  io_fw_clear_6 <= t641 when t332 = '1' else '0';
+  io_fw_clear_7 <= t640 when t332 = '1' else '0';
+  io_fw_clear_8 <= t639 when t332 = '1' else '0';
+  io_fw_clear_9 <= t638 when t332 = '1' else '0';
+  io_fw_clear_10 <= t637 when t332 = '1' else '0';
+  io_fw_clear_11 <= t636 when t332 = '1' else '0';
+  io_fw_clear_12 <= t635 when t332 = '1' else '0';
+  io_fw_clear_13 <= t634 when t332 = '1' else '0';
+  io_fw_clear_14 <= t633 when t332 = '1' else '0';
+  io_fw_clear_15 <= t632 when t332 = '1' else '0';
+  io_fw_clear_16 <= t631 when t332 = '1' else '0';
+  io_fw_clear_17 <= t630 when t332 = '1' else '0';
   io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
@@ -7726,36 +7726,36 @@ begin
   io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t331 & t607) = unsigned'("11") else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t331 & t606) = unsigned'("11") else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t331 & t605) = unsigned'("11") else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t331 & t604) = unsigned'("11") else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t331 & t603) = unsigned'("11") else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t331 & t602) = unsigned'("11") else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t331 & t601) = unsigned'("11") else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t331 & t600) = unsigned'("11") else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t331 & t599) = unsigned'("11") else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t331 & t338) = unsigned'("11") else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t331 & t337) = unsigned'("11") else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t331 & t336) = unsigned'("11") else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t331 & t335) = unsigned'("11") else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t331 & t609) = unsigned'("11") else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t331 & t608) = unsigned'("11") else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t331 & t611) = unsigned'("11") else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t331 & t610) = unsigned'("11") else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t331 & t339) = unsigned'("11") else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t332 & t638) = unsigned'("11") else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t332 & t637) = unsigned'("11") else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t332 & t636) = unsigned'("11") else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t332 & t635) = unsigned'("11") else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t332 & t634) = unsigned'("11") else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t332 & t633) = unsigned'("11") else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t332 & t632) = unsigned'("11") else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t332 & t631) = unsigned'("11") else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t332 & t630) = unsigned'("11") else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t332 & t644) = unsigned'("11") else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t332 & t643) = unsigned'("11") else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t332 & t642) = unsigned'("11") else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t332 & t641) = unsigned'("11") else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t332 & t640) = unsigned'("11") else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t332 & t639) = unsigned'("11") else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t332 & t647) = unsigned'("11") else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t332 & t646) = unsigned'("11") else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t332 & t645) = unsigned'("11") else '0';
   t655 <= '1' when io_fw_part = unsigned'("11") else '0';
-  io_fw_held_reduce_and_4 <= '1' when unsigned'(t266 & t655) = unsigned'("11") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t264 & t655) = unsigned'("11") else '0';
   t656 <= '1' when io_fw_part = unsigned'("10") else '0';
-  io_fw_held_reduce_and_3 <= '1' when unsigned'(t266 & t656) = unsigned'("11") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t264 & t656) = unsigned'("11") else '0';
   t657 <= '1' when io_fw_part = unsigned'("01") else '0';
-  io_fw_held_reduce_and_2 <= '1' when unsigned'(t266 & t657) = unsigned'("11") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t264 & t657) = unsigned'("11") else '0';
   io_fw_held_reduce_or <= '1' when unsigned'(t655 & t656 & t657) /= 0 else '0';
   io_fw_held_not <= not io_fw_held_reduce_or;
-  io_fw_held_reduce_and <= '1' when unsigned'(t266 & io_fw_held_not) = unsigned'("11") else '0';
+  io_fw_held_reduce_and <= '1' when unsigned'(t264 & io_fw_held_not) = unsigned'("11") else '0';
   t658 <= '1' when io_fw_part = 0 else '0';
-  t333 <= t658 or t264;
-  t325 <= not t333;
+  t333 <= t658 or t265;
+  t326 <= not t333;
   t662 <= gab(7 downto 6) - unsigned'("01");
   io_fw_index <= unsigned'(t662 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
   io_fw_is_input_eq_2 <= '1' when unsigned'(t662 & gab(5 downto 3)) = unsigned'("00100") else '0';
@@ -7900,20 +7900,20 @@ begin
   io_fw_read_row_mux_36 <= unsigned'("0111") when io_fw_index(0) = '1' else unsigned'("1111");
   io_fw_read_row_mux_38 <= unsigned'("10100010") when io_fw_index(0) = '1' else unsigned'("01101101");
   io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_is_input;
-  t324 <= not io_fw_is_input;
-  t334 <= t324 or t325;
+  t325 <= not io_fw_is_input;
+  t334 <= t325 or t326;
   io_fw_convert_reduce_or <= '1' when unsigned'(t334 & rst & io_fw_convert_not) /= 0 else '0';
   io_fw_expecting_next <= '0' when t334 = '1' else io_fw_expecting_not;
   t46 <= not t334;
-  io_fw_expect_reduce_and <= '1' when unsigned'(t266 & t46) = unsigned'("11") else '0';
+  io_fw_expect_reduce_and <= '1' when unsigned'(t264 & t46) = unsigned'("11") else '0';
   t653 <= '1' when t334 = '1' else io_bus_err;
-  t654 <= t653 when t266 = '1' else io_bus_err;
-  t614 <= t654 when t2 = '1' else '1';
-  t652 <= t614 when io_rp_en = '1' else t654;
-  t596 <= t652 when t4 = '1' else '1';
-  t613 <= t596 when t331 = '1' else t652;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t613;
-  io_bus_err_mux_2 <= io_bus_err_mux when t216 = '1' else t613;
+  t654 <= t653 when t264 = '1' else io_bus_err;
+  t650 <= t654 when t3 = '1' else '1';
+  t652 <= t650 when io_rp_en = '1' else t654;
+  t627 <= t652 when t2 = '1' else '1';
+  t649 <= t627 when t332 = '1' else t652;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t649;
+  io_bus_err_mux_2 <= io_bus_err_mux when t216 = '1' else t649;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
   t663 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
   io_fw_read_row_mux_5 <= unsigned'("01" & t663) when io_fw_index(1) = '1' else unsigned'("10101" &
@@ -8028,11 +8028,11 @@ begin
   t43 <= not cm_chooser_run;
   t42 <= '1' when unsigned'(rst & t43) /= 0 else '0';
   t44 <= not cm_local_file_1(15);
-  t10 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & cm_local_status_invalid_next &
+  t12 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & cm_local_status_invalid_next &
         cm_local_status_input_refused_next) /= 0 else '0';
-  t9 <= '1' when unsigned'(cm_local_file_1(15) & t69 & cm_local_status_invalid_next &
+  t11 <= '1' when unsigned'(cm_local_file_1(15) & t68 & cm_local_status_invalid_next &
         cm_any) /= unsigned'("0011") else '0';
-  t45 <= not t69;
+  t45 <= not t68;
   t37 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any & t45 &
         t44) = unsigned'("1111") else '0';
   t271 <= '1' when cm_word(83 downto 79) = unsigned'("00001") else '0';
@@ -8117,14 +8117,14 @@ begin
   t30 <= '1' when unsigned'(t242 & t243 & cm_chooser_clear) /= 0 else '0';
   t31 <= '1' when unsigned'(t244 & t245 & cm_chooser_clear) /= 0 else '0';
   t32 <= '1' when unsigned'(t246 & t247 & cm_chooser_clear) /= 0 else '0';
-  t35 <= '1' when unsigned'(t7 & t8 & t5 & t12 & t11) = unsigned'("11111") else '0';
-  t36 <= '1' when unsigned'(t7 & t9 & t10 & t13) = unsigned'("1111") else '0';
+  t35 <= '1' when unsigned'(t6 & t7 & t8 & t9 & t14) = unsigned'("11111") else '0';
+  t36 <= '1' when unsigned'(t6 & t11 & t12 & t13) = unsigned'("1111") else '0';
   t41 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
-  t38 <= '1' when unsigned'(t266 & io_fw_last & t46) = unsigned'("111") else '0';
+  t38 <= '1' when unsigned'(t264 & io_fw_last & t46) = unsigned'("111") else '0';
 
   -- ==== bus ====
-  bus_gdb_r <= io_fw_read_data when io_gdb_from_float = '1' else io_from_fixed_code_next;
   bus_hold <= io_bus_first or io_fw_hold;
+  bus_gdb_r <= io_fw_read_data when io_gdb_from_float = '1' else io_from_fixed_code_next;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -8533,10 +8533,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if io_fw_refused_reduce_or_15 = '1' then
-        io_fw_refused(11) <= '0';
+      if io_fw_refused_reduce_or_16 = '1' then
+        io_fw_refused(10) <= '0';
       elsif io_fw_refused_reduce_and = '1' then
-        io_fw_refused(11) <= '1';
+        io_fw_refused(10) <= '1';
       end if;
     end if;
   end process;
@@ -8643,9 +8643,20 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
+      if io_fw_refused_reduce_or_15 = '1' then
+        io_fw_refused(11) <= '0';
+      elsif io_fw_refused_reduce_and_2 = '1' then
+        io_fw_refused(11) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
       if io_fw_refused_reduce_or_14 = '1' then
         io_fw_refused(12) <= '0';
-      elsif io_fw_refused_reduce_and_2 = '1' then
+      elsif io_fw_refused_reduce_and_3 = '1' then
         io_fw_refused(12) <= '1';
       end if;
     end if;
@@ -8656,7 +8667,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_13 = '1' then
         io_fw_refused(13) <= '0';
-      elsif io_fw_refused_reduce_and_3 = '1' then
+      elsif io_fw_refused_reduce_and_4 = '1' then
         io_fw_refused(13) <= '1';
       end if;
     end if;
@@ -8667,7 +8678,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_12 = '1' then
         io_fw_refused(14) <= '0';
-      elsif io_fw_refused_reduce_and_4 = '1' then
+      elsif io_fw_refused_reduce_and_5 = '1' then
         io_fw_refused(14) <= '1';
       end if;
     end if;
@@ -8678,7 +8689,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_11 = '1' then
         io_fw_refused(15) <= '0';
-      elsif io_fw_refused_reduce_and_5 = '1' then
+      elsif io_fw_refused_reduce_and_6 = '1' then
         io_fw_refused(15) <= '1';
       end if;
     end if;
@@ -8689,7 +8700,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_10 = '1' then
         io_fw_refused(16) <= '0';
-      elsif io_fw_refused_reduce_and_6 = '1' then
+      elsif io_fw_refused_reduce_and_7 = '1' then
         io_fw_refused(16) <= '1';
       end if;
     end if;
@@ -8700,7 +8711,7 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_9 = '1' then
         io_fw_refused(17) <= '0';
-      elsif io_fw_refused_reduce_and_7 = '1' then
+      elsif io_fw_refused_reduce_and_8 = '1' then
         io_fw_refused(17) <= '1';
       end if;
     end if;
@@ -8711,19 +8722,8 @@ begin
     if rising_edge(clk) then
       if io_fw_refused_reduce_or_8 = '1' then
         io_fw_refused(2) <= '0';
-      elsif io_fw_refused_reduce_and_8 = '1' then
-        io_fw_refused(2) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if io_fw_refused_reduce_or_16 = '1' then
-        io_fw_refused(10) <= '0';
       elsif io_fw_refused_reduce_and_9 = '1' then
-        io_fw_refused(10) <= '1';
+        io_fw_refused(2) <= '1';
       end if;
     end if;
   end process;
@@ -9269,7 +9269,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         io_fw_expecting <= '0';
-      elsif t266 = '1' then
+      elsif t264 = '1' then
         io_fw_expecting <= io_fw_expecting_next;
       end if;
     end if;

@@ -4284,8 +4284,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_local_status_done_reduce_bool : std_logic;
   signal coproc_cm_local_status_err : std_logic := '0';
   signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_err_code_add : unsigned(6 downto 0);
-  signal coproc_cm_local_status_err_code_add_2 : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_add : unsigned(9 downto 0);
+  signal coproc_cm_local_status_err_code_add_2 : unsigned(6 downto 0);
   signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_2 : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
@@ -5107,8 +5107,8 @@ architecture rtl of ikcordic_wb is
   signal t54 : std_logic;
   signal t55 : std_logic;
   signal t56 : std_logic;
-  signal t57 : unsigned(7 downto 0);
-  signal t58 : unsigned(2 downto 0);
+  signal t57 : unsigned(2 downto 0);
+  signal t58 : unsigned(7 downto 0);
   signal t59 : std_logic;
   signal t60 : std_logic;
   signal t61 : std_logic;
@@ -5130,10 +5130,10 @@ architecture rtl of ikcordic_wb is
   signal t77 : std_logic;
   signal t78 : std_logic;
   signal t79 : std_logic;
-  signal t80 : unsigned(15 downto 0);
+  signal t80 : std_logic;
   signal t81 : std_logic;
   signal t82 : std_logic;
-  signal t83 : std_logic;
+  signal t83 : unsigned(15 downto 0);
   signal t84 : std_logic;
   signal t85 : std_logic;
   signal t86 : std_logic;
@@ -5212,47 +5212,47 @@ architecture rtl of ikcordic_wb is
   signal t159 : std_logic;
   signal t160 : unsigned(1 downto 0);
   signal t161 : std_logic;
-  signal t162 : unsigned(15 downto 0);
-  signal t163 : unsigned(15 downto 0);
+  signal t162 : std_logic;
+  signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
-  signal t168 : unsigned(15 downto 0);
-  signal t169 : unsigned(15 downto 0);
-  signal t170 : unsigned(15 downto 0);
-  signal t171 : unsigned(15 downto 0);
-  signal t172 : unsigned(15 downto 0);
-  signal t173 : unsigned(15 downto 0);
+  signal t168 : std_logic;
+  signal t169 : std_logic;
+  signal t170 : std_logic;
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
   signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
-  signal t178 : std_logic;
+  signal t178 : unsigned(15 downto 0);
   signal t179 : std_logic;
   signal t180 : std_logic;
-  signal t181 : unsigned(15 downto 0);
-  signal t182 : unsigned(15 downto 0);
-  signal t183 : unsigned(15 downto 0);
-  signal t184 : unsigned(15 downto 0);
+  signal t181 : std_logic;
+  signal t182 : std_logic;
+  signal t183 : std_logic;
+  signal t184 : std_logic;
   signal t185 : std_logic;
-  signal t186 : std_logic;
-  signal t187 : std_logic;
-  signal t188 : std_logic;
-  signal t189 : std_logic;
+  signal t186 : unsigned(15 downto 0);
+  signal t187 : unsigned(15 downto 0);
+  signal t188 : unsigned(15 downto 0);
+  signal t189 : unsigned(15 downto 0);
   signal t190 : unsigned(15 downto 0);
   signal t191 : unsigned(15 downto 0);
   signal t192 : unsigned(15 downto 0);
   signal t193 : unsigned(15 downto 0);
   signal t194 : unsigned(15 downto 0);
   signal t195 : unsigned(15 downto 0);
-  signal t196 : std_logic;
-  signal t197 : std_logic;
-  signal t198 : std_logic;
-  signal t199 : std_logic;
-  signal t200 : std_logic;
-  signal t201 : std_logic;
-  signal t202 : std_logic;
+  signal t196 : unsigned(15 downto 0);
+  signal t197 : unsigned(15 downto 0);
+  signal t198 : unsigned(15 downto 0);
+  signal t199 : unsigned(15 downto 0);
+  signal t200 : unsigned(15 downto 0);
+  signal t201 : unsigned(15 downto 0);
+  signal t202 : unsigned(15 downto 0);
   signal t203 : std_logic;
   signal t204 : std_logic;
   signal t205 : std_logic;
@@ -5996,12 +5996,12 @@ begin
   coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_cm_word(32) = '1' else coproc_arith_c_in_mux_12;
   coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_cm_word(33) = '1' else coproc_arith_c_in_mux_13;
   coproc_arith_op <= coproc_cm_word(24 downto 21);
-  coproc_cm_a_a_from_file_mux_3 <= '0' when coproc_cm_word(15) = '1' else '1';
-  coproc_cm_a_a_from_file_mux_4 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_from_file_mux_3;
-  coproc_cm_a_a_from_file_mux_5 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_from_file_mux_4;
-  coproc_cm_a_a_from_file_mux_6 <= coproc_cm_a_a_from_file_mux_5 when coproc_cm_word(18) = '1' else '1';
-  coproc_cm_a_a_from_file_mux <= coproc_cm_a_a_from_file_mux_6 when coproc_cm_word(19) = '1' else '1';
-  coproc_cm_a_a_from_file_mux_2 <= '0' when coproc_cm_word(20) = '1' else coproc_cm_a_a_from_file_mux;
+  coproc_cm_a_a_from_file_mux <= '0' when coproc_cm_word(15) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_2 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_from_file_mux;
+  coproc_cm_a_a_from_file_mux_3 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_from_file_mux_2;
+  coproc_cm_a_a_from_file_mux_4 <= coproc_cm_a_a_from_file_mux_3 when coproc_cm_word(18) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_5 <= coproc_cm_a_a_from_file_mux_4 when coproc_cm_word(19) = '1' else '1';
+  coproc_cm_a_a_from_file_mux_6 <= '0' when coproc_cm_word(20) = '1' else coproc_cm_a_a_from_file_mux_5;
   coproc_cm_a_a_par_mux <= '0' when coproc_cm_word(15) = '1' else coproc_cm_local_file_parity_29;
   coproc_cm_a_a_par_mux_2 <= '0' when coproc_cm_word(16) = '1' else coproc_cm_a_a_par_mux;
   coproc_cm_a_a_par_mux_3 <= '0' when coproc_cm_word(17) = '1' else coproc_cm_a_a_par_mux_2;
@@ -6127,7 +6127,7 @@ begin
   coproc_cm_chooser_index_lt <= '1' when signed(coproc_cm_chooser_choose0_d1) < signed(coproc_cm_chooser_choose0_d0) else '0';
   coproc_cm_chooser_run <= '1' when coproc_cm_fsm_state = unsigned'("010") else '0';
   coproc_arith_nd <= coproc_cm_chooser_run and coproc_cm_word(14);
-  coproc_cm_a_a_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_a_from_file_mux_2;
+  coproc_cm_a_a_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_a_from_file_mux_6;
   coproc_cm_a_b_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_b_from_file_mux_5;
   coproc_cm_a_c_from_file_next <= coproc_cm_chooser_run and coproc_cm_a_c_from_file_mux_3;
   coproc_cm_c_x_from_file_next <= coproc_cm_chooser_run and coproc_cm_c_x_from_file_mux_4;
@@ -6253,7 +6253,7 @@ begin
   coproc_cm_local_results_z_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(71);
   coproc_cm_local_results_z_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(70);
   coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
-  coproc_cm_local_status_err_code_add <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
+  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
   coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
   coproc_cm_local_status_input_refused_next <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
   coproc_cm_local_status_invalid_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
@@ -6501,13 +6501,18 @@ begin
         coproc_io_to_fixed_raw64(51 downto 36));
   t4 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t10 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+  t13 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
   t18 <= '1' when unsigned'(coproc_cm_any &
         coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
   coproc_io_h_px_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
-  t57 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_rom_addr_add <= t57 + unsigned'("00000001");
+  t57 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t57(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t57 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
+  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t58 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_rom_addr_add <= t58 + unsigned'("00000001");
   coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
   coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
   coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
@@ -6983,71 +6988,66 @@ begin
         coproc_cm_rom_word_eq_35 & coproc_cm_rom_word_eq_34 & coproc_cm_rom_word_eq_33 &
         coproc_cm_rom_word_eq_32 & coproc_cm_rom_word_eq_31 &
         coproc_cm_rom_word_eq_30) /= 0 else '0';
-  coproc_cm_step_next <= t57 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
-  t58 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
-  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t58(1 downto 0), 8);
-  coproc_cm_trace_off_next <= t58 + resize(coproc_cm_word(77 downto 77), 3);
-  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
-  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
-  t59 <= coproc_cm_word(45) and coproc_arith_err;
-  t61 <= coproc_cm_word(34) and coproc_cordic_err;
-  t64 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t65 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t66 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t60 <= t59 and t66;
-  t67 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t62 <= t61 and t67;
-  coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t62 = '1' else coproc_cm_word(55 downto 48);
-  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
-  t68 <= t64 or t65;
-  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
-        t68) /= unsigned'("11") else '0';
-  t69 <= t62 or t60;
-  coproc_arith_sclr_mux <= '1' when t68 = '1' else t69;
+  coproc_cm_step_next <= t58 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
+  t60 <= coproc_cm_word(34) and coproc_cordic_err;
+  t62 <= coproc_cm_word(45) and coproc_arith_err;
+  t64 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t59 <= t62 and t64;
+  t65 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t61 <= t60 and t65;
+  coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t61 = '1' else coproc_cm_word(55 downto 48);
+  coproc_cm_local_status_err_code_add <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
+  t66 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t67 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t68 <= t61 or t59;
+  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t68 = '1' else unsigned'("11");
+  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
+        t68) /= unsigned'("10") else '0';
+  t79 <= t66 or t67;
+  coproc_arith_sclr_mux <= '1' when t79 = '1' else t68;
   coproc_arith_sclr_mux_2 <= '1' when coproc_cm_file_perr = '1' else coproc_arith_sclr_mux;
   coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux_2;
-  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t69 = '1' else unsigned'("11");
-  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t68 = '1' else coproc_cm_fsm_state_mux_4;
+  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t79 = '1' else coproc_cm_fsm_state_mux_4;
   coproc_cm_fsm_state_mux_6 <= unsigned'("00") when coproc_cm_file_perr = '1' else coproc_cm_fsm_state_mux_5;
   coproc_cm_fsm_state_mux_7 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_6;
   coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err &
-        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t69 & t68) /= unsigned'("100000") else '0';
+        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t68 & t79) /= unsigned'("100000") else '0';
   with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
       unsigned'("0" & coproc_cm_fsm_state_mux_8) when "000",
       unsigned'("0" & coproc_cm_fsm_state_mux_7) when "010",
       coproc_cm_fsm_state_mux_3 when "011",
       coproc_cm_fsm_state_mux when "100",
       unsigned'("000") when others;
-  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
-        t69) /= unsigned'("10") else '0';
-  t16 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t69 &
-        t68) /= unsigned'("10000") else '0';
-  t80 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
-  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t80;
-  t81 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
-  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t81;
-  with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
-      coproc_cm_local_status_err_mux when "011",
-      t81 when "100",
-      '1' when "101" | "001" | "010",
-      '0' when others;
-  t82 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
-  t83 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
-  coproc_cm_chooser_step <= '1' when unsigned'(t83 & t82) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t83 & t82 &
+  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
+        t79) /= unsigned'("11") else '0';
+  t16 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t68 &
+        t79) /= unsigned'("10000") else '0';
+  t80 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  t81 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t81 & t80) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t81 & t80 &
         coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t84 <= '1' when coproc_cm_fsm_state = 0 else '0';
-  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t84 = '1' else coproc_cm_local_status_cycles_add;
-  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t84 &
+  t82 <= '1' when coproc_cm_fsm_state = 0 else '0';
+  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t82 = '1' else coproc_cm_local_status_cycles_add;
+  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t82 &
         coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
   coproc_cm_local_status_done_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
-        t84 & coproc_cm_chooser_run & t83 & t82) /= 0 else '0';
+        t82 & coproc_cm_chooser_run & t81 & t80) /= 0 else '0';
   coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        t84) /= 0 else '0';
-  t12 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t84) /= 0 else '0';
-  t14 <= '1' when unsigned'(t84 & coproc_cm_chooser_run) /= 0 else '0';
-  t19 <= '1' when unsigned'(t84 & coproc_cm_chooser_run & t83 & t82 & t4) /= 0 else '0';
+        t82) /= 0 else '0';
+  t9 <= '1' when unsigned'(t82 & coproc_cm_chooser_run & t81 & t80 & t4) /= 0 else '0';
+  t10 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t82) /= 0 else '0';
+  t11 <= '1' when unsigned'(t82 & coproc_cm_chooser_run) /= 0 else '0';
+  t83 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
+  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t83;
+  t84 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
+  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t84;
+  with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
+      coproc_cm_local_status_err_mux when "011",
+      t84 when "100",
+      '1' when "101" | "001" | "010",
+      '0' when others;
   t85 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_done;
   coproc_cm_local_status_done_mux <= '0' when coproc_cm_parity_err = '1' else t85;
   with coproc_cm_fsm_state select coproc_cm_local_status_done_next <=
@@ -7090,45 +7090,45 @@ begin
   t112 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
   t113 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
   t114 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
-  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
-  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
-  t117 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
-  t118 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
-  t119 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
-  t120 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
-  t121 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
-  t122 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
-  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
-  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
-  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
-  t126 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
-  t127 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
-  t128 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
-  t129 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
-  t130 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
-  t131 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
-  t132 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
-  t133 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
-  t134 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
-  t135 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
-  t136 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
-  t137 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
-  t138 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
-  t139 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
-  t140 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
-  t141 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
-  t142 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
-  t143 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
-  t144 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
-  t145 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
-  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
-  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
-  t148 <= '1' when coproc_cm_rom_addr = 0 else '0';
-  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
-  coproc_cm_rom_parity_next <= '1' when unsigned'(t148 & t147 & t146 & t145 & t144 & t143 & t142 &
-        t141 & t140 & t139 & t138 & t137 & t136 & t135 & t134 & t133 & t149 & t132 & t131 & t130 &
-        t129 & t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 & t117 &
-        t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 & t105 & t104 &
+  t115 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  t116 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  t117 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  t118 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  t119 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  t120 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  t121 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  t122 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
+  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
+  t126 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
+  t127 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
+  t128 <= '1' when coproc_cm_rom_addr = unsigned'("00001011") else '0';
+  t129 <= '1' when coproc_cm_rom_addr = unsigned'("00001010") else '0';
+  t130 <= '1' when coproc_cm_rom_addr = unsigned'("00001001") else '0';
+  t131 <= '1' when coproc_cm_rom_addr = unsigned'("00001000") else '0';
+  t132 <= '1' when coproc_cm_rom_addr = unsigned'("00000101") else '0';
+  t133 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
+  t134 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
+  t135 <= '1' when coproc_cm_rom_addr = 0 else '0';
+  t136 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  t137 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  t138 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  t139 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  t140 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  t141 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  t142 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  t143 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  t144 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  t145 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  t148 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  coproc_cm_rom_parity_next <= '1' when unsigned'(t135 & t134 & t133 & t132 & t131 & t130 & t129 &
+        t128 & t127 & t126 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 & t117 & t116 &
+        t115 & t149 & t148 & t147 & t146 & t145 & t144 & t143 & t142 & t141 & t140 & t139 & t138 &
+        t137 & t136 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 & t106 & t105 & t104 &
         t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 & t92 & t91 & t90 & t89 &
         t88 & t87) /= 0 else '0';
   t150 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_0_next) = '1' else '0';
@@ -7137,92 +7137,92 @@ begin
   t157 <= '1' when ikc_reduce_xor(coproc_cm_local_file_6) = '1' else '0';
   t158 <= '1' when ikc_reduce_xor(coproc_cm_local_file_18) = '1' else '0';
   t159 <= '1' when ikc_reduce_xor(coproc_cm_local_file_19) = '1' else '0';
-  t160 <= coproc_cm_word(36 downto 35) when t62 = '1' else coproc_cm_word(47 downto 46);
+  t160 <= coproc_cm_word(36 downto 35) when t61 = '1' else coproc_cm_word(47 downto 46);
   t63 <= '1' when t160 = unsigned'("01") else '0';
-  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t63 = '1' else coproc_cm_local_status_err_code_add_2;
-  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t68 = '1' else coproc_cm_local_status_err_code_mux_8;
+  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t63 = '1' else coproc_cm_local_status_err_code_add;
+  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t79 = '1' else coproc_cm_local_status_err_code_mux_8;
   coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code_mux_4;
   coproc_cm_local_status_err_code_mux_6 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_5;
   coproc_cm_local_status_unreachable_next <= t63 when coproc_cm_chooser_run = '1' else '0';
   t161 <= coproc_cm_local_file_parity_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_parity_5;
-  t162 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
-  t163 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
-  coproc_cm_local_status_joints_1_next <= t162 when coproc_cm_chooser_index(2) = '1' else t163;
-  t151 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_1_next) = '1' else '0';
-  t164 <= coproc_cm_local_file_parity_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_8;
-  t165 <= coproc_cm_local_file_parity_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_4;
-  t166 <= t164 when coproc_cm_chooser_index(2) = '1' else t165;
-  t167 <= coproc_cm_local_file_parity_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_22;
-  t168 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
-  t169 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
-  t170 <= t168 when coproc_cm_chooser_index(1) = '1' else t169;
-  t171 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
-  t172 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
-  t173 <= t171 when coproc_cm_chooser_index(1) = '1' else t172;
-  coproc_cm_local_status_joints_3_next <= t170 when coproc_cm_chooser_index(2) = '1' else t173;
-  t153 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
-  t174 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
-  t175 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
+  t162 <= coproc_cm_local_file_parity_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_8;
+  t163 <= coproc_cm_local_file_parity_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_4;
+  t164 <= t162 when coproc_cm_chooser_index(2) = '1' else t163;
+  t165 <= coproc_cm_local_file_parity_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_22;
+  t166 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
+  t167 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
+  t168 <= t166 when coproc_cm_chooser_index(1) = '1' else t167;
+  t169 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
+  t170 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
+  t171 <= t169 when coproc_cm_chooser_index(1) = '1' else t170;
+  t172 <= t168 when coproc_cm_chooser_index(2) = '1' else t171;
+  t174 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
+  t175 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
+  t173 <= t175 when coproc_cm_chooser_index(1) = '1' else t174;
   t176 <= t174 when coproc_cm_chooser_index(1) = '1' else t175;
-  t177 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
-  t178 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
-  t179 <= t177 when coproc_cm_chooser_index(1) = '1' else t178;
-  t180 <= t176 when coproc_cm_chooser_index(2) = '1' else t179;
-  t182 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
-  t183 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
-  t181 <= t183 when coproc_cm_chooser_index(1) = '1' else t182;
+  t177 <= t173 when coproc_cm_chooser_index(2) = '1' else t176;
+  t179 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
+  t180 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
+  t181 <= t179 when coproc_cm_chooser_index(1) = '1' else t180;
+  t182 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
+  t183 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
   t184 <= t182 when coproc_cm_chooser_index(1) = '1' else t183;
-  coproc_cm_local_status_joints_4_next <= t181 when coproc_cm_chooser_index(2) = '1' else t184;
+  t185 <= t181 when coproc_cm_chooser_index(2) = '1' else t184;
+  t186 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
+  t187 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
+  coproc_cm_local_status_joints_1_next <= t186 when coproc_cm_chooser_index(2) = '1' else t187;
+  t151 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_1_next) = '1' else '0';
+  t188 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
+  t189 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  t190 <= t188 when coproc_cm_chooser_index(1) = '1' else t189;
+  t191 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
+  t192 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  t193 <= t191 when coproc_cm_chooser_index(1) = '1' else t192;
+  coproc_cm_local_status_joints_3_next <= t190 when coproc_cm_chooser_index(2) = '1' else t193;
+  t153 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
+  t195 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  t196 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  t194 <= t196 when coproc_cm_chooser_index(1) = '1' else t195;
+  t197 <= t195 when coproc_cm_chooser_index(1) = '1' else t196;
+  coproc_cm_local_status_joints_4_next <= t194 when coproc_cm_chooser_index(2) = '1' else t197;
   t154 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_4_next) = '1' else '0';
-  t186 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
-  t187 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
-  t185 <= t187 when coproc_cm_chooser_index(1) = '1' else t186;
-  t188 <= t186 when coproc_cm_chooser_index(1) = '1' else t187;
-  t189 <= t185 when coproc_cm_chooser_index(2) = '1' else t188;
-  t190 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
-  t191 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
-  t192 <= t190 when coproc_cm_chooser_index(1) = '1' else t191;
-  t193 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
-  t194 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
-  t195 <= t193 when coproc_cm_chooser_index(1) = '1' else t194;
-  coproc_cm_local_status_joints_5_next <= t192 when coproc_cm_chooser_index(2) = '1' else t195;
+  t198 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
+  t199 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
+  t200 <= t198 when coproc_cm_chooser_index(1) = '1' else t199;
+  t201 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
+  t202 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
+  t178 <= t201 when coproc_cm_chooser_index(1) = '1' else t202;
+  coproc_cm_local_status_joints_5_next <= t200 when coproc_cm_chooser_index(2) = '1' else t178;
   t155 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_5_next) = '1' else '0';
-  t196 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
-  t197 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
-  t198 <= t196 when coproc_cm_chooser_index(1) = '1' else t197;
-  t199 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
-  t200 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
-  t201 <= t199 when coproc_cm_chooser_index(1) = '1' else t200;
-  t202 <= t198 when coproc_cm_chooser_index(2) = '1' else t201;
   t203 <= t150 xor t161;
-  t204 <= t151 xor t166;
-  t70 <= t203 or t204;
-  t205 <= t152 xor t167;
-  t71 <= t70 or t205;
-  t206 <= t153 xor t180;
-  t72 <= t71 or t206;
-  t207 <= t154 xor t189;
-  t73 <= t72 or t207;
-  t208 <= t155 xor t202;
-  t74 <= t73 or t208;
+  t204 <= t151 xor t164;
+  t69 <= t203 or t204;
+  t205 <= t152 xor t165;
+  t70 <= t69 or t205;
+  t206 <= t153 xor t172;
+  t71 <= t70 or t206;
+  t207 <= t154 xor t177;
+  t72 <= t71 or t207;
+  t208 <= t155 xor t185;
+  t73 <= t72 or t208;
   t209 <= t156 xor coproc_cm_local_file_parity_1;
-  t75 <= t74 or t209;
+  t74 <= t73 or t209;
   t210 <= t157 xor coproc_cm_local_file_parity_6;
-  t76 <= t75 or t210;
+  t75 <= t74 or t210;
   t211 <= t158 xor coproc_cm_local_file_parity_18;
-  t77 <= t76 or t211;
+  t76 <= t75 or t211;
   t212 <= t159 xor coproc_cm_local_file_parity_19;
-  t78 <= t77 or t212;
-  t79 <= coproc_cm_file_perr or t78;
-  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t79 = '1' else coproc_cm_local_status_err_code_mux;
+  t77 <= t76 or t212;
+  t78 <= coproc_cm_file_perr or t77;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t78 = '1' else coproc_cm_local_status_err_code_mux;
   with coproc_cm_fsm_state select coproc_cm_local_status_err_code_next <=
       unsigned'("0000000000000" & coproc_cm_local_status_err_code_mux_2) when "101",
-      t80 when "100",
+      t83 when "100",
       coproc_cm_local_status_err_code_mux_3 when "011",
       unsigned'("000000" & coproc_cm_local_status_err_code_mux_6) when "010",
-      unsigned'("000000000" & coproc_cm_local_status_err_code_add) when "001",
+      unsigned'("000000000" & coproc_cm_local_status_err_code_add_2) when "001",
       unsigned'("0000000000000000") when others;
-  t11 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t79) /= unsigned'("11") else '0';
+  t14 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t78) /= unsigned'("11") else '0';
   t213 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
   coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t213 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t213 = '1' else unsigned'("00");
@@ -7356,11 +7356,11 @@ begin
   t221 <= t335 and t282;
   t340 <= not coproc_io_ok;
   t278 <= coproc_io_fw_convert3 and t340;
-  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
+  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
         t278) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
+  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
         t278) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
+  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
         t278) = unsigned'("11") else '0';
   coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
         t278) = unsigned'("11") else '0';
@@ -7406,7 +7406,7 @@ begin
   coproc_io_start_request <= coproc_io_write_start or coproc_io_start_waiting;
   coproc_cm_local_start <= coproc_io_start_request and coproc_cm_local_start_not;
   coproc_cm_chooser_clear_mux_2 <= coproc_cm_chooser_clear_mux when coproc_cm_local_start = '1' else '0';
-  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t84 = '1' else '0';
+  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t82 = '1' else '0';
   coproc_cm_local_file_0_next <= coproc_io_h_py when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_1_next <= coproc_io_h_px when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
@@ -7437,30 +7437,30 @@ begin
   coproc_cm_local_file_parity_12_next <= coproc_cm_local_file_parity_12_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_22_next;
   coproc_cm_local_file_parity_16_next <= coproc_cm_local_file_parity_16_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_16_mux;
   coproc_cm_local_file_parity_17_next <= coproc_cm_local_file_parity_17_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_17_mux;
-  coproc_cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_run &
-        coproc_cm_chooser_clear) /= 0 else '0';
+  coproc_cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(coproc_cm_chooser_clear &
+        coproc_cm_chooser_run) /= 0 else '0';
   coproc_io_bus_err_and <= coproc_cm_local_start and coproc_cm_local_status_busy;
   coproc_io_start_waiting_next <= coproc_io_start_request and coproc_io_fw_converting;
-  t13 <= '1' when unsigned'(t84 & coproc_cm_local_start) /= unsigned'("10") else '0';
-  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t19 & t13 &
+  t12 <= '1' when unsigned'(t82 & coproc_cm_local_start) /= unsigned'("10") else '0';
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t9 & t12 &
         coproc_cm_fsm_state_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t19 & t13 &
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t9 & t12 &
         t16) = unsigned'("111") else '0';
-  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t13 &
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t12 &
         coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t13 & t10 & t11 & t18 & t16 &
+  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t12 & t13 & t14 & t18 & t16 &
         coproc_cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
-  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t13 &
+  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t12 &
         coproc_cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t13 & t11 & t12 &
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t12 & t14 & t10 &
         coproc_cm_local_status_invalid_ne) = unsigned'("1111") else '0';
-  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t13 & t10 & t11 & t12 &
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t12 & t13 & t14 & t10 &
         coproc_cm_local_status_out_of_limits_ne) = unsigned'("11111") else '0';
-  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t13 &
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t12 &
         coproc_cm_local_status_unreachable_ne & coproc_cm_local_status_unreachable_ne_2 &
         coproc_cm_local_status_unreachable_ne_3 & coproc_cm_local_status_unreachable_ne_4 &
-        t14) = unsigned'("111111") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t13 & t14) = unsigned'("11") else '0';
+        t11) = unsigned'("111111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t12 & t11) = unsigned'("11") else '0';
   t279 <= coproc_io_bus_first and bridge_rd;
   t280 <= t279 and t341;
   t350 <= unsigned'("0000000000000000") when t220 = '1' else coproc_io_gdb_reg;
@@ -8333,17 +8333,17 @@ begin
   t42 <= '1' when unsigned'(coproc_cm_word(20) & rst) /= 0 else '0';
   t46 <= not coproc_cm_chooser_run;
   t43 <= '1' when unsigned'(rst & t46) /= 0 else '0';
-  t49 <= not coproc_cm_local_file_1(15);
+  t50 <= not coproc_cm_local_file_1(15);
   t52 <= bridge_req_valid and bridge_req_ready;
   t5 <= '1' when unsigned'(t52 & bridge_access_gap) /= 0 else '0';
   t17 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        coproc_cm_local_status_invalid_next & t84 & coproc_cm_chooser_run & t83 &
-        t82) /= 0 else '0';
-  t15 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t79 &
+        coproc_cm_local_status_invalid_next & t82 & coproc_cm_chooser_run & t81 &
+        t80) /= 0 else '0';
+  t15 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t78 &
         coproc_cm_local_file_1(15)) /= unsigned'("1100") else '0';
-  t50 <= not t79;
-  t39 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t49 &
-        t50) = unsigned'("1111") else '0';
+  t49 <= not t78;
+  t39 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t50 &
+        t49) = unsigned'("1111") else '0';
   t284 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
   t227 <= coproc_cm_local_results_r_out_file_en and t284;
   t285 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
@@ -8380,7 +8380,7 @@ begin
   t255 <= coproc_cm_local_results_z_out_file_en and t312;
   t314 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
   t257 <= coproc_cm_local_results_y_out_file_en and t314;
-  t28 <= '1' when unsigned'(t258 & t257) /= 0 else '0';
+  t29 <= '1' when unsigned'(t258 & t257) /= 0 else '0';
   t316 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
   t259 <= coproc_cm_local_results_r_out_file_en and t316;
   t317 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
@@ -8391,7 +8391,7 @@ begin
   t262 <= coproc_cm_local_results_z_out_file_en and t319;
   t320 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
   t263 <= coproc_cm_local_results_x_out_file_en and t320;
-  t27 <= '1' when unsigned'(t265 & t264 & t263) /= 0 else '0';
+  t28 <= '1' when unsigned'(t265 & t264 & t263) /= 0 else '0';
   t323 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
   t266 <= coproc_cm_local_results_r_out_file_en and t323;
   t324 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
@@ -8411,26 +8411,26 @@ begin
   t38 <= '1' when unsigned'(t53 & bridge_access_low) = unsigned'("11") else '0';
   t47 <= not t53;
   t45 <= '1' when unsigned'(rst & t47) /= 0 else '0';
-  t6 <= '1' when unsigned'(coproc_cm_chooser_clear & t240) /= 0 else '0';
-  t7 <= '1' when unsigned'(coproc_cm_chooser_clear & t239) /= 0 else '0';
+  t6 <= '1' when unsigned'(coproc_cm_chooser_clear & t239) /= 0 else '0';
+  t7 <= '1' when unsigned'(coproc_cm_chooser_clear & t244 & t243 & t242 & t241) /= 0 else '0';
   t8 <= '1' when unsigned'(coproc_cm_chooser_clear & t238) /= 0 else '0';
-  t9 <= '1' when unsigned'(coproc_cm_chooser_clear & t237 & t236) /= 0 else '0';
+  t19 <= '1' when unsigned'(coproc_cm_chooser_clear & t237 & t236) /= 0 else '0';
   t20 <= '1' when unsigned'(coproc_cm_chooser_clear & t235) /= 0 else '0';
   t21 <= '1' when unsigned'(coproc_cm_chooser_clear & t234) /= 0 else '0';
   t22 <= '1' when unsigned'(coproc_cm_chooser_clear & t233 & t232) /= 0 else '0';
   t23 <= '1' when unsigned'(coproc_cm_chooser_clear & t231) /= 0 else '0';
   t24 <= '1' when unsigned'(coproc_cm_chooser_clear & t228 & t230 & t229) /= 0 else '0';
-  t25 <= '1' when unsigned'(coproc_cm_chooser_clear & t227) /= 0 else '0';
-  t26 <= '1' when unsigned'(coproc_cm_chooser_clear & t226) /= 0 else '0';
-  t29 <= '1' when unsigned'(coproc_cm_chooser_clear & t256 & t255) /= 0 else '0';
-  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t254 & t253) /= 0 else '0';
-  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t252 & t251) /= 0 else '0';
-  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t250 & t249) /= 0 else '0';
-  t33 <= '1' when unsigned'(coproc_cm_chooser_clear & t248 & t247 & t246) /= 0 else '0';
-  t34 <= '1' when unsigned'(coproc_cm_chooser_clear & t245) /= 0 else '0';
-  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t244 & t243 & t242 & t241) /= 0 else '0';
-  t36 <= '1' when unsigned'(t13 & t10 & t11 & t12 & t18) = unsigned'("11111") else '0';
-  t37 <= '1' when unsigned'(t13 & t15 & t16 & t17) = unsigned'("1111") else '0';
+  t25 <= '1' when unsigned'(coproc_cm_chooser_clear & t240) /= 0 else '0';
+  t26 <= '1' when unsigned'(coproc_cm_chooser_clear & t227) /= 0 else '0';
+  t27 <= '1' when unsigned'(coproc_cm_chooser_clear & t226) /= 0 else '0';
+  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t256 & t255) /= 0 else '0';
+  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t254 & t253) /= 0 else '0';
+  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t252 & t251) /= 0 else '0';
+  t33 <= '1' when unsigned'(coproc_cm_chooser_clear & t250 & t249) /= 0 else '0';
+  t34 <= '1' when unsigned'(coproc_cm_chooser_clear & t248 & t247 & t246) /= 0 else '0';
+  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t245) /= 0 else '0';
+  t36 <= '1' when unsigned'(t12 & t13 & t14 & t10 & t18) = unsigned'("11111") else '0';
+  t37 <= '1' when unsigned'(t12 & t15 & t16 & t17) = unsigned'("1111") else '0';
   t44 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
   t40 <= '1' when unsigned'(coproc_io_fw_last & t277 & t51) = unsigned'("111") else '0';
 
@@ -8849,10 +8849,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_2 = '1' then
-        coproc_io_fw_refused(1) <= '0';
+      if coproc_io_fw_refused_reduce_or_3 = '1' then
+        coproc_io_fw_refused(10) <= '0';
       elsif coproc_io_fw_refused_reduce_and = '1' then
-        coproc_io_fw_refused(1) <= '1';
+        coproc_io_fw_refused(10) <= '1';
       end if;
     end if;
   end process;
@@ -8959,10 +8959,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or = '1' then
-        coproc_io_fw_refused(0) <= '0';
+      if coproc_io_fw_refused_reduce_or_2 = '1' then
+        coproc_io_fw_refused(1) <= '0';
       elsif coproc_io_fw_refused_reduce_and_2 = '1' then
-        coproc_io_fw_refused(0) <= '1';
+        coproc_io_fw_refused(1) <= '1';
       end if;
     end if;
   end process;
@@ -8970,10 +8970,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_3 = '1' then
-        coproc_io_fw_refused(10) <= '0';
+      if coproc_io_fw_refused_reduce_or = '1' then
+        coproc_io_fw_refused(0) <= '0';
       elsif coproc_io_fw_refused_reduce_and_3 = '1' then
-        coproc_io_fw_refused(10) <= '1';
+        coproc_io_fw_refused(0) <= '1';
       end if;
     end if;
   end process;
@@ -9268,6 +9268,19 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_7 <= "0000000000000000";
+        coproc_cm_local_file_parity_7 <= '0';
+      elsif t19 = '1' then
+        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
+        coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_cm_local_file_6 <= "0000000000000000";
         coproc_cm_local_file_parity_6 <= '0';
       elsif t20 = '1' then
@@ -9333,11 +9346,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_1 <= "0000000000000000";
-        coproc_cm_local_file_parity_1 <= '0';
+        coproc_cm_local_file_10 <= "0000000000000000";
+        coproc_cm_local_file_parity_10 <= '0';
       elsif t25 = '1' then
-        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
-        coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
+        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
+        coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
       end if;
     end if;
   end process;
@@ -9359,11 +9372,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_0 <= "0000000000000000";
-        coproc_cm_local_file_parity_0 <= '0';
+        coproc_cm_local_file_1 <= "0000000000000000";
+        coproc_cm_local_file_parity_1 <= '0';
       elsif t26 = '1' then
-        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
-        coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
+        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
+        coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
       end if;
     end if;
   end process;
@@ -9463,11 +9476,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_23 <= "0000000000000000";
-        coproc_cm_local_file_parity_23 <= '0';
+        coproc_cm_local_file_0 <= "0000000000000000";
+        coproc_cm_local_file_parity_0 <= '0';
       elsif t27 = '1' then
-        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
-        coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
+        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
+        coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
       end if;
     end if;
   end process;
@@ -9537,11 +9550,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_18 <= "0000000000000000";
-        coproc_cm_local_file_parity_18 <= '0';
+        coproc_cm_local_file_23 <= "0000000000000000";
+        coproc_cm_local_file_parity_23 <= '0';
       elsif t28 = '1' then
-        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
-        coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
+        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
+        coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
       end if;
     end if;
   end process;
@@ -9567,9 +9580,22 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_18 <= "0000000000000000";
+        coproc_cm_local_file_parity_18 <= '0';
+      elsif t29 = '1' then
+        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
+        coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_cm_local_file_17 <= "0000000000000000";
         coproc_cm_local_file_parity_17 <= '0';
-      elsif t29 = '1' then
+      elsif t30 = '1' then
         coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
         coproc_cm_local_file_parity_17 <= coproc_cm_local_file_parity_17_next;
       end if;
@@ -9582,7 +9608,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_16 <= "0000000000000000";
         coproc_cm_local_file_parity_16 <= '0';
-      elsif t30 = '1' then
+      elsif t31 = '1' then
         coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
         coproc_cm_local_file_parity_16 <= coproc_cm_local_file_parity_16_next;
       end if;
@@ -9595,7 +9621,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_15 <= "0000000000000000";
         coproc_cm_local_file_parity_15 <= '0';
-      elsif t31 = '1' then
+      elsif t32 = '1' then
         coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
         coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
       end if;
@@ -9608,7 +9634,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_14 <= "0000000000000000";
         coproc_cm_local_file_parity_14 <= '0';
-      elsif t32 = '1' then
+      elsif t33 = '1' then
         coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
         coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
       end if;
@@ -9621,7 +9647,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_13 <= "0000000000000000";
         coproc_cm_local_file_parity_13 <= '0';
-      elsif t33 = '1' then
+      elsif t34 = '1' then
         coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
         coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
       end if;
@@ -9634,22 +9660,9 @@ begin
       if rst = '1' then
         coproc_cm_local_file_12 <= "0000000000000000";
         coproc_cm_local_file_parity_12 <= '0';
-      elsif t34 = '1' then
+      elsif t35 = '1' then
         coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
         coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_11 <= "0000000000000000";
-        coproc_cm_local_file_parity_11 <= '0';
-      elsif t35 = '1' then
-        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
-        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
       end if;
     end if;
   end process;
@@ -9778,11 +9791,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_10 <= "0000000000000000";
-        coproc_cm_local_file_parity_10 <= '0';
+        coproc_cm_local_file_9 <= "0000000000000000";
+        coproc_cm_local_file_parity_9 <= '0';
       elsif t6 = '1' then
-        coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
-        coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
+        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
+        coproc_cm_local_file_parity_9 <= coproc_cm_local_file_parity_9_next;
       end if;
     end if;
   end process;
@@ -9791,11 +9804,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_9 <= "0000000000000000";
-        coproc_cm_local_file_parity_9 <= '0';
+        coproc_cm_local_file_11 <= "0000000000000000";
+        coproc_cm_local_file_parity_11 <= '0';
       elsif t7 = '1' then
-        coproc_cm_local_file_9 <= coproc_cm_local_file_9_next;
-        coproc_cm_local_file_parity_9 <= coproc_cm_local_file_parity_9_next;
+        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
+        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
       end if;
     end if;
   end process;
@@ -9809,19 +9822,6 @@ begin
       elsif t8 = '1' then
         coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
         coproc_cm_local_file_parity_8 <= coproc_cm_local_file_parity_8_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_7 <= "0000000000000000";
-        coproc_cm_local_file_parity_7 <= '0';
-      elsif t9 = '1' then
-        coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
-        coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
       end if;
     end if;
   end process;

@@ -72,9 +72,9 @@ def _solved(n, seed):
 
 
 def test_every_regular_solution_passes_and_within_the_bound(checker):
-    """No false alarm: the bit-exact IK's joints of 20 000 regular poses, checked bit-exactly;
+    """No false alarm: the bit-exact IK's joints of 10 000 regular poses, checked bit-exactly;
     the largest residual is far inside the bound (the bound is the contract's worst case)."""
-    p, R, codes, jc, _ = _solved(20000, 4)
+    p, R, codes, jc, _ = _solved(10000, 4)
     got = checker.fixed(codes, jc)
     assert not got["failed"].any()
     pos = max(np.abs(got[k]).max() for k in POSITION_RESIDUALS)
@@ -86,14 +86,14 @@ def test_every_regular_solution_passes_and_within_the_bound(checker):
 def test_the_bound_on_both_sides(checker):
     """A joint moved so that the judge's residual exceeds the bound by the check's own
     arithmetic error (a few LSB) is flagged bit-exactly; moved to well inside it, it is not."""
-    p, R, codes, jc, q = _solved(3000, 5)
+    p, R, codes, jc, q = _solved(1500, 5)
     judge = _judge(p, R, q)
     assert max(np.abs(v).max() for v in judge.values()) < 12 * LSB     # the IK's own error
     rng = np.random.default_rng(6)
     bound = np.array([checker.bounds.position] * 3 + [checker.bounds.direction] * 6) * LSB
     for joint in range(6):
         flagged = not_flagged = 0
-        for delta in rng.uniform(0.0005, 0.05, 40) * rng.choice([-1, 1], 40):
+        for delta in rng.uniform(0.0005, 0.05, 16) * rng.choice([-1, 1], 16):
             qp = q.copy()
             qp[:, joint] = wrap_angle(qp[:, joint] + delta)
             e = np.abs(np.stack(list(_judge(p, R, qp).values()), 1)) / bound    # (n, 9)

@@ -20,6 +20,17 @@ for the last word), before FINISH writes any joint. So does every register of th
 file (``localbus``): an operand loaded from a register whose bit does not match ends the
 computation with Err (FILE_PARITY) two cycles after the load (in RUN, CHOOSE or FINISH), and
 FINISH checks the chosen branch's joints and the flag registers as it reads them.
+
+With ``check`` (the self-check, ``coproc.top.describe``): the graph also holds the forward
+kinematics check of the joints in its inputs ``ik.fkcheck.FK_INPUTS`` (background nodes,
+scheduled after the IK's, which they never delay). The first computation runs the microcode
+up to the IK's last word (``ik_length``: End at the same cycle as without the check; the
+cores are flushed in CHOOSE1, dropping the check's nodes it issued), FINISH writes the joints
+and raises End with BUSY held, and the IO copies the latched inputs and those joints into the
+register file again (``relatch``); the second computation runs the whole microcode, and its
+FINISH compares everything the first wrote and the check's flag: STATUS.CHECKED, or Err with
+CHECK_MISMATCH (other bits, or an error in the second computation) or FK_RESIDUAL (the
+joints' forward kinematics is off the pose by more than its bound), DONE cleared.
 """
 
 from __future__ import annotations

@@ -39,13 +39,13 @@ import math
 
 from ikcordic.branches import N_BRANCHES, branch_bits, branch_index, hw_limits
 from ikcordic.ik.dataflow import Graph, GraphBuilder, Op
+from ikcordic.ik.fkcheck import FK_INPUTS, add_fk_check
+from ikcordic.ik.inputs import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.model.float_ik import ORTHO_TOL, SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL
-from ikcordic.robot import N_JOINTS, Robot
+from ikcordic.robot import Robot
 
 __all__ = ["build_ik_graph", "POSE_INPUTS", "CURRENT_INPUTS", "POSE_CHECK_TOL"]
 
-POSE_INPUTS = ("px", "py", "pz", "nx", "ny", "nz", "ox", "oy", "oz", "ax", "ay", "az")
-CURRENT_INPUTS = tuple(f"cur{i + 1}" for i in range(N_JOINTS))
 
 #: Float tolerance of the graph's pose check. The float models refuse non-rotations before
 #: the graph (``float_ik.pose_valid``, max |R^T R - I| <= ORTHO_TOL); a rotation that passes
@@ -142,7 +142,6 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
                    H6=a0["H6"], H7=H7, H8=a0["H8"])
     g.flags.update(shoulder_singular=shoulder_margin, invalid_pose=margin)
     if fk_tol is not None:           # in slots the IK leaves free, never delaying it
-        from ikcordic.ik.fkcheck import FK_INPUTS, add_fk_check
         pose = dict(zip(POSE_INPUTS, (px, py, pz, nx, ny, nz, ox, oy, oz, ax, ay, az)))
         g.background = True
         g.flags["fk_residual"] = add_fk_check(g, robot, pose, g.input(*FK_INPUTS),

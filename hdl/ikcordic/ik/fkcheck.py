@@ -32,7 +32,7 @@ import numpy as np
 
 from ikcordic.contract import CORDIC_BOUND, IK_BOUND
 from ikcordic.ik.dataflow import Graph, GraphBuilder, Op, eval_fixed, eval_float
-from ikcordic.ik.equations import POSE_INPUTS
+from ikcordic.ik.inputs import POSE_INPUTS
 from ikcordic.robot import N_JOINTS, Robot
 
 __all__ = ["FK_INPUTS", "POSITION_RESIDUALS", "DIRECTION_RESIDUALS", "FkBounds", "fk_bounds",
@@ -170,8 +170,9 @@ class FkChecker:
 
     def float(self, p, R, q) -> dict:
         """Residuals (float) of joints q (N, 6) for poses p (N, 3), R (N, 3, 3)."""
-        from ikcordic.ik.solvers import graph_inputs
-        inputs = {k: v for k, v in graph_inputs(p, R, None).items() if k in POSE_INPUTS}
+        from ikcordic.model.fk import pose_to_vector
+        v = pose_to_vector(np.atleast_2d(p), np.asarray(R).reshape(-1, 3, 3))
+        inputs = {k: v[:, i] for i, k in enumerate(POSE_INPUTS)}
         inputs.update({k: np.asarray(q, dtype=float)[:, i] for i, k in enumerate(FK_INPUTS)})
         val, _ = eval_float(self.graph, inputs)
         out = {k: val[k] for k in POSITION_RESIDUALS + DIRECTION_RESIDUALS}
