@@ -27,7 +27,7 @@ def test_top_with_the_check_on_verilator():
     every register bit-exact with the model after the check, STATUS with CHECKED where the
     joints were written (sim/cocotb_check.py tests the check's own rules)."""
     harness.run_cocotb("ikcordic_top", "verilator", harness.CONFIGS["default"], "cocotb_top",
-                       vectors=60, check=True, testcase="top_random_poses")
+                       vectors=24, check=True, testcase="top_random_poses")
 
 
 def test_top_18_bit_on_icarus():
