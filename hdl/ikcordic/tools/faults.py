@@ -50,7 +50,7 @@ from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import wrap_angle
-from ikcordic.robot import N_JOINTS, Robot
+from ikcordic.robot import Robot
 from ikcordic.rtlsim.fault_sites import LOCATIONS, ROM_REGISTERS, design_sites
 from ikcordic.rtlsim.run import SimulationError, run_module
 from ikcordic.tools.accuracy import regular_joints
@@ -329,9 +329,9 @@ def report(s: dict, records, seed: int, stuck: bool, check: bool = False) -> str
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m ikcordic.tools.faults",
                                  description="fault-injection campaign on the co-processor")
-    ap.add_argument("-n", type=int, default=int(os.environ.get("FAULTS_N", 10000)),
+    ap.add_argument("-n", type=int, default=os.environ.get("FAULTS_N", "10000"),
                     help="single-event upsets (default FAULTS_N or 10000)")
-    ap.add_argument("--seed", type=int, default=int(os.environ.get("FAULTS_SEED", 1)),
+    ap.add_argument("--seed", type=int, default=os.environ.get("FAULTS_SEED", "1"),
                     help="the plan's seed (default FAULTS_SEED or 1)")
     ap.add_argument("--no-stuck", action="store_true", help="no stuck-at runs")
     ap.add_argument("--check", action="store_true",
