@@ -6,9 +6,10 @@ runs, and that it catches a wrong result (a flip-flop upset injected into the si
 The rules under test (``coproc.cm``, the register map): End and the joints at the same edge
 as without the check, BUSY held; STATUS.CHECKED ``top.check_cycles`` edges after End, with
 its IRQ_PENDING bit one edge later; a failed check ends with Err, ERR_CODE CHECK_MISMATCH and
-DONE cleared; an error before End (unreachable, invalid) is not followed by a check. (That
-the forward kinematics of the joints catches what both computations get wrong alike, a
-stuck core output, is sim/test_faults.py's; that its residuals are bit-exact,
+DONE cleared; an error before End (unreachable, invalid) is not followed by a check; joints
+whose forward kinematics is off the pose end with Err, ERR_CODE FK_RESIDUAL and
+STATUS.FK_RESIDUAL. (That the forward kinematics catches what both computations get wrong
+alike, a stuck core output, is sim/test_faults.py's; that its residuals are bit-exact,
 sim/test_top.py's check variant.)
 """
 
@@ -30,6 +31,7 @@ from ikcordic.coproc.regmap import (
 )
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.fkcheck import DIRECTION_RESIDUALS, POSITION_RESIDUALS, FkChecker
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
 from ikcordic.robot import N_JOINTS, Robot
@@ -190,3 +192,77 @@ async def check_catches_an_upset(dut):
     await bus.wait_end()
     status = await bus.wait_checked()
     assert status & S.CHECKED.mask and not status & S.ERR.mask, hex(status)
+
+
+@cocotb.test()
+async def check_flags_joints_off_the_pose(dut):
+    """A joint the check computes the forward kinematics of, wrong with its parity bit right
+    (the register and its parity bit both flipped right after the relatch: a wrong value
+    written consistently, which neither parity nor the comparison sees): Err, ERR_CODE
+    FK_RESIDUAL, STATUS.FK_RESIDUAL, DONE cleared; the residual of the joint's direction
+    (VALUE_FK_E_N2 .. : q5 turns n and a about their third axis) is over its bound, as the
+    bit-exact model computes it with that joint."""
+    top = IKCoprocessor(ROBOT, harness.config_from_env(), check=True)
+    bus = await setup(dut)
+    pose, current, res, i = cases(top, 2, seed=5)[0]
+    reg = top.schedule.registers["fk_q5"]
+    data = getattr(dut.io, f"local__file__{reg}")
+    parity = getattr(dut.io, f"local__file_parity__{reg}")
+    await write_inputs(bus, pose, current)
+    await start_pin(dut)
+    await edges_until(dut, dut.done)            # the relatch wrote the register at End's edge
+    await _flip(dut, data, 10)                  # 1024 LSB: 0.25 rad
+    await _flip(dut, parity, 0)
+    status = await bus.wait_checked()
+    assert status & S.ERR.mask and status & S.FK_RESIDUAL.mask, hex(status)
+    assert not status & (S.DONE.mask | S.CHECKED.mask), hex(status)
+    assert await bus.read(Reg.ERR_CODE) == ErrCode.FK_RESIDUAL
+    # the model with that joint: the same residuals, over the bound
+    q = top.cfg.fmt.to_code(res.q[i]).astype(np.int64)
+    wrong = q.copy()
+    wrong[4] ^= 1 << 10
+    checker = FkChecker(ROBOT, top.cfg)
+    codes = {k: np.array([v]) for k, v in zip(POSE_INPUTS, pose)}
+    expect = checker.fixed(codes, wrong[None, :])
+    assert expect["failed"][0]
+    for name in POSITION_RESIDUALS + DIRECTION_RESIDUALS:
+        got = await bus.read_signed(top.regmap[f"VALUE_{name.upper()}"].addr)
+        assert got == int(expect[name][0]), (name, got, int(expect[name][0]))
+    await write_inputs(bus, pose, current)         # no fault: checked, the flag cleared
+    await bus.start()
+    await bus.wait_end()
+    status = await bus.wait_checked()
+    assert status & S.CHECKED.mask and not status & (S.ERR.mask | S.FK_RESIDUAL.mask), \
+        hex(status)
+
+
+@cocotb.test()
+async def check_trace_parity(dut):
+    """The trace RAM's parity (the same IO in the design with and without the check): a bit of
+    a value's trace word flipped (in its own bank, at its row) reads back flipped, with
+    STATUS.TRACE_PARITY set (sticky, a read later); CONTROL.CLEAR clears it; a word without
+    a flip does not set it."""
+    top = IKCoprocessor(ROBOT, harness.config_from_env(), check=True)
+    bus = await setup(dut)
+    pose, current, res, i = cases(top, 2, seed=7)[0]
+    await write_inputs(bus, pose, current)
+    await bus.start()
+    await bus.wait_end()
+    assert (await bus.wait_checked()) & S.CHECKED.mask
+    sched, producer = top.schedule, top.graph.producer()
+    value = "pwy"
+    port = sched.result_ports(producer[value])[producer[value].outs.index(value)]
+    row, addr = top.regmap.trace_rows[value], top.regmap[f"VALUE_{value.upper()}"].addr
+    other = top.regmap["VALUE_PWX"].addr
+    good = await bus.read(addr)
+    assert good == int(res.values[value][i]) & 0xFFFF
+    assert not (await bus.read(Reg.STATUS)) & S.TRACE_PARITY.mask
+    word = getattr(dut.io, f"trace_{port}")[row]
+    await FallingEdge(dut.clk)
+    await _flip(dut, word, 3)
+    assert await bus.read(addr) == good ^ (1 << 3)
+    assert (await bus.read(Reg.STATUS)) & S.TRACE_PARITY.mask
+    await bus.write(Reg.CONTROL, ControlBit.CLEAR.mask)
+    assert not (await bus.read(Reg.STATUS)) & S.TRACE_PARITY.mask
+    await bus.read(other)
+    assert not (await bus.read(Reg.STATUS)) & S.TRACE_PARITY.mask

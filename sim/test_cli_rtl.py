@@ -67,6 +67,22 @@ def test_rtl_over_a_wrapper_is_byte_identical_to_fixed(tmp_path, bus, sim, monke
     assert (tmp_path / "rtl.csv").read_bytes() == (tmp_path / "fixed.csv").read_bytes()
 
 
+def test_rtl_with_the_check_is_byte_identical_to_fixed(tmp_path, monkeypatch):
+    """``ik --check``: the co-processor built with the self-check, its host waiting for
+    CHECKED and reading VALUE_FK_E_* (the residuals) for each row, gives the bit-exact
+    model's bytes (residual columns included) over every status (Icarus)."""
+    monkeypatch.setenv("IKCORDIC_CACHE", str(harness.BUILD_ROOT / "cli-cache"))
+    mixed_poses(tmp_path / "in.csv", np.random.default_rng(5))
+    assert main(["ik", "--model", "fixed", "--check", "-q", "-o", str(tmp_path / "fixed.csv"),
+                 str(tmp_path / "in.csv")]) == 0
+    assert main(["ik", "--model", "rtl", "--check", "--sim", "icarus", "-q",
+                 "-o", str(tmp_path / "rtl.csv"), str(tmp_path / "in.csv")]) == 0
+    fixed = (tmp_path / "fixed.csv").read_bytes()
+    assert (tmp_path / "rtl.csv").read_bytes() == fixed
+    header = fixed.decode().splitlines()[0]
+    assert header.endswith(",fk_e_r,fk_e_y,fk_e_z,fk_e_n1,fk_e_n2,fk_e_n3,fk_e_a1,fk_e_a2,fk_e_a3")
+
+
 def test_missing_simulator_is_a_clear_error(tmp_path, monkeypatch, capsys):
     mixed_poses(tmp_path / "in.csv", np.random.default_rng(1))
     monkeypatch.setenv("PATH", str(tmp_path))     # no iverilog on PATH

@@ -1,9 +1,11 @@
 """A short fault-injection campaign (``ikcordic.tools.faults``, `make faults` runs the long one)
 on the committed `ikcordic_top` in Verilator, sharing sim/test_top.py's build."""
 
+import numpy as np
 import pytest
 
 from ikcordic.cores.fixed import CoreConfig
+from ikcordic.ik.inputs import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.robot import Robot
 from ikcordic.tools import faults
 
@@ -101,3 +103,31 @@ def test_a_wrong_joint_nothing_flags_is_silent_wrong():
     assert records[0]["joint_rad"] == pytest.approx(2 ** 12 * lsb)
     assert records[1]["joint_rad"] == pytest.approx(2 ** 3 * lsb)
     assert records[0]["tool_mm"] > 1
+
+
+def test_a_flipped_chosen_joint_is_detected_up_to_the_cycle_before_finish():
+    """The register-file parity of the chosen branch's joints: a bit of one flipped in a
+    CHOOSE cycle (after the last write, before FINISH) ends with Err FILE_PARITY. FINISH
+    selects the chosen branch's parity as each branch's was checked a cycle earlier (off its
+    critical path), so a flip in the FINISH cycle itself is the documented window: it comes
+    out silent wrong, the wrong joint written."""
+    from ikcordic.coproc.regmap import ErrCode
+    from ikcordic.ik.solvers import FixedSolver
+    src, build_dir = _build()
+    c = faults.Campaign(Robot.load("paper"), CFG, 0, 5, False, src.read_text())
+    runs = faults.plan(c)[:3]
+    top, regs = c.top, c.top.schedule.registers
+    codes = {k: np.array([r["pose"][i] for r in runs]) for i, k in enumerate(POSE_INPUTS)}
+    codes.update({k: np.array([r["current"][i] for r in runs])
+                  for i, k in enumerate(CURRENT_INPUTS)})
+    branch = FixedSolver(c.robot, CFG).solve_codes(codes, np.ones(3, bool)).branch
+    finish = top.cycles - 2                      # FINISH's cycle: End is seen after its edge
+    for r, b, cycle in zip(runs, branch, (finish - 2, finish - 1, finish)):
+        reg = regs[top.graph.solutions[b][1]]    # the chosen branch's q2
+        r.update(kind="seu", location="register file", path=["io", f"local__file__{reg}"],
+                 bit=7, cycle=cycle, site=f"file {reg} bit 7")
+    records = faults.classify(c, runs, faults.simulate(c, runs, build=(src, build_dir),
+                                                       progress=False))
+    assert [r["outcome"] for r in records] == ["detected", "detected", "silent wrong"]
+    assert [r["err_code"] for r in records[:2]] == [ErrCode.FILE_PARITY] * 2
+    assert records[2]["joint_rad"] == pytest.approx(2 ** 7 * CFG.fmt.lsb)

@@ -246,10 +246,10 @@ def test_ecp5_what_the_numbers_say():
     assert int(m[3]) == cycles, f"docs/fpga_ecp5.md: {m[3]} cycles, the design's {cycles}"
     assert same(m[4], cycles / fmax) and same(m[5], cycles / BOARD_OSCILLATOR_MHZ), m[0]
     assert ecp5("ikcordic_top", "us per IK") == f"{m[4]} ({cycles} cycles)"
-    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now FINISH's check of the "
-             r"register file's parity.*?\((`[\w.]+`) -> (`\w+`)\)", "critical path delay", re.DOTALL)
+    m = find("fpga_ecp5", r"The critical path \(([\d.]+) ns\) is now .*?\((`[\w.]+`) -> (`[\w.]+`)\)",
+             "critical path delay", re.DOTALL)
     path = ecp5("ikcordic_top", "critical path")
-    assert same(m[1], 1000 / fmax) and f"{m[2][:-1]}[" in path and m[3][1:-1] in path, \
+    assert same(m[1], 1000 / fmax) and f"{m[2][:-1]}[" in path and f"{m[3][:-1]}[" in path, \
         f"docs/fpga_ecp5.md: {m[0]}; the table: {fmax} MHz, {path}"
     m = find("fpga_ecp5", r"\(CORDIC alone ([\d.]+) MHz on (`\w+`) -> (`\w+`), arith alone "
              r"([\d.]+) MHz\)", "the cores' Fmax")
@@ -352,7 +352,10 @@ def test_hdl_backend_cores_inside_the_top():
 
 
 def test_trace_ram_and_microcode_rom():
-    depth = {int(d) + 1 for d in re.findall(r"reg \[15:0\] trace_\w+ \[(\d+):0\];", verilog_top())}
+    banks = re.findall(r"reg \[(\d+):0\] trace_\w+ \[(\d+):0\];", verilog_top())
+    # each trace word is the value and its parity bit above it
+    assert banks and {int(b) + 1 for b, _ in banks} == {16 + 1}, banks
+    depth = {int(d) + 1 for _, d in banks}
     rows = {int(d) + 1 for d in re.findall(r"type io_trace_\w+_t is array \(0 to (\d+)\)", vhdl_top())}
     m = find("hdl_backend", r"declares every row the address reaches \((\d+) for the Verilog's "
              r"(\d+)\)", "trace RAM rows")
@@ -363,7 +366,7 @@ def test_trace_ram_and_microcode_rom():
              r"wide\)", "microcode block RAMs")
     assert int(m[2]) == word and int(m[1]) == -(-word // int(m[3])), \
         f"docs/hdl_backend.md: {m[0]!r}; the microcode word is {word} bits"
-    banks = len(re.findall(r"reg \[15:0\] trace_\w+ \[", verilog_top()))
+    banks = len(banks)
     assert int(m[1]) + banks == spartan3("ikcordic_top")["ramb16"]["count"], \
         "microcode + trace RAMB16 is not the top's RAMB16 count"
     m = find("fpga_handoff", r"RAMB16 hold the\s+microcode ROM \((\d+)\) and the trace RAM the host "

@@ -287,7 +287,7 @@
           </ipxact:field>
           <ipxact:field>
             <ipxact:name>CLEAR</ipxact:name>
-            <ipxact:description>clear STATUS.BUS_ERR</ipxact:description>
+            <ipxact:description>clear STATUS.BUS_ERR and STATUS.TRACE_PARITY</ipxact:description>
             <ipxact:bitOffset>1</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
@@ -438,6 +438,32 @@
             <ipxact:name>CHECKED</ipxact:name>
             <ipxact:description>the joints of the last computation are checked (a co-processor built with the check, CONFIG bit 15: it computed them a second time, from the inputs it latched, and got the same bits, and their forward kinematics is within its bound of the pose); until then, and if the check fails (Err, ERR_CODE CHECK_MISMATCH or FK_RESIDUAL, DONE cleared), a result is not checked</ipxact:description>
             <ipxact:bitOffset>10</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>1</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+          <ipxact:field>
+            <ipxact:name>FK_RESIDUAL</ipxact:name>
+            <ipxact:description>the check's forward kinematics of the joints is off the pose by more than its bound (a co-processor built with the check): Err, ERR_CODE FK_RESIDUAL, DONE cleared; the joints and the residuals (VALUE_FK_E_*) stay readable</ipxact:description>
+            <ipxact:bitOffset>11</ipxact:bitOffset>
+            <ipxact:resets>
+              <ipxact:reset>
+                <ipxact:value>'h0</ipxact:value>
+              </ipxact:reset>
+            </ipxact:resets>
+            <ipxact:bitWidth>1</ipxact:bitWidth>
+            <ipxact:volatile>true</ipxact:volatile>
+            <ipxact:access>read-only</ipxact:access>
+          </ipxact:field>
+          <ipxact:field>
+            <ipxact:name>TRACE_PARITY</ipxact:name>
+            <ipxact:description>sticky: a read of VALUE_*, TERM_* or SOL_B* (the trace RAM, whose words carry a parity bit) found a flipped bit: that value is not to be trusted (the JOINT_Q* registers are not in the trace); cleared by CONTROL.CLEAR</ipxact:description>
+            <ipxact:bitOffset>12</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
                 <ipxact:value>'h0</ipxact:value>

@@ -76,11 +76,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] cordic__y_out;
   wire signed [15:0] cordic__z_in;
   wire signed [15:0] cordic__z_out;
-  wire \done$291 ;
+  wire \done$293 ;
   wire \err$16 ;
-  wire \err$292 ;
+  wire \err$294 ;
   wire \err$48 ;
-  wire \irq$294 ;
+  wire \irq$296 ;
   wire [2:0] irq__clear;
   wire [2:0] irq__enable;
   wire [2:0] irq__pending;
@@ -270,38 +270,40 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \local__status__err$242 ;
   wire [15:0] local__status__err_code;
   wire [15:0] \local__status__err_code$244 ;
+  wire local__status__fk_residual;
+  wire \local__status__fk_residual$246 ;
   wire local__status__input_refused;
-  wire \local__status__input_refused$246 ;
+  wire \local__status__input_refused$248 ;
   wire local__status__invalid;
-  wire \local__status__invalid$248 ;
+  wire \local__status__invalid$250 ;
   wire signed [15:0] local__status__joints__0;
-  wire signed [15:0] \local__status__joints__0$250 ;
+  wire signed [15:0] \local__status__joints__0$252 ;
   wire signed [15:0] local__status__joints__1;
-  wire signed [15:0] \local__status__joints__1$252 ;
+  wire signed [15:0] \local__status__joints__1$254 ;
   wire signed [15:0] local__status__joints__2;
-  wire signed [15:0] \local__status__joints__2$254 ;
+  wire signed [15:0] \local__status__joints__2$256 ;
   wire signed [15:0] local__status__joints__3;
-  wire signed [15:0] \local__status__joints__3$256 ;
+  wire signed [15:0] \local__status__joints__3$258 ;
   wire signed [15:0] local__status__joints__4;
-  wire signed [15:0] \local__status__joints__4$258 ;
+  wire signed [15:0] \local__status__joints__4$260 ;
   wire signed [15:0] local__status__joints__5;
-  wire signed [15:0] \local__status__joints__5$260 ;
+  wire signed [15:0] \local__status__joints__5$262 ;
   wire local__status__out_of_limits;
-  wire \local__status__out_of_limits$262 ;
+  wire \local__status__out_of_limits$264 ;
   wire local__status__shoulder_singular;
-  wire \local__status__shoulder_singular$264 ;
+  wire \local__status__shoulder_singular$266 ;
   wire [2:0] local__status__sol_chosen;
-  wire [2:0] \local__status__sol_chosen$266 ;
+  wire [2:0] \local__status__sol_chosen$268 ;
   wire [7:0] local__status__sol_limits;
-  wire [7:0] \local__status__sol_limits$268 ;
+  wire [7:0] \local__status__sol_limits$270 ;
   wire [7:0] local__status__sol_singular;
-  wire [7:0] \local__status__sol_singular$270 ;
+  wire [7:0] \local__status__sol_singular$272 ;
   wire [7:0] local__status__sol_valid;
-  wire [7:0] \local__status__sol_valid$272 ;
+  wire [7:0] \local__status__sol_valid$274 ;
   wire local__status__unreachable;
-  wire \local__status__unreachable$274 ;
+  wire \local__status__unreachable$276 ;
   wire local__status__wrist_singular;
-  wire \local__status__wrist_singular$276 ;
+  wire \local__status__wrist_singular$278 ;
   wire mode;
   wire nd;
   wire \nd$49 ;
@@ -325,7 +327,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [2:0] regs__pending;
   wire sclr;
   wire \sclr$57 ;
-  wire \start$290 ;
+  wire \start$292 ;
   wire signed [15:0] x_in;
   wire signed [15:0] x_out;
   wire signed [15:0] y_in;
@@ -457,6 +459,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__status__done(done),
     .local__status__err(err),
     .local__status__err_code(local__status__err_code),
+    .local__status__fk_residual(local__status__fk_residual),
     .local__status__input_refused(local__status__input_refused),
     .local__status__invalid(local__status__invalid),
     .local__status__joints__0(local__status__joints__0),
@@ -598,6 +601,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .local__status__done(done),
     .local__status__err(err),
     .local__status__err_code(local__status__err_code),
+    .local__status__fk_residual(local__status__fk_residual),
     .local__status__input_refused(local__status__input_refused),
     .local__status__invalid(local__status__invalid),
     .local__status__joints__0(local__status__joints__0),
@@ -617,13 +621,13 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .rst(rst),
     .start(start),
     .wp__addr(local__results__x_out__trace_addr),
-    .\wp__addr$210 (local__results__y_out__trace_addr),
-    .\wp__addr$215 (local__results__z_out__trace_addr),
-    .\wp__addr$220 (local__results__r_out__trace_addr),
+    .\wp__addr$216 (local__results__y_out__trace_addr),
+    .\wp__addr$221 (local__results__z_out__trace_addr),
+    .\wp__addr$226 (local__results__r_out__trace_addr),
     .wp__en(local__results__x_out__trace_en),
-    .\wp__en$212 (local__results__y_out__trace_en),
-    .\wp__en$217 (local__results__z_out__trace_en),
-    .\wp__en$222 (local__results__r_out__trace_en)
+    .\wp__en$218 (local__results__y_out__trace_en),
+    .\wp__en$223 (local__results__z_out__trace_en),
+    .\wp__en$228 (local__results__r_out__trace_en)
   );
   assign ce = 1'h1;
   assign cordic__ce = 1'h1;
@@ -751,22 +755,23 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign local__status__err = err;
   assign \local__status__err$242  = err;
   assign \local__status__err_code$244  = local__status__err_code;
-  assign \local__status__input_refused$246  = local__status__input_refused;
-  assign \local__status__invalid$248  = local__status__invalid;
-  assign \local__status__joints__0$250  = local__status__joints__0;
-  assign \local__status__joints__1$252  = local__status__joints__1;
-  assign \local__status__joints__2$254  = local__status__joints__2;
-  assign \local__status__joints__3$256  = local__status__joints__3;
-  assign \local__status__joints__4$258  = local__status__joints__4;
-  assign \local__status__joints__5$260  = local__status__joints__5;
-  assign \local__status__out_of_limits$262  = local__status__out_of_limits;
-  assign \local__status__shoulder_singular$264  = local__status__shoulder_singular;
-  assign \local__status__sol_chosen$266  = local__status__sol_chosen;
-  assign \local__status__sol_limits$268  = local__status__sol_limits;
-  assign \local__status__sol_singular$270  = local__status__sol_singular;
-  assign \local__status__sol_valid$272  = local__status__sol_valid;
-  assign \local__status__unreachable$274  = local__status__unreachable;
-  assign \local__status__wrist_singular$276  = local__status__wrist_singular;
+  assign \local__status__fk_residual$246  = local__status__fk_residual;
+  assign \local__status__input_refused$248  = local__status__input_refused;
+  assign \local__status__invalid$250  = local__status__invalid;
+  assign \local__status__joints__0$252  = local__status__joints__0;
+  assign \local__status__joints__1$254  = local__status__joints__1;
+  assign \local__status__joints__2$256  = local__status__joints__2;
+  assign \local__status__joints__3$258  = local__status__joints__3;
+  assign \local__status__joints__4$260  = local__status__joints__4;
+  assign \local__status__joints__5$262  = local__status__joints__5;
+  assign \local__status__out_of_limits$264  = local__status__out_of_limits;
+  assign \local__status__shoulder_singular$266  = local__status__shoulder_singular;
+  assign \local__status__sol_chosen$268  = local__status__sol_chosen;
+  assign \local__status__sol_limits$270  = local__status__sol_limits;
+  assign \local__status__sol_singular$272  = local__status__sol_singular;
+  assign \local__status__sol_valid$274  = local__status__sol_valid;
+  assign \local__status__unreachable$276  = local__status__unreachable;
+  assign \local__status__wrist_singular$278  = local__status__wrist_singular;
   assign irq__clear = regs__clear;
   assign irq__enable = regs__enable;
   assign regs__pending = irq__pending;
@@ -777,10 +782,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign bus__hold = hold;
   assign bus__rd = rd;
   assign bus__wr = wr;
-  assign \start$290  = start;
-  assign \done$291  = done;
-  assign \err$292  = err;
-  assign \irq$294  = irq;
+  assign \start$292  = start;
+  assign \done$293  = done;
+  assign \err$294  = err;
+  assign \irq$296  = irq;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -1466,11 +1471,11 @@ endmodule
 (* generator = "Amaranth" *)
 module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, local__results__x_out__trace_addr, local__results__x_out__trace_en, local__results__y_out__trace_addr, local__results__y_out__trace_en, local__results__z_out__trace_addr, local__results__z_out__trace_en, local__results__r_out__trace_addr, local__results__r_out__trace_en, local__refused, local__start, cordic__rdy, cordic__err, cordic__x_out, local__results__y_out__data
 , cordic__z_out, arith__r_out, arith__err, arith__rdy, cordic__mode, cordic__ori, arith__op, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, cordic__x_in, cordic__y_in, cordic__z_in, arith__a_in, arith__b_in, arith__c_in, flush, local__status__busy, local__status__done, local__status__err
-, local__status__err_code, local__status__cycles, local__status__checked, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch, local__file__0
-, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3, local__file__4, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10, local__file_parity__10
-, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14, local__file_parity__14, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20, local__file__21
-, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24, local__file__25, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, local__refused_input, clk
-);
+, local__status__err_code, local__status__cycles, local__status__checked, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits, local__status__input_refused, local__status__fk_residual, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch
+, local__file__0, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3, local__file__4, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10
+, local__file_parity__10, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14, local__file_parity__14, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20
+, local__file__21, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24, local__file__25, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, local__refused_input
+, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
   input rst;
   wire rst;
@@ -1584,6 +1589,8 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   reg local__status__out_of_limits = 1'h0;
   output local__status__input_refused;
   reg local__status__input_refused = 1'h0;
+  output local__status__fk_residual;
+  reg local__status__fk_residual = 1'h0;
   output [2:0] local__status__sol_chosen;
   reg [2:0] local__status__sol_chosen = 3'h0;
   output [7:0] local__status__sol_valid;
@@ -2021,12 +2028,12 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$355 ;
   wire \$356 ;
   wire \$357 ;
-  wire [16:0] \$358 ;
-  wire [6:0] \$359 ;
+  wire \$358 ;
+  wire \$359 ;
   wire [15:0] \$36 ;
-  wire [8:0] \$360 ;
+  wire \$360 ;
   wire \$361 ;
-  wire [16:0] \$362 ;
+  wire \$362 ;
   wire \$363 ;
   wire \$364 ;
   wire \$365 ;
@@ -2039,11 +2046,11 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$371 ;
   wire \$372 ;
   wire \$373 ;
-  wire [3:0] \$374 ;
+  wire \$374 ;
   wire \$375 ;
   wire \$376 ;
   wire \$377 ;
-  wire [1:0] \$378 ;
+  wire \$378 ;
   wire \$379 ;
   wire [15:0] \$38 ;
   wire \$380 ;
@@ -2051,31 +2058,31 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$382 ;
   wire \$383 ;
   wire \$384 ;
-  wire [1:0] \$385 ;
+  wire \$385 ;
   wire \$386 ;
   wire \$387 ;
   wire \$388 ;
   wire \$389 ;
   wire [15:0] \$39 ;
-  wire [7:0] \$390 ;
-  wire [9:0] \$391 ;
-  wire [9:0] \$392 ;
-  wire [9:0] \$393 ;
+  wire \$390 ;
+  wire \$391 ;
+  wire \$392 ;
+  wire \$393 ;
   wire \$394 ;
-  wire [16:0] \$395 ;
+  wire \$395 ;
   wire \$396 ;
-  wire [16:0] \$397 ;
+  wire \$397 ;
   wire \$398 ;
-  wire [16:0] \$399 ;
+  wire \$399 ;
   wire [15:0] \$4 ;
   wire [15:0] \$40 ;
-  wire [15:0] \$400 ;
-  wire [15:0] \$401 ;
-  wire [15:0] \$402 ;
-  wire [15:0] \$403 ;
-  wire [15:0] \$404 ;
-  wire [15:0] \$405 ;
-  wire [15:0] \$406 ;
+  wire \$400 ;
+  wire \$401 ;
+  wire \$402 ;
+  wire \$403 ;
+  wire \$404 ;
+  wire \$405 ;
+  wire \$406 ;
   wire \$407 ;
   wire \$408 ;
   wire \$409 ;
@@ -2086,14 +2093,14 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$413 ;
   wire \$414 ;
   wire \$415 ;
-  wire [15:0] \$416 ;
-  wire [15:0] \$417 ;
-  wire [15:0] \$418 ;
-  wire [15:0] \$419 ;
+  wire \$416 ;
+  wire \$417 ;
+  wire \$418 ;
+  wire \$419 ;
   wire [15:0] \$42 ;
-  wire [15:0] \$420 ;
-  wire [15:0] \$421 ;
-  wire [15:0] \$422 ;
+  wire \$420 ;
+  wire \$421 ;
+  wire \$422 ;
   wire \$423 ;
   wire \$424 ;
   wire \$425 ;
@@ -2105,13 +2112,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$430 ;
   wire \$431 ;
   wire \$432 ;
-  wire [15:0] \$433 ;
-  wire [15:0] \$434 ;
-  wire [15:0] \$435 ;
-  wire [15:0] \$436 ;
-  wire [15:0] \$437 ;
-  wire [15:0] \$438 ;
-  wire [15:0] \$439 ;
+  wire \$433 ;
+  wire \$434 ;
+  wire \$435 ;
+  wire \$436 ;
+  wire \$437 ;
+  wire \$438 ;
+  wire \$439 ;
   wire [15:0] \$44 ;
   wire \$440 ;
   wire \$441 ;
@@ -2124,13 +2131,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$448 ;
   wire \$449 ;
   wire [15:0] \$45 ;
-  wire [15:0] \$450 ;
-  wire [15:0] \$451 ;
-  wire [15:0] \$452 ;
-  wire [15:0] \$453 ;
-  wire [15:0] \$454 ;
-  wire [15:0] \$455 ;
-  wire [15:0] \$456 ;
+  wire \$450 ;
+  wire \$451 ;
+  wire \$452 ;
+  wire \$453 ;
+  wire \$454 ;
+  wire \$455 ;
+  wire \$456 ;
   wire \$457 ;
   wire \$458 ;
   wire \$459 ;
@@ -2142,14 +2149,14 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$464 ;
   wire \$465 ;
   wire \$466 ;
-  wire [15:0] \$467 ;
-  wire [15:0] \$468 ;
-  wire [15:0] \$469 ;
+  wire \$467 ;
+  wire \$468 ;
+  wire \$469 ;
   wire [1:0] \$47 ;
-  wire [15:0] \$470 ;
-  wire [15:0] \$471 ;
-  wire [15:0] \$472 ;
-  wire [15:0] \$473 ;
+  wire \$470 ;
+  wire \$471 ;
+  wire \$472 ;
+  wire \$473 ;
   wire \$474 ;
   wire \$475 ;
   wire \$476 ;
@@ -2161,22 +2168,22 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$481 ;
   wire \$482 ;
   wire \$483 ;
-  wire [15:0] \$484 ;
-  wire [15:0] \$485 ;
-  wire [15:0] \$486 ;
-  wire [15:0] \$487 ;
-  wire [15:0] \$488 ;
-  wire [15:0] \$489 ;
+  wire \$484 ;
+  wire \$485 ;
+  wire \$486 ;
+  wire \$487 ;
+  wire \$488 ;
+  wire \$489 ;
   wire [1:0] \$49 ;
-  wire [15:0] \$490 ;
+  wire \$490 ;
   wire \$491 ;
   wire \$492 ;
   wire \$493 ;
-  wire \$494 ;
-  wire \$495 ;
-  wire \$496 ;
+  wire [16:0] \$494 ;
+  wire [6:0] \$495 ;
+  wire [8:0] \$496 ;
   wire \$497 ;
-  wire \$498 ;
+  wire [16:0] \$498 ;
   wire \$499 ;
   wire [15:0] \$5 ;
   wire \$50 ;
@@ -2191,143 +2198,181 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \$508 ;
   wire \$509 ;
   wire \$51 ;
-  wire \$510 ;
+  wire [3:0] \$510 ;
   wire \$511 ;
   wire \$512 ;
   wire \$513 ;
-  wire \$514 ;
+  wire [1:0] \$514 ;
   wire \$515 ;
-  wire [7:0] \$516 ;
-  wire [15:0] \$517 ;
-  wire [15:0] \$518 ;
-  wire [15:0] \$519 ;
+  wire \$516 ;
+  wire \$517 ;
+  wire \$518 ;
+  wire \$519 ;
   wire \$52 ;
-  wire [15:0] \$520 ;
-  wire [15:0] \$521 ;
-  wire [15:0] \$522 ;
-  wire [15:0] \$523 ;
-  wire [15:0] \$524 ;
-  wire [15:0] \$525 ;
-  wire [15:0] \$526 ;
-  wire [15:0] \$527 ;
-  wire [15:0] \$528 ;
-  wire [15:0] \$529 ;
+  wire \$520 ;
+  wire [1:0] \$521 ;
+  wire \$522 ;
+  wire \$523 ;
+  wire \$524 ;
+  wire \$525 ;
+  wire [7:0] \$526 ;
+  wire [9:0] \$527 ;
+  wire [9:0] \$528 ;
+  wire [9:0] \$529 ;
   wire \$53 ;
-  wire [15:0] \$530 ;
-  wire [15:0] \$531 ;
-  wire [15:0] \$532 ;
-  wire [15:0] \$533 ;
-  wire [15:0] \$534 ;
-  wire [15:0] \$535 ;
-  wire [15:0] \$536 ;
-  wire [15:0] \$537 ;
-  wire [15:0] \$538 ;
-  wire [15:0] \$539 ;
+  wire \$530 ;
+  wire [16:0] \$531 ;
+  wire \$532 ;
+  wire [16:0] \$533 ;
+  wire \$534 ;
+  wire [16:0] \$535 ;
+  wire \$536 ;
+  wire \$537 ;
+  wire \$538 ;
+  wire \$539 ;
   wire \$54 ;
-  wire [15:0] \$540 ;
-  wire [15:0] \$541 ;
-  wire [15:0] \$542 ;
-  wire [15:0] \$543 ;
-  wire [15:0] \$544 ;
-  wire [15:0] \$545 ;
-  wire [15:0] \$546 ;
-  wire [15:0] \$547 ;
-  wire [15:0] \$548 ;
-  wire [15:0] \$549 ;
+  wire \$540 ;
+  wire \$541 ;
+  wire \$542 ;
+  wire \$543 ;
+  wire \$544 ;
+  wire \$545 ;
+  wire \$546 ;
+  wire \$547 ;
+  wire \$548 ;
+  wire \$549 ;
   wire \$55 ;
-  wire [15:0] \$550 ;
-  wire [15:0] \$551 ;
-  wire [15:0] \$552 ;
+  wire \$550 ;
+  wire \$551 ;
+  wire [7:0] \$552 ;
   wire [15:0] \$553 ;
   wire [15:0] \$554 ;
   wire [15:0] \$555 ;
   wire [15:0] \$556 ;
   wire [15:0] \$557 ;
   wire [15:0] \$558 ;
-  wire [8:0] \$559 ;
+  wire [15:0] \$559 ;
   wire \$56 ;
-  wire [1:0] \$560 ;
-  wire [8:0] \$561 ;
-  wire [1:0] \$562 ;
-  wire [2:0] \$563 ;
-  wire [8:0] \$564 ;
-  wire [1:0] \$565 ;
-  wire [2:0] \$566 ;
-  wire [3:0] \$567 ;
-  wire [8:0] \$568 ;
-  wire [1:0] \$569 ;
+  wire [15:0] \$560 ;
+  wire [15:0] \$561 ;
+  wire [15:0] \$562 ;
+  wire [15:0] \$563 ;
+  wire [15:0] \$564 ;
+  wire [15:0] \$565 ;
+  wire [15:0] \$566 ;
+  wire [15:0] \$567 ;
+  wire [15:0] \$568 ;
+  wire [15:0] \$569 ;
   wire [1:0] \$57 ;
-  wire [2:0] \$570 ;
-  wire [3:0] \$571 ;
-  wire [4:0] \$572 ;
-  wire [8:0] \$573 ;
-  wire [9:0] \$574 ;
-  wire \$575 ;
-  wire \$576 ;
-  wire \$577 ;
-  wire \$578 ;
-  wire \$579 ;
+  wire [15:0] \$570 ;
+  wire [15:0] \$571 ;
+  wire [15:0] \$572 ;
+  wire [15:0] \$573 ;
+  wire [15:0] \$574 ;
+  wire [15:0] \$575 ;
+  wire [15:0] \$576 ;
+  wire [15:0] \$577 ;
+  wire [15:0] \$578 ;
+  wire [15:0] \$579 ;
   wire [1:0] \$58 ;
-  wire \$580 ;
-  reg [91:0] \$581 ;
-  reg \$582 ;
-  reg [91:0] \$583 ;
-  reg \$584 ;
-  reg \$585 ;
-  reg [15:0] \$586 ;
-  reg \$587 ;
-  reg \$588 ;
-  reg [15:0] \$589 ;
+  wire [15:0] \$580 ;
+  wire [15:0] \$581 ;
+  wire [15:0] \$582 ;
+  wire [15:0] \$583 ;
+  wire [15:0] \$584 ;
+  wire [15:0] \$585 ;
+  wire [15:0] \$586 ;
+  wire [15:0] \$587 ;
+  wire [15:0] \$588 ;
+  wire [15:0] \$589 ;
   wire [1:0] \$59 ;
-  reg \$590 ;
-  reg \$591 ;
-  reg [15:0] \$592 ;
-  reg \$593 ;
-  reg \$594 ;
-  reg [15:0] \$595 ;
-  reg \$596 ;
-  reg \$597 ;
-  reg [15:0] \$598 ;
-  reg \$599 ;
+  wire [15:0] \$590 ;
+  wire [15:0] \$591 ;
+  wire [15:0] \$592 ;
+  wire [15:0] \$593 ;
+  wire [15:0] \$594 ;
+  wire [8:0] \$595 ;
+  wire [1:0] \$596 ;
+  wire [8:0] \$597 ;
+  wire [1:0] \$598 ;
+  wire [2:0] \$599 ;
   wire [15:0] \$6 ;
   wire [1:0] \$60 ;
-  reg \$600 ;
-  reg [15:0] \$601 ;
-  reg \$602 ;
-  reg \$603 ;
-  reg [7:0] \$604 ;
-  reg \$605 ;
-  reg \$606 ;
-  reg \$607 ;
-  reg \$608 ;
-  reg \$609 ;
+  wire [8:0] \$600 ;
+  wire [1:0] \$601 ;
+  wire [2:0] \$602 ;
+  wire [3:0] \$603 ;
+  wire [8:0] \$604 ;
+  wire [1:0] \$605 ;
+  wire [2:0] \$606 ;
+  wire [3:0] \$607 ;
+  wire [4:0] \$608 ;
+  wire [8:0] \$609 ;
   wire \$61 ;
-  reg [15:0] \$610 ;
-  reg [15:0] \$611 ;
-  reg [7:0] \$612 ;
-  reg \$613 ;
-  reg \$614 ;
-  reg \$615 ;
-  reg \$616 ;
-  reg \$617 ;
+  wire [9:0] \$610 ;
+  wire \$611 ;
+  wire \$612 ;
+  wire \$613 ;
+  wire \$614 ;
+  wire \$615 ;
+  wire \$616 ;
+  reg [91:0] \$617 ;
   reg \$618 ;
-  reg \$619 ;
+  reg [91:0] \$619 ;
   wire \$62 ;
-  reg [2:0] \$620 ;
-  reg [2:0] \$621 ;
-  reg [7:0] \$622 ;
-  reg [7:0] \$623 ;
-  reg [7:0] \$624 ;
+  reg \$620 ;
+  reg \$621 ;
+  reg [15:0] \$622 ;
+  reg \$623 ;
+  reg \$624 ;
   reg [15:0] \$625 ;
-  reg [15:0] \$626 ;
-  reg [15:0] \$627 ;
+  reg \$626 ;
+  reg \$627 ;
   reg [15:0] \$628 ;
-  reg [15:0] \$629 ;
+  reg \$629 ;
   wire \$63 ;
-  reg [15:0] \$630 ;
+  reg \$630 ;
+  reg [15:0] \$631 ;
+  reg \$632 ;
+  reg \$633 ;
+  reg [15:0] \$634 ;
+  reg \$635 ;
+  reg \$636 ;
+  reg [15:0] \$637 ;
+  reg \$638 ;
+  reg \$639 ;
   wire \$64 ;
+  reg [7:0] \$640 ;
+  reg \$641 ;
+  reg [7:0] \$642 ;
+  reg \$643 ;
+  reg \$644 ;
+  reg \$645 ;
+  reg \$646 ;
+  reg [15:0] \$647 ;
+  reg [15:0] \$648 ;
+  reg [7:0] \$649 ;
   wire \$65 ;
+  reg \$650 ;
+  reg \$651 ;
+  reg \$652 ;
+  reg \$653 ;
+  reg \$654 ;
+  reg \$655 ;
+  reg \$656 ;
+  reg \$657 ;
+  reg [2:0] \$658 ;
+  reg [2:0] \$659 ;
   wire \$66 ;
+  reg [7:0] \$660 ;
+  reg [7:0] \$661 ;
+  reg [7:0] \$662 ;
+  reg [15:0] \$663 ;
+  reg [15:0] \$664 ;
+  reg [15:0] \$665 ;
+  reg [15:0] \$666 ;
+  reg [15:0] \$667 ;
+  reg [15:0] \$668 ;
   wire \$67 ;
   wire [1:0] \$68 ;
   wire [1:0] \$69 ;
@@ -2374,6 +2419,7 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire arith__ce;
   (* init = 1'h0 *)
   wire arith__sclr;
+  reg [7:0] branch_perr = 8'h00;
   reg c_x_from_file = 1'h0;
   reg c_x_par = 1'h0;
   reg c_y_from_file = 1'h0;
@@ -2431,10 +2477,10 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   reg run;
-  wire \run$168 ;
+  wire \run$170 ;
   reg starting;
   reg [7:0] step = 8'h00;
-  reg \step$172 ;
+  reg \step$174 ;
   wire [2:0] trace_off_next;
   wire [1:0] trace_off_r_out;
   wire [-1:0] trace_off_x_out;
@@ -2473,277 +2519,380 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
   reg word_parity = 1'h0;
-  assign \$370  = word[47:46] != 2'h2;
-  assign \$371  = \$369  & \$370 ;
-  assign \$372  = \$368  | \$371 ;
-  assign \$373  = step == 8'hcd;
-  assign \$375  = word[34] & cordic__err;
-  assign \$376  = word[36:35] != 2'h2;
-  assign \$377  = \$375  & \$376 ;
-  assign \$378  = \$377  ? word[36:35] : word[47:46];
-  assign \$379  = \$378  == 1'h1;
-  assign \$382  = word[34] & cordic__err;
-  assign \$383  = word[36:35] != 2'h2;
-  assign \$384  = \$382  & \$383 ;
-  assign \$385  = \$384  ? word[36:35] : word[47:46];
-  assign \$386  = \$385  == 1'h1;
-  assign \$387  = word[34] & cordic__err;
-  assign \$388  = word[36:35] != 2'h2;
-  assign \$389  = \$387  & \$388 ;
-  assign \$390  = \$389  ? word[44:37] : word[55:48];
-  assign \$391  = 9'h100 + \$390 ;
-  assign \$392  = \$386  ? 10'h001 : \$391 ;
-  assign \$395  = local__status__cycles + 1'h1;
-  assign \$397  = local__status__cycles + 1'h1;
-  assign \$399  = local__status__cycles + 1'h1;
-  assign \$406  = index[2] ? \$402  : \$405 ;
-  assign \$407  = ^ \$406 ;
-  assign \$414  = index[2] ? \$410  : \$413 ;
-  assign \$415  = \$407  ^ \$414 ;
-  assign \$418  = index[1] ? \$416  : \$417 ;
-  assign \$421  = index[1] ? \$419  : \$420 ;
-  assign \$422  = index[2] ? \$418  : \$421 ;
-  assign \$423  = ^ \$422 ;
-  assign \$426  = index[1] ? \$424  : \$425 ;
-  assign \$429  = index[1] ? \$427  : \$428 ;
-  assign \$430  = index[2] ? \$426  : \$429 ;
-  assign \$431  = \$423  ^ \$430 ;
-  assign \$432  = \$415  | \$431 ;
-  assign \$435  = index[1] ? \$433  : \$434 ;
-  assign \$438  = index[1] ? \$436  : \$437 ;
-  assign \$439  = index[2] ? \$435  : \$438 ;
-  assign \$440  = ^ \$439 ;
-  assign \$443  = index[1] ? \$441  : \$442 ;
-  assign \$446  = index[1] ? \$444  : \$445 ;
-  assign \$447  = index[2] ? \$443  : \$446 ;
-  assign \$448  = \$440  ^ \$447 ;
-  assign \$449  = \$432  | \$448 ;
-  assign \$450  = index[0] ? local__file__13 : local__file__15;
-  assign \$451  = index[0] ? local__file__2 : local__file__17;
-  assign \$452  = index[1] ? \$450  : \$451 ;
-  assign \$453  = index[0] ? local__file__17 : local__file__2;
-  assign \$454  = index[0] ? local__file__15 : local__file__13;
-  assign \$455  = index[1] ? \$453  : \$454 ;
-  assign \$456  = index[2] ? \$452  : \$455 ;
-  assign \$457  = ^ \$456 ;
-  assign \$458  = index[0] ? local__file_parity__13 : local__file_parity__15;
-  assign \$459  = index[0] ? local__file_parity__2 : local__file_parity__17;
-  assign \$460  = index[1] ? \$458  : \$459 ;
-  assign \$461  = index[0] ? local__file_parity__17 : local__file_parity__2;
-  assign \$462  = index[0] ? local__file_parity__15 : local__file_parity__13;
-  assign \$463  = index[1] ? \$461  : \$462 ;
-  assign \$464  = index[2] ? \$460  : \$463 ;
-  assign \$465  = \$457  ^ \$464 ;
-  assign \$466  = \$449  | \$465 ;
-  assign \$467  = index[0] ? local__file__30 : local__file__26;
-  assign \$468  = index[0] ? local__file__7 : local__file__29;
-  assign \$469  = index[1] ? \$467  : \$468 ;
-  assign \$470  = index[0] ? local__file__7 : local__file__29;
-  assign \$471  = index[0] ? local__file__30 : local__file__26;
-  assign \$472  = index[1] ? \$470  : \$471 ;
-  assign \$473  = index[2] ? \$469  : \$472 ;
-  assign \$474  = ^ \$473 ;
-  assign \$475  = index[0] ? local__file_parity__30 : local__file_parity__26;
-  assign \$476  = index[0] ? local__file_parity__7 : local__file_parity__29;
-  assign \$477  = index[1] ? \$475  : \$476 ;
-  assign \$478  = index[0] ? local__file_parity__7 : local__file_parity__29;
-  assign \$479  = index[0] ? local__file_parity__30 : local__file_parity__26;
-  assign \$480  = index[1] ? \$478  : \$479 ;
-  assign \$481  = index[2] ? \$477  : \$480 ;
-  assign \$482  = \$474  ^ \$481 ;
-  assign \$483  = \$466  | \$482 ;
-  assign \$484  = index[0] ? local__file__16 : local__file__11;
-  assign \$485  = index[0] ? local__file__28 : local__file__27;
-  assign \$486  = index[1] ? \$484  : \$485 ;
-  assign \$487  = index[0] ? local__file__25 : local__file__24;
-  assign \$488  = index[0] ? local__file__23 : local__file__14;
-  assign \$489  = index[1] ? \$487  : \$488 ;
-  assign \$490  = index[2] ? \$486  : \$489 ;
-  assign \$491  = ^ \$490 ;
-  assign \$492  = index[0] ? local__file_parity__16 : local__file_parity__11;
-  assign \$493  = index[0] ? local__file_parity__28 : local__file_parity__27;
-  assign \$494  = index[1] ? \$492  : \$493 ;
-  assign \$495  = index[0] ? local__file_parity__25 : local__file_parity__24;
-  assign \$496  = index[0] ? local__file_parity__23 : local__file_parity__14;
-  assign \$497  = index[1] ? \$495  : \$496 ;
-  assign \$498  = index[2] ? \$494  : \$497 ;
-  assign \$499  = \$491  ^ \$498 ;
-  assign \$500  = \$483  | \$499 ;
-  assign \$501  = ^ local__file__1;
-  assign \$502  = \$501  ^ local__file_parity__1;
-  assign \$503  = \$500  | \$502 ;
-  assign \$504  = ^ local__file__6;
-  assign \$505  = \$504  ^ local__file_parity__6;
-  assign \$506  = \$503  | \$505 ;
-  assign \$507  = ^ local__file__18;
-  assign \$508  = \$507  ^ local__file_parity__18;
-  assign \$509  = \$506  | \$508 ;
-  assign \$510  = ^ local__file__19;
-  assign \$511  = \$510  ^ local__file_parity__19;
-  assign \$512  = \$509  | \$511 ;
-  assign \$513  = file_perr | \$512 ;
-  assign \$514  = ~ any;
-  assign \$515  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
-  assign \$523  = index[2] ? \$519  : \$522 ;
-  assign \$526  = index[1] ? \$524  : \$525 ;
-  assign \$529  = index[1] ? \$527  : \$528 ;
-  assign \$530  = index[2] ? \$526  : \$529 ;
-  assign \$533  = index[1] ? \$531  : \$532 ;
-  assign \$536  = index[1] ? \$534  : \$535 ;
-  assign \$537  = index[2] ? \$533  : \$536 ;
-  assign \$538  = index[0] ? local__file__13 : local__file__15;
-  assign \$539  = index[0] ? local__file__2 : local__file__17;
-  assign \$540  = index[1] ? \$538  : \$539 ;
-  assign \$541  = index[0] ? local__file__17 : local__file__2;
-  assign \$542  = index[0] ? local__file__15 : local__file__13;
-  assign \$543  = index[1] ? \$541  : \$542 ;
-  assign \$544  = index[2] ? \$540  : \$543 ;
-  assign \$545  = index[0] ? local__file__30 : local__file__26;
-  assign \$546  = index[0] ? local__file__7 : local__file__29;
-  assign \$547  = index[1] ? \$545  : \$546 ;
-  assign \$548  = index[0] ? local__file__7 : local__file__29;
-  assign \$549  = index[0] ? local__file__30 : local__file__26;
-  assign \$550  = index[1] ? \$548  : \$549 ;
-  assign \$551  = index[2] ? \$547  : \$550 ;
-  assign \$552  = index[0] ? local__file__16 : local__file__11;
-  assign \$553  = index[0] ? local__file__28 : local__file__27;
-  assign \$554  = index[1] ? \$552  : \$553 ;
-  assign \$555  = index[0] ? local__file__25 : local__file__24;
-  assign \$556  = index[0] ? local__file__23 : local__file__14;
-  assign \$557  = index[1] ? \$555  : \$556 ;
-  assign \$558  = index[2] ? \$554  : \$557 ;
+  assign \$333  = trace_row + \$608 [2:0];
+  assign \$334  = ^ cordic__x_in;
+  assign \$335  = \$334  ^ c_x_par;
+  assign \$336  = c_x_from_file & \$335 ;
+  assign \$338  = ^ cordic__y_in;
+  assign \$339  = \$338  ^ c_y_par;
+  assign \$340  = c_y_from_file & \$339 ;
+  assign \$341  = \$337  | \$340 ;
+  assign \$342  = ^ cordic__z_in;
+  assign \$343  = \$342  ^ c_z_par;
+  assign \$344  = c_z_from_file & \$343 ;
+  assign \$345  = \$341  | \$344 ;
+  assign \$346  = ^ arith__a_in;
+  assign \$347  = \$346  ^ a_a_par;
+  assign \$348  = a_a_from_file & \$347 ;
+  assign \$349  = \$345  | \$348 ;
+  assign \$350  = ^ arith__b_in;
+  assign \$351  = \$350  ^ a_b_par;
+  assign \$352  = a_b_from_file & \$351 ;
+  assign \$353  = \$349  | \$352 ;
+  assign \$354  = ^ arith__c_in;
+  assign \$355  = \$354  ^ a_c_par;
+  assign \$356  = a_c_from_file & \$355 ;
+  assign \$357  = \$353  | \$356 ;
+  assign \$358  = ^ local__file__5;
+  assign \$359  = \$358  ^ local__file_parity__5;
+  assign \$360  = ^ local__file__4;
+  assign \$361  = \$360  ^ local__file_parity__4;
+  assign \$362  = \$359  | \$361 ;
+  assign \$363  = ^ local__file__22;
+  assign \$364  = \$363  ^ local__file_parity__22;
+  assign \$365  = \$362  | \$364 ;
+  assign \$366  = ^ local__file__13;
+  assign \$367  = \$366  ^ local__file_parity__13;
+  assign \$368  = \$365  | \$367 ;
+  assign \$369  = ^ local__file__26;
+  assign \$370  = \$369  ^ local__file_parity__26;
+  assign \$371  = \$368  | \$370 ;
+  assign \$372  = ^ local__file__14;
+  assign \$373  = \$372  ^ local__file_parity__14;
+  assign \$374  = \$371  | \$373 ;
+  assign \$375  = ^ local__file__5;
+  assign \$376  = \$375  ^ local__file_parity__5;
+  assign \$377  = ^ local__file__4;
+  assign \$378  = \$377  ^ local__file_parity__4;
+  assign \$379  = \$376  | \$378 ;
+  assign \$380  = ^ local__file__22;
+  assign \$381  = \$380  ^ local__file_parity__22;
+  assign \$382  = \$379  | \$381 ;
+  assign \$383  = ^ local__file__15;
+  assign \$384  = \$383  ^ local__file_parity__15;
+  assign \$385  = \$382  | \$384 ;
+  assign \$386  = ^ local__file__30;
+  assign \$387  = \$386  ^ local__file_parity__30;
+  assign \$388  = \$385  | \$387 ;
+  assign \$389  = ^ local__file__23;
+  assign \$390  = \$389  ^ local__file_parity__23;
+  assign \$391  = \$388  | \$390 ;
+  assign \$392  = ^ local__file__5;
+  assign \$393  = \$392  ^ local__file_parity__5;
+  assign \$394  = ^ local__file__12;
+  assign \$395  = \$394  ^ local__file_parity__12;
+  assign \$396  = \$393  | \$395 ;
+  assign \$397  = ^ local__file__9;
+  assign \$398  = \$397  ^ local__file_parity__9;
+  assign \$399  = \$396  | \$398 ;
+  assign \$400  = ^ local__file__2;
+  assign \$401  = \$400  ^ local__file_parity__2;
+  assign \$402  = \$399  | \$401 ;
+  assign \$403  = ^ local__file__29;
+  assign \$404  = \$403  ^ local__file_parity__29;
+  assign \$405  = \$402  | \$404 ;
+  assign \$406  = ^ local__file__24;
+  assign \$407  = \$406  ^ local__file_parity__24;
+  assign \$408  = \$405  | \$407 ;
+  assign \$409  = ^ local__file__5;
+  assign \$410  = \$409  ^ local__file_parity__5;
+  assign \$411  = ^ local__file__12;
+  assign \$412  = \$411  ^ local__file_parity__12;
+  assign \$413  = \$410  | \$412 ;
+  assign \$414  = ^ local__file__9;
+  assign \$415  = \$414  ^ local__file_parity__9;
+  assign \$416  = \$413  | \$415 ;
+  assign \$417  = ^ local__file__17;
+  assign \$418  = \$417  ^ local__file_parity__17;
+  assign \$419  = \$416  | \$418 ;
+  assign \$420  = ^ local__file__7;
+  assign \$421  = \$420  ^ local__file_parity__7;
+  assign \$422  = \$419  | \$421 ;
+  assign \$423  = ^ local__file__25;
+  assign \$424  = \$423  ^ local__file_parity__25;
+  assign \$425  = \$422  | \$424 ;
+  assign \$426  = ^ local__file__3;
+  assign \$427  = \$426  ^ local__file_parity__3;
+  assign \$428  = ^ local__file__8;
+  assign \$429  = \$428  ^ local__file_parity__8;
+  assign \$430  = \$427  | \$429 ;
+  assign \$431  = ^ local__file__22;
+  assign \$432  = \$431  ^ local__file_parity__22;
+  assign \$433  = \$430  | \$432 ;
+  assign \$434  = ^ local__file__17;
+  assign \$435  = \$434  ^ local__file_parity__17;
+  assign \$436  = \$433  | \$435 ;
+  assign \$437  = ^ local__file__29;
+  assign \$438  = \$437  ^ local__file_parity__29;
+  assign \$439  = \$436  | \$438 ;
+  assign \$440  = ^ local__file__27;
+  assign \$441  = \$440  ^ local__file_parity__27;
+  assign \$442  = \$439  | \$441 ;
+  assign \$443  = ^ local__file__3;
+  assign \$444  = \$443  ^ local__file_parity__3;
+  assign \$445  = ^ local__file__8;
+  assign \$446  = \$445  ^ local__file_parity__8;
+  assign \$447  = \$444  | \$446 ;
+  assign \$448  = ^ local__file__22;
+  assign \$449  = \$448  ^ local__file_parity__22;
+  assign \$450  = \$447  | \$449 ;
+  assign \$451  = ^ local__file__2;
+  assign \$452  = \$451  ^ local__file_parity__2;
+  assign \$453  = \$450  | \$452 ;
+  assign \$454  = ^ local__file__7;
+  assign \$455  = \$454  ^ local__file_parity__7;
+  assign \$456  = \$453  | \$455 ;
+  assign \$457  = ^ local__file__28;
+  assign \$458  = \$457  ^ local__file_parity__28;
+  assign \$459  = \$456  | \$458 ;
+  assign \$460  = ^ local__file__3;
+  assign \$461  = \$460  ^ local__file_parity__3;
+  assign \$462  = ^ local__file__21;
+  assign \$463  = \$462  ^ local__file_parity__21;
+  assign \$464  = \$461  | \$463 ;
+  assign \$465  = ^ local__file__9;
+  assign \$466  = \$465  ^ local__file_parity__9;
+  assign \$467  = \$464  | \$466 ;
+  assign \$468  = ^ local__file__15;
+  assign \$469  = \$468  ^ local__file_parity__15;
+  assign \$470  = \$467  | \$469 ;
+  assign \$471  = ^ local__file__26;
+  assign \$472  = \$471  ^ local__file_parity__26;
+  assign \$473  = \$470  | \$472 ;
+  assign \$474  = ^ local__file__11;
+  assign \$475  = \$474  ^ local__file_parity__11;
+  assign \$476  = \$473  | \$475 ;
+  assign \$477  = ^ local__file__3;
+  assign \$478  = \$477  ^ local__file_parity__3;
+  assign \$479  = ^ local__file__21;
+  assign \$480  = \$479  ^ local__file_parity__21;
+  assign \$481  = \$478  | \$480 ;
+  assign \$482  = ^ local__file__9;
+  assign \$483  = \$482  ^ local__file_parity__9;
+  assign \$484  = \$481  | \$483 ;
+  assign \$485  = ^ local__file__13;
+  assign \$486  = \$485  ^ local__file_parity__13;
+  assign \$487  = \$484  | \$486 ;
+  assign \$488  = ^ local__file__30;
+  assign \$489  = \$488  ^ local__file_parity__30;
+  assign \$490  = \$487  | \$489 ;
+  assign \$491  = ^ local__file__16;
+  assign \$492  = \$491  ^ local__file_parity__16;
+  assign \$493  = \$490  | \$492 ;
+  assign \$494  = local__status__cycles + 1'h1;
+  assign \$495  = 6'h20 + local__refused_input;
+  assign \$496  = step + 1'h1;
+  assign \$498  = local__status__cycles + 1'h1;
+  assign \$499  = word[34] != cordic__rdy;
+  assign \$500  = word[45] != arith__rdy;
+  assign \$501  = \$499  | \$500 ;
+  assign \$502  = word[34] & cordic__err;
+  assign \$503  = word[36:35] != 2'h2;
+  assign \$504  = \$502  & \$503 ;
+  assign \$505  = word[45] & arith__err;
+  assign \$506  = word[47:46] != 2'h2;
+  assign \$507  = \$505  & \$506 ;
+  assign \$508  = \$504  | \$507 ;
+  assign \$509  = step == 8'hcd;
+  assign \$511  = word[34] & cordic__err;
+  assign \$512  = word[36:35] != 2'h2;
+  assign \$513  = \$511  & \$512 ;
+  assign \$514  = \$513  ? word[36:35] : word[47:46];
+  assign \$515  = \$514  == 1'h1;
+  assign \$518  = word[34] & cordic__err;
+  assign \$519  = word[36:35] != 2'h2;
+  assign \$520  = \$518  & \$519 ;
+  assign \$521  = \$520  ? word[36:35] : word[47:46];
+  assign \$522  = \$521  == 1'h1;
+  assign \$523  = word[34] & cordic__err;
+  assign \$524  = word[36:35] != 2'h2;
+  assign \$525  = \$523  & \$524 ;
+  assign \$526  = \$525  ? word[44:37] : word[55:48];
+  assign \$527  = 9'h100 + \$526 ;
+  assign \$528  = \$522  ? 10'h001 : \$527 ;
+  assign \$531  = local__status__cycles + 1'h1;
+  assign \$533  = local__status__cycles + 1'h1;
+  assign \$535  = local__status__cycles + 1'h1;
+  assign \$536  = branch_perr >> index;
+  assign \$537  = file_perr | \$536 ;
+  assign \$538  = ^ local__file__1;
+  assign \$539  = \$538  ^ local__file_parity__1;
+  assign \$540  = \$537  | \$539 ;
+  assign \$541  = ^ local__file__6;
+  assign \$542  = \$541  ^ local__file_parity__6;
+  assign \$543  = \$540  | \$542 ;
+  assign \$544  = ^ local__file__18;
+  assign \$545  = \$544  ^ local__file_parity__18;
+  assign \$546  = \$543  | \$545 ;
+  assign \$547  = ^ local__file__19;
+  assign \$548  = \$547  ^ local__file_parity__19;
+  assign \$549  = \$546  | \$548 ;
+  assign \$550  = ~ any;
+  assign \$551  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] } >> index;
+  assign \$559  = index[2] ? \$555  : \$558 ;
+  assign \$562  = index[1] ? \$560  : \$561 ;
+  assign \$565  = index[1] ? \$563  : \$564 ;
+  assign \$566  = index[2] ? \$562  : \$565 ;
+  assign \$569  = index[1] ? \$567  : \$568 ;
+  assign \$572  = index[1] ? \$570  : \$571 ;
+  assign \$573  = index[2] ? \$569  : \$572 ;
+  assign \$574  = index[0] ? local__file__13 : local__file__15;
+  assign \$575  = index[0] ? local__file__2 : local__file__17;
+  assign \$576  = index[1] ? \$574  : \$575 ;
+  assign \$577  = index[0] ? local__file__17 : local__file__2;
+  assign \$578  = index[0] ? local__file__15 : local__file__13;
+  assign \$579  = index[1] ? \$577  : \$578 ;
+  assign \$580  = index[2] ? \$576  : \$579 ;
+  assign \$581  = index[0] ? local__file__30 : local__file__26;
+  assign \$582  = index[0] ? local__file__7 : local__file__29;
+  assign \$583  = index[1] ? \$581  : \$582 ;
+  assign \$584  = index[0] ? local__file__7 : local__file__29;
+  assign \$585  = index[0] ? local__file__30 : local__file__26;
+  assign \$586  = index[1] ? \$584  : \$585 ;
+  assign \$587  = index[2] ? \$583  : \$586 ;
+  assign \$588  = index[0] ? local__file__16 : local__file__11;
+  assign \$589  = index[0] ? local__file__28 : local__file__27;
+  assign \$590  = index[1] ? \$588  : \$589 ;
+  assign \$591  = index[0] ? local__file__25 : local__file__24;
+  assign \$592  = index[0] ? local__file__23 : local__file__14;
+  assign \$593  = index[1] ? \$591  : \$592 ;
+  assign \$594  = index[2] ? \$590  : \$593 ;
   assign cordic__nd = run & word[0];
   assign arith__nd = run & word[14];
   assign local__results__x_out__file_en = run & word[57];
   assign local__results__y_out__file_en = run & word[64];
   assign local__results__z_out__file_en = run & word[71];
   assign local__results__r_out__file_en = run & word[78];
-  assign \$559  = trace_row + 1'h0;
+  assign \$595  = trace_row + 1'h0;
   assign local__results__x_out__trace_en = run & word[56];
-  assign \$560  = 1'h0 + word[56];
-  assign \$561  = trace_row + \$560 [0];
+  assign \$596  = 1'h0 + word[56];
+  assign \$597  = trace_row + \$596 [0];
   assign local__results__y_out__trace_en = run & word[63];
-  assign \$562  = 1'h0 + word[56];
-  assign \$563  = \$562  + word[63];
-  assign \$564  = trace_row + \$563 [1:0];
+  assign \$598  = 1'h0 + word[56];
+  assign \$599  = \$598  + word[63];
+  assign \$600  = trace_row + \$599 [1:0];
   assign local__results__z_out__trace_en = run & word[70];
-  assign \$565  = 1'h0 + word[56];
-  assign \$566  = \$565  + word[63];
-  assign \$567  = \$566  + word[70];
-  assign \$568  = trace_row + \$567 [1:0];
+  assign \$601  = 1'h0 + word[56];
+  assign \$602  = \$601  + word[63];
+  assign \$603  = \$602  + word[70];
+  assign \$604  = trace_row + \$603 [1:0];
   assign local__results__r_out__trace_en = run & word[77];
-  assign \$569  = 1'h0 + word[56];
-  assign \$570  = \$569  + word[63];
-  assign \$571  = \$570  + word[70];
-  assign \$572  = \$571  + word[77];
-  assign \$573  = step + 1'h1;
-  assign \$574  = \$573  + 1'h1;
-  assign \$575  = ! fsm_state;
-  assign \$576  = fsm_state == 1'h1;
-  assign \$577  = fsm_state == 2'h2;
-  assign \$578  = fsm_state == 2'h3;
-  assign \$579  = fsm_state == 3'h4;
-  assign \$580  = fsm_state == 3'h5;
+  assign \$605  = 1'h0 + word[56];
+  assign \$606  = \$605  + word[63];
+  assign \$607  = \$606  + word[70];
+  assign \$608  = \$607  + word[77];
+  assign \$609  = step + 1'h1;
+  assign \$610  = \$609  + 1'h1;
+  assign \$611  = ! fsm_state;
+  assign \$612  = fsm_state == 1'h1;
+  assign \$613  = fsm_state == 2'h2;
+  assign \$614  = fsm_state == 2'h3;
+  assign \$615  = fsm_state == 3'h4;
+  assign \$616  = fsm_state == 3'h5;
   always @(posedge clk)
-    rom_word <= \$581 ;
+    rom_word <= \$617 ;
   always @(posedge clk)
-    rom_parity <= \$582 ;
+    rom_parity <= \$618 ;
   always @(posedge clk)
-    word <= \$583 ;
+    word <= \$619 ;
   always @(posedge clk)
-    word_parity <= \$584 ;
+    word_parity <= \$620 ;
   always @(posedge clk)
-    parity_err <= \$585 ;
+    parity_err <= \$621 ;
   always @(posedge clk)
-    cordic__x_in <= \$586 ;
+    cordic__x_in <= \$622 ;
   always @(posedge clk)
-    c_x_par <= \$587 ;
+    c_x_par <= \$623 ;
   always @(posedge clk)
-    c_x_from_file <= \$588 ;
+    c_x_from_file <= \$624 ;
   always @(posedge clk)
-    cordic__y_in <= \$589 ;
+    cordic__y_in <= \$625 ;
   always @(posedge clk)
-    c_y_par <= \$590 ;
+    c_y_par <= \$626 ;
   always @(posedge clk)
-    c_y_from_file <= \$591 ;
+    c_y_from_file <= \$627 ;
   always @(posedge clk)
-    cordic__z_in <= \$592 ;
+    cordic__z_in <= \$628 ;
   always @(posedge clk)
-    c_z_par <= \$593 ;
+    c_z_par <= \$629 ;
   always @(posedge clk)
-    c_z_from_file <= \$594 ;
+    c_z_from_file <= \$630 ;
   always @(posedge clk)
-    arith__a_in <= \$595 ;
+    arith__a_in <= \$631 ;
   always @(posedge clk)
-    a_a_par <= \$596 ;
+    a_a_par <= \$632 ;
   always @(posedge clk)
-    a_a_from_file <= \$597 ;
+    a_a_from_file <= \$633 ;
   always @(posedge clk)
-    arith__b_in <= \$598 ;
+    arith__b_in <= \$634 ;
   always @(posedge clk)
-    a_b_par <= \$599 ;
+    a_b_par <= \$635 ;
   always @(posedge clk)
-    a_b_from_file <= \$600 ;
+    a_b_from_file <= \$636 ;
   always @(posedge clk)
-    arith__c_in <= \$601 ;
+    arith__c_in <= \$637 ;
   always @(posedge clk)
-    a_c_par <= \$602 ;
+    a_c_par <= \$638 ;
   always @(posedge clk)
-    a_c_from_file <= \$603 ;
+    a_c_from_file <= \$639 ;
   always @(posedge clk)
-    trace_row <= \$604 ;
+    trace_row <= \$640 ;
   always @(posedge clk)
-    file_perr <= \$605 ;
+    file_perr <= \$641 ;
   always @(posedge clk)
-    flush <= \$606 ;
+    branch_perr <= \$642 ;
   always @(posedge clk)
-    local__status__busy <= \$607 ;
+    flush <= \$643 ;
   always @(posedge clk)
-    local__status__done <= \$608 ;
+    local__status__busy <= \$644 ;
   always @(posedge clk)
-    local__status__err <= \$609 ;
+    local__status__done <= \$645 ;
   always @(posedge clk)
-    local__status__err_code <= \$610 ;
+    local__status__err <= \$646 ;
   always @(posedge clk)
-    local__status__cycles <= \$611 ;
+    local__status__err_code <= \$647 ;
   always @(posedge clk)
-    step <= \$612 ;
+    local__status__cycles <= \$648 ;
   always @(posedge clk)
-    local__status__checked <= \$613 ;
+    step <= \$649 ;
   always @(posedge clk)
-    local__status__shoulder_singular <= \$614 ;
+    local__status__checked <= \$650 ;
   always @(posedge clk)
-    local__status__wrist_singular <= \$615 ;
+    local__status__shoulder_singular <= \$651 ;
   always @(posedge clk)
-    local__status__unreachable <= \$616 ;
+    local__status__wrist_singular <= \$652 ;
   always @(posedge clk)
-    local__status__invalid <= \$617 ;
+    local__status__unreachable <= \$653 ;
   always @(posedge clk)
-    local__status__out_of_limits <= \$618 ;
+    local__status__invalid <= \$654 ;
   always @(posedge clk)
-    local__status__input_refused <= \$619 ;
+    local__status__out_of_limits <= \$655 ;
   always @(posedge clk)
-    fsm_state <= \$620 ;
+    local__status__input_refused <= \$656 ;
   always @(posedge clk)
-    local__status__sol_chosen <= \$621 ;
+    local__status__fk_residual <= \$657 ;
   always @(posedge clk)
-    local__status__sol_valid <= \$622 ;
+    fsm_state <= \$658 ;
   always @(posedge clk)
-    local__status__sol_singular <= \$623 ;
+    local__status__sol_chosen <= \$659 ;
   always @(posedge clk)
-    local__status__sol_limits <= \$624 ;
+    local__status__sol_valid <= \$660 ;
   always @(posedge clk)
-    local__status__joints__0 <= \$625 ;
+    local__status__sol_singular <= \$661 ;
   always @(posedge clk)
-    local__status__joints__1 <= \$626 ;
+    local__status__sol_limits <= \$662 ;
   always @(posedge clk)
-    local__status__joints__2 <= \$627 ;
+    local__status__joints__0 <= \$663 ;
   always @(posedge clk)
-    local__status__joints__3 <= \$628 ;
+    local__status__joints__1 <= \$664 ;
   always @(posedge clk)
-    local__status__joints__4 <= \$629 ;
+    local__status__joints__2 <= \$665 ;
   always @(posedge clk)
-    local__status__joints__5 <= \$630 ;
+    local__status__joints__3 <= \$666 ;
+  always @(posedge clk)
+    local__status__joints__4 <= \$667 ;
+  always @(posedge clk)
+    local__status__joints__5 <= \$668 ;
   assign \$1  = ^ { word_parity, word };
   assign \$2  = word[2] ? 16'h1ccd : cordic__x_out;
   assign \$3  = word[3] ? 16'h0000 : \$2 ;
@@ -2954,41 +3103,6 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \$322  = word[32] ? 2'h0 : { 1'h0, \$321  };
   assign \$330  = word[33] ? \$322  : 2'h1;
   assign \$331  = { 1'h0, run } & \$330 ;
-  assign \$333  = trace_row + \$572 [2:0];
-  assign \$334  = ^ cordic__x_in;
-  assign \$335  = \$334  ^ c_x_par;
-  assign \$336  = c_x_from_file & \$335 ;
-  assign \$338  = ^ cordic__y_in;
-  assign \$339  = \$338  ^ c_y_par;
-  assign \$340  = c_y_from_file & \$339 ;
-  assign \$341  = \$337  | \$340 ;
-  assign \$342  = ^ cordic__z_in;
-  assign \$343  = \$342  ^ c_z_par;
-  assign \$344  = c_z_from_file & \$343 ;
-  assign \$345  = \$341  | \$344 ;
-  assign \$346  = ^ arith__a_in;
-  assign \$347  = \$346  ^ a_a_par;
-  assign \$348  = a_a_from_file & \$347 ;
-  assign \$349  = \$345  | \$348 ;
-  assign \$350  = ^ arith__b_in;
-  assign \$351  = \$350  ^ a_b_par;
-  assign \$352  = a_b_from_file & \$351 ;
-  assign \$353  = \$349  | \$352 ;
-  assign \$354  = ^ arith__c_in;
-  assign \$355  = \$354  ^ a_c_par;
-  assign \$356  = a_c_from_file & \$355 ;
-  assign \$357  = \$353  | \$356 ;
-  assign \$358  = local__status__cycles + 1'h1;
-  assign \$359  = 6'h20 + local__refused_input;
-  assign \$360  = step + 1'h1;
-  assign \$362  = local__status__cycles + 1'h1;
-  assign \$363  = word[34] != cordic__rdy;
-  assign \$364  = word[45] != arith__rdy;
-  assign \$365  = \$363  | \$364 ;
-  assign \$366  = word[34] & cordic__err;
-  assign \$367  = word[36:35] != 2'h2;
-  assign \$368  = \$366  & \$367 ;
-  assign \$369  = word[45] & arith__err;
   \ikcordic_top.cm.chooser  chooser (
     .any(any),
     .clear(clear),
@@ -2998,429 +3112,429 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
     .mask__0(word[91:84]),
     .rst(rst),
     .run(run),
-    .step(\step$172 )
+    .step(\step$174 )
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$581  = 92'h0000000000000000a0f2000;
+          \$617  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$581  = 92'h000000000000000508f6000;
+          \$617  = 92'h000000000000000508f6000;
       8'h02:
-          \$581  = 92'h0000000000000009a8f6000;
+          \$617  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$581  = 92'h000000000000003b4816000;
+          \$617  = 92'h000000000000003b4816000;
       8'h04:
-          \$581  = 92'h000000000000003b4e26000;
+          \$617  = 92'h000000000000003b4e26000;
       8'h05:
-          \$581  = 92'h0006000000a6003264ce000;
+          \$617  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$581  = 92'h000600000096003b482e01c;
+          \$617  = 92'h000600000096003b482e01c;
       8'h07:
-          \$581  = 92'h0002000000b6003a64e6041;
+          \$617  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$581  = 92'h000e00000002003b4236000;
+          \$617  = 92'h000e00000002003b4236000;
       8'h09:
-          \$581  = 92'h0016000000820035c476000;
+          \$617  = 92'h0016000000820035c476000;
       8'h0a:
-          \$581  = 92'h00020000010600280806000;
+          \$617  = 92'h00020000010600280806000;
       8'h0b:
-          \$581  = 92'h0006000000620035e87e000;
+          \$617  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$581  = 92'h001e000000c60039e876000;
+          \$617  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$581  = 92'h0096000000720014e676000;
+          \$617  = 92'h0096000000720014e676000;
       8'h0e:
-          \$581  = 92'h00020000061a0028c82e000;
+          \$617  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$581  = 92'h00020000011600286816000;
+          \$617  = 92'h00020000011600286816000;
       8'h10:
-          \$581  = 92'h00020000064a0028e836000;
+          \$617  = 92'h00020000064a0028e836000;
       8'h11:
-          \$581  = 92'h00020000067a0028e82e000;
+          \$617  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$581  = 92'h0026000006aa003b481e000;
+          \$617  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$581  = 92'h00020000062a00294e46000;
+          \$617  = 92'h00020000062a00294e46000;
       8'h14:
-          \$581  = 92'h009e00000126002ec8ce3a4;
+          \$617  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$581  = 92'h00020000065a0029684e043;
+          \$617  = 92'h00020000065a0029684e043;
       8'h16:
-          \$581  = 92'h00020000068a00296846000;
+          \$617  = 92'h00020000068a00296846000;
       8'h17:
-          \$581  = 92'h00a600000032003b4876000;
+          \$617  = 92'h00a600000032003b4876000;
       8'h18:
-          \$581  = 92'h00020000063a002b44ce000;
+          \$617  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$581  = 92'h002600000162000dea06000;
+          \$617  = 92'h002600000162000dea06000;
       8'h1a:
-          \$581  = 92'h00020000066a002b48ce000;
+          \$617  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$581  = 92'h002e0000069a0011ea46000;
+          \$617  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$581  = 92'h002e0000060200134826000;
+          \$617  = 92'h002e0000060200134826000;
       8'h1d:
-          \$581  = 92'h00020000070a003a6afe000;
+          \$617  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$581  = 92'h00ae000006ba003b4246000;
+          \$617  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$581  = 92'h00020000072a003a64fe000;
+          \$617  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$581  = 92'h0002000006ca00296226000;
+          \$617  = 92'h0002000006ca00296226000;
       8'h21:
-          \$581  = 92'h002f6c05f75a1b7b08d6000;
+          \$617  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$581  = 92'h00360000071a0019622e000;
+          \$617  = 92'h00360000071a0019622e000;
       8'h23:
-          \$581  = 92'h002e000005f20038a8fe000;
+          \$617  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$581  = 92'h00020000073a002a622e000;
+          \$617  = 92'h00020000073a002a622e000;
       8'h25:
-          \$581  = 92'h00ae000006da00274c86000;
+          \$617  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$581  = 92'h0036000000e200282a8e000;
+          \$617  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$581  = 92'h0002000006ea0028ec26000;
+          \$617  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$581  = 92'h002e0000076a00274886000;
+          \$617  = 92'h002e0000076a00274886000;
       8'h29:
-          \$581  = 92'h00020000074a0010aace000;
+          \$617  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$581  = 92'h00020000078a003a6cfe000;
+          \$617  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$581  = 92'h002e000000f2003b423d884;
+          \$617  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$581  = 92'h0002000006fa002b4ecc809;
+          \$617  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$581  = 92'h0002000007ba003a6afca8d;
+          \$617  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$581  = 92'h00060000077a003b4256001;
+          \$617  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$581  = 92'h00160001f79a26faced6320;
+          \$617  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$581  = 92'h003e00000042003ae636041;
+          \$617  = 92'h003e00000042003ae636041;
       8'h31:
-          \$581  = 92'h0006000007ea00084606000;
+          \$617  = 92'h0006000007ea00084606000;
       8'h32:
-          \$581  = 92'h0016000007ca003b4c5e000;
+          \$617  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$581  = 92'h004600000012003b4e66000;
+          \$617  = 92'h004600000012003b4e66000;
       8'h34:
-          \$581  = 92'h00ae0000017200386ece000;
+          \$617  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$581  = 92'h004e00000182003a46ce000;
+          \$617  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$581  = 92'h00ae000007aa003a4686000;
+          \$617  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$581  = 92'h004e000000220038663e000;
+          \$617  = 92'h004e000000220038663e000;
       8'h38:
-          \$581  = 92'h005600000052003aa626000;
+          \$617  = 92'h005600000052003aa626000;
       8'h39:
-          \$581  = 92'h0002000001e2002a4e1e000;
+          \$617  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$581  = 92'h0002000001c20028681e000;
+          \$617  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$581  = 92'h0002000003c20028681e000;
+          \$617  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$581  = 92'h0002000003e2002a481e000;
+          \$617  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$581  = 92'h001e000005c200084886000;
+          \$617  = 92'h001e000005c200084886000;
       8'h3e:
-          \$581  = 92'h0002000001f2003b4cce000;
+          \$617  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$581  = 92'h0002000001d2003b44ce000;
+          \$617  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$581  = 92'h0002000003d2003b44ce000;
+          \$617  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$581  = 92'h0002000003f2003b44ce000;
+          \$617  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$581  = 92'h0006000007da003804fe000;
+          \$617  = 92'h0006000007da003804fe000;
       8'h43:
-          \$581  = 92'h001600000202003b4236000;
+          \$617  = 92'h001600000202003b4236000;
       8'h44:
-          \$581  = 92'h00020000021200382426380;
+          \$617  = 92'h00020000021200382426380;
       8'h45:
-          \$581  = 92'h00160000041200383016041;
+          \$617  = 92'h00160000041200383016041;
       8'h46:
-          \$581  = 92'h00020258b402367b510609c;
+          \$617  = 92'h00020258b402367b510609c;
       8'h47:
-          \$581  = 92'h0002000af7fa326a6002041;
+          \$617  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$581  = 92'h0006000df882347b4d06000;
+          \$617  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$581  = 92'h0f0200000812003b4102000;
+          \$617  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$581  = 92'hf0036c000932287a80ea000;
+          \$617  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$581  = 92'h00000000000000392e8e000;
+          \$617  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$581  = 92'h000e0000080a003b5106000;
+          \$617  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h4e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h4f:
-          \$581  = 92'h004e00000152003920ca000;
+          \$617  = 92'h004e00000152003920ca000;
       8'h50:
-          \$581  = 92'h330200000832003b5106000;
+          \$617  = 92'h330200000832003b5106000;
       8'h51:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h52:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h53:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h54:
-          \$581  = 92'hcc02000008c2003b4102000;
+          \$617  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h56:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h57:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h58:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h59:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5a:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5b:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5c:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h5f:
-          \$581  = 92'h00004c000000447a20da000;
+          \$617  = 92'h00004c000000447a20da000;
       8'h60:
-          \$581  = 92'h00000000000000388eee000;
+          \$617  = 92'h00000000000000388eee000;
       8'h61:
-          \$581  = 92'h0000cc00000084792ede000;
+          \$617  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$581  = 92'h00000000000000398eee000;
+          \$617  = 92'h00000000000000398eee000;
       8'h63:
-          \$581  = 92'h00000000000000390e1e000;
+          \$617  = 92'h00000000000000390e1e000;
       8'h64:
-          \$581  = 92'h009e0000023200391055900;
+          \$617  = 92'h009e0000023200391055900;
       8'h65:
-          \$581  = 92'h00ae000005d2003910cd18d;
+          \$617  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$581  = 92'h001600000432003b5105901;
+          \$617  = 92'h001600000432003b5105901;
       8'h67:
-          \$581  = 92'h0046000005e2003900c9219;
+          \$617  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$581  = 92'h030200000822003b510418d;
+          \$617  = 92'h030200000822003b510418d;
       8'h69:
-          \$581  = 92'h0c02000008b2003b4100219;
+          \$617  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$581  = 92'hc00200000972003b4102001;
+          \$617  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h6c:
-          \$581  = 92'h300200000942003b4102000;
+          \$617  = 92'h300200000942003b4102000;
       8'h6d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h6e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h6f:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h70:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h71:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h72:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h73:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h74:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h75:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h76:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h77:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h78:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h79:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7a:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7b:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7c:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h7f:
-          \$581  = 92'h0000005810004c7b40d2000;
+          \$617  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$581  = 92'h000001781000484b44d6000;
+          \$617  = 92'h000001781000484b44d6000;
       8'h81:
-          \$581  = 92'h000001f810008c7b4ad6000;
+          \$617  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$581  = 92'h000001b810004a7b44d6000;
+          \$617  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$581  = 92'h000002f81000885b44d6000;
+          \$617  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$581  = 92'h000201d812728a7b4ad629c;
+          \$617  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$581  = 92'h009e000002d2003b445e041;
+          \$617  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$581  = 92'h000200000472003b446629c;
+          \$617  = 92'h000200000472003b446629c;
       8'h87:
-          \$581  = 92'h0002000002e2003b45063d5;
+          \$617  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$581  = 92'h009e000004d2003b4102041;
+          \$617  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$581  = 92'h0002000004e2003b4102394;
+          \$617  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$581  = 92'h0002000002a2003b41023cd;
+          \$617  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$581  = 92'h0002000004a2003b41023d9;
+          \$617  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$581  = 92'h000000000000003b4102041;
+          \$617  = 92'h000000000000003b4102041;
       8'h8d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h8e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h8f:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h90:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h91:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h92:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h93:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h94:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h95:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h96:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h97:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h98:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h99:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9a:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9b:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9c:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9d:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9e:
-          \$581  = 92'h000000000000003b4102000;
+          \$617  = 92'h000000000000003b4102000;
       8'h9f:
-          \$581  = 92'h0000bc001000517b20d2400;
+          \$617  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$581  = 92'h000000000000003aa24e041;
+          \$617  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$581  = 92'h0000dc001000917b2ed6410;
+          \$617  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$581  = 92'h0000040000005e7a02de041;
+          \$617  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$581  = 92'h000000000000003aae5e000;
+          \$617  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$581  = 92'h0096040002c29e7a0ede000;
+          \$617  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$581  = 92'h00770c000322577aaede000;
+          \$617  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$581  = 92'h009f1c0004c2977aaede000;
+          \$617  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$581  = 92'h000200000302000b4ece000;
+          \$617  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$581  = 92'h001600000522001e0a4e000;
+          \$617  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$581  = 92'h000200000502001b4cce000;
+          \$617  = 92'h000200000502001b4cce000;
       8'haa:
-          \$581  = 92'h007600000332001e0a66000;
+          \$617  = 92'h007600000332001e0a66000;
       8'hab:
-          \$581  = 92'h005e0000053200220c5e000;
+          \$617  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$581  = 92'h007e00000312003aacce000;
+          \$617  = 92'h007e00000312003aacce000;
       8'had:
-          \$581  = 92'h006e00000352001dae76000;
+          \$617  = 92'h006e00000352001dae76000;
       8'hae:
-          \$581  = 92'h00be00000512003aacce000;
+          \$617  = 92'h00be00000512003aacce000;
       8'haf:
-          \$581  = 92'h007e00000362001dae66000;
+          \$617  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$581  = 92'h00160000055200220c0e000;
+          \$617  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$581  = 92'h008600000342001e6c76000;
+          \$617  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$581  = 92'h007600000382001dcc66000;
+          \$617  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$581  = 92'h00860000054200224c7e000;
+          \$617  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$581  = 92'h00be0000039200224c4e000;
+          \$617  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$581  = 92'h008e000005620021cc7e000;
+          \$617  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$581  = 92'h005e000003a20021cc4e000;
+          \$617  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$581  = 92'h0086000003b2003a0c5e000;
+          \$617  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$581  = 92'h00c60000058200395066000;
+          \$617  = 92'h00c60000058200395066000;
       8'hb9:
-          \$581  = 92'h00ce00000592003a106e000;
+          \$617  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$581  = 92'h00dfac0005a2527a9106000;
+          \$617  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$581  = 92'h00e6000005b20038eeae000;
+          \$617  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$581  = 92'h8103dc000842927a9106000;
+          \$617  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$581  = 92'h01020000086200380eae000;
+          \$617  = 92'h01020000086200380eae000;
       8'hbe:
-          \$581  = 92'h42020000087200395096000;
+          \$617  = 92'h42020000087200395096000;
       8'hbf:
-          \$581  = 92'h00f600000372003a100e000;
+          \$617  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$581  = 92'h4102000008520038f0c6000;
+          \$617  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$581  = 92'h003e000005720039509e000;
+          \$617  = 92'h003e000005720039509e000;
       8'hc2:
-          \$581  = 92'h820200000892003a107e000;
+          \$617  = 92'h820200000892003a107e000;
       8'hc3:
-          \$581  = 92'h0202000008a2003810c6000;
+          \$617  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$581  = 92'h2402000008d2003950a6000;
+          \$617  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$581  = 92'h1402000008e2003950b6000;
+          \$617  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$581  = 92'h0402000008f2003950be000;
+          \$617  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$581  = 92'h1802000009020039504e000;
+          \$617  = 92'h1802000009020039504e000;
       8'hc8:
-          \$581  = 92'h28020000091200395076000;
+          \$617  = 92'h28020000091200395076000;
       8'hc9:
-          \$581  = 92'h080200000922003b5106000;
+          \$617  = 92'h080200000922003b5106000;
       8'hca:
-          \$581  = 92'h100200000952003b4102000;
+          \$617  = 92'h100200000952003b4102000;
       8'hcb:
-          \$581  = 92'h200200000962003b4102000;
+          \$617  = 92'h200200000962003b4102000;
       8'hcc:
-          \$581  = 92'h400200000982003b4102000;
+          \$617  = 92'h400200000982003b4102000;
       8'hcd:
-          \$581  = 92'h800200000992003b4102000;
+          \$617  = 92'h800200000992003b4102000;
       default:
-          \$581  = 92'h00000000000000000000000;
+          \$617  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$581  = 92'h00000000000000000000000;
+      \$617  = 92'h00000000000000000000000;
     end
   end
   always @* begin
@@ -3428,999 +3542,419 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h01:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h02:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h03:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h04:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h05:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h06:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h07:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h08:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h09:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h0a:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h0b:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h0c:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h0d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h0e:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h0f:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h10:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h11:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h12:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h13:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h14:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h15:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h16:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h17:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h18:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h19:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h1a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h1b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h1c:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h1d:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h1e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h1f:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h20:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h21:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h22:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h23:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h24:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h25:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h26:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h27:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h28:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h29:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h2a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h2b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h2c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h2d:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h2e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h2f:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h30:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h31:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h32:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h33:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h34:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h35:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h36:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h37:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h38:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h39:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h3a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h3b:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h3c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h3d:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h3e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h3f:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h40:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h41:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h42:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h43:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h44:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h45:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h46:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h47:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h48:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h49:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h4f:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h50:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h51:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h52:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h53:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h54:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h55:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h56:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h57:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h58:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h59:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h5f:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h60:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h61:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h62:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h63:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h64:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h65:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h66:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h67:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h68:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h69:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h6a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h6b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h6c:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h6d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h6e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h6f:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h70:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h71:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h72:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h73:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h74:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h75:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h76:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h77:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h78:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h79:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h7f:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h80:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h81:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h82:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h83:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h84:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h85:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h86:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h87:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h88:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h89:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'h8a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h8b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h8c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h8d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h8e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h8f:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h90:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h91:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h92:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h93:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h94:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h95:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h96:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h97:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h98:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h99:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9a:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9b:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9c:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9d:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9e:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'h9f:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'ha0:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'ha1:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha2:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha3:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha4:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha5:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'ha6:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha7:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'ha8:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'ha9:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'haa:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hab:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hac:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'had:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hae:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'haf:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb0:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hb1:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb2:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hb3:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb4:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb5:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hb6:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb7:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb8:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hb9:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hba:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hbb:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hbc:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hbd:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hbe:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hbf:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc0:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc1:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc2:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc3:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc4:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc5:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hc6:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc7:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc8:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hc9:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hca:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hcb:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       8'hcc:
-          \$582  = 1'h0;
+          \$618  = 1'h0;
       8'hcd:
-          \$582  = 1'h1;
+          \$618  = 1'h1;
       default:
-          \$582  = 1'h0;
-    endcase
-    if (rst) begin
-      \$582  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    (* full_case = 1 *)
-    if (run) begin
-      \$583  = rom_word;
-    end else begin
-      \$583  = 92'h0000000000000000a0f2000;
-    end
-    if (rst) begin
-      \$583  = 92'h00000000000000000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    (* full_case = 1 *)
-    if (run) begin
-      \$584  = rom_parity;
-    end else begin
-      \$584  = 1'h1;
-    end
-    if (rst) begin
-      \$584  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$585  = \$1 ;
-    if (rst) begin
-      \$585  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$586  = \$12 ;
-    if (rst) begin
-      \$586  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$587  = \$23 [0];
-    if (rst) begin
-      \$587  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$588  = \$35 [0];
-    if (rst) begin
-      \$588  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$589  = \$46 ;
-    if (rst) begin
-      \$589  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$590  = \$57 [0];
-    if (rst) begin
-      \$590  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$591  = \$69 [0];
-    if (rst) begin
-      \$591  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$592  = \$75 ;
-    if (rst) begin
-      \$592  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$593  = \$81 [0];
-    if (rst) begin
-      \$593  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$594  = \$88 [0];
-    if (rst) begin
-      \$594  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$595  = \$125 ;
-    if (rst) begin
-      \$595  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$596  = \$162 [0];
-    if (rst) begin
-      \$596  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$597  = \$200 [0];
-    if (rst) begin
-      \$597  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$598  = \$228 ;
-    if (rst) begin
-      \$598  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$599  = \$256 [0];
-    if (rst) begin
-      \$599  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$600  = \$285 [0];
-    if (rst) begin
-      \$600  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$601  = \$300 ;
-    if (rst) begin
-      \$601  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$602  = \$315 [0];
-    if (rst) begin
-      \$602  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$603  = \$331 [0];
-    if (rst) begin
-      \$603  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$604  = trace_row;
-    if (\$332 ) begin
-      \$604  = 8'h1f;
-    end
-    if (run) begin
-      \$604  = \$333 [7:0];
-    end
-    if (rst) begin
-      \$604  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$605  = \$357 ;
-    if (rst) begin
-      \$605  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$606  = 1'h0;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          if (parity_err) begin
-            \$606  = 1'h1;
-          end else if (file_perr) begin
-            \$606  = 1'h1;
-          end else if (\$365 ) begin
-            \$606  = 1'h1;
-          end else if (\$372 ) begin
-            \$606  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$606  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$607  = local__status__busy;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$607  = 1'h1;
-          end
-      3'h1:
-          \$607  = 1'h0;
-      3'h2:
-          if (parity_err) begin
-            \$607  = 1'h0;
-          end else if (file_perr) begin
-            \$607  = 1'h0;
-          end else if (\$365 ) begin
-            \$607  = 1'h0;
-          end else if (\$372 ) begin
-            \$607  = 1'h0;
-          end
-      3'h3:
-          if (parity_err) begin
-            \$607  = 1'h0;
-          end else if (file_perr) begin
-            \$607  = 1'h0;
-          end
-      3'h4:
-          casez ({ file_perr, 1'h0 })
-            2'b1?:
-                \$607  = 1'h0;
-          endcase
-      3'h5:
-          if (\$398 ) begin
-            \$607  = 1'h0;
-          end
-    endcase
-    if (rst) begin
-      \$607  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$608  = local__status__done;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$608  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          if (parity_err) begin
-            \$608  = 1'h0;
-          end else if (file_perr) begin
-            \$608  = 1'h0;
-          end else if (\$365 ) begin
-            \$608  = 1'h0;
-          end else if (\$372 ) begin
-            \$608  = 1'h0;
-          end
-      3'h3:
-          if (parity_err) begin
-            \$608  = 1'h0;
-          end else if (file_perr) begin
-            \$608  = 1'h0;
-          end
-      3'h4:
-          casez ({ file_perr, 1'h0 })
-            2'b1?:
-                \$608  = 1'h0;
-          endcase
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$608  = 1'h1;
-            end
-          end
-    endcase
-    if (rst) begin
-      \$608  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$609  = local__status__err;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$609  = 1'h0;
-          end
-      3'h1:
-          \$609  = 1'h1;
-      3'h2:
-          if (parity_err) begin
-            \$609  = 1'h1;
-          end else if (file_perr) begin
-            \$609  = 1'h1;
-          end else if (\$365 ) begin
-            \$609  = 1'h1;
-          end else if (\$372 ) begin
-            \$609  = 1'h1;
-          end
-      3'h3:
-          if (parity_err) begin
-            \$609  = 1'h1;
-          end else if (file_perr) begin
-            \$609  = 1'h1;
-          end
-      3'h4:
-          casez ({ file_perr, 1'h0 })
-            2'b1?:
-                \$609  = 1'h1;
-          endcase
-      3'h5:
-          if (\$398 ) begin
-            if (\$513 ) begin
-              \$609  = 1'h1;
-            end else if (local__file__1[15]) begin
-              \$609  = 1'h1;
-            end else if (\$514 ) begin
-              \$609  = 1'h1;
-            end
-          end
-    endcase
-    if (rst) begin
-      \$609  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$610  = local__status__err_code;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$610  = 16'h0000;
-          end
-      3'h1:
-          \$610  = { 9'h000, \$359  };
-      3'h2:
-          if (parity_err) begin
-            \$610  = 16'h0005;
-          end else if (file_perr) begin
-            \$610  = 16'h0006;
-          end else if (\$365 ) begin
-            \$610  = { 12'h000, \$374  };
-          end else if (\$372 ) begin
-            \$610  = { 6'h00, \$393  };
-          end
-      3'h3:
-          if (parity_err) begin
-            \$610  = 16'h0005;
-          end else if (file_perr) begin
-            \$610  = 16'h0006;
-          end
-      3'h4:
-          casez ({ file_perr, 1'h0 })
-            2'b1?:
-                \$610  = 16'h0006;
-          endcase
-      3'h5:
-          if (\$398 ) begin
-            if (\$513 ) begin
-              \$610  = 16'h0006;
-            end else if (local__file__1[15]) begin
-              \$610  = 16'h0003;
-            end else if (\$514 ) begin
-              \$610  = 16'h0004;
-            end
-          end
-    endcase
-    if (rst) begin
-      \$610  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$611  = local__status__cycles;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$611  = 16'h0001;
-          end
-      3'h1:
-          \$611  = \$358 [15:0];
-      3'h2:
-          if (\$361 ) begin
-            \$611  = \$362 [15:0];
-          end
-      3'h3:
-          if (\$394 ) begin
-            \$611  = \$395 [15:0];
-          end
-      3'h4:
-          if (\$396 ) begin
-            \$611  = \$397 [15:0];
-          end
-      3'h5:
-          if (\$398 ) begin
-            \$611  = \$399 [15:0];
-          end
-    endcase
-    if (rst) begin
-      \$611  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$612  = step;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$612  = 8'h00;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          \$612  = \$360 [7:0];
-    endcase
-    if (rst) begin
-      \$612  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$613  = local__status__checked;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$613  = 1'h0;
-          end
-    endcase
-    if (rst) begin
-      \$613  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$614  = local__status__shoulder_singular;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$614  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$614  = local__file__6[15];
-            end
-          end
-    endcase
-    if (rst) begin
-      \$614  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$615  = local__status__wrist_singular;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$615  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$615  = \$515 ;
-            end
-          end
-    endcase
-    if (rst) begin
-      \$615  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$616  = local__status__unreachable;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$616  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          if (parity_err) begin
-          end else if (file_perr) begin
-          end else if (\$365 ) begin
-          end else if (\$372 ) begin
-            \$616  = \$381 ;
-          end
-    endcase
-    if (rst) begin
-      \$616  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$617  = local__status__invalid;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$617  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-              \$617  = 1'h1;
-            end
-          end
-    endcase
-    if (rst) begin
-      \$617  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$618  = local__status__out_of_limits;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$618  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-              \$618  = 1'h1;
-            end
-          end
+          \$618  = 1'h0;
     endcase
     if (rst) begin
       \$618  = 1'h0;
@@ -4428,334 +3962,673 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$619  = local__status__input_refused;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            \$619  = 1'h0;
-          end
-      3'h1:
-          \$619  = 1'h1;
-    endcase
+    (* full_case = 1 *)
+    if (run) begin
+      \$619  = rom_word;
+    end else begin
+      \$619  = 92'h0000000000000000a0f2000;
+    end
     if (rst) begin
-      \$619  = 1'h0;
+      \$619  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$620  = fsm_state;
-    casez (fsm_state)
-      3'h0:
-          if (local__start) begin
-            (* full_case = 1 *)
-            if (local__refused) begin
-              \$620  = 3'h1;
-            end else begin
-              \$620  = 3'h2;
-            end
-          end
-      3'h1:
-          \$620  = 3'h0;
-      3'h2:
-          if (parity_err) begin
-            \$620  = 3'h0;
-          end else if (file_perr) begin
-            \$620  = 3'h0;
-          end else if (\$365 ) begin
-            \$620  = 3'h0;
-          end else if (\$372 ) begin
-            \$620  = 3'h0;
-          end else if (\$373 ) begin
-            \$620  = 3'h3;
-          end
-      3'h3:
-        begin
-          \$620  = 3'h4;
-          if (parity_err) begin
-            \$620  = 3'h0;
-          end else if (file_perr) begin
-            \$620  = 3'h0;
-          end
-        end
-      3'h4:
-        begin
-          \$620  = 3'h5;
-          casez ({ file_perr, 1'h0 })
-            2'b1?:
-                \$620  = 3'h0;
-          endcase
-        end
-      3'h5:
-          \$620  = 3'h0;
-    endcase
+    (* full_case = 1 *)
+    if (run) begin
+      \$620  = rom_parity;
+    end else begin
+      \$620  = 1'h1;
+    end
     if (rst) begin
-      \$620  = 3'h0;
+      \$620  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$621  = local__status__sol_chosen;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$621  = index;
-            end
-          end
-    endcase
+    \$621  = \$1 ;
     if (rst) begin
-      \$621  = 3'h0;
+      \$621  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$622  = local__status__sol_valid;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$622  = 8'hff;
-            end
-          end
-    endcase
+    \$622  = \$12 ;
     if (rst) begin
-      \$622  = 8'h00;
+      \$622  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$623  = local__status__sol_singular;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$623  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
-            end
-          end
-    endcase
+    \$623  = \$23 [0];
     if (rst) begin
-      \$623  = 8'h00;
+      \$623  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$624  = local__status__sol_limits;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$624  = \$516 ;
-            end
-          end
-    endcase
+    \$624  = \$35 [0];
     if (rst) begin
-      \$624  = 8'h00;
+      \$624  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$625  = local__status__joints__0;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$625  = \$523 ;
-            end
-          end
-    endcase
+    \$625  = \$46 ;
     if (rst) begin
       \$625  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$626  = local__status__joints__1;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$626  = \$530 ;
-            end
-          end
-    endcase
+    \$626  = \$57 [0];
     if (rst) begin
-      \$626  = 16'h0000;
+      \$626  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$627  = local__status__joints__2;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$627  = \$537 ;
-            end
-          end
-    endcase
+    \$627  = \$69 [0];
     if (rst) begin
-      \$627  = 16'h0000;
+      \$627  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$628  = local__status__joints__3;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$628  = \$544 ;
-            end
-          end
-    endcase
+    \$628  = \$75 ;
     if (rst) begin
       \$628  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$629  = local__status__joints__4;
-    casez (fsm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          /* empty */;
-      3'h5:
-          if (\$398 ) begin
-            (* full_case = 1 *)
-            if (\$513 ) begin
-            end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
-            end else begin
-              \$629  = \$551 ;
-            end
-          end
-    endcase
+    \$629  = \$81 [0];
     if (rst) begin
-      \$629  = 16'h0000;
+      \$629  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \$630  = local__status__joints__5;
+    \$630  = \$88 [0];
+    if (rst) begin
+      \$630  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$631  = \$125 ;
+    if (rst) begin
+      \$631  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$632  = \$162 [0];
+    if (rst) begin
+      \$632  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$633  = \$200 [0];
+    if (rst) begin
+      \$633  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$634  = \$228 ;
+    if (rst) begin
+      \$634  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$635  = \$256 [0];
+    if (rst) begin
+      \$635  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$636  = \$285 [0];
+    if (rst) begin
+      \$636  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$637  = \$300 ;
+    if (rst) begin
+      \$637  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$638  = \$315 [0];
+    if (rst) begin
+      \$638  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$639  = \$331 [0];
+    if (rst) begin
+      \$639  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$640  = trace_row;
+    if (\$332 ) begin
+      \$640  = 8'h1f;
+    end
+    if (run) begin
+      \$640  = \$333 [7:0];
+    end
+    if (rst) begin
+      \$640  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$641  = \$357 ;
+    if (rst) begin
+      \$641  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$642  = { \$493 , \$476 , \$459 , \$442 , \$425 , \$408 , \$391 , \$374  };
+    if (rst) begin
+      \$642  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$643  = 1'h0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          if (parity_err) begin
+            \$643  = 1'h1;
+          end else if (file_perr) begin
+            \$643  = 1'h1;
+          end else if (\$501 ) begin
+            \$643  = 1'h1;
+          end else if (\$508 ) begin
+            \$643  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$643  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$644  = local__status__busy;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$644  = 1'h1;
+          end
+      3'h1:
+          \$644  = 1'h0;
+      3'h2:
+          if (parity_err) begin
+            \$644  = 1'h0;
+          end else if (file_perr) begin
+            \$644  = 1'h0;
+          end else if (\$501 ) begin
+            \$644  = 1'h0;
+          end else if (\$508 ) begin
+            \$644  = 1'h0;
+          end
+      3'h3:
+          if (parity_err) begin
+            \$644  = 1'h0;
+          end else if (file_perr) begin
+            \$644  = 1'h0;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$644  = 1'h0;
+          endcase
+      3'h5:
+          if (\$534 ) begin
+            \$644  = 1'h0;
+          end
+    endcase
+    if (rst) begin
+      \$644  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$645  = local__status__done;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$645  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          if (parity_err) begin
+            \$645  = 1'h0;
+          end else if (file_perr) begin
+            \$645  = 1'h0;
+          end else if (\$501 ) begin
+            \$645  = 1'h0;
+          end else if (\$508 ) begin
+            \$645  = 1'h0;
+          end
+      3'h3:
+          if (parity_err) begin
+            \$645  = 1'h0;
+          end else if (file_perr) begin
+            \$645  = 1'h0;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$645  = 1'h0;
+          endcase
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$645  = 1'h1;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$645  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$646  = local__status__err;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$646  = 1'h0;
+          end
+      3'h1:
+          \$646  = 1'h1;
+      3'h2:
+          if (parity_err) begin
+            \$646  = 1'h1;
+          end else if (file_perr) begin
+            \$646  = 1'h1;
+          end else if (\$501 ) begin
+            \$646  = 1'h1;
+          end else if (\$508 ) begin
+            \$646  = 1'h1;
+          end
+      3'h3:
+          if (parity_err) begin
+            \$646  = 1'h1;
+          end else if (file_perr) begin
+            \$646  = 1'h1;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$646  = 1'h1;
+          endcase
+      3'h5:
+          if (\$534 ) begin
+            if (\$549 ) begin
+              \$646  = 1'h1;
+            end else if (local__file__1[15]) begin
+              \$646  = 1'h1;
+            end else if (\$550 ) begin
+              \$646  = 1'h1;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$646  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$647  = local__status__err_code;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$647  = 16'h0000;
+          end
+      3'h1:
+          \$647  = { 9'h000, \$495  };
+      3'h2:
+          if (parity_err) begin
+            \$647  = 16'h0005;
+          end else if (file_perr) begin
+            \$647  = 16'h0006;
+          end else if (\$501 ) begin
+            \$647  = { 12'h000, \$510  };
+          end else if (\$508 ) begin
+            \$647  = { 6'h00, \$529  };
+          end
+      3'h3:
+          if (parity_err) begin
+            \$647  = 16'h0005;
+          end else if (file_perr) begin
+            \$647  = 16'h0006;
+          end
+      3'h4:
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$647  = 16'h0006;
+          endcase
+      3'h5:
+          if (\$534 ) begin
+            if (\$549 ) begin
+              \$647  = 16'h0006;
+            end else if (local__file__1[15]) begin
+              \$647  = 16'h0003;
+            end else if (\$550 ) begin
+              \$647  = 16'h0004;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$647  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$648  = local__status__cycles;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$648  = 16'h0001;
+          end
+      3'h1:
+          \$648  = \$494 [15:0];
+      3'h2:
+          if (\$497 ) begin
+            \$648  = \$498 [15:0];
+          end
+      3'h3:
+          if (\$530 ) begin
+            \$648  = \$531 [15:0];
+          end
+      3'h4:
+          if (\$532 ) begin
+            \$648  = \$533 [15:0];
+          end
+      3'h5:
+          if (\$534 ) begin
+            \$648  = \$535 [15:0];
+          end
+    endcase
+    if (rst) begin
+      \$648  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$649  = step;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$649  = 8'h00;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          \$649  = \$496 [7:0];
+    endcase
+    if (rst) begin
+      \$649  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$650  = local__status__checked;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$650  = 1'h0;
+          end
+    endcase
+    if (rst) begin
+      \$650  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$651  = local__status__shoulder_singular;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$651  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$651  = local__file__6[15];
+            end
+          end
+    endcase
+    if (rst) begin
+      \$651  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$652  = local__status__wrist_singular;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$652  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$652  = \$551 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$652  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$653  = local__status__unreachable;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$653  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          if (parity_err) begin
+          end else if (file_perr) begin
+          end else if (\$501 ) begin
+          end else if (\$508 ) begin
+            \$653  = \$517 ;
+          end
+    endcase
+    if (rst) begin
+      \$653  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$654  = local__status__invalid;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$654  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+              \$654  = 1'h1;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$654  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$655  = local__status__out_of_limits;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$655  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+              \$655  = 1'h1;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$655  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$656  = local__status__input_refused;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$656  = 1'h0;
+          end
+      3'h1:
+          \$656  = 1'h1;
+    endcase
+    if (rst) begin
+      \$656  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$657  = local__status__fk_residual;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            \$657  = 1'h0;
+          end
+    endcase
+    if (rst) begin
+      \$657  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$658  = fsm_state;
+    casez (fsm_state)
+      3'h0:
+          if (local__start) begin
+            (* full_case = 1 *)
+            if (local__refused) begin
+              \$658  = 3'h1;
+            end else begin
+              \$658  = 3'h2;
+            end
+          end
+      3'h1:
+          \$658  = 3'h0;
+      3'h2:
+          if (parity_err) begin
+            \$658  = 3'h0;
+          end else if (file_perr) begin
+            \$658  = 3'h0;
+          end else if (\$501 ) begin
+            \$658  = 3'h0;
+          end else if (\$508 ) begin
+            \$658  = 3'h0;
+          end else if (\$509 ) begin
+            \$658  = 3'h3;
+          end
+      3'h3:
+        begin
+          \$658  = 3'h4;
+          if (parity_err) begin
+            \$658  = 3'h0;
+          end else if (file_perr) begin
+            \$658  = 3'h0;
+          end
+        end
+      3'h4:
+        begin
+          \$658  = 3'h5;
+          casez ({ file_perr, 1'h0 })
+            2'b1?:
+                \$658  = 3'h0;
+          endcase
+        end
+      3'h5:
+          \$658  = 3'h0;
+    endcase
+    if (rst) begin
+      \$658  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$659  = local__status__sol_chosen;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -4768,18 +4641,279 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h4:
           /* empty */;
       3'h5:
-          if (\$398 ) begin
+          if (\$534 ) begin
             (* full_case = 1 *)
-            if (\$513 ) begin
+            if (\$549 ) begin
             end else if (local__file__1[15]) begin
-            end else if (\$514 ) begin
+            end else if (\$550 ) begin
             end else begin
-              \$630  = \$558 ;
+              \$659  = index;
             end
           end
     endcase
     if (rst) begin
-      \$630  = 16'h0000;
+      \$659  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$660  = local__status__sol_valid;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$660  = 8'hff;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$660  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$661  = local__status__sol_singular;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$661  = { local__file__18[15], local__file__18[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__19[15], local__file__18[15], local__file__18[15] };
+            end
+          end
+    endcase
+    if (rst) begin
+      \$661  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$662  = local__status__sol_limits;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$662  = \$552 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$662  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$663  = local__status__joints__0;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$663  = \$559 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$663  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$664  = local__status__joints__1;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$664  = \$566 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$664  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$665  = local__status__joints__2;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$665  = \$573 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$665  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$666  = local__status__joints__3;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$666  = \$580 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$666  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$667  = local__status__joints__4;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$667  = \$587 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$667  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$668  = local__status__joints__5;
+    casez (fsm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          /* empty */;
+      3'h5:
+          if (\$534 ) begin
+            (* full_case = 1 *)
+            if (\$549 ) begin
+            end else if (local__file__1[15]) begin
+            end else if (\$550 ) begin
+            end else begin
+              \$668  = \$594 ;
+            end
+          end
+    endcase
+    if (rst) begin
+      \$668  = 16'h0000;
     end
   end
   always @* begin
@@ -4831,12 +4965,12 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h1:
           /* empty */;
       3'h2:
-          rom_addr = \$574 [7:0];
+          rom_addr = \$610 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
-    \step$172  = 1'h0;
+    \step$174  = 1'h0;
     casez (fsm_state)
       3'h0:
           /* empty */;
@@ -4845,13 +4979,13 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
       3'h2:
           /* empty */;
       3'h3:
-          \step$172  = 1'h1;
+          \step$174  = 1'h1;
       3'h4:
-          \step$172  = 1'h1;
+          \step$174  = 1'h1;
     endcase
   end
   assign local__relatch = 1'h0;
-  assign trace_off_next = \$572 [2:0];
+  assign trace_off_next = \$608 [2:0];
   assign feasible = 8'hff;
   assign cordic__ce = 1'h1;
   assign cordic__sclr = flush;
@@ -4861,17 +4995,17 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign cordic__y_out = local__results__y_out__data;
   assign local__results__z_out__data = cordic__z_out;
   assign local__results__r_out__data = arith__r_out;
-  assign trace_off_y_out = \$560 [0];
-  assign trace_off_z_out = \$563 [1:0];
-  assign trace_off_r_out = \$567 [1:0];
+  assign trace_off_y_out = \$596 [0];
+  assign trace_off_z_out = \$599 [1:0];
+  assign trace_off_r_out = \$603 [1:0];
   assign dist__0 = arith__r_out;
   assign mask__0 = word[91:84];
-  assign \run$168  = run;
+  assign \run$170  = run;
   assign restarting = 1'h0;
-  assign local__results__x_out__trace_addr = \$559 [7:0];
-  assign local__results__y_out__trace_addr = \$561 [7:0];
-  assign local__results__z_out__trace_addr = \$564 [7:0];
-  assign local__results__r_out__trace_addr = \$568 [7:0];
+  assign local__results__x_out__trace_addr = \$595 [7:0];
+  assign local__results__y_out__trace_addr = \$597 [7:0];
+  assign local__results__z_out__trace_addr = \$600 [7:0];
+  assign local__results__r_out__trace_addr = \$604 [7:0];
   assign cordic__mode = word[1];
   assign cordic__ori = word[6];
   assign arith__op = word[24:21];
@@ -5062,57 +5196,29 @@ module \ikcordic_top.cm (rst, cordic__nd, arith__nd, local__results__x_out__file
   assign \$329  = \$328 ;
   assign \$332  = local__latch;
   assign \$337  = \$336 ;
-  assign \$361  = 1'h1;
-  assign \$374  = 4'h2;
-  assign \$380  = 1'h1;
-  assign \$381  = \$379 ;
-  assign \$393  = \$392 ;
-  assign \$394  = 1'h1;
-  assign \$396  = 1'h1;
-  assign \$398  = 1'h1;
-  assign \$400  = local__file__3;
-  assign \$401  = local__file__3;
-  assign \$402  = \$401 ;
-  assign \$403  = local__file__5;
-  assign \$404  = local__file__5;
-  assign \$405  = \$404 ;
-  assign \$408  = local__file_parity__3;
-  assign \$409  = local__file_parity__3;
-  assign \$410  = \$409 ;
-  assign \$411  = local__file_parity__5;
-  assign \$412  = local__file_parity__5;
-  assign \$413  = \$412 ;
-  assign \$416  = local__file__21;
-  assign \$417  = local__file__8;
-  assign \$419  = local__file__12;
-  assign \$420  = local__file__4;
-  assign \$424  = local__file_parity__21;
-  assign \$425  = local__file_parity__8;
-  assign \$427  = local__file_parity__12;
-  assign \$428  = local__file_parity__4;
-  assign \$433  = local__file__9;
-  assign \$434  = local__file__22;
-  assign \$436  = local__file__9;
-  assign \$437  = local__file__22;
-  assign \$441  = local__file_parity__9;
-  assign \$442  = local__file_parity__22;
-  assign \$444  = local__file_parity__9;
-  assign \$445  = local__file_parity__22;
-  assign \$516  = 8'h00;
-  assign \$517  = local__file__3;
-  assign \$518  = local__file__3;
-  assign \$519  = \$518 ;
-  assign \$520  = local__file__5;
-  assign \$521  = local__file__5;
-  assign \$522  = \$521 ;
-  assign \$524  = local__file__21;
-  assign \$525  = local__file__8;
-  assign \$527  = local__file__12;
-  assign \$528  = local__file__4;
-  assign \$531  = local__file__9;
-  assign \$532  = local__file__22;
-  assign \$534  = local__file__9;
-  assign \$535  = local__file__22;
+  assign \$497  = 1'h1;
+  assign \$510  = 4'h2;
+  assign \$516  = 1'h1;
+  assign \$517  = \$515 ;
+  assign \$529  = \$528 ;
+  assign \$530  = 1'h1;
+  assign \$532  = 1'h1;
+  assign \$534  = 1'h1;
+  assign \$552  = 8'h00;
+  assign \$553  = local__file__3;
+  assign \$554  = local__file__3;
+  assign \$555  = \$554 ;
+  assign \$556  = local__file__5;
+  assign \$557  = local__file__5;
+  assign \$558  = \$557 ;
+  assign \$560  = local__file__21;
+  assign \$561  = local__file__8;
+  assign \$563  = local__file__12;
+  assign \$564  = local__file__4;
+  assign \$567  = local__file__9;
+  assign \$568  = local__file__22;
+  assign \$570  = local__file__9;
+  assign \$571  = local__file__22;
   assign clear = starting;
 endmodule
 
@@ -12041,12 +12147,12 @@ module \ikcordic_top.interrupt (rst, checked, irq, done, err, regs__enable, regs
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$210 , \wp__en$212 , \wp__addr$215 , \wp__en$217 , \wp__addr$220 , \wp__en$222 , fw_refused_any, bus__hold
+module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst, local__results__x_out__file_en, local__results__y_out__file_en, local__results__z_out__file_en, local__results__r_out__file_en, wp__addr, wp__en, \wp__addr$216 , \wp__en$218 , \wp__addr$221 , \wp__en$223 , \wp__addr$226 , \wp__en$228 , fw_refused_any, bus__hold
 , bus__gdb_r, local__start, local__results__x_out__data, local__results__y_out__data, local__results__z_out__data, local__results__r_out__data, local__results__x_out__file_addr, local__results__y_out__file_addr, local__results__z_out__file_addr, local__results__r_out__file_addr, local__status__busy, local__status__done, local__status__err, local__status__err_code, local__status__cycles, local__status__checked, local__status__shoulder_singular, local__status__wrist_singular, local__status__unreachable, local__status__invalid, local__status__out_of_limits
-, local__status__input_refused, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch, local__file__0, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3, local__file__4
-, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10, local__file_parity__10, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14, local__file_parity__14
-, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20, local__file__21, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24, local__file__25
-, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, irq__enable, fw_first, irq__clear, irq__pending, bus__gab);
+, local__status__input_refused, local__status__fk_residual, local__status__sol_chosen, local__status__sol_valid, local__status__sol_singular, local__status__sol_limits, local__status__joints__0, local__status__joints__1, local__status__joints__2, local__status__joints__3, local__status__joints__4, local__status__joints__5, local__latch, local__file__0, local__file_parity__0, local__file__1, local__file_parity__1, local__file__2, local__file_parity__2, local__file__3, local__file_parity__3
+, local__file__4, local__file_parity__4, local__file__5, local__file_parity__5, local__file__6, local__file_parity__6, local__file__7, local__file_parity__7, local__file__8, local__file_parity__8, local__file__9, local__file_parity__9, local__file__10, local__file_parity__10, local__file__11, local__file_parity__11, local__file__12, local__file_parity__12, local__file__13, local__file_parity__13, local__file__14
+, local__file_parity__14, local__file__15, local__file_parity__15, local__file__16, local__file_parity__16, local__file__17, local__file_parity__17, local__file__18, local__file_parity__18, local__file__19, local__file_parity__19, local__file__20, local__file_parity__20, local__file__21, local__file_parity__21, local__file__22, local__file_parity__22, local__file__23, local__file_parity__23, local__file__24, local__file_parity__24
+, local__file__25, local__file_parity__25, local__file__26, local__file_parity__26, local__file__27, local__file_parity__27, local__file__28, local__file_parity__28, local__file__29, local__file_parity__29, local__file__30, local__file_parity__30, irq__enable, fw_first, irq__clear, irq__pending, bus__gab);
   reg \$auto$verilog_backend.cc:2542:dump_module$18  = 0;
   input [15:0] bus__gdb_w;
   wire [15:0] bus__gdb_w;
@@ -12074,18 +12180,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] wp__addr;
   input wp__en;
   wire wp__en;
-  input [7:0] \wp__addr$210 ;
-  wire [7:0] \wp__addr$210 ;
-  input \wp__en$212 ;
-  wire \wp__en$212 ;
-  input [7:0] \wp__addr$215 ;
-  wire [7:0] \wp__addr$215 ;
-  input \wp__en$217 ;
-  wire \wp__en$217 ;
-  input [7:0] \wp__addr$220 ;
-  wire [7:0] \wp__addr$220 ;
-  input \wp__en$222 ;
-  wire \wp__en$222 ;
+  input [7:0] \wp__addr$216 ;
+  wire [7:0] \wp__addr$216 ;
+  input \wp__en$218 ;
+  wire \wp__en$218 ;
+  input [7:0] \wp__addr$221 ;
+  wire [7:0] \wp__addr$221 ;
+  input \wp__en$223 ;
+  wire \wp__en$223 ;
+  input [7:0] \wp__addr$226 ;
+  wire [7:0] \wp__addr$226 ;
+  input \wp__en$228 ;
+  wire \wp__en$228 ;
   output fw_refused_any;
   wire fw_refused_any;
   output bus__hold;
@@ -12134,6 +12240,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire local__status__out_of_limits;
   input local__status__input_refused;
   wire local__status__input_refused;
+  input local__status__fk_residual;
+  wire local__status__fk_residual;
   input [2:0] local__status__sol_chosen;
   wire [2:0] local__status__sol_chosen;
   input [7:0] local__status__sol_valid;
@@ -12342,10 +12450,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$143 ;
   wire \$144 ;
   wire \$145 ;
-  wire \$146 ;
-  wire \$147 ;
-  wire \$148 ;
-  wire \$149 ;
+  wire [16:0] \$146 ;
+  wire [16:0] \$147 ;
+  wire [16:0] \$148 ;
+  wire [16:0] \$149 ;
   wire \$15 ;
   wire \$150 ;
   wire \$151 ;
@@ -12354,14 +12462,14 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$154 ;
   wire \$155 ;
   wire \$156 ;
-  wire [10:0] \$157 ;
+  wire \$157 ;
   wire \$158 ;
   wire \$159 ;
   wire \$16 ;
   wire \$160 ;
   wire \$161 ;
   wire \$162 ;
-  wire \$163 ;
+  wire [10:0] \$163 ;
   wire \$164 ;
   wire \$165 ;
   wire \$166 ;
@@ -12372,23 +12480,23 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$170 ;
   wire \$171 ;
   wire \$172 ;
-  wire [9:0] \$173 ;
-  wire [9:0] \$174 ;
-  wire [9:0] \$175 ;
-  wire [9:0] \$176 ;
-  wire [9:0] \$177 ;
-  wire [9:0] \$178 ;
+  wire \$173 ;
+  wire \$174 ;
+  wire \$175 ;
+  wire \$176 ;
+  wire \$177 ;
+  wire \$178 ;
   wire [9:0] \$179 ;
   wire \$18 ;
-  wire [10:0] \$180 ;
-  wire [10:0] \$181 ;
-  wire [10:0] \$182 ;
+  wire [9:0] \$180 ;
+  wire [9:0] \$181 ;
+  wire [9:0] \$182 ;
   wire [9:0] \$183 ;
   wire [9:0] \$184 ;
   wire [9:0] \$185 ;
-  wire [9:0] \$186 ;
-  wire [9:0] \$187 ;
-  wire [9:0] \$188 ;
+  wire [10:0] \$186 ;
+  wire [10:0] \$187 ;
+  wire [10:0] \$188 ;
   wire [9:0] \$189 ;
   wire \$19 ;
   wire [9:0] \$190 ;
@@ -12453,25 +12561,25 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [9:0] \$243 ;
   wire [9:0] \$244 ;
   wire [9:0] \$245 ;
-  wire [10:0] \$246 ;
-  wire [7:0] \$247 ;
-  wire [7:0] \$248 ;
-  wire [7:0] \$249 ;
+  wire [9:0] \$246 ;
+  wire [9:0] \$247 ;
+  wire [9:0] \$248 ;
+  wire [9:0] \$249 ;
   wire \$25 ;
-  wire [7:0] \$250 ;
-  wire [7:0] \$251 ;
-  wire [7:0] \$252 ;
+  wire [9:0] \$250 ;
+  wire [9:0] \$251 ;
+  wire [10:0] \$252 ;
   wire [7:0] \$253 ;
-  wire [8:0] \$254 ;
-  wire [8:0] \$255 ;
-  wire [8:0] \$256 ;
+  wire [7:0] \$254 ;
+  wire [7:0] \$255 ;
+  wire [7:0] \$256 ;
   wire [7:0] \$257 ;
   wire [7:0] \$258 ;
   wire [7:0] \$259 ;
   wire \$26 ;
-  wire [7:0] \$260 ;
-  wire [7:0] \$261 ;
-  wire [7:0] \$262 ;
+  wire [8:0] \$260 ;
+  wire [8:0] \$261 ;
+  wire [8:0] \$262 ;
   wire [7:0] \$263 ;
   wire [7:0] \$264 ;
   wire [7:0] \$265 ;
@@ -12536,31 +12644,31 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$318 ;
   wire [7:0] \$319 ;
   wire \$32 ;
-  wire [8:0] \$320 ;
-  wire \$321 ;
-  wire \$322 ;
-  wire \$323 ;
-  wire \$324 ;
-  wire [15:0] \$325 ;
-  wire [15:0] \$326 ;
-  wire [15:0] \$327 ;
-  wire [15:0] \$328 ;
-  wire [15:0] \$329 ;
+  wire [7:0] \$320 ;
+  wire [7:0] \$321 ;
+  wire [7:0] \$322 ;
+  wire [7:0] \$323 ;
+  wire [7:0] \$324 ;
+  wire [7:0] \$325 ;
+  wire [8:0] \$326 ;
+  wire \$327 ;
+  wire \$328 ;
+  wire \$329 ;
   wire \$33 ;
-  wire [63:0] \$330 ;
-  wire [63:0] \$331 ;
-  wire [15:0] \$332 ;
-  wire [63:0] \$333 ;
-  wire [63:0] \$334 ;
+  wire \$330 ;
+  wire [16:0] \$331 ;
+  wire [16:0] \$332 ;
+  wire [16:0] \$333 ;
+  wire [16:0] \$334 ;
   wire [15:0] \$335 ;
-  wire [15:0] \$336 ;
-  wire \$337 ;
-  wire \$338 ;
-  wire \$339 ;
+  wire [63:0] \$336 ;
+  wire [63:0] \$337 ;
+  wire [15:0] \$338 ;
+  wire [63:0] \$339 ;
   wire \$34 ;
-  wire \$340 ;
-  wire \$341 ;
-  wire \$342 ;
+  wire [63:0] \$340 ;
+  wire [15:0] \$341 ;
+  wire [15:0] \$342 ;
   wire \$343 ;
   wire \$344 ;
   wire \$345 ;
@@ -12574,13 +12682,13 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$352 ;
   wire \$353 ;
   wire \$354 ;
-  wire [15:0] \$355 ;
-  wire [15:0] \$356 ;
-  wire [15:0] \$357 ;
-  wire [15:0] \$358 ;
-  wire [15:0] \$359 ;
+  wire \$355 ;
+  wire \$356 ;
+  wire \$357 ;
+  wire \$358 ;
+  wire \$359 ;
   wire \$36 ;
-  wire [15:0] \$360 ;
+  wire \$360 ;
   wire [15:0] \$361 ;
   wire [15:0] \$362 ;
   wire [15:0] \$363 ;
@@ -12595,12 +12703,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [15:0] \$371 ;
   wire [15:0] \$372 ;
   wire [15:0] \$373 ;
-  wire \$374 ;
-  wire \$375 ;
-  wire \$376 ;
-  wire \$377 ;
-  wire \$378 ;
-  wire \$379 ;
+  wire [15:0] \$374 ;
+  wire [15:0] \$375 ;
+  wire [15:0] \$376 ;
+  wire [15:0] \$377 ;
+  wire [15:0] \$378 ;
+  wire [15:0] \$379 ;
   wire \$38 ;
   wire \$380 ;
   wire \$381 ;
@@ -12724,78 +12832,78 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$488 ;
   wire \$489 ;
   wire \$49 ;
-  wire [4:0] \$490 ;
-  wire [4:0] \$491 ;
-  wire [4:0] \$492 ;
+  wire \$490 ;
+  wire \$491 ;
+  wire \$492 ;
   wire \$493 ;
-  wire [4:0] \$494 ;
+  wire \$494 ;
   wire \$495 ;
-  wire [4:0] \$496 ;
+  wire \$496 ;
   wire \$497 ;
   wire \$498 ;
-  wire [4:0] \$499 ;
+  wire \$499 ;
   wire \$5 ;
   wire \$50 ;
   wire \$500 ;
-  wire [4:0] \$501 ;
-  wire \$502 ;
-  wire \$503 ;
-  wire \$504 ;
-  wire [9:0] \$505 ;
-  wire [10:0] \$506 ;
-  wire [10:0] \$507 ;
-  wire [10:0] \$508 ;
-  wire [9:0] \$509 ;
+  wire \$501 ;
+  wire [4:0] \$502 ;
+  wire [4:0] \$503 ;
+  wire [4:0] \$504 ;
+  wire \$505 ;
+  wire [4:0] \$506 ;
+  wire \$507 ;
+  wire [4:0] \$508 ;
+  wire \$509 ;
   wire \$51 ;
-  wire [9:0] \$510 ;
-  wire [9:0] \$511 ;
-  wire [9:0] \$512 ;
-  wire [9:0] \$513 ;
-  wire [9:0] \$514 ;
-  wire [9:0] \$515 ;
-  wire [9:0] \$516 ;
+  wire \$510 ;
+  wire [4:0] \$511 ;
+  wire \$512 ;
+  wire [4:0] \$513 ;
+  wire \$514 ;
+  wire \$515 ;
+  wire \$516 ;
   wire [9:0] \$517 ;
-  wire [9:0] \$518 ;
-  wire [9:0] \$519 ;
+  wire [10:0] \$518 ;
+  wire [10:0] \$519 ;
   wire \$52 ;
-  wire [9:0] \$520 ;
+  wire [10:0] \$520 ;
   wire [9:0] \$521 ;
   wire [9:0] \$522 ;
   wire [9:0] \$523 ;
-  wire [10:0] \$524 ;
-  wire \$525 ;
-  wire \$526 ;
-  wire [15:0] \$527 ;
-  wire [15:0] \$528 ;
-  wire [15:0] \$529 ;
+  wire [9:0] \$524 ;
+  wire [9:0] \$525 ;
+  wire [9:0] \$526 ;
+  wire [9:0] \$527 ;
+  wire [9:0] \$528 ;
+  wire [9:0] \$529 ;
   wire \$53 ;
-  wire [15:0] \$530 ;
-  wire [15:0] \$531 ;
-  wire \$532 ;
-  wire \$533 ;
-  wire \$534 ;
-  wire \$535 ;
-  wire \$536 ;
-  wire [7:0] \$537 ;
-  wire [8:0] \$538 ;
-  wire [7:0] \$539 ;
+  wire [9:0] \$530 ;
+  wire [9:0] \$531 ;
+  wire [9:0] \$532 ;
+  wire [9:0] \$533 ;
+  wire [9:0] \$534 ;
+  wire [9:0] \$535 ;
+  wire [10:0] \$536 ;
+  wire \$537 ;
+  wire \$538 ;
+  wire [16:0] \$539 ;
   wire \$54 ;
-  wire [7:0] \$540 ;
-  wire [7:0] \$541 ;
-  wire [8:0] \$542 ;
-  wire [7:0] \$543 ;
-  wire [7:0] \$544 ;
-  wire [7:0] \$545 ;
-  wire [7:0] \$546 ;
-  wire [7:0] \$547 ;
-  wire [7:0] \$548 ;
+  wire [16:0] \$540 ;
+  wire [16:0] \$541 ;
+  wire [16:0] \$542 ;
+  wire [15:0] \$543 ;
+  wire \$544 ;
+  wire \$545 ;
+  wire \$546 ;
+  wire \$547 ;
+  wire \$548 ;
   wire [7:0] \$549 ;
   wire \$55 ;
   wire [8:0] \$550 ;
-  wire [8:0] \$551 ;
-  wire [8:0] \$552 ;
-  wire [8:0] \$553 ;
-  wire [7:0] \$554 ;
+  wire [7:0] \$551 ;
+  wire [7:0] \$552 ;
+  wire [7:0] \$553 ;
+  wire [8:0] \$554 ;
   wire [7:0] \$555 ;
   wire [7:0] \$556 ;
   wire [7:0] \$557 ;
@@ -12804,10 +12912,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$56 ;
   wire [7:0] \$560 ;
   wire [7:0] \$561 ;
-  wire [7:0] \$562 ;
-  wire [7:0] \$563 ;
-  wire [7:0] \$564 ;
-  wire [7:0] \$565 ;
+  wire [8:0] \$562 ;
+  wire [8:0] \$563 ;
+  wire [8:0] \$564 ;
+  wire [8:0] \$565 ;
   wire [7:0] \$566 ;
   wire [7:0] \$567 ;
   wire [7:0] \$568 ;
@@ -12936,41 +13044,41 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [7:0] \$679 ;
   wire \$68 ;
   wire [7:0] \$680 ;
-  wire [8:0] \$681 ;
-  wire [8:0] \$682 ;
-  wire [8:0] \$683 ;
-  wire \$684 ;
-  wire \$685 ;
-  wire \$686 ;
-  wire \$687 ;
-  wire \$688 ;
-  wire \$689 ;
+  wire [7:0] \$681 ;
+  wire [7:0] \$682 ;
+  wire [7:0] \$683 ;
+  wire [7:0] \$684 ;
+  wire [7:0] \$685 ;
+  wire [7:0] \$686 ;
+  wire [7:0] \$687 ;
+  wire [7:0] \$688 ;
+  wire [7:0] \$689 ;
   wire \$69 ;
-  wire \$690 ;
-  wire \$691 ;
-  wire \$692 ;
-  wire \$693 ;
-  wire \$694 ;
-  wire \$695 ;
+  wire [7:0] \$690 ;
+  wire [7:0] \$691 ;
+  wire [7:0] \$692 ;
+  wire [8:0] \$693 ;
+  wire [8:0] \$694 ;
+  wire [8:0] \$695 ;
   wire \$696 ;
   wire \$697 ;
   wire \$698 ;
   wire \$699 ;
   wire \$7 ;
   wire \$70 ;
-  reg [15:0] \$700 ;
-  reg \$701 ;
-  reg [15:0] \$702 ;
-  reg \$703 ;
-  reg [15:0] \$704 ;
-  reg \$705 ;
-  reg [15:0] \$706 ;
-  reg \$707 ;
-  reg [15:0] \$708 ;
-  reg \$709 ;
+  wire \$700 ;
+  wire \$701 ;
+  wire \$702 ;
+  wire \$703 ;
+  wire \$704 ;
+  wire \$705 ;
+  wire \$706 ;
+  wire \$707 ;
+  wire \$708 ;
+  wire \$709 ;
   wire \$71 ;
-  reg [15:0] \$710 ;
-  reg \$711 ;
+  wire \$710 ;
+  wire \$711 ;
   reg [15:0] \$712 ;
   reg \$713 ;
   reg [15:0] \$714 ;
@@ -13026,59 +13134,59 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire \$76 ;
   reg [15:0] \$760 ;
   reg \$761 ;
-  reg \$762 ;
+  reg [15:0] \$762 ;
   reg \$763 ;
-  reg \$764 ;
+  reg [15:0] \$764 ;
   reg \$765 ;
-  reg [63:0] \$766 ;
+  reg [15:0] \$766 ;
   reg \$767 ;
-  reg \$768 ;
-  reg [9:0] \$769 ;
+  reg [15:0] \$768 ;
+  reg \$769 ;
   wire \$77 ;
-  reg \$770 ;
-  reg [4:0] \$771 ;
-  reg [2:0] \$772 ;
+  reg [15:0] \$770 ;
+  reg \$771 ;
+  reg [15:0] \$772 ;
   reg \$773 ;
-  reg [4:0] \$774 ;
+  reg \$774 ;
   reg \$775 ;
-  reg [4:0] \$776 ;
+  reg \$776 ;
   reg \$777 ;
-  reg [4:0] \$778 ;
-  reg [17:0] \$779 ;
+  reg \$778 ;
+  reg [16:0] \$779 ;
   wire \$78 ;
-  reg [1:0] \$780 ;
+  reg \$780 ;
   reg \$781 ;
-  reg [9:0] \$782 ;
-  reg [7:0] \$783 ;
-  reg [3:0] \$784 ;
-  reg [15:0] \$785 ;
-  reg [15:0] \$786 ;
-  reg \$787 ;
-  reg [15:0] \$788 ;
+  reg [63:0] \$782 ;
+  reg \$783 ;
+  reg \$784 ;
+  reg [9:0] \$785 ;
+  reg \$786 ;
+  reg [4:0] \$787 ;
+  reg [2:0] \$788 ;
   reg \$789 ;
   wire \$79 ;
-  reg [2:0] \$790 ;
-  reg [15:0] \$791 ;
-  reg [15:0] \$792 ;
-  reg [15:0] \$793 ;
-  reg [15:0] \$794 ;
-  reg [15:0] \$795 ;
-  reg [15:0] \$796 ;
-  reg [15:0] \$797 ;
-  reg [15:0] \$798 ;
-  reg [15:0] \$799 ;
+  reg [4:0] \$790 ;
+  reg \$791 ;
+  reg [4:0] \$792 ;
+  reg \$793 ;
+  reg [4:0] \$794 ;
+  reg [17:0] \$795 ;
+  reg [1:0] \$796 ;
+  reg \$797 ;
+  reg [9:0] \$798 ;
+  reg [7:0] \$799 ;
   wire \$8 ;
   wire \$80 ;
-  reg [15:0] \$800 ;
+  reg [3:0] \$800 ;
   reg [15:0] \$801 ;
   reg [15:0] \$802 ;
-  reg [15:0] \$803 ;
+  reg \$803 ;
   reg [15:0] \$804 ;
-  reg [15:0] \$805 ;
-  reg [15:0] \$806 ;
+  reg \$805 ;
+  reg [2:0] \$806 ;
   reg [15:0] \$807 ;
   reg [15:0] \$808 ;
-  reg \$809 ;
+  reg [15:0] \$809 ;
   wire \$81 ;
   reg [15:0] \$810 ;
   reg [15:0] \$811 ;
@@ -13096,11 +13204,27 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg [15:0] \$822 ;
   reg [15:0] \$823 ;
   reg [15:0] \$824 ;
-  reg [15:0] \$825 ;
+  reg \$825 ;
   reg [15:0] \$826 ;
   reg [15:0] \$827 ;
+  reg [15:0] \$828 ;
+  reg [15:0] \$829 ;
   wire \$83 ;
+  reg [15:0] \$830 ;
+  reg [15:0] \$831 ;
+  reg [15:0] \$832 ;
+  reg [15:0] \$833 ;
+  reg [15:0] \$834 ;
+  reg [15:0] \$835 ;
+  reg [15:0] \$836 ;
+  reg [15:0] \$837 ;
+  reg [15:0] \$838 ;
+  reg [15:0] \$839 ;
   wire \$84 ;
+  reg [15:0] \$840 ;
+  reg [15:0] \$841 ;
+  reg [15:0] \$842 ;
+  reg [15:0] \$843 ;
   wire \$85 ;
   wire \$86 ;
   wire \$87 ;
@@ -13123,7 +13247,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire bus_first;
   wire signed [15:0] code;
   (* init = 16'h0000 *)
-  wire signed [15:0] \code$248 ;
+  wire signed [15:0] \code$254 ;
   wire [9:0] decode_raddr;
   wire [9:0] decode_waddr;
   reg fw_clear_0;
@@ -13214,24 +13338,29 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   wire [63:0] raw64;
   wire [7:0] read_row;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$238 ;
-  wire [7:0] \rp__addr$240 ;
-  wire [7:0] \rp__addr$242 ;
-  wire [15:0] rp__data;
-  wire [15:0] \rp__data$135 ;
-  wire [15:0] \rp__data$136 ;
-  wire [15:0] \rp__data$137 ;
+  wire [7:0] \rp__addr$244 ;
+  wire [7:0] \rp__addr$246 ;
+  wire [7:0] \rp__addr$248 ;
+  wire [16:0] rp__data;
+  wire [16:0] \rp__data$90 ;
+  wire [16:0] \rp__data$91 ;
+  wire [16:0] \rp__data$92 ;
   wire rp__en;
-  wire \rp__en$239 ;
-  wire \rp__en$241 ;
-  wire \rp__en$243 ;
+  wire \rp__en$245 ;
+  wire \rp__en$247 ;
+  wire \rp__en$249 ;
   (* init = 1'h0 *)
   wire single;
   reg start_prev = 1'h0;
   wire start_request;
   reg start_waiting = 1'h0;
   wire [15:0] status;
+  wire trace_bad;
+  reg trace_perr = 1'h0;
+  reg trace_read = 1'h0;
   wire trace_ren;
+  reg [16:0] trace_seen = 17'h00000;
+  reg trace_seen_valid = 1'h0;
   reg signed [15:0] v_ax = 16'h0000;
   reg signed [15:0] v_ay = 16'h0000;
   reg signed [15:0] v_az = 16'h0000;
@@ -13250,1011 +13379,1023 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   reg signed [15:0] v_px = 16'h0000;
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
-  wire [15:0] wp__data;
-  wire [15:0] \wp__data$214 ;
-  wire [15:0] \wp__data$219 ;
-  wire [15:0] \wp__data$224 ;
+  wire [16:0] wp__data;
+  wire [16:0] \wp__data$220 ;
+  wire [16:0] \wp__data$225 ;
+  wire [16:0] \wp__data$230 ;
   reg write_start;
-  reg [15:0] trace_r_out [196:0];
+  reg [16:0] trace_r_out [196:0];
   initial begin
-    trace_r_out[0] = 16'h0000;
-    trace_r_out[1] = 16'h0000;
-    trace_r_out[2] = 16'h0000;
-    trace_r_out[3] = 16'h0000;
-    trace_r_out[4] = 16'h0000;
-    trace_r_out[5] = 16'h0000;
-    trace_r_out[6] = 16'h0000;
-    trace_r_out[7] = 16'h0000;
-    trace_r_out[8] = 16'h0000;
-    trace_r_out[9] = 16'h0000;
-    trace_r_out[10] = 16'h0000;
-    trace_r_out[11] = 16'h0000;
-    trace_r_out[12] = 16'h0000;
-    trace_r_out[13] = 16'h0000;
-    trace_r_out[14] = 16'h0000;
-    trace_r_out[15] = 16'h0000;
-    trace_r_out[16] = 16'h0000;
-    trace_r_out[17] = 16'h0000;
-    trace_r_out[18] = 16'h0000;
-    trace_r_out[19] = 16'h0000;
-    trace_r_out[20] = 16'h0000;
-    trace_r_out[21] = 16'h0000;
-    trace_r_out[22] = 16'h0000;
-    trace_r_out[23] = 16'h0000;
-    trace_r_out[24] = 16'h0000;
-    trace_r_out[25] = 16'h0000;
-    trace_r_out[26] = 16'h0000;
-    trace_r_out[27] = 16'h0000;
-    trace_r_out[28] = 16'h0000;
-    trace_r_out[29] = 16'h0000;
-    trace_r_out[30] = 16'h0000;
-    trace_r_out[31] = 16'h0000;
-    trace_r_out[32] = 16'h0000;
-    trace_r_out[33] = 16'h0000;
-    trace_r_out[34] = 16'h0000;
-    trace_r_out[35] = 16'h0000;
-    trace_r_out[36] = 16'h0000;
-    trace_r_out[37] = 16'h0000;
-    trace_r_out[38] = 16'h0000;
-    trace_r_out[39] = 16'h0000;
-    trace_r_out[40] = 16'h0000;
-    trace_r_out[41] = 16'h0000;
-    trace_r_out[42] = 16'h0000;
-    trace_r_out[43] = 16'h0000;
-    trace_r_out[44] = 16'h0000;
-    trace_r_out[45] = 16'h0000;
-    trace_r_out[46] = 16'h0000;
-    trace_r_out[47] = 16'h0000;
-    trace_r_out[48] = 16'h0000;
-    trace_r_out[49] = 16'h0000;
-    trace_r_out[50] = 16'h0000;
-    trace_r_out[51] = 16'h0000;
-    trace_r_out[52] = 16'h0000;
-    trace_r_out[53] = 16'h0000;
-    trace_r_out[54] = 16'h0000;
-    trace_r_out[55] = 16'h0000;
-    trace_r_out[56] = 16'h0000;
-    trace_r_out[57] = 16'h0000;
-    trace_r_out[58] = 16'h0000;
-    trace_r_out[59] = 16'h0000;
-    trace_r_out[60] = 16'h0000;
-    trace_r_out[61] = 16'h0000;
-    trace_r_out[62] = 16'h0000;
-    trace_r_out[63] = 16'h0000;
-    trace_r_out[64] = 16'h0000;
-    trace_r_out[65] = 16'h0000;
-    trace_r_out[66] = 16'h0000;
-    trace_r_out[67] = 16'h0000;
-    trace_r_out[68] = 16'h0000;
-    trace_r_out[69] = 16'h0000;
-    trace_r_out[70] = 16'h0000;
-    trace_r_out[71] = 16'h0000;
-    trace_r_out[72] = 16'h0000;
-    trace_r_out[73] = 16'h0000;
-    trace_r_out[74] = 16'h0000;
-    trace_r_out[75] = 16'h0000;
-    trace_r_out[76] = 16'h0000;
-    trace_r_out[77] = 16'h0000;
-    trace_r_out[78] = 16'h0000;
-    trace_r_out[79] = 16'h0000;
-    trace_r_out[80] = 16'h0000;
-    trace_r_out[81] = 16'h0000;
-    trace_r_out[82] = 16'h0000;
-    trace_r_out[83] = 16'h0000;
-    trace_r_out[84] = 16'h0000;
-    trace_r_out[85] = 16'h0000;
-    trace_r_out[86] = 16'h0000;
-    trace_r_out[87] = 16'h0000;
-    trace_r_out[88] = 16'h0000;
-    trace_r_out[89] = 16'h0000;
-    trace_r_out[90] = 16'h0000;
-    trace_r_out[91] = 16'h0000;
-    trace_r_out[92] = 16'h0000;
-    trace_r_out[93] = 16'h0000;
-    trace_r_out[94] = 16'h0000;
-    trace_r_out[95] = 16'h0000;
-    trace_r_out[96] = 16'h0000;
-    trace_r_out[97] = 16'h0000;
-    trace_r_out[98] = 16'h0000;
-    trace_r_out[99] = 16'h0000;
-    trace_r_out[100] = 16'h0000;
-    trace_r_out[101] = 16'h0000;
-    trace_r_out[102] = 16'h0000;
-    trace_r_out[103] = 16'h0000;
-    trace_r_out[104] = 16'h0000;
-    trace_r_out[105] = 16'h0000;
-    trace_r_out[106] = 16'h0000;
-    trace_r_out[107] = 16'h0000;
-    trace_r_out[108] = 16'h0000;
-    trace_r_out[109] = 16'h0000;
-    trace_r_out[110] = 16'h0000;
-    trace_r_out[111] = 16'h0000;
-    trace_r_out[112] = 16'h0000;
-    trace_r_out[113] = 16'h0000;
-    trace_r_out[114] = 16'h0000;
-    trace_r_out[115] = 16'h0000;
-    trace_r_out[116] = 16'h0000;
-    trace_r_out[117] = 16'h0000;
-    trace_r_out[118] = 16'h0000;
-    trace_r_out[119] = 16'h0000;
-    trace_r_out[120] = 16'h0000;
-    trace_r_out[121] = 16'h0000;
-    trace_r_out[122] = 16'h0000;
-    trace_r_out[123] = 16'h0000;
-    trace_r_out[124] = 16'h0000;
-    trace_r_out[125] = 16'h0000;
-    trace_r_out[126] = 16'h0000;
-    trace_r_out[127] = 16'h0000;
-    trace_r_out[128] = 16'h0000;
-    trace_r_out[129] = 16'h0000;
-    trace_r_out[130] = 16'h0000;
-    trace_r_out[131] = 16'h0000;
-    trace_r_out[132] = 16'h0000;
-    trace_r_out[133] = 16'h0000;
-    trace_r_out[134] = 16'h0000;
-    trace_r_out[135] = 16'h0000;
-    trace_r_out[136] = 16'h0000;
-    trace_r_out[137] = 16'h0000;
-    trace_r_out[138] = 16'h0000;
-    trace_r_out[139] = 16'h0000;
-    trace_r_out[140] = 16'h0000;
-    trace_r_out[141] = 16'h0000;
-    trace_r_out[142] = 16'h0000;
-    trace_r_out[143] = 16'h0000;
-    trace_r_out[144] = 16'h0000;
-    trace_r_out[145] = 16'h0000;
-    trace_r_out[146] = 16'h0000;
-    trace_r_out[147] = 16'h0000;
-    trace_r_out[148] = 16'h0000;
-    trace_r_out[149] = 16'h0000;
-    trace_r_out[150] = 16'h0000;
-    trace_r_out[151] = 16'h0000;
-    trace_r_out[152] = 16'h0000;
-    trace_r_out[153] = 16'h0000;
-    trace_r_out[154] = 16'h0000;
-    trace_r_out[155] = 16'h0000;
-    trace_r_out[156] = 16'h0000;
-    trace_r_out[157] = 16'h0000;
-    trace_r_out[158] = 16'h0000;
-    trace_r_out[159] = 16'h0000;
-    trace_r_out[160] = 16'h0000;
-    trace_r_out[161] = 16'h0000;
-    trace_r_out[162] = 16'h0000;
-    trace_r_out[163] = 16'h0000;
-    trace_r_out[164] = 16'h0000;
-    trace_r_out[165] = 16'h0000;
-    trace_r_out[166] = 16'h0000;
-    trace_r_out[167] = 16'h0000;
-    trace_r_out[168] = 16'h0000;
-    trace_r_out[169] = 16'h0000;
-    trace_r_out[170] = 16'h0000;
-    trace_r_out[171] = 16'h0000;
-    trace_r_out[172] = 16'h0000;
-    trace_r_out[173] = 16'h0000;
-    trace_r_out[174] = 16'h0000;
-    trace_r_out[175] = 16'h0000;
-    trace_r_out[176] = 16'h0000;
-    trace_r_out[177] = 16'h0000;
-    trace_r_out[178] = 16'h0000;
-    trace_r_out[179] = 16'h0000;
-    trace_r_out[180] = 16'h0000;
-    trace_r_out[181] = 16'h0000;
-    trace_r_out[182] = 16'h0000;
-    trace_r_out[183] = 16'h0000;
-    trace_r_out[184] = 16'h0000;
-    trace_r_out[185] = 16'h0000;
-    trace_r_out[186] = 16'h0000;
-    trace_r_out[187] = 16'h0000;
-    trace_r_out[188] = 16'h0000;
-    trace_r_out[189] = 16'h0000;
-    trace_r_out[190] = 16'h0000;
-    trace_r_out[191] = 16'h0000;
-    trace_r_out[192] = 16'h0000;
-    trace_r_out[193] = 16'h0000;
-    trace_r_out[194] = 16'h0000;
-    trace_r_out[195] = 16'h0000;
-    trace_r_out[196] = 16'h0000;
+    trace_r_out[0] = 17'h00000;
+    trace_r_out[1] = 17'h00000;
+    trace_r_out[2] = 17'h00000;
+    trace_r_out[3] = 17'h00000;
+    trace_r_out[4] = 17'h00000;
+    trace_r_out[5] = 17'h00000;
+    trace_r_out[6] = 17'h00000;
+    trace_r_out[7] = 17'h00000;
+    trace_r_out[8] = 17'h00000;
+    trace_r_out[9] = 17'h00000;
+    trace_r_out[10] = 17'h00000;
+    trace_r_out[11] = 17'h00000;
+    trace_r_out[12] = 17'h00000;
+    trace_r_out[13] = 17'h00000;
+    trace_r_out[14] = 17'h00000;
+    trace_r_out[15] = 17'h00000;
+    trace_r_out[16] = 17'h00000;
+    trace_r_out[17] = 17'h00000;
+    trace_r_out[18] = 17'h00000;
+    trace_r_out[19] = 17'h00000;
+    trace_r_out[20] = 17'h00000;
+    trace_r_out[21] = 17'h00000;
+    trace_r_out[22] = 17'h00000;
+    trace_r_out[23] = 17'h00000;
+    trace_r_out[24] = 17'h00000;
+    trace_r_out[25] = 17'h00000;
+    trace_r_out[26] = 17'h00000;
+    trace_r_out[27] = 17'h00000;
+    trace_r_out[28] = 17'h00000;
+    trace_r_out[29] = 17'h00000;
+    trace_r_out[30] = 17'h00000;
+    trace_r_out[31] = 17'h00000;
+    trace_r_out[32] = 17'h00000;
+    trace_r_out[33] = 17'h00000;
+    trace_r_out[34] = 17'h00000;
+    trace_r_out[35] = 17'h00000;
+    trace_r_out[36] = 17'h00000;
+    trace_r_out[37] = 17'h00000;
+    trace_r_out[38] = 17'h00000;
+    trace_r_out[39] = 17'h00000;
+    trace_r_out[40] = 17'h00000;
+    trace_r_out[41] = 17'h00000;
+    trace_r_out[42] = 17'h00000;
+    trace_r_out[43] = 17'h00000;
+    trace_r_out[44] = 17'h00000;
+    trace_r_out[45] = 17'h00000;
+    trace_r_out[46] = 17'h00000;
+    trace_r_out[47] = 17'h00000;
+    trace_r_out[48] = 17'h00000;
+    trace_r_out[49] = 17'h00000;
+    trace_r_out[50] = 17'h00000;
+    trace_r_out[51] = 17'h00000;
+    trace_r_out[52] = 17'h00000;
+    trace_r_out[53] = 17'h00000;
+    trace_r_out[54] = 17'h00000;
+    trace_r_out[55] = 17'h00000;
+    trace_r_out[56] = 17'h00000;
+    trace_r_out[57] = 17'h00000;
+    trace_r_out[58] = 17'h00000;
+    trace_r_out[59] = 17'h00000;
+    trace_r_out[60] = 17'h00000;
+    trace_r_out[61] = 17'h00000;
+    trace_r_out[62] = 17'h00000;
+    trace_r_out[63] = 17'h00000;
+    trace_r_out[64] = 17'h00000;
+    trace_r_out[65] = 17'h00000;
+    trace_r_out[66] = 17'h00000;
+    trace_r_out[67] = 17'h00000;
+    trace_r_out[68] = 17'h00000;
+    trace_r_out[69] = 17'h00000;
+    trace_r_out[70] = 17'h00000;
+    trace_r_out[71] = 17'h00000;
+    trace_r_out[72] = 17'h00000;
+    trace_r_out[73] = 17'h00000;
+    trace_r_out[74] = 17'h00000;
+    trace_r_out[75] = 17'h00000;
+    trace_r_out[76] = 17'h00000;
+    trace_r_out[77] = 17'h00000;
+    trace_r_out[78] = 17'h00000;
+    trace_r_out[79] = 17'h00000;
+    trace_r_out[80] = 17'h00000;
+    trace_r_out[81] = 17'h00000;
+    trace_r_out[82] = 17'h00000;
+    trace_r_out[83] = 17'h00000;
+    trace_r_out[84] = 17'h00000;
+    trace_r_out[85] = 17'h00000;
+    trace_r_out[86] = 17'h00000;
+    trace_r_out[87] = 17'h00000;
+    trace_r_out[88] = 17'h00000;
+    trace_r_out[89] = 17'h00000;
+    trace_r_out[90] = 17'h00000;
+    trace_r_out[91] = 17'h00000;
+    trace_r_out[92] = 17'h00000;
+    trace_r_out[93] = 17'h00000;
+    trace_r_out[94] = 17'h00000;
+    trace_r_out[95] = 17'h00000;
+    trace_r_out[96] = 17'h00000;
+    trace_r_out[97] = 17'h00000;
+    trace_r_out[98] = 17'h00000;
+    trace_r_out[99] = 17'h00000;
+    trace_r_out[100] = 17'h00000;
+    trace_r_out[101] = 17'h00000;
+    trace_r_out[102] = 17'h00000;
+    trace_r_out[103] = 17'h00000;
+    trace_r_out[104] = 17'h00000;
+    trace_r_out[105] = 17'h00000;
+    trace_r_out[106] = 17'h00000;
+    trace_r_out[107] = 17'h00000;
+    trace_r_out[108] = 17'h00000;
+    trace_r_out[109] = 17'h00000;
+    trace_r_out[110] = 17'h00000;
+    trace_r_out[111] = 17'h00000;
+    trace_r_out[112] = 17'h00000;
+    trace_r_out[113] = 17'h00000;
+    trace_r_out[114] = 17'h00000;
+    trace_r_out[115] = 17'h00000;
+    trace_r_out[116] = 17'h00000;
+    trace_r_out[117] = 17'h00000;
+    trace_r_out[118] = 17'h00000;
+    trace_r_out[119] = 17'h00000;
+    trace_r_out[120] = 17'h00000;
+    trace_r_out[121] = 17'h00000;
+    trace_r_out[122] = 17'h00000;
+    trace_r_out[123] = 17'h00000;
+    trace_r_out[124] = 17'h00000;
+    trace_r_out[125] = 17'h00000;
+    trace_r_out[126] = 17'h00000;
+    trace_r_out[127] = 17'h00000;
+    trace_r_out[128] = 17'h00000;
+    trace_r_out[129] = 17'h00000;
+    trace_r_out[130] = 17'h00000;
+    trace_r_out[131] = 17'h00000;
+    trace_r_out[132] = 17'h00000;
+    trace_r_out[133] = 17'h00000;
+    trace_r_out[134] = 17'h00000;
+    trace_r_out[135] = 17'h00000;
+    trace_r_out[136] = 17'h00000;
+    trace_r_out[137] = 17'h00000;
+    trace_r_out[138] = 17'h00000;
+    trace_r_out[139] = 17'h00000;
+    trace_r_out[140] = 17'h00000;
+    trace_r_out[141] = 17'h00000;
+    trace_r_out[142] = 17'h00000;
+    trace_r_out[143] = 17'h00000;
+    trace_r_out[144] = 17'h00000;
+    trace_r_out[145] = 17'h00000;
+    trace_r_out[146] = 17'h00000;
+    trace_r_out[147] = 17'h00000;
+    trace_r_out[148] = 17'h00000;
+    trace_r_out[149] = 17'h00000;
+    trace_r_out[150] = 17'h00000;
+    trace_r_out[151] = 17'h00000;
+    trace_r_out[152] = 17'h00000;
+    trace_r_out[153] = 17'h00000;
+    trace_r_out[154] = 17'h00000;
+    trace_r_out[155] = 17'h00000;
+    trace_r_out[156] = 17'h00000;
+    trace_r_out[157] = 17'h00000;
+    trace_r_out[158] = 17'h00000;
+    trace_r_out[159] = 17'h00000;
+    trace_r_out[160] = 17'h00000;
+    trace_r_out[161] = 17'h00000;
+    trace_r_out[162] = 17'h00000;
+    trace_r_out[163] = 17'h00000;
+    trace_r_out[164] = 17'h00000;
+    trace_r_out[165] = 17'h00000;
+    trace_r_out[166] = 17'h00000;
+    trace_r_out[167] = 17'h00000;
+    trace_r_out[168] = 17'h00000;
+    trace_r_out[169] = 17'h00000;
+    trace_r_out[170] = 17'h00000;
+    trace_r_out[171] = 17'h00000;
+    trace_r_out[172] = 17'h00000;
+    trace_r_out[173] = 17'h00000;
+    trace_r_out[174] = 17'h00000;
+    trace_r_out[175] = 17'h00000;
+    trace_r_out[176] = 17'h00000;
+    trace_r_out[177] = 17'h00000;
+    trace_r_out[178] = 17'h00000;
+    trace_r_out[179] = 17'h00000;
+    trace_r_out[180] = 17'h00000;
+    trace_r_out[181] = 17'h00000;
+    trace_r_out[182] = 17'h00000;
+    trace_r_out[183] = 17'h00000;
+    trace_r_out[184] = 17'h00000;
+    trace_r_out[185] = 17'h00000;
+    trace_r_out[186] = 17'h00000;
+    trace_r_out[187] = 17'h00000;
+    trace_r_out[188] = 17'h00000;
+    trace_r_out[189] = 17'h00000;
+    trace_r_out[190] = 17'h00000;
+    trace_r_out[191] = 17'h00000;
+    trace_r_out[192] = 17'h00000;
+    trace_r_out[193] = 17'h00000;
+    trace_r_out[194] = 17'h00000;
+    trace_r_out[195] = 17'h00000;
+    trace_r_out[196] = 17'h00000;
   end
   always @(posedge clk) begin
-    if (\wp__en$222 )
-      trace_r_out[\wp__addr$220 ] <= local__results__r_out__data;
+    if (\wp__en$228 )
+      trace_r_out[\wp__addr$226 ] <= { \$411 , local__results__r_out__data };
   end
-  reg [15:0] _0_;
+  reg [16:0] _0_;
   always @(posedge clk) begin
-    if (rp__en) begin
-      _0_ <= trace_r_out[\$683 [7:0]];
+    if (trace_ren) begin
+      _0_ <= trace_r_out[\$695 [7:0]];
     end
   end
-  assign \rp__data$137  = _0_;
-  reg [15:0] trace_x_out [196:0];
+  assign \rp__data$92  = _0_;
+  reg [16:0] trace_x_out [196:0];
   initial begin
-    trace_x_out[0] = 16'h0000;
-    trace_x_out[1] = 16'h0000;
-    trace_x_out[2] = 16'h0000;
-    trace_x_out[3] = 16'h0000;
-    trace_x_out[4] = 16'h0000;
-    trace_x_out[5] = 16'h0000;
-    trace_x_out[6] = 16'h0000;
-    trace_x_out[7] = 16'h0000;
-    trace_x_out[8] = 16'h0000;
-    trace_x_out[9] = 16'h0000;
-    trace_x_out[10] = 16'h0000;
-    trace_x_out[11] = 16'h0000;
-    trace_x_out[12] = 16'h0000;
-    trace_x_out[13] = 16'h0000;
-    trace_x_out[14] = 16'h0000;
-    trace_x_out[15] = 16'h0000;
-    trace_x_out[16] = 16'h0000;
-    trace_x_out[17] = 16'h0000;
-    trace_x_out[18] = 16'h0000;
-    trace_x_out[19] = 16'h0000;
-    trace_x_out[20] = 16'h0000;
-    trace_x_out[21] = 16'h0000;
-    trace_x_out[22] = 16'h0000;
-    trace_x_out[23] = 16'h0000;
-    trace_x_out[24] = 16'h0000;
-    trace_x_out[25] = 16'h0000;
-    trace_x_out[26] = 16'h0000;
-    trace_x_out[27] = 16'h0000;
-    trace_x_out[28] = 16'h0000;
-    trace_x_out[29] = 16'h0000;
-    trace_x_out[30] = 16'h0000;
-    trace_x_out[31] = 16'h0000;
-    trace_x_out[32] = 16'h0000;
-    trace_x_out[33] = 16'h0000;
-    trace_x_out[34] = 16'h0000;
-    trace_x_out[35] = 16'h0000;
-    trace_x_out[36] = 16'h0000;
-    trace_x_out[37] = 16'h0000;
-    trace_x_out[38] = 16'h0000;
-    trace_x_out[39] = 16'h0000;
-    trace_x_out[40] = 16'h0000;
-    trace_x_out[41] = 16'h0000;
-    trace_x_out[42] = 16'h0000;
-    trace_x_out[43] = 16'h0000;
-    trace_x_out[44] = 16'h0000;
-    trace_x_out[45] = 16'h0000;
-    trace_x_out[46] = 16'h0000;
-    trace_x_out[47] = 16'h0000;
-    trace_x_out[48] = 16'h0000;
-    trace_x_out[49] = 16'h0000;
-    trace_x_out[50] = 16'h0000;
-    trace_x_out[51] = 16'h0000;
-    trace_x_out[52] = 16'h0000;
-    trace_x_out[53] = 16'h0000;
-    trace_x_out[54] = 16'h0000;
-    trace_x_out[55] = 16'h0000;
-    trace_x_out[56] = 16'h0000;
-    trace_x_out[57] = 16'h0000;
-    trace_x_out[58] = 16'h0000;
-    trace_x_out[59] = 16'h0000;
-    trace_x_out[60] = 16'h0000;
-    trace_x_out[61] = 16'h0000;
-    trace_x_out[62] = 16'h0000;
-    trace_x_out[63] = 16'h0000;
-    trace_x_out[64] = 16'h0000;
-    trace_x_out[65] = 16'h0000;
-    trace_x_out[66] = 16'h0000;
-    trace_x_out[67] = 16'h0000;
-    trace_x_out[68] = 16'h0000;
-    trace_x_out[69] = 16'h0000;
-    trace_x_out[70] = 16'h0000;
-    trace_x_out[71] = 16'h0000;
-    trace_x_out[72] = 16'h0000;
-    trace_x_out[73] = 16'h0000;
-    trace_x_out[74] = 16'h0000;
-    trace_x_out[75] = 16'h0000;
-    trace_x_out[76] = 16'h0000;
-    trace_x_out[77] = 16'h0000;
-    trace_x_out[78] = 16'h0000;
-    trace_x_out[79] = 16'h0000;
-    trace_x_out[80] = 16'h0000;
-    trace_x_out[81] = 16'h0000;
-    trace_x_out[82] = 16'h0000;
-    trace_x_out[83] = 16'h0000;
-    trace_x_out[84] = 16'h0000;
-    trace_x_out[85] = 16'h0000;
-    trace_x_out[86] = 16'h0000;
-    trace_x_out[87] = 16'h0000;
-    trace_x_out[88] = 16'h0000;
-    trace_x_out[89] = 16'h0000;
-    trace_x_out[90] = 16'h0000;
-    trace_x_out[91] = 16'h0000;
-    trace_x_out[92] = 16'h0000;
-    trace_x_out[93] = 16'h0000;
-    trace_x_out[94] = 16'h0000;
-    trace_x_out[95] = 16'h0000;
-    trace_x_out[96] = 16'h0000;
-    trace_x_out[97] = 16'h0000;
-    trace_x_out[98] = 16'h0000;
-    trace_x_out[99] = 16'h0000;
-    trace_x_out[100] = 16'h0000;
-    trace_x_out[101] = 16'h0000;
-    trace_x_out[102] = 16'h0000;
-    trace_x_out[103] = 16'h0000;
-    trace_x_out[104] = 16'h0000;
-    trace_x_out[105] = 16'h0000;
-    trace_x_out[106] = 16'h0000;
-    trace_x_out[107] = 16'h0000;
-    trace_x_out[108] = 16'h0000;
-    trace_x_out[109] = 16'h0000;
-    trace_x_out[110] = 16'h0000;
-    trace_x_out[111] = 16'h0000;
-    trace_x_out[112] = 16'h0000;
-    trace_x_out[113] = 16'h0000;
-    trace_x_out[114] = 16'h0000;
-    trace_x_out[115] = 16'h0000;
-    trace_x_out[116] = 16'h0000;
-    trace_x_out[117] = 16'h0000;
-    trace_x_out[118] = 16'h0000;
-    trace_x_out[119] = 16'h0000;
-    trace_x_out[120] = 16'h0000;
-    trace_x_out[121] = 16'h0000;
-    trace_x_out[122] = 16'h0000;
-    trace_x_out[123] = 16'h0000;
-    trace_x_out[124] = 16'h0000;
-    trace_x_out[125] = 16'h0000;
-    trace_x_out[126] = 16'h0000;
-    trace_x_out[127] = 16'h0000;
-    trace_x_out[128] = 16'h0000;
-    trace_x_out[129] = 16'h0000;
-    trace_x_out[130] = 16'h0000;
-    trace_x_out[131] = 16'h0000;
-    trace_x_out[132] = 16'h0000;
-    trace_x_out[133] = 16'h0000;
-    trace_x_out[134] = 16'h0000;
-    trace_x_out[135] = 16'h0000;
-    trace_x_out[136] = 16'h0000;
-    trace_x_out[137] = 16'h0000;
-    trace_x_out[138] = 16'h0000;
-    trace_x_out[139] = 16'h0000;
-    trace_x_out[140] = 16'h0000;
-    trace_x_out[141] = 16'h0000;
-    trace_x_out[142] = 16'h0000;
-    trace_x_out[143] = 16'h0000;
-    trace_x_out[144] = 16'h0000;
-    trace_x_out[145] = 16'h0000;
-    trace_x_out[146] = 16'h0000;
-    trace_x_out[147] = 16'h0000;
-    trace_x_out[148] = 16'h0000;
-    trace_x_out[149] = 16'h0000;
-    trace_x_out[150] = 16'h0000;
-    trace_x_out[151] = 16'h0000;
-    trace_x_out[152] = 16'h0000;
-    trace_x_out[153] = 16'h0000;
-    trace_x_out[154] = 16'h0000;
-    trace_x_out[155] = 16'h0000;
-    trace_x_out[156] = 16'h0000;
-    trace_x_out[157] = 16'h0000;
-    trace_x_out[158] = 16'h0000;
-    trace_x_out[159] = 16'h0000;
-    trace_x_out[160] = 16'h0000;
-    trace_x_out[161] = 16'h0000;
-    trace_x_out[162] = 16'h0000;
-    trace_x_out[163] = 16'h0000;
-    trace_x_out[164] = 16'h0000;
-    trace_x_out[165] = 16'h0000;
-    trace_x_out[166] = 16'h0000;
-    trace_x_out[167] = 16'h0000;
-    trace_x_out[168] = 16'h0000;
-    trace_x_out[169] = 16'h0000;
-    trace_x_out[170] = 16'h0000;
-    trace_x_out[171] = 16'h0000;
-    trace_x_out[172] = 16'h0000;
-    trace_x_out[173] = 16'h0000;
-    trace_x_out[174] = 16'h0000;
-    trace_x_out[175] = 16'h0000;
-    trace_x_out[176] = 16'h0000;
-    trace_x_out[177] = 16'h0000;
-    trace_x_out[178] = 16'h0000;
-    trace_x_out[179] = 16'h0000;
-    trace_x_out[180] = 16'h0000;
-    trace_x_out[181] = 16'h0000;
-    trace_x_out[182] = 16'h0000;
-    trace_x_out[183] = 16'h0000;
-    trace_x_out[184] = 16'h0000;
-    trace_x_out[185] = 16'h0000;
-    trace_x_out[186] = 16'h0000;
-    trace_x_out[187] = 16'h0000;
-    trace_x_out[188] = 16'h0000;
-    trace_x_out[189] = 16'h0000;
-    trace_x_out[190] = 16'h0000;
-    trace_x_out[191] = 16'h0000;
-    trace_x_out[192] = 16'h0000;
-    trace_x_out[193] = 16'h0000;
-    trace_x_out[194] = 16'h0000;
-    trace_x_out[195] = 16'h0000;
-    trace_x_out[196] = 16'h0000;
+    trace_x_out[0] = 17'h00000;
+    trace_x_out[1] = 17'h00000;
+    trace_x_out[2] = 17'h00000;
+    trace_x_out[3] = 17'h00000;
+    trace_x_out[4] = 17'h00000;
+    trace_x_out[5] = 17'h00000;
+    trace_x_out[6] = 17'h00000;
+    trace_x_out[7] = 17'h00000;
+    trace_x_out[8] = 17'h00000;
+    trace_x_out[9] = 17'h00000;
+    trace_x_out[10] = 17'h00000;
+    trace_x_out[11] = 17'h00000;
+    trace_x_out[12] = 17'h00000;
+    trace_x_out[13] = 17'h00000;
+    trace_x_out[14] = 17'h00000;
+    trace_x_out[15] = 17'h00000;
+    trace_x_out[16] = 17'h00000;
+    trace_x_out[17] = 17'h00000;
+    trace_x_out[18] = 17'h00000;
+    trace_x_out[19] = 17'h00000;
+    trace_x_out[20] = 17'h00000;
+    trace_x_out[21] = 17'h00000;
+    trace_x_out[22] = 17'h00000;
+    trace_x_out[23] = 17'h00000;
+    trace_x_out[24] = 17'h00000;
+    trace_x_out[25] = 17'h00000;
+    trace_x_out[26] = 17'h00000;
+    trace_x_out[27] = 17'h00000;
+    trace_x_out[28] = 17'h00000;
+    trace_x_out[29] = 17'h00000;
+    trace_x_out[30] = 17'h00000;
+    trace_x_out[31] = 17'h00000;
+    trace_x_out[32] = 17'h00000;
+    trace_x_out[33] = 17'h00000;
+    trace_x_out[34] = 17'h00000;
+    trace_x_out[35] = 17'h00000;
+    trace_x_out[36] = 17'h00000;
+    trace_x_out[37] = 17'h00000;
+    trace_x_out[38] = 17'h00000;
+    trace_x_out[39] = 17'h00000;
+    trace_x_out[40] = 17'h00000;
+    trace_x_out[41] = 17'h00000;
+    trace_x_out[42] = 17'h00000;
+    trace_x_out[43] = 17'h00000;
+    trace_x_out[44] = 17'h00000;
+    trace_x_out[45] = 17'h00000;
+    trace_x_out[46] = 17'h00000;
+    trace_x_out[47] = 17'h00000;
+    trace_x_out[48] = 17'h00000;
+    trace_x_out[49] = 17'h00000;
+    trace_x_out[50] = 17'h00000;
+    trace_x_out[51] = 17'h00000;
+    trace_x_out[52] = 17'h00000;
+    trace_x_out[53] = 17'h00000;
+    trace_x_out[54] = 17'h00000;
+    trace_x_out[55] = 17'h00000;
+    trace_x_out[56] = 17'h00000;
+    trace_x_out[57] = 17'h00000;
+    trace_x_out[58] = 17'h00000;
+    trace_x_out[59] = 17'h00000;
+    trace_x_out[60] = 17'h00000;
+    trace_x_out[61] = 17'h00000;
+    trace_x_out[62] = 17'h00000;
+    trace_x_out[63] = 17'h00000;
+    trace_x_out[64] = 17'h00000;
+    trace_x_out[65] = 17'h00000;
+    trace_x_out[66] = 17'h00000;
+    trace_x_out[67] = 17'h00000;
+    trace_x_out[68] = 17'h00000;
+    trace_x_out[69] = 17'h00000;
+    trace_x_out[70] = 17'h00000;
+    trace_x_out[71] = 17'h00000;
+    trace_x_out[72] = 17'h00000;
+    trace_x_out[73] = 17'h00000;
+    trace_x_out[74] = 17'h00000;
+    trace_x_out[75] = 17'h00000;
+    trace_x_out[76] = 17'h00000;
+    trace_x_out[77] = 17'h00000;
+    trace_x_out[78] = 17'h00000;
+    trace_x_out[79] = 17'h00000;
+    trace_x_out[80] = 17'h00000;
+    trace_x_out[81] = 17'h00000;
+    trace_x_out[82] = 17'h00000;
+    trace_x_out[83] = 17'h00000;
+    trace_x_out[84] = 17'h00000;
+    trace_x_out[85] = 17'h00000;
+    trace_x_out[86] = 17'h00000;
+    trace_x_out[87] = 17'h00000;
+    trace_x_out[88] = 17'h00000;
+    trace_x_out[89] = 17'h00000;
+    trace_x_out[90] = 17'h00000;
+    trace_x_out[91] = 17'h00000;
+    trace_x_out[92] = 17'h00000;
+    trace_x_out[93] = 17'h00000;
+    trace_x_out[94] = 17'h00000;
+    trace_x_out[95] = 17'h00000;
+    trace_x_out[96] = 17'h00000;
+    trace_x_out[97] = 17'h00000;
+    trace_x_out[98] = 17'h00000;
+    trace_x_out[99] = 17'h00000;
+    trace_x_out[100] = 17'h00000;
+    trace_x_out[101] = 17'h00000;
+    trace_x_out[102] = 17'h00000;
+    trace_x_out[103] = 17'h00000;
+    trace_x_out[104] = 17'h00000;
+    trace_x_out[105] = 17'h00000;
+    trace_x_out[106] = 17'h00000;
+    trace_x_out[107] = 17'h00000;
+    trace_x_out[108] = 17'h00000;
+    trace_x_out[109] = 17'h00000;
+    trace_x_out[110] = 17'h00000;
+    trace_x_out[111] = 17'h00000;
+    trace_x_out[112] = 17'h00000;
+    trace_x_out[113] = 17'h00000;
+    trace_x_out[114] = 17'h00000;
+    trace_x_out[115] = 17'h00000;
+    trace_x_out[116] = 17'h00000;
+    trace_x_out[117] = 17'h00000;
+    trace_x_out[118] = 17'h00000;
+    trace_x_out[119] = 17'h00000;
+    trace_x_out[120] = 17'h00000;
+    trace_x_out[121] = 17'h00000;
+    trace_x_out[122] = 17'h00000;
+    trace_x_out[123] = 17'h00000;
+    trace_x_out[124] = 17'h00000;
+    trace_x_out[125] = 17'h00000;
+    trace_x_out[126] = 17'h00000;
+    trace_x_out[127] = 17'h00000;
+    trace_x_out[128] = 17'h00000;
+    trace_x_out[129] = 17'h00000;
+    trace_x_out[130] = 17'h00000;
+    trace_x_out[131] = 17'h00000;
+    trace_x_out[132] = 17'h00000;
+    trace_x_out[133] = 17'h00000;
+    trace_x_out[134] = 17'h00000;
+    trace_x_out[135] = 17'h00000;
+    trace_x_out[136] = 17'h00000;
+    trace_x_out[137] = 17'h00000;
+    trace_x_out[138] = 17'h00000;
+    trace_x_out[139] = 17'h00000;
+    trace_x_out[140] = 17'h00000;
+    trace_x_out[141] = 17'h00000;
+    trace_x_out[142] = 17'h00000;
+    trace_x_out[143] = 17'h00000;
+    trace_x_out[144] = 17'h00000;
+    trace_x_out[145] = 17'h00000;
+    trace_x_out[146] = 17'h00000;
+    trace_x_out[147] = 17'h00000;
+    trace_x_out[148] = 17'h00000;
+    trace_x_out[149] = 17'h00000;
+    trace_x_out[150] = 17'h00000;
+    trace_x_out[151] = 17'h00000;
+    trace_x_out[152] = 17'h00000;
+    trace_x_out[153] = 17'h00000;
+    trace_x_out[154] = 17'h00000;
+    trace_x_out[155] = 17'h00000;
+    trace_x_out[156] = 17'h00000;
+    trace_x_out[157] = 17'h00000;
+    trace_x_out[158] = 17'h00000;
+    trace_x_out[159] = 17'h00000;
+    trace_x_out[160] = 17'h00000;
+    trace_x_out[161] = 17'h00000;
+    trace_x_out[162] = 17'h00000;
+    trace_x_out[163] = 17'h00000;
+    trace_x_out[164] = 17'h00000;
+    trace_x_out[165] = 17'h00000;
+    trace_x_out[166] = 17'h00000;
+    trace_x_out[167] = 17'h00000;
+    trace_x_out[168] = 17'h00000;
+    trace_x_out[169] = 17'h00000;
+    trace_x_out[170] = 17'h00000;
+    trace_x_out[171] = 17'h00000;
+    trace_x_out[172] = 17'h00000;
+    trace_x_out[173] = 17'h00000;
+    trace_x_out[174] = 17'h00000;
+    trace_x_out[175] = 17'h00000;
+    trace_x_out[176] = 17'h00000;
+    trace_x_out[177] = 17'h00000;
+    trace_x_out[178] = 17'h00000;
+    trace_x_out[179] = 17'h00000;
+    trace_x_out[180] = 17'h00000;
+    trace_x_out[181] = 17'h00000;
+    trace_x_out[182] = 17'h00000;
+    trace_x_out[183] = 17'h00000;
+    trace_x_out[184] = 17'h00000;
+    trace_x_out[185] = 17'h00000;
+    trace_x_out[186] = 17'h00000;
+    trace_x_out[187] = 17'h00000;
+    trace_x_out[188] = 17'h00000;
+    trace_x_out[189] = 17'h00000;
+    trace_x_out[190] = 17'h00000;
+    trace_x_out[191] = 17'h00000;
+    trace_x_out[192] = 17'h00000;
+    trace_x_out[193] = 17'h00000;
+    trace_x_out[194] = 17'h00000;
+    trace_x_out[195] = 17'h00000;
+    trace_x_out[196] = 17'h00000;
   end
   always @(posedge clk) begin
     if (wp__en)
-      trace_x_out[wp__addr] <= local__results__x_out__data;
+      trace_x_out[wp__addr] <= { \$408 , local__results__x_out__data };
   end
-  reg [15:0] _1_;
+  reg [16:0] _1_;
   always @(posedge clk) begin
-    if (rp__en) begin
-      _1_ <= trace_x_out[\$683 [7:0]];
+    if (trace_ren) begin
+      _1_ <= trace_x_out[\$695 [7:0]];
     end
   end
   assign rp__data = _1_;
-  reg [15:0] trace_y_out [196:0];
+  reg [16:0] trace_y_out [196:0];
   initial begin
-    trace_y_out[0] = 16'h0000;
-    trace_y_out[1] = 16'h0000;
-    trace_y_out[2] = 16'h0000;
-    trace_y_out[3] = 16'h0000;
-    trace_y_out[4] = 16'h0000;
-    trace_y_out[5] = 16'h0000;
-    trace_y_out[6] = 16'h0000;
-    trace_y_out[7] = 16'h0000;
-    trace_y_out[8] = 16'h0000;
-    trace_y_out[9] = 16'h0000;
-    trace_y_out[10] = 16'h0000;
-    trace_y_out[11] = 16'h0000;
-    trace_y_out[12] = 16'h0000;
-    trace_y_out[13] = 16'h0000;
-    trace_y_out[14] = 16'h0000;
-    trace_y_out[15] = 16'h0000;
-    trace_y_out[16] = 16'h0000;
-    trace_y_out[17] = 16'h0000;
-    trace_y_out[18] = 16'h0000;
-    trace_y_out[19] = 16'h0000;
-    trace_y_out[20] = 16'h0000;
-    trace_y_out[21] = 16'h0000;
-    trace_y_out[22] = 16'h0000;
-    trace_y_out[23] = 16'h0000;
-    trace_y_out[24] = 16'h0000;
-    trace_y_out[25] = 16'h0000;
-    trace_y_out[26] = 16'h0000;
-    trace_y_out[27] = 16'h0000;
-    trace_y_out[28] = 16'h0000;
-    trace_y_out[29] = 16'h0000;
-    trace_y_out[30] = 16'h0000;
-    trace_y_out[31] = 16'h0000;
-    trace_y_out[32] = 16'h0000;
-    trace_y_out[33] = 16'h0000;
-    trace_y_out[34] = 16'h0000;
-    trace_y_out[35] = 16'h0000;
-    trace_y_out[36] = 16'h0000;
-    trace_y_out[37] = 16'h0000;
-    trace_y_out[38] = 16'h0000;
-    trace_y_out[39] = 16'h0000;
-    trace_y_out[40] = 16'h0000;
-    trace_y_out[41] = 16'h0000;
-    trace_y_out[42] = 16'h0000;
-    trace_y_out[43] = 16'h0000;
-    trace_y_out[44] = 16'h0000;
-    trace_y_out[45] = 16'h0000;
-    trace_y_out[46] = 16'h0000;
-    trace_y_out[47] = 16'h0000;
-    trace_y_out[48] = 16'h0000;
-    trace_y_out[49] = 16'h0000;
-    trace_y_out[50] = 16'h0000;
-    trace_y_out[51] = 16'h0000;
-    trace_y_out[52] = 16'h0000;
-    trace_y_out[53] = 16'h0000;
-    trace_y_out[54] = 16'h0000;
-    trace_y_out[55] = 16'h0000;
-    trace_y_out[56] = 16'h0000;
-    trace_y_out[57] = 16'h0000;
-    trace_y_out[58] = 16'h0000;
-    trace_y_out[59] = 16'h0000;
-    trace_y_out[60] = 16'h0000;
-    trace_y_out[61] = 16'h0000;
-    trace_y_out[62] = 16'h0000;
-    trace_y_out[63] = 16'h0000;
-    trace_y_out[64] = 16'h0000;
-    trace_y_out[65] = 16'h0000;
-    trace_y_out[66] = 16'h0000;
-    trace_y_out[67] = 16'h0000;
-    trace_y_out[68] = 16'h0000;
-    trace_y_out[69] = 16'h0000;
-    trace_y_out[70] = 16'h0000;
-    trace_y_out[71] = 16'h0000;
-    trace_y_out[72] = 16'h0000;
-    trace_y_out[73] = 16'h0000;
-    trace_y_out[74] = 16'h0000;
-    trace_y_out[75] = 16'h0000;
-    trace_y_out[76] = 16'h0000;
-    trace_y_out[77] = 16'h0000;
-    trace_y_out[78] = 16'h0000;
-    trace_y_out[79] = 16'h0000;
-    trace_y_out[80] = 16'h0000;
-    trace_y_out[81] = 16'h0000;
-    trace_y_out[82] = 16'h0000;
-    trace_y_out[83] = 16'h0000;
-    trace_y_out[84] = 16'h0000;
-    trace_y_out[85] = 16'h0000;
-    trace_y_out[86] = 16'h0000;
-    trace_y_out[87] = 16'h0000;
-    trace_y_out[88] = 16'h0000;
-    trace_y_out[89] = 16'h0000;
-    trace_y_out[90] = 16'h0000;
-    trace_y_out[91] = 16'h0000;
-    trace_y_out[92] = 16'h0000;
-    trace_y_out[93] = 16'h0000;
-    trace_y_out[94] = 16'h0000;
-    trace_y_out[95] = 16'h0000;
-    trace_y_out[96] = 16'h0000;
-    trace_y_out[97] = 16'h0000;
-    trace_y_out[98] = 16'h0000;
-    trace_y_out[99] = 16'h0000;
-    trace_y_out[100] = 16'h0000;
-    trace_y_out[101] = 16'h0000;
-    trace_y_out[102] = 16'h0000;
-    trace_y_out[103] = 16'h0000;
-    trace_y_out[104] = 16'h0000;
-    trace_y_out[105] = 16'h0000;
-    trace_y_out[106] = 16'h0000;
-    trace_y_out[107] = 16'h0000;
-    trace_y_out[108] = 16'h0000;
-    trace_y_out[109] = 16'h0000;
-    trace_y_out[110] = 16'h0000;
-    trace_y_out[111] = 16'h0000;
-    trace_y_out[112] = 16'h0000;
-    trace_y_out[113] = 16'h0000;
-    trace_y_out[114] = 16'h0000;
-    trace_y_out[115] = 16'h0000;
-    trace_y_out[116] = 16'h0000;
-    trace_y_out[117] = 16'h0000;
-    trace_y_out[118] = 16'h0000;
-    trace_y_out[119] = 16'h0000;
-    trace_y_out[120] = 16'h0000;
-    trace_y_out[121] = 16'h0000;
-    trace_y_out[122] = 16'h0000;
-    trace_y_out[123] = 16'h0000;
-    trace_y_out[124] = 16'h0000;
-    trace_y_out[125] = 16'h0000;
-    trace_y_out[126] = 16'h0000;
-    trace_y_out[127] = 16'h0000;
-    trace_y_out[128] = 16'h0000;
-    trace_y_out[129] = 16'h0000;
-    trace_y_out[130] = 16'h0000;
-    trace_y_out[131] = 16'h0000;
-    trace_y_out[132] = 16'h0000;
-    trace_y_out[133] = 16'h0000;
-    trace_y_out[134] = 16'h0000;
-    trace_y_out[135] = 16'h0000;
-    trace_y_out[136] = 16'h0000;
-    trace_y_out[137] = 16'h0000;
-    trace_y_out[138] = 16'h0000;
-    trace_y_out[139] = 16'h0000;
-    trace_y_out[140] = 16'h0000;
-    trace_y_out[141] = 16'h0000;
-    trace_y_out[142] = 16'h0000;
-    trace_y_out[143] = 16'h0000;
-    trace_y_out[144] = 16'h0000;
-    trace_y_out[145] = 16'h0000;
-    trace_y_out[146] = 16'h0000;
-    trace_y_out[147] = 16'h0000;
-    trace_y_out[148] = 16'h0000;
-    trace_y_out[149] = 16'h0000;
-    trace_y_out[150] = 16'h0000;
-    trace_y_out[151] = 16'h0000;
-    trace_y_out[152] = 16'h0000;
-    trace_y_out[153] = 16'h0000;
-    trace_y_out[154] = 16'h0000;
-    trace_y_out[155] = 16'h0000;
-    trace_y_out[156] = 16'h0000;
-    trace_y_out[157] = 16'h0000;
-    trace_y_out[158] = 16'h0000;
-    trace_y_out[159] = 16'h0000;
-    trace_y_out[160] = 16'h0000;
-    trace_y_out[161] = 16'h0000;
-    trace_y_out[162] = 16'h0000;
-    trace_y_out[163] = 16'h0000;
-    trace_y_out[164] = 16'h0000;
-    trace_y_out[165] = 16'h0000;
-    trace_y_out[166] = 16'h0000;
-    trace_y_out[167] = 16'h0000;
-    trace_y_out[168] = 16'h0000;
-    trace_y_out[169] = 16'h0000;
-    trace_y_out[170] = 16'h0000;
-    trace_y_out[171] = 16'h0000;
-    trace_y_out[172] = 16'h0000;
-    trace_y_out[173] = 16'h0000;
-    trace_y_out[174] = 16'h0000;
-    trace_y_out[175] = 16'h0000;
-    trace_y_out[176] = 16'h0000;
-    trace_y_out[177] = 16'h0000;
-    trace_y_out[178] = 16'h0000;
-    trace_y_out[179] = 16'h0000;
-    trace_y_out[180] = 16'h0000;
-    trace_y_out[181] = 16'h0000;
-    trace_y_out[182] = 16'h0000;
-    trace_y_out[183] = 16'h0000;
-    trace_y_out[184] = 16'h0000;
-    trace_y_out[185] = 16'h0000;
-    trace_y_out[186] = 16'h0000;
-    trace_y_out[187] = 16'h0000;
-    trace_y_out[188] = 16'h0000;
-    trace_y_out[189] = 16'h0000;
-    trace_y_out[190] = 16'h0000;
-    trace_y_out[191] = 16'h0000;
-    trace_y_out[192] = 16'h0000;
-    trace_y_out[193] = 16'h0000;
-    trace_y_out[194] = 16'h0000;
-    trace_y_out[195] = 16'h0000;
-    trace_y_out[196] = 16'h0000;
+    trace_y_out[0] = 17'h00000;
+    trace_y_out[1] = 17'h00000;
+    trace_y_out[2] = 17'h00000;
+    trace_y_out[3] = 17'h00000;
+    trace_y_out[4] = 17'h00000;
+    trace_y_out[5] = 17'h00000;
+    trace_y_out[6] = 17'h00000;
+    trace_y_out[7] = 17'h00000;
+    trace_y_out[8] = 17'h00000;
+    trace_y_out[9] = 17'h00000;
+    trace_y_out[10] = 17'h00000;
+    trace_y_out[11] = 17'h00000;
+    trace_y_out[12] = 17'h00000;
+    trace_y_out[13] = 17'h00000;
+    trace_y_out[14] = 17'h00000;
+    trace_y_out[15] = 17'h00000;
+    trace_y_out[16] = 17'h00000;
+    trace_y_out[17] = 17'h00000;
+    trace_y_out[18] = 17'h00000;
+    trace_y_out[19] = 17'h00000;
+    trace_y_out[20] = 17'h00000;
+    trace_y_out[21] = 17'h00000;
+    trace_y_out[22] = 17'h00000;
+    trace_y_out[23] = 17'h00000;
+    trace_y_out[24] = 17'h00000;
+    trace_y_out[25] = 17'h00000;
+    trace_y_out[26] = 17'h00000;
+    trace_y_out[27] = 17'h00000;
+    trace_y_out[28] = 17'h00000;
+    trace_y_out[29] = 17'h00000;
+    trace_y_out[30] = 17'h00000;
+    trace_y_out[31] = 17'h00000;
+    trace_y_out[32] = 17'h00000;
+    trace_y_out[33] = 17'h00000;
+    trace_y_out[34] = 17'h00000;
+    trace_y_out[35] = 17'h00000;
+    trace_y_out[36] = 17'h00000;
+    trace_y_out[37] = 17'h00000;
+    trace_y_out[38] = 17'h00000;
+    trace_y_out[39] = 17'h00000;
+    trace_y_out[40] = 17'h00000;
+    trace_y_out[41] = 17'h00000;
+    trace_y_out[42] = 17'h00000;
+    trace_y_out[43] = 17'h00000;
+    trace_y_out[44] = 17'h00000;
+    trace_y_out[45] = 17'h00000;
+    trace_y_out[46] = 17'h00000;
+    trace_y_out[47] = 17'h00000;
+    trace_y_out[48] = 17'h00000;
+    trace_y_out[49] = 17'h00000;
+    trace_y_out[50] = 17'h00000;
+    trace_y_out[51] = 17'h00000;
+    trace_y_out[52] = 17'h00000;
+    trace_y_out[53] = 17'h00000;
+    trace_y_out[54] = 17'h00000;
+    trace_y_out[55] = 17'h00000;
+    trace_y_out[56] = 17'h00000;
+    trace_y_out[57] = 17'h00000;
+    trace_y_out[58] = 17'h00000;
+    trace_y_out[59] = 17'h00000;
+    trace_y_out[60] = 17'h00000;
+    trace_y_out[61] = 17'h00000;
+    trace_y_out[62] = 17'h00000;
+    trace_y_out[63] = 17'h00000;
+    trace_y_out[64] = 17'h00000;
+    trace_y_out[65] = 17'h00000;
+    trace_y_out[66] = 17'h00000;
+    trace_y_out[67] = 17'h00000;
+    trace_y_out[68] = 17'h00000;
+    trace_y_out[69] = 17'h00000;
+    trace_y_out[70] = 17'h00000;
+    trace_y_out[71] = 17'h00000;
+    trace_y_out[72] = 17'h00000;
+    trace_y_out[73] = 17'h00000;
+    trace_y_out[74] = 17'h00000;
+    trace_y_out[75] = 17'h00000;
+    trace_y_out[76] = 17'h00000;
+    trace_y_out[77] = 17'h00000;
+    trace_y_out[78] = 17'h00000;
+    trace_y_out[79] = 17'h00000;
+    trace_y_out[80] = 17'h00000;
+    trace_y_out[81] = 17'h00000;
+    trace_y_out[82] = 17'h00000;
+    trace_y_out[83] = 17'h00000;
+    trace_y_out[84] = 17'h00000;
+    trace_y_out[85] = 17'h00000;
+    trace_y_out[86] = 17'h00000;
+    trace_y_out[87] = 17'h00000;
+    trace_y_out[88] = 17'h00000;
+    trace_y_out[89] = 17'h00000;
+    trace_y_out[90] = 17'h00000;
+    trace_y_out[91] = 17'h00000;
+    trace_y_out[92] = 17'h00000;
+    trace_y_out[93] = 17'h00000;
+    trace_y_out[94] = 17'h00000;
+    trace_y_out[95] = 17'h00000;
+    trace_y_out[96] = 17'h00000;
+    trace_y_out[97] = 17'h00000;
+    trace_y_out[98] = 17'h00000;
+    trace_y_out[99] = 17'h00000;
+    trace_y_out[100] = 17'h00000;
+    trace_y_out[101] = 17'h00000;
+    trace_y_out[102] = 17'h00000;
+    trace_y_out[103] = 17'h00000;
+    trace_y_out[104] = 17'h00000;
+    trace_y_out[105] = 17'h00000;
+    trace_y_out[106] = 17'h00000;
+    trace_y_out[107] = 17'h00000;
+    trace_y_out[108] = 17'h00000;
+    trace_y_out[109] = 17'h00000;
+    trace_y_out[110] = 17'h00000;
+    trace_y_out[111] = 17'h00000;
+    trace_y_out[112] = 17'h00000;
+    trace_y_out[113] = 17'h00000;
+    trace_y_out[114] = 17'h00000;
+    trace_y_out[115] = 17'h00000;
+    trace_y_out[116] = 17'h00000;
+    trace_y_out[117] = 17'h00000;
+    trace_y_out[118] = 17'h00000;
+    trace_y_out[119] = 17'h00000;
+    trace_y_out[120] = 17'h00000;
+    trace_y_out[121] = 17'h00000;
+    trace_y_out[122] = 17'h00000;
+    trace_y_out[123] = 17'h00000;
+    trace_y_out[124] = 17'h00000;
+    trace_y_out[125] = 17'h00000;
+    trace_y_out[126] = 17'h00000;
+    trace_y_out[127] = 17'h00000;
+    trace_y_out[128] = 17'h00000;
+    trace_y_out[129] = 17'h00000;
+    trace_y_out[130] = 17'h00000;
+    trace_y_out[131] = 17'h00000;
+    trace_y_out[132] = 17'h00000;
+    trace_y_out[133] = 17'h00000;
+    trace_y_out[134] = 17'h00000;
+    trace_y_out[135] = 17'h00000;
+    trace_y_out[136] = 17'h00000;
+    trace_y_out[137] = 17'h00000;
+    trace_y_out[138] = 17'h00000;
+    trace_y_out[139] = 17'h00000;
+    trace_y_out[140] = 17'h00000;
+    trace_y_out[141] = 17'h00000;
+    trace_y_out[142] = 17'h00000;
+    trace_y_out[143] = 17'h00000;
+    trace_y_out[144] = 17'h00000;
+    trace_y_out[145] = 17'h00000;
+    trace_y_out[146] = 17'h00000;
+    trace_y_out[147] = 17'h00000;
+    trace_y_out[148] = 17'h00000;
+    trace_y_out[149] = 17'h00000;
+    trace_y_out[150] = 17'h00000;
+    trace_y_out[151] = 17'h00000;
+    trace_y_out[152] = 17'h00000;
+    trace_y_out[153] = 17'h00000;
+    trace_y_out[154] = 17'h00000;
+    trace_y_out[155] = 17'h00000;
+    trace_y_out[156] = 17'h00000;
+    trace_y_out[157] = 17'h00000;
+    trace_y_out[158] = 17'h00000;
+    trace_y_out[159] = 17'h00000;
+    trace_y_out[160] = 17'h00000;
+    trace_y_out[161] = 17'h00000;
+    trace_y_out[162] = 17'h00000;
+    trace_y_out[163] = 17'h00000;
+    trace_y_out[164] = 17'h00000;
+    trace_y_out[165] = 17'h00000;
+    trace_y_out[166] = 17'h00000;
+    trace_y_out[167] = 17'h00000;
+    trace_y_out[168] = 17'h00000;
+    trace_y_out[169] = 17'h00000;
+    trace_y_out[170] = 17'h00000;
+    trace_y_out[171] = 17'h00000;
+    trace_y_out[172] = 17'h00000;
+    trace_y_out[173] = 17'h00000;
+    trace_y_out[174] = 17'h00000;
+    trace_y_out[175] = 17'h00000;
+    trace_y_out[176] = 17'h00000;
+    trace_y_out[177] = 17'h00000;
+    trace_y_out[178] = 17'h00000;
+    trace_y_out[179] = 17'h00000;
+    trace_y_out[180] = 17'h00000;
+    trace_y_out[181] = 17'h00000;
+    trace_y_out[182] = 17'h00000;
+    trace_y_out[183] = 17'h00000;
+    trace_y_out[184] = 17'h00000;
+    trace_y_out[185] = 17'h00000;
+    trace_y_out[186] = 17'h00000;
+    trace_y_out[187] = 17'h00000;
+    trace_y_out[188] = 17'h00000;
+    trace_y_out[189] = 17'h00000;
+    trace_y_out[190] = 17'h00000;
+    trace_y_out[191] = 17'h00000;
+    trace_y_out[192] = 17'h00000;
+    trace_y_out[193] = 17'h00000;
+    trace_y_out[194] = 17'h00000;
+    trace_y_out[195] = 17'h00000;
+    trace_y_out[196] = 17'h00000;
   end
   always @(posedge clk) begin
-    if (\wp__en$212 )
-      trace_y_out[\wp__addr$210 ] <= local__results__y_out__data;
+    if (\wp__en$218 )
+      trace_y_out[\wp__addr$216 ] <= { \$409 , local__results__y_out__data };
   end
-  reg [15:0] _2_;
+  reg [16:0] _2_;
   always @(posedge clk) begin
-    if (rp__en) begin
-      _2_ <= trace_y_out[\$683 [7:0]];
+    if (trace_ren) begin
+      _2_ <= trace_y_out[\$695 [7:0]];
     end
   end
-  assign \rp__data$135  = _2_;
-  reg [15:0] trace_z_out [196:0];
+  assign \rp__data$90  = _2_;
+  reg [16:0] trace_z_out [196:0];
   initial begin
-    trace_z_out[0] = 16'h0000;
-    trace_z_out[1] = 16'h0000;
-    trace_z_out[2] = 16'h0000;
-    trace_z_out[3] = 16'h0000;
-    trace_z_out[4] = 16'h0000;
-    trace_z_out[5] = 16'h0000;
-    trace_z_out[6] = 16'h0000;
-    trace_z_out[7] = 16'h0000;
-    trace_z_out[8] = 16'h0000;
-    trace_z_out[9] = 16'h0000;
-    trace_z_out[10] = 16'h0000;
-    trace_z_out[11] = 16'h0000;
-    trace_z_out[12] = 16'h0000;
-    trace_z_out[13] = 16'h0000;
-    trace_z_out[14] = 16'h0000;
-    trace_z_out[15] = 16'h0000;
-    trace_z_out[16] = 16'h0000;
-    trace_z_out[17] = 16'h0000;
-    trace_z_out[18] = 16'h0000;
-    trace_z_out[19] = 16'h0000;
-    trace_z_out[20] = 16'h0000;
-    trace_z_out[21] = 16'h0000;
-    trace_z_out[22] = 16'h0000;
-    trace_z_out[23] = 16'h0000;
-    trace_z_out[24] = 16'h0000;
-    trace_z_out[25] = 16'h0000;
-    trace_z_out[26] = 16'h0000;
-    trace_z_out[27] = 16'h0000;
-    trace_z_out[28] = 16'h0000;
-    trace_z_out[29] = 16'h0000;
-    trace_z_out[30] = 16'h0000;
-    trace_z_out[31] = 16'h0000;
-    trace_z_out[32] = 16'h0000;
-    trace_z_out[33] = 16'h0000;
-    trace_z_out[34] = 16'h0000;
-    trace_z_out[35] = 16'h0000;
-    trace_z_out[36] = 16'h0000;
-    trace_z_out[37] = 16'h0000;
-    trace_z_out[38] = 16'h0000;
-    trace_z_out[39] = 16'h0000;
-    trace_z_out[40] = 16'h0000;
-    trace_z_out[41] = 16'h0000;
-    trace_z_out[42] = 16'h0000;
-    trace_z_out[43] = 16'h0000;
-    trace_z_out[44] = 16'h0000;
-    trace_z_out[45] = 16'h0000;
-    trace_z_out[46] = 16'h0000;
-    trace_z_out[47] = 16'h0000;
-    trace_z_out[48] = 16'h0000;
-    trace_z_out[49] = 16'h0000;
-    trace_z_out[50] = 16'h0000;
-    trace_z_out[51] = 16'h0000;
-    trace_z_out[52] = 16'h0000;
-    trace_z_out[53] = 16'h0000;
-    trace_z_out[54] = 16'h0000;
-    trace_z_out[55] = 16'h0000;
-    trace_z_out[56] = 16'h0000;
-    trace_z_out[57] = 16'h0000;
-    trace_z_out[58] = 16'h0000;
-    trace_z_out[59] = 16'h0000;
-    trace_z_out[60] = 16'h0000;
-    trace_z_out[61] = 16'h0000;
-    trace_z_out[62] = 16'h0000;
-    trace_z_out[63] = 16'h0000;
-    trace_z_out[64] = 16'h0000;
-    trace_z_out[65] = 16'h0000;
-    trace_z_out[66] = 16'h0000;
-    trace_z_out[67] = 16'h0000;
-    trace_z_out[68] = 16'h0000;
-    trace_z_out[69] = 16'h0000;
-    trace_z_out[70] = 16'h0000;
-    trace_z_out[71] = 16'h0000;
-    trace_z_out[72] = 16'h0000;
-    trace_z_out[73] = 16'h0000;
-    trace_z_out[74] = 16'h0000;
-    trace_z_out[75] = 16'h0000;
-    trace_z_out[76] = 16'h0000;
-    trace_z_out[77] = 16'h0000;
-    trace_z_out[78] = 16'h0000;
-    trace_z_out[79] = 16'h0000;
-    trace_z_out[80] = 16'h0000;
-    trace_z_out[81] = 16'h0000;
-    trace_z_out[82] = 16'h0000;
-    trace_z_out[83] = 16'h0000;
-    trace_z_out[84] = 16'h0000;
-    trace_z_out[85] = 16'h0000;
-    trace_z_out[86] = 16'h0000;
-    trace_z_out[87] = 16'h0000;
-    trace_z_out[88] = 16'h0000;
-    trace_z_out[89] = 16'h0000;
-    trace_z_out[90] = 16'h0000;
-    trace_z_out[91] = 16'h0000;
-    trace_z_out[92] = 16'h0000;
-    trace_z_out[93] = 16'h0000;
-    trace_z_out[94] = 16'h0000;
-    trace_z_out[95] = 16'h0000;
-    trace_z_out[96] = 16'h0000;
-    trace_z_out[97] = 16'h0000;
-    trace_z_out[98] = 16'h0000;
-    trace_z_out[99] = 16'h0000;
-    trace_z_out[100] = 16'h0000;
-    trace_z_out[101] = 16'h0000;
-    trace_z_out[102] = 16'h0000;
-    trace_z_out[103] = 16'h0000;
-    trace_z_out[104] = 16'h0000;
-    trace_z_out[105] = 16'h0000;
-    trace_z_out[106] = 16'h0000;
-    trace_z_out[107] = 16'h0000;
-    trace_z_out[108] = 16'h0000;
-    trace_z_out[109] = 16'h0000;
-    trace_z_out[110] = 16'h0000;
-    trace_z_out[111] = 16'h0000;
-    trace_z_out[112] = 16'h0000;
-    trace_z_out[113] = 16'h0000;
-    trace_z_out[114] = 16'h0000;
-    trace_z_out[115] = 16'h0000;
-    trace_z_out[116] = 16'h0000;
-    trace_z_out[117] = 16'h0000;
-    trace_z_out[118] = 16'h0000;
-    trace_z_out[119] = 16'h0000;
-    trace_z_out[120] = 16'h0000;
-    trace_z_out[121] = 16'h0000;
-    trace_z_out[122] = 16'h0000;
-    trace_z_out[123] = 16'h0000;
-    trace_z_out[124] = 16'h0000;
-    trace_z_out[125] = 16'h0000;
-    trace_z_out[126] = 16'h0000;
-    trace_z_out[127] = 16'h0000;
-    trace_z_out[128] = 16'h0000;
-    trace_z_out[129] = 16'h0000;
-    trace_z_out[130] = 16'h0000;
-    trace_z_out[131] = 16'h0000;
-    trace_z_out[132] = 16'h0000;
-    trace_z_out[133] = 16'h0000;
-    trace_z_out[134] = 16'h0000;
-    trace_z_out[135] = 16'h0000;
-    trace_z_out[136] = 16'h0000;
-    trace_z_out[137] = 16'h0000;
-    trace_z_out[138] = 16'h0000;
-    trace_z_out[139] = 16'h0000;
-    trace_z_out[140] = 16'h0000;
-    trace_z_out[141] = 16'h0000;
-    trace_z_out[142] = 16'h0000;
-    trace_z_out[143] = 16'h0000;
-    trace_z_out[144] = 16'h0000;
-    trace_z_out[145] = 16'h0000;
-    trace_z_out[146] = 16'h0000;
-    trace_z_out[147] = 16'h0000;
-    trace_z_out[148] = 16'h0000;
-    trace_z_out[149] = 16'h0000;
-    trace_z_out[150] = 16'h0000;
-    trace_z_out[151] = 16'h0000;
-    trace_z_out[152] = 16'h0000;
-    trace_z_out[153] = 16'h0000;
-    trace_z_out[154] = 16'h0000;
-    trace_z_out[155] = 16'h0000;
-    trace_z_out[156] = 16'h0000;
-    trace_z_out[157] = 16'h0000;
-    trace_z_out[158] = 16'h0000;
-    trace_z_out[159] = 16'h0000;
-    trace_z_out[160] = 16'h0000;
-    trace_z_out[161] = 16'h0000;
-    trace_z_out[162] = 16'h0000;
-    trace_z_out[163] = 16'h0000;
-    trace_z_out[164] = 16'h0000;
-    trace_z_out[165] = 16'h0000;
-    trace_z_out[166] = 16'h0000;
-    trace_z_out[167] = 16'h0000;
-    trace_z_out[168] = 16'h0000;
-    trace_z_out[169] = 16'h0000;
-    trace_z_out[170] = 16'h0000;
-    trace_z_out[171] = 16'h0000;
-    trace_z_out[172] = 16'h0000;
-    trace_z_out[173] = 16'h0000;
-    trace_z_out[174] = 16'h0000;
-    trace_z_out[175] = 16'h0000;
-    trace_z_out[176] = 16'h0000;
-    trace_z_out[177] = 16'h0000;
-    trace_z_out[178] = 16'h0000;
-    trace_z_out[179] = 16'h0000;
-    trace_z_out[180] = 16'h0000;
-    trace_z_out[181] = 16'h0000;
-    trace_z_out[182] = 16'h0000;
-    trace_z_out[183] = 16'h0000;
-    trace_z_out[184] = 16'h0000;
-    trace_z_out[185] = 16'h0000;
-    trace_z_out[186] = 16'h0000;
-    trace_z_out[187] = 16'h0000;
-    trace_z_out[188] = 16'h0000;
-    trace_z_out[189] = 16'h0000;
-    trace_z_out[190] = 16'h0000;
-    trace_z_out[191] = 16'h0000;
-    trace_z_out[192] = 16'h0000;
-    trace_z_out[193] = 16'h0000;
-    trace_z_out[194] = 16'h0000;
-    trace_z_out[195] = 16'h0000;
-    trace_z_out[196] = 16'h0000;
+    trace_z_out[0] = 17'h00000;
+    trace_z_out[1] = 17'h00000;
+    trace_z_out[2] = 17'h00000;
+    trace_z_out[3] = 17'h00000;
+    trace_z_out[4] = 17'h00000;
+    trace_z_out[5] = 17'h00000;
+    trace_z_out[6] = 17'h00000;
+    trace_z_out[7] = 17'h00000;
+    trace_z_out[8] = 17'h00000;
+    trace_z_out[9] = 17'h00000;
+    trace_z_out[10] = 17'h00000;
+    trace_z_out[11] = 17'h00000;
+    trace_z_out[12] = 17'h00000;
+    trace_z_out[13] = 17'h00000;
+    trace_z_out[14] = 17'h00000;
+    trace_z_out[15] = 17'h00000;
+    trace_z_out[16] = 17'h00000;
+    trace_z_out[17] = 17'h00000;
+    trace_z_out[18] = 17'h00000;
+    trace_z_out[19] = 17'h00000;
+    trace_z_out[20] = 17'h00000;
+    trace_z_out[21] = 17'h00000;
+    trace_z_out[22] = 17'h00000;
+    trace_z_out[23] = 17'h00000;
+    trace_z_out[24] = 17'h00000;
+    trace_z_out[25] = 17'h00000;
+    trace_z_out[26] = 17'h00000;
+    trace_z_out[27] = 17'h00000;
+    trace_z_out[28] = 17'h00000;
+    trace_z_out[29] = 17'h00000;
+    trace_z_out[30] = 17'h00000;
+    trace_z_out[31] = 17'h00000;
+    trace_z_out[32] = 17'h00000;
+    trace_z_out[33] = 17'h00000;
+    trace_z_out[34] = 17'h00000;
+    trace_z_out[35] = 17'h00000;
+    trace_z_out[36] = 17'h00000;
+    trace_z_out[37] = 17'h00000;
+    trace_z_out[38] = 17'h00000;
+    trace_z_out[39] = 17'h00000;
+    trace_z_out[40] = 17'h00000;
+    trace_z_out[41] = 17'h00000;
+    trace_z_out[42] = 17'h00000;
+    trace_z_out[43] = 17'h00000;
+    trace_z_out[44] = 17'h00000;
+    trace_z_out[45] = 17'h00000;
+    trace_z_out[46] = 17'h00000;
+    trace_z_out[47] = 17'h00000;
+    trace_z_out[48] = 17'h00000;
+    trace_z_out[49] = 17'h00000;
+    trace_z_out[50] = 17'h00000;
+    trace_z_out[51] = 17'h00000;
+    trace_z_out[52] = 17'h00000;
+    trace_z_out[53] = 17'h00000;
+    trace_z_out[54] = 17'h00000;
+    trace_z_out[55] = 17'h00000;
+    trace_z_out[56] = 17'h00000;
+    trace_z_out[57] = 17'h00000;
+    trace_z_out[58] = 17'h00000;
+    trace_z_out[59] = 17'h00000;
+    trace_z_out[60] = 17'h00000;
+    trace_z_out[61] = 17'h00000;
+    trace_z_out[62] = 17'h00000;
+    trace_z_out[63] = 17'h00000;
+    trace_z_out[64] = 17'h00000;
+    trace_z_out[65] = 17'h00000;
+    trace_z_out[66] = 17'h00000;
+    trace_z_out[67] = 17'h00000;
+    trace_z_out[68] = 17'h00000;
+    trace_z_out[69] = 17'h00000;
+    trace_z_out[70] = 17'h00000;
+    trace_z_out[71] = 17'h00000;
+    trace_z_out[72] = 17'h00000;
+    trace_z_out[73] = 17'h00000;
+    trace_z_out[74] = 17'h00000;
+    trace_z_out[75] = 17'h00000;
+    trace_z_out[76] = 17'h00000;
+    trace_z_out[77] = 17'h00000;
+    trace_z_out[78] = 17'h00000;
+    trace_z_out[79] = 17'h00000;
+    trace_z_out[80] = 17'h00000;
+    trace_z_out[81] = 17'h00000;
+    trace_z_out[82] = 17'h00000;
+    trace_z_out[83] = 17'h00000;
+    trace_z_out[84] = 17'h00000;
+    trace_z_out[85] = 17'h00000;
+    trace_z_out[86] = 17'h00000;
+    trace_z_out[87] = 17'h00000;
+    trace_z_out[88] = 17'h00000;
+    trace_z_out[89] = 17'h00000;
+    trace_z_out[90] = 17'h00000;
+    trace_z_out[91] = 17'h00000;
+    trace_z_out[92] = 17'h00000;
+    trace_z_out[93] = 17'h00000;
+    trace_z_out[94] = 17'h00000;
+    trace_z_out[95] = 17'h00000;
+    trace_z_out[96] = 17'h00000;
+    trace_z_out[97] = 17'h00000;
+    trace_z_out[98] = 17'h00000;
+    trace_z_out[99] = 17'h00000;
+    trace_z_out[100] = 17'h00000;
+    trace_z_out[101] = 17'h00000;
+    trace_z_out[102] = 17'h00000;
+    trace_z_out[103] = 17'h00000;
+    trace_z_out[104] = 17'h00000;
+    trace_z_out[105] = 17'h00000;
+    trace_z_out[106] = 17'h00000;
+    trace_z_out[107] = 17'h00000;
+    trace_z_out[108] = 17'h00000;
+    trace_z_out[109] = 17'h00000;
+    trace_z_out[110] = 17'h00000;
+    trace_z_out[111] = 17'h00000;
+    trace_z_out[112] = 17'h00000;
+    trace_z_out[113] = 17'h00000;
+    trace_z_out[114] = 17'h00000;
+    trace_z_out[115] = 17'h00000;
+    trace_z_out[116] = 17'h00000;
+    trace_z_out[117] = 17'h00000;
+    trace_z_out[118] = 17'h00000;
+    trace_z_out[119] = 17'h00000;
+    trace_z_out[120] = 17'h00000;
+    trace_z_out[121] = 17'h00000;
+    trace_z_out[122] = 17'h00000;
+    trace_z_out[123] = 17'h00000;
+    trace_z_out[124] = 17'h00000;
+    trace_z_out[125] = 17'h00000;
+    trace_z_out[126] = 17'h00000;
+    trace_z_out[127] = 17'h00000;
+    trace_z_out[128] = 17'h00000;
+    trace_z_out[129] = 17'h00000;
+    trace_z_out[130] = 17'h00000;
+    trace_z_out[131] = 17'h00000;
+    trace_z_out[132] = 17'h00000;
+    trace_z_out[133] = 17'h00000;
+    trace_z_out[134] = 17'h00000;
+    trace_z_out[135] = 17'h00000;
+    trace_z_out[136] = 17'h00000;
+    trace_z_out[137] = 17'h00000;
+    trace_z_out[138] = 17'h00000;
+    trace_z_out[139] = 17'h00000;
+    trace_z_out[140] = 17'h00000;
+    trace_z_out[141] = 17'h00000;
+    trace_z_out[142] = 17'h00000;
+    trace_z_out[143] = 17'h00000;
+    trace_z_out[144] = 17'h00000;
+    trace_z_out[145] = 17'h00000;
+    trace_z_out[146] = 17'h00000;
+    trace_z_out[147] = 17'h00000;
+    trace_z_out[148] = 17'h00000;
+    trace_z_out[149] = 17'h00000;
+    trace_z_out[150] = 17'h00000;
+    trace_z_out[151] = 17'h00000;
+    trace_z_out[152] = 17'h00000;
+    trace_z_out[153] = 17'h00000;
+    trace_z_out[154] = 17'h00000;
+    trace_z_out[155] = 17'h00000;
+    trace_z_out[156] = 17'h00000;
+    trace_z_out[157] = 17'h00000;
+    trace_z_out[158] = 17'h00000;
+    trace_z_out[159] = 17'h00000;
+    trace_z_out[160] = 17'h00000;
+    trace_z_out[161] = 17'h00000;
+    trace_z_out[162] = 17'h00000;
+    trace_z_out[163] = 17'h00000;
+    trace_z_out[164] = 17'h00000;
+    trace_z_out[165] = 17'h00000;
+    trace_z_out[166] = 17'h00000;
+    trace_z_out[167] = 17'h00000;
+    trace_z_out[168] = 17'h00000;
+    trace_z_out[169] = 17'h00000;
+    trace_z_out[170] = 17'h00000;
+    trace_z_out[171] = 17'h00000;
+    trace_z_out[172] = 17'h00000;
+    trace_z_out[173] = 17'h00000;
+    trace_z_out[174] = 17'h00000;
+    trace_z_out[175] = 17'h00000;
+    trace_z_out[176] = 17'h00000;
+    trace_z_out[177] = 17'h00000;
+    trace_z_out[178] = 17'h00000;
+    trace_z_out[179] = 17'h00000;
+    trace_z_out[180] = 17'h00000;
+    trace_z_out[181] = 17'h00000;
+    trace_z_out[182] = 17'h00000;
+    trace_z_out[183] = 17'h00000;
+    trace_z_out[184] = 17'h00000;
+    trace_z_out[185] = 17'h00000;
+    trace_z_out[186] = 17'h00000;
+    trace_z_out[187] = 17'h00000;
+    trace_z_out[188] = 17'h00000;
+    trace_z_out[189] = 17'h00000;
+    trace_z_out[190] = 17'h00000;
+    trace_z_out[191] = 17'h00000;
+    trace_z_out[192] = 17'h00000;
+    trace_z_out[193] = 17'h00000;
+    trace_z_out[194] = 17'h00000;
+    trace_z_out[195] = 17'h00000;
+    trace_z_out[196] = 17'h00000;
   end
   always @(posedge clk) begin
-    if (\wp__en$217 )
-      trace_z_out[\wp__addr$215 ] <= local__results__z_out__data;
+    if (\wp__en$223 )
+      trace_z_out[\wp__addr$221 ] <= { \$410 , local__results__z_out__data };
   end
-  reg [15:0] _3_;
+  reg [16:0] _3_;
   always @(posedge clk) begin
-    if (rp__en) begin
-      _3_ <= trace_z_out[\$683 [7:0]];
+    if (trace_ren) begin
+      _3_ <= trace_z_out[\$695 [7:0]];
     end
   end
-  assign \rp__data$136  = _3_;
-  assign \$173  = fw_index[0] ? 10'h08d : 10'h08c;
-  assign \$174  = fw_index[0] ? 10'h08b : 10'h08a;
-  assign \$175  = fw_index[1] ? \$173  : \$174 ;
-  assign \$176  = fw_index[0] ? 10'h089 : 10'h088;
-  assign \$177  = fw_index[0] ? 10'h085 : 10'h084;
-  assign \$178  = fw_index[1] ? \$176  : \$177 ;
-  assign \$179  = fw_index[2] ? \$175  : \$178 ;
-  assign \$180  = fw_index[3] ? 11'h000 : { 1'h0, \$179  };
-  assign \$181  = fw_index[4] ? 11'h000 : \$180 ;
-  assign \$182  = fw_index[5] ? 11'h000 : \$181 ;
-  assign \$183  = fw_index[0] ? 10'h083 : 10'h082;
-  assign \$184  = fw_index[0] ? 10'h081 : 10'h080;
-  assign \$185  = fw_index[1] ? \$183  : \$184 ;
-  assign \$186  = fw_index[0] ? 10'h07d : 10'h07c;
-  assign \$187  = fw_index[0] ? 10'h07b : 10'h07a;
-  assign \$188  = fw_index[1] ? \$186  : \$187 ;
-  assign \$189  = fw_index[2] ? \$185  : \$188 ;
-  assign \$190  = fw_index[0] ? 10'h079 : 10'h078;
-  assign \$191  = fw_index[0] ? 10'h075 : 10'h074;
-  assign \$192  = fw_index[1] ? \$190  : \$191 ;
-  assign \$193  = fw_index[0] ? 10'h073 : 10'h072;
-  assign \$194  = fw_index[0] ? 10'h071 : 10'h070;
-  assign \$195  = fw_index[1] ? \$193  : \$194 ;
-  assign \$196  = fw_index[2] ? \$192  : \$195 ;
-  assign \$197  = fw_index[3] ? \$189  : \$196 ;
-  assign \$198  = fw_index[0] ? 10'h06d : 10'h06c;
-  assign \$199  = fw_index[0] ? 10'h06b : 10'h06a;
-  assign \$200  = fw_index[1] ? \$198  : \$199 ;
-  assign \$201  = fw_index[0] ? 10'h069 : 10'h068;
-  assign \$202  = fw_index[0] ? 10'h065 : 10'h064;
-  assign \$203  = fw_index[1] ? \$201  : \$202 ;
-  assign \$204  = fw_index[2] ? \$200  : \$203 ;
-  assign \$205  = fw_index[0] ? 10'h063 : 10'h062;
-  assign \$206  = fw_index[0] ? 10'h061 : 10'h060;
-  assign \$207  = fw_index[1] ? \$205  : \$206 ;
-  assign \$208  = fw_index[0] ? 10'h05d : 10'h05c;
-  assign \$209  = fw_index[0] ? 10'h05b : 10'h05a;
-  assign \$210  = fw_index[1] ? \$208  : \$209 ;
-  assign \$211  = fw_index[2] ? \$207  : \$210 ;
-  assign \$212  = fw_index[3] ? \$204  : \$211 ;
-  assign \$213  = fw_index[4] ? \$197  : \$212 ;
-  assign \$214  = fw_index[0] ? 10'h059 : 10'h058;
-  assign \$215  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \rp__data$91  = _3_;
+  assign \$157  = ! fw_part;
+  assign \$158  = fw_expect == bus__gab;
+  assign \$159  = fw_expecting & \$158 ;
+  assign \$160  = \$157  | \$159 ;
+  assign \$161  = ~ \$160 ;
+  assign \$162  = \$156  | \$161 ;
+  assign \$163  = bus__gab + 1'h1;
+  assign \$164  = ~ fw_last;
+  assign \$165  = bus_first & bus__wr;
+  assign \$166  = ~ bus__rd;
+  assign \$167  = \$165  & \$166 ;
+  assign \$170  = \$169  & fw_hit;
+  assign \$171  = \$170  & fw_last;
+  assign \$172  = \$171  & fw_is_input;
+  assign \$173  = ~ ok;
+  assign \$174  = fw_convert3 & \$173 ;
+  assign \$175  = bus_first & bus__rd;
+  assign \$178  = \$177  & fw_hit;
+  assign \$179  = fw_index[0] ? 10'h08d : 10'h08c;
+  assign \$180  = fw_index[0] ? 10'h08b : 10'h08a;
+  assign \$181  = fw_index[1] ? \$179  : \$180 ;
+  assign \$182  = fw_index[0] ? 10'h089 : 10'h088;
+  assign \$183  = fw_index[0] ? 10'h085 : 10'h084;
+  assign \$184  = fw_index[1] ? \$182  : \$183 ;
+  assign \$185  = fw_index[2] ? \$181  : \$184 ;
+  assign \$186  = fw_index[3] ? 11'h000 : { 1'h0, \$185  };
+  assign \$187  = fw_index[4] ? 11'h000 : \$186 ;
+  assign \$188  = fw_index[5] ? 11'h000 : \$187 ;
+  assign \$189  = fw_index[0] ? 10'h083 : 10'h082;
+  assign \$190  = fw_index[0] ? 10'h081 : 10'h080;
+  assign \$191  = fw_index[1] ? \$189  : \$190 ;
+  assign \$192  = fw_index[0] ? 10'h07d : 10'h07c;
+  assign \$193  = fw_index[0] ? 10'h07b : 10'h07a;
+  assign \$194  = fw_index[1] ? \$192  : \$193 ;
+  assign \$195  = fw_index[2] ? \$191  : \$194 ;
+  assign \$196  = fw_index[0] ? 10'h079 : 10'h078;
+  assign \$197  = fw_index[0] ? 10'h075 : 10'h074;
+  assign \$198  = fw_index[1] ? \$196  : \$197 ;
+  assign \$199  = fw_index[0] ? 10'h073 : 10'h072;
+  assign \$200  = fw_index[0] ? 10'h071 : 10'h070;
+  assign \$201  = fw_index[1] ? \$199  : \$200 ;
+  assign \$202  = fw_index[2] ? \$198  : \$201 ;
+  assign \$203  = fw_index[3] ? \$195  : \$202 ;
+  assign \$204  = fw_index[0] ? 10'h06d : 10'h06c;
+  assign \$205  = fw_index[0] ? 10'h06b : 10'h06a;
+  assign \$206  = fw_index[1] ? \$204  : \$205 ;
+  assign \$207  = fw_index[0] ? 10'h069 : 10'h068;
+  assign \$208  = fw_index[0] ? 10'h065 : 10'h064;
+  assign \$209  = fw_index[1] ? \$207  : \$208 ;
+  assign \$210  = fw_index[2] ? \$206  : \$209 ;
+  assign \$211  = fw_index[0] ? 10'h063 : 10'h062;
+  assign \$212  = fw_index[0] ? 10'h061 : 10'h060;
+  assign \$213  = fw_index[1] ? \$211  : \$212 ;
+  assign \$214  = fw_index[0] ? 10'h05d : 10'h05c;
+  assign \$215  = fw_index[0] ? 10'h05b : 10'h05a;
   assign \$216  = fw_index[1] ? \$214  : \$215 ;
-  assign \$217  = fw_index[0] ? 10'h053 : 10'h052;
-  assign \$218  = fw_index[0] ? 10'h051 : 10'h050;
-  assign \$219  = fw_index[1] ? \$217  : \$218 ;
-  assign \$220  = fw_index[2] ? \$216  : \$219 ;
-  assign \$221  = fw_index[0] ? 10'h035 : 10'h034;
-  assign \$222  = fw_index[0] ? 10'h033 : 10'h032;
-  assign \$223  = fw_index[1] ? \$221  : \$222 ;
-  assign \$224  = fw_index[0] ? 10'h031 : 10'h030;
-  assign \$225  = fw_index[0] ? 10'h021 : 10'h020;
-  assign \$226  = fw_index[1] ? \$224  : \$225 ;
-  assign \$227  = fw_index[2] ? \$223  : \$226 ;
-  assign \$228  = fw_index[3] ? \$220  : \$227 ;
-  assign \$229  = fw_index[0] ? 10'h01f : 10'h01e;
-  assign \$230  = fw_index[0] ? 10'h01d : 10'h01c;
-  assign \$231  = fw_index[1] ? \$229  : \$230 ;
-  assign \$232  = fw_index[0] ? 10'h01b : 10'h01a;
-  assign \$233  = fw_index[0] ? 10'h019 : 10'h018;
-  assign \$234  = fw_index[1] ? \$232  : \$233 ;
-  assign \$235  = fw_index[2] ? \$231  : \$234 ;
-  assign \$236  = fw_index[0] ? 10'h017 : 10'h016;
-  assign \$237  = fw_index[0] ? 10'h015 : 10'h014;
-  assign \$238  = fw_index[1] ? \$236  : \$237 ;
-  assign \$239  = fw_index[0] ? 10'h013 : 10'h012;
-  assign \$240  = fw_index[0] ? 10'h011 : 10'h010;
-  assign \$241  = fw_index[1] ? \$239  : \$240 ;
-  assign \$242  = fw_index[2] ? \$238  : \$241 ;
-  assign \$243  = fw_index[3] ? \$235  : \$242 ;
-  assign \$244  = fw_index[4] ? \$228  : \$243 ;
-  assign \$245  = fw_index[5] ? \$213  : \$244 ;
-  assign \$246  = fw_index[6] ? \$182  : { 1'h0, \$245  };
-  assign \$247  = fw_index[0] ? 8'hac : 8'hb6;
-  assign \$248  = fw_index[0] ? 8'ha2 : 8'h70;
-  assign \$249  = fw_index[1] ? \$247  : \$248 ;
-  assign \$250  = fw_index[0] ? 8'h76 : 8'h5a;
-  assign \$251  = fw_index[0] ? 8'hab : 8'haf;
-  assign \$252  = fw_index[1] ? \$250  : \$251 ;
-  assign \$253  = fw_index[2] ? \$249  : \$252 ;
-  assign \$254  = fw_index[3] ? 9'h000 : { 1'h0, \$253  };
-  assign \$255  = fw_index[4] ? 9'h000 : \$254 ;
-  assign \$256  = fw_index[5] ? 9'h000 : \$255 ;
-  assign \$257  = fw_index[0] ? 8'ha4 : 8'h70;
-  assign \$258  = fw_index[0] ? 8'h76 : 8'h5a;
-  assign \$259  = fw_index[1] ? \$257  : \$258 ;
-  assign \$260  = fw_index[0] ? 8'hb1 : 8'hb8;
-  assign \$261  = fw_index[0] ? 8'ha5 : 8'h6d;
-  assign \$262  = fw_index[1] ? \$260  : \$261 ;
-  assign \$263  = fw_index[2] ? \$259  : \$262 ;
-  assign \$264  = fw_index[0] ? 8'h78 : 8'h5a;
-  assign \$265  = fw_index[0] ? 8'hb0 : 8'hb2;
-  assign \$266  = fw_index[1] ? \$264  : \$265 ;
-  assign \$267  = fw_index[0] ? 8'haa : 8'h6d;
-  assign \$268  = fw_index[0] ? 8'h78 : 8'h5a;
-  assign \$269  = fw_index[1] ? \$267  : \$268 ;
-  assign \$270  = fw_index[2] ? \$266  : \$269 ;
-  assign \$271  = fw_index[3] ? \$263  : \$270 ;
-  assign \$272  = fw_index[0] ? 8'hae : 8'hb8;
-  assign \$273  = fw_index[0] ? 8'haa : 8'h70;
-  assign \$274  = fw_index[1] ? \$272  : \$273 ;
-  assign \$275  = fw_index[0] ? 8'h74 : 8'h47;
-  assign \$276  = fw_index[0] ? 8'had : 8'hb2;
-  assign \$277  = fw_index[1] ? \$275  : \$276 ;
-  assign \$278  = fw_index[2] ? \$274  : \$277 ;
-  assign \$279  = fw_index[0] ? 8'ha5 : 8'h70;
-  assign \$280  = fw_index[0] ? 8'h74 : 8'h47;
-  assign \$281  = fw_index[1] ? \$279  : \$280 ;
-  assign \$282  = fw_index[0] ? 8'ha9 : 8'hb6;
-  assign \$283  = fw_index[0] ? 8'ha4 : 8'h6d;
-  assign \$284  = fw_index[1] ? \$282  : \$283 ;
-  assign \$285  = fw_index[2] ? \$281  : \$284 ;
-  assign \$286  = fw_index[3] ? \$278  : \$285 ;
-  assign \$287  = fw_index[4] ? \$271  : \$286 ;
-  assign \$288  = fw_index[0] ? 8'h73 : 8'h47;
-  assign \$289  = fw_index[0] ? 8'ha7 : 8'haf;
+  assign \$217  = fw_index[2] ? \$213  : \$216 ;
+  assign \$218  = fw_index[3] ? \$210  : \$217 ;
+  assign \$219  = fw_index[4] ? \$203  : \$218 ;
+  assign \$220  = fw_index[0] ? 10'h059 : 10'h058;
+  assign \$221  = fw_index[0] ? 10'h055 : 10'h054;
+  assign \$222  = fw_index[1] ? \$220  : \$221 ;
+  assign \$223  = fw_index[0] ? 10'h053 : 10'h052;
+  assign \$224  = fw_index[0] ? 10'h051 : 10'h050;
+  assign \$225  = fw_index[1] ? \$223  : \$224 ;
+  assign \$226  = fw_index[2] ? \$222  : \$225 ;
+  assign \$227  = fw_index[0] ? 10'h035 : 10'h034;
+  assign \$228  = fw_index[0] ? 10'h033 : 10'h032;
+  assign \$229  = fw_index[1] ? \$227  : \$228 ;
+  assign \$230  = fw_index[0] ? 10'h031 : 10'h030;
+  assign \$231  = fw_index[0] ? 10'h021 : 10'h020;
+  assign \$232  = fw_index[1] ? \$230  : \$231 ;
+  assign \$233  = fw_index[2] ? \$229  : \$232 ;
+  assign \$234  = fw_index[3] ? \$226  : \$233 ;
+  assign \$235  = fw_index[0] ? 10'h01f : 10'h01e;
+  assign \$236  = fw_index[0] ? 10'h01d : 10'h01c;
+  assign \$237  = fw_index[1] ? \$235  : \$236 ;
+  assign \$238  = fw_index[0] ? 10'h01b : 10'h01a;
+  assign \$239  = fw_index[0] ? 10'h019 : 10'h018;
+  assign \$240  = fw_index[1] ? \$238  : \$239 ;
+  assign \$241  = fw_index[2] ? \$237  : \$240 ;
+  assign \$242  = fw_index[0] ? 10'h017 : 10'h016;
+  assign \$243  = fw_index[0] ? 10'h015 : 10'h014;
+  assign \$244  = fw_index[1] ? \$242  : \$243 ;
+  assign \$245  = fw_index[0] ? 10'h013 : 10'h012;
+  assign \$246  = fw_index[0] ? 10'h011 : 10'h010;
+  assign \$247  = fw_index[1] ? \$245  : \$246 ;
+  assign \$248  = fw_index[2] ? \$244  : \$247 ;
+  assign \$249  = fw_index[3] ? \$241  : \$248 ;
+  assign \$250  = fw_index[4] ? \$234  : \$249 ;
+  assign \$251  = fw_index[5] ? \$219  : \$250 ;
+  assign \$252  = fw_index[6] ? \$188  : { 1'h0, \$251  };
+  assign \$253  = fw_index[0] ? 8'hac : 8'hb6;
+  assign \$254  = fw_index[0] ? 8'ha2 : 8'h70;
+  assign \$255  = fw_index[1] ? \$253  : \$254 ;
+  assign \$256  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$257  = fw_index[0] ? 8'hab : 8'haf;
+  assign \$258  = fw_index[1] ? \$256  : \$257 ;
+  assign \$259  = fw_index[2] ? \$255  : \$258 ;
+  assign \$260  = fw_index[3] ? 9'h000 : { 1'h0, \$259  };
+  assign \$261  = fw_index[4] ? 9'h000 : \$260 ;
+  assign \$262  = fw_index[5] ? 9'h000 : \$261 ;
+  assign \$263  = fw_index[0] ? 8'ha4 : 8'h70;
+  assign \$264  = fw_index[0] ? 8'h76 : 8'h5a;
+  assign \$265  = fw_index[1] ? \$263  : \$264 ;
+  assign \$266  = fw_index[0] ? 8'hb1 : 8'hb8;
+  assign \$267  = fw_index[0] ? 8'ha5 : 8'h6d;
+  assign \$268  = fw_index[1] ? \$266  : \$267 ;
+  assign \$269  = fw_index[2] ? \$265  : \$268 ;
+  assign \$270  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$271  = fw_index[0] ? 8'hb0 : 8'hb2;
+  assign \$272  = fw_index[1] ? \$270  : \$271 ;
+  assign \$273  = fw_index[0] ? 8'haa : 8'h6d;
+  assign \$274  = fw_index[0] ? 8'h78 : 8'h5a;
+  assign \$275  = fw_index[1] ? \$273  : \$274 ;
+  assign \$276  = fw_index[2] ? \$272  : \$275 ;
+  assign \$277  = fw_index[3] ? \$269  : \$276 ;
+  assign \$278  = fw_index[0] ? 8'hae : 8'hb8;
+  assign \$279  = fw_index[0] ? 8'haa : 8'h70;
+  assign \$280  = fw_index[1] ? \$278  : \$279 ;
+  assign \$281  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$282  = fw_index[0] ? 8'had : 8'hb2;
+  assign \$283  = fw_index[1] ? \$281  : \$282 ;
+  assign \$284  = fw_index[2] ? \$280  : \$283 ;
+  assign \$285  = fw_index[0] ? 8'ha5 : 8'h70;
+  assign \$286  = fw_index[0] ? 8'h74 : 8'h47;
+  assign \$287  = fw_index[1] ? \$285  : \$286 ;
+  assign \$288  = fw_index[0] ? 8'ha9 : 8'hb6;
+  assign \$289  = fw_index[0] ? 8'ha4 : 8'h6d;
   assign \$290  = fw_index[1] ? \$288  : \$289 ;
-  assign \$291  = fw_index[0] ? 8'ha2 : 8'h6d;
-  assign \$292  = fw_index[0] ? 8'h73 : 8'h47;
-  assign \$293  = fw_index[1] ? \$291  : \$292 ;
-  assign \$294  = fw_index[2] ? \$290  : \$293 ;
-  assign \$302  = fw_index[3] ? \$294  : 8'h00;
-  assign \$318  = fw_index[4] ? \$302  : 8'h00;
-  assign \$319  = fw_index[5] ? \$287  : \$318 ;
-  assign \$320  = fw_index[6] ? \$256  : { 1'h0, \$319  };
-  assign \$321  = bus_first & bus__rd;
-  assign \$324  = \$323  & fw_hit;
-  assign \$326  = \$325  | \rp__data$135 ;
-  assign \$327  = \$326  | \rp__data$136 ;
-  assign \$328  = \$327  | \rp__data$137 ;
-  assign \$329  = gdb_from_trace ? \$328  : gdb_reg;
-  assign \$330  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$331  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$332  = fw_read_part[0] ? \$330 [63:48] : \$331 [47:32];
-  assign \$333  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$334  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
-  assign \$335  = fw_read_part[0] ? \$333 [31:16] : \$334 [15:0];
-  assign \$336  = fw_read_part[1] ? \$332  : \$335 ;
-  assign \$337  = bus_first & bus__rd;
-  assign \$341  = bus_first & bus__rd;
-  assign \$344  = ~ fw_hit;
-  assign \$345  = \$343  & \$344 ;
-  assign \$346  = \$345  | fw_read_stage[0];
-  assign \$347  = bus_first & bus__wr;
-  assign \$348  = ~ bus__rd;
-  assign \$349  = \$347  & \$348 ;
-  assign \$352  = ~ fw_hit;
-  assign \$353  = \$351  & \$352 ;
-  assign \$354  = \$353  | fw_reissue_write;
-  assign \$355  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$356  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$357  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$358  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$359  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$360  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$291  = fw_index[2] ? \$287  : \$290 ;
+  assign \$292  = fw_index[3] ? \$284  : \$291 ;
+  assign \$293  = fw_index[4] ? \$277  : \$292 ;
+  assign \$294  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$295  = fw_index[0] ? 8'ha7 : 8'haf;
+  assign \$296  = fw_index[1] ? \$294  : \$295 ;
+  assign \$297  = fw_index[0] ? 8'ha2 : 8'h6d;
+  assign \$298  = fw_index[0] ? 8'h73 : 8'h47;
+  assign \$299  = fw_index[1] ? \$297  : \$298 ;
+  assign \$300  = fw_index[2] ? \$296  : \$299 ;
+  assign \$308  = fw_index[3] ? \$300  : 8'h00;
+  assign \$324  = fw_index[4] ? \$308  : 8'h00;
+  assign \$325  = fw_index[5] ? \$293  : \$324 ;
+  assign \$326  = fw_index[6] ? \$262  : { 1'h0, \$325  };
+  assign \$327  = bus_first & bus__rd;
+  assign \$330  = \$329  & fw_hit;
+  assign \$332  = \$331  | \rp__data$90 ;
+  assign \$333  = \$332  | \rp__data$91 ;
+  assign \$334  = \$333  | \rp__data$92 ;
+  assign \$335  = gdb_from_trace ? \$334 [15:0] : gdb_reg;
+  assign \$336  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$337  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$338  = fw_read_part[0] ? \$336 [63:48] : \$337 [47:32];
+  assign \$339  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$340  = fw_read_single ? { 32'h00000000, raw32 } : raw64;
+  assign \$341  = fw_read_part[0] ? \$339 [31:16] : \$340 [15:0];
+  assign \$342  = fw_read_part[1] ? \$338  : \$341 ;
+  assign \$343  = bus_first & bus__rd;
+  assign \$347  = bus_first & bus__rd;
+  assign \$350  = ~ fw_hit;
+  assign \$351  = \$349  & \$350 ;
+  assign \$352  = \$351  | fw_read_stage[0];
+  assign \$353  = bus_first & bus__wr;
+  assign \$354  = ~ bus__rd;
+  assign \$355  = \$353  & \$354 ;
+  assign \$358  = ~ fw_hit;
+  assign \$359  = \$357  & \$358 ;
+  assign \$360  = \$359  | fw_reissue_write;
   assign \$361  = fw_reissue_write ? code : bus__gdb_w;
   assign \$362  = fw_reissue_write ? code : bus__gdb_w;
   assign \$363  = fw_reissue_write ? code : bus__gdb_w;
@@ -14268,508 +14409,529 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   assign \$371  = fw_reissue_write ? code : bus__gdb_w;
   assign \$372  = fw_reissue_write ? code : bus__gdb_w;
   assign \$373  = fw_reissue_write ? code : bus__gdb_w;
-  assign \$374  = bus_first & bus__wr;
-  assign \$375  = ~ bus__rd;
-  assign \$376  = \$374  & \$375 ;
-  assign \$379  = bus__gab == 3'h4;
-  assign \$380  = \$378  & \$379 ;
-  assign \$381  = local__start & local__status__busy;
-  assign \$382  = write_start & local__status__busy;
-  assign \$383  = start_request & fw_converting;
-  assign \$384  = ^ h_px;
-  assign \$385  = ^ h_py;
-  assign \$386  = ^ h_pz;
-  assign \$387  = ^ h_nx;
-  assign \$388  = ^ h_ny;
-  assign \$389  = ^ h_nz;
-  assign \$390  = ^ h_ox;
-  assign \$391  = ^ h_oy;
-  assign \$392  = ^ h_oz;
-  assign \$393  = ^ h_ax;
-  assign \$394  = ^ h_ay;
-  assign \$395  = ^ h_az;
-  assign \$396  = ^ h_cur1;
-  assign \$397  = ^ h_cur2;
-  assign \$398  = ^ h_cur3;
-  assign \$399  = ^ h_cur4;
-  assign \$400  = ^ h_cur5;
-  assign \$401  = ^ h_cur6;
-  assign \$402  = ~ start_prev;
-  assign \$403  = start & \$402 ;
-  assign \$404  = \$403  | write_start;
-  assign start_request = \$404  | start_waiting;
-  assign \$405  = bus__rd | bus__wr;
-  assign \$406  = bus__cs & \$405 ;
-  assign \$407  = ~ bus_acked;
-  assign bus_first = \$406  & \$407 ;
-  assign \$408  = ~ local__status__busy;
-  assign \$409  = local__status__checked & \$408 ;
-  assign \$410  = ~ bus__gab[9];
-  assign \$413  = ~ bus__gab[5];
-  assign \$414  = bus__gab[9:6] == 4'hc;
-  assign \$415  = \$413  & \$414 ;
-  assign \$416  = ~ bus__gab[8];
-  assign \$418  = \$416  & \$417 ;
-  assign \$419  = ~ bus__gab[9];
-  assign \$420  = | { \$419 , \$418 , \$415  };
-  assign \$421  = \$412  & \$420 ;
-  assign \$422  = ~ bus__gab[6];
-  assign \$423  = bus__gab[9:7] == 3'h6;
-  assign \$424  = \$422  & \$423 ;
-  assign \$425  = ~ bus__gab[8];
+  assign \$374  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$375  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$376  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$377  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$378  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$379  = fw_reissue_write ? code : bus__gdb_w;
+  assign \$380  = bus_first & bus__wr;
+  assign \$381  = ~ bus__rd;
+  assign \$382  = \$380  & \$381 ;
+  assign \$385  = bus__gab == 3'h4;
+  assign \$386  = \$384  & \$385 ;
+  assign \$387  = local__start & local__status__busy;
+  assign \$388  = write_start & local__status__busy;
+  assign \$389  = start_request & fw_converting;
+  assign \$390  = ^ h_px;
+  assign \$391  = ^ h_py;
+  assign \$392  = ^ h_pz;
+  assign \$393  = ^ h_nx;
+  assign \$394  = ^ h_ny;
+  assign \$395  = ^ h_nz;
+  assign \$396  = ^ h_ox;
+  assign \$397  = ^ h_oy;
+  assign \$398  = ^ h_oz;
+  assign \$399  = ^ h_ax;
+  assign \$400  = ^ h_ay;
+  assign \$401  = ^ h_az;
+  assign \$402  = ^ h_cur1;
+  assign \$403  = ^ h_cur2;
+  assign \$404  = ^ h_cur3;
+  assign \$405  = ^ h_cur4;
+  assign \$406  = ^ h_cur5;
+  assign \$407  = ^ h_cur6;
+  assign \$408  = ^ local__results__x_out__data;
+  assign \$409  = ^ local__results__y_out__data;
+  assign \$410  = ^ local__results__z_out__data;
+  assign \$411  = ^ local__results__r_out__data;
+  assign \$412  = ~ start_prev;
+  assign \$413  = start & \$412 ;
+  assign \$414  = \$413  | write_start;
+  assign start_request = \$414  | start_waiting;
+  assign \$415  = bus__rd | bus__wr;
+  assign \$416  = bus__cs & \$415 ;
+  assign \$417  = ~ bus_acked;
+  assign bus_first = \$416  & \$417 ;
+  assign \$418  = ~ local__status__busy;
+  assign \$419  = local__status__checked & \$418 ;
+  assign \$420  = ^ trace_seen;
+  assign \$421  = trace_seen_valid & \$420 ;
+  assign trace_bad = trace_perr | \$421 ;
+  assign \$422  = ~ bus__gab[9];
+  assign \$425  = ~ bus__gab[5];
+  assign \$426  = bus__gab[9:6] == 4'hc;
   assign \$427  = \$425  & \$426 ;
-  assign \$428  = ~ bus__gab[9];
-  assign \$429  = | { \$428 , \$427 , \$424  };
-  assign \$430  = ~ \$429 ;
-  assign \$431  = ~ bus__gab[4];
-  assign \$432  = bus__gab[9:5] == 5'h1e;
-  assign \$433  = \$431  & \$432 ;
+  assign \$428  = ~ bus__gab[8];
+  assign \$430  = \$428  & \$429 ;
+  assign \$431  = ~ bus__gab[9];
+  assign \$432  = | { \$431 , \$430 , \$427  };
+  assign \$433  = \$424  & \$432 ;
   assign \$434  = ~ bus__gab[6];
-  assign \$435  = bus__gab[9:7] == 3'h7;
+  assign \$435  = bus__gab[9:7] == 3'h6;
   assign \$436  = \$434  & \$435 ;
-  assign \$437  = ~ bus__gab[7];
-  assign \$438  = bus__gab[9:8] == 2'h3;
+  assign \$437  = ~ bus__gab[8];
   assign \$439  = \$437  & \$438 ;
-  assign \$440  = ~ bus__gab[8];
-  assign \$442  = \$440  & \$441 ;
-  assign \$443  = ~ bus__gab[9];
-  assign \$444  = | { \$443 , \$442 , \$439 , \$436 , \$433  };
-  assign \$445  = \$430  & \$444 ;
-  assign fw_hit = | { \$445 , \$421  };
-  assign \$446  = ~ bus__gab[9];
-  assign \$449  = ~ bus__gab[5];
-  assign \$450  = bus__gab[9:6] == 4'hc;
+  assign \$440  = ~ bus__gab[9];
+  assign \$441  = | { \$440 , \$439 , \$436  };
+  assign \$442  = ~ \$441 ;
+  assign \$443  = ~ bus__gab[4];
+  assign \$444  = bus__gab[9:5] == 5'h1e;
+  assign \$445  = \$443  & \$444 ;
+  assign \$446  = ~ bus__gab[6];
+  assign \$447  = bus__gab[9:7] == 3'h7;
+  assign \$448  = \$446  & \$447 ;
+  assign \$449  = ~ bus__gab[7];
+  assign \$450  = bus__gab[9:8] == 2'h3;
   assign \$451  = \$449  & \$450 ;
   assign \$452  = ~ bus__gab[8];
   assign \$454  = \$452  & \$453 ;
   assign \$455  = ~ bus__gab[9];
-  assign \$456  = | { \$455 , \$454 , \$451  };
-  assign \$457  = \$448  & \$456 ;
-  assign \$458  = bus__gab[1:0] == 2'h3;
-  assign \$459  = ~ bus__gab[3];
-  assign \$460  = bus__gab[8:4] == 3'h4;
-  assign \$461  = \$459  & \$460 ;
-  assign \$462  = ~ bus__gab[6];
-  assign \$463  = ! bus__gab[8:7];
-  assign \$464  = \$462  & \$463 ;
-  assign \$465  = | { \$464 , \$461  };
-  assign \$466  = ~ bus__gab[6];
-  assign \$467  = bus__gab[9:7] == 3'h6;
-  assign \$468  = \$466  & \$467 ;
-  assign \$469  = ~ bus__gab[8];
-  assign \$471  = \$469  & \$470 ;
-  assign \$472  = ~ bus__gab[9];
-  assign \$473  = | { \$472 , \$471 , \$468  };
-  assign \$474  = ~ \$473 ;
-  assign \$475  = ~ bus__gab[4];
-  assign \$476  = bus__gab[9:5] == 5'h1e;
-  assign \$477  = \$475  & \$476 ;
+  assign \$456  = | { \$455 , \$454 , \$451 , \$448 , \$445  };
+  assign \$457  = \$442  & \$456 ;
+  assign fw_hit = | { \$457 , \$433  };
+  assign \$458  = ~ bus__gab[9];
+  assign \$461  = ~ bus__gab[5];
+  assign \$462  = bus__gab[9:6] == 4'hc;
+  assign \$463  = \$461  & \$462 ;
+  assign \$464  = ~ bus__gab[8];
+  assign \$466  = \$464  & \$465 ;
+  assign \$467  = ~ bus__gab[9];
+  assign \$468  = | { \$467 , \$466 , \$463  };
+  assign \$469  = \$460  & \$468 ;
+  assign \$470  = bus__gab[1:0] == 2'h3;
+  assign \$471  = ~ bus__gab[3];
+  assign \$472  = bus__gab[8:4] == 3'h4;
+  assign \$473  = \$471  & \$472 ;
+  assign \$474  = ~ bus__gab[6];
+  assign \$475  = ! bus__gab[8:7];
+  assign \$476  = \$474  & \$475 ;
+  assign \$477  = | { \$476 , \$473  };
   assign \$478  = ~ bus__gab[6];
-  assign \$479  = bus__gab[9:7] == 3'h7;
+  assign \$479  = bus__gab[9:7] == 3'h6;
   assign \$480  = \$478  & \$479 ;
-  assign \$481  = ~ bus__gab[7];
-  assign \$482  = bus__gab[9:8] == 2'h3;
+  assign \$481  = ~ bus__gab[8];
   assign \$483  = \$481  & \$482 ;
-  assign \$484  = ~ bus__gab[8];
-  assign \$486  = \$484  & \$485 ;
-  assign \$487  = ~ bus__gab[9];
-  assign \$488  = | { \$487 , \$486 , \$483 , \$480 , \$477  };
-  assign \$489  = \$474  & \$488 ;
-  assign \$490  = bus__gab[9:6] - 4'hd;
-  assign \$491  = bus__gab[9:6] - 4'hd;
-  assign \$492  = bus__gab[9:6] - 4'hd;
-  assign \$494  = bus__gab[9:6] - 4'hd;
-  assign \$495  = ~ bus__gab[2];
-  assign \$496  = bus__gab[9:6] - 4'hd;
-  assign \$497  = { \$496 [1:0], bus__gab[5:3] } == 3'h4;
-  assign \$498  = \$495  & \$497 ;
-  assign \$499  = bus__gab[9:6] - 4'hd;
-  assign \$500  = ~ bus__gab[5];
-  assign \$501  = bus__gab[9:6] - 4'hd;
-  assign \$502  = ! \$501 [1:0];
-  assign \$503  = \$500  & \$502 ;
-  assign \$504  = | { \$503 , \$498  };
+  assign \$484  = ~ bus__gab[9];
+  assign \$485  = | { \$484 , \$483 , \$480  };
+  assign \$486  = ~ \$485 ;
+  assign \$487  = ~ bus__gab[4];
+  assign \$488  = bus__gab[9:5] == 5'h1e;
+  assign \$489  = \$487  & \$488 ;
+  assign \$490  = ~ bus__gab[6];
+  assign \$491  = bus__gab[9:7] == 3'h7;
+  assign \$492  = \$490  & \$491 ;
+  assign \$493  = ~ bus__gab[7];
+  assign \$494  = bus__gab[9:8] == 2'h3;
+  assign \$495  = \$493  & \$494 ;
+  assign \$496  = ~ bus__gab[8];
+  assign \$498  = \$496  & \$497 ;
+  assign \$499  = ~ bus__gab[9];
+  assign \$500  = | { \$499 , \$498 , \$495 , \$492 , \$489  };
+  assign \$501  = \$486  & \$500 ;
+  assign \$502  = bus__gab[9:6] - 4'hd;
+  assign \$503  = bus__gab[9:6] - 4'hd;
+  assign \$504  = bus__gab[9:6] - 4'hd;
+  assign \$506  = bus__gab[9:6] - 4'hd;
+  assign \$507  = ~ bus__gab[2];
+  assign \$508  = bus__gab[9:6] - 4'hd;
+  assign \$509  = { \$508 [1:0], bus__gab[5:3] } == 3'h4;
+  assign \$510  = \$507  & \$509 ;
+  assign \$511  = bus__gab[9:6] - 4'hd;
+  assign \$512  = ~ bus__gab[5];
+  assign \$513  = bus__gab[9:6] - 4'hd;
+  assign \$514  = ! \$513 [1:0];
+  assign \$515  = \$512  & \$514 ;
+  assign \$516  = | { \$515 , \$510  };
   assign fw_refused_any = | fw_refused;
   assign fw_reissue_write = fw_convert3 & ok;
-  assign \$505  = fw_target3[0] ? 10'h021 : 10'h020;
-  assign \$506  = fw_target3[1] ? 11'h000 : { 1'h0, \$505  };
-  assign \$507  = fw_target3[2] ? 11'h000 : \$506 ;
-  assign \$508  = fw_target3[3] ? 11'h000 : \$507 ;
-  assign \$509  = fw_target3[0] ? 10'h01f : 10'h01e;
-  assign \$510  = fw_target3[0] ? 10'h01d : 10'h01c;
-  assign \$511  = fw_target3[1] ? \$509  : \$510 ;
-  assign \$512  = fw_target3[0] ? 10'h01b : 10'h01a;
-  assign \$513  = fw_target3[0] ? 10'h019 : 10'h018;
-  assign \$514  = fw_target3[1] ? \$512  : \$513 ;
-  assign \$515  = fw_target3[2] ? \$511  : \$514 ;
-  assign \$516  = fw_target3[0] ? 10'h017 : 10'h016;
-  assign \$517  = fw_target3[0] ? 10'h015 : 10'h014;
-  assign \$518  = fw_target3[1] ? \$516  : \$517 ;
-  assign \$519  = fw_target3[0] ? 10'h013 : 10'h012;
-  assign \$520  = fw_target3[0] ? 10'h011 : 10'h010;
-  assign \$521  = fw_target3[1] ? \$519  : \$520 ;
-  assign \$522  = fw_target3[2] ? \$518  : \$521 ;
-  assign \$523  = fw_target3[3] ? \$515  : \$522 ;
-  assign \$524  = fw_target3[4] ? \$508  : { 1'h0, \$523  };
-  assign \$525  = | fw_read_stage;
-  assign \$526  = | fw_write_wait;
-  assign fw_hold = \$525  | \$526 ;
+  assign \$517  = fw_target3[0] ? 10'h021 : 10'h020;
+  assign \$518  = fw_target3[1] ? 11'h000 : { 1'h0, \$517  };
+  assign \$519  = fw_target3[2] ? 11'h000 : \$518 ;
+  assign \$520  = fw_target3[3] ? 11'h000 : \$519 ;
+  assign \$521  = fw_target3[0] ? 10'h01f : 10'h01e;
+  assign \$522  = fw_target3[0] ? 10'h01d : 10'h01c;
+  assign \$523  = fw_target3[1] ? \$521  : \$522 ;
+  assign \$524  = fw_target3[0] ? 10'h01b : 10'h01a;
+  assign \$525  = fw_target3[0] ? 10'h019 : 10'h018;
+  assign \$526  = fw_target3[1] ? \$524  : \$525 ;
+  assign \$527  = fw_target3[2] ? \$523  : \$526 ;
+  assign \$528  = fw_target3[0] ? 10'h017 : 10'h016;
+  assign \$529  = fw_target3[0] ? 10'h015 : 10'h014;
+  assign \$530  = fw_target3[1] ? \$528  : \$529 ;
+  assign \$531  = fw_target3[0] ? 10'h013 : 10'h012;
+  assign \$532  = fw_target3[0] ? 10'h011 : 10'h010;
+  assign \$533  = fw_target3[1] ? \$531  : \$532 ;
+  assign \$534  = fw_target3[2] ? \$530  : \$533 ;
+  assign \$535  = fw_target3[3] ? \$527  : \$534 ;
+  assign \$536  = fw_target3[4] ? \$520  : { 1'h0, \$535  };
+  assign \$537  = | fw_read_stage;
+  assign \$538  = | fw_write_wait;
+  assign fw_hold = \$537  | \$538 ;
   assign fw_converting = | { fw_convert3, fw_convert2, fw_convert1, fw_convert };
   assign bus__hold = bus_first | fw_hold;
-  assign \$528  = \$527  | \rp__data$135 ;
-  assign \$529  = \$528  | \rp__data$136 ;
-  assign \$530  = \$529  | \rp__data$137 ;
-  assign \$531  = gdb_from_trace ? \$530  : gdb_reg;
-  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$531 ;
+  assign \$540  = \$539  | \rp__data$90 ;
+  assign \$541  = \$540  | \rp__data$91 ;
+  assign \$542  = \$541  | \rp__data$92 ;
+  assign \$543  = gdb_from_trace ? \$542 [15:0] : gdb_reg;
+  assign bus__gdb_r = gdb_from_float ? fw_read_data : \$543 ;
   assign decode_raddr = fw_read_stage[0] ? fw_read_addr : bus__gab;
-  assign decode_waddr = fw_reissue_write ? \$524 [9:0] : bus__gab;
-  assign \$532  = bus_first & bus__rd;
-  assign \$535  = ~ fw_hit;
-  assign \$536  = \$534  & \$535 ;
-  assign rp__en = \$536  | fw_read_stage[0];
-  assign \$537  = bus__gab[0] ? 8'hac : 8'hb6;
-  assign \$538  = bus__gab[1] ? 9'h000 : { 1'h0, \$537  };
-  assign \$539  = bus__gab[0] ? 8'ha2 : 8'h70;
-  assign \$540  = bus__gab[0] ? 8'h76 : 8'h5a;
-  assign \$541  = bus__gab[1] ? \$539  : \$540 ;
-  assign \$542  = bus__gab[2] ? \$538  : { 1'h0, \$541  };
-  assign \$544  = bus__gab[0] ? 8'hab : 8'haf;
-  assign \$545  = bus__gab[1] ? 8'h00 : \$544 ;
-  assign \$546  = bus__gab[0] ? 8'ha4 : 8'h70;
-  assign \$547  = bus__gab[0] ? 8'h76 : 8'h5a;
-  assign \$548  = bus__gab[1] ? \$546  : \$547 ;
-  assign \$549  = bus__gab[2] ? \$545  : \$548 ;
-  assign \$550  = bus__gab[3] ? \$542  : { 1'h0, \$549  };
-  assign \$551  = bus__gab[4] ? 9'h000 : \$550 ;
-  assign \$552  = bus__gab[5] ? 9'h000 : \$551 ;
-  assign \$553  = bus__gab[6] ? 9'h000 : \$552 ;
-  assign \$555  = bus__gab[0] ? 8'hb1 : 8'hb8;
-  assign \$556  = bus__gab[1] ? 8'h00 : \$555 ;
-  assign \$557  = bus__gab[0] ? 8'ha5 : 8'h6d;
-  assign \$558  = bus__gab[0] ? 8'h78 : 8'h5a;
-  assign \$559  = bus__gab[1] ? \$557  : \$558 ;
-  assign \$560  = bus__gab[2] ? \$556  : \$559 ;
-  assign \$562  = bus__gab[0] ? 8'hb0 : 8'hb2;
-  assign \$563  = bus__gab[1] ? 8'h00 : \$562 ;
-  assign \$564  = bus__gab[0] ? 8'haa : 8'h6d;
-  assign \$565  = bus__gab[0] ? 8'h78 : 8'h5a;
-  assign \$566  = bus__gab[1] ? \$564  : \$565 ;
-  assign \$567  = bus__gab[2] ? \$563  : \$566 ;
-  assign \$568  = bus__gab[3] ? \$560  : \$567 ;
-  assign \$570  = bus__gab[0] ? 8'hae : 8'hb8;
-  assign \$571  = bus__gab[1] ? 8'h00 : \$570 ;
-  assign \$572  = bus__gab[0] ? 8'haa : 8'h70;
-  assign \$573  = bus__gab[0] ? 8'h74 : 8'h47;
-  assign \$574  = bus__gab[1] ? \$572  : \$573 ;
-  assign \$575  = bus__gab[2] ? \$571  : \$574 ;
-  assign \$577  = bus__gab[0] ? 8'had : 8'hb2;
-  assign \$578  = bus__gab[1] ? 8'h00 : \$577 ;
-  assign \$579  = bus__gab[0] ? 8'ha5 : 8'h70;
-  assign \$580  = bus__gab[0] ? 8'h74 : 8'h47;
-  assign \$581  = bus__gab[1] ? \$579  : \$580 ;
-  assign \$582  = bus__gab[2] ? \$578  : \$581 ;
-  assign \$583  = bus__gab[3] ? \$575  : \$582 ;
-  assign \$584  = bus__gab[4] ? \$568  : \$583 ;
-  assign \$586  = bus__gab[0] ? 8'ha9 : 8'hb6;
-  assign \$587  = bus__gab[1] ? 8'h00 : \$586 ;
-  assign \$588  = bus__gab[0] ? 8'ha4 : 8'h6d;
-  assign \$589  = bus__gab[0] ? 8'h73 : 8'h47;
-  assign \$590  = bus__gab[1] ? \$588  : \$589 ;
-  assign \$591  = bus__gab[2] ? \$587  : \$590 ;
-  assign \$593  = bus__gab[0] ? 8'ha7 : 8'haf;
-  assign \$594  = bus__gab[1] ? 8'h00 : \$593 ;
-  assign \$595  = bus__gab[0] ? 8'ha2 : 8'h6d;
-  assign \$596  = bus__gab[0] ? 8'h73 : 8'h47;
-  assign \$597  = bus__gab[1] ? \$595  : \$596 ;
-  assign \$598  = bus__gab[2] ? \$594  : \$597 ;
-  assign \$599  = bus__gab[3] ? \$591  : \$598 ;
-  assign \$603  = bus__gab[0] ? 8'h00 : 8'h7f;
-  assign \$604  = bus__gab[0] ? 8'h66 : 8'h5b;
-  assign \$605  = bus__gab[1] ? \$603  : \$604 ;
-  assign \$606  = bus__gab[2] ? 8'h00 : \$605 ;
-  assign \$607  = bus__gab[0] ? 8'h5c : 8'h3b;
-  assign \$608  = bus__gab[0] ? 8'h51 : 8'h33;
+  assign decode_waddr = fw_reissue_write ? \$536 [9:0] : bus__gab;
+  assign \$544  = bus_first & bus__rd;
+  assign \$547  = ~ fw_hit;
+  assign \$548  = \$546  & \$547 ;
+  assign trace_ren = \$548  | fw_read_stage[0];
+  assign \$549  = bus__gab[0] ? 8'hac : 8'hb6;
+  assign \$550  = bus__gab[1] ? 9'h000 : { 1'h0, \$549  };
+  assign \$551  = bus__gab[0] ? 8'ha2 : 8'h70;
+  assign \$552  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$553  = bus__gab[1] ? \$551  : \$552 ;
+  assign \$554  = bus__gab[2] ? \$550  : { 1'h0, \$553  };
+  assign \$556  = bus__gab[0] ? 8'hab : 8'haf;
+  assign \$557  = bus__gab[1] ? 8'h00 : \$556 ;
+  assign \$558  = bus__gab[0] ? 8'ha4 : 8'h70;
+  assign \$559  = bus__gab[0] ? 8'h76 : 8'h5a;
+  assign \$560  = bus__gab[1] ? \$558  : \$559 ;
+  assign \$561  = bus__gab[2] ? \$557  : \$560 ;
+  assign \$562  = bus__gab[3] ? \$554  : { 1'h0, \$561  };
+  assign \$563  = bus__gab[4] ? 9'h000 : \$562 ;
+  assign \$564  = bus__gab[5] ? 9'h000 : \$563 ;
+  assign \$565  = bus__gab[6] ? 9'h000 : \$564 ;
+  assign \$567  = bus__gab[0] ? 8'hb1 : 8'hb8;
+  assign \$568  = bus__gab[1] ? 8'h00 : \$567 ;
+  assign \$569  = bus__gab[0] ? 8'ha5 : 8'h6d;
+  assign \$570  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$571  = bus__gab[1] ? \$569  : \$570 ;
+  assign \$572  = bus__gab[2] ? \$568  : \$571 ;
+  assign \$574  = bus__gab[0] ? 8'hb0 : 8'hb2;
+  assign \$575  = bus__gab[1] ? 8'h00 : \$574 ;
+  assign \$576  = bus__gab[0] ? 8'haa : 8'h6d;
+  assign \$577  = bus__gab[0] ? 8'h78 : 8'h5a;
+  assign \$578  = bus__gab[1] ? \$576  : \$577 ;
+  assign \$579  = bus__gab[2] ? \$575  : \$578 ;
+  assign \$580  = bus__gab[3] ? \$572  : \$579 ;
+  assign \$582  = bus__gab[0] ? 8'hae : 8'hb8;
+  assign \$583  = bus__gab[1] ? 8'h00 : \$582 ;
+  assign \$584  = bus__gab[0] ? 8'haa : 8'h70;
+  assign \$585  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$586  = bus__gab[1] ? \$584  : \$585 ;
+  assign \$587  = bus__gab[2] ? \$583  : \$586 ;
+  assign \$589  = bus__gab[0] ? 8'had : 8'hb2;
+  assign \$590  = bus__gab[1] ? 8'h00 : \$589 ;
+  assign \$591  = bus__gab[0] ? 8'ha5 : 8'h70;
+  assign \$592  = bus__gab[0] ? 8'h74 : 8'h47;
+  assign \$593  = bus__gab[1] ? \$591  : \$592 ;
+  assign \$594  = bus__gab[2] ? \$590  : \$593 ;
+  assign \$595  = bus__gab[3] ? \$587  : \$594 ;
+  assign \$596  = bus__gab[4] ? \$580  : \$595 ;
+  assign \$598  = bus__gab[0] ? 8'ha9 : 8'hb6;
+  assign \$599  = bus__gab[1] ? 8'h00 : \$598 ;
+  assign \$600  = bus__gab[0] ? 8'ha4 : 8'h6d;
+  assign \$601  = bus__gab[0] ? 8'h73 : 8'h47;
+  assign \$602  = bus__gab[1] ? \$600  : \$601 ;
+  assign \$603  = bus__gab[2] ? \$599  : \$602 ;
+  assign \$605  = bus__gab[0] ? 8'ha7 : 8'haf;
+  assign \$606  = bus__gab[1] ? 8'h00 : \$605 ;
+  assign \$607  = bus__gab[0] ? 8'ha2 : 8'h6d;
+  assign \$608  = bus__gab[0] ? 8'h73 : 8'h47;
   assign \$609  = bus__gab[1] ? \$607  : \$608 ;
-  assign \$610  = bus__gab[0] ? 8'h2e : 8'h21;
-  assign \$611  = bus__gab[0] ? 8'h1f : 8'h20;
-  assign \$612  = bus__gab[1] ? \$610  : \$611 ;
-  assign \$613  = bus__gab[2] ? \$609  : \$612 ;
-  assign \$614  = bus__gab[3] ? \$606  : \$613 ;
-  assign \$615  = bus__gab[4] ? \$599  : \$614 ;
-  assign \$616  = bus__gab[5] ? \$584  : \$615 ;
-  assign \$680  = bus__gab[6] ? \$616  : 8'h00;
-  assign \$681  = bus__gab[7] ? \$553  : { 1'h0, \$680  };
-  assign \$682  = bus__gab[8] ? { 1'h0, bus__gab[7:0] } : \$681 ;
-  assign \$683  = fw_read_stage[0] ? { 1'h0, fw_read_row } : \$682 ;
-  assign \$684  = bus_first & bus__wr;
-  assign \$685  = ~ bus__rd;
-  assign \$686  = \$684  & \$685 ;
-  assign \$689  = ~ fw_hit;
-  assign \$690  = \$688  & \$689 ;
-  assign \$691  = \$690  | fw_reissue_write;
-  assign \$692  = bus_first & bus__wr;
-  assign \$693  = ~ bus__rd;
-  assign \$694  = \$692  & \$693 ;
-  assign \$697  = bus__gab == 3'h4;
+  assign \$610  = bus__gab[2] ? \$606  : \$609 ;
+  assign \$611  = bus__gab[3] ? \$603  : \$610 ;
+  assign \$615  = bus__gab[0] ? 8'h00 : 8'h7f;
+  assign \$616  = bus__gab[0] ? 8'h66 : 8'h5b;
+  assign \$617  = bus__gab[1] ? \$615  : \$616 ;
+  assign \$618  = bus__gab[2] ? 8'h00 : \$617 ;
+  assign \$619  = bus__gab[0] ? 8'h5c : 8'h3b;
+  assign \$620  = bus__gab[0] ? 8'h51 : 8'h33;
+  assign \$621  = bus__gab[1] ? \$619  : \$620 ;
+  assign \$622  = bus__gab[0] ? 8'h2e : 8'h21;
+  assign \$623  = bus__gab[0] ? 8'h1f : 8'h20;
+  assign \$624  = bus__gab[1] ? \$622  : \$623 ;
+  assign \$625  = bus__gab[2] ? \$621  : \$624 ;
+  assign \$626  = bus__gab[3] ? \$618  : \$625 ;
+  assign \$627  = bus__gab[4] ? \$611  : \$626 ;
+  assign \$628  = bus__gab[5] ? \$596  : \$627 ;
+  assign \$692  = bus__gab[6] ? \$628  : 8'h00;
+  assign \$693  = bus__gab[7] ? \$565  : { 1'h0, \$692  };
+  assign \$694  = bus__gab[8] ? { 1'h0, bus__gab[7:0] } : \$693 ;
+  assign \$695  = fw_read_stage[0] ? { 1'h0, fw_read_row } : \$694 ;
+  assign \$696  = bus_first & bus__wr;
+  assign \$697  = ~ bus__rd;
   assign \$698  = \$696  & \$697 ;
-  assign \$699  = ~ fw_converting;
-  assign local__start = start_request & \$699 ;
+  assign \$701  = ~ fw_hit;
+  assign \$702  = \$700  & \$701 ;
+  assign \$703  = \$702  | fw_reissue_write;
+  assign \$704  = bus_first & bus__wr;
+  assign \$705  = ~ bus__rd;
+  assign \$706  = \$704  & \$705 ;
+  assign \$709  = bus__gab == 3'h4;
+  assign \$710  = \$708  & \$709 ;
+  assign \$711  = ~ fw_converting;
+  assign local__start = start_request & \$711 ;
   always @(posedge clk)
-    local__file__0 <= \$700 ;
+    local__file__0 <= \$712 ;
   always @(posedge clk)
-    local__file_parity__0 <= \$701 ;
+    local__file_parity__0 <= \$713 ;
   always @(posedge clk)
-    local__file__1 <= \$702 ;
+    local__file__1 <= \$714 ;
   always @(posedge clk)
-    local__file_parity__1 <= \$703 ;
+    local__file_parity__1 <= \$715 ;
   always @(posedge clk)
-    local__file__2 <= \$704 ;
+    local__file__2 <= \$716 ;
   always @(posedge clk)
-    local__file_parity__2 <= \$705 ;
+    local__file_parity__2 <= \$717 ;
   always @(posedge clk)
-    local__file__3 <= \$706 ;
+    local__file__3 <= \$718 ;
   always @(posedge clk)
-    local__file_parity__3 <= \$707 ;
+    local__file_parity__3 <= \$719 ;
   always @(posedge clk)
-    local__file__4 <= \$708 ;
+    local__file__4 <= \$720 ;
   always @(posedge clk)
-    local__file_parity__4 <= \$709 ;
+    local__file_parity__4 <= \$721 ;
   always @(posedge clk)
-    local__file__5 <= \$710 ;
+    local__file__5 <= \$722 ;
   always @(posedge clk)
-    local__file_parity__5 <= \$711 ;
+    local__file_parity__5 <= \$723 ;
   always @(posedge clk)
-    local__file__6 <= \$712 ;
+    local__file__6 <= \$724 ;
   always @(posedge clk)
-    local__file_parity__6 <= \$713 ;
+    local__file_parity__6 <= \$725 ;
   always @(posedge clk)
-    local__file__7 <= \$714 ;
+    local__file__7 <= \$726 ;
   always @(posedge clk)
-    local__file_parity__7 <= \$715 ;
+    local__file_parity__7 <= \$727 ;
   always @(posedge clk)
-    local__file__8 <= \$716 ;
+    local__file__8 <= \$728 ;
   always @(posedge clk)
-    local__file_parity__8 <= \$717 ;
+    local__file_parity__8 <= \$729 ;
   always @(posedge clk)
-    local__file__9 <= \$718 ;
+    local__file__9 <= \$730 ;
   always @(posedge clk)
-    local__file_parity__9 <= \$719 ;
+    local__file_parity__9 <= \$731 ;
   always @(posedge clk)
-    local__file__10 <= \$720 ;
+    local__file__10 <= \$732 ;
   always @(posedge clk)
-    local__file_parity__10 <= \$721 ;
+    local__file_parity__10 <= \$733 ;
   always @(posedge clk)
-    local__file__11 <= \$722 ;
+    local__file__11 <= \$734 ;
   always @(posedge clk)
-    local__file_parity__11 <= \$723 ;
+    local__file_parity__11 <= \$735 ;
   always @(posedge clk)
-    local__file__12 <= \$724 ;
+    local__file__12 <= \$736 ;
   always @(posedge clk)
-    local__file_parity__12 <= \$725 ;
+    local__file_parity__12 <= \$737 ;
   always @(posedge clk)
-    local__file__13 <= \$726 ;
+    local__file__13 <= \$738 ;
   always @(posedge clk)
-    local__file_parity__13 <= \$727 ;
+    local__file_parity__13 <= \$739 ;
   always @(posedge clk)
-    local__file__14 <= \$728 ;
+    local__file__14 <= \$740 ;
   always @(posedge clk)
-    local__file_parity__14 <= \$729 ;
+    local__file_parity__14 <= \$741 ;
   always @(posedge clk)
-    local__file__15 <= \$730 ;
+    local__file__15 <= \$742 ;
   always @(posedge clk)
-    local__file_parity__15 <= \$731 ;
+    local__file_parity__15 <= \$743 ;
   always @(posedge clk)
-    local__file__16 <= \$732 ;
+    local__file__16 <= \$744 ;
   always @(posedge clk)
-    local__file_parity__16 <= \$733 ;
+    local__file_parity__16 <= \$745 ;
   always @(posedge clk)
-    local__file__17 <= \$734 ;
+    local__file__17 <= \$746 ;
   always @(posedge clk)
-    local__file_parity__17 <= \$735 ;
+    local__file_parity__17 <= \$747 ;
   always @(posedge clk)
-    local__file__18 <= \$736 ;
+    local__file__18 <= \$748 ;
   always @(posedge clk)
-    local__file_parity__18 <= \$737 ;
+    local__file_parity__18 <= \$749 ;
   always @(posedge clk)
-    local__file__19 <= \$738 ;
+    local__file__19 <= \$750 ;
   always @(posedge clk)
-    local__file_parity__19 <= \$739 ;
+    local__file_parity__19 <= \$751 ;
   always @(posedge clk)
-    local__file__20 <= \$740 ;
+    local__file__20 <= \$752 ;
   always @(posedge clk)
-    local__file_parity__20 <= \$741 ;
+    local__file_parity__20 <= \$753 ;
   always @(posedge clk)
-    local__file__21 <= \$742 ;
+    local__file__21 <= \$754 ;
   always @(posedge clk)
-    local__file_parity__21 <= \$743 ;
+    local__file_parity__21 <= \$755 ;
   always @(posedge clk)
-    local__file__22 <= \$744 ;
+    local__file__22 <= \$756 ;
   always @(posedge clk)
-    local__file_parity__22 <= \$745 ;
+    local__file_parity__22 <= \$757 ;
   always @(posedge clk)
-    local__file__23 <= \$746 ;
+    local__file__23 <= \$758 ;
   always @(posedge clk)
-    local__file_parity__23 <= \$747 ;
+    local__file_parity__23 <= \$759 ;
   always @(posedge clk)
-    local__file__24 <= \$748 ;
+    local__file__24 <= \$760 ;
   always @(posedge clk)
-    local__file_parity__24 <= \$749 ;
+    local__file_parity__24 <= \$761 ;
   always @(posedge clk)
-    local__file__25 <= \$750 ;
+    local__file__25 <= \$762 ;
   always @(posedge clk)
-    local__file_parity__25 <= \$751 ;
+    local__file_parity__25 <= \$763 ;
   always @(posedge clk)
-    local__file__26 <= \$752 ;
+    local__file__26 <= \$764 ;
   always @(posedge clk)
-    local__file_parity__26 <= \$753 ;
+    local__file_parity__26 <= \$765 ;
   always @(posedge clk)
-    local__file__27 <= \$754 ;
+    local__file__27 <= \$766 ;
   always @(posedge clk)
-    local__file_parity__27 <= \$755 ;
+    local__file_parity__27 <= \$767 ;
   always @(posedge clk)
-    local__file__28 <= \$756 ;
+    local__file__28 <= \$768 ;
   always @(posedge clk)
-    local__file_parity__28 <= \$757 ;
+    local__file_parity__28 <= \$769 ;
   always @(posedge clk)
-    local__file__29 <= \$758 ;
+    local__file__29 <= \$770 ;
   always @(posedge clk)
-    local__file_parity__29 <= \$759 ;
+    local__file_parity__29 <= \$771 ;
   always @(posedge clk)
-    local__file__30 <= \$760 ;
+    local__file__30 <= \$772 ;
   always @(posedge clk)
-    local__file_parity__30 <= \$761 ;
+    local__file_parity__30 <= \$773 ;
   always @(posedge clk)
-    start_prev <= \$762 ;
+    start_prev <= \$774 ;
   always @(posedge clk)
-    bus_acked <= \$763 ;
+    bus_acked <= \$775 ;
   always @(posedge clk)
-    bus_fault <= \$764 ;
+    bus_fault <= \$776 ;
   always @(posedge clk)
-    fw_convert <= \$765 ;
+    trace_read <= \$777 ;
   always @(posedge clk)
-    fw_held <= \$766 ;
+    trace_seen_valid <= \$778 ;
   always @(posedge clk)
-    bus_err <= \$767 ;
+    trace_seen <= \$779 ;
   always @(posedge clk)
-    fw_expecting <= \$768 ;
+    trace_perr <= \$780 ;
   always @(posedge clk)
-    fw_expect <= \$769 ;
+    fw_convert <= \$781 ;
   always @(posedge clk)
-    fw_convert_single <= \$770 ;
+    fw_held <= \$782 ;
   always @(posedge clk)
-    fw_target <= \$771 ;
+    bus_err <= \$783 ;
   always @(posedge clk)
-    fw_write_wait <= \$772 ;
+    fw_expecting <= \$784 ;
   always @(posedge clk)
-    fw_convert1 <= \$773 ;
+    fw_expect <= \$785 ;
   always @(posedge clk)
-    fw_target1 <= \$774 ;
+    fw_convert_single <= \$786 ;
   always @(posedge clk)
-    fw_convert2 <= \$775 ;
+    fw_target <= \$787 ;
   always @(posedge clk)
-    fw_target2 <= \$776 ;
+    fw_write_wait <= \$788 ;
   always @(posedge clk)
-    fw_convert3 <= \$777 ;
+    fw_convert1 <= \$789 ;
   always @(posedge clk)
-    fw_target3 <= \$778 ;
+    fw_target1 <= \$790 ;
   always @(posedge clk)
-    fw_refused <= \$779 ;
+    fw_convert2 <= \$791 ;
   always @(posedge clk)
-    fw_read_part <= \$780 ;
+    fw_target2 <= \$792 ;
   always @(posedge clk)
-    fw_read_single <= \$781 ;
+    fw_convert3 <= \$793 ;
   always @(posedge clk)
-    fw_read_addr <= \$782 ;
+    fw_target3 <= \$794 ;
   always @(posedge clk)
-    fw_read_row <= \$783 ;
+    fw_refused <= \$795 ;
   always @(posedge clk)
-    fw_read_stage <= \$784 ;
+    fw_read_part <= \$796 ;
   always @(posedge clk)
-    fw_read_value <= \$785 ;
+    fw_read_single <= \$797 ;
   always @(posedge clk)
-    fw_read_data <= \$786 ;
+    fw_read_addr <= \$798 ;
   always @(posedge clk)
-    gdb_from_float <= \$787 ;
+    fw_read_row <= \$799 ;
   always @(posedge clk)
-    gdb_reg <= \$788 ;
+    fw_read_stage <= \$800 ;
   always @(posedge clk)
-    gdb_from_trace <= \$789 ;
+    fw_read_value <= \$801 ;
   always @(posedge clk)
-    irq__enable <= \$790 ;
+    fw_read_data <= \$802 ;
   always @(posedge clk)
-    h_px <= \$791 ;
+    gdb_from_float <= \$803 ;
   always @(posedge clk)
-    h_py <= \$792 ;
+    gdb_reg <= \$804 ;
   always @(posedge clk)
-    h_pz <= \$793 ;
+    gdb_from_trace <= \$805 ;
   always @(posedge clk)
-    h_nx <= \$794 ;
+    irq__enable <= \$806 ;
   always @(posedge clk)
-    h_ny <= \$795 ;
+    h_px <= \$807 ;
   always @(posedge clk)
-    h_nz <= \$796 ;
+    h_py <= \$808 ;
   always @(posedge clk)
-    h_ox <= \$797 ;
+    h_pz <= \$809 ;
   always @(posedge clk)
-    h_oy <= \$798 ;
+    h_nx <= \$810 ;
   always @(posedge clk)
-    h_oz <= \$799 ;
+    h_ny <= \$811 ;
   always @(posedge clk)
-    h_ax <= \$800 ;
+    h_nz <= \$812 ;
   always @(posedge clk)
-    h_ay <= \$801 ;
+    h_ox <= \$813 ;
   always @(posedge clk)
-    h_az <= \$802 ;
+    h_oy <= \$814 ;
   always @(posedge clk)
-    h_cur1 <= \$803 ;
+    h_oz <= \$815 ;
   always @(posedge clk)
-    h_cur2 <= \$804 ;
+    h_ax <= \$816 ;
   always @(posedge clk)
-    h_cur3 <= \$805 ;
+    h_ay <= \$817 ;
   always @(posedge clk)
-    h_cur4 <= \$806 ;
+    h_az <= \$818 ;
   always @(posedge clk)
-    h_cur5 <= \$807 ;
+    h_cur1 <= \$819 ;
   always @(posedge clk)
-    h_cur6 <= \$808 ;
+    h_cur2 <= \$820 ;
   always @(posedge clk)
-    start_waiting <= \$809 ;
+    h_cur3 <= \$821 ;
   always @(posedge clk)
-    v_px <= \$810 ;
+    h_cur4 <= \$822 ;
   always @(posedge clk)
-    v_py <= \$811 ;
+    h_cur5 <= \$823 ;
   always @(posedge clk)
-    v_pz <= \$812 ;
+    h_cur6 <= \$824 ;
   always @(posedge clk)
-    v_nx <= \$813 ;
+    start_waiting <= \$825 ;
   always @(posedge clk)
-    v_ny <= \$814 ;
+    v_px <= \$826 ;
   always @(posedge clk)
-    v_nz <= \$815 ;
+    v_py <= \$827 ;
   always @(posedge clk)
-    v_ox <= \$816 ;
+    v_pz <= \$828 ;
   always @(posedge clk)
-    v_oy <= \$817 ;
+    v_nx <= \$829 ;
   always @(posedge clk)
-    v_oz <= \$818 ;
+    v_ny <= \$830 ;
   always @(posedge clk)
-    v_ax <= \$819 ;
+    v_nz <= \$831 ;
   always @(posedge clk)
-    v_ay <= \$820 ;
+    v_ox <= \$832 ;
   always @(posedge clk)
-    v_az <= \$821 ;
+    v_oy <= \$833 ;
   always @(posedge clk)
-    v_cur1 <= \$822 ;
+    v_oz <= \$834 ;
   always @(posedge clk)
-    v_cur2 <= \$823 ;
+    v_ax <= \$835 ;
   always @(posedge clk)
-    v_cur3 <= \$824 ;
+    v_ay <= \$836 ;
   always @(posedge clk)
-    v_cur4 <= \$825 ;
+    v_az <= \$837 ;
   always @(posedge clk)
-    v_cur5 <= \$826 ;
+    v_cur1 <= \$838 ;
   always @(posedge clk)
-    v_cur6 <= \$827 ;
+    v_cur2 <= \$839 ;
+  always @(posedge clk)
+    v_cur3 <= \$840 ;
+  always @(posedge clk)
+    v_cur4 <= \$841 ;
+  always @(posedge clk)
+    v_cur5 <= \$842 ;
+  always @(posedge clk)
+    v_cur6 <= \$843 ;
   assign \$1  = ! local__results__r_out__file_addr;
   assign \$2  = local__results__r_out__file_en & \$1 ;
   assign \$3  = ^ local__results__r_out__data;
@@ -14913,29 +15075,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   assign \$141  = ^ local__results__r_out__data;
   assign \$142  = bus__rd | bus__wr;
   assign \$143  = bus__cs & \$142 ;
-  assign \$144  = bus_first & bus__wr;
-  assign \$145  = ~ bus__rd;
-  assign \$146  = \$144  & \$145 ;
-  assign \$149  = \$148  & fw_hit;
-  assign \$150  = ~ fw_is_input;
-  assign \$151  = ! fw_part;
-  assign \$152  = fw_expect == bus__gab;
-  assign \$153  = fw_expecting & \$152 ;
-  assign \$154  = \$151  | \$153 ;
-  assign \$155  = ~ \$154 ;
-  assign \$156  = \$150  | \$155 ;
-  assign \$157  = bus__gab + 1'h1;
-  assign \$158  = ~ fw_last;
-  assign \$159  = bus_first & bus__wr;
-  assign \$160  = ~ bus__rd;
-  assign \$161  = \$159  & \$160 ;
-  assign \$164  = \$163  & fw_hit;
-  assign \$165  = \$164  & fw_last;
-  assign \$166  = \$165  & fw_is_input;
-  assign \$167  = ~ ok;
-  assign \$168  = fw_convert3 & \$167 ;
-  assign \$169  = bus_first & bus__rd;
-  assign \$172  = \$171  & fw_hit;
+  assign \$144  = trace_read & gdb_from_trace;
+  assign \$145  = trace_read & gdb_from_trace;
+  assign \$147  = \$146  | \rp__data$90 ;
+  assign \$148  = \$147  | \rp__data$91 ;
+  assign \$149  = \$148  | \rp__data$92 ;
+  assign \$150  = bus_first & bus__wr;
+  assign \$151  = ~ bus__rd;
+  assign \$152  = \$150  & \$151 ;
+  assign \$155  = \$154  & fw_hit;
+  assign \$156  = ~ fw_is_input;
   \ikcordic_top.io.from_fixed  from_fixed (
     .clk(clk),
     .code(fw_read_value),
@@ -14953,186 +15102,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$700  = local__file__0;
+    \$712  = local__file__0;
     if (\$2 ) begin
-      \$700  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$700  = h_py;
-    end
-    if (rst) begin
-      \$700  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$701  = local__file_parity__0;
-    if (\$2 ) begin
-      \$701  = \$3 ;
-    end
-    if (local__latch) begin
-      \$701  = \$385 ;
-    end
-    if (rst) begin
-      \$701  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$702  = local__file__1;
-    if (\$5 ) begin
-      \$702  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$702  = h_px;
-    end
-    if (rst) begin
-      \$702  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$703  = local__file_parity__1;
-    if (\$5 ) begin
-      \$703  = \$6 ;
-    end
-    if (local__latch) begin
-      \$703  = \$384 ;
-    end
-    if (rst) begin
-      \$703  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$704  = local__file__2;
-    if (\$8 ) begin
-      \$704  = local__results__x_out__data;
-    end
-    if (\$11 ) begin
-      \$704  = local__results__y_out__data;
-    end
-    if (\$14 ) begin
-      \$704  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$704  = h_pz;
-    end
-    if (rst) begin
-      \$704  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$705  = local__file_parity__2;
-    if (\$8 ) begin
-      \$705  = \$9 ;
-    end
-    if (\$11 ) begin
-      \$705  = \$12 ;
-    end
-    if (\$14 ) begin
-      \$705  = \$15 ;
-    end
-    if (local__latch) begin
-      \$705  = \$386 ;
-    end
-    if (rst) begin
-      \$705  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$706  = local__file__3;
-    if (\$17 ) begin
-      \$706  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$706  = h_cur1;
-    end
-    if (rst) begin
-      \$706  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$707  = local__file_parity__3;
-    if (\$17 ) begin
-      \$707  = \$18 ;
-    end
-    if (local__latch) begin
-      \$707  = \$396 ;
-    end
-    if (rst) begin
-      \$707  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$708  = local__file__4;
-    if (\$20 ) begin
-      \$708  = local__results__z_out__data;
-    end
-    if (\$23 ) begin
-      \$708  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$708  = h_cur4;
-    end
-    if (rst) begin
-      \$708  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$709  = local__file_parity__4;
-    if (\$20 ) begin
-      \$709  = \$21 ;
-    end
-    if (\$23 ) begin
-      \$709  = \$24 ;
-    end
-    if (local__latch) begin
-      \$709  = \$399 ;
-    end
-    if (rst) begin
-      \$709  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$710  = local__file__5;
-    if (\$26 ) begin
-      \$710  = local__results__r_out__data;
-    end
-    if (local__latch) begin
-      \$710  = h_ay;
-    end
-    if (rst) begin
-      \$710  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$711  = local__file_parity__5;
-    if (\$26 ) begin
-      \$711  = \$27 ;
-    end
-    if (local__latch) begin
-      \$711  = \$394 ;
-    end
-    if (rst) begin
-      \$711  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$712  = local__file__6;
-    if (\$29 ) begin
       \$712  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$712  = h_ny;
+      \$712  = h_py;
     end
     if (rst) begin
       \$712  = 16'h0000;
@@ -15140,12 +15115,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$713  = local__file_parity__6;
-    if (\$29 ) begin
-      \$713  = \$30 ;
+    \$713  = local__file_parity__0;
+    if (\$2 ) begin
+      \$713  = \$3 ;
     end
     if (local__latch) begin
-      \$713  = \$388 ;
+      \$713  = \$391 ;
     end
     if (rst) begin
       \$713  = 1'h0;
@@ -15153,15 +15128,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$714  = local__file__7;
-    if (\$32 ) begin
-      \$714  = local__results__x_out__data;
-    end
-    if (\$35 ) begin
+    \$714  = local__file__1;
+    if (\$5 ) begin
       \$714  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$714  = h_oy;
+      \$714  = h_px;
     end
     if (rst) begin
       \$714  = 16'h0000;
@@ -15169,15 +15141,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$715  = local__file_parity__7;
-    if (\$32 ) begin
-      \$715  = \$33 ;
-    end
-    if (\$35 ) begin
-      \$715  = \$36 ;
+    \$715  = local__file_parity__1;
+    if (\$5 ) begin
+      \$715  = \$6 ;
     end
     if (local__latch) begin
-      \$715  = \$391 ;
+      \$715  = \$390 ;
     end
     if (rst) begin
       \$715  = 1'h0;
@@ -15185,12 +15154,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$716  = local__file__8;
-    if (\$38 ) begin
+    \$716  = local__file__2;
+    if (\$8 ) begin
+      \$716  = local__results__x_out__data;
+    end
+    if (\$11 ) begin
+      \$716  = local__results__y_out__data;
+    end
+    if (\$14 ) begin
       \$716  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$716  = h_ax;
+      \$716  = h_pz;
     end
     if (rst) begin
       \$716  = 16'h0000;
@@ -15198,12 +15173,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$717  = local__file_parity__8;
-    if (\$38 ) begin
-      \$717  = \$39 ;
+    \$717  = local__file_parity__2;
+    if (\$8 ) begin
+      \$717  = \$9 ;
+    end
+    if (\$11 ) begin
+      \$717  = \$12 ;
+    end
+    if (\$14 ) begin
+      \$717  = \$15 ;
     end
     if (local__latch) begin
-      \$717  = \$393 ;
+      \$717  = \$392 ;
     end
     if (rst) begin
       \$717  = 1'h0;
@@ -15211,12 +15192,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$718  = local__file__9;
-    if (\$41 ) begin
+    \$718  = local__file__3;
+    if (\$17 ) begin
       \$718  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$718  = h_cur5;
+      \$718  = h_cur1;
     end
     if (rst) begin
       \$718  = 16'h0000;
@@ -15224,12 +15205,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$719  = local__file_parity__9;
-    if (\$41 ) begin
-      \$719  = \$42 ;
+    \$719  = local__file_parity__3;
+    if (\$17 ) begin
+      \$719  = \$18 ;
     end
     if (local__latch) begin
-      \$719  = \$400 ;
+      \$719  = \$402 ;
     end
     if (rst) begin
       \$719  = 1'h0;
@@ -15237,12 +15218,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$720  = local__file__10;
-    if (\$44 ) begin
+    \$720  = local__file__4;
+    if (\$20 ) begin
+      \$720  = local__results__z_out__data;
+    end
+    if (\$23 ) begin
       \$720  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$720  = h_nx;
+      \$720  = h_cur4;
     end
     if (rst) begin
       \$720  = 16'h0000;
@@ -15250,12 +15234,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$721  = local__file_parity__10;
-    if (\$44 ) begin
-      \$721  = \$45 ;
+    \$721  = local__file_parity__4;
+    if (\$20 ) begin
+      \$721  = \$21 ;
+    end
+    if (\$23 ) begin
+      \$721  = \$24 ;
     end
     if (local__latch) begin
-      \$721  = \$387 ;
+      \$721  = \$405 ;
     end
     if (rst) begin
       \$721  = 1'h0;
@@ -15263,21 +15250,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$722  = local__file__11;
-    if (\$47 ) begin
-      \$722  = local__results__x_out__data;
-    end
-    if (\$50 ) begin
-      \$722  = local__results__y_out__data;
-    end
-    if (\$53 ) begin
-      \$722  = local__results__z_out__data;
-    end
-    if (\$56 ) begin
+    \$722  = local__file__5;
+    if (\$26 ) begin
       \$722  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$722  = h_ox;
+      \$722  = h_ay;
     end
     if (rst) begin
       \$722  = 16'h0000;
@@ -15285,21 +15263,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$723  = local__file_parity__11;
-    if (\$47 ) begin
-      \$723  = \$48 ;
-    end
-    if (\$50 ) begin
-      \$723  = \$51 ;
-    end
-    if (\$53 ) begin
-      \$723  = \$54 ;
-    end
-    if (\$56 ) begin
-      \$723  = \$57 ;
+    \$723  = local__file_parity__5;
+    if (\$26 ) begin
+      \$723  = \$27 ;
     end
     if (local__latch) begin
-      \$723  = \$390 ;
+      \$723  = \$400 ;
     end
     if (rst) begin
       \$723  = 1'h0;
@@ -15307,12 +15276,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$724  = local__file__12;
-    if (\$59 ) begin
-      \$724  = local__results__z_out__data;
+    \$724  = local__file__6;
+    if (\$29 ) begin
+      \$724  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$724  = h_cur2;
+      \$724  = h_ny;
     end
     if (rst) begin
       \$724  = 16'h0000;
@@ -15320,12 +15289,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$725  = local__file_parity__12;
-    if (\$59 ) begin
-      \$725  = \$60 ;
+    \$725  = local__file_parity__6;
+    if (\$29 ) begin
+      \$725  = \$30 ;
     end
     if (local__latch) begin
-      \$725  = \$397 ;
+      \$725  = \$394 ;
     end
     if (rst) begin
       \$725  = 1'h0;
@@ -15333,18 +15302,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$726  = local__file__13;
-    if (\$62 ) begin
-      \$726  = local__results__y_out__data;
+    \$726  = local__file__7;
+    if (\$32 ) begin
+      \$726  = local__results__x_out__data;
     end
-    if (\$65 ) begin
-      \$726  = local__results__z_out__data;
-    end
-    if (\$68 ) begin
+    if (\$35 ) begin
       \$726  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$726  = h_cur3;
+      \$726  = h_oy;
     end
     if (rst) begin
       \$726  = 16'h0000;
@@ -15352,18 +15318,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$727  = local__file_parity__13;
-    if (\$62 ) begin
-      \$727  = \$63 ;
+    \$727  = local__file_parity__7;
+    if (\$32 ) begin
+      \$727  = \$33 ;
     end
-    if (\$65 ) begin
-      \$727  = \$66 ;
-    end
-    if (\$68 ) begin
-      \$727  = \$69 ;
+    if (\$35 ) begin
+      \$727  = \$36 ;
     end
     if (local__latch) begin
-      \$727  = \$398 ;
+      \$727  = \$397 ;
     end
     if (rst) begin
       \$727  = 1'h0;
@@ -15371,15 +15334,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$728  = local__file__14;
-    if (\$71 ) begin
-      \$728  = local__results__y_out__data;
-    end
-    if (\$74 ) begin
+    \$728  = local__file__8;
+    if (\$38 ) begin
       \$728  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$728  = h_cur6;
+      \$728  = h_ax;
     end
     if (rst) begin
       \$728  = 16'h0000;
@@ -15387,15 +15347,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$729  = local__file_parity__14;
-    if (\$71 ) begin
-      \$729  = \$72 ;
-    end
-    if (\$74 ) begin
-      \$729  = \$75 ;
+    \$729  = local__file_parity__8;
+    if (\$38 ) begin
+      \$729  = \$39 ;
     end
     if (local__latch) begin
-      \$729  = \$401 ;
+      \$729  = \$399 ;
     end
     if (rst) begin
       \$729  = 1'h0;
@@ -15403,15 +15360,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$730  = local__file__15;
-    if (\$77 ) begin
-      \$730  = local__results__y_out__data;
-    end
-    if (\$80 ) begin
+    \$730  = local__file__9;
+    if (\$41 ) begin
       \$730  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$730  = h_az;
+      \$730  = h_cur5;
     end
     if (rst) begin
       \$730  = 16'h0000;
@@ -15419,15 +15373,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$731  = local__file_parity__15;
-    if (\$77 ) begin
-      \$731  = \$78 ;
-    end
-    if (\$80 ) begin
-      \$731  = \$81 ;
+    \$731  = local__file_parity__9;
+    if (\$41 ) begin
+      \$731  = \$42 ;
     end
     if (local__latch) begin
-      \$731  = \$395 ;
+      \$731  = \$406 ;
     end
     if (rst) begin
       \$731  = 1'h0;
@@ -15435,15 +15386,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$732  = local__file__16;
-    if (\$83 ) begin
-      \$732  = local__results__z_out__data;
-    end
-    if (\$86 ) begin
+    \$732  = local__file__10;
+    if (\$44 ) begin
       \$732  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$732  = h_nz;
+      \$732  = h_nx;
     end
     if (rst) begin
       \$732  = 16'h0000;
@@ -15451,15 +15399,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$733  = local__file_parity__16;
-    if (\$83 ) begin
-      \$733  = \$84 ;
-    end
-    if (\$86 ) begin
-      \$733  = \$87 ;
+    \$733  = local__file_parity__10;
+    if (\$44 ) begin
+      \$733  = \$45 ;
     end
     if (local__latch) begin
-      \$733  = \$389 ;
+      \$733  = \$393 ;
     end
     if (rst) begin
       \$733  = 1'h0;
@@ -15467,15 +15412,21 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$734  = local__file__17;
-    if (\$89 ) begin
+    \$734  = local__file__11;
+    if (\$47 ) begin
+      \$734  = local__results__x_out__data;
+    end
+    if (\$50 ) begin
+      \$734  = local__results__y_out__data;
+    end
+    if (\$53 ) begin
       \$734  = local__results__z_out__data;
     end
-    if (\$92 ) begin
+    if (\$56 ) begin
       \$734  = local__results__r_out__data;
     end
     if (local__latch) begin
-      \$734  = h_oz;
+      \$734  = h_ox;
     end
     if (rst) begin
       \$734  = 16'h0000;
@@ -15483,15 +15434,21 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$735  = local__file_parity__17;
-    if (\$89 ) begin
-      \$735  = \$90 ;
+    \$735  = local__file_parity__11;
+    if (\$47 ) begin
+      \$735  = \$48 ;
     end
-    if (\$92 ) begin
-      \$735  = \$93 ;
+    if (\$50 ) begin
+      \$735  = \$51 ;
+    end
+    if (\$53 ) begin
+      \$735  = \$54 ;
+    end
+    if (\$56 ) begin
+      \$735  = \$57 ;
     end
     if (local__latch) begin
-      \$735  = \$392 ;
+      \$735  = \$396 ;
     end
     if (rst) begin
       \$735  = 1'h0;
@@ -15499,12 +15456,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$736  = local__file__18;
-    if (\$95 ) begin
-      \$736  = local__results__y_out__data;
+    \$736  = local__file__12;
+    if (\$59 ) begin
+      \$736  = local__results__z_out__data;
     end
-    if (\$98 ) begin
-      \$736  = local__results__r_out__data;
+    if (local__latch) begin
+      \$736  = h_cur2;
     end
     if (rst) begin
       \$736  = 16'h0000;
@@ -15512,12 +15469,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$737  = local__file_parity__18;
-    if (\$95 ) begin
-      \$737  = \$96 ;
+    \$737  = local__file_parity__12;
+    if (\$59 ) begin
+      \$737  = \$60 ;
     end
-    if (\$98 ) begin
-      \$737  = \$99 ;
+    if (local__latch) begin
+      \$737  = \$403 ;
     end
     if (rst) begin
       \$737  = 1'h0;
@@ -15525,9 +15482,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$738  = local__file__19;
-    if (\$101 ) begin
+    \$738  = local__file__13;
+    if (\$62 ) begin
+      \$738  = local__results__y_out__data;
+    end
+    if (\$65 ) begin
+      \$738  = local__results__z_out__data;
+    end
+    if (\$68 ) begin
       \$738  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$738  = h_cur3;
     end
     if (rst) begin
       \$738  = 16'h0000;
@@ -15535,9 +15501,18 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$739  = local__file_parity__19;
-    if (\$101 ) begin
-      \$739  = \$102 ;
+    \$739  = local__file_parity__13;
+    if (\$62 ) begin
+      \$739  = \$63 ;
+    end
+    if (\$65 ) begin
+      \$739  = \$66 ;
+    end
+    if (\$68 ) begin
+      \$739  = \$69 ;
+    end
+    if (local__latch) begin
+      \$739  = \$404 ;
     end
     if (rst) begin
       \$739  = 1'h0;
@@ -15545,9 +15520,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$740  = local__file__20;
-    if (\$104 ) begin
+    \$740  = local__file__14;
+    if (\$71 ) begin
+      \$740  = local__results__y_out__data;
+    end
+    if (\$74 ) begin
       \$740  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$740  = h_cur6;
     end
     if (rst) begin
       \$740  = 16'h0000;
@@ -15555,9 +15536,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$741  = local__file_parity__20;
-    if (\$104 ) begin
-      \$741  = \$105 ;
+    \$741  = local__file_parity__14;
+    if (\$71 ) begin
+      \$741  = \$72 ;
+    end
+    if (\$74 ) begin
+      \$741  = \$75 ;
+    end
+    if (local__latch) begin
+      \$741  = \$407 ;
     end
     if (rst) begin
       \$741  = 1'h0;
@@ -15565,9 +15552,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$742  = local__file__21;
-    if (\$107 ) begin
+    \$742  = local__file__15;
+    if (\$77 ) begin
+      \$742  = local__results__y_out__data;
+    end
+    if (\$80 ) begin
       \$742  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$742  = h_az;
     end
     if (rst) begin
       \$742  = 16'h0000;
@@ -15575,9 +15568,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$743  = local__file_parity__21;
-    if (\$107 ) begin
-      \$743  = \$108 ;
+    \$743  = local__file_parity__15;
+    if (\$77 ) begin
+      \$743  = \$78 ;
+    end
+    if (\$80 ) begin
+      \$743  = \$81 ;
+    end
+    if (local__latch) begin
+      \$743  = \$401 ;
     end
     if (rst) begin
       \$743  = 1'h0;
@@ -15585,9 +15584,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$744  = local__file__22;
-    if (\$110 ) begin
+    \$744  = local__file__16;
+    if (\$83 ) begin
       \$744  = local__results__z_out__data;
+    end
+    if (\$86 ) begin
+      \$744  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$744  = h_nz;
     end
     if (rst) begin
       \$744  = 16'h0000;
@@ -15595,9 +15600,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$745  = local__file_parity__22;
-    if (\$110 ) begin
-      \$745  = \$111 ;
+    \$745  = local__file_parity__16;
+    if (\$83 ) begin
+      \$745  = \$84 ;
+    end
+    if (\$86 ) begin
+      \$745  = \$87 ;
+    end
+    if (local__latch) begin
+      \$745  = \$395 ;
     end
     if (rst) begin
       \$745  = 1'h0;
@@ -15605,15 +15616,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$746  = local__file__23;
-    if (\$113 ) begin
-      \$746  = local__results__x_out__data;
+    \$746  = local__file__17;
+    if (\$89 ) begin
+      \$746  = local__results__z_out__data;
     end
-    if (\$116 ) begin
-      \$746  = local__results__y_out__data;
-    end
-    if (\$119 ) begin
+    if (\$92 ) begin
       \$746  = local__results__r_out__data;
+    end
+    if (local__latch) begin
+      \$746  = h_oz;
     end
     if (rst) begin
       \$746  = 16'h0000;
@@ -15621,15 +15632,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$747  = local__file_parity__23;
-    if (\$113 ) begin
-      \$747  = \$114 ;
+    \$747  = local__file_parity__17;
+    if (\$89 ) begin
+      \$747  = \$90 ;
     end
-    if (\$116 ) begin
-      \$747  = \$117 ;
+    if (\$92 ) begin
+      \$747  = \$93 ;
     end
-    if (\$119 ) begin
-      \$747  = \$120 ;
+    if (local__latch) begin
+      \$747  = \$398 ;
     end
     if (rst) begin
       \$747  = 1'h0;
@@ -15637,8 +15648,11 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$748  = local__file__24;
-    if (\$122 ) begin
+    \$748  = local__file__18;
+    if (\$95 ) begin
+      \$748  = local__results__y_out__data;
+    end
+    if (\$98 ) begin
       \$748  = local__results__r_out__data;
     end
     if (rst) begin
@@ -15647,9 +15661,12 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$749  = local__file_parity__24;
-    if (\$122 ) begin
-      \$749  = \$123 ;
+    \$749  = local__file_parity__18;
+    if (\$95 ) begin
+      \$749  = \$96 ;
+    end
+    if (\$98 ) begin
+      \$749  = \$99 ;
     end
     if (rst) begin
       \$749  = 1'h0;
@@ -15657,8 +15674,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$750  = local__file__25;
-    if (\$125 ) begin
+    \$750  = local__file__19;
+    if (\$101 ) begin
       \$750  = local__results__r_out__data;
     end
     if (rst) begin
@@ -15667,9 +15684,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$751  = local__file_parity__25;
-    if (\$125 ) begin
-      \$751  = \$126 ;
+    \$751  = local__file_parity__19;
+    if (\$101 ) begin
+      \$751  = \$102 ;
     end
     if (rst) begin
       \$751  = 1'h0;
@@ -15677,9 +15694,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$752  = local__file__26;
-    if (\$128 ) begin
-      \$752  = local__results__z_out__data;
+    \$752  = local__file__20;
+    if (\$104 ) begin
+      \$752  = local__results__r_out__data;
     end
     if (rst) begin
       \$752  = 16'h0000;
@@ -15687,9 +15704,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$753  = local__file_parity__26;
-    if (\$128 ) begin
-      \$753  = \$129 ;
+    \$753  = local__file_parity__20;
+    if (\$104 ) begin
+      \$753  = \$105 ;
     end
     if (rst) begin
       \$753  = 1'h0;
@@ -15697,8 +15714,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$754  = local__file__27;
-    if (\$131 ) begin
+    \$754  = local__file__21;
+    if (\$107 ) begin
       \$754  = local__results__r_out__data;
     end
     if (rst) begin
@@ -15707,9 +15724,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$755  = local__file_parity__27;
-    if (\$131 ) begin
-      \$755  = \$132 ;
+    \$755  = local__file_parity__21;
+    if (\$107 ) begin
+      \$755  = \$108 ;
     end
     if (rst) begin
       \$755  = 1'h0;
@@ -15717,9 +15734,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$756  = local__file__28;
-    if (\$134 ) begin
-      \$756  = local__results__r_out__data;
+    \$756  = local__file__22;
+    if (\$110 ) begin
+      \$756  = local__results__z_out__data;
     end
     if (rst) begin
       \$756  = 16'h0000;
@@ -15727,9 +15744,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$757  = local__file_parity__28;
-    if (\$134 ) begin
-      \$757  = \$135 ;
+    \$757  = local__file_parity__22;
+    if (\$110 ) begin
+      \$757  = \$111 ;
     end
     if (rst) begin
       \$757  = 1'h0;
@@ -15737,9 +15754,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$758  = local__file__29;
-    if (\$137 ) begin
-      \$758  = local__results__z_out__data;
+    \$758  = local__file__23;
+    if (\$113 ) begin
+      \$758  = local__results__x_out__data;
+    end
+    if (\$116 ) begin
+      \$758  = local__results__y_out__data;
+    end
+    if (\$119 ) begin
+      \$758  = local__results__r_out__data;
     end
     if (rst) begin
       \$758  = 16'h0000;
@@ -15747,9 +15770,15 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$759  = local__file_parity__29;
-    if (\$137 ) begin
-      \$759  = \$138 ;
+    \$759  = local__file_parity__23;
+    if (\$113 ) begin
+      \$759  = \$114 ;
+    end
+    if (\$116 ) begin
+      \$759  = \$117 ;
+    end
+    if (\$119 ) begin
+      \$759  = \$120 ;
     end
     if (rst) begin
       \$759  = 1'h0;
@@ -15757,8 +15786,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$760  = local__file__30;
-    if (\$140 ) begin
+    \$760  = local__file__24;
+    if (\$122 ) begin
       \$760  = local__results__r_out__data;
     end
     if (rst) begin
@@ -15767,9 +15796,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$761  = local__file_parity__30;
-    if (\$140 ) begin
-      \$761  = \$141 ;
+    \$761  = local__file_parity__24;
+    if (\$122 ) begin
+      \$761  = \$123 ;
     end
     if (rst) begin
       \$761  = 1'h0;
@@ -15777,244 +15806,39 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$762  = start;
+    \$762  = local__file__25;
+    if (\$125 ) begin
+      \$762  = local__results__r_out__data;
+    end
     if (rst) begin
-      \$762  = 1'h0;
+      \$762  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$763  = \$143 ;
+    \$763  = local__file_parity__25;
+    if (\$125 ) begin
+      \$763  = \$126 ;
+    end
     if (rst) begin
       \$763  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$764  = bus_fault;
-    if (bus_first) begin
-      \$764  = 1'h0;
-    end
-    if (\$149 ) begin
-      if (\$156 ) begin
-        \$764  = 1'h1;
-      end
-    end
-    if (\$340 ) begin
-      \$764  = 1'h1;
-    end
-    if (\$346 ) begin
-      (* full_case = 1 *)
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
-        10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h030:
-            /* empty */;
-        10'h031:
-            /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            /* empty */;
-        default:
-            \$764  = 1'h1;
-      endcase
-    end
-    if (\$354 ) begin
-      (* full_case = 1 *)
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            /* empty */;
-        10'h01d:
-            /* empty */;
-        10'h01e:
-            /* empty */;
-        10'h01f:
-            /* empty */;
-        10'h020:
-            /* empty */;
-        10'h021:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h004:
-            /* empty */;
-        default:
-            \$764  = 1'h1;
-      endcase
-    end
-    if (\$382 ) begin
-      \$764  = 1'h1;
+    \$764  = local__file__26;
+    if (\$128 ) begin
+      \$764  = local__results__z_out__data;
     end
     if (rst) begin
-      \$764  = 1'h0;
+      \$764  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$765  = 1'h0;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      if (\$156 ) begin
-      end else begin
-        if (fw_last) begin
-          \$765  = 1'h1;
-        end
-      end
+    \$765  = local__file_parity__26;
+    if (\$128 ) begin
+      \$765  = \$129 ;
     end
     if (rst) begin
       \$765  = 1'h0;
@@ -16022,36 +15846,113 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$766  = fw_held;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      casez (fw_part)
-        2'h0:
-            \$766 [15:0] = bus__gdb_w;
-        2'h1:
-            \$766 [31:16] = bus__gdb_w;
-        2'h2:
-            \$766 [47:32] = bus__gdb_w;
-        2'h3:
-            \$766 [63:48] = bus__gdb_w;
-      endcase
+    \$766  = local__file__27;
+    if (\$131 ) begin
+      \$766  = local__results__r_out__data;
     end
     if (rst) begin
-      \$766  = 64'h0000000000000000;
+      \$766  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$767  = bus_err;
-    if (\$149 ) begin
-      if (\$156 ) begin
-        \$767  = 1'h1;
+    \$767  = local__file_parity__27;
+    if (\$131 ) begin
+      \$767  = \$132 ;
+    end
+    if (rst) begin
+      \$767  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$768  = local__file__28;
+    if (\$134 ) begin
+      \$768  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$768  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$769  = local__file_parity__28;
+    if (\$134 ) begin
+      \$769  = \$135 ;
+    end
+    if (rst) begin
+      \$769  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$770  = local__file__29;
+    if (\$137 ) begin
+      \$770  = local__results__z_out__data;
+    end
+    if (rst) begin
+      \$770  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$771  = local__file_parity__29;
+    if (\$137 ) begin
+      \$771  = \$138 ;
+    end
+    if (rst) begin
+      \$771  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$772  = local__file__30;
+    if (\$140 ) begin
+      \$772  = local__results__r_out__data;
+    end
+    if (rst) begin
+      \$772  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$773  = local__file_parity__30;
+    if (\$140 ) begin
+      \$773  = \$141 ;
+    end
+    if (rst) begin
+      \$773  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$774  = start;
+    if (rst) begin
+      \$774  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$775  = \$143 ;
+    if (rst) begin
+      \$775  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$776  = bus_fault;
+    if (bus_first) begin
+      \$776  = 1'h0;
+    end
+    if (\$155 ) begin
+      if (\$162 ) begin
+        \$776  = 1'h1;
       end
     end
-    if (\$340 ) begin
-      \$767  = 1'h1;
-    end
     if (\$346 ) begin
+      \$776  = 1'h1;
+    end
+    if (\$352 ) begin
       (* full_case = 1 *)
       casez (decode_raddr)
         10'h000:
@@ -16193,10 +16094,10 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
             /* empty */;
         default:
-            \$767  = 1'h1;
+            \$776  = 1'h1;
       endcase
     end
-    if (\$354 ) begin
+    if (\$360 ) begin
       (* full_case = 1 *)
       casez (decode_waddr)
         10'h008:
@@ -16242,247 +16143,63 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h004:
             /* empty */;
         default:
-            \$767  = 1'h1;
+            \$776  = 1'h1;
       endcase
     end
-    if (\$380 ) begin
-      if (bus__gdb_w[1]) begin
-        \$767  = 1'h0;
-      end
-    end
-    if (\$381 ) begin
-      \$767  = 1'h1;
+    if (\$388 ) begin
+      \$776  = 1'h1;
     end
     if (rst) begin
-      \$767  = 1'h0;
+      \$776  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$768  = fw_expecting;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      if (\$156 ) begin
-        \$768  = 1'h0;
-      end else begin
-        \$768  = \$158 ;
-      end
-    end
-    if (rst) begin
-      \$768  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$769  = fw_expect;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      if (\$156 ) begin
-      end else begin
-        \$769  = \$157 [9:0];
-      end
-    end
-    if (rst) begin
-      \$769  = 10'h000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$770  = fw_convert_single;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      if (\$156 ) begin
-      end else begin
-        if (fw_last) begin
-          \$770  = fw_single;
-        end
-      end
-    end
-    if (rst) begin
-      \$770  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$771  = fw_target;
-    if (\$149 ) begin
-      (* full_case = 1 *)
-      if (\$156 ) begin
-      end else begin
-        if (fw_last) begin
-          \$771  = fw_index[4:0];
-        end
-      end
-    end
-    if (rst) begin
-      \$771  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$772  = { fw_write_wait[1:0], \$166  };
-    if (rst) begin
-      \$772  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$773  = fw_convert;
-    if (rst) begin
-      \$773  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$774  = fw_target;
-    if (rst) begin
-      \$774  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$775  = fw_convert1;
-    if (rst) begin
-      \$775  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$776  = fw_target1;
-    if (rst) begin
-      \$776  = 5'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$777  = fw_convert2;
+    \$777  = trace_ren;
     if (rst) begin
       \$777  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$778  = fw_target2;
+    \$778  = \$144 ;
     if (rst) begin
-      \$778  = 5'h00;
+      \$778  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$779  = fw_refused;
-    if (\$168 ) begin
-      casez (fw_target3)
-        5'h00:
-            \$779 [0] = 1'h1;
-        5'h01:
-            \$779 [1] = 1'h1;
-        5'h02:
-            \$779 [2] = 1'h1;
-        5'h03:
-            \$779 [3] = 1'h1;
-        5'h04:
-            \$779 [4] = 1'h1;
-        5'h05:
-            \$779 [5] = 1'h1;
-        5'h06:
-            \$779 [6] = 1'h1;
-        5'h07:
-            \$779 [7] = 1'h1;
-        5'h08:
-            \$779 [8] = 1'h1;
-        5'h09:
-            \$779 [9] = 1'h1;
-        5'h0a:
-            \$779 [10] = 1'h1;
-        5'h0b:
-            \$779 [11] = 1'h1;
-        5'h0c:
-            \$779 [12] = 1'h1;
-        5'h0d:
-            \$779 [13] = 1'h1;
-        5'h0e:
-            \$779 [14] = 1'h1;
-        5'h0f:
-            \$779 [15] = 1'h1;
-        5'h10:
-            \$779 [16] = 1'h1;
-        5'h11:
-            \$779 [17] = 1'h1;
-      endcase
-    end
-    if (fw_clear_0) begin
-      \$779 [0] = 1'h0;
-    end
-    if (fw_clear_1) begin
-      \$779 [1] = 1'h0;
-    end
-    if (fw_clear_2) begin
-      \$779 [2] = 1'h0;
-    end
-    if (fw_clear_3) begin
-      \$779 [3] = 1'h0;
-    end
-    if (fw_clear_4) begin
-      \$779 [4] = 1'h0;
-    end
-    if (fw_clear_5) begin
-      \$779 [5] = 1'h0;
-    end
-    if (fw_clear_6) begin
-      \$779 [6] = 1'h0;
-    end
-    if (fw_clear_7) begin
-      \$779 [7] = 1'h0;
-    end
-    if (fw_clear_8) begin
-      \$779 [8] = 1'h0;
-    end
-    if (fw_clear_9) begin
-      \$779 [9] = 1'h0;
-    end
-    if (fw_clear_10) begin
-      \$779 [10] = 1'h0;
-    end
-    if (fw_clear_11) begin
-      \$779 [11] = 1'h0;
-    end
-    if (fw_clear_12) begin
-      \$779 [12] = 1'h0;
-    end
-    if (fw_clear_13) begin
-      \$779 [13] = 1'h0;
-    end
-    if (fw_clear_14) begin
-      \$779 [14] = 1'h0;
-    end
-    if (fw_clear_15) begin
-      \$779 [15] = 1'h0;
-    end
-    if (fw_clear_16) begin
-      \$779 [16] = 1'h0;
-    end
-    if (fw_clear_17) begin
-      \$779 [17] = 1'h0;
+    \$779  = trace_seen;
+    if (\$145 ) begin
+      \$779  = \$149 ;
     end
     if (rst) begin
-      \$779  = 18'h00000;
+      \$779  = 17'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$780  = fw_read_part;
-    if (\$172 ) begin
-      \$780  = fw_part;
+    \$780  = trace_bad;
+    if (\$386 ) begin
+      if (bus__gdb_w[1]) begin
+        \$780  = 1'h0;
+      end
     end
     if (rst) begin
-      \$780  = 2'h0;
+      \$780  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$781  = fw_read_single;
-    if (\$172 ) begin
-      \$781  = fw_single;
+    \$781  = 1'h0;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      if (\$162 ) begin
+      end else begin
+        if (fw_last) begin
+          \$781  = 1'h1;
+        end
+      end
     end
     if (rst) begin
       \$781  = 1'h0;
@@ -16490,250 +16207,184 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$782  = fw_read_addr;
-    if (\$172 ) begin
-      \$782  = \$246 [9:0];
+    \$782  = fw_held;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      casez (fw_part)
+        2'h0:
+            \$782 [15:0] = bus__gdb_w;
+        2'h1:
+            \$782 [31:16] = bus__gdb_w;
+        2'h2:
+            \$782 [47:32] = bus__gdb_w;
+        2'h3:
+            \$782 [63:48] = bus__gdb_w;
+      endcase
     end
     if (rst) begin
-      \$782  = 10'h000;
+      \$782  = 64'h0000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$783  = fw_read_row;
-    if (\$172 ) begin
-      \$783  = \$320 [7:0];
-    end
-    if (rst) begin
-      \$783  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$784  = { fw_read_stage[2:0], \$324  };
-    if (rst) begin
-      \$784  = 4'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$785  = fw_read_value;
-    if (fw_read_stage[1]) begin
-      \$785  = \$329 ;
-    end
-    if (rst) begin
-      \$785  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$786  = fw_read_data;
-    if (fw_read_stage[3]) begin
-      \$786  = \$336 ;
-    end
-    if (rst) begin
-      \$786  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$787  = gdb_from_float;
-    if (\$337 ) begin
-      \$787  = \$339 ;
-    end
-    if (rst) begin
-      \$787  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$788  = gdb_reg;
-    if (\$340 ) begin
-      \$788  = 16'h0000;
+    \$783  = bus_err;
+    if (\$155 ) begin
+      if (\$162 ) begin
+        \$783  = 1'h1;
+      end
     end
     if (\$346 ) begin
+      \$783  = 1'h1;
+    end
+    if (\$352 ) begin
       (* full_case = 1 *)
       casez (decode_raddr)
         10'h000:
-            \$788  = 16'h1c0d;
+            /* empty */;
         10'h001:
-            \$788  = 16'h0001;
+            /* empty */;
         10'h002:
-            \$788  = 16'h100c;
+            /* empty */;
         10'h003:
-            \$788  = 16'hf3ad;
+            /* empty */;
         10'h005:
-            \$788  = { 5'h00, \$409 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+            /* empty */;
         10'h006:
-            \$788  = local__status__err_code;
+            /* empty */;
         10'h007:
-            \$788  = local__status__cycles;
+            /* empty */;
         10'h008:
-            \$788  = { 13'h0000, irq__enable };
+            /* empty */;
         10'h009:
-            \$788  = { 13'h0000, irq__pending };
+            /* empty */;
         10'h036:
-            \$788  = { 13'h0000, local__status__sol_chosen };
+            /* empty */;
         10'h037:
-            \$788  = { 8'h00, local__status__sol_valid };
+            /* empty */;
         10'h038:
-            \$788  = { 8'h00, local__status__sol_singular };
+            /* empty */;
         10'h039:
-            \$788  = { 8'h00, local__status__sol_limits };
+            /* empty */;
         10'h010:
-            \$788  = h_px;
+            /* empty */;
         10'h011:
-            \$788  = h_py;
+            /* empty */;
         10'h012:
-            \$788  = h_pz;
+            /* empty */;
         10'h013:
-            \$788  = h_nx;
+            /* empty */;
         10'h014:
-            \$788  = h_ny;
+            /* empty */;
         10'h015:
-            \$788  = h_nz;
+            /* empty */;
         10'h016:
-            \$788  = h_ox;
+            /* empty */;
         10'h017:
-            \$788  = h_oy;
+            /* empty */;
         10'h018:
-            \$788  = h_oz;
+            /* empty */;
         10'h019:
-            \$788  = h_ax;
+            /* empty */;
         10'h01a:
-            \$788  = h_ay;
+            /* empty */;
         10'h01b:
-            \$788  = h_az;
+            /* empty */;
         10'h01c:
-            \$788  = h_cur1;
+            /* empty */;
         10'h01d:
-            \$788  = h_cur2;
+            /* empty */;
         10'h01e:
-            \$788  = h_cur3;
+            /* empty */;
         10'h01f:
-            \$788  = h_cur4;
+            /* empty */;
         10'h020:
-            \$788  = h_cur5;
+            /* empty */;
         10'h021:
-            \$788  = h_cur6;
+            /* empty */;
         10'h030:
-            \$788  = local__status__joints__0;
+            /* empty */;
         10'h031:
-            \$788  = local__status__joints__1;
+            /* empty */;
         10'h032:
-            \$788  = local__status__joints__2;
+            /* empty */;
         10'h033:
-            \$788  = local__status__joints__3;
+            /* empty */;
         10'h034:
-            \$788  = local__status__joints__4;
+            /* empty */;
         10'h035:
-            \$788  = local__status__joints__5;
+            /* empty */;
         10'h100:
-            \$788  = v_px;
+            /* empty */;
         10'h101:
-            \$788  = v_py;
+            /* empty */;
         10'h102:
-            \$788  = v_pz;
+            /* empty */;
         10'h103:
-            \$788  = v_nx;
+            /* empty */;
         10'h104:
-            \$788  = v_ny;
+            /* empty */;
         10'h105:
-            \$788  = v_nz;
+            /* empty */;
         10'h106:
-            \$788  = v_ox;
+            /* empty */;
         10'h107:
-            \$788  = v_oy;
+            /* empty */;
         10'h108:
-            \$788  = v_oz;
+            /* empty */;
         10'h109:
-            \$788  = v_ax;
+            /* empty */;
         10'h10a:
-            \$788  = v_ay;
+            /* empty */;
         10'h10b:
-            \$788  = v_az;
+            /* empty */;
         10'h10c:
-            \$788  = v_cur1;
+            /* empty */;
         10'h10d:
-            \$788  = v_cur2;
+            /* empty */;
         10'h10e:
-            \$788  = v_cur3;
+            /* empty */;
         10'h10f:
-            \$788  = v_cur4;
+            /* empty */;
         10'h110:
-            \$788  = v_cur5;
+            /* empty */;
         10'h111:
-            \$788  = v_cur6;
+            /* empty */;
         10'h112:
-            \$788  = 16'h0000;
+            /* empty */;
         10'h113:
-            \$788  = 16'hf000;
+            /* empty */;
         10'h114:
-            \$788  = 16'h0733;
+            /* empty */;
         10'h115:
-            \$788  = 16'hfd1f;
+            /* empty */;
         10'h116:
-            \$788  = 16'he30a;
+            /* empty */;
         10'h117:
-            \$788  = 16'h1ccd;
+            /* empty */;
         10'h118:
-            \$788  = 16'h1000;
+            /* empty */;
         10'h119:
-            \$788  = 16'h0800;
+            /* empty */;
         10'h11a:
-            \$788  = 16'hf800;
+            /* empty */;
         10'h11b:
-            \$788  = 16'h3244;
+            /* empty */;
         10'h11c:
-            \$788  = 16'h0004;
+            /* empty */;
         10'h11d:
-            \$788  = 16'h0004;
+            /* empty */;
         10'h11e:
-            \$788  = 16'h0004;
+            /* empty */;
         10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
             /* empty */;
         default:
-            \$788  = 16'h0000;
+            \$783  = 1'h1;
       endcase
     end
-    if (rst) begin
-      \$788  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$789  = gdb_from_trace;
-    if (\$340 ) begin
-      \$789  = 1'h0;
-    end
-    if (\$346 ) begin
-      \$789  = 1'h0;
-      casez (decode_raddr)
-        10'h000:
-            /* empty */;
-        10'h001:
-            /* empty */;
-        10'h002:
-            /* empty */;
-        10'h003:
-            /* empty */;
-        10'h005:
-            /* empty */;
-        10'h006:
-            /* empty */;
-        10'h007:
-            /* empty */;
+    if (\$360 ) begin
+      (* full_case = 1 *)
+      casez (decode_waddr)
         10'h008:
-            /* empty */;
-        10'h009:
-            /* empty */;
-        10'h036:
-            /* empty */;
-        10'h037:
-            /* empty */;
-        10'h038:
-            /* empty */;
-        10'h039:
             /* empty */;
         10'h010:
             /* empty */;
@@ -16771,371 +16422,289 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
             /* empty */;
         10'h021:
             /* empty */;
-        10'h030:
+        10'h009:
             /* empty */;
-        10'h031:
+        10'h004:
             /* empty */;
-        10'h032:
-            /* empty */;
-        10'h033:
-            /* empty */;
-        10'h034:
-            /* empty */;
-        10'h035:
-            /* empty */;
-        10'h100:
-            /* empty */;
-        10'h101:
-            /* empty */;
-        10'h102:
-            /* empty */;
-        10'h103:
-            /* empty */;
-        10'h104:
-            /* empty */;
-        10'h105:
-            /* empty */;
-        10'h106:
-            /* empty */;
-        10'h107:
-            /* empty */;
-        10'h108:
-            /* empty */;
-        10'h109:
-            /* empty */;
-        10'h10a:
-            /* empty */;
-        10'h10b:
-            /* empty */;
-        10'h10c:
-            /* empty */;
-        10'h10d:
-            /* empty */;
-        10'h10e:
-            /* empty */;
-        10'h10f:
-            /* empty */;
-        10'h110:
-            /* empty */;
-        10'h111:
-            /* empty */;
-        10'h112:
-            /* empty */;
-        10'h113:
-            /* empty */;
-        10'h114:
-            /* empty */;
-        10'h115:
-            /* empty */;
-        10'h116:
-            /* empty */;
-        10'h117:
-            /* empty */;
-        10'h118:
-            /* empty */;
-        10'h119:
-            /* empty */;
-        10'h11a:
-            /* empty */;
-        10'h11b:
-            /* empty */;
-        10'h11c:
-            /* empty */;
-        10'h11d:
-            /* empty */;
-        10'h11e:
-            /* empty */;
-        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
-            \$789  = 1'h1;
+        default:
+            \$783  = 1'h1;
       endcase
     end
+    if (\$386 ) begin
+      if (bus__gdb_w[1]) begin
+        \$783  = 1'h0;
+      end
+    end
+    if (\$387 ) begin
+      \$783  = 1'h1;
+    end
+    if (rst) begin
+      \$783  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$784  = fw_expecting;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      if (\$162 ) begin
+        \$784  = 1'h0;
+      end else begin
+        \$784  = \$164 ;
+      end
+    end
+    if (rst) begin
+      \$784  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$785  = fw_expect;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      if (\$162 ) begin
+      end else begin
+        \$785  = \$163 [9:0];
+      end
+    end
+    if (rst) begin
+      \$785  = 10'h000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$786  = fw_convert_single;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      if (\$162 ) begin
+      end else begin
+        if (fw_last) begin
+          \$786  = fw_single;
+        end
+      end
+    end
+    if (rst) begin
+      \$786  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$787  = fw_target;
+    if (\$155 ) begin
+      (* full_case = 1 *)
+      if (\$162 ) begin
+      end else begin
+        if (fw_last) begin
+          \$787  = fw_index[4:0];
+        end
+      end
+    end
+    if (rst) begin
+      \$787  = 5'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$788  = { fw_write_wait[1:0], \$172  };
+    if (rst) begin
+      \$788  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$789  = fw_convert;
     if (rst) begin
       \$789  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$790  = irq__enable;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            \$790  = \$355 [2:0];
-      endcase
-    end
+    \$790  = fw_target;
     if (rst) begin
-      \$790  = 3'h0;
+      \$790  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$791  = h_px;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            \$791  = \$356 ;
-      endcase
-    end
+    \$791  = fw_convert1;
     if (rst) begin
-      \$791  = 16'h0000;
+      \$791  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$792  = h_py;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            \$792  = \$357 ;
-      endcase
-    end
+    \$792  = fw_target1;
     if (rst) begin
-      \$792  = 16'h0000;
+      \$792  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$793  = h_pz;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            \$793  = \$358 ;
-      endcase
-    end
+    \$793  = fw_convert2;
     if (rst) begin
-      \$793  = 16'h0000;
+      \$793  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$794  = h_nx;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            \$794  = \$359 ;
-      endcase
-    end
+    \$794  = fw_target2;
     if (rst) begin
-      \$794  = 16'h0000;
+      \$794  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$795  = h_ny;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            \$795  = \$360 ;
+    \$795  = fw_refused;
+    if (\$174 ) begin
+      casez (fw_target3)
+        5'h00:
+            \$795 [0] = 1'h1;
+        5'h01:
+            \$795 [1] = 1'h1;
+        5'h02:
+            \$795 [2] = 1'h1;
+        5'h03:
+            \$795 [3] = 1'h1;
+        5'h04:
+            \$795 [4] = 1'h1;
+        5'h05:
+            \$795 [5] = 1'h1;
+        5'h06:
+            \$795 [6] = 1'h1;
+        5'h07:
+            \$795 [7] = 1'h1;
+        5'h08:
+            \$795 [8] = 1'h1;
+        5'h09:
+            \$795 [9] = 1'h1;
+        5'h0a:
+            \$795 [10] = 1'h1;
+        5'h0b:
+            \$795 [11] = 1'h1;
+        5'h0c:
+            \$795 [12] = 1'h1;
+        5'h0d:
+            \$795 [13] = 1'h1;
+        5'h0e:
+            \$795 [14] = 1'h1;
+        5'h0f:
+            \$795 [15] = 1'h1;
+        5'h10:
+            \$795 [16] = 1'h1;
+        5'h11:
+            \$795 [17] = 1'h1;
       endcase
     end
+    if (fw_clear_0) begin
+      \$795 [0] = 1'h0;
+    end
+    if (fw_clear_1) begin
+      \$795 [1] = 1'h0;
+    end
+    if (fw_clear_2) begin
+      \$795 [2] = 1'h0;
+    end
+    if (fw_clear_3) begin
+      \$795 [3] = 1'h0;
+    end
+    if (fw_clear_4) begin
+      \$795 [4] = 1'h0;
+    end
+    if (fw_clear_5) begin
+      \$795 [5] = 1'h0;
+    end
+    if (fw_clear_6) begin
+      \$795 [6] = 1'h0;
+    end
+    if (fw_clear_7) begin
+      \$795 [7] = 1'h0;
+    end
+    if (fw_clear_8) begin
+      \$795 [8] = 1'h0;
+    end
+    if (fw_clear_9) begin
+      \$795 [9] = 1'h0;
+    end
+    if (fw_clear_10) begin
+      \$795 [10] = 1'h0;
+    end
+    if (fw_clear_11) begin
+      \$795 [11] = 1'h0;
+    end
+    if (fw_clear_12) begin
+      \$795 [12] = 1'h0;
+    end
+    if (fw_clear_13) begin
+      \$795 [13] = 1'h0;
+    end
+    if (fw_clear_14) begin
+      \$795 [14] = 1'h0;
+    end
+    if (fw_clear_15) begin
+      \$795 [15] = 1'h0;
+    end
+    if (fw_clear_16) begin
+      \$795 [16] = 1'h0;
+    end
+    if (fw_clear_17) begin
+      \$795 [17] = 1'h0;
+    end
     if (rst) begin
-      \$795  = 16'h0000;
+      \$795  = 18'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$796  = h_nz;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            \$796  = \$361 ;
-      endcase
+    \$796  = fw_read_part;
+    if (\$178 ) begin
+      \$796  = fw_part;
     end
     if (rst) begin
-      \$796  = 16'h0000;
+      \$796  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$797  = h_ox;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            \$797  = \$362 ;
-      endcase
+    \$797  = fw_read_single;
+    if (\$178 ) begin
+      \$797  = fw_single;
     end
     if (rst) begin
-      \$797  = 16'h0000;
+      \$797  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$798  = h_oy;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            \$798  = \$363 ;
-      endcase
+    \$798  = fw_read_addr;
+    if (\$178 ) begin
+      \$798  = \$252 [9:0];
     end
     if (rst) begin
-      \$798  = 16'h0000;
+      \$798  = 10'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$799  = h_oz;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            \$799  = \$364 ;
-      endcase
+    \$799  = fw_read_row;
+    if (\$178 ) begin
+      \$799  = \$326 [7:0];
     end
     if (rst) begin
-      \$799  = 16'h0000;
+      \$799  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$800  = h_ax;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            \$800  = \$365 ;
-      endcase
-    end
+    \$800  = { fw_read_stage[2:0], \$330  };
     if (rst) begin
-      \$800  = 16'h0000;
+      \$800  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$801  = h_ay;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            \$801  = \$366 ;
-      endcase
+    \$801  = fw_read_value;
+    if (fw_read_stage[1]) begin
+      \$801  = \$335 ;
     end
     if (rst) begin
       \$801  = 16'h0000;
@@ -17143,36 +16712,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$802  = h_az;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            \$802  = \$367 ;
-      endcase
+    \$802  = fw_read_data;
+    if (fw_read_stage[3]) begin
+      \$802  = \$342 ;
     end
     if (rst) begin
       \$802  = 16'h0000;
@@ -17180,78 +16722,163 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$803  = h_cur1;
-    if (\$354 ) begin
-      casez (decode_waddr)
-        10'h008:
-            /* empty */;
-        10'h010:
-            /* empty */;
-        10'h011:
-            /* empty */;
-        10'h012:
-            /* empty */;
-        10'h013:
-            /* empty */;
-        10'h014:
-            /* empty */;
-        10'h015:
-            /* empty */;
-        10'h016:
-            /* empty */;
-        10'h017:
-            /* empty */;
-        10'h018:
-            /* empty */;
-        10'h019:
-            /* empty */;
-        10'h01a:
-            /* empty */;
-        10'h01b:
-            /* empty */;
-        10'h01c:
-            \$803  = \$368 ;
-      endcase
+    \$803  = gdb_from_float;
+    if (\$343 ) begin
+      \$803  = \$345 ;
     end
     if (rst) begin
-      \$803  = 16'h0000;
+      \$803  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$804  = h_cur2;
-    if (\$354 ) begin
-      casez (decode_waddr)
+    \$804  = gdb_reg;
+    if (\$346 ) begin
+      \$804  = 16'h0000;
+    end
+    if (\$352 ) begin
+      (* full_case = 1 *)
+      casez (decode_raddr)
+        10'h000:
+            \$804  = 16'h1c0d;
+        10'h001:
+            \$804  = 16'h0001;
+        10'h002:
+            \$804  = 16'h100c;
+        10'h003:
+            \$804  = 16'hf3ad;
+        10'h005:
+            \$804  = { 3'h0, trace_bad, local__status__fk_residual, \$419 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+        10'h006:
+            \$804  = local__status__err_code;
+        10'h007:
+            \$804  = local__status__cycles;
         10'h008:
-            /* empty */;
+            \$804  = { 13'h0000, irq__enable };
+        10'h009:
+            \$804  = { 13'h0000, irq__pending };
+        10'h036:
+            \$804  = { 13'h0000, local__status__sol_chosen };
+        10'h037:
+            \$804  = { 8'h00, local__status__sol_valid };
+        10'h038:
+            \$804  = { 8'h00, local__status__sol_singular };
+        10'h039:
+            \$804  = { 8'h00, local__status__sol_limits };
         10'h010:
-            /* empty */;
+            \$804  = h_px;
         10'h011:
-            /* empty */;
+            \$804  = h_py;
         10'h012:
-            /* empty */;
+            \$804  = h_pz;
         10'h013:
-            /* empty */;
+            \$804  = h_nx;
         10'h014:
-            /* empty */;
+            \$804  = h_ny;
         10'h015:
-            /* empty */;
+            \$804  = h_nz;
         10'h016:
-            /* empty */;
+            \$804  = h_ox;
         10'h017:
-            /* empty */;
+            \$804  = h_oy;
         10'h018:
-            /* empty */;
+            \$804  = h_oz;
         10'h019:
-            /* empty */;
+            \$804  = h_ax;
         10'h01a:
-            /* empty */;
+            \$804  = h_ay;
         10'h01b:
-            /* empty */;
+            \$804  = h_az;
         10'h01c:
-            /* empty */;
+            \$804  = h_cur1;
         10'h01d:
-            \$804  = \$369 ;
+            \$804  = h_cur2;
+        10'h01e:
+            \$804  = h_cur3;
+        10'h01f:
+            \$804  = h_cur4;
+        10'h020:
+            \$804  = h_cur5;
+        10'h021:
+            \$804  = h_cur6;
+        10'h030:
+            \$804  = local__status__joints__0;
+        10'h031:
+            \$804  = local__status__joints__1;
+        10'h032:
+            \$804  = local__status__joints__2;
+        10'h033:
+            \$804  = local__status__joints__3;
+        10'h034:
+            \$804  = local__status__joints__4;
+        10'h035:
+            \$804  = local__status__joints__5;
+        10'h100:
+            \$804  = v_px;
+        10'h101:
+            \$804  = v_py;
+        10'h102:
+            \$804  = v_pz;
+        10'h103:
+            \$804  = v_nx;
+        10'h104:
+            \$804  = v_ny;
+        10'h105:
+            \$804  = v_nz;
+        10'h106:
+            \$804  = v_ox;
+        10'h107:
+            \$804  = v_oy;
+        10'h108:
+            \$804  = v_oz;
+        10'h109:
+            \$804  = v_ax;
+        10'h10a:
+            \$804  = v_ay;
+        10'h10b:
+            \$804  = v_az;
+        10'h10c:
+            \$804  = v_cur1;
+        10'h10d:
+            \$804  = v_cur2;
+        10'h10e:
+            \$804  = v_cur3;
+        10'h10f:
+            \$804  = v_cur4;
+        10'h110:
+            \$804  = v_cur5;
+        10'h111:
+            \$804  = v_cur6;
+        10'h112:
+            \$804  = 16'h0000;
+        10'h113:
+            \$804  = 16'hf000;
+        10'h114:
+            \$804  = 16'h0733;
+        10'h115:
+            \$804  = 16'hfd1f;
+        10'h116:
+            \$804  = 16'he30a;
+        10'h117:
+            \$804  = 16'h1ccd;
+        10'h118:
+            \$804  = 16'h1000;
+        10'h119:
+            \$804  = 16'h0800;
+        10'h11a:
+            \$804  = 16'hf800;
+        10'h11b:
+            \$804  = 16'h3244;
+        10'h11c:
+            \$804  = 16'h0004;
+        10'h11d:
+            \$804  = 16'h0004;
+        10'h11e:
+            \$804  = 16'h0004;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            /* empty */;
+        default:
+            \$804  = 16'h0000;
       endcase
     end
     if (rst) begin
@@ -17260,8 +16887,566 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$805  = h_cur3;
-    if (\$354 ) begin
+    \$805  = gdb_from_trace;
+    if (\$346 ) begin
+      \$805  = 1'h0;
+    end
+    if (\$352 ) begin
+      \$805  = 1'h0;
+      casez (decode_raddr)
+        10'h000:
+            /* empty */;
+        10'h001:
+            /* empty */;
+        10'h002:
+            /* empty */;
+        10'h003:
+            /* empty */;
+        10'h005:
+            /* empty */;
+        10'h006:
+            /* empty */;
+        10'h007:
+            /* empty */;
+        10'h008:
+            /* empty */;
+        10'h009:
+            /* empty */;
+        10'h036:
+            /* empty */;
+        10'h037:
+            /* empty */;
+        10'h038:
+            /* empty */;
+        10'h039:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            /* empty */;
+        10'h01e:
+            /* empty */;
+        10'h01f:
+            /* empty */;
+        10'h020:
+            /* empty */;
+        10'h021:
+            /* empty */;
+        10'h030:
+            /* empty */;
+        10'h031:
+            /* empty */;
+        10'h032:
+            /* empty */;
+        10'h033:
+            /* empty */;
+        10'h034:
+            /* empty */;
+        10'h035:
+            /* empty */;
+        10'h100:
+            /* empty */;
+        10'h101:
+            /* empty */;
+        10'h102:
+            /* empty */;
+        10'h103:
+            /* empty */;
+        10'h104:
+            /* empty */;
+        10'h105:
+            /* empty */;
+        10'h106:
+            /* empty */;
+        10'h107:
+            /* empty */;
+        10'h108:
+            /* empty */;
+        10'h109:
+            /* empty */;
+        10'h10a:
+            /* empty */;
+        10'h10b:
+            /* empty */;
+        10'h10c:
+            /* empty */;
+        10'h10d:
+            /* empty */;
+        10'h10e:
+            /* empty */;
+        10'h10f:
+            /* empty */;
+        10'h110:
+            /* empty */;
+        10'h111:
+            /* empty */;
+        10'h112:
+            /* empty */;
+        10'h113:
+            /* empty */;
+        10'h114:
+            /* empty */;
+        10'h115:
+            /* empty */;
+        10'h116:
+            /* empty */;
+        10'h117:
+            /* empty */;
+        10'h118:
+            /* empty */;
+        10'h119:
+            /* empty */;
+        10'h11a:
+            /* empty */;
+        10'h11b:
+            /* empty */;
+        10'h11c:
+            /* empty */;
+        10'h11d:
+            /* empty */;
+        10'h11e:
+            /* empty */;
+        10'h11f, 10'h120, 10'h121, 10'h122, 10'h123, 10'h124, 10'h125, 10'h126, 10'h127, 10'h128, 10'h129, 10'h12a, 10'h12b, 10'h12c, 10'h12d, 10'h12e, 10'h12f, 10'h130, 10'h131, 10'h132, 10'h133, 10'h134, 10'h135, 10'h136, 10'h137, 10'h138, 10'h139, 10'h13a, 10'h13b, 10'h13c, 10'h13d, 10'h13e, 10'h13f, 10'h140, 10'h141, 10'h142, 10'h143, 10'h144, 10'h145, 10'h146, 10'h147, 10'h148, 10'h149, 10'h14a, 10'h14b, 10'h14c, 10'h14d, 10'h14e, 10'h14f, 10'h150, 10'h151, 10'h152, 10'h153, 10'h154, 10'h155, 10'h156, 10'h157, 10'h158, 10'h159, 10'h15a, 10'h15b, 10'h15c, 10'h15d, 10'h15e, 10'h15f, 10'h160, 10'h161, 10'h162, 10'h163, 10'h164, 10'h165, 10'h166, 10'h167, 10'h168, 10'h169, 10'h16a, 10'h16b, 10'h16c, 10'h16d, 10'h16e, 10'h16f, 10'h170, 10'h171, 10'h172, 10'h173, 10'h174, 10'h175, 10'h176, 10'h177, 10'h178, 10'h179, 10'h17a, 10'h17b, 10'h17c, 10'h17d, 10'h17e, 10'h17f, 10'h180, 10'h181, 10'h182, 10'h183, 10'h184, 10'h185, 10'h186, 10'h187, 10'h188, 10'h189, 10'h18a, 10'h18b, 10'h18c, 10'h18d, 10'h18e, 10'h18f, 10'h190, 10'h191, 10'h192, 10'h193, 10'h194, 10'h195, 10'h196, 10'h197, 10'h198, 10'h199, 10'h19a, 10'h19b, 10'h19c, 10'h19d, 10'h19e, 10'h19f, 10'h1a0, 10'h1a1, 10'h1a2, 10'h1a3, 10'h1a4, 10'h1a5, 10'h1a6, 10'h1a7, 10'h1a8, 10'h1a9, 10'h1aa, 10'h1ab, 10'h1ac, 10'h1ad, 10'h1ae, 10'h1af, 10'h1b0, 10'h1b1, 10'h1b2, 10'h1b3, 10'h1b4, 10'h1b5, 10'h1b6, 10'h1b7, 10'h1b8, 10'h1b9, 10'h1ba, 10'h1bb, 10'h1bc, 10'h1bd, 10'h1be, 10'h1bf, 10'h1c0, 10'h1c1, 10'h1c2, 10'h1c3, 10'h1c4, 10'h040, 10'h041, 10'h042, 10'h043, 10'h044, 10'h045, 10'h046, 10'h047, 10'h048, 10'h049, 10'h04a, 10'h050, 10'h051, 10'h052, 10'h053, 10'h054, 10'h055, 10'h058, 10'h059, 10'h05a, 10'h05b, 10'h05c, 10'h05d, 10'h060, 10'h061, 10'h062, 10'h063, 10'h064, 10'h065, 10'h068, 10'h069, 10'h06a, 10'h06b, 10'h06c, 10'h06d, 10'h070, 10'h071, 10'h072, 10'h073, 10'h074, 10'h075, 10'h078, 10'h079, 10'h07a, 10'h07b, 10'h07c, 10'h07d, 10'h080, 10'h081, 10'h082, 10'h083, 10'h084, 10'h085, 10'h088, 10'h089, 10'h08a, 10'h08b, 10'h08c, 10'h08d:
+            \$805  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$805  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$806  = irq__enable;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            \$806  = \$361 [2:0];
+      endcase
+    end
+    if (rst) begin
+      \$806  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$807  = h_px;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            \$807  = \$362 ;
+      endcase
+    end
+    if (rst) begin
+      \$807  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$808  = h_py;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            \$808  = \$363 ;
+      endcase
+    end
+    if (rst) begin
+      \$808  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$809  = h_pz;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            \$809  = \$364 ;
+      endcase
+    end
+    if (rst) begin
+      \$809  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$810  = h_nx;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            \$810  = \$365 ;
+      endcase
+    end
+    if (rst) begin
+      \$810  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$811  = h_ny;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            \$811  = \$366 ;
+      endcase
+    end
+    if (rst) begin
+      \$811  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$812  = h_nz;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            \$812  = \$367 ;
+      endcase
+    end
+    if (rst) begin
+      \$812  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$813  = h_ox;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            \$813  = \$368 ;
+      endcase
+    end
+    if (rst) begin
+      \$813  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$814  = h_oy;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            \$814  = \$369 ;
+      endcase
+    end
+    if (rst) begin
+      \$814  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$815  = h_oz;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            \$815  = \$370 ;
+      endcase
+    end
+    if (rst) begin
+      \$815  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$816  = h_ax;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            \$816  = \$371 ;
+      endcase
+    end
+    if (rst) begin
+      \$816  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$817  = h_ay;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            \$817  = \$372 ;
+      endcase
+    end
+    if (rst) begin
+      \$817  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$818  = h_az;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            \$818  = \$373 ;
+      endcase
+    end
+    if (rst) begin
+      \$818  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$819  = h_cur1;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            \$819  = \$374 ;
+      endcase
+    end
+    if (rst) begin
+      \$819  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$820  = h_cur2;
+    if (\$360 ) begin
+      casez (decode_waddr)
+        10'h008:
+            /* empty */;
+        10'h010:
+            /* empty */;
+        10'h011:
+            /* empty */;
+        10'h012:
+            /* empty */;
+        10'h013:
+            /* empty */;
+        10'h014:
+            /* empty */;
+        10'h015:
+            /* empty */;
+        10'h016:
+            /* empty */;
+        10'h017:
+            /* empty */;
+        10'h018:
+            /* empty */;
+        10'h019:
+            /* empty */;
+        10'h01a:
+            /* empty */;
+        10'h01b:
+            /* empty */;
+        10'h01c:
+            /* empty */;
+        10'h01d:
+            \$820  = \$375 ;
+      endcase
+    end
+    if (rst) begin
+      \$820  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$821  = h_cur3;
+    if (\$360 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17294,17 +17479,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h01d:
             /* empty */;
         10'h01e:
-            \$805  = \$370 ;
+            \$821  = \$376 ;
       endcase
     end
     if (rst) begin
-      \$805  = 16'h0000;
+      \$821  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$806  = h_cur4;
-    if (\$354 ) begin
+    \$822  = h_cur4;
+    if (\$360 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17339,17 +17524,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h01e:
             /* empty */;
         10'h01f:
-            \$806  = \$371 ;
+            \$822  = \$377 ;
       endcase
     end
     if (rst) begin
-      \$806  = 16'h0000;
+      \$822  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$807  = h_cur5;
-    if (\$354 ) begin
+    \$823  = h_cur5;
+    if (\$360 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17386,17 +17571,17 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h01f:
             /* empty */;
         10'h020:
-            \$807  = \$372 ;
+            \$823  = \$378 ;
       endcase
     end
     if (rst) begin
-      \$807  = 16'h0000;
+      \$823  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$808  = h_cur6;
-    if (\$354 ) begin
+    \$824  = h_cur6;
+    if (\$360 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17435,165 +17620,8 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
         10'h020:
             /* empty */;
         10'h021:
-            \$808  = \$373 ;
+            \$824  = \$379 ;
       endcase
-    end
-    if (rst) begin
-      \$808  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$809  = \$383 ;
-    if (rst) begin
-      \$809  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$810  = v_px;
-    if (local__latch) begin
-      \$810  = h_px;
-    end
-    if (rst) begin
-      \$810  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$811  = v_py;
-    if (local__latch) begin
-      \$811  = h_py;
-    end
-    if (rst) begin
-      \$811  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$812  = v_pz;
-    if (local__latch) begin
-      \$812  = h_pz;
-    end
-    if (rst) begin
-      \$812  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$813  = v_nx;
-    if (local__latch) begin
-      \$813  = h_nx;
-    end
-    if (rst) begin
-      \$813  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$814  = v_ny;
-    if (local__latch) begin
-      \$814  = h_ny;
-    end
-    if (rst) begin
-      \$814  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$815  = v_nz;
-    if (local__latch) begin
-      \$815  = h_nz;
-    end
-    if (rst) begin
-      \$815  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$816  = v_ox;
-    if (local__latch) begin
-      \$816  = h_ox;
-    end
-    if (rst) begin
-      \$816  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$817  = v_oy;
-    if (local__latch) begin
-      \$817  = h_oy;
-    end
-    if (rst) begin
-      \$817  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$818  = v_oz;
-    if (local__latch) begin
-      \$818  = h_oz;
-    end
-    if (rst) begin
-      \$818  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$819  = v_ax;
-    if (local__latch) begin
-      \$819  = h_ax;
-    end
-    if (rst) begin
-      \$819  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$820  = v_ay;
-    if (local__latch) begin
-      \$820  = h_ay;
-    end
-    if (rst) begin
-      \$820  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$821  = v_az;
-    if (local__latch) begin
-      \$821  = h_az;
-    end
-    if (rst) begin
-      \$821  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$822  = v_cur1;
-    if (local__latch) begin
-      \$822  = h_cur1;
-    end
-    if (rst) begin
-      \$822  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$823  = v_cur2;
-    if (local__latch) begin
-      \$823  = h_cur2;
-    end
-    if (rst) begin
-      \$823  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$824  = v_cur3;
-    if (local__latch) begin
-      \$824  = h_cur3;
     end
     if (rst) begin
       \$824  = 16'h0000;
@@ -17601,19 +17629,16 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$825  = v_cur4;
-    if (local__latch) begin
-      \$825  = h_cur4;
-    end
+    \$825  = \$389 ;
     if (rst) begin
-      \$825  = 16'h0000;
+      \$825  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$826  = v_cur5;
+    \$826  = v_px;
     if (local__latch) begin
-      \$826  = h_cur5;
+      \$826  = h_px;
     end
     if (rst) begin
       \$826  = 16'h0000;
@@ -17621,9 +17646,9 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
-    \$827  = v_cur6;
+    \$827  = v_py;
     if (local__latch) begin
-      \$827  = h_cur6;
+      \$827  = h_py;
     end
     if (rst) begin
       \$827  = 16'h0000;
@@ -17631,52 +17656,212 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$828  = v_pz;
+    if (local__latch) begin
+      \$828  = h_pz;
+    end
+    if (rst) begin
+      \$828  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$829  = v_nx;
+    if (local__latch) begin
+      \$829  = h_nx;
+    end
+    if (rst) begin
+      \$829  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$830  = v_ny;
+    if (local__latch) begin
+      \$830  = h_ny;
+    end
+    if (rst) begin
+      \$830  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$831  = v_nz;
+    if (local__latch) begin
+      \$831  = h_nz;
+    end
+    if (rst) begin
+      \$831  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$832  = v_ox;
+    if (local__latch) begin
+      \$832  = h_ox;
+    end
+    if (rst) begin
+      \$832  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$833  = v_oy;
+    if (local__latch) begin
+      \$833  = h_oy;
+    end
+    if (rst) begin
+      \$833  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$834  = v_oz;
+    if (local__latch) begin
+      \$834  = h_oz;
+    end
+    if (rst) begin
+      \$834  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$835  = v_ax;
+    if (local__latch) begin
+      \$835  = h_ax;
+    end
+    if (rst) begin
+      \$835  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$836  = v_ay;
+    if (local__latch) begin
+      \$836  = h_ay;
+    end
+    if (rst) begin
+      \$836  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$837  = v_az;
+    if (local__latch) begin
+      \$837  = h_az;
+    end
+    if (rst) begin
+      \$837  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$838  = v_cur1;
+    if (local__latch) begin
+      \$838  = h_cur1;
+    end
+    if (rst) begin
+      \$838  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$839  = v_cur2;
+    if (local__latch) begin
+      \$839  = h_cur2;
+    end
+    if (rst) begin
+      \$839  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$840  = v_cur3;
+    if (local__latch) begin
+      \$840  = h_cur3;
+    end
+    if (rst) begin
+      \$840  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$841  = v_cur4;
+    if (local__latch) begin
+      \$841  = h_cur4;
+    end
+    if (rst) begin
+      \$841  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$842  = v_cur5;
+    if (local__latch) begin
+      \$842  = h_cur5;
+    end
+    if (rst) begin
+      \$842  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
+    \$843  = v_cur6;
+    if (local__latch) begin
+      \$843  = h_cur6;
+    end
+    if (rst) begin
+      \$843  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_index = 7'h00;
-    if (\$457 ) begin
+    if (\$469 ) begin
       fw_index = bus__gab[8:2];
     end
-    if (\$489 ) begin
-      fw_index = { \$490 [1:0], bus__gab[5:1] };
+    if (\$501 ) begin
+      fw_index = { \$502 [1:0], bus__gab[5:1] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_part = 2'h0;
-    if (\$457 ) begin
+    if (\$469 ) begin
       fw_part = bus__gab[1:0];
     end
-    if (\$489 ) begin
+    if (\$501 ) begin
       fw_part = { 1'h0, bus__gab[0] };
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_last = 1'h0;
-    if (\$457 ) begin
-      fw_last = \$458 ;
+    if (\$469 ) begin
+      fw_last = \$470 ;
     end
-    if (\$489 ) begin
-      fw_last = \$493 ;
+    if (\$501 ) begin
+      fw_last = \$505 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_single = 1'h0;
-    if (\$457 ) begin
+    if (\$469 ) begin
       fw_single = 1'h0;
     end
-    if (\$489 ) begin
+    if (\$501 ) begin
       fw_single = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_is_input = 1'h0;
-    if (\$457 ) begin
-      fw_is_input = \$465 ;
+    if (\$469 ) begin
+      fw_is_input = \$477 ;
     end
-    if (\$489 ) begin
-      fw_is_input = \$504 ;
+    if (\$501 ) begin
+      fw_is_input = \$516 ;
     end
   end
   always @* begin
@@ -17740,7 +17925,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_0 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17752,7 +17937,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_1 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17766,7 +17951,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_2 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17782,7 +17967,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_3 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17800,7 +17985,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_4 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17820,7 +18005,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_5 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17842,7 +18027,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_6 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17866,7 +18051,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_7 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17892,7 +18077,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_8 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17920,7 +18105,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_9 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17950,7 +18135,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_10 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -17982,7 +18167,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_11 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18016,7 +18201,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_12 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18052,7 +18237,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_13 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18090,7 +18275,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_14 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18130,7 +18315,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_15 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18172,7 +18357,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_16 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18216,7 +18401,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     fw_clear_17 = 1'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18262,7 +18447,7 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     irq__clear = 3'h0;
-    if (\$691 ) begin
+    if (\$703 ) begin
       casez (decode_waddr)
         10'h008:
             /* empty */;
@@ -18310,170 +18495,171 @@ module \ikcordic_top.io (bus__gdb_w, bus__cs, bus__rd, bus__wr, start, clk, rst,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$18 ) begin end
     write_start = 1'h0;
-    if (\$698 ) begin
+    if (\$710 ) begin
       write_start = bus__gdb_w[0];
     end
   end
   assign fw_reissue_read = fw_read_stage[0];
-  assign status = { 5'h00, \$409 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
+  assign status = { 3'h0, trace_bad, local__status__fk_residual, \$419 , local__status__input_refused, local__status__out_of_limits, bus_err, local__status__invalid, local__status__unreachable, local__status__wrist_singular, local__status__shoulder_singular, local__status__err, local__status__done, local__status__busy };
   assign local__results__x_out__trace_addr = wp__addr;
   assign local__results__x_out__trace_en = wp__en;
-  assign wp__data = local__results__x_out__data;
-  assign local__results__y_out__trace_addr = \wp__addr$210 ;
-  assign local__results__y_out__trace_en = \wp__en$212 ;
-  assign \wp__data$214  = local__results__y_out__data;
-  assign local__results__z_out__trace_addr = \wp__addr$215 ;
-  assign local__results__z_out__trace_en = \wp__en$217 ;
-  assign \wp__data$219  = local__results__z_out__data;
-  assign local__results__r_out__trace_addr = \wp__addr$220 ;
-  assign local__results__r_out__trace_en = \wp__en$222 ;
-  assign \wp__data$224  = local__results__r_out__data;
-  assign rp__addr = \$683 [7:0];
-  assign read_row = \$683 [7:0];
-  assign trace_ren = rp__en;
-  assign \rp__addr$238  = \$683 [7:0];
-  assign \rp__en$239  = rp__en;
-  assign \rp__addr$240  = \$683 [7:0];
-  assign \rp__en$241  = rp__en;
-  assign \rp__addr$242  = \$683 [7:0];
-  assign \rp__en$243  = rp__en;
+  assign wp__data = { \$408 , local__results__x_out__data };
+  assign local__results__y_out__trace_addr = \wp__addr$216 ;
+  assign local__results__y_out__trace_en = \wp__en$218 ;
+  assign \wp__data$220  = { \$409 , local__results__y_out__data };
+  assign local__results__z_out__trace_addr = \wp__addr$221 ;
+  assign local__results__z_out__trace_en = \wp__en$223 ;
+  assign \wp__data$225  = { \$410 , local__results__z_out__data };
+  assign local__results__r_out__trace_addr = \wp__addr$226 ;
+  assign local__results__r_out__trace_en = \wp__en$228 ;
+  assign \wp__data$230  = { \$411 , local__results__r_out__data };
+  assign rp__addr = \$695 [7:0];
+  assign read_row = \$695 [7:0];
+  assign rp__en = trace_ren;
+  assign \rp__addr$244  = \$695 [7:0];
+  assign \rp__en$245  = trace_ren;
+  assign \rp__addr$246  = \$695 [7:0];
+  assign \rp__en$247  = trace_ren;
+  assign \rp__addr$248  = \$695 [7:0];
+  assign \rp__en$249  = trace_ren;
   assign raw = fw_held;
   assign single = fw_convert_single;
-  assign \code$248  = fw_read_value;
-  assign fw_write_addr = \$524 [9:0];
+  assign \code$254  = fw_read_value;
+  assign fw_write_addr = \$536 [9:0];
   assign local__refused = fw_refused_any;
   assign local__refused_input = fw_first;
-  assign \$147  = 1'h1;
-  assign \$148  = \$146 ;
-  assign \$411  = \$410 ;
-  assign \$412  = bus__gab[9];
-  assign \$417  = bus__gab[9];
-  assign \$426  = bus__gab[9];
-  assign \$441  = bus__gab[9];
-  assign \$162  = 1'h1;
-  assign \$163  = \$161 ;
-  assign \$170  = 1'h1;
-  assign \$171  = \$169 ;
-  assign \$295  = 8'h00;
-  assign \$296  = 8'h00;
-  assign \$297  = \$296 ;
-  assign \$298  = 8'h00;
-  assign \$299  = 8'h00;
-  assign \$300  = \$299 ;
-  assign \$301  = \$300 ;
-  assign \$303  = 8'h00;
-  assign \$304  = 8'h00;
-  assign \$305  = \$304 ;
-  assign \$306  = 8'h00;
-  assign \$307  = 8'h00;
-  assign \$308  = \$307 ;
-  assign \$309  = \$308 ;
-  assign \$310  = 8'h00;
-  assign \$311  = 8'h00;
-  assign \$312  = \$311 ;
-  assign \$313  = 8'h00;
-  assign \$314  = 8'h00;
-  assign \$315  = \$314 ;
-  assign \$316  = \$315 ;
-  assign \$317  = \$316 ;
-  assign \$322  = 1'h1;
-  assign \$323  = \$321 ;
-  assign \$325  = rp__data;
-  assign \$338  = 1'h1;
-  assign \$339  = fw_hit;
-  assign \$340  = 1'h0;
-  assign \$342  = 1'h1;
-  assign \$343  = \$341 ;
-  assign \$350  = 1'h1;
-  assign \$351  = \$349 ;
-  assign \$377  = 1'h1;
-  assign \$378  = \$376 ;
-  assign \$447  = \$446 ;
-  assign \$448  = bus__gab[9];
+  assign \$146  = rp__data;
+  assign \$153  = 1'h1;
+  assign \$154  = \$152 ;
+  assign \$423  = \$422 ;
+  assign \$424  = bus__gab[9];
+  assign \$429  = bus__gab[9];
+  assign \$438  = bus__gab[9];
   assign \$453  = bus__gab[9];
-  assign \$470  = bus__gab[9];
-  assign \$485  = bus__gab[9];
-  assign \$493  = bus__gab[0];
-  assign \$527  = rp__data;
-  assign \$533  = 1'h1;
-  assign \$534  = \$532 ;
-  assign \$543  = 8'h00;
-  assign \$554  = 8'h00;
-  assign \$561  = 8'h00;
-  assign \$569  = 8'h00;
-  assign \$576  = 8'h00;
-  assign \$585  = 8'h00;
-  assign \$592  = 8'h00;
-  assign \$600  = 8'h00;
-  assign \$601  = 8'h00;
-  assign \$602  = \$601 ;
-  assign \$617  = 8'h00;
-  assign \$618  = 8'h00;
-  assign \$619  = \$618 ;
-  assign \$620  = 8'h00;
-  assign \$621  = 8'h00;
-  assign \$622  = \$621 ;
-  assign \$623  = \$622 ;
-  assign \$624  = 8'h00;
-  assign \$625  = 8'h00;
-  assign \$626  = \$625 ;
-  assign \$627  = 8'h00;
-  assign \$628  = 8'h00;
-  assign \$629  = \$628 ;
-  assign \$630  = \$629 ;
+  assign \$168  = 1'h1;
+  assign \$169  = \$167 ;
+  assign \$176  = 1'h1;
+  assign \$177  = \$175 ;
+  assign \$301  = 8'h00;
+  assign \$302  = 8'h00;
+  assign \$303  = \$302 ;
+  assign \$304  = 8'h00;
+  assign \$305  = 8'h00;
+  assign \$306  = \$305 ;
+  assign \$307  = \$306 ;
+  assign \$309  = 8'h00;
+  assign \$310  = 8'h00;
+  assign \$311  = \$310 ;
+  assign \$312  = 8'h00;
+  assign \$313  = 8'h00;
+  assign \$314  = \$313 ;
+  assign \$315  = \$314 ;
+  assign \$316  = 8'h00;
+  assign \$317  = 8'h00;
+  assign \$318  = \$317 ;
+  assign \$319  = 8'h00;
+  assign \$320  = 8'h00;
+  assign \$321  = \$320 ;
+  assign \$322  = \$321 ;
+  assign \$323  = \$322 ;
+  assign \$328  = 1'h1;
+  assign \$329  = \$327 ;
+  assign \$331  = rp__data;
+  assign \$344  = 1'h1;
+  assign \$345  = fw_hit;
+  assign \$346  = 1'h0;
+  assign \$348  = 1'h1;
+  assign \$349  = \$347 ;
+  assign \$356  = 1'h1;
+  assign \$357  = \$355 ;
+  assign \$383  = 1'h1;
+  assign \$384  = \$382 ;
+  assign \$459  = \$458 ;
+  assign \$460  = bus__gab[9];
+  assign \$465  = bus__gab[9];
+  assign \$482  = bus__gab[9];
+  assign \$497  = bus__gab[9];
+  assign \$505  = bus__gab[0];
+  assign \$539  = rp__data;
+  assign \$545  = 1'h1;
+  assign \$546  = \$544 ;
+  assign \$555  = 8'h00;
+  assign \$566  = 8'h00;
+  assign \$573  = 8'h00;
+  assign \$581  = 8'h00;
+  assign \$588  = 8'h00;
+  assign \$597  = 8'h00;
+  assign \$604  = 8'h00;
+  assign \$612  = 8'h00;
+  assign \$613  = 8'h00;
+  assign \$614  = \$613 ;
+  assign \$629  = 8'h00;
+  assign \$630  = 8'h00;
   assign \$631  = \$630 ;
   assign \$632  = 8'h00;
   assign \$633  = 8'h00;
   assign \$634  = \$633 ;
-  assign \$635  = 8'h00;
+  assign \$635  = \$634 ;
   assign \$636  = 8'h00;
-  assign \$637  = \$636 ;
+  assign \$637  = 8'h00;
   assign \$638  = \$637 ;
   assign \$639  = 8'h00;
   assign \$640  = 8'h00;
   assign \$641  = \$640 ;
-  assign \$642  = 8'h00;
-  assign \$643  = 8'h00;
-  assign \$644  = \$643 ;
-  assign \$645  = \$644 ;
+  assign \$642  = \$641 ;
+  assign \$643  = \$642 ;
+  assign \$644  = 8'h00;
+  assign \$645  = 8'h00;
   assign \$646  = \$645 ;
-  assign \$647  = \$646 ;
+  assign \$647  = 8'h00;
   assign \$648  = 8'h00;
-  assign \$649  = 8'h00;
+  assign \$649  = \$648 ;
   assign \$650  = \$649 ;
   assign \$651  = 8'h00;
   assign \$652  = 8'h00;
   assign \$653  = \$652 ;
-  assign \$654  = \$653 ;
+  assign \$654  = 8'h00;
   assign \$655  = 8'h00;
-  assign \$656  = 8'h00;
+  assign \$656  = \$655 ;
   assign \$657  = \$656 ;
-  assign \$658  = 8'h00;
-  assign \$659  = 8'h00;
-  assign \$660  = \$659 ;
-  assign \$661  = \$660 ;
+  assign \$658  = \$657 ;
+  assign \$659  = \$658 ;
+  assign \$660  = 8'h00;
+  assign \$661  = 8'h00;
   assign \$662  = \$661 ;
   assign \$663  = 8'h00;
   assign \$664  = 8'h00;
   assign \$665  = \$664 ;
-  assign \$666  = 8'h00;
+  assign \$666  = \$665 ;
   assign \$667  = 8'h00;
-  assign \$668  = \$667 ;
+  assign \$668  = 8'h00;
   assign \$669  = \$668 ;
   assign \$670  = 8'h00;
   assign \$671  = 8'h00;
   assign \$672  = \$671 ;
-  assign \$673  = 8'h00;
-  assign \$674  = 8'h00;
-  assign \$675  = \$674 ;
-  assign \$676  = \$675 ;
+  assign \$673  = \$672 ;
+  assign \$674  = \$673 ;
+  assign \$675  = 8'h00;
+  assign \$676  = 8'h00;
   assign \$677  = \$676 ;
-  assign \$678  = \$677 ;
-  assign \$679  = \$678 ;
-  assign \$687  = 1'h1;
-  assign \$688  = \$686 ;
-  assign \$695  = 1'h1;
-  assign \$696  = \$694 ;
+  assign \$678  = 8'h00;
+  assign \$679  = 8'h00;
+  assign \$680  = \$679 ;
+  assign \$681  = \$680 ;
+  assign \$682  = 8'h00;
+  assign \$683  = 8'h00;
+  assign \$684  = \$683 ;
+  assign \$685  = 8'h00;
+  assign \$686  = 8'h00;
+  assign \$687  = \$686 ;
+  assign \$688  = \$687 ;
+  assign \$689  = \$688 ;
+  assign \$690  = \$689 ;
+  assign \$691  = \$690 ;
+  assign \$699  = 1'h1;
+  assign \$700  = \$698 ;
+  assign \$707  = 1'h1;
+  assign \$708  = \$706 ;
 endmodule
 
 (* generator = "Amaranth" *)

@@ -3601,13 +3601,13 @@ entity ikcordic_axil is
 end entity ikcordic_axil;
 
 architecture rtl of ikcordic_axil is
-  type coproc_io_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type coproc_io_trace_r_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal coproc_io_trace_r_out : coproc_io_trace_r_out_t := (others => (others => '0'));
-  type coproc_io_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type coproc_io_trace_x_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal coproc_io_trace_x_out : coproc_io_trace_x_out_t := (others => (others => '0'));
-  type coproc_io_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type coproc_io_trace_y_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal coproc_io_trace_y_out : coproc_io_trace_y_out_t := (others => (others => '0'));
-  type coproc_io_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type coproc_io_trace_z_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal coproc_io_trace_z_out : coproc_io_trace_z_out_t := (others => (others => '0'));
   signal aw_addr : unsigned(9 downto 0) := "0000000000";
   signal aw_full : std_logic := '0';
@@ -3897,6 +3897,47 @@ architecture rtl of ikcordic_axil is
   signal coproc_cm_a_c_par_mux_10 : std_logic;
   signal coproc_cm_a_c_par_next : std_logic;
   signal coproc_cm_any : std_logic := '0';
+  signal coproc_cm_branch_perr : unsigned(7 downto 0) := "00000000";
+  signal coproc_cm_branch_perr_or : std_logic;
+  signal coproc_cm_branch_perr_or_2 : std_logic;
+  signal coproc_cm_branch_perr_or_3 : std_logic;
+  signal coproc_cm_branch_perr_or_4 : std_logic;
+  signal coproc_cm_branch_perr_or_5 : std_logic;
+  signal coproc_cm_branch_perr_or_6 : std_logic;
+  signal coproc_cm_branch_perr_or_7 : std_logic;
+  signal coproc_cm_branch_perr_or_8 : std_logic;
+  signal coproc_cm_branch_perr_or_9 : std_logic;
+  signal coproc_cm_branch_perr_or_10 : std_logic;
+  signal coproc_cm_branch_perr_or_11 : std_logic;
+  signal coproc_cm_branch_perr_or_12 : std_logic;
+  signal coproc_cm_branch_perr_or_13 : std_logic;
+  signal coproc_cm_branch_perr_or_14 : std_logic;
+  signal coproc_cm_branch_perr_or_15 : std_logic;
+  signal coproc_cm_branch_perr_or_16 : std_logic;
+  signal coproc_cm_branch_perr_or_17 : std_logic;
+  signal coproc_cm_branch_perr_or_18 : std_logic;
+  signal coproc_cm_branch_perr_or_19 : std_logic;
+  signal coproc_cm_branch_perr_or_20 : std_logic;
+  signal coproc_cm_branch_perr_or_21 : std_logic;
+  signal coproc_cm_branch_perr_or_22 : std_logic;
+  signal coproc_cm_branch_perr_or_23 : std_logic;
+  signal coproc_cm_branch_perr_or_24 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_2 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_3 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_4 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_5 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_6 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_7 : std_logic;
+  signal coproc_cm_branch_perr_reduce_xor_8 : std_logic;
+  signal coproc_cm_branch_perr_xor : std_logic;
+  signal coproc_cm_branch_perr_xor_2 : std_logic;
+  signal coproc_cm_branch_perr_xor_3 : std_logic;
+  signal coproc_cm_branch_perr_xor_4 : std_logic;
+  signal coproc_cm_branch_perr_xor_5 : std_logic;
+  signal coproc_cm_branch_perr_xor_6 : std_logic;
+  signal coproc_cm_branch_perr_xor_7 : std_logic;
+  signal coproc_cm_branch_perr_xor_8 : std_logic;
   signal coproc_cm_c_x_from_file : std_logic := '0';
   signal coproc_cm_c_x_from_file_mux : std_logic;
   signal coproc_cm_c_x_from_file_mux_2 : std_logic;
@@ -4315,8 +4356,8 @@ architecture rtl of ikcordic_axil is
   signal coproc_cm_local_status_done_reduce_bool : std_logic;
   signal coproc_cm_local_status_err : std_logic := '0';
   signal coproc_cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cm_local_status_err_code_add : unsigned(9 downto 0);
-  signal coproc_cm_local_status_err_code_add_2 : unsigned(6 downto 0);
+  signal coproc_cm_local_status_err_code_add : unsigned(6 downto 0);
+  signal coproc_cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal coproc_cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_2 : unsigned(2 downto 0);
   signal coproc_cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
@@ -4340,14 +4381,30 @@ architecture rtl of ikcordic_axil is
   signal coproc_cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_joints_0_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_1_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_1_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_1_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_2 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cm_local_status_joints_2_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_3_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_3_mux_6 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_3_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_4_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_4_mux_2 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_4_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cm_local_status_joints_5_mux : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_2 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_3 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_4 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_5 : unsigned(15 downto 0);
+  signal coproc_cm_local_status_joints_5_mux_6 : unsigned(15 downto 0);
   signal coproc_cm_local_status_joints_5_next : unsigned(15 downto 0);
   signal coproc_cm_local_status_out_of_limits : std_logic := '0';
   signal coproc_cm_local_status_out_of_limits_ne : std_logic;
@@ -4540,10 +4597,10 @@ architecture rtl of ikcordic_axil is
   signal coproc_interrupt_regs_pending_next : unsigned(2 downto 0);
   signal coproc_interrupt_regs_pending_not : unsigned(2 downto 0);
   signal coproc_interrupt_regs_pending_not_2 : unsigned(2 downto 0);
-  signal coproc_io_0 : unsigned(15 downto 0);
-  signal coproc_io_1 : unsigned(15 downto 0);
-  signal coproc_io_2 : unsigned(15 downto 0);
-  signal coproc_io_3 : unsigned(15 downto 0);
+  signal coproc_io_0 : unsigned(16 downto 0);
+  signal coproc_io_1 : unsigned(16 downto 0);
+  signal coproc_io_2 : unsigned(16 downto 0);
+  signal coproc_io_3 : unsigned(16 downto 0);
   signal coproc_io_bus_acked : std_logic := '0';
   signal coproc_io_bus_acked_next : std_logic;
   signal coproc_io_bus_err : std_logic := '0';
@@ -5056,6 +5113,17 @@ architecture rtl of ikcordic_axil is
   signal coproc_io_to_fixed_t_reduce_or : std_logic;
   signal coproc_io_to_fixed_top : unsigned(16 downto 0) := "00000000000000000";
   signal coproc_io_to_fixed_top_mux : unsigned(16 downto 0);
+  signal coproc_io_trace_bad : std_logic;
+  signal coproc_io_trace_bad_and : std_logic;
+  signal coproc_io_trace_bad_reduce_xor : std_logic;
+  signal coproc_io_trace_perr : std_logic := '0';
+  signal coproc_io_trace_perr_mux : std_logic;
+  signal coproc_io_trace_perr_next : std_logic;
+  signal coproc_io_trace_read : std_logic := '0';
+  signal coproc_io_trace_seen : unsigned(16 downto 0) := "00000000000000000";
+  signal coproc_io_trace_seen_next : unsigned(16 downto 0);
+  signal coproc_io_trace_seen_valid : std_logic := '0';
+  signal coproc_io_trace_seen_valid_next : std_logic;
   signal coproc_io_v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_v_ay : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_io_v_az : unsigned(15 downto 0) := "0000000000000000";
@@ -5144,8 +5212,8 @@ architecture rtl of ikcordic_axil is
   signal t57 : std_logic;
   signal t58 : std_logic;
   signal t59 : std_logic;
-  signal t60 : unsigned(2 downto 0);
-  signal t61 : unsigned(7 downto 0);
+  signal t60 : unsigned(7 downto 0);
+  signal t61 : unsigned(2 downto 0);
   signal t62 : std_logic;
   signal t63 : std_logic;
   signal t64 : std_logic;
@@ -5170,10 +5238,10 @@ architecture rtl of ikcordic_axil is
   signal t83 : std_logic;
   signal t84 : std_logic;
   signal t85 : std_logic;
-  signal t86 : unsigned(15 downto 0);
+  signal t86 : std_logic;
   signal t87 : std_logic;
   signal t88 : std_logic;
-  signal t89 : std_logic;
+  signal t89 : unsigned(15 downto 0);
   signal t90 : std_logic;
   signal t91 : std_logic;
   signal t92 : std_logic;
@@ -5247,7 +5315,7 @@ architecture rtl of ikcordic_axil is
   signal t160 : std_logic;
   signal t161 : std_logic;
   signal t162 : std_logic;
-  signal t163 : unsigned(1 downto 0);
+  signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
@@ -5261,16 +5329,16 @@ architecture rtl of ikcordic_axil is
   signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
-  signal t177 : std_logic;
-  signal t178 : std_logic;
-  signal t179 : std_logic;
+  signal t177 : unsigned(1 downto 0);
+  signal t178 : unsigned(15 downto 0);
+  signal t179 : unsigned(15 downto 0);
   signal t180 : std_logic;
-  signal t181 : unsigned(15 downto 0);
-  signal t182 : unsigned(15 downto 0);
-  signal t183 : unsigned(15 downto 0);
-  signal t184 : unsigned(15 downto 0);
-  signal t185 : unsigned(15 downto 0);
-  signal t186 : unsigned(15 downto 0);
+  signal t181 : std_logic;
+  signal t182 : std_logic;
+  signal t183 : std_logic;
+  signal t184 : std_logic;
+  signal t185 : std_logic;
+  signal t186 : std_logic;
   signal t187 : std_logic;
   signal t188 : std_logic;
   signal t189 : std_logic;
@@ -5278,18 +5346,18 @@ architecture rtl of ikcordic_axil is
   signal t191 : std_logic;
   signal t192 : std_logic;
   signal t193 : std_logic;
-  signal t194 : unsigned(15 downto 0);
-  signal t195 : unsigned(15 downto 0);
-  signal t196 : unsigned(15 downto 0);
-  signal t197 : unsigned(15 downto 0);
-  signal t198 : unsigned(15 downto 0);
-  signal t199 : unsigned(15 downto 0);
-  signal t200 : unsigned(15 downto 0);
-  signal t201 : unsigned(15 downto 0);
-  signal t202 : unsigned(15 downto 0);
-  signal t203 : unsigned(15 downto 0);
-  signal t204 : unsigned(15 downto 0);
-  signal t205 : unsigned(15 downto 0);
+  signal t194 : std_logic;
+  signal t195 : std_logic;
+  signal t196 : std_logic;
+  signal t197 : std_logic;
+  signal t198 : std_logic;
+  signal t199 : std_logic;
+  signal t200 : std_logic;
+  signal t201 : std_logic;
+  signal t202 : std_logic;
+  signal t203 : std_logic;
+  signal t204 : std_logic;
+  signal t205 : std_logic;
   signal t206 : std_logic;
   signal t207 : std_logic;
   signal t208 : std_logic;
@@ -5417,10 +5485,10 @@ architecture rtl of ikcordic_axil is
   signal t330 : std_logic;
   signal t331 : std_logic;
   signal t332 : std_logic;
-  signal t333 : std_logic;
-  signal t334 : std_logic;
+  signal t333 : unsigned(16 downto 0);
+  signal t334 : unsigned(16 downto 0);
   signal t335 : std_logic;
-  signal t336 : std_logic;
+  signal t336 : unsigned(15 downto 0);
   signal t337 : std_logic;
   signal t338 : std_logic;
   signal t339 : std_logic;
@@ -5429,15 +5497,15 @@ architecture rtl of ikcordic_axil is
   signal t342 : std_logic;
   signal t343 : std_logic;
   signal t344 : std_logic;
-  signal t345 : unsigned(15 downto 0);
-  signal t346 : unsigned(15 downto 0);
-  signal t347 : unsigned(15 downto 0);
+  signal t345 : std_logic;
+  signal t346 : std_logic;
+  signal t347 : std_logic;
   signal t348 : std_logic;
   signal t349 : std_logic;
   signal t350 : std_logic;
   signal t351 : std_logic;
   signal t352 : std_logic;
-  signal t353 : unsigned(15 downto 0);
+  signal t353 : std_logic;
   signal t354 : std_logic;
   signal t355 : std_logic;
   signal t356 : std_logic;
@@ -5755,16 +5823,16 @@ architecture rtl of ikcordic_axil is
   signal t668 : std_logic;
   signal t669 : std_logic;
   signal t670 : std_logic;
-  signal t671 : std_logic;
-  signal t672 : std_logic;
-  signal t673 : std_logic;
-  signal t674 : std_logic;
-  signal t675 : std_logic;
-  signal t676 : std_logic;
-  signal t677 : std_logic;
-  signal t678 : std_logic;
-  signal t679 : std_logic;
-  signal t680 : std_logic;
+  signal t671 : unsigned(1 downto 0);
+  signal t672 : unsigned(5 downto 0);
+  signal t673 : unsigned(5 downto 0);
+  signal t674 : unsigned(5 downto 0);
+  signal t675 : unsigned(5 downto 0);
+  signal t676 : unsigned(63 downto 0);
+  signal t677 : unsigned(5 downto 0);
+  signal t678 : unsigned(5 downto 0);
+  signal t679 : unsigned(5 downto 0);
+  signal t680 : unsigned(5 downto 0);
   signal t681 : std_logic;
   signal t682 : std_logic;
   signal t683 : std_logic;
@@ -5772,31 +5840,14 @@ architecture rtl of ikcordic_axil is
   signal t685 : std_logic;
   signal t686 : std_logic;
   signal t687 : std_logic;
-  signal t688 : unsigned(1 downto 0);
-  signal t689 : unsigned(5 downto 0);
-  signal t690 : unsigned(5 downto 0);
-  signal t691 : unsigned(5 downto 0);
-  signal t692 : unsigned(5 downto 0);
-  signal t693 : unsigned(63 downto 0);
-  signal t694 : unsigned(5 downto 0);
-  signal t695 : unsigned(5 downto 0);
-  signal t696 : unsigned(5 downto 0);
-  signal t697 : unsigned(5 downto 0);
-  signal t698 : std_logic;
-  signal t699 : std_logic;
-  signal t700 : std_logic;
-  signal t701 : std_logic;
-  signal t702 : std_logic;
-  signal t703 : std_logic;
-  signal t704 : std_logic;
-  signal t705 : std_logic;
-  signal t706 : std_logic;
-  signal t707 : unsigned(16 downto 0);
-  signal t708 : unsigned(16 downto 0);
-  signal t709 : unsigned(16 downto 0);
-  signal t710 : unsigned(16 downto 0);
-  signal t711 : std_logic;
-  signal t712 : std_logic;
+  signal t688 : std_logic;
+  signal t689 : std_logic;
+  signal t690 : unsigned(16 downto 0);
+  signal t691 : unsigned(16 downto 0);
+  signal t692 : unsigned(16 downto 0);
+  signal t693 : unsigned(16 downto 0);
+  signal t694 : std_logic;
+  signal t695 : std_logic;
   signal w_full : std_logic := '0';
   signal w_full_mux : std_logic;
   signal w_full_next : std_logic;
@@ -5942,7 +5993,20 @@ begin
   bridge_access_low_mux <= '0' when bridge_access_low = '1' else t58;
   t59 <= '0' when t53 = '1' else bridge_resp_valid;
   bridge_resp_valid_mux <= t59 when bridge_access_low = '1' else '1';
-  t342 <= not bridge_rd;
+  t326 <= not bridge_rd;
+  bridge_hold <= coproc_io_bus_first or coproc_io_fw_hold;
+  t57 <= not bridge_hold;
+  t55 <= bridge_access and t57;
+  bridge_access_gap_not <= not t55;
+  bridge_access_gap_reduce_or <= '1' when unsigned'(rst & bridge_access_gap_not) /= 0 else '0';
+  bridge_access_low_next <= bridge_access_low_mux when t55 = '1' else t58;
+  bridge_access_reduce_or <= '1' when unsigned'(t55 & rst) /= 0 else '0';
+  bridge_resp_payload_reduce_and <= '1' when unsigned'(t49 & t55) = unsigned'("11") else '0';
+  bridge_resp_valid_next <= bridge_resp_valid_mux when t55 = '1' else t59;
+  t265 <= coproc_io_bus_first and bridge_wr;
+  t266 <= t265 and t326;
+  t267 <= t266 and t327;
+  bridge_fault_and <= coproc_io_write_start and coproc_cm_local_status_busy;
   bridge_gdb_r <= coproc_io_fw_read_data when coproc_io_gdb_from_float = '1' else coproc_io_from_fixed_code_next;
   bridge_resp_payload_mux <= unsigned'(bridge_gdb_r(15) &
         bridge_gdb_r) when bridge_access_signed = '1' else unsigned'("0" & bridge_gdb_r);
@@ -5954,32 +6018,19 @@ begin
         bridge_resp_payload_mux(16) & bridge_resp_payload_mux(16) & bridge_resp_payload_mux(16) &
         bridge_resp_payload_mux(16) & bridge_resp_payload_mux(16) & bridge_resp_payload_mux);
   bridge_resp_payload_mux_3 <= unsigned'("00000000000000000000000000000000") when bridge_access_write = '1' else bridge_resp_payload_mux_2;
-  bridge_hold <= coproc_io_bus_first or coproc_io_fw_hold;
-  t57 <= not bridge_hold;
-  t55 <= bridge_access and t57;
-  bridge_access_gap_not <= not t55;
-  bridge_access_gap_reduce_or <= '1' when unsigned'(rst & bridge_access_gap_not) /= 0 else '0';
-  bridge_access_low_next <= bridge_access_low_mux when t55 = '1' else t58;
-  bridge_access_reduce_or <= '1' when unsigned'(t55 & rst) /= 0 else '0';
-  bridge_resp_payload_reduce_and <= '1' when unsigned'(t49 & t55) = unsigned'("11") else '0';
-  bridge_resp_valid_next <= bridge_resp_valid_mux when t55 = '1' else t59;
-  t277 <= coproc_io_bus_first and bridge_wr;
-  t278 <= t277 and t342;
-  t279 <= t278 and t344;
-  bridge_fault_and <= coproc_io_write_start and coproc_cm_local_status_busy;
-  t365 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
-  t5 <= '1' when unsigned'(t365 & t385 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 &
-        t374 & t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384) /= 0 else '0';
-  t684 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
-  t227 <= t279 and t339;
-  t348 <= t227 or coproc_io_fw_reissue_write;
-  t682 <= '1' when t351 = '1' else t684;
-  t683 <= t682 when t280 = '1' else t684;
-  t681 <= '1' when t223 = '1' else t683;
-  t386 <= t681 when t7 = '1' else '1';
-  t680 <= t386 when coproc_io_rp_en = '1' else t681;
-  bridge_fault_mux <= t680 when t5 = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t348 = '1' else t680;
+  t348 <= '1' when coproc_io_decode_waddr = unsigned'("0000000100") else '0';
+  t6 <= '1' when unsigned'(t348 & t368 & t349 & t350 & t351 & t352 & t353 & t354 & t355 & t356 &
+        t357 & t358 & t359 & t360 & t361 & t362 & t363 & t364 & t365 & t366 & t367) /= 0 else '0';
+  t667 <= '0' when coproc_io_bus_first = '1' else bridge_fault;
+  t216 <= t267 and t325;
+  t331 <= t216 or coproc_io_fw_reissue_write;
+  t665 <= '1' when t330 = '1' else t667;
+  t666 <= t665 when t268 = '1' else t667;
+  t664 <= '1' when t210 = '1' else t666;
+  t369 <= t664 when t7 = '1' else '1';
+  t663 <= t369 when coproc_io_rp_en = '1' else t664;
+  bridge_fault_mux <= t663 when t6 = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t331 = '1' else t663;
   bridge_fault_next <= '1' when bridge_fault_and = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
@@ -6134,6 +6185,22 @@ begin
   coproc_cm_a_c_par_mux_9 <= coproc_cm_a_c_par_mux_7 when coproc_cm_word(31) = '1' else coproc_cm_a_c_par_mux_8;
   coproc_cm_a_c_par_mux_10 <= coproc_cm_a_c_par_mux_6 when coproc_cm_word(32) = '1' else coproc_cm_a_c_par_mux_9;
   coproc_cm_a_c_par_next <= coproc_cm_a_c_par_mux_3 when coproc_cm_word(33) = '1' else coproc_cm_a_c_par_mux_10;
+  coproc_cm_branch_perr_reduce_xor <= '1' when ikc_reduce_xor(coproc_cm_local_file_14) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_2 <= '1' when ikc_reduce_xor(coproc_cm_local_file_23) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_3 <= '1' when ikc_reduce_xor(coproc_cm_local_file_24) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_4 <= '1' when ikc_reduce_xor(coproc_cm_local_file_25) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_5 <= '1' when ikc_reduce_xor(coproc_cm_local_file_27) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_6 <= '1' when ikc_reduce_xor(coproc_cm_local_file_28) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_7 <= '1' when ikc_reduce_xor(coproc_cm_local_file_11) = '1' else '0';
+  coproc_cm_branch_perr_reduce_xor_8 <= '1' when ikc_reduce_xor(coproc_cm_local_file_16) = '1' else '0';
+  coproc_cm_branch_perr_xor <= coproc_cm_branch_perr_reduce_xor xor coproc_cm_local_file_parity_14;
+  coproc_cm_branch_perr_xor_2 <= coproc_cm_branch_perr_reduce_xor_2 xor coproc_cm_local_file_parity_23;
+  coproc_cm_branch_perr_xor_3 <= coproc_cm_branch_perr_reduce_xor_3 xor coproc_cm_local_file_parity_24;
+  coproc_cm_branch_perr_xor_4 <= coproc_cm_branch_perr_reduce_xor_4 xor coproc_cm_local_file_parity_25;
+  coproc_cm_branch_perr_xor_5 <= coproc_cm_branch_perr_reduce_xor_5 xor coproc_cm_local_file_parity_27;
+  coproc_cm_branch_perr_xor_6 <= coproc_cm_branch_perr_reduce_xor_6 xor coproc_cm_local_file_parity_28;
+  coproc_cm_branch_perr_xor_7 <= coproc_cm_branch_perr_reduce_xor_7 xor coproc_cm_local_file_parity_11;
+  coproc_cm_branch_perr_xor_8 <= coproc_cm_branch_perr_reduce_xor_8 xor coproc_cm_local_file_parity_16;
   coproc_cm_c_x_from_file_mux <= '0' when coproc_cm_word(2) = '1' else '1';
   coproc_cm_c_x_from_file_mux_2 <= coproc_cm_c_x_from_file_mux when coproc_cm_word(3) = '1' else '1';
   coproc_cm_c_x_from_file_mux_3 <= coproc_cm_c_x_from_file_mux_2 when coproc_cm_word(4) = '1' else '1';
@@ -6318,7 +6385,7 @@ begin
   coproc_cm_local_results_z_out_file_en <= coproc_cm_chooser_run and coproc_cm_word(71);
   coproc_cm_local_results_z_out_trace_en <= coproc_cm_chooser_run and coproc_cm_word(70);
   coproc_cm_local_status_cycles_add <= coproc_cm_local_status_cycles + unsigned'("0000000000000001");
-  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
+  coproc_cm_local_status_err_code_add <= unsigned'("0100000") + resize(coproc_cm_local_refused_input, 7);
   coproc_cm_local_status_err_code_mux <= unsigned'("011") when coproc_cm_local_file_1(15) = '1' else unsigned'("100");
   coproc_cm_local_status_input_refused_next <= '1' when coproc_cm_fsm_state = unsigned'("001") else '0';
   coproc_cm_local_status_invalid_next <= '1' when coproc_cm_fsm_state = unsigned'("101") else '0';
@@ -6328,7 +6395,24 @@ begin
   coproc_cm_local_status_invalid_ne <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
         coproc_cm_local_file_1(15)) /= unsigned'("10") else '0';
   coproc_cm_local_status_joints_0_next <= coproc_cm_local_file_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_5;
+  coproc_cm_local_status_joints_1_mux <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
+  coproc_cm_local_status_joints_1_mux_2 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
+  coproc_cm_local_status_joints_1_next <= coproc_cm_local_status_joints_1_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_1_mux_2;
   coproc_cm_local_status_joints_2_next <= coproc_cm_local_file_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_22;
+  coproc_cm_local_status_joints_3_mux <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
+  coproc_cm_local_status_joints_3_mux_2 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
+  coproc_cm_local_status_joints_3_mux_3 <= coproc_cm_local_status_joints_3_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_2;
+  coproc_cm_local_status_joints_3_mux_4 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
+  coproc_cm_local_status_joints_3_mux_5 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
+  coproc_cm_local_status_joints_3_mux_6 <= coproc_cm_local_status_joints_3_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_3_mux_5;
+  coproc_cm_local_status_joints_3_next <= coproc_cm_local_status_joints_3_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_3_mux_6;
+  coproc_cm_local_status_joints_5_mux <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
+  coproc_cm_local_status_joints_5_mux_2 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
+  coproc_cm_local_status_joints_5_mux_3 <= coproc_cm_local_status_joints_5_mux when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_2;
+  coproc_cm_local_status_joints_5_mux_4 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
+  coproc_cm_local_status_joints_5_mux_5 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
+  coproc_cm_local_status_joints_5_mux_6 <= coproc_cm_local_status_joints_5_mux_4 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_status_joints_5_mux_5;
+  coproc_cm_local_status_joints_5_next <= coproc_cm_local_status_joints_5_mux_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_5_mux_6;
   coproc_cm_local_status_out_of_limits_ne <= '1' when unsigned'(coproc_cm_any &
         coproc_cm_local_status_invalid_next) /= unsigned'("11") else '0';
   coproc_cm_local_status_shoulder_singular_next <= coproc_cm_local_file_6(15) when coproc_cm_local_status_invalid_next = '1' else '0';
@@ -6564,20 +6648,20 @@ begin
         rst) /= 0 else '0';
   coproc_io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         coproc_io_to_fixed_raw64(51 downto 36));
-  t6 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+  coproc_io_trace_bad_reduce_xor <= '1' when ikc_reduce_xor(coproc_io_trace_seen) = '1' else '0';
+  coproc_io_trace_bad_and <= coproc_io_trace_seen_valid and coproc_io_trace_bad_reduce_xor;
+  coproc_io_trace_bad <= coproc_io_trace_perr or coproc_io_trace_bad_and;
+  coproc_io_trace_seen_valid_next <= coproc_io_trace_read and coproc_io_gdb_from_trace;
+  t5 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t20 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
-        coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
-  t26 <= '1' when unsigned'(coproc_cm_any &
+  t10 <= '1' when unsigned'(coproc_cm_any &
         coproc_cm_local_status_invalid_next) /= unsigned'("01") else '0';
+  t12 <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
+        coproc_cm_local_file_1(15)) /= unsigned'("11") else '0';
   coproc_io_h_px_next <= coproc_io_code when coproc_io_fw_reissue_write = '1' else bridge_gdb_w;
-  t60 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
-  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t60(1 downto 0), 8);
-  coproc_cm_trace_off_next <= t60 + resize(coproc_cm_word(77 downto 77), 3);
-  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
-  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
-  t61 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_rom_addr_add <= t61 + unsigned'("00000001");
+  coproc_io_trace_perr_mux <= '0' when bridge_gdb_w(1) = '1' else coproc_io_trace_bad;
+  t60 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_rom_addr_add <= t60 + unsigned'("00000001");
   coproc_cm_rom_addr <= coproc_cm_rom_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00000001");
   coproc_cm_rom_word_eq <= '1' when coproc_cm_rom_addr = unsigned'("11001100") else '0';
   coproc_cm_rom_word_eq_2 <= '1' when coproc_cm_rom_addr = unsigned'("11001001") else '0';
@@ -7053,116 +7137,118 @@ begin
         coproc_cm_rom_word_eq_35 & coproc_cm_rom_word_eq_34 & coproc_cm_rom_word_eq_33 &
         coproc_cm_rom_word_eq_32 & coproc_cm_rom_word_eq_31 &
         coproc_cm_rom_word_eq_30) /= 0 else '0';
-  coproc_cm_step_next <= t61 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
-  t63 <= coproc_cm_word(34) and coproc_cordic_err;
-  t65 <= coproc_cm_word(45) and coproc_arith_err;
-  t67 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t62 <= t65 and t67;
-  t68 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t64 <= t63 and t68;
-  coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t64 = '1' else coproc_cm_word(55 downto 48);
-  coproc_cm_local_status_err_code_add <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
-  t69 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t70 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t71 <= t64 or t62;
-  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t71 = '1' else unsigned'("11");
-  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
-        t71) /= unsigned'("10") else '0';
-  t82 <= t69 or t70;
-  coproc_arith_sclr_mux <= '1' when t82 = '1' else t71;
+  coproc_cm_step_next <= t60 when coproc_cm_chooser_run = '1' else unsigned'("00000000");
+  t61 <= resize(coproc_cm_trace_off_z_out, 3) + resize(coproc_cm_word(70 downto 70), 3);
+  coproc_cm_local_results_r_out_trace_addr <= coproc_cm_local_results_x_out_trace_addr + resize(t61(1 downto 0), 8);
+  coproc_cm_trace_off_next <= t61 + resize(coproc_cm_word(77 downto 77), 3);
+  coproc_cm_local_results_x_out_trace_addr_add <= coproc_cm_local_results_x_out_trace_addr + resize(coproc_cm_trace_off_next, 8);
+  coproc_cm_local_results_x_out_trace_addr_next <= coproc_cm_local_results_x_out_trace_addr_add when coproc_cm_chooser_run = '1' else unsigned'("00011111");
+  t63 <= coproc_cm_word(45) and coproc_arith_err;
+  t65 <= coproc_cm_word(34) and coproc_cordic_err;
+  t67 <= '1' when coproc_cm_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t68 <= '1' when coproc_cm_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t69 <= '1' when coproc_cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t64 <= t63 and t69;
+  t70 <= '1' when coproc_cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t62 <= t65 and t70;
+  coproc_cm_local_status_err_code_mux_7 <= coproc_cm_word(44 downto 37) when t62 = '1' else coproc_cm_word(55 downto 48);
+  coproc_cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(coproc_cm_local_status_err_code_mux_7, 10);
+  t79 <= t67 or t68;
+  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
+        t79) /= unsigned'("11") else '0';
+  t80 <= t62 or t64;
+  coproc_arith_sclr_mux <= '1' when t79 = '1' else t80;
   coproc_arith_sclr_mux_2 <= '1' when coproc_cm_file_perr = '1' else coproc_arith_sclr_mux;
   coproc_arith_sclr_next <= '1' when coproc_cm_parity_err = '1' else coproc_arith_sclr_mux_2;
-  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t82 = '1' else coproc_cm_fsm_state_mux_4;
+  coproc_cm_fsm_state_mux_4 <= unsigned'("00") when t80 = '1' else unsigned'("11");
+  coproc_cm_fsm_state_mux_5 <= unsigned'("00") when t79 = '1' else coproc_cm_fsm_state_mux_4;
   coproc_cm_fsm_state_mux_6 <= unsigned'("00") when coproc_cm_file_perr = '1' else coproc_cm_fsm_state_mux_5;
   coproc_cm_fsm_state_mux_7 <= unsigned'("00") when coproc_cm_parity_err = '1' else coproc_cm_fsm_state_mux_6;
   coproc_cm_fsm_state_ne <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err &
-        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t71 & t82) /= unsigned'("100000") else '0';
+        coproc_cm_file_perr & coproc_cm_fsm_state_eq & t80 & t79) /= unsigned'("100000") else '0';
   with coproc_cm_fsm_state select coproc_cm_fsm_state_next <=
       unsigned'("0" & coproc_cm_fsm_state_mux_8) when "000",
       unsigned'("0" & coproc_cm_fsm_state_mux_7) when "010",
       coproc_cm_fsm_state_mux_3 when "011",
       coproc_cm_fsm_state_mux when "100",
       unsigned'("000") when others;
-  coproc_cm_local_status_unreachable_ne <= '1' when unsigned'(coproc_cm_chooser_run &
-        t82) /= unsigned'("11") else '0';
-  t27 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t71 &
-        t82) /= unsigned'("10000") else '0';
-  t83 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
-  t84 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
-  coproc_cm_chooser_step <= '1' when unsigned'(t84 & t83) /= 0 else '0';
-  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t84 & t83 &
+  coproc_cm_local_status_unreachable_ne_2 <= '1' when unsigned'(coproc_cm_chooser_run &
+        t80) /= unsigned'("10") else '0';
+  t17 <= '1' when unsigned'(coproc_cm_chooser_run & coproc_cm_parity_err & coproc_cm_file_perr & t80 &
+        t79) /= unsigned'("10000") else '0';
+  t86 <= '1' when coproc_cm_fsm_state = unsigned'("100") else '0';
+  t87 <= '1' when coproc_cm_fsm_state = unsigned'("011") else '0';
+  coproc_cm_chooser_step <= '1' when unsigned'(t87 & t86) /= 0 else '0';
+  coproc_cm_local_status_cycles_reduce_or <= '1' when unsigned'(coproc_cm_chooser_run & t87 & t86 &
         coproc_cm_local_status_input_refused_next &
         coproc_cm_local_status_invalid_next) /= 0 else '0';
-  t85 <= '1' when coproc_cm_fsm_state = 0 else '0';
-  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t85 = '1' else coproc_cm_local_status_cycles_add;
-  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t85 &
+  t88 <= '1' when coproc_cm_fsm_state = 0 else '0';
+  coproc_cm_local_status_cycles_next <= unsigned'("0000000000000001") when t88 = '1' else coproc_cm_local_status_cycles_add;
+  coproc_cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t88 &
         coproc_cm_local_status_cycles_reduce_or) /= 0 else '0';
   coproc_cm_local_status_done_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_invalid_next &
-        t85 & coproc_cm_chooser_run & t84 & t83) /= 0 else '0';
+        t88 & coproc_cm_chooser_run & t87 & t86) /= 0 else '0';
   coproc_cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        t85) /= 0 else '0';
-  t18 <= '1' when unsigned'(t85 & coproc_cm_chooser_run & t84 & t83 & t6) /= 0 else '0';
-  t21 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t85) /= 0 else '0';
-  t23 <= '1' when unsigned'(t85 & coproc_cm_chooser_run) /= 0 else '0';
-  t86 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
-  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t86;
-  t87 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
-  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t87;
+        t88) /= 0 else '0';
+  t9 <= '1' when unsigned'(t88 & coproc_cm_chooser_run) /= 0 else '0';
+  t14 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t88) /= 0 else '0';
+  t18 <= '1' when unsigned'(t88 & coproc_cm_chooser_run & t87 & t86 & t5) /= 0 else '0';
+  t89 <= unsigned'("0000000000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code;
+  coproc_cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when coproc_cm_parity_err = '1' else t89;
+  t90 <= '1' when coproc_cm_file_perr = '1' else coproc_cm_local_status_err;
+  coproc_cm_local_status_err_mux <= '1' when coproc_cm_parity_err = '1' else t90;
   with coproc_cm_fsm_state select coproc_cm_local_status_err_next <=
       coproc_cm_local_status_err_mux when "011",
-      t87 when "100",
+      t90 when "100",
       '1' when "101" | "001" | "010",
       '0' when others;
-  t88 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_done;
-  coproc_cm_local_status_done_mux <= '0' when coproc_cm_parity_err = '1' else t88;
+  t91 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_done;
+  coproc_cm_local_status_done_mux <= '0' when coproc_cm_parity_err = '1' else t91;
   with coproc_cm_fsm_state select coproc_cm_local_status_done_next <=
       coproc_cm_local_status_done_mux when "011",
-      t88 when "100",
+      t91 when "100",
       '1' when "101",
       '0' when others;
-  t89 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_busy;
-  coproc_cm_local_status_busy_mux <= '0' when coproc_cm_parity_err = '1' else t89;
+  t92 <= '0' when coproc_cm_file_perr = '1' else coproc_cm_local_status_busy;
+  coproc_cm_local_status_busy_mux <= '0' when coproc_cm_parity_err = '1' else t92;
   with coproc_cm_fsm_state select coproc_cm_local_status_busy_next <=
-      t89 when "100",
+      t92 when "100",
       coproc_cm_local_status_busy_mux when "011",
       '1' when "000",
       '0' when others;
-  t90 <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
-  t91 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
-  t92 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
-  t93 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
-  t94 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
-  t95 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
-  t96 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
-  t97 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
-  t98 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
-  t99 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
-  t100 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
-  t101 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
-  t102 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
-  t103 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
-  t104 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
-  t105 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
-  t106 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
-  t107 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
-  t108 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
-  t109 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
-  t110 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
-  t111 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
-  t112 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
-  t113 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
-  t114 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
-  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
-  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
-  t117 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
-  t118 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
-  t119 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
-  t120 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
-  t121 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
-  t122 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
-  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
-  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
-  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t93 <= '1' when coproc_cm_rom_addr = unsigned'("11001101") else '0';
+  t94 <= '1' when coproc_cm_rom_addr = unsigned'("11001011") else '0';
+  t95 <= '1' when coproc_cm_rom_addr = unsigned'("11001010") else '0';
+  t96 <= '1' when coproc_cm_rom_addr = unsigned'("11000101") else '0';
+  t97 <= '1' when coproc_cm_rom_addr = unsigned'("10111101") else '0';
+  t98 <= '1' when coproc_cm_rom_addr = unsigned'("10111100") else '0';
+  t99 <= '1' when coproc_cm_rom_addr = unsigned'("10111011") else '0';
+  t100 <= '1' when coproc_cm_rom_addr = unsigned'("10111010") else '0';
+  t101 <= '1' when coproc_cm_rom_addr = unsigned'("10110101") else '0';
+  t102 <= '1' when coproc_cm_rom_addr = unsigned'("10110010") else '0';
+  t103 <= '1' when coproc_cm_rom_addr = unsigned'("10110000") else '0';
+  t104 <= '1' when coproc_cm_rom_addr = unsigned'("10101110") else '0';
+  t105 <= '1' when coproc_cm_rom_addr = unsigned'("10101100") else '0';
+  t106 <= '1' when coproc_cm_rom_addr = unsigned'("10101011") else '0';
+  t107 <= '1' when coproc_cm_rom_addr = unsigned'("10101000") else '0';
+  t108 <= '1' when coproc_cm_rom_addr = unsigned'("10100101") else '0';
+  t109 <= '1' when coproc_cm_rom_addr = unsigned'("10100000") else '0';
+  t110 <= '1' when coproc_cm_rom_addr = unsigned'("10011111") else '0';
+  t111 <= '1' when coproc_cm_rom_addr = unsigned'("10001001") else '0';
+  t112 <= '1' when coproc_cm_rom_addr = unsigned'("10000111") else '0';
+  t113 <= '1' when coproc_cm_rom_addr = unsigned'("10000011") else '0';
+  t114 <= '1' when coproc_cm_rom_addr = unsigned'("10000000") else '0';
+  t115 <= '1' when coproc_cm_rom_addr = unsigned'("01101100") else '0';
+  t116 <= '1' when coproc_cm_rom_addr = unsigned'("01101001") else '0';
+  t117 <= '1' when coproc_cm_rom_addr = unsigned'("01100111") else '0';
+  t118 <= '1' when coproc_cm_rom_addr = unsigned'("00101111") else '0';
+  t119 <= '1' when coproc_cm_rom_addr = unsigned'("00101101") else '0';
+  t120 <= '1' when coproc_cm_rom_addr = unsigned'("00101001") else '0';
+  t121 <= '1' when coproc_cm_rom_addr = unsigned'("00100110") else '0';
+  t122 <= '1' when coproc_cm_rom_addr = unsigned'("00011111") else '0';
+  t123 <= '1' when coproc_cm_rom_addr = unsigned'("00011101") else '0';
+  t124 <= '1' when coproc_cm_rom_addr = unsigned'("00011100") else '0';
+  t125 <= '1' when coproc_cm_rom_addr = unsigned'("00011001") else '0';
   t126 <= '1' when coproc_cm_rom_addr = unsigned'("00001111") else '0';
   t127 <= '1' when coproc_cm_rom_addr = unsigned'("00001110") else '0';
   t128 <= '1' when coproc_cm_rom_addr = unsigned'("00001100") else '0';
@@ -7174,168 +7260,178 @@ begin
   t134 <= '1' when coproc_cm_rom_addr = unsigned'("00000010") else '0';
   t135 <= '1' when coproc_cm_rom_addr = unsigned'("00000001") else '0';
   t136 <= '1' when coproc_cm_rom_addr = 0 else '0';
-  t137 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
-  t138 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
-  t139 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
-  t140 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
-  t141 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
-  t142 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
-  t143 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
-  t144 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
-  t145 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
-  t146 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
-  t147 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
-  t148 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
-  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
-  t150 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
-  t151 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
-  t152 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
+  t137 <= '1' when coproc_cm_rom_addr = unsigned'("01100011") else '0';
+  t138 <= '1' when coproc_cm_rom_addr = unsigned'("01100001") else '0';
+  t139 <= '1' when coproc_cm_rom_addr = unsigned'("01100000") else '0';
+  t140 <= '1' when coproc_cm_rom_addr = unsigned'("01010100") else '0';
+  t141 <= '1' when coproc_cm_rom_addr = unsigned'("01010000") else '0';
+  t142 <= '1' when coproc_cm_rom_addr = unsigned'("01001111") else '0';
+  t143 <= '1' when coproc_cm_rom_addr = unsigned'("01001000") else '0';
+  t144 <= '1' when coproc_cm_rom_addr = unsigned'("01000110") else '0';
+  t145 <= '1' when coproc_cm_rom_addr = unsigned'("01000100") else '0';
+  t146 <= '1' when coproc_cm_rom_addr = unsigned'("01000010") else '0';
+  t147 <= '1' when coproc_cm_rom_addr = unsigned'("01000000") else '0';
+  t148 <= '1' when coproc_cm_rom_addr = unsigned'("00111101") else '0';
+  t149 <= '1' when coproc_cm_rom_addr = unsigned'("00111011") else '0';
+  t150 <= '1' when coproc_cm_rom_addr = unsigned'("00111001") else '0';
+  t151 <= '1' when coproc_cm_rom_addr = unsigned'("00110101") else '0';
+  t152 <= '1' when coproc_cm_rom_addr = unsigned'("00110100") else '0';
+  t153 <= '1' when coproc_cm_rom_addr = unsigned'("00110010") else '0';
+  t154 <= '1' when coproc_cm_rom_addr = unsigned'("00010111") else '0';
+  t155 <= '1' when coproc_cm_rom_addr = unsigned'("00010110") else '0';
   coproc_cm_rom_parity_next <= '1' when unsigned'(t136 & t135 & t134 & t133 & t132 & t131 & t130 &
-        t129 & t128 & t127 & t126 & t152 & t125 & t124 & t123 & t122 & t121 & t120 & t119 & t118 &
-        t117 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t144 & t143 & t142 & t141 & t140 &
-        t139 & t138 & t137 & t116 & t115 & t114 & t113 & t112 & t111 & t110 & t109 & t108 & t107 &
-        t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 & t95 & t94 & t93 &
-        t92 & t91 & t90) /= 0 else '0';
-  t153 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_0_next) = '1' else '0';
-  t155 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_2_next) = '1' else '0';
-  t159 <= '1' when ikc_reduce_xor(coproc_cm_local_file_1) = '1' else '0';
-  t160 <= '1' when ikc_reduce_xor(coproc_cm_local_file_6) = '1' else '0';
-  t161 <= '1' when ikc_reduce_xor(coproc_cm_local_file_18) = '1' else '0';
-  t162 <= '1' when ikc_reduce_xor(coproc_cm_local_file_19) = '1' else '0';
-  t163 <= coproc_cm_word(36 downto 35) when t64 = '1' else coproc_cm_word(47 downto 46);
-  t66 <= '1' when t163 = unsigned'("01") else '0';
-  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t66 = '1' else coproc_cm_local_status_err_code_add;
-  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t82 = '1' else coproc_cm_local_status_err_code_mux_8;
+        t129 & t128 & t127 & t126 & t155 & t154 & t125 & t124 & t123 & t122 & t121 & t120 & t119 &
+        t118 & t153 & t152 & t151 & t150 & t149 & t148 & t147 & t146 & t145 & t144 & t143 & t142 &
+        t141 & t140 & t139 & t138 & t137 & t117 & t116 & t115 & t114 & t113 & t112 & t111 & t110 &
+        t109 & t108 & t107 & t106 & t105 & t104 & t103 & t102 & t101 & t100 & t99 & t98 & t97 & t96 &
+        t95 & t94 & t93) /= 0 else '0';
+  t156 <= '1' when ikc_reduce_xor(coproc_cm_local_file_4) = '1' else '0';
+  t157 <= '1' when ikc_reduce_xor(coproc_cm_local_file_5) = '1' else '0';
+  t158 <= '1' when ikc_reduce_xor(coproc_cm_local_file_12) = '1' else '0';
+  t159 <= '1' when ikc_reduce_xor(coproc_cm_local_file_17) = '1' else '0';
+  t160 <= '1' when ikc_reduce_xor(coproc_cm_local_file_29) = '1' else '0';
+  t161 <= '1' when ikc_reduce_xor(coproc_cm_local_file_8) = '1' else '0';
+  t162 <= '1' when ikc_reduce_xor(coproc_cm_local_file_22) = '1' else '0';
+  t163 <= '1' when ikc_reduce_xor(coproc_cm_local_file_2) = '1' else '0';
+  t164 <= '1' when ikc_reduce_xor(coproc_cm_local_file_7) = '1' else '0';
+  t165 <= '1' when ikc_reduce_xor(coproc_cm_local_file_15) = '1' else '0';
+  t166 <= '1' when ikc_reduce_xor(coproc_cm_local_file_26) = '1' else '0';
+  t167 <= '1' when ikc_reduce_xor(coproc_cm_local_file_3) = '1' else '0';
+  t168 <= '1' when ikc_reduce_xor(coproc_cm_local_file_21) = '1' else '0';
+  t169 <= '1' when ikc_reduce_xor(coproc_cm_local_file_9) = '1' else '0';
+  t170 <= '1' when ikc_reduce_xor(coproc_cm_local_file_13) = '1' else '0';
+  t171 <= '1' when ikc_reduce_xor(coproc_cm_local_file_30) = '1' else '0';
+  t172 <= '1' when ikc_reduce_xor(coproc_cm_local_file_1) = '1' else '0';
+  t173 <= '1' when ikc_reduce_xor(coproc_cm_local_file_6) = '1' else '0';
+  t174 <= '1' when ikc_reduce_xor(coproc_cm_local_file_18) = '1' else '0';
+  t175 <= '1' when ikc_reduce_xor(coproc_cm_local_file_19) = '1' else '0';
+  t176 <= ikc_bit(resize(shift_right(coproc_cm_branch_perr, to_integer(coproc_cm_chooser_index)), 1));
+  t81 <= coproc_cm_file_perr or t176;
+  t177 <= coproc_cm_word(36 downto 35) when t62 = '1' else coproc_cm_word(47 downto 46);
+  t66 <= '1' when t177 = unsigned'("01") else '0';
+  coproc_cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t66 = '1' else coproc_cm_local_status_err_code_add_2;
+  coproc_cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t79 = '1' else coproc_cm_local_status_err_code_mux_8;
   coproc_cm_local_status_err_code_mux_5 <= unsigned'("0000000110") when coproc_cm_file_perr = '1' else coproc_cm_local_status_err_code_mux_4;
   coproc_cm_local_status_err_code_mux_6 <= unsigned'("0000000101") when coproc_cm_parity_err = '1' else coproc_cm_local_status_err_code_mux_5;
   coproc_cm_local_status_unreachable_next <= t66 when coproc_cm_chooser_run = '1' else '0';
-  t164 <= coproc_cm_local_file_parity_3 when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_file_parity_5;
-  t165 <= coproc_cm_local_file_parity_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_8;
-  t166 <= coproc_cm_local_file_parity_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_4;
-  t167 <= t165 when coproc_cm_chooser_index(2) = '1' else t166;
-  t168 <= coproc_cm_local_file_parity_9 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_parity_22;
-  t169 <= coproc_cm_local_file_parity_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_15;
-  t170 <= coproc_cm_local_file_parity_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_17;
-  t171 <= t169 when coproc_cm_chooser_index(1) = '1' else t170;
-  t172 <= coproc_cm_local_file_parity_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_2;
-  t173 <= coproc_cm_local_file_parity_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_13;
-  t174 <= t172 when coproc_cm_chooser_index(1) = '1' else t173;
-  t175 <= t171 when coproc_cm_chooser_index(2) = '1' else t174;
-  t177 <= coproc_cm_local_file_parity_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_29;
-  t178 <= coproc_cm_local_file_parity_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_26;
-  t176 <= t178 when coproc_cm_chooser_index(1) = '1' else t177;
-  t179 <= t177 when coproc_cm_chooser_index(1) = '1' else t178;
-  t180 <= t176 when coproc_cm_chooser_index(2) = '1' else t179;
-  t181 <= coproc_cm_local_file_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_11;
-  t182 <= coproc_cm_local_file_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_27;
-  t183 <= t181 when coproc_cm_chooser_index(1) = '1' else t182;
-  t184 <= coproc_cm_local_file_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_24;
-  t185 <= coproc_cm_local_file_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_14;
-  t186 <= t184 when coproc_cm_chooser_index(1) = '1' else t185;
-  coproc_cm_local_status_joints_5_next <= t183 when coproc_cm_chooser_index(2) = '1' else t186;
-  t158 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_5_next) = '1' else '0';
-  t187 <= coproc_cm_local_file_parity_16 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_11;
-  t188 <= coproc_cm_local_file_parity_28 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_27;
-  t189 <= t187 when coproc_cm_chooser_index(1) = '1' else t188;
-  t190 <= coproc_cm_local_file_parity_25 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_24;
-  t191 <= coproc_cm_local_file_parity_23 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_parity_14;
-  t192 <= t190 when coproc_cm_chooser_index(1) = '1' else t191;
-  t193 <= t189 when coproc_cm_chooser_index(2) = '1' else t192;
-  t194 <= coproc_cm_local_file_21 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_8;
-  t195 <= coproc_cm_local_file_12 when coproc_cm_chooser_index(1) = '1' else coproc_cm_local_file_4;
-  coproc_cm_local_status_joints_1_next <= t194 when coproc_cm_chooser_index(2) = '1' else t195;
-  t154 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_1_next) = '1' else '0';
-  t196 <= coproc_cm_local_file_13 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_15;
-  t197 <= coproc_cm_local_file_2 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_17;
-  t198 <= t196 when coproc_cm_chooser_index(1) = '1' else t197;
-  t199 <= coproc_cm_local_file_17 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_2;
-  t200 <= coproc_cm_local_file_15 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_13;
-  t201 <= t199 when coproc_cm_chooser_index(1) = '1' else t200;
-  coproc_cm_local_status_joints_3_next <= t198 when coproc_cm_chooser_index(2) = '1' else t201;
-  t156 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_3_next) = '1' else '0';
-  t203 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
-  t204 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
-  t202 <= t204 when coproc_cm_chooser_index(1) = '1' else t203;
-  t205 <= t203 when coproc_cm_chooser_index(1) = '1' else t204;
-  coproc_cm_local_status_joints_4_next <= t202 when coproc_cm_chooser_index(2) = '1' else t205;
-  t157 <= '1' when ikc_reduce_xor(coproc_cm_local_status_joints_4_next) = '1' else '0';
-  t206 <= t153 xor t164;
-  t207 <= t154 xor t167;
-  t72 <= t206 or t207;
-  t208 <= t155 xor t168;
-  t73 <= t72 or t208;
-  t209 <= t156 xor t175;
-  t74 <= t73 or t209;
-  t210 <= t157 xor t180;
-  t75 <= t74 or t210;
-  t211 <= t158 xor t193;
-  t76 <= t75 or t211;
-  t212 <= t159 xor coproc_cm_local_file_parity_1;
-  t77 <= t76 or t212;
-  t213 <= t160 xor coproc_cm_local_file_parity_6;
-  t78 <= t77 or t213;
-  t214 <= t161 xor coproc_cm_local_file_parity_18;
-  t79 <= t78 or t214;
-  t215 <= t162 xor coproc_cm_local_file_parity_19;
-  t80 <= t79 or t215;
-  t81 <= coproc_cm_file_perr or t80;
-  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t81 = '1' else coproc_cm_local_status_err_code_mux;
+  t178 <= coproc_cm_local_file_7 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_29;
+  t179 <= coproc_cm_local_file_30 when coproc_cm_chooser_index(0) = '1' else coproc_cm_local_file_26;
+  coproc_cm_local_status_joints_4_mux <= t179 when coproc_cm_chooser_index(1) = '1' else t178;
+  coproc_cm_local_status_joints_4_mux_2 <= t178 when coproc_cm_chooser_index(1) = '1' else t179;
+  coproc_cm_local_status_joints_4_next <= coproc_cm_local_status_joints_4_mux when coproc_cm_chooser_index(2) = '1' else coproc_cm_local_status_joints_4_mux_2;
+  t180 <= t156 xor coproc_cm_local_file_parity_4;
+  t181 <= t157 xor coproc_cm_local_file_parity_5;
+  t71 <= t181 or t180;
+  t182 <= t158 xor coproc_cm_local_file_parity_12;
+  t73 <= t181 or t182;
+  t183 <= t159 xor coproc_cm_local_file_parity_17;
+  t184 <= t160 xor coproc_cm_local_file_parity_29;
+  t185 <= t161 xor coproc_cm_local_file_parity_8;
+  t186 <= t162 xor coproc_cm_local_file_parity_22;
+  t72 <= t71 or t186;
+  t187 <= t163 xor coproc_cm_local_file_parity_2;
+  t188 <= t164 xor coproc_cm_local_file_parity_7;
+  t189 <= t165 xor coproc_cm_local_file_parity_15;
+  coproc_cm_branch_perr_or_4 <= t72 or t189;
+  t190 <= t166 xor coproc_cm_local_file_parity_26;
+  t191 <= t167 xor coproc_cm_local_file_parity_3;
+  t75 <= t191 or t185;
+  t76 <= t75 or t186;
+  coproc_cm_branch_perr_or_13 <= t76 or t183;
+  coproc_cm_branch_perr_or_14 <= coproc_cm_branch_perr_or_13 or t184;
+  coproc_cm_branch_perr_or_15 <= coproc_cm_branch_perr_or_14 or coproc_cm_branch_perr_xor_5;
+  coproc_cm_branch_perr_or_16 <= t76 or t187;
+  coproc_cm_branch_perr_or_17 <= coproc_cm_branch_perr_or_16 or t188;
+  coproc_cm_branch_perr_or_18 <= coproc_cm_branch_perr_or_17 or coproc_cm_branch_perr_xor_6;
+  t192 <= t168 xor coproc_cm_local_file_parity_21;
+  t77 <= t191 or t192;
+  t193 <= t169 xor coproc_cm_local_file_parity_9;
+  t74 <= t73 or t193;
+  coproc_cm_branch_perr_or_7 <= t74 or t187;
+  coproc_cm_branch_perr_or_8 <= coproc_cm_branch_perr_or_7 or t184;
+  coproc_cm_branch_perr_or_9 <= coproc_cm_branch_perr_or_8 or coproc_cm_branch_perr_xor_3;
+  coproc_cm_branch_perr_or_10 <= t74 or t183;
+  coproc_cm_branch_perr_or_11 <= coproc_cm_branch_perr_or_10 or t188;
+  coproc_cm_branch_perr_or_12 <= coproc_cm_branch_perr_or_11 or coproc_cm_branch_perr_xor_4;
+  t78 <= t77 or t193;
+  coproc_cm_branch_perr_or_19 <= t78 or t189;
+  coproc_cm_branch_perr_or_20 <= coproc_cm_branch_perr_or_19 or t190;
+  coproc_cm_branch_perr_or_21 <= coproc_cm_branch_perr_or_20 or coproc_cm_branch_perr_xor_7;
+  t194 <= t170 xor coproc_cm_local_file_parity_13;
+  coproc_cm_branch_perr_or <= t72 or t194;
+  coproc_cm_branch_perr_or_2 <= coproc_cm_branch_perr_or or t190;
+  coproc_cm_branch_perr_or_3 <= coproc_cm_branch_perr_or_2 or coproc_cm_branch_perr_xor;
+  coproc_cm_branch_perr_or_22 <= t78 or t194;
+  t195 <= t171 xor coproc_cm_local_file_parity_30;
+  coproc_cm_branch_perr_or_5 <= coproc_cm_branch_perr_or_4 or t195;
+  coproc_cm_branch_perr_or_6 <= coproc_cm_branch_perr_or_5 or coproc_cm_branch_perr_xor_2;
+  coproc_cm_branch_perr_or_23 <= coproc_cm_branch_perr_or_22 or t195;
+  coproc_cm_branch_perr_or_24 <= coproc_cm_branch_perr_or_23 or coproc_cm_branch_perr_xor_8;
+  t196 <= t172 xor coproc_cm_local_file_parity_1;
+  t82 <= t81 or t196;
+  t197 <= t173 xor coproc_cm_local_file_parity_6;
+  t83 <= t82 or t197;
+  t198 <= t174 xor coproc_cm_local_file_parity_18;
+  t84 <= t83 or t198;
+  t199 <= t175 xor coproc_cm_local_file_parity_19;
+  t85 <= t84 or t199;
+  coproc_cm_local_status_err_code_mux_2 <= unsigned'("110") when t85 = '1' else coproc_cm_local_status_err_code_mux;
   with coproc_cm_fsm_state select coproc_cm_local_status_err_code_next <=
       unsigned'("0000000000000" & coproc_cm_local_status_err_code_mux_2) when "101",
-      t86 when "100",
+      t89 when "100",
       coproc_cm_local_status_err_code_mux_3 when "011",
       unsigned'("000000" & coproc_cm_local_status_err_code_mux_6) when "010",
-      unsigned'("000000000" & coproc_cm_local_status_err_code_add_2) when "001",
+      unsigned'("000000000" & coproc_cm_local_status_err_code_add) when "001",
       unsigned'("0000000000000000") when others;
-  t22 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t81) /= unsigned'("11") else '0';
-  t216 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
-  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t216 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t216 = '1' else unsigned'("00");
-  t217 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
-  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t217 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t217 = '1' else unsigned'("000");
-  t218 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
-  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t218 = '1' else unsigned'("0000000000000000");
-  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t218 = '1' else unsigned'("000");
-  t219 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
-  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t219 = '1' else unsigned'("0000000000000000");
+  t13 <= '1' when unsigned'(coproc_cm_local_status_invalid_next & t85) /= unsigned'("11") else '0';
+  t200 <= '1' when signed(coproc_cm_chooser_bmax2) <= signed(coproc_cm_chooser_bmax3) else '0';
+  coproc_cm_chooser_choose0_d1_mux <= coproc_cm_chooser_bmax2 when t200 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i1_mux <= unsigned'("10") when t200 = '1' else unsigned'("00");
+  t201 <= '1' when signed(coproc_cm_chooser_bmax4) <= signed(coproc_cm_chooser_bmax5) else '0';
+  coproc_cm_chooser_choose0_d2_mux <= coproc_cm_chooser_bmax4 when t201 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i2_mux <= unsigned'("100") when t201 = '1' else unsigned'("000");
+  t202 <= '1' when signed(coproc_cm_chooser_bmax6) <= signed(coproc_cm_chooser_bmax7) else '0';
+  coproc_cm_chooser_choose0_d3_mux <= coproc_cm_chooser_bmax6 when t202 = '1' else unsigned'("0000000000000000");
+  coproc_cm_chooser_choose0_i3_mux <= unsigned'("110") when t202 = '1' else unsigned'("000");
+  t203 <= '1' when signed(coproc_cm_chooser_bmax3) < signed(coproc_cm_chooser_bmax2) else '0';
+  coproc_cm_chooser_choose0_d1_mux_2 <= coproc_cm_chooser_bmax3 when t203 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d1_next <= coproc_cm_chooser_choose0_d1_mux or coproc_cm_chooser_choose0_d1_mux_2;
-  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t219 = '1' else unsigned'("00");
+  coproc_cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t203 = '1' else unsigned'("00");
   coproc_cm_chooser_choose0_i1_next <= unsigned'("0" &
         coproc_cm_chooser_choose0_i1_mux) or unsigned'("0" & coproc_cm_chooser_choose0_i1_mux_2);
-  t220 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
-  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t220 = '1' else unsigned'("0000000000000000");
+  t204 <= '1' when signed(coproc_cm_chooser_bmax5) < signed(coproc_cm_chooser_bmax4) else '0';
+  coproc_cm_chooser_choose0_d2_mux_2 <= coproc_cm_chooser_bmax5 when t204 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d2_next <= coproc_cm_chooser_choose0_d2_mux or coproc_cm_chooser_choose0_d2_mux_2;
-  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t220 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t204 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i2_next <= coproc_cm_chooser_choose0_i2_mux or coproc_cm_chooser_choose0_i2_mux_2;
-  t221 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
-  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t221 = '1' else unsigned'("0000000000000000");
+  t205 <= '1' when signed(coproc_cm_chooser_bmax7) < signed(coproc_cm_chooser_bmax6) else '0';
+  coproc_cm_chooser_choose0_d3_mux_2 <= coproc_cm_chooser_bmax7 when t205 = '1' else unsigned'("0000000000000000");
   coproc_cm_chooser_choose0_d3_next <= coproc_cm_chooser_choose0_d3_mux or coproc_cm_chooser_choose0_d3_mux_2;
-  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t221 = '1' else unsigned'("000");
+  coproc_cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t205 = '1' else unsigned'("000");
   coproc_cm_chooser_choose0_i3_next <= coproc_cm_chooser_choose0_i3_mux or coproc_cm_chooser_choose0_i3_mux_2;
-  t222 <= not coproc_cm_chooser_choose0_f0;
-  coproc_cm_chooser_choose_win2_or <= t222 or coproc_cm_chooser_choose_win2_lt;
-  coproc_cm_chooser_choose_win2_or_2 <= t222 or coproc_cm_chooser_choose_win2_lt_2;
-  coproc_cm_chooser_choose_win2_or_3 <= t222 or coproc_cm_chooser_choose_win2_le;
+  t206 <= not coproc_cm_chooser_choose0_f0;
+  coproc_cm_chooser_choose_win2_or <= t206 or coproc_cm_chooser_choose_win2_lt;
+  coproc_cm_chooser_choose_win2_or_2 <= t206 or coproc_cm_chooser_choose_win2_lt_2;
+  coproc_cm_chooser_choose_win2_or_3 <= t206 or coproc_cm_chooser_choose_win2_le;
   coproc_cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win2_or &
         coproc_cm_chooser_choose_win2_or_2 &
         coproc_cm_chooser_choose_win2_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win2 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win2_reduce_and;
-  coproc_cm_chooser_choose_win3_or <= t222 or coproc_cm_chooser_choose_win3_lt;
-  coproc_cm_chooser_choose_win3_or_2 <= t222 or coproc_cm_chooser_choose_win3_lt_2;
-  coproc_cm_chooser_choose_win3_or_3 <= t222 or coproc_cm_chooser_choose_win3_lt_3;
+  coproc_cm_chooser_choose_win3_or <= t206 or coproc_cm_chooser_choose_win3_lt;
+  coproc_cm_chooser_choose_win3_or_2 <= t206 or coproc_cm_chooser_choose_win3_lt_2;
+  coproc_cm_chooser_choose_win3_or_3 <= t206 or coproc_cm_chooser_choose_win3_lt_3;
   coproc_cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(coproc_cm_chooser_choose_win3_or &
         coproc_cm_chooser_choose_win3_or_2 &
         coproc_cm_chooser_choose_win3_or_3) = unsigned'("111") else '0';
   coproc_cm_chooser_choose_win3 <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_choose_win3_reduce_and;
   coproc_cm_chooser_index_mux_3 <= coproc_cm_chooser_choose0_i2 when coproc_cm_chooser_choose_win2 = '1' else unsigned'("000");
   coproc_cm_chooser_index_mux_4 <= coproc_cm_chooser_choose0_i3 when coproc_cm_chooser_choose_win3 = '1' else unsigned'("000");
-  coproc_cm_chooser_index_or_3 <= t222 or coproc_cm_chooser_index_le;
-  coproc_cm_chooser_index_or_4 <= t222 or coproc_cm_chooser_index_le_2;
-  coproc_cm_chooser_index_or_5 <= t222 or coproc_cm_chooser_index_le_3;
-  coproc_cm_chooser_index_or_6 <= t222 or coproc_cm_chooser_index_lt;
-  coproc_cm_chooser_index_or_7 <= t222 or coproc_cm_chooser_index_le_4;
-  coproc_cm_chooser_index_or_8 <= t222 or coproc_cm_chooser_index_le_5;
+  coproc_cm_chooser_index_or_3 <= t206 or coproc_cm_chooser_index_le;
+  coproc_cm_chooser_index_or_4 <= t206 or coproc_cm_chooser_index_le_2;
+  coproc_cm_chooser_index_or_5 <= t206 or coproc_cm_chooser_index_le_3;
+  coproc_cm_chooser_index_or_6 <= t206 or coproc_cm_chooser_index_lt;
+  coproc_cm_chooser_index_or_7 <= t206 or coproc_cm_chooser_index_le_4;
+  coproc_cm_chooser_index_or_8 <= t206 or coproc_cm_chooser_index_le_5;
   coproc_cm_chooser_index_reduce_and <= '1' when unsigned'(coproc_cm_chooser_index_or_5 &
         coproc_cm_chooser_index_or_3 & coproc_cm_chooser_index_or_4) = unsigned'("111") else '0';
   coproc_cm_chooser_index_and <= coproc_cm_chooser_choose0_f0 and coproc_cm_chooser_index_reduce_and;
@@ -7347,131 +7443,130 @@ begin
   coproc_cm_chooser_index_or <= coproc_cm_chooser_index_mux or coproc_cm_chooser_index_mux_2;
   coproc_cm_chooser_index_or_2 <= coproc_cm_chooser_index_or or coproc_cm_chooser_index_mux_3;
   coproc_cm_chooser_index_next <= coproc_cm_chooser_index_or_2 or coproc_cm_chooser_index_mux_4;
-  t285 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
-  t289 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t232 <= coproc_cm_local_results_y_out_file_en and t289;
-  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t232 = '1' else unsigned(coproc_cordic_x_out);
-  t290 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t233 <= coproc_cm_local_results_r_out_file_en and t290;
-  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t233 = '1' else coproc_cm_local_file_2_mux_2;
-  t293 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t236 <= coproc_cm_local_results_r_out_file_en and t293;
-  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t236 = '1' else unsigned(coproc_cordic_z_out);
-  coproc_cm_local_file_parity_4_mux <= coproc_cm_local_file_parity_19_next when t236 = '1' else coproc_cm_local_file_parity_22_next;
-  t297 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t240 <= coproc_cm_local_results_r_out_file_en and t297;
-  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t240 = '1' else unsigned(coproc_cordic_x_out);
-  t302 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t245 <= coproc_cm_local_results_y_out_file_en and t302;
-  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t245 = '1' else unsigned(coproc_cordic_x_out);
-  t303 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t246 <= coproc_cm_local_results_z_out_file_en and t303;
-  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t246 = '1' else coproc_cm_local_file_11_mux_3;
-  t304 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t247 <= coproc_cm_local_results_r_out_file_en and t304;
-  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t247 = '1' else coproc_cm_local_file_11_mux_2;
-  t307 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t250 <= coproc_cm_local_results_z_out_file_en and t307;
-  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t250 = '1' else unsigned(coproc_cordic_y_out);
-  t308 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t251 <= coproc_cm_local_results_r_out_file_en and t308;
-  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t251 = '1' else coproc_cm_local_file_13_mux_2;
-  t310 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t253 <= coproc_cm_local_results_r_out_file_en and t310;
-  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t253 = '1' else unsigned(coproc_cordic_y_out);
-  t312 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t255 <= coproc_cm_local_results_r_out_file_en and t312;
-  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t255 = '1' else unsigned(coproc_cordic_y_out);
-  t314 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t257 <= coproc_cm_local_results_r_out_file_en and t314;
-  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t257 = '1' else unsigned(coproc_cordic_z_out);
-  coproc_cm_local_file_parity_16_mux <= coproc_cm_local_file_parity_19_next when t257 = '1' else coproc_cm_local_file_parity_22_next;
-  t316 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t259 <= coproc_cm_local_results_r_out_file_en and t316;
-  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t259 = '1' else unsigned(coproc_cordic_z_out);
-  coproc_cm_local_file_parity_17_mux <= coproc_cm_local_file_parity_19_next when t259 = '1' else coproc_cm_local_file_parity_22_next;
-  t318 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t261 <= coproc_cm_local_results_r_out_file_en and t318;
-  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t261 = '1' else unsigned(coproc_cordic_y_out);
-  t324 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t267 <= coproc_cm_local_results_y_out_file_en and t324;
-  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t267 = '1' else unsigned(coproc_cordic_x_out);
-  t325 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t268 <= coproc_cm_local_results_r_out_file_en and t325;
-  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t268 = '1' else coproc_cm_local_file_23_mux;
-  t333 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
-  t276 <= coproc_io_fw_expecting and t333;
-  t335 <= not bridge_access_addr(6);
-  coproc_io_fw_is_input_and_2 <= t335 and coproc_io_fw_is_input_logic_not;
+  t269 <= '1' when coproc_io_fw_expect = bridge_access_addr else '0';
+  t207 <= coproc_io_fw_expecting and t269;
+  t270 <= '1' when bridge_access_addr(9 downto 6) = unsigned'("1100") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("0000000100") else '0';
+  t274 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t221 <= coproc_cm_local_results_y_out_file_en and t274;
+  coproc_cm_local_file_2_mux_2 <= unsigned(coproc_cordic_y_out) when t221 = '1' else unsigned(coproc_cordic_x_out);
+  t275 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t222 <= coproc_cm_local_results_r_out_file_en and t275;
+  coproc_cm_local_file_2_mux <= unsigned(coproc_arith_r_out) when t222 = '1' else coproc_cm_local_file_2_mux_2;
+  t278 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t225 <= coproc_cm_local_results_r_out_file_en and t278;
+  coproc_cm_local_file_4_mux <= unsigned(coproc_arith_r_out) when t225 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_4_mux <= coproc_cm_local_file_parity_19_next when t225 = '1' else coproc_cm_local_file_parity_22_next;
+  t282 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t229 <= coproc_cm_local_results_r_out_file_en and t282;
+  coproc_cm_local_file_7_mux <= unsigned(coproc_arith_r_out) when t229 = '1' else unsigned(coproc_cordic_x_out);
+  t287 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t234 <= coproc_cm_local_results_y_out_file_en and t287;
+  coproc_cm_local_file_11_mux_3 <= unsigned(coproc_cordic_y_out) when t234 = '1' else unsigned(coproc_cordic_x_out);
+  t288 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t235 <= coproc_cm_local_results_z_out_file_en and t288;
+  coproc_cm_local_file_11_mux_2 <= unsigned(coproc_cordic_z_out) when t235 = '1' else coproc_cm_local_file_11_mux_3;
+  t289 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t236 <= coproc_cm_local_results_r_out_file_en and t289;
+  coproc_cm_local_file_11_mux <= unsigned(coproc_arith_r_out) when t236 = '1' else coproc_cm_local_file_11_mux_2;
+  t292 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t239 <= coproc_cm_local_results_z_out_file_en and t292;
+  coproc_cm_local_file_13_mux_2 <= unsigned(coproc_cordic_z_out) when t239 = '1' else unsigned(coproc_cordic_y_out);
+  t293 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t240 <= coproc_cm_local_results_r_out_file_en and t293;
+  coproc_cm_local_file_13_mux <= unsigned(coproc_arith_r_out) when t240 = '1' else coproc_cm_local_file_13_mux_2;
+  t295 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t242 <= coproc_cm_local_results_r_out_file_en and t295;
+  coproc_cm_local_file_14_mux <= unsigned(coproc_arith_r_out) when t242 = '1' else unsigned(coproc_cordic_y_out);
+  t297 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t244 <= coproc_cm_local_results_r_out_file_en and t297;
+  coproc_cm_local_file_15_mux <= unsigned(coproc_arith_r_out) when t244 = '1' else unsigned(coproc_cordic_y_out);
+  t299 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t246 <= coproc_cm_local_results_r_out_file_en and t299;
+  coproc_cm_local_file_16_mux <= unsigned(coproc_arith_r_out) when t246 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_16_mux <= coproc_cm_local_file_parity_19_next when t246 = '1' else coproc_cm_local_file_parity_22_next;
+  t301 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t248 <= coproc_cm_local_results_r_out_file_en and t301;
+  coproc_cm_local_file_17_mux <= unsigned(coproc_arith_r_out) when t248 = '1' else unsigned(coproc_cordic_z_out);
+  coproc_cm_local_file_parity_17_mux <= coproc_cm_local_file_parity_19_next when t248 = '1' else coproc_cm_local_file_parity_22_next;
+  t303 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t250 <= coproc_cm_local_results_r_out_file_en and t303;
+  coproc_cm_local_file_18_next <= unsigned(coproc_arith_r_out) when t250 = '1' else unsigned(coproc_cordic_y_out);
+  t309 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t256 <= coproc_cm_local_results_y_out_file_en and t309;
+  coproc_cm_local_file_23_mux <= unsigned(coproc_cordic_y_out) when t256 = '1' else unsigned(coproc_cordic_x_out);
+  t310 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t257 <= coproc_cm_local_results_r_out_file_en and t310;
+  coproc_cm_local_file_23_next <= unsigned(coproc_arith_r_out) when t257 = '1' else coproc_cm_local_file_23_mux;
+  t320 <= not coproc_io_ok;
+  t208 <= coproc_io_fw_convert3 and t320;
+  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_17 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_3 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_10 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_6 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_7 <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_8 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq_12 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq_8 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_13 <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_14 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_15 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_16 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_17 <= '1' when unsigned'(coproc_io_fw_refused_eq_7 &
+        t208) = unsigned'("11") else '0';
+  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
+        t208) = unsigned'("11") else '0';
+  t321 <= not bridge_access_addr(6);
+  coproc_io_fw_is_input_and_2 <= t321 and coproc_io_fw_is_input_logic_not;
   coproc_io_fw_is_input_reduce_or <= '1' when unsigned'(coproc_io_fw_is_input_and_2 &
         coproc_io_fw_is_input_and) /= 0 else '0';
-  coproc_io_fw_single_and <= t335 and coproc_io_fw_single_eq;
-  coproc_io_fw_single_and_3 <= t335 and coproc_io_fw_single_eq_3;
-  t336 <= not bridge_access_addr(8);
-  t226 <= t336 and bridge_access_addr(9);
-  t337 <= not bridge_access_addr(9);
-  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t337 & t226 &
+  coproc_io_fw_single_and <= t321 and coproc_io_fw_single_eq;
+  coproc_io_fw_single_and_3 <= t321 and coproc_io_fw_single_eq_3;
+  t322 <= not bridge_access_addr(8);
+  t213 <= t322 and bridge_access_addr(9);
+  t323 <= not bridge_access_addr(9);
+  coproc_io_fw_single_reduce_or <= '1' when unsigned'(t323 & t213 &
         coproc_io_fw_single_and) /= 0 else '0';
   coproc_io_fw_single_not <= not coproc_io_fw_single_reduce_or;
-  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t337 & t226 & coproc_io_fw_single_and_4 &
+  coproc_io_fw_single_reduce_or_2 <= '1' when unsigned'(t323 & t213 & coproc_io_fw_single_and_4 &
         coproc_io_fw_single_and_3 & coproc_io_fw_single_and_2) /= 0 else '0';
   coproc_io_fw_single <= coproc_io_fw_single_not and coproc_io_fw_single_reduce_or_2;
-  t338 <= not bridge_access_addr(5);
-  t224 <= t338 and t285;
-  t343 <= not coproc_io_ok;
-  t281 <= coproc_io_fw_convert3 and t343;
-  coproc_io_fw_refused_reduce_and <= '1' when unsigned'(coproc_io_fw_refused_eq_5 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_2 <= '1' when unsigned'(coproc_io_fw_refused_eq_11 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_3 <= '1' when unsigned'(coproc_io_fw_refused_eq_6 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_4 <= '1' when unsigned'(coproc_io_fw_refused_eq_16 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_5 <= '1' when unsigned'(coproc_io_fw_refused_eq_7 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_6 <= '1' when unsigned'(coproc_io_fw_refused_eq_12 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_7 <= '1' when unsigned'(coproc_io_fw_refused_eq_8 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_8 <= '1' when unsigned'(coproc_io_fw_refused_eq &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_9 <= '1' when unsigned'(coproc_io_fw_refused_eq_9 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_10 <= '1' when unsigned'(coproc_io_fw_refused_eq_13 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_11 <= '1' when unsigned'(coproc_io_fw_refused_eq_2 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_12 <= '1' when unsigned'(coproc_io_fw_refused_eq_17 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_13 <= '1' when unsigned'(coproc_io_fw_refused_eq_3 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_14 <= '1' when unsigned'(coproc_io_fw_refused_eq_10 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_15 <= '1' when unsigned'(coproc_io_fw_refused_eq_4 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_16 <= '1' when unsigned'(coproc_io_fw_refused_eq_15 &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_17 <= '1' when unsigned'(coproc_io_fw_refused_logic_not &
-        t281) = unsigned'("11") else '0';
-  coproc_io_fw_refused_reduce_and_18 <= '1' when unsigned'(coproc_io_fw_refused_eq_14 &
-        t281) = unsigned'("11") else '0';
-  t344 <= not bridge_refuse;
-  t345 <= coproc_io_1 or coproc_io_2;
-  t346 <= t345 or coproc_io_3;
-  t347 <= t346 or coproc_io_0;
-  coproc_io_from_fixed_code_next <= t347 when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
-  t349 <= bridge_rd or bridge_wr;
-  coproc_io_bus_acked_next <= bridge_access and t349;
+  t324 <= not bridge_access_addr(5);
+  t211 <= t324 and t270;
+  t327 <= not bridge_refuse;
+  t332 <= bridge_rd or bridge_wr;
+  coproc_io_bus_acked_next <= bridge_access and t332;
   coproc_io_bus_first <= coproc_io_bus_acked_next and coproc_io_bus_first_not;
-  t223 <= coproc_io_bus_first and bridge_refuse;
-  t228 <= t279 and t286;
-  coproc_io_write_start <= bridge_gdb_w(0) when t228 = '1' else '0';
+  t210 <= coproc_io_bus_first and bridge_refuse;
+  t214 <= coproc_io_bus_first and bridge_rd;
+  t215 <= t214 and t327;
+  t217 <= t267 and t271;
+  coproc_io_trace_perr_next <= coproc_io_trace_perr_mux when t217 = '1' else coproc_io_trace_bad;
+  coproc_io_write_start <= bridge_gdb_w(0) when t217 = '1' else '0';
   coproc_io_start_request <= coproc_io_write_start or coproc_io_start_waiting;
   coproc_cm_local_start <= coproc_io_start_request and coproc_cm_local_start_not;
   coproc_cm_chooser_clear_mux_2 <= coproc_cm_chooser_clear_mux when coproc_cm_local_start = '1' else '0';
-  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t85 = '1' else '0';
+  coproc_cm_chooser_clear <= coproc_cm_chooser_clear_mux_2 when t88 = '1' else '0';
   coproc_cm_local_file_0_next <= coproc_io_h_py when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_1_next <= coproc_io_h_px when coproc_cm_chooser_clear = '1' else unsigned(coproc_arith_r_out);
   coproc_cm_local_file_2_next <= coproc_io_h_pz when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_2_mux;
@@ -7506,31 +7601,33 @@ begin
         coproc_cm_chooser_clear) /= 0 else '0';
   coproc_io_bus_err_and <= coproc_cm_local_start and coproc_cm_local_status_busy;
   coproc_io_start_waiting_next <= coproc_io_start_request and coproc_io_fw_converting;
-  t19 <= '1' when unsigned'(t85 & coproc_cm_local_start) /= unsigned'("10") else '0';
-  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t18 & t19 &
+  t11 <= '1' when unsigned'(t88 & coproc_cm_local_start) /= unsigned'("10") else '0';
+  coproc_cm_fsm_state_reduce_and <= '1' when unsigned'(t11 & t18 &
         coproc_cm_fsm_state_ne) = unsigned'("111") else '0';
-  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t18 & t19 &
-        t27) = unsigned'("111") else '0';
-  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t19 &
+  coproc_cm_local_status_busy_reduce_and <= '1' when unsigned'(t11 & t17 &
+        t18) = unsigned'("111") else '0';
+  coproc_cm_local_status_cycles_reduce_and <= '1' when unsigned'(t11 &
         coproc_cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t19 & t20 & t22 & t26 & t27 &
+  coproc_cm_local_status_done_reduce_and <= '1' when unsigned'(t11 & t12 & t13 & t10 & t17 &
         coproc_cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
-  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t19 &
+  coproc_cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t11 &
         coproc_cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t19 & t22 & t21 &
+  coproc_cm_local_status_invalid_reduce_and <= '1' when unsigned'(t11 & t13 & t14 &
         coproc_cm_local_status_invalid_ne) = unsigned'("1111") else '0';
-  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t19 & t20 & t22 & t21 &
+  coproc_cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t11 & t12 & t13 & t14 &
         coproc_cm_local_status_out_of_limits_ne) = unsigned'("11111") else '0';
-  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t19 &
+  coproc_cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t11 &
         coproc_cm_local_status_unreachable_ne & coproc_cm_local_status_unreachable_ne_2 &
         coproc_cm_local_status_unreachable_ne_3 & coproc_cm_local_status_unreachable_ne_4 &
-        t23) = unsigned'("111111") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t19 & t23) = unsigned'("11") else '0';
-  t282 <= coproc_io_bus_first and bridge_rd;
-  t283 <= t282 and t344;
-  t353 <= unsigned'("0000000000000000") when t223 = '1' else coproc_io_gdb_reg;
+        t9) = unsigned'("111111") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t11 & t9) = unsigned'("11") else '0';
+  t333 <= coproc_io_1 or coproc_io_2;
+  t334 <= t333 or coproc_io_3;
+  coproc_io_trace_seen_next <= t334 or coproc_io_0;
+  coproc_io_from_fixed_code_next <= coproc_io_trace_seen_next(15 downto 0) when coproc_io_gdb_from_trace = '1' else coproc_io_gdb_reg;
+  t336 <= unsigned'("0000000000000000") when t210 = '1' else coproc_io_gdb_reg;
   with coproc_io_decode_raddr select coproc_io_gdb_reg_pmux <=
-      t353 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
+      t336 when "0100011111" | "0100100000" | "0100100001" | "0100100010" | "0100100011" | "0100100100" | "0100100101" | "0100100110" | "0100100111" | "0100101000" | "0100101001" | "0100101010" | "0100101011" | "0100101100" | "0100101101" | "0100101110" | "0100101111" | "0100110000" | "0100110001" | "0100110010" | "0100110011" | "0100110100" | "0100110101" | "0100110110" | "0100110111" | "0100111000" | "0100111001" | "0100111010" | "0100111011" | "0100111100" | "0100111101" | "0100111110" | "0100111111" | "0101000000" | "0101000001" | "0101000010" | "0101000011" | "0101000100" | "0101000101" | "0101000110" | "0101000111" | "0101001000" | "0101001001" | "0101001010" | "0101001011" | "0101001100" | "0101001101" | "0101001110" | "0101001111" | "0101010000" | "0101010001" | "0101010010" | "0101010011" | "0101010100" | "0101010101" | "0101010110" | "0101010111" | "0101011000" | "0101011001" | "0101011010" | "0101011011" | "0101011100" | "0101011101" | "0101011110" | "0101011111" | "0101100000" | "0101100001" | "0101100010" | "0101100011" | "0101100100" | "0101100101" | "0101100110" | "0101100111" | "0101101000" | "0101101001" | "0101101010" | "0101101011" | "0101101100" | "0101101101" | "0101101110" | "0101101111" | "0101110000" | "0101110001" | "0101110010" | "0101110011" | "0101110100" | "0101110101" | "0101110110" | "0101110111" | "0101111000" | "0101111001" | "0101111010" | "0101111011" | "0101111100" | "0101111101" | "0101111110" | "0101111111" | "0110000000" | "0110000001" | "0110000010" | "0110000011" | "0110000100" | "0110000101" | "0110000110" | "0110000111" | "0110001000" | "0110001001" | "0110001010" | "0110001011" | "0110001100" | "0110001101" | "0110001110" | "0110001111" | "0110010000" | "0110010001" | "0110010010" | "0110010011" | "0110010100" | "0110010101" | "0110010110" | "0110010111" | "0110011000" | "0110011001" | "0110011010" | "0110011011" | "0110011100" | "0110011101" | "0110011110" | "0110011111" | "0110100000" | "0110100001" | "0110100010" | "0110100011" | "0110100100" | "0110100101" | "0110100110" | "0110100111" | "0110101000" | "0110101001" | "0110101010" | "0110101011" | "0110101100" | "0110101101" | "0110101110" | "0110101111" | "0110110000" | "0110110001" | "0110110010" | "0110110011" | "0110110100" | "0110110101" | "0110110110" | "0110110111" | "0110111000" | "0110111001" | "0110111010" | "0110111011" | "0110111100" | "0110111101" | "0110111110" | "0110111111" | "0111000000" | "0111000001" | "0111000010" | "0111000011" | "0111000100" | "0001000000" | "0001000001" | "0001000010" | "0001000011" | "0001000100" | "0001000101" | "0001000110" | "0001000111" | "0001001000" | "0001001001" | "0001001010" | "0001010000" | "0001010001" | "0001010010" | "0001010011" | "0001010100" | "0001010101" | "0001011000" | "0001011001" | "0001011010" | "0001011011" | "0001011100" | "0001011101" | "0001100000" | "0001100001" | "0001100010" | "0001100011" | "0001100100" | "0001100101" | "0001101000" | "0001101001" | "0001101010" | "0001101011" | "0001101100" | "0001101101" | "0001110000" | "0001110001" | "0001110010" | "0001110011" | "0001110100" | "0001110101" | "0001111000" | "0001111001" | "0001111010" | "0001111011" | "0001111100" | "0001111101" | "0010000000" | "0010000001" | "0010000010" | "0010000011" | "0010000100" | "0010000101" | "0010001000" | "0010001001" | "0010001010" | "0010001011" | "0010001100" | "0010001101",
       unsigned'("0000000000000100") when "0100011110" | "0100011101" | "0100011100",
       unsigned'("0011001001000100") when "0100011011",
       unsigned'("1111100000000000") when "0100011010",
@@ -7590,7 +7687,7 @@ begin
       unsigned'("0000000000000" & coproc_interrupt_regs_enable) when "0000001000",
       coproc_cm_local_status_cycles when "0000000111",
       coproc_cm_local_status_err_code when "0000000110",
-      unsigned'("000000" & coproc_cm_local_status_input_refused &
+      unsigned'("000" & coproc_io_trace_bad & "00" & coproc_cm_local_status_input_refused &
         coproc_cm_local_status_out_of_limits & coproc_io_bus_err & coproc_cm_local_status_invalid &
         coproc_cm_local_status_unreachable & coproc_cm_local_status_wrist_singular &
         coproc_cm_local_status_shoulder_singular & coproc_cm_local_status_err &
@@ -7600,408 +7697,408 @@ begin
       unsigned'("0000000000000001") when "0000000001",
       unsigned'("0001110000001101") when "0000000000",
       unsigned'("0000000000000000") when others;
-  t366 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
-  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(2 downto 0) when t366 = '1' else unsigned'("000");
-  t367 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
-  t368 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
-  t369 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
-  t370 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
-  t371 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
-  t372 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
-  t373 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
-  t374 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
-  t375 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
-  t376 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
-  t377 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
-  t378 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
-  t379 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
-  t380 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
-  t381 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
-  t382 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
-  t383 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
-  t384 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
-  t385 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
-  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
-  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
-  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
-  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
-  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
-  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
-  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
-  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
-  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
-  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
-  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
-  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
-  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
-  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
-  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
-  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
-  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
-  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
-  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
-  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
-  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
-  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
-  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
-  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
-  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
-  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
-  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
-  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
-  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
-  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
-  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
-  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
-  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
-  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
-  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
-  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
-  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
-  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
-  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
-  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
-  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
-  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
-  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
-  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
-  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
-  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
-  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
-  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
-  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
-  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
-  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
-  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
-  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
-  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
-  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
-  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
-  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
-  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
-  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
-  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
-  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
-  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
-  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
-  t450 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
-  t451 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
-  t452 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
-  t453 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
-  t454 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
-  t455 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
-  t456 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
-  t457 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
-  t458 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
-  t459 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
-  t460 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
-  t461 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
-  t462 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
-  t463 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
-  t464 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
-  t465 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
-  t466 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
-  t467 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
-  t468 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
-  t469 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
-  t470 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
-  t471 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
-  t472 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
-  t473 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
-  t474 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
-  t475 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
-  t476 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
-  t477 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
-  t478 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
-  t479 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
-  t480 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
-  t481 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
-  t482 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
-  t483 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
-  t484 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
-  t485 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
-  t486 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
-  t487 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
-  t488 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
-  t489 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
-  t490 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
-  t491 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
-  t492 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
-  t493 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
-  t494 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
-  t495 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
-  t496 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
-  t497 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
-  t498 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
-  t499 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
-  t500 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
-  t501 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
-  t502 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
-  t503 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
-  t504 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
-  t505 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
-  t506 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
-  t507 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
-  t508 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
-  t509 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
-  t510 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
-  t511 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
-  t512 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
-  t513 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
-  t514 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
-  t515 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
-  t516 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
-  t517 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
-  t518 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
-  t519 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
-  t520 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
-  t521 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
-  t522 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
-  t523 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
-  t524 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
-  t525 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
-  t526 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
-  t527 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
-  t528 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
-  t529 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
-  t530 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
-  t531 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
-  t532 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
-  t533 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
-  t534 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
-  t535 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
-  t536 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
-  t537 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
-  t538 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
-  t539 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
-  t540 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
-  t541 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
-  t542 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
-  t543 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
-  t544 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
-  t545 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
-  t546 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
-  t547 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
-  t548 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
-  t549 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
-  t550 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
-  t551 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
-  t552 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
-  t553 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
-  t554 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
-  t555 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
-  t556 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
-  t557 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
-  t558 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
-  t559 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
-  t560 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
-  t561 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
-  t562 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
-  t563 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
-  t564 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
-  t565 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
-  t566 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
-  t567 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
-  t568 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
-  t569 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
-  t570 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
-  t571 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
-  t572 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
-  t573 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
-  t574 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
-  t575 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
-  t576 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
-  t577 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
-  t578 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
-  t579 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
-  t580 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
-  t581 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
-  t582 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
-  t583 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
-  t584 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
-  t585 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
-  t586 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
-  t587 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
-  t588 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
-  t589 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
-  t590 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
-  t591 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
-  t592 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
-  t593 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
-  t594 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
-  t595 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
-  t596 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
-  t597 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
-  t598 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
-  t599 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
-  t600 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
-  t601 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
-  t602 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
-  t603 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
-  t604 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
-  t605 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
-  t606 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
-  t607 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
-  t608 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
-  t609 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
-  t610 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
-  t611 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
-  t352 <= '1' when unsigned'(t527 & t526 & t525 & t524 & t523 & t521 & t520 & t519 & t518 & t517 &
-        t516 & t515 & t514 & t513 & t512 & t510 & t509 & t508 & t507 & t506 & t505 & t504 & t503 &
-        t502 & t501 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 & t490 & t489 & t487 &
-        t486 & t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t476 & t475 & t474 & t473 &
-        t472 & t471 & t470 & t469 & t468 & t467 & t465 & t464 & t463 & t462 & t461 & t460 & t459 &
-        t458 & t457 & t456 & t454 & t453 & t452 & t451 & t450 & t449 & t448 & t447 & t446 & t445 &
-        t443 & t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t432 & t431 & t430 &
-        t429 & t428 & t427 & t426 & t425 & t424 & t423 & t421 & t420 & t419 & t418 & t417 & t416 &
-        t415 & t414 & t413 & t412 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 &
-        t401 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t611 & t610 &
-        t609 & t608 & t607 & t606 & t605 & t604 & t603 & t602 & t600 & t599 & t598 & t597 & t596 &
-        t595 & t594 & t593 & t592 & t591 & t589 & t588 & t587 & t586 & t585 & t584 & t583 & t582 &
-        t581 & t580 & t578 & t577 & t576 & t575 & t574 & t573 & t572 & t571 & t570 & t569 & t567 &
-        t566 & t565 & t564 & t563 & t562 & t561 & t560 & t559 & t558 & t556 & t555 & t554 & t553 &
-        t552 & t551 & t550 & t549 & t548 & t547 & t545 & t544 & t543 & t542 & t541 & t540 & t539 &
-        t538 & t537 & t536 & t534 & t533 & t532 & t531 & t530 & t529 & t528 & t522 & t511 & t500 &
-        t488 & t477 & t466 & t455 & t444 & t433 & t422 & t411 & t400 & t389 & t601 & t590 & t579 &
-        t568 & t557 & t546 & t535 & t499 & t388 & t387) /= 0 else '0';
-  t612 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
-  t613 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
-  t614 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
-  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t614 & t613 & t612) /= 0 else '0';
-  t615 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
-  t616 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
-  t617 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
-  t618 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
-  t619 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
-  t620 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
-  t621 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
-  t622 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
-  t623 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
-  t624 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
-  t625 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
-  t626 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
-  t627 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
-  t628 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
-  t629 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
-  t630 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
-  t631 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
-  t632 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
-  t633 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
-  t634 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
-  t635 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
-  t636 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
-  t637 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
-  t638 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
-  t639 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
-  t640 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
-  t641 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
-  t642 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
-  t643 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
-  t644 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
-  t645 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
-  t646 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
-  t647 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
-  t648 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
-  t649 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
-  t650 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
-  t651 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
-  t652 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
-  t653 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
-  t654 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
-  t655 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
-  t656 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
-  t657 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
-  t658 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
-  t659 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
-  t660 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
-  t661 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
-  t662 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
-  t663 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
-  t664 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
-  t665 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
-  t666 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
-  t667 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
-  t668 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
-  t669 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
-  t670 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
-  t671 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
-  t672 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
-  t673 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
-  t674 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
-  t675 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
-  t676 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
-  t677 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
-  t678 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
-  t679 <= '1' when coproc_io_decode_raddr = 0 else '0';
-  t7 <= '1' when unsigned'(t624 & t679 & t678 & t677 & t676 & t675 & t674 & t673 & t672 & t671 &
-        t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 & t662 & t661 & t660 & t659 & t658 &
-        t657 & t656 & t655 & t654 & t653 & t652 & t651 & t650 & t649 & t648 & t647 & t646 & t645 &
-        t644 & t643 & t642 & t641 & t640 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 &
-        t631 & t630 & t629 & t628 & t627 & t626 & t625 & t623 & t622 & t621 & t620 & t619 & t618 &
-        t617 & t616 & t615 & t614 & t613 & t612 & t527 & t526 & t525 & t524 & t523 & t521 & t520 &
-        t519 & t518 & t517 & t516 & t515 & t514 & t513 & t512 & t510 & t509 & t508 & t507 & t506 &
-        t505 & t504 & t503 & t502 & t501 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 &
-        t490 & t489 & t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t476 &
-        t475 & t474 & t473 & t472 & t471 & t470 & t469 & t468 & t467 & t465 & t464 & t463 & t462 &
-        t461 & t460 & t459 & t458 & t457 & t456 & t454 & t453 & t452 & t451 & t450 & t449 & t448 &
-        t447 & t446 & t445 & t443 & t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 &
-        t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423 & t421 & t420 & t419 &
-        t418 & t417 & t416 & t415 & t414 & t413 & t412 & t410 & t409 & t408 & t407 & t406 & t405 &
-        t404 & t403 & t402 & t401 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 &
-        t390 & t611 & t610 & t609 & t608 & t607 & t606 & t605 & t604 & t603 & t602 & t600 & t599 &
-        t598 & t597 & t596 & t595 & t594 & t593 & t592 & t591 & t589 & t588 & t587 & t586 & t585 &
-        t584 & t583 & t582 & t581 & t580 & t578 & t577 & t576 & t575 & t574 & t573 & t572 & t571 &
-        t570 & t569 & t567 & t566 & t565 & t564 & t563 & t562 & t561 & t560 & t559 & t558 & t556 &
-        t555 & t554 & t553 & t552 & t551 & t550 & t549 & t548 & t547 & t545 & t544 & t543 & t542 &
-        t541 & t540 & t539 & t538 & t537 & t536 & t534 & t533 & t532 & t531 & t530 & t529 & t528 &
-        t522 & t511 & t500 & t488 & t477 & t466 & t455 & t444 & t433 & t422 & t411 & t400 & t389 &
-        t601 & t590 & t579 & t568 & t557 & t546 & t535 & t499 & t388 & t387) /= 0 else '0';
-  t685 <= '1' when unsigned'(t337 & t226 & t224) /= 0 else '0';
-  t225 <= bridge_access_addr(9) and t685;
-  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t225) /= 0 else '0';
-  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t225 = '1' else unsigned'("0000000");
-  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t225 = '1' else '0';
-  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t225 = '1' else '0';
+  t349 <= '1' when coproc_io_decode_waddr = unsigned'("0000001001") else '0';
+  coproc_interrupt_regs_clear_mux <= bridge_gdb_w(2 downto 0) when t349 = '1' else unsigned'("000");
+  t350 <= '1' when coproc_io_decode_waddr = unsigned'("0000100001") else '0';
+  t351 <= '1' when coproc_io_decode_waddr = unsigned'("0000100000") else '0';
+  t352 <= '1' when coproc_io_decode_waddr = unsigned'("0000011111") else '0';
+  t353 <= '1' when coproc_io_decode_waddr = unsigned'("0000011110") else '0';
+  t354 <= '1' when coproc_io_decode_waddr = unsigned'("0000011101") else '0';
+  t355 <= '1' when coproc_io_decode_waddr = unsigned'("0000011100") else '0';
+  t356 <= '1' when coproc_io_decode_waddr = unsigned'("0000011011") else '0';
+  t357 <= '1' when coproc_io_decode_waddr = unsigned'("0000011010") else '0';
+  t358 <= '1' when coproc_io_decode_waddr = unsigned'("0000011001") else '0';
+  t359 <= '1' when coproc_io_decode_waddr = unsigned'("0000011000") else '0';
+  t360 <= '1' when coproc_io_decode_waddr = unsigned'("0000010111") else '0';
+  t361 <= '1' when coproc_io_decode_waddr = unsigned'("0000010110") else '0';
+  t362 <= '1' when coproc_io_decode_waddr = unsigned'("0000010101") else '0';
+  t363 <= '1' when coproc_io_decode_waddr = unsigned'("0000010100") else '0';
+  t364 <= '1' when coproc_io_decode_waddr = unsigned'("0000010011") else '0';
+  t365 <= '1' when coproc_io_decode_waddr = unsigned'("0000010010") else '0';
+  t366 <= '1' when coproc_io_decode_waddr = unsigned'("0000010001") else '0';
+  t367 <= '1' when coproc_io_decode_waddr = unsigned'("0000010000") else '0';
+  t368 <= '1' when coproc_io_decode_waddr = unsigned'("0000001000") else '0';
+  t370 <= '1' when coproc_io_decode_raddr = unsigned'("0100011111") else '0';
+  t371 <= '1' when coproc_io_decode_raddr = unsigned'("0100100000") else '0';
+  t372 <= '1' when coproc_io_decode_raddr = unsigned'("0100101001") else '0';
+  t373 <= '1' when coproc_io_decode_raddr = unsigned'("0110000011") else '0';
+  t374 <= '1' when coproc_io_decode_raddr = unsigned'("0110000100") else '0';
+  t375 <= '1' when coproc_io_decode_raddr = unsigned'("0110000101") else '0';
+  t376 <= '1' when coproc_io_decode_raddr = unsigned'("0110000110") else '0';
+  t377 <= '1' when coproc_io_decode_raddr = unsigned'("0110000111") else '0';
+  t378 <= '1' when coproc_io_decode_raddr = unsigned'("0110001000") else '0';
+  t379 <= '1' when coproc_io_decode_raddr = unsigned'("0110001001") else '0';
+  t380 <= '1' when coproc_io_decode_raddr = unsigned'("0110001010") else '0';
+  t381 <= '1' when coproc_io_decode_raddr = unsigned'("0110001011") else '0';
+  t382 <= '1' when coproc_io_decode_raddr = unsigned'("0110001100") else '0';
+  t383 <= '1' when coproc_io_decode_raddr = unsigned'("0100101010") else '0';
+  t384 <= '1' when coproc_io_decode_raddr = unsigned'("0110001101") else '0';
+  t385 <= '1' when coproc_io_decode_raddr = unsigned'("0110001110") else '0';
+  t386 <= '1' when coproc_io_decode_raddr = unsigned'("0110001111") else '0';
+  t387 <= '1' when coproc_io_decode_raddr = unsigned'("0110010000") else '0';
+  t388 <= '1' when coproc_io_decode_raddr = unsigned'("0110010001") else '0';
+  t389 <= '1' when coproc_io_decode_raddr = unsigned'("0110010010") else '0';
+  t390 <= '1' when coproc_io_decode_raddr = unsigned'("0110010011") else '0';
+  t391 <= '1' when coproc_io_decode_raddr = unsigned'("0110010100") else '0';
+  t392 <= '1' when coproc_io_decode_raddr = unsigned'("0110010101") else '0';
+  t393 <= '1' when coproc_io_decode_raddr = unsigned'("0110010110") else '0';
+  t394 <= '1' when coproc_io_decode_raddr = unsigned'("0100101011") else '0';
+  t395 <= '1' when coproc_io_decode_raddr = unsigned'("0110010111") else '0';
+  t396 <= '1' when coproc_io_decode_raddr = unsigned'("0110011000") else '0';
+  t397 <= '1' when coproc_io_decode_raddr = unsigned'("0110011001") else '0';
+  t398 <= '1' when coproc_io_decode_raddr = unsigned'("0110011010") else '0';
+  t399 <= '1' when coproc_io_decode_raddr = unsigned'("0110011011") else '0';
+  t400 <= '1' when coproc_io_decode_raddr = unsigned'("0110011100") else '0';
+  t401 <= '1' when coproc_io_decode_raddr = unsigned'("0110011101") else '0';
+  t402 <= '1' when coproc_io_decode_raddr = unsigned'("0110011110") else '0';
+  t403 <= '1' when coproc_io_decode_raddr = unsigned'("0110011111") else '0';
+  t404 <= '1' when coproc_io_decode_raddr = unsigned'("0110100000") else '0';
+  t405 <= '1' when coproc_io_decode_raddr = unsigned'("0100101100") else '0';
+  t406 <= '1' when coproc_io_decode_raddr = unsigned'("0110100001") else '0';
+  t407 <= '1' when coproc_io_decode_raddr = unsigned'("0110100010") else '0';
+  t408 <= '1' when coproc_io_decode_raddr = unsigned'("0110100011") else '0';
+  t409 <= '1' when coproc_io_decode_raddr = unsigned'("0110100100") else '0';
+  t410 <= '1' when coproc_io_decode_raddr = unsigned'("0110100101") else '0';
+  t411 <= '1' when coproc_io_decode_raddr = unsigned'("0110100110") else '0';
+  t412 <= '1' when coproc_io_decode_raddr = unsigned'("0110100111") else '0';
+  t413 <= '1' when coproc_io_decode_raddr = unsigned'("0110101000") else '0';
+  t414 <= '1' when coproc_io_decode_raddr = unsigned'("0110101001") else '0';
+  t415 <= '1' when coproc_io_decode_raddr = unsigned'("0110101010") else '0';
+  t416 <= '1' when coproc_io_decode_raddr = unsigned'("0100101101") else '0';
+  t417 <= '1' when coproc_io_decode_raddr = unsigned'("0110101011") else '0';
+  t418 <= '1' when coproc_io_decode_raddr = unsigned'("0110101100") else '0';
+  t419 <= '1' when coproc_io_decode_raddr = unsigned'("0110101101") else '0';
+  t420 <= '1' when coproc_io_decode_raddr = unsigned'("0110101110") else '0';
+  t421 <= '1' when coproc_io_decode_raddr = unsigned'("0110101111") else '0';
+  t422 <= '1' when coproc_io_decode_raddr = unsigned'("0110110000") else '0';
+  t423 <= '1' when coproc_io_decode_raddr = unsigned'("0110110001") else '0';
+  t424 <= '1' when coproc_io_decode_raddr = unsigned'("0110110010") else '0';
+  t425 <= '1' when coproc_io_decode_raddr = unsigned'("0110110011") else '0';
+  t426 <= '1' when coproc_io_decode_raddr = unsigned'("0110110100") else '0';
+  t427 <= '1' when coproc_io_decode_raddr = unsigned'("0100101110") else '0';
+  t428 <= '1' when coproc_io_decode_raddr = unsigned'("0110110101") else '0';
+  t429 <= '1' when coproc_io_decode_raddr = unsigned'("0110110110") else '0';
+  t430 <= '1' when coproc_io_decode_raddr = unsigned'("0110110111") else '0';
+  t431 <= '1' when coproc_io_decode_raddr = unsigned'("0110111000") else '0';
+  t432 <= '1' when coproc_io_decode_raddr = unsigned'("0110111001") else '0';
+  t433 <= '1' when coproc_io_decode_raddr = unsigned'("0110111010") else '0';
+  t434 <= '1' when coproc_io_decode_raddr = unsigned'("0110111011") else '0';
+  t435 <= '1' when coproc_io_decode_raddr = unsigned'("0110111100") else '0';
+  t436 <= '1' when coproc_io_decode_raddr = unsigned'("0110111101") else '0';
+  t437 <= '1' when coproc_io_decode_raddr = unsigned'("0110111110") else '0';
+  t438 <= '1' when coproc_io_decode_raddr = unsigned'("0100101111") else '0';
+  t439 <= '1' when coproc_io_decode_raddr = unsigned'("0110111111") else '0';
+  t440 <= '1' when coproc_io_decode_raddr = unsigned'("0111000000") else '0';
+  t441 <= '1' when coproc_io_decode_raddr = unsigned'("0111000001") else '0';
+  t442 <= '1' when coproc_io_decode_raddr = unsigned'("0111000010") else '0';
+  t443 <= '1' when coproc_io_decode_raddr = unsigned'("0111000011") else '0';
+  t444 <= '1' when coproc_io_decode_raddr = unsigned'("0111000100") else '0';
+  t445 <= '1' when coproc_io_decode_raddr = unsigned'("0001000000") else '0';
+  t446 <= '1' when coproc_io_decode_raddr = unsigned'("0001000001") else '0';
+  t447 <= '1' when coproc_io_decode_raddr = unsigned'("0001000010") else '0';
+  t448 <= '1' when coproc_io_decode_raddr = unsigned'("0001000011") else '0';
+  t449 <= '1' when coproc_io_decode_raddr = unsigned'("0100110000") else '0';
+  t450 <= '1' when coproc_io_decode_raddr = unsigned'("0001000100") else '0';
+  t451 <= '1' when coproc_io_decode_raddr = unsigned'("0001000101") else '0';
+  t452 <= '1' when coproc_io_decode_raddr = unsigned'("0001000110") else '0';
+  t453 <= '1' when coproc_io_decode_raddr = unsigned'("0001000111") else '0';
+  t454 <= '1' when coproc_io_decode_raddr = unsigned'("0001001000") else '0';
+  t455 <= '1' when coproc_io_decode_raddr = unsigned'("0001001001") else '0';
+  t456 <= '1' when coproc_io_decode_raddr = unsigned'("0001001010") else '0';
+  t457 <= '1' when coproc_io_decode_raddr = unsigned'("0001010000") else '0';
+  t458 <= '1' when coproc_io_decode_raddr = unsigned'("0001010001") else '0';
+  t459 <= '1' when coproc_io_decode_raddr = unsigned'("0001010010") else '0';
+  t460 <= '1' when coproc_io_decode_raddr = unsigned'("0100110001") else '0';
+  t461 <= '1' when coproc_io_decode_raddr = unsigned'("0001010011") else '0';
+  t462 <= '1' when coproc_io_decode_raddr = unsigned'("0001010100") else '0';
+  t463 <= '1' when coproc_io_decode_raddr = unsigned'("0001010101") else '0';
+  t464 <= '1' when coproc_io_decode_raddr = unsigned'("0001011000") else '0';
+  t465 <= '1' when coproc_io_decode_raddr = unsigned'("0001011001") else '0';
+  t466 <= '1' when coproc_io_decode_raddr = unsigned'("0001011010") else '0';
+  t467 <= '1' when coproc_io_decode_raddr = unsigned'("0001011011") else '0';
+  t468 <= '1' when coproc_io_decode_raddr = unsigned'("0001011100") else '0';
+  t469 <= '1' when coproc_io_decode_raddr = unsigned'("0001011101") else '0';
+  t470 <= '1' when coproc_io_decode_raddr = unsigned'("0001100000") else '0';
+  t471 <= '1' when coproc_io_decode_raddr = unsigned'("0100110010") else '0';
+  t472 <= '1' when coproc_io_decode_raddr = unsigned'("0001100001") else '0';
+  t473 <= '1' when coproc_io_decode_raddr = unsigned'("0001100010") else '0';
+  t474 <= '1' when coproc_io_decode_raddr = unsigned'("0001100011") else '0';
+  t475 <= '1' when coproc_io_decode_raddr = unsigned'("0001100100") else '0';
+  t476 <= '1' when coproc_io_decode_raddr = unsigned'("0001100101") else '0';
+  t477 <= '1' when coproc_io_decode_raddr = unsigned'("0001101000") else '0';
+  t478 <= '1' when coproc_io_decode_raddr = unsigned'("0001101001") else '0';
+  t479 <= '1' when coproc_io_decode_raddr = unsigned'("0001101010") else '0';
+  t480 <= '1' when coproc_io_decode_raddr = unsigned'("0001101011") else '0';
+  t481 <= '1' when coproc_io_decode_raddr = unsigned'("0001101100") else '0';
+  t482 <= '1' when coproc_io_decode_raddr = unsigned'("0100100001") else '0';
+  t483 <= '1' when coproc_io_decode_raddr = unsigned'("0100110011") else '0';
+  t484 <= '1' when coproc_io_decode_raddr = unsigned'("0001101101") else '0';
+  t485 <= '1' when coproc_io_decode_raddr = unsigned'("0001110000") else '0';
+  t486 <= '1' when coproc_io_decode_raddr = unsigned'("0001110001") else '0';
+  t487 <= '1' when coproc_io_decode_raddr = unsigned'("0001110010") else '0';
+  t488 <= '1' when coproc_io_decode_raddr = unsigned'("0001110011") else '0';
+  t489 <= '1' when coproc_io_decode_raddr = unsigned'("0001110100") else '0';
+  t490 <= '1' when coproc_io_decode_raddr = unsigned'("0001110101") else '0';
+  t491 <= '1' when coproc_io_decode_raddr = unsigned'("0001111000") else '0';
+  t492 <= '1' when coproc_io_decode_raddr = unsigned'("0001111001") else '0';
+  t493 <= '1' when coproc_io_decode_raddr = unsigned'("0001111010") else '0';
+  t494 <= '1' when coproc_io_decode_raddr = unsigned'("0100110100") else '0';
+  t495 <= '1' when coproc_io_decode_raddr = unsigned'("0001111011") else '0';
+  t496 <= '1' when coproc_io_decode_raddr = unsigned'("0001111100") else '0';
+  t497 <= '1' when coproc_io_decode_raddr = unsigned'("0001111101") else '0';
+  t498 <= '1' when coproc_io_decode_raddr = unsigned'("0010000000") else '0';
+  t499 <= '1' when coproc_io_decode_raddr = unsigned'("0010000001") else '0';
+  t500 <= '1' when coproc_io_decode_raddr = unsigned'("0010000010") else '0';
+  t501 <= '1' when coproc_io_decode_raddr = unsigned'("0010000011") else '0';
+  t502 <= '1' when coproc_io_decode_raddr = unsigned'("0010000100") else '0';
+  t503 <= '1' when coproc_io_decode_raddr = unsigned'("0010000101") else '0';
+  t504 <= '1' when coproc_io_decode_raddr = unsigned'("0010001000") else '0';
+  t505 <= '1' when coproc_io_decode_raddr = unsigned'("0100110101") else '0';
+  t506 <= '1' when coproc_io_decode_raddr = unsigned'("0010001001") else '0';
+  t507 <= '1' when coproc_io_decode_raddr = unsigned'("0010001010") else '0';
+  t508 <= '1' when coproc_io_decode_raddr = unsigned'("0010001011") else '0';
+  t509 <= '1' when coproc_io_decode_raddr = unsigned'("0010001100") else '0';
+  t510 <= '1' when coproc_io_decode_raddr = unsigned'("0010001101") else '0';
+  t511 <= '1' when coproc_io_decode_raddr = unsigned'("0100110110") else '0';
+  t512 <= '1' when coproc_io_decode_raddr = unsigned'("0100110111") else '0';
+  t513 <= '1' when coproc_io_decode_raddr = unsigned'("0100111000") else '0';
+  t514 <= '1' when coproc_io_decode_raddr = unsigned'("0100111001") else '0';
+  t515 <= '1' when coproc_io_decode_raddr = unsigned'("0100111010") else '0';
+  t516 <= '1' when coproc_io_decode_raddr = unsigned'("0100111011") else '0';
+  t517 <= '1' when coproc_io_decode_raddr = unsigned'("0100111100") else '0';
+  t518 <= '1' when coproc_io_decode_raddr = unsigned'("0100100010") else '0';
+  t519 <= '1' when coproc_io_decode_raddr = unsigned'("0100111101") else '0';
+  t520 <= '1' when coproc_io_decode_raddr = unsigned'("0100111110") else '0';
+  t521 <= '1' when coproc_io_decode_raddr = unsigned'("0100111111") else '0';
+  t522 <= '1' when coproc_io_decode_raddr = unsigned'("0101000000") else '0';
+  t523 <= '1' when coproc_io_decode_raddr = unsigned'("0101000001") else '0';
+  t524 <= '1' when coproc_io_decode_raddr = unsigned'("0101000010") else '0';
+  t525 <= '1' when coproc_io_decode_raddr = unsigned'("0101000011") else '0';
+  t526 <= '1' when coproc_io_decode_raddr = unsigned'("0101000100") else '0';
+  t527 <= '1' when coproc_io_decode_raddr = unsigned'("0101000101") else '0';
+  t528 <= '1' when coproc_io_decode_raddr = unsigned'("0101000110") else '0';
+  t529 <= '1' when coproc_io_decode_raddr = unsigned'("0100100011") else '0';
+  t530 <= '1' when coproc_io_decode_raddr = unsigned'("0101000111") else '0';
+  t531 <= '1' when coproc_io_decode_raddr = unsigned'("0101001000") else '0';
+  t532 <= '1' when coproc_io_decode_raddr = unsigned'("0101001001") else '0';
+  t533 <= '1' when coproc_io_decode_raddr = unsigned'("0101001010") else '0';
+  t534 <= '1' when coproc_io_decode_raddr = unsigned'("0101001011") else '0';
+  t535 <= '1' when coproc_io_decode_raddr = unsigned'("0101001100") else '0';
+  t536 <= '1' when coproc_io_decode_raddr = unsigned'("0101001101") else '0';
+  t537 <= '1' when coproc_io_decode_raddr = unsigned'("0101001110") else '0';
+  t538 <= '1' when coproc_io_decode_raddr = unsigned'("0101001111") else '0';
+  t539 <= '1' when coproc_io_decode_raddr = unsigned'("0101010000") else '0';
+  t540 <= '1' when coproc_io_decode_raddr = unsigned'("0100100100") else '0';
+  t541 <= '1' when coproc_io_decode_raddr = unsigned'("0101010001") else '0';
+  t542 <= '1' when coproc_io_decode_raddr = unsigned'("0101010010") else '0';
+  t543 <= '1' when coproc_io_decode_raddr = unsigned'("0101010011") else '0';
+  t544 <= '1' when coproc_io_decode_raddr = unsigned'("0101010100") else '0';
+  t545 <= '1' when coproc_io_decode_raddr = unsigned'("0101010101") else '0';
+  t546 <= '1' when coproc_io_decode_raddr = unsigned'("0101010110") else '0';
+  t547 <= '1' when coproc_io_decode_raddr = unsigned'("0101010111") else '0';
+  t548 <= '1' when coproc_io_decode_raddr = unsigned'("0101011000") else '0';
+  t549 <= '1' when coproc_io_decode_raddr = unsigned'("0101011001") else '0';
+  t550 <= '1' when coproc_io_decode_raddr = unsigned'("0101011010") else '0';
+  t551 <= '1' when coproc_io_decode_raddr = unsigned'("0100100101") else '0';
+  t552 <= '1' when coproc_io_decode_raddr = unsigned'("0101011011") else '0';
+  t553 <= '1' when coproc_io_decode_raddr = unsigned'("0101011100") else '0';
+  t554 <= '1' when coproc_io_decode_raddr = unsigned'("0101011101") else '0';
+  t555 <= '1' when coproc_io_decode_raddr = unsigned'("0101011110") else '0';
+  t556 <= '1' when coproc_io_decode_raddr = unsigned'("0101011111") else '0';
+  t557 <= '1' when coproc_io_decode_raddr = unsigned'("0101100000") else '0';
+  t558 <= '1' when coproc_io_decode_raddr = unsigned'("0101100001") else '0';
+  t559 <= '1' when coproc_io_decode_raddr = unsigned'("0101100010") else '0';
+  t560 <= '1' when coproc_io_decode_raddr = unsigned'("0101100011") else '0';
+  t561 <= '1' when coproc_io_decode_raddr = unsigned'("0101100100") else '0';
+  t562 <= '1' when coproc_io_decode_raddr = unsigned'("0100100110") else '0';
+  t563 <= '1' when coproc_io_decode_raddr = unsigned'("0101100101") else '0';
+  t564 <= '1' when coproc_io_decode_raddr = unsigned'("0101100110") else '0';
+  t565 <= '1' when coproc_io_decode_raddr = unsigned'("0101100111") else '0';
+  t566 <= '1' when coproc_io_decode_raddr = unsigned'("0101101000") else '0';
+  t567 <= '1' when coproc_io_decode_raddr = unsigned'("0101101001") else '0';
+  t568 <= '1' when coproc_io_decode_raddr = unsigned'("0101101010") else '0';
+  t569 <= '1' when coproc_io_decode_raddr = unsigned'("0101101011") else '0';
+  t570 <= '1' when coproc_io_decode_raddr = unsigned'("0101101100") else '0';
+  t571 <= '1' when coproc_io_decode_raddr = unsigned'("0101101101") else '0';
+  t572 <= '1' when coproc_io_decode_raddr = unsigned'("0101101110") else '0';
+  t573 <= '1' when coproc_io_decode_raddr = unsigned'("0100100111") else '0';
+  t574 <= '1' when coproc_io_decode_raddr = unsigned'("0101101111") else '0';
+  t575 <= '1' when coproc_io_decode_raddr = unsigned'("0101110000") else '0';
+  t576 <= '1' when coproc_io_decode_raddr = unsigned'("0101110001") else '0';
+  t577 <= '1' when coproc_io_decode_raddr = unsigned'("0101110010") else '0';
+  t578 <= '1' when coproc_io_decode_raddr = unsigned'("0101110011") else '0';
+  t579 <= '1' when coproc_io_decode_raddr = unsigned'("0101110100") else '0';
+  t580 <= '1' when coproc_io_decode_raddr = unsigned'("0101110101") else '0';
+  t581 <= '1' when coproc_io_decode_raddr = unsigned'("0101110110") else '0';
+  t582 <= '1' when coproc_io_decode_raddr = unsigned'("0101110111") else '0';
+  t583 <= '1' when coproc_io_decode_raddr = unsigned'("0101111000") else '0';
+  t584 <= '1' when coproc_io_decode_raddr = unsigned'("0100101000") else '0';
+  t585 <= '1' when coproc_io_decode_raddr = unsigned'("0101111001") else '0';
+  t586 <= '1' when coproc_io_decode_raddr = unsigned'("0101111010") else '0';
+  t587 <= '1' when coproc_io_decode_raddr = unsigned'("0101111011") else '0';
+  t588 <= '1' when coproc_io_decode_raddr = unsigned'("0101111100") else '0';
+  t589 <= '1' when coproc_io_decode_raddr = unsigned'("0101111101") else '0';
+  t590 <= '1' when coproc_io_decode_raddr = unsigned'("0101111110") else '0';
+  t591 <= '1' when coproc_io_decode_raddr = unsigned'("0101111111") else '0';
+  t592 <= '1' when coproc_io_decode_raddr = unsigned'("0110000000") else '0';
+  t593 <= '1' when coproc_io_decode_raddr = unsigned'("0110000001") else '0';
+  t594 <= '1' when coproc_io_decode_raddr = unsigned'("0110000010") else '0';
+  t335 <= '1' when unsigned'(t510 & t509 & t508 & t507 & t506 & t504 & t503 & t502 & t501 & t500 &
+        t499 & t498 & t497 & t496 & t495 & t493 & t492 & t491 & t490 & t489 & t488 & t487 & t486 &
+        t485 & t484 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t470 &
+        t469 & t468 & t467 & t466 & t465 & t464 & t463 & t462 & t461 & t459 & t458 & t457 & t456 &
+        t455 & t454 & t453 & t452 & t451 & t450 & t448 & t447 & t446 & t445 & t444 & t443 & t442 &
+        t441 & t440 & t439 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 & t429 & t428 &
+        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t415 & t414 & t413 &
+        t412 & t411 & t410 & t409 & t408 & t407 & t406 & t404 & t403 & t402 & t401 & t400 & t399 &
+        t398 & t397 & t396 & t395 & t393 & t392 & t391 & t390 & t389 & t388 & t387 & t386 & t385 &
+        t384 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t594 & t593 &
+        t592 & t591 & t590 & t589 & t588 & t587 & t586 & t585 & t583 & t582 & t581 & t580 & t579 &
+        t578 & t577 & t576 & t575 & t574 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t565 &
+        t564 & t563 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t554 & t553 & t552 & t550 &
+        t549 & t548 & t547 & t546 & t545 & t544 & t543 & t542 & t541 & t539 & t538 & t537 & t536 &
+        t535 & t534 & t533 & t532 & t531 & t530 & t528 & t527 & t526 & t525 & t524 & t523 & t522 &
+        t521 & t520 & t519 & t517 & t516 & t515 & t514 & t513 & t512 & t511 & t505 & t494 & t483 &
+        t471 & t460 & t449 & t438 & t427 & t416 & t405 & t394 & t383 & t372 & t584 & t573 & t562 &
+        t551 & t540 & t529 & t518 & t482 & t371 & t370) /= 0 else '0';
+  t595 <= '1' when coproc_io_decode_raddr = unsigned'("0100011110") else '0';
+  t596 <= '1' when coproc_io_decode_raddr = unsigned'("0100011101") else '0';
+  t597 <= '1' when coproc_io_decode_raddr = unsigned'("0100011100") else '0';
+  coproc_io_gdb_reg_reduce_or <= '1' when unsigned'(t597 & t596 & t595) /= 0 else '0';
+  t598 <= '1' when coproc_io_decode_raddr = unsigned'("0100011011") else '0';
+  t599 <= '1' when coproc_io_decode_raddr = unsigned'("0100011010") else '0';
+  t600 <= '1' when coproc_io_decode_raddr = unsigned'("0100011001") else '0';
+  t601 <= '1' when coproc_io_decode_raddr = unsigned'("0100011000") else '0';
+  t602 <= '1' when coproc_io_decode_raddr = unsigned'("0100010111") else '0';
+  t603 <= '1' when coproc_io_decode_raddr = unsigned'("0100010110") else '0';
+  t604 <= '1' when coproc_io_decode_raddr = unsigned'("0100010101") else '0';
+  t605 <= '1' when coproc_io_decode_raddr = unsigned'("0100010100") else '0';
+  t606 <= '1' when coproc_io_decode_raddr = unsigned'("0100010011") else '0';
+  t607 <= '1' when coproc_io_decode_raddr = unsigned'("0100010010") else '0';
+  t608 <= '1' when coproc_io_decode_raddr = unsigned'("0100010001") else '0';
+  t609 <= '1' when coproc_io_decode_raddr = unsigned'("0100010000") else '0';
+  t610 <= '1' when coproc_io_decode_raddr = unsigned'("0100001111") else '0';
+  t611 <= '1' when coproc_io_decode_raddr = unsigned'("0100001110") else '0';
+  t612 <= '1' when coproc_io_decode_raddr = unsigned'("0100001101") else '0';
+  t613 <= '1' when coproc_io_decode_raddr = unsigned'("0100001100") else '0';
+  t614 <= '1' when coproc_io_decode_raddr = unsigned'("0100001011") else '0';
+  t615 <= '1' when coproc_io_decode_raddr = unsigned'("0100001010") else '0';
+  t616 <= '1' when coproc_io_decode_raddr = unsigned'("0100001001") else '0';
+  t617 <= '1' when coproc_io_decode_raddr = unsigned'("0100001000") else '0';
+  t618 <= '1' when coproc_io_decode_raddr = unsigned'("0100000111") else '0';
+  t619 <= '1' when coproc_io_decode_raddr = unsigned'("0100000110") else '0';
+  t620 <= '1' when coproc_io_decode_raddr = unsigned'("0100000101") else '0';
+  t621 <= '1' when coproc_io_decode_raddr = unsigned'("0100000100") else '0';
+  t622 <= '1' when coproc_io_decode_raddr = unsigned'("0100000011") else '0';
+  t623 <= '1' when coproc_io_decode_raddr = unsigned'("0100000010") else '0';
+  t624 <= '1' when coproc_io_decode_raddr = unsigned'("0100000001") else '0';
+  t625 <= '1' when coproc_io_decode_raddr = unsigned'("0100000000") else '0';
+  t626 <= '1' when coproc_io_decode_raddr = unsigned'("0000110101") else '0';
+  t627 <= '1' when coproc_io_decode_raddr = unsigned'("0000110100") else '0';
+  t628 <= '1' when coproc_io_decode_raddr = unsigned'("0000110011") else '0';
+  t629 <= '1' when coproc_io_decode_raddr = unsigned'("0000110010") else '0';
+  t630 <= '1' when coproc_io_decode_raddr = unsigned'("0000110001") else '0';
+  t631 <= '1' when coproc_io_decode_raddr = unsigned'("0000110000") else '0';
+  t632 <= '1' when coproc_io_decode_raddr = unsigned'("0000100001") else '0';
+  t633 <= '1' when coproc_io_decode_raddr = unsigned'("0000100000") else '0';
+  t634 <= '1' when coproc_io_decode_raddr = unsigned'("0000011111") else '0';
+  t635 <= '1' when coproc_io_decode_raddr = unsigned'("0000011110") else '0';
+  t636 <= '1' when coproc_io_decode_raddr = unsigned'("0000011101") else '0';
+  t637 <= '1' when coproc_io_decode_raddr = unsigned'("0000011100") else '0';
+  t638 <= '1' when coproc_io_decode_raddr = unsigned'("0000011011") else '0';
+  t639 <= '1' when coproc_io_decode_raddr = unsigned'("0000011010") else '0';
+  t640 <= '1' when coproc_io_decode_raddr = unsigned'("0000011001") else '0';
+  t641 <= '1' when coproc_io_decode_raddr = unsigned'("0000011000") else '0';
+  t642 <= '1' when coproc_io_decode_raddr = unsigned'("0000010111") else '0';
+  t643 <= '1' when coproc_io_decode_raddr = unsigned'("0000010110") else '0';
+  t644 <= '1' when coproc_io_decode_raddr = unsigned'("0000010101") else '0';
+  t645 <= '1' when coproc_io_decode_raddr = unsigned'("0000010100") else '0';
+  t646 <= '1' when coproc_io_decode_raddr = unsigned'("0000010011") else '0';
+  t647 <= '1' when coproc_io_decode_raddr = unsigned'("0000010010") else '0';
+  t648 <= '1' when coproc_io_decode_raddr = unsigned'("0000010001") else '0';
+  t649 <= '1' when coproc_io_decode_raddr = unsigned'("0000010000") else '0';
+  t650 <= '1' when coproc_io_decode_raddr = unsigned'("0000111001") else '0';
+  t651 <= '1' when coproc_io_decode_raddr = unsigned'("0000111000") else '0';
+  t652 <= '1' when coproc_io_decode_raddr = unsigned'("0000110111") else '0';
+  t653 <= '1' when coproc_io_decode_raddr = unsigned'("0000110110") else '0';
+  t654 <= '1' when coproc_io_decode_raddr = unsigned'("0000001001") else '0';
+  t655 <= '1' when coproc_io_decode_raddr = unsigned'("0000001000") else '0';
+  t656 <= '1' when coproc_io_decode_raddr = unsigned'("0000000111") else '0';
+  t657 <= '1' when coproc_io_decode_raddr = unsigned'("0000000110") else '0';
+  t658 <= '1' when coproc_io_decode_raddr = unsigned'("0000000101") else '0';
+  t659 <= '1' when coproc_io_decode_raddr = unsigned'("0000000011") else '0';
+  t660 <= '1' when coproc_io_decode_raddr = unsigned'("0000000010") else '0';
+  t661 <= '1' when coproc_io_decode_raddr = unsigned'("0000000001") else '0';
+  t662 <= '1' when coproc_io_decode_raddr = 0 else '0';
+  t7 <= '1' when unsigned'(t607 & t662 & t661 & t660 & t659 & t658 & t657 & t656 & t655 & t654 &
+        t653 & t652 & t651 & t650 & t649 & t648 & t647 & t646 & t645 & t644 & t643 & t642 & t641 &
+        t640 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 & t629 & t628 &
+        t627 & t626 & t625 & t624 & t623 & t622 & t621 & t620 & t619 & t618 & t617 & t616 & t615 &
+        t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 & t604 & t603 & t602 & t601 &
+        t600 & t599 & t598 & t597 & t596 & t595 & t510 & t509 & t508 & t507 & t506 & t504 & t503 &
+        t502 & t501 & t500 & t499 & t498 & t497 & t496 & t495 & t493 & t492 & t491 & t490 & t489 &
+        t488 & t487 & t486 & t485 & t484 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t474 &
+        t473 & t472 & t470 & t469 & t468 & t467 & t466 & t465 & t464 & t463 & t462 & t461 & t459 &
+        t458 & t457 & t456 & t455 & t454 & t453 & t452 & t451 & t450 & t448 & t447 & t446 & t445 &
+        t444 & t443 & t442 & t441 & t440 & t439 & t437 & t436 & t435 & t434 & t433 & t432 & t431 &
+        t430 & t429 & t428 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
+        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t404 & t403 & t402 &
+        t401 & t400 & t399 & t398 & t397 & t396 & t395 & t393 & t392 & t391 & t390 & t389 & t388 &
+        t387 & t386 & t385 & t384 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 &
+        t373 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t587 & t586 & t585 & t583 & t582 &
+        t581 & t580 & t579 & t578 & t577 & t576 & t575 & t574 & t572 & t571 & t570 & t569 & t568 &
+        t567 & t566 & t565 & t564 & t563 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t554 &
+        t553 & t552 & t550 & t549 & t548 & t547 & t546 & t545 & t544 & t543 & t542 & t541 & t539 &
+        t538 & t537 & t536 & t535 & t534 & t533 & t532 & t531 & t530 & t528 & t527 & t526 & t525 &
+        t524 & t523 & t522 & t521 & t520 & t519 & t517 & t516 & t515 & t514 & t513 & t512 & t511 &
+        t505 & t494 & t483 & t471 & t460 & t449 & t438 & t427 & t416 & t405 & t394 & t383 & t372 &
+        t584 & t573 & t562 & t551 & t540 & t529 & t518 & t482 & t371 & t370) /= 0 else '0';
+  t668 <= '1' when unsigned'(t323 & t213 & t211) /= 0 else '0';
+  t212 <= bridge_access_addr(9) and t668;
+  coproc_io_fw_hit <= '1' when unsigned'(coproc_io_fw_single & t212) /= 0 else '0';
+  coproc_io_fw_index_mux <= bridge_access_addr(8 downto 2) when t212 = '1' else unsigned'("0000000");
+  coproc_io_fw_is_input_mux <= coproc_io_fw_is_input_reduce_or when t212 = '1' else '0';
+  coproc_io_fw_last_mux <= coproc_io_fw_last_eq when t212 = '1' else '0';
   coproc_io_fw_last <= bridge_access_addr(0) when coproc_io_fw_single = '1' else coproc_io_fw_last_mux;
   coproc_io_fw_expecting_not <= not coproc_io_fw_last;
-  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t225 = '1' else unsigned'("00");
+  coproc_io_fw_part_mux <= bridge_access_addr(1 downto 0) when t212 = '1' else unsigned'("00");
   coproc_io_fw_part <= unsigned'("0" &
         bridge_access_addr(0)) when coproc_io_fw_single = '1' else coproc_io_fw_part_mux;
-  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t344;
-  t280 <= t279 and coproc_io_fw_hit;
-  coproc_io_fw_convert_not <= not t280;
-  coproc_io_fw_write_wait_and <= t280 and coproc_io_fw_last;
-  t284 <= t283 and coproc_io_fw_hit;
-  t339 <= not coproc_io_fw_hit;
-  coproc_io_rp_en_and <= t283 and t339;
+  coproc_io_gdb_from_float_next <= coproc_io_fw_hit and t327;
+  t209 <= t215 and coproc_io_fw_hit;
+  t268 <= t267 and coproc_io_fw_hit;
+  coproc_io_fw_convert_not <= not t268;
+  coproc_io_fw_write_wait_and <= t268 and coproc_io_fw_last;
+  t325 <= not coproc_io_fw_hit;
+  coproc_io_rp_en_and <= t215 and t325;
   coproc_io_rp_en <= coproc_io_rp_en_and or coproc_io_fw_read_stage(0);
-  coproc_io_gdb_from_trace_next <= t352 when coproc_io_rp_en = '1' else '0';
-  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t223) /= 0 else '0';
-  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t353;
-  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t348 = '1' else unsigned'("000");
-  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t385 &
-        t348) = unsigned'("11") else '0';
+  coproc_io_gdb_from_trace_next <= t335 when coproc_io_rp_en = '1' else '0';
+  coproc_io_gdb_from_trace_reduce_bool <= '1' when unsigned'(coproc_io_rp_en & t210) /= 0 else '0';
+  coproc_io_gdb_reg_next <= coproc_io_gdb_reg_pmux when coproc_io_rp_en = '1' else t336;
+  coproc_interrupt_regs_clear <= coproc_interrupt_regs_clear_mux when t331 = '1' else unsigned'("000");
+  coproc_interrupt_regs_enable_reduce_and <= '1' when unsigned'(t368 &
+        t331) = unsigned'("11") else '0';
   coproc_interrupt_regs_pending_not_2 <= not coproc_interrupt_regs_clear;
   coproc_interrupt_regs_pending_and <= coproc_interrupt_regs_pending and coproc_interrupt_regs_pending_not_2;
   coproc_interrupt_regs_pending_next <= coproc_interrupt_regs_pending_and or coproc_interrupt_regs_pending_and_2;
-  coproc_io_fw_clear_0 <= t384 when t348 = '1' else '0';
-  coproc_io_fw_clear_1 <= t383 when t348 = '1' else '0';
-  coproc_io_fw_clear_2 <= t382 when t348 = '1' else '0';
-  coproc_io_fw_clear_3 <= t381 when t348 = '1' else '0';
-  coproc_io_fw_clear_4 <= t380 when t348 = '1' else '0';
-  coproc_io_fw_clear_5 <= t379 when t348 = '1' else '0';
-  coproc_io_fw_clear_6 <= t378 when t348 = '1' else '0';
-  coproc_io_fw_clear_7 <= t377 when t348 = '1' else '0';
-  coproc_io_fw_clear_8 <= t376 when t348 = '1' else '0';
-  coproc_io_fw_clear_9 <= t375 when t348 = '1' else '0';
-  coproc_io_fw_clear_10 <= t374 when t348 = '1' else '0';
-  coproc_io_fw_clear_11 <= t373 when t348 = '1' else '0';
-  coproc_io_fw_clear_12 <= t372 when t348 = '1' else '0';
-  coproc_io_fw_clear_13 <= t371 when t348 = '1' else '0';
-  coproc_io_fw_clear_14 <= t370 when t348 = '1' else '0';
-  coproc_io_fw_clear_15 <= t369 when t348 = '1' else '0';
-  coproc_io_fw_clear_16 <= t368 when t348 = '1' else '0';
-  coproc_io_fw_clear_17 <= t367 when t348 = '1' else '0';
+  coproc_io_fw_clear_0 <= t367 when t331 = '1' else '0';
+  coproc_io_fw_clear_1 <= t366 when t331 = '1' else '0';
+  coproc_io_fw_clear_2 <= t365 when t331 = '1' else '0';
+  coproc_io_fw_clear_3 <= t364 when t331 = '1' else '0';
+  coproc_io_fw_clear_4 <= t363 when t331 = '1' else '0';
+  coproc_io_fw_clear_5 <= t362 when t331 = '1' else '0';
+  coproc_io_fw_clear_6 <= t361 when t331 = '1' else '0';
+  coproc_io_fw_clear_7 <= t360 when t331 = '1' else '0';
+  coproc_io_fw_clear_8 <= t359 when t331 = '1' else '0';
+  coproc_io_fw_clear_9 <= t358 when t331 = '1' else '0';
+  coproc_io_fw_clear_10 <= t357 when t331 = '1' else '0';
+  coproc_io_fw_clear_11 <= t356 when t331 = '1' else '0';
+  coproc_io_fw_clear_12 <= t355 when t331 = '1' else '0';
+  coproc_io_fw_clear_13 <= t354 when t331 = '1' else '0';
+  coproc_io_fw_clear_14 <= t353 when t331 = '1' else '0';
+  coproc_io_fw_clear_15 <= t352 when t331 = '1' else '0';
+  coproc_io_fw_clear_16 <= t351 when t331 = '1' else '0';
+  coproc_io_fw_clear_17 <= t350 when t331 = '1' else '0';
   coproc_io_fw_refused_reduce_or <= '1' when unsigned'(coproc_io_fw_clear_0 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_clear_1 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_3 <= '1' when unsigned'(coproc_io_fw_clear_10 & rst) /= 0 else '0';
@@ -8021,66 +8118,66 @@ begin
   coproc_io_fw_refused_reduce_or_16 <= '1' when unsigned'(coproc_io_fw_clear_7 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_17 <= '1' when unsigned'(coproc_io_fw_clear_8 & rst) /= 0 else '0';
   coproc_io_fw_refused_reduce_or_18 <= '1' when unsigned'(coproc_io_fw_clear_9 & rst) /= 0 else '0';
-  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t375 & t348) = unsigned'("11") else '0';
-  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t374 & t348) = unsigned'("11") else '0';
-  coproc_io_h_az_reduce_and <= '1' when unsigned'(t373 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t372 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t371 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t370 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t369 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t368 & t348) = unsigned'("11") else '0';
-  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t367 & t348) = unsigned'("11") else '0';
-  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t381 & t348) = unsigned'("11") else '0';
-  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t380 & t348) = unsigned'("11") else '0';
-  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t379 & t348) = unsigned'("11") else '0';
-  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t378 & t348) = unsigned'("11") else '0';
-  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t377 & t348) = unsigned'("11") else '0';
-  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t376 & t348) = unsigned'("11") else '0';
-  coproc_io_h_px_reduce_and <= '1' when unsigned'(t384 & t348) = unsigned'("11") else '0';
-  coproc_io_h_py_reduce_and <= '1' when unsigned'(t383 & t348) = unsigned'("11") else '0';
-  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t382 & t348) = unsigned'("11") else '0';
-  t361 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t361 & t280) = unsigned'("11") else '0';
-  t362 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
-  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t362 & t280) = unsigned'("11") else '0';
-  t363 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
-  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t363 & t280) = unsigned'("11") else '0';
-  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t363 & t362 & t361) /= 0 else '0';
+  coproc_io_h_ax_reduce_and <= '1' when unsigned'(t358 & t331) = unsigned'("11") else '0';
+  coproc_io_h_ay_reduce_and <= '1' when unsigned'(t357 & t331) = unsigned'("11") else '0';
+  coproc_io_h_az_reduce_and <= '1' when unsigned'(t356 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur1_reduce_and <= '1' when unsigned'(t355 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur2_reduce_and <= '1' when unsigned'(t354 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur3_reduce_and <= '1' when unsigned'(t353 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur4_reduce_and <= '1' when unsigned'(t352 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur5_reduce_and <= '1' when unsigned'(t351 & t331) = unsigned'("11") else '0';
+  coproc_io_h_cur6_reduce_and <= '1' when unsigned'(t350 & t331) = unsigned'("11") else '0';
+  coproc_io_h_nx_reduce_and <= '1' when unsigned'(t364 & t331) = unsigned'("11") else '0';
+  coproc_io_h_ny_reduce_and <= '1' when unsigned'(t363 & t331) = unsigned'("11") else '0';
+  coproc_io_h_nz_reduce_and <= '1' when unsigned'(t362 & t331) = unsigned'("11") else '0';
+  coproc_io_h_ox_reduce_and <= '1' when unsigned'(t361 & t331) = unsigned'("11") else '0';
+  coproc_io_h_oy_reduce_and <= '1' when unsigned'(t360 & t331) = unsigned'("11") else '0';
+  coproc_io_h_oz_reduce_and <= '1' when unsigned'(t359 & t331) = unsigned'("11") else '0';
+  coproc_io_h_px_reduce_and <= '1' when unsigned'(t367 & t331) = unsigned'("11") else '0';
+  coproc_io_h_py_reduce_and <= '1' when unsigned'(t366 & t331) = unsigned'("11") else '0';
+  coproc_io_h_pz_reduce_and <= '1' when unsigned'(t365 & t331) = unsigned'("11") else '0';
+  t344 <= '1' when coproc_io_fw_part = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_and_2 <= '1' when unsigned'(t344 & t268) = unsigned'("11") else '0';
+  t345 <= '1' when coproc_io_fw_part = unsigned'("10") else '0';
+  coproc_io_fw_held_reduce_and_3 <= '1' when unsigned'(t345 & t268) = unsigned'("11") else '0';
+  t346 <= '1' when coproc_io_fw_part = unsigned'("01") else '0';
+  coproc_io_fw_held_reduce_and_4 <= '1' when unsigned'(t346 & t268) = unsigned'("11") else '0';
+  coproc_io_fw_held_reduce_or <= '1' when unsigned'(t346 & t345 & t344) /= 0 else '0';
   coproc_io_fw_held_not <= not coproc_io_fw_held_reduce_or;
-  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t280 &
+  coproc_io_fw_held_reduce_and <= '1' when unsigned'(t268 &
         coproc_io_fw_held_not) = unsigned'("11") else '0';
-  t364 <= '1' when coproc_io_fw_part = 0 else '0';
-  t350 <= t364 or t276;
-  t341 <= not t350;
-  t686 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_x_out)) = '1' else '0';
-  coproc_cm_local_file_parity_7_mux <= coproc_cm_local_file_parity_19_next when t240 = '1' else t686;
+  t347 <= '1' when coproc_io_fw_part = 0 else '0';
+  t329 <= t347 or t207;
+  t319 <= not t329;
+  t669 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_x_out)) = '1' else '0';
+  coproc_cm_local_file_parity_7_mux <= coproc_cm_local_file_parity_19_next when t229 = '1' else t669;
   coproc_cm_local_file_parity_7_next <= coproc_cm_local_file_parity_7_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_7_mux;
-  t687 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_y_out)) = '1' else '0';
-  coproc_cm_local_file_parity_2_mux_2 <= t687 when t232 = '1' else t686;
-  coproc_cm_local_file_parity_2_mux <= coproc_cm_local_file_parity_19_next when t233 = '1' else coproc_cm_local_file_parity_2_mux_2;
+  t670 <= '1' when ikc_reduce_xor(unsigned(coproc_cordic_y_out)) = '1' else '0';
+  coproc_cm_local_file_parity_2_mux_2 <= t670 when t221 = '1' else t669;
+  coproc_cm_local_file_parity_2_mux <= coproc_cm_local_file_parity_19_next when t222 = '1' else coproc_cm_local_file_parity_2_mux_2;
   coproc_cm_local_file_parity_2_next <= coproc_cm_local_file_parity_2_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_2_mux;
-  coproc_cm_local_file_parity_11_mux_3 <= t687 when t245 = '1' else t686;
-  coproc_cm_local_file_parity_11_mux_2 <= coproc_cm_local_file_parity_22_next when t246 = '1' else coproc_cm_local_file_parity_11_mux_3;
-  coproc_cm_local_file_parity_11_mux <= coproc_cm_local_file_parity_19_next when t247 = '1' else coproc_cm_local_file_parity_11_mux_2;
+  coproc_cm_local_file_parity_11_mux_3 <= t670 when t234 = '1' else t669;
+  coproc_cm_local_file_parity_11_mux_2 <= coproc_cm_local_file_parity_22_next when t235 = '1' else coproc_cm_local_file_parity_11_mux_3;
+  coproc_cm_local_file_parity_11_mux <= coproc_cm_local_file_parity_19_next when t236 = '1' else coproc_cm_local_file_parity_11_mux_2;
   coproc_cm_local_file_parity_11_next <= coproc_cm_local_file_parity_11_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_11_mux;
-  coproc_cm_local_file_parity_13_mux_2 <= coproc_cm_local_file_parity_22_next when t250 = '1' else t687;
-  coproc_cm_local_file_parity_13_mux <= coproc_cm_local_file_parity_19_next when t251 = '1' else coproc_cm_local_file_parity_13_mux_2;
+  coproc_cm_local_file_parity_13_mux_2 <= coproc_cm_local_file_parity_22_next when t239 = '1' else t670;
+  coproc_cm_local_file_parity_13_mux <= coproc_cm_local_file_parity_19_next when t240 = '1' else coproc_cm_local_file_parity_13_mux_2;
   coproc_cm_local_file_parity_13_next <= coproc_cm_local_file_parity_13_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_13_mux;
-  coproc_cm_local_file_parity_14_mux <= coproc_cm_local_file_parity_19_next when t253 = '1' else t687;
+  coproc_cm_local_file_parity_14_mux <= coproc_cm_local_file_parity_19_next when t242 = '1' else t670;
   coproc_cm_local_file_parity_14_next <= coproc_cm_local_file_parity_14_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_14_mux;
-  coproc_cm_local_file_parity_15_mux <= coproc_cm_local_file_parity_19_next when t255 = '1' else t687;
+  coproc_cm_local_file_parity_15_mux <= coproc_cm_local_file_parity_19_next when t244 = '1' else t670;
   coproc_cm_local_file_parity_15_next <= coproc_cm_local_file_parity_15_reduce_xor when coproc_cm_chooser_clear = '1' else coproc_cm_local_file_parity_15_mux;
-  coproc_cm_local_file_parity_18_next <= coproc_cm_local_file_parity_19_next when t261 = '1' else t687;
-  coproc_cm_local_file_parity_23_mux <= t687 when t267 = '1' else t686;
-  coproc_cm_local_file_parity_23_next <= coproc_cm_local_file_parity_19_next when t268 = '1' else coproc_cm_local_file_parity_23_mux;
-  t688 <= bridge_access_addr(7 downto 6) - unsigned'("01");
-  coproc_io_fw_index <= unsigned'(t688 &
+  coproc_cm_local_file_parity_18_next <= coproc_cm_local_file_parity_19_next when t250 = '1' else t670;
+  coproc_cm_local_file_parity_23_mux <= t670 when t256 = '1' else t669;
+  coproc_cm_local_file_parity_23_next <= coproc_cm_local_file_parity_19_next when t257 = '1' else coproc_cm_local_file_parity_23_mux;
+  t671 <= bridge_access_addr(7 downto 6) - unsigned'("01");
+  coproc_io_fw_index <= unsigned'(t671 &
         bridge_access_addr(5 downto 1)) when coproc_io_fw_single = '1' else coproc_io_fw_index_mux;
-  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t688 &
+  coproc_io_fw_is_input_eq_2 <= '1' when unsigned'(t671 &
         bridge_access_addr(5 downto 3)) = unsigned'("00100") else '0';
   coproc_io_fw_is_input_and_3 <= coproc_io_fw_is_input_not_2 and coproc_io_fw_is_input_eq_2;
-  coproc_io_fw_is_input_logic_not_2 <= '1' when t688 = 0 else '0';
-  coproc_io_fw_is_input_and_4 <= t338 and coproc_io_fw_is_input_logic_not_2;
+  coproc_io_fw_is_input_logic_not_2 <= '1' when t671 = 0 else '0';
+  coproc_io_fw_is_input_and_4 <= t324 and coproc_io_fw_is_input_logic_not_2;
   coproc_io_fw_is_input_reduce_or_2 <= '1' when unsigned'(coproc_io_fw_is_input_and_4 &
         coproc_io_fw_is_input_and_3) /= 0 else '0';
   coproc_io_fw_is_input <= coproc_io_fw_is_input_reduce_or_2 when coproc_io_fw_single = '1' else coproc_io_fw_is_input_mux;
@@ -8242,101 +8339,101 @@ begin
   coproc_io_fw_read_row_mux_36 <= unsigned'("0111") when coproc_io_fw_index(0) = '1' else unsigned'("1111");
   coproc_io_fw_read_row_mux_38 <= unsigned'("10100010") when coproc_io_fw_index(0) = '1' else unsigned'("01101101");
   coproc_io_fw_write_wait_and_2 <= coproc_io_fw_write_wait_and and coproc_io_fw_is_input;
-  t340 <= not coproc_io_fw_is_input;
-  t351 <= t340 or t341;
-  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t351 & rst &
+  t328 <= not coproc_io_fw_is_input;
+  t330 <= t328 or t319;
+  coproc_io_fw_convert_reduce_or <= '1' when unsigned'(t330 & rst &
         coproc_io_fw_convert_not) /= 0 else '0';
-  coproc_io_fw_expecting_next <= '0' when t351 = '1' else coproc_io_fw_expecting_not;
-  t52 <= not t351;
-  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t280 & t52) = unsigned'("11") else '0';
-  t359 <= '1' when t351 = '1' else coproc_io_bus_err;
-  t360 <= t359 when t280 = '1' else coproc_io_bus_err;
-  t358 <= '1' when t223 = '1' else t360;
-  t356 <= t358 when t7 = '1' else '1';
-  t357 <= t356 when coproc_io_rp_en = '1' else t358;
-  t354 <= t357 when t5 = '1' else '1';
-  t355 <= t354 when t348 = '1' else t357;
-  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t355;
-  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t228 = '1' else t355;
+  coproc_io_fw_expecting_next <= '0' when t330 = '1' else coproc_io_fw_expecting_not;
+  t52 <= not t330;
+  coproc_io_fw_expect_reduce_and <= '1' when unsigned'(t268 & t52) = unsigned'("11") else '0';
+  t342 <= '1' when t330 = '1' else coproc_io_bus_err;
+  t343 <= t342 when t268 = '1' else coproc_io_bus_err;
+  t341 <= '1' when t210 = '1' else t343;
+  t339 <= t341 when t7 = '1' else '1';
+  t340 <= t339 when coproc_io_rp_en = '1' else t341;
+  t337 <= t340 when t6 = '1' else '1';
+  t338 <= t337 when t331 = '1' else t340;
+  coproc_io_bus_err_mux <= '0' when bridge_gdb_w(1) = '1' else t338;
+  coproc_io_bus_err_mux_2 <= coproc_io_bus_err_mux when t217 = '1' else t338;
   coproc_io_bus_err_next <= '1' when coproc_io_bus_err_and = '1' else coproc_io_bus_err_mux_2;
-  t689 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  t672 <= unsigned'("110110") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
   coproc_io_fw_read_row_mux_5 <= unsigned'("01" &
-        t689) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
+        t672) when coproc_io_fw_index(1) = '1' else unsigned'("10101" &
         coproc_io_fw_read_row_mux_4);
   coproc_io_fw_read_row_mux_6 <= coproc_io_fw_read_row_mux_3 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_5;
   coproc_io_fw_read_row_mux_7 <= unsigned'("00000000") when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_6;
   coproc_io_fw_read_row_mux_8 <= unsigned'("00000000") when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_7;
   coproc_io_fw_read_row_mux_9 <= unsigned'("00000000") when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_8;
   coproc_io_fw_read_row_mux_11 <= coproc_io_fw_read_row_mux_10 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t689);
+        t672);
   coproc_io_fw_read_row_mux_15 <= coproc_io_fw_read_row_mux_11 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_14;
-  t690 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
+  t673 <= unsigned'("111000") when coproc_io_fw_index(0) = '1' else unsigned'("011010");
   coproc_io_fw_read_row_mux_17 <= unsigned'("01" &
-        t690) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
+        t673) when coproc_io_fw_index(1) = '1' else unsigned'("101100" &
         coproc_io_fw_read_row_mux_16);
   coproc_io_fw_read_row_mux_19 <= coproc_io_fw_read_row_mux_18 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t690);
+        t673);
   coproc_io_fw_read_row_mux_20 <= coproc_io_fw_read_row_mux_17 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_19;
   coproc_io_fw_read_row_mux_21 <= coproc_io_fw_read_row_mux_15 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_20;
-  t691 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  t674 <= unsigned'("110100") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
   coproc_io_fw_read_row_mux_26 <= unsigned'("01" &
-        t691) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_25);
+        t674) when coproc_io_fw_index(1) = '1' else unsigned'("101" & coproc_io_fw_read_row_mux_25);
   coproc_io_fw_read_row_mux_27 <= coproc_io_fw_read_row_mux_24 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_26;
   coproc_io_fw_read_row_mux_29 <= coproc_io_fw_read_row_mux_28 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t691);
+        t674);
   coproc_io_fw_read_row_mux_33 <= coproc_io_fw_read_row_mux_29 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_32;
   coproc_io_fw_read_row_mux_34 <= coproc_io_fw_read_row_mux_27 when coproc_io_fw_index(3) = '1' else coproc_io_fw_read_row_mux_33;
   coproc_io_fw_read_row_mux_35 <= coproc_io_fw_read_row_mux_21 when coproc_io_fw_index(4) = '1' else coproc_io_fw_read_row_mux_34;
-  t692 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
+  t675 <= unsigned'("110011") when coproc_io_fw_index(0) = '1' else unsigned'("000111");
   coproc_io_fw_read_row_mux_37 <= unsigned'("01" &
-        t692) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
+        t675) when coproc_io_fw_index(1) = '1' else unsigned'("1010" &
         coproc_io_fw_read_row_mux_36);
   coproc_io_fw_read_row_mux_39 <= coproc_io_fw_read_row_mux_38 when coproc_io_fw_index(1) = '1' else unsigned'("01" &
-        t692);
+        t675);
   coproc_io_fw_read_row_mux_40 <= coproc_io_fw_read_row_mux_37 when coproc_io_fw_index(2) = '1' else coproc_io_fw_read_row_mux_39;
   coproc_io_fw_read_row_mux_41 <= coproc_io_fw_read_row_mux_40 when coproc_io_fw_index(3) = '1' else unsigned'("00000000");
   coproc_io_fw_read_row_mux_42 <= coproc_io_fw_read_row_mux_41 when coproc_io_fw_index(4) = '1' else unsigned'("00000000");
   coproc_io_fw_read_row_mux_43 <= coproc_io_fw_read_row_mux_35 when coproc_io_fw_index(5) = '1' else coproc_io_fw_read_row_mux_42;
   coproc_io_fw_read_row_next <= coproc_io_fw_read_row_mux_9 when coproc_io_fw_index(6) = '1' else coproc_io_fw_read_row_mux_43;
-  t693 <= unsigned'("00000000000000000000000000000000" &
+  t676 <= unsigned'("00000000000000000000000000000000" &
         coproc_io_from_fixed_raw32) when coproc_io_fw_read_single = '1' else coproc_io_from_fixed_raw64;
-  coproc_io_fw_read_data_mux <= t693(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t693(47 downto 32);
-  coproc_io_fw_read_data_mux_2 <= t693(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t693(15 downto 0);
+  coproc_io_fw_read_data_mux <= t676(63 downto 48) when coproc_io_fw_read_part(0) = '1' else t676(47 downto 32);
+  coproc_io_fw_read_data_mux_2 <= t676(31 downto 16) when coproc_io_fw_read_part(0) = '1' else t676(15 downto 0);
   coproc_io_fw_read_data_next <= coproc_io_fw_read_data_mux when coproc_io_fw_read_part(1) = '1' else coproc_io_fw_read_data_mux_2;
-  t694 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t677 <= unsigned'("110110") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_4 <= coproc_io_read_row_mux_3 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t694);
+        t677);
   coproc_io_read_row_mux_5 <= coproc_io_read_row_mux_2 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_4;
   coproc_io_read_row_mux_9 <= coproc_io_read_row_mux_8 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t694);
+        t677);
   coproc_io_read_row_mux_10 <= coproc_io_read_row_mux_7 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_9;
   coproc_io_read_row_mux_11 <= coproc_io_read_row_mux_5 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_10;
   coproc_io_read_row_mux_12 <= unsigned'("00000000") when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_11;
   coproc_io_read_row_mux_13 <= unsigned'("00000000") when bridge_access_addr(5) = '1' else coproc_io_read_row_mux_12;
   coproc_io_read_row_mux_14 <= unsigned'("00000000") when bridge_access_addr(6) = '1' else coproc_io_read_row_mux_13;
-  t695 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
+  t678 <= unsigned'("111000") when bridge_access_addr(0) = '1' else unsigned'("011010");
   coproc_io_read_row_mux_18 <= coproc_io_read_row_mux_17 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t695);
+        t678);
   coproc_io_read_row_mux_19 <= coproc_io_read_row_mux_16 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_18;
   coproc_io_read_row_mux_23 <= coproc_io_read_row_mux_22 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t695);
+        t678);
   coproc_io_read_row_mux_24 <= coproc_io_read_row_mux_21 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_23;
   coproc_io_read_row_mux_25 <= coproc_io_read_row_mux_19 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_24;
-  t696 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t679 <= unsigned'("110100") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_29 <= coproc_io_read_row_mux_28 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t696);
+        t679);
   coproc_io_read_row_mux_30 <= coproc_io_read_row_mux_27 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_29;
   coproc_io_read_row_mux_34 <= coproc_io_read_row_mux_33 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t696);
+        t679);
   coproc_io_read_row_mux_35 <= coproc_io_read_row_mux_32 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_34;
   coproc_io_read_row_mux_36 <= coproc_io_read_row_mux_30 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_35;
   coproc_io_read_row_mux_37 <= coproc_io_read_row_mux_25 when bridge_access_addr(4) = '1' else coproc_io_read_row_mux_36;
-  t697 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
+  t680 <= unsigned'("110011") when bridge_access_addr(0) = '1' else unsigned'("000111");
   coproc_io_read_row_mux_41 <= coproc_io_read_row_mux_40 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t697);
+        t680);
   coproc_io_read_row_mux_42 <= coproc_io_read_row_mux_39 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_41;
   coproc_io_read_row_mux_46 <= coproc_io_read_row_mux_45 when bridge_access_addr(1) = '1' else unsigned'("01" &
-        t697);
+        t680);
   coproc_io_read_row_mux_47 <= coproc_io_read_row_mux_44 when bridge_access_addr(2) = '1' else coproc_io_read_row_mux_46;
   coproc_io_read_row_mux_48 <= coproc_io_read_row_mux_42 when bridge_access_addr(3) = '1' else coproc_io_read_row_mux_47;
   coproc_io_read_row_mux_61 <= coproc_io_read_row_mux_48 when bridge_access_addr(4) = '1' else unsigned'("0" &
@@ -8346,38 +8443,38 @@ begin
   coproc_io_read_row_mux_64 <= coproc_io_read_row_mux_14 when bridge_access_addr(7) = '1' else coproc_io_read_row_mux_63;
   coproc_io_read_row_mux_65 <= bridge_access_addr(7 downto 0) when bridge_access_addr(8) = '1' else coproc_io_read_row_mux_64;
   coproc_io_read_row <= coproc_io_fw_read_row when coproc_io_fw_read_stage(0) = '1' else coproc_io_read_row_mux_65;
-  t698 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t698 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
+  t681 <= '1' when coproc_io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  coproc_io_from_fixed_norm8 <= coproc_io_from_fixed_mag when t681 = '1' else unsigned'(coproc_io_from_fixed_mag(7 downto 0) &
         "00000000");
-  coproc_io_from_fixed_top8_zero <= not t698;
-  t699 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t699 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
+  coproc_io_from_fixed_top8_zero <= not t681;
+  t682 <= '1' when coproc_io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  coproc_io_from_fixed_norm4 <= coproc_io_from_fixed_norm8 when t682 = '1' else unsigned'(coproc_io_from_fixed_norm8(11 downto 0) &
         "0000");
-  coproc_io_from_fixed_top4_zero <= not t699;
-  t700 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t700 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
+  coproc_io_from_fixed_top4_zero <= not t682;
+  t683 <= '1' when coproc_io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  coproc_io_from_fixed_norm2 <= coproc_io_from_fixed_norm4 when t683 = '1' else unsigned'(coproc_io_from_fixed_norm4(13 downto 0) &
         "00");
   coproc_io_from_fixed_below_mux <= coproc_io_from_fixed_norm2(14 downto 0) when coproc_io_from_fixed_norm2(15) = '1' else unsigned'(coproc_io_from_fixed_norm2(13 downto 0) &
         "0");
   coproc_io_from_fixed_top1_zero <= not coproc_io_from_fixed_norm2(15);
   coproc_io_from_fixed_below_reduce_or <= '1' when unsigned'(coproc_io_from_fixed_top1_zero &
         rst) /= 0 else '0';
-  coproc_io_from_fixed_top2_zero <= not t700;
-  t703 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t704 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t702 <= t703 and t704;
-  t705 <= not coproc_io_to_fixed_special2;
-  t706 <= not coproc_io_to_fixed_big2;
-  t701 <= t705 and t706;
-  coproc_io_ok_next <= t701 and t702;
+  coproc_io_from_fixed_top2_zero <= not t683;
+  t686 <= '1' when signed(coproc_io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t687 <= '1' when signed(coproc_io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t685 <= t686 and t687;
+  t688 <= not coproc_io_to_fixed_special2;
+  t689 <= not coproc_io_to_fixed_big2;
+  t684 <= t688 and t689;
+  coproc_io_ok_next <= t684 and t685;
   coproc_io_code_not <= not coproc_io_ok_next;
   coproc_io_code_reduce_or <= '1' when unsigned'(rst & coproc_io_code_not) /= 0 else '0';
-  t707 <= unsigned'("0" &
+  t690 <= unsigned'("0" &
         coproc_io_to_fixed_top(16 downto 1)) when coproc_io_to_fixed_dist(0) = '1' else coproc_io_to_fixed_top;
-  t708 <= unsigned'("00" & t707(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t707;
-  t709 <= unsigned'("0000" & t708(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t708;
-  t710 <= unsigned'("00000000" & t709(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t709;
-  coproc_io_to_fixed_t_mux <= t710(16) when coproc_io_to_fixed_dist(4) = '1' else t710(0);
+  t691 <= unsigned'("00" & t690(16 downto 2)) when coproc_io_to_fixed_dist(1) = '1' else t690;
+  t692 <= unsigned'("0000" & t691(16 downto 4)) when coproc_io_to_fixed_dist(2) = '1' else t691;
+  t693 <= unsigned'("00000000" & t692(16 downto 8)) when coproc_io_to_fixed_dist(3) = '1' else t692;
+  coproc_io_to_fixed_t_mux <= t693(16) when coproc_io_to_fixed_dist(4) = '1' else t693(0);
 
   -- ==== pick ====
   pick_read_not <= not t1;
@@ -8396,15 +8493,15 @@ begin
   -- ==== aw ====
   t2 <= s_axil_awvalid and s_axil_awready_int;
   t54 <= bridge_req_valid and bridge_req_ready;
-  t712 <= '1' when t2 = '1' else aw_full;
-  aw_full_mux <= t712 when pick_read = '1' else '0';
-  aw_full_next <= aw_full_mux when t54 = '1' else t712;
+  t695 <= '1' when t2 = '1' else aw_full;
+  aw_full_mux <= t695 when pick_read = '1' else '0';
+  aw_full_next <= aw_full_mux when t54 = '1' else t695;
 
   -- ==== w ====
   t3 <= s_axil_wvalid and s_axil_wready_int;
-  t711 <= '1' when t3 = '1' else w_full;
-  w_full_mux <= t711 when pick_read = '1' else '0';
-  w_full_next <= w_full_mux when t54 = '1' else t711;
+  t694 <= '1' when t3 = '1' else w_full;
+  w_full_mux <= t694 when pick_read = '1' else '0';
+  w_full_next <= w_full_mux when t54 = '1' else t694;
 
   -- ==== other logic ====
   t44 <= '1' when unsigned'(coproc_cm_word(13) & rst) /= 0 else '0';
@@ -8413,101 +8510,101 @@ begin
   t46 <= '1' when unsigned'(rst & t48) /= 0 else '0';
   t50 <= not coproc_cm_local_file_1(15);
   t8 <= '1' when unsigned'(t54 & bridge_access_gap) /= 0 else '0';
-  t25 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
-        coproc_cm_local_status_invalid_next & t85 & coproc_cm_chooser_run & t84 &
-        t83) /= 0 else '0';
-  t24 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t81 &
+  t16 <= '1' when unsigned'(coproc_cm_local_status_input_refused_next &
+        coproc_cm_local_status_invalid_next & t88 & coproc_cm_chooser_run & t87 &
+        t86) /= 0 else '0';
+  t15 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t85 &
         coproc_cm_local_file_1(15)) /= unsigned'("1100") else '0';
-  t51 <= not t81;
+  t51 <= not t85;
   t42 <= '1' when unsigned'(coproc_cm_any & coproc_cm_local_status_invalid_next & t50 &
         t51) = unsigned'("1111") else '0';
-  t287 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
-  t230 <= coproc_cm_local_results_r_out_file_en and t287;
-  t288 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
-  t231 <= coproc_cm_local_results_x_out_file_en and t288;
-  t291 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00011") else '0';
-  t234 <= coproc_cm_local_results_r_out_file_en and t291;
-  t292 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("00100") else '0';
-  t235 <= coproc_cm_local_results_z_out_file_en and t292;
-  t294 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00101") else '0';
-  t237 <= coproc_cm_local_results_r_out_file_en and t294;
-  t295 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00110") else '0';
-  t238 <= coproc_cm_local_results_r_out_file_en and t295;
-  t296 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00111") else '0';
-  t239 <= coproc_cm_local_results_x_out_file_en and t296;
-  t298 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01000") else '0';
-  t241 <= coproc_cm_local_results_r_out_file_en and t298;
-  t299 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01001") else '0';
-  t242 <= coproc_cm_local_results_r_out_file_en and t299;
-  t300 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01010") else '0';
-  t243 <= coproc_cm_local_results_r_out_file_en and t300;
-  t301 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("01011") else '0';
-  t244 <= coproc_cm_local_results_x_out_file_en and t301;
-  t305 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01100") else '0';
-  t248 <= coproc_cm_local_results_z_out_file_en and t305;
-  t306 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01101") else '0';
-  t249 <= coproc_cm_local_results_y_out_file_en and t306;
-  t309 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01110") else '0';
-  t252 <= coproc_cm_local_results_y_out_file_en and t309;
-  t311 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01111") else '0';
-  t254 <= coproc_cm_local_results_y_out_file_en and t311;
-  t313 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10000") else '0';
-  t256 <= coproc_cm_local_results_z_out_file_en and t313;
-  t315 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10001") else '0';
-  t258 <= coproc_cm_local_results_z_out_file_en and t315;
-  t317 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
-  t260 <= coproc_cm_local_results_y_out_file_en and t317;
-  t34 <= '1' when unsigned'(t261 & t260) /= 0 else '0';
-  t319 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
-  t262 <= coproc_cm_local_results_r_out_file_en and t319;
-  t320 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
-  t263 <= coproc_cm_local_results_r_out_file_en and t320;
-  t321 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10101") else '0';
-  t264 <= coproc_cm_local_results_r_out_file_en and t321;
-  t322 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10110") else '0';
-  t265 <= coproc_cm_local_results_z_out_file_en and t322;
-  t323 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
-  t266 <= coproc_cm_local_results_x_out_file_en and t323;
-  t33 <= '1' when unsigned'(t268 & t267 & t266) /= 0 else '0';
-  t326 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
-  t269 <= coproc_cm_local_results_r_out_file_en and t326;
-  t327 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
-  t270 <= coproc_cm_local_results_r_out_file_en and t327;
-  t328 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11010") else '0';
-  t271 <= coproc_cm_local_results_z_out_file_en and t328;
-  t329 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11011") else '0';
-  t272 <= coproc_cm_local_results_r_out_file_en and t329;
-  t330 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11100") else '0';
-  t273 <= coproc_cm_local_results_r_out_file_en and t330;
-  t331 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11101") else '0';
-  t274 <= coproc_cm_local_results_z_out_file_en and t331;
-  t332 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
-  t275 <= coproc_cm_local_results_r_out_file_en and t332;
-  t334 <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
-  t229 <= coproc_cm_local_results_r_out_file_en and t334;
+  t272 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00001") else '0';
+  t219 <= coproc_cm_local_results_r_out_file_en and t272;
+  t273 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00010") else '0';
+  t220 <= coproc_cm_local_results_x_out_file_en and t273;
+  t276 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00011") else '0';
+  t223 <= coproc_cm_local_results_r_out_file_en and t276;
+  t277 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("00100") else '0';
+  t224 <= coproc_cm_local_results_z_out_file_en and t277;
+  t279 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00101") else '0';
+  t226 <= coproc_cm_local_results_r_out_file_en and t279;
+  t280 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("00110") else '0';
+  t227 <= coproc_cm_local_results_r_out_file_en and t280;
+  t281 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("00111") else '0';
+  t228 <= coproc_cm_local_results_x_out_file_en and t281;
+  t283 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01000") else '0';
+  t230 <= coproc_cm_local_results_r_out_file_en and t283;
+  t284 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01001") else '0';
+  t231 <= coproc_cm_local_results_r_out_file_en and t284;
+  t285 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("01010") else '0';
+  t232 <= coproc_cm_local_results_r_out_file_en and t285;
+  t286 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("01011") else '0';
+  t233 <= coproc_cm_local_results_x_out_file_en and t286;
+  t290 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("01100") else '0';
+  t237 <= coproc_cm_local_results_z_out_file_en and t290;
+  t291 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01101") else '0';
+  t238 <= coproc_cm_local_results_y_out_file_en and t291;
+  t294 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01110") else '0';
+  t241 <= coproc_cm_local_results_y_out_file_en and t294;
+  t296 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("01111") else '0';
+  t243 <= coproc_cm_local_results_y_out_file_en and t296;
+  t298 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10000") else '0';
+  t245 <= coproc_cm_local_results_z_out_file_en and t298;
+  t300 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10001") else '0';
+  t247 <= coproc_cm_local_results_z_out_file_en and t300;
+  t302 <= '1' when coproc_cm_word(69 downto 65) = unsigned'("10010") else '0';
+  t249 <= coproc_cm_local_results_y_out_file_en and t302;
+  t20 <= '1' when unsigned'(t250 & t249) /= 0 else '0';
+  t304 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10011") else '0';
+  t251 <= coproc_cm_local_results_r_out_file_en and t304;
+  t305 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10100") else '0';
+  t252 <= coproc_cm_local_results_r_out_file_en and t305;
+  t306 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("10101") else '0';
+  t253 <= coproc_cm_local_results_r_out_file_en and t306;
+  t307 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("10110") else '0';
+  t254 <= coproc_cm_local_results_z_out_file_en and t307;
+  t308 <= '1' when coproc_cm_word(62 downto 58) = unsigned'("10111") else '0';
+  t255 <= coproc_cm_local_results_x_out_file_en and t308;
+  t19 <= '1' when unsigned'(t257 & t256 & t255) /= 0 else '0';
+  t311 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11000") else '0';
+  t258 <= coproc_cm_local_results_r_out_file_en and t311;
+  t312 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11001") else '0';
+  t259 <= coproc_cm_local_results_r_out_file_en and t312;
+  t313 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11010") else '0';
+  t260 <= coproc_cm_local_results_z_out_file_en and t313;
+  t314 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11011") else '0';
+  t261 <= coproc_cm_local_results_r_out_file_en and t314;
+  t315 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11100") else '0';
+  t262 <= coproc_cm_local_results_r_out_file_en and t315;
+  t316 <= '1' when coproc_cm_word(76 downto 72) = unsigned'("11101") else '0';
+  t263 <= coproc_cm_local_results_z_out_file_en and t316;
+  t317 <= '1' when coproc_cm_word(83 downto 79) = unsigned'("11110") else '0';
+  t264 <= coproc_cm_local_results_r_out_file_en and t317;
+  t318 <= '1' when coproc_cm_word(83 downto 79) = 0 else '0';
+  t218 <= coproc_cm_local_results_r_out_file_en and t318;
   t41 <= '1' when unsigned'(t55 & bridge_access_low) = unsigned'("11") else '0';
-  t9 <= '1' when unsigned'(coproc_cm_chooser_clear & t231 & t233 & t232) /= 0 else '0';
-  t10 <= '1' when unsigned'(coproc_cm_chooser_clear & t248) /= 0 else '0';
-  t11 <= '1' when unsigned'(coproc_cm_chooser_clear & t238) /= 0 else '0';
-  t12 <= '1' when unsigned'(coproc_cm_chooser_clear & t230) /= 0 else '0';
-  t13 <= '1' when unsigned'(coproc_cm_chooser_clear & t237) /= 0 else '0';
-  t14 <= '1' when unsigned'(coproc_cm_chooser_clear & t229) /= 0 else '0';
-  t15 <= '1' when unsigned'(coproc_cm_chooser_clear & t236 & t235) /= 0 else '0';
-  t16 <= '1' when unsigned'(coproc_cm_chooser_clear & t247 & t246 & t245 & t244) /= 0 else '0';
-  t17 <= '1' when unsigned'(coproc_cm_chooser_clear & t234) /= 0 else '0';
-  t28 <= '1' when unsigned'(coproc_cm_chooser_clear & t243) /= 0 else '0';
-  t29 <= '1' when unsigned'(coproc_cm_chooser_clear & t242) /= 0 else '0';
-  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t251 & t250 & t249) /= 0 else '0';
-  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t241) /= 0 else '0';
-  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t240 & t239) /= 0 else '0';
-  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t259 & t258) /= 0 else '0';
-  t36 <= '1' when unsigned'(coproc_cm_chooser_clear & t257 & t256) /= 0 else '0';
-  t37 <= '1' when unsigned'(coproc_cm_chooser_clear & t255 & t254) /= 0 else '0';
-  t38 <= '1' when unsigned'(coproc_cm_chooser_clear & t253 & t252) /= 0 else '0';
-  t39 <= '1' when unsigned'(t19 & t20 & t22 & t21 & t26) = unsigned'("11111") else '0';
-  t40 <= '1' when unsigned'(t19 & t24 & t27 & t25) = unsigned'("1111") else '0';
+  t21 <= '1' when unsigned'(coproc_cm_chooser_clear & t248 & t247) /= 0 else '0';
+  t22 <= '1' when unsigned'(coproc_cm_chooser_clear & t246 & t245) /= 0 else '0';
+  t23 <= '1' when unsigned'(coproc_cm_chooser_clear & t244 & t243) /= 0 else '0';
+  t24 <= '1' when unsigned'(coproc_cm_chooser_clear & t242 & t241) /= 0 else '0';
+  t25 <= '1' when unsigned'(coproc_cm_chooser_clear & t240 & t239 & t238) /= 0 else '0';
+  t26 <= '1' when unsigned'(coproc_cm_chooser_clear & t237) /= 0 else '0';
+  t27 <= '1' when unsigned'(coproc_cm_chooser_clear & t236 & t235 & t234 & t233) /= 0 else '0';
+  t28 <= '1' when unsigned'(coproc_cm_chooser_clear & t232) /= 0 else '0';
+  t29 <= '1' when unsigned'(coproc_cm_chooser_clear & t231) /= 0 else '0';
+  t30 <= '1' when unsigned'(coproc_cm_chooser_clear & t230) /= 0 else '0';
+  t31 <= '1' when unsigned'(coproc_cm_chooser_clear & t229 & t228) /= 0 else '0';
+  t32 <= '1' when unsigned'(coproc_cm_chooser_clear & t227) /= 0 else '0';
+  t33 <= '1' when unsigned'(coproc_cm_chooser_clear & t226) /= 0 else '0';
+  t34 <= '1' when unsigned'(coproc_cm_chooser_clear & t225 & t224) /= 0 else '0';
+  t35 <= '1' when unsigned'(coproc_cm_chooser_clear & t223) /= 0 else '0';
+  t36 <= '1' when unsigned'(coproc_cm_chooser_clear & t220 & t222 & t221) /= 0 else '0';
+  t37 <= '1' when unsigned'(coproc_cm_chooser_clear & t219) /= 0 else '0';
+  t38 <= '1' when unsigned'(coproc_cm_chooser_clear & t218) /= 0 else '0';
+  t39 <= '1' when unsigned'(t11 & t12 & t13 & t14 & t10) = unsigned'("11111") else '0';
+  t40 <= '1' when unsigned'(t11 & t15 & t17 & t16) = unsigned'("1111") else '0';
   t47 <= '1' when unsigned'(coproc_cm_chooser_clear & rst) /= 0 else '0';
-  t43 <= '1' when unsigned'(coproc_io_fw_last & t280 & t52) = unsigned'("111") else '0';
+  t43 <= '1' when unsigned'(coproc_io_fw_last & t268 & t52) = unsigned'("111") else '0';
 
   -- coproc_arith: its own entity, ikcordic_axil_coproc_arith
   coproc_arith : entity work.ikcordic_axil_coproc_arith
@@ -8927,20 +9024,9 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_17 = '1' then
-        coproc_io_fw_refused(8) <= '0';
-      elsif coproc_io_fw_refused_reduce_and = '1' then
-        coproc_io_fw_refused(8) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_8 = '1' then
         coproc_io_fw_refused(15) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
+      elsif coproc_io_fw_refused_reduce_and = '1' then
         coproc_io_fw_refused(15) <= '1';
       end if;
     end if;
@@ -8949,10 +9035,21 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_7 = '1' then
-        coproc_io_fw_refused(14) <= '0';
+      if coproc_io_fw_refused_reduce_or_11 = '1' then
+        coproc_io_fw_refused(2) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_10 = '1' then
+        coproc_io_fw_refused(2) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_10 = '1' then
+        coproc_io_fw_refused(17) <= '0';
       elsif coproc_io_fw_refused_reduce_and_11 = '1' then
-        coproc_io_fw_refused(14) <= '1';
+        coproc_io_fw_refused(17) <= '1';
       end if;
     end if;
   end process;
@@ -8960,10 +9057,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_6 = '1' then
-        coproc_io_fw_refused(13) <= '0';
+      if coproc_io_fw_refused_reduce_or_9 = '1' then
+        coproc_io_fw_refused(16) <= '0';
       elsif coproc_io_fw_refused_reduce_and_12 = '1' then
-        coproc_io_fw_refused(13) <= '1';
+        coproc_io_fw_refused(16) <= '1';
       end if;
     end if;
   end process;
@@ -8971,10 +9068,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_5 = '1' then
-        coproc_io_fw_refused(12) <= '0';
+      if coproc_io_fw_refused_reduce_or_17 = '1' then
+        coproc_io_fw_refused(8) <= '0';
       elsif coproc_io_fw_refused_reduce_and_13 = '1' then
-        coproc_io_fw_refused(12) <= '1';
+        coproc_io_fw_refused(8) <= '1';
       end if;
     end if;
   end process;
@@ -8982,10 +9079,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_4 = '1' then
-        coproc_io_fw_refused(11) <= '0';
+      if coproc_io_fw_refused_reduce_or_16 = '1' then
+        coproc_io_fw_refused(7) <= '0';
       elsif coproc_io_fw_refused_reduce_and_14 = '1' then
-        coproc_io_fw_refused(11) <= '1';
+        coproc_io_fw_refused(7) <= '1';
       end if;
     end if;
   end process;
@@ -8993,10 +9090,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_3 = '1' then
-        coproc_io_fw_refused(10) <= '0';
+      if coproc_io_fw_refused_reduce_or_15 = '1' then
+        coproc_io_fw_refused(6) <= '0';
       elsif coproc_io_fw_refused_reduce_and_15 = '1' then
-        coproc_io_fw_refused(10) <= '1';
+        coproc_io_fw_refused(6) <= '1';
       end if;
     end if;
   end process;
@@ -9004,10 +9101,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_2 = '1' then
-        coproc_io_fw_refused(1) <= '0';
+      if coproc_io_fw_refused_reduce_or_14 = '1' then
+        coproc_io_fw_refused(5) <= '0';
       elsif coproc_io_fw_refused_reduce_and_16 = '1' then
-        coproc_io_fw_refused(1) <= '1';
+        coproc_io_fw_refused(5) <= '1';
       end if;
     end if;
   end process;
@@ -9015,10 +9112,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or = '1' then
-        coproc_io_fw_refused(0) <= '0';
+      if coproc_io_fw_refused_reduce_or_13 = '1' then
+        coproc_io_fw_refused(4) <= '0';
       elsif coproc_io_fw_refused_reduce_and_17 = '1' then
-        coproc_io_fw_refused(0) <= '1';
+        coproc_io_fw_refused(4) <= '1';
       end if;
     end if;
   end process;
@@ -9037,10 +9134,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_16 = '1' then
-        coproc_io_fw_refused(7) <= '0';
+      if coproc_io_fw_refused_reduce_or_7 = '1' then
+        coproc_io_fw_refused(14) <= '0';
       elsif coproc_io_fw_refused_reduce_and_2 = '1' then
-        coproc_io_fw_refused(7) <= '1';
+        coproc_io_fw_refused(14) <= '1';
       end if;
     end if;
   end process;
@@ -9048,10 +9145,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_15 = '1' then
-        coproc_io_fw_refused(6) <= '0';
+      if coproc_io_fw_refused_reduce_or_6 = '1' then
+        coproc_io_fw_refused(13) <= '0';
       elsif coproc_io_fw_refused_reduce_and_3 = '1' then
-        coproc_io_fw_refused(6) <= '1';
+        coproc_io_fw_refused(13) <= '1';
       end if;
     end if;
   end process;
@@ -9059,10 +9156,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_14 = '1' then
-        coproc_io_fw_refused(5) <= '0';
+      if coproc_io_fw_refused_reduce_or_5 = '1' then
+        coproc_io_fw_refused(12) <= '0';
       elsif coproc_io_fw_refused_reduce_and_4 = '1' then
-        coproc_io_fw_refused(5) <= '1';
+        coproc_io_fw_refused(12) <= '1';
       end if;
     end if;
   end process;
@@ -9070,10 +9167,43 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_13 = '1' then
-        coproc_io_fw_refused(4) <= '0';
+      if coproc_io_fw_refused_reduce_or_4 = '1' then
+        coproc_io_fw_refused(11) <= '0';
       elsif coproc_io_fw_refused_reduce_and_5 = '1' then
-        coproc_io_fw_refused(4) <= '1';
+        coproc_io_fw_refused(11) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_3 = '1' then
+        coproc_io_fw_refused(10) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_6 = '1' then
+        coproc_io_fw_refused(10) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or_2 = '1' then
+        coproc_io_fw_refused(1) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_7 = '1' then
+        coproc_io_fw_refused(1) <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_io_fw_refused_reduce_or = '1' then
+        coproc_io_fw_refused(0) <= '0';
+      elsif coproc_io_fw_refused_reduce_and_8 = '1' then
+        coproc_io_fw_refused(0) <= '1';
       end if;
     end if;
   end process;
@@ -9083,41 +9213,8 @@ begin
     if rising_edge(clk) then
       if coproc_io_fw_refused_reduce_or_12 = '1' then
         coproc_io_fw_refused(3) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_6 = '1' then
-        coproc_io_fw_refused(3) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_11 = '1' then
-        coproc_io_fw_refused(2) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_7 = '1' then
-        coproc_io_fw_refused(2) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_10 = '1' then
-        coproc_io_fw_refused(17) <= '0';
-      elsif coproc_io_fw_refused_reduce_and_8 = '1' then
-        coproc_io_fw_refused(17) <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if coproc_io_fw_refused_reduce_or_9 = '1' then
-        coproc_io_fw_refused(16) <= '0';
       elsif coproc_io_fw_refused_reduce_and_9 = '1' then
-        coproc_io_fw_refused(16) <= '1';
+        coproc_io_fw_refused(3) <= '1';
       end if;
     end if;
   end process;
@@ -9335,11 +9432,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_12 <= "0000000000000000";
-        coproc_cm_local_file_parity_12 <= '0';
-      elsif t10 = '1' then
-        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
-        coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
+        coproc_io_trace_seen <= "00000000000000000";
+      elsif coproc_io_trace_seen_valid_next = '1' then
+        coproc_io_trace_seen <= coproc_io_trace_seen_next;
       end if;
     end if;
   end process;
@@ -9348,89 +9443,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_6 <= "0000000000000000";
-        coproc_cm_local_file_parity_6 <= '0';
-      elsif t11 = '1' then
-        coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
-        coproc_cm_local_file_parity_6 <= coproc_cm_local_file_parity_6_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_1 <= "0000000000000000";
-        coproc_cm_local_file_parity_1 <= '0';
-      elsif t12 = '1' then
-        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
-        coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_5 <= "0000000000000000";
-        coproc_cm_local_file_parity_5 <= '0';
-      elsif t13 = '1' then
-        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
-        coproc_cm_local_file_parity_5 <= coproc_cm_local_file_parity_5_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_0 <= "0000000000000000";
-        coproc_cm_local_file_parity_0 <= '0';
-      elsif t14 = '1' then
-        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
-        coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_4 <= "0000000000000000";
-        coproc_cm_local_file_parity_4 <= '0';
-      elsif t15 = '1' then
-        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
-        coproc_cm_local_file_parity_4 <= coproc_cm_local_file_parity_4_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_11 <= "0000000000000000";
-        coproc_cm_local_file_parity_11 <= '0';
-      elsif t16 = '1' then
-        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
-        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_3 <= "0000000000000000";
-        coproc_cm_local_file_parity_3 <= '0';
-      elsif t17 = '1' then
-        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
-        coproc_cm_local_file_parity_3 <= coproc_cm_local_file_parity_3_next;
+        coproc_cm_local_file_23 <= "0000000000000000";
+        coproc_cm_local_file_parity_23 <= '0';
+      elsif t19 = '1' then
+        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
+        coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
       end if;
     end if;
   end process;
@@ -9450,9 +9467,115 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_18 <= "0000000000000000";
+        coproc_cm_local_file_parity_18 <= '0';
+      elsif t20 = '1' then
+        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
+        coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_io_fw_read_addr <= "0000000000";
+        coproc_io_fw_read_part <= "00";
+        coproc_io_fw_read_row <= "00000000";
+        coproc_io_fw_read_single <= '0';
+      elsif t209 = '1' then
+        coproc_io_fw_read_addr <= unsigned'("00" & coproc_io_fw_read_addr_mux_74);
+        coproc_io_fw_read_part <= coproc_io_fw_part;
+        coproc_io_fw_read_row <= coproc_io_fw_read_row_next;
+        coproc_io_fw_read_single <= coproc_io_fw_single;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_17 <= "0000000000000000";
+        coproc_cm_local_file_parity_17 <= '0';
+      elsif t21 = '1' then
+        coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
+        coproc_cm_local_file_parity_17 <= coproc_cm_local_file_parity_17_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_io_gdb_from_float <= '0';
+      elsif t214 = '1' then
+        coproc_io_gdb_from_float <= coproc_io_gdb_from_float_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_16 <= "0000000000000000";
+        coproc_cm_local_file_parity_16 <= '0';
+      elsif t22 = '1' then
+        coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
+        coproc_cm_local_file_parity_16 <= coproc_cm_local_file_parity_16_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_15 <= "0000000000000000";
+        coproc_cm_local_file_parity_15 <= '0';
+      elsif t23 = '1' then
+        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
+        coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_14 <= "0000000000000000";
+        coproc_cm_local_file_parity_14 <= '0';
+      elsif t24 = '1' then
+        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
+        coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_13 <= "0000000000000000";
+        coproc_cm_local_file_parity_13 <= '0';
+      elsif t25 = '1' then
+        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
+        coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_cm_local_file_19 <= "0000000000000000";
         coproc_cm_local_file_parity_19 <= '0';
-      elsif t262 = '1' then
+      elsif t251 = '1' then
         coproc_cm_local_file_19 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_19 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9465,7 +9588,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_20 <= "0000000000000000";
         coproc_cm_local_file_parity_20 <= '0';
-      elsif t263 = '1' then
+      elsif t252 = '1' then
         coproc_cm_local_file_20 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_20 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9478,7 +9601,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_21 <= "0000000000000000";
         coproc_cm_local_file_parity_21 <= '0';
-      elsif t264 = '1' then
+      elsif t253 = '1' then
         coproc_cm_local_file_21 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_21 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9491,7 +9614,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_22 <= "0000000000000000";
         coproc_cm_local_file_parity_22 <= '0';
-      elsif t265 = '1' then
+      elsif t254 = '1' then
         coproc_cm_local_file_22 <= unsigned(coproc_cordic_z_out);
         coproc_cm_local_file_parity_22 <= coproc_cm_local_file_parity_22_next;
       end if;
@@ -9504,7 +9627,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_24 <= "0000000000000000";
         coproc_cm_local_file_parity_24 <= '0';
-      elsif t269 = '1' then
+      elsif t258 = '1' then
         coproc_cm_local_file_24 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_24 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9517,7 +9640,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_25 <= "0000000000000000";
         coproc_cm_local_file_parity_25 <= '0';
-      elsif t270 = '1' then
+      elsif t259 = '1' then
         coproc_cm_local_file_25 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_25 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9528,9 +9651,22 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_cm_local_file_12 <= "0000000000000000";
+        coproc_cm_local_file_parity_12 <= '0';
+      elsif t26 = '1' then
+        coproc_cm_local_file_12 <= coproc_cm_local_file_12_next;
+        coproc_cm_local_file_parity_12 <= coproc_cm_local_file_parity_12_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_cm_local_file_26 <= "0000000000000000";
         coproc_cm_local_file_parity_26 <= '0';
-      elsif t271 = '1' then
+      elsif t260 = '1' then
         coproc_cm_local_file_26 <= unsigned(coproc_cordic_z_out);
         coproc_cm_local_file_parity_26 <= coproc_cm_local_file_parity_22_next;
       end if;
@@ -9543,7 +9679,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_27 <= "0000000000000000";
         coproc_cm_local_file_parity_27 <= '0';
-      elsif t272 = '1' then
+      elsif t261 = '1' then
         coproc_cm_local_file_27 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_27 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9556,7 +9692,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_28 <= "0000000000000000";
         coproc_cm_local_file_parity_28 <= '0';
-      elsif t273 = '1' then
+      elsif t262 = '1' then
         coproc_cm_local_file_28 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_28 <= coproc_cm_local_file_parity_19_next;
       end if;
@@ -9569,7 +9705,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_29 <= "0000000000000000";
         coproc_cm_local_file_parity_29 <= '0';
-      elsif t274 = '1' then
+      elsif t263 = '1' then
         coproc_cm_local_file_29 <= unsigned(coproc_cordic_z_out);
         coproc_cm_local_file_parity_29 <= coproc_cm_local_file_parity_22_next;
       end if;
@@ -9582,9 +9718,33 @@ begin
       if rst = '1' then
         coproc_cm_local_file_30 <= "0000000000000000";
         coproc_cm_local_file_parity_30 <= '0';
-      elsif t275 = '1' then
+      elsif t264 = '1' then
         coproc_cm_local_file_30 <= unsigned(coproc_arith_r_out);
         coproc_cm_local_file_parity_30 <= coproc_cm_local_file_parity_19_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_io_fw_expecting <= '0';
+      elsif t268 = '1' then
+        coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_11 <= "0000000000000000";
+        coproc_cm_local_file_parity_11 <= '0';
+      elsif t27 = '1' then
+        coproc_cm_local_file_11 <= coproc_cm_local_file_11_next;
+        coproc_cm_local_file_parity_11 <= coproc_cm_local_file_parity_11_next;
       end if;
     end if;
   end process;
@@ -9598,45 +9758,6 @@ begin
       elsif t28 = '1' then
         coproc_cm_local_file_10 <= coproc_cm_local_file_10_next;
         coproc_cm_local_file_parity_10 <= coproc_cm_local_file_parity_10_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_fw_expecting <= '0';
-      elsif t280 = '1' then
-        coproc_io_fw_expecting <= coproc_io_fw_expecting_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_gdb_from_float <= '0';
-      elsif t282 = '1' then
-        coproc_io_gdb_from_float <= coproc_io_gdb_from_float_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_io_fw_read_addr <= "0000000000";
-        coproc_io_fw_read_part <= "00";
-        coproc_io_fw_read_row <= "00000000";
-        coproc_io_fw_read_single <= '0';
-      elsif t284 = '1' then
-        coproc_io_fw_read_addr <= unsigned'("00" & coproc_io_fw_read_addr_mux_74);
-        coproc_io_fw_read_part <= coproc_io_fw_part;
-        coproc_io_fw_read_row <= coproc_io_fw_read_row_next;
-        coproc_io_fw_read_single <= coproc_io_fw_single;
       end if;
     end if;
   end process;
@@ -9671,22 +9792,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_13 <= "0000000000000000";
-        coproc_cm_local_file_parity_13 <= '0';
-      elsif t30 = '1' then
-        coproc_cm_local_file_13 <= coproc_cm_local_file_13_next;
-        coproc_cm_local_file_parity_13 <= coproc_cm_local_file_parity_13_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         coproc_cm_local_file_8 <= "0000000000000000";
         coproc_cm_local_file_parity_8 <= '0';
-      elsif t31 = '1' then
+      elsif t30 = '1' then
         coproc_cm_local_file_8 <= coproc_cm_local_file_8_next;
         coproc_cm_local_file_parity_8 <= coproc_cm_local_file_parity_8_next;
       end if;
@@ -9699,7 +9807,7 @@ begin
       if rst = '1' then
         coproc_cm_local_file_7 <= "0000000000000000";
         coproc_cm_local_file_parity_7 <= '0';
-      elsif t32 = '1' then
+      elsif t31 = '1' then
         coproc_cm_local_file_7 <= coproc_cm_local_file_7_next;
         coproc_cm_local_file_parity_7 <= coproc_cm_local_file_parity_7_next;
       end if;
@@ -9710,11 +9818,24 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_23 <= "0000000000000000";
-        coproc_cm_local_file_parity_23 <= '0';
+        coproc_cm_local_file_6 <= "0000000000000000";
+        coproc_cm_local_file_parity_6 <= '0';
+      elsif t32 = '1' then
+        coproc_cm_local_file_6 <= coproc_cm_local_file_6_next;
+        coproc_cm_local_file_parity_6 <= coproc_cm_local_file_parity_6_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_local_file_5 <= "0000000000000000";
+        coproc_cm_local_file_parity_5 <= '0';
       elsif t33 = '1' then
-        coproc_cm_local_file_23 <= coproc_cm_local_file_23_next;
-        coproc_cm_local_file_parity_23 <= coproc_cm_local_file_parity_23_next;
+        coproc_cm_local_file_5 <= coproc_cm_local_file_5_next;
+        coproc_cm_local_file_parity_5 <= coproc_cm_local_file_parity_5_next;
       end if;
     end if;
   end process;
@@ -9723,11 +9844,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_18 <= "0000000000000000";
-        coproc_cm_local_file_parity_18 <= '0';
+        coproc_cm_local_file_4 <= "0000000000000000";
+        coproc_cm_local_file_parity_4 <= '0';
       elsif t34 = '1' then
-        coproc_cm_local_file_18 <= coproc_cm_local_file_18_next;
-        coproc_cm_local_file_parity_18 <= coproc_cm_local_file_parity_18_next;
+        coproc_cm_local_file_4 <= coproc_cm_local_file_4_next;
+        coproc_cm_local_file_parity_4 <= coproc_cm_local_file_parity_4_next;
       end if;
     end if;
   end process;
@@ -9736,11 +9857,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_17 <= "0000000000000000";
-        coproc_cm_local_file_parity_17 <= '0';
+        coproc_cm_local_file_3 <= "0000000000000000";
+        coproc_cm_local_file_parity_3 <= '0';
       elsif t35 = '1' then
-        coproc_cm_local_file_17 <= coproc_cm_local_file_17_next;
-        coproc_cm_local_file_parity_17 <= coproc_cm_local_file_parity_17_next;
+        coproc_cm_local_file_3 <= coproc_cm_local_file_3_next;
+        coproc_cm_local_file_parity_3 <= coproc_cm_local_file_parity_3_next;
       end if;
     end if;
   end process;
@@ -9749,11 +9870,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_16 <= "0000000000000000";
-        coproc_cm_local_file_parity_16 <= '0';
+        coproc_cm_local_file_2 <= "0000000000000000";
+        coproc_cm_local_file_parity_2 <= '0';
       elsif t36 = '1' then
-        coproc_cm_local_file_16 <= coproc_cm_local_file_16_next;
-        coproc_cm_local_file_parity_16 <= coproc_cm_local_file_parity_16_next;
+        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
+        coproc_cm_local_file_parity_2 <= coproc_cm_local_file_parity_2_next;
       end if;
     end if;
   end process;
@@ -9762,11 +9883,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_15 <= "0000000000000000";
-        coproc_cm_local_file_parity_15 <= '0';
+        coproc_cm_local_file_1 <= "0000000000000000";
+        coproc_cm_local_file_parity_1 <= '0';
       elsif t37 = '1' then
-        coproc_cm_local_file_15 <= coproc_cm_local_file_15_next;
-        coproc_cm_local_file_parity_15 <= coproc_cm_local_file_parity_15_next;
+        coproc_cm_local_file_1 <= coproc_cm_local_file_1_next;
+        coproc_cm_local_file_parity_1 <= coproc_cm_local_file_parity_1_next;
       end if;
     end if;
   end process;
@@ -9775,11 +9896,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_local_file_14 <= "0000000000000000";
-        coproc_cm_local_file_parity_14 <= '0';
+        coproc_cm_local_file_0 <= "0000000000000000";
+        coproc_cm_local_file_parity_0 <= '0';
       elsif t38 = '1' then
-        coproc_cm_local_file_14 <= coproc_cm_local_file_14_next;
-        coproc_cm_local_file_parity_14 <= coproc_cm_local_file_parity_14_next;
+        coproc_cm_local_file_0 <= coproc_cm_local_file_0_next;
+        coproc_cm_local_file_parity_0 <= coproc_cm_local_file_parity_0_next;
       end if;
     end if;
   end process;
@@ -9907,19 +10028,6 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if rst = '1' then
-        coproc_cm_local_file_2 <= "0000000000000000";
-        coproc_cm_local_file_parity_2 <= '0';
-      elsif t9 = '1' then
-        coproc_cm_local_file_2 <= coproc_cm_local_file_2_next;
-        coproc_cm_local_file_parity_2 <= coproc_cm_local_file_parity_2_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
       if bridge_access_gap_reduce_or = '1' then
         bridge_access_gap <= '0';
       else
@@ -9989,7 +10097,7 @@ begin
       if coproc_io_to_fixed_t_reduce_or = '1' then
         coproc_io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        coproc_io_to_fixed_t(16 downto 1) <= t710(16 downto 1);
+        coproc_io_to_fixed_t(16 downto 1) <= t693(16 downto 1);
       end if;
     end if;
   end process;
@@ -10009,6 +10117,7 @@ begin
         coproc_cm_a_b_par <= '0';
         coproc_cm_a_c_from_file <= '0';
         coproc_cm_a_c_par <= '0';
+        coproc_cm_branch_perr <= "00000000";
         coproc_cm_c_x_from_file <= '0';
         coproc_cm_c_y_from_file <= '0';
         coproc_cm_c_z_from_file <= '0';
@@ -10054,6 +10163,9 @@ begin
         coproc_io_to_fixed_special2 <= '0';
         coproc_io_to_fixed_t(0) <= '0';
         coproc_io_to_fixed_top(15 downto 0) <= "0000000000000000";
+        coproc_io_trace_perr <= '0';
+        coproc_io_trace_read <= '0';
+        coproc_io_trace_seen_valid <= '0';
         r4 <= "00";
         w_full <= '0';
       else
@@ -10068,6 +10180,7 @@ begin
         coproc_cm_a_b_par <= coproc_cm_a_b_par_next;
         coproc_cm_a_c_from_file <= coproc_cm_a_c_from_file_next;
         coproc_cm_a_c_par <= coproc_cm_a_c_par_next;
+        coproc_cm_branch_perr <= unsigned'(coproc_cm_branch_perr_or_24 & coproc_cm_branch_perr_or_21 & coproc_cm_branch_perr_or_18 & coproc_cm_branch_perr_or_15 & coproc_cm_branch_perr_or_12 & coproc_cm_branch_perr_or_9 & coproc_cm_branch_perr_or_6 & coproc_cm_branch_perr_or_3);
         coproc_cm_c_x_from_file <= coproc_cm_c_x_from_file_next;
         coproc_cm_c_y_from_file <= coproc_cm_c_y_from_file_next;
         coproc_cm_c_z_from_file <= coproc_cm_c_z_from_file_next;
@@ -10092,7 +10205,7 @@ begin
         coproc_io_fw_convert1 <= coproc_io_fw_convert;
         coproc_io_fw_convert2 <= coproc_io_fw_convert1;
         coproc_io_fw_convert3 <= coproc_io_fw_convert2;
-        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t284);
+        coproc_io_fw_read_stage <= unsigned'(coproc_io_fw_read_stage(2 downto 0) & t209);
         coproc_io_fw_target1 <= coproc_io_fw_target;
         coproc_io_fw_target2 <= coproc_io_fw_target1;
         coproc_io_fw_target3 <= coproc_io_fw_target2;
@@ -10113,6 +10226,9 @@ begin
         coproc_io_to_fixed_special2 <= coproc_io_to_fixed_special;
         coproc_io_to_fixed_t(0) <= coproc_io_to_fixed_t_mux;
         coproc_io_to_fixed_top(15 downto 0) <= coproc_io_to_fixed_raw64(51 downto 36);
+        coproc_io_trace_perr <= coproc_io_trace_perr_next;
+        coproc_io_trace_read <= coproc_io_rp_en;
+        coproc_io_trace_seen_valid <= coproc_io_trace_seen_valid_next;
         r4 <= unsigned'(coproc_cm_local_status_err & coproc_cm_local_status_done);
         w_full <= w_full_next;
       end if;
@@ -10171,7 +10287,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_cm_local_results_r_out_trace_en = '1' then
-        coproc_io_trace_r_out(to_integer(coproc_cm_local_results_r_out_trace_addr)) <= unsigned(coproc_arith_r_out);
+        coproc_io_trace_r_out(to_integer(coproc_cm_local_results_r_out_trace_addr)) <= unsigned'(coproc_cm_local_file_parity_19_next & unsigned(coproc_arith_r_out));
       end if;
       if coproc_io_rp_en = '1' then
         coproc_io_0 <= coproc_io_trace_r_out(to_integer(coproc_io_read_row));
@@ -10184,7 +10300,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_cm_local_results_x_out_trace_en = '1' then
-        coproc_io_trace_x_out(to_integer(coproc_cm_local_results_x_out_trace_addr)) <= unsigned(coproc_cordic_x_out);
+        coproc_io_trace_x_out(to_integer(coproc_cm_local_results_x_out_trace_addr)) <= unsigned'(t669 & unsigned(coproc_cordic_x_out));
       end if;
       if coproc_io_rp_en = '1' then
         coproc_io_1 <= coproc_io_trace_x_out(to_integer(coproc_io_read_row));
@@ -10197,7 +10313,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_cm_local_results_y_out_trace_en = '1' then
-        coproc_io_trace_y_out(to_integer(coproc_cm_local_results_y_out_trace_addr)) <= unsigned(coproc_cordic_y_out);
+        coproc_io_trace_y_out(to_integer(coproc_cm_local_results_y_out_trace_addr)) <= unsigned'(t670 & unsigned(coproc_cordic_y_out));
       end if;
       if coproc_io_rp_en = '1' then
         coproc_io_2 <= coproc_io_trace_y_out(to_integer(coproc_io_read_row));
@@ -10210,7 +10326,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_cm_local_results_z_out_trace_en = '1' then
-        coproc_io_trace_z_out(to_integer(coproc_cm_local_results_z_out_trace_addr)) <= unsigned(coproc_cordic_z_out);
+        coproc_io_trace_z_out(to_integer(coproc_cm_local_results_z_out_trace_addr)) <= unsigned'(coproc_cm_local_file_parity_22_next & unsigned(coproc_cordic_z_out));
       end if;
       if coproc_io_rp_en = '1' then
         coproc_io_3 <= coproc_io_trace_z_out(to_integer(coproc_io_read_row));

@@ -108,12 +108,12 @@ architecture rtl of ikcordic_top_arith is
   signal wrapped_not : unsigned(11 downto 0);
   signal wrapped_not_2 : unsigned(4 downto 0);
   signal wrapped_not_3 : unsigned(5 downto 0);
-  signal wrapped_or : unsigned(16 downto 0);
-  signal wrapped_or_2 : unsigned(16 downto 0);
+  signal wrapped_or : unsigned(17 downto 0);
+  signal wrapped_or_2 : unsigned(17 downto 0);
   signal wrapped_or_3 : unsigned(16 downto 0);
   signal wrapped_or_4 : unsigned(16 downto 0);
-  signal wrapped_or_5 : unsigned(17 downto 0);
-  signal wrapped_or_6 : unsigned(17 downto 0);
+  signal wrapped_or_5 : unsigned(16 downto 0);
+  signal wrapped_or_6 : unsigned(16 downto 0);
 begin
   r_out <= signed(r_out_reg);
   err <= err_reg;
@@ -188,28 +188,28 @@ begin
         t14(6 downto 3) & t14(0));
   wrapped_not_2 <= not unsigned'(t14(13 downto 12) & t14(9) & t14(6) & t14(2));
   wrapped_not_3 <= not unsigned'(t14(14 downto 13) & t14(10) & t14(7) & t14(3) & t14(0));
-  wrapped_or <= t1(16 downto 0) or resize(unsigned'(s0_a(14 downto 13) & "00" & s0_a(10) & "00" &
-        s0_a(7) & "000" & s0_a(3) & "00" & s0_a(0)), 17);
-  wrapped_or_2 <= wrapped_or or resize(unsigned'(t6(14 downto 13) & "00" & t6(10) & "00" & t6(7) &
-        "000" & t6(3) & "00" & t6(0)), 17);
-  wrapped_add_2 <= unsigned'(t14(17 downto 15) & wrapped_not_3(5 downto 4) & t14(12 downto 11) &
-        wrapped_not_3(3) & t14(9 downto 8) & wrapped_not_3(2) & t14(6 downto 4) & wrapped_not_3(1) &
-        t14(2 downto 1) & wrapped_not_3(0)) + unsigned'(wrapped_or_2 & "0");
-  wrapped_or_3 <= t1(16 downto 0) or unsigned'(s0_a(15) & s0_a(15) & "00" & s0_a(12 downto 11) & "0" &
-        s0_a(9 downto 8) & "0" & s0_a(6 downto 3) & "00" & s0_a(0));
-  wrapped_or_4 <= wrapped_or_3 or unsigned'(t6(15) & t6(15) & "00" & t6(12 downto 11) & "0" &
-        t6(9 downto 8) & "0" & t6(6 downto 3) & "00" & t6(0));
-  wrapped_add_3 <= unsigned'(wrapped_not(11 downto 9) & t14(14 downto 13) & wrapped_not(8 downto 7) &
-        t14(10) & wrapped_not(6 downto 5) & t14(7) & wrapped_not(4 downto 1) & t14(2 downto 1) &
-        wrapped_not(0)) + unsigned'(wrapped_or_4 & "0");
-  wrapped_or_5 <= t1 or resize(unsigned'(s0_a(13 downto 12) & "00" & s0_a(9) & "00" & s0_a(6) &
-        "000" & s0_a(2) & "00"), 18);
-  wrapped_or_6 <= wrapped_or_5 or resize(unsigned'(t6(13 downto 12) & "00" & t6(9) & "00" & t6(6) &
+  wrapped_or <= t1 or resize(unsigned'(s0_a(13 downto 12) & "00" & s0_a(9) & "00" & s0_a(6) & "000" &
+        s0_a(2) & "00"), 18);
+  wrapped_or_2 <= wrapped_or or resize(unsigned'(t6(13 downto 12) & "00" & t6(9) & "00" & t6(6) &
         "000" & t6(2) & "00"), 18);
   wrapped_add <= unsigned'(t14(18 downto 14) & wrapped_not_2(4 downto 3) & t14(11 downto 10) &
         wrapped_not_2(2) & t14(8 downto 7) & wrapped_not_2(1) & t14(5 downto 3) & wrapped_not_2(0) &
-        t14(1 downto 0)) + unsigned'(wrapped_or_6 & "0");
+        t14(1 downto 0)) + unsigned'(wrapped_or_2 & "0");
+  wrapped_or_3 <= t1(16 downto 0) or resize(unsigned'(s0_a(14 downto 13) & "00" & s0_a(10) & "00" &
+        s0_a(7) & "000" & s0_a(3) & "00" & s0_a(0)), 17);
+  wrapped_or_4 <= wrapped_or_3 or resize(unsigned'(t6(14 downto 13) & "00" & t6(10) & "00" & t6(7) &
+        "000" & t6(3) & "00" & t6(0)), 17);
+  wrapped_add_2 <= unsigned'(t14(17 downto 15) & wrapped_not_3(5 downto 4) & t14(12 downto 11) &
+        wrapped_not_3(3) & t14(9 downto 8) & wrapped_not_3(2) & t14(6 downto 4) & wrapped_not_3(1) &
+        t14(2 downto 1) & wrapped_not_3(0)) + unsigned'(wrapped_or_4 & "0");
   wrapped_mux <= wrapped_add_2 when wrapped_add(18) = '1' else unsigned'(diff(16) & diff);
+  wrapped_or_5 <= t1(16 downto 0) or unsigned'(s0_a(15) & s0_a(15) & "00" & s0_a(12 downto 11) & "0" &
+        s0_a(9 downto 8) & "0" & s0_a(6 downto 3) & "00" & s0_a(0));
+  wrapped_or_6 <= wrapped_or_5 or unsigned'(t6(15) & t6(15) & "00" & t6(12 downto 11) & "0" &
+        t6(9 downto 8) & "0" & t6(6 downto 3) & "00" & t6(0));
+  wrapped_add_3 <= unsigned'(wrapped_not(11 downto 9) & t14(14 downto 13) & wrapped_not(8 downto 7) &
+        t14(10) & wrapped_not(6 downto 5) & t14(7) & wrapped_not(4 downto 1) & t14(2 downto 1) &
+        wrapped_not(0)) + unsigned'(wrapped_or_6 & "0");
   wrapped <= wrapped_mux when total(18) = '1' else wrapped_add_3;
 
   -- ==== q ====
@@ -1617,85 +1617,85 @@ begin
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
-  msr_kh_yx_eq <= '1' when unsigned'(msr_msb_x_pos & msr_msb_x_any) = unsigned'("010101") else '0';
+  msr_kh_yx_eq <= '1' when unsigned'(msr_msb_x_pos & msr_msb_x_any) = unsigned'("111111") else '0';
   msr_kh_yx_eq_2 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("010011") else '0';
-  msr_kh_yx_eq_3 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("010001") else '0';
-  msr_kh_yx_eq_4 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("001111") else '0';
-  msr_kh_yx_eq_5 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("001101") else '0';
-  msr_kh_yx_eq_6 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("001011") else '0';
-  msr_kh_yx_eq_7 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("001001") else '0';
-  msr_kh_yx_eq_8 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("000111") else '0';
-  msr_kh_yx_eq_9 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("000101") else '0';
-  msr_kh_yx_eq_10 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("000011") else '0';
-  msr_kh_yx_eq_11 <= '1' when unsigned'(msr_msb_x_pos &
-        msr_msb_x_any) = unsigned'("111111") else '0';
-  msr_kh_yx_eq_12 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("111101") else '0';
-  msr_kh_yx_eq_13 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_3 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("111011") else '0';
-  msr_kh_yx_eq_14 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_4 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("111001") else '0';
-  msr_kh_yx_eq_15 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_5 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("110111") else '0';
-  msr_kh_yx_eq_16 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_6 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("110101") else '0';
-  msr_kh_yx_eq_17 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_7 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("110011") else '0';
-  msr_kh_yx_eq_18 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_8 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("110001") else '0';
-  msr_kh_yx_eq_19 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_9 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("101111") else '0';
-  msr_kh_yx_eq_20 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_10 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("101101") else '0';
-  msr_kh_yx_eq_21 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_11 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("101011") else '0';
-  msr_kh_yx_eq_22 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_12 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("101001") else '0';
-  msr_kh_yx_eq_23 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_13 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("100111") else '0';
-  msr_kh_yx_eq_24 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_14 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("100101") else '0';
-  msr_kh_yx_eq_25 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_15 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("100011") else '0';
-  msr_kh_yx_eq_26 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_16 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("100001") else '0';
-  msr_kh_yx_eq_27 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_17 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("011111") else '0';
-  msr_kh_yx_eq_28 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_18 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("011101") else '0';
-  msr_kh_yx_eq_29 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_19 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("011011") else '0';
-  msr_kh_yx_eq_30 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_20 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("011001") else '0';
-  msr_kh_yx_eq_31 <= '1' when unsigned'(msr_msb_x_pos &
+  msr_kh_yx_eq_21 <= '1' when unsigned'(msr_msb_x_pos &
         msr_msb_x_any) = unsigned'("010111") else '0';
-  msr_kh_yx_reduce_or <= '1' when unsigned'(msr_kh_yx_eq_27 & msr_kh_yx_eq_26 & msr_kh_yx_eq_25 &
-        msr_kh_yx_eq_24 & msr_kh_yx_eq_23 & msr_kh_yx_eq_22 & msr_kh_yx_eq_21 & msr_kh_yx_eq_20 &
-        msr_kh_yx_eq_19 & msr_kh_yx_eq_18 & msr_kh_yx_eq_17 & msr_kh_yx_eq_16 & msr_kh_yx_eq_15 &
-        msr_kh_yx_eq_14 & msr_kh_yx_eq_13 & msr_kh_yx_eq_12 & msr_kh_yx_eq_11) /= 0 else '0';
-  msr_kh_yx <= unsigned'("1110") when msr_kh_yx_eq_10 = '1' else
-      unsigned'("1101") when msr_kh_yx_eq_9 = '1' else
-      unsigned'("1100") when msr_kh_yx_eq_8 = '1' else
-      unsigned'("1011") when msr_kh_yx_eq_7 = '1' else
-      unsigned'("1010") when msr_kh_yx_eq_6 = '1' else
-      unsigned'("1001") when msr_kh_yx_eq_5 = '1' else
-      unsigned'("1000") when msr_kh_yx_eq_4 = '1' else
-      unsigned'("0111") when msr_kh_yx_eq_3 = '1' else
-      unsigned'("0110") when msr_kh_yx_eq_2 = '1' else
-      unsigned'("0101") when msr_kh_yx_eq = '1' else
-      unsigned'("0100") when msr_kh_yx_eq_31 = '1' else
-      unsigned'("0011") when msr_kh_yx_eq_30 = '1' else
-      unsigned'("0010") when msr_kh_yx_eq_29 = '1' else
-      unsigned'("0001") when msr_kh_yx_eq_28 = '1' else
+  msr_kh_yx_eq_22 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010101") else '0';
+  msr_kh_yx_eq_23 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010011") else '0';
+  msr_kh_yx_eq_24 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010001") else '0';
+  msr_kh_yx_eq_25 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001111") else '0';
+  msr_kh_yx_eq_26 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001101") else '0';
+  msr_kh_yx_eq_27 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001011") else '0';
+  msr_kh_yx_eq_28 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001001") else '0';
+  msr_kh_yx_eq_29 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000111") else '0';
+  msr_kh_yx_eq_30 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000101") else '0';
+  msr_kh_yx_eq_31 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000011") else '0';
+  msr_kh_yx_reduce_or <= '1' when unsigned'(msr_kh_yx_eq_17 & msr_kh_yx_eq_16 & msr_kh_yx_eq_15 &
+        msr_kh_yx_eq_14 & msr_kh_yx_eq_13 & msr_kh_yx_eq_12 & msr_kh_yx_eq_11 & msr_kh_yx_eq_10 &
+        msr_kh_yx_eq_9 & msr_kh_yx_eq_8 & msr_kh_yx_eq_7 & msr_kh_yx_eq_6 & msr_kh_yx_eq_5 &
+        msr_kh_yx_eq_4 & msr_kh_yx_eq_3 & msr_kh_yx_eq_2 & msr_kh_yx_eq) /= 0 else '0';
+  msr_kh_yx <= unsigned'("1110") when msr_kh_yx_eq_31 = '1' else
+      unsigned'("1101") when msr_kh_yx_eq_30 = '1' else
+      unsigned'("1100") when msr_kh_yx_eq_29 = '1' else
+      unsigned'("1011") when msr_kh_yx_eq_28 = '1' else
+      unsigned'("1010") when msr_kh_yx_eq_27 = '1' else
+      unsigned'("1001") when msr_kh_yx_eq_26 = '1' else
+      unsigned'("1000") when msr_kh_yx_eq_25 = '1' else
+      unsigned'("0111") when msr_kh_yx_eq_24 = '1' else
+      unsigned'("0110") when msr_kh_yx_eq_23 = '1' else
+      unsigned'("0101") when msr_kh_yx_eq_22 = '1' else
+      unsigned'("0100") when msr_kh_yx_eq_21 = '1' else
+      unsigned'("0011") when msr_kh_yx_eq_20 = '1' else
+      unsigned'("0010") when msr_kh_yx_eq_19 = '1' else
+      unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
   t121 <= pre_y(8) or pre_y(9);
@@ -1842,84 +1842,84 @@ begin
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
-  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
+  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("011001") else '0';
   msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111101") else '0';
-  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111011") else '0';
-  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111001") else '0';
-  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110111") else '0';
-  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110101") else '0';
-  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110011") else '0';
-  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110001") else '0';
-  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101111") else '0';
-  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101101") else '0';
-  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101011") else '0';
-  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101001") else '0';
-  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100111") else '0';
-  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100101") else '0';
-  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100011") else '0';
-  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100001") else '0';
-  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011111") else '0';
-  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011101") else '0';
-  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011011") else '0';
-  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011001") else '0';
-  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("010111") else '0';
-  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("010101") else '0';
-  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("010011") else '0';
-  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("010001") else '0';
-  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("001111") else '0';
-  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("001101") else '0';
-  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("001011") else '0';
-  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("001001") else '0';
-  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("000111") else '0';
-  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("000101") else '0';
-  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
         msr_msb_mag_any) = unsigned'("000011") else '0';
-  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
-        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
-        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
-        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
-  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
-      unsigned'("1100") when msr_kc_eq_30 = '1' else
-      unsigned'("1011") when msr_kc_eq_29 = '1' else
-      unsigned'("1010") when msr_kc_eq_28 = '1' else
-      unsigned'("1001") when msr_kc_eq_27 = '1' else
-      unsigned'("1000") when msr_kc_eq_26 = '1' else
-      unsigned'("0111") when msr_kc_eq_25 = '1' else
-      unsigned'("0110") when msr_kc_eq_24 = '1' else
-      unsigned'("0101") when msr_kc_eq_23 = '1' else
-      unsigned'("0100") when msr_kc_eq_22 = '1' else
-      unsigned'("0011") when msr_kc_eq_21 = '1' else
-      unsigned'("0010") when msr_kc_eq_20 = '1' else
-      unsigned'("0001") when msr_kc_eq_19 = '1' else
+  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111111") else '0';
+  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111101") else '0';
+  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111011") else '0';
+  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111001") else '0';
+  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110111") else '0';
+  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110101") else '0';
+  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110011") else '0';
+  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110001") else '0';
+  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101111") else '0';
+  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101101") else '0';
+  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101011") else '0';
+  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100111") else '0';
+  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100101") else '0';
+  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100011") else '0';
+  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100001") else '0';
+  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011111") else '0';
+  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011101") else '0';
+  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011011") else '0';
+  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_30 & msr_kc_eq_29 & msr_kc_eq_28 & msr_kc_eq_27 &
+        msr_kc_eq_26 & msr_kc_eq_25 & msr_kc_eq_24 & msr_kc_eq_23 & msr_kc_eq_22 & msr_kc_eq_21 &
+        msr_kc_eq_20 & msr_kc_eq_19 & msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
+        msr_kc_eq_14 & msr_kc_eq_13) /= 0 else '0';
+  msr_kc <= unsigned'("1101") when msr_kc_eq_12 = '1' else
+      unsigned'("1100") when msr_kc_eq_11 = '1' else
+      unsigned'("1011") when msr_kc_eq_10 = '1' else
+      unsigned'("1010") when msr_kc_eq_9 = '1' else
+      unsigned'("1001") when msr_kc_eq_8 = '1' else
+      unsigned'("1000") when msr_kc_eq_7 = '1' else
+      unsigned'("0111") when msr_kc_eq_6 = '1' else
+      unsigned'("0110") when msr_kc_eq_5 = '1' else
+      unsigned'("0101") when msr_kc_eq_4 = '1' else
+      unsigned'("0100") when msr_kc_eq_3 = '1' else
+      unsigned'("0011") when msr_kc_eq_2 = '1' else
+      unsigned'("0010") when msr_kc_eq = '1' else
+      unsigned'("0001") when msr_kc_eq_31 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
   t152 <= msr_kc when msr_cv = '1' else unsigned'("0000");
@@ -3592,13 +3592,13 @@ entity ikcordic_top is
 end entity ikcordic_top;
 
 architecture rtl of ikcordic_top is
-  type io_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type io_trace_r_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal io_trace_r_out : io_trace_r_out_t := (others => (others => '0'));
-  type io_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type io_trace_x_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal io_trace_x_out : io_trace_x_out_t := (others => (others => '0'));
-  type io_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type io_trace_y_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal io_trace_y_out : io_trace_y_out_t := (others => (others => '0'));
-  type io_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  type io_trace_z_out_t is array (0 to 255) of unsigned(16 downto 0);
   signal io_trace_z_out : io_trace_z_out_t := (others => (others => '0'));
   signal a_in : unsigned(15 downto 0) := "0000000000000000";
   signal a_in_mux : unsigned(15 downto 0);
@@ -3764,6 +3764,47 @@ architecture rtl of ikcordic_top is
   signal cm_a_c_par_mux_10 : std_logic;
   signal cm_a_c_par_next : std_logic;
   signal cm_any : std_logic := '0';
+  signal cm_branch_perr : unsigned(7 downto 0) := "00000000";
+  signal cm_branch_perr_or : std_logic;
+  signal cm_branch_perr_or_2 : std_logic;
+  signal cm_branch_perr_or_3 : std_logic;
+  signal cm_branch_perr_or_4 : std_logic;
+  signal cm_branch_perr_or_5 : std_logic;
+  signal cm_branch_perr_or_6 : std_logic;
+  signal cm_branch_perr_or_7 : std_logic;
+  signal cm_branch_perr_or_8 : std_logic;
+  signal cm_branch_perr_or_9 : std_logic;
+  signal cm_branch_perr_or_10 : std_logic;
+  signal cm_branch_perr_or_11 : std_logic;
+  signal cm_branch_perr_or_12 : std_logic;
+  signal cm_branch_perr_or_13 : std_logic;
+  signal cm_branch_perr_or_14 : std_logic;
+  signal cm_branch_perr_or_15 : std_logic;
+  signal cm_branch_perr_or_16 : std_logic;
+  signal cm_branch_perr_or_17 : std_logic;
+  signal cm_branch_perr_or_18 : std_logic;
+  signal cm_branch_perr_or_19 : std_logic;
+  signal cm_branch_perr_or_20 : std_logic;
+  signal cm_branch_perr_or_21 : std_logic;
+  signal cm_branch_perr_or_22 : std_logic;
+  signal cm_branch_perr_or_23 : std_logic;
+  signal cm_branch_perr_or_24 : std_logic;
+  signal cm_branch_perr_reduce_xor : std_logic;
+  signal cm_branch_perr_reduce_xor_2 : std_logic;
+  signal cm_branch_perr_reduce_xor_3 : std_logic;
+  signal cm_branch_perr_reduce_xor_4 : std_logic;
+  signal cm_branch_perr_reduce_xor_5 : std_logic;
+  signal cm_branch_perr_reduce_xor_6 : std_logic;
+  signal cm_branch_perr_reduce_xor_7 : std_logic;
+  signal cm_branch_perr_reduce_xor_8 : std_logic;
+  signal cm_branch_perr_xor : std_logic;
+  signal cm_branch_perr_xor_2 : std_logic;
+  signal cm_branch_perr_xor_3 : std_logic;
+  signal cm_branch_perr_xor_4 : std_logic;
+  signal cm_branch_perr_xor_5 : std_logic;
+  signal cm_branch_perr_xor_6 : std_logic;
+  signal cm_branch_perr_xor_7 : std_logic;
+  signal cm_branch_perr_xor_8 : std_logic;
   signal cm_c_x_from_file : std_logic := '0';
   signal cm_c_x_from_file_mux : std_logic;
   signal cm_c_x_from_file_mux_2 : std_logic;
@@ -4182,8 +4223,8 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_done_reduce_bool : std_logic;
   signal cm_local_status_err : std_logic := '0';
   signal cm_local_status_err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal cm_local_status_err_code_add : unsigned(9 downto 0);
-  signal cm_local_status_err_code_add_2 : unsigned(6 downto 0);
+  signal cm_local_status_err_code_add : unsigned(6 downto 0);
+  signal cm_local_status_err_code_add_2 : unsigned(9 downto 0);
   signal cm_local_status_err_code_mux : unsigned(2 downto 0);
   signal cm_local_status_err_code_mux_2 : unsigned(15 downto 0);
   signal cm_local_status_err_code_mux_3 : unsigned(15 downto 0);
@@ -4207,14 +4248,30 @@ architecture rtl of ikcordic_top is
   signal cm_local_status_joints_0 : unsigned(15 downto 0) := "0000000000000000";
   signal cm_local_status_joints_0_next : unsigned(15 downto 0);
   signal cm_local_status_joints_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_1_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_1_mux_2 : unsigned(15 downto 0);
   signal cm_local_status_joints_1_next : unsigned(15 downto 0);
   signal cm_local_status_joints_2 : unsigned(15 downto 0) := "0000000000000000";
   signal cm_local_status_joints_2_next : unsigned(15 downto 0);
   signal cm_local_status_joints_3 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_3_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_3 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_4 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_5 : unsigned(15 downto 0);
+  signal cm_local_status_joints_3_mux_6 : unsigned(15 downto 0);
   signal cm_local_status_joints_3_next : unsigned(15 downto 0);
   signal cm_local_status_joints_4 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_4_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_4_mux_2 : unsigned(15 downto 0);
   signal cm_local_status_joints_4_next : unsigned(15 downto 0);
   signal cm_local_status_joints_5 : unsigned(15 downto 0) := "0000000000000000";
+  signal cm_local_status_joints_5_mux : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_2 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_3 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_4 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_5 : unsigned(15 downto 0);
+  signal cm_local_status_joints_5_mux_6 : unsigned(15 downto 0);
   signal cm_local_status_joints_5_next : unsigned(15 downto 0);
   signal cm_local_status_out_of_limits : std_logic := '0';
   signal cm_local_status_out_of_limits_ne : std_logic;
@@ -4407,10 +4464,10 @@ architecture rtl of ikcordic_top is
   signal interrupt_regs_pending_next : unsigned(2 downto 0);
   signal interrupt_regs_pending_not : unsigned(2 downto 0);
   signal interrupt_regs_pending_not_2 : unsigned(2 downto 0);
-  signal io_0 : unsigned(15 downto 0);
-  signal io_1 : unsigned(15 downto 0);
-  signal io_2 : unsigned(15 downto 0);
-  signal io_3 : unsigned(15 downto 0);
+  signal io_0 : unsigned(16 downto 0);
+  signal io_1 : unsigned(16 downto 0);
+  signal io_2 : unsigned(16 downto 0);
+  signal io_3 : unsigned(16 downto 0);
   signal io_bus_acked : std_logic := '0';
   signal io_bus_acked_next : std_logic;
   signal io_bus_err : std_logic := '0';
@@ -4926,6 +4983,17 @@ architecture rtl of ikcordic_top is
   signal io_to_fixed_t_reduce_or : std_logic;
   signal io_to_fixed_top : unsigned(16 downto 0) := "00000000000000000";
   signal io_to_fixed_top_mux : unsigned(16 downto 0);
+  signal io_trace_bad : std_logic;
+  signal io_trace_bad_and : std_logic;
+  signal io_trace_bad_reduce_xor : std_logic;
+  signal io_trace_perr : std_logic := '0';
+  signal io_trace_perr_mux : std_logic;
+  signal io_trace_perr_next : std_logic;
+  signal io_trace_read : std_logic := '0';
+  signal io_trace_seen : unsigned(16 downto 0) := "00000000000000000";
+  signal io_trace_seen_next : unsigned(16 downto 0);
+  signal io_trace_seen_valid : std_logic := '0';
+  signal io_trace_seen_valid_next : std_logic;
   signal io_v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal io_v_ay : unsigned(15 downto 0) := "0000000000000000";
   signal io_v_az : unsigned(15 downto 0) := "0000000000000000";
@@ -4991,8 +5059,8 @@ architecture rtl of ikcordic_top is
   signal t44 : std_logic;
   signal t45 : std_logic;
   signal t46 : std_logic;
-  signal t47 : unsigned(2 downto 0);
-  signal t48 : unsigned(7 downto 0);
+  signal t47 : unsigned(7 downto 0);
+  signal t48 : unsigned(2 downto 0);
   signal t49 : std_logic;
   signal t50 : std_logic;
   signal t51 : std_logic;
@@ -5017,10 +5085,10 @@ architecture rtl of ikcordic_top is
   signal t70 : std_logic;
   signal t71 : std_logic;
   signal t72 : std_logic;
-  signal t73 : unsigned(15 downto 0);
+  signal t73 : std_logic;
   signal t74 : std_logic;
   signal t75 : std_logic;
-  signal t76 : std_logic;
+  signal t76 : unsigned(15 downto 0);
   signal t77 : std_logic;
   signal t78 : std_logic;
   signal t79 : std_logic;
@@ -5094,42 +5162,42 @@ architecture rtl of ikcordic_top is
   signal t147 : std_logic;
   signal t148 : std_logic;
   signal t149 : std_logic;
-  signal t150 : unsigned(1 downto 0);
+  signal t150 : std_logic;
   signal t151 : std_logic;
-  signal t152 : unsigned(15 downto 0);
-  signal t153 : unsigned(15 downto 0);
+  signal t152 : std_logic;
+  signal t153 : std_logic;
   signal t154 : std_logic;
   signal t155 : std_logic;
   signal t156 : std_logic;
   signal t157 : std_logic;
-  signal t158 : unsigned(15 downto 0);
-  signal t159 : unsigned(15 downto 0);
-  signal t160 : unsigned(15 downto 0);
-  signal t161 : unsigned(15 downto 0);
-  signal t162 : unsigned(15 downto 0);
-  signal t163 : unsigned(15 downto 0);
-  signal t164 : std_logic;
-  signal t165 : std_logic;
-  signal t166 : std_logic;
+  signal t158 : std_logic;
+  signal t159 : std_logic;
+  signal t160 : std_logic;
+  signal t161 : std_logic;
+  signal t162 : std_logic;
+  signal t163 : std_logic;
+  signal t164 : unsigned(1 downto 0);
+  signal t165 : unsigned(15 downto 0);
+  signal t166 : unsigned(15 downto 0);
   signal t167 : std_logic;
   signal t168 : std_logic;
   signal t169 : std_logic;
   signal t170 : std_logic;
-  signal t171 : unsigned(15 downto 0);
-  signal t172 : unsigned(15 downto 0);
-  signal t173 : unsigned(15 downto 0);
-  signal t174 : unsigned(15 downto 0);
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
+  signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
   signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
-  signal t180 : unsigned(15 downto 0);
-  signal t181 : unsigned(15 downto 0);
-  signal t182 : unsigned(15 downto 0);
-  signal t183 : unsigned(15 downto 0);
-  signal t184 : unsigned(15 downto 0);
-  signal t185 : unsigned(15 downto 0);
+  signal t180 : std_logic;
+  signal t181 : std_logic;
+  signal t182 : std_logic;
+  signal t183 : std_logic;
+  signal t184 : std_logic;
+  signal t185 : std_logic;
   signal t186 : std_logic;
   signal t187 : std_logic;
   signal t188 : std_logic;
@@ -5259,8 +5327,8 @@ architecture rtl of ikcordic_top is
   signal t312 : std_logic;
   signal t313 : std_logic;
   signal t314 : std_logic;
-  signal t315 : std_logic;
-  signal t316 : std_logic;
+  signal t315 : unsigned(16 downto 0);
+  signal t316 : unsigned(16 downto 0);
   signal t317 : std_logic;
   signal t318 : std_logic;
   signal t319 : std_logic;
@@ -5273,9 +5341,9 @@ architecture rtl of ikcordic_top is
   signal t326 : std_logic;
   signal t327 : std_logic;
   signal t328 : std_logic;
-  signal t329 : unsigned(15 downto 0);
-  signal t330 : unsigned(15 downto 0);
-  signal t331 : unsigned(15 downto 0);
+  signal t329 : std_logic;
+  signal t330 : std_logic;
+  signal t331 : std_logic;
   signal t332 : std_logic;
   signal t333 : std_logic;
   signal t334 : std_logic;
@@ -5589,16 +5657,16 @@ architecture rtl of ikcordic_top is
   signal t642 : std_logic;
   signal t643 : std_logic;
   signal t644 : std_logic;
-  signal t645 : std_logic;
-  signal t646 : std_logic;
-  signal t647 : std_logic;
-  signal t648 : std_logic;
-  signal t649 : std_logic;
-  signal t650 : std_logic;
-  signal t651 : std_logic;
-  signal t652 : std_logic;
-  signal t653 : std_logic;
-  signal t654 : std_logic;
+  signal t645 : unsigned(1 downto 0);
+  signal t646 : unsigned(5 downto 0);
+  signal t647 : unsigned(5 downto 0);
+  signal t648 : unsigned(5 downto 0);
+  signal t649 : unsigned(5 downto 0);
+  signal t650 : unsigned(63 downto 0);
+  signal t651 : unsigned(5 downto 0);
+  signal t652 : unsigned(5 downto 0);
+  signal t653 : unsigned(5 downto 0);
+  signal t654 : unsigned(5 downto 0);
   signal t655 : std_logic;
   signal t656 : std_logic;
   signal t657 : std_logic;
@@ -5606,29 +5674,12 @@ architecture rtl of ikcordic_top is
   signal t659 : std_logic;
   signal t660 : std_logic;
   signal t661 : std_logic;
-  signal t662 : unsigned(1 downto 0);
-  signal t663 : unsigned(5 downto 0);
-  signal t664 : unsigned(5 downto 0);
-  signal t665 : unsigned(5 downto 0);
-  signal t666 : unsigned(5 downto 0);
-  signal t667 : unsigned(63 downto 0);
-  signal t668 : unsigned(5 downto 0);
-  signal t669 : unsigned(5 downto 0);
-  signal t670 : unsigned(5 downto 0);
-  signal t671 : unsigned(5 downto 0);
-  signal t672 : std_logic;
-  signal t673 : std_logic;
-  signal t674 : std_logic;
-  signal t675 : std_logic;
-  signal t676 : std_logic;
-  signal t677 : std_logic;
-  signal t678 : std_logic;
-  signal t679 : std_logic;
-  signal t680 : std_logic;
-  signal t681 : unsigned(16 downto 0);
-  signal t682 : unsigned(16 downto 0);
-  signal t683 : unsigned(16 downto 0);
-  signal t684 : unsigned(16 downto 0);
+  signal t662 : std_logic;
+  signal t663 : std_logic;
+  signal t664 : unsigned(16 downto 0);
+  signal t665 : unsigned(16 downto 0);
+  signal t666 : unsigned(16 downto 0);
+  signal t667 : unsigned(16 downto 0);
   signal arith_a_in : signed(15 downto 0);
   signal arith_b_in_2 : signed(15 downto 0);
   signal arith_c_in_2 : signed(15 downto 0);
@@ -5831,6 +5882,22 @@ begin
   cm_a_c_par_mux_9 <= cm_a_c_par_mux_7 when cm_word(31) = '1' else cm_a_c_par_mux_8;
   cm_a_c_par_mux_10 <= cm_a_c_par_mux_6 when cm_word(32) = '1' else cm_a_c_par_mux_9;
   cm_a_c_par_next <= cm_a_c_par_mux_3 when cm_word(33) = '1' else cm_a_c_par_mux_10;
+  cm_branch_perr_reduce_xor <= '1' when ikc_reduce_xor(cm_local_file_14) = '1' else '0';
+  cm_branch_perr_reduce_xor_2 <= '1' when ikc_reduce_xor(cm_local_file_23) = '1' else '0';
+  cm_branch_perr_reduce_xor_3 <= '1' when ikc_reduce_xor(cm_local_file_24) = '1' else '0';
+  cm_branch_perr_reduce_xor_4 <= '1' when ikc_reduce_xor(cm_local_file_25) = '1' else '0';
+  cm_branch_perr_reduce_xor_5 <= '1' when ikc_reduce_xor(cm_local_file_27) = '1' else '0';
+  cm_branch_perr_reduce_xor_6 <= '1' when ikc_reduce_xor(cm_local_file_28) = '1' else '0';
+  cm_branch_perr_reduce_xor_7 <= '1' when ikc_reduce_xor(cm_local_file_11) = '1' else '0';
+  cm_branch_perr_reduce_xor_8 <= '1' when ikc_reduce_xor(cm_local_file_16) = '1' else '0';
+  cm_branch_perr_xor <= cm_branch_perr_reduce_xor xor cm_local_file_parity_14;
+  cm_branch_perr_xor_2 <= cm_branch_perr_reduce_xor_2 xor cm_local_file_parity_23;
+  cm_branch_perr_xor_3 <= cm_branch_perr_reduce_xor_3 xor cm_local_file_parity_24;
+  cm_branch_perr_xor_4 <= cm_branch_perr_reduce_xor_4 xor cm_local_file_parity_25;
+  cm_branch_perr_xor_5 <= cm_branch_perr_reduce_xor_5 xor cm_local_file_parity_27;
+  cm_branch_perr_xor_6 <= cm_branch_perr_reduce_xor_6 xor cm_local_file_parity_28;
+  cm_branch_perr_xor_7 <= cm_branch_perr_reduce_xor_7 xor cm_local_file_parity_11;
+  cm_branch_perr_xor_8 <= cm_branch_perr_reduce_xor_8 xor cm_local_file_parity_16;
   cm_c_x_from_file_mux <= '0' when cm_word(2) = '1' else '1';
   cm_c_x_from_file_mux_2 <= cm_c_x_from_file_mux when cm_word(3) = '1' else '1';
   cm_c_x_from_file_mux_3 <= cm_c_x_from_file_mux_2 when cm_word(4) = '1' else '1';
@@ -6014,7 +6081,7 @@ begin
   cm_local_results_z_out_file_en <= cm_chooser_run and cm_word(71);
   cm_local_results_z_out_trace_en <= cm_chooser_run and cm_word(70);
   cm_local_status_cycles_add <= cm_local_status_cycles + unsigned'("0000000000000001");
-  cm_local_status_err_code_add_2 <= unsigned'("0100000") + resize(cm_local_refused_input, 7);
+  cm_local_status_err_code_add <= unsigned'("0100000") + resize(cm_local_refused_input, 7);
   cm_local_status_err_code_mux <= unsigned'("011") when cm_local_file_1(15) = '1' else unsigned'("100");
   cm_local_status_input_refused_next <= '1' when cm_fsm_state = unsigned'("001") else '0';
   cm_local_status_invalid_next <= '1' when cm_fsm_state = unsigned'("101") else '0';
@@ -6023,7 +6090,24 @@ begin
   cm_local_status_invalid_ne <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_invalid_next) /= unsigned'("01") else '0';
   cm_local_status_joints_0_next <= cm_local_file_3 when cm_chooser_index(2) = '1' else cm_local_file_5;
+  cm_local_status_joints_1_mux <= cm_local_file_21 when cm_chooser_index(1) = '1' else cm_local_file_8;
+  cm_local_status_joints_1_mux_2 <= cm_local_file_12 when cm_chooser_index(1) = '1' else cm_local_file_4;
+  cm_local_status_joints_1_next <= cm_local_status_joints_1_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_1_mux_2;
   cm_local_status_joints_2_next <= cm_local_file_9 when cm_chooser_index(1) = '1' else cm_local_file_22;
+  cm_local_status_joints_3_mux <= cm_local_file_13 when cm_chooser_index(0) = '1' else cm_local_file_15;
+  cm_local_status_joints_3_mux_2 <= cm_local_file_2 when cm_chooser_index(0) = '1' else cm_local_file_17;
+  cm_local_status_joints_3_mux_3 <= cm_local_status_joints_3_mux when cm_chooser_index(1) = '1' else cm_local_status_joints_3_mux_2;
+  cm_local_status_joints_3_mux_4 <= cm_local_file_17 when cm_chooser_index(0) = '1' else cm_local_file_2;
+  cm_local_status_joints_3_mux_5 <= cm_local_file_15 when cm_chooser_index(0) = '1' else cm_local_file_13;
+  cm_local_status_joints_3_mux_6 <= cm_local_status_joints_3_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_3_mux_5;
+  cm_local_status_joints_3_next <= cm_local_status_joints_3_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_3_mux_6;
+  cm_local_status_joints_5_mux <= cm_local_file_16 when cm_chooser_index(0) = '1' else cm_local_file_11;
+  cm_local_status_joints_5_mux_2 <= cm_local_file_28 when cm_chooser_index(0) = '1' else cm_local_file_27;
+  cm_local_status_joints_5_mux_3 <= cm_local_status_joints_5_mux when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_2;
+  cm_local_status_joints_5_mux_4 <= cm_local_file_25 when cm_chooser_index(0) = '1' else cm_local_file_24;
+  cm_local_status_joints_5_mux_5 <= cm_local_file_23 when cm_chooser_index(0) = '1' else cm_local_file_14;
+  cm_local_status_joints_5_mux_6 <= cm_local_status_joints_5_mux_4 when cm_chooser_index(1) = '1' else cm_local_status_joints_5_mux_5;
+  cm_local_status_joints_5_next <= cm_local_status_joints_5_mux_3 when cm_chooser_index(2) = '1' else cm_local_status_joints_5_mux_6;
   cm_local_status_out_of_limits_ne <= '1' when unsigned'(cm_local_status_invalid_next &
         cm_any) /= unsigned'("11") else '0';
   cm_local_status_shoulder_singular_next <= cm_local_file_6(15) when cm_local_status_invalid_next = '1' else '0';
@@ -6044,16 +6128,11 @@ begin
   cm_local_start_not <= not io_fw_converting;
   t4 <= '1' when unsigned'(cm_local_status_invalid_next &
         cm_local_status_input_refused_next) /= 0 else '0';
+  t6 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any) /= unsigned'("10") else '0';
   t9 <= '1' when unsigned'(cm_local_file_1(15) &
         cm_local_status_invalid_next) /= unsigned'("11") else '0';
-  t14 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any) /= unsigned'("10") else '0';
-  t47 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
-  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t47(1 downto 0), 8);
-  cm_trace_off_next <= t47 + resize(cm_word(77 downto 77), 3);
-  cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
-  cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
-  t48 <= cm_step + unsigned'("00000001");
-  cm_rom_addr_add <= t48 + unsigned'("00000001");
+  t47 <= cm_step + unsigned'("00000001");
+  cm_rom_addr_add <= t47 + unsigned'("00000001");
   cm_rom_addr <= cm_rom_addr_add when cm_chooser_run = '1' else unsigned'("00000001");
   cm_rom_word_eq <= '1' when cm_rom_addr = unsigned'("11001100") else '0';
   cm_rom_word_eq_2 <= '1' when cm_rom_addr = unsigned'("11001001") else '0';
@@ -6524,19 +6603,24 @@ begin
         cm_rom_word_eq_89 & cm_rom_word_eq_90 & cm_rom_word_eq_91 & cm_rom_word_eq_92 &
         cm_rom_word_eq_93 & cm_rom_word_eq_94 & cm_rom_word_eq_95 & cm_rom_word_eq_96 &
         cm_rom_word_eq_97 & cm_rom_word_eq_98) /= 0 else '0';
-  cm_step_next <= t48 when cm_chooser_run = '1' else unsigned'("00000000");
-  t50 <= cm_word(34) and cordic_err;
-  t55 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
-  t51 <= t50 and t55;
-  cm_local_status_err_code_mux_7 <= cm_word(44 downto 37) when t51 = '1' else cm_word(55 downto 48);
-  cm_local_status_err_code_add <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_7, 10);
-  cm_fsm_state_mux_4 <= unsigned'("00") when t58 = '1' else unsigned'("11");
-  cm_local_status_unreachable_ne_3 <= '1' when unsigned'(t58 &
-        cm_chooser_run) /= unsigned'("01") else '0';
-  cm_fsm_state_mux_5 <= unsigned'("000") when t69 = '1' else unsigned'("0" & cm_fsm_state_mux_4);
+  cm_step_next <= t47 when cm_chooser_run = '1' else unsigned'("00000000");
+  t48 <= unsigned'("0" & cm_trace_off_z_out) + resize(cm_word(70 downto 70), 3);
+  cm_local_results_r_out_trace_addr <= cm_local_results_x_out_trace_addr + resize(t48(1 downto 0), 8);
+  cm_trace_off_next <= t48 + resize(cm_word(77 downto 77), 3);
+  cm_local_results_x_out_trace_addr_add <= cm_local_results_x_out_trace_addr + resize(cm_trace_off_next, 8);
+  cm_local_results_x_out_trace_addr_next <= cm_local_results_x_out_trace_addr_add when cm_chooser_run = '1' else unsigned'("00011111");
+  t49 <= cm_word(34) and cordic_err;
+  t56 <= '1' when cm_word(36 downto 35) /= unsigned'("10") else '0';
+  t50 <= t49 and t56;
+  cm_local_status_err_code_mux_7 <= cm_word(44 downto 37) when t50 = '1' else cm_word(55 downto 48);
+  cm_local_status_err_code_add_2 <= unsigned'("0100000000") + resize(cm_local_status_err_code_mux_7, 10);
+  cm_local_status_unreachable_ne_4 <= '1' when unsigned'(t66 &
+        cm_chooser_run) /= unsigned'("11") else '0';
+  cm_fsm_state_mux_4 <= unsigned'("00") when t67 = '1' else unsigned'("11");
+  cm_fsm_state_mux_5 <= unsigned'("000") when t66 = '1' else unsigned'("0" & cm_fsm_state_mux_4);
   cm_fsm_state_mux_6 <= unsigned'("000") when cm_file_perr = '1' else cm_fsm_state_mux_5;
   cm_fsm_state_mux_7 <= unsigned'("000") when cm_parity_err = '1' else cm_fsm_state_mux_6;
-  cm_fsm_state_ne <= '1' when unsigned'(t69 & t58 & cm_fsm_state_eq & cm_file_perr & cm_parity_err &
+  cm_fsm_state_ne <= '1' when unsigned'(t66 & t67 & cm_fsm_state_eq & cm_file_perr & cm_parity_err &
         cm_chooser_run) /= unsigned'("000001") else '0';
   with cm_fsm_state select cm_fsm_state_next <=
       unsigned'("0" & cm_fsm_state_mux_8) when "000",
@@ -6544,257 +6628,264 @@ begin
       cm_fsm_state_mux_3 when "011",
       cm_fsm_state_mux when "100",
       unsigned'("000") when others;
-  cm_local_status_unreachable_ne_4 <= '1' when unsigned'(t69 &
-        cm_chooser_run) /= unsigned'("11") else '0';
-  t13 <= '1' when unsigned'(t69 & t58 & cm_file_perr & cm_parity_err &
+  cm_local_status_unreachable_ne_3 <= '1' when unsigned'(t67 &
+        cm_chooser_run) /= unsigned'("01") else '0';
+  t14 <= '1' when unsigned'(t66 & t67 & cm_file_perr & cm_parity_err &
         cm_chooser_run) /= unsigned'("00001") else '0';
-  t70 <= '1' when cm_fsm_state = unsigned'("100") else '0';
-  t71 <= '1' when cm_fsm_state = unsigned'("011") else '0';
-  cm_chooser_step <= '1' when unsigned'(t70 & t71) /= 0 else '0';
+  t73 <= '1' when cm_fsm_state = unsigned'("100") else '0';
+  t74 <= '1' when cm_fsm_state = unsigned'("011") else '0';
+  cm_chooser_step <= '1' when unsigned'(t73 & t74) /= 0 else '0';
   cm_local_status_cycles_reduce_or <= '1' when unsigned'(cm_local_status_invalid_next &
-        cm_local_status_input_refused_next & t70 & t71 & cm_chooser_run) /= 0 else '0';
-  t72 <= '1' when cm_fsm_state = 0 else '0';
-  cm_local_status_cycles_next <= unsigned'("0000000000000001") when t72 = '1' else cm_local_status_cycles_add;
-  cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t72 &
+        cm_local_status_input_refused_next & t73 & t74 & cm_chooser_run) /= 0 else '0';
+  t75 <= '1' when cm_fsm_state = 0 else '0';
+  cm_local_status_cycles_next <= unsigned'("0000000000000001") when t75 = '1' else cm_local_status_cycles_add;
+  cm_local_status_cycles_reduce_bool <= '1' when unsigned'(t75 &
         cm_local_status_cycles_reduce_or) /= 0 else '0';
-  cm_local_status_done_reduce_bool <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 &
+  cm_local_status_done_reduce_bool <= '1' when unsigned'(t73 & t74 & cm_chooser_run & t75 &
         cm_local_status_invalid_next) /= 0 else '0';
-  cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(t72 &
+  cm_local_status_input_refused_reduce_bool <= '1' when unsigned'(t75 &
         cm_local_status_input_refused_next) /= 0 else '0';
-  t5 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & t4) /= 0 else '0';
-  t7 <= '1' when unsigned'(t72 & cm_local_status_invalid_next) /= 0 else '0';
-  t10 <= '1' when unsigned'(cm_chooser_run & t72) /= 0 else '0';
-  t73 <= unsigned'("0000000000000110") when cm_file_perr = '1' else cm_local_status_err_code;
-  cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when cm_parity_err = '1' else t73;
-  t74 <= '1' when cm_file_perr = '1' else cm_local_status_err;
-  cm_local_status_err_mux <= '1' when cm_parity_err = '1' else t74;
+  t5 <= '1' when unsigned'(t73 & t74 & cm_chooser_run & t75 & t4) /= 0 else '0';
+  t7 <= '1' when unsigned'(t75 & cm_local_status_invalid_next) /= 0 else '0';
+  t10 <= '1' when unsigned'(cm_chooser_run & t75) /= 0 else '0';
+  t76 <= unsigned'("0000000000000110") when cm_file_perr = '1' else cm_local_status_err_code;
+  cm_local_status_err_code_mux_3 <= unsigned'("0000000000000101") when cm_parity_err = '1' else t76;
+  t77 <= '1' when cm_file_perr = '1' else cm_local_status_err;
+  cm_local_status_err_mux <= '1' when cm_parity_err = '1' else t77;
   with cm_fsm_state select cm_local_status_err_next <=
       cm_local_status_err_mux when "011",
-      t74 when "100",
+      t77 when "100",
       '1' when "010" | "001" | "101",
       '0' when others;
-  t75 <= '0' when cm_file_perr = '1' else cm_local_status_done;
-  cm_local_status_done_mux <= '0' when cm_parity_err = '1' else t75;
+  t78 <= '0' when cm_file_perr = '1' else cm_local_status_done;
+  cm_local_status_done_mux <= '0' when cm_parity_err = '1' else t78;
   with cm_fsm_state select cm_local_status_done_next <=
       cm_local_status_done_mux when "011",
-      t75 when "100",
+      t78 when "100",
       '1' when "101",
       '0' when others;
-  t76 <= '0' when cm_file_perr = '1' else cm_local_status_busy;
-  cm_local_status_busy_mux <= '0' when cm_parity_err = '1' else t76;
+  t79 <= '0' when cm_file_perr = '1' else cm_local_status_busy;
+  cm_local_status_busy_mux <= '0' when cm_parity_err = '1' else t79;
   with cm_fsm_state select cm_local_status_busy_next <=
-      t76 when "100",
+      t79 when "100",
       cm_local_status_busy_mux when "011",
       '1' when "000",
       '0' when others;
-  t77 <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
-  t78 <= '1' when cm_rom_addr = unsigned'("11001011") else '0';
-  t79 <= '1' when cm_rom_addr = unsigned'("11001010") else '0';
-  t80 <= '1' when cm_rom_addr = unsigned'("11000101") else '0';
-  t81 <= '1' when cm_rom_addr = unsigned'("10111101") else '0';
-  t82 <= '1' when cm_rom_addr = unsigned'("10111100") else '0';
-  t83 <= '1' when cm_rom_addr = unsigned'("10111011") else '0';
-  t84 <= '1' when cm_rom_addr = unsigned'("10111010") else '0';
-  t85 <= '1' when cm_rom_addr = unsigned'("10110101") else '0';
-  t86 <= '1' when cm_rom_addr = unsigned'("10110010") else '0';
-  t87 <= '1' when cm_rom_addr = unsigned'("10110000") else '0';
-  t88 <= '1' when cm_rom_addr = unsigned'("10101110") else '0';
-  t89 <= '1' when cm_rom_addr = unsigned'("10101100") else '0';
-  t90 <= '1' when cm_rom_addr = unsigned'("10101011") else '0';
-  t91 <= '1' when cm_rom_addr = unsigned'("10101000") else '0';
-  t92 <= '1' when cm_rom_addr = unsigned'("10100101") else '0';
-  t93 <= '1' when cm_rom_addr = unsigned'("10100000") else '0';
-  t94 <= '1' when cm_rom_addr = unsigned'("10011111") else '0';
-  t95 <= '1' when cm_rom_addr = unsigned'("10001001") else '0';
-  t96 <= '1' when cm_rom_addr = unsigned'("10000111") else '0';
-  t97 <= '1' when cm_rom_addr = unsigned'("10000011") else '0';
-  t98 <= '1' when cm_rom_addr = unsigned'("10000000") else '0';
-  t99 <= '1' when cm_rom_addr = unsigned'("01101100") else '0';
-  t100 <= '1' when cm_rom_addr = unsigned'("01101001") else '0';
-  t101 <= '1' when cm_rom_addr = unsigned'("01100111") else '0';
-  t102 <= '1' when cm_rom_addr = unsigned'("01100011") else '0';
-  t103 <= '1' when cm_rom_addr = unsigned'("01100001") else '0';
-  t104 <= '1' when cm_rom_addr = unsigned'("01100000") else '0';
-  t105 <= '1' when cm_rom_addr = unsigned'("01010100") else '0';
-  t106 <= '1' when cm_rom_addr = unsigned'("01010000") else '0';
-  t107 <= '1' when cm_rom_addr = unsigned'("01001111") else '0';
-  t108 <= '1' when cm_rom_addr = unsigned'("01001000") else '0';
-  t109 <= '1' when cm_rom_addr = unsigned'("01000110") else '0';
-  t110 <= '1' when cm_rom_addr = unsigned'("01000100") else '0';
-  t111 <= '1' when cm_rom_addr = unsigned'("01000010") else '0';
-  t112 <= '1' when cm_rom_addr = unsigned'("01000000") else '0';
-  t113 <= '1' when cm_rom_addr = unsigned'("00111101") else '0';
-  t114 <= '1' when cm_rom_addr = unsigned'("00111011") else '0';
-  t115 <= '1' when cm_rom_addr = unsigned'("00111001") else '0';
-  t116 <= '1' when cm_rom_addr = unsigned'("00110101") else '0';
-  t117 <= '1' when cm_rom_addr = unsigned'("00110100") else '0';
-  t118 <= '1' when cm_rom_addr = unsigned'("00110010") else '0';
-  t119 <= '1' when cm_rom_addr = unsigned'("00101111") else '0';
-  t120 <= '1' when cm_rom_addr = unsigned'("00101101") else '0';
-  t121 <= '1' when cm_rom_addr = unsigned'("00101001") else '0';
-  t122 <= '1' when cm_rom_addr = unsigned'("00100110") else '0';
-  t123 <= '1' when cm_rom_addr = unsigned'("00011111") else '0';
-  t124 <= '1' when cm_rom_addr = unsigned'("00011101") else '0';
-  t125 <= '1' when cm_rom_addr = unsigned'("00011100") else '0';
-  t126 <= '1' when cm_rom_addr = unsigned'("00011001") else '0';
-  t127 <= '1' when cm_rom_addr = unsigned'("00010111") else '0';
-  t128 <= '1' when cm_rom_addr = unsigned'("00010110") else '0';
-  t129 <= '1' when cm_rom_addr = unsigned'("00001111") else '0';
-  t130 <= '1' when cm_rom_addr = unsigned'("00001110") else '0';
-  t131 <= '1' when cm_rom_addr = unsigned'("00001100") else '0';
-  t132 <= '1' when cm_rom_addr = unsigned'("00001011") else '0';
-  t133 <= '1' when cm_rom_addr = unsigned'("00001010") else '0';
-  t134 <= '1' when cm_rom_addr = unsigned'("00001001") else '0';
-  t135 <= '1' when cm_rom_addr = unsigned'("00001000") else '0';
-  t136 <= '1' when cm_rom_addr = unsigned'("00000101") else '0';
-  t137 <= '1' when cm_rom_addr = unsigned'("00000010") else '0';
-  t138 <= '1' when cm_rom_addr = unsigned'("00000001") else '0';
-  t139 <= '1' when cm_rom_addr = 0 else '0';
-  cm_rom_parity_next <= '1' when unsigned'(t77 & t78 & t79 & t80 & t81 & t82 & t83 & t84 & t85 & t86 &
-        t87 & t88 & t89 & t90 & t91 & t92 & t93 & t94 & t95 & t96 & t97 & t98 & t99 & t100 & t101 &
-        t102 & t103 & t104 & t105 & t106 & t107 & t108 & t109 & t110 & t111 & t112 & t113 & t114 &
-        t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 & t124 & t125 & t126 & t127 &
-        t128 & t129 & t130 & t131 & t132 & t133 & t134 & t135 & t136 & t137 & t138 &
-        t139) /= 0 else '0';
-  t140 <= '1' when ikc_reduce_xor(cm_local_status_joints_0_next) = '1' else '0';
-  t142 <= '1' when ikc_reduce_xor(cm_local_status_joints_2_next) = '1' else '0';
-  t146 <= '1' when ikc_reduce_xor(cm_local_file_1) = '1' else '0';
-  t147 <= '1' when ikc_reduce_xor(cm_local_file_6) = '1' else '0';
-  t148 <= '1' when ikc_reduce_xor(cm_local_file_18) = '1' else '0';
-  t149 <= '1' when ikc_reduce_xor(cm_local_file_19) = '1' else '0';
-  t150 <= cm_word(36 downto 35) when t51 = '1' else cm_word(47 downto 46);
-  t53 <= '1' when t150 = unsigned'("01") else '0';
-  cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t53 = '1' else cm_local_status_err_code_add;
-  cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t69 = '1' else cm_local_status_err_code_mux_8;
+  t80 <= '1' when cm_rom_addr = unsigned'("11001101") else '0';
+  t81 <= '1' when cm_rom_addr = unsigned'("11001011") else '0';
+  t82 <= '1' when cm_rom_addr = unsigned'("11001010") else '0';
+  t83 <= '1' when cm_rom_addr = unsigned'("11000101") else '0';
+  t84 <= '1' when cm_rom_addr = unsigned'("10111101") else '0';
+  t85 <= '1' when cm_rom_addr = unsigned'("10111100") else '0';
+  t86 <= '1' when cm_rom_addr = unsigned'("10111011") else '0';
+  t87 <= '1' when cm_rom_addr = unsigned'("10111010") else '0';
+  t88 <= '1' when cm_rom_addr = unsigned'("10110101") else '0';
+  t89 <= '1' when cm_rom_addr = unsigned'("10110010") else '0';
+  t90 <= '1' when cm_rom_addr = unsigned'("10110000") else '0';
+  t91 <= '1' when cm_rom_addr = unsigned'("10101110") else '0';
+  t92 <= '1' when cm_rom_addr = unsigned'("10101100") else '0';
+  t93 <= '1' when cm_rom_addr = unsigned'("10101011") else '0';
+  t94 <= '1' when cm_rom_addr = unsigned'("10101000") else '0';
+  t95 <= '1' when cm_rom_addr = unsigned'("10100101") else '0';
+  t96 <= '1' when cm_rom_addr = unsigned'("10100000") else '0';
+  t97 <= '1' when cm_rom_addr = unsigned'("10011111") else '0';
+  t98 <= '1' when cm_rom_addr = unsigned'("10001001") else '0';
+  t99 <= '1' when cm_rom_addr = unsigned'("10000111") else '0';
+  t100 <= '1' when cm_rom_addr = unsigned'("10000011") else '0';
+  t101 <= '1' when cm_rom_addr = unsigned'("10000000") else '0';
+  t102 <= '1' when cm_rom_addr = unsigned'("01101100") else '0';
+  t103 <= '1' when cm_rom_addr = unsigned'("01101001") else '0';
+  t104 <= '1' when cm_rom_addr = unsigned'("01100111") else '0';
+  t105 <= '1' when cm_rom_addr = unsigned'("01100011") else '0';
+  t106 <= '1' when cm_rom_addr = unsigned'("01100001") else '0';
+  t107 <= '1' when cm_rom_addr = unsigned'("01100000") else '0';
+  t108 <= '1' when cm_rom_addr = unsigned'("01010100") else '0';
+  t109 <= '1' when cm_rom_addr = unsigned'("01010000") else '0';
+  t110 <= '1' when cm_rom_addr = unsigned'("01001111") else '0';
+  t111 <= '1' when cm_rom_addr = unsigned'("01001000") else '0';
+  t112 <= '1' when cm_rom_addr = unsigned'("01000110") else '0';
+  t113 <= '1' when cm_rom_addr = unsigned'("01000100") else '0';
+  t114 <= '1' when cm_rom_addr = unsigned'("01000010") else '0';
+  t115 <= '1' when cm_rom_addr = unsigned'("01000000") else '0';
+  t116 <= '1' when cm_rom_addr = unsigned'("00111101") else '0';
+  t117 <= '1' when cm_rom_addr = unsigned'("00111011") else '0';
+  t118 <= '1' when cm_rom_addr = unsigned'("00111001") else '0';
+  t119 <= '1' when cm_rom_addr = unsigned'("00110101") else '0';
+  t120 <= '1' when cm_rom_addr = unsigned'("00110100") else '0';
+  t121 <= '1' when cm_rom_addr = unsigned'("00110010") else '0';
+  t122 <= '1' when cm_rom_addr = unsigned'("00101111") else '0';
+  t123 <= '1' when cm_rom_addr = unsigned'("00101101") else '0';
+  t124 <= '1' when cm_rom_addr = unsigned'("00101001") else '0';
+  t125 <= '1' when cm_rom_addr = unsigned'("00100110") else '0';
+  t126 <= '1' when cm_rom_addr = unsigned'("00011111") else '0';
+  t127 <= '1' when cm_rom_addr = unsigned'("00011101") else '0';
+  t128 <= '1' when cm_rom_addr = unsigned'("00011100") else '0';
+  t129 <= '1' when cm_rom_addr = unsigned'("00011001") else '0';
+  t130 <= '1' when cm_rom_addr = unsigned'("00010111") else '0';
+  t131 <= '1' when cm_rom_addr = unsigned'("00010110") else '0';
+  t132 <= '1' when cm_rom_addr = unsigned'("00001111") else '0';
+  t133 <= '1' when cm_rom_addr = unsigned'("00001110") else '0';
+  t134 <= '1' when cm_rom_addr = unsigned'("00001100") else '0';
+  t135 <= '1' when cm_rom_addr = unsigned'("00001011") else '0';
+  t136 <= '1' when cm_rom_addr = unsigned'("00001010") else '0';
+  t137 <= '1' when cm_rom_addr = unsigned'("00001001") else '0';
+  t138 <= '1' when cm_rom_addr = unsigned'("00001000") else '0';
+  t139 <= '1' when cm_rom_addr = unsigned'("00000101") else '0';
+  t140 <= '1' when cm_rom_addr = unsigned'("00000010") else '0';
+  t141 <= '1' when cm_rom_addr = unsigned'("00000001") else '0';
+  t142 <= '1' when cm_rom_addr = 0 else '0';
+  cm_rom_parity_next <= '1' when unsigned'(t80 & t81 & t82 & t83 & t84 & t85 & t86 & t87 & t88 & t89 &
+        t90 & t91 & t92 & t93 & t94 & t95 & t96 & t97 & t98 & t99 & t100 & t101 & t102 & t103 & t104 &
+        t105 & t106 & t107 & t108 & t109 & t110 & t111 & t112 & t113 & t114 & t115 & t116 & t117 &
+        t118 & t119 & t120 & t121 & t122 & t123 & t124 & t125 & t126 & t127 & t128 & t129 & t130 &
+        t131 & t132 & t133 & t134 & t135 & t136 & t137 & t138 & t139 & t140 & t141 &
+        t142) /= 0 else '0';
+  t143 <= '1' when ikc_reduce_xor(cm_local_file_5) = '1' else '0';
+  t144 <= '1' when ikc_reduce_xor(cm_local_file_4) = '1' else '0';
+  t145 <= '1' when ikc_reduce_xor(cm_local_file_22) = '1' else '0';
+  t146 <= '1' when ikc_reduce_xor(cm_local_file_13) = '1' else '0';
+  t147 <= '1' when ikc_reduce_xor(cm_local_file_26) = '1' else '0';
+  t148 <= '1' when ikc_reduce_xor(cm_local_file_15) = '1' else '0';
+  t149 <= '1' when ikc_reduce_xor(cm_local_file_30) = '1' else '0';
+  t150 <= '1' when ikc_reduce_xor(cm_local_file_12) = '1' else '0';
+  t151 <= '1' when ikc_reduce_xor(cm_local_file_9) = '1' else '0';
+  t152 <= '1' when ikc_reduce_xor(cm_local_file_2) = '1' else '0';
+  t153 <= '1' when ikc_reduce_xor(cm_local_file_29) = '1' else '0';
+  t154 <= '1' when ikc_reduce_xor(cm_local_file_17) = '1' else '0';
+  t155 <= '1' when ikc_reduce_xor(cm_local_file_7) = '1' else '0';
+  t156 <= '1' when ikc_reduce_xor(cm_local_file_3) = '1' else '0';
+  t157 <= '1' when ikc_reduce_xor(cm_local_file_8) = '1' else '0';
+  t158 <= '1' when ikc_reduce_xor(cm_local_file_21) = '1' else '0';
+  t159 <= '1' when ikc_reduce_xor(cm_local_file_1) = '1' else '0';
+  t160 <= '1' when ikc_reduce_xor(cm_local_file_6) = '1' else '0';
+  t161 <= '1' when ikc_reduce_xor(cm_local_file_18) = '1' else '0';
+  t162 <= '1' when ikc_reduce_xor(cm_local_file_19) = '1' else '0';
+  t163 <= ikc_bit(resize(shift_right(cm_branch_perr, to_integer(cm_chooser_index)), 1));
+  t68 <= cm_file_perr or t163;
+  t164 <= cm_word(36 downto 35) when t50 = '1' else cm_word(47 downto 46);
+  t53 <= '1' when t164 = unsigned'("01") else '0';
+  cm_local_status_err_code_mux_8 <= unsigned'("0000000001") when t53 = '1' else cm_local_status_err_code_add_2;
+  cm_local_status_err_code_mux_4 <= unsigned'("0000000010") when t66 = '1' else cm_local_status_err_code_mux_8;
   cm_local_status_err_code_mux_5 <= unsigned'("0000000000000110") when cm_file_perr = '1' else unsigned'("000000" &
         cm_local_status_err_code_mux_4);
   cm_local_status_err_code_mux_6 <= unsigned'("0000000000000101") when cm_parity_err = '1' else cm_local_status_err_code_mux_5;
   cm_local_status_unreachable_next <= t53 when cm_chooser_run = '1' else '0';
-  t151 <= cm_local_file_parity_3 when cm_chooser_index(2) = '1' else cm_local_file_parity_5;
-  t152 <= cm_local_file_21 when cm_chooser_index(1) = '1' else cm_local_file_8;
-  t153 <= cm_local_file_12 when cm_chooser_index(1) = '1' else cm_local_file_4;
-  cm_local_status_joints_1_next <= t152 when cm_chooser_index(2) = '1' else t153;
-  t141 <= '1' when ikc_reduce_xor(cm_local_status_joints_1_next) = '1' else '0';
-  t154 <= cm_local_file_parity_21 when cm_chooser_index(1) = '1' else cm_local_file_parity_8;
-  t155 <= cm_local_file_parity_12 when cm_chooser_index(1) = '1' else cm_local_file_parity_4;
-  t156 <= t154 when cm_chooser_index(2) = '1' else t155;
-  t157 <= cm_local_file_parity_9 when cm_chooser_index(1) = '1' else cm_local_file_parity_22;
-  t158 <= cm_local_file_13 when cm_chooser_index(0) = '1' else cm_local_file_15;
-  t159 <= cm_local_file_2 when cm_chooser_index(0) = '1' else cm_local_file_17;
-  t160 <= t158 when cm_chooser_index(1) = '1' else t159;
-  t161 <= cm_local_file_17 when cm_chooser_index(0) = '1' else cm_local_file_2;
-  t162 <= cm_local_file_15 when cm_chooser_index(0) = '1' else cm_local_file_13;
-  t163 <= t161 when cm_chooser_index(1) = '1' else t162;
-  cm_local_status_joints_3_next <= t160 when cm_chooser_index(2) = '1' else t163;
-  t143 <= '1' when ikc_reduce_xor(cm_local_status_joints_3_next) = '1' else '0';
-  t164 <= cm_local_file_parity_13 when cm_chooser_index(0) = '1' else cm_local_file_parity_15;
-  t165 <= cm_local_file_parity_2 when cm_chooser_index(0) = '1' else cm_local_file_parity_17;
-  t166 <= t164 when cm_chooser_index(1) = '1' else t165;
-  t167 <= cm_local_file_parity_17 when cm_chooser_index(0) = '1' else cm_local_file_parity_2;
-  t168 <= cm_local_file_parity_15 when cm_chooser_index(0) = '1' else cm_local_file_parity_13;
-  t169 <= t167 when cm_chooser_index(1) = '1' else t168;
-  t170 <= t166 when cm_chooser_index(2) = '1' else t169;
-  t171 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
-  t172 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
-  t173 <= t171 when cm_chooser_index(1) = '1' else t172;
-  t174 <= t172 when cm_chooser_index(1) = '1' else t171;
-  cm_local_status_joints_4_next <= t173 when cm_chooser_index(2) = '1' else t174;
-  t144 <= '1' when ikc_reduce_xor(cm_local_status_joints_4_next) = '1' else '0';
-  t175 <= cm_local_file_parity_30 when cm_chooser_index(0) = '1' else cm_local_file_parity_26;
-  t176 <= cm_local_file_parity_7 when cm_chooser_index(0) = '1' else cm_local_file_parity_29;
-  t177 <= t175 when cm_chooser_index(1) = '1' else t176;
-  t178 <= t176 when cm_chooser_index(1) = '1' else t175;
-  t179 <= t177 when cm_chooser_index(2) = '1' else t178;
-  t180 <= cm_local_file_16 when cm_chooser_index(0) = '1' else cm_local_file_11;
-  t181 <= cm_local_file_28 when cm_chooser_index(0) = '1' else cm_local_file_27;
-  t182 <= t180 when cm_chooser_index(1) = '1' else t181;
-  t183 <= cm_local_file_25 when cm_chooser_index(0) = '1' else cm_local_file_24;
-  t184 <= cm_local_file_23 when cm_chooser_index(0) = '1' else cm_local_file_14;
-  t185 <= t183 when cm_chooser_index(1) = '1' else t184;
-  cm_local_status_joints_5_next <= t182 when cm_chooser_index(2) = '1' else t185;
-  t145 <= '1' when ikc_reduce_xor(cm_local_status_joints_5_next) = '1' else '0';
-  t186 <= cm_local_file_parity_16 when cm_chooser_index(0) = '1' else cm_local_file_parity_11;
-  t187 <= cm_local_file_parity_28 when cm_chooser_index(0) = '1' else cm_local_file_parity_27;
-  t188 <= t186 when cm_chooser_index(1) = '1' else t187;
-  t189 <= cm_local_file_parity_25 when cm_chooser_index(0) = '1' else cm_local_file_parity_24;
-  t190 <= cm_local_file_parity_23 when cm_chooser_index(0) = '1' else cm_local_file_parity_14;
-  t191 <= t189 when cm_chooser_index(1) = '1' else t190;
-  t192 <= t188 when cm_chooser_index(2) = '1' else t191;
-  t193 <= t140 xor t151;
-  t194 <= t141 xor t156;
-  t59 <= t193 or t194;
-  t195 <= t142 xor t157;
-  t60 <= t59 or t195;
-  t196 <= t143 xor t170;
-  t61 <= t60 or t196;
-  t197 <= t144 xor t179;
-  t62 <= t61 or t197;
-  t198 <= t145 xor t192;
-  t63 <= t62 or t198;
-  t199 <= t146 xor cm_local_file_parity_1;
-  t64 <= t63 or t199;
-  t200 <= t147 xor cm_local_file_parity_6;
-  t65 <= t64 or t200;
-  t201 <= t148 xor cm_local_file_parity_18;
-  t66 <= t65 or t201;
-  t202 <= t149 xor cm_local_file_parity_19;
-  t67 <= t66 or t202;
-  t68 <= cm_file_perr or t67;
-  cm_local_status_err_code_mux_2 <= unsigned'("0000000000000110") when t68 = '1' else unsigned'("0000000000000" &
+  t165 <= cm_local_file_30 when cm_chooser_index(0) = '1' else cm_local_file_26;
+  t166 <= cm_local_file_7 when cm_chooser_index(0) = '1' else cm_local_file_29;
+  cm_local_status_joints_4_mux <= t165 when cm_chooser_index(1) = '1' else t166;
+  cm_local_status_joints_4_mux_2 <= t166 when cm_chooser_index(1) = '1' else t165;
+  cm_local_status_joints_4_next <= cm_local_status_joints_4_mux when cm_chooser_index(2) = '1' else cm_local_status_joints_4_mux_2;
+  t167 <= t143 xor cm_local_file_parity_5;
+  t168 <= t144 xor cm_local_file_parity_4;
+  t58 <= t167 or t168;
+  t169 <= t145 xor cm_local_file_parity_22;
+  t59 <= t58 or t169;
+  t170 <= t146 xor cm_local_file_parity_13;
+  cm_branch_perr_or <= t59 or t170;
+  t171 <= t147 xor cm_local_file_parity_26;
+  cm_branch_perr_or_2 <= cm_branch_perr_or or t171;
+  cm_branch_perr_or_3 <= cm_branch_perr_or_2 or cm_branch_perr_xor;
+  t172 <= t148 xor cm_local_file_parity_15;
+  cm_branch_perr_or_4 <= t59 or t172;
+  t173 <= t149 xor cm_local_file_parity_30;
+  cm_branch_perr_or_5 <= cm_branch_perr_or_4 or t173;
+  cm_branch_perr_or_6 <= cm_branch_perr_or_5 or cm_branch_perr_xor_2;
+  t174 <= t150 xor cm_local_file_parity_12;
+  t60 <= t167 or t174;
+  t175 <= t151 xor cm_local_file_parity_9;
+  t61 <= t60 or t175;
+  t176 <= t152 xor cm_local_file_parity_2;
+  cm_branch_perr_or_7 <= t61 or t176;
+  t177 <= t153 xor cm_local_file_parity_29;
+  cm_branch_perr_or_8 <= cm_branch_perr_or_7 or t177;
+  cm_branch_perr_or_9 <= cm_branch_perr_or_8 or cm_branch_perr_xor_3;
+  t178 <= t154 xor cm_local_file_parity_17;
+  cm_branch_perr_or_10 <= t61 or t178;
+  t179 <= t155 xor cm_local_file_parity_7;
+  cm_branch_perr_or_11 <= cm_branch_perr_or_10 or t179;
+  cm_branch_perr_or_12 <= cm_branch_perr_or_11 or cm_branch_perr_xor_4;
+  t180 <= t156 xor cm_local_file_parity_3;
+  t181 <= t157 xor cm_local_file_parity_8;
+  t62 <= t180 or t181;
+  t63 <= t62 or t169;
+  cm_branch_perr_or_13 <= t63 or t178;
+  cm_branch_perr_or_14 <= cm_branch_perr_or_13 or t177;
+  cm_branch_perr_or_15 <= cm_branch_perr_or_14 or cm_branch_perr_xor_5;
+  cm_branch_perr_or_16 <= t63 or t176;
+  cm_branch_perr_or_17 <= cm_branch_perr_or_16 or t179;
+  cm_branch_perr_or_18 <= cm_branch_perr_or_17 or cm_branch_perr_xor_6;
+  t182 <= t158 xor cm_local_file_parity_21;
+  t64 <= t180 or t182;
+  t65 <= t64 or t175;
+  cm_branch_perr_or_19 <= t65 or t172;
+  cm_branch_perr_or_20 <= cm_branch_perr_or_19 or t171;
+  cm_branch_perr_or_21 <= cm_branch_perr_or_20 or cm_branch_perr_xor_7;
+  cm_branch_perr_or_22 <= t65 or t170;
+  cm_branch_perr_or_23 <= cm_branch_perr_or_22 or t173;
+  cm_branch_perr_or_24 <= cm_branch_perr_or_23 or cm_branch_perr_xor_8;
+  t183 <= t159 xor cm_local_file_parity_1;
+  t69 <= t68 or t183;
+  t184 <= t160 xor cm_local_file_parity_6;
+  t70 <= t69 or t184;
+  t185 <= t161 xor cm_local_file_parity_18;
+  t71 <= t70 or t185;
+  t186 <= t162 xor cm_local_file_parity_19;
+  t72 <= t71 or t186;
+  cm_local_status_err_code_mux_2 <= unsigned'("0000000000000110") when t72 = '1' else unsigned'("0000000000000" &
         cm_local_status_err_code_mux);
   with cm_fsm_state select cm_local_status_err_code_next <=
       cm_local_status_err_code_mux_2 when "101",
-      t73 when "100",
+      t76 when "100",
       cm_local_status_err_code_mux_3 when "011",
       cm_local_status_err_code_mux_6 when "010",
-      unsigned'("000000000" & cm_local_status_err_code_add_2) when "001",
+      unsigned'("000000000" & cm_local_status_err_code_add) when "001",
       unsigned'("0000000000000000") when others;
-  t8 <= '1' when unsigned'(t68 & cm_local_status_invalid_next) /= unsigned'("11") else '0';
-  t203 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
-  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t203 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i1_mux <= unsigned'("10") when t203 = '1' else unsigned'("00");
-  t204 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
-  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t204 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i2_mux <= unsigned'("100") when t204 = '1' else unsigned'("000");
-  t205 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
-  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t205 = '1' else unsigned'("0000000000000000");
-  cm_chooser_choose0_i3_mux <= unsigned'("110") when t205 = '1' else unsigned'("000");
-  t206 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
-  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t206 = '1' else unsigned'("0000000000000000");
+  t8 <= '1' when unsigned'(t72 & cm_local_status_invalid_next) /= unsigned'("11") else '0';
+  t187 <= '1' when signed(cm_chooser_bmax2) <= signed(cm_chooser_bmax3) else '0';
+  cm_chooser_choose0_d1_mux <= cm_chooser_bmax2 when t187 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i1_mux <= unsigned'("10") when t187 = '1' else unsigned'("00");
+  t188 <= '1' when signed(cm_chooser_bmax4) <= signed(cm_chooser_bmax5) else '0';
+  cm_chooser_choose0_d2_mux <= cm_chooser_bmax4 when t188 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i2_mux <= unsigned'("100") when t188 = '1' else unsigned'("000");
+  t189 <= '1' when signed(cm_chooser_bmax6) <= signed(cm_chooser_bmax7) else '0';
+  cm_chooser_choose0_d3_mux <= cm_chooser_bmax6 when t189 = '1' else unsigned'("0000000000000000");
+  cm_chooser_choose0_i3_mux <= unsigned'("110") when t189 = '1' else unsigned'("000");
+  t190 <= '1' when signed(cm_chooser_bmax3) < signed(cm_chooser_bmax2) else '0';
+  cm_chooser_choose0_d1_mux_2 <= cm_chooser_bmax3 when t190 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d1_next <= cm_chooser_choose0_d1_mux or cm_chooser_choose0_d1_mux_2;
-  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t206 = '1' else unsigned'("00");
+  cm_chooser_choose0_i1_mux_2 <= unsigned'("11") when t190 = '1' else unsigned'("00");
   cm_chooser_choose0_i1_or <= cm_chooser_choose0_i1_mux or cm_chooser_choose0_i1_mux_2;
-  t207 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
-  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t207 = '1' else unsigned'("0000000000000000");
+  t191 <= '1' when signed(cm_chooser_bmax5) < signed(cm_chooser_bmax4) else '0';
+  cm_chooser_choose0_d2_mux_2 <= cm_chooser_bmax5 when t191 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d2_next <= cm_chooser_choose0_d2_mux or cm_chooser_choose0_d2_mux_2;
-  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t207 = '1' else unsigned'("000");
+  cm_chooser_choose0_i2_mux_2 <= unsigned'("101") when t191 = '1' else unsigned'("000");
   cm_chooser_choose0_i2_next <= cm_chooser_choose0_i2_mux or cm_chooser_choose0_i2_mux_2;
-  t208 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
-  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t208 = '1' else unsigned'("0000000000000000");
+  t192 <= '1' when signed(cm_chooser_bmax7) < signed(cm_chooser_bmax6) else '0';
+  cm_chooser_choose0_d3_mux_2 <= cm_chooser_bmax7 when t192 = '1' else unsigned'("0000000000000000");
   cm_chooser_choose0_d3_next <= cm_chooser_choose0_d3_mux or cm_chooser_choose0_d3_mux_2;
-  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t208 = '1' else unsigned'("000");
+  cm_chooser_choose0_i3_mux_2 <= unsigned'("111") when t192 = '1' else unsigned'("000");
   cm_chooser_choose0_i3_next <= cm_chooser_choose0_i3_mux or cm_chooser_choose0_i3_mux_2;
-  t209 <= not cm_chooser_choose0_f0;
-  cm_chooser_choose_win2_or <= t209 or cm_chooser_choose_win2_lt;
-  cm_chooser_choose_win2_or_2 <= t209 or cm_chooser_choose_win2_lt_2;
-  cm_chooser_choose_win2_or_3 <= t209 or cm_chooser_choose_win2_le;
+  t193 <= not cm_chooser_choose0_f0;
+  cm_chooser_choose_win2_or <= t193 or cm_chooser_choose_win2_lt;
+  cm_chooser_choose_win2_or_2 <= t193 or cm_chooser_choose_win2_lt_2;
+  cm_chooser_choose_win2_or_3 <= t193 or cm_chooser_choose_win2_le;
   cm_chooser_choose_win2_reduce_and <= '1' when unsigned'(cm_chooser_choose_win2_or_3 &
         cm_chooser_choose_win2_or_2 & cm_chooser_choose_win2_or) = unsigned'("111") else '0';
   cm_chooser_choose_win2 <= cm_chooser_choose0_f0 and cm_chooser_choose_win2_reduce_and;
-  cm_chooser_choose_win3_or <= t209 or cm_chooser_choose_win3_lt;
-  cm_chooser_choose_win3_or_2 <= t209 or cm_chooser_choose_win3_lt_2;
-  cm_chooser_choose_win3_or_3 <= t209 or cm_chooser_choose_win3_lt_3;
+  cm_chooser_choose_win3_or <= t193 or cm_chooser_choose_win3_lt;
+  cm_chooser_choose_win3_or_2 <= t193 or cm_chooser_choose_win3_lt_2;
+  cm_chooser_choose_win3_or_3 <= t193 or cm_chooser_choose_win3_lt_3;
   cm_chooser_choose_win3_reduce_and <= '1' when unsigned'(cm_chooser_choose_win3_or_3 &
         cm_chooser_choose_win3_or_2 & cm_chooser_choose_win3_or) = unsigned'("111") else '0';
   cm_chooser_choose_win3 <= cm_chooser_choose0_f0 and cm_chooser_choose_win3_reduce_and;
   cm_chooser_index_mux_3 <= cm_chooser_choose0_i2 when cm_chooser_choose_win2 = '1' else unsigned'("000");
   cm_chooser_index_mux_4 <= cm_chooser_choose0_i3 when cm_chooser_choose_win3 = '1' else unsigned'("000");
-  cm_chooser_index_or_3 <= t209 or cm_chooser_index_le;
-  cm_chooser_index_or_4 <= t209 or cm_chooser_index_le_2;
-  cm_chooser_index_or_5 <= t209 or cm_chooser_index_le_3;
-  cm_chooser_index_or_6 <= t209 or cm_chooser_index_lt;
-  cm_chooser_index_or_7 <= t209 or cm_chooser_index_le_4;
-  cm_chooser_index_or_8 <= t209 or cm_chooser_index_le_5;
+  cm_chooser_index_or_3 <= t193 or cm_chooser_index_le;
+  cm_chooser_index_or_4 <= t193 or cm_chooser_index_le_2;
+  cm_chooser_index_or_5 <= t193 or cm_chooser_index_le_3;
+  cm_chooser_index_or_6 <= t193 or cm_chooser_index_lt;
+  cm_chooser_index_or_7 <= t193 or cm_chooser_index_le_4;
+  cm_chooser_index_or_8 <= t193 or cm_chooser_index_le_5;
   cm_chooser_index_reduce_and <= '1' when unsigned'(cm_chooser_index_or_4 & cm_chooser_index_or_3 &
         cm_chooser_index_or_5) = unsigned'("111") else '0';
   cm_chooser_index_and <= cm_chooser_choose0_f0 and cm_chooser_index_reduce_and;
@@ -6806,60 +6897,60 @@ begin
   cm_chooser_index_or <= cm_chooser_index_mux or cm_chooser_index_mux_2;
   cm_chooser_index_or_2 <= cm_chooser_index_or or cm_chooser_index_mux_3;
   cm_chooser_index_next <= cm_chooser_index_or_2 or cm_chooser_index_mux_4;
-  t273 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
-  t220 <= cm_local_results_y_out_file_en and t273;
-  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t220 = '1' else unsigned(cordic_x_out);
-  t274 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
-  t221 <= cm_local_results_r_out_file_en and t274;
-  cm_local_file_2_mux <= unsigned(arith_r_out) when t221 = '1' else cm_local_file_2_mux_2;
-  t277 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
-  t224 <= cm_local_results_r_out_file_en and t277;
-  cm_local_file_4_mux <= unsigned(arith_r_out) when t224 = '1' else unsigned(cordic_z_out);
-  cm_local_file_parity_4_mux <= cm_local_file_parity_30_next when t224 = '1' else cm_local_file_parity_29_next;
-  t281 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
-  t228 <= cm_local_results_r_out_file_en and t281;
-  cm_local_file_7_mux <= unsigned(arith_r_out) when t228 = '1' else unsigned(cordic_x_out);
-  t286 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
-  t233 <= cm_local_results_y_out_file_en and t286;
-  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t233 = '1' else unsigned(cordic_x_out);
-  t287 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
-  t234 <= cm_local_results_z_out_file_en and t287;
-  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t234 = '1' else cm_local_file_11_mux_3;
-  t288 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
-  t235 <= cm_local_results_r_out_file_en and t288;
-  cm_local_file_11_mux <= unsigned(arith_r_out) when t235 = '1' else cm_local_file_11_mux_2;
-  t291 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
-  t238 <= cm_local_results_z_out_file_en and t291;
-  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t238 = '1' else unsigned(cordic_y_out);
-  t292 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
-  t239 <= cm_local_results_r_out_file_en and t292;
-  cm_local_file_13_mux <= unsigned(arith_r_out) when t239 = '1' else cm_local_file_13_mux_2;
-  t294 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
-  t241 <= cm_local_results_r_out_file_en and t294;
-  cm_local_file_14_mux <= unsigned(arith_r_out) when t241 = '1' else unsigned(cordic_y_out);
-  t296 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
-  t243 <= cm_local_results_r_out_file_en and t296;
-  cm_local_file_15_mux <= unsigned(arith_r_out) when t243 = '1' else unsigned(cordic_y_out);
-  t298 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
-  t245 <= cm_local_results_r_out_file_en and t298;
-  cm_local_file_16_mux <= unsigned(arith_r_out) when t245 = '1' else unsigned(cordic_z_out);
-  cm_local_file_parity_16_mux <= cm_local_file_parity_30_next when t245 = '1' else cm_local_file_parity_29_next;
-  t300 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
-  t247 <= cm_local_results_r_out_file_en and t300;
-  cm_local_file_17_mux <= unsigned(arith_r_out) when t247 = '1' else unsigned(cordic_z_out);
-  cm_local_file_parity_17_mux <= cm_local_file_parity_30_next when t247 = '1' else cm_local_file_parity_29_next;
-  t302 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
-  t249 <= cm_local_results_r_out_file_en and t302;
-  cm_local_file_18_next <= unsigned(arith_r_out) when t249 = '1' else unsigned(cordic_y_out);
-  t308 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
-  t255 <= cm_local_results_y_out_file_en and t308;
-  cm_local_file_23_mux <= unsigned(cordic_y_out) when t255 = '1' else unsigned(cordic_x_out);
-  t309 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
-  t256 <= cm_local_results_r_out_file_en and t309;
-  cm_local_file_23_next <= unsigned(arith_r_out) when t256 = '1' else cm_local_file_23_mux;
+  t258 <= '1' when cm_word(69 downto 65) = unsigned'("00010") else '0';
+  t208 <= cm_local_results_y_out_file_en and t258;
+  cm_local_file_2_mux_2 <= unsigned(cordic_y_out) when t208 = '1' else unsigned(cordic_x_out);
+  t259 <= '1' when cm_word(83 downto 79) = unsigned'("00010") else '0';
+  t209 <= cm_local_results_r_out_file_en and t259;
+  cm_local_file_2_mux <= unsigned(arith_r_out) when t209 = '1' else cm_local_file_2_mux_2;
+  t262 <= '1' when cm_word(83 downto 79) = unsigned'("00100") else '0';
+  t212 <= cm_local_results_r_out_file_en and t262;
+  cm_local_file_4_mux <= unsigned(arith_r_out) when t212 = '1' else unsigned(cordic_z_out);
+  cm_local_file_parity_4_mux <= cm_local_file_parity_30_next when t212 = '1' else cm_local_file_parity_29_next;
+  t266 <= '1' when cm_word(83 downto 79) = unsigned'("00111") else '0';
+  t216 <= cm_local_results_r_out_file_en and t266;
+  cm_local_file_7_mux <= unsigned(arith_r_out) when t216 = '1' else unsigned(cordic_x_out);
+  t271 <= '1' when cm_word(69 downto 65) = unsigned'("01011") else '0';
+  t221 <= cm_local_results_y_out_file_en and t271;
+  cm_local_file_11_mux_3 <= unsigned(cordic_y_out) when t221 = '1' else unsigned(cordic_x_out);
+  t272 <= '1' when cm_word(76 downto 72) = unsigned'("01011") else '0';
+  t222 <= cm_local_results_z_out_file_en and t272;
+  cm_local_file_11_mux_2 <= unsigned(cordic_z_out) when t222 = '1' else cm_local_file_11_mux_3;
+  t273 <= '1' when cm_word(83 downto 79) = unsigned'("01011") else '0';
+  t223 <= cm_local_results_r_out_file_en and t273;
+  cm_local_file_11_mux <= unsigned(arith_r_out) when t223 = '1' else cm_local_file_11_mux_2;
+  t276 <= '1' when cm_word(76 downto 72) = unsigned'("01101") else '0';
+  t226 <= cm_local_results_z_out_file_en and t276;
+  cm_local_file_13_mux_2 <= unsigned(cordic_z_out) when t226 = '1' else unsigned(cordic_y_out);
+  t277 <= '1' when cm_word(83 downto 79) = unsigned'("01101") else '0';
+  t227 <= cm_local_results_r_out_file_en and t277;
+  cm_local_file_13_mux <= unsigned(arith_r_out) when t227 = '1' else cm_local_file_13_mux_2;
+  t279 <= '1' when cm_word(83 downto 79) = unsigned'("01110") else '0';
+  t229 <= cm_local_results_r_out_file_en and t279;
+  cm_local_file_14_mux <= unsigned(arith_r_out) when t229 = '1' else unsigned(cordic_y_out);
+  t281 <= '1' when cm_word(83 downto 79) = unsigned'("01111") else '0';
+  t231 <= cm_local_results_r_out_file_en and t281;
+  cm_local_file_15_mux <= unsigned(arith_r_out) when t231 = '1' else unsigned(cordic_y_out);
+  t283 <= '1' when cm_word(83 downto 79) = unsigned'("10000") else '0';
+  t233 <= cm_local_results_r_out_file_en and t283;
+  cm_local_file_16_mux <= unsigned(arith_r_out) when t233 = '1' else unsigned(cordic_z_out);
+  cm_local_file_parity_16_mux <= cm_local_file_parity_30_next when t233 = '1' else cm_local_file_parity_29_next;
+  t285 <= '1' when cm_word(83 downto 79) = unsigned'("10001") else '0';
+  t235 <= cm_local_results_r_out_file_en and t285;
+  cm_local_file_17_mux <= unsigned(arith_r_out) when t235 = '1' else unsigned(cordic_z_out);
+  cm_local_file_parity_17_mux <= cm_local_file_parity_30_next when t235 = '1' else cm_local_file_parity_29_next;
+  t287 <= '1' when cm_word(83 downto 79) = unsigned'("10010") else '0';
+  t237 <= cm_local_results_r_out_file_en and t287;
+  cm_local_file_18_next <= unsigned(arith_r_out) when t237 = '1' else unsigned(cordic_y_out);
+  t293 <= '1' when cm_word(69 downto 65) = unsigned'("10111") else '0';
+  t243 <= cm_local_results_y_out_file_en and t293;
+  cm_local_file_23_mux <= unsigned(cordic_y_out) when t243 = '1' else unsigned(cordic_x_out);
+  t294 <= '1' when cm_word(83 downto 79) = unsigned'("10111") else '0';
+  t244 <= cm_local_results_r_out_file_en and t294;
+  cm_local_file_23_next <= unsigned(arith_r_out) when t244 = '1' else cm_local_file_23_mux;
   cm_local_start <= io_start_request and cm_local_start_not;
   cm_chooser_clear_mux_2 <= cm_chooser_clear_mux when cm_local_start = '1' else '0';
-  cm_chooser_clear <= cm_chooser_clear_mux_2 when t72 = '1' else '0';
+  cm_chooser_clear <= cm_chooser_clear_mux_2 when t75 = '1' else '0';
   cm_local_file_0_next <= io_h_py when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_1_next <= io_h_px when cm_chooser_clear = '1' else unsigned(arith_r_out);
   cm_local_file_2_next <= io_h_pz when cm_chooser_clear = '1' else cm_local_file_2_mux;
@@ -6892,46 +6983,46 @@ begin
   cm_local_file_parity_17_next <= cm_local_file_parity_17_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_17_mux;
   cm_local_results_x_out_trace_addr_reduce_bool <= '1' when unsigned'(cm_chooser_clear &
         cm_chooser_run) /= 0 else '0';
-  t6 <= '1' when unsigned'(cm_local_start & t72) /= unsigned'("01") else '0';
-  cm_fsm_state_reduce_and <= '1' when unsigned'(t5 & t6 &
+  t13 <= '1' when unsigned'(cm_local_start & t75) /= unsigned'("01") else '0';
+  cm_fsm_state_reduce_and <= '1' when unsigned'(t5 & t13 &
         cm_fsm_state_ne) = unsigned'("111") else '0';
-  cm_local_status_busy_reduce_and <= '1' when unsigned'(t5 & t6 & t13) = unsigned'("111") else '0';
-  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t6 &
+  cm_local_status_busy_reduce_and <= '1' when unsigned'(t5 & t13 & t14) = unsigned'("111") else '0';
+  cm_local_status_cycles_reduce_and <= '1' when unsigned'(t13 &
         cm_local_status_cycles_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_done_reduce_and <= '1' when unsigned'(t6 & t8 & t9 & t14 & t13 &
+  cm_local_status_done_reduce_and <= '1' when unsigned'(t13 & t8 & t9 & t6 & t14 &
         cm_local_status_done_reduce_bool) = unsigned'("111111") else '0';
-  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t6 &
+  cm_local_status_input_refused_reduce_and <= '1' when unsigned'(t13 &
         cm_local_status_input_refused_reduce_bool) = unsigned'("11") else '0';
-  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t6 & t7 & t8 &
+  cm_local_status_invalid_reduce_and <= '1' when unsigned'(t13 & t7 & t8 &
         cm_local_status_invalid_ne) = unsigned'("1111") else '0';
-  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t6 &
+  cm_local_status_out_of_limits_reduce_and <= '1' when unsigned'(t13 &
         cm_local_status_out_of_limits_ne & t7 & t8 & t9) = unsigned'("11111") else '0';
-  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t6 & t10 &
+  cm_local_status_unreachable_reduce_and <= '1' when unsigned'(t13 & t10 &
         cm_local_status_unreachable_ne & cm_local_status_unreachable_ne_2 &
         cm_local_status_unreachable_ne_3 &
         cm_local_status_unreachable_ne_4) = unsigned'("111111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t6 & t10) = unsigned'("11") else '0';
-  t660 <= '1' when ikc_reduce_xor(unsigned(cordic_x_out)) = '1' else '0';
-  cm_local_file_parity_7_mux <= cm_local_file_parity_30_next when t228 = '1' else t660;
+  cm_step_reduce_and <= '1' when unsigned'(t13 & t10) = unsigned'("11") else '0';
+  t643 <= '1' when ikc_reduce_xor(unsigned(cordic_x_out)) = '1' else '0';
+  cm_local_file_parity_7_mux <= cm_local_file_parity_30_next when t216 = '1' else t643;
   cm_local_file_parity_7_next <= cm_local_file_parity_7_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_7_mux;
-  t661 <= '1' when ikc_reduce_xor(unsigned(cordic_y_out)) = '1' else '0';
-  cm_local_file_parity_2_mux_2 <= t661 when t220 = '1' else t660;
-  cm_local_file_parity_2_mux <= cm_local_file_parity_30_next when t221 = '1' else cm_local_file_parity_2_mux_2;
+  t644 <= '1' when ikc_reduce_xor(unsigned(cordic_y_out)) = '1' else '0';
+  cm_local_file_parity_2_mux_2 <= t644 when t208 = '1' else t643;
+  cm_local_file_parity_2_mux <= cm_local_file_parity_30_next when t209 = '1' else cm_local_file_parity_2_mux_2;
   cm_local_file_parity_2_next <= cm_local_file_parity_2_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_2_mux;
-  cm_local_file_parity_11_mux_3 <= t661 when t233 = '1' else t660;
-  cm_local_file_parity_11_mux_2 <= cm_local_file_parity_29_next when t234 = '1' else cm_local_file_parity_11_mux_3;
-  cm_local_file_parity_11_mux <= cm_local_file_parity_30_next when t235 = '1' else cm_local_file_parity_11_mux_2;
+  cm_local_file_parity_11_mux_3 <= t644 when t221 = '1' else t643;
+  cm_local_file_parity_11_mux_2 <= cm_local_file_parity_29_next when t222 = '1' else cm_local_file_parity_11_mux_3;
+  cm_local_file_parity_11_mux <= cm_local_file_parity_30_next when t223 = '1' else cm_local_file_parity_11_mux_2;
   cm_local_file_parity_11_next <= cm_local_file_parity_11_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_11_mux;
-  cm_local_file_parity_13_mux_2 <= cm_local_file_parity_29_next when t238 = '1' else t661;
-  cm_local_file_parity_13_mux <= cm_local_file_parity_30_next when t239 = '1' else cm_local_file_parity_13_mux_2;
+  cm_local_file_parity_13_mux_2 <= cm_local_file_parity_29_next when t226 = '1' else t644;
+  cm_local_file_parity_13_mux <= cm_local_file_parity_30_next when t227 = '1' else cm_local_file_parity_13_mux_2;
   cm_local_file_parity_13_next <= cm_local_file_parity_13_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_13_mux;
-  cm_local_file_parity_14_mux <= cm_local_file_parity_30_next when t241 = '1' else t661;
+  cm_local_file_parity_14_mux <= cm_local_file_parity_30_next when t229 = '1' else t644;
   cm_local_file_parity_14_next <= cm_local_file_parity_14_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_14_mux;
-  cm_local_file_parity_15_mux <= cm_local_file_parity_30_next when t243 = '1' else t661;
+  cm_local_file_parity_15_mux <= cm_local_file_parity_30_next when t231 = '1' else t644;
   cm_local_file_parity_15_next <= cm_local_file_parity_15_reduce_xor when cm_chooser_clear = '1' else cm_local_file_parity_15_mux;
-  cm_local_file_parity_18_next <= cm_local_file_parity_30_next when t249 = '1' else t661;
-  cm_local_file_parity_23_mux <= t661 when t255 = '1' else t660;
-  cm_local_file_parity_23_next <= cm_local_file_parity_30_next when t256 = '1' else cm_local_file_parity_23_mux;
+  cm_local_file_parity_18_next <= cm_local_file_parity_30_next when t237 = '1' else t644;
+  cm_local_file_parity_23_mux <= t644 when t243 = '1' else t643;
+  cm_local_file_parity_23_next <= cm_local_file_parity_30_next when t244 = '1' else cm_local_file_parity_23_mux;
 
   -- ==== cordic ====
   cordic_mode <= cm_word(1);
@@ -6947,14 +7038,14 @@ begin
   cordic_z_in <= signed(cm_cordic_z_in);
 
   -- ==== arith sclr ====
-  t52 <= cm_word(45) and arith_err;
-  t54 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
-  t49 <= t52 and t54;
-  t56 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t57 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t58 <= t51 or t49;
-  t69 <= t56 or t57;
-  arith_sclr_mux <= '1' when t69 = '1' else t58;
+  t51 <= cm_word(45) and arith_err;
+  t54 <= '1' when cm_word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t55 <= '1' when cm_word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t57 <= '1' when cm_word(47 downto 46) /= unsigned'("10") else '0';
+  t52 <= t51 and t57;
+  t66 <= t54 or t55;
+  t67 <= t50 or t52;
+  arith_sclr_mux <= '1' when t66 = '1' else t67;
   arith_sclr_mux_2 <= '1' when cm_file_perr = '1' else arith_sclr_mux;
   arith_sclr_next <= '1' when cm_parity_err = '1' else arith_sclr_mux_2;
 
@@ -6964,16 +7055,13 @@ begin
   interrupt_regs_pending_not <= not resize(r1, 3);
   interrupt_regs_pending_and_2 <= resize(unsigned'(cm_local_status_err &
         cm_local_status_done), 3) and interrupt_regs_pending_not;
-  t324 <= not rd;
-  t266 <= io_bus_first and wr;
-  t215 <= t266 and t324;
-  t629 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
-  interrupt_regs_clear_mux <= gdb_w(2 downto 0) when t629 = '1' else unsigned'("000");
-  t648 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
-  t214 <= t215 and t323;
-  t332 <= t214 or io_fw_reissue_write;
-  interrupt_regs_clear <= interrupt_regs_clear_mux when t332 = '1' else unsigned'("000");
-  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t332 & t648) = unsigned'("11") else '0';
+  t612 <= '1' when io_decode_waddr = unsigned'("0000001001") else '0';
+  interrupt_regs_clear_mux <= gdb_w(2 downto 0) when t612 = '1' else unsigned'("000");
+  t631 <= '1' when io_decode_waddr = unsigned'("0000001000") else '0';
+  t204 <= t203 and t309;
+  t317 <= t204 or io_fw_reissue_write;
+  interrupt_regs_clear <= interrupt_regs_clear_mux when t317 = '1' else unsigned'("000");
+  interrupt_regs_enable_reduce_and <= '1' when unsigned'(t317 & t631) = unsigned'("11") else '0';
   interrupt_regs_pending_not_2 <= not interrupt_regs_clear;
   interrupt_regs_pending_and <= interrupt_regs_pending and interrupt_regs_pending_not_2;
   interrupt_regs_pending_next <= interrupt_regs_pending_and or interrupt_regs_pending_and_2;
@@ -7061,75 +7149,6 @@ begin
   io_fw_write_addr_mux_19 <= io_fw_write_addr_mux_11 when io_fw_target3(3) = '1' else io_fw_write_addr_mux_18;
   io_fw_write_addr <= io_fw_write_addr_mux_4 when io_fw_target3(4) = '1' else io_fw_write_addr_mux_19;
   io_decode_waddr <= io_fw_write_addr when io_fw_reissue_write = '1' else gab;
-  with io_decode_raddr select io_gdb_reg_next <=
-      unsigned'("0000000000000100") when "0100011100" | "0100011101" | "0100011110",
-      unsigned'("0011001001000100") when "0100011011",
-      unsigned'("1111100000000000") when "0100011010",
-      unsigned'("0000100000000000") when "0100011001",
-      unsigned'("0001000000000000") when "0100011000",
-      unsigned'("0001110011001101") when "0100010111",
-      unsigned'("1110001100001010") when "0100010110",
-      unsigned'("1111110100011111") when "0100010101",
-      unsigned'("0000011100110011") when "0100010100",
-      unsigned'("1111000000000000") when "0100010011",
-      io_v_cur6 when "0100010001",
-      io_v_cur5 when "0100010000",
-      io_v_cur4 when "0100001111",
-      io_v_cur3 when "0100001110",
-      io_v_cur2 when "0100001101",
-      io_v_cur1 when "0100001100",
-      io_v_az when "0100001011",
-      io_v_ay when "0100001010",
-      io_v_ax when "0100001001",
-      io_v_oz when "0100001000",
-      io_v_oy when "0100000111",
-      io_v_ox when "0100000110",
-      io_v_nz when "0100000101",
-      io_v_ny when "0100000100",
-      io_v_nx when "0100000011",
-      io_v_pz when "0100000010",
-      io_v_py when "0100000001",
-      io_v_px when "0100000000",
-      cm_local_status_joints_5 when "0000110101",
-      cm_local_status_joints_4 when "0000110100",
-      cm_local_status_joints_3 when "0000110011",
-      cm_local_status_joints_2 when "0000110010",
-      cm_local_status_joints_1 when "0000110001",
-      cm_local_status_joints_0 when "0000110000",
-      io_h_cur6 when "0000100001",
-      io_h_cur5 when "0000100000",
-      io_h_cur4 when "0000011111",
-      io_h_cur3 when "0000011110",
-      io_h_cur2 when "0000011101",
-      io_h_cur1 when "0000011100",
-      io_h_az when "0000011011",
-      io_h_ay when "0000011010",
-      io_h_ax when "0000011001",
-      io_h_oz when "0000011000",
-      io_h_oy when "0000010111",
-      io_h_ox when "0000010110",
-      io_h_nz when "0000010101",
-      io_h_ny when "0000010100",
-      io_h_nx when "0000010011",
-      io_h_pz when "0000010010",
-      io_h_py when "0000010001",
-      io_h_px when "0000010000",
-      unsigned'("00000000" & cm_local_status_sol_singular) when "0000111000",
-      unsigned'("00000000" & cm_local_status_sol_valid) when "0000110111",
-      unsigned'("0000000000000" & cm_local_status_sol_chosen) when "0000110110",
-      unsigned'("0000000000000" & interrupt_regs_pending) when "0000001001",
-      unsigned'("0000000000000" & interrupt_regs_enable) when "0000001000",
-      cm_local_status_cycles when "0000000111",
-      cm_local_status_err_code when "0000000110",
-      unsigned'("000000" & cm_local_status_input_refused & cm_local_status_out_of_limits &
-        io_bus_err & cm_local_status_invalid & cm_local_status_unreachable &
-        cm_local_status_wrist_singular & cm_local_status_shoulder_singular & cm_local_status_err &
-        cm_local_status_done & cm_local_status_busy) when "0000000101",
-      unsigned'("1111001110101101") when "0000000011",
-      unsigned'("0001000000001100") when "0000000010",
-      unsigned'("0000000000000001") when "0000000001",
-      unsigned'("0001110000001101") when "0000000000",
-      unsigned'("0000000000000000") when others;
   io_h_cur6_next <= io_code when io_fw_reissue_write = '1' else gdb_w;
   io_read_row_mux <= unsigned'("01100") when gab(0) = '1' else unsigned'("10110");
   io_read_row_mux_2 <= unsigned'("00000000") when gab(1) = '1' else unsigned'("101" &
@@ -7243,305 +7262,383 @@ begin
   io_to_fixed_t_reduce_or <= '1' when unsigned'(io_to_fixed_dist(4) & rst) /= 0 else '0';
   io_to_fixed_top_mux <= unsigned'("00000000000000000") when rst = '1' else unsigned'("1" &
         io_to_fixed_raw64(51 downto 36));
-  t269 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
-  t270 <= '1' when gab = unsigned'("0000000100") else '0';
-  t317 <= '1' when io_fw_expect = gab else '0';
-  t265 <= io_fw_expecting and t317;
-  t319 <= not gab(6);
-  io_fw_is_input_and_2 <= t319 and io_fw_is_input_logic_not;
+  io_trace_bad_reduce_xor <= '1' when ikc_reduce_xor(io_trace_seen) = '1' else '0';
+  io_trace_bad_and <= io_trace_seen_valid and io_trace_bad_reduce_xor;
+  io_trace_bad <= io_trace_perr or io_trace_bad_and;
+  with io_decode_raddr select io_gdb_reg_next <=
+      unsigned'("0000000000000100") when "0100011100" | "0100011101" | "0100011110",
+      unsigned'("0011001001000100") when "0100011011",
+      unsigned'("1111100000000000") when "0100011010",
+      unsigned'("0000100000000000") when "0100011001",
+      unsigned'("0001000000000000") when "0100011000",
+      unsigned'("0001110011001101") when "0100010111",
+      unsigned'("1110001100001010") when "0100010110",
+      unsigned'("1111110100011111") when "0100010101",
+      unsigned'("0000011100110011") when "0100010100",
+      unsigned'("1111000000000000") when "0100010011",
+      io_v_cur6 when "0100010001",
+      io_v_cur5 when "0100010000",
+      io_v_cur4 when "0100001111",
+      io_v_cur3 when "0100001110",
+      io_v_cur2 when "0100001101",
+      io_v_cur1 when "0100001100",
+      io_v_az when "0100001011",
+      io_v_ay when "0100001010",
+      io_v_ax when "0100001001",
+      io_v_oz when "0100001000",
+      io_v_oy when "0100000111",
+      io_v_ox when "0100000110",
+      io_v_nz when "0100000101",
+      io_v_ny when "0100000100",
+      io_v_nx when "0100000011",
+      io_v_pz when "0100000010",
+      io_v_py when "0100000001",
+      io_v_px when "0100000000",
+      cm_local_status_joints_5 when "0000110101",
+      cm_local_status_joints_4 when "0000110100",
+      cm_local_status_joints_3 when "0000110011",
+      cm_local_status_joints_2 when "0000110010",
+      cm_local_status_joints_1 when "0000110001",
+      cm_local_status_joints_0 when "0000110000",
+      io_h_cur6 when "0000100001",
+      io_h_cur5 when "0000100000",
+      io_h_cur4 when "0000011111",
+      io_h_cur3 when "0000011110",
+      io_h_cur2 when "0000011101",
+      io_h_cur1 when "0000011100",
+      io_h_az when "0000011011",
+      io_h_ay when "0000011010",
+      io_h_ax when "0000011001",
+      io_h_oz when "0000011000",
+      io_h_oy when "0000010111",
+      io_h_ox when "0000010110",
+      io_h_nz when "0000010101",
+      io_h_ny when "0000010100",
+      io_h_nx when "0000010011",
+      io_h_pz when "0000010010",
+      io_h_py when "0000010001",
+      io_h_px when "0000010000",
+      unsigned'("00000000" & cm_local_status_sol_singular) when "0000111000",
+      unsigned'("00000000" & cm_local_status_sol_valid) when "0000110111",
+      unsigned'("0000000000000" & cm_local_status_sol_chosen) when "0000110110",
+      unsigned'("0000000000000" & interrupt_regs_pending) when "0000001001",
+      unsigned'("0000000000000" & interrupt_regs_enable) when "0000001000",
+      cm_local_status_cycles when "0000000111",
+      cm_local_status_err_code when "0000000110",
+      unsigned'("000" & io_trace_bad & "00" & cm_local_status_input_refused &
+        cm_local_status_out_of_limits & io_bus_err & cm_local_status_invalid &
+        cm_local_status_unreachable & cm_local_status_wrist_singular &
+        cm_local_status_shoulder_singular & cm_local_status_err & cm_local_status_done &
+        cm_local_status_busy) when "0000000101",
+      unsigned'("1111001110101101") when "0000000011",
+      unsigned'("0001000000001100") when "0000000010",
+      unsigned'("0000000000000001") when "0000000001",
+      unsigned'("0001110000001101") when "0000000000",
+      unsigned'("0000000000000000") when others;
+  io_trace_perr_mux <= '0' when gdb_w(1) = '1' else io_trace_bad;
+  io_trace_seen_valid_next <= io_trace_read and io_gdb_from_trace;
+  t253 <= '1' when io_fw_expect = gab else '0';
+  t194 <= io_fw_expecting and t253;
+  t254 <= '1' when gab(9 downto 6) = unsigned'("1100") else '0';
+  t255 <= '1' when gab = unsigned'("0000000100") else '0';
+  t304 <= not io_ok;
+  t196 <= io_fw_convert3 and t304;
+  io_fw_refused_reduce_and <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_4) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_10) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_3) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_17) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_2) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_13) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_9) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_8) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_12) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_7) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_16) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_6) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_11) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_5) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_14) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t196 &
+        io_fw_refused_eq_15) = unsigned'("11") else '0';
+  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t196 &
+        io_fw_refused_logic_not) = unsigned'("11") else '0';
+  t305 <= not gab(6);
+  io_fw_is_input_and_2 <= t305 and io_fw_is_input_logic_not;
   io_fw_is_input_reduce_or <= '1' when unsigned'(io_fw_is_input_and &
         io_fw_is_input_and_2) /= 0 else '0';
-  io_fw_single_and <= t319 and io_fw_single_eq;
-  io_fw_single_and_3 <= t319 and io_fw_single_eq_3;
-  t320 <= not gab(8);
-  t213 <= t320 and gab(9);
-  t321 <= not gab(9);
-  io_fw_single_reduce_or <= '1' when unsigned'(io_fw_single_and & t213 & t321) /= 0 else '0';
+  io_fw_single_and <= t305 and io_fw_single_eq;
+  io_fw_single_and_3 <= t305 and io_fw_single_eq_3;
+  t306 <= not gab(8);
+  t201 <= t306 and gab(9);
+  t307 <= not gab(9);
+  io_fw_single_reduce_or <= '1' when unsigned'(io_fw_single_and & t201 & t307) /= 0 else '0';
   io_fw_single_not <= not io_fw_single_reduce_or;
   io_fw_single_reduce_or_2 <= '1' when unsigned'(io_fw_single_and_2 & io_fw_single_and_3 &
-        io_fw_single_and_4 & t213 & t321) /= 0 else '0';
+        io_fw_single_and_4 & t201 & t307) /= 0 else '0';
   io_fw_single <= io_fw_single_not and io_fw_single_reduce_or_2;
-  t322 <= not gab(5);
-  t211 <= t322 and t269;
-  t327 <= not io_ok;
-  t267 <= io_fw_convert3 and t327;
-  io_fw_refused_reduce_and <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_4) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_2 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_10) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_3 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_3) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_4 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_17) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_5 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_2) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_6 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_13) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_7 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_9) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_8 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_9 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_8) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_10 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_12) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_11 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_7) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_12 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_16) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_13 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_6) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_14 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_11) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_15 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_5) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_16 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_14) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_17 <= '1' when unsigned'(t267 &
-        io_fw_refused_eq_15) = unsigned'("11") else '0';
-  io_fw_refused_reduce_and_18 <= '1' when unsigned'(t267 &
-        io_fw_refused_logic_not) = unsigned'("11") else '0';
-  t328 <= rd or wr;
-  io_bus_acked_next <= cs and t328;
+  t308 <= not gab(5);
+  t199 <= t308 and t254;
+  t310 <= not rd;
+  t314 <= rd or wr;
+  io_bus_acked_next <= cs and t314;
   io_bus_first <= io_bus_acked_next and io_bus_first_not;
-  t216 <= t215 and t270;
-  io_write_start <= gdb_w(0) when t216 = '1' else '0';
+  t202 <= io_bus_first and rd;
+  t252 <= io_bus_first and wr;
+  t203 <= t252 and t310;
+  t198 <= t203 and t255;
+  io_trace_perr_next <= io_trace_perr_mux when t198 = '1' else io_trace_bad;
+  io_write_start <= gdb_w(0) when t198 = '1' else '0';
   io_start_request_or <= io_start_request_and or io_write_start;
   io_start_request <= io_start_request_or or io_start_waiting;
   io_bus_err_and <= cm_local_start and cm_local_status_busy;
   io_start_waiting_next <= io_start_request and io_fw_converting;
-  t268 <= io_bus_first and rd;
-  t329 <= io_1 or io_2;
-  t330 <= t329 or io_3;
-  t331 <= t330 or io_0;
-  io_from_fixed_code_next <= t331 when io_gdb_from_trace = '1' else io_gdb_reg;
-  t335 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
-  t336 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
-  t337 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
-  t338 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
-  t339 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
-  t340 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
-  t341 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
-  t342 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
-  t343 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
-  t344 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
-  t345 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
-  t346 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
-  t347 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
-  t348 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
-  t349 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
-  t350 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
-  t351 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
-  t352 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
-  t353 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
-  t354 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
-  t355 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
-  t356 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
-  t357 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
-  t358 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
-  t359 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
-  t360 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
-  t361 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
-  t362 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
-  t363 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
-  t364 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
-  t365 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
-  t366 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
-  t367 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
-  t368 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
-  t369 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
-  t370 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
-  t371 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
-  t372 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
-  t373 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
-  t374 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
-  t375 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
-  t376 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
-  t377 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
-  t378 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
-  t379 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
-  t380 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
-  t381 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
-  t382 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
-  t383 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
-  t384 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
-  t385 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
-  t386 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
-  t387 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
-  t388 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
-  t389 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
-  t390 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
-  t391 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
-  t392 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
-  t393 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
-  t394 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
-  t395 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
-  t396 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
-  t397 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
-  t398 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
-  t399 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
-  t400 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
-  t401 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
-  t402 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
-  t403 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
-  t404 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
-  t405 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
-  t406 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
-  t407 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
-  t408 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
-  t409 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
-  t410 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
-  t411 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
-  t412 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
-  t413 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
-  t414 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
-  t415 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
-  t416 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
-  t417 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
-  t418 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
-  t419 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
-  t420 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
-  t421 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
-  t422 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
-  t423 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
-  t424 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
-  t425 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
-  t426 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
-  t427 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
-  t428 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
-  t429 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
-  t430 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
-  t431 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
-  t432 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
-  t433 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
-  t434 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
-  t435 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
-  t436 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
-  t437 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
-  t438 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
-  t439 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
-  t440 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
-  t441 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
-  t442 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
-  t443 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
-  t444 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
-  t445 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
-  t446 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
-  t447 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
-  t448 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
-  t449 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
-  t450 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
-  t451 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
-  t452 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
-  t453 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
-  t454 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
-  t455 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
-  t456 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
-  t457 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
-  t458 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
-  t459 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
-  t460 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
-  t461 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
-  t462 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
-  t463 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
-  t464 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
-  t465 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
-  t466 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
-  t467 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
-  t468 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
-  t469 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
-  t470 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
-  t471 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
-  t472 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
-  t473 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
-  t474 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
-  t475 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
-  t476 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
-  t477 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
-  t478 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
-  t479 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
-  t480 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
-  t481 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
-  t482 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
-  t483 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
-  t484 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
-  t485 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
-  t486 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
-  t487 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
-  t488 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
-  t489 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
-  t490 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
-  t491 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
-  t492 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
-  t493 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
-  t494 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
-  t495 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
-  t496 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
-  t497 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
-  t498 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
-  t499 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
-  t500 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
-  t501 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
-  t502 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
-  t503 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
-  t504 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
-  t505 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
-  t506 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
-  t507 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
-  t508 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
-  t509 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
-  t510 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
-  t511 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
-  t512 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
-  t513 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
-  t514 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
-  t515 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
-  t516 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
-  t517 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
-  t518 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
-  t519 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
-  t520 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
-  t521 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
-  t522 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
-  t523 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
-  t524 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
-  t525 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
-  t526 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
-  t527 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
-  t528 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
-  t529 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
-  t530 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
-  t531 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
-  t532 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
-  t533 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
-  t534 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
-  t535 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
-  t536 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
-  t537 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
-  t538 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
-  t539 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
-  t540 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
-  t541 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
-  t542 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
-  t543 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
-  t544 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
-  t545 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
-  t546 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
-  t547 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
-  t548 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
-  t549 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
-  t550 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
-  t551 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
-  t552 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
-  t553 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
-  t554 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
-  t555 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
-  t556 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
-  t557 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
-  t558 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
-  t559 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
-  io_gdb_from_trace_next <= '1' when unsigned'(t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 &
-        t442 & t441 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 &
+  t315 <= io_1 or io_2;
+  t316 <= t315 or io_3;
+  io_trace_seen_next <= t316 or io_0;
+  io_from_fixed_code_next <= io_trace_seen_next(15 downto 0) when io_gdb_from_trace = '1' else io_gdb_reg;
+  t318 <= '1' when io_decode_raddr = unsigned'("0110001000") else '0';
+  t319 <= '1' when io_decode_raddr = unsigned'("0110001001") else '0';
+  t320 <= '1' when io_decode_raddr = unsigned'("0110001010") else '0';
+  t321 <= '1' when io_decode_raddr = unsigned'("0110001011") else '0';
+  t322 <= '1' when io_decode_raddr = unsigned'("0110001100") else '0';
+  t323 <= '1' when io_decode_raddr = unsigned'("0110001101") else '0';
+  t324 <= '1' when io_decode_raddr = unsigned'("0110001110") else '0';
+  t325 <= '1' when io_decode_raddr = unsigned'("0110001111") else '0';
+  t326 <= '1' when io_decode_raddr = unsigned'("0110010000") else '0';
+  t327 <= '1' when io_decode_raddr = unsigned'("0110010001") else '0';
+  t328 <= '1' when io_decode_raddr = unsigned'("0110010010") else '0';
+  t329 <= '1' when io_decode_raddr = unsigned'("0110010011") else '0';
+  t330 <= '1' when io_decode_raddr = unsigned'("0110010100") else '0';
+  t331 <= '1' when io_decode_raddr = unsigned'("0110010101") else '0';
+  t332 <= '1' when io_decode_raddr = unsigned'("0110010110") else '0';
+  t333 <= '1' when io_decode_raddr = unsigned'("0110010111") else '0';
+  t334 <= '1' when io_decode_raddr = unsigned'("0110011000") else '0';
+  t335 <= '1' when io_decode_raddr = unsigned'("0110011001") else '0';
+  t336 <= '1' when io_decode_raddr = unsigned'("0110011010") else '0';
+  t337 <= '1' when io_decode_raddr = unsigned'("0110011011") else '0';
+  t338 <= '1' when io_decode_raddr = unsigned'("0110011100") else '0';
+  t339 <= '1' when io_decode_raddr = unsigned'("0110011101") else '0';
+  t340 <= '1' when io_decode_raddr = unsigned'("0110011110") else '0';
+  t341 <= '1' when io_decode_raddr = unsigned'("0110011111") else '0';
+  t342 <= '1' when io_decode_raddr = unsigned'("0110100000") else '0';
+  t343 <= '1' when io_decode_raddr = unsigned'("0110100001") else '0';
+  t344 <= '1' when io_decode_raddr = unsigned'("0110100010") else '0';
+  t345 <= '1' when io_decode_raddr = unsigned'("0110100011") else '0';
+  t346 <= '1' when io_decode_raddr = unsigned'("0110100100") else '0';
+  t347 <= '1' when io_decode_raddr = unsigned'("0110100101") else '0';
+  t348 <= '1' when io_decode_raddr = unsigned'("0110100110") else '0';
+  t349 <= '1' when io_decode_raddr = unsigned'("0110100111") else '0';
+  t350 <= '1' when io_decode_raddr = unsigned'("0110101000") else '0';
+  t351 <= '1' when io_decode_raddr = unsigned'("0110101001") else '0';
+  t352 <= '1' when io_decode_raddr = unsigned'("0110101010") else '0';
+  t353 <= '1' when io_decode_raddr = unsigned'("0110101011") else '0';
+  t354 <= '1' when io_decode_raddr = unsigned'("0110101100") else '0';
+  t355 <= '1' when io_decode_raddr = unsigned'("0110101101") else '0';
+  t356 <= '1' when io_decode_raddr = unsigned'("0110101110") else '0';
+  t357 <= '1' when io_decode_raddr = unsigned'("0110101111") else '0';
+  t358 <= '1' when io_decode_raddr = unsigned'("0110110000") else '0';
+  t359 <= '1' when io_decode_raddr = unsigned'("0110110001") else '0';
+  t360 <= '1' when io_decode_raddr = unsigned'("0110110010") else '0';
+  t361 <= '1' when io_decode_raddr = unsigned'("0110110011") else '0';
+  t362 <= '1' when io_decode_raddr = unsigned'("0110110100") else '0';
+  t363 <= '1' when io_decode_raddr = unsigned'("0110110101") else '0';
+  t364 <= '1' when io_decode_raddr = unsigned'("0110110110") else '0';
+  t365 <= '1' when io_decode_raddr = unsigned'("0110110111") else '0';
+  t366 <= '1' when io_decode_raddr = unsigned'("0110111000") else '0';
+  t367 <= '1' when io_decode_raddr = unsigned'("0110111001") else '0';
+  t368 <= '1' when io_decode_raddr = unsigned'("0110111010") else '0';
+  t369 <= '1' when io_decode_raddr = unsigned'("0110111011") else '0';
+  t370 <= '1' when io_decode_raddr = unsigned'("0110111100") else '0';
+  t371 <= '1' when io_decode_raddr = unsigned'("0110111101") else '0';
+  t372 <= '1' when io_decode_raddr = unsigned'("0110111110") else '0';
+  t373 <= '1' when io_decode_raddr = unsigned'("0110111111") else '0';
+  t374 <= '1' when io_decode_raddr = unsigned'("0111000000") else '0';
+  t375 <= '1' when io_decode_raddr = unsigned'("0111000001") else '0';
+  t376 <= '1' when io_decode_raddr = unsigned'("0111000010") else '0';
+  t377 <= '1' when io_decode_raddr = unsigned'("0111000011") else '0';
+  t378 <= '1' when io_decode_raddr = unsigned'("0111000100") else '0';
+  t379 <= '1' when io_decode_raddr = unsigned'("0001000000") else '0';
+  t380 <= '1' when io_decode_raddr = unsigned'("0001000001") else '0';
+  t381 <= '1' when io_decode_raddr = unsigned'("0001000010") else '0';
+  t382 <= '1' when io_decode_raddr = unsigned'("0001000011") else '0';
+  t383 <= '1' when io_decode_raddr = unsigned'("0001000100") else '0';
+  t384 <= '1' when io_decode_raddr = unsigned'("0001000101") else '0';
+  t385 <= '1' when io_decode_raddr = unsigned'("0001000110") else '0';
+  t386 <= '1' when io_decode_raddr = unsigned'("0001000111") else '0';
+  t387 <= '1' when io_decode_raddr = unsigned'("0001001000") else '0';
+  t388 <= '1' when io_decode_raddr = unsigned'("0001001001") else '0';
+  t389 <= '1' when io_decode_raddr = unsigned'("0001001010") else '0';
+  t390 <= '1' when io_decode_raddr = unsigned'("0001010000") else '0';
+  t391 <= '1' when io_decode_raddr = unsigned'("0001010001") else '0';
+  t392 <= '1' when io_decode_raddr = unsigned'("0001010010") else '0';
+  t393 <= '1' when io_decode_raddr = unsigned'("0001010011") else '0';
+  t394 <= '1' when io_decode_raddr = unsigned'("0001010100") else '0';
+  t395 <= '1' when io_decode_raddr = unsigned'("0001010101") else '0';
+  t396 <= '1' when io_decode_raddr = unsigned'("0001011000") else '0';
+  t397 <= '1' when io_decode_raddr = unsigned'("0001011001") else '0';
+  t398 <= '1' when io_decode_raddr = unsigned'("0001011010") else '0';
+  t399 <= '1' when io_decode_raddr = unsigned'("0001011011") else '0';
+  t400 <= '1' when io_decode_raddr = unsigned'("0001011100") else '0';
+  t401 <= '1' when io_decode_raddr = unsigned'("0001011101") else '0';
+  t402 <= '1' when io_decode_raddr = unsigned'("0001100000") else '0';
+  t403 <= '1' when io_decode_raddr = unsigned'("0001100001") else '0';
+  t404 <= '1' when io_decode_raddr = unsigned'("0001100010") else '0';
+  t405 <= '1' when io_decode_raddr = unsigned'("0001100011") else '0';
+  t406 <= '1' when io_decode_raddr = unsigned'("0001100100") else '0';
+  t407 <= '1' when io_decode_raddr = unsigned'("0001100101") else '0';
+  t408 <= '1' when io_decode_raddr = unsigned'("0001101000") else '0';
+  t409 <= '1' when io_decode_raddr = unsigned'("0001101001") else '0';
+  t410 <= '1' when io_decode_raddr = unsigned'("0001101010") else '0';
+  t411 <= '1' when io_decode_raddr = unsigned'("0001101011") else '0';
+  t412 <= '1' when io_decode_raddr = unsigned'("0001101100") else '0';
+  t413 <= '1' when io_decode_raddr = unsigned'("0001101101") else '0';
+  t414 <= '1' when io_decode_raddr = unsigned'("0001110000") else '0';
+  t415 <= '1' when io_decode_raddr = unsigned'("0001110001") else '0';
+  t416 <= '1' when io_decode_raddr = unsigned'("0001110010") else '0';
+  t417 <= '1' when io_decode_raddr = unsigned'("0001110011") else '0';
+  t418 <= '1' when io_decode_raddr = unsigned'("0001110100") else '0';
+  t419 <= '1' when io_decode_raddr = unsigned'("0001110101") else '0';
+  t420 <= '1' when io_decode_raddr = unsigned'("0001111000") else '0';
+  t421 <= '1' when io_decode_raddr = unsigned'("0001111001") else '0';
+  t422 <= '1' when io_decode_raddr = unsigned'("0001111010") else '0';
+  t423 <= '1' when io_decode_raddr = unsigned'("0001111011") else '0';
+  t424 <= '1' when io_decode_raddr = unsigned'("0001111100") else '0';
+  t425 <= '1' when io_decode_raddr = unsigned'("0001111101") else '0';
+  t426 <= '1' when io_decode_raddr = unsigned'("0010000000") else '0';
+  t427 <= '1' when io_decode_raddr = unsigned'("0010000001") else '0';
+  t428 <= '1' when io_decode_raddr = unsigned'("0010000010") else '0';
+  t429 <= '1' when io_decode_raddr = unsigned'("0010000011") else '0';
+  t430 <= '1' when io_decode_raddr = unsigned'("0010000100") else '0';
+  t431 <= '1' when io_decode_raddr = unsigned'("0010000101") else '0';
+  t432 <= '1' when io_decode_raddr = unsigned'("0010001000") else '0';
+  t433 <= '1' when io_decode_raddr = unsigned'("0010001001") else '0';
+  t434 <= '1' when io_decode_raddr = unsigned'("0010001010") else '0';
+  t435 <= '1' when io_decode_raddr = unsigned'("0010001011") else '0';
+  t436 <= '1' when io_decode_raddr = unsigned'("0010001100") else '0';
+  t437 <= '1' when io_decode_raddr = unsigned'("0010001101") else '0';
+  t438 <= '1' when io_decode_raddr = unsigned'("0101110011") else '0';
+  t439 <= '1' when io_decode_raddr = unsigned'("0101110100") else '0';
+  t440 <= '1' when io_decode_raddr = unsigned'("0100011111") else '0';
+  t441 <= '1' when io_decode_raddr = unsigned'("0100100000") else '0';
+  t442 <= '1' when io_decode_raddr = unsigned'("0100101001") else '0';
+  t443 <= '1' when io_decode_raddr = unsigned'("0110000011") else '0';
+  t444 <= '1' when io_decode_raddr = unsigned'("0110000100") else '0';
+  t445 <= '1' when io_decode_raddr = unsigned'("0110000101") else '0';
+  t446 <= '1' when io_decode_raddr = unsigned'("0110000110") else '0';
+  t447 <= '1' when io_decode_raddr = unsigned'("0110000111") else '0';
+  t448 <= '1' when io_decode_raddr = unsigned'("0100101010") else '0';
+  t449 <= '1' when io_decode_raddr = unsigned'("0100101011") else '0';
+  t450 <= '1' when io_decode_raddr = unsigned'("0100101100") else '0';
+  t451 <= '1' when io_decode_raddr = unsigned'("0100101101") else '0';
+  t452 <= '1' when io_decode_raddr = unsigned'("0100101110") else '0';
+  t453 <= '1' when io_decode_raddr = unsigned'("0100101111") else '0';
+  t454 <= '1' when io_decode_raddr = unsigned'("0100110000") else '0';
+  t455 <= '1' when io_decode_raddr = unsigned'("0100110001") else '0';
+  t456 <= '1' when io_decode_raddr = unsigned'("0100110010") else '0';
+  t457 <= '1' when io_decode_raddr = unsigned'("0100100001") else '0';
+  t458 <= '1' when io_decode_raddr = unsigned'("0100110011") else '0';
+  t459 <= '1' when io_decode_raddr = unsigned'("0100110100") else '0';
+  t460 <= '1' when io_decode_raddr = unsigned'("0100110101") else '0';
+  t461 <= '1' when io_decode_raddr = unsigned'("0100110110") else '0';
+  t462 <= '1' when io_decode_raddr = unsigned'("0100110111") else '0';
+  t463 <= '1' when io_decode_raddr = unsigned'("0100111000") else '0';
+  t464 <= '1' when io_decode_raddr = unsigned'("0100111001") else '0';
+  t465 <= '1' when io_decode_raddr = unsigned'("0100111010") else '0';
+  t466 <= '1' when io_decode_raddr = unsigned'("0100111011") else '0';
+  t467 <= '1' when io_decode_raddr = unsigned'("0100111100") else '0';
+  t468 <= '1' when io_decode_raddr = unsigned'("0100100010") else '0';
+  t469 <= '1' when io_decode_raddr = unsigned'("0100111101") else '0';
+  t470 <= '1' when io_decode_raddr = unsigned'("0100111110") else '0';
+  t471 <= '1' when io_decode_raddr = unsigned'("0100111111") else '0';
+  t472 <= '1' when io_decode_raddr = unsigned'("0101000000") else '0';
+  t473 <= '1' when io_decode_raddr = unsigned'("0101000001") else '0';
+  t474 <= '1' when io_decode_raddr = unsigned'("0101000010") else '0';
+  t475 <= '1' when io_decode_raddr = unsigned'("0101000011") else '0';
+  t476 <= '1' when io_decode_raddr = unsigned'("0101000100") else '0';
+  t477 <= '1' when io_decode_raddr = unsigned'("0101000101") else '0';
+  t478 <= '1' when io_decode_raddr = unsigned'("0101000110") else '0';
+  t479 <= '1' when io_decode_raddr = unsigned'("0100100011") else '0';
+  t480 <= '1' when io_decode_raddr = unsigned'("0101000111") else '0';
+  t481 <= '1' when io_decode_raddr = unsigned'("0101001000") else '0';
+  t482 <= '1' when io_decode_raddr = unsigned'("0101001001") else '0';
+  t483 <= '1' when io_decode_raddr = unsigned'("0101001010") else '0';
+  t484 <= '1' when io_decode_raddr = unsigned'("0101001011") else '0';
+  t485 <= '1' when io_decode_raddr = unsigned'("0101001100") else '0';
+  t486 <= '1' when io_decode_raddr = unsigned'("0101001101") else '0';
+  t487 <= '1' when io_decode_raddr = unsigned'("0101001110") else '0';
+  t488 <= '1' when io_decode_raddr = unsigned'("0101001111") else '0';
+  t489 <= '1' when io_decode_raddr = unsigned'("0101010000") else '0';
+  t490 <= '1' when io_decode_raddr = unsigned'("0100100100") else '0';
+  t491 <= '1' when io_decode_raddr = unsigned'("0101010001") else '0';
+  t492 <= '1' when io_decode_raddr = unsigned'("0101010010") else '0';
+  t493 <= '1' when io_decode_raddr = unsigned'("0101010011") else '0';
+  t494 <= '1' when io_decode_raddr = unsigned'("0101010100") else '0';
+  t495 <= '1' when io_decode_raddr = unsigned'("0101010101") else '0';
+  t496 <= '1' when io_decode_raddr = unsigned'("0101010110") else '0';
+  t497 <= '1' when io_decode_raddr = unsigned'("0101010111") else '0';
+  t498 <= '1' when io_decode_raddr = unsigned'("0101011000") else '0';
+  t499 <= '1' when io_decode_raddr = unsigned'("0101011001") else '0';
+  t500 <= '1' when io_decode_raddr = unsigned'("0101011010") else '0';
+  t501 <= '1' when io_decode_raddr = unsigned'("0100100101") else '0';
+  t502 <= '1' when io_decode_raddr = unsigned'("0101011011") else '0';
+  t503 <= '1' when io_decode_raddr = unsigned'("0101011100") else '0';
+  t504 <= '1' when io_decode_raddr = unsigned'("0101011101") else '0';
+  t505 <= '1' when io_decode_raddr = unsigned'("0101011110") else '0';
+  t506 <= '1' when io_decode_raddr = unsigned'("0101011111") else '0';
+  t507 <= '1' when io_decode_raddr = unsigned'("0101100000") else '0';
+  t508 <= '1' when io_decode_raddr = unsigned'("0101100001") else '0';
+  t509 <= '1' when io_decode_raddr = unsigned'("0101100010") else '0';
+  t510 <= '1' when io_decode_raddr = unsigned'("0101100011") else '0';
+  t511 <= '1' when io_decode_raddr = unsigned'("0101100100") else '0';
+  t512 <= '1' when io_decode_raddr = unsigned'("0100100110") else '0';
+  t513 <= '1' when io_decode_raddr = unsigned'("0101100101") else '0';
+  t514 <= '1' when io_decode_raddr = unsigned'("0101100110") else '0';
+  t515 <= '1' when io_decode_raddr = unsigned'("0101100111") else '0';
+  t516 <= '1' when io_decode_raddr = unsigned'("0101101000") else '0';
+  t517 <= '1' when io_decode_raddr = unsigned'("0101101001") else '0';
+  t518 <= '1' when io_decode_raddr = unsigned'("0101101010") else '0';
+  t519 <= '1' when io_decode_raddr = unsigned'("0101101011") else '0';
+  t520 <= '1' when io_decode_raddr = unsigned'("0101101100") else '0';
+  t521 <= '1' when io_decode_raddr = unsigned'("0101101101") else '0';
+  t522 <= '1' when io_decode_raddr = unsigned'("0101101110") else '0';
+  t523 <= '1' when io_decode_raddr = unsigned'("0100100111") else '0';
+  t524 <= '1' when io_decode_raddr = unsigned'("0101101111") else '0';
+  t525 <= '1' when io_decode_raddr = unsigned'("0101110000") else '0';
+  t526 <= '1' when io_decode_raddr = unsigned'("0101110001") else '0';
+  t527 <= '1' when io_decode_raddr = unsigned'("0101110010") else '0';
+  t528 <= '1' when io_decode_raddr = unsigned'("0101110101") else '0';
+  t529 <= '1' when io_decode_raddr = unsigned'("0101110110") else '0';
+  t530 <= '1' when io_decode_raddr = unsigned'("0101110111") else '0';
+  t531 <= '1' when io_decode_raddr = unsigned'("0101111000") else '0';
+  t532 <= '1' when io_decode_raddr = unsigned'("0100101000") else '0';
+  t533 <= '1' when io_decode_raddr = unsigned'("0101111001") else '0';
+  t534 <= '1' when io_decode_raddr = unsigned'("0101111010") else '0';
+  t535 <= '1' when io_decode_raddr = unsigned'("0101111011") else '0';
+  t536 <= '1' when io_decode_raddr = unsigned'("0101111100") else '0';
+  t537 <= '1' when io_decode_raddr = unsigned'("0101111101") else '0';
+  t538 <= '1' when io_decode_raddr = unsigned'("0101111110") else '0';
+  t539 <= '1' when io_decode_raddr = unsigned'("0101111111") else '0';
+  t540 <= '1' when io_decode_raddr = unsigned'("0110000000") else '0';
+  t541 <= '1' when io_decode_raddr = unsigned'("0110000001") else '0';
+  t542 <= '1' when io_decode_raddr = unsigned'("0110000010") else '0';
+  io_gdb_from_trace_next <= '1' when unsigned'(t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 &
         t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
         t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 &
         t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 &
@@ -7549,108 +7646,108 @@ begin
         t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 &
         t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 &
         t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 &
-        t338 & t337 & t336 & t335 & t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 &
-        t559 & t558 & t557 & t556 & t555 & t554 & t553 & t552 & t551 & t550 & t452 & t451 & t548 &
-        t547 & t546 & t545 & t544 & t543 & t542 & t541 & t539 & t538 & t537 & t536 & t535 & t534 &
-        t533 & t532 & t531 & t530 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 &
-        t519 & t517 & t516 & t515 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t506 & t505 &
-        t504 & t503 & t502 & t501 & t500 & t499 & t498 & t497 & t495 & t494 & t493 & t492 & t491 &
-        t490 & t489 & t488 & t487 & t486 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 &
-        t476 & t475 & t473 & t472 & t471 & t470 & t469 & t468 & t467 & t466 & t465 & t455 & t549 &
-        t540 & t529 & t518 & t507 & t496 & t485 & t474 & t454 & t453) /= 0 else '0';
+        t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 &
+        t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t447 & t446 & t445 & t444 & t443 &
+        t542 & t541 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t531 & t530 & t529 &
+        t528 & t439 & t438 & t527 & t526 & t525 & t524 & t522 & t521 & t520 & t519 & t518 & t517 &
+        t516 & t515 & t514 & t513 & t511 & t510 & t509 & t508 & t507 & t506 & t505 & t504 & t503 &
+        t502 & t500 & t499 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 & t489 & t488 &
+        t487 & t486 & t485 & t484 & t483 & t482 & t481 & t480 & t478 & t477 & t476 & t475 & t474 &
+        t473 & t472 & t471 & t470 & t469 & t467 & t466 & t465 & t464 & t463 & t462 & t461 & t460 &
+        t459 & t458 & t456 & t455 & t454 & t453 & t452 & t451 & t450 & t449 & t448 & t442 & t532 &
+        t523 & t512 & t501 & t490 & t479 & t468 & t457 & t441 & t440) /= 0 else '0';
   io_gdb_reg_not <= not io_gdb_from_trace_next;
-  t560 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
-  t561 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
-  t562 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
-  io_gdb_reg_reduce_or <= '1' when unsigned'(t560 & t561 & t562) /= 0 else '0';
-  t563 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
-  t564 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
-  t565 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
-  t566 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
-  t567 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
-  t568 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
-  t569 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
-  t570 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
-  t571 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
-  t572 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
-  t573 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
-  t574 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
-  t575 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
-  t576 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
-  t577 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
-  t578 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
-  t579 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
-  t580 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
-  t581 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
-  t582 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
-  t583 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
-  t584 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
-  t585 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
-  t586 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
-  t587 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
-  t588 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
-  t589 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
-  t590 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
-  t591 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
-  t592 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
-  t593 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
-  t594 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
-  t595 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
-  t596 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
-  t597 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
-  t598 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
-  t599 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
-  t600 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
-  t601 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
-  t602 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
-  t603 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
-  t604 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
-  t605 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
-  t606 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
-  t607 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
-  t608 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
-  t609 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
-  t610 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
-  t611 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
-  t612 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
-  t613 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
-  t614 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
-  t615 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
-  t616 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
-  t617 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
-  t618 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
-  t619 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
-  t620 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
-  t621 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
-  t622 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
-  t623 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
-  t624 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
-  t625 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
-  t626 <= '1' when io_decode_raddr = 0 else '0';
-  t628 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
-  t630 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
-  t631 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
-  t632 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
-  t633 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
-  t634 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
-  t635 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
-  t636 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
-  t637 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
-  t638 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
-  t639 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
-  t640 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
-  t641 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
-  t642 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
-  t643 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
-  t644 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
-  t645 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
-  t646 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
-  t647 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
-  t2 <= '1' when unsigned'(t647 & t646 & t645 & t644 & t643 & t642 & t641 & t640 & t639 & t638 &
-        t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 & t629 & t648 & t628) /= 0 else '0';
-  t651 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
-  t3 <= '1' when unsigned'(t450 & t449 & t448 & t447 & t446 & t445 & t444 & t443 & t442 & t441 &
-        t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 & t429 & t428 &
+  t543 <= '1' when io_decode_raddr = unsigned'("0100011110") else '0';
+  t544 <= '1' when io_decode_raddr = unsigned'("0100011101") else '0';
+  t545 <= '1' when io_decode_raddr = unsigned'("0100011100") else '0';
+  io_gdb_reg_reduce_or <= '1' when unsigned'(t543 & t544 & t545) /= 0 else '0';
+  t546 <= '1' when io_decode_raddr = unsigned'("0100011011") else '0';
+  t547 <= '1' when io_decode_raddr = unsigned'("0100011010") else '0';
+  t548 <= '1' when io_decode_raddr = unsigned'("0100011001") else '0';
+  t549 <= '1' when io_decode_raddr = unsigned'("0100011000") else '0';
+  t550 <= '1' when io_decode_raddr = unsigned'("0100010111") else '0';
+  t551 <= '1' when io_decode_raddr = unsigned'("0100010110") else '0';
+  t552 <= '1' when io_decode_raddr = unsigned'("0100010101") else '0';
+  t553 <= '1' when io_decode_raddr = unsigned'("0100010100") else '0';
+  t554 <= '1' when io_decode_raddr = unsigned'("0100010011") else '0';
+  t555 <= '1' when io_decode_raddr = unsigned'("0100010001") else '0';
+  t556 <= '1' when io_decode_raddr = unsigned'("0100010000") else '0';
+  t557 <= '1' when io_decode_raddr = unsigned'("0100001111") else '0';
+  t558 <= '1' when io_decode_raddr = unsigned'("0100001110") else '0';
+  t559 <= '1' when io_decode_raddr = unsigned'("0100001101") else '0';
+  t560 <= '1' when io_decode_raddr = unsigned'("0100001100") else '0';
+  t561 <= '1' when io_decode_raddr = unsigned'("0100001011") else '0';
+  t562 <= '1' when io_decode_raddr = unsigned'("0100001010") else '0';
+  t563 <= '1' when io_decode_raddr = unsigned'("0100001001") else '0';
+  t564 <= '1' when io_decode_raddr = unsigned'("0100001000") else '0';
+  t565 <= '1' when io_decode_raddr = unsigned'("0100000111") else '0';
+  t566 <= '1' when io_decode_raddr = unsigned'("0100000110") else '0';
+  t567 <= '1' when io_decode_raddr = unsigned'("0100000101") else '0';
+  t568 <= '1' when io_decode_raddr = unsigned'("0100000100") else '0';
+  t569 <= '1' when io_decode_raddr = unsigned'("0100000011") else '0';
+  t570 <= '1' when io_decode_raddr = unsigned'("0100000010") else '0';
+  t571 <= '1' when io_decode_raddr = unsigned'("0100000001") else '0';
+  t572 <= '1' when io_decode_raddr = unsigned'("0100000000") else '0';
+  t573 <= '1' when io_decode_raddr = unsigned'("0000110101") else '0';
+  t574 <= '1' when io_decode_raddr = unsigned'("0000110100") else '0';
+  t575 <= '1' when io_decode_raddr = unsigned'("0000110011") else '0';
+  t576 <= '1' when io_decode_raddr = unsigned'("0000110010") else '0';
+  t577 <= '1' when io_decode_raddr = unsigned'("0000110001") else '0';
+  t578 <= '1' when io_decode_raddr = unsigned'("0000110000") else '0';
+  t579 <= '1' when io_decode_raddr = unsigned'("0000100001") else '0';
+  t580 <= '1' when io_decode_raddr = unsigned'("0000100000") else '0';
+  t581 <= '1' when io_decode_raddr = unsigned'("0000011111") else '0';
+  t582 <= '1' when io_decode_raddr = unsigned'("0000011110") else '0';
+  t583 <= '1' when io_decode_raddr = unsigned'("0000011101") else '0';
+  t584 <= '1' when io_decode_raddr = unsigned'("0000011100") else '0';
+  t585 <= '1' when io_decode_raddr = unsigned'("0000011011") else '0';
+  t586 <= '1' when io_decode_raddr = unsigned'("0000011010") else '0';
+  t587 <= '1' when io_decode_raddr = unsigned'("0000011001") else '0';
+  t588 <= '1' when io_decode_raddr = unsigned'("0000011000") else '0';
+  t589 <= '1' when io_decode_raddr = unsigned'("0000010111") else '0';
+  t590 <= '1' when io_decode_raddr = unsigned'("0000010110") else '0';
+  t591 <= '1' when io_decode_raddr = unsigned'("0000010101") else '0';
+  t592 <= '1' when io_decode_raddr = unsigned'("0000010100") else '0';
+  t593 <= '1' when io_decode_raddr = unsigned'("0000010011") else '0';
+  t594 <= '1' when io_decode_raddr = unsigned'("0000010010") else '0';
+  t595 <= '1' when io_decode_raddr = unsigned'("0000010001") else '0';
+  t596 <= '1' when io_decode_raddr = unsigned'("0000010000") else '0';
+  t597 <= '1' when io_decode_raddr = unsigned'("0000111001") else '0';
+  t598 <= '1' when io_decode_raddr = unsigned'("0000111000") else '0';
+  t599 <= '1' when io_decode_raddr = unsigned'("0000110111") else '0';
+  t600 <= '1' when io_decode_raddr = unsigned'("0000110110") else '0';
+  t601 <= '1' when io_decode_raddr = unsigned'("0000001001") else '0';
+  t602 <= '1' when io_decode_raddr = unsigned'("0000001000") else '0';
+  t603 <= '1' when io_decode_raddr = unsigned'("0000000111") else '0';
+  t604 <= '1' when io_decode_raddr = unsigned'("0000000110") else '0';
+  t605 <= '1' when io_decode_raddr = unsigned'("0000000101") else '0';
+  t606 <= '1' when io_decode_raddr = unsigned'("0000000011") else '0';
+  t607 <= '1' when io_decode_raddr = unsigned'("0000000010") else '0';
+  t608 <= '1' when io_decode_raddr = unsigned'("0000000001") else '0';
+  t609 <= '1' when io_decode_raddr = 0 else '0';
+  t611 <= '1' when io_decode_waddr = unsigned'("0000000100") else '0';
+  t613 <= '1' when io_decode_waddr = unsigned'("0000100001") else '0';
+  t614 <= '1' when io_decode_waddr = unsigned'("0000100000") else '0';
+  t615 <= '1' when io_decode_waddr = unsigned'("0000011111") else '0';
+  t616 <= '1' when io_decode_waddr = unsigned'("0000011110") else '0';
+  t617 <= '1' when io_decode_waddr = unsigned'("0000011101") else '0';
+  t618 <= '1' when io_decode_waddr = unsigned'("0000011100") else '0';
+  t619 <= '1' when io_decode_waddr = unsigned'("0000011011") else '0';
+  t620 <= '1' when io_decode_waddr = unsigned'("0000011010") else '0';
+  t621 <= '1' when io_decode_waddr = unsigned'("0000011001") else '0';
+  t622 <= '1' when io_decode_waddr = unsigned'("0000011000") else '0';
+  t623 <= '1' when io_decode_waddr = unsigned'("0000010111") else '0';
+  t624 <= '1' when io_decode_waddr = unsigned'("0000010110") else '0';
+  t625 <= '1' when io_decode_waddr = unsigned'("0000010101") else '0';
+  t626 <= '1' when io_decode_waddr = unsigned'("0000010100") else '0';
+  t627 <= '1' when io_decode_waddr = unsigned'("0000010011") else '0';
+  t628 <= '1' when io_decode_waddr = unsigned'("0000010010") else '0';
+  t629 <= '1' when io_decode_waddr = unsigned'("0000010001") else '0';
+  t630 <= '1' when io_decode_waddr = unsigned'("0000010000") else '0';
+  t2 <= '1' when unsigned'(t630 & t629 & t628 & t627 & t626 & t625 & t624 & t623 & t622 & t621 &
+        t620 & t619 & t618 & t617 & t616 & t615 & t614 & t613 & t612 & t631 & t611) /= 0 else '0';
+  t634 <= '1' when io_decode_raddr = unsigned'("0100010010") else '0';
+  t3 <= '1' when unsigned'(t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 & t429 & t428 &
         t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416 & t415 &
         t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 &
         t401 & t400 & t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 &
@@ -7658,56 +7755,57 @@ begin
         t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
         t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t351 & t350 &
         t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 & t337 &
-        t336 & t335 & t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 & t559 & t558 &
-        t557 & t556 & t555 & t554 & t553 & t552 & t551 & t550 & t452 & t451 & t548 & t547 & t546 &
-        t545 & t544 & t543 & t542 & t541 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 &
-        t531 & t530 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 & t519 & t517 &
-        t516 & t515 & t514 & t513 & t512 & t511 & t510 & t509 & t508 & t506 & t505 & t504 & t503 &
-        t502 & t501 & t500 & t499 & t498 & t497 & t495 & t494 & t493 & t492 & t491 & t490 & t489 &
-        t488 & t487 & t486 & t484 & t483 & t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 &
-        t473 & t472 & t471 & t470 & t469 & t468 & t467 & t466 & t465 & t455 & t549 & t540 & t529 &
-        t518 & t507 & t496 & t485 & t474 & t454 & t453 & t560 & t561 & t562 & t563 & t564 & t565 &
-        t566 & t567 & t568 & t569 & t570 & t571 & t572 & t573 & t574 & t575 & t576 & t577 & t578 &
-        t579 & t580 & t581 & t582 & t583 & t584 & t585 & t586 & t587 & t588 & t589 & t590 & t591 &
-        t592 & t593 & t594 & t595 & t596 & t597 & t598 & t599 & t600 & t601 & t602 & t603 & t604 &
-        t605 & t606 & t607 & t608 & t609 & t610 & t611 & t612 & t613 & t614 & t615 & t616 & t617 &
-        t618 & t619 & t620 & t621 & t622 & t623 & t624 & t625 & t626 & t651) /= 0 else '0';
-  t659 <= '1' when unsigned'(t211 & t213 & t321) /= 0 else '0';
-  t212 <= gab(9) and t659;
-  io_fw_hit <= '1' when unsigned'(t212 & io_fw_single) /= 0 else '0';
-  io_fw_index_mux <= gab(8 downto 2) when t212 = '1' else unsigned'("0000000");
-  io_fw_is_input_mux <= io_fw_is_input_reduce_or when t212 = '1' else '0';
-  io_fw_last_mux <= io_fw_last_eq when t212 = '1' else '0';
+        t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 &
+        t323 & t322 & t321 & t320 & t319 & t318 & t447 & t446 & t445 & t444 & t443 & t542 & t541 &
+        t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t531 & t530 & t529 & t528 & t439 &
+        t438 & t527 & t526 & t525 & t524 & t522 & t521 & t520 & t519 & t518 & t517 & t516 & t515 &
+        t514 & t513 & t511 & t510 & t509 & t508 & t507 & t506 & t505 & t504 & t503 & t502 & t500 &
+        t499 & t498 & t497 & t496 & t495 & t494 & t493 & t492 & t491 & t489 & t488 & t487 & t486 &
+        t485 & t484 & t483 & t482 & t481 & t480 & t478 & t477 & t476 & t475 & t474 & t473 & t472 &
+        t471 & t470 & t469 & t467 & t466 & t465 & t464 & t463 & t462 & t461 & t460 & t459 & t458 &
+        t456 & t455 & t454 & t453 & t452 & t451 & t450 & t449 & t448 & t442 & t532 & t523 & t512 &
+        t501 & t490 & t479 & t468 & t457 & t441 & t440 & t543 & t544 & t545 & t546 & t547 & t548 &
+        t549 & t550 & t551 & t552 & t553 & t554 & t555 & t556 & t557 & t558 & t559 & t560 & t561 &
+        t562 & t563 & t564 & t565 & t566 & t567 & t568 & t569 & t570 & t571 & t572 & t573 & t574 &
+        t575 & t576 & t577 & t578 & t579 & t580 & t581 & t582 & t583 & t584 & t585 & t586 & t587 &
+        t588 & t589 & t590 & t591 & t592 & t593 & t594 & t595 & t596 & t597 & t598 & t599 & t600 &
+        t601 & t602 & t603 & t604 & t605 & t606 & t607 & t608 & t609 & t634) /= 0 else '0';
+  t642 <= '1' when unsigned'(t199 & t201 & t307) /= 0 else '0';
+  t200 <= gab(9) and t642;
+  io_fw_hit <= '1' when unsigned'(t200 & io_fw_single) /= 0 else '0';
+  io_fw_index_mux <= gab(8 downto 2) when t200 = '1' else unsigned'("0000000");
+  io_fw_is_input_mux <= io_fw_is_input_reduce_or when t200 = '1' else '0';
+  io_fw_last_mux <= io_fw_last_eq when t200 = '1' else '0';
   io_fw_last <= gab(0) when io_fw_single = '1' else io_fw_last_mux;
   io_fw_expecting_not <= not io_fw_last;
-  io_fw_part_mux <= gab(1 downto 0) when t212 = '1' else unsigned'("00");
+  io_fw_part_mux <= gab(1 downto 0) when t200 = '1' else unsigned'("00");
   io_fw_part <= unsigned'("0" & gab(0)) when io_fw_single = '1' else io_fw_part_mux;
-  t210 <= t268 and io_fw_hit;
-  t264 <= t215 and io_fw_hit;
-  io_fw_convert_not <= not t264;
-  io_fw_write_wait_and <= t264 and io_fw_last;
-  t323 <= not io_fw_hit;
-  io_rp_en_and <= t268 and t323;
+  t195 <= t203 and io_fw_hit;
+  io_fw_convert_not <= not t195;
+  io_fw_write_wait_and <= t195 and io_fw_last;
+  t197 <= t202 and io_fw_hit;
+  t309 <= not io_fw_hit;
+  io_rp_en_and <= t202 and t309;
   io_rp_en <= io_rp_en_and or io_fw_read_stage(0);
   io_gdb_reg_reduce_and <= '1' when unsigned'(io_rp_en & io_gdb_reg_not) = unsigned'("11") else '0';
-  io_fw_clear_0 <= t647 when t332 = '1' else '0';
-  io_fw_clear_1 <= t646 when t332 = '1' else '0';
-  io_fw_clear_2 <= t645 when t332 = '1' else '0';
-  io_fw_clear_3 <= t644 when t332 = '1' else '0';
-  io_fw_clear_4 <= t643 when t332 = '1' else '0';
-  io_fw_clear_5 <= t642 when t332 = '1' else '0';
-  io_fw_clear_6 <= t641 when t332 = '1' else '0';
-  io_fw_clear_7 <= t640 when t332 = '1' else '0';
-  io_fw_clear_8 <= t639 when t332 = '1' else '0';
-  io_fw_clear_9 <= t638 when t332 = '1' else '0';
-  io_fw_clear_10 <= t637 when t332 = '1' else '0';
-  io_fw_clear_11 <= t636 when t332 = '1' else '0';
-  io_fw_clear_12 <= t635 when t332 = '1' else '0';
-  io_fw_clear_13 <= t634 when t332 = '1' else '0';
-  io_fw_clear_14 <= t633 when t332 = '1' else '0';
-  io_fw_clear_15 <= t632 when t332 = '1' else '0';
-  io_fw_clear_16 <= t631 when t332 = '1' else '0';
-  io_fw_clear_17 <= t630 when t332 = '1' else '0';
+  io_fw_clear_0 <= t630 when t317 = '1' else '0';
+  io_fw_clear_1 <= t629 when t317 = '1' else '0';
+  io_fw_clear_2 <= t628 when t317 = '1' else '0';
+  io_fw_clear_3 <= t627 when t317 = '1' else '0';
+  io_fw_clear_4 <= t626 when t317 = '1' else '0';
+  io_fw_clear_5 <= t625 when t317 = '1' else '0';
+  io_fw_clear_6 <= t624 when t317 = '1' else '0';
+  io_fw_clear_7 <= t623 when t317 = '1' else '0';
+  io_fw_clear_8 <= t622 when t317 = '1' else '0';
+  io_fw_clear_9 <= t621 when t317 = '1' else '0';
+  io_fw_clear_10 <= t620 when t317 = '1' else '0';
+  io_fw_clear_11 <= t619 when t317 = '1' else '0';
+  io_fw_clear_12 <= t618 when t317 = '1' else '0';
+  io_fw_clear_13 <= t617 when t317 = '1' else '0';
+  io_fw_clear_14 <= t616 when t317 = '1' else '0';
+  io_fw_clear_15 <= t615 when t317 = '1' else '0';
+  io_fw_clear_16 <= t614 when t317 = '1' else '0';
+  io_fw_clear_17 <= t613 when t317 = '1' else '0';
   io_fw_refused_reduce_or <= '1' when unsigned'(io_fw_clear_9 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_2 <= '1' when unsigned'(io_fw_clear_8 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_3 <= '1' when unsigned'(io_fw_clear_7 & rst) /= 0 else '0';
@@ -7726,42 +7824,42 @@ begin
   io_fw_refused_reduce_or_16 <= '1' when unsigned'(io_fw_clear_10 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_17 <= '1' when unsigned'(io_fw_clear_1 & rst) /= 0 else '0';
   io_fw_refused_reduce_or_18 <= '1' when unsigned'(io_fw_clear_0 & rst) /= 0 else '0';
-  io_h_ax_reduce_and <= '1' when unsigned'(t332 & t638) = unsigned'("11") else '0';
-  io_h_ay_reduce_and <= '1' when unsigned'(t332 & t637) = unsigned'("11") else '0';
-  io_h_az_reduce_and <= '1' when unsigned'(t332 & t636) = unsigned'("11") else '0';
-  io_h_cur1_reduce_and <= '1' when unsigned'(t332 & t635) = unsigned'("11") else '0';
-  io_h_cur2_reduce_and <= '1' when unsigned'(t332 & t634) = unsigned'("11") else '0';
-  io_h_cur3_reduce_and <= '1' when unsigned'(t332 & t633) = unsigned'("11") else '0';
-  io_h_cur4_reduce_and <= '1' when unsigned'(t332 & t632) = unsigned'("11") else '0';
-  io_h_cur5_reduce_and <= '1' when unsigned'(t332 & t631) = unsigned'("11") else '0';
-  io_h_cur6_reduce_and <= '1' when unsigned'(t332 & t630) = unsigned'("11") else '0';
-  io_h_nx_reduce_and <= '1' when unsigned'(t332 & t644) = unsigned'("11") else '0';
-  io_h_ny_reduce_and <= '1' when unsigned'(t332 & t643) = unsigned'("11") else '0';
-  io_h_nz_reduce_and <= '1' when unsigned'(t332 & t642) = unsigned'("11") else '0';
-  io_h_ox_reduce_and <= '1' when unsigned'(t332 & t641) = unsigned'("11") else '0';
-  io_h_oy_reduce_and <= '1' when unsigned'(t332 & t640) = unsigned'("11") else '0';
-  io_h_oz_reduce_and <= '1' when unsigned'(t332 & t639) = unsigned'("11") else '0';
-  io_h_px_reduce_and <= '1' when unsigned'(t332 & t647) = unsigned'("11") else '0';
-  io_h_py_reduce_and <= '1' when unsigned'(t332 & t646) = unsigned'("11") else '0';
-  io_h_pz_reduce_and <= '1' when unsigned'(t332 & t645) = unsigned'("11") else '0';
-  t655 <= '1' when io_fw_part = unsigned'("11") else '0';
-  io_fw_held_reduce_and_4 <= '1' when unsigned'(t264 & t655) = unsigned'("11") else '0';
-  t656 <= '1' when io_fw_part = unsigned'("10") else '0';
-  io_fw_held_reduce_and_3 <= '1' when unsigned'(t264 & t656) = unsigned'("11") else '0';
-  t657 <= '1' when io_fw_part = unsigned'("01") else '0';
-  io_fw_held_reduce_and_2 <= '1' when unsigned'(t264 & t657) = unsigned'("11") else '0';
-  io_fw_held_reduce_or <= '1' when unsigned'(t655 & t656 & t657) /= 0 else '0';
+  io_h_ax_reduce_and <= '1' when unsigned'(t317 & t621) = unsigned'("11") else '0';
+  io_h_ay_reduce_and <= '1' when unsigned'(t317 & t620) = unsigned'("11") else '0';
+  io_h_az_reduce_and <= '1' when unsigned'(t317 & t619) = unsigned'("11") else '0';
+  io_h_cur1_reduce_and <= '1' when unsigned'(t317 & t618) = unsigned'("11") else '0';
+  io_h_cur2_reduce_and <= '1' when unsigned'(t317 & t617) = unsigned'("11") else '0';
+  io_h_cur3_reduce_and <= '1' when unsigned'(t317 & t616) = unsigned'("11") else '0';
+  io_h_cur4_reduce_and <= '1' when unsigned'(t317 & t615) = unsigned'("11") else '0';
+  io_h_cur5_reduce_and <= '1' when unsigned'(t317 & t614) = unsigned'("11") else '0';
+  io_h_cur6_reduce_and <= '1' when unsigned'(t317 & t613) = unsigned'("11") else '0';
+  io_h_nx_reduce_and <= '1' when unsigned'(t317 & t627) = unsigned'("11") else '0';
+  io_h_ny_reduce_and <= '1' when unsigned'(t317 & t626) = unsigned'("11") else '0';
+  io_h_nz_reduce_and <= '1' when unsigned'(t317 & t625) = unsigned'("11") else '0';
+  io_h_ox_reduce_and <= '1' when unsigned'(t317 & t624) = unsigned'("11") else '0';
+  io_h_oy_reduce_and <= '1' when unsigned'(t317 & t623) = unsigned'("11") else '0';
+  io_h_oz_reduce_and <= '1' when unsigned'(t317 & t622) = unsigned'("11") else '0';
+  io_h_px_reduce_and <= '1' when unsigned'(t317 & t630) = unsigned'("11") else '0';
+  io_h_py_reduce_and <= '1' when unsigned'(t317 & t629) = unsigned'("11") else '0';
+  io_h_pz_reduce_and <= '1' when unsigned'(t317 & t628) = unsigned'("11") else '0';
+  t638 <= '1' when io_fw_part = unsigned'("11") else '0';
+  io_fw_held_reduce_and_4 <= '1' when unsigned'(t195 & t638) = unsigned'("11") else '0';
+  t639 <= '1' when io_fw_part = unsigned'("10") else '0';
+  io_fw_held_reduce_and_3 <= '1' when unsigned'(t195 & t639) = unsigned'("11") else '0';
+  t640 <= '1' when io_fw_part = unsigned'("01") else '0';
+  io_fw_held_reduce_and_2 <= '1' when unsigned'(t195 & t640) = unsigned'("11") else '0';
+  io_fw_held_reduce_or <= '1' when unsigned'(t638 & t639 & t640) /= 0 else '0';
   io_fw_held_not <= not io_fw_held_reduce_or;
-  io_fw_held_reduce_and <= '1' when unsigned'(t264 & io_fw_held_not) = unsigned'("11") else '0';
-  t658 <= '1' when io_fw_part = 0 else '0';
-  t333 <= t658 or t265;
-  t326 <= not t333;
-  t662 <= gab(7 downto 6) - unsigned'("01");
-  io_fw_index <= unsigned'(t662 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
-  io_fw_is_input_eq_2 <= '1' when unsigned'(t662 & gab(5 downto 3)) = unsigned'("00100") else '0';
+  io_fw_held_reduce_and <= '1' when unsigned'(t195 & io_fw_held_not) = unsigned'("11") else '0';
+  t641 <= '1' when io_fw_part = 0 else '0';
+  t312 <= t641 or t194;
+  t303 <= not t312;
+  t645 <= gab(7 downto 6) - unsigned'("01");
+  io_fw_index <= unsigned'(t645 & gab(5 downto 1)) when io_fw_single = '1' else io_fw_index_mux;
+  io_fw_is_input_eq_2 <= '1' when unsigned'(t645 & gab(5 downto 3)) = unsigned'("00100") else '0';
   io_fw_is_input_and_3 <= io_fw_is_input_not_2 and io_fw_is_input_eq_2;
-  io_fw_is_input_logic_not_2 <= '1' when t662 = 0 else '0';
-  io_fw_is_input_and_4 <= t322 and io_fw_is_input_logic_not_2;
+  io_fw_is_input_logic_not_2 <= '1' when t645 = 0 else '0';
+  io_fw_is_input_and_4 <= t308 and io_fw_is_input_logic_not_2;
   io_fw_is_input_reduce_or_2 <= '1' when unsigned'(io_fw_is_input_and_3 &
         io_fw_is_input_and_4) /= 0 else '0';
   io_fw_is_input <= io_fw_is_input_reduce_or_2 when io_fw_single = '1' else io_fw_is_input_mux;
@@ -7900,88 +7998,88 @@ begin
   io_fw_read_row_mux_36 <= unsigned'("0111") when io_fw_index(0) = '1' else unsigned'("1111");
   io_fw_read_row_mux_38 <= unsigned'("10100010") when io_fw_index(0) = '1' else unsigned'("01101101");
   io_fw_write_wait_and_2 <= io_fw_write_wait_and and io_fw_is_input;
-  t325 <= not io_fw_is_input;
-  t334 <= t325 or t326;
-  io_fw_convert_reduce_or <= '1' when unsigned'(t334 & rst & io_fw_convert_not) /= 0 else '0';
-  io_fw_expecting_next <= '0' when t334 = '1' else io_fw_expecting_not;
-  t46 <= not t334;
-  io_fw_expect_reduce_and <= '1' when unsigned'(t264 & t46) = unsigned'("11") else '0';
-  t653 <= '1' when t334 = '1' else io_bus_err;
-  t654 <= t653 when t264 = '1' else io_bus_err;
-  t650 <= t654 when t3 = '1' else '1';
-  t652 <= t650 when io_rp_en = '1' else t654;
-  t627 <= t652 when t2 = '1' else '1';
-  t649 <= t627 when t332 = '1' else t652;
-  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t649;
-  io_bus_err_mux_2 <= io_bus_err_mux when t216 = '1' else t649;
+  t311 <= not io_fw_is_input;
+  t313 <= t311 or t303;
+  io_fw_convert_reduce_or <= '1' when unsigned'(t313 & rst & io_fw_convert_not) /= 0 else '0';
+  io_fw_expecting_next <= '0' when t313 = '1' else io_fw_expecting_not;
+  t46 <= not t313;
+  io_fw_expect_reduce_and <= '1' when unsigned'(t195 & t46) = unsigned'("11") else '0';
+  t636 <= '1' when t313 = '1' else io_bus_err;
+  t637 <= t636 when t195 = '1' else io_bus_err;
+  t633 <= t637 when t3 = '1' else '1';
+  t635 <= t633 when io_rp_en = '1' else t637;
+  t610 <= t635 when t2 = '1' else '1';
+  t632 <= t610 when t317 = '1' else t635;
+  io_bus_err_mux <= '0' when gdb_w(1) = '1' else t632;
+  io_bus_err_mux_2 <= io_bus_err_mux when t198 = '1' else t632;
   io_bus_err_next <= '1' when io_bus_err_and = '1' else io_bus_err_mux_2;
-  t663 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
-  io_fw_read_row_mux_5 <= unsigned'("01" & t663) when io_fw_index(1) = '1' else unsigned'("10101" &
+  t646 <= unsigned'("110110") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_5 <= unsigned'("01" & t646) when io_fw_index(1) = '1' else unsigned'("10101" &
         io_fw_read_row_mux_4);
   io_fw_read_row_mux_6 <= io_fw_read_row_mux_3 when io_fw_index(2) = '1' else io_fw_read_row_mux_5;
   io_fw_read_row_mux_7 <= unsigned'("00000000") when io_fw_index(3) = '1' else io_fw_read_row_mux_6;
   io_fw_read_row_mux_8 <= unsigned'("00000000") when io_fw_index(4) = '1' else io_fw_read_row_mux_7;
   io_fw_read_row_mux_9 <= unsigned'("00000000") when io_fw_index(5) = '1' else io_fw_read_row_mux_8;
   io_fw_read_row_mux_11 <= io_fw_read_row_mux_10 when io_fw_index(1) = '1' else unsigned'("01" &
-        t663);
+        t646);
   io_fw_read_row_mux_15 <= io_fw_read_row_mux_11 when io_fw_index(2) = '1' else io_fw_read_row_mux_14;
-  t664 <= unsigned'("111000") when io_fw_index(0) = '1' else unsigned'("011010");
-  io_fw_read_row_mux_17 <= unsigned'("01" & t664) when io_fw_index(1) = '1' else unsigned'("101100" &
+  t647 <= unsigned'("111000") when io_fw_index(0) = '1' else unsigned'("011010");
+  io_fw_read_row_mux_17 <= unsigned'("01" & t647) when io_fw_index(1) = '1' else unsigned'("101100" &
         io_fw_read_row_mux_16);
   io_fw_read_row_mux_19 <= io_fw_read_row_mux_18 when io_fw_index(1) = '1' else unsigned'("01" &
-        t664);
+        t647);
   io_fw_read_row_mux_20 <= io_fw_read_row_mux_17 when io_fw_index(2) = '1' else io_fw_read_row_mux_19;
   io_fw_read_row_mux_21 <= io_fw_read_row_mux_15 when io_fw_index(3) = '1' else io_fw_read_row_mux_20;
-  t665 <= unsigned'("110100") when io_fw_index(0) = '1' else unsigned'("000111");
-  io_fw_read_row_mux_26 <= unsigned'("01" & t665) when io_fw_index(1) = '1' else unsigned'("101" &
+  t648 <= unsigned'("110100") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_26 <= unsigned'("01" & t648) when io_fw_index(1) = '1' else unsigned'("101" &
         io_fw_read_row_mux_25);
   io_fw_read_row_mux_27 <= io_fw_read_row_mux_24 when io_fw_index(2) = '1' else io_fw_read_row_mux_26;
   io_fw_read_row_mux_29 <= io_fw_read_row_mux_28 when io_fw_index(1) = '1' else unsigned'("01" &
-        t665);
+        t648);
   io_fw_read_row_mux_33 <= io_fw_read_row_mux_29 when io_fw_index(2) = '1' else io_fw_read_row_mux_32;
   io_fw_read_row_mux_34 <= io_fw_read_row_mux_27 when io_fw_index(3) = '1' else io_fw_read_row_mux_33;
   io_fw_read_row_mux_35 <= io_fw_read_row_mux_21 when io_fw_index(4) = '1' else io_fw_read_row_mux_34;
-  t666 <= unsigned'("110011") when io_fw_index(0) = '1' else unsigned'("000111");
-  io_fw_read_row_mux_37 <= unsigned'("01" & t666) when io_fw_index(1) = '1' else unsigned'("1010" &
+  t649 <= unsigned'("110011") when io_fw_index(0) = '1' else unsigned'("000111");
+  io_fw_read_row_mux_37 <= unsigned'("01" & t649) when io_fw_index(1) = '1' else unsigned'("1010" &
         io_fw_read_row_mux_36);
   io_fw_read_row_mux_39 <= io_fw_read_row_mux_38 when io_fw_index(1) = '1' else unsigned'("01" &
-        t666);
+        t649);
   io_fw_read_row_mux_40 <= io_fw_read_row_mux_37 when io_fw_index(2) = '1' else io_fw_read_row_mux_39;
   io_fw_read_row_mux_41 <= io_fw_read_row_mux_40 when io_fw_index(3) = '1' else unsigned'("00000000");
   io_fw_read_row_mux_42 <= io_fw_read_row_mux_41 when io_fw_index(4) = '1' else unsigned'("00000000");
   io_fw_read_row_mux_43 <= io_fw_read_row_mux_35 when io_fw_index(5) = '1' else io_fw_read_row_mux_42;
   io_fw_read_row_next <= io_fw_read_row_mux_9 when io_fw_index(6) = '1' else io_fw_read_row_mux_43;
-  t667 <= unsigned'("00000000000000000000000000000000" &
+  t650 <= unsigned'("00000000000000000000000000000000" &
         io_from_fixed_raw32) when io_fw_read_single = '1' else io_from_fixed_raw64;
-  io_fw_read_data_mux <= t667(63 downto 48) when io_fw_read_part(0) = '1' else t667(47 downto 32);
-  io_fw_read_data_mux_2 <= t667(31 downto 16) when io_fw_read_part(0) = '1' else t667(15 downto 0);
+  io_fw_read_data_mux <= t650(63 downto 48) when io_fw_read_part(0) = '1' else t650(47 downto 32);
+  io_fw_read_data_mux_2 <= t650(31 downto 16) when io_fw_read_part(0) = '1' else t650(15 downto 0);
   io_fw_read_data_next <= io_fw_read_data_mux when io_fw_read_part(1) = '1' else io_fw_read_data_mux_2;
-  t668 <= unsigned'("110110") when gab(0) = '1' else unsigned'("011010");
-  io_read_row_mux_4 <= io_read_row_mux_3 when gab(1) = '1' else unsigned'("01" & t668);
+  t651 <= unsigned'("110110") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_4 <= io_read_row_mux_3 when gab(1) = '1' else unsigned'("01" & t651);
   io_read_row_mux_5 <= io_read_row_mux_2 when gab(2) = '1' else io_read_row_mux_4;
-  io_read_row_mux_9 <= io_read_row_mux_8 when gab(1) = '1' else unsigned'("01" & t668);
+  io_read_row_mux_9 <= io_read_row_mux_8 when gab(1) = '1' else unsigned'("01" & t651);
   io_read_row_mux_10 <= io_read_row_mux_7 when gab(2) = '1' else io_read_row_mux_9;
   io_read_row_mux_11 <= io_read_row_mux_5 when gab(3) = '1' else io_read_row_mux_10;
   io_read_row_mux_12 <= unsigned'("00000000") when gab(4) = '1' else io_read_row_mux_11;
   io_read_row_mux_13 <= unsigned'("00000000") when gab(5) = '1' else io_read_row_mux_12;
   io_read_row_mux_14 <= unsigned'("00000000") when gab(6) = '1' else io_read_row_mux_13;
-  t669 <= unsigned'("111000") when gab(0) = '1' else unsigned'("011010");
-  io_read_row_mux_18 <= io_read_row_mux_17 when gab(1) = '1' else unsigned'("01" & t669);
+  t652 <= unsigned'("111000") when gab(0) = '1' else unsigned'("011010");
+  io_read_row_mux_18 <= io_read_row_mux_17 when gab(1) = '1' else unsigned'("01" & t652);
   io_read_row_mux_19 <= io_read_row_mux_16 when gab(2) = '1' else io_read_row_mux_18;
-  io_read_row_mux_23 <= io_read_row_mux_22 when gab(1) = '1' else unsigned'("01" & t669);
+  io_read_row_mux_23 <= io_read_row_mux_22 when gab(1) = '1' else unsigned'("01" & t652);
   io_read_row_mux_24 <= io_read_row_mux_21 when gab(2) = '1' else io_read_row_mux_23;
   io_read_row_mux_25 <= io_read_row_mux_19 when gab(3) = '1' else io_read_row_mux_24;
-  t670 <= unsigned'("110100") when gab(0) = '1' else unsigned'("000111");
-  io_read_row_mux_29 <= io_read_row_mux_28 when gab(1) = '1' else unsigned'("01" & t670);
+  t653 <= unsigned'("110100") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_29 <= io_read_row_mux_28 when gab(1) = '1' else unsigned'("01" & t653);
   io_read_row_mux_30 <= io_read_row_mux_27 when gab(2) = '1' else io_read_row_mux_29;
-  io_read_row_mux_34 <= io_read_row_mux_33 when gab(1) = '1' else unsigned'("01" & t670);
+  io_read_row_mux_34 <= io_read_row_mux_33 when gab(1) = '1' else unsigned'("01" & t653);
   io_read_row_mux_35 <= io_read_row_mux_32 when gab(2) = '1' else io_read_row_mux_34;
   io_read_row_mux_36 <= io_read_row_mux_30 when gab(3) = '1' else io_read_row_mux_35;
   io_read_row_mux_37 <= io_read_row_mux_25 when gab(4) = '1' else io_read_row_mux_36;
-  t671 <= unsigned'("110011") when gab(0) = '1' else unsigned'("000111");
-  io_read_row_mux_41 <= io_read_row_mux_40 when gab(1) = '1' else unsigned'("01" & t671);
+  t654 <= unsigned'("110011") when gab(0) = '1' else unsigned'("000111");
+  io_read_row_mux_41 <= io_read_row_mux_40 when gab(1) = '1' else unsigned'("01" & t654);
   io_read_row_mux_42 <= io_read_row_mux_39 when gab(2) = '1' else io_read_row_mux_41;
-  io_read_row_mux_46 <= io_read_row_mux_45 when gab(1) = '1' else unsigned'("01" & t671);
+  io_read_row_mux_46 <= io_read_row_mux_45 when gab(1) = '1' else unsigned'("01" & t654);
   io_read_row_mux_47 <= io_read_row_mux_44 when gab(2) = '1' else io_read_row_mux_46;
   io_read_row_mux_48 <= io_read_row_mux_42 when gab(3) = '1' else io_read_row_mux_47;
   io_read_row_mux_61 <= io_read_row_mux_48 when gab(4) = '1' else io_read_row_mux_60;
@@ -7990,137 +8088,137 @@ begin
   io_read_row_mux_64 <= io_read_row_mux_14 when gab(7) = '1' else io_read_row_mux_63;
   io_read_row_mux_65 <= gab(7 downto 0) when gab(8) = '1' else io_read_row_mux_64;
   io_read_row <= io_fw_read_row when io_fw_read_stage(0) = '1' else io_read_row_mux_65;
-  t672 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
-  io_from_fixed_norm8 <= io_from_fixed_mag when t672 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
+  t655 <= '1' when io_from_fixed_mag(15 downto 8) /= 0 else '0';
+  io_from_fixed_norm8 <= io_from_fixed_mag when t655 = '1' else unsigned'(io_from_fixed_mag(7 downto 0) &
         "00000000");
-  io_from_fixed_top8_zero <= not t672;
-  t673 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
-  io_from_fixed_norm4 <= io_from_fixed_norm8 when t673 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
+  io_from_fixed_top8_zero <= not t655;
+  t656 <= '1' when io_from_fixed_norm8(15 downto 12) /= 0 else '0';
+  io_from_fixed_norm4 <= io_from_fixed_norm8 when t656 = '1' else unsigned'(io_from_fixed_norm8(11 downto 0) &
         "0000");
-  io_from_fixed_top4_zero <= not t673;
-  t674 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
-  io_from_fixed_norm2 <= io_from_fixed_norm4 when t674 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
+  io_from_fixed_top4_zero <= not t656;
+  t657 <= '1' when io_from_fixed_norm4(15 downto 14) /= 0 else '0';
+  io_from_fixed_norm2 <= io_from_fixed_norm4 when t657 = '1' else unsigned'(io_from_fixed_norm4(13 downto 0) &
         "00");
   io_from_fixed_below_mux <= io_from_fixed_norm2(14 downto 0) when io_from_fixed_norm2(15) = '1' else unsigned'(io_from_fixed_norm2(13 downto 0) &
         "0");
   io_from_fixed_top1_zero <= not io_from_fixed_norm2(15);
   io_from_fixed_below_reduce_or <= '1' when unsigned'(io_from_fixed_top1_zero & rst) /= 0 else '0';
-  io_from_fixed_top2_zero <= not t674;
-  t677 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
-  t678 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
-  t676 <= t677 and t678;
-  t679 <= not io_to_fixed_special2;
-  t680 <= not io_to_fixed_big2;
-  t675 <= t679 and t680;
-  io_ok_next <= t675 and t676;
+  io_from_fixed_top2_zero <= not t657;
+  t660 <= '1' when signed(io_to_fixed_rounded) >= signed(unsigned'("111000000000000000")) else '0';
+  t661 <= '1' when signed(io_to_fixed_rounded) < signed(unsigned'("001000000000000000")) else '0';
+  t659 <= t660 and t661;
+  t662 <= not io_to_fixed_special2;
+  t663 <= not io_to_fixed_big2;
+  t658 <= t662 and t663;
+  io_ok_next <= t658 and t659;
   io_code_not <= not io_ok_next;
   io_code_reduce_or <= '1' when unsigned'(rst & io_code_not) /= 0 else '0';
-  t681 <= unsigned'("0" &
+  t664 <= unsigned'("0" &
         io_to_fixed_top(16 downto 1)) when io_to_fixed_dist(0) = '1' else io_to_fixed_top;
-  t682 <= unsigned'("00" & t681(16 downto 2)) when io_to_fixed_dist(1) = '1' else t681;
-  t683 <= unsigned'("0000" & t682(16 downto 4)) when io_to_fixed_dist(2) = '1' else t682;
-  t684 <= unsigned'("00000000" & t683(16 downto 8)) when io_to_fixed_dist(3) = '1' else t683;
-  io_to_fixed_t_mux <= t684(16) when io_to_fixed_dist(4) = '1' else t684(0);
+  t665 <= unsigned'("00" & t664(16 downto 2)) when io_to_fixed_dist(1) = '1' else t664;
+  t666 <= unsigned'("0000" & t665(16 downto 4)) when io_to_fixed_dist(2) = '1' else t665;
+  t667 <= unsigned'("00000000" & t666(16 downto 8)) when io_to_fixed_dist(3) = '1' else t666;
+  io_to_fixed_t_mux <= t667(16) when io_to_fixed_dist(4) = '1' else t667(0);
 
   -- ==== other logic ====
   t39 <= '1' when unsigned'(cm_word(20) & rst) /= 0 else '0';
   t40 <= '1' when unsigned'(cm_word(13) & rst) /= 0 else '0';
   t43 <= not cm_chooser_run;
   t42 <= '1' when unsigned'(rst & t43) /= 0 else '0';
-  t44 <= not cm_local_file_1(15);
-  t12 <= '1' when unsigned'(t70 & t71 & cm_chooser_run & t72 & cm_local_status_invalid_next &
+  t45 <= not cm_local_file_1(15);
+  t12 <= '1' when unsigned'(t73 & t74 & cm_chooser_run & t75 & cm_local_status_invalid_next &
         cm_local_status_input_refused_next) /= 0 else '0';
-  t11 <= '1' when unsigned'(cm_local_file_1(15) & t68 & cm_local_status_invalid_next &
+  t11 <= '1' when unsigned'(cm_local_file_1(15) & t72 & cm_local_status_invalid_next &
         cm_any) /= unsigned'("0011") else '0';
-  t45 <= not t68;
-  t37 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any & t45 &
-        t44) = unsigned'("1111") else '0';
-  t271 <= '1' when cm_word(83 downto 79) = unsigned'("00001") else '0';
-  t218 <= cm_local_results_r_out_file_en and t271;
-  t272 <= '1' when cm_word(62 downto 58) = unsigned'("00010") else '0';
-  t219 <= cm_local_results_x_out_file_en and t272;
-  t275 <= '1' when cm_word(83 downto 79) = unsigned'("00011") else '0';
-  t222 <= cm_local_results_r_out_file_en and t275;
-  t276 <= '1' when cm_word(76 downto 72) = unsigned'("00100") else '0';
-  t223 <= cm_local_results_z_out_file_en and t276;
-  t278 <= '1' when cm_word(83 downto 79) = unsigned'("00101") else '0';
-  t225 <= cm_local_results_r_out_file_en and t278;
-  t279 <= '1' when cm_word(83 downto 79) = unsigned'("00110") else '0';
-  t226 <= cm_local_results_r_out_file_en and t279;
-  t280 <= '1' when cm_word(62 downto 58) = unsigned'("00111") else '0';
-  t227 <= cm_local_results_x_out_file_en and t280;
-  t282 <= '1' when cm_word(83 downto 79) = unsigned'("01000") else '0';
-  t229 <= cm_local_results_r_out_file_en and t282;
-  t283 <= '1' when cm_word(83 downto 79) = unsigned'("01001") else '0';
-  t230 <= cm_local_results_r_out_file_en and t283;
-  t284 <= '1' when cm_word(83 downto 79) = unsigned'("01010") else '0';
-  t231 <= cm_local_results_r_out_file_en and t284;
-  t285 <= '1' when cm_word(62 downto 58) = unsigned'("01011") else '0';
-  t232 <= cm_local_results_x_out_file_en and t285;
-  t289 <= '1' when cm_word(76 downto 72) = unsigned'("01100") else '0';
-  t236 <= cm_local_results_z_out_file_en and t289;
-  t290 <= '1' when cm_word(69 downto 65) = unsigned'("01101") else '0';
-  t237 <= cm_local_results_y_out_file_en and t290;
-  t293 <= '1' when cm_word(69 downto 65) = unsigned'("01110") else '0';
-  t240 <= cm_local_results_y_out_file_en and t293;
-  t295 <= '1' when cm_word(69 downto 65) = unsigned'("01111") else '0';
-  t242 <= cm_local_results_y_out_file_en and t295;
-  t297 <= '1' when cm_word(76 downto 72) = unsigned'("10000") else '0';
-  t244 <= cm_local_results_z_out_file_en and t297;
-  t299 <= '1' when cm_word(76 downto 72) = unsigned'("10001") else '0';
-  t246 <= cm_local_results_z_out_file_en and t299;
-  t301 <= '1' when cm_word(69 downto 65) = unsigned'("10010") else '0';
-  t248 <= cm_local_results_y_out_file_en and t301;
-  t33 <= '1' when unsigned'(t248 & t249) /= 0 else '0';
-  t303 <= '1' when cm_word(83 downto 79) = unsigned'("10011") else '0';
-  t250 <= cm_local_results_r_out_file_en and t303;
-  t304 <= '1' when cm_word(83 downto 79) = unsigned'("10100") else '0';
-  t251 <= cm_local_results_r_out_file_en and t304;
-  t305 <= '1' when cm_word(83 downto 79) = unsigned'("10101") else '0';
-  t252 <= cm_local_results_r_out_file_en and t305;
-  t306 <= '1' when cm_word(76 downto 72) = unsigned'("10110") else '0';
-  t253 <= cm_local_results_z_out_file_en and t306;
-  t307 <= '1' when cm_word(62 downto 58) = unsigned'("10111") else '0';
-  t254 <= cm_local_results_x_out_file_en and t307;
-  t34 <= '1' when unsigned'(t254 & t255 & t256) /= 0 else '0';
-  t310 <= '1' when cm_word(83 downto 79) = unsigned'("11000") else '0';
-  t257 <= cm_local_results_r_out_file_en and t310;
-  t311 <= '1' when cm_word(83 downto 79) = unsigned'("11001") else '0';
-  t258 <= cm_local_results_r_out_file_en and t311;
-  t312 <= '1' when cm_word(76 downto 72) = unsigned'("11010") else '0';
-  t259 <= cm_local_results_z_out_file_en and t312;
-  t313 <= '1' when cm_word(83 downto 79) = unsigned'("11011") else '0';
-  t260 <= cm_local_results_r_out_file_en and t313;
-  t314 <= '1' when cm_word(83 downto 79) = unsigned'("11100") else '0';
-  t261 <= cm_local_results_r_out_file_en and t314;
-  t315 <= '1' when cm_word(76 downto 72) = unsigned'("11101") else '0';
-  t262 <= cm_local_results_z_out_file_en and t315;
-  t316 <= '1' when cm_word(83 downto 79) = unsigned'("11110") else '0';
-  t263 <= cm_local_results_r_out_file_en and t316;
-  t318 <= '1' when cm_word(83 downto 79) = 0 else '0';
-  t217 <= cm_local_results_r_out_file_en and t318;
-  t15 <= '1' when unsigned'(t217 & cm_chooser_clear) /= 0 else '0';
-  t16 <= '1' when unsigned'(t218 & cm_chooser_clear) /= 0 else '0';
-  t17 <= '1' when unsigned'(t220 & t221 & t219 & cm_chooser_clear) /= 0 else '0';
-  t18 <= '1' when unsigned'(t222 & cm_chooser_clear) /= 0 else '0';
-  t19 <= '1' when unsigned'(t223 & t224 & cm_chooser_clear) /= 0 else '0';
-  t20 <= '1' when unsigned'(t225 & cm_chooser_clear) /= 0 else '0';
-  t21 <= '1' when unsigned'(t226 & cm_chooser_clear) /= 0 else '0';
-  t22 <= '1' when unsigned'(t227 & t228 & cm_chooser_clear) /= 0 else '0';
-  t23 <= '1' when unsigned'(t229 & cm_chooser_clear) /= 0 else '0';
-  t24 <= '1' when unsigned'(t230 & cm_chooser_clear) /= 0 else '0';
-  t25 <= '1' when unsigned'(t231 & cm_chooser_clear) /= 0 else '0';
-  t26 <= '1' when unsigned'(t232 & t233 & t234 & t235 & cm_chooser_clear) /= 0 else '0';
-  t27 <= '1' when unsigned'(t236 & cm_chooser_clear) /= 0 else '0';
-  t28 <= '1' when unsigned'(t237 & t238 & t239 & cm_chooser_clear) /= 0 else '0';
-  t29 <= '1' when unsigned'(t240 & t241 & cm_chooser_clear) /= 0 else '0';
-  t30 <= '1' when unsigned'(t242 & t243 & cm_chooser_clear) /= 0 else '0';
-  t31 <= '1' when unsigned'(t244 & t245 & cm_chooser_clear) /= 0 else '0';
-  t32 <= '1' when unsigned'(t246 & t247 & cm_chooser_clear) /= 0 else '0';
-  t35 <= '1' when unsigned'(t6 & t7 & t8 & t9 & t14) = unsigned'("11111") else '0';
-  t36 <= '1' when unsigned'(t6 & t11 & t12 & t13) = unsigned'("1111") else '0';
+  t44 <= not t72;
+  t37 <= '1' when unsigned'(cm_local_status_invalid_next & cm_any & t44 &
+        t45) = unsigned'("1111") else '0';
+  t256 <= '1' when cm_word(83 downto 79) = unsigned'("00001") else '0';
+  t206 <= cm_local_results_r_out_file_en and t256;
+  t257 <= '1' when cm_word(62 downto 58) = unsigned'("00010") else '0';
+  t207 <= cm_local_results_x_out_file_en and t257;
+  t260 <= '1' when cm_word(83 downto 79) = unsigned'("00011") else '0';
+  t210 <= cm_local_results_r_out_file_en and t260;
+  t261 <= '1' when cm_word(76 downto 72) = unsigned'("00100") else '0';
+  t211 <= cm_local_results_z_out_file_en and t261;
+  t263 <= '1' when cm_word(83 downto 79) = unsigned'("00101") else '0';
+  t213 <= cm_local_results_r_out_file_en and t263;
+  t264 <= '1' when cm_word(83 downto 79) = unsigned'("00110") else '0';
+  t214 <= cm_local_results_r_out_file_en and t264;
+  t265 <= '1' when cm_word(62 downto 58) = unsigned'("00111") else '0';
+  t215 <= cm_local_results_x_out_file_en and t265;
+  t267 <= '1' when cm_word(83 downto 79) = unsigned'("01000") else '0';
+  t217 <= cm_local_results_r_out_file_en and t267;
+  t268 <= '1' when cm_word(83 downto 79) = unsigned'("01001") else '0';
+  t218 <= cm_local_results_r_out_file_en and t268;
+  t269 <= '1' when cm_word(83 downto 79) = unsigned'("01010") else '0';
+  t219 <= cm_local_results_r_out_file_en and t269;
+  t270 <= '1' when cm_word(62 downto 58) = unsigned'("01011") else '0';
+  t220 <= cm_local_results_x_out_file_en and t270;
+  t274 <= '1' when cm_word(76 downto 72) = unsigned'("01100") else '0';
+  t224 <= cm_local_results_z_out_file_en and t274;
+  t275 <= '1' when cm_word(69 downto 65) = unsigned'("01101") else '0';
+  t225 <= cm_local_results_y_out_file_en and t275;
+  t278 <= '1' when cm_word(69 downto 65) = unsigned'("01110") else '0';
+  t228 <= cm_local_results_y_out_file_en and t278;
+  t280 <= '1' when cm_word(69 downto 65) = unsigned'("01111") else '0';
+  t230 <= cm_local_results_y_out_file_en and t280;
+  t282 <= '1' when cm_word(76 downto 72) = unsigned'("10000") else '0';
+  t232 <= cm_local_results_z_out_file_en and t282;
+  t284 <= '1' when cm_word(76 downto 72) = unsigned'("10001") else '0';
+  t234 <= cm_local_results_z_out_file_en and t284;
+  t286 <= '1' when cm_word(69 downto 65) = unsigned'("10010") else '0';
+  t236 <= cm_local_results_y_out_file_en and t286;
+  t33 <= '1' when unsigned'(t236 & t237) /= 0 else '0';
+  t288 <= '1' when cm_word(83 downto 79) = unsigned'("10011") else '0';
+  t238 <= cm_local_results_r_out_file_en and t288;
+  t289 <= '1' when cm_word(83 downto 79) = unsigned'("10100") else '0';
+  t239 <= cm_local_results_r_out_file_en and t289;
+  t290 <= '1' when cm_word(83 downto 79) = unsigned'("10101") else '0';
+  t240 <= cm_local_results_r_out_file_en and t290;
+  t291 <= '1' when cm_word(76 downto 72) = unsigned'("10110") else '0';
+  t241 <= cm_local_results_z_out_file_en and t291;
+  t292 <= '1' when cm_word(62 downto 58) = unsigned'("10111") else '0';
+  t242 <= cm_local_results_x_out_file_en and t292;
+  t34 <= '1' when unsigned'(t242 & t243 & t244) /= 0 else '0';
+  t295 <= '1' when cm_word(83 downto 79) = unsigned'("11000") else '0';
+  t245 <= cm_local_results_r_out_file_en and t295;
+  t296 <= '1' when cm_word(83 downto 79) = unsigned'("11001") else '0';
+  t246 <= cm_local_results_r_out_file_en and t296;
+  t297 <= '1' when cm_word(76 downto 72) = unsigned'("11010") else '0';
+  t247 <= cm_local_results_z_out_file_en and t297;
+  t298 <= '1' when cm_word(83 downto 79) = unsigned'("11011") else '0';
+  t248 <= cm_local_results_r_out_file_en and t298;
+  t299 <= '1' when cm_word(83 downto 79) = unsigned'("11100") else '0';
+  t249 <= cm_local_results_r_out_file_en and t299;
+  t300 <= '1' when cm_word(76 downto 72) = unsigned'("11101") else '0';
+  t250 <= cm_local_results_z_out_file_en and t300;
+  t301 <= '1' when cm_word(83 downto 79) = unsigned'("11110") else '0';
+  t251 <= cm_local_results_r_out_file_en and t301;
+  t302 <= '1' when cm_word(83 downto 79) = 0 else '0';
+  t205 <= cm_local_results_r_out_file_en and t302;
+  t15 <= '1' when unsigned'(t205 & cm_chooser_clear) /= 0 else '0';
+  t16 <= '1' when unsigned'(t206 & cm_chooser_clear) /= 0 else '0';
+  t17 <= '1' when unsigned'(t208 & t209 & t207 & cm_chooser_clear) /= 0 else '0';
+  t18 <= '1' when unsigned'(t210 & cm_chooser_clear) /= 0 else '0';
+  t19 <= '1' when unsigned'(t211 & t212 & cm_chooser_clear) /= 0 else '0';
+  t20 <= '1' when unsigned'(t213 & cm_chooser_clear) /= 0 else '0';
+  t21 <= '1' when unsigned'(t214 & cm_chooser_clear) /= 0 else '0';
+  t22 <= '1' when unsigned'(t215 & t216 & cm_chooser_clear) /= 0 else '0';
+  t23 <= '1' when unsigned'(t217 & cm_chooser_clear) /= 0 else '0';
+  t24 <= '1' when unsigned'(t218 & cm_chooser_clear) /= 0 else '0';
+  t25 <= '1' when unsigned'(t219 & cm_chooser_clear) /= 0 else '0';
+  t26 <= '1' when unsigned'(t220 & t221 & t222 & t223 & cm_chooser_clear) /= 0 else '0';
+  t27 <= '1' when unsigned'(t224 & cm_chooser_clear) /= 0 else '0';
+  t28 <= '1' when unsigned'(t225 & t226 & t227 & cm_chooser_clear) /= 0 else '0';
+  t29 <= '1' when unsigned'(t228 & t229 & cm_chooser_clear) /= 0 else '0';
+  t30 <= '1' when unsigned'(t230 & t231 & cm_chooser_clear) /= 0 else '0';
+  t31 <= '1' when unsigned'(t232 & t233 & cm_chooser_clear) /= 0 else '0';
+  t32 <= '1' when unsigned'(t234 & t235 & cm_chooser_clear) /= 0 else '0';
+  t35 <= '1' when unsigned'(t13 & t7 & t8 & t9 & t6) = unsigned'("11111") else '0';
+  t36 <= '1' when unsigned'(t13 & t11 & t12 & t14) = unsigned'("1111") else '0';
   t41 <= '1' when unsigned'(cm_chooser_clear & rst) /= 0 else '0';
-  t38 <= '1' when unsigned'(t264 & io_fw_last & t46) = unsigned'("111") else '0';
+  t38 <= '1' when unsigned'(t195 & io_fw_last & t46) = unsigned'("111") else '0';
 
   -- ==== bus ====
   bus_hold <= io_bus_first or io_fw_hold;
@@ -8952,6 +9050,17 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        io_trace_seen <= "00000000000000000";
+      elsif io_trace_seen_valid_next = '1' then
+        io_trace_seen <= io_trace_seen_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         cm_local_file_0 <= "0000000000000000";
         cm_local_file_parity_0 <= '0';
       elsif t15 = '1' then
@@ -9017,6 +9126,34 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        io_fw_expecting <= '0';
+      elsif t195 = '1' then
+        io_fw_expecting <= io_fw_expecting_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        io_fw_read_addr <= "0000000000";
+        io_fw_read_part <= "00";
+        io_fw_read_row <= "00000000";
+        io_fw_read_single <= '0';
+      elsif t197 = '1' then
+        io_fw_read_addr <= io_fw_read_addr_next;
+        io_fw_read_part <= io_fw_part;
+        io_fw_read_row <= io_fw_read_row_next;
+        io_fw_read_single <= io_fw_single;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         cm_local_file_5 <= "0000000000000000";
         cm_local_file_parity_5 <= '0';
       elsif t20 = '1' then
@@ -9030,11 +9167,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_local_file_6 <= "0000000000000000";
-        cm_local_file_parity_6 <= '0';
-      elsif t21 = '1' then
-        cm_local_file_6 <= cm_local_file_6_next;
-        cm_local_file_parity_6 <= cm_local_file_parity_6_next;
+        io_gdb_from_float <= '0';
+      elsif t202 = '1' then
+        io_gdb_from_float <= io_fw_hit;
       end if;
     end if;
   end process;
@@ -9043,15 +9178,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        io_fw_read_addr <= "0000000000";
-        io_fw_read_part <= "00";
-        io_fw_read_row <= "00000000";
-        io_fw_read_single <= '0';
-      elsif t210 = '1' then
-        io_fw_read_addr <= io_fw_read_addr_next;
-        io_fw_read_part <= io_fw_part;
-        io_fw_read_row <= io_fw_read_row_next;
-        io_fw_read_single <= io_fw_single;
+        cm_local_file_6 <= "0000000000000000";
+        cm_local_file_parity_6 <= '0';
+      elsif t21 = '1' then
+        cm_local_file_6 <= cm_local_file_6_next;
+        cm_local_file_parity_6 <= cm_local_file_parity_6_next;
       end if;
     end if;
   end process;
@@ -9086,11 +9217,128 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        cm_local_file_19 <= "0000000000000000";
+        cm_local_file_parity_19 <= '0';
+      elsif t238 = '1' then
+        cm_local_file_19 <= unsigned(arith_r_out);
+        cm_local_file_parity_19 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_20 <= "0000000000000000";
+        cm_local_file_parity_20 <= '0';
+      elsif t239 = '1' then
+        cm_local_file_20 <= unsigned(arith_r_out);
+        cm_local_file_parity_20 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         cm_local_file_9 <= "0000000000000000";
         cm_local_file_parity_9 <= '0';
       elsif t24 = '1' then
         cm_local_file_9 <= cm_local_file_9_next;
         cm_local_file_parity_9 <= cm_local_file_parity_9_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_21 <= "0000000000000000";
+        cm_local_file_parity_21 <= '0';
+      elsif t240 = '1' then
+        cm_local_file_21 <= unsigned(arith_r_out);
+        cm_local_file_parity_21 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_22 <= "0000000000000000";
+        cm_local_file_parity_22 <= '0';
+      elsif t241 = '1' then
+        cm_local_file_22 <= unsigned(cordic_z_out);
+        cm_local_file_parity_22 <= cm_local_file_parity_29_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_24 <= "0000000000000000";
+        cm_local_file_parity_24 <= '0';
+      elsif t245 = '1' then
+        cm_local_file_24 <= unsigned(arith_r_out);
+        cm_local_file_parity_24 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_25 <= "0000000000000000";
+        cm_local_file_parity_25 <= '0';
+      elsif t246 = '1' then
+        cm_local_file_25 <= unsigned(arith_r_out);
+        cm_local_file_parity_25 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_26 <= "0000000000000000";
+        cm_local_file_parity_26 <= '0';
+      elsif t247 = '1' then
+        cm_local_file_26 <= unsigned(cordic_z_out);
+        cm_local_file_parity_26 <= cm_local_file_parity_29_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_27 <= "0000000000000000";
+        cm_local_file_parity_27 <= '0';
+      elsif t248 = '1' then
+        cm_local_file_27 <= unsigned(arith_r_out);
+        cm_local_file_parity_27 <= cm_local_file_parity_30_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_local_file_28 <= "0000000000000000";
+        cm_local_file_parity_28 <= '0';
+      elsif t249 = '1' then
+        cm_local_file_28 <= unsigned(arith_r_out);
+        cm_local_file_parity_28 <= cm_local_file_parity_30_next;
       end if;
     end if;
   end process;
@@ -9112,11 +9360,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_local_file_19 <= "0000000000000000";
-        cm_local_file_parity_19 <= '0';
+        cm_local_file_29 <= "0000000000000000";
+        cm_local_file_parity_29 <= '0';
       elsif t250 = '1' then
-        cm_local_file_19 <= unsigned(arith_r_out);
-        cm_local_file_parity_19 <= cm_local_file_parity_30_next;
+        cm_local_file_29 <= unsigned(cordic_z_out);
+        cm_local_file_parity_29 <= cm_local_file_parity_29_next;
       end if;
     end if;
   end process;
@@ -9125,76 +9373,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_local_file_20 <= "0000000000000000";
-        cm_local_file_parity_20 <= '0';
+        cm_local_file_30 <= "0000000000000000";
+        cm_local_file_parity_30 <= '0';
       elsif t251 = '1' then
-        cm_local_file_20 <= unsigned(arith_r_out);
-        cm_local_file_parity_20 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_21 <= "0000000000000000";
-        cm_local_file_parity_21 <= '0';
-      elsif t252 = '1' then
-        cm_local_file_21 <= unsigned(arith_r_out);
-        cm_local_file_parity_21 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_22 <= "0000000000000000";
-        cm_local_file_parity_22 <= '0';
-      elsif t253 = '1' then
-        cm_local_file_22 <= unsigned(cordic_z_out);
-        cm_local_file_parity_22 <= cm_local_file_parity_29_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_24 <= "0000000000000000";
-        cm_local_file_parity_24 <= '0';
-      elsif t257 = '1' then
-        cm_local_file_24 <= unsigned(arith_r_out);
-        cm_local_file_parity_24 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_25 <= "0000000000000000";
-        cm_local_file_parity_25 <= '0';
-      elsif t258 = '1' then
-        cm_local_file_25 <= unsigned(arith_r_out);
-        cm_local_file_parity_25 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_26 <= "0000000000000000";
-        cm_local_file_parity_26 <= '0';
-      elsif t259 = '1' then
-        cm_local_file_26 <= unsigned(cordic_z_out);
-        cm_local_file_parity_26 <= cm_local_file_parity_29_next;
+        cm_local_file_30 <= unsigned(arith_r_out);
+        cm_local_file_parity_30 <= cm_local_file_parity_30_next;
       end if;
     end if;
   end process;
@@ -9208,80 +9391,6 @@ begin
       elsif t26 = '1' then
         cm_local_file_11 <= cm_local_file_11_next;
         cm_local_file_parity_11 <= cm_local_file_parity_11_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_27 <= "0000000000000000";
-        cm_local_file_parity_27 <= '0';
-      elsif t260 = '1' then
-        cm_local_file_27 <= unsigned(arith_r_out);
-        cm_local_file_parity_27 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_28 <= "0000000000000000";
-        cm_local_file_parity_28 <= '0';
-      elsif t261 = '1' then
-        cm_local_file_28 <= unsigned(arith_r_out);
-        cm_local_file_parity_28 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_29 <= "0000000000000000";
-        cm_local_file_parity_29 <= '0';
-      elsif t262 = '1' then
-        cm_local_file_29 <= unsigned(cordic_z_out);
-        cm_local_file_parity_29 <= cm_local_file_parity_29_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_local_file_30 <= "0000000000000000";
-        cm_local_file_parity_30 <= '0';
-      elsif t263 = '1' then
-        cm_local_file_30 <= unsigned(arith_r_out);
-        cm_local_file_parity_30 <= cm_local_file_parity_30_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_fw_expecting <= '0';
-      elsif t264 = '1' then
-        io_fw_expecting <= io_fw_expecting_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        io_gdb_from_float <= '0';
-      elsif t268 = '1' then
-        io_gdb_from_float <= io_fw_hit;
       end if;
     end if;
   end process;
@@ -9517,7 +9626,7 @@ begin
       if io_to_fixed_t_reduce_or = '1' then
         io_to_fixed_t(16 downto 1) <= "0000000000000000";
       else
-        io_to_fixed_t(16 downto 1) <= t684(16 downto 1);
+        io_to_fixed_t(16 downto 1) <= t667(16 downto 1);
       end if;
     end if;
   end process;
@@ -9533,6 +9642,7 @@ begin
         cm_a_b_par <= '0';
         cm_a_c_from_file <= '0';
         cm_a_c_par <= '0';
+        cm_branch_perr <= "00000000";
         cm_c_x_from_file <= '0';
         cm_c_y_from_file <= '0';
         cm_c_z_from_file <= '0';
@@ -9578,6 +9688,9 @@ begin
         io_to_fixed_special2 <= '0';
         io_to_fixed_t(0) <= '0';
         io_to_fixed_top(15 downto 0) <= "0000000000000000";
+        io_trace_perr <= '0';
+        io_trace_read <= '0';
+        io_trace_seen_valid <= '0';
         r1 <= "00";
       else
         arith_b_in <= arith_b_in_next;
@@ -9587,6 +9700,7 @@ begin
         cm_a_b_par <= cm_a_b_par_next;
         cm_a_c_from_file <= cm_a_c_from_file_next;
         cm_a_c_par <= cm_a_c_par_next;
+        cm_branch_perr <= unsigned'(cm_branch_perr_or_24 & cm_branch_perr_or_21 & cm_branch_perr_or_18 & cm_branch_perr_or_15 & cm_branch_perr_or_12 & cm_branch_perr_or_9 & cm_branch_perr_or_6 & cm_branch_perr_or_3);
         cm_c_x_from_file <= cm_c_x_from_file_next;
         cm_c_y_from_file <= cm_c_y_from_file_next;
         cm_c_z_from_file <= cm_c_z_from_file_next;
@@ -9611,7 +9725,7 @@ begin
         io_fw_convert1 <= io_fw_convert;
         io_fw_convert2 <= io_fw_convert1;
         io_fw_convert3 <= io_fw_convert2;
-        io_fw_read_stage <= unsigned'(io_fw_read_stage(2 downto 0) & t210);
+        io_fw_read_stage <= unsigned'(io_fw_read_stage(2 downto 0) & t197);
         io_fw_target1 <= io_fw_target;
         io_fw_target2 <= io_fw_target1;
         io_fw_target3 <= io_fw_target2;
@@ -9632,6 +9746,9 @@ begin
         io_to_fixed_special2 <= io_to_fixed_special;
         io_to_fixed_t(0) <= io_to_fixed_t_mux;
         io_to_fixed_top(15 downto 0) <= io_to_fixed_raw64(51 downto 36);
+        io_trace_perr <= io_trace_perr_next;
+        io_trace_read <= io_rp_en;
+        io_trace_seen_valid <= io_trace_seen_valid_next;
         r1 <= unsigned'(cm_local_status_err & cm_local_status_done);
       end if;
     end if;
@@ -9689,7 +9806,7 @@ begin
   begin
     if rising_edge(clk) then
       if cm_local_results_r_out_trace_en = '1' then
-        io_trace_r_out(to_integer(cm_local_results_r_out_trace_addr)) <= unsigned(arith_r_out);
+        io_trace_r_out(to_integer(cm_local_results_r_out_trace_addr)) <= unsigned'(cm_local_file_parity_30_next & unsigned(arith_r_out));
       end if;
       if io_rp_en = '1' then
         io_0 <= io_trace_r_out(to_integer(io_read_row));
@@ -9702,7 +9819,7 @@ begin
   begin
     if rising_edge(clk) then
       if cm_local_results_x_out_trace_en = '1' then
-        io_trace_x_out(to_integer(cm_local_results_x_out_trace_addr)) <= unsigned(cordic_x_out);
+        io_trace_x_out(to_integer(cm_local_results_x_out_trace_addr)) <= unsigned'(t643 & unsigned(cordic_x_out));
       end if;
       if io_rp_en = '1' then
         io_1 <= io_trace_x_out(to_integer(io_read_row));
@@ -9715,7 +9832,7 @@ begin
   begin
     if rising_edge(clk) then
       if cm_local_results_y_out_trace_en = '1' then
-        io_trace_y_out(to_integer(cm_local_results_y_out_trace_addr)) <= unsigned(cordic_y_out);
+        io_trace_y_out(to_integer(cm_local_results_y_out_trace_addr)) <= unsigned'(t644 & unsigned(cordic_y_out));
       end if;
       if io_rp_en = '1' then
         io_2 <= io_trace_y_out(to_integer(io_read_row));
@@ -9728,7 +9845,7 @@ begin
   begin
     if rising_edge(clk) then
       if cm_local_results_z_out_trace_en = '1' then
-        io_trace_z_out(to_integer(cm_local_results_z_out_trace_addr)) <= unsigned(cordic_z_out);
+        io_trace_z_out(to_integer(cm_local_results_z_out_trace_addr)) <= unsigned'(cm_local_file_parity_29_next & unsigned(cordic_z_out));
       end if;
       if io_rp_en = '1' then
         io_3 <= io_trace_z_out(to_integer(io_read_row));

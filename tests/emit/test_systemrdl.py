@@ -99,7 +99,7 @@ MUTATIONS = {
     "register moved": _move("ID", 0x0A),
     "rw made ro": _in_block("IRQ_ENABLE", "sw = rw;", "sw = r;"),
     "rw1c made rw": _in_block("IRQ_PENDING", "onwrite = woclr;", ""),
-    "status bit moved": _in_block("STATUS", "DONE[1:1]", "DONE[12:12]"),
+    "status bit moved": _in_block("STATUS", "DONE[1:1]", "DONE[14:14]"),
     "field narrower": _in_block("POSE_PX", "VALUE[15:0]", "VALUE[14:0]"),
     "sign extension dropped": _in_block("JOINT_Q1", "SEXT[31:16]", "SEXT[30:16]", BUS32),
     "enum value changed": lambda t: t.replace("OUT_OF_LIMITS = 4 {", "OUT_OF_LIMITS = 0x1f {", 1),

@@ -181,8 +181,9 @@ def test_a_missing_package_is_named_without_traceback(monkeypatch, tmp_path, cap
 
 
 def test_a_missing_debian_library_is_named(monkeypatch):
+    """(Whatever else this machine lacks is named in the same list.)"""
     monkeypatch.setitem(litex_soc.SIM_HEADERS, "/nonexistent/ikc.h", "libikc-nothing-dev")
-    with pytest.raises(LiteXFlowError, match="apt-get install libikc-nothing-dev"):
+    with pytest.raises(LiteXFlowError, match=r"apt-get install [-\w ]*libikc-nothing-dev"):
         litex_soc.check_sim_libraries()
 
 

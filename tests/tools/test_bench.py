@@ -16,6 +16,7 @@ FIELDS = {
             "ops", "paper_ops", "ops_over_paper", "clock_mhz", "wait_states", "period", "sims"],
     "accuracy": ["circle", "cordic"],
     "resources": [],
+    "check": ["cycles_to_end", "check_cycles", "cycles_to_checked", "spartan3", "routed"],
 }
 
 
@@ -41,8 +42,27 @@ def test_bench_quick_writes_every_field(tmp_path, capsys):
     assert circle["float"]["max_mm"] < 1e-6
     assert circle["fixed"]["max_mm"] < circle["paper_accuracy_mm"]
     assert set(d["accuracy"]["cordic"]) == {"circ-rot", "circ-vec", "hyp-vec", "hyp-rot"}
+    ch = d["check"]                     # the self-check's End is the design's without it
+    assert ch["cycles_to_end"] == d["rtl"]["cycles_start_to_end"]
+    assert ch["cycles_to_checked"] == ch["cycles_to_end"] + ch["check_cycles"] > ch["cycles_to_end"]
+    assert ch["spartan3"] is None and "quick" in ch["spartan3_reason"]
     table = capsys.readouterr().out
     assert "float IK, vectorised" in table and "CORDIC hyp-vec" in table
+    assert "self-check (generate --check)" in table and "not measured" in table
+
+
+def test_bench_check_rows_against_the_top_without_it():
+    """The self-check's rows put its measured area beside the top's without it and its
+    routed microseconds to End and to CHECKED (the formatting of what bench_check measured)."""
+    ch = {"cycles_to_end": 210, "check_cycles": 255, "cycles_to_checked": 465,
+          "spartan3": {"lut4": 1500, "ff": 600, "ramb16": 4, "mult18x18": 2},
+          "routed": {"fmax_mhz": 50.0, "us_per_ik": 4.2, "us_to_checked": 9.3, "device": "ECP5",
+                     "seed": 1, "source": "r.json"}}
+    base = {"lut4": {"count": 1000}, "ff": {"count": 500}}
+    text = "\n".join("  ".join(r) for r in bench._check_rows(ch, base))
+    assert "End 210, CHECKED 465" in text and "1500 LUT4, 600 FF" in text
+    assert "without: 1000 LUT4, 500 FF" in text and "1.50x the top's LUT4" in text
+    assert "4.20 us to End, 9.30 us to CHECKED" in text
 
 
 def test_report_quick_writes_reproducible_figures(tmp_path):

@@ -102,6 +102,67 @@ def test_fixed_model_through_the_cli(tmp_path):
     assert np.linalg.norm(p - want, axis=1).max() < 1e-3   # within a millimetre
 
 
+def test_check_residuals_are_the_self_checks_and_judged_by_the_float_model(tmp_path):
+    """``ik --model fixed --check``: the residual columns are what the co-processor with the
+    check computes (the two-pass bit-exact model's second computation, FixedSolver(check=True):
+    another path to the same numbers), the float model's residuals of the same joints are
+    within a few LSB of them, and all are inside their bounds."""
+    from ikcordic.ik.fkcheck import FkChecker, fk_bounds
+    from ikcordic.ik.solvers import FixedSolver
+    from ikcordic.tools.cli import RESIDUAL_COLUMNS
+    poses = tmp_path / "circle.csv"
+    main(["circle", "-o", str(poses), "--points", "40"])
+    out = tmp_path / "checked.csv"
+    assert main(["ik", "--model", "fixed", "--check", "-q", "-o", str(out), str(poses)]) == 0
+    rows = read_csv(out)
+    assert all(r["status"] == "ok" for r in rows)
+    got = np.array([[float(r[c]) for c in RESIDUAL_COLUMNS] for r in rows])
+    pose = np.array([[float(r[c]) for c in POSE_COLUMNS] for r in rows])
+    from ikcordic.model.fk import vector_to_pose
+    p, R = vector_to_pose(pose)
+    solver = FixedSolver(ROBOT, check=True)
+    res = solver.solve(p, R, np.zeros((len(rows), 6)))
+    lsb = solver.cfg.fmt.lsb
+    two_pass = np.stack([res.values[k] for k in RESIDUAL_COLUMNS], 1) * lsb
+    assert np.array_equal(got, two_pass)
+    q = np.array([[float(r[c]) for c in JOINT_COLUMNS] for r in rows])
+    judge = FkChecker(ROBOT).float(p, R, q)
+    fl = np.stack([judge[k] for k in RESIDUAL_COLUMNS], 1)
+    assert np.abs(got - fl).max() <= 12 * lsb, np.abs(got - fl).max() / lsb
+    b = fk_bounds(ROBOT)
+    assert np.abs(got[:, :3]).max() < b.position * lsb
+    assert np.abs(got[:, 3:]).max() < b.direction * lsb
+    assert np.abs(got).max() > 0                     # the columns are not blank zeros
+
+
+def test_check_marks_joints_off_the_pose(tmp_path):
+    """Joints whose forward kinematics is off the pose by more than the bound (a joint 2^9
+    LSB off, as a fault would leave it): status fk_residual and no joints, the residuals
+    shown; the rows without joints have no residuals."""
+    from ikcordic.tools.cli import _checked, build_parser
+    from ikcordic.ik.solvers import FixedSolver
+    from ikcordic.model.float_ik import FAILED, Status
+    args = build_parser().parse_args(["ik", "--model", "fixed", "--check", "x.csv"])
+    rng = np.random.default_rng(4)
+    q0 = rng.uniform(-2.5, 2.5, (6, 6))
+    q0[:, 4] = np.clip(q0[:, 4], 0.4, 2.5)          # away from the wrist singularity
+    p, R = fk(ROBOT, q0)
+    p[5] *= 3.0                                      # out of reach: no joints
+    cur = q0 + 0.01
+    res = FixedSolver(ROBOT).solve(p, R, cur)
+    q, status = res.q, res.status
+    assert not (status[:5] & FAILED).any() and status[5] == Status.UNREACHABLE
+    wrong = q.copy()
+    wrong[2, 0] += 512 * 2.0 ** -12
+    resid, q_out, st_out = _checked(ROBOT, args, None, p, R, cur, wrong, status)
+    assert st_out[2] & int(Status.FK_RESIDUAL) and np.isnan(q_out[2]).all()
+    assert np.isfinite(resid[2]).all() and np.abs(resid[2, :3]).max() > 0.05
+    others = [0, 1, 3, 4]
+    assert not (st_out[others] & int(Status.FK_RESIDUAL)).any()
+    assert np.array_equal(q_out[others], q[others])
+    assert np.isnan(resid[5]).all() and np.isnan(q_out[5]).all()
+
+
 def test_bad_core_configuration_is_refused(tmp_path, capsys):
     poses = tmp_path / "circle.csv"
     main(["circle", "-o", str(poses), "--points", "3"])

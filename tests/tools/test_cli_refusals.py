@@ -166,6 +166,15 @@ def test_ik_refuses_rtl_options(tmp_path, capsys, circle_csv, argv, name):
                    [circle_csv], name)
 
 
+@pytest.mark.parametrize("argv, words", [
+    (["--model", "float", "--check"], ("--check", "fixed or rtl")),
+    (["--model", "fixed", "--check", "--all"], ("--check", "--all")),
+])
+def test_ik_refuses_check_where_it_has_no_meaning(tmp_path, capsys, circle_csv, argv, words):
+    out = tmp_path / "out.csv"
+    assert_refused(["ik", *argv, "-o", out, circle_csv], capsys, tmp_path, [circle_csv], *words)
+
+
 def test_ik_rtl_without_simulator_is_refused_before_building(tmp_path, capsys, circle_csv,
                                                              monkeypatch):
     def missing(sim):

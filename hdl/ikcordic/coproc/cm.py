@@ -19,7 +19,8 @@ the computation with Err (ERR_CODE UCODE_PARITY) in the cycle after it (in RUN, 
 for the last word), before FINISH writes any joint. So does every register of the register
 file (``localbus``): an operand loaded from a register whose bit does not match ends the
 computation with Err (FILE_PARITY) two cycles after the load (in RUN, CHOOSE or FINISH), and
-FINISH checks the chosen branch's joints and the flag registers as it reads them.
+FINISH checks the flag registers as it reads them and the chosen branch's joints as they were
+a cycle before (the last CHOOSE cycle).
 
 With ``check`` (the self-check, ``coproc.top.describe``): the graph also holds the forward
 kinematics check of the joints in its inputs ``ik.fkcheck.FK_INPUTS`` (background nodes,
@@ -101,19 +102,25 @@ class CM(wiring.Component):
             m.d.comb += chooser.out_of_limits.eq(Cat(*(sign(v) for v in limits)))
 
         # Register-file parity: an operand register loaded from a register whose bit does not
-        # match, flagged a cycle later (file_perr); at FINISH, the chosen branch's joints and
-        # every flag register it decides with, checked as they are read.
+        # match, flagged a cycle later (file_perr); at FINISH, every flag register it decides
+        # with, checked as it is read, and the chosen branch's joints: each branch's joints
+        # checked every cycle, registered (branch_perr), so that FINISH selects one bit by the
+        # chooser's index instead of a parity over a multiplexed joint (its critical path).
+        # Nothing writes the file after RUN: the bits FINISH reads were checked a cycle earlier.
         file_perr = Signal(name="file_perr")
         m.d.sync += file_perr.eq(operand_perr)
         par = local.file_parity
         chosen = [mux_tree([local.file[regs[q[i]]] for q in graph.solutions], chooser.index, w)
                   for i in range(len(st.joints))]      # the chosen branch's joints
-        chosen_bad = [v.xor() ^ mux_tree([par[regs[q[i]]] for q in graph.solutions],
-                                         chooser.index, 1) for i, v in enumerate(chosen)]
+        branch_perr = Signal(len(graph.solutions), name="branch_perr")
+        m.d.sync += branch_perr.eq(Cat(*(
+            reduce(operator.or_, [local.file[regs[v]].xor() ^ par[regs[v]] for v in q])
+            for q in graph.solutions)))
         flag_regs = sorted({regs[v] for v in list(graph.flags.values())
                             + [v for ms in graph.masks.values() for v in ms]})
         flags_bad = [local.file[r].xor() ^ par[r] for r in flag_regs]
-        finish_perr = file_perr | reduce(operator.or_, chosen_bad + flags_bad)
+        finish_perr = reduce(operator.or_, [file_perr, branch_perr.bit_select(chooser.index, 1),
+                                            *flags_bad])
 
         # Error checks on the results due in this cycle; the first unit in the table reports
         # first when several err in one cycle.
@@ -240,7 +247,8 @@ class CM(wiring.Component):
                 m.d.sync += [st.err.eq(1), st.done.eq(0),
                              st.err_code.eq(ErrCode.CHECK_MISMATCH)]
             with m.Elif(fk_over):
-                m.d.sync += [st.err.eq(1), st.done.eq(0), st.err_code.eq(ErrCode.FK_RESIDUAL)]
+                m.d.sync += [st.err.eq(1), st.done.eq(0), st.fk_residual.eq(1),
+                             st.err_code.eq(ErrCode.FK_RESIDUAL)]
             with m.Else():
                 m.d.sync += st.checked.eq(1)
 

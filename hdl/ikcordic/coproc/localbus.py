@@ -31,7 +31,7 @@ __all__ = ["FLAGS", "SOL", "ResultPort", "Status", "LocalBus"]
 
 #: The STATUS flags the CM decides (each a :class:`ikcordic.coproc.regmap.StatusBit`).
 FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID", "OUT_OF_LIMITS",
-         "INPUT_REFUSED")
+         "INPUT_REFUSED", "FK_RESIDUAL")
 #: The per-branch registers written at End (SOL_CHOSEN and the masks).
 SOL = ("SOL_CHOSEN", "SOL_VALID", "SOL_SINGULAR", "SOL_LIMITS")
 

@@ -97,9 +97,8 @@ def outcome(top, res, row: int = 0) -> Outcome:
     sol = {"SOL_CHOSEN": b, "SOL_VALID": ((1 << N_BRANCHES) - 1) & ~limits,
            "SOL_SINGULAR": singular, "SOL_LIMITS": limits}
     if top.check and res.fk_failed[row]:      # the joints' forward kinematics is off
-        return Outcome(top.cycles, (status_word(st) & ~StatusBit.DONE.mask)
-                       | StatusBit.ERR.mask, ErrCode.FK_RESIDUAL, joints, None, sol,
-                       top.check_cycles)
+        return Outcome(top.cycles, status_word(st | Status.FK_RESIDUAL), ErrCode.FK_RESIDUAL,
+                       joints, None, sol, top.check_cycles)
     checked = StatusBit.CHECKED.mask if top.check else 0
     return Outcome(top.cycles, status_word(st) | checked, ErrCode.NONE, joints, None, sol,
                    top.check_cycles)

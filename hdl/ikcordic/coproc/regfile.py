@@ -7,8 +7,12 @@ TERM_* and SOL_B* that name them), read from the trace RAM; every "rw" one is wr
 anything else sets BUS_ERR. Bus timing (``ikcordic.coproc.top`` has the full rules): the
 first cycle of an access raises ``hold``; a read's data and a write's effect follow on the
 next edge (a trace read is the block RAM's registered read, enabled only in that first cycle,
-so its data holds for the rest of the access). The CM reaches the register file, the trace
-and the Start request over the local bus (:mod:`ikcordic.coproc.localbus`).
+so its data holds for the rest of the access). Every register-file register and every trace
+word carries a parity bit, written with it: the CM checks the file's where the computation
+reads them; a trace word read by the host with a flipped bit sets STATUS.TRACE_PARITY (for a
+STATUS read that follows at once; the check is of a copy registered with the read data,
+not in the data's path). The CM reaches the register
+file, the trace and the Start request over the local bus (:mod:`ikcordic.coproc.localbus`).
 """
 
 from __future__ import annotations
@@ -86,14 +90,16 @@ class IO(wiring.Component):
                     with m.If(res.file_en & (res.file_addr == r)):
                         m.d.sync += [local.file[r].eq(res.data),
                                      local.file_parity[r].eq(parity[port])]
+        # the trace banks: each word with its parity bit above it (a block RAM's 17th bit)
         trace = {}
         for port in self.local_signature.write_ports:
             res = getattr(local.results, port)
-            trace[port] = mem = Memory(shape=unsigned(w), depth=self.local_signature.trace_depth,
-                                       init=[])
+            trace[port] = mem = Memory(shape=unsigned(w + 1),
+                                       depth=self.local_signature.trace_depth, init=[])
             m.submodules[f"trace_{port}"] = mem
             wp = mem.write_port()
-            m.d.comb += [wp.addr.eq(res.trace_addr), wp.en.eq(res.trace_en), wp.data.eq(res.data)]
+            m.d.comb += [wp.addr.eq(res.trace_addr), wp.en.eq(res.trace_en),
+                         wp.data.eq(Cat(res.data, parity[port]))]
 
         write_start = Signal(name="write_start")
         start_prev = Signal(name="start_prev")
@@ -154,10 +160,11 @@ class IO(wiring.Component):
                     for t, v in graph.terms.items() if f"VALUE_{v.upper()}" in src})
         return src
 
-    def status_word(self, bus_err):
+    def status_word(self, bus_err, trace_perr):
         st = self.local.status
         bits = {StatusBit.BUSY: st.busy, StatusBit.DONE: st.done, StatusBit.ERR: st.err,
                 StatusBit.BUS_ERR: bus_err, StatusBit.CHECKED: st.checked & ~st.busy,
+                StatusBit.TRACE_PARITY: trace_perr,
                 **{StatusBit[k]: getattr(st, k.lower()) for k in FLAGS}}
         return Cat(*(bits[b] if b in bits else Const(0) for b in range(max(bits) + 1)))
 
@@ -195,8 +202,10 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     with m.If(first):      # (before every statement that sets it: the later one wins)
         m.d.sync += fault.eq(0)
 
+    trace_perr = Signal(name="trace_perr")        # sticky: a trace word read had a flipped bit
+    trace_bad = Signal(name="trace_bad")          # the last trace word read has one, or had
     status = Signal(16, name="status")
-    m.d.comb += status.eq(io.status_word(bus_err))
+    m.d.comb += status.eq(io.status_word(bus_err, trace_bad))
     src = {**io.sources(host, inputs), Reg.STATUS.name: status}
     registers = regmap.registers
     from_ram = trace_reads(regmap, io.graph)
@@ -213,12 +222,25 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     # (named to sort before the read ports' rp__addr: the VHDL and make equiv name the net by it)
     ram_addr = Signal(range(io.local_signature.trace_depth), name="read_row")
     ram_en = Signal(name="trace_ren")
-    trace_data = Const(0, bw)
+    trace_word = Const(0, io.cfg.width + 1)
     for mem in trace.values():
         rp = mem.read_port(transparent_for=())
         m.d.comb += [rp.addr.eq(ram_addr), rp.en.eq(ram_en)]
-        trace_data = trace_data | rp.data
-    read = Mux(from_trace, trace_data, gdb_reg)
+        trace_word = trace_word | rp.data
+    read = Mux(from_trace, trace_word[:io.cfg.width], gdb_reg)
+    # its parity, checked beside the read on a copy of the word taken as the host takes the
+    # data (a block RAM's clock-to-output is slow: an XOR tree right after it would be the
+    # design's longest path); a STATUS read that follows at once already sees it
+    # (once per read: the word the RAM put out in the cycle after its read edge, taken only
+    # when the access reads the trace, so never a row outside the trace's)
+    trace_seen = Signal(io.cfg.width + 1, name="trace_seen")
+    trace_seen_valid = Signal(name="trace_seen_valid")
+    ram_read = Signal(name="trace_read")
+    m.d.sync += [ram_read.eq(ram_en), trace_seen_valid.eq(ram_read & from_trace)]
+    with m.If(ram_read & from_trace):
+        m.d.sync += trace_seen.eq(trace_word)
+    m.d.comb += trace_bad.eq(trace_perr | (trace_seen_valid & trace_seen.xor()))
+    m.d.sync += trace_perr.eq(trace_bad)
 
     # The float windows: an access there is one of the register it shows, issued again to
     # the decode below (its address and data then come from the windows).
@@ -282,7 +304,7 @@ def _add_host_bus(m, io: IO, host, inputs, trace, write_start) -> FloatBus:
     with m.If(first & bus.wr & ~bus.rd & ~refuse & (bus.gab == Reg.CONTROL)):
         m.d.comb += write_start.eq(bus.gdb_w[ControlBit.START])
         with m.If(bus.gdb_w[ControlBit.CLEAR]):
-            m.d.sync += bus_err.eq(0)
+            m.d.sync += [bus_err.eq(0), trace_perr.eq(0)]
     # Start while busy is ignored and flagged (after the bus writes, so it wins).
     with m.If(io.local.start & st.busy):
         m.d.sync += bus_err.eq(1)

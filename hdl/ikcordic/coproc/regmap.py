@@ -117,6 +117,8 @@ class StatusBit(_Bit):
     OUT_OF_LIMITS = 8
     INPUT_REFUSED = 9
     CHECKED = 10
+    FK_RESIDUAL = 11
+    TRACE_PARITY = 12
 
 
 class ControlBit(_Bit):
@@ -172,12 +174,20 @@ _STATUS_DOCS = {
                         "kinematics is within its bound of the pose); until then, and if "
                         "the check fails (Err, ERR_CODE CHECK_MISMATCH or FK_RESIDUAL, DONE "
                         "cleared), a result is not checked"),
+    StatusBit.FK_RESIDUAL: ("the check's forward kinematics of the joints is off the pose by "
+                            "more than its bound (a co-processor built with the check): Err, "
+                            "ERR_CODE FK_RESIDUAL, DONE cleared; the joints and the residuals "
+                            "(VALUE_FK_E_*) stay readable"),
+    StatusBit.TRACE_PARITY: ("sticky: a read of VALUE_*, TERM_* or SOL_B* (the trace RAM, "
+                             "whose words carry a parity bit) found a flipped bit: that value "
+                             "is not to be trusted (the JOINT_Q* registers are not in the "
+                             "trace); cleared by CONTROL.CLEAR"),
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
 STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
 _CONTROL_DOCS = {
     ControlBit.START: "start a computation on the pose and current joints written so far",
-    ControlBit.CLEAR: "clear STATUS.BUS_ERR",
+    ControlBit.CLEAR: "clear STATUS.BUS_ERR and STATUS.TRACE_PARITY",
 }
 _IRQ_DOCS = {
     IrqBit.DONE: "a computation ended normally (End rose)",
@@ -211,7 +221,8 @@ ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
 _FLAG_BITS = ((Status.SHOULDER_SINGULAR, StatusBit.SHOULDER_SINGULAR),
               (Status.WRIST_SINGULAR, StatusBit.WRIST_SINGULAR),
               (Status.UNREACHABLE, StatusBit.UNREACHABLE), (Status.INVALID, StatusBit.INVALID),
-              (Status.OUT_OF_LIMITS, StatusBit.OUT_OF_LIMITS))
+              (Status.OUT_OF_LIMITS, StatusBit.OUT_OF_LIMITS),
+              (Status.FK_RESIDUAL, StatusBit.FK_RESIDUAL))
 #: STATUS bits that mean the inputs could not be taken: the golden model's "invalid"
 _REFUSED_BITS = (StatusBit.INPUT_REFUSED,)
 
@@ -239,6 +250,8 @@ def status_of_word(word: int) -> Status:
         return Status.UNREACHABLE
     if flags & Status.OUT_OF_LIMITS:
         return Status.OUT_OF_LIMITS
+    if flags & Status.FK_RESIDUAL:
+        return Status.FK_RESIDUAL
     return Status.ERROR
 
 

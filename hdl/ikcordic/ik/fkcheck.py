@@ -169,11 +169,16 @@ class FkChecker:
         return out
 
     def float(self, p, R, q) -> dict:
-        """Residuals (float) of joints q (N, 6) for poses p (N, 3), R (N, 3, 3)."""
+        """Residuals (float) of joints q (N, 6) for poses p (N, 3), R (N, 3, 3). The joints
+        are wrapped into (-pi, pi] first: a joint's code can lie up to the rotation's slack
+        (``cores.cordic_plan.ROT_Z_SLACK``) past pi, which the core turns by and the float
+        rotation's domain refuses; it is the same turn."""
+        from ikcordic.angles import wrap_angle
         from ikcordic.model.fk import pose_to_vector
         v = pose_to_vector(np.atleast_2d(p), np.asarray(R).reshape(-1, 3, 3))
         inputs = {k: v[:, i] for i, k in enumerate(POSE_INPUTS)}
-        inputs.update({k: np.asarray(q, dtype=float)[:, i] for i, k in enumerate(FK_INPUTS)})
+        q = wrap_angle(np.asarray(q, dtype=float))
+        inputs.update({k: q[:, i] for i, k in enumerate(FK_INPUTS)})
         val, _ = eval_float(self.graph, inputs)
         out = {k: val[k] for k in POSITION_RESIDUALS + DIRECTION_RESIDUALS}
         out["failed"] = val["fk_margin"] < 0

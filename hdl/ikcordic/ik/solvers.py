@@ -277,6 +277,7 @@ class FixedSolver:
         for k, v in again.values.items():
             res.values[k] = np.where(solved, v, res.values[k])
         res.fk_failed = solved & (res.values[self.graph.flags["fk_residual"]] < 0)
+        res.status = np.where(res.fk_failed, res.status | Status.FK_RESIDUAL, res.status)
         return res
 
     def _evaluate(self, codes, valid, stages) -> GraphIKResult:

@@ -65,12 +65,16 @@ class Status(enum.IntFlag):
     INVALID = 8            # NaN/inf, or a rotation that is not orthonormal: no joints
     ERROR = 16             # fixed/RTL only: a core reported err outside the IK's rules: no joints
     OUT_OF_LIMITS = 32     # reachable, but every branch violates the joint limits: no joints
+    FK_RESIDUAL = 64       # fixed/RTL with the self-check: the joints' forward kinematics is off
+                           # the pose by more than its bound: not to be used
 
 #: The statuses that mean "no joints".
-FAILED = Status.UNREACHABLE | Status.INVALID | Status.ERROR | Status.OUT_OF_LIMITS
+FAILED = (Status.UNREACHABLE | Status.INVALID | Status.ERROR | Status.OUT_OF_LIMITS
+          | Status.FK_RESIDUAL)
 
 
-_FLAG_NAMES = [(Status.ERROR, "error"), (Status.INVALID, "invalid"),
+_FLAG_NAMES = [(Status.ERROR, "error"), (Status.FK_RESIDUAL, "fk_residual"),
+               (Status.INVALID, "invalid"),
                (Status.UNREACHABLE, "unreachable"), (Status.OUT_OF_LIMITS, "out_of_limits"),
                (Status.SHOULDER_SINGULAR, "shoulder_singular"),
                (Status.WRIST_SINGULAR, "wrist_singular")]

@@ -2,7 +2,10 @@
 simulated co-processor over its bus, as the paper's AT91 did, and records what it reads back.
 
 The job (JSON, path in $IKCORDIC_RTL_JOB) holds the pose and current-joint codes, which rows
-to send, ``follow``, ``all`` (also read every branch's joints and masks), the bus (``native`` with its wait states, or a wrapper's: ``axil``,
+to send, ``follow``, ``all`` (also read every branch's joints and masks), ``check`` (a
+co-processor with the self-check: after End wait for CHECKED or Err, then the final STATUS and
+ERR_CODE and the registers at the addresses ``residuals``; joints only if checked), the bus
+(``native`` with its wait states, or a wrapper's: ``axil``,
 ``wb``, with the register map's signed addresses and data width); one JSON line per row is
 appended to the job's ``out`` file as soon as the row is done (the caller shows progress
 from it). ``bus_cycles``: edges from before the first input write to after the last joint
@@ -16,7 +19,7 @@ import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge
 
-from ikcordic.coproc.regmap import Reg
+from ikcordic.coproc.regmap import Reg, StatusBit
 from ikcordic.rtlsim.bus import HostBus
 from ikcordic.rtlsim.std_bus import HOSTS
 
@@ -45,6 +48,12 @@ async def rtl_batch(dut):
             if send:
                 start = bus.edge
                 got = await bus.solve(pose, followed if job["follow"] else current)
+                if job.get("check") and got["joints"] is not None:
+                    got["status"] = await bus.wait_checked()
+                    got["err_code"] = await bus.read(Reg.ERR_CODE)
+                    got["residuals"] = [await bus.read_signed(a) for a in job["residuals"]]
+                    if not got["status"] & StatusBit.CHECKED.mask:
+                        got["joints"] = None            # not to be used
                 row.update(got, bus_cycles=bus.edge - start)
                 if job.get("all") and got["joints"] is not None:
                     row["solutions"] = await bus.solutions()

@@ -2,7 +2,10 @@
 host bus by a cocotb host, one pose after the other.
 
 ``bus``: ``native`` (the top, ``ikcordic.rtlsim.bus.HostBus`` with wait states) or a
-wrapper, ``axil`` / ``wb`` (``ikcordic.rtlsim.std_bus``: third-party bus models).
+wrapper, ``axil`` / ``wb`` (``ikcordic.rtlsim.std_bus``: third-party bus models). ``check``:
+the design with the self-check (``generate --check``); the host waits for CHECKED or Err
+after End, takes only checked joints, and reads the residuals (VALUE_FK_E_*) of each row the
+check ran on (``last_rows``).
 
 The host side does what a real host does before writing a pose: it refuses poses that are
 not finite or do not fit the register format (status ``invalid``, never sent); everything
@@ -25,9 +28,9 @@ from pathlib import Path
 import numpy as np
 
 from ikcordic.coproc.regmap import status_of_word
-from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.fkcheck import DIRECTION_RESIDUALS, POSITION_RESIDUALS
 from ikcordic.ik.solvers import fixed_inputs
 from ikcordic.branches import N_BRANCHES
 from ikcordic.model.float_ik import Status, branch_status, only_solutions
@@ -53,20 +56,30 @@ def _status_of(row: dict) -> int:
 class RtlSolver:
     def __init__(self, robot: Robot, cfg: CoreConfig | None = None, sim: str = "icarus",
                  cache: Path | None = None, wait_states: int = 3, progress: bool = True,
-                 bus: str = "native"):
+                 bus: str = "native", check: bool = False):
         if bus not in DESIGNS:
             raise ValueError(f"unknown bus {bus!r}; known: {', '.join(DESIGNS)}")
         self.robot, self.cfg, self.sim, self.bus = robot, cfg or CoreConfig(), sim, bus
         self.design = DESIGNS[bus]
         self.cache = Path(cache) if cache else default_cache()
         self.wait_states, self.progress = wait_states, progress
+        self.check = check
+        self._description = None
         self.last_rows: list[dict] = []
+
+    @property
+    def description(self):
+        """The co-processor's (``coproc.top.describe``), made once."""
+        if self._description is None:
+            from ikcordic.coproc.top import describe
+            self._description = describe(self.robot, self.cfg, check=self.check)
+        return self._description
 
     def _source(self) -> tuple[Path, Path]:
         """The design's HDL for this robot and configuration (Verilog; VHDL for GHDL), in a
         cache directory named by its hash, so that each design is built once."""
         from ikcordic.emit.generate import verilog_text, vhdl_text
-        text = verilog_text(self.design, self.cfg, self.robot)
+        text = verilog_text(self.design, self.cfg, self.robot, description=self.description)
         digest = hashlib.sha256(text.encode()).hexdigest()[:16]
         build_dir = self.cache / self.sim / digest
         src = build_dir / (f"{self.design}.vhd" if self.sim == "ghdl" else f"{self.design}.v")
@@ -108,8 +121,11 @@ class RtlSolver:
         with tempfile.TemporaryDirectory(prefix="ikcordic-rtl-") as tmp:
             out = Path(tmp) / "rows.jsonl"
             job = Path(tmp) / "job.json"
-            regmap = IKCoprocessor(self.robot, self.cfg).regmap
+            regmap = self.description.regmap
+            residuals = [regmap[f"VALUE_{k.upper()}"].addr for k in
+                         POSITION_RESIDUALS + DIRECTION_RESIDUALS] if self.check else []
             job.write_text(json.dumps({
+                "check": self.check, "residuals": residuals,
                 "bus": self.bus, "bus_width": regmap.bus_width,
                 "signed": sorted(r.addr for r in regmap.registers if r.signed),
                 "width": self.cfg.width, "wait_states": self.wait_states, "follow": follow,

@@ -16,6 +16,10 @@ constants are the paper's published figures (``PAPER``), and they are labelled a
 - Accuracy: tool-point error on the paper's 400-point circle (FK of the result against the
   commanded point) for float, fixed and RTL; CORDIC error in LSB per mode.
 - Resources: the Spartan-3 figures of ``gen/synth/*.json`` (written by ``make generate``).
+- The self-check (``generate --check``): its cycles from End to STATUS.CHECKED, its top
+  mapped for Spartan-3 in this run (beside gen/'s top without it), and its routed Fmax and
+  microseconds to End and to CHECKED where ``build/fpga-check`` holds a routing of it
+  (docs/faults.md has the command; not in --quick).
 - System (with Verilator among the simulators): ``make system``'s experiment
   (:mod:`ikcordic.tools.system`) over the whole circle, PicoRV32 at 48 MHz: the IK in
   software and through the co-processor incl. the driver (polling and interrupt-driven, on
@@ -365,6 +369,30 @@ def resources(gen: Path) -> dict:
     return out
 
 
+def bench_check(robot: Robot, cfg: CoreConfig, quick: bool,
+                report: str = "build/fpga-check/ikcordic_top/report.json") -> dict:
+    """The self-check's latency (from the design's schedule: End at the same cycle, CHECKED
+    ``check_cycles`` after it) and area (its top through Yosys for Spartan-3, here; routed
+    where ``report`` is a routing of this design)."""
+    from ikcordic.coproc.top import IKCoprocessor, describe
+    d = describe(robot, cfg, check=True)
+    top = IKCoprocessor(robot, cfg, description=d)
+    out = {"cycles_to_end": top.cycles, "check_cycles": top.check_cycles,
+           "cycles_to_checked": top.cycles + top.check_cycles, "spartan3": None,
+           "routed": _routed(top.cycles, report)}
+    if out["routed"].get("fmax_mhz"):
+        out["routed"]["us_to_checked"] = out["cycles_to_checked"] / out["routed"]["fmax_mhz"]
+    if quick:
+        out["spartan3_reason"] = "not mapped with --quick (about a minute of Yosys)"
+        return out
+    from ikcordic.emit.generate import TOP, verilog_text
+    from ikcordic.emit.synth import spartan3_report
+    say("bench: the self-check's top through Yosys for Spartan-3 ...")
+    res = spartan3_report(verilog_text(TOP, cfg, robot, description=d), TOP)["resources"]
+    out["spartan3"] = {k: res[k]["count"] for k in ("lut4", "ff", "ramb16", "mult18x18")}
+    return out
+
+
 # -- the run ----------------------------------------------------------------------------------
 
 def run(quick: bool = False, sims=SIMULATORS, circle_sim: str = "verilator",
@@ -397,6 +425,7 @@ def run(quick: bool = False, sims=SIMULATORS, circle_sim: str = "verilator",
     doc["rtl"] = rtl
     doc["accuracy"] = {"circle": acc, "cordic": bench_cordic(cfg, sz["cordic_n"])}
     doc["resources"] = resources(gen)
+    doc["check"] = bench_check(robot, cfg, quick)
     doc["system"] = (bench_system(sz["system_points"], system_out) if "verilator" in sims
                      else {"available": False, "reason": "Verilator not among --sims"})
     doc["wall_seconds"] = time.perf_counter() - t0
@@ -516,6 +545,7 @@ def format_table(d: dict) -> str:
                          f"{one['top_ff']} FF", f"{r['lut4']['count'] / one['top_lut4']:.2f}"))
     if not d["resources"]:
         rows.append(("Spartan-3", "n/a", "gen/synth/*.json missing: run make generate", ""))
+    rows += _check_rows(d.get("check"), d["resources"].get("ikcordic_top"))
     w = [max(len(r[i]) for r in rows) for i in range(4)]
     lines = ["  ".join(c.ljust(w[i]) for i, c in enumerate(r)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * x for x in w))
@@ -525,6 +555,36 @@ def format_table(d: dict) -> str:
                  f"load {', '.join(f'{x:.2f}' for x in m['load_average_at_start'] or [])}; "
                  f"{'QUICK sizes' if d['quick'] else 'full sizes'}; {d['wall_seconds']:.0f} s")
     return "\n".join(lines)
+
+
+def _check_rows(ch: dict | None, base: dict | None) -> list[tuple]:
+    """The self-check's rows: latency, then area against the top without it (gen/)."""
+    if not ch:
+        return []
+    rows = [("self-check (generate --check): cycles",
+             f"End {ch['cycles_to_end']}, CHECKED {ch['cycles_to_checked']}",
+             f"End -> CHECKED {ch['check_cycles']} cycles", "")]
+    s3 = ch.get("spartan3")
+    if s3:
+        ratio = f"{s3['lut4'] / base['lut4']['count']:.2f}x the top's LUT4" if base else ""
+        rows.append(("  Spartan-3 ikcordic_top with the check",
+                     f"{s3['lut4']} LUT4, {s3['ff']} FF, {s3['mult18x18']} MULT18X18, "
+                     f"{s3['ramb16']} RAMB16",
+                     f"without: {base['lut4']['count']} LUT4, {base['ff']['count']} FF"
+                     if base else "gen/synth missing", ratio))
+    else:
+        rows.append(("  Spartan-3 ikcordic_top with the check", "not measured",
+                     ch.get("spartan3_reason", ""), ""))
+    r = ch.get("routed") or {}
+    if r.get("fmax_mhz"):
+        rows.append((f"  us at routed Fmax ({r['device']})",
+                     f"{r['us_per_ik']:.2f} us to End, {r['us_to_checked']:.2f} us to CHECKED",
+                     f"{r['fmax_mhz']:.2f} MHz, seed {r['seed']} ({r['source']})", ""))
+    else:
+        rows.append(("  us at routed Fmax", "not measured",
+                     r.get("reason", "").replace("make fpga", "the check's routing (docs/faults.md)"),
+                     ""))
+    return rows
 
 
 def _system_rows(sy: dict) -> list[tuple]:
@@ -577,7 +637,7 @@ def _routed(cycles: int, report: str = "build/fpga/ikcordic_top/report.json") ->
     this design: the report's cycle count must be today's."""
     path = Path(report)
     if not path.exists():
-        return {"reason": "run make fpga first (no build/fpga/ikcordic_top/report.json)"}
+        return {"reason": f"run make fpga first (no {report})"}
     r = json.loads(path.read_text())
     if r.get("ik", {}).get("cycles") != cycles:
         return {"reason": f"stale: that run had {r.get('ik', {}).get('cycles')} cycles, the design "

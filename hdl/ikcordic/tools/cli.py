@@ -18,6 +18,7 @@ import numpy as np
 from ikcordic import __version__
 from ikcordic.contract import add_config_arguments, config_from_args
 from ikcordic.ik.fit import FitError
+from ikcordic.ik.fkcheck import DIRECTION_RESIDUALS, POSITION_RESIDUALS, fk_bounds
 from ikcordic.ik.ranges import RangeError
 from ikcordic.ik.solvers import INPUT_PATHS
 from ikcordic.model.circle import MAX_POINTS, circle_poses, max_radius
@@ -126,6 +127,35 @@ def _fixed_solver(robot, args):
     return _Solver(robot, one, every)
 
 
+def _checked(robot, args, solver, p, R, current, q, status):
+    """``ik --check``: the self-check's residuals of each row's joints (N, 9: the wrist
+    centre's in metres, then n's and a's; NaN where no joints were written, so nothing was
+    checked), and q, status with the rows whose check failed marked as the co-processor
+    marks them (status fk_residual, no joints to use). The RTL's come from its VALUE_FK_E_*
+    registers; the bit-exact model's from the check's own graph on the same input codes."""
+    from ikcordic.ik.fkcheck import FkChecker
+    from ikcordic.ik.solvers import fixed_inputs
+    from ikcordic.model.float_ik import Status
+    cfg, n = _core_config(args), len(q)
+    fmt = cfg.fmt
+    res = np.full((n, len(RESIDUAL_COLUMNS)), np.nan)
+    if args.model == "rtl":         # the batch read them where the check ran
+        for i, row in enumerate(solver.last_rows):
+            if row.get("residuals") is not None:
+                res[i] = fmt.to_float(np.array(row["residuals"]))
+        return res, q, status
+    checker = FkChecker(robot, cfg)
+    solved = np.isfinite(q).all(1)
+    codes, _ = fixed_inputs(p, R, current, fmt, getattr(args, "input_path", "fixed"))
+    out = checker.fixed(codes, fmt.to_code(np.nan_to_num(q)))
+    res[solved] = np.stack([fmt.to_float(out[k]) for k in RESIDUAL_COLUMNS], 1)[solved]
+    failed = solved & out["failed"]
+    q, status = q.copy(), np.asarray(status).copy()
+    q[failed] = np.nan
+    status[failed] |= int(Status.FK_RESIDUAL)
+    return res, q, status
+
+
 def _rtl_solver(robot, args):
     from ikcordic.ik.solvers import fixed_graph
     from ikcordic.rtlsim import run as rtl_run
@@ -136,7 +166,7 @@ def _rtl_solver(robot, args):
     fixed_graph(robot, cfg)
     rtl_run.check_simulator(args.sim)
     return RtlSolver(robot, cfg, sim=args.sim, wait_states=args.wait_states,
-                     progress=not args.quiet, bus=args.bus)
+                     progress=not args.quiet, bus=args.bus, check=args.check)
 
 
 #: --model name -> factory(robot, args) of an object with solve(p, R, current, follow)
@@ -159,12 +189,20 @@ def _rows_with(table: Table, header, idx, values: list[list[str]]) -> list[list[
     return out
 
 
-def ik_output(table: Table, q, status) -> tuple[list[str], list[list[str]]]:
-    """The ``ik`` command's output table: the input rows with q1..q6 and status set."""
-    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
+def ik_output(table: Table, q, status, residuals=None) -> tuple[list[str], list[list[str]]]:
+    """The ``ik`` command's output table: the input rows with q1..q6 and status set (and
+    with ``--check`` the residuals, :data:`RESIDUAL_COLUMNS`)."""
+    extra = RESIDUAL_COLUMNS if residuals is not None else ()
+    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",) + extra)
     values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, status_names(status))]
+    if residuals is not None:
+        values = [v + [format_number(x) for x in r] for v, r in zip(values, residuals)]
     return header, _rows_with(table, header, idx, values)
 
+
+#: ``ik --check``: the self-check's residuals of the joints (ik.fkcheck): the wrist centre's
+#: (m, in frame 1), then n's and a's (in the frame after RotY(q4))
+RESIDUAL_COLUMNS = POSITION_RESIDUALS + DIRECTION_RESIDUALS
 
 #: ``ik --all``: the columns added to each of a pose's eight rows
 ALL_COLUMNS = ("branch", "config") + JOINT_COLUMNS + ("status", "chosen")
@@ -202,7 +240,13 @@ def cmd_fk(args) -> int:
 def cmd_ik(args) -> int:
     robot = Robot.load(args.robot)
     _check_output(args.output)
-    _core_config(args)   # an impossible configuration is refused whatever the model
+    cfg = _core_config(args)   # an impossible configuration is refused whatever the model
+    if args.check and args.model == "float":
+        raise UsageError("--check is for --model fixed or rtl: the co-processor's self-check "
+                         "(the float model is what judges it)")
+    if args.check and args.all:
+        raise UsageError("--check with --all: the check is of the chosen branch's joints; "
+                         "run ik --check and ik --all separately")
     solver = MODELS[args.model](robot, args)
     table = read_table(args.input, required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     pose, _ = table.numbers(POSE_COLUMNS)
@@ -217,12 +261,20 @@ def cmd_ik(args) -> int:
         write_table(args.output, *ik_all_output(table, branch, sols, bst))
     else:
         q, status = solver.solve(p, R, current, args.follow)
-        write_table(args.output, *ik_output(table, q, status))
+        residuals = None
+        if args.check:     # (the check reads the pose and the joints, not the current ones)
+            residuals, q, status = _checked(robot, args, solver, p, R, current, q, status)
+        write_table(args.output, *ik_output(table, q, status, residuals))
     names = status_names(status)
     if not args.quiet:
         counts = Counter(names)
         print(f"ikcordic ik: {n} rows: "
               + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())), file=sys.stderr)
+        if args.check:
+            b = fk_bounds(robot)
+            print(f"ikcordic ik --check: residual bounds {b.position * cfg.fmt.lsb * 1e3:.2f} mm "
+                  f"(wrist centre), {b.direction * cfg.fmt.lsb:.4f} (n, a) per component",
+                  file=sys.stderr)
     return 0
 
 
@@ -308,6 +360,12 @@ def build_parser() -> argparse.ArgumentParser:
                     help="for --model fixed: how the host hands over the inputs: fixed (it "
                          "rounds them to the format itself; default), binary32 or binary64 "
                          "(through the float windows: the co-processor rounds them)")
+    sp.add_argument("--check", action="store_true",
+                    help="for --model fixed/rtl: the co-processor with the self-check "
+                         "(generate --check): columns fk_e_r, fk_e_y, fk_e_z (wrist centre, m) "
+                         "and fk_e_n1..fk_e_a3 (n, a), the forward kinematics of each row's "
+                         "joints against its pose; status fk_residual where one is over its "
+                         "bound (no joints)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
     add_config_arguments(sp, "for --model fixed/rtl")
     sp.add_argument("input", metavar="POSES.csv",
