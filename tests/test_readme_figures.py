@@ -263,3 +263,6 @@ def test_self_check_timing_and_bounds_as_documented():
     assert (float(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4))) == (
         round(b.position, 1), round(b.position * lsb * 1e3, 1), round(b.direction, 1),
         round(b.direction * lsb, 4))
+    # README's `ik --check` bullet: the bounds the CLI's summary line prints
+    m = find(r"over the bound \(([\d.]+) mm, ([\d.]+) for the paper's robot", "ik --check bounds")
+    assert (m.group(1), m.group(2)) == (f"{b.position * lsb * 1e3:.2f}", f"{b.direction * lsb:.4f}")
