@@ -160,11 +160,11 @@ class IO(wiring.Component):
                     for t, v in graph.terms.items() if f"VALUE_{v.upper()}" in src})
         return src
 
-    def status_word(self, bus_err, trace_perr):
+    def status_word(self, bus_err, trace_parity):
         st = self.local.status
         bits = {StatusBit.BUSY: st.busy, StatusBit.DONE: st.done, StatusBit.ERR: st.err,
                 StatusBit.BUS_ERR: bus_err, StatusBit.CHECKED: st.checked & ~st.busy,
-                StatusBit.TRACE_PARITY: trace_perr,
+                StatusBit.TRACE_PARITY: trace_parity,
                 **{StatusBit[k]: getattr(st, k.lower()) for k in FLAGS}}
         return Cat(*(bits[b] if b in bits else Const(0) for b in range(max(bits) + 1)))
 
